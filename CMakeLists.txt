@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.16)
+# C is enabled because VTK's MPI lookup in find_package(VTK) needs it.
+project(UrbanLens VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(URBANLENS_BUILD_TESTING "Build the test suite" ON)
+option(URBANLENS_BUILD_BENCHMARKS "Build the benchmark programs" OFF)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
+  FiltersCore FiltersGeneral FiltersGeometry FiltersModeling
+  IOCore IOImage IOXML IOCityGML expat
+  RenderingCore RenderingOpenGL2 InteractionStyle
+  TestingCore TestingRendering)
+
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(citygml REQUIRED)
+
+if (URBANLENS_BUILD_TESTING)
+  enable_testing()
+  include(CTest)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  set(URBANLENS_DATA_DIR "${CMAKE_SOURCE_DIR}/Data")
+  set(URBANLENS_TEST_DATA_DIR "${CMAKE_SOURCE_DIR}/Testing/Data")
+endif ()
+
+vtk_module_find_modules(_urbanlens_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
+vtk_module_scan(
+  MODULE_FILES      ${_urbanlens_module_files}
+  REQUEST_MODULES   UrbanLens::IO
+  PROVIDES_MODULES  _urbanlens_modules
+  ENABLE_TESTS      ${URBANLENS_BUILD_TESTING})
+
+vtk_module_build(
+  MODULES             ${_urbanlens_modules}
+  INSTALL_EXPORT      UrbanLens
+  INSTALL_HEADERS     ON
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/urbanlens"
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/UrbanLens"
+  VERSION             "${PROJECT_VERSION}"
+  SOVERSION           "0"
+  TEST_DIRECTORY_NAME "Testing")
+
+add_subdirectory(Apps/urbanlens)
+
+# Exported package: find_package(UrbanLens) gives UrbanLens::IO, UrbanLens::Facades, ...
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/UrbanLensConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/UrbanLensConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/UrbanLens")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/UrbanLensConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/UrbanLensConfig.cmake"
+              "${CMAKE_BINARY_DIR}/UrbanLensConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/UrbanLens")
+install(EXPORT UrbanLens NAMESPACE UrbanLens::
+  FILE UrbanLensTargets.cmake
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/UrbanLens")

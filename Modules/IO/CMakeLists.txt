@@ -1,0 +1,8 @@
+set(classes
+  vtkCityGMLBuildingReader
+  vtkUrbanLensCRS)
+
+vtk_module_add_module(UrbanLens::IO
+  CLASSES ${classes})
+vtk_module_include(UrbanLens::IO PRIVATE "${GeographicLib_INCLUDE_DIRS}")
+vtk_module_link(UrbanLens::IO PRIVATE ${GeographicLib_LIBRARIES})

@@ -1,0 +1,7 @@
+add_executable(TestCityGMLBuildingReader TestCityGMLBuildingReader.cxx)
+target_link_libraries(TestCityGMLBuildingReader PRIVATE
+  UrbanLens::IO VTK::IOCityGML VTK::FiltersCore citygml::citygml GTest::gtest_main)
+target_compile_definitions(TestCityGMLBuildingReader PRIVATE
+  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+  URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}")
+gtest_discover_tests(TestCityGMLBuildingReader DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,444 @@
+// Tests of vtkCityGMLBuildingReader on every shipped CityGML file, a synthetic
+// lat/lon file and the bad-input corpus. Expected counts are the ones counted
+// from the files in Data/SOURCES.md; libcitygml serves as an independent
+// parser for the 1.0 and 2.0 files.
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkUrbanLensCRS.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <citygml/citygml.h>
+#include <citygml/citymodel.h>
+#include <citygml/cityobject.h>
+#include <citygml/geometry.h>
+#include <citygml/polygon.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+namespace
+{
+std::string DataFile(const std::string& name)
+{
+  return std::string(URBANLENS_DATA_DIR) + "/" + name;
+}
+std::string BadFile(const std::string& name)
+{
+  return std::string(URBANLENS_TEST_DATA_DIR) + "/bad/" + name;
+}
+
+// Collects the reader's error events so that tests can assert on them.
+struct ErrorCatcher
+{
+  vtkNew<vtkCallbackCommand> Command;
+  std::vector<std::string> Messages;
+  explicit ErrorCatcher(vtkObject* o)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long, void* cd, void* call) {
+      static_cast<ErrorCatcher*>(cd)->Messages.emplace_back(static_cast<const char*>(call));
+    });
+    o->AddObserver(vtkCommand::ErrorEvent, this->Command);
+  }
+  bool Has(const std::string& part) const
+  {
+    for (const auto& m : this->Messages)
+      if (m.find(part) != std::string::npos)
+        return true;
+    return false;
+  }
+};
+
+struct Counts
+{
+  int Buildings, Walls, Roofs, Grounds, Closures;
+};
+
+Counts CountSurfaces(vtkPolyData* pd)
+{
+  auto* type = vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("SurfaceType"));
+  auto* sid = vtkStringArray::SafeDownCast(pd->GetCellData()->GetAbstractArray("SurfaceId"));
+  std::set<std::string> ids[vtkCityGMLBuildingReader::NumberOfSurfaceTypes];
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    ids[type->GetValue(c)].insert(sid->GetValue(c));
+  }
+  auto* b = vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("BuildingIds"));
+  return { static_cast<int>(b->GetNumberOfValues()),
+    static_cast<int>(ids[vtkCityGMLBuildingReader::WallSurface].size()),
+    static_cast<int>(ids[vtkCityGMLBuildingReader::RoofSurface].size()),
+    static_cast<int>(ids[vtkCityGMLBuildingReader::GroundSurface].size()),
+    static_cast<int>(ids[vtkCityGMLBuildingReader::ClosureSurface].size()) };
+}
+
+std::string FieldString(vtkPolyData* pd, const char* name)
+{
+  auto* a = vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray(name));
+  return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
+}
+
+struct FileCase
+{
+  const char* File;
+  const char* Version;
+  Counts Expected;
+  int EPSG;
+  const char* Kind;
+};
+
+// From SOURCES.md (B / W / R / G / C) and the srsName of each file.
+const FileCase Cases[] = {
+  { "Building_LOD2-EPSG25832.gml", "2.0", { 1, 4, 2, 1, 0 }, 25832, "utm" },
+  { "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", "3.0", { 1, 4, 2, 1, 0 }, 25832, "utm" },
+  { "CityGML_v2.gml", "2.0", { 1, 8, 2, 1, 0 }, 31468, "gauss-krueger" },
+  { "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "2.0", { 1, 14, 4, 1, 0 }, 25833,
+    "utm" },
+  { "berlin_open_data_sample_data.citygml", "1.0", { 61, 793, 249, 83, 0 }, 25833, "utm" },
+  { "LoD2_32_330_5731_1_NW.gml", "1.0", { 1, 80, 1, 1, 0 }, 25832, "utm" },
+  { "lod2_buildings_v3.gml", "3.0", { 100, 400, 200, 100, 0 }, 3068, "soldner" },
+};
+
+class ShippedFile : public ::testing::TestWithParam<FileCase>
+{
+};
+
+TEST_P(ShippedFile, CountsVersionAndCRS)
+{
+  const FileCase& c = GetParam();
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile(c.File).c_str());
+  ErrorCatcher errors(reader);
+  reader->Update();
+  EXPECT_TRUE(errors.Messages.empty()) << errors.Messages.front();
+  vtkPolyData* out = reader->GetOutput();
+  Counts n = CountSurfaces(out);
+  EXPECT_EQ(n.Buildings, c.Expected.Buildings);
+  EXPECT_EQ(n.Walls, c.Expected.Walls);
+  EXPECT_EQ(n.Roofs, c.Expected.Roofs);
+  EXPECT_EQ(n.Grounds, c.Expected.Grounds);
+  EXPECT_EQ(n.Closures, c.Expected.Closures);
+  EXPECT_EQ(reader->GetCityGMLVersion(), c.Version);
+  EXPECT_EQ(reader->GetCRS()->GetEPSG(), c.EPSG);
+  EXPECT_EQ(FieldString(out, "CRSKind"), c.Kind);
+  // Points are float32, small, and every cell carries its semantics.
+  EXPECT_EQ(out->GetPoints()->GetDataType(), VTK_FLOAT);
+  double b[6];
+  out->GetBounds(b);
+  for (int k = 0; k < 6; ++k)
+  {
+    EXPECT_LT(std::fabs(b[k]), 5000.0) << "local coordinates should be near the origin";
+  }
+  auto* pid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("PolygonId"));
+  auto* bid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("BuildingId"));
+  ASSERT_NE(pid, nullptr);
+  ASSERT_NE(bid, nullptr);
+  for (vtkIdType i = 0; i < out->GetNumberOfCells(); ++i)
+  {
+    ASSERT_FALSE(bid->GetValue(i).empty());
+  }
+  // Origin lat/lon: every shipped CRS here can be inverted.
+  auto* llh = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("OriginLatLonHeight"));
+  ASSERT_NE(llh, nullptr);
+  EXPECT_TRUE(std::isfinite(llh->GetComponent(0, 0)));
+}
+
+INSTANTIATE_TEST_SUITE_P(AllShippedFiles, ShippedFile, ::testing::ValuesIn(Cases),
+  [](const ::testing::TestParamInfo<FileCase>& info) {
+    std::string s = info.param.File;
+    s = s.substr(0, s.find('.'));
+    for (char& ch : s)
+      if (!std::isalnum(static_cast<unsigned char>(ch)))
+        ch = '_';
+    return s;
+  });
+
+// Cross-check against libcitygml (the 1.0/2.0 files): same polygons with the
+// same semantics, and origin + float32 point equals the file's double
+// coordinates within 1 mm.
+void CollectGeometry(const citygml::Geometry& geom, const std::string& type,
+  std::map<std::string, std::pair<std::string, TVec3d>>& polys)
+{
+  for (unsigned p = 0; p < geom.getPolygonsCount(); ++p)
+  {
+    auto poly = geom.getPolygon(p);
+    auto ring = poly->exteriorRing();
+    if (ring && !ring->getVertices().empty())
+      polys[poly->getId()] = { type, ring->getVertices()[0] };
+  }
+  for (unsigned g = 0; g < geom.getGeometriesCount(); ++g)
+    CollectGeometry(geom.getGeometry(g), type, polys);
+}
+
+void CollectLibCityGML(const citygml::CityObject& o, std::map<std::string, std::pair<std::string, TVec3d>>& polys)
+{
+  for (unsigned g = 0; g < o.getGeometriesCount(); ++g)
+  {
+    if (o.getGeometry(g).getLOD() == 2)
+      CollectGeometry(o.getGeometry(g), o.getTypeAsString(), polys);
+  }
+  for (unsigned i = 0; i < o.getChildCityObjectsCount(); ++i)
+    CollectLibCityGML(o.getChildCityObject(i), polys);
+}
+
+class LibCityGMLFile : public ::testing::TestWithParam<const char*>
+{
+};
+
+TEST_P(LibCityGMLFile, SamePolygonsAndCoordinatesWithinOneMillimetre)
+{
+  citygml::ParserParams params;
+  params.tesselate = false;
+  params.keepVertices = true;
+  std::map<std::string, std::pair<std::string, TVec3d>> expected;
+  auto model = citygml::load(DataFile(GetParam()), params);
+  ASSERT_TRUE(model);
+  for (const auto& root : model->getRootCityObjects())
+    if (root->getType() == citygml::CityObject::CityObjectsType::COT_Building)
+      CollectLibCityGML(*root, expected);
+  ASSERT_FALSE(expected.empty());
+
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile(GetParam()).c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  const double* origin = reader->GetLocalOrigin();
+  auto* pid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("PolygonId"));
+  auto* ring = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("RingIndex"));
+  auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
+  int compared = 0, exteriors = 0;
+  std::vector<std::array<double, 3>> ours, theirs;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (ring->GetValue(c) != 0)
+      continue;
+    ++exteriors;
+    if (pid->GetValue(c).empty())
+    {
+      // libcitygml invents ids for polygons without gml:id (we keep them
+      // empty): compare those by their first vertex, as sorted lists.
+      double p[3];
+      out->GetPoint(out->GetCell(c)->GetPointId(0), p);
+      ours.push_back({ { origin[0] + p[0], origin[1] + p[1], origin[2] + p[2] } });
+      continue;
+    }
+    auto it = expected.find(pid->GetValue(c));
+    ASSERT_NE(it, expected.end()) << "polygon " << pid->GetValue(c) << " unknown to libcitygml";
+    std::string ourType = std::string(vtkCityGMLBuildingReader::GetSurfaceTypeName(type->GetValue(c))) + "Surface";
+    if (type->GetValue(c) != vtkCityGMLBuildingReader::OtherSurface)
+      EXPECT_EQ(ourType, it->second.first) << pid->GetValue(c);
+    double p[3];
+    out->GetPoint(out->GetCell(c)->GetPointId(0), p);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(origin[k] + p[k], it->second.second[k], 1e-3) << pid->GetValue(c);
+    ++compared;
+  }
+  EXPECT_EQ(exteriors, static_cast<int>(expected.size()));
+  if (!ours.empty())
+  {
+    for (const auto& e : expected)
+      theirs.push_back({ { e.second.second[0], e.second.second[1], e.second.second[2] } });
+    ASSERT_EQ(ours.size(), theirs.size());
+    std::sort(ours.begin(), ours.end());
+    std::sort(theirs.begin(), theirs.end());
+    for (std::size_t i = 0; i < ours.size(); ++i)
+      for (int k = 0; k < 3; ++k)
+        ASSERT_NEAR(ours[i][k], theirs[i][k], 1e-3);
+    compared += static_cast<int>(ours.size());
+  }
+  EXPECT_EQ(compared, exteriors);
+}
+
+INSTANTIATE_TEST_SUITE_P(OneAndTwo, LibCityGMLFile,
+  ::testing::Values("Building_LOD2-EPSG25832.gml", "CityGML_v2.gml",
+    "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml",
+    "berlin_open_data_sample_data.citygml", "LoD2_32_330_5731_1_NW.gml"));
+
+TEST(CityGMLBuildingReader, GaussKruegerOriginAndLatLon)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile("CityGML_v2.gml").c_str());
+  reader->Update();
+  const double* o = reader->GetLocalOrigin();
+  // Coordinates are x~4,490,663 y~5,322,007: the origin is whole metres near them.
+  EXPECT_NEAR(o[0], 4490663, 30);
+  EXPECT_NEAR(o[1], 5322007, 30);
+  EXPECT_EQ(o[0], std::round(o[0]));
+  auto* llh = vtkDoubleArray::SafeDownCast(reader->GetOutput()->GetFieldData()->GetArray("OriginLatLonHeight"));
+  // GK zone 4 (central meridian 12 E): the building lies in Bavaria near 48.0 N, 11.87 E.
+  EXPECT_NEAR(llh->GetComponent(0, 0), 48.03, 0.05);
+  EXPECT_NEAR(llh->GetComponent(0, 1), 11.87, 0.05);
+}
+
+TEST(CityGMLBuildingReader, TextureCoordinatesOnDEB)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile("DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml").c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  auto* files = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("TextureFiles"));
+  ASSERT_NE(files, nullptr);
+  EXPECT_EQ(files->GetNumberOfValues(), 18);
+  ASSERT_NE(out->GetPointData()->GetTCoords(), nullptr);
+  auto* tex = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("TextureIndex"));
+  int textured = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    textured += tex->GetValue(c) >= 0;
+  EXPECT_EQ(textured, 18);
+}
+
+TEST(CityGMLBuildingReader, BuildingSelectionAndUnknownId)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile("berlin_open_data_sample_data.citygml").c_str());
+  reader->Update();
+  auto* ids = vtkStringArray::SafeDownCast(reader->GetOutput()->GetFieldData()->GetAbstractArray("BuildingIds"));
+  const std::string first = ids->GetValue(0), second = ids->GetValue(1);
+  reader->AddBuildingId(second);
+  reader->Update();
+  Counts n = CountSurfaces(reader->GetOutput());
+  EXPECT_EQ(n.Buildings, 1);
+  EXPECT_GT(n.Walls, 0);
+
+  reader->RemoveAllBuildingIds();
+  reader->AddBuildingId("no-such-building");
+  ErrorCatcher errors(reader);
+  reader->Update();
+  EXPECT_TRUE(errors.Has("no building or building part with gml:id 'no-such-building'"));
+  EXPECT_TRUE(errors.Has(first));
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(CityGMLBuildingReader, InteriorRingsAreKept)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile("berlin_open_data_sample_data.citygml").c_str());
+  reader->Update();
+  auto* ring = vtkIntArray::SafeDownCast(reader->GetOutput()->GetCellData()->GetArray("RingIndex"));
+  int interior = 0;
+  for (vtkIdType c = 0; c < ring->GetNumberOfValues(); ++c)
+    interior += ring->GetValue(c) > 0;
+  EXPECT_EQ(interior, 5); // the file has 5 gml:interior rings
+}
+
+TEST(CityGMLBuildingReader, GeographicCRSToLocalMetres)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName((std::string(URBANLENS_TEST_DATA_DIR) + "/latlon_box.gml").c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  EXPECT_EQ(reader->GetCRS()->GetEPSG(), 6697);
+  EXPECT_TRUE(reader->GetCRS()->IsGeographic());
+  EXPECT_EQ(FieldString(out, "LocalFrame"), "enu");
+  double b[6];
+  out->GetBounds(b);
+  // The box was written as 10 m east x 20 m north x 5 m (see the file's comment).
+  EXPECT_NEAR(b[1] - b[0], 10.0, 0.01);
+  EXPECT_NEAR(b[3] - b[2], 20.0, 0.01);
+  EXPECT_NEAR(b[5] - b[4], 5.0, 0.01);
+  auto* llh = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("OriginLatLonHeight"));
+  EXPECT_NEAR(llh->GetComponent(0, 0), 35.681 + 0.5 * 0.0001802563, 1e-9);
+  EXPECT_NEAR(llh->GetComponent(0, 1), 139.767 + 0.5 * 0.0001104662, 1e-9);
+}
+
+TEST(CityGMLBuildingReader, SrsNameForms)
+{
+  vtkNew<vtkUrbanLensCRS> crs;
+  struct
+  {
+    const char* Name;
+    int EPSG, Vertical, Kind;
+  } forms[] = {
+    { "EPSG:25833", 25833, 0, vtkUrbanLensCRS::UTM },
+    { "urn:ogc:def:crs,crs:EPSG::25832,crs:EPSG::5783", 25832, 5783, vtkUrbanLensCRS::UTM },
+    { "urn:ogc:def:crs,crs:EPSG:6.12:25833,crs:EPSG:6.12:5783", 25833, 5783, vtkUrbanLensCRS::UTM },
+    { "urn:adv:crs:ETRS89_UTM32*DE_DHHN92_NH", 25832, 5783, vtkUrbanLensCRS::UTM },
+    { "urn:adv:crs:ETRS89_UTM32*DE_DHHN2016_NH*GCG2016", 25832, 7837, vtkUrbanLensCRS::UTM },
+    { "urn:adv:crs:DE_DHDN_3GK4*DE_DHHN92_NH", 31468, 5783, vtkUrbanLensCRS::GaussKrueger },
+    { "urn:ogc:def:crs:EPSG::28992", 28992, 0, vtkUrbanLensCRS::OtherProjected },
+    { "http://www.opengis.net/def/crs/EPSG/0/25833", 25833, 0, vtkUrbanLensCRS::UTM },
+    { "http://www.opengis.net/def/crs/EPSG/0/4979", 4979, 0, vtkUrbanLensCRS::Geographic },
+    { "EPSG:6697", 6697, 0, vtkUrbanLensCRS::Geographic },
+    { "local-grid", 0, 0, vtkUrbanLensCRS::Unknown },
+  };
+  for (const auto& f : forms)
+  {
+    crs->SetSrsName(f.Name);
+    EXPECT_EQ(crs->GetEPSG(), f.EPSG) << f.Name;
+    EXPECT_EQ(crs->GetVerticalEPSG(), f.Vertical) << f.Name;
+    EXPECT_EQ(crs->GetKind(), f.Kind) << f.Name;
+  }
+  // UTM 33N: E 500000 lies on the central meridian 15 E.
+  crs->SetSrsName("EPSG:25833");
+  double xy[3] = { 500000, 5800000, 0 }, llh[3];
+  ASSERT_TRUE(crs->ToGeographic(xy, llh));
+  EXPECT_NEAR(llh[1], 15.0, 1e-9);
+  // 52.3502933 N: numeric integration of the GRS80 meridian arc to 5800000 m / k0 (0.9996).
+  EXPECT_NEAR(llh[0], 52.3502933, 1e-6);
+}
+
+// ---- bad input: each case asserts the error message, not only "no crash".
+struct BadCase
+{
+  const char* File;
+  const char* Message;
+};
+
+class BadInput : public ::testing::TestWithParam<BadCase>
+{
+};
+
+TEST_P(BadInput, FatalErrorNamesTheFileAndGivesNoOutput)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  std::string path = BadFile(GetParam().File);
+  reader->SetFileName(path.c_str());
+  ErrorCatcher errors(reader);
+  reader->Update();
+  ASSERT_FALSE(errors.Messages.empty());
+  EXPECT_TRUE(errors.Has(path)) << errors.Messages.back();
+  EXPECT_TRUE(errors.Has(GetParam().Message)) << errors.Messages.back();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInput,
+  ::testing::Values(BadCase{ "missing.gml", "cannot open file" },
+    BadCase{ "empty.gml", "file is empty" }, BadCase{ "truncated.gml", "XML error" },
+    BadCase{ "malformed.gml", "mismatched tag" },
+    BadCase{ "not_citygml.xml", "not a CityGML document (root element is <kml>" }));
+
+TEST(CityGMLBuildingReader, BadPolygonsAreReportedAndSkipped)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(BadFile("bad_polygons.gml").c_str());
+  ErrorCatcher errors(reader);
+  reader->Update();
+  EXPECT_TRUE(errors.Has("bad_polygons.gml:"));
+  EXPECT_TRUE(errors.Has("10 coordinate values, not a multiple of srsDimension 3 in polygon 'P_count'"));
+  EXPECT_TRUE(errors.Has("NaN or infinite coordinates in polygon 'P_nan'"));
+  EXPECT_TRUE(errors.Has("2 distinct points (a ring needs at least 3) in polygon 'P_degenerate'"));
+  EXPECT_TRUE(errors.Has("1 distinct points (a ring needs at least 3) in polygon 'P_good'; interior ring skipped"));
+  EXPECT_TRUE(errors.Has("not a number in polygon 'P_text'"));
+  EXPECT_EQ(reader->GetNumberOfSkippedPolygons(), 4);
+  // The valid polygon is still read, without its degenerate hole.
+  vtkPolyData* out = reader->GetOutput();
+  ASSERT_EQ(out->GetNumberOfCells(), 1);
+  auto* pid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("PolygonId"));
+  EXPECT_EQ(pid->GetValue(0), "P_good");
+}
+}

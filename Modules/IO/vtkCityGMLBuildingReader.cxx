@@ -1,0 +1,1164 @@
+#include "vtkCityGMLBuildingReader.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUrbanLensCRS.h"
+#include "vtk_expat.h"
+
+#include <GeographicLib/LocalCartesian.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+#include <unordered_set>
+
+vtkStandardNewMacro(vtkCityGMLBuildingReader);
+
+namespace
+{
+struct Ring
+{
+  std::string Id;
+  std::vector<double> Coords;    // x y z, CRS units, closing point removed
+  std::vector<int> SourceIndex;  // index of each kept point in the file's list
+};
+
+struct Polygon
+{
+  std::string Id;
+  int SurfaceType = vtkCityGMLBuildingReader::OtherSurface;
+  std::string SurfaceId;
+  int Building = -1;
+  std::string PartId;
+  int LOD = 0;
+  std::vector<Ring> Rings; // [0] exterior
+  bool Valid = true;
+};
+
+struct Reference
+{
+  std::string PolygonId;
+  int SurfaceType;
+  std::string SurfaceId;
+};
+
+struct TextureTarget
+{
+  int Image;
+  std::vector<float> UV;
+};
+
+const char* LocalName(const char* name)
+{
+  const char* colon = std::strrchr(name, ':');
+  return colon ? colon + 1 : name;
+}
+
+const char* Attribute(const char** atts, const char* localName)
+{
+  for (int i = 0; atts[i]; i += 2)
+  {
+    if (std::strcmp(LocalName(atts[i]), localName) == 0)
+    {
+      return atts[i + 1];
+    }
+  }
+  return nullptr;
+}
+
+std::string StripHash(const char* s)
+{
+  while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r')
+  {
+    ++s;
+  }
+  std::string r(*s == '#' ? s + 1 : s);
+  while (!r.empty() && std::isspace(static_cast<unsigned char>(r.back())))
+  {
+    r.pop_back();
+  }
+  return r;
+}
+
+int SurfaceTypeOf(const char* local)
+{
+  if (!std::strcmp(local, "WallSurface"))
+    return vtkCityGMLBuildingReader::WallSurface;
+  if (!std::strcmp(local, "RoofSurface"))
+    return vtkCityGMLBuildingReader::RoofSurface;
+  if (!std::strcmp(local, "GroundSurface"))
+    return vtkCityGMLBuildingReader::GroundSurface;
+  if (!std::strcmp(local, "ClosureSurface"))
+    return vtkCityGMLBuildingReader::ClosureSurface;
+  if (!std::strcmp(local, "OuterCeilingSurface"))
+    return vtkCityGMLBuildingReader::OuterCeilingSurface;
+  if (!std::strcmp(local, "OuterFloorSurface"))
+    return vtkCityGMLBuildingReader::OuterFloorSurface;
+  if (!std::strcmp(local, "FloorSurface") || !std::strcmp(local, "CeilingSurface") ||
+    !std::strcmp(local, "InteriorWallSurface"))
+    return vtkCityGMLBuildingReader::OtherSurface;
+  return -1;
+}
+
+// "lod2MultiSurface", "lod2Solid", ... -> 2; anything else -> -1.
+int LodOf(const char* local)
+{
+  if (local[0] == 'l' && local[1] == 'o' && local[2] == 'd' && local[3] >= '0' &&
+    local[3] <= '4' && local[4] != '\0')
+  {
+    return local[3] - '0';
+  }
+  return -1;
+}
+
+// Parses whitespace (and, for GML 2 coordinates, comma) separated numbers.
+// Returns false on a token that is not a number.
+bool ParseNumbers(const std::string& text, std::vector<double>& out, bool commas)
+{
+  const char* p = text.data();
+  const char* end = p + text.size();
+  auto isSep = [commas](char c) {
+    return c == ' ' || c == '\n' || c == '\t' || c == '\r' || (commas && c == ',');
+  };
+  while (true)
+  {
+    while (p < end && isSep(*p))
+    {
+      ++p;
+    }
+    if (p >= end)
+    {
+      return true;
+    }
+    double v;
+    auto res = std::from_chars(p, end, v);
+    if (res.ec != std::errc())
+    {
+      // from_chars rejects "NaN"/"INF" spellings only in some forms; accept
+      // them here so that the caller can report them as non-finite values.
+      const char* tokEnd = p;
+      while (tokEnd < end && !isSep(*tokEnd))
+      {
+        ++tokEnd;
+      }
+      std::string tok(p, tokEnd);
+      char* parsed = nullptr;
+      v = std::strtod(tok.c_str(), &parsed);
+      if (parsed == tok.c_str() || *parsed != '\0')
+      {
+        return false;
+      }
+      p = tokEnd;
+    }
+    else
+    {
+      p = res.ptr;
+      if (p < end && !isSep(*p))
+      {
+        return false;
+      }
+    }
+    out.push_back(v);
+  }
+}
+
+// All parsing state of one RequestData call: nothing survives it.
+class Parser
+{
+public:
+  Parser(const std::string& file, int lod, bool textures)
+    : FileName(file)
+    , WantedLOD(lod)
+    , ReadTextures(textures)
+  {
+  }
+
+  bool Parse();
+
+  std::string FileName;
+  int WantedLOD;
+  bool ReadTextures;
+
+  std::string Version;
+  std::string SrsName;
+  std::vector<std::string> BuildingIds;
+  std::vector<Polygon> Polygons;
+  std::vector<Reference> References;
+  std::vector<std::string> Images;
+  std::unordered_map<std::string, TextureTarget> RingTextures;
+  std::vector<std::string> Errors;
+  std::string Fatal;
+  int Skipped = 0;
+
+private:
+  static void XMLCALL StartCallback(void* self, const XML_Char* name, const XML_Char** atts)
+  {
+    static_cast<Parser*>(self)->Start(name, atts);
+  }
+  static void XMLCALL EndCallback(void* self, const XML_Char* name)
+  {
+    static_cast<Parser*>(self)->End(name);
+  }
+  static void XMLCALL TextCallback(void* self, const XML_Char* s, int len)
+  {
+    Parser* p = static_cast<Parser*>(self);
+    if (p->Collect)
+    {
+      p->Text.append(s, len);
+    }
+  }
+
+  void Start(const char* name, const char** atts);
+  void End(const char* name);
+  void Error(const std::string& element, const std::string& what);
+  void FinishRing();
+
+  XML_Parser X = nullptr;
+  int Depth = 0;
+  bool SawRoot = false;
+
+  // Context, each as the depth at which it was entered (-1: not inside).
+  int BuildingDepth = -1;
+  std::vector<std::pair<int, std::string>> Parts;
+  std::vector<std::pair<int, int>> Lods;
+  int SurfaceDepth = -1;
+  int SurfaceType = -1;
+  std::string SurfaceId;
+  std::vector<int> Dimensions; // (depth, srsDimension) pairs flattened
+  int PolygonDepth = -1;
+  Polygon Current;
+  int RingDepth = -1;
+  bool Interior = false;
+  std::string RingId;
+  std::vector<double> RingValues;
+  bool RingBroken = false;
+  int RingDim = 3;
+
+  int TextureDepth = -1;
+  int TextureImage = -1;
+  std::string TextureUri;
+  std::string TargetPolygon;
+  std::string TexRing;
+
+  bool Collect = false;
+  std::string Text;
+  int CoordDim = 3;
+  bool CoordCommas = false;
+  int CoordKind = 0; // 1 posList, 2 pos, 3 coordinates, 4 imageURI, 5 textureCoordinates
+};
+
+void Parser::Error(const std::string& element, const std::string& what)
+{
+  std::ostringstream s;
+  s << this->FileName << ":" << XML_GetCurrentLineNumber(this->X) << ": <" << element << "> "
+    << what;
+  this->Errors.push_back(s.str());
+}
+
+int CurrentDimension(const std::vector<int>& dims)
+{
+  return dims.empty() ? 3 : dims.back();
+}
+
+void Parser::Start(const char* name, const char** atts)
+{
+  ++this->Depth;
+  const char* local = LocalName(name);
+
+  if (!this->SawRoot)
+  {
+    this->SawRoot = true;
+    if (std::strcmp(local, "CityModel") != 0)
+    {
+      this->Fatal = this->FileName + ": not a CityGML document (root element is <" + name +
+        ">, expected <CityModel>)";
+      XML_StopParser(this->X, XML_FALSE);
+      return;
+    }
+  }
+  if (this->Version.empty())
+  {
+    for (int i = 0; atts[i]; i += 2)
+    {
+      const char* v = atts[i + 1];
+      if (std::strncmp(atts[i], "xmlns", 5) == 0 && std::strstr(v, "opengis.net/citygml/"))
+      {
+        if (std::strstr(v, "/1.0"))
+          this->Version = "1.0";
+        else if (std::strstr(v, "/2.0"))
+          this->Version = "2.0";
+        else if (std::strstr(v, "/3.0"))
+          this->Version = "3.0";
+      }
+    }
+  }
+  if (this->SrsName.empty())
+  {
+    if (const char* srs = Attribute(atts, "srsName"))
+    {
+      this->SrsName = srs;
+    }
+  }
+  const char* dimAttr = Attribute(atts, "srsDimension");
+  if (!dimAttr)
+  {
+    dimAttr = Attribute(atts, "dimension");
+  }
+  if (dimAttr)
+  {
+    this->Dimensions.push_back(this->Depth);
+    this->Dimensions.push_back(std::atoi(dimAttr));
+  }
+
+  // Appearance (textures): independent of the geometry context.
+  if (this->ReadTextures)
+  {
+    if (!std::strcmp(local, "ParameterizedTexture"))
+    {
+      this->TextureDepth = this->Depth;
+      this->TextureImage = -1;
+      return;
+    }
+    if (this->TextureDepth >= 0)
+    {
+      if (!std::strcmp(local, "imageURI"))
+      {
+        this->Collect = true;
+        this->Text.clear();
+        this->CoordKind = 4;
+      }
+      else if (!std::strcmp(local, "target"))
+      {
+        const char* uri = Attribute(atts, "uri");
+        this->TargetPolygon = uri ? StripHash(uri) : std::string();
+      }
+      else if (!std::strcmp(local, "textureCoordinates"))
+      {
+        const char* ring = Attribute(atts, "ring");
+        this->TexRing = ring ? StripHash(ring) : std::string();
+        this->Collect = true;
+        this->Text.clear();
+        this->CoordKind = 5;
+      }
+      return;
+    }
+  }
+
+  if (!std::strcmp(local, "Building") || !std::strcmp(local, "BuildingPart"))
+  {
+    const char* id = Attribute(atts, "id");
+    if (this->BuildingDepth < 0)
+    {
+      this->BuildingDepth = this->Depth;
+      this->BuildingIds.push_back(
+        id ? id : "building_" + std::to_string(this->BuildingIds.size() + 1));
+    }
+    else
+    {
+      this->Parts.emplace_back(this->Depth, id ? id : "part_" + std::to_string(this->Parts.size() + 1));
+    }
+    return;
+  }
+  if (this->BuildingDepth < 0)
+  {
+    return;
+  }
+
+  int lod = LodOf(local);
+  if (lod >= 0)
+  {
+    this->Lods.emplace_back(this->Depth, lod);
+    return;
+  }
+  int st = SurfaceTypeOf(local);
+  if (st >= 0 && this->PolygonDepth < 0)
+  {
+    this->SurfaceDepth = this->Depth;
+    this->SurfaceType = st;
+    const char* id = Attribute(atts, "id");
+    this->SurfaceId = id ? id : std::string();
+    return;
+  }
+  const int currentLod = this->Lods.empty() ? -1 : this->Lods.back().second;
+  if (currentLod != this->WantedLOD)
+  {
+    return;
+  }
+
+  if (this->PolygonDepth < 0)
+  {
+    if (!std::strcmp(local, "surfaceMember") || !std::strcmp(local, "patches") ||
+      !std::strcmp(local, "surfaceMembers"))
+    {
+      const char* href = Attribute(atts, "href");
+      if (href && this->SurfaceDepth >= 0)
+      {
+        this->References.push_back({ StripHash(href), this->SurfaceType, this->SurfaceId });
+      }
+      return;
+    }
+    if (!std::strcmp(local, "Polygon") || !std::strcmp(local, "Triangle") ||
+      !std::strcmp(local, "Rectangle") || !std::strcmp(local, "PolygonPatch"))
+    {
+      this->PolygonDepth = this->Depth;
+      this->Current = Polygon();
+      const char* id = Attribute(atts, "id");
+      this->Current.Id = id ? id : std::string();
+      this->Current.Building = static_cast<int>(this->BuildingIds.size()) - 1;
+      this->Current.PartId = this->Parts.empty() ? std::string() : this->Parts.back().second;
+      this->Current.LOD = currentLod;
+      if (this->SurfaceDepth >= 0)
+      {
+        this->Current.SurfaceType = this->SurfaceType;
+        this->Current.SurfaceId = this->SurfaceId;
+      }
+    }
+    return;
+  }
+
+  // Inside a polygon.
+  if (!std::strcmp(local, "LinearRing"))
+  {
+    this->RingDepth = this->Depth;
+    const char* id = Attribute(atts, "id");
+    this->RingId = id ? id : std::string();
+    this->RingValues.clear();
+    this->RingBroken = false;
+    return;
+  }
+  if (!std::strcmp(local, "exterior") || !std::strcmp(local, "outerBoundaryIs"))
+  {
+    this->Interior = false;
+    return;
+  }
+  if (!std::strcmp(local, "interior") || !std::strcmp(local, "innerBoundaryIs"))
+  {
+    this->Interior = true;
+    return;
+  }
+  if (this->RingDepth >= 0)
+  {
+    if (!std::strcmp(local, "posList"))
+      this->CoordKind = 1;
+    else if (!std::strcmp(local, "pos"))
+      this->CoordKind = 2;
+    else if (!std::strcmp(local, "coordinates"))
+      this->CoordKind = 3;
+    else
+      return;
+    this->Collect = true;
+    this->Text.clear();
+    this->CoordDim = CurrentDimension(this->Dimensions);
+    this->CoordCommas = this->CoordKind == 3;
+  }
+}
+
+void Parser::FinishRing()
+{
+  const int dim = this->RingDim;
+  Ring ring;
+  ring.Id = this->RingId;
+  const char* element = "gml:LinearRing";
+  const std::string where =
+    " in polygon '" + (this->Current.Id.empty() ? std::string("(no id)") : this->Current.Id) + "'";
+  std::string problem;
+  if (this->RingBroken)
+  {
+    problem = "has a coordinate that is not a number";
+  }
+  else if (dim != 2 && dim != 3)
+  {
+    problem = "has srsDimension " + std::to_string(dim) + " (only 2 and 3 are supported)";
+  }
+  else if (this->RingValues.size() % dim != 0)
+  {
+    problem = "has " + std::to_string(this->RingValues.size()) +
+      " coordinate values, not a multiple of srsDimension " + std::to_string(dim);
+  }
+  else if (std::any_of(this->RingValues.begin(), this->RingValues.end(),
+             [](double v) { return !std::isfinite(v); }))
+  {
+    problem = "has NaN or infinite coordinates";
+  }
+  if (problem.empty())
+  {
+    const int n = static_cast<int>(this->RingValues.size()) / dim;
+    for (int i = 0; i < n; ++i)
+    {
+      const double p[3] = { this->RingValues[i * dim], this->RingValues[i * dim + 1],
+        dim == 3 ? this->RingValues[i * dim + 2] : 0.0 };
+      const std::size_t m = ring.Coords.size();
+      // Drop repeated consecutive points: they carry no geometry.
+      if (m >= 3 && p[0] == ring.Coords[m - 3] && p[1] == ring.Coords[m - 2] &&
+        p[2] == ring.Coords[m - 1])
+      {
+        continue;
+      }
+      ring.Coords.insert(ring.Coords.end(), p, p + 3);
+      ring.SourceIndex.push_back(i);
+    }
+    // The closing point repeats the first.
+    while (ring.SourceIndex.size() > 1 &&
+      std::equal(ring.Coords.end() - 3, ring.Coords.end(), ring.Coords.begin()))
+    {
+      ring.Coords.resize(ring.Coords.size() - 3);
+      ring.SourceIndex.pop_back();
+    }
+    if (ring.SourceIndex.size() < 3)
+    {
+      problem = "has " + std::to_string(ring.SourceIndex.size()) +
+        " distinct points (a ring needs at least 3)";
+    }
+  }
+  if (!problem.empty())
+  {
+    if (this->Interior)
+    {
+      this->Error(element, problem + where + "; interior ring skipped");
+    }
+    else
+    {
+      this->Error(element, problem + where + "; polygon skipped");
+      this->Current.Valid = false;
+    }
+    return;
+  }
+  if (!this->Interior)
+  {
+    if (!this->Current.Rings.empty() && !this->Current.Rings[0].Coords.empty())
+    {
+      this->Error(element, "is a second exterior ring" + where + "; ignored");
+      return;
+    }
+    this->Current.Rings.insert(this->Current.Rings.begin(), std::move(ring));
+  }
+  else
+  {
+    if (this->Current.Rings.empty())
+    {
+      this->Current.Rings.emplace_back(); // placeholder for the exterior
+    }
+    this->Current.Rings.push_back(std::move(ring));
+  }
+}
+
+void Parser::End(const char* name)
+{
+  const char* local = LocalName(name);
+  if (this->Collect)
+  {
+    this->Collect = false;
+    switch (this->CoordKind)
+    {
+      case 1:
+      case 2:
+      case 3:
+        this->RingDim = this->CoordDim;
+        if (!ParseNumbers(this->Text, this->RingValues, this->CoordCommas))
+        {
+          this->RingBroken = true;
+        }
+        break;
+      case 4:
+        this->TextureUri = StripHash(this->Text.c_str());
+        {
+          auto it = std::find(this->Images.begin(), this->Images.end(), this->TextureUri);
+          this->TextureImage = static_cast<int>(it - this->Images.begin());
+          if (it == this->Images.end())
+          {
+            this->Images.push_back(this->TextureUri);
+          }
+        }
+        break;
+      case 5:
+      {
+        std::vector<double> uv;
+        if (!ParseNumbers(this->Text, uv, false) || uv.size() % 2 != 0)
+        {
+          this->Error(name, "has malformed texture coordinates for ring '" + this->TexRing +
+              "'; texture ignored");
+        }
+        else if (this->TextureImage >= 0 && !this->TexRing.empty() &&
+          !this->RingTextures.count(this->TexRing))
+        {
+          TextureTarget t;
+          t.Image = this->TextureImage;
+          t.UV.assign(uv.begin(), uv.end());
+          this->RingTextures.emplace(this->TexRing, std::move(t));
+        }
+        break;
+      }
+      default:
+        break;
+    }
+    this->CoordKind = 0;
+  }
+
+  if (this->Depth == this->RingDepth)
+  {
+    if (this->Current.Valid)
+    {
+      this->FinishRing();
+    }
+    this->RingDepth = -1;
+  }
+  else if (this->Depth == this->PolygonDepth)
+  {
+    this->PolygonDepth = -1;
+    if (this->Current.Valid && (this->Current.Rings.empty() || this->Current.Rings[0].Coords.empty()))
+    {
+      this->Error(name, "in polygon '" + this->Current.Id + "' has no exterior ring; polygon skipped");
+      this->Current.Valid = false;
+    }
+    if (this->Current.Valid)
+    {
+      this->Polygons.push_back(std::move(this->Current));
+    }
+    else
+    {
+      ++this->Skipped;
+    }
+    this->Current = Polygon();
+  }
+  else if (this->Depth == this->SurfaceDepth)
+  {
+    this->SurfaceDepth = -1;
+    this->SurfaceType = -1;
+    this->SurfaceId.clear();
+  }
+  else if (this->Depth == this->TextureDepth)
+  {
+    this->TextureDepth = -1;
+  }
+  else if (!this->Lods.empty() && this->Lods.back().first == this->Depth)
+  {
+    this->Lods.pop_back();
+  }
+  else if (!this->Parts.empty() && this->Parts.back().first == this->Depth)
+  {
+    this->Parts.pop_back();
+  }
+  else if (this->Depth == this->BuildingDepth)
+  {
+    this->BuildingDepth = -1;
+  }
+  if (!this->Dimensions.empty() && this->Dimensions[this->Dimensions.size() - 2] == this->Depth)
+  {
+    this->Dimensions.resize(this->Dimensions.size() - 2);
+  }
+  --this->Depth;
+}
+
+bool Parser::Parse()
+{
+  std::ifstream in(this->FileName, std::ios::binary);
+  if (!in)
+  {
+    this->Fatal = this->FileName + ": cannot open file";
+    return false;
+  }
+  this->X = XML_ParserCreate(nullptr);
+  XML_SetUserData(this->X, this);
+  XML_SetElementHandler(this->X, &Parser::StartCallback, &Parser::EndCallback);
+  XML_SetCharacterDataHandler(this->X, &Parser::TextCallback);
+
+  std::vector<char> buffer(1 << 20);
+  bool ok = true;
+  std::size_t total = 0;
+  while (ok)
+  {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const std::streamsize got = in.gcount();
+    total += static_cast<std::size_t>(got);
+    const bool last = got < static_cast<std::streamsize>(buffer.size());
+    if (XML_Parse(this->X, buffer.data(), static_cast<int>(got), last) == XML_STATUS_ERROR)
+    {
+      if (this->Fatal.empty())
+      {
+        std::ostringstream s;
+        if (total == 0)
+        {
+          s << this->FileName << ": file is empty";
+        }
+        else
+        {
+          s << this->FileName << ":" << XML_GetCurrentLineNumber(this->X) << ":"
+            << XML_GetCurrentColumnNumber(this->X)
+            << ": XML error: " << XML_ErrorString(XML_GetErrorCode(this->X))
+            << (XML_GetErrorCode(this->X) == XML_ERROR_NO_ELEMENTS ? " (file truncated?)" : "");
+        }
+        this->Fatal = s.str();
+      }
+      ok = false;
+    }
+    if (last)
+    {
+      break;
+    }
+  }
+  XML_ParserFree(this->X);
+  this->X = nullptr;
+  return ok && this->Fatal.empty();
+}
+
+// Pick the automatic origin: bounding-box centre, whole metres (or, for
+// lat/lon, the centre itself) so that it prints and round-trips cleanly.
+void AutomaticOriginOf(const std::vector<Polygon>& polys, bool geographic, double origin[3])
+{
+  double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max() };
+  double hi[3] = { -lo[0], -lo[1], -lo[2] };
+  for (const Polygon& p : polys)
+  {
+    for (const Ring& r : p.Rings)
+    {
+      for (std::size_t i = 0; i < r.Coords.size(); i += 3)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          lo[k] = std::min(lo[k], r.Coords[i + k]);
+          hi[k] = std::max(hi[k], r.Coords[i + k]);
+        }
+      }
+    }
+  }
+  if (polys.empty())
+  {
+    origin[0] = origin[1] = origin[2] = 0.0;
+    return;
+  }
+  for (int k = 0; k < 2; ++k)
+  {
+    origin[k] = 0.5 * (lo[k] + hi[k]);
+    if (!geographic)
+    {
+      origin[k] = std::round(origin[k]);
+    }
+  }
+  origin[2] = std::floor(lo[2]);
+}
+}
+
+vtkCityGMLBuildingReader::vtkCityGMLBuildingReader()
+  : CRS(vtkUrbanLensCRS::New())
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkCityGMLBuildingReader::~vtkCityGMLBuildingReader()
+{
+  this->SetFileName(nullptr);
+  this->CRS->Delete();
+}
+
+const char* vtkCityGMLBuildingReader::GetSurfaceTypeName(int type)
+{
+  switch (type)
+  {
+    case WallSurface: return "Wall";
+    case RoofSurface: return "Roof";
+    case GroundSurface: return "Ground";
+    case ClosureSurface: return "Closure";
+    case OuterCeilingSurface: return "OuterCeiling";
+    case OuterFloorSurface: return "OuterFloor";
+    default: return "Other";
+  }
+}
+
+void vtkCityGMLBuildingReader::AddBuildingId(const std::string& id)
+{
+  this->BuildingIds.push_back(id);
+  this->Modified();
+}
+
+void vtkCityGMLBuildingReader::RemoveAllBuildingIds()
+{
+  if (!this->BuildingIds.empty())
+  {
+    this->BuildingIds.clear();
+    this->Modified();
+  }
+}
+
+void vtkCityGMLBuildingReader::ReportError(const std::string& message)
+{
+  this->Errors.push_back(message);
+  vtkErrorMacro(<< message);
+}
+
+int vtkCityGMLBuildingReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+  this->Errors.clear();
+  this->SkippedPolygons = 0;
+  this->Version.clear();
+  this->CRS->SetSrsName("");
+
+  if (!this->FileName || !*this->FileName)
+  {
+    this->ReportError("no FileName set");
+    return 0;
+  }
+
+  Parser parser(this->FileName, this->LOD, this->ReadTextures);
+  bool parsed = false;
+  try
+  {
+    parsed = parser.Parse();
+  }
+  catch (const std::exception& e)
+  {
+    parser.Fatal = std::string(this->FileName) + ": " + e.what();
+  }
+  for (const std::string& e : parser.Errors)
+  {
+    this->ReportError(e);
+  }
+  this->SkippedPolygons = parser.Skipped;
+  if (!parsed)
+  {
+    this->ReportError(parser.Fatal);
+    return 0;
+  }
+  this->Version = parser.Version.empty() ? "unknown" : parser.Version;
+  if (!this->CRS->SetSrsName(parser.SrsName))
+  {
+    vtkWarningMacro(<< this->FileName << ": coordinate reference system '" << parser.SrsName
+                    << "' not understood; coordinates are used as they are");
+  }
+  const bool geographic = this->CRS->IsGeographic();
+
+  // Building selection (Building or BuildingPart gml:id).
+  std::vector<Polygon>& polys = parser.Polygons;
+  if (!this->BuildingIds.empty())
+  {
+    std::set<std::string> wanted(this->BuildingIds.begin(), this->BuildingIds.end());
+    std::set<std::string> found;
+    for (const std::string& id : parser.BuildingIds)
+    {
+      if (wanted.count(id))
+        found.insert(id);
+    }
+    for (const Polygon& p : polys)
+    {
+      if (wanted.count(p.PartId))
+        found.insert(p.PartId);
+    }
+    for (const std::string& id : this->BuildingIds)
+    {
+      if (!found.count(id))
+      {
+        std::ostringstream s;
+        s << this->FileName << ": no building or building part with gml:id '" << id << "' ("
+          << parser.BuildingIds.size() << " buildings";
+        for (std::size_t i = 0; i < parser.BuildingIds.size() && i < 5; ++i)
+        {
+          s << (i ? ", " : "; e.g. ") << parser.BuildingIds[i];
+        }
+        s << ")";
+        this->ReportError(s.str());
+        return 0;
+      }
+    }
+    polys.erase(std::remove_if(polys.begin(), polys.end(),
+                  [&](const Polygon& p) {
+                    return !wanted.count(parser.BuildingIds[p.Building]) && !wanted.count(p.PartId);
+                  }),
+      polys.end());
+  }
+
+  // Semantics by reference: a thematic surface may point (xlink:href) at a
+  // polygon that is written inline elsewhere, e.g. inside lod2Solid.
+  {
+    std::unordered_map<std::string, const Reference*> byId;
+    for (const Reference& r : parser.References)
+    {
+      byId.emplace(r.PolygonId, &r);
+    }
+    for (Polygon& p : polys)
+    {
+      if (p.SurfaceId.empty() && !p.Id.empty())
+      {
+        auto it = byId.find(p.Id);
+        if (it != byId.end())
+        {
+          p.SurfaceType = it->second->SurfaceType;
+          p.SurfaceId = it->second->SurfaceId;
+        }
+      }
+    }
+  }
+  // The same polygon read twice (inline in two places) is kept once.
+  {
+    std::unordered_set<std::string> seen;
+    polys.erase(std::remove_if(polys.begin(), polys.end(),
+                  [&](const Polygon& p) { return !p.Id.empty() && !seen.insert(p.Id).second; }),
+      polys.end());
+  }
+
+  if (polys.empty())
+  {
+    vtkWarningMacro(<< this->FileName << ": no LOD" << this->LOD << " building polygons found");
+  }
+
+  // Local origin.
+  double origin[3];
+  if (this->OriginMode == UserOrigin)
+  {
+    std::copy(this->Origin, this->Origin + 3, origin);
+  }
+  else
+  {
+    AutomaticOriginOf(polys, geographic, origin);
+  }
+  std::copy(origin, origin + 3, this->LocalOrigin);
+  double originLLH[3] = { std::nan(""), std::nan(""), std::nan("") };
+  if (!polys.empty() || this->OriginMode == UserOrigin)
+  {
+    if (!this->CRS->ToGeographic(origin, originLLH))
+    {
+      originLLH[0] = originLLH[1] = originLLH[2] = std::nan("");
+    }
+  }
+  GeographicLib::LocalCartesian enu;
+  if (geographic)
+  {
+    enu.Reset(origin[0], origin[1], origin[2]);
+  }
+
+  // Output.
+  vtkIdType numRings = 0, numPoints = 0;
+  for (const Polygon& p : polys)
+  {
+    for (const Ring& r : p.Rings)
+    {
+      numRings += r.Coords.empty() ? 0 : 1;
+      numPoints += static_cast<vtkIdType>(r.Coords.size() / 3);
+    }
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(numPoints);
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(numRings, numPoints);
+
+  auto makeString = [&](const char* name) {
+    vtkNew<vtkStringArray> a;
+    a->SetName(name);
+    a->SetNumberOfValues(numRings);
+    output->GetCellData()->AddArray(a);
+    return a.GetPointer();
+  };
+  vtkNew<vtkUnsignedCharArray> surfaceType;
+  surfaceType->SetName("SurfaceType");
+  surfaceType->SetNumberOfValues(numRings);
+  vtkNew<vtkIntArray> buildingIndex;
+  buildingIndex->SetName("BuildingIndex");
+  buildingIndex->SetNumberOfValues(numRings);
+  vtkNew<vtkIdTypeArray> polygonIndex;
+  polygonIndex->SetName("PolygonIndex");
+  polygonIndex->SetNumberOfValues(numRings);
+  vtkNew<vtkIntArray> ringIndex;
+  ringIndex->SetName("RingIndex");
+  ringIndex->SetNumberOfValues(numRings);
+  vtkNew<vtkUnsignedCharArray> lod;
+  lod->SetName("LOD");
+  lod->SetNumberOfValues(numRings);
+  vtkNew<vtkIntArray> textureIndex;
+  textureIndex->SetName("TextureIndex");
+  textureIndex->SetNumberOfValues(numRings);
+  vtkStringArray* surfaceId = makeString("SurfaceId");
+  vtkStringArray* polygonId = makeString("PolygonId");
+  vtkStringArray* buildingId = makeString("BuildingId");
+  vtkStringArray* partId = makeString("BuildingPartId");
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetName("TCoords");
+  tcoords->SetNumberOfComponents(2);
+  tcoords->SetNumberOfTuples(numPoints);
+  tcoords->Fill(0.0);
+  bool anyTexture = false;
+
+  // Output building indices follow the file order of the buildings kept.
+  std::vector<int> buildingMap(parser.BuildingIds.size(), -1);
+  vtkNew<vtkStringArray> buildingIds;
+  buildingIds->SetName("BuildingIds");
+  for (const Polygon& p : polys)
+  {
+    if (buildingMap[p.Building] < 0)
+    {
+      buildingMap[p.Building] = static_cast<int>(buildingIds->InsertNextValue(parser.BuildingIds[p.Building]));
+    }
+  }
+
+  vtkIdType pointId = 0, cellId = 0;
+  std::vector<vtkIdType> ids;
+  for (std::size_t pi = 0; pi < polys.size(); ++pi)
+  {
+    const Polygon& p = polys[pi];
+    for (std::size_t ri = 0; ri < p.Rings.size(); ++ri)
+    {
+      const Ring& r = p.Rings[ri];
+      if (r.Coords.empty())
+      {
+        continue;
+      }
+      const std::size_t n = r.Coords.size() / 3;
+      ids.resize(n);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        double local[3];
+        if (geographic)
+        {
+          enu.Forward(r.Coords[3 * i], r.Coords[3 * i + 1], r.Coords[3 * i + 2], local[0], local[1], local[2]);
+        }
+        else
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            local[k] = r.Coords[3 * i + k] - origin[k];
+          }
+        }
+        points->SetPoint(pointId, local);
+        ids[i] = pointId++;
+      }
+      int tex = -1;
+      auto texIt = r.Id.empty() ? parser.RingTextures.end() : parser.RingTextures.find(r.Id);
+      if (texIt != parser.RingTextures.end())
+      {
+        const TextureTarget& t = texIt->second;
+        const int sourceCount = static_cast<int>(t.UV.size() / 2);
+        if (r.SourceIndex.back() < sourceCount)
+        {
+          tex = t.Image;
+          anyTexture = true;
+          for (std::size_t i = 0; i < n; ++i)
+          {
+            const int s = r.SourceIndex[i];
+            tcoords->SetTypedTuple(ids[i], &t.UV[2 * s]);
+          }
+        }
+        else
+        {
+          this->ReportError(std::string(this->FileName) + ": texture coordinates of ring '" + r.Id +
+            "' have " + std::to_string(sourceCount) + " points, the ring more; texture ignored");
+        }
+      }
+      cells->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
+      surfaceType->SetValue(cellId, static_cast<unsigned char>(p.SurfaceType));
+      surfaceId->SetValue(cellId, p.SurfaceId.empty() ? p.Id : p.SurfaceId);
+      polygonId->SetValue(cellId, p.Id);
+      buildingId->SetValue(cellId, parser.BuildingIds[p.Building]);
+      partId->SetValue(cellId, p.PartId);
+      buildingIndex->SetValue(cellId, buildingMap[p.Building]);
+      polygonIndex->SetValue(cellId, static_cast<vtkIdType>(pi));
+      ringIndex->SetValue(cellId, static_cast<int>(ri));
+      lod->SetValue(cellId, static_cast<unsigned char>(p.LOD));
+      textureIndex->SetValue(cellId, tex);
+      ++cellId;
+    }
+  }
+  output->SetPoints(points);
+  output->SetPolys(cells);
+  vtkCellData* cd = output->GetCellData();
+  cd->AddArray(surfaceType);
+  cd->AddArray(buildingIndex);
+  cd->AddArray(polygonIndex);
+  cd->AddArray(ringIndex);
+  cd->AddArray(lod);
+  cd->AddArray(textureIndex);
+  cd->SetScalars(surfaceType);
+  if (anyTexture)
+  {
+    output->GetPointData()->SetTCoords(tcoords);
+  }
+
+  // Field data: everything a downstream filter needs to go back to the CRS.
+  vtkFieldData* fd = output->GetFieldData();
+  auto addString = [fd](const char* name, const std::string& value) {
+    vtkNew<vtkStringArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    fd->AddArray(a);
+  };
+  auto addInt = [fd](const char* name, int value) {
+    vtkNew<vtkIntArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    fd->AddArray(a);
+  };
+  auto addVec = [fd](const char* name, const double v[3]) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(3);
+    a->InsertNextTuple(v);
+    fd->AddArray(a);
+  };
+  addString("FileName", this->FileName);
+  addString("CityGMLVersion", this->Version);
+  addString("SrsName", parser.SrsName);
+  addString("CRSDescription", this->CRS->GetDescription());
+  addString("CRSKind", vtkUrbanLensCRS::KindToString(this->CRS->GetKind()));
+  addInt("EPSG", this->CRS->GetEPSG());
+  addInt("VerticalEPSG", this->CRS->GetVerticalEPSG());
+  addVec("Origin", origin);
+  addVec("OriginLatLonHeight", originLLH);
+  addString("LocalFrame", geographic ? "enu" : "shifted");
+  fd->AddArray(buildingIds);
+  vtkNew<vtkStringArray> textures;
+  textures->SetName("TextureFiles");
+  std::string dir(this->FileName);
+  std::size_t slash = dir.find_last_of('/');
+  dir = slash == std::string::npos ? std::string() : dir.substr(0, slash + 1);
+  for (const std::string& image : parser.Images)
+  {
+    textures->InsertNextValue(!image.empty() && image[0] == '/' ? image : dir + image);
+  }
+  fd->AddArray(textures);
+  return 1;
+}
+
+void vtkCityGMLBuildingReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "LOD: " << this->LOD << "\n";
+  os << indent << "BuildingIds:";
+  for (const std::string& id : this->BuildingIds)
+  {
+    os << " " << id;
+  }
+  os << (this->BuildingIds.empty() ? " (all)\n" : "\n");
+  os << indent << "OriginMode: " << (this->OriginMode == UserOrigin ? "User" : "Automatic") << "\n";
+  os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
+     << "\n";
+  os << indent << "ReadTextures: " << (this->ReadTextures ? "On" : "Off") << "\n";
+  os << indent << "LocalOrigin (last update): " << this->LocalOrigin[0] << " "
+     << this->LocalOrigin[1] << " " << this->LocalOrigin[2] << "\n";
+  os << indent << "CityGMLVersion (last update): " << this->Version << "\n";
+  os << indent << "CRS:\n";
+  this->CRS->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Errors (last update): " << this->Errors.size() << "\n";
+  os << indent << "SkippedPolygons (last update): " << this->SkippedPolygons << "\n";
+}

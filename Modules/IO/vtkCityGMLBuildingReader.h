@@ -1,0 +1,153 @@
+/**
+ * @class   vtkCityGMLBuildingReader
+ * @brief   Reads CityGML 1.0, 2.0 and 3.0 buildings as polygons with their semantics.
+ *
+ * Every polygon of the chosen LOD that belongs to a `Building` (or one of its
+ * `BuildingPart`s) becomes one polygon cell per ring: the exterior ring first
+ * (`RingIndex` 0), then its interior rings (`RingIndex` 1, 2, ...). Rings keep
+ * their own points, so a polygon's rings never share point ids with another
+ * polygon. The triangulated surface, holes respected, is derived from this
+ * output by vtkCityGMLPolygonTriangulator.
+ *
+ * Cell arrays: `SurfaceType` (see SurfaceTypes), `SurfaceId` (gml:id of the
+ * thematic surface, or of the polygon where it has none), `PolygonId`,
+ * `BuildingId` (the top-level building's gml:id), `BuildingPartId` (innermost
+ * BuildingPart, empty if none), `BuildingIndex`, `PolygonIndex`, `RingIndex`,
+ * `LOD`, `TextureIndex` (-1 where untextured). Point array `TCoords` where
+ * the file has ParameterizedTexture coordinates.
+ *
+ * Field data: `CityGMLVersion`, `SrsName`, `CRSDescription`, `CRSKind`,
+ * `EPSG`, `VerticalEPSG`, `Origin` (double, CRS units; latitude, longitude,
+ * height for geographic CRSs), `OriginLatLonHeight` (NaN where unknown),
+ * `LocalFrame` ("shifted" or "enu"), `TextureFiles`, `BuildingIds`.
+ *
+ * City coordinates are large (UTM northings around 5.8e6 m), so points are
+ * stored in float32 relative to a local origin kept in double precision;
+ * geographic CRSs are converted into a local metric east-north-up frame.
+ *
+ * The XML is parsed with expat (which VTK already carries) in one streaming
+ * pass, independent of the CityGML version: elements are matched by local
+ * name, so 1.0/2.0 `bldg:boundedBy` and 3.0 `core:boundary` read alike.
+ *
+ * Bad input is reported with VTK error events whose messages name the file,
+ * line and element. Per-polygon problems (a posList whose length is not a
+ * multiple of its dimension, NaN coordinates, fewer than three distinct
+ * points) skip that polygon and the rest of the file is still read; a file
+ * that is missing, empty, not well-formed or not CityGML produces no output.
+ */
+#ifndef vtkCityGMLBuildingReader_h
+#define vtkCityGMLBuildingReader_h
+
+#include "UrbanLensIOModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string>
+#include <vector>
+
+class vtkUrbanLensCRS;
+
+class URBANLENSIO_EXPORT vtkCityGMLBuildingReader : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkCityGMLBuildingReader* New();
+  vtkTypeMacro(vtkCityGMLBuildingReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SurfaceTypes
+  {
+    OtherSurface = 0,
+    WallSurface = 1,
+    RoofSurface = 2,
+    GroundSurface = 3,
+    ClosureSurface = 4,
+    OuterCeilingSurface = 5,
+    OuterFloorSurface = 6,
+    NumberOfSurfaceTypes = 7
+  };
+  /** "Wall", "Roof", "Ground", "Closure", "OuterCeiling", "OuterFloor" or "Other". */
+  static const char* GetSurfaceTypeName(int type);
+
+  enum OriginModes
+  {
+    AutomaticOrigin = 0, ///< centre of the data's bounding box, whole metres
+    UserOrigin = 1       ///< the Origin set by the user (CRS units)
+  };
+
+  ///@{
+  /** The CityGML file to read. */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /** Level of detail whose geometry is read (default 2). */
+  vtkSetClampMacro(LOD, int, 0, 4);
+  vtkGetMacro(LOD, int);
+  ///@}
+
+  ///@{
+  /**
+   * Restrict the output to these buildings (gml:id of a Building or of a
+   * BuildingPart). Empty (the default) reads all buildings. An id not in the
+   * file is an error that lists some ids the file has.
+   */
+  void AddBuildingId(const std::string& id);
+  void RemoveAllBuildingIds();
+  int GetNumberOfBuildingIds() const { return static_cast<int>(this->BuildingIds.size()); }
+  ///@}
+
+  ///@{
+  /** How the local origin is chosen (default AutomaticOrigin). */
+  vtkSetClampMacro(OriginMode, int, AutomaticOrigin, UserOrigin);
+  vtkGetMacro(OriginMode, int);
+  ///@}
+
+  ///@{
+  /** Origin for UserOrigin mode, in CRS units (lat, lon, h for geographic CRSs). */
+  vtkSetVector3Macro(Origin, double);
+  vtkGetVector3Macro(Origin, double);
+  ///@}
+
+  ///@{
+  /** Read ParameterizedTexture coordinates and image names (default on). */
+  vtkSetMacro(ReadTextures, bool);
+  vtkGetMacro(ReadTextures, bool);
+  vtkBooleanMacro(ReadTextures, bool);
+  ///@}
+
+  ///@{
+  /** Results of the last update. */
+  const double* GetLocalOrigin() const { return this->LocalOrigin; }
+  const std::string& GetCityGMLVersion() const { return this->Version; }
+  vtkUrbanLensCRS* GetCRS() const { return this->CRS; }
+  const std::vector<std::string>& GetErrorMessages() const { return this->Errors; }
+  int GetNumberOfSkippedPolygons() const { return this->SkippedPolygons; }
+  ///@}
+
+protected:
+  vtkCityGMLBuildingReader();
+  ~vtkCityGMLBuildingReader() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkCityGMLBuildingReader(const vtkCityGMLBuildingReader&) = delete;
+  void operator=(const vtkCityGMLBuildingReader&) = delete;
+
+  void ReportError(const std::string& message);
+
+  char* FileName = nullptr;
+  int LOD = 2;
+  std::vector<std::string> BuildingIds;
+  int OriginMode = AutomaticOrigin;
+  double Origin[3] = { 0.0, 0.0, 0.0 };
+  bool ReadTextures = true;
+
+  double LocalOrigin[3] = { 0.0, 0.0, 0.0 };
+  std::string Version;
+  vtkUrbanLensCRS* CRS;
+  std::vector<std::string> Errors;
+  int SkippedPolygons = 0;
+};
+
+#endif
