@@ -1,0 +1,43 @@
+// Glue shared by the CLI commands: read a CityGML file and extract its
+// façades, collecting VTK's error and warning events as one-line messages.
+#ifndef CityLoader_h
+#define CityLoader_h
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+#include <vector>
+
+class vtkCityGMLBuildingReader;
+class vtkFacadeExtractor;
+class vtkObject;
+
+// Turns a VTK object's ErrorEvent/WarningEvent into messages kept here
+// instead of VTK's multi-line output window text.
+class MessageCollector
+{
+public:
+  void Watch(vtkObject* object);
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+};
+
+struct LoadedCity
+{
+  vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
+  vtkSmartPointer<vtkFacadeExtractor> Extractor;
+  MessageCollector Messages;
+};
+
+/**
+ * Reads `file` (only `buildingId` when not empty) and runs the façade
+ * extraction. Returns false, with the messages in city.Messages, when the
+ * file could not be read or had errors (unless keepGoing is set, in which
+ * case the valid rest is used and only a fatal error fails).
+ */
+bool LoadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city);
+
+/** Prints the messages as "urbanlens: error: ..." lines on stderr. */
+void PrintMessages(const MessageCollector& messages);
+
+#endif

@@ -1,0 +1,176 @@
+// `urbanlens info FILE [--building ID] [--json] [--keep-going]`
+#include "CityLoader.h"
+#include "Commands.h"
+#include "JsonWriter.h"
+
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFacadeExtractor.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUrbanLensCRS.h"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+namespace
+{
+std::string FieldString(vtkFieldData* fd, const char* name)
+{
+  auto* a = vtkStringArray::SafeDownCast(fd->GetAbstractArray(name));
+  return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
+}
+
+const char* Usage = "usage: urbanlens info FILE [--building ID] [--facades] [--json] [--keep-going]";
+
+// One JSON object per façade row: what the MCOP rig and users build on.
+void WriteFacades(JsonWriter& w, vtkTable* ft, vtkIdType building)
+{
+  w.BeginArray("facade_table");
+  for (vtkIdType r = 0; r < ft->GetNumberOfRows(); ++r)
+  {
+    if (ft->GetValueByName(r, "BuildingIndex").ToInt() != building)
+      continue;
+    w.BeginObject();
+    w.Value("index", ft->GetValueByName(r, "FacadeIndex").ToInt());
+    w.Value("walls", ft->GetValueByName(r, "WallIds").ToString());
+    w.Value("ring", ft->GetValueByName(r, "Ring").ToInt());
+    w.Value("on_footprint", ft->GetValueByName(r, "OnFootprint").ToInt() != 0);
+    for (const char* v : { "Centre", "Normal" })
+    {
+      double t[3];
+      vtkDataArray::SafeDownCast(ft->GetColumnByName(v))->GetTuple(r, t);
+      w.Array(v[0] == 'C' ? "centre" : "normal", t, 3);
+    }
+    w.Value("width", ft->GetValueByName(r, "Width").ToDouble());
+    w.Value("bottom", ft->GetValueByName(r, "Bottom").ToDouble());
+    w.Value("top", ft->GetValueByName(r, "Top").ToDouble());
+    w.Value("arc_start", ft->GetValueByName(r, "ArcStart").ToDouble());
+    w.Value("arc_end", ft->GetValueByName(r, "ArcEnd").ToDouble());
+    w.EndObject();
+  }
+  w.EndArray();
+}
+}
+
+int CommandInfo(const std::vector<std::string>& args)
+{
+  std::string file, building;
+  bool json = false, keepGoing = false, facades = false;
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    if (args[i] == "--json")
+      json = true;
+    else if (args[i] == "--facades")
+      facades = true;
+    else if (args[i] == "--keep-going")
+      keepGoing = true;
+    else if (args[i] == "--building" && i + 1 < args.size())
+      building = args[++i];
+    else if (!args[i].empty() && args[i][0] != '-' && file.empty())
+      file = args[i];
+    else
+    {
+      std::cerr << "urbanlens: error: unexpected argument '" << args[i] << "'\n" << Usage << "\n";
+      return ExitUsage;
+    }
+  }
+  if (file.empty())
+  {
+    std::cerr << "urbanlens: error: no input file\n" << Usage << "\n";
+    return ExitUsage;
+  }
+
+  LoadedCity city;
+  const bool ok = LoadCity(file, building, keepGoing, city);
+  PrintMessages(city.Messages);
+  if (!ok)
+  {
+    return ExitBadInput;
+  }
+  vtkCityGMLBuildingReader* reader = city.Reader;
+  vtkFieldData* fd = reader->GetOutput()->GetFieldData();
+  vtkUrbanLensCRS* crs = reader->GetCRS();
+  const double* origin = reader->GetLocalOrigin();
+  double llh[3] = { NAN, NAN, NAN };
+  if (auto* a = vtkDoubleArray::SafeDownCast(fd->GetArray("OriginLatLonHeight")))
+    a->GetTuple(0, llh);
+  vtkTable* bt = city.Extractor->GetBuildingTable();
+  const vtkIdType nb = bt->GetNumberOfRows();
+  auto col = [bt](const char* name) { return bt->GetColumnByName(name); };
+
+  if (json)
+  {
+    JsonWriter w(std::cout);
+    w.BeginObject();
+    w.Value("file", file);
+    w.Value("version", reader->GetCityGMLVersion());
+    w.BeginObject("crs")
+      .Value("srs_name", FieldString(fd, "SrsName"))
+      .Value("epsg", crs->GetEPSG())
+      .Value("vertical_epsg", crs->GetVerticalEPSG())
+      .Value("kind", vtkUrbanLensCRS::KindToString(crs->GetKind()))
+      .Value("description", crs->GetDescription())
+      .EndObject();
+    w.BeginObject("origin").Array("crs", origin, 3);
+    w.Value("lat", llh[0]).Value("lon", llh[1]).Value("height", llh[2]);
+    w.Value("local_frame", FieldString(fd, "LocalFrame")).EndObject();
+    w.BeginArray("buildings");
+    for (vtkIdType b = 0; b < nb; ++b)
+    {
+      w.BeginObject();
+      w.Value("id", col("BuildingId")->GetVariantValue(b).ToString());
+      w.BeginObject("surfaces")
+        .Value("wall", col("Walls")->GetVariantValue(b).ToInt())
+        .Value("roof", col("Roofs")->GetVariantValue(b).ToInt())
+        .Value("ground", col("Grounds")->GetVariantValue(b).ToInt())
+        .Value("closure", col("Closures")->GetVariantValue(b).ToInt())
+        .EndObject();
+      w.Value("facades", col("Facades")->GetVariantValue(b).ToInt());
+      w.Value("footprint_area", col("FootprintArea")->GetVariantValue(b).ToDouble());
+      w.Value("footprint_derived", col("FootprintDerived")->GetVariantValue(b).ToInt() != 0);
+      w.Value("height", col("Height")->GetVariantValue(b).ToDouble());
+      if (facades)
+        WriteFacades(w, city.Extractor->GetFacadeTable(), b);
+      w.EndObject();
+    }
+    w.EndArray();
+    w.EndObject();
+    w.Finish();
+    return ExitOk;
+  }
+
+  std::cout << "file:      " << file << "\n"
+            << "CityGML:   " << reader->GetCityGMLVersion() << "\n"
+            << "CRS:       " << FieldString(fd, "SrsName") << "\n"
+            << "           " << crs->GetDescription() << "\n"
+            << std::fixed << std::setprecision(3) << "origin:    " << origin[0] << " " << origin[1]
+            << " " << origin[2] << " (" << FieldString(fd, "LocalFrame") << " local frame)\n";
+  if (std::isfinite(llh[0]))
+  {
+    std::cout << std::setprecision(7) << "lat/lon:   " << llh[0] << " " << llh[1] << "\n";
+  }
+  std::cout << "buildings: " << nb << "\n\n";
+  std::cout << std::left << std::setw(44) << "id" << std::right << std::setw(6) << "walls"
+            << std::setw(6) << "roofs" << std::setw(7) << "ground" << std::setw(8) << "closure"
+            << std::setw(8) << "facades" << std::setw(12) << "area m2" << std::setw(9) << "height\n";
+  std::cout << std::setprecision(2);
+  for (vtkIdType b = 0; b < nb; ++b)
+  {
+    std::cout << std::left << std::setw(44) << col("BuildingId")->GetVariantValue(b).ToString()
+              << std::right << std::setw(6) << col("Walls")->GetVariantValue(b).ToInt()
+              << std::setw(6) << col("Roofs")->GetVariantValue(b).ToInt() << std::setw(7)
+              << col("Grounds")->GetVariantValue(b).ToInt() << std::setw(8)
+              << col("Closures")->GetVariantValue(b).ToInt() << std::setw(8)
+              << col("Facades")->GetVariantValue(b).ToInt() << std::setw(12)
+              << col("FootprintArea")->GetVariantValue(b).ToDouble()
+              << (col("FootprintDerived")->GetVariantValue(b).ToInt() ? "*" : " ") << std::setw(8)
+              << col("Height")->GetVariantValue(b).ToDouble() << "\n";
+  }
+  return ExitOk;
+}

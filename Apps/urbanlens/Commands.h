@@ -1,0 +1,19 @@
+// The CLI's sub-commands; each returns the process exit code.
+#ifndef Commands_h
+#define Commands_h
+
+#include <string>
+#include <vector>
+
+int CommandInfo(const std::vector<std::string>& args);
+
+// Exit codes shared by all commands.
+enum ExitCode
+{
+  ExitOk = 0,
+  ExitUsage = 2,     // bad command line
+  ExitBadInput = 3,  // the input file could not be read or had errors
+  ExitFailure = 4    // rendering or writing failed
+};
+
+#endif

@@ -1,0 +1,7 @@
+add_executable(TestFacadeExtractor TestFacadeExtractor.cxx)
+target_link_libraries(TestFacadeExtractor PRIVATE
+  UrbanLens::Facades UrbanLens::IO GTest::gtest_main)
+target_compile_definitions(TestFacadeExtractor PRIVATE
+  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+  URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}")
+gtest_discover_tests(TestFacadeExtractor DISCOVERY_TIMEOUT 60)

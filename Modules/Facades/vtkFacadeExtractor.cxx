@@ -1,0 +1,762 @@
+#include "vtkFacadeExtractor.h"
+
+#include "FootprintPolygons.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolygon.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+vtkStandardNewMacro(vtkFacadeExtractor);
+
+namespace
+{
+// Surface type codes as written by vtkCityGMLBuildingReader.
+enum
+{
+  Wall = 1,
+  Roof = 2,
+  Ground = 3,
+  Closure = 4
+};
+
+using Vec3 = std::array<double, 3>;
+using urbanlens::Point2;
+using urbanlens::Ring2;
+
+Vec3 Sub(const Vec3& a, const Vec3& b) { return { a[0] - b[0], a[1] - b[1], a[2] - b[2] }; }
+Vec3 Add(const Vec3& a, const Vec3& b) { return { a[0] + b[0], a[1] + b[1], a[2] + b[2] }; }
+Vec3 Scale(const Vec3& a, double s) { return { a[0] * s, a[1] * s, a[2] * s }; }
+double Dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+double Norm(const Vec3& a) { return std::sqrt(Dot(a, a)); }
+Vec3 Normalized(const Vec3& a)
+{
+  const double n = Norm(a);
+  return n > 0 ? Scale(a, 1.0 / n) : a;
+}
+
+// One planar piece of a wall: a polygon, or a triangle of a non-planar polygon.
+struct Piece
+{
+  std::vector<Vec3> Points;
+  Vec3 Normal;   // unit
+  Vec3 Centroid; // area centroid (vertex mean is enough for clustering)
+  double Area;
+  std::string SurfaceId;
+};
+
+struct Facade
+{
+  std::vector<const Piece*> Pieces;
+  std::string WallId;
+  Vec3 Normal, Right, Up, Centre;
+  double Width = 0, Height = 0, Bottom = 0, Top = 0, Planarity = 0, Area = 0;
+  Point2 Base0, Base1; // base segment, left to right seen from outside
+  int Ring = 0;
+  bool OnFootprint = true;
+  double ArcStart = 0, ArcEnd = 0, ArcMid = 0;
+};
+
+// Newell normal (unnormalised, length = 2 * area) and vertex mean.
+Vec3 NewellNormal(const std::vector<Vec3>& p)
+{
+  Vec3 n = { 0, 0, 0 };
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    const Vec3& a = p[i];
+    const Vec3& b = p[(i + 1) % p.size()];
+    n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  return n;
+}
+
+Vec3 Mean(const std::vector<Vec3>& p)
+{
+  Vec3 c = { 0, 0, 0 };
+  for (const Vec3& q : p)
+    c = Add(c, q);
+  return Scale(c, 1.0 / static_cast<double>(p.size()));
+}
+
+double MaxPlaneDistance(const std::vector<Vec3>& p, const Vec3& n, const Vec3& c)
+{
+  double d = 0;
+  for (const Vec3& q : p)
+    d = std::max(d, std::fabs(Dot(Sub(q, c), n)));
+  return d;
+}
+
+bool MakePiece(std::vector<Vec3> pts, const std::string& sid, Piece& piece)
+{
+  Vec3 n = NewellNormal(pts);
+  const double len = Norm(n);
+  if (len < 1e-9)
+  {
+    return false;
+  }
+  piece.Points = std::move(pts);
+  piece.Normal = Scale(n, 1.0 / len);
+  piece.Area = 0.5 * len;
+  piece.Centroid = Mean(piece.Points);
+  piece.SurfaceId = sid;
+  return true;
+}
+
+// A closed ring with cumulative arc lengths, for projecting points onto it.
+struct ArcRing
+{
+  Ring2 P;
+  std::vector<double> S; // S[i] = arc length at P[i]; S[n] = perimeter
+  double Length() const { return S.back(); }
+
+  explicit ArcRing(Ring2 ring)
+    : P(std::move(ring))
+  {
+    S.push_back(0);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+      const Point2& a = P[i];
+      const Point2& b = P[(i + 1) % P.size()];
+      S.push_back(S.back() + std::hypot(b[0] - a[0], b[1] - a[1]));
+    }
+  }
+
+  // Closest point: returns distance, sets arc length and unit tangent.
+  double Project(const Point2& q, double& arc, Point2& tangent) const
+  {
+    double best = std::numeric_limits<double>::max();
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+      const Point2& a = P[i];
+      const Point2& b = P[(i + 1) % P.size()];
+      const double dx = b[0] - a[0], dy = b[1] - a[1];
+      const double l2 = dx * dx + dy * dy;
+      if (l2 <= 0)
+        continue;
+      double t = ((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / l2;
+      t = std::min(1.0, std::max(0.0, t));
+      const double d = std::hypot(a[0] + t * dx - q[0], a[1] + t * dy - q[1]);
+      if (d < best)
+      {
+        best = d;
+        arc = S[i] + t * (S[i + 1] - S[i]);
+        const double l = std::sqrt(l2);
+        tangent = { dx / l, dy / l };
+      }
+    }
+    return best;
+  }
+};
+
+// Rotate a ring so that it starts at its south-west-most vertex (min x + y).
+void StartAtSouthWest(Ring2& r)
+{
+  auto it = std::min_element(r.begin(), r.end(),
+    [](const Point2& a, const Point2& b) { return a[0] + a[1] < b[0] + b[1]; });
+  std::rotate(r.begin(), it, r.end());
+}
+
+// Chain wall base segments into closed loops; returns the loop of largest
+// area, or an empty ring when no loop closes.
+Ring2 ChainSegments(const std::vector<std::pair<Point2, Point2>>& segs, double tol)
+{
+  std::vector<Point2> nodes;
+  auto node = [&](const Point2& p) {
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      if (std::hypot(nodes[i][0] - p[0], nodes[i][1] - p[1]) <= tol)
+        return static_cast<int>(i);
+    nodes.push_back(p);
+    return static_cast<int>(nodes.size() - 1);
+  };
+  std::vector<std::array<int, 2>> edges;
+  for (const auto& s : segs)
+  {
+    int a = node(s.first), b = node(s.second);
+    if (a != b)
+      edges.push_back({ a, b });
+  }
+  std::vector<std::vector<int>> incident(nodes.size());
+  for (std::size_t e = 0; e < edges.size(); ++e)
+  {
+    incident[edges[e][0]].push_back(static_cast<int>(e));
+    incident[edges[e][1]].push_back(static_cast<int>(e));
+  }
+  std::vector<bool> used(edges.size(), false);
+  Ring2 best;
+  double bestArea = 0;
+  for (std::size_t e0 = 0; e0 < edges.size(); ++e0)
+  {
+    if (used[e0])
+      continue;
+    std::vector<int> loop = { edges[e0][0] };
+    used[e0] = true;
+    int current = edges[e0][1];
+    bool closed = false;
+    while (true)
+    {
+      if (current == loop.front())
+      {
+        closed = true;
+        break;
+      }
+      loop.push_back(current);
+      int next = -1;
+      for (int e : incident[current])
+        if (!used[e])
+        {
+          next = e;
+          break;
+        }
+      if (next < 0)
+        break;
+      used[next] = true;
+      current = edges[next][0] == current ? edges[next][1] : edges[next][0];
+    }
+    if (closed && loop.size() >= 3)
+    {
+      Ring2 r;
+      for (int i : loop)
+        r.push_back(nodes[i]);
+      const double a = std::fabs(urbanlens::SignedArea(r));
+      if (a > bestArea)
+      {
+        bestArea = a;
+        best = r;
+      }
+    }
+  }
+  return best;
+}
+}
+
+vtkFacadeExtractor::vtkFacadeExtractor()
+{
+  this->SetNumberOfOutputPorts(4);
+}
+
+int vtkFacadeExtractor::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1 || port == 3)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
+
+vtkTable* vtkFacadeExtractor::GetFacadeTable()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+vtkPolyData* vtkFacadeExtractor::GetFootprints()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(2));
+}
+
+vtkTable* vtkFacadeExtractor::GetBuildingTable()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(3));
+}
+
+int vtkFacadeExtractor::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* facadeGeometry = vtkPolyData::GetData(outputVector, 0);
+  vtkTable* facadeTable = vtkTable::GetData(outputVector, 1);
+  vtkPolyData* footprints = vtkPolyData::GetData(outputVector, 2);
+  vtkTable* buildingTable = vtkTable::GetData(outputVector, 3);
+
+  vtkCellData* cd = input->GetCellData();
+  auto* types = vtkUnsignedCharArray::SafeDownCast(cd->GetArray("SurfaceType"));
+  auto* surfaceIds = vtkStringArray::SafeDownCast(cd->GetAbstractArray("SurfaceId"));
+  auto* buildingIndex = vtkIntArray::SafeDownCast(cd->GetArray("BuildingIndex"));
+  auto* ringIndex = vtkIntArray::SafeDownCast(cd->GetArray("RingIndex"));
+  auto* buildingIds = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("BuildingIds"));
+  if (!types || !surfaceIds || !buildingIndex || !ringIndex || !buildingIds)
+  {
+    vtkErrorMacro(<< "input lacks the CityGML semantics (SurfaceType, SurfaceId, BuildingIndex, "
+                     "RingIndex, BuildingIds): connect a vtkCityGMLBuildingReader");
+    return 0;
+  }
+  const int numBuildings = static_cast<int>(buildingIds->GetNumberOfValues());
+  std::vector<std::vector<vtkIdType>> cellsOf(numBuildings);
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const int b = buildingIndex->GetValue(c);
+    if (b >= 0 && b < numBuildings)
+      cellsOf[b].push_back(c);
+  }
+
+  // Output containers.
+  vtkNew<vtkPoints> gPoints;
+  vtkNew<vtkCellArray> gPolys;
+  vtkNew<vtkIntArray> gFacadeId, gFacadeIndex, gBuilding;
+  gFacadeId->SetName("FacadeId");
+  gFacadeIndex->SetName("FacadeIndex");
+  gBuilding->SetName("BuildingIndex");
+  vtkNew<vtkStringArray> gSurface;
+  gSurface->SetName("SurfaceId");
+
+  auto intCol = [](const char* name) {
+    vtkNew<vtkIntArray> a;
+    a->SetName(name);
+    return a;
+  };
+  auto dblCol = [](const char* name, int comps = 1) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(comps);
+    return a;
+  };
+  auto strCol = [](const char* name) {
+    vtkNew<vtkStringArray> a;
+    a->SetName(name);
+    return a;
+  };
+  auto tBuilding = intCol("BuildingIndex");
+  auto tBuildingId = strCol("BuildingId");
+  auto tIndex = intCol("FacadeIndex");
+  auto tRing = intCol("Ring");
+  auto tOn = intCol("OnFootprint");
+  auto tWall = strCol("WallIds");
+  auto tCentre = dblCol("Centre", 3);
+  auto tNormal = dblCol("Normal", 3);
+  auto tRight = dblCol("Right", 3);
+  auto tUp = dblCol("Up", 3);
+  auto tWidth = dblCol("Width");
+  auto tHeight = dblCol("Height");
+  auto tBottom = dblCol("Bottom");
+  auto tTop = dblCol("Top");
+  auto tArc0 = dblCol("ArcStart");
+  auto tArc1 = dblCol("ArcEnd");
+  auto tPlanarity = dblCol("Planarity");
+
+  vtkNew<vtkPoints> fPoints;
+  vtkNew<vtkCellArray> fPolys;
+  auto fBuilding = intCol("BuildingIndex");
+  auto fRing = intCol("RingIndex");
+  auto fKind = intCol("RingKind");
+
+  auto bIndex = intCol("BuildingIndex");
+  auto bId = strCol("BuildingId");
+  auto bWalls = intCol("Walls");
+  auto bRoofs = intCol("Roofs");
+  auto bGrounds = intCol("Grounds");
+  auto bClosures = intCol("Closures");
+  auto bFacades = intCol("Facades");
+  auto bArea = dblCol("FootprintArea");
+  auto bDerived = intCol("FootprintDerived");
+  auto bGround = dblCol("GroundHeight");
+  auto bHeight = dblCol("Height");
+
+  const double cosTol = std::cos(vtkMath::RadiansFromDegrees(this->AngleTolerance));
+  int facadeRow = 0;
+
+  for (int b = 0; b < numBuildings; ++b)
+  {
+    const std::string bid = buildingIds->GetValue(b);
+    std::set<std::string> surfaces[5];
+    double zmin = std::numeric_limits<double>::max(), zmax = -zmin, groundZ = zmin;
+    std::map<vtkIdType, urbanlens::PolygonWithHoles2> grounds; // by PolygonIndex
+    auto* polygonIndex = vtkIdTypeArray::SafeDownCast(cd->GetArray("PolygonIndex"));
+    std::vector<std::string> wallOrder;
+    std::map<std::string, std::vector<vtkIdType>> wallCells;
+
+    for (vtkIdType c : cellsOf[b])
+    {
+      const int t = types->GetValue(c);
+      if (t >= Wall && t <= Closure)
+        surfaces[t].insert(surfaceIds->GetValue(c));
+      vtkIdType npts;
+      const vtkIdType* ids;
+      input->GetCellPoints(c, npts, ids);
+      Ring2 ring;
+      for (vtkIdType i = 0; i < npts; ++i)
+      {
+        double p[3];
+        input->GetPoint(ids[i], p);
+        zmin = std::min(zmin, p[2]);
+        zmax = std::max(zmax, p[2]);
+        ring.push_back({ p[0], p[1] });
+        if (t == Ground)
+          groundZ = std::min(groundZ, p[2]);
+      }
+      if (t == Ground)
+      {
+        const vtkIdType key = polygonIndex ? polygonIndex->GetValue(c) : c;
+        if (ringIndex->GetValue(c) == 0)
+          grounds[key].Outer = ring;
+        else
+          grounds[key].Holes.push_back(ring);
+      }
+      else if (t == Wall && ringIndex->GetValue(c) == 0)
+      {
+        const std::string& sid = surfaceIds->GetValue(c);
+        auto it = wallCells.find(sid);
+        if (it == wallCells.end())
+        {
+          wallOrder.push_back(sid);
+          wallCells[sid].push_back(c);
+        }
+        else
+        {
+          it->second.push_back(c);
+        }
+      }
+    }
+    if (groundZ == std::numeric_limits<double>::max())
+      groundZ = zmin;
+
+    // --- Walls -> planar pieces -> façades.
+    std::vector<Piece> pieces;
+    std::vector<std::vector<std::size_t>> piecesOfWall;
+    for (const std::string& sid : wallOrder)
+    {
+      piecesOfWall.emplace_back();
+      for (vtkIdType c : wallCells[sid])
+      {
+        vtkIdType npts;
+        const vtkIdType* ids;
+        input->GetCellPoints(c, npts, ids);
+        std::vector<Vec3> pts(npts);
+        for (vtkIdType i = 0; i < npts; ++i)
+          input->GetPoint(ids[i], pts[i].data());
+        Piece whole;
+        if (!MakePiece(pts, sid, whole))
+          continue;
+        if (MaxPlaneDistance(whole.Points, whole.Normal, whole.Centroid) <= this->PlanarityTolerance)
+        {
+          pieces.push_back(std::move(whole));
+          piecesOfWall.back().push_back(pieces.size() - 1);
+          continue;
+        }
+        // Not planar: triangulate and let the triangles find their planes.
+        vtkNew<vtkPolygon> poly;
+        poly->GetPoints()->SetNumberOfPoints(npts);
+        poly->GetPointIds()->SetNumberOfIds(npts);
+        for (vtkIdType i = 0; i < npts; ++i)
+        {
+          poly->GetPoints()->SetPoint(i, pts[i].data());
+          poly->GetPointIds()->SetId(i, i);
+        }
+        vtkNew<vtkIdList> tris;
+        poly->Triangulate(tris);
+        for (vtkIdType k = 0; k + 2 < tris->GetNumberOfIds(); k += 3)
+        {
+          Piece tri;
+          if (MakePiece({ pts[tris->GetId(k)], pts[tris->GetId(k + 1)], pts[tris->GetId(k + 2)] },
+                sid, tri))
+          {
+            pieces.push_back(std::move(tri));
+            piecesOfWall.back().push_back(pieces.size() - 1);
+          }
+        }
+      }
+    }
+
+    std::vector<Facade> facades;
+    for (std::size_t w = 0; w < wallOrder.size(); ++w)
+    {
+      std::vector<std::size_t> order = piecesOfWall[w];
+      std::stable_sort(order.begin(), order.end(),
+        [&](std::size_t a, std::size_t c) { return pieces[a].Area > pieces[c].Area; });
+      struct Cluster
+      {
+        Vec3 Normal;
+        Vec3 Point;
+        std::vector<const Piece*> Members;
+      };
+      std::vector<Cluster> clusters;
+      for (std::size_t idx : order)
+      {
+        const Piece& p = pieces[idx];
+        Cluster* home = nullptr;
+        for (Cluster& cl : clusters)
+        {
+          if (Dot(cl.Normal, p.Normal) >= cosTol &&
+            MaxPlaneDistance(p.Points, cl.Normal, cl.Point) <= this->PlanarityTolerance)
+          {
+            home = &cl;
+            break;
+          }
+        }
+        if (!home)
+        {
+          clusters.push_back({ p.Normal, p.Centroid, {} });
+          home = &clusters.back();
+        }
+        home->Members.push_back(&p);
+      }
+      for (Cluster& cl : clusters)
+      {
+        Facade f;
+        f.WallId = wallOrder[w];
+        f.Pieces = cl.Members;
+        Vec3 n = { 0, 0, 0 }, c = { 0, 0, 0 };
+        for (const Piece* p : cl.Members)
+        {
+          n = Add(n, Scale(p->Normal, p->Area));
+          c = Add(c, Scale(p->Centroid, p->Area));
+          f.Area += p->Area;
+        }
+        if (f.Area <= 0)
+          continue;
+        f.Normal = Normalized(n);
+        c = Scale(c, 1.0 / f.Area);
+        Vec3 right = Cross({ 0, 0, 1 }, f.Normal);
+        f.Right = Norm(right) > 1e-6 ? Normalized(right) : Vec3{ 1, 0, 0 };
+        f.Up = Cross(f.Normal, f.Right);
+        double a0 = std::numeric_limits<double>::max(), a1 = -a0, b0 = a0, b1 = -a0;
+        f.Bottom = a0;
+        f.Top = -a0;
+        for (const Piece* p : cl.Members)
+        {
+          for (const Vec3& q : p->Points)
+          {
+            const Vec3 d = Sub(q, c);
+            a0 = std::min(a0, Dot(d, f.Right));
+            a1 = std::max(a1, Dot(d, f.Right));
+            b0 = std::min(b0, Dot(d, f.Up));
+            b1 = std::max(b1, Dot(d, f.Up));
+            f.Bottom = std::min(f.Bottom, q[2]);
+            f.Top = std::max(f.Top, q[2]);
+            f.Planarity = std::max(f.Planarity, std::fabs(Dot(d, f.Normal)));
+          }
+        }
+        f.Width = a1 - a0;
+        f.Height = b1 - b0;
+        f.Centre = Add(c, Add(Scale(f.Right, 0.5 * (a0 + a1)), Scale(f.Up, 0.5 * (b0 + b1))));
+        const Vec3 p0 = Add(c, Scale(f.Right, a0)), p1 = Add(c, Scale(f.Right, a1));
+        f.Base0 = { p0[0], p0[1] };
+        f.Base1 = { p1[0], p1[1] };
+        if (f.Width >= this->MinimumWidth && f.Area >= this->MinimumArea)
+          facades.push_back(std::move(f));
+      }
+    }
+
+    // --- Footprint: union of grounds, or derived from the walls' bases.
+    urbanlens::FootprintResult fp;
+    bool haveFootprint = false, derived = false;
+    if (!grounds.empty())
+    {
+      std::vector<urbanlens::PolygonWithHoles2> polys;
+      for (auto& g : grounds)
+        if (!g.second.Outer.empty())
+          polys.push_back(g.second);
+      haveFootprint = urbanlens::UnionPolygons(polys, this->SnapGrid, this->GroundSnapDistance, this->MinimumCourtyardWidth, fp);
+      for (const std::string& w : fp.Warnings)
+        vtkWarningMacro(<< "building " << bid << ": " << w);
+    }
+    if (!haveFootprint && !facades.empty())
+    {
+      derived = true;
+      std::vector<std::pair<Point2, Point2>> segs;
+      std::vector<Point2> all;
+      for (const Facade& f : facades)
+      {
+        if (std::fabs(f.Normal[2]) < 0.5)
+        {
+          segs.emplace_back(f.Base0, f.Base1);
+          all.push_back(f.Base0);
+          all.push_back(f.Base1);
+        }
+      }
+      Ring2 loop = ChainSegments(segs, std::max(0.05, 0.2 * this->FootprintTolerance));
+      if (!loop.empty())
+      {
+        haveFootprint = urbanlens::UnionPolygons({ { loop, {} } }, this->SnapGrid, this->GroundSnapDistance, this->MinimumCourtyardWidth, fp);
+      }
+      if (!haveFootprint && all.size() >= 3)
+      {
+        vtkWarningMacro(<< "building " << bid
+                        << ": no GroundSurface and the wall bases do not close; the footprint is "
+                           "their convex hull");
+        haveFootprint = urbanlens::UnionPolygons(
+          { { urbanlens::ConvexHull(all), {} } }, this->SnapGrid, this->GroundSnapDistance, this->MinimumCourtyardWidth, fp);
+      }
+    }
+    if (!haveFootprint)
+    {
+      vtkWarningMacro(<< "building " << bid << ": no footprint (no usable ground surface or walls)");
+    }
+
+    std::vector<ArcRing> rings;
+    for (Ring2& r : fp.Rings)
+    {
+      StartAtSouthWest(r);
+      rings.emplace_back(r);
+    }
+
+    // --- Place façades on the footprint, orient outward, order.
+    for (Facade& f : facades)
+    {
+      if (rings.empty())
+        break;
+      const Point2 mid = { 0.5 * (f.Base0[0] + f.Base1[0]), 0.5 * (f.Base0[1] + f.Base1[1]) };
+      double best = std::numeric_limits<double>::max();
+      Point2 tangent = { 1, 0 };
+      // The ring that the whole base lies along: smallest largest distance
+      // of the base's two ends and midpoint.
+      for (std::size_t r = 0; r < rings.size(); ++r)
+      {
+        double arc, a0, a1;
+        Point2 t, t0, t1;
+        const double d = std::max(rings[r].Project(mid, arc, t),
+          std::max(rings[r].Project(f.Base0, a0, t0), rings[r].Project(f.Base1, a1, t1)));
+        if (d < best - 1e-9)
+        {
+          best = d;
+          f.Ring = static_cast<int>(r);
+          f.ArcMid = arc;
+          tangent = t;
+        }
+      }
+      const double along = f.Right[0] * tangent[0] + f.Right[1] * tangent[1];
+      if (along < 0)
+      {
+        // The polygon was written inward: outward is to the right of the ring.
+        f.Normal = Scale(f.Normal, -1);
+        f.Right = Scale(f.Right, -1);
+        std::swap(f.Base0, f.Base1);
+      }
+      // On the footprint: the whole base close to the ring and running along
+      // it (a wall between two parts can end near a ring without following it).
+      f.OnFootprint = best <= this->FootprintTolerance && std::fabs(along) >= 0.9;
+      Point2 t;
+      rings[f.Ring].Project(f.Base0, f.ArcStart, t);
+      rings[f.Ring].Project(f.Base1, f.ArcEnd, t);
+    }
+    std::stable_sort(facades.begin(), facades.end(), [](const Facade& a, const Facade& c) {
+      if (a.Ring != c.Ring)
+        return a.Ring < c.Ring;
+      if (std::fabs(a.ArcMid - c.ArcMid) > 1e-6)
+        return a.ArcMid < c.ArcMid;
+      return a.Bottom < c.Bottom;
+    });
+
+    // --- Write this building's rows.
+    for (std::size_t i = 0; i < facades.size(); ++i)
+    {
+      const Facade& f = facades[i];
+      tBuilding->InsertNextValue(b);
+      tBuildingId->InsertNextValue(bid);
+      tIndex->InsertNextValue(static_cast<int>(i));
+      tRing->InsertNextValue(f.Ring);
+      tOn->InsertNextValue(f.OnFootprint ? 1 : 0);
+      tWall->InsertNextValue(f.WallId);
+      tCentre->InsertNextTuple(f.Centre.data());
+      tNormal->InsertNextTuple(f.Normal.data());
+      tRight->InsertNextTuple(f.Right.data());
+      tUp->InsertNextTuple(f.Up.data());
+      tWidth->InsertNextValue(f.Width);
+      tHeight->InsertNextValue(f.Height);
+      tBottom->InsertNextValue(f.Bottom);
+      tTop->InsertNextValue(f.Top);
+      tArc0->InsertNextValue(f.ArcStart);
+      tArc1->InsertNextValue(f.ArcEnd);
+      tPlanarity->InsertNextValue(f.Planarity);
+      for (const Piece* p : f.Pieces)
+      {
+        std::vector<vtkIdType> ids;
+        for (const Vec3& q : p->Points)
+          ids.push_back(gPoints->InsertNextPoint(q.data()));
+        gPolys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+        gFacadeId->InsertNextValue(facadeRow);
+        gFacadeIndex->InsertNextValue(static_cast<int>(i));
+        gBuilding->InsertNextValue(b);
+        gSurface->InsertNextValue(p->SurfaceId);
+      }
+      ++facadeRow;
+    }
+    for (std::size_t r = 0; r < fp.Rings.size(); ++r)
+    {
+      std::vector<vtkIdType> ids;
+      for (const Point2& p : fp.Rings[r])
+        ids.push_back(fPoints->InsertNextPoint(p[0], p[1], groundZ));
+      fPolys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      fBuilding->InsertNextValue(b);
+      fRing->InsertNextValue(static_cast<int>(r));
+      fKind->InsertNextValue(fp.RingKind[r]);
+    }
+    bIndex->InsertNextValue(b);
+    bId->InsertNextValue(bid);
+    bWalls->InsertNextValue(static_cast<int>(surfaces[Wall].size()));
+    bRoofs->InsertNextValue(static_cast<int>(surfaces[Roof].size()));
+    bGrounds->InsertNextValue(static_cast<int>(surfaces[Ground].size()));
+    bClosures->InsertNextValue(static_cast<int>(surfaces[Closure].size()));
+    bFacades->InsertNextValue(static_cast<int>(facades.size()));
+    bArea->InsertNextValue(haveFootprint ? fp.Area : 0.0);
+    bDerived->InsertNextValue(derived ? 1 : 0);
+    bGround->InsertNextValue(cellsOf[b].empty() ? 0.0 : groundZ);
+    bHeight->InsertNextValue(cellsOf[b].empty() ? 0.0 : zmax - groundZ);
+  }
+
+  facadeGeometry->SetPoints(gPoints);
+  facadeGeometry->SetPolys(gPolys);
+  facadeGeometry->GetCellData()->AddArray(gFacadeId);
+  facadeGeometry->GetCellData()->AddArray(gFacadeIndex);
+  facadeGeometry->GetCellData()->AddArray(gBuilding);
+  facadeGeometry->GetCellData()->AddArray(gSurface);
+  facadeGeometry->GetFieldData()->PassData(input->GetFieldData());
+
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ tBuilding, tBuildingId, tIndex,
+         tRing, tOn, tWall, tCentre, tNormal, tRight, tUp, tWidth, tHeight, tBottom, tTop, tArc0,
+         tArc1, tPlanarity })
+    facadeTable->AddColumn(a);
+  facadeTable->GetFieldData()->PassData(input->GetFieldData());
+
+  footprints->SetPoints(fPoints);
+  footprints->SetPolys(fPolys);
+  footprints->GetCellData()->AddArray(fBuilding);
+  footprints->GetCellData()->AddArray(fRing);
+  footprints->GetCellData()->AddArray(fKind);
+
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ bIndex, bId, bWalls, bRoofs,
+         bGrounds, bClosures, bFacades, bArea, bDerived, bGround, bHeight })
+    buildingTable->AddColumn(a);
+  return 1;
+}
+
+void vtkFacadeExtractor::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
+  os << indent << "AngleTolerance: " << this->AngleTolerance << "\n";
+  os << indent << "FootprintTolerance: " << this->FootprintTolerance << "\n";
+  os << indent << "SnapGrid: " << this->SnapGrid << "\n";
+  os << indent << "GroundSnapDistance: " << this->GroundSnapDistance << "\n";
+  os << indent << "MinimumCourtyardWidth: " << this->MinimumCourtyardWidth << "\n";
+  os << indent << "MinimumWidth: " << this->MinimumWidth << "\n";
+  os << indent << "MinimumArea: " << this->MinimumArea << "\n";
+}
