@@ -4,7 +4,10 @@
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCommand.h"
 #include "vtkFacadeExtractor.h"
+#include "vtkLogger.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
 #include "vtkPolyData.h"
 
 #include <iostream>
@@ -15,12 +18,57 @@ void Collect(vtkObject*, unsigned long event, void* clientData, void* callData)
 {
   auto* self = static_cast<MessageCollector*>(clientData);
   std::string text = callData ? static_cast<const char*>(callData) : "";
+  // vtkErrorMacro text is "ERROR: In FILE, line N\nCLASS (ADDRESS): message":
+  // keep the message, which already names the input file.
+  const std::size_t nl = text.find('\n');
+  if (nl != std::string::npos && (text.compare(0, 4, "ERRO") == 0 || text.compare(0, 4, "Warn") == 0))
+  {
+    const std::size_t colon = text.find("): ", nl);
+    if (colon != std::string::npos)
+    {
+      text = text.substr(colon + 3);
+    }
+  }
   while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
   {
     text.pop_back();
   }
   (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings).push_back(text);
 }
+}
+
+namespace
+{
+// VTK's own messages in the CLI: one line each on stderr. The executive's
+// "returned failure for request" dump only repeats an error already printed.
+class CliOutputWindow : public vtkOutputWindow
+{
+public:
+  static CliOutputWindow* New();
+  vtkTypeMacro(CliOutputWindow, vtkOutputWindow);
+  void DisplayText(const char* text) override
+  {
+    std::string t = text ? text : "";
+    if (t.find("returned failure for request") != std::string::npos)
+      return;
+    const std::size_t colon = t.find("): ");
+    if (colon != std::string::npos && t.compare(0, 5, "ERROR") == 0)
+      t = t.substr(colon + 3);
+    while (!t.empty() && (t.back() == '\n' || t.back() == ' '))
+      t.pop_back();
+    std::cerr << "urbanlens: vtk: " << t.substr(0, t.find('\n')) << "\n";
+  }
+};
+vtkStandardNewMacro(CliOutputWindow);
+}
+
+void InstallCliOutputWindow()
+{
+  // The executive logs pipeline failures through vtkLogger as multi-line
+  // dumps; the error that caused them is reported on its own.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkNew<CliOutputWindow> window;
+  vtkOutputWindow::SetInstance(window);
 }
 
 void MessageCollector::Watch(vtkObject* object)

@@ -37,6 +37,9 @@ struct LoadedCity
  */
 bool LoadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city);
 
+/** Routes VTK's output window to one-line stderr messages. */
+void InstallCliOutputWindow();
+
 /** Prints the messages as "urbanlens: error: ..." lines on stderr. */
 void PrintMessages(const MessageCollector& messages);
 

@@ -1,4 +1,5 @@
 // urbanlens: the headless command-line front end of UrbanLens.
+#include "CityLoader.h"
 #include "Commands.h"
 
 #include <iostream>
@@ -28,6 +29,7 @@ int main(int argc, char* argv[])
     std::cout << Help;
     return args.empty() ? ExitUsage : ExitOk;
   }
+  InstallCliOutputWindow();
   const std::string command = args[0];
   args.erase(args.begin());
   if (command == "info")

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs UrbanLens' build and test dependencies from Debian 12's packages.
+# Idempotent: does nothing when everything is already installed.
+set -euo pipefail
+packages=(
+  cmake ninja-build g++ pkg-config
+  libvtk9-dev libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev
+  libcitygml-dev libcgal-dev libgeographiclib-dev libopenexr-dev libexpat1-dev
+  libgtest-dev libbenchmark-dev
+  xvfb xauth mesa-utils libgl1-mesa-dri
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# README command 2 (and CI): install, build, and run the whole test suite.
+# Rendering tests need an X server: Debian's VTK has no OSMesa/EGL, so the
+# suite runs under a virtual framebuffer.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+xvfb-run -a -s "-screen 0 1920x1080x24" \
+  ctest --test-dir build --output-on-failure -j 2 --timeout 600
