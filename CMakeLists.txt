@@ -27,6 +27,7 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(citygml REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
 
 if (URBANLENS_BUILD_TESTING)
   enable_testing()
@@ -40,7 +41,7 @@ endif ()
 vtk_module_find_modules(_urbanlens_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
 vtk_module_scan(
   MODULE_FILES      ${_urbanlens_module_files}
-  REQUEST_MODULES   UrbanLens::IO UrbanLens::Facades
+  REQUEST_MODULES   UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering
   PROVIDES_MODULES  _urbanlens_modules
   ENABLE_TESTS      ${URBANLENS_BUILD_TESTING})
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 int CommandInfo(const std::vector<std::string>& args);
+int CommandPanorama(const std::vector<std::string>& args);
 
 // Exit codes shared by all commands.
 enum ExitCode

@@ -1,6 +1,7 @@
 // urbanlens: the headless command-line front end of UrbanLens.
 #include "CityLoader.h"
 #include "Commands.h"
+#include "Display.h"
 
 #include <iostream>
 #include <string>
@@ -15,7 +16,16 @@ usage: urbanlens COMMAND [options]
 commands:
   info FILE [--building ID] [--json] [--keep-going]
       CityGML version, CRS, local origin and, per building, surfaces by
-      type, facade count, footprint area and height.
+      type, facade count, footprint area and height. --facades adds the
+      facade table (centre, normal, width, heights, footprint arc).
+  panorama FILE [--building ID | --all] [-o OUT.png|DIR] [--gbuffer OUT.exr|DIR]
+           [--max-size PIXELS] [--near M] [--far M] [--json] [--keep-going]
+      The multi-perspective panorama of a building's facades (one
+      orthographic camera per facade, side by side) as PNG, and its
+      G-buffers (position, camera id, normal, depth) as OpenEXR. With --all,
+      OUT and --gbuffer are directories (one file per building).
+      --near: metres kept in front of each facade (default 1);
+      --far: metres behind it (default auto: the building's depth + 1).
 
 exit codes: 0 ok, 2 bad command line, 3 bad input file, 4 rendering/writing failed.
 )";
@@ -35,6 +45,12 @@ int main(int argc, char* argv[])
   if (command == "info")
   {
     return CommandInfo(args);
+  }
+  if (command == "panorama")
+  {
+    if (!EnsureDisplay(argc, argv))
+      return ExitFailure;
+    return CommandPanorama(args);
   }
   std::cerr << "urbanlens: error: unknown command '" << command << "' (try urbanlens --help)\n";
   return ExitUsage;

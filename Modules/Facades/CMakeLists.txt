@@ -1,5 +1,5 @@
 vtk_module_add_module(UrbanLens::Facades
-  CLASSES vtkFacadeExtractor
+  CLASSES vtkFacadeExtractor vtkMCOPCameraRig vtkCityGMLTriangulator
   SOURCES FootprintPolygons.cxx
   PRIVATE_HEADERS FootprintPolygons.h)
 vtk_module_link(UrbanLens::Facades PRIVATE CGAL::CGAL)

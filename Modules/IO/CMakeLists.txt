@@ -1,8 +1,10 @@
 set(classes
   vtkCityGMLBuildingReader
-  vtkUrbanLensCRS)
+  vtkUrbanLensCRS
+  vtkGBufferEXRWriter)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes})
 vtk_module_include(UrbanLens::IO PRIVATE "${GeographicLib_INCLUDE_DIRS}")
 vtk_module_link(UrbanLens::IO PRIVATE ${GeographicLib_LIBRARIES})
+vtk_module_link(UrbanLens::IO PRIVATE OpenEXR::OpenEXR)

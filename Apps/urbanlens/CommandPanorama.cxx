@@ -1,0 +1,317 @@
+// `urbanlens panorama FILE [--building ID | --all] [-o OUT] [--gbuffer OUT.exr]
+//  [--max-size PIXELS] [--near M] [--far M] [--json] [--keep-going]`
+#include "CityLoader.h"
+#include "Commands.h"
+#include "JsonWriter.h"
+
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFacadeExtractor.h"
+#include "vtkFieldData.h"
+#include "vtkGBufferEXRWriter.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkMCOPCameraRig.h"
+#include "vtkMCOPPanorama.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPanoramaPass.h"
+#include "vtkPolyData.h"
+#include "vtkTable.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace
+{
+const char* Usage = "usage: urbanlens panorama FILE [--building ID | --all] [-o OUT.png|DIR] "
+                    "[--gbuffer OUT.exr|DIR] [--max-size PIXELS] [--near M] [--far M] [--json] "
+                    "[--keep-going]";
+
+bool ParseNumber(const std::string& text, double& value)
+{
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end && *end == '\0' && !text.empty() && std::isfinite(value);
+}
+
+std::string Sanitize(const std::string& id)
+{
+  std::string s;
+  for (char c : id)
+    s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  return s.empty() ? std::string("building") : s;
+}
+
+bool IsDirectory(const std::string& path)
+{
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+// PNG written beside the target and renamed when complete.
+bool WritePNG(vtkImageData* image, const std::string& path, std::string& error)
+{
+  const std::string temporary = path + ".part" + std::to_string(::getpid()) + ".png";
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(temporary.c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0 || std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    std::remove(temporary.c_str());
+    error = path + ": cannot write PNG";
+    return false;
+  }
+  return true;
+}
+}
+
+int CommandPanorama(const std::vector<std::string>& args)
+{
+  std::string file, building, out, gbuffer;
+  bool all = false, json = false, keepGoing = false;
+  double maxSize = 2048, nearDistance = 1.0, farDistance = -1.0;
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& a = args[i];
+    auto value = [&](std::string& v) {
+      if (i + 1 >= args.size())
+        return false;
+      v = args[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "--all")
+      all = true;
+    else if (a == "--json")
+      json = true;
+    else if (a == "--keep-going")
+      keepGoing = true;
+    else if (a == "--building" && value(building))
+      ;
+    else if ((a == "-o" || a == "--output") && value(out))
+      ;
+    else if (a == "--gbuffer" && value(gbuffer))
+      ;
+    else if (a == "--max-size" && value(v))
+    {
+      if (!ParseNumber(v, maxSize) || maxSize < 1 || maxSize != std::floor(maxSize) || maxSize > 1e6)
+      {
+        std::cerr << "urbanlens: error: --max-size must be a positive whole number of pixels, not '" << v << "'\n";
+        return ExitUsage;
+      }
+    }
+    else if (a == "--near" && value(v))
+    {
+      if (!ParseNumber(v, nearDistance) || nearDistance <= 0)
+      {
+        std::cerr << "urbanlens: error: --near must be a distance > 0 m, not '" << v << "'\n";
+        return ExitUsage;
+      }
+    }
+    else if (a == "--far" && value(v))
+    {
+      if (v == "auto")
+        farDistance = -1;
+      else if (!ParseNumber(v, farDistance) || farDistance < 0)
+      {
+        std::cerr << "urbanlens: error: --far must be a distance >= 0 m or 'auto', not '" << v << "'\n";
+        return ExitUsage;
+      }
+    }
+    else if (!a.empty() && a[0] != '-' && file.empty())
+      file = a;
+    else
+    {
+      std::cerr << "urbanlens: error: unexpected argument '" << a << "'\n" << Usage << "\n";
+      return ExitUsage;
+    }
+  }
+  if (file.empty())
+  {
+    std::cerr << "urbanlens: error: no input file\n" << Usage << "\n";
+    return ExitUsage;
+  }
+  if (all && !building.empty())
+  {
+    std::cerr << "urbanlens: error: --building and --all exclude each other\n";
+    return ExitUsage;
+  }
+
+  LoadedCity city;
+  const bool ok = LoadCity(file, "", keepGoing, city);
+  if (!ok)
+  {
+    PrintMessages(city.Messages);
+    return ExitBadInput;
+  }
+  vtkTable* buildings = city.Extractor->GetBuildingTable();
+  const vtkIdType nb = buildings->GetNumberOfRows();
+  std::vector<vtkIdType> chosen;
+  if (all)
+  {
+    for (vtkIdType b = 0; b < nb; ++b)
+      chosen.push_back(b);
+  }
+  else if (!building.empty())
+  {
+    for (vtkIdType b = 0; b < nb; ++b)
+      if (buildings->GetValueByName(b, "BuildingId").ToString() == building)
+        chosen.push_back(b);
+  }
+  else if (nb == 1)
+  {
+    chosen.push_back(0);
+  }
+  if (chosen.empty())
+  {
+    std::cerr << "urbanlens: error: " << file << ": ";
+    if (nb == 0)
+      std::cerr << "has no buildings";
+    else if (building.empty())
+      std::cerr << "has " << nb << " buildings; choose one with --building ID or use --all";
+    else
+      std::cerr << "no building '" << building << "'";
+    for (vtkIdType b = 0; b < nb && b < 5; ++b)
+      std::cerr << (b ? ", " : " (e.g. ") << buildings->GetValueByName(b, "BuildingId").ToString();
+    std::cerr << (nb ? ")\n" : "\n");
+    return ExitBadInput;
+  }
+
+  // Output paths: files for one building, directories for --all.
+  if (all)
+  {
+    if (out.empty())
+      out = "panoramas";
+    for (const std::string& dir : { out, gbuffer })
+    {
+      if (!dir.empty() && !IsDirectory(dir) && ::mkdir(dir.c_str(), 0755) != 0)
+      {
+        std::cerr << "urbanlens: error: cannot create output directory '" << dir << "'\n";
+        return ExitFailure;
+      }
+    }
+  }
+  else if (out.empty())
+  {
+    out = Sanitize(buildings->GetValueByName(chosen[0], "BuildingId").ToString()) + ".png";
+  }
+
+  vtkNew<vtkCityGMLTriangulator> triangulator;
+  triangulator->SetInputConnection(city.Reader->GetOutputPort());
+  vtkNew<vtkMCOPCameraRig> rig;
+  rig->SetInputConnection(city.Extractor->GetOutputPort(1));
+  rig->SetMaximumSize(static_cast<int>(maxSize));
+  rig->SetNearDistance(nearDistance);
+  rig->SetFarDistance(farDistance);
+  vtkNew<vtkMCOPPanorama> panorama;
+  panorama->SetInputConnection(0, triangulator->GetOutputPort());
+  panorama->SetCameraRigConnection(rig->GetOutputPort());
+  city.Messages.Watch(triangulator);
+  city.Messages.Watch(rig);
+  city.Messages.Watch(panorama);
+  city.Messages.Watch(panorama->GetPanoramaPass());
+
+  std::ostringstream jsonText;
+  JsonWriter w(jsonText);
+  if (all)
+    w.BeginArray();
+  int failures = 0;
+  for (vtkIdType b : chosen)
+  {
+    const std::string id = buildings->GetValueByName(b, "BuildingId").ToString();
+    const auto start = std::chrono::steady_clock::now();
+    city.Messages.Errors.clear();
+    if (buildings->GetValueByName(b, "Facades").ToInt() == 0)
+    {
+      std::cerr << "urbanlens: error: " << file << ": building '" << id
+                << "' has no walls, so no façades to show\n";
+      ++failures;
+      continue;
+    }
+    rig->SetBuildingIndex(static_cast<int>(b));
+    panorama->Update();
+    if (!city.Messages.Errors.empty())
+    {
+      PrintMessages(city.Messages);
+      ++failures;
+      continue;
+    }
+    vtkImageData* image = panorama->GetOutput();
+    const std::string png = all ? out + "/" + Sanitize(id) + ".png" : out;
+    std::string exr;
+    if (!gbuffer.empty())
+      exr = all ? gbuffer + "/" + Sanitize(id) + ".exr" : gbuffer;
+    std::string error;
+    if (!WritePNG(image, png, error))
+    {
+      std::cerr << "urbanlens: error: " << error << "\n";
+      return ExitFailure;
+    }
+    if (!exr.empty())
+    {
+      vtkNew<vtkGBufferEXRWriter> writer;
+      writer->SetInputData(image);
+      writer->SetFileName(exr.c_str());
+      city.Messages.Watch(writer);
+      writer->Write();
+      if (*writer->GetLastError())
+      {
+        PrintMessages(city.Messages);
+        return ExitFailure;
+      }
+    }
+    const double total =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    vtkFieldData* fd = image->GetFieldData();
+    auto field = [fd](const char* name) {
+      auto* a = vtkDataArray::SafeDownCast(fd->GetArray(name));
+      return a ? a->GetTuple1(0) : NAN;
+    };
+    int dims[3];
+    image->GetDimensions(dims);
+    const vtkIdType cameras = rig->GetOutput()->GetNumberOfRows();
+    if (json)
+    {
+      w.BeginObject();
+      w.Value("building", id);
+      w.Value("facades", buildings->GetValueByName(b, "Facades").ToInt());
+      w.Value("cameras", static_cast<long long>(cameras));
+      w.Value("width", dims[0]).Value("height", dims[1]);
+      w.Value("pixel_size_m", field("PixelSize"));
+      w.Value("triangles", static_cast<long long>(field("TriangleCount")));
+      w.BeginObject("timings_ms")
+        .Value("setup", field("SetupTime"))
+        .Value("synthesis", field("SynthesisTime"))
+        .Value("readback", field("ReadBackTime"))
+        .Value("total", total)
+        .EndObject();
+      w.BeginObject("outputs").Value("png", png);
+      if (!exr.empty())
+        w.Value("exr", exr);
+      w.EndObject();
+      w.EndObject();
+    }
+    else
+    {
+      std::cout << id << ": " << cameras << " cameras, " << dims[0] << " x " << dims[1] << " px, "
+                << field("PixelSize") << " m/px, synthesis " << field("SynthesisTime")
+                << " ms, read-back " << field("ReadBackTime") << " ms -> " << png
+                << (exr.empty() ? "" : " + " + exr) << "\n";
+    }
+  }
+  if (all)
+    w.EndArray();
+  if (json)
+  {
+    std::cout << jsonText.str() << "\n";
+  }
+  return failures ? ExitFailure : ExitOk;
+}

@@ -1,0 +1,110 @@
+#include "vtkCityGMLTriangulator.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkContourTriangulator.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolygon.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkCityGMLTriangulator);
+
+int vtkCityGMLTriangulator::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  auto* ring = vtkIntArray::SafeDownCast(input->GetCellData()->GetArray("RingIndex"));
+  auto* polygonIndex = vtkIdTypeArray::SafeDownCast(input->GetCellData()->GetArray("PolygonIndex"));
+
+  vtkNew<vtkCellArray> tris;
+  output->GetCellData()->CopyAllocate(input->GetCellData(), input->GetNumberOfCells() * 2);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normal");
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkIdList> ids, triIds;
+  vtkNew<vtkPolygon> polygon;
+  const vtkIdType numCells = input->GetNumberOfCells();
+  int skipped = 0;
+  for (vtkIdType c = 0; c < numCells;)
+  {
+    // This polygon's cells: the exterior ring and the interior rings after it.
+    vtkIdType end = c + 1;
+    while (ring && polygonIndex && end < numCells && ring->GetValue(end) > 0 &&
+      polygonIndex->GetValue(end) == polygonIndex->GetValue(c))
+      ++end;
+    input->GetCellPoints(c, ids);
+    const vtkIdType n = ids->GetNumberOfIds();
+    polygon->Initialize(static_cast<int>(n), ids->GetPointer(0), input->GetPoints());
+    double normal[3];
+    vtkPolygon::ComputeNormal(input->GetPoints(), static_cast<int>(n), ids->GetPointer(0), normal);
+    const vtkIdType before = tris->GetNumberOfCells();
+    if (end == c + 1)
+    {
+      if (n == 3)
+      {
+        tris->InsertNextCell(ids);
+      }
+      else if (polygon->Triangulate(triIds))
+      {
+        for (vtkIdType k = 0; k + 2 < triIds->GetNumberOfIds(); k += 3)
+        {
+          tris->InsertNextCell(
+            { ids->GetId(triIds->GetId(k)), ids->GetId(triIds->GetId(k + 1)), ids->GetId(triIds->GetId(k + 2)) });
+        }
+      }
+    }
+    else
+    {
+      // Polygon with holes: the contour triangulator wants the rings as lines.
+      vtkNew<vtkPolyData> contours;
+      contours->SetPoints(input->GetPoints());
+      vtkNew<vtkCellArray> lines;
+      for (vtkIdType r = c; r < end; ++r)
+      {
+        input->GetCellPoints(r, ids);
+        const vtkIdType m = ids->GetNumberOfIds();
+        for (vtkIdType i = 0; i < m; ++i)
+          lines->InsertNextCell({ ids->GetId(i), ids->GetId((i + 1) % m) });
+      }
+      contours->SetLines(lines);
+      vtkContourTriangulator::TriangulateContours(contours, 0, lines->GetNumberOfCells(), tris, normal);
+    }
+    const vtkIdType made = tris->GetNumberOfCells() - before;
+    if (made == 0)
+      ++skipped;
+    for (vtkIdType k = 0; k < made; ++k)
+    {
+      output->GetCellData()->CopyData(input->GetCellData(), c, before + k);
+      normals->InsertNextTuple(normal);
+    }
+    c = end;
+  }
+  if (skipped)
+  {
+    vtkWarningMacro(<< skipped << " polygon(s) could not be triangulated (degenerate) and were left out");
+  }
+  output->SetPoints(input->GetPoints());
+  output->GetPointData()->PassData(input->GetPointData());
+  output->SetPolys(tris);
+  output->GetCellData()->AddArray(normals);
+  output->GetFieldData()->PassData(input->GetFieldData());
+  return 1;
+}
+
+void vtkCityGMLTriangulator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "(no settings)\n";
+}

@@ -1,0 +1,8 @@
+add_executable(TestPanorama TestPanorama.cxx)
+target_link_libraries(TestPanorama PRIVATE
+  UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::TestingRendering VTK::RenderingOpenGL2 GTest::gtest_main)
+target_compile_definitions(TestPanorama PRIVATE
+  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+  URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
+  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+gtest_discover_tests(TestPanorama DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rendering)

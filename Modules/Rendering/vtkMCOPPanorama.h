@@ -1,0 +1,85 @@
+/**
+ * @class   vtkMCOPPanorama
+ * @brief   Renders the MCOP panorama of a building into a vtkImageData with G-buffers.
+ *
+ * Inputs: port 0, the building geometry as triangles (e.g.
+ * vtkCityGMLTriangulator on vtkCityGMLBuildingReader); port 1, the camera
+ * table of vtkMCOPCameraRig. Output: an image of the rig's PanoramaSize with
+ * point arrays `Color` (uchar RGBA, the active scalars), `WorldPosition`
+ * (float 3, the reader's local frame), `CameraId` (int, -1 on background),
+ * `Normal` (float 3, facing the camera) and `Depth` (float, m along the
+ * camera's view direction, NaN on background). Field data: the input's
+ * georeference (`Origin`, `SrsName`, ...), `PixelSize`, `CameraViewports`
+ * (x0, x1 per camera) and the timings of the run (`SetupTime`,
+ * `SynthesisTime`, `ReadBackTime`, ms) and `TriangleCount`.
+ *
+ * Rendering happens in an off-screen window of its own (or one set with
+ * SetRenderWindow()) through vtkPanoramaPass; Debian's VTK needs an X
+ * server for that (Xvfb will do).
+ */
+#ifndef vtkMCOPPanorama_h
+#define vtkMCOPPanorama_h
+
+#include "UrbanLensRenderingModule.h"
+#include "vtkImageAlgorithm.h"
+#include "vtkSmartPointer.h"
+
+class vtkActor;
+class vtkPanoramaPass;
+class vtkPolyDataMapper;
+class vtkRenderWindow;
+class vtkRenderer;
+
+class URBANLENSRENDERING_EXPORT vtkMCOPPanorama : public vtkImageAlgorithm
+{
+public:
+  static vtkMCOPPanorama* New();
+  vtkTypeMacro(vtkMCOPPanorama, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** Connect the camera rig (vtkMCOPCameraRig output) to port 1. */
+  void SetCameraRigConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  ///@{
+  /** Assign triangles only to cameras whose slab they touch (default on). */
+  void SetSlabCulling(bool on);
+  bool GetSlabCulling() const;
+  ///@}
+
+  ///@{
+  /** Background colour (default white). */
+  vtkSetVector3Macro(Background, double);
+  vtkGetVector3Macro(Background, double);
+  ///@}
+
+  ///@{
+  /** The window rendered in; created off-screen on first use when not set. */
+  void SetRenderWindow(vtkRenderWindow* window);
+  vtkRenderWindow* GetRenderWindow();
+  ///@}
+
+  /** The pass doing the work (for its statistics). */
+  vtkPanoramaPass* GetPanoramaPass() { return this->Pass; }
+
+protected:
+  vtkMCOPPanorama();
+  ~vtkMCOPPanorama() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkMCOPPanorama(const vtkMCOPPanorama&) = delete;
+  void operator=(const vtkMCOPPanorama&) = delete;
+
+  double Background[3] = { 1.0, 1.0, 1.0 };
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkActor> Actor;
+  vtkSmartPointer<vtkPolyDataMapper> Mapper;
+  vtkSmartPointer<vtkPanoramaPass> Pass;
+};
+
+#endif

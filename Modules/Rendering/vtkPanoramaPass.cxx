@@ -1,0 +1,660 @@
+#include "vtkPanoramaPass.h"
+
+#include "vtkActor.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderState.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+#include "vtkTextureObject.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+vtkStandardNewMacro(vtkPanoramaPass);
+vtkCxxSetObjectMacro(vtkPanoramaPass, CameraRig, vtkTable);
+
+namespace
+{
+// One vertex of one triangle as drawn for one camera (32 bytes).
+struct Vertex
+{
+  float Position[3];
+  float Normal[3];
+  unsigned char Color[4];
+  float Camera;
+};
+
+struct Triangle
+{
+  float P[3][3];
+  float N[3];
+  unsigned char C[4];
+};
+
+// Per camera: the world -> clip rows of its orthographic view-projection,
+// then (viewport NDC x0, x1, near, far). One texture row per camera.
+constexpr int CameraTexels = 4;
+
+const char* VertexShader = R"(//VTK::System::Dec
+in vec3 vertexMC;
+in vec3 normalMC;
+in vec4 colorMC;
+in float cameraMC;
+uniform sampler2D cameras;
+out vec3 worldPosition;
+out float viewDepth;
+flat out vec3 faceNormal;
+flat out vec4 faceColor;
+flat out float cameraId;
+flat out vec3 viewDirection;
+void main()
+{
+  int c = int(cameraMC + 0.5);
+  vec4 r0 = texelFetch(cameras, ivec2(0, c), 0);
+  vec4 r1 = texelFetch(cameras, ivec2(1, c), 0);
+  vec4 r2 = texelFetch(cameras, ivec2(2, c), 0);
+  vec4 vp = texelFetch(cameras, ivec2(3, c), 0);
+  vec4 p = vec4(vertexMC, 1.0);
+  vec3 clip = vec3(dot(r0, p), dot(r1, p), dot(r2, p));
+  // Keep the camera's window only, then squeeze it into its viewport columns.
+  gl_ClipDistance[0] = clip.x + 1.0;
+  gl_ClipDistance[1] = 1.0 - clip.x;
+  gl_Position = vec4(mix(vp.x, vp.y, 0.5 * (clip.x + 1.0)), clip.y, clip.z, 1.0);
+  viewDepth = 0.5 * (clip.z * (vp.w - vp.z) + vp.w + vp.z);
+  worldPosition = vertexMC;
+  faceNormal = normalMC;
+  faceColor = colorMC;
+  cameraId = cameraMC;
+  viewDirection = normalize(r2.xyz);
+}
+)";
+
+const char* FragmentShader = R"(//VTK::System::Dec
+in vec3 worldPosition;
+in float viewDepth;
+flat in vec3 faceNormal;
+flat in vec4 faceColor;
+flat in float cameraId;
+flat in vec3 viewDirection;
+//VTK::Output::Dec
+void main()
+{
+  vec3 n = faceNormal;
+  if (dot(n, viewDirection) > 0.0)
+  {
+    n = -n;
+  }
+  // Head light (each façade is seen frontally, so it alone would give every
+  // wall the same shade) plus a fixed sky light from the south-west, which
+  // tells façades of different orientation apart.
+  const vec3 sky = vec3(-0.48, -0.64, 0.6);
+  float light = 0.3 + 0.4 * max(dot(n, -viewDirection), 0.0) + 0.3 * max(dot(n, sky), 0.0);
+  gl_FragData[0] = vec4(faceColor.rgb * light, 1.0);
+  gl_FragData[1] = vec4(worldPosition, cameraId);
+  gl_FragData[2] = vec4(n, viewDepth);
+}
+)";
+
+const char* DisplayShader = R"(//VTK::System::Dec
+in vec2 texCoord;
+uniform sampler2D colorTexture;
+//VTK::Output::Dec
+void main()
+{
+  gl_FragData[0] = vec4(texture(colorTexture, texCoord).rgb, 1.0);
+}
+)";
+
+void SurfaceColor(int type, unsigned char c[4])
+{
+  // Walls light stone, roofs tile red, ground grey, closure light blue.
+  static const unsigned char palette[7][3] = { { 200, 200, 200 }, { 236, 226, 204 },
+    { 184, 78, 58 }, { 115, 115, 115 }, { 150, 190, 230 }, { 200, 170, 120 }, { 170, 200, 150 } };
+  const int t = (type >= 0 && type < 7) ? type : 0;
+  c[0] = palette[t][0];
+  c[1] = palette[t][1];
+  c[2] = palette[t][2];
+  c[3] = 255;
+}
+
+using Vec3 = std::array<double, 3>;
+double Dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+
+struct Camera
+{
+  Vec3 Pos, Right, Up, Dir;
+  double HalfW, HalfH, Near, Far;
+  int X0, X1;
+};
+}
+
+struct vtkPanoramaPass::Internals
+{
+  vtkSmartPointer<vtkOpenGLFramebufferObject> FBO;
+  vtkSmartPointer<vtkTextureObject> Targets[3];
+  vtkSmartPointer<vtkTextureObject> CameraTexture;
+  vtkSmartPointer<vtkOpenGLBufferObject> VBO;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
+  std::unique_ptr<vtkOpenGLQuadHelper> Display;
+  vtkMTimeType BuiltTime = 0;
+  bool BuiltCulling = true;
+  std::size_t VertexCount = 0;
+  int Width = 0, Height = 0;
+  bool Rendered = false;
+  std::vector<Camera> Cameras;
+};
+
+vtkPanoramaPass::vtkPanoramaPass()
+  : Internal(new Internals)
+{
+}
+
+vtkPanoramaPass::~vtkPanoramaPass()
+{
+  this->SetCameraRig(nullptr);
+}
+
+int vtkPanoramaPass::GetWidth() const
+{
+  auto* size = this->CameraRig
+    ? vtkIntArray::SafeDownCast(this->CameraRig->GetFieldData()->GetArray("PanoramaSize"))
+    : nullptr;
+  return size ? size->GetValue(0) : 0;
+}
+
+int vtkPanoramaPass::GetHeight() const
+{
+  auto* size = this->CameraRig
+    ? vtkIntArray::SafeDownCast(this->CameraRig->GetFieldData()->GetArray("PanoramaSize"))
+    : nullptr;
+  return size ? size->GetValue(1) : 0;
+}
+
+void vtkPanoramaPass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  Internals& in = *this->Internal;
+  if (in.FBO)
+    in.FBO->ReleaseGraphicsResources(w);
+  for (auto& t : in.Targets)
+    if (t)
+      t->ReleaseGraphicsResources(w);
+  if (in.CameraTexture)
+    in.CameraTexture->ReleaseGraphicsResources(w);
+  if (in.VBO)
+    in.VBO->ReleaseGraphicsResources();
+  if (in.VAO)
+    in.VAO->ReleaseGraphicsResources();
+  if (in.Display)
+    in.Display->ReleaseGraphicsResources(w);
+  in.FBO = nullptr;
+  for (auto& t : in.Targets)
+    t = nullptr;
+  in.CameraTexture = nullptr;
+  in.VBO = nullptr;
+  in.VAO = nullptr;
+  in.Display.reset();
+  in.BuiltTime = 0;
+  in.Width = in.Height = 0;
+  in.Rendered = false;
+}
+
+void vtkPanoramaPass::Render(const vtkRenderState* s)
+{
+  this->NumberOfRenderedProps = 0;
+  Internals& in = *this->Internal;
+  in.Rendered = false;
+  vtkOpenGLRenderer* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
+  vtkOpenGLRenderWindow* win = ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
+  if (!win || !this->CameraRig)
+  {
+    vtkErrorMacro(<< "needs an OpenGL renderer and a camera rig");
+    return;
+  }
+  vtkOpenGLState* ostate = win->GetState();
+  const int W = this->GetWidth(), H = this->GetHeight();
+  GLint maxTexture = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+  this->MaximumSize = maxTexture;
+  if (W <= 0 || H <= 0 || W > maxTexture || H > maxTexture)
+  {
+    vtkErrorMacro(<< "panorama of " << W << " x " << H << " pixels: each side must be 1.."
+                  << maxTexture << " (GL_MAX_TEXTURE_SIZE)");
+    return;
+  }
+
+  // ---- Cameras and geometry (rebuilt only when something changed).
+  auto t0 = std::chrono::steady_clock::now();
+  vtkMTimeType mtime = this->CameraRig->GetMTime();
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkActor* actor = vtkActor::SafeDownCast(s->GetPropArray()[i]);
+    auto* mapper = actor ? vtkPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+    if (mapper && mapper->GetInput())
+    {
+      mtime = std::max({ mtime, actor->GetMTime(), mapper->GetInput()->GetMTime() });
+    }
+  }
+  const bool rebuild = !in.VBO || mtime > in.BuiltTime || in.BuiltCulling != this->SlabCulling;
+  if (rebuild)
+  {
+    vtkTable* rig = this->CameraRig;
+    auto col = [rig](const char* name) { return vtkDataArray::SafeDownCast(rig->GetColumnByName(name)); };
+    vtkDataArray *pos = col("Position"), *dir = col("Direction"), *up = col("ViewUp"),
+                 *ww = col("WindowWidth"), *wh = col("WindowHeight"), *cn = col("ClipNear"),
+                 *cf = col("ClipFar"), *x0 = col("ViewportX0"), *x1 = col("ViewportX1");
+    if (!pos || !dir || !up || !ww || !wh || !cn || !cf || !x0 || !x1)
+    {
+      vtkErrorMacro(<< "the camera table lacks columns of vtkMCOPCameraRig");
+      return;
+    }
+    const vtkIdType numCameras = rig->GetNumberOfRows();
+    in.Cameras.resize(numCameras);
+    std::vector<float> texels(static_cast<std::size_t>(numCameras) * CameraTexels * 4);
+    for (vtkIdType c = 0; c < numCameras; ++c)
+    {
+      Camera& cam = in.Cameras[c];
+      pos->GetTuple(c, cam.Pos.data());
+      dir->GetTuple(c, cam.Dir.data());
+      up->GetTuple(c, cam.Up.data());
+      cam.Right = Cross(cam.Dir, cam.Up);
+      cam.HalfW = 0.5 * ww->GetTuple1(c);
+      cam.HalfH = 0.5 * wh->GetTuple1(c);
+      cam.Near = cn->GetTuple1(c);
+      cam.Far = cf->GetTuple1(c);
+      cam.X0 = static_cast<int>(x0->GetTuple1(c));
+      cam.X1 = static_cast<int>(x1->GetTuple1(c));
+      float* t = &texels[static_cast<std::size_t>(c) * CameraTexels * 4];
+      const double fn = cam.Far - cam.Near;
+      for (int k = 0; k < 3; ++k)
+      {
+        t[k] = static_cast<float>(cam.Right[k] / cam.HalfW);
+        t[4 + k] = static_cast<float>(cam.Up[k] / cam.HalfH);
+        t[8 + k] = static_cast<float>(2.0 * cam.Dir[k] / fn);
+      }
+      t[3] = static_cast<float>(-Dot(cam.Right, cam.Pos) / cam.HalfW);
+      t[7] = static_cast<float>(-Dot(cam.Up, cam.Pos) / cam.HalfH);
+      t[11] = static_cast<float>(-2.0 * Dot(cam.Dir, cam.Pos) / fn - (cam.Far + cam.Near) / fn);
+      t[12] = static_cast<float>(2.0 * cam.X0 / W - 1.0);
+      t[13] = static_cast<float>(2.0 * cam.X1 / W - 1.0);
+      t[14] = static_cast<float>(cam.Near);
+      t[15] = static_cast<float>(cam.Far);
+    }
+    if (!in.CameraTexture)
+    {
+      in.CameraTexture = vtkSmartPointer<vtkTextureObject>::New();
+      in.CameraTexture->SetContext(win);
+    }
+    in.CameraTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+    in.CameraTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    in.CameraTexture->Create2DFromRaw(CameraTexels, static_cast<unsigned int>(std::max<vtkIdType>(numCameras, 1)),
+      4, VTK_FLOAT, texels.data());
+
+    // Triangles of every visible actor.
+    std::vector<Triangle> tris;
+    for (int i = 0; i < s->GetPropArrayCount(); ++i)
+    {
+      vtkActor* actor = vtkActor::SafeDownCast(s->GetPropArray()[i]);
+      if (!actor || !actor->GetVisibility())
+        continue;
+      auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+      vtkPolyData* pd = mapper ? mapper->GetInput() : nullptr;
+      if (!pd || !pd->GetPolys() || !pd->GetPoints())
+        continue;
+      ++this->NumberOfRenderedProps;
+      vtkMatrix4x4* m = actor->GetMatrix();
+      const bool identity = m->IsIdentity();
+      auto* types = vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("SurfaceType"));
+      auto* normals = vtkDataArray::SafeDownCast(pd->GetCellData()->GetArray("Normal"));
+      unsigned char actorColor[4] = { 255, 255, 255, 255 };
+      double rgb[3];
+      actor->GetProperty()->GetDiffuseColor(rgb);
+      for (int k = 0; k < 3; ++k)
+        actorColor[k] = static_cast<unsigned char>(std::lround(255.0 * rgb[k]));
+      const vtkIdType offset = pd->GetNumberOfVerts() + pd->GetNumberOfLines();
+      vtkIdType cellId = offset;
+      auto iter = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+      for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++cellId)
+      {
+        vtkIdType n;
+        const vtkIdType* ids;
+        iter->GetCurrentCell(n, ids);
+        if (n < 3)
+          continue;
+        std::vector<Vec3> p(n);
+        for (vtkIdType k = 0; k < n; ++k)
+        {
+          pd->GetPoint(ids[k], p[k].data());
+          if (!identity)
+          {
+            double h[4] = { p[k][0], p[k][1], p[k][2], 1.0 };
+            m->MultiplyPoint(h, h);
+            p[k] = { h[0] / h[3], h[1] / h[3], h[2] / h[3] };
+          }
+        }
+        Vec3 nrm = { 0, 0, 0 };
+        if (normals && identity)
+        {
+          normals->GetTuple(cellId - offset, nrm.data());
+        }
+        else
+        {
+          const Vec3 a = { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] };
+          const Vec3 b = { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] };
+          nrm = Cross(a, b);
+          const double l = std::sqrt(Dot(nrm, nrm));
+          if (l > 0)
+            nrm = { nrm[0] / l, nrm[1] / l, nrm[2] / l };
+        }
+        Triangle t;
+        if (types)
+          SurfaceColor(types->GetValue(cellId - offset), t.C);
+        else
+          std::copy(actorColor, actorColor + 4, t.C);
+        for (int k = 0; k < 3; ++k)
+          t.N[k] = static_cast<float>(nrm[k]);
+        // Fan: the reader's polygons come triangulated (vtkCityGMLTriangulator);
+        // other convex polygons are fine too.
+        for (vtkIdType k = 1; k + 1 < n; ++k)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            t.P[0][c] = static_cast<float>(p[0][c]);
+            t.P[1][c] = static_cast<float>(p[k][c]);
+            t.P[2][c] = static_cast<float>(p[k + 1][c]);
+          }
+          tris.push_back(t);
+        }
+      }
+    }
+
+    // Assign each triangle to the cameras whose slab its box touches.
+    std::vector<Vertex> vertices;
+    vertices.reserve(tris.size() * 3 * 2);
+    for (std::size_t c = 0; c < in.Cameras.size(); ++c)
+    {
+      const Camera& cam = in.Cameras[c];
+      if (cam.X1 <= cam.X0)
+        continue; // narrower than a pixel
+      for (const Triangle& t : tris)
+      {
+        if (this->SlabCulling)
+        {
+          double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+          for (int k = 0; k < 3; ++k)
+          {
+            const Vec3 d = { t.P[k][0] - cam.Pos[0], t.P[k][1] - cam.Pos[1], t.P[k][2] - cam.Pos[2] };
+            const double e[3] = { Dot(d, cam.Right), Dot(d, cam.Up), Dot(d, cam.Dir) };
+            for (int a = 0; a < 3; ++a)
+            {
+              lo[a] = std::min(lo[a], e[a]);
+              hi[a] = std::max(hi[a], e[a]);
+            }
+          }
+          if (hi[0] < -cam.HalfW || lo[0] > cam.HalfW || hi[1] < -cam.HalfH || lo[1] > cam.HalfH ||
+            hi[2] < cam.Near || lo[2] > cam.Far)
+            continue;
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          Vertex v;
+          std::copy(t.P[k], t.P[k] + 3, v.Position);
+          std::copy(t.N, t.N + 3, v.Normal);
+          std::copy(t.C, t.C + 4, v.Color);
+          v.Camera = static_cast<float>(c);
+          vertices.push_back(v);
+        }
+      }
+    }
+    if (!in.VBO)
+    {
+      in.VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+      in.VBO->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+    }
+    if (!vertices.empty())
+    {
+      in.VBO->Upload(vertices.data(), vertices.size(), vtkOpenGLBufferObject::ArrayBuffer);
+    }
+    in.VertexCount = vertices.size();
+    in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    in.BuiltTime = mtime;
+    in.BuiltCulling = this->SlabCulling;
+  }
+  this->LastTriangleCount = static_cast<long long>(in.VertexCount / 3);
+
+  // ---- Render targets.
+  if (!in.FBO || in.Width != W || in.Height != H)
+  {
+    for (auto& t : in.Targets)
+    {
+      if (t)
+        t->ReleaseGraphicsResources(win);
+      t = vtkSmartPointer<vtkTextureObject>::New();
+      t->SetContext(win);
+      t->SetMinificationFilter(vtkTextureObject::Nearest);
+      t->SetMagnificationFilter(vtkTextureObject::Nearest);
+      t->SetWrapS(vtkTextureObject::ClampToEdge);
+      t->SetWrapT(vtkTextureObject::ClampToEdge);
+      t->Create2D(W, H, 4, VTK_FLOAT, false);
+    }
+    if (in.FBO)
+      in.FBO->ReleaseGraphicsResources(win);
+    in.FBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    in.FBO->SetContext(win);
+    ostate->PushFramebufferBindings();
+    in.FBO->Bind();
+    for (unsigned int i = 0; i < 3; ++i)
+      in.FBO->AddColorAttachment(i, in.Targets[i]);
+    in.FBO->AddDepthAttachment();
+    ostate->PopFramebufferBindings();
+    in.Width = W;
+    in.Height = H;
+  }
+  vtkShaderProgram* program = win->GetShaderCache()->ReadyShaderProgram(VertexShader, FragmentShader, "");
+  if (!program)
+  {
+    vtkErrorMacro(<< "the panorama shaders did not compile");
+    return;
+  }
+  in.VAO->Bind();
+  if (rebuild && in.VertexCount)
+  {
+    const size_t stride = sizeof(Vertex);
+    in.VAO->AddAttributeArray(program, in.VBO, "vertexMC", offsetof(Vertex, Position), stride, VTK_FLOAT, 3, false);
+    in.VAO->AddAttributeArray(program, in.VBO, "normalMC", offsetof(Vertex, Normal), stride, VTK_FLOAT, 3, false);
+    in.VAO->AddAttributeArray(program, in.VBO, "colorMC", offsetof(Vertex, Color), stride, VTK_UNSIGNED_CHAR, 4, true);
+    in.VAO->AddAttributeArray(program, in.VBO, "cameraMC", offsetof(Vertex, Camera), stride, VTK_FLOAT, 1, false);
+  }
+  auto t1 = std::chrono::steady_clock::now();
+  this->LastSetupTime = std::chrono::duration<double, std::milli>(t1 - t0).count();
+
+  ostate->PushFramebufferBindings();
+  in.FBO->Bind();
+  in.FBO->ActivateDrawBuffers(3);
+  ostate->vtkglViewport(0, 0, W, H);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDepthMask(GL_TRUE);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float background[4] = { static_cast<float>(this->Background[0]),
+    static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]), 0.0f };
+  const float noPosition[4] = { nan, nan, nan, -1.0f };
+  const float noNormal[4] = { 0.0f, 0.0f, 0.0f, nan };
+  glClearBufferfv(GL_COLOR, 0, background);
+  glClearBufferfv(GL_COLOR, 1, noPosition);
+  glClearBufferfv(GL_COLOR, 2, noNormal);
+  const float one = 1.0f;
+  glClearBufferfv(GL_DEPTH, 0, &one);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_CULL_FACE);
+
+  in.CameraTexture->Activate();
+  program->SetUniformi("cameras", in.CameraTexture->GetTextureUnit());
+  glEnable(GL_CLIP_DISTANCE0);
+  glEnable(GL_CLIP_DISTANCE1);
+  glFinish();
+  auto t2 = std::chrono::steady_clock::now();
+  if (in.VertexCount)
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(in.VertexCount));
+  glFinish();
+  auto t3 = std::chrono::steady_clock::now();
+  this->LastSynthesisTime = std::chrono::duration<double, std::milli>(t3 - t2).count();
+  glDisable(GL_CLIP_DISTANCE0);
+  glDisable(GL_CLIP_DISTANCE1);
+  in.CameraTexture->Deactivate();
+  in.VAO->Release();
+  ostate->PopFramebufferBindings();
+  in.Rendered = true;
+
+  // ---- Show the colour target in the renderer's viewport, aspect kept.
+  if (this->DisplayColor)
+  {
+    int vw, vh, vx, vy;
+    ren->GetTiledSizeAndOrigin(&vw, &vh, &vx, &vy);
+    ren->Clear();
+    const double scale = std::min(static_cast<double>(vw) / W, static_cast<double>(vh) / H);
+    const int dw = std::max(1, static_cast<int>(std::lround(W * scale)));
+    const int dh = std::max(1, static_cast<int>(std::lround(H * scale)));
+    if (!in.Display)
+    {
+      in.Display.reset(new vtkOpenGLQuadHelper(
+        win, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), DisplayShader, ""));
+    }
+    else
+    {
+      win->GetShaderCache()->ReadyShaderProgram(in.Display->Program);
+    }
+    if (in.Display->Program)
+    {
+      ostate->vtkglViewport(vx + (vw - dw) / 2, vy + (vh - dh) / 2, dw, dh);
+      ostate->vtkglDisable(GL_DEPTH_TEST);
+      in.Targets[0]->Activate();
+      in.Display->Program->SetUniformi("colorTexture", in.Targets[0]->GetTextureUnit());
+      in.Display->Render();
+      in.Targets[0]->Deactivate();
+      ostate->vtkglEnable(GL_DEPTH_TEST);
+      ostate->vtkglViewport(vx, vy, vw, vh);
+    }
+  }
+}
+
+bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
+{
+  Internals& in = *this->Internal;
+  if (!in.Rendered || !in.FBO || !win)
+  {
+    return false;
+  }
+  auto t0 = std::chrono::steady_clock::now();
+  const int W = in.Width, H = in.Height;
+  const std::size_t n = static_cast<std::size_t>(W) * H;
+  std::vector<float> buffers[3];
+  vtkOpenGLState* ostate = win->GetState();
+  ostate->PushReadFramebufferBinding();
+  in.FBO->Bind(GL_READ_FRAMEBUFFER);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  for (unsigned int i = 0; i < 3; ++i)
+  {
+    buffers[i].resize(n * 4);
+    in.FBO->ActivateReadBuffer(i);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, buffers[i].data());
+  }
+  ostate->PopReadFramebufferBinding();
+  auto t1 = std::chrono::steady_clock::now();
+
+  image->Initialize();
+  image->SetDimensions(W, H, 1);
+  vtkNew<vtkUnsignedCharArray> color;
+  color->SetName("Color");
+  color->SetNumberOfComponents(4);
+  color->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  vtkNew<vtkFloatArray> position, normal, depth;
+  position->SetName("WorldPosition");
+  position->SetNumberOfComponents(3);
+  position->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  normal->SetName("Normal");
+  normal->SetNumberOfComponents(3);
+  normal->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  depth->SetName("Depth");
+  depth->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  vtkNew<vtkIntArray> camera;
+  camera->SetName("CameraId");
+  camera->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  unsigned char* c = color->GetPointer(0);
+  float* p = position->GetPointer(0);
+  float* nn = normal->GetPointer(0);
+  float* d = depth->GetPointer(0);
+  int* cam = camera->GetPointer(0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const float v = std::min(1.0f, std::max(0.0f, buffers[0][4 * i + k]));
+      c[4 * i + k] = static_cast<unsigned char>(std::lround(255.0f * v));
+    }
+    const float id = buffers[1][4 * i + 3];
+    cam[i] = id < 0 ? -1 : static_cast<int>(std::lround(id));
+    for (int k = 0; k < 3; ++k)
+    {
+      p[3 * i + k] = buffers[1][4 * i + k];
+      nn[3 * i + k] = buffers[2][4 * i + k];
+    }
+    d[i] = buffers[2][4 * i + 3];
+  }
+  image->GetPointData()->AddArray(color);
+  image->GetPointData()->SetScalars(color);
+  image->GetPointData()->AddArray(position);
+  image->GetPointData()->AddArray(camera);
+  image->GetPointData()->AddArray(normal);
+  image->GetPointData()->AddArray(depth);
+  this->LastReadBackTime = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  return true;
+}
+
+void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "CameraRig: " << this->CameraRig << "\n";
+  os << indent << "SlabCulling: " << (this->SlabCulling ? "On" : "Off") << "\n";
+  os << indent << "DisplayColor: " << (this->DisplayColor ? "On" : "Off") << "\n";
+  os << indent << "Background: " << this->Background[0] << " " << this->Background[1] << " "
+     << this->Background[2] << "\n";
+  os << indent << "Size: " << this->GetWidth() << " x " << this->GetHeight() << "\n";
+  os << indent << "LastSetupTime: " << this->LastSetupTime << " ms\n";
+  os << indent << "LastSynthesisTime: " << this->LastSynthesisTime << " ms\n";
+  os << indent << "LastReadBackTime: " << this->LastReadBackTime << " ms\n";
+  os << indent << "LastTriangleCount: " << this->LastTriangleCount << "\n";
+}

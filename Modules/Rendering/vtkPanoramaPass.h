@@ -1,0 +1,133 @@
+/**
+ * @class   vtkPanoramaPass
+ * @brief   Draws every camera of an MCOP rig into one shared float target, in one draw call.
+ *
+ * The render pass behind the multi-perspective panorama (Pasewaldt et al.
+ * 2013, sec. 5): given the camera table of vtkMCOPCameraRig, it renders the
+ * opaque vtkActors of the renderer (vtkPolyDataMapper inputs, triangles or
+ * convex polygons) once per camera, each camera into its own column range
+ * of one framebuffer with three 32-bit float colour attachments:
+ *
+ * - 0: colour (RGBA),
+ * - 1: world position (xyz, the data's local frame) + camera id (w; -1 on background),
+ * - 2: unit normal facing the camera (xyz) + depth along the camera's view direction (w, m).
+ *
+ * Why one draw call: VTK's usual path costs a full pass through the
+ * pipeline per renderer/viewport, so N cameras cost N renders. Here each
+ * triangle is assigned once, on the CPU, to the cameras whose clipping slab
+ * (window x depth range) it can touch, and emitted once per such camera
+ * with that camera id as a vertex attribute. The vertex shader applies the
+ * camera's orthographic view-projection (fetched from a float texture),
+ * squeezes the result into the camera's viewport columns and clips it to
+ * them with gl_ClipDistance; depth clipping does near/far. The cost is one
+ * pass over the (assigned) geometry plus the pixels, whatever the number
+ * of cameras. SlabCulling off assigns every triangle to every camera, for
+ * comparison.
+ *
+ * Colour: an actor whose polydata has the reader's `SurfaceType` cell array
+ * gets walls, roofs, ground and other surfaces in distinct colours;
+ * otherwise the actor's diffuse colour is used. Lambert shading with a head
+ * light along each camera's view direction plus a fixed sky light from the
+ * south-west, so that façades of different orientation differ in shade.
+ *
+ * After rendering, the colour is also drawn into the renderer's viewport
+ * (DisplayColor), so the pass can serve an on-screen overview and
+ * vtkRegressionTestImage. ReadBack() copies the three targets to the CPU
+ * exactly (float32, no quantisation).
+ */
+#ifndef vtkPanoramaPass_h
+#define vtkPanoramaPass_h
+
+#include "UrbanLensRenderingModule.h"
+#include "vtkRenderPass.h"
+
+#include <memory>
+
+class vtkFloatArray;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkTable;
+
+class URBANLENSRENDERING_EXPORT vtkPanoramaPass : public vtkRenderPass
+{
+public:
+  static vtkPanoramaPass* New();
+  vtkTypeMacro(vtkPanoramaPass, vtkRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Render(const vtkRenderState* s) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  ///@{
+  /** The camera table of vtkMCOPCameraRig (with its PanoramaSize field data). */
+  void SetCameraRig(vtkTable* rig);
+  vtkGetObjectMacro(CameraRig, vtkTable);
+  ///@}
+
+  ///@{
+  /** Assign triangles only to the cameras whose slab they touch (default on). */
+  vtkSetMacro(SlabCulling, bool);
+  vtkGetMacro(SlabCulling, bool);
+  vtkBooleanMacro(SlabCulling, bool);
+  ///@}
+
+  ///@{
+  /** Draw the colour target into the renderer's viewport after rendering (default on). */
+  vtkSetMacro(DisplayColor, bool);
+  vtkGetMacro(DisplayColor, bool);
+  vtkBooleanMacro(DisplayColor, bool);
+  ///@}
+
+  ///@{
+  /** Background colour of the colour target (default white). */
+  vtkSetVector3Macro(Background, double);
+  vtkGetVector3Macro(Background, double);
+  ///@}
+
+  /** Panorama size in pixels (from the rig); 0 before a rig is set. */
+  int GetWidth() const;
+  int GetHeight() const;
+
+  /**
+   * Copies the targets of the last Render() into `image` (W x H x 1) as
+   * point arrays Color (uchar RGBA), WorldPosition (float 3), CameraId
+   * (int, -1 on background), Normal (float 3), Depth (float, NaN on
+   * background). Needs the render window's context (call right after
+   * rendering). Returns false if nothing was rendered.
+   */
+  bool ReadBack(vtkOpenGLRenderWindow* window, vtkImageData* image);
+
+  ///@{
+  /** Statistics of the last Render(): GPU time of the draw (glFinish-fenced), triangles emitted, geometry setup time. */
+  double GetLastSynthesisTime() const { return this->LastSynthesisTime; }
+  double GetLastSetupTime() const { return this->LastSetupTime; }
+  double GetLastReadBackTime() const { return this->LastReadBackTime; }
+  long long GetLastTriangleCount() const { return this->LastTriangleCount; }
+  ///@}
+
+  /** Largest panorama side the current context supports (GL_MAX_TEXTURE_SIZE); 0 before rendering. */
+  int GetMaximumSize() const { return this->MaximumSize; }
+
+protected:
+  vtkPanoramaPass();
+  ~vtkPanoramaPass() override;
+
+private:
+  vtkPanoramaPass(const vtkPanoramaPass&) = delete;
+  void operator=(const vtkPanoramaPass&) = delete;
+
+  vtkTable* CameraRig = nullptr;
+  bool SlabCulling = true;
+  bool DisplayColor = true;
+  double Background[3] = { 1.0, 1.0, 1.0 };
+  double LastSynthesisTime = 0;
+  double LastSetupTime = 0;
+  double LastReadBackTime = 0;
+  long long LastTriangleCount = 0;
+  int MaximumSize = 0;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif
