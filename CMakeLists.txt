@@ -19,7 +19,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersGeometry FiltersModeling
-  IOCore IOImage IOXML IOCityGML expat
+  IOCore IOImage IOXML IOCityGML expat jsoncpp
   RenderingCore RenderingOpenGL2 InteractionStyle
   TestingCore TestingRendering)
 
@@ -56,6 +56,9 @@ vtk_module_build(
   TEST_DIRECTORY_NAME "Testing")
 
 add_subdirectory(Apps/urbanlens)
+if (URBANLENS_BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()
 
 # Exported package: find_package(UrbanLens) gives UrbanLens::IO, UrbanLens::Facades, ...
 include(CMakePackageConfigHelpers)

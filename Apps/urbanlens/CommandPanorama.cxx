@@ -224,6 +224,7 @@ int CommandPanorama(const std::vector<std::string>& args)
   if (all)
     w.BeginArray();
   int failures = 0;
+  bool inputProblem = false;
   for (vtkIdType b : chosen)
   {
     const std::string id = buildings->GetValueByName(b, "BuildingId").ToString();
@@ -233,7 +234,7 @@ int CommandPanorama(const std::vector<std::string>& args)
     {
       std::cerr << "urbanlens: error: " << file << ": building '" << id
                 << "' has no walls, so no façades to show\n";
-      ++failures;
+      inputProblem = true;
       continue;
     }
     rig->SetBuildingIndex(static_cast<int>(b));
@@ -313,5 +314,5 @@ int CommandPanorama(const std::vector<std::string>& args)
   {
     std::cout << jsonText.str() << "\n";
   }
-  return failures ? ExitFailure : ExitOk;
+  return inputProblem ? ExitBadInput : failures ? ExitFailure : ExitOk;
 }

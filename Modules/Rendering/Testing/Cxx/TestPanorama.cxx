@@ -1,2 +1,376 @@
+// Regression images and G-buffer checks of the MCOP panorama on real files.
+//
+// Baselines live in ../Data/Baseline; URBANLENS_UPDATE_BASELINES=1 rewrites
+// them from the current rendering (look at every one before committing).
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkFacadeExtractor.h"
+#include "vtkGBufferEXRWriter.h"
+#include "vtkMCOPCameraRig.h"
+#include "vtkMCOPPanorama.h"
+#include "vtkPanoramaPass.h"
+
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkRegressionTestImage.h"
+#include "vtkRenderWindow.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfVecAttribute.h>
+
 #include <gtest/gtest.h>
-TEST(P,B){}
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Vec3 = std::array<double, 3>;
+double Dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+struct Pipeline
+{
+  vtkNew<vtkCityGMLBuildingReader> Reader;
+  vtkNew<vtkFacadeExtractor> Extractor;
+  vtkNew<vtkCityGMLTriangulator> Triangulator;
+  vtkNew<vtkMCOPCameraRig> Rig;
+  vtkNew<vtkMCOPPanorama> Panorama;
+  int Building = 0;
+
+  Pipeline(const std::string& file, const std::string& buildingId, int maxSize)
+  {
+    this->Reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/" + file).c_str());
+    this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
+    this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
+    this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
+    this->Rig->SetMaximumSize(maxSize);
+    this->Extractor->Update();
+    vtkTable* bt = this->Extractor->GetBuildingTable();
+    for (vtkIdType b = 0; b < bt->GetNumberOfRows(); ++b)
+      if (bt->GetValueByName(b, "BuildingId").ToString() == buildingId)
+        this->Building = static_cast<int>(b);
+    this->Rig->SetBuildingIndex(this->Building);
+    this->Panorama->SetInputConnection(0, this->Triangulator->GetOutputPort());
+    this->Panorama->SetCameraRigConnection(this->Rig->GetOutputPort());
+  }
+  vtkTable* Cameras() { return this->Rig->GetOutput(); }
+  double Cam(const char* col, vtkIdType row, int comp = 0)
+  {
+    return vtkDataArray::SafeDownCast(this->Cameras()->GetColumnByName(col))->GetComponent(row, comp);
+  }
+};
+
+struct Case
+{
+  const char* Name;
+  const char* File;
+  const char* Building; // empty: the file's only building
+};
+
+// The issue's list: the SIG3D house, the Gauss-Krüger L-shaped building,
+// the 80-wall round structure, the Berlin building with the most walls,
+// the textured DEB_LOD2 building; and the CityGML 3.0 FZK-Haus.
+const Case Cases[] = {
+  { "SIG3DHouse", "Building_LOD2-EPSG25832.gml", "" },
+  { "GaussKruegerL", "CityGML_v2.gml", "" },
+  { "Round80", "LoD2_32_330_5731_1_NW.gml", "" },
+  { "BerlinMostWalls", "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c" },
+  { "DEBTextured", "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "" },
+  { "FZKHaus3", "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", "" },
+};
+
+class Panorama : public ::testing::TestWithParam<Case>
+{
+};
+
+TEST_P(Panorama, RegressionImage)
+{
+  const Case& c = GetParam();
+  Pipeline p(c.File, c.Building, 1200);
+  p.Rig->Update();
+  p.Triangulator->Update();
+  auto* size = vtkIntArray::SafeDownCast(p.Cameras()->GetFieldData()->GetArray("PanoramaSize"));
+  const int W = size->GetValue(0), H = size->GetValue(1);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(true);
+  window->SetSize(W, H);
+  vtkNew<vtkOpenGLRenderer> renderer;
+  vtkNew<vtkPanoramaPass> pass;
+  pass->SetCameraRig(p.Cameras());
+  renderer->SetPass(pass);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(p.Triangulator->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  renderer->AddActor(actor);
+  window->AddRenderer(renderer);
+  window->Render();
+
+  const std::string baseline = std::string(URBANLENS_BASELINE_DIR) + "/TestPanorama" + c.Name + ".png";
+  if (std::getenv("URBANLENS_UPDATE_BASELINES"))
+  {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    vtkNew<vtkPNGWriter> png;
+    png->SetInputConnection(grab->GetOutputPort());
+    png->SetFileName(baseline.c_str());
+    png->Write();
+  }
+  std::string name = std::string("TestPanorama") + c.Name;
+  const char* argv[] = { name.c_str(), "-V", baseline.c_str(), "-T", URBANLENS_TEMP_DIR };
+  int argc = 5;
+  const int result = vtkTesting::Test(argc, const_cast<char**>(argv), window, 10);
+  EXPECT_EQ(result, vtkTesting::PASSED) << "compare " << URBANLENS_TEMP_DIR << "/" << name
+                                        << ".png with " << baseline;
+}
+
+// Checks every pixel of the G-buffers against the camera rig and the façades.
+TEST_P(Panorama, GBuffers)
+{
+  const Case& c = GetParam();
+  Pipeline p(c.File, c.Building, 900);
+  p.Panorama->Update();
+  vtkImageData* image = p.Panorama->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  const int W = dims[0], H = dims[1];
+  auto* pos = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("WorldPosition"));
+  auto* nrm = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("Normal"));
+  auto* depth = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("Depth"));
+  auto* cam = vtkIntArray::SafeDownCast(image->GetPointData()->GetArray("CameraId"));
+  ASSERT_TRUE(pos && nrm && depth && cam);
+  double bounds[6];
+  p.Reader->GetOutput()->GetBounds(bounds);
+
+  vtkTable* cams = p.Cameras();
+  const vtkIdType nc = cams->GetNumberOfRows();
+  vtkPolyData* facades = p.Extractor->GetOutput(0);
+  auto* fid = vtkIntArray::SafeDownCast(facades->GetCellData()->GetArray("FacadeId"));
+  vtkTable* ft = p.Extractor->GetFacadeTable();
+
+  long covered = 0, background = 0, facadePixels = 0, onPlane = 0, exactPixels = 0;
+  double worstExact = 0;
+  for (vtkIdType k = 0; k < nc; ++k)
+  {
+    const int x0 = static_cast<int>(p.Cam("ViewportX0", k)), x1 = static_cast<int>(p.Cam("ViewportX1", k));
+    const Vec3 cp = { p.Cam("Position", k, 0), p.Cam("Position", k, 1), p.Cam("Position", k, 2) };
+    const Vec3 d = { p.Cam("Direction", k, 0), p.Cam("Direction", k, 1), p.Cam("Direction", k, 2) };
+    const Vec3 u = { p.Cam("ViewUp", k, 0), p.Cam("ViewUp", k, 1), p.Cam("ViewUp", k, 2) };
+    const Vec3 r = { d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0] };
+    const double ww = p.Cam("WindowWidth", k), wh = p.Cam("WindowHeight", k);
+    const int row = static_cast<int>(p.Cam("FacadeRow", k));
+    Vec3 fc, fn;
+    // Exactness is judged against the analytic plane only where the façade
+    // is planar to 0.1 mm (real walls deviate by up to PlanarityTolerance).
+    const bool planar = ft->GetValueByName(row, "Planarity").ToDouble() < 1e-4;
+    vtkDataArray::SafeDownCast(ft->GetColumnByName("Centre"))->GetTuple(row, fc.data());
+    vtkDataArray::SafeDownCast(ft->GetColumnByName("Normal"))->GetTuple(row, fn.data());
+    // The façade's polygons in this camera's (x, y).
+    std::vector<std::vector<std::array<double, 2>>> shapes;
+    for (vtkIdType cell = 0; cell < facades->GetNumberOfCells(); ++cell)
+    {
+      if (fid->GetValue(cell) != row)
+        continue;
+      vtkIdType n;
+      const vtkIdType* ids;
+      facades->GetCellPoints(cell, n, ids);
+      std::vector<std::array<double, 2>> s;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        Vec3 q;
+        facades->GetPoint(ids[i], q.data());
+        const Vec3 e = { q[0] - cp[0], q[1] - cp[1], q[2] - cp[2] };
+        s.push_back({ Dot(e, r), Dot(e, u) });
+      }
+      shapes.push_back(s);
+    }
+    auto inside = [&shapes](double x, double y) {
+      for (const auto& s : shapes)
+      {
+        bool in = false;
+        for (std::size_t i = 0, j = s.size() - 1; i < s.size(); j = i++)
+          if ((s[i][1] > y) != (s[j][1] > y) &&
+            x < (s[j][0] - s[i][0]) * (y - s[i][1]) / (s[j][1] - s[i][1]) + s[i][0])
+            in = !in;
+        if (in)
+          return true;
+      }
+      return false;
+    };
+    for (int j = 0; j < H; ++j)
+    {
+      for (int i = x0; i < x1; ++i)
+      {
+        const vtkIdType px = static_cast<vtkIdType>(j) * W + i;
+        const int id = cam->GetValue(px);
+        float P[3], N[3];
+        pos->GetTypedTuple(px, P);
+        nrm->GetTypedTuple(px, N);
+        if (id < 0)
+        {
+          ++background;
+          ASSERT_TRUE(std::isnan(P[0]) && std::isnan(depth->GetValue(px))) << "background pixel " << i << "," << j;
+          continue;
+        }
+        ++covered;
+        ASSERT_EQ(id, k) << "pixel " << i << "," << j << " lies in camera " << k << "'s viewport";
+        ASSERT_LE(N[0] * d[0] + N[1] * d[1] + N[2] * d[2], 1e-6) << "normal must face the camera";
+        for (int a = 0; a < 3; ++a)
+        {
+          ASSERT_GE(P[a], bounds[2 * a] - 1e-3);
+          ASSERT_LE(P[a], bounds[2 * a + 1] + 1e-3);
+        }
+        // Pixel centre in camera coordinates; where it falls inside the
+        // façade, the pixel shows the façade plane (nothing of the model
+        // lies within NearDistance in front of these walls).
+        const double x = ((i + 0.5 - x0) / (x1 - x0) - 0.5) * ww;
+        const double y = ((j + 0.5) / H - 0.5) * wh;
+        if (!inside(x, y))
+          continue;
+        ++facadePixels;
+        const Vec3 e = { P[0] - fc[0], P[1] - fc[1], P[2] - fc[2] };
+        if (std::fabs(Dot(e, fn)) > 0.01)
+          continue;
+        ++onPlane;
+        // Exactness, where the pixel shows this very plane (within 0.1 mm;
+        // districts have near-duplicate walls a few mm apart).
+        if (!planar || std::fabs(Dot(e, fn)) > 1e-4)
+          continue;
+        ++exactPixels;
+        // Exactness: the analytic hit of the pixel's ray with the façade plane.
+        const Vec3 o = { cp[0] + r[0] * x + u[0] * y, cp[1] + r[1] * x + u[1] * y, cp[2] + r[2] * x + u[2] * y };
+        const double t = Dot({ fc[0] - o[0], fc[1] - o[1], fc[2] - o[2] }, fn) / Dot(d, fn);
+        for (int a = 0; a < 3; ++a)
+          worstExact = std::max(worstExact, std::fabs(P[a] - (o[a] + t * d[a])));
+      }
+    }
+  }
+  EXPECT_GT(covered, 0.3 * W * H);
+  EXPECT_GT(facadePixels, 0.25 * W * H);
+  EXPECT_GE(onPlane, 0.97 * facadePixels) << onPlane << " of " << facadePixels;
+  EXPECT_GT(exactPixels, onPlane / 4);
+  EXPECT_LT(worstExact, 1e-3) << "G-buffer positions must be exact to 1 mm";
+  std::cout << c.Name << ": " << W << "x" << H << ", " << covered << " covered, " << background
+            << " background, " << onPlane << "/" << facadePixels << " façade pixels on plane, worst "
+            << worstExact * 1000 << " mm over " << exactPixels << " pixels of planar façades\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, Panorama, ::testing::ValuesIn(Cases),
+  [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.Name); });
+
+TEST(PanoramaPass, SlabCullingChangesNothingButTheWork)
+{
+  Pipeline culled("berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 700);
+  culled.Panorama->Update();
+  Pipeline all("berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 700);
+  all.Panorama->SetSlabCulling(false);
+  all.Panorama->Update();
+  vtkImageData* a = culled.Panorama->GetOutput();
+  vtkImageData* b = all.Panorama->GetOutput();
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  for (const char* name : { "WorldPosition", "CameraId", "Normal", "Depth", "Color" })
+  {
+    vtkDataArray* x = a->GetPointData()->GetArray(name);
+    vtkDataArray* y = b->GetPointData()->GetArray(name);
+    long differ = 0;
+    for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
+      for (int k = 0; k < x->GetNumberOfComponents(); ++k)
+      {
+        const double u = x->GetComponent(i, k), v = y->GetComponent(i, k);
+        differ += !(u == v || (std::isnan(u) && std::isnan(v)));
+      }
+    EXPECT_EQ(differ, 0) << name;
+  }
+  const double ta = culled.Panorama->GetOutput()->GetFieldData()->GetArray("TriangleCount")->GetTuple1(0);
+  const double tb = all.Panorama->GetOutput()->GetFieldData()->GetArray("TriangleCount")->GetTuple1(0);
+  EXPECT_LT(ta * 10, tb) << "culling should emit far fewer triangles (" << ta << " vs " << tb << ")";
+}
+
+TEST(PanoramaPass, OversizedPanoramaIsAnError)
+{
+  Pipeline p("Building_LOD2-EPSG25832.gml", "", 100000);
+  std::string message;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&message);
+  cb->SetCallback([](vtkObject*, unsigned long, void* cd, void* call) {
+    *static_cast<std::string*>(cd) += static_cast<const char*>(call);
+  });
+  p.Panorama->GetPanoramaPass()->AddObserver(vtkCommand::ErrorEvent, cb);
+  p.Panorama->AddObserver(vtkCommand::ErrorEvent, cb);
+  p.Panorama->Update();
+  EXPECT_NE(message.find("GL_MAX_TEXTURE_SIZE"), std::string::npos) << message;
+}
+
+TEST(GBufferEXRWriter, RoundTripWithGeoreference)
+{
+  Pipeline p("CityGML_v2.gml", "", 400);
+  p.Panorama->Update();
+  vtkImageData* image = p.Panorama->GetOutput();
+  const std::string file = std::string(URBANLENS_TEMP_DIR) + "/gbuffer_roundtrip.exr";
+  vtkNew<vtkGBufferEXRWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(file.c_str());
+  writer->Write();
+  ASSERT_STREQ(writer->GetLastError(), "");
+
+  Imf::InputFile in(file.c_str());
+  const Imath::Box2i dw = in.header().dataWindow();
+  const int W = dw.max.x - dw.min.x + 1, H = dw.max.y - dw.min.y + 1;
+  int dims[3];
+  image->GetDimensions(dims);
+  ASSERT_EQ(W, dims[0]);
+  ASSERT_EQ(H, dims[1]);
+  for (const char* ch : { "R", "G", "B", "A", "P.x", "P.y", "P.z", "N.x", "N.y", "N.z", "Z", "CameraId" })
+    EXPECT_NE(in.header().channels().findChannel(ch), nullptr) << ch;
+  const auto* origin = in.header().findTypedAttribute<Imf::V3dAttribute>("urbanlens.origin");
+  ASSERT_NE(origin, nullptr);
+  EXPECT_DOUBLE_EQ(origin->value().x, p.Reader->GetLocalOrigin()[0]);
+  EXPECT_DOUBLE_EQ(origin->value().y, p.Reader->GetLocalOrigin()[1]);
+  const auto* srs = in.header().findTypedAttribute<Imf::StringAttribute>("urbanlens.srsName");
+  ASSERT_NE(srs, nullptr);
+  EXPECT_EQ(srs->value(), "urn:adv:crs:DE_DHDN_3GK4*DE_DHHN92_NH");
+  std::vector<float> px(static_cast<std::size_t>(W) * H), id(px.size());
+  Imf::FrameBuffer fb;
+  fb.insert("P.x", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(px.data()), sizeof(float), sizeof(float) * W));
+  fb.insert("CameraId", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(id.data()), sizeof(float), sizeof(float) * W));
+  in.setFrameBuffer(fb);
+  in.readPixels(dw.min.y, dw.max.y);
+  auto* pos = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("WorldPosition"));
+  auto* cam = vtkIntArray::SafeDownCast(image->GetPointData()->GetArray("CameraId"));
+  long compared = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+    {
+      const vtkIdType v = static_cast<vtkIdType>(H - 1 - y) * W + x; // EXR is top down
+      const float a = pos->GetComponent(v, 0), b = px[static_cast<std::size_t>(y) * W + x];
+      ASSERT_TRUE(a == b || (std::isnan(a) && std::isnan(b)));
+      ASSERT_EQ(static_cast<float>(cam->GetValue(v)), id[static_cast<std::size_t>(y) * W + x]);
+      ++compared;
+    }
+  EXPECT_EQ(compared, static_cast<long>(W) * H);
+}
+}

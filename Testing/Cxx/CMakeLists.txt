@@ -1,0 +1,9 @@
+add_executable(TestCommandLine TestCommandLine.cxx)
+target_link_libraries(TestCommandLine PRIVATE JsonCpp::JsonCpp GTest::gtest_main)
+target_compile_definitions(TestCommandLine PRIVATE
+  URBANLENS_EXECUTABLE="$<TARGET_FILE:urbanlens>"
+  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+  URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
+  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+add_dependencies(TestCommandLine urbanlens)
+gtest_discover_tests(TestCommandLine DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,260 @@
+// The urbanlens command line as a user runs it: JSON output on every shipped
+// file, panoramas of every shipped building, and the errors for bad input.
+#include <json/json.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+struct Result
+{
+  int Code = -1;
+  std::string Out, Err;
+};
+
+// Runs urbanlens with the arguments (already shell-quoted) and an optional
+// environment prefix; captures stdout, stderr and the exit code.
+Result Urbanlens(const std::string& args, const std::string& env = "")
+{
+  static int counter = 0;
+  // ctest runs every case as its own process, two at a time: keep names apart.
+  const std::string base = std::string(URBANLENS_TEMP_DIR) + "/cli" + std::to_string(::getpid()) + "_" +
+    std::to_string(++counter);
+  const std::string cmd = env + " '" + URBANLENS_EXECUTABLE + "' " + args + " >'" + base +
+    ".out' 2>'" + base + ".err'";
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  auto slurp = [](const std::string& f) {
+    std::ifstream in(f);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  r.Out = slurp(base + ".out");
+  r.Err = slurp(base + ".err");
+  return r;
+}
+
+std::string Data(const std::string& f)
+{
+  return "'" + std::string(URBANLENS_DATA_DIR) + "/" + f + "'";
+}
+
+bool Exists(const std::string& path)
+{
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+Json::Value Parse(const std::string& text)
+{
+  Json::Value v;
+  Json::CharReaderBuilder b;
+  std::string errors;
+  std::istringstream in(text);
+  EXPECT_TRUE(Json::parseFromStream(b, in, &v, &errors)) << errors << "\n" << text;
+  return v;
+}
+
+struct InfoCase
+{
+  const char* File;
+  const char* Version;
+  int Buildings, Walls;
+};
+
+class InfoJson : public ::testing::TestWithParam<InfoCase>
+{
+};
+
+TEST_P(InfoJson, StableKeysAndCounts)
+{
+  const InfoCase& c = GetParam();
+  Result r = Urbanlens("info --json " + Data(c.File));
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  Json::Value v = Parse(r.Out);
+  EXPECT_EQ(v["version"].asString(), c.Version);
+  ASSERT_TRUE(v["crs"].isObject());
+  EXPECT_GT(v["crs"]["epsg"].asInt(), 0);
+  ASSERT_TRUE(v["origin"].isObject());
+  EXPECT_EQ(v["origin"]["crs"].size(), 3u);
+  ASSERT_TRUE(v["buildings"].isArray());
+  ASSERT_EQ(static_cast<int>(v["buildings"].size()), c.Buildings);
+  int walls = 0;
+  for (const Json::Value& b : v["buildings"])
+  {
+    for (const char* key : { "id", "surfaces", "facades", "footprint_area", "height" })
+      ASSERT_TRUE(b.isMember(key)) << key;
+    for (const char* key : { "wall", "roof", "ground", "closure" })
+      ASSERT_TRUE(b["surfaces"].isMember(key)) << key;
+    walls += b["surfaces"]["wall"].asInt();
+    EXPECT_GE(b["facades"].asInt(), b["surfaces"]["wall"].asInt());
+    EXPECT_GT(b["footprint_area"].asDouble(), 0.0);
+    EXPECT_GT(b["height"].asDouble(), 0.0);
+  }
+  EXPECT_EQ(walls, c.Walls);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, InfoJson,
+  ::testing::Values(InfoCase{ "Building_LOD2-EPSG25832.gml", "2.0", 1, 4 },
+    InfoCase{ "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", "3.0", 1, 4 },
+    InfoCase{ "CityGML_v2.gml", "2.0", 1, 8 },
+    InfoCase{ "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "2.0", 1, 14 },
+    InfoCase{ "berlin_open_data_sample_data.citygml", "1.0", 61, 793 },
+    InfoCase{ "LoD2_32_330_5731_1_NW.gml", "1.0", 1, 80 },
+    InfoCase{ "lod2_buildings_v3.gml", "3.0", 100, 400 }));
+
+class BadFile : public ::testing::TestWithParam<const char*>
+{
+};
+
+TEST_P(BadFile, OneLineErrorNamingTheFileAndExitThree)
+{
+  const std::string path = std::string(URBANLENS_TEST_DATA_DIR) + "/bad/" + GetParam();
+  Result r = Urbanlens("info '" + path + "'");
+  EXPECT_EQ(r.Code, 3);
+  EXPECT_TRUE(r.Out.empty()) << r.Out;
+  ASSERT_FALSE(r.Err.empty());
+  std::istringstream lines(r.Err);
+  std::string line;
+  while (std::getline(lines, line))
+  {
+    EXPECT_EQ(line.rfind("urbanlens: error: ", 0), 0u) << line;
+    EXPECT_NE(line.find(path), std::string::npos) << line;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadFile,
+  ::testing::Values("missing.gml", "empty.gml", "truncated.gml", "malformed.gml", "not_citygml.xml",
+    "bad_polygons.gml"));
+
+struct PanoramaCase
+{
+  const char* File;
+  int Facades;
+};
+
+class PanoramaCli : public ::testing::TestWithParam<PanoramaCase>
+{
+};
+
+TEST_P(PanoramaCli, WritesPngAndExrAndReportsJson)
+{
+  const PanoramaCase& c = GetParam();
+  const std::string png = std::string(URBANLENS_TEMP_DIR) + "/cli_" + std::to_string(c.Facades) + ".png";
+  const std::string exr = std::string(URBANLENS_TEMP_DIR) + "/cli_" + std::to_string(c.Facades) + ".exr";
+  std::remove(png.c_str());
+  std::remove(exr.c_str());
+  Result r = Urbanlens("panorama " + Data(c.File) + " -o '" + png + "' --gbuffer '" + exr + "' --max-size 800 --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  Json::Value v = Parse(r.Out);
+  for (const char* key : { "building", "facades", "cameras", "width", "height", "pixel_size_m", "timings_ms", "outputs" })
+    ASSERT_TRUE(v.isMember(key)) << key;
+  EXPECT_EQ(v["facades"].asInt(), c.Facades);
+  EXPECT_EQ(v["cameras"].asInt(), c.Facades);
+  EXPECT_EQ(std::max(v["width"].asInt(), v["height"].asInt()), 800);
+  for (const char* key : { "synthesis", "readback", "total" })
+    EXPECT_GE(v["timings_ms"][key].asDouble(), 0.0) << key;
+  EXPECT_TRUE(Exists(png));
+  EXPECT_TRUE(Exists(exr));
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, PanoramaCli,
+  ::testing::Values(PanoramaCase{ "Building_LOD2-EPSG25832.gml", 4 },
+    PanoramaCase{ "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", 4 }, PanoramaCase{ "CityGML_v2.gml", 8 },
+    PanoramaCase{ "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", 14 },
+    PanoramaCase{ "LoD2_32_330_5731_1_NW.gml", 80 }));
+
+TEST(PanoramaCli, AllBuildingsOfTheBerlinDistrict)
+{
+  const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_berlin_all";
+  Result r = Urbanlens("panorama " + Data("berlin_open_data_sample_data.citygml") + " --all -o '" + dir +
+    "' --max-size 512 --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  Json::Value v = Parse(r.Out);
+  ASSERT_TRUE(v.isArray());
+  EXPECT_EQ(v.size(), 61u);
+  int facades = 0;
+  for (const Json::Value& b : v)
+  {
+    facades += b["facades"].asInt();
+    EXPECT_TRUE(Exists(b["outputs"]["png"].asString())) << b["outputs"]["png"].asString();
+  }
+  EXPECT_EQ(facades, 793);
+}
+
+TEST(PanoramaCli, AllBuildingsOfTheCityGML3Grid)
+{
+  const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_v3_all";
+  Result r = Urbanlens("panorama " + Data("lod2_buildings_v3.gml") + " --all -o '" + dir + "' --max-size 256 --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  EXPECT_EQ(Parse(r.Out).size(), 100u);
+}
+
+TEST(PanoramaCli, UnknownBuildingListsValidIds)
+{
+  Result r = Urbanlens("panorama " + Data("berlin_open_data_sample_data.citygml") + " --building nope -o /dev/null");
+  EXPECT_EQ(r.Code, 3);
+  EXPECT_NE(r.Err.find("no building 'nope'"), std::string::npos) << r.Err;
+  EXPECT_NE(r.Err.find("BLDG_"), std::string::npos) << r.Err;
+}
+
+TEST(PanoramaCli, DistrictNeedsABuildingChoice)
+{
+  Result r = Urbanlens("panorama " + Data("berlin_open_data_sample_data.citygml"));
+  EXPECT_EQ(r.Code, 3);
+  EXPECT_NE(r.Err.find("has 61 buildings; choose one with --building ID or use --all"), std::string::npos) << r.Err;
+}
+
+TEST(PanoramaCli, BadSizesAreRejectedAndNothingIsWritten)
+{
+  const std::string png = std::string(URBANLENS_TEMP_DIR) + "/cli_bad_size.png";
+  std::remove(png.c_str());
+  Result zero = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 0 -o '" + png + "'");
+  EXPECT_EQ(zero.Code, 2);
+  EXPECT_NE(zero.Err.find("--max-size must be a positive whole number"), std::string::npos) << zero.Err;
+  Result huge = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 100000 -o '" + png + "'");
+  EXPECT_EQ(huge.Code, 4);
+  EXPECT_NE(huge.Err.find("GL_MAX_TEXTURE_SIZE"), std::string::npos) << huge.Err;
+  EXPECT_FALSE(Exists(png)) << "no output after a failure";
+  Result near = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --near -1 -o '" + png + "'");
+  EXPECT_EQ(near.Code, 2);
+  EXPECT_FALSE(Exists(png));
+}
+
+TEST(PanoramaCli, BuildingWithoutWallsIsAClearError)
+{
+  Result r = Urbanlens("panorama '" + std::string(URBANLENS_TEST_DATA_DIR) + "/roof_only.gml' -o /dev/null");
+  EXPECT_EQ(r.Code, 3);
+  EXPECT_NE(r.Err.find("has no walls"), std::string::npos) << r.Err;
+}
+
+TEST(PanoramaCli, WithoutDisplayItSaysSoInOneLine)
+{
+  Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " -o /dev/null", "env -u DISPLAY URBANLENS_NO_XVFB=1");
+  EXPECT_EQ(r.Code, 4);
+  EXPECT_NE(r.Err.find("no X display"), std::string::npos) << r.Err;
+  EXPECT_EQ(std::count(r.Err.begin(), r.Err.end(), '\n'), 1) << r.Err;
+}
+
+TEST(PanoramaCli, WithoutDisplayItStartsXvfbItself)
+{
+  const std::string png = std::string(URBANLENS_TEMP_DIR) + "/cli_xvfb.png";
+  std::remove(png.c_str());
+  Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 300 -o '" + png + "'", "env -u DISPLAY");
+  EXPECT_EQ(r.Code, 0) << r.Err;
+  EXPECT_TRUE(Exists(png));
+}
+}
