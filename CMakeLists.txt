@@ -8,10 +8,13 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
 
+option(BUILD_SHARED_LIBS "Build the UrbanLens modules as shared libraries" ON)
 option(URBANLENS_BUILD_TESTING "Build the test suite" ON)
 option(URBANLENS_BUILD_BENCHMARKS "Build the benchmark programs" OFF)
 
 include(GNUInstallDirs)
+# Installed programs find the module libraries beside them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -19,7 +22,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersGeometry FiltersModeling
-  IOCore IOImage IOXML IOCityGML expat jsoncpp
+  IOCore IOImage IOXML IOCityGML expat jsoncpp ImagingCore opengl glew
   RenderingCore RenderingOpenGL2 InteractionStyle
   TestingCore TestingRendering)
 

@@ -4,8 +4,11 @@ add_executable(urbanlens
   CityLoader.cxx
   CommandInfo.cxx
   CommandPanorama.cxx
+  CommandBench.cxx
   Display.cxx)
 find_package(X11 REQUIRED)
 target_link_libraries(urbanlens PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering
-  VTK::CommonCore VTK::CommonDataModel VTK::IOImage X11::X11)
+  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOCityGML VTK::ImagingCore
+  VTK::RenderingOpenGL2 VTK::opengl VTK::glew X11::X11)
+target_compile_definitions(urbanlens PRIVATE URBANLENS_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
 install(TARGETS urbanlens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

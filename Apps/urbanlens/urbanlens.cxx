@@ -27,6 +27,12 @@ commands:
       --near: metres kept in front of each facade (default 1);
       --far: metres behind it (default auto: the building's depth + 1).
 
+  bench [--quick] [--repeat N] [--json] [--markdown FILE]
+      Benchmarks: panorama stages (the paper's Table 1) against stock VTK
+      (one render per facade) and a single-camera render; scaling with
+      cameras and pixels; the reader against VTK's vtkCityGMLReader.
+      Data from the source tree's Data/ (or $URBANLENS_DATA).
+
 exit codes: 0 ok, 2 bad command line, 3 bad input file, 4 rendering/writing failed.
 )";
 }
@@ -51,6 +57,16 @@ int main(int argc, char* argv[])
     if (!EnsureDisplay(argc, argv))
       return ExitFailure;
     return CommandPanorama(args);
+  }
+  if (command == "bench")
+  {
+    if (!EnsureDisplay(argc, argv))
+      return ExitFailure;
+    return CommandBench(args, "/proc/self/exe");
+  }
+  if (command == "bench-read") // internal: one reader measurement in a fresh process
+  {
+    return CommandBenchRead(args);
   }
   std::cerr << "urbanlens: error: unknown command '" << command << "' (try urbanlens --help)\n";
   return ExitUsage;

@@ -682,7 +682,7 @@ bool Parser::Parse()
   XML_SetElementHandler(this->X, &Parser::StartCallback, &Parser::EndCallback);
   XML_SetCharacterDataHandler(this->X, &Parser::TextCallback);
 
-  std::vector<char> buffer(1 << 20);
+  std::vector<char> buffer(1 << 18);
   bool ok = true;
   std::size_t total = 0;
   while (ok)

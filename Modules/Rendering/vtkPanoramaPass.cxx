@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <type_traits>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -175,6 +176,7 @@ struct vtkPanoramaPass::Internals
   int Width = 0, Height = 0;
   bool Rendered = false;
   std::vector<Camera> Cameras;
+  std::vector<float> Staging;
 };
 
 vtkPanoramaPass::vtkPanoramaPass()
@@ -581,65 +583,83 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
   auto t0 = std::chrono::steady_clock::now();
   const int W = in.Width, H = in.Height;
   const std::size_t n = static_cast<std::size_t>(W) * H;
-  std::vector<float> buffers[3];
+  // Re-rendering into the same image reuses its arrays and the staging
+  // buffer: fresh 50 MB allocations each frame cost more in page faults on
+  // this kind of machine than the read itself.
+  int dims[3];
+  image->GetDimensions(dims);
+  if (dims[0] != W || dims[1] != H)
+  {
+    image->Initialize();
+    image->SetDimensions(W, H, 1);
+  }
+  vtkPointData* pd = image->GetPointData();
+  auto array = [pd, n](auto* prototype, const char* name, int comps) {
+    using T = std::remove_pointer_t<decltype(prototype)>;
+    T* a = T::SafeDownCast(pd->GetAbstractArray(name));
+    if (!a || a->GetNumberOfComponents() != comps || a->GetNumberOfTuples() != static_cast<vtkIdType>(n))
+    {
+      vtkNew<T> fresh;
+      fresh->SetName(name);
+      fresh->SetNumberOfComponents(comps);
+      fresh->SetNumberOfTuples(static_cast<vtkIdType>(n));
+      pd->AddArray(fresh);
+      a = fresh;
+    }
+    a->Modified();
+    return a;
+  };
+  vtkUnsignedCharArray* color = array(static_cast<vtkUnsignedCharArray*>(nullptr), "Color", 4);
+  vtkFloatArray* position = array(static_cast<vtkFloatArray*>(nullptr), "WorldPosition", 3);
+  vtkIntArray* camera = array(static_cast<vtkIntArray*>(nullptr), "CameraId", 1);
+  vtkFloatArray* normal = array(static_cast<vtkFloatArray*>(nullptr), "Normal", 3);
+  vtkFloatArray* depth = array(static_cast<vtkFloatArray*>(nullptr), "Depth", 1);
+  pd->SetActiveScalars("Color");
+  image->Modified();
+
+  // The float targets come back as they are and are split into their arrays.
+  std::vector<float>& rgba = in.Staging;
+  rgba.resize(n * 4);
   vtkOpenGLState* ostate = win->GetState();
   ostate->PushReadFramebufferBinding();
   in.FBO->Bind(GL_READ_FRAMEBUFFER);
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  for (unsigned int i = 0; i < 3; ++i)
-  {
-    buffers[i].resize(n * 4);
-    in.FBO->ActivateReadBuffer(i);
-    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, buffers[i].data());
-  }
-  ostate->PopReadFramebufferBinding();
-  auto t1 = std::chrono::steady_clock::now();
-
-  image->Initialize();
-  image->SetDimensions(W, H, 1);
-  vtkNew<vtkUnsignedCharArray> color;
-  color->SetName("Color");
-  color->SetNumberOfComponents(4);
-  color->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  vtkNew<vtkFloatArray> position, normal, depth;
-  position->SetName("WorldPosition");
-  position->SetNumberOfComponents(3);
-  position->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  normal->SetName("Normal");
-  normal->SetNumberOfComponents(3);
-  normal->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  depth->SetName("Depth");
-  depth->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  vtkNew<vtkIntArray> camera;
-  camera->SetName("CameraId");
-  camera->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  // (Reading the float colour target as GL_UNSIGNED_BYTE takes Mesa's slow
+  // conversion path, ~20x slower than reading floats and converting here.)
+  in.FBO->ActivateReadBuffer(0);
+  glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, rgba.data());
   unsigned char* c = color->GetPointer(0);
+  for (std::size_t i = 0; i < 4 * n; ++i)
+  {
+    const float v = rgba[i] < 0.0f ? 0.0f : (rgba[i] > 1.0f ? 1.0f : rgba[i]);
+    c[i] = static_cast<unsigned char>(v * 255.0f + 0.5f);
+  }
   float* p = position->GetPointer(0);
   float* nn = normal->GetPointer(0);
   float* d = depth->GetPointer(0);
   int* cam = camera->GetPointer(0);
+  in.FBO->ActivateReadBuffer(1);
+  glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, rgba.data());
   for (std::size_t i = 0; i < n; ++i)
   {
-    for (int k = 0; k < 4; ++k)
-    {
-      const float v = std::min(1.0f, std::max(0.0f, buffers[0][4 * i + k]));
-      c[4 * i + k] = static_cast<unsigned char>(std::lround(255.0f * v));
-    }
-    const float id = buffers[1][4 * i + 3];
-    cam[i] = id < 0 ? -1 : static_cast<int>(std::lround(id));
-    for (int k = 0; k < 3; ++k)
-    {
-      p[3 * i + k] = buffers[1][4 * i + k];
-      nn[3 * i + k] = buffers[2][4 * i + k];
-    }
-    d[i] = buffers[2][4 * i + 3];
+    const float* src = &rgba[4 * i];
+    p[3 * i] = src[0];
+    p[3 * i + 1] = src[1];
+    p[3 * i + 2] = src[2];
+    cam[i] = static_cast<int>(src[3]); // exact small integers, -1 on background
   }
-  image->GetPointData()->AddArray(color);
-  image->GetPointData()->SetScalars(color);
-  image->GetPointData()->AddArray(position);
-  image->GetPointData()->AddArray(camera);
-  image->GetPointData()->AddArray(normal);
-  image->GetPointData()->AddArray(depth);
+  in.FBO->ActivateReadBuffer(2);
+  glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, rgba.data());
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const float* src = &rgba[4 * i];
+    nn[3 * i] = src[0];
+    nn[3 * i + 1] = src[1];
+    nn[3 * i + 2] = src[2];
+    d[i] = src[3];
+  }
+  ostate->PopReadFramebufferBinding();
+  auto t1 = std::chrono::steady_clock::now();
   this->LastReadBackTime = std::chrono::duration<double, std::milli>(t1 - t0).count();
   return true;
 }

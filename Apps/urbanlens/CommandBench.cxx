@@ -1,0 +1,659 @@
+// `urbanlens bench [--quick] [--json] [--markdown FILE] [--repeat N]`
+//
+// Measures, in one run, the panorama against what a user would do with stock
+// VTK (one orthographic render per façade, vtkWindowToImageFilter +
+// vtkImageAppend) and against one single-camera render of the same pixels;
+// the paper's Table 1 stages; scaling with camera and pixel counts; and the
+// reader against VTK's own vtkCityGMLReader. Every figure is a median of
+// --repeat runs after one warm-up run.
+#include "CityLoader.h"
+#include "Commands.h"
+#include "JsonWriter.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkDataArray.h"
+#include "vtkFacadeExtractor.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageAppend.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkMCOPCameraRig.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkPanoramaPass.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double Ms(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+double Median(std::vector<double> v)
+{
+  if (v.empty())
+    return NAN;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+struct Row
+{
+  std::string Model;
+  long long Vertices = 0;
+  int Cameras = 0;
+  long long Pixels = 0;
+  int Width = 0, Height = 0;
+  double Setup = NAN, Synthesis = NAN, Stylization = NAN, ReadBack = NAN, Total = NAN;
+  double Stock = NAN, Single = NAN, Render = NAN;
+};
+
+// Geometry + rig of one model, prepared once.
+struct Model
+{
+  std::string Name;
+  vtkSmartPointer<vtkPolyData> Geometry; // triangles
+  vtkSmartPointer<vtkTable> Facades;
+  int Building = 0; // -1: all buildings
+};
+
+Model FromFile(const std::string& name, const std::string& file, const std::string& buildingId, bool all)
+{
+  LoadedCity city;
+  Model m;
+  m.Name = name;
+  if (!LoadCity(file, "", true, city))
+  {
+    PrintMessages(city.Messages);
+    return m;
+  }
+  vtkNew<vtkCityGMLTriangulator> tri;
+  tri->SetInputConnection(city.Reader->GetOutputPort());
+  tri->Update();
+  m.Geometry = tri->GetOutput();
+  m.Facades = city.Extractor->GetFacadeTable();
+  m.Building = all ? -1 : 0;
+  vtkTable* bt = city.Extractor->GetBuildingTable();
+  for (vtkIdType b = 0; b < bt->GetNumberOfRows(); ++b)
+    if (bt->GetValueByName(b, "BuildingId").ToString() == buildingId)
+      m.Building = static_cast<int>(b);
+  return m;
+}
+
+// A round tower of n walls, each about 3 m wide and 10 m high, with a flat
+// roof: as the reader would deliver it, for the camera-count scaling.
+Model Tower(int n)
+{
+  const double width = 3.0, height = 10.0, radius = width * n / (2 * M_PI);
+  vtkNew<vtkPolyData> pd;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkUnsignedCharArray> type;
+  type->SetName("SurfaceType");
+  vtkNew<vtkStringArray> sid;
+  sid->SetName("SurfaceId");
+  vtkNew<vtkIntArray> bidx, ring;
+  bidx->SetName("BuildingIndex");
+  ring->SetName("RingIndex");
+  vtkNew<vtkIdTypeArray> pidx;
+  pidx->SetName("PolygonIndex");
+  auto add = [&](const std::vector<std::array<double, 3>>& p, int t, const std::string& id) {
+    std::vector<vtkIdType> ids;
+    for (const auto& q : p)
+      ids.push_back(pts->InsertNextPoint(q.data()));
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    type->InsertNextValue(static_cast<unsigned char>(t));
+    sid->InsertNextValue(id);
+    bidx->InsertNextValue(0);
+    ring->InsertNextValue(0);
+    pidx->InsertNextValue(polys->GetNumberOfCells() - 1);
+  };
+  std::vector<std::array<double, 3>> roof, ground;
+  for (int i = 0; i < n; ++i)
+  {
+    const double a0 = 2 * M_PI * i / n, a1 = 2 * M_PI * (i + 1) / n;
+    const std::array<double, 3> p0 = { radius * std::cos(a0), radius * std::sin(a0), 0 };
+    const std::array<double, 3> p1 = { radius * std::cos(a1), radius * std::sin(a1), 0 };
+    add({ p0, p1, { p1[0], p1[1], height }, { p0[0], p0[1], height } }, vtkCityGMLBuildingReader::WallSurface,
+      "W" + std::to_string(i));
+    roof.push_back({ p0[0], p0[1], height });
+    ground.insert(ground.begin(), p0);
+  }
+  add(roof, vtkCityGMLBuildingReader::RoofSurface, "R");
+  add(ground, vtkCityGMLBuildingReader::GroundSurface, "G");
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ type, bidx, ring, pidx })
+    pd->GetCellData()->AddArray(a);
+  pd->GetCellData()->AddArray(sid);
+  vtkNew<vtkStringArray> ids;
+  ids->SetName("BuildingIds");
+  ids->InsertNextValue("Tower");
+  pd->GetFieldData()->AddArray(ids);
+
+  Model m;
+  m.Name = "tower-" + std::to_string(n);
+  vtkNew<vtkFacadeExtractor> ex;
+  ex->SetInputData(pd);
+  ex->Update();
+  m.Facades = ex->GetFacadeTable();
+  vtkNew<vtkCityGMLTriangulator> tri;
+  tri->SetInputData(pd);
+  tri->Update();
+  m.Geometry = tri->GetOutput();
+  return m;
+}
+
+// The rig whose panorama has about `pixels` pixels (longest side capped).
+vtkSmartPointer<vtkTable> RigFor(const Model& m, double pixels, int maxSide)
+{
+  vtkNew<vtkMCOPCameraRig> rig;
+  rig->SetInputData(m.Facades);
+  rig->SetBuildingIndex(m.Building);
+  rig->SetMaximumSize(1000);
+  rig->Update();
+  auto* size = vtkIntArray::SafeDownCast(rig->GetOutput()->GetFieldData()->GetArray("PanoramaSize"));
+  const double aspect = static_cast<double>(std::max(size->GetValue(0), size->GetValue(1))) /
+    std::min(size->GetValue(0), size->GetValue(1));
+  const int side = std::min(maxSide, static_cast<int>(std::lround(std::sqrt(pixels * aspect))));
+  rig->SetMaximumSize(side);
+  rig->Update();
+  vtkSmartPointer<vtkTable> out = vtkSmartPointer<vtkTable>::New();
+  out->DeepCopy(rig->GetOutput());
+  return out;
+}
+
+struct Bench
+{
+  int Repeat = 5;
+  vtkNew<vtkRenderWindow> Window;
+  std::string Renderer;
+
+  Bench()
+  {
+    this->Window->SetOffScreenRendering(true);
+    this->Window->SetSize(64, 64);
+    this->Window->Render();
+    const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const char* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    this->Renderer = std::string(r ? r : "?") + ", OpenGL " + (v ? v : "?");
+  }
+
+  // Ours: vtkPanoramaPass in a persistent renderer; warm runs reuse the
+  // uploaded geometry, as an application re-rendering the overview does.
+  void Ours(const Model& m, vtkTable* rig, Row& row)
+  {
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(true);
+    window->SetSize(64, 64);
+    vtkNew<vtkOpenGLRenderer> ren;
+    vtkNew<vtkPanoramaPass> pass;
+    pass->SetCameraRig(rig);
+    pass->DisplayColorOff();
+    ren->SetPass(pass);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(m.Geometry);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    ren->AddActor(actor);
+    window->AddRenderer(ren);
+    vtkNew<vtkImageData> image;
+    window->Render();
+    row.Setup = pass->GetLastSetupTime();
+    pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), image);
+    std::vector<double> synth, read, total, render;
+    for (int i = 0; i < this->Repeat; ++i)
+    {
+      auto t0 = Clock::now();
+      window->Render();
+      auto tr = Clock::now();
+      pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), image);
+      auto t1 = Clock::now();
+      render.push_back(Ms(t0, tr));
+      synth.push_back(pass->GetLastSynthesisTime());
+      read.push_back(pass->GetLastReadBackTime());
+      total.push_back(Ms(t0, t1));
+    }
+    row.Synthesis = Median(synth);
+    row.ReadBack = Median(read);
+    row.Total = Median(total);
+    row.Render = Median(render);
+    int dims[3];
+    image->GetDimensions(dims);
+    row.Width = dims[0];
+    row.Height = dims[1];
+    row.Pixels = static_cast<long long>(dims[0]) * dims[1];
+    row.Vertices = m.Geometry->GetNumberOfPoints();
+    row.Cameras = static_cast<int>(rig->GetNumberOfRows());
+    pass->ReleaseGraphicsResources(window);
+  }
+
+  // Stock VTK: one orthographic render per façade, grabbed and appended.
+  double Stock(const Model& m, vtkTable* rig, int H)
+  {
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(true);
+    vtkNew<vtkRenderer> ren;
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(m.Geometry);
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    ren->AddActor(actor);
+    window->AddRenderer(ren);
+    vtkCamera* cam = ren->GetActiveCamera();
+    cam->ParallelProjectionOn();
+    auto col = [rig](const char* n) { return vtkDataArray::SafeDownCast(rig->GetColumnByName(n)); };
+    auto once = [&]() {
+      vtkNew<vtkImageAppend> append;
+      append->SetAppendAxis(0);
+      for (vtkIdType c = 0; c < rig->GetNumberOfRows(); ++c)
+      {
+        const int w = static_cast<int>(col("ViewportX1")->GetTuple1(c) - col("ViewportX0")->GetTuple1(c));
+        if (w <= 0)
+          continue;
+        window->SetSize(w, H);
+        cam->SetPosition(col("Position")->GetTuple3(c));
+        cam->SetFocalPoint(col("FocalPoint")->GetTuple3(c));
+        cam->SetViewUp(col("ViewUp")->GetTuple3(c));
+        cam->SetParallelScale(0.5 * col("WindowHeight")->GetTuple1(c));
+        cam->SetClippingRange(col("ClipNear")->GetTuple1(c), col("ClipFar")->GetTuple1(c));
+        window->Render();
+        vtkNew<vtkWindowToImageFilter> grab;
+        grab->SetInput(window);
+        grab->Update();
+        vtkNew<vtkImageData> copy;
+        copy->ShallowCopy(grab->GetOutput());
+        append->AddInputData(copy);
+      }
+      append->Update();
+    };
+    once();
+    std::vector<double> t;
+    for (int i = 0; i < std::max(1, this->Repeat / 2); ++i)
+    {
+      auto t0 = Clock::now();
+      once();
+      t.push_back(Ms(t0, Clock::now()));
+    }
+    return Median(t);
+  }
+
+  // One camera, the same geometry, the same pixel count.
+  double Single(const Model& m, int W, int H)
+  {
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(true);
+    window->SetSize(W, H);
+    vtkNew<vtkRenderer> ren;
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(m.Geometry);
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    ren->AddActor(actor);
+    window->AddRenderer(ren);
+    ren->GetActiveCamera()->ParallelProjectionOn();
+    ren->ResetCamera();
+    window->Render();
+    std::vector<double> t;
+    for (int i = 0; i < this->Repeat; ++i)
+    {
+      auto t0 = Clock::now();
+      window->Render();
+      vtkNew<vtkWindowToImageFilter> grab;
+      grab->SetInput(window);
+      grab->Update();
+      t.push_back(Ms(t0, Clock::now()));
+    }
+    return Median(t);
+  }
+
+  Row Measure(const Model& m, double pixels, bool stock, const std::string& label)
+  {
+    Row row;
+    row.Model = label;
+    vtkSmartPointer<vtkTable> rig = RigFor(m, pixels, 16384);
+    this->Ours(m, rig, row);
+    if (stock)
+      row.Stock = this->Stock(m, rig, row.Height);
+    row.Single = this->Single(m, row.Width, row.Height);
+    return row;
+  }
+};
+
+// Reader throughput and peak memory, each measurement in a fresh process.
+struct ReadResult
+{
+  double Ms = NAN, WarmMs = NAN;
+  long PeakKB = 0;
+  bool Ok = false;
+};
+
+ReadResult ReadInChild(const std::string& self, const std::string& which, const std::string& file)
+{
+  ReadResult r;
+  int fd[2];
+  if (::pipe(fd) != 0)
+    return r;
+  const pid_t pid = ::fork();
+  if (pid == 0)
+  {
+    ::dup2(fd[1], 1);
+    ::close(fd[0]);
+    ::execl(self.c_str(), self.c_str(), "bench-read", which.c_str(), file.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(fd[1]);
+  std::string text;
+  char buf[256];
+  ssize_t n;
+  while ((n = ::read(fd[0], buf, sizeof(buf))) > 0)
+    text.append(buf, static_cast<std::size_t>(n));
+  ::close(fd[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  r.Ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  std::istringstream in(text);
+  in >> r.Ms >> r.WarmMs >> r.PeakKB;
+  return r;
+}
+
+std::string Fixed(double v, int digits = 1)
+{
+  if (!std::isfinite(v))
+    return "-";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string CpuName()
+{
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0)
+      return line.substr(line.find(':') + 2);
+  return "unknown CPU";
+}
+}
+
+// Child side of the reader measurement: prints "cold_ms warm_ms peak_kB":
+// the first read in this process, the median of 5 more, and the growth of
+// the resident set's high-water mark over the reads (reset before them).
+namespace
+{
+long StatusKB(const char* key)
+{
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(key, 0) == 0)
+      return std::atol(line.c_str() + std::strlen(key));
+  return 0;
+}
+
+bool ReadOnce(const std::string& which, const std::string& file)
+{
+  if (which == "urbanlens")
+  {
+    vtkNew<vtkCityGMLBuildingReader> r;
+    r->SetFileName(file.c_str());
+    r->Update();
+    return r->GetOutput()->GetNumberOfCells() > 0;
+  }
+  vtkNew<vtkCityGMLReader> r;
+  r->SetFileName(file.c_str());
+  r->SetLOD(2);
+  r->Update();
+  return r->GetOutput()->GetNumberOfCells() > 0; // VTK's reader knows no CityGML 3.0
+}
+}
+
+int CommandBenchRead(const std::vector<std::string>& args)
+{
+  if (args.size() != 2 || (args[0] != "urbanlens" && args[0] != "vtk"))
+    return ExitUsage;
+  {
+    std::ofstream clear("/proc/self/clear_refs");
+    clear << "5"; // resets VmHWM to the current resident set
+  }
+  const long before = StatusKB("VmRSS:");
+  auto t0 = Clock::now();
+  if (!ReadOnce(args[0], args[1]))
+    return ExitBadInput;
+  const double cold = Ms(t0, Clock::now());
+  const long peak = StatusKB("VmHWM:") - before;
+  std::vector<double> warm;
+  for (int i = 0; i < 5; ++i)
+  {
+    auto t1 = Clock::now();
+    ReadOnce(args[0], args[1]);
+    warm.push_back(Ms(t1, Clock::now()));
+  }
+  std::cout << cold << " " << Median(warm) << " " << peak << "\n";
+  return ExitOk;
+}
+
+int CommandBench(const std::vector<std::string>& args, const std::string& self)
+{
+  bool json = false, quick = false;
+  std::string markdown;
+  int repeat = 5;
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    if (args[i] == "--json")
+      json = true;
+    else if (args[i] == "--quick")
+      quick = true;
+    else if (args[i] == "--markdown" && i + 1 < args.size())
+      markdown = args[++i];
+    else if (args[i] == "--repeat" && i + 1 < args.size())
+      repeat = std::max(1, std::atoi(args[++i].c_str()));
+    else
+    {
+      std::cerr << "urbanlens: error: unexpected argument '" << args[i]
+                << "'\nusage: urbanlens bench [--quick] [--repeat N] [--json] [--markdown FILE]\n";
+      return ExitUsage;
+    }
+  }
+  std::string dataDir = URBANLENS_SOURCE_DATA_DIR;
+  if (const char* d = std::getenv("URBANLENS_DATA"))
+    dataDir = d;
+  const std::string data = dataDir + "/";
+  Bench bench;
+  bench.Repeat = repeat;
+  std::vector<Row> table1, scaling, pixelRows;
+
+  std::cerr << "urbanlens bench: preparing models\n";
+  std::vector<Model> models = { FromFile("SIG3D house", data + "Building_LOD2-EPSG25832.gml", "", false),
+    FromFile("80-wall round", data + "LoD2_32_330_5731_1_NW.gml", "", false),
+    FromFile("Berlin, most walls", data + "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", false),
+    FromFile("Berlin, all 61 as one block", data + "berlin_open_data_sample_data.citygml", "", true) };
+  const std::vector<double> sizes = quick ? std::vector<double>{ 1.07e6 } : std::vector<double>{ 1.07e6, 5.5e6 };
+  for (const Model& m : models)
+  {
+    if (!m.Geometry)
+      return ExitBadInput;
+    for (double px : sizes)
+    {
+      std::cerr << "urbanlens bench: " << m.Name << " at " << px / 1e6 << " MP\n";
+      table1.push_back(bench.Measure(m, px, true, m.Name));
+    }
+  }
+  const std::vector<int> towers = quick ? std::vector<int>{ 5, 40, 160 } : std::vector<int>{ 5, 20, 40, 80, 160, 320, 600 };
+  for (int n : towers)
+  {
+    std::cerr << "urbanlens bench: tower of " << n << " walls\n";
+    scaling.push_back(bench.Measure(Tower(n), 1.07e6, n <= 320 || !quick, "tower, " + std::to_string(n) + " walls"));
+  }
+  for (double px : quick ? std::vector<double>{ 0.25e6, 1e6 } : std::vector<double>{ 0.25e6, 1e6, 4e6, 8e6 })
+  {
+    pixelRows.push_back(bench.Measure(models[2], px, false, models[2].Name));
+  }
+
+  struct ReaderRow
+  {
+    std::string File;
+    double MB;
+    ReadResult Ours, Vtk;
+  };
+  std::vector<ReaderRow> readers;
+  for (const char* f : { "berlin_open_data_sample_data.citygml", "lod2_buildings_v3.gml", "LoD2_32_330_5731_1_NW.gml",
+         "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "CityGML_v2.gml",
+         "Building_LOD2-EPSG25832.gml", "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml" })
+  {
+    std::cerr << "urbanlens bench: reading " << f << "\n";
+    struct stat st;
+    ::stat((data + f).c_str(), &st);
+    ReaderRow r{ f, st.st_size / 1.0e6, {}, {} };
+    std::vector<double> a, b, aw, bw;
+    for (int i = 0; i < repeat; ++i)
+    {
+      r.Ours = ReadInChild(self, "urbanlens", data + f);
+      r.Vtk = ReadInChild(self, "vtk", data + f);
+      a.push_back(r.Ours.Ms);
+      b.push_back(r.Vtk.Ms);
+      aw.push_back(r.Ours.WarmMs);
+      bw.push_back(r.Vtk.WarmMs);
+    }
+    r.Ours.Ms = Median(a);
+    r.Vtk.Ms = Median(b);
+    r.Ours.WarmMs = Median(aw);
+    r.Vtk.WarmMs = Median(bw);
+    readers.push_back(r);
+  }
+
+  // ---- Report.
+  std::ostringstream md;
+  char date[64];
+  std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  md << "# UrbanLens benchmarks\n\n"
+     << "Produced by `./build/bin/urbanlens bench" << (quick ? " --quick" : "") << " --markdown Documentation/benchmarks.md`"
+     << " on " << date << ".\n\n"
+     << "Machine: " << CpuName() << ", " << ::sysconf(_SC_NPROCESSORS_ONLN) << " cores; renderer: "
+     << bench.Renderer << ". Every time is the median of " << repeat
+     << " runs after a warm-up run, all measured in this one run.\n\n"
+     << "Columns: *synthesis* = the panorama draw (glFinish-fenced), *read-back* = copying colour and both "
+        "float G-buffers to the CPU, *total* = render + read-back of a warm frame (geometry already on "
+        "the GPU; the one-time *setup* — slab assignment and upload — is listed apart), *stock* = stock VTK "
+        "with one orthographic render per façade into its own window size, vtkWindowToImageFilter and "
+        "vtkImageAppend (what a user would write), *single* = one single-camera render + grab of the "
+        "same geometry into the same pixel count. No stylization pass exists yet, so that column is empty.\n\n";
+  auto rowLine = [&md](const Row& r) {
+    md << "| " << r.Model << " | " << r.Vertices << " | " << r.Cameras << " | " << r.Width << "x" << r.Height
+       << " (" << Fixed(r.Pixels / 1e6, 2) << " MP) | " << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2)
+       << " | - | " << Fixed(r.ReadBack) << " | " << Fixed(r.Total) << " | " << Fixed(r.Stock) << " | "
+       << Fixed(r.Single) << " | " << Fixed(r.Stock / r.Total, 1) << " | " << Fixed(r.Total / r.Single, 2)
+       << " |\n";
+  };
+  const char* header = "| model | vertices | cameras | pixels | setup ms | synthesis ms | stylization ms | "
+                       "read-back ms | total ms | stock ms | single ms | stock/ours | ours/single |\n"
+                       "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  md << "## Panorama stages (the paper's Table 1) against stock VTK and a single camera\n\n" << header;
+  for (const Row& r : table1)
+    rowLine(r);
+  md << "\nPaper (GTX 580): 22.7k vertices, 11 cameras, 5.58 MP: synthesis 1.45 ms, read-back 262.75 ms, "
+        "total 669.95 ms; 1.1M vertices, 49 cameras: synthesis 10.16 ms (Pasewaldt et al. 2013, Table 1).\n\n";
+  md << "## Scaling with the number of cameras (generated round towers, ~1 MP)\n\n" << header;
+  for (const Row& r : scaling)
+    rowLine(r);
+  md << "\n## Scaling with the number of pixels (" << models[2].Name << ")\n\n" << header;
+  for (const Row& r : pixelRows)
+    rowLine(r);
+  md << "\n## Reader: vtkCityGMLBuildingReader against VTK's vtkCityGMLReader (LOD 2)\n\n"
+     << "Each measurement runs in a fresh process: *cold* is its first read (includes first-use costs "
+        "such as page faults in the libraries), *warm* the median of five more reads in that process. "
+        "*Peak* is how far the first read raised the process's resident-set high-water mark (VmHWM, "
+        "reset just before it).\n\n"
+     << "| file | MB | ours cold ms | ours warm ms | ours warm MB/s | VTK cold ms | VTK warm ms | VTK warm MB/s "
+        "| speed-up cold | speed-up warm | ours peak MB | ours peak / file | VTK peak MB |\n"
+     << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const ReaderRow& r : readers)
+  {
+    const double ourPeak = r.Ours.PeakKB / 1024.0, vtkPeak = r.Vtk.PeakKB / 1024.0;
+    md << "| " << r.File << " | " << Fixed(r.MB, 3) << " | " << Fixed(r.Ours.Ms, 2) << " | "
+       << Fixed(r.Ours.WarmMs, 2) << " | " << Fixed(r.MB / (r.Ours.WarmMs / 1000)) << " | "
+       << (r.Vtk.Ok ? Fixed(r.Vtk.Ms, 2) : "failed (no 3.0)") << " | " << (r.Vtk.Ok ? Fixed(r.Vtk.WarmMs, 2) : "-")
+       << " | " << (r.Vtk.Ok ? Fixed(r.MB / (r.Vtk.WarmMs / 1000)) : "-") << " | "
+       << (r.Vtk.Ok ? Fixed(r.Vtk.Ms / r.Ours.Ms, 1) : "-") << " | "
+       << (r.Vtk.Ok ? Fixed(r.Vtk.WarmMs / r.Ours.WarmMs, 1) : "-") << " | " << Fixed(ourPeak) << " | "
+       << Fixed(ourPeak / r.MB, 1) << " | " << (r.Vtk.Ok ? Fixed(vtkPeak) : "-") << " |\n";
+  }
+  md << "\nGoals (issue 4): stock/ours >= 5 at >= 40 cameras; ours/single <= 1.3; reader >= 2x VTK's "
+        "throughput, peak memory <= 5x the file size. The tables above say where each is met.\n";
+
+  if (json)
+  {
+    JsonWriter w(std::cout);
+    w.BeginArray();
+    for (const std::vector<Row>* rows : { &table1, &scaling, &pixelRows })
+      for (const Row& r : *rows)
+      {
+        w.BeginObject()
+          .Value("model", r.Model)
+          .Value("vertices", r.Vertices)
+          .Value("cameras", r.Cameras)
+          .Value("pixels", r.Pixels)
+          .Value("setup_ms", r.Setup)
+          .Value("synthesis_ms", r.Synthesis)
+          .Value("stylization_ms", r.Stylization)
+          .Value("readback_ms", r.ReadBack)
+          .Value("total_ms", r.Total)
+          .Value("stock_ms", r.Stock)
+          .Value("single_ms", r.Single)
+          .EndObject();
+      }
+    w.EndArray();
+    w.Finish();
+  }
+  else
+  {
+    std::cout << md.str();
+  }
+  if (!markdown.empty())
+  {
+    std::ofstream out(markdown);
+    out << md.str();
+    if (!out)
+    {
+      std::cerr << "urbanlens: error: cannot write " << markdown << "\n";
+      return ExitFailure;
+    }
+  }
+  return ExitOk;
+}
