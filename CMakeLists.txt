@@ -73,6 +73,3 @@ write_basic_package_version_file("${CMAKE_BINARY_DIR}/UrbanLensConfigVersion.cma
 install(FILES "${CMAKE_BINARY_DIR}/UrbanLensConfig.cmake"
               "${CMAKE_BINARY_DIR}/UrbanLensConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/UrbanLens")
-install(EXPORT UrbanLens NAMESPACE UrbanLens::
-  FILE UrbanLensTargets.cmake
-  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/UrbanLens")
