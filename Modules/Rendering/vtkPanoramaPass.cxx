@@ -8,6 +8,8 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkImageReader2Factory.h"
 #include "vtkIntArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -28,9 +30,12 @@
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
+#include "vtkStringArray.h"
 #include "vtkTextureObject.h"
+#include "vtkTextureUnitManager.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <array>
@@ -52,6 +57,8 @@ struct Vertex
   float Normal[3];
   unsigned char Color[4];
   float Camera;
+  float UV[2];
+  float Layer; // photo texture layer, -1 for none
 };
 
 struct Triangle
@@ -59,7 +66,46 @@ struct Triangle
   float P[3][3];
   float N[3];
   unsigned char C[4];
+  float UV[3][2];
+  float Layer;
 };
+
+// Photo textures share one 2D array texture, each image resampled to one
+// layer of this size (CityGML façade photos are small; Berlin's are <= 512).
+constexpr int PhotoSize = 512;
+
+// Bilinear resampling of an RGB(A) image to PhotoSize x PhotoSize RGBA.
+void Resample(vtkImageData* image, unsigned char* out)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  const int comps = scalars->GetNumberOfComponents();
+  for (int y = 0; y < PhotoSize; ++y)
+  {
+    const double fy = std::max(0.0, (y + 0.5) * dims[1] / PhotoSize - 0.5);
+    const int y0 = std::min(static_cast<int>(fy), dims[1] - 1), y1 = std::min(y0 + 1, dims[1] - 1);
+    const double wy = fy - y0;
+    for (int x = 0; x < PhotoSize; ++x)
+    {
+      const double fx = std::max(0.0, (x + 0.5) * dims[0] / PhotoSize - 0.5);
+      const int x0 = std::min(static_cast<int>(fx), dims[0] - 1), x1 = std::min(x0 + 1, dims[0] - 1);
+      const double wx = fx - x0;
+      for (int c = 0; c < 4; ++c)
+      {
+        if (c >= comps || (comps < 3 && c < 3 && c > 0))
+        {
+          // grey images: repeat the grey; missing alpha: opaque
+          out[4 * (y * PhotoSize + x) + c] = c == 3 ? 255 : out[4 * (y * PhotoSize + x)];
+          continue;
+        }
+        auto at = [&](int xx, int yy) { return scalars->GetComponent(static_cast<vtkIdType>(yy) * dims[0] + xx, c); };
+        const double v = (1 - wy) * ((1 - wx) * at(x0, y0) + wx * at(x1, y0)) + wy * ((1 - wx) * at(x0, y1) + wx * at(x1, y1));
+        out[4 * (y * PhotoSize + x) + c] = static_cast<unsigned char>(std::min(255.0, std::max(0.0, v + 0.5)));
+      }
+    }
+  }
+}
 
 // Per camera: the world -> clip rows of its orthographic view-projection,
 // then (viewport NDC x0, x1, near, far). One texture row per camera.
@@ -70,7 +116,11 @@ in vec3 vertexMC;
 in vec3 normalMC;
 in vec4 colorMC;
 in float cameraMC;
+in vec2 uvMC;
+in float layerMC;
 uniform sampler2D cameras;
+out vec2 uv;
+flat out float layer;
 out vec3 worldPosition;
 out float viewDepth;
 flat out vec3 faceNormal;
@@ -96,6 +146,8 @@ void main()
   faceColor = colorMC;
   cameraId = cameraMC;
   viewDirection = normalize(r2.xyz);
+  uv = uvMC;
+  layer = layerMC;
 }
 )";
 
@@ -106,6 +158,9 @@ flat in vec3 faceNormal;
 flat in vec4 faceColor;
 flat in float cameraId;
 flat in vec3 viewDirection;
+in vec2 uv;
+flat in float layer;
+uniform sampler2DArray photos;
 //VTK::Output::Dec
 void main()
 {
@@ -119,7 +174,13 @@ void main()
   // tells façades of different orientation apart.
   const vec3 sky = vec3(-0.48, -0.64, 0.6);
   float light = 0.3 + 0.4 * max(dot(n, -viewDirection), 0.0) + 0.3 * max(dot(n, sky), 0.0);
-  gl_FragData[0] = vec4(faceColor.rgb * light, 1.0);
+  vec3 base = faceColor.rgb * light;
+  if (layer >= 0.0)
+  {
+    // Photographs already carry their light: shown as they are (wrap mode).
+    base = texture(photos, vec3(fract(uv), layer)).rgb;
+  }
+  gl_FragData[0] = vec4(base, 1.0);
   gl_FragData[1] = vec4(worldPosition, cameraId);
   gl_FragData[2] = vec4(n, viewDepth);
 }
@@ -172,11 +233,14 @@ struct vtkPanoramaPass::Internals
   std::unique_ptr<vtkOpenGLQuadHelper> Display;
   vtkMTimeType BuiltTime = 0;
   bool BuiltCulling = true;
+  bool BuiltTextures = true;
   std::size_t VertexCount = 0;
   int Width = 0, Height = 0;
   bool Rendered = false;
   std::vector<Camera> Cameras;
   std::vector<float> Staging;
+  unsigned int PhotoTexture = 0;
+  int PhotoLayers = 0;
 };
 
 vtkPanoramaPass::vtkPanoramaPass()
@@ -221,6 +285,12 @@ void vtkPanoramaPass::ReleaseGraphicsResources(vtkWindow* w)
     in.VAO->ReleaseGraphicsResources();
   if (in.Display)
     in.Display->ReleaseGraphicsResources(w);
+  if (in.PhotoTexture)
+  {
+    glDeleteTextures(1, &in.PhotoTexture);
+    in.PhotoTexture = 0;
+    in.PhotoLayers = 0;
+  }
   in.FBO = nullptr;
   for (auto& t : in.Targets)
     t = nullptr;
@@ -269,7 +339,8 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       mtime = std::max({ mtime, actor->GetMTime(), mapper->GetInput()->GetMTime() });
     }
   }
-  const bool rebuild = !in.VBO || mtime > in.BuiltTime || in.BuiltCulling != this->SlabCulling;
+  const bool rebuild = !in.VBO || mtime > in.BuiltTime || in.BuiltCulling != this->SlabCulling ||
+    in.BuiltTextures != this->UseTextures;
   if (rebuild)
   {
     vtkTable* rig = this->CameraRig;
@@ -324,8 +395,10 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     in.CameraTexture->Create2DFromRaw(CameraTexels, static_cast<unsigned int>(std::max<vtkIdType>(numCameras, 1)),
       4, VTK_FLOAT, texels.data());
 
-    // Triangles of every visible actor.
+    // Triangles of every visible actor; their photographs as layers.
     std::vector<Triangle> tris;
+    std::vector<unsigned char> photoTexels;
+    int photoLayers = 0;
     for (int i = 0; i < s->GetPropArrayCount(); ++i)
     {
       vtkActor* actor = vtkActor::SafeDownCast(s->GetPropArray()[i]);
@@ -340,6 +413,46 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       const bool identity = m->IsIdentity();
       auto* types = vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("SurfaceType"));
       auto* normals = vtkDataArray::SafeDownCast(pd->GetCellData()->GetArray("Normal"));
+      // Photographs: the reader's TextureFiles (full paths), TextureIndex
+      // per cell and TCoords per point. A missing image is a warning and
+      // its surfaces keep their plain colour.
+      auto* textureIndex = vtkIntArray::SafeDownCast(pd->GetCellData()->GetArray("TextureIndex"));
+      auto* files = vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("TextureFiles"));
+      vtkDataArray* tcoords = pd->GetPointData()->GetTCoords();
+      std::vector<int> layerOf;
+      if (this->UseTextures && textureIndex && files && tcoords)
+      {
+        int missing = 0;
+        std::string firstMissing;
+        for (vtkIdType f = 0; f < files->GetNumberOfValues(); ++f)
+        {
+          vtkSmartPointer<vtkImageReader2> reader;
+          if (vtksys::SystemTools::FileExists(files->GetValue(f), true))
+            reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(files->GetValue(f).c_str()));
+          int layer = -1;
+          if (reader)
+          {
+            reader->SetFileName(files->GetValue(f).c_str());
+            reader->Update();
+            vtkImageData* img = reader->GetOutput();
+            if (img && img->GetNumberOfPoints() > 0 && img->GetPointData()->GetScalars())
+            {
+              photoTexels.resize(static_cast<std::size_t>(photoLayers + 1) * PhotoSize * PhotoSize * 4);
+              Resample(img, &photoTexels[static_cast<std::size_t>(photoLayers) * PhotoSize * PhotoSize * 4]);
+              layer = photoLayers++;
+            }
+          }
+          if (layer < 0 && missing++ == 0)
+            firstMissing = files->GetValue(f);
+          layerOf.push_back(layer);
+        }
+        if (missing)
+        {
+          vtkWarningMacro(<< missing << " of " << files->GetNumberOfValues()
+                          << " texture images could not be read (e.g. " << firstMissing
+                          << "); those surfaces keep their plain colour");
+        }
+      }
       unsigned char actorColor[4] = { 255, 255, 255, 255 };
       double rgb[3];
       actor->GetProperty()->GetDiffuseColor(rgb);
@@ -387,6 +500,10 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
           std::copy(actorColor, actorColor + 4, t.C);
         for (int k = 0; k < 3; ++k)
           t.N[k] = static_cast<float>(nrm[k]);
+        t.Layer = -1;
+        const int tex = textureIndex ? textureIndex->GetValue(cellId - offset) : -1;
+        if (tex >= 0 && tex < static_cast<int>(layerOf.size()) && layerOf[tex] >= 0)
+          t.Layer = static_cast<float>(layerOf[tex]);
         // Fan: the reader's polygons come triangulated (vtkCityGMLTriangulator);
         // other convex polygons are fine too.
         for (vtkIdType k = 1; k + 1 < n; ++k)
@@ -396,6 +513,19 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
             t.P[0][c] = static_cast<float>(p[0][c]);
             t.P[1][c] = static_cast<float>(p[k][c]);
             t.P[2][c] = static_cast<float>(p[k + 1][c]);
+          }
+          if (t.Layer >= 0)
+          {
+            const vtkIdType corner[3] = { ids[0], ids[k], ids[k + 1] };
+            for (int c = 0; c < 3; ++c)
+            {
+              t.UV[c][0] = static_cast<float>(tcoords->GetComponent(corner[c], 0));
+              t.UV[c][1] = static_cast<float>(tcoords->GetComponent(corner[c], 1));
+            }
+          }
+          else
+          {
+            std::fill(&t.UV[0][0], &t.UV[0][0] + 6, 0.0f);
           }
           tris.push_back(t);
         }
@@ -436,6 +566,9 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
           std::copy(t.N, t.N + 3, v.Normal);
           std::copy(t.C, t.C + 4, v.Color);
           v.Camera = static_cast<float>(c);
+          v.UV[0] = t.UV[k][0];
+          v.UV[1] = t.UV[k][1];
+          v.Layer = t.Layer;
           vertices.push_back(v);
         }
       }
@@ -450,9 +583,25 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       in.VBO->Upload(vertices.data(), vertices.size(), vtkOpenGLBufferObject::ArrayBuffer);
     }
     in.VertexCount = vertices.size();
+    // Photo layers (one texel layer at least, so that the sampler is valid).
+    if (!in.PhotoTexture)
+      glGenTextures(1, &in.PhotoTexture);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, in.PhotoTexture);
+    if (photoLayers == 0)
+      photoTexels.assign(4, 255);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA8, photoLayers ? PhotoSize : 1, photoLayers ? PhotoSize : 1,
+      std::max(1, photoLayers), 0, GL_RGBA, GL_UNSIGNED_BYTE, photoTexels.data());
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+    in.PhotoLayers = photoLayers;
     in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     in.BuiltTime = mtime;
     in.BuiltCulling = this->SlabCulling;
+    in.BuiltTextures = this->UseTextures;
   }
   this->LastTriangleCount = static_cast<long long>(in.VertexCount / 3);
 
@@ -498,6 +647,8 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     in.VAO->AddAttributeArray(program, in.VBO, "normalMC", offsetof(Vertex, Normal), stride, VTK_FLOAT, 3, false);
     in.VAO->AddAttributeArray(program, in.VBO, "colorMC", offsetof(Vertex, Color), stride, VTK_UNSIGNED_CHAR, 4, true);
     in.VAO->AddAttributeArray(program, in.VBO, "cameraMC", offsetof(Vertex, Camera), stride, VTK_FLOAT, 1, false);
+    in.VAO->AddAttributeArray(program, in.VBO, "uvMC", offsetof(Vertex, UV), stride, VTK_FLOAT, 2, false);
+    in.VAO->AddAttributeArray(program, in.VBO, "layerMC", offsetof(Vertex, Layer), stride, VTK_FLOAT, 1, false);
   }
   auto t1 = std::chrono::steady_clock::now();
   this->LastSetupTime = std::chrono::duration<double, std::milli>(t1 - t0).count();
@@ -525,6 +676,12 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
 
   in.CameraTexture->Activate();
   program->SetUniformi("cameras", in.CameraTexture->GetTextureUnit());
+  // The photo array texture is raw GL: borrow a unit from VTK's manager.
+  vtkTextureUnitManager* units = win->GetTextureUnitManager();
+  const int photoUnit = units->Allocate();
+  ostate->vtkglActiveTexture(GL_TEXTURE0 + photoUnit); // VTK caches the active unit
+  glBindTexture(GL_TEXTURE_2D_ARRAY, in.PhotoTexture);
+  program->SetUniformi("photos", photoUnit);
   glEnable(GL_CLIP_DISTANCE0);
   glEnable(GL_CLIP_DISTANCE1);
   glFinish();
@@ -536,6 +693,9 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   this->LastSynthesisTime = std::chrono::duration<double, std::milli>(t3 - t2).count();
   glDisable(GL_CLIP_DISTANCE0);
   glDisable(GL_CLIP_DISTANCE1);
+  ostate->vtkglActiveTexture(GL_TEXTURE0 + photoUnit); // VTK caches the active unit
+  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  units->Free(photoUnit);
   in.CameraTexture->Deactivate();
   in.VAO->Release();
   ostate->PopFramebufferBindings();
@@ -669,6 +829,7 @@ void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CameraRig: " << this->CameraRig << "\n";
   os << indent << "SlabCulling: " << (this->SlabCulling ? "On" : "Off") << "\n";
+  os << indent << "UseTextures: " << (this->UseTextures ? "On" : "Off") << "\n";
   os << indent << "DisplayColor: " << (this->DisplayColor ? "On" : "Off") << "\n";
   os << indent << "Background: " << this->Background[0] << " " << this->Background[1] << " "
      << this->Background[2] << "\n";

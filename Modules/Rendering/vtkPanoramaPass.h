@@ -24,7 +24,9 @@
  * of cameras. SlabCulling off assigns every triangle to every camera, for
  * comparison.
  *
- * Colour: an actor whose polydata has the reader's `SurfaceType` cell array
+ * Colour: photographs where the polydata carries CityGML texture
+ * coordinates and its images can be read (UseTextures); otherwise an actor
+ * whose polydata has the reader's `SurfaceType` cell array
  * gets walls, roofs, ground and other surfaces in distinct colours;
  * otherwise the actor's diffuse colour is used. Lambert shading with a head
  * light along each camera's view direction plus a fixed sky light from the
@@ -69,6 +71,17 @@ public:
   vtkSetMacro(SlabCulling, bool);
   vtkGetMacro(SlabCulling, bool);
   vtkBooleanMacro(SlabCulling, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Show photo textures where the geometry has them (the reader's
+   * TextureFiles field array, TextureIndex cell array and TCoords; default
+   * on). Each image is resampled to a 512 x 512 layer of one array texture.
+   */
+  vtkSetMacro(UseTextures, bool);
+  vtkGetMacro(UseTextures, bool);
+  vtkBooleanMacro(UseTextures, bool);
   ///@}
 
   ///@{
@@ -119,6 +132,7 @@ private:
   vtkTable* CameraRig = nullptr;
   bool SlabCulling = true;
   bool DisplayColor = true;
+  bool UseTextures = true;
   double Background[3] = { 1.0, 1.0, 1.0 };
   double LastSynthesisTime = 0;
   double LastSetupTime = 0;

@@ -310,6 +310,67 @@ TEST(PanoramaPass, SlabCullingChangesNothingButTheWork)
   EXPECT_LT(ta * 10, tb) << "culling should emit far fewer triangles (" << ta << " vs " << tb << ")";
 }
 
+// Colour difference between two panoramas of the same rig: the fraction of
+// covered pixels whose RGB differs by more than 24 levels in some channel.
+double DifferentFraction(vtkImageData* a, vtkImageData* b)
+{
+  auto* ca = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetArray("Color"));
+  auto* cb = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetArray("Color"));
+  auto* id = vtkIntArray::SafeDownCast(a->GetPointData()->GetArray("CameraId"));
+  long covered = 0, differ = 0;
+  for (vtkIdType i = 0; i < ca->GetNumberOfTuples(); ++i)
+  {
+    if (id->GetValue(i) < 0)
+      continue;
+    ++covered;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(ca->GetValue(4 * i + k) - cb->GetValue(4 * i + k)) > 24)
+      {
+        ++differ;
+        break;
+      }
+  }
+  return covered ? static_cast<double>(differ) / covered : 0.0;
+}
+
+TEST(PanoramaPass, PhotoTexturesOnTheDEBBuilding)
+{
+  Pipeline textured("DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", 600);
+  textured.Panorama->Update();
+  Pipeline plain("DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", 600);
+  plain.Panorama->GetPanoramaPass()->UseTexturesOff();
+  plain.Panorama->Update();
+  // All 14 walls and the roofs carry photographs in this file.
+  EXPECT_GT(DifferentFraction(textured.Panorama->GetOutput(), plain.Panorama->GetOutput()), 0.6);
+}
+
+TEST(PanoramaPass, MissingTextureImagesWarnAndKeepThePlainColour)
+{
+  Pipeline p("DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", 600);
+  p.Triangulator->Update();
+  vtkNew<vtkPolyData> moved;
+  moved->ShallowCopy(p.Triangulator->GetOutput());
+  vtkNew<vtkStringArray> nowhere;
+  nowhere->SetName("TextureFiles");
+  for (int i = 0; i < 18; ++i)
+    nowhere->InsertNextValue("/nonexistent/appearance/tex" + std::to_string(i) + ".jpg");
+  moved->GetFieldData()->AddArray(nowhere);
+  p.Panorama->SetInputData(0, moved);
+  std::string warning;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&warning);
+  cb->SetCallback([](vtkObject*, unsigned long, void* cd, void* call) {
+    *static_cast<std::string*>(cd) += static_cast<const char*>(call);
+  });
+  p.Panorama->GetPanoramaPass()->AddObserver(vtkCommand::WarningEvent, cb);
+  p.Panorama->Update();
+  EXPECT_NE(warning.find("18 of 18 texture images could not be read"), std::string::npos) << warning;
+  Pipeline plain("DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", 600);
+  plain.Panorama->GetPanoramaPass()->UseTexturesOff();
+  plain.Panorama->Update();
+  EXPECT_EQ(DifferentFraction(p.Panorama->GetOutput(), plain.Panorama->GetOutput()), 0.0);
+}
+
 TEST(PanoramaPass, OversizedPanoramaIsAnError)
 {
   Pipeline p("Building_LOD2-EPSG25832.gml", "", 100000);
