@@ -236,6 +236,7 @@ struct Bench
     std::vector<double> synth, read, total, render;
     for (int i = 0; i < this->Repeat; ++i)
     {
+      pass->Invalidate(); // measure a full synthesis each time
       auto t0 = Clock::now();
       window->Render();
       auto tr = Clock::now();

@@ -49,7 +49,7 @@ bool EnsureDisplay(int argc, char* argv[])
   {
     ::setenv("URBANLENS_UNDER_XVFB", "1", 1);
     std::vector<char*> args = { const_cast<char*>("xvfb-run"), const_cast<char*>("-a"),
-      const_cast<char*>("-s"), const_cast<char*>("-screen 0 1280x1024x24") };
+      const_cast<char*>("-s"), const_cast<char*>("-screen 0 1280x1024x24 -noreset") };
     for (int i = 0; i < argc; ++i)
       args.push_back(argv[i]);
     args.push_back(nullptr);

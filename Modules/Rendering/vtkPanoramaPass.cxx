@@ -186,13 +186,41 @@ void main()
 }
 )";
 
+// Shows the colour target in the viewport (zoomed and panned by `window`)
+// and, on the GPU, tints every pixel whose G-buffer position lies inside
+// the detail camera's view frustum (Pasewaldt et al. 2013, sec. 3.3).
 const char* DisplayShader = R"(//VTK::System::Dec
 in vec2 texCoord;
 uniform sampler2D colorTexture;
+uniform sampler2D positionTexture;
+uniform vec4 window;
+uniform vec3 background;
+uniform int showFrustum;
+uniform mat4 frustum;
+uniform vec3 frustumColor;
 //VTK::Output::Dec
 void main()
 {
-  gl_FragData[0] = vec4(texture(colorTexture, texCoord).rgb, 1.0);
+  vec2 tc = window.xy + texCoord * window.zw;
+  if (any(lessThan(tc, vec2(0.0))) || any(greaterThan(tc, vec2(1.0))))
+  {
+    gl_FragData[0] = vec4(background, 1.0);
+    return;
+  }
+  vec3 c = texture(colorTexture, tc).rgb;
+  if (showFrustum == 1)
+  {
+    vec4 p = texture(positionTexture, tc);
+    if (p.w >= 0.0)
+    {
+      vec4 q = frustum * vec4(p.xyz, 1.0);
+      if (q.w > 0.0 && all(lessThanEqual(abs(q.xyz), vec3(q.w))))
+      {
+        c = mix(c, frustumColor, 0.45);
+      }
+    }
+  }
+  gl_FragData[0] = vec4(c, 1.0);
 }
 )";
 
@@ -240,17 +268,21 @@ struct vtkPanoramaPass::Internals
   std::vector<Camera> Cameras;
   std::vector<float> Staging;
   unsigned int PhotoTexture = 0;
+  int ViewportSize[2] = { 0, 0 };
+  double DrawnBackground[3] = { -1, -1, -1 };
   int PhotoLayers = 0;
 };
 
 vtkPanoramaPass::vtkPanoramaPass()
   : Internal(new Internals)
 {
+  this->FrustumMatrix = vtkMatrix4x4::New();
 }
 
 vtkPanoramaPass::~vtkPanoramaPass()
 {
   this->SetCameraRig(nullptr);
+  this->FrustumMatrix->Delete();
 }
 
 int vtkPanoramaPass::GetWidth() const
@@ -307,7 +339,6 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
 {
   this->NumberOfRenderedProps = 0;
   Internals& in = *this->Internal;
-  in.Rendered = false;
   vtkOpenGLRenderer* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
   vtkOpenGLRenderWindow* win = ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
   if (!win || !this->CameraRig)
@@ -324,6 +355,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   {
     vtkErrorMacro(<< "panorama of " << W << " x " << H << " pixels: each side must be 1.."
                   << maxTexture << " (GL_MAX_TEXTURE_SIZE)");
+    in.Rendered = false;
     return;
   }
 
@@ -606,8 +638,11 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   this->LastTriangleCount = static_cast<long long>(in.VertexCount / 3);
 
   // ---- Render targets.
+  bool redraw = rebuild || !in.Rendered || in.DrawnBackground[0] != this->Background[0] ||
+    in.DrawnBackground[1] != this->Background[1] || in.DrawnBackground[2] != this->Background[2];
   if (!in.FBO || in.Width != W || in.Height != H)
   {
+    redraw = true;
     for (auto& t : in.Targets)
     {
       if (t)
@@ -637,6 +672,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   if (!program)
   {
     vtkErrorMacro(<< "the panorama shaders did not compile");
+    in.Rendered = false;
     return;
   }
   in.VAO->Bind();
@@ -653,63 +689,72 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   auto t1 = std::chrono::steady_clock::now();
   this->LastSetupTime = std::chrono::duration<double, std::milli>(t1 - t0).count();
 
-  ostate->PushFramebufferBindings();
-  in.FBO->Bind();
-  in.FBO->ActivateDrawBuffers(3);
-  ostate->vtkglViewport(0, 0, W, H);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  ostate->vtkglDepthMask(GL_TRUE);
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  const float background[4] = { static_cast<float>(this->Background[0]),
-    static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]), 0.0f };
-  const float noPosition[4] = { nan, nan, nan, -1.0f };
-  const float noNormal[4] = { 0.0f, 0.0f, 0.0f, nan };
-  glClearBufferfv(GL_COLOR, 0, background);
-  glClearBufferfv(GL_COLOR, 1, noPosition);
-  glClearBufferfv(GL_COLOR, 2, noNormal);
-  const float one = 1.0f;
-  glClearBufferfv(GL_DEPTH, 0, &one);
-  ostate->vtkglEnable(GL_DEPTH_TEST);
-  ostate->vtkglDepthFunc(GL_LEQUAL);
-  ostate->vtkglDisable(GL_BLEND);
-  ostate->vtkglDisable(GL_CULL_FACE);
+  // Only the display changes (zoom, pan, frustum overlay): no new synthesis.
+  this->LastRenderSynthesized = redraw;
+  if (redraw)
+  {
+    ostate->PushFramebufferBindings();
+    in.FBO->Bind();
+    in.FBO->ActivateDrawBuffers(3);
+    ostate->vtkglViewport(0, 0, W, H);
+    ostate->vtkglDisable(GL_SCISSOR_TEST);
+    ostate->vtkglDepthMask(GL_TRUE);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float background[4] = { static_cast<float>(this->Background[0]),
+      static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]), 0.0f };
+    const float noPosition[4] = { nan, nan, nan, -1.0f };
+    const float noNormal[4] = { 0.0f, 0.0f, 0.0f, nan };
+    glClearBufferfv(GL_COLOR, 0, background);
+    glClearBufferfv(GL_COLOR, 1, noPosition);
+    glClearBufferfv(GL_COLOR, 2, noNormal);
+    const float one = 1.0f;
+    glClearBufferfv(GL_DEPTH, 0, &one);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LEQUAL);
+    ostate->vtkglDisable(GL_BLEND);
+    ostate->vtkglDisable(GL_CULL_FACE);
 
-  in.CameraTexture->Activate();
-  program->SetUniformi("cameras", in.CameraTexture->GetTextureUnit());
-  // The photo array texture is raw GL: borrow a unit from VTK's manager.
-  vtkTextureUnitManager* units = win->GetTextureUnitManager();
-  const int photoUnit = units->Allocate();
-  ostate->vtkglActiveTexture(GL_TEXTURE0 + photoUnit); // VTK caches the active unit
-  glBindTexture(GL_TEXTURE_2D_ARRAY, in.PhotoTexture);
-  program->SetUniformi("photos", photoUnit);
-  glEnable(GL_CLIP_DISTANCE0);
-  glEnable(GL_CLIP_DISTANCE1);
-  glFinish();
-  auto t2 = std::chrono::steady_clock::now();
-  if (in.VertexCount)
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(in.VertexCount));
-  glFinish();
-  auto t3 = std::chrono::steady_clock::now();
-  this->LastSynthesisTime = std::chrono::duration<double, std::milli>(t3 - t2).count();
-  glDisable(GL_CLIP_DISTANCE0);
-  glDisable(GL_CLIP_DISTANCE1);
-  ostate->vtkglActiveTexture(GL_TEXTURE0 + photoUnit); // VTK caches the active unit
-  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
-  units->Free(photoUnit);
-  in.CameraTexture->Deactivate();
-  in.VAO->Release();
-  ostate->PopFramebufferBindings();
-  in.Rendered = true;
+    in.CameraTexture->Activate();
+    program->SetUniformi("cameras", in.CameraTexture->GetTextureUnit());
+    // The photo array texture is raw GL: borrow a unit from VTK's manager.
+    vtkTextureUnitManager* units = win->GetTextureUnitManager();
+    const int photoUnit = units->Allocate();
+    ostate->vtkglActiveTexture(GL_TEXTURE0 + photoUnit); // VTK caches the active unit
+    glBindTexture(GL_TEXTURE_2D_ARRAY, in.PhotoTexture);
+    program->SetUniformi("photos", photoUnit);
+    glEnable(GL_CLIP_DISTANCE0);
+    glEnable(GL_CLIP_DISTANCE1);
+    glFinish();
+    auto t2 = std::chrono::steady_clock::now();
+    if (in.VertexCount)
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(in.VertexCount));
+    glFinish();
+    auto t3 = std::chrono::steady_clock::now();
+    this->LastSynthesisTime = std::chrono::duration<double, std::milli>(t3 - t2).count();
+    glDisable(GL_CLIP_DISTANCE0);
+    glDisable(GL_CLIP_DISTANCE1);
+    ostate->vtkglActiveTexture(GL_TEXTURE0 + photoUnit); // VTK caches the active unit
+    glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+    units->Free(photoUnit);
+    in.CameraTexture->Deactivate();
+    in.VAO->Release();
+    ostate->PopFramebufferBindings();
+    in.Rendered = true;
+    std::copy(this->Background, this->Background + 3, in.DrawnBackground);
+  }
+  else
+  {
+    in.VAO->Release();
+  }
 
   // ---- Show the colour target in the renderer's viewport, aspect kept.
   if (this->DisplayColor)
   {
     int vw, vh, vx, vy;
     ren->GetTiledSizeAndOrigin(&vw, &vh, &vx, &vy);
+    in.ViewportSize[0] = vw;
+    in.ViewportSize[1] = vh;
     ren->Clear();
-    const double scale = std::min(static_cast<double>(vw) / W, static_cast<double>(vh) / H);
-    const int dw = std::max(1, static_cast<int>(std::lround(W * scale)));
-    const int dh = std::max(1, static_cast<int>(std::lround(H * scale)));
     if (!in.Display)
     {
       in.Display.reset(new vtkOpenGLQuadHelper(
@@ -721,16 +766,95 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     }
     if (in.Display->Program)
     {
-      ostate->vtkglViewport(vx + (vw - dw) / 2, vy + (vh - dh) / 2, dw, dh);
+      const double scale = this->GetDisplayScale();
+      const double cx = this->DisplayCenterValid ? this->DisplayCenter[0] : 0.5 * W;
+      const double cy = this->DisplayCenterValid ? this->DisplayCenter[1] : 0.5 * H;
+      const float window[4] = { static_cast<float>((cx - 0.5 * vw / scale) / W),
+        static_cast<float>((cy - 0.5 * vh / scale) / H), static_cast<float>(vw / scale / W),
+        static_cast<float>(vh / scale / H) };
+      vtkShaderProgram* prog = in.Display->Program;
+      ostate->vtkglViewport(vx, vy, vw, vh);
       ostate->vtkglDisable(GL_DEPTH_TEST);
       in.Targets[0]->Activate();
-      in.Display->Program->SetUniformi("colorTexture", in.Targets[0]->GetTextureUnit());
+      in.Targets[1]->Activate();
+      prog->SetUniformi("colorTexture", in.Targets[0]->GetTextureUnit());
+      prog->SetUniformi("positionTexture", in.Targets[1]->GetTextureUnit());
+      prog->SetUniform4f("window", window);
+      const float bg[3] = { static_cast<float>(this->Background[0]), static_cast<float>(this->Background[1]),
+        static_cast<float>(this->Background[2]) };
+      prog->SetUniform3f("background", bg);
+      prog->SetUniformi("showFrustum", this->ShowFrustum ? 1 : 0);
+      prog->SetUniformMatrix("frustum", this->FrustumMatrix);
+      const float fc[3] = { 1.0f, 0.55f, 0.0f };
+      prog->SetUniform3f("frustumColor", fc);
       in.Display->Render();
+      in.Targets[1]->Deactivate();
       in.Targets[0]->Deactivate();
       ostate->vtkglEnable(GL_DEPTH_TEST);
-      ostate->vtkglViewport(vx, vy, vw, vh);
     }
   }
+}
+
+double vtkPanoramaPass::GetDisplayScale() const
+{
+  const int W = this->GetWidth(), H = this->GetHeight();
+  const int* v = this->Internal->ViewportSize;
+  if (W <= 0 || H <= 0 || v[0] <= 0 || v[1] <= 0)
+    return 1.0;
+  return std::min(static_cast<double>(v[0]) / W, static_cast<double>(v[1]) / H) * this->DisplayZoom;
+}
+
+bool vtkPanoramaPass::DisplayToPanorama(double x, double y, double& px, double& py) const
+{
+  const int W = this->GetWidth(), H = this->GetHeight();
+  const int* v = this->Internal->ViewportSize;
+  if (W <= 0 || v[0] <= 0)
+    return false;
+  const double scale = this->GetDisplayScale();
+  const double cx = this->DisplayCenterValid ? this->DisplayCenter[0] : 0.5 * W;
+  const double cy = this->DisplayCenterValid ? this->DisplayCenter[1] : 0.5 * H;
+  px = cx + (x - 0.5 * v[0]) / scale;
+  py = cy + (y - 0.5 * v[1]) / scale;
+  return px >= 0 && py >= 0 && px < W && py < H;
+}
+
+void vtkPanoramaPass::SetDisplayCenter(double x, double y)
+{
+  this->DisplayCenter[0] = x;
+  this->DisplayCenter[1] = y;
+  this->DisplayCenterValid = true;
+}
+
+void vtkPanoramaPass::ResetDisplay()
+{
+  this->DisplayZoom = 1.0;
+  this->DisplayCenterValid = false;
+}
+
+void vtkPanoramaPass::GetDisplayCenter(double c[2]) const
+{
+  c[0] = this->DisplayCenterValid ? this->DisplayCenter[0] : 0.5 * this->GetWidth();
+  c[1] = this->DisplayCenterValid ? this->DisplayCenter[1] : 0.5 * this->GetHeight();
+}
+
+void vtkPanoramaPass::SetFrustum(vtkMatrix4x4* worldToClip)
+{
+  if (worldToClip)
+  {
+    // vtkShaderProgram::SetUniformMatrix uploads the elements as they lie in
+    // memory, i.e. as GLSL's column-major matrix: keep the transpose.
+    vtkMatrix4x4::Transpose(worldToClip, this->FrustumMatrix);
+    this->ShowFrustum = true;
+  }
+  else
+  {
+    this->ShowFrustum = false;
+  }
+}
+
+void vtkPanoramaPass::Invalidate()
+{
+  this->Internal->Rendered = false;
 }
 
 bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)

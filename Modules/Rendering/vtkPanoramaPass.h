@@ -47,6 +47,7 @@
 
 class vtkFloatArray;
 class vtkImageData;
+class vtkMatrix4x4;
 class vtkOpenGLRenderWindow;
 class vtkTable;
 
@@ -97,6 +98,37 @@ public:
   vtkGetVector3Macro(Background, double);
   ///@}
 
+  ///@{
+  /**
+   * The on-screen display (DisplayColor): zoom (1 = the panorama fits the
+   * viewport) and the panorama pixel shown at the viewport's centre.
+   * Changing them needs no new synthesis: the next Render() only redraws
+   * the display.
+   */
+  vtkSetClampMacro(DisplayZoom, double, 0.05, 1000.0);
+  vtkGetMacro(DisplayZoom, double);
+  void SetDisplayCenter(double x, double y);
+  void GetDisplayCenter(double c[2]) const;
+  void ResetDisplay();
+  /** Screen pixels per panorama pixel in the last displayed viewport. */
+  double GetDisplayScale() const;
+  /**
+   * Panorama pixel (continuous, origin bottom left) under the viewport
+   * position (x, y) (pixels from the viewport's bottom-left corner) in the
+   * last display. Returns false outside the panorama.
+   */
+  bool DisplayToPanorama(double x, double y, double& px, double& py) const;
+  ///@}
+
+  /**
+   * Frustum overlay: highlight, every frame and on the GPU, the panorama
+   * pixels whose G-buffer position lies inside the frustum given by this
+   * world-to-clip matrix (e.g. a detail camera's composite projection);
+   * nullptr switches the overlay off. Does not trigger a new synthesis.
+   */
+  void SetFrustum(vtkMatrix4x4* worldToClip);
+  bool GetShowFrustum() const { return this->ShowFrustum; }
+
   /** Panorama size in pixels (from the rig); 0 before a rig is set. */
   int GetWidth() const;
   int GetHeight() const;
@@ -109,6 +141,12 @@ public:
    * rendering). Returns false if nothing was rendered.
    */
   bool ReadBack(vtkOpenGLRenderWindow* window, vtkImageData* image);
+
+  /** Forces a new synthesis at the next Render() even if nothing changed. */
+  void Invalidate();
+
+  /** Whether the last Render() drew the panorama anew (false: display only). */
+  bool GetLastRenderSynthesized() const { return this->LastRenderSynthesized; }
 
   ///@{
   /** Statistics of the last Render(): GPU time of the draw (glFinish-fenced), triangles emitted, geometry setup time. */
@@ -139,6 +177,12 @@ private:
   double LastReadBackTime = 0;
   long long LastTriangleCount = 0;
   int MaximumSize = 0;
+  double DisplayZoom = 1.0;
+  double DisplayCenter[2] = { 0.0, 0.0 };
+  bool DisplayCenterValid = false;
+  bool ShowFrustum = false;
+  bool LastRenderSynthesized = false;
+  vtkMatrix4x4* FrustumMatrix;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -11,6 +11,9 @@
 #include "vtkPanoramaPass.h"
 
 #include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkMatrix4x4.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -369,6 +372,84 @@ TEST(PanoramaPass, MissingTextureImagesWarnAndKeepThePlainColour)
   plain.Panorama->GetPanoramaPass()->UseTexturesOff();
   plain.Panorama->Update();
   EXPECT_EQ(DifferentFraction(p.Panorama->GetOutput(), plain.Panorama->GetOutput()), 0.0);
+}
+
+// The GPU frustum overlay highlights exactly the pixels whose G-buffer
+// position a CPU test puts inside the detail camera's frustum.
+TEST(PanoramaPass, FrustumOverlayCoversTheExpectedPixels)
+{
+  Pipeline p("CityGML_v2.gml", "", 800);
+  p.Rig->Update();
+  p.Triangulator->Update();
+  auto* size = vtkIntArray::SafeDownCast(p.Cameras()->GetFieldData()->GetArray("PanoramaSize"));
+  const int W = size->GetValue(0), H = size->GetValue(1);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(true);
+  window->SetSize(W, H);
+  vtkNew<vtkOpenGLRenderer> renderer;
+  vtkNew<vtkPanoramaPass> pass;
+  pass->SetCameraRig(p.Cameras());
+  renderer->SetPass(pass);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(p.Triangulator->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  renderer->AddActor(actor);
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkImageData> gbuffer;
+  ASSERT_TRUE(pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), gbuffer));
+  auto grab = [&window]() {
+    vtkNew<vtkWindowToImageFilter> g;
+    g->SetInput(window);
+    g->ReadFrontBufferOff();
+    g->Update();
+    vtkSmartPointer<vtkImageData> img = vtkSmartPointer<vtkImageData>::New();
+    img->DeepCopy(g->GetOutput());
+    return img;
+  };
+  auto plain = grab();
+
+  // A perspective detail camera looking at the building from the south-east.
+  vtkNew<vtkCamera> detail;
+  double b[6];
+  p.Reader->GetOutput()->GetBounds(b);
+  detail->SetFocalPoint(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
+  detail->SetPosition(b[1] + 6, b[2] - 10, b[5] + 2);
+  detail->SetViewUp(0, 0, 1);
+  detail->SetViewAngle(35);
+  detail->SetClippingRange(1, 100);
+  const double aspect = 1.5;
+  vtkMatrix4x4* m = detail->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  pass->SetFrustum(m);
+  window->Render();
+  EXPECT_FALSE(pass->GetLastRenderSynthesized()) << "the overlay needs no new synthesis";
+  auto tinted = grab();
+
+  auto* pos = vtkFloatArray::SafeDownCast(gbuffer->GetPointData()->GetArray("WorldPosition"));
+  auto* cam = vtkIntArray::SafeDownCast(gbuffer->GetPointData()->GetArray("CameraId"));
+  vtkDataArray* c0 = plain->GetPointData()->GetScalars();
+  vtkDataArray* c1 = tinted->GetPointData()->GetScalars();
+  long expected = 0, shown = 0, mismatch = 0;
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(W) * H; ++i)
+  {
+    bool inside = false;
+    if (cam->GetValue(i) >= 0)
+    {
+      double P[4] = { pos->GetComponent(i, 0), pos->GetComponent(i, 1), pos->GetComponent(i, 2), 1 }, q[4];
+      m->MultiplyPoint(P, q);
+      inside = q[3] > 0 && std::fabs(q[0]) <= q[3] && std::fabs(q[1]) <= q[3] && std::fabs(q[2]) <= q[3];
+    }
+    bool changed = false;
+    for (int k = 0; k < 3; ++k)
+      changed |= std::fabs(c0->GetComponent(i, k) - c1->GetComponent(i, k)) > 2;
+    expected += inside;
+    shown += changed;
+    mismatch += inside != changed;
+  }
+  EXPECT_GT(expected, 0.05 * W * H);
+  EXPECT_LT(expected, 0.95 * W * H);
+  EXPECT_LE(mismatch, 0.001 * expected) << expected << " expected, " << shown << " tinted";
 }
 
 TEST(PanoramaPass, OversizedPanoramaIsAnError)
