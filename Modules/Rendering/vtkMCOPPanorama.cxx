@@ -165,3 +165,8 @@ void vtkMCOPPanorama::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PanoramaPass:\n";
   this->Pass->PrintSelf(os, indent.GetNextIndent());
 }
+
+vtkPanoramaPass* vtkMCOPPanorama::GetPanoramaPass()
+{
+  return this->Pass;
+}

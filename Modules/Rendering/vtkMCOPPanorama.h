@@ -59,7 +59,7 @@ public:
   ///@}
 
   /** The pass doing the work (for its statistics). */
-  vtkPanoramaPass* GetPanoramaPass() { return this->Pass; }
+  vtkPanoramaPass* GetPanoramaPass();
 
 protected:
   vtkMCOPPanorama();

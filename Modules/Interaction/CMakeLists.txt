@@ -1,0 +1,3 @@
+vtk_module_add_module(UrbanLens::Interaction
+  CLASSES vtkPanoramaNavigation vtkBookmarkStore)
+vtk_module_link(UrbanLens::Interaction PRIVATE JsonCpp::JsonCpp)

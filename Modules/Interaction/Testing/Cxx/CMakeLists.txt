@@ -1,0 +1,7 @@
+add_executable(TestPanoramaNavigation TestPanoramaNavigation.cxx)
+target_link_libraries(TestPanoramaNavigation PRIVATE
+  UrbanLens::Interaction UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::RenderingCore GTest::gtest_main)
+target_compile_definitions(TestPanoramaNavigation PRIVATE
+  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+gtest_discover_tests(TestPanoramaNavigation DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rendering)

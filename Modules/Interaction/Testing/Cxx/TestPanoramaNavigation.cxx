@@ -1,0 +1,165 @@
+// Overview-as-proxy navigation on a real panorama: orthogonal views from
+// clicked pixels, HoverCam across a façade corner, sketched paths,
+// measurement, and bookmarks through their file.
+#include "vtkBookmarkStore.h"
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkFacadeExtractor.h"
+#include "vtkMCOPCameraRig.h"
+#include "vtkMCOPPanorama.h"
+#include "vtkPanoramaNavigation.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkTable.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+struct Fixture : public ::testing::Test
+{
+  vtkNew<vtkCityGMLBuildingReader> Reader;
+  vtkNew<vtkFacadeExtractor> Extractor;
+  vtkNew<vtkCityGMLTriangulator> Triangulator;
+  vtkNew<vtkMCOPCameraRig> Rig;
+  vtkNew<vtkMCOPPanorama> Panorama;
+  vtkNew<vtkPanoramaNavigation> Nav;
+
+  void SetUp() override
+  {
+    this->Reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/CityGML_v2.gml").c_str());
+    this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
+    this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
+    this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
+    this->Rig->SetMaximumSize(800);
+    this->Panorama->SetInputConnection(0, this->Triangulator->GetOutputPort());
+    this->Panorama->SetCameraRigConnection(this->Rig->GetOutputPort());
+    this->Panorama->Update();
+    this->Nav->SetPanorama(this->Panorama->GetOutput(), this->Rig->GetOutput());
+  }
+  double Cam(const char* col, vtkIdType row, int comp = 0)
+  {
+    return vtkDataArray::SafeDownCast(this->Rig->GetOutput()->GetColumnByName(col))->GetComponent(row, comp);
+  }
+};
+
+TEST_F(Fixture, ClickGivesAnOrthogonalViewOfTheGBufferPoint)
+{
+  int dims[3];
+  this->Panorama->GetOutput()->GetDimensions(dims);
+  // The middle of the third façade's viewport, at a third of the height.
+  const double px = 0.5 * (this->Cam("ViewportX0", 2) + this->Cam("ViewportX1", 2)) + 0.5;
+  const double py = dims[1] / 3.0 + 0.5;
+  vtkPanoramaNavigation::Pose pose;
+  ASSERT_TRUE(this->Nav->OrthogonalView(px, py, pose, 12.0));
+  vtkDataArray* pos = this->Panorama->GetOutput()->GetPointData()->GetArray("WorldPosition");
+  double expected[3];
+  pos->GetTuple(static_cast<vtkIdType>(std::floor(py)) * dims[0] + static_cast<vtkIdType>(std::floor(px)), expected);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(pose.FocalPoint[k], expected[k], 0.01);
+  vtkNew<vtkCamera> camera;
+  vtkPanoramaNavigation::Apply(pose, camera);
+  double dop[3];
+  camera->GetDirectionOfProjection(dop);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(dop[k], this->Cam("Direction", 2, k), 1e-6) << "looks along the façade's inward normal";
+  EXPECT_NEAR(camera->GetDistance(), 12.0, 1e-6);
+}
+
+TEST_F(Fixture, HoverCamKeepsItsDistanceAcrossAFacadeCorner)
+{
+  int dims[3];
+  this->Panorama->GetOutput()->GetDimensions(dims);
+  const double corner = this->Cam("ViewportX1", 0); // between façades 0 and 1
+  std::vector<double> distances;
+  std::vector<int> cameras;
+  for (double px = corner - 20; px <= corner + 20; px += 1.0)
+  {
+    vtkPanoramaNavigation::Pose pose;
+    double p[3], n[3];
+    int cam;
+    if (!this->Nav->Pick(px, dims[1] * 0.3, p, n, &cam) || !this->Nav->OrthogonalView(px, dims[1] * 0.3, pose))
+      continue;
+    distances.push_back(vtkPanoramaNavigation::Distance3D(pose.Position.data(), p));
+    cameras.push_back(cam);
+  }
+  ASSERT_GT(distances.size(), 30u);
+  EXPECT_NE(cameras.front(), cameras.back()) << "the sweep must cross the corner";
+  for (double d : distances)
+    EXPECT_NEAR(d, this->Nav->GetDistance(), 1e-9);
+}
+
+TEST_F(Fixture, SketchGivesAPathThroughTheSketchedPoints)
+{
+  int dims[3];
+  this->Panorama->GetOutput()->GetDimensions(dims);
+  std::vector<std::array<double, 2>> sketch;
+  for (int i = 0; i < 10; ++i)
+    sketch.push_back({ { 20.0 + i * (dims[0] - 40.0) / 9, dims[1] * 0.25 } });
+  auto path = this->Nav->SketchPath(sketch);
+  ASSERT_EQ(path.size(), sketch.size());
+  for (std::size_t i = 0; i < path.size(); ++i)
+  {
+    double p[3], n[3];
+    ASSERT_TRUE(this->Nav->Pick(sketch[i][0], sketch[i][1], p, n));
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(path[i].FocalPoint[k], p[k], 1e-9);
+  }
+}
+
+TEST_F(Fixture, DistanceAndAreaMeasurements)
+{
+  int dims[3];
+  this->Panorama->GetOutput()->GetDimensions(dims);
+  double a[3], b[3], n[3];
+  ASSERT_TRUE(this->Nav->Pick(10.5, 10.5, a, n));
+  ASSERT_TRUE(this->Nav->Pick(dims[0] - 10.5, 20.5, b, n));
+  EXPECT_NEAR(vtkPanoramaNavigation::Distance3D(a, b),
+    std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])), 1e-12);
+  // A rectangle inside one façade: its area is its pixel count times the
+  // pixel area, i.e. width x height in metres.
+  const double s = this->Rig->GetOutput()->GetFieldData()->GetArray("PixelSize")->GetTuple1(0);
+  const double x0 = this->Cam("ViewportX0", 0) + 5, y0 = 5;
+  const double area = this->Nav->RectangleArea(x0, y0, x0 + 19.99, y0 + 9.99);
+  EXPECT_NEAR(area, 20 * 10 * s * s, 1e-9);
+}
+
+TEST(BookmarkStore, RoundTripThroughTheFile)
+{
+  vtkNew<vtkBookmarkStore> store;
+  vtkBookmarkStore::Bookmark a;
+  a.Name = "overview";
+  a.Position = { { 1.5, -20.25, 7 } };
+  a.FocalPoint = { { 0.125, 3, 2 } };
+  a.ViewAngle = 42;
+  a.OverviewZoom = 2.5;
+  a.OverviewCenter = { { 100.5, 30 } };
+  store->Set(a);
+  vtkBookmarkStore::Bookmark b = a;
+  b.Name = "north façade";
+  b.Position = { { 5, 50, 3 } };
+  store->Set(b);
+  const std::string file = std::string(URBANLENS_TEMP_DIR) + "/bookmarks.json";
+  ASSERT_TRUE(store->Save(file)) << store->GetErrorMessage();
+  vtkNew<vtkBookmarkStore> loaded;
+  ASSERT_TRUE(loaded->Load(file)) << loaded->GetErrorMessage();
+  ASSERT_EQ(loaded->GetBookmarks().size(), 2u);
+  const auto* c = loaded->Find("north façade");
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->Position, b.Position);
+  EXPECT_EQ(c->FocalPoint, b.FocalPoint);
+  EXPECT_EQ(c->ViewAngle, 42);
+  EXPECT_EQ(c->OverviewZoom, 2.5);
+  EXPECT_EQ(c->OverviewCenter, b.OverviewCenter);
+  EXPECT_FALSE(loaded->Load(std::string(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+  EXPECT_NE(loaded->GetErrorMessage().find("not a bookmark file"), std::string::npos);
+  EXPECT_EQ(loaded->GetBookmarks().size(), 2u) << "a failed load keeps what was there";
+}
+}

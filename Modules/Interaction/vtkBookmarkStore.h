@@ -1,0 +1,62 @@
+/**
+ * @class   vtkBookmarkStore
+ * @brief   Named visual bookmarks of a detail camera and an overview, kept in a small JSON file.
+ *
+ * A bookmark holds the detail camera (position, focal point, view up, view
+ * angle) and the overview's display (zoom and centre pixel). The file is
+ * plain JSON: `{"bookmarks": [{"name", "position", "focal_point",
+ * "view_up", "view_angle", "overview_zoom", "overview_center"}]}`.
+ * Save() writes to a temporary file and renames it, so a crash never leaves
+ * a broken bookmark file.
+ */
+#ifndef vtkBookmarkStore_h
+#define vtkBookmarkStore_h
+
+#include "UrbanLensInteractionModule.h"
+#include "vtkObject.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+class URBANLENSINTERACTION_EXPORT vtkBookmarkStore : public vtkObject
+{
+public:
+  static vtkBookmarkStore* New();
+  vtkTypeMacro(vtkBookmarkStore, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  struct Bookmark
+  {
+    std::string Name;
+    std::array<double, 3> Position{ { 0, 0, 1 } }, FocalPoint{ { 0, 0, 0 } }, ViewUp{ { 0, 0, 1 } };
+    double ViewAngle = 30.0;
+    double OverviewZoom = 1.0;
+    std::array<double, 2> OverviewCenter{ { 0, 0 } };
+  };
+
+  /** Adds a bookmark, or replaces the one of the same name. */
+  void Set(const Bookmark& b);
+  bool Remove(const std::string& name);
+  const Bookmark* Find(const std::string& name) const;
+  const std::vector<Bookmark>& GetBookmarks() const { return this->Bookmarks; }
+
+  /** Writes all bookmarks to `file`; false with ErrorMessage set on failure. */
+  bool Save(const std::string& file);
+  /** Replaces the bookmarks by those in `file`; false with ErrorMessage set on failure. */
+  bool Load(const std::string& file);
+  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+
+protected:
+  vtkBookmarkStore() = default;
+  ~vtkBookmarkStore() override = default;
+
+private:
+  vtkBookmarkStore(const vtkBookmarkStore&) = delete;
+  void operator=(const vtkBookmarkStore&) = delete;
+
+  std::vector<Bookmark> Bookmarks;
+  std::string ErrorMessage;
+};
+
+#endif

@@ -1,0 +1,103 @@
+/**
+ * @class   vtkPanoramaNavigation
+ * @brief   The panorama overview as interaction proxy for a 3D detail view.
+ *
+ * Holds a panorama's G-buffers (the image of vtkMCOPPanorama or
+ * vtkPanoramaPass::ReadBack) and its camera rig, and turns overview
+ * gestures into detail-camera poses (Pasewaldt et al. 2013, sec. 4):
+ *
+ * - point-and-click: a panorama pixel gives a 3D point (its G-buffer
+ *   position) and the façade's outward normal; the detail camera looks at
+ *   the point along the normal (an orthogonal view) from a distance;
+ * - HoverCam: the same view for every pixel the mouse passes, at a constant
+ *   distance, so moving along the overview glides along the façades and
+ *   around corners;
+ * - sketching: a polyline drawn on the overview becomes a camera path
+ *   through the sketched 3D points;
+ * - measurement: the 3D distance of two picked points, and the façade area
+ *   under a rectangle drawn on the overview.
+ *
+ * Poses interpolate for animated transitions (Interpolate()).
+ */
+#ifndef vtkPanoramaNavigation_h
+#define vtkPanoramaNavigation_h
+
+#include "UrbanLensInteractionModule.h"
+#include "vtkObject.h"
+
+#include <array>
+#include <vector>
+
+class vtkCamera;
+class vtkImageData;
+class vtkTable;
+
+class URBANLENSINTERACTION_EXPORT vtkPanoramaNavigation : public vtkObject
+{
+public:
+  static vtkPanoramaNavigation* New();
+  vtkTypeMacro(vtkPanoramaNavigation, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** A detail-camera pose. */
+  struct Pose
+  {
+    std::array<double, 3> Position{ { 0, 0, 1 } };
+    std::array<double, 3> FocalPoint{ { 0, 0, 0 } };
+    std::array<double, 3> ViewUp{ { 0, 0, 1 } };
+  };
+
+  ///@{
+  /** The panorama G-buffers and the rig they were rendered with. */
+  void SetPanorama(vtkImageData* gbuffers, vtkTable* rig);
+  vtkImageData* GetGBuffers() const { return this->GBuffers; }
+  vtkTable* GetRig() const { return this->Rig; }
+  ///@}
+
+  ///@{
+  /** Distance (m) of orthogonal views and HoverCam from the façade (default 15). */
+  vtkSetClampMacro(Distance, double, 0.1, 1e5);
+  vtkGetMacro(Distance, double);
+  ///@}
+
+  /**
+   * What the panorama shows at pixel (px, py) (continuous coordinates,
+   * origin bottom left): the 3D point, the outward normal of the façade
+   * whose camera the pixel belongs to, and that camera. False on background.
+   */
+  bool Pick(double px, double py, double position[3], double normal[3], int* camera = nullptr) const;
+
+  /** The orthogonal view of a picked pixel at `distance` (Distance when < 0). */
+  bool OrthogonalView(double px, double py, Pose& pose, double distance = -1) const;
+
+  /** Camera path for a sketched polyline of panorama pixels (background pixels skipped). */
+  std::vector<Pose> SketchPath(const std::vector<std::array<double, 2>>& pixels) const;
+
+  /** Façade area (m²) under the pixel rectangle [x0,x1] x [y0,y1]: covered pixels times pixel area. */
+  double RectangleArea(double x0, double y0, double x1, double y1) const;
+
+  /** Euclidean distance of two points. */
+  static double Distance3D(const double a[3], const double b[3]);
+
+  ///@{
+  /** Pose helpers. */
+  static void Apply(const Pose& pose, vtkCamera* camera);
+  static Pose FromCamera(vtkCamera* camera);
+  /** Smooth (ease in/out) interpolation from a to b, t in [0, 1]. */
+  static Pose Interpolate(const Pose& a, const Pose& b, double t);
+  ///@}
+
+protected:
+  vtkPanoramaNavigation();
+  ~vtkPanoramaNavigation() override;
+
+private:
+  vtkPanoramaNavigation(const vtkPanoramaNavigation&) = delete;
+  void operator=(const vtkPanoramaNavigation&) = delete;
+
+  vtkImageData* GBuffers = nullptr;
+  vtkTable* Rig = nullptr;
+  double Distance = 15.0;
+};
+
+#endif
