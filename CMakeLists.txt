@@ -23,6 +23,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersGeometry FiltersModeling
   IOCore IOImage IOXML IOCityGML expat jsoncpp ImagingCore opengl glew
+  GUISupportQt InteractionWidgets
   RenderingCore RenderingOpenGL2 InteractionStyle
   TestingCore TestingRendering)
 
@@ -59,6 +60,7 @@ vtk_module_build(
   TEST_DIRECTORY_NAME "Testing")
 
 add_subdirectory(Apps/urbanlens)
+add_subdirectory(Apps/UrbanLens)
 if (URBANLENS_BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()

@@ -6,4 +6,4 @@ target_compile_definitions(TestCommandLine PRIVATE
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 add_dependencies(TestCommandLine urbanlens)
-gtest_discover_tests(TestCommandLine DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(TestCommandLine DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -114,7 +115,15 @@ INSTANTIATE_TEST_SUITE_P(Shipped, InfoJson,
     InfoCase{ "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "2.0", 1, 14 },
     InfoCase{ "berlin_open_data_sample_data.citygml", "1.0", 61, 793 },
     InfoCase{ "LoD2_32_330_5731_1_NW.gml", "1.0", 1, 80 },
-    InfoCase{ "lod2_buildings_v3.gml", "3.0", 100, 400 }));
+    InfoCase{ "lod2_buildings_v3.gml", "3.0", 100, 400 }),
+  [](const ::testing::TestParamInfo<InfoCase>& info) {
+    std::string s = info.param.File;
+    s = s.substr(0, s.find('.'));
+    for (char& ch : s)
+      if (!std::isalnum(static_cast<unsigned char>(ch)))
+        ch = '_';
+    return s;
+  });
 
 class BadFile : public ::testing::TestWithParam<const char*>
 {
@@ -138,7 +147,11 @@ TEST_P(BadFile, OneLineErrorNamingTheFileAndExitThree)
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadFile,
   ::testing::Values("missing.gml", "empty.gml", "truncated.gml", "malformed.gml", "not_citygml.xml",
-    "bad_polygons.gml"));
+    "bad_polygons.gml"),
+  [](const ::testing::TestParamInfo<const char*>& info) {
+    std::string s = info.param;
+    return s.substr(0, s.find('.'));
+  });
 
 struct PanoramaCase
 {
@@ -175,7 +188,15 @@ INSTANTIATE_TEST_SUITE_P(Shipped, PanoramaCli,
   ::testing::Values(PanoramaCase{ "Building_LOD2-EPSG25832.gml", 4 },
     PanoramaCase{ "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", 4 }, PanoramaCase{ "CityGML_v2.gml", 8 },
     PanoramaCase{ "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", 14 },
-    PanoramaCase{ "LoD2_32_330_5731_1_NW.gml", 80 }));
+    PanoramaCase{ "LoD2_32_330_5731_1_NW.gml", 80 }),
+  [](const ::testing::TestParamInfo<PanoramaCase>& info) {
+    std::string s = info.param.File;
+    s = s.substr(0, s.find('.'));
+    for (char& ch : s)
+      if (!std::isalnum(static_cast<unsigned char>(ch)))
+        ch = '_';
+    return s;
+  });
 
 TEST(PanoramaCli, AllBuildingsOfTheBerlinDistrict)
 {

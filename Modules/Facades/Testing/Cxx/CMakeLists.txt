@@ -4,4 +4,4 @@ target_link_libraries(TestFacadeExtractor PRIVATE
 target_compile_definitions(TestFacadeExtractor PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}")
-gtest_discover_tests(TestFacadeExtractor DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(TestFacadeExtractor DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -4,4 +4,4 @@ target_link_libraries(TestCityGMLBuildingReader PRIVATE
 target_compile_definitions(TestCityGMLBuildingReader PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}")
-gtest_discover_tests(TestCityGMLBuildingReader DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(TestCityGMLBuildingReader DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -267,7 +267,15 @@ TEST_P(LibCityGMLFile, SamePolygonsAndCoordinatesWithinOneMillimetre)
 INSTANTIATE_TEST_SUITE_P(OneAndTwo, LibCityGMLFile,
   ::testing::Values("Building_LOD2-EPSG25832.gml", "CityGML_v2.gml",
     "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml",
-    "berlin_open_data_sample_data.citygml", "LoD2_32_330_5731_1_NW.gml"));
+    "berlin_open_data_sample_data.citygml", "LoD2_32_330_5731_1_NW.gml"),
+  [](const ::testing::TestParamInfo<const char*>& info) {
+    std::string s = info.param;
+    s = s.substr(0, s.find('.'));
+    for (char& ch : s)
+      if (!std::isalnum(static_cast<unsigned char>(ch)))
+        ch = '_';
+    return s;
+  });
 
 TEST(CityGMLBuildingReader, GaussKruegerOriginAndLatLon)
 {
@@ -420,7 +428,11 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadInput,
   ::testing::Values(BadCase{ "missing.gml", "cannot open file" },
     BadCase{ "empty.gml", "file is empty" }, BadCase{ "truncated.gml", "XML error" },
     BadCase{ "malformed.gml", "mismatched tag" },
-    BadCase{ "not_citygml.xml", "not a CityGML document (root element is <kml>" }));
+    BadCase{ "not_citygml.xml", "not a CityGML document (root element is <kml>" }),
+  [](const ::testing::TestParamInfo<BadCase>& info) {
+    std::string s = info.param.File;
+    return s.substr(0, s.find('.'));
+  });
 
 TEST(CityGMLBuildingReader, BadPolygonsAreReportedAndSkipped)
 {

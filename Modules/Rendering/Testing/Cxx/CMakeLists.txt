@@ -5,4 +5,4 @@ target_compile_definitions(TestPanorama PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
-gtest_discover_tests(TestPanorama DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rendering)
+gtest_discover_tests(TestPanorama DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS rendering)

@@ -1,0 +1,22 @@
+# The Qt desktop app: widgets and wiring over the UrbanLens modules.
+find_package(Qt5 COMPONENTS Widgets Test REQUIRED)
+set(CMAKE_AUTOMOC ON)
+add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx)
+target_include_directories(UrbanLensApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(UrbanLensApp PUBLIC
+  UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction
+  VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::FiltersGeneral VTK::FiltersGeometry
+  Qt5::Widgets)
+add_executable(UrbanLens main.cxx)
+target_link_libraries(UrbanLens PRIVATE UrbanLensApp)
+install(TARGETS UrbanLens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if (URBANLENS_BUILD_TESTING)
+  add_executable(TestUrbanLensApp Testing/Cxx/TestUrbanLensApp.cxx)
+  target_link_libraries(TestUrbanLensApp PRIVATE UrbanLensApp Qt5::Test GTest::gtest)
+  target_compile_definitions(TestUrbanLensApp PRIVATE
+    URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+    URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Baseline"
+    URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+  gtest_discover_tests(TestUrbanLensApp DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS rendering TIMEOUT 120)
+endif ()

@@ -1,0 +1,587 @@
+#include "MainWindow.h"
+
+#include "OverviewStyle.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "vtkActor.h"
+#include "vtkBookmarkStore.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFacadeExtractor.h"
+#include "vtkFieldData.h"
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkLookupTable.h"
+#include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkMCOPCameraRig.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkPanoramaPass.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkThreshold.h"
+#include "vtkGeometryFilter.h"
+#include "vtkUrbanLensCRS.h"
+
+#include <QAction>
+#include <QDateTime>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QInputDialog>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QSettings>
+#include <QVariant>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QStatusBar>
+
+#include <chrono>
+#include <cmath>
+
+namespace
+{
+double NowMs()
+{
+  using namespace std::chrono;
+  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+// The part of the triangulated district whose BuildingIndex is (or is not) b.
+vtkSmartPointer<vtkPolyData> Buildings(vtkPolyData* all, int b, bool invert)
+{
+  vtkNew<vtkThreshold> t;
+  t->SetInputData(all);
+  t->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "BuildingIndex");
+  t->SetLowerThreshold(b - 0.5);
+  t->SetUpperThreshold(b + 0.5);
+  t->SetThresholdFunction(vtkThreshold::THRESHOLD_BETWEEN);
+  t->SetInvert(invert);
+  vtkNew<vtkGeometryFilter> g;
+  g->SetInputConnection(t->GetOutputPort());
+  g->Update();
+  return g->GetOutput();
+}
+}
+
+MainWindow::MainWindow(QWidget* parent)
+  : QMainWindow(parent)
+{
+  this->setWindowTitle("UrbanLens");
+  this->setAcceptDrops(true);
+  this->DetailWidget = new QVTKOpenGLNativeWidget(this);
+  this->OverviewWidget = new QVTKOpenGLNativeWidget(this);
+  this->DetailWidget->setRenderWindow(this->DetailWindow);
+  this->OverviewWidget->setRenderWindow(this->OverviewWindow);
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  splitter->addWidget(this->DetailWidget);
+  splitter->addWidget(this->OverviewWidget);
+  splitter->setStretchFactor(0, 3);
+  splitter->setStretchFactor(1, 1);
+  this->setCentralWidget(splitter);
+
+  this->DetailRenderer->SetBackground(0.92, 0.94, 0.97);
+  this->DetailWindow->AddRenderer(this->DetailRenderer);
+  this->DetailRenderer->AddActor(this->SelectedActor);
+  this->DetailRenderer->AddActor(this->NeighbourActor);
+  this->SelectedActor->SetMapper(this->SelectedMapper);
+  this->NeighbourActor->SetMapper(this->NeighbourMapper);
+  this->NeighbourActor->GetProperty()->SetColor(0.75, 0.75, 0.75);
+  this->NeighbourActor->GetProperty()->SetOpacity(0.35); // neighbours dimmed
+  // Surface types in the overview's colours: walls light stone, roofs red.
+  vtkNew<vtkLookupTable> types;
+  types->SetNumberOfTableValues(7);
+  const double palette[7][3] = { { 0.78, 0.78, 0.78 }, { 0.93, 0.89, 0.80 }, { 0.72, 0.31, 0.23 },
+    { 0.45, 0.45, 0.45 }, { 0.59, 0.75, 0.90 }, { 0.78, 0.67, 0.47 }, { 0.67, 0.78, 0.59 } };
+  for (int i = 0; i < 7; ++i)
+    types->SetTableValue(i, palette[i][0], palette[i][1], palette[i][2], 1.0);
+  types->SetTableRange(0, 6);
+  types->Build();
+  this->SelectedMapper->SetLookupTable(types);
+  this->SelectedMapper->SetScalarModeToUseCellFieldData();
+  this->SelectedMapper->SelectColorArray("SurfaceType");
+  this->SelectedMapper->SetScalarRange(0, 6);
+  this->SelectedMapper->SetColorModeToMapScalars();
+  this->SelectedMapper->ScalarVisibilityOn();
+  vtkNew<vtkInteractorStyleTrackballCamera> trackball;
+  this->DetailWidget->interactor()->SetInteractorStyle(trackball);
+
+  this->OverviewRenderer->SetPass(this->Pass);
+  this->OverviewRenderer->AddActor(this->OverviewActor);
+  this->OverviewActor->SetMapper(this->OverviewMapper);
+  this->OverviewWindow->AddRenderer(this->OverviewRenderer);
+  this->Pass->SetBackground(0.97, 0.97, 0.97);
+  this->Style = vtkSmartPointer<OverviewStyle>::New();
+  this->Style->Pass = this->Pass;
+  this->Style->SetDefaultRenderer(this->OverviewRenderer);
+  this->Style->Changed = [this]() { this->OverviewWindow->Render(); };
+  this->Style->Click = [this](double px, double py) {
+    if (this->CurrentMode == Measure)
+    {
+      double p[3], n[3];
+      if (!this->Navigation->Pick(px, py, p, n))
+        return;
+      if (!this->HavePoint)
+      {
+        this->FirstPoint = { { p[0], p[1], p[2] } };
+        this->HavePoint = true;
+        this->statusBar()->showMessage("measure: click the second point");
+        return;
+      }
+      const double d = vtkPanoramaNavigation::Distance3D(this->FirstPoint.data(), p);
+      this->Distances.push_back(d);
+      this->MeasurementList->addItem(QString("distance %1 m").arg(d, 0, 'f', 2));
+      this->HavePoint = false;
+      return;
+    }
+    vtkPanoramaNavigation::Pose pose;
+    if (this->Navigation->OrthogonalView(px, py, pose, this->DetailRenderer->GetActiveCamera()->GetDistance()))
+      this->FlyTo(pose);
+  };
+  this->Style->Hover = [this](double px, double py) {
+    this->ShowStatus(px, py);
+    if (this->CurrentMode == HoverCam)
+    {
+      vtkPanoramaNavigation::Pose pose;
+      if (this->Navigation->OrthogonalView(px, py, pose))
+      {
+        vtkPanoramaNavigation::Apply(pose, this->DetailRenderer->GetActiveCamera());
+        this->DetailRenderer->ResetCameraClippingRange();
+        this->RenderAll();
+      }
+    }
+  };
+  this->Style->Drag = [this](double px, double py, bool shift) {
+    if (this->CurrentMode == Sketch)
+      this->SketchPixels.push_back({ { px, py } });
+    else if (this->CurrentMode == Measure && shift && this->RectangleStart[0] < 0)
+      this->RectangleStart = { { px, py } };
+  };
+  this->Style->Release = [this](double px, double py, bool) {
+    if (this->CurrentMode == Sketch && !this->SketchPixels.empty())
+    {
+      this->FlyPath(this->Navigation->SketchPath(this->SketchPixels));
+      this->SketchPixels.clear();
+    }
+    else if (this->CurrentMode == Measure && this->RectangleStart[0] >= 0)
+    {
+      const double a = this->Navigation->RectangleArea(this->RectangleStart[0], this->RectangleStart[1], px, py);
+      this->Areas.push_back(a);
+      this->MeasurementList->addItem(QString("area %1 m²").arg(a, 0, 'f', 2));
+      this->RectangleStart = { { -1, -1 } };
+    }
+  };
+  this->OverviewWidget->interactor()->SetInteractorStyle(this->Style);
+
+  // Every detail frame updates the overview's frustum highlight.
+  this->DetailWindow->AddObserver(vtkCommand::EndEvent, this, &MainWindow::UpdateFrustum);
+
+  // Side panels: buildings, measurements, settings.
+  this->BuildingList = new QListWidget(this);
+  auto* dock = new QDockWidget("Buildings", this);
+  dock->setWidget(this->BuildingList);
+  this->addDockWidget(Qt::LeftDockWidgetArea, dock);
+  connect(this->BuildingList, &QListWidget::currentRowChanged, this, [this](int row) {
+    if (row >= 0 && row != this->Building)
+      this->SelectBuilding(row);
+  });
+  this->MeasurementList = new QListWidget(this);
+  auto* mdock = new QDockWidget("Measurements", this);
+  mdock->setWidget(this->MeasurementList);
+  this->addDockWidget(Qt::LeftDockWidgetArea, mdock);
+  auto* settings = new QWidget(this);
+  auto* form = new QFormLayout(settings);
+  this->SizeBox = new QSpinBox(settings);
+  this->SizeBox->setRange(64, 16384);
+  this->SizeBox->setValue(2048);
+  this->NearBox = new QDoubleSpinBox(settings);
+  this->NearBox->setRange(0.01, 1000);
+  this->NearBox->setValue(1.0);
+  this->FarBox = new QDoubleSpinBox(settings);
+  this->FarBox->setRange(-1, 10000);
+  this->FarBox->setValue(-1);
+  this->FarBox->setSpecialValueText("auto");
+  form->addRow("panorama size (px)", this->SizeBox);
+  form->addRow("near (m in front)", this->NearBox);
+  form->addRow("far (m behind)", this->FarBox);
+  auto* sdock = new QDockWidget("Panorama", this);
+  sdock->setWidget(settings);
+  this->addDockWidget(Qt::LeftDockWidgetArea, sdock);
+  for (QAbstractSpinBox* b : std::initializer_list<QAbstractSpinBox*>{ this->SizeBox, this->NearBox, this->FarBox })
+    connect(b, &QAbstractSpinBox::editingFinished, this, [this]() { this->RebuildPanorama(); });
+
+  this->Status = new QLabel(this);
+  this->statusBar()->addPermanentWidget(this->Status, 1);
+  this->Animation.setInterval(16);
+  connect(&this->Animation, &QTimer::timeout, this, &MainWindow::AnimationStep);
+  this->BuildMenus();
+  this->resize(1280, 900);
+}
+
+MainWindow::~MainWindow()
+{
+  this->Animation.stop();
+  this->Pass->ReleaseGraphicsResources(this->OverviewWindow);
+}
+
+vtkRenderer* MainWindow::GetDetailRenderer()
+{
+  return this->DetailRenderer;
+}
+
+void MainWindow::BuildMenus()
+{
+  QMenu* file = this->menuBar()->addMenu("&File");
+  file->addAction("&Open...", this, &MainWindow::OpenDialog, QKeySequence::Open);
+  QMenu* recent = file->addMenu("Open &Recent");
+  connect(recent, &QMenu::aboutToShow, this, [this, recent]() {
+    recent->clear();
+    for (const QString& f : QSettings("UrbanLens", "UrbanLens").value("recent").toStringList())
+      recent->addAction(f, this, [this, f]() { this->OpenFile(f); });
+  });
+  file->addAction("Save &Screenshot...", this, &MainWindow::SaveScreenshot);
+  file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
+
+  QMenu* mode = this->menuBar()->addMenu("&Mode");
+  const std::pair<const char*, Mode> modes[] = { { "&Navigate (click)", Navigate }, { "&HoverCam", HoverCam },
+    { "&Sketch path", Sketch }, { "&Measure (click twice; shift-drag: area)", Measure } };
+  for (const auto& m : modes)
+  {
+    QAction* a = mode->addAction(m.first, this, [this, m]() { this->SetMode(m.second); });
+    a->setCheckable(true);
+  }
+
+  QMenu* marks = this->menuBar()->addMenu("&Bookmarks");
+  marks->addAction("&Add bookmark...", this, [this]() {
+    bool ok = false;
+    const QString name = QInputDialog::getText(this, "Bookmark", "Name:", QLineEdit::Normal, "", &ok);
+    if (ok && !name.isEmpty())
+    {
+      this->AddBookmark(name.toStdString());
+      this->SaveBookmarks(this->FileName + ".bookmarks.json");
+    }
+  });
+  QMenu* go = marks->addMenu("&Go to");
+  connect(go, &QMenu::aboutToShow, this, [this, go]() {
+    go->clear();
+    for (const auto& b : this->Bookmarks->GetBookmarks())
+    {
+      const std::string name = b.Name;
+      go->addAction(QString::fromStdString(name), this, [this, name]() { this->GoToBookmark(name); });
+    }
+  });
+}
+
+void MainWindow::SetMode(Mode mode)
+{
+  this->CurrentMode = mode;
+  this->Style->PanWithLeftButton = mode == Navigate || mode == HoverCam;
+  this->HavePoint = false;
+  static const char* names[] = { "navigate", "HoverCam", "sketch", "measure" };
+  this->statusBar()->showMessage(QString("mode: %1").arg(names[mode]), 3000);
+}
+
+bool MainWindow::OpenFile(const QString& file, const QString& building)
+{
+  this->Reader->SetFileName(file.toLocal8Bit().constData());
+  this->Reader->Update();
+  if (this->Reader->GetOutput()->GetNumberOfCells() == 0)
+  {
+    const auto& errors = this->Reader->GetErrorMessages();
+    this->statusBar()->showMessage(errors.empty() ? file + ": no buildings" : QString::fromStdString(errors.back()));
+    return false;
+  }
+  this->FileName = file;
+  this->MeasurementList->clear();
+  this->Distances.clear();
+  this->Areas.clear();
+  this->Status->clear();
+  this->HavePoint = false;
+  QSettings settings("UrbanLens", "UrbanLens");
+  QStringList recent = settings.value("recent").toStringList();
+  recent.removeAll(file);
+  recent.prepend(file);
+  settings.setValue("recent", QVariant(recent.mid(0, 8)));
+
+  this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
+  this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
+  this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
+  this->Extractor->Update();
+  this->Triangulator->Update();
+  vtkTable* bt = this->Extractor->GetBuildingTable();
+  this->BuildingList->blockSignals(true);
+  this->BuildingList->clear();
+  int chosen = 0;
+  for (vtkIdType b = 0; b < bt->GetNumberOfRows(); ++b)
+  {
+    const QString id = QString::fromStdString(bt->GetValueByName(b, "BuildingId").ToString());
+    this->BuildingList->addItem(QString("%1  (%2 walls, %3 m)")
+                                  .arg(id)
+                                  .arg(bt->GetValueByName(b, "Walls").ToInt())
+                                  .arg(bt->GetValueByName(b, "Height").ToDouble(), 0, 'f', 1));
+    if (id == building)
+      chosen = static_cast<int>(b);
+  }
+  this->BuildingList->blockSignals(false);
+  this->setWindowTitle("UrbanLens - " + QFileInfo(file).fileName());
+  this->Building = -1;
+  return this->SelectBuilding(chosen);
+}
+
+bool MainWindow::SelectBuilding(int index)
+{
+  vtkTable* bt = this->Extractor->GetBuildingTable();
+  if (index < 0 || index >= bt->GetNumberOfRows() || bt->GetValueByName(index, "Facades").ToInt() == 0)
+  {
+    this->statusBar()->showMessage("this building has no walls to show in a panorama");
+    return false;
+  }
+  this->Building = index;
+  this->BuildingList->blockSignals(true);
+  this->BuildingList->setCurrentRow(index);
+  this->BuildingList->blockSignals(false);
+  vtkPolyData* all = this->Triangulator->GetOutput();
+  this->SelectedMapper->SetInputData(Buildings(all, index, false));
+  this->NeighbourMapper->SetInputData(Buildings(all, index, true));
+  this->OverviewMapper->SetInputData(all);
+  this->RebuildPanorama();
+
+  // Initial configuration: the building framed at a moderate distance from
+  // the south-east and above; the overview fits the panorama.
+  vtkCamera* cam = this->DetailRenderer->GetActiveCamera();
+  double b[6];
+  this->SelectedMapper->GetInput()->GetBounds(b);
+  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double r = 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  cam->SetFocalPoint(c);
+  // About 4 radii away: the whole building fits the 30° view with a margin.
+  cam->SetPosition(c[0] + 2.1 * r, c[1] - 2.9 * r, c[2] + 1.8 * r);
+  cam->SetViewUp(0, 0, 1);
+  cam->SetViewAngle(30);
+  this->DetailRenderer->ResetCameraClippingRange();
+  this->Pass->ResetDisplay();
+  this->Navigation->SetDistance(std::max(5.0, r));
+  this->AddBookmark("start");
+  this->RenderAll();
+  return true;
+}
+
+void MainWindow::RebuildPanorama()
+{
+  if (this->Building < 0)
+    return;
+  this->Rig->SetBuildingIndex(this->Building);
+  this->Rig->SetMaximumSize(this->SizeBox->value());
+  this->Rig->SetNearDistance(this->NearBox->value());
+  this->Rig->SetFarDistance(this->FarBox->value() < 0 ? -1 : this->FarBox->value());
+  this->statusBar()->showMessage("building the panorama...");
+  this->Rig->Update();
+  vtkNew<vtkTable> rig;
+  rig->DeepCopy(this->Rig->GetOutput());
+  this->Pass->SetCameraRig(rig);
+  this->OverviewWindow->Render();
+  // The G-buffers come back once per panorama, for picking on the CPU.
+  this->OverviewWidget->makeCurrent();
+  this->Pass->ReadBack(this->OverviewWindow, this->GBuffers);
+  this->Navigation->SetPanorama(this->GBuffers, rig);
+  this->statusBar()->showMessage(QString("panorama: %1 cameras, %2 x %3 px, %4 m/px")
+                                   .arg(rig->GetNumberOfRows())
+                                   .arg(this->Pass->GetWidth())
+                                   .arg(this->Pass->GetHeight())
+                                   .arg(rig->GetFieldData()->GetArray("PixelSize")->GetTuple1(0), 0, 'f', 3),
+    5000);
+}
+
+void MainWindow::RenderAll()
+{
+  this->DetailWindow->Render();
+  this->OverviewWindow->Render();
+}
+
+void MainWindow::UpdateFrustum()
+{
+  int* size = this->DetailWindow->GetSize();
+  const double aspect = size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0;
+  vtkCamera* cam = this->DetailRenderer->GetActiveCamera();
+  this->Pass->SetFrustum(cam->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
+  this->OverviewWindow->Render();
+}
+
+QPoint MainWindow::OverviewPointOf(double px, double py) const
+{
+  // Inverse of vtkPanoramaPass::DisplayToPanorama, in Qt's top-left pixels.
+  double c[2];
+  this->Pass->GetDisplayCenter(c);
+  const double s = this->Pass->GetDisplayScale();
+  const int* size = this->OverviewWindow->GetSize();
+  const double x = 0.5 * size[0] + (px - c[0]) * s;
+  const double y = 0.5 * size[1] + (py - c[1]) * s;
+  // VTK's event y is flipped: y_vtk = height - 1 - y_qt.
+  const double ratio = this->OverviewWidget->devicePixelRatioF();
+  return QPoint(static_cast<int>(std::floor(x) / ratio), static_cast<int>((size[1] - 1 - std::floor(y)) / ratio));
+}
+
+void MainWindow::FlyTo(const vtkPanoramaNavigation::Pose& target, int milliseconds)
+{
+  this->FlightPath = { vtkPanoramaNavigation::FromCamera(this->DetailRenderer->GetActiveCamera()), target };
+  this->FlightDuration = milliseconds;
+  this->FlightStart = NowMs();
+  this->Animation.start();
+}
+
+void MainWindow::FlyPath(const std::vector<vtkPanoramaNavigation::Pose>& path)
+{
+  if (path.empty())
+    return;
+  // The paper delays the flight a moment after the sketch ends, so the user
+  // sees the sketch before the view moves.
+  this->FlightPath = { vtkPanoramaNavigation::FromCamera(this->DetailRenderer->GetActiveCamera()) };
+  this->FlightPath.insert(this->FlightPath.end(), path.begin(), path.end());
+  this->FlightDuration = 400.0 * static_cast<double>(path.size());
+  this->FlightStart = NowMs() + 300;
+  this->Animation.start();
+}
+
+void MainWindow::AnimationStep()
+{
+  const double t = (NowMs() - this->FlightStart) / this->FlightDuration;
+  if (t < 0 || this->FlightPath.size() < 2)
+    return;
+  const double segments = static_cast<double>(this->FlightPath.size() - 1);
+  const double u = std::min(1.0, t) * segments;
+  const std::size_t i = std::min(static_cast<std::size_t>(u), this->FlightPath.size() - 2);
+  const auto pose = vtkPanoramaNavigation::Interpolate(this->FlightPath[i], this->FlightPath[i + 1], u - i);
+  vtkPanoramaNavigation::Apply(pose, this->DetailRenderer->GetActiveCamera());
+  this->DetailRenderer->ResetCameraClippingRange();
+  this->DetailWindow->Render();
+  if (t >= 1.0)
+    this->Animation.stop();
+}
+
+void MainWindow::ShowStatus(double px, double py)
+{
+  double p[3], n[3];
+  int cam = -1;
+  if (!this->Navigation->Pick(px, py, p, n, &cam))
+  {
+    this->Status->setText("");
+    return;
+  }
+  const double* o = this->Reader->GetLocalOrigin();
+  const double crs[3] = { o[0] + p[0], o[1] + p[1], o[2] + p[2] };
+  double llh[3];
+  QString text = QString("facade %1  CRS %2 %3 %4")
+                   .arg(vtkDataArray::SafeDownCast(this->Navigation->GetRig()->GetColumnByName("FacadeIndex"))->GetTuple1(cam))
+                   .arg(crs[0], 0, 'f', 2)
+                   .arg(crs[1], 0, 'f', 2)
+                   .arg(crs[2], 0, 'f', 2);
+  if (!this->Reader->GetCRS()->IsGeographic() && this->Reader->GetCRS()->ToGeographic(crs, llh))
+    text += QString("  lat %1 lon %2").arg(llh[0], 0, 'f', 6).arg(llh[1], 0, 'f', 6);
+  const int row = static_cast<int>(vtkDataArray::SafeDownCast(this->Navigation->GetRig()->GetColumnByName("FacadeRow"))->GetTuple1(cam));
+  text += "  wall " + QString::fromStdString(this->Extractor->GetFacadeTable()->GetValueByName(row, "WallIds").ToString());
+  this->Status->setText(text);
+}
+
+void MainWindow::AddBookmark(const std::string& name)
+{
+  vtkBookmarkStore::Bookmark b;
+  b.Name = name;
+  auto pose = vtkPanoramaNavigation::FromCamera(this->DetailRenderer->GetActiveCamera());
+  b.Position = pose.Position;
+  b.FocalPoint = pose.FocalPoint;
+  b.ViewUp = pose.ViewUp;
+  b.ViewAngle = this->DetailRenderer->GetActiveCamera()->GetViewAngle();
+  b.OverviewZoom = this->Pass->GetDisplayZoom();
+  this->Pass->GetDisplayCenter(b.OverviewCenter.data());
+  this->Bookmarks->Set(b);
+}
+
+bool MainWindow::GoToBookmark(const std::string& name, bool animate)
+{
+  const auto* b = this->Bookmarks->Find(name);
+  if (!b)
+    return false;
+  vtkPanoramaNavigation::Pose pose;
+  pose.Position = b->Position;
+  pose.FocalPoint = b->FocalPoint;
+  pose.ViewUp = b->ViewUp;
+  this->DetailRenderer->GetActiveCamera()->SetViewAngle(b->ViewAngle);
+  this->Pass->SetDisplayZoom(b->OverviewZoom);
+  this->Pass->SetDisplayCenter(b->OverviewCenter[0], b->OverviewCenter[1]);
+  if (animate)
+  {
+    this->FlyTo(pose);
+  }
+  else
+  {
+    vtkPanoramaNavigation::Apply(pose, this->DetailRenderer->GetActiveCamera());
+    this->DetailRenderer->ResetCameraClippingRange();
+    this->RenderAll();
+  }
+  return true;
+}
+
+bool MainWindow::SaveBookmarks(const QString& file)
+{
+  const bool ok = this->Bookmarks->Save(file.toStdString());
+  if (!ok)
+    this->statusBar()->showMessage(QString::fromStdString(this->Bookmarks->GetErrorMessage()));
+  return ok;
+}
+
+bool MainWindow::LoadBookmarks(const QString& file)
+{
+  const bool ok = this->Bookmarks->Load(file.toStdString());
+  if (!ok)
+    this->statusBar()->showMessage(QString::fromStdString(this->Bookmarks->GetErrorMessage()));
+  return ok;
+}
+
+void MainWindow::OpenDialog()
+{
+  const QString f = QFileDialog::getOpenFileName(this, "Open CityGML", QString(), "CityGML (*.gml *.xml *.citygml)");
+  if (!f.isEmpty())
+    this->OpenFile(f);
+}
+
+void MainWindow::SaveScreenshot()
+{
+  const QString f = QFileDialog::getSaveFileName(this, "Save screenshot", "urbanlens.png", "PNG (*.png)");
+  if (!f.isEmpty())
+    this->grab().save(f);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e)
+{
+  for (const QUrl& u : e->mimeData()->urls())
+  {
+    const QString s = u.toLocalFile().toLower();
+    if (s.endsWith(".gml") || s.endsWith(".xml") || s.endsWith(".citygml"))
+    {
+      e->acceptProposedAction();
+      return;
+    }
+  }
+}
+
+void MainWindow::dropEvent(QDropEvent* e)
+{
+  const auto urls = e->mimeData()->urls();
+  if (!urls.isEmpty())
+    this->OpenFile(urls.front().toLocalFile());
+}

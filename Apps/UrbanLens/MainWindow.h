@@ -1,0 +1,142 @@
+// The UrbanLens desktop window: a 3D perspective detail view and the
+// panorama overview of the selected building, linked both ways. Widgets and
+// wiring only: the algorithms live in the UrbanLens modules.
+#ifndef MainWindow_h
+#define MainWindow_h
+
+#include "vtkNew.h"
+#include "vtkPanoramaNavigation.h"
+#include "vtkSmartPointer.h"
+
+#include <QMainWindow>
+#include <QTimer>
+
+#include <array>
+#include <string>
+#include <vector>
+
+class QLabel;
+class QListWidget;
+class QSpinBox;
+class QDoubleSpinBox;
+class QVTKOpenGLNativeWidget;
+class vtkActor;
+class vtkBookmarkStore;
+class vtkCityGMLBuildingReader;
+class vtkCityGMLTriangulator;
+class vtkFacadeExtractor;
+class vtkGenericOpenGLRenderWindow;
+class vtkImageData;
+class vtkMCOPCameraRig;
+class vtkOpenGLRenderer;
+class vtkPanoramaPass;
+class vtkPolyDataMapper;
+class vtkRenderer;
+class OverviewStyle;
+
+class MainWindow : public QMainWindow
+{
+  Q_OBJECT
+public:
+  enum Mode
+  {
+    Navigate,   ///< click: fly to an orthogonal view
+    HoverCam,   ///< mouse move: the detail camera follows along the façades
+    Sketch,     ///< drag: sketch a camera path, flown after release
+    Measure     ///< two clicks: distance; shift-drag: area
+  };
+
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /** Opens a CityGML file; false (with the message in the status bar) on failure. */
+  bool OpenFile(const QString& file, const QString& building = QString());
+  bool SelectBuilding(int index);
+  void SetMode(Mode mode);
+  Mode GetMode() const { return this->CurrentMode; }
+
+  ///@{
+  /** Bookmarks: the start view is added on opening a file as "start". */
+  void AddBookmark(const std::string& name);
+  bool GoToBookmark(const std::string& name, bool animate = true);
+  bool SaveBookmarks(const QString& file);
+  bool LoadBookmarks(const QString& file);
+  vtkBookmarkStore* GetBookmarks() { return this->Bookmarks; }
+  ///@}
+
+  /** Render both views now. */
+  void RenderAll();
+
+  // For tests and automation.
+  QVTKOpenGLNativeWidget* GetDetailWidget() { return this->DetailWidget; }
+  QVTKOpenGLNativeWidget* GetOverviewWidget() { return this->OverviewWidget; }
+  vtkRenderer* GetDetailRenderer();
+  vtkPanoramaPass* GetPanoramaPass() { return this->Pass; }
+  vtkPanoramaNavigation* GetNavigation() { return this->Navigation; }
+  bool IsAnimating() const { return this->Animation.isActive(); }
+  const std::vector<double>& GetDistances() const { return this->Distances; }
+  const std::vector<double>& GetAreas() const { return this->Areas; }
+  /** Widget coordinates (Qt, top-left origin) of a panorama pixel in the overview. */
+  QPoint OverviewPointOf(double px, double py) const;
+
+public slots:
+  void OpenDialog();
+  void SaveScreenshot();
+
+protected:
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+
+private:
+  void BuildMenus();
+  void RebuildPanorama();
+  void FlyTo(const vtkPanoramaNavigation::Pose& target, int milliseconds = 500);
+  void FlyPath(const std::vector<vtkPanoramaNavigation::Pose>& path);
+  void UpdateFrustum();
+  void ShowStatus(double px, double py);
+  void AnimationStep();
+
+  QVTKOpenGLNativeWidget* DetailWidget;
+  QVTKOpenGLNativeWidget* OverviewWidget;
+  QListWidget* BuildingList;
+  QListWidget* MeasurementList;
+  QLabel* Status;
+  QSpinBox* SizeBox;
+  QDoubleSpinBox* NearBox;
+  QDoubleSpinBox* FarBox;
+
+  vtkNew<vtkGenericOpenGLRenderWindow> DetailWindow;
+  vtkNew<vtkGenericOpenGLRenderWindow> OverviewWindow;
+  vtkNew<vtkRenderer> DetailRenderer;
+  vtkNew<vtkOpenGLRenderer> OverviewRenderer;
+  vtkNew<vtkPanoramaPass> Pass;
+  vtkNew<vtkCityGMLBuildingReader> Reader;
+  vtkNew<vtkFacadeExtractor> Extractor;
+  vtkNew<vtkCityGMLTriangulator> Triangulator;
+  vtkNew<vtkMCOPCameraRig> Rig;
+  vtkNew<vtkPolyDataMapper> SelectedMapper;
+  vtkNew<vtkPolyDataMapper> NeighbourMapper;
+  vtkNew<vtkPolyDataMapper> OverviewMapper;
+  vtkNew<vtkActor> SelectedActor;
+  vtkNew<vtkActor> NeighbourActor;
+  vtkNew<vtkActor> OverviewActor;
+  vtkNew<vtkImageData> GBuffers;
+  vtkNew<vtkPanoramaNavigation> Navigation;
+  vtkNew<vtkBookmarkStore> Bookmarks;
+  vtkSmartPointer<OverviewStyle> Style;
+
+  QString FileName;
+  int Building = -1;
+  Mode CurrentMode = Navigate;
+  QTimer Animation;
+  std::vector<vtkPanoramaNavigation::Pose> FlightPath;
+  double FlightStart = 0;
+  double FlightDuration = 500;
+  std::vector<std::array<double, 2>> SketchPixels;
+  bool HavePoint = false;
+  std::array<double, 3> FirstPoint{ { 0, 0, 0 } };
+  std::array<double, 2> RectangleStart{ { -1, -1 } };
+  std::vector<double> Distances, Areas;
+};
+
+#endif

@@ -1,0 +1,227 @@
+// The real desktop app under Xvfb, driven with Qt mouse events: click-to-
+// navigate, HoverCam, sketched paths, measurement, bookmarks, and a
+// screenshot regression of the main window.
+#include "MainWindow.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "vtkBookmarkStore.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPanoramaNavigation.h"
+#include "vtkPanoramaPass.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTable.h"
+
+#include <QApplication>
+#include <QImage>
+#include <QMouseEvent>
+#include <QSurfaceFormat>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+
+namespace
+{
+std::unique_ptr<MainWindow> Window;
+
+void Send(QWidget* w, QEvent::Type type, QPoint p, Qt::MouseButton button, Qt::MouseButtons buttons)
+{
+  QMouseEvent e(type, p, w->mapToGlobal(p), button, buttons, Qt::NoModifier);
+  QApplication::sendEvent(w, &e);
+}
+
+void WaitForFlight()
+{
+  for (int i = 0; i < 300 && Window->IsAnimating(); ++i)
+    QTest::qWait(20);
+  ASSERT_FALSE(Window->IsAnimating());
+}
+
+// The panorama pixel the app picks for a Qt click at `p` in the overview.
+bool PixelAt(QPoint p, double& px, double& py)
+{
+  const int h = Window->GetOverviewWidget()->renderWindow()->GetSize()[1];
+  return Window->GetPanoramaPass()->DisplayToPanorama(p.x() + 0.5, h - 1 - p.y() + 0.5, px, py);
+}
+
+class App : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+    Window->SetMode(MainWindow::Navigate);
+    QTest::qWait(50);
+  }
+  double Rig(const char* col, vtkIdType row, int comp = 0)
+  {
+    return vtkDataArray::SafeDownCast(Window->GetNavigation()->GetRig()->GetColumnByName(col))->GetComponent(row, comp);
+  }
+};
+
+TEST_F(App, ClickMovesTheDetailCameraToAnOrthogonalView)
+{
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  const double tx = 0.5 * (Rig("ViewportX0", 2) + Rig("ViewportX1", 2)), ty = h / 3.0;
+  const QPoint q = Window->OverviewPointOf(tx, ty);
+  double px, py;
+  ASSERT_TRUE(PixelAt(q, px, py));
+  QWidget* ov = Window->GetOverviewWidget();
+  Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+  Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+  EXPECT_TRUE(Window->IsAnimating()) << "a short animated transition";
+  WaitForFlight();
+  double p[3], n[3];
+  int cam;
+  ASSERT_TRUE(Window->GetNavigation()->Pick(px, py, p, n, &cam));
+  vtkCamera* camera = Window->GetDetailRenderer()->GetActiveCamera();
+  double f[3], dop[3];
+  camera->GetFocalPoint(f);
+  camera->GetDirectionOfProjection(dop);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_NEAR(f[k], p[k], 0.01) << "focal point = the pixel's G-buffer position";
+    EXPECT_NEAR(dop[k], -n[k], 1e-6) << "looking against the façade normal";
+  }
+}
+
+TEST_F(App, HoverCamKeepsTheDistanceAcrossACorner)
+{
+  Window->SetMode(MainWindow::HoverCam);
+  QWidget* ov = Window->GetOverviewWidget();
+  const double corner = Rig("ViewportX1", 1);
+  const double y = Window->GetPanoramaPass()->GetHeight() * 0.3;
+  std::vector<int> cams;
+  for (double x = corner - 30; x <= corner + 30; x += 3)
+  {
+    const QPoint q = Window->OverviewPointOf(x, y);
+    Send(ov, QEvent::MouseMove, q, Qt::NoButton, Qt::NoButton);
+    double px, py, p[3], n[3];
+    int cam;
+    if (!PixelAt(q, px, py) || !Window->GetNavigation()->Pick(px, py, p, n, &cam))
+      continue;
+    cams.push_back(cam);
+    vtkCamera* camera = Window->GetDetailRenderer()->GetActiveCamera();
+    double pos[3];
+    camera->GetPosition(pos);
+    EXPECT_NEAR(vtkPanoramaNavigation::Distance3D(pos, p), Window->GetNavigation()->GetDistance(), 1e-6);
+  }
+  ASSERT_GT(cams.size(), 10u);
+  EXPECT_NE(cams.front(), cams.back()) << "the sweep crosses the corner";
+}
+
+TEST_F(App, SketchedPathIsFlownThroughTheSketchedPoints)
+{
+  Window->SetMode(MainWindow::Sketch);
+  QWidget* ov = Window->GetOverviewWidget();
+  const double y = Window->GetPanoramaPass()->GetHeight() * 0.4;
+  const double x0 = Rig("ViewportX0", 0) + 10, x1 = Rig("ViewportX1", 3) - 10;
+  const QPoint start = Window->OverviewPointOf(x0, y);
+  Send(ov, QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
+  QPoint last = start;
+  for (int i = 1; i <= 20; ++i)
+  {
+    last = Window->OverviewPointOf(x0 + (x1 - x0) * i / 20.0, y);
+    Send(ov, QEvent::MouseMove, last, Qt::NoButton, Qt::LeftButton);
+  }
+  Send(ov, QEvent::MouseButtonRelease, last, Qt::LeftButton, Qt::NoButton);
+  EXPECT_TRUE(Window->IsAnimating());
+  WaitForFlight();
+  double px, py, p[3], n[3];
+  ASSERT_TRUE(PixelAt(last, px, py));
+  ASSERT_TRUE(Window->GetNavigation()->Pick(px, py, p, n));
+  double f[3];
+  Window->GetDetailRenderer()->GetActiveCamera()->GetFocalPoint(f);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(f[k], p[k], 0.01) << "the flight ends at the last sketched point";
+}
+
+TEST_F(App, DistanceMeasurementMatchesTheGBufferPoints)
+{
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  const QPoint a = Window->OverviewPointOf(Rig("ViewportX0", 0) + 15, h * 0.2);
+  const QPoint b = Window->OverviewPointOf(Rig("ViewportX0", 4) + 15, h * 0.6);
+  for (QPoint q : { a, b })
+  {
+    Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+    Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+  }
+  ASSERT_FALSE(Window->GetDistances().empty());
+  double pa[2], pb[2], A[3], B[3], n[3];
+  ASSERT_TRUE(PixelAt(a, pa[0], pa[1]) && PixelAt(b, pb[0], pb[1]));
+  ASSERT_TRUE(Window->GetNavigation()->Pick(pa[0], pa[1], A, n) && Window->GetNavigation()->Pick(pb[0], pb[1], B, n));
+  EXPECT_NEAR(Window->GetDistances().back(), vtkPanoramaNavigation::Distance3D(A, B), 1e-9);
+}
+
+TEST_F(App, BookmarksRoundTripThroughTheirFile)
+{
+  vtkCamera* camera = Window->GetDetailRenderer()->GetActiveCamera();
+  camera->SetPosition(3, -40, 12);
+  camera->SetFocalPoint(1, 2, 3);
+  Window->AddBookmark("south");
+  const QString file = QString(URBANLENS_TEMP_DIR) + "/app_bookmarks.json";
+  ASSERT_TRUE(Window->SaveBookmarks(file));
+  Window->GetBookmarks()->Remove("south");
+  ASSERT_TRUE(Window->LoadBookmarks(file));
+  camera->SetPosition(50, 50, 50);
+  ASSERT_TRUE(Window->GoToBookmark("south", false));
+  double p[3];
+  camera->GetPosition(p);
+  EXPECT_NEAR(p[0], 3, 1e-9);
+  EXPECT_NEAR(p[1], -40, 1e-9);
+  EXPECT_NEAR(p[2], 12, 1e-9);
+  EXPECT_NE(Window->GetBookmarks()->Find("start"), nullptr) << "the initial view is a bookmark";
+}
+
+TEST_F(App, MainWindowScreenshot)
+{
+  ASSERT_TRUE(Window->GoToBookmark("start", false));
+  Window->GetPanoramaPass()->ResetDisplay();
+  Window->RenderAll();
+  QTest::qWait(100);
+  QImage shot = Window->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  const QString baseline = QString(URBANLENS_BASELINE_DIR) + "/TestUrbanLensAppMainWindow.png";
+  shot.save(QString(URBANLENS_TEMP_DIR) + "/TestUrbanLensAppMainWindow.png");
+  if (std::getenv("URBANLENS_UPDATE_BASELINES"))
+    shot.save(baseline);
+  QImage base(baseline);
+  ASSERT_FALSE(base.isNull()) << "missing baseline " << baseline.toStdString();
+  base = base.convertToFormat(QImage::Format_RGB32);
+  ASSERT_EQ(base.size(), shot.size());
+  double diff = 0;
+  for (int y = 0; y < shot.height(); ++y)
+    for (int x = 0; x < shot.width(); ++x)
+    {
+      const QRgb a = shot.pixel(x, y), b = base.pixel(x, y);
+      diff += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b));
+    }
+  diff /= 3.0 * shot.width() * shot.height();
+  EXPECT_LT(diff, 1.0) << "mean difference per channel against " << baseline.toStdString();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  if (::testing::GTEST_FLAG(list_tests))
+    return RUN_ALL_TESTS(); // test discovery at build time has no display
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  Window.reset(new MainWindow);
+  Window->resize(1280, 900);
+  Window->show();
+  QTest::qWaitForWindowExposed(Window.get());
+  const int result = RUN_ALL_TESTS();
+  Window.reset();
+  return result;
+}

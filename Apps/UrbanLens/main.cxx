@@ -1,0 +1,58 @@
+// UrbanLens FILE [--building ID] [--screenshot OUT.png] [--bookmarks FILE]
+#include "MainWindow.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+
+#include <QApplication>
+#include <QFileInfo>
+#include <QSurfaceFormat>
+#include <QTimer>
+
+#include <iostream>
+
+int main(int argc, char* argv[])
+{
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QString file, building, screenshot, bookmarks;
+  const QStringList args = app.arguments();
+  for (int i = 1; i < args.size(); ++i)
+  {
+    if (args[i] == "--building" && i + 1 < args.size())
+      building = args[++i];
+    else if (args[i] == "--screenshot" && i + 1 < args.size())
+      screenshot = args[++i];
+    else if (args[i] == "--bookmarks" && i + 1 < args.size())
+      bookmarks = args[++i];
+    else if (!args[i].startsWith("-") && file.isEmpty())
+      file = args[i];
+    else
+    {
+      std::cerr << "UrbanLens: error: unexpected argument '" << args[i].toStdString()
+                << "'\nusage: UrbanLens FILE [--building ID] [--screenshot OUT.png] [--bookmarks FILE]\n";
+      return 2;
+    }
+  }
+  MainWindow window;
+  window.show();
+  if (!file.isEmpty() && !window.OpenFile(file, building))
+  {
+    std::cerr << "UrbanLens: error: cannot open " << file.toStdString() << "\n";
+    if (!screenshot.isEmpty())
+      return 3;
+  }
+  if (!bookmarks.isEmpty() && QFileInfo::exists(bookmarks))
+    window.LoadBookmarks(bookmarks);
+  if (!screenshot.isEmpty())
+  {
+    QTimer::singleShot(300, &window, [&]() {
+      window.RenderAll();
+      app.processEvents();
+      const bool ok = window.grab().save(screenshot);
+      if (!bookmarks.isEmpty())
+        window.SaveBookmarks(bookmarks);
+      app.exit(ok ? 0 : 4);
+    });
+  }
+  return app.exec();
+}
