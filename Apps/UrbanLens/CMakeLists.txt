@@ -7,7 +7,7 @@ target_link_libraries(UrbanLensApp PUBLIC
   UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction
   VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::FiltersGeneral VTK::FiltersGeometry
   Qt5::Widgets)
-add_executable(UrbanLens main.cxx)
+add_executable(UrbanLens main.cxx FpsBenchmark.cxx)
 target_link_libraries(UrbanLens PRIVATE UrbanLensApp)
 install(TARGETS UrbanLens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

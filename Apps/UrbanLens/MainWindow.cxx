@@ -95,14 +95,21 @@ MainWindow::MainWindow(QWidget* parent)
   splitter->setStretchFactor(1, 1);
   this->setCentralWidget(splitter);
 
+  // No multisampling: VTK asks for 8 samples by default, which on a
+  // software rasterizer (llvmpipe) costs several times the frame itself.
+  this->DetailWindow->SetMultiSamples(0);
+  this->OverviewWindow->SetMultiSamples(0);
   this->DetailRenderer->SetBackground(0.92, 0.94, 0.97);
   this->DetailWindow->AddRenderer(this->DetailRenderer);
   this->DetailRenderer->AddActor(this->SelectedActor);
   this->DetailRenderer->AddActor(this->NeighbourActor);
   this->SelectedActor->SetMapper(this->SelectedMapper);
   this->NeighbourActor->SetMapper(this->NeighbourMapper);
-  this->NeighbourActor->GetProperty()->SetColor(0.75, 0.75, 0.75);
-  this->NeighbourActor->GetProperty()->SetOpacity(0.35); // neighbours dimmed
+  // Neighbours dimmed by a pale grey, opaque: translucency would cost a
+  // second (translucent) pass every frame.
+  this->NeighbourActor->GetProperty()->SetColor(0.82, 0.83, 0.85);
+  this->NeighbourActor->GetProperty()->SetAmbient(0.5);
+  this->NeighbourActor->GetProperty()->SetDiffuse(0.5);
   // Surface types in the overview's colours: walls light stone, roofs red.
   vtkNew<vtkLookupTable> types;
   types->SetNumberOfTableValues(7);
@@ -162,7 +169,7 @@ MainWindow::MainWindow(QWidget* parent)
       {
         vtkPanoramaNavigation::Apply(pose, this->DetailRenderer->GetActiveCamera());
         this->DetailRenderer->ResetCameraClippingRange();
-        this->RenderAll();
+        this->DetailWindow->Render(); // its end renders the overview with the new frustum
       }
     }
   };

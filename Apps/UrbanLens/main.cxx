@@ -1,9 +1,11 @@
 // UrbanLens FILE [--building ID] [--screenshot OUT.png] [--bookmarks FILE]
+#include "FpsBenchmark.h"
 #include "MainWindow.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 
 #include <QApplication>
+#include <QFile>
 #include <QFileInfo>
 #include <QSurfaceFormat>
 #include <QTimer>
@@ -14,7 +16,8 @@ int main(int argc, char* argv[])
 {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
-  QString file, building, screenshot, bookmarks;
+  QString file, building, screenshot, bookmarks, fpsMarkdown;
+  bool fps = false;
   const QStringList args = app.arguments();
   for (int i = 1; i < args.size(); ++i)
   {
@@ -24,12 +27,17 @@ int main(int argc, char* argv[])
       screenshot = args[++i];
     else if (args[i] == "--bookmarks" && i + 1 < args.size())
       bookmarks = args[++i];
+    else if (args[i] == "--fps-benchmark")
+      fps = true;
+    else if (args[i] == "--append-markdown" && i + 1 < args.size())
+      fpsMarkdown = args[++i];
     else if (!args[i].startsWith("-") && file.isEmpty())
       file = args[i];
     else
     {
       std::cerr << "UrbanLens: error: unexpected argument '" << args[i].toStdString()
-                << "'\nusage: UrbanLens FILE [--building ID] [--screenshot OUT.png] [--bookmarks FILE]\n";
+                << "'\nusage: UrbanLens FILE [--building ID] [--screenshot OUT.png] [--bookmarks FILE]"
+                   " [--fps-benchmark [--append-markdown FILE]]\n";
       return 2;
     }
   }
@@ -43,7 +51,21 @@ int main(int argc, char* argv[])
   }
   if (!bookmarks.isEmpty() && QFileInfo::exists(bookmarks))
     window.LoadBookmarks(bookmarks);
-  if (!screenshot.isEmpty())
+  if (fps)
+  {
+    QTimer::singleShot(300, &window, [&]() {
+      const QString md = RunFpsBenchmark(window, 1280, 720, 120);
+      std::cout << md.toStdString();
+      if (!fpsMarkdown.isEmpty())
+      {
+        QFile out(fpsMarkdown);
+        if (out.open(QIODevice::Append | QIODevice::Text))
+          out.write(("\n" + md).toUtf8());
+      }
+      app.exit(0);
+    });
+  }
+  else if (!screenshot.isEmpty())
   {
     QTimer::singleShot(300, &window, [&]() {
       window.RenderAll();

@@ -266,6 +266,7 @@ struct Bench
   {
     vtkNew<vtkRenderWindow> window;
     window->SetOffScreenRendering(true);
+    window->SetMultiSamples(0); // the panorama has no multisampling either
     vtkNew<vtkRenderer> ren;
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputData(m.Geometry);
@@ -317,6 +318,7 @@ struct Bench
   {
     vtkNew<vtkRenderWindow> window;
     window->SetOffScreenRendering(true);
+    window->SetMultiSamples(0);
     window->SetSize(W, H);
     vtkNew<vtkRenderer> ren;
     vtkNew<vtkPolyDataMapper> mapper;

@@ -1,0 +1,90 @@
+#include "FpsBenchmark.h"
+
+#include "MainWindow.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkPanoramaPass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTable.h"
+
+#include <QApplication>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+namespace
+{
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+}
+
+QString RunFpsBenchmark(MainWindow& window, int width, int height, int frames)
+{
+  window.GetDetailWidget()->setFixedSize(width, height);
+  window.GetOverviewWidget()->setFixedSize(width, height);
+  window.adjustSize();
+  for (int i = 0; i < 10; ++i)
+    QApplication::processEvents();
+  window.RenderAll();
+  using Clock = std::chrono::steady_clock;
+
+  // Orbit: each frame renders the detail view, whose end updates the
+  // overview's frustum overlay and renders the overview too.
+  std::vector<double> orbit;
+  vtkCamera* camera = window.GetDetailRenderer()->GetActiveCamera();
+  for (int i = 0; i < frames; ++i)
+  {
+    camera->Azimuth(360.0 / frames);
+    window.GetDetailRenderer()->ResetCameraClippingRange();
+    const auto t0 = Clock::now();
+    window.GetDetailWidget()->renderWindow()->Render();
+    orbit.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+
+  // HoverCam: mouse moves along the overview's middle row.
+  window.SetMode(MainWindow::HoverCam);
+  std::vector<double> hover;
+  QWidget* ov = window.GetOverviewWidget();
+  const int W = window.GetPanoramaPass()->GetWidth(), H = window.GetPanoramaPass()->GetHeight();
+  for (int i = 0; i < frames; ++i)
+  {
+    const QPoint p = window.OverviewPointOf((i + 0.5) * W / frames, 0.4 * H);
+    QMouseEvent e(QEvent::MouseMove, p, ov->mapToGlobal(p), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    const auto t0 = Clock::now();
+    QApplication::sendEvent(ov, &e);
+    hover.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  window.SetMode(MainWindow::Navigate);
+
+  std::vector<double> overviewOnly;
+  for (int i = 0; i < frames / 4; ++i)
+  {
+    const auto t0 = Clock::now();
+    window.GetOverviewWidget()->renderWindow()->Render();
+    overviewOnly.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  const double mv = Median(overviewOnly);
+  const double mo = Median(orbit), mh = Median(hover);
+  QString md;
+  md += QString("## Desktop app: interactive rate\n\n"
+                "Each view %1 x %2 pixels; median of %3 frames; a frame renders the detail view and the "
+                "overview (display with the GPU frustum overlay; the panorama itself is not re-synthesized). "
+                "Produced by `scripts/bench.sh`.\n\n")
+          .arg(width)
+          .arg(height)
+          .arg(frames);
+  md += "| interaction | ms / frame | fps | goal >= 30 fps |\n|---|---:|---:|---|\n";
+  md += QString("| orbit the detail view | %1 | %2 | %3 |\n").arg(mo, 0, 'f', 1).arg(1000.0 / mo, 0, 'f', 1).arg(1000.0 / mo >= 30 ? "met" : "missed");
+  md += QString("| HoverCam over the overview | %1 | %2 | %3 |\n").arg(mh, 0, 'f', 1).arg(1000.0 / mh, 0, 'f', 1).arg(1000.0 / mh >= 30 ? "met" : "missed");
+  md += QString("\nOf a frame, the overview alone (display + frustum overlay + Qt's composition) takes %1 ms.\n").arg(mv, 0, 'f', 1);
+  return md;
+}

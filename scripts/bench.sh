@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Runs every benchmark and regenerates Documentation/benchmarks.md: the
+# panorama, scaling and reader tables of `urbanlens bench`, then the desktop
+# app's interactive rate on the Berlin district's building with most walls.
+# Run it on an otherwise idle machine; it takes a few minutes.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+out=Documentation/benchmarks.md
+xvfb-run -a -s "-screen 0 2400x1800x24 -noreset" ./build/bin/urbanlens bench --markdown "$out" "$@"
+xvfb-run -a -s "-screen 0 2400x1800x24 -noreset" ./build/bin/UrbanLens Data/berlin_open_data_sample_data.citygml \
+  --building BLDG_0003000f001c079c --fps-benchmark --append-markdown "$out"
+echo "wrote $out"
