@@ -18,6 +18,7 @@
 #include "vtkCityGMLReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFacadeExtractor.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -77,7 +78,7 @@ struct Row
   long long Pixels = 0;
   int Width = 0, Height = 0;
   double Setup = NAN, Synthesis = NAN, Stylization = NAN, ReadBack = NAN, Total = NAN;
-  double Stock = NAN, Single = NAN, Render = NAN;
+  double Stock = NAN, Single = NAN, Render = NAN, OneCamera = NAN;
 };
 
 // Geometry + rig of one model, prepared once.
@@ -193,6 +194,47 @@ vtkSmartPointer<vtkTable> RigFor(const Model& m, double pixels, int maxSide)
   vtkSmartPointer<vtkTable> out = vtkSmartPointer<vtkTable>::New();
   out->DeepCopy(rig->GetOutput());
   return out;
+}
+
+// A rig with one orthographic camera that sees the whole model from the
+// south, rendering into the same W x H pixels: the flat-cost limit for the
+// same pass, G-buffers and read-back.
+vtkSmartPointer<vtkTable> OneCameraRig(vtkPolyData* geometry, int W, int H)
+{
+  double b[6];
+  geometry->GetBounds(b);
+  const double height = b[5] - b[4], width = height * W / H;
+  auto table = vtkSmartPointer<vtkTable>::New();
+  auto vec = [&table](const char* name, double x, double y, double z) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(3);
+    a->InsertNextTuple3(x, y, z);
+    table->AddColumn(a);
+  };
+  auto one = [&table](const char* name, double v) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(v);
+    table->AddColumn(a);
+  };
+  const double cx = 0.5 * (b[0] + b[1]), cz = 0.5 * (b[4] + b[5]);
+  vec("Position", cx, b[2] - 1, cz);
+  vec("FocalPoint", cx, b[2], cz);
+  vec("ViewUp", 0, 0, 1);
+  vec("Direction", 0, 1, 0);
+  one("WindowWidth", std::max(width, b[1] - b[0]));
+  one("WindowHeight", height);
+  one("ClipNear", 1e-3);
+  one("ClipFar", b[3] - b[2] + 2);
+  one("ViewportX0", 0);
+  one("ViewportX1", W);
+  vtkNew<vtkIntArray> size;
+  size->SetName("PanoramaSize");
+  size->SetNumberOfComponents(2);
+  size->InsertNextTuple2(W, H);
+  table->GetFieldData()->AddArray(size);
+  return table;
 }
 
 struct Bench
@@ -353,6 +395,9 @@ struct Bench
     if (stock)
       row.Stock = this->Stock(m, rig, row.Height);
     row.Single = this->Single(m, row.Width, row.Height);
+    Row one;
+    this->Ours(m, OneCameraRig(m.Geometry, row.Width, row.Height), one);
+    row.OneCamera = one.Total;
     return row;
   }
 };
@@ -576,17 +621,20 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
         "the GPU; the one-time *setup* — slab assignment and upload — is listed apart), *stock* = stock VTK "
         "with one orthographic render per façade into its own window size, vtkWindowToImageFilter and "
         "vtkImageAppend (what a user would write), *single* = one single-camera render + grab of the "
-        "same geometry into the same pixel count. No stylization pass exists yet, so that column is empty.\n\n";
+        "same geometry into the same pixel count with stock VTK (8-bit colour only), *ours 1-camera* = our pass with "
+        "a one-camera rig into the same pixels, G-buffers and read-back (the flat-cost limit of the same work). "
+        "Multisampling is off everywhere. No stylization pass exists yet, so that column is empty.\n\n";
   auto rowLine = [&md](const Row& r) {
     md << "| " << r.Model << " | " << r.Vertices << " | " << r.Cameras << " | " << r.Width << "x" << r.Height
        << " (" << Fixed(r.Pixels / 1e6, 2) << " MP) | " << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2)
        << " | - | " << Fixed(r.ReadBack) << " | " << Fixed(r.Total) << " | " << Fixed(r.Stock) << " | "
-       << Fixed(r.Single) << " | " << Fixed(r.Stock / r.Total, 1) << " | " << Fixed(r.Total / r.Single, 2)
-       << " |\n";
+       << Fixed(r.Single) << " | " << Fixed(r.OneCamera) << " | " << Fixed(r.Stock / r.Total, 1) << " | "
+       << Fixed(r.Total / r.OneCamera, 2) << " | " << Fixed(r.Total / r.Single, 2) << " |\n";
   };
   const char* header = "| model | vertices | cameras | pixels | setup ms | synthesis ms | stylization ms | "
-                       "read-back ms | total ms | stock ms | single ms | stock/ours | ours/single |\n"
-                       "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+                       "read-back ms | total ms | stock ms | single ms | ours 1-camera ms | stock/ours | "
+                       "ours/1-camera | ours/single |\n"
+                       "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   md << "## Panorama stages (the paper's Table 1) against stock VTK and a single camera\n\n" << header;
   for (const Row& r : table1)
     rowLine(r);
@@ -617,8 +665,31 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
        << (r.Vtk.Ok ? Fixed(r.Vtk.WarmMs / r.Ours.WarmMs, 1) : "-") << " | " << Fixed(ourPeak) << " | "
        << Fixed(ourPeak / r.MB, 1) << " | " << (r.Vtk.Ok ? Fixed(vtkPeak) : "-") << " |\n";
   }
-  md << "\nGoals (issue 4): stock/ours >= 5 at >= 40 cameras; ours/single <= 1.3; reader >= 2x VTK's "
-        "throughput, peak memory <= 5x the file size. The tables above say where each is met.\n";
+  // Goal check, from the rows above.
+  auto verdict = [](bool met) { return met ? "met" : "missed"; };
+  bool stockGoal = true, flatGoal = true, singleGoal = true;
+  for (const std::vector<Row>* rows : { &table1, &scaling })
+    for (const Row& r : *rows)
+    {
+      if (r.Cameras >= 40 && std::isfinite(r.Stock))
+        stockGoal &= r.Stock / r.Total >= 5;
+      flatGoal &= r.Total / r.OneCamera <= 1.3;
+      singleGoal &= r.Total / r.Single <= 1.3;
+    }
+  bool readerGoal = true, memoryGoal = true;
+  for (const ReaderRow& r : readers)
+  {
+    if (r.Vtk.Ok)
+      readerGoal &= r.Vtk.WarmMs / r.Ours.WarmMs >= 2;
+    if (r.MB > 0.5)
+      memoryGoal &= r.Ours.PeakKB / 1024.0 / r.MB <= 5;
+  }
+  md << "\n## Goals (issue 4)\n\n| goal | verdict |\n|---|---|\n"
+     << "| stock/ours >= 5 at >= 40 cameras (every row) | " << verdict(stockGoal) << " |\n"
+     << "| ours/1-camera <= 1.3: flat in the number of cameras (every row) | " << verdict(flatGoal) << " |\n"
+     << "| ours/single <= 1.3 against stock VTK's 8-bit single render (every row) | " << verdict(singleGoal) << " |\n"
+     << "| reader >= 2x VTK's warm throughput (every file VTK reads) | " << verdict(readerGoal) << " |\n"
+     << "| reader peak memory <= 5x the file size (files over 0.5 MB) | " << verdict(memoryGoal) << " |\n";
 
   if (json)
   {
@@ -639,6 +710,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
           .Value("total_ms", r.Total)
           .Value("stock_ms", r.Stock)
           .Value("single_ms", r.Single)
+          .Value("one_camera_ms", r.OneCamera)
           .EndObject();
       }
     w.EndArray();

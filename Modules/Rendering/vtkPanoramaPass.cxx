@@ -590,6 +590,11 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
           if (hi[0] < -cam.HalfW || lo[0] > cam.HalfW || hi[1] < -cam.HalfH || lo[1] > cam.HalfH ||
             hi[2] < cam.Near || lo[2] > cam.Far)
             continue;
+          // Seen exactly edge-on (a flat roof from a horizontal camera), a
+          // triangle covers no pixel: skip it (its vertices would still cost).
+          const Vec3 n = { t.N[0], t.N[1], t.N[2] };
+          if (std::fabs(Dot(n, cam.Dir)) < 1e-6)
+            continue;
         }
         for (int k = 0; k < 3; ++k)
         {
@@ -643,8 +648,9 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   if (!in.FBO || in.Width != W || in.Height != H)
   {
     redraw = true;
-    for (auto& t : in.Targets)
+    for (int i = 0; i < 3; ++i)
     {
+      auto& t = in.Targets[i];
       if (t)
         t->ReleaseGraphicsResources(win);
       t = vtkSmartPointer<vtkTextureObject>::New();
@@ -653,7 +659,9 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       t->SetMagnificationFilter(vtkTextureObject::Nearest);
       t->SetWrapS(vtkTextureObject::ClampToEdge);
       t->SetWrapT(vtkTextureObject::ClampToEdge);
-      t->Create2D(W, H, 4, VTK_FLOAT, false);
+      // Colour in 8 bits (all PNG needs); the G-buffers in 32-bit float.
+      // Every byte per pixel counts on a software rasterizer.
+      t->Create2D(W, H, 4, i == 0 ? VTK_UNSIGNED_CHAR : VTK_FLOAT, false);
     }
     if (in.FBO)
       in.FBO->ReleaseGraphicsResources(win);
@@ -908,16 +916,8 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
   ostate->PushReadFramebufferBinding();
   in.FBO->Bind(GL_READ_FRAMEBUFFER);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  // (Reading the float colour target as GL_UNSIGNED_BYTE takes Mesa's slow
-  // conversion path, ~20x slower than reading floats and converting here.)
   in.FBO->ActivateReadBuffer(0);
-  glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, rgba.data());
-  unsigned char* c = color->GetPointer(0);
-  for (std::size_t i = 0; i < 4 * n; ++i)
-  {
-    const float v = rgba[i] < 0.0f ? 0.0f : (rgba[i] > 1.0f ? 1.0f : rgba[i]);
-    c[i] = static_cast<unsigned char>(v * 255.0f + 0.5f);
-  }
+  glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, color->GetPointer(0));
   float* p = position->GetPointer(0);
   float* nn = normal->GetPointer(0);
   float* d = depth->GetPointer(0);
