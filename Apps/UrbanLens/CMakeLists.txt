@@ -1,7 +1,7 @@
 # The Qt desktop app: widgets and wiring over the UrbanLens modules.
 find_package(Qt5 COMPONENTS Widgets Test REQUIRED)
 set(CMAKE_AUTOMOC ON)
-add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx)
+add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx DetailStyle.cxx)
 target_include_directories(UrbanLensApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(UrbanLensApp PUBLIC
   UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction

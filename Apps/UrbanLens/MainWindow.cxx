@@ -1,11 +1,15 @@
 #include "MainWindow.h"
 
+#include "DetailStyle.h"
 #include "OverviewStyle.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkActor.h"
 #include "vtkBookmarkStore.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkPoints.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
@@ -125,8 +129,21 @@ MainWindow::MainWindow(QWidget* parent)
   this->SelectedMapper->SetScalarRange(0, 6);
   this->SelectedMapper->SetColorModeToMapScalars();
   this->SelectedMapper->ScalarVisibilityOn();
-  vtkNew<vtkInteractorStyleTrackballCamera> trackball;
-  this->DetailWidget->interactor()->SetInteractorStyle(trackball);
+  vtkNew<DetailStyle> detailStyle;
+  detailStyle->SetDefaultRenderer(this->DetailRenderer);
+  detailStyle->Click = [this](int x, int y) { this->DetailClick(x, y); };
+  detailStyle->Hover = [this](int x, int y) { this->DetailHover(x, y); };
+  this->DetailWidget->interactor()->SetInteractorStyle(detailStyle);
+  this->Picker->SetTolerance(0.0005);
+  // Measurements, drawn in the detail view (and as overlays on the overview).
+  vtkNew<vtkPolyDataMapper> measurementMapper;
+  measurementMapper->SetInputData(this->MeasurementLines);
+  this->MeasurementActor->SetMapper(measurementMapper);
+  this->MeasurementActor->GetProperty()->SetColor(0.85, 0.1, 0.1);
+  this->MeasurementActor->GetProperty()->SetLineWidth(3);
+  this->MeasurementActor->GetProperty()->SetLighting(false);
+  this->MeasurementActor->PickableOff();
+  this->DetailRenderer->AddActor(this->MeasurementActor);
 
   this->OverviewRenderer->SetPass(this->Pass);
   this->OverviewRenderer->AddActor(this->OverviewActor);
@@ -146,13 +163,15 @@ MainWindow::MainWindow(QWidget* parent)
       if (!this->HavePoint)
       {
         this->FirstPoint = { { p[0], p[1], p[2] } };
+        this->FirstPixel = { { px, py } };
         this->HavePoint = true;
         this->statusBar()->showMessage("measure: click the second point");
         return;
       }
       const double d = vtkPanoramaNavigation::Distance3D(this->FirstPoint.data(), p);
-      this->Distances.push_back(d);
-      this->MeasurementList->addItem(QString("distance %1 m").arg(d, 0, 'f', 2));
+      if (this->FirstPixel[0] >= 0)
+        this->MarkerSegments.push_back({ { this->FirstPixel[0], this->FirstPixel[1], px, py } });
+      this->AddMeasurement(this->FirstPoint, { { p[0], p[1], p[2] } }, d);
       this->HavePoint = false;
       return;
     }
@@ -188,8 +207,7 @@ MainWindow::MainWindow(QWidget* parent)
     else if (this->CurrentMode == Measure && this->RectangleStart[0] >= 0)
     {
       const double a = this->Navigation->RectangleArea(this->RectangleStart[0], this->RectangleStart[1], px, py);
-      this->Areas.push_back(a);
-      this->MeasurementList->addItem(QString("area %1 m²").arg(a, 0, 'f', 2));
+      this->AddArea(this->RectangleStart[0], this->RectangleStart[1], px, py, a);
       this->RectangleStart = { { -1, -1 } };
     }
   };
@@ -264,6 +282,21 @@ void MainWindow::BuildMenus()
   file->addAction("Save &Screenshot...", this, &MainWindow::SaveScreenshot);
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 
+  QMenu* view = this->menuBar()->addMenu("&View");
+  view->addAction("Maximise &detail view", this, [this]() { this->Maximise(0); });
+  view->addAction("Maximise &overview", this, [this]() { this->Maximise(1); });
+  view->addAction("&Both views", this, [this]() { this->Maximise(2); });
+  view->addAction("Save detail view screenshot...", this, [this]() {
+    const QString f = QFileDialog::getSaveFileName(this, "Save detail view", "detail.png", "PNG (*.png)");
+    if (!f.isEmpty())
+      this->DetailWidget->grabFramebuffer().save(f);
+  });
+  view->addAction("Save overview screenshot...", this, [this]() {
+    const QString f = QFileDialog::getSaveFileName(this, "Save overview", "overview.png", "PNG (*.png)");
+    if (!f.isEmpty())
+      this->OverviewWidget->grabFramebuffer().save(f);
+  });
+
   QMenu* mode = this->menuBar()->addMenu("&Mode");
   const std::pair<const char*, Mode> modes[] = { { "&Navigate (click)", Navigate }, { "&HoverCam", HoverCam },
     { "&Sketch path", Sketch }, { "&Measure (click twice; shift-drag: area)", Measure } };
@@ -317,6 +350,9 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   this->MeasurementList->clear();
   this->Distances.clear();
   this->Areas.clear();
+  this->MarkerSegments.clear();
+  this->MeasurementLines->Initialize();
+  this->UpdateMarkers();
   this->Status->clear();
   this->HavePoint = false;
   QSettings settings("UrbanLens", "UrbanLens");
@@ -459,7 +495,7 @@ void MainWindow::FlyPath(const std::vector<vtkPanoramaNavigation::Pose>& path)
   // sees the sketch before the view moves.
   this->FlightPath = { vtkPanoramaNavigation::FromCamera(this->DetailRenderer->GetActiveCamera()) };
   this->FlightPath.insert(this->FlightPath.end(), path.begin(), path.end());
-  this->FlightDuration = 400.0 * static_cast<double>(path.size());
+  this->FlightDuration = std::min(6000.0, 150.0 * static_cast<double>(path.size()));
   this->FlightStart = NowMs() + 300;
   this->Animation.start();
 }
@@ -591,4 +627,102 @@ void MainWindow::dropEvent(QDropEvent* e)
   const auto urls = e->mimeData()->urls();
   if (!urls.isEmpty())
     this->OpenFile(urls.front().toLocalFile());
+}
+
+void MainWindow::Maximise(int which)
+{
+  this->DetailWidget->setVisible(which != 1);
+  this->OverviewWidget->setVisible(which != 0);
+}
+
+void MainWindow::AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance)
+{
+  this->Distances.push_back(distance);
+  this->MeasurementList->addItem(QString("distance %1 m").arg(distance, 0, 'f', 2));
+  vtkPoints* pts = this->MeasurementLines->GetPoints();
+  if (!pts)
+  {
+    vtkNew<vtkPoints> fresh;
+    this->MeasurementLines->SetPoints(fresh);
+    vtkNew<vtkCellArray> lines;
+    this->MeasurementLines->SetLines(lines);
+    pts = fresh;
+  }
+  const vtkIdType ids[2] = { pts->InsertNextPoint(a.data()), pts->InsertNextPoint(b.data()) };
+  this->MeasurementLines->GetLines()->InsertNextCell(2, ids);
+  this->MeasurementLines->Modified();
+  this->UpdateMarkers();
+  this->RenderAll();
+}
+
+void MainWindow::AddArea(double x0, double y0, double x1, double y1, double area)
+{
+  this->Areas.push_back(area);
+  this->MeasurementList->addItem(QString("area %1 m²").arg(area, 0, 'f', 2));
+  this->MarkerSegments.push_back({ { x0, y0, x1, y0 } });
+  this->MarkerSegments.push_back({ { x1, y0, x1, y1 } });
+  this->MarkerSegments.push_back({ { x1, y1, x0, y1 } });
+  this->MarkerSegments.push_back({ { x0, y1, x0, y0 } });
+  this->UpdateMarkers();
+  this->RenderAll();
+}
+
+void MainWindow::UpdateMarkers()
+{
+  // The newest 16 segments fit the overview's overlay.
+  const std::size_t n = this->MarkerSegments.size();
+  this->Pass->SetMarkers(std::vector<std::array<double, 4>>(
+    this->MarkerSegments.begin() + static_cast<std::ptrdiff_t>(n > 16 ? n - 16 : 0), this->MarkerSegments.end()));
+}
+
+void MainWindow::DetailClick(int x, int y)
+{
+  if (!this->Picker->Pick(x, y, 0, this->DetailRenderer) || !this->Picker->GetDataSet())
+    return;
+  double p[3];
+  this->Picker->GetPickPosition(p);
+  if (this->CurrentMode == Measure)
+  {
+    if (!this->HavePoint)
+    {
+      this->FirstPoint = { { p[0], p[1], p[2] } };
+      this->FirstPixel = { { -1, -1 } };
+      this->HavePoint = true;
+      this->statusBar()->showMessage("measure: click the second point");
+      return;
+    }
+    this->AddMeasurement(this->FirstPoint, { { p[0], p[1], p[2] } },
+      vtkPanoramaNavigation::Distance3D(this->FirstPoint.data(), p));
+    this->HavePoint = false;
+    return;
+  }
+  // Picking a building in the detail view selects it.
+  vtkDataArray* b = this->Picker->GetDataSet()->GetCellData()->GetArray("BuildingIndex");
+  if (b && this->Picker->GetCellId() >= 0)
+  {
+    const int index = static_cast<int>(b->GetTuple1(this->Picker->GetCellId()));
+    if (index != this->Building)
+      this->SelectBuilding(index);
+  }
+}
+
+void MainWindow::DetailHover(int x, int y)
+{
+  if (!this->Picker->Pick(x, y, 0, this->DetailRenderer) || !this->Picker->GetDataSet())
+  {
+    this->Status->setText("");
+    return;
+  }
+  double p[3];
+  this->Picker->GetPickPosition(p);
+  const double* o = this->Reader->GetLocalOrigin();
+  const double crs[3] = { o[0] + p[0], o[1] + p[1], o[2] + p[2] };
+  QString text = QString("CRS %1 %2 %3").arg(crs[0], 0, 'f', 2).arg(crs[1], 0, 'f', 2).arg(crs[2], 0, 'f', 2);
+  double llh[3];
+  if (!this->Reader->GetCRS()->IsGeographic() && this->Reader->GetCRS()->ToGeographic(crs, llh))
+    text += QString("  lat %1 lon %2").arg(llh[0], 0, 'f', 6).arg(llh[1], 0, 'f', 6);
+  auto* sid = vtkStringArray::SafeDownCast(this->Picker->GetDataSet()->GetCellData()->GetAbstractArray("SurfaceId"));
+  if (sid && this->Picker->GetCellId() >= 0)
+    text += "  surface " + QString::fromStdString(sid->GetValue(this->Picker->GetCellId()));
+  this->Status->setText(text);
 }

@@ -4,7 +4,9 @@
 #ifndef MainWindow_h
 #define MainWindow_h
 
+#include "vtkCellPicker.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
 #include "vtkPanoramaNavigation.h"
 #include "vtkSmartPointer.h"
 
@@ -21,6 +23,8 @@ class QSpinBox;
 class QDoubleSpinBox;
 class QVTKOpenGLNativeWidget;
 class vtkActor;
+class vtkCellPicker;
+class vtkPolyData;
 class vtkBookmarkStore;
 class vtkCityGMLBuildingReader;
 class vtkCityGMLTriangulator;
@@ -95,6 +99,12 @@ private:
   void UpdateFrustum();
   void ShowStatus(double px, double py);
   void AnimationStep();
+  void DetailClick(int x, int y);
+  void DetailHover(int x, int y);
+  void AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance);
+  void AddArea(double x0, double y0, double x1, double y1, double area);
+  void UpdateMarkers();
+  void Maximise(int which); // 0 detail, 1 overview, 2 both
 
   QVTKOpenGLNativeWidget* DetailWidget;
   QVTKOpenGLNativeWidget* OverviewWidget;
@@ -137,6 +147,11 @@ private:
   std::array<double, 3> FirstPoint{ { 0, 0, 0 } };
   std::array<double, 2> RectangleStart{ { -1, -1 } };
   std::vector<double> Distances, Areas;
+  std::vector<std::array<double, 4>> MarkerSegments; // panorama pixels
+  std::array<double, 2> FirstPixel{ { -1, -1 } };
+  vtkNew<vtkPolyData> MeasurementLines;
+  vtkNew<vtkActor> MeasurementActor;
+  vtkNew<vtkCellPicker> Picker;
 };
 
 #endif

@@ -198,6 +198,10 @@ uniform vec3 background;
 uniform int showFrustum;
 uniform mat4 frustum;
 uniform vec3 frustumColor;
+uniform int markerCount;
+uniform vec4 markers[16]; // segments (x0, y0, x1, y1) in panorama pixels
+uniform vec2 panoramaSize;
+uniform float markerWidth; // in panorama pixels
 //VTK::Output::Dec
 void main()
 {
@@ -218,6 +222,17 @@ void main()
       {
         c = mix(c, frustumColor, 0.45);
       }
+    }
+  }
+  // Measurement overlays: segments drawn over the panorama.
+  vec2 px = tc * panoramaSize;
+  for (int i = 0; i < markerCount; ++i)
+  {
+    vec2 a = markers[i].xy, b = markers[i].zw, ab = b - a;
+    float t = dot(ab, ab) > 0.0 ? clamp(dot(px - a, ab) / dot(ab, ab), 0.0, 1.0) : 0.0;
+    if (length(px - (a + t * ab)) <= markerWidth)
+    {
+      c = vec3(0.85, 0.1, 0.1);
     }
   }
   gl_FragData[0] = vec4(c, 1.0);
@@ -795,6 +810,19 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       prog->SetUniformMatrix("frustum", this->FrustumMatrix);
       const float fc[3] = { 1.0f, 0.55f, 0.0f };
       prog->SetUniform3f("frustumColor", fc);
+      const int count = static_cast<int>(std::min<std::size_t>(this->Markers.size(), 16));
+      prog->SetUniformi("markerCount", count);
+      if (count)
+      {
+        std::vector<float> m(static_cast<std::size_t>(count) * 4);
+        for (int i = 0; i < count; ++i)
+          for (int k = 0; k < 4; ++k)
+            m[4 * i + k] = static_cast<float>(this->Markers[i][k]);
+        prog->SetUniform4fv("markers", count, m.data());
+      }
+      const float ps[2] = { static_cast<float>(W), static_cast<float>(H) };
+      prog->SetUniform2f("panoramaSize", ps);
+      prog->SetUniformf("markerWidth", static_cast<float>(1.5 / scale));
       in.Display->Render();
       in.Targets[1]->Deactivate();
       in.Targets[0]->Deactivate();

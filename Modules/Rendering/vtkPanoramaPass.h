@@ -43,7 +43,9 @@
 #include "UrbanLensRenderingModule.h"
 #include "vtkRenderPass.h"
 
+#include <array>
 #include <memory>
+#include <vector>
 
 class vtkFloatArray;
 class vtkImageData;
@@ -129,6 +131,13 @@ public:
   void SetFrustum(vtkMatrix4x4* worldToClip);
   bool GetShowFrustum() const { return this->ShowFrustum; }
 
+  /**
+   * Overlay segments (x0, y0, x1, y1 in panorama pixels; a point is a
+   * segment of length 0), drawn over the display, e.g. measurements. At
+   * most 16 are shown.
+   */
+  void SetMarkers(const std::vector<std::array<double, 4>>& segments) { this->Markers = segments; }
+
   /** Panorama size in pixels (from the rig); 0 before a rig is set. */
   int GetWidth() const;
   int GetHeight() const;
@@ -183,6 +192,7 @@ private:
   bool ShowFrustum = false;
   bool LastRenderSynthesized = false;
   vtkMatrix4x4* FrustumMatrix;
+  std::vector<std::array<double, 4>> Markers;
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

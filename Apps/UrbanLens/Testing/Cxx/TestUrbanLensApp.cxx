@@ -163,6 +163,60 @@ TEST_F(App, DistanceMeasurementMatchesTheGBufferPoints)
   EXPECT_NEAR(Window->GetDistances().back(), vtkPanoramaNavigation::Distance3D(A, B), 1e-9);
 }
 
+TEST_F(App, MeasurementsAreDrawnInBothViews)
+{
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  for (double x : { Rig("ViewportX0", 1) + 5, Rig("ViewportX0", 3) + 5 })
+  {
+    const QPoint q = Window->OverviewPointOf(x, h * 0.5);
+    Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+    Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+  }
+  ASSERT_EQ(Window->GetDistances().size(), 1u);
+  // The overview draws the segment over the panorama: pixels on its line turn red.
+  QImage img = Window->GetOverviewWidget()->grabFramebuffer();
+  const QPoint mid = Window->OverviewPointOf(0.5 * (Rig("ViewportX0", 1) + Rig("ViewportX0", 3)) + 5, h * 0.5);
+  int red = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+  {
+    const QRgb c = img.pixel(mid.x(), mid.y() + dy);
+    red += qRed(c) > 180 && qGreen(c) < 80 && qBlue(c) < 80;
+  }
+  EXPECT_GT(red, 0) << "the measurement line is drawn on the overview";
+}
+
+TEST(AppDistrict, PickingABuildingInTheDetailViewSelectsIt)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+    "BLDG_0003000f001c079c"));
+  Window->SetMode(MainWindow::Navigate);
+  vtkRenderer* ren = Window->GetDetailRenderer();
+  // Look straight down at the district so that neighbours are visible.
+  vtkCamera* cam = ren->GetActiveCamera();
+  double b[6];
+  ren->ComputeVisiblePropBounds(b);
+  cam->SetFocalPoint(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[4]);
+  cam->SetPosition(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[5] + 600);
+  cam->SetViewUp(0, 1, 0);
+  ren->ResetCameraClippingRange();
+  Window->RenderAll();
+  // Click at the display position of some other building's roof centre.
+  QWidget* dw = Window->GetDetailWidget();
+  const int before = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
+  bool changed = false;
+  for (int gx = 1; gx < 8 && !changed; ++gx)
+    for (int gy = 1; gy < 8 && !changed; ++gy)
+    {
+      const QPoint q(dw->width() * gx / 8, dw->height() * gy / 8);
+      Send(dw, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+      Send(dw, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+      changed = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt() != before;
+    }
+  EXPECT_TRUE(changed) << "a click on another building selects it (and rebuilds its panorama)";
+}
+
 TEST_F(App, BookmarksRoundTripThroughTheirFile)
 {
   vtkCamera* camera = Window->GetDetailRenderer()->GetActiveCamera();

@@ -1,0 +1,29 @@
+// Interaction in the 3D detail view: the usual trackball camera, plus a
+// click (press and release without dragging) and hover callbacks for
+// picking buildings, measuring and the status bar.
+#ifndef DetailStyle_h
+#define DetailStyle_h
+
+#include "vtkInteractorStyleTrackballCamera.h"
+
+#include <functional>
+
+class DetailStyle : public vtkInteractorStyleTrackballCamera
+{
+public:
+  static DetailStyle* New();
+  vtkTypeMacro(DetailStyle, vtkInteractorStyleTrackballCamera);
+
+  std::function<void(int, int)> Click; // display coordinates
+  std::function<void(int, int)> Hover;
+
+  void OnLeftButtonDown() override;
+  void OnLeftButtonUp() override;
+  void OnMouseMove() override;
+
+private:
+  int Press[2] = { 0, 0 };
+  bool Down = false;
+};
+
+#endif
