@@ -10,4 +10,16 @@ out=Documentation/benchmarks.md
 xvfb-run -a -s "-screen 0 2400x1800x24 -noreset" ./build/bin/urbanlens bench --markdown "$out" "$@"
 xvfb-run -a -s "-screen 0 2400x1800x24 -noreset" ./build/bin/UrbanLens Data/berlin_open_data_sample_data.citygml \
   --building BLDG_0003000f001c079c --fps-benchmark --append-markdown "$out"
+# Solar exposure of the whole Berlin district (61 buildings, 1 m cells).
+solar=$(./build/bin/urbanlens solar Data/berlin_open_data_sample_data.citygml --resolution 1 -o build/solar_berlin --json)
+{
+  echo
+  echo "## Solar exposure: the Berlin district"
+  echo
+  echo "\`urbanlens solar Data/berlin_open_data_sample_data.citygml --resolution 1\` (all 61 buildings, 1 m cells, hourly sun on the 21st of each month, shadows by ray casting):"
+  echo
+  echo '```'
+  echo "$solar"
+  echo '```'
+} >> "$out"
 echo "wrote $out"

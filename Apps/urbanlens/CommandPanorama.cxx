@@ -19,6 +19,8 @@
 #include "vtkPanoramaPass.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
+#include "vtkFacadeRasters.h"
+#include "vtkThematicColorMap.h"
 
 #include <chrono>
 #include <cmath>
@@ -31,8 +33,8 @@
 namespace
 {
 const char* Usage = "usage: urbanlens panorama FILE [--building ID | --all] [-o OUT.png|DIR] "
-                    "[--gbuffer OUT.exr|DIR] [--max-size PIXELS] [--near M] [--far M] [--json] "
-                    "[--keep-going]";
+                    "[--gbuffer OUT.exr|DIR] [--max-size PIXELS] [--near M] [--far M] [--thematic INDEX.json "
+                    "[--colormap NAME] [--range MIN MAX]] [--json] [--keep-going]";
 
 bool ParseNumber(const std::string& text, double& value)
 {
@@ -75,7 +77,8 @@ bool WritePNG(vtkImageData* image, const std::string& path, std::string& error)
 
 int CommandPanorama(const std::vector<std::string>& args)
 {
-  std::string file, building, out, gbuffer;
+  std::string file, building, out, gbuffer, thematic, colormap = "viridis";
+  double rangeMin = 0.0, rangeMax = 1.0;
   bool all = false, json = false, keepGoing = false;
   double maxSize = 2048, nearDistance = 1.0, farDistance = -1.0;
   for (std::size_t i = 0; i < args.size(); ++i)
@@ -100,6 +103,26 @@ int CommandPanorama(const std::vector<std::string>& args)
       ;
     else if (a == "--gbuffer" && value(gbuffer))
       ;
+    else if (a == "--thematic" && value(thematic))
+      ;
+    else if (a == "--colormap" && value(colormap))
+    {
+      unsigned char probe[1024];
+      if (!vtkThematicColorMap::GetTable(colormap, probe))
+      {
+        std::cerr << "urbanlens: error: unknown colour map '" << colormap << "' (viridis, inferno, plasma, cividis, coolwarm, grey)\n";
+        return ExitUsage;
+      }
+    }
+    else if (a == "--range" && i + 2 < args.size())
+    {
+      if (!ParseNumber(args[i + 1], rangeMin) || !ParseNumber(args[i + 2], rangeMax) || rangeMax <= rangeMin)
+      {
+        std::cerr << "urbanlens: error: --range needs MIN MAX with MIN < MAX\n";
+        return ExitUsage;
+      }
+      i += 2;
+    }
     else if (a == "--max-size" && value(v))
     {
       if (!ParseNumber(v, maxSize) || maxSize < 1 || maxSize != std::floor(maxSize) || maxSize > 1e6)
@@ -225,6 +248,19 @@ int CommandPanorama(const std::vector<std::string>& args)
     w.BeginArray();
   int failures = 0;
   bool inputProblem = false;
+  vtkNew<vtkFacadeRasters> rasters;
+  if (!thematic.empty())
+  {
+    if (!rasters->Load(thematic, city.Extractor->GetFacadeTable()))
+    {
+      std::cerr << "urbanlens: error: " << rasters->GetErrorMessage() << "\n";
+      return ExitBadInput;
+    }
+    unsigned char table[1024];
+    vtkThematicColorMap::GetTable(colormap, table);
+    panorama->GetPanoramaPass()->SetColorTable(table);
+    panorama->GetPanoramaPass()->SetThematicRange(rangeMin, rangeMax);
+  }
   for (vtkIdType b : chosen)
   {
     const std::string id = buildings->GetValueByName(b, "BuildingId").ToString();
@@ -238,6 +274,15 @@ int CommandPanorama(const std::vector<std::string>& args)
       continue;
     }
     rig->SetBuildingIndex(static_cast<int>(b));
+    if (!thematic.empty())
+    {
+      rig->Update();
+      std::vector<float> layers, frames;
+      int lw, lh, ln;
+      rasters->BuildTextures(rig->GetOutput(), city.Extractor->GetFacadeTable(), layers, lw, lh, ln, frames);
+      panorama->GetPanoramaPass()->SetThematic(lw, lh, ln, layers, frames);
+      panorama->Modified();
+    }
     panorama->Update();
     if (!city.Messages.Errors.empty())
     {

@@ -26,7 +26,14 @@ commands:
       OUT and --gbuffer are directories (one file per building).
       --near: metres kept in front of each facade (default 1);
       --far: metres behind it (default auto: the building's depth + 1).
+      --thematic INDEX.json [--colormap NAME] [--range MIN MAX]: colour the
+      facades by their thematic rasters (colour maps: viridis, inferno,
+      plasma, cividis, coolwarm, grey; NaN = no data, grey stripes).
 
+  solar FILE [--building ID] [--resolution M] [--step MINUTES] [--no-shadows] -o DIR [--json]
+      Annual direct solar irradiation of every facade (clear sky, NOAA sun
+      positions, shadows of all buildings by ray casting), as EXR rasters
+      with an index.json that `panorama --thematic` reads.
   bench [--quick] [--repeat N] [--json] [--markdown FILE]
       Benchmarks: panorama stages (the paper's Table 1) against stock VTK
       (one render per facade) and a single-camera render; scaling with
@@ -63,6 +70,10 @@ int main(int argc, char* argv[])
     if (!EnsureDisplay(argc, argv))
       return ExitFailure;
     return CommandBench(args, "/proc/self/exe");
+  }
+  if (command == "solar")
+  {
+    return CommandSolar(args);
   }
   if (command == "bench-read") // internal: one reader measurement in a fresh process
   {

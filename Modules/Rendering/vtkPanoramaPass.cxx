@@ -161,6 +161,11 @@ flat in vec3 viewDirection;
 in vec2 uv;
 flat in float layer;
 uniform sampler2DArray photos;
+uniform int thematic;
+uniform sampler2D thematicFrames;
+uniform sampler2DArray thematicValues;
+uniform sampler2D colorTable;
+uniform vec2 thematicRange;
 //VTK::Output::Dec
 void main()
 {
@@ -179,6 +184,38 @@ void main()
   {
     // Photographs already carry their light: shown as they are (wrap mode).
     base = texture(photos, vec3(fract(uv), layer)).rgb;
+  }
+  if (thematic == 1)
+  {
+    // The façade raster under this pixel, in the façade's own (u, v) frame,
+    // where the pixel lies on the façade's plane (not a roof behind it).
+    int c = int(cameraId + 0.5);
+    vec4 f0 = texelFetch(thematicFrames, ivec2(0, c), 0);
+    vec4 f1 = texelFetch(thematicFrames, ivec2(1, c), 0);
+    vec4 f2 = texelFetch(thematicFrames, ivec2(2, c), 0);
+    vec4 f3 = texelFetch(thematicFrames, ivec2(3, c), 0);
+    if (f2.w >= 0.0)
+    {
+      vec3 d = worldPosition - f0.xyz;
+      float u = dot(d, f1.xyz);
+      float v = dot(d, f2.xyz);
+      float off = abs(dot(d, cross(f1.xyz, f2.xyz)));
+      if (off < 0.05 && u >= -1e-3 && u <= f0.w + 1e-3 && v >= -1e-3 && v <= f1.w + 1e-3)
+      {
+        ivec2 cell = ivec2(clamp(floor(u / f0.w * f3.x), 0.0, f3.x - 1.0), clamp(floor(v / f1.w * f3.y), 0.0, f3.y - 1.0));
+        float value = texelFetch(thematicValues, ivec3(cell, int(f2.w + 0.5)), 0).r;
+        if (isnan(value))
+        {
+          // No data: grey stripes, unlike any colour map.
+          base = mod(floor((gl_FragCoord.x + gl_FragCoord.y) / 4.0), 2.0) < 1.0 ? vec3(0.42) : vec3(0.62);
+        }
+        else
+        {
+          float t = clamp((value - thematicRange.x) / (thematicRange.y - thematicRange.x), 0.0, 1.0);
+          base = texelFetch(colorTable, ivec2(int(t * 255.0 + 0.5), 0), 0).rgb;
+        }
+      }
+    }
   }
   gl_FragData[0] = vec4(base, 1.0);
   gl_FragData[1] = vec4(worldPosition, cameraId);
@@ -283,6 +320,14 @@ struct vtkPanoramaPass::Internals
   std::vector<Camera> Cameras;
   std::vector<float> Staging;
   unsigned int PhotoTexture = 0;
+  // Thematic mapping (uploaded at the next Render when dirty).
+  bool ThematicOn = false, ThematicDirty = false;
+  int ThematicSize[3] = { 1, 1, 1 };
+  std::vector<float> ThematicValues, ThematicFrames;
+  unsigned char ColorTable[256 * 4];
+  double ThematicRange[2] = { 0.0, 1.0 };
+  unsigned int ThematicValueTexture = 0;
+  vtkSmartPointer<vtkTextureObject> ThematicFrameTexture, ColorTableTexture;
   int ViewportSize[2] = { 0, 0 };
   double DrawnBackground[3] = { -1, -1, -1 };
   int PhotoLayers = 0;
@@ -291,6 +336,13 @@ struct vtkPanoramaPass::Internals
 vtkPanoramaPass::vtkPanoramaPass()
   : Internal(new Internals)
 {
+  // Default colour table: grey ramp (vtkThematicColorMap has the presets).
+  for (int i = 0; i < 256; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+      this->Internal->ColorTable[4 * i + k] = static_cast<unsigned char>(i);
+    this->Internal->ColorTable[4 * i + 3] = 255;
+  }
   this->FrustumMatrix = vtkMatrix4x4::New();
 }
 
@@ -338,6 +390,17 @@ void vtkPanoramaPass::ReleaseGraphicsResources(vtkWindow* w)
     in.PhotoTexture = 0;
     in.PhotoLayers = 0;
   }
+  if (in.ThematicValueTexture)
+  {
+    glDeleteTextures(1, &in.ThematicValueTexture);
+    in.ThematicValueTexture = 0;
+  }
+  for (auto* t : { in.ThematicFrameTexture.GetPointer(), in.ColorTableTexture.GetPointer() })
+    if (t)
+      t->ReleaseGraphicsResources(w);
+  in.ThematicFrameTexture = nullptr;
+  in.ColorTableTexture = nullptr;
+  in.ThematicDirty = in.ThematicOn;
   in.FBO = nullptr;
   for (auto& t : in.Targets)
     t = nullptr;
@@ -745,6 +808,55 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     ostate->vtkglActiveTexture(GL_TEXTURE0 + photoUnit); // VTK caches the active unit
     glBindTexture(GL_TEXTURE_2D_ARRAY, in.PhotoTexture);
     program->SetUniformi("photos", photoUnit);
+  int valueUnit = -1;
+  if (in.ThematicOn)
+  {
+    if (in.ThematicDirty || !in.ThematicValueTexture)
+    {
+      if (!in.ThematicValueTexture)
+        glGenTextures(1, &in.ThematicValueTexture);
+      glBindTexture(GL_TEXTURE_2D_ARRAY, in.ThematicValueTexture);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+      glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R32F, in.ThematicSize[0], in.ThematicSize[1], in.ThematicSize[2], 0,
+        GL_RED, GL_FLOAT, in.ThematicValues.data());
+      glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      for (auto* t : { &in.ThematicFrameTexture, &in.ColorTableTexture })
+      {
+        if (!*t)
+        {
+          *t = vtkSmartPointer<vtkTextureObject>::New();
+          (*t)->SetContext(win);
+        }
+        (*t)->SetMinificationFilter(vtkTextureObject::Nearest);
+        (*t)->SetMagnificationFilter(vtkTextureObject::Nearest);
+      }
+      const unsigned int cameras = static_cast<unsigned int>(std::max<std::size_t>(1, in.ThematicFrames.size() / 16));
+      in.ThematicFrames.resize(cameras * 16, -1.0f);
+      in.ThematicFrameTexture->Create2DFromRaw(4, cameras, 4, VTK_FLOAT, in.ThematicFrames.data());
+      in.ColorTableTexture->Create2DFromRaw(256, 1, 4, VTK_UNSIGNED_CHAR, in.ColorTable);
+      in.ThematicDirty = false;
+    }
+    valueUnit = units->Allocate();
+    ostate->vtkglActiveTexture(GL_TEXTURE0 + valueUnit);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, in.ThematicValueTexture);
+    program->SetUniformi("thematicValues", valueUnit);
+    in.ThematicFrameTexture->Activate();
+    in.ColorTableTexture->Activate();
+    program->SetUniformi("thematicFrames", in.ThematicFrameTexture->GetTextureUnit());
+    program->SetUniformi("colorTable", in.ColorTableTexture->GetTextureUnit());
+    const float range[2] = { static_cast<float>(in.ThematicRange[0]), static_cast<float>(in.ThematicRange[1]) };
+    program->SetUniform2f("thematicRange", range);
+  }
+  else
+  {
+    // Unused samplers still need units of their own type (GL refuses a draw
+    // with a sampler2D and a sampler2DArray on one unit).
+    program->SetUniformi("thematicValues", photoUnit);
+    program->SetUniformi("thematicFrames", in.CameraTexture->GetTextureUnit());
+    program->SetUniformi("colorTable", in.CameraTexture->GetTextureUnit());
+  }
+  program->SetUniformi("thematic", in.ThematicOn ? 1 : 0);
     glEnable(GL_CLIP_DISTANCE0);
     glEnable(GL_CLIP_DISTANCE1);
     glFinish();
@@ -759,6 +871,14 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     ostate->vtkglActiveTexture(GL_TEXTURE0 + photoUnit); // VTK caches the active unit
     glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
     units->Free(photoUnit);
+  if (valueUnit >= 0)
+  {
+    ostate->vtkglActiveTexture(GL_TEXTURE0 + valueUnit);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+    units->Free(valueUnit);
+    in.ThematicFrameTexture->Deactivate();
+    in.ColorTableTexture->Deactivate();
+  }
     in.CameraTexture->Deactivate();
     in.VAO->Release();
     ostate->PopFramebufferBindings();
@@ -886,6 +1006,47 @@ void vtkPanoramaPass::SetFrustum(vtkMatrix4x4* worldToClip)
   {
     this->ShowFrustum = false;
   }
+}
+
+void vtkPanoramaPass::SetThematic(int width, int height, int layers, const std::vector<float>& values,
+  const std::vector<float>& frames)
+{
+  Internals& in = *this->Internal;
+  in.ThematicOn = true;
+  in.ThematicDirty = true;
+  in.ThematicSize[0] = std::max(1, width);
+  in.ThematicSize[1] = std::max(1, height);
+  in.ThematicSize[2] = std::max(1, layers);
+  in.ThematicValues = values;
+  in.ThematicValues.resize(static_cast<std::size_t>(in.ThematicSize[0]) * in.ThematicSize[1] * in.ThematicSize[2],
+    std::numeric_limits<float>::quiet_NaN());
+  in.ThematicFrames = frames;
+  in.Rendered = false;
+}
+
+void vtkPanoramaPass::ClearThematic()
+{
+  this->Internal->ThematicOn = false;
+  this->Internal->Rendered = false;
+}
+
+bool vtkPanoramaPass::GetThematic() const
+{
+  return this->Internal->ThematicOn;
+}
+
+void vtkPanoramaPass::SetColorTable(const unsigned char rgba[256 * 4])
+{
+  std::copy(rgba, rgba + 256 * 4, this->Internal->ColorTable);
+  this->Internal->ThematicDirty = true;
+  this->Internal->Rendered = false;
+}
+
+void vtkPanoramaPass::SetThematicRange(double minimum, double maximum)
+{
+  this->Internal->ThematicRange[0] = minimum;
+  this->Internal->ThematicRange[1] = maximum > minimum ? maximum : minimum + 1e-12;
+  this->Internal->Rendered = false;
 }
 
 void vtkPanoramaPass::Invalidate()

@@ -138,6 +138,24 @@ public:
    */
   void SetMarkers(const std::vector<std::array<double, 4>>& segments) { this->Markers = segments; }
 
+  ///@{
+  /**
+   * Thematic mapping in the colour target: per-façade rasters as layers of
+   * a width x height x layers float array (rows bottom up, NaN = no data)
+   * and 16 floats per camera (see vtkFacadeRasters::BuildTextures): where a
+   * pixel lies on its camera's façade (within 5 cm of its plane), its colour
+   * is the raster value at its (u, v), nearest sample, normalised by the
+   * range and looked up in the 256-entry colour table; NaN shows grey
+   * stripes. G-buffers are unaffected.
+   */
+  void SetThematic(int width, int height, int layers, const std::vector<float>& values,
+    const std::vector<float>& frames);
+  void ClearThematic();
+  bool GetThematic() const;
+  void SetColorTable(const unsigned char rgba[256 * 4]);
+  void SetThematicRange(double minimum, double maximum);
+  ///@}
+
   /** Panorama size in pixels (from the rig); 0 before a rig is set. */
   int GetWidth() const;
   int GetHeight() const;

@@ -262,6 +262,36 @@ TEST(PanoramaCli, BuildingWithoutWallsIsAClearError)
   EXPECT_NE(r.Err.find("has no walls"), std::string::npos) << r.Err;
 }
 
+TEST(SolarCli, RastersThenAThematicPanorama)
+{
+  const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_solar_gk";
+  Result r = Urbanlens("solar " + Data("CityGML_v2.gml") + " --resolution 1 -o '" + dir + "' --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  Json::Value v = Parse(r.Out);
+  EXPECT_EQ(v["facades"].asInt(), 8);
+  EXPECT_GT(v["maximum_kwh_m2"].asDouble(), 500);
+  EXPECT_LT(v["maximum_kwh_m2"].asDouble(), 2000) << "clear-sky direct irradiation on a wall at 48 N";
+  ASSERT_TRUE(Exists(dir + "/index.json"));
+  const std::string png = std::string(URBANLENS_TEMP_DIR) + "/cli_thematic.png";
+  Result p = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --thematic '" + dir +
+    "/index.json' --colormap viridis --range 0 1 --max-size 400 -o '" + png + "'");
+  EXPECT_EQ(p.Code, 0) << p.Err;
+  EXPECT_TRUE(Exists(png));
+}
+
+TEST(SolarCli, BadThematicInputsAreClearErrors)
+{
+  Result cm = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --thematic x.json --colormap rainbow -o /dev/null");
+  EXPECT_EQ(cm.Code, 2);
+  EXPECT_NE(cm.Err.find("unknown colour map 'rainbow'"), std::string::npos) << cm.Err;
+  Result idx = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --thematic '" + std::string(URBANLENS_DATA_DIR) +
+    "/CityGML_v2.gml' -o /dev/null");
+  EXPECT_EQ(idx.Code, 3);
+  EXPECT_NE(idx.Err.find("not a raster index"), std::string::npos) << idx.Err;
+  Result res = Urbanlens("solar " + Data("CityGML_v2.gml") + " --resolution 0 -o /tmp/x");
+  EXPECT_EQ(res.Code, 2);
+}
+
 TEST(PanoramaCli, WithoutDisplayItSaysSoInOneLine)
 {
   Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " -o /dev/null", "env -u DISPLAY URBANLENS_NO_XVFB=1");

@@ -1,0 +1,9 @@
+add_executable(TestThematic TestThematic.cxx)
+target_link_libraries(TestThematic PRIVATE
+  UrbanLens::Thematic UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::RenderingCore VTK::IOImage OpenEXR::OpenEXR GTest::gtest_main)
+target_compile_definitions(TestThematic PRIVATE
+  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+  URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
+  URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
+  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+gtest_discover_tests(TestThematic DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS rendering)

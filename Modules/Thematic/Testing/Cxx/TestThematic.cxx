@@ -1,0 +1,468 @@
+// Thematic data on façades: colour maps, the exact raster-to-pixel mapping
+// of the panorama, no-data cells, bad rasters, and the solar exposure
+// analysis checked against physics.
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkFacadeExtractor.h"
+#include "vtkFacadeRasters.h"
+#include "vtkMCOPCameraRig.h"
+#include "vtkMCOPPanorama.h"
+#include "vtkPanoramaPass.h"
+#include "vtkSolarExposure.h"
+#include "vtkThematicColorMap.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkLookupTable.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfOutputFile.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdlib>
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+namespace
+{
+const std::string Temp = URBANLENS_TEMP_DIR;
+
+TEST(ThematicColorMap, PresetsMatchTheirKeyColours)
+{
+  EXPECT_EQ(vtkThematicColorMap::GetPresetNames().size(), 6u);
+  unsigned char t[1024];
+  ASSERT_TRUE(vtkThematicColorMap::GetTable("viridis", t));
+  EXPECT_EQ(t[0], 0x44);
+  EXPECT_EQ(t[1], 0x01);
+  EXPECT_EQ(t[2], 0x54);
+  EXPECT_EQ(t[4 * 255], 0xfd);
+  EXPECT_EQ(t[4 * 255 + 1], 0xe7);
+  EXPECT_EQ(t[4 * 255 + 2], 0x25);
+  ASSERT_TRUE(vtkThematicColorMap::GetTable("coolwarm", t));
+  EXPECT_EQ(t[4 * 255], 180);
+  EXPECT_FALSE(vtkThematicColorMap::GetTable("rainbow", t));
+  vtkLookupTable* lut = vtkThematicColorMap::NewLookupTable("inferno", 0, 100);
+  ASSERT_NE(lut, nullptr);
+  double rgb[3];
+  lut->GetColor(std::nan(""), rgb);
+  EXPECT_NEAR(rgb[0], 0.42, 0.005) << "NaN has the no-data colour";
+  lut->Delete();
+}
+
+// A float EXR with the given channels, all holding `values` (rows top down).
+void WriteExr(const std::string& file, int w, int h, const std::vector<std::string>& channels, std::vector<float> values)
+{
+  Imf::Header header(w, h);
+  for (const auto& c : channels)
+    header.channels().insert(c, Imf::Channel(Imf::FLOAT));
+  Imf::FrameBuffer fb;
+  for (const auto& c : channels)
+    fb.insert(c, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(values.data()), sizeof(float), sizeof(float) * w));
+  Imf::OutputFile out(file.c_str(), header);
+  out.setFrameBuffer(fb);
+  out.writePixels(h);
+}
+
+struct GK
+{
+  vtkNew<vtkCityGMLBuildingReader> Reader;
+  vtkNew<vtkFacadeExtractor> Extractor;
+  vtkNew<vtkCityGMLTriangulator> Triangulator;
+  vtkNew<vtkMCOPCameraRig> Rig;
+  vtkNew<vtkMCOPPanorama> Panorama;
+  GK()
+  {
+    this->Reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/CityGML_v2.gml").c_str());
+    this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
+    this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
+    this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
+    this->Rig->SetMaximumSize(900);
+    this->Panorama->SetInputConnection(0, this->Triangulator->GetOutputPort());
+    this->Panorama->SetCameraRigConnection(this->Rig->GetOutputPort());
+    this->Extractor->Update();
+    this->Rig->Update();
+  }
+  std::string Wall(int row) { return this->Extractor->GetFacadeTable()->GetValueByName(row, "WallIds").ToString(); }
+};
+
+void WriteIndex(const std::string& file, const std::string& surface, const std::string& raster)
+{
+  std::ofstream(file) << "{\"rasters\": [{\"surface\": \"" << surface << "\", \"file\": \"" << raster << "\"}]}\n";
+}
+
+TEST(FacadeRasters, BadRastersAreRejectedWithTheirReason)
+{
+  GK gk;
+  vtkNew<vtkFacadeRasters> rasters;
+  vtkTable* ft = gk.Extractor->GetFacadeTable();
+  WriteExr(Temp + "/two_channels.exr", 4, 4, { "A", "B" }, std::vector<float>(16, 0.5f));
+  WriteIndex(Temp + "/two.json", gk.Wall(0), "two_channels.exr");
+  EXPECT_FALSE(rasters->Load(Temp + "/two.json", ft));
+  EXPECT_NE(rasters->GetErrorMessage().find("raster has 2 channels"), std::string::npos) << rasters->GetErrorMessage();
+
+  WriteExr(Temp + "/nan.exr", 4, 4, { "Y" }, std::vector<float>(16, std::numeric_limits<float>::quiet_NaN()));
+  WriteIndex(Temp + "/nan.json", gk.Wall(0), "nan.exr");
+  EXPECT_FALSE(rasters->Load(Temp + "/nan.json", ft));
+  EXPECT_NE(rasters->GetErrorMessage().find("every value is NaN"), std::string::npos) << rasters->GetErrorMessage();
+
+  WriteExr(Temp + "/ok.exr", 4, 4, { "Y" }, std::vector<float>(16, 0.5f));
+  WriteIndex(Temp + "/unknown.json", "GML_no_such_wall", "ok.exr");
+  EXPECT_FALSE(rasters->Load(Temp + "/unknown.json", ft));
+  EXPECT_NE(rasters->GetErrorMessage().find("no façade for surface gml:id 'GML_no_such_wall'"), std::string::npos);
+
+  WriteIndex(Temp + "/missing.json", gk.Wall(0), "not_there.exr");
+  EXPECT_FALSE(rasters->Load(Temp + "/missing.json", ft));
+  EXPECT_NE(rasters->GetErrorMessage().find("not_there.exr: cannot open raster"), std::string::npos);
+
+  std::ofstream(Temp + "/empty.exr").close();
+  WriteIndex(Temp + "/empty.json", gk.Wall(0), "empty.exr");
+  EXPECT_FALSE(rasters->Load(Temp + "/empty.json", ft));
+  EXPECT_NE(rasters->GetErrorMessage().find("cannot read OpenEXR raster"), std::string::npos);
+
+  WriteIndex(Temp + "/good.json", gk.Wall(0), "ok.exr");
+  EXPECT_TRUE(rasters->Load(Temp + "/good.json", ft)) << rasters->GetErrorMessage();
+}
+
+// A ramp raster on façade 0 maps to exactly the panorama pixels its
+// parameterization predicts; NaN cells show the no-data stripes.
+TEST(FacadeRasters, RampMapsToThePredictedPixelsAndNaNShowsNoData)
+{
+  GK gk;
+  const int nx = 8, ny = 4;
+  std::vector<float> topDown(nx * ny);
+  for (int r = 0; r < ny; ++r)
+    for (int i = 0; i < nx; ++i)
+    {
+      const int j = ny - 1 - r; // EXR rows run top down
+      topDown[r * nx + i] = (i == 2 && j == 1) ? std::numeric_limits<float>::quiet_NaN() : (i + nx * j) / 31.0f;
+    }
+  WriteExr(Temp + "/ramp.exr", nx, ny, { "Y" }, topDown);
+  WriteIndex(Temp + "/ramp.json", gk.Wall(0), "ramp.exr");
+  vtkNew<vtkFacadeRasters> rasters;
+  vtkTable* ft = gk.Extractor->GetFacadeTable();
+  ASSERT_TRUE(rasters->Load(Temp + "/ramp.json", ft)) << rasters->GetErrorMessage();
+  std::vector<float> layers, frames;
+  int w, h, n;
+  rasters->BuildTextures(gk.Rig->GetOutput(), ft, layers, w, h, n, frames);
+  vtkPanoramaPass* pass = gk.Panorama->GetPanoramaPass();
+  pass->SetThematic(w, h, n, layers, frames);
+  unsigned char grey[1024];
+  ASSERT_TRUE(vtkThematicColorMap::GetTable("grey", grey));
+  pass->SetColorTable(grey);
+  pass->SetThematicRange(0, 1);
+  gk.Panorama->Update();
+
+  vtkImageData* img = gk.Panorama->GetOutput();
+  int dims[3];
+  img->GetDimensions(dims);
+  auto* color = vtkUnsignedCharArray::SafeDownCast(img->GetPointData()->GetArray("Color"));
+  auto* pos = vtkFloatArray::SafeDownCast(img->GetPointData()->GetArray("WorldPosition"));
+  auto* cam = vtkIntArray::SafeDownCast(img->GetPointData()->GetArray("CameraId"));
+  double c[3], right[3], up[3], nrm[3];
+  vtkDataArray::SafeDownCast(ft->GetColumnByName("Centre"))->GetTuple(0, c);
+  vtkDataArray::SafeDownCast(ft->GetColumnByName("Right"))->GetTuple(0, right);
+  vtkDataArray::SafeDownCast(ft->GetColumnByName("Up"))->GetTuple(0, up);
+  vtkDataArray::SafeDownCast(ft->GetColumnByName("Normal"))->GetTuple(0, nrm);
+  const double W = ft->GetValueByName(0, "Width").ToDouble(), H = ft->GetValueByName(0, "Height").ToDouble();
+  long checked = 0, exact = 0, nodata = 0;
+  for (vtkIdType p = 0; p < static_cast<vtkIdType>(dims[0]) * dims[1]; ++p)
+  {
+    if (cam->GetValue(p) != 0)
+      continue;
+    double d[3];
+    for (int k = 0; k < 3; ++k)
+      d[k] = pos->GetComponent(p, k) - (c[k] - 0.5 * W * right[k] - 0.5 * H * up[k]);
+    const double u = d[0] * right[0] + d[1] * right[1] + d[2] * right[2];
+    const double v = d[0] * up[0] + d[1] * up[1] + d[2] * up[2];
+    const double off = d[0] * nrm[0] + d[1] * nrm[1] + d[2] * nrm[2];
+    if (std::fabs(off) > 0.01 || u < 0 || v < 0 || u > W || v > H)
+      continue; // not on the façade (roof above it)
+    const double fu = u / W * nx, fv = v / H * ny;
+    if (std::fabs(fu - std::round(fu)) < 1e-3 || std::fabs(fv - std::round(fv)) < 1e-3)
+      continue; // on a cell boundary: either cell is right
+    const int i = std::min(nx - 1, static_cast<int>(fu)), j = std::min(ny - 1, static_cast<int>(fv));
+    ++checked;
+    const unsigned char r = color->GetValue(4 * p);
+    if (i == 2 && j == 1)
+    {
+      nodata += (r == 107 || r == 158) && color->GetValue(4 * p + 1) == r;
+      continue;
+    }
+    const int expected = static_cast<int>((i + nx * j) / 31.0 * 255.0 + 0.5);
+    exact += std::abs(r - expected) <= 1;
+  }
+  ASSERT_GT(checked, 1000);
+  EXPECT_GT(nodata, 0);
+  const long nanPixels = checked - exact - nodata;
+  EXPECT_LE(nanPixels, checked / 1000) << exact << " exact, " << nodata << " no-data of " << checked;
+}
+
+// ---- Solar exposure
+
+TEST(SolarExposure, SunPositionAgreesWithTheSolsticeAndEquinoxAltitudes)
+{
+  // Berlin 52.52 N 13.40 E: noon altitude 90 - 52.52 + 23.44 at the June
+  // solstice, 90 - 52.52 at the March equinox (declination about 0).
+  auto noon = [](int month, int day) {
+    double best = -90;
+    for (double h = 9; h < 14; h += 1.0 / 60)
+    {
+      double el, az;
+      vtkSolarExposure::SunPosition(52.52, 13.40, 2025, month, day, h, el, az);
+      best = std::max(best, el);
+    }
+    return best;
+  };
+  EXPECT_NEAR(noon(6, 21), 90 - 52.52 + 23.44, 0.1);
+  EXPECT_NEAR(noon(3, 20), 90 - 52.52, 0.5);
+  double el, az;
+  vtkSolarExposure::SunPosition(52.52, 13.40, 2025, 6, 21, 11.1, el, az); // ~ local solar noon
+  EXPECT_NEAR(az, 180, 3) << "noon sun due south";
+  EXPECT_NEAR(vtkSolarExposure::ClearSkyDNI(90), 1353 * std::pow(0.7, 1.0), 5) << "air mass 1";
+}
+
+// Boxes as vtkCityGMLBuildingReader delivers them: one building per box.
+vtkSmartPointer<vtkPolyData> Boxes(const std::vector<std::array<double, 6>>& boxes)
+{
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkUnsignedCharArray> type;
+  type->SetName("SurfaceType");
+  vtkNew<vtkStringArray> sid, bids;
+  sid->SetName("SurfaceId");
+  bids->SetName("BuildingIds");
+  vtkNew<vtkIntArray> bidx, ring;
+  bidx->SetName("BuildingIndex");
+  ring->SetName("RingIndex");
+  vtkNew<vtkIdTypeArray> pidx;
+  pidx->SetName("PolygonIndex");
+  for (std::size_t b = 0; b < boxes.size(); ++b)
+  {
+    const auto& x = boxes[b];
+    bids->InsertNextValue("B" + std::to_string(b));
+    const double c[4][2] = { { x[0], x[2] }, { x[1], x[2] }, { x[1], x[3] }, { x[0], x[3] } };
+    auto add = [&](std::vector<std::array<double, 3>> p, int t, const std::string& id) {
+      std::vector<vtkIdType> ids;
+      for (const auto& q : p)
+        ids.push_back(pts->InsertNextPoint(q.data()));
+      polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      type->InsertNextValue(static_cast<unsigned char>(t));
+      sid->InsertNextValue(id);
+      bidx->InsertNextValue(static_cast<int>(b));
+      ring->InsertNextValue(0);
+      pidx->InsertNextValue(polys->GetNumberOfCells() - 1);
+    };
+    for (int i = 0; i < 4; ++i)
+    {
+      const auto& p = c[i];
+      const auto& q = c[(i + 1) % 4];
+      add({ { p[0], p[1], x[4] }, { q[0], q[1], x[4] }, { q[0], q[1], x[5] }, { p[0], p[1], x[5] } },
+        vtkCityGMLBuildingReader::WallSurface, "B" + std::to_string(b) + "_W" + std::to_string(i));
+    }
+    add({ { c[0][0], c[0][1], x[5] }, { c[1][0], c[1][1], x[5] }, { c[2][0], c[2][1], x[5] }, { c[3][0], c[3][1], x[5] } },
+      vtkCityGMLBuildingReader::RoofSurface, "B" + std::to_string(b) + "_R");
+    add({ { c[0][0], c[0][1], x[4] }, { c[3][0], c[3][1], x[4] }, { c[2][0], c[2][1], x[4] }, { c[1][0], c[1][1], x[4] } },
+      vtkCityGMLBuildingReader::GroundSurface, "B" + std::to_string(b) + "_G");
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ type, bidx, ring, pidx })
+    pd->GetCellData()->AddArray(a);
+  pd->GetCellData()->AddArray(sid);
+  pd->GetFieldData()->AddArray(bids);
+  return pd;
+}
+
+struct Scene
+{
+  vtkNew<vtkFacadeExtractor> Extractor;
+  vtkNew<vtkCityGMLTriangulator> Triangulator;
+  vtkNew<vtkSolarExposure> Solar;
+  explicit Scene(vtkPolyData* pd)
+  {
+    this->Extractor->SetInputData(pd);
+    this->Extractor->Update();
+    this->Triangulator->SetInputData(pd);
+    this->Triangulator->Update();
+    this->Solar->SetGeometry(this->Triangulator->GetOutput());
+    this->Solar->SetFacades(this->Extractor->GetFacadeTable());
+    this->Solar->SetLatitude(48.0);
+    this->Solar->SetLongitude(11.0);
+    this->Solar->SetResolution(2.0);
+  }
+  // Mean kWh/m² of building b's façade whose normal is closest to (nx, ny).
+  double Facing(int b, double nx, double ny)
+  {
+    vtkTable* ft = this->Extractor->GetFacadeTable();
+    vtkDataArray* n = vtkDataArray::SafeDownCast(ft->GetColumnByName("Normal"));
+    vtkIdType best = -1;
+    double dot = -2;
+    for (vtkIdType r = 0; r < ft->GetNumberOfRows(); ++r)
+    {
+      if (ft->GetValueByName(r, "BuildingIndex").ToInt() != b)
+        continue;
+      const double d = n->GetComponent(r, 0) * nx + n->GetComponent(r, 1) * ny;
+      if (d > dot)
+      {
+        dot = d;
+        best = r;
+      }
+    }
+    return this->Solar->GetFacadeMean(best);
+  }
+};
+
+TEST(SolarExposure, SouthFacadeGetsMoreThanNorth)
+{
+  auto pd = Boxes({ { { 0, 10, 0, 10, 0, 6 } } });
+  Scene s(pd);
+  ASSERT_TRUE(s.Solar->Compute()) << s.Solar->GetErrorMessage();
+  const double south = s.Facing(0, 0, -1), north = s.Facing(0, 0, 1);
+  EXPECT_GT(south, 2 * north) << south << " vs " << north << " kWh/m2";
+  std::cout << "48 N: south wall " << south << ", north wall " << north << " kWh/m2 per year\n";
+  EXPECT_GT(north, 0) << "early-morning and late-evening summer sun reaches north walls";
+}
+
+// The annual direct irradiation of an unshadowed south wall against an
+// estimate computed here independently: Cooper's (1969) declination,
+// solar time without the equation of time, air mass 1/cos(z), every day of
+// the year in 10-minute steps. The class samples the 21st of each month
+// with the NOAA equations: the two agree within 5 %.
+TEST(SolarExposure, UnshadowedSouthWallMatchesAnIndependentEstimate)
+{
+  auto pd = Boxes({ { { 0, 10, 0, 10, 0, 6 } } });
+  Scene s(pd);
+  s.Solar->ShadowsOff();
+  s.Solar->SetTimeStepMinutes(10);
+  ASSERT_TRUE(s.Solar->Compute());
+  const double ours = s.Facing(0, 0, -1);
+  const double lat = 48.0 * M_PI / 180;
+  double whSum = 0;
+  for (int n = 1; n <= 365; ++n)
+  {
+    const double decl = 23.45 * M_PI / 180 * std::sin(2 * M_PI * (284 + n) / 365.0);
+    for (double t = 5.0 / 60; t < 24; t += 10.0 / 60)
+    {
+      const double ha = (t - 12) * 15 * M_PI / 180;
+      const double sinEl = std::sin(lat) * std::sin(decl) + std::cos(lat) * std::cos(decl) * std::cos(ha);
+      if (sinEl <= 0)
+        continue;
+      const double cosZ = sinEl;
+      const double dni = 1353 * std::pow(0.7, std::pow(1 / cosZ, 0.678));
+      // Sun vector (east, north, up) from hour angle and declination.
+      const double e = -std::cos(decl) * std::sin(ha);
+      const double nn = std::sin(decl) * std::cos(lat) - std::cos(decl) * std::sin(lat) * std::cos(ha);
+      const double cosine = -nn; // south normal (0, -1, 0)
+      if (cosine > 0)
+        whSum += dni * cosine * (10.0 / 60);
+      (void)e;
+    }
+  }
+  const double independent = whSum / 1000;
+  EXPECT_NEAR(ours, independent, 0.05 * independent) << ours << " vs " << independent << " kWh/m2";
+  std::cout << "unshadowed south wall: " << ours << " kWh/m2, independent estimate " << independent << "\n";
+}
+
+TEST(SolarExposure, AFacadeBehindATallerNeighbourGetsLess)
+{
+  const std::array<double, 6> small = { { 0, 10, 0, 10, 0, 5 } };
+  const std::array<double, 6> tall = { { -5, 15, -16, -6, 0, 30 } }; // 6 m south of it
+  Scene alone(Boxes({ small }));
+  ASSERT_TRUE(alone.Solar->Compute());
+  Scene shaded(Boxes({ small, tall }));
+  shaded.Solar->SetBuildingIndex(0);
+  ASSERT_TRUE(shaded.Solar->Compute());
+  const double a = alone.Facing(0, 0, -1), b = shaded.Facing(0, 0, -1);
+  EXPECT_LT(b, 0.5 * a) << b << " shaded vs " << a << " alone";
+  std::cout << "south wall behind a 30 m neighbour: " << b << " kWh/m2, alone " << a << "\n";
+  EXPECT_GT(shaded.Solar->GetRayCount(), 0);
+}
+
+// Regression image: the Gauss-Krüger building's panorama coloured by its
+// computed solar exposure (inferno), shadows of its own L-wing included.
+TEST(SolarExposure, ThematicPanoramaRegressionImage)
+{
+  GK gk;
+  gk.Triangulator->Update();
+  vtkNew<vtkSolarExposure> solar;
+  solar->SetGeometry(gk.Triangulator->GetOutput());
+  solar->SetFacades(gk.Extractor->GetFacadeTable());
+  solar->SetResolution(0.5);
+  ASSERT_TRUE(solar->Compute()) << solar->GetErrorMessage();
+  std::vector<float> layers, frames;
+  int w, h, n;
+  solar->GetRasters()->BuildTextures(gk.Rig->GetOutput(), gk.Extractor->GetFacadeTable(), layers, w, h, n, frames);
+  vtkPanoramaPass* pass = gk.Panorama->GetPanoramaPass();
+  pass->SetThematic(w, h, n, layers, frames);
+  unsigned char table[1024];
+  vtkThematicColorMap::GetTable("inferno", table);
+  pass->SetColorTable(table);
+  gk.Panorama->Update();
+  vtkImageData* img = gk.Panorama->GetOutput();
+  const std::string baseline = std::string(URBANLENS_BASELINE_DIR) + "/TestThematicSolarGK.png";
+  vtkNew<vtkImageData> colour;
+  colour->ShallowCopy(img);
+  colour->GetPointData()->SetActiveScalars("Color");
+  if (std::getenv("URBANLENS_UPDATE_BASELINES"))
+  {
+    vtkNew<vtkPNGWriter> png;
+    png->SetInputData(colour);
+    png->SetFileName(baseline.c_str());
+    png->Write();
+  }
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(baseline.c_str());
+  reader->Update();
+  vtkDataArray* a = reader->GetOutput()->GetPointData()->GetScalars();
+  vtkDataArray* b = img->GetPointData()->GetArray("Color");
+  ASSERT_NE(a, nullptr) << "missing baseline " << baseline;
+  ASSERT_EQ(a->GetNumberOfTuples(), b->GetNumberOfTuples());
+  long differ = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+    for (int k = 0; k < 3; ++k)
+      differ += std::fabs(a->GetComponent(i, k) - b->GetComponent(i, k)) > 2;
+  EXPECT_LE(differ, a->GetNumberOfTuples() / 1000) << "pixels differing from " << baseline;
+}
+
+TEST(SolarExposure, RastersRoundTripThroughTheIndex)
+{
+  auto pd = Boxes({ { { 0, 10, 0, 10, 0, 6 } } });
+  Scene s(pd);
+  ASSERT_TRUE(s.Solar->Compute());
+  const std::string dir = Temp + "/solar_box";
+  ASSERT_TRUE(s.Solar->Write(dir)) << s.Solar->GetErrorMessage();
+  vtkNew<vtkFacadeRasters> loaded;
+  vtkTable* ft = s.Extractor->GetFacadeTable();
+  ASSERT_TRUE(loaded->Load(dir + "/index.json", ft)) << loaded->GetErrorMessage();
+  for (vtkIdType r = 0; r < ft->GetNumberOfRows(); ++r)
+  {
+    const auto* a = loaded->GetRasterOfFacade(r);
+    const auto* b = s.Solar->GetRasters()->GetRasterOfFacade(r);
+    ASSERT_TRUE(a && b);
+    ASSERT_EQ(a->Values.size(), b->Values.size());
+    for (std::size_t i = 0; i < a->Values.size(); ++i)
+      EXPECT_FLOAT_EQ(a->Values[i], b->Values[i]);
+  }
+}
+}

@@ -1,0 +1,96 @@
+/**
+ * @class   vtkFacadeRasters
+ * @brief   Thematic rasters on façades, named by surface gml:id in a small JSON index.
+ *
+ * Index file (paths relative to the index's folder):
+ * @code
+ * {"rasters": [
+ *   {"surface": "GML_5856d7ad-...", "file": "west.exr"},
+ *   {"building": "DEBY_LOD2_5744682", "facade": 3, "file": "f3.exr", "channel": "Y"}
+ * ]}
+ * @endcode
+ * A "surface" entry applies to every façade of that WallSurface; a
+ * "facade" entry to one façade (index in footprint order). Rasters are
+ * OpenEXR (one float channel, or the named one) or any image VTK reads
+ * (PNG, TIFF; the first component scaled to [0, 1]). Values are normalised
+ * thematic values, nominally in [0, 1]; NaN means no data.
+ *
+ * Mapping, exactly: a raster of nx x ny pixels covers its façade's
+ * rectangle, u along the façade from its left edge (seen from outside) to
+ * its Width, v up from its bottom to its Height (vtkFacadeExtractor's
+ * Right/Up frame). Pixel column i covers u in [i, i+1) * Width / nx; image
+ * row r (EXR rows run top down) covers v in [ny-1-r, ny-r) * Height / ny.
+ * Sampling is nearest: a pixel's value is never blended with its neighbours.
+ *
+ * Errors (one line, naming the file): missing file, wrong channel count,
+ * size 0, only NaN, a surface or building id the façade table lacks.
+ */
+#ifndef vtkFacadeRasters_h
+#define vtkFacadeRasters_h
+
+#include "UrbanLensThematicModule.h"
+#include "vtkObject.h"
+
+#include <string>
+#include <vector>
+
+class vtkTable;
+
+class URBANLENSTHEMATIC_EXPORT vtkFacadeRasters : public vtkObject
+{
+public:
+  static vtkFacadeRasters* New();
+  vtkTypeMacro(vtkFacadeRasters, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** One raster, rows bottom up (VTK order). */
+  struct Raster
+  {
+    int Width = 0, Height = 0;
+    std::vector<float> Values;
+    std::string File;
+    float At(int i, int j) const { return this->Values[static_cast<std::size_t>(j) * this->Width + i]; }
+  };
+
+  /** Reads the index and its rasters and assigns them to the rows of `facades`. */
+  bool Load(const std::string& indexFile, vtkTable* facades);
+
+  /** Assigns a raster to a façade-table row directly (e.g. computed ones). */
+  void SetRaster(vtkIdType facadeRow, const Raster& raster);
+  void Clear();
+
+  /** The raster of a façade-table row, or nullptr. */
+  const Raster* GetRasterOfFacade(vtkIdType facadeRow) const;
+  int GetNumberOfRasters() const { return static_cast<int>(this->Rasters.size()); }
+
+  /**
+   * For vtkPanoramaPass: the rasters as layers of one float array texture
+   * (each in the lower-left corner of a width x height layer) and 16 floats
+   * per camera of `rig`: façade origin (left-bottom) xyz + width, right xyz
+   * + height, up xyz + layer (-1: none), raster nx, ny, 0, 0.
+   */
+  void BuildTextures(vtkTable* rig, vtkTable* facades, std::vector<float>& layers, int& width, int& height,
+    int& count, std::vector<float>& frames) const;
+
+  ///@{
+  /** Raster files. ReadRaster takes EXR or anything vtkImageReader2Factory reads. */
+  static bool ReadRaster(const std::string& file, const std::string& channel, Raster& raster, std::string& error);
+  static bool WriteRaster(const std::string& file, const Raster& raster, std::string& error);
+  ///@}
+
+  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+
+protected:
+  vtkFacadeRasters() = default;
+  ~vtkFacadeRasters() override = default;
+
+private:
+  vtkFacadeRasters(const vtkFacadeRasters&) = delete;
+  void operator=(const vtkFacadeRasters&) = delete;
+
+  std::vector<Raster> Rasters;
+  std::vector<std::pair<vtkIdType, int>> Assignment; // façade row -> raster
+  std::string ErrorMessage;
+};
+
+#endif
