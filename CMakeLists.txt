@@ -23,7 +23,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersGeometry FiltersModeling
   IOCore IOImage IOXML IOCityGML expat jsoncpp ImagingCore opengl glew
-  GUISupportQt InteractionWidgets
+  GUISupportQt InteractionWidgets RenderingAnnotation RenderingFreeType
   RenderingCore RenderingOpenGL2 InteractionStyle
   TestingCore TestingRendering)
 

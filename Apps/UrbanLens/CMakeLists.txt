@@ -4,9 +4,11 @@ set(CMAKE_AUTOMOC ON)
 add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx DetailStyle.cxx)
 target_include_directories(UrbanLensApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(UrbanLensApp PUBLIC
-  UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction
-  VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::FiltersGeneral VTK::FiltersGeometry
+  UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic
+  VTK::GUISupportQt VTK::RenderingAnnotation VTK::RenderingFreeType VTK::IOImage VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::FiltersGeneral VTK::FiltersGeometry
   Qt5::Widgets)
+# Object factories (OpenGL render window, FreeType text for the legends).
+vtk_module_autoinit(TARGETS UrbanLensApp MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 add_executable(UrbanLens main.cxx FpsBenchmark.cxx)
 target_link_libraries(UrbanLens PRIVATE UrbanLensApp)
 install(TARGETS UrbanLens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -35,8 +35,18 @@
 #include "vtkThreshold.h"
 #include "vtkGeometryFilter.h"
 #include "vtkUrbanLensCRS.h"
+#include "vtkFloatArray.h"
+#include "vtkImageReader2.h"
+#include "vtkImageReader2Factory.h"
+#include "vtkScalarBarActor.h"
+#include "vtkSolarExposure.h"
+#include "vtkTextProperty.h"
+#include "vtkTexture.h"
+#include "vtkThematicColorMap.h"
 
 #include <QAction>
+#include <QComboBox>
+#include <QPushButton>
 #include <QDateTime>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -55,7 +65,9 @@
 #include <QSplitter>
 #include <QStatusBar>
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 
 namespace
@@ -250,6 +262,69 @@ MainWindow::MainWindow(QWidget* parent)
   for (QAbstractSpinBox* b : std::initializer_list<QAbstractSpinBox*>{ this->SizeBox, this->NearBox, this->FarBox })
     connect(b, &QAbstractSpinBox::editingFinished, this, [this]() { this->RebuildPanorama(); });
 
+  // Colouring: each view has its own mapping.
+  auto* colouring = new QWidget(this);
+  auto* cform = new QFormLayout(colouring);
+  this->OverviewColoringBox = new QComboBox(colouring);
+  this->DetailColoringBox = new QComboBox(colouring);
+  for (QComboBox* box : { this->OverviewColoringBox, this->DetailColoringBox })
+    box->addItems({ "surface types", "photographs", "thematic" });
+  this->ColorMapBox = new QComboBox(colouring);
+  for (const std::string& n : vtkThematicColorMap::GetPresetNames())
+    this->ColorMapBox->addItem(QString::fromStdString(n));
+  auto* load = new QPushButton("Load rasters...", colouring);
+  auto* solar = new QPushButton("Solar exposure", colouring);
+  cform->addRow("overview", this->OverviewColoringBox);
+  cform->addRow("detail view", this->DetailColoringBox);
+  cform->addRow("colour map", this->ColorMapBox);
+  cform->addRow(load);
+  cform->addRow(solar);
+  auto* cdock = new QDockWidget("Colouring", this);
+  cdock->setWidget(colouring);
+  this->addDockWidget(Qt::LeftDockWidgetArea, cdock);
+  auto apply = [this]() {
+    this->SetColoring(static_cast<Coloring>(this->OverviewColoringBox->currentIndex()),
+      static_cast<Coloring>(this->DetailColoringBox->currentIndex()));
+  };
+  connect(this->OverviewColoringBox, QOverload<int>::of(&QComboBox::activated), this, apply);
+  connect(this->DetailColoringBox, QOverload<int>::of(&QComboBox::activated), this, apply);
+  connect(this->ColorMapBox, QOverload<int>::of(&QComboBox::activated), this,
+    [this](int) { this->SetColorMap(this->ColorMapBox->currentText().toStdString()); });
+  connect(load, &QPushButton::clicked, this, [this]() {
+    const QString f = QFileDialog::getOpenFileName(this, "Raster index", QString(), "JSON (*.json)");
+    if (!f.isEmpty() && this->LoadRasters(f))
+      this->SetColoring(ThematicColors, this->DetailColoring);
+  });
+  connect(solar, &QPushButton::clicked, this, [this]() {
+    if (this->ComputeSolar())
+      this->SetColoring(ThematicColors, this->DetailColoring);
+  });
+  // Legends: a scalar bar in each view (the overview's on a layer above the panorama).
+  this->OverviewWindow->SetNumberOfLayers(2);
+  this->OverviewLegendRenderer->SetLayer(1);
+  this->OverviewLegendRenderer->InteractiveOff();
+  this->OverviewLegendRenderer->AddActor2D(this->OverviewLegend);
+  this->OverviewWindow->AddRenderer(this->OverviewLegendRenderer);
+  this->DetailRenderer->AddActor2D(this->DetailLegend);
+  for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
+  {
+    bar->SetVisibility(false);
+    bar->SetNumberOfLabels(5);
+    bar->SetMaximumWidthInPixels(110);
+    bar->SetTextPositionToPrecedeScalarBar();
+    bar->UnconstrainedFontSizeOn();
+    bar->GetLabelTextProperty()->SetFontSize(12);
+    bar->GetTitleTextProperty()->SetFontSize(12);
+    bar->SetMaximumHeightInPixels(300);
+    bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
+    bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
+    bar->SetPosition(0.86, 0.08);
+    bar->SetWidth(0.12);
+    bar->SetHeight(0.84);
+  }
+  this->DetailRenderer->AddActor(this->ThematicActor);
+  this->ThematicActor->SetVisibility(false);
+
   this->Status = new QLabel(this);
   this->statusBar()->addPermanentWidget(this->Status, 1);
   this->Animation.setInterval(16);
@@ -355,6 +430,8 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   this->UpdateMarkers();
   this->Status->clear();
   this->HavePoint = false;
+  this->HaveRasters = false;
+  this->Rasters->Clear();
   QSettings settings("UrbanLens", "UrbanLens");
   QStringList recent = settings.value("recent").toStringList();
   recent.removeAll(file);
@@ -419,6 +496,8 @@ bool MainWindow::SelectBuilding(int index)
   this->DetailRenderer->ResetCameraClippingRange();
   this->Pass->ResetDisplay();
   this->Navigation->SetDistance(std::max(5.0, r));
+  this->BuildDetailPhotos();
+  this->SetColoring(this->OverviewColoring, this->DetailColoring);
   this->AddBookmark("start");
   this->RenderAll();
   return true;
@@ -725,4 +804,250 @@ void MainWindow::DetailHover(int x, int y)
   if (sid && this->Picker->GetCellId() >= 0)
     text += "  surface " + QString::fromStdString(sid->GetValue(this->Picker->GetCellId()));
   this->Status->setText(text);
+}
+
+void MainWindow::SetColorMap(const std::string& name)
+{
+  unsigned char table[1024];
+  if (!vtkThematicColorMap::GetTable(name, table))
+    return;
+  this->ColorMap = name;
+  this->ColorMapBox->setCurrentText(QString::fromStdString(name));
+  this->SetColoring(this->OverviewColoring, this->DetailColoring);
+}
+
+bool MainWindow::LoadRasters(const QString& indexFile)
+{
+  if (!this->Rasters->Load(indexFile.toStdString(), this->Extractor->GetFacadeTable()))
+  {
+    this->statusBar()->showMessage(QString::fromStdString(this->Rasters->GetErrorMessage()));
+    return false;
+  }
+  this->HaveRasters = true;
+  this->RasterTitle = QFileInfo(indexFile).completeBaseName();
+  return true;
+}
+
+bool MainWindow::ComputeSolar(double resolution)
+{
+  if (this->Building < 0)
+    return false;
+  this->statusBar()->showMessage("computing solar exposure...");
+  vtkNew<vtkSolarExposure> solar;
+  solar->SetGeometry(this->Triangulator->GetOutput());
+  solar->SetFacades(this->Extractor->GetFacadeTable());
+  solar->SetBuildingIndex(this->Building);
+  solar->SetResolution(resolution);
+  if (!solar->Compute())
+  {
+    this->statusBar()->showMessage(QString::fromStdString(solar->GetErrorMessage()));
+    return false;
+  }
+  this->Rasters->Clear();
+  for (vtkIdType r = 0; r < this->Extractor->GetFacadeTable()->GetNumberOfRows(); ++r)
+    if (const auto* raster = solar->GetRasters()->GetRasterOfFacade(r))
+      this->Rasters->SetRaster(r, *raster);
+  this->HaveRasters = true;
+  this->RasterTitle = QString("solar, x %1 kWh/m2").arg(solar->GetMaximum(), 0, 'f', 0);
+  this->statusBar()->showMessage(QString("solar exposure: up to %1 kWh/m² a year").arg(solar->GetMaximum(), 0, 'f', 0), 5000);
+  return true;
+}
+
+void MainWindow::SetColoring(Coloring overview, Coloring detail)
+{
+  if (!this->HaveRasters)
+  {
+    overview = overview == ThematicColors ? SurfaceColors : overview;
+    detail = detail == ThematicColors ? SurfaceColors : detail;
+  }
+  this->OverviewColoring = overview;
+  this->DetailColoring = detail;
+  this->OverviewColoringBox->setCurrentIndex(overview);
+  this->DetailColoringBox->setCurrentIndex(detail);
+  vtkSmartPointer<vtkLookupTable> lut;
+  lut.TakeReference(vtkThematicColorMap::NewLookupTable(this->ColorMap, 0.0, 1.0));
+
+  // Overview: the pass's own mappings.
+  this->Pass->SetUseTextures(overview == PhotoColors);
+  if (overview == ThematicColors)
+  {
+    std::vector<float> layers, frames;
+    int w, h, n;
+    this->Rasters->BuildTextures(this->Navigation->GetRig(), this->Extractor->GetFacadeTable(), layers, w, h, n, frames);
+    unsigned char table[1024];
+    vtkThematicColorMap::GetTable(this->ColorMap, table);
+    this->Pass->SetColorTable(table);
+    this->Pass->SetThematicRange(0, 1);
+    this->Pass->SetThematic(w, h, n, layers, frames);
+  }
+  else
+  {
+    this->Pass->ClearThematic();
+  }
+  this->OverviewLegend->SetLookupTable(lut);
+  this->OverviewLegend->SetTitle(this->RasterTitle.toUtf8().constData());
+  this->OverviewLegend->SetVisibility(overview == ThematicColors);
+
+  // Detail view: photographs as textured actors, thematic as an atlas texture.
+  for (auto& a : this->PhotoActors)
+    a->SetVisibility(detail == PhotoColors);
+  if (detail == ThematicColors)
+    this->BuildDetailThematic();
+  this->ThematicActor->SetVisibility(detail == ThematicColors);
+  this->DetailLegend->SetLookupTable(lut);
+  this->DetailLegend->SetTitle(this->RasterTitle.toUtf8().constData());
+  this->DetailLegend->SetVisibility(detail == ThematicColors);
+  if (this->Building >= 0)
+  {
+    this->OverviewWindow->Render();
+    this->DetailWindow->Render();
+  }
+}
+
+void MainWindow::BuildDetailPhotos()
+{
+  for (auto& a : this->PhotoActors)
+    this->DetailRenderer->RemoveActor(a);
+  this->PhotoActors.clear();
+  vtkPolyData* building = this->SelectedMapper->GetInput();
+  auto* files = vtkStringArray::SafeDownCast(this->Reader->GetOutput()->GetFieldData()->GetAbstractArray("TextureFiles"));
+  if (!building || !files || !building->GetPointData()->GetTCoords())
+    return;
+  for (vtkIdType t = 0; t < files->GetNumberOfValues(); ++t)
+  {
+    vtkSmartPointer<vtkImageReader2> reader;
+    if (QFileInfo::exists(QString::fromStdString(files->GetValue(t))))
+      reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(files->GetValue(t).c_str()));
+    if (!reader)
+      continue; // a missing photograph keeps the plain colour
+    vtkNew<vtkThreshold> th;
+    th->SetInputData(building);
+    th->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "TextureIndex");
+    th->SetLowerThreshold(t - 0.5);
+    th->SetUpperThreshold(t + 0.5);
+    th->SetThresholdFunction(vtkThreshold::THRESHOLD_BETWEEN);
+    vtkNew<vtkGeometryFilter> g;
+    g->SetInputConnection(th->GetOutputPort());
+    g->Update();
+    if (g->GetOutput()->GetNumberOfCells() == 0)
+      continue;
+    reader->SetFileName(files->GetValue(t).c_str());
+    vtkNew<vtkTexture> texture;
+    texture->SetInputConnection(reader->GetOutputPort());
+    texture->InterpolateOn();
+    texture->RepeatOn();
+    vtkNew<vtkPolyDataMapper> m;
+    m->SetInputData(g->GetOutput());
+    m->ScalarVisibilityOff();
+    m->SetResolveCoincidentTopologyToPolygonOffset();
+    m->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1, -1);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(m);
+    actor->SetTexture(texture);
+    actor->GetProperty()->SetAmbient(0.6);
+    actor->GetProperty()->SetDiffuse(0.4);
+    actor->PickableOff();
+    actor->SetVisibility(this->DetailColoring == PhotoColors);
+    this->DetailRenderer->AddActor(actor);
+    this->PhotoActors.push_back(actor);
+  }
+}
+
+void MainWindow::BuildDetailThematic()
+{
+  // The building's façades, each mapped onto its tile of one atlas image:
+  // the raster's cells coloured through the colour map, nearest sampling.
+  vtkPolyData* all = this->Extractor->GetOutput(0);
+  vtkNew<vtkPolyData> facades;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkFloatArray> tc;
+  tc->SetNumberOfComponents(2);
+  tc->SetName("TCoords");
+  vtkTable* ft = this->Extractor->GetFacadeTable();
+  auto* fid = vtkIntArray::SafeDownCast(all->GetCellData()->GetArray("FacadeId"));
+  auto* bid = vtkIntArray::SafeDownCast(all->GetCellData()->GetArray("BuildingIndex"));
+  std::vector<vtkIdType> rows;
+  for (vtkIdType r = 0; r < ft->GetNumberOfRows(); ++r)
+    if (ft->GetValueByName(r, "BuildingIndex").ToInt() == this->Building)
+      rows.push_back(r);
+  const int tile = 64, grid = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(rows.size())))));
+  const int size = tile * grid;
+  vtkNew<vtkImageData> atlas;
+  atlas->SetDimensions(size, size, 1);
+  atlas->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  unsigned char* px = static_cast<unsigned char*>(atlas->GetScalarPointer());
+  unsigned char table[1024];
+  vtkThematicColorMap::GetTable(this->ColorMap, table);
+  for (std::size_t k = 0; k < rows.size(); ++k)
+  {
+    const auto* raster = this->Rasters->GetRasterOfFacade(rows[k]);
+    const int tx = static_cast<int>(k) % grid, ty = static_cast<int>(k) / grid;
+    for (int j = 0; j < tile; ++j)
+      for (int i = 0; i < tile; ++i)
+      {
+        unsigned char* p = px + 4 * ((ty * tile + j) * size + tx * tile + i);
+        float v = std::numeric_limits<float>::quiet_NaN();
+        if (raster)
+          v = raster->At(std::min(raster->Width - 1, i * raster->Width / tile), std::min(raster->Height - 1, j * raster->Height / tile));
+        if (std::isnan(v))
+        {
+          const unsigned char g = ((i + j) / 4) % 2 ? 158 : 107; // no data: stripes
+          p[0] = p[1] = p[2] = g;
+        }
+        else
+        {
+          const int e = static_cast<int>(std::min(1.0f, std::max(0.0f, v)) * 255.0f + 0.5f);
+          std::copy(table + 4 * e, table + 4 * e + 3, p);
+        }
+        p[3] = 255;
+      }
+  }
+  for (vtkIdType c = 0; c < all->GetNumberOfCells(); ++c)
+  {
+    if (bid->GetValue(c) != this->Building)
+      continue;
+    const vtkIdType row = fid->GetValue(c);
+    const std::size_t k = static_cast<std::size_t>(std::find(rows.begin(), rows.end(), row) - rows.begin());
+    double centre[3], right[3], up[3];
+    vtkDataArray::SafeDownCast(ft->GetColumnByName("Centre"))->GetTuple(row, centre);
+    vtkDataArray::SafeDownCast(ft->GetColumnByName("Right"))->GetTuple(row, right);
+    vtkDataArray::SafeDownCast(ft->GetColumnByName("Up"))->GetTuple(row, up);
+    const double w = ft->GetValueByName(row, "Width").ToDouble(), h = ft->GetValueByName(row, "Height").ToDouble();
+    vtkIdType n;
+    const vtkIdType* ids;
+    all->GetCellPoints(c, n, ids);
+    std::vector<vtkIdType> out;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3];
+      all->GetPoint(ids[i], p);
+      double u = 0, v = 0;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double d = p[a] - (centre[a] - 0.5 * w * right[a] - 0.5 * h * up[a]);
+        u += d * right[a];
+        v += d * up[a];
+      }
+      const double s = (static_cast<int>(k) % grid + std::min(1.0, std::max(0.0, u / w))) * tile / size;
+      const double t = (static_cast<int>(k) / grid + std::min(1.0, std::max(0.0, v / h))) * tile / size;
+      out.push_back(pts->InsertNextPoint(p));
+      tc->InsertNextTuple2(s, t);
+    }
+    polys->InsertNextCell(static_cast<vtkIdType>(out.size()), out.data());
+  }
+  facades->SetPoints(pts);
+  facades->SetPolys(polys);
+  facades->GetPointData()->SetTCoords(tc);
+  vtkNew<vtkTexture> texture;
+  texture->SetInputData(atlas);
+  texture->InterpolateOff();
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputData(facades);
+  m->SetResolveCoincidentTopologyToPolygonOffset();
+  m->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1, -1);
+  this->ThematicActor->SetMapper(m);
+  this->ThematicActor->SetTexture(texture);
+  this->ThematicActor->GetProperty()->SetLighting(false);
+  this->ThematicActor->PickableOff();
 }

@@ -5,6 +5,8 @@
 #define MainWindow_h
 
 #include "vtkCellPicker.h"
+#include "vtkFacadeRasters.h"
+#include "vtkScalarBarActor.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkPanoramaNavigation.h"
@@ -17,6 +19,7 @@
 #include <string>
 #include <vector>
 
+class QComboBox;
 class QLabel;
 class QListWidget;
 class QSpinBox;
@@ -83,6 +86,18 @@ public:
   /** Widget coordinates (Qt, top-left origin) of a panorama pixel in the overview. */
   QPoint OverviewPointOf(double px, double py) const;
 
+  enum Coloring
+  {
+    SurfaceColors = 0,
+    PhotoColors = 1,
+    ThematicColors = 2
+  };
+  /** Each view has its own mapping (e.g. thematic overview, photographs in the detail view). */
+  void SetColoring(Coloring overview, Coloring detail);
+  bool LoadRasters(const QString& indexFile);
+  bool ComputeSolar(double resolution = 1.0);
+  void SetColorMap(const std::string& name);
+
 public slots:
   void OpenDialog();
   void SaveScreenshot();
@@ -105,6 +120,8 @@ private:
   void AddArea(double x0, double y0, double x1, double y1, double area);
   void UpdateMarkers();
   void Maximise(int which); // 0 detail, 1 overview, 2 both
+  void BuildDetailPhotos();
+  void BuildDetailThematic();
 
   QVTKOpenGLNativeWidget* DetailWidget;
   QVTKOpenGLNativeWidget* OverviewWidget;
@@ -152,6 +169,19 @@ private:
   vtkNew<vtkPolyData> MeasurementLines;
   vtkNew<vtkActor> MeasurementActor;
   vtkNew<vtkCellPicker> Picker;
+  vtkNew<vtkFacadeRasters> Rasters;
+  bool HaveRasters = false;
+  QString RasterTitle;
+  std::string ColorMap = "viridis";
+  Coloring OverviewColoring = SurfaceColors, DetailColoring = SurfaceColors;
+  QComboBox* OverviewColoringBox;
+  QComboBox* DetailColoringBox;
+  QComboBox* ColorMapBox;
+  std::vector<vtkSmartPointer<vtkActor>> PhotoActors;
+  vtkNew<vtkActor> ThematicActor;
+  vtkNew<vtkRenderer> OverviewLegendRenderer;
+  vtkNew<vtkScalarBarActor> DetailLegend;
+  vtkNew<vtkScalarBarActor> OverviewLegend;
 };
 
 #endif

@@ -51,8 +51,10 @@ public:
     std::string t = text ? text : "";
     if (t.find("returned failure for request") != std::string::npos)
       return;
+    // "ERROR: In FILE, line N\nCLASS (ADDRESS): message" (and "Warning: ..."):
+    // keep the message.
     const std::size_t colon = t.find("): ");
-    if (colon != std::string::npos && t.compare(0, 5, "ERROR") == 0)
+    if (colon != std::string::npos && (t.compare(0, 5, "ERROR") == 0 || t.compare(0, 7, "Warning") == 0))
       t = t.substr(colon + 3);
     while (!t.empty() && (t.back() == '\n' || t.back() == ' '))
       t.pop_back();

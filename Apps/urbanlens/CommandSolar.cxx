@@ -96,8 +96,10 @@ int CommandSolar(const std::vector<std::string>& args)
     }
   }
   vtkNew<vtkCityGMLTriangulator> triangles;
+  city.Messages.Watch(triangles);
   triangles->SetInputConnection(city.Reader->GetOutputPort());
   triangles->Update();
+  PrintMessages(city.Messages);
   vtkNew<vtkSolarExposure> solar;
   solar->SetGeometry(triangles->GetOutput());
   solar->SetFacades(city.Extractor->GetFacadeTable());

@@ -15,6 +15,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
+#include "vtkStringArray.h"
+#include "vtkFieldData.h"
 
 #include <cmath>
 
@@ -93,7 +95,9 @@ int vtkCityGMLTriangulator::RequestData(
   }
   if (skipped)
   {
-    vtkWarningMacro(<< skipped << " polygon(s) could not be triangulated (degenerate) and were left out");
+    auto* file = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("FileName"));
+    vtkWarningMacro(<< (file && file->GetNumberOfValues() ? file->GetValue(0) + ": " : std::string()) << skipped
+                    << " polygon(s) could not be triangulated (degenerate) and were left out");
   }
   output->SetPoints(input->GetPoints());
   output->GetPointData()->PassData(input->GetPointData());

@@ -200,7 +200,7 @@ void main()
       float u = dot(d, f1.xyz);
       float v = dot(d, f2.xyz);
       float off = abs(dot(d, cross(f1.xyz, f2.xyz)));
-      if (off < 0.05 && u >= -1e-3 && u <= f0.w + 1e-3 && v >= -1e-3 && v <= f1.w + 1e-3)
+      if (off < max(f3.z, 0.05) && u >= -1e-3 && u <= f0.w + 1e-3 && v >= -1e-3 && v <= f1.w + 1e-3)
       {
         ivec2 cell = ivec2(clamp(floor(u / f0.w * f3.x), 0.0, f3.x - 1.0), clamp(floor(v / f1.w * f3.y), 0.0, f3.y - 1.0));
         float value = texelFetch(thematicValues, ivec3(cell, int(f2.w + 0.5)), 0).r;
@@ -224,8 +224,9 @@ void main()
 )";
 
 // Shows the colour target in the viewport (zoomed and panned by `window`)
-// and, on the GPU, tints every pixel whose G-buffer position lies inside
-// the detail camera's view frustum (Pasewaldt et al. 2013, sec. 3.3).
+// and, on the GPU, marks which pixels' G-buffer positions lie inside the
+// detail camera's view frustum (Pasewaldt et al. 2013, sec. 3.3): the rest
+// is washed out.
 const char* DisplayShader = R"(//VTK::System::Dec
 in vec2 texCoord;
 uniform sampler2D colorTexture;
@@ -251,13 +252,15 @@ void main()
   vec3 c = texture(colorTexture, tc).rgb;
   if (showFrustum == 1)
   {
+    // Pixels outside the frustum are washed out; those inside keep their
+    // true colours, so that thematic values still read against the legend.
     vec4 p = texture(positionTexture, tc);
     if (p.w >= 0.0)
     {
       vec4 q = frustum * vec4(p.xyz, 1.0);
-      if (q.w > 0.0 && all(lessThanEqual(abs(q.xyz), vec3(q.w))))
+      if (!(q.w > 0.0 && all(lessThanEqual(abs(q.xyz), vec3(q.w)))))
       {
-        c = mix(c, frustumColor, 0.45);
+        c = mix(c, frustumColor, 0.6);
       }
     }
   }
@@ -928,7 +931,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       prog->SetUniform3f("background", bg);
       prog->SetUniformi("showFrustum", this->ShowFrustum ? 1 : 0);
       prog->SetUniformMatrix("frustum", this->FrustumMatrix);
-      const float fc[3] = { 1.0f, 0.55f, 0.0f };
+      const float fc[3] = { 0.93f, 0.93f, 0.93f };
       prog->SetUniform3f("frustumColor", fc);
       const int count = static_cast<int>(std::min<std::size_t>(this->Markers.size(), 16));
       prog->SetUniformi("markerCount", count);

@@ -123,10 +123,11 @@ public:
   ///@}
 
   /**
-   * Frustum overlay: highlight, every frame and on the GPU, the panorama
-   * pixels whose G-buffer position lies inside the frustum given by this
-   * world-to-clip matrix (e.g. a detail camera's composite projection);
-   * nullptr switches the overlay off. Does not trigger a new synthesis.
+   * Frustum overlay: show, every frame and on the GPU, which panorama
+   * pixels have their G-buffer position inside the frustum given by this
+   * world-to-clip matrix (e.g. a detail camera's composite projection):
+   * covered pixels outside it are washed out, those inside keep their true
+   * colours. nullptr switches the overlay off. No new synthesis is needed.
    */
   void SetFrustum(vtkMatrix4x4* worldToClip);
   bool GetShowFrustum() const { return this->ShowFrustum; }
@@ -143,7 +144,8 @@ public:
    * Thematic mapping in the colour target: per-façade rasters as layers of
    * a width x height x layers float array (rows bottom up, NaN = no data)
    * and 16 floats per camera (see vtkFacadeRasters::BuildTextures): where a
-   * pixel lies on its camera's façade (within 5 cm of its plane), its colour
+   * pixel lies on its camera's façade (within the frame's tolerance, at
+   * least 5 cm, of its plane), its colour
    * is the raster value at its (u, v), nearest sample, normalised by the
    * range and looked up in the 256-entry colour table; NaN shows grey
    * stripes. G-buffers are unaffected.

@@ -290,6 +290,9 @@ void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vect
     f[3] = static_cast<float>(w);
     f[7] = static_cast<float>(h);
     f[11] = -1.0f;
+    // On-plane tolerance: the façade's own planarity plus 2 cm.
+    vtkDataArray* planarity = col(facades, "Planarity");
+    f[14] = static_cast<float>((planarity ? planarity->GetTuple1(row) : 0.0) + 0.02);
     const Raster* r = this->GetRasterOfFacade(row);
     if (r)
     {

@@ -67,7 +67,7 @@ public:
    * For vtkPanoramaPass: the rasters as layers of one float array texture
    * (each in the lower-left corner of a width x height layer) and 16 floats
    * per camera of `rig`: façade origin (left-bottom) xyz + width, right xyz
-   * + height, up xyz + layer (-1: none), raster nx, ny, 0, 0.
+   * + height, up xyz + layer (-1: none), raster nx, ny, on-plane tolerance (m), 0.
    */
   void BuildTextures(vtkTable* rig, vtkTable* facades, std::vector<float>& layers, int& width, int& height,
     int& count, std::vector<float>& frames) const;

@@ -217,6 +217,38 @@ TEST(AppDistrict, PickingABuildingInTheDetailViewSelectsIt)
   EXPECT_TRUE(changed) << "a click on another building selects it (and rebuilds its panorama)";
 }
 
+// The paper's use: thematic data (here the computed solar exposure) in the
+// overview, the photographs in the detail view; a screenshot regression.
+TEST(AppThematic, SolarOverviewAndPhotoDetailScreenshot)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml"));
+  ASSERT_TRUE(Window->ComputeSolar(1.0));
+  Window->SetColorMap("inferno");
+  Window->SetColoring(MainWindow::ThematicColors, MainWindow::PhotoColors);
+  EXPECT_TRUE(Window->GetPanoramaPass()->GetThematic());
+  Window->RenderAll();
+  QTest::qWait(100);
+  QImage shot = Window->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  const QString baseline = QString(URBANLENS_BASELINE_DIR) + "/TestUrbanLensAppThematic.png";
+  shot.save(QString(URBANLENS_TEMP_DIR) + "/TestUrbanLensAppThematic.png");
+  if (std::getenv("URBANLENS_UPDATE_BASELINES"))
+    shot.save(baseline);
+  QImage base = QImage(baseline).convertToFormat(QImage::Format_RGB32);
+  ASSERT_FALSE(base.isNull()) << "missing baseline " << baseline.toStdString();
+  ASSERT_EQ(base.size(), shot.size());
+  double diff = 0;
+  for (int y = 0; y < shot.height(); ++y)
+    for (int x = 0; x < shot.width(); ++x)
+    {
+      const QRgb a = shot.pixel(x, y), b = base.pixel(x, y);
+      diff += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b));
+    }
+  EXPECT_LT(diff / (3.0 * shot.width() * shot.height()), 1.0);
+  // Switching the overview back to surface colours needs no new file or rasters.
+  Window->SetColoring(MainWindow::SurfaceColors, MainWindow::ThematicColors);
+  EXPECT_FALSE(Window->GetPanoramaPass()->GetThematic());
+}
+
 TEST_F(App, BookmarksRoundTripThroughTheirFile)
 {
   vtkCamera* camera = Window->GetDetailRenderer()->GetActiveCamera();

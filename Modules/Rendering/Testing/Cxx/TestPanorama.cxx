@@ -374,8 +374,8 @@ TEST(PanoramaPass, MissingTextureImagesWarnAndKeepThePlainColour)
   EXPECT_EQ(DifferentFraction(p.Panorama->GetOutput(), plain.Panorama->GetOutput()), 0.0);
 }
 
-// The GPU frustum overlay highlights exactly the pixels whose G-buffer
-// position a CPU test puts inside the detail camera's frustum.
+// The GPU frustum overlay marks exactly the pixels whose G-buffer position a
+// CPU test puts inside the detail camera's frustum (it washes out the rest).
 TEST(PanoramaPass, FrustumOverlayCoversTheExpectedPixels)
 {
   Pipeline p("CityGML_v2.gml", "", 800);
@@ -443,13 +443,15 @@ TEST(PanoramaPass, FrustumOverlayCoversTheExpectedPixels)
     bool changed = false;
     for (int k = 0; k < 3; ++k)
       changed |= std::fabs(c0->GetComponent(i, k) - c1->GetComponent(i, k)) > 2;
+    // Covered pixels outside the frustum are washed out; inside ones keep their colour.
+    const bool outside = cam->GetValue(i) >= 0 && !inside;
     expected += inside;
     shown += changed;
-    mismatch += inside != changed;
+    mismatch += outside != changed;
   }
   EXPECT_GT(expected, 0.05 * W * H);
   EXPECT_LT(expected, 0.95 * W * H);
-  EXPECT_LE(mismatch, 0.001 * expected) << expected << " expected, " << shown << " tinted";
+  EXPECT_LE(mismatch, 0.001 * W * H) << expected << " inside, " << shown << " washed out";
 }
 
 TEST(PanoramaPass, OversizedPanoramaIsAnError)
