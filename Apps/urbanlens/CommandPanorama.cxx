@@ -33,8 +33,9 @@
 namespace
 {
 const char* Usage = "usage: urbanlens panorama FILE [--building ID | --all] [-o OUT.png|DIR] "
-                    "[--gbuffer OUT.exr|DIR] [--max-size PIXELS] [--near M] [--far M] [--thematic INDEX.json "
-                    "[--colormap NAME] [--range MIN MAX]] [--json] [--keep-going]";
+                    "[--gbuffer OUT.exr|DIR] [--max-size PIXELS] [--near M] [--far M] [--thematic INDEX.json | "
+                    "--thematic-array NAME | --panorama-raster FILE] [--colormap NAME] [--range MIN MAX] [--json] "
+                    "[--keep-going]";
 
 bool ParseNumber(const std::string& text, double& value)
 {
@@ -77,7 +78,7 @@ bool WritePNG(vtkImageData* image, const std::string& path, std::string& error)
 
 int CommandPanorama(const std::vector<std::string>& args)
 {
-  std::string file, building, out, gbuffer, thematic, colormap = "viridis";
+  std::string file, building, out, gbuffer, thematic, thematicArray, panoramaRaster, colormap = "viridis";
   double rangeMin = 0.0, rangeMax = 1.0;
   bool all = false, json = false, keepGoing = false;
   double maxSize = 2048, nearDistance = 1.0, farDistance = -1.0;
@@ -104,6 +105,10 @@ int CommandPanorama(const std::vector<std::string>& args)
     else if (a == "--gbuffer" && value(gbuffer))
       ;
     else if (a == "--thematic" && value(thematic))
+      ;
+    else if (a == "--thematic-array" && value(thematicArray))
+      ;
+    else if (a == "--panorama-raster" && value(panoramaRaster))
       ;
     else if (a == "--colormap" && value(colormap))
     {
@@ -249,6 +254,25 @@ int CommandPanorama(const std::vector<std::string>& args)
   int failures = 0;
   bool inputProblem = false;
   vtkNew<vtkFacadeRasters> rasters;
+  vtkFacadeRasters::Raster panoramaValues;
+  if (!panoramaRaster.empty())
+  {
+    std::string error;
+    if (!vtkFacadeRasters::ReadRaster(panoramaRaster, "", panoramaValues, error))
+    {
+      std::cerr << "urbanlens: error: " << error << "\n";
+      return ExitBadInput;
+    }
+  }
+  if (!thematic.empty() || !thematicArray.empty() || !panoramaRaster.empty())
+  {
+    unsigned char table[1024];
+    vtkThematicColorMap::GetTable(colormap, table);
+    panorama->GetPanoramaPass()->SetColorTable(table);
+    panorama->GetPanoramaPass()->SetThematicRange(rangeMin, rangeMax);
+    if (!thematicArray.empty())
+      panorama->GetPanoramaPass()->SetThematicArray(thematicArray);
+  }
   if (!thematic.empty())
   {
     if (!rasters->Load(thematic, city.Extractor->GetFacadeTable()))
@@ -281,6 +305,17 @@ int CommandPanorama(const std::vector<std::string>& args)
       int lw, lh, ln;
       rasters->BuildTextures(rig->GetOutput(), city.Extractor->GetFacadeTable(), layers, lw, lh, ln, frames);
       panorama->GetPanoramaPass()->SetThematic(lw, lh, ln, layers, frames);
+      panorama->Modified();
+    }
+    if (!panoramaRaster.empty())
+    {
+      rig->Update();
+      panorama->GetPanoramaPass()->SetCameraRig(rig->GetOutput());
+      if (!panorama->GetPanoramaPass()->SetPanoramaRaster(panoramaValues.Width, panoramaValues.Height, panoramaValues.Values))
+      {
+        PrintMessages(city.Messages);
+        return ExitBadInput;
+      }
       panorama->Modified();
     }
     panorama->Update();

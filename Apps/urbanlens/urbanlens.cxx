@@ -26,9 +26,12 @@ commands:
       OUT and --gbuffer are directories (one file per building).
       --near: metres kept in front of each facade (default 1);
       --far: metres behind it (default auto: the building's depth + 1).
-      --thematic INDEX.json [--colormap NAME] [--range MIN MAX]: colour the
-      facades by their thematic rasters (colour maps: viridis, inferno,
-      plasma, cividis, coolwarm, grey; NaN = no data, grey stripes).
+      --thematic INDEX.json | --thematic-array NAME | --panorama-raster FILE
+      [--colormap NAME] [--range MIN MAX]: colour the facades by their
+      thematic rasters (see Documentation/thematic.md), by a point or cell
+      array of the geometry, or by one raster in panorama space (colour
+      maps: viridis, inferno, plasma, cividis, coolwarm, grey; NaN = no
+      data, grey stripes).
 
   solar FILE [--building ID] [--resolution M] [--step MINUTES] [--no-shadows] -o DIR [--json]
       Annual direct solar irradiation of every facade (clear sky, NOAA sun

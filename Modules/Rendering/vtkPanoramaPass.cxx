@@ -59,6 +59,7 @@ struct Vertex
   float Camera;
   float UV[2];
   float Layer; // photo texture layer, -1 for none
+  float Value; // thematic value from a VTK array (NaN: none)
 };
 
 struct Triangle
@@ -68,6 +69,7 @@ struct Triangle
   unsigned char C[4];
   float UV[3][2];
   float Layer;
+  float Value[3];
 };
 
 // Photo textures share one 2D array texture, each image resampled to one
@@ -118,9 +120,11 @@ in vec4 colorMC;
 in float cameraMC;
 in vec2 uvMC;
 in float layerMC;
+in float valueMC;
 uniform sampler2D cameras;
 out vec2 uv;
 flat out float layer;
+out float value;
 out vec3 worldPosition;
 out float viewDepth;
 flat out vec3 faceNormal;
@@ -148,6 +152,7 @@ void main()
   viewDirection = normalize(r2.xyz);
   uv = uvMC;
   layer = layerMC;
+  value = valueMC;
 }
 )";
 
@@ -166,6 +171,8 @@ uniform sampler2D thematicFrames;
 uniform sampler2DArray thematicValues;
 uniform sampler2D colorTable;
 uniform vec2 thematicRange;
+uniform sampler2D panoramaRaster;
+in float value;
 //VTK::Output::Dec
 void main()
 {
@@ -184,6 +191,32 @@ void main()
   {
     // Photographs already carry their light: shown as they are (wrap mode).
     base = texture(photos, vec3(fract(uv), layer)).rgb;
+  }
+  float thematicValue = 0.0;
+  bool haveThematic = false;
+  if (thematic == 2)
+  {
+    // A VTK array of the geometry, interpolated like any scalar.
+    thematicValue = value;
+    haveThematic = true;
+  }
+  else if (thematic == 3)
+  {
+    // One raster in panorama space: pixel for pixel.
+    thematicValue = texelFetch(panoramaRaster, ivec2(gl_FragCoord.xy), 0).r;
+    haveThematic = true;
+  }
+  if (haveThematic)
+  {
+    if (isnan(thematicValue))
+    {
+      base = mod(floor((gl_FragCoord.x + gl_FragCoord.y) / 4.0), 2.0) < 1.0 ? vec3(0.42) : vec3(0.62);
+    }
+    else
+    {
+      float t = clamp((thematicValue - thematicRange.x) / (thematicRange.y - thematicRange.x), 0.0, 1.0);
+      base = texelFetch(colorTable, ivec2(int(t * 255.0 + 0.5), 0), 0).rgb;
+    }
   }
   if (thematic == 1)
   {
@@ -317,6 +350,7 @@ struct vtkPanoramaPass::Internals
   vtkMTimeType BuiltTime = 0;
   bool BuiltCulling = true;
   bool BuiltTextures = true;
+  std::string BuiltArray;
   std::size_t VertexCount = 0;
   int Width = 0, Height = 0;
   bool Rendered = false;
@@ -325,6 +359,11 @@ struct vtkPanoramaPass::Internals
   unsigned int PhotoTexture = 0;
   // Thematic mapping (uploaded at the next Render when dirty).
   bool ThematicOn = false, ThematicDirty = false;
+  int ThematicMode = 1; // 1 façade rasters, 2 VTK array, 3 panorama raster
+  std::string ThematicArray;
+  vtkSmartPointer<vtkTextureObject> PanoramaRasterTexture;
+  std::vector<float> PanoramaRaster;
+  int PanoramaRasterSize[2] = { 0, 0 };
   int ThematicSize[3] = { 1, 1, 1 };
   std::vector<float> ThematicValues, ThematicFrames;
   unsigned char ColorTable[256 * 4];
@@ -398,11 +437,13 @@ void vtkPanoramaPass::ReleaseGraphicsResources(vtkWindow* w)
     glDeleteTextures(1, &in.ThematicValueTexture);
     in.ThematicValueTexture = 0;
   }
-  for (auto* t : { in.ThematicFrameTexture.GetPointer(), in.ColorTableTexture.GetPointer() })
+  for (auto* t : { in.ThematicFrameTexture.GetPointer(), in.ColorTableTexture.GetPointer(),
+         in.PanoramaRasterTexture.GetPointer() })
     if (t)
       t->ReleaseGraphicsResources(w);
   in.ThematicFrameTexture = nullptr;
   in.ColorTableTexture = nullptr;
+  in.PanoramaRasterTexture = nullptr;
   in.ThematicDirty = in.ThematicOn;
   in.FBO = nullptr;
   for (auto& t : in.Targets)
@@ -453,7 +494,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     }
   }
   const bool rebuild = !in.VBO || mtime > in.BuiltTime || in.BuiltCulling != this->SlabCulling ||
-    in.BuiltTextures != this->UseTextures;
+    in.BuiltTextures != this->UseTextures || in.BuiltArray != in.ThematicArray;
   if (rebuild)
   {
     vtkTable* rig = this->CameraRig;
@@ -526,6 +567,17 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       const bool identity = m->IsIdentity();
       auto* types = vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("SurfaceType"));
       auto* normals = vtkDataArray::SafeDownCast(pd->GetCellData()->GetArray("Normal"));
+      // Thematic values from a named point or cell array (first component).
+      vtkDataArray* pointValues = nullptr;
+      vtkDataArray* cellValues = nullptr;
+      if (!in.ThematicArray.empty())
+      {
+        pointValues = pd->GetPointData()->GetArray(in.ThematicArray.c_str());
+        if (!pointValues)
+          cellValues = pd->GetCellData()->GetArray(in.ThematicArray.c_str());
+        if (!pointValues && !cellValues && in.ThematicOn && in.ThematicMode == 2)
+          vtkWarningMacro(<< "the geometry has no point or cell array '" << in.ThematicArray << "'");
+      }
       // Photographs: the reader's TextureFiles (full paths), TextureIndex
       // per cell and TCoords per point. A missing image is a warning and
       // its surfaces keep their plain colour.
@@ -627,6 +679,13 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
             t.P[1][c] = static_cast<float>(p[k][c]);
             t.P[2][c] = static_cast<float>(p[k + 1][c]);
           }
+          {
+            const vtkIdType corner[3] = { ids[0], ids[k], ids[k + 1] };
+            for (int c = 0; c < 3; ++c)
+              t.Value[c] = pointValues ? static_cast<float>(pointValues->GetComponent(corner[c], 0))
+                : cellValues             ? static_cast<float>(cellValues->GetComponent(cellId - offset, 0))
+                                         : std::numeric_limits<float>::quiet_NaN();
+          }
           if (t.Layer >= 0)
           {
             const vtkIdType corner[3] = { ids[0], ids[k], ids[k + 1] };
@@ -687,6 +746,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
           v.UV[0] = t.UV[k][0];
           v.UV[1] = t.UV[k][1];
           v.Layer = t.Layer;
+          v.Value = t.Value[k];
           vertices.push_back(v);
         }
       }
@@ -720,6 +780,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     in.BuiltTime = mtime;
     in.BuiltCulling = this->SlabCulling;
     in.BuiltTextures = this->UseTextures;
+    in.BuiltArray = in.ThematicArray;
   }
   this->LastTriangleCount = static_cast<long long>(in.VertexCount / 3);
 
@@ -774,6 +835,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     in.VAO->AddAttributeArray(program, in.VBO, "cameraMC", offsetof(Vertex, Camera), stride, VTK_FLOAT, 1, false);
     in.VAO->AddAttributeArray(program, in.VBO, "uvMC", offsetof(Vertex, UV), stride, VTK_FLOAT, 2, false);
     in.VAO->AddAttributeArray(program, in.VBO, "layerMC", offsetof(Vertex, Layer), stride, VTK_FLOAT, 1, false);
+    in.VAO->AddAttributeArray(program, in.VBO, "valueMC", offsetof(Vertex, Value), stride, VTK_FLOAT, 1, false);
   }
   auto t1 = std::chrono::steady_clock::now();
   this->LastSetupTime = std::chrono::duration<double, std::milli>(t1 - t0).count();
@@ -850,6 +912,24 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     program->SetUniformi("colorTable", in.ColorTableTexture->GetTextureUnit());
     const float range[2] = { static_cast<float>(in.ThematicRange[0]), static_cast<float>(in.ThematicRange[1]) };
     program->SetUniform2f("thematicRange", range);
+    if (in.ThematicMode == 3)
+    {
+      if (!in.PanoramaRasterTexture)
+      {
+        in.PanoramaRasterTexture = vtkSmartPointer<vtkTextureObject>::New();
+        in.PanoramaRasterTexture->SetContext(win);
+        in.PanoramaRasterTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+        in.PanoramaRasterTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+        in.PanoramaRasterTexture->Create2DFromRaw(in.PanoramaRasterSize[0], in.PanoramaRasterSize[1], 1, VTK_FLOAT,
+          in.PanoramaRaster.data());
+      }
+      in.PanoramaRasterTexture->Activate();
+      program->SetUniformi("panoramaRaster", in.PanoramaRasterTexture->GetTextureUnit());
+    }
+    else
+    {
+      program->SetUniformi("panoramaRaster", in.CameraTexture->GetTextureUnit());
+    }
   }
   else
   {
@@ -858,8 +938,9 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     program->SetUniformi("thematicValues", photoUnit);
     program->SetUniformi("thematicFrames", in.CameraTexture->GetTextureUnit());
     program->SetUniformi("colorTable", in.CameraTexture->GetTextureUnit());
+    program->SetUniformi("panoramaRaster", in.CameraTexture->GetTextureUnit());
   }
-  program->SetUniformi("thematic", in.ThematicOn ? 1 : 0);
+  program->SetUniformi("thematic", in.ThematicOn ? in.ThematicMode : 0);
     glEnable(GL_CLIP_DISTANCE0);
     glEnable(GL_CLIP_DISTANCE1);
     glFinish();
@@ -881,6 +962,8 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     units->Free(valueUnit);
     in.ThematicFrameTexture->Deactivate();
     in.ColorTableTexture->Deactivate();
+    if (in.ThematicMode == 3 && in.PanoramaRasterTexture)
+      in.PanoramaRasterTexture->Deactivate();
   }
     in.CameraTexture->Deactivate();
     in.VAO->Release();
@@ -1016,6 +1099,7 @@ void vtkPanoramaPass::SetThematic(int width, int height, int layers, const std::
 {
   Internals& in = *this->Internal;
   in.ThematicOn = true;
+  in.ThematicMode = 1;
   in.ThematicDirty = true;
   in.ThematicSize[0] = std::max(1, width);
   in.ThematicSize[1] = std::max(1, height);
@@ -1025,6 +1109,37 @@ void vtkPanoramaPass::SetThematic(int width, int height, int layers, const std::
     std::numeric_limits<float>::quiet_NaN());
   in.ThematicFrames = frames;
   in.Rendered = false;
+}
+
+void vtkPanoramaPass::SetThematicArray(const std::string& name)
+{
+  Internals& in = *this->Internal;
+  in.ThematicOn = true;
+  in.ThematicMode = 2;
+  in.ThematicArray = name;
+  in.ThematicDirty = true;
+  in.Rendered = false;
+}
+
+bool vtkPanoramaPass::SetPanoramaRaster(int width, int height, const std::vector<float>& values)
+{
+  Internals& in = *this->Internal;
+  if (width != this->GetWidth() || height != this->GetHeight() ||
+    values.size() != static_cast<std::size_t>(width) * height)
+  {
+    vtkErrorMacro(<< "panorama raster of " << width << " x " << height << " pixels: the panorama is "
+                  << this->GetWidth() << " x " << this->GetHeight());
+    return false;
+  }
+  in.ThematicOn = true;
+  in.ThematicMode = 3;
+  in.PanoramaRaster = values;
+  in.PanoramaRasterSize[0] = width;
+  in.PanoramaRasterSize[1] = height;
+  in.PanoramaRasterTexture = nullptr; // re-uploaded at the next Render
+  in.ThematicDirty = true;
+  in.Rendered = false;
+  return true;
 }
 
 void vtkPanoramaPass::ClearThematic()

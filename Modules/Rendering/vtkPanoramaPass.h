@@ -45,6 +45,7 @@
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 class vtkFloatArray;
@@ -152,6 +153,16 @@ public:
    */
   void SetThematic(int width, int height, int layers, const std::vector<float>& values,
     const std::vector<float>& frames);
+  /**
+   * Thematic values from a point or cell array of the geometry (first
+   * component; point values are interpolated), e.g. a user's own analysis.
+   */
+  void SetThematicArray(const std::string& name);
+  /**
+   * One raster in panorama space (rows bottom up), pixel for pixel; its size
+   * must equal the panorama's (an error otherwise).
+   */
+  bool SetPanoramaRaster(int width, int height, const std::vector<float>& values);
   void ClearThematic();
   bool GetThematic() const;
   void SetColorTable(const unsigned char rgba[256 * 4]);

@@ -11,6 +11,7 @@
 #include "vtkSolarExposure.h"
 #include "vtkThematicColorMap.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -215,6 +216,91 @@ TEST(FacadeRasters, RampMapsToThePredictedPixelsAndNaNShowsNoData)
   EXPECT_GT(nodata, 0);
   const long nanPixels = checked - exact - nodata;
   EXPECT_LE(nanPixels, checked / 1000) << exact << " exact, " << nodata << " no-data of " << checked;
+}
+
+// A user's VTK array (here the height of every point) as the thematic value:
+// point values interpolate linearly, so each pixel's grey level is its own
+// G-buffer height, normalised.
+TEST(ThematicArray, PointArrayColoursEveryPixelByItsValue)
+{
+  GK gk;
+  gk.Triangulator->Update();
+  vtkNew<vtkPolyData> withHeight;
+  withHeight->ShallowCopy(gk.Triangulator->GetOutput());
+  vtkNew<vtkFloatArray> z;
+  z->SetName("height");
+  for (vtkIdType i = 0; i < withHeight->GetNumberOfPoints(); ++i)
+    z->InsertNextValue(static_cast<float>(withHeight->GetPoint(i)[2]));
+  withHeight->GetPointData()->AddArray(z);
+  double b[6];
+  withHeight->GetBounds(b);
+  gk.Panorama->SetInputData(0, withHeight);
+  vtkPanoramaPass* pass = gk.Panorama->GetPanoramaPass();
+  pass->SetThematicArray("height");
+  unsigned char grey[1024];
+  vtkThematicColorMap::GetTable("grey", grey);
+  pass->SetColorTable(grey);
+  pass->SetThematicRange(b[4], b[5]);
+  gk.Panorama->Update();
+  vtkImageData* img = gk.Panorama->GetOutput();
+  auto* color = vtkUnsignedCharArray::SafeDownCast(img->GetPointData()->GetArray("Color"));
+  auto* pos = vtkFloatArray::SafeDownCast(img->GetPointData()->GetArray("WorldPosition"));
+  auto* cam = vtkIntArray::SafeDownCast(img->GetPointData()->GetArray("CameraId"));
+  long covered = 0, exact = 0;
+  for (vtkIdType p = 0; p < cam->GetNumberOfTuples(); ++p)
+  {
+    if (cam->GetValue(p) < 0)
+      continue;
+    ++covered;
+    const int expected = static_cast<int>((pos->GetComponent(p, 2) - b[4]) / (b[5] - b[4]) * 255.0 + 0.5);
+    exact += std::abs(color->GetValue(4 * p) - expected) <= 1;
+  }
+  ASSERT_GT(covered, 10000);
+  EXPECT_GE(exact, covered - covered / 1000) << exact << " of " << covered;
+}
+
+TEST(ThematicArray, PanoramaSpaceRasterAndItsSize)
+{
+  GK gk;
+  vtkPanoramaPass* pass = gk.Panorama->GetPanoramaPass();
+  gk.Panorama->Update(); // the rig's size is known once rendered
+  int dims[3];
+  gk.Panorama->GetOutput()->GetDimensions(dims);
+  std::string message;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetClientData(&message);
+  cb->SetCallback([](vtkObject*, unsigned long, void* cd, void* call) {
+    *static_cast<std::string*>(cd) += static_cast<const char*>(call);
+  });
+  pass->AddObserver(vtkCommand::ErrorEvent, cb);
+  pass->SetCameraRig(gk.Rig->GetOutput());
+  EXPECT_FALSE(pass->SetPanoramaRaster(dims[0] + 1, dims[1], std::vector<float>((dims[0] + 1) * dims[1], 0.5f)));
+  EXPECT_NE(message.find("the panorama is"), std::string::npos) << message;
+  std::vector<float> ramp(static_cast<std::size_t>(dims[0]) * dims[1]);
+  for (int j = 0; j < dims[1]; ++j)
+    for (int i = 0; i < dims[0]; ++i)
+      ramp[static_cast<std::size_t>(j) * dims[0] + i] = static_cast<float>(i) / (dims[0] - 1);
+  ASSERT_TRUE(pass->SetPanoramaRaster(dims[0], dims[1], ramp));
+  unsigned char grey[1024];
+  vtkThematicColorMap::GetTable("grey", grey);
+  pass->SetColorTable(grey);
+  pass->SetThematicRange(0, 1);
+  gk.Panorama->Modified();
+  gk.Panorama->Update();
+  auto* color = vtkUnsignedCharArray::SafeDownCast(gk.Panorama->GetOutput()->GetPointData()->GetArray("Color"));
+  auto* cam = vtkIntArray::SafeDownCast(gk.Panorama->GetOutput()->GetPointData()->GetArray("CameraId"));
+  long covered = 0, exact = 0;
+  for (vtkIdType p = 0; p < cam->GetNumberOfTuples(); ++p)
+  {
+    if (cam->GetValue(p) < 0)
+      continue;
+    ++covered;
+    const int i = static_cast<int>(p % dims[0]);
+    exact += std::abs(color->GetValue(4 * p) - static_cast<int>(ramp[p] * 255.0f + 0.5f)) <= 1;
+    (void)i;
+  }
+  ASSERT_GT(covered, 10000);
+  EXPECT_EQ(exact, covered);
 }
 
 // ---- Solar exposure
