@@ -78,14 +78,15 @@ double NowMs()
   return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
 }
 
-// The part of the triangulated district whose BuildingIndex is (or is not) b.
-vtkSmartPointer<vtkPolyData> Buildings(vtkPolyData* all, int b, bool invert)
+// The cells whose integer cell array `name` equals (or, inverted, does not
+// equal) `value`, as polydata.
+vtkSmartPointer<vtkPolyData> CellsWith(vtkPolyData* all, const char* name, int value, bool invert)
 {
   vtkNew<vtkThreshold> t;
   t->SetInputData(all);
-  t->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "BuildingIndex");
-  t->SetLowerThreshold(b - 0.5);
-  t->SetUpperThreshold(b + 0.5);
+  t->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, name);
+  t->SetLowerThreshold(value - 0.5);
+  t->SetUpperThreshold(value + 0.5);
   t->SetThresholdFunction(vtkThreshold::THRESHOLD_BETWEEN);
   t->SetInvert(invert);
   vtkNew<vtkGeometryFilter> g;
@@ -476,8 +477,8 @@ bool MainWindow::SelectBuilding(int index)
   this->BuildingList->setCurrentRow(index);
   this->BuildingList->blockSignals(false);
   vtkPolyData* all = this->Triangulator->GetOutput();
-  this->SelectedMapper->SetInputData(Buildings(all, index, false));
-  this->NeighbourMapper->SetInputData(Buildings(all, index, true));
+  this->SelectedMapper->SetInputData(CellsWith(all, "BuildingIndex", index, false));
+  this->NeighbourMapper->SetInputData(CellsWith(all, "BuildingIndex", index, true));
   this->OverviewMapper->SetInputData(all);
   this->RebuildPanorama();
 
@@ -920,16 +921,8 @@ void MainWindow::BuildDetailPhotos()
       reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(files->GetValue(t).c_str()));
     if (!reader)
       continue; // a missing photograph keeps the plain colour
-    vtkNew<vtkThreshold> th;
-    th->SetInputData(building);
-    th->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "TextureIndex");
-    th->SetLowerThreshold(t - 0.5);
-    th->SetUpperThreshold(t + 0.5);
-    th->SetThresholdFunction(vtkThreshold::THRESHOLD_BETWEEN);
-    vtkNew<vtkGeometryFilter> g;
-    g->SetInputConnection(th->GetOutputPort());
-    g->Update();
-    if (g->GetOutput()->GetNumberOfCells() == 0)
+    vtkSmartPointer<vtkPolyData> part = CellsWith(building, "TextureIndex", static_cast<int>(t), false);
+    if (part->GetNumberOfCells() == 0)
       continue;
     reader->SetFileName(files->GetValue(t).c_str());
     vtkNew<vtkTexture> texture;
@@ -937,7 +930,7 @@ void MainWindow::BuildDetailPhotos()
     texture->InterpolateOn();
     texture->RepeatOn();
     vtkNew<vtkPolyDataMapper> m;
-    m->SetInputData(g->GetOutput());
+    m->SetInputData(part);
     m->ScalarVisibilityOff();
     m->SetResolveCoincidentTopologyToPolygonOffset();
     m->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1, -1);

@@ -2,6 +2,8 @@
 // file, panoramas of every shipped building, and the errors for bad input.
 #include <json/json.h>
 
+#include "UrbanLensTestNames.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -116,14 +118,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, InfoJson,
     InfoCase{ "berlin_open_data_sample_data.citygml", "1.0", 61, 793 },
     InfoCase{ "LoD2_32_330_5731_1_NW.gml", "1.0", 1, 80 },
     InfoCase{ "lod2_buildings_v3.gml", "3.0", 100, 400 }),
-  [](const ::testing::TestParamInfo<InfoCase>& info) {
-    std::string s = info.param.File;
-    s = s.substr(0, s.find('.'));
-    for (char& ch : s)
-      if (!std::isalnum(static_cast<unsigned char>(ch)))
-        ch = '_';
-    return s;
-  });
+  [](const ::testing::TestParamInfo<InfoCase>& info) { return TestNameOfFile(info.param.File); });
 
 class BadFile : public ::testing::TestWithParam<const char*>
 {
@@ -148,10 +143,7 @@ TEST_P(BadFile, OneLineErrorNamingTheFileAndExitThree)
 INSTANTIATE_TEST_SUITE_P(Corpus, BadFile,
   ::testing::Values("missing.gml", "empty.gml", "truncated.gml", "malformed.gml", "not_citygml.xml",
     "bad_polygons.gml"),
-  [](const ::testing::TestParamInfo<const char*>& info) {
-    std::string s = info.param;
-    return s.substr(0, s.find('.'));
-  });
+  [](const ::testing::TestParamInfo<const char*>& info) { return TestNameOfFile(info.param); });
 
 struct PanoramaCase
 {
@@ -189,14 +181,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, PanoramaCli,
     PanoramaCase{ "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", 4 }, PanoramaCase{ "CityGML_v2.gml", 8 },
     PanoramaCase{ "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", 14 },
     PanoramaCase{ "LoD2_32_330_5731_1_NW.gml", 80 }),
-  [](const ::testing::TestParamInfo<PanoramaCase>& info) {
-    std::string s = info.param.File;
-    s = s.substr(0, s.find('.'));
-    for (char& ch : s)
-      if (!std::isalnum(static_cast<unsigned char>(ch)))
-        ch = '_';
-    return s;
-  });
+  [](const ::testing::TestParamInfo<PanoramaCase>& info) { return TestNameOfFile(info.param.File); });
 
 TEST(PanoramaCli, AllBuildingsOfTheBerlinDistrict)
 {

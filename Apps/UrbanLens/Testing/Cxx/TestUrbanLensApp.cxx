@@ -52,6 +52,28 @@ bool PixelAt(QPoint p, double& px, double& py)
   return Window->GetPanoramaPass()->DisplayToPanorama(p.x() + 0.5, h - 1 - p.y() + 0.5, px, py);
 }
 
+// Compares the whole window with a baseline PNG (URBANLENS_UPDATE_BASELINES=1
+// rewrites it): mean absolute difference per channel below one level.
+void ExpectWindowMatches(const char* name)
+{
+  QImage shot = Window->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  const QString baseline = QString(URBANLENS_BASELINE_DIR) + "/" + name + ".png";
+  shot.save(QString(URBANLENS_TEMP_DIR) + "/" + name + ".png");
+  if (std::getenv("URBANLENS_UPDATE_BASELINES"))
+    shot.save(baseline);
+  QImage base = QImage(baseline).convertToFormat(QImage::Format_RGB32);
+  ASSERT_FALSE(base.isNull()) << "missing baseline " << baseline.toStdString();
+  ASSERT_EQ(base.size(), shot.size());
+  double diff = 0;
+  for (int y = 0; y < shot.height(); ++y)
+    for (int x = 0; x < shot.width(); ++x)
+    {
+      const QRgb a = shot.pixel(x, y), b = base.pixel(x, y);
+      diff += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b));
+    }
+  EXPECT_LT(diff / (3.0 * shot.width() * shot.height()), 1.0) << "against " << baseline.toStdString();
+}
+
 class App : public ::testing::Test
 {
 protected:
@@ -228,22 +250,7 @@ TEST(AppThematic, SolarOverviewAndPhotoDetailScreenshot)
   EXPECT_TRUE(Window->GetPanoramaPass()->GetThematic());
   Window->RenderAll();
   QTest::qWait(100);
-  QImage shot = Window->grab().toImage().convertToFormat(QImage::Format_RGB32);
-  const QString baseline = QString(URBANLENS_BASELINE_DIR) + "/TestUrbanLensAppThematic.png";
-  shot.save(QString(URBANLENS_TEMP_DIR) + "/TestUrbanLensAppThematic.png");
-  if (std::getenv("URBANLENS_UPDATE_BASELINES"))
-    shot.save(baseline);
-  QImage base = QImage(baseline).convertToFormat(QImage::Format_RGB32);
-  ASSERT_FALSE(base.isNull()) << "missing baseline " << baseline.toStdString();
-  ASSERT_EQ(base.size(), shot.size());
-  double diff = 0;
-  for (int y = 0; y < shot.height(); ++y)
-    for (int x = 0; x < shot.width(); ++x)
-    {
-      const QRgb a = shot.pixel(x, y), b = base.pixel(x, y);
-      diff += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b));
-    }
-  EXPECT_LT(diff / (3.0 * shot.width() * shot.height()), 1.0);
+  ExpectWindowMatches("TestUrbanLensAppThematic");
   // Switching the overview back to surface colours needs no new file or rasters.
   Window->SetColoring(MainWindow::SurfaceColors, MainWindow::ThematicColors);
   EXPECT_FALSE(Window->GetPanoramaPass()->GetThematic());
@@ -275,24 +282,7 @@ TEST_F(App, MainWindowScreenshot)
   Window->GetPanoramaPass()->ResetDisplay();
   Window->RenderAll();
   QTest::qWait(100);
-  QImage shot = Window->grab().toImage().convertToFormat(QImage::Format_RGB32);
-  const QString baseline = QString(URBANLENS_BASELINE_DIR) + "/TestUrbanLensAppMainWindow.png";
-  shot.save(QString(URBANLENS_TEMP_DIR) + "/TestUrbanLensAppMainWindow.png");
-  if (std::getenv("URBANLENS_UPDATE_BASELINES"))
-    shot.save(baseline);
-  QImage base(baseline);
-  ASSERT_FALSE(base.isNull()) << "missing baseline " << baseline.toStdString();
-  base = base.convertToFormat(QImage::Format_RGB32);
-  ASSERT_EQ(base.size(), shot.size());
-  double diff = 0;
-  for (int y = 0; y < shot.height(); ++y)
-    for (int x = 0; x < shot.width(); ++x)
-    {
-      const QRgb a = shot.pixel(x, y), b = base.pixel(x, y);
-      diff += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b));
-    }
-  diff /= 3.0 * shot.width() * shot.height();
-  EXPECT_LT(diff, 1.0) << "mean difference per channel against " << baseline.toStdString();
+  ExpectWindowMatches("TestUrbanLensAppMainWindow");
 }
 }
 

@@ -17,6 +17,8 @@
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "UrbanLensTestNames.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -223,14 +225,7 @@ INSTANTIATE_TEST_SUITE_P(AllShippedFiles, ShippedFile,
     FileCase{ "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", false },
     FileCase{ "berlin_open_data_sample_data.citygml", false },
     FileCase{ "LoD2_32_330_5731_1_NW.gml", true }, FileCase{ "lod2_buildings_v3.gml", true }),
-  [](const ::testing::TestParamInfo<FileCase>& info) {
-    std::string s = info.param.File;
-    s = s.substr(0, s.find('.'));
-    for (char& ch : s)
-      if (!std::isalnum(static_cast<unsigned char>(ch)))
-        ch = '_';
-    return s;
-  });
+  [](const ::testing::TestParamInfo<FileCase>& info) { return TestNameOfFile(info.param.File); });
 
 TEST(FacadeExtractor, GroundFootprintAreaMatchesShoelace)
 {

@@ -5,3 +5,4 @@ target_compile_definitions(TestCityGMLBuildingReader PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}")
 gtest_discover_tests(TestCityGMLBuildingReader DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+target_include_directories(TestCityGMLBuildingReader PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")

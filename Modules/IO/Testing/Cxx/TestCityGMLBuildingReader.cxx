@@ -23,6 +23,8 @@
 #include <citygml/geometry.h>
 #include <citygml/polygon.h>
 
+#include "UrbanLensTestNames.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -159,14 +161,7 @@ TEST_P(ShippedFile, CountsVersionAndCRS)
 }
 
 INSTANTIATE_TEST_SUITE_P(AllShippedFiles, ShippedFile, ::testing::ValuesIn(Cases),
-  [](const ::testing::TestParamInfo<FileCase>& info) {
-    std::string s = info.param.File;
-    s = s.substr(0, s.find('.'));
-    for (char& ch : s)
-      if (!std::isalnum(static_cast<unsigned char>(ch)))
-        ch = '_';
-    return s;
-  });
+  [](const ::testing::TestParamInfo<FileCase>& info) { return TestNameOfFile(info.param.File); });
 
 // Cross-check against libcitygml (the 1.0/2.0 files): same polygons with the
 // same semantics, and origin + float32 point equals the file's double
@@ -268,14 +263,7 @@ INSTANTIATE_TEST_SUITE_P(OneAndTwo, LibCityGMLFile,
   ::testing::Values("Building_LOD2-EPSG25832.gml", "CityGML_v2.gml",
     "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml",
     "berlin_open_data_sample_data.citygml", "LoD2_32_330_5731_1_NW.gml"),
-  [](const ::testing::TestParamInfo<const char*>& info) {
-    std::string s = info.param;
-    s = s.substr(0, s.find('.'));
-    for (char& ch : s)
-      if (!std::isalnum(static_cast<unsigned char>(ch)))
-        ch = '_';
-    return s;
-  });
+  [](const ::testing::TestParamInfo<const char*>& info) { return TestNameOfFile(info.param); });
 
 TEST(CityGMLBuildingReader, GaussKruegerOriginAndLatLon)
 {
@@ -429,10 +417,7 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadInput,
     BadCase{ "empty.gml", "file is empty" }, BadCase{ "truncated.gml", "XML error" },
     BadCase{ "malformed.gml", "mismatched tag" },
     BadCase{ "not_citygml.xml", "not a CityGML document (root element is <kml>" }),
-  [](const ::testing::TestParamInfo<BadCase>& info) {
-    std::string s = info.param.File;
-    return s.substr(0, s.find('.'));
-  });
+  [](const ::testing::TestParamInfo<BadCase>& info) { return TestNameOfFile(info.param.File); });
 
 TEST(CityGMLBuildingReader, BadPolygonsAreReportedAndSkipped)
 {

@@ -86,6 +86,35 @@ struct Pipeline
   }
 };
 
+// The panorama shown in a window of exactly its size through the pass (the
+// on-screen path, as vtkRegressionTestImage and the app see it).
+struct PanoramaWindow
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkOpenGLRenderer> Renderer;
+  vtkNew<vtkPanoramaPass> Pass;
+  vtkNew<vtkPolyDataMapper> Mapper;
+  vtkNew<vtkActor> Actor;
+  int Width = 0, Height = 0;
+  explicit PanoramaWindow(Pipeline& p)
+  {
+    p.Rig->Update();
+    p.Triangulator->Update();
+    auto* size = vtkIntArray::SafeDownCast(p.Cameras()->GetFieldData()->GetArray("PanoramaSize"));
+    this->Width = size->GetValue(0);
+    this->Height = size->GetValue(1);
+    this->Window->SetOffScreenRendering(true);
+    this->Window->SetSize(this->Width, this->Height);
+    this->Pass->SetCameraRig(p.Cameras());
+    this->Renderer->SetPass(this->Pass);
+    this->Mapper->SetInputConnection(p.Triangulator->GetOutputPort());
+    this->Actor->SetMapper(this->Mapper);
+    this->Renderer->AddActor(this->Actor);
+    this->Window->AddRenderer(this->Renderer);
+    this->Window->Render();
+  }
+};
+
 struct Case
 {
   const char* Name;
@@ -113,25 +142,8 @@ TEST_P(Panorama, RegressionImage)
 {
   const Case& c = GetParam();
   Pipeline p(c.File, c.Building, 1200);
-  p.Rig->Update();
-  p.Triangulator->Update();
-  auto* size = vtkIntArray::SafeDownCast(p.Cameras()->GetFieldData()->GetArray("PanoramaSize"));
-  const int W = size->GetValue(0), H = size->GetValue(1);
-
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(true);
-  window->SetSize(W, H);
-  vtkNew<vtkOpenGLRenderer> renderer;
-  vtkNew<vtkPanoramaPass> pass;
-  pass->SetCameraRig(p.Cameras());
-  renderer->SetPass(pass);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(p.Triangulator->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  renderer->AddActor(actor);
-  window->AddRenderer(renderer);
-  window->Render();
+  PanoramaWindow view(p);
+  vtkRenderWindow* window = view.Window;
 
   const std::string baseline = std::string(URBANLENS_BASELINE_DIR) + "/TestPanorama" + c.Name + ".png";
   if (std::getenv("URBANLENS_UPDATE_BASELINES"))
@@ -379,24 +391,10 @@ TEST(PanoramaPass, MissingTextureImagesWarnAndKeepThePlainColour)
 TEST(PanoramaPass, FrustumOverlayCoversTheExpectedPixels)
 {
   Pipeline p("CityGML_v2.gml", "", 800);
-  p.Rig->Update();
-  p.Triangulator->Update();
-  auto* size = vtkIntArray::SafeDownCast(p.Cameras()->GetFieldData()->GetArray("PanoramaSize"));
-  const int W = size->GetValue(0), H = size->GetValue(1);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(true);
-  window->SetSize(W, H);
-  vtkNew<vtkOpenGLRenderer> renderer;
-  vtkNew<vtkPanoramaPass> pass;
-  pass->SetCameraRig(p.Cameras());
-  renderer->SetPass(pass);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(p.Triangulator->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  renderer->AddActor(actor);
-  window->AddRenderer(renderer);
-  window->Render();
+  PanoramaWindow view(p);
+  vtkRenderWindow* window = view.Window;
+  vtkPanoramaPass* pass = view.Pass;
+  const int W = view.Width, H = view.Height;
   vtkNew<vtkImageData> gbuffer;
   ASSERT_TRUE(pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), gbuffer));
   auto grab = [&window]() {
