@@ -156,7 +156,10 @@ void main()
 }
 )";
 
+// Variants by preprocessor (PHOTOS, THEMATIC 0-3), not by uniform
+// branches: a software rasterizer pays for every branch of every fragment.
 const char* FragmentShader = R"(//VTK::System::Dec
+//URBANLENS::Variant
 in vec3 worldPosition;
 in float viewDepth;
 flat in vec3 faceNormal;
@@ -166,7 +169,6 @@ flat in vec3 viewDirection;
 in vec2 uv;
 flat in float layer;
 uniform sampler2DArray photos;
-uniform int thematic;
 uniform sampler2D thematicFrames;
 uniform sampler2DArray thematicValues;
 uniform sampler2D colorTable;
@@ -187,26 +189,21 @@ void main()
   const vec3 sky = vec3(-0.48, -0.64, 0.6);
   float light = 0.3 + 0.4 * max(dot(n, -viewDirection), 0.0) + 0.3 * max(dot(n, sky), 0.0);
   vec3 base = faceColor.rgb * light;
+#if PHOTOS
   if (layer >= 0.0)
   {
     // Photographs already carry their light: shown as they are (wrap mode).
     base = texture(photos, vec3(fract(uv), layer)).rgb;
   }
-  float thematicValue = 0.0;
-  bool haveThematic = false;
-  if (thematic == 2)
-  {
-    // A VTK array of the geometry, interpolated like any scalar.
-    thematicValue = value;
-    haveThematic = true;
-  }
-  else if (thematic == 3)
-  {
-    // One raster in panorama space: pixel for pixel.
-    thematicValue = texelFetch(panoramaRaster, ivec2(gl_FragCoord.xy), 0).r;
-    haveThematic = true;
-  }
-  if (haveThematic)
+#endif
+#if THEMATIC == 2 || THEMATIC == 3
+#if THEMATIC == 2
+  // A VTK array of the geometry, interpolated like any scalar.
+  float thematicValue = value;
+#else
+  // One raster in panorama space: pixel for pixel.
+  float thematicValue = texelFetch(panoramaRaster, ivec2(gl_FragCoord.xy), 0).r;
+#endif
   {
     if (isnan(thematicValue))
     {
@@ -218,7 +215,8 @@ void main()
       base = texelFetch(colorTable, ivec2(int(t * 255.0 + 0.5), 0), 0).rgb;
     }
   }
-  if (thematic == 1)
+#endif
+#if THEMATIC == 1
   {
     // The façade raster under this pixel, in the façade's own (u, v) frame,
     // where the pixel lies on the façade's plane (not a roof behind it).
@@ -250,6 +248,7 @@ void main()
       }
     }
   }
+#endif
   gl_FragData[0] = vec4(base, 1.0);
   gl_FragData[1] = vec4(worldPosition, cameraId);
   gl_FragData[2] = vec4(n, viewDepth);
@@ -261,12 +260,12 @@ void main()
 // detail camera's view frustum (Pasewaldt et al. 2013, sec. 3.3): the rest
 // is washed out.
 const char* DisplayShader = R"(//VTK::System::Dec
+//URBANLENS::Variant
 in vec2 texCoord;
 uniform sampler2D colorTexture;
 uniform sampler2D positionTexture;
 uniform vec4 window;
 uniform vec3 background;
-uniform int showFrustum;
 uniform mat4 frustum;
 uniform vec3 frustumColor;
 uniform int markerCount;
@@ -283,7 +282,7 @@ void main()
     return;
   }
   vec3 c = texture(colorTexture, tc).rgb;
-  if (showFrustum == 1)
+#if FRUSTUM
   {
     // Pixels outside the frustum are washed out; those inside keep their
     // true colours, so that thematic values still read against the legend.
@@ -297,6 +296,8 @@ void main()
       }
     }
   }
+#endif
+#if MARKERS
   // Measurement overlays: segments drawn over the panorama.
   vec2 px = tc * panoramaSize;
   for (int i = 0; i < markerCount; ++i)
@@ -308,9 +309,18 @@ void main()
       c = vec3(0.85, 0.1, 0.1);
     }
   }
+#endif
   gl_FragData[0] = vec4(c, 1.0);
 }
 )";
+
+std::string Variant(const char* source, const std::string& defines)
+{
+  std::string s = source;
+  const std::string tag = "//URBANLENS::Variant";
+  s.replace(s.find(tag), tag.size(), defines);
+  return s;
+}
 
 void SurfaceColor(int type, unsigned char c[4])
 {
@@ -356,6 +366,9 @@ struct vtkPanoramaPass::Internals
   bool Rendered = false;
   std::vector<Camera> Cameras;
   std::vector<float> Staging;
+  vtkShaderProgram* VAOProgram = nullptr;
+  vtkOpenGLVertexArrayObject* VAOAttributes = nullptr;
+  std::string DisplayDefines;
   unsigned int PhotoTexture = 0;
   // Thematic mapping (uploaded at the next Render when dirty).
   bool ThematicOn = false, ThematicDirty = false;
@@ -818,15 +831,25 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     in.Width = W;
     in.Height = H;
   }
-  vtkShaderProgram* program = win->GetShaderCache()->ReadyShaderProgram(VertexShader, FragmentShader, "");
+  const int thematicMode = in.ThematicOn ? in.ThematicMode : 0;
+  const std::string fragment = Variant(FragmentShader,
+    "#define PHOTOS " + std::to_string(in.PhotoLayers > 0 ? 1 : 0) + "\n#define THEMATIC " + std::to_string(thematicMode));
+  vtkShaderProgram* program = win->GetShaderCache()->ReadyShaderProgram(VertexShader, fragment.c_str(), "");
   if (!program)
   {
     vtkErrorMacro(<< "the panorama shaders did not compile");
     in.Rendered = false;
     return;
   }
+  if (program != in.VAOProgram)
+  {
+    // Another variant: its attribute locations may differ.
+    in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    in.VAOProgram = program;
+  }
+  const bool attributes = in.VAOAttributes != in.VAO.GetPointer() || rebuild;
   in.VAO->Bind();
-  if (rebuild && in.VertexCount)
+  if (attributes && in.VertexCount)
   {
     const size_t stride = sizeof(Vertex);
     in.VAO->AddAttributeArray(program, in.VBO, "vertexMC", offsetof(Vertex, Position), stride, VTK_FLOAT, 3, false);
@@ -836,6 +859,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     in.VAO->AddAttributeArray(program, in.VBO, "uvMC", offsetof(Vertex, UV), stride, VTK_FLOAT, 2, false);
     in.VAO->AddAttributeArray(program, in.VBO, "layerMC", offsetof(Vertex, Layer), stride, VTK_FLOAT, 1, false);
     in.VAO->AddAttributeArray(program, in.VBO, "valueMC", offsetof(Vertex, Value), stride, VTK_FLOAT, 1, false);
+    in.VAOAttributes = in.VAO.GetPointer();
   }
   auto t1 = std::chrono::steady_clock::now();
   this->LastSetupTime = std::chrono::duration<double, std::milli>(t1 - t0).count();
@@ -940,7 +964,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     program->SetUniformi("colorTable", in.CameraTexture->GetTextureUnit());
     program->SetUniformi("panoramaRaster", in.CameraTexture->GetTextureUnit());
   }
-  program->SetUniformi("thematic", in.ThematicOn ? in.ThematicMode : 0);
+
     glEnable(GL_CLIP_DISTANCE0);
     glEnable(GL_CLIP_DISTANCE1);
     glFinish();
@@ -984,10 +1008,15 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     in.ViewportSize[0] = vw;
     in.ViewportSize[1] = vh;
     ren->Clear();
-    if (!in.Display)
+    const std::string defines = std::string("#define FRUSTUM ") + (this->ShowFrustum ? "1" : "0") +
+      "\n#define MARKERS " + (this->Markers.empty() ? "0" : "1");
+    if (!in.Display || in.DisplayDefines != defines)
     {
-      in.Display.reset(new vtkOpenGLQuadHelper(
-        win, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), DisplayShader, ""));
+      if (in.Display)
+        in.Display->ReleaseGraphicsResources(win);
+      in.Display.reset(new vtkOpenGLQuadHelper(win, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
+        Variant(DisplayShader, defines).c_str(), ""));
+      in.DisplayDefines = defines;
     }
     else
     {
@@ -1012,7 +1041,6 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       const float bg[3] = { static_cast<float>(this->Background[0]), static_cast<float>(this->Background[1]),
         static_cast<float>(this->Background[2]) };
       prog->SetUniform3f("background", bg);
-      prog->SetUniformi("showFrustum", this->ShowFrustum ? 1 : 0);
       prog->SetUniformMatrix("frustum", this->FrustumMatrix);
       const float fc[3] = { 0.93f, 0.93f, 0.93f };
       prog->SetUniform3f("frustumColor", fc);
