@@ -20,6 +20,7 @@
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkLookupTable.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMCOPCameraRig.h"
@@ -477,7 +478,32 @@ bool MainWindow::SelectBuilding(int index)
   this->BuildingList->setCurrentRow(index);
   this->BuildingList->blockSignals(false);
   vtkPolyData* all = this->Triangulator->GetOutput();
-  this->SelectedMapper->SetInputData(CellsWith(all, "BuildingIndex", index, false));
+  vtkSmartPointer<vtkPolyData> selected = CellsWith(all, "BuildingIndex", index, false);
+  // Appearance colours for the photograph mapping: X3DMaterial where the
+  // file has one, the surface type's colour elsewhere.
+  {
+    auto* types = vtkUnsignedCharArray::SafeDownCast(selected->GetCellData()->GetArray("SurfaceType"));
+    auto* materials = vtkUnsignedCharArray::SafeDownCast(selected->GetCellData()->GetArray("MaterialColor"));
+    vtkNew<vtkUnsignedCharArray> appearance;
+    appearance->SetName("AppearanceColor");
+    appearance->SetNumberOfComponents(3);
+    appearance->SetNumberOfTuples(selected->GetNumberOfCells());
+    double rgb[3];
+    for (vtkIdType c = 0; c < selected->GetNumberOfCells(); ++c)
+    {
+      if (materials && materials->GetValue(4 * c + 3) > 0)
+      {
+        for (int k = 0; k < 3; ++k)
+          appearance->SetValue(3 * c + k, materials->GetValue(4 * c + k));
+        continue;
+      }
+      this->SelectedMapper->GetLookupTable()->GetColor(types ? types->GetValue(c) : 0, rgb);
+      for (int k = 0; k < 3; ++k)
+        appearance->SetValue(3 * c + k, static_cast<unsigned char>(255 * rgb[k]));
+    }
+    selected->GetCellData()->AddArray(appearance);
+  }
+  this->SelectedMapper->SetInputData(selected);
   this->NeighbourMapper->SetInputData(CellsWith(all, "BuildingIndex", index, true));
   this->OverviewMapper->SetInputData(all);
   this->RebuildPanorama();
@@ -889,9 +915,20 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
   this->OverviewLegend->SetTitle(this->RasterTitle.toUtf8().constData());
   this->OverviewLegend->SetVisibility(overview == ThematicColors);
 
-  // Detail view: photographs as textured actors, thematic as an atlas texture.
+  // Detail view: photographs as textured actors (material colours on the
+  // rest), thematic as an atlas texture.
   for (auto& a : this->PhotoActors)
     a->SetVisibility(detail == PhotoColors);
+  if (detail == PhotoColors)
+  {
+    this->SelectedMapper->SelectColorArray("AppearanceColor");
+    this->SelectedMapper->SetColorModeToDirectScalars();
+  }
+  else
+  {
+    this->SelectedMapper->SelectColorArray("SurfaceType");
+    this->SelectedMapper->SetColorModeToMapScalars();
+  }
   if (detail == ThematicColors)
     this->BuildDetailThematic();
   this->ThematicActor->SetVisibility(detail == ThematicColors);

@@ -21,6 +21,7 @@
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -50,6 +51,7 @@ struct Polygon
   std::string SurfaceId;
   int Building = -1;
   std::string PartId;
+  std::string Container; // gml:id of the innermost MultiSurface/CompositeSurface/Solid around it
   int LOD = 0;
   std::vector<Ring> Rings; // [0] exterior
   bool Valid = true;
@@ -206,6 +208,8 @@ public:
   std::vector<Reference> References;
   std::vector<std::string> Images;
   std::unordered_map<std::string, TextureTarget> RingTextures;
+  // X3DMaterial diffuse colours by target gml:id (polygon, surface or geometry aggregate).
+  std::unordered_map<std::string, std::array<float, 3>> Materials;
   std::vector<std::string> Errors;
   std::string Fatal;
   int Skipped = 0;
@@ -255,6 +259,10 @@ private:
   int RingDim = 3;
 
   int TextureDepth = -1;
+  int MaterialDepth = -1;
+  std::array<float, 3> MaterialColor{ { 0.8f, 0.8f, 0.8f } };
+  std::vector<std::string> MaterialTargets;
+  std::vector<std::pair<int, std::string>> Containers; // (depth, gml:id) of geometry aggregates
   int TextureImage = -1;
   std::string TextureUri;
   std::string TargetPolygon;
@@ -333,6 +341,23 @@ void Parser::Start(const char* name, const char** atts)
   // Appearance (textures): independent of the geometry context.
   if (this->ReadTextures)
   {
+    if (!std::strcmp(local, "X3DMaterial"))
+    {
+      this->MaterialDepth = this->Depth;
+      this->MaterialColor = { { 0.8f, 0.8f, 0.8f } };
+      this->MaterialTargets.clear();
+      return;
+    }
+    if (this->MaterialDepth >= 0)
+    {
+      if (!std::strcmp(local, "diffuseColor") || !std::strcmp(local, "target"))
+      {
+        this->Collect = true;
+        this->Text.clear();
+        this->CoordKind = local[0] == 'd' ? 6 : 7;
+      }
+      return;
+    }
     if (!std::strcmp(local, "ParameterizedTexture"))
     {
       this->TextureDepth = this->Depth;
@@ -384,6 +409,14 @@ void Parser::Start(const char* name, const char** atts)
     return;
   }
 
+  if (this->PolygonDepth < 0 &&
+    (!std::strcmp(local, "MultiSurface") || !std::strcmp(local, "CompositeSurface") ||
+      !std::strcmp(local, "Solid") || !std::strcmp(local, "Shell")))
+  {
+    if (const char* id = Attribute(atts, "id"))
+      this->Containers.emplace_back(this->Depth, id);
+    return;
+  }
   int lod = LodOf(local);
   if (lod >= 0)
   {
@@ -427,6 +460,7 @@ void Parser::Start(const char* name, const char** atts)
       this->Current.Building = static_cast<int>(this->BuildingIds.size()) - 1;
       this->Current.PartId = this->Parts.empty() ? std::string() : this->Parts.back().second;
       this->Current.LOD = currentLod;
+      this->Current.Container = this->Containers.empty() ? std::string() : this->Containers.back().second;
       if (this->SurfaceDepth >= 0)
       {
         this->Current.SurfaceType = this->SurfaceType;
@@ -590,6 +624,18 @@ void Parser::End(const char* name)
           }
         }
         break;
+      case 6:
+      {
+        std::vector<double> rgb;
+        if (ParseNumbers(this->Text, rgb, false) && rgb.size() >= 3)
+          this->MaterialColor = { { static_cast<float>(rgb[0]), static_cast<float>(rgb[1]), static_cast<float>(rgb[2]) } };
+        else
+          this->Error(name, "is not an RGB colour; material colour ignored");
+        break;
+      }
+      case 7:
+        this->MaterialTargets.push_back(StripHash(this->Text.c_str()));
+        break;
       case 5:
       {
         std::vector<double> uv;
@@ -649,6 +695,17 @@ void Parser::End(const char* name)
   else if (this->Depth == this->TextureDepth)
   {
     this->TextureDepth = -1;
+  }
+  else if (this->Depth == this->MaterialDepth)
+  {
+    // The first material naming a target wins (the file's first theme).
+    for (const std::string& t : this->MaterialTargets)
+      this->Materials.emplace(t, this->MaterialColor);
+    this->MaterialDepth = -1;
+  }
+  else if (!this->Containers.empty() && this->Containers.back().first == this->Depth)
+  {
+    this->Containers.pop_back();
   }
   else if (!this->Lods.empty() && this->Lods.back().first == this->Depth)
   {
@@ -993,6 +1050,11 @@ int vtkCityGMLBuildingReader::RequestData(
   vtkStringArray* polygonId = makeString("PolygonId");
   vtkStringArray* buildingId = makeString("BuildingId");
   vtkStringArray* partId = makeString("BuildingPartId");
+  vtkNew<vtkUnsignedCharArray> materialColor;
+  materialColor->SetName("MaterialColor"); // RGBA; alpha 0 where no X3DMaterial applies
+  materialColor->SetNumberOfComponents(4);
+  materialColor->SetNumberOfTuples(numRings);
+  bool anyMaterial = false;
   vtkNew<vtkFloatArray> tcoords;
   tcoords->SetName("TCoords");
   tcoords->SetNumberOfComponents(2);
@@ -1076,6 +1138,20 @@ int vtkCityGMLBuildingReader::RequestData(
       ringIndex->SetValue(cellId, static_cast<int>(ri));
       lod->SetValue(cellId, static_cast<unsigned char>(p.LOD));
       textureIndex->SetValue(cellId, tex);
+      unsigned char rgba[4] = { 0, 0, 0, 0 };
+      for (const std::string* key : { &p.Id, &p.SurfaceId, &p.Container })
+      {
+        auto m = key->empty() ? parser.Materials.end() : parser.Materials.find(*key);
+        if (m != parser.Materials.end())
+        {
+          for (int k = 0; k < 3; ++k)
+            rgba[k] = static_cast<unsigned char>(std::lround(255.0f * std::min(1.0f, std::max(0.0f, m->second[k]))));
+          rgba[3] = 255;
+          anyMaterial = true;
+          break;
+        }
+      }
+      materialColor->SetTypedTuple(cellId, rgba);
       ++cellId;
     }
   }
@@ -1089,6 +1165,8 @@ int vtkCityGMLBuildingReader::RequestData(
   cd->AddArray(lod);
   cd->AddArray(textureIndex);
   cd->SetScalars(surfaceType);
+  if (anyMaterial)
+    cd->AddArray(materialColor);
   if (anyTexture)
   {
     output->GetPointData()->SetTCoords(tcoords);

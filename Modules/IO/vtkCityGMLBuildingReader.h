@@ -13,8 +13,10 @@
  * thematic surface, or of the polygon where it has none), `PolygonId`,
  * `BuildingId` (the top-level building's gml:id), `BuildingPartId` (innermost
  * BuildingPart, empty if none), `BuildingIndex`, `PolygonIndex`, `RingIndex`,
- * `LOD`, `TextureIndex` (-1 where untextured). Point array `TCoords` where
- * the file has ParameterizedTexture coordinates.
+ * `LOD`, `TextureIndex` (-1 where untextured), and `MaterialColor` (RGBA,
+ * alpha 0 where none) where the file has X3DMaterial appearances (the first
+ * material naming the polygon, its surface or its MultiSurface wins). Point
+ * array `TCoords` where the file has ParameterizedTexture coordinates.
  *
  * Field data: `CityGMLVersion`, `SrsName`, `CRSDescription`, `CRSKind`,
  * `EPSG`, `VerticalEPSG`, `Origin` (double, CRS units; latitude, longitude,

@@ -579,6 +579,10 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       vtkMatrix4x4* m = actor->GetMatrix();
       const bool identity = m->IsIdentity();
       auto* types = vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("SurfaceType"));
+      // X3DMaterial colours belong to the appearance, shown with the photographs.
+      auto* materials = this->UseTextures
+        ? vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("MaterialColor"))
+        : nullptr;
       auto* normals = vtkDataArray::SafeDownCast(pd->GetCellData()->GetArray("Normal"));
       // Thematic values from a named point or cell array (first component).
       vtkDataArray* pointValues = nullptr;
@@ -672,7 +676,10 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
             nrm = { nrm[0] / l, nrm[1] / l, nrm[2] / l };
         }
         Triangle t;
-        if (types)
+        if (materials && materials->GetValue(4 * (cellId - offset) + 3) > 0)
+          for (int k = 0; k < 4; ++k)
+            t.C[k] = materials->GetValue(4 * (cellId - offset) + k);
+        else if (types)
           SurfaceColor(types->GetValue(cellId - offset), t.C);
         else
           std::copy(actorColor, actorColor + 4, t.C);

@@ -25,7 +25,8 @@
  * comparison.
  *
  * Colour: photographs where the polydata carries CityGML texture
- * coordinates and its images can be read (UseTextures); otherwise an actor
+ * coordinates and its images can be read, and X3DMaterial colours (the
+ * reader's MaterialColor) elsewhere (UseTextures); otherwise an actor
  * whose polydata has the reader's `SurfaceType` cell array
  * gets walls, roofs, ground and other surfaces in distinct colours;
  * otherwise the actor's diffuse colour is used. Lambert shading with a head

@@ -296,6 +296,23 @@ TEST(CityGMLBuildingReader, TextureCoordinatesOnDEB)
   for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
     textured += tex->GetValue(c) >= 0;
   EXPECT_EQ(textured, 18);
+  // The file's two X3DMaterials (diffuse 0.839 0.306 0.212) target the
+  // MultiSurfaces of its 4 roofs.
+  auto* material = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("MaterialColor"));
+  ASSERT_NE(material, nullptr);
+  auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
+  int coloured = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (material->GetValue(4 * c + 3) == 0)
+      continue;
+    ++coloured;
+    EXPECT_EQ(type->GetValue(c), vtkCityGMLBuildingReader::RoofSurface);
+    EXPECT_EQ(material->GetValue(4 * c), 214);
+    EXPECT_EQ(material->GetValue(4 * c + 1), 78);
+    EXPECT_EQ(material->GetValue(4 * c + 2), 54);
+  }
+  EXPECT_EQ(coloured, 4);
 }
 
 TEST(CityGMLBuildingReader, BuildingSelectionAndUnknownId)
