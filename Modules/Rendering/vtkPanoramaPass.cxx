@@ -476,9 +476,16 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   Internals& in = *this->Internal;
   vtkOpenGLRenderer* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
   vtkOpenGLRenderWindow* win = ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
-  if (!win || !this->CameraRig)
+  if (!win)
   {
-    vtkErrorMacro(<< "needs an OpenGL renderer and a camera rig");
+    vtkErrorMacro(<< "needs an OpenGL renderer");
+    return;
+  }
+  if (!this->CameraRig)
+  {
+    // Nothing to show yet (e.g. an app's overview before a file is open).
+    if (this->DisplayColor)
+      ren->Clear();
     return;
   }
   vtkOpenGLState* ostate = win->GetState();
@@ -859,13 +866,26 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   if (attributes && in.VertexCount)
   {
     const size_t stride = sizeof(Vertex);
-    in.VAO->AddAttributeArray(program, in.VBO, "vertexMC", offsetof(Vertex, Position), stride, VTK_FLOAT, 3, false);
-    in.VAO->AddAttributeArray(program, in.VBO, "normalMC", offsetof(Vertex, Normal), stride, VTK_FLOAT, 3, false);
-    in.VAO->AddAttributeArray(program, in.VBO, "colorMC", offsetof(Vertex, Color), stride, VTK_UNSIGNED_CHAR, 4, true);
-    in.VAO->AddAttributeArray(program, in.VBO, "cameraMC", offsetof(Vertex, Camera), stride, VTK_FLOAT, 1, false);
-    in.VAO->AddAttributeArray(program, in.VBO, "uvMC", offsetof(Vertex, UV), stride, VTK_FLOAT, 2, false);
-    in.VAO->AddAttributeArray(program, in.VBO, "layerMC", offsetof(Vertex, Layer), stride, VTK_FLOAT, 1, false);
-    in.VAO->AddAttributeArray(program, in.VBO, "valueMC", offsetof(Vertex, Value), stride, VTK_FLOAT, 1, false);
+    // A variant that does not use photographs or values has those inputs
+    // optimised away: bind only what the program has.
+    struct Attribute
+    {
+      const char* Name;
+      std::size_t Offset;
+      int Type, Components;
+      bool Normalize;
+    };
+    const Attribute attributes[] = { { "vertexMC", offsetof(Vertex, Position), VTK_FLOAT, 3, false },
+      { "normalMC", offsetof(Vertex, Normal), VTK_FLOAT, 3, false },
+      { "colorMC", offsetof(Vertex, Color), VTK_UNSIGNED_CHAR, 4, true },
+      { "cameraMC", offsetof(Vertex, Camera), VTK_FLOAT, 1, false },
+      { "uvMC", offsetof(Vertex, UV), VTK_FLOAT, 2, false },
+      { "layerMC", offsetof(Vertex, Layer), VTK_FLOAT, 1, false },
+      { "valueMC", offsetof(Vertex, Value), VTK_FLOAT, 1, false } };
+    for (const Attribute& a : attributes)
+      if (program->IsAttributeUsed(a.Name))
+        in.VAO->AddAttributeArray(
+          program, in.VBO, a.Name, static_cast<int>(a.Offset), stride, a.Type, a.Components, a.Normalize);
     in.VAOAttributes = in.VAO.GetPointer();
   }
   auto t1 = std::chrono::steady_clock::now();

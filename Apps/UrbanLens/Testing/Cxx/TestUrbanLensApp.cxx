@@ -25,6 +25,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <cstdlib>
 #include <memory>
 
@@ -296,7 +297,8 @@ int main(int argc, char* argv[])
   Window.reset(new MainWindow);
   Window->resize(1280, 900);
   Window->show();
-  QTest::qWaitForWindowExposed(Window.get());
+  if (!QTest::qWaitForWindowExposed(Window.get()))
+    std::cerr << "warning: the window was not exposed in time\n";
   const int result = RUN_ALL_TESTS();
   Window.reset();
   return result;
