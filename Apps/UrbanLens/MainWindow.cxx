@@ -61,6 +61,7 @@
 #include <QMenuBar>
 #include <QMimeData>
 #include <QSettings>
+#include <QSizePolicy>
 #include <QVariant>
 #include <QSpinBox>
 #include <QSplitter>
@@ -328,6 +329,9 @@ MainWindow::MainWindow(QWidget* parent)
   this->ThematicActor->SetVisibility(false);
 
   this->Status = new QLabel(this);
+  // A status text that changes with every mouse move must not ask for a
+  // new layout (which would resize the render windows).
+  this->Status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
   this->statusBar()->addPermanentWidget(this->Status, 1);
   this->Animation.setInterval(16);
   connect(&this->Animation, &QTimer::timeout, this, &MainWindow::AnimationStep);
