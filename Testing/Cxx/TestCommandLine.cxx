@@ -273,7 +273,7 @@ TEST(SolarCli, BadThematicInputsAreClearErrors)
     "/CityGML_v2.gml' -o /dev/null");
   EXPECT_EQ(idx.Code, 3);
   EXPECT_NE(idx.Err.find("not a raster index"), std::string::npos) << idx.Err;
-  Result res = Urbanlens("solar " + Data("CityGML_v2.gml") + " --resolution 0 -o /tmp/x");
+  Result res = Urbanlens("solar " + Data("CityGML_v2.gml") + " --resolution 0 -o '" + std::string(URBANLENS_TEMP_DIR) + "/x'");
   EXPECT_EQ(res.Code, 2);
 }
 
