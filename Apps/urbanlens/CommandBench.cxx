@@ -237,6 +237,26 @@ vtkSmartPointer<vtkTable> OneCameraRig(vtkPolyData* geometry, int W, int H)
   return table;
 }
 
+// What a user writes with stock VTK: one window, one renderer, one actor.
+// No multisampling: the panorama has none either.
+struct StockScene
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkPolyDataMapper> Mapper;
+  vtkNew<vtkActor> Actor;
+  explicit StockScene(vtkPolyData* geometry)
+  {
+    this->Window->SetOffScreenRendering(true);
+    this->Window->SetMultiSamples(0);
+    this->Mapper->SetInputData(geometry);
+    this->Mapper->ScalarVisibilityOff();
+    this->Actor->SetMapper(this->Mapper);
+    this->Renderer->AddActor(this->Actor);
+    this->Window->AddRenderer(this->Renderer);
+  }
+};
+
 struct Bench
 {
   int Repeat = 5;
@@ -306,18 +326,9 @@ struct Bench
   // Stock VTK: one orthographic render per façade, grabbed and appended.
   double Stock(const Model& m, vtkTable* rig, int H)
   {
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(true);
-    window->SetMultiSamples(0); // the panorama has no multisampling either
-    vtkNew<vtkRenderer> ren;
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(m.Geometry);
-    mapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    ren->AddActor(actor);
-    window->AddRenderer(ren);
-    vtkCamera* cam = ren->GetActiveCamera();
+    StockScene scene(m.Geometry);
+    vtkRenderWindow* window = scene.Window;
+    vtkCamera* cam = scene.Renderer->GetActiveCamera();
     cam->ParallelProjectionOn();
     auto col = [rig](const char* n) { return vtkDataArray::SafeDownCast(rig->GetColumnByName(n)); };
     auto once = [&]() {
@@ -358,20 +369,11 @@ struct Bench
   // One camera, the same geometry, the same pixel count.
   double Single(const Model& m, int W, int H)
   {
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(true);
-    window->SetMultiSamples(0);
+    StockScene scene(m.Geometry);
+    vtkRenderWindow* window = scene.Window;
     window->SetSize(W, H);
-    vtkNew<vtkRenderer> ren;
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(m.Geometry);
-    mapper->ScalarVisibilityOff();
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    ren->AddActor(actor);
-    window->AddRenderer(ren);
-    ren->GetActiveCamera()->ParallelProjectionOn();
-    ren->ResetCamera();
+    scene.Renderer->GetActiveCamera()->ParallelProjectionOn();
+    scene.Renderer->ResetCamera();
     window->Render();
     std::vector<double> t;
     for (int i = 0; i < this->Repeat; ++i)

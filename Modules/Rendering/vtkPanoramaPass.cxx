@@ -176,6 +176,19 @@ uniform vec2 thematicRange;
 uniform sampler2D panoramaRaster;
 in float value;
 //VTK::Output::Dec
+#if THEMATIC
+// A thematic value through the colour table; NaN (no data) as grey stripes,
+// unlike any colour map.
+vec3 ThematicColor(float v)
+{
+  if (isnan(v))
+  {
+    return mod(floor((gl_FragCoord.x + gl_FragCoord.y) / 4.0), 2.0) < 1.0 ? vec3(0.42) : vec3(0.62);
+  }
+  float t = clamp((v - thematicRange.x) / (thematicRange.y - thematicRange.x), 0.0, 1.0);
+  return texelFetch(colorTable, ivec2(int(t * 255.0 + 0.5), 0), 0).rgb;
+}
+#endif
 void main()
 {
   vec3 n = faceNormal;
@@ -204,17 +217,7 @@ void main()
   // One raster in panorama space: pixel for pixel.
   float thematicValue = texelFetch(panoramaRaster, ivec2(gl_FragCoord.xy), 0).r;
 #endif
-  {
-    if (isnan(thematicValue))
-    {
-      base = mod(floor((gl_FragCoord.x + gl_FragCoord.y) / 4.0), 2.0) < 1.0 ? vec3(0.42) : vec3(0.62);
-    }
-    else
-    {
-      float t = clamp((thematicValue - thematicRange.x) / (thematicRange.y - thematicRange.x), 0.0, 1.0);
-      base = texelFetch(colorTable, ivec2(int(t * 255.0 + 0.5), 0), 0).rgb;
-    }
-  }
+  base = ThematicColor(thematicValue);
 #endif
 #if THEMATIC == 1
   {
@@ -234,17 +237,7 @@ void main()
       if (off < max(f3.z, 0.05) && u >= -1e-3 && u <= f0.w + 1e-3 && v >= -1e-3 && v <= f1.w + 1e-3)
       {
         ivec2 cell = ivec2(clamp(floor(u / f0.w * f3.x), 0.0, f3.x - 1.0), clamp(floor(v / f1.w * f3.y), 0.0, f3.y - 1.0));
-        float value = texelFetch(thematicValues, ivec3(cell, int(f2.w + 0.5)), 0).r;
-        if (isnan(value))
-        {
-          // No data: grey stripes, unlike any colour map.
-          base = mod(floor((gl_FragCoord.x + gl_FragCoord.y) / 4.0), 2.0) < 1.0 ? vec3(0.42) : vec3(0.62);
-        }
-        else
-        {
-          float t = clamp((value - thematicRange.x) / (thematicRange.y - thematicRange.x), 0.0, 1.0);
-          base = texelFetch(colorTable, ivec2(int(t * 255.0 + 0.5), 0), 0).rgb;
-        }
+        base = ThematicColor(texelFetch(thematicValues, ivec3(cell, int(f2.w + 0.5)), 0).r);
       }
     }
   }
