@@ -78,7 +78,7 @@ struct Row
   long long Pixels = 0;
   int Width = 0, Height = 0;
   double Setup = NAN, Synthesis = NAN, Stylization = NAN, ReadBack = NAN, Total = NAN;
-  double Stock = NAN, Single = NAN, Render = NAN, OneCamera = NAN;
+  double Stock = NAN, StockNoAA = NAN, Single = NAN, Render = NAN, OneCamera = NAN;
 };
 
 // Geometry + rig of one model, prepared once.
@@ -237,18 +237,20 @@ vtkSmartPointer<vtkTable> OneCameraRig(vtkPolyData* geometry, int W, int H)
   return table;
 }
 
-// What a user writes with stock VTK: one window, one renderer, one actor.
-// No multisampling: the panorama has none either.
+// What a user writes with stock VTK: one window, one renderer, one actor;
+// with VTK's default multisampling (8 samples) or without it (as the
+// panorama, which must not blend G-buffer values).
 struct StockScene
 {
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkPolyDataMapper> Mapper;
   vtkNew<vtkActor> Actor;
-  explicit StockScene(vtkPolyData* geometry)
+  explicit StockScene(vtkPolyData* geometry, bool defaultMultisampling = false)
   {
     this->Window->SetOffScreenRendering(true);
-    this->Window->SetMultiSamples(0);
+    if (!defaultMultisampling)
+      this->Window->SetMultiSamples(0);
     this->Mapper->SetInputData(geometry);
     this->Mapper->ScalarVisibilityOff();
     this->Actor->SetMapper(this->Mapper);
@@ -324,9 +326,9 @@ struct Bench
   }
 
   // Stock VTK: one orthographic render per façade, grabbed and appended.
-  double Stock(const Model& m, vtkTable* rig, int H)
+  double Stock(const Model& m, vtkTable* rig, int H, bool defaultMultisampling)
   {
-    StockScene scene(m.Geometry);
+    StockScene scene(m.Geometry, defaultMultisampling);
     vtkRenderWindow* window = scene.Window;
     vtkCamera* cam = scene.Renderer->GetActiveCamera();
     cam->ParallelProjectionOn();
@@ -395,7 +397,10 @@ struct Bench
     vtkSmartPointer<vtkTable> rig = RigFor(m, pixels, 16384);
     this->Ours(m, rig, row);
     if (stock)
-      row.Stock = this->Stock(m, rig, row.Height);
+    {
+      row.Stock = this->Stock(m, rig, row.Height, true);
+      row.StockNoAA = this->Stock(m, rig, row.Height, false);
+    }
     row.Single = this->Single(m, row.Width, row.Height);
     Row one;
     this->Ours(m, OneCameraRig(m.Geometry, row.Width, row.Height), one);
@@ -622,21 +627,24 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
         "float G-buffers to the CPU, *total* = render + read-back of a warm frame (geometry already on "
         "the GPU; the one-time *setup* — slab assignment and upload — is listed apart), *stock* = stock VTK "
         "with one orthographic render per façade into its own window size, vtkWindowToImageFilter and "
-        "vtkImageAppend (what a user would write), *single* = one single-camera render + grab of the "
+        "vtkImageAppend (what a user would write), with VTK's defaults (8x multisampling), and the same "
+        "without multisampling (*stock no-MSAA*; the panorama has none, since G-buffer values must not be "
+        "blended), *single* = one single-camera render + grab of the "
         "same geometry into the same pixel count with stock VTK (8-bit colour only), *ours 1-camera* = our pass with "
         "a one-camera rig into the same pixels, G-buffers and read-back (the flat-cost limit of the same work). "
-        "Multisampling is off everywhere. No stylization pass exists yet, so that column is empty.\n\n";
+        "Multisampling is off in *single* and *ours*. No stylization pass exists yet, so that column is empty.\n\n";
   auto rowLine = [&md](const Row& r) {
     md << "| " << r.Model << " | " << r.Vertices << " | " << r.Cameras << " | " << r.Width << "x" << r.Height
        << " (" << Fixed(r.Pixels / 1e6, 2) << " MP) | " << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2)
        << " | - | " << Fixed(r.ReadBack) << " | " << Fixed(r.Total) << " | " << Fixed(r.Stock) << " | "
-       << Fixed(r.Single) << " | " << Fixed(r.OneCamera) << " | " << Fixed(r.Stock / r.Total, 1) << " | "
+       << Fixed(r.StockNoAA) << " | " << Fixed(r.Single) << " | " << Fixed(r.OneCamera) << " | "
+       << Fixed(r.Stock / r.Total, 1) << " | " << Fixed(r.StockNoAA / r.Total, 1) << " | "
        << Fixed(r.Total / r.OneCamera, 2) << " | " << Fixed(r.Total / r.Single, 2) << " |\n";
   };
   const char* header = "| model | vertices | cameras | pixels | setup ms | synthesis ms | stylization ms | "
-                       "read-back ms | total ms | stock ms | single ms | ours 1-camera ms | stock/ours | "
-                       "ours/1-camera | ours/single |\n"
-                       "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+                       "read-back ms | total ms | stock ms | stock no-MSAA ms | single ms | ours 1-camera ms | "
+                       "stock/ours | stock no-MSAA/ours | ours/1-camera | ours/single |\n"
+                       "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   md << "## Panorama stages (the paper's Table 1) against stock VTK and a single camera\n\n" << header;
   for (const Row& r : table1)
     rowLine(r);
@@ -669,12 +677,15 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   }
   // Goal check, from the rows above.
   auto verdict = [](bool met) { return met ? "met" : "missed"; };
-  bool stockGoal = true, flatGoal = true, singleGoal = true;
+  bool stockGoal = true, stockNoAAGoal = true, flatGoal = true, singleGoal = true;
   for (const std::vector<Row>* rows : { &table1, &scaling })
     for (const Row& r : *rows)
     {
       if (r.Cameras >= 40 && std::isfinite(r.Stock))
+      {
         stockGoal &= r.Stock / r.Total >= 5;
+        stockNoAAGoal &= r.StockNoAA / r.Total >= 5;
+      }
       flatGoal &= r.Total / r.OneCamera <= 1.3;
       singleGoal &= r.Total / r.Single <= 1.3;
     }
@@ -687,7 +698,8 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
       memoryGoal &= r.Ours.PeakKB / 1024.0 / r.MB <= 5;
   }
   md << "\n## Goals (issue 4)\n\n| goal | verdict |\n|---|---|\n"
-     << "| stock/ours >= 5 at >= 40 cameras (every row) | " << verdict(stockGoal) << " |\n"
+     << "| stock/ours >= 5 at >= 40 cameras, stock with VTK's defaults (every row) | " << verdict(stockGoal) << " |\n"
+     << "| the same against stock without multisampling | " << verdict(stockNoAAGoal) << " |\n"
      << "| ours/1-camera <= 1.3: flat in the number of cameras (every row) | " << verdict(flatGoal) << " |\n"
      << "| ours/single <= 1.3 against stock VTK's 8-bit single render (every row) | " << verdict(singleGoal) << " |\n"
      << "| reader >= 2x VTK's warm throughput (every file VTK reads) | " << verdict(readerGoal) << " |\n"
@@ -711,6 +723,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
           .Value("readback_ms", r.ReadBack)
           .Value("total_ms", r.Total)
           .Value("stock_ms", r.Stock)
+          .Value("stock_no_msaa_ms", r.StockNoAA)
           .Value("single_ms", r.Single)
           .Value("one_camera_ms", r.OneCamera)
           .EndObject();
