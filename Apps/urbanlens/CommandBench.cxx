@@ -78,7 +78,7 @@ struct Row
   long long Pixels = 0;
   int Width = 0, Height = 0;
   double Setup = NAN, Synthesis = NAN, Stylization = NAN, ReadBack = NAN, Total = NAN;
-  double Stock = NAN, StockNoAA = NAN, Single = NAN, Render = NAN, OneCamera = NAN;
+  double Stock = NAN, StockNoAA = NAN, Single = NAN, OneCamera = NAN;
 };
 
 // Geometry + rig of one model, prepared once.
@@ -297,16 +297,14 @@ struct Bench
     window->Render();
     row.Setup = pass->GetLastSetupTime();
     pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), image);
-    std::vector<double> synth, read, total, render;
+    std::vector<double> synth, read, total;
     for (int i = 0; i < this->Repeat; ++i)
     {
       pass->Invalidate(); // measure a full synthesis each time
       auto t0 = Clock::now();
       window->Render();
-      auto tr = Clock::now();
       pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), image);
       auto t1 = Clock::now();
-      render.push_back(Ms(t0, tr));
       synth.push_back(pass->GetLastSynthesisTime());
       read.push_back(pass->GetLastReadBackTime());
       total.push_back(Ms(t0, t1));
@@ -314,7 +312,6 @@ struct Bench
     row.Synthesis = Median(synth);
     row.ReadBack = Median(read);
     row.Total = Median(total);
-    row.Render = Median(render);
     int dims[3];
     image->GetDimensions(dims);
     row.Width = dims[0];
