@@ -46,6 +46,8 @@
 #include "vtkThematicColorMap.h"
 
 #include <QAction>
+#include <QApplication>
+#include <QProgressBar>
 #include <QComboBox>
 #include <QPushButton>
 #include <QDateTime>
@@ -328,6 +330,11 @@ MainWindow::MainWindow(QWidget* parent)
   this->DetailRenderer->AddActor(this->ThematicActor);
   this->ThematicActor->SetVisibility(false);
 
+  this->Progress = new QProgressBar(this);
+  this->Progress->setRange(0, 0); // indeterminate: the steps have no known length
+  this->Progress->setMaximumWidth(160);
+  this->Progress->setVisible(false);
+  this->statusBar()->addWidget(this->Progress);
   this->Status = new QLabel(this);
   // A status text that changes with every mouse move must not ask for a
   // new layout (which would resize the render windows).
@@ -534,6 +541,18 @@ bool MainWindow::SelectBuilding(int index)
   return true;
 }
 
+template <typename F>
+void MainWindow::Busy(const QString& what, F work)
+{
+  this->statusBar()->showMessage(what);
+  this->Progress->setVisible(true);
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  QApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
+  work();
+  QApplication::restoreOverrideCursor();
+  this->Progress->setVisible(false);
+}
+
 void MainWindow::RebuildPanorama()
 {
   if (this->Building < 0)
@@ -542,8 +561,7 @@ void MainWindow::RebuildPanorama()
   this->Rig->SetMaximumSize(this->SizeBox->value());
   this->Rig->SetNearDistance(this->NearBox->value());
   this->Rig->SetFarDistance(this->FarBox->value() < 0 ? -1 : this->FarBox->value());
-  this->statusBar()->showMessage("building the panorama...");
-  this->Rig->Update();
+  this->Busy("building the panorama...", [this]() { this->Rig->Update(); });
   vtkNew<vtkTable> rig;
   rig->DeepCopy(this->Rig->GetOutput());
   this->Pass->SetCameraRig(rig);
@@ -863,13 +881,14 @@ bool MainWindow::ComputeSolar(double resolution)
 {
   if (this->Building < 0)
     return false;
-  this->statusBar()->showMessage("computing solar exposure...");
   vtkNew<vtkSolarExposure> solar;
   solar->SetGeometry(this->Triangulator->GetOutput());
   solar->SetFacades(this->Extractor->GetFacadeTable());
   solar->SetBuildingIndex(this->Building);
   solar->SetResolution(resolution);
-  if (!solar->Compute())
+  bool ok = false;
+  this->Busy("computing solar exposure...", [&]() { ok = solar->Compute(); });
+  if (!ok)
   {
     this->statusBar()->showMessage(QString::fromStdString(solar->GetErrorMessage()));
     return false;

@@ -21,6 +21,7 @@
 
 class QComboBox;
 class QLabel;
+class QProgressBar;
 class QListWidget;
 class QSpinBox;
 class QDoubleSpinBox;
@@ -128,6 +129,10 @@ private:
   QListWidget* BuildingList;
   QListWidget* MeasurementList;
   QLabel* Status;
+  QProgressBar* Progress;
+  // Shows the busy indicator while `work` runs (GL work stays on this thread).
+  template <typename F>
+  void Busy(const QString& what, F work);
   QSpinBox* SizeBox;
   QDoubleSpinBox* NearBox;
   QDoubleSpinBox* FarBox;
