@@ -158,8 +158,9 @@ class PanoramaCli : public ::testing::TestWithParam<PanoramaCase>
 TEST_P(PanoramaCli, WritesPngAndExrAndReportsJson)
 {
   const PanoramaCase& c = GetParam();
-  const std::string png = std::string(URBANLENS_TEMP_DIR) + "/cli_" + std::to_string(c.Facades) + ".png";
-  const std::string exr = std::string(URBANLENS_TEMP_DIR) + "/cli_" + std::to_string(c.Facades) + ".exr";
+  // Named by file: two files with the same façade count run in parallel.
+  const std::string png = std::string(URBANLENS_TEMP_DIR) + "/cli_" + TestNameOfFile(c.File) + ".png";
+  const std::string exr = std::string(URBANLENS_TEMP_DIR) + "/cli_" + TestNameOfFile(c.File) + ".exr";
   std::remove(png.c_str());
   std::remove(exr.c_str());
   Result r = Urbanlens("panorama " + Data(c.File) + " -o '" + png + "' --gbuffer '" + exr + "' --max-size 800 --json");
