@@ -11,9 +11,8 @@
 #include "JsonWriter.h"
 
 #include "vtkActor.h"
+#include "vtkBuildingPolygonBuilder.h"
 #include "vtkCamera.h"
-#include "vtkCellArray.h"
-#include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLReader.h"
 #include "vtkCityGMLTriangulator.h"
@@ -21,7 +20,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFacadeExtractor.h"
 #include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
 #include "vtkImageAppend.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
@@ -31,12 +29,9 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaPass.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
-#include "vtkStringArray.h"
 #include "vtkTable.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtk_glew.h"
 
@@ -118,51 +113,22 @@ Model FromFile(const std::string& name, const std::string& file, const std::stri
 Model Tower(int n)
 {
   const double width = 3.0, height = 10.0, radius = width * n / (2 * M_PI);
-  vtkNew<vtkPolyData> pd;
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkUnsignedCharArray> type;
-  type->SetName("SurfaceType");
-  vtkNew<vtkStringArray> sid;
-  sid->SetName("SurfaceId");
-  vtkNew<vtkIntArray> bidx, ring;
-  bidx->SetName("BuildingIndex");
-  ring->SetName("RingIndex");
-  vtkNew<vtkIdTypeArray> pidx;
-  pidx->SetName("PolygonIndex");
-  auto add = [&](const std::vector<std::array<double, 3>>& p, int t, const std::string& id) {
-    std::vector<vtkIdType> ids;
-    for (const auto& q : p)
-      ids.push_back(pts->InsertNextPoint(q.data()));
-    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    type->InsertNextValue(static_cast<unsigned char>(t));
-    sid->InsertNextValue(id);
-    bidx->InsertNextValue(0);
-    ring->InsertNextValue(0);
-    pidx->InsertNextValue(polys->GetNumberOfCells() - 1);
-  };
-  std::vector<std::array<double, 3>> roof, ground;
+  vtkNew<vtkBuildingPolygonBuilder> builder;
+  builder->AddBuilding("Tower");
+  vtkBuildingPolygonBuilder::Ring roof, ground;
   for (int i = 0; i < n; ++i)
   {
     const double a0 = 2 * M_PI * i / n, a1 = 2 * M_PI * (i + 1) / n;
     const std::array<double, 3> p0 = { radius * std::cos(a0), radius * std::sin(a0), 0 };
     const std::array<double, 3> p1 = { radius * std::cos(a1), radius * std::sin(a1), 0 };
-    add({ p0, p1, { p1[0], p1[1], height }, { p0[0], p0[1], height } }, vtkCityGMLBuildingReader::WallSurface,
-      "W" + std::to_string(i));
+    builder->AddPolygon({ p0, p1, { p1[0], p1[1], height }, { p0[0], p0[1], height } },
+      vtkCityGMLBuildingReader::WallSurface, "W" + std::to_string(i));
     roof.push_back({ p0[0], p0[1], height });
     ground.insert(ground.begin(), p0);
   }
-  add(roof, vtkCityGMLBuildingReader::RoofSurface, "R");
-  add(ground, vtkCityGMLBuildingReader::GroundSurface, "G");
-  pd->SetPoints(pts);
-  pd->SetPolys(polys);
-  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ type, bidx, ring, pidx })
-    pd->GetCellData()->AddArray(a);
-  pd->GetCellData()->AddArray(sid);
-  vtkNew<vtkStringArray> ids;
-  ids->SetName("BuildingIds");
-  ids->InsertNextValue("Tower");
-  pd->GetFieldData()->AddArray(ids);
+  builder->AddPolygon(roof, vtkCityGMLBuildingReader::RoofSurface, "R");
+  builder->AddPolygon(ground, vtkCityGMLBuildingReader::GroundSurface, "G");
+  vtkSmartPointer<vtkPolyData> pd = builder->Build();
 
   Model m;
   m.Name = "tower-" + std::to_string(n);

@@ -1,5 +1,5 @@
 vtk_module_add_module(UrbanLens::Facades
   CLASSES vtkFacadeExtractor vtkMCOPCameraRig vtkCityGMLTriangulator
   SOURCES FootprintPolygons.cxx
-  PRIVATE_HEADERS FootprintPolygons.h)
+  PRIVATE_HEADERS FootprintPolygons.h NamedArrays.h)
 vtk_module_link(UrbanLens::Facades PRIVATE CGAL::CGAL)

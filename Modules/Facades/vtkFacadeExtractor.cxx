@@ -1,6 +1,7 @@
 #include "vtkFacadeExtractor.h"
 
 #include "FootprintPolygons.h"
+#include "NamedArrays.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -328,22 +329,9 @@ int vtkFacadeExtractor::RequestData(
   vtkNew<vtkStringArray> gSurface;
   gSurface->SetName("SurfaceId");
 
-  auto intCol = [](const char* name) {
-    vtkNew<vtkIntArray> a;
-    a->SetName(name);
-    return a;
-  };
-  auto dblCol = [](const char* name, int comps = 1) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->SetNumberOfComponents(comps);
-    return a;
-  };
-  auto strCol = [](const char* name) {
-    vtkNew<vtkStringArray> a;
-    a->SetName(name);
-    return a;
-  };
+  auto intCol = [](const char* name) { return urbanlens::NamedArray<vtkIntArray>(name); };
+  auto dblCol = [](const char* name, int comps = 1) { return urbanlens::NamedArray<vtkDoubleArray>(name, comps); };
+  auto strCol = [](const char* name) { return urbanlens::NamedArray<vtkStringArray>(name); };
   auto tBuilding = intCol("BuildingIndex");
   auto tBuildingId = strCol("BuildingId");
   auto tIndex = intCol("FacadeIndex");

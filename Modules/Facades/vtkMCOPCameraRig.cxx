@@ -1,5 +1,7 @@
 #include "vtkMCOPCameraRig.h"
 
+#include "NamedArrays.h"
+
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -62,22 +64,9 @@ int vtkMCOPCameraRig::RequestData(
   const int panoramaWidth = std::max(1, static_cast<int>(std::lround(total / pixel)));
   const int panoramaHeight = std::max(1, static_cast<int>(std::lround(height / pixel)));
 
-  auto vec = [](const char* name) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->SetNumberOfComponents(3);
-    return a;
-  };
-  auto scalar = [](const char* name) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    return a;
-  };
-  auto integer = [](const char* name) {
-    vtkNew<vtkIntArray> a;
-    a->SetName(name);
-    return a;
-  };
+  auto vec = [](const char* name) { return urbanlens::NamedArray<vtkDoubleArray>(name, 3); };
+  auto scalar = [](const char* name) { return urbanlens::NamedArray<vtkDoubleArray>(name); };
+  auto integer = [](const char* name) { return urbanlens::NamedArray<vtkIntArray>(name); };
   auto cRow = integer("FacadeRow");
   auto cBuilding = integer("BuildingIndex");
   auto cIndex = integer("FacadeIndex");

@@ -1,7 +1,8 @@
 set(classes
   vtkCityGMLBuildingReader
   vtkUrbanLensCRS
-  vtkGBufferEXRWriter)
+  vtkGBufferEXRWriter
+  vtkBuildingPolygonBuilder)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes})

@@ -1273,30 +1273,24 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   in.FBO->ActivateReadBuffer(0);
   glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, color->GetPointer(0));
-  float* p = position->GetPointer(0);
-  float* nn = normal->GetPointer(0);
-  float* d = depth->GetPointer(0);
+  // Each float target is xyz + one scalar: split them into their arrays.
+  auto split = [&](unsigned int attachment, float* xyz, auto scalar) {
+    in.FBO->ActivateReadBuffer(attachment);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, rgba.data());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const float* src = &rgba[4 * i];
+      xyz[3 * i] = src[0];
+      xyz[3 * i + 1] = src[1];
+      xyz[3 * i + 2] = src[2];
+      scalar(i, src[3]);
+    }
+  };
   int* cam = camera->GetPointer(0);
-  in.FBO->ActivateReadBuffer(1);
-  glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, rgba.data());
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const float* src = &rgba[4 * i];
-    p[3 * i] = src[0];
-    p[3 * i + 1] = src[1];
-    p[3 * i + 2] = src[2];
-    cam[i] = static_cast<int>(src[3]); // exact small integers, -1 on background
-  }
-  in.FBO->ActivateReadBuffer(2);
-  glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, rgba.data());
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const float* src = &rgba[4 * i];
-    nn[3 * i] = src[0];
-    nn[3 * i + 1] = src[1];
-    nn[3 * i + 2] = src[2];
-    d[i] = src[3];
-  }
+  float* d = depth->GetPointer(0);
+  // Camera ids are exact small integers, -1 on background.
+  split(1, position->GetPointer(0), [cam](std::size_t i, float v) { cam[i] = static_cast<int>(v); });
+  split(2, normal->GetPointer(0), [d](std::size_t i, float v) { d[i] = v; });
   ostate->PopReadFramebufferBinding();
   auto t1 = std::chrono::steady_clock::now();
   this->LastReadBackTime = std::chrono::duration<double, std::milli>(t1 - t0).count();

@@ -1,6 +1,7 @@
 // Thematic data on façades: colour maps, the exact raster-to-pixel mapping
 // of the panorama, no-data cells, bad rasters, and the solar exposure
 // analysis checked against physics.
+#include "vtkBuildingPolygonBuilder.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkFacadeExtractor.h"
@@ -330,54 +331,26 @@ TEST(SolarExposure, SunPositionAgreesWithTheSolsticeAndEquinoxAltitudes)
 // Boxes as vtkCityGMLBuildingReader delivers them: one building per box.
 vtkSmartPointer<vtkPolyData> Boxes(const std::vector<std::array<double, 6>>& boxes)
 {
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkUnsignedCharArray> type;
-  type->SetName("SurfaceType");
-  vtkNew<vtkStringArray> sid, bids;
-  sid->SetName("SurfaceId");
-  bids->SetName("BuildingIds");
-  vtkNew<vtkIntArray> bidx, ring;
-  bidx->SetName("BuildingIndex");
-  ring->SetName("RingIndex");
-  vtkNew<vtkIdTypeArray> pidx;
-  pidx->SetName("PolygonIndex");
+  vtkNew<vtkBuildingPolygonBuilder> builder;
   for (std::size_t b = 0; b < boxes.size(); ++b)
   {
     const auto& x = boxes[b];
-    bids->InsertNextValue("B" + std::to_string(b));
+    const std::string name = "B" + std::to_string(b);
+    builder->AddBuilding(name);
     const double c[4][2] = { { x[0], x[2] }, { x[1], x[2] }, { x[1], x[3] }, { x[0], x[3] } };
-    auto add = [&](std::vector<std::array<double, 3>> p, int t, const std::string& id) {
-      std::vector<vtkIdType> ids;
-      for (const auto& q : p)
-        ids.push_back(pts->InsertNextPoint(q.data()));
-      polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-      type->InsertNextValue(static_cast<unsigned char>(t));
-      sid->InsertNextValue(id);
-      bidx->InsertNextValue(static_cast<int>(b));
-      ring->InsertNextValue(0);
-      pidx->InsertNextValue(polys->GetNumberOfCells() - 1);
-    };
     for (int i = 0; i < 4; ++i)
     {
       const auto& p = c[i];
       const auto& q = c[(i + 1) % 4];
-      add({ { p[0], p[1], x[4] }, { q[0], q[1], x[4] }, { q[0], q[1], x[5] }, { p[0], p[1], x[5] } },
-        vtkCityGMLBuildingReader::WallSurface, "B" + std::to_string(b) + "_W" + std::to_string(i));
+      builder->AddPolygon({ { p[0], p[1], x[4] }, { q[0], q[1], x[4] }, { q[0], q[1], x[5] }, { p[0], p[1], x[5] } },
+        vtkCityGMLBuildingReader::WallSurface, name + "_W" + std::to_string(i));
     }
-    add({ { c[0][0], c[0][1], x[5] }, { c[1][0], c[1][1], x[5] }, { c[2][0], c[2][1], x[5] }, { c[3][0], c[3][1], x[5] } },
-      vtkCityGMLBuildingReader::RoofSurface, "B" + std::to_string(b) + "_R");
-    add({ { c[0][0], c[0][1], x[4] }, { c[3][0], c[3][1], x[4] }, { c[2][0], c[2][1], x[4] }, { c[1][0], c[1][1], x[4] } },
-      vtkCityGMLBuildingReader::GroundSurface, "B" + std::to_string(b) + "_G");
+    builder->AddPolygon({ { c[0][0], c[0][1], x[5] }, { c[1][0], c[1][1], x[5] }, { c[2][0], c[2][1], x[5] }, { c[3][0], c[3][1], x[5] } },
+      vtkCityGMLBuildingReader::RoofSurface, name + "_R");
+    builder->AddPolygon({ { c[0][0], c[0][1], x[4] }, { c[3][0], c[3][1], x[4] }, { c[2][0], c[2][1], x[4] }, { c[1][0], c[1][1], x[4] } },
+      vtkCityGMLBuildingReader::GroundSurface, name + "_G");
   }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  pd->SetPolys(polys);
-  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ type, bidx, ring, pidx })
-    pd->GetCellData()->AddArray(a);
-  pd->GetCellData()->AddArray(sid);
-  pd->GetFieldData()->AddArray(bids);
-  return pd;
+  return builder->Build();
 }
 
 struct Scene
