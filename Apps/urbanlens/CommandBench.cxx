@@ -1,4 +1,4 @@
-// `urbanlens bench [--quick] [--json] [--markdown FILE] [--repeat N]`
+// `urbanlens bench [--quick] [--json] [--markdown FILE] [--repeat N] [--only TEXT] [--ours-only]`
 //
 // Measures, in one run, the panorama against what a user would do with stock
 // VTK (one orthographic render per façade, vtkWindowToImageFilter +
@@ -69,6 +69,7 @@ struct Row
 {
   std::string Model;
   long long Vertices = 0;
+  long long Triangles = 0; // drawn: one per camera that can see it
   int Cameras = 0;
   long long Pixels = 0;
   int Width = 0, Height = 0;
@@ -228,6 +229,7 @@ struct StockScene
 struct Bench
 {
   int Repeat = 5;
+  bool OursOnly = false; // --ours-only: no stock, single or 1-camera baselines (profiling)
   vtkNew<vtkRenderWindow> Window;
   std::string Renderer;
 
@@ -284,6 +286,7 @@ struct Bench
     row.Height = dims[1];
     row.Pixels = static_cast<long long>(dims[0]) * dims[1];
     row.Vertices = m.Geometry->GetNumberOfPoints();
+    row.Triangles = pass->GetLastTriangleCount();
     row.Cameras = static_cast<int>(rig->GetNumberOfRows());
     pass->ReleaseGraphicsResources(window);
   }
@@ -359,6 +362,8 @@ struct Bench
     row.Model = label;
     vtkSmartPointer<vtkTable> rig = RigFor(m, pixels, 16384);
     this->Ours(m, rig, row);
+    if (this->OursOnly)
+      return row;
     if (stock)
     {
       row.Stock = this->Stock(m, rig, row.Height, true);
@@ -488,8 +493,8 @@ int CommandBenchRead(const std::vector<std::string>& args)
 
 int CommandBench(const std::vector<std::string>& args, const std::string& self)
 {
-  bool json = false, quick = false;
-  std::string markdown;
+  bool json = false, quick = false, oursOnly = false;
+  std::string markdown, only;
   int repeat = 5;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
@@ -501,10 +506,14 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
       markdown = args[++i];
     else if (args[i] == "--repeat" && i + 1 < args.size())
       repeat = std::max(1, std::atoi(args[++i].c_str()));
+    else if (args[i] == "--only" && i + 1 < args.size())
+      only = args[++i];
+    else if (args[i] == "--ours-only")
+      oursOnly = true;
     else
     {
       std::cerr << "urbanlens: error: unexpected argument '" << args[i]
-                << "'\nusage: urbanlens bench [--quick] [--repeat N] [--json] [--markdown FILE]\n";
+                << "'\nusage: urbanlens bench [--quick] [--repeat N] [--only TEXT] [--ours-only] [--json] [--markdown FILE]\n";
       return ExitUsage;
     }
   }
@@ -512,8 +521,12 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   if (const char* d = std::getenv("URBANLENS_DATA"))
     dataDir = d;
   const std::string data = dataDir + "/";
+  // --only: the rows whose model or file name contains TEXT (profiling one
+  // case without the rest of the run).
+  auto wanted = [&only](const std::string& name) { return only.empty() || name.find(only) != std::string::npos; };
   Bench bench;
   bench.Repeat = repeat;
+  bench.OursOnly = oursOnly;
   std::vector<Row> table1, scaling, pixelRows;
 
   std::cerr << "urbanlens bench: preparing models\n";
@@ -528,6 +541,8 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
       return ExitBadInput;
     for (double px : sizes)
     {
+      if (!wanted(m.Name))
+        continue;
       std::cerr << "urbanlens bench: " << m.Name << " at " << px / 1e6 << " MP\n";
       table1.push_back(bench.Measure(m, px, true, m.Name));
     }
@@ -535,12 +550,15 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   const std::vector<int> towers = quick ? std::vector<int>{ 5, 40, 160 } : std::vector<int>{ 5, 20, 40, 80, 160, 320, 600 };
   for (int n : towers)
   {
+    if (!wanted("tower, " + std::to_string(n) + " walls"))
+      continue;
     std::cerr << "urbanlens bench: tower of " << n << " walls\n";
     scaling.push_back(bench.Measure(Tower(n), 1.07e6, n <= 320 || !quick, "tower, " + std::to_string(n) + " walls"));
   }
   for (double px : quick ? std::vector<double>{ 0.25e6, 1e6 } : std::vector<double>{ 0.25e6, 1e6, 4e6, 8e6 })
   {
-    pixelRows.push_back(bench.Measure(models[2], px, false, models[2].Name));
+    if (wanted(models[2].Name))
+      pixelRows.push_back(bench.Measure(models[2], px, false, models[2].Name));
   }
 
   struct ReaderRow
@@ -554,6 +572,8 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
          "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "CityGML_v2.gml",
          "Building_LOD2-EPSG25832.gml", "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml" })
   {
+    if (!wanted(f))
+      continue;
     std::cerr << "urbanlens bench: reading " << f << "\n";
     struct stat st;
     ::stat((data + f).c_str(), &st);
@@ -581,12 +601,14 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
   md << "# UrbanLens benchmarks\n\n"
-     << "Produced by `./build/bin/urbanlens bench" << (quick ? " --quick" : "") << " --markdown Documentation/benchmarks.md`"
+     << "Produced by `./build/bin/urbanlens bench" << (quick ? " --quick" : "")
+     << (only.empty() ? "" : " --only '" + only + "'") << (oursOnly ? " --ours-only" : "")
+     << (repeat != 5 ? " --repeat " + std::to_string(repeat) : "") << " --markdown Documentation/benchmarks.md`"
      << " on " << date << ".\n\n"
      << "Machine: " << CpuName() << ", " << ::sysconf(_SC_NPROCESSORS_ONLN) << " cores; renderer: "
      << bench.Renderer << ". Every time is the median of " << repeat
      << " runs after a warm-up run, all measured in this one run.\n\n"
-     << "Columns: *synthesis* = the panorama draw (glFinish-fenced), *read-back* = copying colour and both "
+     << "Columns: *drawn triangles* = triangles sent to the GPU, one per camera that can see it (after culling), *synthesis* = clearing the targets and the panorama draw (glFinish-fenced), *read-back* = copying colour and both "
         "float G-buffers to the CPU, *total* = render + read-back of a warm frame (geometry already on "
         "the GPU; the one-time *setup* — slab assignment and upload — is listed apart), *stock* = stock VTK "
         "with one orthographic render per façade into its own window size, vtkWindowToImageFilter and "
@@ -597,17 +619,17 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
         "a one-camera rig into the same pixels, G-buffers and read-back (the flat-cost limit of the same work). "
         "Multisampling is off in *single* and *ours*. No stylization pass exists yet, so that column is empty.\n\n";
   auto rowLine = [&md](const Row& r) {
-    md << "| " << r.Model << " | " << r.Vertices << " | " << r.Cameras << " | " << r.Width << "x" << r.Height
+    md << "| " << r.Model << " | " << r.Vertices << " | " << r.Triangles << " | " << r.Cameras << " | " << r.Width << "x" << r.Height
        << " (" << Fixed(r.Pixels / 1e6, 2) << " MP) | " << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2)
        << " | - | " << Fixed(r.ReadBack) << " | " << Fixed(r.Total) << " | " << Fixed(r.Stock) << " | "
        << Fixed(r.StockNoAA) << " | " << Fixed(r.Single) << " | " << Fixed(r.OneCamera) << " | "
        << Fixed(r.Stock / r.Total, 1) << " | " << Fixed(r.StockNoAA / r.Total, 1) << " | "
        << Fixed(r.Total / r.OneCamera, 2) << " | " << Fixed(r.Total / r.Single, 2) << " |\n";
   };
-  const char* header = "| model | vertices | cameras | pixels | setup ms | synthesis ms | stylization ms | "
+  const char* header = "| model | vertices | drawn triangles | cameras | pixels | setup ms | synthesis ms | stylization ms | "
                        "read-back ms | total ms | stock ms | stock no-MSAA ms | single ms | ours 1-camera ms | "
                        "stock/ours | stock no-MSAA/ours | ours/1-camera | ours/single |\n"
-                       "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+                       "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   md << "## Panorama stages (the paper's Table 1) against stock VTK and a single camera\n\n" << header;
   for (const Row& r : table1)
     rowLine(r);
@@ -638,35 +660,52 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
        << (r.Vtk.Ok ? Fixed(r.Vtk.WarmMs / r.Ours.WarmMs, 1) : "-") << " | " << Fixed(ourPeak) << " | "
        << Fixed(ourPeak / r.MB, 1) << " | " << (r.Vtk.Ok ? Fixed(vtkPeak) : "-") << " |\n";
   }
-  // Goal check, from the rows above.
-  auto verdict = [](bool met) { return met ? "met" : "missed"; };
-  bool stockGoal = true, stockNoAAGoal = true, flatGoal = true, singleGoal = true;
+  // Goal check, from the rows above: how many of the rows it applies to
+  // meet it.
+  struct Goal
+  {
+    int Rows = 0, Met = 0;
+    void Add(bool met)
+    {
+      ++this->Rows;
+      this->Met += met;
+    }
+    std::string Verdict() const
+    {
+      if (!this->Rows)
+        return "not measured";
+      return std::string(this->Met == this->Rows ? "met" : "missed") + " (" + std::to_string(this->Met) + " of " +
+        std::to_string(this->Rows) + " rows)";
+    }
+  };
+  Goal stockGoal, stockNoAAGoal, flatGoal, singleGoal, readerGoal, memoryGoal;
   for (const std::vector<Row>* rows : { &table1, &scaling })
     for (const Row& r : *rows)
     {
       if (r.Cameras >= 40 && std::isfinite(r.Stock))
       {
-        stockGoal &= r.Stock / r.Total >= 5;
-        stockNoAAGoal &= r.StockNoAA / r.Total >= 5;
+        stockGoal.Add(r.Stock / r.Total >= 5);
+        stockNoAAGoal.Add(r.StockNoAA / r.Total >= 5);
       }
-      flatGoal &= r.Total / r.OneCamera <= 1.3;
-      singleGoal &= r.Total / r.Single <= 1.3;
+      if (std::isfinite(r.OneCamera))
+        flatGoal.Add(r.Total / r.OneCamera <= 1.3);
+      if (std::isfinite(r.Single))
+        singleGoal.Add(r.Total / r.Single <= 1.3);
     }
-  bool readerGoal = true, memoryGoal = true;
   for (const ReaderRow& r : readers)
   {
     if (r.Vtk.Ok)
-      readerGoal &= r.Vtk.WarmMs / r.Ours.WarmMs >= 2;
+      readerGoal.Add(r.Vtk.WarmMs / r.Ours.WarmMs >= 2);
     if (r.MB > 0.5)
-      memoryGoal &= r.Ours.PeakKB / 1024.0 / r.MB <= 5;
+      memoryGoal.Add(r.Ours.PeakKB / 1024.0 / r.MB <= 5);
   }
   md << "\n## Goals (issue 4)\n\n| goal | verdict |\n|---|---|\n"
-     << "| stock/ours >= 5 at >= 40 cameras, stock with VTK's defaults (every row) | " << verdict(stockGoal) << " |\n"
-     << "| the same against stock without multisampling | " << verdict(stockNoAAGoal) << " |\n"
-     << "| ours/1-camera <= 1.3: flat in the number of cameras (every row) | " << verdict(flatGoal) << " |\n"
-     << "| ours/single <= 1.3 against stock VTK's 8-bit single render (every row) | " << verdict(singleGoal) << " |\n"
-     << "| reader >= 2x VTK's warm throughput (every file VTK reads) | " << verdict(readerGoal) << " |\n"
-     << "| reader peak memory <= 5x the file size (files over 0.5 MB) | " << verdict(memoryGoal) << " |\n";
+     << "| stock/ours >= 5 at >= 40 cameras, stock with VTK's defaults | " << stockGoal.Verdict() << " |\n"
+     << "| the same against stock without multisampling | " << stockNoAAGoal.Verdict() << " |\n"
+     << "| ours/1-camera <= 1.3: flat in the number of cameras | " << flatGoal.Verdict() << " |\n"
+     << "| ours/single <= 1.3 against stock VTK's 8-bit single render | " << singleGoal.Verdict() << " |\n"
+     << "| reader >= 2x VTK's warm throughput (files VTK reads) | " << readerGoal.Verdict() << " |\n"
+     << "| reader peak memory <= 5x the file size (files over 0.5 MB) | " << memoryGoal.Verdict() << " |\n";
 
   if (json)
   {
@@ -678,6 +717,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
         w.BeginObject()
           .Value("model", r.Model)
           .Value("vertices", r.Vertices)
+          .Value("drawn_triangles", r.Triangles)
           .Value("cameras", r.Cameras)
           .Value("pixels", r.Pixels)
           .Value("setup_ms", r.Setup)

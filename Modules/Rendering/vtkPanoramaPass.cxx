@@ -114,6 +114,7 @@ void Resample(vtkImageData* image, unsigned char* out)
 constexpr int CameraTexels = 4;
 
 const char* VertexShader = R"(//VTK::System::Dec
+//URBANLENS::Variant
 in vec3 vertexMC;
 in vec3 normalMC;
 in vec4 colorMC;
@@ -140,9 +141,14 @@ void main()
   vec4 vp = texelFetch(cameras, ivec2(3, c), 0);
   vec4 p = vec4(vertexMC, 1.0);
   vec3 clip = vec3(dot(r0, p), dot(r1, p), dot(r2, p));
-  // Keep the camera's window only, then squeeze it into its viewport columns.
+#if GPU_CLIP
+  // Keep the camera's window only. (Culled geometry comes clipped to it:
+  // a shader that merely writes gl_ClipDistance sends every triangle down
+  // llvmpipe's clipping pipeline, enabled or not.)
   gl_ClipDistance[0] = clip.x + 1.0;
   gl_ClipDistance[1] = 1.0 - clip.x;
+#endif
+  // Squeeze the camera's window into its viewport columns.
   gl_Position = vec4(mix(vp.x, vp.y, 0.5 * (clip.x + 1.0)), clip.y, clip.z, 1.0);
   viewDepth = 0.5 * (clip.z * (vp.w - vp.z) + vp.w + vp.z);
   worldPosition = vertexMC;
@@ -274,13 +280,15 @@ void main()
     gl_FragData[0] = vec4(background, 1.0);
     return;
   }
-  vec3 c = texture(colorTexture, tc).rgb;
+  vec4 color = texture(colorTexture, tc);
+  vec3 c = color.rgb;
 #if FRUSTUM
   {
     // Pixels outside the frustum are washed out; those inside keep their
     // true colours, so that thematic values still read against the legend.
+    // Background pixels (alpha 0) have no position.
     vec4 p = texture(positionTexture, tc);
-    if (p.w >= 0.0)
+    if (color.a > 0.5)
     {
       vec4 q = frustum * vec4(p.xyz, 1.0);
       if (!(q.w > 0.0 && all(lessThanEqual(abs(q.xyz), vec3(q.w)))))
@@ -340,6 +348,89 @@ struct Camera
   double HalfW, HalfH, Near, Far;
   int X0, X1;
 };
+
+// A corner of a triangle being clipped: camera coordinates (right, up,
+// depth) and what is interpolated along its edges.
+struct ClipVertex
+{
+  double E[3];
+  double P[3];
+  double UV[2];
+  double Value;
+};
+
+ClipVertex Lerp(const ClipVertex& a, const ClipVertex& b, double t)
+{
+  ClipVertex v;
+  for (int k = 0; k < 3; ++k)
+  {
+    v.E[k] = a.E[k] + t * (b.E[k] - a.E[k]);
+    v.P[k] = a.P[k] + t * (b.P[k] - a.P[k]);
+  }
+  for (int k = 0; k < 2; ++k)
+    v.UV[k] = a.UV[k] + t * (b.UV[k] - a.UV[k]);
+  v.Value = a.Value + t * (b.Value - a.Value);
+  return v;
+}
+
+// A triangle clipped by up to six planes has at most nine corners.
+struct ClipPolygon
+{
+  ClipVertex V[9];
+  int Count = 0;
+
+  // Keeps the part where sign * E[axis] <= bound (Sutherland-Hodgman).
+  void Clip(int axis, double sign, double bound)
+  {
+    ClipVertex out[9];
+    int n = 0;
+    for (int i = 0; i < this->Count && n < 9; ++i)
+    {
+      const ClipVertex& a = this->V[i];
+      const ClipVertex& b = this->V[(i + 1) % this->Count];
+      const double da = sign * a.E[axis] - bound, db = sign * b.E[axis] - bound;
+      if (da <= 0)
+        out[n++] = a;
+      if ((da < 0 && db > 0) || (da > 0 && db < 0))
+      {
+        ClipVertex v = Lerp(a, b, da / (da - db));
+        v.E[axis] = sign * bound; // exactly on the plane
+        if (n < 9)
+          out[n++] = v;
+      }
+    }
+    std::copy(out, out + n, this->V);
+    this->Count = n;
+  }
+
+  // Clips to |right| <= halfW, |up| <= halfH, near <= depth <= far;
+  // false when nothing is left.
+  bool ClipToBox(double halfW, double halfH, double nearDepth, double farDepth)
+  {
+    this->Clip(0, 1, halfW);
+    this->Clip(0, -1, halfW);
+    this->Clip(1, 1, halfH);
+    this->Clip(1, -1, halfH);
+    this->Clip(2, 1, farDepth);
+    this->Clip(2, -1, -nearDepth);
+    return this->Count >= 3;
+  }
+};
+
+Vertex MakeVertex(const Triangle& t, const ClipVertex& c, std::size_t camera)
+{
+  Vertex v;
+  for (int k = 0; k < 3; ++k)
+    v.Position[k] = static_cast<float>(c.P[k]);
+  std::copy(t.N, t.N + 3, v.Normal);
+  std::copy(t.C, t.C + 4, v.Color);
+  v.Camera = static_cast<float>(camera);
+  v.UV[0] = static_cast<float>(c.UV[0]);
+  v.UV[1] = static_cast<float>(c.UV[1]);
+  v.Layer = t.Layer;
+  v.Value = static_cast<float>(c.Value);
+  return v;
+}
 }
 
 struct vtkPanoramaPass::Internals
@@ -732,43 +823,72 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       const Camera& cam = in.Cameras[c];
       if (cam.X1 <= cam.X0)
         continue; // narrower than a pixel
-      for (const Triangle& t : tris)
+      if (!this->SlabCulling)
       {
-        if (this->SlabCulling)
-        {
-          double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+        // Every triangle for every camera; the GPU clips (gl_ClipDistance).
+        for (const Triangle& t : tris)
           for (int k = 0; k < 3; ++k)
           {
-            const Vec3 d = { t.P[k][0] - cam.Pos[0], t.P[k][1] - cam.Pos[1], t.P[k][2] - cam.Pos[2] };
-            const double e[3] = { Dot(d, cam.Right), Dot(d, cam.Up), Dot(d, cam.Dir) };
-            for (int a = 0; a < 3; ++a)
-            {
-              lo[a] = std::min(lo[a], e[a]);
-              hi[a] = std::max(hi[a], e[a]);
-            }
+            const ClipVertex v = { {}, { t.P[k][0], t.P[k][1], t.P[k][2] }, { t.UV[k][0], t.UV[k][1] }, t.Value[k] };
+            vertices.push_back(MakeVertex(t, v, c));
           }
-          if (hi[0] < -cam.HalfW || lo[0] > cam.HalfW || hi[1] < -cam.HalfH || lo[1] > cam.HalfH ||
-            hi[2] < cam.Near || lo[2] > cam.Far)
-            continue;
-          // Seen exactly edge-on (a flat roof from a horizontal camera), a
-          // triangle covers no pixel: skip it (its vertices would still cost).
-          const Vec3 n = { t.N[0], t.N[1], t.N[2] };
-          if (std::fabs(Dot(n, cam.Dir)) < 1e-6)
-            continue;
-        }
+        continue;
+      }
+      // Each triangle is clipped here to the camera's box. Unclipped, those
+      // crossing the window's sides (most, with hundreds of narrow cameras)
+      // send llvmpipe down its clipping pipeline, which costs far more per
+      // vertex than the draw itself.
+      struct Piece
+      {
+        double Depth;
+        std::size_t Triangle, First, Count;
+      };
+      std::vector<Piece> pieces;
+      std::vector<ClipVertex> clipped;
+      for (std::size_t i = 0; i < tris.size(); ++i)
+      {
+        const Triangle& t = tris[i];
+        // Seen exactly edge-on (a flat roof from a horizontal camera), a
+        // triangle covers no pixel: skip it (its vertices would still cost).
+        const Vec3 n = { t.N[0], t.N[1], t.N[2] };
+        if (std::fabs(Dot(n, cam.Dir)) < 1e-6)
+          continue;
+        ClipPolygon polygon;
         for (int k = 0; k < 3; ++k)
         {
-          Vertex v;
-          std::copy(t.P[k], t.P[k] + 3, v.Position);
-          std::copy(t.N, t.N + 3, v.Normal);
-          std::copy(t.C, t.C + 4, v.Color);
-          v.Camera = static_cast<float>(c);
+          ClipVertex& v = polygon.V[k];
+          const Vec3 d = { t.P[k][0] - cam.Pos[0], t.P[k][1] - cam.Pos[1], t.P[k][2] - cam.Pos[2] };
+          v.E[0] = Dot(d, cam.Right);
+          v.E[1] = Dot(d, cam.Up);
+          v.E[2] = Dot(d, cam.Dir);
+          v.P[0] = t.P[k][0];
+          v.P[1] = t.P[k][1];
+          v.P[2] = t.P[k][2];
           v.UV[0] = t.UV[k][0];
           v.UV[1] = t.UV[k][1];
-          v.Layer = t.Layer;
           v.Value = t.Value[k];
-          vertices.push_back(v);
         }
+        polygon.Count = 3;
+        if (!polygon.ClipToBox(cam.HalfW, cam.HalfH, cam.Near, cam.Far))
+          continue;
+        Piece piece{ 1e300, i, clipped.size(), static_cast<std::size_t>(polygon.Count) };
+        for (int k = 0; k < polygon.Count; ++k)
+        {
+          piece.Depth = std::min(piece.Depth, polygon.V[k].E[2]);
+          clipped.push_back(polygon.V[k]);
+        }
+        pieces.push_back(piece);
+      }
+      // Near pieces first: on a software rasterizer, fragments behind what
+      // is already drawn fail the early depth test and skip shading.
+      std::stable_sort(
+        pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.Depth < b.Depth; });
+      for (const Piece& piece : pieces)
+      {
+        const Triangle& t = tris[piece.Triangle];
+        for (std::size_t k = 1; k + 1 < piece.Count; ++k)
+          for (std::size_t corner : { std::size_t(0), k, k + 1 })
+            vertices.push_back(MakeVertex(t, clipped[piece.First + corner], c));
       }
     }
     if (!in.VBO)
@@ -841,7 +961,8 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   const int thematicMode = in.ThematicOn ? in.ThematicMode : 0;
   const std::string fragment = Variant(FragmentShader,
     "#define PHOTOS " + std::to_string(in.PhotoLayers > 0 ? 1 : 0) + "\n#define THEMATIC " + std::to_string(thematicMode));
-  vtkShaderProgram* program = win->GetShaderCache()->ReadyShaderProgram(VertexShader, fragment.c_str(), "");
+  const std::string vertex = Variant(VertexShader, std::string("#define GPU_CLIP ") + (in.BuiltCulling ? "0" : "1"));
+  vtkShaderProgram* program = win->GetShaderCache()->ReadyShaderProgram(vertex.c_str(), fragment.c_str(), "");
   if (!program)
   {
     vtkErrorMacro(<< "the panorama shaders did not compile");
@@ -894,14 +1015,16 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     ostate->vtkglViewport(0, 0, W, H);
     ostate->vtkglDisable(GL_SCISSOR_TEST);
     ostate->vtkglDepthMask(GL_TRUE);
-    const float nan = std::numeric_limits<float>::quiet_NaN();
+    glFinish(); // the synthesis time starts here: clears and the draw
+    auto t2 = std::chrono::steady_clock::now();
+    // Only colour and depth are cleared: background pixels are those of
+    // alpha 0, and whatever their float targets hold is never read (the
+    // read-back and the display mask it). llvmpipe clears 16-byte texels one
+    // memcpy at a time: clearing both float targets took longer than the
+    // whole draw of a 1 MP panorama.
     const float background[4] = { static_cast<float>(this->Background[0]),
       static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]), 0.0f };
-    const float noPosition[4] = { nan, nan, nan, -1.0f };
-    const float noNormal[4] = { 0.0f, 0.0f, 0.0f, nan };
     glClearBufferfv(GL_COLOR, 0, background);
-    glClearBufferfv(GL_COLOR, 1, noPosition);
-    glClearBufferfv(GL_COLOR, 2, noNormal);
     const float one = 1.0f;
     glClearBufferfv(GL_DEPTH, 0, &one);
     ostate->vtkglEnable(GL_DEPTH_TEST);
@@ -985,10 +1108,19 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     program->SetUniformi("panoramaRaster", in.CameraTexture->GetTextureUnit());
   }
 
-    glEnable(GL_CLIP_DISTANCE0);
-    glEnable(GL_CLIP_DISTANCE1);
-    glFinish();
-    auto t2 = std::chrono::steady_clock::now();
+    // Culled geometry arrives clipped to each camera's box: no clipping is
+    // left for the GPU (depth clamping keeps rounding at near/far from
+    // sending a triangle down llvmpipe's clipping pipeline).
+    const bool gpuClip = !in.BuiltCulling;
+    if (gpuClip)
+    {
+      glEnable(GL_CLIP_DISTANCE0);
+      glEnable(GL_CLIP_DISTANCE1);
+    }
+    else
+    {
+      glEnable(GL_DEPTH_CLAMP);
+    }
     if (in.VertexCount)
       glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(in.VertexCount));
     glFinish();
@@ -996,6 +1128,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     this->LastSynthesisTime = std::chrono::duration<double, std::milli>(t3 - t2).count();
     glDisable(GL_CLIP_DISTANCE0);
     glDisable(GL_CLIP_DISTANCE1);
+    glDisable(GL_DEPTH_CLAMP);
     ostate->vtkglActiveTexture(GL_TEXTURE0 + photoUnit); // VTK caches the active unit
     glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
     units->Free(photoUnit);
@@ -1274,23 +1407,29 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
   in.FBO->ActivateReadBuffer(0);
   glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, color->GetPointer(0));
   // Each float target is xyz + one scalar: split them into their arrays.
-  auto split = [&](unsigned int attachment, float* xyz, auto scalar) {
+  // The float targets are not cleared: a background pixel (alpha 0) gets
+  // the background values here, (NaN, NaN, NaN), -1, (0, 0, 0) and NaN.
+  const unsigned char* rgba8 = color->GetPointer(0);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  auto split = [&](unsigned int attachment, float* xyz, float none, auto scalar) {
     in.FBO->ActivateReadBuffer(attachment);
     glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, rgba.data());
     for (std::size_t i = 0; i < n; ++i)
     {
       const float* src = &rgba[4 * i];
-      xyz[3 * i] = src[0];
-      xyz[3 * i + 1] = src[1];
-      xyz[3 * i + 2] = src[2];
-      scalar(i, src[3]);
+      const bool covered = rgba8[4 * i + 3] != 0;
+      xyz[3 * i] = covered ? src[0] : none;
+      xyz[3 * i + 1] = covered ? src[1] : none;
+      xyz[3 * i + 2] = covered ? src[2] : none;
+      scalar(i, covered, src[3]);
     }
   };
   int* cam = camera->GetPointer(0);
   float* d = depth->GetPointer(0);
-  // Camera ids are exact small integers, -1 on background.
-  split(1, position->GetPointer(0), [cam](std::size_t i, float v) { cam[i] = static_cast<int>(v); });
-  split(2, normal->GetPointer(0), [d](std::size_t i, float v) { d[i] = v; });
+  // Camera ids are exact small integers.
+  split(1, position->GetPointer(0), nan,
+    [cam](std::size_t i, bool covered, float v) { cam[i] = covered ? static_cast<int>(v) : -1; });
+  split(2, normal->GetPointer(0), 0.0f, [d, nan](std::size_t i, bool covered, float v) { d[i] = covered ? v : nan; });
   ostate->PopReadFramebufferBinding();
   auto t1 = std::chrono::steady_clock::now();
   this->LastReadBackTime = std::chrono::duration<double, std::milli>(t1 - t0).count();
