@@ -70,6 +70,7 @@ struct Triangle
   float UV[3][2];
   float Layer;
   float Value[3];
+  long long Polygon; // source polygon: its triangles share it
 };
 
 // Photo textures share one 2D array texture, each image resampled to one
@@ -126,12 +127,11 @@ uniform sampler2D cameras;
 out vec2 uv;
 flat out float layer;
 out float value;
-out vec3 worldPosition;
-out float viewDepth;
-flat out vec3 faceNormal;
-flat out vec4 faceColor;
-flat out float cameraId;
-flat out vec3 viewDirection;
+// Few varyings: llvmpipe sets up every one for every triangle, and the
+// triangles are many (one per camera that sees them).
+out vec4 positionDepth; // world position, distance along the view
+flat out vec4 normalCamera; // normal turned to the camera, camera id
+flat out vec3 shade; // the face's lit colour (flat faces, directional lights)
 void main()
 {
   int c = int(cameraMC + 0.5);
@@ -150,12 +150,15 @@ void main()
 #endif
   // Squeeze the camera's window into its viewport columns.
   gl_Position = vec4(mix(vp.x, vp.y, 0.5 * (clip.x + 1.0)), clip.y, clip.z, 1.0);
-  viewDepth = 0.5 * (clip.z * (vp.w - vp.z) + vp.w + vp.z);
-  worldPosition = vertexMC;
-  faceNormal = normalMC;
-  faceColor = colorMC;
-  cameraId = cameraMC;
-  viewDirection = normalize(r2.xyz);
+  positionDepth = vec4(vertexMC, 0.5 * (clip.z * (vp.w - vp.z) + vp.w + vp.z));
+  vec3 viewDirection = normalize(r2.xyz);
+  vec3 n = dot(normalMC, viewDirection) > 0.0 ? -normalMC : normalMC;
+  normalCamera = vec4(n, cameraMC);
+  // Head light (each façade is seen frontally, so it alone would give every
+  // wall the same shade) plus a fixed sky light from the south-west, which
+  // tells façades of different orientation apart.
+  const vec3 sky = vec3(-0.48, -0.64, 0.6);
+  shade = colorMC.rgb * (0.3 + 0.4 * max(dot(n, -viewDirection), 0.0) + 0.3 * max(dot(n, sky), 0.0));
   uv = uvMC;
   layer = layerMC;
   value = valueMC;
@@ -166,12 +169,9 @@ void main()
 // branches: a software rasterizer pays for every branch of every fragment.
 const char* FragmentShader = R"(//VTK::System::Dec
 //URBANLENS::Variant
-in vec3 worldPosition;
-in float viewDepth;
-flat in vec3 faceNormal;
-flat in vec4 faceColor;
-flat in float cameraId;
-flat in vec3 viewDirection;
+in vec4 positionDepth;
+flat in vec4 normalCamera;
+flat in vec3 shade;
 in vec2 uv;
 flat in float layer;
 uniform sampler2DArray photos;
@@ -197,17 +197,7 @@ vec3 ThematicColor(float v)
 #endif
 void main()
 {
-  vec3 n = faceNormal;
-  if (dot(n, viewDirection) > 0.0)
-  {
-    n = -n;
-  }
-  // Head light (each façade is seen frontally, so it alone would give every
-  // wall the same shade) plus a fixed sky light from the south-west, which
-  // tells façades of different orientation apart.
-  const vec3 sky = vec3(-0.48, -0.64, 0.6);
-  float light = 0.3 + 0.4 * max(dot(n, -viewDirection), 0.0) + 0.3 * max(dot(n, sky), 0.0);
-  vec3 base = faceColor.rgb * light;
+  vec3 base = shade;
 #if PHOTOS
   if (layer >= 0.0)
   {
@@ -229,14 +219,14 @@ void main()
   {
     // The façade raster under this pixel, in the façade's own (u, v) frame,
     // where the pixel lies on the façade's plane (not a roof behind it).
-    int c = int(cameraId + 0.5);
+    int c = int(normalCamera.w + 0.5);
     vec4 f0 = texelFetch(thematicFrames, ivec2(0, c), 0);
     vec4 f1 = texelFetch(thematicFrames, ivec2(1, c), 0);
     vec4 f2 = texelFetch(thematicFrames, ivec2(2, c), 0);
     vec4 f3 = texelFetch(thematicFrames, ivec2(3, c), 0);
     if (f2.w >= 0.0)
     {
-      vec3 d = worldPosition - f0.xyz;
+      vec3 d = positionDepth.xyz - f0.xyz;
       float u = dot(d, f1.xyz);
       float v = dot(d, f2.xyz);
       float off = abs(dot(d, cross(f1.xyz, f2.xyz)));
@@ -249,8 +239,8 @@ void main()
   }
 #endif
   gl_FragData[0] = vec4(base, 1.0);
-  gl_FragData[1] = vec4(worldPosition, cameraId);
-  gl_FragData[2] = vec4(n, viewDepth);
+  gl_FragData[1] = vec4(positionDepth.xyz, normalCamera.w);
+  gl_FragData[2] = vec4(normalCamera.xyz, positionDepth.w);
 }
 )";
 
@@ -416,6 +406,155 @@ struct ClipPolygon
     return this->Count >= 3;
   }
 };
+
+// One triangle clipped to one camera's box: a convex polygon of
+// `Count` corners from `First` on.
+struct Piece
+{
+  double Depth; // nearest corner
+  std::size_t Triangle, First, Count;
+};
+
+using Point2 = std::array<double, 2>;
+double Cross2(const Point2& o, const Point2& a, const Point2& b)
+{
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+// Counter-clockwise convex hull (Andrew's monotone chain).
+std::vector<Point2> ConvexHull(std::vector<Point2> p)
+{
+  std::sort(p.begin(), p.end());
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3)
+    return p;
+  std::vector<Point2> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    while (k >= 2 && Cross2(h[k - 2], h[k - 1], p[i]) <= 0)
+      --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i)
+  {
+    while (k >= t && Cross2(h[k - 2], h[k - 1], p[i - 1]) <= 0)
+      --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+double Area2(const std::vector<Point2>& polygon)
+{
+  double a = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+  {
+    const Point2& p = polygon[i];
+    const Point2& q = polygon[(i + 1) % polygon.size()];
+    a += p[0] * q[1] - q[0] * p[1];
+  }
+  return 0.5 * a;
+}
+
+// Drops the pieces that a nearer polygon hides from this camera entirely.
+// Occluders are the polygons whose clipped pieces form one convex, planar
+// region facing the camera (a wall seen across the window, a roof): a
+// piece whose corners all lie inside such a region and behind its plane
+// cannot show a pixel, since the region is opaque and drawn too. On
+// llvmpipe each hidden triangle would still cost its setup, binning and a
+// depth test per pixel, and behind every façade stand the building's
+// other walls and its neighbours.
+void CullOccluded(
+  const std::vector<Triangle>& tris, const std::vector<ClipVertex>& clipped, std::vector<Piece>& pieces, const Camera& cam)
+{
+  struct Occluder
+  {
+    long long Polygon;
+    std::vector<Point2> Hull;
+    double Origin[3], Slope[2]; // depth = Origin z + Slope . (x, y) - Origin xy
+  };
+  std::vector<Occluder> occluders;
+  {
+    std::vector<std::size_t> order(pieces.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+      order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+      [&](std::size_t a, std::size_t b) { return tris[pieces[a].Triangle].Polygon < tris[pieces[b].Triangle].Polygon; });
+    const double minimumArea = 0.02 * (2 * cam.HalfW) * (2 * cam.HalfH);
+    for (std::size_t g = 0; g < order.size();)
+    {
+      const long long polygon = tris[pieces[order[g]].Triangle].Polygon;
+      std::size_t end = g;
+      while (end < order.size() && tris[pieces[order[end]].Triangle].Polygon == polygon)
+        ++end;
+      const Triangle& t = tris[pieces[order[g]].Triangle];
+      const Vec3 n = { t.N[0], t.N[1], t.N[2] };
+      const double nz = Dot(n, cam.Dir);
+      if (std::fabs(nz) >= 0.3)
+      {
+        Occluder o;
+        o.Polygon = polygon;
+        const ClipVertex& v0 = clipped[pieces[order[g]].First];
+        std::copy(v0.E, v0.E + 3, o.Origin);
+        o.Slope[0] = -Dot(n, cam.Right) / nz;
+        o.Slope[1] = -Dot(n, cam.Up) / nz;
+        std::vector<Point2> points;
+        double area = 0;
+        bool planar = true;
+        for (std::size_t k = g; k < end && planar; ++k)
+        {
+          const Piece& piece = pieces[order[k]];
+          std::vector<Point2> corners;
+          for (std::size_t c = 0; c < piece.Count; ++c)
+          {
+            const ClipVertex& v = clipped[piece.First + c];
+            const double depth = o.Origin[2] + o.Slope[0] * (v.E[0] - o.Origin[0]) + o.Slope[1] * (v.E[1] - o.Origin[1]);
+            planar = planar && std::fabs(depth - v.E[2]) < 1e-3;
+            corners.push_back({ v.E[0], v.E[1] });
+          }
+          area += std::fabs(Area2(corners));
+          points.insert(points.end(), corners.begin(), corners.end());
+        }
+        if (planar)
+        {
+          o.Hull = ConvexHull(points);
+          const double hullArea = o.Hull.size() >= 3 ? Area2(o.Hull) : 0;
+          // The pieces fill their hull: the region is convex (no notch, no hole).
+          if (hullArea >= minimumArea && std::fabs(hullArea - area) <= 1e-6 * hullArea)
+            occluders.push_back(std::move(o));
+        }
+      }
+      g = end;
+    }
+  }
+  if (occluders.empty())
+    return;
+  const double tolerance = 1e-9 * (cam.HalfW + cam.HalfH);
+  auto hidden = [&](const Piece& piece) {
+    const long long polygon = tris[piece.Triangle].Polygon;
+    for (const Occluder& o : occluders)
+    {
+      if (o.Polygon == polygon)
+        continue;
+      bool inside = true;
+      for (std::size_t c = 0; c < piece.Count && inside; ++c)
+      {
+        const ClipVertex& v = clipped[piece.First + c];
+        const Point2 p = { v.E[0], v.E[1] };
+        const double depth = o.Origin[2] + o.Slope[0] * (v.E[0] - o.Origin[0]) + o.Slope[1] * (v.E[1] - o.Origin[1]);
+        inside = v.E[2] >= depth + 1e-3;
+        for (std::size_t e = 0; e < o.Hull.size() && inside; ++e)
+          inside = Cross2(o.Hull[e], o.Hull[(e + 1) % o.Hull.size()], p) >= -tolerance;
+      }
+      if (inside)
+        return true;
+    }
+    return false;
+  };
+  pieces.erase(std::remove_if(pieces.begin(), pieces.end(), hidden), pieces.end());
+}
 
 Vertex MakeVertex(const Triangle& t, const ClipVertex& c, std::size_t camera)
 {
@@ -675,6 +814,9 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
         ? vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("MaterialColor"))
         : nullptr;
       auto* normals = vtkDataArray::SafeDownCast(pd->GetCellData()->GetArray("Normal"));
+      // The triangulator's PolygonIndex ties triangles to their polygon.
+      vtkDataArray* polygonIndex = pd->GetCellData()->GetArray("PolygonIndex");
+      const long long polygonBase = static_cast<long long>(i) << 40; // actor i
       // Thematic values from a named point or cell array (first component).
       vtkDataArray* pointValues = nullptr;
       vtkDataArray* cellValues = nullptr;
@@ -767,6 +909,8 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
             nrm = { nrm[0] / l, nrm[1] / l, nrm[2] / l };
         }
         Triangle t;
+        t.Polygon = polygonBase +
+          (polygonIndex ? static_cast<long long>(polygonIndex->GetTuple1(cellId - offset)) : cellId - offset);
         if (materials && materials->GetValue(4 * (cellId - offset) + 3) > 0)
           for (int k = 0; k < 4; ++k)
             t.C[k] = materials->GetValue(4 * (cellId - offset) + k);
@@ -838,11 +982,6 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       // crossing the window's sides (most, with hundreds of narrow cameras)
       // send llvmpipe down its clipping pipeline, which costs far more per
       // vertex than the draw itself.
-      struct Piece
-      {
-        double Depth;
-        std::size_t Triangle, First, Count;
-      };
       std::vector<Piece> pieces;
       std::vector<ClipVertex> clipped;
       for (std::size_t i = 0; i < tris.size(); ++i)
@@ -879,6 +1018,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
         }
         pieces.push_back(piece);
       }
+      CullOccluded(tris, clipped, pieces, cam);
       // Near pieces first: on a software rasterizer, fragments behind what
       // is already drawn fail the early depth test and skip shading.
       std::stable_sort(
