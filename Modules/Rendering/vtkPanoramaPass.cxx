@@ -538,17 +538,22 @@ void CullOccluded(
     {
       if (o.Polygon == polygon)
         continue;
+      // Behind the plane at every corner, and clearly behind at one: a
+      // piece that only touches the occluder along an edge (the next wall
+      // round a corner) goes, one coplanar with it stays.
       bool inside = true;
+      double farthest = -1e300;
       for (std::size_t c = 0; c < piece.Count && inside; ++c)
       {
         const ClipVertex& v = clipped[piece.First + c];
         const Point2 p = { v.E[0], v.E[1] };
         const double depth = o.Origin[2] + o.Slope[0] * (v.E[0] - o.Origin[0]) + o.Slope[1] * (v.E[1] - o.Origin[1]);
-        inside = v.E[2] >= depth + 1e-3;
+        inside = v.E[2] >= depth - 1e-9;
+        farthest = std::max(farthest, v.E[2] - depth);
         for (std::size_t e = 0; e < o.Hull.size() && inside; ++e)
           inside = Cross2(o.Hull[e], o.Hull[(e + 1) % o.Hull.size()], p) >= -tolerance;
       }
-      if (inside)
+      if (inside && farthest >= 1e-3)
         return true;
     }
     return false;
@@ -984,6 +989,8 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       // vertex than the draw itself.
       std::vector<Piece> pieces;
       std::vector<ClipVertex> clipped;
+      const double pixelSize = 2 * cam.HalfW / (cam.X1 - cam.X0);
+      const double minimumPieceArea = 1e-3 * pixelSize * pixelSize;
       for (std::size_t i = 0; i < tris.size(); ++i)
       {
         const Triangle& t = tris[i];
@@ -1010,6 +1017,15 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
         polygon.Count = 3;
         if (!polygon.ClipToBox(cam.HalfW, cam.HalfH, cam.Near, cam.Far))
           continue;
+        // What is left of a wall round the window's corner is a sliver
+        // along the window's side: no pixel centre lies in it.
+        {
+          std::vector<Point2> outline;
+          for (int k = 0; k < polygon.Count; ++k)
+            outline.push_back({ polygon.V[k].E[0], polygon.V[k].E[1] });
+          if (std::fabs(Area2(outline)) < minimumPieceArea)
+            continue;
+        }
         Piece piece{ 1e300, i, clipped.size(), static_cast<std::size_t>(polygon.Count) };
         for (int k = 0; k < polygon.Count; ++k)
         {
