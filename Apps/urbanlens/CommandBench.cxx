@@ -29,6 +29,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaPass.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkTable.h"
@@ -75,6 +76,7 @@ struct Row
   int Width = 0, Height = 0;
   double Setup = NAN, Synthesis = NAN, Stylization = NAN, ReadBack = NAN, Total = NAN;
   double Stock = NAN, StockNoAA = NAN, Single = NAN, OneCamera = NAN;
+  double Covered = NAN, OneCameraCovered = NAN; // fraction of the pixels showing geometry
 };
 
 // Geometry + rig of one model, prepared once.
@@ -287,6 +289,11 @@ struct Bench
     row.Pixels = static_cast<long long>(dims[0]) * dims[1];
     row.Vertices = m.Geometry->GetNumberOfPoints();
     row.Triangles = pass->GetLastTriangleCount();
+    auto* ids = vtkIntArray::SafeDownCast(image->GetPointData()->GetArray("CameraId"));
+    long long covered = 0;
+    for (vtkIdType i = 0; ids && i < ids->GetNumberOfValues(); ++i)
+      covered += ids->GetValue(i) >= 0;
+    row.Covered = static_cast<double>(covered) / std::max<long long>(1, row.Pixels);
     row.Cameras = static_cast<int>(rig->GetNumberOfRows());
     pass->ReleaseGraphicsResources(window);
   }
@@ -373,6 +380,7 @@ struct Bench
     Row one;
     this->Ours(m, OneCameraRig(m.Geometry, row.Width, row.Height), one);
     row.OneCamera = one.Total;
+    row.OneCameraCovered = one.Covered;
     return row;
   }
 };
@@ -616,20 +624,23 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
         "without multisampling (*stock no-MSAA*; the panorama has none, since G-buffer values must not be "
         "blended), *single* = one single-camera render + grab of the "
         "same geometry into the same pixel count with stock VTK (8-bit colour only), *ours 1-camera* = our pass with "
-        "a one-camera rig into the same pixels, G-buffers and read-back (the flat-cost limit of the same work). "
+        "a one-camera rig (the whole model seen from the south) into the same pixels, G-buffers and read-back, "
+        "*covered %* = the share of the panorama's pixels that show geometry, for ours and for that one camera "
+        "(each covered pixel is shaded and written; the background is only cleared). "
         "Multisampling is off in *single* and *ours*. No stylization pass exists yet, so that column is empty.\n\n";
   auto rowLine = [&md](const Row& r) {
     md << "| " << r.Model << " | " << r.Vertices << " | " << r.Triangles << " | " << r.Cameras << " | " << r.Width << "x" << r.Height
-       << " (" << Fixed(r.Pixels / 1e6, 2) << " MP) | " << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2)
+       << " (" << Fixed(r.Pixels / 1e6, 2) << " MP) | " << Fixed(100 * r.Covered, 0) << " | "
+       << Fixed(100 * r.OneCameraCovered, 0) << " | " << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2)
        << " | - | " << Fixed(r.ReadBack) << " | " << Fixed(r.Total) << " | " << Fixed(r.Stock) << " | "
        << Fixed(r.StockNoAA) << " | " << Fixed(r.Single) << " | " << Fixed(r.OneCamera) << " | "
        << Fixed(r.Stock / r.Total, 1) << " | " << Fixed(r.StockNoAA / r.Total, 1) << " | "
        << Fixed(r.Total / r.OneCamera, 2) << " | " << Fixed(r.Total / r.Single, 2) << " |\n";
   };
-  const char* header = "| model | vertices | drawn triangles | cameras | pixels | setup ms | synthesis ms | stylization ms | "
+  const char* header = "| model | vertices | drawn triangles | cameras | pixels | covered % | 1-camera covered % | setup ms | synthesis ms | stylization ms | "
                        "read-back ms | total ms | stock ms | stock no-MSAA ms | single ms | ours 1-camera ms | "
                        "stock/ours | stock no-MSAA/ours | ours/1-camera | ours/single |\n"
-                       "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+                       "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   md << "## Panorama stages (the paper's Table 1) against stock VTK and a single camera\n\n" << header;
   for (const Row& r : table1)
     rowLine(r);
@@ -638,6 +649,17 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   md << "## Scaling with the number of cameras (generated round towers, ~1 MP)\n\n" << header;
   for (const Row& r : scaling)
     rowLine(r);
+  if (scaling.size() >= 2)
+  {
+    // Every tower fills its panorama alike (one wall per camera, all of
+    // the same size): the cost at equal coverage against the camera count.
+    const Row& a = scaling.front();
+    const Row& b = scaling.back();
+    md << "\nFrom " << a.Cameras << " to " << b.Cameras << " cameras (x" << Fixed(double(b.Cameras) / a.Cameras, 0)
+       << ", coverage " << Fixed(100 * a.Covered, 0) << " % and " << Fixed(100 * b.Covered, 0)
+       << " %) the total grows x" << Fixed(b.Total / a.Total, 2) << " and the synthesis x"
+       << Fixed(b.Synthesis / a.Synthesis, 2) << ".\n";
+  }
   md << "\n## Scaling with the number of pixels (" << models[2].Name << ")\n\n" << header;
   for (const Row& r : pixelRows)
     rowLine(r);
@@ -717,6 +739,8 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
         w.BeginObject()
           .Value("model", r.Model)
           .Value("vertices", r.Vertices)
+          .Value("covered", r.Covered)
+          .Value("one_camera_covered", r.OneCameraCovered)
           .Value("drawn_triangles", r.Triangles)
           .Value("cameras", r.Cameras)
           .Value("pixels", r.Pixels)

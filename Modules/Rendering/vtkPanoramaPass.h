@@ -14,15 +14,22 @@
  *
  * Why one draw call: VTK's usual path costs a full pass through the
  * pipeline per renderer/viewport, so N cameras cost N renders. Here each
- * triangle is assigned once, on the CPU, to the cameras whose clipping slab
- * (window x depth range) it can touch, and emitted once per such camera
- * with that camera id as a vertex attribute. The vertex shader applies the
- * camera's orthographic view-projection (fetched from a float texture),
- * squeezes the result into the camera's viewport columns and clips it to
- * them with gl_ClipDistance; depth clipping does near/far. The cost is one
- * pass over the (assigned) geometry plus the pixels, whatever the number
- * of cameras. SlabCulling off assigns every triangle to every camera, for
- * comparison.
+ * triangle is clipped once, on the CPU, to the box (window x depth range)
+ * of every camera, and what is left is emitted for that camera with its
+ * camera id as a vertex attribute: edge-on triangles, slivers under a
+ * pixel and pieces hidden behind a nearer convex, planar polygon of the
+ * same camera are left out, and the rest goes near first (early depth
+ * test). The vertex shader applies the camera's orthographic
+ * view-projection (fetched from a float texture) and squeezes the result
+ * into the camera's viewport columns. The cost is one pass over the
+ * (assigned) geometry plus the pixels, whatever the number of cameras.
+ * SlabCulling off assigns every triangle to every camera and lets the GPU
+ * clip (gl_ClipDistance), for comparison: the output is the same, to
+ * float rounding of positions and depths.
+ *
+ * Only colour and depth are cleared per synthesis: a background pixel is
+ * one of alpha 0, and its float targets are undefined on the GPU (ReadBack
+ * and the display mask them).
  *
  * Colour: photographs where the polydata carries CityGML texture
  * coordinates and its images can be read, and X3DMaterial colours (the
@@ -72,7 +79,10 @@ public:
   ///@}
 
   ///@{
-  /** Assign triangles only to the cameras whose slab they touch (default on). */
+  /**
+   * Clip and cull on the CPU: triangles go only to the cameras whose box
+   * they reach and that can see them (default on).
+   */
   vtkSetMacro(SlabCulling, bool);
   vtkGetMacro(SlabCulling, bool);
   vtkBooleanMacro(SlabCulling, bool);
