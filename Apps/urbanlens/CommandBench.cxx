@@ -77,6 +77,7 @@ struct Row
   double Setup = NAN, Synthesis = NAN, Stylization = NAN, ReadBack = NAN, Total = NAN;
   double Stock = NAN, StockNoAA = NAN, Single = NAN, OneCamera = NAN;
   double Covered = NAN, OneCameraCovered = NAN; // fraction of the pixels showing geometry
+  double OneCameraSynthesis = NAN;
 };
 
 // Geometry + rig of one model, prepared once.
@@ -381,6 +382,7 @@ struct Bench
     this->Ours(m, OneCameraRig(m.Geometry, row.Width, row.Height), one);
     row.OneCamera = one.Total;
     row.OneCameraCovered = one.Covered;
+    row.OneCameraSynthesis = one.Synthesis;
     return row;
   }
 };
@@ -618,7 +620,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
      << " runs after a warm-up run, all measured in this one run.\n\n"
      << "Columns: *drawn triangles* = triangles sent to the GPU, one per camera that can see it (after culling), *synthesis* = clearing the targets and the panorama draw (glFinish-fenced), *read-back* = copying colour and both "
         "float G-buffers to the CPU, *total* = render + read-back of a warm frame (geometry already on "
-        "the GPU; the one-time *setup* — slab assignment and upload — is listed apart), *stock* = stock VTK "
+        "the GPU; the one-time *setup* — clipping, culling and upload — is listed apart), *stock* = stock VTK "
         "with one orthographic render per façade into its own window size, vtkWindowToImageFilter and "
         "vtkImageAppend (what a user would write), with VTK's defaults (8x multisampling), and the same "
         "without multisampling (*stock no-MSAA*; the panorama has none, since G-buffer values must not be "
@@ -626,29 +628,44 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
         "same geometry into the same pixel count with stock VTK (8-bit colour only), *ours 1-camera* = our pass with "
         "a one-camera rig (the whole model seen from the south) into the same pixels, G-buffers and read-back, "
         "*covered %* = the share of the panorama's pixels that show geometry, for ours and for that one camera "
-        "(each covered pixel is shaded and written; the background is only cleared). "
+        "(each covered pixel is shaded and written; the background is only cleared), *synthesis ns per covered "
+        "pixel* = the synthesis time over the covered pixels, for ours and for that one camera (equal "
+        "figures mean a cost flat in the number of cameras). "
         "Multisampling is off in *single* and *ours*. No stylization pass exists yet, so that column is empty.\n\n";
-  auto rowLine = [&md](const Row& r) {
-    md << "| " << r.Model << " | " << r.Vertices << " | " << r.Triangles << " | " << r.Cameras << " | " << r.Width << "x" << r.Height
-       << " (" << Fixed(r.Pixels / 1e6, 2) << " MP) | " << Fixed(100 * r.Covered, 0) << " | "
-       << Fixed(100 * r.OneCameraCovered, 0) << " | " << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2)
-       << " | - | " << Fixed(r.ReadBack) << " | " << Fixed(r.Total) << " | " << Fixed(r.Stock) << " | "
-       << Fixed(r.StockNoAA) << " | " << Fixed(r.Single) << " | " << Fixed(r.OneCamera) << " | "
-       << Fixed(r.Stock / r.Total, 1) << " | " << Fixed(r.StockNoAA / r.Total, 1) << " | "
-       << Fixed(r.Total / r.OneCamera, 2) << " | " << Fixed(r.Total / r.Single, 2) << " |\n";
+  // Two tables per series: the paper's stages, then the baselines.
+  auto stageTable = [&md](const std::vector<Row>& rows) {
+    md << "| model | vertices | drawn triangles | cameras | pixels | covered % | setup ms | synthesis ms | "
+          "stylization ms | read-back ms | total ms |\n|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n";
+    for (const Row& r : rows)
+      md << "| " << r.Model << " | " << r.Vertices << " | " << r.Triangles << " | " << r.Cameras << " | " << r.Width
+         << "x" << r.Height << " (" << Fixed(r.Pixels / 1e6, 2) << " MP) | " << Fixed(100 * r.Covered, 0) << " | "
+         << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2) << " | - | " << Fixed(r.ReadBack) << " | "
+         << Fixed(r.Total) << " |\n";
   };
-  const char* header = "| model | vertices | drawn triangles | cameras | pixels | covered % | 1-camera covered % | setup ms | synthesis ms | stylization ms | "
-                       "read-back ms | total ms | stock ms | stock no-MSAA ms | single ms | ours 1-camera ms | "
-                       "stock/ours | stock no-MSAA/ours | ours/1-camera | ours/single |\n"
-                       "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  md << "## Panorama stages (the paper's Table 1) against stock VTK and a single camera\n\n" << header;
-  for (const Row& r : table1)
-    rowLine(r);
+  // Synthesis per covered pixel: each covered pixel is shaded and
+  // written, the background only cleared.
+  auto perCovered = [](double ms, double covered, long long pixels) { return 1e6 * ms / (covered * pixels); };
+  auto baselineTable = [&md, &perCovered](const std::vector<Row>& rows) {
+    md << "\n| model | cameras | pixels | total ms | stock ms | stock no-MSAA ms | single ms | ours 1-camera ms | "
+          "1-camera covered % | stock/ours | stock no-MSAA/ours | ours/1-camera | ours/single | synthesis ns per "
+          "covered pixel, ours | the same, 1-camera |\n"
+          "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const Row& r : rows)
+      md << "| " << r.Model << " | " << r.Cameras << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | " << Fixed(r.Total)
+         << " | " << Fixed(r.Stock) << " | " << Fixed(r.StockNoAA) << " | " << Fixed(r.Single) << " | "
+         << Fixed(r.OneCamera) << " | " << Fixed(100 * r.OneCameraCovered, 0) << " | " << Fixed(r.Stock / r.Total, 1)
+         << " | " << Fixed(r.StockNoAA / r.Total, 1) << " | " << Fixed(r.Total / r.OneCamera, 2) << " | "
+         << Fixed(r.Total / r.Single, 2) << " | " << Fixed(perCovered(r.Synthesis, r.Covered, r.Pixels), 1) << " | "
+         << Fixed(perCovered(r.OneCameraSynthesis, r.OneCameraCovered, r.Pixels), 1) << " |\n";
+  };
+  md << "## Panorama stages (the paper's Table 1) against stock VTK and a single camera\n\n";
+  stageTable(table1);
   md << "\nPaper (GTX 580): 22.7k vertices, 11 cameras, 5.58 MP: synthesis 1.45 ms, read-back 262.75 ms, "
-        "total 669.95 ms; 1.1M vertices, 49 cameras: synthesis 10.16 ms (Pasewaldt et al. 2013, Table 1).\n\n";
-  md << "## Scaling with the number of cameras (generated round towers, ~1 MP)\n\n" << header;
-  for (const Row& r : scaling)
-    rowLine(r);
+        "total 669.95 ms; 1.1M vertices, 49 cameras: synthesis 10.16 ms (Pasewaldt et al. 2013, Table 1).\n";
+  baselineTable(table1);
+  md << "\n## Scaling with the number of cameras (generated round towers, ~1 MP)\n\n";
+  stageTable(scaling);
+  baselineTable(scaling);
   if (scaling.size() >= 2)
   {
     // Every tower fills its panorama alike (one wall per camera, all of
@@ -660,9 +677,9 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
        << " %) the total grows x" << Fixed(b.Total / a.Total, 2) << " and the synthesis x"
        << Fixed(b.Synthesis / a.Synthesis, 2) << ".\n";
   }
-  md << "\n## Scaling with the number of pixels (" << models[2].Name << ")\n\n" << header;
-  for (const Row& r : pixelRows)
-    rowLine(r);
+  md << "\n## Scaling with the number of pixels (" << models[2].Name << ")\n\n";
+  stageTable(pixelRows);
+  baselineTable(pixelRows);
   md << "\n## Reader: vtkCityGMLBuildingReader against VTK's vtkCityGMLReader (LOD 2)\n\n"
      << "Each measurement runs in a fresh process: *cold* is its first read (includes first-use costs "
         "such as page faults in the libraries), *warm* the median of five more reads in that process. "
@@ -753,6 +770,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
           .Value("stock_no_msaa_ms", r.StockNoAA)
           .Value("single_ms", r.Single)
           .Value("one_camera_ms", r.OneCamera)
+          .Value("one_camera_synthesis_ms", r.OneCameraSynthesis)
           .EndObject();
       }
     w.EndArray();
