@@ -471,31 +471,53 @@ void CullOccluded(
 {
   struct Occluder
   {
-    long long Polygon;
+    int Kind; // 0: one polygon, 1: coplanar pieces of several polygons
+    long long Key;
     std::vector<Point2> Hull;
     double Origin[3], Slope[2]; // depth = Origin z + Slope . (x, y) - Origin xy
   };
-  std::vector<Occluder> occluders;
+  // Occluders are grouped two ways: by source polygon, and by plane (a
+  // façade of several wall polygons, a wall split at a building part).
+  std::vector<long long> keys[2];
+  for (const Piece& piece : pieces)
   {
+    const Triangle& t = tris[piece.Triangle];
+    keys[0].push_back(t.Polygon);
+    Vec3 n = { t.N[0], t.N[1], t.N[2] };
+    if (Dot(n, cam.Dir) > 0)
+      n = { -n[0], -n[1], -n[2] };
+    const double d = n[0] * t.P[0][0] + n[1] * t.P[0][1] + n[2] * t.P[0][2];
+    // A coarse key: pieces that share it are checked for coplanarity below.
+    long long key = 0;
+    for (const double q : { n[0] * 200, n[1] * 200, n[2] * 200, d * 100 })
+      key = key * 1000003 + std::llround(q);
+    keys[1].push_back(key);
+  }
+  std::vector<Occluder> occluders;
+  const double minimumArea = 0.02 * (2 * cam.HalfW) * (2 * cam.HalfH);
+  for (int kind = 0; kind < 2; ++kind)
+  {
+    const std::vector<long long>& key = keys[kind];
     std::vector<std::size_t> order(pieces.size());
     for (std::size_t i = 0; i < order.size(); ++i)
       order[i] = i;
-    std::stable_sort(order.begin(), order.end(),
-      [&](std::size_t a, std::size_t b) { return tris[pieces[a].Triangle].Polygon < tris[pieces[b].Triangle].Polygon; });
-    const double minimumArea = 0.02 * (2 * cam.HalfW) * (2 * cam.HalfH);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
     for (std::size_t g = 0; g < order.size();)
     {
-      const long long polygon = tris[pieces[order[g]].Triangle].Polygon;
       std::size_t end = g;
-      while (end < order.size() && tris[pieces[order[end]].Triangle].Polygon == polygon)
+      while (end < order.size() && key[order[end]] == key[order[g]])
         ++end;
       const Triangle& t = tris[pieces[order[g]].Triangle];
       const Vec3 n = { t.N[0], t.N[1], t.N[2] };
       const double nz = Dot(n, cam.Dir);
-      if (std::fabs(nz) >= 0.3)
+      // A plane group of one polygon is that polygon's occluder again.
+      const bool repeat = kind == 1 && std::all_of(order.begin() + g, order.begin() + end,
+        [&](std::size_t i) { return keys[0][i] == keys[0][order[g]]; });
+      if (std::fabs(nz) >= 0.3 && !repeat)
       {
         Occluder o;
-        o.Polygon = polygon;
+        o.Kind = kind;
+        o.Key = key[order[g]];
         const ClipVertex& v0 = clipped[pieces[order[g]].First];
         std::copy(v0.E, v0.E + 3, o.Origin);
         o.Slope[0] = -Dot(n, cam.Right) / nz;
@@ -521,7 +543,8 @@ void CullOccluded(
         {
           o.Hull = ConvexHull(points);
           const double hullArea = o.Hull.size() >= 3 ? Area2(o.Hull) : 0;
-          // The pieces fill their hull: the region is convex (no notch, no hole).
+          // The pieces fill their hull: the region is convex (no notch, no
+          // hole, no gap between polygons, none overlapping another).
           if (hullArea >= minimumArea && std::fabs(hullArea - area) <= 1e-6 * hullArea)
             occluders.push_back(std::move(o));
         }
@@ -532,12 +555,14 @@ void CullOccluded(
   if (occluders.empty())
     return;
   const double tolerance = 1e-9 * (cam.HalfW + cam.HalfH);
-  auto hidden = [&](const Piece& piece) {
-    const long long polygon = tris[piece.Triangle].Polygon;
+  std::vector<bool> gone(pieces.size(), false);
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+  {
+    const Piece& piece = pieces[i];
     for (const Occluder& o : occluders)
     {
-      if (o.Polygon == polygon)
-        continue;
+      if (o.Key == keys[o.Kind][i])
+        continue; // a piece of the occluder itself
       // Behind the plane at every corner, and clearly behind at one: a
       // piece that only touches the occluder along an edge (the next wall
       // round a corner) goes, one coplanar with it stays.
@@ -554,11 +579,17 @@ void CullOccluded(
           inside = Cross2(o.Hull[e], o.Hull[(e + 1) % o.Hull.size()], p) >= -tolerance;
       }
       if (inside && farthest >= 1e-3)
-        return true;
+      {
+        gone[i] = true;
+        break;
+      }
     }
-    return false;
-  };
-  pieces.erase(std::remove_if(pieces.begin(), pieces.end(), hidden), pieces.end());
+  }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    if (!gone[i])
+      pieces[kept++] = pieces[i];
+  pieces.resize(kept);
 }
 
 Vertex MakeVertex(const Triangle& t, const ClipVertex& c, std::size_t camera)
