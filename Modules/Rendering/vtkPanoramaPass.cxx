@@ -416,36 +416,7 @@ struct Piece
 };
 
 using Point2 = std::array<double, 2>;
-double Cross2(const Point2& o, const Point2& a, const Point2& b)
-{
-  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
-
-// Counter-clockwise convex hull (Andrew's monotone chain).
-std::vector<Point2> ConvexHull(std::vector<Point2> p)
-{
-  std::sort(p.begin(), p.end());
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3)
-    return p;
-  std::vector<Point2> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-  {
-    while (k >= 2 && Cross2(h[k - 2], h[k - 1], p[i]) <= 0)
-      --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i)
-  {
-    while (k >= t && Cross2(h[k - 2], h[k - 1], p[i - 1]) <= 0)
-      --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
+// Signed area of a polygon (counter-clockwise positive).
 double Area2(const std::vector<Point2>& polygon)
 {
   double a = 0;
@@ -458,137 +429,177 @@ double Area2(const std::vector<Point2>& polygon)
   return 0.5 * a;
 }
 
-// Drops the pieces that a nearer polygon hides from this camera entirely.
-// Occluders are the polygons whose clipped pieces form one convex, planar
-// region facing the camera (a wall seen across the window, a roof): a
-// piece whose corners all lie inside such a region and behind its plane
-// cannot show a pixel, since the region is opaque and drawn too. On
-// llvmpipe each hidden triangle would still cost its setup, binning and a
-// depth test per pixel, and behind every façade stand the building's
-// other walls and its neighbours.
-void CullOccluded(
-  const std::vector<Triangle>& tris, const std::vector<ClipVertex>& clipped, std::vector<Piece>& pieces, const Camera& cam)
+// Drops the pieces that cannot show a single pixel of this camera: those
+// that cover no pixel centre, and those behind nearer pieces at every
+// pixel centre they might cover. Behind every façade stand the building's
+// other walls and its neighbours; on llvmpipe each hidden triangle would
+// still cost its setup, binning and a depth test per pixel (on the Berlin
+// district, nine drawn triangles in ten were hidden).
+//
+// A small software depth buffer of the camera's viewport decides it, made
+// conservative so that the GPU's picture stays the same: a piece sets the
+// depth only at the centres it surely covers (inside it by a margin far
+// above the GPU's sub-pixel precision), a piece is tested at every centre
+// it might cover (within that margin outside it), and it goes only if it is
+// behind by 1 mm everywhere (coplanar surfaces keep their draw order).
+// Whatever sets a depth is itself kept, since it is nearest there.
+void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, const std::vector<ClipVertex>& clipped,
+  const Camera& cam, int height, std::vector<float>& depthBuffer)
 {
-  struct Occluder
+  const int width = cam.X1 - cam.X0;
+  if (width <= 0 || height <= 0 || pieces.empty())
+    return;
+  const double sx = width / (2 * cam.HalfW), sy = height / (2 * cam.HalfH);
+  constexpr double margin = 0.01; // pixels
+  struct Shape
   {
-    int Kind; // 0: one polygon, 1: coplanar pieces of several polygons
-    long long Key;
-    std::vector<Point2> Hull;
-    double Origin[3], Slope[2]; // depth = Origin z + Slope . (x, y) - Origin xy
+    int Count;
+    double X[9], Y[9];      // corners in pixels
+    double A[9], B[9], C[9]; // edge k: A x + B y + C >= 0 inside, in pixels from the edge
+    double Margin[9];        // how far inside edge k a centre must be to be surely covered
+    double Z0, Dx, Dy;      // depth at pixel (x, y) = Z0 + Dx x + Dy y
+    int Box[4];             // pixel range that might be covered
   };
-  // Occluders are grouped two ways: by source polygon, and by plane (a
-  // façade of several wall polygons, a wall split at a building part).
-  std::vector<long long> keys[2];
-  for (const Piece& piece : pieces)
-  {
+  auto shape = [&](const Piece& piece, Shape& s) {
+    s.Count = static_cast<int>(piece.Count);
+    double area = 0;
+    for (int k = 0; k < s.Count; ++k)
+    {
+      const ClipVertex& v = clipped[piece.First + k];
+      s.X[k] = (v.E[0] + cam.HalfW) * sx;
+      s.Y[k] = (v.E[1] + cam.HalfH) * sy;
+    }
+    for (int k = 0; k < s.Count; ++k)
+    {
+      const int l = (k + 1) % s.Count;
+      area += s.X[k] * s.Y[l] - s.X[l] * s.Y[k];
+    }
+    const double orientation = area >= 0 ? 1.0 : -1.0;
+    for (int k = 0; k < s.Count; ++k)
+    {
+      const int l = (k + 1) % s.Count;
+      const double ex = s.X[l] - s.X[k], ey = s.Y[l] - s.Y[k];
+      const double length = std::hypot(ex, ey);
+      s.Margin[k] = margin;
+      if (length < 1e-9)
+      {
+        // A corner twice (clipping through a vertex): no edge.
+        s.A[k] = s.B[k] = 0;
+        s.C[k] = 1e300;
+        continue;
+      }
+      s.A[k] = -orientation * ey / length;
+      s.B[k] = orientation * ex / length;
+      s.C[k] = -(s.A[k] * s.X[k] + s.B[k] * s.Y[k]);
+    }
+    // The piece's plane (it is part of one triangle) as depth over pixels.
     const Triangle& t = tris[piece.Triangle];
-    keys[0].push_back(t.Polygon);
-    Vec3 n = { t.N[0], t.N[1], t.N[2] };
-    if (Dot(n, cam.Dir) > 0)
-      n = { -n[0], -n[1], -n[2] };
-    const double d = n[0] * t.P[0][0] + n[1] * t.P[0][1] + n[2] * t.P[0][2];
-    // A coarse key: pieces that share it are checked for coplanarity below.
-    long long key = 0;
-    for (const double q : { n[0] * 200, n[1] * 200, n[2] * 200, d * 100 })
-      key = key * 1000003 + std::llround(q);
-    keys[1].push_back(key);
-  }
-  std::vector<Occluder> occluders;
-  const double minimumArea = 0.02 * (2 * cam.HalfW) * (2 * cam.HalfH);
-  for (int kind = 0; kind < 2; ++kind)
+    const Vec3 n = { t.N[0], t.N[1], t.N[2] };
+    const double nz = Dot(n, cam.Dir);
+    const ClipVertex& v0 = clipped[piece.First];
+    s.Dx = -Dot(n, cam.Right) / nz / sx;
+    s.Dy = -Dot(n, cam.Up) / nz / sy;
+    s.Z0 = v0.E[2] - s.Dx * s.X[0] - s.Dy * s.Y[0];
+    double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+    for (int k = 0; k < s.Count; ++k)
+    {
+      lo[0] = std::min(lo[0], s.X[k]);
+      hi[0] = std::max(hi[0], s.X[k]);
+      lo[1] = std::min(lo[1], s.Y[k]);
+      hi[1] = std::max(hi[1], s.Y[k]);
+    }
+    // Pixel centres (i + 0.5) within the box grown by the margin.
+    s.Box[0] = std::max(0, static_cast<int>(std::ceil(lo[0] - margin - 0.5)));
+    s.Box[1] = std::min(width - 1, static_cast<int>(std::floor(hi[0] + margin - 0.5)));
+    s.Box[2] = std::max(0, static_cast<int>(std::ceil(lo[1] - margin - 0.5)));
+    s.Box[3] = std::min(height - 1, static_cast<int>(std::floor(hi[1] + margin - 0.5)));
+  };
+  auto inside = [](const Shape& s, double x, double y, double by) {
+    for (int k = 0; k < s.Count; ++k)
+      if (s.A[k] * x + s.B[k] * y + s.C[k] < by)
+        return false;
+    return true;
+  };
+  auto surelyInside = [](const Shape& s, double x, double y) {
+    for (int k = 0; k < s.Count; ++k)
+      if (s.A[k] * x + s.B[k] * y + s.C[k] < s.Margin[k])
+        return false;
+    return true;
+  };
+  std::vector<Shape> shapes(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    shape(pieces[i], shapes[i]);
+  // An edge between two triangles of one polygon (a diagonal of a wall) is
+  // inside that polygon: the GPU covers a centre on it with one of the two,
+  // so it needs no margin. Without this, the pixels along every diagonal
+  // would count as uncovered and nothing behind a wall would go.
   {
-    const std::vector<long long>& key = keys[kind];
     std::vector<std::size_t> order(pieces.size());
     for (std::size_t i = 0; i < order.size(); ++i)
       order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+    auto polygon = [&](std::size_t i) { return tris[pieces[i].Triangle].Polygon; };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return polygon(a) < polygon(b); });
     for (std::size_t g = 0; g < order.size();)
     {
       std::size_t end = g;
-      while (end < order.size() && key[order[end]] == key[order[g]])
+      while (end < order.size() && polygon(order[end]) == polygon(order[g]))
         ++end;
-      const Triangle& t = tris[pieces[order[g]].Triangle];
-      const Vec3 n = { t.N[0], t.N[1], t.N[2] };
-      const double nz = Dot(n, cam.Dir);
-      // A plane group of one polygon is that polygon's occluder again.
-      const bool repeat = kind == 1 && std::all_of(order.begin() + g, order.begin() + end,
-        [&](std::size_t i) { return keys[0][i] == keys[0][order[g]]; });
-      if (std::fabs(nz) >= 0.3 && !repeat)
-      {
-        Occluder o;
-        o.Kind = kind;
-        o.Key = key[order[g]];
-        const ClipVertex& v0 = clipped[pieces[order[g]].First];
-        std::copy(v0.E, v0.E + 3, o.Origin);
-        o.Slope[0] = -Dot(n, cam.Right) / nz;
-        o.Slope[1] = -Dot(n, cam.Up) / nz;
-        std::vector<Point2> points;
-        double area = 0;
-        bool planar = true;
-        for (std::size_t k = g; k < end && planar; ++k)
+      for (std::size_t a = g; a < end; ++a)
+        for (std::size_t b = g; b < end; ++b)
         {
-          const Piece& piece = pieces[order[k]];
-          std::vector<Point2> corners;
-          for (std::size_t c = 0; c < piece.Count; ++c)
+          if (a == b || pieces[order[a]].Triangle == pieces[order[b]].Triangle)
+            continue;
+          Shape& p = shapes[order[a]];
+          const Shape& q = shapes[order[b]];
+          for (int k = 0; k < p.Count; ++k)
           {
-            const ClipVertex& v = clipped[piece.First + c];
-            const double depth = o.Origin[2] + o.Slope[0] * (v.E[0] - o.Origin[0]) + o.Slope[1] * (v.E[1] - o.Origin[1]);
-            planar = planar && std::fabs(depth - v.E[2]) < 1e-3;
-            corners.push_back({ v.E[0], v.E[1] });
+            const int kn = (k + 1) % p.Count;
+            for (int m = 0; m < q.Count; ++m)
+            {
+              // q's edge m runs along p's edge k and covers it whole.
+              const int mn = (m + 1) % q.Count;
+              auto onLine = [&](double x, double y) { return std::fabs(p.A[k] * x + p.B[k] * y + p.C[k]) < 1e-6; };
+              if (!onLine(q.X[m], q.Y[m]) || !onLine(q.X[mn], q.Y[mn]))
+                continue;
+              const double dx = p.X[kn] - p.X[k], dy = p.Y[kn] - p.Y[k];
+              const double len2 = dx * dx + dy * dy;
+              auto along = [&](double x, double y) { return ((x - p.X[k]) * dx + (y - p.Y[k]) * dy) / len2; };
+              const double t0 = along(q.X[m], q.Y[m]), t1 = along(q.X[mn], q.Y[mn]);
+              if (std::min(t0, t1) <= 1e-9 && std::max(t0, t1) >= 1 - 1e-9)
+                p.Margin[k] = -1e-9;
+            }
           }
-          area += std::fabs(Area2(corners));
-          points.insert(points.end(), corners.begin(), corners.end());
         }
-        if (planar)
-        {
-          o.Hull = ConvexHull(points);
-          const double hullArea = o.Hull.size() >= 3 ? Area2(o.Hull) : 0;
-          // The pieces fill their hull: the region is convex (no notch, no
-          // hole, no gap between polygons, none overlapping another).
-          if (hullArea >= minimumArea && std::fabs(hullArea - area) <= 1e-6 * hullArea)
-            occluders.push_back(std::move(o));
-        }
-      }
       g = end;
     }
   }
-  if (occluders.empty())
-    return;
-  const double tolerance = 1e-9 * (cam.HalfW + cam.HalfH);
-  std::vector<bool> gone(pieces.size(), false);
-  for (std::size_t i = 0; i < pieces.size(); ++i)
-  {
-    const Piece& piece = pieces[i];
-    for (const Occluder& o : occluders)
-    {
-      if (o.Key == keys[o.Kind][i])
-        continue; // a piece of the occluder itself
-      // Behind the plane at every corner, and clearly behind at one: a
-      // piece that only touches the occluder along an edge (the next wall
-      // round a corner) goes, one coplanar with it stays.
-      bool inside = true;
-      double farthest = -1e300;
-      for (std::size_t c = 0; c < piece.Count && inside; ++c)
+  depthBuffer.assign(static_cast<std::size_t>(width) * height, std::numeric_limits<float>::infinity());
+  for (const Shape& s : shapes)
+    for (int y = s.Box[2]; y <= s.Box[3]; ++y)
+      for (int x = s.Box[0]; x <= s.Box[1]; ++x)
       {
-        const ClipVertex& v = clipped[piece.First + c];
-        const Point2 p = { v.E[0], v.E[1] };
-        const double depth = o.Origin[2] + o.Slope[0] * (v.E[0] - o.Origin[0]) + o.Slope[1] * (v.E[1] - o.Origin[1]);
-        inside = v.E[2] >= depth - 1e-9;
-        farthest = std::max(farthest, v.E[2] - depth);
-        for (std::size_t e = 0; e < o.Hull.size() && inside; ++e)
-          inside = Cross2(o.Hull[e], o.Hull[(e + 1) % o.Hull.size()], p) >= -tolerance;
+        const double cx = x + 0.5, cy = y + 0.5;
+        if (surelyInside(s, cx, cy))
+        {
+          float& z = depthBuffer[static_cast<std::size_t>(y) * width + x];
+          z = std::min(z, static_cast<float>(s.Z0 + s.Dx * cx + s.Dy * cy));
+        }
       }
-      if (inside && farthest >= 1e-3)
-      {
-        gone[i] = true;
-        break;
-      }
-    }
-  }
   std::size_t kept = 0;
   for (std::size_t i = 0; i < pieces.size(); ++i)
-    if (!gone[i])
+  {
+    const Shape& s = shapes[i];
+    bool visible = false;
+    for (int y = s.Box[2]; y <= s.Box[3] && !visible; ++y)
+      for (int x = s.Box[0]; x <= s.Box[1] && !visible; ++x)
+      {
+        const double cx = x + 0.5, cy = y + 0.5;
+        visible = inside(s, cx, cy, -margin) &&
+          s.Z0 + s.Dx * cx + s.Dy * cy < depthBuffer[static_cast<std::size_t>(y) * width + x] + 1e-3;
+      }
+    if (visible)
       pieces[kept++] = pieces[i];
+  }
   pieces.resize(kept);
 }
 
@@ -995,9 +1006,10 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       }
     }
 
-    // Assign each triangle to the cameras whose slab its box touches.
+    // Each camera gets the pieces of the triangles it can see.
     std::vector<Vertex> vertices;
     vertices.reserve(tris.size() * 3 * 2);
+    std::vector<float> depthScratch;
     for (std::size_t c = 0; c < in.Cameras.size(); ++c)
     {
       const Camera& cam = in.Cameras[c];
@@ -1065,7 +1077,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
         }
         pieces.push_back(piece);
       }
-      CullOccluded(tris, clipped, pieces, cam);
+      CullHidden(pieces, tris, clipped, cam, H, depthScratch);
       // Near pieces first: on a software rasterizer, fragments behind what
       // is already drawn fail the early depth test and skip shading.
       std::stable_sort(
