@@ -17,9 +17,9 @@
  * triangle is clipped once, on the CPU, to the box (window x depth range)
  * of every camera, and what is left is emitted for that camera with its
  * camera id as a vertex attribute: edge-on triangles, slivers under a
- * pixel and pieces hidden behind a nearer convex, planar polygon of the
- * same camera are left out, and the rest goes near first (early depth
- * test). The vertex shader applies the camera's orthographic
+ * pixel and pieces that a conservative software depth buffer of the
+ * camera's viewport finds hidden at every pixel are left out, and the rest
+ * goes near first (early depth test). The vertex shader applies the camera's orthographic
  * view-projection (fetched from a float texture) and squeezes the result
  * into the camera's viewport columns. The cost is one pass over the
  * (assigned) geometry plus the pixels, whatever the number of cameras.
