@@ -505,7 +505,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
 {
   bool json = false, quick = false, oursOnly = false;
   std::string markdown, only;
-  int repeat = 5;
+  int repeat = 9;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     if (args[i] == "--json")
@@ -613,7 +613,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   md << "# UrbanLens benchmarks\n\n"
      << "Produced by `./build/bin/urbanlens bench" << (quick ? " --quick" : "")
      << (only.empty() ? "" : " --only '" + only + "'") << (oursOnly ? " --ours-only" : "")
-     << (repeat != 5 ? " --repeat " + std::to_string(repeat) : "") << " --markdown Documentation/benchmarks.md`"
+     << (repeat != 9 ? " --repeat " + std::to_string(repeat) : "") << " --markdown Documentation/benchmarks.md`"
      << " on " << date << ".\n\n"
      << "Machine: " << CpuName() << ", " << ::sysconf(_SC_NPROCESSORS_ONLN) << " cores; renderer: "
      << bench.Renderer << ". Every time is the median of " << repeat

@@ -294,4 +294,37 @@ TEST(PanoramaCli, WithoutDisplayItStartsXvfbItself)
   EXPECT_EQ(r.Code, 0) << r.Err;
   EXPECT_TRUE(Exists(png));
 }
+
+// The benchmark as scripts read it: one row, every key of issue 4, sane
+// figures (a stock render per façade costs more than the one panorama).
+TEST(BenchCli, OneRowAsJson)
+{
+  Result r = Urbanlens("bench --quick --only 'SIG3D' --repeat 1 --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  Json::Value rows;
+  Json::CharReaderBuilder builder;
+  std::string errors;
+  const std::string json = r.Out.substr(r.Out.find('['));
+  std::istringstream jsonIn(json);
+  ASSERT_TRUE(Json::parseFromStream(builder, jsonIn, &rows, &errors)) << errors;
+  ASSERT_EQ(rows.size(), 1u) << r.Out;
+  const Json::Value& row = rows[0];
+  for (const char* key : { "model", "vertices", "cameras", "pixels", "synthesis_ms", "stylization_ms", "readback_ms",
+         "total_ms", "stock_ms", "single_ms" })
+    EXPECT_TRUE(row.isMember(key)) << key;
+  EXPECT_EQ(row["model"].asString(), "SIG3D house");
+  EXPECT_EQ(row["cameras"].asInt(), 4);
+  EXPECT_GT(row["pixels"].asDouble(), 1e6);
+  EXPECT_GT(row["synthesis_ms"].asDouble(), 0);
+  EXPECT_GE(row["total_ms"].asDouble(), row["synthesis_ms"].asDouble());
+  EXPECT_GT(row["stock_ms"].asDouble(), row["total_ms"].asDouble());
+  EXPECT_GT(row["covered"].asDouble(), 0.5);
+}
+
+TEST(BenchCli, UnknownArgumentIsAUsageError)
+{
+  Result r = Urbanlens("bench --fast");
+  EXPECT_EQ(r.Code, 2);
+  EXPECT_NE(r.Err.find("unexpected argument '--fast'"), std::string::npos) << r.Err;
+}
 }
