@@ -1,2 +1,4 @@
 vtk_module_add_module(UrbanLens::Rendering
-  CLASSES vtkPanoramaPass vtkMCOPPanorama)
+  CLASSES vtkPanoramaPass vtkMCOPPanorama
+  SOURCES PanoramaGeometry.cxx
+  PRIVATE_HEADERS PanoramaGeometry.h)

@@ -1,0 +1,68 @@
+// Private to UrbanLens::Rendering: the geometry vtkPanoramaPass draws,
+// prepared on the CPU. Every triangle is clipped to each camera's box,
+// culled where that camera cannot see it and ordered near first; what is
+// left becomes the vertex stream of the one draw call.
+#ifndef PanoramaGeometry_h
+#define PanoramaGeometry_h
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace urbanlens
+{
+// One vertex of one triangle as drawn for one camera (48 bytes).
+struct Vertex
+{
+  float Position[3];
+  float Normal[3];
+  unsigned char Color[4];
+  float Camera;
+  float UV[2];
+  float Layer; // photo texture layer, -1 for none
+  float Value; // thematic value from a VTK array (NaN: none)
+};
+
+// An input triangle in world coordinates, with its face normal and what
+// its vertices carry.
+struct Triangle
+{
+  float P[3][3];
+  float N[3];
+  unsigned char C[4];
+  float UV[3][2];
+  float Layer;
+  float Value[3];
+  long long Polygon; // source polygon: its triangles share it
+};
+
+using Vec3 = std::array<double, 3>;
+inline double Dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+
+// One orthographic camera of the rig: its frame, its box (half window,
+// near, far) and its viewport columns [X0, X1) of the panorama.
+struct Camera
+{
+  Vec3 Pos, Right, Up, Dir;
+  double HalfW, HalfH, Near, Far;
+  int X0, X1;
+};
+
+/**
+ * The vertex stream for all cameras: with `cull`, each triangle clipped to
+ * each camera's box, edge-on ones, slivers and hidden pieces left out, the
+ * rest near first; without, every triangle for every camera as it is (for
+ * the GPU to clip). `height` is the panorama's, in pixels.
+ */
+std::vector<Vertex> AssignToCameras(
+  const std::vector<Triangle>& tris, const std::vector<Camera>& cameras, int height, bool cull);
+}
+
+#endif
