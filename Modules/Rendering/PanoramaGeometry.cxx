@@ -52,7 +52,14 @@ struct ClipPolygon
         out[n++] = a;
       if ((da < 0 && db > 0) || (da > 0 && db < 0))
       {
-        ClipVertex v = Lerp(a, b, da / (da - db));
+        // From the same end whichever way the edge runs: the two triangles
+        // of a wall share their diagonal, and so must their clipped pieces,
+        // to the last bit (no crack for a pixel centre to fall into).
+        const bool flip = std::lexicographical_compare(b.E, b.E + 3, a.E, a.E + 3);
+        const ClipVertex& p = flip ? b : a;
+        const ClipVertex& q = flip ? a : b;
+        const double dp = flip ? db : da, dq = flip ? da : db;
+        ClipVertex v = Lerp(p, q, dp / (dp - dq));
         v.E[axis] = sign * bound; // exactly on the plane
         if (n < 9)
           out[n++] = v;
@@ -119,7 +126,9 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
   if (width <= 0 || height <= 0 || pieces.empty())
     return;
   const double sx = width / (2 * cam.HalfW), sy = height / (2 * cam.HalfH);
-  constexpr double margin = 0.01; // pixels
+  // Pixels: llvmpipe snaps to 1/256 px, and float32 positions squeezed
+  // into a 16384-pixel-wide target are good to about 1/1000 px.
+  constexpr double margin = 0.05;
   struct Shape
   {
     int Count;

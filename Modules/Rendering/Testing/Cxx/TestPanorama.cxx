@@ -298,7 +298,19 @@ TEST_P(Panorama, GBuffers)
 INSTANTIATE_TEST_SUITE_P(Shipped, Panorama, ::testing::ValuesIn(Cases),
   [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.Name); });
 
-TEST(PanoramaPass, SlabCullingChangesNothingButTheWork)
+struct CullingCase
+{
+  const char* Name;
+  const char* File;
+  const char* Building;
+  int MaxSize;
+};
+
+class SlabCulling : public ::testing::TestWithParam<CullingCase>
+{
+};
+
+TEST_P(SlabCulling, ChangesNothingButTheWork)
 {
   // Culled, each triangle is clipped to each camera's box on the CPU;
   // unculled, the GPU clips every triangle for every camera. Both must show
@@ -306,9 +318,10 @@ TEST(PanoramaPass, SlabCullingChangesNothingButTheWork)
   // positions and depths to float rounding (the clipped pieces are
   // triangulated differently), normals except where two surfaces meet
   // within that rounding (at most one pixel in a thousand).
-  Pipeline culled("berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 700);
+  const CullingCase& c = GetParam();
+  Pipeline culled(c.File, c.Building, c.MaxSize);
   culled.Panorama->Update();
-  Pipeline all("berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 700);
+  Pipeline all(c.File, c.Building, c.MaxSize);
   all.Panorama->SetSlabCulling(false);
   all.Panorama->Update();
   vtkImageData* a = culled.Panorama->GetOutput();
@@ -316,15 +329,36 @@ TEST(PanoramaPass, SlabCullingChangesNothingButTheWork)
   ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
   const vtkIdType n = a->GetNumberOfPoints();
   auto array = [](vtkImageData* image, const char* name) { return image->GetPointData()->GetArray(name); };
-  for (const char* name : { "CameraId", "Color" })
   {
-    vtkDataArray* x = array(a, name);
-    vtkDataArray* y = array(b, name);
+    vtkDataArray* x = array(a, "CameraId");
+    vtkDataArray* y = array(b, "CameraId");
     long differ = 0;
     for (vtkIdType i = 0; i < n; ++i)
-      for (int k = 0; k < x->GetNumberOfComponents(); ++k)
-        differ += x->GetComponent(i, k) != y->GetComponent(i, k);
-    EXPECT_EQ(differ, 0) << name;
+      differ += x->GetTuple1(i) != y->GetTuple1(i);
+    EXPECT_EQ(differ, 0) << "CameraId";
+  }
+  // Colours are the same but where a photograph is sampled at texture
+  // coordinates interpolated over differently cut pieces (a few pixels,
+  // by a level or two).
+  long otherColor = 0;
+  double worstColor = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double ca[4], cb[4];
+    array(a, "Color")->GetTuple(i, ca);
+    array(b, "Color")->GetTuple(i, cb);
+    double d = 0;
+    for (int k = 0; k < 4; ++k)
+      d = std::max(d, std::fabs(ca[k] - cb[k]));
+    otherColor += d > 0;
+    worstColor = std::max(worstColor, d);
+  }
+  std::cout << otherColor << " pixels of another colour, by up to " << worstColor << " levels\n";
+  EXPECT_LE(otherColor, n / 1000);
+  EXPECT_LE(worstColor, 2);
+  if (std::string(c.Name) != "DEBTextured")
+  {
+    EXPECT_EQ(otherColor, 0) << "untextured colours are flat per face";
   }
   long covered = 0, otherNormal = 0;
   double worstPosition = 0, worstDepth = 0;
@@ -358,6 +392,12 @@ TEST(PanoramaPass, SlabCullingChangesNothingButTheWork)
   const double tb = all.Panorama->GetOutput()->GetFieldData()->GetArray("TriangleCount")->GetTuple1(0);
   EXPECT_LT(ta * 5, tb) << "culling should emit far fewer triangles (" << ta << " vs " << tb << ")";
 }
+
+INSTANTIATE_TEST_SUITE_P(PanoramaPass, SlabCulling,
+  ::testing::Values(CullingCase{ "BerlinMostWalls", "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 700 },
+    CullingCase{ "Round80", "LoD2_32_330_5731_1_NW.gml", "", 800 },
+    CullingCase{ "DEBTextured", "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", 800 }),
+  [](const ::testing::TestParamInfo<CullingCase>& info) { return std::string(info.param.Name); });
 
 // Colour difference between two panoramas of the same rig: the fraction of
 // covered pixels whose RGB differs by more than 24 levels in some channel.
