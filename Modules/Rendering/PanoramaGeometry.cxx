@@ -306,8 +306,8 @@ std::vector<Vertex> AssignToCameras(
   for (std::size_t c = 0; c < cameras.size(); ++c)
   {
     const Camera& cam = cameras[c];
-    if (cam.X1 <= cam.X0)
-      continue; // narrower than a pixel
+    if (cam.X1 <= cam.X0 || !(cam.HalfW > 0) || !(cam.HalfH > 0))
+      continue; // narrower than a pixel, or a degenerate window
     if (!cull)
     {
       // Every triangle for every camera; the GPU clips (gl_ClipDistance).

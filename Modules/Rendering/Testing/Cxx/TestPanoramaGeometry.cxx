@@ -135,5 +135,8 @@ TEST(PanoramaGeometry, CamerasNarrowerThanAPixelGetNothing)
   Camera c = Front(10);
   c.X1 = c.X0;
   EXPECT_TRUE(urbanlens::AssignToCameras(House(10), { c }, 100, true).empty());
+  Camera flat = Front(10);
+  flat.HalfH = 0;
+  EXPECT_TRUE(urbanlens::AssignToCameras(House(10), { flat }, 100, true).empty());
 }
 }
