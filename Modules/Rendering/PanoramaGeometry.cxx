@@ -119,16 +119,26 @@ double Area2(const std::vector<Point2>& polygon)
 // it might cover (within that margin outside it), and it goes only if it is
 // behind by 1 mm everywhere (coplanar surfaces keep their draw order).
 // Whatever sets a depth is itself kept, since it is nearest there.
+// How far (pixels) the GPU may place an edge from where the CPU computes
+// it: llvmpipe's 1/256 px snapping plus float32 rounding in the vertex
+// shader, which grows with the coordinates (`largest`, metres, against the
+// camera's half window) and with the panorama's width; four times that,
+// and never under 0.01 px.
+double Margin(const Camera& cam, double largest, int width)
+{
+  constexpr double ulp = 1.2e-7;
+  const double clip = 2 * ulp * (3 * largest / cam.HalfW + 2); // in clip units
+  const double pixels = clip * 0.5 * (cam.X1 - cam.X0) + ulp * 0.5 * width;
+  return std::max(0.01, 1.0 / 256 + 4 * pixels);
+}
+
 void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, const std::vector<ClipVertex>& clipped,
-  const Camera& cam, int height, std::vector<float>& depthBuffer)
+  const Camera& cam, int height, double margin, std::vector<float>& depthBuffer)
 {
   const int width = cam.X1 - cam.X0;
   if (width <= 0 || height <= 0 || pieces.empty())
     return;
   const double sx = width / (2 * cam.HalfW), sy = height / (2 * cam.HalfH);
-  // Pixels: llvmpipe snaps to 1/256 px, and float32 positions squeezed
-  // into a 16384-pixel-wide target are good to about 1/1000 px.
-  constexpr double margin = 0.05;
   struct Shape
   {
     int Count;
@@ -303,6 +313,14 @@ std::vector<Vertex> AssignToCameras(
   std::vector<Vertex> vertices;
   vertices.reserve(tris.size() * 3 * 2);
   std::vector<float> depthScratch;
+  double largest = 0;
+  for (const Triangle& t : tris)
+    for (int k = 0; k < 3; ++k)
+      for (int a = 0; a < 3; ++a)
+        largest = std::max(largest, static_cast<double>(std::fabs(t.P[k][a])));
+  int width = 0;
+  for (const Camera& cam : cameras)
+    width = std::max(width, cam.X1);
   for (std::size_t c = 0; c < cameras.size(); ++c)
   {
     const Camera& cam = cameras[c];
@@ -370,7 +388,7 @@ std::vector<Vertex> AssignToCameras(
       }
       pieces.push_back(piece);
     }
-    CullHidden(pieces, tris, clipped, cam, height, depthScratch);
+    CullHidden(pieces, tris, clipped, cam, height, Margin(cam, largest, width), depthScratch);
     // Near pieces first: on a software rasterizer, fragments behind what
     // is already drawn fail the early depth test and skip shading.
     std::stable_sort(

@@ -133,6 +133,10 @@ void main()
   // llvmpipe's clipping pipeline, enabled or not.)
   gl_ClipDistance[0] = clip.x + 1.0;
   gl_ClipDistance[1] = 1.0 - clip.x;
+#else
+  // Clipped on the CPU, a corner on the window's edge may still come out a
+  // rounding error beyond it, and llvmpipe would clip its whole batch.
+  clip.xy = clamp(clip.xy, -1.0, 1.0);
 #endif
   // Squeeze the camera's window into its viewport columns.
   gl_Position = vec4(mix(vp.x, vp.y, 0.5 * (clip.x + 1.0)), clip.y, clip.z, 1.0);
