@@ -1221,30 +1221,45 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   in.FBO->ActivateReadBuffer(0);
   glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, color->GetPointer(0));
-  // Each float target is xyz + one scalar: split them into their arrays.
+  // Each float target is xyz + one scalar, split into their arrays here.
   // The float targets are not cleared: a background pixel (alpha 0) gets
   // the background values here, (NaN, NaN, NaN), -1, (0, 0, 0) and NaN.
   const unsigned char* rgba8 = color->GetPointer(0);
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  auto split = [&](unsigned int attachment, float* xyz, float none, auto scalar) {
+  const float* src = rgba.data();
+  auto read = [&](unsigned int attachment) {
     in.FBO->ActivateReadBuffer(attachment);
     glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, rgba.data());
+  };
+  // This copy is bound by memory bandwidth (two threads are no faster, nor
+  // is letting Mesa convert RGBA to RGB in glReadPixels).
+  read(1);
+  {
+    float* __restrict xyz = position->GetPointer(0);
+    int* __restrict cam = camera->GetPointer(0);
     for (std::size_t i = 0; i < n; ++i)
     {
-      const float* src = &rgba[4 * i];
       const bool covered = rgba8[4 * i + 3] != 0;
-      xyz[3 * i] = covered ? src[0] : none;
-      xyz[3 * i + 1] = covered ? src[1] : none;
-      xyz[3 * i + 2] = covered ? src[2] : none;
-      scalar(i, covered, src[3]);
+      xyz[3 * i] = covered ? src[4 * i] : nan;
+      xyz[3 * i + 1] = covered ? src[4 * i + 1] : nan;
+      xyz[3 * i + 2] = covered ? src[4 * i + 2] : nan;
+      // Camera ids are exact small integers (converted only where defined).
+      cam[i] = covered ? static_cast<int>(src[4 * i + 3]) : -1;
     }
-  };
-  int* cam = camera->GetPointer(0);
-  float* d = depth->GetPointer(0);
-  // Camera ids are exact small integers.
-  split(1, position->GetPointer(0), nan,
-    [cam](std::size_t i, bool covered, float v) { cam[i] = covered ? static_cast<int>(v) : -1; });
-  split(2, normal->GetPointer(0), 0.0f, [d, nan](std::size_t i, bool covered, float v) { d[i] = covered ? v : nan; });
+  }
+  read(2);
+  {
+    float* __restrict nrm = normal->GetPointer(0);
+    float* __restrict d = depth->GetPointer(0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const bool covered = rgba8[4 * i + 3] != 0;
+      nrm[3 * i] = covered ? src[4 * i] : 0.0f;
+      nrm[3 * i + 1] = covered ? src[4 * i + 1] : 0.0f;
+      nrm[3 * i + 2] = covered ? src[4 * i + 2] : 0.0f;
+      d[i] = covered ? src[4 * i + 3] : nan;
+    }
+  }
   ostate->PopReadFramebufferBinding();
   auto t1 = std::chrono::steady_clock::now();
   this->LastReadBackTime = std::chrono::duration<double, std::milli>(t1 - t0).count();
