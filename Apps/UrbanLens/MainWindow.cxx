@@ -129,6 +129,8 @@ MainWindow::MainWindow(QWidget* parent)
   // Neighbours dimmed by a pale grey, opaque: translucency would cost a
   // second (translucent) pass every frame.
   this->NeighbourActor->GetProperty()->SetColor(0.82, 0.83, 0.85);
+  // (Not the reader's active cell scalars: surface type codes as colours.)
+  this->NeighbourMapper->ScalarVisibilityOff();
   this->NeighbourActor->GetProperty()->SetAmbient(0.5);
   this->NeighbourActor->GetProperty()->SetDiffuse(0.5);
   // Surface types in the overview's colours: walls light stone, roofs red.

@@ -240,6 +240,36 @@ TEST(AppDistrict, PickingABuildingInTheDetailViewSelectsIt)
   EXPECT_TRUE(changed) << "a click on another building selects it (and rebuilds its panorama)";
 }
 
+// Neighbours are context, in a pale grey: not coloured by whatever cell
+// array the reader made active (its surface types are codes 1..6, which as
+// direct colours are black).
+TEST(AppDistrict, NeighboursArePaleGreyNotBlack)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+    "BLDG_0003000f001c079c"));
+  vtkRenderer* ren = Window->GetDetailRenderer();
+  vtkCamera* cam = ren->GetActiveCamera();
+  double b[6];
+  ren->ComputeVisiblePropBounds(b);
+  cam->SetFocalPoint(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[4]);
+  cam->SetPosition(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]) - 300, b[5] + 400);
+  cam->SetViewUp(0, 0, 1);
+  ren->ResetCameraClippingRange();
+  Window->RenderAll();
+  QImage img = Window->GetDetailWidget()->grabFramebuffer();
+  long dark = 0, pale = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x)
+    {
+      const QRgb c = img.pixel(x, y);
+      dark += qRed(c) < 40 && qGreen(c) < 40 && qBlue(c) < 40;
+      pale += std::abs(qRed(c) - qBlue(c)) < 12 && qRed(c) > 120 && qRed(c) < 225;
+    }
+  const long all = static_cast<long>(img.width()) * img.height();
+  EXPECT_LT(dark, all / 100) << dark << " of " << all << " pixels are black";
+  EXPECT_GT(pale, all / 20) << "the neighbours fill a good part of the view";
+}
+
 // The paper's use: thematic data (here the computed solar exposure) in the
 // overview, the photographs in the detail view; a screenshot regression.
 TEST(AppThematic, SolarOverviewAndPhotoDetailScreenshot)
