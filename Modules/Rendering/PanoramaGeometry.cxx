@@ -105,6 +105,19 @@ double Area2(const std::vector<Point2>& polygon)
   return 0.5 * a;
 }
 
+// How far (pixels) the GPU may place an edge from where the CPU computes
+// it: llvmpipe's 1/256 px snapping plus float32 rounding in the vertex
+// shader, which grows with the coordinates (`largest`, metres, against the
+// camera's half window) and with the panorama's size; four times that,
+// and never under 0.01 px.
+double Margin(const Camera& cam, double largest, int width, int height)
+{
+  constexpr double ulp = 1.2e-7;
+  const double x = 2 * ulp * (3 * largest / cam.HalfW + 2) * 0.5 * (cam.X1 - cam.X0) + ulp * 0.5 * width;
+  const double y = 2 * ulp * (3 * largest / cam.HalfH + 2) * 0.5 * height + ulp * 0.5 * height;
+  return std::max(0.01, 1.0 / 256 + 4 * std::max(x, y));
+}
+
 // Drops the pieces that cannot show a single pixel of this camera: those
 // that cover no pixel centre, and those behind nearer pieces at every
 // pixel centre they might cover. Behind every façade stand the building's
@@ -113,40 +126,42 @@ double Area2(const std::vector<Point2>& polygon)
 // district, nine drawn triangles in ten were hidden).
 //
 // A small software depth buffer of the camera's viewport decides it, made
-// conservative so that the GPU's picture stays the same: a piece sets the
-// depth only at the centres it surely covers (inside it by a margin far
-// above the GPU's sub-pixel precision), a piece is tested at every centre
-// it might cover (within that margin outside it), and it goes only if it is
-// behind by 1 mm everywhere (coplanar surfaces keep their draw order).
+// conservative so that the GPU's picture stays the same:
+// - a piece sets the depth only at centres it surely covers: inside it by
+//   `margin`, far above the GPU's sub-pixel error; or, near the one edge it
+//   shares with the next triangle of its polygon (a wall's diagonal), where
+//   the two together surely cover it, and then the farther of their depths;
+// - a piece is tested at every centre it might cover (within `margin`
+//   outside it) and goes only if it is 1 mm behind everywhere (coplanar
+//   surfaces keep their draw order).
 // Whatever sets a depth is itself kept, since it is nearest there.
-// How far (pixels) the GPU may place an edge from where the CPU computes
-// it: llvmpipe's 1/256 px snapping plus float32 rounding in the vertex
-// shader, which grows with the coordinates (`largest`, metres, against the
-// camera's half window) and with the panorama's width; four times that,
-// and never under 0.01 px.
-double Margin(const Camera& cam, double largest, int width)
-{
-  constexpr double ulp = 1.2e-7;
-  const double clip = 2 * ulp * (3 * largest / cam.HalfW + 2); // in clip units
-  const double pixels = clip * 0.5 * (cam.X1 - cam.X0) + ulp * 0.5 * width;
-  return std::max(0.01, 1.0 / 256 + 4 * pixels);
-}
-
 void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, const std::vector<ClipVertex>& clipped,
-  const Camera& cam, int height, double margin, std::vector<float>& depthBuffer)
+  const Camera& cam, int height, int panoramaWidth, std::vector<double>& depthBuffer)
 {
   const int width = cam.X1 - cam.X0;
   if (width <= 0 || height <= 0 || pieces.empty())
     return;
+  double largest = 0;
+  for (const Piece& piece : pieces)
+    for (std::size_t k = 0; k < piece.Count; ++k)
+      for (int a = 0; a < 3; ++a)
+        largest = std::max(largest, std::fabs(clipped[piece.First + k].P[a]));
+  const double margin = Margin(cam, largest, panoramaWidth, height);
+  if (!(margin < 0.25))
+    return; // coordinates too large to be sure of anything: draw it all
   const double sx = width / (2 * cam.HalfW), sy = height / (2 * cam.HalfH);
   struct Shape
   {
     int Count;
-    double X[9], Y[9];      // corners in pixels
+    double X[9], Y[9];       // corners in pixels
     double A[9], B[9], C[9]; // edge k: A x + B y + C >= 0 inside, in pixels from the edge
-    double Margin[9];        // how far inside edge k a centre must be to be surely covered
-    double Z0, Dx, Dy;      // depth at pixel (x, y) = Z0 + Dx x + Dy y
-    int Box[4];             // pixel range that might be covered
+    int Neighbour[9];        // the piece across edge k that tiles with this one, or -1
+    int NeighbourEdge[9];    // that piece's edge along edge k
+    bool Plane;              // false: seen (nearly) edge-on, no depth to trust
+    double Z0, Dx, Dy;       // depth at pixel (x, y) = Z0 + Dx x + Dy y
+    int Box[4];              // pixel range that might be covered
+    double Depth(double x, double y) const { return this->Z0 + this->Dx * x + this->Dy * y; }
+    double Distance(int k, double x, double y) const { return this->A[k] * x + this->B[k] * y + this->C[k]; }
   };
   auto shape = [&](const Piece& piece, Shape& s) {
     s.Count = static_cast<int>(piece.Count);
@@ -156,6 +171,7 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
       const ClipVertex& v = clipped[piece.First + k];
       s.X[k] = (v.E[0] + cam.HalfW) * sx;
       s.Y[k] = (v.E[1] + cam.HalfH) * sy;
+      s.Neighbour[k] = s.NeighbourEdge[k] = -1;
     }
     for (int k = 0; k < s.Count; ++k)
     {
@@ -168,7 +184,6 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
       const int l = (k + 1) % s.Count;
       const double ex = s.X[l] - s.X[k], ey = s.Y[l] - s.Y[k];
       const double length = std::hypot(ex, ey);
-      s.Margin[k] = margin;
       if (length < 1e-9)
       {
         // A corner twice (clipping through a vertex): no edge.
@@ -180,14 +195,22 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
       s.B[k] = orientation * ex / length;
       s.C[k] = -(s.A[k] * s.X[k] + s.B[k] * s.Y[k]);
     }
-    // The piece's plane (it is part of one triangle) as depth over pixels.
+    // The plane of the piece's own triangle (a polygon's normal may be off
+    // it by a degree or more: non-planar walls), as depth over pixels.
     const Triangle& t = tris[piece.Triangle];
-    const Vec3 n = { t.N[0], t.N[1], t.N[2] };
-    const double nz = Dot(n, cam.Dir);
-    const ClipVertex& v0 = clipped[piece.First];
-    s.Dx = -Dot(n, cam.Right) / nz / sx;
-    s.Dy = -Dot(n, cam.Up) / nz / sy;
-    s.Z0 = v0.E[2] - s.Dx * s.X[0] - s.Dy * s.Y[0];
+    Vec3 e[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3 d = { t.P[k][0] - cam.Pos[0], t.P[k][1] - cam.Pos[1], t.P[k][2] - cam.Pos[2] };
+      e[k] = { Dot(d, cam.Right), Dot(d, cam.Up), Dot(d, cam.Dir) };
+    }
+    const Vec3 n = Cross({ e[1][0] - e[0][0], e[1][1] - e[0][1], e[1][2] - e[0][2] },
+      { e[2][0] - e[0][0], e[2][1] - e[0][1], e[2][2] - e[0][2] });
+    const double length = std::sqrt(Dot(n, n));
+    s.Plane = length > 0 && std::fabs(n[2]) > 1e-6 * length;
+    s.Dx = s.Plane ? -n[0] / n[2] / sx : 0;
+    s.Dy = s.Plane ? -n[1] / n[2] / sy : 0;
+    s.Z0 = e[0][2] - s.Dx * (e[0][0] + cam.HalfW) * sx - s.Dy * (e[0][1] + cam.HalfH) * sy;
     double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
     for (int k = 0; k < s.Count; ++k)
     {
@@ -196,31 +219,23 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
       lo[1] = std::min(lo[1], s.Y[k]);
       hi[1] = std::max(hi[1], s.Y[k]);
     }
-    // Pixel centres (i + 0.5) within the box grown by the margin.
-    s.Box[0] = std::max(0, static_cast<int>(std::ceil(lo[0] - margin - 0.5)));
-    s.Box[1] = std::min(width - 1, static_cast<int>(std::floor(hi[0] + margin - 0.5)));
-    s.Box[2] = std::max(0, static_cast<int>(std::ceil(lo[1] - margin - 0.5)));
-    s.Box[3] = std::min(height - 1, static_cast<int>(std::floor(hi[1] + margin - 0.5)));
-  };
-  auto inside = [](const Shape& s, double x, double y, double by) {
-    for (int k = 0; k < s.Count; ++k)
-      if (s.A[k] * x + s.B[k] * y + s.C[k] < by)
-        return false;
-    return true;
-  };
-  auto surelyInside = [](const Shape& s, double x, double y) {
-    for (int k = 0; k < s.Count; ++k)
-      if (s.A[k] * x + s.B[k] * y + s.C[k] < s.Margin[k])
-        return false;
-    return true;
+    // Pixel centres (i + 0.5) within the box grown by the margin, clamped
+    // before they become integers.
+    auto index = [](double v, int last) { return static_cast<int>(std::min<double>(std::max(v, -1.0), last + 1.0)); };
+    s.Box[0] = std::max(0, index(std::ceil(lo[0] - margin - 0.5), width - 1));
+    s.Box[1] = std::min(width - 1, index(std::floor(hi[0] + margin - 0.5), width - 1));
+    s.Box[2] = std::max(0, index(std::ceil(lo[1] - margin - 0.5), height - 1));
+    s.Box[3] = std::min(height - 1, index(std::floor(hi[1] + margin - 0.5), height - 1));
   };
   std::vector<Shape> shapes(pieces.size());
   for (std::size_t i = 0; i < pieces.size(); ++i)
     shape(pieces[i], shapes[i]);
-  // An edge between two triangles of one polygon (a diagonal of a wall) is
-  // inside that polygon: the GPU covers a centre on it with one of the two,
-  // so it needs no margin. Without this, the pixels along every diagonal
-  // would count as uncovered and nothing behind a wall would go.
+
+  // Neighbours that tile: two triangles of one polygon with an edge of the
+  // same two corners (to the bit; clipping computes them alike) and on
+  // opposite sides of it, their depths meeting there. The GPU then covers
+  // every centre near that edge with one of the two. (Not a fold of a
+  // non-planar polygon, where both lie on one side.)
   {
     std::vector<std::size_t> order(pieces.size());
     for (std::size_t i = 0; i < order.size(); ++i)
@@ -235,55 +250,102 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
       for (std::size_t a = g; a < end; ++a)
         for (std::size_t b = g; b < end; ++b)
         {
-          if (a == b || pieces[order[a]].Triangle == pieces[order[b]].Triangle)
+          const std::size_t ia = order[a], ib = order[b];
+          if (a == b || pieces[ia].Triangle == pieces[ib].Triangle)
             continue;
-          Shape& p = shapes[order[a]];
-          const Shape& q = shapes[order[b]];
+          Shape& p = shapes[ia];
+          const Shape& q = shapes[ib];
+          if (!p.Plane || !q.Plane)
+            continue;
           for (int k = 0; k < p.Count; ++k)
           {
             const int kn = (k + 1) % p.Count;
+            if (p.C[k] == 1e300)
+              continue;
             for (int m = 0; m < q.Count; ++m)
             {
-              // q's edge m runs along p's edge k and covers it whole.
               const int mn = (m + 1) % q.Count;
-              auto onLine = [&](double x, double y) { return std::fabs(p.A[k] * x + p.B[k] * y + p.C[k]) < 1e-6; };
-              if (!onLine(q.X[m], q.Y[m]) || !onLine(q.X[mn], q.Y[mn]))
+              if (!(q.X[m] == p.X[kn] && q.Y[m] == p.Y[kn] && q.X[mn] == p.X[k] && q.Y[mn] == p.Y[k]))
                 continue;
-              const double dx = p.X[kn] - p.X[k], dy = p.Y[kn] - p.Y[k];
-              const double len2 = dx * dx + dy * dy;
-              auto along = [&](double x, double y) { return ((x - p.X[k]) * dx + (y - p.Y[k]) * dy) / len2; };
-              const double t0 = along(q.X[m], q.Y[m]), t1 = along(q.X[mn], q.Y[mn]);
-              if (std::min(t0, t1) <= 1e-9 && std::max(t0, t1) >= 1 - 1e-9)
-                p.Margin[k] = -1e-9;
+              bool opposite = true, any = false;
+              for (int j = 0; j < q.Count; ++j)
+              {
+                if (j == m || j == mn)
+                  continue;
+                const double d = p.Distance(k, q.X[j], q.Y[j]);
+                any = any || d < -1e-9;
+                opposite = opposite && d < 1e-9;
+              }
+              const bool meet = std::fabs(p.Depth(p.X[k], p.Y[k]) - q.Depth(p.X[k], p.Y[k])) < 1e-4 &&
+                std::fabs(p.Depth(p.X[kn], p.Y[kn]) - q.Depth(p.X[kn], p.Y[kn])) < 1e-4;
+              if (opposite && any && meet)
+              {
+                p.Neighbour[k] = static_cast<int>(ib);
+                p.NeighbourEdge[k] = m;
+              }
             }
           }
         }
       g = end;
     }
   }
-  depthBuffer.assign(static_cast<std::size_t>(width) * height, std::numeric_limits<float>::infinity());
+
+  depthBuffer.assign(static_cast<std::size_t>(width) * height, std::numeric_limits<double>::infinity());
   for (const Shape& s : shapes)
+  {
+    if (!s.Plane)
+      continue;
     for (int y = s.Box[2]; y <= s.Box[3]; ++y)
       for (int x = s.Box[0]; x <= s.Box[1]; ++x)
       {
         const double cx = x + 0.5, cy = y + 0.5;
-        if (surelyInside(s, cx, cy))
+        int near = -1, count = 0;
+        bool outside = false;
+        for (int k = 0; k < s.Count && !outside; ++k)
         {
-          float& z = depthBuffer[static_cast<std::size_t>(y) * width + x];
-          z = std::min(z, static_cast<float>(s.Z0 + s.Dx * cx + s.Dy * cy));
+          const double d = s.Distance(k, cx, cy);
+          outside = d < -1e-12;
+          if (d < margin)
+          {
+            near = k;
+            ++count;
+          }
         }
+        if (outside || count > 1)
+          continue;
+        double z = s.Depth(cx, cy);
+        if (count == 1)
+        {
+          // Near one edge: covered only together with the piece across it,
+          // if this centre is well inside that one's other edges.
+          const int q = s.Neighbour[near];
+          if (q < 0)
+            continue;
+          const Shape& o = shapes[static_cast<std::size_t>(q)];
+          bool within = true;
+          for (int k = 0; k < o.Count && within; ++k)
+            within = k == s.NeighbourEdge[near] || o.Distance(k, cx, cy) >= margin;
+          if (!within)
+            continue;
+          z = std::max(z, o.Depth(cx, cy));
+        }
+        double& depth = depthBuffer[static_cast<std::size_t>(y) * width + x];
+        depth = std::min(depth, z);
       }
+  }
   std::size_t kept = 0;
   for (std::size_t i = 0; i < pieces.size(); ++i)
   {
     const Shape& s = shapes[i];
-    bool visible = false;
+    bool visible = !s.Plane;
     for (int y = s.Box[2]; y <= s.Box[3] && !visible; ++y)
       for (int x = s.Box[0]; x <= s.Box[1] && !visible; ++x)
       {
         const double cx = x + 0.5, cy = y + 0.5;
-        visible = inside(s, cx, cy, -margin) &&
-          s.Z0 + s.Dx * cx + s.Dy * cy < depthBuffer[static_cast<std::size_t>(y) * width + x] + 1e-3;
+        bool inside = true;
+        for (int k = 0; k < s.Count && inside; ++k)
+          inside = s.Distance(k, cx, cy) >= -margin;
+        visible = inside && s.Depth(cx, cy) < depthBuffer[static_cast<std::size_t>(y) * width + x] + 1e-3;
       }
     if (visible)
       pieces[kept++] = pieces[i];
@@ -308,25 +370,32 @@ Vertex MakeVertex(const Triangle& t, const ClipVertex& c, std::size_t camera)
 }
 
 std::vector<Vertex> AssignToCameras(
-  const std::vector<Triangle>& tris, const std::vector<Camera>& cameras, int height, bool cull)
+  const std::vector<Triangle>& input, const std::vector<Camera>& cameras, int height, Culling culling)
 {
-  std::vector<Vertex> vertices;
-  vertices.reserve(tris.size() * 3 * 2);
-  std::vector<float> depthScratch;
-  double largest = 0;
-  for (const Triangle& t : tris)
+  // Triangles with a non-finite coordinate or normal cover nothing sure.
+  std::vector<Triangle> tris;
+  tris.reserve(input.size());
+  for (const Triangle& t : input)
+  {
+    bool finite = std::isfinite(t.N[0]) && std::isfinite(t.N[1]) && std::isfinite(t.N[2]);
     for (int k = 0; k < 3; ++k)
       for (int a = 0; a < 3; ++a)
-        largest = std::max(largest, static_cast<double>(std::fabs(t.P[k][a])));
+        finite = finite && std::isfinite(t.P[k][a]);
+    if (finite)
+      tris.push_back(t);
+  }
+  std::vector<Vertex> vertices;
+  vertices.reserve(tris.size() * 3 * 2);
+  std::vector<double> depthScratch;
   int width = 0;
   for (const Camera& cam : cameras)
     width = std::max(width, cam.X1);
   for (std::size_t c = 0; c < cameras.size(); ++c)
   {
     const Camera& cam = cameras[c];
-    if (cam.X1 <= cam.X0 || !(cam.HalfW > 0) || !(cam.HalfH > 0))
-      continue; // narrower than a pixel, or a degenerate window
-    if (!cull)
+    if (cam.X1 <= cam.X0 || !(cam.HalfW > 0) || !(cam.HalfH > 0) || !(cam.Far > cam.Near))
+      continue; // narrower than a pixel, or a degenerate box
+    if (culling == Culling::None)
     {
       // Every triangle for every camera; the GPU clips (gl_ClipDistance).
       for (const Triangle& t : tris)
@@ -350,8 +419,11 @@ std::vector<Vertex> AssignToCameras(
       const Triangle& t = tris[i];
       // Seen exactly edge-on (a flat roof from a horizontal camera), a
       // triangle covers no pixel: skip it (its vertices would still cost).
-      const Vec3 n = { t.N[0], t.N[1], t.N[2] };
-      if (std::fabs(Dot(n, cam.Dir)) < 1e-6)
+      // Its own plane decides, not its polygon's normal.
+      const Vec3 n = Cross({ t.P[1][0] - t.P[0][0], t.P[1][1] - t.P[0][1], t.P[1][2] - t.P[0][2] },
+        { t.P[2][0] - t.P[0][0], t.P[2][1] - t.P[0][1], t.P[2][2] - t.P[0][2] });
+      const double length = std::sqrt(Dot(n, n));
+      if (!(length > 0) || std::fabs(Dot(n, cam.Dir)) < 1e-6 * length)
         continue;
       ClipPolygon polygon;
       for (int k = 0; k < 3; ++k)
@@ -388,7 +460,8 @@ std::vector<Vertex> AssignToCameras(
       }
       pieces.push_back(piece);
     }
-    CullHidden(pieces, tris, clipped, cam, height, Margin(cam, largest, width), depthScratch);
+    if (culling == Culling::Hidden)
+      CullHidden(pieces, tris, clipped, cam, height, width, depthScratch);
     // Near pieces first: on a software rasterizer, fragments behind what
     // is already drawn fail the early depth test and skip shading.
     std::stable_sort(

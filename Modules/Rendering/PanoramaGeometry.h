@@ -55,14 +55,21 @@ struct Camera
   int X0, X1;
 };
 
+// What the CPU does before the GPU draws.
+enum class Culling
+{
+  None,  // every triangle for every camera as it is, for the GPU to clip
+  Clip,  // clipped to each camera's box; edge-on ones and slivers left out
+  Hidden // and pieces hidden at every pixel left out too
+};
+
 /**
- * The vertex stream for all cameras: with `cull`, each triangle clipped to
- * each camera's box, edge-on ones, slivers and hidden pieces left out, the
- * rest near first; without, every triangle for every camera as it is (for
- * the GPU to clip). `height` is the panorama's, in pixels.
+ * The vertex stream for all cameras, each camera's pieces near first
+ * (unless Culling::None). `height` is the panorama's, in pixels. Triangles with
+ * a non-finite coordinate are left out; so are cameras with an empty box.
  */
 std::vector<Vertex> AssignToCameras(
-  const std::vector<Triangle>& tris, const std::vector<Camera>& cameras, int height, bool cull);
+  const std::vector<Triangle>& tris, const std::vector<Camera>& cameras, int height, Culling culling);
 }
 
 #endif

@@ -48,6 +48,20 @@ bool vtkMCOPPanorama::GetSlabCulling() const
   return this->Pass->GetSlabCulling();
 }
 
+void vtkMCOPPanorama::SetHiddenCulling(bool on)
+{
+  if (on != this->Pass->GetHiddenCulling())
+  {
+    this->Pass->SetHiddenCulling(on);
+    this->Modified();
+  }
+}
+
+bool vtkMCOPPanorama::GetHiddenCulling() const
+{
+  return this->Pass->GetHiddenCulling();
+}
+
 void vtkMCOPPanorama::SetRenderWindow(vtkRenderWindow* window)
 {
   if (this->Window != window)
@@ -159,6 +173,7 @@ void vtkMCOPPanorama::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SlabCulling: " << (this->GetSlabCulling() ? "On" : "Off") << "\n";
+  os << indent << "HiddenCulling: " << (this->GetHiddenCulling() ? "On" : "Off") << "\n";
   os << indent << "Background: " << this->Background[0] << " " << this->Background[1] << " "
      << this->Background[2] << "\n";
   os << indent << "RenderWindow: " << this->Window.GetPointer() << "\n";

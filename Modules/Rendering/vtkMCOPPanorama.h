@@ -47,6 +47,12 @@ public:
   ///@}
 
   ///@{
+  /** Leave out pieces hidden at every pixel (vtkPanoramaPass::HiddenCulling, default on). */
+  void SetHiddenCulling(bool on);
+  bool GetHiddenCulling() const;
+  ///@}
+
+  ///@{
   /** Background colour (default white). */
   vtkSetVector3Macro(Background, double);
   vtkGetVector3Macro(Background, double);

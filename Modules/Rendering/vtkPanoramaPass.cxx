@@ -326,7 +326,7 @@ struct vtkPanoramaPass::Internals
   vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
   std::unique_ptr<vtkOpenGLQuadHelper> Display;
   vtkMTimeType BuiltTime = 0;
-  bool BuiltCulling = true;
+  urbanlens::Culling BuiltCulling = urbanlens::Culling::Hidden;
   bool BuiltTextures = true;
   std::string BuiltArray;
   std::size_t VertexCount = 0;
@@ -481,7 +481,10 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       mtime = std::max({ mtime, actor->GetMTime(), mapper->GetInput()->GetMTime() });
     }
   }
-  const bool rebuild = !in.VBO || mtime > in.BuiltTime || in.BuiltCulling != this->SlabCulling ||
+  const urbanlens::Culling culling = !this->SlabCulling ? urbanlens::Culling::None
+    : this->HiddenCulling                                 ? urbanlens::Culling::Hidden
+                                                          : urbanlens::Culling::Clip;
+  const bool rebuild = !in.VBO || mtime > in.BuiltTime || in.BuiltCulling != culling ||
     in.BuiltTextures != this->UseTextures || in.BuiltArray != in.ThematicArray;
   if (rebuild)
   {
@@ -705,7 +708,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     }
 
     // Each camera gets the pieces of the triangles it can see.
-    const std::vector<Vertex> vertices = urbanlens::AssignToCameras(tris, in.Cameras, H, this->SlabCulling);
+    const std::vector<Vertex> vertices = urbanlens::AssignToCameras(tris, in.Cameras, H, culling);
     if (!in.VBO)
     {
       in.VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
@@ -733,7 +736,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     in.PhotoLayers = photoLayers;
     in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     in.BuiltTime = mtime;
-    in.BuiltCulling = this->SlabCulling;
+    in.BuiltCulling = culling;
     in.BuiltTextures = this->UseTextures;
     in.BuiltArray = in.ThematicArray;
   }
@@ -776,7 +779,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   const int thematicMode = in.ThematicOn ? in.ThematicMode : 0;
   const std::string fragment = Variant(FragmentShader,
     "#define PHOTOS " + std::to_string(in.PhotoLayers > 0 ? 1 : 0) + "\n#define THEMATIC " + std::to_string(thematicMode));
-  const std::string vertex = Variant(VertexShader, std::string("#define GPU_CLIP ") + (in.BuiltCulling ? "0" : "1"));
+  const std::string vertex = Variant(VertexShader, std::string("#define GPU_CLIP ") + (in.BuiltCulling == urbanlens::Culling::None ? "1" : "0"));
   vtkShaderProgram* program = win->GetShaderCache()->ReadyShaderProgram(vertex.c_str(), fragment.c_str(), "");
   if (!program)
   {
@@ -926,7 +929,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     // Culled geometry arrives clipped to each camera's box: no clipping is
     // left for the GPU (depth clamping keeps rounding at near/far from
     // sending a triangle down llvmpipe's clipping pipeline).
-    const bool gpuClip = !in.BuiltCulling;
+    const bool gpuClip = in.BuiltCulling == urbanlens::Culling::None;
     if (gpuClip)
     {
       glEnable(GL_CLIP_DISTANCE0);
@@ -1271,6 +1274,7 @@ void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CameraRig: " << this->CameraRig << "\n";
   os << indent << "SlabCulling: " << (this->SlabCulling ? "On" : "Off") << "\n";
+  os << indent << "HiddenCulling: " << (this->HiddenCulling ? "On" : "Off") << "\n";
   os << indent << "UseTextures: " << (this->UseTextures ? "On" : "Off") << "\n";
   os << indent << "DisplayColor: " << (this->DisplayColor ? "On" : "Off") << "\n";
   os << indent << "Background: " << this->Background[0] << " " << this->Background[1] << " "

@@ -23,9 +23,12 @@
  * view-projection (fetched from a float texture) and squeezes the result
  * into the camera's viewport columns. The cost is one pass over the
  * (assigned) geometry plus the pixels, whatever the number of cameras.
- * SlabCulling off assigns every triangle to every camera and lets the GPU
- * clip (gl_ClipDistance), for comparison: the output is the same, to
- * float rounding of positions and depths.
+ * For comparison, HiddenCulling off keeps the hidden pieces (the very same
+ * picture, to the bit: tested on every building of the Berlin district),
+ * and SlabCulling off assigns every triangle to every camera and lets the
+ * GPU clip (gl_ClipDistance): the same surfaces, though a pixel on a
+ * window's edge may fall to another one, as the GPU cuts triangles
+ * elsewhere.
  *
  * Only colour and depth are cleared per synthesis: a background pixel is
  * one of alpha 0, and its float targets are undefined on the GPU (ReadBack
@@ -86,6 +89,17 @@ public:
   vtkSetMacro(SlabCulling, bool);
   vtkGetMacro(SlabCulling, bool);
   vtkBooleanMacro(SlabCulling, bool);
+  ///@}
+
+  ///@{
+  /**
+   * With SlabCulling: also leave out the pieces that a conservative
+   * software depth buffer finds hidden at every pixel of their camera
+   * (default on). Off, for comparison: the same picture, more work.
+   */
+  vtkSetMacro(HiddenCulling, bool);
+  vtkGetMacro(HiddenCulling, bool);
+  vtkBooleanMacro(HiddenCulling, bool);
   ///@}
 
   ///@{
@@ -220,6 +234,7 @@ private:
 
   vtkTable* CameraRig = nullptr;
   bool SlabCulling = true;
+  bool HiddenCulling = true;
   bool DisplayColor = true;
   bool UseTextures = true;
   double Background[3] = { 1.0, 1.0, 1.0 };

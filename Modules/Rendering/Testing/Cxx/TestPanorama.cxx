@@ -313,8 +313,10 @@ class SlabCulling : public ::testing::TestWithParam<CullingCase>
 TEST_P(SlabCulling, ChangesNothingButTheWork)
 {
   // Culled, each triangle is clipped to each camera's box on the CPU;
-  // unculled, the GPU clips every triangle for every camera. Both must show
-  // the same surfaces in the same pixels: colour and camera ids exactly,
+  // unculled, the GPU clips every triangle for every camera. On these
+  // buildings both show the same surfaces in the same pixels (elsewhere a
+  // pixel on a window's edge may differ: the two cut triangles at other
+  // places): colour and camera ids exactly,
   // positions and depths to float rounding (the clipped pieces are
   // triangulated differently), normals except where two surfaces meet
   // within that rounding (at most one pixel in a thousand).
@@ -398,6 +400,54 @@ INSTANTIATE_TEST_SUITE_P(PanoramaPass, SlabCulling,
     CullingCase{ "Round80", "LoD2_32_330_5731_1_NW.gml", "", 800 },
     CullingCase{ "DEBTextured", "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", 800 }),
   [](const ::testing::TestParamInfo<CullingCase>& info) { return std::string(info.param.Name); });
+
+// The hidden-piece test on every building of the Berlin district and on the
+// whole district as one block: the same CPU-clipped geometry with and
+// without it must give the same panorama to the bit, every array.
+TEST(PanoramaPass, HiddenCullingChangesNotOneBitOnTheBerlinDistrict)
+{
+  Pipeline p("berlin_open_data_sample_data.citygml", "", 1000);
+  const vtkIdType buildings = p.Extractor->GetBuildingTable()->GetNumberOfRows();
+  ASSERT_EQ(buildings, 61);
+  long long differing = 0, compared = 0, drawnWith = 0, drawnWithout = 0;
+  for (int size : { 1000, 2600 })
+  {
+    for (vtkIdType b = -1; b < buildings; ++b)
+    {
+      p.Rig->SetMaximumSize(size);
+      p.Rig->SetBuildingIndex(static_cast<int>(b));
+      p.Panorama->SetHiddenCulling(true);
+      p.Panorama->Update();
+      vtkNew<vtkImageData> culled;
+      culled->DeepCopy(p.Panorama->GetOutput());
+      drawnWith += static_cast<long long>(culled->GetFieldData()->GetArray("TriangleCount")->GetTuple1(0));
+      p.Panorama->SetHiddenCulling(false);
+      p.Panorama->Update();
+      vtkImageData* all = p.Panorama->GetOutput();
+      drawnWithout += static_cast<long long>(all->GetFieldData()->GetArray("TriangleCount")->GetTuple1(0));
+      ASSERT_EQ(culled->GetNumberOfPoints(), all->GetNumberOfPoints());
+      for (const char* name : { "Color", "CameraId", "WorldPosition", "Normal", "Depth" })
+      {
+        vtkDataArray* x = culled->GetPointData()->GetArray(name);
+        vtkDataArray* y = all->GetPointData()->GetArray(name);
+        long long differ = 0;
+        for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
+          for (int k = 0; k < x->GetNumberOfComponents(); ++k)
+          {
+            const double u = x->GetComponent(i, k), v = y->GetComponent(i, k);
+            differ += !(u == v || (std::isnan(u) && std::isnan(v)));
+          }
+        compared += x->GetNumberOfTuples();
+        differing += differ;
+        EXPECT_EQ(differ, 0) << name << " of building " << b << (b < 0 ? " (the whole block)" : "") << " at " << size
+                             << " px";
+      }
+    }
+  }
+  std::cout << 2 * (buildings + 1) << " panoramas, " << compared << " array tuples compared, " << differing
+            << " differ; drawn triangles " << drawnWith << " with the test, " << drawnWithout << " without\n";
+  EXPECT_LT(drawnWith * 2, drawnWithout);
+}
 
 // Colour difference between two panoramas of the same rig: the fraction of
 // covered pixels whose RGB differs by more than 24 levels in some channel.

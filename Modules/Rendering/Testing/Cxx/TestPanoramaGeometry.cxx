@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace
@@ -13,6 +14,11 @@ using urbanlens::Camera;
 using urbanlens::Triangle;
 using urbanlens::Vertex;
 using P3 = std::array<double, 3>;
+
+double vtkMathRadians(double degrees)
+{
+  return degrees * 3.14159265358979323846 / 180.0;
+}
 
 // A planar quad a-b-c-d as two triangles of one polygon.
 void Quad(std::vector<Triangle>& tris, long long polygon, P3 a, P3 b, P3 c, P3 d)
@@ -76,14 +82,14 @@ std::set<int> Polygons(const std::vector<Vertex>& v)
 
 TEST(PanoramaGeometry, WhatHidesBehindTheFacadeIsNotDrawn)
 {
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(House(10), { Front(10) }, 100, true);
+  const std::vector<Vertex> v = urbanlens::AssignToCameras(House(10), { Front(10) }, 100, urbanlens::Culling::Hidden);
   EXPECT_EQ(Polygons(v), std::set<int>({ 1 })) << "the back wall is hidden, the sides are edge-on";
   EXPECT_EQ(v.size(), 6u);
 }
 
 TEST(PanoramaGeometry, WhatRisesAboveTheFacadeIsDrawnAndComesLater)
 {
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(House(14), { Front(14) }, 140, true);
+  const std::vector<Vertex> v = urbanlens::AssignToCameras(House(14), { Front(14) }, 140, urbanlens::Culling::Hidden);
   EXPECT_EQ(Polygons(v), std::set<int>({ 1, 2 }));
   // Near first: the front wall's vertices lead.
   ASSERT_GE(v.size(), 6u);
@@ -97,7 +103,7 @@ TEST(PanoramaGeometry, PiecesAreClippedToTheCameraBox)
   std::vector<Triangle> tris;
   Quad(tris, 7, { -50, 3, 0 }, { 70, 3, 0 }, { 70, 20, 10 }, { -50, 20, 10 });
   const Camera c = Front(10);
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { c }, 100, true);
+  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { c }, 100, urbanlens::Culling::Hidden);
   ASSERT_FALSE(v.empty());
   EXPECT_EQ(v.size() % 3, 0u);
   for (const Vertex& x : v)
@@ -116,7 +122,7 @@ TEST(PanoramaGeometry, CoplanarSurfacesKeepTheirOrder)
   // A closure surface exactly on the front wall: neither hides the other.
   std::vector<Triangle> tris = House(10);
   Quad(tris, 9, { 0, 0, 0 }, { 20, 0, 0 }, { 20, 0, 10 }, { 0, 0, 10 });
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { Front(10) }, 100, true);
+  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { Front(10) }, 100, urbanlens::Culling::Hidden);
   EXPECT_EQ(Polygons(v), std::set<int>({ 1, 9 }));
 }
 
@@ -126,7 +132,7 @@ TEST(PanoramaGeometry, WithoutCullingEveryTriangleGoesToEveryCamera)
   right.X0 = 200;
   right.X1 = 300;
   const std::vector<Triangle> tris = House(10);
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { Front(10), right }, 100, false);
+  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { Front(10), right }, 100, urbanlens::Culling::None);
   EXPECT_EQ(v.size(), 2 * 3 * tris.size());
 }
 
@@ -134,9 +140,70 @@ TEST(PanoramaGeometry, CamerasNarrowerThanAPixelGetNothing)
 {
   Camera c = Front(10);
   c.X1 = c.X0;
-  EXPECT_TRUE(urbanlens::AssignToCameras(House(10), { c }, 100, true).empty());
+  EXPECT_TRUE(urbanlens::AssignToCameras(House(10), { c }, 100, urbanlens::Culling::Hidden).empty());
   Camera flat = Front(10);
   flat.HalfH = 0;
-  EXPECT_TRUE(urbanlens::AssignToCameras(House(10), { flat }, 100, true).empty());
+  EXPECT_TRUE(urbanlens::AssignToCameras(House(10), { flat }, 100, urbanlens::Culling::Hidden).empty());
+  Camera thin = Front(10);
+  thin.Far = thin.Near;
+  EXPECT_TRUE(urbanlens::AssignToCameras(House(10), { thin }, 100, urbanlens::Culling::Hidden).empty());
+}
+
+// A panel 2 cm in front of a wall whose polygon normal is 0.5 degree off
+// its triangles' plane: the panel shows and must stay.
+TEST(PanoramaGeometry, APanelJustInFrontOfAWallWithAnOffNormalStays)
+{
+  std::vector<Triangle> tris;
+  Quad(tris, 1, { 0, 0, 0 }, { 20, 0, 0 }, { 20, 0, 10 }, { 0, 0, 10 });
+  const double tilt = vtkMathRadians(0.5);
+  for (Triangle& t : tris)
+  {
+    t.N[0] = static_cast<float>(std::sin(tilt));
+    t.N[1] = static_cast<float>(-std::cos(tilt));
+  }
+  Quad(tris, 2, { 8, -0.02, 2 }, { 12, -0.02, 2 }, { 12, -0.02, 6 }, { 8, -0.02, 6 });
+  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { Front(10) }, 100, urbanlens::Culling::Hidden);
+  EXPECT_EQ(Polygons(v), std::set<int>({ 1, 2 }));
+}
+
+// A non-planar polygon whose two triangles fold over each other in the
+// view: their shared edge is no seam the GPU closes, so a pixel centre a
+// hair inside it is not surely covered, and the wall behind must stay.
+TEST(PanoramaGeometry, AFoldedPolygonHidesOnlyWhatItSurelyCovers)
+{
+  std::vector<Triangle> tris;
+  // The shared edge runs 2e-6 px right of the centres of pixel column 50.
+  const float edge = 5.0500002f;
+  Quad(tris, 1, { 0, 0, 0 }, { edge, 0, 0 }, { edge, 0, 10 }, { 0, 0, 10 });
+  tris.pop_back();
+  Triangle fold = tris.back();
+  // Wound consistently with the first (the shared edge runs the other way),
+  // bent back so that it lies on the same side of that edge in the view.
+  const float p[3][3] = { { edge, 0, 10 }, { edge, 0, 0 }, { 2, 3, 5 } };
+  std::copy(&p[0][0], &p[0][0] + 9, &fold.P[0][0]);
+  tris.push_back(fold);
+  // A narrow wall behind, on the centres of column 50 only.
+  Quad(tris, 5, { 5.0, 6, 0 }, { 5.1, 6, 0 }, { 5.1, 6, 10 }, { 5.0, 6, 10 });
+  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { Front(10) }, 100, urbanlens::Culling::Hidden);
+  EXPECT_TRUE(Polygons(v).count(5)) << "only the fold's own triangle, a hair from its edge, is in front";
+}
+
+// One stray vertex far away (bad data) must not blank the panorama.
+TEST(PanoramaGeometry, AStrayFarVertexLeavesTheRestAlone)
+{
+  std::vector<Triangle> tris = House(10);
+  Quad(tris, 8, { 1e30f, 0, 0 }, { 1e30f, 1, 0 }, { 1e30f, 1, 1 }, { 1e30f, 0, 1 });
+  Quad(tris, 9, { 0, 0, 0 }, { std::numeric_limits<double>::infinity(), 0, 0 }, { 1, 0, 1 }, { 0, 0, 1 });
+  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { Front(10) }, 100, urbanlens::Culling::Hidden);
+  EXPECT_TRUE(Polygons(v).count(1)) << "the front wall is still drawn";
+  EXPECT_FALSE(Polygons(v).count(9)) << "a triangle with an infinite corner is left out";
+}
+
+// Clipping without the hidden-piece test keeps the back wall (for
+// comparison runs), the full test drops it.
+TEST(PanoramaGeometry, ClipOnlyKeepsHiddenPieces)
+{
+  const std::vector<Vertex> clip = urbanlens::AssignToCameras(House(10), { Front(10) }, 100, urbanlens::Culling::Clip);
+  EXPECT_EQ(Polygons(clip), std::set<int>({ 1, 2 }));
 }
 }
