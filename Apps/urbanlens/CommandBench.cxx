@@ -76,6 +76,7 @@ struct Row
   int Width = 0, Height = 0;
   double Setup = NAN, Synthesis = NAN, Stylization = NAN, ReadBack = NAN, Total = NAN;
   double Stock = NAN, StockNoAA = NAN, Single = NAN, OneCamera = NAN;
+  double StockCold = NAN; // first stock run: geometry upload included
   double Covered = NAN, OneCameraCovered = NAN; // fraction of the pixels showing geometry
   double OneCameraSynthesis = NAN;
 };
@@ -300,7 +301,8 @@ struct Bench
   }
 
   // Stock VTK: one orthographic render per façade, grabbed and appended.
-  double Stock(const Model& m, vtkTable* rig, int H, bool defaultMultisampling)
+  // Returns the warm median; `cold` gets the first run (uploads included).
+  double Stock(const Model& m, vtkTable* rig, int H, bool defaultMultisampling, double* cold = nullptr)
   {
     StockScene scene(m.Geometry, defaultMultisampling);
     vtkRenderWindow* window = scene.Window;
@@ -331,7 +333,10 @@ struct Bench
       }
       append->Update();
     };
+    const auto c0 = Clock::now();
     once();
+    if (cold)
+      *cold = Ms(c0, Clock::now());
     std::vector<double> t;
     for (int i = 0; i < std::max(1, this->Repeat / 2); ++i)
     {
@@ -374,7 +379,7 @@ struct Bench
       return row;
     if (stock)
     {
-      row.Stock = this->Stock(m, rig, row.Height, true);
+      row.Stock = this->Stock(m, rig, row.Height, true, &row.StockCold);
       row.StockNoAA = this->Stock(m, rig, row.Height, false);
     }
     row.Single = this->Single(m, row.Width, row.Height);
@@ -617,10 +622,11 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
      << " on " << date << ".\n\n"
      << "Machine: " << CpuName() << ", " << ::sysconf(_SC_NPROCESSORS_ONLN) << " cores; renderer: "
      << bench.Renderer << ". Every time is the median of " << repeat
-     << " runs after a warm-up run, all measured in this one run.\n\n"
+     << " runs after a warm-up run (the stock columns, a second or more each at hundreds of cameras: of "
+     << std::max(1, repeat / 2) << "), all measured in this one run.\n\n"
      << "Columns: *drawn triangles* = triangles sent to the GPU, one per camera that can see it (after culling), *synthesis* = clearing the targets and the panorama draw (glFinish-fenced), *read-back* = copying colour and both "
         "float G-buffers to the CPU, *total* = render + read-back of a warm frame (geometry already on "
-        "the GPU; the one-time *setup* — clipping, culling and upload — is listed apart), *stock* = stock VTK "
+        "the GPU; the one-time *setup* — shaders, targets, clipping, culling and upload — is listed apart), *stock* = stock VTK "
         "with one orthographic render per façade into its own window size, vtkWindowToImageFilter and "
         "vtkImageAppend (what a user would write), with VTK's defaults (8x multisampling), and the same "
         "without multisampling (*stock no-MSAA*; the panorama has none, since G-buffer values must not be "
@@ -628,9 +634,11 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
         "same geometry into the same pixel count with stock VTK (8-bit colour only), *ours 1-camera* = our pass with "
         "a one-camera rig (the whole model seen from the south) into the same pixels, G-buffers and read-back, "
         "*covered %* = the share of the panorama's pixels that show geometry, for ours and for that one camera "
-        "(each covered pixel is shaded and written; the background is only cleared), *synthesis ns per covered "
-        "pixel* = the synthesis time over the covered pixels, for ours and for that one camera (equal "
-        "figures mean a cost flat in the number of cameras). "
+        "(each covered pixel is shaded and written; the background is only cleared), *cold* = the first "
+        "frame: for ours *setup* (shaders compiled on first use, targets allocated, clipping, culling, upload) "
+        "+ *total*, for stock its first run (its own shaders and uploads), *synthesis ns per covered pixel* = the synthesis time over the covered "
+        "pixels, for ours and for that one camera (the synthesis includes clearing the whole frame, which "
+        "weighs more where fewer pixels are covered; the tower series below compares at equal coverage). "
         "Multisampling is off in *single* and *ours*. No stylization pass exists yet, so that column is empty.\n\n";
   // Two tables per series: the paper's stages, then the baselines.
   auto stageTable = [&md](const std::vector<Row>& rows) {
@@ -647,15 +655,16 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   auto perCovered = [](double ms, double covered, long long pixels) { return 1e6 * ms / (covered * pixels); };
   auto baselineTable = [&md, &perCovered](const std::vector<Row>& rows) {
     md << "\n| model | cameras | pixels | total ms | stock ms | stock no-MSAA ms | single ms | ours 1-camera ms | "
-          "1-camera covered % | stock/ours | stock no-MSAA/ours | ours/1-camera | ours/single | synthesis ns per "
-          "covered pixel, ours | the same, 1-camera |\n"
-          "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+          "1-camera covered % | stock/ours | stock no-MSAA/ours | ours/1-camera | ours/single | cold: setup + "
+          "total ms | cold: stock ms | cold: stock/ours | synthesis ns per covered pixel, ours | the same, 1-camera |\n"
+          "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const Row& r : rows)
       md << "| " << r.Model << " | " << r.Cameras << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | " << Fixed(r.Total)
          << " | " << Fixed(r.Stock) << " | " << Fixed(r.StockNoAA) << " | " << Fixed(r.Single) << " | "
          << Fixed(r.OneCamera) << " | " << Fixed(100 * r.OneCameraCovered, 0) << " | " << Fixed(r.Stock / r.Total, 1)
          << " | " << Fixed(r.StockNoAA / r.Total, 1) << " | " << Fixed(r.Total / r.OneCamera, 2) << " | "
-         << Fixed(r.Total / r.Single, 2) << " | " << Fixed(perCovered(r.Synthesis, r.Covered, r.Pixels), 1) << " | "
+         << Fixed(r.Total / r.Single, 2) << " | " << Fixed(r.Setup + r.Total) << " | " << Fixed(r.StockCold) << " | "
+         << Fixed(r.StockCold / (r.Setup + r.Total), 1) << " | " << Fixed(perCovered(r.Synthesis, r.Covered, r.Pixels), 1) << " | "
          << Fixed(perCovered(r.OneCameraSynthesis, r.OneCameraCovered, r.Pixels), 1) << " |\n";
   };
   md << "## Panorama stages (the paper's Table 1) against stock VTK and a single camera\n\n";
@@ -770,6 +779,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
           .Value("stock_no_msaa_ms", r.StockNoAA)
           .Value("single_ms", r.Single)
           .Value("one_camera_ms", r.OneCamera)
+          .Value("stock_cold_ms", r.StockCold)
           .Value("one_camera_synthesis_ms", r.OneCameraSynthesis)
           .EndObject();
       }
