@@ -387,6 +387,16 @@ std::vector<Vertex> AssignToCameras(
   std::vector<Vertex> vertices;
   vertices.reserve(tris.size() * 3 * 2);
   std::vector<double> depthScratch;
+  // Each triangle's own unit normal (zero when degenerate), for all cameras.
+  std::vector<Vec3> planeNormals(tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i)
+  {
+    const Triangle& t = tris[i];
+    const Vec3 n = Cross({ t.P[1][0] - t.P[0][0], t.P[1][1] - t.P[0][1], t.P[1][2] - t.P[0][2] },
+      { t.P[2][0] - t.P[0][0], t.P[2][1] - t.P[0][1], t.P[2][2] - t.P[0][2] });
+    const double length = std::sqrt(Dot(n, n));
+    planeNormals[i] = length > 0 ? Vec3{ n[0] / length, n[1] / length, n[2] / length } : Vec3{ 0, 0, 0 };
+  }
   int width = 0;
   for (const Camera& cam : cameras)
     width = std::max(width, cam.X1);
@@ -417,15 +427,8 @@ std::vector<Vertex> AssignToCameras(
     for (std::size_t i = 0; i < tris.size(); ++i)
     {
       const Triangle& t = tris[i];
-      // Seen exactly edge-on (a flat roof from a horizontal camera), a
-      // triangle covers no pixel: skip it (its vertices would still cost).
-      // Its own plane decides, not its polygon's normal.
-      const Vec3 n = Cross({ t.P[1][0] - t.P[0][0], t.P[1][1] - t.P[0][1], t.P[1][2] - t.P[0][2] },
-        { t.P[2][0] - t.P[0][0], t.P[2][1] - t.P[0][1], t.P[2][2] - t.P[0][2] });
-      const double length = std::sqrt(Dot(n, n));
-      if (!(length > 0) || std::fabs(Dot(n, cam.Dir)) < 1e-6 * length)
-        continue;
       ClipPolygon polygon;
+      double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
       for (int k = 0; k < 3; ++k)
       {
         ClipVertex& v = polygon.V[k];
@@ -433,6 +436,25 @@ std::vector<Vertex> AssignToCameras(
         v.E[0] = Dot(d, cam.Right);
         v.E[1] = Dot(d, cam.Up);
         v.E[2] = Dot(d, cam.Dir);
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::min(lo[a], v.E[a]);
+          hi[a] = std::max(hi[a], v.E[a]);
+        }
+      }
+      // Most triangles are nowhere near most cameras' boxes.
+      if (hi[0] < -cam.HalfW || lo[0] > cam.HalfW || hi[1] < -cam.HalfH || lo[1] > cam.HalfH ||
+        hi[2] < cam.Near || lo[2] > cam.Far)
+        continue;
+      // Seen exactly edge-on (a flat roof from a horizontal camera), a
+      // triangle covers no pixel: skip it (its vertices would still cost).
+      // Its own plane decides, not its polygon's normal.
+      const Vec3& n = planeNormals[i];
+      if (!(Dot(n, n) > 0) || std::fabs(Dot(n, cam.Dir)) < 1e-6)
+        continue;
+      for (int k = 0; k < 3; ++k)
+      {
+        ClipVertex& v = polygon.V[k];
         v.P[0] = t.P[k][0];
         v.P[1] = t.P[k][1];
         v.P[2] = t.P[k][2];
