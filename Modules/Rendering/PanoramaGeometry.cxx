@@ -133,7 +133,8 @@ double Margin(const Camera& cam, double largest, int width, int height)
 //   the two together surely cover it, and then the farther of their depths;
 // - a piece is tested at every centre it might cover (within `margin`
 //   outside it) and goes only if it is 1 mm behind everywhere (coplanar
-//   surfaces keep their draw order).
+//   surfaces keep their draw order), counting each depth with its slope
+//   over the margin, and the float rounding of depths, against it.
 // Whatever sets a depth is itself kept, since it is nearest there.
 void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, const std::vector<ClipVertex>& clipped,
   const Camera& cam, int height, int panoramaWidth, std::vector<double>& depthBuffer)
@@ -149,6 +150,8 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
   const double margin = Margin(cam, largest, panoramaWidth, height);
   if (!(margin < 0.25))
     return; // coordinates too large to be sure of anything: draw it all
+  // Depths: 1 mm, plus the float rounding of the vertex shader's depth.
+  const double zTolerance = 1e-3 + 8 * 1.2e-7 * (largest + std::fabs(cam.Far));
   const double sx = width / (2 * cam.HalfW), sy = height / (2 * cam.HalfH);
   struct Shape
   {
@@ -159,6 +162,7 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
     int NeighbourEdge[9];    // that piece's edge along edge k
     bool Plane;              // false: seen (nearly) edge-on, no depth to trust
     double Z0, Dx, Dy;       // depth at pixel (x, y) = Z0 + Dx x + Dy y
+    double Slack;            // how far the GPU's depth may be off: its slope over the margin
     int Box[4];              // pixel range that might be covered
     double Depth(double x, double y) const { return this->Z0 + this->Dx * x + this->Dy * y; }
     double Distance(int k, double x, double y) const { return this->A[k] * x + this->B[k] * y + this->C[k]; }
@@ -210,6 +214,9 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
     s.Plane = length > 0 && std::fabs(n[2]) > 1e-6 * length;
     s.Dx = s.Plane ? -n[0] / n[2] / sx : 0;
     s.Dy = s.Plane ? -n[1] / n[2] / sy : 0;
+    // A wall seen at a grazing angle changes depth fast across a pixel: the
+    // GPU's sub-pixel error there is a depth error too.
+    s.Slack = margin * (std::fabs(s.Dx) + std::fabs(s.Dy));
     s.Z0 = e[0][2] - s.Dx * (e[0][0] + cam.HalfW) * sx - s.Dy * (e[0][1] + cam.HalfH) * sy;
     double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
     for (int k = 0; k < s.Count; ++k)
@@ -313,7 +320,7 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
         }
         if (outside || count > 1)
           continue;
-        double z = s.Depth(cx, cy);
+        double z = s.Depth(cx, cy) + s.Slack;
         if (count == 1)
         {
           // Near one edge: covered only together with the piece across it,
@@ -327,7 +334,7 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
             within = k == s.NeighbourEdge[near] || o.Distance(k, cx, cy) >= margin;
           if (!within)
             continue;
-          z = std::max(z, o.Depth(cx, cy));
+          z = std::max(z, o.Depth(cx, cy) + o.Slack);
         }
         double& depth = depthBuffer[static_cast<std::size_t>(y) * width + x];
         depth = std::min(depth, z);
@@ -345,7 +352,8 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
         bool inside = true;
         for (int k = 0; k < s.Count && inside; ++k)
           inside = s.Distance(k, cx, cy) >= -margin;
-        visible = inside && s.Depth(cx, cy) < depthBuffer[static_cast<std::size_t>(y) * width + x] + 1e-3;
+        visible =
+          inside && s.Depth(cx, cy) - s.Slack < depthBuffer[static_cast<std::size_t>(y) * width + x] + zTolerance;
       }
     if (visible)
       pieces[kept++] = pieces[i];

@@ -17,6 +17,9 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkPoints.h"
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -447,6 +450,111 @@ TEST(PanoramaPass, HiddenCullingChangesNotOneBitOnTheBerlinDistrict)
   std::cout << 2 * (buildings + 1) << " panoramas, " << compared << " array tuples compared, " << differing
             << " differ; drawn triangles " << drawnWith << " with the test, " << drawnWithout << " without\n";
   EXPECT_LT(drawnWith * 2, drawnWithout);
+}
+
+// Walls seen at a grazing angle, each with a triangle a hair (1.2-1.5 mm)
+// behind it: the GPU's depth there is off by its slope times its sub-pixel
+// error, so the hidden-piece test must allow for that or change the picture.
+TEST(PanoramaPass, HiddenCullingHoldsForWallsAtGrazingAngles)
+{
+  const int W = 2000, H = 100;
+  struct Setting
+  {
+    double Pixel, Gap; // metres per pixel, metres behind
+    unsigned Seed;
+  };
+  std::vector<Setting> settings;
+  for (const double pixel : { 0.5, 1.0 })
+    for (const double gap : { 1.2e-3, 1.5e-3 })
+      for (const unsigned seed : { 1u, 2u, 3u })
+        settings.push_back({ pixel, gap, seed });
+  for (const Setting& setting : settings)
+    {
+      const double pixel = setting.Pixel, gap = setting.Gap;
+      const unsigned seed = setting.Seed;
+      const double halfW = 0.5 * W * pixel, halfH = 0.5 * H * pixel;
+      const double eye[3] = { 300, 200, 5 }; // looking along +y, up +z
+      vtkNew<vtkTable> rig;
+      auto column = [&rig](const char* name, std::vector<double> v) {
+        vtkNew<vtkDoubleArray> a;
+        a->SetName(name);
+        a->SetNumberOfComponents(static_cast<int>(v.size()));
+        a->InsertNextTuple(v.data());
+        rig->AddColumn(a);
+      };
+      column("Position", { eye[0], eye[1], eye[2] });
+      column("Direction", { 0, 1, 0 });
+      column("ViewUp", { 0, 0, 1 });
+      column("WindowWidth", { 2 * halfW });
+      column("WindowHeight", { 2 * halfH });
+      column("ClipNear", { 1e-3 });
+      column("ClipFar", { 100 });
+      column("ViewportX0", { 0 });
+      column("ViewportX1", { double(W) });
+      vtkNew<vtkIntArray> size;
+      size->SetName("PanoramaSize");
+      size->SetNumberOfComponents(2);
+      size->InsertNextTuple2(W, H);
+      rig->GetFieldData()->AddArray(size);
+      vtkNew<vtkPoints> points;
+      vtkNew<vtkCellArray> cells;
+      vtkNew<vtkIntArray> polygons;
+      polygons->SetName("PolygonIndex");
+      // In the camera's frame: x right, y up, z depth.
+      auto add = [&](std::array<std::array<double, 3>, 3> c, int polygon) {
+        vtkIdType ids[3];
+        for (int k = 0; k < 3; ++k)
+          ids[k] = points->InsertNextPoint(eye[0] + c[k][0], eye[1] + c[k][2], eye[2] + c[k][1]);
+        cells->InsertNextCell(3, ids);
+        polygons->InsertNextValue(polygon);
+      };
+      const int slots = 100;
+      unsigned state = seed;
+      auto next = [&state]() { return (state = state * 1664525u + 1013904223u) / 4294967296.0; };
+      for (int t = 0; t < slots; ++t)
+      {
+        // A wall 80-90 degrees from facing the camera, of two triangles.
+        const double angle = vtkMath::RadiansFromDegrees(80 + 9.99 * next());
+        const double slope = std::tan(angle) * (next() < 0.5 ? 1 : -1), tilt = 0.2 * (next() - 0.5);
+        const double centre = -halfW + (t + 0.5) * 2 * halfW / slots;
+        const double extent = std::min(0.8 * 2 * halfW / slots, 80 / std::fabs(slope));
+        auto z = [&](double x, double y) { return 50 + slope * (x - centre) + tilt * y; };
+        const double x0 = centre - extent / 2, x1 = centre + extent / 2, y0 = -0.8 * halfH, y1 = 0.8 * halfH;
+        add({ { { x0, y0, z(x0, y0) }, { x1, y0, z(x1, y0) }, { x1, y1, z(x1, y1) } } }, 2 * t);
+        add({ { { x0, y0, z(x0, y0) }, { x1, y1, z(x1, y1) }, { x0, y1, z(x0, y1) } } }, 2 * t);
+        // Well inside it, a triangle `gap` behind.
+        const double b0 = centre - 0.3 * extent, b1 = centre + 0.3 * extent;
+        add({ { { b0, -0.5 * halfH, z(b0, -0.5 * halfH) + gap }, { b1, -0.5 * halfH, z(b1, -0.5 * halfH) + gap },
+              { centre, 0.5 * halfH, z(centre, 0.5 * halfH) + gap } } },
+          2 * t + 1);
+      }
+      vtkNew<vtkPolyData> walls;
+      walls->SetPoints(points);
+      walls->SetPolys(cells);
+      walls->GetCellData()->AddArray(polygons);
+      vtkNew<vtkMCOPPanorama> panorama;
+      panorama->SetInputData(0, walls);
+      panorama->SetInputData(1, rig);
+      panorama->SetHiddenCulling(true);
+      panorama->Update();
+      vtkNew<vtkImageData> culled;
+      culled->DeepCopy(panorama->GetOutput());
+      panorama->SetHiddenCulling(false);
+      panorama->Update();
+      for (const char* name : { "Color", "WorldPosition", "Depth" })
+      {
+        vtkDataArray* a = culled->GetPointData()->GetArray(name);
+        vtkDataArray* b = panorama->GetOutput()->GetPointData()->GetArray(name);
+        long differ = 0;
+        for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+          for (int k = 0; k < a->GetNumberOfComponents(); ++k)
+          {
+            const double u = a->GetComponent(i, k), v = b->GetComponent(i, k);
+            differ += !(u == v || (std::isnan(u) && std::isnan(v)));
+          }
+        EXPECT_EQ(differ, 0) << name << " at " << pixel << " m/px, " << gap * 1000 << " mm behind, seed " << seed;
+      }
+    }
 }
 
 // Colour difference between two panoramas of the same rig: the fraction of
