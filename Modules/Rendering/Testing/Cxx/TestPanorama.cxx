@@ -404,6 +404,20 @@ INSTANTIATE_TEST_SUITE_P(PanoramaPass, SlabCulling,
     CullingCase{ "DEBTextured", "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", 800 }),
   [](const ::testing::TestParamInfo<CullingCase>& info) { return std::string(info.param.Name); });
 
+// Values (components) that differ between two arrays of the same shape,
+// NaN equal to NaN: 0 means the same to the bit but for NaN payloads.
+long long DifferentValues(vtkDataArray* x, vtkDataArray* y)
+{
+  long long differ = 0;
+  for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
+    for (int k = 0; k < x->GetNumberOfComponents(); ++k)
+    {
+      const double u = x->GetComponent(i, k), v = y->GetComponent(i, k);
+      differ += !(u == v || (std::isnan(u) && std::isnan(v)));
+    }
+  return differ;
+}
+
 // The hidden-piece test on every building of the Berlin district and on the
 // whole district as one block: the same CPU-clipped geometry with and
 // without it must give the same panorama to the bit, every array.
@@ -433,13 +447,7 @@ TEST(PanoramaPass, HiddenCullingChangesNotOneBitOnTheBerlinDistrict)
       {
         vtkDataArray* x = culled->GetPointData()->GetArray(name);
         vtkDataArray* y = all->GetPointData()->GetArray(name);
-        long long differ = 0;
-        for (vtkIdType i = 0; i < x->GetNumberOfTuples(); ++i)
-          for (int k = 0; k < x->GetNumberOfComponents(); ++k)
-          {
-            const double u = x->GetComponent(i, k), v = y->GetComponent(i, k);
-            differ += !(u == v || (std::isnan(u) && std::isnan(v)));
-          }
+        const long long differ = DifferentValues(x, y);
         compared += x->GetNumberOfTuples();
         differing += differ;
         EXPECT_EQ(differ, 0) << name << " of building " << b << (b < 0 ? " (the whole block)" : "") << " at " << size
@@ -545,13 +553,7 @@ TEST(PanoramaPass, HiddenCullingHoldsForWallsAtGrazingAngles)
       {
         vtkDataArray* a = culled->GetPointData()->GetArray(name);
         vtkDataArray* b = panorama->GetOutput()->GetPointData()->GetArray(name);
-        long differ = 0;
-        for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-          for (int k = 0; k < a->GetNumberOfComponents(); ++k)
-          {
-            const double u = a->GetComponent(i, k), v = b->GetComponent(i, k);
-            differ += !(u == v || (std::isnan(u) && std::isnan(v)));
-          }
+        const long long differ = DifferentValues(a, b);
         EXPECT_EQ(differ, 0) << name << " at " << pixel << " m/px, " << gap * 1000 << " mm behind, seed " << seed;
       }
     }
