@@ -978,7 +978,6 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     ren->GetTiledSizeAndOrigin(&vw, &vh, &vx, &vy);
     in.ViewportSize[0] = vw;
     in.ViewportSize[1] = vh;
-    ren->Clear();
     const std::string defines = std::string("#define FRUSTUM ") + (this->ShowFrustum ? "1" : "0") +
       "\n#define MARKERS " + (this->Markers.empty() ? "0" : "1");
     if (!in.Display || in.DisplayDefines != defines)
@@ -1028,7 +1027,34 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
       const float ps[2] = { static_cast<float>(W), static_cast<float>(H) };
       prog->SetUniform2f("panoramaSize", ps);
       prog->SetUniformf("markerWidth", static_cast<float>(1.5 / scale));
-      in.Display->Render();
+      // The viewport is cleared to the background and only the panorama's
+      // rectangle on screen runs the display shader: a long, thin panorama
+      // fitted to the view covers a few percent of it, and the overview is
+      // drawn at every frame of the detail view.
+      {
+        vtkOpenGLState::ScopedglScissor savedScissor(ostate);
+        vtkOpenGLState::ScopedglEnableDisable savedTest(ostate, GL_SCISSOR_TEST);
+        vtkOpenGLState::ScopedglClearColor savedColor(ostate);
+        ostate->vtkglEnable(GL_SCISSOR_TEST);
+        ostate->vtkglScissor(vx, vy, vw, vh);
+        ostate->vtkglClearColor(bg[0], bg[1], bg[2], 1.0f);
+        ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        // texCoord t in [0, 1] over the viewport shows panorama coordinate
+        // window.xy + t * window.zw: the panorama is where that is in [0, 1].
+        auto span = [](double offset, double extent, int pixels, int& lo, int& hi) {
+          const double a = -offset / extent * pixels, b = (1 - offset) / extent * pixels;
+          lo = static_cast<int>(std::max(0.0, std::min<double>(pixels, std::floor(a) - 1)));
+          hi = static_cast<int>(std::max(0.0, std::min<double>(pixels, std::ceil(b) + 1)));
+        };
+        int x0, x1, y0, y1;
+        span(window[0], window[2], vw, x0, x1);
+        span(window[1], window[3], vh, y0, y1);
+        if (x1 > x0 && y1 > y0)
+        {
+          ostate->vtkglScissor(vx + x0, vy + y0, x1 - x0, y1 - y0);
+          in.Display->Render();
+        }
+      }
       in.Targets[1]->Deactivate();
       in.Targets[0]->Deactivate();
       ostate->vtkglEnable(GL_DEPTH_TEST);
