@@ -81,6 +81,19 @@ struct ClipPolygon
     this->Clip(2, -1, -nearDepth);
     return this->Count >= 3;
   }
+
+  // Signed area in the camera's (right, up) plane, counter-clockwise positive.
+  double Area() const
+  {
+    double a = 0;
+    for (int k = 0; k < this->Count; ++k)
+    {
+      const ClipVertex& p = this->V[k];
+      const ClipVertex& q = this->V[(k + 1) % this->Count];
+      a += p.E[0] * q.E[1] - q.E[0] * p.E[1];
+    }
+    return 0.5 * a;
+  }
 };
 
 // One triangle clipped to one camera's box: a convex polygon of
@@ -88,22 +101,9 @@ struct ClipPolygon
 struct Piece
 {
   double Depth; // nearest corner
+  double Area;  // signed, in the camera's plane (its sign: the winding on screen)
   std::size_t Triangle, First, Count;
 };
-
-using Point2 = std::array<double, 2>;
-// Signed area of a polygon (counter-clockwise positive).
-double Area2(const std::vector<Point2>& polygon)
-{
-  double a = 0;
-  for (std::size_t i = 0; i < polygon.size(); ++i)
-  {
-    const Point2& p = polygon[i];
-    const Point2& q = polygon[(i + 1) % polygon.size()];
-    a += p[0] * q[1] - q[0] * p[1];
-  }
-  return 0.5 * a;
-}
 
 // How far (pixels) the GPU may place an edge from where the CPU computes
 // it: llvmpipe's 1/256 px snapping plus float32 rounding in the vertex
@@ -169,7 +169,6 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
   };
   auto shape = [&](const Piece& piece, Shape& s) {
     s.Count = static_cast<int>(piece.Count);
-    double area = 0;
     for (int k = 0; k < s.Count; ++k)
     {
       const ClipVertex& v = clipped[piece.First + k];
@@ -177,12 +176,8 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
       s.Y[k] = (v.E[1] + cam.HalfH) * sy;
       s.Neighbour[k] = s.NeighbourEdge[k] = -1;
     }
-    for (int k = 0; k < s.Count; ++k)
-    {
-      const int l = (k + 1) % s.Count;
-      area += s.X[k] * s.Y[l] - s.X[l] * s.Y[k];
-    }
-    const double orientation = area >= 0 ? 1.0 : -1.0;
+    // Pixels scale both axes by positive factors: the winding is the same.
+    const double orientation = piece.Area >= 0 ? 1.0 : -1.0;
     for (int k = 0; k < s.Count; ++k)
     {
       const int l = (k + 1) % s.Count;
@@ -394,6 +389,9 @@ std::vector<Vertex> AssignToCameras(
   }
   std::vector<Vertex> vertices;
   vertices.reserve(tris.size() * 3 * 2);
+  // Reused from camera to camera.
+  std::vector<Piece> pieces;
+  std::vector<ClipVertex> clipped;
   std::vector<double> depthScratch;
   // Each triangle's own unit normal (zero when degenerate), for all cameras.
   std::vector<Vec3> planeNormals(tris.size());
@@ -428,8 +426,8 @@ std::vector<Vertex> AssignToCameras(
     // crossing the window's sides (most, with hundreds of narrow cameras)
     // send llvmpipe down its clipping pipeline, which costs far more per
     // vertex than the draw itself.
-    std::vector<Piece> pieces;
-    std::vector<ClipVertex> clipped;
+    pieces.clear();
+    clipped.clear();
     const double pixelSize = 2 * cam.HalfW / (cam.X1 - cam.X0);
     const double minimumPieceArea = 1e-3 * pixelSize * pixelSize;
     for (std::size_t i = 0; i < tris.size(); ++i)
@@ -475,14 +473,10 @@ std::vector<Vertex> AssignToCameras(
         continue;
       // What is left of a wall round the window's corner is a sliver
       // along the window's side: no pixel centre lies in it.
-      {
-        std::vector<Point2> outline;
-        for (int k = 0; k < polygon.Count; ++k)
-          outline.push_back({ polygon.V[k].E[0], polygon.V[k].E[1] });
-        if (std::fabs(Area2(outline)) < minimumPieceArea)
-          continue;
-      }
-      Piece piece{ 1e300, i, clipped.size(), static_cast<std::size_t>(polygon.Count) };
+      const double area = polygon.Area();
+      if (std::fabs(area) < minimumPieceArea)
+        continue;
+      Piece piece{ 1e300, area, i, clipped.size(), static_cast<std::size_t>(polygon.Count) };
       for (int k = 0; k < polygon.Count; ++k)
       {
         piece.Depth = std::min(piece.Depth, polygon.V[k].E[2]);
