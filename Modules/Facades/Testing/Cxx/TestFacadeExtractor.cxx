@@ -60,6 +60,22 @@ bool Inside(const Ring& r, double x, double y)
   return in;
 }
 
+// A polygon cell's points, projected to the ground (x, y).
+Ring GroundRing(vtkPolyData* pd, vtkIdType cell)
+{
+  vtkIdType n;
+  const vtkIdType* ids;
+  pd->GetCellPoints(cell, n, ids);
+  Ring r;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    pd->GetPoint(ids[i], p);
+    r.push_back({ p[0], p[1] });
+  }
+  return r;
+}
+
 // Footprint rings of one building, by ring index, with their kind.
 std::map<int, std::pair<int, Ring>> FootprintRings(vtkPolyData* fp, int building)
 {
@@ -71,17 +87,7 @@ std::map<int, std::pair<int, Ring>> FootprintRings(vtkPolyData* fp, int building
   {
     if (b->GetValue(c) != building)
       continue;
-    vtkIdType n;
-    const vtkIdType* ids;
-    fp->GetCellPoints(c, n, ids);
-    Ring r;
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      double p[3];
-      fp->GetPoint(ids[i], p);
-      r.push_back({ p[0], p[1] });
-    }
-    rings[ri->GetValue(c)] = { kind->GetValue(c), r };
+    rings[ri->GetValue(c)] = { kind->GetValue(c), GroundRing(fp, c) };
   }
   return rings;
 }
@@ -240,17 +246,7 @@ TEST(FacadeExtractor, GroundFootprintAreaMatchesShoelace)
     {
       if (type->GetValue(c) != vtkCityGMLBuildingReader::GroundSurface)
         continue;
-      vtkIdType n;
-      const vtkIdType* ids;
-      in->GetCellPoints(c, n, ids);
-      Ring r;
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        double p[3];
-        in->GetPoint(ids[i], p);
-        r.push_back({ p[0], p[1] });
-      }
-      area += std::fabs(SignedArea(r));
+      area += std::fabs(SignedArea(GroundRing(in, c)));
     }
     EXPECT_NEAR(e.Buildings()->GetValueByName(0, "FootprintArea").ToDouble(), area, 1e-3 * area) << file;
   }
