@@ -21,7 +21,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
-  FiltersCore FiltersGeneral FiltersGeometry FiltersModeling
+  FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersSources
   IOCore IOImage IOXML IOCityGML expat jsoncpp ImagingCore opengl glew
   GUISupportQt InteractionWidgets RenderingAnnotation RenderingFreeType
   RenderingCore RenderingOpenGL2 InteractionStyle
@@ -45,7 +45,7 @@ endif ()
 vtk_module_find_modules(_urbanlens_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
 vtk_module_scan(
   MODULE_FILES      ${_urbanlens_module_files}
-  REQUEST_MODULES   UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic
+  REQUEST_MODULES   UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView
   PROVIDES_MODULES  _urbanlens_modules
   ENABLE_TESTS      ${URBANLENS_BUILD_TESTING})
 

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config ccache
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev
-  libcitygml-dev libcgal-dev libgeographiclib-dev libopenexr-dev libexpat1-dev libjsoncpp-dev libx11-dev
+  libcitygml-dev libcgal-dev libgeographiclib-dev libopenexr-dev libexpat1-dev libjsoncpp-dev libx11-dev libboost-dev
   libgtest-dev libbenchmark-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
 )

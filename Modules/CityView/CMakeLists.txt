@@ -1,0 +1,15 @@
+# The pass's GLSL lives in .glsl files, compiled in as C strings.
+set(_cityview_shaders)
+foreach (_shader IN ITEMS vtkMultiStyleWeightsVS vtkMultiStyleSurfaceFS vtkMultiStyleLineFS)
+  vtk_encode_string(
+    INPUT         "glsl/${_shader}.glsl"
+    HEADER_OUTPUT _header
+    SOURCE_OUTPUT _source)
+  list(APPEND _cityview_shaders "${_source}")
+  list(APPEND _cityview_shader_headers "${_header}")
+endforeach ()
+
+vtk_module_add_module(UrbanLens::CityView
+  CLASSES vtkFocusStyleWeights vtkCreaseLines vtkBuildingStyleGeometry vtkMultiStylePass vtkCityView
+  SOURCES FocusZones.cxx ${_cityview_shaders}
+  PRIVATE_HEADERS FocusZones.h ${_cityview_shader_headers})

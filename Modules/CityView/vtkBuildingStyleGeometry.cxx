@@ -1,0 +1,110 @@
+#include "vtkBuildingStyleGeometry.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <map>
+#include <utility>
+#include <vector>
+
+vtkStandardNewMacro(vtkBuildingStyleGeometry);
+
+int vtkBuildingStyleGeometry::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->DuplicatedPoints = 0;
+  auto* building = vtkIntArray::SafeDownCast(input->GetCellData()->GetArray("BuildingIndex"));
+  if (!building)
+  {
+    vtkErrorMacro("input has no BuildingIndex cell array");
+    return 0;
+  }
+  const vtkIdType np = input->GetNumberOfPoints();
+  std::vector<int> owner(np, -1);
+  std::map<std::pair<vtkIdType, int>, vtkIdType> copies;
+  vtkNew<vtkPoints> points;
+  if (input->GetPoints())
+    points->DeepCopy(input->GetPoints());
+  vtkNew<vtkCellArray> polys;
+  std::vector<vtkIdType> copyOf; // for each added point, its original
+  vtkNew<vtkIdList> cell;
+  vtkCellArray* in = input->GetPolys();
+  vtkIdType cellId = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  for (in->InitTraversal(); in->GetNextCell(cell); ++cellId)
+  {
+    const int b = building->GetValue(cellId);
+    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+    {
+      const vtkIdType p = cell->GetId(k);
+      if (owner[p] == -1)
+        owner[p] = b;
+      else if (owner[p] != b)
+      {
+        auto it = copies.find({ p, b });
+        if (it == copies.end())
+        {
+          const vtkIdType q = points->InsertNextPoint(points->GetPoint(p));
+          copyOf.push_back(p);
+          it = copies.emplace(std::make_pair(p, b), q).first;
+        }
+        cell->SetId(k, it->second);
+      }
+    }
+    polys->InsertNextCell(cell);
+  }
+  this->DuplicatedPoints = static_cast<vtkIdType>(copyOf.size());
+
+  vtkPointData* outPD = output->GetPointData();
+  if (copyOf.empty())
+    outPD->PassData(input->GetPointData());
+  else
+  {
+    outPD->CopyAllocate(input->GetPointData(), points->GetNumberOfPoints());
+    for (vtkIdType p = 0; p < np; ++p)
+      outPD->CopyData(input->GetPointData(), p, p);
+    for (std::size_t i = 0; i < copyOf.size(); ++i)
+      outPD->CopyData(input->GetPointData(), copyOf[i], np + static_cast<vtkIdType>(i));
+  }
+  vtkNew<vtkFloatArray> index;
+  index->SetName("StyleBuildingIndex");
+  index->SetNumberOfTuples(points->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < np; ++p)
+    index->SetValue(p, static_cast<float>(owner[p]));
+  for (const auto& c : copies)
+    index->SetValue(c.second, static_cast<float>(c.first.second));
+  outPD->AddArray(index);
+
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  // Only polygons are kept, so the cell ids of the input's polygons shift
+  // down when it also has vertices or lines.
+  if (input->GetNumberOfVerts() + input->GetNumberOfLines() == 0)
+    output->GetCellData()->PassData(input->GetCellData());
+  else
+  {
+    const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
+    output->GetCellData()->CopyAllocate(input->GetCellData(), polys->GetNumberOfCells());
+    for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c)
+      output->GetCellData()->CopyData(input->GetCellData(), first + c, c);
+  }
+  output->GetFieldData()->PassData(input->GetFieldData());
+  return 1;
+}
+
+void vtkBuildingStyleGeometry::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DuplicatedPoints (last update): " << this->DuplicatedPoints << "\n";
+}

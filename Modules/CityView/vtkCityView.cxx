@@ -1,0 +1,267 @@
+#include "vtkCityView.h"
+
+#include "vtkBuildingStyleGeometry.h"
+#include "vtkCreaseLines.h"
+#include "vtkFocusStyleWeights.h"
+#include "vtkMultiStylePass.h"
+
+#include "vtkActor.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkLightKit.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkCityView);
+
+namespace
+{
+// Surface colours by type, and the X3D material where the file has one.
+class SurfaceColors : public vtkPolyDataAlgorithm
+{
+public:
+  static SurfaceColors* New();
+  vtkTypeMacro(SurfaceColors, vtkPolyDataAlgorithm);
+
+protected:
+  int RequestData(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out) override
+  {
+    vtkPolyData* input = vtkPolyData::GetData(in[0]);
+    vtkPolyData* output = vtkPolyData::GetData(out);
+    output->ShallowCopy(input);
+    // Walls light stone, roofs tile red, ground grey, closure light blue (the panorama's palette).
+    static const unsigned char palette[7][3] = { { 200, 200, 200 }, { 236, 226, 204 }, { 184, 78, 58 },
+      { 115, 115, 115 }, { 150, 190, 230 }, { 200, 170, 120 }, { 170, 200, 150 } };
+    vtkDataArray* types = input->GetCellData()->GetArray("SurfaceType");
+    auto* material = vtkUnsignedCharArray::SafeDownCast(input->GetCellData()->GetArray("MaterialColor"));
+    vtkNew<vtkUnsignedCharArray> colors;
+    colors->SetName("StyleColor");
+    colors->SetNumberOfComponents(3);
+    colors->SetNumberOfTuples(input->GetNumberOfCells());
+    for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+    {
+      if (material && material->GetNumberOfComponents() == 4 && material->GetTypedComponent(c, 3) > 0)
+      {
+        for (int k = 0; k < 3; ++k)
+          colors->SetTypedComponent(c, k, material->GetTypedComponent(c, k));
+        continue;
+      }
+      int t = types ? static_cast<int>(types->GetComponent(c, 0)) : 0;
+      t = (t >= 0 && t < 7) ? t : 0;
+      for (int k = 0; k < 3; ++k)
+        colors->SetTypedComponent(c, k, palette[t][k]);
+    }
+    output->GetCellData()->AddArray(colors);
+    return 1;
+  }
+};
+vtkStandardNewMacro(SurfaceColors);
+}
+
+struct vtkCityView::Internals
+{
+  vtkNew<vtkBuildingStyleGeometry> Geometry;
+  vtkNew<SurfaceColors> Colors;
+  vtkNew<vtkCreaseLines> Lines;
+  vtkNew<vtkFocusStyleWeights> Weights;
+  vtkNew<vtkMultiStylePass> Pass;
+  vtkNew<vtkPolyDataMapper> BuildingMapper;
+  vtkNew<vtkPolyDataMapper> LineMapper;
+  vtkNew<vtkActor> Buildings;
+  vtkNew<vtkActor> LineActor;
+};
+
+vtkCityView::vtkCityView()
+  : Internal(new Internals)
+{
+  Internals& in = *this->Internal;
+  in.Colors->SetInputConnection(in.Geometry->GetOutputPort());
+  in.BuildingMapper->SetInputConnection(in.Colors->GetOutputPort());
+  in.BuildingMapper->SetScalarModeToUseCellFieldData();
+  in.BuildingMapper->SelectColorArray("StyleColor");
+  in.BuildingMapper->SetColorModeToDirectScalars();
+  in.BuildingMapper->ScalarVisibilityOn();
+  vtkMultiStylePass::PrepareMapper(in.BuildingMapper);
+  in.Buildings->SetMapper(in.BuildingMapper);
+  in.Buildings->GetProperty()->SetInterpolationToPhong();
+  in.Buildings->GetProperty()->SetAmbient(0.15);
+  in.Buildings->GetProperty()->SetDiffuse(0.8);
+  in.Buildings->GetProperty()->SetSpecular(0.15);
+  in.Buildings->GetProperty()->SetSpecularPower(20.0);
+
+  in.LineMapper->SetInputConnection(in.Lines->GetOutputPort());
+  in.LineMapper->ScalarVisibilityOff();
+  vtkMultiStylePass::PrepareMapper(in.LineMapper);
+  in.LineActor->SetMapper(in.LineMapper);
+  in.LineActor->GetProperty()->LightingOff();
+  in.LineActor->PickableOff();
+
+  in.Weights->ComputePointWeightsOff();
+  in.Pass->SetFocusWeights(in.Weights);
+  in.Pass->SetLineProp(in.LineActor);
+}
+
+vtkCityView::~vtkCityView()
+{
+  delete this->Internal;
+}
+
+void vtkCityView::SetInputConnection(vtkAlgorithmOutput* triangles)
+{
+  Internals& in = *this->Internal;
+  in.Geometry->SetInputConnection(triangles);
+  in.Lines->SetInputConnection(triangles);
+  in.Weights->SetInputConnection(triangles);
+  this->Modified();
+}
+
+vtkFocusStyleWeights* vtkCityView::GetWeights()
+{
+  return this->Internal->Weights;
+}
+vtkCreaseLines* vtkCityView::GetCreaseLines()
+{
+  return this->Internal->Lines;
+}
+vtkBuildingStyleGeometry* vtkCityView::GetStyleGeometry()
+{
+  return this->Internal->Geometry;
+}
+vtkMultiStylePass* vtkCityView::GetPass()
+{
+  return this->Internal->Pass;
+}
+vtkActor* vtkCityView::GetBuildingActor()
+{
+  return this->Internal->Buildings;
+}
+vtkActor* vtkCityView::GetLineActor()
+{
+  return this->Internal->LineActor;
+}
+
+void vtkCityView::SetLinesVisible(bool visible)
+{
+  this->Internal->LineActor->SetVisibility(visible);
+}
+
+void vtkCityView::Install(vtkRenderer* renderer)
+{
+  Internals& in = *this->Internal;
+  renderer->AddActor(in.Buildings);
+  renderer->AddActor(in.LineActor);
+  renderer->SetPass(in.Pass);
+  // A key light from the upper left and fill lights: a headlight alone
+  // shades every wall facing the viewer alike and flattens the city.
+  renderer->RemoveAllLights();
+  vtkNew<vtkLightKit> lights;
+  lights->SetKeyLightIntensity(0.85);
+  lights->AddLightsToRenderer(renderer);
+}
+
+void vtkCityView::Uninstall(vtkRenderer* renderer)
+{
+  Internals& in = *this->Internal;
+  renderer->RemoveActor(in.Buildings);
+  renderer->RemoveActor(in.LineActor);
+  if (renderer->GetPass() == in.Pass.Get())
+    renderer->SetPass(nullptr);
+  renderer->RemoveAllLights();
+}
+
+bool vtkCityView::FocusCamera(const std::string& id, vtkCamera* current, vtkCamera* result)
+{
+  Internals& in = *this->Internal;
+  in.Geometry->Update();
+  vtkPolyData* data = in.Geometry->GetOutput();
+  auto* ids = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("BuildingIds"));
+  auto* building = vtkIntArray::SafeDownCast(data->GetCellData()->GetArray("BuildingIndex"));
+  if (!ids || !building)
+    return false;
+  const vtkIdType b = ids->LookupValue(id);
+  if (b < 0)
+    return false;
+  double box[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
+    -VTK_DOUBLE_MAX };
+  for (vtkIdType c = 0; c < data->GetNumberOfCells(); ++c)
+  {
+    if (building->GetValue(c) != b)
+      continue;
+    double cb[6];
+    data->GetCellBounds(c, cb);
+    for (int k = 0; k < 3; ++k)
+    {
+      box[2 * k] = std::min(box[2 * k], cb[2 * k]);
+      box[2 * k + 1] = std::max(box[2 * k + 1], cb[2 * k + 1]);
+    }
+  }
+  if (box[0] > box[1])
+    return false;
+  const double centre[3] = { 0.5 * (box[0] + box[1]), 0.5 * (box[2] + box[3]), 0.5 * (box[4] + box[5]) };
+  const double radius = 0.5 *
+    std::sqrt((box[1] - box[0]) * (box[1] - box[0]) + (box[3] - box[2]) * (box[3] - box[2]) +
+      (box[5] - box[4]) * (box[5] - box[4]));
+  double direction[3];
+  current->GetDirectionOfProjection(direction);
+  // The box's bounding sphere fills two thirds of the view angle.
+  const double halfAngle = vtkMath::RadiansFromDegrees(current->GetViewAngle()) / 2.0;
+  const double distance = std::max(radius, 1.0) / std::sin(halfAngle) * 1.5;
+  result->DeepCopy(current);
+  result->SetFocalPoint(centre);
+  result->SetPosition(centre[0] - distance * direction[0], centre[1] - distance * direction[1],
+    centre[2] - distance * direction[2]);
+  if (current->GetParallelProjection())
+    result->SetParallelScale(std::max(radius, 1.0) * 1.5);
+  return true;
+}
+
+void vtkCityView::InterpolateCamera(vtkCamera* from, vtkCamera* to, double t, vtkCamera* result)
+{
+  t = std::min(1.0, std::max(0.0, t));
+  const double s = t * t * (3.0 - 2.0 * t);
+  double p0[3], p1[3], f0[3], f1[3], u0[3], u1[3], p[3], f[3], u[3];
+  from->GetPosition(p0);
+  to->GetPosition(p1);
+  from->GetFocalPoint(f0);
+  to->GetFocalPoint(f1);
+  from->GetViewUp(u0);
+  to->GetViewUp(u1);
+  for (int k = 0; k < 3; ++k)
+  {
+    p[k] = p0[k] + s * (p1[k] - p0[k]);
+    f[k] = f0[k] + s * (f1[k] - f0[k]);
+    u[k] = u0[k] + s * (u1[k] - u0[k]);
+  }
+  result->SetPosition(p);
+  result->SetFocalPoint(f);
+  result->SetViewUp(u);
+  result->SetParallelScale(from->GetParallelScale() + s * (to->GetParallelScale() - from->GetParallelScale()));
+  result->OrthogonalizeViewUp();
+}
+
+void vtkCityView::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  Internals& in = *this->Internal;
+  os << indent << "Weights:\n";
+  in.Weights->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "CreaseLines:\n";
+  in.Lines->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Pass:\n";
+  in.Pass->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "LinesVisible: " << in.LineActor->GetVisibility() << "\n";
+}

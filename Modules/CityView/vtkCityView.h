@@ -1,0 +1,82 @@
+/**
+ * @class   vtkCityView
+ * @brief   The perception-motivated city view assembled: styled buildings, crease lines, focus weights and the pass.
+ *
+ * Wiring only, so that the CLI, the app, the benchmark and the tests build
+ * one and the same view: the input (triangles of vtkCityGMLTriangulator)
+ * feeds vtkBuildingStyleGeometry → a mapper coloured by surface type (the
+ * file's X3D material where it has one), vtkCreaseLines → the line mapper,
+ * and vtkFocusStyleWeights (point weights off: the pass evaluates them on
+ * the GPU); Install puts both actors and the vtkMultiStylePass into a
+ * renderer. The focus is set on GetWeights(); a new focus re-renders
+ * without re-uploading the geometry.
+ *
+ * FocusCamera computes the camera that looks at a building (its 3D box
+ * centre, from the current viewing direction, the box filling about two
+ * thirds of the view); InterpolateCamera blends two cameras for the zoom
+ * animation of the paper's §6.
+ */
+#ifndef vtkCityView_h
+#define vtkCityView_h
+
+#include "UrbanLensCityViewModule.h"
+#include "vtkObject.h"
+
+#include <string>
+
+class vtkActor;
+class vtkAlgorithmOutput;
+class vtkBuildingStyleGeometry;
+class vtkCamera;
+class vtkCreaseLines;
+class vtkFocusStyleWeights;
+class vtkMultiStylePass;
+class vtkPolyData;
+class vtkRenderer;
+
+class URBANLENSCITYVIEW_EXPORT vtkCityView : public vtkObject
+{
+public:
+  static vtkCityView* New();
+  vtkTypeMacro(vtkCityView, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** The triangulated city (vtkCityGMLTriangulator's output port). */
+  void SetInputConnection(vtkAlgorithmOutput* triangles);
+
+  vtkFocusStyleWeights* GetWeights();
+  vtkCreaseLines* GetCreaseLines();
+  vtkBuildingStyleGeometry* GetStyleGeometry();
+  vtkMultiStylePass* GetPass();
+  vtkActor* GetBuildingActor();
+  vtkActor* GetLineActor();
+
+  /** Adds the actors to the renderer and makes the pass its render pass. */
+  void Install(vtkRenderer* renderer);
+  /** Removes them again and restores the renderer's default rendering. */
+  void Uninstall(vtkRenderer* renderer);
+
+  /**
+   * Sets `result` to look at building `id` from the direction `current`
+   * looks in. Returns false (result untouched) for an unknown id.
+   */
+  bool FocusCamera(const std::string& id, vtkCamera* current, vtkCamera* result);
+
+  /** Camera between `from` (t = 0) and `to` (t = 1), eased in and out. */
+  static void InterpolateCamera(vtkCamera* from, vtkCamera* to, double t, vtkCamera* result);
+
+  /** Shows lines (default on). */
+  void SetLinesVisible(bool visible);
+
+protected:
+  vtkCityView();
+  ~vtkCityView() override;
+
+private:
+  vtkCityView(const vtkCityView&) = delete;
+  void operator=(const vtkCityView&) = delete;
+  struct Internals;
+  Internals* Internal;
+};
+
+#endif

@@ -1,0 +1,69 @@
+/**
+ * @class   vtkCreaseLines
+ * @brief   Crease and border lines of building surfaces, each with its building.
+ *
+ * Input: triangles or polygons with the cell array `BuildingIndex` (the
+ * reader's or vtkCityGMLTriangulator's output). Output: one line cell per
+ * edge that is a crease — the normals of two faces that share it differ by
+ * more than FeatureAngle — or a border (an edge of one face only, such as
+ * the eaves of a model without closure surfaces). Every line has its own two
+ * points, so the point array `StyleBuildingIndex` (float, for the GPU) and
+ * the cell array `BuildingIndex` name its building exactly.
+ *
+ * CityGML rings keep their own points and their winding is not always
+ * consistent, so vtkFeatureEdges does not serve as it is: it needs shared
+ * points (vtkCleanPolyData first) and consistent orientation, and counts two
+ * coplanar faces of opposite winding as a 180° crease. Here vertices are
+ * merged on a grid of MergeTolerance, and the angle is taken between the
+ * unoriented face normals, so the winding does not matter. Edges shared by
+ * faces of different buildings belong to the building of the first face.
+ * Lines that the triangulation adds inside a planar polygon are never
+ * creases.
+ */
+#ifndef vtkCreaseLines_h
+#define vtkCreaseLines_h
+
+#include "UrbanLensCityViewModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class URBANLENSCITYVIEW_EXPORT vtkCreaseLines : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkCreaseLines* New();
+  vtkTypeMacro(vtkCreaseLines, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** Smallest angle (degrees) between face normals that makes a crease (default 30). */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /** Also emit border edges (used by one face only; default on). */
+  vtkSetMacro(BorderEdges, bool);
+  vtkGetMacro(BorderEdges, bool);
+  vtkBooleanMacro(BorderEdges, bool);
+  ///@}
+
+  ///@{
+  /** Grid (m) on which vertices are merged before edges are compared (default 0.001). */
+  vtkSetClampMacro(MergeTolerance, double, 1e-6, 1.0);
+  vtkGetMacro(MergeTolerance, double);
+  ///@}
+
+protected:
+  vtkCreaseLines() = default;
+  ~vtkCreaseLines() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkCreaseLines(const vtkCreaseLines&) = delete;
+  void operator=(const vtkCreaseLines&) = delete;
+
+  double FeatureAngle = 30.0;
+  bool BorderEdges = true;
+  double MergeTolerance = 0.001;
+};
+
+#endif

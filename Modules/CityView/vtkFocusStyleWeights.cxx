@@ -1,0 +1,410 @@
+#include "vtkFocusStyleWeights.h"
+
+#include "FocusZones.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+vtkStandardNewMacro(vtkFocusStyleWeights);
+
+namespace
+{
+using urbanlens::FocusMetric;
+
+bool IsTrue(std::string v)
+{
+  std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (v == "true" || v == "yes" || v == "y")
+    return true;
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  return end && end != v.c_str() && *end == '\0' && x != 0.0;
+}
+
+bool SameName(const std::string& a, const std::string& b)
+{
+  return a.size() == b.size() &&
+    std::equal(a.begin(), a.end(), b.begin(), [](unsigned char x, unsigned char y) {
+      return std::tolower(x) == std::tolower(y);
+    });
+}
+
+// Landmark building indices from the attribute table the reader writes.
+void AttributeLandmarks(vtkFieldData* fd, const std::string& name, std::vector<char>& landmark)
+{
+  if (name.empty())
+    return;
+  auto* index = vtkIntArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeIndex"));
+  auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeName"));
+  auto* values = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeValue"));
+  if (!index || !names || !values)
+    return;
+  const vtkIdType n =
+    std::min({ index->GetNumberOfTuples(), names->GetNumberOfValues(), values->GetNumberOfValues() });
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const int b = index->GetValue(i);
+    if (b >= 0 && b < static_cast<int>(landmark.size()) && SameName(names->GetValue(i), name) &&
+      IsTrue(values->GetValue(i)))
+      landmark[b] = 1;
+  }
+}
+}
+
+const char* vtkFocusStyleWeights::GetMetricName(int metric)
+{
+  switch (metric)
+  {
+    case Euclidean3D:
+      return "3d";
+    case Ground2D:
+      return "ground";
+    case CityBlock2D:
+      return "cityblock";
+    case BuildingRank:
+      return "rank";
+    default:
+      return "unknown";
+  }
+}
+
+vtkFocusStyleWeights::vtkFocusStyleWeights() = default;
+
+void vtkFocusStyleWeights::AddFocusBuilding(const std::string& id)
+{
+  this->FocusBuildings.push_back(id);
+  this->Modified();
+}
+
+void vtkFocusStyleWeights::RemoveAllFocusBuildings()
+{
+  if (!this->FocusBuildings.empty())
+  {
+    this->FocusBuildings.clear();
+    this->Modified();
+  }
+}
+
+void vtkFocusStyleWeights::AddFocusPoint(double x, double y, double z)
+{
+  this->FreeFocusPoints.push_back({ x, y, z });
+  this->Modified();
+}
+
+void vtkFocusStyleWeights::RemoveAllFocusPoints()
+{
+  if (!this->FreeFocusPoints.empty())
+  {
+    this->FreeFocusPoints.clear();
+    this->Modified();
+  }
+}
+
+void vtkFocusStyleWeights::AddLandmark(const std::string& id)
+{
+  this->Landmarks.push_back(id);
+  this->Modified();
+}
+
+void vtkFocusStyleWeights::RemoveAllLandmarks()
+{
+  if (!this->Landmarks.empty())
+  {
+    this->Landmarks.clear();
+    this->Modified();
+  }
+}
+
+int vtkFocusStyleWeights::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->ShallowCopy(input);
+  this->FocusPoints.clear();
+
+  auto* cellBuilding = vtkIntArray::SafeDownCast(input->GetCellData()->GetArray("BuildingIndex"));
+  auto* ids = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("BuildingIds"));
+  if (!cellBuilding || !ids)
+  {
+    vtkErrorMacro("input has no BuildingIndex cell array or BuildingIds field array "
+                  "(not the output of vtkCityGMLBuildingReader)");
+    return 0;
+  }
+  const double* z = this->Zones;
+  if (this->Metric != BuildingRank && !(z[0] >= 0.0 && z[0] < z[1] && z[1] < z[2]))
+  {
+    vtkErrorMacro("zones must increase: 0 <= d0 < d1 < d2, not " << z[0] << ", " << z[1] << ", " << z[2]);
+    return 0;
+  }
+  const int* nz = this->RankZones;
+  if (this->Metric == BuildingRank && (nz[0] < 1 || nz[1] < 1 || nz[2] < 1))
+  {
+    vtkErrorMacro("rank zones need at least one building each, not " << nz[0] << ", " << nz[1] << ", "
+                                                                     << nz[2]);
+    return 0;
+  }
+
+  // Bounding box of every building.
+  const int nb = static_cast<int>(ids->GetNumberOfValues());
+  std::vector<std::array<double, 6>> boxes(nb,
+    { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX });
+  const vtkIdType np = input->GetNumberOfPoints();
+  std::vector<int> pointBuilding(np, -1);
+  {
+    vtkNew<vtkIdList> cellPoints;
+    for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+    {
+      const int b = cellBuilding->GetValue(c);
+      if (b < 0 || b >= nb)
+        continue;
+      input->GetCellPoints(c, cellPoints);
+      for (vtkIdType k = 0; k < cellPoints->GetNumberOfIds(); ++k)
+      {
+        const vtkIdType p = cellPoints->GetId(k);
+        pointBuilding[p] = b;
+        double x[3];
+        input->GetPoint(p, x);
+        for (int a = 0; a < 3; ++a)
+        {
+          boxes[b][2 * a] = std::min(boxes[b][2 * a], x[a]);
+          boxes[b][2 * a + 1] = std::max(boxes[b][2 * a + 1], x[a]);
+        }
+      }
+    }
+  }
+
+  // Focus points: building centres first, then the free points.
+  std::map<std::string, int> byId;
+  for (int b = 0; b < nb; ++b)
+    byId.emplace(ids->GetValue(b), b);
+  std::vector<int> focusBuilding;
+  for (const std::string& id : this->FocusBuildings)
+  {
+    auto it = byId.find(id);
+    if (it == byId.end())
+    {
+      vtkErrorMacro("no building with gml:id '" << id << "' (the input has " << nb << " buildings)");
+      return 0;
+    }
+    const auto& box = boxes[it->second];
+    if (box[0] > box[1])
+    {
+      vtkErrorMacro("focus building '" << id << "' has no geometry");
+      return 0;
+    }
+    this->FocusPoints.push_back(
+      { 0.5 * (box[0] + box[1]), 0.5 * (box[2] + box[3]), 0.5 * (box[4] + box[5]) });
+    focusBuilding.push_back(it->second);
+  }
+  for (const auto& p : this->FreeFocusPoints)
+  {
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      vtkErrorMacro("focus point is not finite");
+      return 0;
+    }
+    this->FocusPoints.push_back(p);
+    focusBuilding.push_back(-1);
+  }
+  const int nf = static_cast<int>(this->FocusPoints.size());
+  if (nf == 0)
+  {
+    vtkErrorMacro("no focus: add a focus building or a focus point");
+    return 0;
+  }
+  if (nf > MaximumFocusPoints)
+  {
+    vtkErrorMacro("at most " << MaximumFocusPoints << " focus points, not " << nf);
+    return 0;
+  }
+
+  // Landmarks.
+  std::vector<char> landmark(nb, 0);
+  for (const std::string& id : this->Landmarks)
+  {
+    auto it = byId.find(id);
+    if (it == byId.end())
+    {
+      vtkErrorMacro("no building with gml:id '" << id << "' to tag as landmark");
+      return 0;
+    }
+    landmark[it->second] = 1;
+  }
+  AttributeLandmarks(input->GetFieldData(), this->LandmarkAttribute, landmark);
+
+  const auto metric = static_cast<FocusMetric>(this->Metric);
+  const auto mode = static_cast<urbanlens::MultiFocusMode>(this->MultiFocus);
+  // Per building and focus: the distance that enters Eq. 2.
+  std::vector<std::vector<double>> buildingDistance(nb, std::vector<double>(nf, 0.0));
+  if (this->Metric == BuildingRank)
+  {
+    const int n = nz[0] + nz[1] + nz[2];
+    this->EffectiveZones[0] = static_cast<double>(nz[0]) / n;
+    this->EffectiveZones[1] = static_cast<double>(nz[0] + nz[1]) / n;
+    this->EffectiveZones[2] = 1.0;
+    std::vector<std::array<double, 4>> footprints(nb);
+    for (int b = 0; b < nb; ++b)
+      footprints[b] = { boxes[b][0], boxes[b][1], boxes[b][2], boxes[b][3] };
+    // Buildings without geometry never enter the tree.
+    std::vector<int> treeIndex;
+    std::vector<std::array<double, 4>> treeBoxes;
+    for (int b = 0; b < nb; ++b)
+      if (boxes[b][0] <= boxes[b][1])
+      {
+        treeIndex.push_back(b);
+        treeBoxes.push_back(footprints[b]);
+      }
+    urbanlens::FootprintRanking ranking(treeBoxes);
+    for (int f = 0; f < nf; ++f)
+    {
+      const auto& p = this->FocusPoints[f];
+      const std::array<double, 4> focusBox = focusBuilding[f] >= 0
+        ? footprints[focusBuilding[f]]
+        : std::array<double, 4>{ p[0], p[0], p[1], p[1] };
+      const std::vector<int> rank = ranking.Rank(focusBox, n);
+      for (int b = 0; b < nb; ++b)
+        buildingDistance[b][f] = std::numeric_limits<double>::infinity();
+      for (std::size_t t = 0; t < treeIndex.size(); ++t)
+        if (rank[t] > 0)
+          buildingDistance[treeIndex[t]][f] = static_cast<double>(rank[t]) / n;
+    }
+  }
+  else
+  {
+    std::copy(z, z + 3, this->EffectiveZones);
+    for (int b = 0; b < nb; ++b)
+      for (int f = 0; f < nf; ++f)
+        buildingDistance[b][f] = boxes[b][0] <= boxes[b][1]
+          ? urbanlens::BoxDistance(metric, boxes[b].data(), this->FocusPoints[f].data())
+          : std::numeric_limits<double>::infinity();
+  }
+  const double* ez = this->EffectiveZones;
+
+  vtkNew<vtkFloatArray> table;
+  table->SetName("BuildingStyleWeights");
+  table->SetNumberOfComponents(4);
+  table->SetNumberOfTuples(nb);
+  vtkNew<vtkDoubleArray> nearest;
+  nearest->SetName("BuildingFocusDistance");
+  nearest->SetNumberOfTuples(nb);
+  std::vector<std::array<double, 3>> buildingWeights(nb);
+  for (int b = 0; b < nb; ++b)
+  {
+    buildingWeights[b] = landmark[b] ? std::array<double, 3>{ 1.0, 0.0, 0.0 }
+                                     : urbanlens::CombineFoci(buildingDistance[b], mode, ez[0], ez[1], ez[2]);
+    const auto& w = buildingWeights[b];
+    table->SetTuple4(b, w[0], w[1], w[2], landmark[b] ? 1.0 : 0.0);
+    nearest->SetValue(b, *std::min_element(buildingDistance[b].begin(), buildingDistance[b].end()));
+  }
+
+  // Point weights, and each building's mean of them (for the zone counts).
+  const bool perPoint = this->Composition == PerPoint && this->Metric != BuildingRank;
+  std::vector<std::array<double, 3>> meanWeights = buildingWeights;
+  if (this->ComputePointWeights)
+  {
+    vtkNew<vtkFloatArray> weights;
+    weights->SetName("StyleWeights");
+    weights->SetNumberOfComponents(3);
+    weights->SetNumberOfTuples(np);
+    std::vector<std::array<double, 3>> sum(nb, { 0.0, 0.0, 0.0 });
+    std::vector<int> count(nb, 0);
+    std::vector<double> d(nf);
+    for (vtkIdType p = 0; p < np; ++p)
+    {
+      const int b = pointBuilding[p];
+      std::array<double, 3> w;
+      if (b >= 0 && (!perPoint || landmark[b]))
+        w = buildingWeights[b];
+      else
+      {
+        double x[3];
+        input->GetPoint(p, x);
+        for (int f = 0; f < nf; ++f)
+          d[f] = urbanlens::PointDistance(metric, x, this->FocusPoints[f].data());
+        w = urbanlens::CombineFoci(d, mode, ez[0], ez[1], ez[2]);
+      }
+      weights->SetTuple3(p, w[0], w[1], w[2]);
+      if (b >= 0)
+      {
+        for (int k = 0; k < 3; ++k)
+          sum[b][k] += w[k];
+        ++count[b];
+      }
+    }
+    output->GetPointData()->AddArray(weights);
+    if (perPoint)
+      for (int b = 0; b < nb; ++b)
+        if (count[b] > 0)
+          for (int k = 0; k < 3; ++k)
+            meanWeights[b][k] = sum[b][k] / count[b];
+  }
+
+  vtkNew<vtkIntArray> counts;
+  counts->SetName("ZoneBuildingCounts");
+  counts->SetNumberOfTuples(3);
+  counts->FillValue(0);
+  for (int b = 0; b < nb; ++b)
+  {
+    if (boxes[b][0] > boxes[b][1])
+      continue;
+    const auto& w = meanWeights[b];
+    const int style = static_cast<int>(std::max_element(w.begin(), w.end()) - w.begin());
+    counts->SetValue(style, counts->GetValue(style) + 1);
+  }
+  vtkNew<vtkDoubleArray> focus;
+  focus->SetName("FocusPoints");
+  focus->SetNumberOfComponents(3);
+  for (const auto& p : this->FocusPoints)
+    focus->InsertNextTuple(p.data());
+  output->GetFieldData()->AddArray(table);
+  output->GetFieldData()->AddArray(nearest);
+  output->GetFieldData()->AddArray(focus);
+  output->GetFieldData()->AddArray(counts);
+  return 1;
+}
+
+void vtkFocusStyleWeights::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FocusBuildings:";
+  for (const auto& id : this->FocusBuildings)
+    os << " " << id;
+  os << "\n" << indent << "FreeFocusPoints:";
+  for (const auto& p : this->FreeFocusPoints)
+    os << " (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+  os << "\n" << indent << "Landmarks:";
+  for (const auto& id : this->Landmarks)
+    os << " " << id;
+  os << "\n" << indent << "LandmarkAttribute: " << this->LandmarkAttribute << "\n";
+  os << indent << "Metric: " << GetMetricName(this->Metric) << "\n";
+  os << indent << "Zones: " << this->Zones[0] << ", " << this->Zones[1] << ", " << this->Zones[2] << "\n";
+  os << indent << "RankZones: " << this->RankZones[0] << ", " << this->RankZones[1] << ", "
+     << this->RankZones[2] << "\n";
+  os << indent << "Composition: " << (this->Composition == PerPoint ? "PerPoint" : "PerBuilding") << "\n";
+  os << indent << "MultiFocus: " << (this->MultiFocus == NearestFocus ? "NearestFocus" : "InverseDistance")
+     << "\n";
+  os << indent << "ComputePointWeights: " << this->ComputePointWeights << "\n";
+}

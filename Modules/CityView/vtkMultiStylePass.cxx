@@ -1,0 +1,469 @@
+#include "vtkMultiStylePass.h"
+
+#include "vtkFocusStyleWeights.h"
+#include "vtkMultiStyleLineFS.h"
+#include "vtkMultiStyleSurfaceFS.h"
+#include "vtkMultiStyleWeightsVS.h"
+
+#include "vtkCamera.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderTimer.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexBufferObject.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProp.h"
+#include "vtkRenderState.h"
+#include "vtkRenderStepsPass.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkMultiStylePass);
+vtkCxxSetObjectMacro(vtkMultiStylePass, DelegatePass, vtkRenderPass);
+vtkCxxSetObjectMacro(vtkMultiStylePass, FocusWeights, vtkFocusStyleWeights);
+vtkCxxSetObjectMacro(vtkMultiStylePass, LineProp, vtkProp);
+
+namespace
+{
+// The style array the pass recognises its geometry by.
+const char* StyleArray = "StyleBuildingIndex";
+
+bool IsStyled(vtkAbstractMapper* mapper)
+{
+  auto* pm = vtkPolyDataMapper::SafeDownCast(mapper);
+  vtkPolyData* input = pm ? pm->GetInput() : nullptr;
+  return input && input->GetPointData()->GetArray(StyleArray);
+}
+
+// Enough columns for 16.7 million buildings in a texture of at most 4096 rows.
+constexpr int TableWidth = 4096;
+}
+
+struct vtkMultiStylePass::Internals
+{
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkSmartPointer<vtkTextureObject> Color;
+  vtkSmartPointer<vtkTextureObject> Depth;
+  vtkSmartPointer<vtkTextureObject> Table;
+  std::unique_ptr<vtkOpenGLQuadHelper> Copy;
+  vtkMTimeType TableSource = 0; // MTime of the weights output last uploaded
+  std::vector<float> TableData;
+  vtkTimeStamp ShaderTime;
+  vtkOpenGLRenderTimer Timers[3];
+
+  // Uniforms of this frame.
+  std::array<float, 3 * vtkFocusStyleWeights::MaximumFocusPoints> Focus{};
+  int FocusCount = 0;
+  int Metric = 1;
+  int PerBuilding = 0;
+  int MultiFocus = 0;
+  float Zones[3] = { 30.f, 90.f, 200.f };
+  int Parallel = 0;
+  float Near = 0.1f, Far = 1000.f;
+  float ViewportOrigin[2] = { 0.f, 0.f };
+  int Size[2] = { 0, 0 };
+};
+
+vtkMultiStylePass::vtkMultiStylePass()
+  : Internal(new Internals)
+{
+  this->Internal->ShaderTime.Modified();
+}
+
+vtkMultiStylePass::~vtkMultiStylePass()
+{
+  this->SetDelegatePass(nullptr);
+  this->SetFocusWeights(nullptr);
+  this->SetLineProp(nullptr);
+}
+
+void vtkMultiStylePass::PrepareMapper(vtkPolyDataMapper* mapper)
+{
+  if (!mapper)
+    return;
+  mapper->MapDataArrayToVertexAttribute(
+    "styleBuildingIndex", StyleArray, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  if (auto* gl = vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
+    gl->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+}
+
+void vtkMultiStylePass::SetFixedWeights(double phong, double gooch, double line)
+{
+  const double sum = phong + gooch + line;
+  if (!(sum > 0.0) || phong < 0.0 || gooch < 0.0 || line < 0.0)
+  {
+    vtkErrorMacro("fixed weights must be non-negative with a positive sum");
+    return;
+  }
+  this->FixedWeights[0] = phong / sum;
+  this->FixedWeights[1] = gooch / sum;
+  this->FixedWeights[2] = line / sum;
+  this->UseFixedWeights = true;
+  this->Modified();
+}
+
+void vtkMultiStylePass::ClearFixedWeights()
+{
+  if (this->UseFixedWeights)
+  {
+    this->UseFixedWeights = false;
+    this->Modified();
+  }
+}
+
+vtkMTimeType vtkMultiStylePass::GetShaderStageMTime()
+{
+  return this->Internal->ShaderTime.GetMTime();
+}
+
+bool vtkMultiStylePass::PreReplaceShaderValues(std::string& vertexShader, std::string&,
+  std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop)
+{
+  if (!IsStyled(mapper))
+    return true;
+  const bool line = prop && prop == this->LineProp;
+  vtkShaderProgram::Substitute(vertexShader, "//VTK::CustomUniforms::Dec",
+    std::string("//VTK::CustomUniforms::Dec\n") + vtkMultiStyleWeightsVS);
+  vtkShaderProgram::Substitute(vertexShader, "//VTK::CustomEnd::Impl",
+    "msWeightsVSOutput = msStyleWeights(vertexMC.xyz, styleBuildingIndex);\n//VTK::CustomEnd::Impl");
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::CustomUniforms::Dec",
+    std::string("//VTK::CustomUniforms::Dec\n") + (line ? vtkMultiStyleLineFS : vtkMultiStyleSurfaceFS));
+  // After VTK's lighting and textures, before its depth peeling and picking.
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPeeling::Impl",
+    std::string(line ? "gl_FragData[0] = vec4(msLineColor, msLineVisibility() * "
+                       "clamp(msWeightsVSOutput.z, 0.0, 1.0));\n"
+                     : "gl_FragData[0].rgb = msBlend(gl_FragData[0].rgb, diffuseColor, normalVCVSOutput);\n") +
+      "//VTK::DepthPeeling::Impl");
+  return true;
+}
+
+bool vtkMultiStylePass::SetShaderParameters(
+  vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop, vtkOpenGLVertexArrayObject*)
+{
+  if (!program || !IsStyled(mapper) || !program->IsUniformUsed("msFocusCount"))
+    return true;
+  Internals& in = *this->Internal;
+  program->SetUniform3fv("msFocus", vtkFocusStyleWeights::MaximumFocusPoints, in.Focus.data());
+  program->SetUniformi("msFocusCount", in.FocusCount);
+  program->SetUniformi("msMetric", in.Metric);
+  program->SetUniformi("msPerBuilding", in.PerBuilding);
+  program->SetUniformi("msMultiFocus", in.MultiFocus);
+  program->SetUniform3f("msZones", in.Zones);
+  program->SetUniformi("msTableWidth", TableWidth);
+  if (in.Table)
+    program->SetUniformi("msBuildingTable", in.Table->GetTextureUnit());
+  program->SetUniformi("msZoneView", this->ZoneView ? 1 : 0);
+  program->SetUniformi("msFixed", this->UseFixedWeights ? 1 : 0);
+  program->SetUniform3f("msFixedWeights", this->FixedWeights);
+  if (prop && prop == this->LineProp)
+  {
+    if (in.Depth)
+      program->SetUniformi("msSceneDepth", in.Depth->GetTextureUnit());
+    program->SetUniform2f("msViewportOrigin", in.ViewportOrigin);
+    program->SetUniform2i("msViewportSize", in.Size);
+    program->SetUniformf("msNear", in.Near);
+    program->SetUniformf("msFar", in.Far);
+    program->SetUniformi("msParallel", in.Parallel);
+    program->SetUniformi("msRadius", this->VisibilityRadius);
+    program->SetUniformf("msSigma", static_cast<float>(this->VisibilitySigma));
+    program->SetUniformf("msDepthTolerance", static_cast<float>(this->DepthTolerance));
+    program->SetUniformf("msDepthOffset", static_cast<float>(this->DepthOffset));
+    program->SetUniform3f("msLineColor", this->LineColor);
+  }
+  else
+  {
+    program->SetUniform3f("msCoolColor", this->CoolColor);
+    program->SetUniform3f("msWarmColor", this->WarmColor);
+    program->SetUniformf("msGoochAlpha", static_cast<float>(this->GoochAlpha));
+    program->SetUniformf("msGoochBeta", static_cast<float>(this->GoochBeta));
+    program->SetUniform3f("msGoochLight", this->GoochLightDirection);
+    program->SetUniform3f("msPaperColor", this->PaperColor);
+  }
+  return true;
+}
+
+void vtkMultiStylePass::Render(const vtkRenderState* s)
+{
+  vtkOpenGLClearErrorMacro();
+  this->NumberOfRenderedProps = 0;
+  Internals& in = *this->Internal;
+  vtkRenderer* r = s->GetRenderer();
+  auto* renWin = static_cast<vtkOpenGLRenderWindow*>(r->GetRenderWindow());
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+
+  if (!this->DelegatePass)
+  {
+    vtkNew<vtkRenderStepsPass> steps;
+    this->SetDelegatePass(steps);
+  }
+  int x = 0, y = 0, w = 0, h = 0;
+  if (vtkFrameBufferObjectBase* target = s->GetFrameBuffer())
+    target->GetLastSize(w, h);
+  else
+    r->GetTiledSizeAndOrigin(&w, &h, &x, &y);
+  if (w <= 0 || h <= 0)
+    return;
+
+  for (int k = 0; k < 3; ++k)
+    if (in.Timers[k].Ready())
+    {
+      this->StageTimes[k] = in.Timers[k].GetElapsedMilliseconds();
+      in.Timers[k].Reset();
+    }
+
+  // The focus: uniforms, and the per-building table when it changed.
+  in.FocusCount = 0;
+  if (this->FocusWeights)
+  {
+    vtkFocusStyleWeights* fw = this->FocusWeights;
+    fw->Update();
+    vtkPolyData* out = fw->GetOutput();
+    auto* table = vtkFloatArray::SafeDownCast(out->GetFieldData()->GetArray("BuildingStyleWeights"));
+    const auto& focus = fw->GetFocusPoints();
+    in.FocusCount = static_cast<int>(std::min<std::size_t>(focus.size(), vtkFocusStyleWeights::MaximumFocusPoints));
+    for (int i = 0; i < in.FocusCount; ++i)
+      for (int k = 0; k < 3; ++k)
+        in.Focus[3 * i + k] = static_cast<float>(focus[i][k]);
+    in.Metric = fw->GetMetric();
+    in.PerBuilding = fw->GetComposition() == vtkFocusStyleWeights::PerBuilding ? 1 : 0;
+    in.MultiFocus = fw->GetMultiFocus();
+    for (int k = 0; k < 3; ++k)
+      in.Zones[k] = static_cast<float>(fw->GetEffectiveZones()[k]);
+    if (table && (out->GetMTime() != in.TableSource || !in.Table))
+    {
+      const vtkIdType n = std::max<vtkIdType>(table->GetNumberOfTuples(), 1);
+      const int rows = static_cast<int>((n + TableWidth - 1) / TableWidth);
+      in.TableData.assign(static_cast<std::size_t>(TableWidth) * rows * 4, 0.f);
+      std::copy(table->GetPointer(0), table->GetPointer(0) + 4 * table->GetNumberOfTuples(), in.TableData.begin());
+      if (!in.Table)
+      {
+        in.Table = vtkSmartPointer<vtkTextureObject>::New();
+        in.Table->SetContext(renWin);
+      }
+      in.Table->Create2DFromRaw(TableWidth, rows, 4, VTK_FLOAT, in.TableData.data());
+      in.TableSource = out->GetMTime();
+      ++this->TableUploads;
+    }
+  }
+  if (!in.Table)
+  {
+    // No focus source: every styled building all lines (a row of zeros but f_l).
+    in.TableData.assign(static_cast<std::size_t>(TableWidth) * 4, 0.f);
+    in.Table = vtkSmartPointer<vtkTextureObject>::New();
+    in.Table->SetContext(renWin);
+    in.Table->Create2DFromRaw(TableWidth, 1, 4, VTK_FLOAT, in.TableData.data());
+  }
+
+  vtkCamera* camera = r->GetActiveCamera();
+  in.Parallel = camera->GetParallelProjection() ? 1 : 0;
+
+  // Targets.
+  if (!in.Framebuffer)
+  {
+    in.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    in.Framebuffer->SetContext(renWin);
+    in.Color = vtkSmartPointer<vtkTextureObject>::New();
+    in.Color->SetContext(renWin);
+    in.Color->Create2D(w, h, 4, VTK_UNSIGNED_CHAR, false);
+    in.Depth = vtkSmartPointer<vtkTextureObject>::New();
+    in.Depth->SetContext(renWin);
+    in.Depth->AllocateDepth(w, h, vtkTextureObject::Float32);
+    // Sampled with texelFetch: the texture must be complete (no mipmaps).
+    for (vtkTextureObject* t : { in.Color.Get(), in.Depth.Get() })
+    {
+      t->SetMinificationFilter(vtkTextureObject::Nearest);
+      t->SetMagnificationFilter(vtkTextureObject::Nearest);
+      t->SetWrapS(vtkTextureObject::ClampToEdge);
+      t->SetWrapT(vtkTextureObject::ClampToEdge);
+    }
+  }
+  in.Color->Resize(w, h);
+  in.Depth->Resize(w, h);
+  in.Size[0] = w;
+  in.Size[1] = h;
+  in.ViewportOrigin[0] = 0.f;
+  in.ViewportOrigin[1] = 0.f;
+
+  std::vector<vtkProp*> geometry, lines;
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* p = s->GetPropArray()[i];
+    (p == this->LineProp ? lines : geometry).push_back(p);
+  }
+
+  ostate->PushFramebufferBindings();
+  in.Framebuffer->Bind();
+  in.Framebuffer->AddColorAttachment(0, in.Color);
+  in.Framebuffer->ActivateDrawBuffers(1);
+  in.Framebuffer->AddDepthAttachment(in.Depth);
+  in.Framebuffer->StartNonOrtho(w, h);
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglScissor(0, 0, w, h);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglClearDepth(1.0);
+  ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
+  in.Table->Activate();
+
+  // Geometry stage: the delegate renders all but the lines, styled where styled.
+  {
+    vtkRenderState geometryState(r);
+    geometryState.SetPropArrayAndCount(geometry.data(), static_cast<int>(geometry.size()));
+    geometryState.SetFrameBuffer(in.Framebuffer);
+    const bool time = !in.Timers[0].Started();
+    if (time)
+      in.Timers[0].Start();
+    this->PreRender(&geometryState);
+    this->DelegatePass->Render(&geometryState);
+    this->PostRender(&geometryState);
+    if (time)
+      in.Timers[0].Stop();
+    this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+  }
+
+  // Line stage: depth read from the texture, not tested.
+  if (!lines.empty())
+  {
+    double range[2];
+    camera->GetClippingRange(range);
+    in.Near = static_cast<float>(range[0]);
+    in.Far = static_cast<float>(range[1]);
+    in.Framebuffer->RemoveDepthAttachment();
+    in.Depth->Activate();
+    in.Depth->SendParameters(); // a new texture's filters reach GL only here
+    // The camera pass restored the viewport and scissor box it found.
+    ostate->vtkglViewport(0, 0, w, h);
+    ostate->vtkglScissor(0, 0, w, h);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglEnable(GL_BLEND);
+    ostate->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    vtkRenderState lineState(r);
+    lineState.SetPropArrayAndCount(lines.data(), static_cast<int>(lines.size()));
+    lineState.SetFrameBuffer(in.Framebuffer);
+    const bool time = !in.Timers[1].Started();
+    if (time)
+      in.Timers[1].Start();
+    this->PreRender(&lineState);
+    for (vtkProp* p : lines)
+      this->NumberOfRenderedProps += p->RenderOpaqueGeometry(r);
+    this->PostRender(&lineState);
+    if (time)
+      in.Timers[1].Stop();
+    in.Depth->Deactivate();
+  }
+  in.Table->Deactivate();
+  in.Framebuffer->RemoveColorAttachments(1);
+  in.Framebuffer->RemoveDepthAttachment();
+  ostate->PopFramebufferBindings();
+
+  // Copy colour and depth into the target.
+  if (!in.Copy)
+  {
+    std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
+    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl", "uniform sampler2D msColor;\nuniform sampler2D msDepth;\n");
+    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl",
+      "  gl_FragData[0] = texture(msColor, texCoord);\n  gl_FragDepth = texture(msDepth, texCoord).r;\n");
+    in.Copy.reset(new vtkOpenGLQuadHelper(
+      renWin, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
+  }
+  else
+    renWin->GetShaderCache()->ReadyShaderProgram(in.Copy->Program);
+  if (!in.Copy->Program || !in.Copy->Program->GetCompiled())
+  {
+    vtkErrorMacro("could not build the copy shader");
+    return;
+  }
+  const bool time = !in.Timers[2].Started();
+  if (time)
+    in.Timers[2].Start();
+  ostate->vtkglViewport(x, y, w, h);
+  ostate->vtkglScissor(x, y, w, h);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_ALWAYS);
+  ostate->vtkglDepthMask(GL_TRUE);
+  in.Color->Activate();
+  in.Depth->Activate();
+  in.Copy->Program->SetUniformi("msColor", in.Color->GetTextureUnit());
+  in.Copy->Program->SetUniformi("msDepth", in.Depth->GetTextureUnit());
+  in.Copy->Render();
+  in.Depth->Deactivate();
+  in.Color->Deactivate();
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+  if (time)
+    in.Timers[2].Stop();
+  vtkOpenGLCheckErrorMacro("failed after the multi-style pass");
+}
+
+void vtkMultiStylePass::ReleaseGraphicsResources(vtkWindow* w)
+{
+  this->Superclass::ReleaseGraphicsResources(w);
+  Internals& in = *this->Internal;
+  if (this->DelegatePass)
+    this->DelegatePass->ReleaseGraphicsResources(w);
+  if (in.Copy)
+  {
+    in.Copy->ReleaseGraphicsResources(w);
+    in.Copy.reset();
+  }
+  for (auto* t : { in.Color.Get(), in.Depth.Get(), in.Table.Get() })
+    if (t)
+      t->ReleaseGraphicsResources(w);
+  if (in.Framebuffer)
+    in.Framebuffer->ReleaseGraphicsResources(w);
+  in.Framebuffer = nullptr;
+  in.Color = nullptr;
+  in.Depth = nullptr;
+  in.Table = nullptr;
+  in.TableSource = 0;
+  for (auto& t : in.Timers)
+    t.ReleaseGraphicsResources();
+}
+
+void vtkMultiStylePass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  auto v3 = [&](const char* name, const double* v) {
+    os << indent << name << ": " << v[0] << ", " << v[1] << ", " << v[2] << "\n";
+  };
+  os << indent << "DelegatePass: " << this->DelegatePass << "\n";
+  os << indent << "FocusWeights: " << this->FocusWeights << "\n";
+  os << indent << "LineProp: " << this->LineProp << "\n";
+  v3("CoolColor", this->CoolColor);
+  v3("WarmColor", this->WarmColor);
+  os << indent << "GoochAlpha: " << this->GoochAlpha << "\n";
+  os << indent << "GoochBeta: " << this->GoochBeta << "\n";
+  v3("GoochLightDirection", this->GoochLightDirection);
+  v3("PaperColor", this->PaperColor);
+  v3("LineColor", this->LineColor);
+  os << indent << "VisibilityRadius: " << this->VisibilityRadius << "\n";
+  os << indent << "VisibilitySigma: " << this->VisibilitySigma << "\n";
+  os << indent << "DepthTolerance: " << this->DepthTolerance << "\n";
+  os << indent << "DepthOffset: " << this->DepthOffset << "\n";
+  os << indent << "ZoneView: " << this->ZoneView << "\n";
+  os << indent << "FixedWeights: " << (this->UseFixedWeights ? "" : "(off) ") << this->FixedWeights[0]
+     << ", " << this->FixedWeights[1] << ", " << this->FixedWeights[2] << "\n";
+  os << indent << "TableUploads: " << this->TableUploads << "\n";
+  os << indent << "StageTimes (ms): " << this->StageTimes[0] << ", " << this->StageTimes[1] << ", "
+     << this->StageTimes[2] << "\n";
+}
