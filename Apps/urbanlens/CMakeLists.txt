@@ -6,9 +6,10 @@ add_executable(urbanlens
   CommandPanorama.cxx
   CommandBench.cxx
   CommandSolar.cxx
+  CommandCity.cxx
   Display.cxx)
 find_package(X11 REQUIRED)
-target_link_libraries(urbanlens PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic
+target_link_libraries(urbanlens PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOCityGML VTK::ImagingCore
   VTK::RenderingOpenGL2 VTK::opengl VTK::glew X11::X11)
 target_compile_definitions(urbanlens PRIVATE URBANLENS_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")

@@ -10,6 +10,7 @@ int CommandPanorama(const std::vector<std::string>& args);
 int CommandBench(const std::vector<std::string>& args, const std::string& self);
 int CommandBenchRead(const std::vector<std::string>& args);
 int CommandSolar(const std::vector<std::string>& args);
+int CommandCity(const std::vector<std::string>& args);
 
 // Exit codes shared by all commands.
 enum ExitCode

@@ -37,6 +37,17 @@ commands:
       Annual direct solar irradiation of every facade (clear sky, NOAA sun
       positions, shadows of all buildings by ray casting), as EXR rasters
       with an index.json that `panorama --thematic` reads.
+  city FILE --focus ID [--focus ID ...] [--focus-point X,Y[,Z]] [--landmark ID ...]
+       [--landmarks FILE.json] [--metric 3d|ground|cityblock|rank] [--zones D0,D1,D2]
+       [--rank-zones N0,N1,N2] [--composition point|building] [--multi-focus nearest|inverse]
+       [--size WxH] [--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--no-lines]
+       [--feature-angle DEG] -o OUT.png [--json]
+      The perception-motivated city view (Pan et al. 2013) of the whole file:
+      Phong near the focus buildings or points, Gooch shading around them,
+      line drawing far away, blended by distance (zones in metres, or
+      buildings per zone for the rank metric); landmarks always Phong
+      (ids, a JSON list, FILE.landmarks.json beside the data, or a generic
+      attribute "landmark"). See Documentation/cityview.md.
   bench [--quick] [--repeat N] [--json] [--markdown FILE]
       Benchmarks: panorama stages (the paper's Table 1) against stock VTK
       (one render per facade) and a single-camera render; scaling with
@@ -73,6 +84,12 @@ int main(int argc, char* argv[])
     if (!EnsureDisplay(argc, argv))
       return ExitFailure;
     return CommandBench(args, "/proc/self/exe");
+  }
+  if (command == "city")
+  {
+    if (!EnsureDisplay(argc, argv))
+      return ExitFailure;
+    return CommandCity(args);
   }
   if (command == "solar")
   {

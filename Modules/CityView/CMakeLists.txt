@@ -13,3 +13,4 @@ vtk_module_add_module(UrbanLens::CityView
   CLASSES vtkFocusStyleWeights vtkCreaseLines vtkBuildingStyleGeometry vtkMultiStylePass vtkCityView
   SOURCES FocusZones.cxx ${_cityview_shaders}
   PRIVATE_HEADERS FocusZones.h ${_cityview_shader_headers})
+vtk_module_link(UrbanLens::CityView PRIVATE JsonCpp::JsonCpp)

@@ -229,6 +229,40 @@ bool vtkCityView::FocusCamera(const std::string& id, vtkCamera* current, vtkCame
   return true;
 }
 
+void vtkCityView::LookAt(
+  vtkRenderer* renderer, const double target[3], double azimuth, double elevation, double distance)
+{
+  Internals& in = *this->Internal;
+  in.Geometry->Update();
+  double b[6];
+  in.Geometry->GetOutput()->GetBounds(b);
+  const double a = vtkMath::RadiansFromDegrees(azimuth), e = vtkMath::RadiansFromDegrees(elevation);
+  // Unit vector from the target towards the camera.
+  const double towards[3] = { std::sin(a) * std::cos(e), std::cos(a) * std::cos(e), std::sin(e) };
+  vtkCamera* camera = renderer->GetActiveCamera();
+  if (distance <= 0.0)
+  {
+    // Far enough that the bounding sphere of the city fits the view angle.
+    double radius = 0.0;
+    for (int i = 0; i < 8; ++i)
+    {
+      const double corner[3] = { b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)] };
+      radius = std::max(radius, std::sqrt(vtkMath::Distance2BetweenPoints(corner, target)));
+    }
+    distance = std::max(radius, 1.0) / std::sin(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0);
+    if (camera->GetParallelProjection())
+      camera->SetParallelScale(radius);
+  }
+  camera->SetFocalPoint(target);
+  camera->SetPosition(
+    target[0] + distance * towards[0], target[1] + distance * towards[1], target[2] + distance * towards[2]);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  if (std::abs(elevation) > 89.9)
+    camera->SetViewUp(-std::sin(a), -std::cos(a), 0.0);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCameraClippingRange();
+}
+
 void vtkCityView::InterpolateCamera(vtkCamera* from, vtkCamera* to, double t, vtkCamera* result)
 {
   t = std::min(1.0, std::max(0.0, t));

@@ -62,6 +62,13 @@ public:
    */
   bool FocusCamera(const std::string& id, vtkCamera* current, vtkCamera* result);
 
+  /**
+   * Points the renderer's camera at `target` from compass azimuth (degrees
+   * clockwise from north: 180 looks from the south) and elevation above the
+   * horizon, at `distance` metres; distance <= 0 fits the whole city.
+   */
+  void LookAt(vtkRenderer* renderer, const double target[3], double azimuth, double elevation, double distance);
+
   /** Camera between `from` (t = 0) and `to` (t = 1), eased in and out. */
   static void InterpolateCamera(vtkCamera* from, vtkCamera* to, double t, vtkCamera* result);
 

@@ -20,7 +20,11 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
+#include <json/json.h>
+
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -91,6 +95,65 @@ const char* vtkFocusStyleWeights::GetMetricName(int metric)
 }
 
 vtkFocusStyleWeights::vtkFocusStyleWeights() = default;
+
+bool vtkFocusStyleWeights::ReadLandmarkFile(
+  const std::string& path, std::vector<std::string>& ids, std::string& error)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    error = path + ": cannot open landmark file";
+    return false;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str().size() > (16u << 20))
+  {
+    error = path + ": landmark file larger than 16 MiB";
+    return false;
+  }
+  Json::CharReaderBuilder builder;
+  builder["collectComments"] = false;
+  builder["stackLimit"] = 64;
+  std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
+  Json::Value root;
+  std::string parseError;
+  const std::string& s = text.str();
+  bool parsed = false;
+  try
+  {
+    parsed = reader->parse(s.data(), s.data() + s.size(), &root, &parseError);
+  }
+  catch (const std::exception& e)
+  {
+    parseError = e.what();
+  }
+  if (!parsed)
+  {
+    error = path + ": not valid JSON (" + parseError.substr(0, parseError.find('\n')) + ")";
+    return false;
+  }
+  const Json::Value* list = &root;
+  if (root.isObject())
+    list = root.isMember("landmarks") ? &root["landmarks"] : nullptr;
+  if (!list || !list->isArray())
+  {
+    error = path + ": expected {\"landmarks\": [\"gml:id\", ...]} or an array of ids";
+    return false;
+  }
+  std::vector<std::string> result;
+  for (Json::ArrayIndex i = 0; i < list->size(); ++i)
+  {
+    if (!(*list)[i].isString())
+    {
+      error = path + ": landmark " + std::to_string(i) + " is not a string";
+      return false;
+    }
+    result.push_back((*list)[i].asString());
+  }
+  ids = std::move(result);
+  return true;
+}
 
 void vtkFocusStyleWeights::AddFocusBuilding(const std::string& id)
 {

@@ -104,6 +104,13 @@ public:
   const std::vector<std::string>& GetLandmarks() const { return this->Landmarks; }
   ///@}
 
+  /**
+   * Reads landmark ids from a JSON file: {"landmarks": ["id", ...]} or a
+   * plain array of ids. Returns false with a one-line error naming the file
+   * and what is wrong.
+   */
+  static bool ReadLandmarkFile(const std::string& path, std::vector<std::string>& ids, std::string& error);
+
   ///@{
   /** Name of the CityGML attribute that tags landmarks (default "landmark"; empty: none). */
   vtkSetStdStringFromCharMacro(LandmarkAttribute);

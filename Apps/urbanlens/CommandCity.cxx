@@ -1,0 +1,372 @@
+// `urbanlens city FILE --focus ID ... -o OUT.png`: the perception-motivated
+// city view (Pan et al. 2013) of a whole file, rendered once.
+#include "CityLoader.h"
+#include "Commands.h"
+#include "JsonWriter.h"
+
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkCityView.h"
+#include "vtkCreaseLines.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFocusStyleWeights.h"
+#include "vtkIntArray.h"
+#include "vtkMultiStylePass.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStringArray.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace
+{
+const char* Usage =
+  "usage: urbanlens city FILE --focus ID [--focus ID ...] [--focus-point X,Y[,Z]] [--landmark ID ...] "
+  "[--landmarks FILE.json] [--metric 3d|ground|cityblock|rank] [--zones D0,D1,D2] [--rank-zones N0,N1,N2] "
+  "[--composition point|building] [--multi-focus nearest|inverse] [--size WxH] "
+  "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--no-lines] [--feature-angle DEG] -o OUT.png "
+  "[--json] [--keep-going]";
+
+using Clock = std::chrono::steady_clock;
+double Ms(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// "a,b,c" into finite numbers; count 2 or 3 where `optionalThird`.
+bool ParseList(const std::string& text, std::vector<double>& values, std::size_t count, bool optionalThird = false)
+{
+  values.clear();
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+  {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || !end || *end != '\0' || !std::isfinite(v))
+      return false;
+    values.push_back(v);
+  }
+  return values.size() == count || (optionalThird && values.size() == count - 1);
+}
+
+int Fail(const std::string& message, int code)
+{
+  std::cerr << "urbanlens: error: " << message << "\n";
+  return code;
+}
+}
+
+int CommandCity(const std::vector<std::string>& args)
+{
+  std::string file, out, landmarkFile;
+  std::vector<std::string> focus, landmarks;
+  std::vector<std::vector<double>> focusPoints;
+  int metric = vtkFocusStyleWeights::Ground2D, composition = vtkFocusStyleWeights::PerPoint;
+  int multiFocus = vtkFocusStyleWeights::NearestFocus;
+  std::vector<double> zones = { 30, 90, 200 }, rankZones = { 3, 10, 30 }, view;
+  int width = 1280, height = 960;
+  double featureAngle = 30.0;
+  bool json = false, keepGoing = false, zoneView = false, lines = true;
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& a = args[i];
+    const bool hasValue = i + 1 < args.size();
+    const std::string v = hasValue ? args[i + 1] : std::string();
+    auto needs = [&]() {
+      if (!hasValue)
+        std::cerr << "urbanlens: error: " << a << " needs a value\n" << Usage << "\n";
+      return hasValue;
+    };
+    if (a == "--json")
+      json = true;
+    else if (a == "--keep-going")
+      keepGoing = true;
+    else if (a == "--zone-view")
+      zoneView = true;
+    else if (a == "--no-lines")
+      lines = false;
+    else if (a == "--focus" || a == "--landmark" || a == "-o" || a == "--output" || a == "--landmarks" ||
+      a == "--focus-point" || a == "--metric" || a == "--zones" || a == "--rank-zones" || a == "--composition" ||
+      a == "--multi-focus" || a == "--size" || a == "--view" || a == "--feature-angle")
+    {
+      if (!needs())
+        return ExitUsage;
+      ++i;
+      std::vector<double> numbers;
+      if (a == "--focus")
+        focus.push_back(v);
+      else if (a == "--landmark")
+        landmarks.push_back(v);
+      else if (a == "-o" || a == "--output")
+        out = v;
+      else if (a == "--landmarks")
+        landmarkFile = v;
+      else if (a == "--focus-point")
+      {
+        if (!ParseList(v, numbers, 3, true))
+          return Fail("--focus-point needs X,Y or X,Y,Z in the file's CRS, not '" + v + "'", ExitUsage);
+        focusPoints.push_back(numbers);
+      }
+      else if (a == "--metric")
+      {
+        const char* names[] = { "3d", "ground", "cityblock", "rank" };
+        metric = -1;
+        for (int m = 0; m < 4; ++m)
+          if (v == names[m])
+            metric = m;
+        if (metric < 0)
+          return Fail("--metric is 3d, ground, cityblock or rank, not '" + v + "'", ExitUsage);
+      }
+      else if (a == "--zones")
+      {
+        if (!ParseList(v, zones, 3) || !(zones[0] >= 0 && zones[0] < zones[1] && zones[1] < zones[2]))
+          return Fail("--zones needs D0,D1,D2 in metres with 0 <= D0 < D1 < D2, not '" + v + "'", ExitUsage);
+      }
+      else if (a == "--rank-zones")
+      {
+        if (!ParseList(v, rankZones, 3) || rankZones[0] < 1 || rankZones[1] < 1 || rankZones[2] < 1 ||
+          rankZones[0] != std::floor(rankZones[0]) || rankZones[1] != std::floor(rankZones[1]) ||
+          rankZones[2] != std::floor(rankZones[2]))
+          return Fail("--rank-zones needs N0,N1,N2, whole numbers of buildings >= 1, not '" + v + "'", ExitUsage);
+      }
+      else if (a == "--composition")
+      {
+        if (v != "point" && v != "building")
+          return Fail("--composition is point or building, not '" + v + "'", ExitUsage);
+        composition = v == "point" ? vtkFocusStyleWeights::PerPoint : vtkFocusStyleWeights::PerBuilding;
+      }
+      else if (a == "--multi-focus")
+      {
+        if (v != "nearest" && v != "inverse")
+          return Fail("--multi-focus is nearest or inverse, not '" + v + "'", ExitUsage);
+        multiFocus = v == "nearest" ? vtkFocusStyleWeights::NearestFocus : vtkFocusStyleWeights::InverseDistance;
+      }
+      else if (a == "--size")
+      {
+        int w = 0, h = 0;
+        char x = 0, rest = 0;
+        if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 16 || h < 16 ||
+          w > 8192 || h > 8192)
+          return Fail("--size needs WxH, 16 to 8192 pixels each, not '" + v + "'", ExitUsage);
+        width = w;
+        height = h;
+      }
+      else if (a == "--view")
+      {
+        if (!ParseList(v, view, 3) || view[1] < -90 || view[1] > 90)
+          return Fail("--view needs AZIMUTH,ELEVATION,DISTANCE (degrees, degrees in -90..90, metres; "
+                      "distance 0 fits the city), not '" + v + "'",
+            ExitUsage);
+      }
+      else if (a == "--feature-angle")
+      {
+        char* end = nullptr;
+        featureAngle = std::strtod(v.c_str(), &end);
+        if (!end || *end || !(featureAngle >= 0 && featureAngle <= 180))
+          return Fail("--feature-angle needs degrees in 0..180, not '" + v + "'", ExitUsage);
+      }
+    }
+    else if (!a.empty() && a[0] == '-')
+      return Fail("unknown option '" + a + "'\n" + Usage, ExitUsage);
+    else if (file.empty())
+      file = a;
+    else
+      return Fail("more than one input file ('" + file + "', '" + a + "')", ExitUsage);
+  }
+  if (file.empty() || out.empty())
+    return Fail(std::string(file.empty() ? "no input file" : "no output (-o OUT.png)") + "\n" + Usage, ExitUsage);
+  if (focus.empty() && focusPoints.empty())
+    return Fail("no focus: give --focus ID or --focus-point X,Y[,Z]", ExitUsage);
+  if (focus.size() + focusPoints.size() > static_cast<std::size_t>(vtkFocusStyleWeights::MaximumFocusPoints))
+    return Fail("at most " + std::to_string(vtkFocusStyleWeights::MaximumFocusPoints) + " foci", ExitUsage);
+  if (vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(out)) != ".png")
+    return Fail(out + ": the city view is written as PNG (give OUT.png)", ExitUsage);
+
+  const auto start = Clock::now();
+  // Landmarks: --landmark ids, --landmarks FILE, and FILE.landmarks.json beside the data.
+  const std::string besideData = file + ".landmarks.json";
+  for (const std::string& path : { landmarkFile, vtksys::SystemTools::FileExists(besideData, true) ? besideData : "" })
+  {
+    if (path.empty())
+      continue;
+    std::vector<std::string> ids;
+    std::string error;
+    if (!vtkFocusStyleWeights::ReadLandmarkFile(path, ids, error))
+      return Fail(error, ExitBadInput);
+    landmarks.insert(landmarks.end(), ids.begin(), ids.end());
+  }
+
+  MessageCollector messages;
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  messages.Watch(reader);
+  reader->SetFileName(file.c_str());
+  vtkNew<vtkCityGMLTriangulator> triangles;
+  messages.Watch(triangles);
+  triangles->SetInputConnection(reader->GetOutputPort());
+  triangles->Update();
+  vtkPolyData* city = triangles->GetOutput();
+  const bool fatal = city->GetNumberOfCells() == 0;
+  if (fatal || (!keepGoing && !messages.Errors.empty()))
+  {
+    PrintMessages(messages);
+    if (fatal && messages.Errors.empty())
+      std::cerr << "urbanlens: error: " << file << ": no building surfaces to show\n";
+    return ExitBadInput;
+  }
+  const auto read = Clock::now();
+
+  auto* ids = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("BuildingIds"));
+  for (const auto* list : { &focus, &landmarks })
+    for (const std::string& id : *list)
+      if (!ids || ids->LookupValue(id) < 0)
+        return Fail(file + ": no building with gml:id '" + id + "' (" + std::string(list == &focus ? "--focus" : "landmark") +
+            "); the file has " + std::to_string(ids ? ids->GetNumberOfValues() : 0) + " buildings, e.g. " +
+            (ids && ids->GetNumberOfValues() ? ids->GetValue(0) : std::string("none")),
+          ExitUsage);
+
+  // Focus points: CRS coordinates into the reader's local frame.
+  auto* frame = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("LocalFrame"));
+  const double* origin = reader->GetLocalOrigin();
+  std::vector<std::array<double, 3>> localFocus;
+  for (const auto& p : focusPoints)
+  {
+    if (frame && frame->GetNumberOfValues() && frame->GetValue(0) != "shifted")
+      return Fail(file + ": --focus-point needs a projected CRS (this file's local frame is '" +
+          frame->GetValue(0) + "'); use --focus ID",
+        ExitUsage);
+    localFocus.push_back({ p[0] - origin[0], p[1] - origin[1], p.size() > 2 ? p[2] - origin[2] : 0.0 });
+  }
+
+  vtkNew<vtkCityView> cityView;
+  cityView->SetInputConnection(triangles->GetOutputPort());
+  cityView->GetCreaseLines()->SetFeatureAngle(featureAngle);
+  cityView->SetLinesVisible(lines);
+  auto configure = [&](vtkFocusStyleWeights* w) {
+    for (const auto& id : focus)
+      w->AddFocusBuilding(id);
+    for (const auto& p : localFocus)
+      w->AddFocusPoint(p[0], p[1], p[2]);
+    for (const auto& id : landmarks)
+      w->AddLandmark(id);
+    w->SetMetric(metric);
+    w->SetZones(zones.data());
+    w->SetRankZones(static_cast<int>(rankZones[0]), static_cast<int>(rankZones[1]), static_cast<int>(rankZones[2]));
+    w->SetComposition(composition);
+    w->SetMultiFocus(multiFocus);
+  };
+  configure(cityView->GetWeights());
+
+  // The weights on the CPU (the report's zone counts), timed as the paper's first stage.
+  vtkNew<vtkFocusStyleWeights> weights;
+  messages.Watch(weights);
+  weights->SetInputConnection(triangles->GetOutputPort());
+  configure(weights);
+  const auto weightsStart = Clock::now();
+  weights->Update();
+  const auto weightsEnd = Clock::now();
+  if (!messages.Errors.empty())
+  {
+    PrintMessages(messages);
+    return ExitUsage;
+  }
+  cityView->GetCreaseLines()->Update();
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(true);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  window->AddRenderer(renderer);
+  cityView->Install(renderer);
+  cityView->GetPass()->SetZoneView(zoneView);
+  const auto& centres = weights->GetFocusPoints();
+  double target[3] = { 0, 0, 0 };
+  for (const auto& c : centres)
+    for (int k = 0; k < 3; ++k)
+      target[k] += c[k] / centres.size();
+  cityView->LookAt(renderer, target, view.empty() ? 200.0 : view[0], view.empty() ? 35.0 : view[1],
+    view.empty() ? 0.0 : view[2]);
+  const auto renderStart = Clock::now();
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  const auto renderEnd = Clock::now();
+
+  // Written beside the target and renamed when complete.
+  const std::string temporary = out + ".part" + std::to_string(::getpid()) + ".png";
+  vtkNew<vtkPNGWriter> png;
+  png->SetInputConnection(grab->GetOutputPort());
+  png->SetFileName(temporary.c_str());
+  png->Write();
+  if (png->GetErrorCode() != 0 || std::rename(temporary.c_str(), out.c_str()) != 0)
+  {
+    std::remove(temporary.c_str());
+    return Fail(out + ": cannot write PNG", ExitFailure);
+  }
+  const auto end = Clock::now();
+  PrintMessages(messages);
+
+  if (json)
+  {
+    vtkPolyData* weighted = weights->GetOutput();
+    auto* counts = vtkIntArray::SafeDownCast(weighted->GetFieldData()->GetArray("ZoneBuildingCounts"));
+    JsonWriter w(std::cout);
+    w.BeginObject();
+    w.Value("file", file).Value("output", out);
+    w.Value("buildings", static_cast<long long>(ids ? ids->GetNumberOfValues() : 0));
+    w.Value("triangles", static_cast<long long>(city->GetNumberOfPolys()));
+    w.Value("crease_lines", static_cast<long long>(cityView->GetCreaseLines()->GetOutput()->GetNumberOfLines()));
+    w.Value("metric", vtkFocusStyleWeights::GetMetricName(metric));
+    w.Value("composition", composition == vtkFocusStyleWeights::PerPoint ? "point" : "building");
+    w.Value("multi_focus", multiFocus == vtkFocusStyleWeights::NearestFocus ? "nearest" : "inverse");
+    w.Array("zones", weights->GetEffectiveZones(), 3);
+    w.BeginObject("focus");
+    w.BeginArray("ids");
+    for (const auto& id : focus)
+      w.Value(nullptr, id);
+    w.EndArray();
+    w.BeginArray("points");
+    for (const auto& c : centres)
+    {
+      const double crs[3] = { c[0] + origin[0], c[1] + origin[1], c[2] + origin[2] };
+      w.Array(nullptr, crs, 3);
+    }
+    w.EndArray();
+    w.EndObject();
+    w.BeginArray("landmarks");
+    for (const auto& id : landmarks)
+      w.Value(nullptr, id);
+    w.EndArray();
+    w.BeginObject("zone_buildings");
+    w.Value("pr", counts ? counts->GetValue(0) : 0);
+    w.Value("npr", counts ? counts->GetValue(1) : 0);
+    w.Value("line", counts ? counts->GetValue(2) : 0);
+    w.EndObject();
+    w.BeginArray("size").Value(nullptr, width).Value(nullptr, height).EndArray();
+    w.BeginObject("timings_ms");
+    w.Value("read", Ms(start, read));
+    w.Value("weights", Ms(weightsStart, weightsEnd));
+    w.Value("render", Ms(renderStart, renderEnd));
+    w.Value("total", Ms(start, end));
+    w.EndObject();
+    w.EndObject();
+    w.Finish();
+  }
+  return ExitOk;
+}

@@ -1,0 +1,155 @@
+// `urbanlens city` as a user runs it: every shipped file, the JSON report
+// against independent counts, focus points in CRS coordinates, landmarks,
+// and the errors for bad settings and bad input.
+#include "UrbanLensCli.h"
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkPointData.h"
+
+#include <dirent.h>
+
+#include <algorithm>
+#include <vector>
+
+using namespace urbanlens_test;
+
+namespace
+{
+std::string Temp(const std::string& name)
+{
+  return std::string(URBANLENS_TEMP_DIR) + "/city_" + std::to_string(::getpid()) + "_" + name;
+}
+
+// Pixels of the PNG that are not the white background.
+long long Drawn(const std::string& png)
+{
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(png.c_str());
+  reader->Update();
+  auto* s = vtkUnsignedCharArray::SafeDownCast(reader->GetOutput()->GetPointData()->GetScalars());
+  if (!s)
+    return -1;
+  long long n = 0;
+  const int c = s->GetNumberOfComponents();
+  for (vtkIdType i = 0; i < s->GetNumberOfTuples(); ++i)
+    n += s->GetValue(c * i) < 250 || s->GetValue(c * i + 1) < 250 || s->GetValue(c * i + 2) < 250;
+  return n;
+}
+
+std::string FirstBuilding(const std::string& file)
+{
+  const Result info = Urbanlens("info " + Data(file) + " --json --keep-going");
+  const Json::Value v = Parse(info.Out);
+  return v["buildings"][0]["id"].asString();
+}
+
+std::vector<std::string> ShippedFiles()
+{
+  std::vector<std::string> files;
+  if (DIR* d = ::opendir(URBANLENS_DATA_DIR))
+  {
+    while (dirent* e = ::readdir(d))
+    {
+      const std::string n = e->d_name;
+      for (const char* ext : { ".gml", ".citygml", ".xml" })
+        if (n.size() > std::string(ext).size() && n.compare(n.size() - std::string(ext).size(), std::string::npos, ext) == 0)
+          files.push_back(n);
+    }
+    ::closedir(d);
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+const char* Berlin = "berlin_open_data_sample_data.citygml";
+const char* Focus = "BLDG_0003000e002837ee";
+const char* FarBuilding = "BLDG_0003000f001c079c";
+}
+
+TEST(CityCommand, EveryShippedFileRendersAndReports)
+{
+  const auto files = ShippedFiles();
+  ASSERT_GE(files.size(), 6u);
+  for (const std::string& f : files)
+  {
+    const std::string out = Temp(f + ".png");
+    const Result r = Urbanlens("city " + Data(f) + " --focus '" + FirstBuilding(f) + "' --size 320x240 --keep-going -o '" +
+      out + "' --json");
+    ASSERT_EQ(r.Code, 0) << f << "\n" << r.Err;
+    const Json::Value v = Parse(r.Out);
+    const Json::Value& z = v["zone_buildings"];
+    EXPECT_GE(z["pr"].asInt(), 1) << f << ": the focus building is photorealistic";
+    EXPECT_GT(v["triangles"].asInt(), 0) << f;
+    EXPECT_GT(Drawn(out), 300) << f << ": the image is not blank";
+    std::remove(out.c_str());
+  }
+}
+
+TEST(CityCommand, ReportMatchesTheDistrict)
+{
+  const std::string out = Temp("berlin.png");
+  const Result r = Urbanlens("city " + Data(Berlin) + " --focus " + Focus + " --size 400x300 -o '" + out + "' --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const Json::Value v = Parse(r.Out);
+  EXPECT_EQ(v["buildings"].asInt(), 61); // Data/SOURCES.md: 61 buildings
+  EXPECT_GT(v["crease_lines"].asInt(), 1000);
+  const Json::Value& z = v["zone_buildings"];
+  EXPECT_EQ(z["pr"].asInt() + z["npr"].asInt() + z["line"].asInt(), 61);
+  for (const char* key : { "weights", "render", "total" })
+    EXPECT_TRUE(v["timings_ms"][key].isDouble() && v["timings_ms"][key].asDouble() > 0.0) << key;
+  // The focus point is in CRS coordinates (EPSG:25833 northings near 5.8e6 m).
+  const Json::Value& p = v["focus"]["points"][0];
+  EXPECT_NEAR(p[1].asDouble(), 5.82e6, 0.01e6);
+
+  // The same point given as --focus-point gives the same zones (per point: the
+  // building's centre is the focus either way).
+  char point[128];
+  std::snprintf(point, sizeof point, "%.6f,%.6f,%.6f", p[0].asDouble(), p[1].asDouble(), p[2].asDouble());
+  const Result r2 = Urbanlens("city " + Data(Berlin) + " --focus-point " + point + " --size 400x300 -o '" + out + "' --json");
+  ASSERT_EQ(r2.Code, 0) << r2.Err;
+  EXPECT_EQ(Parse(r2.Out)["zone_buildings"], z);
+
+  // A far landmark moves one building into the Phong count.
+  const Result r3 = Urbanlens("city " + Data(Berlin) + " --focus " + Focus + " --landmark " + FarBuilding +
+    " --zones 5,10,20 --size 400x300 -o '" + out + "' --json");
+  const Result r4 = Urbanlens(
+    "city " + Data(Berlin) + " --focus " + Focus + " --zones 5,10,20 --size 400x300 -o '" + out + "' --json");
+  ASSERT_EQ(r3.Code, 0);
+  ASSERT_EQ(r4.Code, 0);
+  EXPECT_EQ(Parse(r3.Out)["zone_buildings"]["pr"].asInt(), Parse(r4.Out)["zone_buildings"]["pr"].asInt() + 1);
+  std::remove(out.c_str());
+}
+
+TEST(CityCommand, BadSettingsAndInputAreOneLineErrors)
+{
+  const std::string out = Temp("bad.png");
+  struct Case
+  {
+    std::string Args;
+    int Code;
+    const char* Says;
+  };
+  const std::string empty = Temp("empty.gml");
+  { std::ofstream(empty.c_str()); }
+  const Case cases[] = {
+    { "city " + Data(Berlin) + " --focus NOPE -o '" + out + "'", 2, "NOPE" },
+    { "city " + Data(Berlin) + " --focus " + Focus + " --zones 10,5,20 -o '" + out + "'", 2, "--zones" },
+    { "city " + Data(Berlin) + " --focus " + Focus + " --metric manhattan -o '" + out + "'", 2, "--metric" },
+    { "city " + Data(Berlin) + " -o '" + out + "'", 2, "no focus" },
+    { "city " + Data(Berlin) + " --focus " + Focus + " --landmark GHOST -o '" + out + "'", 2, "GHOST" },
+    { "city '" + empty + "' --focus X -o '" + out + "'", 3, "empty.gml" },
+    { "city " + Data(Berlin) + " --focus " + Focus + " -o '" + Temp("x.jpg") + "'", 2, "PNG" },
+  };
+  for (const Case& c : cases)
+  {
+    const Result r = Urbanlens(c.Args);
+    EXPECT_EQ(r.Code, c.Code) << c.Args << "\n" << r.Err;
+    EXPECT_NE(r.Err.find(c.Says), std::string::npos) << r.Err;
+    EXPECT_EQ(std::count(r.Err.begin(), r.Err.end(), '\n'), 1) << "one line: " << r.Err;
+    EXPECT_FALSE(Exists(out)) << c.Args;
+  }
+  std::remove(empty.c_str());
+}
