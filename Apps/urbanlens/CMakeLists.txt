@@ -7,6 +7,7 @@ add_executable(urbanlens
   CommandBench.cxx
   CommandSolar.cxx
   CommandCity.cxx
+  BenchCity.cxx
   Display.cxx)
 find_package(X11 REQUIRED)
 target_link_libraries(urbanlens PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView

@@ -6,6 +6,7 @@
 // the paper's Table 1 stages; scaling with camera and pixel counts; and the
 // reader against VTK's own vtkCityGMLReader. Every figure is a median of
 // --repeat runs after one warm-up run.
+#include "BenchCity.h"
 #include "CityLoader.h"
 #include "Commands.h"
 #include "JsonWriter.h"
@@ -610,6 +611,11 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
     readers.push_back(r);
   }
 
+  std::vector<CityBenchRow> cityRows;
+  std::vector<CityWeightsRow> cityWeights;
+  if (!BenchCity(dataDir, repeat, quick, wanted, cityRows, cityWeights))
+    return ExitBadInput;
+
   // ---- Report.
   std::ostringstream md;
   char date[64];
@@ -755,10 +761,13 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
      << "| reader >= 2x VTK's warm throughput (files VTK reads) | " << readerGoal.Verdict() << " |\n"
      << "| reader peak memory <= 5x the file size (files over 0.5 MB) | " << memoryGoal.Verdict() << " |\n";
 
+  CityBenchMarkdown(md, cityRows, cityWeights);
+
   if (json)
   {
     JsonWriter w(std::cout);
     w.BeginArray();
+    CityBenchJson(w, cityRows, cityWeights);
     for (const std::vector<Row>* rows : { &table1, &scaling, &pixelRows })
       for (const Row& r : *rows)
       {

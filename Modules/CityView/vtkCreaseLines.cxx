@@ -118,6 +118,61 @@ int vtkCreaseLines::RequestData(
     }
   }
 
+  // The kept edges, by merged vertex.
+  struct Kept
+  {
+    vtkIdType A, B; // merged ids
+    int Building;
+    bool Done = false;
+  };
+  std::vector<Kept> kept;
+  std::vector<vtkIdType> corner(np, -1); // merged id -> an original point there
+  for (const auto& entry : edges)
+  {
+    const EdgeUse& use = entry.second;
+    const bool border = use.Count == 1 && this->BorderEdges;
+    if (!use.Crease && !border)
+      continue;
+    const vtkIdType ma = merged[use.FirstA], mb = merged[use.FirstB];
+    corner[ma] = use.FirstA;
+    corner[mb] = use.FirstB;
+    kept.push_back({ ma, mb, building->GetValue(use.FirstCell) });
+  }
+  // Collinear runs: CityGML rings often split one straight edge at vertices
+  // of neighbouring polygons. A vertex where exactly two edges of one
+  // building meet in a straight line joins them, so a run is one line.
+  std::unordered_map<unsigned long long, std::vector<std::size_t>> incident;
+  auto key = [](vtkIdType v, int b) {
+    return (static_cast<unsigned long long>(v) << 24) ^ static_cast<unsigned long long>(b & 0xffffff);
+  };
+  for (std::size_t e = 0; e < kept.size(); ++e)
+  {
+    incident[key(kept[e].A, kept[e].Building)].push_back(e);
+    incident[key(kept[e].B, kept[e].Building)].push_back(e);
+  }
+  auto point = [&](vtkIdType m, double x[3]) { points->GetPoint(corner[m], x); };
+  // The other edge through v when v joins two collinear edges, else -1.
+  auto through = [&](vtkIdType v, std::size_t e) -> long long {
+    if (!this->MergeCollinear)
+      return -1;
+    const auto& list = incident[key(v, kept[e].Building)];
+    if (list.size() != 2)
+      return -1;
+    const std::size_t f = list[0] == e ? list[1] : list[0];
+    double pv[3], pe[3], pf[3];
+    point(v, pv);
+    point(kept[e].A == v ? kept[e].B : kept[e].A, pe);
+    point(kept[f].A == v ? kept[f].B : kept[f].A, pf);
+    double u[3], w[3];
+    vtkMath::Subtract(pe, pv, u);
+    vtkMath::Subtract(pf, pv, w);
+    const double nu = vtkMath::Norm(u), nw = vtkMath::Norm(w);
+    if (nu <= 0.0 || nw <= 0.0)
+      return -1;
+    // Opposite directions within about half a degree.
+    return vtkMath::Dot(u, w) / (nu * nw) < -0.99996 ? static_cast<long long>(f) : -1;
+  };
+
   vtkNew<vtkPoints> outPoints;
   outPoints->SetDataTypeToFloat();
   vtkNew<vtkCellArray> lines;
@@ -125,15 +180,27 @@ int vtkCreaseLines::RequestData(
   lineBuilding->SetName("BuildingIndex");
   vtkNew<vtkFloatArray> pointBuilding;
   pointBuilding->SetName("StyleBuildingIndex");
-  for (const auto& entry : edges)
+  for (std::size_t e = 0; e < kept.size(); ++e)
   {
-    const EdgeUse& use = entry.second;
-    const bool border = use.Count == 1 && this->BorderEdges;
-    if (!use.Crease && !border)
+    if (kept[e].Done)
       continue;
-    const int b = building->GetValue(use.FirstCell);
-    const vtkIdType ids[2] = { outPoints->InsertNextPoint(points->GetPoint(use.FirstA)),
-      outPoints->InsertNextPoint(points->GetPoint(use.FirstB)) };
+    kept[e].Done = true;
+    // Walk to both ends of the run.
+    vtkIdType ends[2] = { kept[e].A, kept[e].B };
+    for (int side = 0; side < 2; ++side)
+    {
+      std::size_t current = e;
+      long long next;
+      while ((next = through(ends[side], current)) >= 0 && !kept[next].Done)
+      {
+        kept[next].Done = true;
+        ends[side] = kept[next].A == ends[side] ? kept[next].B : kept[next].A;
+        current = static_cast<std::size_t>(next);
+      }
+    }
+    const int b = kept[e].Building;
+    const vtkIdType ids[2] = { outPoints->InsertNextPoint(points->GetPoint(corner[ends[0]])),
+      outPoints->InsertNextPoint(points->GetPoint(corner[ends[1]])) };
     lines->InsertNextCell(2, ids);
     lineBuilding->InsertNextValue(b);
     pointBuilding->InsertNextValue(static_cast<float>(b));
@@ -144,6 +211,7 @@ int vtkCreaseLines::RequestData(
   output->GetCellData()->AddArray(lineBuilding);
   output->GetPointData()->AddArray(pointBuilding);
   output->GetFieldData()->PassData(input->GetFieldData());
+  this->MergedEdges = static_cast<vtkIdType>(kept.size()) - lines->GetNumberOfCells();
   return 1;
 }
 
@@ -153,4 +221,6 @@ void vtkCreaseLines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "BorderEdges: " << this->BorderEdges << "\n";
   os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
+  os << indent << "MergeCollinear: " << this->MergeCollinear << "\n";
+  os << indent << "MergedEdges (last update): " << this->MergedEdges << "\n";
 }

@@ -18,7 +18,7 @@
  * unoriented face normals, so the winding does not matter. Edges shared by
  * faces of different buildings belong to the building of the first face.
  * Lines that the triangulation adds inside a planar polygon are never
- * creases.
+ * creases. Collinear runs of edges become one line (MergeCollinear).
  */
 #ifndef vtkCreaseLines_h
 #define vtkCreaseLines_h
@@ -52,6 +52,20 @@ public:
   vtkGetMacro(MergeTolerance, double);
   ///@}
 
+  ///@{
+  /**
+   * Join runs of collinear edges of one building into one line (default
+   * on): rings split straight edges at their neighbours' vertices, and each
+   * line is a primitive the GPU sets up.
+   */
+  vtkSetMacro(MergeCollinear, bool);
+  vtkGetMacro(MergeCollinear, bool);
+  vtkBooleanMacro(MergeCollinear, bool);
+  ///@}
+
+  /** Edges the last update saved by joining collinear runs. */
+  vtkGetMacro(MergedEdges, vtkIdType);
+
 protected:
   vtkCreaseLines() = default;
   ~vtkCreaseLines() override = default;
@@ -64,6 +78,8 @@ private:
   double FeatureAngle = 30.0;
   bool BorderEdges = true;
   double MergeTolerance = 0.001;
+  bool MergeCollinear = true;
+  vtkIdType MergedEdges = 0;
 };
 
 #endif

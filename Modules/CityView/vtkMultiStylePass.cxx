@@ -33,6 +33,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <chrono>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -69,6 +70,7 @@ struct vtkMultiStylePass::Internals
   std::vector<float> TableData;
   vtkTimeStamp ShaderTime;
   vtkOpenGLRenderTimer Timers[3];
+  std::chrono::steady_clock::time_point StageStart[3];
 
   // Uniforms of this frame.
   std::array<float, 3 * vtkFocusStyleWeights::MaximumFocusPoints> Focus{};
@@ -81,6 +83,7 @@ struct vtkMultiStylePass::Internals
   float Near = 0.1f, Far = 1000.f;
   float ViewportOrigin[2] = { 0.f, 0.f };
   int Size[2] = { 0, 0 };
+  std::vector<float> Kernel; // Gaussian weights, row by row, summing to 1
 };
 
 vtkMultiStylePass::vtkMultiStylePass()
@@ -184,7 +187,7 @@ bool vtkMultiStylePass::SetShaderParameters(
     program->SetUniformf("msFar", in.Far);
     program->SetUniformi("msParallel", in.Parallel);
     program->SetUniformi("msRadius", this->VisibilityRadius);
-    program->SetUniformf("msSigma", static_cast<float>(this->VisibilitySigma));
+    program->SetUniform1fv("msKernel", static_cast<int>(in.Kernel.size()), in.Kernel.data());
     program->SetUniformf("msDepthTolerance", static_cast<float>(this->DepthTolerance));
     program->SetUniformf("msDepthOffset", static_cast<float>(this->DepthOffset));
     program->SetUniform3f("msLineColor", this->LineColor);
@@ -199,6 +202,31 @@ bool vtkMultiStylePass::SetShaderParameters(
     program->SetUniform3f("msPaperColor", this->PaperColor);
   }
   return true;
+}
+
+void vtkMultiStylePass::BeginStage(int k)
+{
+  Internals& in = *this->Internal;
+  if (this->FenceStages)
+  {
+    glFinish();
+    in.StageStart[k] = std::chrono::steady_clock::now();
+  }
+  else if (!in.Timers[k].Started())
+    in.Timers[k].Start();
+}
+
+void vtkMultiStylePass::EndStage(int k)
+{
+  Internals& in = *this->Internal;
+  if (this->FenceStages)
+  {
+    glFinish();
+    this->StageTimes[k] =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - in.StageStart[k]).count();
+  }
+  else if (in.Timers[k].Started() && !in.Timers[k].Stopped())
+    in.Timers[k].Stop();
 }
 
 void vtkMultiStylePass::Render(const vtkRenderState* s)
@@ -226,7 +254,7 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
     return;
 
   for (int k = 0; k < 3; ++k)
-    if (in.Timers[k].Ready())
+    if (!this->FenceStages && in.Timers[k].Ready())
     {
       this->StageTimes[k] = in.Timers[k].GetElapsedMilliseconds();
       in.Timers[k].Reset();
@@ -275,6 +303,21 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
     in.Table->Create2DFromRaw(TableWidth, 1, 4, VTK_FLOAT, in.TableData.data());
   }
 
+  {
+    const int radius = this->VisibilityRadius;
+    const double sigma = this->VisibilitySigma;
+    in.Kernel.clear();
+    double sum = 0.0;
+    for (int dy = -radius; dy <= radius; ++dy)
+      for (int dx = -radius; dx <= radius; ++dx)
+      {
+        const double w = std::exp(-(dx * dx + dy * dy) / (2.0 * sigma * sigma));
+        in.Kernel.push_back(static_cast<float>(w));
+        sum += w;
+      }
+    for (float& w : in.Kernel)
+      w = static_cast<float>(w / sum);
+  }
   vtkCamera* camera = r->GetActiveCamera();
   in.Parallel = camera->GetParallelProjection() ? 1 : 0;
 
@@ -330,14 +373,11 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
     vtkRenderState geometryState(r);
     geometryState.SetPropArrayAndCount(geometry.data(), static_cast<int>(geometry.size()));
     geometryState.SetFrameBuffer(in.Framebuffer);
-    const bool time = !in.Timers[0].Started();
-    if (time)
-      in.Timers[0].Start();
+    this->BeginStage(0);
     this->PreRender(&geometryState);
     this->DelegatePass->Render(&geometryState);
     this->PostRender(&geometryState);
-    if (time)
-      in.Timers[0].Stop();
+    this->EndStage(0);
     this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
   }
 
@@ -360,15 +400,12 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
     vtkRenderState lineState(r);
     lineState.SetPropArrayAndCount(lines.data(), static_cast<int>(lines.size()));
     lineState.SetFrameBuffer(in.Framebuffer);
-    const bool time = !in.Timers[1].Started();
-    if (time)
-      in.Timers[1].Start();
+    this->BeginStage(1);
     this->PreRender(&lineState);
     for (vtkProp* p : lines)
       this->NumberOfRenderedProps += p->RenderOpaqueGeometry(r);
     this->PostRender(&lineState);
-    if (time)
-      in.Timers[1].Stop();
+    this->EndStage(1);
     in.Depth->Deactivate();
   }
   in.Table->Deactivate();
@@ -393,9 +430,7 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
     vtkErrorMacro("could not build the copy shader");
     return;
   }
-  const bool time = !in.Timers[2].Started();
-  if (time)
-    in.Timers[2].Start();
+  this->BeginStage(2);
   ostate->vtkglViewport(x, y, w, h);
   ostate->vtkglScissor(x, y, w, h);
   ostate->vtkglDisable(GL_BLEND);
@@ -410,8 +445,7 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
   in.Depth->Deactivate();
   in.Color->Deactivate();
   ostate->vtkglDepthFunc(GL_LEQUAL);
-  if (time)
-    in.Timers[2].Stop();
+  this->EndStage(2);
   vtkOpenGLCheckErrorMacro("failed after the multi-style pass");
 }
 
@@ -463,6 +497,7 @@ void vtkMultiStylePass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ZoneView: " << this->ZoneView << "\n";
   os << indent << "FixedWeights: " << (this->UseFixedWeights ? "" : "(off) ") << this->FixedWeights[0]
      << ", " << this->FixedWeights[1] << ", " << this->FixedWeights[2] << "\n";
+  os << indent << "FenceStages: " << this->FenceStages << "\n";
   os << indent << "TableUploads: " << this->TableUploads << "\n";
   os << indent << "StageTimes (ms): " << this->StageTimes[0] << ", " << this->StageTimes[1] << ", "
      << this->StageTimes[2] << "\n";

@@ -156,7 +156,18 @@ public:
   ///@}
 
   ///@{
-  /** GPU time (ms) of the last measured frame's geometry, lines and copy stages (-1 until known). */
+  /**
+   * Time each stage on the CPU between glFinish fences instead of with GPU
+   * timer queries (default off: the fences stall the pipeline). For
+   * benchmarks on drivers whose timer queries say little, as llvmpipe's.
+   */
+  vtkSetMacro(FenceStages, bool);
+  vtkGetMacro(FenceStages, bool);
+  vtkBooleanMacro(FenceStages, bool);
+  ///@}
+
+  ///@{
+  /** Time (ms) of the last measured frame's geometry, lines and copy stages (-1 until known). */
   double GetGeometryTime() const { return this->StageTimes[0]; }
   double GetLinesTime() const { return this->StageTimes[1]; }
   double GetCopyTime() const { return this->StageTimes[2]; }
@@ -172,6 +183,9 @@ protected:
 private:
   vtkMultiStylePass(const vtkMultiStylePass&) = delete;
   void operator=(const vtkMultiStylePass&) = delete;
+
+  void BeginStage(int stage);
+  void EndStage(int stage);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;
@@ -192,6 +206,7 @@ private:
   double DepthOffset = 0.1;
   bool ZoneView = false;
   bool UseFixedWeights = false;
+  bool FenceStages = false;
   double FixedWeights[3] = { 1.0, 0.0, 0.0 };
   double StageTimes[3] = { -1.0, -1.0, -1.0 };
   int TableUploads = 0;

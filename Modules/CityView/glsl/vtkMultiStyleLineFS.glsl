@@ -12,7 +12,7 @@ uniform float msNear;
 uniform float msFar;
 uniform int msParallel;
 uniform int msRadius;
-uniform float msSigma;
+uniform float msKernel[289]; // Gaussian weights of the (2R+1)^2 neighbourhood, summing to 1
 uniform float msDepthTolerance; // relative to the eye distance
 uniform float msDepthOffset;    // metres
 uniform vec3 msLineColor;
@@ -26,23 +26,36 @@ float msEyeDepth(float z)
   return 2.0 * msNear * msFar / (msFar + msNear - ndc * (msFar - msNear));
 }
 
+// 1 where the line fragment is in front of the scene at pixel q (within the tolerance).
+float msInFront(ivec2 q, float zl, float tolerance)
+{
+  q = clamp(q, ivec2(0), msViewportSize - ivec2(1));
+  return (zl <= msEyeDepth(texelFetch(msSceneDepth, q, 0).r) + tolerance) ? 1.0 : 0.0;
+}
+
 float msLineVisibility()
 {
   ivec2 centre = ivec2(gl_FragCoord.xy - msViewportOrigin);
   float zl = msEyeDepth(gl_FragCoord.z);
   float tolerance = msDepthTolerance * zl + msDepthOffset;
+  // The centre and the four corners first: where they agree, the whole
+  // neighbourhood does too (but for occluders thinner than it), and most
+  // line fragments are far from an occluder's edge.
+  int r = msRadius;
+  float agree = msInFront(centre, zl, tolerance) + msInFront(centre + ivec2(-r, -r), zl, tolerance) +
+    msInFront(centre + ivec2(r, -r), zl, tolerance) + msInFront(centre + ivec2(-r, r), zl, tolerance) +
+    msInFront(centre + ivec2(r, r), zl, tolerance);
+  if (agree == 0.0 || agree == 5.0)
+    return agree / 5.0;
   float seen = 0.0;
-  float total = 0.0;
-  for (int dy = -msRadius; dy <= msRadius; ++dy)
+  int k = 0;
+  for (int dy = -r; dy <= r; ++dy)
   {
-    for (int dx = -msRadius; dx <= msRadius; ++dx)
+    for (int dx = -r; dx <= r; ++dx)
     {
-      ivec2 q = clamp(centre + ivec2(dx, dy), ivec2(0), msViewportSize - ivec2(1));
-      float zs = msEyeDepth(texelFetch(msSceneDepth, q, 0).r);
-      float w = exp(-float(dx * dx + dy * dy) / (2.0 * msSigma * msSigma));
-      seen += (zl <= zs + tolerance) ? w : 0.0;
-      total += w;
+      seen += msKernel[k] * msInFront(centre + ivec2(dx, dy), zl, tolerance);
+      ++k;
     }
   }
-  return seen / total;
+  return seen;
 }

@@ -376,7 +376,13 @@ TEST(CreaseLines, ABoxWithMixedWindingHasTwelveEdges)
     flatLines->BorderEdgesOff();
     flatLines->Update();
     EXPECT_EQ(flatLines->GetOutput()->GetNumberOfLines(), 0);
+    // The outline: 4 straight sides; two of them run through the shared
+    // edge's ends and are joined unless MergeCollinear is off.
     flatLines->BorderEdgesOn();
+    flatLines->Update();
+    EXPECT_EQ(flatLines->GetOutput()->GetNumberOfLines(), 4);
+    EXPECT_EQ(flatLines->GetMergedEdges(), 2);
+    flatLines->MergeCollinearOff();
     flatLines->Update();
     EXPECT_EQ(flatLines->GetOutput()->GetNumberOfLines(), 6);
   }

@@ -1,0 +1,339 @@
+#include "BenchCity.h"
+
+#include "JsonWriter.h"
+
+#include "vtkActor.h"
+#include "vtkBuildingStyleGeometry.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkCityView.h"
+#include "vtkCreaseLines.h"
+#include "vtkFieldData.h"
+#include "vtkFocusStyleWeights.h"
+#include "vtkIntArray.h"
+#include "vtkLightKit.h"
+#include "vtkMultiStylePass.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkStringArray.h"
+#include "vtkTrivialProducer.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double Ms(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+double MedianOf(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? NAN : v[v.size() / 2];
+}
+std::string F(double v, int digits = 1)
+{
+  if (!std::isfinite(v) || v < 0)
+    return "-";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+// The city copied nx x ny times on a grid (buildings renumbered, ids made
+// unique): a real district at the size of the paper's campus model.
+vtkSmartPointer<vtkPolyData> Replicate(vtkPolyData* city, int nx, int ny)
+{
+  double b[6];
+  city->GetBounds(b);
+  const double dx = (b[1] - b[0]) * 1.1, dy = (b[3] - b[2]) * 1.1;
+  auto* ids = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("BuildingIds"));
+  auto* building = vtkIntArray::SafeDownCast(city->GetCellData()->GetArray("BuildingIndex"));
+  const vtkIdType nb = ids->GetNumberOfValues(), np = city->GetNumberOfPoints();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->Allocate(np * nx * ny);
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkStringArray> outIds;
+  outIds->SetName("BuildingIds");
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->GetCellData()->CopyAllocate(city->GetCellData(), city->GetNumberOfCells() * nx * ny);
+  vtkIdType cellOut = 0;
+  vtkNew<vtkIdList> cell;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+    {
+      const vtkIdType offset = points->GetNumberOfPoints();
+      const int copy = i * ny + j;
+      for (vtkIdType p = 0; p < np; ++p)
+      {
+        double x[3];
+        city->GetPoint(p, x);
+        points->InsertNextPoint(x[0] + i * dx, x[1] + j * dy, x[2]);
+      }
+      for (vtkIdType c = 0; c < city->GetNumberOfCells(); ++c)
+      {
+        city->GetCellPoints(c, cell);
+        for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+          cell->SetId(k, cell->GetId(k) + offset);
+        polys->InsertNextCell(cell);
+        out->GetCellData()->CopyData(city->GetCellData(), c, cellOut++);
+      }
+      for (vtkIdType k = 0; k < nb; ++k)
+        outIds->InsertNextValue(ids->GetValue(k) + "#" + std::to_string(copy));
+    }
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  auto* outBuilding = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("BuildingIndex"));
+  for (vtkIdType c = 0; c < cellOut; ++c)
+    outBuilding->SetValue(c, building->GetValue(c % city->GetNumberOfCells()) +
+        static_cast<int>((c / city->GetNumberOfCells()) * nb));
+  out->GetFieldData()->AddArray(outIds);
+  return out;
+}
+
+double Frame(vtkRenderWindow* window)
+{
+  const auto a = Clock::now();
+  window->Render();
+  window->WaitForCompletion();
+  return Ms(a, Clock::now());
+}
+}
+
+bool BenchCity(const std::string& dataDir, int repeat, bool quick,
+  const std::function<bool(const std::string&)>& wanted, std::vector<CityBenchRow>& rows,
+  std::vector<CityWeightsRow>& weightRows)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName((dataDir + "/berlin_open_data_sample_data.citygml").c_str());
+  vtkNew<vtkCityGMLTriangulator> triangles;
+  triangles->SetInputConnection(reader->GetOutputPort());
+  triangles->Update();
+  vtkPolyData* berlin = triangles->GetOutput();
+  if (berlin->GetNumberOfCells() == 0)
+  {
+    std::cerr << "urbanlens: error: bench: the Berlin district could not be read from " << dataDir << "\n";
+    return false;
+  }
+
+  const std::string model = "Berlin district x 25 (5 x 5 grid)";
+  if (wanted(model))
+  {
+    vtkNew<vtkTrivialProducer> source;
+    source->SetOutput(Replicate(berlin, 5, 5));
+    vtkPolyData* city = vtkPolyData::SafeDownCast(source->GetOutputDataObject(0));
+    vtkNew<vtkCityView> view;
+    view->SetInputConnection(source->GetOutputPort());
+    auto* ids = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("BuildingIds"));
+    const std::string focusA = "BLDG_0003000e002837ee#12", focusB = "BLDG_0003000f001c079c#6";
+    view->GetWeights()->AddFocusBuilding(focusA);
+    view->GetCreaseLines()->Update();
+
+    // The plain render: stock mapper, Phong, the same colours and lights.
+    view->GetStyleGeometry()->Update();
+    vtkNew<vtkPolyDataMapper> plainMapper;
+    plainMapper->SetInputConnection(view->GetBuildingActor()->GetMapper()->GetInputConnection(0, 0));
+    plainMapper->SetScalarModeToUseCellFieldData();
+    plainMapper->SelectColorArray("StyleColor");
+    plainMapper->SetColorModeToDirectScalars();
+    vtkNew<vtkActor> plainActor;
+    plainActor->SetMapper(plainMapper);
+    plainActor->GetProperty()->DeepCopy(view->GetBuildingActor()->GetProperty());
+
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(true);
+    window->SetMultiSamples(0);
+    vtkNew<vtkRenderer> styled, plain;
+    styled->SetBackground(1, 1, 1);
+    plain->SetBackground(1, 1, 1);
+    view->Install(styled);
+    plain->AddActor(plainActor);
+    vtkNew<vtkLightKit> lights;
+    lights->SetKeyLightIntensity(0.85);
+    lights->AddLightsToRenderer(plain);
+    plain->SetActiveCamera(styled->GetActiveCamera());
+    double b[6];
+    city->GetBounds(b);
+    const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+    view->LookAt(styled, centre, 200.0, 35.0, 0.0);
+
+    const std::vector<std::pair<int, int>> sizes =
+      quick ? std::vector<std::pair<int, int>>{ { 1024, 768 } }
+            : std::vector<std::pair<int, int>>{ { 1920, 1080 }, { 1024, 768 }, { 800, 600 } };
+    for (const auto& size : sizes)
+    {
+      std::cerr << "urbanlens bench: city view " << size.first << "x" << size.second << "\n";
+      CityBenchRow row;
+      row.Model = model;
+      row.Buildings = ids->GetNumberOfValues();
+      row.Triangles = city->GetNumberOfPolys();
+      row.CreaseLines = view->GetCreaseLines()->GetOutput()->GetNumberOfLines();
+      row.Width = size.first;
+      row.Height = size.second;
+      window->SetSize(size.first, size.second);
+      std::vector<double> ours, stock, change;
+      window->AddRenderer(styled);
+      row.FirstFrame = rows.empty() ? Frame(window) : -1; // shaders, upload: once per process
+      Frame(window);
+      window->RemoveRenderer(styled);
+      window->AddRenderer(plain);
+      Frame(window);
+      window->RemoveRenderer(plain);
+      for (int k = 0; k < repeat; ++k)
+      {
+        window->AddRenderer(styled);
+        ours.push_back(Frame(window));
+        // A focus change: new weights on the CPU, the table and uniforms on the GPU.
+        view->GetWeights()->RemoveAllFocusBuildings();
+        view->GetWeights()->AddFocusBuilding(k % 2 ? focusA : focusB);
+        change.push_back(Frame(window));
+        window->RemoveRenderer(styled);
+        window->AddRenderer(plain);
+        stock.push_back(Frame(window));
+        window->RemoveRenderer(plain);
+      }
+      row.MultiStyle = MedianOf(ours);
+      row.PlainVtk = MedianOf(stock);
+      row.FocusChange = MedianOf(change);
+      // One more frame with fenced stages: where the time goes.
+      window->AddRenderer(styled);
+      view->GetPass()->FenceStagesOn();
+      Frame(window);
+      view->GetPass()->FenceStagesOff();
+      window->RemoveRenderer(styled);
+      row.GpuGeometry = view->GetPass()->GetGeometryTime();
+      row.GpuLines = view->GetPass()->GetLinesTime();
+      row.GpuCopy = view->GetPass()->GetCopyTime();
+      rows.push_back(row);
+    }
+  }
+
+  const std::string weightsModel = "weights, 20 000 buildings";
+  if (wanted(weightsModel))
+  {
+    std::cerr << "urbanlens bench: weights for 20 000 buildings\n";
+    // 18 x 18 copies of the 61 buildings: 19 764 buildings.
+    auto city = Replicate(berlin, 18, 18);
+    CityWeightsRow row;
+    auto* ids = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("BuildingIds"));
+    row.Buildings = ids->GetNumberOfValues();
+    row.Points = city->GetNumberOfPoints();
+    auto time = [&](int metric, bool points) {
+      std::vector<double> t;
+      for (int k = 0; k < std::max(3, repeat / 3); ++k)
+      {
+        vtkNew<vtkFocusStyleWeights> w;
+        w->SetInputData(city);
+        w->AddFocusBuilding(ids->GetValue(9000 + k));
+        w->SetMetric(metric);
+        w->SetComposition(points ? vtkFocusStyleWeights::PerPoint : vtkFocusStyleWeights::PerBuilding);
+        w->SetComputePointWeights(points);
+        const auto a = Clock::now();
+        w->Update();
+        t.push_back(Ms(a, Clock::now()));
+      }
+      return MedianOf(t);
+    };
+    row.PerBuilding = time(vtkFocusStyleWeights::Ground2D, false);
+    row.Rank = time(vtkFocusStyleWeights::BuildingRank, false);
+    row.PerPoint = time(vtkFocusStyleWeights::Ground2D, true);
+    weightRows.push_back(row);
+  }
+  return true;
+}
+
+void CityBenchMarkdown(
+  std::ostream& md, const std::vector<CityBenchRow>& rows, const std::vector<CityWeightsRow>& weights)
+{
+  if (rows.empty() && weights.empty())
+    return;
+  md << "\n## The perception-motivated city view (Pan et al. 2013, Table 1)\n\n"
+     << "The paper's campus model had about 100 K faces and 40 K lines (30.1 / 78.4 / 92.6 fps at 1920x1080 / "
+        "1024x768 / 800x600 on a GTX 280). No single real file here is that large, so the Berlin district "
+        "(61 real buildings) is copied 25 times on a 5 x 5 grid. *multi-style* = a warm frame of "
+        "vtkMultiStylePass (Phong, Gooch and crease lines blended, partial line visibility, weights on the GPU), "
+        "*plain VTK* = the same polydata with a stock vtkPolyDataMapper, Phong, same colours, lights and window, "
+        "*focus change* = the frame after a new focus building (CPU weights per building, table upload, no "
+        "geometry upload), *first frame* = the first multi-style frame of the process (shaders compiled, "
+        "geometry uploaded). Wall-clock per frame, `WaitForCompletion`-fenced; stage times from one more frame with "
+        "glFinish fences between the stages (llvmpipe's timer queries say little).\n\n"
+     << "| model | buildings | triangles | crease lines | size | multi-style ms | fps | plain VTK ms | "
+        "multi-style / plain | focus change ms | first frame ms | stages: geometry / lines / copy ms |\n"
+        "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
+  int ratioMet = 0, changeMet = 0;
+  for (const CityBenchRow& r : rows)
+  {
+    md << "| " << r.Model << " | " << r.Buildings << " | " << r.Triangles << " | " << r.CreaseLines << " | "
+       << r.Width << "x" << r.Height << " | " << F(r.MultiStyle) << " | " << F(1000.0 / r.MultiStyle) << " | "
+       << F(r.PlainVtk) << " | " << F(r.MultiStyle / r.PlainVtk, 2) << " | " << F(r.FocusChange) << " | "
+       << F(r.FirstFrame) << " | " << F(r.GpuGeometry) << " / " << F(r.GpuLines) << " / " << F(r.GpuCopy)
+       << " |\n";
+    ratioMet += r.MultiStyle <= 1.5 * r.PlainVtk;
+    changeMet += r.FocusChange - r.MultiStyle <= r.MultiStyle;
+  }
+  if (!weights.empty())
+  {
+    md << "\n| weights | buildings | points | per building, ground ms | per building, rank (R-tree) ms | per point "
+          "(CPU, for reports) ms |\n|---|---:|---:|---:|---:|---:|\n";
+    for (const CityWeightsRow& w : weights)
+      md << "| Berlin district x 324 | " << w.Buildings << " | " << w.Points << " | " << F(w.PerBuilding, 2)
+         << " | " << F(w.Rank, 2) << " | " << F(w.PerPoint, 2) << " |\n";
+  }
+  const int n = static_cast<int>(rows.size());
+  md << "\n| goal | verdict |\n|---|---|\n";
+  if (n)
+  {
+    md << "| multi-style frame <= 1.5x the plain VTK frame | " << (ratioMet == n ? "met" : "missed") << " ("
+       << ratioMet << " of " << n << " rows) |\n"
+       << "| a focus change costs at most one more frame | " << (changeMet == n ? "met" : "missed") << " ("
+       << changeMet << " of " << n << " rows) |\n";
+  }
+  for (const CityWeightsRow& w : weights)
+    md << "| weights + R-tree for 20 000 buildings <= 50 ms | "
+       << (std::max(w.PerBuilding, w.Rank) <= 50 ? "met" : "missed") << " (" << F(std::max(w.PerBuilding, w.Rank))
+       << " ms) |\n";
+}
+
+void CityBenchJson(JsonWriter& w, const std::vector<CityBenchRow>& rows, const std::vector<CityWeightsRow>& weights)
+{
+  for (const CityBenchRow& r : rows)
+    w.BeginObject()
+      .Value("model", r.Model)
+      .Value("buildings", r.Buildings)
+      .Value("triangles", r.Triangles)
+      .Value("crease_lines", r.CreaseLines)
+      .Value("width", r.Width)
+      .Value("height", r.Height)
+      .Value("multistyle_ms", r.MultiStyle)
+      .Value("plain_vtk_ms", r.PlainVtk)
+      .Value("focus_change_ms", r.FocusChange)
+      .Value("first_frame_ms", r.FirstFrame)
+      .Value("gpu_geometry_ms", r.GpuGeometry)
+      .Value("gpu_lines_ms", r.GpuLines)
+      .Value("gpu_copy_ms", r.GpuCopy)
+      .EndObject();
+  for (const CityWeightsRow& r : weights)
+    w.BeginObject()
+      .Value("model", "weights, 20 000 buildings")
+      .Value("buildings", r.Buildings)
+      .Value("points", r.Points)
+      .Value("weights_per_building_ms", r.PerBuilding)
+      .Value("weights_rank_ms", r.Rank)
+      .Value("weights_per_point_ms", r.PerPoint)
+      .EndObject();
+}
