@@ -1,10 +1,10 @@
 # The Qt desktop app: widgets and wiring over the UrbanLens modules.
 find_package(Qt5 COMPONENTS Widgets Test REQUIRED)
 set(CMAKE_AUTOMOC ON)
-add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx DetailStyle.cxx)
+add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx DetailStyle.cxx CityWindow.cxx)
 target_include_directories(UrbanLensApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(UrbanLensApp PUBLIC
-  UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic
+  UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView
   VTK::GUISupportQt VTK::RenderingAnnotation VTK::RenderingFreeType VTK::IOImage VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::FiltersGeneral VTK::FiltersGeometry
   Qt5::Widgets)
 # Object factories (OpenGL render window, FreeType text for the legends).
@@ -21,4 +21,9 @@ if (URBANLENS_BUILD_TESTING)
     URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Baseline"
     URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
   gtest_discover_tests(TestUrbanLensApp DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS rendering TIMEOUT 120)
+
+  add_executable(TestCityWindow Testing/Cxx/TestCityWindow.cxx)
+  target_link_libraries(TestCityWindow PRIVATE UrbanLensApp Qt5::Test GTest::gtest)
+  target_compile_definitions(TestCityWindow PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
+  gtest_discover_tests(TestCityWindow DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS "rendering;cityview" TIMEOUT 120)
 endif ()

@@ -292,6 +292,7 @@ int CommandCity(const std::vector<std::string>& args)
   window->AddRenderer(renderer);
   cityView->Install(renderer);
   cityView->GetPass()->SetZoneView(zoneView);
+  cityView->SetGroundVisible(zoneView);
   const auto& centres = weights->GetFocusPoints();
   double target[3] = { 0, 0, 0 };
   for (const auto& c : centres)

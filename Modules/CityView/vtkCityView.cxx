@@ -12,6 +12,9 @@
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkLightKit.h"
+#include "vtkFloatArray.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -83,6 +86,35 @@ struct vtkCityView::Internals
   vtkNew<vtkPolyDataMapper> LineMapper;
   vtkNew<vtkActor> Buildings;
   vtkNew<vtkActor> LineActor;
+  vtkNew<vtkPolyDataMapper> GroundMapper;
+  vtkNew<vtkActor> Ground;
+  vtkMTimeType GroundBuilt = 0;
+  void BuildGround()
+  {
+    this->Geometry->Update();
+    vtkPolyData* city = this->Geometry->GetOutput();
+    if (this->GroundBuilt == city->GetMTime())
+      return;
+    this->GroundBuilt = city->GetMTime();
+    double b[6];
+    city->GetBounds(b);
+    const double margin = 0.25 * std::max(b[1] - b[0], b[3] - b[2]);
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetOrigin(b[0] - margin, b[2] - margin, b[4] - 0.05);
+    plane->SetPoint1(b[1] + margin, b[2] - margin, b[4] - 0.05);
+    plane->SetPoint2(b[0] - margin, b[3] + margin, b[4] - 0.05);
+    plane->SetResolution(160, 160);
+    plane->Update();
+    auto ground = vtkSmartPointer<vtkPolyData>::New();
+    ground->ShallowCopy(plane->GetOutput());
+    vtkNew<vtkFloatArray> none;
+    none->SetName("StyleBuildingIndex");
+    none->SetNumberOfTuples(ground->GetNumberOfPoints());
+    none->FillValue(-1.0f);
+    ground->GetPointData()->AddArray(none);
+    ground->GetPointData()->SetNormals(nullptr);
+    this->GroundMapper->SetInputData(ground);
+  }
 };
 
 vtkCityView::vtkCityView()
@@ -109,6 +141,13 @@ vtkCityView::vtkCityView()
   in.LineActor->SetMapper(in.LineMapper);
   in.LineActor->GetProperty()->LightingOff();
   in.LineActor->PickableOff();
+
+  in.GroundMapper->ScalarVisibilityOff();
+  vtkMultiStylePass::PrepareMapper(in.GroundMapper);
+  in.Ground->SetMapper(in.GroundMapper);
+  in.Ground->GetProperty()->SetColor(0.8, 0.8, 0.78);
+  in.Ground->PickableOff();
+  in.Ground->VisibilityOff();
 
   in.Weights->ComputePointWeightsOff();
   in.Pass->SetFocusWeights(in.Weights);
@@ -159,9 +198,22 @@ void vtkCityView::SetLinesVisible(bool visible)
   this->Internal->LineActor->SetVisibility(visible);
 }
 
+void vtkCityView::SetGroundVisible(bool visible)
+{
+  if (visible)
+    this->Internal->BuildGround();
+  this->Internal->Ground->SetVisibility(visible);
+}
+
+vtkActor* vtkCityView::GetGroundActor()
+{
+  return this->Internal->Ground;
+}
+
 void vtkCityView::Install(vtkRenderer* renderer)
 {
   Internals& in = *this->Internal;
+  renderer->AddActor(in.Ground);
   renderer->AddActor(in.Buildings);
   renderer->AddActor(in.LineActor);
   renderer->SetPass(in.Pass);
@@ -176,6 +228,7 @@ void vtkCityView::Install(vtkRenderer* renderer)
 void vtkCityView::Uninstall(vtkRenderer* renderer)
 {
   Internals& in = *this->Internal;
+  renderer->RemoveActor(in.Ground);
   renderer->RemoveActor(in.Buildings);
   renderer->RemoveActor(in.LineActor);
   if (renderer->GetPass() == in.Pass.Get())
@@ -217,9 +270,9 @@ bool vtkCityView::FocusCamera(const std::string& id, vtkCamera* current, vtkCame
       (box[5] - box[4]) * (box[5] - box[4]));
   double direction[3];
   current->GetDirectionOfProjection(direction);
-  // The box's bounding sphere fills two thirds of the view angle.
+  // The box's bounding sphere fills about half of the view angle.
   const double halfAngle = vtkMath::RadiansFromDegrees(current->GetViewAngle()) / 2.0;
-  const double distance = std::max(radius, 1.0) / std::sin(halfAngle) * 1.5;
+  const double distance = std::max(radius, 1.0) / std::sin(halfAngle) * 2.2;
   result->DeepCopy(current);
   result->SetFocalPoint(centre);
   result->SetPosition(centre[0] - distance * direction[0], centre[1] - distance * direction[1],

@@ -12,8 +12,8 @@
  * without re-uploading the geometry.
  *
  * FocusCamera computes the camera that looks at a building (its 3D box
- * centre, from the current viewing direction, the box filling about two
- * thirds of the view); InterpolateCamera blends two cameras for the zoom
+ * centre, from the current viewing direction, its bounding sphere filling
+ * about half of the view); InterpolateCamera blends two cameras for the zoom
  * animation of the paper's §6.
  */
 #ifndef vtkCityView_h
@@ -74,6 +74,15 @@ public:
 
   /** Shows lines (default on). */
   void SetLinesVisible(bool visible);
+
+  /**
+   * Shows the ground under the city as a fine grid styled by its distance
+   * to the foci (default off); with the pass's ZoneView it is the paper's
+   * Fig. 4 distance field. Buildings carry no index on it, so it always
+   * follows the point metric.
+   */
+  void SetGroundVisible(bool visible);
+  vtkActor* GetGroundActor();
 
 protected:
   vtkCityView();

@@ -1,0 +1,374 @@
+#include "CityWindow.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkCellPicker.h"
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkCityView.h"
+#include "vtkFieldData.h"
+#include "vtkFocusStyleWeights.h"
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkIntArray.h"
+#include "vtkInteractorStyleTerrain.h"
+#include "vtkMapper.h"
+#include "vtkMultiStylePass.h"
+#include "vtkPolyData.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkStringArray.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMouseEvent>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace
+{
+// Left clicks (press and release within a few pixels) on the render widget.
+class ClickFilter : public QObject
+{
+public:
+  explicit ClickFilter(CityWindow* w)
+    : QObject(w)
+    , Window(w)
+  {
+  }
+  bool eventFilter(QObject*, QEvent* e) override
+  {
+    if (e->type() == QEvent::MouseButtonPress)
+    {
+      auto* m = static_cast<QMouseEvent*>(e);
+      if (m->button() == Qt::LeftButton)
+        this->Press = m->pos();
+    }
+    else if (e->type() == QEvent::MouseButtonRelease)
+    {
+      auto* m = static_cast<QMouseEvent*>(e);
+      if (m->button() == Qt::LeftButton && (m->pos() - this->Press).manhattanLength() <= 4)
+        this->Window->ClickAt(m->pos(), m->modifiers() & Qt::ControlModifier);
+    }
+    return false;
+  }
+
+private:
+  CityWindow* Window;
+  QPoint Press;
+};
+}
+
+CityWindow::CityWindow(QWidget* parent)
+  : QMainWindow(parent)
+{
+  this->setWindowTitle("UrbanLens - city view");
+  this->Widget = new QVTKOpenGLNativeWidget(this);
+  this->Widget->setRenderWindow(this->RenderWindow);
+  this->RenderWindow->AddRenderer(this->Renderer);
+  this->Renderer->SetBackground(1.0, 1.0, 1.0);
+  // Turntable rotation: the city never rolls over.
+  vtkNew<vtkInteractorStyleTerrain> style;
+  this->RenderWindow->GetInteractor()->SetInteractorStyle(style);
+  this->Widget->installEventFilter(new ClickFilter(this));
+  this->setCentralWidget(this->Widget);
+
+  this->Triangles->SetInputConnection(this->Reader->GetOutputPort());
+  this->View->SetInputConnection(this->Triangles->GetOutputPort());
+  this->Picker->PickFromListOn();
+  this->Picker->AddPickList(this->View->GetBuildingActor());
+  this->Picker->SetTolerance(0.0005);
+
+  this->Animation.setInterval(16);
+  connect(&this->Animation, &QTimer::timeout, this, [this]() { this->AnimationStep(); });
+  this->BuildPanel();
+  this->resize(1200, 800);
+}
+
+CityWindow::~CityWindow() = default;
+
+void CityWindow::BuildPanel()
+{
+  auto* dock = new QDockWidget("City view", this);
+  dock->setObjectName("CityPanel");
+  auto* panel = new QWidget(dock);
+  auto* form = new QFormLayout(panel);
+  this->FocusLabel = new QLabel("no focus: click a building", panel);
+  this->FocusLabel->setWordWrap(true);
+  form->addRow("Focus", this->FocusLabel);
+  this->Metric = new QComboBox(panel);
+  this->Metric->addItems({ "3D Euclidean", "2D ground", "2D city block", "per-building rank" });
+  this->Metric->setCurrentIndex(vtkFocusStyleWeights::Ground2D);
+  form->addRow("Distance", this->Metric);
+  this->Composition = new QComboBox(panel);
+  this->Composition->addItems({ "per point", "per building" });
+  form->addRow("Composition", this->Composition);
+  this->MultiFocus = new QComboBox(panel);
+  this->MultiFocus->addItems({ "nearest focus", "inverse distance" });
+  form->addRow("Several foci", this->MultiFocus);
+  const int defaults[3] = { 30, 90, 200 };
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Zone[k] = new QSlider(Qt::Horizontal, panel);
+    this->Zone[k]->setRange(0, 1000);
+    this->Zone[k]->setValue(defaults[k]);
+    form->addRow(QString("d%1 (m)").arg(k), this->Zone[k]);
+  }
+  this->ZoneLabel = new QLabel(panel);
+  form->addRow("", this->ZoneLabel);
+  const int rankDefaults[3] = { 3, 10, 30 };
+  for (int k = 0; k < 3; ++k)
+  {
+    this->RankZone[k] = new QSpinBox(panel);
+    this->RankZone[k]->setRange(1, 100000);
+    this->RankZone[k]->setValue(rankDefaults[k]);
+    form->addRow(QString("n%1 (buildings)").arg(k), this->RankZone[k]);
+  }
+  this->ZoneView = new QCheckBox("show zones (distance field on the ground)", panel);
+  form->addRow(this->ZoneView);
+  this->Lines = new QCheckBox("crease lines", panel);
+  this->Lines->setChecked(true);
+  form->addRow(this->Lines);
+  this->Landmarks = new QListWidget(panel);
+  this->Landmarks->setMaximumHeight(90);
+  form->addRow("Landmarks", this->Landmarks);
+  auto* landmarkButtons = new QHBoxLayout;
+  auto* addLandmark = new QPushButton("Tag selected", panel);
+  auto* removeLandmark = new QPushButton("Untag", panel);
+  landmarkButtons->addWidget(addLandmark);
+  landmarkButtons->addWidget(removeLandmark);
+  form->addRow(landmarkButtons);
+  auto* panorama = new QPushButton("Panorama of the selected building", panel);
+  form->addRow(panorama);
+  dock->setWidget(panel);
+  this->addDockWidget(Qt::RightDockWidgetArea, dock);
+
+  auto apply = [this]() { this->ApplySettings(); };
+  connect(this->Metric, QOverload<int>::of(&QComboBox::currentIndexChanged), this, apply);
+  connect(this->Composition, QOverload<int>::of(&QComboBox::currentIndexChanged), this, apply);
+  connect(this->MultiFocus, QOverload<int>::of(&QComboBox::currentIndexChanged), this, apply);
+  for (int k = 0; k < 3; ++k)
+  {
+    // Keep d0 < d1 < d2 while a slider moves.
+    connect(this->Zone[k], &QSlider::valueChanged, this, [this, k](int v) {
+      for (int j = k + 1; j < 3; ++j)
+        if (this->Zone[j]->value() <= v + (j - k) - 1)
+          this->Zone[j]->setValue(std::min(1000, v + (j - k)));
+      for (int j = k - 1; j >= 0; --j)
+        if (this->Zone[j]->value() >= v - (k - j) + 1)
+          this->Zone[j]->setValue(std::max(0, v - (k - j)));
+      this->ApplySettings();
+    });
+    connect(this->RankZone[k], QOverload<int>::of(&QSpinBox::valueChanged), this, apply);
+  }
+  connect(this->ZoneView, &QCheckBox::toggled, this, apply);
+  connect(this->Lines, &QCheckBox::toggled, this, apply);
+  connect(addLandmark, &QPushButton::clicked, this, [this]() {
+    if (!this->Selected.empty() &&
+      this->Landmarks->findItems(QString::fromStdString(this->Selected), Qt::MatchExactly).isEmpty())
+      this->Landmarks->addItem(QString::fromStdString(this->Selected));
+    this->ApplySettings();
+  });
+  connect(removeLandmark, &QPushButton::clicked, this, [this]() {
+    delete this->Landmarks->currentItem();
+    this->ApplySettings();
+  });
+  connect(panorama, &QPushButton::clicked, this, [this]() {
+    if (!this->Selected.empty())
+      emit this->PanoramaRequested(this->FileName, QString::fromStdString(this->Selected));
+    else
+      this->statusBar()->showMessage("Select a building first (click it)", 4000);
+  });
+
+  QMenu* view = this->menuBar()->addMenu("&View");
+  view->addAction("&Reset camera", this, [this]() {
+    this->Renderer->ResetCamera();
+    this->Render();
+  });
+  view->addAction("&Panorama of the selected building", this, [this]() {
+    if (!this->Selected.empty())
+      emit this->PanoramaRequested(this->FileName, QString::fromStdString(this->Selected));
+  }, QKeySequence("P"));
+}
+
+bool CityWindow::OpenFile(const QString& file, bool quiet)
+{
+  vtkNew<vtkCityGMLBuildingReader> probe;
+  probe->SetFileName(file.toLocal8Bit().constData());
+  probe->SetGlobalWarningDisplay(0);
+  probe->Update();
+  if (probe->GetOutput()->GetNumberOfCells() == 0)
+  {
+    const std::string why = probe->GetErrorMessages().empty() ? "no building surfaces" : probe->GetErrorMessages()[0];
+    if (!quiet)
+      QMessageBox::warning(this, "UrbanLens", QString::fromStdString(file.toStdString() + ": " + why));
+    this->statusBar()->showMessage(QString::fromStdString(why));
+    return false; // the file shown before stays
+  }
+  this->Reader->SetFileName(file.toLocal8Bit().constData());
+  this->Triangles->Update();
+  if (this->FileName.isEmpty()) // the first file: nothing to draw before it
+    this->View->Install(this->Renderer);
+  this->FileName = file;
+  this->View->GetWeights()->RemoveAllFocusBuildings();
+  this->View->GetWeights()->RemoveAllFocusPoints();
+  this->Landmarks->clear();
+  this->Selected.clear();
+  // No focus yet: the whole city in the middle zone's style would say
+  // nothing, so the centre of the city is the focus until one is clicked.
+  double b[6];
+  this->Triangles->GetOutput()->GetBounds(b);
+  const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[4] };
+  this->View->GetWeights()->AddFocusPoint(centre[0], centre[1], centre[2]);
+  this->View->LookAt(this->Renderer, centre, 200.0, 35.0, 0.0);
+  this->setWindowTitle("UrbanLens - city view - " + QFileInfo(file).fileName());
+  this->ApplySettings();
+  this->UpdateFocusLabel();
+  return true;
+}
+
+void CityWindow::ApplySettings()
+{
+  vtkFocusStyleWeights* w = this->View->GetWeights();
+  w->SetMetric(this->Metric->currentIndex());
+  w->SetComposition(this->Composition->currentIndex());
+  w->SetMultiFocus(this->MultiFocus->currentIndex());
+  w->SetZones(this->Zone[0]->value(), this->Zone[1]->value(), this->Zone[2]->value());
+  w->SetRankZones(this->RankZone[0]->value(), this->RankZone[1]->value(), this->RankZone[2]->value());
+  w->RemoveAllLandmarks();
+  for (int i = 0; i < this->Landmarks->count(); ++i)
+    w->AddLandmark(this->Landmarks->item(i)->text().toStdString());
+  this->ZoneLabel->setText(QString("zones %1 / %2 / %3 m")
+                             .arg(this->Zone[0]->value())
+                             .arg(this->Zone[1]->value())
+                             .arg(this->Zone[2]->value()));
+  this->View->GetPass()->SetZoneView(this->ZoneView->isChecked());
+  this->View->SetGroundVisible(this->ZoneView->isChecked());
+  this->View->SetLinesVisible(this->Lines->isChecked());
+  this->Render();
+}
+
+std::vector<std::string> CityWindow::Foci() const
+{
+  return this->View->GetWeights()->GetFocusBuildings();
+}
+
+void CityWindow::UpdateFocusLabel()
+{
+  const auto foci = this->Foci();
+  QString text;
+  for (const auto& id : foci)
+    text += (text.isEmpty() ? "" : ", ") + QString::fromStdString(id);
+  this->FocusLabel->setText(text.isEmpty() ? "the city's centre (click a building; ctrl-click adds)" : text);
+}
+
+std::string CityWindow::BuildingAt(const QPoint& p)
+{
+  const double ratio = this->Widget->devicePixelRatioF();
+  const int h = this->RenderWindow->GetSize()[1];
+  if (!this->Picker->Pick(p.x() * ratio, h - 1 - p.y() * ratio, 0.0, this->Renderer))
+    return std::string();
+  vtkDataSet* data = this->Picker->GetDataSet();
+  auto* index = data ? vtkIntArray::SafeDownCast(data->GetCellData()->GetArray("BuildingIndex")) : nullptr;
+  auto* ids = data ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("BuildingIds")) : nullptr;
+  const vtkIdType cell = this->Picker->GetCellId();
+  if (!index || !ids || cell < 0 || cell >= index->GetNumberOfTuples())
+    return std::string();
+  const int b = index->GetValue(cell);
+  return b >= 0 && b < ids->GetNumberOfValues() ? ids->GetValue(b) : std::string();
+}
+
+void CityWindow::ClickAt(const QPoint& p, bool ctrl)
+{
+  const std::string id = this->BuildingAt(p);
+  if (id.empty())
+    return;
+  this->Selected = id;
+  this->statusBar()->showMessage(QString::fromStdString("building " + id));
+  if (ctrl)
+    this->ToggleFocus(id);
+  else
+    this->FocusOn(id, true);
+}
+
+bool CityWindow::FocusOn(const std::string& id, bool animate)
+{
+  vtkFocusStyleWeights* w = this->View->GetWeights();
+  if (!this->View->FocusCamera(id, this->Renderer->GetActiveCamera(), this->To))
+    return false;
+  w->RemoveAllFocusPoints();
+  w->RemoveAllFocusBuildings();
+  w->AddFocusBuilding(id);
+  this->Selected = id;
+  this->UpdateFocusLabel();
+  if (animate)
+  {
+    // The paper's zoom animation (§6): the eye follows the new focus.
+    this->From->DeepCopy(this->Renderer->GetActiveCamera());
+    this->AnimationStart = QDateTime::currentMSecsSinceEpoch();
+    this->Animation.start();
+  }
+  else
+  {
+    this->Renderer->GetActiveCamera()->DeepCopy(this->To);
+    this->Renderer->ResetCameraClippingRange();
+  }
+  this->Render();
+  return true;
+}
+
+bool CityWindow::ToggleFocus(const std::string& id)
+{
+  vtkFocusStyleWeights* w = this->View->GetWeights();
+  std::vector<std::string> foci = w->GetFocusBuildings();
+  auto it = std::find(foci.begin(), foci.end(), id);
+  if (it != foci.end())
+    foci.erase(it);
+  else if (static_cast<int>(foci.size()) < vtkFocusStyleWeights::MaximumFocusPoints)
+    foci.push_back(id);
+  w->RemoveAllFocusPoints();
+  w->RemoveAllFocusBuildings();
+  for (const auto& f : foci)
+    w->AddFocusBuilding(f);
+  if (foci.empty())
+  {
+    double b[6];
+    this->Triangles->GetOutput()->GetBounds(b);
+    w->AddFocusPoint(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[4]);
+  }
+  this->UpdateFocusLabel();
+  this->Render();
+  return true;
+}
+
+void CityWindow::AnimationStep()
+{
+  const double t = (QDateTime::currentMSecsSinceEpoch() - this->AnimationStart) / 700.0;
+  vtkCityView::InterpolateCamera(this->From, this->To, t, this->Renderer->GetActiveCamera());
+  this->Renderer->ResetCameraClippingRange();
+  if (t >= 1.0)
+    this->Animation.stop();
+  this->Render();
+}
+
+void CityWindow::Render()
+{
+  this->RenderWindow->Render();
+  this->Widget->update();
+}

@@ -1,0 +1,93 @@
+// The city mode of the app: a whole file in the perception-motivated city
+// view (vtkCityView), the focus set by clicking buildings, its settings in a
+// panel. Widgets and wiring only; the algorithms are UrbanLens::CityView's.
+#ifndef CityWindow_h
+#define CityWindow_h
+
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
+#include <QMainWindow>
+#include <QTimer>
+
+#include <string>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QSlider;
+class QSpinBox;
+class QVTKOpenGLNativeWidget;
+class vtkCamera;
+class vtkCellPicker;
+class vtkCityGMLBuildingReader;
+class vtkCityGMLTriangulator;
+class vtkCityView;
+class vtkGenericOpenGLRenderWindow;
+class vtkRenderer;
+
+class CityWindow : public QMainWindow
+{
+  Q_OBJECT
+public:
+  explicit CityWindow(QWidget* parent = nullptr);
+  ~CityWindow() override;
+
+  /** Opens a file; false with a message box (unless quiet) when nothing can be shown. */
+  bool OpenFile(const QString& file, bool quiet = false);
+  /** Makes `id` the only focus and flies to it (animate) or jumps. False for an unknown id. */
+  bool FocusOn(const std::string& id, bool animate = true);
+  /** Adds `id` to the foci or removes it. */
+  bool ToggleFocus(const std::string& id);
+  /** The building under widget point p (Qt coordinates), empty if none. */
+  std::string BuildingAt(const QPoint& p);
+  /** A click at p: focus there (ctrl: add or remove the focus). */
+  void ClickAt(const QPoint& p, bool ctrl);
+
+  std::vector<std::string> Foci() const;
+  vtkCityView* GetView() { return this->View; }
+  QVTKOpenGLNativeWidget* GetWidget() { return this->Widget; }
+  vtkRenderer* GetRenderer() { return this->Renderer; }
+  bool IsAnimating() const { return this->Animation.isActive(); }
+  void Render();
+
+signals:
+  /** "Panorama of this building": the detail+overview mode for it. */
+  void PanoramaRequested(const QString& file, const QString& building);
+
+private:
+  void BuildPanel();
+  void ApplySettings();
+  void UpdateFocusLabel();
+  void AnimationStep();
+
+  QVTKOpenGLNativeWidget* Widget;
+  vtkNew<vtkGenericOpenGLRenderWindow> RenderWindow;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkCityGMLBuildingReader> Reader;
+  vtkNew<vtkCityGMLTriangulator> Triangles;
+  vtkNew<vtkCityView> View;
+  vtkNew<vtkCellPicker> Picker;
+  QString FileName;
+  std::string Selected;
+
+  QComboBox* Metric;
+  QComboBox* Composition;
+  QComboBox* MultiFocus;
+  QSlider* Zone[3];
+  QLabel* ZoneLabel;
+  QSpinBox* RankZone[3];
+  QCheckBox* ZoneView;
+  QCheckBox* Lines;
+  QListWidget* Landmarks;
+  QLabel* FocusLabel;
+
+  QTimer Animation;
+  vtkNew<vtkCamera> From;
+  vtkNew<vtkCamera> To;
+  double AnimationStart = 0.0;
+};
+
+#endif

@@ -1,0 +1,132 @@
+// The app's city mode under Xvfb: clicks set the focus (ctrl adds and
+// removes), the zoom animation ends on the building, a bad file leaves the
+// city shown, and the focus reaches the rendered picture.
+#include "CityWindow.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "vtkCamera.h"
+#include "vtkCityView.h"
+#include "vtkFocusStyleWeights.h"
+#include "vtkMultiStylePass.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <QApplication>
+#include <QSurfaceFormat>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace
+{
+const char* Berlin = URBANLENS_DATA_DIR "/berlin_open_data_sample_data.citygml";
+std::unique_ptr<CityWindow> Window;
+
+void WaitForFlight()
+{
+  for (int i = 0; i < 300 && Window->IsAnimating(); ++i)
+    QTest::qWait(20);
+  ASSERT_FALSE(Window->IsAnimating());
+}
+
+// A grid of widget points that hit a building, with the building hit.
+std::vector<std::pair<QPoint, std::string>> Hits()
+{
+  std::vector<std::pair<QPoint, std::string>> hits;
+  const QSize s = Window->GetWidget()->size();
+  for (int y = s.height() / 6; y < s.height(); y += s.height() / 6)
+    for (int x = s.width() / 8; x < s.width(); x += s.width() / 8)
+    {
+      const std::string id = Window->BuildingAt(QPoint(x, y));
+      if (!id.empty())
+        hits.emplace_back(QPoint(x, y), id);
+    }
+  return hits;
+}
+}
+
+TEST(CityWindow, ClicksSetAndToggleTheFocus)
+{
+  ASSERT_TRUE(Window->OpenFile(Berlin, true));
+  Window->Render();
+  auto hits = Hits();
+  ASSERT_GE(hits.size(), 4u);
+  // A plain click: that building alone, and the camera flies to it.
+  Window->ClickAt(hits[0].first, false);
+  EXPECT_EQ(Window->Foci(), std::vector<std::string>{ hits[0].second });
+  EXPECT_TRUE(Window->IsAnimating());
+  WaitForFlight();
+  vtkNew<vtkCamera> expected;
+  ASSERT_TRUE(Window->GetView()->FocusCamera(hits[0].second, Window->GetRenderer()->GetActiveCamera(), expected));
+  double f[3], e[3];
+  Window->GetRenderer()->GetActiveCamera()->GetFocalPoint(f);
+  expected->GetFocalPoint(e);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(f[k], e[k], 1e-6);
+
+  // Ctrl-click on another building adds it; again removes it.
+  hits = Hits();
+  std::string other;
+  QPoint at;
+  for (const auto& h : hits)
+    if (h.second != Window->Foci()[0])
+    {
+      other = h.second;
+      at = h.first;
+      break;
+    }
+  ASSERT_FALSE(other.empty());
+  Window->ClickAt(at, true);
+  EXPECT_EQ(Window->Foci().size(), 2u);
+  EXPECT_FALSE(Window->IsAnimating());
+  Window->ClickAt(at, true);
+  EXPECT_EQ(Window->Foci().size(), 1u);
+}
+
+TEST(CityWindow, AFocusChangeChangesThePicture)
+{
+  ASSERT_TRUE(Window->OpenFile(Berlin, true));
+  ASSERT_TRUE(Window->FocusOn("BLDG_0003000e002837ee", false));
+  auto grab = [] {
+    Window->Render();
+    vtkNew<vtkUnsignedCharArray> px;
+    vtkRenderWindow* w = Window->GetWidget()->renderWindow();
+    w->GetPixelData(0, 0, w->GetSize()[0] - 1, w->GetSize()[1] - 1, 0, px);
+    return std::vector<unsigned char>(px->GetPointer(0), px->GetPointer(0) + px->GetNumberOfValues());
+  };
+  const auto before = grab();
+  const int uploads = Window->GetView()->GetPass()->GetTableUploads();
+  Window->GetView()->GetWeights()->SetZones(1, 2, 3); // nearly all lines
+  const auto after = grab();
+  EXPECT_EQ(Window->GetView()->GetPass()->GetTableUploads(), uploads + 1);
+  long differing = 0;
+  for (std::size_t i = 0; i < before.size(); ++i)
+    differing += before[i] != after[i];
+  EXPECT_GT(differing, 10000);
+}
+
+TEST(CityWindow, ABadFileKeepsTheCityShownAndUnknownIdsAreRefused)
+{
+  ASSERT_TRUE(Window->OpenFile(Berlin, true));
+  EXPECT_FALSE(Window->OpenFile(URBANLENS_DATA_DIR "/SOURCES.md", true));
+  EXPECT_FALSE(Window->FocusOn("no such building", false));
+  EXPECT_TRUE(Window->FocusOn("BLDG_0003000f001c079c", false));
+  EXPECT_EQ(Window->Foci(), std::vector<std::string>{ "BLDG_0003000f001c079c" });
+}
+
+int main(int argc, char** argv)
+{
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  Window.reset(new CityWindow);
+  Window->resize(900, 600);
+  Window->show();
+  QTest::qWaitForWindowExposed(Window.get());
+  const int result = RUN_ALL_TESTS();
+  Window.reset();
+  return result;
+}
