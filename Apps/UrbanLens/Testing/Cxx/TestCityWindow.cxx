@@ -119,9 +119,11 @@ TEST(CityWindow, ABadFileKeepsTheCityShownAndUnknownIdsAreRefused)
 
 int main(int argc, char** argv)
 {
+  ::testing::InitGoogleTest(&argc, argv);
+  if (::testing::GTEST_FLAG(list_tests))
+    return RUN_ALL_TESTS(); // test discovery at build time has no display
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
-  ::testing::InitGoogleTest(&argc, argv);
   Window.reset(new CityWindow);
   Window->resize(900, 600);
   Window->show();
