@@ -152,8 +152,9 @@ bool vtkMultiStylePass::PreReplaceShaderValues(std::string& vertexShader, std::s
     std::string("//VTK::CustomUniforms::Dec\n") + (line ? vtkMultiStyleLineFS : vtkMultiStyleSurfaceFS));
   // After VTK's lighting and textures, before its depth peeling and picking.
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPeeling::Impl",
-    std::string(line ? "gl_FragData[0] = vec4(msLineColor, msLineVisibility() * "
-                       "clamp(msWeightsVSOutput.z, 0.0, 1.0));\n"
+    std::string(line ? "if (msWeightsVSOutput.z <= 0.0) discard;\n"
+                       "gl_FragData[0] = vec4(msLineColor, msLineVisibility() * "
+                       "min(msWeightsVSOutput.z, 1.0));\n"
                      : "gl_FragData[0].rgb = msBlend(gl_FragData[0].rgb, diffuseColor, normalVCVSOutput);\n") +
       "//VTK::DepthPeeling::Impl");
   return true;

@@ -26,25 +26,37 @@ float msEyeDepth(float z)
   return 2.0 * msNear * msFar / (msFar + msNear - ndc * (msFar - msNear));
 }
 
-// 1 where the line fragment is in front of the scene at pixel q (within the tolerance).
-float msInFront(ivec2 q, float zl, float tolerance)
+// Window depth of an eye distance (the inverse of msEyeDepth).
+float msWindowDepth(float ze)
+{
+  if (msParallel == 1)
+    return (ze - msNear) / (msFar - msNear);
+  float ndc = (msFar + msNear - 2.0 * msNear * msFar / ze) / (msFar - msNear);
+  return 0.5 * (ndc + 1.0);
+}
+
+// 1 where no scene sample at pixel q is nearer than the threshold: the
+// comparison is made in window depth, converted once per fragment.
+float msInFront(ivec2 q, float threshold)
 {
   q = clamp(q, ivec2(0), msViewportSize - ivec2(1));
-  return (zl <= msEyeDepth(texelFetch(msSceneDepth, q, 0).r) + tolerance) ? 1.0 : 0.0;
+  return texelFetch(msSceneDepth, q, 0).r >= threshold ? 1.0 : 0.0;
 }
 
 float msLineVisibility()
 {
   ivec2 centre = ivec2(gl_FragCoord.xy - msViewportOrigin);
   float zl = msEyeDepth(gl_FragCoord.z);
-  float tolerance = msDepthTolerance * zl + msDepthOffset;
+  // A sample hides the line when it is nearer than the line by more than the
+  // tolerance (the lines lie on the surfaces' edges).
+  float threshold = msWindowDepth(max(zl - (msDepthTolerance * zl + msDepthOffset), msNear));
   // The centre and the four corners first: where they agree, the whole
   // neighbourhood does too (but for occluders thinner than it), and most
   // line fragments are far from an occluder's edge.
   int r = msRadius;
-  float agree = msInFront(centre, zl, tolerance) + msInFront(centre + ivec2(-r, -r), zl, tolerance) +
-    msInFront(centre + ivec2(r, -r), zl, tolerance) + msInFront(centre + ivec2(-r, r), zl, tolerance) +
-    msInFront(centre + ivec2(r, r), zl, tolerance);
+  float agree = msInFront(centre, threshold) + msInFront(centre + ivec2(-r, -r), threshold) +
+    msInFront(centre + ivec2(r, -r), threshold) + msInFront(centre + ivec2(-r, r), threshold) +
+    msInFront(centre + ivec2(r, r), threshold);
   if (agree == 0.0 || agree == 5.0)
     return agree / 5.0;
   float seen = 0.0;
@@ -53,7 +65,7 @@ float msLineVisibility()
   {
     for (int dx = -r; dx <= r; ++dx)
     {
-      seen += msKernel[k] * msInFront(centre + ivec2(dx, dy), zl, tolerance);
+      seen += msKernel[k] * msInFront(centre + ivec2(dx, dy), threshold);
       ++k;
     }
   }
