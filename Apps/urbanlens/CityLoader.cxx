@@ -82,6 +82,33 @@ void MessageCollector::Watch(vtkObject* object)
   object->AddObserver(vtkCommand::WarningEvent, cb);
 }
 
+const char* ReaderOptionsUsage = "[--lod 0-4] [--crs EPSG:N]";
+
+int ParseReaderOption(const std::vector<std::string>& args, std::size_t& i, ReaderOptions& options)
+{
+  const std::string& a = args[i];
+  if (a != "--lod" && a != "--crs")
+    return 0;
+  if (i + 1 >= args.size())
+  {
+    std::cerr << "urbanlens: error: " << a << " needs a value\n";
+    return -1;
+  }
+  const std::string& v = args[++i];
+  if (a == "--lod")
+  {
+    if (v.size() != 1 || v[0] < '0' || v[0] > '4')
+    {
+      std::cerr << "urbanlens: error: --lod must be 0, 1, 2, 3 or 4, not '" << v << "'\n";
+      return -1;
+    }
+    options.Lod = v[0] - '0';
+    return 1;
+  }
+  options.Crs = v;
+  return 1;
+}
+
 bool LoadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
 {
   city.Reader = vtkSmartPointer<vtkCityGMLBuildingReader>::New();
@@ -89,6 +116,9 @@ bool LoadCity(const std::string& file, const std::string& buildingId, bool keepG
   city.Messages.Watch(city.Reader);
   city.Messages.Watch(city.Extractor);
   city.Reader->SetFileName(file.c_str());
+  city.Reader->SetLOD(city.Options.Lod);
+  if (!city.Options.Crs.empty())
+    city.Reader->SetSrsNameOverride(city.Options.Crs.c_str());
   if (!buildingId.empty())
   {
     city.Reader->AddBuildingId(buildingId);

@@ -22,8 +22,26 @@ public:
   std::vector<std::string> Warnings;
 };
 
+// Reader settings every command takes: `--lod 0..4` (default: the highest
+// LoD of each building) and `--crs EPSG:N` (overrides the file's srsName).
+struct ReaderOptions
+{
+  int Lod = -1;
+  std::string Crs;
+};
+
+/**
+ * When args[i] is a reader option, consumes it and its value and returns 1;
+ * returns 0 when it is not one, -1 after printing an error (bad value).
+ */
+int ParseReaderOption(const std::vector<std::string>& args, std::size_t& i, ReaderOptions& options);
+
+/** The usage text of the reader options. */
+extern const char* ReaderOptionsUsage;
+
 struct LoadedCity
 {
+  ReaderOptions Options;
   vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
   vtkSmartPointer<vtkFacadeExtractor> Extractor;
   MessageCollector Messages;

@@ -14,9 +14,13 @@
 #include "vtkTable.h"
 #include "vtkUrbanLensCRS.h"
 
+#include "vtkCellData.h"
+#include "vtkUnsignedCharArray.h"
+
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <set>
 
 namespace
 {
@@ -26,7 +30,51 @@ std::string FieldString(vtkFieldData* fd, const char* name)
   return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
 }
 
-const char* Usage = "usage: urbanlens info FILE [--building ID] [--facades] [--json] [--keep-going]";
+const char* Usage = "usage: urbanlens info FILE [--building ID] [--facades] [--json] [--keep-going] "
+                    "[--lod 0-4] [--crs EPSG:N]";
+
+// What the façade table does not say: the LoD a building was read from, its
+// openings, and whether its surface types were derived from normals.
+struct BuildingSource
+{
+  int Lod = -1;
+  int Windows = 0, Doors = 0;
+  bool Derived = false;
+};
+
+std::vector<BuildingSource> SourcesOf(vtkPolyData* pd, vtkIdType nb)
+{
+  std::vector<BuildingSource> out(static_cast<std::size_t>(nb));
+  if (auto* lod = vtkIntArray::SafeDownCast(pd->GetFieldData()->GetArray("BuildingLOD")))
+    for (vtkIdType b = 0; b < nb && b < lod->GetNumberOfValues(); ++b)
+      out[b].Lod = lod->GetValue(b);
+  vtkCellData* cd = pd->GetCellData();
+  auto* type = vtkUnsignedCharArray::SafeDownCast(cd->GetArray("SurfaceType"));
+  auto* derived = vtkUnsignedCharArray::SafeDownCast(cd->GetArray("SurfaceDerived"));
+  auto* index = vtkIntArray::SafeDownCast(cd->GetArray("BuildingIndex"));
+  auto* sid = vtkStringArray::SafeDownCast(cd->GetAbstractArray("SurfaceId"));
+  if (!type || !index || !sid)
+    return out;
+  std::vector<std::set<std::string>> windows(out.size()), doors(out.size());
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    const int b = index->GetValue(c);
+    if (b < 0 || b >= nb)
+      continue;
+    if (type->GetValue(c) == vtkCityGMLBuildingReader::WindowSurface)
+      windows[b].insert(sid->GetValue(c));
+    else if (type->GetValue(c) == vtkCityGMLBuildingReader::DoorSurface)
+      doors[b].insert(sid->GetValue(c));
+    if (derived && derived->GetValue(c))
+      out[b].Derived = true;
+  }
+  for (std::size_t b = 0; b < out.size(); ++b)
+  {
+    out[b].Windows = static_cast<int>(windows[b].size());
+    out[b].Doors = static_cast<int>(doors[b].size());
+  }
+  return out;
+}
 
 // One JSON object per façade row: what the MCOP rig and users build on.
 void WriteFacades(JsonWriter& w, vtkTable* ft, vtkIdType building)
@@ -62,6 +110,7 @@ int CommandInfo(const std::vector<std::string>& args)
 {
   std::string file, building;
   bool json = false, keepGoing = false, facades = false;
+  ReaderOptions readerOptions;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     if (args[i] == "--json")
@@ -72,6 +121,11 @@ int CommandInfo(const std::vector<std::string>& args)
       keepGoing = true;
     else if (args[i] == "--building" && i + 1 < args.size())
       building = args[++i];
+    else if (int r = ParseReaderOption(args, i, readerOptions))
+    {
+      if (r < 0)
+        return ExitUsage;
+    }
     else if (!args[i].empty() && args[i][0] != '-' && file.empty())
       file = args[i];
     else
@@ -87,6 +141,7 @@ int CommandInfo(const std::vector<std::string>& args)
   }
 
   LoadedCity city;
+  city.Options = readerOptions;
   const bool ok = LoadCity(file, building, keepGoing, city);
   PrintMessages(city.Messages);
   if (!ok)
@@ -103,6 +158,7 @@ int CommandInfo(const std::vector<std::string>& args)
   vtkTable* bt = city.Extractor->GetBuildingTable();
   const vtkIdType nb = bt->GetNumberOfRows();
   auto col = [bt](const char* name) { return bt->GetColumnByName(name); };
+  const std::vector<BuildingSource> sources = SourcesOf(reader->GetOutput(), nb);
 
   if (json)
   {
@@ -130,7 +186,11 @@ int CommandInfo(const std::vector<std::string>& args)
         .Value("roof", col("Roofs")->GetVariantValue(b).ToInt())
         .Value("ground", col("Grounds")->GetVariantValue(b).ToInt())
         .Value("closure", col("Closures")->GetVariantValue(b).ToInt())
+        .Value("window", sources[b].Windows)
+        .Value("door", sources[b].Doors)
         .EndObject();
+      w.Value("lod", sources[b].Lod);
+      w.Value("surfaces_derived", sources[b].Derived);
       w.Value("facades", col("Facades")->GetVariantValue(b).ToInt());
       w.Value("footprint_area", col("FootprintArea")->GetVariantValue(b).ToDouble());
       w.Value("footprint_derived", col("FootprintDerived")->GetVariantValue(b).ToInt() != 0);
@@ -158,7 +218,8 @@ int CommandInfo(const std::vector<std::string>& args)
   std::cout << "buildings: " << nb << "\n\n";
   std::cout << std::left << std::setw(44) << "id" << std::right << std::setw(6) << "walls"
             << std::setw(6) << "roofs" << std::setw(7) << "ground" << std::setw(8) << "closure"
-            << std::setw(8) << "facades" << std::setw(12) << "area m2" << std::setw(9) << "height\n";
+            << std::setw(8) << "facades" << std::setw(12) << "area m2" << std::setw(9) << "height"
+            << std::setw(5) << "lod\n";
   std::cout << std::setprecision(2);
   for (vtkIdType b = 0; b < nb; ++b)
   {
@@ -170,7 +231,8 @@ int CommandInfo(const std::vector<std::string>& args)
               << col("Facades")->GetVariantValue(b).ToInt() << std::setw(12)
               << col("FootprintArea")->GetVariantValue(b).ToDouble()
               << (col("FootprintDerived")->GetVariantValue(b).ToInt() ? "*" : " ") << std::setw(8)
-              << col("Height")->GetVariantValue(b).ToDouble() << "\n";
+              << col("Height")->GetVariantValue(b).ToDouble() << std::setw(4) << sources[b].Lod
+              << (sources[b].Derived ? "d" : "") << "\n";
   }
   return ExitOk;
 }

@@ -82,6 +82,7 @@ int CommandPanorama(const std::vector<std::string>& args)
   double rangeMin = 0.0, rangeMax = 1.0;
   bool all = false, json = false, keepGoing = false;
   double maxSize = 2048, nearDistance = 1.0, farDistance = -1.0;
+  ReaderOptions readerOptions;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -154,6 +155,11 @@ int CommandPanorama(const std::vector<std::string>& args)
         return ExitUsage;
       }
     }
+    else if (int r = ParseReaderOption(args, i, readerOptions))
+    {
+      if (r < 0)
+        return ExitUsage;
+    }
     else if (!a.empty() && a[0] != '-' && file.empty())
       file = a;
     else
@@ -174,6 +180,7 @@ int CommandPanorama(const std::vector<std::string>& args)
   }
 
   LoadedCity city;
+  city.Options = readerOptions;
   const bool ok = LoadCity(file, "", keepGoing, city);
   if (!ok)
   {

@@ -28,6 +28,7 @@ int CommandSolar(const std::vector<std::string>& args)
   std::string file, building, out;
   double resolution = 1.0, step = 60.0;
   bool shadows = true, json = false;
+  ReaderOptions readerOptions;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -62,6 +63,11 @@ int CommandSolar(const std::vector<std::string>& args)
       shadows = false;
     else if (a == "--json")
       json = true;
+    else if (int r = ParseReaderOption(args, i, readerOptions))
+    {
+      if (r < 0)
+        return ExitUsage;
+    }
     else if (!a.empty() && a[0] != '-' && file.empty())
       file = a;
     else
@@ -77,6 +83,7 @@ int CommandSolar(const std::vector<std::string>& args)
     return ExitUsage;
   }
   LoadedCity city;
+  city.Options = readerOptions;
   if (!LoadCity(file, "", false, city))
   {
     PrintMessages(city.Messages);

@@ -44,11 +44,25 @@ struct Ring
   std::vector<int> SourceIndex;  // index of each kept point in the file's list
 };
 
+// One thematic-surface element (WallSurface, ..., Window, Door) of the file.
+struct Surface
+{
+  int Type = vtkCityGMLBuildingReader::OtherSurface;
+  std::string GmlId; // as written; may be empty or repeated
+  std::string Id;    // unique in the output (see AssignSurfaceIds)
+  int Building = -1;
+  std::string Owner; // gml:id of the innermost Building/BuildingPart
+};
+
 struct Polygon
 {
   std::string Id;
   int SurfaceType = vtkCityGMLBuildingReader::OtherSurface;
+  int Surface = -1; // index into Parser::Surfaces, -1 where in no thematic surface
   std::string SurfaceId;
+  bool Derived = false;   // SurfaceType classified from the normal
+  bool Installation = false; // inside a BuildingInstallation: never classified
+  int LodHint = -1;       // lod0FootPrint -> Ground, lod0RoofEdge -> Roof
   int Building = -1;
   std::string PartId;
   std::string Container; // gml:id of the innermost MultiSurface/CompositeSurface/Solid around it
@@ -60,8 +74,7 @@ struct Polygon
 struct Reference
 {
   std::string PolygonId;
-  int SurfaceType;
-  std::string SurfaceId;
+  int Surface;
 };
 
 struct TextureTarget
@@ -116,10 +129,24 @@ int SurfaceTypeOf(const char* local)
     return vtkCityGMLBuildingReader::OuterCeilingSurface;
   if (!std::strcmp(local, "OuterFloorSurface"))
     return vtkCityGMLBuildingReader::OuterFloorSurface;
+  if (!std::strcmp(local, "Window") || !std::strcmp(local, "WindowSurface"))
+    return vtkCityGMLBuildingReader::WindowSurface;
+  if (!std::strcmp(local, "Door") || !std::strcmp(local, "DoorSurface"))
+    return vtkCityGMLBuildingReader::DoorSurface;
   if (!std::strcmp(local, "FloorSurface") || !std::strcmp(local, "CeilingSurface") ||
     !std::strcmp(local, "InteriorWallSurface"))
     return vtkCityGMLBuildingReader::OtherSurface;
   return -1;
+}
+
+// LoD4 interiors (rooms, their furniture and installations; CityGML 3.0's
+// building rooms and furniture): skipped, only the outer shell is read.
+bool IsInterior(const char* local)
+{
+  return !std::strcmp(local, "interiorRoom") || !std::strcmp(local, "interiorFurniture") ||
+    !std::strcmp(local, "interiorBuildingInstallation") || !std::strcmp(local, "buildingRoom") ||
+    !std::strcmp(local, "buildingFurniture") || !std::strcmp(local, "Room") ||
+    !std::strcmp(local, "IntBuildingInstallation") || !std::strcmp(local, "BuildingFurniture");
 }
 
 // "lod2MultiSurface", "lod2Solid", ... -> 2; anything else -> -1.
@@ -188,9 +215,8 @@ bool ParseNumbers(const std::string& text, std::vector<double>& out, bool commas
 class Parser
 {
 public:
-  Parser(const std::string& file, int lod, bool textures)
+  Parser(const std::string& file, bool textures)
     : FileName(file)
-    , WantedLOD(lod)
     , ReadTextures(textures)
   {
   }
@@ -198,13 +224,13 @@ public:
   bool Parse();
 
   std::string FileName;
-  int WantedLOD;
   bool ReadTextures;
 
   std::string Version;
   std::string SrsName;
   std::vector<std::string> BuildingIds;
   std::vector<Polygon> Polygons;
+  std::vector<Surface> Surfaces;
   std::vector<Reference> References;
   std::vector<std::string> Images;
   std::unordered_map<std::string, TextureTarget> RingTextures;
@@ -245,9 +271,10 @@ private:
   int BuildingDepth = -1;
   std::vector<std::pair<int, std::string>> Parts;
   std::vector<std::pair<int, int>> Lods;
-  int SurfaceDepth = -1;
-  int SurfaceType = -1;
-  std::string SurfaceId;
+  std::vector<std::pair<int, int>> SurfaceStack; // (depth, index into Surfaces), innermost last
+  int SkipDepth = -1;         // inside a LoD4 interior
+  int LodKind = -1;           // surface type a lod0FootPrint/lod0RoofEdge implies
+  int InstallationDepth = -1; // inside a BuildingInstallation
   std::vector<int> Dimensions; // (depth, srsDimension) pairs flattened
   int PolygonDepth = -1;
   Polygon Current;
@@ -389,6 +416,10 @@ void Parser::Start(const char* name, const char** atts)
     }
   }
 
+  if (this->SkipDepth >= 0)
+  {
+    return;
+  }
   if (!std::strcmp(local, "Building") || !std::strcmp(local, "BuildingPart"))
   {
     const char* id = Attribute(atts, "id");
@@ -408,6 +439,16 @@ void Parser::Start(const char* name, const char** atts)
   {
     return;
   }
+  if (IsInterior(local))
+  {
+    this->SkipDepth = this->Depth;
+    return;
+  }
+  if (this->InstallationDepth < 0 && std::strstr(local, "BuildingInstallation"))
+  {
+    this->InstallationDepth = this->Depth;
+    return;
+  }
 
   if (this->PolygonDepth < 0 &&
     (!std::strcmp(local, "MultiSurface") || !std::strcmp(local, "CompositeSurface") ||
@@ -421,22 +462,30 @@ void Parser::Start(const char* name, const char** atts)
   if (lod >= 0)
   {
     this->Lods.emplace_back(this->Depth, lod);
+    this->LodKind = std::strstr(local, "FootPrint") ? vtkCityGMLBuildingReader::GroundSurface
+      : std::strstr(local, "RoofEdge")              ? vtkCityGMLBuildingReader::RoofSurface
+                                                    : -1;
     return;
   }
   int st = SurfaceTypeOf(local);
   if (st >= 0 && this->PolygonDepth < 0)
   {
-    this->SurfaceDepth = this->Depth;
-    this->SurfaceType = st;
+    Surface surface;
+    surface.Type = st;
     const char* id = Attribute(atts, "id");
-    this->SurfaceId = id ? id : std::string();
+    surface.GmlId = id ? id : std::string();
+    surface.Building = static_cast<int>(this->BuildingIds.size()) - 1;
+    surface.Owner = this->Parts.empty() ? this->BuildingIds.back() : this->Parts.back().second;
+    this->SurfaceStack.emplace_back(this->Depth, static_cast<int>(this->Surfaces.size()));
+    this->Surfaces.push_back(std::move(surface));
     return;
   }
   const int currentLod = this->Lods.empty() ? -1 : this->Lods.back().second;
-  if (currentLod != this->WantedLOD)
+  if (currentLod < 0)
   {
     return;
   }
+  const int surfaceIndex = this->SurfaceStack.empty() ? -1 : this->SurfaceStack.back().second;
 
   if (this->PolygonDepth < 0)
   {
@@ -444,9 +493,9 @@ void Parser::Start(const char* name, const char** atts)
       !std::strcmp(local, "surfaceMembers"))
     {
       const char* href = Attribute(atts, "href");
-      if (href && this->SurfaceDepth >= 0)
+      if (href && surfaceIndex >= 0)
       {
-        this->References.push_back({ StripHash(href), this->SurfaceType, this->SurfaceId });
+        this->References.push_back({ StripHash(href), surfaceIndex });
       }
       return;
     }
@@ -461,10 +510,16 @@ void Parser::Start(const char* name, const char** atts)
       this->Current.PartId = this->Parts.empty() ? std::string() : this->Parts.back().second;
       this->Current.LOD = currentLod;
       this->Current.Container = this->Containers.empty() ? std::string() : this->Containers.back().second;
-      if (this->SurfaceDepth >= 0)
+      this->Current.Installation = this->InstallationDepth >= 0;
+      if (surfaceIndex >= 0)
       {
-        this->Current.SurfaceType = this->SurfaceType;
-        this->Current.SurfaceId = this->SurfaceId;
+        this->Current.Surface = surfaceIndex;
+        this->Current.SurfaceType = this->Surfaces[surfaceIndex].Type;
+      }
+      else if (currentLod == 0)
+      {
+        // CityGML 2.0 lod0FootPrint / lod0RoofEdge say what the polygon is.
+        this->Current.LodHint = this->LodKind;
       }
     }
     return;
@@ -686,11 +741,17 @@ void Parser::End(const char* name)
     }
     this->Current = Polygon();
   }
-  else if (this->Depth == this->SurfaceDepth)
+  else if (this->Depth == this->SkipDepth)
   {
-    this->SurfaceDepth = -1;
-    this->SurfaceType = -1;
-    this->SurfaceId.clear();
+    this->SkipDepth = -1;
+  }
+  else if (this->Depth == this->InstallationDepth)
+  {
+    this->InstallationDepth = -1;
+  }
+  else if (!this->SurfaceStack.empty() && this->SurfaceStack.back().first == this->Depth)
+  {
+    this->SurfaceStack.pop_back();
   }
   else if (this->Depth == this->TextureDepth)
   {
@@ -814,6 +875,172 @@ void AutomaticOriginOf(const std::vector<Polygon>& polys, bool geographic, doubl
   }
   origin[2] = std::floor(lo[2]);
 }
+
+// Newell normal of a ring (length twice the area), local metric coordinates.
+std::array<double, 3> NewellNormal(const std::vector<double>& c)
+{
+  std::array<double, 3> n{ { 0, 0, 0 } };
+  const std::size_t m = c.size() / 3;
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    const double* a = &c[3 * i];
+    const double* b = &c[3 * ((i + 1) % m)];
+    n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  return n;
+}
+
+// Six times the signed volume a ring's fan contributes (divergence theorem):
+// positive overall for a closed shell whose rings turn counter-clockwise seen
+// from outside, as GML requires.
+double SignedVolume6(const std::vector<double>& c)
+{
+  double v = 0;
+  const std::size_t m = c.size() / 3;
+  for (std::size_t i = 1; i + 1 < m; ++i)
+  {
+    const double* a = &c[0];
+    const double* b = &c[3 * i];
+    const double* d = &c[3 * (i + 1)];
+    v += a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) +
+      a[2] * (b[0] * d[1] - b[1] * d[0]);
+  }
+  return v;
+}
+}
+
+int vtkCityGMLBuildingReader::ClassifyByNormal(double nz, double polygonMinZ, double buildingMinZ)
+{
+  if (nz > WallNormalLimit)
+  {
+    return RoofSurface;
+  }
+  if (nz < -WallNormalLimit)
+  {
+    return polygonMinZ <= buildingMinZ + GroundHeightTolerance ? GroundSurface : OuterCeilingSurface;
+  }
+  return WallSurface;
+}
+
+namespace
+{
+// Buildings (or parts) whose geometry at the chosen LoD has no thematic
+// surface at all (LoD1 blocks, a bare LoD2 gml:Solid): each polygon becomes
+// its own wall, roof or ground surface by its normal, flagged as derived.
+// Returns the number of such buildings.
+int ClassifyUnthematicPolygons(std::vector<Polygon>& polys)
+{
+  std::map<std::pair<int, std::string>, std::vector<Polygon*>> units;
+  for (Polygon& p : polys)
+  {
+    units[{ p.Building, p.PartId }].push_back(&p);
+  }
+  int classified = 0;
+  for (auto& u : units)
+  {
+    std::vector<Polygon*>& members = u.second;
+    if (std::any_of(members.begin(), members.end(), [](const Polygon* p) { return p->Surface >= 0; }))
+    {
+      continue;
+    }
+    members.erase(std::remove_if(members.begin(), members.end(),
+                    [](const Polygon* p) { return p->Installation; }),
+      members.end());
+    if (members.empty())
+    {
+      continue;
+    }
+    ++classified;
+    if (members.front()->LOD == 0)
+    {
+      for (Polygon* p : members)
+      {
+        if (p->LodHint >= 0)
+        {
+          p->SurfaceType = p->LodHint;
+          p->Derived = true;
+        }
+      }
+      continue;
+    }
+    // A shell written inside out (all rings clockwise) would swap roofs and
+    // grounds: its signed volume tells.
+    double volume = 0, zmin = std::numeric_limits<double>::max();
+    for (const Polygon* p : members)
+    {
+      for (const Ring& r : p->Rings)
+      {
+        volume += SignedVolume6(r.Coords);
+        for (std::size_t i = 2; i < r.Coords.size(); i += 3)
+          zmin = std::min(zmin, r.Coords[i]);
+      }
+    }
+    const double orientation = volume < 0 ? -1.0 : 1.0;
+    for (Polygon* p : members)
+    {
+      const std::vector<double>& c = p->Rings[0].Coords;
+      const std::array<double, 3> n = NewellNormal(c);
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (len == 0)
+      {
+        continue;
+      }
+      double pzmin = std::numeric_limits<double>::max();
+      for (std::size_t i = 2; i < c.size(); i += 3)
+        pzmin = std::min(pzmin, c[i]);
+      p->SurfaceType = vtkCityGMLBuildingReader::ClassifyByNormal(orientation * n[2] / len, pzmin, zmin);
+      p->Derived = true;
+    }
+  }
+  return classified;
+}
+
+// One SurfaceId per thematic-surface element: its gml:id, made unique with a
+// "~N" suffix where the file repeats it, or "OWNER/Type[k]" (k-th surface of
+// that type in its building or part, file order) where it has none. Polygons
+// outside thematic surfaces are surfaces of their own ("OWNER/Polygon[k]"
+// where they have no gml:id). Returns how many surfaces repeat an id.
+int AssignSurfaceIds(Parser& parser, std::vector<Polygon>& polys)
+{
+  int repeats = 0;
+  std::unordered_map<std::string, int> uses;
+  std::map<std::pair<std::string, int>, int> ordinal;
+  for (Surface& s : parser.Surfaces)
+  {
+    if (s.GmlId.empty())
+    {
+      const int k = ++ordinal[{ s.Owner, s.Type }];
+      s.Id = s.Owner + "/" + vtkCityGMLBuildingReader::GetSurfaceTypeName(s.Type) + "[" +
+        std::to_string(k) + "]";
+    }
+    else
+    {
+      const int n = ++uses[s.GmlId];
+      s.Id = n == 1 ? s.GmlId : s.GmlId + "~" + std::to_string(n);
+      repeats += n > 1;
+    }
+  }
+  std::map<std::string, int> loose;
+  for (Polygon& p : polys)
+  {
+    if (p.Surface >= 0)
+    {
+      p.SurfaceId = parser.Surfaces[p.Surface].Id;
+    }
+    else if (!p.Id.empty())
+    {
+      p.SurfaceId = p.Id;
+    }
+    else
+    {
+      const std::string& owner = p.PartId.empty() ? parser.BuildingIds[p.Building] : p.PartId;
+      p.SurfaceId = owner + "/Polygon[" + std::to_string(++loose[owner]) + "]";
+    }
+  }
+  return repeats;
+}
 }
 
 vtkCityGMLBuildingReader::vtkCityGMLBuildingReader()
@@ -825,6 +1052,7 @@ vtkCityGMLBuildingReader::vtkCityGMLBuildingReader()
 vtkCityGMLBuildingReader::~vtkCityGMLBuildingReader()
 {
   this->SetFileName(nullptr);
+  this->SetSrsNameOverride(nullptr);
   this->CRS->Delete();
 }
 
@@ -838,6 +1066,8 @@ const char* vtkCityGMLBuildingReader::GetSurfaceTypeName(int type)
     case ClosureSurface: return "Closure";
     case OuterCeilingSurface: return "OuterCeiling";
     case OuterFloorSurface: return "OuterFloor";
+    case WindowSurface: return "Window";
+    case DoorSurface: return "Door";
     default: return "Other";
   }
 }
@@ -879,7 +1109,7 @@ int vtkCityGMLBuildingReader::RequestData(
     return 0;
   }
 
-  Parser parser(this->FileName, this->LOD, this->ReadTextures);
+  Parser parser(this->FileName, this->ReadTextures);
   bool parsed = false;
   try
   {
@@ -900,10 +1130,13 @@ int vtkCityGMLBuildingReader::RequestData(
     return 0;
   }
   this->Version = parser.Version.empty() ? "unknown" : parser.Version;
-  if (!this->CRS->SetSrsName(parser.SrsName))
+  const bool overridden = this->SrsNameOverride && *this->SrsNameOverride;
+  const std::string srsName = overridden ? std::string(this->SrsNameOverride) : parser.SrsName;
+  if (!this->CRS->SetSrsName(srsName))
   {
-    vtkWarningMacro(<< this->FileName << ": coordinate reference system '" << parser.SrsName
-                    << "' not understood; coordinates are used as they are");
+    vtkWarningMacro(<< this->FileName << ": coordinate reference system '" << srsName << "'"
+                    << (overridden ? " (given instead of the file's)" : "")
+                    << " not understood; coordinates are used as they are");
   }
   const bool geographic = this->CRS->IsGeographic();
 
@@ -949,35 +1182,107 @@ int vtkCityGMLBuildingReader::RequestData(
   // Semantics by reference: a thematic surface may point (xlink:href) at a
   // polygon that is written inline elsewhere, e.g. inside lod2Solid.
   {
-    std::unordered_map<std::string, const Reference*> byId;
+    std::unordered_map<std::string, int> byId;
     for (const Reference& r : parser.References)
     {
-      byId.emplace(r.PolygonId, &r);
+      byId.emplace(r.PolygonId, r.Surface);
     }
     for (Polygon& p : polys)
     {
-      if (p.SurfaceId.empty() && !p.Id.empty())
+      if (p.Surface < 0 && !p.Id.empty())
       {
         auto it = byId.find(p.Id);
         if (it != byId.end())
         {
-          p.SurfaceType = it->second->SurfaceType;
-          p.SurfaceId = it->second->SurfaceId;
+          p.Surface = it->second;
+          p.SurfaceType = parser.Surfaces[it->second].Type;
         }
       }
     }
   }
-  // The same polygon read twice (inline in two places) is kept once.
+  // The same polygon read twice (inline in two places) is kept once; a
+  // repeated gml:id on different geometry (invalid, but FME writes it) is not
+  // the same polygon and is kept.
   {
-    std::unordered_set<std::string> seen;
+    std::unordered_map<std::string, std::vector<const Polygon*>> seen;
+    std::vector<Polygon> kept;
+    kept.reserve(polys.size());
+    for (Polygon& p : polys)
+    {
+      if (!p.Id.empty())
+      {
+        auto& same = seen[p.Id];
+        if (std::any_of(same.begin(), same.end(), [&](const Polygon* q) {
+              return q->Rings[0].Coords == p.Rings[0].Coords;
+            }))
+        {
+          continue;
+        }
+      }
+      kept.push_back(std::move(p));
+    }
+    polys = std::move(kept);
+    seen.clear();
+  }
+
+  // Level of detail per building (or building part): the requested one, or
+  // the highest the building has.
+  std::map<std::pair<int, std::string>, int> unitLod;
+  {
+    std::map<std::pair<int, std::string>, std::set<int>> lodsOf;
+    for (const Polygon& p : polys)
+    {
+      lodsOf[{ p.Building, p.PartId }].insert(p.LOD);
+    }
+    int missing = 0;
+    std::string example;
+    for (const auto& u : lodsOf)
+    {
+      if (this->LOD < 0)
+      {
+        unitLod[u.first] = *u.second.rbegin();
+      }
+      else if (u.second.count(this->LOD))
+      {
+        unitLod[u.first] = this->LOD;
+      }
+      else
+      {
+        unitLod[u.first] = -1;
+        if (missing++ == 0)
+        {
+          example = u.first.second.empty() ? parser.BuildingIds[u.first.first] : u.first.second;
+          example += " has LoD";
+          for (int l : u.second)
+            example += " " + std::to_string(l);
+        }
+      }
+    }
+    if (missing)
+    {
+      vtkWarningMacro(<< this->FileName << ": " << missing << " of " << lodsOf.size()
+                      << " buildings have no LoD" << this->LOD << " geometry and are left out (e.g. "
+                      << example << ")");
+    }
     polys.erase(std::remove_if(polys.begin(), polys.end(),
-                  [&](const Polygon& p) { return !p.Id.empty() && !seen.insert(p.Id).second; }),
+                  [&](const Polygon& p) { return unitLod[{ p.Building, p.PartId }] != p.LOD; }),
       polys.end());
   }
 
+  if (polys.empty() && !parser.BuildingIds.empty() && !unitLod.empty())
+  {
+    // Buildings with geometry, none of it usable: nothing to work on.
+    this->ReportError(std::string(this->FileName) + ": none of its " +
+      std::to_string(parser.BuildingIds.size()) + " buildings has usable " +
+      (this->LOD < 0 ? std::string("") : "LoD" + std::to_string(this->LOD) + " ") + "geometry");
+    return 0;
+  }
   if (polys.empty())
   {
-    vtkWarningMacro(<< this->FileName << ": no LOD" << this->LOD << " building polygons found");
+    if (this->LOD < 0)
+      vtkWarningMacro(<< this->FileName << ": no building polygons found (in any LoD)");
+    else
+      vtkWarningMacro(<< this->FileName << ": no LOD" << this->LOD << " building polygons found");
   }
 
   // Local origin.
@@ -1004,6 +1309,40 @@ int vtkCityGMLBuildingReader::RequestData(
   {
     enu.Reset(origin[0], origin[1], origin[2]);
   }
+  // Every ring into the local metric frame, in double precision (float32
+  // only on output): the classification below needs metric normals.
+  for (Polygon& p : polys)
+  {
+    for (Ring& r : p.Rings)
+    {
+      for (std::size_t i = 0; i < r.Coords.size(); i += 3)
+      {
+        double* c = &r.Coords[i];
+        if (geographic)
+        {
+          enu.Forward(c[0], c[1], c[2], c[0], c[1], c[2]);
+        }
+        else
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            c[k] = c[k] - origin[k];
+          }
+        }
+      }
+    }
+  }
+
+  const int derivedUnits = ClassifyUnthematicPolygons(polys);
+  const int duplicates = AssignSurfaceIds(parser, polys);
+  if (duplicates > 0)
+  {
+    vtkWarningMacro(<< this->FileName << ": " << duplicates
+                    << " thematic surfaces repeat the gml:id of an earlier one (invalid GML); each is "
+                       "kept as its own surface (SurfaceId gets a '~N' suffix, SurfaceGmlId keeps the id "
+                       "as written)");
+  }
+  (void)derivedUnits;
 
   // Output.
   vtkIdType numRings = 0, numPoints = 0;
@@ -1047,6 +1386,10 @@ int vtkCityGMLBuildingReader::RequestData(
   textureIndex->SetName("TextureIndex");
   textureIndex->SetNumberOfValues(numRings);
   vtkStringArray* surfaceId = makeString("SurfaceId");
+  vtkStringArray* surfaceGmlId = makeString("SurfaceGmlId");
+  vtkNew<vtkUnsignedCharArray> derived;
+  derived->SetName("SurfaceDerived");
+  derived->SetNumberOfValues(numRings);
   vtkStringArray* polygonId = makeString("PolygonId");
   vtkStringArray* buildingId = makeString("BuildingId");
   vtkStringArray* partId = makeString("BuildingPartId");
@@ -1090,19 +1433,7 @@ int vtkCityGMLBuildingReader::RequestData(
       ids.resize(n);
       for (std::size_t i = 0; i < n; ++i)
       {
-        double local[3];
-        if (geographic)
-        {
-          enu.Forward(r.Coords[3 * i], r.Coords[3 * i + 1], r.Coords[3 * i + 2], local[0], local[1], local[2]);
-        }
-        else
-        {
-          for (int k = 0; k < 3; ++k)
-          {
-            local[k] = r.Coords[3 * i + k] - origin[k];
-          }
-        }
-        points->SetPoint(pointId, local);
+        points->SetPoint(pointId, &r.Coords[3 * i]);
         ids[i] = pointId++;
       }
       int tex = -1;
@@ -1129,7 +1460,9 @@ int vtkCityGMLBuildingReader::RequestData(
       }
       cells->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
       surfaceType->SetValue(cellId, static_cast<unsigned char>(p.SurfaceType));
-      surfaceId->SetValue(cellId, p.SurfaceId.empty() ? p.Id : p.SurfaceId);
+      surfaceId->SetValue(cellId, p.SurfaceId);
+      surfaceGmlId->SetValue(cellId, p.Surface >= 0 ? parser.Surfaces[p.Surface].GmlId : p.Id);
+      derived->SetValue(cellId, p.Derived ? 1 : 0);
       polygonId->SetValue(cellId, p.Id);
       buildingId->SetValue(cellId, parser.BuildingIds[p.Building]);
       partId->SetValue(cellId, p.PartId);
@@ -1139,7 +1472,9 @@ int vtkCityGMLBuildingReader::RequestData(
       lod->SetValue(cellId, static_cast<unsigned char>(p.LOD));
       textureIndex->SetValue(cellId, tex);
       unsigned char rgba[4] = { 0, 0, 0, 0 };
-      for (const std::string* key : { &p.Id, &p.SurfaceId, &p.Container })
+      static const std::string none;
+      const std::string& surfaceGml = p.Surface >= 0 ? parser.Surfaces[p.Surface].GmlId : none;
+      for (const std::string* key : { &p.Id, &surfaceGml, &p.Container })
       {
         auto m = key->empty() ? parser.Materials.end() : parser.Materials.find(*key);
         if (m != parser.Materials.end())
@@ -1164,6 +1499,7 @@ int vtkCityGMLBuildingReader::RequestData(
   cd->AddArray(ringIndex);
   cd->AddArray(lod);
   cd->AddArray(textureIndex);
+  cd->AddArray(derived);
   cd->SetScalars(surfaceType);
   if (anyMaterial)
     cd->AddArray(materialColor);
@@ -1195,7 +1531,8 @@ int vtkCityGMLBuildingReader::RequestData(
   };
   addString("FileName", this->FileName);
   addString("CityGMLVersion", this->Version);
-  addString("SrsName", parser.SrsName);
+  addString("SrsName", srsName);
+  addString("FileSrsName", parser.SrsName);
   addString("CRSDescription", this->CRS->GetDescription());
   addString("CRSKind", vtkUrbanLensCRS::KindToString(this->CRS->GetKind()));
   addInt("EPSG", this->CRS->GetEPSG());
@@ -1204,6 +1541,19 @@ int vtkCityGMLBuildingReader::RequestData(
   addVec("OriginLatLonHeight", originLLH);
   addString("LocalFrame", geographic ? "enu" : "shifted");
   fd->AddArray(buildingIds);
+  {
+    // The LoD each output building was read from (its parts may differ: the highest).
+    vtkNew<vtkIntArray> buildingLod;
+    buildingLod->SetName("BuildingLOD");
+    buildingLod->SetNumberOfValues(buildingIds->GetNumberOfValues());
+    buildingLod->Fill(-1);
+    for (const Polygon& p : polys)
+    {
+      const int b = buildingMap[p.Building];
+      buildingLod->SetValue(b, std::max(buildingLod->GetValue(b), p.LOD));
+    }
+    fd->AddArray(buildingLod);
+  }
   vtkNew<vtkStringArray> textures;
   textures->SetName("TextureFiles");
   std::string dir(this->FileName);
@@ -1221,13 +1571,14 @@ void vtkCityGMLBuildingReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "LOD: " << this->LOD << "\n";
+  os << indent << "LOD: " << (this->LOD < 0 ? std::string("highest per building") : std::to_string(this->LOD)) << "\n";
   os << indent << "BuildingIds:";
   for (const std::string& id : this->BuildingIds)
   {
     os << " " << id;
   }
   os << (this->BuildingIds.empty() ? " (all)\n" : "\n");
+  os << indent << "SrsNameOverride: " << (this->SrsNameOverride ? this->SrsNameOverride : "(none)") << "\n";
   os << indent << "OriginMode: " << (this->OriginMode == UserOrigin ? "User" : "Automatic") << "\n";
   os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
      << "\n";

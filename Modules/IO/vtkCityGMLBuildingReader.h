@@ -2,15 +2,24 @@
  * @class   vtkCityGMLBuildingReader
  * @brief   Reads CityGML 1.0, 2.0 and 3.0 buildings as polygons with their semantics.
  *
- * Every polygon of the chosen LOD that belongs to a `Building` (or one of its
- * `BuildingPart`s) becomes one polygon cell per ring: the exterior ring first
+ * Every polygon of the chosen LoD (see SetLOD) that belongs to a `Building`
+ * (or one of its `BuildingPart`s) becomes one polygon cell per ring: the exterior ring first
  * (`RingIndex` 0), then its interior rings (`RingIndex` 1, 2, ...). Rings keep
  * their own points, so a polygon's rings never share point ids with another
  * polygon. The triangulated surface, holes respected, is derived from this
  * output by vtkCityGMLPolygonTriangulator.
  *
- * Cell arrays: `SurfaceType` (see SurfaceTypes), `SurfaceId` (gml:id of the
- * thematic surface, or of the polygon where it has none), `PolygonId`,
+ * LoD0 footprints and roof edges, LoD1 to LoD4 solids and multi-surfaces are
+ * read; LoD3/LoD4 openings (Window, Door) are surfaces of their own, the
+ * walls keep the holes; LoD4 interiors (rooms, furniture, interior
+ * installations) are skipped.
+ *
+ * Cell arrays: `SurfaceType` (see SurfaceTypes), `SurfaceId` (one per
+ * thematic-surface element, unique: its gml:id, "~N" appended where the file
+ * repeats an id, "OWNER/Type[k]" where it has none; a polygon outside any
+ * thematic surface is a surface of its own), `SurfaceGmlId` (the gml:id as
+ * written, empty where none), `SurfaceDerived` (1 where the type was
+ * classified from the normal, see ClassifyByNormal), `PolygonId`,
  * `BuildingId` (the top-level building's gml:id), `BuildingPartId` (innermost
  * BuildingPart, empty if none), `BuildingIndex`, `PolygonIndex`, `RingIndex`,
  * `LOD`, `TextureIndex` (-1 where untextured), and `MaterialColor` (RGBA,
@@ -21,7 +30,8 @@
  * Field data: `CityGMLVersion`, `SrsName`, `CRSDescription`, `CRSKind`,
  * `EPSG`, `VerticalEPSG`, `Origin` (double, CRS units; latitude, longitude,
  * height for geographic CRSs), `OriginLatLonHeight` (NaN where unknown),
- * `LocalFrame` ("shifted" or "enu"), `TextureFiles`, `BuildingIds`.
+ * `LocalFrame` ("shifted" or "enu"), `TextureFiles`, `BuildingIds`,
+ * `BuildingLOD` (the LoD each output building was read from).
  *
  * City coordinates are large (UTM northings around 5.8e6 m), so points are
  * stored in float32 relative to a local origin kept in double precision;
@@ -64,10 +74,32 @@ public:
     ClosureSurface = 4,
     OuterCeilingSurface = 5,
     OuterFloorSurface = 6,
-    NumberOfSurfaceTypes = 7
+    WindowSurface = 7, ///< a bldg:Window / con:Window opening (LoD3, LoD4)
+    DoorSurface = 8,   ///< a bldg:Door / con:Door opening
+    NumberOfSurfaceTypes = 9
   };
-  /** "Wall", "Roof", "Ground", "Closure", "OuterCeiling", "OuterFloor" or "Other". */
+  /** "Wall", "Roof", "Ground", "Closure", "OuterCeiling", "OuterFloor", "Window", "Door" or "Other". */
   static const char* GetSurfaceTypeName(int type);
+
+  ///@{
+  /**
+   * How polygons of buildings without thematic surfaces are classified
+   * (SurfaceDerived 1): by the z component nz of the outward unit normal
+   * (orientation taken from the sign of the shell's volume). |nz| <=
+   * WallNormalLimit (0.17, within about 10 degrees of vertical) is a wall;
+   * nz above it a roof; below -WallNormalLimit a ground surface where the
+   * polygon reaches down to within GroundHeightTolerance (0.1 m) of the
+   * building's lowest point, otherwise an outer ceiling (an overhang).
+   */
+  static constexpr double WallNormalLimit = 0.17;
+  static constexpr double GroundHeightTolerance = 0.1;
+  static int ClassifyByNormal(double nz, double polygonMinZ, double buildingMinZ);
+  ///@}
+
+  enum LODModes
+  {
+    HighestLOD = -1 ///< per building, the highest LoD it has
+  };
 
   enum OriginModes
   {
@@ -82,8 +114,12 @@ public:
   ///@}
 
   ///@{
-  /** Level of detail whose geometry is read (default 2). */
-  vtkSetClampMacro(LOD, int, 0, 4);
+  /**
+   * Level of detail whose geometry is read: 0 to 4, or HighestLOD (the
+   * default), the highest each building (or building part) has. Buildings
+   * without the requested LoD are left out, with one warning.
+   */
+  vtkSetClampMacro(LOD, int, HighestLOD, 4);
   vtkGetMacro(LOD, int);
   ///@}
 
@@ -96,6 +132,16 @@ public:
   void AddBuildingId(const std::string& id);
   void RemoveAllBuildingIds();
   int GetNumberOfBuildingIds() const { return static_cast<int>(this->BuildingIds.size()); }
+  ///@}
+
+  ///@{
+  /**
+   * A CRS that replaces the file's srsName (any form SetSrsName of
+   * vtkUrbanLensCRS understands, e.g. "EPSG:25833"); empty (the default)
+   * uses the file's. For files with a missing or wrong srsName.
+   */
+  vtkSetStringMacro(SrsNameOverride);
+  vtkGetStringMacro(SrsNameOverride);
   ///@}
 
   ///@{
@@ -139,7 +185,8 @@ private:
   void ReportError(const std::string& message);
 
   char* FileName = nullptr;
-  int LOD = 2;
+  int LOD = HighestLOD;
+  char* SrsNameOverride = nullptr;
   std::vector<std::string> BuildingIds;
   int OriginMode = AutomaticOrigin;
   double Origin[3] = { 0.0, 0.0, 0.0 };
