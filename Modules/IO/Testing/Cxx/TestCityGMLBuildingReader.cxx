@@ -50,13 +50,13 @@ struct ErrorCatcher
 {
   vtkNew<vtkCallbackCommand> Command;
   std::vector<std::string> Messages;
-  explicit ErrorCatcher(vtkObject* o)
+  explicit ErrorCatcher(vtkObject* o, unsigned long event = vtkCommand::ErrorEvent)
   {
     this->Command->SetClientData(this);
     this->Command->SetCallback([](vtkObject*, unsigned long, void* cd, void* call) {
       static_cast<ErrorCatcher*>(cd)->Messages.emplace_back(static_cast<const char*>(call));
     });
-    o->AddObserver(vtkCommand::ErrorEvent, this->Command);
+    o->AddObserver(event, this->Command);
   }
   bool Has(const std::string& part) const
   {
@@ -102,6 +102,10 @@ struct FileCase
   Counts Expected;
   int EPSG;
   const char* Kind;
+  int Lod = 2;          // every building's
+  bool Derived = false; // surface types classified from normals
+  int Windows = 0, Doors = 0;
+  bool LatLon = true; // the CRS gives latitude/longitude
 };
 
 // From SOURCES.md (B / W / R / G / C) and the srsName of each file.
@@ -114,6 +118,17 @@ const FileCase Cases[] = {
   { "berlin_open_data_sample_data.citygml", "1.0", { 61, 793, 249, 83, 0 }, 25833, "utm" },
   { "LoD2_32_330_5731_1_NW.gml", "1.0", { 1, 80, 1, 1, 0 }, 25832, "utm" },
   { "lod2_buildings_v3.gml", "3.0", { 100, 400, 200, 100, 0 }, 3068, "soldner" },
+  { "3880_5819.gml", "1.0", { 3, 12, 8, 3, 0 }, 25833, "utm" },
+  // Outer shells: the openings outside the interior room (2 windows, 1 door
+  // in both files; the LoD4 room has 3 more).
+  { "Building_LOD3-EPSG25832.gml", "2.0", { 1, 4, 2, 1, 0 }, 25832, "utm", 3, false, 2, 1 },
+  { "Building_LOD4-EPSG25832.gml", "2.0", { 1, 4, 2, 1, 0 }, 25832, "utm", 4, false, 2, 1 },
+  // LoD1 blocks, 1547 polygons in lod1Solid: flat-roofed blocks, so one roof
+  // and one ground each, the rest walls.
+  { "Potsdam_LoD1.gml", "1.0", { 97, 1547 - 2 * 97, 97, 97, 0 }, 25833, "utm", 1, true },
+  // A bare LoD2 gml:Solid of 9 polygons: a gabled house, 6 walls (two gable
+  // pentagons), 2 roof planes, 1 ground; no srsName.
+  { "b1_lod2_s.gml", "2.0", { 1, 6, 2, 1, 0 }, 0, "unknown", 2, true, 0, 0, false },
 };
 
 class ShippedFile : public ::testing::TestWithParam<FileCase>
@@ -138,6 +153,25 @@ TEST_P(ShippedFile, CountsVersionAndCRS)
   EXPECT_EQ(reader->GetCityGMLVersion(), c.Version);
   EXPECT_EQ(reader->GetCRS()->GetEPSG(), c.EPSG);
   EXPECT_EQ(FieldString(out, "CRSKind"), c.Kind);
+  auto* lods = vtkIntArray::SafeDownCast(out->GetFieldData()->GetArray("BuildingLOD"));
+  ASSERT_NE(lods, nullptr);
+  for (vtkIdType b = 0; b < lods->GetNumberOfValues(); ++b)
+    EXPECT_EQ(lods->GetValue(b), c.Lod);
+  auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
+  auto* derived = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceDerived"));
+  auto* sid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("SurfaceId"));
+  ASSERT_NE(derived, nullptr);
+  std::set<std::string> windows, doors;
+  for (vtkIdType i = 0; i < out->GetNumberOfCells(); ++i)
+  {
+    EXPECT_EQ(derived->GetValue(i) != 0, c.Derived) << i;
+    if (type->GetValue(i) == vtkCityGMLBuildingReader::WindowSurface)
+      windows.insert(sid->GetValue(i));
+    if (type->GetValue(i) == vtkCityGMLBuildingReader::DoorSurface)
+      doors.insert(sid->GetValue(i));
+  }
+  EXPECT_EQ(static_cast<int>(windows.size()), c.Windows);
+  EXPECT_EQ(static_cast<int>(doors.size()), c.Doors);
   // Points are float32, small, and every cell carries its semantics.
   EXPECT_EQ(out->GetPoints()->GetDataType(), VTK_FLOAT);
   double b[6];
@@ -154,10 +188,10 @@ TEST_P(ShippedFile, CountsVersionAndCRS)
   {
     ASSERT_FALSE(bid->GetValue(i).empty());
   }
-  // Origin lat/lon: every shipped CRS here can be inverted.
+  // Origin lat/lon: where the file names a CRS.
   auto* llh = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("OriginLatLonHeight"));
   ASSERT_NE(llh, nullptr);
-  EXPECT_TRUE(std::isfinite(llh->GetComponent(0, 0)));
+  EXPECT_EQ(std::isfinite(llh->GetComponent(0, 0)), c.LatLon);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllShippedFiles, ShippedFile, ::testing::ValuesIn(Cases),
@@ -454,5 +488,163 @@ TEST(CityGMLBuildingReader, BadPolygonsAreReportedAndSkipped)
   ASSERT_EQ(out->GetNumberOfCells(), 1);
   auto* pid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("PolygonId"));
   EXPECT_EQ(pid->GetValue(0), "P_good");
+}
+
+std::string TestFile(const std::string& name)
+{
+  return std::string(URBANLENS_TEST_DATA_DIR) + "/" + name;
+}
+
+// Per building: surface type -> number of distinct SurfaceIds, and whether
+// every cell is flagged derived.
+std::map<std::string, std::map<int, std::set<std::string>>> SurfacesByBuilding(vtkPolyData* pd)
+{
+  std::map<std::string, std::map<int, std::set<std::string>>> out;
+  auto* type = vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("SurfaceType"));
+  auto* sid = vtkStringArray::SafeDownCast(pd->GetCellData()->GetAbstractArray("SurfaceId"));
+  auto* bid = vtkStringArray::SafeDownCast(pd->GetCellData()->GetAbstractArray("BuildingId"));
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+    out[bid->GetValue(c)][type->GetValue(c)].insert(sid->GetValue(c));
+  return out;
+}
+
+TEST(CityGMLBuildingReader, ClassifyByNormalThresholds)
+{
+  using R = vtkCityGMLBuildingReader;
+  // Within about 10 degrees of vertical: a wall (sin 10 deg = 0.1736).
+  EXPECT_EQ(R::ClassifyByNormal(0.0, 0, 0), R::WallSurface);
+  EXPECT_EQ(R::ClassifyByNormal(std::sin(9.0 * M_PI / 180), 0, 0), R::WallSurface);
+  EXPECT_EQ(R::ClassifyByNormal(-std::sin(9.0 * M_PI / 180), 0, 0), R::WallSurface);
+  // A 79-degree steep roof plane is still a roof.
+  EXPECT_EQ(R::ClassifyByNormal(std::cos(79.0 * M_PI / 180), 5, 0), R::RoofSurface);
+  EXPECT_EQ(R::ClassifyByNormal(1.0, 5, 0), R::RoofSurface);
+  // Facing down: ground at the bottom, an overhang's underside above it.
+  EXPECT_EQ(R::ClassifyByNormal(-1.0, 0.05, 0), R::GroundSurface);
+  EXPECT_EQ(R::ClassifyByNormal(-1.0, 3.0, 0), R::OuterCeilingSurface);
+}
+
+TEST(CityGMLBuildingReader, SolidsWithoutThematicSurfacesAreClassifiedByNormal)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(TestFile("solids_without_surfaces.gml").c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  auto s = SurfacesByBuilding(out);
+  using R = vtkCityGMLBuildingReader;
+  // The file's comment gives the boxes; B is written inside out and must
+  // still have its roof on top.
+  for (const char* b : { "BlockA", "BlockB" })
+  {
+    EXPECT_EQ(s[b][R::WallSurface].size(), 4u) << b;
+    EXPECT_EQ(s[b][R::RoofSurface].size(), 1u) << b;
+    EXPECT_EQ(s[b][R::GroundSurface].size(), 1u) << b;
+    EXPECT_EQ(s[b].size(), 3u) << b;
+  }
+  EXPECT_EQ(s["BlockC"][R::WallSurface].size(), 5u);
+  EXPECT_EQ(s["BlockC"][R::RoofSurface].size(), 1u);
+  EXPECT_EQ(s["BlockC"][R::GroundSurface].size(), 1u);
+  EXPECT_EQ(s["BlockC"][R::OuterCeilingSurface].size(), 1u);
+  // Roofs of the boxes lie at their top (z = 5 and 12 m above 30 m).
+  auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
+  auto* bid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("BuildingId"));
+  const double* origin = reader->GetLocalOrigin();
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    double b[6];
+    out->GetCell(c)->GetBounds(b);
+    if (type->GetValue(c) == R::RoofSurface && bid->GetValue(c) != "BlockC")
+      EXPECT_NEAR(origin[2] + b[4], bid->GetValue(c) == "BlockA" ? 35.0 : 42.0, 1e-4);
+    if (type->GetValue(c) == R::GroundSurface)
+      EXPECT_NEAR(origin[2] + b[5], 30.0, 1e-4);
+  }
+  auto* lod = vtkIntArray::SafeDownCast(out->GetFieldData()->GetArray("BuildingLOD"));
+  EXPECT_EQ(lod->GetValue(0), 1);
+  EXPECT_EQ(lod->GetValue(2), 2);
+}
+
+TEST(CityGMLBuildingReader, OneSurfacePerThematicElement)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(TestFile("surface_ids.gml").c_str());
+  ErrorCatcher warnings(reader, vtkCommand::WarningEvent);
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  auto s = SurfacesByBuilding(out);
+  using R = vtkCityGMLBuildingReader;
+  // One WallSurface without gml:id holding 4 polygons is one wall.
+  ASSERT_EQ(s["Ids"][R::WallSurface].size(), 1u);
+  EXPECT_EQ(*s["Ids"][R::WallSurface].begin(), "Ids/Wall[1]");
+  EXPECT_EQ(*s["Ids"][R::RoofSurface].begin(), "Ids/Roof[1]");
+  EXPECT_EQ(*s["Ids"][R::GroundSurface].begin(), "G1");
+  // Four WallSurfaces sharing one gml:id are four walls.
+  EXPECT_EQ(s["Dups"][R::WallSurface],
+    (std::set<std::string>{ "W_dup", "W_dup~2", "W_dup~3", "W_dup~4" }));
+  auto* gml = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("SurfaceGmlId"));
+  auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
+  auto* bid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("BuildingId"));
+  int dupCells = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (bid->GetValue(c) == "Dups" && type->GetValue(c) == R::WallSurface)
+    {
+      EXPECT_EQ(gml->GetValue(c), "W_dup");
+      ++dupCells;
+    }
+    if (bid->GetValue(c) == "Ids" && type->GetValue(c) == R::WallSurface)
+      EXPECT_EQ(gml->GetValue(c), "");
+  }
+  EXPECT_EQ(dupCells, 4); // polygons sharing a gml:id but not their geometry are all kept
+  ASSERT_EQ(warnings.Messages.size(), 1u);
+  EXPECT_TRUE(warnings.Has("surface_ids.gml: 3 thematic surfaces repeat the gml:id"));
+  // The generated ids are stable: a second read gives the same.
+  reader->Modified();
+  reader->Update();
+  EXPECT_EQ(SurfacesByBuilding(reader->GetOutput()), s);
+}
+
+TEST(CityGMLBuildingReader, RequestedLODAndHighestByDefault)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile("Building_LOD3-EPSG25832.gml").c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  // The file has 24 gml:Polygons (all LoD3) and 3 gml:interior rings: the
+  // walls keep their window and door holes.
+  auto* ring = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("RingIndex"));
+  auto* lod = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("LOD"));
+  auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
+  int exteriors = 0, holes = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    EXPECT_EQ(lod->GetValue(c), 3);
+    exteriors += ring->GetValue(c) == 0;
+    if (ring->GetValue(c) > 0)
+    {
+      ++holes;
+      EXPECT_EQ(type->GetValue(c), vtkCityGMLBuildingReader::WallSurface);
+    }
+  }
+  EXPECT_EQ(exteriors, 24);
+  EXPECT_EQ(holes, 3);
+
+  // LoD4: the outer shell only; the file has 24 gml:Polygons outside its
+  // interiorRoom (974 inside: room walls and furniture).
+  reader->SetFileName(DataFile("Building_LOD4-EPSG25832.gml").c_str());
+  reader->Update();
+  exteriors = 0;
+  ring = vtkIntArray::SafeDownCast(reader->GetOutput()->GetCellData()->GetArray("RingIndex"));
+  for (vtkIdType c = 0; c < ring->GetNumberOfValues(); ++c)
+    exteriors += ring->GetValue(c) == 0;
+  EXPECT_EQ(exteriors, 24);
+
+  // A requested LoD the building does not have: nothing usable, an error.
+  reader->SetLOD(2);
+  ErrorCatcher errors(reader);
+  reader->Update();
+  EXPECT_TRUE(errors.Has("none of its 1 buildings has usable LoD2 geometry"));
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 0);
+  reader->SetLOD(4);
+  reader->Update();
+  EXPECT_EQ(CountSurfaces(reader->GetOutput()).Walls, 4);
 }
 }
