@@ -9,6 +9,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkPolyData.h"
+#include "vtkUrbanLensCRS.h"
 
 #include <iostream>
 
@@ -104,6 +105,13 @@ int ParseReaderOption(const std::vector<std::string>& args, std::size_t& i, Read
     }
     options.Lod = v[0] - '0';
     return 1;
+  }
+  vtkNew<vtkUrbanLensCRS> crs;
+  if (!crs->SetSrsName(v))
+  {
+    std::cerr << "urbanlens: error: --crs '" << v
+              << "' is not a CRS PROJ knows (give EPSG:N, a URN or a name such as CH1903)\n";
+    return -1;
   }
   options.Crs = v;
   return 1;

@@ -9,3 +9,7 @@ vtk_module_add_module(UrbanLens::IO
 vtk_module_include(UrbanLens::IO PRIVATE "${GeographicLib_INCLUDE_DIRS}")
 vtk_module_link(UrbanLens::IO PRIVATE ${GeographicLib_LIBRARIES})
 vtk_module_link(UrbanLens::IO PRIVATE OpenEXR::OpenEXR)
+# PROJ (Debian's libproj-dev) defines every CRS and datum shift; zlib reads .gml.gz.
+find_package(PROJ CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
+vtk_module_link(UrbanLens::IO PRIVATE PROJ::proj ZLIB::ZLIB)

@@ -2,11 +2,9 @@
 
 #include "vtkObjectFactory.h"
 
-#include <GeographicLib/CassiniSoldner.hpp>
-#include <GeographicLib/Geocentric.hpp>
-#include <GeographicLib/TransverseMercator.hpp>
-#include <GeographicLib/UTMUPS.hpp>
+#include <proj.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <sstream>
@@ -15,10 +13,6 @@ vtkStandardNewMacro(vtkUrbanLensCRS);
 
 namespace
 {
-// Bessel 1841, the ellipsoid of the German DHDN datum.
-constexpr double BesselA = 6377397.155;
-constexpr double BesselF = 1.0 / 299.1528128;
-
 // The last run of digits in s, or 0.
 int LastNumber(const std::string& s)
 {
@@ -32,7 +26,7 @@ int LastNumber(const std::string& s)
   {
     --begin;
   }
-  return std::stoi(s.substr(begin, end - begin + 1));
+  return std::stoi(s.substr(begin, std::min<std::size_t>(end - begin + 1, 9)));
 }
 
 // Number right after `key` in s (e.g. key "UTM" in "ETRS89_UTM32"), or 0.
@@ -46,7 +40,7 @@ int NumberAfter(const std::string& s, const std::string& key)
   p += key.size();
   int v = 0;
   bool any = false;
-  while (p < s.size() && std::isdigit(static_cast<unsigned char>(s[p])))
+  while (p < s.size() && std::isdigit(static_cast<unsigned char>(s[p])) && v < 100000000)
   {
     v = v * 10 + (s[p] - '0');
     ++p;
@@ -64,61 +58,149 @@ std::string Upper(std::string s)
   return s;
 }
 
-bool IsGeographicCode(int code)
+PJ_CONTEXT* Ctx(void* p)
 {
-  switch (code)
-  {
-    case 4326: // WGS 84
-    case 4258: // ETRS89
-    case 4979: // WGS 84 3D
-    case 4937: // ETRS89 3D
-    case 6668: // JGD2011
-    case 6697: // JGD2011 + JGD2011 height
-    case 4612: // JGD2000
-      return true;
-    default:
-      return false;
-  }
+  return static_cast<PJ_CONTEXT*>(p);
+}
+PJ* Pj(void* p)
+{
+  return static_cast<PJ*>(p);
 }
 
-const char* VerticalName(int code)
+// Metres (or radians) per unit of a CRS's first axis; 0 where unknown.
+double AxisUnitFactor(PJ_CONTEXT* ctx, PJ* crs, std::string* unitName)
 {
-  switch (code)
+  double factor = 0;
+  PJ* cs = proj_crs_get_coordinate_system(ctx, crs);
+  if (cs)
   {
-    case 5783: return "DHHN92 height";
-    case 7837: return "DHHN2016 height";
-    case 5709: return "NAP height";
-    case 6695: return "JGD2011 (vertical) height";
-    case 5703: return "NAVD88 height";
-    default: return nullptr;
+    const char* name = nullptr;
+    if (proj_cs_get_axis_count(ctx, cs) > 0 &&
+      proj_cs_get_axis_info(ctx, cs, 0, nullptr, nullptr, nullptr, &factor, &name, nullptr, nullptr) &&
+      unitName && name)
+    {
+      *unitName = name;
+    }
+    proj_destroy(cs);
   }
+  return factor;
 }
 }
 
-bool vtkUrbanLensCRS::SetSrsName(const std::string& srsName)
+int vtkUrbanLensCRS::EPSGFromName(const std::string& name, bool* longitudeFirst)
 {
-  this->SrsName = srsName;
+  const std::string up = Upper(name);
+  auto has = [&up](const char* s) { return up.find(s) != std::string::npos; };
+  if (longitudeFirst)
+  {
+    *longitudeFirst = false;
+  }
+  // AdV (German surveying authorities) names: "<horizontal>*<vertical>[*<geoid>]".
+  if (has("URN:ADV:CRS:"))
+  {
+    std::string horizontal = up.substr(up.find("URN:ADV:CRS:") + 12);
+    horizontal = horizontal.substr(0, horizontal.find('*'));
+    if (int zone = NumberAfter(horizontal, "ETRS89_UTM"))
+      return 25800 + zone;
+    if (int gk = NumberAfter(horizontal, "DHDN_3GK"))
+      return 31464 + gk;
+    if (horizontal.find("SOLDNER") != std::string::npos && horizontal.find("BERLIN") != std::string::npos)
+      return 3068;
+    if (horizontal.find("ETRS89_LON-LAT") != std::string::npos)
+    {
+      if (longitudeFirst)
+        *longitudeFirst = true;
+      return 4258;
+    }
+    if (horizontal.find("ETRS89_LAT-LON") != std::string::npos)
+      return 4258;
+    if (horizontal.find("WGS84_LAT-LON") != std::string::npos)
+      return 4326;
+    return 0;
+  }
+  if (has("CRS84"))
+  {
+    if (longitudeFirst)
+      *longitudeFirst = true;
+    return 4326;
+  }
+  // Swiss, Dutch, French and a few common names written without a code.
+  if (has("CH1903+") || has("LV95"))
+    return 2056;
+  if (has("CH1903") || has("LV03"))
+    return 21781;
+  if (has("RD NEW") || has("RDNEW") || has("AMERSFOORT"))
+    return 28992;
+  if (has("LAMBERT-93") || has("LAMBERT 93") || has("LAMBERT93"))
+    return 2154;
+  if (has("SOLDNER") && has("BERLIN"))
+    return 3068;
+  if (has("WGS84") || has("WGS 84"))
+    return 4326;
+  return 0;
+}
+
+vtkUrbanLensCRS::vtkUrbanLensCRS()
+{
+  PJ_CONTEXT* ctx = proj_context_create();
+  // Failures are reported by this class, not on PROJ's stderr.
+  proj_log_level(ctx, PJ_LOG_NONE);
+  this->Context = ctx;
+}
+
+vtkUrbanLensCRS::~vtkUrbanLensCRS()
+{
+  this->Reset();
+  proj_context_destroy(Ctx(this->Context));
+}
+
+void vtkUrbanLensCRS::Reset()
+{
+  if (this->Transform)
+    proj_destroy(Pj(this->Transform));
+  if (this->Horizontal)
+    proj_destroy(Pj(this->Horizontal));
+  this->Transform = nullptr;
+  this->Horizontal = nullptr;
   this->Kind = Unknown;
   this->EPSG = 0;
   this->VerticalEPSG = 0;
   this->Zone = 0;
-  this->South = false;
+  this->LongitudeFirst = false;
+  this->UnitFactor = 1.0;
+  this->VerticalUnitFactor = 1.0;
+  this->UnitName.clear();
+  this->Name.clear();
+  this->VerticalName.clear();
+}
+
+bool vtkUrbanLensCRS::SetSrsName(const std::string& srsName)
+{
+  this->Reset();
+  this->SrsName = srsName;
   this->Modified();
 
   const std::string up = Upper(srsName);
   if (up.find("EPSG") != std::string::npos)
   {
-    // Every "EPSG..." component up to the next ',' names one code; the first
-    // is the horizontal (or compound) CRS, a second one the vertical CRS.
+    // Each "EPSG..." component names one code, up to the next component
+    // (',', '&' or another "EPSG"); the first is the horizontal (or
+    // compound) CRS, a second one the vertical CRS. "25832+5783" names both.
     std::size_t pos = 0;
     int codes[2] = { 0, 0 };
     int n = 0;
     while (n < 2 && (pos = up.find("EPSG", pos)) != std::string::npos)
     {
-      std::size_t end = up.find(',', pos);
+      std::size_t end = std::min({ up.find(',', pos), up.find('&', pos), up.find("EPSG", pos + 4) });
       std::string part = up.substr(pos + 4, end == std::string::npos ? std::string::npos : end - pos - 4);
-      int code = LastNumber(part);
-      if (code > 0)
+      const std::size_t plus = part.find('+');
+      if (plus != std::string::npos)
+      {
+        codes[n++] = LastNumber(part.substr(0, plus));
+        if (n < 2)
+          codes[n++] = LastNumber(part.substr(plus + 1));
+      }
+      else if (int code = LastNumber(part))
       {
         codes[n++] = code;
       }
@@ -127,83 +209,131 @@ bool vtkUrbanLensCRS::SetSrsName(const std::string& srsName)
     this->EPSG = codes[0];
     this->VerticalEPSG = codes[1];
   }
-  else if (up.find("URN:ADV:CRS:") != std::string::npos)
+  else
   {
-    // AdV (German surveying authorities) names: "<horizontal>*<vertical>[*<geoid>]".
-    std::string horizontal = up.substr(up.find("URN:ADV:CRS:") + 12);
-    std::string vertical;
-    std::size_t star = horizontal.find('*');
-    if (star != std::string::npos)
+    this->EPSG = EPSGFromName(srsName, &this->LongitudeFirst);
+    if (up.find("URN:ADV:CRS:") != std::string::npos)
     {
-      vertical = horizontal.substr(star + 1);
-      horizontal = horizontal.substr(0, star);
-    }
-    if (int zone = NumberAfter(horizontal, "ETRS89_UTM"))
-    {
-      this->EPSG = 25800 + zone;
-    }
-    else if (int gk = NumberAfter(horizontal, "DHDN_3GK"))
-    {
-      this->EPSG = 31464 + gk;
-    }
-    else if (horizontal.find("ETRS89_LAT-LON") != std::string::npos ||
-      horizontal.find("ETRS89_LON-LAT") != std::string::npos)
-    {
-      this->EPSG = 4258;
-    }
-    if (vertical.find("DHHN2016") != std::string::npos)
-    {
-      this->VerticalEPSG = 7837;
-    }
-    else if (vertical.find("DHHN92") != std::string::npos)
-    {
-      this->VerticalEPSG = 5783;
+      const std::size_t star = up.find('*');
+      const std::string vertical = star == std::string::npos ? std::string() : up.substr(star + 1);
+      if (vertical.find("DHHN2016") != std::string::npos)
+        this->VerticalEPSG = 7837;
+      else if (vertical.find("DHHN92") != std::string::npos)
+        this->VerticalEPSG = 5783;
+      else if (vertical.find("DHHN12") != std::string::npos)
+        this->VerticalEPSG = 7699;
     }
   }
-  this->Classify();
-  return this->Kind != Unknown;
+  if (!this->Define())
+  {
+    const int epsg = this->EPSG;
+    const std::string name = this->SrsName;
+    this->Reset();
+    this->SrsName = name;
+    this->EPSG = epsg; // kept for messages: a code PROJ does not know
+    return false;
+  }
+  return true;
 }
 
-void vtkUrbanLensCRS::Classify()
+bool vtkUrbanLensCRS::Define()
 {
+  if (this->EPSG <= 0)
+  {
+    return false;
+  }
+  PJ_CONTEXT* ctx = Ctx(this->Context);
+  PJ* crs = proj_create(ctx, ("EPSG:" + std::to_string(this->EPSG)).c_str());
+  if (!crs || !proj_is_crs(crs))
+  {
+    if (crs)
+      proj_destroy(crs);
+    return false;
+  }
+  PJ* horizontal = crs;
+  if (proj_get_type(crs) == PJ_TYPE_COMPOUND_CRS)
+  {
+    horizontal = proj_crs_get_sub_crs(ctx, crs, 0);
+    PJ* vertical = proj_crs_get_sub_crs(ctx, crs, 1);
+    if (vertical)
+    {
+      if (!this->VerticalEPSG)
+      {
+        const char* code = proj_get_id_code(vertical, 0);
+        this->VerticalEPSG = code ? std::atoi(code) : 0;
+      }
+      proj_destroy(vertical);
+    }
+    proj_destroy(crs);
+    if (!horizontal)
+      return false;
+  }
+  this->Name = proj_get_name(horizontal) ? proj_get_name(horizontal) : "";
+  const PJ_TYPE type = proj_get_type(horizontal);
+  const bool geographic = type == PJ_TYPE_GEOGRAPHIC_2D_CRS || type == PJ_TYPE_GEOGRAPHIC_3D_CRS;
+  if (!geographic && type != PJ_TYPE_PROJECTED_CRS)
+  {
+    // Geocentric, engineering or vertical-only: not a frame for building footprints.
+    proj_destroy(horizontal);
+    return false;
+  }
+  this->Horizontal = horizontal;
+
   const int c = this->EPSG;
-  if (c >= 25828 && c <= 25838)
-  {
-    this->Kind = UTM;
-    this->Zone = c - 25800;
-  }
-  else if (c >= 32601 && c <= 32660)
-  {
-    this->Kind = UTM;
-    this->Zone = c - 32600;
-  }
-  else if (c >= 32701 && c <= 32760)
-  {
-    this->Kind = UTM;
-    this->Zone = c - 32700;
-    this->South = true;
-  }
-  else if (c >= 31466 && c <= 31469)
-  {
-    this->Kind = GaussKrueger;
-    this->Zone = c - 31464;
-  }
-  else if (c == 3068)
-  {
-    this->Kind = Soldner;
-  }
-  else if (IsGeographicCode(c))
-  {
+  if (geographic)
     this->Kind = Geographic;
-  }
-  else if (c > 0)
-  {
+  else if (c >= 25828 && c <= 25838)
+    this->Kind = UTM, this->Zone = c - 25800;
+  else if (c >= 32601 && c <= 32660)
+    this->Kind = UTM, this->Zone = c - 32600;
+  else if (c >= 32701 && c <= 32760)
+    this->Kind = UTM, this->Zone = c - 32700;
+  else if (c >= 31466 && c <= 31469)
+    this->Kind = GaussKrueger, this->Zone = c - 31464;
+  else if (c == 3068)
+    this->Kind = Soldner;
+  else
     this->Kind = OtherProjected;
+
+  if (geographic)
+  {
+    AxisUnitFactor(ctx, horizontal, &this->UnitName);
+    this->UnitFactor = 1.0;
+    this->VerticalUnitFactor = 1.0;
   }
   else
   {
-    this->Kind = Unknown;
+    const double f = AxisUnitFactor(ctx, horizontal, &this->UnitName);
+    this->UnitFactor = f > 0 ? f : 1.0;
+    this->VerticalUnitFactor = this->UnitFactor;
   }
+  if (this->VerticalEPSG)
+  {
+    PJ* vertical = proj_create(ctx, ("EPSG:" + std::to_string(this->VerticalEPSG)).c_str());
+    if (vertical && proj_get_type(vertical) == PJ_TYPE_VERTICAL_CRS)
+    {
+      this->VerticalName = proj_get_name(vertical) ? proj_get_name(vertical) : "";
+      const double f = AxisUnitFactor(ctx, vertical, nullptr);
+      if (f > 0)
+        this->VerticalUnitFactor = f;
+    }
+    if (vertical)
+      proj_destroy(vertical);
+  }
+
+  // To WGS 84 latitude/longitude; normalised so that input and output are
+  // easting/longitude first whatever the EPSG axis order.
+  PJ* wgs84 = proj_create(ctx, "EPSG:4326");
+  PJ* op = wgs84 ? proj_create_crs_to_crs_from_pj(ctx, horizontal, wgs84, nullptr, nullptr) : nullptr;
+  if (wgs84)
+    proj_destroy(wgs84);
+  if (op)
+  {
+    PJ* normalized = proj_normalize_for_visualization(ctx, op);
+    proj_destroy(op);
+    this->Transform = normalized;
+  }
+  return true;
 }
 
 const char* vtkUrbanLensCRS::KindToString(int kind)
@@ -221,112 +351,56 @@ const char* vtkUrbanLensCRS::KindToString(int kind)
 
 std::string vtkUrbanLensCRS::GetDescription() const
 {
-  std::ostringstream s;
-  switch (this->Kind)
+  if (this->Kind == Unknown)
   {
-    case UTM:
-      s << (this->EPSG < 30000 ? "ETRS89" : "WGS 84") << " / UTM zone " << this->Zone
-        << (this->South ? "S" : "N");
-      break;
-    case GaussKrueger:
-      s << "DHDN / 3-degree Gauss-Kruger zone " << this->Zone;
-      break;
-    case Soldner:
-      s << "DHDN / Soldner Berlin";
-      break;
-    case Geographic:
-      s << "geographic latitude/longitude";
-      break;
-    case OtherProjected:
-      s << "projected CRS (no conversion to latitude/longitude)";
-      break;
-    default:
-      return "unknown CRS";
+    return this->EPSG ? "unknown CRS (EPSG " + std::to_string(this->EPSG) + " not in PROJ's database)"
+                      : "unknown CRS";
   }
-  s << " (EPSG " << this->EPSG << ")";
+  std::ostringstream s;
+  s << this->Name << " (EPSG " << this->EPSG << ")";
   if (this->VerticalEPSG)
   {
-    const char* v = VerticalName(this->VerticalEPSG);
-    s << " + " << (v ? v : "vertical CRS") << " (EPSG " << this->VerticalEPSG << ")";
+    s << " + " << (this->VerticalName.empty() ? "vertical CRS" : this->VerticalName) << " (EPSG "
+      << this->VerticalEPSG << ")";
+  }
+  if (this->Kind != Geographic && this->UnitFactor != 1.0)
+  {
+    s << ", unit " << this->UnitName << " (" << this->UnitFactor << " m)";
   }
   return s.str();
 }
 
-bool vtkUrbanLensCRS::CanConvertToGeographic() const
-{
-  return this->Kind == UTM || this->Kind == GaussKrueger || this->Kind == Soldner ||
-    this->Kind == Geographic;
-}
-
-namespace
-{
-// DHDN (Bessel) geodetic -> ETRS89 geodetic with the 7-parameter Helmert
-// transformation EPSG 1776 "DHDN to ETRS89 (2)" (position vector convention:
-// tx 598.1 m, ty 73.7 m, tz 418.2 m, rx 0.202", ry 0.045", rz -2.455",
-// scale 6.7 ppm; stated accuracy about 3 m over Germany).
-void DHDNToETRS89(double& lat, double& lon, double& h)
-{
-  static const GeographicLib::Geocentric bessel(BesselA, BesselF);
-  const GeographicLib::Geocentric& grs80 = GeographicLib::Geocentric::WGS84();
-  double X, Y, Z;
-  bessel.Forward(lat, lon, h, X, Y, Z);
-  const double as = M_PI / (180.0 * 3600.0);
-  const double rx = 0.202 * as, ry = 0.045 * as, rz = -2.455 * as, ds = 6.7e-6;
-  const double X2 = 598.1 + (1 + ds) * (X - rz * Y + ry * Z);
-  const double Y2 = 73.7 + (1 + ds) * (rz * X + Y - rx * Z);
-  const double Z2 = 418.2 + (1 + ds) * (-ry * X + rx * Y + Z);
-  grs80.Reverse(X2, Y2, Z2, lat, lon, h);
-}
-}
-
 bool vtkUrbanLensCRS::ToGeographic(const double crs[3], double latLonH[3]) const
 {
-  try
+  if (!this->Transform || !std::isfinite(crs[0]) || !std::isfinite(crs[1]))
   {
-    switch (this->Kind)
-    {
-      case UTM:
-        GeographicLib::UTMUPS::Reverse(
-          this->Zone, !this->South, crs[0], crs[1], latLonH[0], latLonH[1]);
-        latLonH[2] = crs[2];
-        return true;
-      case GaussKrueger:
-      {
-        static const GeographicLib::TransverseMercator tm(BesselA, BesselF, 1.0);
-        const double falseEasting = this->Zone * 1.0e6 + 500000.0;
-        tm.Reverse(3.0 * this->Zone, crs[0] - falseEasting, crs[1], latLonH[0], latLonH[1]);
-        double h = crs[2];
-        DHDNToETRS89(latLonH[0], latLonH[1], h);
-        latLonH[2] = crs[2]; // heights stay in the file's vertical datum
-        return true;
-      }
-      case Soldner:
-      {
-        // EPSG 3068: origin 52°25'07.1338"N 13°37'35.5454"E, false easting
-        // 40000 m, false northing 10000 m, on Bessel 1841.
-        const double lat0 = 52.0 + 25.0 / 60 + 7.1338 / 3600;
-        const double lon0 = 13.0 + 37.0 / 60 + 35.5454 / 3600;
-        const GeographicLib::CassiniSoldner cs(lat0, lon0, GeographicLib::Geodesic(BesselA, BesselF));
-        cs.Reverse(crs[0] - 40000.0, crs[1] - 10000.0, latLonH[0], latLonH[1]);
-        double h = crs[2];
-        DHDNToETRS89(latLonH[0], latLonH[1], h);
-        latLonH[2] = crs[2];
-        return true;
-      }
-      case Geographic:
-        latLonH[0] = crs[0];
-        latLonH[1] = crs[1];
-        latLonH[2] = crs[2];
-        return std::isfinite(crs[0]) && std::isfinite(crs[1]) && std::fabs(crs[0]) <= 90.0;
-      default:
-        return false;
-    }
-  }
-  catch (const std::exception&)
-  {
-    // GeographicLib throws for coordinates outside the zone's valid range.
     return false;
   }
+  // Geographic: latitude first; projected: easting first.
+  const PJ_COORD in = this->Kind == Geographic ? proj_coord(crs[1], crs[0], 0, 0)
+                                               : proj_coord(crs[0], crs[1], 0, 0);
+  proj_errno_reset(Pj(this->Transform));
+  PJ_COORD out = proj_trans(Pj(this->Transform), PJ_FWD, in);
+  if (proj_errno(Pj(this->Transform)) != 0 || !std::isfinite(out.xy.x) || !std::isfinite(out.xy.y) ||
+    std::fabs(out.xy.y) > 90.0 || std::fabs(out.xy.x) > 360.0)
+  {
+    return false;
+  }
+  latLonH[0] = out.xy.y;
+  latLonH[1] = out.xy.x;
+  latLonH[2] = crs[2];
+  return true;
+}
+
+bool vtkUrbanLensCRS::GetAreaOfUse(double wsen[4]) const
+{
+  if (!this->Horizontal)
+  {
+    return false;
+  }
+  return proj_get_area_of_use(
+           Ctx(this->Context), Pj(this->Horizontal), &wsen[0], &wsen[1], &wsen[2], &wsen[3], nullptr) &&
+    wsen[0] > -1000;
 }
 
 void vtkUrbanLensCRS::PrintSelf(ostream& os, vtkIndent indent)
@@ -336,6 +410,9 @@ void vtkUrbanLensCRS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Kind: " << KindToString(this->Kind) << "\n";
   os << indent << "EPSG: " << this->EPSG << "\n";
   os << indent << "VerticalEPSG: " << this->VerticalEPSG << "\n";
-  os << indent << "Zone: " << this->Zone << (this->South ? " (south)" : "") << "\n";
+  os << indent << "Zone: " << this->Zone << "\n";
+  os << indent << "LongitudeFirst: " << (this->LongitudeFirst ? "yes" : "no") << "\n";
+  os << indent << "UnitFactor: " << this->UnitFactor << " (" << this->UnitName << ")\n";
+  os << indent << "VerticalUnitFactor: " << this->VerticalUnitFactor << "\n";
   os << indent << "Description: " << this->GetDescription() << "\n";
 }

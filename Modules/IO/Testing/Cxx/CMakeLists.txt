@@ -1,6 +1,10 @@
+# PROJ itself is the oracle for the reader's latitude/longitude.
+find_package(PROJ CONFIG REQUIRED)
+find_package(GeographicLib QUIET)
 add_executable(TestCityGMLBuildingReader TestCityGMLBuildingReader.cxx)
 target_link_libraries(TestCityGMLBuildingReader PRIVATE
-  UrbanLens::IO VTK::IOCityGML VTK::FiltersCore citygml::citygml GTest::gtest_main)
+  UrbanLens::IO VTK::IOCityGML VTK::FiltersCore citygml::citygml GTest::gtest_main PROJ::proj
+  ${GeographicLib_LIBRARIES})
 target_compile_definitions(TestCityGMLBuildingReader PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}")

@@ -27,6 +27,9 @@
 
 #include <gtest/gtest.h>
 
+#include <GeographicLib/Geodesic.hpp>
+#include <proj.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -95,6 +98,27 @@ std::string FieldString(vtkPolyData* pd, const char* name)
   return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
 }
 
+// Latitude, longitude (WGS 84) of easting/northing xy in EPSG:code, by PROJ.
+bool ProjLatLon(int code, const double* xy, double latLon[2], const char* target = "EPSG:4326")
+{
+  PJ_CONTEXT* ctx = proj_context_create();
+  PJ* op = proj_create_crs_to_crs(ctx, ("EPSG:" + std::to_string(code)).c_str(), target, nullptr);
+  PJ* norm = op ? proj_normalize_for_visualization(ctx, op) : nullptr;
+  bool ok = false;
+  if (norm)
+  {
+    PJ_COORD out = proj_trans(norm, PJ_FWD, proj_coord(xy[0], xy[1], 0, 0));
+    latLon[0] = out.xy.y;
+    latLon[1] = out.xy.x;
+    ok = std::isfinite(latLon[0]) && std::isfinite(latLon[1]);
+    proj_destroy(norm);
+  }
+  if (op)
+    proj_destroy(op);
+  proj_context_destroy(ctx);
+  return ok;
+}
+
 struct FileCase
 {
   const char* File;
@@ -129,6 +153,8 @@ const FileCase Cases[] = {
   // A bare LoD2 gml:Solid of 9 polygons: a gabled house, 6 walls (two gable
   // pentagons), 2 roof planes, 1 ground; no srsName.
   { "b1_lod2_s.gml", "2.0", { 1, 6, 2, 1, 0 }, 0, "unknown", 2, true, 0, 0, false },
+  // CH1903 by name: Swiss LV03; 4 buildings with 6 BuildingParts.
+  { "zurich-lod2-citygml1.xml", "1.0", { 4, 45, 12, 4, 0 }, 21781, "projected" },
 };
 
 class ShippedFile : public ::testing::TestWithParam<FileCase>
@@ -192,6 +218,15 @@ TEST_P(ShippedFile, CountsVersionAndCRS)
   auto* llh = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("OriginLatLonHeight"));
   ASSERT_NE(llh, nullptr);
   EXPECT_EQ(std::isfinite(llh->GetComponent(0, 0)), c.LatLon);
+  if (c.LatLon)
+  {
+    // PROJ as the oracle, from the code the file names (the table above),
+    // not from what the reader understood: the origin's lat/lon to 1e-7 deg.
+    double expected[2];
+    ASSERT_TRUE(ProjLatLon(c.EPSG, reader->GetLocalOrigin(), expected));
+    EXPECT_NEAR(llh->GetComponent(0, 0), expected[0], 1e-7);
+    EXPECT_NEAR(llh->GetComponent(0, 1), expected[1], 1e-7);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllShippedFiles, ShippedFile, ::testing::ValuesIn(Cases),
@@ -420,7 +455,18 @@ TEST(CityGMLBuildingReader, SrsNameForms)
     { "urn:ogc:def:crs:EPSG::28992", 28992, 0, vtkUrbanLensCRS::OtherProjected },
     { "http://www.opengis.net/def/crs/EPSG/0/25833", 25833, 0, vtkUrbanLensCRS::UTM },
     { "http://www.opengis.net/def/crs/EPSG/0/4979", 4979, 0, vtkUrbanLensCRS::Geographic },
-    { "EPSG:6697", 6697, 0, vtkUrbanLensCRS::Geographic },
+    // JGD2011 + JGD2011 (vertical) height: PROJ knows the compound's parts.
+    { "EPSG:6697", 6697, 6695, vtkUrbanLensCRS::Geographic },
+    { "urn:ogc:def:crs:EPSG::25832+5783", 25832, 5783, vtkUrbanLensCRS::UTM },
+    { "http://www.opengis.net/def/crs-compound?1=http://www.opengis.net/def/crs/EPSG/0/25833&2=http://www.opengis.net/def/crs/EPSG/0/7837",
+      25833, 7837, vtkUrbanLensCRS::UTM },
+    { "CH1903", 21781, 0, vtkUrbanLensCRS::OtherProjected },
+    { "CH1903+ / LV95", 2056, 0, vtkUrbanLensCRS::OtherProjected },
+    { "Amersfoort / RD New", 28992, 0, vtkUrbanLensCRS::OtherProjected },
+    { "urn:ogc:def:crs:OGC:1.3:CRS84", 4326, 0, vtkUrbanLensCRS::Geographic },
+    { "EPSG:3068", 3068, 0, vtkUrbanLensCRS::Soldner },
+    { "EPSG:2263", 2263, 0, vtkUrbanLensCRS::OtherProjected },
+    { "EPSG:999999", 999999, 0, vtkUrbanLensCRS::Unknown },
     { "local-grid", 0, 0, vtkUrbanLensCRS::Unknown },
   };
   for (const auto& f : forms)
@@ -429,7 +475,12 @@ TEST(CityGMLBuildingReader, SrsNameForms)
     EXPECT_EQ(crs->GetEPSG(), f.EPSG) << f.Name;
     EXPECT_EQ(crs->GetVerticalEPSG(), f.Vertical) << f.Name;
     EXPECT_EQ(crs->GetKind(), f.Kind) << f.Name;
+    EXPECT_EQ(crs->CanConvertToGeographic(), f.Kind != vtkUrbanLensCRS::Unknown) << f.Name;
   }
+  crs->SetSrsName("urn:ogc:def:crs:OGC:1.3:CRS84");
+  EXPECT_TRUE(crs->GetLongitudeFirst());
+  crs->SetSrsName("EPSG:4326");
+  EXPECT_FALSE(crs->GetLongitudeFirst());
   // UTM 33N: E 500000 lies on the central meridian 15 E.
   crs->SetSrsName("EPSG:25833");
   double xy[3] = { 500000, 5800000, 0 }, llh[3];
@@ -646,5 +697,148 @@ TEST(CityGMLBuildingReader, RequestedLODAndHighestByDefault)
   reader->SetLOD(4);
   reader->Update();
   EXPECT_EQ(CountSurfaces(reader->GetOutput()).Walls, 4);
+}
+
+TEST(CityGMLBuildingReader, SoldnerBerlinOriginAndDatumShift)
+{
+  // EPSG 3068's natural origin (false easting 40000 m, northing 10000 m) is
+  // 52 25 07.1338 N, 13 37 37.9332 E on DHDN (EPSG's published parameters).
+  const double lat0 = 52.0 + 25.0 / 60 + 7.1338 / 3600, lon0 = 13.0 + 37.0 / 60 + 37.9332 / 3600;
+  vtkNew<vtkUrbanLensCRS> crs;
+  ASSERT_TRUE(crs->SetSrsName("urn:ogc:def:crs,crs:EPSG:6.12:3068,crs:EPSG:6.12:5783"));
+  const double xy[3] = { 40000, 10000, 0 };
+  double dhdn[2];
+  ASSERT_TRUE(ProjLatLon(3068, xy, dhdn, "EPSG:4314")); // DHDN geographic
+  EXPECT_NEAR(dhdn[0], lat0, 1e-8);
+  EXPECT_NEAR(dhdn[1], lon0, 1e-8);
+  // The reader's WGS 84 lat/lon includes the DHDN -> ETRS89 shift, about
+  // 150 m around Berlin (EPSG 1776: 598 m, 74 m, 418 m geocentric).
+  double llh[3];
+  ASSERT_TRUE(crs->ToGeographic(xy, llh));
+  double shift;
+  GeographicLib::Geodesic::WGS84().Inverse(lat0, lon0, llh[0], llh[1], shift);
+  EXPECT_GT(shift, 100.0);
+  EXPECT_LT(shift, 200.0);
+  double expected[2];
+  ASSERT_TRUE(ProjLatLon(3068, xy, expected));
+  EXPECT_NEAR(llh[0], expected[0], 1e-9);
+  EXPECT_NEAR(llh[1], expected[1], 1e-9);
+}
+
+TEST(CityGMLBuildingReader, USSurveyFeetBecomeMetres)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(TestFile("us_feet.gml").c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  // The US survey foot is 1200/3937 m; the box is 10 x 20 x 5 m (file comment).
+  EXPECT_NEAR(reader->GetCRS()->GetUnitFactor(), 1200.0 / 3937.0, 1e-12);
+  auto* unit = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("UnitFactor"));
+  ASSERT_NE(unit, nullptr);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(unit->GetComponent(0, k), 1200.0 / 3937.0, 1e-12);
+  double b[6];
+  out->GetBounds(b);
+  EXPECT_NEAR(b[1] - b[0], 10.0, 1e-3);
+  EXPECT_NEAR(b[3] - b[2], 20.0, 1e-3);
+  EXPECT_NEAR(b[5] - b[4], 5.0, 1e-3);
+  double expected[2];
+  ASSERT_TRUE(ProjLatLon(2263, reader->GetLocalOrigin(), expected));
+  auto* llh = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("OriginLatLonHeight"));
+  EXPECT_NEAR(llh->GetComponent(0, 0), expected[0], 1e-7);
+  EXPECT_NEAR(llh->GetComponent(0, 1), expected[1], 1e-7);
+}
+
+TEST(CityGMLBuildingReader, SrsNameOverride)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile("b1_lod2_s.gml").c_str());
+  reader->SetSrsNameOverride("EPSG:25833");
+  reader->Update();
+  EXPECT_EQ(reader->GetCRS()->GetEPSG(), 25833);
+  EXPECT_EQ(FieldString(reader->GetOutput(), "SrsName"), "EPSG:25833");
+  EXPECT_EQ(FieldString(reader->GetOutput(), "FileSrsName"), "");
+}
+
+// ---- plausibility: one synthetic file per case (see each file's comment).
+struct PlausibilityCase
+{
+  const char* File;
+  const char* Warning; // part of the one warning expected
+  bool LatLon;         // lat/lon of the origin known afterwards
+  double Lat, Lon;     // expected origin lat/lon (where known), 0.001 deg
+  int Buildings;
+};
+
+class Plausibility : public ::testing::TestWithParam<PlausibilityCase>
+{
+};
+
+TEST_P(Plausibility, OneWarningRightPlaceRightSize)
+{
+  const PlausibilityCase& c = GetParam();
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(TestFile(c.File).c_str());
+  ErrorCatcher warnings(reader, vtkCommand::WarningEvent);
+  ErrorCatcher errors(reader);
+  reader->Update();
+  EXPECT_TRUE(errors.Messages.empty());
+  if (*c.Warning)
+  {
+    ASSERT_EQ(warnings.Messages.size(), 1u);
+    EXPECT_TRUE(warnings.Has(c.File)) << warnings.Messages[0];
+    EXPECT_TRUE(warnings.Has(c.Warning)) << warnings.Messages[0];
+  }
+  else
+  {
+    EXPECT_TRUE(warnings.Messages.empty()) << warnings.Messages[0];
+  }
+  vtkPolyData* out = reader->GetOutput();
+  EXPECT_EQ(CountSurfaces(out).Buildings, c.Buildings);
+  // Every box is 10 m east-west x (10 or) 20 m north-south x 5 m: not
+  // mirrored, not stretched.
+  for (vtkIdType b = 0; b < c.Buildings; ++b)
+  {
+    double lo[3] = { 1e30, 1e30, 1e30 }, hi[3] = { -1e30, -1e30, -1e30 };
+    auto* index = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("BuildingIndex"));
+    for (vtkIdType i = 0; i < out->GetNumberOfCells(); ++i)
+    {
+      if (index->GetValue(i) != b)
+        continue;
+      double cb[6];
+      out->GetCell(i)->GetBounds(cb);
+      for (int k = 0; k < 3; ++k)
+        lo[k] = std::min(lo[k], cb[2 * k]), hi[k] = std::max(hi[k], cb[2 * k + 1]);
+    }
+    EXPECT_NEAR(hi[0] - lo[0], 10.0, 0.02) << c.File;
+    EXPECT_NEAR(hi[2] - lo[2], 5.0, 0.02) << c.File;
+    EXPECT_TRUE(std::fabs(hi[1] - lo[1] - 20.0) < 0.02 || std::fabs(hi[1] - lo[1] - 10.0) < 0.02) << c.File;
+  }
+  auto* llh = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("OriginLatLonHeight"));
+  EXPECT_EQ(std::isfinite(llh->GetComponent(0, 0)), c.LatLon) << c.File;
+  if (c.LatLon)
+  {
+    EXPECT_NEAR(llh->GetComponent(0, 0), c.Lat, 1e-3) << c.File;
+    EXPECT_NEAR(llh->GetComponent(0, 1), c.Lon, 1e-3) << c.File;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, Plausibility,
+  ::testing::Values(
+    PlausibilityCase{ "geographic_metres.gml", "cannot be degrees of the geographic CRS EPSG:4326", false, 0, 0, 1 },
+    PlausibilityCase{ "lonlat_tokyo.gml", "not a latitude of the geographic CRS EPSG:4326", true, 35.681, 139.767, 1 },
+    PlausibilityCase{ "lonlat_berlin.gml", "3 of 3 building shells turn clockwise", true, 52.501, 13.4, 3 },
+    PlausibilityCase{ "latlon_berlin.gml", "", true, 52.501, 13.4, 3 },
+    PlausibilityCase{ "northing_first.gml", "inside it with the axes swapped", true, 52.519, 13.379, 1 },
+    PlausibilityCase{ "absurd_coordinates.gml", "1 building left out: coordinates too large for any CRS (Absurd", true, 52.519, 13.379, 1 }),
+  [](const ::testing::TestParamInfo<PlausibilityCase>& info) { return TestNameOfFile(info.param.File); });
+
+TEST(CityGMLBuildingReader, LocalCoordinatesInAProjectedCRSAreWarnedAbout)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile("lod2_buildings_v3.gml").c_str());
+  ErrorCatcher warnings(reader, vtkCommand::WarningEvent);
+  reader->Update();
+  EXPECT_TRUE(warnings.Has("lie outside the area of use of EPSG:3068"));
 }
 }
