@@ -18,6 +18,8 @@
 #include "vtkUrbanLensCRS.h"
 #include "vtk_expat.h"
 
+#include <zlib.h>
+
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include <algorithm>
@@ -787,14 +789,26 @@ void Parser::End(const char* name)
   --this->Depth;
 }
 
+// zlib's message without the file name it prefixes.
+std::string GzMessage(gzFile in)
+{
+  int code = 0;
+  const char* what = gzerror(in, &code);
+  std::string m = what && *what ? what : "read error";
+  const std::size_t colon = m.rfind(": ");
+  return colon == std::string::npos ? m : m.substr(colon + 2);
+}
+
 bool Parser::Parse()
 {
-  std::ifstream in(this->FileName, std::ios::binary);
+  // zlib reads gzip-compressed files (.gml.gz) and plain ones alike, streaming.
+  gzFile in = gzopen(this->FileName.c_str(), "rb");
   if (!in)
   {
     this->Fatal = this->FileName + ": cannot open file";
     return false;
   }
+  gzbuffer(in, 1 << 18);
   this->X = XML_ParserCreate(nullptr);
   XML_SetUserData(this->X, this);
   XML_SetElementHandler(this->X, &Parser::StartCallback, &Parser::EndCallback);
@@ -805,11 +819,30 @@ bool Parser::Parse()
   std::size_t total = 0;
   while (ok)
   {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    const std::streamsize got = in.gcount();
+    const int got = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()));
+    if (got < 0 || (got < static_cast<int>(buffer.size()) && !gzeof(in)))
+    {
+      this->Fatal = this->FileName + ": cannot read " + (gzdirect(in) ? "file" : "gzip data") + " after " +
+        std::to_string(total) + " bytes: " + GzMessage(in);
+      ok = false;
+      break;
+    }
     total += static_cast<std::size_t>(got);
-    const bool last = got < static_cast<std::streamsize>(buffer.size());
-    if (XML_Parse(this->X, buffer.data(), static_cast<int>(got), last) == XML_STATUS_ERROR)
+    const bool last = got < static_cast<int>(buffer.size());
+    if (last && !gzdirect(in))
+    {
+      // A gzip stream cut short reads as end of file with an error state.
+      int code = 0;
+      const char* what = gzerror(in, &code);
+      if (code != Z_OK && code != Z_STREAM_END)
+      {
+        this->Fatal = this->FileName + ": gzip data is truncated or corrupt after " + std::to_string(total) +
+          " bytes: " + GzMessage(in);
+        ok = false;
+        break;
+      }
+    }
+    if (XML_Parse(this->X, buffer.data(), got, last) == XML_STATUS_ERROR)
     {
       if (this->Fatal.empty())
       {
@@ -834,6 +867,7 @@ bool Parser::Parse()
       break;
     }
   }
+  gzclose(in);
   XML_ParserFree(this->X);
   this->X = nullptr;
   return ok && this->Fatal.empty();

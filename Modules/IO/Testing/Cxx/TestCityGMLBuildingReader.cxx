@@ -518,7 +518,9 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadInput,
   ::testing::Values(BadCase{ "missing.gml", "cannot open file" },
     BadCase{ "empty.gml", "file is empty" }, BadCase{ "truncated.gml", "XML error" },
     BadCase{ "malformed.gml", "mismatched tag" },
-    BadCase{ "not_citygml.xml", "not a CityGML document (root element is <kml>" }),
+    BadCase{ "not_citygml.xml", "not a CityGML document (root element is <kml>" },
+    BadCase{ "truncated_gzip.gml.gz", "gzip data is truncated or corrupt after" },
+    BadCase{ "corrupt.gml.gz", "cannot read gzip data after 0 bytes: invalid distance too far back" }),
   [](const ::testing::TestParamInfo<BadCase>& info) { return TestNameOfFile(info.param.File); });
 
 TEST(CityGMLBuildingReader, BadPolygonsAreReportedAndSkipped)
@@ -840,5 +842,32 @@ TEST(CityGMLBuildingReader, LocalCoordinatesInAProjectedCRSAreWarnedAbout)
   ErrorCatcher warnings(reader, vtkCommand::WarningEvent);
   reader->Update();
   EXPECT_TRUE(warnings.Has("lie outside the area of use of EPSG:3068"));
+}
+
+TEST(CityGMLBuildingReader, GzipFileReadsLikeThePlainOne)
+{
+  // Testing/Data/CityGML_v2.gml.gz is `gzip -9 -n` of Data/CityGML_v2.gml.
+  vtkNew<vtkCityGMLBuildingReader> plain, gz;
+  plain->SetFileName(DataFile("CityGML_v2.gml").c_str());
+  gz->SetFileName(TestFile("CityGML_v2.gml.gz").c_str());
+  ErrorCatcher errors(gz);
+  plain->Update();
+  gz->Update();
+  EXPECT_TRUE(errors.Messages.empty());
+  vtkPolyData* a = plain->GetOutput();
+  vtkPolyData* b = gz->GetOutput();
+  ASSERT_GT(a->GetNumberOfCells(), 0);
+  ASSERT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells());
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    ASSERT_EQ(p[0], q[0]);
+    ASSERT_EQ(p[1], q[1]);
+    ASSERT_EQ(p[2], q[2]);
+  }
+  EXPECT_EQ(CountSurfaces(b).Walls, 8);
 }
 }
