@@ -42,6 +42,21 @@ struct BuildingSource
   bool Derived = false;
 };
 
+// The building's CityGML attributes (the reader's BuildingAttribute* field arrays), file order.
+void WriteAttributes(JsonWriter& w, vtkFieldData* fd, vtkIdType building)
+{
+  auto* index = vtkIntArray::SafeDownCast(fd->GetArray("BuildingAttributeIndex"));
+  auto* name = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeName"));
+  auto* value = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeValue"));
+  w.BeginArray("attributes");
+  for (vtkIdType i = 0; index && name && value && i < index->GetNumberOfValues(); ++i)
+  {
+    if (index->GetValue(i) == building)
+      w.BeginObject().Value("name", name->GetValue(i)).Value("value", value->GetValue(i)).EndObject();
+  }
+  w.EndArray();
+}
+
 std::vector<BuildingSource> SourcesOf(vtkPolyData* pd, vtkIdType nb)
 {
   std::vector<BuildingSource> out(static_cast<std::size_t>(nb));
@@ -190,6 +205,7 @@ int CommandInfo(const std::vector<std::string>& args)
         .Value("door", sources[b].Doors)
         .EndObject();
       w.Value("lod", sources[b].Lod);
+      WriteAttributes(w, fd, b);
       w.Value("surfaces_derived", sources[b].Derived);
       w.Value("facades", col("Facades")->GetVariantValue(b).ToInt());
       w.Value("footprint_area", col("FootprintArea")->GetVariantValue(b).ToDouble());

@@ -79,6 +79,12 @@ struct Reference
   int Surface;
 };
 
+struct BuildingAttribute
+{
+  int Building;
+  std::string Name, Value;
+};
+
 struct TextureTarget
 {
   int Image;
@@ -143,6 +149,24 @@ int SurfaceTypeOf(const char* local)
 
 // LoD4 interiors (rooms, their furniture and installations; CityGML 3.0's
 // building rooms and furniture): skipped, only the outer shell is read.
+// Building attributes kept in the output: 1 for the CityGML properties read
+// under their local names, 2 for 1.0/2.0 generic attributes (name="..."),
+// 3 for the 3.0 generic-attribute wrapper (<name>, <value> inside), 0 else.
+int BuildingAttributeKind(const char* local)
+{
+  static const char* const simple[] = { "function", "usage", "class", "roofType", "measuredHeight",
+    "storeysAboveGround", "storeysBelowGround", "yearOfConstruction", "yearOfDemolition", "name" };
+  for (const char* s : simple)
+    if (!std::strcmp(local, s))
+      return 1;
+  static const char* const generic[] = { "stringAttribute", "intAttribute", "doubleAttribute",
+    "dateAttribute", "uriAttribute", "measureAttribute" };
+  for (const char* s : generic)
+    if (!std::strcmp(local, s))
+      return 2;
+  return !std::strcmp(local, "genericAttribute") ? 3 : 0;
+}
+
 bool IsInterior(const char* local)
 {
   return !std::strcmp(local, "interiorRoom") || !std::strcmp(local, "interiorFurniture") ||
@@ -234,6 +258,7 @@ public:
   std::vector<Polygon> Polygons;
   std::vector<Surface> Surfaces;
   std::vector<Reference> References;
+  std::vector<BuildingAttribute> Attributes;
   std::vector<std::string> Images;
   std::unordered_map<std::string, TextureTarget> RingTextures;
   // X3DMaterial diffuse colours by target gml:id (polygon, surface or geometry aggregate).
@@ -275,6 +300,9 @@ private:
   std::vector<std::pair<int, int>> Lods;
   std::vector<std::pair<int, int>> SurfaceStack; // (depth, index into Surfaces), innermost last
   int SkipDepth = -1;         // inside a LoD4 interior
+  int AttributeDepth = -1;    // inside a building attribute element
+  int AttributeKind = 0;      // 1 simple (its text), 2 gen 1.0/2.0 (name=, <value>), 3 gen 3.0 (<name>, <value>)
+  std::string AttributeName, AttributeValue;
   int LodKind = -1;           // surface type a lod0FootPrint/lod0RoofEdge implies
   int InstallationDepth = -1; // inside a BuildingInstallation
   std::vector<int> Dimensions; // (depth, srsDimension) pairs flattened
@@ -440,6 +468,36 @@ void Parser::Start(const char* name, const char** atts)
   if (this->BuildingDepth < 0)
   {
     return;
+  }
+  if (this->AttributeDepth >= 0)
+  {
+    if ((this->AttributeKind == 2 && !std::strcmp(local, "value")) ||
+      (this->AttributeKind == 3 && (!std::strcmp(local, "value") || !std::strcmp(local, "name"))))
+    {
+      this->Collect = true;
+      this->Text.clear();
+      this->CoordKind = local[0] == 'n' ? 9 : 10;
+    }
+    return;
+  }
+  if (this->PolygonDepth < 0 && this->Depth == (this->Parts.empty() ? this->BuildingDepth : this->Parts.back().first) + 1)
+  {
+    const int kind = BuildingAttributeKind(local);
+    if (kind)
+    {
+      this->AttributeDepth = this->Depth;
+      this->AttributeKind = kind;
+      this->AttributeValue.clear();
+      const char* n = kind == 2 ? Attribute(atts, "name") : nullptr;
+      this->AttributeName = kind == 1 ? local : (n ? n : "");
+      if (kind == 1)
+      {
+        this->Collect = true;
+        this->Text.clear();
+        this->CoordKind = 8;
+      }
+      return;
+    }
   }
   if (IsInterior(local))
   {
@@ -711,10 +769,33 @@ void Parser::End(const char* name)
         }
         break;
       }
+      case 8:
+      case 10:
+        this->AttributeValue = this->Text;
+        break;
+      case 9:
+        this->AttributeName = this->Text;
+        break;
       default:
         break;
     }
     this->CoordKind = 0;
+  }
+  if (this->Depth == this->AttributeDepth)
+  {
+    auto trim = [](std::string t) {
+      const std::size_t b = t.find_first_not_of(" \t\r\n");
+      const std::size_t e = t.find_last_not_of(" \t\r\n");
+      return b == std::string::npos ? std::string() : t.substr(b, e - b + 1);
+    };
+    const std::string n = trim(this->AttributeName);
+    if (!n.empty())
+    {
+      this->Attributes.push_back(
+        { static_cast<int>(this->BuildingIds.size()) - 1, n, trim(this->AttributeValue) });
+    }
+    this->AttributeDepth = -1;
+    this->AttributeKind = 0;
   }
 
   if (this->Depth == this->RingDepth)
@@ -1844,6 +1925,26 @@ int vtkCityGMLBuildingReader::RequestData(
       buildingLod->SetValue(b, std::max(buildingLod->GetValue(b), p.LOD));
     }
     fd->AddArray(buildingLod);
+  }
+  {
+    // One row per attribute of an output building (its parts' included).
+    vtkNew<vtkIntArray> index;
+    index->SetName("BuildingAttributeIndex");
+    vtkNew<vtkStringArray> name, value;
+    name->SetName("BuildingAttributeName");
+    value->SetName("BuildingAttributeValue");
+    for (const BuildingAttribute& a : parser.Attributes)
+    {
+      const int b = a.Building >= 0 ? buildingMap[a.Building] : -1;
+      if (b < 0)
+        continue;
+      index->InsertNextValue(b);
+      name->InsertNextValue(a.Name);
+      value->InsertNextValue(a.Value);
+    }
+    fd->AddArray(index);
+    fd->AddArray(name);
+    fd->AddArray(value);
   }
   vtkNew<vtkStringArray> textures;
   textures->SetName("TextureFiles");

@@ -31,7 +31,22 @@
  * `EPSG`, `VerticalEPSG`, `Origin` (double, CRS units; latitude, longitude,
  * height for geographic CRSs), `OriginLatLonHeight` (NaN where unknown),
  * `LocalFrame` ("shifted" or "enu"), `TextureFiles`, `BuildingIds`,
- * `BuildingLOD` (the LoD each output building was read from).
+ * `BuildingLOD` (the LoD each output building was read from), `UnitFactor`
+ * (metres per CRS unit along x, y, z: local = (CRS - Origin) * UnitFactor),
+ * `FileSrsName` (the file's own srsName where SrsNameOverride replaced it).
+ *
+ * Building attributes, one row per attribute of an output building (its
+ * BuildingParts' included), in file order, in three field arrays of equal
+ * length: `BuildingAttributeIndex` (vtkIntArray, the building's
+ * BuildingIndex), `BuildingAttributeName` and `BuildingAttributeValue`
+ * (vtkStringArray, the value as written, trimmed). Read are the generic
+ * attributes by their name (1.0/2.0 `gen:stringAttribute name="..."`,
+ * int/double/date/uri/measure alike; 3.0 `genericAttribute` holding
+ * `gen:StringAttribute` ... with `gen:name`/`gen:value`) and, under their
+ * local element names, `name` (gml:name), `class`, `function`, `usage`,
+ * `roofType`, `measuredHeight`, `storeysAboveGround`, `storeysBelowGround`,
+ * `yearOfConstruction`, `yearOfDemolition`; only direct children of the
+ * Building or BuildingPart count (a surface's gml:name does not).
  *
  * City coordinates are large (UTM northings around 5.8e6 m), so points are
  * stored in float32 relative to a local origin kept in double precision;
@@ -40,6 +55,19 @@
  * The XML is parsed with expat (which VTK already carries) in one streaming
  * pass, independent of the CityGML version: elements are matched by local
  * name, so 1.0/2.0 `bldg:boundedBy` and 3.0 `core:boundary` read alike.
+ *
+ * Files compressed with gzip (`.gml.gz`) are read through zlib, streaming.
+ *
+ * Plausibility: coordinates that cannot belong to the declared CRS are
+ * reported with one warning each, naming the file and what was assumed:
+ * geographic values outside +-90/+-180 that fit longitude first are swapped,
+ * values that cannot be degrees at all drop the CRS (read as metres, no
+ * latitude/longitude); shells that turn clockwise in latitude-first order
+ * (longitude written first) are swapped; projected coordinates outside the
+ * CRS's area of use but inside it swapped are swapped, otherwise warned
+ * about. A building with a coordinate beyond 1e8 (heights 1e5), or whose
+ * local coordinates are not finite or over 1000 km from the origin, is left
+ * out with a warning; when no building remains that is an error.
  *
  * Bad input is reported with VTK error events whose messages name the file,
  * line and element. Per-polygon problems (a posList whose length is not a

@@ -870,4 +870,60 @@ TEST(CityGMLBuildingReader, GzipFileReadsLikeThePlainOne)
   }
   EXPECT_EQ(CountSurfaces(b).Walls, 8);
 }
+
+std::vector<std::array<std::string, 3>> AttributeRows(vtkPolyData* pd)
+{
+  vtkFieldData* fd = pd->GetFieldData();
+  auto* index = vtkIntArray::SafeDownCast(fd->GetArray("BuildingAttributeIndex"));
+  auto* name = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeName"));
+  auto* value = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeValue"));
+  auto* ids = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingIds"));
+  std::vector<std::array<std::string, 3>> rows;
+  if (!index || !name || !value)
+    return rows;
+  EXPECT_EQ(name->GetNumberOfValues(), index->GetNumberOfValues());
+  EXPECT_EQ(value->GetNumberOfValues(), index->GetNumberOfValues());
+  for (vtkIdType i = 0; i < index->GetNumberOfValues(); ++i)
+    rows.push_back({ { ids->GetValue(index->GetValue(i)), name->GetValue(i), value->GetValue(i) } });
+  return rows;
+}
+
+TEST(CityGMLBuildingReader, BuildingAttributesTwoZeroEncoding)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(TestFile("attributes.gml").c_str());
+  reader->Update();
+  // As the file's comment lists them, in file order; the wall's gml:name is not one.
+  const std::vector<std::array<std::string, 3>> expected = {
+    { { "A", "name", "Rathaus" } }, { { "A", "class", "1000" } },
+    { { "A", "function", "31001_3010" } }, { { "A", "function", "31001_2000" } },
+    { { "A", "Landmark", "yes" } }, { { "A", "Floors", "4" } }, { { "A", "Eaves", "12.5" } },
+    { { "A", "yearOfConstruction", "1911" } }, { { "A", "roofType", "1000" } },
+    { { "A", "measuredHeight", "5.0" } }, { { "A", "storeysAboveGround", "4" } },
+    { { "A", "PartUse", "shop" } },
+  };
+  EXPECT_EQ(AttributeRows(reader->GetOutput()), expected);
+  // Only the selected building's rows, indexed by its output BuildingIndex.
+  reader->AddBuildingId("B");
+  reader->Update();
+  EXPECT_TRUE(AttributeRows(reader->GetOutput()).empty());
+}
+
+TEST(CityGMLBuildingReader, BuildingAttributesThreeZeroEncoding)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile("FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml").c_str());
+  reader->Update();
+  std::map<std::string, std::string> got;
+  for (const auto& r : AttributeRows(reader->GetOutput()))
+    got[r[1]] = r[2];
+  // Values as written in the file (gen:MeasureAttribute, gen:StringAttribute, con:/bldg: properties).
+  EXPECT_EQ(got["GrossPlannedArea"], "120.0");
+  EXPECT_EQ(got["ConstructionMethod"], "New Building");
+  EXPECT_EQ(got["IsLandmarked"], "NO");
+  EXPECT_EQ(got["name"], "AC14-FZK-Haus");
+  EXPECT_EQ(got["roofType"], "1030");
+  EXPECT_EQ(got["storeysAboveGround"], "2");
+  EXPECT_EQ(got.size(), 10u);
+}
 }
