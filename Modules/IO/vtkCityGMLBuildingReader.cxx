@@ -1,4 +1,5 @@
 #include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLBuildingReaderInternal.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -37,60 +38,16 @@
 
 vtkStandardNewMacro(vtkCityGMLBuildingReader);
 
+using urbanlens_io::BuildingAttribute;
+using urbanlens_io::ParsedCity;
+using urbanlens_io::Polygon;
+using urbanlens_io::Reference;
+using urbanlens_io::Ring;
+using urbanlens_io::Surface;
+using urbanlens_io::TextureTarget;
+
 namespace
 {
-struct Ring
-{
-  std::string Id;
-  std::vector<double> Coords;    // x y z, CRS units, closing point removed
-  std::vector<int> SourceIndex;  // index of each kept point in the file's list
-};
-
-// One thematic-surface element (WallSurface, ..., Window, Door) of the file.
-struct Surface
-{
-  int Type = vtkCityGMLBuildingReader::OtherSurface;
-  std::string GmlId; // as written; may be empty or repeated
-  std::string Id;    // unique in the output (see AssignSurfaceIds)
-  int Building = -1;
-  std::string Owner; // gml:id of the innermost Building/BuildingPart
-};
-
-struct Polygon
-{
-  std::string Id;
-  int SurfaceType = vtkCityGMLBuildingReader::OtherSurface;
-  int Surface = -1; // index into Parser::Surfaces, -1 where in no thematic surface
-  std::string SurfaceId;
-  bool Derived = false;   // SurfaceType classified from the normal
-  bool Installation = false; // inside a BuildingInstallation: never classified
-  int LodHint = -1;       // lod0FootPrint -> Ground, lod0RoofEdge -> Roof
-  int Building = -1;
-  std::string PartId;
-  std::string Container; // gml:id of the innermost MultiSurface/CompositeSurface/Solid around it
-  int LOD = 0;
-  std::vector<Ring> Rings; // [0] exterior
-  bool Valid = true;
-};
-
-struct Reference
-{
-  std::string PolygonId;
-  int Surface;
-};
-
-struct BuildingAttribute
-{
-  int Building;
-  std::string Name, Value;
-};
-
-struct TextureTarget
-{
-  int Image;
-  std::vector<float> UV;
-};
-
 const char* LocalName(const char* name)
 {
   const char* colon = std::strrchr(name, ':');
@@ -238,7 +195,7 @@ bool ParseNumbers(const std::string& text, std::vector<double>& out, bool commas
 }
 
 // All parsing state of one RequestData call: nothing survives it.
-class Parser
+class Parser : public ParsedCity
 {
 public:
   Parser(const std::string& file, bool textures)
@@ -251,21 +208,6 @@ public:
 
   std::string FileName;
   bool ReadTextures;
-
-  std::string Version;
-  std::string SrsName;
-  std::vector<std::string> BuildingIds;
-  std::vector<Polygon> Polygons;
-  std::vector<Surface> Surfaces;
-  std::vector<Reference> References;
-  std::vector<BuildingAttribute> Attributes;
-  std::vector<std::string> Images;
-  std::unordered_map<std::string, TextureTarget> RingTextures;
-  // X3DMaterial diffuse colours by target gml:id (polygon, surface or geometry aggregate).
-  std::unordered_map<std::string, std::array<float, 3>> Materials;
-  std::vector<std::string> Errors;
-  std::string Fatal;
-  int Skipped = 0;
 
 private:
   static void XMLCALL StartCallback(void* self, const XML_Char* name, const XML_Char** atts)
@@ -1117,7 +1059,7 @@ int ClassifyUnthematicPolygons(std::vector<Polygon>& polys)
 // that type in its building or part, file order) where it has none. Polygons
 // outside thematic surfaces are surfaces of their own ("OWNER/Polygon[k]"
 // where they have no gml:id). Returns how many surfaces repeat an id.
-int AssignSurfaceIds(Parser& parser, std::vector<Polygon>& polys)
+int AssignSurfaceIds(ParsedCity& parser, std::vector<Polygon>& polys)
 {
   int repeats = 0;
   std::unordered_map<std::string, int> uses;
@@ -1390,6 +1332,11 @@ int DropImplausibleLocal(std::vector<Polygon>& polys, const std::vector<std::str
 }
 }
 
+int urbanlens_io::SurfaceTypeOfName(const char* name)
+{
+  return SurfaceTypeOf(name);
+}
+
 vtkCityGMLBuildingReader::vtkCityGMLBuildingReader()
   : CRS(vtkUrbanLensCRS::New())
 {
@@ -1434,6 +1381,14 @@ void vtkCityGMLBuildingReader::RemoveAllBuildingIds()
   }
 }
 
+bool vtkCityGMLBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
+{
+  Parser parser(this->FileName, this->ReadTextures);
+  const bool ok = parser.Parse();
+  city = std::move(static_cast<ParsedCity&>(parser));
+  return ok;
+}
+
 void vtkCityGMLBuildingReader::ReportError(const std::string& message)
 {
   this->Errors.push_back(message);
@@ -1456,11 +1411,11 @@ int vtkCityGMLBuildingReader::RequestData(
     return 0;
   }
 
-  Parser parser(this->FileName, this->ReadTextures);
+  ParsedCity parser;
   bool parsed = false;
   try
   {
-    parsed = parser.Parse();
+    parsed = this->ReadFile(parser);
   }
   catch (const std::exception& e)
   {
@@ -1470,10 +1425,14 @@ int vtkCityGMLBuildingReader::RequestData(
   {
     this->ReportError(e);
   }
-  this->SkippedPolygons = parser.Skipped;
-  if (!parsed)
+  for (const std::string& w : parser.Warnings)
   {
-    this->ReportError(parser.Fatal);
+    vtkWarningMacro(<< w);
+  }
+  this->SkippedPolygons = parser.Skipped;
+  if (!parsed || !parser.Fatal.empty())
+  {
+    this->ReportError(parser.Fatal.empty() ? std::string(this->FileName) + ": could not be read" : parser.Fatal);
     return 0;
   }
   this->Version = parser.Version.empty() ? "unknown" : parser.Version;

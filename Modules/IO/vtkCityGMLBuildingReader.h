@@ -85,6 +85,10 @@
 #include <vector>
 
 class vtkUrbanLensCRS;
+namespace urbanlens_io
+{
+struct ParsedCity;
+}
 
 class URBANLENSIO_EXPORT vtkCityGMLBuildingReader : public vtkPolyDataAlgorithm
 {
@@ -205,6 +209,13 @@ protected:
   ~vtkCityGMLBuildingReader() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /**
+   * Parses FileName into `city` (raw CRS coordinates, the file's semantics);
+   * RequestData does the rest. Returns false, with city.Fatal set, when
+   * nothing could be read. Subclasses read other formats.
+   */
+  virtual bool ReadFile(urbanlens_io::ParsedCity& city);
 
 private:
   vtkCityGMLBuildingReader(const vtkCityGMLBuildingReader&) = delete;

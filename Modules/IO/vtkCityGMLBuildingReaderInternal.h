@@ -1,0 +1,93 @@
+// Private to UrbanLens::IO: the reader-independent form of a parsed city
+// file that vtkCityGMLBuildingReader turns into its output (LoD selection,
+// surface ids, plausibility, CRS, local frame). The CityGML parser and
+// vtkCityJSONBuildingReader fill it.
+#ifndef vtkCityGMLBuildingReaderInternal_h
+#define vtkCityGMLBuildingReaderInternal_h
+
+#include "vtkCityGMLBuildingReader.h"
+
+#include <array>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace urbanlens_io
+{
+struct Ring
+{
+  std::string Id;
+  std::vector<double> Coords;    // x y z, CRS units, closing point removed
+  std::vector<int> SourceIndex;  // index of each kept point in the file's list
+};
+
+// One thematic-surface element (WallSurface, ..., Window, Door) of the file.
+struct Surface
+{
+  int Type = vtkCityGMLBuildingReader::OtherSurface;
+  std::string GmlId; // as written; may be empty or repeated
+  std::string Id;    // unique in the output (see AssignSurfaceIds)
+  int Building = -1;
+  std::string Owner; // gml:id of the innermost Building/BuildingPart
+};
+
+struct Polygon
+{
+  std::string Id;
+  int SurfaceType = vtkCityGMLBuildingReader::OtherSurface;
+  int Surface = -1; // index into ParsedCity::Surfaces, -1 where in no thematic surface
+  std::string SurfaceId;
+  bool Derived = false;   // SurfaceType classified from the normal
+  bool Installation = false; // inside a BuildingInstallation: never classified
+  int LodHint = -1;       // lod0FootPrint -> Ground, lod0RoofEdge -> Roof
+  int Building = -1;
+  std::string PartId;
+  std::string Container; // gml:id of the innermost MultiSurface/CompositeSurface/Solid around it
+  int LOD = 0;
+  std::vector<Ring> Rings; // [0] exterior
+  bool Valid = true;
+};
+
+struct Reference
+{
+  std::string PolygonId;
+  int Surface;
+};
+
+struct BuildingAttribute
+{
+  int Building;
+  std::string Name, Value;
+};
+
+struct TextureTarget
+{
+  int Image;
+  std::vector<float> UV;
+};
+
+// Everything a file gives the output.
+struct ParsedCity
+{
+  std::string Version; // "1.0", "2.0", "3.0" or "CityJSON 2.0"
+  std::string SrsName;
+  std::vector<std::string> BuildingIds; // top-level buildings, file order
+  std::vector<Polygon> Polygons;        // raw CRS coordinates
+  std::vector<Surface> Surfaces;
+  std::vector<Reference> References;
+  std::vector<BuildingAttribute> Attributes;
+  std::vector<std::string> Images;
+  std::unordered_map<std::string, TextureTarget> RingTextures;
+  // X3DMaterial diffuse colours by target gml:id (polygon, surface or geometry aggregate).
+  std::unordered_map<std::string, std::array<float, 3>> Materials;
+  std::vector<std::string> Errors;   // per-polygon problems, one line each
+  std::vector<std::string> Warnings; // one line each
+  std::string Fatal;                 // set when nothing could be read
+  int Skipped = 0;                   // polygons skipped
+};
+
+/** The SurfaceTypes value of a CityGML/CityJSON surface type name, -1 if none. */
+int SurfaceTypeOfName(const char* name);
+}
+
+#endif
