@@ -2,6 +2,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCityGMLBuildingReader.h"
+#include "vtkCityJSONBuildingReader.h"
 #include "vtkCommand.h"
 #include "vtkFacadeExtractor.h"
 #include "vtkLogger.h"
@@ -119,7 +120,8 @@ int ParseReaderOption(const std::vector<std::string>& args, std::size_t& i, Read
 
 bool LoadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
 {
-  city.Reader = vtkSmartPointer<vtkCityGMLBuildingReader>::New();
+  // CityJSON or CityGML, by the file's extension or content.
+  city.Reader.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.c_str()));
   city.Extractor = vtkSmartPointer<vtkFacadeExtractor>::New();
   city.Messages.Watch(city.Reader);
   city.Messages.Watch(city.Extractor);

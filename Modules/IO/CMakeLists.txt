@@ -1,11 +1,13 @@
 set(classes
   vtkCityGMLBuildingReader
+  vtkCityJSONBuildingReader
   vtkUrbanLensCRS
   vtkGBufferEXRWriter
   vtkBuildingPolygonBuilder)
 
 vtk_module_add_module(UrbanLens::IO
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS vtkCityGMLBuildingReaderInternal.h)
 vtk_module_include(UrbanLens::IO PRIVATE "${GeographicLib_INCLUDE_DIRS}")
 vtk_module_link(UrbanLens::IO PRIVATE ${GeographicLib_LIBRARIES})
 vtk_module_link(UrbanLens::IO PRIVATE OpenEXR::OpenEXR)

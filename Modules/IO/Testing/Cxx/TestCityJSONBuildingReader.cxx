@@ -1,0 +1,238 @@
+// Tests of vtkCityJSONBuildingReader on the shipped CityJSON files (counts
+// from an independent count of the JSON, see Data/SOURCES.md), its schema
+// against vtkCityGMLBuildingReader's, PROJ as the lat/lon oracle, and bad input.
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityJSONBuildingReader.h"
+#include "vtkUrbanLensCRS.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "UrbanLensTestNames.h"
+
+#include <gtest/gtest.h>
+#include <proj.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+namespace
+{
+std::string DataFile(const std::string& name)
+{
+  return std::string(URBANLENS_DATA_DIR) + "/" + name;
+}
+std::string BadFile(const std::string& name)
+{
+  return std::string(URBANLENS_TEST_DATA_DIR) + "/bad/" + name;
+}
+
+struct Catcher
+{
+  vtkNew<vtkCallbackCommand> Command;
+  std::vector<std::string> Messages;
+  Catcher(vtkObject* o, unsigned long event)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long, void* cd, void* call) {
+      static_cast<Catcher*>(cd)->Messages.emplace_back(static_cast<const char*>(call));
+    });
+    o->AddObserver(event, this->Command);
+  }
+  bool Has(const std::string& part) const
+  {
+    for (const auto& m : this->Messages)
+      if (m.find(part) != std::string::npos)
+        return true;
+    return false;
+  }
+};
+
+// Distinct SurfaceIds per type, and cells flagged derived.
+std::map<int, int> SurfaceCounts(vtkPolyData* pd, int& derivedCells)
+{
+  auto* type = vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("SurfaceType"));
+  auto* sid = vtkStringArray::SafeDownCast(pd->GetCellData()->GetAbstractArray("SurfaceId"));
+  auto* derived = vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("SurfaceDerived"));
+  std::map<int, std::set<std::string>> ids;
+  derivedCells = 0;
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    ids[type->GetValue(c)].insert(sid->GetValue(c));
+    derivedCells += derived->GetValue(c) != 0;
+  }
+  std::map<int, int> n;
+  for (const auto& i : ids)
+    n[i.first] = static_cast<int>(i.second.size());
+  return n;
+}
+
+struct JsonCase
+{
+  const char* File;
+  int Buildings, Walls, Roofs, Grounds;
+  int Lod;
+  bool Derived;
+  int Errors; // degenerate surfaces reported and skipped
+  int EPSG;   // horizontal CRS, 0 where the file names none
+};
+
+// Counted from the JSON by a separate script (highest LoD per building;
+// every boundary surface with at least 3 distinct points; see Data/SOURCES.md).
+const JsonCase Cases[] = {
+  // 3D BAG LoD1 solids without semantics (and without bottom faces): walls and flat roof triangles.
+  { "delft.json", 160, 4280, 1283, 0, 1, true, 0, 28992 },
+  // LoD 2.2 with semantics chosen over 1.2 and 1.3.
+  { "multi_lod.json", 10, 204, 84, 60, 2, false, 0, 0 },
+  { "rotterdam_subset.json", 16, 179, 41, 16, 2, false, 12, 0 },
+};
+
+class ShippedCityJSON : public ::testing::TestWithParam<JsonCase>
+{
+};
+
+TEST_P(ShippedCityJSON, CountsLodAndCRS)
+{
+  const JsonCase& c = GetParam();
+  vtkNew<vtkCityJSONBuildingReader> reader;
+  reader->SetFileName(DataFile(c.File).c_str());
+  Catcher errors(reader, vtkCommand::ErrorEvent);
+  reader->Update();
+  EXPECT_EQ(static_cast<int>(errors.Messages.size()), c.Errors);
+  if (c.Errors)
+    EXPECT_TRUE(errors.Has("a surface has 2 distinct points (a ring needs at least 3); surface skipped"));
+  vtkPolyData* out = reader->GetOutput();
+  auto* ids = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("BuildingIds"));
+  ASSERT_NE(ids, nullptr);
+  EXPECT_EQ(ids->GetNumberOfValues(), c.Buildings);
+  int derived = 0;
+  auto n = SurfaceCounts(out, derived);
+  EXPECT_EQ(n[vtkCityGMLBuildingReader::WallSurface], c.Walls);
+  EXPECT_EQ(n[vtkCityGMLBuildingReader::RoofSurface], c.Roofs);
+  EXPECT_EQ(n[vtkCityGMLBuildingReader::GroundSurface], c.Grounds);
+  EXPECT_EQ(derived == out->GetNumberOfCells(), c.Derived);
+  EXPECT_EQ(derived > 0, c.Derived);
+  auto* lod = vtkIntArray::SafeDownCast(out->GetFieldData()->GetArray("BuildingLOD"));
+  for (vtkIdType b = 0; b < lod->GetNumberOfValues(); ++b)
+    EXPECT_EQ(lod->GetValue(b), c.Lod);
+  auto* llh = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("OriginLatLonHeight"));
+  EXPECT_EQ(std::isfinite(llh->GetComponent(0, 0)), c.EPSG != 0);
+  if (c.EPSG)
+  {
+    // PROJ as the oracle, from the file's horizontal CRS.
+    PJ_CONTEXT* ctx = proj_context_create();
+    PJ* op = proj_create_crs_to_crs(ctx, ("EPSG:" + std::to_string(c.EPSG)).c_str(), "EPSG:4326", nullptr);
+    PJ* norm = proj_normalize_for_visualization(ctx, op);
+    const double* o = reader->GetLocalOrigin();
+    PJ_COORD r = proj_trans(norm, PJ_FWD, proj_coord(o[0], o[1], 0, 0));
+    EXPECT_NEAR(llh->GetComponent(0, 0), r.xy.y, 1e-7);
+    EXPECT_NEAR(llh->GetComponent(0, 1), r.xy.x, 1e-7);
+    proj_destroy(norm);
+    proj_destroy(op);
+    proj_context_destroy(ctx);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllShipped, ShippedCityJSON, ::testing::ValuesIn(Cases),
+  [](const ::testing::TestParamInfo<JsonCase>& info) { return TestNameOfFile(info.param.File); });
+
+TEST(CityJSONBuildingReader, SameSchemaAsTheCityGMLReader)
+{
+  vtkNew<vtkCityGMLBuildingReader> gml;
+  gml->SetFileName(DataFile("CityGML_v2.gml").c_str());
+  gml->SetReadTextures(false);
+  gml->Update();
+  vtkNew<vtkCityJSONBuildingReader> json;
+  json->SetFileName(DataFile("multi_lod.json").c_str());
+  json->Update();
+  auto names = [](vtkFieldData* fd) {
+    std::set<std::string> s;
+    for (int i = 0; i < fd->GetNumberOfArrays(); ++i)
+      s.insert(fd->GetAbstractArray(i)->GetName());
+    return s;
+  };
+  EXPECT_EQ(names(json->GetOutput()->GetCellData()), names(gml->GetOutput()->GetCellData()));
+  EXPECT_EQ(names(json->GetOutput()->GetFieldData()), names(gml->GetOutput()->GetFieldData()));
+}
+
+TEST(CityJSONBuildingReader, RequestedSubLoDAndAttributes)
+{
+  vtkNew<vtkCityJSONBuildingReader> reader;
+  reader->SetFileName(DataFile("multi_lod.json").c_str());
+  reader->SetLOD(1);
+  reader->Update();
+  // LoD1: the 1.3 solids (224 surfaces in all), not the 1.2 ones; no semantics.
+  int derived = 0;
+  auto n = SurfaceCounts(reader->GetOutput(), derived);
+  int total = 0;
+  for (const auto& t : n)
+    total += t.second;
+  EXPECT_EQ(total, 224);
+  EXPECT_EQ(derived, reader->GetOutput()->GetNumberOfCells());
+  // Attributes as written: building 2128302 was built in 1963, roof "slanted".
+  vtkFieldData* fd = reader->GetOutput()->GetFieldData();
+  auto* index = vtkIntArray::SafeDownCast(fd->GetArray("BuildingAttributeIndex"));
+  auto* name = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeName"));
+  auto* value = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeValue"));
+  auto* ids = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingIds"));
+  std::map<std::string, std::string> got;
+  for (vtkIdType i = 0; i < index->GetNumberOfValues(); ++i)
+    if (ids->GetValue(index->GetValue(i)) == "2128302")
+      got[name->GetValue(i)] = value->GetValue(i);
+  EXPECT_EQ(got["oorspronkelijk_bouwjaar"], "1963");
+  EXPECT_EQ(got["dak_type"], "slanted");
+  EXPECT_EQ(got["geconstateerd"], "false");
+  EXPECT_EQ(got.size(), 26u);
+}
+
+TEST(CityJSONBuildingReader, ChosenByExtensionOrContent)
+{
+  EXPECT_TRUE(vtkCityJSONBuildingReader::CanReadFile(DataFile("delft.json").c_str()));
+  EXPECT_FALSE(vtkCityJSONBuildingReader::CanReadFile(DataFile("CityGML_v2.gml").c_str()));
+  vtkSmartPointer<vtkCityGMLBuildingReader> r;
+  r.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(DataFile("rotterdam_subset.json").c_str()));
+  EXPECT_TRUE(r->IsA("vtkCityJSONBuildingReader"));
+  r.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(DataFile("CityGML_v2.gml").c_str()));
+  EXPECT_FALSE(r->IsA("vtkCityJSONBuildingReader"));
+}
+
+struct BadJson
+{
+  const char* File;
+  const char* Message;
+  int Cells; // what is left
+};
+
+class BadCityJSON : public ::testing::TestWithParam<BadJson>
+{
+};
+
+TEST_P(BadCityJSON, OneLineNamingTheFile)
+{
+  vtkNew<vtkCityJSONBuildingReader> reader;
+  const std::string path = BadFile(GetParam().File);
+  reader->SetFileName(path.c_str());
+  Catcher errors(reader, vtkCommand::ErrorEvent);
+  reader->Update();
+  ASSERT_FALSE(errors.Messages.empty());
+  EXPECT_TRUE(errors.Has(path + ": ")) << errors.Messages[0];
+  EXPECT_TRUE(errors.Has(GetParam().Message)) << errors.Messages[0];
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), GetParam().Cells);
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadCityJSON,
+  ::testing::Values(BadJson{ "not_cityjson.json", "not a CityJSON document", 0 },
+    BadJson{ "malformed.json", "JSON error", 0 }, BadJson{ "missing.json", "cannot open file", 0 },
+    BadJson{ "bad_vertex.json", "vertex index 99 (the file has 4 vertices); surface skipped", 1 }),
+  [](const ::testing::TestParamInfo<BadJson>& info) { return TestNameOfFile(info.param.File); });
+}

@@ -1,0 +1,58 @@
+/**
+ * @class   vtkCityJSONBuildingReader
+ * @brief   Reads CityJSON 1.0, 1.1 and 2.0 buildings into vtkCityGMLBuildingReader's output schema.
+ *
+ * CityJSON (https://www.cityjson.org) is the JSON encoding of the CityGML
+ * data model, the form the Dutch 3D BAG and many converters publish. This
+ * reader fills the same parsed form as the CityGML parser, so everything
+ * after parsing is shared with its superclass: LoD selection (SetLOD;
+ * CityJSON's "2.2"-style LoDs count by their whole part, the highest
+ * sub-LoD of each whole LoD is used), normal classification of geometry
+ * without semantics (SurfaceDerived), surface ids, plausibility checks, the
+ * CRS through PROJ (`metadata.referenceSystem`), the local frame and every
+ * cell and field array.
+ *
+ * Read: `Building` objects with their `BuildingPart` children; geometries
+ * MultiSurface, CompositeSurface, Solid, MultiSolid and CompositeSolid;
+ * `transform` (scale, translate) or plain vertices; `semantics` (WallSurface,
+ * RoofSurface, ..., Window, Door; every semantic polygon is a surface of
+ * its own, id "BUILDING/Type[k]", since CityJSON's semantic objects are
+ * shared by many polygons and carry no identity); `attributes` into the
+ * BuildingAttribute* field arrays (strings as written, numbers and booleans
+ * as JSON writes them). Not read: appearances (textures, materials),
+ * geometry templates, objects that are not buildings.
+ */
+#ifndef vtkCityJSONBuildingReader_h
+#define vtkCityJSONBuildingReader_h
+
+#include "UrbanLensIOModule.h"
+#include "vtkCityGMLBuildingReader.h"
+
+class URBANLENSIO_EXPORT vtkCityJSONBuildingReader : public vtkCityGMLBuildingReader
+{
+public:
+  static vtkCityJSONBuildingReader* New();
+  vtkTypeMacro(vtkCityJSONBuildingReader, vtkCityGMLBuildingReader);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * True when the file looks like CityJSON: a `.json`/`.cityjson` name, or
+   * content whose first non-blank character is '{'.
+   */
+  static bool CanReadFile(const char* fileName);
+
+  /** A new reader for the file: vtkCityJSONBuildingReader for CityJSON, else vtkCityGMLBuildingReader. */
+  static vtkCityGMLBuildingReader* NewReaderFor(const char* fileName);
+
+protected:
+  vtkCityJSONBuildingReader() = default;
+  ~vtkCityJSONBuildingReader() override = default;
+
+  bool ReadFile(urbanlens_io::ParsedCity& city) override;
+
+private:
+  vtkCityJSONBuildingReader(const vtkCityJSONBuildingReader&) = delete;
+  void operator=(const vtkCityJSONBuildingReader&) = delete;
+};
+
+#endif
