@@ -43,6 +43,12 @@ commands:
       cameras and pixels; the reader against VTK's vtkCityGMLReader.
       Data from the source tree's Data/ (or $URBANLENS_DATA).
 
+reader options (info, panorama, solar):
+  --lod 0-4      read this LoD (default: the highest each building has)
+  --crs EPSG:N   use this CRS instead of the file's srsName (any EPSG code,
+                 URN or name such as CH1903)
+  FILE may be CityGML (.gml, .xml, .citygml, also .gz) or CityJSON (.json).
+
 exit codes: 0 ok, 2 bad command line, 3 bad input file, 4 rendering/writing failed.
 )";
 }

@@ -117,7 +117,10 @@ INSTANTIATE_TEST_SUITE_P(Shipped, InfoJson,
     InfoCase{ "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "2.0", 1, 14 },
     InfoCase{ "berlin_open_data_sample_data.citygml", "1.0", 61, 793 },
     InfoCase{ "LoD2_32_330_5731_1_NW.gml", "1.0", 1, 80 },
-    InfoCase{ "lod2_buildings_v3.gml", "3.0", 100, 400 }),
+    InfoCase{ "lod2_buildings_v3.gml", "3.0", 100, 400 },
+    InfoCase{ "Potsdam_LoD1.gml", "1.0", 97, 1353 }, InfoCase{ "Building_LOD3-EPSG25832.gml", "2.0", 1, 4 },
+    InfoCase{ "Building_LOD4-EPSG25832.gml", "2.0", 1, 4 }, InfoCase{ "zurich-lod2-citygml1.xml", "1.0", 4, 45 },
+    InfoCase{ "3880_5819.gml", "1.0", 3, 12 }, InfoCase{ "delft.json", "CityJSON 2.0", 160, 4280 }),
   [](const ::testing::TestParamInfo<InfoCase>& info) { return TestNameOfFile(info.param.File); });
 
 class BadFile : public ::testing::TestWithParam<const char*>
@@ -142,7 +145,7 @@ TEST_P(BadFile, OneLineErrorNamingTheFileAndExitThree)
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadFile,
   ::testing::Values("missing.gml", "empty.gml", "truncated.gml", "malformed.gml", "not_citygml.xml",
-    "bad_polygons.gml"),
+    "bad_polygons.gml", "corrupt.gml.gz", "truncated_gzip.gml.gz", "not_cityjson.json", "broken_json.json"),
   [](const ::testing::TestParamInfo<const char*>& info) { return TestNameOfFile(info.param); });
 
 struct PanoramaCase
@@ -326,5 +329,63 @@ TEST(BenchCli, UnknownArgumentIsAUsageError)
   Result r = Urbanlens("bench --fast");
   EXPECT_EQ(r.Code, 2);
   EXPECT_NE(r.Err.find("unexpected argument '--fast'"), std::string::npos) << r.Err;
+}
+
+std::string TestData(const std::string& f)
+{
+  return "'" + std::string(URBANLENS_TEST_DATA_DIR) + "/" + f + "'";
+}
+
+TEST(ReaderCli, DegreesThatAreMetresNeitherCrashNorMisplace)
+{
+  // EPSG:4326 declared, Gauss-Krueger metres written: once SIGFPE in CGAL.
+  Result info = Urbanlens("info --json " + TestData("geographic_metres.gml"));
+  ASSERT_EQ(info.Code, 0) << info.Err;
+  EXPECT_NE(info.Err.find("urbanlens: warning: "), std::string::npos);
+  EXPECT_NE(info.Err.find("cannot be degrees of the geographic CRS EPSG:4326"), std::string::npos) << info.Err;
+  Json::Value v = Parse(info.Out);
+  EXPECT_NEAR(v["buildings"][0]["footprint_area"].asDouble(), 200.0, 0.01);
+  const std::string png = std::string(URBANLENS_TEMP_DIR) + "/degrees_metres.png";
+  Result pano = Urbanlens("panorama " + TestData("geographic_metres.gml") + " -o '" + png + "'");
+  EXPECT_EQ(pano.Code, 0) << pano.Err;
+  EXPECT_TRUE(Exists(png));
+}
+
+TEST(ReaderCli, LodOptionAndTheLodOfEachBuilding)
+{
+  Result r = Urbanlens("info --json " + Data("Building_LOD3-EPSG25832.gml"));
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  Json::Value b = Parse(r.Out)["buildings"][0];
+  EXPECT_EQ(b["lod"].asInt(), 3);
+  EXPECT_EQ(b["surfaces"]["window"].asInt(), 2);
+  EXPECT_EQ(b["surfaces"]["door"].asInt(), 1);
+  r = Urbanlens("info --json --lod 1 " + Data("Potsdam_LoD1.gml"));
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  for (const Json::Value& p : Parse(r.Out)["buildings"])
+  {
+    EXPECT_EQ(p["lod"].asInt(), 1);
+    EXPECT_TRUE(p["surfaces_derived"].asBool());
+  }
+  // Nothing usable in the requested LoD: exit 3, and it says why.
+  r = Urbanlens("info --lod 2 " + Data("Potsdam_LoD1.gml"));
+  EXPECT_EQ(r.Code, 3);
+  EXPECT_NE(r.Err.find("none of its 97 buildings has usable LoD2 geometry"), std::string::npos) << r.Err;
+  r = Urbanlens("info --lod 7 " + Data("Potsdam_LoD1.gml"));
+  EXPECT_EQ(r.Code, 2);
+  EXPECT_NE(r.Err.find("--lod must be 0, 1, 2, 3 or 4"), std::string::npos) << r.Err;
+}
+
+TEST(ReaderCli, CrsOptionOverridesTheFile)
+{
+  Result r = Urbanlens("info --json --crs CH1903 " + Data("zurich-lod2-citygml1.xml"));
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  Json::Value v = Parse(r.Out);
+  EXPECT_EQ(v["crs"]["epsg"].asInt(), 21781);
+  // Zurich's old town: about 47.37 N, 8.54 E.
+  EXPECT_NEAR(v["origin"]["lat"].asDouble(), 47.37, 0.02);
+  EXPECT_NEAR(v["origin"]["lon"].asDouble(), 8.54, 0.02);
+  r = Urbanlens("info --crs EPSG:99999999 " + Data("zurich-lod2-citygml1.xml"));
+  EXPECT_EQ(r.Code, 2);
+  EXPECT_NE(r.Err.find("--crs 'EPSG:99999999' is not a CRS PROJ knows"), std::string::npos) << r.Err;
 }
 }

@@ -232,7 +232,7 @@ TEST_P(BadCityJSON, OneLineNamingTheFile)
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadCityJSON,
   ::testing::Values(BadJson{ "not_cityjson.json", "not a CityJSON document", 0 },
-    BadJson{ "malformed.json", "JSON error", 0 }, BadJson{ "missing.json", "cannot open file", 0 },
+    BadJson{ "broken_json.json", "JSON error", 0 }, BadJson{ "missing.json", "cannot open file", 0 },
     BadJson{ "bad_vertex.json", "vertex index 99 (the file has 4 vertices); surface skipped", 1 }),
   [](const ::testing::TestParamInfo<BadJson>& info) { return TestNameOfFile(info.param.File); });
 }
