@@ -2,6 +2,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCityGMLBuildingReader.h"
+#include "vtkCityJSONBuildingReader.h"
 #include "vtkCommand.h"
 #include "vtkFacadeExtractor.h"
 #include "vtkLogger.h"
@@ -9,6 +10,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkPolyData.h"
+#include "vtkUrbanLensCRS.h"
 
 #include <iostream>
 
@@ -82,13 +84,51 @@ void MessageCollector::Watch(vtkObject* object)
   object->AddObserver(vtkCommand::WarningEvent, cb);
 }
 
+const char* ReaderOptionsUsage = "[--lod 0-4] [--crs EPSG:N]";
+
+int ParseReaderOption(const std::vector<std::string>& args, std::size_t& i, ReaderOptions& options)
+{
+  const std::string& a = args[i];
+  if (a != "--lod" && a != "--crs")
+    return 0;
+  if (i + 1 >= args.size())
+  {
+    std::cerr << "urbanlens: error: " << a << " needs a value\n";
+    return -1;
+  }
+  const std::string& v = args[++i];
+  if (a == "--lod")
+  {
+    if (v.size() != 1 || v[0] < '0' || v[0] > '4')
+    {
+      std::cerr << "urbanlens: error: --lod must be 0, 1, 2, 3 or 4, not '" << v << "'\n";
+      return -1;
+    }
+    options.Lod = v[0] - '0';
+    return 1;
+  }
+  vtkNew<vtkUrbanLensCRS> crs;
+  if (!crs->SetSrsName(v))
+  {
+    std::cerr << "urbanlens: error: --crs '" << v
+              << "' is not a CRS PROJ knows (give EPSG:N, a URN or a name such as CH1903)\n";
+    return -1;
+  }
+  options.Crs = v;
+  return 1;
+}
+
 bool LoadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
 {
-  city.Reader = vtkSmartPointer<vtkCityGMLBuildingReader>::New();
+  // CityJSON or CityGML, by the file's extension or content.
+  city.Reader.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.c_str()));
   city.Extractor = vtkSmartPointer<vtkFacadeExtractor>::New();
   city.Messages.Watch(city.Reader);
   city.Messages.Watch(city.Extractor);
   city.Reader->SetFileName(file.c_str());
+  city.Reader->SetLOD(city.Options.Lod);
+  if (!city.Options.Crs.empty())
+    city.Reader->SetSrsNameOverride(city.Options.Crs.c_str());
   if (!buildingId.empty())
   {
     city.Reader->AddBuildingId(buildingId);

@@ -1,4 +1,5 @@
 #include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLBuildingReaderInternal.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -18,6 +19,8 @@
 #include "vtkUrbanLensCRS.h"
 #include "vtk_expat.h"
 
+#include <zlib.h>
+
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include <algorithm>
@@ -35,41 +38,16 @@
 
 vtkStandardNewMacro(vtkCityGMLBuildingReader);
 
+using urbanlens_io::BuildingAttribute;
+using urbanlens_io::ParsedCity;
+using urbanlens_io::Polygon;
+using urbanlens_io::Reference;
+using urbanlens_io::Ring;
+using urbanlens_io::Surface;
+using urbanlens_io::TextureTarget;
+
 namespace
 {
-struct Ring
-{
-  std::string Id;
-  std::vector<double> Coords;    // x y z, CRS units, closing point removed
-  std::vector<int> SourceIndex;  // index of each kept point in the file's list
-};
-
-struct Polygon
-{
-  std::string Id;
-  int SurfaceType = vtkCityGMLBuildingReader::OtherSurface;
-  std::string SurfaceId;
-  int Building = -1;
-  std::string PartId;
-  std::string Container; // gml:id of the innermost MultiSurface/CompositeSurface/Solid around it
-  int LOD = 0;
-  std::vector<Ring> Rings; // [0] exterior
-  bool Valid = true;
-};
-
-struct Reference
-{
-  std::string PolygonId;
-  int SurfaceType;
-  std::string SurfaceId;
-};
-
-struct TextureTarget
-{
-  int Image;
-  std::vector<float> UV;
-};
-
 const char* LocalName(const char* name)
 {
   const char* colon = std::strrchr(name, ':');
@@ -116,10 +94,42 @@ int SurfaceTypeOf(const char* local)
     return vtkCityGMLBuildingReader::OuterCeilingSurface;
   if (!std::strcmp(local, "OuterFloorSurface"))
     return vtkCityGMLBuildingReader::OuterFloorSurface;
+  if (!std::strcmp(local, "Window") || !std::strcmp(local, "WindowSurface"))
+    return vtkCityGMLBuildingReader::WindowSurface;
+  if (!std::strcmp(local, "Door") || !std::strcmp(local, "DoorSurface"))
+    return vtkCityGMLBuildingReader::DoorSurface;
   if (!std::strcmp(local, "FloorSurface") || !std::strcmp(local, "CeilingSurface") ||
     !std::strcmp(local, "InteriorWallSurface"))
     return vtkCityGMLBuildingReader::OtherSurface;
   return -1;
+}
+
+// LoD4 interiors (rooms, their furniture and installations; CityGML 3.0's
+// building rooms and furniture): skipped, only the outer shell is read.
+// Building attributes kept in the output: 1 for the CityGML properties read
+// under their local names, 2 for 1.0/2.0 generic attributes (name="..."),
+// 3 for the 3.0 generic-attribute wrapper (<name>, <value> inside), 0 else.
+int BuildingAttributeKind(const char* local)
+{
+  static const char* const simple[] = { "function", "usage", "class", "roofType", "measuredHeight",
+    "storeysAboveGround", "storeysBelowGround", "yearOfConstruction", "yearOfDemolition", "name" };
+  for (const char* s : simple)
+    if (!std::strcmp(local, s))
+      return 1;
+  static const char* const generic[] = { "stringAttribute", "intAttribute", "doubleAttribute",
+    "dateAttribute", "uriAttribute", "measureAttribute" };
+  for (const char* s : generic)
+    if (!std::strcmp(local, s))
+      return 2;
+  return !std::strcmp(local, "genericAttribute") ? 3 : 0;
+}
+
+bool IsInterior(const char* local)
+{
+  return !std::strcmp(local, "interiorRoom") || !std::strcmp(local, "interiorFurniture") ||
+    !std::strcmp(local, "interiorBuildingInstallation") || !std::strcmp(local, "buildingRoom") ||
+    !std::strcmp(local, "buildingFurniture") || !std::strcmp(local, "Room") ||
+    !std::strcmp(local, "IntBuildingInstallation") || !std::strcmp(local, "BuildingFurniture");
 }
 
 // "lod2MultiSurface", "lod2Solid", ... -> 2; anything else -> -1.
@@ -185,12 +195,11 @@ bool ParseNumbers(const std::string& text, std::vector<double>& out, bool commas
 }
 
 // All parsing state of one RequestData call: nothing survives it.
-class Parser
+class Parser : public ParsedCity
 {
 public:
-  Parser(const std::string& file, int lod, bool textures)
+  Parser(const std::string& file, bool textures)
     : FileName(file)
-    , WantedLOD(lod)
     , ReadTextures(textures)
   {
   }
@@ -198,21 +207,7 @@ public:
   bool Parse();
 
   std::string FileName;
-  int WantedLOD;
   bool ReadTextures;
-
-  std::string Version;
-  std::string SrsName;
-  std::vector<std::string> BuildingIds;
-  std::vector<Polygon> Polygons;
-  std::vector<Reference> References;
-  std::vector<std::string> Images;
-  std::unordered_map<std::string, TextureTarget> RingTextures;
-  // X3DMaterial diffuse colours by target gml:id (polygon, surface or geometry aggregate).
-  std::unordered_map<std::string, std::array<float, 3>> Materials;
-  std::vector<std::string> Errors;
-  std::string Fatal;
-  int Skipped = 0;
 
 private:
   static void XMLCALL StartCallback(void* self, const XML_Char* name, const XML_Char** atts)
@@ -245,9 +240,13 @@ private:
   int BuildingDepth = -1;
   std::vector<std::pair<int, std::string>> Parts;
   std::vector<std::pair<int, int>> Lods;
-  int SurfaceDepth = -1;
-  int SurfaceType = -1;
-  std::string SurfaceId;
+  std::vector<std::pair<int, int>> SurfaceStack; // (depth, index into Surfaces), innermost last
+  int SkipDepth = -1;         // inside a LoD4 interior
+  int AttributeDepth = -1;    // inside a building attribute element
+  int AttributeKind = 0;      // 1 simple (its text), 2 gen 1.0/2.0 (name=, <value>), 3 gen 3.0 (<name>, <value>)
+  std::string AttributeName, AttributeValue;
+  int LodKind = -1;           // surface type a lod0FootPrint/lod0RoofEdge implies
+  int InstallationDepth = -1; // inside a BuildingInstallation
   std::vector<int> Dimensions; // (depth, srsDimension) pairs flattened
   int PolygonDepth = -1;
   Polygon Current;
@@ -389,6 +388,10 @@ void Parser::Start(const char* name, const char** atts)
     }
   }
 
+  if (this->SkipDepth >= 0)
+  {
+    return;
+  }
   if (!std::strcmp(local, "Building") || !std::strcmp(local, "BuildingPart"))
   {
     const char* id = Attribute(atts, "id");
@@ -408,6 +411,46 @@ void Parser::Start(const char* name, const char** atts)
   {
     return;
   }
+  if (this->AttributeDepth >= 0)
+  {
+    if ((this->AttributeKind == 2 && !std::strcmp(local, "value")) ||
+      (this->AttributeKind == 3 && (!std::strcmp(local, "value") || !std::strcmp(local, "name"))))
+    {
+      this->Collect = true;
+      this->Text.clear();
+      this->CoordKind = local[0] == 'n' ? 9 : 10;
+    }
+    return;
+  }
+  if (this->PolygonDepth < 0 && this->Depth == (this->Parts.empty() ? this->BuildingDepth : this->Parts.back().first) + 1)
+  {
+    const int kind = BuildingAttributeKind(local);
+    if (kind)
+    {
+      this->AttributeDepth = this->Depth;
+      this->AttributeKind = kind;
+      this->AttributeValue.clear();
+      const char* n = kind == 2 ? Attribute(atts, "name") : nullptr;
+      this->AttributeName = kind == 1 ? local : (n ? n : "");
+      if (kind == 1)
+      {
+        this->Collect = true;
+        this->Text.clear();
+        this->CoordKind = 8;
+      }
+      return;
+    }
+  }
+  if (IsInterior(local))
+  {
+    this->SkipDepth = this->Depth;
+    return;
+  }
+  if (this->InstallationDepth < 0 && std::strstr(local, "BuildingInstallation"))
+  {
+    this->InstallationDepth = this->Depth;
+    return;
+  }
 
   if (this->PolygonDepth < 0 &&
     (!std::strcmp(local, "MultiSurface") || !std::strcmp(local, "CompositeSurface") ||
@@ -421,22 +464,30 @@ void Parser::Start(const char* name, const char** atts)
   if (lod >= 0)
   {
     this->Lods.emplace_back(this->Depth, lod);
+    this->LodKind = std::strstr(local, "FootPrint") ? vtkCityGMLBuildingReader::GroundSurface
+      : std::strstr(local, "RoofEdge")              ? vtkCityGMLBuildingReader::RoofSurface
+                                                    : -1;
     return;
   }
   int st = SurfaceTypeOf(local);
   if (st >= 0 && this->PolygonDepth < 0)
   {
-    this->SurfaceDepth = this->Depth;
-    this->SurfaceType = st;
+    Surface surface;
+    surface.Type = st;
     const char* id = Attribute(atts, "id");
-    this->SurfaceId = id ? id : std::string();
+    surface.GmlId = id ? id : std::string();
+    surface.Building = static_cast<int>(this->BuildingIds.size()) - 1;
+    surface.Owner = this->Parts.empty() ? this->BuildingIds.back() : this->Parts.back().second;
+    this->SurfaceStack.emplace_back(this->Depth, static_cast<int>(this->Surfaces.size()));
+    this->Surfaces.push_back(std::move(surface));
     return;
   }
   const int currentLod = this->Lods.empty() ? -1 : this->Lods.back().second;
-  if (currentLod != this->WantedLOD)
+  if (currentLod < 0)
   {
     return;
   }
+  const int surfaceIndex = this->SurfaceStack.empty() ? -1 : this->SurfaceStack.back().second;
 
   if (this->PolygonDepth < 0)
   {
@@ -444,9 +495,9 @@ void Parser::Start(const char* name, const char** atts)
       !std::strcmp(local, "surfaceMembers"))
     {
       const char* href = Attribute(atts, "href");
-      if (href && this->SurfaceDepth >= 0)
+      if (href && surfaceIndex >= 0)
       {
-        this->References.push_back({ StripHash(href), this->SurfaceType, this->SurfaceId });
+        this->References.push_back({ StripHash(href), surfaceIndex });
       }
       return;
     }
@@ -461,10 +512,16 @@ void Parser::Start(const char* name, const char** atts)
       this->Current.PartId = this->Parts.empty() ? std::string() : this->Parts.back().second;
       this->Current.LOD = currentLod;
       this->Current.Container = this->Containers.empty() ? std::string() : this->Containers.back().second;
-      if (this->SurfaceDepth >= 0)
+      this->Current.Installation = this->InstallationDepth >= 0;
+      if (surfaceIndex >= 0)
       {
-        this->Current.SurfaceType = this->SurfaceType;
-        this->Current.SurfaceId = this->SurfaceId;
+        this->Current.Surface = surfaceIndex;
+        this->Current.SurfaceType = this->Surfaces[surfaceIndex].Type;
+      }
+      else if (currentLod == 0)
+      {
+        // CityGML 2.0 lod0FootPrint / lod0RoofEdge say what the polygon is.
+        this->Current.LodHint = this->LodKind;
       }
     }
     return;
@@ -654,10 +711,33 @@ void Parser::End(const char* name)
         }
         break;
       }
+      case 8:
+      case 10:
+        this->AttributeValue = this->Text;
+        break;
+      case 9:
+        this->AttributeName = this->Text;
+        break;
       default:
         break;
     }
     this->CoordKind = 0;
+  }
+  if (this->Depth == this->AttributeDepth)
+  {
+    auto trim = [](std::string t) {
+      const std::size_t b = t.find_first_not_of(" \t\r\n");
+      const std::size_t e = t.find_last_not_of(" \t\r\n");
+      return b == std::string::npos ? std::string() : t.substr(b, e - b + 1);
+    };
+    const std::string n = trim(this->AttributeName);
+    if (!n.empty())
+    {
+      this->Attributes.push_back(
+        { static_cast<int>(this->BuildingIds.size()) - 1, n, trim(this->AttributeValue) });
+    }
+    this->AttributeDepth = -1;
+    this->AttributeKind = 0;
   }
 
   if (this->Depth == this->RingDepth)
@@ -686,11 +766,17 @@ void Parser::End(const char* name)
     }
     this->Current = Polygon();
   }
-  else if (this->Depth == this->SurfaceDepth)
+  else if (this->Depth == this->SkipDepth)
   {
-    this->SurfaceDepth = -1;
-    this->SurfaceType = -1;
-    this->SurfaceId.clear();
+    this->SkipDepth = -1;
+  }
+  else if (this->Depth == this->InstallationDepth)
+  {
+    this->InstallationDepth = -1;
+  }
+  else if (!this->SurfaceStack.empty() && this->SurfaceStack.back().first == this->Depth)
+  {
+    this->SurfaceStack.pop_back();
   }
   else if (this->Depth == this->TextureDepth)
   {
@@ -726,14 +812,26 @@ void Parser::End(const char* name)
   --this->Depth;
 }
 
+// zlib's message without the file name it prefixes.
+std::string GzMessage(gzFile in)
+{
+  int code = 0;
+  const char* what = gzerror(in, &code);
+  std::string m = what && *what ? what : "read error";
+  const std::size_t colon = m.rfind(": ");
+  return colon == std::string::npos ? m : m.substr(colon + 2);
+}
+
 bool Parser::Parse()
 {
-  std::ifstream in(this->FileName, std::ios::binary);
+  // zlib reads gzip-compressed files (.gml.gz) and plain ones alike, streaming.
+  gzFile in = gzopen(this->FileName.c_str(), "rb");
   if (!in)
   {
     this->Fatal = this->FileName + ": cannot open file";
     return false;
   }
+  gzbuffer(in, 1 << 18);
   this->X = XML_ParserCreate(nullptr);
   XML_SetUserData(this->X, this);
   XML_SetElementHandler(this->X, &Parser::StartCallback, &Parser::EndCallback);
@@ -744,11 +842,30 @@ bool Parser::Parse()
   std::size_t total = 0;
   while (ok)
   {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    const std::streamsize got = in.gcount();
+    const int got = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()));
+    if (got < 0 || (got < static_cast<int>(buffer.size()) && !gzeof(in)))
+    {
+      this->Fatal = this->FileName + ": cannot read " + (gzdirect(in) ? "file" : "gzip data") + " after " +
+        std::to_string(total) + " bytes: " + GzMessage(in);
+      ok = false;
+      break;
+    }
     total += static_cast<std::size_t>(got);
-    const bool last = got < static_cast<std::streamsize>(buffer.size());
-    if (XML_Parse(this->X, buffer.data(), static_cast<int>(got), last) == XML_STATUS_ERROR)
+    const bool last = got < static_cast<int>(buffer.size());
+    if (last && !gzdirect(in))
+    {
+      // A gzip stream cut short reads as end of file with an error state.
+      int code = 0;
+      const char* what = gzerror(in, &code);
+      if (code != Z_OK && code != Z_STREAM_END)
+      {
+        this->Fatal = this->FileName + ": gzip data is truncated or corrupt after " + std::to_string(total) +
+          " bytes: " + GzMessage(in);
+        ok = false;
+        break;
+      }
+    }
+    if (XML_Parse(this->X, buffer.data(), got, last) == XML_STATUS_ERROR)
     {
       if (this->Fatal.empty())
       {
@@ -773,6 +890,7 @@ bool Parser::Parse()
       break;
     }
   }
+  gzclose(in);
   XML_ParserFree(this->X);
   this->X = nullptr;
   return ok && this->Fatal.empty();
@@ -814,6 +932,409 @@ void AutomaticOriginOf(const std::vector<Polygon>& polys, bool geographic, doubl
   }
   origin[2] = std::floor(lo[2]);
 }
+
+// Newell normal of a ring (length twice the area), local metric coordinates.
+std::array<double, 3> NewellNormal(const std::vector<double>& c)
+{
+  std::array<double, 3> n{ { 0, 0, 0 } };
+  const std::size_t m = c.size() / 3;
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    const double* a = &c[3 * i];
+    const double* b = &c[3 * ((i + 1) % m)];
+    n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  return n;
+}
+
+// Six times the signed volume a ring's fan contributes (divergence theorem):
+// positive overall for a closed shell whose rings turn counter-clockwise seen
+// from outside, as GML requires.
+double SignedVolume6(const std::vector<double>& c)
+{
+  double v = 0;
+  const std::size_t m = c.size() / 3;
+  for (std::size_t i = 1; i + 1 < m; ++i)
+  {
+    const double* a = &c[0];
+    const double* b = &c[3 * i];
+    const double* d = &c[3 * (i + 1)];
+    v += a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) +
+      a[2] * (b[0] * d[1] - b[1] * d[0]);
+  }
+  return v;
+}
+}
+
+int vtkCityGMLBuildingReader::ClassifyByNormal(double nz, double polygonMinZ, double buildingMinZ)
+{
+  if (nz > WallNormalLimit)
+  {
+    return RoofSurface;
+  }
+  if (nz < -WallNormalLimit)
+  {
+    return polygonMinZ <= buildingMinZ + GroundHeightTolerance ? GroundSurface : OuterCeilingSurface;
+  }
+  return WallSurface;
+}
+
+namespace
+{
+// Buildings (or parts) whose geometry at the chosen LoD has no thematic
+// surface at all (LoD1 blocks, a bare LoD2 gml:Solid): each polygon becomes
+// its own wall, roof or ground surface by its normal, flagged as derived.
+// Returns the number of such buildings.
+int ClassifyUnthematicPolygons(std::vector<Polygon>& polys)
+{
+  std::map<std::pair<int, std::string>, std::vector<Polygon*>> units;
+  for (Polygon& p : polys)
+  {
+    units[{ p.Building, p.PartId }].push_back(&p);
+  }
+  int classified = 0;
+  for (auto& u : units)
+  {
+    std::vector<Polygon*>& members = u.second;
+    if (std::any_of(members.begin(), members.end(), [](const Polygon* p) { return p->Surface >= 0; }))
+    {
+      continue;
+    }
+    members.erase(std::remove_if(members.begin(), members.end(),
+                    [](const Polygon* p) { return p->Installation; }),
+      members.end());
+    if (members.empty())
+    {
+      continue;
+    }
+    ++classified;
+    if (members.front()->LOD == 0)
+    {
+      for (Polygon* p : members)
+      {
+        if (p->LodHint >= 0)
+        {
+          p->SurfaceType = p->LodHint;
+          p->Derived = true;
+        }
+      }
+      continue;
+    }
+    // A shell written inside out (all rings clockwise) would swap roofs and
+    // grounds: its signed volume tells.
+    double volume = 0, zmin = std::numeric_limits<double>::max();
+    for (const Polygon* p : members)
+    {
+      for (const Ring& r : p->Rings)
+      {
+        volume += SignedVolume6(r.Coords);
+        for (std::size_t i = 2; i < r.Coords.size(); i += 3)
+          zmin = std::min(zmin, r.Coords[i]);
+      }
+    }
+    const double orientation = volume < 0 ? -1.0 : 1.0;
+    for (Polygon* p : members)
+    {
+      const std::vector<double>& c = p->Rings[0].Coords;
+      const std::array<double, 3> n = NewellNormal(c);
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (len == 0)
+      {
+        continue;
+      }
+      double pzmin = std::numeric_limits<double>::max();
+      for (std::size_t i = 2; i < c.size(); i += 3)
+        pzmin = std::min(pzmin, c[i]);
+      p->SurfaceType = vtkCityGMLBuildingReader::ClassifyByNormal(orientation * n[2] / len, pzmin, zmin);
+      p->Derived = true;
+    }
+  }
+  return classified;
+}
+
+// One SurfaceId per thematic-surface element: its gml:id, made unique with a
+// "~N" suffix where the file repeats it, or "OWNER/Type[k]" (k-th surface of
+// that type in its building or part, file order) where it has none. Polygons
+// outside thematic surfaces are surfaces of their own ("OWNER/Polygon[k]"
+// where they have no gml:id). Returns how many surfaces repeat an id.
+int AssignSurfaceIds(ParsedCity& parser, std::vector<Polygon>& polys)
+{
+  int repeats = 0;
+  std::unordered_map<std::string, int> uses;
+  std::map<std::pair<std::string, int>, int> ordinal;
+  for (Surface& s : parser.Surfaces)
+  {
+    if (s.GmlId.empty())
+    {
+      const int k = ++ordinal[{ s.Owner, s.Type }];
+      s.Id = s.Owner + "/" + vtkCityGMLBuildingReader::GetSurfaceTypeName(s.Type) + "[" +
+        std::to_string(k) + "]";
+    }
+    else
+    {
+      const int n = ++uses[s.GmlId];
+      s.Id = n == 1 ? s.GmlId : s.GmlId + "~" + std::to_string(n);
+      repeats += n > 1;
+    }
+  }
+  std::map<std::string, int> loose;
+  for (Polygon& p : polys)
+  {
+    if (p.Surface >= 0)
+    {
+      p.SurfaceId = parser.Surfaces[p.Surface].Id;
+    }
+    else if (!p.Id.empty())
+    {
+      p.SurfaceId = p.Id;
+    }
+    else
+    {
+      const std::string& owner = p.PartId.empty() ? parser.BuildingIds[p.Building] : p.PartId;
+      p.SurfaceId = owner + "/Polygon[" + std::to_string(++loose[owner]) + "]";
+    }
+  }
+  return repeats;
+}
+}
+
+namespace
+{
+// Largest magnitude a CRS coordinate of a building may have: UTM northings
+// with a zone prefix reach 3.3e7, Gauss-Krüger eastings 5.9e6; heights stay
+// within a few km.
+constexpr double MaxPlausibleCoordinate = 1.0e8;
+constexpr double MaxPlausibleHeight = 1.0e5;
+// Local coordinates further than this from the origin mean mixed-up data.
+constexpr double MaxLocalDistance = 1.0e6;
+
+std::string Num(double v)
+{
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+void SwapAxes(std::vector<Polygon>& polys)
+{
+  for (Polygon& p : polys)
+    for (Ring& r : p.Rings)
+      for (std::size_t i = 0; i < r.Coords.size(); i += 3)
+        std::swap(r.Coords[i], r.Coords[i + 1]);
+}
+
+// Leaves out every building that has a polygon for which bad(polygon)
+// holds, with one line naming the first few. Returns how many were left out.
+template <typename Bad>
+int DropBuildings(std::vector<Polygon>& polys, const std::vector<std::string>& ids, Bad bad,
+  const std::string& what, std::vector<std::string>& warnings, const std::string& file)
+{
+  std::set<int> dropped;
+  std::string example;
+  for (const Polygon& p : polys)
+  {
+    if (!dropped.count(p.Building))
+    {
+      std::string detail;
+      if (bad(p, detail))
+      {
+        if (dropped.empty())
+          example = detail;
+        dropped.insert(p.Building);
+      }
+    }
+  }
+  if (dropped.empty())
+    return 0;
+  std::ostringstream s;
+  s << file << ": " << dropped.size() << (dropped.size() == 1 ? " building" : " buildings") << " left out: "
+    << what << " (";
+  int n = 0;
+  for (int b : dropped)
+  {
+    if (n++ == 3)
+    {
+      s << ", ...";
+      break;
+    }
+    s << (n > 1 ? ", " : "") << ids[b];
+  }
+  s << "; " << example << ")";
+  warnings.push_back(s.str());
+  polys.erase(std::remove_if(polys.begin(), polys.end(),
+                [&](const Polygon& p) { return dropped.count(p.Building) > 0; }),
+    polys.end());
+  return static_cast<int>(dropped.size());
+}
+
+// Six times the signed volume of each building's shell in raw coordinates
+// (relative to its first point, for precision): only the sign is used.
+std::vector<double> RawVolumes(const std::vector<Polygon>& polys)
+{
+  std::map<int, std::pair<std::array<double, 3>, double>> acc;
+  for (const Polygon& p : polys)
+  {
+    auto it = acc.find(p.Building);
+    if (it == acc.end())
+    {
+      const double* c = p.Rings[0].Coords.data();
+      it = acc.emplace(p.Building, std::make_pair(std::array<double, 3>{ { c[0], c[1], c[2] } }, 0.0)).first;
+    }
+    const std::array<double, 3>& o = it->second.first;
+    for (const Ring& r : p.Rings)
+    {
+      std::vector<double> rel(r.Coords);
+      for (std::size_t i = 0; i < rel.size(); ++i)
+        rel[i] -= o[i % 3];
+      it->second.second += SignedVolume6(rel);
+    }
+  }
+  std::vector<double> out;
+  for (const auto& a : acc)
+    out.push_back(a.second.second);
+  return out;
+}
+
+// Checks the raw CRS coordinates against the CRS; may swap axes, drop the
+// CRS (degrees that are not degrees) or leave buildings out, each with one
+// warning. Returns whether the coordinates are (still) geographic.
+bool CheckCoordinates(std::vector<Polygon>& polys, const std::vector<std::string>& ids,
+  vtkUrbanLensCRS* crs, const std::string& file, std::vector<std::string>& warnings)
+{
+  DropBuildings(polys, ids,
+    [](const Polygon& p, std::string& detail) {
+      for (const Ring& r : p.Rings)
+        for (std::size_t i = 0; i < r.Coords.size(); i += 3)
+          if (std::fabs(r.Coords[i]) > MaxPlausibleCoordinate ||
+            std::fabs(r.Coords[i + 1]) > MaxPlausibleCoordinate ||
+            std::fabs(r.Coords[i + 2]) > MaxPlausibleHeight)
+          {
+            detail = "point " + Num(r.Coords[i]) + " " + Num(r.Coords[i + 1]) + " " + Num(r.Coords[i + 2]);
+            return true;
+          }
+      return false;
+    },
+    "coordinates too large for any CRS", warnings, file);
+  if (polys.empty())
+    return crs->IsGeographic();
+
+  double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max() };
+  double hi[3] = { -lo[0], -lo[1], -lo[2] };
+  auto bounds = [&]() {
+    for (int k = 0; k < 3; ++k)
+      lo[k] = std::numeric_limits<double>::max(), hi[k] = -lo[k];
+    for (const Polygon& p : polys)
+      for (const Ring& r : p.Rings)
+        for (std::size_t i = 0; i < r.Coords.size(); i += 3)
+          for (int k = 0; k < 3; ++k)
+            lo[k] = std::min(lo[k], r.Coords[i + k]), hi[k] = std::max(hi[k], r.Coords[i + k]);
+  };
+  bounds();
+  const std::string code = "EPSG:" + std::to_string(crs->GetEPSG());
+
+  if (crs->IsGeographic())
+  {
+    if (crs->GetLongitudeFirst())
+    {
+      SwapAxes(polys); // the CRS's name says longitude first
+      bounds();
+    }
+    auto within = [&](int k, double limit) { return lo[k] >= -limit && hi[k] <= limit; };
+    const bool latLon = within(0, 90) && within(1, 180);
+    const bool lonLat = within(0, 180) && within(1, 90);
+    if (!latLon && lonLat)
+    {
+      warnings.push_back(file + ": the first coordinate reaches " + Num(std::fabs(lo[0]) > hi[0] ? lo[0] : hi[0]) +
+        ", not a latitude of the geographic CRS " + code +
+        ": coordinates read as longitude, latitude (axes swapped)");
+      SwapAxes(polys);
+    }
+    else if (!latLon)
+    {
+      warnings.push_back(file + ": coordinates up to " + Num(std::max(std::fabs(lo[0]), std::fabs(hi[0]))) +
+        " cannot be degrees of the geographic CRS " + code +
+        " (metres?): read as metres in an unknown CRS, without latitude/longitude; name the right CRS with --crs");
+      crs->SetSrsName("");
+      return false;
+    }
+    else
+    {
+      // Both orders fit: GML rings turn counter-clockwise seen from outside,
+      // which in (latitude, longitude, height), a left-handed frame, gives
+      // shells a negative volume. Most shells positive: longitude first.
+      int negative = 0, positive = 0;
+      for (double v : RawVolumes(polys))
+        (v < 0 ? negative : positive) += v != 0;
+      if (positive > 0 && positive >= 3 * negative)
+      {
+        warnings.push_back(file + ": " + std::to_string(positive) + " of " + std::to_string(positive + negative) +
+          " building shells turn clockwise when read latitude first, as when longitude is written first: "
+          "coordinates read as longitude, latitude (axes swapped) for the geographic CRS " + code);
+        SwapAxes(polys);
+      }
+    }
+    return true;
+  }
+
+  // Projected: the centre should fall within (near) the CRS's area of use.
+  double area[4];
+  if (crs->CanConvertToGeographic() && crs->GetAreaOfUse(area))
+  {
+    const double c[3] = { 0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.0 };
+    const double swapped[3] = { c[1], c[0], 0.0 };
+    auto inside = [&](const double* p, double margin) {
+      double llh[3];
+      return crs->ToGeographic(p, llh) && llh[1] >= area[0] - margin && llh[1] <= area[2] + margin &&
+        llh[0] >= area[1] - margin && llh[0] <= area[3] + margin;
+    };
+    // Data in a UTM or Gauss-Krüger zone often reaches several degrees
+    // beyond the zone's official area of use.
+    constexpr double margin = 3.0;
+    if (!inside(c, margin) && inside(swapped, 0.0))
+    {
+      warnings.push_back(file + ": coordinates (centre " + Num(c[0]) + " " + Num(c[1]) +
+        ") lie outside the area of use of " + code + " but inside it with the axes swapped: read as northing, easting");
+      SwapAxes(polys);
+    }
+    else if (!inside(c, 0.0))
+    {
+      warnings.push_back(file + ": coordinates (centre " + Num(c[0]) + " " + Num(c[1]) +
+        ") lie outside the area of use of " + code + " (longitude " + Num(area[0]) + " to " + Num(area[2]) +
+        ", latitude " + Num(area[1]) + " to " + Num(area[3]) +
+        "): latitude/longitude may be meaningless; name the right CRS with --crs");
+    }
+  }
+  return false;
+}
+
+// After the conversion to the local frame: no building whose coordinates are
+// not finite or lie absurdly far from the others goes on to the geometry
+// filters (CGAL among them).
+int DropImplausibleLocal(std::vector<Polygon>& polys, const std::vector<std::string>& ids,
+  std::vector<std::string>& warnings, const std::string& file)
+{
+  return DropBuildings(polys, ids,
+    [](const Polygon& p, std::string& detail) {
+      for (const Ring& r : p.Rings)
+        for (std::size_t i = 0; i < r.Coords.size(); ++i)
+          if (!std::isfinite(r.Coords[i]) || std::fabs(r.Coords[i]) > MaxLocalDistance)
+          {
+            detail = "local coordinate " + Num(r.Coords[i]) + " m";
+            return true;
+          }
+      return false;
+    },
+    "not finite or over 1000 km from the other buildings in the local frame", warnings, file);
+}
+}
+
+int urbanlens_io::SurfaceTypeOfName(const char* name)
+{
+  return SurfaceTypeOf(name);
 }
 
 vtkCityGMLBuildingReader::vtkCityGMLBuildingReader()
@@ -825,6 +1346,7 @@ vtkCityGMLBuildingReader::vtkCityGMLBuildingReader()
 vtkCityGMLBuildingReader::~vtkCityGMLBuildingReader()
 {
   this->SetFileName(nullptr);
+  this->SetSrsNameOverride(nullptr);
   this->CRS->Delete();
 }
 
@@ -838,6 +1360,8 @@ const char* vtkCityGMLBuildingReader::GetSurfaceTypeName(int type)
     case ClosureSurface: return "Closure";
     case OuterCeilingSurface: return "OuterCeiling";
     case OuterFloorSurface: return "OuterFloor";
+    case WindowSurface: return "Window";
+    case DoorSurface: return "Door";
     default: return "Other";
   }
 }
@@ -855,6 +1379,14 @@ void vtkCityGMLBuildingReader::RemoveAllBuildingIds()
     this->BuildingIds.clear();
     this->Modified();
   }
+}
+
+bool vtkCityGMLBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
+{
+  Parser parser(this->FileName, this->ReadTextures);
+  const bool ok = parser.Parse();
+  city = std::move(static_cast<ParsedCity&>(parser));
+  return ok;
 }
 
 void vtkCityGMLBuildingReader::ReportError(const std::string& message)
@@ -879,11 +1411,11 @@ int vtkCityGMLBuildingReader::RequestData(
     return 0;
   }
 
-  Parser parser(this->FileName, this->LOD, this->ReadTextures);
+  ParsedCity parser;
   bool parsed = false;
   try
   {
-    parsed = parser.Parse();
+    parsed = this->ReadFile(parser);
   }
   catch (const std::exception& e)
   {
@@ -893,19 +1425,26 @@ int vtkCityGMLBuildingReader::RequestData(
   {
     this->ReportError(e);
   }
-  this->SkippedPolygons = parser.Skipped;
-  if (!parsed)
+  for (const std::string& w : parser.Warnings)
   {
-    this->ReportError(parser.Fatal);
+    vtkWarningMacro(<< w);
+  }
+  this->SkippedPolygons = parser.Skipped;
+  if (!parsed || !parser.Fatal.empty())
+  {
+    this->ReportError(parser.Fatal.empty() ? std::string(this->FileName) + ": could not be read" : parser.Fatal);
     return 0;
   }
   this->Version = parser.Version.empty() ? "unknown" : parser.Version;
-  if (!this->CRS->SetSrsName(parser.SrsName))
+  const bool overridden = this->SrsNameOverride && *this->SrsNameOverride;
+  const std::string srsName = overridden ? std::string(this->SrsNameOverride) : parser.SrsName;
+  if (!this->CRS->SetSrsName(srsName))
   {
-    vtkWarningMacro(<< this->FileName << ": coordinate reference system '" << parser.SrsName
-                    << "' not understood; coordinates are used as they are");
+    vtkWarningMacro(<< this->FileName << ": coordinate reference system '" << srsName << "'"
+                    << (overridden ? " (given instead of the file's)" : "")
+                    << " not understood; coordinates are used as they are");
   }
-  const bool geographic = this->CRS->IsGeographic();
+  bool geographic = this->CRS->IsGeographic();
 
   // Building selection (Building or BuildingPart gml:id).
   std::vector<Polygon>& polys = parser.Polygons;
@@ -949,35 +1488,117 @@ int vtkCityGMLBuildingReader::RequestData(
   // Semantics by reference: a thematic surface may point (xlink:href) at a
   // polygon that is written inline elsewhere, e.g. inside lod2Solid.
   {
-    std::unordered_map<std::string, const Reference*> byId;
+    std::unordered_map<std::string, int> byId;
     for (const Reference& r : parser.References)
     {
-      byId.emplace(r.PolygonId, &r);
+      byId.emplace(r.PolygonId, r.Surface);
     }
     for (Polygon& p : polys)
     {
-      if (p.SurfaceId.empty() && !p.Id.empty())
+      if (p.Surface < 0 && !p.Id.empty())
       {
         auto it = byId.find(p.Id);
         if (it != byId.end())
         {
-          p.SurfaceType = it->second->SurfaceType;
-          p.SurfaceId = it->second->SurfaceId;
+          p.Surface = it->second;
+          p.SurfaceType = parser.Surfaces[it->second].Type;
         }
       }
     }
   }
-  // The same polygon read twice (inline in two places) is kept once.
+  // The same polygon read twice (inline in two places) is kept once; a
+  // repeated gml:id on different geometry (invalid, but FME writes it) is not
+  // the same polygon and is kept.
   {
-    std::unordered_set<std::string> seen;
+    std::unordered_map<std::string, std::vector<const Polygon*>> seen;
+    std::vector<Polygon> kept;
+    kept.reserve(polys.size());
+    for (Polygon& p : polys)
+    {
+      if (!p.Id.empty())
+      {
+        auto& same = seen[p.Id];
+        if (std::any_of(same.begin(), same.end(), [&](const Polygon* q) {
+              return q->Rings[0].Coords == p.Rings[0].Coords;
+            }))
+        {
+          continue;
+        }
+      }
+      kept.push_back(std::move(p));
+    }
+    polys = std::move(kept);
+    seen.clear();
+  }
+
+  // Level of detail per building (or building part): the requested one, or
+  // the highest the building has.
+  std::map<std::pair<int, std::string>, int> unitLod;
+  {
+    std::map<std::pair<int, std::string>, std::set<int>> lodsOf;
+    for (const Polygon& p : polys)
+    {
+      lodsOf[{ p.Building, p.PartId }].insert(p.LOD);
+    }
+    int missing = 0;
+    std::string example;
+    for (const auto& u : lodsOf)
+    {
+      if (this->LOD < 0)
+      {
+        unitLod[u.first] = *u.second.rbegin();
+      }
+      else if (u.second.count(this->LOD))
+      {
+        unitLod[u.first] = this->LOD;
+      }
+      else
+      {
+        unitLod[u.first] = -1;
+        if (missing++ == 0)
+        {
+          example = u.first.second.empty() ? parser.BuildingIds[u.first.first] : u.first.second;
+          example += " has LoD";
+          for (int l : u.second)
+            example += " " + std::to_string(l);
+        }
+      }
+    }
+    if (missing)
+    {
+      vtkWarningMacro(<< this->FileName << ": " << missing << " of " << lodsOf.size()
+                      << " buildings have no LoD" << this->LOD << " geometry and are left out (e.g. "
+                      << example << ")");
+    }
     polys.erase(std::remove_if(polys.begin(), polys.end(),
-                  [&](const Polygon& p) { return !p.Id.empty() && !seen.insert(p.Id).second; }),
+                  [&](const Polygon& p) { return unitLod[{ p.Building, p.PartId }] != p.LOD; }),
       polys.end());
   }
 
+  // Plausibility of the coordinates for the declared CRS: axis order, degrees
+  // that are not degrees, absurd values. What cannot be placed is reported
+  // and left out; nothing non-finite or absurd goes further.
+  {
+    std::vector<std::string> warnings;
+    geographic = CheckCoordinates(polys, parser.BuildingIds, this->CRS, this->FileName, warnings);
+    for (const std::string& w : warnings)
+      vtkWarningMacro(<< w);
+  }
+
+  if (polys.empty() && !parser.BuildingIds.empty() && !unitLod.empty())
+  {
+    // Buildings with geometry, none of it usable: nothing to work on.
+    this->ReportError(std::string(this->FileName) + ": none of its " +
+      std::to_string(parser.BuildingIds.size()) + " buildings has usable " +
+      (this->LOD < 0 ? std::string("") : "LoD" + std::to_string(this->LOD) + " ") + "geometry");
+    return 0;
+  }
   if (polys.empty())
   {
-    vtkWarningMacro(<< this->FileName << ": no LOD" << this->LOD << " building polygons found");
+    if (this->LOD < 0)
+      vtkWarningMacro(<< this->FileName << ": no building polygons found (in any LoD)");
+    else
+      vtkWarningMacro(<< this->FileName << ": no LOD" << this->LOD << " building polygons found");
   }
 
   // Local origin.
@@ -1004,6 +1625,54 @@ int vtkCityGMLBuildingReader::RequestData(
   {
     enu.Reset(origin[0], origin[1], origin[2]);
   }
+  // Every ring into the local metric frame, in double precision (float32
+  // only on output): the classification below needs metric normals. CRS
+  // units (US survey feet, ...) become metres.
+  const double unit[3] = { geographic ? 1.0 : this->CRS->GetUnitFactor(),
+    geographic ? 1.0 : this->CRS->GetUnitFactor(), geographic ? 1.0 : this->CRS->GetVerticalUnitFactor() };
+  for (Polygon& p : polys)
+  {
+    for (Ring& r : p.Rings)
+    {
+      for (std::size_t i = 0; i < r.Coords.size(); i += 3)
+      {
+        double* c = &r.Coords[i];
+        if (geographic)
+        {
+          enu.Forward(c[0], c[1], c[2], c[0], c[1], c[2]);
+        }
+        else
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            c[k] = (c[k] - origin[k]) * unit[k];
+          }
+        }
+      }
+    }
+  }
+
+  {
+    std::vector<std::string> warnings;
+    DropImplausibleLocal(polys, parser.BuildingIds, warnings, this->FileName);
+    for (const std::string& w : warnings)
+      vtkWarningMacro(<< w);
+    if (polys.empty() && !unitLod.empty())
+    {
+      this->ReportError(std::string(this->FileName) + ": no building with usable coordinates remains");
+      return 0;
+    }
+  }
+  const int derivedUnits = ClassifyUnthematicPolygons(polys);
+  const int duplicates = AssignSurfaceIds(parser, polys);
+  if (duplicates > 0)
+  {
+    vtkWarningMacro(<< this->FileName << ": " << duplicates
+                    << " thematic surfaces repeat the gml:id of an earlier one (invalid GML); each is "
+                       "kept as its own surface (SurfaceId gets a '~N' suffix, SurfaceGmlId keeps the id "
+                       "as written)");
+  }
+  (void)derivedUnits;
 
   // Output.
   vtkIdType numRings = 0, numPoints = 0;
@@ -1047,6 +1716,10 @@ int vtkCityGMLBuildingReader::RequestData(
   textureIndex->SetName("TextureIndex");
   textureIndex->SetNumberOfValues(numRings);
   vtkStringArray* surfaceId = makeString("SurfaceId");
+  vtkStringArray* surfaceGmlId = makeString("SurfaceGmlId");
+  vtkNew<vtkUnsignedCharArray> derived;
+  derived->SetName("SurfaceDerived");
+  derived->SetNumberOfValues(numRings);
   vtkStringArray* polygonId = makeString("PolygonId");
   vtkStringArray* buildingId = makeString("BuildingId");
   vtkStringArray* partId = makeString("BuildingPartId");
@@ -1090,19 +1763,7 @@ int vtkCityGMLBuildingReader::RequestData(
       ids.resize(n);
       for (std::size_t i = 0; i < n; ++i)
       {
-        double local[3];
-        if (geographic)
-        {
-          enu.Forward(r.Coords[3 * i], r.Coords[3 * i + 1], r.Coords[3 * i + 2], local[0], local[1], local[2]);
-        }
-        else
-        {
-          for (int k = 0; k < 3; ++k)
-          {
-            local[k] = r.Coords[3 * i + k] - origin[k];
-          }
-        }
-        points->SetPoint(pointId, local);
+        points->SetPoint(pointId, &r.Coords[3 * i]);
         ids[i] = pointId++;
       }
       int tex = -1;
@@ -1129,7 +1790,9 @@ int vtkCityGMLBuildingReader::RequestData(
       }
       cells->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
       surfaceType->SetValue(cellId, static_cast<unsigned char>(p.SurfaceType));
-      surfaceId->SetValue(cellId, p.SurfaceId.empty() ? p.Id : p.SurfaceId);
+      surfaceId->SetValue(cellId, p.SurfaceId);
+      surfaceGmlId->SetValue(cellId, p.Surface >= 0 ? parser.Surfaces[p.Surface].GmlId : p.Id);
+      derived->SetValue(cellId, p.Derived ? 1 : 0);
       polygonId->SetValue(cellId, p.Id);
       buildingId->SetValue(cellId, parser.BuildingIds[p.Building]);
       partId->SetValue(cellId, p.PartId);
@@ -1139,7 +1802,9 @@ int vtkCityGMLBuildingReader::RequestData(
       lod->SetValue(cellId, static_cast<unsigned char>(p.LOD));
       textureIndex->SetValue(cellId, tex);
       unsigned char rgba[4] = { 0, 0, 0, 0 };
-      for (const std::string* key : { &p.Id, &p.SurfaceId, &p.Container })
+      static const std::string none;
+      const std::string& surfaceGml = p.Surface >= 0 ? parser.Surfaces[p.Surface].GmlId : none;
+      for (const std::string* key : { &p.Id, &surfaceGml, &p.Container })
       {
         auto m = key->empty() ? parser.Materials.end() : parser.Materials.find(*key);
         if (m != parser.Materials.end())
@@ -1164,6 +1829,7 @@ int vtkCityGMLBuildingReader::RequestData(
   cd->AddArray(ringIndex);
   cd->AddArray(lod);
   cd->AddArray(textureIndex);
+  cd->AddArray(derived);
   cd->SetScalars(surfaceType);
   if (anyMaterial)
     cd->AddArray(materialColor);
@@ -1195,15 +1861,50 @@ int vtkCityGMLBuildingReader::RequestData(
   };
   addString("FileName", this->FileName);
   addString("CityGMLVersion", this->Version);
-  addString("SrsName", parser.SrsName);
+  addString("SrsName", srsName);
+  addString("FileSrsName", parser.SrsName);
   addString("CRSDescription", this->CRS->GetDescription());
   addString("CRSKind", vtkUrbanLensCRS::KindToString(this->CRS->GetKind()));
   addInt("EPSG", this->CRS->GetEPSG());
   addInt("VerticalEPSG", this->CRS->GetVerticalEPSG());
   addVec("Origin", origin);
+  addVec("UnitFactor", unit); // metres per CRS unit along x, y, z: local = (crs - Origin) * UnitFactor
   addVec("OriginLatLonHeight", originLLH);
   addString("LocalFrame", geographic ? "enu" : "shifted");
   fd->AddArray(buildingIds);
+  {
+    // The LoD each output building was read from (its parts may differ: the highest).
+    vtkNew<vtkIntArray> buildingLod;
+    buildingLod->SetName("BuildingLOD");
+    buildingLod->SetNumberOfValues(buildingIds->GetNumberOfValues());
+    buildingLod->Fill(-1);
+    for (const Polygon& p : polys)
+    {
+      const int b = buildingMap[p.Building];
+      buildingLod->SetValue(b, std::max(buildingLod->GetValue(b), p.LOD));
+    }
+    fd->AddArray(buildingLod);
+  }
+  {
+    // One row per attribute of an output building (its parts' included).
+    vtkNew<vtkIntArray> index;
+    index->SetName("BuildingAttributeIndex");
+    vtkNew<vtkStringArray> name, value;
+    name->SetName("BuildingAttributeName");
+    value->SetName("BuildingAttributeValue");
+    for (const BuildingAttribute& a : parser.Attributes)
+    {
+      const int b = a.Building >= 0 ? buildingMap[a.Building] : -1;
+      if (b < 0)
+        continue;
+      index->InsertNextValue(b);
+      name->InsertNextValue(a.Name);
+      value->InsertNextValue(a.Value);
+    }
+    fd->AddArray(index);
+    fd->AddArray(name);
+    fd->AddArray(value);
+  }
   vtkNew<vtkStringArray> textures;
   textures->SetName("TextureFiles");
   std::string dir(this->FileName);
@@ -1221,13 +1922,14 @@ void vtkCityGMLBuildingReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "LOD: " << this->LOD << "\n";
+  os << indent << "LOD: " << (this->LOD < 0 ? std::string("highest per building") : std::to_string(this->LOD)) << "\n";
   os << indent << "BuildingIds:";
   for (const std::string& id : this->BuildingIds)
   {
     os << " " << id;
   }
   os << (this->BuildingIds.empty() ? " (all)\n" : "\n");
+  os << indent << "SrsNameOverride: " << (this->SrsNameOverride ? this->SrsNameOverride : "(none)") << "\n";
   os << indent << "OriginMode: " << (this->OriginMode == UserOrigin ? "User" : "Automatic") << "\n";
   os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
      << "\n";

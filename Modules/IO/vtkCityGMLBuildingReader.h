@@ -2,15 +2,24 @@
  * @class   vtkCityGMLBuildingReader
  * @brief   Reads CityGML 1.0, 2.0 and 3.0 buildings as polygons with their semantics.
  *
- * Every polygon of the chosen LOD that belongs to a `Building` (or one of its
- * `BuildingPart`s) becomes one polygon cell per ring: the exterior ring first
+ * Every polygon of the chosen LoD (see SetLOD) that belongs to a `Building`
+ * (or one of its `BuildingPart`s) becomes one polygon cell per ring: the exterior ring first
  * (`RingIndex` 0), then its interior rings (`RingIndex` 1, 2, ...). Rings keep
  * their own points, so a polygon's rings never share point ids with another
  * polygon. The triangulated surface, holes respected, is derived from this
  * output by vtkCityGMLPolygonTriangulator.
  *
- * Cell arrays: `SurfaceType` (see SurfaceTypes), `SurfaceId` (gml:id of the
- * thematic surface, or of the polygon where it has none), `PolygonId`,
+ * LoD0 footprints and roof edges, LoD1 to LoD4 solids and multi-surfaces are
+ * read; LoD3/LoD4 openings (Window, Door) are surfaces of their own, the
+ * walls keep the holes; LoD4 interiors (rooms, furniture, interior
+ * installations) are skipped.
+ *
+ * Cell arrays: `SurfaceType` (see SurfaceTypes), `SurfaceId` (one per
+ * thematic-surface element, unique: its gml:id, "~N" appended where the file
+ * repeats an id, "OWNER/Type[k]" where it has none; a polygon outside any
+ * thematic surface is a surface of its own), `SurfaceGmlId` (the gml:id as
+ * written, empty where none), `SurfaceDerived` (1 where the type was
+ * classified from the normal, see ClassifyByNormal), `PolygonId`,
  * `BuildingId` (the top-level building's gml:id), `BuildingPartId` (innermost
  * BuildingPart, empty if none), `BuildingIndex`, `PolygonIndex`, `RingIndex`,
  * `LOD`, `TextureIndex` (-1 where untextured), and `MaterialColor` (RGBA,
@@ -21,7 +30,23 @@
  * Field data: `CityGMLVersion`, `SrsName`, `CRSDescription`, `CRSKind`,
  * `EPSG`, `VerticalEPSG`, `Origin` (double, CRS units; latitude, longitude,
  * height for geographic CRSs), `OriginLatLonHeight` (NaN where unknown),
- * `LocalFrame` ("shifted" or "enu"), `TextureFiles`, `BuildingIds`.
+ * `LocalFrame` ("shifted" or "enu"), `TextureFiles`, `BuildingIds`,
+ * `BuildingLOD` (the LoD each output building was read from), `UnitFactor`
+ * (metres per CRS unit along x, y, z: local = (CRS - Origin) * UnitFactor),
+ * `FileSrsName` (the file's own srsName where SrsNameOverride replaced it).
+ *
+ * Building attributes, one row per attribute of an output building (its
+ * BuildingParts' included), in file order, in three field arrays of equal
+ * length: `BuildingAttributeIndex` (vtkIntArray, the building's
+ * BuildingIndex), `BuildingAttributeName` and `BuildingAttributeValue`
+ * (vtkStringArray, the value as written, trimmed). Read are the generic
+ * attributes by their name (1.0/2.0 `gen:stringAttribute name="..."`,
+ * int/double/date/uri/measure alike; 3.0 `genericAttribute` holding
+ * `gen:StringAttribute` ... with `gen:name`/`gen:value`) and, under their
+ * local element names, `name` (gml:name), `class`, `function`, `usage`,
+ * `roofType`, `measuredHeight`, `storeysAboveGround`, `storeysBelowGround`,
+ * `yearOfConstruction`, `yearOfDemolition`; only direct children of the
+ * Building or BuildingPart count (a surface's gml:name does not).
  *
  * City coordinates are large (UTM northings around 5.8e6 m), so points are
  * stored in float32 relative to a local origin kept in double precision;
@@ -30,6 +55,19 @@
  * The XML is parsed with expat (which VTK already carries) in one streaming
  * pass, independent of the CityGML version: elements are matched by local
  * name, so 1.0/2.0 `bldg:boundedBy` and 3.0 `core:boundary` read alike.
+ *
+ * Files compressed with gzip (`.gml.gz`) are read through zlib, streaming.
+ *
+ * Plausibility: coordinates that cannot belong to the declared CRS are
+ * reported with one warning each, naming the file and what was assumed:
+ * geographic values outside +-90/+-180 that fit longitude first are swapped,
+ * values that cannot be degrees at all drop the CRS (read as metres, no
+ * latitude/longitude); shells that turn clockwise in latitude-first order
+ * (longitude written first) are swapped; projected coordinates outside the
+ * CRS's area of use but inside it swapped are swapped, otherwise warned
+ * about. A building with a coordinate beyond 1e8 (heights 1e5), or whose
+ * local coordinates are not finite or over 1000 km from the origin, is left
+ * out with a warning; when no building remains that is an error.
  *
  * Bad input is reported with VTK error events whose messages name the file,
  * line and element. Per-polygon problems (a posList whose length is not a
@@ -47,6 +85,10 @@
 #include <vector>
 
 class vtkUrbanLensCRS;
+namespace urbanlens_io
+{
+struct ParsedCity;
+}
 
 class URBANLENSIO_EXPORT vtkCityGMLBuildingReader : public vtkPolyDataAlgorithm
 {
@@ -64,10 +106,32 @@ public:
     ClosureSurface = 4,
     OuterCeilingSurface = 5,
     OuterFloorSurface = 6,
-    NumberOfSurfaceTypes = 7
+    WindowSurface = 7, ///< a bldg:Window / con:Window opening (LoD3, LoD4)
+    DoorSurface = 8,   ///< a bldg:Door / con:Door opening
+    NumberOfSurfaceTypes = 9
   };
-  /** "Wall", "Roof", "Ground", "Closure", "OuterCeiling", "OuterFloor" or "Other". */
+  /** "Wall", "Roof", "Ground", "Closure", "OuterCeiling", "OuterFloor", "Window", "Door" or "Other". */
   static const char* GetSurfaceTypeName(int type);
+
+  ///@{
+  /**
+   * How polygons of buildings without thematic surfaces are classified
+   * (SurfaceDerived 1): by the z component nz of the outward unit normal
+   * (orientation taken from the sign of the shell's volume). |nz| <=
+   * WallNormalLimit (0.17, within about 10 degrees of vertical) is a wall;
+   * nz above it a roof; below -WallNormalLimit a ground surface where the
+   * polygon reaches down to within GroundHeightTolerance (0.1 m) of the
+   * building's lowest point, otherwise an outer ceiling (an overhang).
+   */
+  static constexpr double WallNormalLimit = 0.17;
+  static constexpr double GroundHeightTolerance = 0.1;
+  static int ClassifyByNormal(double nz, double polygonMinZ, double buildingMinZ);
+  ///@}
+
+  enum LODModes
+  {
+    HighestLOD = -1 ///< per building, the highest LoD it has
+  };
 
   enum OriginModes
   {
@@ -82,8 +146,12 @@ public:
   ///@}
 
   ///@{
-  /** Level of detail whose geometry is read (default 2). */
-  vtkSetClampMacro(LOD, int, 0, 4);
+  /**
+   * Level of detail whose geometry is read: 0 to 4, or HighestLOD (the
+   * default), the highest each building (or building part) has. Buildings
+   * without the requested LoD are left out, with one warning.
+   */
+  vtkSetClampMacro(LOD, int, HighestLOD, 4);
   vtkGetMacro(LOD, int);
   ///@}
 
@@ -96,6 +164,16 @@ public:
   void AddBuildingId(const std::string& id);
   void RemoveAllBuildingIds();
   int GetNumberOfBuildingIds() const { return static_cast<int>(this->BuildingIds.size()); }
+  ///@}
+
+  ///@{
+  /**
+   * A CRS that replaces the file's srsName (any form SetSrsName of
+   * vtkUrbanLensCRS understands, e.g. "EPSG:25833"); empty (the default)
+   * uses the file's. For files with a missing or wrong srsName.
+   */
+  vtkSetStringMacro(SrsNameOverride);
+  vtkGetStringMacro(SrsNameOverride);
   ///@}
 
   ///@{
@@ -132,6 +210,13 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /**
+   * Parses FileName into `city` (raw CRS coordinates, the file's semantics);
+   * RequestData does the rest. Returns false, with city.Fatal set, when
+   * nothing could be read. Subclasses read other formats.
+   */
+  virtual bool ReadFile(urbanlens_io::ParsedCity& city);
+
 private:
   vtkCityGMLBuildingReader(const vtkCityGMLBuildingReader&) = delete;
   void operator=(const vtkCityGMLBuildingReader&) = delete;
@@ -139,7 +224,8 @@ private:
   void ReportError(const std::string& message);
 
   char* FileName = nullptr;
-  int LOD = 2;
+  int LOD = HighestLOD;
+  char* SrsNameOverride = nullptr;
   std::vector<std::string> BuildingIds;
   int OriginMode = AutomaticOrigin;
   double Origin[3] = { 0.0, 0.0, 0.0 };

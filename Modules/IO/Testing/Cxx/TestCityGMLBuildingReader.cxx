@@ -27,6 +27,9 @@
 
 #include <gtest/gtest.h>
 
+#include <GeographicLib/Geodesic.hpp>
+#include <proj.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -50,13 +53,13 @@ struct ErrorCatcher
 {
   vtkNew<vtkCallbackCommand> Command;
   std::vector<std::string> Messages;
-  explicit ErrorCatcher(vtkObject* o)
+  explicit ErrorCatcher(vtkObject* o, unsigned long event = vtkCommand::ErrorEvent)
   {
     this->Command->SetClientData(this);
     this->Command->SetCallback([](vtkObject*, unsigned long, void* cd, void* call) {
       static_cast<ErrorCatcher*>(cd)->Messages.emplace_back(static_cast<const char*>(call));
     });
-    o->AddObserver(vtkCommand::ErrorEvent, this->Command);
+    o->AddObserver(event, this->Command);
   }
   bool Has(const std::string& part) const
   {
@@ -95,6 +98,27 @@ std::string FieldString(vtkPolyData* pd, const char* name)
   return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
 }
 
+// Latitude, longitude (WGS 84) of easting/northing xy in EPSG:code, by PROJ.
+bool ProjLatLon(int code, const double* xy, double latLon[2], const char* target = "EPSG:4326")
+{
+  PJ_CONTEXT* ctx = proj_context_create();
+  PJ* op = proj_create_crs_to_crs(ctx, ("EPSG:" + std::to_string(code)).c_str(), target, nullptr);
+  PJ* norm = op ? proj_normalize_for_visualization(ctx, op) : nullptr;
+  bool ok = false;
+  if (norm)
+  {
+    PJ_COORD out = proj_trans(norm, PJ_FWD, proj_coord(xy[0], xy[1], 0, 0));
+    latLon[0] = out.xy.y;
+    latLon[1] = out.xy.x;
+    ok = std::isfinite(latLon[0]) && std::isfinite(latLon[1]);
+    proj_destroy(norm);
+  }
+  if (op)
+    proj_destroy(op);
+  proj_context_destroy(ctx);
+  return ok;
+}
+
 struct FileCase
 {
   const char* File;
@@ -102,6 +126,10 @@ struct FileCase
   Counts Expected;
   int EPSG;
   const char* Kind;
+  int Lod = 2;          // every building's
+  bool Derived = false; // surface types classified from normals
+  int Windows = 0, Doors = 0;
+  bool LatLon = true; // the CRS gives latitude/longitude
 };
 
 // From SOURCES.md (B / W / R / G / C) and the srsName of each file.
@@ -114,6 +142,19 @@ const FileCase Cases[] = {
   { "berlin_open_data_sample_data.citygml", "1.0", { 61, 793, 249, 83, 0 }, 25833, "utm" },
   { "LoD2_32_330_5731_1_NW.gml", "1.0", { 1, 80, 1, 1, 0 }, 25832, "utm" },
   { "lod2_buildings_v3.gml", "3.0", { 100, 400, 200, 100, 0 }, 3068, "soldner" },
+  { "3880_5819.gml", "1.0", { 3, 12, 8, 3, 0 }, 25833, "utm" },
+  // Outer shells: the openings outside the interior room (2 windows, 1 door
+  // in both files; the LoD4 room has 3 more).
+  { "Building_LOD3-EPSG25832.gml", "2.0", { 1, 4, 2, 1, 0 }, 25832, "utm", 3, false, 2, 1 },
+  { "Building_LOD4-EPSG25832.gml", "2.0", { 1, 4, 2, 1, 0 }, 25832, "utm", 4, false, 2, 1 },
+  // LoD1 blocks, 1547 polygons in lod1Solid: flat-roofed blocks, so one roof
+  // and one ground each, the rest walls.
+  { "Potsdam_LoD1.gml", "1.0", { 97, 1547 - 2 * 97, 97, 97, 0 }, 25833, "utm", 1, true },
+  // A bare LoD2 gml:Solid of 9 polygons: a gabled house, 6 walls (two gable
+  // pentagons), 2 roof planes, 1 ground; no srsName.
+  { "b1_lod2_s.gml", "2.0", { 1, 6, 2, 1, 0 }, 0, "unknown", 2, true, 0, 0, false },
+  // CH1903 by name: Swiss LV03; 4 buildings with 6 BuildingParts.
+  { "zurich-lod2-citygml1.xml", "1.0", { 4, 45, 12, 4, 0 }, 21781, "projected" },
 };
 
 class ShippedFile : public ::testing::TestWithParam<FileCase>
@@ -138,6 +179,25 @@ TEST_P(ShippedFile, CountsVersionAndCRS)
   EXPECT_EQ(reader->GetCityGMLVersion(), c.Version);
   EXPECT_EQ(reader->GetCRS()->GetEPSG(), c.EPSG);
   EXPECT_EQ(FieldString(out, "CRSKind"), c.Kind);
+  auto* lods = vtkIntArray::SafeDownCast(out->GetFieldData()->GetArray("BuildingLOD"));
+  ASSERT_NE(lods, nullptr);
+  for (vtkIdType b = 0; b < lods->GetNumberOfValues(); ++b)
+    EXPECT_EQ(lods->GetValue(b), c.Lod);
+  auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
+  auto* derived = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceDerived"));
+  auto* sid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("SurfaceId"));
+  ASSERT_NE(derived, nullptr);
+  std::set<std::string> windows, doors;
+  for (vtkIdType i = 0; i < out->GetNumberOfCells(); ++i)
+  {
+    EXPECT_EQ(derived->GetValue(i) != 0, c.Derived) << i;
+    if (type->GetValue(i) == vtkCityGMLBuildingReader::WindowSurface)
+      windows.insert(sid->GetValue(i));
+    if (type->GetValue(i) == vtkCityGMLBuildingReader::DoorSurface)
+      doors.insert(sid->GetValue(i));
+  }
+  EXPECT_EQ(static_cast<int>(windows.size()), c.Windows);
+  EXPECT_EQ(static_cast<int>(doors.size()), c.Doors);
   // Points are float32, small, and every cell carries its semantics.
   EXPECT_EQ(out->GetPoints()->GetDataType(), VTK_FLOAT);
   double b[6];
@@ -154,10 +214,19 @@ TEST_P(ShippedFile, CountsVersionAndCRS)
   {
     ASSERT_FALSE(bid->GetValue(i).empty());
   }
-  // Origin lat/lon: every shipped CRS here can be inverted.
+  // Origin lat/lon: where the file names a CRS.
   auto* llh = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("OriginLatLonHeight"));
   ASSERT_NE(llh, nullptr);
-  EXPECT_TRUE(std::isfinite(llh->GetComponent(0, 0)));
+  EXPECT_EQ(std::isfinite(llh->GetComponent(0, 0)), c.LatLon);
+  if (c.LatLon)
+  {
+    // PROJ as the oracle, from the code the file names (the table above),
+    // not from what the reader understood: the origin's lat/lon to 1e-7 deg.
+    double expected[2];
+    ASSERT_TRUE(ProjLatLon(c.EPSG, reader->GetLocalOrigin(), expected));
+    EXPECT_NEAR(llh->GetComponent(0, 0), expected[0], 1e-7);
+    EXPECT_NEAR(llh->GetComponent(0, 1), expected[1], 1e-7);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllShippedFiles, ShippedFile, ::testing::ValuesIn(Cases),
@@ -386,7 +455,18 @@ TEST(CityGMLBuildingReader, SrsNameForms)
     { "urn:ogc:def:crs:EPSG::28992", 28992, 0, vtkUrbanLensCRS::OtherProjected },
     { "http://www.opengis.net/def/crs/EPSG/0/25833", 25833, 0, vtkUrbanLensCRS::UTM },
     { "http://www.opengis.net/def/crs/EPSG/0/4979", 4979, 0, vtkUrbanLensCRS::Geographic },
-    { "EPSG:6697", 6697, 0, vtkUrbanLensCRS::Geographic },
+    // JGD2011 + JGD2011 (vertical) height: PROJ knows the compound's parts.
+    { "EPSG:6697", 6697, 6695, vtkUrbanLensCRS::Geographic },
+    { "urn:ogc:def:crs:EPSG::25832+5783", 25832, 5783, vtkUrbanLensCRS::UTM },
+    { "http://www.opengis.net/def/crs-compound?1=http://www.opengis.net/def/crs/EPSG/0/25833&2=http://www.opengis.net/def/crs/EPSG/0/7837",
+      25833, 7837, vtkUrbanLensCRS::UTM },
+    { "CH1903", 21781, 0, vtkUrbanLensCRS::OtherProjected },
+    { "CH1903+ / LV95", 2056, 0, vtkUrbanLensCRS::OtherProjected },
+    { "Amersfoort / RD New", 28992, 0, vtkUrbanLensCRS::OtherProjected },
+    { "urn:ogc:def:crs:OGC:1.3:CRS84", 4326, 0, vtkUrbanLensCRS::Geographic },
+    { "EPSG:3068", 3068, 0, vtkUrbanLensCRS::Soldner },
+    { "EPSG:2263", 2263, 0, vtkUrbanLensCRS::OtherProjected },
+    { "EPSG:999999", 999999, 0, vtkUrbanLensCRS::Unknown },
     { "local-grid", 0, 0, vtkUrbanLensCRS::Unknown },
   };
   for (const auto& f : forms)
@@ -395,7 +475,12 @@ TEST(CityGMLBuildingReader, SrsNameForms)
     EXPECT_EQ(crs->GetEPSG(), f.EPSG) << f.Name;
     EXPECT_EQ(crs->GetVerticalEPSG(), f.Vertical) << f.Name;
     EXPECT_EQ(crs->GetKind(), f.Kind) << f.Name;
+    EXPECT_EQ(crs->CanConvertToGeographic(), f.Kind != vtkUrbanLensCRS::Unknown) << f.Name;
   }
+  crs->SetSrsName("urn:ogc:def:crs:OGC:1.3:CRS84");
+  EXPECT_TRUE(crs->GetLongitudeFirst());
+  crs->SetSrsName("EPSG:4326");
+  EXPECT_FALSE(crs->GetLongitudeFirst());
   // UTM 33N: E 500000 lies on the central meridian 15 E.
   crs->SetSrsName("EPSG:25833");
   double xy[3] = { 500000, 5800000, 0 }, llh[3];
@@ -433,7 +518,9 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadInput,
   ::testing::Values(BadCase{ "missing.gml", "cannot open file" },
     BadCase{ "empty.gml", "file is empty" }, BadCase{ "truncated.gml", "XML error" },
     BadCase{ "malformed.gml", "mismatched tag" },
-    BadCase{ "not_citygml.xml", "not a CityGML document (root element is <kml>" }),
+    BadCase{ "not_citygml.xml", "not a CityGML document (root element is <kml>" },
+    BadCase{ "truncated_gzip.gml.gz", "gzip data is truncated or corrupt after" },
+    BadCase{ "corrupt.gml.gz", "cannot read gzip data after 0 bytes: invalid distance too far back" }),
   [](const ::testing::TestParamInfo<BadCase>& info) { return TestNameOfFile(info.param.File); });
 
 TEST(CityGMLBuildingReader, BadPolygonsAreReportedAndSkipped)
@@ -454,5 +541,389 @@ TEST(CityGMLBuildingReader, BadPolygonsAreReportedAndSkipped)
   ASSERT_EQ(out->GetNumberOfCells(), 1);
   auto* pid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("PolygonId"));
   EXPECT_EQ(pid->GetValue(0), "P_good");
+}
+
+std::string TestFile(const std::string& name)
+{
+  return std::string(URBANLENS_TEST_DATA_DIR) + "/" + name;
+}
+
+// Per building: surface type -> number of distinct SurfaceIds, and whether
+// every cell is flagged derived.
+std::map<std::string, std::map<int, std::set<std::string>>> SurfacesByBuilding(vtkPolyData* pd)
+{
+  std::map<std::string, std::map<int, std::set<std::string>>> out;
+  auto* type = vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("SurfaceType"));
+  auto* sid = vtkStringArray::SafeDownCast(pd->GetCellData()->GetAbstractArray("SurfaceId"));
+  auto* bid = vtkStringArray::SafeDownCast(pd->GetCellData()->GetAbstractArray("BuildingId"));
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+    out[bid->GetValue(c)][type->GetValue(c)].insert(sid->GetValue(c));
+  return out;
+}
+
+TEST(CityGMLBuildingReader, ClassifyByNormalThresholds)
+{
+  using R = vtkCityGMLBuildingReader;
+  // Within about 10 degrees of vertical: a wall (sin 10 deg = 0.1736).
+  EXPECT_EQ(R::ClassifyByNormal(0.0, 0, 0), R::WallSurface);
+  EXPECT_EQ(R::ClassifyByNormal(std::sin(9.0 * M_PI / 180), 0, 0), R::WallSurface);
+  EXPECT_EQ(R::ClassifyByNormal(-std::sin(9.0 * M_PI / 180), 0, 0), R::WallSurface);
+  // A 79-degree steep roof plane is still a roof.
+  EXPECT_EQ(R::ClassifyByNormal(std::cos(79.0 * M_PI / 180), 5, 0), R::RoofSurface);
+  EXPECT_EQ(R::ClassifyByNormal(1.0, 5, 0), R::RoofSurface);
+  // Facing down: ground at the bottom, an overhang's underside above it.
+  EXPECT_EQ(R::ClassifyByNormal(-1.0, 0.05, 0), R::GroundSurface);
+  EXPECT_EQ(R::ClassifyByNormal(-1.0, 3.0, 0), R::OuterCeilingSurface);
+}
+
+TEST(CityGMLBuildingReader, SolidsWithoutThematicSurfacesAreClassifiedByNormal)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(TestFile("solids_without_surfaces.gml").c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  auto s = SurfacesByBuilding(out);
+  using R = vtkCityGMLBuildingReader;
+  // The file's comment gives the boxes; B is written inside out and must
+  // still have its roof on top.
+  for (const char* b : { "BlockA", "BlockB" })
+  {
+    EXPECT_EQ(s[b][R::WallSurface].size(), 4u) << b;
+    EXPECT_EQ(s[b][R::RoofSurface].size(), 1u) << b;
+    EXPECT_EQ(s[b][R::GroundSurface].size(), 1u) << b;
+    EXPECT_EQ(s[b].size(), 3u) << b;
+  }
+  EXPECT_EQ(s["BlockC"][R::WallSurface].size(), 5u);
+  EXPECT_EQ(s["BlockC"][R::RoofSurface].size(), 1u);
+  EXPECT_EQ(s["BlockC"][R::GroundSurface].size(), 1u);
+  EXPECT_EQ(s["BlockC"][R::OuterCeilingSurface].size(), 1u);
+  // Roofs of the boxes lie at their top (z = 5 and 12 m above 30 m).
+  auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
+  auto* bid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("BuildingId"));
+  const double* origin = reader->GetLocalOrigin();
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    double b[6];
+    out->GetCell(c)->GetBounds(b);
+    if (type->GetValue(c) == R::RoofSurface && bid->GetValue(c) != "BlockC")
+      EXPECT_NEAR(origin[2] + b[4], bid->GetValue(c) == "BlockA" ? 35.0 : 42.0, 1e-4);
+    if (type->GetValue(c) == R::GroundSurface)
+      EXPECT_NEAR(origin[2] + b[5], 30.0, 1e-4);
+  }
+  auto* lod = vtkIntArray::SafeDownCast(out->GetFieldData()->GetArray("BuildingLOD"));
+  EXPECT_EQ(lod->GetValue(0), 1);
+  EXPECT_EQ(lod->GetValue(2), 2);
+}
+
+TEST(CityGMLBuildingReader, OneSurfacePerThematicElement)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(TestFile("surface_ids.gml").c_str());
+  ErrorCatcher warnings(reader, vtkCommand::WarningEvent);
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  auto s = SurfacesByBuilding(out);
+  using R = vtkCityGMLBuildingReader;
+  // One WallSurface without gml:id holding 4 polygons is one wall.
+  ASSERT_EQ(s["Ids"][R::WallSurface].size(), 1u);
+  EXPECT_EQ(*s["Ids"][R::WallSurface].begin(), "Ids/Wall[1]");
+  EXPECT_EQ(*s["Ids"][R::RoofSurface].begin(), "Ids/Roof[1]");
+  EXPECT_EQ(*s["Ids"][R::GroundSurface].begin(), "G1");
+  // Four WallSurfaces sharing one gml:id are four walls.
+  EXPECT_EQ(s["Dups"][R::WallSurface],
+    (std::set<std::string>{ "W_dup", "W_dup~2", "W_dup~3", "W_dup~4" }));
+  auto* gml = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("SurfaceGmlId"));
+  auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
+  auto* bid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("BuildingId"));
+  int dupCells = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (bid->GetValue(c) == "Dups" && type->GetValue(c) == R::WallSurface)
+    {
+      EXPECT_EQ(gml->GetValue(c), "W_dup");
+      ++dupCells;
+    }
+    if (bid->GetValue(c) == "Ids" && type->GetValue(c) == R::WallSurface)
+      EXPECT_EQ(gml->GetValue(c), "");
+  }
+  EXPECT_EQ(dupCells, 4); // polygons sharing a gml:id but not their geometry are all kept
+  ASSERT_EQ(warnings.Messages.size(), 1u);
+  EXPECT_TRUE(warnings.Has("surface_ids.gml: 3 thematic surfaces repeat the gml:id"));
+  // The generated ids are stable: a second read gives the same.
+  reader->Modified();
+  reader->Update();
+  EXPECT_EQ(SurfacesByBuilding(reader->GetOutput()), s);
+}
+
+TEST(CityGMLBuildingReader, RequestedLODAndHighestByDefault)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile("Building_LOD3-EPSG25832.gml").c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  // The file has 24 gml:Polygons (all LoD3) and 3 gml:interior rings: the
+  // walls keep their window and door holes.
+  auto* ring = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("RingIndex"));
+  auto* lod = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("LOD"));
+  auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
+  int exteriors = 0, holes = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    EXPECT_EQ(lod->GetValue(c), 3);
+    exteriors += ring->GetValue(c) == 0;
+    if (ring->GetValue(c) > 0)
+    {
+      ++holes;
+      EXPECT_EQ(type->GetValue(c), vtkCityGMLBuildingReader::WallSurface);
+    }
+  }
+  EXPECT_EQ(exteriors, 24);
+  EXPECT_EQ(holes, 3);
+
+  // LoD4: the outer shell only; the file has 24 gml:Polygons outside its
+  // interiorRoom (974 inside: room walls and furniture).
+  reader->SetFileName(DataFile("Building_LOD4-EPSG25832.gml").c_str());
+  reader->Update();
+  exteriors = 0;
+  ring = vtkIntArray::SafeDownCast(reader->GetOutput()->GetCellData()->GetArray("RingIndex"));
+  for (vtkIdType c = 0; c < ring->GetNumberOfValues(); ++c)
+    exteriors += ring->GetValue(c) == 0;
+  EXPECT_EQ(exteriors, 24);
+
+  // A requested LoD the building does not have: nothing usable, an error.
+  reader->SetLOD(2);
+  ErrorCatcher errors(reader);
+  reader->Update();
+  EXPECT_TRUE(errors.Has("none of its 1 buildings has usable LoD2 geometry"));
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 0);
+  reader->SetLOD(4);
+  reader->Update();
+  EXPECT_EQ(CountSurfaces(reader->GetOutput()).Walls, 4);
+}
+
+TEST(CityGMLBuildingReader, SoldnerBerlinOriginAndDatumShift)
+{
+  // EPSG 3068's natural origin (false easting 40000 m, northing 10000 m) is
+  // 52 25 07.1338 N, 13 37 37.9332 E on DHDN (EPSG's published parameters).
+  const double lat0 = 52.0 + 25.0 / 60 + 7.1338 / 3600, lon0 = 13.0 + 37.0 / 60 + 37.9332 / 3600;
+  vtkNew<vtkUrbanLensCRS> crs;
+  ASSERT_TRUE(crs->SetSrsName("urn:ogc:def:crs,crs:EPSG:6.12:3068,crs:EPSG:6.12:5783"));
+  const double xy[3] = { 40000, 10000, 0 };
+  double dhdn[2];
+  ASSERT_TRUE(ProjLatLon(3068, xy, dhdn, "EPSG:4314")); // DHDN geographic
+  EXPECT_NEAR(dhdn[0], lat0, 1e-8);
+  EXPECT_NEAR(dhdn[1], lon0, 1e-8);
+  // The reader's WGS 84 lat/lon includes the DHDN -> ETRS89 shift, about
+  // 150 m around Berlin (EPSG 1776: 598 m, 74 m, 418 m geocentric).
+  double llh[3];
+  ASSERT_TRUE(crs->ToGeographic(xy, llh));
+  double shift;
+  GeographicLib::Geodesic::WGS84().Inverse(lat0, lon0, llh[0], llh[1], shift);
+  EXPECT_GT(shift, 100.0);
+  EXPECT_LT(shift, 200.0);
+  double expected[2];
+  ASSERT_TRUE(ProjLatLon(3068, xy, expected));
+  EXPECT_NEAR(llh[0], expected[0], 1e-9);
+  EXPECT_NEAR(llh[1], expected[1], 1e-9);
+}
+
+TEST(CityGMLBuildingReader, USSurveyFeetBecomeMetres)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(TestFile("us_feet.gml").c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  // The US survey foot is 1200/3937 m; the box is 10 x 20 x 5 m (file comment).
+  EXPECT_NEAR(reader->GetCRS()->GetUnitFactor(), 1200.0 / 3937.0, 1e-12);
+  auto* unit = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("UnitFactor"));
+  ASSERT_NE(unit, nullptr);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(unit->GetComponent(0, k), 1200.0 / 3937.0, 1e-12);
+  double b[6];
+  out->GetBounds(b);
+  EXPECT_NEAR(b[1] - b[0], 10.0, 1e-3);
+  EXPECT_NEAR(b[3] - b[2], 20.0, 1e-3);
+  EXPECT_NEAR(b[5] - b[4], 5.0, 1e-3);
+  double expected[2];
+  ASSERT_TRUE(ProjLatLon(2263, reader->GetLocalOrigin(), expected));
+  auto* llh = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("OriginLatLonHeight"));
+  EXPECT_NEAR(llh->GetComponent(0, 0), expected[0], 1e-7);
+  EXPECT_NEAR(llh->GetComponent(0, 1), expected[1], 1e-7);
+}
+
+TEST(CityGMLBuildingReader, SrsNameOverride)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile("b1_lod2_s.gml").c_str());
+  reader->SetSrsNameOverride("EPSG:25833");
+  reader->Update();
+  EXPECT_EQ(reader->GetCRS()->GetEPSG(), 25833);
+  EXPECT_EQ(FieldString(reader->GetOutput(), "SrsName"), "EPSG:25833");
+  EXPECT_EQ(FieldString(reader->GetOutput(), "FileSrsName"), "");
+}
+
+// ---- plausibility: one synthetic file per case (see each file's comment).
+struct PlausibilityCase
+{
+  const char* File;
+  const char* Warning; // part of the one warning expected
+  bool LatLon;         // lat/lon of the origin known afterwards
+  double Lat, Lon;     // expected origin lat/lon (where known), 0.001 deg
+  int Buildings;
+};
+
+class Plausibility : public ::testing::TestWithParam<PlausibilityCase>
+{
+};
+
+TEST_P(Plausibility, OneWarningRightPlaceRightSize)
+{
+  const PlausibilityCase& c = GetParam();
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(TestFile(c.File).c_str());
+  ErrorCatcher warnings(reader, vtkCommand::WarningEvent);
+  ErrorCatcher errors(reader);
+  reader->Update();
+  EXPECT_TRUE(errors.Messages.empty());
+  if (*c.Warning)
+  {
+    ASSERT_EQ(warnings.Messages.size(), 1u);
+    EXPECT_TRUE(warnings.Has(c.File)) << warnings.Messages[0];
+    EXPECT_TRUE(warnings.Has(c.Warning)) << warnings.Messages[0];
+  }
+  else
+  {
+    EXPECT_TRUE(warnings.Messages.empty()) << warnings.Messages[0];
+  }
+  vtkPolyData* out = reader->GetOutput();
+  EXPECT_EQ(CountSurfaces(out).Buildings, c.Buildings);
+  // Every box is 10 m east-west x (10 or) 20 m north-south x 5 m: not
+  // mirrored, not stretched.
+  for (vtkIdType b = 0; b < c.Buildings; ++b)
+  {
+    double lo[3] = { 1e30, 1e30, 1e30 }, hi[3] = { -1e30, -1e30, -1e30 };
+    auto* index = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("BuildingIndex"));
+    for (vtkIdType i = 0; i < out->GetNumberOfCells(); ++i)
+    {
+      if (index->GetValue(i) != b)
+        continue;
+      double cb[6];
+      out->GetCell(i)->GetBounds(cb);
+      for (int k = 0; k < 3; ++k)
+        lo[k] = std::min(lo[k], cb[2 * k]), hi[k] = std::max(hi[k], cb[2 * k + 1]);
+    }
+    EXPECT_NEAR(hi[0] - lo[0], 10.0, 0.02) << c.File;
+    EXPECT_NEAR(hi[2] - lo[2], 5.0, 0.02) << c.File;
+    EXPECT_TRUE(std::fabs(hi[1] - lo[1] - 20.0) < 0.02 || std::fabs(hi[1] - lo[1] - 10.0) < 0.02) << c.File;
+  }
+  auto* llh = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("OriginLatLonHeight"));
+  EXPECT_EQ(std::isfinite(llh->GetComponent(0, 0)), c.LatLon) << c.File;
+  if (c.LatLon)
+  {
+    EXPECT_NEAR(llh->GetComponent(0, 0), c.Lat, 1e-3) << c.File;
+    EXPECT_NEAR(llh->GetComponent(0, 1), c.Lon, 1e-3) << c.File;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, Plausibility,
+  ::testing::Values(
+    PlausibilityCase{ "geographic_metres.gml", "cannot be degrees of the geographic CRS EPSG:4326", false, 0, 0, 1 },
+    PlausibilityCase{ "lonlat_tokyo.gml", "not a latitude of the geographic CRS EPSG:4326", true, 35.681, 139.767, 1 },
+    PlausibilityCase{ "lonlat_berlin.gml", "3 of 3 building shells turn clockwise", true, 52.501, 13.4, 3 },
+    PlausibilityCase{ "latlon_berlin.gml", "", true, 52.501, 13.4, 3 },
+    PlausibilityCase{ "northing_first.gml", "inside it with the axes swapped", true, 52.519, 13.379, 1 },
+    PlausibilityCase{ "absurd_coordinates.gml", "1 building left out: coordinates too large for any CRS (Absurd", true, 52.519, 13.379, 1 }),
+  [](const ::testing::TestParamInfo<PlausibilityCase>& info) { return TestNameOfFile(info.param.File); });
+
+TEST(CityGMLBuildingReader, LocalCoordinatesInAProjectedCRSAreWarnedAbout)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile("lod2_buildings_v3.gml").c_str());
+  ErrorCatcher warnings(reader, vtkCommand::WarningEvent);
+  reader->Update();
+  EXPECT_TRUE(warnings.Has("lie outside the area of use of EPSG:3068"));
+}
+
+TEST(CityGMLBuildingReader, GzipFileReadsLikeThePlainOne)
+{
+  // Testing/Data/CityGML_v2.gml.gz is `gzip -9 -n` of Data/CityGML_v2.gml.
+  vtkNew<vtkCityGMLBuildingReader> plain, gz;
+  plain->SetFileName(DataFile("CityGML_v2.gml").c_str());
+  gz->SetFileName(TestFile("CityGML_v2.gml.gz").c_str());
+  ErrorCatcher errors(gz);
+  plain->Update();
+  gz->Update();
+  EXPECT_TRUE(errors.Messages.empty());
+  vtkPolyData* a = plain->GetOutput();
+  vtkPolyData* b = gz->GetOutput();
+  ASSERT_GT(a->GetNumberOfCells(), 0);
+  ASSERT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells());
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    ASSERT_EQ(p[0], q[0]);
+    ASSERT_EQ(p[1], q[1]);
+    ASSERT_EQ(p[2], q[2]);
+  }
+  EXPECT_EQ(CountSurfaces(b).Walls, 8);
+}
+
+std::vector<std::array<std::string, 3>> AttributeRows(vtkPolyData* pd)
+{
+  vtkFieldData* fd = pd->GetFieldData();
+  auto* index = vtkIntArray::SafeDownCast(fd->GetArray("BuildingAttributeIndex"));
+  auto* name = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeName"));
+  auto* value = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeValue"));
+  auto* ids = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingIds"));
+  std::vector<std::array<std::string, 3>> rows;
+  if (!index || !name || !value)
+    return rows;
+  EXPECT_EQ(name->GetNumberOfValues(), index->GetNumberOfValues());
+  EXPECT_EQ(value->GetNumberOfValues(), index->GetNumberOfValues());
+  for (vtkIdType i = 0; i < index->GetNumberOfValues(); ++i)
+    rows.push_back({ { ids->GetValue(index->GetValue(i)), name->GetValue(i), value->GetValue(i) } });
+  return rows;
+}
+
+TEST(CityGMLBuildingReader, BuildingAttributesTwoZeroEncoding)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(TestFile("attributes.gml").c_str());
+  reader->Update();
+  // As the file's comment lists them, in file order; the wall's gml:name is not one.
+  const std::vector<std::array<std::string, 3>> expected = {
+    { { "A", "name", "Rathaus" } }, { { "A", "class", "1000" } },
+    { { "A", "function", "31001_3010" } }, { { "A", "function", "31001_2000" } },
+    { { "A", "Landmark", "yes" } }, { { "A", "Floors", "4" } }, { { "A", "Eaves", "12.5" } },
+    { { "A", "yearOfConstruction", "1911" } }, { { "A", "roofType", "1000" } },
+    { { "A", "measuredHeight", "5.0" } }, { { "A", "storeysAboveGround", "4" } },
+    { { "A", "PartUse", "shop" } },
+  };
+  EXPECT_EQ(AttributeRows(reader->GetOutput()), expected);
+  // Only the selected building's rows, indexed by its output BuildingIndex.
+  reader->AddBuildingId("B");
+  reader->Update();
+  EXPECT_TRUE(AttributeRows(reader->GetOutput()).empty());
+}
+
+TEST(CityGMLBuildingReader, BuildingAttributesThreeZeroEncoding)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(DataFile("FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml").c_str());
+  reader->Update();
+  std::map<std::string, std::string> got;
+  for (const auto& r : AttributeRows(reader->GetOutput()))
+    got[r[1]] = r[2];
+  // Values as written in the file (gen:MeasureAttribute, gen:StringAttribute, con:/bldg: properties).
+  EXPECT_EQ(got["GrossPlannedArea"], "120.0");
+  EXPECT_EQ(got["ConstructionMethod"], "New Building");
+  EXPECT_EQ(got["IsLandmarked"], "NO");
+  EXPECT_EQ(got["name"], "AC14-FZK-Haus");
+  EXPECT_EQ(got["roofType"], "1030");
+  EXPECT_EQ(got["storeysAboveGround"], "2");
+  EXPECT_EQ(got.size(), 10u);
 }
 }
