@@ -118,17 +118,25 @@ int ParseReaderOption(const std::vector<std::string>& args, std::size_t& i, Read
   return 1;
 }
 
-bool LoadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
+vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(
+  const std::string& file, const ReaderOptions& options, MessageCollector& messages)
 {
   // CityJSON or CityGML, by the file's extension or content.
-  city.Reader.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.c_str()));
+  vtkSmartPointer<vtkCityGMLBuildingReader> reader;
+  reader.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.c_str()));
+  messages.Watch(reader);
+  reader->SetFileName(file.c_str());
+  reader->SetLOD(options.Lod);
+  if (!options.Crs.empty())
+    reader->SetSrsNameOverride(options.Crs.c_str());
+  return reader;
+}
+
+bool LoadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
+{
+  city.Reader = OpenReader(file, city.Options, city.Messages);
   city.Extractor = vtkSmartPointer<vtkFacadeExtractor>::New();
-  city.Messages.Watch(city.Reader);
   city.Messages.Watch(city.Extractor);
-  city.Reader->SetFileName(file.c_str());
-  city.Reader->SetLOD(city.Options.Lod);
-  if (!city.Options.Crs.empty())
-    city.Reader->SetSrsNameOverride(city.Options.Crs.c_str());
   if (!buildingId.empty())
   {
     city.Reader->AddBuildingId(buildingId);

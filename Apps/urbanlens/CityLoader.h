@@ -47,6 +47,10 @@ struct LoadedCity
   MessageCollector Messages;
 };
 
+/** A reader for `file` (CityJSON or CityGML by extension or content) with the options set, watched by `messages`. */
+vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(
+  const std::string& file, const ReaderOptions& options, MessageCollector& messages);
+
 /**
  * Reads `file` (only `buildingId` when not empty) and runs the façade
  * extraction. Returns false, with the messages in city.Messages, when the

@@ -12,6 +12,7 @@
 #include "vtkFieldData.h"
 #include "vtkFocusStyleWeights.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkMultiStylePass.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -35,8 +36,8 @@ const char* Usage =
   "usage: urbanlens city FILE --focus ID [--focus ID ...] [--focus-point X,Y[,Z]] [--landmark ID ...] "
   "[--landmarks FILE.json] [--metric 3d|ground|cityblock|rank] [--zones D0,D1,D2] [--rank-zones N0,N1,N2] "
   "[--composition point|building] [--multi-focus nearest|inverse] [--size WxH] "
-  "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--no-lines] [--feature-angle DEG] -o OUT.png "
-  "[--json] [--keep-going]";
+  "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--no-lines] [--feature-angle DEG] [--lod N] "
+  "[--crs EPSG:N] -o OUT.png [--json] [--keep-going]";
 
 using Clock = std::chrono::steady_clock;
 double Ms(Clock::time_point a, Clock::time_point b)
@@ -79,8 +80,14 @@ int CommandCity(const std::vector<std::string>& args)
   int width = 1280, height = 960;
   double featureAngle = 30.0;
   bool json = false, keepGoing = false, zoneView = false, lines = true;
+  ReaderOptions readerOptions;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
+    const int readerOption = ParseReaderOption(args, i, readerOptions);
+    if (readerOption < 0)
+      return ExitUsage;
+    if (readerOption > 0)
+      continue;
     const std::string& a = args[i];
     const bool hasValue = i + 1 < args.size();
     const std::string v = hasValue ? args[i + 1] : std::string();
@@ -209,9 +216,7 @@ int CommandCity(const std::vector<std::string>& args)
   }
 
   MessageCollector messages;
-  vtkNew<vtkCityGMLBuildingReader> reader;
-  messages.Watch(reader);
-  reader->SetFileName(file.c_str());
+  vtkSmartPointer<vtkCityGMLBuildingReader> reader = OpenReader(file, readerOptions, messages);
   vtkNew<vtkCityGMLTriangulator> triangles;
   messages.Watch(triangles);
   triangles->SetInputConnection(reader->GetOutputPort());
@@ -273,10 +278,11 @@ int CommandCity(const std::vector<std::string>& args)
   messages.Watch(weights);
   weights->SetInputConnection(triangles->GetOutputPort());
   configure(weights);
+  const std::size_t readErrors = messages.Errors.size();
   const auto weightsStart = Clock::now();
   weights->Update();
   const auto weightsEnd = Clock::now();
-  if (!messages.Errors.empty())
+  if (messages.Errors.size() > readErrors)
   {
     PrintMessages(messages);
     return ExitUsage;
@@ -298,8 +304,14 @@ int CommandCity(const std::vector<std::string>& args)
   for (const auto& c : centres)
     for (int k = 0; k < 3; ++k)
       target[k] += c[k] / centres.size();
+  // By default the foci and their zones fill the view (all of a small
+  // city): the outer zone's radius around the foci's centre.
+  double fit = 0.0;
+  if (metric != vtkFocusStyleWeights::BuildingRank)
+    for (const auto& c : centres)
+      fit = std::max(fit, zones[2] + std::sqrt(vtkMath::Distance2BetweenPoints(c.data(), target)));
   cityView->LookAt(renderer, target, view.empty() ? 200.0 : view[0], view.empty() ? 35.0 : view[1],
-    view.empty() ? 0.0 : view[2]);
+    view.empty() ? 0.0 : view[2], fit);
   const auto renderStart = Clock::now();
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;

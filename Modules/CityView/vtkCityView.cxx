@@ -282,8 +282,8 @@ bool vtkCityView::FocusCamera(const std::string& id, vtkCamera* current, vtkCame
   return true;
 }
 
-void vtkCityView::LookAt(
-  vtkRenderer* renderer, const double target[3], double azimuth, double elevation, double distance)
+void vtkCityView::LookAt(vtkRenderer* renderer, const double target[3], double azimuth, double elevation,
+  double distance, double fitRadius)
 {
   Internals& in = *this->Internal;
   in.Geometry->Update();
@@ -302,6 +302,8 @@ void vtkCityView::LookAt(
       const double corner[3] = { b[i & 1], b[2 + ((i >> 1) & 1)], b[4 + ((i >> 2) & 1)] };
       radius = std::max(radius, std::sqrt(vtkMath::Distance2BetweenPoints(corner, target)));
     }
+    if (fitRadius > 0.0)
+      radius = std::min(radius, fitRadius);
     distance = std::max(radius, 1.0) / std::sin(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0);
     if (camera->GetParallelProjection())
       camera->SetParallelScale(radius);

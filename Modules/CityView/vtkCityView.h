@@ -65,9 +65,12 @@ public:
   /**
    * Points the renderer's camera at `target` from compass azimuth (degrees
    * clockwise from north: 180 looks from the south) and elevation above the
-   * horizon, at `distance` metres; distance <= 0 fits the whole city.
+   * horizon, at `distance` metres; distance <= 0 fits the whole city, or,
+   * with radius > 0, the sphere of that radius around the target where it
+   * is smaller than the city.
    */
-  void LookAt(vtkRenderer* renderer, const double target[3], double azimuth, double elevation, double distance);
+  void LookAt(vtkRenderer* renderer, const double target[3], double azimuth, double elevation, double distance,
+    double radius = 0.0);
 
   /** Camera between `from` (t = 0) and `to` (t = 1), eased in and out. */
   static void InterpolateCamera(vtkCamera* from, vtkCamera* to, double t, vtkCamera* result);

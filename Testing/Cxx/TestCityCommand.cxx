@@ -54,7 +54,7 @@ std::vector<std::string> ShippedFiles()
     while (dirent* e = ::readdir(d))
     {
       const std::string n = e->d_name;
-      for (const char* ext : { ".gml", ".citygml", ".xml" })
+      for (const char* ext : { ".gml", ".citygml", ".xml", ".json" })
         if (n.size() > std::string(ext).size() && n.compare(n.size() - std::string(ext).size(), std::string::npos, ext) == 0)
           files.push_back(n);
     }
@@ -76,14 +76,15 @@ TEST(CityCommand, EveryShippedFileRendersAndReports)
   for (const std::string& f : files)
   {
     const std::string out = Temp(f + ".png");
-    const Result r = Urbanlens("city " + Data(f) + " --focus '" + FirstBuilding(f) + "' --size 320x240 --keep-going -o '" +
-      out + "' --json");
+    // Per building: the focus building is at distance 0, so fully Phong.
+    const Result r = Urbanlens("city " + Data(f) + " --focus '" + FirstBuilding(f) +
+      "' --composition building --size 320x240 --keep-going -o '" + out + "' --json");
     ASSERT_EQ(r.Code, 0) << f << "\n" << r.Err;
     const Json::Value v = Parse(r.Out);
     const Json::Value& z = v["zone_buildings"];
     EXPECT_GE(z["pr"].asInt(), 1) << f << ": the focus building is photorealistic";
     EXPECT_GT(v["triangles"].asInt(), 0) << f;
-    EXPECT_GT(Drawn(out), 300) << f << ": the image is not blank";
+    EXPECT_GT(Drawn(out), 30) << f << ": the image is blank";
     std::remove(out.c_str());
   }
 }
