@@ -8,6 +8,7 @@
 #include "vtkCellPicker.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
+#include "vtkCityJSONBuildingReader.h"
 #include "vtkCityView.h"
 #include "vtkFieldData.h"
 #include "vtkFocusStyleWeights.h"
@@ -89,7 +90,6 @@ CityWindow::CityWindow(QWidget* parent)
   this->Widget->installEventFilter(new ClickFilter(this));
   this->setCentralWidget(this->Widget);
 
-  this->Triangles->SetInputConnection(this->Reader->GetOutputPort());
   this->View->SetInputConnection(this->Triangles->GetOutputPort());
   this->Picker->PickFromListOn();
   this->Picker->AddPickList(this->View->GetBuildingActor());
@@ -209,7 +209,9 @@ void CityWindow::BuildPanel()
 
 bool CityWindow::OpenFile(const QString& file, bool quiet)
 {
-  vtkNew<vtkCityGMLBuildingReader> probe;
+  // CityGML or CityJSON, by the file's extension or content.
+  vtkSmartPointer<vtkCityGMLBuildingReader> probe;
+  probe.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.toLocal8Bit().constData()));
   probe->SetFileName(file.toLocal8Bit().constData());
   probe->SetGlobalWarningDisplay(0);
   probe->Update();
@@ -221,7 +223,9 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
     this->statusBar()->showMessage(QString::fromStdString(why));
     return false; // the file shown before stays
   }
-  this->Reader->SetFileName(file.toLocal8Bit().constData());
+  probe->SetGlobalWarningDisplay(1);
+  this->Reader = probe;
+  this->Triangles->SetInputConnection(this->Reader->GetOutputPort());
   this->Triangles->Update();
   if (this->FileName.isEmpty()) // the first file: nothing to draw before it
     this->View->Install(this->Renderer);

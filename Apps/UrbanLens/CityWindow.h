@@ -66,7 +66,7 @@ private:
   QVTKOpenGLNativeWidget* Widget;
   vtkNew<vtkGenericOpenGLRenderWindow> RenderWindow;
   vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkCityGMLBuildingReader> Reader;
+  vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
   vtkNew<vtkCityGMLTriangulator> Triangles;
   vtkNew<vtkCityView> View;
   vtkNew<vtkCellPicker> Picker;
