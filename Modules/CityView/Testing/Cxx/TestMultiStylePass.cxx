@@ -111,19 +111,24 @@ vtkSmartPointer<vtkUnsignedCharArray> Pixels(vtkRenderWindow* window)
   return pixels;
 }
 
+void WriteWindowPNG(vtkRenderWindow* window, const std::string& path)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> png;
+  png->SetInputConnection(grab->GetOutputPort());
+  png->SetFileName(path.c_str());
+  png->Write();
+}
+
 void CompareWithBaseline(vtkRenderWindow* window, const std::string& name)
 {
   window->Render();
   const std::string baseline = std::string(URBANLENS_BASELINE_DIR) + "/" + name + ".png";
   if (std::getenv("URBANLENS_UPDATE_BASELINES"))
   {
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    vtkNew<vtkPNGWriter> png;
-    png->SetInputConnection(grab->GetOutputPort());
-    png->SetFileName(baseline.c_str());
-    png->Write();
+    WriteWindowPNG(window, baseline);
     GTEST_SKIP() << "baseline written: " << baseline;
   }
   const char* argv[] = { name.c_str(), "-V", baseline.c_str(), "-T", URBANLENS_TEMP_DIR };
@@ -302,6 +307,7 @@ struct ImageCase
   int Composition;
   bool TwoFoci;
   bool ZoneView;
+  const char* Landmark = nullptr;
 };
 
 class CityImages : public ::testing::TestWithParam<ImageCase>
@@ -319,6 +325,8 @@ TEST_P(CityImages, RegressionImage)
   scene.Weights()->SetComposition(c.Composition);
   scene.Weights()->SetZones(25, 70, 160);
   scene.Weights()->SetRankZones(3, 8, 16);
+  if (c.Landmark)
+    scene.Weights()->AddLandmark(c.Landmark);
   if (c.Fixed[0] >= 0.0)
     scene.Pass()->SetFixedWeights(c.Fixed[0], c.Fixed[1], c.Fixed[2]);
   scene.Pass()->SetZoneView(c.ZoneView);
@@ -342,7 +350,9 @@ INSTANTIATE_TEST_SUITE_P(CityView, CityImages,
     ImageCase{ "PointSingle", { -1, 0, 0 }, vtkFocusStyleWeights::Ground2D, 0, false, false },
     ImageCase{ "PointMulti", { -1, 0, 0 }, vtkFocusStyleWeights::Ground2D, 0, true, false },
     ImageCase{ "BuildingSingle", { -1, 0, 0 }, vtkFocusStyleWeights::Ground2D, 1, false, false },
-    ImageCase{ "BuildingMulti", { -1, 0, 0 }, vtkFocusStyleWeights::Ground2D, 1, true, false }),
+    ImageCase{ "BuildingMulti", { -1, 0, 0 }, vtkFocusStyleWeights::Ground2D, 1, true, false },
+    // §4.2.2: a landmark far from the focus stays photorealistic.
+    ImageCase{ "LandmarkFar", { -1, 0, 0 }, vtkFocusStyleWeights::Ground2D, 0, false, false, "BLDG_0003000e00a4fcbf" }),
   [](const ::testing::TestParamInfo<ImageCase>& info) { return std::string(info.param.Name); });
 
 namespace
@@ -416,15 +426,7 @@ std::vector<int> EdgeRow(int radius, std::string* screenshot = nullptr)
   renderer->ResetCameraClippingRange();
   auto pixels = Pixels(window);
   if (screenshot)
-  {
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    vtkNew<vtkPNGWriter> png;
-    png->SetInputConnection(grab->GetOutputPort());
-    png->SetFileName(screenshot->c_str());
-    png->Write();
-  }
+    WriteWindowPNG(window, *screenshot);
   // z = 10 is 3 m above the centre: row 50 + 6 (the line may cover 55-57).
   std::vector<int> row(200, 255);
   for (int x = 0; x < 200; ++x)
