@@ -400,7 +400,7 @@ struct ReadResult
   bool Ok = false;
 };
 
-ReadResult ReadInChild(const std::string& self, const std::string& which, const std::string& file)
+ReadResult ReadInChild(const std::string& self, const std::string& which, const std::string& file, bool once = false)
 {
   ReadResult r;
   int fd[2];
@@ -411,7 +411,10 @@ ReadResult ReadInChild(const std::string& self, const std::string& which, const 
   {
     ::dup2(fd[1], 1);
     ::close(fd[0]);
-    ::execl(self.c_str(), self.c_str(), "bench-read", which.c_str(), file.c_str(), static_cast<char*>(nullptr));
+    if (once)
+      ::execl(self.c_str(), self.c_str(), "bench-read", which.c_str(), file.c_str(), "once", static_cast<char*>(nullptr));
+    else
+      ::execl(self.c_str(), self.c_str(), "bench-read", which.c_str(), file.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   ::close(fd[1]);
@@ -436,6 +439,57 @@ std::string Fixed(double v, int digits = 1)
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
   return s.str();
+}
+
+// Writes a CityGML file of at least `bytes` made of the source's
+// cityObjectMembers repeated, every gml:id (and xlink:href to one) given a
+// per-copy prefix so that ids stay unique; returns its path ("" on failure).
+std::string BigReplicatedFile(const std::string& source, double bytes)
+{
+  std::ifstream in(source, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const std::size_t a = text.find("<cityObjectMember");
+  const std::string close = "</cityObjectMember>";
+  const std::size_t b = text.rfind(close);
+  if (a == std::string::npos || b == std::string::npos)
+    return "";
+  const std::string head = text.substr(0, a), body = text.substr(a, b + close.size() - a),
+                    tail = text.substr(b + close.size());
+  char name[] = "/tmp/urbanlens-bench-big-XXXXXX";
+  const int fd = ::mkstemp(name);
+  if (fd < 0)
+    return "";
+  ::close(fd);
+  std::ofstream out(name, std::ios::binary);
+  out << head;
+  double written = static_cast<double>(head.size());
+  for (int k = 0; written < bytes; ++k)
+  {
+    std::string copy;
+    copy.reserve(body.size() + body.size() / 20);
+    const std::string prefix = "r" + std::to_string(k) + "_";
+    for (std::size_t i = 0; i < body.size();)
+    {
+      if (body.compare(i, 8, "gml:id=\"") == 0)
+      {
+        copy += "gml:id=\"" + prefix;
+        i += 8;
+      }
+      else if (body.compare(i, 7, "href=\"#") == 0)
+      {
+        copy += "href=\"#" + prefix;
+        i += 7;
+      }
+      else
+        copy += body[i++];
+    }
+    out << copy;
+    written += static_cast<double>(copy.size());
+  }
+  out << tail;
+  return out ? std::string(name) : std::string();
 }
 
 std::string CpuName()
@@ -483,8 +537,11 @@ bool ReadOnce(const std::string& which, const std::string& file)
 
 int CommandBenchRead(const std::vector<std::string>& args)
 {
-  if (args.size() != 2 || (args[0] != "urbanlens" && args[0] != "vtk"))
+  // A third argument "once": the cold read only (big files).
+  if (args.size() < 2 || args.size() > 3 || (args[0] != "urbanlens" && args[0] != "vtk") ||
+    (args.size() == 3 && args[2] != "once"))
     return ExitUsage;
+  const bool once = args.size() == 3;
   {
     std::ofstream clear("/proc/self/clear_refs");
     clear << "5"; // resets VmHWM to the current resident set
@@ -496,12 +553,14 @@ int CommandBenchRead(const std::vector<std::string>& args)
   const double cold = Ms(t0, Clock::now());
   const long peak = StatusKB("VmHWM:") - before;
   std::vector<double> warm;
-  for (int i = 0; i < 5; ++i)
+  for (int i = 0; i < (once ? 0 : 5); ++i)
   {
     auto t1 = Clock::now();
     ReadOnce(args[0], args[1]);
     warm.push_back(Ms(t1, Clock::now()));
   }
+  if (once)
+    warm.push_back(cold);
   std::cout << cold << " " << Median(warm) << " " << peak << "\n";
   return ExitOk;
 }
@@ -583,6 +642,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
     ReadResult Ours, Vtk;
   };
   std::vector<ReaderRow> readers;
+  int bigReaderRow = -1;
   for (const char* f : { "berlin_open_data_sample_data.citygml", "lod2_buildings_v3.gml", "LoD2_32_330_5731_1_NW.gml",
          "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "CityGML_v2.gml",
          "Building_LOD2-EPSG25832.gml", "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml" })
@@ -608,6 +668,26 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
     r.Ours.WarmMs = Median(aw);
     r.Vtk.WarmMs = Median(bw);
     readers.push_back(r);
+  }
+
+  // The big-file row: the Berlin district replicated (unique ids) to over
+  // 200 MB in a temporary file; one cold read each, in fresh processes.
+  if (!quick && wanted("big"))
+  {
+    const std::string big = BigReplicatedFile(data + "berlin_open_data_sample_data.citygml", 200e6);
+    if (!big.empty())
+    {
+      std::cerr << "urbanlens bench: reading " << big << "\n";
+      struct stat st;
+      ::stat(big.c_str(), &st);
+      ReaderRow r{ "berlin x" + std::to_string(static_cast<long long>(st.st_size / 932125)) +
+          " (replicated, unique ids; cold reads)", st.st_size / 1.0e6, {}, {} };
+      r.Ours = ReadInChild(self, "urbanlens", big, true);
+      r.Vtk = ReadInChild(self, "vtk", big, true);
+      readers.push_back(r);
+      bigReaderRow = static_cast<int>(readers.size()) - 1;
+      std::remove(big.c_str());
+    }
   }
 
   // ---- Report.
@@ -747,13 +827,20 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
     if (r.MB > 0.5)
       memoryGoal.Add(r.Ours.PeakKB / 1024.0 / r.MB <= 5);
   }
+  Goal bigGoal;
+  if (bigReaderRow >= 0)
+  {
+    const ReaderRow& r = readers[bigReaderRow];
+    bigGoal.Add(r.MB / (r.Ours.WarmMs / 1000) >= 50 && r.Ours.PeakKB / 1024.0 / r.MB <= 3);
+  }
   md << "\n## Goals (issue 4)\n\n| goal | verdict |\n|---|---|\n"
      << "| stock/ours >= 5 at >= 40 cameras, stock with VTK's defaults | " << stockGoal.Verdict() << " |\n"
      << "| the same against stock without multisampling | " << stockNoAAGoal.Verdict() << " |\n"
      << "| ours/1-camera <= 1.3: flat in the number of cameras | " << flatGoal.Verdict() << " |\n"
      << "| ours/single <= 1.3 against stock VTK's 8-bit single render | " << singleGoal.Verdict() << " |\n"
      << "| reader >= 2x VTK's warm throughput (files VTK reads) | " << readerGoal.Verdict() << " |\n"
-     << "| reader peak memory <= 5x the file size (files over 0.5 MB) | " << memoryGoal.Verdict() << " |\n";
+     << "| reader peak memory <= 5x the file size (files over 0.5 MB) | " << memoryGoal.Verdict() << " |\n"
+     << "| reader >= 50 MB/s and peak <= 3x the file on the >= 200 MB file (issue 12) | " << bigGoal.Verdict() << " |\n";
 
   if (json)
   {

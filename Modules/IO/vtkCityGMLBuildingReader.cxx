@@ -208,6 +208,7 @@ public:
 
   std::string FileName;
   bool ReadTextures;
+  std::unordered_set<std::string> Wanted; // building/part ids whose geometry is kept; empty: all
 
 private:
   static void XMLCALL StartCallback(void* self, const XML_Char* name, const XML_Char** atts)
@@ -756,7 +757,14 @@ void Parser::End(const char* name)
       this->Error(name, "in polygon '" + this->Current.Id + "' has no exterior ring; polygon skipped");
       this->Current.Valid = false;
     }
-    if (this->Current.Valid)
+    if (this->Current.Valid && !this->Wanted.empty() &&
+      !this->Wanted.count(this->BuildingIds[this->Current.Building]) &&
+      !this->Wanted.count(this->Current.PartId))
+    {
+      // Not asked for: its geometry is not kept, so that picking one
+      // building out of a huge file needs memory for that building only.
+    }
+    else if (this->Current.Valid)
     {
       this->Polygons.push_back(std::move(this->Current));
     }
@@ -1384,6 +1392,7 @@ void vtkCityGMLBuildingReader::RemoveAllBuildingIds()
 bool vtkCityGMLBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
 {
   Parser parser(this->FileName, this->ReadTextures);
+  parser.Wanted.insert(this->BuildingIds.begin(), this->BuildingIds.end());
   const bool ok = parser.Parse();
   city = std::move(static_cast<ParsedCity&>(parser));
   return ok;
