@@ -187,6 +187,9 @@ int CommandInfo(const std::vector<std::string>& args)
       .Value("vertical_epsg", crs->GetVerticalEPSG())
       .Value("kind", vtkUrbanLensCRS::KindToString(crs->GetKind()))
       .Value("description", crs->GetDescription())
+      .Value("unit", crs->GetUnitName())
+      .Value("unit_factor", crs->GetUnitFactor())
+      .Value("vertical_unit_factor", crs->GetVerticalUnitFactor())
       .EndObject();
     w.BeginObject("origin").Array("crs", origin, 3);
     w.Value("lat", llh[0]).Value("lon", llh[1]).Value("height", llh[2]);

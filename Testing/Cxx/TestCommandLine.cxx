@@ -375,6 +375,17 @@ TEST(ReaderCli, LodOptionAndTheLodOfEachBuilding)
   EXPECT_NE(r.Err.find("--lod must be 0, 1, 2, 3 or 4"), std::string::npos) << r.Err;
 }
 
+TEST(ReaderCli, FeetAreMetresInTheLocalFrame)
+{
+  Result r = Urbanlens("info --json " + TestData("us_feet.gml"));
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  Json::Value v = Parse(r.Out);
+  // 1 US survey foot = 1200/3937 m; the box is 10 x 20 x 5 m (file comment).
+  EXPECT_NEAR(v["crs"]["unit_factor"].asDouble(), 1200.0 / 3937.0, 1e-12);
+  EXPECT_NEAR(v["buildings"][0]["footprint_area"].asDouble(), 200.0, 0.01);
+  EXPECT_NEAR(v["buildings"][0]["height"].asDouble(), 5.0, 0.001);
+}
+
 TEST(ReaderCli, CrsOptionOverridesTheFile)
 {
   Result r = Urbanlens("info --json --crs CH1903 " + Data("zurich-lod2-citygml1.xml"));
