@@ -34,6 +34,7 @@
 #include <set>
 #include <sstream>
 #include <unordered_map>
+#include <string_view>
 #include <unordered_set>
 
 vtkStandardNewMacro(vtkCityGMLBuildingReader);
@@ -1518,26 +1519,52 @@ int vtkCityGMLBuildingReader::RequestData(
   // The same polygon read twice (inline in two places) is kept once; a
   // repeated gml:id on different geometry (invalid, but FME writes it) is not
   // the same polygon and is kept.
+  // A copy in a thematic surface gives the kept one its semantics (lod2Solid
+  // comes before boundedBy in CityGML 2.0).
   {
-    std::unordered_map<std::string, std::vector<const Polygon*>> seen;
-    std::vector<Polygon> kept;
-    kept.reserve(polys.size());
-    for (Polygon& p : polys)
+    std::unordered_map<std::string_view, std::size_t> first;
+    std::unordered_multimap<std::string_view, std::size_t> more; // same id, other geometry
+    first.reserve(polys.size());
+    std::vector<char> drop(polys.size(), 0);
+    for (std::size_t i = 0; i < polys.size(); ++i)
     {
-      if (!p.Id.empty())
-      {
-        auto& same = seen[p.Id];
-        if (std::any_of(same.begin(), same.end(), [&](const Polygon* q) {
-              return q->Rings[0].Coords == p.Rings[0].Coords;
-            }))
+      Polygon& p = polys[i];
+      if (p.Id.empty())
+        continue;
+      const std::string_view id(p.Id);
+      auto it = first.emplace(id, i);
+      if (it.second)
+        continue;
+      auto same = [&](std::size_t j) {
+        if (polys[j].Rings[0].Coords != p.Rings[0].Coords)
+          return false;
+        if (polys[j].Surface < 0 && p.Surface >= 0)
         {
-          continue;
+          polys[j].Surface = p.Surface;
+          polys[j].SurfaceType = p.SurfaceType;
         }
-      }
-      kept.push_back(std::move(p));
+        return true;
+      };
+      bool duplicate = same(it.first->second);
+      for (auto r = more.equal_range(id); !duplicate && r.first != r.second; ++r.first)
+        duplicate = same(r.first->second);
+      if (duplicate)
+        drop[i] = 1;
+      else
+        more.emplace(id, i);
     }
-    polys = std::move(kept);
-    seen.clear();
+    first.clear();
+    more.clear();
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < polys.size(); ++i)
+    {
+      if (drop[i])
+        continue;
+      if (w != i)
+        polys[w] = std::move(polys[i]);
+      ++w;
+    }
+    polys.resize(w);
   }
 
   // Level of detail per building (or building part): the requested one, or

@@ -133,3 +133,14 @@ t+=building('A',body+part)
 t+=building('B',''.join(surface('WallSurface',[poly(p)],'B_W%d'%i) for i,p in enumerate(w3))+surface('RoofSurface',[poly(r3)],'B_R')+surface('GroundSurface',[poly(g3)],'B_G'))
 t+=END
 write(out+'/attributes.gml',t)
+
+# ---- the same polygons inline twice: first in lod2Solid (no semantics), then in the thematic surfaces
+w,r,g=box(390000,5820000,30,10,10,5)
+ids=['RP_W%d'%i for i in range(4)]+['RP_R','RP_G']
+faces=w+[r,g]
+solidxml=solid([poly(f,pid) for f,pid in zip(faces,ids)],2)
+body=solidxml+''.join(surface('WallSurface',[poly(f,pid)],'RS_W%d'%i) for i,(f,pid) in enumerate(zip(w,ids)))
+body+=surface('RoofSurface',[poly(r,'RP_R')],'RS_R')+surface('GroundSurface',[poly(g,'RP_G')],'RS_G')
+t=HEAD%('every polygon of a 10 x 10 x 5 m box written twice inline with the same gml:id and coordinates: first in lod2Solid (no semantics), then in its WallSurface/RoofSurface/GroundSurface','EPSG:25833','390000 5820000 30','390010 5820010 35')
+t+=building('Repeated',body)+END
+write(out+'/repeated_polygons.gml',t)

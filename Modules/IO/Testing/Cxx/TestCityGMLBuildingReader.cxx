@@ -926,4 +926,21 @@ TEST(CityGMLBuildingReader, BuildingAttributesThreeZeroEncoding)
   EXPECT_EQ(got["storeysAboveGround"], "2");
   EXPECT_EQ(got.size(), 10u);
 }
+
+TEST(CityGMLBuildingReader, PolygonWrittenTwiceIsKeptOnceWithItsSemantics)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(TestFile("repeated_polygons.gml").c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  // 6 polygons, each twice in the file (see its comment).
+  EXPECT_EQ(out->GetNumberOfCells(), 6);
+  Counts n = CountSurfaces(out);
+  EXPECT_EQ(n.Walls, 4);
+  EXPECT_EQ(n.Roofs, 1);
+  EXPECT_EQ(n.Grounds, 1);
+  auto* derived = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceDerived"));
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    EXPECT_EQ(derived->GetValue(c), 0);
+}
 }
