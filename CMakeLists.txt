@@ -32,6 +32,8 @@ find_package(GeographicLib REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(citygml REQUIRED)
 find_package(OpenEXR 3 REQUIRED)
+# libpng directly: VTK 9.1's vtkPNGReader crashes on truncated files.
+find_package(PNG REQUIRED)
 
 if (URBANLENS_BUILD_TESTING)
   enable_testing()

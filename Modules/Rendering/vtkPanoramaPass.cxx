@@ -12,6 +12,7 @@
 #include "vtkImageData.h"
 #include "vtkImageReader2.h"
 #include "vtkImageReader2Factory.h"
+#include "vtkUrbanLensImageReader.h"
 #include "vtkIntArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -589,16 +590,13 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
         std::string firstMissing;
         for (vtkIdType f = 0; f < files->GetNumberOfValues(); ++f)
         {
-          vtkSmartPointer<vtkImageReader2> reader;
-          if (vtksys::SystemTools::FileExists(files->GetValue(f), true))
-            reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(files->GetValue(f).c_str()));
+          // Safe reader: size limit, no FIFO, no crash on a truncated PNG.
+          vtkNew<vtkImageData> img;
+          std::string imageError;
           int layer = -1;
-          if (reader)
+          if (vtkUrbanLensImageReader::ReadImage(files->GetValue(f), img, imageError))
           {
-            reader->SetFileName(files->GetValue(f).c_str());
-            reader->Update();
-            vtkImageData* img = reader->GetOutput();
-            if (img && img->GetNumberOfPoints() > 0 && img->GetPointData()->GetScalars())
+            if (img->GetNumberOfPoints() > 0 && img->GetPointData()->GetScalars())
             {
               photoTexels.resize(static_cast<std::size_t>(photoLayers + 1) * PhotoSize * PhotoSize * 4);
               Resample(img, &photoTexels[static_cast<std::size_t>(photoLayers) * PhotoSize * PhotoSize * 4]);
@@ -606,7 +604,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
             }
           }
           if (layer < 0 && missing++ == 0)
-            firstMissing = files->GetValue(f);
+            firstMissing = imageError.empty() ? files->GetValue(f) : imageError;
           layerOf.push_back(layer);
         }
         if (missing)

@@ -2,12 +2,12 @@
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
-#include "vtkImageReader2.h"
-#include "vtkImageReader2Factory.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
+#include "vtkUrbanLensImageReader.h"
+#include "vtkNew.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -17,7 +17,10 @@
 #include <json/json.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -35,20 +38,26 @@ bool EndsWith(const std::string& s, const std::string& suffix)
 
 bool vtkFacadeRasters::ReadRaster(const std::string& file, const std::string& channel, Raster& raster, std::string& error)
 {
+  return ReadRaster(file, channel, raster, error, DefaultMaximumPixels);
+}
+
+bool vtkFacadeRasters::ReadRaster(
+  const std::string& file, const std::string& channel, Raster& raster, std::string& error, long long maximumPixels)
+{
   raster = Raster();
   raster.File = file;
-  if (::access(file.c_str(), R_OK) != 0)
-  {
-    error = file + ": cannot open raster";
+  // By type on the opened file: OpenEXR would block on a FIFO.
+  if (!vtkUrbanLensImageReader::CheckRegularFile(file, error))
     return false;
-  }
   if (EndsWith(file, ".exr") || EndsWith(file, ".EXR"))
   {
     try
     {
       Imf::InputFile in(file.c_str());
       const Imath::Box2i dw = in.header().dataWindow();
-      const int W = dw.max.x - dw.min.x + 1, H = dw.max.y - dw.min.y + 1;
+      // 64-bit: a crafted data window overflows int.
+      const long long W64 = static_cast<long long>(dw.max.x) - dw.min.x + 1;
+      const long long H64 = static_cast<long long>(dw.max.y) - dw.min.y + 1;
       std::vector<std::string> names;
       for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it)
         names.emplace_back(it.name());
@@ -68,11 +77,18 @@ bool vtkFacadeRasters::ReadRaster(const std::string& file, const std::string& ch
         error = file + ": raster has no channel '" + use + "'";
         return false;
       }
-      if (W <= 0 || H <= 0)
+      if (W64 <= 0 || H64 <= 0)
       {
         error = file + ": raster has size 0";
         return false;
       }
+      if (W64 * H64 > maximumPixels)
+      {
+        error = file + ": raster of " + std::to_string(W64) + " x " + std::to_string(H64) +
+          " pixels exceeds the limit of " + std::to_string(maximumPixels);
+        return false;
+      }
+      const int W = static_cast<int>(W64), H = static_cast<int>(H64);
       std::vector<float> topDown(static_cast<std::size_t>(W) * H);
       Imf::FrameBuffer fb;
       fb.insert(use, Imf::Slice(Imf::FLOAT,
@@ -95,23 +111,18 @@ bool vtkFacadeRasters::ReadRaster(const std::string& file, const std::string& ch
   }
   else
   {
-    vtkSmartPointer<vtkImageReader2> reader;
-    reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(file.c_str()));
-    if (!reader)
-    {
-      error = file + ": not an image format UrbanLens reads (OpenEXR, PNG, TIFF, ...)";
+    vtkNew<vtkImageData> img;
+    if (!vtkUrbanLensImageReader::ReadImage(file, img, error, maximumPixels))
       return false;
-    }
-    reader->SetFileName(file.c_str());
-    reader->Update();
-    vtkImageData* img = reader->GetOutput();
-    vtkDataArray* s = img ? img->GetPointData()->GetScalars() : nullptr;
+    vtkDataArray* s = img->GetPointData()->GetScalars();
     int dims[3] = { 0, 0, 0 };
-    if (img)
-      img->GetDimensions(dims);
-    if (!s || dims[0] <= 0 || dims[1] <= 0)
+    img->GetDimensions(dims);
+    // The safe reader returns 2-D images only; the check keeps the fill
+    // below inside the W x H buffer whatever reader is behind it.
+    if (!s || dims[0] <= 0 || dims[1] <= 0 || dims[2] != 1 ||
+      s->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
     {
-      error = file + ": raster has size 0";
+      error = file + ": raster has size 0 or is not 2-D";
       return false;
     }
     if (s->GetNumberOfComponents() != 1)
@@ -197,62 +208,180 @@ const vtkFacadeRasters::Raster* vtkFacadeRasters::GetRasterOfFacade(vtkIdType fa
   return nullptr;
 }
 
+namespace
+{
+// The index's folder, with symbolic links resolved, ending in '/'.
+bool RealFolder(const std::string& indexFile, std::string& folder)
+{
+  const std::size_t slash = indexFile.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? std::string(".") : indexFile.substr(0, slash + 1);
+  char* real = ::realpath(dir.c_str(), nullptr);
+  if (!real)
+    return false;
+  folder = std::string(real) + "/";
+  std::free(real);
+  return true;
+}
+
+bool HasParentStep(const std::string& path)
+{
+  std::size_t start = 0;
+  while (start <= path.size())
+  {
+    const std::size_t end = std::min(path.find('/', start), path.size());
+    if (path.compare(start, end - start, "..") == 0 && end - start == 2)
+      return true;
+    start = end + 1;
+  }
+  return false;
+}
+
+// A member that must be a string when present; "" when absent.
+bool OptionalString(const Json::Value& e, const char* name, std::string& value)
+{
+  value.clear();
+  if (!e.isMember(name))
+    return true;
+  if (!e[name].isString())
+    return false;
+  value = e[name].asString();
+  return true;
+}
+}
+
 bool vtkFacadeRasters::Load(const std::string& indexFile, vtkTable* facades)
 {
   this->Clear();
-  std::ifstream in(indexFile);
-  if (!in)
+  std::string error;
+  if (!vtkUrbanLensImageReader::CheckRegularFile(indexFile, error))
   {
-    this->ErrorMessage = indexFile + ": cannot open raster index";
+    this->ErrorMessage = indexFile + ": cannot open raster index: " + error.substr(error.find(": ") + 2);
+    return false;
+  }
+  std::ifstream in(indexFile, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  const std::streamoff bytes = in.tellg();
+  in.seekg(0);
+  if (!in || bytes > this->MaximumIndexBytes)
+  {
+    this->ErrorMessage = indexFile + ": raster index larger than " + std::to_string(this->MaximumIndexBytes) +
+      " bytes (MaximumIndexBytes)";
     return false;
   }
   Json::Value root;
   Json::CharReaderBuilder b;
+  b["stackLimit"] = 64; // an index is two levels deep; deep nesting is an attack
   std::string errors;
-  if (!Json::parseFromStream(b, in, &root, &errors) || !root["rasters"].isArray())
+  bool parsed = false;
+  try
   {
-    this->ErrorMessage = indexFile + ": not a raster index (a JSON object with a \"rasters\" list)";
+    parsed = Json::parseFromStream(b, in, &root, &errors);
+  }
+  catch (const std::exception& e) // jsoncpp throws past its stack limit
+  {
+    errors = e.what();
+  }
+  if (!parsed || !root.isObject() || !root.isMember("rasters") || !root["rasters"].isArray())
+  {
+    std::string reason = errors.empty() ? std::string() : errors.substr(0, errors.find('\n'));
+    this->ErrorMessage = indexFile + ": not a raster index (a JSON object with a \"rasters\" list)" +
+      (reason.empty() ? "" : ": " + reason);
     return false;
   }
-  const std::size_t slash = indexFile.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? std::string() : indexFile.substr(0, slash + 1);
+  std::string folder;
+  if (!RealFolder(indexFile, folder))
+  {
+    this->ErrorMessage = indexFile + ": cannot resolve the index's folder: " + std::strerror(errno);
+    return false;
+  }
+  long long maxWidth = 1, maxHeight = 1, layers = 0;
+  int number = 0;
   for (const Json::Value& e : root["rasters"])
   {
-    std::string file = e["file"].asString();
-    if (file.empty())
+    ++number;
+    const std::string where = indexFile + ": raster entry " + std::to_string(number);
+    std::string file, surface, building, channel;
+    if (!e.isObject())
     {
-      this->ErrorMessage = indexFile + ": an entry has no \"file\"";
+      this->ErrorMessage = where + " is not a JSON object";
       return false;
     }
-    if (file[0] != '/')
-      file = dir + file;
+    if (!e.isMember("file") || !e["file"].isString() || e["file"].asString().empty())
+    {
+      this->ErrorMessage = where + " has no \"file\" string";
+      return false;
+    }
+    file = e["file"].asString();
+    if (!OptionalString(e, "surface", surface) || !OptionalString(e, "building", building) ||
+      !OptionalString(e, "channel", channel))
+    {
+      this->ErrorMessage = where + ": \"surface\", \"building\" and \"channel\" must be strings";
+      return false;
+    }
+    const bool bySurface = e.isMember("surface");
+    const bool byFacade = !bySurface && e.isMember("building") && e.isMember("facade");
+    if (byFacade && (!e["facade"].isInt() || e["facade"].asInt() < 0))
+    {
+      this->ErrorMessage = where + ": \"facade\" must be a whole number >= 0";
+      return false;
+    }
+    if (!bySurface && !byFacade)
+    {
+      this->ErrorMessage = where + " names neither a \"surface\" nor a \"building\" and \"facade\"";
+      return false;
+    }
+    // Confined to the index's folder: an index from elsewhere must not read
+    // arbitrary files of this machine.
+    if (file[0] == '/' || HasParentStep(file) || file.find('\0') != std::string::npos)
+    {
+      this->ErrorMessage = where + ": raster path '" + file + "' leaves the index's folder";
+      return false;
+    }
+    file = folder + file;
+    if (char* real = ::realpath(file.c_str(), nullptr))
+    {
+      const std::string resolved(real);
+      std::free(real);
+      if (resolved.compare(0, folder.size(), folder) != 0)
+      {
+        this->ErrorMessage = where + ": raster path '" + e["file"].asString() + "' leaves the index's folder";
+        return false;
+      }
+    }
+    const int facade = byFacade ? e["facade"].asInt() : -1;
     std::vector<vtkIdType> rows;
     for (vtkIdType r = 0; r < facades->GetNumberOfRows(); ++r)
     {
-      if (e.isMember("surface"))
+      if (bySurface)
       {
-        if (facades->GetValueByName(r, "WallIds").ToString() == e["surface"].asString())
+        if (facades->GetValueByName(r, "WallIds").ToString() == surface)
           rows.push_back(r);
       }
-      else if (e.isMember("building") && e.isMember("facade"))
-      {
-        if (facades->GetValueByName(r, "BuildingId").ToString() == e["building"].asString() &&
-          facades->GetValueByName(r, "FacadeIndex").ToInt() == e["facade"].asInt())
-          rows.push_back(r);
-      }
+      else if (facades->GetValueByName(r, "BuildingId").ToString() == building &&
+        facades->GetValueByName(r, "FacadeIndex").ToInt() == facade)
+        rows.push_back(r);
     }
     if (rows.empty())
     {
       this->ErrorMessage = indexFile + ": no façade for " +
-        (e.isMember("surface") ? "surface gml:id '" + e["surface"].asString() + "'"
-                               : "building '" + e["building"].asString() + "' façade " + e["facade"].asString());
+        (bySurface ? "surface gml:id '" + surface + "'"
+                   : "building '" + building + "' façade " + std::to_string(facade));
       return false;
     }
     Raster raster;
-    std::string error;
-    if (!ReadRaster(file, e["channel"].asString(), raster, error))
+    if (!ReadRaster(file, channel, raster, error, this->MaximumPixels))
     {
       this->ErrorMessage = error;
+      return false;
+    }
+    // BuildTextures packs all rasters into layers of the largest size.
+    maxWidth = std::max<long long>(maxWidth, raster.Width);
+    maxHeight = std::max<long long>(maxHeight, raster.Height);
+    if (maxWidth * maxHeight * ++layers > this->MaximumTexturePixels)
+    {
+      this->ErrorMessage = indexFile + ": its rasters need " + std::to_string(maxWidth * maxHeight * layers) +
+        " texture pixels, more than the limit of " + std::to_string(this->MaximumTexturePixels);
+      this->Clear();
       return false;
     }
     this->Rasters.push_back(raster);
@@ -317,6 +446,9 @@ void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vect
 void vtkFacadeRasters::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaximumPixels: " << this->MaximumPixels << "\n";
+  os << indent << "MaximumTexturePixels: " << this->MaximumTexturePixels << "\n";
+  os << indent << "MaximumIndexBytes: " << this->MaximumIndexBytes << "\n";
   os << indent << "Rasters: " << this->Rasters.size() << "\n";
   os << indent << "Assigned façades: " << this->Assignment.size() << "\n";
 }

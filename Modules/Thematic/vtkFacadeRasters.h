@@ -23,7 +23,11 @@
  * Sampling is nearest: a pixel's value is never blended with its neighbours.
  *
  * Errors (one line, naming the file): missing file, wrong channel count,
- * size 0, only NaN, a surface or building id the façade table lacks.
+ * size 0, only NaN, a surface or building id the façade table lacks, a
+ * member of the wrong JSON type, a path leaving the index's folder (absolute,
+ * "..", or a symbolic link out), a raster over MaximumPixels, rasters over
+ * MaximumTexturePixels together, an index over MaximumIndexBytes, a FIFO or
+ * directory, a 3-D image.
  */
 #ifndef vtkFacadeRasters_h
 #define vtkFacadeRasters_h
@@ -52,6 +56,24 @@ public:
     float At(int i, int j) const { return this->Values[static_cast<std::size_t>(j) * this->Width + i]; }
   };
 
+  /** The default MaximumPixels, also the limit of the 4-argument ReadRaster. */
+  static constexpr long long DefaultMaximumPixels = 4096LL * 4096;
+
+  ///@{
+  /**
+   * Limits, checked before memory is spent. Pixels of one raster (default
+   * 4096 x 4096: a 1 cm grid on a 40 m façade); pixels of all rasters
+   * packed as texture layers (default 256 Mi: 1 GiB of floats); bytes of
+   * the index file (default 16 MiB).
+   */
+  vtkSetClampMacro(MaximumPixels, long long, 1, 1LL << 40);
+  vtkGetMacro(MaximumPixels, long long);
+  vtkSetClampMacro(MaximumTexturePixels, long long, 1, 1LL << 40);
+  vtkGetMacro(MaximumTexturePixels, long long);
+  vtkSetClampMacro(MaximumIndexBytes, long long, 2, 1LL << 40);
+  vtkGetMacro(MaximumIndexBytes, long long);
+  ///@}
+
   /** Reads the index and its rasters and assigns them to the rows of `facades`. */
   bool Load(const std::string& indexFile, vtkTable* facades);
 
@@ -75,6 +97,8 @@ public:
   ///@{
   /** Raster files. ReadRaster takes EXR or anything vtkImageReader2Factory reads. */
   static bool ReadRaster(const std::string& file, const std::string& channel, Raster& raster, std::string& error);
+  static bool ReadRaster(const std::string& file, const std::string& channel, Raster& raster, std::string& error,
+    long long maximumPixels);
   static bool WriteRaster(const std::string& file, const Raster& raster, std::string& error);
   ///@}
 
@@ -88,6 +112,9 @@ private:
   vtkFacadeRasters(const vtkFacadeRasters&) = delete;
   void operator=(const vtkFacadeRasters&) = delete;
 
+  long long MaximumPixels = DefaultMaximumPixels;
+  long long MaximumTexturePixels = 256LL * 1024 * 1024;
+  long long MaximumIndexBytes = 16LL * 1024 * 1024;
   std::vector<Raster> Rasters;
   std::vector<std::pair<vtkIdType, int>> Assignment; // façade row -> raster
   std::string ErrorMessage;
