@@ -6,7 +6,8 @@ add_executable(urbanlens
   CommandPanorama.cxx
   CommandBench.cxx
   CommandSolar.cxx
-  Display.cxx)
+  Display.cxx
+  TempFiles.cxx)
 find_package(X11 REQUIRED)
 target_link_libraries(urbanlens PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOCityGML VTK::ImagingCore

@@ -3,6 +3,7 @@
 #include "CityLoader.h"
 #include "Commands.h"
 #include "JsonWriter.h"
+#include "TempFiles.h"
 
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
@@ -19,6 +20,7 @@
 #include "vtkPanoramaPass.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkFacadeRasters.h"
 #include "vtkThematicColorMap.h"
 
@@ -27,6 +29,10 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <set>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -58,21 +64,75 @@ bool IsDirectory(const std::string& path)
   return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
-// PNG written beside the target and renamed when complete.
-bool WritePNG(vtkImageData* image, const std::string& path, std::string& error)
+// Bytes written to `path` with the OS's own error on failure (VTK's writers
+// report every write failure as "Ran out of disk space").
+bool WriteBytes(const std::string& path, const unsigned char* data, std::size_t size, std::string& error)
 {
-  const std::string temporary = path + ".part" + std::to_string(::getpid()) + ".png";
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->SetFileName(temporary.c_str());
-  writer->Write();
-  if (writer->GetErrorCode() != 0 || std::rename(temporary.c_str(), path.c_str()) != 0)
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
   {
-    std::remove(temporary.c_str());
-    error = path + ": cannot write PNG";
+    error = path + ": cannot write: " + std::strerror(errno);
+    return false;
+  }
+  std::size_t done = 0;
+  while (done < size)
+  {
+    const ssize_t n = ::write(fd, data + done, size - done);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+    {
+      error = path + ": cannot write: " + std::strerror(n < 0 ? errno : ENOSPC);
+      ::close(fd);
+      std::remove(path.c_str());
+      return false;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+  {
+    error = path + ": cannot write: " + std::strerror(errno);
+    std::remove(path.c_str());
     return false;
   }
   return true;
+}
+
+// The PNG of one building, encoded in memory and written to `temporary`.
+bool WritePNG(vtkImageData* image, const std::string& temporary, std::string& error)
+{
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->WriteToMemoryOn();
+  writer->Write();
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0)
+  {
+    error = temporary + ": cannot encode PNG";
+    return false;
+  }
+  return WriteBytes(temporary, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()), error);
+}
+
+// Output names of --all: a building's sanitised id, made unique with _2,
+// _3, ... when ids repeat or differ only in characters a file name drops.
+std::vector<std::string> UniqueNames(const std::vector<std::string>& ids, std::vector<std::string>& warnings)
+{
+  std::vector<std::string> names;
+  std::set<std::string> used;
+  for (const std::string& id : ids)
+  {
+    const std::string base = Sanitize(id);
+    std::string name = base;
+    for (int k = 2; used.count(name); ++k)
+      name = base + "_" + std::to_string(k);
+    if (name != base)
+      warnings.push_back("building '" + id + "' has the output name of an earlier building; written as '" + name +
+        "'");
+    used.insert(name);
+    names.push_back(name);
+  }
+  return names;
 }
 }
 
@@ -198,6 +258,13 @@ int CommandPanorama(const std::vector<std::string>& args)
   {
     chosen.push_back(0);
   }
+  if (chosen.size() > 1 && !all)
+  {
+    // One output name for several buildings would keep only the last.
+    std::cerr << "urbanlens: error: " << file << ": gml:id '" << building << "' names " << chosen.size()
+              << " buildings; --all writes each under its own name\n";
+    return ExitBadInput;
+  }
   if (chosen.empty())
   {
     std::cerr << "urbanlens: error: " << file << ": ";
@@ -231,6 +298,28 @@ int CommandPanorama(const std::vector<std::string>& args)
   {
     out = Sanitize(buildings->GetValueByName(chosen[0], "BuildingId").ToString()) + ".png";
   }
+  auto folderOf = [all](const std::string& path) {
+    if (all)
+      return path;
+    const std::size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? std::string(".") : path.substr(0, slash + 1);
+  };
+  RemoveTemporariesOnSignal(folderOf(out));
+  if (!gbuffer.empty())
+    RemoveTemporariesOnSignal(folderOf(gbuffer));
+  std::vector<std::string> chosenIds, names, nameWarnings;
+  for (vtkIdType b : chosen)
+    chosenIds.push_back(buildings->GetValueByName(b, "BuildingId").ToString());
+  names = UniqueNames(chosenIds, nameWarnings);
+  for (const std::string& warning : nameWarnings)
+    std::cerr << "urbanlens: warning: " << file << ": " << warning << "\n";
+  // Warnings of the reader and extractor, which a successful run printed nowhere.
+  auto printWarnings = [&city]() {
+    for (const std::string& warning : city.Messages.Warnings)
+      std::cerr << "urbanlens: warning: " << warning << "\n";
+    city.Messages.Warnings.clear();
+  };
+  printWarnings();
 
   vtkNew<vtkCityGMLTriangulator> triangulator;
   triangulator->SetInputConnection(city.Reader->GetOutputPort());
@@ -247,10 +336,12 @@ int CommandPanorama(const std::vector<std::string>& args)
   city.Messages.Watch(panorama);
   city.Messages.Watch(panorama->GetPanoramaPass());
 
+  // --all streams its report: "[", then one object a line as each building
+  // is done, then "]", so an interrupted batch keeps what it finished.
   std::ostringstream jsonText;
-  JsonWriter w(jsonText);
-  if (all)
-    w.BeginArray();
+  bool firstEntry = true;
+  if (all && json)
+    std::cout << "[" << std::flush;
   int failures = 0;
   bool inputProblem = false;
   vtkNew<vtkFacadeRasters> rasters;
@@ -285,9 +376,10 @@ int CommandPanorama(const std::vector<std::string>& args)
     panorama->GetPanoramaPass()->SetColorTable(table);
     panorama->GetPanoramaPass()->SetThematicRange(rangeMin, rangeMax);
   }
-  for (vtkIdType b : chosen)
+  for (std::size_t c = 0; c < chosen.size(); ++c)
   {
-    const std::string id = buildings->GetValueByName(b, "BuildingId").ToString();
+    const vtkIdType b = chosen[c];
+    const std::string id = chosenIds[c];
     const auto start = std::chrono::steady_clock::now();
     city.Messages.Errors.clear();
     if (buildings->GetValueByName(b, "Facades").ToInt() == 0)
@@ -325,13 +417,19 @@ int CommandPanorama(const std::vector<std::string>& args)
       ++failures;
       continue;
     }
+    printWarnings();
     vtkImageData* image = panorama->GetOutput();
-    const std::string png = all ? out + "/" + Sanitize(id) + ".png" : out;
+    const std::string png = all ? out + "/" + names[c] + ".png" : out;
     std::string exr;
     if (!gbuffer.empty())
-      exr = all ? gbuffer + "/" + Sanitize(id) + ".exr" : gbuffer;
+      exr = all ? gbuffer + "/" + names[c] + ".exr" : gbuffer;
+    // The PNG and the EXR are one set: both are written to temporary names
+    // and renamed only when both are complete, so a failure leaves the
+    // previous pair (or nothing), never a new PNG beside a stale EXR.
+    const std::string pngTemporary = png + TemporarySuffix() + ".png";
+    const std::string exrTemporary = exr + TemporarySuffix() + ".exr";
     std::string error;
-    if (!WritePNG(image, png, error))
+    if (!WritePNG(image, pngTemporary, error))
     {
       std::cerr << "urbanlens: error: " << error << "\n";
       return ExitFailure;
@@ -340,14 +438,24 @@ int CommandPanorama(const std::vector<std::string>& args)
     {
       vtkNew<vtkGBufferEXRWriter> writer;
       writer->SetInputData(image);
-      writer->SetFileName(exr.c_str());
+      writer->SetFileName(exrTemporary.c_str());
       city.Messages.Watch(writer);
       writer->Write();
       if (*writer->GetLastError())
       {
+        std::remove(pngTemporary.c_str());
+        std::remove(exrTemporary.c_str());
         PrintMessages(city.Messages);
         return ExitFailure;
       }
+    }
+    if ((!exr.empty() && std::rename(exrTemporary.c_str(), exr.c_str()) != 0) ||
+      std::rename(pngTemporary.c_str(), png.c_str()) != 0)
+    {
+      std::cerr << "urbanlens: error: " << png << ": cannot write: " << std::strerror(errno) << "\n";
+      std::remove(pngTemporary.c_str());
+      std::remove(exrTemporary.c_str());
+      return ExitFailure;
     }
     const double total =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -361,6 +469,8 @@ int CommandPanorama(const std::vector<std::string>& args)
     const vtkIdType cameras = rig->GetOutput()->GetNumberOfRows();
     if (json)
     {
+      jsonText.str("");
+      JsonWriter w(jsonText); // a fresh document per building
       w.BeginObject();
       w.Value("building", id);
       w.Value("facades", buildings->GetValueByName(b, "Facades").ToInt());
@@ -379,6 +489,11 @@ int CommandPanorama(const std::vector<std::string>& args)
         w.Value("exr", exr);
       w.EndObject();
       w.EndObject();
+      if (all)
+      {
+        std::cout << (firstEntry ? "\n" : ",\n") << jsonText.str() << std::flush;
+        firstEntry = false;
+      }
     }
     else
     {
@@ -388,11 +503,7 @@ int CommandPanorama(const std::vector<std::string>& args)
                 << (exr.empty() ? "" : " + " + exr) << "\n";
     }
   }
-  if (all)
-    w.EndArray();
   if (json)
-  {
-    std::cout << jsonText.str() << "\n";
-  }
+    std::cout << (all ? "\n]" : jsonText.str()) << "\n";
   return inputProblem ? ExitBadInput : failures ? ExitFailure : ExitOk;
 }

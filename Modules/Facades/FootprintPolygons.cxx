@@ -21,10 +21,24 @@ using CPolygon = CGAL::Polygon_2<Kernel>;
 using CPolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
 using CPolygonSet = CGAL::Polygon_set_2<Kernel>;
 
-// Snapped copy without repeated points; empty when fewer than 3 remain.
+// CGAL's exact kernel hands doubles to GMP, which traps (SIGFPE) on NaN
+// and infinity: no such value may reach a CPoint. Snapping a huge finite
+// value can overflow too, so the snapped values are what is checked.
+bool SnappedFinite(const Ring2& ring, double grid)
+{
+  for (const Point2& q : ring)
+    if (!std::isfinite(std::round(q[0] / grid) * grid) || !std::isfinite(std::round(q[1] / grid) * grid))
+      return false;
+  return true;
+}
+
+// Snapped copy without repeated points; empty when fewer than 3 remain or
+// a coordinate is not finite.
 CPolygon ToCGAL(const Ring2& ring, double grid)
 {
   CPolygon p;
+  if (!SnappedFinite(ring, grid))
+    return p;
   for (const Point2& q : ring)
   {
     CPoint c(std::round(q[0] / grid) * grid, std::round(q[1] / grid) * grid);
@@ -134,6 +148,11 @@ bool UnionPolygons(std::vector<PolygonWithHoles2> input, double grid, double sna
   double minHoleWidth, FootprintResult& out)
 {
   out = FootprintResult();
+  if (!(grid > 0) || !std::isfinite(grid))
+  {
+    out.Warnings.push_back("footprint snapping grid is not a finite positive size");
+    return false;
+  }
   if (snapDistance > 0 && input.size() > 1)
   {
     SnapTogether(input, snapDistance);
@@ -142,6 +161,13 @@ bool UnionPolygons(std::vector<PolygonWithHoles2> input, double grid, double sna
   int used = 0;
   for (std::size_t i = 0; i < input.size(); ++i)
   {
+    if (!SnappedFinite(input[i].Outer, grid))
+    {
+      std::ostringstream s;
+      s << "ground polygon " << i << " has a non-finite or out-of-range coordinate; left out of the footprint";
+      out.Warnings.push_back(s.str());
+      continue;
+    }
     CPolygon outer = ToCGAL(input[i].Outer, grid);
     if (outer.is_empty() || !outer.is_simple() || outer.area() == 0)
     {
@@ -263,7 +289,8 @@ Ring2 ConvexHull(const std::vector<Point2>& points)
   std::vector<EPoint> in, hull;
   for (const Point2& p : points)
   {
-    in.emplace_back(p[0], p[1]);
+    if (std::isfinite(p[0]) && std::isfinite(p[1])) // see SnappedFinite
+      in.emplace_back(p[0], p[1]);
   }
   CGAL::convex_hull_2(in.begin(), in.end(), std::back_inserter(hull));
   Ring2 r;

@@ -4,12 +4,23 @@
 
 #include <json/json.h>
 
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
 
 vtkStandardNewMacro(vtkBookmarkStore);
+
+namespace
+{
+// A bookmark file is a few KB; anything near this is not one.
+constexpr long long MaximumFileBytes = 16LL * 1024 * 1024;
+}
 
 void vtkBookmarkStore::Set(const Bookmark& b)
 {
@@ -59,6 +70,21 @@ Json::Value Array(const std::array<double, N>& a)
   return v;
 }
 
+// An optional finite number; absent gives `fallback`.
+bool ReadNumber(const Json::Value& object, const char* name, double fallback, double& value)
+{
+  if (!object.isMember(name))
+  {
+    value = fallback;
+    return true;
+  }
+  const Json::Value& v = object[name];
+  if (!v.isNumeric() || !std::isfinite(v.asDouble()))
+    return false;
+  value = v.asDouble();
+  return true;
+}
+
 template <std::size_t N>
 bool Read(const Json::Value& v, std::array<double, N>& a)
 {
@@ -66,7 +92,7 @@ bool Read(const Json::Value& v, std::array<double, N>& a)
     return false;
   for (Json::ArrayIndex i = 0; i < N; ++i)
   {
-    if (!v[i].isNumeric())
+    if (!v[i].isNumeric() || !std::isfinite(v[i].asDouble()))
       return false;
     a[i] = v[i].asDouble();
   }
@@ -97,17 +123,18 @@ bool vtkBookmarkStore::Save(const std::string& file)
   {
     std::ofstream out(temporary);
     out << Json::writeString(w, root) << "\n";
+    out.close();
     if (!out)
     {
-      this->ErrorMessage = file + ": cannot write bookmarks";
+      this->ErrorMessage = file + ": cannot write bookmarks: " + std::strerror(errno);
       std::remove(temporary.c_str());
       return false;
     }
   }
   if (std::rename(temporary.c_str(), file.c_str()) != 0)
   {
+    this->ErrorMessage = file + ": cannot write bookmarks: " + std::strerror(errno);
     std::remove(temporary.c_str());
-    this->ErrorMessage = file + ": cannot write bookmarks";
     return false;
   }
   this->ErrorMessage.clear();
@@ -116,33 +143,72 @@ bool vtkBookmarkStore::Save(const std::string& file)
 
 bool vtkBookmarkStore::Load(const std::string& file)
 {
+  // Opened without blocking and checked by type: a FIFO would block, a
+  // directory "opens" as an empty stream.
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  struct stat st;
+  if (fd < 0 || ::fstat(fd, &st) != 0)
+  {
+    this->ErrorMessage = file + ": cannot open bookmarks: " + std::strerror(errno);
+    if (fd >= 0)
+      ::close(fd);
+    return false;
+  }
+  ::close(fd);
+  if (!S_ISREG(st.st_mode))
+  {
+    this->ErrorMessage = file + ": cannot open bookmarks: not a regular file";
+    return false;
+  }
+  if (st.st_size > MaximumFileBytes)
+  {
+    this->ErrorMessage = file + ": bookmark file larger than " + std::to_string(MaximumFileBytes) + " bytes";
+    return false;
+  }
   std::ifstream in(file);
   if (!in)
   {
-    this->ErrorMessage = file + ": cannot open bookmarks";
+    this->ErrorMessage = file + ": cannot open bookmarks: " + std::strerror(errno);
     return false;
   }
   Json::Value root;
   Json::CharReaderBuilder b;
+  b["stackLimit"] = 64; // bookmarks are three levels deep
   std::string errors;
-  if (!Json::parseFromStream(b, in, &root, &errors) || !root["bookmarks"].isArray())
+  bool parsed = false;
+  try
   {
-    this->ErrorMessage = file + ": not a bookmark file (" + (errors.empty() ? "no \"bookmarks\" list" : errors) + ")";
+    parsed = Json::parseFromStream(b, in, &root, &errors);
+  }
+  catch (const std::exception& e) // jsoncpp throws past its stack limit
+  {
+    errors = e.what();
+  }
+  if (!parsed || !root.isObject() || !root.isMember("bookmarks") || !root["bookmarks"].isArray())
+  {
+    this->ErrorMessage = file + ": not a bookmark file (" +
+      (errors.empty() ? "no \"bookmarks\" list" : errors.substr(0, errors.find('\n'))) + ")";
     return false;
   }
   std::vector<Bookmark> loaded;
   for (const Json::Value& v : root["bookmarks"])
   {
     Bookmark bm;
-    bm.Name = v["name"].asString();
-    if (bm.Name.empty() || !Read(v["position"], bm.Position) || !Read(v["focal_point"], bm.FocalPoint) ||
+    const std::string which = file + ": bookmark " + std::to_string(loaded.size() + 1);
+    if (!v.isObject() || !v.isMember("name") || !v["name"].isString() || v["name"].asString().empty() ||
+      !Read(v["position"], bm.Position) || !Read(v["focal_point"], bm.FocalPoint) ||
       !Read(v["view_up"], bm.ViewUp) || !Read(v["overview_center"], bm.OverviewCenter))
     {
-      this->ErrorMessage = file + ": bookmark " + std::to_string(loaded.size() + 1) + " is incomplete";
+      this->ErrorMessage = which + " is incomplete";
       return false;
     }
-    bm.ViewAngle = v.get("view_angle", 30.0).asDouble();
-    bm.OverviewZoom = v.get("overview_zoom", 1.0).asDouble();
+    bm.Name = v["name"].asString();
+    if (!ReadNumber(v, "view_angle", 30.0, bm.ViewAngle) || bm.ViewAngle <= 0 || bm.ViewAngle >= 180 ||
+      !ReadNumber(v, "overview_zoom", 1.0, bm.OverviewZoom) || bm.OverviewZoom <= 0)
+    {
+      this->ErrorMessage = which + " has a view angle outside (0, 180) or a zoom <= 0";
+      return false;
+    }
     loaded.push_back(bm);
   }
   this->Bookmarks = loaded;

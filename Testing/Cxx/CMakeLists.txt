@@ -8,3 +8,14 @@ target_compile_definitions(TestCommandLine PRIVATE
 add_dependencies(TestCommandLine urbanlens)
 gtest_discover_tests(TestCommandLine DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300)
 target_include_directories(TestCommandLine PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
+
+# Hostile input (issue 16): generated corpus, CLI and module level.
+add_executable(TestHostileInput TestHostileInput.cxx)
+target_link_libraries(TestHostileInput PRIVATE
+  UrbanLens::Thematic UrbanLens::Interaction UrbanLens::Facades UrbanLens::IO VTK::IOImage ZLIB::ZLIB GTest::gtest_main)
+target_include_directories(TestHostileInput PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Facades")
+target_compile_definitions(TestHostileInput PRIVATE
+  URBANLENS_EXECUTABLE="$<TARGET_FILE:urbanlens>"
+  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+add_dependencies(TestHostileInput urbanlens)
+gtest_discover_tests(TestHostileInput DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300)

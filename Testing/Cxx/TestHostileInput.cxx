@@ -1,0 +1,416 @@
+// Hostile and broken input (issue 16): every case is generated here
+// (HostileCorpus.h), run as a user would run it, and asserted to end with
+// the documented exit code, one clear line naming the file, no output left
+// behind, and time and memory under generous ceilings.
+#include "HostileCorpus.h"
+
+#include "FootprintPolygons.h"
+#include "vtkBookmarkStore.h"
+#include "vtkDataArray.h"
+#include "vtkFacadeRasters.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPointData.h"
+#include "vtkUrbanLensImageReader.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <dirent.h>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+struct Result
+{
+  int Code = -1;
+  std::string Out, Err;
+  double Seconds = 0;
+};
+
+// A folder of its own per test (ctest runs cases two at a time).
+std::string Folder()
+{
+  const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/hostile_" + t->test_suite_name() + "_" + t->name();
+  std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str());
+  return dir;
+}
+
+std::string Slurp(const std::string& f)
+{
+  std::ifstream in(f, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs urbanlens under `timeout` (a hang fails as exit 124, not as a stuck suite).
+Result Urbanlens(const std::string& dir, const std::string& args)
+{
+  static int counter = 0;
+  const std::string base = dir + "/run" + std::to_string(++counter);
+  const std::string cmd =
+    "timeout 120 '" + std::string(URBANLENS_EXECUTABLE) + "' " + args + " >'" + base + ".out' 2>'" + base + ".err'";
+  const auto start = std::chrono::steady_clock::now();
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.Code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.Out = Slurp(base + ".out");
+  r.Err = Slurp(base + ".err");
+  std::remove((base + ".out").c_str());
+  std::remove((base + ".err").c_str());
+  return r;
+}
+
+// Largest resident set of any finished child so far (this process runs one case).
+double ChildPeakMiB()
+{
+  struct rusage u;
+  ::getrusage(RUSAGE_CHILDREN, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+std::vector<std::string> Lines(const std::string& text)
+{
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> Entries(const std::string& dir)
+{
+  std::vector<std::string> names;
+  if (DIR* d = ::opendir(dir.c_str()))
+  {
+    while (dirent* e = ::readdir(d))
+      if (e->d_name[0] != '.')
+        names.emplace_back(e->d_name);
+    ::closedir(d);
+  }
+  return names;
+}
+
+bool Exists(const std::string& path)
+{
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+// The refusal every bad input gets: exit 3, one error line naming `file`
+// and containing `reason`, no output p.png and no temporary file in `dir`.
+void ExpectRefused(const Result& r, const std::string& dir, const std::string& file, const std::string& reason)
+{
+  EXPECT_EQ(r.Code, 3) << r.Err;
+  const std::vector<std::string> lines = Lines(r.Err);
+  ASSERT_EQ(lines.size(), 1u) << r.Err;
+  EXPECT_EQ(lines[0].rfind("urbanlens: error: ", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find(file), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find(reason), std::string::npos) << lines[0];
+  EXPECT_FALSE(Exists(dir + "/p.png"));
+  for (const std::string& e : Entries(dir))
+    EXPECT_EQ(e.find(".part"), std::string::npos) << "left behind: " << e;
+  EXPECT_LT(r.Seconds, 60.0);
+}
+
+std::string Q(const std::string& s)
+{
+  return "'" + s + "'";
+}
+
+std::string Box(const std::string& dir, const std::string& texture = "")
+{
+  const std::string gml = dir + "/box.gml";
+  hostile::Write(gml, hostile::Boxes({ "Box" }, texture));
+  return gml;
+}
+
+// ---------------------------------------------------------------- rasters
+
+TEST(HostileRaster, ThreeDImageIsRefusedNotWrittenPastItsBuffer)
+{
+  const std::string dir = Folder(), gml = Box(dir), mha = dir + "/volume.mha";
+  hostile::Write(mha, hostile::MetaImage3D(4, 4, 3));
+  ExpectRefused(
+    Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(mha) + " -o " + Q(dir + "/p.png")),
+    dir, mha, "3-D image (4 x 4 x 3)");
+  hostile::Write(dir + "/index.json", "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": \"volume.mha\"}]}");
+  ExpectRefused(Urbanlens(dir, "panorama " + Q(gml) + " --thematic " + Q(dir + "/index.json") + " -o " +
+                  Q(dir + "/p.png")),
+    dir, "volume.mha", "3-D image");
+}
+
+TEST(HostileRaster, PNGBombIsRefusedFromItsHeader)
+{
+  const std::string dir = Folder(), gml = Box(dir), bomb = dir + "/bomb.png";
+  // 25000 x 25000 claimed, 8 x 8 present: refused before a byte is decoded.
+  hostile::Write(bomb, hostile::PNG(8, 8, 1, 25000, 25000));
+  ExpectRefused(
+    Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(bomb) + " -o " + Q(dir + "/p.png")), dir,
+    bomb, "25000 x 25000 pixels exceed the limit");
+  EXPECT_LT(ChildPeakMiB(), 1024.0);
+}
+
+TEST(HostileRaster, SpecialFilesAreRefusedByTypeWithoutBlocking)
+{
+  const std::string dir = Folder(), gml = Box(dir), fifo = dir + "/fifo.png";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  ExpectRefused(
+    Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(fifo) + " -o " + Q(dir + "/p.png")), dir,
+    fifo, "is a FIFO");
+  const std::string fifoExr = dir + "/fifo.exr";
+  ASSERT_EQ(::mkfifo(fifoExr.c_str(), 0600), 0);
+  ExpectRefused(
+    Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(fifoExr) + " -o " + Q(dir + "/p.png")),
+    dir, fifoExr, "is a FIFO");
+  const std::string sub = dir + "/folder.png";
+  ASSERT_EQ(::mkdir(sub.c_str(), 0700), 0);
+  ExpectRefused(
+    Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(sub) + " -o " + Q(dir + "/p.png")), dir,
+    sub, "is a directory");
+  const std::string fifoIndex = dir + "/index.json";
+  ASSERT_EQ(::mkfifo(fifoIndex.c_str(), 0600), 0);
+  ExpectRefused(
+    Urbanlens(dir, "panorama " + Q(gml) + " --thematic " + Q(fifoIndex) + " -o " + Q(dir + "/p.png")), dir,
+    fifoIndex, "FIFO");
+}
+
+struct IndexCase
+{
+  const char* Name;
+  const char* Json;
+  const char* Reason;
+};
+
+class HostileIndex : public ::testing::TestWithParam<IndexCase>
+{
+};
+
+// Each of these aborted on an uncaught jsoncpp exception, or read a file
+// outside the index's folder.
+TEST_P(HostileIndex, TypeWrongOrEscapingIndexIsOneLineError)
+{
+  const std::string dir = Folder(), gml = Box(dir);
+  hostile::Write(dir + "/grey.png", hostile::PNG(4, 4, 1));
+  hostile::Write(dir + "/../outside_" + GetParam().Name + ".png", hostile::PNG(4, 4, 1));
+  ::symlink(("../outside_" + std::string(GetParam().Name) + ".png").c_str(), (dir + "/link.png").c_str());
+  const std::string index = dir + "/index.json";
+  std::string json = GetParam().Json;
+  if (json == "DEEP")
+    json = "{\"rasters\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  const std::size_t at = json.find("OUTSIDE");
+  if (at != std::string::npos)
+    json.replace(at, 7, "../outside_" + std::string(GetParam().Name) + ".png");
+  hostile::Write(index, json);
+  ExpectRefused(
+    Urbanlens(dir, "panorama " + Q(gml) + " --thematic " + Q(index) + " -o " + Q(dir + "/p.png")), dir, index,
+    GetParam().Reason);
+}
+
+INSTANTIATE_TEST_SUITE_P(Generated, HostileIndex,
+  ::testing::Values(IndexCase{ "NumberEntry", "{\"rasters\": [1]}", "is not a JSON object" },
+    IndexCase{ "NotAnObject", "[1, 2]", "not a raster index" },
+    IndexCase{ "RastersObject", "{\"rasters\": {\"file\": \"grey.png\"}}", "not a raster index" },
+    IndexCase{ "FacadeWord", "{\"rasters\": [{\"building\": \"Box\", \"facade\": \"zero\", \"file\": \"grey.png\"}]}",
+      "\"facade\" must be a whole number" },
+    IndexCase{ "FacadeNegative", "{\"rasters\": [{\"building\": \"Box\", \"facade\": -1, \"file\": \"grey.png\"}]}",
+      "\"facade\" must be a whole number" },
+    IndexCase{ "FileObject", "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": {}}]}", "has no \"file\" string" },
+    IndexCase{ "SurfaceNumber", "{\"rasters\": [{\"surface\": 7, \"file\": \"grey.png\"}]}", "must be strings" },
+    IndexCase{ "ChannelList", "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": \"grey.png\", \"channel\": []}]}",
+      "must be strings" },
+    IndexCase{ "NoTarget", "{\"rasters\": [{\"file\": \"grey.png\"}]}", "names neither" },
+    IndexCase{ "DeepNesting", "DEEP", "not a raster index" },
+    IndexCase{ "ParentStep", "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": \"OUTSIDE\"}]}",
+      "leaves the index's folder" },
+    IndexCase{ "Absolute", "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": \"/etc/hostname\"}]}",
+      "leaves the index's folder" },
+    IndexCase{ "SymlinkOut", "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": \"link.png\"}]}",
+      "leaves the index's folder" }),
+  [](const ::testing::TestParamInfo<IndexCase>& info) { return std::string(info.param.Name); });
+
+TEST(HostileRaster, RasterLimitIsASettingWithAClearError)
+{
+  const std::string dir = Folder();
+  hostile::Write(dir + "/grey.png", hostile::PNG(8, 8, 1));
+  vtkFacadeRasters::Raster raster;
+  std::string error;
+  ASSERT_TRUE(vtkFacadeRasters::ReadRaster(dir + "/grey.png", "", raster, error, 64)) << error;
+  EXPECT_EQ(raster.Width, 8);
+  EXPECT_FALSE(vtkFacadeRasters::ReadRaster(dir + "/grey.png", "", raster, error, 63));
+  EXPECT_NE(error.find("8 x 8 pixels exceed the limit of 63"), std::string::npos) << error;
+  vtkNew<vtkFacadeRasters> rasters;
+  rasters->SetMaximumPixels(0); // clamped to 1
+  EXPECT_EQ(rasters->GetMaximumPixels(), 1);
+  std::ostringstream print;
+  rasters->Print(print);
+  EXPECT_NE(print.str().find("MaximumTexturePixels"), std::string::npos);
+}
+
+// ---------------------------------------------------------------- images
+
+TEST(HostileImage, ValidPNGDecodesAsVTKsOwnReaderDoes)
+{
+  const std::string dir = Folder();
+  for (int channels : { 1, 3 })
+  {
+    const std::string file = dir + "/ok" + std::to_string(channels) + ".png";
+    hostile::Write(file, hostile::PNG(13, 7, channels));
+    vtkNew<vtkImageData> ours;
+    std::string error;
+    ASSERT_TRUE(vtkUrbanLensImageReader::ReadImage(file, ours, error)) << error;
+    vtkNew<vtkPNGReader> vtk; // the oracle: VTK's reader, safe on a complete file
+    vtk->SetFileName(file.c_str());
+    vtk->Update();
+    int a[3], b[3];
+    ours->GetDimensions(a);
+    vtk->GetOutput()->GetDimensions(b);
+    ASSERT_EQ(std::vector<int>(a, a + 3), std::vector<int>(b, b + 3));
+    vtkDataArray* s = ours->GetPointData()->GetScalars();
+    vtkDataArray* t = vtk->GetOutput()->GetPointData()->GetScalars();
+    ASSERT_EQ(s->GetNumberOfComponents(), t->GetNumberOfComponents());
+    ASSERT_EQ(s->GetNumberOfTuples(), t->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < s->GetNumberOfTuples(); ++i)
+      for (int c = 0; c < s->GetNumberOfComponents(); ++c)
+        ASSERT_EQ(s->GetComponent(i, c), t->GetComponent(i, c)) << "pixel " << i;
+  }
+}
+
+TEST(HostileImage, TruncatedPNGIsAnErrorNotACrash)
+{
+  const std::string dir = Folder();
+  const std::string full = hostile::PNG(64, 64, 3);
+  for (std::size_t keep : { full.size() / 2, full.size() - 20, std::size_t(30), std::size_t(9) })
+  {
+    const std::string file = dir + "/cut" + std::to_string(keep) + ".png";
+    hostile::Write(file, full.substr(0, keep));
+    vtkNew<vtkImageData> img;
+    std::string error;
+    EXPECT_FALSE(vtkUrbanLensImageReader::ReadImage(file, img, error)) << keep;
+    EXPECT_EQ(error.rfind(file + ": cannot read PNG image: ", 0), 0u) << error;
+    EXPECT_EQ(img->GetNumberOfPoints(), 0);
+  }
+}
+
+TEST(HostileImage, TruncatedAndHugeTexturesAreWarningsAndThePanoramaIsWritten)
+{
+  const std::string dir = Folder();
+  const std::string full = hostile::PNG(64, 64, 3);
+  hostile::Write(dir + "/cut.png", full.substr(0, full.size() / 2));
+  const std::string gml = Box(dir, "cut.png");
+  Result r = Urbanlens(dir, "panorama " + Q(gml) + " -o " + Q(dir + "/p.png"));
+  EXPECT_EQ(r.Code, 0) << r.Err;
+  EXPECT_NE(r.Err.find("cut.png: cannot read PNG image"), std::string::npos) << r.Err;
+  EXPECT_TRUE(Exists(dir + "/p.png"));
+
+  hostile::Write(dir + "/bomb.png", hostile::PNG(8, 8, 3, 25000, 25000));
+  const std::string bombGml = dir + "/bomb.gml";
+  hostile::Write(bombGml, hostile::Boxes({ "Box" }, "bomb.png"));
+  r = Urbanlens(dir, "panorama " + Q(bombGml) + " -o " + Q(dir + "/q.png"));
+  EXPECT_EQ(r.Code, 0) << r.Err;
+  EXPECT_NE(r.Err.find("exceed the limit"), std::string::npos) << r.Err;
+  EXPECT_TRUE(Exists(dir + "/q.png"));
+  EXPECT_LT(r.Seconds, 60.0);
+  EXPECT_LT(ChildPeakMiB(), 1536.0);
+
+  ASSERT_EQ(::mkfifo((dir + "/fifo.png").c_str(), 0600), 0);
+  hostile::Write(dir + "/fifo.gml", hostile::Boxes({ "Box" }, "fifo.png"));
+  r = Urbanlens(dir, "panorama " + Q(dir + "/fifo.gml") + " -o " + Q(dir + "/f.png"));
+  EXPECT_EQ(r.Code, 0) << r.Err;
+  EXPECT_NE(r.Err.find("is a FIFO"), std::string::npos) << r.Err;
+}
+
+// ---------------------------------------------------------------- footprints
+
+TEST(HostileGeometry, NonFiniteCoordinatesNeverReachCGAL)
+{
+  using urbanlens::PolygonWithHoles2;
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  PolygonWithHoles2 good;
+  good.Outer = { { 0, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 } };
+  PolygonWithHoles2 bad;
+  bad.Outer = { { 20, 0 }, { nan, 0 }, { 30, 10 }, { 20, 10 } };
+  PolygonWithHoles2 huge;
+  huge.Outer = { { 1e308, 0 }, { 1.7e308, 0 }, { 1.7e308, 1e308 } };
+  PolygonWithHoles2 holed = good;
+  holed.Holes = { { { 2, 2 }, { 2, inf }, { 4, 4 } } };
+  urbanlens::FootprintResult out;
+  // 1e-3 grid: 1.7e308 / 1e-3 overflows to infinity when snapped.
+  ASSERT_TRUE(urbanlens::UnionPolygons({ good, bad, huge, holed }, 1e-3, 0.0, 0.1, out));
+  EXPECT_NEAR(out.Area, 100.0, 1e-9); // the 10 x 10 square, counted once; the bad hole ignored
+  ASSERT_EQ(out.Warnings.size(), 2u);
+  EXPECT_NE(out.Warnings[0].find("ground polygon 1 has a non-finite"), std::string::npos) << out.Warnings[0];
+  EXPECT_NE(out.Warnings[1].find("ground polygon 2 has a non-finite"), std::string::npos) << out.Warnings[1];
+  EXPECT_FALSE(urbanlens::UnionPolygons({ bad }, 1e-3, 0.05, 0.1, out));
+  EXPECT_FALSE(urbanlens::UnionPolygons({ good }, nan, 0.0, 0.1, out));
+  const urbanlens::Ring2 hull = urbanlens::ConvexHull({ { 0, 0 }, { 1, 0 }, { nan, 5 }, { 0, 1 }, { inf, inf } });
+  EXPECT_EQ(hull.size(), 3u);
+}
+
+// ---------------------------------------------------------------- bookmarks
+
+class HostileBookmarks : public ::testing::TestWithParam<IndexCase>
+{
+};
+
+TEST_P(HostileBookmarks, TypeWrongFileIsRefusedWithItsReason)
+{
+  const std::string dir = Folder(), file = dir + "/b.json";
+  std::string json = GetParam().Json;
+  if (json == "DEEP")
+    json = "{\"bookmarks\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  if (json == "FIFO")
+    ASSERT_EQ(::mkfifo(file.c_str(), 0600), 0);
+  else
+    hostile::Write(file, json);
+  vtkNew<vtkBookmarkStore> store;
+  vtkBookmarkStore::Bookmark kept;
+  kept.Name = "kept";
+  store->Set(kept);
+  EXPECT_FALSE(store->Load(file));
+  EXPECT_EQ(store->GetErrorMessage().rfind(file + ": ", 0), 0u) << store->GetErrorMessage();
+  EXPECT_NE(store->GetErrorMessage().find(GetParam().Reason), std::string::npos) << store->GetErrorMessage();
+  ASSERT_EQ(store->GetBookmarks().size(), 1u); // a refused file changes nothing
+}
+
+#define BM(rest) "{\"bookmarks\": [{\"name\": \"a\", \"position\": [0,0,1], \"focal_point\": [0,0,0], " \
+                 "\"view_up\": [0,0,1], \"overview_center\": [0,0]" rest "}]}"
+
+INSTANTIATE_TEST_SUITE_P(Generated, HostileBookmarks,
+  ::testing::Values(IndexCase{ "NumberEntry", "{\"bookmarks\": [1]}", "bookmark 1 is incomplete" },
+    IndexCase{ "TopLevelList", "[]", "not a bookmark file" },
+    IndexCase{ "NameNumber", "{\"bookmarks\": [{\"name\": 5}]}", "bookmark 1 is incomplete" },
+    IndexCase{ "AngleWord", BM(", \"view_angle\": \"wide\""), "view angle outside" },
+    IndexCase{ "ZoomNegative", BM(", \"overview_zoom\": -2"), "zoom <= 0" },
+    IndexCase{ "PositionWords", "{\"bookmarks\": [{\"name\": \"a\", \"position\": [\"x\",0,1]}]}", "incomplete" },
+    IndexCase{ "DeepNesting", "DEEP", "not a bookmark file" },
+    IndexCase{ "Fifo", "FIFO", "not a regular file" }),
+  [](const ::testing::TestParamInfo<IndexCase>& info) { return std::string(info.param.Name); });
+
+TEST(HostileBookmarks, ValidFileStillLoads)
+{
+  const std::string dir = Folder(), file = dir + "/b.json";
+  hostile::Write(file, BM(", \"view_angle\": 40"));
+  vtkNew<vtkBookmarkStore> store;
+  ASSERT_TRUE(store->Load(file)) << store->GetErrorMessage();
+  ASSERT_EQ(store->GetBookmarks().size(), 1u);
+  EXPECT_EQ(store->GetBookmarks()[0].ViewAngle, 40.0);
+  EXPECT_EQ(store->GetBookmarks()[0].OverviewZoom, 1.0);
+}
+}
