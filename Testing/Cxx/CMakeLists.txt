@@ -12,7 +12,7 @@ target_include_directories(TestCommandLine PRIVATE "${CMAKE_SOURCE_DIR}/Testing/
 # Hostile input (issue 16): generated corpus, CLI and module level.
 add_executable(TestHostileInput TestHostileInput.cxx)
 target_link_libraries(TestHostileInput PRIVATE
-  UrbanLens::Thematic UrbanLens::Interaction UrbanLens::Facades UrbanLens::IO VTK::IOImage ZLIB::ZLIB GTest::gtest_main)
+  UrbanLens::Thematic UrbanLens::Interaction UrbanLens::Facades UrbanLens::IO VTK::IOImage ZLIB::ZLIB JsonCpp::JsonCpp GTest::gtest_main)
 target_include_directories(TestHostileInput PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Facades")
 target_compile_definitions(TestHostileInput PRIVATE
   URBANLENS_EXECUTABLE="$<TARGET_FILE:urbanlens>"

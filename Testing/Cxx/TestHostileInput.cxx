@@ -15,14 +15,17 @@
 #include "vtkUrbanLensImageReader.h"
 
 #include <gtest/gtest.h>
+#include <json/json.h>
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <dirent.h>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <string>
 #include <sys/resource.h>
@@ -413,4 +416,115 @@ TEST(HostileBookmarks, ValidFileStillLoads)
   EXPECT_EQ(store->GetBookmarks()[0].ViewAngle, 40.0);
   EXPECT_EQ(store->GetBookmarks()[0].OverviewZoom, 1.0);
 }
+}
+
+// ---------------------------------------------------------------- batches
+
+namespace
+{
+Json::Value ParseJson(const std::string& text)
+{
+  Json::Value v;
+  Json::CharReaderBuilder b;
+  std::string errors;
+  std::istringstream in(text);
+  EXPECT_TRUE(Json::parseFromStream(b, in, &v, &errors)) << errors << "\n" << text;
+  return v;
+}
+}
+
+TEST(HostileBatch, CollidingIdsGetUniqueNamesAndAWarning)
+{
+  const std::string dir = Folder(), gml = dir + "/twins.gml";
+  // "A/B" and "A_B" sanitise alike; "Same" repeats.
+  hostile::Write(gml, hostile::Boxes({ "Same", "Same", "A/B", "A_B" }));
+  Result r = Urbanlens(dir, "panorama " + Q(gml) + " --all --json --max-size 128 -o " + Q(dir + "/out"));
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const Json::Value v = ParseJson(r.Out);
+  ASSERT_TRUE(v.isArray());
+  ASSERT_EQ(v.size(), 4u);
+  std::set<std::string> paths;
+  for (const Json::Value& b : v)
+  {
+    paths.insert(b["outputs"]["png"].asString());
+    EXPECT_TRUE(Exists(b["outputs"]["png"].asString()));
+  }
+  EXPECT_EQ(paths.size(), 4u);
+  EXPECT_EQ(Entries(dir + "/out").size(), 4u);
+  EXPECT_TRUE(Exists(dir + "/out/Same_2.png"));
+  EXPECT_TRUE(Exists(dir + "/out/A_B_2.png"));
+  EXPECT_NE(r.Err.find("building 'Same' has the output name of an earlier building; written as 'Same_2'"),
+    std::string::npos)
+    << r.Err;
+  // Streamed: "[", one building a line, "]".
+  const std::vector<std::string> lines = Lines(r.Out);
+  ASSERT_EQ(lines.size(), 6u) << r.Out;
+  EXPECT_EQ(lines.front(), "[");
+  EXPECT_EQ(lines.back(), "]");
+
+  r = Urbanlens(dir, "panorama " + Q(gml) + " --building Same --json -o " + Q(dir + "/p.png"));
+  ExpectRefused(r, dir, gml, "gml:id 'Same' names 2 buildings");
+  EXPECT_TRUE(r.Out.empty()) << r.Out;
+}
+
+TEST(HostileBatch, FailingGBufferLeavesThePreviousSetAndNoTemporary)
+{
+  const std::string dir = Folder(), gml = Box(dir);
+  hostile::Write(dir + "/p.png", "OLD");
+  Result r = Urbanlens(dir, "panorama " + Q(gml) + " -o " + Q(dir + "/p.png") + " --gbuffer " +
+      Q(dir + "/missing/p.exr"));
+  EXPECT_EQ(r.Code, 4) << r.Err;
+  EXPECT_EQ(Slurp(dir + "/p.png"), "OLD");
+  for (const std::string& e : Entries(dir))
+    EXPECT_EQ(e.find(".part"), std::string::npos) << "left behind: " << e;
+
+  hostile::Write(dir + "/file", "x");
+  r = Urbanlens(dir, "panorama " + Q(gml) + " -o " + Q(dir + "/file/p.png"));
+  EXPECT_EQ(r.Code, 4) << r.Err;
+  ASSERT_EQ(Lines(r.Err).size(), 1u) << r.Err;
+  EXPECT_NE(r.Err.find("Not a directory"), std::string::npos) << r.Err; // the OS's reason, not VTK's guess
+}
+
+TEST(HostileBatch, KilledBatchKeepsItsReportAndRemovesTemporaries)
+{
+  const std::string dir = Folder(), gml = dir + "/many.gml";
+  std::vector<std::string> ids;
+  for (int i = 0; i < 40; ++i)
+    ids.push_back("B" + std::to_string(i));
+  hostile::Write(gml, hostile::Boxes(ids));
+  const std::string out = dir + "/out", report = dir + "/report.json";
+  const pid_t child = ::fork();
+  if (child == 0)
+  {
+    std::freopen(report.c_str(), "w", stdout);
+    std::freopen((dir + "/err.txt").c_str(), "w", stderr);
+    ::execl(URBANLENS_EXECUTABLE, "urbanlens", "panorama", gml.c_str(), "--all", "--json", "--max-size", "256",
+      "-o", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Once two buildings are done, plant a temporary under the child's name
+  // (as if a write were under way) and kill the batch.
+  const auto start = std::chrono::steady_clock::now();
+  while (Entries(out).size() < 2 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+    ::usleep(20000);
+  const std::string planted = out + "/B39.png.part" + std::to_string(child) + ".png";
+  hostile::Write(planted, "half");
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the batch ended before it was killed: " << Slurp(dir + "/err.txt");
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  EXPECT_FALSE(Exists(planted));
+  // Every finished building is a complete line of the report.
+  const std::vector<std::string> lines = Lines(Slurp(report));
+  ASSERT_GE(lines.size(), 3u) << Slurp(report);
+  EXPECT_EQ(lines[0], "[");
+  for (std::size_t i = 1; i < lines.size(); ++i)
+  {
+    std::string line = lines[i];
+    if (!line.empty() && line.back() == ',')
+      line.pop_back();
+    const Json::Value v = ParseJson(line);
+    EXPECT_TRUE(Exists(v["outputs"]["png"].asString()));
+  }
 }
