@@ -11,6 +11,7 @@ endif ()
 option(BUILD_SHARED_LIBS "Build the UrbanLens modules as shared libraries" ON)
 option(URBANLENS_BUILD_TESTING "Build the test suite" ON)
 option(URBANLENS_BUILD_BENCHMARKS "Build the benchmark programs" OFF)
+option(URBANLENS_FUZZ "Build the libFuzzer targets (clang; see scripts/sanitize.sh)" OFF)
 
 include(GNUInstallDirs)
 # Installed programs find the module libraries beside them.
@@ -65,6 +66,9 @@ add_subdirectory(Apps/urbanlens)
 add_subdirectory(Apps/UrbanLens)
 if (URBANLENS_BUILD_TESTING)
   add_subdirectory(Testing)
+endif ()
+if (URBANLENS_FUZZ)
+  add_subdirectory(Testing/Fuzz)
 endif ()
 
 # Exported package: find_package(UrbanLens) gives UrbanLens::IO, UrbanLens::Facades, ...

@@ -3,6 +3,7 @@
 #include "CityLoader.h"
 #include "Commands.h"
 #include "JsonWriter.h"
+#include "TempFiles.h"
 
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
@@ -16,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <sys/stat.h>
 
 namespace
 {
@@ -114,6 +116,8 @@ int CommandSolar(const std::vector<std::string>& args)
     return ExitBadInput;
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ::mkdir(out.c_str(), 0755);
+  RemoveTemporariesOnSignal(out); // a killed run leaves no *.part* raster
   if (!solar->Write(out))
   {
     std::cerr << "urbanlens: error: " << solar->GetErrorMessage() << "\n";

@@ -15,11 +15,15 @@
 #include <json/json.h>
 
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <sys/stat.h>
+#include <unistd.h>
 
 vtkStandardNewMacro(vtkSolarExposure);
 
@@ -291,11 +295,24 @@ bool vtkSolarExposure::Write(const std::string& directory)
   }
   Json::StreamWriterBuilder w;
   w["indentation"] = "  ";
-  std::ofstream out(directory + "/index.json");
-  out << Json::writeString(w, root) << "\n";
-  if (!out)
+  // Atomic: a full disk must not leave a 0-byte index over a good one.
+  const std::string index = directory + "/index.json";
+  const std::string temporary = index + ".part" + std::to_string(::getpid());
   {
-    this->ErrorMessage = directory + "/index.json: cannot write";
+    std::ofstream out(temporary);
+    out << Json::writeString(w, root) << "\n";
+    out.close();
+    if (!out)
+    {
+      this->ErrorMessage = index + ": cannot write: " + std::strerror(errno);
+      std::remove(temporary.c_str());
+      return false;
+    }
+  }
+  if (std::rename(temporary.c_str(), index.c_str()) != 0)
+  {
+    this->ErrorMessage = index + ": cannot write: " + std::strerror(errno);
+    std::remove(temporary.c_str());
     return false;
   }
   return true;

@@ -528,3 +528,21 @@ TEST(HostileBatch, KilledBatchKeepsItsReportAndRemovesTemporaries)
     EXPECT_TRUE(Exists(v["outputs"]["png"].asString()));
   }
 }
+
+TEST(HostileBatch, SolarIndexIsWrittenAtomicallyWithTheOSError)
+{
+  const std::string dir = Folder(), gml = Box(dir), out = dir + "/solar";
+  // index.json occupied by a non-empty folder: the rename onto it fails.
+  std::system(("mkdir -p '" + out + "/index.json/keep'").c_str());
+  Result r = Urbanlens(dir, "solar " + Q(gml) + " --resolution 2 --step 120 -o " + Q(out));
+  EXPECT_EQ(r.Code, 4) << r.Err;
+  EXPECT_NE(r.Err.find(out + "/index.json: cannot write: "), std::string::npos) << r.Err;
+  EXPECT_TRUE(Exists(out + "/index.json/keep"));
+  for (const std::string& e : Entries(out))
+    EXPECT_EQ(e.find(".part"), std::string::npos) << "left behind: " << e;
+  // And the normal case still writes a readable index.
+  const std::string good = dir + "/good";
+  r = Urbanlens(dir, "solar " + Q(gml) + " --resolution 2 --step 120 -o " + Q(good));
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  EXPECT_TRUE(ParseJson(Slurp(good + "/index.json"))["rasters"].isArray());
+}
