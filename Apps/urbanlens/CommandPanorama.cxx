@@ -20,6 +20,7 @@
 #include "vtkPanoramaPass.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
+#include "vtkUrbanLensImageReader.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkFacadeRasters.h"
 #include "vtkThematicColorMap.h"
@@ -233,6 +234,13 @@ int CommandPanorama(const std::vector<std::string>& args)
     return ExitUsage;
   }
 
+  // By type before the reader opens it: a FIFO would block forever.
+  std::string notRegular;
+  if (!vtkUrbanLensImageReader::CheckRegularFile(file, notRegular))
+  {
+    std::cerr << "urbanlens: error: " << notRegular << "\n";
+    return ExitBadInput;
+  }
   LoadedCity city;
   const bool ok = LoadCity(file, "", keepGoing, city);
   if (!ok)

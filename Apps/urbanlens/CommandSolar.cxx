@@ -13,6 +13,7 @@
 #include "vtkFacadeRasters.h"
 #include "vtkSolarExposure.h"
 #include "vtkTable.h"
+#include "vtkUrbanLensImageReader.h"
 
 #include <chrono>
 #include <cmath>
@@ -77,6 +78,13 @@ int CommandSolar(const std::vector<std::string>& args)
     std::cerr << "urbanlens: error: " << (file.empty() ? "no input file" : "no output directory (-o DIR)") << "\n"
               << Usage << "\n";
     return ExitUsage;
+  }
+  // By type before the reader opens it: a FIFO would block forever.
+  std::string notRegular;
+  if (!vtkUrbanLensImageReader::CheckRegularFile(file, notRegular))
+  {
+    std::cerr << "urbanlens: error: " << notRegular << "\n";
+    return ExitBadInput;
   }
   LoadedCity city;
   if (!LoadCity(file, "", false, city))

@@ -41,30 +41,30 @@ std::string KindOf(mode_t mode)
 
 // Opens without blocking (a FIFO would block open() itself) and checks the
 // type on the descriptor, so a file swapped after the check cannot slip in.
-int OpenRegular(const std::string& file, std::string& error, off_t& size)
+int OpenRegular(const std::string& file, const char* what, std::string& error, off_t& size)
 {
   const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0)
   {
-    error = file + ": cannot open image: " + std::strerror(errno);
+    error = file + ": cannot open" + what + ": " + std::strerror(errno);
     return -1;
   }
   struct stat st;
   if (::fstat(fd, &st) != 0)
   {
-    error = file + ": cannot open image: " + std::strerror(errno);
+    error = file + ": cannot open" + what + ": " + std::strerror(errno);
     ::close(fd);
     return -1;
   }
   if (!S_ISREG(st.st_mode))
   {
-    error = file + ": is " + KindOf(st.st_mode) + ", not an image file";
+    error = file + ": is " + KindOf(st.st_mode) + ", not a regular file";
     ::close(fd);
     return -1;
   }
   if (st.st_size == 0)
   {
-    error = file + ": image file is empty";
+    error = file + ": file is empty";
     ::close(fd);
     return -1;
   }
@@ -167,7 +167,7 @@ void KeepError(vtkObject*, unsigned long, void* clientData, void* callData)
 bool vtkUrbanLensImageReader::CheckRegularFile(const std::string& file, std::string& error)
 {
   off_t size = 0;
-  const int fd = OpenRegular(file, error, size);
+  const int fd = OpenRegular(file, "", error, size);
   if (fd < 0)
     return false;
   ::close(fd);
@@ -189,7 +189,7 @@ bool vtkUrbanLensImageReader::Read(const std::string& file, vtkImageData* output
   output->Initialize();
   this->ErrorMessage.clear();
   off_t size = 0;
-  const int fd = OpenRegular(file, this->ErrorMessage, size);
+  const int fd = OpenRegular(file, " image", this->ErrorMessage, size);
   if (fd < 0)
     return false;
   if (IsPNG(fd))

@@ -255,7 +255,7 @@ bool vtkFacadeRasters::Load(const std::string& indexFile, vtkTable* facades)
   std::string error;
   if (!vtkUrbanLensImageReader::CheckRegularFile(indexFile, error))
   {
-    this->ErrorMessage = indexFile + ": cannot open raster index: " + error.substr(error.find(": ") + 2);
+    this->ErrorMessage = indexFile + ": cannot read raster index: " + error.substr(indexFile.size() + 2);
     return false;
   }
   std::ifstream in(indexFile, std::ios::binary);

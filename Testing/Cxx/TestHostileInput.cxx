@@ -502,10 +502,10 @@ TEST(HostileBatch, KilledBatchKeepsItsReportAndRemovesTemporaries)
       "-o", out.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // Once two buildings are done, plant a temporary under the child's name
+  // Once two buildings are reported, plant a temporary under the child's name
   // (as if a write were under way) and kill the batch.
   const auto start = std::chrono::steady_clock::now();
-  while (Entries(out).size() < 2 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+  while (Lines(Slurp(report)).size() < 3 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
     ::usleep(20000);
   const std::string planted = out + "/B39.png.part" + std::to_string(child) + ".png";
   hostile::Write(planted, "half");
@@ -545,4 +545,13 @@ TEST(HostileBatch, SolarIndexIsWrittenAtomicallyWithTheOSError)
   r = Urbanlens(dir, "solar " + Q(gml) + " --resolution 2 --step 120 -o " + Q(good));
   ASSERT_EQ(r.Code, 0) << r.Err;
   EXPECT_TRUE(ParseJson(Slurp(good + "/index.json"))["rasters"].isArray());
+}
+
+TEST(HostileRaster, SpecialFilesAsTheModelAreRefusedByType)
+{
+  const std::string dir = Folder(), fifo = dir + "/model.gml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  ExpectRefused(Urbanlens(dir, "panorama " + Q(fifo) + " -o " + Q(dir + "/p.png")), dir, fifo, "is a FIFO");
+  ExpectRefused(Urbanlens(dir, "solar " + Q(fifo) + " -o " + Q(dir + "/s")), dir, fifo, "is a FIFO");
+  ExpectRefused(Urbanlens(dir, "panorama " + Q(dir) + " -o " + Q(dir + "/p.png")), dir, dir, "is a directory");
 }
