@@ -348,8 +348,6 @@ int CommandPanorama(const std::vector<std::string>& args)
   // is done, then "]", so an interrupted batch keeps what it finished.
   std::ostringstream jsonText;
   bool firstEntry = true;
-  if (all && json)
-    std::cout << "[" << std::flush;
   int failures = 0;
   bool inputProblem = false;
   vtkNew<vtkFacadeRasters> rasters;
@@ -384,6 +382,14 @@ int CommandPanorama(const std::vector<std::string>& args)
     panorama->GetPanoramaPass()->SetColorTable(table);
     panorama->GetPanoramaPass()->SetThematicRange(rangeMin, rangeMax);
   }
+  if (all && json)
+    std::cout << "[" << std::flush;
+  // Every exit from here on closes the streamed array: one valid document.
+  auto finish = [all, json](int code) {
+    if (all && json)
+      std::cout << "\n]\n" << std::flush;
+    return code;
+  };
   for (std::size_t c = 0; c < chosen.size(); ++c)
   {
     const vtkIdType b = chosen[c];
@@ -414,7 +420,7 @@ int CommandPanorama(const std::vector<std::string>& args)
       if (!panorama->GetPanoramaPass()->SetPanoramaRaster(panoramaValues.Width, panoramaValues.Height, panoramaValues.Values))
       {
         PrintMessages(city.Messages);
-        return ExitBadInput;
+        return finish(ExitBadInput);
       }
       panorama->Modified();
     }
@@ -440,7 +446,7 @@ int CommandPanorama(const std::vector<std::string>& args)
     if (!WritePNG(image, pngTemporary, error))
     {
       std::cerr << "urbanlens: error: " << error << "\n";
-      return ExitFailure;
+      return finish(ExitFailure);
     }
     if (!exr.empty())
     {
@@ -454,7 +460,7 @@ int CommandPanorama(const std::vector<std::string>& args)
         std::remove(pngTemporary.c_str());
         std::remove(exrTemporary.c_str());
         PrintMessages(city.Messages);
-        return ExitFailure;
+        return finish(ExitFailure);
       }
     }
     if ((!exr.empty() && std::rename(exrTemporary.c_str(), exr.c_str()) != 0) ||
@@ -463,7 +469,7 @@ int CommandPanorama(const std::vector<std::string>& args)
       std::cerr << "urbanlens: error: " << png << ": cannot write: " << std::strerror(errno) << "\n";
       std::remove(pngTemporary.c_str());
       std::remove(exrTemporary.c_str());
-      return ExitFailure;
+      return finish(ExitFailure);
     }
     const double total =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -511,7 +517,7 @@ int CommandPanorama(const std::vector<std::string>& args)
                 << (exr.empty() ? "" : " + " + exr) << "\n";
     }
   }
-  if (json)
-    std::cout << (all ? "\n]" : jsonText.str()) << "\n";
-  return inputProblem ? ExitBadInput : failures ? ExitFailure : ExitOk;
+  if (json && !all)
+    std::cout << jsonText.str() << "\n";
+  return finish(inputProblem ? ExitBadInput : failures ? ExitFailure : ExitOk);
 }

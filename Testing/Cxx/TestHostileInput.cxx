@@ -555,3 +555,20 @@ TEST(HostileRaster, SpecialFilesAsTheModelAreRefusedByType)
   ExpectRefused(Urbanlens(dir, "solar " + Q(fifo) + " -o " + Q(dir + "/s")), dir, fifo, "is a FIFO");
   ExpectRefused(Urbanlens(dir, "panorama " + Q(dir) + " -o " + Q(dir + "/p.png")), dir, dir, "is a directory");
 }
+
+TEST(HostileBatch, FailedWriteMidBatchStillPrintsOneValidDocument)
+{
+  const std::string dir = Folder(), gml = dir + "/three.gml", out = dir + "/out";
+  hostile::Write(gml, hostile::Boxes({ "B0", "B1", "B2" }));
+  // B1's PNG name is taken by a non-empty folder: its rename fails.
+  std::system(("mkdir -p '" + out + "/B1.png/keep'").c_str());
+  Result r = Urbanlens(dir, "panorama " + Q(gml) + " --all --json --max-size 128 -o " + Q(out));
+  EXPECT_EQ(r.Code, 4) << r.Err;
+  EXPECT_NE(r.Err.find(out + "/B1.png: cannot write: "), std::string::npos) << r.Err;
+  const Json::Value v = ParseJson(r.Out);
+  ASSERT_TRUE(v.isArray()) << r.Out;
+  ASSERT_EQ(v.size(), 1u) << r.Out;
+  EXPECT_EQ(v[0]["building"].asString(), "B0");
+  for (const std::string& e : Entries(out))
+    EXPECT_EQ(e.find(".part"), std::string::npos) << "left behind: " << e;
+}
