@@ -572,3 +572,17 @@ TEST(HostileBatch, FailedWriteMidBatchStillPrintsOneValidDocument)
   for (const std::string& e : Entries(out))
     EXPECT_EQ(e.find(".part"), std::string::npos) << "left behind: " << e;
 }
+
+TEST(HostileBatch, JsonStaysUtf8WhateverBytesTheCommandLineHolds)
+{
+  const std::string dir = Folder(), gml = Box(dir);
+  const std::string out = dir + "/out\xff\xc3(\xed\xa0\x80.png"; // stray byte, cut sequence, surrogate
+  Result r = Urbanlens(dir, "panorama " + Q(gml) + " --json --max-size 128 -o " + Q(out));
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  EXPECT_TRUE(Exists(out));
+  hostile::Write(dir + "/report.json", r.Out);
+  // iconv, not a copy of our check, decides what is UTF-8.
+  EXPECT_EQ(std::system(("iconv -f UTF-8 -t UTF-8 '" + dir + "/report.json' >/dev/null 2>&1").c_str()), 0) << r.Out;
+  const Json::Value v = ParseJson(r.Out);
+  EXPECT_NE(v["outputs"]["png"].asString().find("/out\xef\xbf\xbd\xef\xbf\xbd("), std::string::npos) << r.Out;
+}
