@@ -1,29 +1,11 @@
 #include "JsonWriter.h"
 
+#include <utf8.h> // utfcpp
+
 #include <cmath>
+#include <iterator>
 #include <cstdio>
 #include <cstdlib>
-
-namespace
-{
-// Length of the well-formed UTF-8 sequence at s[i] (RFC 3629: no overlong
-// forms, no surrogates, nothing above U+10FFFF), or 0.
-std::size_t Utf8Length(const std::string& s, std::size_t i)
-{
-  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
-  const unsigned char c = b(0);
-  std::size_t n = c < 0x80 ? 1 : (c >= 0xc2 && c <= 0xdf) ? 2 : (c >= 0xe0 && c <= 0xef) ? 3 : (c >= 0xf0 && c <= 0xf4) ? 4 : 0;
-  if (n == 0 || i + n > s.size())
-    return 0;
-  for (std::size_t k = 1; k < n; ++k)
-    if ((b(k) & 0xc0) != 0x80)
-      return 0;
-  if ((c == 0xe0 && b(1) < 0xa0) || (c == 0xed && b(1) > 0x9f) || (c == 0xf0 && b(1) < 0x90) ||
-    (c == 0xf4 && b(1) > 0x8f))
-    return 0;
-  return n;
-}
-}
 
 std::string JsonWriter::Escape(const std::string& in)
 {
@@ -31,20 +13,7 @@ std::string JsonWriter::Escape(const std::string& in)
   // (a file name from the command line may hold any) becomes U+FFFD, so the
   // document stays valid for every parser.
   std::string s;
-  for (std::size_t i = 0; i < in.size();)
-  {
-    const std::size_t n = Utf8Length(in, i);
-    if (n == 0)
-    {
-      s += "\xef\xbf\xbd";
-      ++i;
-    }
-    else
-    {
-      s.append(in, i, n);
-      i += n;
-    }
-  }
+  utf8::replace_invalid(in.begin(), in.end(), std::back_inserter(s));
   std::string r = "\"";
   for (unsigned char c : s)
   {

@@ -232,7 +232,16 @@ bool vtkUrbanLensImageReader::Read(const std::string& file, vtkImageData* output
   reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(file.c_str()));
   if (!reader)
   {
-    this->ErrorMessage = file + ": not an image format UrbanLens reads (PNG, JPEG, TIFF, ...)";
+    this->ErrorMessage = file + ": not an image format UrbanLens reads (PNG, JPEG, TIFF, BMP, MetaImage)";
+    return false;
+  }
+  // Only readers that fail cleanly on broken files; VTK 9.1's PNM reader,
+  // for one, loops forever on a header cut short (found by FuzzRasters).
+  if (!reader->IsA("vtkJPEGReader") && !reader->IsA("vtkTIFFReader") && !reader->IsA("vtkBMPReader") &&
+    !reader->IsA("vtkMetaImageReader"))
+  {
+    this->ErrorMessage = file + ": " + reader->GetClassName() +
+      " images are not read (UrbanLens reads PNG, JPEG, TIFF, BMP and MetaImage)";
     return false;
   }
   std::string vtkError;

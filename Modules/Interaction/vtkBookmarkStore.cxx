@@ -3,6 +3,7 @@
 #include "vtkObjectFactory.h"
 
 #include <json/json.h>
+#include <utf8.h> // utfcpp
 
 #include <cerrno>
 #include <cmath>
@@ -203,6 +204,12 @@ bool vtkBookmarkStore::Load(const std::string& file)
       return false;
     }
     bm.Name = v["name"].asString();
+    // JSON text is UTF-8; a name that is not would not survive Save().
+    if (!utf8::is_valid(bm.Name.begin(), bm.Name.end()))
+    {
+      this->ErrorMessage = which + " has a name that is not UTF-8";
+      return false;
+    }
     if (!ReadNumber(v, "view_angle", 30.0, bm.ViewAngle) || bm.ViewAngle <= 0 || bm.ViewAngle >= 180 ||
       !ReadNumber(v, "overview_zoom", 1.0, bm.OverviewZoom) || bm.OverviewZoom <= 0)
     {

@@ -339,6 +339,20 @@ TEST(HostileImage, TruncatedAndHugeTexturesAreWarningsAndThePanoramaIsWritten)
   EXPECT_NE(r.Err.find("is a FIFO"), std::string::npos) << r.Err;
 }
 
+// Found by FuzzRasters: VTK 9.1's PNM reader loops forever when the header
+// ends before its maximum value.
+TEST(HostileImage, FormatsWithUnsafeVTKReadersAreRefused)
+{
+  const std::string dir = Folder(), file = dir + "/cut.pnm";
+  hostile::Write(file, std::string("P5\n3 2\n\x01\x02\x03\x04\x05\x06", 13));
+  vtkNew<vtkImageData> img;
+  std::string error;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(vtkUrbanLensImageReader::ReadImage(file, img, error));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0);
+  EXPECT_EQ(error, file + ": vtkPNMReader images are not read (UrbanLens reads PNG, JPEG, TIFF, BMP and MetaImage)");
+}
+
 // ---------------------------------------------------------------- footprints
 
 TEST(HostileGeometry, NonFiniteCoordinatesNeverReachCGAL)
@@ -403,7 +417,11 @@ INSTANTIATE_TEST_SUITE_P(Generated, HostileBookmarks,
     IndexCase{ "ZoomNegative", BM(", \"overview_zoom\": -2"), "zoom <= 0" },
     IndexCase{ "PositionWords", "{\"bookmarks\": [{\"name\": \"a\", \"position\": [\"x\",0,1]}]}", "incomplete" },
     IndexCase{ "DeepNesting", "DEEP", "not a bookmark file" },
-    IndexCase{ "Fifo", "FIFO", "not a regular file" }),
+    IndexCase{ "Fifo", "FIFO", "not a regular file" },
+    // Found by FuzzBookmarks: loaded, but changed by Save().
+    IndexCase{ "NameNotUtf8", "{\"bookmarks\": [{\"name\": \"s\xff\xffrt\", \"position\": [0,0,1], "
+                              "\"focal_point\": [0,0,0], \"view_up\": [0,0,1], \"overview_center\": [0,0]}]}",
+      "has a name that is not UTF-8" }),
   [](const ::testing::TestParamInfo<IndexCase>& info) { return std::string(info.param.Name); });
 
 TEST(HostileBookmarks, ValidFileStillLoads)
