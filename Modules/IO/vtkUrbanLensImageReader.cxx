@@ -232,16 +232,16 @@ bool vtkUrbanLensImageReader::Read(const std::string& file, vtkImageData* output
   reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(file.c_str()));
   if (!reader)
   {
-    this->ErrorMessage = file + ": not an image format UrbanLens reads (PNG, JPEG, TIFF, BMP, MetaImage)";
+    this->ErrorMessage = file + ": not an image format UrbanLens reads (PNG, JPEG, TIFF, BMP)";
     return false;
   }
-  // Only readers that fail cleanly on broken files; VTK 9.1's PNM reader,
-  // for one, loops forever on a header cut short (found by FuzzRasters).
-  if (!reader->IsA("vtkJPEGReader") && !reader->IsA("vtkTIFFReader") && !reader->IsA("vtkBMPReader") &&
-    !reader->IsA("vtkMetaImageReader"))
+  // Only readers that fail cleanly on broken files (found by FuzzRasters:
+  // VTK 9.1's PNM reader loops forever on a header cut short, its MetaImage
+  // reader leaks on a malformed header).
+  if (!reader->IsA("vtkJPEGReader") && !reader->IsA("vtkTIFFReader") && !reader->IsA("vtkBMPReader"))
   {
     this->ErrorMessage = file + ": " + reader->GetClassName() +
-      " images are not read (UrbanLens reads PNG, JPEG, TIFF, BMP and MetaImage)";
+      " images are not read (UrbanLens reads PNG, JPEG, TIFF and BMP)";
     return false;
   }
   std::string vtkError;

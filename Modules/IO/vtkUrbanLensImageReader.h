@@ -10,9 +10,10 @@
  *   vtkPNGReader crashes on a truncated file;
  * - the pixel count is checked from the header, before any pixel is
  *   decoded, against MaximumPixels (a 658 KB PNG can claim 25000 x 25000);
- * - JPEG, TIFF, BMP and MetaImage go through VTK's readers after the same
- *   header check; other formats are refused (VTK 9.1's PNM reader hangs on
- *   a cut header), and so is a volume (depth > 1): callers expect 2-D images.
+ * - JPEG, TIFF and BMP go through VTK's readers after the same header
+ *   check; other formats are refused (VTK 9.1's PNM reader hangs on a cut
+ *   header, its MetaImage reader leaks), and so is a volume (depth > 1, a
+ *   multi-page TIFF): callers expect 2-D images.
  *
  * The output holds unsigned char or unsigned short scalars with 1 to 4
  * components, rows bottom up (VTK order). Errors are one line naming the file.

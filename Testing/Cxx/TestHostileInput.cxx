@@ -152,11 +152,11 @@ TEST(HostileRaster, ThreeDImageIsRefusedNotWrittenPastItsBuffer)
   hostile::Write(mha, hostile::MetaImage3D(4, 4, 3));
   ExpectRefused(
     Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(mha) + " -o " + Q(dir + "/p.png")),
-    dir, mha, "3-D image (4 x 4 x 3)");
+    dir, mha, "vtkMetaImageReader images are not read");
   hostile::Write(dir + "/index.json", "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": \"volume.mha\"}]}");
   ExpectRefused(Urbanlens(dir, "panorama " + Q(gml) + " --thematic " + Q(dir + "/index.json") + " -o " +
                   Q(dir + "/p.png")),
-    dir, "volume.mha", "3-D image");
+    dir, "volume.mha", "vtkMetaImageReader images are not read");
 }
 
 TEST(HostileRaster, PNGBombIsRefusedFromItsHeader)
@@ -350,7 +350,7 @@ TEST(HostileImage, FormatsWithUnsafeVTKReadersAreRefused)
   const auto start = std::chrono::steady_clock::now();
   EXPECT_FALSE(vtkUrbanLensImageReader::ReadImage(file, img, error));
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0);
-  EXPECT_EQ(error, file + ": vtkPNMReader images are not read (UrbanLens reads PNG, JPEG, TIFF, BMP and MetaImage)");
+  EXPECT_EQ(error, file + ": vtkPNMReader images are not read (UrbanLens reads PNG, JPEG, TIFF and BMP)");
 }
 
 // ---------------------------------------------------------------- footprints
