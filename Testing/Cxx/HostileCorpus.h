@@ -63,6 +63,49 @@ inline std::string PNG(int w, int h, int channels = 3, std::uint32_t claimW = 0,
   return png;
 }
 
+/**
+ * A baseline little-endian TIFF of `pages` 8-bit grey pages of w x h,
+ * uncompressed, one strip each: VTK's reader takes several pages as a volume.
+ */
+inline std::string TIFF(int w, int h, int pages)
+{
+  auto put16 = [](std::string& s, unsigned v) {
+    s += static_cast<char>(v & 0xff);
+    s += static_cast<char>((v >> 8) & 0xff);
+  };
+  auto put32 = [&](std::string& s, unsigned v) {
+    put16(s, v & 0xffff);
+    put16(s, v >> 16);
+  };
+  const unsigned pixels = static_cast<unsigned>(w * h), entries = 8, ifdSize = 2 + entries * 12 + 4;
+  std::string t = "II";
+  put16(t, 42);
+  put32(t, 8); // first IFD right after the header
+  for (int p = 0; p < pages; ++p)
+  {
+    const unsigned ifd = static_cast<unsigned>(t.size()), data = ifd + ifdSize;
+    put16(t, entries);
+    auto entry = [&](unsigned tag, unsigned type, unsigned value) {
+      put16(t, tag);
+      put16(t, type);
+      put32(t, 1);
+      put32(t, value); // SHORT values sit in the low bytes
+    };
+    entry(256, 4, static_cast<unsigned>(w)); // ImageWidth
+    entry(257, 4, static_cast<unsigned>(h)); // ImageLength
+    entry(258, 3, 8);                        // BitsPerSample
+    entry(259, 3, 1);                        // Compression: none
+    entry(262, 3, 1);                        // Photometric: black is zero
+    entry(273, 4, data);                     // StripOffsets
+    entry(278, 4, static_cast<unsigned>(h)); // RowsPerStrip
+    entry(279, 4, pixels);                   // StripByteCounts
+    put32(t, p + 1 < pages ? data + pixels : 0);
+    for (unsigned i = 0; i < pixels; ++i)
+      t += static_cast<char>((i * 17 + p * 40) & 0xff);
+  }
+  return t;
+}
+
 /** A 3-D MetaImage (w x h x d bytes, data in the same file). */
 inline std::string MetaImage3D(int w, int h, int d)
 {

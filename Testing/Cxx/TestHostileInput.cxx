@@ -159,6 +159,21 @@ TEST(HostileRaster, ThreeDImageIsRefusedNotWrittenPastItsBuffer)
     dir, "volume.mha", "vtkMetaImageReader images are not read");
 }
 
+TEST(HostileRaster, ThreePageTIFFIsRefusedAsAVolume)
+{
+  const std::string dir = Folder(), gml = Box(dir), tif = dir + "/volume.tif";
+  hostile::Write(tif, hostile::TIFF(4, 4, 3));
+  ExpectRefused(
+    Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(tif) + " -o " + Q(dir + "/p.png")), dir, tif,
+    "is a 3-D image (4 x 4 x 3); a texture or raster is 2-D");
+  // One page of the same generator is a raster like any other.
+  hostile::Write(dir + "/page.tif", hostile::TIFF(4, 4, 1));
+  vtkFacadeRasters::Raster raster;
+  std::string error;
+  ASSERT_TRUE(vtkFacadeRasters::ReadRaster(dir + "/page.tif", "", raster, error)) << error;
+  EXPECT_EQ(raster.Width * raster.Height, 16);
+}
+
 TEST(HostileRaster, PNGBombIsRefusedFromItsHeader)
 {
   const std::string dir = Folder(), gml = Box(dir), bomb = dir + "/bomb.png";
