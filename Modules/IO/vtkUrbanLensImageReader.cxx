@@ -41,7 +41,7 @@ std::string KindOf(mode_t mode)
 
 // Opens without blocking (a FIFO would block open() itself) and checks the
 // type on the descriptor, so a file swapped after the check cannot slip in.
-int OpenRegular(const std::string& file, const char* what, std::string& error, off_t& size)
+int OpenRegular(const std::string& file, const char* what, bool allowEmpty, std::string& error, off_t& size)
 {
   const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0)
@@ -62,7 +62,7 @@ int OpenRegular(const std::string& file, const char* what, std::string& error, o
     ::close(fd);
     return -1;
   }
-  if (st.st_size == 0)
+  if (st.st_size == 0 && !allowEmpty)
   {
     error = file + ": file is empty";
     ::close(fd);
@@ -167,7 +167,7 @@ void KeepError(vtkObject*, unsigned long, void* clientData, void* callData)
 bool vtkUrbanLensImageReader::CheckRegularFile(const std::string& file, std::string& error)
 {
   off_t size = 0;
-  const int fd = OpenRegular(file, "", error, size);
+  const int fd = OpenRegular(file, "", true, error, size);
   if (fd < 0)
     return false;
   ::close(fd);
@@ -189,7 +189,7 @@ bool vtkUrbanLensImageReader::Read(const std::string& file, vtkImageData* output
   output->Initialize();
   this->ErrorMessage.clear();
   off_t size = 0;
-  const int fd = OpenRegular(file, " image", this->ErrorMessage, size);
+  const int fd = OpenRegular(file, " image", false, this->ErrorMessage, size);
   if (fd < 0)
     return false;
   if (IsPNG(fd))

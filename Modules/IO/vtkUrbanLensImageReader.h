@@ -53,7 +53,7 @@ public:
     long long maximumPixels = DefaultMaximumPixels);
 
   /**
-   * True when `file` names a readable, non-empty regular file; otherwise
+   * True when `file` names a readable regular file (empty or not); otherwise
    * false with a one-line reason naming it and the OS error (for callers
    * that open a file with a library that would block on a FIFO).
    */

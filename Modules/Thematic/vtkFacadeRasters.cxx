@@ -48,7 +48,10 @@ bool vtkFacadeRasters::ReadRaster(
   raster.File = file;
   // By type on the opened file: OpenEXR would block on a FIFO.
   if (!vtkUrbanLensImageReader::CheckRegularFile(file, error))
+  {
+    error = file + ": cannot open raster: " + error.substr(file.size() + 2);
     return false;
+  }
   if (EndsWith(file, ".exr") || EndsWith(file, ".EXR"))
   {
     try
