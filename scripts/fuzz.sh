@@ -29,7 +29,7 @@ for f in "$seeds"/rasters/*.jpg; do
   [ -e "$f" ] || continue
   { printf '\003'; cat "$f"; } >"$f.seed" && rm "$f"
 done
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="suppressions=$PWD/Testing/Sanitizers/ubsan.supp:print_stacktrace=1:halt_on_error=1"
 declare -A seedOf=([FuzzCityGML]=citygml [FuzzRasters]=rasters [FuzzBookmarks]=bookmarks)
 status=0

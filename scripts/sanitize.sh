@@ -25,8 +25,10 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 ninja -C build-asan -j "${URBANLENS_JOBS:-2}"
 [ "${1:-}" = "--build" ] && exit 0
 # Leaks: Mesa, Qt and VTK's singletons "leak" at exit by design; the fuzz
-# targets (scripts/fuzz.sh) run with leak detection on.
-export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+# targets (scripts/fuzz.sh) run with leak detection on. No
+# strict_string_checks: libxkbcommon-x11 (under Qt) strndup()s buffers that
+# are not NUL-terminated, legal but reported under that option.
+export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="suppressions=$PWD/Testing/Sanitizers/ubsan.supp:print_stacktrace=1:halt_on_error=1"
 xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" \
   ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1200 ${URBANLENS_SANITIZE_CTEST_ARGS:-}
