@@ -11,6 +11,7 @@ endif ()
 option(BUILD_SHARED_LIBS "Build the UrbanLens modules as shared libraries" ON)
 option(URBANLENS_BUILD_TESTING "Build the test suite" ON)
 option(URBANLENS_BUILD_BENCHMARKS "Build the benchmark programs" OFF)
+option(URBANLENS_FUZZ "Build the libFuzzer targets (clang; see scripts/sanitize.sh)" OFF)
 
 include(GNUInstallDirs)
 # Installed programs find the module libraries beside them.
@@ -32,6 +33,8 @@ find_package(GeographicLib REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(citygml REQUIRED)
 find_package(OpenEXR 3 REQUIRED)
+# libpng directly: VTK 9.1's vtkPNGReader crashes on truncated files.
+find_package(PNG REQUIRED)
 
 if (URBANLENS_BUILD_TESTING)
   enable_testing()
@@ -63,6 +66,9 @@ add_subdirectory(Apps/urbanlens)
 add_subdirectory(Apps/UrbanLens)
 if (URBANLENS_BUILD_TESTING)
   add_subdirectory(Testing)
+endif ()
+if (URBANLENS_FUZZ)
+  add_subdirectory(Testing/Fuzz)
 endif ()
 
 # Exported package: find_package(UrbanLens) gives UrbanLens::IO, UrbanLens::Facades, ...

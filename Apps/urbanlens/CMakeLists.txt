@@ -8,7 +8,8 @@ add_executable(urbanlens
   CommandSolar.cxx
   CommandCity.cxx
   BenchCity.cxx
-  Display.cxx)
+  Display.cxx
+  TempFiles.cxx)
 find_package(X11 REQUIRED)
 target_link_libraries(urbanlens PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOCityGML VTK::ImagingCore

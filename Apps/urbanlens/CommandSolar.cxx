@@ -3,6 +3,7 @@
 #include "CityLoader.h"
 #include "Commands.h"
 #include "JsonWriter.h"
+#include "TempFiles.h"
 
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
@@ -12,10 +13,12 @@
 #include "vtkFacadeRasters.h"
 #include "vtkSolarExposure.h"
 #include "vtkTable.h"
+#include "vtkUrbanLensImageReader.h"
 
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <sys/stat.h>
 
 namespace
 {
@@ -82,6 +85,13 @@ int CommandSolar(const std::vector<std::string>& args)
               << Usage << "\n";
     return ExitUsage;
   }
+  // By type before the reader opens it: a FIFO would block forever.
+  std::string notRegular;
+  if (!vtkUrbanLensImageReader::CheckRegularFile(file, notRegular))
+  {
+    std::cerr << "urbanlens: error: " << notRegular << "\n";
+    return ExitBadInput;
+  }
   LoadedCity city;
   city.Options = readerOptions;
   if (!LoadCity(file, "", false, city))
@@ -121,6 +131,8 @@ int CommandSolar(const std::vector<std::string>& args)
     return ExitBadInput;
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ::mkdir(out.c_str(), 0755);
+  RemoveTemporariesOnSignal(out); // a killed run leaves no *.part* raster
   if (!solar->Write(out))
   {
     std::cerr << "urbanlens: error: " << solar->GetErrorMessage() << "\n";

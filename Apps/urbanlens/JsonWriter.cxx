@@ -1,11 +1,19 @@
 #include "JsonWriter.h"
 
+#include <utf8.h> // utfcpp
+
 #include <cmath>
+#include <iterator>
 #include <cstdio>
 #include <cstdlib>
 
-std::string JsonWriter::Escape(const std::string& s)
+std::string JsonWriter::Escape(const std::string& in)
 {
+  // JSON text is UTF-8: a byte that is not part of a well-formed sequence
+  // (a file name from the command line may hold any) becomes U+FFFD, so the
+  // document stays valid for every parser.
+  std::string s;
+  utf8::replace_invalid(in.begin(), in.end(), std::back_inserter(s));
   std::string r = "\"";
   for (unsigned char c : s)
   {

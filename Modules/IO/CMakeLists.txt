@@ -3,7 +3,8 @@ set(classes
   vtkCityJSONBuildingReader
   vtkUrbanLensCRS
   vtkGBufferEXRWriter
-  vtkBuildingPolygonBuilder)
+  vtkBuildingPolygonBuilder
+  vtkUrbanLensImageReader)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}
@@ -14,4 +15,4 @@ vtk_module_link(UrbanLens::IO PRIVATE OpenEXR::OpenEXR)
 # PROJ (Debian's libproj-dev) defines every CRS and datum shift; zlib reads .gml.gz.
 find_package(PROJ CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
-vtk_module_link(UrbanLens::IO PRIVATE PROJ::proj ZLIB::ZLIB)
+vtk_module_link(UrbanLens::IO PRIVATE PROJ::proj ZLIB::ZLIB PNG::PNG)
