@@ -227,8 +227,9 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   this->Reader = probe;
   this->Triangles->SetInputConnection(this->Reader->GetOutputPort());
   this->Triangles->Update();
-  if (this->FileName.isEmpty()) // the first file: nothing to draw before it
-    this->View->Install(this->Renderer);
+  // Installed with the first file (nothing to draw before it), again for
+  // every file: its photographs get their actors.
+  this->View->Install(this->Renderer);
   this->FileName = file;
   this->View->GetWeights()->RemoveAllFocusBuildings();
   this->View->GetWeights()->RemoveAllFocusPoints();

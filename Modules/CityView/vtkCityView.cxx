@@ -12,6 +12,10 @@
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkLightKit.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkTexture.h"
+#include "vtkUrbanLensImageReader.h"
 #include "vtkFloatArray.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
@@ -28,6 +32,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
+#include <vector>
 
 vtkStandardNewMacro(vtkCityView);
 
@@ -73,12 +80,65 @@ protected:
   }
 };
 vtkStandardNewMacro(SurfaceColors);
+
+// The listed cells with their points, point data and cell data.
+void CopySomeCells(vtkPolyData* input, vtkIdList* cells, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input->GetPoints() ? input->GetPoints()->GetDataType() : VTK_FLOAT);
+  output->SetPoints(points);
+  output->AllocateCopy(input);
+  // CopyCells expects the attribute arrays allocated; it keeps which array
+  // is the texture coordinates.
+  output->GetPointData()->CopyAllocate(input->GetPointData());
+  output->GetCellData()->CopyAllocate(input->GetCellData());
+  output->CopyCells(input, cells);
+}
+
+// Cells whose photo texture is shown by a photo actor are left out here.
+class WithoutPhotoCells : public vtkPolyDataAlgorithm
+{
+public:
+  static WithoutPhotoCells* New();
+  vtkTypeMacro(WithoutPhotoCells, vtkPolyDataAlgorithm);
+  std::set<int> Shown; // texture indices with an actor
+  void SetShown(const std::set<int>& shown)
+  {
+    if (shown != this->Shown)
+    {
+      this->Shown = shown;
+      this->Modified();
+    }
+  }
+
+protected:
+  int RequestData(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out) override
+  {
+    vtkPolyData* input = vtkPolyData::GetData(in[0]);
+    vtkPolyData* output = vtkPolyData::GetData(out);
+    auto* texture = vtkIntArray::SafeDownCast(input->GetCellData()->GetArray("TextureIndex"));
+    if (this->Shown.empty() || !texture)
+    {
+      output->ShallowCopy(input);
+      return 1;
+    }
+    vtkNew<vtkIdList> keep;
+    for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+      if (!this->Shown.count(texture->GetValue(c)))
+        keep->InsertNextId(c);
+    output->GetFieldData()->PassData(input->GetFieldData());
+    CopySomeCells(input, keep, output);
+    return 1;
+  }
+};
+vtkStandardNewMacro(WithoutPhotoCells);
 }
 
 struct vtkCityView::Internals
 {
   vtkNew<vtkBuildingStyleGeometry> Geometry;
   vtkNew<SurfaceColors> Colors;
+  vtkNew<WithoutPhotoCells> Untextured;
   vtkNew<vtkCreaseLines> Lines;
   vtkNew<vtkFocusStyleWeights> Weights;
   vtkNew<vtkMultiStylePass> Pass;
@@ -89,6 +149,9 @@ struct vtkCityView::Internals
   vtkNew<vtkPolyDataMapper> GroundMapper;
   vtkNew<vtkActor> Ground;
   vtkMTimeType GroundBuilt = 0;
+  std::vector<vtkSmartPointer<vtkActor>> Photos;
+  int MaximumTextures = 64;
+  vtkRenderer* PhotoRenderer = nullptr;
   void BuildGround()
   {
     this->Geometry->Update();
@@ -122,7 +185,8 @@ vtkCityView::vtkCityView()
 {
   Internals& in = *this->Internal;
   in.Colors->SetInputConnection(in.Geometry->GetOutputPort());
-  in.BuildingMapper->SetInputConnection(in.Colors->GetOutputPort());
+  in.Untextured->SetInputConnection(in.Colors->GetOutputPort());
+  in.BuildingMapper->SetInputConnection(in.Untextured->GetOutputPort());
   in.BuildingMapper->SetScalarModeToUseCellFieldData();
   in.BuildingMapper->SelectColorArray("StyleColor");
   in.BuildingMapper->SetColorModeToDirectScalars();
@@ -210,9 +274,89 @@ vtkActor* vtkCityView::GetGroundActor()
   return this->Internal->Ground;
 }
 
+void vtkCityView::SetMaximumTextures(int n)
+{
+  this->Internal->MaximumTextures = std::max(0, n);
+  this->Modified();
+}
+
+int vtkCityView::GetMaximumTextures() const
+{
+  return this->Internal->MaximumTextures;
+}
+
+int vtkCityView::GetNumberOfPhotoActors() const
+{
+  return static_cast<int>(this->Internal->Photos.size());
+}
+
 void vtkCityView::Install(vtkRenderer* renderer)
 {
   Internals& in = *this->Internal;
+  // Photo actors: one per readable image, its cells taken out of the coloured actor.
+  for (auto& a : in.Photos)
+    if (in.PhotoRenderer)
+      in.PhotoRenderer->RemoveActor(a);
+  in.Photos.clear();
+  in.Colors->Update();
+  vtkPolyData* colored = in.Colors->GetOutput();
+  auto* texture = vtkIntArray::SafeDownCast(colored->GetCellData()->GetArray("TextureIndex"));
+  auto* files = vtkStringArray::SafeDownCast(colored->GetFieldData()->GetAbstractArray("TextureFiles"));
+  std::set<int> shown;
+  if (texture && files && colored->GetPointData()->GetTCoords())
+  {
+    std::map<int, vtkSmartPointer<vtkIdList>> cells;
+    for (vtkIdType c = 0; c < colored->GetNumberOfCells(); ++c)
+    {
+      const int t = texture->GetValue(c);
+      if (t < 0 || t >= files->GetNumberOfValues())
+        continue;
+      auto& list = cells[t];
+      if (!list)
+        list = vtkSmartPointer<vtkIdList>::New();
+      list->InsertNextId(c);
+    }
+    int skipped = 0;
+    for (const auto& entry : cells)
+    {
+      if (static_cast<int>(in.Photos.size()) >= in.MaximumTextures)
+      {
+        ++skipped;
+        continue;
+      }
+      vtkNew<vtkImageData> image;
+      std::string error;
+      if (!vtkUrbanLensImageReader::ReadImage(files->GetValue(entry.first), image, error, 16LL << 20))
+      {
+        vtkWarningMacro(<< error << "; its surfaces keep their colours");
+        continue;
+      }
+      vtkNew<vtkPolyData> part;
+      CopySomeCells(colored, entry.second, part);
+      vtkNew<vtkTexture> tex;
+      tex->SetInputData(image);
+      tex->InterpolateOn();
+      tex->RepeatOn();
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputData(part);
+      mapper->ScalarVisibilityOff();
+      vtkMultiStylePass::PrepareMapper(mapper);
+      auto actor = vtkSmartPointer<vtkActor>::New();
+      actor->SetMapper(mapper);
+      actor->SetTexture(tex);
+      actor->GetProperty()->DeepCopy(in.Buildings->GetProperty());
+      actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+      in.Photos.push_back(actor);
+      shown.insert(entry.first);
+    }
+    if (skipped)
+      vtkWarningMacro(<< skipped << " photo textures beyond the first " << in.MaximumTextures
+                      << " are shown as surface colours");
+  }
+  in.Untextured->SetShown(shown);
+  in.PhotoRenderer = renderer;
+  for (auto& a : in.Photos)
+    renderer->AddActor(a);
   renderer->AddActor(in.Ground);
   renderer->AddActor(in.Buildings);
   renderer->AddActor(in.LineActor);
@@ -229,6 +373,8 @@ void vtkCityView::Uninstall(vtkRenderer* renderer)
 {
   Internals& in = *this->Internal;
   renderer->RemoveActor(in.Ground);
+  for (auto& a : in.Photos)
+    renderer->RemoveActor(a);
   renderer->RemoveActor(in.Buildings);
   renderer->RemoveActor(in.LineActor);
   if (renderer->GetPass() == in.Pass.Get())

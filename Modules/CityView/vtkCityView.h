@@ -51,8 +51,24 @@ public:
   vtkActor* GetBuildingActor();
   vtkActor* GetLineActor();
 
-  /** Adds the actors to the renderer and makes the pass its render pass. */
+  /**
+   * Adds the actors to the renderer and makes the pass its render pass.
+   * Surfaces with a photo texture (the reader's TextureIndex, TextureFiles
+   * and TCoords) get one actor per image, so that Phong shows the
+   * photographs; call it again when the input changes.
+   */
   void Install(vtkRenderer* renderer);
+
+  ///@{
+  /**
+   * Largest number of photo textures (default 64: an actor each) and of
+   * pixels per image (default 16 Mi); beyond, surfaces keep their colours
+   * and a warning says so.
+   */
+  void SetMaximumTextures(int n);
+  int GetMaximumTextures() const;
+  int GetNumberOfPhotoActors() const;
+  ///@}
   /** Removes them again and restores the renderer's default rendering. */
   void Uninstall(vtkRenderer* renderer);
 

@@ -460,3 +460,15 @@ TEST(MultiStylePass, AHalfHiddenLineFadesInsteadOfBeingCut)
   EXPECT_GE(intermediate(soft), 3) << "the line fades over a few pixels at the occluder:" << values;
   EXPECT_LE(intermediate(hard), 1) << "without the neighbourhood it is cut:" << values;
 }
+
+TEST(MultiStylePass, PhongShowsThePhotographs)
+{
+  // 18 ParameterizedTextures, all images shipped in Data/appearance.
+  CityScene scene("DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", 480, 360);
+  scene.Weights()->AddFocusBuilding(scene.BuildingIdOf(0));
+  scene.View->Install(scene.Renderer);
+  EXPECT_EQ(scene.View->GetNumberOfPhotoActors(), 18);
+  scene.Pass()->SetFixedWeights(1, 0, 0);
+  scene.Look(160.0, 20.0);
+  CompareWithBaseline(scene.Window, "TestCityViewPhotographs");
+}
