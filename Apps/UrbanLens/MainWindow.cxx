@@ -44,6 +44,7 @@
 #include "vtkTextProperty.h"
 #include "vtkTexture.h"
 #include "vtkThematicColorMap.h"
+#include "vtkUrbanLensPalette.h"
 
 #include <QAction>
 #include <QApplication>
@@ -133,13 +134,15 @@ MainWindow::MainWindow(QWidget* parent)
   this->NeighbourMapper->ScalarVisibilityOff();
   this->NeighbourActor->GetProperty()->SetAmbient(0.5);
   this->NeighbourActor->GetProperty()->SetDiffuse(0.5);
-  // Surface types in the overview's colours: walls light stone, roofs red.
+  // Surface types in the overview's colours (the one palette of every view).
   vtkNew<vtkLookupTable> types;
-  types->SetNumberOfTableValues(7);
-  const double palette[7][3] = { { 0.78, 0.78, 0.78 }, { 0.93, 0.89, 0.80 }, { 0.72, 0.31, 0.23 },
-    { 0.45, 0.45, 0.45 }, { 0.59, 0.75, 0.90 }, { 0.78, 0.67, 0.47 }, { 0.67, 0.78, 0.59 } };
-  for (int i = 0; i < 7; ++i)
-    types->SetTableValue(i, palette[i][0], palette[i][1], palette[i][2], 1.0);
+  types->SetNumberOfTableValues(vtkUrbanLensPalette::NumberOfSurfaceTypes);
+  for (int i = 0; i < vtkUrbanLensPalette::NumberOfSurfaceTypes; ++i)
+  {
+    double rgb[3];
+    vtkUrbanLensPalette::GetSurfaceColor(i, rgb);
+    types->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
+  }
   types->SetTableRange(0, 6);
   types->Build();
   this->SelectedMapper->SetLookupTable(types);
@@ -501,7 +504,7 @@ bool MainWindow::SelectBuilding(int index)
     appearance->SetName("AppearanceColor");
     appearance->SetNumberOfComponents(3);
     appearance->SetNumberOfTuples(selected->GetNumberOfCells());
-    double rgb[3];
+    unsigned char rgb[3];
     for (vtkIdType c = 0; c < selected->GetNumberOfCells(); ++c)
     {
       if (materials && materials->GetValue(4 * c + 3) > 0)
@@ -510,9 +513,9 @@ bool MainWindow::SelectBuilding(int index)
           appearance->SetValue(3 * c + k, materials->GetValue(4 * c + k));
         continue;
       }
-      this->SelectedMapper->GetLookupTable()->GetColor(types ? types->GetValue(c) : 0, rgb);
+      vtkUrbanLensPalette::GetSurfaceColor(types ? types->GetValue(c) : 0, rgb);
       for (int k = 0; k < 3; ++k)
-        appearance->SetValue(3 * c + k, static_cast<unsigned char>(255 * rgb[k]));
+        appearance->SetValue(3 * c + k, rgb[k]);
     }
     selected->GetCellData()->AddArray(appearance);
   }

@@ -1,4 +1,18 @@
+# Shaders live in glsl/ and are compiled in as C strings (VTK's own way).
+include("${VTK_DIR}/vtkEncodeString.cmake")
+set(shader_sources)
+set(shader_headers)
+foreach (shader IN ITEMS vtkPanoramaSynthesisVS vtkPanoramaSynthesisFS vtkPanoramaDisplayFS)
+  vtk_encode_string(
+    INPUT "glsl/${shader}.glsl"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
+
 vtk_module_add_module(UrbanLens::Rendering
-  CLASSES vtkPanoramaPass vtkMCOPPanorama
-  SOURCES PanoramaGeometry.cxx
-  PRIVATE_HEADERS PanoramaGeometry.h)
+  CLASSES vtkPanoramaPass vtkMCOPPanorama vtkUrbanLensPalette vtkPanoramaAppearance
+    vtkPanoramaSceneBuilder vtkPanoramaViewport vtkPanoramaDisplayPass
+  SOURCES PanoramaGeometry.cxx vtkPanoramaArrayTexture.cxx ${shader_sources}
+  PRIVATE_HEADERS PanoramaGeometry.h vtkPanoramaArrayTexture.h ${shader_headers})

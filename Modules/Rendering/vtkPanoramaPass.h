@@ -1,16 +1,25 @@
 /**
  * @class   vtkPanoramaPass
- * @brief   Draws every camera of an MCOP rig into one shared float target, in one draw call.
+ * @brief   Synthesises every camera of an MCOP rig into one set of render targets, in one draw call.
  *
  * The render pass behind the multi-perspective panorama (Pasewaldt et al.
  * 2013, sec. 5): given the camera table of vtkMCOPCameraRig, it renders the
  * opaque vtkActors of the renderer (vtkPolyDataMapper inputs, triangles or
  * convex polygons) once per camera, each camera into its own column range
- * of one framebuffer with three 32-bit float colour attachments:
+ * of one framebuffer with three colour attachments:
  *
- * - 0: colour (RGBA),
- * - 1: world position (xyz, the data's local frame) + camera id (w; -1 on background),
- * - 2: unit normal facing the camera (xyz) + depth along the camera's view direction (w, m).
+ * - 0: colour, RGBA 8 bits per channel (all PNG needs; alpha 0 on background),
+ * - 1: world position (xyz, the data's local frame) + camera id (w), 32-bit float,
+ * - 2: unit normal facing the camera (xyz) + depth along the camera's view
+ *   direction (w, m), 32-bit float.
+ *
+ * Its job is the synthesis: the targets, the one draw, the read-back and
+ * the GPU timing (vtkOpenGLRenderTimer). The work around it lives in
+ * classes of their own: vtkPanoramaSceneBuilder (CPU: actors to clipped,
+ * culled triangles per camera), vtkPanoramaAppearance (the colour rule,
+ * vtkUrbanLensPalette, and the photo layers) and vtkPanoramaDisplayPass
+ * (the on-screen display, placed by a vtkPanoramaViewport). The shaders
+ * are the glsl/ files of this module.
  *
  * Why one draw call: VTK's usual path costs a full pass through the
  * pipeline per renderer/viewport, so N cameras cost N renders. Here each
@@ -34,19 +43,19 @@
  * one of alpha 0, and its float targets are undefined on the GPU (ReadBack
  * and the display mask them).
  *
- * Colour: photographs where the polydata carries CityGML texture
- * coordinates and its images can be read, and X3DMaterial colours (the
- * reader's MaterialColor) elsewhere (UseTextures); otherwise an actor
- * whose polydata has the reader's `SurfaceType` cell array
- * gets walls, roofs, ground and other surfaces in distinct colours;
- * otherwise the actor's diffuse colour is used. Lambert shading with a head
- * light along each camera's view direction plus a fixed sky light from the
- * south-west, so that façades of different orientation differ in shade.
+ * Colour (vtkPanoramaAppearance): photographs where the polydata carries
+ * CityGML texture coordinates and its images can be read, and X3DMaterial
+ * colours (the reader's MaterialColor) elsewhere (UseTextures); otherwise
+ * an actor whose polydata has the reader's `SurfaceType` cell array gets
+ * the palette's colour of each surface type; otherwise the actor's diffuse
+ * colour is used. Lambert shading with a head light along each camera's
+ * view direction plus a fixed sky light from the south-west, so that
+ * façades of different orientation differ in shade.
  *
  * After rendering, the colour is also drawn into the renderer's viewport
- * (DisplayColor), so the pass can serve an on-screen overview and
- * vtkRegressionTestImage. ReadBack() copies the three targets to the CPU
- * exactly (float32, no quantisation).
+ * (DisplayColor, by vtkPanoramaDisplayPass), so the pass can serve an
+ * on-screen overview and vtkRegressionTestImage. ReadBack() copies the
+ * three targets to the CPU exactly (no quantisation beyond the 8-bit colour).
  */
 #ifndef vtkPanoramaPass_h
 #define vtkPanoramaPass_h
@@ -59,10 +68,12 @@
 #include <string>
 #include <vector>
 
-class vtkFloatArray;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkOpenGLRenderWindow;
+class vtkPanoramaDisplayPass;
+class vtkPanoramaSceneBuilder;
+class vtkPanoramaViewport;
 class vtkTable;
 
 class URBANLENSRENDERING_EXPORT vtkPanoramaPass : public vtkRenderPass
@@ -131,10 +142,10 @@ public:
    * The on-screen display (DisplayColor): zoom (1 = the panorama fits the
    * viewport) and the panorama pixel shown at the viewport's centre.
    * Changing them needs no new synthesis: the next Render() only redraws
-   * the display.
+   * the display. These forward to GetViewport().
    */
-  vtkSetClampMacro(DisplayZoom, double, 0.05, 1000.0);
-  vtkGetMacro(DisplayZoom, double);
+  void SetDisplayZoom(double zoom);
+  double GetDisplayZoom() const;
   void SetDisplayCenter(double x, double y);
   void GetDisplayCenter(double c[2]) const;
   void ResetDisplay();
@@ -146,6 +157,8 @@ public:
    * last display. Returns false outside the panorama.
    */
   bool DisplayToPanorama(double x, double y, double& px, double& py) const;
+  /** Where the panorama lies on screen (both ways), its size kept to the rig's. */
+  vtkPanoramaViewport* GetViewport() const;
   ///@}
 
   /**
@@ -156,14 +169,19 @@ public:
    * colours. nullptr switches the overlay off. No new synthesis is needed.
    */
   void SetFrustum(vtkMatrix4x4* worldToClip);
-  bool GetShowFrustum() const { return this->ShowFrustum; }
+  bool GetShowFrustum() const;
 
   /**
    * Overlay segments (x0, y0, x1, y1 in panorama pixels; a point is a
    * segment of length 0), drawn over the display, e.g. measurements. At
    * most 16 are shown.
    */
-  void SetMarkers(const std::vector<std::array<double, 4>>& segments) { this->Markers = segments; }
+  void SetMarkers(const std::vector<std::array<double, 4>>& segments);
+
+  /** The display of DisplayColor (zoom, pan, frustum, markers). */
+  vtkPanoramaDisplayPass* GetDisplayPass() { return this->DisplayPass; }
+  /** The CPU side of the synthesis (cameras, triangles, appearance). */
+  vtkPanoramaSceneBuilder* GetSceneBuilder() { return this->SceneBuilder; }
 
   ///@{
   /**
@@ -214,7 +232,12 @@ public:
   bool GetLastRenderSynthesized() const { return this->LastRenderSynthesized; }
 
   ///@{
-  /** Statistics of the last Render(): GPU time of the draw (glFinish-fenced), triangles emitted, geometry setup time. */
+  /**
+   * Statistics of the last synthesis: GPU time of its clears and draw
+   * (vtkOpenGLRenderTimer; known once the GPU is done, i.e. after ReadBack()
+   * or at the next Render()), geometry setup time (CPU), read-back time
+   * (CPU, of the last ReadBack()), triangles emitted.
+   */
   double GetLastSynthesisTime() const { return this->LastSynthesisTime; }
   double GetLastSetupTime() const { return this->LastSetupTime; }
   double GetLastReadBackTime() const { return this->LastReadBackTime; }
@@ -243,13 +266,11 @@ private:
   double LastReadBackTime = 0;
   long long LastTriangleCount = 0;
   int MaximumSize = 0;
-  double DisplayZoom = 1.0;
-  double DisplayCenter[2] = { 0.0, 0.0 };
-  bool DisplayCenterValid = false;
-  bool ShowFrustum = false;
   bool LastRenderSynthesized = false;
-  vtkMatrix4x4* FrustumMatrix;
-  std::vector<std::array<double, 4>> Markers;
+  vtkPanoramaSceneBuilder* SceneBuilder;
+  vtkPanoramaDisplayPass* DisplayPass;
+
+  void SynthesisTimeFromTimer(bool wait);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -1,0 +1,59 @@
+//VTK::System::Dec
+//URBANLENS::Variant
+// vtkPanoramaPass, the one draw: every vertex belongs to one camera (its
+// id is an attribute) and is projected by that camera's orthographic
+// view-projection, fetched from the `cameras` texture (one row per camera:
+// three rows of the world -> clip matrix, then viewport NDC x0, x1, near,
+// far), then squeezed into the camera's viewport columns.
+// Variant: GPU_CLIP (1 = the GPU clips to the camera's window).
+in vec3 vertexMC;
+in vec3 normalMC;
+in vec4 colorMC;
+in float cameraMC;
+in vec2 uvMC;
+in float layerMC;
+in float valueMC;
+uniform sampler2D cameras;
+out vec2 uv;
+flat out float layer;
+out float value;
+// Few varyings: llvmpipe sets up every one for every triangle, and the
+// triangles are many (one per camera that sees them).
+out vec4 positionDepth; // world position, distance along the view
+flat out vec4 normalCamera; // normal turned to the camera, camera id
+flat out vec3 shade; // the face's lit colour (flat faces, directional lights)
+void main()
+{
+  int c = int(cameraMC + 0.5);
+  vec4 r0 = texelFetch(cameras, ivec2(0, c), 0);
+  vec4 r1 = texelFetch(cameras, ivec2(1, c), 0);
+  vec4 r2 = texelFetch(cameras, ivec2(2, c), 0);
+  vec4 vp = texelFetch(cameras, ivec2(3, c), 0);
+  vec4 p = vec4(vertexMC, 1.0);
+  vec3 clip = vec3(dot(r0, p), dot(r1, p), dot(r2, p));
+#if GPU_CLIP
+  // Keep the camera's window only. (Culled geometry comes clipped to it:
+  // a shader that merely writes gl_ClipDistance sends every triangle down
+  // llvmpipe's clipping pipeline, enabled or not.)
+  gl_ClipDistance[0] = clip.x + 1.0;
+  gl_ClipDistance[1] = 1.0 - clip.x;
+#else
+  // Clipped on the CPU, a corner on the window's edge may still come out a
+  // rounding error beyond it, and llvmpipe would clip its whole batch.
+  clip.xy = clamp(clip.xy, -1.0, 1.0);
+#endif
+  // Squeeze the camera's window into its viewport columns.
+  gl_Position = vec4(mix(vp.x, vp.y, 0.5 * (clip.x + 1.0)), clip.y, clip.z, 1.0);
+  positionDepth = vec4(vertexMC, 0.5 * (clip.z * (vp.w - vp.z) + vp.w + vp.z));
+  vec3 viewDirection = normalize(r2.xyz);
+  vec3 n = dot(normalMC, viewDirection) > 0.0 ? -normalMC : normalMC;
+  normalCamera = vec4(n, cameraMC);
+  // Head light (each façade is seen frontally, so it alone would give every
+  // wall the same shade) plus a fixed sky light from the south-west, which
+  // tells façades of different orientation apart.
+  const vec3 sky = vec3(-0.48, -0.64, 0.6);
+  shade = colorMC.rgb * (0.3 + 0.4 * max(dot(n, -viewDirection), 0.0) + 0.3 * max(dot(n, sky), 0.0));
+  uv = uvMC;
+  layer = layerMC;
+  value = valueMC;
+}

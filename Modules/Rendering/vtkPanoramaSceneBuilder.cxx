@@ -1,0 +1,315 @@
+#include "vtkPanoramaSceneBuilder.h"
+
+#include "PanoramaGeometry.h"
+#include "vtkPanoramaAppearance.h"
+
+#include "vtkActor.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkPanoramaSceneBuilder);
+
+using urbanlens::Camera;
+using urbanlens::Cross;
+using urbanlens::Dot;
+using urbanlens::Triangle;
+using urbanlens::Vec3;
+using urbanlens::Vertex;
+
+struct vtkPanoramaSceneBuilder::Internals
+{
+  std::vector<Camera> Cameras;
+  std::vector<float> CameraTexels;
+  std::vector<Vertex> Vertices;
+};
+
+namespace
+{
+vtkPolyData* InputOf(vtkProp* prop, vtkActor** actorOut = nullptr)
+{
+  vtkActor* actor = vtkActor::SafeDownCast(prop);
+  auto* mapper = actor ? vtkPolyDataMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+  if (actorOut)
+    *actorOut = actor;
+  return mapper ? mapper->GetInput() : nullptr;
+}
+
+// The rig's cameras, and their view-projections packed for the shader.
+bool ReadCameras(vtkTable* rig, int width, std::vector<Camera>& cameras,
+  std::vector<float>& texels)
+{
+  auto col = [rig](const char* name) {
+    return vtkDataArray::SafeDownCast(rig->GetColumnByName(name));
+  };
+  vtkDataArray *pos = col("Position"), *dir = col("Direction"), *up = col("ViewUp"),
+               *ww = col("WindowWidth"), *wh = col("WindowHeight"), *cn = col("ClipNear"),
+               *cf = col("ClipFar"), *x0 = col("ViewportX0"), *x1 = col("ViewportX1");
+  if (!pos || !dir || !up || !ww || !wh || !cn || !cf || !x0 || !x1)
+    return false;
+  constexpr int texelsPerCamera = vtkPanoramaSceneBuilder::CameraTexels;
+  const vtkIdType numCameras = rig->GetNumberOfRows();
+  cameras.resize(numCameras);
+  texels.assign(static_cast<std::size_t>(numCameras) * texelsPerCamera * 4, 0.0f);
+  for (vtkIdType c = 0; c < numCameras; ++c)
+  {
+    Camera& cam = cameras[c];
+    pos->GetTuple(c, cam.Pos.data());
+    dir->GetTuple(c, cam.Dir.data());
+    up->GetTuple(c, cam.Up.data());
+    cam.Right = Cross(cam.Dir, cam.Up);
+    cam.HalfW = 0.5 * ww->GetTuple1(c);
+    cam.HalfH = 0.5 * wh->GetTuple1(c);
+    cam.Near = cn->GetTuple1(c);
+    cam.Far = cf->GetTuple1(c);
+    cam.X0 = static_cast<int>(x0->GetTuple1(c));
+    cam.X1 = static_cast<int>(x1->GetTuple1(c));
+    float* t = &texels[static_cast<std::size_t>(c) * texelsPerCamera * 4];
+    const double fn = cam.Far - cam.Near;
+    for (int k = 0; k < 3; ++k)
+    {
+      t[k] = static_cast<float>(cam.Right[k] / cam.HalfW);
+      t[4 + k] = static_cast<float>(cam.Up[k] / cam.HalfH);
+      t[8 + k] = static_cast<float>(2.0 * cam.Dir[k] / fn);
+    }
+    t[3] = static_cast<float>(-Dot(cam.Right, cam.Pos) / cam.HalfW);
+    t[7] = static_cast<float>(-Dot(cam.Up, cam.Pos) / cam.HalfH);
+    t[11] = static_cast<float>(-2.0 * Dot(cam.Dir, cam.Pos) / fn - (cam.Far + cam.Near) / fn);
+    t[12] = static_cast<float>(2.0 * cam.X0 / width - 1.0);
+    t[13] = static_cast<float>(2.0 * cam.X1 / width - 1.0);
+    t[14] = static_cast<float>(cam.Near);
+    t[15] = static_cast<float>(cam.Far);
+  }
+  return true;
+}
+}
+
+vtkPanoramaSceneBuilder::vtkPanoramaSceneBuilder()
+  : Appearance(vtkPanoramaAppearance::New())
+  , Internal(new Internals)
+{
+}
+
+vtkPanoramaSceneBuilder::~vtkPanoramaSceneBuilder()
+{
+  this->Appearance->Delete();
+}
+
+void vtkPanoramaSceneBuilder::SetThematicArray(const std::string& name)
+{
+  if (name != this->ThematicArray)
+  {
+    this->ThematicArray = name;
+    this->Modified();
+  }
+}
+
+const std::vector<Vertex>& vtkPanoramaSceneBuilder::GetVertices() const
+{
+  return this->Internal->Vertices;
+}
+
+const std::vector<float>& vtkPanoramaSceneBuilder::GetCameraTexels() const
+{
+  return this->Internal->CameraTexels;
+}
+
+int vtkPanoramaSceneBuilder::GetNumberOfCameras() const
+{
+  return static_cast<int>(this->Internal->Cameras.size());
+}
+
+vtkMTimeType vtkPanoramaSceneBuilder::GetInputTime(vtkTable* rig, vtkProp** props, int count) const
+{
+  vtkMTimeType mtime = rig ? rig->GetMTime() : 0;
+  for (int i = 0; i < count; ++i)
+  {
+    vtkActor* actor;
+    vtkPolyData* pd = InputOf(props[i], &actor);
+    if (pd)
+      mtime = std::max({ mtime, actor->GetMTime(), pd->GetMTime() });
+  }
+  return mtime;
+}
+
+bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
+{
+  Internals& in = *this->Internal;
+  this->Warnings.clear();
+  this->ThematicArrayMissing = false;
+  this->BuiltProps = 0;
+  auto* size = rig ? vtkIntArray::SafeDownCast(rig->GetFieldData()->GetArray("PanoramaSize"))
+                   : nullptr;
+  if (!size || size->GetNumberOfValues() < 2 ||
+    !ReadCameras(rig, size->GetValue(0), in.Cameras, in.CameraTexels))
+  {
+    this->ErrorMessage = "the camera table lacks columns of vtkMCOPCameraRig";
+    return false;
+  }
+  const int height = size->GetValue(1);
+  this->ErrorMessage.clear();
+
+  std::vector<Triangle> tris;
+  this->Appearance->ClearPhotos();
+  for (int i = 0; i < count; ++i)
+  {
+    vtkActor* actor;
+    vtkPolyData* pd = InputOf(props[i], &actor);
+    if (!actor || !actor->GetVisibility())
+      continue;
+    if (!pd || !pd->GetPolys() || !pd->GetPoints())
+      continue;
+    ++this->BuiltProps;
+    vtkMatrix4x4* m = actor->GetMatrix();
+    const bool identity = m->IsIdentity();
+    auto* types = vtkUnsignedCharArray::SafeDownCast(pd->GetCellData()->GetArray("SurfaceType"));
+    vtkUnsignedCharArray* materials = this->Appearance->GetMaterials(pd);
+    auto* normals = vtkDataArray::SafeDownCast(pd->GetCellData()->GetArray("Normal"));
+    // The triangulator's PolygonIndex ties triangles to their polygon.
+    vtkDataArray* polygonIndex = pd->GetCellData()->GetArray("PolygonIndex");
+    const long long polygonBase = static_cast<long long>(i) << 40; // actor i
+    // Thematic values from a named point or cell array (first component).
+    vtkDataArray* pointValues = nullptr;
+    vtkDataArray* cellValues = nullptr;
+    if (!this->ThematicArray.empty())
+    {
+      pointValues = pd->GetPointData()->GetArray(this->ThematicArray.c_str());
+      if (!pointValues)
+        cellValues = pd->GetCellData()->GetArray(this->ThematicArray.c_str());
+      if (!pointValues && !cellValues)
+        this->ThematicArrayMissing = true;
+    }
+    // A missing image is a warning and its surfaces keep their plain colour.
+    auto* textureIndex = vtkIntArray::SafeDownCast(pd->GetCellData()->GetArray("TextureIndex"));
+    vtkDataArray* tcoords = pd->GetPointData()->GetTCoords();
+    const std::vector<int> layerOf = this->Appearance->AddPhotos(pd);
+    const auto missing = std::count(layerOf.begin(), layerOf.end(), -1);
+    if (missing)
+    {
+      auto* files =
+        vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("TextureFiles"));
+      const auto first = std::find(layerOf.begin(), layerOf.end(), -1) - layerOf.begin();
+      this->Warnings.push_back(std::to_string(missing) + " of " + std::to_string(layerOf.size()) +
+        " texture images could not be read (e.g. " + files->GetValue(first) +
+        "); those surfaces keep their plain colour");
+    }
+    unsigned char actorColor[4] = { 255, 255, 255, 255 };
+    double rgb[3];
+    actor->GetProperty()->GetDiffuseColor(rgb);
+    for (int k = 0; k < 3; ++k)
+      actorColor[k] = static_cast<unsigned char>(std::lround(255.0 * rgb[k]));
+    const vtkIdType offset = pd->GetNumberOfVerts() + pd->GetNumberOfLines();
+    vtkIdType cellId = offset;
+    auto iter = vtk::TakeSmartPointer(pd->GetPolys()->NewIterator());
+    for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++cellId)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      iter->GetCurrentCell(n, ids);
+      if (n < 3)
+        continue;
+      const vtkIdType poly = cellId - offset;
+      std::vector<Vec3> p(n);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        pd->GetPoint(ids[k], p[k].data());
+        if (!identity)
+        {
+          double h[4] = { p[k][0], p[k][1], p[k][2], 1.0 };
+          m->MultiplyPoint(h, h);
+          p[k] = { h[0] / h[3], h[1] / h[3], h[2] / h[3] };
+        }
+      }
+      Vec3 nrm = { 0, 0, 0 };
+      if (normals && identity)
+      {
+        normals->GetTuple(poly, nrm.data());
+      }
+      else
+      {
+        const Vec3 a = { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] };
+        const Vec3 b = { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] };
+        nrm = Cross(a, b);
+        const double l = std::sqrt(Dot(nrm, nrm));
+        if (l > 0)
+          nrm = { nrm[0] / l, nrm[1] / l, nrm[2] / l };
+      }
+      Triangle t;
+      t.Polygon =
+        polygonBase + (polygonIndex ? static_cast<long long>(polygonIndex->GetTuple1(poly)) : poly);
+      vtkPanoramaAppearance::GetCellColor(materials, types, actorColor, poly, t.C);
+      for (int k = 0; k < 3; ++k)
+        t.N[k] = static_cast<float>(nrm[k]);
+      t.Layer = -1;
+      const int tex = textureIndex ? textureIndex->GetValue(poly) : -1;
+      if (tex >= 0 && tex < static_cast<int>(layerOf.size()) && layerOf[tex] >= 0)
+        t.Layer = static_cast<float>(layerOf[tex]);
+      // Fan: the reader's polygons come triangulated (vtkCityGMLTriangulator);
+      // other convex polygons are fine too.
+      for (vtkIdType k = 1; k + 1 < n; ++k)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          t.P[0][c] = static_cast<float>(p[0][c]);
+          t.P[1][c] = static_cast<float>(p[k][c]);
+          t.P[2][c] = static_cast<float>(p[k + 1][c]);
+        }
+        const vtkIdType corner[3] = { ids[0], ids[k], ids[k + 1] };
+        for (int c = 0; c < 3; ++c)
+          t.Value[c] = pointValues ? static_cast<float>(pointValues->GetComponent(corner[c], 0))
+            : cellValues           ? static_cast<float>(cellValues->GetComponent(poly, 0))
+                                   : std::numeric_limits<float>::quiet_NaN();
+        if (t.Layer >= 0)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            t.UV[c][0] = static_cast<float>(tcoords->GetComponent(corner[c], 0));
+            t.UV[c][1] = static_cast<float>(tcoords->GetComponent(corner[c], 1));
+          }
+        }
+        else
+        {
+          std::fill(&t.UV[0][0], &t.UV[0][0] + 6, 0.0f);
+        }
+        tris.push_back(t);
+      }
+    }
+  }
+
+  // Each camera gets the pieces of the triangles it can see.
+  const urbanlens::Culling culling = this->Culling == NoCulling ? urbanlens::Culling::None
+    : this->Culling == ClipCulling                               ? urbanlens::Culling::Clip
+                                                                 : urbanlens::Culling::Hidden;
+  in.Vertices = urbanlens::AssignToCameras(tris, in.Cameras, height, culling);
+  return true;
+}
+
+void vtkPanoramaSceneBuilder::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* names[] = { "None", "Clip", "Hidden" };
+  os << indent << "Culling: " << names[this->Culling] << "\n";
+  os << indent << "ThematicArray: " << this->ThematicArray << "\n";
+  os << indent << "Appearance:\n";
+  this->Appearance->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Cameras: " << this->Internal->Cameras.size() << "\n";
+  os << indent << "Vertices: " << this->Internal->Vertices.size() << "\n";
+  os << indent << "BuiltProps: " << this->BuiltProps << "\n";
+  os << indent << "ThematicArrayMissing: " << (this->ThematicArrayMissing ? "yes" : "no") << "\n";
+}

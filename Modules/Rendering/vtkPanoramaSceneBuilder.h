@@ -1,0 +1,109 @@
+/**
+ * @class   vtkPanoramaSceneBuilder
+ * @brief   The CPU half of the panorama: actors -> triangles clipped, culled and ordered per camera.
+ *
+ * Given the camera table of vtkMCOPCameraRig and the props of a renderer,
+ * it gathers the triangles of every visible vtkActor (vtkPolyDataMapper
+ * input, triangles or convex polygons, in world coordinates), colours
+ * them by vtkPanoramaAppearance (materials, surface types, photo layers)
+ * and hands each camera the pieces of them it can see (Culling): the
+ * vertex stream of vtkPanoramaPass's one draw. It also packs the cameras'
+ * view-projections for the vertex shader (CameraTexels per camera).
+ * No OpenGL here: what it builds can be checked on the CPU.
+ */
+#ifndef vtkPanoramaSceneBuilder_h
+#define vtkPanoramaSceneBuilder_h
+
+#include "UrbanLensRenderingModule.h"
+#include "vtkObject.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkPanoramaAppearance;
+class vtkProp;
+class vtkTable;
+
+namespace urbanlens
+{
+struct Vertex;
+}
+
+class URBANLENSRENDERING_EXPORT vtkPanoramaSceneBuilder : public vtkObject
+{
+public:
+  static vtkPanoramaSceneBuilder* New();
+  vtkTypeMacro(vtkPanoramaSceneBuilder, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** What the CPU does before the GPU draws (vtkPanoramaPass's SlabCulling and HiddenCulling). */
+  enum CullingModes
+  {
+    NoCulling = 0,  ///< every triangle for every camera as it is, for the GPU to clip
+    ClipCulling,    ///< clipped to each camera's box; edge-on ones and slivers left out
+    HiddenCulling   ///< and pieces hidden at every pixel left out too
+  };
+
+  ///@{
+  /** Default HiddenCulling. */
+  vtkSetClampMacro(Culling, int, NoCulling, HiddenCulling);
+  vtkGetMacro(Culling, int);
+  ///@}
+
+  ///@{
+  /** Point or cell array whose first component becomes the vertices' thematic value (none: empty). */
+  void SetThematicArray(const std::string& name);
+  const std::string& GetThematicArray() const { return this->ThematicArray; }
+  ///@}
+
+  /** The colour rule and photo layers (one of its own by default). */
+  vtkPanoramaAppearance* GetAppearance() { return this->Appearance; }
+
+  /** Newest modification time of the rig, the actors and their inputs: a rebuild is due when it moves. */
+  vtkMTimeType GetInputTime(vtkTable* rig, vtkProp** props, int count) const;
+
+  /**
+   * Builds the cameras and the vertex stream. `rig` must have the columns of
+   * vtkMCOPCameraRig and its PanoramaSize; returns false (and sets
+   * GetErrorMessage) otherwise.
+   */
+  bool Build(vtkTable* rig, vtkProp** props, int count);
+
+  /** Texels (RGBA float) per camera in GetCameraTexels(): world -> clip rows x, y, z; viewport (NDC x0, x1, near, far). */
+  static constexpr int CameraTexels = 4;
+
+  ///@{
+  /** Results of the last Build(). */
+  const std::vector<urbanlens::Vertex>& GetVertices() const;
+  const std::vector<float>& GetCameraTexels() const;
+  int GetNumberOfCameras() const;
+  int GetNumberOfBuiltProps() const { return this->BuiltProps; }
+  /** Warnings of the last Build() (e.g. unreadable photographs), one a line. */
+  const std::vector<std::string>& GetWarnings() const { return this->Warnings; }
+  /** Whether ThematicArray is set and some built geometry lacks it. */
+  bool GetThematicArrayMissing() const { return this->ThematicArrayMissing; }
+  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+  ///@}
+
+protected:
+  vtkPanoramaSceneBuilder();
+  ~vtkPanoramaSceneBuilder() override;
+
+private:
+  vtkPanoramaSceneBuilder(const vtkPanoramaSceneBuilder&) = delete;
+  void operator=(const vtkPanoramaSceneBuilder&) = delete;
+
+  int Culling = HiddenCulling;
+  std::string ThematicArray;
+  vtkPanoramaAppearance* Appearance;
+  int BuiltProps = 0;
+  bool ThematicArrayMissing = false;
+  std::vector<std::string> Warnings;
+  std::string ErrorMessage;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif
