@@ -624,7 +624,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
      << bench.Renderer << ". Every time is the median of " << repeat
      << " runs after a warm-up run (the stock columns, a second or more each at hundreds of cameras: of "
      << std::max(1, repeat / 2) << "), all measured in this one run.\n\n"
-     << "Columns: *drawn triangles* = triangles sent to the GPU, one per camera that can see it (after culling), *synthesis* = clearing the targets and the panorama draw (glFinish-fenced), *read-back* = copying colour and both "
+     << "Columns: *drawn triangles* = triangles sent to the GPU, one per camera that can see it (after culling), *synthesis* = clearing the targets and the panorama draw (GPU time, vtkOpenGLRenderTimer), *read-back* = copying colour and both "
         "float G-buffers to the CPU, *total* = render + read-back of a warm frame (geometry already on "
         "the GPU; the one-time *setup* — shaders, targets, clipping, culling and upload — is listed apart), *stock* = stock VTK "
         "with one orthographic render per façade into its own window size, vtkWindowToImageFilter and "
