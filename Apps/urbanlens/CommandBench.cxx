@@ -24,6 +24,7 @@
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
+#include "vtkMCOPCameraTable.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -175,37 +176,18 @@ vtkSmartPointer<vtkTable> OneCameraRig(vtkPolyData* geometry, int W, int H)
   double b[6];
   geometry->GetBounds(b);
   const double height = b[5] - b[4], width = height * W / H;
-  auto table = vtkSmartPointer<vtkTable>::New();
-  auto vec = [&table](const char* name, double x, double y, double z) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->SetNumberOfComponents(3);
-    a->InsertNextTuple3(x, y, z);
-    table->AddColumn(a);
-  };
-  auto one = [&table](const char* name, double v) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->InsertNextValue(v);
-    table->AddColumn(a);
-  };
   const double cx = 0.5 * (b[0] + b[1]), cz = 0.5 * (b[4] + b[5]);
-  vec("Position", cx, b[2] - 1, cz);
-  vec("FocalPoint", cx, b[2], cz);
-  vec("ViewUp", 0, 0, 1);
-  vec("Direction", 0, 1, 0);
-  one("WindowWidth", std::max(width, b[1] - b[0]));
-  one("WindowHeight", height);
-  one("ClipNear", 1e-3);
-  one("ClipFar", b[3] - b[2] + 2);
-  one("ViewportX0", 0);
-  one("ViewportX1", W);
-  vtkNew<vtkIntArray> size;
-  size->SetName("PanoramaSize");
-  size->SetNumberOfComponents(2);
-  size->InsertNextTuple2(W, H);
-  table->GetFieldData()->AddArray(size);
-  return table;
+  vtkMCOPCameraTable::Camera cam;
+  const double position[3] = { cx, b[2] - 1, cz }, focal[3] = { cx, b[2], cz };
+  std::copy(position, position + 3, cam.Position);
+  std::copy(focal, focal + 3, cam.FocalPoint);
+  cam.WindowWidth = std::max(width, b[1] - b[0]);
+  cam.WindowHeight = height;
+  cam.ClipNear = 1e-3;
+  cam.ClipFar = b[3] - b[2] + 2;
+  cam.ViewportX0 = 0;
+  cam.ViewportX1 = W;
+  return vtkMCOPCameraTable::New({ cam }, W, H);
 }
 
 // What a user writes with stock VTK: one window, one renderer, one actor;
@@ -308,21 +290,23 @@ struct Bench
     vtkRenderWindow* window = scene.Window;
     vtkCamera* cam = scene.Renderer->GetActiveCamera();
     cam->ParallelProjectionOn();
-    auto col = [rig](const char* n) { return vtkDataArray::SafeDownCast(rig->GetColumnByName(n)); };
+    std::vector<vtkMCOPCameraTable::Camera> cameras;
+    std::string error;
+    vtkMCOPCameraTable::Read(rig, cameras, error);
     auto once = [&]() {
       vtkNew<vtkImageAppend> append;
       append->SetAppendAxis(0);
-      for (vtkIdType c = 0; c < rig->GetNumberOfRows(); ++c)
+      for (const vtkMCOPCameraTable::Camera& c : cameras)
       {
-        const int w = static_cast<int>(col("ViewportX1")->GetTuple1(c) - col("ViewportX0")->GetTuple1(c));
+        const int w = c.ViewportX1 - c.ViewportX0;
         if (w <= 0)
           continue;
         window->SetSize(w, H);
-        cam->SetPosition(col("Position")->GetTuple3(c));
-        cam->SetFocalPoint(col("FocalPoint")->GetTuple3(c));
-        cam->SetViewUp(col("ViewUp")->GetTuple3(c));
-        cam->SetParallelScale(0.5 * col("WindowHeight")->GetTuple1(c));
-        cam->SetClippingRange(col("ClipNear")->GetTuple1(c), col("ClipFar")->GetTuple1(c));
+        cam->SetPosition(c.Position);
+        cam->SetFocalPoint(c.FocalPoint);
+        cam->SetViewUp(c.ViewUp);
+        cam->SetParallelScale(0.5 * c.WindowHeight);
+        cam->SetClippingRange(c.ClipNear, c.ClipFar);
         window->Render();
         vtkNew<vtkWindowToImageFilter> grab;
         grab->SetInput(window);

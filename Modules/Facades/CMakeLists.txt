@@ -1,5 +1,6 @@
 vtk_module_add_module(UrbanLens::Facades
   CLASSES vtkFacadeExtractor vtkMCOPCameraRig vtkCityGMLTriangulator
-  SOURCES FootprintPolygons.cxx
+  SOURCES FootprintPolygons.cxx vtkMCOPCameraTable.cxx
+  HEADERS vtkMCOPCameraTable.h
   PRIVATE_HEADERS FootprintPolygons.h NamedArrays.h)
 vtk_module_link(UrbanLens::Facades PRIVATE CGAL::CGAL)

@@ -1,6 +1,6 @@
 #include "vtkMCOPCameraRig.h"
 
-#include "NamedArrays.h"
+#include "vtkMCOPCameraTable.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -64,23 +64,7 @@ int vtkMCOPCameraRig::RequestData(
   const int panoramaWidth = std::max(1, static_cast<int>(std::lround(total / pixel)));
   const int panoramaHeight = std::max(1, static_cast<int>(std::lround(height / pixel)));
 
-  auto vec = [](const char* name) { return urbanlens::NamedArray<vtkDoubleArray>(name, 3); };
-  auto scalar = [](const char* name) { return urbanlens::NamedArray<vtkDoubleArray>(name); };
-  auto integer = [](const char* name) { return urbanlens::NamedArray<vtkIntArray>(name); };
-  auto cRow = integer("FacadeRow");
-  auto cBuilding = integer("BuildingIndex");
-  auto cIndex = integer("FacadeIndex");
-  auto cPos = vec("Position");
-  auto cFocal = vec("FocalPoint");
-  auto cUp = vec("ViewUp");
-  auto cDir = vec("Direction");
-  auto cW = scalar("WindowWidth");
-  auto cH = scalar("WindowHeight");
-  auto cNear = scalar("ClipNear");
-  auto cFar = scalar("ClipFar");
-  auto cX0 = integer("ViewportX0");
-  auto cX1 = integer("ViewportX1");
-
+  std::vector<vtkMCOPCameraTable::Camera> cameras;
   double cumulative = 0;
   const double zMid = 0.5 * (zBottom + zTop);
   for (vtkIdType r : rows)
@@ -118,32 +102,27 @@ int vtkMCOPCameraRig::RequestData(
     cumulative += w;
     const int x1 = static_cast<int>(std::lround(cumulative / pixel));
 
-    cRow->InsertNextValue(static_cast<int>(r));
-    cBuilding->InsertNextValue(static_cast<int>(building->GetTuple1(r)));
-    cIndex->InsertNextValue(static_cast<int>(index->GetTuple1(r)));
-    cPos->InsertNextTuple(position);
-    cFocal->InsertNextTuple(focal);
-    cUp->InsertNextTuple(u);
-    cDir->InsertNextTuple(direction);
-    cW->InsertNextValue(w);
-    cH->InsertNextValue(height);
-    cNear->InsertNextValue(1e-3);
-    cFar->InsertNextValue(this->NearDistance + far);
-    cX0->InsertNextValue(x0);
-    cX1->InsertNextValue(std::min(x1, panoramaWidth));
+    vtkMCOPCameraTable::Camera cam;
+    cam.FacadeRow = static_cast<int>(r);
+    cam.BuildingIndex = static_cast<int>(building->GetTuple1(r));
+    cam.FacadeIndex = static_cast<int>(index->GetTuple1(r));
+    std::copy(position, position + 3, cam.Position);
+    std::copy(focal, focal + 3, cam.FocalPoint);
+    std::copy(u, u + 3, cam.ViewUp);
+    std::copy(direction, direction + 3, cam.Direction);
+    cam.WindowWidth = w;
+    cam.WindowHeight = height;
+    cam.ClipNear = 1e-3;
+    cam.ClipFar = this->NearDistance + far;
+    cam.ViewportX0 = x0;
+    cam.ViewportX1 = std::min(x1, panoramaWidth);
+    cameras.push_back(cam);
   }
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ cRow, cBuilding, cIndex, cPos,
-         cFocal, cUp, cDir, cW, cH, cNear, cFar, cX0, cX1 })
-    rig->AddColumn(a);
+  vtkMCOPCameraTable::AddColumns(rig, cameras);
 
   vtkFieldData* fd = rig->GetFieldData();
   fd->PassData(facades->GetFieldData());
-  vtkNew<vtkIntArray> size;
-  size->SetName("PanoramaSize");
-  size->SetNumberOfComponents(2);
-  const int wh[2] = { panoramaWidth, panoramaHeight };
-  size->InsertNextTypedTuple(wh);
-  fd->AddArray(size);
+  vtkMCOPCameraTable::SetPanoramaSize(rig, panoramaWidth, panoramaHeight);
   auto single = [fd](const char* name, double v) {
     vtkNew<vtkDoubleArray> a;
     a->SetName(name);

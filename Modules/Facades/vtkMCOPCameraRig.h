@@ -17,13 +17,13 @@
  * Layout: viewports side by side in façade order, each as wide as its
  * façade in proportion; the panorama's longest side is MaximumSize pixels.
  *
- * Output (vtkTable), one row per camera: `FacadeRow` (row in the façade
- * table), `BuildingIndex`, `FacadeIndex`, `Position`(3), `FocalPoint`(3),
- * `ViewUp`(3), `Direction`(3), `WindowWidth`, `WindowHeight` (m),
- * `ClipNear`, `ClipFar` (distances from the camera, m), `ViewportX0`,
- * `ViewportX1` (pixel columns [x0, x1)). Field data: `PanoramaSize` (width,
- * height in pixels), `PixelSize` (m per pixel), `WindowBottom`,
- * `WindowTop` (m, local frame), and the input's georeference arrays.
+ * Output: the camera table, one row per camera (its columns and types are
+ * those of vtkMCOPCameraTable, which reads and writes them): FacadeRow (row
+ * in the façade table), BuildingIndex, FacadeIndex, the orthographic camera,
+ * its window and clipping range, and its viewport columns [x0, x1). Field
+ * data: `PanoramaSize` (width, height in pixels), `PixelSize` (m per
+ * pixel), `WindowBottom`, `WindowTop` (m, local frame), and the input's
+ * georeference arrays.
  */
 #ifndef vtkMCOPCameraRig_h
 #define vtkMCOPCameraRig_h

@@ -10,6 +10,7 @@
 #include "vtkPanoramaViewport.h"
 
 #include "vtkFieldData.h"
+#include "vtkMCOPCameraTable.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
@@ -118,9 +119,10 @@ struct ThematicMapping
         (*t)->SetMinificationFilter(vtkTextureObject::Nearest);
         (*t)->SetMagnificationFilter(vtkTextureObject::Nearest);
       }
+      constexpr unsigned int floats = vtkMCOPCameraTable::FacadeFrame::Floats;
       const unsigned int cameras =
-        static_cast<unsigned int>(std::max<std::size_t>(1, this->Frames.size() / 16));
-      this->Frames.resize(cameras * 16, -1.0f);
+        static_cast<unsigned int>(std::max<std::size_t>(1, this->Frames.size() / floats));
+      this->Frames.resize(cameras * floats, -1.0f);
       this->FrameTexture->Create2DFromRaw(4, cameras, 4, VTK_FLOAT, this->Frames.data());
       this->ColorTableTexture->Create2DFromRaw(256, 1, 4, VTK_UNSIGNED_CHAR, this->ColorTable);
       this->Dirty = false;

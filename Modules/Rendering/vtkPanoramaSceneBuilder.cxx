@@ -3,6 +3,8 @@
 #include "PanoramaGeometry.h"
 #include "vtkPanoramaAppearance.h"
 
+#include "vtkMCOPCameraTable.h"
+
 #include "vtkActor.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -53,33 +55,29 @@ vtkPolyData* InputOf(vtkProp* prop, vtkActor** actorOut = nullptr)
 
 // The rig's cameras, and their view-projections packed for the shader.
 bool ReadCameras(vtkTable* rig, int width, std::vector<Camera>& cameras,
-  std::vector<float>& texels)
+  std::vector<float>& texels, std::string& error)
 {
-  auto col = [rig](const char* name) {
-    return vtkDataArray::SafeDownCast(rig->GetColumnByName(name));
-  };
-  vtkDataArray *pos = col("Position"), *dir = col("Direction"), *up = col("ViewUp"),
-               *ww = col("WindowWidth"), *wh = col("WindowHeight"), *cn = col("ClipNear"),
-               *cf = col("ClipFar"), *x0 = col("ViewportX0"), *x1 = col("ViewportX1");
-  if (!pos || !dir || !up || !ww || !wh || !cn || !cf || !x0 || !x1)
+  std::vector<vtkMCOPCameraTable::Camera> table;
+  if (!vtkMCOPCameraTable::Read(rig, table, error))
     return false;
   constexpr int texelsPerCamera = vtkPanoramaSceneBuilder::CameraTexels;
-  const vtkIdType numCameras = rig->GetNumberOfRows();
+  const vtkIdType numCameras = static_cast<vtkIdType>(table.size());
   cameras.resize(numCameras);
   texels.assign(static_cast<std::size_t>(numCameras) * texelsPerCamera * 4, 0.0f);
   for (vtkIdType c = 0; c < numCameras; ++c)
   {
+    const vtkMCOPCameraTable::Camera& row = table[c];
     Camera& cam = cameras[c];
-    pos->GetTuple(c, cam.Pos.data());
-    dir->GetTuple(c, cam.Dir.data());
-    up->GetTuple(c, cam.Up.data());
+    std::copy(row.Position, row.Position + 3, cam.Pos.begin());
+    std::copy(row.Direction, row.Direction + 3, cam.Dir.begin());
+    std::copy(row.ViewUp, row.ViewUp + 3, cam.Up.begin());
     cam.Right = Cross(cam.Dir, cam.Up);
-    cam.HalfW = 0.5 * ww->GetTuple1(c);
-    cam.HalfH = 0.5 * wh->GetTuple1(c);
-    cam.Near = cn->GetTuple1(c);
-    cam.Far = cf->GetTuple1(c);
-    cam.X0 = static_cast<int>(x0->GetTuple1(c));
-    cam.X1 = static_cast<int>(x1->GetTuple1(c));
+    cam.HalfW = 0.5 * row.WindowWidth;
+    cam.HalfH = 0.5 * row.WindowHeight;
+    cam.Near = row.ClipNear;
+    cam.Far = row.ClipFar;
+    cam.X0 = row.ViewportX0;
+    cam.X1 = row.ViewportX1;
     float* t = &texels[static_cast<std::size_t>(c) * texelsPerCamera * 4];
     const double fn = cam.Far - cam.Near;
     for (int k = 0; k < 3; ++k)
@@ -154,16 +152,14 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
   this->Warnings.clear();
   this->ThematicArrayMissing = false;
   this->BuiltProps = 0;
-  auto* size = rig ? vtkIntArray::SafeDownCast(rig->GetFieldData()->GetArray("PanoramaSize"))
-                   : nullptr;
-  if (!size || size->GetNumberOfValues() < 2 ||
-    !ReadCameras(rig, size->GetValue(0), in.Cameras, in.CameraTexels))
+  int width, height;
+  if (!vtkMCOPCameraTable::GetPanoramaSize(rig, width, height))
   {
-    this->ErrorMessage = "the camera table lacks columns of vtkMCOPCameraRig";
+    this->ErrorMessage = "the camera table has no PanoramaSize";
     return false;
   }
-  const int height = size->GetValue(1);
-  this->ErrorMessage.clear();
+  if (!ReadCameras(rig, width, in.Cameras, in.CameraTexels, this->ErrorMessage))
+    return false;
 
   std::vector<Triangle> tris;
   this->Appearance->ClearPhotos();

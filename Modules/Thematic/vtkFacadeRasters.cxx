@@ -1,5 +1,7 @@
 #include "vtkFacadeRasters.h"
 
+#include "vtkMCOPCameraTable.h"
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkImageReader2.h"
@@ -269,13 +271,13 @@ void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vect
   auto col = [](vtkTable* t, const char* n) { return vtkDataArray::SafeDownCast(t->GetColumnByName(n)); };
   vtkDataArray* rows = col(rig, "FacadeRow");
   const vtkIdType n = rig->GetNumberOfRows();
-  frames.assign(static_cast<std::size_t>(n) * 16, 0.0f);
+  frames.assign(static_cast<std::size_t>(n) * vtkMCOPCameraTable::FacadeFrame::Floats, 0.0f);
   std::vector<const Raster*> used;
   width = height = 1;
   for (vtkIdType c = 0; c < n; ++c)
   {
     const vtkIdType row = static_cast<vtkIdType>(rows->GetTuple1(c));
-    float* f = &frames[static_cast<std::size_t>(c) * 16];
+    vtkMCOPCameraTable::FacadeFrame frame;
     double centre[3], right[3], up[3];
     col(facades, "Centre")->GetTuple(row, centre);
     col(facades, "Right")->GetTuple(row, right);
@@ -283,28 +285,28 @@ void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vect
     const double w = col(facades, "Width")->GetTuple1(row), h = col(facades, "Height")->GetTuple1(row);
     for (int k = 0; k < 3; ++k)
     {
-      f[k] = static_cast<float>(centre[k] - 0.5 * w * right[k] - 0.5 * h * up[k]);
-      f[4 + k] = static_cast<float>(right[k]);
-      f[8 + k] = static_cast<float>(up[k]);
+      frame.Origin[k] = centre[k] - 0.5 * w * right[k] - 0.5 * h * up[k];
+      frame.Right[k] = right[k];
+      frame.Up[k] = up[k];
     }
-    f[3] = static_cast<float>(w);
-    f[7] = static_cast<float>(h);
-    f[11] = -1.0f;
+    frame.Width = w;
+    frame.Height = h;
     // On-plane tolerance: the façade's own planarity plus 2 cm.
     vtkDataArray* planarity = col(facades, "Planarity");
-    f[14] = static_cast<float>((planarity ? planarity->GetTuple1(row) : 0.0) + 0.02);
+    frame.Tolerance = (planarity ? planarity->GetTuple1(row) : 0.0) + 0.02;
     const Raster* r = this->GetRasterOfFacade(row);
     if (r)
     {
       auto it = std::find(used.begin(), used.end(), r);
-      f[11] = static_cast<float>(it - used.begin());
+      frame.Layer = static_cast<int>(it - used.begin());
       if (it == used.end())
         used.push_back(r);
-      f[12] = static_cast<float>(r->Width);
-      f[13] = static_cast<float>(r->Height);
+      frame.RasterSize[0] = r->Width;
+      frame.RasterSize[1] = r->Height;
       width = std::max(width, r->Width);
       height = std::max(height, r->Height);
     }
+    frame.Pack(&frames[static_cast<std::size_t>(c) * vtkMCOPCameraTable::FacadeFrame::Floats]);
   }
   count = std::max<int>(1, static_cast<int>(used.size()));
   layers.assign(static_cast<std::size_t>(width) * height * count, std::numeric_limits<float>::quiet_NaN());

@@ -6,3 +6,9 @@ target_compile_definitions(TestFacadeExtractor PRIVATE
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}")
 gtest_discover_tests(TestFacadeExtractor DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 target_include_directories(TestFacadeExtractor PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
+
+add_executable(TestMCOPCameraTable TestMCOPCameraTable.cxx)
+target_link_libraries(TestMCOPCameraTable PRIVATE
+  UrbanLens::Facades UrbanLens::IO GTest::gtest_main)
+target_compile_definitions(TestMCOPCameraTable PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
+gtest_discover_tests(TestMCOPCameraTable DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -7,6 +7,7 @@
 #include "vtkFacadeExtractor.h"
 #include "vtkGBufferEXRWriter.h"
 #include "vtkMCOPCameraRig.h"
+#include "vtkMCOPCameraTable.h"
 #include "vtkMCOPPanorama.h"
 #include "vtkPanoramaPass.h"
 
@@ -482,28 +483,14 @@ TEST(PanoramaPass, HiddenCullingHoldsForWallsAtGrazingAngles)
       const unsigned seed = setting.Seed;
       const double halfW = 0.5 * W * pixel, halfH = 0.5 * H * pixel;
       const double eye[3] = { 300, 200, 5 }; // looking along +y, up +z
-      vtkNew<vtkTable> rig;
-      auto column = [&rig](const char* name, std::vector<double> v) {
-        vtkNew<vtkDoubleArray> a;
-        a->SetName(name);
-        a->SetNumberOfComponents(static_cast<int>(v.size()));
-        a->InsertNextTuple(v.data());
-        rig->AddColumn(a);
-      };
-      column("Position", { eye[0], eye[1], eye[2] });
-      column("Direction", { 0, 1, 0 });
-      column("ViewUp", { 0, 0, 1 });
-      column("WindowWidth", { 2 * halfW });
-      column("WindowHeight", { 2 * halfH });
-      column("ClipNear", { 1e-3 });
-      column("ClipFar", { 100 });
-      column("ViewportX0", { 0 });
-      column("ViewportX1", { double(W) });
-      vtkNew<vtkIntArray> size;
-      size->SetName("PanoramaSize");
-      size->SetNumberOfComponents(2);
-      size->InsertNextTuple2(W, H);
-      rig->GetFieldData()->AddArray(size);
+      vtkMCOPCameraTable::Camera camera;
+      std::copy(eye, eye + 3, camera.Position);
+      camera.WindowWidth = 2 * halfW;
+      camera.WindowHeight = 2 * halfH;
+      camera.ClipNear = 1e-3;
+      camera.ClipFar = 100;
+      camera.ViewportX1 = W;
+      vtkSmartPointer<vtkTable> rig = vtkMCOPCameraTable::New({ camera }, W, H);
       vtkNew<vtkPoints> points;
       vtkNew<vtkCellArray> cells;
       vtkNew<vtkIntArray> polygons;
@@ -737,7 +724,9 @@ TEST(GBufferEXRWriter, RoundTripWithGeoreference)
   in.readPixels(dw.min.y, dw.max.y);
   auto* pos = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("WorldPosition"));
   auto* cam = vtkIntArray::SafeDownCast(image->GetPointData()->GetArray("CameraId"));
-  long compared = 0;
+  // Equal pixel for pixel, and not only NaN = NaN: most of the building's
+  // panorama is covered, so most pixels compare real positions.
+  long covered = 0;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x)
     {
@@ -745,8 +734,8 @@ TEST(GBufferEXRWriter, RoundTripWithGeoreference)
       const float a = pos->GetComponent(v, 0), b = px[static_cast<std::size_t>(y) * W + x];
       ASSERT_TRUE(a == b || (std::isnan(a) && std::isnan(b)));
       ASSERT_EQ(static_cast<float>(cam->GetValue(v)), id[static_cast<std::size_t>(y) * W + x]);
-      ++compared;
+      covered += std::isfinite(b) && id[static_cast<std::size_t>(y) * W + x] >= 0;
     }
-  EXPECT_EQ(compared, static_cast<long>(W) * H);
+  EXPECT_GT(covered, static_cast<long>(W) * H / 2);
 }
 }

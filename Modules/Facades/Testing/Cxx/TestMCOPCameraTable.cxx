@@ -1,0 +1,138 @@
+// The camera table's one type against the table the rig writes, and the
+// thematic façade frame against the way the panorama's shader reads it.
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkFacadeExtractor.h"
+#include "vtkMCOPCameraRig.h"
+#include "vtkMCOPCameraTable.h"
+
+#include "vtkDataArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkTable.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace
+{
+// What a reader without the type has to do: fetch a column by its name.
+double Raw(vtkTable* t, const char* column, vtkIdType row, int component = 0)
+{
+  return vtkDataArray::SafeDownCast(t->GetColumnByName(column))->GetComponent(row, component);
+}
+}
+
+TEST(MCOPCameraTable, ReadsEveryColumnTheRigWrites)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(URBANLENS_DATA_DIR "/CityGML_v2.gml");
+  vtkNew<vtkFacadeExtractor> extractor;
+  extractor->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkMCOPCameraRig> rig;
+  rig->SetInputConnection(extractor->GetOutputPort(1));
+  rig->Update();
+  vtkTable* table = rig->GetOutput();
+  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::string error;
+  ASSERT_TRUE(vtkMCOPCameraTable::Read(table, cameras, error)) << error;
+  ASSERT_EQ(static_cast<vtkIdType>(cameras.size()), table->GetNumberOfRows());
+  ASSERT_GT(cameras.size(), 3u);
+  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+  {
+    const auto& c = cameras[r];
+    EXPECT_EQ(c.FacadeRow, Raw(table, "FacadeRow", r));
+    EXPECT_EQ(c.BuildingIndex, Raw(table, "BuildingIndex", r));
+    EXPECT_EQ(c.FacadeIndex, Raw(table, "FacadeIndex", r));
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(c.Position[k], Raw(table, "Position", r, k));
+      EXPECT_EQ(c.FocalPoint[k], Raw(table, "FocalPoint", r, k));
+      EXPECT_EQ(c.ViewUp[k], Raw(table, "ViewUp", r, k));
+      EXPECT_EQ(c.Direction[k], Raw(table, "Direction", r, k));
+    }
+    EXPECT_EQ(c.WindowWidth, Raw(table, "WindowWidth", r));
+    EXPECT_EQ(c.WindowHeight, Raw(table, "WindowHeight", r));
+    EXPECT_EQ(c.ClipNear, Raw(table, "ClipNear", r));
+    EXPECT_EQ(c.ClipFar, Raw(table, "ClipFar", r));
+    EXPECT_EQ(c.ViewportX0, Raw(table, "ViewportX0", r));
+    EXPECT_EQ(c.ViewportX1, Raw(table, "ViewportX1", r));
+  }
+  // Viewports tile the panorama side by side.
+  int w, h;
+  ASSERT_TRUE(vtkMCOPCameraTable::GetPanoramaSize(table, w, h));
+  EXPECT_EQ(cameras.front().ViewportX0, 0);
+  EXPECT_EQ(cameras.back().ViewportX1, w);
+  for (std::size_t i = 1; i < cameras.size(); ++i)
+    EXPECT_EQ(cameras[i].ViewportX0, cameras[i - 1].ViewportX1);
+}
+
+TEST(MCOPCameraTable, WrittenTableReadsBackAndNamesAMissingColumn)
+{
+  vtkMCOPCameraTable::Camera a;
+  a.FacadeRow = 4;
+  a.Position[0] = 1.5;
+  a.WindowWidth = 12;
+  a.WindowHeight = 7;
+  a.ClipNear = 0.25;
+  a.ClipFar = 30;
+  a.ViewportX1 = 90;
+  vtkMCOPCameraTable::Camera b = a;
+  b.FacadeRow = 5;
+  b.ViewportX0 = 90;
+  b.ViewportX1 = 200;
+  vtkSmartPointer<vtkTable> table = vtkMCOPCameraTable::New({ a, b }, 200, 70);
+  EXPECT_EQ(vtkIntArray::SafeDownCast(table->GetColumnByName("ViewportX0"))->GetValue(1), 90);
+  std::vector<vtkMCOPCameraTable::Camera> back;
+  std::string error;
+  ASSERT_TRUE(vtkMCOPCameraTable::Read(table, back, error)) << error;
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1].FacadeRow, 5);
+  EXPECT_EQ(back[1].ViewportX0, 90);
+  EXPECT_EQ(back[0].Position[0], 1.5);
+  EXPECT_EQ(back[0].ClipNear, 0.25);
+  int w = 0, h = 0;
+  ASSERT_TRUE(vtkMCOPCameraTable::GetPanoramaSize(table, w, h));
+  EXPECT_EQ(w, 200);
+  EXPECT_EQ(h, 70);
+
+  table->RemoveColumnByName("ClipFar");
+  EXPECT_FALSE(vtkMCOPCameraTable::Read(table, back, error));
+  EXPECT_NE(error.find("ClipFar"), std::string::npos) << error;
+}
+
+// The shader takes texel 0 = (origin, width), 1 = (right, height), 2 = (up,
+// layer), 3 = (raster nx, ny, tolerance): a point 2 m right of and 1 m above
+// the origin must come out at (u, v) = (2, 1) by its reading.
+TEST(MCOPCameraTable, FacadeFrameIsPackedAsTheShaderReadsIt)
+{
+  vtkMCOPCameraTable::FacadeFrame frame;
+  const double origin[3] = { 10, 20, 3 }, right[3] = { 0.6, 0.8, 0 }, up[3] = { 0, 0, 1 };
+  std::copy(origin, origin + 3, frame.Origin);
+  std::copy(right, right + 3, frame.Right);
+  std::copy(up, up + 3, frame.Up);
+  frame.Width = 8;
+  frame.Height = 5;
+  frame.Layer = 2;
+  frame.RasterSize[0] = 16;
+  frame.RasterSize[1] = 10;
+  frame.Tolerance = 0.03;
+  float f[vtkMCOPCameraTable::FacadeFrame::Floats];
+  frame.Pack(f);
+  const double p[3] = { 10 + 2 * 0.6, 20 + 2 * 0.8, 3 + 1 };
+  double u = 0, v = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    u += (p[k] - f[k]) * f[4 + k];
+    v += (p[k] - f[k]) * f[8 + k];
+  }
+  EXPECT_NEAR(u, 2, 1e-5);
+  EXPECT_NEAR(v, 1, 1e-5);
+  EXPECT_EQ(f[3], 8.0f);  // f0.w: width
+  EXPECT_EQ(f[7], 5.0f);  // f1.w: height
+  EXPECT_EQ(f[11], 2.0f); // f2.w: layer
+  EXPECT_EQ(f[12], 16.0f);
+  EXPECT_EQ(f[13], 10.0f);
+  EXPECT_FLOAT_EQ(f[14], 0.03f);
+}
