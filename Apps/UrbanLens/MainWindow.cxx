@@ -44,6 +44,9 @@
 #include "vtkTextProperty.h"
 #include "vtkTexture.h"
 #include "vtkThematicColorMap.h"
+#include "vtkFacadeAtlas.h"
+#include "vtkPanoramaAppearance.h"
+#include "vtkPanoramaViewport.h"
 #include "vtkUrbanLensPalette.h"
 
 #include <QAction>
@@ -180,21 +183,8 @@ MainWindow::MainWindow(QWidget* parent)
     if (this->CurrentMode == Measure)
     {
       double p[3], n[3];
-      if (!this->Navigation->Pick(px, py, p, n))
-        return;
-      if (!this->HavePoint)
-      {
-        this->FirstPoint = { { p[0], p[1], p[2] } };
-        this->FirstPixel = { { px, py } };
-        this->HavePoint = true;
-        this->statusBar()->showMessage("measure: click the second point");
-        return;
-      }
-      const double d = vtkPanoramaNavigation::Distance3D(this->FirstPoint.data(), p);
-      if (this->FirstPixel[0] >= 0)
-        this->MarkerSegments.push_back({ { this->FirstPixel[0], this->FirstPixel[1], px, py } });
-      this->AddMeasurement(this->FirstPoint, { { p[0], p[1], p[2] } }, d);
-      this->HavePoint = false;
+      if (this->Navigation->Pick(px, py, p, n))
+        this->MeasureAt(p, px, py);
       return;
     }
     vtkPanoramaNavigation::Pose pose;
@@ -495,30 +485,9 @@ bool MainWindow::SelectBuilding(int index)
   this->BuildingList->blockSignals(false);
   vtkPolyData* all = this->Triangulator->GetOutput();
   vtkSmartPointer<vtkPolyData> selected = CellsWith(all, "BuildingIndex", index, false);
-  // Appearance colours for the photograph mapping: X3DMaterial where the
-  // file has one, the surface type's colour elsewhere.
-  {
-    auto* types = vtkUnsignedCharArray::SafeDownCast(selected->GetCellData()->GetArray("SurfaceType"));
-    auto* materials = vtkUnsignedCharArray::SafeDownCast(selected->GetCellData()->GetArray("MaterialColor"));
-    vtkNew<vtkUnsignedCharArray> appearance;
-    appearance->SetName("AppearanceColor");
-    appearance->SetNumberOfComponents(3);
-    appearance->SetNumberOfTuples(selected->GetNumberOfCells());
-    unsigned char rgb[3];
-    for (vtkIdType c = 0; c < selected->GetNumberOfCells(); ++c)
-    {
-      if (materials && materials->GetValue(4 * c + 3) > 0)
-      {
-        for (int k = 0; k < 3; ++k)
-          appearance->SetValue(3 * c + k, materials->GetValue(4 * c + k));
-        continue;
-      }
-      vtkUrbanLensPalette::GetSurfaceColor(types ? types->GetValue(c) : 0, rgb);
-      for (int k = 0; k < 3; ++k)
-        appearance->SetValue(3 * c + k, rgb[k]);
-    }
-    selected->GetCellData()->AddArray(appearance);
-  }
+  // Appearance colours for the photograph mapping: the panorama's rule
+  // (X3DMaterial where the file has one, the surface type's colour elsewhere).
+  selected->GetCellData()->AddArray(vtkPanoramaAppearance::NewAppearanceColors(selected));
   this->SelectedMapper->SetInputData(selected);
   this->NeighbourMapper->SetInputData(CellsWith(all, "BuildingIndex", index, true));
   this->OverviewMapper->SetInputData(all);
@@ -600,14 +569,10 @@ void MainWindow::UpdateFrustum()
 
 QPoint MainWindow::OverviewPointOf(double px, double py) const
 {
-  // Inverse of vtkPanoramaPass::DisplayToPanorama, in Qt's top-left pixels.
-  double c[2];
-  this->Pass->GetDisplayCenter(c);
-  const double s = this->Pass->GetDisplayScale();
-  const int* size = this->OverviewWindow->GetSize();
-  const double x = 0.5 * size[0] + (px - c[0]) * s;
-  const double y = 0.5 * size[1] + (py - c[1]) * s;
+  double x = 0, y = 0;
+  this->Pass->GetViewport()->PanoramaToDisplay(px, py, x, y);
   // VTK's event y is flipped: y_vtk = height - 1 - y_qt.
+  const int* size = this->OverviewWindow->GetSize();
   const double ratio = this->OverviewWidget->devicePixelRatioF();
   return QPoint(static_cast<int>(std::floor(x) / ratio), static_cast<int>((size[1] - 1 - std::floor(y)) / ratio));
 }
@@ -808,6 +773,25 @@ void MainWindow::UpdateMarkers()
     this->MarkerSegments.begin() + static_cast<std::ptrdiff_t>(n > 16 ? n - 16 : 0), this->MarkerSegments.end()));
 }
 
+void MainWindow::MeasureAt(const double p[3], double px, double py)
+{
+  // Two clicks, in either view: the first point waits for the second. Where
+  // both lie on the panorama (px >= 0) the segment is also drawn over it.
+  if (!this->HavePoint)
+  {
+    this->FirstPoint = { { p[0], p[1], p[2] } };
+    this->FirstPixel = { { px, py } };
+    this->HavePoint = true;
+    this->statusBar()->showMessage("measure: click the second point");
+    return;
+  }
+  const double d = vtkPanoramaNavigation::Distance3D(this->FirstPoint.data(), p);
+  if (this->FirstPixel[0] >= 0 && px >= 0)
+    this->MarkerSegments.push_back({ { this->FirstPixel[0], this->FirstPixel[1], px, py } });
+  this->AddMeasurement(this->FirstPoint, { { p[0], p[1], p[2] } }, d);
+  this->HavePoint = false;
+}
+
 void MainWindow::DetailClick(int x, int y)
 {
   if (!this->Picker->Pick(x, y, 0, this->DetailRenderer) || !this->Picker->GetDataSet())
@@ -816,17 +800,7 @@ void MainWindow::DetailClick(int x, int y)
   this->Picker->GetPickPosition(p);
   if (this->CurrentMode == Measure)
   {
-    if (!this->HavePoint)
-    {
-      this->FirstPoint = { { p[0], p[1], p[2] } };
-      this->FirstPixel = { { -1, -1 } };
-      this->HavePoint = true;
-      this->statusBar()->showMessage("measure: click the second point");
-      return;
-    }
-    this->AddMeasurement(this->FirstPoint, { { p[0], p[1], p[2] } },
-      vtkPanoramaNavigation::Distance3D(this->FirstPoint.data(), p));
-    this->HavePoint = false;
+    this->MeasureAt(p, -1, -1); // not on the panorama: no overlay segment
     return;
   }
   // Picking a building in the detail view selects it.
@@ -1013,90 +987,16 @@ void MainWindow::BuildDetailPhotos()
 
 void MainWindow::BuildDetailThematic()
 {
-  // The building's façades, each mapped onto its tile of one atlas image:
-  // the raster's cells coloured through the colour map, nearest sampling.
-  vtkPolyData* all = this->Extractor->GetOutput(0);
-  vtkNew<vtkPolyData> facades;
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkFloatArray> tc;
-  tc->SetNumberOfComponents(2);
-  tc->SetName("TCoords");
-  vtkTable* ft = this->Extractor->GetFacadeTable();
-  auto* fid = vtkIntArray::SafeDownCast(all->GetCellData()->GetArray("FacadeId"));
-  auto* bid = vtkIntArray::SafeDownCast(all->GetCellData()->GetArray("BuildingIndex"));
-  std::vector<vtkIdType> rows;
-  for (vtkIdType r = 0; r < ft->GetNumberOfRows(); ++r)
-    if (ft->GetValueByName(r, "BuildingIndex").ToInt() == this->Building)
-      rows.push_back(r);
-  const int tile = 64, grid = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(rows.size())))));
-  const int size = tile * grid;
-  vtkNew<vtkImageData> atlas;
-  atlas->SetDimensions(size, size, 1);
-  atlas->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
-  unsigned char* px = static_cast<unsigned char*>(atlas->GetScalarPointer());
-  unsigned char table[1024];
-  vtkThematicColorMap::GetTable(this->ColorMap, table);
-  for (std::size_t k = 0; k < rows.size(); ++k)
-  {
-    const auto* raster = this->Rasters->GetRasterOfFacade(rows[k]);
-    const int tx = static_cast<int>(k) % grid, ty = static_cast<int>(k) / grid;
-    for (int j = 0; j < tile; ++j)
-      for (int i = 0; i < tile; ++i)
-      {
-        unsigned char* p = px + 4 * ((ty * tile + j) * size + tx * tile + i);
-        float v = std::numeric_limits<float>::quiet_NaN();
-        if (raster)
-          v = raster->At(std::min(raster->Width - 1, i * raster->Width / tile), std::min(raster->Height - 1, j * raster->Height / tile));
-        if (std::isnan(v))
-        {
-          const unsigned char g = ((i + j) / 4) % 2 ? 158 : 107; // no data: stripes
-          p[0] = p[1] = p[2] = g;
-        }
-        else
-        {
-          const int e = static_cast<int>(std::min(1.0f, std::max(0.0f, v)) * 255.0f + 0.5f);
-          std::copy(table + 4 * e, table + 4 * e + 3, p);
-        }
-        p[3] = 255;
-      }
-  }
-  for (vtkIdType c = 0; c < all->GetNumberOfCells(); ++c)
-  {
-    if (bid->GetValue(c) != this->Building)
-      continue;
-    const vtkIdType row = fid->GetValue(c);
-    const std::size_t k = static_cast<std::size_t>(std::find(rows.begin(), rows.end(), row) - rows.begin());
-    double centre[3], right[3], up[3];
-    vtkDataArray::SafeDownCast(ft->GetColumnByName("Centre"))->GetTuple(row, centre);
-    vtkDataArray::SafeDownCast(ft->GetColumnByName("Right"))->GetTuple(row, right);
-    vtkDataArray::SafeDownCast(ft->GetColumnByName("Up"))->GetTuple(row, up);
-    const double w = ft->GetValueByName(row, "Width").ToDouble(), h = ft->GetValueByName(row, "Height").ToDouble();
-    vtkIdType n;
-    const vtkIdType* ids;
-    all->GetCellPoints(c, n, ids);
-    std::vector<vtkIdType> out;
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      double p[3];
-      all->GetPoint(ids[i], p);
-      double u = 0, v = 0;
-      for (int a = 0; a < 3; ++a)
-      {
-        const double d = p[a] - (centre[a] - 0.5 * w * right[a] - 0.5 * h * up[a]);
-        u += d * right[a];
-        v += d * up[a];
-      }
-      const double s = (static_cast<int>(k) % grid + std::min(1.0, std::max(0.0, u / w))) * tile / size;
-      const double t = (static_cast<int>(k) / grid + std::min(1.0, std::max(0.0, v / h))) * tile / size;
-      out.push_back(pts->InsertNextPoint(p));
-      tc->InsertNextTuple2(s, t);
-    }
-    polys->InsertNextCell(static_cast<vtkIdType>(out.size()), out.data());
-  }
-  facades->SetPoints(pts);
-  facades->SetPolys(polys);
-  facades->GetPointData()->SetTCoords(tc);
+  // The building's façades, each mapped onto its tile of one atlas image.
+  vtkNew<vtkFacadeAtlas> mapping;
+  mapping->SetInputData(this->Extractor->GetOutput(0));
+  mapping->SetFacadeTable(this->Extractor->GetFacadeTable());
+  mapping->SetRasters(this->Rasters);
+  mapping->SetBuildingIndex(this->Building);
+  mapping->SetColorMap(this->ColorMap.c_str());
+  mapping->Update();
+  vtkPolyData* facades = mapping->GetOutput();
+  vtkImageData* atlas = mapping->GetAtlas();
   vtkNew<vtkTexture> texture;
   texture->SetInputData(atlas);
   texture->InterpolateOff();

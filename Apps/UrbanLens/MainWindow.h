@@ -117,6 +117,8 @@ private:
   void AnimationStep();
   void DetailClick(int x, int y);
   void DetailHover(int x, int y);
+  /** A measuring click at world point p (panorama pixel px, py; -1 from the detail view). */
+  void MeasureAt(const double p[3], double px, double py);
   void AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance);
   void AddArea(double x0, double y0, double x1, double y1, double area);
   void UpdateMarkers();

@@ -1,3 +1,3 @@
 vtk_module_add_module(UrbanLens::Thematic
-  CLASSES vtkThematicColorMap vtkFacadeRasters vtkSolarExposure)
+  CLASSES vtkThematicColorMap vtkFacadeRasters vtkSolarExposure vtkFacadeAtlas)
 vtk_module_link(UrbanLens::Thematic PRIVATE OpenEXR::OpenEXR JsonCpp::JsonCpp)

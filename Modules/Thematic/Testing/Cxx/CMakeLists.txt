@@ -7,3 +7,9 @@ target_compile_definitions(TestThematic PRIVATE
   URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 gtest_discover_tests(TestThematic DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS rendering)
+
+add_executable(TestFacadeAtlas TestFacadeAtlas.cxx)
+target_link_libraries(TestFacadeAtlas PRIVATE
+  UrbanLens::Thematic UrbanLens::Facades UrbanLens::IO GTest::gtest_main)
+target_compile_definitions(TestFacadeAtlas PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
+gtest_discover_tests(TestFacadeAtlas DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
