@@ -171,8 +171,12 @@ TEST_P(PanoramaCli, WritesPngAndExrAndReportsJson)
   EXPECT_EQ(v["facades"].asInt(), c.Facades);
   EXPECT_EQ(v["cameras"].asInt(), c.Facades);
   EXPECT_EQ(std::max(v["width"].asInt(), v["height"].asInt()), 800);
+  // A missing key reads as null, i.e. 0: each must be there and positive.
   for (const char* key : { "synthesis", "readback", "total" })
-    EXPECT_GE(v["timings_ms"][key].asDouble(), 0.0) << key;
+  {
+    ASSERT_TRUE(v["timings_ms"].isMember(key)) << key;
+    EXPECT_GT(v["timings_ms"][key].asDouble(), 0.0) << key;
+  }
   EXPECT_TRUE(Exists(png));
   EXPECT_TRUE(Exists(exr));
 }
@@ -309,13 +313,15 @@ TEST(BenchCli, OneRowAsJson)
   ASSERT_TRUE(Json::parseFromStream(builder, jsonIn, &rows, &errors)) << errors;
   ASSERT_EQ(rows.size(), 1u) << r.Out;
   const Json::Value& row = rows[0];
-  for (const char* key : { "model", "vertices", "cameras", "pixels", "synthesis_ms", "stylization_ms", "readback_ms",
+  // (No stylization pass exists: its column is empty and not asserted.)
+  for (const char* key : { "model", "vertices", "cameras", "pixels", "synthesis_ms", "readback_ms",
          "total_ms", "stock_ms", "single_ms" })
     EXPECT_TRUE(row.isMember(key)) << key;
   EXPECT_EQ(row["model"].asString(), "SIG3D house");
   EXPECT_EQ(row["cameras"].asInt(), 4);
   EXPECT_GT(row["pixels"].asDouble(), 1e6);
   EXPECT_GT(row["synthesis_ms"].asDouble(), 0);
+  EXPECT_GT(row["readback_ms"].asDouble(), 0);
   EXPECT_GE(row["total_ms"].asDouble(), row["synthesis_ms"].asDouble());
   EXPECT_GT(row["stock_ms"].asDouble(), row["total_ms"].asDouble());
   EXPECT_GT(row["covered"].asDouble(), 0.5);

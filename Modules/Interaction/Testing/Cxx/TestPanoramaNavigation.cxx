@@ -118,14 +118,21 @@ TEST_F(Fixture, DistanceAndAreaMeasurements)
 {
   int dims[3];
   this->Panorama->GetOutput()->GetDimensions(dims);
+  // Two pixels of one row of one façade's orthographic camera lie on its
+  // plane, as far apart as their pixel distance times the camera's metres
+  // per column (its window width over its viewport's columns): an oracle
+  // independent of the picking and of the distance.
+  const double left = this->Cam("ViewportX0", 0), right = this->Cam("ViewportX1", 0);
+  const double column = this->Cam("WindowWidth", 0) / (right - left);
+  const double xa = left + 5.5, xb = xa + 30;
+  ASSERT_LT(xb, right);
   double a[3], b[3], n[3];
-  ASSERT_TRUE(this->Nav->Pick(10.5, 10.5, a, n));
-  ASSERT_TRUE(this->Nav->Pick(dims[0] - 10.5, 20.5, b, n));
-  EXPECT_NEAR(vtkPanoramaNavigation::Distance3D(a, b),
-    std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])), 1e-12);
+  ASSERT_TRUE(this->Nav->Pick(xa, 10.5, a, n));
+  ASSERT_TRUE(this->Nav->Pick(xb, 10.5, b, n));
+  EXPECT_NEAR(vtkPanoramaNavigation::Distance3D(a, b), 30 * column, 1e-3);
+  const double s = this->Rig->GetOutput()->GetFieldData()->GetArray("PixelSize")->GetTuple1(0);
   // A rectangle inside one façade: its area is its pixel count times the
   // pixel area, i.e. width x height in metres.
-  const double s = this->Rig->GetOutput()->GetFieldData()->GetArray("PixelSize")->GetTuple1(0);
   const double x0 = this->Cam("ViewportX0", 0) + 5, y0 = 5;
   const double area = this->Nav->RectangleArea(x0, y0, x0 + 19.99, y0 + 9.99);
   EXPECT_NEAR(area, 20 * 10 * s * s, 1e-9);

@@ -60,8 +60,23 @@ TEST(ThematicColorMap, PresetsMatchTheirKeyColours)
   EXPECT_EQ(t[4 * 255], 0xfd);
   EXPECT_EQ(t[4 * 255 + 1], 0xe7);
   EXPECT_EQ(t[4 * 255 + 2], 0x25);
+  // Inside the table too: matplotlib's viridis at 1/4, 1/2, 3/4 (its key
+  // colours, within the rounding of 255 entries), and its lightness rising
+  // all the way (what makes it perceptually ordered).
+  const unsigned char quarter[3][3] = { { 0x3b, 0x52, 0x8b }, { 0x21, 0x91, 0x8c }, { 0x5e, 0xc9, 0x62 } };
+  const int entries[3] = { 64, 128, 191 };
+  for (int q = 0; q < 3; ++q)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(t[4 * entries[q] + k], quarter[q][k], 2) << "entry " << entries[q] << " channel " << k;
+  for (int i = 1; i < 256; ++i)
+  {
+    auto luma = [&t](int e) { return 0.2126 * t[4 * e] + 0.7152 * t[4 * e + 1] + 0.0722 * t[4 * e + 2]; };
+    EXPECT_GE(luma(i), luma(i - 1) - 0.5) << "entry " << i;
+  }
   ASSERT_TRUE(vtkThematicColorMap::GetTable("coolwarm", t));
   EXPECT_EQ(t[4 * 255], 180);
+  EXPECT_NEAR(t[4 * 128], 0xdd, 2) << "coolwarm's neutral middle";
+  EXPECT_NEAR(t[4 * 128 + 2], 0xdd, 2);
   EXPECT_FALSE(vtkThematicColorMap::GetTable("rainbow", t));
   vtkLookupTable* lut = vtkThematicColorMap::NewLookupTable("inferno", 0, 100);
   ASSERT_NE(lut, nullptr);
