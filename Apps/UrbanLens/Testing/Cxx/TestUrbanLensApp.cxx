@@ -24,6 +24,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <cstdlib>
@@ -54,25 +55,38 @@ bool PixelAt(QPoint p, double& px, double& py)
 }
 
 // Compares the whole window with a baseline PNG (URBANLENS_UPDATE_BASELINES=1
-// rewrites it): mean absolute difference per channel below one level.
+// rewrites it and skips the comparison, which would be of a shot with
+// itself): mean absolute difference per channel below one level, and no
+// more than 0.05 % of the pixels off by more than 8 levels (a mean alone
+// misses a local change, e.g. a marker or a legend drawn wrong).
 void ExpectWindowMatches(const char* name)
 {
   QImage shot = Window->grab().toImage().convertToFormat(QImage::Format_RGB32);
   const QString baseline = QString(URBANLENS_BASELINE_DIR) + "/" + name + ".png";
   shot.save(QString(URBANLENS_TEMP_DIR) + "/" + name + ".png");
   if (std::getenv("URBANLENS_UPDATE_BASELINES"))
+  {
     shot.save(baseline);
+    GTEST_SKIP() << "baseline rewritten: " << baseline.toStdString();
+  }
   QImage base = QImage(baseline).convertToFormat(QImage::Format_RGB32);
   ASSERT_FALSE(base.isNull()) << "missing baseline " << baseline.toStdString();
   ASSERT_EQ(base.size(), shot.size());
   double diff = 0;
+  long off = 0;
   for (int y = 0; y < shot.height(); ++y)
     for (int x = 0; x < shot.width(); ++x)
     {
       const QRgb a = shot.pixel(x, y), b = base.pixel(x, y);
-      diff += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b));
+      const int dr = std::abs(qRed(a) - qRed(b)), dg = std::abs(qGreen(a) - qGreen(b)),
+                db = std::abs(qBlue(a) - qBlue(b));
+      diff += dr + dg + db;
+      off += std::max({ dr, dg, db }) > 8;
     }
-  EXPECT_LT(diff / (3.0 * shot.width() * shot.height()), 1.0) << "against " << baseline.toStdString();
+  const double pixels = static_cast<double>(shot.width()) * shot.height();
+  EXPECT_LT(diff / (3.0 * pixels), 1.0) << "against " << baseline.toStdString();
+  EXPECT_LE(off, 0.0005 * pixels) << off << " pixels off by more than 8 levels against "
+                                  << baseline.toStdString();
 }
 
 class App : public ::testing::Test

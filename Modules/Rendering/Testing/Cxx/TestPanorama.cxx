@@ -159,6 +159,8 @@ TEST_P(Panorama, RegressionImage)
     png->SetInputConnection(grab->GetOutputPort());
     png->SetFileName(baseline.c_str());
     png->Write();
+    // Comparing the run with its own picture would prove nothing.
+    GTEST_SKIP() << "baseline rewritten: " << baseline;
   }
   std::string name = std::string("TestPanorama") + c.Name;
   const char* argv[] = { name.c_str(), "-V", baseline.c_str(), "-T", URBANLENS_TEMP_DIR };

@@ -135,6 +135,22 @@ TEST(FacadeAtlas, FacadeCornersLandOnTheirTilesCorners)
         best = r;
       }
     }
+    // Metric too: the walls are vertical, so between two points of one
+    // façade s moves by their horizontal distance over the façade's width
+    // and t by their height difference over its height (table values).
+    const double fw = ft->GetValueByName(best, "Width").ToDouble(),
+                 fh = ft->GetValueByName(best, "Height").ToDouble();
+    for (vtkIdType i = 1; i < n; ++i)
+    {
+      const double* p0 = out->GetPoint(ids[0]);
+      const double q0[3] = { p0[0], p0[1], p0[2] };
+      const double* p1 = out->GetPoint(ids[i]);
+      const double horizontal = std::hypot(p1[0] - q0[0], p1[1] - q0[1]);
+      const double ds = (tc->GetComponent(ids[i], 0) - tc->GetComponent(ids[0], 0)) * grid;
+      const double dt = (tc->GetComponent(ids[i], 1) - tc->GetComponent(ids[0], 1)) * grid;
+      EXPECT_NEAR(std::fabs(ds) * fw, horizontal, 1e-3) << "cell " << c;
+      EXPECT_NEAR(std::fabs(dt) * fh, std::fabs(p1[2] - q0[2]), 1e-3) << "cell " << c;
+    }
     for (vtkIdType i = 0; i < n; ++i, ++points)
     {
       const double s = tc->GetComponent(ids[i], 0) * grid, t = tc->GetComponent(ids[i], 1) * grid;

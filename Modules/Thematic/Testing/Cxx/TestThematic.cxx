@@ -504,6 +504,7 @@ TEST(SolarExposure, ThematicPanoramaRegressionImage)
     png->SetInputData(colour);
     png->SetFileName(baseline.c_str());
     png->Write();
+    GTEST_SKIP() << "baseline rewritten: " << baseline;
   }
   vtkNew<vtkPNGReader> reader;
   reader->SetFileName(baseline.c_str());
