@@ -10,6 +10,7 @@
 #include "vtkMCOPCameraTable.h"
 #include "vtkMCOPPanorama.h"
 #include "vtkPanoramaPass.h"
+#include "vtkPanoramaViewport.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -740,4 +741,56 @@ TEST(GBufferEXRWriter, RoundTripWithGeoreference)
     }
   EXPECT_GT(covered, static_cast<long>(W) * H / 2);
 }
+}
+
+// The viewport object against the display itself: zoomed and panned, the
+// screen pixel that PanoramaToDisplay names shows the read-back colour of
+// that panorama pixel, and DisplayToPanorama brings it back.
+TEST(PanoramaViewport, MapsBothWaysAsTheDisplayDraws)
+{
+  Pipeline p("CityGML_v2.gml", "", 400);
+  PanoramaWindow view(p);
+  vtkPanoramaPass* pass = view.Pass;
+  vtkNew<vtkImageData> gbuffer;
+  ASSERT_TRUE(pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(view.Window), gbuffer));
+  const int W = view.Width, H = view.Height;
+  view.Window->Render(); // (as the frustum test's first grab does)
+  pass->SetDisplayZoom(2.5);
+  pass->SetDisplayCenter(0.3 * W, 0.6 * H);
+  view.Window->Render();
+  EXPECT_FALSE(pass->GetLastRenderSynthesized());
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(view.Window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* screen = grab->GetOutput();
+  int dims[3];
+  screen->GetDimensions(dims);
+  vtkPanoramaViewport* viewport = pass->GetViewport();
+  vtkDataArray* shown = screen->GetPointData()->GetScalars();
+  vtkDataArray* colour = gbuffer->GetPointData()->GetArray("Color");
+  long checked = 0, same = 0;
+  for (int py = 0; py < H; py += 2)
+    for (int px = 0; px < W; px += 5)
+    {
+      double x, y;
+      ASSERT_TRUE(viewport->PanoramaToDisplay(px + 0.5, py + 0.5, x, y));
+      const int sx = static_cast<int>(std::floor(x)), sy = static_cast<int>(std::floor(y));
+      if (sx < 0 || sy < 0 || sx >= dims[0] || sy >= dims[1])
+        continue;
+      double qx, qy;
+      ASSERT_TRUE(viewport->DisplayToPanorama(x, y, qx, qy));
+      EXPECT_NEAR(qx, px + 0.5, 1e-9);
+      EXPECT_NEAR(qy, py + 0.5, 1e-9);
+      const vtkIdType s = static_cast<vtkIdType>(sy) * dims[0] + sx, g = static_cast<vtkIdType>(py) * W + px;
+      if (colour->GetComponent(g, 3) == 0)
+        continue; // background: the display shows the background colour there
+      ++checked;
+      bool equal = true;
+      for (int k = 0; k < 3; ++k)
+        equal &= std::fabs(shown->GetComponent(s, k) - colour->GetComponent(g, k)) <= 1;
+      same += equal;
+    }
+  EXPECT_GT(checked, 150);
+  EXPECT_GE(same, checked * 99 / 100) << same << " of " << checked;
 }
