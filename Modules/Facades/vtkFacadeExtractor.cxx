@@ -289,371 +289,393 @@ vtkTable* vtkFacadeExtractor::GetBuildingTable()
   return vtkTable::SafeDownCast(this->GetOutputDataObject(3));
 }
 
-int vtkFacadeExtractor::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* facadeGeometry = vtkPolyData::GetData(outputVector, 0);
-  vtkTable* facadeTable = vtkTable::GetData(outputVector, 1);
-  vtkPolyData* footprints = vtkPolyData::GetData(outputVector, 2);
-  vtkTable* buildingTable = vtkTable::GetData(outputVector, 3);
+// The settings the steps below need, as RequestData reads them.
+struct Settings
+{
+  double PlanarityTolerance, CosAngleTolerance, FootprintTolerance, SnapGrid, GroundSnapDistance,
+    MinimumCourtyardWidth, MinimumWidth, MinimumArea;
+};
 
-  vtkCellData* cd = input->GetCellData();
-  auto* types = vtkUnsignedCharArray::SafeDownCast(cd->GetArray("SurfaceType"));
-  auto* surfaceIds = vtkStringArray::SafeDownCast(cd->GetAbstractArray("SurfaceId"));
-  auto* buildingIndex = vtkIntArray::SafeDownCast(cd->GetArray("BuildingIndex"));
-  auto* ringIndex = vtkIntArray::SafeDownCast(cd->GetArray("RingIndex"));
-  auto* buildingIds = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("BuildingIds"));
-  if (!types || !surfaceIds || !buildingIndex || !ringIndex || !buildingIds)
+// Step 1: what one building's cells give: its surfaces by type, its
+// heights, its ground polygons (by PolygonIndex) and its walls' outer rings
+// (walls in the order first seen).
+struct BuildingCells
+{
+  std::set<std::string> Surfaces[5];
+  double ZMin = std::numeric_limits<double>::max(), ZMax = -std::numeric_limits<double>::max();
+  double GroundZ = std::numeric_limits<double>::max();
+  std::map<vtkIdType, urbanlens::PolygonWithHoles2> Grounds;
+  std::vector<std::string> WallOrder;
+  std::map<std::string, std::vector<vtkIdType>> WallCells;
+};
+
+BuildingCells GatherBuilding(vtkPolyData* input, const std::vector<vtkIdType>& cells,
+  vtkUnsignedCharArray* types, vtkStringArray* surfaceIds, vtkIntArray* ringIndex)
+{
+  BuildingCells bc;
+  auto* polygonIndex = vtkIdTypeArray::SafeDownCast(input->GetCellData()->GetArray("PolygonIndex"));
+  for (vtkIdType c : cells)
   {
-    vtkErrorMacro(<< "input lacks the CityGML semantics (SurfaceType, SurfaceId, BuildingIndex, "
-                     "RingIndex, BuildingIds): connect a vtkCityGMLBuildingReader");
-    return 0;
-  }
-  const int numBuildings = static_cast<int>(buildingIds->GetNumberOfValues());
-  std::vector<std::vector<vtkIdType>> cellsOf(numBuildings);
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-  {
-    const int b = buildingIndex->GetValue(c);
-    if (b >= 0 && b < numBuildings)
-      cellsOf[b].push_back(c);
-  }
-
-  // Output containers.
-  vtkNew<vtkPoints> gPoints;
-  vtkNew<vtkCellArray> gPolys;
-  vtkNew<vtkIntArray> gFacadeId, gFacadeIndex, gBuilding;
-  gFacadeId->SetName("FacadeId");
-  gFacadeIndex->SetName("FacadeIndex");
-  gBuilding->SetName("BuildingIndex");
-  vtkNew<vtkStringArray> gSurface;
-  gSurface->SetName("SurfaceId");
-
-  auto intCol = [](const char* name) { return urbanlens::NamedArray<vtkIntArray>(name); };
-  auto dblCol = [](const char* name, int comps = 1) { return urbanlens::NamedArray<vtkDoubleArray>(name, comps); };
-  auto strCol = [](const char* name) { return urbanlens::NamedArray<vtkStringArray>(name); };
-  auto tBuilding = intCol("BuildingIndex");
-  auto tBuildingId = strCol("BuildingId");
-  auto tIndex = intCol("FacadeIndex");
-  auto tRing = intCol("Ring");
-  auto tOn = intCol("OnFootprint");
-  auto tWall = strCol("WallIds");
-  auto tCentre = dblCol("Centre", 3);
-  auto tNormal = dblCol("Normal", 3);
-  auto tRight = dblCol("Right", 3);
-  auto tUp = dblCol("Up", 3);
-  auto tWidth = dblCol("Width");
-  auto tHeight = dblCol("Height");
-  auto tBottom = dblCol("Bottom");
-  auto tTop = dblCol("Top");
-  auto tArc0 = dblCol("ArcStart");
-  auto tArc1 = dblCol("ArcEnd");
-  auto tPlanarity = dblCol("Planarity");
-
-  vtkNew<vtkPoints> fPoints;
-  vtkNew<vtkCellArray> fPolys;
-  auto fBuilding = intCol("BuildingIndex");
-  auto fRing = intCol("RingIndex");
-  auto fKind = intCol("RingKind");
-
-  auto bIndex = intCol("BuildingIndex");
-  auto bId = strCol("BuildingId");
-  auto bWalls = intCol("Walls");
-  auto bRoofs = intCol("Roofs");
-  auto bGrounds = intCol("Grounds");
-  auto bClosures = intCol("Closures");
-  auto bFacades = intCol("Facades");
-  auto bArea = dblCol("FootprintArea");
-  auto bDerived = intCol("FootprintDerived");
-  auto bGround = dblCol("GroundHeight");
-  auto bHeight = dblCol("Height");
-
-  const double cosTol = std::cos(vtkMath::RadiansFromDegrees(this->AngleTolerance));
-  int facadeRow = 0;
-
-  for (int b = 0; b < numBuildings; ++b)
-  {
-    const std::string bid = buildingIds->GetValue(b);
-    std::set<std::string> surfaces[5];
-    double zmin = std::numeric_limits<double>::max(), zmax = -zmin, groundZ = zmin;
-    std::map<vtkIdType, urbanlens::PolygonWithHoles2> grounds; // by PolygonIndex
-    auto* polygonIndex = vtkIdTypeArray::SafeDownCast(cd->GetArray("PolygonIndex"));
-    std::vector<std::string> wallOrder;
-    std::map<std::string, std::vector<vtkIdType>> wallCells;
-
-    for (vtkIdType c : cellsOf[b])
+    const int t = types->GetValue(c);
+    if (t >= Wall && t <= Closure)
+      bc.Surfaces[t].insert(surfaceIds->GetValue(c));
+    vtkIdType npts;
+    const vtkIdType* ids;
+    input->GetCellPoints(c, npts, ids);
+    Ring2 ring;
+    for (vtkIdType i = 0; i < npts; ++i)
     {
-      const int t = types->GetValue(c);
-      if (t >= Wall && t <= Closure)
-        surfaces[t].insert(surfaceIds->GetValue(c));
+      double p[3];
+      input->GetPoint(ids[i], p);
+      bc.ZMin = std::min(bc.ZMin, p[2]);
+      bc.ZMax = std::max(bc.ZMax, p[2]);
+      ring.push_back({ p[0], p[1] });
+      if (t == Ground)
+        bc.GroundZ = std::min(bc.GroundZ, p[2]);
+    }
+    if (t == Ground)
+    {
+      const vtkIdType key = polygonIndex ? polygonIndex->GetValue(c) : c;
+      if (ringIndex->GetValue(c) == 0)
+        bc.Grounds[key].Outer = ring;
+      else
+        bc.Grounds[key].Holes.push_back(ring);
+    }
+    else if (t == Wall && ringIndex->GetValue(c) == 0)
+    {
+      const std::string& sid = surfaceIds->GetValue(c);
+      auto it = bc.WallCells.find(sid);
+      if (it == bc.WallCells.end())
+      {
+        bc.WallOrder.push_back(sid);
+        bc.WallCells[sid].push_back(c);
+      }
+      else
+      {
+        it->second.push_back(c);
+      }
+    }
+  }
+  if (bc.GroundZ == std::numeric_limits<double>::max())
+    bc.GroundZ = bc.ZMin;
+  return bc;
+}
+
+// Step 2: each wall's polygons as planar pieces; a polygon that is not
+// planar is triangulated and its triangles find their planes.
+void SplitWallsIntoPlanarPieces(vtkPolyData* input, const BuildingCells& bc, const Settings& set,
+  std::vector<Piece>& pieces, std::vector<std::vector<std::size_t>>& piecesOfWall)
+{
+  for (const std::string& sid : bc.WallOrder)
+  {
+    piecesOfWall.emplace_back();
+    for (vtkIdType c : bc.WallCells.at(sid))
+    {
       vtkIdType npts;
       const vtkIdType* ids;
       input->GetCellPoints(c, npts, ids);
-      Ring2 ring;
+      std::vector<Vec3> pts(npts);
+      for (vtkIdType i = 0; i < npts; ++i)
+        input->GetPoint(ids[i], pts[i].data());
+      Piece whole;
+      if (!MakePiece(pts, sid, whole))
+        continue;
+      if (MaxPlaneDistance(whole.Points, whole.Normal, whole.Centroid) <= set.PlanarityTolerance)
+      {
+        pieces.push_back(std::move(whole));
+        piecesOfWall.back().push_back(pieces.size() - 1);
+        continue;
+      }
+      vtkNew<vtkPolygon> poly;
+      poly->GetPoints()->SetNumberOfPoints(npts);
+      poly->GetPointIds()->SetNumberOfIds(npts);
       for (vtkIdType i = 0; i < npts; ++i)
       {
-        double p[3];
-        input->GetPoint(ids[i], p);
-        zmin = std::min(zmin, p[2]);
-        zmax = std::max(zmax, p[2]);
-        ring.push_back({ p[0], p[1] });
-        if (t == Ground)
-          groundZ = std::min(groundZ, p[2]);
+        poly->GetPoints()->SetPoint(i, pts[i].data());
+        poly->GetPointIds()->SetId(i, i);
       }
-      if (t == Ground)
+      vtkNew<vtkIdList> tris;
+      poly->Triangulate(tris);
+      for (vtkIdType k = 0; k + 2 < tris->GetNumberOfIds(); k += 3)
       {
-        const vtkIdType key = polygonIndex ? polygonIndex->GetValue(c) : c;
-        if (ringIndex->GetValue(c) == 0)
-          grounds[key].Outer = ring;
-        else
-          grounds[key].Holes.push_back(ring);
-      }
-      else if (t == Wall && ringIndex->GetValue(c) == 0)
-      {
-        const std::string& sid = surfaceIds->GetValue(c);
-        auto it = wallCells.find(sid);
-        if (it == wallCells.end())
+        Piece tri;
+        if (MakePiece({ pts[tris->GetId(k)], pts[tris->GetId(k + 1)], pts[tris->GetId(k + 2)] },
+              sid, tri))
         {
-          wallOrder.push_back(sid);
-          wallCells[sid].push_back(c);
-        }
-        else
-        {
-          it->second.push_back(c);
-        }
-      }
-    }
-    if (groundZ == std::numeric_limits<double>::max())
-      groundZ = zmin;
-
-    // --- Walls -> planar pieces -> façades.
-    std::vector<Piece> pieces;
-    std::vector<std::vector<std::size_t>> piecesOfWall;
-    for (const std::string& sid : wallOrder)
-    {
-      piecesOfWall.emplace_back();
-      for (vtkIdType c : wallCells[sid])
-      {
-        vtkIdType npts;
-        const vtkIdType* ids;
-        input->GetCellPoints(c, npts, ids);
-        std::vector<Vec3> pts(npts);
-        for (vtkIdType i = 0; i < npts; ++i)
-          input->GetPoint(ids[i], pts[i].data());
-        Piece whole;
-        if (!MakePiece(pts, sid, whole))
-          continue;
-        if (MaxPlaneDistance(whole.Points, whole.Normal, whole.Centroid) <= this->PlanarityTolerance)
-        {
-          pieces.push_back(std::move(whole));
+          pieces.push_back(std::move(tri));
           piecesOfWall.back().push_back(pieces.size() - 1);
-          continue;
-        }
-        // Not planar: triangulate and let the triangles find their planes.
-        vtkNew<vtkPolygon> poly;
-        poly->GetPoints()->SetNumberOfPoints(npts);
-        poly->GetPointIds()->SetNumberOfIds(npts);
-        for (vtkIdType i = 0; i < npts; ++i)
-        {
-          poly->GetPoints()->SetPoint(i, pts[i].data());
-          poly->GetPointIds()->SetId(i, i);
-        }
-        vtkNew<vtkIdList> tris;
-        poly->Triangulate(tris);
-        for (vtkIdType k = 0; k + 2 < tris->GetNumberOfIds(); k += 3)
-        {
-          Piece tri;
-          if (MakePiece({ pts[tris->GetId(k)], pts[tris->GetId(k + 1)], pts[tris->GetId(k + 2)] },
-                sid, tri))
-          {
-            pieces.push_back(std::move(tri));
-            piecesOfWall.back().push_back(pieces.size() - 1);
-          }
         }
       }
     }
+  }
+}
 
-    std::vector<Facade> facades;
-    for (std::size_t w = 0; w < wallOrder.size(); ++w)
+// Step 3: the pieces of each wall grouped into planes (largest first), each
+// plane a façade with its frame, extent and planarity; too narrow or too
+// small ones are left out.
+std::vector<Facade> GroupPiecesIntoFacades(const std::vector<Piece>& pieces,
+  const std::vector<std::vector<std::size_t>>& piecesOfWall,
+  const std::vector<std::string>& wallOrder, const Settings& set)
+{
+  std::vector<Facade> facades;
+  for (std::size_t w = 0; w < wallOrder.size(); ++w)
+  {
+    std::vector<std::size_t> order = piecesOfWall[w];
+    std::stable_sort(order.begin(), order.end(),
+      [&](std::size_t a, std::size_t c) { return pieces[a].Area > pieces[c].Area; });
+    struct Cluster
     {
-      std::vector<std::size_t> order = piecesOfWall[w];
-      std::stable_sort(order.begin(), order.end(),
-        [&](std::size_t a, std::size_t c) { return pieces[a].Area > pieces[c].Area; });
-      struct Cluster
-      {
-        Vec3 Normal;
-        Vec3 Point;
-        std::vector<const Piece*> Members;
-      };
-      std::vector<Cluster> clusters;
-      for (std::size_t idx : order)
-      {
-        const Piece& p = pieces[idx];
-        Cluster* home = nullptr;
-        for (Cluster& cl : clusters)
-        {
-          if (Dot(cl.Normal, p.Normal) >= cosTol &&
-            MaxPlaneDistance(p.Points, cl.Normal, cl.Point) <= this->PlanarityTolerance)
-          {
-            home = &cl;
-            break;
-          }
-        }
-        if (!home)
-        {
-          clusters.push_back({ p.Normal, p.Centroid, {} });
-          home = &clusters.back();
-        }
-        home->Members.push_back(&p);
-      }
+      Vec3 Normal;
+      Vec3 Point;
+      std::vector<const Piece*> Members;
+    };
+    std::vector<Cluster> clusters;
+    for (std::size_t idx : order)
+    {
+      const Piece& p = pieces[idx];
+      Cluster* home = nullptr;
       for (Cluster& cl : clusters)
       {
-        Facade f;
-        f.WallId = wallOrder[w];
-        f.Pieces = cl.Members;
-        Vec3 n = { 0, 0, 0 }, c = { 0, 0, 0 };
-        for (const Piece* p : cl.Members)
+        if (Dot(cl.Normal, p.Normal) >= set.CosAngleTolerance &&
+          MaxPlaneDistance(p.Points, cl.Normal, cl.Point) <= set.PlanarityTolerance)
         {
-          n = Add(n, Scale(p->Normal, p->Area));
-          c = Add(c, Scale(p->Centroid, p->Area));
-          f.Area += p->Area;
-        }
-        if (f.Area <= 0)
-          continue;
-        f.Normal = Normalized(n);
-        c = Scale(c, 1.0 / f.Area);
-        Vec3 right = Cross({ 0, 0, 1 }, f.Normal);
-        f.Right = Norm(right) > 1e-6 ? Normalized(right) : Vec3{ 1, 0, 0 };
-        f.Up = Cross(f.Normal, f.Right);
-        double a0 = std::numeric_limits<double>::max(), a1 = -a0, b0 = a0, b1 = -a0;
-        f.Bottom = a0;
-        f.Top = -a0;
-        for (const Piece* p : cl.Members)
-        {
-          for (const Vec3& q : p->Points)
-          {
-            const Vec3 d = Sub(q, c);
-            a0 = std::min(a0, Dot(d, f.Right));
-            a1 = std::max(a1, Dot(d, f.Right));
-            b0 = std::min(b0, Dot(d, f.Up));
-            b1 = std::max(b1, Dot(d, f.Up));
-            f.Bottom = std::min(f.Bottom, q[2]);
-            f.Top = std::max(f.Top, q[2]);
-            f.Planarity = std::max(f.Planarity, std::fabs(Dot(d, f.Normal)));
-          }
-        }
-        f.Width = a1 - a0;
-        f.Height = b1 - b0;
-        f.Centre = Add(c, Add(Scale(f.Right, 0.5 * (a0 + a1)), Scale(f.Up, 0.5 * (b0 + b1))));
-        const Vec3 p0 = Add(c, Scale(f.Right, a0)), p1 = Add(c, Scale(f.Right, a1));
-        f.Base0 = { p0[0], p0[1] };
-        f.Base1 = { p1[0], p1[1] };
-        if (f.Width >= this->MinimumWidth && f.Area >= this->MinimumArea)
-          facades.push_back(std::move(f));
-      }
-    }
-
-    // --- Footprint: union of grounds, or derived from the walls' bases.
-    urbanlens::FootprintResult fp;
-    bool haveFootprint = false, derived = false;
-    if (!grounds.empty())
-    {
-      std::vector<urbanlens::PolygonWithHoles2> polys;
-      for (auto& g : grounds)
-        if (!g.second.Outer.empty())
-          polys.push_back(g.second);
-      haveFootprint = urbanlens::UnionPolygons(polys, this->SnapGrid, this->GroundSnapDistance, this->MinimumCourtyardWidth, fp);
-      for (const std::string& w : fp.Warnings)
-        vtkWarningMacro(<< "building " << bid << ": " << w);
-    }
-    if (!haveFootprint && !facades.empty())
-    {
-      derived = true;
-      std::vector<std::pair<Point2, Point2>> segs;
-      std::vector<Point2> all;
-      for (const Facade& f : facades)
-      {
-        if (std::fabs(f.Normal[2]) < 0.5)
-        {
-          segs.emplace_back(f.Base0, f.Base1);
-          all.push_back(f.Base0);
-          all.push_back(f.Base1);
+          home = &cl;
+          break;
         }
       }
-      Ring2 loop = ChainSegments(segs, std::max(0.05, 0.2 * this->FootprintTolerance));
-      if (!loop.empty())
+      if (!home)
       {
-        haveFootprint = urbanlens::UnionPolygons({ { loop, {} } }, this->SnapGrid, this->GroundSnapDistance, this->MinimumCourtyardWidth, fp);
+        clusters.push_back({ p.Normal, p.Centroid, {} });
+        home = &clusters.back();
       }
-      if (!haveFootprint && all.size() >= 3)
+      home->Members.push_back(&p);
+    }
+    for (Cluster& cl : clusters)
+    {
+      Facade f;
+      f.WallId = wallOrder[w];
+      f.Pieces = cl.Members;
+      Vec3 n = { 0, 0, 0 }, c = { 0, 0, 0 };
+      for (const Piece* p : cl.Members)
       {
-        vtkWarningMacro(<< "building " << bid
-                        << ": no GroundSurface and the wall bases do not close; the footprint is "
-                           "their convex hull");
-        haveFootprint = urbanlens::UnionPolygons(
-          { { urbanlens::ConvexHull(all), {} } }, this->SnapGrid, this->GroundSnapDistance, this->MinimumCourtyardWidth, fp);
+        n = Add(n, Scale(p->Normal, p->Area));
+        c = Add(c, Scale(p->Centroid, p->Area));
+        f.Area += p->Area;
       }
-    }
-    if (!haveFootprint)
-    {
-      vtkWarningMacro(<< "building " << bid << ": no footprint (no usable ground surface or walls)");
-    }
-
-    std::vector<ArcRing> rings;
-    for (Ring2& r : fp.Rings)
-    {
-      StartAtSouthWest(r);
-      rings.emplace_back(r);
-    }
-
-    // --- Place façades on the footprint, orient outward, order.
-    for (Facade& f : facades)
-    {
-      if (rings.empty())
-        break;
-      const Point2 mid = { 0.5 * (f.Base0[0] + f.Base1[0]), 0.5 * (f.Base0[1] + f.Base1[1]) };
-      double best = std::numeric_limits<double>::max();
-      Point2 tangent = { 1, 0 };
-      // The ring that the whole base lies along: smallest largest distance
-      // of the base's two ends and midpoint.
-      for (std::size_t r = 0; r < rings.size(); ++r)
+      if (f.Area <= 0)
+        continue;
+      f.Normal = Normalized(n);
+      c = Scale(c, 1.0 / f.Area);
+      Vec3 right = Cross({ 0, 0, 1 }, f.Normal);
+      f.Right = Norm(right) > 1e-6 ? Normalized(right) : Vec3{ 1, 0, 0 };
+      f.Up = Cross(f.Normal, f.Right);
+      double a0 = std::numeric_limits<double>::max(), a1 = -a0, b0 = a0, b1 = -a0;
+      f.Bottom = a0;
+      f.Top = -a0;
+      for (const Piece* p : cl.Members)
       {
-        double arc, a0, a1;
-        Point2 t, t0, t1;
-        const double d = std::max(rings[r].Project(mid, arc, t),
-          std::max(rings[r].Project(f.Base0, a0, t0), rings[r].Project(f.Base1, a1, t1)));
-        if (d < best - 1e-9)
+        for (const Vec3& q : p->Points)
         {
-          best = d;
-          f.Ring = static_cast<int>(r);
-          f.ArcMid = arc;
-          tangent = t;
+          const Vec3 d = Sub(q, c);
+          a0 = std::min(a0, Dot(d, f.Right));
+          a1 = std::max(a1, Dot(d, f.Right));
+          b0 = std::min(b0, Dot(d, f.Up));
+          b1 = std::max(b1, Dot(d, f.Up));
+          f.Bottom = std::min(f.Bottom, q[2]);
+          f.Top = std::max(f.Top, q[2]);
+          f.Planarity = std::max(f.Planarity, std::fabs(Dot(d, f.Normal)));
         }
       }
-      const double along = f.Right[0] * tangent[0] + f.Right[1] * tangent[1];
-      if (along < 0)
-      {
-        // The polygon was written inward: outward is to the right of the ring.
-        f.Normal = Scale(f.Normal, -1);
-        f.Right = Scale(f.Right, -1);
-        std::swap(f.Base0, f.Base1);
-      }
-      // On the footprint: the whole base close to the ring and running along
-      // it (a wall between two parts can end near a ring without following it).
-      f.OnFootprint = best <= this->FootprintTolerance && std::fabs(along) >= 0.9;
-      Point2 t;
-      rings[f.Ring].Project(f.Base0, f.ArcStart, t);
-      rings[f.Ring].Project(f.Base1, f.ArcEnd, t);
+      f.Width = a1 - a0;
+      f.Height = b1 - b0;
+      f.Centre = Add(c, Add(Scale(f.Right, 0.5 * (a0 + a1)), Scale(f.Up, 0.5 * (b0 + b1))));
+      const Vec3 p0 = Add(c, Scale(f.Right, a0)), p1 = Add(c, Scale(f.Right, a1));
+      f.Base0 = { p0[0], p0[1] };
+      f.Base1 = { p1[0], p1[1] };
+      if (f.Width >= set.MinimumWidth && f.Area >= set.MinimumArea)
+        facades.push_back(std::move(f));
     }
-    std::stable_sort(facades.begin(), facades.end(), [](const Facade& a, const Facade& c) {
-      if (a.Ring != c.Ring)
-        return a.Ring < c.Ring;
-      if (std::fabs(a.ArcMid - c.ArcMid) > 1e-6)
-        return a.ArcMid < c.ArcMid;
-      return a.Bottom < c.Bottom;
-    });
+  }
+  return facades;
+}
 
-    // --- Write this building's rows.
+// Step 4: the footprint: the union of the ground polygons or, without
+// them, the walls' bases chained into a loop (their convex hull where they
+// do not close). Returns whether there is one.
+bool BuildFootprint(vtkObject* self, const std::string& bid, const BuildingCells& bc,
+  const std::vector<Facade>& facades, const Settings& set, urbanlens::FootprintResult& fp,
+  bool& derived)
+{
+  bool haveFootprint = false;
+  derived = false;
+  if (!bc.Grounds.empty())
+  {
+    std::vector<urbanlens::PolygonWithHoles2> polys;
+    for (auto& g : bc.Grounds)
+      if (!g.second.Outer.empty())
+        polys.push_back(g.second);
+    haveFootprint = urbanlens::UnionPolygons(polys, set.SnapGrid, set.GroundSnapDistance, set.MinimumCourtyardWidth, fp);
+    for (const std::string& w : fp.Warnings)
+      vtkWarningWithObjectMacro(self, << "building " << bid << ": " << w);
+  }
+  if (!haveFootprint && !facades.empty())
+  {
+    derived = true;
+    std::vector<std::pair<Point2, Point2>> segs;
+    std::vector<Point2> all;
+    for (const Facade& f : facades)
+    {
+      if (std::fabs(f.Normal[2]) < 0.5)
+      {
+        segs.emplace_back(f.Base0, f.Base1);
+        all.push_back(f.Base0);
+        all.push_back(f.Base1);
+      }
+    }
+    Ring2 loop = ChainSegments(segs, std::max(0.05, 0.2 * set.FootprintTolerance));
+    if (!loop.empty())
+    {
+      haveFootprint = urbanlens::UnionPolygons({ { loop, {} } }, set.SnapGrid, set.GroundSnapDistance, set.MinimumCourtyardWidth, fp);
+    }
+    if (!haveFootprint && all.size() >= 3)
+    {
+      vtkWarningWithObjectMacro(self, << "building " << bid
+                      << ": no GroundSurface and the wall bases do not close; the footprint is "
+                         "their convex hull");
+      haveFootprint = urbanlens::UnionPolygons(
+        { { urbanlens::ConvexHull(all), {} } }, set.SnapGrid, set.GroundSnapDistance, set.MinimumCourtyardWidth, fp);
+    }
+  }
+  if (!haveFootprint)
+  {
+    vtkWarningWithObjectMacro(self, << "building " << bid << ": no footprint (no usable ground surface or walls)");
+  }
+  return haveFootprint;
+}
+
+// Step 5: each façade placed on the footprint ring its base runs along,
+// turned outward (to the right of the ring), and ordered by ring and arc
+// length. The rings are rotated to start at their south-west-most vertex.
+void PlaceOnFootprint(std::vector<Facade>& facades, urbanlens::FootprintResult& fp,
+  const Settings& set)
+{
+  std::vector<ArcRing> rings;
+  for (Ring2& r : fp.Rings)
+  {
+    StartAtSouthWest(r);
+    rings.emplace_back(r);
+  }
+
+  for (Facade& f : facades)
+  {
+    if (rings.empty())
+      break;
+    const Point2 mid = { 0.5 * (f.Base0[0] + f.Base1[0]), 0.5 * (f.Base0[1] + f.Base1[1]) };
+    double best = std::numeric_limits<double>::max();
+    Point2 tangent = { 1, 0 };
+    // The ring that the whole base lies along: smallest largest distance
+    // of the base's two ends and midpoint.
+    for (std::size_t r = 0; r < rings.size(); ++r)
+    {
+      double arc, a0, a1;
+      Point2 t, t0, t1;
+      const double d = std::max(rings[r].Project(mid, arc, t),
+        std::max(rings[r].Project(f.Base0, a0, t0), rings[r].Project(f.Base1, a1, t1)));
+      if (d < best - 1e-9)
+      {
+        best = d;
+        f.Ring = static_cast<int>(r);
+        f.ArcMid = arc;
+        tangent = t;
+      }
+    }
+    const double along = f.Right[0] * tangent[0] + f.Right[1] * tangent[1];
+    if (along < 0)
+    {
+      // The polygon was written inward: outward is to the right of the ring.
+      f.Normal = Scale(f.Normal, -1);
+      f.Right = Scale(f.Right, -1);
+      std::swap(f.Base0, f.Base1);
+    }
+    // On the footprint: the whole base close to the ring and running along
+    // it (a wall between two parts can end near a ring without following it).
+    f.OnFootprint = best <= set.FootprintTolerance && std::fabs(along) >= 0.9;
+    Point2 t;
+    rings[f.Ring].Project(f.Base0, f.ArcStart, t);
+    rings[f.Ring].Project(f.Base1, f.ArcEnd, t);
+  }
+  std::stable_sort(facades.begin(), facades.end(), [](const Facade& a, const Facade& c) {
+    if (a.Ring != c.Ring)
+      return a.Ring < c.Ring;
+    if (std::fabs(a.ArcMid - c.ArcMid) > 1e-6)
+      return a.ArcMid < c.ArcMid;
+    return a.Bottom < c.Bottom;
+  });
+}
+
+// Step 6: the four outputs, filled a building at a time.
+struct Outputs
+{
+  vtkNew<vtkPoints> gPoints;
+  vtkNew<vtkCellArray> gPolys;
+  vtkNew<vtkIntArray> gFacadeId, gFacadeIndex, gBuilding;
+  vtkNew<vtkStringArray> gSurface;
+
+  vtkSmartPointer<vtkIntArray> tBuilding = urbanlens::NamedArray<vtkIntArray>("BuildingIndex");
+  vtkSmartPointer<vtkStringArray> tBuildingId = urbanlens::NamedArray<vtkStringArray>("BuildingId");
+  vtkSmartPointer<vtkIntArray> tIndex = urbanlens::NamedArray<vtkIntArray>("FacadeIndex");
+  vtkSmartPointer<vtkIntArray> tRing = urbanlens::NamedArray<vtkIntArray>("Ring");
+  vtkSmartPointer<vtkIntArray> tOn = urbanlens::NamedArray<vtkIntArray>("OnFootprint");
+  vtkSmartPointer<vtkStringArray> tWall = urbanlens::NamedArray<vtkStringArray>("WallIds");
+  vtkSmartPointer<vtkDoubleArray> tCentre = urbanlens::NamedArray<vtkDoubleArray>("Centre", 3);
+  vtkSmartPointer<vtkDoubleArray> tNormal = urbanlens::NamedArray<vtkDoubleArray>("Normal", 3);
+  vtkSmartPointer<vtkDoubleArray> tRight = urbanlens::NamedArray<vtkDoubleArray>("Right", 3);
+  vtkSmartPointer<vtkDoubleArray> tUp = urbanlens::NamedArray<vtkDoubleArray>("Up", 3);
+  vtkSmartPointer<vtkDoubleArray> tWidth = urbanlens::NamedArray<vtkDoubleArray>("Width");
+  vtkSmartPointer<vtkDoubleArray> tHeight = urbanlens::NamedArray<vtkDoubleArray>("Height");
+  vtkSmartPointer<vtkDoubleArray> tBottom = urbanlens::NamedArray<vtkDoubleArray>("Bottom");
+  vtkSmartPointer<vtkDoubleArray> tTop = urbanlens::NamedArray<vtkDoubleArray>("Top");
+  vtkSmartPointer<vtkDoubleArray> tArc0 = urbanlens::NamedArray<vtkDoubleArray>("ArcStart");
+  vtkSmartPointer<vtkDoubleArray> tArc1 = urbanlens::NamedArray<vtkDoubleArray>("ArcEnd");
+  vtkSmartPointer<vtkDoubleArray> tPlanarity = urbanlens::NamedArray<vtkDoubleArray>("Planarity");
+
+  vtkNew<vtkPoints> fPoints;
+  vtkNew<vtkCellArray> fPolys;
+  vtkSmartPointer<vtkIntArray> fBuilding = urbanlens::NamedArray<vtkIntArray>("BuildingIndex");
+  vtkSmartPointer<vtkIntArray> fRing = urbanlens::NamedArray<vtkIntArray>("RingIndex");
+  vtkSmartPointer<vtkIntArray> fKind = urbanlens::NamedArray<vtkIntArray>("RingKind");
+
+  vtkSmartPointer<vtkIntArray> bIndex = urbanlens::NamedArray<vtkIntArray>("BuildingIndex");
+  vtkSmartPointer<vtkStringArray> bId = urbanlens::NamedArray<vtkStringArray>("BuildingId");
+  vtkSmartPointer<vtkIntArray> bWalls = urbanlens::NamedArray<vtkIntArray>("Walls");
+  vtkSmartPointer<vtkIntArray> bRoofs = urbanlens::NamedArray<vtkIntArray>("Roofs");
+  vtkSmartPointer<vtkIntArray> bGrounds = urbanlens::NamedArray<vtkIntArray>("Grounds");
+  vtkSmartPointer<vtkIntArray> bClosures = urbanlens::NamedArray<vtkIntArray>("Closures");
+  vtkSmartPointer<vtkIntArray> bFacades = urbanlens::NamedArray<vtkIntArray>("Facades");
+  vtkSmartPointer<vtkDoubleArray> bArea = urbanlens::NamedArray<vtkDoubleArray>("FootprintArea");
+  vtkSmartPointer<vtkIntArray> bDerived = urbanlens::NamedArray<vtkIntArray>("FootprintDerived");
+  vtkSmartPointer<vtkDoubleArray> bGround = urbanlens::NamedArray<vtkDoubleArray>("GroundHeight");
+  vtkSmartPointer<vtkDoubleArray> bHeight = urbanlens::NamedArray<vtkDoubleArray>("Height");
+
+  int FacadeRow = 0;
+
+  Outputs()
+  {
+    gFacadeId->SetName("FacadeId");
+    gFacadeIndex->SetName("FacadeIndex");
+    gBuilding->SetName("BuildingIndex");
+    gSurface->SetName("SurfaceId");
+  }
+
+  void AddBuilding(int b, const std::string& bid, const BuildingCells& bc, bool empty,
+    const std::vector<Facade>& facades, const urbanlens::FootprintResult& fp, bool haveFootprint,
+    bool derived)
+  {
+    const double groundZ = bc.GroundZ, zmax = bc.ZMax;
+    const auto& surfaces = bc.Surfaces;
+    int& facadeRow = this->FacadeRow;
     for (std::size_t i = 0; i < facades.size(); ++i)
     {
       const Facade& f = facades[i];
@@ -706,33 +728,86 @@ int vtkFacadeExtractor::RequestData(
     bFacades->InsertNextValue(static_cast<int>(facades.size()));
     bArea->InsertNextValue(haveFootprint ? fp.Area : 0.0);
     bDerived->InsertNextValue(derived ? 1 : 0);
-    bGround->InsertNextValue(cellsOf[b].empty() ? 0.0 : groundZ);
-    bHeight->InsertNextValue(cellsOf[b].empty() ? 0.0 : zmax - groundZ);
+    bGround->InsertNextValue(empty ? 0.0 : groundZ);
+    bHeight->InsertNextValue(empty ? 0.0 : zmax - groundZ);
   }
 
-  facadeGeometry->SetPoints(gPoints);
-  facadeGeometry->SetPolys(gPolys);
-  facadeGeometry->GetCellData()->AddArray(gFacadeId);
-  facadeGeometry->GetCellData()->AddArray(gFacadeIndex);
-  facadeGeometry->GetCellData()->AddArray(gBuilding);
-  facadeGeometry->GetCellData()->AddArray(gSurface);
-  facadeGeometry->GetFieldData()->PassData(input->GetFieldData());
+  void Finish(vtkPolyData* input, vtkPolyData* facadeGeometry, vtkTable* facadeTable,
+    vtkPolyData* footprints, vtkTable* buildingTable)
+  {
+    facadeGeometry->SetPoints(gPoints);
+    facadeGeometry->SetPolys(gPolys);
+    facadeGeometry->GetCellData()->AddArray(gFacadeId);
+    facadeGeometry->GetCellData()->AddArray(gFacadeIndex);
+    facadeGeometry->GetCellData()->AddArray(gBuilding);
+    facadeGeometry->GetCellData()->AddArray(gSurface);
+    facadeGeometry->GetFieldData()->PassData(input->GetFieldData());
 
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ tBuilding, tBuildingId, tIndex,
-         tRing, tOn, tWall, tCentre, tNormal, tRight, tUp, tWidth, tHeight, tBottom, tTop, tArc0,
-         tArc1, tPlanarity })
-    facadeTable->AddColumn(a);
-  facadeTable->GetFieldData()->PassData(input->GetFieldData());
+    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ tBuilding, tBuildingId, tIndex,
+           tRing, tOn, tWall, tCentre, tNormal, tRight, tUp, tWidth, tHeight, tBottom, tTop, tArc0,
+           tArc1, tPlanarity })
+      facadeTable->AddColumn(a);
+    facadeTable->GetFieldData()->PassData(input->GetFieldData());
 
-  footprints->SetPoints(fPoints);
-  footprints->SetPolys(fPolys);
-  footprints->GetCellData()->AddArray(fBuilding);
-  footprints->GetCellData()->AddArray(fRing);
-  footprints->GetCellData()->AddArray(fKind);
+    footprints->SetPoints(fPoints);
+    footprints->SetPolys(fPolys);
+    footprints->GetCellData()->AddArray(fBuilding);
+    footprints->GetCellData()->AddArray(fRing);
+    footprints->GetCellData()->AddArray(fKind);
 
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ bIndex, bId, bWalls, bRoofs,
-         bGrounds, bClosures, bFacades, bArea, bDerived, bGround, bHeight })
-    buildingTable->AddColumn(a);
+    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ bIndex, bId, bWalls, bRoofs,
+           bGrounds, bClosures, bFacades, bArea, bDerived, bGround, bHeight })
+      buildingTable->AddColumn(a);
+  }
+};
+}
+
+int vtkFacadeExtractor::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkCellData* cd = input->GetCellData();
+  auto* types = vtkUnsignedCharArray::SafeDownCast(cd->GetArray("SurfaceType"));
+  auto* surfaceIds = vtkStringArray::SafeDownCast(cd->GetAbstractArray("SurfaceId"));
+  auto* buildingIndex = vtkIntArray::SafeDownCast(cd->GetArray("BuildingIndex"));
+  auto* ringIndex = vtkIntArray::SafeDownCast(cd->GetArray("RingIndex"));
+  auto* buildingIds = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("BuildingIds"));
+  if (!types || !surfaceIds || !buildingIndex || !ringIndex || !buildingIds)
+  {
+    vtkErrorMacro(<< "input lacks the CityGML semantics (SurfaceType, SurfaceId, BuildingIndex, "
+                     "RingIndex, BuildingIds): connect a vtkCityGMLBuildingReader");
+    return 0;
+  }
+  const int numBuildings = static_cast<int>(buildingIds->GetNumberOfValues());
+  std::vector<std::vector<vtkIdType>> cellsOf(numBuildings);
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const int b = buildingIndex->GetValue(c);
+    if (b >= 0 && b < numBuildings)
+      cellsOf[b].push_back(c);
+  }
+  const Settings set = { this->PlanarityTolerance,
+    std::cos(vtkMath::RadiansFromDegrees(this->AngleTolerance)), this->FootprintTolerance,
+    this->SnapGrid, this->GroundSnapDistance, this->MinimumCourtyardWidth, this->MinimumWidth,
+    this->MinimumArea };
+
+  Outputs out;
+  for (int b = 0; b < numBuildings; ++b)
+  {
+    const std::string bid = buildingIds->GetValue(b);
+    const BuildingCells bc = GatherBuilding(input, cellsOf[b], types, surfaceIds, ringIndex);
+    std::vector<Piece> pieces;
+    std::vector<std::vector<std::size_t>> piecesOfWall;
+    SplitWallsIntoPlanarPieces(input, bc, set, pieces, piecesOfWall);
+    std::vector<Facade> facades = GroupPiecesIntoFacades(pieces, piecesOfWall, bc.WallOrder, set);
+    urbanlens::FootprintResult fp;
+    bool derived = false;
+    const bool haveFootprint = BuildFootprint(this, bid, bc, facades, set, fp, derived);
+    PlaceOnFootprint(facades, fp, set);
+    out.AddBuilding(b, bid, bc, cellsOf[b].empty(), facades, fp, haveFootprint, derived);
+  }
+  out.Finish(input, vtkPolyData::GetData(outputVector, 0), vtkTable::GetData(outputVector, 1),
+    vtkPolyData::GetData(outputVector, 2), vtkTable::GetData(outputVector, 3));
   return 1;
 }
 
