@@ -1,5 +1,7 @@
 #include "vtkMCOPPanorama.h"
 
+#include "vtkMCOPCameraTable.h"
+
 #include "vtkActor.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -16,6 +18,9 @@
 #include "vtkRenderWindow.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
+
+#include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkMCOPPanorama);
 
@@ -148,11 +153,12 @@ int vtkMCOPPanorama::RequestData(
   vtkNew<vtkIntArray> viewports;
   viewports->SetName("CameraViewports");
   viewports->SetNumberOfComponents(2);
-  vtkDataArray* x0 = vtkDataArray::SafeDownCast(rig->GetColumnByName("ViewportX0"));
-  vtkDataArray* x1 = vtkDataArray::SafeDownCast(rig->GetColumnByName("ViewportX1"));
-  for (vtkIdType c = 0; c < rig->GetNumberOfRows(); ++c)
+  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::string error;
+  vtkMCOPCameraTable::Read(rig, cameras, error); // the pass has read it already
+  for (const vtkMCOPCameraTable::Camera& c : cameras)
   {
-    const int v[2] = { static_cast<int>(x0->GetTuple1(c)), static_cast<int>(x1->GetTuple1(c)) };
+    const int v[2] = { c.ViewportX0, c.ViewportX1 };
     viewports->InsertNextTypedTuple(v);
   }
   fd->AddArray(viewports);

@@ -123,6 +123,11 @@ const std::vector<Vertex>& vtkPanoramaSceneBuilder::GetVertices() const
   return this->Internal->Vertices;
 }
 
+std::size_t vtkPanoramaSceneBuilder::GetNumberOfVertices() const
+{
+  return this->Internal->Vertices.size();
+}
+
 const std::vector<float>& vtkPanoramaSceneBuilder::GetCameraTexels() const
 {
   return this->Internal->CameraTexels;

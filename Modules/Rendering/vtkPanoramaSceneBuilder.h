@@ -76,6 +76,7 @@ public:
   ///@{
   /** Results of the last Build(). */
   const std::vector<urbanlens::Vertex>& GetVertices() const;
+  std::size_t GetNumberOfVertices() const;
   const std::vector<float>& GetCameraTexels() const;
   int GetNumberOfCameras() const;
   int GetNumberOfBuiltProps() const { return this->BuiltProps; }

@@ -9,7 +9,9 @@
 #include "vtkMCOPCameraRig.h"
 #include "vtkMCOPCameraTable.h"
 #include "vtkMCOPPanorama.h"
+#include "vtkPanoramaAppearance.h"
 #include "vtkPanoramaPass.h"
+#include "vtkPanoramaSceneBuilder.h"
 #include "vtkPanoramaViewport.h"
 
 #include "vtkActor.h"
@@ -33,11 +35,13 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUrbanLensPalette.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <OpenEXR/ImfChannelList.h>
@@ -793,4 +797,91 @@ TEST(PanoramaViewport, MapsBothWaysAsTheDisplayDraws)
     }
   EXPECT_GT(checked, 150);
   EXPECT_GE(same, checked * 99 / 100) << same << " of " << checked;
+}
+
+// The colour rule, by hand-made cells: a material wins (where shown), then
+// the surface type's palette colour, then the fallback.
+TEST(PanoramaAppearance, MaterialThenSurfaceTypeThenFallback)
+{
+  vtkNew<vtkUnsignedCharArray> materials;
+  materials->SetNumberOfComponents(4);
+  const unsigned char m[3][4] = { { 1, 2, 3, 200 }, { 9, 9, 9, 0 }, { 9, 9, 9, 0 } };
+  for (const auto& v : m)
+    materials->InsertNextTypedTuple(v);
+  vtkNew<vtkUnsignedCharArray> types;
+  for (unsigned char t : { 1, 2, 42 })
+    types->InsertNextValue(t);
+  const unsigned char fallback[4] = { 10, 20, 30, 255 };
+  unsigned char rgba[4], roof[3], other[3];
+  vtkUrbanLensPalette::GetSurfaceColor(2, roof);
+  vtkUrbanLensPalette::GetSurfaceColor(0, other);
+  vtkPanoramaAppearance::GetCellColor(materials, types, fallback, 0, rgba);
+  EXPECT_EQ(std::vector<int>(rgba, rgba + 4), std::vector<int>({ 1, 2, 3, 200 }));
+  vtkPanoramaAppearance::GetCellColor(materials, types, fallback, 1, rgba);
+  EXPECT_EQ(std::vector<int>(rgba, rgba + 4), std::vector<int>({ roof[0], roof[1], roof[2], 255 }));
+  vtkPanoramaAppearance::GetCellColor(materials, types, fallback, 2, rgba);
+  EXPECT_EQ(std::vector<int>(rgba, rgba + 3), std::vector<int>({ other[0], other[1], other[2] }))
+    << "an unknown type is 'other'";
+  vtkPanoramaAppearance::GetCellColor(nullptr, nullptr, fallback, 1, rgba);
+  EXPECT_EQ(std::vector<int>(rgba, rgba + 4), std::vector<int>({ 10, 20, 30, 255 }));
+  // The panorama's roof red and wall stone, as the regression images show them.
+  EXPECT_EQ(std::vector<int>(roof, roof + 3), std::vector<int>({ 184, 78, 58 }));
+  double wall[3];
+  vtkUrbanLensPalette::GetSurfaceColor(1, wall);
+  EXPECT_DOUBLE_EQ(wall[0], 236 / 255.0);
+}
+
+// The CPU half on a scene whose answer is known: one camera looking along +y
+// at a unit square (two triangles) inside its box and a triangle behind its
+// far plane; an invisible actor contributes nothing.
+TEST(PanoramaSceneBuilder, KeepsWhatTheCameraSeesAndDropsWhatItCannot)
+{
+  vtkMCOPCameraTable::Camera camera;
+  camera.WindowWidth = 4;
+  camera.WindowHeight = 4;
+  camera.ClipNear = 0.1;
+  camera.ClipFar = 10;
+  camera.ViewportX1 = 40;
+  vtkSmartPointer<vtkTable> rig = vtkMCOPCameraTable::New({ camera }, 40, 40);
+  auto polydata = [](double y) {
+    vtkNew<vtkPoints> pts;
+    for (const auto& p : std::vector<std::array<double, 3>>{ { -0.5, y, -0.5 }, { 0.5, y, -0.5 }, { 0.5, y, 0.5 }, { -0.5, y, 0.5 } })
+      pts->InsertNextPoint(p.data());
+    vtkNew<vtkCellArray> cells;
+    const vtkIdType a[3] = { 0, 1, 2 }, b[3] = { 0, 2, 3 };
+    cells->InsertNextCell(3, a);
+    cells->InsertNextCell(3, b);
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->SetPoints(pts);
+    pd->SetPolys(cells);
+    return pd;
+  };
+  vtkNew<vtkPolyDataMapper> seenMapper, behindMapper, hiddenMapper;
+  seenMapper->SetInputData(polydata(5));    // inside [0.1, 10] along +y
+  behindMapper->SetInputData(polydata(20)); // beyond the far plane
+  hiddenMapper->SetInputData(polydata(3));
+  vtkNew<vtkActor> seen, behind, hidden;
+  seen->SetMapper(seenMapper);
+  seen->GetProperty()->SetDiffuseColor(1, 0, 0);
+  behind->SetMapper(behindMapper);
+  hidden->SetMapper(hiddenMapper);
+  hidden->VisibilityOff();
+  vtkProp* props[3] = { seen, behind, hidden };
+  vtkNew<vtkPanoramaSceneBuilder> builder;
+  builder->SetCulling(vtkPanoramaSceneBuilder::ClipCulling);
+  ASSERT_TRUE(builder->Build(rig, props, 3)) << builder->GetErrorMessage();
+  EXPECT_EQ(builder->GetNumberOfBuiltProps(), 2);
+  EXPECT_EQ(builder->GetNumberOfCameras(), 1);
+  ASSERT_EQ(builder->GetNumberOfVertices(), 6u) << "the square's two triangles, not the one behind";
+  // The pass's clip rows: x = right . p / half width, right = direction x up.
+  const auto& t = builder->GetCameraTexels();
+  ASSERT_EQ(t.size(), 16u);
+  EXPECT_FLOAT_EQ(t[0], 0.5f); // right (1, 0, 0) / half width 2
+  EXPECT_FLOAT_EQ(t[6], 0.5f); // up (0, 0, 1) / half height 2
+  EXPECT_FLOAT_EQ(t[13], 1.0f); // viewport to NDC x1
+  vtkTable* none = nullptr;
+  EXPECT_FALSE(builder->Build(none, props, 3));
+  rig->RemoveColumnByName("Direction");
+  EXPECT_FALSE(builder->Build(rig, props, 3));
+  EXPECT_NE(builder->GetErrorMessage().find("Direction"), std::string::npos) << builder->GetErrorMessage();
 }
