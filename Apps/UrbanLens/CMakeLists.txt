@@ -11,6 +11,7 @@ target_link_libraries(UrbanLensApp PUBLIC
 vtk_module_autoinit(TARGETS UrbanLensApp MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 add_executable(UrbanLens main.cxx FpsBenchmark.cxx)
 target_link_libraries(UrbanLens PRIVATE UrbanLensApp)
+target_include_directories(UrbanLens PRIVATE "${CMAKE_SOURCE_DIR}/Apps")
 install(TARGETS UrbanLens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if (URBANLENS_BUILD_TESTING)

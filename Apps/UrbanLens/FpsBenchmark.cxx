@@ -1,5 +1,7 @@
 #include "FpsBenchmark.h"
 
+#include "BenchmarkStatistics.h"
+
 #include "MainWindow.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -18,14 +20,7 @@
 #include <chrono>
 #include <vector>
 
-namespace
-{
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-}
+using urbanlens::Median;
 
 QString RunFpsBenchmark(MainWindow& window, int width, int height, int frames)
 {

@@ -11,5 +11,6 @@ find_package(X11 REQUIRED)
 target_link_libraries(urbanlens PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOCityGML VTK::ImagingCore
   VTK::RenderingOpenGL2 VTK::opengl VTK::glew X11::X11)
+target_include_directories(urbanlens PRIVATE "${CMAKE_SOURCE_DIR}/Apps")
 target_compile_definitions(urbanlens PRIVATE URBANLENS_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
 install(TARGETS urbanlens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,6 +6,7 @@
 // the paper's Table 1 stages; scaling with camera and pixel counts; and the
 // reader against VTK's own vtkCityGMLReader. Every figure is a median of
 // --repeat runs after one warm-up run.
+#include "BenchmarkStatistics.h"
 #include "CityLoader.h"
 #include "Commands.h"
 #include "JsonWriter.h"
@@ -59,13 +60,7 @@ double Ms(Clock::time_point a, Clock::time_point b)
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-double Median(std::vector<double> v)
-{
-  if (v.empty())
-    return NAN;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+using urbanlens::Median;
 
 struct Row
 {
