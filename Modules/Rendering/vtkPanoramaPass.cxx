@@ -283,148 +283,119 @@ void vtkPanoramaPass::SynthesisTimeFromTimer(bool wait)
   in.TimerPending = false;
 }
 
-void vtkPanoramaPass::Render(const vtkRenderState* s)
+// The cameras and the vertex stream (CPU, vtkPanoramaSceneBuilder) and
+// their upload: the camera texture, the vertex buffer and the photo layers.
+bool vtkPanoramaPass::UploadScene(const vtkRenderState* s, vtkOpenGLRenderWindow* win, int culling,
+  vtkMTimeType mtime)
 {
-  this->NumberOfRenderedProps = 0;
   Internals& in = *this->Internal;
-  vtkOpenGLRenderer* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
-  vtkOpenGLRenderWindow* win =
-    ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
-  if (!win)
-  {
-    vtkErrorMacro(<< "needs an OpenGL renderer");
-    return;
-  }
-  if (!this->CameraRig)
-  {
-    // Nothing to show yet (e.g. an app's overview before a file is open).
-    if (this->DisplayColor)
-      ren->Clear();
-    return;
-  }
-  this->SynthesisTimeFromTimer(false);
-  vtkOpenGLState* ostate = win->GetState();
-  const int W = this->GetWidth(), H = this->GetHeight();
-  GLint maxTexture = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
-  this->MaximumSize = maxTexture;
-  if (W <= 0 || H <= 0 || W > maxTexture || H > maxTexture)
-  {
-    vtkErrorMacro(<< "panorama of " << W << " x " << H << " pixels: each side must be 1.."
-                  << maxTexture << " (GL_MAX_TEXTURE_SIZE)");
-    in.Rendered = false;
-    return;
-  }
-
-  // ---- Cameras and geometry (rebuilt only when something changed).
-  auto t0 = std::chrono::steady_clock::now();
   vtkPanoramaSceneBuilder* builder = this->SceneBuilder;
-  const vtkMTimeType mtime =
-    builder->GetInputTime(this->CameraRig, s->GetPropArray(), s->GetPropArrayCount());
-  const int culling = !this->SlabCulling ? vtkPanoramaSceneBuilder::NoCulling
-    : this->HiddenCulling                 ? vtkPanoramaSceneBuilder::HiddenCulling
-                                          : vtkPanoramaSceneBuilder::ClipCulling;
-  const bool rebuild = !in.VBO || mtime > in.BuiltTime || in.BuiltCulling != culling ||
-    in.BuiltTextures != this->UseTextures || in.BuiltArray != in.Thematic.Array;
-  if (rebuild)
+  builder->SetCulling(culling);
+  builder->SetThematicArray(in.Thematic.Array);
+  builder->GetAppearance()->SetUseTextures(this->UseTextures);
+  if (!builder->Build(this->CameraRig, s->GetPropArray(), s->GetPropArrayCount()))
   {
-    builder->SetCulling(culling);
-    builder->SetThematicArray(in.Thematic.Array);
-    builder->GetAppearance()->SetUseTextures(this->UseTextures);
-    if (!builder->Build(this->CameraRig, s->GetPropArray(), s->GetPropArrayCount()))
-    {
-      vtkErrorMacro(<< builder->GetErrorMessage());
-      return;
-    }
-    this->NumberOfRenderedProps = builder->GetNumberOfBuiltProps();
-    for (const std::string& warning : builder->GetWarnings())
-      vtkWarningMacro(<< warning);
-    if (builder->GetThematicArrayMissing() && in.Thematic.On && in.Thematic.Mode == 2)
-      vtkWarningMacro(<< "the geometry has no point or cell array '" << in.Thematic.Array << "'");
-
-    if (!in.CameraTexture)
-    {
-      in.CameraTexture = vtkSmartPointer<vtkTextureObject>::New();
-      in.CameraTexture->SetContext(win);
-    }
-    in.CameraTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    in.CameraTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    in.CameraTexture->Create2DFromRaw(vtkPanoramaSceneBuilder::CameraTexels,
-      static_cast<unsigned int>(std::max(builder->GetNumberOfCameras(), 1)), 4, VTK_FLOAT,
-      const_cast<float*>(builder->GetCameraTexels().data()));
-
-    const std::vector<Vertex>& vertices = builder->GetVertices();
-    if (!in.VBO)
-    {
-      in.VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-      in.VBO->SetType(vtkOpenGLBufferObject::ArrayBuffer);
-    }
-    if (!vertices.empty())
-    {
-      in.VBO->Upload(vertices.data(), vertices.size(), vtkOpenGLBufferObject::ArrayBuffer);
-    }
-    in.VertexCount = vertices.size();
-    // Photo layers (one texel layer at least, so that the sampler is valid).
-    vtkPanoramaAppearance* appearance = builder->GetAppearance();
-    const int photoLayers = appearance->GetNumberOfPhotoLayers();
-    if (!in.PhotoTexture)
-    {
-      in.PhotoTexture = vtkSmartPointer<vtkPanoramaArrayTexture>::New();
-      in.PhotoTexture->SetContext(win);
-    }
-    // Linear within a layer, never across layers; clamped, as the shader
-    // wraps with fract().
-    in.PhotoTexture->SetMinificationFilter(vtkTextureObject::Linear);
-    in.PhotoTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    in.PhotoTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.PhotoTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-    const unsigned char white[4] = { 255, 255, 255, 255 };
-    const int side = photoLayers ? vtkPanoramaAppearance::PhotoSize : 1;
-    in.PhotoTexture->Create2DArrayFromRaw(side, side, std::max(1, photoLayers), 4,
-      VTK_UNSIGNED_CHAR, photoLayers ? appearance->GetPhotoTexels().data() : white);
-    in.PhotoLayers = photoLayers;
-    in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
-    in.BuiltTime = mtime;
-    in.BuiltCulling = culling;
-    in.BuiltTextures = this->UseTextures;
-    in.BuiltArray = in.Thematic.Array;
+    vtkErrorMacro(<< builder->GetErrorMessage());
+    return false;
   }
-  this->LastTriangleCount = static_cast<long long>(in.VertexCount / 3);
+  this->NumberOfRenderedProps = builder->GetNumberOfBuiltProps();
+  for (const std::string& warning : builder->GetWarnings())
+    vtkWarningMacro(<< warning);
+  if (builder->GetThematicArrayMissing() && in.Thematic.On && in.Thematic.Mode == 2)
+    vtkWarningMacro(<< "the geometry has no point or cell array '" << in.Thematic.Array << "'");
 
-  // ---- Render targets.
-  bool redraw = rebuild || !in.Rendered || in.DrawnBackground[0] != this->Background[0] ||
-    in.DrawnBackground[1] != this->Background[1] || in.DrawnBackground[2] != this->Background[2];
-  if (!in.FBO || in.Width != W || in.Height != H)
+  if (!in.CameraTexture)
   {
-    redraw = true;
-    for (int i = 0; i < 3; ++i)
-    {
-      auto& t = in.Targets[i];
-      if (t)
-        t->ReleaseGraphicsResources(win);
-      t = vtkSmartPointer<vtkTextureObject>::New();
-      t->SetContext(win);
-      t->SetMinificationFilter(vtkTextureObject::Nearest);
-      t->SetMagnificationFilter(vtkTextureObject::Nearest);
-      t->SetWrapS(vtkTextureObject::ClampToEdge);
-      t->SetWrapT(vtkTextureObject::ClampToEdge);
-      // Colour in 8 bits (all PNG needs); the G-buffers in 32-bit float.
-      // Every byte per pixel counts on a software rasterizer.
-      t->Create2D(W, H, 4, i == 0 ? VTK_UNSIGNED_CHAR : VTK_FLOAT, false);
-    }
-    if (in.FBO)
-      in.FBO->ReleaseGraphicsResources(win);
-    in.FBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    in.FBO->SetContext(win);
-    ostate->PushFramebufferBindings();
-    in.FBO->Bind();
-    for (unsigned int i = 0; i < 3; ++i)
-      in.FBO->AddColorAttachment(i, in.Targets[i]);
-    in.FBO->AddDepthAttachment();
-    ostate->PopFramebufferBindings();
-    in.Width = W;
-    in.Height = H;
+    in.CameraTexture = vtkSmartPointer<vtkTextureObject>::New();
+    in.CameraTexture->SetContext(win);
   }
+  in.CameraTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+  in.CameraTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  in.CameraTexture->Create2DFromRaw(vtkPanoramaSceneBuilder::CameraTexels,
+    static_cast<unsigned int>(std::max(builder->GetNumberOfCameras(), 1)), 4, VTK_FLOAT,
+    const_cast<float*>(builder->GetCameraTexels().data()));
+
+  const std::vector<Vertex>& vertices = builder->GetVertices();
+  if (!in.VBO)
+  {
+    in.VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    in.VBO->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+  }
+  if (!vertices.empty())
+  {
+    in.VBO->Upload(vertices.data(), vertices.size(), vtkOpenGLBufferObject::ArrayBuffer);
+  }
+  in.VertexCount = vertices.size();
+  // Photo layers (one texel layer at least, so that the sampler is valid).
+  vtkPanoramaAppearance* appearance = builder->GetAppearance();
+  const int photoLayers = appearance->GetNumberOfPhotoLayers();
+  if (!in.PhotoTexture)
+  {
+    in.PhotoTexture = vtkSmartPointer<vtkPanoramaArrayTexture>::New();
+    in.PhotoTexture->SetContext(win);
+  }
+  // Linear within a layer, never across layers; clamped, as the shader
+  // wraps with fract().
+  in.PhotoTexture->SetMinificationFilter(vtkTextureObject::Linear);
+  in.PhotoTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+  in.PhotoTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+  in.PhotoTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+  const unsigned char white[4] = { 255, 255, 255, 255 };
+  const int side = photoLayers ? vtkPanoramaAppearance::PhotoSize : 1;
+  in.PhotoTexture->Create2DArrayFromRaw(side, side, std::max(1, photoLayers), 4,
+    VTK_UNSIGNED_CHAR, photoLayers ? appearance->GetPhotoTexels().data() : white);
+  in.PhotoLayers = photoLayers;
+  in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+  in.BuiltTime = mtime;
+  in.BuiltCulling = culling;
+  in.BuiltTextures = this->UseTextures;
+  in.BuiltArray = in.Thematic.Array;
+  return true;
+}
+
+// The three colour targets (8-bit colour, two float G-buffers) and depth,
+// made anew when the panorama's size changes. Returns whether they were.
+bool vtkPanoramaPass::UpdateTargets(vtkOpenGLRenderWindow* win, int W, int H)
+{
+  Internals& in = *this->Internal;
+  if (in.FBO && in.Width == W && in.Height == H)
+    return false;
+  vtkOpenGLState* ostate = win->GetState();
+  for (int i = 0; i < 3; ++i)
+  {
+    auto& t = in.Targets[i];
+    if (t)
+      t->ReleaseGraphicsResources(win);
+    t = vtkSmartPointer<vtkTextureObject>::New();
+    t->SetContext(win);
+    t->SetMinificationFilter(vtkTextureObject::Nearest);
+    t->SetMagnificationFilter(vtkTextureObject::Nearest);
+    t->SetWrapS(vtkTextureObject::ClampToEdge);
+    t->SetWrapT(vtkTextureObject::ClampToEdge);
+    // Colour in 8 bits (all PNG needs); the G-buffers in 32-bit float.
+    // Every byte per pixel counts on a software rasterizer.
+    t->Create2D(W, H, 4, i == 0 ? VTK_UNSIGNED_CHAR : VTK_FLOAT, false);
+  }
+  if (in.FBO)
+    in.FBO->ReleaseGraphicsResources(win);
+  in.FBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+  in.FBO->SetContext(win);
+  ostate->PushFramebufferBindings();
+  in.FBO->Bind();
+  for (unsigned int i = 0; i < 3; ++i)
+    in.FBO->AddColorAttachment(i, in.Targets[i]);
+  in.FBO->AddDepthAttachment();
+  ostate->PopFramebufferBindings();
+  in.Width = W;
+  in.Height = H;
+  return true;
+}
+
+// The shader variant of the current state, and the vertex layout bound to
+// it (again after a rebuild or for another variant).
+vtkShaderProgram* vtkPanoramaPass::ReadyProgram(vtkOpenGLRenderWindow* win, bool rebuilt)
+{
+  Internals& in = *this->Internal;
   const int thematicMode = in.Thematic.On ? in.Thematic.Mode : 0;
   const std::string fragment = Variant(vtkPanoramaSynthesisFS,
     "#define PHOTOS " + std::to_string(in.PhotoLayers > 0 ? 1 : 0) + "\n#define THEMATIC " +
@@ -438,7 +409,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   {
     vtkErrorMacro(<< "the panorama shaders did not compile");
     in.Rendered = false;
-    return;
+    return nullptr;
   }
   if (program != in.VAOProgram)
   {
@@ -446,7 +417,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     in.VAOProgram = program;
   }
-  const bool attributes = in.VAOAttributes != in.VAO.GetPointer() || rebuild;
+  const bool attributes = in.VAOAttributes != in.VAO.GetPointer() || rebuilt;
   in.VAO->Bind();
   if (attributes && in.VertexCount)
   {
@@ -474,75 +445,137 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
           a.Type, a.Components, a.Normalize);
     in.VAOAttributes = in.VAO.GetPointer();
   }
+  return program;
+}
+
+// The one draw: clears, every camera's triangles into its columns of the
+// targets, timed on the GPU.
+void vtkPanoramaPass::Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, int W, int H)
+{
+  Internals& in = *this->Internal;
+  vtkOpenGLState* ostate = win->GetState();
+  ostate->PushFramebufferBindings();
+  in.FBO->Bind();
+  in.FBO->ActivateDrawBuffers(3);
+  ostate->vtkglViewport(0, 0, W, H);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDepthMask(GL_TRUE);
+  // GPU time of the clears and the draw, without stalling the CPU for it
+  // (a glFinish per synthesis did): read once the GPU is done.
+  in.Timer.Start();
+  // Only colour and depth are cleared: background pixels are those of
+  // alpha 0, and whatever their float targets hold is never read (the
+  // read-back and the display mask it). llvmpipe clears 16-byte texels one
+  // memcpy at a time: clearing both float targets took longer than the
+  // whole draw of a 1 MP panorama.
+  const float background[4] = { static_cast<float>(this->Background[0]),
+    static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]), 0.0f };
+  glClearBufferfv(GL_COLOR, 0, background);
+  const float one = 1.0f;
+  glClearBufferfv(GL_DEPTH, 0, &one);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LEQUAL);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_CULL_FACE);
+
+  in.CameraTexture->Activate();
+  program->SetUniformi("cameras", in.CameraTexture->GetTextureUnit());
+  in.PhotoTexture->Activate();
+  program->SetUniformi("photos", in.PhotoTexture->GetTextureUnit());
+  in.Thematic.Activate(win, program, in.CameraTexture, in.PhotoTexture);
+
+  // Culled geometry arrives clipped to each camera's box: no clipping is
+  // left for the GPU (depth clamping keeps rounding at near/far from
+  // sending a triangle down llvmpipe's clipping pipeline).
+  const bool gpuClip = in.BuiltCulling == vtkPanoramaSceneBuilder::NoCulling;
+  if (gpuClip)
+  {
+    glEnable(GL_CLIP_DISTANCE0);
+    glEnable(GL_CLIP_DISTANCE1);
+  }
+  else
+  {
+    glEnable(GL_DEPTH_CLAMP);
+  }
+  if (in.VertexCount)
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(in.VertexCount));
+  in.Timer.Stop();
+  in.TimerPending = true;
+  glDisable(GL_CLIP_DISTANCE0);
+  glDisable(GL_CLIP_DISTANCE1);
+  glDisable(GL_DEPTH_CLAMP);
+  in.Thematic.Deactivate();
+  in.PhotoTexture->Deactivate();
+  in.CameraTexture->Deactivate();
+  in.VAO->Release();
+  ostate->PopFramebufferBindings();
+  in.Rendered = true;
+  std::copy(this->Background, this->Background + 3, in.DrawnBackground);
+}
+
+void vtkPanoramaPass::Render(const vtkRenderState* s)
+{
+  this->NumberOfRenderedProps = 0;
+  Internals& in = *this->Internal;
+  vtkOpenGLRenderer* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
+  vtkOpenGLRenderWindow* win =
+    ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
+  if (!win)
+  {
+    vtkErrorMacro(<< "needs an OpenGL renderer");
+    return;
+  }
+  if (!this->CameraRig)
+  {
+    // Nothing to show yet (e.g. an app's overview before a file is open).
+    if (this->DisplayColor)
+      ren->Clear();
+    return;
+  }
+  this->SynthesisTimeFromTimer(false);
+  const int W = this->GetWidth(), H = this->GetHeight();
+  GLint maxTexture = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+  this->MaximumSize = maxTexture;
+  if (W <= 0 || H <= 0 || W > maxTexture || H > maxTexture)
+  {
+    vtkErrorMacro(<< "panorama of " << W << " x " << H << " pixels: each side must be 1.."
+                  << maxTexture << " (GL_MAX_TEXTURE_SIZE)");
+    in.Rendered = false;
+    return;
+  }
+
+  // ---- Cameras and geometry (rebuilt only when something changed).
+  auto t0 = std::chrono::steady_clock::now();
+  vtkPanoramaSceneBuilder* builder = this->SceneBuilder;
+  const vtkMTimeType mtime =
+    builder->GetInputTime(this->CameraRig, s->GetPropArray(), s->GetPropArrayCount());
+  const int culling = !this->SlabCulling ? vtkPanoramaSceneBuilder::NoCulling
+    : this->HiddenCulling                 ? vtkPanoramaSceneBuilder::HiddenCulling
+                                          : vtkPanoramaSceneBuilder::ClipCulling;
+  const bool rebuild = !in.VBO || mtime > in.BuiltTime || in.BuiltCulling != culling ||
+    in.BuiltTextures != this->UseTextures || in.BuiltArray != in.Thematic.Array;
+  if (rebuild && !this->UploadScene(s, win, culling, mtime))
+    return;
+  this->LastTriangleCount = static_cast<long long>(in.VertexCount / 3);
+
+  // ---- Render targets.
+  bool redraw = rebuild || !in.Rendered || in.DrawnBackground[0] != this->Background[0] ||
+    in.DrawnBackground[1] != this->Background[1] || in.DrawnBackground[2] != this->Background[2];
+  if (this->UpdateTargets(win, W, H))
+    redraw = true;
+  vtkShaderProgram* program = this->ReadyProgram(win, rebuild);
+  if (!program)
+    return;
   auto t1 = std::chrono::steady_clock::now();
   this->LastSetupTime = std::chrono::duration<double, std::milli>(t1 - t0).count();
 
   // Only the display changes (zoom, pan, frustum overlay): no new synthesis.
   this->LastRenderSynthesized = redraw;
   if (redraw)
-  {
-    ostate->PushFramebufferBindings();
-    in.FBO->Bind();
-    in.FBO->ActivateDrawBuffers(3);
-    ostate->vtkglViewport(0, 0, W, H);
-    ostate->vtkglDisable(GL_SCISSOR_TEST);
-    ostate->vtkglDepthMask(GL_TRUE);
-    // GPU time of the clears and the draw, without stalling the CPU for it
-    // (a glFinish per synthesis did): read once the GPU is done.
-    in.Timer.Start();
-    // Only colour and depth are cleared: background pixels are those of
-    // alpha 0, and whatever their float targets hold is never read (the
-    // read-back and the display mask it). llvmpipe clears 16-byte texels one
-    // memcpy at a time: clearing both float targets took longer than the
-    // whole draw of a 1 MP panorama.
-    const float background[4] = { static_cast<float>(this->Background[0]),
-      static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]), 0.0f };
-    glClearBufferfv(GL_COLOR, 0, background);
-    const float one = 1.0f;
-    glClearBufferfv(GL_DEPTH, 0, &one);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LEQUAL);
-    ostate->vtkglDisable(GL_BLEND);
-    ostate->vtkglDisable(GL_CULL_FACE);
-
-    in.CameraTexture->Activate();
-    program->SetUniformi("cameras", in.CameraTexture->GetTextureUnit());
-    in.PhotoTexture->Activate();
-    program->SetUniformi("photos", in.PhotoTexture->GetTextureUnit());
-    in.Thematic.Activate(win, program, in.CameraTexture, in.PhotoTexture);
-
-    // Culled geometry arrives clipped to each camera's box: no clipping is
-    // left for the GPU (depth clamping keeps rounding at near/far from
-    // sending a triangle down llvmpipe's clipping pipeline).
-    const bool gpuClip = in.BuiltCulling == vtkPanoramaSceneBuilder::NoCulling;
-    if (gpuClip)
-    {
-      glEnable(GL_CLIP_DISTANCE0);
-      glEnable(GL_CLIP_DISTANCE1);
-    }
-    else
-    {
-      glEnable(GL_DEPTH_CLAMP);
-    }
-    if (in.VertexCount)
-      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(in.VertexCount));
-    in.Timer.Stop();
-    in.TimerPending = true;
-    glDisable(GL_CLIP_DISTANCE0);
-    glDisable(GL_CLIP_DISTANCE1);
-    glDisable(GL_DEPTH_CLAMP);
-    in.Thematic.Deactivate();
-    in.PhotoTexture->Deactivate();
-    in.CameraTexture->Deactivate();
-    in.VAO->Release();
-    ostate->PopFramebufferBindings();
-    in.Rendered = true;
-    std::copy(this->Background, this->Background + 3, in.DrawnBackground);
-  }
+    this->Synthesize(win, program, W, H);
   else
-  {
     in.VAO->Release();
-  }
 
   // ---- Show the colour target in the renderer's viewport, aspect kept.
   if (this->DisplayColor)

@@ -74,6 +74,7 @@ class vtkOpenGLRenderWindow;
 class vtkPanoramaDisplayPass;
 class vtkPanoramaSceneBuilder;
 class vtkPanoramaViewport;
+class vtkShaderProgram;
 class vtkTable;
 
 class URBANLENSRENDERING_EXPORT vtkPanoramaPass : public vtkRenderPass
@@ -271,7 +272,15 @@ private:
   vtkPanoramaSceneBuilder* SceneBuilder;
   vtkPanoramaDisplayPass* DisplayPass;
 
+  ///@{
+  /** The steps of Render(): scene upload, targets, shader variant, the one draw, its timing. */
+  bool UploadScene(const vtkRenderState* s, vtkOpenGLRenderWindow* win, int culling,
+    vtkMTimeType mtime);
+  bool UpdateTargets(vtkOpenGLRenderWindow* win, int width, int height);
+  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* win, bool rebuilt);
+  void Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, int width, int height);
   void SynthesisTimeFromTimer(bool wait);
+  ///@}
 
   struct Internals;
   std::unique_ptr<Internals> Internal;
