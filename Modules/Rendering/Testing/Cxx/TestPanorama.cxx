@@ -56,6 +56,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -884,4 +885,26 @@ TEST(PanoramaSceneBuilder, KeepsWhatTheCameraSeesAndDropsWhatItCannot)
   rig->RemoveColumnByName("Direction");
   EXPECT_FALSE(builder->Build(rig, props, 3));
   EXPECT_NE(builder->GetErrorMessage().find("Direction"), std::string::npos) << builder->GetErrorMessage();
+}
+
+// PrintSelf shows every setting, the display's and the thematic state too
+// (a setting missing from it is invisible when debugging a pipeline).
+TEST(PanoramaPass, PrintSelfShowsEverySetting)
+{
+  vtkNew<vtkPanoramaPass> pass;
+  pass->SetDisplayZoom(3.5);
+  pass->SetDisplayCenter(12.25, 7.5);
+  pass->SetMarkers({ { { 1, 2, 3, 4 } } });
+  vtkNew<vtkMatrix4x4> frustum;
+  pass->SetFrustum(frustum);
+  pass->SetThematicArray("Height");
+  pass->SetThematicRange(-2, 9);
+  std::ostringstream out;
+  pass->Print(out);
+  const std::string text = out.str();
+  for (const char* setting : { "CameraRig", "SlabCulling", "HiddenCulling", "UseTextures",
+         "DisplayColor", "Background", "Zoom: 3.5", "Center: 12.25 7.5", "ShowFrustum: On",
+         "Markers: 1", "Thematic: array", "ThematicArray: Height", "ThematicRange: -2 9",
+         "ColorTable", "Culling: Hidden", "PhotoSize", "LastSynthesisTime" })
+    EXPECT_NE(text.find(setting), std::string::npos) << setting << " missing from\n" << text;
 }
