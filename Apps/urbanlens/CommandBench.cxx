@@ -7,6 +7,7 @@
 // reader against VTK's own vtkCityGMLReader. Every figure is a median of
 // --repeat runs after one warm-up run.
 #include "BenchCity.h"
+#include "BenchmarkStatistics.h"
 #include "CityLoader.h"
 #include "Commands.h"
 #include "JsonWriter.h"
@@ -25,6 +26,7 @@
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
+#include "vtkMCOPCameraTable.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -59,13 +61,7 @@ double Ms(Clock::time_point a, Clock::time_point b)
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-double Median(std::vector<double> v)
-{
-  if (v.empty())
-    return NAN;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+using urbanlens::Median;
 
 struct Row
 {
@@ -176,37 +172,18 @@ vtkSmartPointer<vtkTable> OneCameraRig(vtkPolyData* geometry, int W, int H)
   double b[6];
   geometry->GetBounds(b);
   const double height = b[5] - b[4], width = height * W / H;
-  auto table = vtkSmartPointer<vtkTable>::New();
-  auto vec = [&table](const char* name, double x, double y, double z) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->SetNumberOfComponents(3);
-    a->InsertNextTuple3(x, y, z);
-    table->AddColumn(a);
-  };
-  auto one = [&table](const char* name, double v) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->InsertNextValue(v);
-    table->AddColumn(a);
-  };
   const double cx = 0.5 * (b[0] + b[1]), cz = 0.5 * (b[4] + b[5]);
-  vec("Position", cx, b[2] - 1, cz);
-  vec("FocalPoint", cx, b[2], cz);
-  vec("ViewUp", 0, 0, 1);
-  vec("Direction", 0, 1, 0);
-  one("WindowWidth", std::max(width, b[1] - b[0]));
-  one("WindowHeight", height);
-  one("ClipNear", 1e-3);
-  one("ClipFar", b[3] - b[2] + 2);
-  one("ViewportX0", 0);
-  one("ViewportX1", W);
-  vtkNew<vtkIntArray> size;
-  size->SetName("PanoramaSize");
-  size->SetNumberOfComponents(2);
-  size->InsertNextTuple2(W, H);
-  table->GetFieldData()->AddArray(size);
-  return table;
+  vtkMCOPCameraTable::Camera cam;
+  const double position[3] = { cx, b[2] - 1, cz }, focal[3] = { cx, b[2], cz };
+  std::copy(position, position + 3, cam.Position);
+  std::copy(focal, focal + 3, cam.FocalPoint);
+  cam.WindowWidth = std::max(width, b[1] - b[0]);
+  cam.WindowHeight = height;
+  cam.ClipNear = 1e-3;
+  cam.ClipFar = b[3] - b[2] + 2;
+  cam.ViewportX0 = 0;
+  cam.ViewportX1 = W;
+  return vtkMCOPCameraTable::New({ cam }, W, H);
 }
 
 // What a user writes with stock VTK: one window, one renderer, one actor;
@@ -309,21 +286,23 @@ struct Bench
     vtkRenderWindow* window = scene.Window;
     vtkCamera* cam = scene.Renderer->GetActiveCamera();
     cam->ParallelProjectionOn();
-    auto col = [rig](const char* n) { return vtkDataArray::SafeDownCast(rig->GetColumnByName(n)); };
+    std::vector<vtkMCOPCameraTable::Camera> cameras;
+    std::string error;
+    vtkMCOPCameraTable::Read(rig, cameras, error);
     auto once = [&]() {
       vtkNew<vtkImageAppend> append;
       append->SetAppendAxis(0);
-      for (vtkIdType c = 0; c < rig->GetNumberOfRows(); ++c)
+      for (const vtkMCOPCameraTable::Camera& c : cameras)
       {
-        const int w = static_cast<int>(col("ViewportX1")->GetTuple1(c) - col("ViewportX0")->GetTuple1(c));
+        const int w = c.ViewportX1 - c.ViewportX0;
         if (w <= 0)
           continue;
         window->SetSize(w, H);
-        cam->SetPosition(col("Position")->GetTuple3(c));
-        cam->SetFocalPoint(col("FocalPoint")->GetTuple3(c));
-        cam->SetViewUp(col("ViewUp")->GetTuple3(c));
-        cam->SetParallelScale(0.5 * col("WindowHeight")->GetTuple1(c));
-        cam->SetClippingRange(col("ClipNear")->GetTuple1(c), col("ClipFar")->GetTuple1(c));
+        cam->SetPosition(c.Position);
+        cam->SetFocalPoint(c.FocalPoint);
+        cam->SetViewUp(c.ViewUp);
+        cam->SetParallelScale(0.5 * c.WindowHeight);
+        cam->SetClippingRange(c.ClipNear, c.ClipFar);
         window->Render();
         vtkNew<vtkWindowToImageFilter> grab;
         grab->SetInput(window);
@@ -710,7 +689,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
      << bench.Renderer << ". Every time is the median of " << repeat
      << " runs after a warm-up run (the stock columns, a second or more each at hundreds of cameras: of "
      << std::max(1, repeat / 2) << "), all measured in this one run.\n\n"
-     << "Columns: *drawn triangles* = triangles sent to the GPU, one per camera that can see it (after culling), *synthesis* = clearing the targets and the panorama draw (glFinish-fenced), *read-back* = copying colour and both "
+     << "Columns: *drawn triangles* = triangles sent to the GPU, one per camera that can see it (after culling), *synthesis* = clearing the targets and the panorama draw (GPU time, vtkOpenGLRenderTimer), *read-back* = copying colour and both "
         "float G-buffers to the CPU, *total* = render + read-back of a warm frame (geometry already on "
         "the GPU; the one-time *setup* — shaders, targets, clipping, culling and upload — is listed apart), *stock* = stock VTK "
         "with one orthographic render per façade into its own window size, vtkWindowToImageFilter and "

@@ -7,8 +7,12 @@
 #include "vtkFacadeExtractor.h"
 #include "vtkGBufferEXRWriter.h"
 #include "vtkMCOPCameraRig.h"
+#include "vtkMCOPCameraTable.h"
 #include "vtkMCOPPanorama.h"
+#include "vtkPanoramaAppearance.h"
 #include "vtkPanoramaPass.h"
+#include "vtkPanoramaSceneBuilder.h"
+#include "vtkPanoramaViewport.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -31,11 +35,13 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUrbanLensPalette.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <OpenEXR/ImfChannelList.h>
@@ -50,6 +56,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -158,6 +165,8 @@ TEST_P(Panorama, RegressionImage)
     png->SetInputConnection(grab->GetOutputPort());
     png->SetFileName(baseline.c_str());
     png->Write();
+    // Comparing the run with its own picture would prove nothing.
+    GTEST_SKIP() << "baseline rewritten: " << baseline;
   }
   std::string name = std::string("TestPanorama") + c.Name;
   const char* argv[] = { name.c_str(), "-V", baseline.c_str(), "-T", URBANLENS_TEMP_DIR };
@@ -482,28 +491,14 @@ TEST(PanoramaPass, HiddenCullingHoldsForWallsAtGrazingAngles)
       const unsigned seed = setting.Seed;
       const double halfW = 0.5 * W * pixel, halfH = 0.5 * H * pixel;
       const double eye[3] = { 300, 200, 5 }; // looking along +y, up +z
-      vtkNew<vtkTable> rig;
-      auto column = [&rig](const char* name, std::vector<double> v) {
-        vtkNew<vtkDoubleArray> a;
-        a->SetName(name);
-        a->SetNumberOfComponents(static_cast<int>(v.size()));
-        a->InsertNextTuple(v.data());
-        rig->AddColumn(a);
-      };
-      column("Position", { eye[0], eye[1], eye[2] });
-      column("Direction", { 0, 1, 0 });
-      column("ViewUp", { 0, 0, 1 });
-      column("WindowWidth", { 2 * halfW });
-      column("WindowHeight", { 2 * halfH });
-      column("ClipNear", { 1e-3 });
-      column("ClipFar", { 100 });
-      column("ViewportX0", { 0 });
-      column("ViewportX1", { double(W) });
-      vtkNew<vtkIntArray> size;
-      size->SetName("PanoramaSize");
-      size->SetNumberOfComponents(2);
-      size->InsertNextTuple2(W, H);
-      rig->GetFieldData()->AddArray(size);
+      vtkMCOPCameraTable::Camera camera;
+      std::copy(eye, eye + 3, camera.Position);
+      camera.WindowWidth = 2 * halfW;
+      camera.WindowHeight = 2 * halfH;
+      camera.ClipNear = 1e-3;
+      camera.ClipFar = 100;
+      camera.ViewportX1 = W;
+      vtkSmartPointer<vtkTable> rig = vtkMCOPCameraTable::New({ camera }, W, H);
       vtkNew<vtkPoints> points;
       vtkNew<vtkCellArray> cells;
       vtkNew<vtkIntArray> polygons;
@@ -737,7 +732,9 @@ TEST(GBufferEXRWriter, RoundTripWithGeoreference)
   in.readPixels(dw.min.y, dw.max.y);
   auto* pos = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("WorldPosition"));
   auto* cam = vtkIntArray::SafeDownCast(image->GetPointData()->GetArray("CameraId"));
-  long compared = 0;
+  // Equal pixel for pixel, and not only NaN = NaN: most of the building's
+  // panorama is covered, so most pixels compare real positions.
+  long covered = 0;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x)
     {
@@ -745,8 +742,169 @@ TEST(GBufferEXRWriter, RoundTripWithGeoreference)
       const float a = pos->GetComponent(v, 0), b = px[static_cast<std::size_t>(y) * W + x];
       ASSERT_TRUE(a == b || (std::isnan(a) && std::isnan(b)));
       ASSERT_EQ(static_cast<float>(cam->GetValue(v)), id[static_cast<std::size_t>(y) * W + x]);
-      ++compared;
+      covered += std::isfinite(b) && id[static_cast<std::size_t>(y) * W + x] >= 0;
     }
-  EXPECT_EQ(compared, static_cast<long>(W) * H);
+  EXPECT_GT(covered, static_cast<long>(W) * H / 2);
 }
+}
+
+// The viewport object against the display itself: zoomed and panned, the
+// screen pixel that PanoramaToDisplay names shows the read-back colour of
+// that panorama pixel, and DisplayToPanorama brings it back.
+TEST(PanoramaViewport, MapsBothWaysAsTheDisplayDraws)
+{
+  Pipeline p("CityGML_v2.gml", "", 400);
+  PanoramaWindow view(p);
+  vtkPanoramaPass* pass = view.Pass;
+  vtkNew<vtkImageData> gbuffer;
+  ASSERT_TRUE(pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(view.Window), gbuffer));
+  const int W = view.Width, H = view.Height;
+  view.Window->Render(); // (as the frustum test's first grab does)
+  pass->SetDisplayZoom(2.5);
+  pass->SetDisplayCenter(0.3 * W, 0.6 * H);
+  view.Window->Render();
+  EXPECT_FALSE(pass->GetLastRenderSynthesized());
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(view.Window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* screen = grab->GetOutput();
+  int dims[3];
+  screen->GetDimensions(dims);
+  vtkPanoramaViewport* viewport = pass->GetViewport();
+  vtkDataArray* shown = screen->GetPointData()->GetScalars();
+  vtkDataArray* colour = gbuffer->GetPointData()->GetArray("Color");
+  long checked = 0, same = 0;
+  for (int py = 0; py < H; py += 2)
+    for (int px = 0; px < W; px += 5)
+    {
+      double x, y;
+      ASSERT_TRUE(viewport->PanoramaToDisplay(px + 0.5, py + 0.5, x, y));
+      const int sx = static_cast<int>(std::floor(x)), sy = static_cast<int>(std::floor(y));
+      if (sx < 0 || sy < 0 || sx >= dims[0] || sy >= dims[1])
+        continue;
+      double qx, qy;
+      ASSERT_TRUE(viewport->DisplayToPanorama(x, y, qx, qy));
+      EXPECT_NEAR(qx, px + 0.5, 1e-9);
+      EXPECT_NEAR(qy, py + 0.5, 1e-9);
+      const vtkIdType s = static_cast<vtkIdType>(sy) * dims[0] + sx, g = static_cast<vtkIdType>(py) * W + px;
+      if (colour->GetComponent(g, 3) == 0)
+        continue; // background: the display shows the background colour there
+      ++checked;
+      bool equal = true;
+      for (int k = 0; k < 3; ++k)
+        equal &= std::fabs(shown->GetComponent(s, k) - colour->GetComponent(g, k)) <= 1;
+      same += equal;
+    }
+  EXPECT_GT(checked, 150);
+  EXPECT_GE(same, checked * 99 / 100) << same << " of " << checked;
+}
+
+// The colour rule, by hand-made cells: a material wins (where shown), then
+// the surface type's palette colour, then the fallback.
+TEST(PanoramaAppearance, MaterialThenSurfaceTypeThenFallback)
+{
+  vtkNew<vtkUnsignedCharArray> materials;
+  materials->SetNumberOfComponents(4);
+  const unsigned char m[3][4] = { { 1, 2, 3, 200 }, { 9, 9, 9, 0 }, { 9, 9, 9, 0 } };
+  for (const auto& v : m)
+    materials->InsertNextTypedTuple(v);
+  vtkNew<vtkUnsignedCharArray> types;
+  for (unsigned char t : { 1, 2, 42 })
+    types->InsertNextValue(t);
+  const unsigned char fallback[4] = { 10, 20, 30, 255 };
+  unsigned char rgba[4], roof[3], other[3];
+  vtkUrbanLensPalette::GetSurfaceColor(2, roof);
+  vtkUrbanLensPalette::GetSurfaceColor(0, other);
+  vtkPanoramaAppearance::GetCellColor(materials, types, fallback, 0, rgba);
+  EXPECT_EQ(std::vector<int>(rgba, rgba + 4), std::vector<int>({ 1, 2, 3, 200 }));
+  vtkPanoramaAppearance::GetCellColor(materials, types, fallback, 1, rgba);
+  EXPECT_EQ(std::vector<int>(rgba, rgba + 4), std::vector<int>({ roof[0], roof[1], roof[2], 255 }));
+  vtkPanoramaAppearance::GetCellColor(materials, types, fallback, 2, rgba);
+  EXPECT_EQ(std::vector<int>(rgba, rgba + 3), std::vector<int>({ other[0], other[1], other[2] }))
+    << "an unknown type is 'other'";
+  vtkPanoramaAppearance::GetCellColor(nullptr, nullptr, fallback, 1, rgba);
+  EXPECT_EQ(std::vector<int>(rgba, rgba + 4), std::vector<int>({ 10, 20, 30, 255 }));
+  // The panorama's roof red and wall stone, as the regression images show them.
+  EXPECT_EQ(std::vector<int>(roof, roof + 3), std::vector<int>({ 184, 78, 58 }));
+  double wall[3];
+  vtkUrbanLensPalette::GetSurfaceColor(1, wall);
+  EXPECT_DOUBLE_EQ(wall[0], 236 / 255.0);
+}
+
+// The CPU half on a scene whose answer is known: one camera looking along +y
+// at a unit square (two triangles) inside its box and a triangle behind its
+// far plane; an invisible actor contributes nothing.
+TEST(PanoramaSceneBuilder, KeepsWhatTheCameraSeesAndDropsWhatItCannot)
+{
+  vtkMCOPCameraTable::Camera camera;
+  camera.WindowWidth = 4;
+  camera.WindowHeight = 4;
+  camera.ClipNear = 0.1;
+  camera.ClipFar = 10;
+  camera.ViewportX1 = 40;
+  vtkSmartPointer<vtkTable> rig = vtkMCOPCameraTable::New({ camera }, 40, 40);
+  auto polydata = [](double y) {
+    vtkNew<vtkPoints> pts;
+    for (const auto& p : std::vector<std::array<double, 3>>{ { -0.5, y, -0.5 }, { 0.5, y, -0.5 }, { 0.5, y, 0.5 }, { -0.5, y, 0.5 } })
+      pts->InsertNextPoint(p.data());
+    vtkNew<vtkCellArray> cells;
+    const vtkIdType a[3] = { 0, 1, 2 }, b[3] = { 0, 2, 3 };
+    cells->InsertNextCell(3, a);
+    cells->InsertNextCell(3, b);
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->SetPoints(pts);
+    pd->SetPolys(cells);
+    return pd;
+  };
+  vtkNew<vtkPolyDataMapper> seenMapper, behindMapper, hiddenMapper;
+  seenMapper->SetInputData(polydata(5));    // inside [0.1, 10] along +y
+  behindMapper->SetInputData(polydata(20)); // beyond the far plane
+  hiddenMapper->SetInputData(polydata(3));
+  vtkNew<vtkActor> seen, behind, hidden;
+  seen->SetMapper(seenMapper);
+  seen->GetProperty()->SetDiffuseColor(1, 0, 0);
+  behind->SetMapper(behindMapper);
+  hidden->SetMapper(hiddenMapper);
+  hidden->VisibilityOff();
+  vtkProp* props[3] = { seen, behind, hidden };
+  vtkNew<vtkPanoramaSceneBuilder> builder;
+  builder->SetCulling(vtkPanoramaSceneBuilder::ClipCulling);
+  ASSERT_TRUE(builder->Build(rig, props, 3)) << builder->GetErrorMessage();
+  EXPECT_EQ(builder->GetNumberOfBuiltProps(), 2);
+  EXPECT_EQ(builder->GetNumberOfCameras(), 1);
+  ASSERT_EQ(builder->GetNumberOfVertices(), 6u) << "the square's two triangles, not the one behind";
+  // The pass's clip rows: x = right . p / half width, right = direction x up.
+  const auto& t = builder->GetCameraTexels();
+  ASSERT_EQ(t.size(), 16u);
+  EXPECT_FLOAT_EQ(t[0], 0.5f); // right (1, 0, 0) / half width 2
+  EXPECT_FLOAT_EQ(t[6], 0.5f); // up (0, 0, 1) / half height 2
+  EXPECT_FLOAT_EQ(t[13], 1.0f); // viewport to NDC x1
+  vtkTable* none = nullptr;
+  EXPECT_FALSE(builder->Build(none, props, 3));
+  rig->RemoveColumnByName("Direction");
+  EXPECT_FALSE(builder->Build(rig, props, 3));
+  EXPECT_NE(builder->GetErrorMessage().find("Direction"), std::string::npos) << builder->GetErrorMessage();
+}
+
+// PrintSelf shows every setting, the display's and the thematic state too
+// (a setting missing from it is invisible when debugging a pipeline).
+TEST(PanoramaPass, PrintSelfShowsEverySetting)
+{
+  vtkNew<vtkPanoramaPass> pass;
+  pass->SetDisplayZoom(3.5);
+  pass->SetDisplayCenter(12.25, 7.5);
+  pass->SetMarkers({ { { 1, 2, 3, 4 } } });
+  vtkNew<vtkMatrix4x4> frustum;
+  pass->SetFrustum(frustum);
+  pass->SetThematicArray("Height");
+  pass->SetThematicRange(-2, 9);
+  std::ostringstream out;
+  pass->Print(out);
+  const std::string text = out.str();
+  for (const char* setting : { "CameraRig", "SlabCulling", "HiddenCulling", "UseTextures",
+         "DisplayColor", "Background", "Zoom: 3.5", "Center: 12.25 7.5", "ShowFrustum: On",
+         "Markers: 1", "Thematic: array", "ThematicArray: Height", "ThematicRange: -2 9",
+         "ColorTable", "Culling: Hidden", "PhotoSize", "LastSynthesisTime" })
+    EXPECT_NE(text.find(setting), std::string::npos) << setting << " missing from\n" << text;
 }
