@@ -1,5 +1,7 @@
 #include "MainWindow.h"
 
+#include "CityWindow.h"
+
 #include "DetailStyle.h"
 #include "OverviewStyle.h"
 
@@ -368,6 +370,9 @@ void MainWindow::BuildMenus()
   view->addAction("Maximise &detail view", this, [this]() { this->Maximise(0); });
   view->addAction("Maximise &overview", this, [this]() { this->Maximise(1); });
   view->addAction("&Both views", this, [this]() { this->Maximise(2); });
+  // The city mode of the same file; its "panorama of the selected building"
+  // comes back here: one action each way.
+  view->addAction("&City view of this file", this, [this]() { this->ShowCityView(); }, QKeySequence("C"));
   view->addAction("Save detail view screenshot...", this, [this]() {
     const QString f = QFileDialog::getSaveFileName(this, "Save detail view", "detail.png", "PNG (*.png)");
     if (!f.isEmpty())
@@ -941,6 +946,34 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
     this->OverviewWindow->Render();
     this->DetailWindow->Render();
   }
+}
+
+vtkTable* MainWindow::GetBuildingTable()
+{
+  return this->Extractor->GetBuildingTable();
+}
+
+CityWindow* MainWindow::ShowCityView()
+{
+  if (this->FileName.isEmpty())
+    return nullptr;
+  if (!this->City)
+  {
+    this->City = new CityWindow(this);
+    this->City->setWindowFlag(Qt::Window);
+    connect(this->City, &CityWindow::PanoramaRequested, this, [this](const QString& f, const QString& b) {
+      this->OpenFile(f, b);
+      this->raise();
+      this->activateWindow();
+    });
+  }
+  this->City->show();
+  this->City->OpenFile(this->FileName);
+  if (this->Building >= 0)
+    this->City->FocusOn(
+      this->Extractor->GetBuildingTable()->GetValueByName(this->Building, "BuildingId").ToString(), false);
+  this->City->raise();
+  return this->City;
 }
 
 void MainWindow::BuildDetailPhotos()

@@ -40,7 +40,9 @@ class vtkOpenGLRenderer;
 class vtkPanoramaPass;
 class vtkPolyDataMapper;
 class vtkRenderer;
+class vtkTable;
 class OverviewStyle;
+class CityWindow;
 
 class MainWindow : public QMainWindow
 {
@@ -60,6 +62,10 @@ public:
   /** Opens a CityGML file; false (with the message in the status bar) on failure. */
   bool OpenFile(const QString& file, const QString& building = QString());
   bool SelectBuilding(int index);
+  /** Opens the city mode on this file, the building shown here as its focus. */
+  CityWindow* ShowCityView();
+  /** The façade extractor's building table of the open file. */
+  vtkTable* GetBuildingTable();
   void SetMode(Mode mode);
   Mode GetMode() const { return this->CurrentMode; }
 
@@ -161,6 +167,7 @@ private:
 
   QString FileName;
   int Building = -1;
+  CityWindow* City = nullptr;
   Mode CurrentMode = Navigate;
   QTimer Animation;
   std::vector<vtkPanoramaNavigation::Pose> FlightPath;

@@ -16,6 +16,7 @@
 #include "vtkImageData.h"
 #include "vtkTexture.h"
 #include "vtkUrbanLensImageReader.h"
+#include "vtkUrbanLensPalette.h"
 #include "vtkFloatArray.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
@@ -40,7 +41,8 @@ vtkStandardNewMacro(vtkCityView);
 
 namespace
 {
-// Surface colours by type, and the X3D material where the file has one.
+// Surface colours by type (the one palette, the panorama's), and the X3D
+// material where the file has one.
 class SurfaceColors : public vtkPolyDataAlgorithm
 {
 public:
@@ -53,9 +55,6 @@ protected:
     vtkPolyData* input = vtkPolyData::GetData(in[0]);
     vtkPolyData* output = vtkPolyData::GetData(out);
     output->ShallowCopy(input);
-    // Walls light stone, roofs tile red, ground grey, closure light blue (the panorama's palette).
-    static const unsigned char palette[7][3] = { { 200, 200, 200 }, { 236, 226, 204 }, { 184, 78, 58 },
-      { 115, 115, 115 }, { 150, 190, 230 }, { 200, 170, 120 }, { 170, 200, 150 } };
     vtkDataArray* types = input->GetCellData()->GetArray("SurfaceType");
     auto* material = vtkUnsignedCharArray::SafeDownCast(input->GetCellData()->GetArray("MaterialColor"));
     vtkNew<vtkUnsignedCharArray> colors;
@@ -70,10 +69,10 @@ protected:
           colors->SetTypedComponent(c, k, material->GetTypedComponent(c, k));
         continue;
       }
-      int t = types ? static_cast<int>(types->GetComponent(c, 0)) : 0;
-      t = (t >= 0 && t < 7) ? t : 0;
+      unsigned char rgb[3];
+      vtkUrbanLensPalette::GetSurfaceColor(types ? static_cast<int>(types->GetComponent(c, 0)) : 0, rgb);
       for (int k = 0; k < 3; ++k)
-        colors->SetTypedComponent(c, k, palette[t][k]);
+        colors->SetTypedComponent(c, k, rgb[k]);
     }
     output->GetCellData()->AddArray(colors);
     return 1;

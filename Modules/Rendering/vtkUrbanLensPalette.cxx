@@ -16,6 +16,8 @@ const unsigned char Surface[vtkUrbanLensPalette::NumberOfSurfaceTypes][3] = {
   { 150, 190, 230 }, // closure: light blue
   { 200, 170, 120 }, // outer ceiling
   { 170, 200, 150 }, // outer floor
+  { 96, 128, 160 },  // window: dark glass
+  { 130, 92, 60 },   // door: wood
 };
 
 int Clamped(int surfaceType)

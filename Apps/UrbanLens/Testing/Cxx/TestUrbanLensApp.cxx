@@ -3,6 +3,8 @@
 // screenshot regression of the main window.
 #include "MainWindow.h"
 
+#include "CityWindow.h"
+
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkBookmarkStore.h"
 #include "vtkCamera.h"
@@ -252,6 +254,23 @@ TEST(AppDistrict, PickingABuildingInTheDetailViewSelectsIt)
       changed = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt() != before;
     }
   EXPECT_TRUE(changed) << "a click on another building selects it (and rebuilds its panorama)";
+}
+
+// One action each way between the panorama of a building and the city mode.
+TEST(AppDistrict, CityViewOfThisFileAndBack)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+    "BLDG_0003000f001c079c"));
+  CityWindow* city = Window->ShowCityView();
+  ASSERT_TRUE(city);
+  EXPECT_EQ(city->Foci(), std::vector<std::string>{ "BLDG_0003000f001c079c" });
+  // The city's "panorama of the selected building" opens that building here.
+  emit city->PanoramaRequested(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+    "BLDG_0003000e002837ee");
+  const int shown = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
+  vtkTable* buildings = Window->GetBuildingTable();
+  EXPECT_EQ(buildings->GetValueByName(shown, "BuildingId").ToString(), "BLDG_0003000e002837ee");
+  city->close();
 }
 
 // Neighbours are context, in a pale grey: not coloured by whatever cell
