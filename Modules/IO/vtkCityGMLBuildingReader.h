@@ -7,7 +7,7 @@
  * (`RingIndex` 0), then its interior rings (`RingIndex` 1, 2, ...). Rings keep
  * their own points, so a polygon's rings never share point ids with another
  * polygon. The triangulated surface, holes respected, is derived from this
- * output by vtkCityGMLPolygonTriangulator.
+ * output by vtkCityGMLTriangulator (UrbanLens::Facades).
  *
  * LoD0 footprints and roof edges, LoD1 to LoD4 solids and multi-surfaces are
  * read; LoD3/LoD4 openings (Window, Door) are surfaces of their own, the
