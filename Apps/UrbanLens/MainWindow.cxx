@@ -147,12 +147,12 @@ MainWindow::MainWindow(QWidget* parent)
     vtkUrbanLensPalette::GetSurfaceColor(i, rgb);
     types->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
   }
-  types->SetTableRange(0, 6);
+  types->SetTableRange(0, vtkUrbanLensPalette::NumberOfSurfaceTypes - 1);
   types->Build();
   this->SelectedMapper->SetLookupTable(types);
   this->SelectedMapper->SetScalarModeToUseCellFieldData();
   this->SelectedMapper->SelectColorArray("SurfaceType");
-  this->SelectedMapper->SetScalarRange(0, 6);
+  this->SelectedMapper->SetScalarRange(0, vtkUrbanLensPalette::NumberOfSurfaceTypes - 1);
   this->SelectedMapper->SetColorModeToMapScalars();
   this->SelectedMapper->ScalarVisibilityOn();
   vtkNew<DetailStyle> detailStyle;

@@ -206,8 +206,10 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
       auto* files =
         vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("TextureFiles"));
       const auto first = std::find(layerOf.begin(), layerOf.end(), -1) - layerOf.begin();
+      // The reader's own reason names the file and what is wrong with it.
+      const std::string& why = this->Appearance->GetFirstMissingPhoto();
       this->Warnings.push_back(std::to_string(missing) + " of " + std::to_string(layerOf.size()) +
-        " texture images could not be read (e.g. " + files->GetValue(first) +
+        " texture images could not be read (e.g. " + (why.empty() ? files->GetValue(first) : why) +
         "); those surfaces keep their plain colour");
     }
     unsigned char actorColor[4] = { 255, 255, 255, 255 };
