@@ -233,25 +233,37 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
     auto* ids = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("BuildingIds"));
     row.Buildings = ids->GetNumberOfValues();
     row.Points = city->GetNumberOfPoints();
-    auto time = [&](int metric, bool points) {
+    // Cold: a new filter (boxes of all points, R-tree built); warm: the same
+    // filter after a new focus (what the view pays on a click).
+    auto time = [&](int metric, bool points, bool warm) {
       std::vector<double> t;
+      vtkNew<vtkFocusStyleWeights> kept;
       for (int k = 0; k < std::max(3, repeat / 3); ++k)
       {
-        vtkNew<vtkFocusStyleWeights> w;
+        vtkNew<vtkFocusStyleWeights> fresh;
+        vtkFocusStyleWeights* w = warm ? kept.Get() : fresh.Get();
         w->SetInputData(city);
+        w->RemoveAllFocusBuildings();
         w->AddFocusBuilding(ids->GetValue(9000 + k));
         w->SetMetric(metric);
         w->SetComposition(points ? vtkFocusStyleWeights::PerPoint : vtkFocusStyleWeights::PerBuilding);
         w->SetComputePointWeights(points);
+        if (warm && k == 0)
+          w->Update(); // the first computation fills the cache
+        w->RemoveAllFocusBuildings();
+        w->AddFocusBuilding(ids->GetValue(9001 + k));
         const auto a = Clock::now();
         w->Update();
         t.push_back(Ms(a, Clock::now()));
       }
       return MedianOf(t);
     };
-    row.PerBuilding = time(vtkFocusStyleWeights::Ground2D, false);
-    row.Rank = time(vtkFocusStyleWeights::BuildingRank, false);
-    row.PerPoint = time(vtkFocusStyleWeights::Ground2D, true);
+    time(vtkFocusStyleWeights::Ground2D, false, false); // warm-up: the city's pages touched once
+    row.PerBuilding = time(vtkFocusStyleWeights::Ground2D, false, false);
+    row.Rank = time(vtkFocusStyleWeights::BuildingRank, false, false);
+    row.PerBuildingWarm = time(vtkFocusStyleWeights::Ground2D, false, true);
+    row.RankWarm = time(vtkFocusStyleWeights::BuildingRank, false, true);
+    row.PerPoint = time(vtkFocusStyleWeights::Ground2D, true, false);
     weightRows.push_back(row);
   }
   return true;
@@ -288,11 +300,14 @@ void CityBenchMarkdown(
   }
   if (!weights.empty())
   {
-    md << "\n| weights | buildings | points | per building, ground ms | per building, rank (R-tree) ms | per point "
-          "(CPU, for reports) ms |\n|---|---:|---:|---:|---:|---:|\n";
+    md << "\n*cold* = a new vtkFocusStyleWeights (bounding boxes from every point, R-tree built), *focus change* = "
+          "the same filter after a new focus building (geometry cached: what a click costs).\n\n"
+          "| weights | buildings | points | cold, ground ms | cold, rank (R-tree) ms | focus change, ground ms | "
+          "focus change, rank ms | per point on the CPU (reports) ms |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const CityWeightsRow& w : weights)
       md << "| Berlin district x 324 | " << w.Buildings << " | " << w.Points << " | " << F(w.PerBuilding, 2)
-         << " | " << F(w.Rank, 2) << " | " << F(w.PerPoint, 2) << " |\n";
+         << " | " << F(w.Rank, 2) << " | " << F(w.PerBuildingWarm, 2) << " | " << F(w.RankWarm, 2) << " | "
+         << F(w.PerPoint, 2) << " |\n";
   }
   const int n = static_cast<int>(rows.size());
   md << "\n| goal | verdict |\n|---|---|\n";
@@ -304,9 +319,12 @@ void CityBenchMarkdown(
        << changeMet << " of " << n << " rows) |\n";
   }
   for (const CityWeightsRow& w : weights)
-    md << "| weights + R-tree for 20 000 buildings <= 50 ms | "
+    md << "| weights + R-tree for 20 000 buildings <= 50 ms (cold: boxes and tree built) | "
        << (std::max(w.PerBuilding, w.Rank) <= 50 ? "met" : "missed") << " (" << F(std::max(w.PerBuilding, w.Rank))
-       << " ms) |\n";
+       << " ms) |\n"
+       << "| the same on a focus change (geometry cached) | "
+       << (std::max(w.PerBuildingWarm, w.RankWarm) <= 50 ? "met" : "missed") << " ("
+       << F(std::max(w.PerBuildingWarm, w.RankWarm)) << " ms) |\n";
 }
 
 void CityBenchJson(JsonWriter& w, const std::vector<CityBenchRow>& rows, const std::vector<CityWeightsRow>& weights)
@@ -335,5 +353,7 @@ void CityBenchJson(JsonWriter& w, const std::vector<CityBenchRow>& rows, const s
       .Value("weights_per_building_ms", r.PerBuilding)
       .Value("weights_rank_ms", r.Rank)
       .Value("weights_per_point_ms", r.PerPoint)
+      .Value("weights_focus_change_ms", r.PerBuildingWarm)
+      .Value("weights_rank_focus_change_ms", r.RankWarm)
       .EndObject();
 }

@@ -23,7 +23,7 @@ struct CityBenchRow
 struct CityWeightsRow
 {
   long long Buildings = 0, Points = 0;
-  double PerBuilding = 0, Rank = 0, PerPoint = 0;
+  double PerBuilding = 0, Rank = 0, PerPoint = 0, PerBuildingWarm = 0, RankWarm = 0;
 };
 
 /** Measures the rows; false (with a message printed) when the data is missing. */

@@ -3,6 +3,8 @@
 #include "FocusZones.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkSmartPointer.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -95,6 +97,74 @@ const char* vtkFocusStyleWeights::GetMetricName(int metric)
 }
 
 vtkFocusStyleWeights::vtkFocusStyleWeights() = default;
+vtkFocusStyleWeights::~vtkFocusStyleWeights() = default;
+
+void vtkFocusStyleWeights::UpdateGeometryCache(vtkPolyData* input, int nb)
+{
+  const vtkMTimeType time = std::max(input->GetMTime(), input->GetPoints() ? input->GetPoints()->GetMTime() : 0);
+  if (input == this->CachedInput && time == this->CachedTime && static_cast<int>(this->Boxes.size()) == nb)
+    return;
+  auto* cellBuilding = vtkIntArray::SafeDownCast(input->GetCellData()->GetArray("BuildingIndex"));
+  this->Boxes.assign(nb,
+    { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX });
+  const vtkIdType np = input->GetNumberOfPoints();
+  this->PointBuilding.assign(np, -1);
+  // Each cell's building onto its points, then one pass over the points.
+  vtkIdType cellId = 0;
+  for (vtkCellArray* cells : { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
+  {
+    if (!cells)
+      continue;
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cellId)
+    {
+      const int b = cellBuilding->GetValue(cellId);
+      if (b < 0 || b >= nb)
+        continue;
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+        this->PointBuilding[ids[k]] = b;
+    }
+  }
+  // The reader's points are float32: read them straight from the array.
+  auto* floats = input->GetPoints() ? vtkFloatArray::SafeDownCast(input->GetPoints()->GetData()) : nullptr;
+  const float* raw = floats ? floats->GetPointer(0) : nullptr;
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    const int b = this->PointBuilding[p];
+    if (b < 0)
+      continue;
+    double x[3];
+    if (raw)
+    {
+      x[0] = raw[3 * p];
+      x[1] = raw[3 * p + 1];
+      x[2] = raw[3 * p + 2];
+    }
+    else
+      input->GetPoint(p, x);
+    auto& box = this->Boxes[b];
+    for (int a = 0; a < 3; ++a)
+    {
+      box[2 * a] = std::min(box[2 * a], x[a]);
+      box[2 * a + 1] = std::max(box[2 * a + 1], x[a]);
+    }
+  }
+  // The R-tree of the footprint boxes; buildings without geometry stay out.
+  this->TreeIndex.clear();
+  std::vector<std::array<double, 4>> treeBoxes;
+  for (int b = 0; b < nb; ++b)
+    if (this->Boxes[b][0] <= this->Boxes[b][1])
+    {
+      this->TreeIndex.push_back(b);
+      treeBoxes.push_back({ this->Boxes[b][0], this->Boxes[b][1], this->Boxes[b][2], this->Boxes[b][3] });
+    }
+  this->Ranking.reset(new urbanlens::FootprintRanking(treeBoxes));
+  this->CachedInput = input;
+  this->CachedTime = time;
+}
 
 bool vtkFocusStyleWeights::ReadLandmarkFile(
   const std::string& path, std::vector<std::string>& ids, std::string& error)
@@ -230,34 +300,11 @@ int vtkFocusStyleWeights::RequestData(
     return 0;
   }
 
-  // Bounding box of every building.
   const int nb = static_cast<int>(ids->GetNumberOfValues());
-  std::vector<std::array<double, 6>> boxes(nb,
-    { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX });
+  this->UpdateGeometryCache(input, nb);
+  const std::vector<std::array<double, 6>>& boxes = this->Boxes;
+  const std::vector<int>& pointBuilding = this->PointBuilding;
   const vtkIdType np = input->GetNumberOfPoints();
-  std::vector<int> pointBuilding(np, -1);
-  {
-    vtkNew<vtkIdList> cellPoints;
-    for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-    {
-      const int b = cellBuilding->GetValue(c);
-      if (b < 0 || b >= nb)
-        continue;
-      input->GetCellPoints(c, cellPoints);
-      for (vtkIdType k = 0; k < cellPoints->GetNumberOfIds(); ++k)
-      {
-        const vtkIdType p = cellPoints->GetId(k);
-        pointBuilding[p] = b;
-        double x[3];
-        input->GetPoint(p, x);
-        for (int a = 0; a < 3; ++a)
-        {
-          boxes[b][2 * a] = std::min(boxes[b][2 * a], x[a]);
-          boxes[b][2 * a + 1] = std::max(boxes[b][2 * a + 1], x[a]);
-        }
-      }
-    }
-  }
 
   // Focus points: building centres first, then the free points.
   std::map<std::string, int> byId;
@@ -331,16 +378,8 @@ int vtkFocusStyleWeights::RequestData(
     std::vector<std::array<double, 4>> footprints(nb);
     for (int b = 0; b < nb; ++b)
       footprints[b] = { boxes[b][0], boxes[b][1], boxes[b][2], boxes[b][3] };
-    // Buildings without geometry never enter the tree.
-    std::vector<int> treeIndex;
-    std::vector<std::array<double, 4>> treeBoxes;
-    for (int b = 0; b < nb; ++b)
-      if (boxes[b][0] <= boxes[b][1])
-      {
-        treeIndex.push_back(b);
-        treeBoxes.push_back(footprints[b]);
-      }
-    urbanlens::FootprintRanking ranking(treeBoxes);
+    const std::vector<int>& treeIndex = this->TreeIndex;
+    const urbanlens::FootprintRanking& ranking = *this->Ranking;
     for (int f = 0; f < nf; ++f)
     {
       const auto& p = this->FocusPoints[f];

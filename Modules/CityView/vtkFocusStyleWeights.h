@@ -53,8 +53,14 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace urbanlens
+{
+class FootprintRanking;
+}
 
 class URBANLENSCITYVIEW_EXPORT vtkFocusStyleWeights : public vtkPolyDataAlgorithm
 {
@@ -170,7 +176,7 @@ public:
 
 protected:
   vtkFocusStyleWeights();
-  ~vtkFocusStyleWeights() override = default;
+  ~vtkFocusStyleWeights() override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
@@ -190,6 +196,17 @@ private:
 
   std::vector<std::array<double, 3>> FocusPoints;
   double EffectiveZones[3] = { 0.0, 0.0, 0.0 };
+
+  // What depends on the geometry only, kept while the input is unmodified:
+  // a new focus or new zones then cost O(buildings), not a pass over every
+  // point (the interactive view changes the focus, never the geometry).
+  void UpdateGeometryCache(vtkPolyData* input, int numberOfBuildings);
+  vtkPolyData* CachedInput = nullptr;
+  vtkMTimeType CachedTime = 0;
+  std::vector<std::array<double, 6>> Boxes;
+  std::vector<int> PointBuilding;
+  std::vector<int> TreeIndex;
+  std::unique_ptr<urbanlens::FootprintRanking> Ranking;
 };
 
 #endif

@@ -439,3 +439,33 @@ TEST(StyleGeometry, PointsSharedByTwoBuildingsAreDuplicated)
   geometry->Update();
   EXPECT_EQ(geometry->GetDuplicatedPoints(), 0);
 }
+
+TEST(Weights, TheGeometryCacheFollowsTheInput)
+{
+  auto city = Boxes({ { 0, 10, 0, 10, 0, 10 }, { 20, 30, 0, 10, 0, 10 } });
+  vtkNew<vtkFocusStyleWeights> weights;
+  weights->SetInputData(city);
+  weights->SetComposition(vtkFocusStyleWeights::PerBuilding);
+  weights->SetZones(10, 30, 100);
+  weights->AddFocusBuilding("B0");
+  weights->Update();
+  // B1's box is 15 m from the focus (5, 5): f_p = 1 - 5/20.
+  EXPECT_NEAR(Row(weights->GetOutput(), 1)[0], 0.75, 1e-6);
+  // Move B1 500 m east: the cached boxes must follow (lines), and a new
+  // focus alone must not lose them.
+  vtkPoints* points = city->GetPoints();
+  for (vtkIdType p = 24; p < 48; ++p)
+  {
+    double x[3];
+    points->GetPoint(p, x);
+    points->SetPoint(p, x[0] + 500.0, x[1], x[2]);
+  }
+  points->Modified();
+  weights->Update();
+  EXPECT_EQ(Row(weights->GetOutput(), 1)[2], 1.0f);
+  weights->RemoveAllFocusBuildings();
+  weights->AddFocusBuilding("B1");
+  weights->Update();
+  EXPECT_EQ(Row(weights->GetOutput(), 1)[0], 1.0f);
+  EXPECT_EQ(Row(weights->GetOutput(), 0)[2], 1.0f);
+}
