@@ -30,5 +30,10 @@ ninja -C build-asan -j "${URBANLENS_JOBS:-2}"
 # are not NUL-terminated, legal but reported under that option.
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="suppressions=$PWD/Testing/Sanitizers/ubsan.supp:print_stacktrace=1:halt_on_error=1"
+# Every test but one: the bit-exact culling check on the whole Berlin
+# district takes 755 s under ASan on the 2-core CI machine (the rest of the
+# suite about 5 min) and runs the same code as the culling checks on the
+# smaller files. URBANLENS_SANITIZE_CTEST_ARGS="" runs it too.
+ctest_args="${URBANLENS_SANITIZE_CTEST_ARGS--E HiddenCullingChangesNotOneBitOnTheBerlinDistrict}"
 xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" \
-  ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1200 ${URBANLENS_SANITIZE_CTEST_ARGS:-}
+  ctest --test-dir build-asan --output-on-failure -j 2 --timeout 1200 $ctest_args
