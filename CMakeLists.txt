@@ -33,8 +33,10 @@ find_package(GeographicLib REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(citygml REQUIRED)
 find_package(OpenEXR 3 REQUIRED)
-# libpng directly: VTK 9.1's vtkPNGReader crashes on truncated files.
+# libpng and libjpeg directly: VTK 9.1's readers crash (PNG) or leak (JPEG)
+# on broken files.
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 
 if (URBANLENS_BUILD_TESTING)
   enable_testing()

@@ -6,7 +6,7 @@ packages=(
   cmake ninja-build g++ pkg-config ccache
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev
   libcitygml-dev libcgal-dev libgeographiclib-dev libopenexr-dev libexpat1-dev libjsoncpp-dev libx11-dev
-  libgtest-dev libbenchmark-dev libpng-dev zlib1g-dev libutfcpp-dev
+  libgtest-dev libbenchmark-dev libpng-dev libjpeg-dev zlib1g-dev libutfcpp-dev
   clang-14 libclang-rt-14-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
 )

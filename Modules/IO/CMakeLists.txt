@@ -10,4 +10,4 @@ vtk_module_add_module(UrbanLens::IO
 vtk_module_include(UrbanLens::IO PRIVATE "${GeographicLib_INCLUDE_DIRS}")
 vtk_module_link(UrbanLens::IO PRIVATE ${GeographicLib_LIBRARIES})
 vtk_module_link(UrbanLens::IO PRIVATE OpenEXR::OpenEXR)
-vtk_module_link(UrbanLens::IO PRIVATE PNG::PNG)
+vtk_module_link(UrbanLens::IO PRIVATE PNG::PNG JPEG::JPEG)

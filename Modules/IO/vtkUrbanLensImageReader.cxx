@@ -12,6 +12,9 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <png.h>
+// libjpeg after <cstdio>: its header needs FILE.
+#include <cstdio>
+#include <jpeglib.h>
 
 #include <cerrno>
 #include <csetjmp>
@@ -140,6 +143,93 @@ bool DecodePNG(FILE* f, long long maximumPixels, PngImage& image, std::string& r
   return true;
 }
 
+struct JpegError
+{
+  jpeg_error_mgr Manager; // first: libjpeg hands back a pointer to it
+  std::jmp_buf Jump;
+  char Message[JMSG_LENGTH_MAX] = { 0 };
+};
+
+void JpegFail(j_common_ptr info)
+{
+  auto* e = reinterpret_cast<JpegError*>(info->err);
+  if (!e->Message[0])
+    (*info->err->format_message)(info, e->Message);
+  std::longjmp(e->Jump, 1);
+}
+
+// Strict, as djpeg -strict: a corrupt-data warning (a truncated file among
+// them) is an error, not an image padded with grey.
+void JpegMessage(j_common_ptr info, int level)
+{
+  if (level < 0)
+    JpegFail(info);
+}
+
+struct JpegImage
+{
+  std::vector<unsigned char> Pixels; // rows top down
+  unsigned Width = 0, Height = 0;
+  int Components = 0;
+};
+
+// libjpeg reports errors by longjmp to here; as for PNG, the buffers belong
+// to the caller so that a jump skips no destructor. (VTK 9.1's JPEG reader
+// leaks its decoder on a broken file: found by FuzzRasters.)
+bool DecodeJPEG(FILE* f, long long maximumPixels, JpegImage& image, std::string& reason)
+{
+  jpeg_decompress_struct info;
+  JpegError error;
+  info.err = jpeg_std_error(&error.Manager);
+  error.Manager.error_exit = JpegFail;
+  error.Manager.emit_message = JpegMessage;
+  if (setjmp(error.Jump))
+  {
+    reason = error.Message;
+    jpeg_destroy_decompress(&info);
+    return false;
+  }
+  jpeg_create_decompress(&info);
+  jpeg_stdio_src(&info, f);
+  jpeg_read_header(&info, TRUE);
+  if (static_cast<long long>(info.image_width) * info.image_height > maximumPixels)
+  {
+    std::snprintf(error.Message, sizeof(error.Message), "%u x %u pixels exceed the limit of %lld",
+      info.image_width, info.image_height, maximumPixels);
+    reason = error.Message;
+    jpeg_destroy_decompress(&info);
+    return false;
+  }
+  if (info.jpeg_color_space != JCS_GRAYSCALE && info.jpeg_color_space != JCS_YCbCr &&
+    info.jpeg_color_space != JCS_RGB)
+  {
+    reason = "only grey and colour (not CMYK) JPEG images are read";
+    jpeg_destroy_decompress(&info);
+    return false;
+  }
+  info.out_color_space = info.jpeg_color_space == JCS_GRAYSCALE ? JCS_GRAYSCALE : JCS_RGB;
+  jpeg_start_decompress(&info);
+  image.Width = info.output_width;
+  image.Height = info.output_height;
+  image.Components = info.output_components;
+  const std::size_t rowBytes = static_cast<std::size_t>(image.Width) * image.Components;
+  image.Pixels.resize(rowBytes * image.Height);
+  while (info.output_scanline < info.output_height)
+  {
+    JSAMPROW row = &image.Pixels[info.output_scanline * rowBytes];
+    jpeg_read_scanlines(&info, &row, 1);
+  }
+  jpeg_finish_decompress(&info);
+  jpeg_destroy_decompress(&info);
+  return true;
+}
+
+bool IsJPEG(int fd)
+{
+  unsigned char magic[3] = { 0 };
+  return ::pread(fd, magic, sizeof(magic), 0) == 3 && magic[0] == 0xff && magic[1] == 0xd8 && magic[2] == 0xff;
+}
+
 bool IsPNG(int fd)
 {
   unsigned char magic[8] = { 0 };
@@ -226,6 +316,40 @@ bool vtkUrbanLensImageReader::Read(const std::string& file, vtkImageData* output
       std::memcpy(dst + (png.Height - 1 - r) * rowBytes, png.Rows[r], rowBytes);
     return true;
   }
+  if (IsJPEG(fd))
+  {
+    FILE* f = ::fdopen(fd, "rb");
+    if (!f)
+    {
+      this->ErrorMessage = file + ": cannot open image: " + std::strerror(errno);
+      ::close(fd);
+      return false;
+    }
+    JpegImage jpeg;
+    std::string reason;
+    bool ok = false;
+    try
+    {
+      ok = DecodeJPEG(f, this->MaximumPixels, jpeg, reason);
+    }
+    catch (const std::bad_alloc&)
+    {
+      reason = "out of memory";
+    }
+    std::fclose(f);
+    if (!ok)
+    {
+      this->ErrorMessage = file + ": cannot read JPEG image: " + reason;
+      return false;
+    }
+    output->SetDimensions(static_cast<int>(jpeg.Width), static_cast<int>(jpeg.Height), 1);
+    output->AllocateScalars(VTK_UNSIGNED_CHAR, jpeg.Components);
+    auto* dst = static_cast<unsigned char*>(output->GetScalarPointer());
+    const std::size_t rowBytes = static_cast<std::size_t>(jpeg.Width) * jpeg.Components;
+    for (unsigned r = 0; r < jpeg.Height; ++r) // VTK rows run bottom up
+      std::memcpy(dst + (jpeg.Height - 1 - r) * rowBytes, &jpeg.Pixels[r * rowBytes], rowBytes);
+    return true;
+  }
   ::close(fd);
 
   vtkSmartPointer<vtkImageReader2> reader;
@@ -237,8 +361,8 @@ bool vtkUrbanLensImageReader::Read(const std::string& file, vtkImageData* output
   }
   // Only readers that fail cleanly on broken files (found by FuzzRasters:
   // VTK 9.1's PNM reader loops forever on a header cut short, its MetaImage
-  // reader leaks on a malformed header).
-  if (!reader->IsA("vtkJPEGReader") && !reader->IsA("vtkTIFFReader") && !reader->IsA("vtkBMPReader"))
+  // and JPEG readers leak on malformed files; JPEG is decoded above).
+  if (!reader->IsA("vtkTIFFReader") && !reader->IsA("vtkBMPReader"))
   {
     this->ErrorMessage = file + ": " + reader->GetClassName() +
       " images are not read (UrbanLens reads PNG, JPEG, TIFF and BMP)";

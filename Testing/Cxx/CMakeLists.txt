@@ -16,6 +16,7 @@ target_link_libraries(TestHostileInput PRIVATE
 target_include_directories(TestHostileInput PRIVATE "${CMAKE_SOURCE_DIR}/Modules/Facades")
 target_compile_definitions(TestHostileInput PRIVATE
   URBANLENS_EXECUTABLE="$<TARGET_FILE:urbanlens>"
+  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 add_dependencies(TestHostileInput urbanlens)
 gtest_discover_tests(TestHostileInput DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300)

@@ -10,6 +10,7 @@
 #include "vtkFacadeRasters.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkJPEGReader.h"
 #include "vtkPNGReader.h"
 #include "vtkPointData.h"
 #include "vtkUrbanLensImageReader.h"
@@ -307,6 +308,41 @@ TEST(HostileImage, ValidPNGDecodesAsVTKsOwnReaderDoes)
     for (vtkIdType i = 0; i < s->GetNumberOfTuples(); ++i)
       for (int c = 0; c < s->GetNumberOfComponents(); ++c)
         ASSERT_EQ(s->GetComponent(i, c), t->GetComponent(i, c)) << "pixel " << i;
+  }
+}
+
+// JPEG is decoded with libjpeg directly (VTK's reader leaks on broken
+// files): a real photograph of the samples must come out as VTK's reader
+// gives it, and every cut of it must be an error.
+TEST(HostileImage, JPEGDecodesAsVTKsOwnReaderDoesAndCutsAreErrors)
+{
+  const std::string photo = std::string(URBANLENS_DATA_DIR) + "/appearance/tex6216354.jpg";
+  vtkNew<vtkImageData> ours;
+  std::string error;
+  ASSERT_TRUE(vtkUrbanLensImageReader::ReadImage(photo, ours, error)) << error;
+  vtkNew<vtkJPEGReader> vtk;
+  vtk->SetFileName(photo.c_str());
+  vtk->Update();
+  int a[3], b[3];
+  ours->GetDimensions(a);
+  vtk->GetOutput()->GetDimensions(b);
+  ASSERT_EQ(std::vector<int>(a, a + 3), std::vector<int>(b, b + 3));
+  vtkDataArray* s = ours->GetPointData()->GetScalars();
+  vtkDataArray* t = vtk->GetOutput()->GetPointData()->GetScalars();
+  ASSERT_EQ(s->GetNumberOfComponents(), t->GetNumberOfComponents());
+  ASSERT_EQ(s->GetNumberOfTuples(), t->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < s->GetNumberOfTuples(); ++i)
+    for (int c = 0; c < s->GetNumberOfComponents(); ++c)
+      ASSERT_EQ(s->GetComponent(i, c), t->GetComponent(i, c)) << "pixel " << i;
+
+  const std::string dir = Folder(), full = Slurp(photo);
+  for (std::size_t keep : { full.size() / 2, std::size_t(200), std::size_t(3) })
+  {
+    const std::string file = dir + "/cut" + std::to_string(keep) + ".jpg";
+    hostile::Write(file, full.substr(0, keep));
+    vtkNew<vtkImageData> img;
+    EXPECT_FALSE(vtkUrbanLensImageReader::ReadImage(file, img, error)) << keep;
+    EXPECT_EQ(error.rfind(file + ": cannot read JPEG image: ", 0), 0u) << error;
   }
 }
 
