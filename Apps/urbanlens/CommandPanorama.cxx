@@ -66,13 +66,15 @@ bool IsDirectory(const std::string& path)
 }
 
 // Bytes written to `path` with the OS's own error on failure (VTK's writers
-// report every write failure as "Ran out of disk space").
-bool WriteBytes(const std::string& path, const unsigned char* data, std::size_t size, std::string& error)
+// report every write failure as "Ran out of disk space"); messages name
+// `shown`, the file the user asked for, not the temporary.
+bool WriteBytes(const std::string& path, const std::string& shown, const unsigned char* data, std::size_t size,
+  std::string& error)
 {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0)
   {
-    error = path + ": cannot write: " + std::strerror(errno);
+    error = shown + ": cannot write: " + std::strerror(errno);
     return false;
   }
   std::size_t done = 0;
@@ -83,7 +85,7 @@ bool WriteBytes(const std::string& path, const unsigned char* data, std::size_t 
       continue;
     if (n <= 0)
     {
-      error = path + ": cannot write: " + std::strerror(n < 0 ? errno : ENOSPC);
+      error = shown + ": cannot write: " + std::strerror(n < 0 ? errno : ENOSPC);
       ::close(fd);
       std::remove(path.c_str());
       return false;
@@ -92,7 +94,7 @@ bool WriteBytes(const std::string& path, const unsigned char* data, std::size_t 
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0)
   {
-    error = path + ": cannot write: " + std::strerror(errno);
+    error = shown + ": cannot write: " + std::strerror(errno);
     std::remove(path.c_str());
     return false;
   }
@@ -100,7 +102,7 @@ bool WriteBytes(const std::string& path, const unsigned char* data, std::size_t 
 }
 
 // The PNG of one building, encoded in memory and written to `temporary`.
-bool WritePNG(vtkImageData* image, const std::string& temporary, std::string& error)
+bool WritePNG(vtkImageData* image, const std::string& temporary, const std::string& shown, std::string& error)
 {
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputData(image);
@@ -109,10 +111,10 @@ bool WritePNG(vtkImageData* image, const std::string& temporary, std::string& er
   vtkUnsignedCharArray* bytes = writer->GetResult();
   if (writer->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0)
   {
-    error = temporary + ": cannot encode PNG";
+    error = shown + ": cannot encode PNG";
     return false;
   }
-  return WriteBytes(temporary, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()), error);
+  return WriteBytes(temporary, shown, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()), error);
 }
 
 // Output names of --all: a building's sanitised id, made unique with _2,
@@ -443,7 +445,7 @@ int CommandPanorama(const std::vector<std::string>& args)
     const std::string pngTemporary = png + TemporarySuffix() + ".png";
     const std::string exrTemporary = exr + TemporarySuffix() + ".exr";
     std::string error;
-    if (!WritePNG(image, pngTemporary, error))
+    if (!WritePNG(image, pngTemporary, png, error))
     {
       std::cerr << "urbanlens: error: " << error << "\n";
       return finish(ExitFailure);

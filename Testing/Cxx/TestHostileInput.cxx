@@ -551,7 +551,8 @@ TEST(HostileBatch, FailingGBufferLeavesThePreviousSetAndNoTemporary)
   r = Urbanlens(dir, "panorama " + Q(gml) + " -o " + Q(dir + "/file/p.png"));
   EXPECT_EQ(r.Code, 4) << r.Err;
   ASSERT_EQ(Lines(r.Err).size(), 1u) << r.Err;
-  EXPECT_NE(r.Err.find("Not a directory"), std::string::npos) << r.Err; // the OS's reason, not VTK's guess
+  // The OS's reason, not VTK's guess, about the file asked for.
+  EXPECT_NE(r.Err.find(dir + "/file/p.png: cannot write: Not a directory"), std::string::npos) << r.Err;
 }
 
 TEST(HostileBatch, KilledBatchKeepsItsReportAndRemovesTemporaries)
