@@ -15,4 +15,4 @@ vtk_module_link(UrbanLens::IO PRIVATE OpenEXR::OpenEXR)
 # PROJ (Debian's libproj-dev) defines every CRS and datum shift; zlib reads .gml.gz.
 find_package(PROJ CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
-vtk_module_link(UrbanLens::IO PRIVATE PROJ::proj ZLIB::ZLIB PNG::PNG)
+vtk_module_link(UrbanLens::IO PRIVATE PROJ::proj ZLIB::ZLIB PNG::PNG JPEG::JPEG)
