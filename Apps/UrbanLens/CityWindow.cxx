@@ -126,7 +126,7 @@ void CityWindow::BuildPanel()
   for (int k = 0; k < 3; ++k)
   {
     this->Zone[k] = new QSlider(Qt::Horizontal, panel);
-    this->Zone[k]->setRange(0, 1000);
+    this->Zone[k]->setRange(k, 998 + k); // room for d0 < d1 < d2 at both ends
     this->Zone[k]->setValue(defaults[k]);
     form->addRow(QString("d%1 (m)").arg(k), this->Zone[k]);
   }
@@ -169,10 +169,10 @@ void CityWindow::BuildPanel()
     connect(this->Zone[k], &QSlider::valueChanged, this, [this, k](int v) {
       for (int j = k + 1; j < 3; ++j)
         if (this->Zone[j]->value() <= v + (j - k) - 1)
-          this->Zone[j]->setValue(std::min(1000, v + (j - k)));
+          this->Zone[j]->setValue(v + (j - k));
       for (int j = k - 1; j >= 0; --j)
         if (this->Zone[j]->value() >= v - (k - j) + 1)
-          this->Zone[j]->setValue(std::max(0, v - (k - j)));
+          this->Zone[j]->setValue(v - (k - j));
       this->ApplySettings();
     });
     connect(this->RankZone[k], QOverload<int>::of(&QSpinBox::valueChanged), this, apply);
@@ -230,6 +230,11 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   // Installed with the first file (nothing to draw before it), again for
   // every file: its photographs get their actors.
   this->View->Install(this->Renderer);
+  // Photo-textured surfaces are drawn by their own actors: pickable too.
+  this->Picker->InitializePickList();
+  this->Picker->AddPickList(this->View->GetBuildingActor());
+  for (int i = 0; i < this->View->GetNumberOfPhotoActors(); ++i)
+    this->Picker->AddPickList(this->View->GetPhotoActor(i));
   this->FileName = file;
   this->View->GetWeights()->RemoveAllFocusBuildings();
   this->View->GetWeights()->RemoveAllFocusPoints();

@@ -144,9 +144,10 @@ int CommandCity(const std::vector<std::string>& args)
       else if (a == "--rank-zones")
       {
         if (!ParseList(v, rankZones, 3) || rankZones[0] < 1 || rankZones[1] < 1 || rankZones[2] < 1 ||
+          rankZones[0] > 1e6 || rankZones[1] > 1e6 || rankZones[2] > 1e6 ||
           rankZones[0] != std::floor(rankZones[0]) || rankZones[1] != std::floor(rankZones[1]) ||
           rankZones[2] != std::floor(rankZones[2]))
-          return Fail("--rank-zones needs N0,N1,N2, whole numbers of buildings >= 1, not '" + v + "'", ExitUsage);
+          return Fail("--rank-zones needs N0,N1,N2, whole numbers of buildings from 1 to 1000000, not '" + v + "'", ExitUsage);
       }
       else if (a == "--composition")
       {
@@ -181,7 +182,7 @@ int CommandCity(const std::vector<std::string>& args)
       {
         char* end = nullptr;
         featureAngle = std::strtod(v.c_str(), &end);
-        if (!end || *end || !(featureAngle >= 0 && featureAngle <= 180))
+        if (!end || end == v.c_str() || *end || !(featureAngle >= 0 && featureAngle <= 180))
           return Fail("--feature-angle needs degrees in 0..180, not '" + v + "'", ExitUsage);
       }
     }

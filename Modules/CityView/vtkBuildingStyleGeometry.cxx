@@ -26,9 +26,9 @@ int vtkBuildingStyleGeometry::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->DuplicatedPoints = 0;
   auto* building = vtkIntArray::SafeDownCast(input->GetCellData()->GetArray("BuildingIndex"));
-  if (!building)
+  if (!building || building->GetNumberOfTuples() < input->GetNumberOfCells())
   {
-    vtkErrorMacro("input has no BuildingIndex cell array");
+    vtkErrorMacro("input has no BuildingIndex cell array with a value for every cell");
     return 0;
   }
   const vtkIdType np = input->GetNumberOfPoints();

@@ -289,6 +289,11 @@ int vtkCityView::GetNumberOfPhotoActors() const
   return static_cast<int>(this->Internal->Photos.size());
 }
 
+vtkActor* vtkCityView::GetPhotoActor(int i)
+{
+  return i >= 0 && i < this->GetNumberOfPhotoActors() ? this->Internal->Photos[i].Get() : nullptr;
+}
+
 void vtkCityView::Install(vtkRenderer* renderer)
 {
   Internals& in = *this->Internal;

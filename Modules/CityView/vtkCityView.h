@@ -68,6 +68,7 @@ public:
   void SetMaximumTextures(int n);
   int GetMaximumTextures() const;
   int GetNumberOfPhotoActors() const;
+  vtkActor* GetPhotoActor(int i);
   ///@}
   /** Removes them again and restores the renderer's default rendering. */
   void Uninstall(vtkRenderer* renderer);

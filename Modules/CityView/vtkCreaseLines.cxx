@@ -51,9 +51,9 @@ int vtkCreaseLines::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   auto* building = vtkIntArray::SafeDownCast(input->GetCellData()->GetArray("BuildingIndex"));
-  if (!building)
+  if (!building || building->GetNumberOfTuples() < input->GetNumberOfCells())
   {
-    vtkErrorMacro("input has no BuildingIndex cell array");
+    vtkErrorMacro("input has no BuildingIndex cell array with a value for every cell");
     return 0;
   }
   vtkPoints* points = input->GetPoints();

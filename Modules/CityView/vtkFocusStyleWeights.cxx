@@ -46,7 +46,7 @@ bool IsTrue(std::string v)
     return true;
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
-  return end && end != v.c_str() && *end == '\0' && x != 0.0;
+  return end && end != v.c_str() && *end == '\0' && std::isfinite(x) && x != 0.0;
 }
 
 bool SameName(const std::string& a, const std::string& b)
@@ -280,7 +280,7 @@ int vtkFocusStyleWeights::RequestData(
 
   auto* cellBuilding = vtkIntArray::SafeDownCast(input->GetCellData()->GetArray("BuildingIndex"));
   auto* ids = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("BuildingIds"));
-  if (!cellBuilding || !ids)
+  if (!cellBuilding || !ids || cellBuilding->GetNumberOfTuples() < input->GetNumberOfCells())
   {
     vtkErrorMacro("input has no BuildingIndex cell array or BuildingIds field array "
                   "(not the output of vtkCityGMLBuildingReader)");

@@ -41,7 +41,6 @@
 vtkStandardNewMacro(vtkMultiStylePass);
 vtkCxxSetObjectMacro(vtkMultiStylePass, DelegatePass, vtkRenderPass);
 vtkCxxSetObjectMacro(vtkMultiStylePass, FocusWeights, vtkFocusStyleWeights);
-vtkCxxSetObjectMacro(vtkMultiStylePass, LineProp, vtkProp);
 
 namespace
 {
@@ -75,6 +74,7 @@ struct vtkMultiStylePass::Internals
   // Uniforms of this frame.
   std::array<float, 3 * vtkFocusStyleWeights::MaximumFocusPoints> Focus{};
   int FocusCount = 0;
+  int BuildingCount = 0;
   int Metric = 1;
   int PerBuilding = 0;
   int MultiFocus = 0;
@@ -85,6 +85,20 @@ struct vtkMultiStylePass::Internals
   int Size[2] = { 0, 0 };
   std::vector<float> Kernel; // Gaussian weights, row by row, summing to 1
 };
+
+void vtkMultiStylePass::SetLineProp(vtkProp* prop)
+{
+  if (prop == this->LineProp)
+    return;
+  if (this->LineProp)
+    this->LineProp->UnRegister(this);
+  this->LineProp = prop;
+  if (prop)
+    prop->Register(this);
+  // Which fragment code a mapper gets depends on it.
+  this->Internal->ShaderTime.Modified();
+  this->Modified();
+}
 
 vtkMultiStylePass::vtkMultiStylePass()
   : Internal(new Internals)
@@ -173,6 +187,7 @@ bool vtkMultiStylePass::SetShaderParameters(
   program->SetUniformi("msMultiFocus", in.MultiFocus);
   program->SetUniform3f("msZones", in.Zones);
   program->SetUniformi("msTableWidth", TableWidth);
+  program->SetUniformi("msBuildingCount", in.BuildingCount);
   if (in.Table)
     program->SetUniformi("msBuildingTable", in.Table->GetTextureUnit());
   program->SetUniformi("msZoneView", this->ZoneView ? 1 : 0);
@@ -240,6 +255,11 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
   vtkOpenGLState* ostate = renWin->GetState();
   vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
   vtkOpenGLState::ScopedglEnableDisable depthSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(ostate);
+  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
+  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(ostate);
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  vtkOpenGLState::ScopedglScissor scissorSaver(ostate);
 
   if (!this->DelegatePass)
   {
@@ -261,24 +281,28 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
       in.Timers[k].Reset();
     }
 
-  // The focus: uniforms, and the per-building table when it changed.
-  in.FocusCount = 0;
+  // The focus: uniforms, and the per-building table when it changed. A
+  // failed update (e.g. zones not increasing) keeps the last good focus.
   if (this->FocusWeights)
   {
     vtkFocusStyleWeights* fw = this->FocusWeights;
     fw->Update();
     vtkPolyData* out = fw->GetOutput();
     auto* table = vtkFloatArray::SafeDownCast(out->GetFieldData()->GetArray("BuildingStyleWeights"));
-    const auto& focus = fw->GetFocusPoints();
-    in.FocusCount = static_cast<int>(std::min<std::size_t>(focus.size(), vtkFocusStyleWeights::MaximumFocusPoints));
-    for (int i = 0; i < in.FocusCount; ++i)
+    if (table)
+    {
+      const auto& focus = fw->GetFocusPoints();
+      in.FocusCount =
+        static_cast<int>(std::min<std::size_t>(focus.size(), vtkFocusStyleWeights::MaximumFocusPoints));
+      for (int i = 0; i < in.FocusCount; ++i)
+        for (int k = 0; k < 3; ++k)
+          in.Focus[3 * i + k] = static_cast<float>(focus[i][k]);
+      in.Metric = fw->GetMetric();
+      in.PerBuilding = fw->GetComposition() == vtkFocusStyleWeights::PerBuilding ? 1 : 0;
+      in.MultiFocus = fw->GetMultiFocus();
       for (int k = 0; k < 3; ++k)
-        in.Focus[3 * i + k] = static_cast<float>(focus[i][k]);
-    in.Metric = fw->GetMetric();
-    in.PerBuilding = fw->GetComposition() == vtkFocusStyleWeights::PerBuilding ? 1 : 0;
-    in.MultiFocus = fw->GetMultiFocus();
-    for (int k = 0; k < 3; ++k)
-      in.Zones[k] = static_cast<float>(fw->GetEffectiveZones()[k]);
+        in.Zones[k] = static_cast<float>(fw->GetEffectiveZones()[k]);
+    }
     if (table && (out->GetMTime() != in.TableSource || !in.Table))
     {
       const vtkIdType n = std::max<vtkIdType>(table->GetNumberOfTuples(), 1);
@@ -292,6 +316,7 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
       }
       in.Table->Create2DFromRaw(TableWidth, rows, 4, VTK_FLOAT, in.TableData.data());
       in.TableSource = out->GetMTime();
+      in.BuildingCount = static_cast<int>(table->GetNumberOfTuples());
       ++this->TableUploads;
     }
   }
@@ -445,7 +470,6 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
   in.Copy->Render();
   in.Depth->Deactivate();
   in.Color->Deactivate();
-  ostate->vtkglDepthFunc(GL_LEQUAL);
   this->EndStage(2);
   vtkOpenGLCheckErrorMacro("failed after the multi-style pass");
 }

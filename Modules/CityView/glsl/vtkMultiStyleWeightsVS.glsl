@@ -14,6 +14,7 @@ uniform int msMultiFocus;  // 0 nearest focus, 1 inverse-distance weights
 uniform vec3 msZones;      // d0 < d1 < d2
 uniform sampler2D msBuildingTable; // RGBA: f_p, f_n, f_l, landmark
 uniform int msTableWidth;
+uniform int msBuildingCount; // rows of the table: larger indices have no building
 uniform int msFixed;       // 1: every vertex takes msFixedWeights
 uniform vec3 msFixedWeights;
 
@@ -48,8 +49,9 @@ vec3 msStyleWeights(vec3 p, float buildingIndex)
 {
   if (msFixed == 1)
     return msFixedWeights;
-  int b = int(buildingIndex + 0.5);
-  if (b >= 0)
+  // -1 (no building, e.g. the ground) must not round to building 0.
+  int b = buildingIndex > -0.5 ? int(buildingIndex + 0.5) : -1;
+  if (b >= 0 && b < msBuildingCount)
   {
     vec4 row = texelFetch(msBuildingTable, ivec2(b % msTableWidth, b / msTableWidth), 0);
     if (row.a > 0.5 || msPerBuilding == 1 || msMetric == 3)

@@ -41,6 +41,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -471,4 +472,25 @@ TEST(MultiStylePass, PhongShowsThePhotographs)
   scene.Pass()->SetFixedWeights(1, 0, 0);
   scene.Look(160.0, 20.0);
   CompareWithBaseline(scene.Window, "TestCityViewPhotographs");
+}
+
+// The ground carries no building (-1): it must follow the point metric even
+// when the buildings are composed per building (it must not take building 0's
+// row of the table).
+TEST(MultiStylePass, TheGroundShowsTheDistanceFieldUnderBuildingComposition)
+{
+  CityScene scene(BerlinFile, 240, 240);
+  scene.Weights()->AddFocusBuilding(FocusId);
+  scene.Weights()->SetComposition(vtkFocusStyleWeights::PerBuilding);
+  scene.Weights()->SetZones(25, 70, 160);
+  scene.Pass()->ZoneViewOn();
+  scene.View->SetGroundVisible(true);
+  scene.View->SetLinesVisible(false);
+  scene.View->GetBuildingActor()->VisibilityOff();
+  scene.Look(0.0, 89.0, true);
+  auto pixels = Pixels(scene.Window);
+  std::set<int> reds;
+  for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
+    reds.insert(pixels->GetValue(3 * i) / 8);
+  EXPECT_GE(reds.size(), 5u) << "the ground is one flat colour";
 }
