@@ -213,8 +213,10 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   vtkSmartPointer<vtkCityGMLBuildingReader> probe;
   probe.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.toLocal8Bit().constData()));
   probe->SetFileName(file.toLocal8Bit().constData());
-  probe->SetGlobalWarningDisplay(0);
+  // The errors go to the message box, not the terminal (a process-wide switch).
+  vtkObject::GlobalWarningDisplayOff();
   probe->Update();
+  vtkObject::GlobalWarningDisplayOn();
   if (probe->GetOutput()->GetNumberOfCells() == 0)
   {
     const std::string why = probe->GetErrorMessages().empty() ? "no building surfaces" : probe->GetErrorMessages()[0];
@@ -223,7 +225,6 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
     this->statusBar()->showMessage(QString::fromStdString(why));
     return false; // the file shown before stays
   }
-  probe->SetGlobalWarningDisplay(1);
   this->Reader = probe;
   this->Triangles->SetInputConnection(this->Reader->GetOutputPort());
   this->Triangles->Update();

@@ -3,6 +3,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityJSONBuildingReader.h"
+#include "vtkUrbanLensImageReader.h"
 #include "vtkCommand.h"
 #include "vtkFacadeExtractor.h"
 #include "vtkLogger.h"
@@ -116,6 +117,15 @@ int ParseReaderOption(const std::vector<std::string>& args, std::size_t& i, Read
   }
   options.Crs = v;
   return 1;
+}
+
+bool CheckModelFile(const std::string& file)
+{
+  std::string notRegular;
+  if (vtkUrbanLensImageReader::CheckRegularFile(file, notRegular))
+    return true;
+  std::cerr << "urbanlens: error: " << notRegular << "\n";
+  return false;
 }
 
 vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(

@@ -47,6 +47,13 @@ struct LoadedCity
   MessageCollector Messages;
 };
 
+/**
+ * Refuses what is not a regular file (a FIFO would block the reader forever,
+ * a directory is no model) with one "urbanlens: error:" line; call it before
+ * any reader opens `file`.
+ */
+bool CheckModelFile(const std::string& file);
+
 /** A reader for `file` (CityJSON or CityGML by extension or content) with the options set, watched by `messages`. */
 vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(
   const std::string& file, const ReaderOptions& options, MessageCollector& messages);

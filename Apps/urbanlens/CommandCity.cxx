@@ -216,6 +216,8 @@ int CommandCity(const std::vector<std::string>& args)
     landmarks.insert(landmarks.end(), ids.begin(), ids.end());
   }
 
+  if (!CheckModelFile(file)) // a FIFO would block the reader forever
+    return ExitBadInput;
   MessageCollector messages;
   vtkSmartPointer<vtkCityGMLBuildingReader> reader = OpenReader(file, readerOptions, messages);
   vtkNew<vtkCityGMLTriangulator> triangles;

@@ -157,6 +157,8 @@ int CommandInfo(const std::vector<std::string>& args)
 
   LoadedCity city;
   city.Options = readerOptions;
+  if (!CheckModelFile(file)) // a FIFO would block the reader forever
+    return ExitBadInput;
   const bool ok = LoadCity(file, building, keepGoing, city);
   PrintMessages(city.Messages);
   if (!ok)

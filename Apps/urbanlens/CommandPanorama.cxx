@@ -243,12 +243,8 @@ int CommandPanorama(const std::vector<std::string>& args)
   }
 
   // By type before the reader opens it: a FIFO would block forever.
-  std::string notRegular;
-  if (!vtkUrbanLensImageReader::CheckRegularFile(file, notRegular))
-  {
-    std::cerr << "urbanlens: error: " << notRegular << "\n";
+  if (!CheckModelFile(file))
     return ExitBadInput;
-  }
   LoadedCity city;
   city.Options = readerOptions;
   const bool ok = LoadCity(file, "", keepGoing, city);

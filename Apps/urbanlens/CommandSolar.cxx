@@ -86,12 +86,8 @@ int CommandSolar(const std::vector<std::string>& args)
     return ExitUsage;
   }
   // By type before the reader opens it: a FIFO would block forever.
-  std::string notRegular;
-  if (!vtkUrbanLensImageReader::CheckRegularFile(file, notRegular))
-  {
-    std::cerr << "urbanlens: error: " << notRegular << "\n";
+  if (!CheckModelFile(file))
     return ExitBadInput;
-  }
   LoadedCity city;
   city.Options = readerOptions;
   if (!LoadCity(file, "", false, city))

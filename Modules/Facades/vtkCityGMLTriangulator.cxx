@@ -38,7 +38,7 @@ int vtkCityGMLTriangulator::RequestData(
   vtkNew<vtkIdList> ids, triIds;
   vtkNew<vtkPolygon> polygon;
   const vtkIdType numCells = input->GetNumberOfCells();
-  int skipped = 0;
+  int skipped = 0, overLimits = 0;
   for (vtkIdType c = 0; c < numCells;)
   {
     // This polygon's cells: the exterior ring and the interior rings after it.
@@ -46,6 +46,21 @@ int vtkCityGMLTriangulator::RequestData(
     while (ring && polygonIndex && end < numCells && ring->GetValue(end) > 0 &&
       polygonIndex->GetValue(end) == polygonIndex->GetValue(c))
       ++end;
+    // Crafted polygons beyond the limits are left out before any work on them.
+    vtkIdType total = 0;
+    for (vtkIdType r = c; r < end; ++r)
+    {
+      vtkIdType size;
+      const vtkIdType* unused;
+      input->GetCellPoints(r, size, unused);
+      total += size;
+    }
+    if (total > this->MaximumPolygonPoints || end - c > this->MaximumRings)
+    {
+      ++overLimits;
+      c = end;
+      continue;
+    }
     input->GetCellPoints(c, ids);
     const vtkIdType n = ids->GetNumberOfIds();
     polygon->Initialize(static_cast<int>(n), ids->GetPointer(0), input->GetPoints());
@@ -93,12 +108,14 @@ int vtkCityGMLTriangulator::RequestData(
     }
     c = end;
   }
+  auto* file = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("FileName"));
+  const std::string prefix = file && file->GetNumberOfValues() ? file->GetValue(0) + ": " : std::string();
   if (skipped)
-  {
-    auto* file = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("FileName"));
-    vtkWarningMacro(<< (file && file->GetNumberOfValues() ? file->GetValue(0) + ": " : std::string()) << skipped
-                    << " polygon(s) could not be triangulated (degenerate) and were left out");
-  }
+    vtkWarningMacro(<< prefix << skipped << " polygon(s) could not be triangulated (degenerate) and were left out");
+  if (overLimits)
+    vtkWarningMacro(<< prefix << overLimits << " polygon(s) with more than " << this->MaximumPolygonPoints
+                    << " points or " << this->MaximumRings << " rings were left out (MaximumPolygonPoints, "
+                    << "MaximumRings)");
   output->SetPoints(input->GetPoints());
   output->GetPointData()->PassData(input->GetPointData());
   output->SetPolys(tris);
@@ -110,5 +127,6 @@ int vtkCityGMLTriangulator::RequestData(
 void vtkCityGMLTriangulator::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "(no settings)\n";
+  os << indent << "MaximumPolygonPoints: " << this->MaximumPolygonPoints << "\n";
+  os << indent << "MaximumRings: " << this->MaximumRings << "\n";
 }

@@ -24,6 +24,20 @@ public:
   vtkTypeMacro(vtkCityGMLTriangulator, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  ///@{
+  /**
+   * Limits that no real building reaches but a crafted file does: a polygon
+   * with more points (all its rings together) or more rings is left out with
+   * a warning (defaults 10 000 points, 200 rings). Ear clipping is
+   * super-quadratic in the point count: 64 000 points of a self-intersecting
+   * wall took 86 s, 1000 rings tens of seconds.
+   */
+  vtkSetClampMacro(MaximumPolygonPoints, vtkIdType, 3, VTK_ID_MAX);
+  vtkGetMacro(MaximumPolygonPoints, vtkIdType);
+  vtkSetClampMacro(MaximumRings, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumRings, int);
+  ///@}
+
 protected:
   vtkCityGMLTriangulator() = default;
   ~vtkCityGMLTriangulator() override = default;
@@ -32,6 +46,9 @@ protected:
 private:
   vtkCityGMLTriangulator(const vtkCityGMLTriangulator&) = delete;
   void operator=(const vtkCityGMLTriangulator&) = delete;
+
+  vtkIdType MaximumPolygonPoints = 10000;
+  int MaximumRings = 200;
 };
 
 #endif

@@ -624,6 +624,8 @@ TEST(HostileRaster, SpecialFilesAsTheModelAreRefusedByType)
   ExpectRefused(Urbanlens(dir, "panorama " + Q(fifo) + " -o " + Q(dir + "/p.png")), dir, fifo, "is a FIFO");
   ExpectRefused(Urbanlens(dir, "solar " + Q(fifo) + " -o " + Q(dir + "/s")), dir, fifo, "is a FIFO");
   ExpectRefused(Urbanlens(dir, "panorama " + Q(dir) + " -o " + Q(dir + "/p.png")), dir, dir, "is a directory");
+  ExpectRefused(Urbanlens(dir, "info " + Q(fifo)), dir, fifo, "is a FIFO");
+  ExpectRefused(Urbanlens(dir, "city " + Q(fifo) + " --focus X -o " + Q(dir + "/c.png")), dir, fifo, "is a FIFO");
 }
 
 TEST(HostileBatch, FailedWriteMidBatchStillPrintsOneValidDocument)

@@ -4,6 +4,10 @@
 // derived footprints and courtyards.
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkFacadeExtractor.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkCommand.h"
+#include "vtkIdTypeArray.h"
+#include "vtkSmartPointer.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -363,4 +367,65 @@ TEST(FacadeExtractor, InputWithoutSemanticsIsAnError)
   e->Update();
   EXPECT_NE(message.find("input lacks the CityGML semantics"), std::string::npos) << message;
 }
+}
+
+// Crafted polygons (tens of thousands of points, hundreds of rings) are left
+// out with a warning instead of costing minutes of ear clipping.
+TEST(CityGMLTriangulator, PolygonsBeyondTheLimitsAreLeftOut)
+{
+  auto make = [](int points, int holes) {
+    vtkNew<vtkPolyData> pd;
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkCellArray> polys;
+    vtkNew<vtkIntArray> ring;
+    ring->SetName("RingIndex");
+    vtkNew<vtkIdTypeArray> polygon;
+    polygon->SetName("PolygonIndex");
+    std::vector<vtkIdType> ids;
+    for (int i = 0; i < points; ++i)
+    {
+      const double a = 2.0 * M_PI * i / points;
+      ids.push_back(pts->InsertNextPoint(100.0 * std::cos(a), 100.0 * std::sin(a), 0.0));
+    }
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    ring->InsertNextValue(0);
+    polygon->InsertNextValue(0);
+    for (int h = 0; h < holes; ++h)
+    {
+      const double x = -60.0 + 120.0 * (h % 20) / 20.0, y = -60.0 + 120.0 * (h / 20) / 20.0;
+      const vtkIdType sq[4] = { pts->InsertNextPoint(x, y, 0), pts->InsertNextPoint(x + 1, y, 0),
+        pts->InsertNextPoint(x + 1, y + 1, 0), pts->InsertNextPoint(x, y + 1, 0) };
+      polys->InsertNextCell(4, sq);
+      ring->InsertNextValue(h + 1);
+      polygon->InsertNextValue(0);
+    }
+    pd->SetPoints(pts);
+    pd->SetPolys(polys);
+    pd->GetCellData()->AddArray(ring);
+    pd->GetCellData()->AddArray(polygon);
+    return vtkSmartPointer<vtkPolyData>(pd.Get());
+  };
+  vtkNew<vtkCityGMLTriangulator> t;
+  int warnings = 0;
+  vtkNew<vtkCallbackCommand> count;
+  count->SetClientData(&warnings);
+  count->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  t->AddObserver(vtkCommand::WarningEvent, count);
+  // 12 000 points: over the default limit.
+  auto big = make(12000, 0);
+  t->SetInputData(big);
+  t->Update();
+  EXPECT_EQ(t->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(warnings, 1);
+  // 300 square holes: over the ring limit.
+  auto holey = make(64, 300);
+  t->SetInputData(holey);
+  t->Update();
+  EXPECT_EQ(t->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(warnings, 2);
+  // Within a raised limit the holey polygon is triangulated, without warning.
+  t->SetMaximumRings(400);
+  t->Update();
+  EXPECT_GT(t->GetOutput()->GetNumberOfCells(), 300);
+  EXPECT_EQ(warnings, 2);
 }
