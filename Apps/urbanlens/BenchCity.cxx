@@ -1,5 +1,6 @@
 #include "BenchCity.h"
 
+#include "BenchmarkStatistics.h"
 #include "JsonWriter.h"
 
 #include "vtkActor.h"
@@ -39,11 +40,6 @@ using Clock = std::chrono::steady_clock;
 double Ms(Clock::time_point a, Clock::time_point b)
 {
   return std::chrono::duration<double, std::milli>(b - a).count();
-}
-double MedianOf(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty() ? NAN : v[v.size() / 2];
 }
 std::string F(double v, int digits = 1)
 {
@@ -207,9 +203,9 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
         stock.push_back(Frame(window));
         window->RemoveRenderer(plain);
       }
-      row.MultiStyle = MedianOf(ours);
-      row.PlainVtk = MedianOf(stock);
-      row.FocusChange = MedianOf(change);
+      row.MultiStyle = urbanlens::Median(ours);
+      row.PlainVtk = urbanlens::Median(stock);
+      row.FocusChange = urbanlens::Median(change);
       // One more frame with fenced stages: where the time goes.
       window->AddRenderer(styled);
       view->GetPass()->FenceStagesOn();
@@ -256,7 +252,7 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
         w->Update();
         t.push_back(Ms(a, Clock::now()));
       }
-      return MedianOf(t);
+      return urbanlens::Median(t);
     };
     time(vtkFocusStyleWeights::Ground2D, false, false); // warm-up: the city's pages touched once
     row.PerBuilding = time(vtkFocusStyleWeights::Ground2D, false, false);
@@ -287,7 +283,7 @@ void CityBenchMarkdown(
      << "| model | buildings | triangles | crease lines | size | multi-style ms | fps | plain VTK ms | "
         "multi-style / plain | focus change ms | first frame ms | stages: geometry / lines / copy ms |\n"
         "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
-  int ratioMet = 0, changeMet = 0;
+  urbanlens::Goal ratioGoal, changeGoal;
   for (const CityBenchRow& r : rows)
   {
     md << "| " << r.Model << " | " << r.Buildings << " | " << r.Triangles << " | " << r.CreaseLines << " | "
@@ -295,8 +291,8 @@ void CityBenchMarkdown(
        << F(r.PlainVtk) << " | " << F(r.MultiStyle / r.PlainVtk, 2) << " | " << F(r.FocusChange) << " | "
        << F(r.FirstFrame) << " | " << F(r.GpuGeometry) << " / " << F(r.GpuLines) << " / " << F(r.GpuCopy)
        << " |\n";
-    ratioMet += r.MultiStyle <= 1.5 * r.PlainVtk;
-    changeMet += r.FocusChange - r.MultiStyle <= r.MultiStyle;
+    ratioGoal.Add(r.MultiStyle <= 1.5 * r.PlainVtk);
+    changeGoal.Add(r.FocusChange - r.MultiStyle <= r.MultiStyle);
   }
   if (!weights.empty())
   {
@@ -309,14 +305,11 @@ void CityBenchMarkdown(
          << " | " << F(w.Rank, 2) << " | " << F(w.PerBuildingWarm, 2) << " | " << F(w.RankWarm, 2) << " | "
          << F(w.PerPoint, 2) << " |\n";
   }
-  const int n = static_cast<int>(rows.size());
   md << "\n| goal | verdict |\n|---|---|\n";
-  if (n)
+  if (!rows.empty())
   {
-    md << "| multi-style frame <= 1.5x the plain VTK frame | " << (ratioMet == n ? "met" : "missed") << " ("
-       << ratioMet << " of " << n << " rows) |\n"
-       << "| a focus change costs at most one more frame | " << (changeMet == n ? "met" : "missed") << " ("
-       << changeMet << " of " << n << " rows) |\n";
+    md << "| multi-style frame <= 1.5x the plain VTK frame | " << ratioGoal.Verdict() << " |\n"
+       << "| a focus change costs at most one more frame | " << changeGoal.Verdict() << " |\n";
   }
   for (const CityWeightsRow& w : weights)
     md << "| weights + R-tree for 20 000 buildings <= 50 ms (cold: boxes and tree built) | "

@@ -9,7 +9,8 @@ add_executable(urbanlens
   CommandCity.cxx
   BenchCity.cxx
   Display.cxx
-  TempFiles.cxx)
+  TempFiles.cxx
+  OutputFiles.cxx)
 find_package(X11 REQUIRED)
 target_link_libraries(urbanlens PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOCityGML VTK::ImagingCore

@@ -775,23 +775,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   }
   // Goal check, from the rows above: how many of the rows it applies to
   // meet it.
-  struct Goal
-  {
-    int Rows = 0, Met = 0;
-    void Add(bool met)
-    {
-      ++this->Rows;
-      this->Met += met;
-    }
-    std::string Verdict() const
-    {
-      if (!this->Rows)
-        return "not measured";
-      return std::string(this->Met == this->Rows ? "met" : "missed") + " (" + std::to_string(this->Met) + " of " +
-        std::to_string(this->Rows) + " rows)";
-    }
-  };
-  Goal stockGoal, stockNoAAGoal, flatGoal, singleGoal, readerGoal, memoryGoal;
+  urbanlens::Goal stockGoal, stockNoAAGoal, flatGoal, singleGoal, readerGoal, memoryGoal;
   for (const std::vector<Row>* rows : { &table1, &scaling })
     for (const Row& r : *rows)
     {
@@ -812,7 +796,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
     if (r.MB > 0.5)
       memoryGoal.Add(r.Ours.PeakKB / 1024.0 / r.MB <= 5);
   }
-  Goal bigGoal;
+  urbanlens::Goal bigGoal;
   if (bigReaderRow >= 0)
   {
     const ReaderRow& r = readers[bigReaderRow];

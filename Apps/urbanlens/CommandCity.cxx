@@ -3,6 +3,8 @@
 #include "CityLoader.h"
 #include "Commands.h"
 #include "JsonWriter.h"
+#include "OutputFiles.h"
+#include "TempFiles.h"
 
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
@@ -15,7 +17,6 @@
 #include "vtkMath.h"
 #include "vtkMultiStylePass.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -28,7 +29,6 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
-#include <unistd.h>
 
 namespace
 {
@@ -324,17 +324,12 @@ int CommandCity(const std::vector<std::string>& args)
   grab->Update();
   const auto renderEnd = Clock::now();
 
-  // Written beside the target and renamed when complete.
-  const std::string temporary = out + ".part" + std::to_string(::getpid()) + ".png";
-  vtkNew<vtkPNGWriter> png;
-  png->SetInputConnection(grab->GetOutputPort());
-  png->SetFileName(temporary.c_str());
-  png->Write();
-  if (png->GetErrorCode() != 0 || std::rename(temporary.c_str(), out.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    return Fail(out + ": cannot write PNG", ExitFailure);
-  }
+  // Written beside the target and renamed when complete; a signal removes the temporary.
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(out);
+  RemoveTemporariesOnSignal(folder.empty() ? std::string(".") : folder);
+  std::string writeError;
+  if (!WritePNGAtomically(grab->GetOutput(), out, writeError))
+    return Fail(writeError, ExitFailure);
   const auto end = Clock::now();
   PrintMessages(messages);
 

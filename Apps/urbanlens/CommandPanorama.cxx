@@ -3,6 +3,7 @@
 #include "CityLoader.h"
 #include "Commands.h"
 #include "JsonWriter.h"
+#include "OutputFiles.h"
 #include "TempFiles.h"
 
 #include "vtkCityGMLBuildingReader.h"
@@ -63,58 +64,6 @@ bool IsDirectory(const std::string& path)
 {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
-
-// Bytes written to `path` with the OS's own error on failure (VTK's writers
-// report every write failure as "Ran out of disk space"); messages name
-// `shown`, the file the user asked for, not the temporary.
-bool WriteBytes(const std::string& path, const std::string& shown, const unsigned char* data, std::size_t size,
-  std::string& error)
-{
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0)
-  {
-    error = shown + ": cannot write: " + std::strerror(errno);
-    return false;
-  }
-  std::size_t done = 0;
-  while (done < size)
-  {
-    const ssize_t n = ::write(fd, data + done, size - done);
-    if (n < 0 && errno == EINTR)
-      continue;
-    if (n <= 0)
-    {
-      error = shown + ": cannot write: " + std::strerror(n < 0 ? errno : ENOSPC);
-      ::close(fd);
-      std::remove(path.c_str());
-      return false;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0)
-  {
-    error = shown + ": cannot write: " + std::strerror(errno);
-    std::remove(path.c_str());
-    return false;
-  }
-  return true;
-}
-
-// The PNG of one building, encoded in memory and written to `temporary`.
-bool WritePNG(vtkImageData* image, const std::string& temporary, const std::string& shown, std::string& error)
-{
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->WriteToMemoryOn();
-  writer->Write();
-  vtkUnsignedCharArray* bytes = writer->GetResult();
-  if (writer->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0)
-  {
-    error = shown + ": cannot encode PNG";
-    return false;
-  }
-  return WriteBytes(temporary, shown, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()), error);
 }
 
 // Output names of --all: a building's sanitised id, made unique with _2,

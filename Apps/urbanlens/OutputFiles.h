@@ -1,0 +1,25 @@
+// How the CLI writes its outputs: the OS's own error on failure, and files
+// that appear only when complete (written to a temporary, then renamed).
+#ifndef OutputFiles_h
+#define OutputFiles_h
+
+#include <cstddef>
+#include <string>
+
+class vtkImageData;
+
+/**
+ * Bytes written to `path` with the OS's own error on failure (VTK's writers
+ * report every write failure as "Ran out of disk space"); messages name
+ * `shown`, the file the user asked for, not the temporary.
+ */
+bool WriteBytes(
+  const std::string& path, const std::string& shown, const unsigned char* data, std::size_t size, std::string& error);
+
+/** The PNG of `image`, encoded in memory and written to `temporary`. */
+bool WritePNG(vtkImageData* image, const std::string& temporary, const std::string& shown, std::string& error);
+
+/** The PNG written beside `path` under a temporary name and renamed when complete. */
+bool WritePNGAtomically(vtkImageData* image, const std::string& path, std::string& error);
+
+#endif
