@@ -196,6 +196,14 @@ int CommandInfo(const std::vector<std::string>& args)
     w.BeginObject("origin").Array("crs", origin, 3);
     w.Value("lat", llh[0]).Value("lon", llh[1]).Value("height", llh[2]);
     w.Value("local_frame", FieldString(fd, "LocalFrame")).EndObject();
+    // Accepted-but-broken input, counted (each kind also warned once on stderr).
+    w.BeginObject("geometry_warnings")
+      .Value("skipped_polygons", reader->GetNumberOfSkippedPolygons())
+      .Value("unclosed_rings", reader->GetNumberOfUnclosedRings())
+      .Value("self_intersecting_rings", reader->GetNumberOfSelfIntersectingRings())
+      .Value("implausible_buildings", reader->GetNumberOfImplausibleBuildings())
+      .Value("duplicate_surface_ids", reader->GetNumberOfDuplicateSurfaceIds())
+      .EndObject();
     w.BeginArray("buildings");
     for (vtkIdType b = 0; b < nb; ++b)
     {
@@ -236,7 +244,12 @@ int CommandInfo(const std::vector<std::string>& args)
   {
     std::cout << std::setprecision(7) << "lat/lon:   " << llh[0] << " " << llh[1] << "\n";
   }
-  std::cout << "buildings: " << nb << "\n\n";
+  std::cout << "buildings: " << nb << "\n";
+  std::cout << "warnings:  " << reader->GetNumberOfSkippedPolygons() << " polygons skipped, "
+            << reader->GetNumberOfUnclosedRings() << " unclosed rings, "
+            << reader->GetNumberOfSelfIntersectingRings() << " self-intersecting rings, "
+            << reader->GetNumberOfImplausibleBuildings() << " implausible buildings, "
+            << reader->GetNumberOfDuplicateSurfaceIds() << " duplicate surface ids\n\n";
   std::cout << std::left << std::setw(44) << "id" << std::right << std::setw(6) << "walls"
             << std::setw(6) << "roofs" << std::setw(7) << "ground" << std::setw(8) << "closure"
             << std::setw(8) << "facades" << std::setw(12) << "area m2" << std::setw(9) << "height"

@@ -23,6 +23,10 @@
 
 #include <GeographicLib/LocalCartesian.hpp>
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/ring.hpp>
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -210,6 +214,8 @@ public:
   std::string FileName;
   bool ReadTextures;
   std::unordered_set<std::string> Wanted; // building/part ids whose geometry is kept; empty: all
+  std::size_t MaximumTagLength = 1 << 20;
+  std::size_t MaximumIdLength = 4096;
 
 private:
   static void XMLCALL StartCallback(void* self, const XML_Char* name, const XML_Char** atts)
@@ -231,6 +237,8 @@ private:
 
   void Start(const char* name, const char** atts);
   void End(const char* name);
+  bool TagLengthWithinLimit(const char* data, std::size_t n, std::size_t total);
+  bool IdLengthWithinLimit(const char* name, const char** atts);
   void Error(const std::string& element, const std::string& what);
   void FinishRing();
 
@@ -271,6 +279,8 @@ private:
 
   bool Collect = false;
   std::string Text;
+  bool InTag = false;         // between '<' and '>' (across buffers)
+  std::size_t TagLength = 0;  // bytes of the open tag so far
   int CoordDim = 3;
   bool CoordCommas = false;
   int CoordKind = 0; // 1 posList, 2 pos, 3 coordinates, 4 imageURI, 5 textureCoordinates
@@ -293,6 +303,10 @@ void Parser::Start(const char* name, const char** atts)
 {
   ++this->Depth;
   const char* local = LocalName(name);
+  if (!this->IdLengthWithinLimit(name, atts))
+  {
+    return;
+  }
 
   if (!this->SawRoot)
   {
@@ -611,11 +625,13 @@ void Parser::FinishRing()
       ring.SourceIndex.push_back(i);
     }
     // The closing point repeats the first.
+    ring.Closed = false;
     while (ring.SourceIndex.size() > 1 &&
       std::equal(ring.Coords.end() - 3, ring.Coords.end(), ring.Coords.begin()))
     {
       ring.Coords.resize(ring.Coords.size() - 3);
       ring.SourceIndex.pop_back();
+      ring.Closed = true;
     }
     if (ring.SourceIndex.size() < 3)
     {
@@ -821,6 +837,61 @@ void Parser::End(const char* name)
   --this->Depth;
 }
 
+// expat (before 2.6) re-scans an unfinished token from its start each time
+// more data arrives, so one huge tag costs time quadratic in its length (a
+// 100 MB gml:id took a minute and 1.8 GB). No real start tag comes near the
+// limit; refusing it before expat sees it keeps the cost linear.
+bool Parser::TagLengthWithinLimit(const char* data, std::size_t n, std::size_t total)
+{
+  const char* p = data;
+  const char* end = data + n;
+  while (p < end)
+  {
+    if (!this->InTag)
+    {
+      p = static_cast<const char*>(std::memchr(p, '<', static_cast<std::size_t>(end - p)));
+      if (!p)
+        return true;
+      this->InTag = true;
+      this->TagLength = 0;
+      ++p;
+    }
+    const char* close = static_cast<const char*>(std::memchr(p, '>', static_cast<std::size_t>(end - p)));
+    this->TagLength += static_cast<std::size_t>((close ? close : end) - p);
+    if (this->TagLength > this->MaximumTagLength)
+    {
+      this->Fatal = this->FileName + ": a tag near byte " + std::to_string(total - n + (p - data)) +
+        " is longer than " + std::to_string(this->MaximumTagLength) +
+        " bytes (MaximumTagLength); not a CityGML file a producer writes";
+      return false;
+    }
+    if (!close)
+      return true;
+    this->InTag = false;
+    p = close + 1;
+  }
+  return true;
+}
+
+// Ids become names of output files and keys everywhere; one that is
+// absurdly long is refused with the element it belongs to.
+bool Parser::IdLengthWithinLimit(const char* name, const char** atts)
+{
+  for (int i = 0; atts[i]; i += 2)
+  {
+    if (std::strcmp(LocalName(atts[i]), "id") == 0 && std::strlen(atts[i + 1]) > this->MaximumIdLength)
+    {
+      std::ostringstream s;
+      s << this->FileName << ":" << XML_GetCurrentLineNumber(this->X) << ": <" << name << "> has a gml:id of "
+        << std::strlen(atts[i + 1]) << " bytes (more than MaximumIdLength " << this->MaximumIdLength << ")";
+      this->Fatal = s.str();
+      XML_StopParser(this->X, XML_FALSE);
+      return false;
+    }
+  }
+  return true;
+}
+
 // zlib's message without the file name it prefixes.
 std::string GzMessage(gzFile in)
 {
@@ -873,6 +944,11 @@ bool Parser::Parse()
         ok = false;
         break;
       }
+    }
+    if (!this->TagLengthWithinLimit(buffer.data(), static_cast<std::size_t>(got), total))
+    {
+      ok = false;
+      break;
     }
     if (XML_Parse(this->X, buffer.data(), got, last) == XML_STATUS_ERROR)
     {
@@ -1339,6 +1415,99 @@ int DropImplausibleLocal(std::vector<Polygon>& polys, const std::vector<std::str
     },
     "not finite or over 1000 km from the other buildings in the local frame", warnings, file);
 }
+
+// Accepted but broken rings, counted for the report (GDAL and PROJ accept
+// such data too; the user should know it is there). A self-intersecting ring
+// is tested in its own plane: the 2-D projection along the dominant axis of
+// its Newell normal keeps every crossing.
+void CountRingDefects(const std::vector<Polygon>& polys, const std::vector<std::string>& ids,
+  const std::string& file, std::vector<std::string>& warnings, int& unclosed, int& selfIntersecting)
+{
+  namespace bg = boost::geometry;
+  using Point2 = bg::model::d2::point_xy<double>;
+  using OpenRing = bg::model::ring<Point2, true, false>;
+  unclosed = selfIntersecting = 0;
+  std::string unclosedExample, crossingExample;
+  OpenRing flat;
+  for (const Polygon& p : polys)
+  {
+    for (const Ring& r : p.Rings)
+    {
+      if (r.Coords.empty())
+        continue;
+      const std::string where = (p.Id.empty() ? "a polygon" : "polygon '" + p.Id + "'") + " of building '" +
+        (p.Building >= 0 ? ids[p.Building] : std::string("?")) + "'";
+      if (!r.Closed && unclosed++ == 0)
+        unclosedExample = where;
+      const std::size_t n = r.Coords.size() / 3;
+      if (n < 4) // a triangle cannot cross itself
+        continue;
+      double normal[3] = { 0, 0, 0 };
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const double* a = &r.Coords[3 * i];
+        const double* b = &r.Coords[3 * ((i + 1) % n)];
+        normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+      }
+      // A ring that crosses itself can have a Newell normal near zero (a bow
+      // tie's two halves cancel): then the plane of its most spread points.
+      const double* p0 = &r.Coords[0];
+      auto sub = [&](std::size_t i, double d[3]) {
+        for (int k = 0; k < 3; ++k)
+          d[k] = r.Coords[3 * i + k] - p0[k];
+      };
+      std::size_t far = 0;
+      double farD = -1, d[3], f[3], c[3], spread[3] = { 0, 0, 0 }, spreadLen = 0;
+      for (std::size_t i = 1; i < n; ++i)
+      {
+        sub(i, d);
+        const double len = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        if (len > farD)
+          farD = len, far = i;
+      }
+      sub(far, f);
+      for (std::size_t i = 1; i < n; ++i)
+      {
+        sub(i, d);
+        c[0] = f[1] * d[2] - f[2] * d[1];
+        c[1] = f[2] * d[0] - f[0] * d[2];
+        c[2] = f[0] * d[1] - f[1] * d[0];
+        const double len = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+        if (len > spreadLen)
+          spreadLen = len, std::copy(c, c + 3, spread);
+      }
+      const double newell = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+      const double* axis = newell > 1e-3 * spreadLen ? normal : spread;
+      int drop = 0;
+      for (int k = 1; k < 3; ++k)
+        if (std::fabs(axis[k]) > std::fabs(axis[drop]))
+          drop = k;
+      const int u = (drop + 1) % 3, v = (drop + 2) % 3;
+      flat.clear();
+      for (std::size_t i = 0; i < n; ++i)
+        flat.emplace_back(r.Coords[3 * i + u], r.Coords[3 * i + v]);
+      if (bg::intersects(flat) && selfIntersecting++ == 0)
+        crossingExample = where;
+    }
+  }
+  if (unclosed)
+    warnings.push_back(file + ": " + std::to_string(unclosed) +
+      " rings are not closed (the last point does not repeat the first; closed as read), e.g. in " +
+      unclosedExample);
+  if (selfIntersecting)
+    warnings.push_back(file + ": " + std::to_string(selfIntersecting) +
+      " rings intersect themselves (kept; their triangulation may be wrong), e.g. in " + crossingExample);
+}
+
+std::size_t CountBuildings(const std::vector<Polygon>& polys)
+{
+  std::set<int> buildings;
+  for (const Polygon& p : polys)
+    buildings.insert(p.Building);
+  return buildings.size();
+}
 }
 
 int urbanlens_io::SurfaceTypeOfName(const char* name)
@@ -1394,6 +1563,8 @@ bool vtkCityGMLBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
 {
   Parser parser(this->FileName, this->ReadTextures);
   parser.Wanted.insert(this->BuildingIds.begin(), this->BuildingIds.end());
+  parser.MaximumTagLength = static_cast<std::size_t>(this->MaximumTagLength);
+  parser.MaximumIdLength = static_cast<std::size_t>(this->MaximumIdLength);
   const bool ok = parser.Parse();
   city = std::move(static_cast<ParsedCity&>(parser));
   return ok;
@@ -1412,6 +1583,8 @@ int vtkCityGMLBuildingReader::RequestData(
   output->Initialize();
   this->Errors.clear();
   this->SkippedPolygons = 0;
+  this->UnclosedRings = this->SelfIntersectingRings = this->ImplausibleBuildings = 0;
+  this->DuplicateSurfaceIds = 0;
   this->Version.clear();
   this->CRS->SetSrsName("");
 
@@ -1455,6 +1628,7 @@ int vtkCityGMLBuildingReader::RequestData(
                     << " not understood; coordinates are used as they are");
   }
   bool geographic = this->CRS->IsGeographic();
+  std::size_t buildingsBefore = 0; // for the implausible-building count
 
   // Building selection (Building or BuildingPart gml:id).
   std::vector<Polygon>& polys = parser.Polygons;
@@ -1616,6 +1790,7 @@ int vtkCityGMLBuildingReader::RequestData(
   // and left out; nothing non-finite or absurd goes further.
   {
     std::vector<std::string> warnings;
+    buildingsBefore = CountBuildings(polys);
     geographic = CheckCoordinates(polys, parser.BuildingIds, this->CRS, this->FileName, warnings);
     for (const std::string& w : warnings)
       vtkWarningMacro(<< w);
@@ -1691,6 +1866,9 @@ int vtkCityGMLBuildingReader::RequestData(
   {
     std::vector<std::string> warnings;
     DropImplausibleLocal(polys, parser.BuildingIds, warnings, this->FileName);
+    this->ImplausibleBuildings = static_cast<int>(buildingsBefore - CountBuildings(polys));
+    CountRingDefects(polys, parser.BuildingIds, this->FileName, warnings, this->UnclosedRings,
+      this->SelfIntersectingRings);
     for (const std::string& w : warnings)
       vtkWarningMacro(<< w);
     if (polys.empty() && !unitLod.empty())
@@ -1701,6 +1879,7 @@ int vtkCityGMLBuildingReader::RequestData(
   }
   const int derivedUnits = ClassifyUnthematicPolygons(polys);
   const int duplicates = AssignSurfaceIds(parser, polys);
+  this->DuplicateSurfaceIds = duplicates;
   if (duplicates > 0)
   {
     vtkWarningMacro(<< this->FileName << ": " << duplicates
@@ -1970,6 +2149,8 @@ void vtkCityGMLBuildingReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
      << "\n";
   os << indent << "ReadTextures: " << (this->ReadTextures ? "On" : "Off") << "\n";
+  os << indent << "MaximumTagLength: " << this->MaximumTagLength << "\n";
+  os << indent << "MaximumIdLength: " << this->MaximumIdLength << "\n";
   os << indent << "LocalOrigin (last update): " << this->LocalOrigin[0] << " "
      << this->LocalOrigin[1] << " " << this->LocalOrigin[2] << "\n";
   os << indent << "CityGMLVersion (last update): " << this->Version << "\n";
@@ -1977,4 +2158,8 @@ void vtkCityGMLBuildingReader::PrintSelf(ostream& os, vtkIndent indent)
   this->CRS->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Errors (last update): " << this->Errors.size() << "\n";
   os << indent << "SkippedPolygons (last update): " << this->SkippedPolygons << "\n";
+  os << indent << "UnclosedRings (last update): " << this->UnclosedRings << "\n";
+  os << indent << "SelfIntersectingRings (last update): " << this->SelfIntersectingRings << "\n";
+  os << indent << "ImplausibleBuildings (last update): " << this->ImplausibleBuildings << "\n";
+  os << indent << "DuplicateSurfaceIds (last update): " << this->DuplicateSurfaceIds << "\n";
 }

@@ -196,12 +196,32 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Limits against crafted files (defaults no real file reaches): the
+   * longest XML tag in bytes (default 1 MiB; expat's cost on one huge tag
+   * grows with its square) and the longest gml:id (default 4096 bytes).
+   * A file beyond either is refused with an error naming the place.
+   */
+  vtkSetClampMacro(MaximumTagLength, vtkIdType, 256, VTK_ID_MAX);
+  vtkGetMacro(MaximumTagLength, vtkIdType);
+  vtkSetClampMacro(MaximumIdLength, vtkIdType, 16, VTK_ID_MAX);
+  vtkGetMacro(MaximumIdLength, vtkIdType);
+  ///@}
+
+  ///@{
   /** Results of the last update. */
   const double* GetLocalOrigin() const { return this->LocalOrigin; }
   const std::string& GetCityGMLVersion() const { return this->Version; }
   vtkUrbanLensCRS* GetCRS() const { return this->CRS; }
   const std::vector<std::string>& GetErrorMessages() const { return this->Errors; }
   int GetNumberOfSkippedPolygons() const { return this->SkippedPolygons; }
+  /** Accepted but broken geometry (each also warned once per file). */
+  int GetNumberOfUnclosedRings() const { return this->UnclosedRings; }
+  int GetNumberOfSelfIntersectingRings() const { return this->SelfIntersectingRings; }
+  /** Buildings left out for absurd or non-finite coordinates. */
+  int GetNumberOfImplausibleBuildings() const { return this->ImplausibleBuildings; }
+  /** Thematic surfaces whose gml:id repeats an earlier one. */
+  int GetNumberOfDuplicateSurfaceIds() const { return this->DuplicateSurfaceIds; }
   ///@}
 
 protected:
@@ -230,12 +250,18 @@ private:
   int OriginMode = AutomaticOrigin;
   double Origin[3] = { 0.0, 0.0, 0.0 };
   bool ReadTextures = true;
+  vtkIdType MaximumTagLength = 1 << 20;
+  vtkIdType MaximumIdLength = 4096;
 
   double LocalOrigin[3] = { 0.0, 0.0, 0.0 };
   std::string Version;
   vtkUrbanLensCRS* CRS;
   std::vector<std::string> Errors;
   int SkippedPolygons = 0;
+  int UnclosedRings = 0;
+  int SelfIntersectingRings = 0;
+  int ImplausibleBuildings = 0;
+  int DuplicateSurfaceIds = 0;
 };
 
 #endif

@@ -19,6 +19,7 @@ struct Ring
   std::string Id;
   std::vector<double> Coords;    // x y z, CRS units, closing point removed
   std::vector<int> SourceIndex;  // index of each kept point in the file's list
+  bool Closed = true;            // GML: the last point repeated the first
 };
 
 // One thematic-surface element (WallSurface, ..., Window, Door) of the file.

@@ -80,6 +80,8 @@ public:
 
   bool Convert(const Json::Value& root);
 
+  std::size_t MaximumIdLength = 4096;
+
 private:
   void AddObject(const std::string& id, const Json::Value& object, int building, const std::string& part,
     bool installation, int depth);
@@ -320,6 +322,12 @@ bool Converter::Convert(const Json::Value& root)
   }
   for (const std::string& id : this->Objects->getMemberNames())
   {
+    if (id.size() > this->MaximumIdLength)
+    {
+      this->City.Fatal = this->File + ": a CityObject id of " + std::to_string(id.size()) +
+        " bytes (more than MaximumIdLength " + std::to_string(this->MaximumIdLength) + ")";
+      return false;
+    }
     const Json::Value& object = (*this->Objects)[id];
     if (!object.isObject() || object["type"] != "Building")
       continue;
@@ -367,6 +375,7 @@ bool vtkCityJSONBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
   text.clear();
   text.shrink_to_fit();
   Converter converter(file, city);
+  converter.MaximumIdLength = static_cast<std::size_t>(this->GetMaximumIdLength());
   return converter.Convert(root);
 }
 

@@ -138,6 +138,16 @@ std::string Q(const std::string& s)
   return "'" + s + "'";
 }
 
+Json::Value ParseJson(const std::string& text)
+{
+  Json::Value v;
+  Json::CharReaderBuilder b;
+  std::string errors;
+  std::istringstream in(text);
+  EXPECT_TRUE(Json::parseFromStream(b, in, &v, &errors)) << errors << "\n" << text;
+  return v;
+}
+
 std::string Box(const std::string& dir, const std::string& texture = "")
 {
   const std::string gml = dir + "/box.gml";
@@ -431,6 +441,80 @@ TEST(HostileGeometry, NonFiniteCoordinatesNeverReachCGAL)
   EXPECT_EQ(hull.size(), 3u);
 }
 
+// ---------------------------------------------------------------- XML limits
+
+TEST(HostileXML, OverlongGmlIdIsRefusedWithTheLimitsName)
+{
+  const std::string dir = Folder();
+  const std::string gml = dir + "/longid.gml";
+  hostile::Write(gml, hostile::Boxes({ std::string(5000, 'x') }));
+  ExpectRefused(Urbanlens(dir, "info " + Q(gml)), dir, gml, "gml:id of 5000 bytes (more than MaximumIdLength 4096)");
+  // Ids up to the limit are ordinary.
+  hostile::Write(gml, hostile::Boxes({ std::string(4000, 'x') }));
+  EXPECT_EQ(Urbanlens(dir, "info " + Q(gml)).Code, 0);
+}
+
+TEST(HostileXML, HugeTagIsRefusedBeforeExpatRescansIt)
+{
+  // 3 MiB of attributes in one start tag, no id among them: only the tag
+  // limit can refuse it (expat alone accepts it, after re-scanning it).
+  const std::string dir = Folder();
+  const std::string gml = dir + "/bigtag.gml";
+  std::string text = hostile::Boxes({ "Box" });
+  const std::string at = "<bldg:Building ";
+  text.insert(text.find(at) + at.size(), "name=\"" + std::string(3 << 20, 'y') + "\" ");
+  hostile::Write(gml, text);
+  ExpectRefused(Urbanlens(dir, "info " + Q(gml)), dir, gml, "longer than 1048576 bytes (MaximumTagLength)");
+}
+
+// ---------------------------------------------------------------- broken rings
+
+// A box whose second wall's ring is not closed and whose third is a bow tie
+// (top corners swapped): one defect of each kind, known by construction.
+TEST(HostileGeometry, UnclosedAndSelfIntersectingRingsAreCountedAndWarned)
+{
+  const std::string dir = Folder();
+  const std::string gml = dir + "/rings.gml";
+  const std::string good = hostile::Boxes({ "Box" });
+  hostile::Write(gml, good);
+  const Result clean = Urbanlens(dir, "info " + Q(gml) + " --json");
+  ASSERT_EQ(clean.Code, 0) << clean.Err;
+  Json::Value v = ParseJson(clean.Out);
+  EXPECT_EQ(v["geometry_warnings"]["unclosed_rings"].asInt(), 0);
+  EXPECT_EQ(v["geometry_warnings"]["self_intersecting_rings"].asInt(), 0);
+
+  const double x = 390000, y = 5820000, z = 30;
+  using P = std::array<double, 3>;
+  // Wall 1 runs (x+10, y) -> (x+10, y+10), wall 2 (x+10, y+10) -> (x, y+10).
+  const P a1{ x + 10, y, z }, e1{ x + 10, y + 10, z }, a2{ x + 10, y + 10, z }, e2{ x, y + 10, z };
+  auto lift = [&](P p) { return P{ p[0], p[1], z + 5 }; };
+  std::string bad = good;
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = bad.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    bad.replace(at, from.size(), to);
+  };
+  const std::string closed1 = hostile::Ring("b0_w1_r", { a1, e1, lift(e1), lift(a1) });
+  std::string open1 = closed1;
+  open1.erase(open1.rfind(' '), open1.find("</gml:posList>") - open1.rfind(' ')); // drop z of the closing point
+  open1.erase(open1.rfind(' '));                                                     // and its y
+  open1.erase(open1.rfind(' '));                                                     // and its x
+  open1 += "</gml:posList></gml:LinearRing>";
+  replace(closed1, open1);
+  replace(hostile::Ring("b0_w2_r", { a2, e2, lift(e2), lift(a2) }),
+    hostile::Ring("b0_w2_r", { a2, e2, lift(a2), lift(e2) }));
+  hostile::Write(gml, bad);
+  const Result r = Urbanlens(dir, "info " + Q(gml) + " --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  v = ParseJson(r.Out);
+  EXPECT_EQ(v["geometry_warnings"]["unclosed_rings"].asInt(), 1) << r.Out;
+  EXPECT_EQ(v["geometry_warnings"]["self_intersecting_rings"].asInt(), 1) << r.Out;
+  EXPECT_NE(r.Err.find("1 rings are not closed"), std::string::npos) << r.Err;
+  EXPECT_NE(r.Err.find("polygon 'b0_w1_p' of building 'Box'"), std::string::npos) << r.Err;
+  EXPECT_NE(r.Err.find("1 rings intersect themselves"), std::string::npos) << r.Err;
+  EXPECT_NE(r.Err.find("polygon 'b0_w2_p'"), std::string::npos) << r.Err;
+}
+
 // ---------------------------------------------------------------- bookmarks
 
 class HostileBookmarks : public ::testing::TestWithParam<IndexCase>
@@ -489,18 +573,6 @@ TEST(HostileBookmarks, ValidFileStillLoads)
 
 // ---------------------------------------------------------------- batches
 
-namespace
-{
-Json::Value ParseJson(const std::string& text)
-{
-  Json::Value v;
-  Json::CharReaderBuilder b;
-  std::string errors;
-  std::istringstream in(text);
-  EXPECT_TRUE(Json::parseFromStream(b, in, &v, &errors)) << errors << "\n" << text;
-  return v;
-}
-}
 
 TEST(HostileBatch, CollidingIdsGetUniqueNamesAndAWarning)
 {
