@@ -281,6 +281,7 @@ private:
   std::string Text;
   bool InTag = false;         // between '<' and '>' (across buffers)
   std::size_t TagLength = 0;  // bytes of the open tag so far
+  std::size_t TagStart = 0;   // its offset in the file
   int CoordDim = 3;
   bool CoordCommas = false;
   int CoordKind = 0; // 1 posList, 2 pos, 3 coordinates, 4 imageURI, 5 textureCoordinates
@@ -854,13 +855,14 @@ bool Parser::TagLengthWithinLimit(const char* data, std::size_t n, std::size_t t
         return true;
       this->InTag = true;
       this->TagLength = 0;
+      this->TagStart = total - n + static_cast<std::size_t>(p - data);
       ++p;
     }
     const char* close = static_cast<const char*>(std::memchr(p, '>', static_cast<std::size_t>(end - p)));
     this->TagLength += static_cast<std::size_t>((close ? close : end) - p);
     if (this->TagLength > this->MaximumTagLength)
     {
-      this->Fatal = this->FileName + ": a tag near byte " + std::to_string(total - n + (p - data)) +
+      this->Fatal = this->FileName + ": the tag at byte " + std::to_string(this->TagStart) +
         " is longer than " + std::to_string(this->MaximumTagLength) +
         " bytes (MaximumTagLength); not a CityGML file a producer writes";
       return false;
