@@ -150,6 +150,7 @@ bool LoadCity(const std::string& file, const std::string& buildingId, bool keepG
   if (!buildingId.empty())
   {
     city.Reader->AddBuildingId(buildingId);
+    city.Reader->SetNeighbourhoodRadius(city.NeighbourhoodRadius);
   }
   city.Reader->Update();
   // A fatal reader error leaves no output; any error fails unless keepGoing.

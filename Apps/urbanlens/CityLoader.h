@@ -42,6 +42,8 @@ extern const char* ReaderOptionsUsage;
 struct LoadedCity
 {
   ReaderOptions Options;
+  // With a building id: also read the buildings this near it (metres; < 0: none).
+  double NeighbourhoodRadius = -1.0;
   vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
   vtkSmartPointer<vtkFacadeExtractor> Extractor;
   MessageCollector Messages;

@@ -196,7 +196,11 @@ int CommandPanorama(const std::vector<std::string>& args)
     return ExitBadInput;
   LoadedCity city;
   city.Options = readerOptions;
-  const bool ok = LoadCity(file, "", keepGoing, city);
+  // One building: its neighbourhood only (what the cameras can see: occluders
+  // up to --near in front, the far plane's reach behind, a metre to spare),
+  // so a building out of a huge file needs memory for its surroundings only.
+  city.NeighbourhoodRadius = std::max(nearDistance, farDistance < 0 ? 1.0 : farDistance) + 1.0;
+  const bool ok = LoadCity(file, all ? std::string() : building, keepGoing, city);
   if (!ok)
   {
     PrintMessages(city.Messages);

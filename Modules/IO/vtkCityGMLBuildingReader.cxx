@@ -10,6 +10,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -53,6 +54,29 @@ using urbanlens_io::TextureTarget;
 
 namespace
 {
+// x/y boxes (xmin, xmax, ymin, ymax) for the neighbourhood of asked buildings.
+void GrowBox(const Polygon& p, double box[4])
+{
+  for (const Ring& r : p.Rings)
+    for (std::size_t i = 0; i < r.Coords.size(); i += 3)
+    {
+      box[0] = std::min(box[0], r.Coords[i]);
+      box[1] = std::max(box[1], r.Coords[i]);
+      box[2] = std::min(box[2], r.Coords[i + 1]);
+      box[3] = std::max(box[3], r.Coords[i + 1]);
+    }
+}
+
+void EmptyBox(double box[4])
+{
+  box[0] = box[2] = std::numeric_limits<double>::infinity();
+  box[1] = box[3] = -std::numeric_limits<double>::infinity();
+}
+
+bool BoxesMeet(const double a[4], const double b[4])
+{
+  return a[0] <= b[1] && a[1] >= b[0] && a[2] <= b[3] && a[3] >= b[2];
+}
 const char* LocalName(const char* name)
 {
   const char* colon = std::strrchr(name, ':');
@@ -216,6 +240,10 @@ public:
   std::unordered_set<std::string> Wanted; // building/part ids whose geometry is kept; empty: all
   std::size_t MaximumTagLength = 1 << 20;
   std::size_t MaximumIdLength = 4096;
+  // With a region (x/y box in CRS units), buildings not asked for are kept
+  // where their polygons' box meets it: the neighbours a panorama shows.
+  bool HasRegion = false;
+  double Region[4] = { 0, 0, 0, 0 }; // xmin, xmax, ymin, ymax
 
 private:
   static void XMLCALL StartCallback(void* self, const XML_Char* name, const XML_Char** atts)
@@ -237,6 +265,8 @@ private:
 
   void Start(const char* name, const char** atts);
   void End(const char* name);
+  bool IsWanted(const Polygon& p) const;
+  void DropUnwantedOutsideRegion();
   bool TagLengthWithinLimit(const char* data, std::size_t n, std::size_t total);
   bool IdLengthWithinLimit(const char* name, const char** atts);
   void Error(const std::string& element, const std::string& what);
@@ -279,6 +309,9 @@ private:
 
   bool Collect = false;
   std::string Text;
+  std::size_t BuildingFirstPolygon = 0; // Polygons.size() when the building began
+  std::size_t BuildingFirstSurface = 0, BuildingFirstReference = 0, BuildingFirstAttribute = 0;
+  bool BuildingWanted = true; // the building or one of its parts is asked for
   bool InTag = false;         // between '<' and '>' (across buffers)
   std::size_t TagLength = 0;  // bytes of the open tag so far
   std::size_t TagStart = 0;   // its offset in the file
@@ -415,12 +448,18 @@ void Parser::Start(const char* name, const char** atts)
     if (this->BuildingDepth < 0)
     {
       this->BuildingDepth = this->Depth;
+      this->BuildingFirstPolygon = this->Polygons.size();
+      this->BuildingFirstSurface = this->Surfaces.size();
+      this->BuildingFirstReference = this->References.size();
+      this->BuildingFirstAttribute = this->Attributes.size();
       this->BuildingIds.push_back(
         id ? id : "building_" + std::to_string(this->BuildingIds.size() + 1));
+      this->BuildingWanted = this->Wanted.empty() || this->Wanted.count(this->BuildingIds.back());
     }
     else
     {
       this->Parts.emplace_back(this->Depth, id ? id : "part_" + std::to_string(this->Parts.size() + 1));
+      this->BuildingWanted = this->BuildingWanted || this->Wanted.count(this->Parts.back().second);
     }
     return;
   }
@@ -775,9 +814,7 @@ void Parser::End(const char* name)
       this->Error(name, "in polygon '" + this->Current.Id + "' has no exterior ring; polygon skipped");
       this->Current.Valid = false;
     }
-    if (this->Current.Valid && !this->Wanted.empty() &&
-      !this->Wanted.count(this->BuildingIds[this->Current.Building]) &&
-      !this->Wanted.count(this->Current.PartId))
+    if (this->Current.Valid && !this->HasRegion && !this->IsWanted(this->Current))
     {
       // Not asked for: its geometry is not kept, so that picking one
       // building out of a huge file needs memory for that building only.
@@ -830,12 +867,53 @@ void Parser::End(const char* name)
   else if (this->Depth == this->BuildingDepth)
   {
     this->BuildingDepth = -1;
+    if (this->HasRegion)
+      this->DropUnwantedOutsideRegion();
+    if (!this->BuildingWanted && this->Polygons.size() == this->BuildingFirstPolygon)
+    {
+      // Nothing of it is kept: neither are its surfaces and attributes, so
+      // that memory does not grow with the buildings of the file.
+      this->Surfaces.resize(this->BuildingFirstSurface);
+      this->References.resize(this->BuildingFirstReference);
+      this->Attributes.resize(this->BuildingFirstAttribute);
+    }
   }
   if (!this->Dimensions.empty() && this->Dimensions[this->Dimensions.size() - 2] == this->Depth)
   {
     this->Dimensions.resize(this->Dimensions.size() - 2);
   }
   --this->Depth;
+}
+
+bool Parser::IsWanted(const Polygon& p) const
+{
+  return this->Wanted.empty() || this->Wanted.count(this->BuildingIds[p.Building]) ||
+    this->Wanted.count(p.PartId);
+}
+
+// At the end of a building: the polygons not asked for stay only when their
+// box meets the region, so memory holds the asked buildings and their
+// neighbourhood, never the whole file.
+void Parser::DropUnwantedOutsideRegion()
+{
+  const auto first = this->Polygons.begin() + static_cast<std::ptrdiff_t>(this->BuildingFirstPolygon);
+  double box[4];
+  EmptyBox(box);
+  bool any = false;
+  for (auto it = first; it != this->Polygons.end(); ++it)
+  {
+    if (!this->IsWanted(*it))
+    {
+      any = true;
+      GrowBox(*it, box);
+    }
+  }
+  if (any && !BoxesMeet(box, this->Region))
+  {
+    this->Polygons.erase(std::remove_if(first, this->Polygons.end(),
+                           [this](const Polygon& p) { return !this->IsWanted(p); }),
+      this->Polygons.end());
+  }
 }
 
 // expat (before 2.6) re-scans an unfinished token from its start each time
@@ -1561,13 +1639,64 @@ void vtkCityGMLBuildingReader::RemoveAllBuildingIds()
   }
 }
 
+namespace
+{
+// `radius` metres in CRS units: divided by the unit factor, or in degrees.
+double NeighbourhoodGrowth(const std::string& srsName, double radius)
+{
+  vtkNew<vtkUrbanLensCRS> crs;
+  crs->SetSrsName(srsName.c_str());
+  if (crs->IsGeographic())
+  {
+    // A degree of longitude at 80° latitude: no shorter one is met by city
+    // data, so the box grows at least the radius in either axis order.
+    return radius / (111320.0 * std::cos(80.0 * 3.14159265358979323846 / 180.0));
+  }
+  return crs->GetUnitFactor() > 0 ? radius / crs->GetUnitFactor() : radius;
+}
+
+// The x/y box of the polygons `wanted` accepts, grown by `grow`.
+template <typename Wanted>
+void NeighbourhoodOf(const std::vector<Polygon>& polys, Wanted wanted, double grow, double region[4])
+{
+  EmptyBox(region);
+  for (const Polygon& p : polys)
+    if (wanted(p))
+      GrowBox(p, region);
+  region[0] -= grow;
+  region[1] += grow;
+  region[2] -= grow;
+  region[3] += grow;
+}
+}
+
 bool vtkCityGMLBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
 {
+  auto configured = [this](Parser& parser) {
+    parser.Wanted.insert(this->BuildingIds.begin(), this->BuildingIds.end());
+    parser.MaximumTagLength = static_cast<std::size_t>(this->MaximumTagLength);
+    parser.MaximumIdLength = static_cast<std::size_t>(this->MaximumIdLength);
+  };
   Parser parser(this->FileName, this->ReadTextures);
-  parser.Wanted.insert(this->BuildingIds.begin(), this->BuildingIds.end());
-  parser.MaximumTagLength = static_cast<std::size_t>(this->MaximumTagLength);
-  parser.MaximumIdLength = static_cast<std::size_t>(this->MaximumIdLength);
-  const bool ok = parser.Parse();
+  configured(parser);
+  bool ok = parser.Parse();
+  if (ok && this->NeighbourhoodRadius >= 0 && !this->BuildingIds.empty() && !parser.Polygons.empty())
+  {
+    // Second pass: the asked buildings' box is known only now. Streaming
+    // twice costs time; holding every building of a huge file costs memory.
+    double region[4];
+    NeighbourhoodOf(parser.Polygons, [](const Polygon&) { return true; },
+      NeighbourhoodGrowth(this->SrsNameOverride && *this->SrsNameOverride ? this->SrsNameOverride : parser.SrsName,
+        this->NeighbourhoodRadius),
+      region);
+    Parser second(this->FileName, this->ReadTextures);
+    configured(second);
+    second.HasRegion = true;
+    std::copy(region, region + 4, second.Region);
+    ok = second.Parse();
+    city = std::move(static_cast<ParsedCity&>(second));
+    return ok;
+  }
   city = std::move(static_cast<ParsedCity&>(parser));
   return ok;
 }
@@ -1664,10 +1793,29 @@ int vtkCityGMLBuildingReader::RequestData(
         return 0;
       }
     }
+    auto isWanted = [&](const Polygon& p) {
+      return wanted.count(parser.BuildingIds[p.Building]) || wanted.count(p.PartId);
+    };
+    // Other buildings stay where their box meets the asked ones' grown box
+    // (the CityGML parser already kept only those; CityJSON holds all).
+    std::vector<char> neighbour(parser.BuildingIds.size(), 0);
+    if (this->NeighbourhoodRadius >= 0)
+    {
+      double region[4];
+      NeighbourhoodOf(polys, isWanted,
+        NeighbourhoodGrowth(overridden ? std::string(this->SrsNameOverride) : parser.SrsName, this->NeighbourhoodRadius),
+        region);
+      std::vector<std::array<double, 4>> boxes(parser.BuildingIds.size());
+      for (auto& b : boxes)
+        EmptyBox(b.data());
+      for (const Polygon& p : polys)
+        if (!isWanted(p))
+          GrowBox(p, boxes[p.Building].data());
+      for (std::size_t b = 0; b < boxes.size(); ++b)
+        neighbour[b] = BoxesMeet(boxes[b].data(), region);
+    }
     polys.erase(std::remove_if(polys.begin(), polys.end(),
-                  [&](const Polygon& p) {
-                    return !wanted.count(parser.BuildingIds[p.Building]) && !wanted.count(p.PartId);
-                  }),
+                  [&](const Polygon& p) { return !isWanted(p) && !neighbour[p.Building]; }),
       polys.end());
   }
 
@@ -2151,6 +2299,8 @@ void vtkCityGMLBuildingReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
      << "\n";
   os << indent << "ReadTextures: " << (this->ReadTextures ? "On" : "Off") << "\n";
+  os << indent << "NeighbourhoodRadius: " << this->NeighbourhoodRadius
+     << (this->NeighbourhoodRadius < 0 ? " (asked buildings only)" : " m") << "\n";
   os << indent << "MaximumTagLength: " << this->MaximumTagLength << "\n";
   os << indent << "MaximumIdLength: " << this->MaximumIdLength << "\n";
   os << indent << "LocalOrigin (last update): " << this->LocalOrigin[0] << " "

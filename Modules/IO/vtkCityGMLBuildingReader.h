@@ -162,6 +162,19 @@ public:
    * file is an error that lists some ids the file has.
    */
   void AddBuildingId(const std::string& id);
+  ///@}
+
+  ///@{
+  /**
+   * With building ids set: also keep every other building whose polygons'
+   * x/y box comes within this many metres of the asked buildings' box (the
+   * neighbours a panorama can show: party walls, occluders). Negative (the
+   * default) keeps the asked buildings only. CityGML files are then read
+   * twice, streaming, so memory holds the neighbourhood, never the whole
+   * file.
+   */
+  vtkSetMacro(NeighbourhoodRadius, double);
+  vtkGetMacro(NeighbourhoodRadius, double);
   void RemoveAllBuildingIds();
   int GetNumberOfBuildingIds() const { return static_cast<int>(this->BuildingIds.size()); }
   ///@}
@@ -252,6 +265,7 @@ private:
   bool ReadTextures = true;
   vtkIdType MaximumTagLength = 1 << 20;
   vtkIdType MaximumIdLength = 4096;
+  double NeighbourhoodRadius = -1.0;
 
   double LocalOrigin[3] = { 0.0, 0.0, 0.0 };
   std::string Version;

@@ -173,8 +173,10 @@ TEST(PanoramaCli, UnknownBuildingListsValidIds)
 {
   Result r = Urbanlens("panorama " + Data("berlin_open_data_sample_data.citygml") + " --building nope -o /dev/null");
   EXPECT_EQ(r.Code, 3);
-  EXPECT_NE(r.Err.find("no building 'nope'"), std::string::npos) << r.Err;
-  EXPECT_NE(r.Err.find("BLDG_"), std::string::npos) << r.Err;
+  // The reader says it (only the asked building and its neighbours are read).
+  EXPECT_NE(r.Err.find("no building or building part with gml:id 'nope' (61 buildings; e.g. BLDG_"),
+    std::string::npos)
+    << r.Err;
 }
 
 TEST(PanoramaCli, DistrictNeedsABuildingChoice)

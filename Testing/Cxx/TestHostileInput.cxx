@@ -6,6 +6,11 @@
 
 #include "FootprintPolygons.h"
 #include "vtkBookmarkStore.h"
+#include "vtkCellData.h"
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkDataArray.h"
 #include "vtkFacadeRasters.h"
 #include "vtkImageData.h"
@@ -513,6 +518,84 @@ TEST(HostileGeometry, UnclosedAndSelfIntersectingRingsAreCountedAndWarned)
   EXPECT_NE(r.Err.find("polygon 'b0_w1_p' of building 'Box'"), std::string::npos) << r.Err;
   EXPECT_NE(r.Err.find("1 rings intersect themselves"), std::string::npos) << r.Err;
   EXPECT_NE(r.Err.find("polygon 'b0_w2_p'"), std::string::npos) << r.Err;
+}
+
+// ---------------------------------------------------------------- big files
+
+// Three 10 m boxes in a row, 10 m apart: B1 is 10 m from B0, B2 30 m.
+std::set<std::string> BuildingsRead(const std::string& gml, double radius)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(gml.c_str());
+  reader->AddBuildingId("B0");
+  reader->SetNeighbourhoodRadius(radius);
+  reader->Update();
+  std::set<std::string> ids;
+  auto* id = vtkStringArray::SafeDownCast(reader->GetOutput()->GetCellData()->GetAbstractArray("BuildingId"));
+  for (vtkIdType c = 0; id && c < id->GetNumberOfValues(); ++c)
+    ids.insert(id->GetValue(c));
+  return ids;
+}
+
+TEST(BigFile, OneBuildingIsReadWithItsNeighbourhoodOnly)
+{
+  const std::string dir = Folder();
+  const std::string gml = dir + "/row.gml";
+  hostile::Write(gml, hostile::Boxes({ "B0", "B1", "B2" }));
+  using Ids = std::set<std::string>;
+  EXPECT_EQ(BuildingsRead(gml, -1), (Ids{ "B0" }));
+  EXPECT_EQ(BuildingsRead(gml, 9.5), (Ids{ "B0" }));
+  EXPECT_EQ(BuildingsRead(gml, 10.5), (Ids{ "B0", "B1" }));
+  EXPECT_EQ(BuildingsRead(gml, 29.5), (Ids{ "B0", "B1" }));
+  EXPECT_EQ(BuildingsRead(gml, 30.5), (Ids{ "B0", "B1", "B2" }));
+}
+
+vtkSmartPointer<vtkImageData> ReadPNG(const std::string& file)
+{
+  vtkNew<vtkPNGReader> r;
+  r->SetFileName(file.c_str());
+  r->Update();
+  return r->GetOutput();
+}
+
+// With --near 25 the camera of B0's east façade stands 25 m out, beyond B1
+// (10 to 20 m out), whose east wall faces it and occludes B0's façade (typed
+// a roof here so that its colour differs from B0's wall); B2 (30 m out) is
+// behind the camera. Reading only B0's neighbourhood
+// must give the panorama that reading the whole file gives (the local
+// origin differs, so shading may differ by one level of rounding).
+TEST(BigFile, PanoramaOfOneBuildingShowsTheNeighboursReadingAllShows)
+{
+  const std::string dir = Folder();
+  const std::string gml = dir + "/row.gml";
+  std::string text = hostile::Boxes({ "B0", "B1", "B2" });
+  const std::size_t wall = text.find("<bldg:WallSurface gml:id=\"b1_w1\"");
+  ASSERT_NE(wall, std::string::npos);
+  text.replace(wall + 6, 11, "RoofSurface");
+  const std::size_t end = text.find("</bldg:WallSurface>", wall);
+  text.replace(end + 7, 11, "RoofSurface");
+  hostile::Write(gml, text);
+  const Result one = Urbanlens(dir, "panorama " + Q(gml) + " --building B0 --near 25 -o " + Q(dir + "/one.png"));
+  ASSERT_EQ(one.Code, 0) << one.Err;
+  const Result all = Urbanlens(dir, "panorama " + Q(gml) + " --all --near 25 -o " + Q(dir + "/all"));
+  ASSERT_EQ(all.Code, 0) << all.Err;
+  vtkSmartPointer<vtkImageData> a = ReadPNG(dir + "/one.png"), b = ReadPNG(dir + "/all/B0.png");
+  int da[3], db[3];
+  a->GetDimensions(da);
+  b->GetDimensions(db);
+  ASSERT_EQ(std::vector<int>(da, da + 3), std::vector<int>(db, db + 3));
+  vtkDataArray* pa = a->GetPointData()->GetScalars();
+  vtkDataArray* pb = b->GetPointData()->GetScalars();
+  ASSERT_EQ(pa->GetNumberOfComponents(), pb->GetNumberOfComponents());
+  vtkIdType far = 0;
+  for (vtkIdType i = 0; i < pa->GetNumberOfTuples(); ++i)
+    for (int c = 0; c < pa->GetNumberOfComponents(); ++c)
+      if (std::fabs(pa->GetComponent(i, c) - pb->GetComponent(i, c)) > 1)
+      {
+        ++far;
+        break;
+      }
+  EXPECT_EQ(far, 0) << "pixels that differ by more than one level of " << pa->GetNumberOfTuples();
 }
 
 // ---------------------------------------------------------------- bookmarks
