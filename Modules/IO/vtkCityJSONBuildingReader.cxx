@@ -94,12 +94,20 @@ private:
   const Json::Value* Objects = nullptr;
   const Json::Value* Vertices = nullptr;
   double Scale[3] = { 1, 1, 1 }, Translate[3] = { 0, 0, 0 };
+  // Geometry templates: their vertices are real coordinates; an instance
+  // maps them by its 4x4 matrix (row-major) and adds its reference point.
+  const Json::Value* Templates = nullptr;
+  const Json::Value* TemplateVertices = nullptr;
+  const double* Matrix = nullptr;
+  double Reference[3] = { 0, 0, 0 };
   // Context of the geometry being walked.
   int Building = -1;
   std::string Part, Owner;
   bool Installation = false;
   int Lod = 0;
-  int Templates = 0;
+
+  bool Instance(const Json::Value& geom, const Json::Value*& templ, double matrix[16], double reference[3],
+    std::string& problem) const;
 };
 
 bool Converter::MakeRing(const Json::Value& ring, Ring& out, std::string& problem) const
@@ -125,8 +133,18 @@ bool Converter::MakeRing(const Json::Value& ring, Ring& out, std::string& proble
       return false;
     }
     double p[3];
-    for (Json::ArrayIndex k = 0; k < 3; ++k)
-      p[k] = v[k].asDouble() * this->Scale[k] + this->Translate[k];
+    if (this->Matrix)
+    {
+      const double* m = this->Matrix;
+      for (int k = 0; k < 3; ++k)
+        p[k] = m[4 * k] * v[0].asDouble() + m[4 * k + 1] * v[1].asDouble() + m[4 * k + 2] * v[2].asDouble() +
+          m[4 * k + 3] + this->Reference[k];
+    }
+    else
+    {
+      for (Json::ArrayIndex k = 0; k < 3; ++k)
+        p[k] = v[k].asDouble() * this->Scale[k] + this->Translate[k];
+    }
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
     {
       problem = "NaN or infinite coordinates";
@@ -219,6 +237,57 @@ void Converter::Walk(const Json::Value& b, const Json::Value& values, int level,
   this->City.Polygons.push_back(std::move(poly));
 }
 
+// A GeometryInstance: its template, matrix and reference point (a vertex of
+// the file, so compressed like the others), or why it cannot be used.
+bool Converter::Instance(const Json::Value& geom, const Json::Value*& templ, double matrix[16],
+  double reference[3], std::string& problem) const
+{
+  const Json::Value& index = geom["template"];
+  if (!this->Templates || !this->Templates->isArray() || !this->TemplateVertices ||
+    !this->TemplateVertices->isArray())
+  {
+    problem = "the file has no \"geometry-templates\" with \"templates\" and \"vertices-templates\"";
+    return false;
+  }
+  if (!index.isIntegral() || index.asInt64() < 0 || index.asInt64() >= static_cast<Json::Int64>(this->Templates->size()))
+  {
+    problem = "template " + AsText(index) + " (the file has " + std::to_string(this->Templates->size()) + ")";
+    return false;
+  }
+  templ = &(*this->Templates)[static_cast<Json::ArrayIndex>(index.asInt64())];
+  const Json::Value& m = geom["transformationMatrix"];
+  if (!m.isArray() || m.size() != 16)
+  {
+    problem = "a transformationMatrix that is not 16 numbers";
+    return false;
+  }
+  for (Json::ArrayIndex k = 0; k < 16; ++k)
+  {
+    if (!m[k].isNumeric() || !std::isfinite(m[k].asDouble()))
+    {
+      problem = "a transformationMatrix that is not 16 numbers";
+      return false;
+    }
+    matrix[k] = m[k].asDouble();
+  }
+  const Json::Value& b = geom["boundaries"];
+  const Json::ArrayIndex nv = this->Vertices->size();
+  if (!b.isArray() || b.size() != 1 || !b[0].isIntegral() || b[0].asInt64() < 0 || b[0].asInt64() >= static_cast<Json::Int64>(nv))
+  {
+    problem = "boundaries that are not one reference vertex index";
+    return false;
+  }
+  const Json::Value& v = (*this->Vertices)[static_cast<Json::ArrayIndex>(b[0].asInt64())];
+  if (!v.isArray() || v.size() < 3 || !v[0].isNumeric() || !v[1].isNumeric() || !v[2].isNumeric())
+  {
+    problem = "a reference vertex that is not three numbers";
+    return false;
+  }
+  for (Json::ArrayIndex k = 0; k < 3; ++k)
+    reference[k] = v[k].asDouble() * this->Scale[k] + this->Translate[k];
+  return true;
+}
+
 void Converter::AddObject(const std::string& id, const Json::Value& object, int building,
   const std::string& part, bool installation, int depth)
 {
@@ -233,18 +302,36 @@ void Converter::AddObject(const std::string& id, const Json::Value& object, int 
     for (const std::string& name : attributes.getMemberNames())
       this->City.Attributes.push_back(BuildingAttribute{ building, name, AsText(attributes[name]) });
   }
-  // Per whole LoD, the geometry with the highest sub-LoD (3D BAG: 1.2, 1.3, 2.2).
+  // Per whole LoD, the geometry with the highest sub-LoD (3D BAG: 1.2, 1.3,
+  // 2.2); an instance counts with its template's LoD.
   const Json::Value& geometries = object["geometry"];
   std::map<int, std::pair<double, Json::ArrayIndex>> best;
+  struct Placed
+  {
+    const Json::Value* Template = nullptr;
+    double Matrix[16];
+    double Reference[3];
+  };
+  std::map<Json::ArrayIndex, Placed> instances;
   for (Json::ArrayIndex g = 0; geometries.isArray() && g < geometries.size(); ++g)
   {
-    const Json::Value& geom = geometries[g];
-    const std::string type = geom["type"].isString() ? geom["type"].asString() : "";
+    const Json::Value* geomp = &geometries[g];
+    const std::string type = (*geomp)["type"].isString() ? (*geomp)["type"].asString() : "";
     if (type == "GeometryInstance")
     {
-      ++this->Templates;
-      continue;
+      Placed placed;
+      std::string problem;
+      if (!this->Instance(*geomp, placed.Template, placed.Matrix, placed.Reference, problem))
+      {
+        this->City.Errors.push_back(this->File + ": CityObject '" + id + "' GeometryInstance has " + problem +
+          "; skipped");
+        ++this->City.Skipped;
+        continue;
+      }
+      geomp = placed.Template;
+      instances[g] = placed;
     }
+    const Json::Value& geom = *geomp;
     const double lod = LodValue(geom["lod"]);
     if (lod < 0 || lod > 4.99)
       continue;
@@ -255,8 +342,10 @@ void Converter::AddObject(const std::string& id, const Json::Value& object, int 
   }
   for (const auto& b : best)
   {
-    const Json::Value& geom = geometries[b.second.second];
-    const std::string type = geom["type"].asString();
+    const auto placed = instances.find(b.second.second);
+    const bool instance = placed != instances.end();
+    const Json::Value& geom = instance ? *placed->second.Template : geometries[b.second.second];
+    const std::string type = geom["type"].isString() ? geom["type"].asString() : "";
     int level = 0;
     if (type == "MultiSurface" || type == "CompositeSurface")
       level = 1;
@@ -268,8 +357,17 @@ void Converter::AddObject(const std::string& id, const Json::Value& object, int 
       continue; // points and lines carry no surfaces
     this->Lod = b.first;
     const Json::Value& semantics = geom["semantics"];
+    const Json::Value* vertices = this->Vertices;
+    if (instance)
+    {
+      this->Vertices = this->TemplateVertices;
+      this->Matrix = placed->second.Matrix;
+      std::copy(placed->second.Reference, placed->second.Reference + 3, this->Reference);
+    }
     this->Walk(geom["boundaries"], semantics["values"], level, semantics["surfaces"],
-      "CityObject '" + id + "' LoD " + AsText(geom["lod"]) + " " + type);
+      "CityObject '" + id + "' LoD " + AsText(geom["lod"]) + " " + type + (instance ? " (template instance)" : ""));
+    this->Vertices = vertices;
+    this->Matrix = nullptr;
   }
   // Parts and installations below this object.
   const Json::Value& children = object["children"];
@@ -315,6 +413,12 @@ bool Converter::Convert(const Json::Value& root)
   }
   this->Vertices = &root["vertices"];
   this->Objects = &root["CityObjects"];
+  const Json::Value& templates = root["geometry-templates"];
+  if (templates.isObject())
+  {
+    this->Templates = &templates["templates"];
+    this->TemplateVertices = &templates["vertices-templates"];
+  }
   if (!this->Vertices->isArray() || !this->Objects->isObject())
   {
     this->City.Fatal = this->File + ": a CityJSON document needs \"CityObjects\" (an object) and \"vertices\" (an array)";
@@ -338,11 +442,6 @@ bool Converter::Convert(const Json::Value& root)
       continue;
     this->City.BuildingIds.push_back(id);
     this->AddObject(id, object, static_cast<int>(this->City.BuildingIds.size()) - 1, "", false, 0);
-  }
-  if (this->Templates)
-  {
-    this->City.Warnings.push_back(this->File + ": " + std::to_string(this->Templates) +
-      " geometry instances (templates) are not read");
   }
   return true;
 }

@@ -19,8 +19,10 @@
  * its own, id "BUILDING/Type[k]", since CityJSON's semantic objects are
  * shared by many polygons and carry no identity); `attributes` into the
  * BuildingAttribute* field arrays (strings as written, numbers and booleans
- * as JSON writes them). Not read: appearances (textures, materials),
- * geometry templates, objects that are not buildings.
+ * as JSON writes them); geometry templates (`GeometryInstance`: the
+ * template's vertices through the instance's 4x4 matrix, plus its reference
+ * point; the template's LoD and semantics). Not read: appearances
+ * (textures, materials), objects that are not buildings.
  */
 #ifndef vtkCityJSONBuildingReader_h
 #define vtkCityJSONBuildingReader_h

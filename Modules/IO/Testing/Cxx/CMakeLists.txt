@@ -15,6 +15,7 @@ add_executable(TestCityJSONBuildingReader TestCityJSONBuildingReader.cxx)
 target_link_libraries(TestCityJSONBuildingReader PRIVATE UrbanLens::IO GTest::gtest_main PROJ::proj)
 target_compile_definitions(TestCityJSONBuildingReader PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
-  URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}")
+  URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
+  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 gtest_discover_tests(TestCityJSONBuildingReader DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 target_include_directories(TestCityJSONBuildingReader PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")

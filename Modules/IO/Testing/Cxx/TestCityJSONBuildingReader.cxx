@@ -21,7 +21,10 @@
 #include <gtest/gtest.h>
 #include <proj.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
 #include <string>
@@ -235,4 +238,99 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadCityJSON,
     BadJson{ "broken_json.json", "JSON error", 0 }, BadJson{ "missing.json", "cannot open file", 0 },
     BadJson{ "bad_vertex.json", "vertex index 99 (the file has 4 vertices); surface skipped", 1 }),
   [](const ::testing::TestParamInfo<BadJson>& info) { return TestNameOfFile(info.param.File); });
+}
+
+namespace
+{
+// A unit cube as a geometry template (LoD 2, walls, roof and ground named)
+// placed twice: scaled to 10 x 10 x 5 m at (100, 200, 0), and scaled to
+// 4 x 6 x 3 m, turned 90 degrees about z, at (130, 200, 0). The expected
+// boxes follow from the matrices by hand.
+std::string TemplateCity(const std::string& secondMatrix)
+{
+  return R"({"type":"CityJSON","version":"2.0","transform":{"scale":[0.001,0.001,0.001],"translate":[0,0,0]},
+"metadata":{"referenceSystem":"https://www.opengis.net/def/crs/EPSG/0/28992"},
+"vertices":[[100000,200000,0],[130000,200000,0]],
+"geometry-templates":{"vertices-templates":[[0,0,0],[1,0,0],[1,1,0],[0,1,0],[0,0,1],[1,0,1],[1,1,1],[0,1,1]],
+ "templates":[{"type":"Solid","lod":"2.2","boundaries":[[[[0,3,2,1]],[[4,5,6,7]],[[0,1,5,4]],[[1,2,6,5]],[[2,3,7,6]],[[3,0,4,7]]]],
+  "semantics":{"surfaces":[{"type":"GroundSurface"},{"type":"RoofSurface"},{"type":"WallSurface"}],"values":[[0,1,2,2,2,2]]}}]},
+"CityObjects":{
+ "A":{"type":"Building","geometry":[{"type":"GeometryInstance","template":0,"boundaries":[0],
+   "transformationMatrix":[10,0,0,0, 0,10,0,0, 0,0,5,0, 0,0,0,1]}]},
+ "B":{"type":"Building","geometry":[{"type":"GeometryInstance","template":0,"boundaries":[1],
+   "transformationMatrix":)" + secondMatrix + R"(}]}}})";
+}
+
+std::string WriteTemp(const std::string& name, const std::string& text)
+{
+  const std::string path = std::string(URBANLENS_TEMP_DIR) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Bounds of one building's cells in CRS coordinates (origin added back).
+std::array<double, 6> BuildingBounds(vtkPolyData* pd, const std::string& id)
+{
+  auto* bid = vtkStringArray::SafeDownCast(pd->GetCellData()->GetAbstractArray("BuildingId"));
+  auto* origin = vtkDoubleArray::SafeDownCast(pd->GetFieldData()->GetArray("Origin"));
+  std::array<double, 6> b{ 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    if (bid->GetValue(c) != id)
+      continue;
+    vtkIdType n;
+    const vtkIdType* pts;
+    pd->GetCellPoints(c, n, pts);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3];
+      pd->GetPoint(pts[i], p);
+      for (int k = 0; k < 3; ++k)
+      {
+        b[2 * k] = std::min(b[2 * k], p[k] + origin->GetValue(k));
+        b[2 * k + 1] = std::max(b[2 * k + 1], p[k] + origin->GetValue(k));
+      }
+    }
+  }
+  return b;
+}
+}
+
+TEST(CityJSONBuildingReader, GeometryTemplatesArePlacedByTheirMatrix)
+{
+  // Second instance: x' = -6 y, y' = 4 x (a quarter turn, scaled), z' = 3 z.
+  const std::string path = WriteTemp("templates.city.json",
+    TemplateCity("[0,-6,0,0, 4,0,0,0, 0,0,3,0, 0,0,0,1]"));
+  vtkNew<vtkCityJSONBuildingReader> reader;
+  reader->SetFileName(path.c_str());
+  Catcher errors(reader, vtkCommand::ErrorEvent);
+  reader->Update();
+  EXPECT_TRUE(errors.Messages.empty()) << errors.Messages[0];
+  vtkPolyData* pd = reader->GetOutput();
+  ASSERT_EQ(pd->GetNumberOfCells(), 12);
+  const std::array<double, 6> a = BuildingBounds(pd, "A"), b = BuildingBounds(pd, "B");
+  const std::array<double, 6> wantA{ 100, 110, 200, 210, 0, 5 }, wantB{ 124, 130, 200, 204, 0, 3 };
+  for (int k = 0; k < 6; ++k)
+  {
+    EXPECT_NEAR(a[k], wantA[k], 1e-6) << "A bound " << k;
+    EXPECT_NEAR(b[k], wantB[k], 1e-6) << "B bound " << k;
+  }
+  int derived = 0;
+  const std::map<int, int> n = SurfaceCounts(pd, derived);
+  EXPECT_EQ(n.at(vtkCityGMLBuildingReader::WallSurface), 8);
+  EXPECT_EQ(n.at(vtkCityGMLBuildingReader::RoofSurface), 2);
+  EXPECT_EQ(n.at(vtkCityGMLBuildingReader::GroundSurface), 2);
+  EXPECT_EQ(derived, 0);
+}
+
+TEST(CityJSONBuildingReader, BrokenInstanceIsOneErrorAndTheRestIsRead)
+{
+  const std::string path = WriteTemp("bad_template.city.json", TemplateCity("[1,0,0]"));
+  vtkNew<vtkCityJSONBuildingReader> reader;
+  reader->SetFileName(path.c_str());
+  Catcher errors(reader, vtkCommand::ErrorEvent);
+  reader->Update();
+  EXPECT_TRUE(errors.Has(path + ": CityObject 'B' GeometryInstance has a transformationMatrix that is not 16 "
+                                "numbers; skipped"));
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 6);
 }
