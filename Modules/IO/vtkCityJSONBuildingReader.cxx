@@ -81,12 +81,14 @@ public:
   bool Convert(const Json::Value& root);
 
   std::size_t MaximumIdLength = 4096;
+  bool ReadTextures = true;
 
 private:
   void AddObject(const std::string& id, const Json::Value& object, int building, const std::string& part,
     bool installation, int depth);
-  void Walk(const Json::Value& b, const Json::Value& values, int level, const Json::Value& surfaces,
-    const std::string& where);
+  void Walk(const Json::Value& b, const Json::Value& values, const Json::Value& texture, int level,
+    const Json::Value& surfaces, const std::string& where);
+  void AddRingTexture(const Json::Value& t, Ring& ring, const std::string& where);
   bool MakeRing(const Json::Value& ring, Ring& out, std::string& problem) const;
 
   std::string File;
@@ -100,6 +102,11 @@ private:
   const Json::Value* TemplateVertices = nullptr;
   const double* Matrix = nullptr;
   double Reference[3] = { 0, 0, 0 };
+  // Appearance: the file's textures as indices into City.Images, and the
+  // texture vertices (u, v) that ring textures index.
+  std::vector<int> TextureImages;
+  const Json::Value* TextureVertices = nullptr;
+  int TexturedRings = 0;
   // Context of the geometry being walked.
   int Building = -1;
   std::string Part, Owner;
@@ -171,7 +178,51 @@ bool Converter::MakeRing(const Json::Value& ring, Ring& out, std::string& proble
 
 // level: how many array levels lie above a surface (1 MultiSurface, 2
 // Solid, 3 MultiSolid); values mirrors boundaries without the ring level.
-void Converter::Walk(const Json::Value& b, const Json::Value& values, int level,
+// One ring's texture, [texture, uv index per written vertex]: kept under a
+// generated ring id, as CityGML's ParameterizedTexture is under the ring's.
+void Converter::AddRingTexture(const Json::Value& t, Ring& ring, const std::string& where)
+{
+  if (t.isNull() || (t.isArray() && t.size() > 0 && t[0].isNull()))
+    return; // this ring has no texture in the theme
+  std::string problem;
+  urbanlens_io::TextureTarget target;
+  if (!t.isArray() || t.size() < 2 || !t[0].isIntegral() || t[0].asInt64() < 0 ||
+    t[0].asInt64() >= static_cast<Json::Int64>(this->TextureImages.size()))
+  {
+    problem = "a texture reference that is not [texture index, uv indices...]";
+  }
+  else
+  {
+    target.Image = this->TextureImages[static_cast<std::size_t>(t[0].asInt64())];
+    const Json::ArrayIndex nuv = this->TextureVertices ? this->TextureVertices->size() : 0;
+    for (Json::ArrayIndex i = 1; i < t.size() && problem.empty(); ++i)
+    {
+      const Json::Value& ui = t[i];
+      if (!ui.isIntegral() || ui.asInt64() < 0 || ui.asInt64() >= static_cast<Json::Int64>(nuv))
+      {
+        problem = "texture vertex " + AsText(ui) + " (the file has " + std::to_string(nuv) + ")";
+        break;
+      }
+      const Json::Value& uv = (*this->TextureVertices)[static_cast<Json::ArrayIndex>(ui.asInt64())];
+      if (!uv.isArray() || uv.size() < 2 || !uv[0].isNumeric() || !uv[1].isNumeric())
+      {
+        problem = "texture vertex " + AsText(ui) + " that is not two numbers";
+        break;
+      }
+      target.UV.push_back(uv[0].asFloat());
+      target.UV.push_back(uv[1].asFloat());
+    }
+  }
+  if (!problem.empty())
+  {
+    this->City.Errors.push_back(this->File + ": " + where + ": " + problem + "; texture ignored");
+    return;
+  }
+  ring.Id = "cityjson-ring-" + std::to_string(++this->TexturedRings);
+  this->City.RingTextures.emplace(ring.Id, std::move(target));
+}
+
+void Converter::Walk(const Json::Value& b, const Json::Value& values, const Json::Value& texture, int level,
   const Json::Value& surfaces, const std::string& where)
 {
   if (!b.isArray())
@@ -184,7 +235,8 @@ void Converter::Walk(const Json::Value& b, const Json::Value& values, int level,
     for (Json::ArrayIndex i = 0; i < b.size(); ++i)
     {
       const Json::Value& v = values.isArray() && i < values.size() ? values[i] : Json::Value::nullSingleton();
-      this->Walk(b[i], v, level - 1, surfaces, where);
+      const Json::Value& t = texture.isArray() && i < texture.size() ? texture[i] : Json::Value::nullSingleton();
+      this->Walk(b[i], v, t, level - 1, surfaces, where);
     }
     return;
   }
@@ -209,6 +261,8 @@ void Converter::Walk(const Json::Value& b, const Json::Value& values, int level,
       }
       continue;
     }
+    if (texture.isArray() && r < texture.size())
+      this->AddRingTexture(texture[r], ring, where);
     poly.Rings.push_back(std::move(ring));
   }
   if (poly.Rings.empty())
@@ -364,7 +418,12 @@ void Converter::AddObject(const std::string& id, const Json::Value& object, int 
       this->Matrix = placed->second.Matrix;
       std::copy(placed->second.Reference, placed->second.Reference + 3, this->Reference);
     }
-    this->Walk(geom["boundaries"], semantics["values"], level, semantics["surfaces"],
+    // The first texture theme (by name): one photo layer, as for CityGML.
+    const Json::Value& themes = geom["texture"];
+    const Json::Value& texture =
+      themes.isObject() && !themes.getMemberNames().empty() ? themes[themes.getMemberNames()[0]]["values"]
+                                                             : Json::Value::nullSingleton();
+    this->Walk(geom["boundaries"], semantics["values"], texture, level, semantics["surfaces"],
       "CityObject '" + id + "' LoD " + AsText(geom["lod"]) + " " + type + (instance ? " (template instance)" : ""));
     this->Vertices = vertices;
     this->Matrix = nullptr;
@@ -413,6 +472,23 @@ bool Converter::Convert(const Json::Value& root)
   }
   this->Vertices = &root["vertices"];
   this->Objects = &root["CityObjects"];
+  const Json::Value& appearance = root["appearance"];
+  if (appearance.isObject() && this->ReadTextures)
+  {
+    const Json::Value& textures = appearance["textures"];
+    for (Json::ArrayIndex t = 0; textures.isArray() && t < textures.size(); ++t)
+    {
+      const Json::Value& image = textures[t]["image"];
+      const std::string uri = image.isString() ? image.asString() : "";
+      auto it = std::find(this->City.Images.begin(), this->City.Images.end(), uri);
+      this->TextureImages.push_back(static_cast<int>(it - this->City.Images.begin()));
+      if (it == this->City.Images.end())
+        this->City.Images.push_back(uri);
+    }
+    this->TextureVertices = &appearance["vertices-texture"];
+    if (!this->TextureVertices->isArray())
+      this->TextureVertices = nullptr;
+  }
   const Json::Value& templates = root["geometry-templates"];
   if (templates.isObject())
   {
@@ -475,6 +551,7 @@ bool vtkCityJSONBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
   text.shrink_to_fit();
   Converter converter(file, city);
   converter.MaximumIdLength = static_cast<std::size_t>(this->GetMaximumIdLength());
+  converter.ReadTextures = this->GetReadTextures();
   return converter.Convert(root);
 }
 

@@ -21,8 +21,10 @@
  * BuildingAttribute* field arrays (strings as written, numbers and booleans
  * as JSON writes them); geometry templates (`GeometryInstance`: the
  * template's vertices through the instance's 4x4 matrix, plus its reference
- * point; the template's LoD and semantics). Not read: appearances
- * (textures, materials), objects that are not buildings.
+ * point; the template's LoD and semantics); textures (`appearance`: the
+ * first texture theme by name, images and `vertices-texture` into the same
+ * TCoords, TextureIndex and TextureFiles as CityGML's ParameterizedTexture).
+ * Not read: materials, objects that are not buildings.
  */
 #ifndef vtkCityJSONBuildingReader_h
 #define vtkCityJSONBuildingReader_h

@@ -11,6 +11,7 @@
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
@@ -333,4 +334,59 @@ TEST(CityJSONBuildingReader, BrokenInstanceIsOneErrorAndTheRestIsRead)
   EXPECT_TRUE(errors.Has(path + ": CityObject 'B' GeometryInstance has a transformationMatrix that is not 16 "
                                 "numbers; skipped"));
   EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 6);
+}
+
+namespace
+{
+// One square wall (x = 0 .. 10, z = 0 .. 5 at y = 0) with a photo texture;
+// its ring writes the first vertex again at the end (the reader drops it)
+// and the uv of each written vertex is known.
+const char* TexturedWall = R"({"type":"CityJSON","version":"2.0",
+"transform":{"scale":[1,1,1],"translate":[0,0,0]},
+"vertices":[[0,0,0],[10,0,0],[10,0,5],[0,0,5]],
+"appearance":{"textures":[{"type":"PNG","image":"other.png"},{"type":"JPG","image":"appearance/wall.jpg"}],
+ "vertices-texture":[[0.0,0.0],[1.0,0.0],[1.0,0.5],[0.0,0.5],[0.25,0.75]]},
+"CityObjects":{"W":{"type":"Building","geometry":[{"type":"MultiSurface","lod":"2",
+ "boundaries":[[[0,1,2,3,0]],[[0,3,2]]],
+ "semantics":{"surfaces":[{"type":"WallSurface"}],"values":[0,0]},
+ "texture":{"summer":{"values":[[[1,0,1,2,3,0]],[[null]]]}}}]}}})";
+}
+
+TEST(CityJSONBuildingReader, TexturesGiveTheUVsOfEachWrittenVertex)
+{
+  const std::string path = WriteTemp("textured.city.json", TexturedWall);
+  vtkNew<vtkCityJSONBuildingReader> reader;
+  reader->SetFileName(path.c_str());
+  Catcher errors(reader, vtkCommand::ErrorEvent);
+  reader->Update();
+  ASSERT_TRUE(errors.Messages.empty()) << errors.Messages[0];
+  vtkPolyData* pd = reader->GetOutput();
+  ASSERT_EQ(pd->GetNumberOfCells(), 2);
+  auto* files = vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("TextureFiles"));
+  ASSERT_NE(files, nullptr);
+  auto* index = vtkIntArray::SafeDownCast(pd->GetCellData()->GetArray("TextureIndex"));
+  ASSERT_NE(index, nullptr);
+  ASSERT_GE(index->GetValue(0), 0);
+  EXPECT_NE(files->GetValue(index->GetValue(0)).find("appearance/wall.jpg"), std::string::npos);
+  EXPECT_EQ(index->GetValue(1), -1); // the triangle has no texture
+  vtkDataArray* tc = pd->GetPointData()->GetTCoords();
+  ASSERT_NE(tc, nullptr);
+  vtkIdType n;
+  const vtkIdType* pts;
+  pd->GetCellPoints(0, n, pts);
+  ASSERT_EQ(n, 4);
+  // (x / 10, z / 10) is the uv given for each corner of this wall.
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3], uv[2];
+    pd->GetPoint(pts[i], p);
+    tc->GetTuple(pts[i], uv);
+    const double* o = vtkDoubleArray::SafeDownCast(pd->GetFieldData()->GetArray("Origin"))->GetPointer(0);
+    EXPECT_NEAR(uv[0], (p[0] + o[0]) / 10.0, 1e-6) << i;
+    EXPECT_NEAR(uv[1], (p[2] + o[2]) / 10.0, 1e-6) << i;
+  }
+  reader->ReadTexturesOff();
+  reader->Update();
+  index = vtkIntArray::SafeDownCast(reader->GetOutput()->GetCellData()->GetArray("TextureIndex"));
+  EXPECT_TRUE(!index || index->GetValue(0) == -1);
 }
