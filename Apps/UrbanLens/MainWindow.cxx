@@ -28,6 +28,7 @@
 #include "vtkMCOPCameraRig.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaPass.h"
+#include "vtkPanoramaStylization.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -51,6 +52,7 @@
 #include "vtkUrbanLensPalette.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QProgressBar>
 #include <QComboBox>
@@ -373,6 +375,21 @@ void MainWindow::BuildMenus()
   // The city mode of the same file; its "panorama of the selected building"
   // comes back here: one action each way.
   view->addAction("&City view of this file", this, [this]() { this->ShowCityView(); }, QKeySequence("C"));
+  // The overview's stylization (the paper's sec. 5.2): re-runs only the
+  // post-process stage, not the synthesis.
+  QMenu* stylization = view->addMenu("Overview &stylization");
+  QActionGroup* styles = new QActionGroup(stylization);
+  for (int s : { vtkPanoramaStylization::None, vtkPanoramaStylization::Edges, vtkPanoramaStylization::XDoG })
+  {
+    static const char* const labels[] = { "&None", "&Edges (depth, normal, camera)", "&XDoG" };
+    QAction* a = stylization->addAction(labels[s], this, [this, s]() {
+      this->Pass->GetStylization()->SetStyle(s);
+      this->OverviewWindow->Render();
+    });
+    a->setCheckable(true);
+    a->setChecked(s == this->Pass->GetStylization()->GetStyle());
+    styles->addAction(a);
+  }
   view->addAction("Save detail view screenshot...", this, [this]() {
     const QString f = QFileDialog::getSaveFileName(this, "Save detail view", "detail.png", "PNG (*.png)");
     if (!f.isEmpty())

@@ -32,6 +32,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaPass.h"
+#include "vtkPanoramaStylization.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -72,6 +73,7 @@ struct Row
   long long Pixels = 0;
   int Width = 0, Height = 0;
   double Setup = NAN, Synthesis = NAN, Stylization = NAN, ReadBack = NAN, Total = NAN;
+  double StylizationXDoG = NAN; // Stylization is the edge style's
   double Stock = NAN, StockNoAA = NAN, Single = NAN, OneCamera = NAN;
   double StockCold = NAN; // first stock run: geometry upload included
   double Covered = NAN, OneCameraCovered = NAN; // fraction of the pixels showing geometry
@@ -262,6 +264,23 @@ struct Bench
     row.Synthesis = Median(synth);
     row.ReadBack = Median(read);
     row.Total = Median(total);
+    // The stylization stage alone (the paper's Table 1 column): a change of
+    // its settings re-runs it on the same synthesis.
+    for (int style : { vtkPanoramaStylization::Edges, vtkPanoramaStylization::XDoG })
+    {
+      pass->GetStylization()->SetStyle(style);
+      std::vector<double> times;
+      for (int i = 0; i <= this->Repeat; ++i)
+      {
+        pass->GetStylization()->Modified();
+        window->Render();
+        pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), image);
+        if (i > 0) // the first compiles the style's shaders
+          times.push_back(pass->GetLastStylizationTime());
+      }
+      (style == vtkPanoramaStylization::Edges ? row.Stylization : row.StylizationXDoG) = Median(times);
+    }
+    pass->GetStylization()->SetStyleToNone();
     int dims[3];
     image->GetDimensions(dims);
     row.Width = dims[0];
@@ -704,15 +723,18 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
         "+ *total*, for stock its first run (its own shaders and uploads), *synthesis ns per covered pixel* = the synthesis time over the covered "
         "pixels, for ours and for that one camera (the synthesis includes clearing the whole frame, which "
         "weighs more where fewer pixels are covered; the tower series below compares at equal coverage). "
-        "Multisampling is off in *single* and *ours*. No stylization pass exists yet, so that column is empty.\n\n";
+        "Multisampling is off in *single* and *ours*. *stylization* = the post-process stage alone "
+        "(vtkPanoramaStylization, GPU time) on the same synthesis, edge enhancement from the G-buffers / XDoG on "
+        "the colour; not part of *total*.\n\n";
   // Two tables per series: the paper's stages, then the baselines.
   auto stageTable = [&md](const std::vector<Row>& rows) {
     md << "| model | vertices | drawn triangles | cameras | pixels | covered % | setup ms | synthesis ms | "
-          "stylization ms | read-back ms | total ms |\n|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n";
+          "stylization ms, edges / XDoG | read-back ms | total ms |\n|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n";
     for (const Row& r : rows)
       md << "| " << r.Model << " | " << r.Vertices << " | " << r.Triangles << " | " << r.Cameras << " | " << r.Width
          << "x" << r.Height << " (" << Fixed(r.Pixels / 1e6, 2) << " MP) | " << Fixed(100 * r.Covered, 0) << " | "
-         << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2) << " | - | " << Fixed(r.ReadBack) << " | "
+         << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2) << " | " << Fixed(r.Stylization, 2) << " / "
+         << Fixed(r.StylizationXDoG, 2) << " | " << Fixed(r.ReadBack) << " | "
          << Fixed(r.Total) << " |\n";
   };
   // Synthesis per covered pixel: each covered pixel is shaded and
@@ -832,6 +854,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
           .Value("setup_ms", r.Setup)
           .Value("synthesis_ms", r.Synthesis)
           .Value("stylization_ms", r.Stylization)
+          .Value("stylization_xdog_ms", r.StylizationXDoG)
           .Value("readback_ms", r.ReadBack)
           .Value("total_ms", r.Total)
           .Value("stock_ms", r.Stock)

@@ -1,5 +1,6 @@
 // `urbanlens panorama FILE [--building ID | --all] [-o OUT] [--gbuffer OUT.exr]
-//  [--max-size PIXELS] [--near M] [--far M] [--json] [--keep-going]`
+//  [--max-size PIXELS] [--near M] [--far M] [--style none|edges|xdog] [style parameters]
+//  [--json] [--keep-going]`
 #include "CityLoader.h"
 #include "Commands.h"
 #include "JsonWriter.h"
@@ -19,6 +20,7 @@
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPanoramaPass.h"
+#include "vtkPanoramaStylization.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
 #include "vtkUrbanLensImageReader.h"
@@ -42,7 +44,9 @@ namespace
 {
 const char* Usage = "usage: urbanlens panorama FILE [--building ID | --all] [-o OUT.png|DIR] "
                     "[--gbuffer OUT.exr|DIR] [--max-size PIXELS] [--near M] [--far M] [--thematic INDEX.json | "
-                    "--thematic-array NAME | --panorama-raster FILE] [--colormap NAME] [--range MIN MAX] [--json] "
+                    "--thematic-array NAME | --panorama-raster FILE] [--colormap NAME] [--range MIN MAX] "
+                    "[--style none|edges|xdog] [--edge-depth M] [--edge-angle DEG] [--xdog-sigma PX] "
+                    "[--xdog-k K] [--xdog-p P] [--xdog-epsilon E] [--xdog-phi PHI] [--xdog-color MIX] [--json] "
                     "[--keep-going]";
 
 bool ParseNumber(const std::string& text, double& value)
@@ -50,6 +54,33 @@ bool ParseNumber(const std::string& text, double& value)
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
   return end && *end == '\0' && !text.empty() && std::isfinite(value);
+}
+
+// The stylization's options: --style and its parameters, each checked
+// against the setting's range (the class would clamp silently).
+struct StyleParameter
+{
+  const char* Option;
+  double Minimum, Maximum;
+  void (vtkPanoramaStylization::*Set)(double);
+};
+const StyleParameter StyleParameters[] = {
+  { "--edge-depth", 0.0, 1.0e6, &vtkPanoramaStylization::SetDepthThreshold },
+  { "--edge-angle", 0.0, 180.0, &vtkPanoramaStylization::SetNormalAngle },
+  { "--xdog-sigma", 0.3, 10.0, &vtkPanoramaStylization::SetSigma },
+  { "--xdog-k", 1.01, 5.0, &vtkPanoramaStylization::SetK },
+  { "--xdog-p", 0.0, 200.0, &vtkPanoramaStylization::SetSharpness },
+  { "--xdog-epsilon", -1.0, 2.0, &vtkPanoramaStylization::SetEpsilon },
+  { "--xdog-phi", 0.0, 1000.0, &vtkPanoramaStylization::SetPhi },
+  { "--xdog-color", 0.0, 1.0, &vtkPanoramaStylization::SetColorMix },
+};
+
+const StyleParameter* FindStyleParameter(const std::string& option)
+{
+  for (const StyleParameter& p : StyleParameters)
+    if (option == p.Option)
+      return &p;
+  return nullptr;
 }
 
 std::string Sanitize(const std::string& id)
@@ -95,6 +126,8 @@ int CommandPanorama(const std::vector<std::string>& args)
   bool all = false, json = false, keepGoing = false;
   double maxSize = 2048, nearDistance = 1.0, farDistance = -1.0;
   ReaderOptions readerOptions;
+  vtkNew<vtkMCOPPanorama> panorama;
+  vtkPanoramaStylization* style = panorama->GetStylization();
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -140,6 +173,27 @@ int CommandPanorama(const std::vector<std::string>& args)
         return ExitUsage;
       }
       i += 2;
+    }
+    else if (a == "--style" && value(v))
+    {
+      int s = 0;
+      if (!vtkPanoramaStylization::StyleFromName(v.c_str(), s))
+      {
+        std::cerr << "urbanlens: error: --style must be none, edges or xdog, not '" << v << "'\n";
+        return ExitUsage;
+      }
+      style->SetStyle(s);
+    }
+    else if (const StyleParameter* p = FindStyleParameter(a))
+    {
+      double number = 0;
+      if (!value(v) || !ParseNumber(v, number) || number < p->Minimum || number > p->Maximum)
+      {
+        std::cerr << "urbanlens: error: " << a << " must be a number in [" << p->Minimum << ", "
+                  << p->Maximum << "], not '" << v << "'\n";
+        return ExitUsage;
+      }
+      (style->*(p->Set))(number);
     }
     else if (a == "--max-size" && value(v))
     {
@@ -290,7 +344,6 @@ int CommandPanorama(const std::vector<std::string>& args)
   rig->SetMaximumSize(static_cast<int>(maxSize));
   rig->SetNearDistance(nearDistance);
   rig->SetFarDistance(farDistance);
-  vtkNew<vtkMCOPPanorama> panorama;
   panorama->SetInputConnection(0, triangulator->GetOutputPort());
   panorama->SetCameraRigConnection(rig->GetOutputPort());
   city.Messages.Watch(triangulator);
@@ -449,6 +502,7 @@ int CommandPanorama(const std::vector<std::string>& args)
       w.BeginObject("timings_ms")
         .Value("setup", field("SetupTime"))
         .Value("synthesis", field("SynthesisTime"))
+        .Value("stylization", field("StylizationTime"))
         .Value("readback", field("ReadBackTime"))
         .Value("total", total)
         .EndObject();

@@ -2,7 +2,8 @@
 include("${VTK_DIR}/vtkEncodeString.cmake")
 set(shader_sources)
 set(shader_headers)
-foreach (shader IN ITEMS vtkPanoramaSynthesisVS vtkPanoramaSynthesisFS vtkPanoramaDisplayFS)
+foreach (shader IN ITEMS vtkPanoramaSynthesisVS vtkPanoramaSynthesisFS vtkPanoramaDisplayFS
+    vtkPanoramaStylizationFS)
   vtk_encode_string(
     INPUT "glsl/${shader}.glsl"
     HEADER_OUTPUT header
@@ -13,6 +14,6 @@ endforeach ()
 
 vtk_module_add_module(UrbanLens::Rendering
   CLASSES vtkPanoramaPass vtkMCOPPanorama vtkUrbanLensPalette vtkPanoramaAppearance
-    vtkPanoramaSceneBuilder vtkPanoramaViewport vtkPanoramaDisplayPass
+    vtkPanoramaSceneBuilder vtkPanoramaViewport vtkPanoramaDisplayPass vtkPanoramaStylization
   SOURCES PanoramaGeometry.cxx vtkPanoramaArrayTexture.cxx ${shader_sources}
   PRIVATE_HEADERS PanoramaGeometry.h vtkPanoramaArrayTexture.h ${shader_headers})

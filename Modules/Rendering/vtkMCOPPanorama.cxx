@@ -13,12 +13,14 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaPass.h"
+#include "vtkPanoramaStylization.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -170,6 +172,7 @@ int vtkMCOPPanorama::RequestData(
   };
   single("SetupTime", this->Pass->GetLastSetupTime());
   single("SynthesisTime", this->Pass->GetLastSynthesisTime());
+  single("StylizationTime", this->Pass->GetLastStylizationTime());
   single("ReadBackTime", this->Pass->GetLastReadBackTime());
   single("TriangleCount", static_cast<double>(this->Pass->GetLastTriangleCount()));
   return 1;
@@ -190,4 +193,14 @@ void vtkMCOPPanorama::PrintSelf(ostream& os, vtkIndent indent)
 vtkPanoramaPass* vtkMCOPPanorama::GetPanoramaPass()
 {
   return this->Pass;
+}
+
+vtkPanoramaStylization* vtkMCOPPanorama::GetStylization()
+{
+  return this->Pass->GetStylization();
+}
+
+vtkMTimeType vtkMCOPPanorama::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->Pass->GetStylization()->GetMTime());
 }

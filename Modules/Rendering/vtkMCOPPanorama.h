@@ -11,7 +11,7 @@
  * camera's view direction, NaN on background). Field data: the input's
  * georeference (`Origin`, `SrsName`, ...), `PixelSize`, `CameraViewports`
  * (x0, x1 per camera) and the timings of the run (`SetupTime`,
- * `SynthesisTime`, `ReadBackTime`, ms) and `TriangleCount`.
+ * `SynthesisTime`, `StylizationTime`, `ReadBackTime`, ms) and `TriangleCount`.
  *
  * Rendering happens in an off-screen window of its own (or one set with
  * SetRenderWindow()) through vtkPanoramaPass; Debian's VTK needs an X
@@ -26,6 +26,7 @@
 
 class vtkActor;
 class vtkPanoramaPass;
+class vtkPanoramaStylization;
 class vtkPolyDataMapper;
 class vtkRenderWindow;
 class vtkRenderer;
@@ -66,6 +67,12 @@ public:
 
   /** The pass doing the work (for its statistics). */
   vtkPanoramaPass* GetPanoramaPass();
+
+  /** The pass's post-process stage (style None by default); its changes re-execute the filter. */
+  vtkPanoramaStylization* GetStylization();
+
+  /** Includes the stylization's settings. */
+  vtkMTimeType GetMTime() override;
 
 protected:
   vtkMCOPPanorama();

@@ -5,6 +5,7 @@
 #include "vtkPanoramaArrayTexture.h"
 #include "vtkPanoramaDisplayPass.h"
 #include "vtkPanoramaSceneBuilder.h"
+#include "vtkPanoramaStylization.h"
 #include "vtkPanoramaSynthesisFS.h"
 #include "vtkPanoramaSynthesisVS.h"
 #include "vtkPanoramaViewport.h"
@@ -192,11 +193,14 @@ struct vtkPanoramaPass::Internals
   ThematicMapping Thematic;
   double DrawnBackground[3] = { -1, -1, -1 };
   int PhotoLayers = 0;
+  bool Stylized = false; // the stylization's output is of the current synthesis
+  vtkMTimeType StylizedTime = 0;
 };
 
 vtkPanoramaPass::vtkPanoramaPass()
   : SceneBuilder(vtkPanoramaSceneBuilder::New())
   , DisplayPass(vtkPanoramaDisplayPass::New())
+  , Stylization(vtkPanoramaStylization::New())
   , Internal(new Internals)
 {
   // Default colour table: grey ramp (vtkThematicColorMap has the presets).
@@ -213,6 +217,7 @@ vtkPanoramaPass::~vtkPanoramaPass()
   this->SetCameraRig(nullptr);
   this->SceneBuilder->Delete();
   this->DisplayPass->Delete();
+  this->Stylization->Delete();
 }
 
 int vtkPanoramaPass::GetWidth() const
@@ -251,6 +256,8 @@ void vtkPanoramaPass::ReleaseGraphicsResources(vtkWindow* w)
   in.TimerPending = false;
   in.Thematic.Release(w);
   this->DisplayPass->ReleaseGraphicsResources(w);
+  this->Stylization->ReleaseGraphicsResources(w);
+  in.Stylized = false;
   this->DisplayPass->SetColorTexture(nullptr);
   this->DisplayPass->SetPositionTexture(nullptr);
   in.FBO = nullptr;
@@ -576,16 +583,43 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     this->Synthesize(win, program, W, H);
   else
     in.VAO->Release();
+  if (!this->Stylize(win, redraw))
+    return;
 
   // ---- Show the colour target in the renderer's viewport, aspect kept.
   if (this->DisplayColor)
   {
     this->DisplayPass->GetViewport()->SetPanoramaSize(W, H);
     this->DisplayPass->SetBackground(this->Background);
-    this->DisplayPass->SetColorTexture(in.Targets[0]);
+    this->DisplayPass->SetColorTexture(
+      in.Stylized ? this->Stylization->GetOutput() : in.Targets[0].GetPointer());
     this->DisplayPass->SetPositionTexture(in.Targets[1]);
     this->DisplayPass->Render(s);
   }
+}
+
+// The post-process stage: run again after a synthesis or a change of its
+// settings; its settings belong to it alone, so their time stamp is enough.
+bool vtkPanoramaPass::Stylize(vtkOpenGLRenderWindow* win, bool synthesized)
+{
+  Internals& in = *this->Internal;
+  vtkPanoramaStylization* style = this->Stylization;
+  if (style->GetStyle() == vtkPanoramaStylization::None)
+  {
+    in.Stylized = false;
+    this->LastStylizationTime = 0;
+    return true;
+  }
+  if (in.Stylized && !synthesized && style->GetMTime() <= in.StylizedTime)
+    return true;
+  in.Stylized = style->Apply(win, in.Targets[0], in.Targets[1], in.Targets[2], in.Width, in.Height);
+  in.StylizedTime = style->GetMTime();
+  if (!in.Stylized)
+  {
+    in.Rendered = false;
+    return false;
+  }
+  return true;
 }
 
 vtkPanoramaViewport* vtkPanoramaPass::GetViewport() const
@@ -773,10 +807,14 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
   rgba.resize(n * 4);
   vtkOpenGLState* ostate = win->GetState();
   ostate->PushReadFramebufferBinding();
-  in.FBO->Bind(GL_READ_FRAMEBUFFER);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  in.FBO->ActivateReadBuffer(0);
+  // Colour as shown: the stylization's output where a style ran.
+  vtkOpenGLFramebufferObject* colorSource =
+    in.Stylized ? this->Stylization->GetFramebuffer() : in.FBO.GetPointer();
+  colorSource->Bind(GL_READ_FRAMEBUFFER);
+  colorSource->ActivateReadBuffer(0);
   glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, color->GetPointer(0));
+  in.FBO->Bind(GL_READ_FRAMEBUFFER);
   // Each float target is xyz + one scalar, split into their arrays here.
   // The float targets are not cleared: a background pixel (alpha 0) gets
   // the background values here, (NaN, NaN, NaN), -1, (0, 0, 0) and NaN.
@@ -820,6 +858,7 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
   auto t1 = std::chrono::steady_clock::now();
   this->LastReadBackTime = std::chrono::duration<double, std::milli>(t1 - t0).count();
   this->SynthesisTimeFromTimer(true);
+  this->LastStylizationTime = in.Stylized ? this->Stylization->GetLastTime(true) : 0.0;
   return true;
 }
 
@@ -850,6 +889,7 @@ void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
      << int(t.ColorTable[1021]) << " " << int(t.ColorTable[1022]) << ")\n";
   os << indent << "LastSetupTime: " << this->LastSetupTime << " ms\n";
   os << indent << "LastSynthesisTime: " << this->LastSynthesisTime << " ms (GPU)\n";
+  os << indent << "LastStylizationTime: " << this->LastStylizationTime << " ms (GPU)\n";
   os << indent << "LastReadBackTime: " << this->LastReadBackTime << " ms\n";
   os << indent << "LastTriangleCount: " << this->LastTriangleCount << "\n";
   os << indent << "LastRenderSynthesized: " << (this->LastRenderSynthesized ? "yes" : "no")
@@ -857,6 +897,8 @@ void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumSize: " << this->MaximumSize << "\n";
   os << indent << "SceneBuilder:\n";
   this->SceneBuilder->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Stylization:\n";
+  this->Stylization->PrintSelf(os, indent.GetNextIndent());
   os << indent << "DisplayPass:\n";
   this->DisplayPass->PrintSelf(os, indent.GetNextIndent());
 }

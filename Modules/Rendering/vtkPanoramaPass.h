@@ -73,6 +73,7 @@ class vtkMatrix4x4;
 class vtkOpenGLRenderWindow;
 class vtkPanoramaDisplayPass;
 class vtkPanoramaSceneBuilder;
+class vtkPanoramaStylization;
 class vtkPanoramaViewport;
 class vtkShaderProgram;
 class vtkTable;
@@ -183,6 +184,13 @@ public:
   vtkPanoramaDisplayPass* GetDisplayPass() { return this->DisplayPass; }
   /** The CPU side of the synthesis (cameras, triangles, appearance). */
   vtkPanoramaSceneBuilder* GetSceneBuilder() { return this->SceneBuilder; }
+  /**
+   * The post-process stage after synthesis (style None by default). When a
+   * style is set, the display and ReadBack()'s Color show its output; a
+   * change of its settings re-runs it at the next Render() without a new
+   * synthesis.
+   */
+  vtkPanoramaStylization* GetStylization() { return this->Stylization; }
 
   ///@{
   /**
@@ -237,10 +245,12 @@ public:
   /**
    * Statistics of the last synthesis: GPU time of its clears and draw
    * (vtkOpenGLRenderTimer; known once the GPU is done, i.e. after ReadBack()
-   * or at the next Render()), geometry setup time (CPU), read-back time
-   * (CPU, of the last ReadBack()), triangles emitted.
+   * or at the next Render()), GPU time of the last stylization (0 when
+   * none ran), geometry setup time (CPU), read-back time (CPU, of the last
+   * ReadBack()), triangles emitted.
    */
   double GetLastSynthesisTime() const { return this->LastSynthesisTime; }
+  double GetLastStylizationTime() const { return this->LastStylizationTime; }
   double GetLastSetupTime() const { return this->LastSetupTime; }
   double GetLastReadBackTime() const { return this->LastReadBackTime; }
   long long GetLastTriangleCount() const { return this->LastTriangleCount; }
@@ -264,6 +274,7 @@ private:
   bool UseTextures = true;
   double Background[3] = { 1.0, 1.0, 1.0 };
   double LastSynthesisTime = 0;
+  double LastStylizationTime = 0;
   double LastSetupTime = 0;
   double LastReadBackTime = 0;
   long long LastTriangleCount = 0;
@@ -271,6 +282,7 @@ private:
   bool LastRenderSynthesized = false;
   vtkPanoramaSceneBuilder* SceneBuilder;
   vtkPanoramaDisplayPass* DisplayPass;
+  vtkPanoramaStylization* Stylization;
 
   ///@{
   /** The steps of Render(): scene upload, targets, shader variant, the one draw, its timing. */
@@ -280,6 +292,7 @@ private:
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* win, bool rebuilt);
   void Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, int width, int height);
   void SynthesisTimeFromTimer(bool wait);
+  bool Stylize(vtkOpenGLRenderWindow* win, bool synthesized);
   ///@}
 
   struct Internals;

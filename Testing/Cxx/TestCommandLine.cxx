@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
@@ -200,6 +201,44 @@ TEST(PanoramaCli, BadSizesAreRejectedAndNothingIsWritten)
   EXPECT_FALSE(Exists(png));
 }
 
+// --style and its parameters: a bad name or value is a usage error naming
+// it; a style changes the picture and is timed in the JSON report.
+TEST(PanoramaCli, StyleOptions)
+{
+  const std::string dir = std::string(URBANLENS_TEMP_DIR);
+  Result bad = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --style toon -o /dev/null");
+  EXPECT_EQ(bad.Code, 2);
+  EXPECT_NE(bad.Err.find("--style must be none, edges or xdog, not 'toon'"), std::string::npos) << bad.Err;
+  Result angle = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --style edges --edge-angle 200 -o /dev/null");
+  EXPECT_EQ(angle.Code, 2);
+  EXPECT_NE(angle.Err.find("--edge-angle must be a number in [0, 180], not '200'"), std::string::npos) << angle.Err;
+  Result missing = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --xdog-sigma");
+  EXPECT_EQ(missing.Code, 2);
+  EXPECT_NE(missing.Err.find("--xdog-sigma must be a number"), std::string::npos) << missing.Err;
+  auto run = [&](const std::string& style, Json::Value& report) {
+    const std::string png = dir + "/cli_style_" + style + ".png";
+    std::remove(png.c_str());
+    Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 400 --json --style " + style +
+      " --edge-depth 0.3 --xdog-p 18 -o '" + png + "'");
+    EXPECT_EQ(r.Code, 0) << r.Err;
+    Json::CharReaderBuilder builder;
+    std::string errors;
+    std::istringstream in(r.Out);
+    EXPECT_TRUE(Json::parseFromStream(builder, in, &report, &errors)) << errors << r.Out;
+    std::ifstream file(png, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(file), {});
+  };
+  Json::Value none, edges, xdog;
+  const std::string plain = run("none", none), edged = run("edges", edges), xdogged = run("xdog", xdog);
+  ASSERT_FALSE(plain.empty());
+  EXPECT_NE(plain, edged);
+  EXPECT_NE(plain, xdogged);
+  EXPECT_NE(edged, xdogged);
+  EXPECT_EQ(none["timings_ms"]["stylization"].asDouble(), 0.0);
+  EXPECT_GT(edges["timings_ms"]["stylization"].asDouble(), 0.0);
+  EXPECT_GT(xdog["timings_ms"]["stylization"].asDouble(), 0.0);
+}
+
 TEST(PanoramaCli, BuildingWithoutWallsIsAClearError)
 {
   Result r = Urbanlens("panorama '" + std::string(URBANLENS_TEST_DATA_DIR) + "/roof_only.gml' -o /dev/null");
@@ -268,15 +307,16 @@ TEST(BenchCli, OneRowAsJson)
   ASSERT_TRUE(Json::parseFromStream(builder, jsonIn, &rows, &errors)) << errors;
   ASSERT_EQ(rows.size(), 1u) << r.Out;
   const Json::Value& row = rows[0];
-  // (No stylization pass exists: its column is empty and not asserted.)
-  for (const char* key : { "model", "vertices", "cameras", "pixels", "synthesis_ms", "readback_ms",
-         "total_ms", "stock_ms", "single_ms" })
+  for (const char* key : { "model", "vertices", "cameras", "pixels", "synthesis_ms", "stylization_ms",
+         "stylization_xdog_ms", "readback_ms", "total_ms", "stock_ms", "single_ms" })
     EXPECT_TRUE(row.isMember(key)) << key;
   EXPECT_EQ(row["model"].asString(), "SIG3D house");
   EXPECT_EQ(row["cameras"].asInt(), 4);
   EXPECT_GT(row["pixels"].asDouble(), 1e6);
   EXPECT_GT(row["synthesis_ms"].asDouble(), 0);
   EXPECT_GT(row["readback_ms"].asDouble(), 0);
+  EXPECT_GT(row["stylization_ms"].asDouble(), 0);
+  EXPECT_GT(row["stylization_xdog_ms"].asDouble(), 0);
   EXPECT_GE(row["total_ms"].asDouble(), row["synthesis_ms"].asDouble());
   EXPECT_GT(row["stock_ms"].asDouble(), row["total_ms"].asDouble());
   EXPECT_GT(row["covered"].asDouble(), 0.5);

@@ -12,3 +12,13 @@ add_executable(TestPanoramaGeometry TestPanoramaGeometry.cxx)
 target_link_libraries(TestPanoramaGeometry PRIVATE UrbanLens::Rendering GTest::gtest_main)
 target_include_directories(TestPanoramaGeometry PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../..")
 gtest_discover_tests(TestPanoramaGeometry DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+# The stylization stage: edges against a CPU reference, one image per style.
+add_executable(TestPanoramaStylization TestPanoramaStylization.cxx)
+target_link_libraries(TestPanoramaStylization PRIVATE
+  UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::TestingRendering VTK::IOImage GTest::gtest_main)
+target_compile_definitions(TestPanoramaStylization PRIVATE
+  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+  URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
+  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+gtest_discover_tests(TestPanoramaStylization DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS rendering)
