@@ -43,7 +43,8 @@
 namespace
 {
 const char* Usage = "usage: urbanlens panorama FILE [--building ID | --all] [-o OUT.png|DIR] "
-                    "[--gbuffer OUT.exr|DIR] [--max-size PIXELS] [--near M] [--far M] [--thematic INDEX.json | "
+                    "[--gbuffer OUT.exr|DIR] [--exr-layers color,position,normal,depth,camera|all] "
+                    "[--exr-compression none|rle|zips|zip|piz] [--max-size PIXELS] [--near M] [--far M] [--thematic INDEX.json | "
                     "--thematic-array NAME | --panorama-raster FILE] [--colormap NAME] [--range MIN MAX] "
                     "[--style none|edges|xdog] [--edge-depth M] [--edge-angle DEG] [--xdog-sigma PX] "
                     "[--xdog-k K] [--xdog-p P] [--xdog-epsilon E] [--xdog-phi PHI] [--xdog-color MIX] [--json] "
@@ -124,6 +125,7 @@ int CommandPanorama(const std::vector<std::string>& args)
   std::string file, building, out, gbuffer, thematic, thematicArray, panoramaRaster, colormap = "viridis";
   double rangeMin = 0.0, rangeMax = 1.0;
   bool all = false, json = false, keepGoing = false;
+  int exrLayers = vtkGBufferEXRWriter::AllLayers, exrCompression = vtkGBufferEXRWriter::ZIP;
   double maxSize = 2048, nearDistance = 1.0, farDistance = -1.0;
   ReaderOptions readerOptions;
   vtkNew<vtkMCOPPanorama> panorama;
@@ -150,6 +152,24 @@ int CommandPanorama(const std::vector<std::string>& args)
       ;
     else if (a == "--gbuffer" && value(gbuffer))
       ;
+    else if (a == "--exr-layers" && value(v))
+    {
+      if (!vtkGBufferEXRWriter::LayersFromNames(v, exrLayers))
+      {
+        std::cerr << "urbanlens: error: --exr-layers takes a comma-separated list of color, position, normal, "
+                     "depth, camera, or all; not '"
+                  << v << "'\n";
+        return ExitUsage;
+      }
+    }
+    else if (a == "--exr-compression" && value(v))
+    {
+      if (!vtkGBufferEXRWriter::CompressionFromName(v, exrCompression))
+      {
+        std::cerr << "urbanlens: error: --exr-compression must be none, rle, zips, zip or piz, not '" << v << "'\n";
+        return ExitUsage;
+      }
+    }
     else if (a == "--thematic" && value(thematic))
       ;
     else if (a == "--thematic-array" && value(thematicArray))
@@ -450,16 +470,20 @@ int CommandPanorama(const std::vector<std::string>& args)
     const std::string pngTemporary = png + TemporarySuffix() + ".png";
     const std::string exrTemporary = exr + TemporarySuffix() + ".exr";
     std::string error;
+    const auto writeStart = std::chrono::steady_clock::now();
     if (!WritePNG(image, pngTemporary, png, error))
     {
       std::cerr << "urbanlens: error: " << error << "\n";
       return finish(ExitFailure);
     }
+    const auto pngDone = std::chrono::steady_clock::now();
     if (!exr.empty())
     {
       vtkNew<vtkGBufferEXRWriter> writer;
       writer->SetInputData(image);
       writer->SetFileName(exrTemporary.c_str());
+      writer->SetLayers(exrLayers);
+      writer->SetCompression(exrCompression);
       city.Messages.Watch(writer);
       writer->Write();
       if (*writer->GetLastError())
@@ -478,8 +502,10 @@ int CommandPanorama(const std::vector<std::string>& args)
       std::remove(exrTemporary.c_str());
       return finish(ExitFailure);
     }
-    const double total =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const auto end = std::chrono::steady_clock::now();
+    const double total = std::chrono::duration<double, std::milli>(end - start).count();
+    const double pngMs = std::chrono::duration<double, std::milli>(pngDone - writeStart).count();
+    const double exrMs = std::chrono::duration<double, std::milli>(end - pngDone).count();
     vtkFieldData* fd = image->GetFieldData();
     auto field = [fd](const char* name) {
       auto* a = vtkDataArray::SafeDownCast(fd->GetArray(name));
@@ -504,6 +530,8 @@ int CommandPanorama(const std::vector<std::string>& args)
         .Value("synthesis", field("SynthesisTime"))
         .Value("stylization", field("StylizationTime"))
         .Value("readback", field("ReadBackTime"))
+        .Value("png", pngMs)
+        .Value("exr", exr.empty() ? NAN : exrMs)
         .Value("total", total)
         .EndObject();
       w.BeginObject("outputs").Value("png", png);

@@ -180,7 +180,7 @@ struct vtkPanoramaPass::Internals
   vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
   vtkOpenGLRenderTimer Timer;
   bool TimerPending = false;
-  vtkMTimeType BuiltTime = 0;
+  vtkPanoramaSceneBuilder::InputStamp BuiltStamp; // what the uploaded scene was built from
   int BuiltCulling = vtkPanoramaSceneBuilder::HiddenCulling;
   bool BuiltTextures = true;
   std::string BuiltArray;
@@ -268,7 +268,7 @@ void vtkPanoramaPass::ReleaseGraphicsResources(vtkWindow* w)
   in.PhotoLayers = 0;
   in.VBO = nullptr;
   in.VAO = nullptr;
-  in.BuiltTime = 0;
+  in.BuiltStamp.clear();
   in.Width = in.Height = 0;
   in.Rendered = false;
   this->Superclass::ReleaseGraphicsResources(w);
@@ -293,7 +293,7 @@ void vtkPanoramaPass::SynthesisTimeFromTimer(bool wait)
 // The cameras and the vertex stream (CPU, vtkPanoramaSceneBuilder) and
 // their upload: the camera texture, the vertex buffer and the photo layers.
 bool vtkPanoramaPass::UploadScene(const vtkRenderState* s, vtkOpenGLRenderWindow* win, int culling,
-  vtkMTimeType mtime)
+  const vtkPanoramaSceneBuilder::InputStamp& stamp)
 {
   Internals& in = *this->Internal;
   vtkPanoramaSceneBuilder* builder = this->SceneBuilder;
@@ -353,7 +353,7 @@ bool vtkPanoramaPass::UploadScene(const vtkRenderState* s, vtkOpenGLRenderWindow
     VTK_UNSIGNED_CHAR, photoLayers ? appearance->GetPhotoTexels().data() : white);
   in.PhotoLayers = photoLayers;
   in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
-  in.BuiltTime = mtime;
+  in.BuiltStamp = stamp;
   in.BuiltCulling = culling;
   in.BuiltTextures = this->UseTextures;
   in.BuiltArray = in.Thematic.Array;
@@ -555,14 +555,14 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   // ---- Cameras and geometry (rebuilt only when something changed).
   auto t0 = std::chrono::steady_clock::now();
   vtkPanoramaSceneBuilder* builder = this->SceneBuilder;
-  const vtkMTimeType mtime =
-    builder->GetInputTime(this->CameraRig, s->GetPropArray(), s->GetPropArrayCount());
+  vtkPanoramaSceneBuilder::InputStamp stamp =
+    builder->GetInputStamp(this->CameraRig, s->GetPropArray(), s->GetPropArrayCount());
   const int culling = !this->SlabCulling ? vtkPanoramaSceneBuilder::NoCulling
     : this->HiddenCulling                 ? vtkPanoramaSceneBuilder::HiddenCulling
                                           : vtkPanoramaSceneBuilder::ClipCulling;
-  const bool rebuild = !in.VBO || mtime > in.BuiltTime || in.BuiltCulling != culling ||
+  const bool rebuild = !in.VBO || stamp != in.BuiltStamp || in.BuiltCulling != culling ||
     in.BuiltTextures != this->UseTextures || in.BuiltArray != in.Thematic.Array;
-  if (rebuild && !this->UploadScene(s, win, culling, mtime))
+  if (rebuild && !this->UploadScene(s, win, culling, stamp))
     return;
   this->LastTriangleCount = static_cast<long long>(in.VertexCount / 3);
 

@@ -66,6 +66,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkImageData;
@@ -287,7 +288,7 @@ private:
   ///@{
   /** The steps of Render(): scene upload, targets, shader variant, the one draw, its timing. */
   bool UploadScene(const vtkRenderState* s, vtkOpenGLRenderWindow* win, int culling,
-    vtkMTimeType mtime);
+    const std::vector<std::pair<const vtkObject*, vtkMTimeType>>& stamp);
   bool UpdateTargets(vtkOpenGLRenderWindow* win, int width, int height);
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* win, bool rebuilt);
   void Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, int width, int height);

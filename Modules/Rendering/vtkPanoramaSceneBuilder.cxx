@@ -138,17 +138,22 @@ int vtkPanoramaSceneBuilder::GetNumberOfCameras() const
   return static_cast<int>(this->Internal->Cameras.size());
 }
 
-vtkMTimeType vtkPanoramaSceneBuilder::GetInputTime(vtkTable* rig, vtkProp** props, int count) const
+vtkPanoramaSceneBuilder::InputStamp vtkPanoramaSceneBuilder::GetInputStamp(
+  vtkTable* rig, vtkProp** props, int count) const
 {
-  vtkMTimeType mtime = rig ? rig->GetMTime() : 0;
+  InputStamp stamp;
+  stamp.emplace_back(rig, rig ? rig->GetMTime() : 0);
   for (int i = 0; i < count; ++i)
   {
     vtkActor* actor;
     vtkPolyData* pd = InputOf(props[i], &actor);
     if (pd)
-      mtime = std::max({ mtime, actor->GetMTime(), pd->GetMTime() });
+    {
+      stamp.emplace_back(actor, actor->GetMTime());
+      stamp.emplace_back(pd, pd->GetMTime());
+    }
   }
-  return mtime;
+  return stamp;
 }
 
 bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)

@@ -19,6 +19,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkPanoramaAppearance;
@@ -60,8 +61,14 @@ public:
   /** The colour rule and photo layers (one of its own by default). */
   vtkPanoramaAppearance* GetAppearance() { return this->Appearance; }
 
-  /** Newest modification time of the rig, the actors and their inputs: a rebuild is due when it moves. */
-  vtkMTimeType GetInputTime(vtkTable* rig, vtkProp** props, int count) const;
+  /**
+   * What a build depends on: the rig, each actor and its input, each with
+   * its modification time. A rebuild is due when the stamp differs from the
+   * one built, in any object or time: setting an older rig (or polydata)
+   * again is a change although no time grew.
+   */
+  using InputStamp = std::vector<std::pair<const vtkObject*, vtkMTimeType>>;
+  InputStamp GetInputStamp(vtkTable* rig, vtkProp** props, int count) const;
 
   /**
    * Builds the cameras and the vertex stream. `rig` must have the columns of

@@ -239,6 +239,35 @@ TEST(PanoramaCli, StyleOptions)
   EXPECT_GT(xdog["timings_ms"]["stylization"].asDouble(), 0.0);
 }
 
+// --exr-layers and --exr-compression: bad names are usage errors; fewer
+// layers make a smaller file (uncompressed: 4 of the 40 bytes a pixel:
+// half colour, float position, normal and depth, uint camera id).
+TEST(PanoramaCli, ExrLayersAndCompression)
+{
+  const std::string dir = std::string(URBANLENS_TEMP_DIR);
+  Result bad = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --gbuffer x.exr --exr-compression dwaa -o /dev/null");
+  EXPECT_EQ(bad.Code, 2);
+  EXPECT_NE(bad.Err.find("--exr-compression must be none, rle, zips, zip or piz, not 'dwaa'"), std::string::npos)
+    << bad.Err;
+  Result layer = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --gbuffer x.exr --exr-layers depth,rgb -o /dev/null");
+  EXPECT_EQ(layer.Code, 2);
+  EXPECT_NE(layer.Err.find("not 'depth,rgb'"), std::string::npos) << layer.Err;
+  auto size = [&](const std::string& options) {
+    const std::string exr = dir + "/cli_layers.exr";
+    std::remove(exr.c_str());
+    Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 400 --exr-compression none " + options +
+      " --gbuffer '" + exr + "' -o '" + dir + "/cli_layers.png'");
+    EXPECT_EQ(r.Code, 0) << r.Err;
+    struct stat st;
+    return ::stat(exr.c_str(), &st) == 0 ? static_cast<double>(st.st_size) : 0.0;
+  };
+  const double all = size(""), depth = size("--exr-layers depth");
+  ASSERT_GT(depth, 0);
+  // 4 / 40 plus the header and line offsets, which weigh on a small image.
+  EXPECT_GT(depth / all, 4.0 / 40.0);
+  EXPECT_LT(depth / all, 0.15);
+}
+
 TEST(PanoramaCli, BuildingWithoutWallsIsAClearError)
 {
   Result r = Urbanlens("panorama '" + std::string(URBANLENS_TEST_DATA_DIR) + "/roof_only.gml' -o /dev/null");

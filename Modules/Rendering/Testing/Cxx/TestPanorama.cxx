@@ -59,6 +59,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include <algorithm>
+#include <sys/stat.h>
 
 namespace
 {
@@ -705,6 +707,8 @@ TEST(GBufferEXRWriter, RoundTripWithGeoreference)
   vtkNew<vtkGBufferEXRWriter> writer;
   writer->SetInputData(image);
   writer->SetFileName(file.c_str());
+  writer->SetCompression(vtkGBufferEXRWriter::PIZ);
+  writer->SetNumberOfThreads(2);
   writer->Write();
   ASSERT_STREQ(writer->GetLastError(), "");
 
@@ -715,8 +719,22 @@ TEST(GBufferEXRWriter, RoundTripWithGeoreference)
   image->GetDimensions(dims);
   ASSERT_EQ(W, dims[0]);
   ASSERT_EQ(H, dims[1]);
-  for (const char* ch : { "R", "G", "B", "A", "P.x", "P.y", "P.z", "N.x", "N.y", "N.z", "Z", "CameraId" })
-    EXPECT_NE(in.header().channels().findChannel(ch), nullptr) << ch;
+  EXPECT_EQ(in.header().compression(), Imf::PIZ_COMPRESSION);
+  // Each channel in the type its values need, and nothing else.
+  const std::pair<const char*, Imf::PixelType> channels[] = { { "R", Imf::HALF }, { "G", Imf::HALF },
+    { "B", Imf::HALF }, { "A", Imf::HALF }, { "P.x", Imf::FLOAT }, { "P.y", Imf::FLOAT }, { "P.z", Imf::FLOAT },
+    { "N.x", Imf::FLOAT }, { "N.y", Imf::FLOAT }, { "N.z", Imf::FLOAT }, { "Z", Imf::FLOAT },
+    { "CameraId", Imf::UINT } };
+  int count = 0;
+  for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it)
+    ++count;
+  EXPECT_EQ(count, 12);
+  for (const auto& c : channels)
+  {
+    const Imf::Channel* channel = in.header().channels().findChannel(c.first);
+    ASSERT_NE(channel, nullptr) << c.first;
+    EXPECT_EQ(channel->type, c.second) << c.first;
+  }
   const auto* origin = in.header().findTypedAttribute<Imf::V3dAttribute>("urbanlens.origin");
   ASSERT_NE(origin, nullptr);
   EXPECT_DOUBLE_EQ(origin->value().x, p.Reader->GetLocalOrigin()[0]);
@@ -724,27 +742,92 @@ TEST(GBufferEXRWriter, RoundTripWithGeoreference)
   const auto* srs = in.header().findTypedAttribute<Imf::StringAttribute>("urbanlens.srsName");
   ASSERT_NE(srs, nullptr);
   EXPECT_EQ(srs->value(), "urn:adv:crs:DE_DHDN_3GK4*DE_DHHN92_NH");
-  std::vector<float> px(static_cast<std::size_t>(W) * H), id(px.size());
+
+  // Every channel back, read by OpenEXR into planes of its own type.
+  const std::size_t n = static_cast<std::size_t>(W) * H;
+  std::vector<std::vector<float>> floats(11, std::vector<float>(n));
+  std::vector<unsigned int> ids(n);
   Imf::FrameBuffer fb;
-  fb.insert("P.x", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(px.data()), sizeof(float), sizeof(float) * W));
-  fb.insert("CameraId", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(id.data()), sizeof(float), sizeof(float) * W));
+  for (int c = 0; c < 11; ++c)
+    fb.insert(channels[c].first,
+      Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(floats[c].data()), sizeof(float), sizeof(float) * W));
+  fb.insert("CameraId", Imf::Slice(Imf::UINT, reinterpret_cast<char*>(ids.data()), sizeof(unsigned int),
+                          sizeof(unsigned int) * W));
   in.setFrameBuffer(fb);
   in.readPixels(dw.min.y, dw.max.y);
-  auto* pos = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("WorldPosition"));
-  auto* cam = vtkIntArray::SafeDownCast(image->GetPointData()->GetArray("CameraId"));
-  // Equal pixel for pixel, and not only NaN = NaN: most of the building's
-  // panorama is covered, so most pixels compare real positions.
-  long covered = 0;
+  vtkPointData* pd = image->GetPointData();
+  auto* color = vtkUnsignedCharArray::SafeDownCast(pd->GetArray("Color"));
+  vtkDataArray* sources[3] = { pd->GetArray("WorldPosition"), pd->GetArray("Normal"), pd->GetArray("Depth") };
+  auto* cam = vtkIntArray::SafeDownCast(pd->GetArray("CameraId"));
+  auto same = [](float a, float b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  // Equal pixel for pixel (colour: the 8-bit value back), and not only
+  // NaN = NaN: most of the building's panorama is covered.
+  long covered = 0, wrong = 0;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x)
     {
       const vtkIdType v = static_cast<vtkIdType>(H - 1 - y) * W + x; // EXR is top down
-      const float a = pos->GetComponent(v, 0), b = px[static_cast<std::size_t>(y) * W + x];
-      ASSERT_TRUE(a == b || (std::isnan(a) && std::isnan(b)));
-      ASSERT_EQ(static_cast<float>(cam->GetValue(v)), id[static_cast<std::size_t>(y) * W + x]);
-      covered += std::isfinite(b) && id[static_cast<std::size_t>(y) * W + x] >= 0;
+      const std::size_t e = static_cast<std::size_t>(y) * W + x;
+      for (int k = 0; k < 4; ++k)
+        wrong += std::lround(floats[k][e] * 255.0f) != color->GetValue(4 * v + k);
+      for (int k = 0; k < 7; ++k)
+      {
+        vtkDataArray* a = sources[k < 3 ? 0 : k < 6 ? 1 : 2];
+        wrong += !same(static_cast<float>(a->GetComponent(v, k % 3)), floats[4 + k][e]);
+      }
+      wrong += ids[e] != static_cast<unsigned int>(cam->GetValue(v));
+      covered += cam->GetValue(v) >= 0 && std::isfinite(floats[4][e]);
     }
+  EXPECT_EQ(wrong, 0);
   EXPECT_GT(covered, static_cast<long>(W) * H / 2);
+  // Background is the int -1's bits.
+  EXPECT_GT(std::count(ids.begin(), ids.end(), 0xFFFFFFFFu), 0);
+}
+
+// Only the layers asked for are written, and a bad input is one error
+// naming the file, with nothing left behind.
+TEST(GBufferEXRWriter, OnlyTheLayersAskedFor)
+{
+  Pipeline p("CityGML_v2.gml", "", 200);
+  p.Panorama->Update();
+  const std::string file = std::string(URBANLENS_TEMP_DIR) + "/gbuffer_layers.exr";
+  int layers = 0;
+  ASSERT_TRUE(vtkGBufferEXRWriter::LayersFromNames("depth,camera", layers));
+  EXPECT_FALSE(vtkGBufferEXRWriter::LayersFromNames("depth,colour", layers));
+  EXPECT_EQ(layers, vtkGBufferEXRWriter::DepthLayer | vtkGBufferEXRWriter::CameraIdLayer);
+  vtkNew<vtkGBufferEXRWriter> writer;
+  writer->SetInputData(p.Panorama->GetOutput());
+  writer->SetFileName(file.c_str());
+  writer->SetLayers(layers);
+  writer->SetCompression(vtkGBufferEXRWriter::NoCompression);
+  writer->Write();
+  ASSERT_STREQ(writer->GetLastError(), "");
+  {
+    Imf::InputFile in(file.c_str());
+    std::vector<std::string> names;
+    for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it)
+      names.push_back(it.name());
+    EXPECT_EQ(names, (std::vector<std::string>{ "CameraId", "Z" }));
+    EXPECT_EQ(in.header().compression(), Imf::NO_COMPRESSION);
+  }
+  std::ostringstream text;
+  writer->Print(text);
+  for (const char* setting : { "Layers: depth camera", "Compression: none", "NumberOfThreads: 0" })
+    EXPECT_NE(text.str().find(setting), std::string::npos) << setting << " missing from\n" << text.str();
+
+  vtkNew<vtkImageData> empty;
+  empty->SetDimensions(4, 4, 1);
+  const std::string bad = std::string(URBANLENS_TEMP_DIR) + "/gbuffer_bad.exr";
+  std::remove(bad.c_str());
+  vtkNew<vtkGBufferEXRWriter> refused;
+  refused->SetInputData(empty);
+  refused->SetFileName(bad.c_str());
+  refused->Write();
+  EXPECT_NE(std::string(refused->GetLastError()).find(bad + ": the image lacks the 4-component unsigned char point array 'Color'"),
+    std::string::npos)
+    << refused->GetLastError();
+  struct stat st;
+  EXPECT_NE(::stat(bad.c_str(), &st), 0);
 }
 }
 
@@ -907,4 +990,36 @@ TEST(PanoramaPass, PrintSelfShowsEverySetting)
          "Markers: 1", "Thematic: array", "ThematicArray: Height", "ThematicRange: -2 9",
          "ColorTable", "Culling: Hidden", "PhotoSize", "LastSynthesisTime" })
     EXPECT_NE(text.find(setting), std::string::npos) << setting << " missing from\n" << text;
+}
+
+// Setting an older rig table again (its modification time below that of the
+// rig built last) must rebuild the scene: the pass must compare which
+// objects it built from, not only whether a time stamp grew.
+TEST(PanoramaPass, AnOlderRigSetAgainIsRebuilt)
+{
+  Pipeline p("berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 600);
+  PanoramaWindow view(p); // built from the rig's output
+  vtkNew<vtkTable> older;
+  older->DeepCopy(p.Cameras());
+  p.Rig->SetBuildingIndex(p.Building == 0 ? 1 : 0);
+  p.Rig->Update();
+  vtkNew<vtkTable> newer;
+  newer->DeepCopy(p.Cameras());
+  ASSERT_LT(older->GetMTime(), newer->GetMTime());
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(view.Window);
+  auto render = [&](vtkTable* rig, vtkImageData* image) {
+    view.Pass->SetCameraRig(rig);
+    view.Window->Render();
+    ASSERT_TRUE(view.Pass->ReadBack(win, image));
+  };
+  vtkNew<vtkImageData> first, other, again;
+  render(older, first);
+  render(newer, other);
+  render(older, again);
+  // The two rigs show different buildings; the last picture must be the first's.
+  ASSERT_NE(first->GetNumberOfPoints(), other->GetNumberOfPoints());
+  ASSERT_EQ(first->GetNumberOfPoints(), again->GetNumberOfPoints());
+  for (const char* name : { "Color", "CameraId", "Depth", "WorldPosition" })
+    EXPECT_EQ(DifferentValues(first->GetPointData()->GetArray(name), again->GetPointData()->GetArray(name)), 0)
+      << name;
 }
