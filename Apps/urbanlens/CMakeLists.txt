@@ -12,7 +12,7 @@ add_executable(urbanlens
   TempFiles.cxx
   OutputFiles.cxx)
 find_package(X11 REQUIRED)
-target_link_libraries(urbanlens PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView
+target_link_libraries(urbanlens PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView OpenEXR::OpenEXR
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOCityGML VTK::ImagingCore
   VTK::RenderingOpenGL2 VTK::opengl VTK::glew X11::X11)
 target_include_directories(urbanlens PRIVATE "${CMAKE_SOURCE_DIR}/Apps")

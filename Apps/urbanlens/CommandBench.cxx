@@ -11,6 +11,7 @@
 #include "CityLoader.h"
 #include "Commands.h"
 #include "JsonWriter.h"
+#include "OutputFiles.h"
 
 #include "vtkActor.h"
 #include "vtkBuildingPolygonBuilder.h"
@@ -22,6 +23,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFacadeExtractor.h"
 #include "vtkFieldData.h"
+#include "vtkGBufferEXRWriter.h"
 #include "vtkImageAppend.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
@@ -40,7 +42,13 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtk_glew.h"
 
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfOutputFile.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -76,6 +84,8 @@ struct Row
   double StylizationXDoG = NAN; // Stylization is the edge style's
   double Stock = NAN, StockNoAA = NAN, Single = NAN, OneCamera = NAN;
   double StockCold = NAN; // first stock run: geometry upload included
+  double FirstFrame = NAN, FirstExr = NAN, StockFirst = NAN; // fresh panoramas, files written
+  double FloatExr = NAN; // the same EXR as 12 float planes, one thread
   double Covered = NAN, OneCameraCovered = NAN; // fraction of the pixels showing geometry
   double OneCameraSynthesis = NAN;
 };
@@ -210,10 +220,35 @@ struct StockScene
   }
 };
 
+// Ours as an application sets it up: a fresh off-screen window whose
+// renderer runs vtkPanoramaPass on the model (the panorama goes to the
+// pass's own targets, so the window stays small).
+struct OursScene
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkOpenGLRenderer> Renderer;
+  vtkNew<vtkPanoramaPass> Pass;
+  vtkNew<vtkPolyDataMapper> Mapper;
+  vtkNew<vtkActor> Actor;
+  OursScene(vtkPolyData* geometry, vtkTable* rig)
+  {
+    this->Window->SetOffScreenRendering(true);
+    this->Window->SetSize(64, 64);
+    this->Pass->SetCameraRig(rig);
+    this->Pass->DisplayColorOff();
+    this->Renderer->SetPass(this->Pass);
+    this->Mapper->SetInputData(geometry);
+    this->Actor->SetMapper(this->Mapper);
+    this->Renderer->AddActor(this->Actor);
+    this->Window->AddRenderer(this->Renderer);
+  }
+};
+
 struct Bench
 {
   int Repeat = 5;
   bool OursOnly = false; // --ours-only: no stock, single or 1-camera baselines (profiling)
+  std::string Scratch; // folder of the first frames' files
   vtkNew<vtkRenderWindow> Window;
   std::string Renderer;
 
@@ -231,20 +266,9 @@ struct Bench
   // uploaded geometry, as an application re-rendering the overview does.
   void Ours(const Model& m, vtkTable* rig, Row& row)
   {
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(true);
-    window->SetSize(64, 64);
-    vtkNew<vtkOpenGLRenderer> ren;
-    vtkNew<vtkPanoramaPass> pass;
-    pass->SetCameraRig(rig);
-    pass->DisplayColorOff();
-    ren->SetPass(pass);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(m.Geometry);
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    ren->AddActor(actor);
-    window->AddRenderer(ren);
+    OursScene scene(m.Geometry, rig);
+    vtkRenderWindow* window = scene.Window;
+    vtkPanoramaPass* pass = scene.Pass;
     vtkNew<vtkImageData> image;
     window->Render();
     row.Setup = pass->GetLastSetupTime();
@@ -297,41 +321,46 @@ struct Bench
     pass->ReleaseGraphicsResources(window);
   }
 
-  // Stock VTK: one orthographic render per façade, grabbed and appended.
-  // Returns the warm median; `cold` gets the first run (uploads included).
-  double Stock(const Model& m, vtkTable* rig, int H, bool defaultMultisampling, double* cold = nullptr)
+  // Stock VTK's panorama: one orthographic render per façade, grabbed and
+  // appended.
+  static vtkSmartPointer<vtkImageData> StockPanorama(StockScene& scene, vtkTable* rig, int H)
   {
-    StockScene scene(m.Geometry, defaultMultisampling);
     vtkRenderWindow* window = scene.Window;
     vtkCamera* cam = scene.Renderer->GetActiveCamera();
     cam->ParallelProjectionOn();
     std::vector<vtkMCOPCameraTable::Camera> cameras;
     std::string error;
     vtkMCOPCameraTable::Read(rig, cameras, error);
-    auto once = [&]() {
-      vtkNew<vtkImageAppend> append;
-      append->SetAppendAxis(0);
-      for (const vtkMCOPCameraTable::Camera& c : cameras)
-      {
-        const int w = c.ViewportX1 - c.ViewportX0;
-        if (w <= 0)
-          continue;
-        window->SetSize(w, H);
-        cam->SetPosition(c.Position);
-        cam->SetFocalPoint(c.FocalPoint);
-        cam->SetViewUp(c.ViewUp);
-        cam->SetParallelScale(0.5 * c.WindowHeight);
-        cam->SetClippingRange(c.ClipNear, c.ClipFar);
-        window->Render();
-        vtkNew<vtkWindowToImageFilter> grab;
-        grab->SetInput(window);
-        grab->Update();
-        vtkNew<vtkImageData> copy;
-        copy->ShallowCopy(grab->GetOutput());
-        append->AddInputData(copy);
-      }
-      append->Update();
-    };
+    vtkNew<vtkImageAppend> append;
+    append->SetAppendAxis(0);
+    for (const vtkMCOPCameraTable::Camera& c : cameras)
+    {
+      const int w = c.ViewportX1 - c.ViewportX0;
+      if (w <= 0)
+        continue;
+      window->SetSize(w, H);
+      cam->SetPosition(c.Position);
+      cam->SetFocalPoint(c.FocalPoint);
+      cam->SetViewUp(c.ViewUp);
+      cam->SetParallelScale(0.5 * c.WindowHeight);
+      cam->SetClippingRange(c.ClipNear, c.ClipFar);
+      window->Render();
+      vtkNew<vtkWindowToImageFilter> grab;
+      grab->SetInput(window);
+      grab->Update();
+      vtkNew<vtkImageData> copy;
+      copy->ShallowCopy(grab->GetOutput());
+      append->AddInputData(copy);
+    }
+    append->Update();
+    return append->GetOutput();
+  }
+
+  // Stock VTK, warm median; `cold` gets the first run (uploads included).
+  double Stock(const Model& m, vtkTable* rig, int H, bool defaultMultisampling, double* cold = nullptr)
+  {
+    StockScene scene(m.Geometry, defaultMultisampling);
+    auto once = [&]() { StockPanorama(scene, rig, H); };
     const auto c0 = Clock::now();
     once();
     if (cold)
@@ -344,6 +373,87 @@ struct Bench
       t.push_back(Ms(t0, Clock::now()));
     }
     return Median(t);
+  }
+
+  // What a user waits for once the file is read: a fresh window and pass,
+  // the CPU setup, target allocation, synthesis, stylization (edges), the
+  // first read-back into fresh memory, the PNG and the EXR written.
+  double FirstFrame(const Model& m, vtkTable* rig, double& exrMs)
+  {
+    const std::string png = this->Scratch + "/first.png", exr = this->Scratch + "/first.exr";
+    const auto t0 = Clock::now();
+    OursScene scene(m.Geometry, rig);
+    vtkRenderWindow* window = scene.Window;
+    vtkPanoramaPass* pass = scene.Pass;
+    pass->GetStylization()->SetStyleToEdges();
+    window->Render();
+    vtkNew<vtkImageData> image;
+    pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), image);
+    std::string error;
+    WritePNG(image, png, png, error);
+    const auto t1 = Clock::now();
+    vtkNew<vtkGBufferEXRWriter> writer;
+    writer->SetInputData(image);
+    writer->SetFileName(exr.c_str());
+    writer->Write();
+    const auto t2 = Clock::now();
+    exrMs = Ms(t1, t2);
+    this->LastFloatExr = FloatPlanesExr(image, this->Scratch + "/float.exr");
+    pass->ReleaseGraphicsResources(window);
+    return Ms(t0, t2);
+  }
+  double LastFloatExr = NAN;
+
+  // The obvious alternative to vtkGBufferEXRWriter, as the CLI wrote it
+  // before issue 13: every value through GetComponent into 12 new float32
+  // planes, ZIP in one thread. Returns its time (ms).
+  static double FloatPlanesExr(vtkImageData* image, const std::string& path)
+  {
+    const auto t0 = Clock::now();
+    int dims[3];
+    image->GetDimensions(dims);
+    const int W = dims[0], H = dims[1];
+    const std::pair<const char*, int> sources[] = { { "Color", 0 }, { "Color", 1 }, { "Color", 2 }, { "Color", 3 },
+      { "WorldPosition", 0 }, { "WorldPosition", 1 }, { "WorldPosition", 2 }, { "Normal", 0 }, { "Normal", 1 },
+      { "Normal", 2 }, { "Depth", 0 }, { "CameraId", 0 } };
+    const char* names[] = { "R", "G", "B", "A", "P.x", "P.y", "P.z", "N.x", "N.y", "N.z", "Z", "CameraId" };
+    std::vector<std::vector<float>> planes;
+    Imf::Header header(W, H);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    Imf::FrameBuffer fb;
+    for (int c = 0; c < 12; ++c)
+    {
+      vtkDataArray* a = image->GetPointData()->GetArray(sources[c].first);
+      const float scale = c < 4 ? 1 / 255.f : 1.f;
+      std::vector<float> plane(static_cast<std::size_t>(W) * H);
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+          plane[static_cast<std::size_t>(y) * W + x] =
+            static_cast<float>(a->GetComponent(static_cast<vtkIdType>(H - 1 - y) * W + x, sources[c].second)) * scale;
+      planes.push_back(std::move(plane));
+      header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
+      fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes.back().data()), sizeof(float),
+                            sizeof(float) * W));
+    }
+    {
+      Imf::OutputFile file(path.c_str(), header, 0);
+      file.setFrameBuffer(fb);
+      file.writePixels(H);
+    }
+    return Ms(t0, Clock::now());
+  }
+
+  // Stock VTK's first panorama (fresh window, no multisampling, like ours)
+  // and its PNG.
+  double StockFirst(const Model& m, vtkTable* rig, int H)
+  {
+    const std::string png = this->Scratch + "/stock.png";
+    const auto t0 = Clock::now();
+    StockScene scene(m.Geometry);
+    vtkSmartPointer<vtkImageData> image = StockPanorama(scene, rig, H);
+    std::string error;
+    WritePNG(image, png, png, error);
+    return Ms(t0, Clock::now());
   }
 
   // One camera, the same geometry, the same pixel count.
@@ -373,9 +483,13 @@ struct Bench
     Row row;
     row.Model = label;
     vtkSmartPointer<vtkTable> rig = RigFor(m, pixels, 16384);
+    // First frames before the warm runs, each in fresh windows.
+    row.FirstFrame = this->FirstFrame(m, rig, row.FirstExr);
+    row.FloatExr = this->LastFloatExr;
     this->Ours(m, rig, row);
     if (this->OursOnly)
       return row;
+    row.StockFirst = this->StockFirst(m, rig, row.Height);
     if (stock)
     {
       row.Stock = this->Stock(m, rig, row.Height, true, &row.StockCold);
@@ -600,6 +714,24 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   Bench bench;
   bench.Repeat = repeat;
   bench.OursOnly = oursOnly;
+  char scratch[] = "/tmp/urbanlens-bench-XXXXXX";
+  if (!::mkdtemp(scratch))
+  {
+    std::cerr << "urbanlens: error: cannot create a scratch folder in /tmp: " << std::strerror(errno) << "\n";
+    return ExitFailure;
+  }
+  bench.Scratch = scratch;
+  // The first frames' files go when the run ends, however it ends here.
+  struct RemoveScratch
+  {
+    std::string Dir;
+    ~RemoveScratch()
+    {
+      for (const char* f : { "/first.png", "/first.exr", "/float.exr", "/stock.png" })
+        std::remove((this->Dir + f).c_str());
+      ::rmdir(this->Dir.c_str());
+    }
+  } removeScratch{ scratch };
   std::vector<Row> table1, scaling, pixelRows;
 
   std::cerr << "urbanlens bench: preparing models\n";
@@ -725,7 +857,10 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
         "weighs more where fewer pixels are covered; the tower series below compares at equal coverage). "
         "Multisampling is off in *single* and *ours*. *stylization* = the post-process stage alone "
         "(vtkPanoramaStylization, GPU time) on the same synthesis, edge enhancement from the G-buffers / XDoG on "
-        "the colour; not part of *total*.\n\n";
+        "the colour; not part of *total*. *first frame* = all a fresh panorama costs once the file is read "
+        "(new window and pass, CPU setup, target allocation, synthesis, edge stylization, first read-back, PNG and "
+        "G-buffer EXR written), against *stock first* = stock VTK's first panorama in a fresh window (one render + "
+        "grab per façade, no multisampling, like ours) and its PNG.\n\n";
   // Two tables per series: the paper's stages, then the baselines.
   auto stageTable = [&md](const std::vector<Row>& rows) {
     md << "| model | vertices | drawn triangles | cameras | pixels | covered % | setup ms | synthesis ms | "
@@ -736,6 +871,16 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
          << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2) << " | " << Fixed(r.Stylization, 2) << " / "
          << Fixed(r.StylizationXDoG, 2) << " | " << Fixed(r.ReadBack) << " | "
          << Fixed(r.Total) << " |\n";
+  };
+  // What a user waits for: the first frame, files written, against stock
+  // VTK's first panorama in the same run.
+  auto firstTable = [&md](const std::vector<Row>& rows) {
+    md << "\n| model | cameras | pixels | first frame ms (ours) | of which EXR ms | EXR as 12 float planes, 1 thread ms | "
+          "stock first ms | stock first/ours |\n|---|---:|---|---:|---:|---:|---:|---:|\n";
+    for (const Row& r : rows)
+      md << "| " << r.Model << " | " << r.Cameras << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | " << Fixed(r.FirstFrame)
+         << " | " << Fixed(r.FirstExr) << " | " << Fixed(r.FloatExr) << " | " << Fixed(r.StockFirst) << " | " << Fixed(r.StockFirst / r.FirstFrame, 2)
+         << " |\n";
   };
   // Synthesis per covered pixel: each covered pixel is shaded and
   // written, the background only cleared.
@@ -756,11 +901,13 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   };
   md << "## Panorama stages (the paper's Table 1) against stock VTK and a single camera\n\n";
   stageTable(table1);
+  firstTable(table1);
   md << "\nPaper (GTX 580): 22.7k vertices, 11 cameras, 5.58 MP: synthesis 1.45 ms, read-back 262.75 ms, "
         "total 669.95 ms; 1.1M vertices, 49 cameras: synthesis 10.16 ms (Pasewaldt et al. 2013, Table 1).\n";
   baselineTable(table1);
   md << "\n## Scaling with the number of cameras (generated round towers, ~1 MP)\n\n";
   stageTable(scaling);
+  firstTable(scaling);
   baselineTable(scaling);
   if (scaling.size() >= 2)
   {
@@ -775,6 +922,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   }
   md << "\n## Scaling with the number of pixels (" << models[2].Name << ")\n\n";
   stageTable(pixelRows);
+  firstTable(pixelRows);
   baselineTable(pixelRows);
   md << "\n## Reader: vtkCityGMLBuildingReader against VTK's vtkCityGMLReader (LOD 2)\n\n"
      << "Each measurement runs in a fresh process: *cold* is its first read (includes first-use costs "
@@ -797,7 +945,7 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   }
   // Goal check, from the rows above: how many of the rows it applies to
   // meet it.
-  urbanlens::Goal stockGoal, stockNoAAGoal, flatGoal, singleGoal, readerGoal, memoryGoal;
+  urbanlens::Goal stockGoal, stockNoAAGoal, flatGoal, singleGoal, readerGoal, memoryGoal, firstGoal, firstBigGoal;
   for (const std::vector<Row>* rows : { &table1, &scaling })
     for (const Row& r : *rows)
     {
@@ -805,6 +953,12 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
       {
         stockGoal.Add(r.Stock / r.Total >= 5);
         stockNoAAGoal.Add(r.StockNoAA / r.Total >= 5);
+      }
+      if (std::isfinite(r.StockFirst))
+      {
+        firstGoal.Add(r.StockFirst > r.FirstFrame);
+        if (r.Cameras >= 40 && r.Pixels >= 4e6)
+          firstBigGoal.Add(r.StockFirst / r.FirstFrame >= 3);
       }
       if (std::isfinite(r.OneCamera))
         flatGoal.Add(r.Total / r.OneCamera <= 1.3);
@@ -827,6 +981,8 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
   md << "\n## Goals (issue 4)\n\n| goal | verdict |\n|---|---|\n"
      << "| stock/ours >= 5 at >= 40 cameras, stock with VTK's defaults | " << stockGoal.Verdict() << " |\n"
      << "| the same against stock without multisampling | " << stockNoAAGoal.Verdict() << " |\n"
+     << "| first frame (files written) faster than stock VTK's first panorama, every row | " << firstGoal.Verdict() << " |\n"
+     << "| the same >= 3x at >= 40 cameras and >= 4 MP (issue 13) | " << firstBigGoal.Verdict() << " |\n"
      << "| ours/1-camera <= 1.3: flat in the number of cameras | " << flatGoal.Verdict() << " |\n"
      << "| ours/single <= 1.3 against stock VTK's 8-bit single render | " << singleGoal.Verdict() << " |\n"
      << "| reader >= 2x VTK's warm throughput (files VTK reads) | " << readerGoal.Verdict() << " |\n"
@@ -862,6 +1018,10 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
           .Value("single_ms", r.Single)
           .Value("one_camera_ms", r.OneCamera)
           .Value("stock_cold_ms", r.StockCold)
+          .Value("first_frame_ms", r.FirstFrame)
+          .Value("first_frame_exr_ms", r.FirstExr)
+          .Value("exr_float_planes_ms", r.FloatExr)
+          .Value("stock_first_ms", r.StockFirst)
           .Value("one_camera_synthesis_ms", r.OneCameraSynthesis)
           .EndObject();
       }

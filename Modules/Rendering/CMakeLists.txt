@@ -16,4 +16,4 @@ vtk_module_add_module(UrbanLens::Rendering
   CLASSES vtkPanoramaPass vtkMCOPPanorama vtkUrbanLensPalette vtkPanoramaAppearance
     vtkPanoramaSceneBuilder vtkPanoramaViewport vtkPanoramaDisplayPass vtkPanoramaStylization
   SOURCES PanoramaGeometry.cxx vtkPanoramaArrayTexture.cxx ${shader_sources}
-  PRIVATE_HEADERS PanoramaGeometry.h vtkPanoramaArrayTexture.h ${shader_headers})
+  PRIVATE_HEADERS PanoramaGeometry.h PanoramaTarget.h vtkPanoramaArrayTexture.h ${shader_headers})

@@ -1,6 +1,7 @@
 #include "vtkPanoramaPass.h"
 
 #include "PanoramaGeometry.h"
+#include "PanoramaTarget.h"
 #include "vtkPanoramaAppearance.h"
 #include "vtkPanoramaArrayTexture.h"
 #include "vtkPanoramaDisplayPass.h"
@@ -368,21 +369,10 @@ bool vtkPanoramaPass::UpdateTargets(vtkOpenGLRenderWindow* win, int W, int H)
   if (in.FBO && in.Width == W && in.Height == H)
     return false;
   vtkOpenGLState* ostate = win->GetState();
+  // Colour in 8 bits (all PNG needs); the G-buffers in 32-bit float.
+  // Every byte per pixel counts on a software rasterizer.
   for (int i = 0; i < 3; ++i)
-  {
-    auto& t = in.Targets[i];
-    if (t)
-      t->ReleaseGraphicsResources(win);
-    t = vtkSmartPointer<vtkTextureObject>::New();
-    t->SetContext(win);
-    t->SetMinificationFilter(vtkTextureObject::Nearest);
-    t->SetMagnificationFilter(vtkTextureObject::Nearest);
-    t->SetWrapS(vtkTextureObject::ClampToEdge);
-    t->SetWrapT(vtkTextureObject::ClampToEdge);
-    // Colour in 8 bits (all PNG needs); the G-buffers in 32-bit float.
-    // Every byte per pixel counts on a software rasterizer.
-    t->Create2D(W, H, 4, i == 0 ? VTK_UNSIGNED_CHAR : VTK_FLOAT, false);
-  }
+    urbanlens::RemakeTarget(in.Targets[i], win, W, H, 4, i == 0 ? VTK_UNSIGNED_CHAR : VTK_FLOAT);
   if (in.FBO)
     in.FBO->ReleaseGraphicsResources(win);
   in.FBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();

@@ -1,5 +1,6 @@
 #include "vtkPanoramaStylization.h"
 
+#include "PanoramaTarget.h"
 #include "vtkPanoramaStylizationFS.h"
 
 #include "vtkMath.h"
@@ -24,22 +25,13 @@ vtkStandardNewMacro(vtkPanoramaStylization);
 
 namespace
 {
-// A texture of the panorama's size, nearest sampling (texelFetch only).
+// A target of the panorama's size, kept while the size holds.
 void Ready(vtkSmartPointer<vtkTextureObject>& t, vtkOpenGLRenderWindow* win, int W, int H,
   int components, int type)
 {
-  if (t && t->GetContext() == win && static_cast<int>(t->GetWidth()) == W &&
-    static_cast<int>(t->GetHeight()) == H)
-    return;
-  if (t)
-    t->ReleaseGraphicsResources(win);
-  t = vtkSmartPointer<vtkTextureObject>::New();
-  t->SetContext(win);
-  t->SetMinificationFilter(vtkTextureObject::Nearest);
-  t->SetMagnificationFilter(vtkTextureObject::Nearest);
-  t->SetWrapS(vtkTextureObject::ClampToEdge);
-  t->SetWrapT(vtkTextureObject::ClampToEdge);
-  t->Create2D(W, H, components, type, false);
+  if (!t || t->GetContext() != win || static_cast<int>(t->GetWidth()) != W ||
+    static_cast<int>(t->GetHeight()) != H)
+    urbanlens::RemakeTarget(t, win, W, H, components, type);
 }
 }
 
