@@ -137,8 +137,8 @@ void vtkGBufferEXRWriter::WriteData()
     ((layers & CameraIdLayer) && !(camera = array(static_cast<vtkIntArray*>(nullptr), "CameraId", 1))))
     return;
 
-  // Colour: 8 bits to half by table, top down; exact, as every k / 255 is
-  // within half's precision of itself.
+  // Colour: 8 bits to half by table, top down; half's 11-bit mantissa keeps
+  // every k / 255 within an eighth of a level, so round(255 h) gives k back.
   std::vector<half> rgba;
   if (color)
   {

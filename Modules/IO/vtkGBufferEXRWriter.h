@@ -4,8 +4,8 @@
  *
  * Input: the vtkImageData of vtkMCOPPanorama. Layers (SetLayers, all by
  * default) and their channels, each in the type its values need:
- * - Color: `R`, `G`, `B`, `A` (Color / 255) as HALF (8-bit values are
- *   exact in half),
+ * - Color: `R`, `G`, `B`, `A` (Color / 255) as HALF (every 8-bit value
+ *   comes back as round(255 h)),
  * - Position: `P.x`, `P.y`, `P.z` (WorldPosition, the local frame), FLOAT,
  * - Normal: `N.x`, `N.y`, `N.z`, FLOAT,
  * - Depth: `Z` (m along the view), FLOAT,
