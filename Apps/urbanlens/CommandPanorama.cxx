@@ -1,5 +1,6 @@
 // `urbanlens panorama FILE [--building ID | --all] [-o OUT] [--gbuffer OUT.exr]
-//  [--max-size PIXELS] [--near M] [--far M] [--json] [--keep-going]`
+//  [--max-size PIXELS] [--near M] [--far M] [--style none|edges|xdog] [style parameters]
+//  [--json] [--keep-going]`
 #include "CityLoader.h"
 #include "Commands.h"
 #include "JsonWriter.h"
@@ -19,6 +20,7 @@
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPanoramaPass.h"
+#include "vtkPanoramaStylization.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
 #include "vtkUrbanLensImageReader.h"
@@ -41,8 +43,11 @@
 namespace
 {
 const char* Usage = "usage: urbanlens panorama FILE [--building ID | --all] [-o OUT.png|DIR] "
-                    "[--gbuffer OUT.exr|DIR] [--max-size PIXELS] [--near M] [--far M] [--thematic INDEX.json | "
-                    "--thematic-array NAME | --panorama-raster FILE] [--colormap NAME] [--range MIN MAX] [--json] "
+                    "[--gbuffer OUT.exr|DIR] [--exr-layers color,position,normal,depth,camera|all] "
+                    "[--exr-compression none|rle|zips|zip|piz] [--max-size PIXELS] [--near M] [--far M] [--thematic INDEX.json | "
+                    "--thematic-array NAME | --panorama-raster FILE] [--colormap NAME] [--range MIN MAX] "
+                    "[--style none|edges|xdog] [--edge-depth M] [--edge-angle DEG] [--xdog-sigma PX] "
+                    "[--xdog-k K] [--xdog-p P] [--xdog-epsilon E] [--xdog-phi PHI] [--xdog-color MIX] [--json] "
                     "[--keep-going]";
 
 bool ParseNumber(const std::string& text, double& value)
@@ -50,6 +55,33 @@ bool ParseNumber(const std::string& text, double& value)
   char* end = nullptr;
   value = std::strtod(text.c_str(), &end);
   return end && *end == '\0' && !text.empty() && std::isfinite(value);
+}
+
+// The stylization's options: --style and its parameters, each checked
+// against the setting's range (the class would clamp silently).
+struct StyleParameter
+{
+  const char* Option;
+  double Minimum, Maximum;
+  void (vtkPanoramaStylization::*Set)(double);
+};
+const StyleParameter StyleParameters[] = {
+  { "--edge-depth", 0.0, 1.0e6, &vtkPanoramaStylization::SetDepthThreshold },
+  { "--edge-angle", 0.0, 180.0, &vtkPanoramaStylization::SetNormalAngle },
+  { "--xdog-sigma", 0.3, 10.0, &vtkPanoramaStylization::SetSigma },
+  { "--xdog-k", 1.01, 5.0, &vtkPanoramaStylization::SetK },
+  { "--xdog-p", 0.0, 200.0, &vtkPanoramaStylization::SetSharpness },
+  { "--xdog-epsilon", -1.0, 2.0, &vtkPanoramaStylization::SetEpsilon },
+  { "--xdog-phi", 0.0, 1000.0, &vtkPanoramaStylization::SetPhi },
+  { "--xdog-color", 0.0, 1.0, &vtkPanoramaStylization::SetColorMix },
+};
+
+const StyleParameter* FindStyleParameter(const std::string& option)
+{
+  for (const StyleParameter& p : StyleParameters)
+    if (option == p.Option)
+      return &p;
+  return nullptr;
 }
 
 std::string Sanitize(const std::string& id)
@@ -93,8 +125,11 @@ int CommandPanorama(const std::vector<std::string>& args)
   std::string file, building, out, gbuffer, thematic, thematicArray, panoramaRaster, colormap = "viridis";
   double rangeMin = 0.0, rangeMax = 1.0;
   bool all = false, json = false, keepGoing = false;
+  int exrLayers = vtkGBufferEXRWriter::AllLayers, exrCompression = vtkGBufferEXRWriter::ZIP;
   double maxSize = 2048, nearDistance = 1.0, farDistance = -1.0;
   ReaderOptions readerOptions;
+  vtkNew<vtkMCOPPanorama> panorama;
+  vtkPanoramaStylization* style = panorama->GetStylization();
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -117,6 +152,24 @@ int CommandPanorama(const std::vector<std::string>& args)
       ;
     else if (a == "--gbuffer" && value(gbuffer))
       ;
+    else if (a == "--exr-layers" && value(v))
+    {
+      if (!vtkGBufferEXRWriter::LayersFromNames(v, exrLayers))
+      {
+        std::cerr << "urbanlens: error: --exr-layers takes a comma-separated list of color, position, normal, "
+                     "depth, camera, or all; not '"
+                  << v << "'\n";
+        return ExitUsage;
+      }
+    }
+    else if (a == "--exr-compression" && value(v))
+    {
+      if (!vtkGBufferEXRWriter::CompressionFromName(v, exrCompression))
+      {
+        std::cerr << "urbanlens: error: --exr-compression must be none, rle, zips, zip or piz, not '" << v << "'\n";
+        return ExitUsage;
+      }
+    }
     else if (a == "--thematic" && value(thematic))
       ;
     else if (a == "--thematic-array" && value(thematicArray))
@@ -140,6 +193,27 @@ int CommandPanorama(const std::vector<std::string>& args)
         return ExitUsage;
       }
       i += 2;
+    }
+    else if (a == "--style" && value(v))
+    {
+      int s = 0;
+      if (!vtkPanoramaStylization::StyleFromName(v.c_str(), s))
+      {
+        std::cerr << "urbanlens: error: --style must be none, edges or xdog, not '" << v << "'\n";
+        return ExitUsage;
+      }
+      style->SetStyle(s);
+    }
+    else if (const StyleParameter* p = FindStyleParameter(a))
+    {
+      double number = 0;
+      if (!value(v) || !ParseNumber(v, number) || number < p->Minimum || number > p->Maximum)
+      {
+        std::cerr << "urbanlens: error: " << a << " must be a number in [" << p->Minimum << ", "
+                  << p->Maximum << "], not '" << v << "'\n";
+        return ExitUsage;
+      }
+      (style->*(p->Set))(number);
     }
     else if (a == "--max-size" && value(v))
     {
@@ -294,7 +368,6 @@ int CommandPanorama(const std::vector<std::string>& args)
   rig->SetMaximumSize(static_cast<int>(maxSize));
   rig->SetNearDistance(nearDistance);
   rig->SetFarDistance(farDistance);
-  vtkNew<vtkMCOPPanorama> panorama;
   panorama->SetInputConnection(0, triangulator->GetOutputPort());
   panorama->SetCameraRigConnection(rig->GetOutputPort());
   city.Messages.Watch(triangulator);
@@ -401,16 +474,20 @@ int CommandPanorama(const std::vector<std::string>& args)
     const std::string pngTemporary = png + TemporarySuffix() + ".png";
     const std::string exrTemporary = exr + TemporarySuffix() + ".exr";
     std::string error;
+    const auto writeStart = std::chrono::steady_clock::now();
     if (!WritePNG(image, pngTemporary, png, error))
     {
       std::cerr << "urbanlens: error: " << error << "\n";
       return finish(ExitFailure);
     }
+    const auto pngDone = std::chrono::steady_clock::now();
     if (!exr.empty())
     {
       vtkNew<vtkGBufferEXRWriter> writer;
       writer->SetInputData(image);
       writer->SetFileName(exrTemporary.c_str());
+      writer->SetLayers(exrLayers);
+      writer->SetCompression(exrCompression);
       city.Messages.Watch(writer);
       writer->Write();
       if (*writer->GetLastError())
@@ -429,8 +506,10 @@ int CommandPanorama(const std::vector<std::string>& args)
       std::remove(exrTemporary.c_str());
       return finish(ExitFailure);
     }
-    const double total =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const auto end = std::chrono::steady_clock::now();
+    const double total = std::chrono::duration<double, std::milli>(end - start).count();
+    const double pngMs = std::chrono::duration<double, std::milli>(pngDone - writeStart).count();
+    const double exrMs = std::chrono::duration<double, std::milli>(end - pngDone).count();
     vtkFieldData* fd = image->GetFieldData();
     auto field = [fd](const char* name) {
       auto* a = vtkDataArray::SafeDownCast(fd->GetArray(name));
@@ -453,7 +532,10 @@ int CommandPanorama(const std::vector<std::string>& args)
       w.BeginObject("timings_ms")
         .Value("setup", field("SetupTime"))
         .Value("synthesis", field("SynthesisTime"))
+        .Value("stylization", field("StylizationTime"))
         .Value("readback", field("ReadBackTime"))
+        .Value("png", pngMs)
+        .Value("exr", exr.empty() ? NAN : exrMs)
         .Value("total", total)
         .EndObject();
       w.BeginObject("outputs").Value("png", png);
