@@ -1,7 +1,8 @@
 # The Qt desktop app: widgets and wiring over the UrbanLens modules.
 find_package(Qt5 COMPONENTS Widgets Test REQUIRED)
 set(CMAKE_AUTOMOC ON)
-add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx DetailStyle.cxx CityWindow.cxx)
+add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx DetailStyle.cxx CityWindow.cxx
+  AppOptions.cxx ErrorReporter.cxx Readout.cxx)
 target_include_directories(UrbanLensApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(UrbanLensApp PUBLIC
   UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView
@@ -16,12 +17,27 @@ install(TARGETS UrbanLens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if (URBANLENS_BUILD_TESTING)
   add_executable(TestUrbanLensApp Testing/Cxx/TestUrbanLensApp.cxx)
-  target_link_libraries(TestUrbanLensApp PRIVATE UrbanLensApp Qt5::Test GTest::gtest)
+  target_link_libraries(TestUrbanLensApp PRIVATE UrbanLensApp Qt5::Test GTest::gtest ZLIB::ZLIB)
+  # The project's bad-input corpus (HostileCorpus.h).
+  target_include_directories(TestUrbanLensApp PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
   target_compile_definitions(TestUrbanLensApp PRIVATE
     URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+    URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
     URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Baseline"
     URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
   gtest_discover_tests(TestUrbanLensApp DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS rendering TIMEOUT 120)
+
+  # The command line is parsed before any display is opened: --help and an
+  # unknown argument must work with DISPLAY unset.
+  add_test(NAME UrbanLens.HelpWithoutDisplay COMMAND sh -c
+    "out=$(env -u DISPLAY -u WAYLAND_DISPLAY \"$0\" --help) && echo \"$out\" | grep -q '^usage: UrbanLens'"
+    $<TARGET_FILE:UrbanLens>)
+  add_test(NAME UrbanLens.UnknownArgumentWithoutDisplay COMMAND sh -c
+    "err=$(env -u DISPLAY -u WAYLAND_DISPLAY \"$0\" --no-such-option 2>&1); rc=$?; test $rc -eq 2 && echo \"$err\" | grep -q \"unexpected argument '--no-such-option'\""
+    $<TARGET_FILE:UrbanLens>)
+  add_test(NAME UrbanLens.BadCrsWithoutDisplay COMMAND sh -c
+    "err=$(env -u DISPLAY -u WAYLAND_DISPLAY \"$0\" x.gml --crs EPSG:99999999 2>&1); rc=$?; test $rc -eq 2 && echo \"$err\" | grep -q \"crs 'EPSG:99999999'\""
+    $<TARGET_FILE:UrbanLens>)
 
   add_executable(TestCityWindow Testing/Cxx/TestCityWindow.cxx)
   target_link_libraries(TestCityWindow PRIVATE UrbanLensApp Qt5::Test GTest::gtest)

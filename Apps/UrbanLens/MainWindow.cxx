@@ -3,6 +3,7 @@
 #include "CityWindow.h"
 
 #include "DetailStyle.h"
+#include "ErrorReporter.h"
 #include "OverviewStyle.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -14,6 +15,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
+#include "vtkCityJSONBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -51,6 +53,7 @@
 #include "vtkUrbanLensPalette.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QProgressBar>
 #include <QComboBox>
@@ -73,6 +76,7 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QToolBar>
 
 #include <algorithm>
 #include <chrono>
@@ -107,8 +111,12 @@ vtkSmartPointer<vtkPolyData> CellsWith(vtkPolyData* all, const char* name, int v
 
 MainWindow::MainWindow(QWidget* parent)
   : QMainWindow(parent)
+  , Reader(vtkSmartPointer<vtkCityGMLBuildingReader>::New())
+  , Extractor(vtkSmartPointer<vtkFacadeExtractor>::New())
+  , Triangulator(vtkSmartPointer<vtkCityGMLTriangulator>::New())
 {
   this->setWindowTitle("UrbanLens");
+  this->Errors = new ErrorReporter(this);
   this->setAcceptDrops(true);
   this->DetailWidget = new QVTKOpenGLNativeWidget(this);
   this->OverviewWidget = new QVTKOpenGLNativeWidget(this);
@@ -332,10 +340,15 @@ MainWindow::MainWindow(QWidget* parent)
   this->Progress->setVisible(false);
   this->statusBar()->addWidget(this->Progress);
   this->Status = new QLabel(this);
+  this->Status->setObjectName("Readout");
   // A status text that changes with every mouse move must not ask for a
-  // new layout (which would resize the render windows).
-  this->Status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
-  this->statusBar()->addPermanentWidget(this->Status, 1);
+  // new layout (which would resize the render windows); its fixed width
+  // leaves the rest of the bar to the messages (errors, modes, prompts),
+  // which a stretching readout pushed out of sight.
+  this->Status->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
+  this->Status->setFixedWidth(620);
+  this->Status->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  this->statusBar()->addPermanentWidget(this->Status, 0);
   this->Animation.setInterval(16);
   connect(&this->Animation, &QTimer::timeout, this, &MainWindow::AnimationStep);
   this->BuildMenus();
@@ -360,7 +373,7 @@ void MainWindow::BuildMenus()
   QMenu* recent = file->addMenu("Open &Recent");
   connect(recent, &QMenu::aboutToShow, this, [this, recent]() {
     recent->clear();
-    for (const QString& f : QSettings("UrbanLens", "UrbanLens").value("recent").toStringList())
+    for (const QString& f : this->GetRecentFiles())
       recent->addAction(f, this, [this, f]() { this->OpenFile(f); });
   });
   file->addAction("Save &Screenshot...", this, &MainWindow::SaveScreenshot);
@@ -384,14 +397,27 @@ void MainWindow::BuildMenus()
       this->OverviewWidget->grabFramebuffer().save(f);
   });
 
+  // The modes exclude each other: one group, ticked by SetMode, also on a toolbar.
   QMenu* mode = this->menuBar()->addMenu("&Mode");
+  QToolBar* modeBar = this->addToolBar("Modes");
+  modeBar->setObjectName("ModeToolBar");
+  this->ModeGroup = new QActionGroup(this);
+  this->ModeGroup->setExclusive(true);
   const std::pair<const char*, Mode> modes[] = { { "&Navigate (click)", Navigate }, { "&HoverCam", HoverCam },
     { "&Sketch path", Sketch }, { "&Measure (click twice; shift-drag: area)", Measure } };
+  const char* shortNames[] = { "Navigate", "HoverCam", "Sketch", "Measure" };
   for (const auto& m : modes)
   {
     QAction* a = mode->addAction(m.first, this, [this, m]() { this->SetMode(m.second); });
     a->setCheckable(true);
+    a->setShortcut(QKeySequence(QString::number(m.second + 1)));
+    a->setIconText(shortNames[m.second]);
+    a->setToolTip(QString("%1 (%2)").arg(QString(m.first).remove('&')).arg(m.second + 1));
+    this->ModeGroup->addAction(a);
+    this->ModeActions[m.second] = a;
+    modeBar->addAction(a);
   }
+  this->ModeActions[this->CurrentMode]->setChecked(true);
 
   QMenu* marks = this->menuBar()->addMenu("&Bookmarks");
   marks->addAction("&Add bookmark...", this, [this]() {
@@ -400,7 +426,7 @@ void MainWindow::BuildMenus()
     if (ok && !name.isEmpty())
     {
       this->AddBookmark(name.toStdString());
-      this->SaveBookmarks(this->FileName + ".bookmarks.json");
+      this->SaveBookmarks(this->BookmarkFile());
     }
   });
   QMenu* go = marks->addMenu("&Go to");
@@ -417,22 +443,91 @@ void MainWindow::BuildMenus()
 void MainWindow::SetMode(Mode mode)
 {
   this->CurrentMode = mode;
+  this->ModeActions[mode]->setChecked(true);
   this->Style->PanWithLeftButton = mode == Navigate || mode == HoverCam;
   this->HavePoint = false;
   static const char* names[] = { "navigate", "HoverCam", "sketch", "measure" };
   this->statusBar()->showMessage(QString("mode: %1").arg(names[mode]), 3000);
 }
 
+void MainWindow::SetReaderOptions(int lod, const QString& crs)
+{
+  this->Lod = lod;
+  this->Crs = crs;
+}
+
+QStringList MainWindow::GetRecentFiles() const
+{
+  return QSettings("UrbanLens", "UrbanLens").value("recent").toStringList();
+}
+
+QString MainWindow::BookmarkFile() const
+{
+  return this->FileName + ".bookmarks.json";
+}
+
+bool MainWindow::Fail(const QString& message)
+{
+  this->Errors->Report(message);
+  return false;
+}
+
 bool MainWindow::OpenFile(const QString& file, const QString& building)
 {
-  this->Reader->SetFileName(file.toLocal8Bit().constData());
-  this->Reader->Update();
-  if (this->Reader->GetOutput()->GetNumberOfCells() == 0)
+  // Everything is read into new objects first; the open file's reader,
+  // extractor and triangulator are replaced only once the new file has a
+  // building to show, so that a failed open leaves a working window.
+  const std::string path = file.toLocal8Bit().constData();
+  std::string why;
+  if (!vtkUrbanLensImageReader::CheckRegularFile(path, why))
+    return this->Fail(QString::fromStdString(why));
+  vtkSmartPointer<vtkCityGMLBuildingReader> reader;
+  reader.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(path.c_str()));
+  reader->SetFileName(path.c_str());
+  reader->SetLOD(this->Lod);
+  if (!this->Crs.isEmpty())
+    reader->SetSrsNameOverride(this->Crs.toUtf8().constData());
+  // The reader's errors go to the message box, not the terminal (a
+  // process-wide switch, restored on every path).
+  const int display = vtkObject::GetGlobalWarningDisplay();
+  vtkObject::GlobalWarningDisplayOff();
+  reader->Update();
+  vtkObject::SetGlobalWarningDisplay(display);
+  if (reader->GetOutput()->GetNumberOfCells() == 0)
   {
-    const auto& errors = this->Reader->GetErrorMessages();
-    this->statusBar()->showMessage(errors.empty() ? file + ": no buildings" : QString::fromStdString(errors.back()));
-    return false;
+    const auto& errors = reader->GetErrorMessages();
+    const QString reason = errors.empty() ? file + ": no building surfaces" : QString::fromStdString(errors.front());
+    // The reader's messages name the file; the fallback names it here.
+    return this->Fail(reason.contains(file) ? reason : file + ": " + reason);
   }
+  vtkNew<vtkFacadeExtractor> extractor;
+  extractor->SetInputConnection(reader->GetOutputPort());
+  extractor->Update();
+  vtkTable* bt = extractor->GetBuildingTable();
+  int chosen = -1;
+  for (vtkIdType b = 0; b < bt->GetNumberOfRows() && chosen < 0; ++b)
+  {
+    const bool walls = bt->GetValueByName(b, "Facades").ToInt() > 0;
+    const QString id = QString::fromStdString(bt->GetValueByName(b, "BuildingId").ToString());
+    if (building.isEmpty() ? walls : id == building)
+    {
+      if (!walls)
+        return this->Fail(file + ": building '" + building + "' has no walls to show in a panorama");
+      chosen = static_cast<int>(b);
+    }
+  }
+  if (chosen < 0)
+    return this->Fail(building.isEmpty() ? file + ": no building has walls to show in a panorama"
+                                         : file + ": no building with gml:id '" + building + "'");
+  vtkNew<vtkCityGMLTriangulator> triangulator;
+  triangulator->SetInputConnection(reader->GetOutputPort());
+  triangulator->Update();
+
+  this->Reader = reader;
+  this->Extractor = extractor;
+  this->Triangulator = triangulator;
+  this->Where.SetModel(reader, triangulator->GetOutput());
+  this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
   this->FileName = file;
   this->MeasurementList->clear();
   this->Distances.clear();
@@ -450,15 +545,8 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   recent.prepend(file);
   settings.setValue("recent", QVariant(recent.mid(0, 8)));
 
-  this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
-  this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
-  this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
-  this->Extractor->Update();
-  this->Triangulator->Update();
-  vtkTable* bt = this->Extractor->GetBuildingTable();
   this->BuildingList->blockSignals(true);
   this->BuildingList->clear();
-  int chosen = 0;
   for (vtkIdType b = 0; b < bt->GetNumberOfRows(); ++b)
   {
     const QString id = QString::fromStdString(bt->GetValueByName(b, "BuildingId").ToString());
@@ -466,11 +554,14 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
                                   .arg(id)
                                   .arg(bt->GetValueByName(b, "Walls").ToInt())
                                   .arg(bt->GetValueByName(b, "Height").ToDouble(), 0, 'f', 1));
-    if (id == building)
-      chosen = static_cast<int>(b);
   }
   this->BuildingList->blockSignals(false);
   this->setWindowTitle("UrbanLens - " + QFileInfo(file).fileName());
+  // The file's own bookmarks come back with it (a broken bookmark file is
+  // reported, the model still opens); "start" is this opening's view.
+  this->Bookmarks->Clear();
+  if (QFileInfo::exists(this->BookmarkFile()))
+    this->LoadBookmarks(this->BookmarkFile());
   this->Building = -1;
   return this->SelectBuilding(chosen);
 }
@@ -481,6 +572,10 @@ bool MainWindow::SelectBuilding(int index)
   if (index < 0 || index >= bt->GetNumberOfRows() || bt->GetValueByName(index, "Facades").ToInt() == 0)
   {
     this->statusBar()->showMessage("this building has no walls to show in a panorama");
+    // The list shows the building still on display.
+    this->BuildingList->blockSignals(true);
+    this->BuildingList->setCurrentRow(this->Building);
+    this->BuildingList->blockSignals(false);
     return false;
   }
   this->Building = index;
@@ -627,18 +722,14 @@ void MainWindow::ShowStatus(double px, double py)
     this->Status->setText("");
     return;
   }
-  const double* o = this->Reader->GetLocalOrigin();
-  const double crs[3] = { o[0] + p[0], o[1] + p[1], o[2] + p[2] };
-  double llh[3];
-  QString text = QString("facade %1  CRS %2 %3 %4")
-                   .arg(vtkDataArray::SafeDownCast(this->Navigation->GetRig()->GetColumnByName("FacadeIndex"))->GetTuple1(cam))
-                   .arg(crs[0], 0, 'f', 2)
-                   .arg(crs[1], 0, 'f', 2)
-                   .arg(crs[2], 0, 'f', 2);
-  if (!this->Reader->GetCRS()->IsGeographic() && this->Reader->GetCRS()->ToGeographic(crs, llh))
-    text += QString("  lat %1 lon %2").arg(llh[0], 0, 'f', 6).arg(llh[1], 0, 'f', 6);
-  const int row = static_cast<int>(vtkDataArray::SafeDownCast(this->Navigation->GetRig()->GetColumnByName("FacadeRow"))->GetTuple1(cam));
-  text += "  wall " + QString::fromStdString(this->Extractor->GetFacadeTable()->GetValueByName(row, "WallIds").ToString());
+  // The surface is the one under the point: a façade camera also sees
+  // roofs and ground, which are not its wall.
+  const int facade =
+    static_cast<int>(vtkDataArray::SafeDownCast(this->Navigation->GetRig()->GetColumnByName("FacadeIndex"))->GetTuple1(cam));
+  QString text = QString("facade %1  %2").arg(facade).arg(this->Where.Position(p));
+  const QString surface = Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
+  if (!surface.isEmpty())
+    text += "  " + surface;
   this->Status->setText(text);
 }
 
@@ -683,9 +774,11 @@ bool MainWindow::GoToBookmark(const std::string& name, bool animate)
 
 bool MainWindow::SaveBookmarks(const QString& file)
 {
-  const bool ok = this->Bookmarks->Save(file.toStdString());
+  // Merged with what the file holds: another window's or an earlier
+  // session's bookmarks stay.
+  const bool ok = this->Bookmarks->SaveMerged(file.toStdString());
   if (!ok)
-    this->statusBar()->showMessage(QString::fromStdString(this->Bookmarks->GetErrorMessage()));
+    this->Errors->Report(QString::fromStdString(this->Bookmarks->GetErrorMessage()));
   return ok;
 }
 
@@ -693,13 +786,14 @@ bool MainWindow::LoadBookmarks(const QString& file)
 {
   const bool ok = this->Bookmarks->Load(file.toStdString());
   if (!ok)
-    this->statusBar()->showMessage(QString::fromStdString(this->Bookmarks->GetErrorMessage()));
+    this->Errors->Report(QString::fromStdString(this->Bookmarks->GetErrorMessage()));
   return ok;
 }
 
 void MainWindow::OpenDialog()
 {
-  const QString f = QFileDialog::getOpenFileName(this, "Open CityGML", QString(), "CityGML (*.gml *.xml *.citygml)");
+  const QString f = QFileDialog::getOpenFileName(this, "Open city model", QString(),
+    "City models (*.gml *.xml *.citygml *.json *.gz);;CityGML (*.gml *.xml *.citygml *.gz);;CityJSON (*.json);;All files (*)");
   if (!f.isEmpty())
     this->OpenFile(f);
 }
@@ -716,7 +810,8 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* e)
   for (const QUrl& u : e->mimeData()->urls())
   {
     const QString s = u.toLocalFile().toLower();
-    if (s.endsWith(".gml") || s.endsWith(".xml") || s.endsWith(".citygml"))
+    // Any local file: what the readers refuse is reported by OpenFile.
+    if (u.isLocalFile())
     {
       e->acceptProposedAction();
       return;
@@ -826,15 +921,11 @@ void MainWindow::DetailHover(int x, int y)
   }
   double p[3];
   this->Picker->GetPickPosition(p);
-  const double* o = this->Reader->GetLocalOrigin();
-  const double crs[3] = { o[0] + p[0], o[1] + p[1], o[2] + p[2] };
-  QString text = QString("CRS %1 %2 %3").arg(crs[0], 0, 'f', 2).arg(crs[1], 0, 'f', 2).arg(crs[2], 0, 'f', 2);
-  double llh[3];
-  if (!this->Reader->GetCRS()->IsGeographic() && this->Reader->GetCRS()->ToGeographic(crs, llh))
-    text += QString("  lat %1 lon %2").arg(llh[0], 0, 'f', 6).arg(llh[1], 0, 'f', 6);
-  auto* sid = vtkStringArray::SafeDownCast(this->Picker->GetDataSet()->GetCellData()->GetAbstractArray("SurfaceId"));
-  if (sid && this->Picker->GetCellId() >= 0)
-    text += "  surface " + QString::fromStdString(sid->GetValue(this->Picker->GetCellId()));
+  QString text = this->Where.Position(p);
+  // Looked up in the whole model: the drawn pieces lose the string ids.
+  const QString surface = Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
+  if (!surface.isEmpty())
+    text += "  " + surface;
   this->Status->setText(text);
 }
 
@@ -850,11 +941,10 @@ void MainWindow::SetColorMap(const std::string& name)
 
 bool MainWindow::LoadRasters(const QString& indexFile)
 {
+  if (this->Building < 0)
+    return this->Fail(indexFile + ": open a city model before its rasters");
   if (!this->Rasters->Load(indexFile.toStdString(), this->Extractor->GetFacadeTable()))
-  {
-    this->statusBar()->showMessage(QString::fromStdString(this->Rasters->GetErrorMessage()));
-    return false;
-  }
+    return this->Fail(QString::fromStdString(this->Rasters->GetErrorMessage()));
   this->HaveRasters = true;
   this->RasterTitle = QFileInfo(indexFile).completeBaseName();
   return true;
@@ -863,7 +953,10 @@ bool MainWindow::LoadRasters(const QString& indexFile)
 bool MainWindow::ComputeSolar(double resolution)
 {
   if (this->Building < 0)
+  {
+    this->statusBar()->showMessage("solar exposure: open a file first", 5000);
     return false;
+  }
   vtkNew<vtkSolarExposure> solar;
   solar->SetGeometry(this->Triangulator->GetOutput());
   solar->SetFacades(this->Extractor->GetFacadeTable());
@@ -872,10 +965,7 @@ bool MainWindow::ComputeSolar(double resolution)
   bool ok = false;
   this->Busy("computing solar exposure...", [&]() { ok = solar->Compute(); });
   if (!ok)
-  {
-    this->statusBar()->showMessage(QString::fromStdString(solar->GetErrorMessage()));
-    return false;
-  }
+    return this->Fail(QString::fromStdString(solar->GetErrorMessage()));
   this->Rasters->Clear();
   for (vtkIdType r = 0; r < this->Extractor->GetFacadeTable()->GetNumberOfRows(); ++r)
     if (const auto* raster = solar->GetRasters()->GetRasterOfFacade(r))
@@ -890,6 +980,9 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
 {
   if (!this->HaveRasters)
   {
+    if (overview == ThematicColors || detail == ThematicColors)
+      this->statusBar()->showMessage(
+        "thematic colours need data: load rasters or compute the solar exposure first", 8000);
     overview = overview == ThematicColors ? SurfaceColors : overview;
     detail = detail == ThematicColors ? SurfaceColors : detail;
   }

@@ -12,6 +12,8 @@
 #include "vtkPanoramaNavigation.h"
 #include "vtkSmartPointer.h"
 
+#include "Readout.h"
+
 #include <QMainWindow>
 #include <QTimer>
 
@@ -19,7 +21,10 @@
 #include <string>
 #include <vector>
 
+class QActionGroup;
+class QAction;
 class QComboBox;
+class ErrorReporter;
 class QLabel;
 class QProgressBar;
 class QListWidget;
@@ -59,8 +64,24 @@ public:
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  /** Opens a CityGML file; false (with the message in the status bar) on failure. */
+  /**
+   * Opens a CityGML or CityJSON file (the CLI's reader choice), showing
+   * `building` (a gml:id; empty: the first building with walls). False on
+   * failure, reported through GetErrorReporter(); the file shown before
+   * then stays loaded and usable.
+   */
   bool OpenFile(const QString& file, const QString& building = QString());
+  /** The reader settings of the CLI: LoD (-1: highest) and a CRS overriding the file's. */
+  void SetReaderOptions(int lod, const QString& crs);
+  const QString& GetFileName() const { return this->FileName; }
+  ErrorReporter* GetErrorReporter() { return this->Errors; }
+  /** The File > Open Recent entries, newest first. */
+  QStringList GetRecentFiles() const;
+  /** The status bar's permanent readout (coordinates, ids under the mouse). */
+  QLabel* GetReadout() { return this->Status; }
+  QAction* GetModeAction(Mode mode) { return this->ModeActions[mode]; }
+  /** Where the bookmarks of the open file live: FILE.bookmarks.json. */
+  QString BookmarkFile() const;
   bool SelectBuilding(int index);
   /** Opens the city mode on this file, the building shown here as its focus. */
   CityWindow* ShowCityView();
@@ -115,6 +136,8 @@ protected:
 
 private:
   void BuildMenus();
+  /** Reports `message` and returns false, for OpenFile's failure paths. */
+  bool Fail(const QString& message);
   void RebuildPanorama();
   void FlyTo(const vtkPanoramaNavigation::Pose& target, int milliseconds = 500);
   void FlyPath(const std::vector<vtkPanoramaNavigation::Pose>& path);
@@ -137,6 +160,12 @@ private:
   QListWidget* BuildingList;
   QListWidget* MeasurementList;
   QLabel* Status;
+  Readout Where; // the text of Status
+  ErrorReporter* Errors;
+  QActionGroup* ModeGroup = nullptr;
+  QAction* ModeActions[4] = { nullptr, nullptr, nullptr, nullptr };
+  int Lod = -1;
+  QString Crs;
   QProgressBar* Progress;
   // Shows the busy indicator while `work` runs (GL work stays on this thread).
   template <typename F>
@@ -150,9 +179,10 @@ private:
   vtkNew<vtkRenderer> DetailRenderer;
   vtkNew<vtkOpenGLRenderer> OverviewRenderer;
   vtkNew<vtkPanoramaPass> Pass;
-  vtkNew<vtkCityGMLBuildingReader> Reader;
-  vtkNew<vtkFacadeExtractor> Extractor;
-  vtkNew<vtkCityGMLTriangulator> Triangulator;
+  // Replaced as a whole by every successful open: a failed one leaves them.
+  vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
+  vtkSmartPointer<vtkFacadeExtractor> Extractor;
+  vtkSmartPointer<vtkCityGMLTriangulator> Triangulator;
   vtkNew<vtkMCOPCameraRig> Rig;
   vtkNew<vtkPolyDataMapper> SelectedMapper;
   vtkNew<vtkPolyDataMapper> NeighbourMapper;

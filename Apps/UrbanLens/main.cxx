@@ -1,6 +1,7 @@
-// UrbanLens FILE [--building ID] [--screenshot OUT.png] [--bookmarks FILE]
-// UrbanLens FILE --city [--focus ID ...] [--screenshot OUT.png]
+// The desktop app's entry point; AppOptions.h has the command line.
+#include "AppOptions.h"
 #include "CityWindow.h"
+#include "ErrorReporter.h"
 #include "FpsBenchmark.h"
 #include "MainWindow.h"
 
@@ -14,42 +15,37 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 int main(int argc, char* argv[])
 {
+  // Parsed before QApplication: --help and argument errors need no display.
+  AppOptions options;
+  std::string error;
+  if (!ParseAppOptions(std::vector<std::string>(argv, argv + argc), options, error))
+  {
+    std::cerr << "UrbanLens: error: " << error << "\n" << AppUsage;
+    return 2;
+  }
+  if (options.Help)
+  {
+    std::cout << AppUsage;
+    return 0;
+  }
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
-  QString file, building, screenshot, bookmarks, fpsMarkdown;
-  bool fps = false, city = false;
+  app.setApplicationName("UrbanLens");
+  app.setOrganizationName("UrbanLens");
+  const QString file = QString::fromLocal8Bit(options.File.c_str());
+  const QString building = QString::fromStdString(options.Building);
+  const QString screenshot = QString::fromLocal8Bit(options.Screenshot.c_str());
+  const QString bookmarks = QString::fromLocal8Bit(options.Bookmarks.c_str());
+  const QString fpsMarkdown = QString::fromLocal8Bit(options.FpsMarkdown.c_str());
+  const bool fps = options.Fps, city = options.City;
   QStringList focus;
-  const QStringList args = app.arguments();
-  for (int i = 1; i < args.size(); ++i)
-  {
-    if (args[i] == "--building" && i + 1 < args.size())
-      building = args[++i];
-    else if (args[i] == "--screenshot" && i + 1 < args.size())
-      screenshot = args[++i];
-    else if (args[i] == "--bookmarks" && i + 1 < args.size())
-      bookmarks = args[++i];
-    else if (args[i] == "--city")
-      city = true;
-    else if (args[i] == "--focus" && i + 1 < args.size())
-      focus << args[++i];
-    else if (args[i] == "--fps-benchmark")
-      fps = true;
-    else if (args[i] == "--append-markdown" && i + 1 < args.size())
-      fpsMarkdown = args[++i];
-    else if (!args[i].startsWith("-") && file.isEmpty())
-      file = args[i];
-    else
-    {
-      std::cerr << "UrbanLens: error: unexpected argument '" << args[i].toStdString()
-                << "'\nusage: UrbanLens FILE [--building ID] [--screenshot OUT.png] [--bookmarks FILE]"
-                   " [--fps-benchmark [--append-markdown FILE]]\n"
-                   "       UrbanLens FILE --city [--focus ID ...] [--screenshot OUT.png]\n";
-      return 2;
-    }
-  }
+  for (const std::string& f : options.Focus)
+    focus << QString::fromStdString(f);
   if (city)
   {
     // The city mode; "panorama of the selected building" opens the
@@ -86,11 +82,14 @@ int main(int argc, char* argv[])
     return app.exec();
   }
   MainWindow window;
+  window.SetReaderOptions(options.Lod, QString::fromStdString(options.Crs));
   window.show();
+  // A failure is shown in the window (message box, status bar) and on stderr;
+  // scripted runs (screenshot, benchmark) end with an exit status instead.
   if (!file.isEmpty() && !window.OpenFile(file, building))
   {
-    std::cerr << "UrbanLens: error: cannot open " << file.toStdString() << "\n";
-    if (!screenshot.isEmpty())
+    std::cerr << "UrbanLens: error: " << window.GetErrorReporter()->GetLastMessage().toStdString() << "\n";
+    if (!screenshot.isEmpty() || fps)
       return 3;
   }
   if (!bookmarks.isEmpty() && QFileInfo::exists(bookmarks))

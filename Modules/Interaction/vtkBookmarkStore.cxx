@@ -1,5 +1,6 @@
 #include "vtkBookmarkStore.h"
 
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 
 #include <json/json.h>
@@ -140,6 +141,28 @@ bool vtkBookmarkStore::Save(const std::string& file)
   }
   this->ErrorMessage.clear();
   return true;
+}
+
+bool vtkBookmarkStore::SaveMerged(const std::string& file)
+{
+  vtkNew<vtkBookmarkStore> merged;
+  struct stat st;
+  if (::stat(file.c_str(), &st) == 0 && !merged->Load(file))
+  {
+    this->ErrorMessage = merged->GetErrorMessage() + "; not overwritten";
+    return false;
+  }
+  for (const Bookmark& b : this->Bookmarks)
+    merged->Set(b);
+  const bool ok = merged->Save(file);
+  this->ErrorMessage = merged->GetErrorMessage();
+  return ok;
+}
+
+void vtkBookmarkStore::Clear()
+{
+  this->Bookmarks.clear();
+  this->Modified();
 }
 
 bool vtkBookmarkStore::Load(const std::string& file)

@@ -43,6 +43,17 @@ public:
 
   /** Writes all bookmarks to `file`; false with ErrorMessage set on failure. */
   bool Save(const std::string& file);
+
+  /**
+   * Writes these bookmarks and those `file` already holds under other names
+   * (another session's, or ones saved before this store was filled), so
+   * that saving never loses a bookmark; same names take this store's.
+   * Refuses, with ErrorMessage set, to replace a file it cannot read as
+   * bookmarks. This store is left as it was.
+   */
+  bool SaveMerged(const std::string& file);
+
+  void Clear();
   /** Replaces the bookmarks by those in `file`; false with ErrorMessage set on failure. */
   bool Load(const std::string& file);
   const std::string& GetErrorMessage() const { return this->ErrorMessage; }

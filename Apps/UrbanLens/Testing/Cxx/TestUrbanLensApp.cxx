@@ -4,10 +4,18 @@
 #include "MainWindow.h"
 
 #include "CityWindow.h"
+#include "ErrorReporter.h"
+#include "HostileCorpus.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkBookmarkStore.h"
 #include "vtkCamera.h"
+#include "vtkCell.h"
+#include "vtkCellData.h"
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -18,9 +26,23 @@
 #include "vtkRenderer.h"
 #include "vtkTable.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QImage>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMimeData>
 #include <QMouseEvent>
+#include <QRegularExpression>
+#include <QStatusBar>
+#include <QTimer>
+#include <QUrl>
 #include <QSurfaceFormat>
 #include <QTest>
 
@@ -28,9 +50,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <iostream>
 #include <cstdlib>
 #include <memory>
+#include <sys/stat.h>
 
 namespace
 {
@@ -312,6 +337,7 @@ TEST(AppThematic, SolarOverviewAndPhotoDetailScreenshot)
   Window->SetColorMap("inferno");
   Window->SetColoring(MainWindow::ThematicColors, MainWindow::PhotoColors);
   EXPECT_TRUE(Window->GetPanoramaPass()->GetThematic());
+  Window->statusBar()->showMessage("solar exposure computed");
   Window->RenderAll();
   QTest::qWait(100);
   ExpectWindowMatches("TestUrbanLensAppThematic");
@@ -344,9 +370,443 @@ TEST_F(App, MainWindowScreenshot)
 {
   ASSERT_TRUE(Window->GoToBookmark("start", false));
   Window->GetPanoramaPass()->ResetDisplay();
+  // A message without a timeout: the shot shows the message area beside
+  // the readout whatever the machine's speed.
+  Window->statusBar()->showMessage("mode: navigate");
   Window->RenderAll();
   QTest::qWait(100);
   ExpectWindowMatches("TestUrbanLensAppMainWindow");
+}
+}
+
+namespace
+{
+// The error boxes the reporter opened and that are still shown; closes them.
+QStringList TakeErrorBoxes()
+{
+  QStringList texts;
+  for (QWidget* w : QApplication::topLevelWidgets())
+    if (auto* box = qobject_cast<QMessageBox*>(w))
+      if (box->objectName() == "UrbanLensError" && box->isVisible())
+      {
+        texts << box->text();
+        box->close();
+      }
+  QApplication::processEvents();
+  return texts;
+}
+
+QString Temp(const QString& name)
+{
+  return QString(URBANLENS_TEMP_DIR) + "/" + name;
+}
+
+// The bad inputs of one route: each is made where it is used, so that a
+// recent-files entry can first be a good file and then turn bad.
+struct BadInput
+{
+  const char* Name;
+  const char* Expect; // part of the one-line message besides the file name
+  std::function<void(const std::string&)> Make;
+  bool Pickable = true; // a file dialog can choose it (not a directory or a missing file)
+};
+
+std::vector<BadInput> BadInputs()
+{
+  const std::string boxes = hostile::Boxes({ "B0" });
+  return {
+    { "empty.gml", "", [](const std::string& f) { hostile::Write(f, ""); } },
+    { "truncated.gml", "", [boxes](const std::string& f) { hostile::Write(f, boxes.substr(0, boxes.size() / 2)); } },
+    { "nobuildings.gml", "",
+      [](const std::string& f) {
+        hostile::Write(f, "<?xml version=\"1.0\"?><core:CityModel xmlns:core=\"http://www.opengis.net/citygml/2.0\"/>");
+      } },
+    { "image.gml", "", [](const std::string& f) { hostile::Write(f, hostile::PNG(8, 8)); } },
+    { "wrong.json", "", [](const std::string& f) { hostile::Write(f, "{\"type\": \"CityJSON\", \"CityObjects\": 3}"); } },
+    { "directory.gml", "regular", [](const std::string& f) { QDir().mkpath(QString::fromStdString(f)); }, false },
+    { "fifo.gml", "regular", [](const std::string& f) { ::mkfifo(f.c_str(), 0600); } },
+    { "missing.gml", "", [](const std::string&) {}, false },
+  };
+}
+
+// After a failed open: the previous file is still the one shown, and what
+// crashed before (a panorama change, then the solar exposure) works on it.
+void ExpectPreviousFileUsable(const QString& previous, int buildings)
+{
+  EXPECT_EQ(Window->GetFileName(), previous);
+  // Selecting a building runs the whole pipeline again (rig, panorama):
+  // it must still run on the previous file.
+  EXPECT_TRUE(Window->SelectBuilding(0));
+  EXPECT_EQ(Window->GetBuildingTable()->GetNumberOfRows(), buildings);
+  EXPECT_GT(Window->GetNavigation()->GetRig()->GetNumberOfRows(), 0);
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  double p[3], n[3];
+  EXPECT_TRUE(Window->GetNavigation()->Pick(0.5 * Window->GetPanoramaPass()->GetWidth(), 0.5 * h, p, n) ||
+    Window->GetNavigation()->Pick(10, 0.5 * h, p, n))
+    << "the panorama still picks";
+}
+
+enum class Route
+{
+  CommandLine,
+  Dialog,
+  Drop,
+  Recent
+};
+
+bool OpenBy(Route route, const QString& file)
+{
+  switch (route)
+  {
+    case Route::CommandLine:
+      return Window->OpenFile(file);
+    case Route::Dialog:
+    {
+      // The dialog is modal: answered from a timer inside its event loop.
+      QTimer::singleShot(300, [file]() {
+        for (QWidget* w : QApplication::topLevelWidgets())
+          if (auto* d = qobject_cast<QFileDialog*>(w))
+            if (d->isVisible())
+            {
+              // Typed as a user would: selectFile() waits for the dialog's
+              // asynchronous directory listing.
+              d->setDirectory(QFileInfo(file).path());
+              if (auto* edit = d->findChild<QLineEdit*>("fileNameEdit"))
+                edit->setText(file);
+              static_cast<QDialog*>(d)->accept(); // QFileDialog's override is protected
+              if (d->isVisible())
+              {
+                ADD_FAILURE() << "the dialog did not take " << file.toStdString();
+                d->reject();
+              }
+            }
+      });
+      const QString before = Window->GetFileName();
+      Window->OpenDialog();
+      return Window->GetFileName() != before;
+    }
+    case Route::Drop:
+    {
+      QMimeData data;
+      data.setUrls({ QUrl::fromLocalFile(file) });
+      QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(Window.get(), &enter);
+      EXPECT_TRUE(enter.isAccepted()) << "a local file is accepted, the reader judges it";
+      QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+      const QString before = Window->GetFileName();
+      QApplication::sendEvent(Window.get(), &drop);
+      return Window->GetFileName() != before;
+    }
+    case Route::Recent:
+    {
+      for (QMenu* menu : Window->findChildren<QMenu*>())
+        if (menu->title() == "Open &Recent")
+        {
+          emit menu->aboutToShow();
+          for (QAction* a : menu->actions())
+            if (a->text() == file)
+            {
+              const QString before = Window->GetFileName();
+              a->trigger();
+              return Window->GetFileName() != before;
+            }
+        }
+      ADD_FAILURE() << file.toStdString() << " is not in Open Recent";
+      return false;
+    }
+  }
+  return false;
+}
+
+class AppErrors : public ::testing::TestWithParam<Route>
+{
+};
+
+TEST_P(AppErrors, BadFileIsShownInABoxAndThePreviousFileStaysUsable)
+{
+  const QString good = QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml";
+  const std::string dir = Temp("bad_route_" + QString::number(static_cast<int>(GetParam()))).toStdString();
+  QDir(QString::fromStdString(dir)).removeRecursively();
+  QDir().mkpath(QString::fromStdString(dir));
+  for (const BadInput& bad : BadInputs())
+  {
+    SCOPED_TRACE(bad.Name);
+    if (GetParam() == Route::Dialog && !bad.Pickable)
+      continue;
+    ASSERT_TRUE(Window->OpenFile(good));
+    TakeErrorBoxes();
+    const int buildings = static_cast<int>(Window->GetBuildingTable()->GetNumberOfRows());
+    const std::string path = dir + "/" + bad.Name;
+    if (GetParam() == Route::Recent)
+    {
+      // A recent entry is a file that opened once and has gone bad since.
+      // (of the format its name says: the reader is chosen by extension)
+      const QString json = QString(URBANLENS_DATA_DIR) + "/rotterdam_subset.json";
+      QFile::copy(QString(bad.Name).endsWith(".json") ? json : good, QString::fromStdString(path));
+      ASSERT_TRUE(Window->OpenFile(QString::fromStdString(path)));
+      QFile::remove(QString::fromStdString(path));
+      ASSERT_TRUE(Window->OpenFile(good));
+    }
+    bad.Make(path);
+    const QString file = QString::fromStdString(path);
+    const int reports = Window->GetErrorReporter()->GetNumberOfReports();
+    EXPECT_FALSE(OpenBy(GetParam(), file));
+    ASSERT_EQ(Window->GetErrorReporter()->GetNumberOfReports(), reports + 1) << "one error reported";
+    const QString message = Window->GetErrorReporter()->GetLastMessage();
+    EXPECT_TRUE(message.contains(file)) << message.toStdString() << ": names the file";
+    EXPECT_TRUE(message.contains(bad.Expect)) << message.toStdString();
+    EXPECT_FALSE(message.contains('\n')) << "one line";
+    EXPECT_EQ(TakeErrorBoxes(), QStringList{ message }) << "shown in a message box";
+    EXPECT_EQ(Window->statusBar()->currentMessage(), message) << "and in the status bar's message area";
+    ExpectPreviousFileUsable(good, buildings);
+  }
+  // What crashed before: a panorama change and the solar exposure after a failed open.
+  Window->SelectBuilding(0);
+  EXPECT_TRUE(Window->ComputeSolar(4.0));
+  Window->SetColoring(MainWindow::ThematicColors, MainWindow::ThematicColors);
+  Window->RenderAll();
+  EXPECT_TRUE(Window->GetPanoramaPass()->GetThematic());
+  Window->SetColoring(MainWindow::SurfaceColors, MainWindow::SurfaceColors);
+}
+
+std::string RouteName(const ::testing::TestParamInfo<Route>& i)
+{
+  static const char* names[] = { "CommandLine", "Dialog", "Drop", "Recent" };
+  return names[static_cast<int>(i.param)];
+}
+
+INSTANTIATE_TEST_SUITE_P(Routes, AppErrors,
+  ::testing::Values(Route::CommandLine, Route::Dialog, Route::Drop, Route::Recent), RouteName);
+
+TEST(AppErrorsFirst, FailedFirstOpenLeavesAnEmptyWindowThatDoesNotCrash)
+{
+  MainWindow fresh;
+  fresh.show();
+  const QString file = Temp("first_empty.gml");
+  hostile::Write(file.toStdString(), "");
+  EXPECT_FALSE(fresh.OpenFile(file));
+  EXPECT_TRUE(fresh.GetFileName().isEmpty());
+  EXPECT_FALSE(fresh.ComputeSolar(4.0));
+  fresh.SetColoring(MainWindow::ThematicColors, MainWindow::SurfaceColors);
+  fresh.RenderAll();
+  EXPECT_FALSE(fresh.GetPanoramaPass()->GetThematic());
+  TakeErrorBoxes();
+}
+
+TEST(AppErrorsFirst, UnknownBuildingIsAnErrorNotAnotherBuilding)
+{
+  const QString good = QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml";
+  ASSERT_TRUE(Window->OpenFile(good));
+  const QString berlin = QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml";
+  EXPECT_FALSE(Window->OpenFile(berlin, "BLDG_NO_SUCH_ID"));
+  const QString message = Window->GetErrorReporter()->GetLastMessage();
+  EXPECT_TRUE(message.contains("BLDG_NO_SUCH_ID") && message.contains(berlin)) << message.toStdString();
+  EXPECT_EQ(TakeErrorBoxes().size(), 1);
+  EXPECT_EQ(Window->GetFileName(), good);
+}
+
+TEST(AppErrorsFirst, CityJSONOpensThroughTheCLIsReaderChoice)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/rotterdam_subset.json"));
+  EXPECT_GT(Window->GetBuildingTable()->GetNumberOfRows(), 1);
+  EXPECT_GT(Window->GetPanoramaPass()->GetWidth(), 0);
+}
+
+// The status bar's message area keeps room next to the readout (which
+// once stretched over the whole bar and hid every message).
+TEST(AppStatus, MessagesHaveRoomBesideTheReadout)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+  Window->GetReadout()->setText(QString("facade 12  CRS %1").arg(QString(200, 'x')));
+  Window->statusBar()->showMessage("mode: measure");
+  QApplication::processEvents();
+  const QRect readout = Window->GetReadout()->geometry();
+  EXPECT_GE(readout.left(), Window->statusBar()->width() / 3)
+    << "the message area (left of the readout) is at least a third of the bar";
+  EXPECT_EQ(Window->statusBar()->currentMessage(), "mode: measure");
+}
+
+TEST(AppModes, ModesAreExclusiveAndTheStartModeIsTicked)
+{
+  MainWindow fresh;
+  auto ticked = [&]() {
+    std::vector<int> on;
+    for (int m = MainWindow::Navigate; m <= MainWindow::Measure; ++m)
+      if (fresh.GetModeAction(static_cast<MainWindow::Mode>(m))->isChecked())
+        on.push_back(m);
+    return on;
+  };
+  EXPECT_EQ(ticked(), std::vector<int>{ MainWindow::Navigate }) << "the start mode is ticked";
+  fresh.GetModeAction(MainWindow::HoverCam)->trigger();
+  EXPECT_EQ(fresh.GetMode(), MainWindow::HoverCam);
+  EXPECT_EQ(ticked(), std::vector<int>{ MainWindow::HoverCam });
+  fresh.GetModeAction(MainWindow::Navigate)->trigger();
+  EXPECT_EQ(ticked(), std::vector<int>{ MainWindow::Navigate });
+  fresh.SetMode(MainWindow::Measure);
+  EXPECT_EQ(ticked(), std::vector<int>{ MainWindow::Measure }) << "SetMode ticks its action too";
+  EXPECT_EQ(fresh.GetModeAction(MainWindow::Sketch)->shortcut(), QKeySequence("3"));
+}
+
+TEST(AppBookmarks, ReloadedOnReopenAndMergedOnSave)
+{
+  // A copy of a sample: its bookmark file lives beside it.
+  const QString model = Temp("bookmarked.gml");
+  QFile::remove(model);
+  ASSERT_TRUE(QFile::copy(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml", model));
+  QFile::remove(model + ".bookmarks.json");
+  ASSERT_TRUE(Window->OpenFile(model));
+  vtkCamera* camera = Window->GetDetailRenderer()->GetActiveCamera();
+  camera->SetPosition(7, -30, 9);
+  Window->AddBookmark("first session");
+  ASSERT_TRUE(Window->SaveBookmarks(Window->BookmarkFile()));
+
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+  EXPECT_EQ(Window->GetBookmarks()->Find("first session"), nullptr) << "another file, other bookmarks";
+  ASSERT_TRUE(Window->OpenFile(model));
+  const auto* again = Window->GetBookmarks()->Find("first session");
+  ASSERT_NE(again, nullptr) << "reloaded on reopening the file";
+  EXPECT_NEAR(again->Position[0], 7, 1e-9);
+  EXPECT_NEAR(again->Position[1], -30, 1e-9);
+
+  // Another session adds to the file meanwhile; saving here keeps it.
+  vtkNew<vtkBookmarkStore> other;
+  ASSERT_TRUE(other->Load(Window->BookmarkFile().toStdString()));
+  vtkBookmarkStore::Bookmark theirs;
+  theirs.Name = "other session";
+  other->Set(theirs);
+  ASSERT_TRUE(other->Save(Window->BookmarkFile().toStdString()));
+  Window->AddBookmark("second session");
+  ASSERT_TRUE(Window->SaveBookmarks(Window->BookmarkFile()));
+  vtkNew<vtkBookmarkStore> saved;
+  ASSERT_TRUE(saved->Load(Window->BookmarkFile().toStdString()));
+  for (const char* name : { "first session", "second session", "other session", "start" })
+    EXPECT_NE(saved->Find(name), nullptr) << name << " is in the saved file";
+
+  // A file that is not a bookmark file is not overwritten.
+  hostile::Write(Window->BookmarkFile().toStdString(), "{\"bookmarks\": 5}");
+  EXPECT_FALSE(Window->SaveBookmarks(Window->BookmarkFile()));
+  EXPECT_EQ(TakeErrorBoxes().size(), 1);
+  QFile f(Window->BookmarkFile());
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  EXPECT_EQ(f.readAll(), QByteArray("{\"bookmarks\": 5}"));
+}
+}
+
+namespace
+{
+// The file's own triangles, read here again: the oracle for which surface
+// lies under a point (brute force over every triangle, no locator).
+struct Surfaces
+{
+  vtkNew<vtkCityGMLBuildingReader> Reader;
+  vtkNew<vtkCityGMLTriangulator> Triangles;
+  explicit Surfaces(const QString& file)
+  {
+    this->Reader->SetFileName(file.toLocal8Bit().constData());
+    this->Triangles->SetInputConnection(this->Reader->GetOutputPort());
+    this->Triangles->Update();
+  }
+  // The surface nearest to p (brute force), its type, and the distance to
+  // the nearest triangle of any other surface.
+  double Nearest(const double p[3], std::string& id, int& type, double& other)
+  {
+    vtkPolyData* t = this->Triangles->GetOutput();
+    auto* ids = vtkStringArray::SafeDownCast(t->GetCellData()->GetAbstractArray("SurfaceId"));
+    vtkDataArray* types = t->GetCellData()->GetArray("SurfaceType");
+    std::map<std::string, double> distance;
+    std::map<std::string, int> typeOf;
+    for (vtkIdType c = 0; c < t->GetNumberOfCells(); ++c)
+    {
+      double closest[3], pc[3], w[3], d2;
+      int sub;
+      t->GetCell(c)->EvaluatePosition(p, closest, sub, pc, d2, w);
+      auto it = distance.emplace(ids->GetValue(c), d2).first;
+      it->second = std::min(it->second, d2);
+      typeOf[ids->GetValue(c)] = static_cast<int>(types->GetTuple1(c));
+    }
+    double best = 1e30;
+    other = 1e30;
+    for (const auto& d : distance)
+      if (d.second < best)
+      {
+        other = best;
+        best = d.second;
+        id = d.first;
+      }
+      else
+        other = std::min(other, d.second);
+    type = typeOf[id];
+    other = std::sqrt(other);
+    return std::sqrt(best);
+  }
+};
+
+// Hovers the overview at panorama pixels (a coarse grid) until one whose
+// point lies, by the oracle, on a surface of `wanted` type and at least
+// 10 cm from any other surface; returns the readout and that surface's id.
+bool HoverOverviewOn(Surfaces& oracle, int wanted, QString& text, std::string& id)
+{
+  QWidget* ov = Window->GetOverviewWidget();
+  const int w = Window->GetPanoramaPass()->GetWidth(), h = Window->GetPanoramaPass()->GetHeight();
+  for (int y = 3; y < h; y += 17)
+    for (int x = 3; x < w; x += 29)
+    {
+      const QPoint q = Window->OverviewPointOf(x, y);
+      double px, py, p[3], n[3], other;
+      int type;
+      if (!PixelAt(q, px, py) || !Window->GetNavigation()->Pick(px, py, p, n))
+        continue;
+      if (oracle.Nearest(p, id, type, other) > 0.02 || type != wanted || other < 0.1)
+        continue;
+      Send(ov, QEvent::MouseMove, q, Qt::NoButton, Qt::NoButton);
+      text = Window->GetReadout()->text();
+      return true;
+    }
+  return false;
+}
+
+std::string SurfaceNamed(const QString& text, const QString& type)
+{
+  const int at = text.indexOf(type + " ");
+  return at < 0 ? std::string() : text.mid(at + type.size() + 1).section(' ', 0, 0).toStdString();
+}
+
+TEST(AppReadout, OverviewNamesTheRoofOrWallUnderTheMouse)
+{
+  // The KIT house: its roof overhangs the walls, so the wall cameras see it.
+  const QString file = QString(URBANLENS_DATA_DIR) + "/FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml";
+  ASSERT_TRUE(Window->OpenFile(file));
+  Window->SetMode(MainWindow::Navigate);
+  Surfaces oracle(file);
+  QString text;
+  std::string id;
+  ASSERT_TRUE(HoverOverviewOn(oracle, vtkCityGMLBuildingReader::RoofSurface, text, id)) << "a roof in the panorama";
+  EXPECT_EQ(SurfaceNamed(text, "Roof"), id) << text.toStdString();
+  ASSERT_TRUE(HoverOverviewOn(oracle, vtkCityGMLBuildingReader::WallSurface, text, id)) << "a wall in the panorama";
+  EXPECT_EQ(SurfaceNamed(text, "Wall"), id) << text.toStdString();
+}
+
+// A geographic file: latitude/longitude as the file writes them, local
+// metres beside them (adding metres to degrees gave "CRS 35.68 139.8").
+TEST(AppReadout, GeographicFileShowsLatLonAndLocalMetresApart)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_TEST_DATA_DIR) + "/latlon_box.gml"));
+  Window->SetMode(MainWindow::Navigate);
+  QWidget* dw = Window->GetDetailWidget();
+  Send(dw, QEvent::MouseMove, QPoint(dw->width() / 2, dw->height() / 2), Qt::NoButton, Qt::NoButton);
+  const QString text = Window->GetReadout()->text();
+  const QStringList f = text.split(' ', Qt::SkipEmptyParts);
+  ASSERT_GE(f.size(), 12) << text.toStdString();
+  ASSERT_EQ(f[0], "lat") << text.toStdString();
+  ASSERT_EQ(f[2], "lon");
+  // The box's corners (the file): latitude 35.681..35.6811803, longitude 139.767..139.7671105.
+  EXPECT_GE(f[1].toDouble(), 35.681 - 1e-7);
+  EXPECT_LE(f[1].toDouble(), 35.6811803 + 1e-7);
+  EXPECT_GE(f[3].toDouble(), 139.767 - 1e-7);
+  EXPECT_LE(f[3].toDouble(), 139.7671105 + 1e-7);
+  EXPECT_TRUE(text.contains("local E")) << text.toStdString();
+  EXPECT_FALSE(text.contains("CRS")) << text.toStdString();
+  EXPECT_TRUE(text.contains(QRegularExpression("(Wall|Roof|Ground) [WRG]0"))) << "surface type and id: " << text.toStdString();
 }
 }
 

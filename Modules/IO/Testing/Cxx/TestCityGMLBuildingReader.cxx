@@ -3,6 +3,7 @@
 // from the files in Data/SOURCES.md; libcitygml serves as an independent
 // parser for the 1.0 and 2.0 files.
 #include "vtkCityGMLBuildingReader.h"
+#include "vtkUrbanLensLocalFrame.h"
 #include "vtkUrbanLensCRS.h"
 
 #include "vtkCallbackCommand.h"
@@ -33,6 +34,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iomanip>
 #include <map>
 #include <set>
 #include <string>
@@ -749,6 +751,47 @@ TEST(CityGMLBuildingReader, USSurveyFeetBecomeMetres)
   auto* llh = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("OriginLatLonHeight"));
   EXPECT_NEAR(llh->GetComponent(0, 0), expected[0], 1e-7);
   EXPECT_NEAR(llh->GetComponent(0, 1), expected[1], 1e-7);
+}
+
+// The way back from local metres: every output point must land on one of
+// the corners as the file writes them (its posList values are the oracle).
+void ExpectCornersOfTheFile(const std::string& file, const double x[2], const double y[2], const double z[2],
+  double xyTolerance, bool latLon)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkNew<vtkUrbanLensLocalFrame> frame;
+  frame->SetFromReader(reader);
+  vtkPoints* points = reader->GetOutput()->GetPoints();
+  ASSERT_GT(points->GetNumberOfPoints(), 20);
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double local[3], c[3];
+    points->GetPoint(i, local);
+    if (latLon)
+      ASSERT_TRUE(frame->ToLatLon(local, c));
+    else
+      frame->ToCRS(local, c);
+    auto near = [](double v, const double ends[2], double tolerance) {
+      return std::abs(v - ends[0]) < tolerance || std::abs(v - ends[1]) < tolerance;
+    };
+    EXPECT_TRUE(near(c[0], x, xyTolerance) && near(c[1], y, xyTolerance) && near(c[2], z, 2e-3))
+      << "point " << i << " -> " << std::setprecision(12) << c[0] << " " << c[1] << " " << c[2];
+  }
+}
+
+TEST(UrbanLensLocalFrame, GeographicPointsComeBackAsTheFilesLatLon)
+{
+  const double lat[2] = { 35.681, 35.6811802563 }, lon[2] = { 139.767, 139.7671104662 }, h[2] = { 40, 45 };
+  ExpectCornersOfTheFile(TestFile("latlon_box.gml"), lat, lon, h, 1e-8, false);
+  ExpectCornersOfTheFile(TestFile("latlon_box.gml"), lat, lon, h, 1e-8, true);
+}
+
+TEST(UrbanLensLocalFrame, FeetPointsComeBackInFeet)
+{
+  const double x[2] = { 987000, 987032.808333 }, y[2] = { 211000, 211065.616667 }, z[2] = { 98.425, 114.829167 };
+  ExpectCornersOfTheFile(TestFile("us_feet.gml"), x, y, z, 1e-3, false);
 }
 
 TEST(CityGMLBuildingReader, SrsNameOverride)
