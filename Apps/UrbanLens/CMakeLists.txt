@@ -2,7 +2,7 @@
 find_package(Qt5 COMPONENTS Widgets Test REQUIRED)
 set(CMAKE_AUTOMOC ON)
 add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx DetailStyle.cxx CityWindow.cxx
-  AppOptions.cxx ErrorReporter.cxx Readout.cxx)
+  AppOptions.cxx ErrorReporter.cxx Readout.cxx IdentifyPanel.cxx)
 target_include_directories(UrbanLensApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(UrbanLensApp PUBLIC
   UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView

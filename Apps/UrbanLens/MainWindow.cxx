@@ -4,6 +4,7 @@
 
 #include "DetailStyle.h"
 #include "ErrorReporter.h"
+#include "IdentifyPanel.h"
 #include "OverviewStyle.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -16,6 +17,7 @@
 #include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityJSONBuildingReader.h"
+#include "vtkCityObjectInfo.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -196,6 +198,9 @@ MainWindow::MainWindow(QWidget* parent)
         this->MeasureAt(p, px, py);
       return;
     }
+    double p[3], n[3];
+    if (this->Navigation->Pick(px, py, p, n))
+      this->Identify(p);
     vtkPanoramaNavigation::Pose pose;
     if (this->Navigation->OrthogonalView(px, py, pose, this->DetailRenderer->GetActiveCamera()->GetDistance()))
       this->FlyTo(pose);
@@ -250,6 +255,11 @@ MainWindow::MainWindow(QWidget* parent)
   auto* mdock = new QDockWidget("Measurements", this);
   mdock->setWidget(this->MeasurementList);
   this->addDockWidget(Qt::LeftDockWidgetArea, mdock);
+  this->Identification = new IdentifyPanel(this);
+  auto* idock = new QDockWidget("Identify", this);
+  idock->setObjectName("IdentifyDock");
+  idock->setWidget(this->Identification);
+  this->addDockWidget(Qt::RightDockWidgetArea, idock);
   auto* settings = new QWidget(this);
   auto* form = new QFormLayout(settings);
   this->SizeBox = new QSpinBox(settings);
@@ -527,6 +537,7 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   this->Extractor = extractor;
   this->Triangulator = triangulator;
   this->Where.SetModel(reader, triangulator->GetOutput());
+  this->Identification->ClearSurface();
   this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
   this->FileName = file;
   this->MeasurementList->clear();
@@ -902,6 +913,7 @@ void MainWindow::DetailClick(int x, int y)
     this->MeasureAt(p, -1, -1); // not on the panorama: no overlay segment
     return;
   }
+  this->Identify(p);
   // Picking a building in the detail view selects it.
   vtkDataArray* b = this->Picker->GetDataSet()->GetCellData()->GetArray("BuildingIndex");
   if (b && this->Picker->GetCellId() >= 0)
@@ -927,6 +939,25 @@ void MainWindow::DetailHover(int x, int y)
   if (!surface.isEmpty())
     text += "  " + surface;
   this->Status->setText(text);
+}
+
+void MainWindow::Identify(const double p[3])
+{
+  vtkPolyData* triangles = this->Where.GetTriangles();
+  const vtkIdType cell = this->Where.SurfaceCellAt(p);
+  auto* ids = triangles ? vtkStringArray::SafeDownCast(triangles->GetCellData()->GetAbstractArray("SurfaceId")) : nullptr;
+  vtkDataArray* building = triangles ? triangles->GetCellData()->GetArray("BuildingIndex") : nullptr;
+  vtkCityObjectInfo::Surface surface;
+  if (cell < 0 || !ids || !building ||
+    !vtkCityObjectInfo::DescribeSurface(
+      this->Reader->GetOutput(), static_cast<int>(building->GetTuple1(cell)), ids->GetValue(cell), surface))
+  {
+    this->Identification->ClearSurface();
+    return;
+  }
+  this->Identification->ShowSurface(surface,
+    vtkCityObjectInfo::GetBuildingAttributes(this->Reader->GetOutput()->GetFieldData(), surface.BuildingIndex),
+    this->Where.Position(p));
 }
 
 void MainWindow::SetColorMap(const std::string& name)

@@ -47,6 +47,7 @@ class vtkPolyDataMapper;
 class vtkRenderer;
 class vtkTable;
 class OverviewStyle;
+class IdentifyPanel;
 class CityWindow;
 
 class MainWindow : public QMainWindow
@@ -98,6 +99,10 @@ public:
   bool LoadBookmarks(const QString& file);
   vtkBookmarkStore* GetBookmarks() { return this->Bookmarks; }
   ///@}
+
+  /** Shows the surface under local point p in the Identify panel (cleared where none). */
+  void Identify(const double p[3]);
+  IdentifyPanel* GetIdentifyPanel() { return this->Identification; }
 
   /** Render both views now. */
   void RenderAll();
@@ -160,6 +165,7 @@ private:
   QListWidget* BuildingList;
   QListWidget* MeasurementList;
   QLabel* Status;
+  IdentifyPanel* Identification;
   Readout Where; // the text of Status
   ErrorReporter* Errors;
   QActionGroup* ModeGroup = nullptr;

@@ -5,7 +5,8 @@ set(classes
   vtkGBufferEXRWriter
   vtkBuildingPolygonBuilder
   vtkUrbanLensImageReader
-  vtkUrbanLensLocalFrame)
+  vtkUrbanLensLocalFrame
+  vtkCityObjectInfo)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}

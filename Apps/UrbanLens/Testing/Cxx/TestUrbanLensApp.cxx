@@ -5,6 +5,7 @@
 
 #include "CityWindow.h"
 #include "ErrorReporter.h"
+#include "IdentifyPanel.h"
 #include "HostileCorpus.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -807,6 +808,116 @@ TEST(AppReadout, GeographicFileShowsLatLonAndLocalMetresApart)
   EXPECT_TRUE(text.contains("local E")) << text.toStdString();
   EXPECT_FALSE(text.contains("CRS")) << text.toStdString();
   EXPECT_TRUE(text.contains(QRegularExpression("(Wall|Roof|Ground) [WRG]0"))) << "surface type and id: " << text.toStdString();
+}
+}
+
+namespace
+{
+// The widest rectangular wall of CityGML_v2.gml, from the file's text: its
+// gml:id, area (base length x height, a vertical rectangle) and outward
+// azimuth (perpendicular to the base, away from the building's centre).
+struct FileWall
+{
+  std::string Id;
+  double Area = 0, Azimuth = 0;
+};
+
+FileWall WidestRectangularWall(const QString& file)
+{
+  QFile f(file);
+  f.open(QIODevice::ReadOnly);
+  const QString text = QString::fromUtf8(f.readAll());
+  QRegularExpression wall("WallSurface gml:id=\"([^\"]+)\".*?<gml:posList>([^<]+)</gml:posList>",
+    QRegularExpression::DotMatchesEverythingOption);
+  QRegularExpression any("<gml:posList>([^<]+)</gml:posList>");
+  // The building's centre: the mean of all its points (one building in the file).
+  double cx = 0, cy = 0;
+  int count = 0;
+  for (auto it = any.globalMatch(text); it.hasNext();)
+  {
+    const QStringList v = it.next().captured(1).split(QRegularExpression("\\s+"), Qt::SkipEmptyParts);
+    for (int i = 0; i + 2 < v.size(); i += 3, ++count)
+    {
+      cx += v[i].toDouble();
+      cy += v[i + 1].toDouble();
+    }
+  }
+  cx /= count;
+  cy /= count;
+  FileWall best;
+  for (auto it = wall.globalMatch(text); it.hasNext();)
+  {
+    const auto m = it.next();
+    const QStringList v = m.captured(2).split(QRegularExpression("\\s+"), Qt::SkipEmptyParts);
+    if (v.size() != 15)
+      continue; // four corners and the closing point
+    double x0 = v[0].toDouble(), y0 = v[1].toDouble(), x1 = x0, y1 = y0, z0 = 1e30, z1 = -1e30;
+    for (int i = 0; i < 15; i += 3)
+    {
+      z0 = std::min(z0, v[i + 2].toDouble());
+      z1 = std::max(z1, v[i + 2].toDouble());
+      if (std::hypot(v[i].toDouble() - x0, v[i + 1].toDouble() - y0) > 0.01)
+      {
+        x1 = v[i].toDouble();
+        y1 = v[i + 1].toDouble();
+      }
+    }
+    const double area = std::hypot(x1 - x0, y1 - y0) * (z1 - z0);
+    if (area <= best.Area)
+      continue;
+    // The two perpendiculars of the base; outward is the one away from the centre.
+    double nx = y1 - y0, ny = -(x1 - x0);
+    if (nx * (0.5 * (x0 + x1) - cx) + ny * (0.5 * (y0 + y1) - cy) < 0)
+    {
+      nx = -nx;
+      ny = -ny;
+    }
+    double az = std::atan2(nx, ny) * 180.0 / M_PI;
+    best = { m.captured(1).toStdString(), area, az < 0 ? az + 360 : az };
+  }
+  return best;
+}
+
+TEST(AppIdentify, PanelShowsTheClickedWallOfAShippedFile)
+{
+  const QString file = QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml";
+  const FileWall expected = WidestRectangularWall(file);
+  ASSERT_FALSE(expected.Id.empty());
+  ASSERT_TRUE(Window->OpenFile(file));
+  Window->SetMode(MainWindow::Navigate);
+  Surfaces oracle(file);
+  // A pixel of that wall in the overview (by the oracle), clicked.
+  QWidget* ov = Window->GetOverviewWidget();
+  const int w = Window->GetPanoramaPass()->GetWidth(), h = Window->GetPanoramaPass()->GetHeight();
+  bool clicked = false;
+  for (int y = 5; y < h && !clicked; y += 11)
+    for (int x = 5; x < w && !clicked; x += 11)
+    {
+      const QPoint q = Window->OverviewPointOf(x, y);
+      double px, py, p[3], n[3], other;
+      int type;
+      std::string id;
+      if (!PixelAt(q, px, py) || !Window->GetNavigation()->Pick(px, py, p, n) ||
+        oracle.Nearest(p, id, type, other) > 0.02 || id != expected.Id || other < 0.1)
+        continue;
+      Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+      Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+      clicked = true;
+    }
+  ASSERT_TRUE(clicked) << expected.Id << " is in the overview";
+  WaitForFlight();
+  IdentifyPanel* panel = Window->GetIdentifyPanel();
+  EXPECT_EQ(panel->ValueOf("gml:id").toStdString(), expected.Id);
+  EXPECT_EQ(panel->ValueOf("type"), "Wall");
+  EXPECT_EQ(panel->ValueOf("building"), "DEBY_LOD2_5744682");
+  EXPECT_EQ(panel->ValueOf("part"), "(none)");
+  EXPECT_NEAR(panel->ValueOf("area (m²)").toDouble(), expected.Area, 0.01);
+  EXPECT_NEAR(panel->ValueOf("azimuth (°)").toDouble(), expected.Azimuth, 0.1);
+  EXPECT_NEAR(panel->ValueOf("tilt (°)").toDouble(), 90.0, 0.5);
+  // The building's attributes as the file writes them.
+  EXPECT_EQ(panel->ValueOf("function"), "31001_9998");
+  EXPECT_EQ(panel->ValueOf("roofType"), "3100");
+  EXPECT_EQ(panel->ValueOf("name"), "DEBY_LOD2_5744682");
 }
 }
 
