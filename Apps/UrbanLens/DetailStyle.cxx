@@ -1,8 +1,13 @@
 #include "DetailStyle.h"
 
+#include "vtkCameraHabits.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
 #include "vtkObjectFactory.h"
 #include "vtkRenderWindowInteractor.h"
 
+#include <algorithm>
 #include <cstdlib>
 
 vtkStandardNewMacro(DetailStyle);
@@ -28,4 +33,22 @@ void DetailStyle::OnMouseMove()
   this->Superclass::OnMouseMove();
   if (!this->Down && this->Hover)
     this->Hover(this->Interactor->GetEventPosition()[0], this->Interactor->GetEventPosition()[1]);
+}
+
+void DetailStyle::Rotate()
+{
+  if (!this->CurrentRenderer)
+    return;
+  vtkRenderWindowInteractor* rwi = this->Interactor;
+  const int dx = rwi->GetEventPosition()[0] - rwi->GetLastEventPosition()[0];
+  const int dy = rwi->GetEventPosition()[1] - rwi->GetLastEventPosition()[1];
+  const int* size = this->CurrentRenderer->GetRenderWindow()->GetSize();
+  // The trackball's rate (20 degrees per window width), as a turntable.
+  vtkCameraHabits::Turntable(this->CurrentRenderer->GetActiveCamera(),
+    -20.0 / std::max(1, size[0]) * dx * this->MotionFactor, -20.0 / std::max(1, size[1]) * dy * this->MotionFactor);
+  if (this->AutoAdjustCameraClippingRange)
+    this->CurrentRenderer->ResetCameraClippingRange();
+  if (rwi->GetLightFollowCamera())
+    this->CurrentRenderer->UpdateLightsGeometryToFollowCamera();
+  rwi->Render();
 }

@@ -1,6 +1,7 @@
-// Interaction in the 3D detail view: the usual trackball camera, plus a
-// click (press and release without dragging) and hover callbacks for
-// picking buildings, measuring and the status bar.
+// Interaction in the 3D detail view: the trackball camera's pan and zoom
+// with turntable rotation (no roll, never upside down), plus a click (press
+// and release without dragging) and hover callbacks for picking buildings,
+// measuring and the status bar.
 #ifndef DetailStyle_h
 #define DetailStyle_h
 
@@ -20,6 +21,7 @@ public:
   void OnLeftButtonDown() override;
   void OnLeftButtonUp() override;
   void OnMouseMove() override;
+  void Rotate() override;
 
 private:
   int Press[2] = { 0, 0 };

@@ -11,6 +11,7 @@
 #include "vtkActor.h"
 #include "vtkBookmarkStore.h"
 #include "vtkCamera.h"
+#include "vtkCameraHabits.h"
 #include "vtkCellArray.h"
 #include "vtkPoints.h"
 #include "vtkPolyDataMapper.h"
@@ -30,6 +31,7 @@
 #include "vtkLookupTable.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMCOPCameraRig.h"
+#include "vtkMath.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPointData.h"
@@ -393,6 +395,22 @@ void MainWindow::BuildMenus()
   view->addAction("Maximise &detail view", this, [this]() { this->Maximise(0); });
   view->addAction("Maximise &overview", this, [this]() { this->Maximise(1); });
   view->addAction("&Both views", this, [this]() { this->Maximise(2); });
+  view->addSeparator();
+  view->addAction("&Reset view", this, [this]() { this->GoToBookmark("start"); }, QKeySequence(Qt::Key_Home));
+  view->addAction("&Zoom to fit", this, [this]() { this->ZoomToFit(); }, QKeySequence("F"));
+  const std::pair<const char*, std::array<double, 3>> standard[] = { { "&Top view", { { 0, 90, Qt::Key_T } } },
+    { "From the &north", { { 90, 20, Qt::Key_N } } }, { "From the &east", { { 0, 20, Qt::Key_E } } },
+    { "From the &south", { { 270, 20, Qt::Key_S } } }, { "From the &west", { { 180, 20, Qt::Key_W } } } };
+  for (const auto& v : standard)
+  {
+    const double azimuth = v.second[0], elevation = v.second[1];
+    view->addAction(v.first, this, [this, azimuth, elevation]() { this->ViewFrom(azimuth, elevation); },
+      QKeySequence(static_cast<int>(v.second[2])));
+  }
+  this->ParallelAction = view->addAction("&Orthographic projection", this,
+    [this](bool on) { this->SetParallelProjection(on); }, QKeySequence("O"));
+  this->ParallelAction->setCheckable(true);
+  view->addSeparator();
   // The city mode of the same file; its "panorama of the selected building"
   // comes back here: one action each way.
   view->addAction("&City view of this file", this, [this]() { this->ShowCityView(); }, QKeySequence("C"));
@@ -939,6 +957,37 @@ void MainWindow::DetailHover(int x, int y)
   if (!surface.isEmpty())
     text += "  " + surface;
   this->Status->setText(text);
+}
+
+void MainWindow::ViewFrom(double azimuth, double elevation)
+{
+  if (this->Building < 0)
+    return;
+  double b[6];
+  this->SelectedMapper->GetInput()->GetBounds(b);
+  const int* size = this->DetailWindow->GetSize();
+  vtkCamera* cam = this->DetailRenderer->GetActiveCamera();
+  vtkCameraHabits::Frame(cam, b, azimuth, elevation, size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0);
+  this->DetailRenderer->ResetCameraClippingRange();
+  this->DetailWindow->Render();
+}
+
+void MainWindow::ZoomToFit()
+{
+  vtkCamera* cam = this->DetailRenderer->GetActiveCamera();
+  double d[3];
+  cam->GetDirectionOfProjection(d);
+  // From where the camera is now: the opposite of its direction of projection.
+  this->ViewFrom(vtkMath::DegreesFromRadians(std::atan2(-d[1], -d[0])),
+    vtkMath::DegreesFromRadians(std::asin(std::max(-1.0, std::min(1.0, -d[2])))));
+}
+
+void MainWindow::SetParallelProjection(bool parallel)
+{
+  vtkCameraHabits::SetParallel(this->DetailRenderer->GetActiveCamera(), parallel);
+  this->ParallelAction->setChecked(parallel);
+  this->DetailRenderer->ResetCameraClippingRange();
+  this->DetailWindow->Render();
 }
 
 void MainWindow::Identify(const double p[3])

@@ -104,6 +104,18 @@ public:
   void Identify(const double p[3]);
   IdentifyPanel* GetIdentifyPanel() { return this->Identification; }
 
+  ///@{
+  /**
+   * Camera habits of the detail view: the selected building framed from an
+   * azimuth (degrees counter-clockwise from east: 90 from the north) and
+   * elevation (90: the top view), framed from the current direction, and
+   * the projection.
+   */
+  void ViewFrom(double azimuth, double elevation);
+  void ZoomToFit();
+  void SetParallelProjection(bool parallel);
+  ///@}
+
   /** Render both views now. */
   void RenderAll();
 
@@ -170,6 +182,7 @@ private:
   ErrorReporter* Errors;
   QActionGroup* ModeGroup = nullptr;
   QAction* ModeActions[4] = { nullptr, nullptr, nullptr, nullptr };
+  QAction* ParallelAction = nullptr;
   int Lod = -1;
   QString Crs;
   QProgressBar* Progress;

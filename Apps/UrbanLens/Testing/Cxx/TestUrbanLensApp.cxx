@@ -19,6 +19,7 @@
 #include "vtkStringArray.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPanoramaNavigation.h"
 #include "vtkPanoramaPass.h"
@@ -918,6 +919,111 @@ TEST(AppIdentify, PanelShowsTheClickedWallOfAShippedFile)
   EXPECT_EQ(panel->ValueOf("function"), "31001_9998");
   EXPECT_EQ(panel->ValueOf("roofType"), "3100");
   EXPECT_EQ(panel->ValueOf("name"), "DEBY_LOD2_5744682");
+}
+}
+
+namespace
+{
+// The camera's roll: the z component of its right vector (0 for a level horizon).
+double Roll(vtkCamera* camera)
+{
+  double d[3], up[3], right[3];
+  camera->GetDirectionOfProjection(d);
+  camera->GetViewUp(up);
+  vtkMath::Cross(d, up, right);
+  vtkMath::Normalize(right);
+  return right[2];
+}
+
+TEST(AppCamera, RotationIsATurntableWithoutRollNorUpsideDown)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+  Window->SetMode(MainWindow::Navigate);
+  vtkCamera* camera = Window->GetDetailRenderer()->GetActiveCamera();
+  double d0[3];
+  camera->GetDirectionOfProjection(d0);
+  QWidget* dw = Window->GetDetailWidget();
+  QPoint at(dw->width() / 2, dw->height() / 2);
+  Send(dw, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  // Diagonal drags (a trackball rolls), then far down and up (a trackball
+  // goes over the pole and turns the building upside down).
+  std::vector<QPoint> steps(40, QPoint(9, 6));
+  steps.insert(steps.end(), 60, QPoint(0, 25));
+  steps.insert(steps.end(), 120, QPoint(-3, -25));
+  double worstRoll = 0, lowestUp = 1;
+  for (const QPoint& step : steps)
+  {
+    at += step;
+    Send(dw, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton);
+    double up[3];
+    camera->GetViewUp(up);
+    worstRoll = std::max(worstRoll, std::abs(Roll(camera)));
+    lowestUp = std::min(lowestUp, up[2]);
+  }
+  Send(dw, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+  EXPECT_LT(worstRoll, 1e-6) << "the horizon stays level";
+  EXPECT_GT(lowestUp, 0.0) << "up stays up";
+  double d1[3];
+  camera->GetDirectionOfProjection(d1);
+  EXPECT_GT(std::acos(std::min(1.0, vtkMath::Dot(d0, d1))), vtkMath::RadiansFromDegrees(10.0)) << "the drags rotated";
+}
+
+TEST(AppCamera, StandardViewsFrameTheWholeBuilding)
+{
+  const QString file = QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml";
+  ASSERT_TRUE(Window->OpenFile(file));
+  Surfaces oracle(file); // one building: its triangles' bounds
+  double b[6];
+  oracle.Triangles->GetOutput()->GetBounds(b);
+  vtkRenderer* ren = Window->GetDetailRenderer();
+  vtkCamera* camera = ren->GetActiveCamera();
+  const int* size = Window->GetDetailWidget()->renderWindow()->GetSize();
+  const double views[][2] = { { 90, 20 }, { 0, 20 }, { 270, 20 }, { 180, 20 }, { 0, 90 } };
+  for (const auto& v : views)
+  {
+    SCOPED_TRACE(v[0]);
+    Window->ViewFrom(v[0], v[1]);
+    double d[3];
+    camera->GetDirectionOfProjection(d);
+    const double az = vtkMath::RadiansFromDegrees(v[0]), el = vtkMath::RadiansFromDegrees(v[1]);
+    EXPECT_NEAR(d[0], -std::cos(el) * std::cos(az), 1e-9);
+    EXPECT_NEAR(d[1], -std::cos(el) * std::sin(az), 1e-9);
+    EXPECT_NEAR(d[2], -std::sin(el), 1e-9);
+    double minX = 1e30, maxX = -1e30, minY = 1e30, maxY = -1e30;
+    for (int c = 0; c < 8; ++c)
+    {
+      ren->SetWorldPoint(b[c & 1], b[2 + ((c >> 1) & 1)], b[4 + ((c >> 2) & 1)], 1.0);
+      ren->WorldToDisplay();
+      const double* q = ren->GetDisplayPoint();
+      minX = std::min(minX, q[0]);
+      maxX = std::max(maxX, q[0]);
+      minY = std::min(minY, q[1]);
+      maxY = std::max(maxY, q[1]);
+    }
+    EXPECT_GE(minX, 0);
+    EXPECT_LE(maxX, size[0]);
+    EXPECT_GE(minY, 0);
+    EXPECT_LE(maxY, size[1]);
+    EXPECT_GT(std::max((maxX - minX) / size[0], (maxY - minY) / size[1]), 0.4) << "fitted, not tiny";
+  }
+  // Orthographic and back: what lies at the focal plane keeps its size.
+  Window->ViewFrom(270, 20);
+  double f[3], right[3], up[3], dop[3];
+  camera->GetFocalPoint(f);
+  camera->GetViewUp(up);
+  camera->GetDirectionOfProjection(dop);
+  vtkMath::Cross(dop, up, right);
+  auto screenX = [&]() {
+    ren->SetWorldPoint(f[0] + 5 * right[0], f[1] + 5 * right[1], f[2] + 5 * right[2], 1.0);
+    ren->WorldToDisplay();
+    return ren->GetDisplayPoint()[0];
+  };
+  const double perspective = screenX();
+  Window->SetParallelProjection(true);
+  EXPECT_TRUE(camera->GetParallelProjection());
+  EXPECT_NEAR(screenX(), perspective, 0.5);
+  Window->SetParallelProjection(false);
+  EXPECT_FALSE(camera->GetParallelProjection());
 }
 }
 

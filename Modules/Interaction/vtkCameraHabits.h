@@ -1,0 +1,48 @@
+/**
+ * @class   vtkCameraHabits
+ * @brief   The camera moves an analyst expects of a 3D view: turntable rotation, standard views, zoom to fit, projection toggle.
+ *
+ * Turntable(): azimuth about the world's vertical (+z) through the focal
+ * point and elevation clamped short of the poles, with +z kept up, so the
+ * view never rolls and the building never turns upside down (a trackball
+ * does both after a few diagonal drags).
+ *
+ * Frame(): the camera looks at the centre of `bounds` from the given
+ * azimuth (degrees counter-clockwise from +x, i.e. 90 looks from the north
+ * towards the south) and elevation, far enough that the bounds' enclosing
+ * sphere fits the view angle (or the parallel scale) with a margin. An
+ * elevation of 90 is the top view, north (+y) up.
+ */
+#ifndef vtkCameraHabits_h
+#define vtkCameraHabits_h
+
+#include "UrbanLensInteractionModule.h"
+#include "vtkObject.h"
+
+class vtkCamera;
+
+class URBANLENSINTERACTION_EXPORT vtkCameraHabits : public vtkObject
+{
+public:
+  static vtkCameraHabits* New();
+  vtkTypeMacro(vtkCameraHabits, vtkObject);
+
+  /** Elevation limit of Turntable(), degrees. */
+  static constexpr double MaximumElevation = 89.0;
+
+  static void Turntable(vtkCamera* camera, double azimuthDegrees, double elevationDegrees);
+  static void Frame(vtkCamera* camera, const double bounds[6], double azimuthDegrees, double elevationDegrees,
+    double aspect = 1.0);
+  /** Switches to parallel (true) or perspective projection, keeping the size of things at the focal point. */
+  static void SetParallel(vtkCamera* camera, bool parallel);
+
+protected:
+  vtkCameraHabits() = default;
+  ~vtkCameraHabits() override = default;
+
+private:
+  vtkCameraHabits(const vtkCameraHabits&) = delete;
+  void operator=(const vtkCameraHabits&) = delete;
+};
+
+#endif
