@@ -261,7 +261,10 @@ MainWindow::MainWindow(QWidget* parent)
   auto* idock = new QDockWidget("Identify", this);
   idock->setObjectName("IdentifyDock");
   idock->setWidget(this->Identification);
-  this->addDockWidget(Qt::RightDockWidgetArea, idock);
+  // A tab beside the measurements: the two views keep their width.
+  this->addDockWidget(Qt::LeftDockWidgetArea, idock);
+  this->tabifyDockWidget(mdock, idock);
+  mdock->raise();
   auto* settings = new QWidget(this);
   auto* form = new QFormLayout(settings);
   this->SizeBox = new QSpinBox(settings);
@@ -1004,6 +1007,8 @@ void MainWindow::Identify(const double p[3])
     this->Identification->ClearSurface();
     return;
   }
+  if (auto* dock = qobject_cast<QDockWidget*>(this->Identification->parentWidget()))
+    dock->raise();
   this->Identification->ShowSurface(surface,
     vtkCityObjectInfo::GetBuildingAttributes(this->Reader->GetOutput()->GetFieldData(), surface.BuildingIndex),
     this->Where.Position(p));
