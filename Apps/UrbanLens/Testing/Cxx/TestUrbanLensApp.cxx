@@ -31,6 +31,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -90,6 +91,11 @@ bool PixelAt(QPoint p, double& px, double& py)
 // misses a local change, e.g. a marker or a legend drawn wrong).
 void ExpectWindowMatches(const char* name)
 {
+  // The same tab whatever earlier tests clicked (a click raises Identify).
+  for (QDockWidget* dock : Window->findChildren<QDockWidget*>())
+    if (dock->windowTitle() == "Measurements")
+      dock->raise();
+  QApplication::processEvents();
   QImage shot = Window->grab().toImage().convertToFormat(QImage::Format_RGB32);
   const QString baseline = QString(URBANLENS_BASELINE_DIR) + "/" + name + ".png";
   shot.save(QString(URBANLENS_TEMP_DIR) + "/" + name + ".png");
