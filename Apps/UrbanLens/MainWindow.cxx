@@ -221,16 +221,33 @@ MainWindow::MainWindow(QWidget* parent)
     }
   };
   this->Style->Drag = [this](double px, double py, bool shift) {
+    // Both drags are drawn while they last (the overlay's temporary segments).
+    const double* press = this->Style->GetPressPixel();
     if (this->CurrentMode == Sketch)
+    {
+      if (this->SketchPixels.empty() && press[0] >= 0)
+        this->SketchPixels.push_back({ { press[0], press[1] } });
       this->SketchPixels.push_back({ { px, py } });
-    else if (this->CurrentMode == Measure && shift && this->RectangleStart[0] < 0)
-      this->RectangleStart = { { px, py } };
+      this->UpdateMarkers(SketchOutline(this->SketchPixels));
+      this->OverviewWindow->Render();
+    }
+    else if (this->CurrentMode == Measure && shift)
+    {
+      if (this->RectangleStart[0] < 0)
+        this->RectangleStart = { { press[0] >= 0 ? press[0] : px, press[1] >= 0 ? press[1] : py } };
+      const double x0 = this->RectangleStart[0], y0 = this->RectangleStart[1];
+      this->UpdateMarkers({ { { x0, y0, px, y0 } }, { { px, y0, px, py } }, { { px, py, x0, py } }, { { x0, py, x0, y0 } } });
+      this->statusBar()->showMessage(
+        QString("area %1 m²").arg(this->Navigation->RectangleArea(x0, y0, px, py), 0, 'f', 2));
+      this->OverviewWindow->Render();
+    }
   };
   this->Style->Release = [this](double px, double py, bool) {
     if (this->CurrentMode == Sketch && !this->SketchPixels.empty())
     {
       this->FlyPath(this->Navigation->SketchPath(this->SketchPixels));
       this->SketchPixels.clear();
+      this->UpdateMarkers();
     }
     else if (this->CurrentMode == Measure && this->RectangleStart[0] >= 0)
     {
@@ -896,12 +913,32 @@ void MainWindow::AddArea(double x0, double y0, double x1, double y1, double area
   this->RenderAll();
 }
 
-void MainWindow::UpdateMarkers()
+void MainWindow::UpdateMarkers(const std::vector<std::array<double, 4>>& live)
 {
-  // The newest 16 segments fit the overview's overlay.
-  const std::size_t n = this->MarkerSegments.size();
+  // The newest 16 segments fit the overview's overlay; a drag in progress
+  // (`live`) comes first.
+  std::vector<std::array<double, 4>> all(this->MarkerSegments);
+  all.insert(all.end(), live.begin(), live.end());
+  const std::size_t n = all.size();
   this->Pass->SetMarkers(std::vector<std::array<double, 4>>(
-    this->MarkerSegments.begin() + static_cast<std::ptrdiff_t>(n > 16 ? n - 16 : 0), this->MarkerSegments.end()));
+    all.begin() + static_cast<std::ptrdiff_t>(n > 16 ? n - 16 : 0), all.end()));
+}
+
+std::vector<std::array<double, 4>> MainWindow::SketchOutline(const std::vector<std::array<double, 2>>& pixels)
+{
+  // At most 12 segments (the overlay has 16): every k-th sketched point.
+  std::vector<std::array<double, 4>> segments;
+  if (pixels.size() < 2)
+    return segments;
+  const std::size_t step = (pixels.size() - 2) / 12 + 1;
+  std::size_t last = 0;
+  for (std::size_t i = step; last + 1 < pixels.size(); i += step)
+  {
+    const std::size_t j = std::min(i, pixels.size() - 1);
+    segments.push_back({ { pixels[last][0], pixels[last][1], pixels[j][0], pixels[j][1] } });
+    last = j;
+  }
+  return segments;
 }
 
 void MainWindow::MeasureAt(const double p[3], double px, double py)

@@ -167,7 +167,8 @@ private:
   void MeasureAt(const double p[3], double px, double py);
   void AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance);
   void AddArea(double x0, double y0, double x1, double y1, double area);
-  void UpdateMarkers();
+  void UpdateMarkers(const std::vector<std::array<double, 4>>& live = {});
+  static std::vector<std::array<double, 4>> SketchOutline(const std::vector<std::array<double, 2>>& pixels);
   void Maximise(int which); // 0 detail, 1 overview, 2 both
   void BuildDetailPhotos();
   void BuildDetailThematic();

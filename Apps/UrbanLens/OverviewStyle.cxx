@@ -30,6 +30,8 @@ void OverviewStyle::OnLeftButtonDown()
   this->Dragged = false;
   this->Interactor->GetEventPosition(this->Last);
   this->Interactor->GetEventPosition(this->Press);
+  if (!this->ToPanorama(this->PressPixel[0], this->PressPixel[1]))
+    this->PressPixel[0] = this->PressPixel[1] = -1;
 }
 
 void OverviewStyle::OnLeftButtonUp()

@@ -36,11 +36,15 @@ public:
   /** Panorama pixel under the interactor's event position. */
   bool ToPanorama(double& px, double& py) const;
 
+  /** The panorama pixel where the left button went down (drags start there, not at their first motion). */
+  const double* GetPressPixel() const { return this->PressPixel; }
+
 private:
   void Zoom(double factor);
   bool Left = false, Middle = false, Dragged = false;
   int Last[2] = { 0, 0 };
   int Press[2] = { 0, 0 };
+  double PressPixel[2] = { -1, -1 };
 };
 
 #endif

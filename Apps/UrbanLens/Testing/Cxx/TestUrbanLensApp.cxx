@@ -1033,6 +1033,76 @@ TEST(AppCamera, StandardViewsFrameTheWholeBuilding)
 }
 }
 
+namespace
+{
+void SendShift(QWidget* w, QEvent::Type type, QPoint p, Qt::MouseButton button, Qt::MouseButtons buttons)
+{
+  QMouseEvent e(type, p, w->mapToGlobal(p), button, buttons, Qt::ShiftModifier);
+  QApplication::sendEvent(w, &e);
+}
+
+// Red overlay pixels within 2 pixels of the overview point q.
+int RedNear(const QImage& img, QPoint q)
+{
+  int red = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx)
+    {
+      const QRgb c = img.pixel(q.x() + dx, q.y() + dy);
+      red += qRed(c) > 180 && qGreen(c) < 80 && qBlue(c) < 80;
+    }
+  return red;
+}
+
+TEST_F(App, AreaStartsAtThePressAndIsOutlinedWhileDragging)
+{
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  const double x0 = Rig("ViewportX0", 0) + 10, y0 = h * 0.25, x1 = Rig("ViewportX1", 0) - 10, y1 = h * 0.7;
+  const QPoint a = Window->OverviewPointOf(x0, y0), b = Window->OverviewPointOf(x1, y1);
+  SendShift(ov, QEvent::MouseButtonPress, a, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= 10; ++i)
+    SendShift(ov, QEvent::MouseMove, a + (b - a) * i / 10, Qt::NoButton, Qt::LeftButton);
+  // Before the release: the rectangle is on the overview and its area in the message area.
+  Window->GetOverviewWidget()->renderWindow()->Render();
+  const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
+  EXPECT_GT(RedNear(img, QPoint((a.x() + b.x()) / 2, a.y())), 0) << "top edge drawn while dragging";
+  EXPECT_GT(RedNear(img, QPoint(b.x(), (a.y() + b.y()) / 2)), 0) << "right edge drawn while dragging";
+  EXPECT_TRUE(Window->statusBar()->currentMessage().startsWith("area ")) << Window->statusBar()->currentMessage().toStdString();
+  SendShift(ov, QEvent::MouseButtonRelease, b, Qt::LeftButton, Qt::NoButton);
+  ASSERT_FALSE(Window->GetAreas().empty());
+  double pa[2], pb[2];
+  ASSERT_TRUE(PixelAt(a, pa[0], pa[1]) && PixelAt(b, pb[0], pb[1]));
+  EXPECT_NEAR(Window->GetAreas().back(), Window->GetNavigation()->RectangleArea(pa[0], pa[1], pb[0], pb[1]), 1e-9)
+    << "from the press, not from the first motion";
+}
+
+TEST_F(App, SketchIsDrawnWhileDragging)
+{
+  Window->SetMode(MainWindow::Sketch);
+  QWidget* ov = Window->GetOverviewWidget();
+  const double y = Window->GetPanoramaPass()->GetHeight() * 0.4;
+  const double x0 = Rig("ViewportX0", 0) + 10, x1 = Rig("ViewportX1", 2) - 10;
+  const QPoint start = Window->OverviewPointOf(x0, y);
+  Send(ov, QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
+  QPoint last = start;
+  for (int i = 1; i <= 40; ++i)
+  {
+    last = Window->OverviewPointOf(x0 + (x1 - x0) * i / 40.0, y);
+    Send(ov, QEvent::MouseMove, last, Qt::NoButton, Qt::LeftButton);
+  }
+  Window->GetOverviewWidget()->renderWindow()->Render();
+  const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
+  int drawn = 0;
+  for (int i = 1; i < 10; ++i)
+    drawn += RedNear(img, Window->OverviewPointOf(x0 + (x1 - x0) * i / 10.0, y)) > 0;
+  EXPECT_EQ(drawn, 9) << "the sketched path is on the overview along its whole length";
+  Send(ov, QEvent::MouseButtonRelease, last, Qt::LeftButton, Qt::NoButton);
+  WaitForFlight();
+}
+}
+
 int main(int argc, char* argv[])
 {
   ::testing::InitGoogleTest(&argc, argv);
