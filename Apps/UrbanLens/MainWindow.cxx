@@ -408,6 +408,12 @@ void MainWindow::BuildMenus()
     for (const QString& f : this->GetRecentFiles())
       recent->addAction(f, this, [this, f]() { this->OpenFile(f); });
   });
+  file->addAction("&Export measurements...", this, [this]() {
+    const QString f = QFileDialog::getSaveFileName(
+      this, "Export measurements", "measurements.geojson", "GeoJSON (*.geojson *.json);;CSV (*.csv)");
+    if (!f.isEmpty())
+      this->ExportMeasurements(f);
+  });
   file->addAction("Save &Screenshot...", this, &MainWindow::SaveScreenshot);
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 
@@ -466,6 +472,8 @@ void MainWindow::BuildMenus()
     modeBar->addAction(a);
   }
   this->ModeActions[this->CurrentMode]->setChecked(true);
+  mode->addSeparator();
+  mode->addAction("&Clear measurements", this, [this]() { this->ClearMeasurements(); }, QKeySequence::Delete);
 
   QMenu* marks = this->menuBar()->addMenu("&Bookmarks");
   marks->addAction("&Add bookmark...", this, [this]() {
@@ -578,12 +586,7 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   this->Identification->ClearSurface();
   this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
   this->FileName = file;
-  this->MeasurementList->clear();
-  this->Distances.clear();
-  this->Areas.clear();
-  this->MarkerSegments.clear();
-  this->MeasurementLines->Initialize();
-  this->UpdateMarkers();
+  this->ClearMeasurements();
   this->Status->clear();
   this->HavePoint = false;
   this->HaveRasters = false;
@@ -881,9 +884,38 @@ void MainWindow::Maximise(int which)
   this->OverviewWidget->setVisible(which != 0);
 }
 
+void MainWindow::ClearMeasurements()
+{
+  this->MeasurementList->clear();
+  this->Distances.clear();
+  this->Areas.clear();
+  this->Measurements.clear();
+  this->MarkerSegments.clear();
+  this->MeasurementLines->Initialize();
+  this->MeasurementLines->Modified();
+  this->HavePoint = false;
+  this->UpdateMarkers();
+  if (this->Building >= 0)
+    this->RenderAll();
+}
+
+bool MainWindow::ExportMeasurements(const QString& file)
+{
+  std::string error;
+  const bool ok = file.endsWith(".csv", Qt::CaseInsensitive)
+    ? vtkMeasurementWriter::WriteCSV(file.toLocal8Bit().constData(), this->Measurements, this->Where.GetFrame(), error)
+    : vtkMeasurementWriter::WriteGeoJSON(file.toLocal8Bit().constData(), this->Measurements, this->Where.GetFrame(),
+        this->Reader->GetCRS()->GetSrsName(), error);
+  if (!ok)
+    return this->Fail(QString::fromStdString(error));
+  this->statusBar()->showMessage(QString("%1 measurements written to %2").arg(this->Measurements.size()).arg(file), 5000);
+  return true;
+}
+
 void MainWindow::AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance)
 {
   this->Distances.push_back(distance);
+  this->Measurements.push_back({ false, distance, { a, b } });
   this->MeasurementList->addItem(QString("distance %1 m").arg(distance, 0, 'f', 2));
   vtkPoints* pts = this->MeasurementLines->GetPoints();
   if (!pts)
@@ -904,6 +936,16 @@ void MainWindow::AddMeasurement(const std::array<double, 3>& a, const std::array
 void MainWindow::AddArea(double x0, double y0, double x1, double y1, double area)
 {
   this->Areas.push_back(area);
+  // The outline for the export: the rectangle's corners where they lie on the model.
+  vtkMeasurementWriter::Measurement m{ true, area, {} };
+  for (const auto& corner : { std::array<double, 2>{ { x0, y0 } }, std::array<double, 2>{ { x1, y0 } },
+         std::array<double, 2>{ { x1, y1 } }, std::array<double, 2>{ { x0, y1 } } })
+  {
+    double p[3], n[3];
+    if (this->Navigation->Pick(corner[0], corner[1], p, n))
+      m.Points.push_back({ { p[0], p[1], p[2] } });
+  }
+  this->Measurements.push_back(m);
   this->MeasurementList->addItem(QString("area %1 m²").arg(area, 0, 'f', 2));
   this->MarkerSegments.push_back({ { x0, y0, x1, y0 } });
   this->MarkerSegments.push_back({ { x1, y0, x1, y1 } });

@@ -5,6 +5,7 @@
 #define MainWindow_h
 
 #include "vtkCellPicker.h"
+#include "vtkMeasurementWriter.h"
 #include "vtkFacadeRasters.h"
 #include "vtkScalarBarActor.h"
 #include "vtkNew.h"
@@ -128,6 +129,10 @@ public:
   bool IsAnimating() const { return this->Animation.isActive(); }
   const std::vector<double>& GetDistances() const { return this->Distances; }
   const std::vector<double>& GetAreas() const { return this->Areas; }
+  /** Removes every measurement from the list and both views. */
+  void ClearMeasurements();
+  /** The measurement list as CSV or GeoJSON (by the extension: .csv, else GeoJSON) in CRS coordinates. */
+  bool ExportMeasurements(const QString& file);
   /** Widget coordinates (Qt, top-left origin) of a panorama pixel in the overview. */
   QPoint OverviewPointOf(double px, double py) const;
 
@@ -228,6 +233,7 @@ private:
   std::array<double, 3> FirstPoint{ { 0, 0, 0 } };
   std::array<double, 2> RectangleStart{ { -1, -1 } };
   std::vector<double> Distances, Areas;
+  std::vector<vtkMeasurementWriter::Measurement> Measurements; // for the export
   std::vector<std::array<double, 4>> MarkerSegments; // panorama pixels
   std::array<double, 2> FirstPixel{ { -1, -1 } };
   vtkNew<vtkPolyData> MeasurementLines;

@@ -36,6 +36,7 @@ public:
   static QString Surface(vtkDataSet* cells, vtkIdType cell);
 
   vtkPolyData* GetTriangles() const { return this->Triangles; }
+  const vtkUrbanLensLocalFrame* GetFrame() const { return this->Frame; }
 
 private:
   vtkNew<vtkUrbanLensLocalFrame> Frame;

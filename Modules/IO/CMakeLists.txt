@@ -6,7 +6,8 @@ set(classes
   vtkBuildingPolygonBuilder
   vtkUrbanLensImageReader
   vtkUrbanLensLocalFrame
-  vtkCityObjectInfo)
+  vtkCityObjectInfo
+  vtkMeasurementWriter)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}

@@ -27,6 +27,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTable.h"
+#include "vtkUrbanLensCRS.h"
 
 #include <QAction>
 #include <QApplication>
@@ -36,6 +37,9 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
@@ -1100,6 +1104,103 @@ TEST_F(App, SketchIsDrawnWhileDragging)
   EXPECT_EQ(drawn, 9) << "the sketched path is on the overview along its whole length";
   Send(ov, QEvent::MouseButtonRelease, last, Qt::LeftButton, Qt::NoButton);
   WaitForFlight();
+}
+}
+
+namespace
+{
+TEST_F(App, MeasurementsExportInCRSCoordinatesAndClear)
+{
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  const QPoint a = Window->OverviewPointOf(Rig("ViewportX0", 0) + 15, h * 0.3);
+  const QPoint b = Window->OverviewPointOf(Rig("ViewportX0", 3) + 15, h * 0.6);
+  for (QPoint q : { a, b })
+  {
+    Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+    Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+  }
+  const QPoint r0 = Window->OverviewPointOf(Rig("ViewportX0", 1) + 5, h * 0.3);
+  const QPoint r1 = Window->OverviewPointOf(Rig("ViewportX1", 1) - 5, h * 0.7);
+  SendShift(ov, QEvent::MouseButtonPress, r0, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= 5; ++i)
+    SendShift(ov, QEvent::MouseMove, r0 + (r1 - r0) * i / 5, Qt::NoButton, Qt::LeftButton);
+  SendShift(ov, QEvent::MouseButtonRelease, r1, Qt::LeftButton, Qt::NoButton);
+  ASSERT_EQ(Window->GetDistances().size(), 1u);
+  ASSERT_EQ(Window->GetAreas().size(), 1u);
+
+  // The oracle: the G-buffer points plus the reader's origin (Gauss-Krüger metres).
+  Surfaces oracle(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml");
+  const double* origin = oracle.Reader->GetLocalOrigin();
+  double pa[2], pb[2], A[3], B[3], n[3];
+  ASSERT_TRUE(PixelAt(a, pa[0], pa[1]) && PixelAt(b, pb[0], pb[1]));
+  ASSERT_TRUE(Window->GetNavigation()->Pick(pa[0], pa[1], A, n) && Window->GetNavigation()->Pick(pb[0], pb[1], B, n));
+  const QString csv = Temp("measurements.csv"), geojson = Temp("measurements.geojson");
+  ASSERT_TRUE(Window->ExportMeasurements(csv));
+  ASSERT_TRUE(Window->ExportMeasurements(geojson));
+
+  QFile c(csv);
+  ASSERT_TRUE(c.open(QIODevice::ReadOnly));
+  const QStringList rows = QString::fromUtf8(c.readAll()).split('\n', Qt::SkipEmptyParts);
+  ASSERT_EQ(rows.size(), 1 + 2 + 4) << "header, two distance vertices, four area corners";
+  EXPECT_EQ(rows[0], "measurement,kind,value,unit,vertex,x,y,z");
+  double ends[2][3];
+  for (int v = 0; v < 2; ++v)
+  {
+    const QStringList f = rows[1 + v].split(',');
+    ASSERT_EQ(f.size(), 8);
+    EXPECT_EQ(f[1], "distance");
+    EXPECT_NEAR(f[2].toDouble(), Window->GetDistances()[0], 1e-3);
+    const double* P = v == 0 ? A : B;
+    for (int k = 0; k < 3; ++k)
+    {
+      ends[v][k] = f[5 + k].toDouble();
+      EXPECT_NEAR(ends[v][k], origin[k] + P[k], 1e-3) << "vertex " << v << " axis " << k;
+    }
+  }
+  EXPECT_NEAR(vtkPanoramaNavigation::Distance3D(ends[0], ends[1]), Window->GetDistances()[0], 2e-3)
+    << "the distance between the exported CRS points";
+  for (int v = 0; v < 4; ++v)
+  {
+    const QStringList f = rows[3 + v].split(',');
+    EXPECT_EQ(f[1], "area");
+    EXPECT_NEAR(f[2].toDouble(), Window->GetAreas()[0], 1e-3);
+    EXPECT_GT(f[6].toDouble(), 5.0e6) << "a Gauss-Krüger northing, not local metres";
+  }
+
+  QFile g(geojson);
+  ASSERT_TRUE(g.open(QIODevice::ReadOnly));
+  QJsonParseError parseError;
+  const QJsonObject doc = QJsonDocument::fromJson(g.readAll(), &parseError).object();
+  ASSERT_EQ(parseError.error, QJsonParseError::NoError) << parseError.errorString().toStdString();
+  EXPECT_EQ(doc["crs"].toObject()["properties"].toObject()["name"].toString().toStdString(),
+    oracle.Reader->GetCRS()->GetSrsName());
+  const QJsonArray features = doc["features"].toArray();
+  ASSERT_EQ(features.size(), 2);
+  const QJsonObject line = features[0].toObject()["geometry"].toObject();
+  EXPECT_EQ(line["type"].toString(), "LineString");
+  for (int v = 0; v < 2; ++v)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(line["coordinates"].toArray()[v].toArray()[k].toDouble(), ends[v][k], 1e-3);
+  const QJsonObject polygon = features[1].toObject()["geometry"].toObject();
+  EXPECT_EQ(polygon["type"].toString(), "Polygon");
+  const QJsonArray ring = polygon["coordinates"].toArray()[0].toArray();
+  ASSERT_EQ(ring.size(), 5);
+  EXPECT_EQ(ring[0], ring[4]) << "a closed ring";
+  EXPECT_NEAR(features[1].toObject()["properties"].toObject()["value"].toDouble(), Window->GetAreas()[0], 1e-3);
+
+  // Clear: the list, the numbers and the overlay.
+  Window->ClearMeasurements();
+  EXPECT_TRUE(Window->GetDistances().empty());
+  EXPECT_TRUE(Window->GetAreas().empty());
+  Window->GetOverviewWidget()->renderWindow()->Render();
+  const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
+  EXPECT_EQ(RedNear(img, QPoint((r0.x() + r1.x()) / 2, r0.y())), 0) << "no rectangle left on the overview";
+  ASSERT_TRUE(Window->ExportMeasurements(csv));
+  QFile empty(csv);
+  ASSERT_TRUE(empty.open(QIODevice::ReadOnly));
+  EXPECT_EQ(QString::fromUtf8(empty.readAll()).split('\n', Qt::SkipEmptyParts).size(), 1);
 }
 }
 
