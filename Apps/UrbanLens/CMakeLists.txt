@@ -4,6 +4,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx DetailStyle.cxx CityWindow.cxx
   AppOptions.cxx ErrorReporter.cxx Readout.cxx IdentifyPanel.cxx)
 target_include_directories(UrbanLensApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(UrbanLensApp PRIVATE URBANLENS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(UrbanLensApp PUBLIC
   UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView
   VTK::GUISupportQt VTK::RenderingAnnotation VTK::RenderingFreeType VTK::IOImage VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::FiltersGeneral VTK::FiltersGeometry

@@ -44,6 +44,7 @@
 #include "vtkThreshold.h"
 #include "vtkGeometryFilter.h"
 #include "vtkUrbanLensCRS.h"
+#include "vtkVersionMacros.h"
 #include "vtkFloatArray.h"
 #include "vtkUrbanLensImageReader.h"
 #include "vtkScalarBarActor.h"
@@ -73,6 +74,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QSettings>
 #include <QSizePolicy>
@@ -264,6 +266,7 @@ MainWindow::MainWindow(QWidget* parent)
   // Side panels: buildings, measurements, settings.
   this->BuildingList = new QListWidget(this);
   auto* dock = new QDockWidget("Buildings", this);
+  dock->setObjectName("BuildingsDock");
   dock->setWidget(this->BuildingList);
   this->addDockWidget(Qt::LeftDockWidgetArea, dock);
   connect(this->BuildingList, &QListWidget::currentRowChanged, this, [this](int row) {
@@ -272,6 +275,7 @@ MainWindow::MainWindow(QWidget* parent)
   });
   this->MeasurementList = new QListWidget(this);
   auto* mdock = new QDockWidget("Measurements", this);
+  mdock->setObjectName("MeasurementsDock");
   mdock->setWidget(this->MeasurementList);
   this->addDockWidget(Qt::LeftDockWidgetArea, mdock);
   this->Identification = new IdentifyPanel(this);
@@ -298,6 +302,7 @@ MainWindow::MainWindow(QWidget* parent)
   form->addRow("near (m in front)", this->NearBox);
   form->addRow("far (m behind)", this->FarBox);
   auto* sdock = new QDockWidget("Panorama", this);
+  sdock->setObjectName("PanoramaDock");
   sdock->setWidget(settings);
   this->addDockWidget(Qt::LeftDockWidgetArea, sdock);
   for (QAbstractSpinBox* b : std::initializer_list<QAbstractSpinBox*>{ this->SizeBox, this->NearBox, this->FarBox })
@@ -321,6 +326,7 @@ MainWindow::MainWindow(QWidget* parent)
   cform->addRow(load);
   cform->addRow(solar);
   auto* cdock = new QDockWidget("Colouring", this);
+  cdock->setObjectName("ColouringDock");
   cdock->setWidget(colouring);
   this->addDockWidget(Qt::LeftDockWidgetArea, cdock);
   auto apply = [this]() {
@@ -437,6 +443,14 @@ void MainWindow::BuildMenus()
     [this](bool on) { this->SetParallelProjection(on); }, QKeySequence("O"));
   this->ParallelAction->setCheckable(true);
   view->addSeparator();
+  // Closed panels come back from here.
+  QMenu* panels = view->addMenu("&Panels");
+  connect(panels, &QMenu::aboutToShow, this, [this, panels]() {
+    panels->clear();
+    for (QDockWidget* d : this->findChildren<QDockWidget*>())
+      panels->addAction(d->toggleViewAction());
+    panels->addAction(this->findChild<QToolBar*>("ModeToolBar")->toggleViewAction());
+  });
   // The city mode of the same file; its "panorama of the selected building"
   // comes back here: one action each way.
   view->addAction("&City view of this file", this, [this]() { this->ShowCityView(); }, QKeySequence("C"));
@@ -494,6 +508,48 @@ void MainWindow::BuildMenus()
       go->addAction(QString::fromStdString(name), this, [this, name]() { this->GoToBookmark(name); });
     }
   });
+
+  QMenu* help = this->menuBar()->addMenu("&Help");
+  help->addAction("&About UrbanLens", this, &MainWindow::ShowAbout);
+}
+
+void MainWindow::ShowAbout()
+{
+  QMessageBox::about(this, "About UrbanLens",
+    QString("<b>UrbanLens %1</b><p>Exploring 3D CityGML and CityJSON building models: a perspective "
+            "detail view linked to a multi-perspective panorama of the building's façades.</p>"
+            "<p>Built with VTK %2 and Qt %3.</p>"
+            "<p>Sample data: the files in Data/ come from public CityGML and CityJSON sources "
+            "(Berlin, Potsdam, Bavaria, NRW, KIT, TU Delft, Rotterdam, Zürich, 3DCityDB); "
+            "Data/SOURCES.md names each source and its licence.</p>")
+      .arg(URBANLENS_VERSION)
+      .arg(VTK_VERSION)
+      .arg(QT_VERSION_STR));
+}
+
+void MainWindow::RestoreLayout()
+{
+  this->KeepLayout = true;
+  QSettings settings("UrbanLens", "UrbanLens");
+  this->restoreGeometry(settings.value("window/geometry").toByteArray());
+  this->restoreState(settings.value("window/state").toByteArray());
+  if (settings.contains("panorama/size"))
+    this->SizeBox->setValue(settings.value("panorama/size").toInt());
+  if (settings.contains("colour/map"))
+    this->SetColorMap(settings.value("colour/map").toString().toStdString());
+}
+
+void MainWindow::closeEvent(QCloseEvent* e)
+{
+  if (this->KeepLayout)
+  {
+    QSettings settings("UrbanLens", "UrbanLens");
+    settings.setValue("window/geometry", this->saveGeometry());
+    settings.setValue("window/state", this->saveState());
+    settings.setValue("panorama/size", this->SizeBox->value());
+    settings.setValue("colour/map", QString::fromStdString(this->ColorMap));
+  }
+  this->QMainWindow::closeEvent(e);
 }
 
 void MainWindow::SetMode(Mode mode)

@@ -148,13 +148,18 @@ public:
   bool ComputeSolar(double resolution = 1.0);
   void SetColorMap(const std::string& name);
 
+  /** Restores the window layout and last settings (QSettings) and saves them on close; main() asks for it, tests do not. */
+  void RestoreLayout();
+
 public slots:
   void OpenDialog();
+  void ShowAbout();
   void SaveScreenshot();
 
 protected:
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
+  void closeEvent(QCloseEvent* e) override;
 
 private:
   void BuildMenus();
@@ -189,6 +194,7 @@ private:
   QActionGroup* ModeGroup = nullptr;
   QAction* ModeActions[4] = { nullptr, nullptr, nullptr, nullptr };
   QAction* ParallelAction = nullptr;
+  bool KeepLayout = false;
   int Lod = -1;
   QString Crs;
   QProgressBar* Progress;

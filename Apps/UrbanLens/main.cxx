@@ -83,6 +83,9 @@ int main(int argc, char* argv[])
   }
   MainWindow window;
   window.SetReaderOptions(options.Lod, QString::fromStdString(options.Crs));
+  // Scripted runs (screenshots, the benchmark) keep the default layout.
+  if (screenshot.isEmpty() && !fps)
+    window.RestoreLayout();
   window.show();
   // A failure is shown in the window (message box, status bar) and on stderr;
   // scripted runs (screenshot, benchmark) end with an exit status instead.

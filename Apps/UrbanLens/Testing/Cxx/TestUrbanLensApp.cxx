@@ -31,6 +31,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -1204,11 +1205,89 @@ TEST_F(App, MeasurementsExportInCRSCoordinatesAndClear)
 }
 }
 
+namespace
+{
+QAction* MenuAction(MainWindow& w, const QString& menuTitle, const QString& text)
+{
+  for (QMenu* menu : w.findChildren<QMenu*>())
+    if (menu->title() == menuTitle)
+    {
+      emit menu->aboutToShow();
+      for (QAction* a : menu->actions())
+        if (a->text() == text)
+          return a;
+    }
+  return nullptr;
+}
+
+TEST(AppWindow, AboutNamesTheVersionAndTheDataCredits)
+{
+  QString text;
+  QTimer::singleShot(300, [&text]() {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(w))
+        if (box->isVisible() && box->windowTitle() == "About UrbanLens")
+        {
+          text = box->text();
+          box->accept();
+        }
+  });
+  QAction* about = MenuAction(*Window, "&Help", "&About UrbanLens");
+  ASSERT_NE(about, nullptr);
+  about->trigger();
+  EXPECT_TRUE(text.contains("UrbanLens 0.1.0")) << text.toStdString();
+  EXPECT_TRUE(text.contains("SOURCES.md")) << text.toStdString();
+}
+
+TEST(AppWindow, ClosedPanelsReopenFromTheViewMenu)
+{
+  QDockWidget* identify = Window->findChild<QDockWidget*>("IdentifyDock");
+  ASSERT_NE(identify, nullptr);
+  identify->close();
+  EXPECT_FALSE(identify->isVisible());
+  QAction* reopen = MenuAction(*Window, "&Panels", "Identify");
+  ASSERT_NE(reopen, nullptr);
+  reopen->trigger();
+  EXPECT_TRUE(identify->isVisible());
+}
+
+TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
+{
+  {
+    MainWindow first;
+    first.RestoreLayout();
+    first.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&first));
+    first.findChild<QDockWidget*>("PanoramaDock")->close();
+    first.SetColorMap("inferno");
+    first.close();
+  }
+  MainWindow second;
+  second.RestoreLayout();
+  second.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&second));
+  EXPECT_FALSE(second.findChild<QDockWidget*>("PanoramaDock")->isVisible()) << "the closed panel stays closed";
+  EXPECT_TRUE(second.findChild<QDockWidget*>("BuildingsDock")->isVisible());
+  auto boxes = second.findChildren<QComboBox*>();
+  EXPECT_TRUE(std::any_of(boxes.begin(), boxes.end(), [](QComboBox* b) { return b->currentText() == "inferno"; }))
+    << "the colour map is the last one chosen";
+  // A window that was not asked to restore leaves the settings alone.
+  MainWindow third;
+  third.show();
+  EXPECT_TRUE(third.findChild<QDockWidget*>("PanoramaDock")->isVisible());
+  second.findChild<QDockWidget*>("PanoramaDock")->show();
+  second.SetColorMap("viridis");
+  second.close();
+}
+}
+
 int main(int argc, char* argv[])
 {
   ::testing::InitGoogleTest(&argc, argv);
   if (::testing::GTEST_FLAG(list_tests))
     return RUN_ALL_TESTS(); // test discovery at build time has no display
+  // Recent files and the saved layout go to the build tree, not the user's settings.
+  qputenv("XDG_CONFIG_HOME", QByteArray(URBANLENS_TEMP_DIR) + "/config");
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   Window.reset(new MainWindow);
