@@ -4,6 +4,8 @@
 #include "vtkUrbanLensCRS.h"
 
 #include <algorithm>
+#include <iterator>
+#include <utility>
 
 const char* AppUsage =
   "usage: UrbanLens [FILE] [--building ID] [--lod 0-4] [--crs EPSG:N] [--screenshot OUT.png]\n"
@@ -41,28 +43,18 @@ bool ParseAppOptions(const std::vector<std::string>& args, AppOptions& o, std::s
     const std::string& a = args[i];
     std::string v;
     bool qtValue = false;
-    if (a == "--help" || a == "-h")
+    // The options that take one string as it is.
+    const std::pair<const char*, std::string*> plain[] = { { "--building", &o.Building },
+      { "--screenshot", &o.Screenshot }, { "--bookmarks", &o.Bookmarks }, { "--append-markdown", &o.FpsMarkdown } };
+    const auto* option =
+      std::find_if(std::begin(plain), std::end(plain), [&](const std::pair<const char*, std::string*>& p) { return a == p.first; });
+    if (option != std::end(plain))
+    {
+      if (!value(i, *option->second))
+        return false;
+    }
+    else if (a == "--help" || a == "-h")
       o.Help = true;
-    else if (a == "--building")
-    {
-      if (!value(i, o.Building))
-        return false;
-    }
-    else if (a == "--screenshot")
-    {
-      if (!value(i, o.Screenshot))
-        return false;
-    }
-    else if (a == "--bookmarks")
-    {
-      if (!value(i, o.Bookmarks))
-        return false;
-    }
-    else if (a == "--append-markdown")
-    {
-      if (!value(i, o.FpsMarkdown))
-        return false;
-    }
     else if (a == "--focus")
     {
       if (!value(i, v))

@@ -129,6 +129,21 @@ void ExpectWindowMatches(const char* name)
                                   << baseline.toStdString();
 }
 
+// A left-button press at panorama pixel (x0, y) of the overview and a drag in
+// `steps` moves along the row to x1 (button still down); the last point.
+QPoint PressAndDragAlong(double x0, double x1, double y, int steps)
+{
+  QWidget* ov = Window->GetOverviewWidget();
+  QPoint last = Window->OverviewPointOf(x0, y);
+  Send(ov, QEvent::MouseButtonPress, last, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= steps; ++i)
+  {
+    last = Window->OverviewPointOf(x0 + (x1 - x0) * i / steps, y);
+    Send(ov, QEvent::MouseMove, last, Qt::NoButton, Qt::LeftButton);
+  }
+  return last;
+}
+
 class App : public ::testing::Test
 {
 protected:
@@ -201,14 +216,7 @@ TEST_F(App, SketchedPathIsFlownThroughTheSketchedPoints)
   QWidget* ov = Window->GetOverviewWidget();
   const double y = Window->GetPanoramaPass()->GetHeight() * 0.4;
   const double x0 = Rig("ViewportX0", 0) + 10, x1 = Rig("ViewportX1", 3) - 10;
-  const QPoint start = Window->OverviewPointOf(x0, y);
-  Send(ov, QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
-  QPoint last = start;
-  for (int i = 1; i <= 20; ++i)
-  {
-    last = Window->OverviewPointOf(x0 + (x1 - x0) * i / 20.0, y);
-    Send(ov, QEvent::MouseMove, last, Qt::NoButton, Qt::LeftButton);
-  }
+  const QPoint last = PressAndDragAlong(x0, x1, y, 20);
   Send(ov, QEvent::MouseButtonRelease, last, Qt::LeftButton, Qt::NoButton);
   EXPECT_TRUE(Window->IsAnimating());
   WaitForFlight();
@@ -1089,14 +1097,7 @@ TEST_F(App, SketchIsDrawnWhileDragging)
   QWidget* ov = Window->GetOverviewWidget();
   const double y = Window->GetPanoramaPass()->GetHeight() * 0.4;
   const double x0 = Rig("ViewportX0", 0) + 10, x1 = Rig("ViewportX1", 2) - 10;
-  const QPoint start = Window->OverviewPointOf(x0, y);
-  Send(ov, QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
-  QPoint last = start;
-  for (int i = 1; i <= 40; ++i)
-  {
-    last = Window->OverviewPointOf(x0 + (x1 - x0) * i / 40.0, y);
-    Send(ov, QEvent::MouseMove, last, Qt::NoButton, Qt::LeftButton);
-  }
+  const QPoint last = PressAndDragAlong(x0, x1, y, 40);
   Window->GetOverviewWidget()->renderWindow()->Render();
   const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
   int drawn = 0;
