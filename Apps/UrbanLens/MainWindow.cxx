@@ -3,17 +3,22 @@
 #include "CityWindow.h"
 
 #include "DetailStyle.h"
+#include "ErrorReporter.h"
+#include "IdentifyPanel.h"
 #include "OverviewStyle.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkActor.h"
 #include "vtkBookmarkStore.h"
 #include "vtkCamera.h"
+#include "vtkCameraHabits.h"
 #include "vtkCellArray.h"
 #include "vtkPoints.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
+#include "vtkCityJSONBuildingReader.h"
+#include "vtkCityObjectInfo.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -26,6 +31,7 @@
 #include "vtkLookupTable.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMCOPCameraRig.h"
+#include "vtkMath.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
@@ -39,6 +45,7 @@
 #include "vtkThreshold.h"
 #include "vtkGeometryFilter.h"
 #include "vtkUrbanLensCRS.h"
+#include "vtkVersionMacros.h"
 #include "vtkFloatArray.h"
 #include "vtkUrbanLensImageReader.h"
 #include "vtkScalarBarActor.h"
@@ -68,6 +75,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QSettings>
 #include <QSizePolicy>
@@ -75,6 +83,7 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QToolBar>
 
 #include <algorithm>
 #include <chrono>
@@ -109,8 +118,12 @@ vtkSmartPointer<vtkPolyData> CellsWith(vtkPolyData* all, const char* name, int v
 
 MainWindow::MainWindow(QWidget* parent)
   : QMainWindow(parent)
+  , Reader(vtkSmartPointer<vtkCityGMLBuildingReader>::New())
+  , Extractor(vtkSmartPointer<vtkFacadeExtractor>::New())
+  , Triangulator(vtkSmartPointer<vtkCityGMLTriangulator>::New())
 {
   this->setWindowTitle("UrbanLens");
+  this->Errors = new ErrorReporter(this);
   this->setAcceptDrops(true);
   this->DetailWidget = new QVTKOpenGLNativeWidget(this);
   this->OverviewWidget = new QVTKOpenGLNativeWidget(this);
@@ -190,6 +203,9 @@ MainWindow::MainWindow(QWidget* parent)
         this->MeasureAt(p, px, py);
       return;
     }
+    double p[3], n[3];
+    if (this->Navigation->Pick(px, py, p, n))
+      this->Identify(p);
     vtkPanoramaNavigation::Pose pose;
     if (this->Navigation->OrthogonalView(px, py, pose, this->DetailRenderer->GetActiveCamera()->GetDistance()))
       this->FlyTo(pose);
@@ -208,16 +224,33 @@ MainWindow::MainWindow(QWidget* parent)
     }
   };
   this->Style->Drag = [this](double px, double py, bool shift) {
+    // Both drags are drawn while they last (the overlay's temporary segments).
+    const double* press = this->Style->GetPressPixel();
     if (this->CurrentMode == Sketch)
+    {
+      if (this->SketchPixels.empty() && press[0] >= 0)
+        this->SketchPixels.push_back({ { press[0], press[1] } });
       this->SketchPixels.push_back({ { px, py } });
-    else if (this->CurrentMode == Measure && shift && this->RectangleStart[0] < 0)
-      this->RectangleStart = { { px, py } };
+      this->UpdateMarkers(SketchOutline(this->SketchPixels));
+      this->OverviewWindow->Render();
+    }
+    else if (this->CurrentMode == Measure && shift)
+    {
+      if (this->RectangleStart[0] < 0)
+        this->RectangleStart = { { press[0] >= 0 ? press[0] : px, press[1] >= 0 ? press[1] : py } };
+      const double x0 = this->RectangleStart[0], y0 = this->RectangleStart[1];
+      this->UpdateMarkers({ { { x0, y0, px, y0 } }, { { px, y0, px, py } }, { { px, py, x0, py } }, { { x0, py, x0, y0 } } });
+      this->statusBar()->showMessage(
+        QString("area %1 m²").arg(this->Navigation->RectangleArea(x0, y0, px, py), 0, 'f', 2));
+      this->OverviewWindow->Render();
+    }
   };
   this->Style->Release = [this](double px, double py, bool) {
     if (this->CurrentMode == Sketch && !this->SketchPixels.empty())
     {
       this->FlyPath(this->Navigation->SketchPath(this->SketchPixels));
       this->SketchPixels.clear();
+      this->UpdateMarkers();
     }
     else if (this->CurrentMode == Measure && this->RectangleStart[0] >= 0)
     {
@@ -234,6 +267,7 @@ MainWindow::MainWindow(QWidget* parent)
   // Side panels: buildings, measurements, settings.
   this->BuildingList = new QListWidget(this);
   auto* dock = new QDockWidget("Buildings", this);
+  dock->setObjectName("BuildingsDock");
   dock->setWidget(this->BuildingList);
   this->addDockWidget(Qt::LeftDockWidgetArea, dock);
   connect(this->BuildingList, &QListWidget::currentRowChanged, this, [this](int row) {
@@ -242,8 +276,17 @@ MainWindow::MainWindow(QWidget* parent)
   });
   this->MeasurementList = new QListWidget(this);
   auto* mdock = new QDockWidget("Measurements", this);
+  mdock->setObjectName("MeasurementsDock");
   mdock->setWidget(this->MeasurementList);
   this->addDockWidget(Qt::LeftDockWidgetArea, mdock);
+  this->Identification = new IdentifyPanel(this);
+  auto* idock = new QDockWidget("Identify", this);
+  idock->setObjectName("IdentifyDock");
+  idock->setWidget(this->Identification);
+  // A tab beside the measurements: the two views keep their width.
+  this->addDockWidget(Qt::LeftDockWidgetArea, idock);
+  this->tabifyDockWidget(mdock, idock);
+  mdock->raise();
   auto* settings = new QWidget(this);
   auto* form = new QFormLayout(settings);
   this->SizeBox = new QSpinBox(settings);
@@ -260,6 +303,7 @@ MainWindow::MainWindow(QWidget* parent)
   form->addRow("near (m in front)", this->NearBox);
   form->addRow("far (m behind)", this->FarBox);
   auto* sdock = new QDockWidget("Panorama", this);
+  sdock->setObjectName("PanoramaDock");
   sdock->setWidget(settings);
   this->addDockWidget(Qt::LeftDockWidgetArea, sdock);
   for (QAbstractSpinBox* b : std::initializer_list<QAbstractSpinBox*>{ this->SizeBox, this->NearBox, this->FarBox })
@@ -283,6 +327,7 @@ MainWindow::MainWindow(QWidget* parent)
   cform->addRow(load);
   cform->addRow(solar);
   auto* cdock = new QDockWidget("Colouring", this);
+  cdock->setObjectName("ColouringDock");
   cdock->setWidget(colouring);
   this->addDockWidget(Qt::LeftDockWidgetArea, cdock);
   auto apply = [this]() {
@@ -334,10 +379,15 @@ MainWindow::MainWindow(QWidget* parent)
   this->Progress->setVisible(false);
   this->statusBar()->addWidget(this->Progress);
   this->Status = new QLabel(this);
+  this->Status->setObjectName("Readout");
   // A status text that changes with every mouse move must not ask for a
-  // new layout (which would resize the render windows).
-  this->Status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
-  this->statusBar()->addPermanentWidget(this->Status, 1);
+  // new layout (which would resize the render windows); its fixed width
+  // leaves the rest of the bar to the messages (errors, modes, prompts),
+  // which a stretching readout pushed out of sight.
+  this->Status->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
+  this->Status->setFixedWidth(620);
+  this->Status->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  this->statusBar()->addPermanentWidget(this->Status, 0);
   this->Animation.setInterval(16);
   connect(&this->Animation, &QTimer::timeout, this, &MainWindow::AnimationStep);
   this->BuildMenus();
@@ -362,8 +412,14 @@ void MainWindow::BuildMenus()
   QMenu* recent = file->addMenu("Open &Recent");
   connect(recent, &QMenu::aboutToShow, this, [this, recent]() {
     recent->clear();
-    for (const QString& f : QSettings("UrbanLens", "UrbanLens").value("recent").toStringList())
+    for (const QString& f : this->GetRecentFiles())
       recent->addAction(f, this, [this, f]() { this->OpenFile(f); });
+  });
+  file->addAction("&Export measurements...", this, [this]() {
+    const QString f = QFileDialog::getSaveFileName(
+      this, "Export measurements", "measurements.geojson", "GeoJSON (*.geojson *.json);;CSV (*.csv)");
+    if (!f.isEmpty())
+      this->ExportMeasurements(f);
   });
   file->addAction("Save &Screenshot...", this, &MainWindow::SaveScreenshot);
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
@@ -372,6 +428,30 @@ void MainWindow::BuildMenus()
   view->addAction("Maximise &detail view", this, [this]() { this->Maximise(0); });
   view->addAction("Maximise &overview", this, [this]() { this->Maximise(1); });
   view->addAction("&Both views", this, [this]() { this->Maximise(2); });
+  view->addSeparator();
+  view->addAction("&Reset view", this, [this]() { this->GoToBookmark("start"); }, QKeySequence(Qt::Key_Home));
+  view->addAction("&Zoom to fit", this, [this]() { this->ZoomToFit(); }, QKeySequence("F"));
+  const std::pair<const char*, std::array<double, 3>> standard[] = { { "&Top view", { { 0, 90, Qt::Key_T } } },
+    { "From the &north", { { 90, 20, Qt::Key_N } } }, { "From the &east", { { 0, 20, Qt::Key_E } } },
+    { "From the &south", { { 270, 20, Qt::Key_S } } }, { "From the &west", { { 180, 20, Qt::Key_W } } } };
+  for (const auto& v : standard)
+  {
+    const double azimuth = v.second[0], elevation = v.second[1];
+    view->addAction(v.first, this, [this, azimuth, elevation]() { this->ViewFrom(azimuth, elevation); },
+      QKeySequence(static_cast<int>(v.second[2])));
+  }
+  this->ParallelAction = view->addAction("&Orthographic projection", this,
+    [this](bool on) { this->SetParallelProjection(on); }, QKeySequence("O"));
+  this->ParallelAction->setCheckable(true);
+  view->addSeparator();
+  // Closed panels come back from here.
+  QMenu* panels = view->addMenu("&Panels");
+  connect(panels, &QMenu::aboutToShow, this, [this, panels]() {
+    panels->clear();
+    for (QDockWidget* d : this->findChildren<QDockWidget*>())
+      panels->addAction(d->toggleViewAction());
+    panels->addAction(this->findChild<QToolBar*>("ModeToolBar")->toggleViewAction());
+  });
   // The city mode of the same file; its "panorama of the selected building"
   // comes back here: one action each way.
   view->addAction("&City view of this file", this, [this]() { this->ShowCityView(); }, QKeySequence("C"));
@@ -401,14 +481,29 @@ void MainWindow::BuildMenus()
       this->OverviewWidget->grabFramebuffer().save(f);
   });
 
+  // The modes exclude each other: one group, ticked by SetMode, also on a toolbar.
   QMenu* mode = this->menuBar()->addMenu("&Mode");
+  QToolBar* modeBar = this->addToolBar("Modes");
+  modeBar->setObjectName("ModeToolBar");
+  this->ModeGroup = new QActionGroup(this);
+  this->ModeGroup->setExclusive(true);
   const std::pair<const char*, Mode> modes[] = { { "&Navigate (click)", Navigate }, { "&HoverCam", HoverCam },
     { "&Sketch path", Sketch }, { "&Measure (click twice; shift-drag: area)", Measure } };
+  const char* shortNames[] = { "Navigate", "HoverCam", "Sketch", "Measure" };
   for (const auto& m : modes)
   {
     QAction* a = mode->addAction(m.first, this, [this, m]() { this->SetMode(m.second); });
     a->setCheckable(true);
+    a->setShortcut(QKeySequence(QString::number(m.second + 1)));
+    a->setIconText(shortNames[m.second]);
+    a->setToolTip(QString("%1 (%2)").arg(QString(m.first).remove('&')).arg(m.second + 1));
+    this->ModeGroup->addAction(a);
+    this->ModeActions[m.second] = a;
+    modeBar->addAction(a);
   }
+  this->ModeActions[this->CurrentMode]->setChecked(true);
+  mode->addSeparator();
+  mode->addAction("&Clear measurements", this, [this]() { this->ClearMeasurements(); }, QKeySequence::Delete);
 
   QMenu* marks = this->menuBar()->addMenu("&Bookmarks");
   marks->addAction("&Add bookmark...", this, [this]() {
@@ -417,7 +512,7 @@ void MainWindow::BuildMenus()
     if (ok && !name.isEmpty())
     {
       this->AddBookmark(name.toStdString());
-      this->SaveBookmarks(this->FileName + ".bookmarks.json");
+      this->SaveBookmarks(this->BookmarkFile());
     }
   });
   QMenu* go = marks->addMenu("&Go to");
@@ -429,34 +524,141 @@ void MainWindow::BuildMenus()
       go->addAction(QString::fromStdString(name), this, [this, name]() { this->GoToBookmark(name); });
     }
   });
+
+  QMenu* help = this->menuBar()->addMenu("&Help");
+  help->addAction("&About UrbanLens", this, &MainWindow::ShowAbout);
+}
+
+void MainWindow::ShowAbout()
+{
+  QMessageBox::about(this, "About UrbanLens",
+    QString("<b>UrbanLens %1</b><p>Exploring 3D CityGML and CityJSON building models: a perspective "
+            "detail view linked to a multi-perspective panorama of the building's façades.</p>"
+            "<p>Built with VTK %2 and Qt %3.</p>"
+            "<p>Sample data: the files in Data/ come from public CityGML and CityJSON sources "
+            "(Berlin, Potsdam, Bavaria, NRW, KIT, TU Delft, Rotterdam, Zürich, 3DCityDB); "
+            "Data/SOURCES.md names each source and its licence.</p>")
+      .arg(URBANLENS_VERSION)
+      .arg(VTK_VERSION)
+      .arg(QT_VERSION_STR));
+}
+
+void MainWindow::RestoreLayout()
+{
+  this->KeepLayout = true;
+  QSettings settings("UrbanLens", "UrbanLens");
+  this->restoreGeometry(settings.value("window/geometry").toByteArray());
+  this->restoreState(settings.value("window/state").toByteArray());
+  if (settings.contains("panorama/size"))
+    this->SizeBox->setValue(settings.value("panorama/size").toInt());
+  if (settings.contains("colour/map"))
+    this->SetColorMap(settings.value("colour/map").toString().toStdString());
+}
+
+void MainWindow::closeEvent(QCloseEvent* e)
+{
+  if (this->KeepLayout)
+  {
+    QSettings settings("UrbanLens", "UrbanLens");
+    settings.setValue("window/geometry", this->saveGeometry());
+    settings.setValue("window/state", this->saveState());
+    settings.setValue("panorama/size", this->SizeBox->value());
+    settings.setValue("colour/map", QString::fromStdString(this->ColorMap));
+  }
+  this->QMainWindow::closeEvent(e);
 }
 
 void MainWindow::SetMode(Mode mode)
 {
   this->CurrentMode = mode;
+  this->ModeActions[mode]->setChecked(true);
   this->Style->PanWithLeftButton = mode == Navigate || mode == HoverCam;
   this->HavePoint = false;
   static const char* names[] = { "navigate", "HoverCam", "sketch", "measure" };
   this->statusBar()->showMessage(QString("mode: %1").arg(names[mode]), 3000);
 }
 
+void MainWindow::SetReaderOptions(int lod, const QString& crs)
+{
+  this->Lod = lod;
+  this->Crs = crs;
+}
+
+QStringList MainWindow::GetRecentFiles() const
+{
+  return QSettings("UrbanLens", "UrbanLens").value("recent").toStringList();
+}
+
+QString MainWindow::BookmarkFile() const
+{
+  return this->FileName + ".bookmarks.json";
+}
+
+bool MainWindow::Fail(const QString& message)
+{
+  this->Errors->Report(message);
+  return false;
+}
+
 bool MainWindow::OpenFile(const QString& file, const QString& building)
 {
-  this->Reader->SetFileName(file.toLocal8Bit().constData());
-  this->Reader->Update();
-  if (this->Reader->GetOutput()->GetNumberOfCells() == 0)
+  // Everything is read into new objects first; the open file's reader,
+  // extractor and triangulator are replaced only once the new file has a
+  // building to show, so that a failed open leaves a working window.
+  const std::string path = file.toLocal8Bit().constData();
+  std::string why;
+  if (!vtkUrbanLensImageReader::CheckRegularFile(path, why))
+    return this->Fail(QString::fromStdString(why));
+  vtkSmartPointer<vtkCityGMLBuildingReader> reader;
+  reader.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(path.c_str()));
+  reader->SetFileName(path.c_str());
+  reader->SetLOD(this->Lod);
+  if (!this->Crs.isEmpty())
+    reader->SetSrsNameOverride(this->Crs.toUtf8().constData());
+  // The reader's errors go to the message box, not the terminal (a
+  // process-wide switch, restored on every path).
+  const int display = vtkObject::GetGlobalWarningDisplay();
+  vtkObject::GlobalWarningDisplayOff();
+  reader->Update();
+  vtkObject::SetGlobalWarningDisplay(display);
+  if (reader->GetOutput()->GetNumberOfCells() == 0)
   {
-    const auto& errors = this->Reader->GetErrorMessages();
-    this->statusBar()->showMessage(errors.empty() ? file + ": no buildings" : QString::fromStdString(errors.back()));
-    return false;
+    const auto& errors = reader->GetErrorMessages();
+    const QString reason = errors.empty() ? file + ": no building surfaces" : QString::fromStdString(errors.front());
+    // The reader's messages name the file; the fallback names it here.
+    return this->Fail(reason.contains(file) ? reason : file + ": " + reason);
   }
+  vtkNew<vtkFacadeExtractor> extractor;
+  extractor->SetInputConnection(reader->GetOutputPort());
+  extractor->Update();
+  vtkTable* bt = extractor->GetBuildingTable();
+  int chosen = -1;
+  for (vtkIdType b = 0; b < bt->GetNumberOfRows() && chosen < 0; ++b)
+  {
+    const bool walls = bt->GetValueByName(b, "Facades").ToInt() > 0;
+    const QString id = QString::fromStdString(bt->GetValueByName(b, "BuildingId").ToString());
+    if (building.isEmpty() ? walls : id == building)
+    {
+      if (!walls)
+        return this->Fail(file + ": building '" + building + "' has no walls to show in a panorama");
+      chosen = static_cast<int>(b);
+    }
+  }
+  if (chosen < 0)
+    return this->Fail(building.isEmpty() ? file + ": no building has walls to show in a panorama"
+                                         : file + ": no building with gml:id '" + building + "'");
+  vtkNew<vtkCityGMLTriangulator> triangulator;
+  triangulator->SetInputConnection(reader->GetOutputPort());
+  triangulator->Update();
+
+  this->Reader = reader;
+  this->Extractor = extractor;
+  this->Triangulator = triangulator;
+  this->Where.SetModel(reader, triangulator->GetOutput());
+  this->Identification->ClearSurface();
+  this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
   this->FileName = file;
-  this->MeasurementList->clear();
-  this->Distances.clear();
-  this->Areas.clear();
-  this->MarkerSegments.clear();
-  this->MeasurementLines->Initialize();
-  this->UpdateMarkers();
+  this->ClearMeasurements();
   this->Status->clear();
   this->HavePoint = false;
   this->HaveRasters = false;
@@ -467,15 +669,8 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   recent.prepend(file);
   settings.setValue("recent", QVariant(recent.mid(0, 8)));
 
-  this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
-  this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
-  this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
-  this->Extractor->Update();
-  this->Triangulator->Update();
-  vtkTable* bt = this->Extractor->GetBuildingTable();
   this->BuildingList->blockSignals(true);
   this->BuildingList->clear();
-  int chosen = 0;
   for (vtkIdType b = 0; b < bt->GetNumberOfRows(); ++b)
   {
     const QString id = QString::fromStdString(bt->GetValueByName(b, "BuildingId").ToString());
@@ -483,11 +678,14 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
                                   .arg(id)
                                   .arg(bt->GetValueByName(b, "Walls").ToInt())
                                   .arg(bt->GetValueByName(b, "Height").ToDouble(), 0, 'f', 1));
-    if (id == building)
-      chosen = static_cast<int>(b);
   }
   this->BuildingList->blockSignals(false);
   this->setWindowTitle("UrbanLens - " + QFileInfo(file).fileName());
+  // The file's own bookmarks come back with it (a broken bookmark file is
+  // reported, the model still opens); "start" is this opening's view.
+  this->Bookmarks->Clear();
+  if (QFileInfo::exists(this->BookmarkFile()))
+    this->LoadBookmarks(this->BookmarkFile());
   this->Building = -1;
   return this->SelectBuilding(chosen);
 }
@@ -498,6 +696,10 @@ bool MainWindow::SelectBuilding(int index)
   if (index < 0 || index >= bt->GetNumberOfRows() || bt->GetValueByName(index, "Facades").ToInt() == 0)
   {
     this->statusBar()->showMessage("this building has no walls to show in a panorama");
+    // The list shows the building still on display.
+    this->BuildingList->blockSignals(true);
+    this->BuildingList->setCurrentRow(this->Building);
+    this->BuildingList->blockSignals(false);
     return false;
   }
   this->Building = index;
@@ -644,18 +846,14 @@ void MainWindow::ShowStatus(double px, double py)
     this->Status->setText("");
     return;
   }
-  const double* o = this->Reader->GetLocalOrigin();
-  const double crs[3] = { o[0] + p[0], o[1] + p[1], o[2] + p[2] };
-  double llh[3];
-  QString text = QString("facade %1  CRS %2 %3 %4")
-                   .arg(vtkDataArray::SafeDownCast(this->Navigation->GetRig()->GetColumnByName("FacadeIndex"))->GetTuple1(cam))
-                   .arg(crs[0], 0, 'f', 2)
-                   .arg(crs[1], 0, 'f', 2)
-                   .arg(crs[2], 0, 'f', 2);
-  if (!this->Reader->GetCRS()->IsGeographic() && this->Reader->GetCRS()->ToGeographic(crs, llh))
-    text += QString("  lat %1 lon %2").arg(llh[0], 0, 'f', 6).arg(llh[1], 0, 'f', 6);
-  const int row = static_cast<int>(vtkDataArray::SafeDownCast(this->Navigation->GetRig()->GetColumnByName("FacadeRow"))->GetTuple1(cam));
-  text += "  wall " + QString::fromStdString(this->Extractor->GetFacadeTable()->GetValueByName(row, "WallIds").ToString());
+  // The surface is the one under the point: a façade camera also sees
+  // roofs and ground, which are not its wall.
+  const int facade =
+    static_cast<int>(vtkDataArray::SafeDownCast(this->Navigation->GetRig()->GetColumnByName("FacadeIndex"))->GetTuple1(cam));
+  QString text = QString("facade %1  %2").arg(facade).arg(this->Where.Position(p));
+  const QString surface = Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
+  if (!surface.isEmpty())
+    text += "  " + surface;
   this->Status->setText(text);
 }
 
@@ -700,9 +898,11 @@ bool MainWindow::GoToBookmark(const std::string& name, bool animate)
 
 bool MainWindow::SaveBookmarks(const QString& file)
 {
-  const bool ok = this->Bookmarks->Save(file.toStdString());
+  // Merged with what the file holds: another window's or an earlier
+  // session's bookmarks stay.
+  const bool ok = this->Bookmarks->SaveMerged(file.toStdString());
   if (!ok)
-    this->statusBar()->showMessage(QString::fromStdString(this->Bookmarks->GetErrorMessage()));
+    this->Errors->Report(QString::fromStdString(this->Bookmarks->GetErrorMessage()));
   return ok;
 }
 
@@ -710,13 +910,14 @@ bool MainWindow::LoadBookmarks(const QString& file)
 {
   const bool ok = this->Bookmarks->Load(file.toStdString());
   if (!ok)
-    this->statusBar()->showMessage(QString::fromStdString(this->Bookmarks->GetErrorMessage()));
+    this->Errors->Report(QString::fromStdString(this->Bookmarks->GetErrorMessage()));
   return ok;
 }
 
 void MainWindow::OpenDialog()
 {
-  const QString f = QFileDialog::getOpenFileName(this, "Open CityGML", QString(), "CityGML (*.gml *.xml *.citygml)");
+  const QString f = QFileDialog::getOpenFileName(this, "Open city model", QString(),
+    "City models (*.gml *.xml *.citygml *.json *.gz);;CityGML (*.gml *.xml *.citygml *.gz);;CityJSON (*.json);;All files (*)");
   if (!f.isEmpty())
     this->OpenFile(f);
 }
@@ -733,7 +934,8 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* e)
   for (const QUrl& u : e->mimeData()->urls())
   {
     const QString s = u.toLocalFile().toLower();
-    if (s.endsWith(".gml") || s.endsWith(".xml") || s.endsWith(".citygml"))
+    // Any local file: what the readers refuse is reported by OpenFile.
+    if (u.isLocalFile())
     {
       e->acceptProposedAction();
       return;
@@ -754,9 +956,38 @@ void MainWindow::Maximise(int which)
   this->OverviewWidget->setVisible(which != 0);
 }
 
+void MainWindow::ClearMeasurements()
+{
+  this->MeasurementList->clear();
+  this->Distances.clear();
+  this->Areas.clear();
+  this->Measurements.clear();
+  this->MarkerSegments.clear();
+  this->MeasurementLines->Initialize();
+  this->MeasurementLines->Modified();
+  this->HavePoint = false;
+  this->UpdateMarkers();
+  if (this->Building >= 0)
+    this->RenderAll();
+}
+
+bool MainWindow::ExportMeasurements(const QString& file)
+{
+  std::string error;
+  const bool ok = file.endsWith(".csv", Qt::CaseInsensitive)
+    ? vtkMeasurementWriter::WriteCSV(file.toLocal8Bit().constData(), this->Measurements, this->Where.GetFrame(), error)
+    : vtkMeasurementWriter::WriteGeoJSON(file.toLocal8Bit().constData(), this->Measurements, this->Where.GetFrame(),
+        this->Reader->GetCRS()->GetSrsName(), error);
+  if (!ok)
+    return this->Fail(QString::fromStdString(error));
+  this->statusBar()->showMessage(QString("%1 measurements written to %2").arg(this->Measurements.size()).arg(file), 5000);
+  return true;
+}
+
 void MainWindow::AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance)
 {
   this->Distances.push_back(distance);
+  this->Measurements.push_back({ false, distance, { a, b } });
   this->MeasurementList->addItem(QString("distance %1 m").arg(distance, 0, 'f', 2));
   vtkPoints* pts = this->MeasurementLines->GetPoints();
   if (!pts)
@@ -777,6 +1008,16 @@ void MainWindow::AddMeasurement(const std::array<double, 3>& a, const std::array
 void MainWindow::AddArea(double x0, double y0, double x1, double y1, double area)
 {
   this->Areas.push_back(area);
+  // The outline for the export: the rectangle's corners where they lie on the model.
+  vtkMeasurementWriter::Measurement m{ true, area, {} };
+  for (const auto& corner : { std::array<double, 2>{ { x0, y0 } }, std::array<double, 2>{ { x1, y0 } },
+         std::array<double, 2>{ { x1, y1 } }, std::array<double, 2>{ { x0, y1 } } })
+  {
+    double p[3], n[3];
+    if (this->Navigation->Pick(corner[0], corner[1], p, n))
+      m.Points.push_back({ { p[0], p[1], p[2] } });
+  }
+  this->Measurements.push_back(m);
   this->MeasurementList->addItem(QString("area %1 m²").arg(area, 0, 'f', 2));
   this->MarkerSegments.push_back({ { x0, y0, x1, y0 } });
   this->MarkerSegments.push_back({ { x1, y0, x1, y1 } });
@@ -786,12 +1027,32 @@ void MainWindow::AddArea(double x0, double y0, double x1, double y1, double area
   this->RenderAll();
 }
 
-void MainWindow::UpdateMarkers()
+void MainWindow::UpdateMarkers(const std::vector<std::array<double, 4>>& live)
 {
-  // The newest 16 segments fit the overview's overlay.
-  const std::size_t n = this->MarkerSegments.size();
+  // The newest 16 segments fit the overview's overlay; a drag in progress
+  // (`live`) comes first.
+  std::vector<std::array<double, 4>> all(this->MarkerSegments);
+  all.insert(all.end(), live.begin(), live.end());
+  const std::size_t n = all.size();
   this->Pass->SetMarkers(std::vector<std::array<double, 4>>(
-    this->MarkerSegments.begin() + static_cast<std::ptrdiff_t>(n > 16 ? n - 16 : 0), this->MarkerSegments.end()));
+    all.begin() + static_cast<std::ptrdiff_t>(n > 16 ? n - 16 : 0), all.end()));
+}
+
+std::vector<std::array<double, 4>> MainWindow::SketchOutline(const std::vector<std::array<double, 2>>& pixels)
+{
+  // At most 12 segments (the overlay has 16): every k-th sketched point.
+  std::vector<std::array<double, 4>> segments;
+  if (pixels.size() < 2)
+    return segments;
+  const std::size_t step = (pixels.size() - 2) / 12 + 1;
+  std::size_t last = 0;
+  for (std::size_t i = step; last + 1 < pixels.size(); i += step)
+  {
+    const std::size_t j = std::min(i, pixels.size() - 1);
+    segments.push_back({ { pixels[last][0], pixels[last][1], pixels[j][0], pixels[j][1] } });
+    last = j;
+  }
+  return segments;
 }
 
 void MainWindow::MeasureAt(const double p[3], double px, double py)
@@ -824,6 +1085,7 @@ void MainWindow::DetailClick(int x, int y)
     this->MeasureAt(p, -1, -1); // not on the panorama: no overlay segment
     return;
   }
+  this->Identify(p);
   // Picking a building in the detail view selects it.
   vtkDataArray* b = this->Picker->GetDataSet()->GetCellData()->GetArray("BuildingIndex");
   if (b && this->Picker->GetCellId() >= 0)
@@ -843,16 +1105,64 @@ void MainWindow::DetailHover(int x, int y)
   }
   double p[3];
   this->Picker->GetPickPosition(p);
-  const double* o = this->Reader->GetLocalOrigin();
-  const double crs[3] = { o[0] + p[0], o[1] + p[1], o[2] + p[2] };
-  QString text = QString("CRS %1 %2 %3").arg(crs[0], 0, 'f', 2).arg(crs[1], 0, 'f', 2).arg(crs[2], 0, 'f', 2);
-  double llh[3];
-  if (!this->Reader->GetCRS()->IsGeographic() && this->Reader->GetCRS()->ToGeographic(crs, llh))
-    text += QString("  lat %1 lon %2").arg(llh[0], 0, 'f', 6).arg(llh[1], 0, 'f', 6);
-  auto* sid = vtkStringArray::SafeDownCast(this->Picker->GetDataSet()->GetCellData()->GetAbstractArray("SurfaceId"));
-  if (sid && this->Picker->GetCellId() >= 0)
-    text += "  surface " + QString::fromStdString(sid->GetValue(this->Picker->GetCellId()));
+  QString text = this->Where.Position(p);
+  // Looked up in the whole model: the drawn pieces lose the string ids.
+  const QString surface = Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
+  if (!surface.isEmpty())
+    text += "  " + surface;
   this->Status->setText(text);
+}
+
+void MainWindow::ViewFrom(double azimuth, double elevation)
+{
+  if (this->Building < 0)
+    return;
+  double b[6];
+  this->SelectedMapper->GetInput()->GetBounds(b);
+  const int* size = this->DetailWindow->GetSize();
+  vtkCamera* cam = this->DetailRenderer->GetActiveCamera();
+  vtkCameraHabits::Frame(cam, b, azimuth, elevation, size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0);
+  this->DetailRenderer->ResetCameraClippingRange();
+  this->DetailWindow->Render();
+}
+
+void MainWindow::ZoomToFit()
+{
+  vtkCamera* cam = this->DetailRenderer->GetActiveCamera();
+  double d[3];
+  cam->GetDirectionOfProjection(d);
+  // From where the camera is now: the opposite of its direction of projection.
+  this->ViewFrom(vtkMath::DegreesFromRadians(std::atan2(-d[1], -d[0])),
+    vtkMath::DegreesFromRadians(std::asin(std::max(-1.0, std::min(1.0, -d[2])))));
+}
+
+void MainWindow::SetParallelProjection(bool parallel)
+{
+  vtkCameraHabits::SetParallel(this->DetailRenderer->GetActiveCamera(), parallel);
+  this->ParallelAction->setChecked(parallel);
+  this->DetailRenderer->ResetCameraClippingRange();
+  this->DetailWindow->Render();
+}
+
+void MainWindow::Identify(const double p[3])
+{
+  vtkPolyData* triangles = this->Where.GetTriangles();
+  const vtkIdType cell = this->Where.SurfaceCellAt(p);
+  auto* ids = triangles ? vtkStringArray::SafeDownCast(triangles->GetCellData()->GetAbstractArray("SurfaceId")) : nullptr;
+  vtkDataArray* building = triangles ? triangles->GetCellData()->GetArray("BuildingIndex") : nullptr;
+  vtkCityObjectInfo::Surface surface;
+  if (cell < 0 || !ids || !building ||
+    !vtkCityObjectInfo::DescribeSurface(
+      this->Reader->GetOutput(), static_cast<int>(building->GetTuple1(cell)), ids->GetValue(cell), surface))
+  {
+    this->Identification->ClearSurface();
+    return;
+  }
+  if (auto* dock = qobject_cast<QDockWidget*>(this->Identification->parentWidget()))
+    dock->raise();
+  this->Identification->ShowSurface(surface,
+    vtkCityObjectInfo::GetBuildingAttributes(this->Reader->GetOutput()->GetFieldData(), surface.BuildingIndex),
+    this->Where.Position(p));
 }
 
 void MainWindow::SetColorMap(const std::string& name)
@@ -867,11 +1177,10 @@ void MainWindow::SetColorMap(const std::string& name)
 
 bool MainWindow::LoadRasters(const QString& indexFile)
 {
+  if (this->Building < 0)
+    return this->Fail(indexFile + ": open a city model before its rasters");
   if (!this->Rasters->Load(indexFile.toStdString(), this->Extractor->GetFacadeTable()))
-  {
-    this->statusBar()->showMessage(QString::fromStdString(this->Rasters->GetErrorMessage()));
-    return false;
-  }
+    return this->Fail(QString::fromStdString(this->Rasters->GetErrorMessage()));
   this->HaveRasters = true;
   this->RasterTitle = QFileInfo(indexFile).completeBaseName();
   return true;
@@ -880,7 +1189,10 @@ bool MainWindow::LoadRasters(const QString& indexFile)
 bool MainWindow::ComputeSolar(double resolution)
 {
   if (this->Building < 0)
+  {
+    this->statusBar()->showMessage("solar exposure: open a file first", 5000);
     return false;
+  }
   vtkNew<vtkSolarExposure> solar;
   solar->SetGeometry(this->Triangulator->GetOutput());
   solar->SetFacades(this->Extractor->GetFacadeTable());
@@ -889,10 +1201,7 @@ bool MainWindow::ComputeSolar(double resolution)
   bool ok = false;
   this->Busy("computing solar exposure...", [&]() { ok = solar->Compute(); });
   if (!ok)
-  {
-    this->statusBar()->showMessage(QString::fromStdString(solar->GetErrorMessage()));
-    return false;
-  }
+    return this->Fail(QString::fromStdString(solar->GetErrorMessage()));
   this->Rasters->Clear();
   for (vtkIdType r = 0; r < this->Extractor->GetFacadeTable()->GetNumberOfRows(); ++r)
     if (const auto* raster = solar->GetRasters()->GetRasterOfFacade(r))
@@ -907,6 +1216,9 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
 {
   if (!this->HaveRasters)
   {
+    if (overview == ThematicColors || detail == ThematicColors)
+      this->statusBar()->showMessage(
+        "thematic colours need data: load rasters or compute the solar exposure first", 8000);
     overview = overview == ThematicColors ? SurfaceColors : overview;
     detail = detail == ThematicColors ? SurfaceColors : detail;
   }

@@ -5,12 +5,15 @@
 #define MainWindow_h
 
 #include "vtkCellPicker.h"
+#include "vtkMeasurementWriter.h"
 #include "vtkFacadeRasters.h"
 #include "vtkScalarBarActor.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkPanoramaNavigation.h"
 #include "vtkSmartPointer.h"
+
+#include "Readout.h"
 
 #include <QMainWindow>
 #include <QTimer>
@@ -19,7 +22,10 @@
 #include <string>
 #include <vector>
 
+class QActionGroup;
+class QAction;
 class QComboBox;
+class ErrorReporter;
 class QLabel;
 class QProgressBar;
 class QListWidget;
@@ -42,6 +48,7 @@ class vtkPolyDataMapper;
 class vtkRenderer;
 class vtkTable;
 class OverviewStyle;
+class IdentifyPanel;
 class CityWindow;
 
 class MainWindow : public QMainWindow
@@ -59,8 +66,24 @@ public:
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  /** Opens a CityGML file; false (with the message in the status bar) on failure. */
+  /**
+   * Opens a CityGML or CityJSON file (the CLI's reader choice), showing
+   * `building` (a gml:id; empty: the first building with walls). False on
+   * failure, reported through GetErrorReporter(); the file shown before
+   * then stays loaded and usable.
+   */
   bool OpenFile(const QString& file, const QString& building = QString());
+  /** The reader settings of the CLI: LoD (-1: highest) and a CRS overriding the file's. */
+  void SetReaderOptions(int lod, const QString& crs);
+  const QString& GetFileName() const { return this->FileName; }
+  ErrorReporter* GetErrorReporter() { return this->Errors; }
+  /** The File > Open Recent entries, newest first. */
+  QStringList GetRecentFiles() const;
+  /** The status bar's permanent readout (coordinates, ids under the mouse). */
+  QLabel* GetReadout() { return this->Status; }
+  QAction* GetModeAction(Mode mode) { return this->ModeActions[mode]; }
+  /** Where the bookmarks of the open file live: FILE.bookmarks.json. */
+  QString BookmarkFile() const;
   bool SelectBuilding(int index);
   /** Opens the city mode on this file, the building shown here as its focus. */
   CityWindow* ShowCityView();
@@ -78,6 +101,22 @@ public:
   vtkBookmarkStore* GetBookmarks() { return this->Bookmarks; }
   ///@}
 
+  /** Shows the surface under local point p in the Identify panel (cleared where none). */
+  void Identify(const double p[3]);
+  IdentifyPanel* GetIdentifyPanel() { return this->Identification; }
+
+  ///@{
+  /**
+   * Camera habits of the detail view: the selected building framed from an
+   * azimuth (degrees counter-clockwise from east: 90 from the north) and
+   * elevation (90: the top view), framed from the current direction, and
+   * the projection.
+   */
+  void ViewFrom(double azimuth, double elevation);
+  void ZoomToFit();
+  void SetParallelProjection(bool parallel);
+  ///@}
+
   /** Render both views now. */
   void RenderAll();
 
@@ -90,6 +129,10 @@ public:
   bool IsAnimating() const { return this->Animation.isActive(); }
   const std::vector<double>& GetDistances() const { return this->Distances; }
   const std::vector<double>& GetAreas() const { return this->Areas; }
+  /** Removes every measurement from the list and both views. */
+  void ClearMeasurements();
+  /** The measurement list as CSV or GeoJSON (by the extension: .csv, else GeoJSON) in CRS coordinates. */
+  bool ExportMeasurements(const QString& file);
   /** Widget coordinates (Qt, top-left origin) of a panorama pixel in the overview. */
   QPoint OverviewPointOf(double px, double py) const;
 
@@ -105,16 +148,23 @@ public:
   bool ComputeSolar(double resolution = 1.0);
   void SetColorMap(const std::string& name);
 
+  /** Restores the window layout and last settings (QSettings) and saves them on close; main() asks for it, tests do not. */
+  void RestoreLayout();
+
 public slots:
   void OpenDialog();
+  void ShowAbout();
   void SaveScreenshot();
 
 protected:
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
+  void closeEvent(QCloseEvent* e) override;
 
 private:
   void BuildMenus();
+  /** Reports `message` and returns false, for OpenFile's failure paths. */
+  bool Fail(const QString& message);
   void RebuildPanorama();
   void FlyTo(const vtkPanoramaNavigation::Pose& target, int milliseconds = 500);
   void FlyPath(const std::vector<vtkPanoramaNavigation::Pose>& path);
@@ -127,7 +177,8 @@ private:
   void MeasureAt(const double p[3], double px, double py);
   void AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance);
   void AddArea(double x0, double y0, double x1, double y1, double area);
-  void UpdateMarkers();
+  void UpdateMarkers(const std::vector<std::array<double, 4>>& live = {});
+  static std::vector<std::array<double, 4>> SketchOutline(const std::vector<std::array<double, 2>>& pixels);
   void Maximise(int which); // 0 detail, 1 overview, 2 both
   void BuildDetailPhotos();
   void BuildDetailThematic();
@@ -137,6 +188,15 @@ private:
   QListWidget* BuildingList;
   QListWidget* MeasurementList;
   QLabel* Status;
+  IdentifyPanel* Identification;
+  Readout Where; // the text of Status
+  ErrorReporter* Errors;
+  QActionGroup* ModeGroup = nullptr;
+  QAction* ModeActions[4] = { nullptr, nullptr, nullptr, nullptr };
+  QAction* ParallelAction = nullptr;
+  bool KeepLayout = false;
+  int Lod = -1;
+  QString Crs;
   QProgressBar* Progress;
   // Shows the busy indicator while `work` runs (GL work stays on this thread).
   template <typename F>
@@ -150,9 +210,10 @@ private:
   vtkNew<vtkRenderer> DetailRenderer;
   vtkNew<vtkOpenGLRenderer> OverviewRenderer;
   vtkNew<vtkPanoramaPass> Pass;
-  vtkNew<vtkCityGMLBuildingReader> Reader;
-  vtkNew<vtkFacadeExtractor> Extractor;
-  vtkNew<vtkCityGMLTriangulator> Triangulator;
+  // Replaced as a whole by every successful open: a failed one leaves them.
+  vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
+  vtkSmartPointer<vtkFacadeExtractor> Extractor;
+  vtkSmartPointer<vtkCityGMLTriangulator> Triangulator;
   vtkNew<vtkMCOPCameraRig> Rig;
   vtkNew<vtkPolyDataMapper> SelectedMapper;
   vtkNew<vtkPolyDataMapper> NeighbourMapper;
@@ -178,6 +239,7 @@ private:
   std::array<double, 3> FirstPoint{ { 0, 0, 0 } };
   std::array<double, 2> RectangleStart{ { -1, -1 } };
   std::vector<double> Distances, Areas;
+  std::vector<vtkMeasurementWriter::Measurement> Measurements; // for the export
   std::vector<std::array<double, 4>> MarkerSegments; // panorama pixels
   std::array<double, 2> FirstPixel{ { -1, -1 } };
   vtkNew<vtkPolyData> MeasurementLines;

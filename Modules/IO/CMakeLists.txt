@@ -4,7 +4,10 @@ set(classes
   vtkUrbanLensCRS
   vtkGBufferEXRWriter
   vtkBuildingPolygonBuilder
-  vtkUrbanLensImageReader)
+  vtkUrbanLensImageReader
+  vtkUrbanLensLocalFrame
+  vtkCityObjectInfo
+  vtkMeasurementWriter)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}

@@ -4,12 +4,22 @@
 #include "MainWindow.h"
 
 #include "CityWindow.h"
+#include "ErrorReporter.h"
+#include "IdentifyPanel.h"
+#include "HostileCorpus.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkBookmarkStore.h"
 #include "vtkCamera.h"
+#include "vtkCell.h"
+#include "vtkCellData.h"
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPanoramaNavigation.h"
 #include "vtkPanoramaPass.h"
@@ -17,10 +27,30 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTable.h"
+#include "vtkUrbanLensCRS.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMimeData>
 #include <QMouseEvent>
+#include <QRegularExpression>
+#include <QStatusBar>
+#include <QTimer>
+#include <QUrl>
 #include <QSurfaceFormat>
 #include <QTest>
 
@@ -28,9 +58,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <iostream>
 #include <cstdlib>
 #include <memory>
+#include <sys/stat.h>
 
 namespace
 {
@@ -63,6 +96,11 @@ bool PixelAt(QPoint p, double& px, double& py)
 // misses a local change, e.g. a marker or a legend drawn wrong).
 void ExpectWindowMatches(const char* name)
 {
+  // The same tab whatever earlier tests clicked (a click raises Identify).
+  for (QDockWidget* dock : Window->findChildren<QDockWidget*>())
+    if (dock->windowTitle() == "Measurements")
+      dock->raise();
+  QApplication::processEvents();
   QImage shot = Window->grab().toImage().convertToFormat(QImage::Format_RGB32);
   const QString baseline = QString(URBANLENS_BASELINE_DIR) + "/" + name + ".png";
   shot.save(QString(URBANLENS_TEMP_DIR) + "/" + name + ".png");
@@ -89,6 +127,21 @@ void ExpectWindowMatches(const char* name)
   EXPECT_LT(diff / (3.0 * pixels), 1.0) << "against " << baseline.toStdString();
   EXPECT_LE(off, 0.0005 * pixels) << off << " pixels off by more than 8 levels against "
                                   << baseline.toStdString();
+}
+
+// A left-button press at panorama pixel (x0, y) of the overview and a drag in
+// `steps` moves along the row to x1 (button still down); the last point.
+QPoint PressAndDragAlong(double x0, double x1, double y, int steps)
+{
+  QWidget* ov = Window->GetOverviewWidget();
+  QPoint last = Window->OverviewPointOf(x0, y);
+  Send(ov, QEvent::MouseButtonPress, last, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= steps; ++i)
+  {
+    last = Window->OverviewPointOf(x0 + (x1 - x0) * i / steps, y);
+    Send(ov, QEvent::MouseMove, last, Qt::NoButton, Qt::LeftButton);
+  }
+  return last;
 }
 
 class App : public ::testing::Test
@@ -163,14 +216,7 @@ TEST_F(App, SketchedPathIsFlownThroughTheSketchedPoints)
   QWidget* ov = Window->GetOverviewWidget();
   const double y = Window->GetPanoramaPass()->GetHeight() * 0.4;
   const double x0 = Rig("ViewportX0", 0) + 10, x1 = Rig("ViewportX1", 3) - 10;
-  const QPoint start = Window->OverviewPointOf(x0, y);
-  Send(ov, QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
-  QPoint last = start;
-  for (int i = 1; i <= 20; ++i)
-  {
-    last = Window->OverviewPointOf(x0 + (x1 - x0) * i / 20.0, y);
-    Send(ov, QEvent::MouseMove, last, Qt::NoButton, Qt::LeftButton);
-  }
+  const QPoint last = PressAndDragAlong(x0, x1, y, 20);
   Send(ov, QEvent::MouseButtonRelease, last, Qt::LeftButton, Qt::NoButton);
   EXPECT_TRUE(Window->IsAnimating());
   WaitForFlight();
@@ -312,6 +358,7 @@ TEST(AppThematic, SolarOverviewAndPhotoDetailScreenshot)
   Window->SetColorMap("inferno");
   Window->SetColoring(MainWindow::ThematicColors, MainWindow::PhotoColors);
   EXPECT_TRUE(Window->GetPanoramaPass()->GetThematic());
+  Window->statusBar()->showMessage("solar exposure computed");
   Window->RenderAll();
   QTest::qWait(100);
   ExpectWindowMatches("TestUrbanLensAppThematic");
@@ -344,9 +391,894 @@ TEST_F(App, MainWindowScreenshot)
 {
   ASSERT_TRUE(Window->GoToBookmark("start", false));
   Window->GetPanoramaPass()->ResetDisplay();
+  // A message without a timeout: the shot shows the message area beside
+  // the readout whatever the machine's speed.
+  Window->statusBar()->showMessage("mode: navigate");
   Window->RenderAll();
   QTest::qWait(100);
   ExpectWindowMatches("TestUrbanLensAppMainWindow");
+}
+}
+
+namespace
+{
+// The error boxes the reporter opened and that are still shown; closes them.
+QStringList TakeErrorBoxes()
+{
+  QStringList texts;
+  for (QWidget* w : QApplication::topLevelWidgets())
+    if (auto* box = qobject_cast<QMessageBox*>(w))
+      if (box->objectName() == "UrbanLensError" && box->isVisible())
+      {
+        texts << box->text();
+        box->close();
+      }
+  QApplication::processEvents();
+  return texts;
+}
+
+QString Temp(const QString& name)
+{
+  return QString(URBANLENS_TEMP_DIR) + "/" + name;
+}
+
+// The bad inputs of one route: each is made where it is used, so that a
+// recent-files entry can first be a good file and then turn bad.
+struct BadInput
+{
+  const char* Name;
+  const char* Expect; // part of the one-line message besides the file name
+  std::function<void(const std::string&)> Make;
+  bool Pickable = true; // a file dialog can choose it (not a directory or a missing file)
+};
+
+std::vector<BadInput> BadInputs()
+{
+  const std::string boxes = hostile::Boxes({ "B0" });
+  return {
+    { "empty.gml", "", [](const std::string& f) { hostile::Write(f, ""); } },
+    { "truncated.gml", "", [boxes](const std::string& f) { hostile::Write(f, boxes.substr(0, boxes.size() / 2)); } },
+    { "nobuildings.gml", "",
+      [](const std::string& f) {
+        hostile::Write(f, "<?xml version=\"1.0\"?><core:CityModel xmlns:core=\"http://www.opengis.net/citygml/2.0\"/>");
+      } },
+    { "image.gml", "", [](const std::string& f) { hostile::Write(f, hostile::PNG(8, 8)); } },
+    { "wrong.json", "", [](const std::string& f) { hostile::Write(f, "{\"type\": \"CityJSON\", \"CityObjects\": 3}"); } },
+    { "directory.gml", "regular", [](const std::string& f) { QDir().mkpath(QString::fromStdString(f)); }, false },
+    { "fifo.gml", "regular", [](const std::string& f) { ::mkfifo(f.c_str(), 0600); } },
+    { "missing.gml", "", [](const std::string&) {}, false },
+  };
+}
+
+// After a failed open: the previous file is still the one shown, and what
+// crashed before (a panorama change, then the solar exposure) works on it.
+void ExpectPreviousFileUsable(const QString& previous, int buildings)
+{
+  EXPECT_EQ(Window->GetFileName(), previous);
+  // Selecting a building runs the whole pipeline again (rig, panorama):
+  // it must still run on the previous file.
+  EXPECT_TRUE(Window->SelectBuilding(0));
+  EXPECT_EQ(Window->GetBuildingTable()->GetNumberOfRows(), buildings);
+  EXPECT_GT(Window->GetNavigation()->GetRig()->GetNumberOfRows(), 0);
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  double p[3], n[3];
+  EXPECT_TRUE(Window->GetNavigation()->Pick(0.5 * Window->GetPanoramaPass()->GetWidth(), 0.5 * h, p, n) ||
+    Window->GetNavigation()->Pick(10, 0.5 * h, p, n))
+    << "the panorama still picks";
+}
+
+enum class Route
+{
+  CommandLine,
+  Dialog,
+  Drop,
+  Recent
+};
+
+bool OpenBy(Route route, const QString& file)
+{
+  switch (route)
+  {
+    case Route::CommandLine:
+      return Window->OpenFile(file);
+    case Route::Dialog:
+    {
+      // The dialog is modal: answered from a timer inside its event loop.
+      QTimer::singleShot(300, [file]() {
+        for (QWidget* w : QApplication::topLevelWidgets())
+          if (auto* d = qobject_cast<QFileDialog*>(w))
+            if (d->isVisible())
+            {
+              // Typed as a user would: selectFile() waits for the dialog's
+              // asynchronous directory listing.
+              d->setDirectory(QFileInfo(file).path());
+              if (auto* edit = d->findChild<QLineEdit*>("fileNameEdit"))
+                edit->setText(file);
+              static_cast<QDialog*>(d)->accept(); // QFileDialog's override is protected
+              if (d->isVisible())
+              {
+                ADD_FAILURE() << "the dialog did not take " << file.toStdString();
+                d->reject();
+              }
+            }
+      });
+      const QString before = Window->GetFileName();
+      Window->OpenDialog();
+      return Window->GetFileName() != before;
+    }
+    case Route::Drop:
+    {
+      QMimeData data;
+      data.setUrls({ QUrl::fromLocalFile(file) });
+      QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(Window.get(), &enter);
+      EXPECT_TRUE(enter.isAccepted()) << "a local file is accepted, the reader judges it";
+      QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+      const QString before = Window->GetFileName();
+      QApplication::sendEvent(Window.get(), &drop);
+      return Window->GetFileName() != before;
+    }
+    case Route::Recent:
+    {
+      for (QMenu* menu : Window->findChildren<QMenu*>())
+        if (menu->title() == "Open &Recent")
+        {
+          emit menu->aboutToShow();
+          for (QAction* a : menu->actions())
+            if (a->text() == file)
+            {
+              const QString before = Window->GetFileName();
+              a->trigger();
+              return Window->GetFileName() != before;
+            }
+        }
+      ADD_FAILURE() << file.toStdString() << " is not in Open Recent";
+      return false;
+    }
+  }
+  return false;
+}
+
+class AppErrors : public ::testing::TestWithParam<Route>
+{
+};
+
+TEST_P(AppErrors, BadFileIsShownInABoxAndThePreviousFileStaysUsable)
+{
+  const QString good = QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml";
+  const std::string dir = Temp("bad_route_" + QString::number(static_cast<int>(GetParam()))).toStdString();
+  QDir(QString::fromStdString(dir)).removeRecursively();
+  QDir().mkpath(QString::fromStdString(dir));
+  for (const BadInput& bad : BadInputs())
+  {
+    SCOPED_TRACE(bad.Name);
+    if (GetParam() == Route::Dialog && !bad.Pickable)
+      continue;
+    ASSERT_TRUE(Window->OpenFile(good));
+    TakeErrorBoxes();
+    const int buildings = static_cast<int>(Window->GetBuildingTable()->GetNumberOfRows());
+    const std::string path = dir + "/" + bad.Name;
+    if (GetParam() == Route::Recent)
+    {
+      // A recent entry is a file that opened once and has gone bad since.
+      // (of the format its name says: the reader is chosen by extension)
+      const QString json = QString(URBANLENS_DATA_DIR) + "/rotterdam_subset.json";
+      QFile::copy(QString(bad.Name).endsWith(".json") ? json : good, QString::fromStdString(path));
+      ASSERT_TRUE(Window->OpenFile(QString::fromStdString(path)));
+      QFile::remove(QString::fromStdString(path));
+      ASSERT_TRUE(Window->OpenFile(good));
+    }
+    bad.Make(path);
+    const QString file = QString::fromStdString(path);
+    const int reports = Window->GetErrorReporter()->GetNumberOfReports();
+    EXPECT_FALSE(OpenBy(GetParam(), file));
+    ASSERT_EQ(Window->GetErrorReporter()->GetNumberOfReports(), reports + 1) << "one error reported";
+    const QString message = Window->GetErrorReporter()->GetLastMessage();
+    EXPECT_TRUE(message.contains(file)) << message.toStdString() << ": names the file";
+    EXPECT_TRUE(message.contains(bad.Expect)) << message.toStdString();
+    EXPECT_FALSE(message.contains('\n')) << "one line";
+    EXPECT_EQ(TakeErrorBoxes(), QStringList{ message }) << "shown in a message box";
+    EXPECT_EQ(Window->statusBar()->currentMessage(), message) << "and in the status bar's message area";
+    ExpectPreviousFileUsable(good, buildings);
+  }
+  // What crashed before: a panorama change and the solar exposure after a failed open.
+  Window->SelectBuilding(0);
+  EXPECT_TRUE(Window->ComputeSolar(4.0));
+  Window->SetColoring(MainWindow::ThematicColors, MainWindow::ThematicColors);
+  Window->RenderAll();
+  EXPECT_TRUE(Window->GetPanoramaPass()->GetThematic());
+  Window->SetColoring(MainWindow::SurfaceColors, MainWindow::SurfaceColors);
+}
+
+std::string RouteName(const ::testing::TestParamInfo<Route>& i)
+{
+  static const char* names[] = { "CommandLine", "Dialog", "Drop", "Recent" };
+  return names[static_cast<int>(i.param)];
+}
+
+INSTANTIATE_TEST_SUITE_P(Routes, AppErrors,
+  ::testing::Values(Route::CommandLine, Route::Dialog, Route::Drop, Route::Recent), RouteName);
+
+TEST(AppErrorsFirst, FailedFirstOpenLeavesAnEmptyWindowThatDoesNotCrash)
+{
+  MainWindow fresh;
+  fresh.show();
+  const QString file = Temp("first_empty.gml");
+  hostile::Write(file.toStdString(), "");
+  EXPECT_FALSE(fresh.OpenFile(file));
+  EXPECT_TRUE(fresh.GetFileName().isEmpty());
+  EXPECT_FALSE(fresh.ComputeSolar(4.0));
+  fresh.SetColoring(MainWindow::ThematicColors, MainWindow::SurfaceColors);
+  fresh.RenderAll();
+  EXPECT_FALSE(fresh.GetPanoramaPass()->GetThematic());
+  TakeErrorBoxes();
+}
+
+TEST(AppErrorsFirst, UnknownBuildingIsAnErrorNotAnotherBuilding)
+{
+  const QString good = QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml";
+  ASSERT_TRUE(Window->OpenFile(good));
+  const QString berlin = QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml";
+  EXPECT_FALSE(Window->OpenFile(berlin, "BLDG_NO_SUCH_ID"));
+  const QString message = Window->GetErrorReporter()->GetLastMessage();
+  EXPECT_TRUE(message.contains("BLDG_NO_SUCH_ID") && message.contains(berlin)) << message.toStdString();
+  EXPECT_EQ(TakeErrorBoxes().size(), 1);
+  EXPECT_EQ(Window->GetFileName(), good);
+}
+
+TEST(AppErrorsFirst, CityJSONOpensThroughTheCLIsReaderChoice)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/rotterdam_subset.json"));
+  EXPECT_GT(Window->GetBuildingTable()->GetNumberOfRows(), 1);
+  EXPECT_GT(Window->GetPanoramaPass()->GetWidth(), 0);
+}
+
+// The status bar's message area keeps room next to the readout (which
+// once stretched over the whole bar and hid every message).
+TEST(AppStatus, MessagesHaveRoomBesideTheReadout)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+  Window->GetReadout()->setText(QString("facade 12  CRS %1").arg(QString(200, 'x')));
+  Window->statusBar()->showMessage("mode: measure");
+  QApplication::processEvents();
+  const QRect readout = Window->GetReadout()->geometry();
+  EXPECT_GE(readout.left(), Window->statusBar()->width() / 3)
+    << "the message area (left of the readout) is at least a third of the bar";
+  EXPECT_EQ(Window->statusBar()->currentMessage(), "mode: measure");
+}
+
+TEST(AppModes, ModesAreExclusiveAndTheStartModeIsTicked)
+{
+  MainWindow fresh;
+  auto ticked = [&]() {
+    std::vector<int> on;
+    for (int m = MainWindow::Navigate; m <= MainWindow::Measure; ++m)
+      if (fresh.GetModeAction(static_cast<MainWindow::Mode>(m))->isChecked())
+        on.push_back(m);
+    return on;
+  };
+  EXPECT_EQ(ticked(), std::vector<int>{ MainWindow::Navigate }) << "the start mode is ticked";
+  fresh.GetModeAction(MainWindow::HoverCam)->trigger();
+  EXPECT_EQ(fresh.GetMode(), MainWindow::HoverCam);
+  EXPECT_EQ(ticked(), std::vector<int>{ MainWindow::HoverCam });
+  fresh.GetModeAction(MainWindow::Navigate)->trigger();
+  EXPECT_EQ(ticked(), std::vector<int>{ MainWindow::Navigate });
+  fresh.SetMode(MainWindow::Measure);
+  EXPECT_EQ(ticked(), std::vector<int>{ MainWindow::Measure }) << "SetMode ticks its action too";
+  EXPECT_EQ(fresh.GetModeAction(MainWindow::Sketch)->shortcut(), QKeySequence("3"));
+}
+
+TEST(AppBookmarks, ReloadedOnReopenAndMergedOnSave)
+{
+  // A copy of a sample: its bookmark file lives beside it.
+  const QString model = Temp("bookmarked.gml");
+  QFile::remove(model);
+  ASSERT_TRUE(QFile::copy(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml", model));
+  QFile::remove(model + ".bookmarks.json");
+  ASSERT_TRUE(Window->OpenFile(model));
+  vtkCamera* camera = Window->GetDetailRenderer()->GetActiveCamera();
+  camera->SetPosition(7, -30, 9);
+  Window->AddBookmark("first session");
+  ASSERT_TRUE(Window->SaveBookmarks(Window->BookmarkFile()));
+
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+  EXPECT_EQ(Window->GetBookmarks()->Find("first session"), nullptr) << "another file, other bookmarks";
+  ASSERT_TRUE(Window->OpenFile(model));
+  const auto* again = Window->GetBookmarks()->Find("first session");
+  ASSERT_NE(again, nullptr) << "reloaded on reopening the file";
+  EXPECT_NEAR(again->Position[0], 7, 1e-9);
+  EXPECT_NEAR(again->Position[1], -30, 1e-9);
+
+  // Another session adds to the file meanwhile; saving here keeps it.
+  vtkNew<vtkBookmarkStore> other;
+  ASSERT_TRUE(other->Load(Window->BookmarkFile().toStdString()));
+  vtkBookmarkStore::Bookmark theirs;
+  theirs.Name = "other session";
+  other->Set(theirs);
+  ASSERT_TRUE(other->Save(Window->BookmarkFile().toStdString()));
+  Window->AddBookmark("second session");
+  ASSERT_TRUE(Window->SaveBookmarks(Window->BookmarkFile()));
+  vtkNew<vtkBookmarkStore> saved;
+  ASSERT_TRUE(saved->Load(Window->BookmarkFile().toStdString()));
+  for (const char* name : { "first session", "second session", "other session", "start" })
+    EXPECT_NE(saved->Find(name), nullptr) << name << " is in the saved file";
+
+  // A file that is not a bookmark file is not overwritten.
+  hostile::Write(Window->BookmarkFile().toStdString(), "{\"bookmarks\": 5}");
+  EXPECT_FALSE(Window->SaveBookmarks(Window->BookmarkFile()));
+  EXPECT_EQ(TakeErrorBoxes().size(), 1);
+  QFile f(Window->BookmarkFile());
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  EXPECT_EQ(f.readAll(), QByteArray("{\"bookmarks\": 5}"));
+}
+}
+
+namespace
+{
+// The file's own triangles, read here again: the oracle for which surface
+// lies under a point (brute force over every triangle, no locator).
+struct Surfaces
+{
+  vtkNew<vtkCityGMLBuildingReader> Reader;
+  vtkNew<vtkCityGMLTriangulator> Triangles;
+  explicit Surfaces(const QString& file)
+  {
+    this->Reader->SetFileName(file.toLocal8Bit().constData());
+    this->Triangles->SetInputConnection(this->Reader->GetOutputPort());
+    this->Triangles->Update();
+  }
+  // The surface nearest to p (brute force), its type, and the distance to
+  // the nearest triangle of any other surface.
+  double Nearest(const double p[3], std::string& id, int& type, double& other)
+  {
+    vtkPolyData* t = this->Triangles->GetOutput();
+    auto* ids = vtkStringArray::SafeDownCast(t->GetCellData()->GetAbstractArray("SurfaceId"));
+    vtkDataArray* types = t->GetCellData()->GetArray("SurfaceType");
+    std::map<std::string, double> distance;
+    std::map<std::string, int> typeOf;
+    for (vtkIdType c = 0; c < t->GetNumberOfCells(); ++c)
+    {
+      double closest[3], pc[3], w[3], d2;
+      int sub;
+      t->GetCell(c)->EvaluatePosition(p, closest, sub, pc, d2, w);
+      auto it = distance.emplace(ids->GetValue(c), d2).first;
+      it->second = std::min(it->second, d2);
+      typeOf[ids->GetValue(c)] = static_cast<int>(types->GetTuple1(c));
+    }
+    double best = 1e30;
+    other = 1e30;
+    for (const auto& d : distance)
+      if (d.second < best)
+      {
+        other = best;
+        best = d.second;
+        id = d.first;
+      }
+      else
+        other = std::min(other, d.second);
+    type = typeOf[id];
+    other = std::sqrt(other);
+    return std::sqrt(best);
+  }
+};
+
+// Hovers the overview at panorama pixels (a coarse grid) until one whose
+// point lies, by the oracle, on a surface of `wanted` type and at least
+// 10 cm from any other surface; returns the readout and that surface's id.
+bool HoverOverviewOn(Surfaces& oracle, int wanted, QString& text, std::string& id)
+{
+  QWidget* ov = Window->GetOverviewWidget();
+  const int w = Window->GetPanoramaPass()->GetWidth(), h = Window->GetPanoramaPass()->GetHeight();
+  for (int y = 3; y < h; y += 17)
+    for (int x = 3; x < w; x += 29)
+    {
+      const QPoint q = Window->OverviewPointOf(x, y);
+      double px, py, p[3], n[3], other;
+      int type;
+      if (!PixelAt(q, px, py) || !Window->GetNavigation()->Pick(px, py, p, n))
+        continue;
+      if (oracle.Nearest(p, id, type, other) > 0.02 || type != wanted || other < 0.1)
+        continue;
+      Send(ov, QEvent::MouseMove, q, Qt::NoButton, Qt::NoButton);
+      text = Window->GetReadout()->text();
+      return true;
+    }
+  return false;
+}
+
+std::string SurfaceNamed(const QString& text, const QString& type)
+{
+  const int at = text.indexOf(type + " ");
+  return at < 0 ? std::string() : text.mid(at + type.size() + 1).section(' ', 0, 0).toStdString();
+}
+
+TEST(AppReadout, OverviewNamesTheRoofOrWallUnderTheMouse)
+{
+  // The KIT house: its roof overhangs the walls, so the wall cameras see it.
+  const QString file = QString(URBANLENS_DATA_DIR) + "/FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml";
+  ASSERT_TRUE(Window->OpenFile(file));
+  Window->SetMode(MainWindow::Navigate);
+  Surfaces oracle(file);
+  QString text;
+  std::string id;
+  ASSERT_TRUE(HoverOverviewOn(oracle, vtkCityGMLBuildingReader::RoofSurface, text, id)) << "a roof in the panorama";
+  EXPECT_EQ(SurfaceNamed(text, "Roof"), id) << text.toStdString();
+  ASSERT_TRUE(HoverOverviewOn(oracle, vtkCityGMLBuildingReader::WallSurface, text, id)) << "a wall in the panorama";
+  EXPECT_EQ(SurfaceNamed(text, "Wall"), id) << text.toStdString();
+}
+
+// A geographic file: latitude/longitude as the file writes them, local
+// metres beside them (adding metres to degrees gave "CRS 35.68 139.8").
+TEST(AppReadout, GeographicFileShowsLatLonAndLocalMetresApart)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_TEST_DATA_DIR) + "/latlon_box.gml"));
+  Window->SetMode(MainWindow::Navigate);
+  QWidget* dw = Window->GetDetailWidget();
+  Send(dw, QEvent::MouseMove, QPoint(dw->width() / 2, dw->height() / 2), Qt::NoButton, Qt::NoButton);
+  const QString text = Window->GetReadout()->text();
+  const QStringList f = text.split(' ', Qt::SkipEmptyParts);
+  ASSERT_GE(f.size(), 12) << text.toStdString();
+  ASSERT_EQ(f[0], "lat") << text.toStdString();
+  ASSERT_EQ(f[2], "lon");
+  // The box's corners (the file): latitude 35.681..35.6811803, longitude 139.767..139.7671105.
+  EXPECT_GE(f[1].toDouble(), 35.681 - 1e-7);
+  EXPECT_LE(f[1].toDouble(), 35.6811803 + 1e-7);
+  EXPECT_GE(f[3].toDouble(), 139.767 - 1e-7);
+  EXPECT_LE(f[3].toDouble(), 139.7671105 + 1e-7);
+  EXPECT_TRUE(text.contains("local E")) << text.toStdString();
+  EXPECT_FALSE(text.contains("CRS")) << text.toStdString();
+  EXPECT_TRUE(text.contains(QRegularExpression("(Wall|Roof|Ground) [WRG]0"))) << "surface type and id: " << text.toStdString();
+}
+}
+
+namespace
+{
+// The widest rectangular wall of CityGML_v2.gml, from the file's text: its
+// gml:id, area (base length x height, a vertical rectangle) and outward
+// azimuth (perpendicular to the base, away from the building's centre).
+struct FileWall
+{
+  std::string Id;
+  double Area = 0, Azimuth = 0;
+};
+
+FileWall WidestRectangularWall(const QString& file)
+{
+  QFile f(file);
+  f.open(QIODevice::ReadOnly);
+  const QString text = QString::fromUtf8(f.readAll());
+  QRegularExpression wall("WallSurface gml:id=\"([^\"]+)\".*?<gml:posList>([^<]+)</gml:posList>",
+    QRegularExpression::DotMatchesEverythingOption);
+  QRegularExpression any("<gml:posList>([^<]+)</gml:posList>");
+  // The building's centre: the mean of all its points (one building in the file).
+  double cx = 0, cy = 0;
+  int count = 0;
+  for (auto it = any.globalMatch(text); it.hasNext();)
+  {
+    const QStringList v = it.next().captured(1).split(QRegularExpression("\\s+"), Qt::SkipEmptyParts);
+    for (int i = 0; i + 2 < v.size(); i += 3, ++count)
+    {
+      cx += v[i].toDouble();
+      cy += v[i + 1].toDouble();
+    }
+  }
+  cx /= count;
+  cy /= count;
+  FileWall best;
+  for (auto it = wall.globalMatch(text); it.hasNext();)
+  {
+    const auto m = it.next();
+    const QStringList v = m.captured(2).split(QRegularExpression("\\s+"), Qt::SkipEmptyParts);
+    if (v.size() != 15)
+      continue; // four corners and the closing point
+    double x0 = v[0].toDouble(), y0 = v[1].toDouble(), x1 = x0, y1 = y0, z0 = 1e30, z1 = -1e30;
+    for (int i = 0; i < 15; i += 3)
+    {
+      z0 = std::min(z0, v[i + 2].toDouble());
+      z1 = std::max(z1, v[i + 2].toDouble());
+      if (std::hypot(v[i].toDouble() - x0, v[i + 1].toDouble() - y0) > 0.01)
+      {
+        x1 = v[i].toDouble();
+        y1 = v[i + 1].toDouble();
+      }
+    }
+    const double area = std::hypot(x1 - x0, y1 - y0) * (z1 - z0);
+    if (area <= best.Area)
+      continue;
+    // The two perpendiculars of the base; outward is the one away from the centre.
+    double nx = y1 - y0, ny = -(x1 - x0);
+    if (nx * (0.5 * (x0 + x1) - cx) + ny * (0.5 * (y0 + y1) - cy) < 0)
+    {
+      nx = -nx;
+      ny = -ny;
+    }
+    double az = std::atan2(nx, ny) * 180.0 / M_PI;
+    best = { m.captured(1).toStdString(), area, az < 0 ? az + 360 : az };
+  }
+  return best;
+}
+
+TEST(AppIdentify, PanelShowsTheClickedWallOfAShippedFile)
+{
+  const QString file = QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml";
+  const FileWall expected = WidestRectangularWall(file);
+  ASSERT_FALSE(expected.Id.empty());
+  ASSERT_TRUE(Window->OpenFile(file));
+  Window->SetMode(MainWindow::Navigate);
+  Surfaces oracle(file);
+  // A pixel of that wall in the overview (by the oracle), clicked.
+  QWidget* ov = Window->GetOverviewWidget();
+  const int w = Window->GetPanoramaPass()->GetWidth(), h = Window->GetPanoramaPass()->GetHeight();
+  bool clicked = false;
+  for (int y = 5; y < h && !clicked; y += 11)
+    for (int x = 5; x < w && !clicked; x += 11)
+    {
+      const QPoint q = Window->OverviewPointOf(x, y);
+      double px, py, p[3], n[3], other;
+      int type;
+      std::string id;
+      if (!PixelAt(q, px, py) || !Window->GetNavigation()->Pick(px, py, p, n) ||
+        oracle.Nearest(p, id, type, other) > 0.02 || id != expected.Id || other < 0.1)
+        continue;
+      Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+      Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+      clicked = true;
+    }
+  ASSERT_TRUE(clicked) << expected.Id << " is in the overview";
+  WaitForFlight();
+  IdentifyPanel* panel = Window->GetIdentifyPanel();
+  EXPECT_EQ(panel->ValueOf("gml:id").toStdString(), expected.Id);
+  EXPECT_EQ(panel->ValueOf("type"), "Wall");
+  EXPECT_EQ(panel->ValueOf("building"), "DEBY_LOD2_5744682");
+  EXPECT_EQ(panel->ValueOf("part"), "(none)");
+  EXPECT_NEAR(panel->ValueOf("area (m²)").toDouble(), expected.Area, 0.01);
+  EXPECT_NEAR(panel->ValueOf("azimuth (°)").toDouble(), expected.Azimuth, 0.1);
+  EXPECT_NEAR(panel->ValueOf("tilt (°)").toDouble(), 90.0, 0.5);
+  // The building's attributes as the file writes them.
+  EXPECT_EQ(panel->ValueOf("function"), "31001_9998");
+  EXPECT_EQ(panel->ValueOf("roofType"), "3100");
+  EXPECT_EQ(panel->ValueOf("name"), "DEBY_LOD2_5744682");
+}
+}
+
+namespace
+{
+// The camera's roll: the z component of its right vector (0 for a level horizon).
+double Roll(vtkCamera* camera)
+{
+  double d[3], up[3], right[3];
+  camera->GetDirectionOfProjection(d);
+  camera->GetViewUp(up);
+  vtkMath::Cross(d, up, right);
+  vtkMath::Normalize(right);
+  return right[2];
+}
+
+TEST(AppCamera, RotationIsATurntableWithoutRollNorUpsideDown)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+  Window->SetMode(MainWindow::Navigate);
+  vtkCamera* camera = Window->GetDetailRenderer()->GetActiveCamera();
+  double d0[3];
+  camera->GetDirectionOfProjection(d0);
+  QWidget* dw = Window->GetDetailWidget();
+  QPoint at(dw->width() / 2, dw->height() / 2);
+  Send(dw, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  // Diagonal drags (a trackball rolls), then far down and up (a trackball
+  // goes over the pole and turns the building upside down).
+  std::vector<QPoint> steps(40, QPoint(9, 6));
+  steps.insert(steps.end(), 60, QPoint(0, 25));
+  steps.insert(steps.end(), 120, QPoint(-3, -25));
+  double worstRoll = 0, lowestUp = 1;
+  for (const QPoint& step : steps)
+  {
+    at += step;
+    Send(dw, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton);
+    double up[3];
+    camera->GetViewUp(up);
+    worstRoll = std::max(worstRoll, std::abs(Roll(camera)));
+    lowestUp = std::min(lowestUp, up[2]);
+  }
+  Send(dw, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+  EXPECT_LT(worstRoll, 1e-6) << "the horizon stays level";
+  EXPECT_GT(lowestUp, 0.0) << "up stays up";
+  double d1[3];
+  camera->GetDirectionOfProjection(d1);
+  EXPECT_GT(std::acos(std::min(1.0, vtkMath::Dot(d0, d1))), vtkMath::RadiansFromDegrees(10.0)) << "the drags rotated";
+}
+
+TEST(AppCamera, StandardViewsFrameTheWholeBuilding)
+{
+  const QString file = QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml";
+  ASSERT_TRUE(Window->OpenFile(file));
+  Surfaces oracle(file); // one building: its triangles' bounds
+  double b[6];
+  oracle.Triangles->GetOutput()->GetBounds(b);
+  vtkRenderer* ren = Window->GetDetailRenderer();
+  vtkCamera* camera = ren->GetActiveCamera();
+  const int* size = Window->GetDetailWidget()->renderWindow()->GetSize();
+  const double views[][2] = { { 90, 20 }, { 0, 20 }, { 270, 20 }, { 180, 20 }, { 0, 90 } };
+  for (const auto& v : views)
+  {
+    SCOPED_TRACE(v[0]);
+    Window->ViewFrom(v[0], v[1]);
+    double d[3];
+    camera->GetDirectionOfProjection(d);
+    const double az = vtkMath::RadiansFromDegrees(v[0]), el = vtkMath::RadiansFromDegrees(v[1]);
+    EXPECT_NEAR(d[0], -std::cos(el) * std::cos(az), 1e-9);
+    EXPECT_NEAR(d[1], -std::cos(el) * std::sin(az), 1e-9);
+    EXPECT_NEAR(d[2], -std::sin(el), 1e-9);
+    double minX = 1e30, maxX = -1e30, minY = 1e30, maxY = -1e30;
+    for (int c = 0; c < 8; ++c)
+    {
+      ren->SetWorldPoint(b[c & 1], b[2 + ((c >> 1) & 1)], b[4 + ((c >> 2) & 1)], 1.0);
+      ren->WorldToDisplay();
+      const double* q = ren->GetDisplayPoint();
+      minX = std::min(minX, q[0]);
+      maxX = std::max(maxX, q[0]);
+      minY = std::min(minY, q[1]);
+      maxY = std::max(maxY, q[1]);
+    }
+    EXPECT_GE(minX, 0);
+    EXPECT_LE(maxX, size[0]);
+    EXPECT_GE(minY, 0);
+    EXPECT_LE(maxY, size[1]);
+    EXPECT_GT(std::max((maxX - minX) / size[0], (maxY - minY) / size[1]), 0.4) << "fitted, not tiny";
+  }
+  // Orthographic and back: what lies at the focal plane keeps its size.
+  Window->ViewFrom(270, 20);
+  double f[3], right[3], up[3], dop[3];
+  camera->GetFocalPoint(f);
+  camera->GetViewUp(up);
+  camera->GetDirectionOfProjection(dop);
+  vtkMath::Cross(dop, up, right);
+  auto screenX = [&]() {
+    ren->SetWorldPoint(f[0] + 5 * right[0], f[1] + 5 * right[1], f[2] + 5 * right[2], 1.0);
+    ren->WorldToDisplay();
+    return ren->GetDisplayPoint()[0];
+  };
+  const double perspective = screenX();
+  Window->SetParallelProjection(true);
+  EXPECT_TRUE(camera->GetParallelProjection());
+  EXPECT_NEAR(screenX(), perspective, 0.5);
+  Window->SetParallelProjection(false);
+  EXPECT_FALSE(camera->GetParallelProjection());
+}
+}
+
+namespace
+{
+void SendShift(QWidget* w, QEvent::Type type, QPoint p, Qt::MouseButton button, Qt::MouseButtons buttons)
+{
+  QMouseEvent e(type, p, w->mapToGlobal(p), button, buttons, Qt::ShiftModifier);
+  QApplication::sendEvent(w, &e);
+}
+
+// Red overlay pixels within 2 pixels of the overview point q.
+int RedNear(const QImage& img, QPoint q)
+{
+  int red = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx)
+    {
+      const QRgb c = img.pixel(q.x() + dx, q.y() + dy);
+      red += qRed(c) > 180 && qGreen(c) < 80 && qBlue(c) < 80;
+    }
+  return red;
+}
+
+TEST_F(App, AreaStartsAtThePressAndIsOutlinedWhileDragging)
+{
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  const double x0 = Rig("ViewportX0", 0) + 10, y0 = h * 0.25, x1 = Rig("ViewportX1", 0) - 10, y1 = h * 0.7;
+  const QPoint a = Window->OverviewPointOf(x0, y0), b = Window->OverviewPointOf(x1, y1);
+  SendShift(ov, QEvent::MouseButtonPress, a, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= 10; ++i)
+    SendShift(ov, QEvent::MouseMove, a + (b - a) * i / 10, Qt::NoButton, Qt::LeftButton);
+  // Before the release: the rectangle is on the overview and its area in the message area.
+  Window->GetOverviewWidget()->renderWindow()->Render();
+  const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
+  EXPECT_GT(RedNear(img, QPoint((a.x() + b.x()) / 2, a.y())), 0) << "top edge drawn while dragging";
+  EXPECT_GT(RedNear(img, QPoint(b.x(), (a.y() + b.y()) / 2)), 0) << "right edge drawn while dragging";
+  EXPECT_TRUE(Window->statusBar()->currentMessage().startsWith("area ")) << Window->statusBar()->currentMessage().toStdString();
+  SendShift(ov, QEvent::MouseButtonRelease, b, Qt::LeftButton, Qt::NoButton);
+  ASSERT_FALSE(Window->GetAreas().empty());
+  double pa[2], pb[2];
+  ASSERT_TRUE(PixelAt(a, pa[0], pa[1]) && PixelAt(b, pb[0], pb[1]));
+  EXPECT_NEAR(Window->GetAreas().back(), Window->GetNavigation()->RectangleArea(pa[0], pa[1], pb[0], pb[1]), 1e-9)
+    << "from the press, not from the first motion";
+}
+
+TEST_F(App, SketchIsDrawnWhileDragging)
+{
+  Window->SetMode(MainWindow::Sketch);
+  QWidget* ov = Window->GetOverviewWidget();
+  const double y = Window->GetPanoramaPass()->GetHeight() * 0.4;
+  const double x0 = Rig("ViewportX0", 0) + 10, x1 = Rig("ViewportX1", 2) - 10;
+  const QPoint last = PressAndDragAlong(x0, x1, y, 40);
+  Window->GetOverviewWidget()->renderWindow()->Render();
+  const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
+  int drawn = 0;
+  for (int i = 1; i < 10; ++i)
+    drawn += RedNear(img, Window->OverviewPointOf(x0 + (x1 - x0) * i / 10.0, y)) > 0;
+  EXPECT_EQ(drawn, 9) << "the sketched path is on the overview along its whole length";
+  Send(ov, QEvent::MouseButtonRelease, last, Qt::LeftButton, Qt::NoButton);
+  WaitForFlight();
+}
+}
+
+namespace
+{
+TEST_F(App, MeasurementsExportInCRSCoordinatesAndClear)
+{
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  const QPoint a = Window->OverviewPointOf(Rig("ViewportX0", 0) + 15, h * 0.3);
+  const QPoint b = Window->OverviewPointOf(Rig("ViewportX0", 3) + 15, h * 0.6);
+  for (QPoint q : { a, b })
+  {
+    Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+    Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+  }
+  const QPoint r0 = Window->OverviewPointOf(Rig("ViewportX0", 1) + 5, h * 0.3);
+  const QPoint r1 = Window->OverviewPointOf(Rig("ViewportX1", 1) - 5, h * 0.7);
+  SendShift(ov, QEvent::MouseButtonPress, r0, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= 5; ++i)
+    SendShift(ov, QEvent::MouseMove, r0 + (r1 - r0) * i / 5, Qt::NoButton, Qt::LeftButton);
+  SendShift(ov, QEvent::MouseButtonRelease, r1, Qt::LeftButton, Qt::NoButton);
+  ASSERT_EQ(Window->GetDistances().size(), 1u);
+  ASSERT_EQ(Window->GetAreas().size(), 1u);
+
+  // The oracle: the G-buffer points plus the reader's origin (Gauss-Krüger metres).
+  Surfaces oracle(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml");
+  const double* origin = oracle.Reader->GetLocalOrigin();
+  double pa[2], pb[2], A[3], B[3], n[3];
+  ASSERT_TRUE(PixelAt(a, pa[0], pa[1]) && PixelAt(b, pb[0], pb[1]));
+  ASSERT_TRUE(Window->GetNavigation()->Pick(pa[0], pa[1], A, n) && Window->GetNavigation()->Pick(pb[0], pb[1], B, n));
+  const QString csv = Temp("measurements.csv"), geojson = Temp("measurements.geojson");
+  ASSERT_TRUE(Window->ExportMeasurements(csv));
+  ASSERT_TRUE(Window->ExportMeasurements(geojson));
+
+  QFile c(csv);
+  ASSERT_TRUE(c.open(QIODevice::ReadOnly));
+  const QStringList rows = QString::fromUtf8(c.readAll()).split('\n', Qt::SkipEmptyParts);
+  ASSERT_EQ(rows.size(), 1 + 2 + 4) << "header, two distance vertices, four area corners";
+  EXPECT_EQ(rows[0], "measurement,kind,value,unit,vertex,x,y,z");
+  double ends[2][3];
+  for (int v = 0; v < 2; ++v)
+  {
+    const QStringList f = rows[1 + v].split(',');
+    ASSERT_EQ(f.size(), 8);
+    EXPECT_EQ(f[1], "distance");
+    EXPECT_NEAR(f[2].toDouble(), Window->GetDistances()[0], 1e-3);
+    const double* P = v == 0 ? A : B;
+    for (int k = 0; k < 3; ++k)
+    {
+      ends[v][k] = f[5 + k].toDouble();
+      EXPECT_NEAR(ends[v][k], origin[k] + P[k], 1e-3) << "vertex " << v << " axis " << k;
+    }
+  }
+  EXPECT_NEAR(vtkPanoramaNavigation::Distance3D(ends[0], ends[1]), Window->GetDistances()[0], 2e-3)
+    << "the distance between the exported CRS points";
+  for (int v = 0; v < 4; ++v)
+  {
+    const QStringList f = rows[3 + v].split(',');
+    EXPECT_EQ(f[1], "area");
+    EXPECT_NEAR(f[2].toDouble(), Window->GetAreas()[0], 1e-3);
+    EXPECT_GT(f[6].toDouble(), 5.0e6) << "a Gauss-Krüger northing, not local metres";
+  }
+
+  QFile g(geojson);
+  ASSERT_TRUE(g.open(QIODevice::ReadOnly));
+  QJsonParseError parseError;
+  const QJsonObject doc = QJsonDocument::fromJson(g.readAll(), &parseError).object();
+  ASSERT_EQ(parseError.error, QJsonParseError::NoError) << parseError.errorString().toStdString();
+  EXPECT_EQ(doc["crs"].toObject()["properties"].toObject()["name"].toString().toStdString(),
+    oracle.Reader->GetCRS()->GetSrsName());
+  const QJsonArray features = doc["features"].toArray();
+  ASSERT_EQ(features.size(), 2);
+  const QJsonObject line = features[0].toObject()["geometry"].toObject();
+  EXPECT_EQ(line["type"].toString(), "LineString");
+  for (int v = 0; v < 2; ++v)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(line["coordinates"].toArray()[v].toArray()[k].toDouble(), ends[v][k], 1e-3);
+  const QJsonObject polygon = features[1].toObject()["geometry"].toObject();
+  EXPECT_EQ(polygon["type"].toString(), "Polygon");
+  const QJsonArray ring = polygon["coordinates"].toArray()[0].toArray();
+  ASSERT_EQ(ring.size(), 5);
+  EXPECT_EQ(ring[0], ring[4]) << "a closed ring";
+  EXPECT_NEAR(features[1].toObject()["properties"].toObject()["value"].toDouble(), Window->GetAreas()[0], 1e-3);
+
+  // Clear: the list, the numbers and the overlay.
+  Window->ClearMeasurements();
+  EXPECT_TRUE(Window->GetDistances().empty());
+  EXPECT_TRUE(Window->GetAreas().empty());
+  Window->GetOverviewWidget()->renderWindow()->Render();
+  const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
+  EXPECT_EQ(RedNear(img, QPoint((r0.x() + r1.x()) / 2, r0.y())), 0) << "no rectangle left on the overview";
+  ASSERT_TRUE(Window->ExportMeasurements(csv));
+  QFile empty(csv);
+  ASSERT_TRUE(empty.open(QIODevice::ReadOnly));
+  EXPECT_EQ(QString::fromUtf8(empty.readAll()).split('\n', Qt::SkipEmptyParts).size(), 1);
+}
+}
+
+namespace
+{
+QAction* MenuAction(MainWindow& w, const QString& menuTitle, const QString& text)
+{
+  for (QMenu* menu : w.findChildren<QMenu*>())
+    if (menu->title() == menuTitle)
+    {
+      emit menu->aboutToShow();
+      for (QAction* a : menu->actions())
+        if (a->text() == text)
+          return a;
+    }
+  return nullptr;
+}
+
+TEST(AppWindow, AboutNamesTheVersionAndTheDataCredits)
+{
+  QString text;
+  QTimer::singleShot(300, [&text]() {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(w))
+        if (box->isVisible() && box->windowTitle() == "About UrbanLens")
+        {
+          text = box->text();
+          box->accept();
+        }
+  });
+  QAction* about = MenuAction(*Window, "&Help", "&About UrbanLens");
+  ASSERT_NE(about, nullptr);
+  about->trigger();
+  EXPECT_TRUE(text.contains("UrbanLens 0.1.0")) << text.toStdString();
+  EXPECT_TRUE(text.contains("SOURCES.md")) << text.toStdString();
+}
+
+TEST(AppWindow, ClosedPanelsReopenFromTheViewMenu)
+{
+  QDockWidget* identify = Window->findChild<QDockWidget*>("IdentifyDock");
+  ASSERT_NE(identify, nullptr);
+  identify->close();
+  EXPECT_FALSE(identify->isVisible());
+  QAction* reopen = MenuAction(*Window, "&Panels", "Identify");
+  ASSERT_NE(reopen, nullptr);
+  reopen->trigger();
+  EXPECT_TRUE(identify->isVisible());
+}
+
+TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
+{
+  {
+    MainWindow first;
+    first.RestoreLayout();
+    first.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&first));
+    first.findChild<QDockWidget*>("PanoramaDock")->close();
+    first.SetColorMap("inferno");
+    first.close();
+  }
+  MainWindow second;
+  second.RestoreLayout();
+  second.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&second));
+  EXPECT_FALSE(second.findChild<QDockWidget*>("PanoramaDock")->isVisible()) << "the closed panel stays closed";
+  EXPECT_TRUE(second.findChild<QDockWidget*>("BuildingsDock")->isVisible());
+  auto boxes = second.findChildren<QComboBox*>();
+  EXPECT_TRUE(std::any_of(boxes.begin(), boxes.end(), [](QComboBox* b) { return b->currentText() == "inferno"; }))
+    << "the colour map is the last one chosen";
+  // A window that was not asked to restore leaves the settings alone.
+  MainWindow third;
+  third.show();
+  EXPECT_TRUE(third.findChild<QDockWidget*>("PanoramaDock")->isVisible());
+  second.findChild<QDockWidget*>("PanoramaDock")->show();
+  second.SetColorMap("viridis");
+  second.close();
 }
 }
 
@@ -355,6 +1287,8 @@ int main(int argc, char* argv[])
   ::testing::InitGoogleTest(&argc, argv);
   if (::testing::GTEST_FLAG(list_tests))
     return RUN_ALL_TESTS(); // test discovery at build time has no display
+  // Recent files and the saved layout go to the build tree, not the user's settings.
+  qputenv("XDG_CONFIG_HOME", QByteArray(URBANLENS_TEMP_DIR) + "/config");
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   Window.reset(new MainWindow);
