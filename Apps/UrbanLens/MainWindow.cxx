@@ -26,6 +26,7 @@
 #include "vtkLookupTable.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMCOPCameraRig.h"
+#include "vtkMCOPCameraTable.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPointData.h"
@@ -370,6 +371,17 @@ void MainWindow::BuildMenus()
   view->addAction("Maximise &detail view", this, [this]() { this->Maximise(0); });
   view->addAction("Maximise &overview", this, [this]() { this->Maximise(1); });
   view->addAction("&Both views", this, [this]() { this->Maximise(2); });
+  // Rows (courtyards apart) unless one strip is asked for; a menu entry, so
+  // that the settings dock keeps its size.
+  this->RowsAction = view->addAction("Overview in &rows, courtyards apart");
+  this->RowsAction->setCheckable(true);
+  this->RowsAction->setChecked(true);
+  connect(this->RowsAction, &QAction::toggled, this, [this]() { this->RebuildPanorama(); });
+  view->addAction("Overview: zoom to one &row", this, [this]() {
+    double c[2];
+    this->Pass->GetDisplayCenter(c);
+    this->ZoomToRow(c[0], c[1]);
+  }, QKeySequence("Ctrl+R"));
   // The city mode of the same file; its "panorama of the selected building"
   // comes back here: one action each way.
   view->addAction("&City view of this file", this, [this]() { this->ShowCityView(); }, QKeySequence("C"));
@@ -537,6 +549,7 @@ void MainWindow::RebuildPanorama()
     return;
   this->Rig->SetBuildingIndex(this->Building);
   this->Rig->SetMaximumSize(this->SizeBox->value());
+  this->Rig->SetLayout(this->RowsAction->isChecked() ? vtkMCOPCameraRig::Rows : vtkMCOPCameraRig::Strip);
   this->Rig->SetNearDistance(this->NearBox->value());
   this->Rig->SetFarDistance(this->FarBox->value() < 0 ? -1 : this->FarBox->value());
   this->Busy("building the panorama...", [this]() { this->Rig->Update(); });
@@ -554,6 +567,31 @@ void MainWindow::RebuildPanorama()
                                    .arg(this->Pass->GetHeight())
                                    .arg(rig->GetFieldData()->GetArray("PixelSize")->GetTuple1(0), 0, 'f', 3),
     5000);
+}
+
+void MainWindow::SetPanoramaLayout(int layout)
+{
+  this->RowsAction->setChecked(layout != vtkMCOPCameraRig::Strip);
+}
+
+void MainWindow::ZoomToRow(double px, double py)
+{
+  vtkTable* rig = this->Navigation->GetRig();
+  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::string error;
+  if (!rig || !vtkMCOPCameraTable::Read(rig, cameras, error))
+    return;
+  int c = vtkMCOPCameraTable::CameraAt(cameras, px, py);
+  if (c < 0)
+    c = 0;
+  // Zoom 1 fits the whole panorama; a row's height then fills the view.
+  const int W = this->Pass->GetWidth(), H = this->Pass->GetHeight();
+  const int* view = this->OverviewWindow->GetSize();
+  const double fit = std::min(static_cast<double>(view[0]) / W, static_cast<double>(view[1]) / H);
+  const double rowFit = static_cast<double>(view[1]) / std::max(1, cameras[c].ViewportY1 - cameras[c].ViewportY0);
+  this->Pass->SetDisplayZoom(rowFit / fit);
+  this->Pass->SetDisplayCenter(px, 0.5 * (cameras[c].ViewportY0 + cameras[c].ViewportY1));
+  this->OverviewWindow->Render();
 }
 
 void MainWindow::RenderAll()

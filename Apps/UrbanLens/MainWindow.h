@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+class QAction;
 class QComboBox;
 class QLabel;
 class QProgressBar;
@@ -58,6 +59,12 @@ public:
 
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
+
+  /** The overview's layout (vtkMCOPCameraRig::Rows or Strip), rebuilt at once when a building is shown. */
+  void SetPanoramaLayout(int layout);
+
+  /** Zooms the overview so that one row of façades fills its height, centred on panorama pixel (px, py). */
+  void ZoomToRow(double px, double py);
 
   /** Opens a CityGML file; false (with the message in the status bar) on failure. */
   bool OpenFile(const QString& file, const QString& building = QString());
@@ -142,6 +149,7 @@ private:
   template <typename F>
   void Busy(const QString& what, F work);
   QSpinBox* SizeBox;
+  QAction* RowsAction;
   QDoubleSpinBox* NearBox;
   QDoubleSpinBox* FarBox;
 

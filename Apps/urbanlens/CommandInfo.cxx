@@ -9,6 +9,9 @@
 #include "vtkFacadeExtractor.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
+#include "vtkMCOPCameraRig.h"
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
@@ -31,7 +34,28 @@ std::string FieldString(vtkFieldData* fd, const char* name)
 }
 
 const char* Usage = "usage: urbanlens info FILE [--building ID] [--facades] [--json] [--keep-going] "
-                    "[--lod 0-4] [--crs EPSG:N]";
+                    "[--lod 0-4] [--crs EPSG:N] [--generalize M [--max-size PIXELS]]";
+
+// The camera path of a building's panorama (rows layout): cameras with and
+// without generalizing, and the pixels a metre at that size.
+struct CameraPath
+{
+  int Before = 0, After = 0;
+  double PixelsPerMetre = 0;
+};
+CameraPath CameraPathOf(vtkMCOPCameraRig* rig, int building)
+{
+  CameraPath path;
+  rig->SetBuildingIndex(building);
+  rig->Update();
+  vtkFieldData* fd = rig->GetOutput()->GetFieldData();
+  path.After = static_cast<int>(rig->GetOutput()->GetNumberOfRows());
+  if (auto* a = vtkDataArray::SafeDownCast(fd->GetArray("FacadesSelected")))
+    path.Before = static_cast<int>(a->GetTuple1(0));
+  if (auto* a = vtkDataArray::SafeDownCast(fd->GetArray("PixelSize")))
+    path.PixelsPerMetre = 1.0 / a->GetTuple1(0);
+  return path;
+}
 
 // What the façade table does not say: the LoD a building was read from, its
 // openings, and whether its surface types were derived from normals.
@@ -125,6 +149,7 @@ int CommandInfo(const std::vector<std::string>& args)
 {
   std::string file, building;
   bool json = false, keepGoing = false, facades = false;
+  double generalize = -1, maxSize = 2048;
   ReaderOptions readerOptions;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
@@ -136,6 +161,23 @@ int CommandInfo(const std::vector<std::string>& args)
       keepGoing = true;
     else if (args[i] == "--building" && i + 1 < args.size())
       building = args[++i];
+    else if ((args[i] == "--generalize" || args[i] == "--max-size") && i + 1 < args.size())
+    {
+      const bool tolerance = args[i] == "--generalize";
+      const std::string v = args[++i];
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      const bool good = end && *end == '\0' && !v.empty() && std::isfinite(x) &&
+        (tolerance ? x >= 0 && x <= 1000 : x >= 1 && x <= 1e6 && x == std::floor(x));
+      if (!good)
+      {
+        std::cerr << "urbanlens: error: " << args[i - 1] << " must be "
+                  << (tolerance ? "a tolerance from 0 to 1000 m" : "a positive whole number of pixels") << ", not '"
+                  << v << "'\n";
+        return ExitUsage;
+      }
+      (tolerance ? generalize : maxSize) = x;
+    }
     else if (int r = ParseReaderOption(args, i, readerOptions))
     {
       if (r < 0)
@@ -166,6 +208,15 @@ int CommandInfo(const std::vector<std::string>& args)
     return ExitBadInput;
   }
   vtkCityGMLBuildingReader* reader = city.Reader;
+  // --generalize: each building's camera path as its panorama would have it.
+  vtkSmartPointer<vtkMCOPCameraRig> rig;
+  if (generalize >= 0)
+  {
+    rig = vtkSmartPointer<vtkMCOPCameraRig>::New();
+    rig->SetInputConnection(city.Extractor->GetOutputPort(1));
+    rig->SetGeneralizeTolerance(generalize);
+    rig->SetMaximumSize(static_cast<int>(maxSize));
+  }
   vtkFieldData* fd = reader->GetOutput()->GetFieldData();
   vtkUrbanLensCRS* crs = reader->GetCRS();
   const double* origin = reader->GetLocalOrigin();
@@ -218,6 +269,16 @@ int CommandInfo(const std::vector<std::string>& args)
       w.Value("height", col("Height")->GetVariantValue(b).ToDouble());
       if (facades)
         WriteFacades(w, city.Extractor->GetFacadeTable(), b);
+      if (rig && col("Facades")->GetVariantValue(b).ToInt() > 0)
+      {
+        const CameraPath path = CameraPathOf(rig, static_cast<int>(b));
+        w.BeginObject("camera_path")
+          .Value("generalize_m", generalize)
+          .Value("cameras_before", path.Before)
+          .Value("cameras", path.After)
+          .Value("pixels_per_m", path.PixelsPerMetre)
+          .EndObject();
+      }
       w.EndObject();
     }
     w.EndArray();
@@ -240,7 +301,7 @@ int CommandInfo(const std::vector<std::string>& args)
   std::cout << std::left << std::setw(44) << "id" << std::right << std::setw(6) << "walls"
             << std::setw(6) << "roofs" << std::setw(7) << "ground" << std::setw(8) << "closure"
             << std::setw(8) << "facades" << std::setw(12) << "area m2" << std::setw(9) << "height"
-            << std::setw(5) << "lod\n";
+            << std::setw(5) << "lod" << (rig ? "  cameras (before)   px/m" : "") << "\n";
   std::cout << std::setprecision(2);
   for (vtkIdType b = 0; b < nb; ++b)
   {
@@ -253,7 +314,14 @@ int CommandInfo(const std::vector<std::string>& args)
               << col("FootprintArea")->GetVariantValue(b).ToDouble()
               << (col("FootprintDerived")->GetVariantValue(b).ToInt() ? "*" : " ") << std::setw(8)
               << col("Height")->GetVariantValue(b).ToDouble() << std::setw(4) << sources[b].Lod
-              << (sources[b].Derived ? "d" : "") << "\n";
+              << (sources[b].Derived ? "d" : "");
+    if (rig && col("Facades")->GetVariantValue(b).ToInt() > 0)
+    {
+      const CameraPath path = CameraPathOf(rig, static_cast<int>(b));
+      std::cout << std::setw(9) << path.After << " (" << std::setw(6) << path.Before << ")" << std::setw(7)
+                << path.PixelsPerMetre;
+    }
+    std::cout << "\n";
   }
   return ExitOk;
 }

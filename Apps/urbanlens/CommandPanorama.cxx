@@ -1,5 +1,6 @@
 // `urbanlens panorama FILE [--building ID | --all] [-o OUT] [--gbuffer OUT.exr]
-//  [--max-size PIXELS] [--near M] [--far M] [--json] [--keep-going]`
+//  [--max-size PIXELS] [--layout rows|strip] [--aspect W:H] [--facade-numbers]
+//  [--generalize M] [--near M] [--far M] [--json] [--keep-going]`
 #include "CityLoader.h"
 #include "Commands.h"
 #include "JsonWriter.h"
@@ -18,7 +19,9 @@
 #include "vtkMCOPPanorama.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkPanoramaLayoutMarks.h"
 #include "vtkPanoramaPass.h"
+#include "vtkMCOPCameraTable.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
 #include "vtkUrbanLensImageReader.h"
@@ -34,6 +37,8 @@
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
+#include <algorithm>
+#include <map>
 #include <set>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -41,7 +46,8 @@
 namespace
 {
 const char* Usage = "usage: urbanlens panorama FILE [--building ID | --all] [-o OUT.png|DIR] "
-                    "[--gbuffer OUT.exr|DIR] [--max-size PIXELS] [--near M] [--far M] [--thematic INDEX.json | "
+                    "[--gbuffer OUT.exr|DIR] [--max-size PIXELS] [--layout rows|strip] [--aspect RATIO] "
+                    "[--facade-numbers] [--generalize M] [--near M] [--far M] [--thematic INDEX.json | "
                     "--thematic-array NAME | --panorama-raster FILE] [--colormap NAME] [--range MIN MAX] [--json] "
                     "[--keep-going]";
 
@@ -86,14 +92,100 @@ std::vector<std::string> UniqueNames(const std::vector<std::string>& ids, std::v
   }
   return names;
 }
+
+int LayoutRowCount(vtkTable* rig)
+{
+  auto* rows = vtkIntArray::SafeDownCast(rig->GetFieldData()->GetArray("LayoutRows"));
+  return rows ? static_cast<int>(rows->GetNumberOfTuples()) : 1;
+}
+
+const char* RingKindName(int kind)
+{
+  return kind == 1 ? "courtyard" : kind == 2 ? "part" : "outer";
+}
+
+// The layout of the rig's table: its rows, its rings and where every
+// camera went (all read from the camera table, the one place that has it).
+void WriteLayout(JsonWriter& w, vtkTable* rig)
+{
+  vtkFieldData* fd = rig->GetFieldData();
+  auto* layout = vtkIntArray::SafeDownCast(fd->GetArray("Layout"));
+  auto* rows = vtkIntArray::SafeDownCast(fd->GetArray("LayoutRows"));
+  auto number = [fd](const char* name) {
+    auto* a = vtkDataArray::SafeDownCast(fd->GetArray(name));
+    return a ? a->GetTuple1(0) : NAN;
+  };
+  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::string error;
+  if (!layout || !rows || !vtkMCOPCameraTable::Read(rig, cameras, error))
+    return;
+  const bool strip = layout->GetValue(0) == vtkMCOPCameraRig::Strip;
+  w.Value("layout", strip ? "strip" : "rows");
+  w.Value("generalize_m", number("GeneralizeTolerance"));
+  w.Value("cameras_before_generalize", static_cast<long long>(number("FacadesSelected")));
+  w.BeginArray("rows");
+  for (vtkIdType r = 0; r < rows->GetNumberOfTuples(); ++r)
+  {
+    int row[6];
+    rows->GetTypedTuple(r, row);
+    w.BeginObject().Value("ring", row[0]).Value("kind", row[1] < 0 ? "strip" : RingKindName(row[1]));
+    w.Value("y0", row[2]).Value("y1", row[3]).Value("first_camera", row[4]).Value("last_camera", row[5]);
+    w.EndObject();
+  }
+  w.EndArray();
+  // Rings in the order of their rows (a strip mixes them in one row).
+  struct Ring
+  {
+    int Index, Kind, Facades = 0, Cameras = 0;
+    std::vector<int> Rows;
+  };
+  std::vector<Ring> rings;
+  for (const vtkMCOPCameraTable::Camera& c : cameras)
+  {
+    auto it = std::find_if(rings.begin(), rings.end(), [&c](const Ring& g) { return g.Index == c.Ring; });
+    if (it == rings.end())
+    {
+      auto* kinds = vtkIntArray::SafeDownCast(fd->GetArray("RingKinds"));
+      const int kind = kinds && c.Ring < kinds->GetNumberOfValues() ? kinds->GetValue(c.Ring) : 0;
+      rings.push_back({ c.Ring, kind });
+      it = rings.end() - 1;
+    }
+    it->Facades += c.FacadeCount;
+    ++it->Cameras;
+    if (std::find(it->Rows.begin(), it->Rows.end(), c.LayoutRow) == it->Rows.end())
+      it->Rows.push_back(c.LayoutRow);
+  }
+  w.BeginArray("rings");
+  std::map<int, int> ofKind;
+  for (const Ring& g : rings)
+  {
+    w.BeginObject().Value("ring", g.Index).Value("kind", RingKindName(g.Kind));
+    w.Value("label", vtkPanoramaLayoutMarks::RingLabel(g.Kind, ++ofKind[g.Kind]));
+    w.Value("facades", g.Facades).Value("cameras", g.Cameras);
+    std::vector<double> r(g.Rows.begin(), g.Rows.end());
+    w.Array("rows", r.data(), static_cast<int>(r.size()));
+    w.EndObject();
+  }
+  w.EndArray();
+  w.BeginArray("camera_places");
+  for (const vtkMCOPCameraTable::Camera& c : cameras)
+  {
+    w.BeginObject().Value("facade", c.FacadeIndex).Value("facades", c.FacadeCount).Value("ring", c.Ring);
+    w.Value("row", c.LayoutRow).Value("x0", c.ViewportX0).Value("y0", c.ViewportY0);
+    w.Value("x1", c.ViewportX1).Value("y1", c.ViewportY1);
+    w.EndObject();
+  }
+  w.EndArray();
+}
 }
 
 int CommandPanorama(const std::vector<std::string>& args)
 {
   std::string file, building, out, gbuffer, thematic, thematicArray, panoramaRaster, colormap = "viridis";
   double rangeMin = 0.0, rangeMax = 1.0;
-  bool all = false, json = false, keepGoing = false;
-  double maxSize = 2048, nearDistance = 1.0, farDistance = -1.0;
+  bool all = false, json = false, keepGoing = false, facadeNumbers = false;
+  double maxSize = 2048, nearDistance = 1.0, farDistance = -1.0, aspect = 3.0, generalize = 0.0;
+  int layout = vtkMCOPCameraRig::Rows;
   ReaderOptions readerOptions;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
@@ -111,6 +203,34 @@ int CommandPanorama(const std::vector<std::string>& args)
       json = true;
     else if (a == "--keep-going")
       keepGoing = true;
+    else if (a == "--facade-numbers")
+      facadeNumbers = true;
+    else if (a == "--layout" && value(v))
+    {
+      if (v != "rows" && v != "strip")
+      {
+        std::cerr << "urbanlens: error: --layout must be 'rows' or 'strip', not '" << v << "'\n";
+        return ExitUsage;
+      }
+      layout = v == "rows" ? vtkMCOPCameraRig::Rows : vtkMCOPCameraRig::Strip;
+    }
+    else if (a == "--aspect" && value(v))
+    {
+      if (!ParseNumber(v, aspect) || aspect < 0.1 || aspect > 100)
+      {
+        std::cerr << "urbanlens: error: --aspect must be a width : height ratio from 0.1 to 100, not '" << v
+                  << "'\n";
+        return ExitUsage;
+      }
+    }
+    else if (a == "--generalize" && value(v))
+    {
+      if (!ParseNumber(v, generalize) || generalize < 0 || generalize > 1000)
+      {
+        std::cerr << "urbanlens: error: --generalize must be a tolerance from 0 to 1000 m, not '" << v << "'\n";
+        return ExitUsage;
+      }
+    }
     else if (a == "--building" && value(building))
       ;
     else if ((a == "-o" || a == "--output") && value(out))
@@ -183,6 +303,13 @@ int CommandPanorama(const std::vector<std::string>& args)
   if (file.empty())
   {
     std::cerr << "urbanlens: error: no input file\n" << Usage << "\n";
+    return ExitUsage;
+  }
+  if (generalize > 0 && !thematic.empty())
+  {
+    // A merged camera has one façade frame: the others' rasters would be missing.
+    std::cerr << "urbanlens: error: --generalize and --thematic exclude each other (a merged camera shows "
+                 "one façade raster)\n";
     return ExitUsage;
   }
   if (all && !building.empty())
@@ -290,6 +417,11 @@ int CommandPanorama(const std::vector<std::string>& args)
   rig->SetMaximumSize(static_cast<int>(maxSize));
   rig->SetNearDistance(nearDistance);
   rig->SetFarDistance(farDistance);
+  rig->SetLayout(layout);
+  rig->SetTargetAspect(aspect);
+  rig->SetGeneralizeTolerance(generalize);
+  vtkNew<vtkPanoramaLayoutMarks> marks;
+  marks->SetFacadeNumbers(facadeNumbers);
   vtkNew<vtkMCOPPanorama> panorama;
   panorama->SetInputConnection(0, triangulator->GetOutputPort());
   panorama->SetCameraRigConnection(rig->GetOutputPort());
@@ -387,6 +519,8 @@ int CommandPanorama(const std::vector<std::string>& args)
     }
     printWarnings();
     vtkImageData* image = panorama->GetOutput();
+    // Marks and labels go into the gaps between rows: the G-buffers stay.
+    marks->Draw(image, rig->GetOutput());
     const std::string png = all ? out + "/" + names[c] + ".png" : out;
     std::string exr;
     if (!gbuffer.empty())
@@ -445,6 +579,8 @@ int CommandPanorama(const std::vector<std::string>& args)
       w.Value("cameras", static_cast<long long>(cameras));
       w.Value("width", dims[0]).Value("height", dims[1]);
       w.Value("pixel_size_m", field("PixelSize"));
+      w.Value("pixels_per_m", 1.0 / field("PixelSize"));
+      WriteLayout(w, rig->GetOutput());
       w.Value("triangles", static_cast<long long>(field("TriangleCount")));
       w.BeginObject("timings_ms")
         .Value("setup", field("SetupTime"))
@@ -465,8 +601,11 @@ int CommandPanorama(const std::vector<std::string>& args)
     }
     else
     {
-      std::cout << id << ": " << cameras << " cameras, " << dims[0] << " x " << dims[1] << " px, "
-                << field("PixelSize") << " m/px, synthesis " << field("SynthesisTime")
+      std::cout << id << ": " << cameras << " cameras";
+      if (generalize > 0)
+        std::cout << " (" << field("FacadesSelected") << " before generalizing)";
+      std::cout << ", " << dims[0] << " x " << dims[1] << " px, " << LayoutRowCount(rig->GetOutput())
+                << " rows, " << field("PixelSize") << " m/px, synthesis " << field("SynthesisTime")
                 << " ms, read-back " << field("ReadBackTime") << " ms -> " << png
                 << (exr.empty() ? "" : " + " + exr) << "\n";
     }

@@ -18,12 +18,20 @@ commands:
       CityGML version, CRS, local origin and, per building, surfaces by
       type, facade count, footprint area and height. --facades adds the
       facade table (centre, normal, width, heights, footprint arc).
+      --generalize M [--max-size PIXELS]: per building, the panorama's
+      cameras before/after generalizing and its pixels per metre.
   panorama FILE [--building ID | --all] [-o OUT.png|DIR] [--gbuffer OUT.exr|DIR]
-           [--max-size PIXELS] [--near M] [--far M] [--json] [--keep-going]
+           [--max-size PIXELS] [--layout rows|strip] [--aspect RATIO]
+           [--facade-numbers] [--generalize M] [--near M] [--far M] [--json]
+           [--keep-going]
       The multi-perspective panorama of a building's facades (one
-      orthographic camera per facade, side by side) as PNG, and its
+      orthographic camera per facade) as PNG, and its
       G-buffers (position, camera id, normal, depth) as OpenEXR. With --all,
       OUT and --gbuffer are directories (one file per building).
+      --layout rows (default): the outer ring wrapped into rows near
+      --aspect (width:height, default 3), each courtyard in rows of its own,
+      facade boundaries marked (--facade-numbers: numbered); strip: one row.
+      --generalize M: facades within M m of one line share a camera.
       --near: metres kept in front of each facade (default 1);
       --far: metres behind it (default auto: the building's depth + 1).
       --thematic INDEX.json | --thematic-array NAME | --panorama-raster FILE

@@ -1,6 +1,6 @@
 vtk_module_add_module(UrbanLens::Facades
   CLASSES vtkFacadeExtractor vtkMCOPCameraRig vtkCityGMLTriangulator
-  SOURCES FootprintPolygons.cxx vtkMCOPCameraTable.cxx
+  SOURCES FootprintPolygons.cxx vtkMCOPCameraTable.cxx MCOPLayout.cxx FootprintGeneralization.cxx
   HEADERS vtkMCOPCameraTable.h
-  PRIVATE_HEADERS FootprintPolygons.h NamedArrays.h)
+  PRIVATE_HEADERS FootprintPolygons.h NamedArrays.h MCOPLayout.h FootprintGeneralization.h)
 vtk_module_link(UrbanLens::Facades PRIVATE CGAL::CGAL)

@@ -627,6 +627,7 @@ struct Outputs
   vtkSmartPointer<vtkStringArray> tBuildingId = urbanlens::NamedArray<vtkStringArray>("BuildingId");
   vtkSmartPointer<vtkIntArray> tIndex = urbanlens::NamedArray<vtkIntArray>("FacadeIndex");
   vtkSmartPointer<vtkIntArray> tRing = urbanlens::NamedArray<vtkIntArray>("Ring");
+  vtkSmartPointer<vtkIntArray> tRingKind = urbanlens::NamedArray<vtkIntArray>("RingKind");
   vtkSmartPointer<vtkIntArray> tOn = urbanlens::NamedArray<vtkIntArray>("OnFootprint");
   vtkSmartPointer<vtkStringArray> tWall = urbanlens::NamedArray<vtkStringArray>("WallIds");
   vtkSmartPointer<vtkDoubleArray> tCentre = urbanlens::NamedArray<vtkDoubleArray>("Centre", 3);
@@ -683,6 +684,8 @@ struct Outputs
       tBuildingId->InsertNextValue(bid);
       tIndex->InsertNextValue(static_cast<int>(i));
       tRing->InsertNextValue(f.Ring);
+      tRingKind->InsertNextValue(
+        f.Ring < static_cast<int>(fp.RingKind.size()) ? fp.RingKind[f.Ring] : 0);
       tOn->InsertNextValue(f.OnFootprint ? 1 : 0);
       tWall->InsertNextValue(f.WallId);
       tCentre->InsertNextTuple(f.Centre.data());
@@ -745,7 +748,7 @@ struct Outputs
 
     for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ tBuilding, tBuildingId, tIndex,
            tRing, tOn, tWall, tCentre, tNormal, tRight, tUp, tWidth, tHeight, tBottom, tTop, tArc0,
-           tArc1, tPlanarity })
+           tArc1, tPlanarity, tRingKind })
       facadeTable->AddColumn(a);
     facadeTable->GetFieldData()->PassData(input->GetFieldData());
 

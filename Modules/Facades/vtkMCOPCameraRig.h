@@ -14,16 +14,33 @@
  * FarDistance behind the façade plane (automatic: the building's depth
  * behind that façade plus one metre, so the roof ridge is reached).
  *
- * Layout: viewports side by side in façade order, each as wide as its
- * façade in proportion; the panorama's longest side is MaximumSize pixels.
+ * Layout (Pasewaldt et al. 2013, sec. 7, "re-arranged panoramas"): each
+ * camera gets a rectangle of the shared target, as wide as its façade in
+ * proportion and as high as the common window. Strip: one row in façade
+ * order (all rings one after the other). Rows (default): the outer ring in
+ * footprint order, wrapped at façade boundaries into rows so that the
+ * image comes closest to TargetAspect (width : height), then every further
+ * ring (courtyards, detached pieces) in rows of its own; RowGap pixels
+ * below every row are left for façade-boundary marks and labels
+ * (vtkPanoramaLayoutMarks). The panorama's longest side is MaximumSize
+ * pixels.
+ *
+ * Generalized camera path (sec. 7): with GeneralizeTolerance > 0, façades
+ * along one line of the footprint within that tolerance (nearly collinear
+ * walls, and walls shorter than it) share one camera looking at that
+ * line; the synthesis still draws the original geometry.
  *
  * Output: the camera table, one row per camera (its columns and types are
  * those of vtkMCOPCameraTable, which reads and writes them): FacadeRow (row
  * in the façade table), BuildingIndex, FacadeIndex, the orthographic camera,
- * its window and clipping range, and its viewport columns [x0, x1). Field
- * data: `PanoramaSize` (width, height in pixels), `PixelSize` (m per
- * pixel), `WindowBottom`, `WindowTop` (m, local frame), and the input's
- * georeference arrays.
+ * its window and clipping range, its rectangle, ring, layout row and
+ * façade count. Field data: `PanoramaSize` (width, height in pixels),
+ * `PixelSize` (m per pixel), `WindowBottom`, `WindowTop` (m, local frame),
+ * `Layout`, `LayoutRows` (per row: ring, ring kind, y0, y1, first and last
+ * camera; ring and kind -1 in a strip), `RingKinds` (per ring: 0 outer, 1
+ * courtyard, 2 further piece), `GeneralizeTolerance`,
+ * `FacadesSelected` (the cameras there would be without generalization),
+ * and the input's georeference arrays.
  */
 #ifndef vtkMCOPCameraRig_h
 #define vtkMCOPCameraRig_h
@@ -48,6 +65,38 @@ public:
   /** Longest side of the panorama in pixels (default 2048). */
   vtkSetClampMacro(MaximumSize, int, 1, 1 << 20);
   vtkGetMacro(MaximumSize, int);
+  ///@}
+
+  enum Layouts
+  {
+    Strip = 0, ///< one row, façade order
+    Rows       ///< rings apart, each wrapped into rows (default)
+  };
+
+  ///@{
+  /** Strip or Rows (default Rows). */
+  vtkSetClampMacro(Layout, int, Strip, Rows);
+  vtkGetMacro(Layout, int);
+  void SetLayoutToStrip() { this->SetLayout(Strip); }
+  void SetLayoutToRows() { this->SetLayout(Rows); }
+  ///@}
+
+  ///@{
+  /** Rows: the width : height the wrapping aims at (default 3). */
+  vtkSetClampMacro(TargetAspect, double, 0.1, 100.0);
+  vtkGetMacro(TargetAspect, double);
+  ///@}
+
+  ///@{
+  /** Rows: pixels left below every row for marks and labels (default 16). */
+  vtkSetClampMacro(RowGap, int, 0, 256);
+  vtkGetMacro(RowGap, int);
+  ///@}
+
+  ///@{
+  /** Generalized camera path: merge façades within this distance (m) of one line; 0 = off (default). */
+  vtkSetClampMacro(GeneralizeTolerance, double, 0.0, 1000.0);
+  vtkGetMacro(GeneralizeTolerance, double);
   ///@}
 
   ///@{
@@ -76,6 +125,10 @@ private:
   int MaximumSize = 2048;
   double NearDistance = 1.0;
   double FarDistance = -1.0;
+  int Layout = Rows;
+  double TargetAspect = 3.0;
+  int RowGap = 16;
+  double GeneralizeTolerance = 0.0;
 };
 
 #endif

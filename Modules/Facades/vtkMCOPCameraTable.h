@@ -14,9 +14,21 @@
  * | WindowWidth, WindowHeight | double | the view window (m) |
  * | ClipNear, ClipFar | double | distances from the camera (m) |
  * | ViewportX0, ViewportX1 | int | the camera's pixel columns [x0, x1) of the panorama |
+ * | ViewportY0, ViewportY1 | int | its pixel rows [y0, y1) (origin bottom left; absent or y1 = -1: the full height) |
+ * | Ring | int | the footprint ring of its façades (0 outer; absent: 0) |
+ * | LayoutRow | int | the row of the layout it is drawn in, 0 at the top (absent: 0) |
+ * | FacadeCount | int | façades it covers: rows FacadeRow .. FacadeRow + count - 1 (absent: 1) |
+ *
+ * The rectangle [x0, x1) x [y0, y1) is the camera's place in the shared
+ * target, and this class is the one place that reads it: synthesis
+ * squeezes the camera's window into it, and CameraAt, PixelToWindow and
+ * Along are what picking, navigation and the app use to go from a pixel
+ * to a camera, to its window and along the footprint across row ends.
  *
  * Field data: `PanoramaSize` (int x 2: width, height in pixels); the rig
- * adds `PixelSize`, `WindowBottom`, `WindowTop` and the georeference.
+ * adds `PixelSize`, `WindowBottom`, `WindowTop`, the layout (`Layout`,
+ * `LayoutRows`: ring, kind, y0, y1 and first and last camera of every
+ * row) and the georeference.
  *
  * FacadeFrame is the other half of the contract: 16 floats per camera that
  * the panorama's thematic shader reads (vtkFacadeRasters::BuildTextures
@@ -53,6 +65,11 @@ public:
     double ClipFar = 0;
     int ViewportX0 = 0;
     int ViewportX1 = 0;
+    int ViewportY0 = 0;
+    int ViewportY1 = -1; // -1: the panorama's full height (as Read gives it)
+    int Ring = 0;
+    int LayoutRow = 0;
+    int FacadeCount = 1;
   };
 
   /**
@@ -94,6 +111,26 @@ public:
    * others default as in Camera.
    */
   static bool Read(vtkTable* table, std::vector<Camera>& cameras, std::string& error);
+
+  /** The camera whose rectangle holds panorama pixel (px, py) (continuous, bottom left); -1: none. */
+  static int CameraAt(const std::vector<Camera>& cameras, double px, double py);
+
+  /** Panorama pixel (px, py) in camera `c`'s window: (x, y) in metres from the window's centre. */
+  static void PixelToWindow(const Camera& c, double px, double py, double& x, double& y);
+
+  /** The inverse of PixelToWindow. */
+  static void WindowToPixel(const Camera& c, double x, double y, double& px, double& py);
+
+  /**
+   * Moves `dx` pixel columns along the footprint from pixel (px, py) of
+   * camera `camera`: past a camera's end into the next camera of the same
+   * ring (in the next row where the row ends), at the same height of the
+   * window; a ring is closed, so past its last camera comes its first
+   * (negative dx: backwards). Returns the camera reached (its pixel in
+   * outPx, outPy), or -1 where `camera` is not in the table.
+   */
+  static int Along(const std::vector<Camera>& cameras, int camera, double px, double py, double dx,
+    double& outPx, double& outPy);
 };
 
 #endif

@@ -1,6 +1,7 @@
 #include "vtkPanoramaNavigation.h"
 
 #include "vtkCamera.h"
+#include "vtkMCOPCameraTable.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -82,6 +83,21 @@ bool vtkPanoramaNavigation::OrthogonalView(double px, double py, Pose& pose, dou
   if (std::fabs(n[2]) > 0.99)
     pose.ViewUp = { { 0, 1, 0 } };
   return true;
+}
+
+int vtkPanoramaNavigation::Glide(
+  double px, double py, double dx, double& outPx, double& outPy, Pose& pose, bool& viewed) const
+{
+  viewed = false;
+  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::string error;
+  if (!this->Rig || !vtkMCOPCameraTable::Read(this->Rig, cameras, error))
+    return -1;
+  const int from = vtkMCOPCameraTable::CameraAt(cameras, px, py);
+  const int to = vtkMCOPCameraTable::Along(cameras, from, px, py, dx, outPx, outPy);
+  if (to >= 0)
+    viewed = this->OrthogonalView(outPx, outPy, pose);
+  return to;
 }
 
 std::vector<vtkPanoramaNavigation::Pose> vtkPanoramaNavigation::SketchPath(

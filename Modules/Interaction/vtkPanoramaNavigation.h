@@ -11,7 +11,9 @@
  *   the point along the normal (an orthogonal view) from a distance;
  * - HoverCam: the same view for every pixel the mouse passes, at a constant
  *   distance, so moving along the overview glides along the façades and
- *   around corners;
+ *   around corners; Glide() moves along the footprint itself, on from the
+ *   end of a row into the next and round a courtyard's closed ring
+ *   (vtkMCOPCameraTable::Along);
  * - sketching: a polyline drawn on the overview becomes a camera path
  *   through the sketched 3D points;
  * - measurement: the 3D distance of two picked points, and the façade area
@@ -69,6 +71,15 @@ public:
 
   /** The orthogonal view of a picked pixel at `distance` (Distance when < 0). */
   bool OrthogonalView(double px, double py, Pose& pose, double distance = -1) const;
+
+  /**
+   * HoverCam along the footprint: from pixel (px, py), `dx` pixel columns
+   * on in footprint order (across row ends, round closed rings), the pixel
+   * reached (outPx, outPy) and, where it shows the model, its orthogonal
+   * view. Returns the camera reached, -1 where (px, py) is in no camera's
+   * rectangle; `pose` is set only where `viewed` comes back true.
+   */
+  int Glide(double px, double py, double dx, double& outPx, double& outPy, Pose& pose, bool& viewed) const;
 
   /** Camera path for a sketched polyline of panorama pixels (background pixels skipped). */
   std::vector<Pose> SketchPath(const std::vector<std::array<double, 2>>& pixels) const;

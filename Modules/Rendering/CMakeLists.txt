@@ -13,6 +13,6 @@ endforeach ()
 
 vtk_module_add_module(UrbanLens::Rendering
   CLASSES vtkPanoramaPass vtkMCOPPanorama vtkUrbanLensPalette vtkPanoramaAppearance
-    vtkPanoramaSceneBuilder vtkPanoramaViewport vtkPanoramaDisplayPass
+    vtkPanoramaSceneBuilder vtkPanoramaViewport vtkPanoramaDisplayPass vtkPanoramaLayoutMarks
   SOURCES PanoramaGeometry.cxx vtkPanoramaArrayTexture.cxx ${shader_sources}
   PRIVATE_HEADERS PanoramaGeometry.h vtkPanoramaArrayTexture.h ${shader_headers})

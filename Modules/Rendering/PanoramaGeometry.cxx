@@ -114,7 +114,7 @@ double Margin(const Camera& cam, double largest, int width, int height)
 {
   constexpr double ulp = 1.2e-7;
   const double x = 2 * ulp * (3 * largest / cam.HalfW + 2) * 0.5 * (cam.X1 - cam.X0) + ulp * 0.5 * width;
-  const double y = 2 * ulp * (3 * largest / cam.HalfH + 2) * 0.5 * height + ulp * 0.5 * height;
+  const double y = 2 * ulp * (3 * largest / cam.HalfH + 2) * 0.5 * (cam.Y1 - cam.Y0) + ulp * 0.5 * height;
   return std::max(0.01, 1.0 / 256 + 4 * std::max(x, y));
 }
 
@@ -137,9 +137,10 @@ double Margin(const Camera& cam, double largest, int width, int height)
 //   over the margin, and the float rounding of depths, against it.
 // Whatever sets a depth is itself kept, since it is nearest there.
 void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, const std::vector<ClipVertex>& clipped,
-  const Camera& cam, int height, int panoramaWidth, std::vector<double>& depthBuffer)
+  const Camera& cam, int panoramaHeight, int panoramaWidth, std::vector<double>& depthBuffer)
 {
-  const int width = cam.X1 - cam.X0;
+  // The camera's own pixel grid: its rectangle of the panorama.
+  const int width = cam.X1 - cam.X0, height = cam.Y1 - cam.Y0;
   if (width <= 0 || height <= 0 || pieces.empty())
     return;
   double largest = 0;
@@ -147,7 +148,7 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
     for (std::size_t k = 0; k < piece.Count; ++k)
       for (int a = 0; a < 3; ++a)
         largest = std::max(largest, std::fabs(clipped[piece.First + k].P[a]));
-  const double margin = Margin(cam, largest, panoramaWidth, height);
+  const double margin = Margin(cam, largest, panoramaWidth, panoramaHeight);
   if (!(margin < 0.25))
     return; // coordinates too large to be sure of anything: draw it all
   // Depths: 1 mm, plus the float rounding of the vertex shader's depth.
@@ -409,7 +410,7 @@ std::vector<Vertex> AssignToCameras(
   for (std::size_t c = 0; c < cameras.size(); ++c)
   {
     const Camera& cam = cameras[c];
-    if (cam.X1 <= cam.X0 || !(cam.HalfW > 0) || !(cam.HalfH > 0) || !(cam.Far > cam.Near))
+    if (cam.X1 <= cam.X0 || cam.Y1 <= cam.Y0 || !(cam.HalfW > 0) || !(cam.HalfH > 0) || !(cam.Far > cam.Near))
       continue; // narrower than a pixel, or a degenerate box
     if (culling == Culling::None)
     {

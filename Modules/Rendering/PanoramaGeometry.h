@@ -47,12 +47,12 @@ inline Vec3 Cross(const Vec3& a, const Vec3& b)
 }
 
 // One orthographic camera of the rig: its frame, its box (half window,
-// near, far) and its viewport columns [X0, X1) of the panorama.
+// near, far) and its rectangle [X0, X1) x [Y0, Y1) of the panorama.
 struct Camera
 {
   Vec3 Pos, Right, Up, Dir;
   double HalfW, HalfH, Near, Far;
-  int X0, X1;
+  int X0, X1, Y0, Y1;
 };
 
 // What the CPU does before the GPU draws.

@@ -492,6 +492,8 @@ void vtkPanoramaPass::Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* p
   {
     glEnable(GL_CLIP_DISTANCE0);
     glEnable(GL_CLIP_DISTANCE1);
+    glEnable(GL_CLIP_DISTANCE2);
+    glEnable(GL_CLIP_DISTANCE3);
   }
   else
   {
@@ -503,6 +505,8 @@ void vtkPanoramaPass::Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* p
   in.TimerPending = true;
   glDisable(GL_CLIP_DISTANCE0);
   glDisable(GL_CLIP_DISTANCE1);
+  glDisable(GL_CLIP_DISTANCE2);
+  glDisable(GL_CLIP_DISTANCE3);
   glDisable(GL_DEPTH_CLAMP);
   in.Thematic.Deactivate();
   in.PhotoTexture->Deactivate();

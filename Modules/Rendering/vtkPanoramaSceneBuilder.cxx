@@ -54,7 +54,7 @@ vtkPolyData* InputOf(vtkProp* prop, vtkActor** actorOut = nullptr)
 }
 
 // The rig's cameras, and their view-projections packed for the shader.
-bool ReadCameras(vtkTable* rig, int width, std::vector<Camera>& cameras,
+bool ReadCameras(vtkTable* rig, int width, int height, std::vector<Camera>& cameras,
   std::vector<float>& texels, std::string& error)
 {
   std::vector<vtkMCOPCameraTable::Camera> table;
@@ -78,6 +78,8 @@ bool ReadCameras(vtkTable* rig, int width, std::vector<Camera>& cameras,
     cam.Far = row.ClipFar;
     cam.X0 = row.ViewportX0;
     cam.X1 = row.ViewportX1;
+    cam.Y0 = row.ViewportY0;
+    cam.Y1 = row.ViewportY1;
     float* t = &texels[static_cast<std::size_t>(c) * texelsPerCamera * 4];
     const double fn = cam.Far - cam.Near;
     for (int k = 0; k < 3; ++k)
@@ -93,6 +95,8 @@ bool ReadCameras(vtkTable* rig, int width, std::vector<Camera>& cameras,
     t[13] = static_cast<float>(2.0 * cam.X1 / width - 1.0);
     t[14] = static_cast<float>(cam.Near);
     t[15] = static_cast<float>(cam.Far);
+    t[16] = static_cast<float>(2.0 * cam.Y0 / height - 1.0);
+    t[17] = static_cast<float>(2.0 * cam.Y1 / height - 1.0);
   }
   return true;
 }
@@ -163,7 +167,7 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
     this->ErrorMessage = "the camera table has no PanoramaSize";
     return false;
   }
-  if (!ReadCameras(rig, width, in.Cameras, in.CameraTexels, this->ErrorMessage))
+  if (!ReadCameras(rig, width, height, in.Cameras, in.CameraTexels, this->ErrorMessage))
     return false;
 
   std::vector<Triangle> tris;

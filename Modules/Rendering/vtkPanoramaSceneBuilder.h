@@ -70,8 +70,12 @@ public:
    */
   bool Build(vtkTable* rig, vtkProp** props, int count);
 
-  /** Texels (RGBA float) per camera in GetCameraTexels(): world -> clip rows x, y, z; viewport (NDC x0, x1, near, far). */
-  static constexpr int CameraTexels = 4;
+  /**
+   * Texels (RGBA float) per camera in GetCameraTexels(): world -> clip rows
+   * x, y, z; viewport (NDC x0, x1, near, far); viewport (NDC y0, y1, 0, 0):
+   * the camera's rectangle of vtkMCOPCameraTable.
+   */
+  static constexpr int CameraTexels = 5;
 
   ///@{
   /** Results of the last Build(). */

@@ -159,6 +159,98 @@ TEST(PanoramaCli, AllBuildingsOfTheBerlinDistrict)
     EXPECT_TRUE(Exists(b["outputs"]["png"].asString())) << b["outputs"]["png"].asString();
   }
   EXPECT_EQ(facades, 793);
+
+  // The layout (rows, the default) against the file itself: for every
+  // building whose ground is one polygon, its courtyards are that
+  // polygon's gml:interior rings, counted here in the CityGML text.
+  std::ifstream in(std::string(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string gml = text.str();
+  auto count = [](const std::string& s, const std::string& what) {
+    int n = 0;
+    for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1))
+      ++n;
+    return n;
+  };
+  int checked = 0, withCourtyards = 0;
+  for (const Json::Value& b : v)
+  {
+    const std::string id = b["building"].asString();
+    SCOPED_TRACE(id);
+    ASSERT_EQ(b["layout"].asString(), "rows");
+    // The rows partition the cameras in order; each names its ring.
+    const Json::Value& rows = b["rows"];
+    ASSERT_GE(rows.size(), 1u);
+    int nextCamera = 0, lastY0 = 1 << 30;
+    for (const Json::Value& row : rows)
+    {
+      EXPECT_EQ(row["first_camera"].asInt(), nextCamera);
+      nextCamera = row["last_camera"].asInt() + 1;
+      EXPECT_LT(row["y1"].asInt(), lastY0 + 1) << "rows from the top down";
+      lastY0 = row["y0"].asInt();
+    }
+    EXPECT_EQ(nextCamera, b["cameras"].asInt());
+    EXPECT_EQ(static_cast<int>(b["camera_places"].size()), b["cameras"].asInt());
+    const Json::Value& rings = b["rings"];
+    ASSERT_GE(rings.size(), 1u);
+    EXPECT_EQ(rings[0]["kind"].asString(), "outer");
+    int courtyards = 0, ringFacades = 0;
+    for (const Json::Value& ring : rings)
+    {
+      courtyards += ring["kind"].asString() == "courtyard";
+      ringFacades += ring["facades"].asInt();
+      if (ring["kind"].asString() == "courtyard")
+        EXPECT_EQ(ring["label"].asString(), "courtyard " + std::to_string(courtyards));
+    }
+    EXPECT_EQ(ringFacades, b["facades"].asInt());
+    // The building's text in the file, and its ground polygons.
+    const std::size_t start = gml.find("gml:id=\"" + id + "\"");
+    ASSERT_NE(start, std::string::npos);
+    const std::size_t end = gml.find("</bldg:Building>", start);
+    std::string grounds;
+    for (std::size_t g = gml.find("<bldg:GroundSurface", start); g < end; g = gml.find("<bldg:GroundSurface", g + 1))
+      grounds += gml.substr(g, gml.find("</bldg:GroundSurface>", g) - g);
+    if (count(grounds, "<gml:Polygon") != 1)
+      continue;
+    ++checked;
+    EXPECT_EQ(courtyards, count(grounds, "<gml:interior")) << "courtyards against the ground polygon's inner rings";
+    withCourtyards += courtyards > 0;
+  }
+  EXPECT_GE(checked, 20);
+  EXPECT_EQ(withCourtyards, 3);
+}
+
+TEST(PanoramaCli, StripLayoutAndGeneralizedCameraPath)
+{
+  const std::string png = std::string(URBANLENS_TEMP_DIR) + "/cli_round80_generalized.png";
+  Result strip = Urbanlens("panorama " + Data("LoD2_32_330_5731_1_NW.gml") + " -o '" + png +
+    "' --max-size 800 --layout strip --json");
+  ASSERT_EQ(strip.Code, 0) << strip.Err;
+  Json::Value s = Parse(strip.Out);
+  EXPECT_EQ(s["layout"].asString(), "strip");
+  ASSERT_EQ(s["rows"].size(), 1u);
+  EXPECT_EQ(s["rows"][0]["y0"].asInt(), 0);
+  EXPECT_EQ(s["rows"][0]["y1"].asInt(), s["height"].asInt());
+  EXPECT_EQ(s["cameras"].asInt(), 80);
+  Result general = Urbanlens("panorama " + Data("LoD2_32_330_5731_1_NW.gml") + " -o '" + png +
+    "' --max-size 800 --generalize 0.3 --json");
+  ASSERT_EQ(general.Code, 0) << general.Err;
+  Json::Value g = Parse(general.Out);
+  EXPECT_EQ(g["cameras_before_generalize"].asInt(), 80);
+  EXPECT_LT(g["cameras"].asInt(), 40);
+  EXPECT_DOUBLE_EQ(g["generalize_m"].asDouble(), 0.3);
+  EXPECT_NEAR(g["pixels_per_m"].asDouble() * g["pixel_size_m"].asDouble(), 1.0, 1e-9);
+  int covered = 0;
+  for (const Json::Value& c : g["camera_places"])
+    covered += c["facades"].asInt();
+  EXPECT_EQ(covered, 80) << "every façade under one camera";
+  for (const char* bad : { "--generalize -1", "--layout spiral", "--aspect 0" })
+  {
+    Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " " + bad + " -o /dev/null");
+    EXPECT_EQ(r.Code, 2) << bad;
+    EXPECT_EQ(std::count(r.Err.begin(), r.Err.end(), '\n'), 1) << r.Err;
+  }
 }
 
 TEST(PanoramaCli, AllBuildingsOfTheCityGML3Grid)

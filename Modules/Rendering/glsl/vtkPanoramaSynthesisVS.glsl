@@ -4,7 +4,8 @@
 // id is an attribute) and is projected by that camera's orthographic
 // view-projection, fetched from the `cameras` texture (one row per camera:
 // three rows of the world -> clip matrix, then viewport NDC x0, x1, near,
-// far), then squeezed into the camera's viewport columns.
+// far, then viewport NDC y0, y1), then squeezed into the camera's
+// rectangle of the panorama (vtkMCOPCameraTable).
 // Variant: GPU_CLIP (1 = the GPU clips to the camera's window).
 in vec3 vertexMC;
 in vec3 normalMC;
@@ -29,6 +30,7 @@ void main()
   vec4 r1 = texelFetch(cameras, ivec2(1, c), 0);
   vec4 r2 = texelFetch(cameras, ivec2(2, c), 0);
   vec4 vp = texelFetch(cameras, ivec2(3, c), 0);
+  vec2 vy = texelFetch(cameras, ivec2(4, c), 0).xy;
   vec4 p = vec4(vertexMC, 1.0);
   vec3 clip = vec3(dot(r0, p), dot(r1, p), dot(r2, p));
 #if GPU_CLIP
@@ -37,13 +39,18 @@ void main()
   // llvmpipe's clipping pipeline, enabled or not.)
   gl_ClipDistance[0] = clip.x + 1.0;
   gl_ClipDistance[1] = 1.0 - clip.x;
+  // Rows of cameras lie one above the other: the window's top and bottom too.
+  gl_ClipDistance[2] = clip.y + 1.0;
+  gl_ClipDistance[3] = 1.0 - clip.y;
 #else
   // Clipped on the CPU, a corner on the window's edge may still come out a
   // rounding error beyond it, and llvmpipe would clip its whole batch.
   clip.xy = clamp(clip.xy, -1.0, 1.0);
 #endif
-  // Squeeze the camera's window into its viewport columns.
-  gl_Position = vec4(mix(vp.x, vp.y, 0.5 * (clip.x + 1.0)), clip.y, clip.z, 1.0);
+  // Squeeze the camera's window into its rectangle. (Scale and offset, not
+  // mix: a full-height camera keeps clip.y to the bit.)
+  float y = clip.y * (0.5 * (vy.y - vy.x)) + 0.5 * (vy.y + vy.x);
+  gl_Position = vec4(mix(vp.x, vp.y, 0.5 * (clip.x + 1.0)), y, clip.z, 1.0);
   positionDepth = vec4(vertexMC, 0.5 * (clip.z * (vp.w - vp.z) + vp.w + vp.z));
   vec3 viewDirection = normalize(r2.xyz);
   vec3 n = dot(normalMC, viewDirection) > 0.0 ? -normalMC : normalMC;

@@ -2,6 +2,7 @@
 // navigate, HoverCam, sketched paths, measurement, bookmarks, and a
 // screenshot regression of the main window.
 #include "MainWindow.h"
+#include "vtkMCOPCameraRig.h"
 
 #include "CityWindow.h"
 
@@ -358,6 +359,8 @@ int main(int argc, char* argv[])
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   Window.reset(new MainWindow);
+  // The screenshots and pixel positions here are those of one row.
+  Window->SetPanoramaLayout(vtkMCOPCameraRig::Strip);
   Window->resize(1280, 900);
   Window->show();
   if (!QTest::qWaitForWindowExposed(Window.get()))

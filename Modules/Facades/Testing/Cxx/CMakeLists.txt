@@ -12,3 +12,9 @@ target_link_libraries(TestMCOPCameraTable PRIVATE
   UrbanLens::Facades UrbanLens::IO GTest::gtest_main)
 target_compile_definitions(TestMCOPCameraTable PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
 gtest_discover_tests(TestMCOPCameraTable DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+add_executable(TestMCOPCameraRig TestMCOPCameraRig.cxx)
+target_link_libraries(TestMCOPCameraRig PRIVATE
+  UrbanLens::Facades UrbanLens::IO GTest::gtest_main)
+target_compile_definitions(TestMCOPCameraRig PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
+gtest_discover_tests(TestMCOPCameraRig DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -32,6 +32,7 @@ TEST(MCOPCameraTable, ReadsEveryColumnTheRigWrites)
   extractor->SetInputConnection(reader->GetOutputPort());
   vtkNew<vtkMCOPCameraRig> rig;
   rig->SetInputConnection(extractor->GetOutputPort(1));
+  rig->SetLayoutToStrip(); // one row: the viewports tile it side by side
   rig->Update();
   vtkTable* table = rig->GetOutput();
   std::vector<vtkMCOPCameraTable::Camera> cameras;
@@ -58,6 +59,11 @@ TEST(MCOPCameraTable, ReadsEveryColumnTheRigWrites)
     EXPECT_EQ(c.ClipFar, Raw(table, "ClipFar", r));
     EXPECT_EQ(c.ViewportX0, Raw(table, "ViewportX0", r));
     EXPECT_EQ(c.ViewportX1, Raw(table, "ViewportX1", r));
+    EXPECT_EQ(c.ViewportY0, Raw(table, "ViewportY0", r));
+    EXPECT_EQ(c.ViewportY1, Raw(table, "ViewportY1", r));
+    EXPECT_EQ(c.Ring, Raw(table, "Ring", r));
+    EXPECT_EQ(c.LayoutRow, Raw(table, "LayoutRow", r));
+    EXPECT_EQ(c.FacadeCount, Raw(table, "FacadeCount", r));
   }
   // Viewports tile the panorama side by side.
   int w, h;
@@ -66,6 +72,78 @@ TEST(MCOPCameraTable, ReadsEveryColumnTheRigWrites)
   EXPECT_EQ(cameras.back().ViewportX1, w);
   for (std::size_t i = 1; i < cameras.size(); ++i)
     EXPECT_EQ(cameras[i].ViewportX0, cameras[i - 1].ViewportX1);
+  for (const auto& c : cameras)
+  {
+    EXPECT_EQ(c.ViewportY0, 0);
+    EXPECT_EQ(c.ViewportY1, h) << "a strip's cameras span its height";
+  }
+}
+
+// Three cameras of the outer ring in two rows and one of a courtyard, by
+// hand: rectangles [0,100) and [100,150) x [60,100), [0,80) x [10,50);
+// the courtyard's [0,40) x [0,8).
+std::vector<vtkMCOPCameraTable::Camera> TwoRowsAndACourtyard()
+{
+  std::vector<vtkMCOPCameraTable::Camera> c(4);
+  const int r[4][5] = { { 0, 100, 60, 100, 0 }, { 100, 150, 60, 100, 0 }, { 0, 80, 10, 50, 0 }, { 0, 40, 0, 8, 1 } };
+  for (int k = 0; k < 4; ++k)
+  {
+    c[k].ViewportX0 = r[k][0];
+    c[k].ViewportX1 = r[k][1];
+    c[k].ViewportY0 = r[k][2];
+    c[k].ViewportY1 = r[k][3];
+    c[k].Ring = r[k][4];
+    c[k].WindowWidth = (r[k][1] - r[k][0]) / 10.0;
+    c[k].WindowHeight = (r[k][3] - r[k][2]) / 10.0;
+  }
+  return c;
+}
+
+TEST(MCOPCameraTable, CameraAtFindsTheRectangleAndNothingInTheGaps)
+{
+  const auto c = TwoRowsAndACourtyard();
+  EXPECT_EQ(vtkMCOPCameraTable::CameraAt(c, 99.5, 60.0), 0);
+  EXPECT_EQ(vtkMCOPCameraTable::CameraAt(c, 100.0, 99.9), 1);
+  EXPECT_EQ(vtkMCOPCameraTable::CameraAt(c, 79.9, 10.0), 2);
+  EXPECT_EQ(vtkMCOPCameraTable::CameraAt(c, 39.0, 7.5), 3);
+  EXPECT_EQ(vtkMCOPCameraTable::CameraAt(c, 20.0, 55.0), -1) << "the gap between the rows";
+  EXPECT_EQ(vtkMCOPCameraTable::CameraAt(c, 120.0, 30.0), -1) << "right of a short row";
+  EXPECT_EQ(vtkMCOPCameraTable::CameraAt(c, 150.0, 80.0), -1) << "x1 is not in the rectangle";
+  // 10 px a metre: pixel (25, 30) of camera 2 is 1.5 m left of and at the height of its centre.
+  double x, y, px, py;
+  vtkMCOPCameraTable::PixelToWindow(c[2], 25, 30, x, y);
+  EXPECT_DOUBLE_EQ(x, -1.5);
+  EXPECT_DOUBLE_EQ(y, 0.0);
+  vtkMCOPCameraTable::WindowToPixel(c[2], x, y, px, py);
+  EXPECT_DOUBLE_EQ(px, 25);
+  EXPECT_DOUBLE_EQ(py, 30);
+}
+
+TEST(MCOPCameraTable, AlongCrossesRowEndsAndGoesRoundClosedRings)
+{
+  const auto c = TwoRowsAndACourtyard();
+  double px, py;
+  // 10 px before the end of row 0, 20 px on: 10 px into row 1, at the same
+  // height of the window (half way up: 80 in row 0, 30 in row 1).
+  EXPECT_EQ(vtkMCOPCameraTable::Along(c, 1, 140, 80, 20, px, py), 2);
+  EXPECT_DOUBLE_EQ(px, 10);
+  EXPECT_DOUBLE_EQ(py, 30);
+  // Back again.
+  EXPECT_EQ(vtkMCOPCameraTable::Along(c, 2, 10, 30, -20, px, py), 1);
+  EXPECT_DOUBLE_EQ(px, 140);
+  EXPECT_DOUBLE_EQ(py, 80);
+  // The outer ring is closed: past its last camera comes its first.
+  EXPECT_EQ(vtkMCOPCameraTable::Along(c, 2, 75, 10, 10, px, py), 0);
+  EXPECT_DOUBLE_EQ(px, 5);
+  EXPECT_DOUBLE_EQ(py, 60);
+  // Never into the courtyard; round the courtyard's one camera: 30 + 45 - 40.
+  EXPECT_EQ(vtkMCOPCameraTable::Along(c, 3, 30, 4, 45, px, py), 3);
+  EXPECT_DOUBLE_EQ(px, 35);
+  EXPECT_DOUBLE_EQ(py, 4);
+  // Several turns at once (the ring is 230 px long).
+  EXPECT_EQ(vtkMCOPCameraTable::Along(c, 0, 5, 70, 3 * 230 + 100, px, py), 1);
+  EXPECT_DOUBLE_EQ(px, 105);
+  EXPECT_EQ(vtkMCOPCameraTable::Along(c, 7, 5, 70, 1, px, py), -1);
 }
 
 TEST(MCOPCameraTable, WrittenTableReadsBackAndNamesAMissingColumn)

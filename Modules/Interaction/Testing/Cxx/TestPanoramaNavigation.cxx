@@ -20,6 +20,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -38,6 +40,7 @@ struct Fixture : public ::testing::Test
     this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
     this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
     this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
+    this->Rig->SetLayoutToStrip(); // the baselines and expectations of one row
     this->Rig->SetMaximumSize(800);
     this->Panorama->SetInputConnection(0, this->Triangulator->GetOutputPort());
     this->Panorama->SetCameraRigConnection(this->Rig->GetOutputPort());
@@ -169,4 +172,88 @@ TEST(BookmarkStore, RoundTripThroughTheFile)
   EXPECT_NE(loaded->GetErrorMessage().find("not a bookmark file"), std::string::npos);
   EXPECT_EQ(loaded->GetBookmarks().size(), 2u) << "a failed load keeps what was there";
 }
+}
+
+// HoverCam along the footprint of a building laid out in rows, with a
+// courtyard: gliding on from the last façade of a row lands on the first
+// façade of the next row, and from the courtyard's last façade on its
+// first; each pose looks at what that façade's camera saw there.
+TEST(Glide, CrossesRowEndsAndGoesRoundTheCourtyard)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml").c_str());
+  vtkNew<vtkFacadeExtractor> extractor;
+  extractor->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkCityGMLTriangulator> triangulator;
+  triangulator->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkMCOPCameraRig> rig;
+  rig->SetInputConnection(extractor->GetOutputPort(1));
+  rig->SetLayoutToRows();
+  rig->SetMaximumSize(900);
+  extractor->Update();
+  vtkTable* bt = extractor->GetBuildingTable();
+  for (vtkIdType b = 0; b < bt->GetNumberOfRows(); ++b)
+    if (bt->GetValueByName(b, "BuildingId").ToString() == "DEB_LOD2_UUID_c35a998b-a396-4642-86bf-b64e3dbf4b5b")
+      rig->SetBuildingIndex(static_cast<int>(b));
+  vtkNew<vtkMCOPPanorama> panorama;
+  panorama->SetInputConnection(0, triangulator->GetOutputPort());
+  panorama->SetCameraRigConnection(rig->GetOutputPort());
+  panorama->Update();
+  vtkNew<vtkPanoramaNavigation> nav;
+  nav->SetPanorama(panorama->GetOutput(), rig->GetOutput());
+  vtkTable* t = rig->GetOutput();
+  auto cam = [t](const char* col, vtkIdType row, int comp = 0) {
+    return vtkDataArray::SafeDownCast(t->GetColumnByName(col))->GetComponent(row, comp);
+  };
+  vtkDataArray* ids = panorama->GetOutput()->GetPointData()->GetArray("CameraId");
+  int dims[3];
+  panorama->GetOutput()->GetDimensions(dims);
+  // The cameras that end a row, and the courtyard's.
+  std::vector<vtkIdType> rowEnds, courtyard;
+  for (vtkIdType c = 0; c < t->GetNumberOfRows(); ++c)
+  {
+    if (c + 1 < t->GetNumberOfRows() && cam("LayoutRow", c + 1) != cam("LayoutRow", c) &&
+      cam("Ring", c + 1) == cam("Ring", c))
+      rowEnds.push_back(c);
+    if (cam("Ring", c) > 0)
+      courtyard.push_back(c);
+  }
+  ASSERT_FALSE(rowEnds.empty()) << "the outer ring wraps";
+  ASSERT_GE(courtyard.size(), 4u) << "the building has a courtyard in a row of its own";
+  // A pixel low in a camera's window (walls are there, roofs vary above).
+  auto low = [&](vtkIdType c) { return cam("ViewportY0", c) + 0.2 * (cam("ViewportY1", c) - cam("ViewportY0", c)); };
+  auto check = [&](vtkIdType from, vtkIdType expected) {
+    SCOPED_TRACE("from camera " + std::to_string(from));
+    const double px = cam("ViewportX1", from) - 1.5, py = low(from);
+    double qx, qy;
+    vtkPanoramaNavigation::Pose pose;
+    bool viewed = false;
+    // 4 px on: 2.5 px past this camera's end.
+    ASSERT_EQ(nav->Glide(px, py, 4.0, qx, qy, pose, viewed), expected);
+    EXPECT_DOUBLE_EQ(qx, cam("ViewportX0", expected) + 2.5);
+    EXPECT_NEAR((qy - cam("ViewportY0", expected)) / (cam("ViewportY1", expected) - cam("ViewportY0", expected)), 0.2, 1e-9);
+    // What the G-buffer shows there is the expected camera's, and the pose
+    // is the orthogonal view of it: along that camera's direction.
+    const vtkIdType pixel = static_cast<vtkIdType>(std::floor(qy)) * dims[0] + static_cast<vtkIdType>(std::floor(qx));
+    if (ids->GetTuple1(pixel) < 0)
+      return; // nothing drawn at that spot (a gap in the model)
+    ASSERT_TRUE(viewed);
+    EXPECT_EQ(ids->GetTuple1(pixel), expected);
+    const double d[3] = { pose.FocalPoint[0] - pose.Position[0], pose.FocalPoint[1] - pose.Position[1],
+      pose.FocalPoint[2] - pose.Position[2] };
+    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(d[k] / n, cam("Direction", expected, k), 1e-6);
+  };
+  for (vtkIdType end : rowEnds)
+    check(end, end + 1);
+  check(courtyard.back(), courtyard.front());
+  // Back from the first camera of the second row to the end of the first.
+  double qx, qy;
+  vtkPanoramaNavigation::Pose pose;
+  bool viewed;
+  EXPECT_EQ(nav->Glide(cam("ViewportX0", rowEnds[0] + 1) + 1.0, low(rowEnds[0] + 1), -3.0, qx, qy, pose, viewed), rowEnds[0]);
+  EXPECT_DOUBLE_EQ(qx, cam("ViewportX1", rowEnds[0]) - 2.0);
+  // In a gap between rows there is no camera to glide from.
+  EXPECT_EQ(nav->Glide(10, cam("ViewportY0", 0) - 2, 4.0, qx, qy, pose, viewed), -1);
 }

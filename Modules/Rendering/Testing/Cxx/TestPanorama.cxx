@@ -10,6 +10,7 @@
 #include "vtkMCOPCameraTable.h"
 #include "vtkMCOPPanorama.h"
 #include "vtkPanoramaAppearance.h"
+#include "vtkPanoramaLayoutMarks.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaSceneBuilder.h"
 #include "vtkPanoramaViewport.h"
@@ -74,12 +75,16 @@ struct Pipeline
   vtkNew<vtkMCOPPanorama> Panorama;
   int Building = 0;
 
-  Pipeline(const std::string& file, const std::string& buildingId, int maxSize)
+  Pipeline(const std::string& file, const std::string& buildingId, int maxSize,
+    int layout = vtkMCOPCameraRig::Strip, double generalize = 0)
   {
     this->Reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/" + file).c_str());
     this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
     this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
     this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
+    // Strip unless asked: the baselines and expectations of one row.
+    this->Rig->SetLayout(layout);
+    this->Rig->SetGeneralizeTolerance(generalize);
     this->Rig->SetMaximumSize(maxSize);
     this->Extractor->Update();
     vtkTable* bt = this->Extractor->GetBuildingTable();
@@ -131,18 +136,34 @@ struct Case
   const char* Name;
   const char* File;
   const char* Building; // empty: the file's only building
+  int Layout;
+  double Generalize;
+  double MinOnPlane; // share of façade pixels that show the façade's plane
+  double MinExact;   // share of those on façades planar to 0.1 mm
 };
 
 // The issue's list: the SIG3D house, the Gauss-Krüger L-shaped building,
 // the 80-wall round structure, the Berlin building with the most walls,
-// the textured DEB_LOD2 building; and the CityGML 3.0 FZK-Haus.
+// the textured DEB_LOD2 building; and the CityGML 3.0 FZK-Haus; all in
+// one strip. Then the layouts of issue 13: the 96-wall Berlin building
+// wrapped into rows, a Berlin building with a courtyard (its ring in a row
+// of its own), and both with the generalized camera path. The courtyard
+// building's dormers and eaves stand within NearDistance in front of many
+// walls: fewer of its façade pixels show the wall (none what is behind it),
+// and fewer of its walls are planar to 0.1 mm.
+constexpr int Strip = vtkMCOPCameraRig::Strip, Rows = vtkMCOPCameraRig::Rows;
+const char* const BerlinCourtyard = "DEB_LOD2_UUID_c35a998b-a396-4642-86bf-b64e3dbf4b5b";
 const Case Cases[] = {
-  { "SIG3DHouse", "Building_LOD2-EPSG25832.gml", "" },
-  { "GaussKruegerL", "CityGML_v2.gml", "" },
-  { "Round80", "LoD2_32_330_5731_1_NW.gml", "" },
-  { "BerlinMostWalls", "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c" },
-  { "DEBTextured", "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "" },
-  { "FZKHaus3", "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", "" },
+  { "SIG3DHouse", "Building_LOD2-EPSG25832.gml", "", Strip, 0, 0.97, 0.25 },
+  { "GaussKruegerL", "CityGML_v2.gml", "", Strip, 0, 0.97, 0.25 },
+  { "Round80", "LoD2_32_330_5731_1_NW.gml", "", Strip, 0, 0.97, 0.25 },
+  { "BerlinMostWalls", "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", Strip, 0, 0.97, 0.25 },
+  { "DEBTextured", "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", Strip, 0, 0.97, 0.25 },
+  { "FZKHaus3", "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", "", Strip, 0, 0.97, 0.25 },
+  { "BerlinMostWallsRows", "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", Rows, 0, 0.97, 0.25 },
+  { "BerlinCourtyardRows", "berlin_open_data_sample_data.citygml", BerlinCourtyard, Rows, 0, 0.85, 0.15 },
+  { "BerlinCourtyardGeneralized", "berlin_open_data_sample_data.citygml", BerlinCourtyard, Rows, 0.5, 0.85, 0.15 },
+  { "Round80Generalized", "LoD2_32_330_5731_1_NW.gml", "", Rows, 0.3, 0.97, 0.25 },
 };
 
 class Panorama : public ::testing::TestWithParam<Case>
@@ -152,7 +173,7 @@ class Panorama : public ::testing::TestWithParam<Case>
 TEST_P(Panorama, RegressionImage)
 {
   const Case& c = GetParam();
-  Pipeline p(c.File, c.Building, 1200);
+  Pipeline p(c.File, c.Building, 1200, c.Layout, c.Generalize);
   PanoramaWindow view(p);
   vtkRenderWindow* window = view.Window;
 
@@ -180,7 +201,7 @@ TEST_P(Panorama, RegressionImage)
 TEST_P(Panorama, GBuffers)
 {
   const Case& c = GetParam();
-  Pipeline p(c.File, c.Building, 900);
+  Pipeline p(c.File, c.Building, 900, c.Layout, c.Generalize);
   p.Panorama->Update();
   vtkImageData* image = p.Panorama->GetOutput();
   int dims[3];
@@ -200,44 +221,58 @@ TEST_P(Panorama, GBuffers)
   auto* fid = vtkIntArray::SafeDownCast(facades->GetCellData()->GetArray("FacadeId"));
   vtkTable* ft = p.Extractor->GetFacadeTable();
 
-  long covered = 0, background = 0, facadePixels = 0, onPlane = 0, exactPixels = 0;
+  long covered = 0, background = 0, facadePixels = 0, onPlane = 0, exactPixels = 0, area = 0, behind = 0;
   double worstExact = 0;
+  // Which camera's rectangle holds each pixel (-1: a gap between rows).
+  std::vector<int> owner(static_cast<std::size_t>(W) * H, -1);
   for (vtkIdType k = 0; k < nc; ++k)
   {
     const int x0 = static_cast<int>(p.Cam("ViewportX0", k)), x1 = static_cast<int>(p.Cam("ViewportX1", k));
+    const int y0 = static_cast<int>(p.Cam("ViewportY0", k)), y1 = static_cast<int>(p.Cam("ViewportY1", k));
     const Vec3 cp = { p.Cam("Position", k, 0), p.Cam("Position", k, 1), p.Cam("Position", k, 2) };
     const Vec3 d = { p.Cam("Direction", k, 0), p.Cam("Direction", k, 1), p.Cam("Direction", k, 2) };
     const Vec3 u = { p.Cam("ViewUp", k, 0), p.Cam("ViewUp", k, 1), p.Cam("ViewUp", k, 2) };
     const Vec3 r = { d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0] };
     const double ww = p.Cam("WindowWidth", k), wh = p.Cam("WindowHeight", k);
-    const int row = static_cast<int>(p.Cam("FacadeRow", k));
-    Vec3 fc, fn;
-    // Exactness is judged against the analytic plane only where the façade
-    // is planar to 0.1 mm (real walls deviate by up to PlanarityTolerance).
-    const bool planar = ft->GetValueByName(row, "Planarity").ToDouble() < 1e-4;
-    vtkDataArray::SafeDownCast(ft->GetColumnByName("Centre"))->GetTuple(row, fc.data());
-    vtkDataArray::SafeDownCast(ft->GetColumnByName("Normal"))->GetTuple(row, fn.data());
-    // The façade's polygons in this camera's (x, y).
-    std::vector<std::vector<std::array<double, 2>>> shapes;
-    for (vtkIdType cell = 0; cell < facades->GetNumberOfCells(); ++cell)
+    // The façades under this camera: one, or (generalized) several.
+    const int first = static_cast<int>(p.Cam("FacadeRow", k)), count = static_cast<int>(p.Cam("FacadeCount", k));
+    struct Facade
     {
-      if (fid->GetValue(cell) != row)
-        continue;
-      vtkIdType n;
-      const vtkIdType* ids;
-      facades->GetCellPoints(cell, n, ids);
-      std::vector<std::array<double, 2>> s;
-      for (vtkIdType i = 0; i < n; ++i)
+      Vec3 C, N;
+      bool Planar;
+      double Planarity;
+      std::vector<std::vector<std::array<double, 2>>> Shapes; // its polygons in this camera's (x, y)
+    };
+    std::vector<Facade> group(static_cast<std::size_t>(count));
+    for (int g = 0; g < count; ++g)
+    {
+      const int row = first + g;
+      // Exactness is judged against the analytic plane only where the façade
+      // is planar to 0.1 mm (real walls deviate by up to PlanarityTolerance).
+      group[g].Planarity = ft->GetValueByName(row, "Planarity").ToDouble();
+      group[g].Planar = group[g].Planarity < 1e-4;
+      vtkDataArray::SafeDownCast(ft->GetColumnByName("Centre"))->GetTuple(row, group[g].C.data());
+      vtkDataArray::SafeDownCast(ft->GetColumnByName("Normal"))->GetTuple(row, group[g].N.data());
+      for (vtkIdType cell = 0; cell < facades->GetNumberOfCells(); ++cell)
       {
-        Vec3 q;
-        facades->GetPoint(ids[i], q.data());
-        const Vec3 e = { q[0] - cp[0], q[1] - cp[1], q[2] - cp[2] };
-        s.push_back({ Dot(e, r), Dot(e, u) });
+        if (fid->GetValue(cell) != row)
+          continue;
+        vtkIdType n;
+        const vtkIdType* ids;
+        facades->GetCellPoints(cell, n, ids);
+        std::vector<std::array<double, 2>> s;
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          Vec3 q;
+          facades->GetPoint(ids[i], q.data());
+          const Vec3 e = { q[0] - cp[0], q[1] - cp[1], q[2] - cp[2] };
+          s.push_back({ Dot(e, r), Dot(e, u) });
+        }
+        group[g].Shapes.push_back(s);
       }
-      shapes.push_back(s);
     }
-    auto inside = [&shapes](double x, double y) {
-      for (const auto& s : shapes)
+    auto inside = [](const Facade& f, double x, double y) {
+      for (const auto& s : f.Shapes)
       {
         bool in = false;
         for (std::size_t i = 0, j = s.size() - 1; i < s.size(); j = i++)
@@ -249,11 +284,14 @@ TEST_P(Panorama, GBuffers)
       }
       return false;
     };
-    for (int j = 0; j < H; ++j)
+    area += static_cast<long>(x1 - x0) * (y1 - y0);
+    for (int j = y0; j < y1; ++j)
     {
       for (int i = x0; i < x1; ++i)
       {
         const vtkIdType px = static_cast<vtkIdType>(j) * W + i;
+        ASSERT_EQ(owner[px], -1) << "pixel " << i << "," << j << " in two cameras' rectangles";
+        owner[px] = static_cast<int>(k);
         const int id = cam->GetValue(px);
         float P[3], N[3];
         pos->GetTypedTuple(px, P);
@@ -265,45 +303,94 @@ TEST_P(Panorama, GBuffers)
           continue;
         }
         ++covered;
-        ASSERT_EQ(id, k) << "pixel " << i << "," << j << " lies in camera " << k << "'s viewport";
+        ASSERT_EQ(id, k) << "pixel " << i << "," << j << " lies in camera " << k << "'s rectangle";
         ASSERT_LE(N[0] * d[0] + N[1] * d[1] + N[2] * d[2], 1e-6) << "normal must face the camera";
         for (int a = 0; a < 3; ++a)
         {
           ASSERT_GE(P[a], bounds[2 * a] - 1e-3);
           ASSERT_LE(P[a], bounds[2 * a + 1] + 1e-3);
         }
-        // Pixel centre in camera coordinates; where it falls inside the
-        // façade, the pixel shows the façade plane (nothing of the model
-        // lies within NearDistance in front of these walls).
+        // Pixel centre in camera coordinates; the ray through it meets the
+        // planes of the camera's façades, and where it falls inside one the
+        // pixel shows the nearest such hit (nothing of the model lies
+        // within NearDistance in front of these walls).
         const double x = ((i + 0.5 - x0) / (x1 - x0) - 0.5) * ww;
-        const double y = ((j + 0.5) / H - 0.5) * wh;
-        if (!inside(x, y))
+        const double y = ((j + 0.5 - y0) / (y1 - y0) - 0.5) * wh;
+        const Vec3 o = { cp[0] + r[0] * x + u[0] * y, cp[1] + r[1] * x + u[1] * y, cp[2] + r[2] * x + u[2] * y };
+        const Facade* seen = nullptr;
+        double tSeen = 1e300;
+        for (const Facade& f : group)
+        {
+          if (!inside(f, x, y))
+            continue;
+          const double t = Dot({ f.C[0] - o[0], f.C[1] - o[1], f.C[2] - o[2] }, f.N) / Dot(d, f.N);
+          if (t < tSeen)
+          {
+            tSeen = t;
+            seen = &f;
+          }
+        }
+        if (!seen)
           continue;
         ++facadePixels;
-        const Vec3 e = { P[0] - fc[0], P[1] - fc[1], P[2] - fc[2] };
-        if (std::fabs(Dot(e, fn)) > 0.01)
+        const Vec3 e = { P[0] - seen->C[0], P[1] - seen->C[1], P[2] - seen->C[2] };
+        if (std::fabs(Dot(e, seen->N)) > 0.01)
+        {
+          // Off the plane, the pixel may only show something in front of
+          // the wall (a roof overhang, a dormer): a wall is not transparent.
+          const double along = Dot({ P[0] - o[0], P[1] - o[1], P[2] - o[2] }, d);
+          behind += along > tSeen + seen->Planarity + 0.01;
           continue;
+        }
         ++onPlane;
         // Exactness, where the pixel shows this very plane (within 0.1 mm;
         // districts have near-duplicate walls a few mm apart).
-        if (!planar || std::fabs(Dot(e, fn)) > 1e-4)
+        if (!seen->Planar || std::fabs(Dot(e, seen->N)) > 1e-4)
           continue;
         ++exactPixels;
         // Exactness: the analytic hit of the pixel's ray with the façade plane.
-        const Vec3 o = { cp[0] + r[0] * x + u[0] * y, cp[1] + r[1] * x + u[1] * y, cp[2] + r[2] * x + u[2] * y };
-        const double t = Dot({ fc[0] - o[0], fc[1] - o[1], fc[2] - o[2] }, fn) / Dot(d, fn);
         for (int a = 0; a < 3; ++a)
-          worstExact = std::max(worstExact, std::fabs(P[a] - (o[a] + t * d[a])));
+          worstExact = std::max(worstExact, std::fabs(P[a] - (o[a] + tSeen * d[a])));
       }
     }
   }
-  EXPECT_GT(covered, 0.3 * W * H);
-  EXPECT_GT(facadePixels, 0.25 * W * H);
-  EXPECT_GE(onPlane, 0.97 * facadePixels) << onPlane << " of " << facadePixels;
-  EXPECT_GT(exactPixels, onPlane / 4);
+  // Outside every rectangle (the gaps between rows, right of short rows)
+  // nothing is drawn; along every pixel line the camera ids only grow:
+  // each row is its cameras in order, and rows come in camera order.
+  long gaps = 0;
+  for (int j = 0; j < H; ++j)
+  {
+    int last = -1;
+    for (int i = 0; i < W; ++i)
+    {
+      const vtkIdType px = static_cast<vtkIdType>(j) * W + i;
+      const int id = cam->GetValue(px);
+      if (owner[px] < 0)
+      {
+        ++gaps;
+        ASSERT_EQ(id, -1) << "pixel " << i << "," << j << " is in no camera's rectangle";
+        ASSERT_TRUE(std::isnan(pos->GetValue(3 * px)));
+      }
+      if (id >= 0)
+      {
+        ASSERT_GE(id, last) << "camera ids along pixel line " << j;
+        last = id;
+      }
+    }
+  }
+  if (c.Layout == vtkMCOPCameraRig::Rows)
+    EXPECT_GT(gaps, 0) << "rows have gaps between them";
+  else
+    EXPECT_EQ(area, static_cast<long>(W) * H) << "a strip is all cameras";
+  EXPECT_GT(covered, 0.3 * area);
+  EXPECT_GT(facadePixels, 0.25 * area);
+  EXPECT_GE(onPlane, c.MinOnPlane * facadePixels) << onPlane << " of " << facadePixels;
+  EXPECT_LE(behind, 0.002 * facadePixels) << behind << " façade pixels show what lies behind the wall";
+  EXPECT_GT(exactPixels, c.MinExact * onPlane);
   EXPECT_LT(worstExact, 1e-3) << "G-buffer positions must be exact to 1 mm";
   std::cout << c.Name << ": " << W << "x" << H << ", " << covered << " covered, " << background
-            << " background, " << onPlane << "/" << facadePixels << " façade pixels on plane, worst "
+            << " background, " << onPlane << "/" << facadePixels << " façade pixels on plane (" << behind
+            << " behind it), worst "
             << worstExact * 1000 << " mm over " << exactPixels << " pixels of planar façades\n";
 }
 
@@ -876,10 +963,12 @@ TEST(PanoramaSceneBuilder, KeepsWhatTheCameraSeesAndDropsWhatItCannot)
   ASSERT_EQ(builder->GetNumberOfVertices(), 6u) << "the square's two triangles, not the one behind";
   // The pass's clip rows: x = right . p / half width, right = direction x up.
   const auto& t = builder->GetCameraTexels();
-  ASSERT_EQ(t.size(), 16u);
+  ASSERT_EQ(t.size(), 20u);
   EXPECT_FLOAT_EQ(t[0], 0.5f); // right (1, 0, 0) / half width 2
   EXPECT_FLOAT_EQ(t[6], 0.5f); // up (0, 0, 1) / half height 2
   EXPECT_FLOAT_EQ(t[13], 1.0f); // viewport to NDC x1
+  EXPECT_FLOAT_EQ(t[16], -1.0f); // viewport to NDC y0: the full height
+  EXPECT_FLOAT_EQ(t[17], 1.0f);
   vtkTable* none = nullptr;
   EXPECT_FALSE(builder->Build(none, props, 3));
   rig->RemoveColumnByName("Direction");
@@ -907,4 +996,64 @@ TEST(PanoramaPass, PrintSelfShowsEverySetting)
          "Markers: 1", "Thematic: array", "ThematicArray: Height", "ThematicRange: -2 9",
          "ColorTable", "Culling: Hidden", "PhotoSize", "LastSynthesisTime" })
     EXPECT_NE(text.find(setting), std::string::npos) << setting << " missing from\n" << text;
+}
+
+// The marks go into the gaps only: every pixel of every camera's rectangle
+// keeps its colour to the bit, a tick hangs below every camera boundary,
+// the labels and numbers add ink in the gaps, and a strip (no gaps) or an
+// image of another size is left alone.
+TEST(PanoramaLayoutMarks, TicksAtEveryCameraBoundaryAndNothingInsideTheCameras)
+{
+  Pipeline p("berlin_open_data_sample_data.citygml", BerlinCourtyard, 900, vtkMCOPCameraRig::Rows);
+  p.Panorama->Update();
+  vtkImageData* image = p.Panorama->GetOutput();
+  auto* color = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetArray("Color"));
+  ASSERT_TRUE(color);
+  vtkNew<vtkUnsignedCharArray> before;
+  before->DeepCopy(color);
+  std::vector<vtkMCOPCameraTable::Camera> cams;
+  std::string error;
+  ASSERT_TRUE(vtkMCOPCameraTable::Read(p.Cameras(), cams, error)) << error;
+  int dims[3];
+  image->GetDimensions(dims);
+  const int W = dims[0], H = dims[1];
+  vtkNew<vtkPanoramaLayoutMarks> marks;
+  marks->FacadeNumbersOn();
+  ASSERT_TRUE(marks->Draw(image, p.Cameras()));
+  std::vector<char> inCamera(static_cast<std::size_t>(W) * H, 0);
+  for (const auto& c : cams)
+    for (int j = c.ViewportY0; j < c.ViewportY1; ++j)
+      for (int i = c.ViewportX0; i < c.ViewportX1; ++i)
+        inCamera[static_cast<std::size_t>(j) * W + i] = 1;
+  long changedInGaps = 0;
+  for (vtkIdType px = 0; px < static_cast<vtkIdType>(W) * H; ++px)
+  {
+    bool same = true;
+    for (int k = 0; k < 4; ++k)
+      same = same && color->GetValue(4 * px + k) == before->GetValue(4 * px + k);
+    if (inCamera[px])
+      ASSERT_TRUE(same) << "pixel " << px % W << "," << px / W << " of a camera changed";
+    else
+      changedInGaps += !same;
+  }
+  for (const auto& c : cams)
+    for (int x : { c.ViewportX0, c.ViewportX1 - 1 })
+    {
+      const vtkIdType below = static_cast<vtkIdType>(c.ViewportY0 - 1) * W + x;
+      EXPECT_EQ(color->GetValue(4 * below), 60) << "no tick below the boundary at x = " << x;
+      EXPECT_EQ(color->GetValue(4 * below + 3), 255);
+    }
+  // Ticks alone: 2 per camera, 5 px each; the labels and numbers are more.
+  EXPECT_GT(changedInGaps, static_cast<long>(cams.size()) * 2 * 5 + 200);
+
+  // A strip has no gaps: nothing to draw, nothing changed.
+  Pipeline strip("berlin_open_data_sample_data.citygml", BerlinCourtyard, 600);
+  strip.Panorama->Update();
+  vtkNew<vtkUnsignedCharArray> stripBefore;
+  stripBefore->DeepCopy(strip.Panorama->GetOutput()->GetPointData()->GetArray("Color"));
+  ASSERT_TRUE(marks->Draw(strip.Panorama->GetOutput(), strip.Cameras()));
+  auto* stripColor = strip.Panorama->GetOutput()->GetPointData()->GetArray("Color");
+  for (vtkIdType v = 0; v < stripBefore->GetNumberOfValues(); ++v)
+    ASSERT_EQ(stripBefore->GetValue(v), stripColor->GetVariantValue(v).ToUnsignedChar());
+  EXPECT_FALSE(marks->Draw(strip.Panorama->GetOutput(), p.Cameras())) << "another panorama's table";
 }

@@ -69,6 +69,8 @@ Camera Front(double height)
   c.Far = 12;
   c.X0 = 0;
   c.X1 = 200;
+  c.Y0 = 0; // the whole height of the tests' panoramas, 10 px a metre
+  c.Y1 = static_cast<int>(std::lround(10 * height));
   return c;
 }
 

@@ -113,6 +113,7 @@ struct GK
     this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
     this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
     this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
+    this->Rig->SetLayoutToStrip(); // the baselines and expectations of one row
     this->Rig->SetMaximumSize(900);
     this->Panorama->SetInputConnection(0, this->Triangulator->GetOutputPort());
     this->Panorama->SetCameraRigConnection(this->Rig->GetOutputPort());
