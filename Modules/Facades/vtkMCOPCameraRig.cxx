@@ -155,7 +155,8 @@ int vtkMCOPCameraRig::RequestData(
     cam.ClipNear = 1e-3;
     cam.ClipFar = stand + far;
     cameras.push_back(cam);
-    items.push_back({ w, this->Layout == Strip ? 0 : cam.Ring });
+    // All buildings in one panorama (BuildingIndex -1): each one's rings apart.
+    items.push_back({ w, this->Layout == Strip ? 0 : cam.Ring + (1 << 16) * std::max(0, b) });
   }
 
   // The layout: rows of cameras, each camera a rectangle of the target.
@@ -220,7 +221,7 @@ int vtkMCOPCameraRig::RequestData(
       cam.LayoutRow = k;
     }
     const int kind = ringKind ? static_cast<int>(ringKind->GetTuple1(rows[groups[row.First].First])) : 0;
-    const int entry[6] = { this->Layout == Strip ? -1 : row.Ring, this->Layout == Strip ? -1 : kind, y0, y1,
+    const int entry[6] = { this->Layout == Strip ? -1 : cameras[row.First].Ring, this->Layout == Strip ? -1 : kind, y0, y1,
       row.First, row.Last };
     rowTable->InsertNextTypedTuple(entry);
   }

@@ -198,7 +198,7 @@ int vtkMCOPCameraTable::Along(
   // The ring's cameras in footprint order (the table's order).
   std::vector<int> ring;
   for (std::size_t k = 0; k < cameras.size(); ++k)
-    if (cameras[k].Ring == cameras[camera].Ring)
+    if (cameras[k].Ring == cameras[camera].Ring && cameras[k].BuildingIndex == cameras[camera].BuildingIndex)
       ring.push_back(static_cast<int>(k));
   std::size_t at = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), camera) - ring.begin());
   const Camera* c = &cameras[camera];

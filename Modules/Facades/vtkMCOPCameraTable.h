@@ -124,7 +124,7 @@ public:
   /**
    * Moves `dx` pixel columns along the footprint from pixel (px, py) of
    * camera `camera`: past a camera's end into the next camera of the same
-   * ring (in the next row where the row ends), at the same height of the
+   * ring of the same building (in the next row where the row ends), at the same height of the
    * window; a ring is closed, so past its last camera comes its first
    * (negative dx: backwards). Returns the camera reached (its pixel in
    * outPx, outPy), or -1 where `camera` is not in the table.

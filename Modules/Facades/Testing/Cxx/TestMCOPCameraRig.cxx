@@ -256,3 +256,27 @@ TEST(MCOPCameraRig, PrintSelfShowsEverySetting)
          "TargetAspect", "RowGap", "GeneralizeTolerance" })
     EXPECT_NE(os.str().find(s), std::string::npos) << s;
 }
+
+// All buildings in one panorama: each building's rings in rows of their
+// own, and Along stays within a building's ring.
+TEST(MCOPCameraRig, AllBuildingsKeepTheirRingsApart)
+{
+  City city("3880_5819.gml");
+  const auto cams = city.Cameras(-1);
+  std::set<int> buildings;
+  for (std::size_t i = 0; i < cams.size(); ++i)
+  {
+    buildings.insert(cams[i].BuildingIndex);
+    if (i > 0 && cams[i].LayoutRow == cams[i - 1].LayoutRow)
+      EXPECT_EQ(cams[i].BuildingIndex, cams[i - 1].BuildingIndex) << "camera " << i;
+  }
+  ASSERT_EQ(buildings.size(), 3u);
+  // From the last camera of building 0, on: back to building 0's first.
+  std::size_t last = 0;
+  while (last + 1 < cams.size() && cams[last + 1].BuildingIndex == cams[0].BuildingIndex)
+    ++last;
+  double px, py;
+  const int to = vtkMCOPCameraTable::Along(cams, static_cast<int>(last), cams[last].ViewportX1 - 0.5,
+    cams[last].ViewportY0 + 1, 1.0, px, py);
+  EXPECT_EQ(cams[to].BuildingIndex, cams[0].BuildingIndex);
+}
