@@ -245,6 +245,13 @@ TEST(PanoramaCli, StripLayoutAndGeneralizedCameraPath)
   for (const Json::Value& c : g["camera_places"])
     covered += c["facades"].asInt();
   EXPECT_EQ(covered, 80) << "every façade under one camera";
+  // info reports the same camera path per building, without rendering.
+  Result info = Urbanlens("info " + Data("LoD2_32_330_5731_1_NW.gml") + " --generalize 0.3 --max-size 800 --json");
+  ASSERT_EQ(info.Code, 0) << info.Err;
+  const Json::Value path = Parse(info.Out)["buildings"][0]["camera_path"];
+  EXPECT_EQ(path["cameras_before"].asInt(), 80);
+  EXPECT_EQ(path["cameras"].asInt(), g["cameras"].asInt());
+  EXPECT_DOUBLE_EQ(path["pixels_per_m"].asDouble(), g["pixels_per_m"].asDouble());
   for (const char* bad : { "--generalize -1", "--layout spiral", "--aspect 0" })
   {
     Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " " + bad + " -o /dev/null");
