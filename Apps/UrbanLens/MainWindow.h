@@ -66,6 +66,12 @@ public:
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
+  /** The overview's layout (vtkMCOPCameraRig::Rows or Strip), rebuilt at once when a building is shown. */
+  void SetPanoramaLayout(int layout);
+
+  /** Zooms the overview so that one row of façades fills its height, centred on panorama pixel (px, py). */
+  void ZoomToRow(double px, double py);
+
   /**
    * Opens a CityGML or CityJSON file (the CLI's reader choice), showing
    * `building` (a gml:id; empty: the first building with walls). False on
@@ -202,6 +208,7 @@ private:
   template <typename F>
   void Busy(const QString& what, F work);
   QSpinBox* SizeBox;
+  QAction* RowsAction;
   QDoubleSpinBox* NearBox;
   QDoubleSpinBox* FarBox;
 

@@ -14,6 +14,6 @@ endforeach ()
 
 vtk_module_add_module(UrbanLens::Rendering
   CLASSES vtkPanoramaPass vtkMCOPPanorama vtkUrbanLensPalette vtkPanoramaAppearance
-    vtkPanoramaSceneBuilder vtkPanoramaViewport vtkPanoramaDisplayPass vtkPanoramaStylization
+    vtkPanoramaSceneBuilder vtkPanoramaViewport vtkPanoramaDisplayPass vtkPanoramaStylization vtkPanoramaLayoutMarks
   SOURCES PanoramaGeometry.cxx vtkPanoramaArrayTexture.cxx ${shader_sources}
   PRIVATE_HEADERS PanoramaGeometry.h PanoramaTarget.h vtkPanoramaArrayTexture.h ${shader_headers})
