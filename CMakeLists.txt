@@ -12,6 +12,9 @@ option(BUILD_SHARED_LIBS "Build the UrbanLens modules as shared libraries" ON)
 option(URBANLENS_BUILD_TESTING "Build the test suite" ON)
 option(URBANLENS_BUILD_BENCHMARKS "Build the benchmark programs" OFF)
 option(URBANLENS_FUZZ "Build the libFuzzer targets (clang; see scripts/sanitize.sh)" OFF)
+set(URBANLENS_WRAP_PYTHON AUTO CACHE STRING
+  "Python wrapping (import urbanlens): AUTO builds it when VTK's Python wrapping is installed")
+set_property(CACHE URBANLENS_WRAP_PYTHON PROPERTY STRINGS AUTO ON OFF)
 
 include(GNUInstallDirs)
 # Installed programs find the module libraries beside them.
@@ -63,6 +66,11 @@ vtk_module_build(
   VERSION             "${PROJECT_VERSION}"
   SOVERSION           "0"
   TEST_DIRECTORY_NAME "Testing")
+
+include(cmake/UrbanLensWrapPython.cmake)
+if (_urbanlens_wrap_python)
+  add_subdirectory(Wrapping/Python)
+endif ()
 
 add_subdirectory(Apps/urbanlens)
 add_subdirectory(Apps/UrbanLens)

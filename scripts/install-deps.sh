@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev libpng-dev libjpeg-dev libutfcpp-dev libgl1-mesa-dev
   clang-14 libclang-rt-14-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
+  python3-vtk9 python3-dev python3-numpy
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -13,6 +13,8 @@ if command -v ccache >/dev/null; then
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(cd .. && pwd)}"
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
+# No Python wrapping: its extension modules would load ASan-instrumented
+# libraries into an uninstrumented interpreter, and they cost minutes of build.
 # fuzzer-no-link: coverage instrumentation in the modules for the fuzz
 # targets; the tests ignore it. -fno-sanitize-recover: a UBSan report aborts.
 flags="-g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize=fuzzer-no-link"
@@ -21,7 +23,7 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DURBANLENS_FUZZ=ON "${launcher[@]}" >/dev/null
+  -DURBANLENS_FUZZ=ON -DURBANLENS_WRAP_PYTHON=OFF "${launcher[@]}" >/dev/null
 ninja -C build-asan -j "${URBANLENS_JOBS:-2}"
 [ "${1:-}" = "--build" ] && exit 0
 # Leaks: Mesa, Qt and VTK's singletons "leak" at exit by design; the fuzz

@@ -168,7 +168,7 @@ public:
   /** Results of the last update (local frame). */
   const std::vector<std::array<double, 3>>& GetFocusPoints() const { return this->FocusPoints; }
   /** Zone radii in the units of the metric (for the rank metric d0 = n0/n, ...). */
-  const double* GetEffectiveZones() const { return this->EffectiveZones; }
+  const double* GetEffectiveZones() const VTK_SIZEHINT(3) { return this->EffectiveZones; }
   ///@}
 
   /** Maximum number of focus points (the GPU pass holds them in a uniform array). */

@@ -152,7 +152,7 @@ public:
   void SetFixedWeights(double phong, double gooch, double line);
   void ClearFixedWeights();
   bool GetUseFixedWeights() const { return this->UseFixedWeights; }
-  const double* GetFixedWeights() const { return this->FixedWeights; }
+  const double* GetFixedWeights() const VTK_SIZEHINT(3) { return this->FixedWeights; }
   ///@}
 
   ///@{

@@ -197,7 +197,7 @@ public:
 
   ///@{
   /** Results of the last update. */
-  const double* GetLocalOrigin() const { return this->LocalOrigin; }
+  const double* GetLocalOrigin() const VTK_SIZEHINT(3) { return this->LocalOrigin; }
   const std::string& GetCityGMLVersion() const { return this->Version; }
   vtkUrbanLensCRS* GetCRS() const { return this->CRS; }
   const std::vector<std::string>& GetErrorMessages() const { return this->Errors; }

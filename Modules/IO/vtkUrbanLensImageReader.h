@@ -50,7 +50,7 @@ public:
 
   /** One-call form with the given limit. */
   static bool ReadImage(const std::string& file, vtkImageData* output, std::string& error,
-    long long maximumPixels = DefaultMaximumPixels);
+    long long maximumPixels = vtkUrbanLensImageReader::DefaultMaximumPixels);
 
   /**
    * True when `file` names a readable regular file (empty or not); otherwise
