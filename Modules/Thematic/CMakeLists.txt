@@ -1,3 +1,12 @@
+# matplotlib's published colour tables, compiled in as one C string.
+vtk_encode_string(
+  INPUT         "data/ColorMaps.txt"
+  NAME          vtkThematicColorMapsData
+  HEADER_OUTPUT _colormaps_header
+  SOURCE_OUTPUT _colormaps_source)
+
 vtk_module_add_module(UrbanLens::Thematic
-  CLASSES vtkThematicColorMap vtkFacadeRasters vtkSolarExposure vtkFacadeAtlas)
+  CLASSES vtkThematicColorMap vtkFacadeRasters vtkSolarExposure vtkFacadeAtlas
+  SOURCES "${_colormaps_source}"
+  PRIVATE_HEADERS "${_colormaps_header}")
 vtk_module_link(UrbanLens::Thematic PRIVATE OpenEXR::OpenEXR JsonCpp::JsonCpp)

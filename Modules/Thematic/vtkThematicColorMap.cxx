@@ -1,65 +1,110 @@
 #include "vtkThematicColorMap.h"
 
+#include "vtkColorTransferFunction.h"
 #include "vtkLookupTable.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 
+// data/ColorMaps.txt compiled in (matplotlib's published tables).
+#include "vtkThematicColorMapsData.h"
+
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <map>
+#include <sstream>
 
 vtkStandardNewMacro(vtkThematicColorMap);
 
 namespace
 {
-struct Preset
-{
-  const char* Name;
-  std::vector<unsigned int> Keys; // 0xRRGGBB, evenly spaced
-};
+using Table = std::array<unsigned char, 256 * 4>;
 
-const std::vector<Preset>& Presets()
+// The listed maps are data, parsed once: "map NAME" then 256 "r g b" lines.
+const std::map<std::string, Table>& ListedMaps()
 {
-  static const std::vector<Preset> presets = {
-    { "viridis", { 0x440154, 0x3b528b, 0x21918c, 0x5ec962, 0xfde725 } },
-    { "inferno", { 0x000004, 0x420a68, 0x932667, 0xdd513a, 0xfca50a, 0xfcffa4 } },
-    { "plasma", { 0x0d0887, 0x6a00a8, 0xb12a90, 0xe16462, 0xfca636, 0xf0f921 } },
-    { "cividis", { 0x00204d, 0x414d6b, 0x7c7b78, 0xbcaf6f, 0xffea46 } },
-    { "coolwarm", { 0x3b4cc0, 0xdddddd, 0xb40426 } },
-    { "grey", { 0x000000, 0xffffff } },
-  };
-  return presets;
+  static const std::map<std::string, Table> maps = [] {
+    std::map<std::string, Table> result;
+    std::istringstream in(vtkThematicColorMapsData);
+    std::string line;
+    Table* current = nullptr;
+    int entry = 0;
+    while (std::getline(in, line))
+    {
+      if (line.empty() || line[0] == '#')
+        continue;
+      if (line.compare(0, 4, "map ") == 0)
+      {
+        current = &result[line.substr(4)];
+        entry = 0;
+        continue;
+      }
+      double rgb[3];
+      std::istringstream values(line);
+      if (!current || entry >= 256 || !(values >> rgb[0] >> rgb[1] >> rgb[2]))
+        continue; // the data file is checked by the test; nothing to recover here
+      for (int c = 0; c < 3; ++c)
+        (*current)[4 * entry + c] = static_cast<unsigned char>(std::lround(rgb[c] * 255.0));
+      (*current)[4 * entry + 3] = 255;
+      ++entry;
+    }
+    return result;
+  }();
+  return maps;
+}
+
+// Moreland's cool to warm: VTK's diverging colour space between his end
+// points is his construction (interpolation through Msh with a white-ish
+// middle), so the 256 entries follow from it rather than from a table.
+void CoolWarm(unsigned char rgba[256 * 4])
+{
+  vtkNew<vtkColorTransferFunction> ctf;
+  ctf->SetColorSpaceToDiverging();
+  ctf->AddRGBPoint(0.0, 0.230, 0.299, 0.754);
+  ctf->AddRGBPoint(1.0, 0.706, 0.016, 0.150);
+  for (int i = 0; i < 256; ++i)
+  {
+    double rgb[3];
+    ctf->GetColor(i / 255.0, rgb);
+    for (int c = 0; c < 3; ++c)
+      rgba[4 * i + c] = static_cast<unsigned char>(std::lround(rgb[c] * 255.0));
+    rgba[4 * i + 3] = 255;
+  }
+}
+
+void Grey(unsigned char rgba[256 * 4])
+{
+  for (int i = 0; i < 256; ++i)
+  {
+    rgba[4 * i] = rgba[4 * i + 1] = rgba[4 * i + 2] = static_cast<unsigned char>(i);
+    rgba[4 * i + 3] = 255;
+  }
 }
 }
 
 std::vector<std::string> vtkThematicColorMap::GetPresetNames()
 {
-  std::vector<std::string> names;
-  for (const Preset& p : Presets())
-    names.emplace_back(p.Name);
-  return names;
+  return { "viridis", "inferno", "plasma", "magma", "cividis", "coolwarm", "grey" };
 }
 
 bool vtkThematicColorMap::GetTable(const std::string& name, unsigned char rgba[256 * 4])
 {
-  for (const Preset& p : Presets())
+  if (name == "coolwarm")
   {
-    if (name != p.Name)
-      continue;
-    const int segments = static_cast<int>(p.Keys.size()) - 1;
-    for (int i = 0; i < 256; ++i)
-    {
-      const double t = i / 255.0 * segments;
-      const int k = std::min(static_cast<int>(t), segments - 1);
-      const double f = t - k;
-      for (int c = 0; c < 3; ++c)
-      {
-        const int shift = 16 - 8 * c;
-        const double a = (p.Keys[k] >> shift) & 0xff, b = (p.Keys[k + 1] >> shift) & 0xff;
-        rgba[4 * i + c] = static_cast<unsigned char>(std::lround(a + f * (b - a)));
-      }
-      rgba[4 * i + 3] = 255;
-    }
+    CoolWarm(rgba);
     return true;
   }
-  return false;
+  if (name == "grey")
+  {
+    Grey(rgba);
+    return true;
+  }
+  const auto& maps = ListedMaps();
+  const auto found = maps.find(name);
+  if (found == maps.end())
+    return false;
+  std::memcpy(rgba, found->second.data(), found->second.size());
+  return true;
 }
 
 void vtkThematicColorMap::GetNoDataColor(double rgb[3])

@@ -4,6 +4,7 @@ target_link_libraries(TestThematic PRIVATE
 target_compile_definitions(TestThematic PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
+  URBANLENS_COLORMAP_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../../data/ColorMaps.txt"
   URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 gtest_discover_tests(TestThematic DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS rendering)

@@ -40,6 +40,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdio>
+#include <map>
 #include <cstdlib>
 #include <cmath>
 #include <fstream>
@@ -49,34 +51,112 @@ namespace
 {
 const std::string Temp = URBANLENS_TEMP_DIR;
 
-TEST(ThematicColorMap, PresetsMatchTheirKeyColours)
+// The data file's tables, read here with a parser of the test's own (the
+// oracle for the 256 entries of each listed map).
+std::map<std::string, std::vector<std::array<double, 3>>> ReadListedMaps()
 {
-  EXPECT_EQ(vtkThematicColorMap::GetPresetNames().size(), 6u);
+  std::map<std::string, std::vector<std::array<double, 3>>> maps;
+  std::ifstream in(URBANLENS_COLORMAP_DATA);
+  std::string line, current;
+  while (std::getline(in, line))
+  {
+    if (line.empty() || line[0] == '#')
+      continue;
+    if (line.rfind("map ", 0) == 0)
+    {
+      current = line.substr(4);
+      continue;
+    }
+    std::array<double, 3> rgb;
+    std::sscanf(line.c_str(), "%lf %lf %lf", &rgb[0], &rgb[1], &rgb[2]);
+    maps[current].push_back(rgb);
+  }
+  return maps;
+}
+
+TEST(ThematicColorMap, ListedMapsAreMatplotlibsTables)
+{
+  const auto maps = ReadListedMaps();
+  const char* names[] = { "viridis", "inferno", "plasma", "magma", "cividis" };
+  ASSERT_EQ(maps.size(), 5u);
+  for (const char* name : names)
+  {
+    SCOPED_TRACE(name);
+    const auto found = maps.find(name);
+    ASSERT_NE(found, maps.end());
+    ASSERT_EQ(found->second.size(), 256u);
+    unsigned char t[1024];
+    ASSERT_TRUE(vtkThematicColorMap::GetTable(name, t));
+    int compared = 0;
+    for (int i = 0; i < 256; ++i)
+    {
+      for (int c = 0; c < 3; ++c, ++compared)
+        ASSERT_EQ(t[4 * i + c], static_cast<int>(std::lround(found->second[i][c] * 255.0)))
+          << "entry " << i << " channel " << c;
+      ASSERT_EQ(t[4 * i + 3], 255);
+    }
+    EXPECT_EQ(compared, 768);
+  }
+  // Entries read off matplotlib's _cm_listed.py by hand (x 255, rounded):
+  // the viridis[32] among them.
+  struct Entry
+  {
+    const char* Name;
+    int Index;
+    int Rgb[3];
+  };
+  const Entry known[] = { { "viridis", 32, { 71, 45, 123 } }, { "inferno", 128, { 188, 55, 84 } },
+    { "plasma", 255, { 240, 249, 33 } }, { "magma", 200, { 253, 152, 105 } }, { "cividis", 0, { 0, 34, 78 } },
+    { "cividis", 100, { 101, 104, 112 } } };
+  for (const Entry& e : known)
+  {
+    unsigned char t[1024];
+    ASSERT_TRUE(vtkThematicColorMap::GetTable(e.Name, t));
+    for (int c = 0; c < 3; ++c)
+      EXPECT_EQ(t[4 * e.Index + c], e.Rgb[c]) << e.Name << "[" << e.Index << "] channel " << c;
+  }
+}
+
+TEST(ThematicColorMap, CoolWarmIsMorelandsTable)
+{
+  // Moreland, "Diverging Color Maps for Scientific Visualization" (2009):
+  // his published 33 samples of cool to warm, 8 bits, at k / 32.
+  const int moreland[33][3] = { { 59, 76, 192 }, { 68, 90, 204 }, { 77, 104, 215 }, { 87, 117, 225 },
+    { 98, 130, 234 }, { 108, 142, 241 }, { 119, 154, 247 }, { 130, 165, 251 }, { 141, 176, 254 },
+    { 152, 185, 255 }, { 163, 194, 255 }, { 174, 201, 253 }, { 184, 208, 249 }, { 194, 213, 244 },
+    { 204, 217, 238 }, { 213, 219, 230 }, { 221, 221, 221 }, { 229, 216, 209 }, { 236, 211, 197 },
+    { 241, 204, 185 }, { 245, 196, 173 }, { 247, 187, 160 }, { 247, 177, 148 }, { 247, 166, 135 },
+    { 244, 154, 123 }, { 241, 141, 111 }, { 236, 127, 99 }, { 229, 112, 88 }, { 222, 96, 77 },
+    { 213, 80, 66 }, { 203, 62, 56 }, { 192, 40, 47 }, { 180, 4, 38 } };
   unsigned char t[1024];
+  ASSERT_TRUE(vtkThematicColorMap::GetTable("coolwarm", t));
+  for (int k = 0; k <= 32; ++k)
+  {
+    // The nearest of the 256 entries lies within half an entry of k / 32,
+    // at most one level away along the map; his rounding adds another.
+    const int i = static_cast<int>(std::lround(k * 255.0 / 32.0));
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(t[4 * i + c], moreland[k][c], 2) << "sample " << k << " (entry " << i << ") channel " << c;
+  }
+}
+
+TEST(ThematicColorMap, PresetsAndNoData)
+{
+  const auto names = vtkThematicColorMap::GetPresetNames();
+  EXPECT_EQ(names, (std::vector<std::string>{ "viridis", "inferno", "plasma", "magma", "cividis", "coolwarm", "grey" }));
+  unsigned char t[1024];
+  for (const std::string& n : names)
+    EXPECT_TRUE(vtkThematicColorMap::GetTable(n, t)) << n;
   ASSERT_TRUE(vtkThematicColorMap::GetTable("viridis", t));
-  EXPECT_EQ(t[0], 0x44);
-  EXPECT_EQ(t[1], 0x01);
-  EXPECT_EQ(t[2], 0x54);
-  EXPECT_EQ(t[4 * 255], 0xfd);
-  EXPECT_EQ(t[4 * 255 + 1], 0xe7);
-  EXPECT_EQ(t[4 * 255 + 2], 0x25);
-  // Inside the table too: matplotlib's viridis at 1/4, 1/2, 3/4 (its key
-  // colours, within the rounding of 255 entries), and its lightness rising
-  // all the way (what makes it perceptually ordered).
-  const unsigned char quarter[3][3] = { { 0x3b, 0x52, 0x8b }, { 0x21, 0x91, 0x8c }, { 0x5e, 0xc9, 0x62 } };
-  const int entries[3] = { 64, 128, 191 };
-  for (int q = 0; q < 3; ++q)
-    for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(t[4 * entries[q] + k], quarter[q][k], 2) << "entry " << entries[q] << " channel " << k;
+  // Viridis' lightness rises all the way (what makes it perceptually ordered).
   for (int i = 1; i < 256; ++i)
   {
     auto luma = [&t](int e) { return 0.2126 * t[4 * e] + 0.7152 * t[4 * e + 1] + 0.0722 * t[4 * e + 2]; };
     EXPECT_GE(luma(i), luma(i - 1) - 0.5) << "entry " << i;
   }
-  ASSERT_TRUE(vtkThematicColorMap::GetTable("coolwarm", t));
-  EXPECT_EQ(t[4 * 255], 180);
-  EXPECT_NEAR(t[4 * 128], 0xdd, 2) << "coolwarm's neutral middle";
-  EXPECT_NEAR(t[4 * 128 + 2], 0xdd, 2);
+  ASSERT_TRUE(vtkThematicColorMap::GetTable("grey", t));
+  for (int i = 0; i < 256; ++i)
+    ASSERT_EQ(t[4 * i], i);
   EXPECT_FALSE(vtkThematicColorMap::GetTable("rainbow", t));
   vtkLookupTable* lut = vtkThematicColorMap::NewLookupTable("inferno", 0, 100);
   ASSERT_NE(lut, nullptr);
