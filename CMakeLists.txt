@@ -46,6 +46,7 @@ if (URBANLENS_BUILD_TESTING)
   include(CTest)
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  include(cmake/UrbanLensTesting.cmake)
   set(URBANLENS_DATA_DIR "${CMAKE_SOURCE_DIR}/Data")
   set(URBANLENS_TEST_DATA_DIR "${CMAKE_SOURCE_DIR}/Testing/Data")
 endif ()
@@ -81,7 +82,9 @@ if (URBANLENS_FUZZ)
   add_subdirectory(Testing/Fuzz)
 endif ()
 
-# Exported package: find_package(UrbanLens) gives UrbanLens::IO, UrbanLens::Facades, ...
+# Exported package: find_package(UrbanLens [COMPONENTS IO Facades ...]) gives
+# UrbanLens::IO, UrbanLens::Facades, ...; the components are the modules.
+string(REPLACE "UrbanLens::" "" URBANLENS_COMPONENTS "${_urbanlens_modules}")
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/UrbanLensConfig.cmake.in
   "${CMAKE_BINARY_DIR}/UrbanLensConfig.cmake"
@@ -91,3 +94,5 @@ write_basic_package_version_file("${CMAKE_BINARY_DIR}/UrbanLensConfigVersion.cma
 install(FILES "${CMAKE_BINARY_DIR}/UrbanLensConfig.cmake"
               "${CMAKE_BINARY_DIR}/UrbanLensConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/UrbanLens")
+
+include(cmake/UrbanLensCPack.cmake)

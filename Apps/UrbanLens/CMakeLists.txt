@@ -21,10 +21,10 @@ if (URBANLENS_BUILD_TESTING)
     URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
     URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Baseline"
     URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
-  gtest_discover_tests(TestUrbanLensApp DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS rendering TIMEOUT 120)
+  urbanlens_gtest(TestUrbanLensApp RENDERING TIMEOUT 120)
 
   add_executable(TestCityWindow Testing/Cxx/TestCityWindow.cxx)
   target_link_libraries(TestCityWindow PRIVATE UrbanLensApp Qt5::Test GTest::gtest)
   target_compile_definitions(TestCityWindow PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
-  gtest_discover_tests(TestCityWindow DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS "rendering;cityview" TIMEOUT 120)
+  urbanlens_gtest(TestCityWindow RENDERING TIMEOUT 120)
 endif ()

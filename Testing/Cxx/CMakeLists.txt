@@ -1,3 +1,22 @@
+# The tests that run a rendering command (panorama, solar + panorama, city,
+# bench): found by running `env -u DISPLAY URBANLENS_NO_XVFB=1 ctest -LE
+# rendering`, where each of them fails. A new test of such a command goes
+# into these lists.
+set(_cli_rendering_tests
+  "PanoramaCli.AllBuildingsOf*:PanoramaCli.UnknownBuildingListsValidIds:PanoramaCli.DistrictNeedsABuildingChoice"
+  "PanoramaCli.BadSizesAreRejectedAndNothingIsWritten:PanoramaCli.BuildingWithoutWallsIsAClearError"
+  "PanoramaCli.WithoutDisplayItStartsXvfbItself:*/PanoramaCli.*:SolarCli.*:BenchCli.*"
+  "ReaderCli.DegreesThatAreMetresNeitherCrashNorMisplace")
+set(_hostile_rendering_tests
+  "HostileRaster.ThreeDImageIsRefusedNotWrittenPastItsBuffer:HostileRaster.ThreePageTIFFIsRefusedAsAVolume"
+  "HostileRaster.PNGBombIsRefusedFromItsHeader:HostileRaster.SpecialFiles*"
+  "HostileImage.TruncatedAndHugeTexturesAreWarningsAndThePanoramaIsWritten"
+  "HostileBatch.CollidingIdsGetUniqueNamesAndAWarning:HostileBatch.FailingGBufferLeavesThePreviousSetAndNoTemporary"
+  "HostileBatch.FailedWriteMidBatchStillPrintsOneValidDocument:HostileBatch.JsonStaysUtf8WhateverBytesTheCommandLineHolds"
+  "HostileBatch.KilledBatchKeepsItsReportAndRemovesTemporaries:*/HostileIndex.*")
+string(REPLACE ";" ":" _cli_rendering_tests "${_cli_rendering_tests}")
+string(REPLACE ";" ":" _hostile_rendering_tests "${_hostile_rendering_tests}")
+
 add_executable(TestCommandLine TestCommandLine.cxx)
 target_link_libraries(TestCommandLine PRIVATE JsonCpp::JsonCpp GTest::gtest_main)
 target_compile_definitions(TestCommandLine PRIVATE
@@ -6,7 +25,7 @@ target_compile_definitions(TestCommandLine PRIVATE
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 add_dependencies(TestCommandLine urbanlens)
-gtest_discover_tests(TestCommandLine DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300)
+urbanlens_gtest(TestCommandLine TIMEOUT 300 RENDERING_TESTS "${_cli_rendering_tests}")
 target_include_directories(TestCommandLine PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
 
 add_executable(TestCityCommand TestCityCommand.cxx)
@@ -17,7 +36,7 @@ target_compile_definitions(TestCityCommand PRIVATE
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 add_dependencies(TestCityCommand urbanlens)
 target_include_directories(TestCityCommand PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
-gtest_discover_tests(TestCityCommand DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300 LABELS "cli;rendering;cityview")
+urbanlens_gtest(TestCityCommand RENDERING TIMEOUT 300)
 
 # Hostile input (issue 16): generated corpus, CLI and module level.
 add_executable(TestHostileInput TestHostileInput.cxx)
@@ -29,4 +48,4 @@ target_compile_definitions(TestHostileInput PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 add_dependencies(TestHostileInput urbanlens)
-gtest_discover_tests(TestHostileInput DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300)
+urbanlens_gtest(TestHostileInput TIMEOUT 300 RENDERING_TESTS "${_hostile_rendering_tests}")

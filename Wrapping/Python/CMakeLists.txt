@@ -36,9 +36,9 @@ install(FILES "${_package_dir}/__init__.py"
   DESTINATION "${URBANLENS_PYTHON_DESTINATION}/urbanlens"
   COMPONENT python)
 
-# Where tests and the documentation example find the package of this build.
-set(URBANLENS_PYTHON_BUILD_DIR "${CMAKE_BINARY_DIR}/${URBANLENS_PYTHON_DESTINATION}"
-  CACHE INTERNAL "The build tree's directory holding the urbanlens package")
+# Where tests find the package, in the build tree and below an install prefix.
+set(URBANLENS_PYTHON_BUILD_DIR "${CMAKE_BINARY_DIR}/${URBANLENS_PYTHON_DESTINATION}")
+set(URBANLENS_PYTHON_DESTINATION "${URBANLENS_PYTHON_DESTINATION}" PARENT_SCOPE)
 
 if (URBANLENS_BUILD_TESTING)
   add_subdirectory(Testing)

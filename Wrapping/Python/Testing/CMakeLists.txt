@@ -15,7 +15,7 @@ set(_python_env "PYTHONPATH=${URBANLENS_PYTHON_BUILD_DIR}")
 add_test(NAME Python.Pipeline
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestUrbanLensPython.py" "${URBANLENS_DATA_DIR}")
 set_tests_properties(Python.Pipeline PROPERTIES
-  ENVIRONMENT "${_python_env}" TIMEOUT 300 LABELS "python;rendering")
+  ENVIRONMENT "${_python_env}" TIMEOUT 300)
 
 # The documentation's example, run as a reader would run it, so that it
 # cannot silently stop working.
@@ -23,4 +23,5 @@ add_test(NAME Python.DocumentationExample
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Documentation/python/panorama.py"
     "${URBANLENS_DATA_DIR}/Building_LOD2-EPSG25832.gml" "${CMAKE_BINARY_DIR}/Testing/Temporary/python-example")
 set_tests_properties(Python.DocumentationExample PROPERTIES
-  ENVIRONMENT "${_python_env}" TIMEOUT 300 LABELS "python;rendering")
+  ENVIRONMENT "${_python_env}" TIMEOUT 300)
+urbanlens_test_labels(Python.Pipeline Python.DocumentationExample RENDERING)

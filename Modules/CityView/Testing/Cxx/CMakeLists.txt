@@ -4,7 +4,7 @@ target_link_libraries(TestFocusStyleWeights PRIVATE
   UrbanLens::CityView UrbanLens::Facades UrbanLens::IO VTK::FiltersSources GTest::gtest_main)
 target_include_directories(TestFocusStyleWeights PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../..")
 target_compile_definitions(TestFocusStyleWeights PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
-gtest_discover_tests(TestFocusStyleWeights DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS cityview)
+urbanlens_gtest(TestFocusStyleWeights)
 
 # The pass: GPU weights against the CPU and a ray cast, regression images.
 add_executable(TestMultiStylePass TestMultiStylePass.cxx)
@@ -16,4 +16,4 @@ target_compile_definitions(TestMultiStylePass PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
-gtest_discover_tests(TestMultiStylePass DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS "rendering;cityview")
+urbanlens_gtest(TestMultiStylePass RENDERING)

@@ -4,11 +4,11 @@ target_link_libraries(TestFacadeExtractor PRIVATE
 target_compile_definitions(TestFacadeExtractor PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}")
-gtest_discover_tests(TestFacadeExtractor DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+urbanlens_gtest(TestFacadeExtractor)
 target_include_directories(TestFacadeExtractor PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
 
 add_executable(TestMCOPCameraTable TestMCOPCameraTable.cxx)
 target_link_libraries(TestMCOPCameraTable PRIVATE
   UrbanLens::Facades UrbanLens::IO GTest::gtest_main)
 target_compile_definitions(TestMCOPCameraTable PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
-gtest_discover_tests(TestMCOPCameraTable DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+urbanlens_gtest(TestMCOPCameraTable)

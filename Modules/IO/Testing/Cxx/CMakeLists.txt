@@ -8,7 +8,7 @@ target_link_libraries(TestCityGMLBuildingReader PRIVATE
 target_compile_definitions(TestCityGMLBuildingReader PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}")
-gtest_discover_tests(TestCityGMLBuildingReader DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+urbanlens_gtest(TestCityGMLBuildingReader)
 target_include_directories(TestCityGMLBuildingReader PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
 
 add_executable(TestCityJSONBuildingReader TestCityJSONBuildingReader.cxx)
@@ -16,5 +16,5 @@ target_link_libraries(TestCityJSONBuildingReader PRIVATE UrbanLens::IO GTest::gt
 target_compile_definitions(TestCityJSONBuildingReader PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}")
-gtest_discover_tests(TestCityJSONBuildingReader DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+urbanlens_gtest(TestCityJSONBuildingReader)
 target_include_directories(TestCityJSONBuildingReader PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")

@@ -4,4 +4,4 @@ target_link_libraries(TestPanoramaNavigation PRIVATE
 target_compile_definitions(TestPanoramaNavigation PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
-gtest_discover_tests(TestPanoramaNavigation DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS rendering)
+urbanlens_gtest(TestPanoramaNavigation RENDERING)

@@ -7,10 +7,10 @@ target_compile_definitions(TestThematic PRIVATE
   URBANLENS_COLORMAP_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../../data/ColorMaps.txt"
   URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
-gtest_discover_tests(TestThematic DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS rendering)
+urbanlens_gtest(TestThematic RENDERING)
 
 add_executable(TestFacadeAtlas TestFacadeAtlas.cxx)
 target_link_libraries(TestFacadeAtlas PRIVATE
   UrbanLens::Thematic UrbanLens::Facades UrbanLens::IO GTest::gtest_main)
 target_compile_definitions(TestFacadeAtlas PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
-gtest_discover_tests(TestFacadeAtlas DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+urbanlens_gtest(TestFacadeAtlas)
