@@ -12,6 +12,9 @@ option(BUILD_SHARED_LIBS "Build the UrbanLens modules as shared libraries" ON)
 option(URBANLENS_BUILD_TESTING "Build the test suite" ON)
 option(URBANLENS_BUILD_BENCHMARKS "Build the benchmark programs" OFF)
 option(URBANLENS_FUZZ "Build the libFuzzer targets (clang; see scripts/sanitize.sh)" OFF)
+set(URBANLENS_WRAP_PYTHON AUTO CACHE STRING
+  "Python wrapping (import urbanlens): AUTO builds it when VTK's Python wrapping is installed")
+set_property(CACHE URBANLENS_WRAP_PYTHON PROPERTY STRINGS AUTO ON OFF)
 
 include(GNUInstallDirs)
 # Installed programs find the module libraries beside them.
@@ -43,6 +46,7 @@ if (URBANLENS_BUILD_TESTING)
   include(CTest)
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  include(cmake/UrbanLensTesting.cmake)
   set(URBANLENS_DATA_DIR "${CMAKE_SOURCE_DIR}/Data")
   set(URBANLENS_TEST_DATA_DIR "${CMAKE_SOURCE_DIR}/Testing/Data")
 endif ()
@@ -64,6 +68,11 @@ vtk_module_build(
   SOVERSION           "0"
   TEST_DIRECTORY_NAME "Testing")
 
+include(cmake/UrbanLensWrapPython.cmake)
+if (_urbanlens_wrap_python)
+  add_subdirectory(Wrapping/Python)
+endif ()
+
 add_subdirectory(Apps/urbanlens)
 add_subdirectory(Apps/UrbanLens)
 if (URBANLENS_BUILD_TESTING)
@@ -73,7 +82,9 @@ if (URBANLENS_FUZZ)
   add_subdirectory(Testing/Fuzz)
 endif ()
 
-# Exported package: find_package(UrbanLens) gives UrbanLens::IO, UrbanLens::Facades, ...
+# Exported package: find_package(UrbanLens [COMPONENTS IO Facades ...]) gives
+# UrbanLens::IO, UrbanLens::Facades, ...; the components are the modules.
+string(REPLACE "UrbanLens::" "" URBANLENS_COMPONENTS "${_urbanlens_modules}")
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/UrbanLensConfig.cmake.in
   "${CMAKE_BINARY_DIR}/UrbanLensConfig.cmake"
@@ -83,3 +94,5 @@ write_basic_package_version_file("${CMAKE_BINARY_DIR}/UrbanLensConfigVersion.cma
 install(FILES "${CMAKE_BINARY_DIR}/UrbanLensConfig.cmake"
               "${CMAKE_BINARY_DIR}/UrbanLensConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/UrbanLens")
+
+include(cmake/UrbanLensCPack.cmake)

@@ -26,7 +26,7 @@ if (URBANLENS_BUILD_TESTING)
     URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
     URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Baseline"
     URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
-  gtest_discover_tests(TestUrbanLensApp DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS rendering TIMEOUT 120)
+  urbanlens_gtest(TestUrbanLensApp RENDERING TIMEOUT 120)
 
   # The command line is parsed before any display is opened: --help and an
   # unknown argument must work with DISPLAY unset.
@@ -39,9 +39,11 @@ if (URBANLENS_BUILD_TESTING)
   add_test(NAME UrbanLens.BadCrsWithoutDisplay COMMAND sh -c
     "err=$(env -u DISPLAY -u WAYLAND_DISPLAY \"$0\" x.gml --crs EPSG:99999999 2>&1); rc=$?; test $rc -eq 2 && echo \"$err\" | grep -q \"crs 'EPSG:99999999'\""
     $<TARGET_FILE:UrbanLens>)
+  urbanlens_test_labels(UrbanLens.HelpWithoutDisplay UrbanLens.UnknownArgumentWithoutDisplay
+    UrbanLens.BadCrsWithoutDisplay)
 
   add_executable(TestCityWindow Testing/Cxx/TestCityWindow.cxx)
   target_link_libraries(TestCityWindow PRIVATE UrbanLensApp Qt5::Test GTest::gtest)
   target_compile_definitions(TestCityWindow PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
-  gtest_discover_tests(TestCityWindow DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS "rendering;cityview" TIMEOUT 120)
+  urbanlens_gtest(TestCityWindow RENDERING TIMEOUT 120)
 endif ()
