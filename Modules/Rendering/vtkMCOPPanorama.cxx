@@ -3,7 +3,7 @@
 #include "vtkMCOPCameraTable.h"
 
 #include "vtkActor.h"
-#include "vtkDoubleArray.h"
+#include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -19,6 +19,8 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -96,11 +98,70 @@ int vtkMCOPPanorama::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-int vtkMCOPPanorama::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+namespace
 {
-  // The size comes from the rig's data, known only in RequestData: leave the
-  // whole extent unset here so the pipeline takes the extent we produce.
-  outputVector->GetInformationObject(0)->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+// The image geometry the rig's table asks for: extent, spacing (the pixel
+// size in metres) and origin (so that point (i, j) lies at the centre of
+// pixel (i, j): x along the unrolled façades, y the height in the local
+// frame). The rig's PixelSize and WindowBottom where it has them; a bare
+// camera table gives its first window's height over the panorama's.
+bool ImageGeometry(vtkTable* rig, int extent[6], double spacing[3], double origin[3])
+{
+  int width = 0, height = 0;
+  if (!vtkMCOPCameraTable::GetPanoramaSize(rig, width, height) || width < 1 || height < 1)
+    return false;
+  auto scalar = [rig](const char* name, double& value) {
+    auto* a = vtkDataArray::SafeDownCast(rig->GetFieldData()->GetArray(name));
+    if (a && a->GetNumberOfTuples() > 0)
+      value = a->GetTuple1(0);
+    return a && a->GetNumberOfTuples() > 0;
+  };
+  double px = 0, z0 = 0;
+  if (!scalar("PixelSize", px))
+  {
+    std::vector<vtkMCOPCameraTable::Camera> cameras;
+    std::string error;
+    if (vtkMCOPCameraTable::Read(rig, cameras, error) && !cameras.empty())
+      px = cameras[0].WindowHeight / height;
+  }
+  if (!(px > 0) || !std::isfinite(px))
+    return false;
+  scalar("WindowBottom", z0);
+  const int e[6] = { 0, width - 1, 0, height - 1, 0, 0 };
+  std::copy(e, e + 6, extent);
+  spacing[0] = spacing[1] = spacing[2] = px;
+  origin[0] = 0.5 * px;
+  origin[1] = z0 + 0.5 * px;
+  origin[2] = 0.0;
+  return true;
+}
+}
+
+int vtkMCOPPanorama::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The image size is the rig's data, not its information: bring the rig's
+  // table up to date now (it is small and would be computed for RequestData
+  // anyway) so that downstream filters and writers see the whole extent.
+  vtkAlgorithm* source = this->GetNumberOfInputConnections(1) ? this->GetInputAlgorithm(1, 0) : nullptr;
+  if (!source)
+  {
+    vtkErrorMacro(<< "no camera rig on port 1");
+    return 0;
+  }
+  source->UpdatePiece(0, 1, 0);
+  int extent[6];
+  double spacing[3], origin[3];
+  if (!ImageGeometry(vtkTable::GetData(inputVector[1]), extent, spacing, origin))
+  {
+    vtkErrorMacro(<< "the camera table on port 1 has no PanoramaSize or no cameras (connect vtkMCOPCameraRig)");
+    return 0;
+  }
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  info->Set(vtkDataObject::SPACING(), spacing, 3);
+  info->Set(vtkDataObject::ORIGIN(), origin, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_UNSIGNED_CHAR, 4);
   return 1;
 }
 
@@ -115,11 +176,14 @@ int vtkMCOPPanorama::RequestData(
   vtkPolyData* geometry = vtkPolyData::GetData(inputVector[0]);
   vtkTable* rig = vtkTable::GetData(inputVector[1]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  if (!geometry || !rig || rig->GetNumberOfRows() == 0)
+  int extent[6];
+  double spacing[3], origin[3];
+  if (!geometry || !rig || rig->GetNumberOfRows() == 0 || !ImageGeometry(rig, extent, spacing, origin))
   {
     vtkErrorMacro(<< "needs building geometry on port 0 and a non-empty camera rig on port 1");
     return 0;
   }
+  this->UpdateProgress(0.0);
   vtkRenderWindow* window = this->GetRenderWindow();
   if (!this->Renderer)
   {
@@ -147,9 +211,16 @@ int vtkMCOPPanorama::RequestData(
   }
   this->Pass->SetCameraRig(nullptr);
   this->Mapper->SetInputData(nullptr);
+  // The pass sizes the image from the same table; this places it.
+  output->SetExtent(extent);
+  output->SetSpacing(spacing);
+  output->SetOrigin(origin);
 
   vtkFieldData* fd = output->GetFieldData();
-  fd->PassData(rig->GetFieldData());
+  // Copies, not the rig's arrays: a writer caches ranges in the arrays it
+  // writes, and shared arrays would carry them into the next run's file.
+  fd->Initialize();
+  fd->DeepCopy(rig->GetFieldData());
   vtkNew<vtkIntArray> viewports;
   viewports->SetName("CameraViewports");
   viewports->SetNumberOfComponents(2);
@@ -162,16 +233,12 @@ int vtkMCOPPanorama::RequestData(
     viewports->InsertNextTypedTuple(v);
   }
   fd->AddArray(viewports);
-  auto single = [fd](const char* name, double value) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->InsertNextValue(value);
-    fd->AddArray(a);
-  };
-  single("SetupTime", this->Pass->GetLastSetupTime());
-  single("SynthesisTime", this->Pass->GetLastSynthesisTime());
-  single("ReadBackTime", this->Pass->GetLastReadBackTime());
-  single("TriangleCount", static_cast<double>(this->Pass->GetLastTriangleCount()));
+  // Timings stay out of the output: two runs must write the same file.
+  this->LastSetupTime = this->Pass->GetLastSetupTime();
+  this->LastSynthesisTime = this->Pass->GetLastSynthesisTime();
+  this->LastReadBackTime = this->Pass->GetLastReadBackTime();
+  this->LastTriangleCount = this->Pass->GetLastTriangleCount();
+  this->UpdateProgress(1.0);
   return 1;
 }
 
@@ -183,6 +250,10 @@ void vtkMCOPPanorama::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Background: " << this->Background[0] << " " << this->Background[1] << " "
      << this->Background[2] << "\n";
   os << indent << "RenderWindow: " << this->Window.GetPointer() << "\n";
+  os << indent << "LastSetupTime: " << this->LastSetupTime << " ms\n";
+  os << indent << "LastSynthesisTime: " << this->LastSynthesisTime << " ms\n";
+  os << indent << "LastReadBackTime: " << this->LastReadBackTime << " ms\n";
+  os << indent << "LastTriangleCount: " << this->LastTriangleCount << "\n";
   os << indent << "PanoramaPass:\n";
   this->Pass->PrintSelf(os, indent.GetNextIndent());
 }

@@ -9,9 +9,16 @@
  * (float 3, the reader's local frame), `CameraId` (int, -1 on background),
  * `Normal` (float 3, facing the camera) and `Depth` (float, m along the
  * camera's view direction, NaN on background). Field data: the input's
- * georeference (`Origin`, `SrsName`, ...), `PixelSize`, `CameraViewports`
- * (x0, x1 per camera) and the timings of the run (`SetupTime`,
- * `SynthesisTime`, `ReadBackTime`, ms) and `TriangleCount`.
+ * georeference (`Origin`, `SrsName`, ...), `PixelSize` and `CameraViewports`
+ * (x0, x1 per camera).
+ *
+ * Pipeline: RequestInformation brings the rig on port 1 up to date and
+ * announces the whole extent (0..width-1, 0..height-1, 0..0), the spacing
+ * (the pixel size in metres) and the origin (point (i, j) at the centre of
+ * pixel (i, j): x in metres along the unrolled façades, y the height in the
+ * reader's local frame), so writers and image filters can be connected to
+ * the output port. The output holds no run-dependent values (two runs give
+ * the same bytes); the timings of the last run are GetLastSetupTime() etc.
  *
  * Rendering happens in an off-screen window of its own (or one set with
  * SetRenderWindow()) through vtkPanoramaPass; Debian's VTK needs an X
@@ -64,6 +71,14 @@ public:
   vtkRenderWindow* GetRenderWindow();
   ///@}
 
+  ///@{
+  /** The last run: setup, synthesis and read-back time (ms) and triangles drawn. */
+  double GetLastSetupTime() const { return this->LastSetupTime; }
+  double GetLastSynthesisTime() const { return this->LastSynthesisTime; }
+  double GetLastReadBackTime() const { return this->LastReadBackTime; }
+  vtkIdType GetLastTriangleCount() const { return this->LastTriangleCount; }
+  ///@}
+
   /** The pass doing the work (for its statistics). */
   vtkPanoramaPass* GetPanoramaPass();
 
@@ -81,6 +96,10 @@ private:
   void operator=(const vtkMCOPPanorama&) = delete;
 
   double Background[3] = { 1.0, 1.0, 1.0 };
+  double LastSetupTime = 0.0;
+  double LastSynthesisTime = 0.0;
+  double LastReadBackTime = 0.0;
+  vtkIdType LastTriangleCount = 0;
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkSmartPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkActor> Actor;

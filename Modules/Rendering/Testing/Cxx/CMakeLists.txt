@@ -1,6 +1,7 @@
 add_executable(TestPanorama TestPanorama.cxx)
 target_link_libraries(TestPanorama PRIVATE
-  UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::TestingRendering VTK::RenderingOpenGL2 VTK::IOImage OpenEXR::OpenEXR GTest::gtest_main)
+  UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::TestingRendering VTK::RenderingOpenGL2 VTK::IOImage
+  VTK::IOXML VTK::ImagingCore OpenEXR::OpenEXR GTest::gtest_main)
 target_compile_definitions(TestPanorama PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"

@@ -43,6 +43,9 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUrbanLensPalette.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtkImageExtractComponents.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtkXMLImageDataWriter.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -56,6 +59,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -402,8 +406,8 @@ TEST_P(SlabCulling, ChangesNothingButTheWork)
   EXPECT_LT(worstPosition, 1e-3);
   EXPECT_LT(worstDepth, 1e-3);
   EXPECT_LE(otherNormal, covered / 1000);
-  const double ta = culled.Panorama->GetOutput()->GetFieldData()->GetArray("TriangleCount")->GetTuple1(0);
-  const double tb = all.Panorama->GetOutput()->GetFieldData()->GetArray("TriangleCount")->GetTuple1(0);
+  const double ta = static_cast<double>(culled.Panorama->GetLastTriangleCount());
+  const double tb = static_cast<double>(all.Panorama->GetLastTriangleCount());
   EXPECT_LT(ta * 5, tb) << "culling should emit far fewer triangles (" << ta << " vs " << tb << ")";
 }
 
@@ -446,11 +450,11 @@ TEST(PanoramaPass, HiddenCullingChangesNotOneBitOnTheBerlinDistrict)
       p.Panorama->Update();
       vtkNew<vtkImageData> culled;
       culled->DeepCopy(p.Panorama->GetOutput());
-      drawnWith += static_cast<long long>(culled->GetFieldData()->GetArray("TriangleCount")->GetTuple1(0));
+      drawnWith += p.Panorama->GetLastTriangleCount();
       p.Panorama->SetHiddenCulling(false);
       p.Panorama->Update();
       vtkImageData* all = p.Panorama->GetOutput();
-      drawnWithout += static_cast<long long>(all->GetFieldData()->GetArray("TriangleCount")->GetTuple1(0));
+      drawnWithout += p.Panorama->GetLastTriangleCount();
       ASSERT_EQ(culled->GetNumberOfPoints(), all->GetNumberOfPoints());
       for (const char* name : { "Color", "CameraId", "WorldPosition", "Normal", "Depth" })
       {
@@ -906,5 +910,149 @@ TEST(PanoramaPass, PrintSelfShowsEverySetting)
          "DisplayColor", "Background", "Zoom: 3.5", "Center: 12.25 7.5", "ShowFrustum: On",
          "Markers: 1", "Thematic: array", "ThematicArray: Height", "ThematicRange: -2 9",
          "ColorTable", "Culling: Hidden", "PhotoSize", "LastSynthesisTime" })
+    EXPECT_NE(text.find(setting), std::string::npos) << setting << " missing from\n" << text;
+}
+
+// Extent, spacing, origin and every point array of two images (NaN equal to
+// NaN): the arrays of `expected` must all be in `image`, bit for bit.
+void ExpectSameImage(vtkImageData* expected, vtkImageData* image, const std::string& route)
+{
+  int ea[6], eb[6];
+  expected->GetExtent(ea);
+  image->GetExtent(eb);
+  for (int k = 0; k < 6; ++k)
+    EXPECT_EQ(ea[k], eb[k]) << route << ": extent component " << k;
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_DOUBLE_EQ(expected->GetSpacing()[k], image->GetSpacing()[k]) << route << ": spacing " << k;
+    EXPECT_DOUBLE_EQ(expected->GetOrigin()[k], image->GetOrigin()[k]) << route << ": origin " << k;
+  }
+  vtkPointData* pa = expected->GetPointData();
+  ASSERT_EQ(pa->GetNumberOfArrays(), 5) << route;
+  for (int i = 0; i < pa->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* x = pa->GetArray(i);
+    vtkDataArray* y = image->GetPointData()->GetArray(x->GetName());
+    ASSERT_NE(y, nullptr) << route << ": no " << x->GetName();
+    EXPECT_EQ(x->GetDataType(), y->GetDataType()) << route << ": " << x->GetName();
+    ASSERT_EQ(x->GetNumberOfTuples(), y->GetNumberOfTuples()) << route << ": " << x->GetName();
+    ASSERT_EQ(x->GetNumberOfComponents(), y->GetNumberOfComponents()) << route << ": " << x->GetName();
+    EXPECT_EQ(DifferentValues(x, y), 0) << route << ": " << x->GetName();
+  }
+}
+
+std::string FileBytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The output port works like any VTK source's (issue 15): a writer and an
+// image filter connected to it get the image the SetInputData route gets,
+// with the extent from the rig's PanoramaSize and the pixel size (the rig's
+// PixelSize) as spacing, and the upstream output stays whole.
+TEST(MCOPPanorama, OutputPortFeedsWritersAndFilters)
+{
+  Pipeline p("FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", "", 500);
+  const std::string connected = std::string(URBANLENS_TEMP_DIR) + "/PanoramaConnected.vti";
+  const std::string copied = std::string(URBANLENS_TEMP_DIR) + "/PanoramaCopied.vti";
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputConnection(p.Panorama->GetOutputPort());
+  writer->SetFileName(connected.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+
+  // The independent expectation: the rig's own table.
+  int width = 0, height = 0;
+  ASSERT_TRUE(vtkMCOPCameraTable::GetPanoramaSize(p.Cameras(), width, height));
+  const double pixel = p.Cameras()->GetFieldData()->GetArray("PixelSize")->GetTuple1(0);
+  const double bottom = p.Cameras()->GetFieldData()->GetArray("WindowBottom")->GetTuple1(0);
+  ASSERT_GT(width, 100);
+  vtkImageData* output = p.Panorama->GetOutput();
+  int extent[6];
+  output->GetExtent(extent);
+  EXPECT_EQ(extent[0], 0);
+  EXPECT_EQ(extent[1], width - 1);
+  EXPECT_EQ(extent[2], 0);
+  EXPECT_EQ(extent[3], height - 1);
+  EXPECT_EQ(extent[4], 0);
+  EXPECT_EQ(extent[5], 0);
+  EXPECT_DOUBLE_EQ(output->GetSpacing()[0], pixel);
+  EXPECT_DOUBLE_EQ(output->GetSpacing()[1], pixel);
+  EXPECT_DOUBLE_EQ(output->GetOrigin()[0], 0.5 * pixel);
+  EXPECT_DOUBLE_EQ(output->GetOrigin()[1], bottom + 0.5 * pixel);
+
+  // The SetInputData route: a copy of the output written on its own.
+  vtkNew<vtkImageData> copy;
+  copy->DeepCopy(output);
+  vtkNew<vtkXMLImageDataWriter> copyWriter;
+  copyWriter->SetInputData(copy);
+  copyWriter->SetFileName(copied.c_str());
+  ASSERT_EQ(copyWriter->Write(), 1);
+
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName(connected.c_str());
+  reader->Update();
+  ExpectSameImage(copy, reader->GetOutput(), "connected writer");
+  vtkNew<vtkXMLImageDataReader> copyReader;
+  copyReader->SetFileName(copied.c_str());
+  copyReader->Update();
+  ExpectSameImage(copy, copyReader->GetOutput(), "SetInputData writer");
+
+  // A filter on the port: the alpha channel of Color, pixel by pixel.
+  vtkNew<vtkImageExtractComponents> alpha;
+  alpha->SetInputConnection(p.Panorama->GetOutputPort());
+  alpha->SetComponents(3);
+  alpha->Update();
+  vtkDataArray* a = alpha->GetOutput()->GetPointData()->GetScalars();
+  vtkDataArray* colour = copy->GetPointData()->GetArray("Color");
+  ASSERT_NE(a, nullptr);
+  ASSERT_EQ(a->GetNumberOfTuples(), colour->GetNumberOfTuples());
+  long long differ = 0, covered = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    differ += a->GetTuple1(i) != colour->GetComponent(i, 3);
+    covered += colour->GetComponent(i, 3) != 0;
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_GT(covered, a->GetNumberOfTuples() / 4);
+  // The filter's update left the panorama's own output as it was.
+  ExpectSameImage(copy, p.Panorama->GetOutput(), "panorama after the filter");
+}
+
+// Nothing run-dependent (timings) in the output: rendering again writes the
+// same bytes, while the timings are still there through the accessors.
+TEST(MCOPPanorama, WritingTwiceGivesTheSameBytes)
+{
+  Pipeline p("FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", "", 400);
+  std::string bytes[2];
+  for (int run = 0; run < 2; ++run)
+  {
+    const std::string path = std::string(URBANLENS_TEMP_DIR) + "/PanoramaRun" + std::to_string(run) + ".vti";
+    p.Panorama->Modified(); // render again, not reuse the output
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputConnection(p.Panorama->GetOutputPort());
+    writer->SetFileName(path.c_str());
+    ASSERT_EQ(writer->Write(), 1);
+    bytes[run] = FileBytes(path);
+    EXPECT_GT(p.Panorama->GetLastSynthesisTime(), 0.0);
+    EXPECT_GT(p.Panorama->GetLastTriangleCount(), 0);
+  }
+  ASSERT_GT(bytes[0].size(), 1000u);
+  EXPECT_TRUE(bytes[0] == bytes[1]) << "the two .vti files differ";
+}
+
+TEST(MCOPPanorama, PrintSelfShowsEverySetting)
+{
+  vtkNew<vtkMCOPPanorama> panorama;
+  panorama->SetBackground(0.25, 0.5, 0.75);
+  panorama->SetSlabCulling(false);
+  std::ostringstream out;
+  panorama->Print(out);
+  const std::string text = out.str();
+  for (const char* setting : { "SlabCulling: Off", "HiddenCulling: On", "Background: 0.25 0.5 0.75",
+         "RenderWindow", "LastSetupTime", "LastSynthesisTime", "LastReadBackTime", "LastTriangleCount",
+         "PanoramaPass" })
     EXPECT_NE(text.find(setting), std::string::npos) << setting << " missing from\n" << text;
 }
