@@ -794,6 +794,7 @@ int vtkFacadeExtractor::RequestData(
   Outputs out;
   for (int b = 0; b < numBuildings; ++b)
   {
+    this->UpdateProgress(static_cast<double>(b) / numBuildings);
     const std::string bid = buildingIds->GetValue(b);
     const BuildingCells bc = GatherBuilding(input, cellsOf[b], types, surfaceIds, ringIndex);
     std::vector<Piece> pieces;
@@ -808,6 +809,7 @@ int vtkFacadeExtractor::RequestData(
   }
   out.Finish(input, vtkPolyData::GetData(outputVector, 0), vtkTable::GetData(outputVector, 1),
     vtkPolyData::GetData(outputVector, 2), vtkTable::GetData(outputVector, 3));
+  this->UpdateProgress(1.0);
   return 1;
 }
 

@@ -4,7 +4,8 @@ set(classes
   vtkUrbanLensCRS
   vtkGBufferEXRWriter
   vtkBuildingPolygonBuilder
-  vtkUrbanLensImageReader)
+  vtkUrbanLensImageReader
+  vtkBuildingPartitioner)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}

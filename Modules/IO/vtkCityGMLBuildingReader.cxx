@@ -19,6 +19,7 @@
 #include "vtkUrbanLensCRS.h"
 #include "vtk_expat.h"
 
+#include <sys/stat.h>
 #include <zlib.h>
 
 #include <GeographicLib/LocalCartesian.hpp>
@@ -29,6 +30,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -209,6 +211,7 @@ public:
 
   std::string FileName;
   bool ReadTextures;
+  std::function<void(double)> Progress; // the fraction of the file's bytes parsed
   std::unordered_set<std::string> Wanted; // building/part ids whose geometry is kept; empty: all
 
 private:
@@ -849,6 +852,8 @@ bool Parser::Parse()
   std::vector<char> buffer(1 << 18);
   bool ok = true;
   std::size_t total = 0;
+  struct stat st;
+  const double fileSize = ::stat(this->FileName.c_str(), &st) == 0 ? static_cast<double>(st.st_size) : 0.0;
   while (ok)
   {
     const int got = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()));
@@ -894,6 +899,8 @@ bool Parser::Parse()
       }
       ok = false;
     }
+    if (this->Progress && fileSize > 0)
+      this->Progress(std::min(1.0, static_cast<double>(gzoffset(in)) / fileSize)); // compressed bytes for .gz
     if (last)
     {
       break;
@@ -1394,6 +1401,8 @@ bool vtkCityGMLBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
 {
   Parser parser(this->FileName, this->ReadTextures);
   parser.Wanted.insert(this->BuildingIds.begin(), this->BuildingIds.end());
+  // Parsing is most of the time; building the polygons the last fifth.
+  parser.Progress = [this](double fraction) { this->UpdateProgress(0.8 * fraction); };
   const bool ok = parser.Parse();
   city = std::move(static_cast<ParsedCity&>(parser));
   return ok;
@@ -1414,6 +1423,7 @@ int vtkCityGMLBuildingReader::RequestData(
   this->SkippedPolygons = 0;
   this->Version.clear();
   this->CRS->SetSrsName("");
+  this->UpdateProgress(0.0);
 
   if (!this->FileName || !*this->FileName)
   {
@@ -1951,6 +1961,7 @@ int vtkCityGMLBuildingReader::RequestData(
     textures->InsertNextValue(!image.empty() && image[0] == '/' ? image : dir + image);
   }
   fd->AddArray(textures);
+  this->UpdateProgress(1.0);
   return 1;
 }
 

@@ -1,5 +1,7 @@
 #include "vtkSolarExposure.h"
 
+#include "vtkCommand.h"
+
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFacadeRasters.h"
@@ -185,8 +187,12 @@ bool vtkSolarExposure::Compute()
   double bounds[6];
   this->Geometry->GetBounds(bounds);
   const double reach = 2.0 * std::sqrt(vtkMath::Distance2BetweenPoints(bounds, bounds + 3) + 1.0) + 10.0;
-  for (vtkIdType r = 0; r < this->Facades->GetNumberOfRows(); ++r)
+  const vtkIdType rows = this->Facades->GetNumberOfRows();
+  for (vtkIdType r = 0; r < rows; ++r)
   {
+    // ProgressEvent as vtkAlgorithm::UpdateProgress sends it: the fraction of façades done.
+    double done = static_cast<double>(r) / rows;
+    this->InvokeEvent(vtkCommand::ProgressEvent, &done);
     if (this->BuildingIndex >= 0 && static_cast<int>(bcol->GetTuple1(r)) != this->BuildingIndex)
       continue;
     double c[3], n[3], ri[3], u[3];
@@ -231,6 +237,8 @@ bool vtkSolarExposure::Compute()
     }
     this->Internal->Absolute[r] = raster;
   }
+  double finished = 1.0;
+  this->InvokeEvent(vtkCommand::ProgressEvent, &finished);
   if (this->Internal->Absolute.empty())
   {
     this->ErrorMessage = "solar exposure: no façades selected";
