@@ -7,7 +7,7 @@ packages=(
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev
   libcitygml-dev libcgal-dev libgeographiclib-dev libopenexr-dev libexpat1-dev libjsoncpp-dev libx11-dev libboost-dev
   libproj-dev proj-data zlib1g-dev
-  libgtest-dev libbenchmark-dev libpng-dev libjpeg-dev libutfcpp-dev libgl1-mesa-dev
+  libgtest-dev libbenchmark-dev libpng-dev libjpeg-dev libutfcpp-dev libgl1-mesa-dev libcli11-dev
   clang-14 libclang-rt-14-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
 )

@@ -1,5 +1,7 @@
 #include "CityLoader.h"
 
+#include "Progress.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityJSONBuildingReader.h"
@@ -85,38 +87,26 @@ void MessageCollector::Watch(vtkObject* object)
   object->AddObserver(vtkCommand::WarningEvent, cb);
 }
 
-const char* ReaderOptionsUsage = "[--lod 0-4] [--crs EPSG:N]";
-
-int ParseReaderOption(const std::vector<std::string>& args, std::size_t& i, ReaderOptions& options)
+bool CheckReaderOptions(ReaderOptions& options)
 {
-  const std::string& a = args[i];
-  if (a != "--lod" && a != "--crs")
-    return 0;
-  if (i + 1 >= args.size())
+  if (!options.LodText.empty())
   {
-    std::cerr << "urbanlens: error: " << a << " needs a value\n";
-    return -1;
-  }
-  const std::string& v = args[++i];
-  if (a == "--lod")
-  {
+    const std::string& v = options.LodText;
     if (v.size() != 1 || v[0] < '0' || v[0] > '4')
     {
       std::cerr << "urbanlens: error: --lod must be 0, 1, 2, 3 or 4, not '" << v << "'\n";
-      return -1;
+      return false;
     }
     options.Lod = v[0] - '0';
-    return 1;
   }
   vtkNew<vtkUrbanLensCRS> crs;
-  if (!crs->SetSrsName(v))
+  if (!options.Crs.empty() && !crs->SetSrsName(options.Crs))
   {
-    std::cerr << "urbanlens: error: --crs '" << v
+    std::cerr << "urbanlens: error: --crs '" << options.Crs
               << "' is not a CRS PROJ knows (give EPSG:N, a URN or a name such as CH1903)\n";
-    return -1;
+    return false;
   }
-  options.Crs = v;
-  return 1;
+  return true;
 }
 
 bool CheckModelFile(const std::string& file)
@@ -142,22 +132,31 @@ vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(
   return reader;
 }
 
-bool LoadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
+bool ReadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
 {
   city.Reader = OpenReader(file, city.Options, city.Messages);
-  city.Extractor = vtkSmartPointer<vtkFacadeExtractor>::New();
-  city.Messages.Watch(city.Extractor);
   if (!buildingId.empty())
   {
     city.Reader->AddBuildingId(buildingId);
   }
+  if (city.ProgressOutput)
+    city.ProgressOutput->Watch(city.Reader, "read");
   city.Reader->Update();
   // A fatal reader error leaves no output; any error fails unless keepGoing.
   const bool fatal = city.Reader->GetOutput()->GetNumberOfCells() == 0 && !city.Messages.Errors.empty();
-  if (fatal || (!keepGoing && !city.Messages.Errors.empty()))
+  return !fatal && (keepGoing || city.Messages.Errors.empty());
+}
+
+bool LoadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
+{
+  if (!ReadCity(file, buildingId, keepGoing, city))
   {
     return false;
   }
+  city.Extractor = vtkSmartPointer<vtkFacadeExtractor>::New();
+  city.Messages.Watch(city.Extractor);
+  if (city.ProgressOutput)
+    city.ProgressOutput->Watch(city.Extractor, "facades");
   city.Extractor->SetInputConnection(city.Reader->GetOutputPort());
   city.Extractor->Update();
   return city.Messages.Errors.empty() || keepGoing;

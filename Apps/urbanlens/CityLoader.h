@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+class Progress;
 class vtkCityGMLBuildingReader;
 class vtkFacadeExtractor;
 class vtkObject;
@@ -23,21 +24,17 @@ public:
 };
 
 // Reader settings every command takes: `--lod 0..4` (default: the highest
-// LoD of each building) and `--crs EPSG:N` (overrides the file's srsName).
+// LoD of each building) and `--crs EPSG:N` (overrides the file's srsName),
+// as given (LodText, Crs) until CheckReaderOptions() sets Lod.
 struct ReaderOptions
 {
   int Lod = -1;
+  std::string LodText;
   std::string Crs;
 };
 
-/**
- * When args[i] is a reader option, consumes it and its value and returns 1;
- * returns 0 when it is not one, -1 after printing an error (bad value).
- */
-int ParseReaderOption(const std::vector<std::string>& args, std::size_t& i, ReaderOptions& options);
-
-/** The usage text of the reader options. */
-extern const char* ReaderOptionsUsage;
+/** Checks the values given, sets Lod; false after printing an error line (a bad value). */
+bool CheckReaderOptions(ReaderOptions& options);
 
 struct LoadedCity
 {
@@ -45,6 +42,7 @@ struct LoadedCity
   vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
   vtkSmartPointer<vtkFacadeExtractor> Extractor;
   MessageCollector Messages;
+  Progress* ProgressOutput = nullptr; // where set, reading and extraction report to it
 };
 
 /**
@@ -57,6 +55,12 @@ bool CheckModelFile(const std::string& file);
 /** A reader for `file` (CityJSON or CityGML by extension or content) with the options set, watched by `messages`. */
 vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(
   const std::string& file, const ReaderOptions& options, MessageCollector& messages);
+
+/**
+ * Reads `file` (only `buildingId` when not empty) into city.Reader; false
+ * as LoadCity, without the façade extraction (city.Extractor stays null).
+ */
+bool ReadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city);
 
 /**
  * Reads `file` (only `buildingId` when not empty) and runs the façade

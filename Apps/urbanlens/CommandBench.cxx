@@ -9,7 +9,9 @@
 #include "BenchCity.h"
 #include "BenchmarkStatistics.h"
 #include "CityLoader.h"
+#include "CommandLine.h"
 #include "Commands.h"
+#include "Ranks.h"
 #include "JsonWriter.h"
 
 #include "vtkActor.h"
@@ -513,9 +515,8 @@ bool ReadOnce(const std::string& which, const std::string& file)
   r->Update();
   return r->GetOutput()->GetNumberOfCells() > 0; // VTK's reader knows no CityGML 3.0
 }
-}
 
-int CommandBenchRead(const std::vector<std::string>& args)
+int RunBenchRead(const std::vector<std::string>& args)
 {
   // A third argument "once": the cold read only (big files).
   if (args.size() < 2 || args.size() > 3 || (args[0] != "urbanlens" && args[0] != "vtk") ||
@@ -545,32 +546,17 @@ int CommandBenchRead(const std::vector<std::string>& args)
   return ExitOk;
 }
 
-int CommandBench(const std::vector<std::string>& args, const std::string& self)
+struct BenchOptions
 {
-  bool json = false, quick = false, oursOnly = false;
-  std::string markdown, only;
-  int repeat = 9;
-  for (std::size_t i = 0; i < args.size(); ++i)
-  {
-    if (args[i] == "--json")
-      json = true;
-    else if (args[i] == "--quick")
-      quick = true;
-    else if (args[i] == "--markdown" && i + 1 < args.size())
-      markdown = args[++i];
-    else if (args[i] == "--repeat" && i + 1 < args.size())
-      repeat = std::max(1, std::atoi(args[++i].c_str()));
-    else if (args[i] == "--only" && i + 1 < args.size())
-      only = args[++i];
-    else if (args[i] == "--ours-only")
-      oursOnly = true;
-    else
-    {
-      std::cerr << "urbanlens: error: unexpected argument '" << args[i]
-                << "'\nusage: urbanlens bench [--quick] [--repeat N] [--only TEXT] [--ours-only] [--json] [--markdown FILE]\n";
-      return ExitUsage;
-    }
-  }
+  bool Json = false, Quick = false, OursOnly = false;
+  std::string Markdown, Only, Repeat;
+};
+
+int RunBench(const BenchOptions& options, const std::string& self)
+{
+  const bool json = options.Json, quick = options.Quick, oursOnly = options.OursOnly;
+  const std::string markdown = options.Markdown, only = options.Only;
+  const int repeat = options.Repeat.empty() ? 9 : std::max(1, std::atoi(options.Repeat.c_str()));
   std::string dataDir = URBANLENS_SOURCE_DATA_DIR;
   if (const char* d = std::getenv("URBANLENS_DATA"))
     dataDir = d;
@@ -860,4 +846,32 @@ int CommandBench(const std::vector<std::string>& args, const std::string& self)
     }
   }
   return ExitOk;
+}
+}
+
+Command AddBenchCommand(CLI::App& cli)
+{
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* app = NewCommand(cli, "bench", "benchmarks of the panorama, its scaling and the reader",
+    "Panorama stages (the paper's Table 1) against stock VTK (one render per\n"
+    "facade) and a single-camera render; scaling with cameras and pixels; the\n"
+    "reader against VTK's vtkCityGMLReader. Data from the source tree's Data/\n"
+    "(or $URBANLENS_DATA). See Documentation/benchmarks.md.");
+  app->add_flag("--quick", options->Quick, "one size per model");
+  app->add_option("--repeat", options->Repeat, "repetitions per measurement (default 9)")->type_name("N");
+  app->add_option("--only", options->Only, "only the rows whose model or file name contains TEXT")->type_name("TEXT");
+  app->add_flag("--ours-only", options->OursOnly, "leave out the stock VTK comparisons");
+  app->add_flag("--json", options->Json, "the tables as JSON on stdout");
+  app->add_option("--markdown", options->Markdown, "the tables as Markdown")->type_name("FILE");
+  return { app, [options](const Ranks&) { return RunBench(*options, "/proc/self/exe"); }, true };
+}
+
+Command AddBenchReadCommand(CLI::App& cli)
+{
+  // Internal: one reader measurement in a fresh process (bench runs it).
+  auto args = std::make_shared<std::vector<std::string>>();
+  CLI::App* app = NewCommand(cli, "bench-read", "");
+  app->group(""); // hidden from the help
+  app->add_option("ARGS", *args, "urbanlens|vtk FILE [once]")->expected(-1);
+  return { app, [args](const Ranks&) { return RunBenchRead(*args); }, false };
 }

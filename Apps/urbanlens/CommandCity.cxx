@@ -1,7 +1,9 @@
 // `urbanlens city FILE --focus ID ... -o OUT.png`: the perception-motivated
 // city view (Pan et al. 2013) of a whole file, rendered once.
 #include "CityLoader.h"
+#include "CommandLine.h"
 #include "Commands.h"
+#include "Ranks.h"
 #include "JsonWriter.h"
 #include "OutputFiles.h"
 #include "TempFiles.h"
@@ -67,131 +69,97 @@ int Fail(const std::string& message, int code)
   std::cerr << "urbanlens: error: " << message << "\n";
   return code;
 }
-}
 
-int CommandCity(const std::vector<std::string>& args)
+struct CityOptions
 {
-  std::string file, out, landmarkFile;
-  std::vector<std::string> focus, landmarks;
+  std::string File, Output, LandmarkFile, Metric, Zones, RankZones, Composition, MultiFocus, Size, View,
+    FeatureAngle;
+  std::vector<std::string> Focus, FocusPoints, Landmarks;
+  bool Json = false, KeepGoing = false, ZoneView = false, NoLines = false;
+  ReaderOptions Reader;
+};
+
+int RunCity(CityOptions& options)
+{
+  const std::string file = options.File, out = options.Output, landmarkFile = options.LandmarkFile;
+  std::vector<std::string> focus = options.Focus;
+  std::vector<std::string> landmarks = options.Landmarks;
   std::vector<std::vector<double>> focusPoints;
   int metric = vtkFocusStyleWeights::Ground2D, composition = vtkFocusStyleWeights::PerPoint;
   int multiFocus = vtkFocusStyleWeights::NearestFocus;
   std::vector<double> zones = { 30, 90, 200 }, rankZones = { 3, 10, 30 }, view;
   int width = 1280, height = 960;
   double featureAngle = 30.0;
-  bool json = false, keepGoing = false, zoneView = false, lines = true;
-  ReaderOptions readerOptions;
-  for (std::size_t i = 0; i < args.size(); ++i)
+  const bool json = options.Json, keepGoing = options.KeepGoing, zoneView = options.ZoneView;
+  const bool lines = !options.NoLines;
+  if (!CheckReaderOptions(options.Reader))
+    return ExitUsage;
+  const ReaderOptions readerOptions = options.Reader;
+  for (const std::string& v : options.FocusPoints)
   {
-    const int readerOption = ParseReaderOption(args, i, readerOptions);
-    if (readerOption < 0)
-      return ExitUsage;
-    if (readerOption > 0)
-      continue;
-    const std::string& a = args[i];
-    const bool hasValue = i + 1 < args.size();
-    const std::string v = hasValue ? args[i + 1] : std::string();
-    auto needs = [&]() {
-      if (!hasValue)
-        std::cerr << "urbanlens: error: " << a << " needs a value\n" << Usage << "\n";
-      return hasValue;
-    };
-    if (a == "--json")
-      json = true;
-    else if (a == "--keep-going")
-      keepGoing = true;
-    else if (a == "--zone-view")
-      zoneView = true;
-    else if (a == "--no-lines")
-      lines = false;
-    else if (a == "--focus" || a == "--landmark" || a == "-o" || a == "--output" || a == "--landmarks" ||
-      a == "--focus-point" || a == "--metric" || a == "--zones" || a == "--rank-zones" || a == "--composition" ||
-      a == "--multi-focus" || a == "--size" || a == "--view" || a == "--feature-angle")
-    {
-      if (!needs())
-        return ExitUsage;
-      ++i;
-      std::vector<double> numbers;
-      if (a == "--focus")
-        focus.push_back(v);
-      else if (a == "--landmark")
-        landmarks.push_back(v);
-      else if (a == "-o" || a == "--output")
-        out = v;
-      else if (a == "--landmarks")
-        landmarkFile = v;
-      else if (a == "--focus-point")
-      {
-        if (!ParseList(v, numbers, 3, true))
-          return Fail("--focus-point needs X,Y or X,Y,Z in the file's CRS, not '" + v + "'", ExitUsage);
-        focusPoints.push_back(numbers);
-      }
-      else if (a == "--metric")
-      {
-        const char* names[] = { "3d", "ground", "cityblock", "rank" };
-        metric = -1;
-        for (int m = 0; m < 4; ++m)
-          if (v == names[m])
-            metric = m;
-        if (metric < 0)
-          return Fail("--metric is 3d, ground, cityblock or rank, not '" + v + "'", ExitUsage);
-      }
-      else if (a == "--zones")
-      {
-        if (!ParseList(v, zones, 3) || !(zones[0] >= 0 && zones[0] < zones[1] && zones[1] < zones[2]))
-          return Fail("--zones needs D0,D1,D2 in metres with 0 <= D0 < D1 < D2, not '" + v + "'", ExitUsage);
-      }
-      else if (a == "--rank-zones")
-      {
-        if (!ParseList(v, rankZones, 3) || rankZones[0] < 1 || rankZones[1] < 1 || rankZones[2] < 1 ||
-          rankZones[0] > 1e6 || rankZones[1] > 1e6 || rankZones[2] > 1e6 ||
-          rankZones[0] != std::floor(rankZones[0]) || rankZones[1] != std::floor(rankZones[1]) ||
-          rankZones[2] != std::floor(rankZones[2]))
-          return Fail("--rank-zones needs N0,N1,N2, whole numbers of buildings from 1 to 1000000, not '" + v + "'", ExitUsage);
-      }
-      else if (a == "--composition")
-      {
-        if (v != "point" && v != "building")
-          return Fail("--composition is point or building, not '" + v + "'", ExitUsage);
-        composition = v == "point" ? vtkFocusStyleWeights::PerPoint : vtkFocusStyleWeights::PerBuilding;
-      }
-      else if (a == "--multi-focus")
-      {
-        if (v != "nearest" && v != "inverse")
-          return Fail("--multi-focus is nearest or inverse, not '" + v + "'", ExitUsage);
-        multiFocus = v == "nearest" ? vtkFocusStyleWeights::NearestFocus : vtkFocusStyleWeights::InverseDistance;
-      }
-      else if (a == "--size")
-      {
-        int w = 0, h = 0;
-        char x = 0, rest = 0;
-        if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 16 || h < 16 ||
-          w > 8192 || h > 8192)
-          return Fail("--size needs WxH, 16 to 8192 pixels each, not '" + v + "'", ExitUsage);
-        width = w;
-        height = h;
-      }
-      else if (a == "--view")
-      {
-        if (!ParseList(v, view, 3) || view[1] < -90 || view[1] > 90)
-          return Fail("--view needs AZIMUTH,ELEVATION,DISTANCE (degrees, degrees in -90..90, metres; "
-                      "distance 0 fits the city), not '" + v + "'",
-            ExitUsage);
-      }
-      else if (a == "--feature-angle")
-      {
-        char* end = nullptr;
-        featureAngle = std::strtod(v.c_str(), &end);
-        if (!end || end == v.c_str() || *end || !(featureAngle >= 0 && featureAngle <= 180))
-          return Fail("--feature-angle needs degrees in 0..180, not '" + v + "'", ExitUsage);
-      }
-    }
-    else if (!a.empty() && a[0] == '-')
-      return Fail("unknown option '" + a + "'\n" + Usage, ExitUsage);
-    else if (file.empty())
-      file = a;
-    else
-      return Fail("more than one input file ('" + file + "', '" + a + "')", ExitUsage);
+    std::vector<double> numbers;
+    if (!ParseList(v, numbers, 3, true))
+      return Fail("--focus-point needs X,Y or X,Y,Z in the file's CRS, not '" + v + "'", ExitUsage);
+    focusPoints.push_back(numbers);
+  }
+  if (const std::string& v = options.Metric; !v.empty())
+  {
+    const char* names[] = { "3d", "ground", "cityblock", "rank" };
+    metric = -1;
+    for (int m = 0; m < 4; ++m)
+      if (v == names[m])
+        metric = m;
+    if (metric < 0)
+      return Fail("--metric is 3d, ground, cityblock or rank, not '" + v + "'", ExitUsage);
+  }
+  if (const std::string& v = options.Zones; !v.empty())
+  {
+    if (!ParseList(v, zones, 3) || !(zones[0] >= 0 && zones[0] < zones[1] && zones[1] < zones[2]))
+      return Fail("--zones needs D0,D1,D2 in metres with 0 <= D0 < D1 < D2, not '" + v + "'", ExitUsage);
+  }
+  if (const std::string& v = options.RankZones; !v.empty())
+  {
+    if (!ParseList(v, rankZones, 3) || rankZones[0] < 1 || rankZones[1] < 1 || rankZones[2] < 1 ||
+      rankZones[0] > 1e6 || rankZones[1] > 1e6 || rankZones[2] > 1e6 ||
+      rankZones[0] != std::floor(rankZones[0]) || rankZones[1] != std::floor(rankZones[1]) ||
+      rankZones[2] != std::floor(rankZones[2]))
+      return Fail("--rank-zones needs N0,N1,N2, whole numbers of buildings from 1 to 1000000, not '" + v + "'", ExitUsage);
+  }
+  if (const std::string& v = options.Composition; !v.empty())
+  {
+    if (v != "point" && v != "building")
+      return Fail("--composition is point or building, not '" + v + "'", ExitUsage);
+    composition = v == "point" ? vtkFocusStyleWeights::PerPoint : vtkFocusStyleWeights::PerBuilding;
+  }
+  if (const std::string& v = options.MultiFocus; !v.empty())
+  {
+    if (v != "nearest" && v != "inverse")
+      return Fail("--multi-focus is nearest or inverse, not '" + v + "'", ExitUsage);
+    multiFocus = v == "nearest" ? vtkFocusStyleWeights::NearestFocus : vtkFocusStyleWeights::InverseDistance;
+  }
+  if (const std::string& v = options.Size; !v.empty())
+  {
+    int w = 0, h = 0;
+    char x = 0, rest = 0;
+    if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 16 || h < 16 || w > 8192 ||
+      h > 8192)
+      return Fail("--size needs WxH, 16 to 8192 pixels each, not '" + v + "'", ExitUsage);
+    width = w;
+    height = h;
+  }
+  if (const std::string& v = options.View; !v.empty())
+  {
+    if (!ParseList(v, view, 3) || view[1] < -90 || view[1] > 90)
+      return Fail("--view needs AZIMUTH,ELEVATION,DISTANCE (degrees, degrees in -90..90, metres; "
+                  "distance 0 fits the city), not '" + v + "'",
+        ExitUsage);
+  }
+  if (const std::string& v = options.FeatureAngle; !v.empty())
+  {
+    char* end = nullptr;
+    featureAngle = std::strtod(v.c_str(), &end);
+    if (!end || end == v.c_str() || *end || !(featureAngle >= 0 && featureAngle <= 180))
+      return Fail("--feature-angle needs degrees in 0..180, not '" + v + "'", ExitUsage);
   }
   if (file.empty() || out.empty())
     return Fail(std::string(file.empty() ? "no input file" : "no output (-o OUT.png)") + "\n" + Usage, ExitUsage);
@@ -380,4 +348,43 @@ int CommandCity(const std::vector<std::string>& args)
     w.Finish();
   }
   return ExitOk;
+}
+}
+
+Command AddCityCommand(CLI::App& cli)
+{
+  auto options = std::make_shared<CityOptions>();
+  CLI::App* app = NewCommand(cli, "city", "the perception-motivated city view of the whole file",
+    "The perception-motivated city view (Pan et al. 2013) of the whole file:\n"
+    "Phong near the focus buildings or points, Gooch shading around them, line\n"
+    "drawing far away, blended by distance (zones in metres, or buildings per\n"
+    "zone for the rank metric); landmarks always Phong (ids, a JSON list,\n"
+    "FILE.landmarks.json beside the data, or a generic attribute \"landmark\").\n"
+    "See Documentation/cityview.md.");
+  // Lists given as --focus A --focus B: each occurrence adds.
+  auto each = [](CLI::Option* option) { option->multi_option_policy(CLI::MultiOptionPolicy::TakeAll); };
+  app->add_option("FILE", options->File, "CityGML or CityJSON model");
+  app->add_option("-o,--output", options->Output, "the picture")->type_name("OUT.png");
+  each(app->add_option("--focus", options->Focus, "a focus building (gml:id), repeatable")->type_name("ID"));
+  each(app->add_option("--focus-point", options->FocusPoints, "a focus point in the file's CRS, repeatable")
+         ->type_name("X,Y[,Z]"));
+  each(app->add_option("--landmark", options->Landmarks, "a landmark building (gml:id), repeatable")->type_name("ID"));
+  app->add_option("--landmarks", options->LandmarkFile, "landmark ids as a JSON list")->type_name("FILE.json");
+  app->add_option("--metric", options->Metric, "distance metric (default ground)")->type_name("3d|ground|cityblock|rank");
+  app->add_option("--zones", options->Zones, "zone distances in metres (default 30,90,200)")->type_name("D0,D1,D2");
+  app->add_option("--rank-zones", options->RankZones, "buildings per zone for the rank metric (default 3,10,30)")
+    ->type_name("N0,N1,N2");
+  app->add_option("--composition", options->Composition, "style weights per point or per building (default point)")
+    ->type_name("point|building");
+  app->add_option("--multi-focus", options->MultiFocus, "how several foci combine (default nearest)")
+    ->type_name("nearest|inverse");
+  app->add_option("--size", options->Size, "picture size (default 1280x960)")->type_name("WxH");
+  app->add_option("--view", options->View, "camera (default: fitted)")->type_name("AZIMUTH,ELEVATION,DISTANCE");
+  app->add_flag("--zone-view", options->ZoneView, "colour the zones instead of the styles");
+  app->add_flag("--no-lines", options->NoLines, "no crease lines");
+  app->add_option("--feature-angle", options->FeatureAngle, "crease angle in degrees (default 30)")->type_name("DEG");
+  app->add_flag("--json", options->Json, "a JSON report on stdout");
+  app->add_flag("--keep-going", options->KeepGoing, "render the valid rest of a file with errors");
+  AddReaderOptions(*app, options->Reader);
+  return { app, [options](const Ranks&) { return RunCity(*options); }, true };
 }

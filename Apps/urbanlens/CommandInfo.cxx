@@ -1,6 +1,8 @@
 // `urbanlens info FILE [--building ID] [--json] [--keep-going]`
 #include "CityLoader.h"
+#include "CommandLine.h"
 #include "Commands.h"
+#include "Ranks.h"
 #include "JsonWriter.h"
 
 #include "vtkCityGMLBuildingReader.h"
@@ -119,36 +121,21 @@ void WriteFacades(JsonWriter& w, vtkTable* ft, vtkIdType building)
   }
   w.EndArray();
 }
-}
 
-int CommandInfo(const std::vector<std::string>& args)
+struct InfoOptions
 {
-  std::string file, building;
-  bool json = false, keepGoing = false, facades = false;
-  ReaderOptions readerOptions;
-  for (std::size_t i = 0; i < args.size(); ++i)
-  {
-    if (args[i] == "--json")
-      json = true;
-    else if (args[i] == "--facades")
-      facades = true;
-    else if (args[i] == "--keep-going")
-      keepGoing = true;
-    else if (args[i] == "--building" && i + 1 < args.size())
-      building = args[++i];
-    else if (int r = ParseReaderOption(args, i, readerOptions))
-    {
-      if (r < 0)
-        return ExitUsage;
-    }
-    else if (!args[i].empty() && args[i][0] != '-' && file.empty())
-      file = args[i];
-    else
-    {
-      std::cerr << "urbanlens: error: unexpected argument '" << args[i] << "'\n" << Usage << "\n";
-      return ExitUsage;
-    }
-  }
+  std::string File, Building;
+  bool Json = false, KeepGoing = false, Facades = false;
+  ReaderOptions Reader;
+};
+
+int RunInfo(InfoOptions& options)
+{
+  const std::string file = options.File, building = options.Building;
+  const bool json = options.Json, keepGoing = options.KeepGoing, facades = options.Facades;
+  if (!CheckReaderOptions(options.Reader))
+    return ExitUsage;
+  const ReaderOptions readerOptions = options.Reader;
   if (file.empty())
   {
     std::cerr << "urbanlens: error: no input file\n" << Usage << "\n";
@@ -256,4 +243,21 @@ int CommandInfo(const std::vector<std::string>& args)
               << (sources[b].Derived ? "d" : "") << "\n";
   }
   return ExitOk;
+}
+}
+
+Command AddInfoCommand(CLI::App& cli)
+{
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* app = NewCommand(cli, "info", "what a model holds, per building",
+    "CityGML version, CRS, local origin and, per building, surfaces by type,\n"
+    "facade count, footprint area and height. --facades adds the facade table\n"
+    "(centre, normal, width, heights, footprint arc).");
+  app->add_option("FILE", options->File, "CityGML or CityJSON model");
+  app->add_option("--building", options->Building, "only this building (gml:id)")->type_name("ID");
+  app->add_flag("--facades", options->Facades, "add the facade table of each building");
+  app->add_flag("--json", options->Json, "one JSON document on stdout");
+  app->add_flag("--keep-going", options->KeepGoing, "report the valid rest of a file with errors");
+  AddReaderOptions(*app, options->Reader);
+  return { app, [options](const Ranks&) { return RunInfo(*options); }, false };
 }

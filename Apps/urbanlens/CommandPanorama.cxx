@@ -1,7 +1,9 @@
 // `urbanlens panorama FILE [--building ID | --all] [-o OUT] [--gbuffer OUT.exr]
 //  [--max-size PIXELS] [--near M] [--far M] [--json] [--keep-going]`
 #include "CityLoader.h"
+#include "CommandLine.h"
 #include "Commands.h"
+#include "Ranks.h"
 #include "JsonWriter.h"
 #include "OutputFiles.h"
 #include "TempFiles.h"
@@ -18,6 +20,7 @@
 #include "vtkMCOPPanorama.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkXMLImageDataWriter.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
@@ -26,6 +29,7 @@
 #include "vtkFacadeRasters.h"
 #include "vtkThematicColorMap.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -86,100 +90,89 @@ std::vector<std::string> UniqueNames(const std::vector<std::string>& ids, std::v
   }
   return names;
 }
+
+// DIR/index.json of a batch on several ranks: the file, the number of ranks
+// and one entry per building (its outputs and rank), written complete or not at all.
+bool WriteBatchIndex(const std::string& path, const std::string& file, int ranks,
+  const std::vector<std::string>& entries, std::string& error)
+{
+  std::string document =
+    "{\"file\": " + JsonWriter::Escape(file) + ", \"ranks\": " + std::to_string(ranks) + ", \"buildings\": [";
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    document += (k ? ",\n  " : "\n  ") + entries[k];
+  document += "\n]}\n";
+  const std::string temporary = path + TemporarySuffix() + ".json";
+  if (!WriteBytes(temporary, path, reinterpret_cast<const unsigned char*>(document.data()), document.size(), error))
+    return false;
+  if (std::rename(temporary.c_str(), path.c_str()) == 0)
+    return true;
+  error = path + ": cannot write: " + std::strerror(errno);
+  std::remove(temporary.c_str());
+  return false;
 }
 
-int CommandPanorama(const std::vector<std::string>& args)
+struct PanoramaOptions
 {
-  std::string file, building, out, gbuffer, thematic, thematicArray, panoramaRaster, colormap = "viridis";
+  std::string File, Building, Output, GBuffer, Thematic, ThematicArray, PanoramaRaster;
+  std::string Colormap = "viridis", MaxSize, Near, Far;
+  std::vector<std::string> Range;
+  std::string ProgressMode;
+  bool All = false, Json = false, KeepGoing = false;
+  ReaderOptions Reader;
+};
+
+int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
+{
+  std::string file = options.File, building = options.Building, out = options.Output, gbuffer = options.GBuffer;
+  const std::string thematic = options.Thematic, thematicArray = options.ThematicArray,
+                    panoramaRaster = options.PanoramaRaster, colormap = options.Colormap;
   double rangeMin = 0.0, rangeMax = 1.0;
-  bool all = false, json = false, keepGoing = false;
+  const bool all = options.All, json = options.Json, keepGoing = options.KeepGoing;
   double maxSize = 2048, nearDistance = 1.0, farDistance = -1.0;
-  ReaderOptions readerOptions;
-  for (std::size_t i = 0; i < args.size(); ++i)
+  unsigned char probe[1024];
+  if (!vtkThematicColorMap::GetTable(colormap, probe))
   {
-    const std::string& a = args[i];
-    auto value = [&](std::string& v) {
-      if (i + 1 >= args.size())
-        return false;
-      v = args[++i];
-      return true;
-    };
-    std::string v;
-    if (a == "--all")
-      all = true;
-    else if (a == "--json")
-      json = true;
-    else if (a == "--keep-going")
-      keepGoing = true;
-    else if (a == "--building" && value(building))
-      ;
-    else if ((a == "-o" || a == "--output") && value(out))
-      ;
-    else if (a == "--gbuffer" && value(gbuffer))
-      ;
-    else if (a == "--thematic" && value(thematic))
-      ;
-    else if (a == "--thematic-array" && value(thematicArray))
-      ;
-    else if (a == "--panorama-raster" && value(panoramaRaster))
-      ;
-    else if (a == "--colormap" && value(colormap))
-    {
-      unsigned char probe[1024];
-      if (!vtkThematicColorMap::GetTable(colormap, probe))
-      {
-        std::cerr << "urbanlens: error: unknown colour map '" << colormap << "' (viridis, inferno, plasma, cividis, coolwarm, grey)\n";
-        return ExitUsage;
-      }
-    }
-    else if (a == "--range" && i + 2 < args.size())
-    {
-      if (!ParseNumber(args[i + 1], rangeMin) || !ParseNumber(args[i + 2], rangeMax) || rangeMax <= rangeMin)
-      {
-        std::cerr << "urbanlens: error: --range needs MIN MAX with MIN < MAX\n";
-        return ExitUsage;
-      }
-      i += 2;
-    }
-    else if (a == "--max-size" && value(v))
-    {
-      if (!ParseNumber(v, maxSize) || maxSize < 1 || maxSize != std::floor(maxSize) || maxSize > 1e6)
-      {
-        std::cerr << "urbanlens: error: --max-size must be a positive whole number of pixels, not '" << v << "'\n";
-        return ExitUsage;
-      }
-    }
-    else if (a == "--near" && value(v))
-    {
-      if (!ParseNumber(v, nearDistance) || nearDistance <= 0)
-      {
-        std::cerr << "urbanlens: error: --near must be a distance > 0 m, not '" << v << "'\n";
-        return ExitUsage;
-      }
-    }
-    else if (a == "--far" && value(v))
-    {
-      if (v == "auto")
-        farDistance = -1;
-      else if (!ParseNumber(v, farDistance) || farDistance < 0)
-      {
-        std::cerr << "urbanlens: error: --far must be a distance >= 0 m or 'auto', not '" << v << "'\n";
-        return ExitUsage;
-      }
-    }
-    else if (int r = ParseReaderOption(args, i, readerOptions))
-    {
-      if (r < 0)
-        return ExitUsage;
-    }
-    else if (!a.empty() && a[0] != '-' && file.empty())
-      file = a;
-    else
-    {
-      std::cerr << "urbanlens: error: unexpected argument '" << a << "'\n" << Usage << "\n";
-      return ExitUsage;
-    }
+    std::cerr << "urbanlens: error: unknown colour map '" << colormap << "' (viridis, inferno, plasma, cividis, coolwarm, grey)\n";
+    return ExitUsage;
   }
+  if (!options.Range.empty() &&
+    (options.Range.size() != 2 || !ParseNumber(options.Range[0], rangeMin) ||
+      !ParseNumber(options.Range[1], rangeMax) || rangeMax <= rangeMin))
+  {
+    std::cerr << "urbanlens: error: --range needs MIN MAX with MIN < MAX\n";
+    return ExitUsage;
+  }
+  const std::string& v = options.MaxSize;
+  if (!v.empty() && (!ParseNumber(v, maxSize) || maxSize < 1 || maxSize != std::floor(maxSize) || maxSize > 1e6))
+  {
+    std::cerr << "urbanlens: error: --max-size must be a positive whole number of pixels, not '" << v << "'\n";
+    return ExitUsage;
+  }
+  if (!options.Near.empty() && (!ParseNumber(options.Near, nearDistance) || nearDistance <= 0))
+  {
+    std::cerr << "urbanlens: error: --near must be a distance > 0 m, not '" << options.Near << "'\n";
+    return ExitUsage;
+  }
+  if (!options.Far.empty() && options.Far != "auto" && (!ParseNumber(options.Far, farDistance) || farDistance < 0))
+  {
+    std::cerr << "urbanlens: error: --far must be a distance >= 0 m or 'auto', not '" << options.Far << "'\n";
+    return ExitUsage;
+  }
+  Progress::Mode progressMode;
+  if (!CheckReaderAndProgress(options.Reader, options.ProgressMode, progressMode))
+    return ExitUsage;
+  const ReaderOptions readerOptions = options.Reader;
+  Progress progress(progressMode);
+  // One building: OUT.png, OUT.vti (the image with every G-buffer array) or,
+  // as before, a name without extension (PNG); anything else is refused.
+  const std::string format = all ? std::string(".png") : LowerExtension(out);
+  if (format != ".png" && format != ".vti" && !format.empty())
+  {
+    std::cerr << "urbanlens: error: " << out << ": unknown output format '" << format
+              << "' (give OUT.png or OUT.vti)\n";
+    return ExitUsage;
+  }
+  const bool vti = format == ".vti";
   if (file.empty())
   {
     std::cerr << "urbanlens: error: no input file\n" << Usage << "\n";
@@ -196,6 +189,7 @@ int CommandPanorama(const std::vector<std::string>& args)
     return ExitBadInput;
   LoadedCity city;
   city.Options = readerOptions;
+  city.ProgressOutput = &progress;
   const bool ok = LoadCity(file, "", keepGoing, city);
   if (!ok)
   {
@@ -336,18 +330,66 @@ int CommandPanorama(const std::vector<std::string>& args)
     panorama->GetPanoramaPass()->SetColorTable(table);
     panorama->GetPanoramaPass()->SetThematicRange(rangeMin, rangeMax);
   }
-  if (all && json)
+  // Under mpirun the buildings are dealt out round robin; rank 0 merges the
+  // reports (in building order, each with the rank that rendered it) and
+  // writes the batch's index. One process streams its report as before.
+  const bool streamed = ranks.Size() == 1;
+  std::vector<std::string> reports, indexEntries; // "BUILDING-ORDER\tJSON", this rank's
+  auto ordered = [](std::size_t c, const std::string& text) {
+    char key[24];
+    std::snprintf(key, sizeof(key), "%012zu\t", c);
+    return key + text;
+  };
+  if (all && json && streamed)
     std::cout << "[" << std::flush;
-  // Every exit from here on closes the streamed array: one valid document.
-  auto finish = [all, json](int code) {
-    if (all && json)
+  // Every exit from here on is collective and closes the report: one valid
+  // document, one index, whichever rank failed.
+  auto finish = [&](int code) {
+    code = ranks.WorstCode(code);
+    std::vector<std::string> merged = ranks.GatherToRoot(reports), index = ranks.GatherToRoot(indexEntries);
+    if (all && ranks.Rank() == 0)
+    {
+      std::sort(merged.begin(), merged.end());
+      std::sort(index.begin(), index.end());
+      auto text = [](const std::string& entry) { return entry.substr(entry.find('\t') + 1); };
+      if (json && !streamed)
+      {
+        std::cout << "[";
+        for (std::size_t k = 0; k < merged.size(); ++k)
+          std::cout << (k ? ",\n" : "\n") << text(merged[k]);
+      }
+      // The index merges what the ranks wrote; one process leaves DIR as before.
+      std::vector<std::string> entries;
+      for (const std::string& entry : index)
+        entries.push_back(text(entry));
+      std::string error;
+      if (!streamed && !WriteBatchIndex(out + "/index.json", file, ranks.Size(), entries, error))
+      {
+        std::cerr << "urbanlens: error: " << error << "\n";
+        code = std::max(code, static_cast<int>(ExitFailure));
+      }
+    }
+    if (all && json && (streamed || ranks.Rank() == 0))
       std::cout << "\n]\n" << std::flush;
     return code;
   };
+  long share = 0, done = 0;
+  for (std::size_t c = 0; c < chosen.size(); ++c)
+    share += ranks.Owns(c);
   for (std::size_t c = 0; c < chosen.size(); ++c)
   {
+    if (!ranks.Owns(c))
+      continue;
     const vtkIdType b = chosen[c];
     const std::string id = chosenIds[c];
+    // Counted when the building is done with, whichever way the body leaves.
+    struct StepWhenDone
+    {
+      Progress& Output;
+      long Done, Total;
+      const std::string& Item;
+      ~StepWhenDone() { this->Output.Step("panorama", this->Done, this->Total, this->Item); }
+    } stepWhenDone{ progress, ++done, share, id };
     const auto start = std::chrono::steady_clock::now();
     city.Messages.Errors.clear();
     if (buildings->GetValueByName(b, "Facades").ToInt() == 0)
@@ -387,17 +429,19 @@ int CommandPanorama(const std::vector<std::string>& args)
     }
     printWarnings();
     vtkImageData* image = panorama->GetOutput();
-    const std::string png = all ? out + "/" + names[c] + ".png" : out;
+    const std::string picture = all ? out + "/" + names[c] + ".png" : out;
     std::string exr;
     if (!gbuffer.empty())
       exr = all ? gbuffer + "/" + names[c] + ".exr" : gbuffer;
-    // The PNG and the EXR are one set: both are written to temporary names
-    // and renamed only when both are complete, so a failure leaves the
-    // previous pair (or nothing), never a new PNG beside a stale EXR.
-    const std::string pngTemporary = png + TemporarySuffix() + ".png";
+    // The picture (PNG or VTI) and the EXR are one set: both are written to
+    // temporary names and renamed only when both are complete, so a failure
+    // leaves the previous pair (or nothing), never a new PNG beside a stale EXR.
+    const std::string imageTemporary = picture + TemporarySuffix() + (vti ? ".vti" : ".png");
     const std::string exrTemporary = exr + TemporarySuffix() + ".exr";
     std::string error;
-    if (!WritePNG(image, pngTemporary, png, error))
+    vtkNew<vtkXMLImageDataWriter> vtiWriter;
+    vtiWriter->SetInputData(image);
+    if (vti ? !WriteVTKXML(vtiWriter, imageTemporary, picture, error) : !WritePNG(image, imageTemporary, picture, error))
     {
       std::cerr << "urbanlens: error: " << error << "\n";
       return finish(ExitFailure);
@@ -411,22 +455,32 @@ int CommandPanorama(const std::vector<std::string>& args)
       writer->Write();
       if (*writer->GetLastError())
       {
-        std::remove(pngTemporary.c_str());
+        std::remove(imageTemporary.c_str());
         std::remove(exrTemporary.c_str());
         PrintMessages(city.Messages);
         return finish(ExitFailure);
       }
     }
     if ((!exr.empty() && std::rename(exrTemporary.c_str(), exr.c_str()) != 0) ||
-      std::rename(pngTemporary.c_str(), png.c_str()) != 0)
+      std::rename(imageTemporary.c_str(), picture.c_str()) != 0)
     {
-      std::cerr << "urbanlens: error: " << png << ": cannot write: " << std::strerror(errno) << "\n";
-      std::remove(pngTemporary.c_str());
+      std::cerr << "urbanlens: error: " << picture << ": cannot write: " << std::strerror(errno) << "\n";
+      std::remove(imageTemporary.c_str());
       std::remove(exrTemporary.c_str());
       return finish(ExitFailure);
     }
     const double total =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (all)
+    {
+      std::ostringstream entry;
+      JsonWriter w(entry);
+      w.BeginObject().Value("building", id).Value(vti ? "vti" : "png", picture);
+      if (!exr.empty())
+        w.Value("exr", exr);
+      w.Value("rank", ranks.Rank()).EndObject();
+      indexEntries.push_back(ordered(c, entry.str()));
+    }
     vtkFieldData* fd = image->GetFieldData();
     auto field = [fd](const char* name) {
       auto* a = vtkDataArray::SafeDownCast(fd->GetArray(name));
@@ -445,33 +499,76 @@ int CommandPanorama(const std::vector<std::string>& args)
       w.Value("cameras", static_cast<long long>(cameras));
       w.Value("width", dims[0]).Value("height", dims[1]);
       w.Value("pixel_size_m", field("PixelSize"));
-      w.Value("triangles", static_cast<long long>(field("TriangleCount")));
+      w.Value("triangles", static_cast<long long>(panorama->GetLastTriangleCount()));
       w.BeginObject("timings_ms")
-        .Value("setup", field("SetupTime"))
-        .Value("synthesis", field("SynthesisTime"))
-        .Value("readback", field("ReadBackTime"))
+        .Value("setup", panorama->GetLastSetupTime())
+        .Value("synthesis", panorama->GetLastSynthesisTime())
+        .Value("readback", panorama->GetLastReadBackTime())
         .Value("total", total)
         .EndObject();
-      w.BeginObject("outputs").Value("png", png);
+      w.BeginObject("outputs").Value(vti ? "vti" : "png", picture);
       if (!exr.empty())
         w.Value("exr", exr);
       w.EndObject();
+      w.Value("rank", ranks.Rank());
       w.EndObject();
-      if (all)
+      if (all && streamed)
       {
         std::cout << (firstEntry ? "\n" : ",\n") << jsonText.str() << std::flush;
         firstEntry = false;
       }
+      else if (all)
+        reports.push_back(ordered(c, jsonText.str()));
     }
     else
     {
+      progress.EndLine(); // the report starts its own line, not after the bar
       std::cout << id << ": " << cameras << " cameras, " << dims[0] << " x " << dims[1] << " px, "
-                << field("PixelSize") << " m/px, synthesis " << field("SynthesisTime")
-                << " ms, read-back " << field("ReadBackTime") << " ms -> " << png
+                << field("PixelSize") << " m/px, synthesis " << panorama->GetLastSynthesisTime()
+                << " ms, read-back " << panorama->GetLastReadBackTime() << " ms -> " << picture
                 << (exr.empty() ? "" : " + " + exr) << "\n";
     }
   }
   if (json && !all)
     std::cout << jsonText.str() << "\n";
   return finish(inputProblem ? ExitBadInput : failures ? ExitFailure : ExitOk);
+}
+}
+
+Command AddPanoramaCommand(CLI::App& cli)
+{
+  auto options = std::make_shared<PanoramaOptions>();
+  CLI::App* app = NewCommand(cli, "panorama", "the multi-perspective panorama of a building's facades",
+    "The multi-perspective panorama of a building's facades (one orthographic\n"
+    "camera per facade, side by side) as PNG, or as VTK image data (.vti) with\n"
+    "the colour and every G-buffer array (WorldPosition, CameraId, Normal,\n"
+    "Depth; spacing = the pixel size in metres), and its G-buffers as OpenEXR.\n"
+    "With --all, OUT and --gbuffer are directories (one file per building).\n"
+    "Thematic colouring (see Documentation/thematic.md): --thematic,\n"
+    "--thematic-array or --panorama-raster with --colormap (viridis, inferno,\n"
+    "plasma, cividis, coolwarm, grey) and --range; NaN = no data, grey stripes.");
+  app->add_option("FILE", options->File, "CityGML or CityJSON model");
+  app->add_option("--building", options->Building, "the building (gml:id)")->type_name("ID");
+  app->add_flag("--all", options->All, "every building, one file each");
+  app->add_option("-o,--output", options->Output, "OUT.png or OUT.vti; with --all a directory (default panoramas)")
+    ->type_name("OUT");
+  app->add_option("--gbuffer", options->GBuffer, "G-buffers as OpenEXR (with --all a directory)")
+    ->type_name("OUT.exr|DIR");
+  app->add_option("--max-size", options->MaxSize, "the panorama's longest side (default 2048)")->type_name("PIXELS");
+  app->add_option("--near", options->Near, "metres kept in front of each facade (default 1)")->type_name("M");
+  app->add_option("--far", options->Far, "metres behind it (default auto: the building's depth + 1)")->type_name("M|auto");
+  app->add_option("--thematic", options->Thematic, "colour by the rasters of this index (solar's index.json)")
+    ->type_name("INDEX.json");
+  app->add_option("--thematic-array", options->ThematicArray, "colour by a point or cell array of the geometry")
+    ->type_name("NAME");
+  app->add_option("--panorama-raster", options->PanoramaRaster, "colour by one raster in panorama space")
+    ->type_name("FILE");
+  app->add_option("--colormap", options->Colormap, "colour map of the thematic value (default viridis)")
+    ->type_name("NAME");
+  app->add_option("--range", options->Range, "values mapped to the colour map's ends")->expected(2)->type_name("MIN MAX");
+  app->add_flag("--json", options->Json, "a JSON report on stdout (with --all one object a line)");
+  app->add_flag("--keep-going", options->KeepGoing, "render the valid rest of a file with errors");
+  AddProgressOption(*app, options->ProgressMode);
+  AddReaderOptions(*app, options->Reader);
+  return { app, [options](const Ranks& ranks) { return RunPanorama(*options, ranks); }, true };
 }

@@ -1,7 +1,9 @@
 // `urbanlens solar FILE [--building ID] [--resolution M] [--step MINUTES]
 //  [--no-shadows] -o DIR [--json]`
 #include "CityLoader.h"
+#include "CommandLine.h"
 #include "Commands.h"
+#include "Ranks.h"
 #include "JsonWriter.h"
 #include "TempFiles.h"
 
@@ -24,61 +26,42 @@ namespace
 {
 const char* Usage = "usage: urbanlens solar FILE [--building ID] [--resolution M] [--step MINUTES] "
                     "[--no-shadows] -o DIR [--json]";
+
+struct SolarOptions
+{
+  std::string File, Building, Output, Resolution, Step, ProgressMode;
+  bool NoShadows = false, Json = false;
+  ReaderOptions Reader;
+};
+
+// A number in [lo, hi] from `text`; false for anything else.
+bool NumberIn(const std::string& text, double& value, double lo, double hi)
+{
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end && *end == '\0' && std::isfinite(value) && value >= lo && value <= hi;
 }
 
-int CommandSolar(const std::vector<std::string>& args)
+int RunSolar(SolarOptions& options)
 {
-  std::string file, building, out;
+  const std::string file = options.File, building = options.Building, out = options.Output;
   double resolution = 1.0, step = 60.0;
-  bool shadows = true, json = false;
-  ReaderOptions readerOptions;
-  for (std::size_t i = 0; i < args.size(); ++i)
+  const bool shadows = !options.NoShadows, json = options.Json;
+  if (!options.Resolution.empty() && !NumberIn(options.Resolution, resolution, 0.05, 100))
   {
-    const std::string& a = args[i];
-    auto number = [&](double& v, double lo, double hi) {
-      char* end = nullptr;
-      if (i + 1 >= args.size())
-        return false;
-      v = std::strtod(args[++i].c_str(), &end);
-      return end && *end == '\0' && std::isfinite(v) && v >= lo && v <= hi;
-    };
-    if (a == "--building" && i + 1 < args.size())
-      building = args[++i];
-    else if ((a == "-o" || a == "--output") && i + 1 < args.size())
-      out = args[++i];
-    else if (a == "--resolution")
-    {
-      if (!number(resolution, 0.05, 100))
-      {
-        std::cerr << "urbanlens: error: --resolution must be 0.05..100 m\n";
-        return ExitUsage;
-      }
-    }
-    else if (a == "--step")
-    {
-      if (!number(step, 1, 240))
-      {
-        std::cerr << "urbanlens: error: --step must be 1..240 minutes\n";
-        return ExitUsage;
-      }
-    }
-    else if (a == "--no-shadows")
-      shadows = false;
-    else if (a == "--json")
-      json = true;
-    else if (int r = ParseReaderOption(args, i, readerOptions))
-    {
-      if (r < 0)
-        return ExitUsage;
-    }
-    else if (!a.empty() && a[0] != '-' && file.empty())
-      file = a;
-    else
-    {
-      std::cerr << "urbanlens: error: unexpected argument '" << a << "'\n" << Usage << "\n";
-      return ExitUsage;
-    }
+    std::cerr << "urbanlens: error: --resolution must be 0.05..100 m\n";
+    return ExitUsage;
   }
+  if (!options.Step.empty() && !NumberIn(options.Step, step, 1, 240))
+  {
+    std::cerr << "urbanlens: error: --step must be 1..240 minutes\n";
+    return ExitUsage;
+  }
+  Progress::Mode progressMode;
+  if (!CheckReaderAndProgress(options.Reader, options.ProgressMode, progressMode))
+    return ExitUsage;
+  const ReaderOptions readerOptions = options.Reader;
+  Progress progress(progressMode);
   if (file.empty() || out.empty())
   {
     std::cerr << "urbanlens: error: " << (file.empty() ? "no input file" : "no output directory (-o DIR)") << "\n"
@@ -90,6 +73,7 @@ int CommandSolar(const std::vector<std::string>& args)
     return ExitBadInput;
   LoadedCity city;
   city.Options = readerOptions;
+  city.ProgressOutput = &progress;
   if (!LoadCity(file, "", false, city))
   {
     PrintMessages(city.Messages);
@@ -120,12 +104,14 @@ int CommandSolar(const std::vector<std::string>& args)
   solar->SetResolution(resolution);
   solar->SetTimeStepMinutes(step);
   solar->SetShadows(shadows);
+  progress.Watch(solar, "solar");
   const auto t0 = std::chrono::steady_clock::now();
   if (!solar->Compute())
   {
     std::cerr << "urbanlens: error: " << file << ": " << solar->GetErrorMessage() << "\n";
     return ExitBadInput;
   }
+  progress.EndLine();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ::mkdir(out.c_str(), 0755);
   RemoveTemporariesOnSignal(out); // a killed run leaves no *.part* raster
@@ -154,4 +140,24 @@ int CommandSolar(const std::vector<std::string>& args)
               << "/index.json\n";
   }
   return ExitOk;
+}
+}
+
+Command AddSolarCommand(CLI::App& cli)
+{
+  auto options = std::make_shared<SolarOptions>();
+  CLI::App* app = NewCommand(cli, "solar", "annual direct solar irradiation of every facade",
+    "Annual direct solar irradiation of every facade (clear sky, NOAA sun\n"
+    "positions, shadows of all buildings by ray casting), as EXR rasters with\n"
+    "an index.json that `panorama --thematic` reads.");
+  app->add_option("FILE", options->File, "CityGML or CityJSON model");
+  app->add_option("-o,--output", options->Output, "output directory (rasters and index.json)")->type_name("DIR");
+  app->add_option("--building", options->Building, "only this building's facades (gml:id)")->type_name("ID");
+  app->add_option("--resolution", options->Resolution, "raster cell size, 0.05..100 m (default 1)")->type_name("M");
+  app->add_option("--step", options->Step, "time step, 1..240 minutes (default 60)")->type_name("MINUTES");
+  app->add_flag("--no-shadows", options->NoShadows, "leave out the shadows of the other buildings");
+  app->add_flag("--json", options->Json, "a JSON summary on stdout");
+  AddProgressOption(*app, options->ProgressMode);
+  AddReaderOptions(*app, options->Reader);
+  return { app, [options](const Ranks&) { return RunSolar(*options); }, false };
 }

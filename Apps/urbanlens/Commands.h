@@ -1,16 +1,33 @@
-// The CLI's sub-commands; each returns the process exit code.
+// The CLI's sub-commands. Each command's file declares its own options on a
+// CLI11 sub-command (one Add* function per command) and runs it once parsed.
 #ifndef Commands_h
 #define Commands_h
 
+#include <functional>
 #include <string>
-#include <vector>
 
-int CommandInfo(const std::vector<std::string>& args);
-int CommandPanorama(const std::vector<std::string>& args);
-int CommandBench(const std::vector<std::string>& args, const std::string& self);
-int CommandBenchRead(const std::vector<std::string>& args);
-int CommandSolar(const std::vector<std::string>& args);
-int CommandCity(const std::vector<std::string>& args);
+namespace CLI
+{
+class App;
+}
+class Ranks;
+
+// A parsed command: what runs it (on every MPI rank of the run, most
+// commands doing all the work on each), returning the process exit code.
+struct Command
+{
+  CLI::App* App = nullptr;
+  std::function<int(const Ranks&)> Run;
+  bool NeedsDisplay = false; // renders: an X display is made sure of first
+};
+
+Command AddInfoCommand(CLI::App& cli);
+Command AddPanoramaCommand(CLI::App& cli);
+Command AddSolarCommand(CLI::App& cli);
+Command AddCityCommand(CLI::App& cli);
+Command AddExportCommand(CLI::App& cli);
+Command AddBenchCommand(CLI::App& cli);
+Command AddBenchReadCommand(CLI::App& cli);
 
 // Exit codes shared by all commands.
 enum ExitCode

@@ -2,10 +2,15 @@
 
 #include "TempFiles.h"
 
+#include "vtkErrorCode.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkXMLWriter.h"
+#include "vtkXMLWriterBase.h"
+#include "vtksys/Directory.hxx"
+#include "vtksys/SystemTools.hxx"
 
 #include <cerrno>
 #include <cstdio>
@@ -61,16 +66,103 @@ bool WritePNG(vtkImageData* image, const std::string& temporary, const std::stri
   return WriteBytes(temporary, shown, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()), error);
 }
 
+namespace
+{
+// A complete temporary takes the asked name; on failure it is removed.
+bool RenameInPlace(const std::string& temporary, const std::string& path, std::string& error)
+{
+  if (std::rename(temporary.c_str(), path.c_str()) == 0)
+    return true;
+  error = path + ": cannot write: " + std::strerror(errno);
+  std::remove(temporary.c_str());
+  return false;
+}
+}
+
 bool WritePNGAtomically(vtkImageData* image, const std::string& path, std::string& error)
 {
   const std::string temporary = path + TemporarySuffix() + ".png";
-  if (!WritePNG(image, temporary, path, error))
-    return false;
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+  return WritePNG(image, temporary, path, error) && RenameInPlace(temporary, path, error);
+}
+
+bool WriteVTKXML(vtkXMLWriter* writer, const std::string& temporary, const std::string& shown, std::string& error)
+{
+  writer->WriteToOutputStringOn();
+  if (writer->Write() != 1 || writer->GetErrorCode() != 0)
   {
-    error = path + ": cannot write: " + std::strerror(errno);
-    std::remove(temporary.c_str());
+    error = shown + ": cannot encode ." + writer->GetDefaultFileExtension() + " (" +
+      vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()) + ")";
     return false;
   }
+  const std::string bytes = writer->GetOutputString();
+  writer->WriteToOutputStringOff();
+  return WriteBytes(
+    temporary, shown, reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), error);
+}
+
+std::string LowerExtension(const std::string& path)
+{
+  return vtksys::SystemTools::LowerCase(
+    vtksys::SystemTools::GetFilenameLastExtension(vtksys::SystemTools::GetFilenameName(path)));
+}
+
+namespace
+{
+// Moves every entry of `from` into `to`, replacing what is there under the
+// same name (an older export's folder of pieces included).
+bool MoveEntries(const std::string& from, const std::string& to, const std::string& shown, std::string& error)
+{
+  vtksys::Directory entries;
+  if (!entries.Load(from))
+  {
+    error = shown + ": cannot write: " + std::strerror(errno);
+    return false;
+  }
+  for (unsigned long k = 0; k < entries.GetNumberOfFiles(); ++k)
+  {
+    const std::string name = entries.GetFile(k);
+    if (name == "." || name == "..")
+      continue;
+    const std::string target = to + "/" + name;
+    if (vtksys::SystemTools::FileIsDirectory(target))
+      vtksys::SystemTools::RemoveADirectory(target);
+    if (std::rename((from + "/" + name).c_str(), target.c_str()) != 0)
+    {
+      error = shown + ": cannot write: " + std::strerror(errno);
+      return false;
+    }
+  }
   return true;
+}
+}
+
+bool WriteVTKAtomically(vtkXMLWriterBase* writer, const std::string& path, std::string& error)
+{
+  if (auto* single = vtkXMLWriter::SafeDownCast(writer))
+  {
+    if (single->IsA("vtkXMLCompositeDataWriter") == 0)
+    {
+      const std::string temporary = path + TemporarySuffix() + LowerExtension(path);
+      return WriteVTKXML(single, temporary, path, error) && RenameInPlace(temporary, path, error);
+    }
+  }
+  // A composite writes a file and a folder of pieces named after it: both
+  // are made in a temporary folder beside `path`, then moved.
+  std::string folder = vtksys::SystemTools::GetFilenamePath(path);
+  if (folder.empty())
+    folder = ".";
+  const std::string name = vtksys::SystemTools::GetFilenameName(path);
+  const std::string temporary = folder + "/" + name + TemporarySuffix();
+  if (!vtksys::SystemTools::MakeDirectory(temporary))
+  {
+    error = path + ": cannot write: " + std::strerror(errno);
+    return false;
+  }
+  writer->SetFileName((temporary + "/" + name).c_str());
+  const bool written = writer->Write() == 1 && writer->GetErrorCode() == 0;
+  if (!written)
+    error = path + ": cannot write (" + vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()) + ")";
+  const bool moved = written && MoveEntries(temporary, folder, path, error);
+  vtksys::SystemTools::RemoveADirectory(temporary);
+  return moved;
 }

@@ -7,6 +7,8 @@
 #include <string>
 
 class vtkImageData;
+class vtkXMLWriter;
+class vtkXMLWriterBase;
 
 /**
  * Bytes written to `path` with the OS's own error on failure (VTK's writers
@@ -21,5 +23,22 @@ bool WritePNG(vtkImageData* image, const std::string& temporary, const std::stri
 
 /** The PNG written beside `path` under a temporary name and renamed when complete. */
 bool WritePNGAtomically(vtkImageData* image, const std::string& path, std::string& error);
+
+/**
+ * The XML file of `writer` (a single-file VTK XML writer, its input set),
+ * made in memory and written to `temporary`; messages name `shown`.
+ */
+bool WriteVTKXML(vtkXMLWriter* writer, const std::string& temporary, const std::string& shown, std::string& error);
+
+/**
+ * `path` written by `writer` (its input set): a single-file format (.vtp,
+ * .vti) beside `path` under a temporary name; a composite (.vtm, .vtpc: the
+ * file plus the folder of pieces VTK puts beside it) in a temporary folder.
+ * Either is moved in place only when complete.
+ */
+bool WriteVTKAtomically(vtkXMLWriterBase* writer, const std::string& path, std::string& error);
+
+/** The lower-case last extension of `path` (".png"), empty when it has none. */
+std::string LowerExtension(const std::string& path);
 
 #endif

@@ -1,110 +1,97 @@
 // urbanlens: the headless command-line front end of UrbanLens.
 #include "CityLoader.h"
+#include "CommandLine.h"
 #include "Commands.h"
 #include "Display.h"
+#include "Ranks.h"
+#include "UrbanLensVersion.h"
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
 
 namespace
 {
-const char* Help = R"(urbanlens - explore CityGML buildings
-
-usage: urbanlens COMMAND [options]
-
-commands:
-  info FILE [--building ID] [--json] [--keep-going]
-      CityGML version, CRS, local origin and, per building, surfaces by
-      type, facade count, footprint area and height. --facades adds the
-      facade table (centre, normal, width, heights, footprint arc).
-  panorama FILE [--building ID | --all] [-o OUT.png|DIR] [--gbuffer OUT.exr|DIR]
-           [--max-size PIXELS] [--near M] [--far M] [--json] [--keep-going]
-      The multi-perspective panorama of a building's facades (one
-      orthographic camera per facade, side by side) as PNG, and its
-      G-buffers (position, camera id, normal, depth) as OpenEXR. With --all,
-      OUT and --gbuffer are directories (one file per building).
-      --near: metres kept in front of each facade (default 1);
-      --far: metres behind it (default auto: the building's depth + 1).
-      --thematic INDEX.json | --thematic-array NAME | --panorama-raster FILE
-      [--colormap NAME] [--range MIN MAX]: colour the facades by their
-      thematic rasters (see Documentation/thematic.md), by a point or cell
-      array of the geometry, or by one raster in panorama space (colour
-      maps: viridis, inferno, plasma, cividis, coolwarm, grey; NaN = no
-      data, grey stripes).
-
-  solar FILE [--building ID] [--resolution M] [--step MINUTES] [--no-shadows] -o DIR [--json]
-      Annual direct solar irradiation of every facade (clear sky, NOAA sun
-      positions, shadows of all buildings by ray casting), as EXR rasters
-      with an index.json that `panorama --thematic` reads.
-  city FILE --focus ID [--focus ID ...] [--focus-point X,Y[,Z]] [--landmark ID ...]
-       [--landmarks FILE.json] [--metric 3d|ground|cityblock|rank] [--zones D0,D1,D2]
-       [--rank-zones N0,N1,N2] [--composition point|building] [--multi-focus nearest|inverse]
-       [--size WxH] [--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--no-lines]
-       [--feature-angle DEG] -o OUT.png [--json]
-      The perception-motivated city view (Pan et al. 2013) of the whole file:
-      Phong near the focus buildings or points, Gooch shading around them,
-      line drawing far away, blended by distance (zones in metres, or
-      buildings per zone for the rank metric); landmarks always Phong
-      (ids, a JSON list, FILE.landmarks.json beside the data, or a generic
-      attribute "landmark"). See Documentation/cityview.md.
-  bench [--quick] [--repeat N] [--json] [--markdown FILE]
-      Benchmarks: panorama stages (the paper's Table 1) against stock VTK
-      (one render per facade) and a single-camera render; scaling with
-      cameras and pixels; the reader against VTK's vtkCityGMLReader.
-      Data from the source tree's Data/ (or $URBANLENS_DATA).
-
-reader options (info, panorama, solar):
+const char* Footer = R"(reader options (info, panorama, solar, city, export):
   --lod 0-4      read this LoD (default: the highest each building has)
   --crs EPSG:N   use this CRS instead of the file's srsName (any EPSG code,
                  URN or name such as CH1903)
   FILE may be CityGML (.gml, .xml, .citygml, also .gz) or CityJSON (.json).
 
+urbanlens COMMAND --help describes a command and all its options.
 exit codes: 0 ok, 2 bad command line, 3 bad input file, 4 rendering/writing failed.
 )";
 }
 
 int main(int argc, char* argv[])
 {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help")
+  // Before the parse: MPI may take its own arguments out of argv.
+  Ranks ranks(&argc, &argv);
+  CLI::App cli("urbanlens - explore CityGML buildings", "urbanlens");
+  cli.set_version_flag("--version", std::string("urbanlens ") + URBANLENS_VERSION);
+  cli.footer(Footer);
+  cli.require_subcommand(1);
+  std::vector<Command> commands = { AddInfoCommand(cli), AddPanoramaCommand(cli), AddSolarCommand(cli),
+    AddCityCommand(cli), AddExportCommand(cli), AddBenchCommand(cli), AddBenchReadCommand(cli) };
+
+  const std::string first = argc > 1 ? argv[1] : "";
+  if (argc < 2 || first == "help")
   {
-    std::cout << Help;
-    return args.empty() ? ExitUsage : ExitOk;
+    std::cout << cli.help();
+    return argc < 2 ? ExitUsage : ExitOk;
   }
-  InstallCliOutputWindow();
-  const std::string command = args[0];
-  args.erase(args.begin());
-  if (command == "info")
+  bool known = first[0] == '-';
+  for (const Command& command : commands)
+    known = known || command.App->get_name() == first;
+  if (!known)
   {
-    return CommandInfo(args);
+    std::cerr << "urbanlens: error: unknown command '" << first << "' (try urbanlens --help)\n";
+    return ExitUsage;
   }
-  if (command == "panorama")
+  try
   {
-    if (!EnsureDisplay(argc, argv))
+    cli.parse(argc, argv);
+  }
+  catch (const CLI::CallForHelp&)
+  {
+    std::cout << cli.help();
+    return ExitOk;
+  }
+  catch (const CLI::CallForAllHelp&)
+  {
+    std::cout << cli.help("", CLI::AppFormatMode::All);
+    return ExitOk;
+  }
+  catch (const CLI::CallForVersion& version)
+  {
+    std::cout << version.what() << "\n";
+    return ExitOk;
+  }
+  catch (const CLI::ParseError& error)
+  {
+    std::cerr << "urbanlens: error: " << error.what() << " (try urbanlens "
+              << (cli.get_subcommands().empty() ? "" : cli.get_subcommands()[0]->get_name() + " ") << "--help)\n";
+    return ExitUsage;
+  }
+  for (const Command& command : commands)
+  {
+    if (!command.App->parsed())
+      continue;
+    const std::vector<std::string> extra = command.App->remaining();
+    if (!extra.empty())
+    {
+      std::cerr << "urbanlens: error: unexpected argument '" << extra[0] << "' (try urbanlens "
+                << command.App->get_name() << " --help)\n";
+      return ExitUsage;
+    }
+    InstallCliOutputWindow();
+    // A rank cannot restart itself under xvfb-run: each needs its display.
+    if (ranks.Size() > 1)
+      ::setenv("URBANLENS_NO_XVFB", "1", 1);
+    if (command.NeedsDisplay && !EnsureDisplay(argc, argv))
       return ExitFailure;
-    return CommandPanorama(args);
+    return command.Run(ranks);
   }
-  if (command == "bench")
-  {
-    if (!EnsureDisplay(argc, argv))
-      return ExitFailure;
-    return CommandBench(args, "/proc/self/exe");
-  }
-  if (command == "city")
-  {
-    if (!EnsureDisplay(argc, argv))
-      return ExitFailure;
-    return CommandCity(args);
-  }
-  if (command == "solar")
-  {
-    return CommandSolar(args);
-  }
-  if (command == "bench-read") // internal: one reader measurement in a fresh process
-  {
-    return CommandBenchRead(args);
-  }
-  std::cerr << "urbanlens: error: unknown command '" << command << "' (try urbanlens --help)\n";
-  return ExitUsage;
+  return ExitUsage; // require_subcommand(1) leaves no other way here
 }

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -357,4 +358,163 @@ TEST(ReaderCli, CrsOptionOverridesTheFile)
   EXPECT_EQ(r.Code, 2);
   EXPECT_NE(r.Err.find("--crs 'EPSG:99999999' is not a CRS PROJ knows"), std::string::npos) << r.Err;
 }
+}
+
+// Every command answers --help on stdout with exit 0, naming every option it
+// takes (the options are declared once, in the command's own file).
+TEST(Cli, EveryCommandHasHelp)
+{
+  const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+    { "info", { "--building", "--facades", "--json", "--keep-going", "--lod", "--crs" } },
+    { "panorama", { "--building", "--all", "--output", "--gbuffer", "--max-size", "--near", "--far", "--thematic",
+                    "--thematic-array", "--panorama-raster", "--colormap", "--range", "--json", "--keep-going",
+                    "--lod", "--crs" } },
+    { "solar", { "--building", "--resolution", "--step", "--no-shadows", "--output", "--json", "--lod", "--crs" } },
+    { "city", { "--focus", "--focus-point", "--landmark", "--landmarks", "--metric", "--zones", "--rank-zones",
+                "--composition", "--multi-focus", "--size", "--view", "--zone-view", "--no-lines",
+                "--feature-angle", "--output", "--json", "--keep-going", "--lod", "--crs" } },
+    { "export", { "--output", "--building", "--keep-going", "--lod", "--crs" } },
+    { "bench", { "--quick", "--repeat", "--only", "--ours-only", "--json", "--markdown" } },
+  };
+  const Result top = Urbanlens("--help");
+  ASSERT_EQ(top.Code, 0) << top.Err;
+  for (const auto& command : commands)
+  {
+    EXPECT_NE(top.Out.find("\n  " + command.first + " "), std::string::npos) << command.first << " not in\n" << top.Out;
+    for (const std::string& flag : { std::string("--help"), std::string("-h") })
+    {
+      const Result r = Urbanlens(command.first + " " + flag);
+      EXPECT_EQ(r.Code, 0) << command.first << " " << flag << ": " << r.Err;
+      EXPECT_TRUE(r.Err.empty()) << r.Err;
+      EXPECT_NE(r.Out.find("Usage: urbanlens " + command.first), std::string::npos) << r.Out;
+      for (const std::string& option : command.second)
+        EXPECT_NE(r.Out.find(option), std::string::npos) << command.first << " --help lacks " << option;
+    }
+  }
+}
+
+TEST(Cli, VersionIsTheProjectVersion)
+{
+  const Result r = Urbanlens("--version");
+  EXPECT_EQ(r.Code, 0) << r.Err;
+  EXPECT_EQ(r.Out, std::string("urbanlens ") + URBANLENS_PROJECT_VERSION + "\n");
+}
+
+// Unknown options, values missing and unknown commands: one line, exit 2.
+TEST(Cli, BadCommandLinesAreUsageErrors)
+{
+  const std::string model = Data("CityGML_v2.gml");
+  struct Case
+  {
+    std::string Args, Says;
+  };
+  for (const Case& c : { Case{ "info " + model + " --bogus", "unexpected argument '--bogus'" },
+         Case{ "panorama " + model + " --bogus 3", "unexpected argument '--bogus'" },
+         Case{ "solar " + model + " -o x --frobnicate", "unexpected argument '--frobnicate'" },
+         Case{ "export " + model + " -o x.vtp extra.gml", "unexpected argument 'extra.gml'" },
+         Case{ "export " + model, "--output is required" },
+         Case{ "panorama " + model + " --max-size", "--max-size" },
+         Case{ "panorama " + model + " --range 1", "--range" }, Case{ "frobnicate", "unknown command 'frobnicate'" } })
+  {
+    const Result r = Urbanlens(c.Args);
+    EXPECT_EQ(r.Code, 2) << c.Args << "\n" << r.Err;
+    EXPECT_NE(r.Err.find(c.Says), std::string::npos) << c.Args << "\n" << r.Err;
+    EXPECT_EQ(r.Err.rfind("urbanlens: error: ", 0), 0u) << r.Err;
+    EXPECT_EQ(std::count(r.Err.begin(), r.Err.end(), '\n'), 1) << r.Err;
+  }
+}
+
+// --progress json: one object a line on stderr. Every stage's fractions rise
+// to 1, and the batch counts each building once, in order, with its id (the
+// ids and their number from the --json report on stdout).
+TEST(ProgressCli, JsonLinesForEveryStageAndEveryBuilding)
+{
+  const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_progress_all";
+  const Result r = Urbanlens(
+    "panorama " + Data("berlin_open_data_sample_data.citygml") + " --all -o '" + dir + "' --max-size 64 --json --progress json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const Json::Value report = Parse(r.Out);
+  ASSERT_EQ(report.size(), 61u);
+  std::map<std::string, std::vector<double>> fractions;
+  std::vector<std::string> items;
+  std::istringstream lines(r.Err);
+  std::string line;
+  while (std::getline(lines, line))
+  {
+    ASSERT_EQ(line.find('\r'), std::string::npos) << "a bar on a pipe: " << line;
+    if (line.rfind("urbanlens: ", 0) == 0)
+      continue; // warnings of the reader
+    ASSERT_EQ(line.rfind("{", 0), 0u) << line;
+    const Json::Value v = Parse(line);
+    const double f = v["fraction"].asDouble();
+    EXPECT_GE(f, 0.0) << line;
+    EXPECT_LE(f, 1.0) << line;
+    EXPECT_TRUE(v["elapsed_s"].isNumeric()) << line;
+    fractions[v["stage"].asString()].push_back(f);
+    if (v["stage"].asString() == "panorama")
+    {
+      items.push_back(v["item"].asString());
+      EXPECT_EQ(v["done"].asInt(), static_cast<int>(items.size())) << line;
+      EXPECT_EQ(v["total"].asInt(), 61) << line;
+    }
+  }
+  for (const char* stage : { "read", "facades", "panorama" })
+  {
+    const std::vector<double>& f = fractions[stage];
+    // Steps between the ends: a stage that reports only 0 and 1 is no progress.
+    EXPECT_GE(std::count_if(f.begin(), f.end(), [](double x) { return x > 0 && x < 1; }), 3) << stage;
+    EXPECT_TRUE(std::is_sorted(f.begin(), f.end())) << stage;
+    ASSERT_FALSE(f.empty()) << stage;
+    EXPECT_EQ(f.back(), 1.0) << stage;
+  }
+  ASSERT_EQ(items.size(), 61u);
+  for (Json::ArrayIndex b = 0; b < report.size(); ++b)
+    EXPECT_EQ(items[b], report[b]["building"].asString()) << b;
+}
+
+TEST(ProgressCli, SolarReportsItsFacades)
+{
+  const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_progress_solar";
+  const Result r = Urbanlens("solar " + Data("CityGML_v2.gml") + " --step 240 -o '" + dir + "' --progress json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  std::vector<double> solar;
+  std::istringstream lines(r.Err);
+  std::string line;
+  while (std::getline(lines, line))
+    if (line.rfind("{", 0) == 0 && Parse(line)["stage"].asString() == "solar")
+      solar.push_back(Parse(line)["fraction"].asDouble());
+  EXPECT_GE(std::count_if(solar.begin(), solar.end(), [](double x) { return x > 0 && x < 1; }), 3) << r.Err;
+  ASSERT_FALSE(solar.empty()) << r.Err;
+  EXPECT_TRUE(std::is_sorted(solar.begin(), solar.end()));
+  EXPECT_EQ(solar.back(), 1.0);
+  const Result bad = Urbanlens("solar " + Data("CityGML_v2.gml") + " -o '" + dir + "' --progress loud");
+  EXPECT_EQ(bad.Code, 2);
+  EXPECT_NE(bad.Err.find("--progress is auto, bar, json or none, not 'loud'"), std::string::npos) << bad.Err;
+}
+
+// The bar (count and ETA) is drawn only when stderr is a terminal: a pseudo
+// terminal from script(1) gets it, a pipe gets none.
+TEST(ProgressCli, BarOnlyOnATerminal)
+{
+  const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_progress_bar";
+  const std::string args = "panorama " + Data("lod2_buildings_v3.gml") + " --all -o '" + dir + "' --max-size 64";
+  const Result piped = Urbanlens(args);
+  ASSERT_EQ(piped.Code, 0) << piped.Err;
+  EXPECT_EQ(piped.Err.find('\r'), std::string::npos) << piped.Err;
+  EXPECT_EQ(piped.Err.find("ETA"), std::string::npos) << piped.Err;
+
+  const std::string typescript = std::string(URBANLENS_TEMP_DIR) + "/cli_progress_bar.txt";
+  const std::string inner = "'" + std::string(URBANLENS_EXECUTABLE) + "' " + args + " >/dev/null";
+  std::string quoted; // inner as one single-quoted shell word
+  for (char c : inner)
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  const int status = std::system(("script -qec '" + quoted + "' '" + typescript + "' >/dev/null 2>&1").c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  std::ifstream in(typescript);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string tty = text.str();
+  EXPECT_NE(tty.find("\rpanorama ["), std::string::npos) << tty.substr(0, 2000);
+  EXPECT_NE(tty.find(" 100/100 "), std::string::npos) << tty.substr(0, 2000);
+  EXPECT_NE(tty.find("ETA "), std::string::npos) << tty.substr(0, 2000);
 }

@@ -1,0 +1,145 @@
+// `urbanlens export FILE -o OUT.vtp|OUT.vtm|OUT.vtpc [--building ID] [--keep-going]`:
+// the reader's polygons with every array in VTK's own XML formats.
+#include "CityLoader.h"
+#include "CommandLine.h"
+#include "Commands.h"
+#include "Ranks.h"
+#include "OutputFiles.h"
+#include "TempFiles.h"
+
+#include "vtkBuildingPartitioner.h"
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkInformation.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPartitionedDataSetCollection.h"
+#include "vtkPolyData.h"
+#include "vtkXMLMultiBlockDataWriter.h"
+#include "vtkXMLPartitionedDataSetCollectionWriter.h"
+#include "vtkXMLPolyDataWriter.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <iostream>
+
+namespace
+{
+struct ExportOptions
+{
+  std::string File, Output, Building, ProgressMode;
+  bool KeepGoing = false;
+  ReaderOptions Reader;
+};
+
+// The collection as a multiblock with one polydata block per building,
+// named by its gml:id: what ParaView's block selector and .vtm readers show.
+vtkSmartPointer<vtkMultiBlockDataSet> BlocksOf(vtkPartitionedDataSetCollection* buildings)
+{
+  auto blocks = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  blocks->SetNumberOfBlocks(buildings->GetNumberOfPartitionedDataSets());
+  for (unsigned int b = 0; b < buildings->GetNumberOfPartitionedDataSets(); ++b)
+  {
+    blocks->SetBlock(b, buildings->GetPartition(b, 0));
+    if (buildings->HasMetaData(b) && buildings->GetMetaData(b)->Has(vtkCompositeDataSet::NAME()))
+      blocks->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), buildings->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()));
+  }
+  return blocks;
+}
+
+int RunExport(ExportOptions& options)
+{
+  Progress::Mode progressMode;
+  if (!CheckReaderAndProgress(options.Reader, options.ProgressMode, progressMode))
+    return ExitUsage;
+  Progress progress(progressMode);
+  const std::string format = LowerExtension(options.Output);
+  if (format != ".vtp" && format != ".vtm" && format != ".vtpc")
+  {
+    std::cerr << "urbanlens: error: " << options.Output << ": unknown output format '" << format
+              << "' (give OUT.vtp, OUT.vtm or OUT.vtpc)\n";
+    return ExitUsage;
+  }
+  // By type before the reader opens it: a FIFO would block forever.
+  if (!CheckModelFile(options.File))
+    return ExitBadInput;
+  LoadedCity city;
+  city.Options = options.Reader;
+  city.ProgressOutput = &progress;
+  if (!ReadCity(options.File, options.Building, options.KeepGoing, city))
+  {
+    PrintMessages(city.Messages);
+    return ExitBadInput;
+  }
+  PrintMessages(city.Messages); // the warnings of a successful read
+  vtkPolyData* polygons = city.Reader->GetOutput();
+  if (polygons->GetNumberOfCells() == 0)
+  {
+    std::cerr << "urbanlens: error: " << options.File << ": "
+              << (options.Building.empty() ? "has no building polygons" : "no building '" + options.Building + "'")
+              << "\n";
+    return ExitBadInput;
+  }
+  std::string folder = vtksys::SystemTools::GetFilenamePath(options.Output);
+  RemoveTemporariesOnSignal(folder.empty() ? "." : folder);
+
+  vtkSmartPointer<vtkXMLWriterBase> writer;
+  vtkNew<vtkBuildingPartitioner> partitioner;
+  city.Messages.Watch(partitioner);
+  progress.Watch(partitioner, "partition");
+  if (format == ".vtp")
+  {
+    auto single = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    single->SetInputData(polygons);
+    writer = single;
+  }
+  else
+  {
+    partitioner->SetInputConnection(city.Reader->GetOutputPort());
+    partitioner->Update();
+    if (format == ".vtm")
+    {
+      auto blocks = vtkSmartPointer<vtkXMLMultiBlockDataWriter>::New();
+      blocks->SetInputData(BlocksOf(partitioner->GetOutput()));
+      writer = blocks;
+    }
+    else
+    {
+      auto collection = vtkSmartPointer<vtkXMLPartitionedDataSetCollectionWriter>::New();
+      collection->SetInputData(partitioner->GetOutput());
+      writer = collection;
+    }
+  }
+  city.Messages.Watch(writer);
+  std::string error;
+  if (!WriteVTKAtomically(writer, options.Output, error))
+  {
+    std::cerr << "urbanlens: error: " << error << "\n";
+    return ExitFailure;
+  }
+  progress.EndLine();
+  std::cout << polygons->GetNumberOfCells() << " polygons";
+  if (format != ".vtp")
+    std::cout << " in " << partitioner->GetOutput()->GetNumberOfPartitionedDataSets() << " buildings";
+  std::cout << " -> " << options.Output << "\n";
+  return ExitOk;
+}
+}
+
+Command AddExportCommand(CLI::App& cli)
+{
+  auto options = std::make_shared<ExportOptions>();
+  CLI::App* app = NewCommand(cli, "export", "the model's polygons with all their arrays as VTK XML",
+    "The reader's output (every point, cell and field array: surface types and\n"
+    "ids, building ids and indices, LoD, texture coordinates, georeference,\n"
+    "attributes) for ParaView or any VTK reader: OUT.vtp one polydata, OUT.vtm\n"
+    "a multiblock with one block per building (named by gml:id), OUT.vtpc a\n"
+    "partitioned dataset collection, one partitioned dataset per building.\n"
+    ".vtm and .vtpc put their pieces in a folder named after OUT beside it.");
+  app->add_option("FILE", options->File, "CityGML or CityJSON model")->required();
+  app->add_option("-o,--output", options->Output, "OUT.vtp, OUT.vtm or OUT.vtpc")->required();
+  app->add_option("--building", options->Building, "only this building (gml:id)")->type_name("ID");
+  app->add_flag("--keep-going", options->KeepGoing, "export the valid rest of a file with errors");
+  AddProgressOption(*app, options->ProgressMode);
+  AddReaderOptions(*app, options->Reader);
+  return { app, [options](const Ranks&) { return RunExport(*options); }, false };
+}
