@@ -101,14 +101,7 @@ bool WriteBatchIndex(const std::string& path, const std::string& file, int ranks
   for (std::size_t k = 0; k < entries.size(); ++k)
     document += (k ? ",\n  " : "\n  ") + entries[k];
   document += "\n]}\n";
-  const std::string temporary = path + TemporarySuffix() + ".json";
-  if (!WriteBytes(temporary, path, reinterpret_cast<const unsigned char*>(document.data()), document.size(), error))
-    return false;
-  if (std::rename(temporary.c_str(), path.c_str()) == 0)
-    return true;
-  error = path + ": cannot write: " + std::strerror(errno);
-  std::remove(temporary.c_str());
-  return false;
+  return WriteTextAtomically(path, document, error);
 }
 
 struct PanoramaOptions

@@ -79,6 +79,13 @@ bool RenameInPlace(const std::string& temporary, const std::string& path, std::s
 }
 }
 
+bool WriteTextAtomically(const std::string& path, const std::string& text, std::string& error)
+{
+  const std::string temporary = path + TemporarySuffix() + LowerExtension(path);
+  return WriteBytes(temporary, path, reinterpret_cast<const unsigned char*>(text.data()), text.size(), error) &&
+    RenameInPlace(temporary, path, error);
+}
+
 bool WritePNGAtomically(vtkImageData* image, const std::string& path, std::string& error)
 {
   const std::string temporary = path + TemporarySuffix() + ".png";

@@ -38,6 +38,9 @@ bool WriteVTKXML(vtkXMLWriter* writer, const std::string& temporary, const std::
  */
 bool WriteVTKAtomically(vtkXMLWriterBase* writer, const std::string& path, std::string& error);
 
+/** `text` written beside `path` under a temporary name and renamed when complete. */
+bool WriteTextAtomically(const std::string& path, const std::string& text, std::string& error);
+
 /** The lower-case last extension of `path` (".png"), empty when it has none. */
 std::string LowerExtension(const std::string& path);
 

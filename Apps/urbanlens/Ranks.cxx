@@ -39,12 +39,14 @@ Ranks::Ranks(int* argc, char*** argv)
 
 Ranks::~Ranks()
 {
+#ifdef URBANLENS_HAVE_MPI
   if (this->Controller)
   {
     this->Controller->Finalize();
     vtkMultiProcessController::SetGlobalController(nullptr);
     this->Controller->Delete();
   }
+#endif
 }
 
 std::vector<std::string> Ranks::GatherToRoot(const std::vector<std::string>& mine) const
