@@ -1,6 +1,8 @@
 // `urbanlens info FILE [--building ID] [--json] [--keep-going]`
 #include "CityLoader.h"
+#include "CommandLine.h"
 #include "Commands.h"
+#include "Ranks.h"
 #include "JsonWriter.h"
 
 #include "vtkCityGMLBuildingReader.h"
@@ -143,53 +145,39 @@ void WriteFacades(JsonWriter& w, vtkTable* ft, vtkIdType building)
   }
   w.EndArray();
 }
-}
 
-int CommandInfo(const std::vector<std::string>& args)
+struct InfoOptions
 {
-  std::string file, building;
-  bool json = false, keepGoing = false, facades = false;
+  std::string File, Building, Generalize, MaxSize;
+  bool Json = false, KeepGoing = false, Facades = false;
+  ReaderOptions Reader;
+};
+
+int RunInfo(InfoOptions& options)
+{
+  const std::string file = options.File, building = options.Building;
+  const bool json = options.Json, keepGoing = options.KeepGoing, facades = options.Facades;
+  if (!CheckReaderOptions(options.Reader))
+    return ExitUsage;
+  const ReaderOptions readerOptions = options.Reader;
   double generalize = -1, maxSize = 2048;
-  ReaderOptions readerOptions;
-  for (std::size_t i = 0; i < args.size(); ++i)
+  for (const std::string* given : { &options.Generalize, &options.MaxSize })
   {
-    if (args[i] == "--json")
-      json = true;
-    else if (args[i] == "--facades")
-      facades = true;
-    else if (args[i] == "--keep-going")
-      keepGoing = true;
-    else if (args[i] == "--building" && i + 1 < args.size())
-      building = args[++i];
-    else if ((args[i] == "--generalize" || args[i] == "--max-size") && i + 1 < args.size())
+    if (given->empty())
+      continue;
+    const bool tolerance = given == &options.Generalize;
+    char* end = nullptr;
+    const double x = std::strtod(given->c_str(), &end);
+    const bool good = end && *end == '\0' && std::isfinite(x) &&
+      (tolerance ? x >= 0 && x <= 1000 : x >= 1 && x <= 1e6 && x == std::floor(x));
+    if (!good)
     {
-      const bool tolerance = args[i] == "--generalize";
-      const std::string v = args[++i];
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      const bool good = end && *end == '\0' && !v.empty() && std::isfinite(x) &&
-        (tolerance ? x >= 0 && x <= 1000 : x >= 1 && x <= 1e6 && x == std::floor(x));
-      if (!good)
-      {
-        std::cerr << "urbanlens: error: " << args[i - 1] << " must be "
-                  << (tolerance ? "a tolerance from 0 to 1000 m" : "a positive whole number of pixels") << ", not '"
-                  << v << "'\n";
-        return ExitUsage;
-      }
-      (tolerance ? generalize : maxSize) = x;
-    }
-    else if (int r = ParseReaderOption(args, i, readerOptions))
-    {
-      if (r < 0)
-        return ExitUsage;
-    }
-    else if (!args[i].empty() && args[i][0] != '-' && file.empty())
-      file = args[i];
-    else
-    {
-      std::cerr << "urbanlens: error: unexpected argument '" << args[i] << "'\n" << Usage << "\n";
+      std::cerr << "urbanlens: error: " << (tolerance ? "--generalize" : "--max-size") << " must be "
+                << (tolerance ? "a tolerance from 0 to 1000 m" : "a positive whole number of pixels") << ", not '"
+                << *given << "'\n";
       return ExitUsage;
     }
+    (tolerance ? generalize : maxSize) = x;
   }
   if (file.empty())
   {
@@ -337,4 +325,26 @@ int CommandInfo(const std::vector<std::string>& args)
     std::cout << "\n";
   }
   return ExitOk;
+}
+}
+
+Command AddInfoCommand(CLI::App& cli)
+{
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* app = NewCommand(cli, "info", "what a model holds, per building",
+    "CityGML version, CRS, local origin and, per building, surfaces by type,\n"
+    "facade count, footprint area and height. --facades adds the facade table\n"
+    "(centre, normal, width, heights, footprint arc).");
+  app->add_option("FILE", options->File, "CityGML or CityJSON model");
+  app->add_option("--building", options->Building, "only this building (gml:id)")->type_name("ID");
+  app->add_flag("--facades", options->Facades, "add the facade table of each building");
+  app->add_option("--generalize", options->Generalize,
+    "per building, the panorama's cameras before/after generalizing with this tolerance and its pixels per metre")
+    ->type_name("M");
+  app->add_option("--max-size", options->MaxSize, "the panorama size for --generalize (default 2048)")
+    ->type_name("PIXELS");
+  app->add_flag("--json", options->Json, "one JSON document on stdout");
+  app->add_flag("--keep-going", options->KeepGoing, "report the valid rest of a file with errors");
+  AddReaderOptions(*app, options->Reader);
+  return { app, [options](const Ranks&) { return RunInfo(*options); }, false };
 }

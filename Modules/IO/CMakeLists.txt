@@ -7,7 +7,8 @@ set(classes
   vtkUrbanLensImageReader
   vtkUrbanLensLocalFrame
   vtkCityObjectInfo
-  vtkMeasurementWriter)
+  vtkMeasurementWriter
+  vtkBuildingPartitioner)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}

@@ -20,6 +20,7 @@
 #include "vtkUrbanLensCRS.h"
 #include "vtk_expat.h"
 
+#include <sys/stat.h>
 #include <zlib.h>
 
 #include <GeographicLib/LocalCartesian.hpp>
@@ -34,6 +35,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -237,6 +239,7 @@ public:
 
   std::string FileName;
   bool ReadTextures;
+  std::function<void(double)> Progress; // the fraction of the file's bytes parsed
   std::unordered_set<std::string> Wanted; // building/part ids whose geometry is kept; empty: all
   std::size_t MaximumTagLength = 1 << 20;
   std::size_t MaximumIdLength = 4096;
@@ -1000,6 +1003,8 @@ bool Parser::Parse()
   std::vector<char> buffer(1 << 18);
   bool ok = true;
   std::size_t total = 0;
+  struct stat st;
+  const double fileSize = ::stat(this->FileName.c_str(), &st) == 0 ? static_cast<double>(st.st_size) : 0.0;
   while (ok)
   {
     const int got = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()));
@@ -1050,6 +1055,8 @@ bool Parser::Parse()
       }
       ok = false;
     }
+    if (this->Progress && fileSize > 0)
+      this->Progress(std::min(1.0, static_cast<double>(gzoffset(in)) / fileSize)); // compressed bytes for .gz
     if (last)
     {
       break;
@@ -1672,13 +1679,17 @@ void NeighbourhoodOf(const std::vector<Polygon>& polys, Wanted wanted, double gr
 
 bool vtkCityGMLBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
 {
-  auto configured = [this](Parser& parser) {
+  // Parsing is most of the time (the first 80 % of the progress; two passes
+  // share it), building the polygons the last fifth.
+  auto configured = [this](Parser& parser, double from, double span) {
+    parser.Progress = [this, from, span](double fraction) { this->UpdateProgress(from + span * fraction); };
     parser.Wanted.insert(this->BuildingIds.begin(), this->BuildingIds.end());
     parser.MaximumTagLength = static_cast<std::size_t>(this->MaximumTagLength);
     parser.MaximumIdLength = static_cast<std::size_t>(this->MaximumIdLength);
   };
   Parser parser(this->FileName, this->ReadTextures);
-  configured(parser);
+  const bool twoPasses = this->NeighbourhoodRadius >= 0 && !this->BuildingIds.empty();
+  configured(parser, 0.0, twoPasses ? 0.4 : 0.8);
   bool ok = parser.Parse();
   if (ok && this->NeighbourhoodRadius >= 0 && !this->BuildingIds.empty() && !parser.Polygons.empty())
   {
@@ -1690,7 +1701,7 @@ bool vtkCityGMLBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
         this->NeighbourhoodRadius),
       region);
     Parser second(this->FileName, this->ReadTextures);
-    configured(second);
+    configured(second, 0.4, 0.4);
     second.HasRegion = true;
     std::copy(region, region + 4, second.Region);
     ok = second.Parse();
@@ -1718,6 +1729,7 @@ int vtkCityGMLBuildingReader::RequestData(
   this->DuplicateSurfaceIds = 0;
   this->Version.clear();
   this->CRS->SetSrsName("");
+  this->UpdateProgress(0.0);
 
   if (!this->FileName || !*this->FileName)
   {
@@ -2280,6 +2292,7 @@ int vtkCityGMLBuildingReader::RequestData(
     textures->InsertNextValue(!image.empty() && image[0] == '/' ? image : dir + image);
   }
   fd->AddArray(textures);
+  this->UpdateProgress(1.0);
   return 1;
 }
 

@@ -3,7 +3,7 @@
 # rendering`, where each of them fails. A new test of such a command goes
 # into these lists.
 set(_cli_rendering_tests
-  "PanoramaCli.*:*/PanoramaCli.*:SolarCli.*:BenchCli.*"
+  "PanoramaCli.*:*/PanoramaCli.*:SolarCli.*:BenchCli.*:ProgressCli.*"
   "ReaderCli.DegreesThatAreMetresNeitherCrashNorMisplace")
 set(_hostile_rendering_tests
   "HostileRaster.ThreeDImageIsRefusedNotWrittenPastItsBuffer:HostileRaster.ThreePageTIFFIsRefusedAsAVolume"
@@ -22,7 +22,8 @@ target_compile_definitions(TestCommandLine PRIVATE
   URBANLENS_EXECUTABLE="$<TARGET_FILE:urbanlens>"
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
-  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary"
+  URBANLENS_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(TestCommandLine urbanlens)
 urbanlens_gtest(TestCommandLine TIMEOUT 300 RENDERING_TESTS "${_cli_rendering_tests}")
 target_include_directories(TestCommandLine PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
@@ -48,3 +49,29 @@ target_compile_definitions(TestHostileInput PRIVATE
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 add_dependencies(TestHostileInput urbanlens)
 urbanlens_gtest(TestHostileInput TIMEOUT 300 RENDERING_TESTS "${_hostile_rendering_tests}")
+
+# Export formats (issue 15): the CLI's files read back by VTK's own readers.
+add_executable(TestExportCommand TestExportCommand.cxx)
+target_link_libraries(TestExportCommand PRIVATE
+  UrbanLens::IO VTK::IOXML VTK::IOParallelXML VTK::IOImage JsonCpp::JsonCpp GTest::gtest_main)
+target_compile_definitions(TestExportCommand PRIVATE
+  URBANLENS_EXECUTABLE="$<TARGET_FILE:urbanlens>"
+  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+add_dependencies(TestExportCommand urbanlens)
+target_include_directories(TestExportCommand PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
+urbanlens_gtest(TestExportCommand RENDERING TIMEOUT 300)
+
+# City batches on MPI (issue 15): two ranks under mpirun, where MPI is built in.
+if (URBANLENS_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  add_executable(TestMpiBatch TestMpiBatch.cxx)
+  target_link_libraries(TestMpiBatch PRIVATE JsonCpp::JsonCpp GTest::gtest_main)
+  target_compile_definitions(TestMpiBatch PRIVATE
+    URBANLENS_EXECUTABLE="$<TARGET_FILE:urbanlens>"
+    URBANLENS_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+    URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+    URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+  add_dependencies(TestMpiBatch urbanlens)
+  target_include_directories(TestMpiBatch PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
+  urbanlens_gtest(TestMpiBatch RENDERING TIMEOUT 600)
+endif ()
