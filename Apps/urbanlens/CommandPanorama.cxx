@@ -744,6 +744,16 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
 }
 }
 
+namespace
+{
+std::string Shortest(double v)
+{
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}
+
 Command AddPanoramaCommand(CLI::App& cli)
 {
   auto options = std::make_shared<PanoramaOptions>();
@@ -794,7 +804,7 @@ Command AddPanoramaCommand(CLI::App& cli)
     const std::string name = sp.Option;
     app->add_option_function<std::string>(
          name, [options, name](const std::string& v) { options->StyleValues[name] = v; },
-         "stylization parameter (" + std::to_string(sp.Minimum) + " to " + std::to_string(sp.Maximum) + ")")
+         "stylization parameter (" + Shortest(sp.Minimum) + " to " + Shortest(sp.Maximum) + ")")
       ->type_name("X");
   }
   app->add_flag("--json", options->Json, "a JSON report on stdout (with --all one object a line)");

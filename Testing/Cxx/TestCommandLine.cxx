@@ -316,7 +316,7 @@ TEST(PanoramaCli, StyleOptions)
   EXPECT_NE(angle.Err.find("--edge-angle must be a number in [0, 180], not '200'"), std::string::npos) << angle.Err;
   Result missing = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --xdog-sigma");
   EXPECT_EQ(missing.Code, 2);
-  EXPECT_NE(missing.Err.find("--xdog-sigma must be a number"), std::string::npos) << missing.Err;
+  EXPECT_NE(missing.Err.find("--xdog-sigma: 1 required"), std::string::npos) << missing.Err;
   auto run = [&](const std::string& style, Json::Value& report) {
     const std::string png = dir + "/cli_style_" + style + ".png";
     std::remove(png.c_str());

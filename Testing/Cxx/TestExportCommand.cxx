@@ -177,7 +177,7 @@ void ExpectOnePiecePerBuilding(vtkPolyData* model, unsigned int pieces, const st
 
 TEST(ExportCli, MultiBlockHasOneNamedBlockPerBuilding)
 {
-  const std::string out = Temp("berlin.vtm");
+  const std::string out = Temp("berlin_blocks.vtm");
   const Result r = Urbanlens("export " + Data(Berlin) + " -o '" + out + "'");
   ASSERT_EQ(r.Code, 0) << r.Err;
   vtkNew<vtkXMLMultiBlockDataReader> reader;
@@ -197,7 +197,7 @@ TEST(ExportCli, MultiBlockHasOneNamedBlockPerBuilding)
 
 TEST(ExportCli, PartitionedCollectionHasOneNamedPartitionPerBuilding)
 {
-  const std::string out = Temp("berlin.vtpc");
+  const std::string out = Temp("berlin_partitions.vtpc");
   const Result r = Urbanlens("export " + Data(Berlin) + " -o '" + out + "'");
   ASSERT_EQ(r.Code, 0) << r.Err;
   vtkNew<vtkXMLPartitionedDataSetCollectionReader> reader;

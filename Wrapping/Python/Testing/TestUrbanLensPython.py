@@ -146,6 +146,7 @@ class PanoramaGBuffers(unittest.TestCase):
         pos, look, up = column(t, "Position"), column(t, "Direction"), column(t, "ViewUp")
         ww, wh = column(t, "WindowWidth"), column(t, "WindowHeight")
         x0, x1 = column(t, "ViewportX0"), column(t, "ViewportX1")
+        y0, y1 = column(t, "ViewportY0"), column(t, "ViewportY1")
         row = column(t, "FacadeRow")
         centre, plane_normal = column(self.facades, "Centre"), column(self.facades, "Normal")
         jj, ii = np.mgrid[0 : self.height, 0 : self.width]
@@ -153,8 +154,9 @@ class PanoramaGBuffers(unittest.TestCase):
         on_plane_total = 0
         for k in range(t.GetNumberOfRows()):
             mine = self.camera == k
-            # A camera's pixels stay inside its viewport columns.
+            # A camera's pixels stay inside its viewport rectangle (its row of the layout).
             self.assertTrue((ii[mine] >= x0[k]).all() and (ii[mine] < x1[k]).all(), k)
+            self.assertTrue((jj[mine] >= y0[k]).all() and (jj[mine] < y1[k]).all(), k)
             n = int(mine.sum())
             covered_total += n
             if n == 0:
@@ -162,7 +164,7 @@ class PanoramaGBuffers(unittest.TestCase):
             right = np.cross(look[k], up[k])
             # The pixel centre in the camera's window (orthographic camera).
             x = ((ii[mine] + 0.5 - x0[k]) / (x1[k] - x0[k]) - 0.5) * ww[k]
-            y = ((jj[mine] + 0.5) / self.height - 0.5) * wh[k]
+            y = ((jj[mine] + 0.5 - y0[k]) / (y1[k] - y0[k]) - 0.5) * wh[k]
             e = self.position[mine].astype(np.float64) - pos[k]
             # On the pixel's ray: the lateral coordinates are the pixel's.
             np.testing.assert_allclose(e @ right, x, rtol=0, atol=1e-3, err_msg=f"camera {k}")

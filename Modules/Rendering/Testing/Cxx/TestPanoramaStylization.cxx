@@ -56,6 +56,7 @@ struct Building
     this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
     this->Rig->SetBuildingIndex(index);
     this->Rig->SetMaximumSize(maxSize);
+    this->Rig->SetLayout(vtkMCOPCameraRig::Strip); // the baselines are of the single-row layout
     this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
     this->Panorama->SetInputConnection(0, this->Triangulator->GetOutputPort());
     this->Panorama->SetCameraRigConnection(this->Rig->GetOutputPort());
