@@ -16,6 +16,7 @@
 #include "vtkFacadeExtractor.h"
 #include "vtkFieldData.h"
 #include "vtkGBufferEXRWriter.h"
+#include "vtkPanoramaTileWriter.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
@@ -233,11 +234,86 @@ struct PanoramaOptions
   std::string Colormap = "viridis", MaxSize, Near, Far;
   std::vector<std::string> Range;
   std::string ProgressMode;
-  std::string Layout = "rows", Aspect, Generalize, ExrLayers, ExrCompression, Style;
+  std::string Layout = "rows", Aspect, Generalize, ExrLayers, ExrCompression, Style, Tile;
   std::map<std::string, std::string> StyleValues; // --edge-depth etc., checked in RunPanorama
   bool All = false, Json = false, KeepGoing = false, FacadeNumbers = false;
   ReaderOptions Reader;
 };
+
+// A panorama beyond one render target: vtkPanoramaTileWriter asks the
+// panorama for one tile after another and streams them into the PNG and a
+// tiled OpenEXR (both or neither). The façade marks are left out: they are
+// drawn on a whole image.
+int RenderTiled(const PanoramaOptions& options, vtkMCOPCameraRig& rig, vtkMCOPPanorama& panorama,
+  LoadedCity& city, const std::string& id, const std::string& out, const std::string& gbuffer, bool all,
+  const std::string& name, bool vti, bool wholeRasterFree, int exrLayers, int exrCompression,
+  const int tileSize[2], std::chrono::steady_clock::time_point start, bool json, std::ostringstream& jsonText)
+{
+  if (vti || !wholeRasterFree)
+  {
+    std::cerr << "urbanlens: error: " << (vti ? out : options.PanoramaRaster) << ": "
+              << (vti ? "a tiled panorama is written as PNG and OpenEXR, not .vti"
+                      : "a panorama-space raster needs the whole panorama in one render target, not tiles")
+              << "\n";
+    return ExitUsage;
+  }
+  const std::string picture = all ? out + "/" + name + ".png" : out;
+  std::string exr;
+  if (!gbuffer.empty())
+    exr = all ? gbuffer + "/" + name + ".exr" : gbuffer;
+  vtkNew<vtkPanoramaTileWriter> writer;
+  writer->SetInputConnection(panorama.GetOutputPort());
+  writer->SetFileName(picture.c_str());
+  if (!exr.empty())
+    writer->SetEXRFileName(exr.c_str());
+  writer->SetTileSize(tileSize[0], tileSize[1]);
+  writer->SetLayers(exrLayers);
+  writer->SetCompression(exrCompression);
+  city.Messages.Watch(writer);
+  const auto writeStart = std::chrono::steady_clock::now();
+  if (!writer->Write())
+  {
+    PrintMessages(city.Messages);
+    return ExitFailure;
+  }
+  const auto end = std::chrono::steady_clock::now();
+  int size[2] = { 0, 0 };
+  vtkMCOPCameraTable::GetPanoramaSize(rig.GetOutput(), size[0], size[1]);
+  auto* pixel = vtkDataArray::SafeDownCast(rig.GetOutput()->GetFieldData()->GetArray("PixelSize"));
+  const double pixelSize = pixel ? pixel->GetTuple1(0) : NAN;
+  const vtkIdType cameras = rig.GetOutput()->GetNumberOfRows();
+  const double tilesMs = std::chrono::duration<double, std::milli>(end - writeStart).count();
+  const double total = std::chrono::duration<double, std::milli>(end - start).count();
+  if (json)
+  {
+    jsonText.str("");
+    JsonWriter w(jsonText);
+    w.BeginObject().Value("building", id).Value("cameras", static_cast<long long>(cameras));
+    w.Value("width", size[0]).Value("height", size[1]);
+    w.Value("pixel_size_m", pixelSize).Value("pixels_per_m", 1.0 / pixelSize);
+    WriteLayout(w, rig.GetOutput());
+    w.Value("tiles", writer->GetLastTileCount());
+    const double tile[2] = { static_cast<double>(tileSize[0]), static_cast<double>(tileSize[1]) };
+    w.Array("tile_size", tile, 2);
+    w.BeginObject("timings_ms")
+      .Value("setup", panorama.GetLastSetupTime())
+      .Value("tiles", tilesMs)
+      .Value("total", total)
+      .EndObject();
+    w.BeginObject("outputs").Value("png", picture);
+    if (!exr.empty())
+      w.Value("exr", exr);
+    w.EndObject().EndObject();
+    if (!all)
+      std::cout << jsonText.str() << "\n";
+  }
+  else
+    std::cout << id << ": " << cameras << " cameras, " << size[0] << " x " << size[1] << " px in "
+              << writer->GetLastTileCount() << " tiles of " << tileSize[0] << " x " << tileSize[1] << ", "
+              << pixelSize << " m/px, " << tilesMs << " ms -> " << picture << (exr.empty() ? "" : " + " + exr)
+              << "\n";
+  return ExitOk;
+}
 
 int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
 {
@@ -325,6 +401,24 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   {
     std::cerr << "urbanlens: error: --max-size must be a positive whole number of pixels, not '" << v << "'\n";
     return ExitUsage;
+  }
+  // Tiles: asked for, or needed beyond 16384 px, the least GL_MAX_TEXTURE_SIZE
+  // OpenGL 4.5 allows (what one render target surely holds).
+  int tileSize[2] = { 4096, 256 };
+  if (!options.Tile.empty())
+  {
+    const std::size_t x = options.Tile.find('x');
+    double tw = 0, th = 0;
+    if (x == std::string::npos || !ParseNumber(options.Tile.substr(0, x), tw) ||
+      !ParseNumber(options.Tile.substr(x + 1), th) || tw != std::floor(tw) || th != std::floor(th) || tw < 16 ||
+      th < 16 || tw > 16384 || th > 16384)
+    {
+      std::cerr << "urbanlens: error: --tile must be WIDTHxHEIGHT, each 16 to 16384 pixels, not '" << options.Tile
+                << "'\n";
+      return ExitUsage;
+    }
+    tileSize[0] = static_cast<int>(tw);
+    tileSize[1] = static_cast<int>(th);
   }
   if (!options.Near.empty() && (!ParseNumber(options.Near, nearDistance) || nearDistance <= 0))
   {
@@ -613,6 +707,34 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       }
       panorama->Modified();
     }
+    rig->Update();
+    int panoramaSize[2] = { 0, 0 };
+    vtkMCOPCameraTable::GetPanoramaSize(rig->GetOutput(), panoramaSize[0], panoramaSize[1]);
+    if (!options.Tile.empty() || std::max(panoramaSize[0], panoramaSize[1]) > 16384)
+    {
+      const int code = RenderTiled(options, *rig, *panorama, city, id, out, gbuffer, all, names[c], vti,
+        panoramaRaster.empty(), exrLayers, exrCompression, tileSize, start, json, jsonText);
+      if (code != ExitOk)
+        return finish(code);
+      if (json && all && streamed)
+      {
+        std::cout << (firstEntry ? "\n" : ",\n") << jsonText.str() << std::flush;
+        firstEntry = false;
+      }
+      else if (json && all)
+        reports.push_back(ordered(c, jsonText.str()));
+      if (all)
+      {
+        std::ostringstream entry;
+        JsonWriter w(entry);
+        w.BeginObject().Value("building", id).Value("png", out + "/" + names[c] + ".png");
+        if (!gbuffer.empty())
+          w.Value("exr", gbuffer + "/" + names[c] + ".exr");
+        w.Value("rank", ranks.Rank()).EndObject();
+        indexEntries.push_back(ordered(c, entry.str()));
+      }
+      continue;
+    }
     panorama->Update();
     if (!city.Messages.Errors.empty())
     {
@@ -773,7 +895,12 @@ Command AddPanoramaCommand(CLI::App& cli)
     ->type_name("OUT");
   app->add_option("--gbuffer", options->GBuffer, "G-buffers as OpenEXR (with --all a directory)")
     ->type_name("OUT.exr|DIR");
-  app->add_option("--max-size", options->MaxSize, "the panorama's longest side (default 2048)")->type_name("PIXELS");
+  app->add_option("--max-size", options->MaxSize,
+       "the panorama's longest side (default 2048; beyond 16384 it is rendered in tiles)")
+    ->type_name("PIXELS");
+  app->add_option("--tile", options->Tile,
+       "render and write in tiles of this size (default 4096x256 where needed): PNG and a tiled OpenEXR")
+    ->type_name("WxH");
   app->add_option("--near", options->Near, "metres kept in front of each facade (default 1)")->type_name("M");
   app->add_option("--far", options->Far, "metres behind it (default auto: the building's depth + 1)")->type_name("M|auto");
   app->add_option("--thematic", options->Thematic, "colour by the rasters of this index (solar's index.json)")

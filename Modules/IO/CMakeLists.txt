@@ -8,11 +8,13 @@ set(classes
   vtkUrbanLensLocalFrame
   vtkCityObjectInfo
   vtkMeasurementWriter
-  vtkBuildingPartitioner)
+  vtkBuildingPartitioner
+  vtkPanoramaTileWriter)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}
-  PRIVATE_HEADERS vtkCityGMLBuildingReaderInternal.h)
+  SOURCES GBufferEXRChannels.cxx
+  PRIVATE_HEADERS vtkCityGMLBuildingReaderInternal.h GBufferEXRChannels.h)
 vtk_module_include(UrbanLens::IO PRIVATE "${GeographicLib_INCLUDE_DIRS}")
 vtk_module_link(UrbanLens::IO PRIVATE ${GeographicLib_LIBRARIES})
 vtk_module_link(UrbanLens::IO PRIVATE OpenEXR::OpenEXR)

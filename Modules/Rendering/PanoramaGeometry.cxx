@@ -485,7 +485,8 @@ std::vector<Vertex> AssignToCameras(
       }
       pieces.push_back(piece);
     }
-    if (culling == Culling::Hidden)
+    if (culling == Culling::Hidden &&
+      static_cast<long long>(cam.X1 - cam.X0) * (cam.Y1 - cam.Y0) <= MaximumCullingPixels)
       CullHidden(pieces, tris, clipped, cam, height, width, depthScratch);
     // Near pieces first: on a software rasterizer, fragments behind what
     // is already drawn fail the early depth test and skip shading.

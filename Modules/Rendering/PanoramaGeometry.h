@@ -64,6 +64,16 @@ enum class Culling
 };
 
 /**
+ * Hidden culling keeps a depth buffer (8 bytes a pixel) of each camera's
+ * rectangle: a camera larger than this (2^23 px, 64 MB; 2048 x 2048 fits
+ * twice) is clipped but not tested for hidden pieces. The picture is the
+ * same (culling only leaves out what cannot show); the memory of a tiled
+ * gigapixel panorama stays bounded (a 0.84 GP panorama had cameras of
+ * 28 M px: 225 MB for the buffer alone).
+ */
+constexpr long long MaximumCullingPixels = 1LL << 23;
+
+/**
  * The vertex stream for all cameras, each camera's pieces near first
  * (unless Culling::None). `height` is the panorama's, in pixels. Triangles with
  * a non-finite coordinate are left out; so are cameras with an empty box.

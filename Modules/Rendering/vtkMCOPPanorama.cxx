@@ -196,26 +196,77 @@ int vtkMCOPPanorama::RequestData(
     vtkOpenGLRenderer::SafeDownCast(this->Renderer)->SetPass(this->Pass);
     window->AddRenderer(this->Renderer);
   }
-  // A private copy: the mapper must not hold the pipeline's output.
-  vtkNew<vtkPolyData> copy;
-  copy->ShallowCopy(geometry);
-  this->Mapper->SetInputData(copy);
-  vtkNew<vtkTable> rigCopy;
-  rigCopy->ShallowCopy(rig);
-  this->Pass->SetCameraRig(rigCopy);
+  // Private copies: the mapper must not hold the pipeline's output. They
+  // are kept while the inputs stay the same, so that the tiles of one
+  // panorama (update extents) reuse the pass's scene instead of setting
+  // it up again for each.
+  if (this->GeometrySource != geometry || this->GeometryTime != geometry->GetMTime() ||
+    this->RigSource != rig || this->RigTime != rig->GetMTime())
+  {
+    this->GeometryCopy = vtkSmartPointer<vtkPolyData>::New();
+    this->GeometryCopy->ShallowCopy(geometry);
+    this->RigCopy = vtkSmartPointer<vtkTable>::New();
+    this->RigCopy->ShallowCopy(rig);
+    this->GeometrySource = geometry;
+    this->GeometryTime = geometry->GetMTime();
+    this->RigSource = rig;
+    this->RigTime = rig->GetMTime();
+  }
+  this->Mapper->SetInputData(this->GeometryCopy);
+  this->Pass->SetCameraRig(this->RigCopy);
   this->Pass->SetBackground(this->Background);
+
+  // The part asked for (the update extent; the whole extent by default),
+  // rendered as a tile when it is less than the whole, grown by what the
+  // stylization reads around each pixel so that its inside comes out as
+  // in the whole panorama.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int piece[6];
+  std::copy(extent, extent + 6, piece);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), piece);
+  for (int a = 0; a < 2; ++a)
+  {
+    piece[2 * a] = std::max(piece[2 * a], extent[2 * a]);
+    piece[2 * a + 1] = std::min(piece[2 * a + 1], extent[2 * a + 1]);
+  }
+  if (piece[1] < piece[0] || piece[3] < piece[2])
+  {
+    vtkErrorMacro(<< "the update extent " << piece[0] << ".." << piece[1] << " x " << piece[2] << ".." << piece[3]
+                  << " lies outside the panorama");
+    return 0;
+  }
+  const bool whole = std::equal(piece, piece + 4, extent);
+  int rendered[6];
+  std::copy(piece, piece + 6, rendered);
+  if (whole)
+    this->Pass->ClearTile();
+  else
+  {
+    const int apron = this->Pass->GetStylization()->GetApron();
+    for (int a = 0; a < 2; ++a)
+    {
+      rendered[2 * a] = std::max(extent[2 * a], piece[2 * a] - apron);
+      rendered[2 * a + 1] = std::min(extent[2 * a + 1], piece[2 * a + 1] + apron);
+    }
+    this->Pass->SetTile(
+      rendered[0], rendered[2], rendered[1] - rendered[0] + 1, rendered[3] - rendered[2] + 1);
+  }
   window->Render();
-  if (!this->Pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), output))
+  const bool drawn = this->Pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), output);
+  this->Pass->SetCameraRig(nullptr);
+  this->Mapper->SetInputData(nullptr);
+  if (!drawn)
   {
     vtkErrorMacro(<< "the panorama could not be rendered (see the errors above)");
     return 0;
   }
-  this->Pass->SetCameraRig(nullptr);
-  this->Mapper->SetInputData(nullptr);
-  // The pass sizes the image from the same table; this places it.
-  output->SetExtent(extent);
+  // The pass sizes the image from the same table (or the tile); this places it.
+  output->SetExtent(rendered);
   output->SetSpacing(spacing);
   output->SetOrigin(origin);
+  if (!std::equal(piece, piece + 4, rendered))
+    output->Crop(piece);
 
   vtkFieldData* fd = output->GetFieldData();
   // Copies, not the rig's arrays: a writer caches ranges in the arrays it

@@ -20,6 +20,14 @@
  * the output port. The output holds no run-dependent values (two runs give
  * the same bytes); the timings of the last run are GetLastSetupTime() etc.
  *
+ * Streaming: an update extent smaller than the whole (e.g. from
+ * vtkPanoramaTileWriter, or vtkAlgorithm::UpdateExtent()) renders only that
+ * part, as a tile of vtkPanoramaPass, so panoramas beyond the GL target
+ * limit (gigapixels) can be made piece by piece; the scene is set up once
+ * for all pieces while the inputs do not change. With a stylization the
+ * tile is rendered with the style's apron around it and cropped, so the
+ * pieces put together equal the whole panorama.
+ *
  * Rendering happens in an off-screen window of its own (or one set with
  * SetRenderWindow()) through vtkPanoramaPass; Debian's VTK needs an X
  * server for that (Xvfb will do).
@@ -34,7 +42,9 @@
 class vtkActor;
 class vtkPanoramaPass;
 class vtkPanoramaStylization;
+class vtkPolyData;
 class vtkPolyDataMapper;
+class vtkTable;
 class vtkRenderWindow;
 class vtkRenderer;
 
@@ -114,6 +124,12 @@ private:
   vtkSmartPointer<vtkActor> Actor;
   vtkSmartPointer<vtkPolyDataMapper> Mapper;
   vtkSmartPointer<vtkPanoramaPass> Pass;
+  // The inputs last copied for the pass, to reuse its scene across tiles.
+  vtkSmartPointer<vtkPolyData> GeometryCopy;
+  vtkSmartPointer<vtkTable> RigCopy;
+  const void* GeometrySource = nullptr;
+  const void* RigSource = nullptr;
+  vtkMTimeType GeometryTime = 0, RigTime = 0;
 };
 
 #endif

@@ -193,6 +193,7 @@ struct vtkPanoramaPass::Internals
   vtkOpenGLVertexArrayObject* VAOAttributes = nullptr;
   ThematicMapping Thematic;
   double DrawnBackground[3] = { -1, -1, -1 };
+  int DrawnTile[4] = { -1, -1, -1, -1 };
   int PhotoLayers = 0;
   bool Stylized = false; // the stylization's output is of the current synthesis
   vtkMTimeType StylizedTime = 0;
@@ -219,6 +220,34 @@ vtkPanoramaPass::~vtkPanoramaPass()
   this->SceneBuilder->Delete();
   this->DisplayPass->Delete();
   this->Stylization->Delete();
+}
+
+void vtkPanoramaPass::SetTile(int x0, int y0, int width, int height)
+{
+  const int tile[4] = { x0, y0, std::max(0, width), std::max(0, height) };
+  if (tile[2] == 0 || tile[3] == 0)
+  {
+    if (this->Tile[2] == 0)
+      return;
+    std::fill(this->Tile, this->Tile + 4, 0);
+  }
+  else if (std::equal(tile, tile + 4, this->Tile))
+    return;
+  else
+    std::copy(tile, tile + 4, this->Tile);
+  this->Modified();
+}
+
+void vtkPanoramaPass::GetTile(int tile[4]) const
+{
+  if (this->Tile[2] > 0)
+  {
+    std::copy(this->Tile, this->Tile + 4, tile);
+    return;
+  }
+  tile[0] = tile[1] = 0;
+  tile[2] = this->GetWidth();
+  tile[3] = this->GetHeight();
 }
 
 int vtkPanoramaPass::GetWidth() const
@@ -447,14 +476,14 @@ vtkShaderProgram* vtkPanoramaPass::ReadyProgram(vtkOpenGLRenderWindow* win, bool
 
 // The one draw: clears, every camera's triangles into its columns of the
 // targets, timed on the GPU.
-void vtkPanoramaPass::Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, int W, int H)
+void vtkPanoramaPass::Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, const int tile[4])
 {
   Internals& in = *this->Internal;
   vtkOpenGLState* ostate = win->GetState();
   ostate->PushFramebufferBindings();
   in.FBO->Bind();
   in.FBO->ActivateDrawBuffers(3);
-  ostate->vtkglViewport(0, 0, W, H);
+  ostate->vtkglViewport(0, 0, tile[2], tile[3]);
   ostate->vtkglDisable(GL_SCISSOR_TEST);
   ostate->vtkglDepthMask(GL_TRUE);
   // GPU time of the clears and the draw, without stalling the CPU for it
@@ -477,6 +506,16 @@ void vtkPanoramaPass::Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* p
 
   in.CameraTexture->Activate();
   program->SetUniformi("cameras", in.CameraTexture->GetTextureUnit());
+  // The tile's place: the whole panorama's normalized device coordinates
+  // scaled and shifted onto the tile (1 and 0 without one, to the bit).
+  const int W = this->GetWidth(), H = this->GetHeight();
+  const float tileMap[4] = { static_cast<float>(static_cast<double>(W) / tile[2]),
+    static_cast<float>(static_cast<double>(H) / tile[3]),
+    static_cast<float>(static_cast<double>(W - 2 * tile[0]) / tile[2] - 1.0),
+    static_cast<float>(static_cast<double>(H - 2 * tile[1]) / tile[3] - 1.0) };
+  program->SetUniform4f("tileMap", tileMap);
+  const int origin[2] = { tile[0], tile[1] };
+  program->SetUniform2i("tileOrigin", origin);
   in.PhotoTexture->Activate();
   program->SetUniformi("photos", in.PhotoTexture->GetTextureUnit());
   in.Thematic.Activate(win, program, in.CameraTexture, in.PhotoTexture);
@@ -512,6 +551,7 @@ void vtkPanoramaPass::Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* p
   ostate->PopFramebufferBindings();
   in.Rendered = true;
   std::copy(this->Background, this->Background + 3, in.DrawnBackground);
+  std::copy(tile, tile + 4, in.DrawnTile);
 }
 
 void vtkPanoramaPass::Render(const vtkRenderState* s)
@@ -535,13 +575,25 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   }
   this->SynthesisTimeFromTimer(false);
   const int W = this->GetWidth(), H = this->GetHeight();
+  int tile[4];
+  this->GetTile(tile);
   GLint maxTexture = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
   this->MaximumSize = maxTexture;
-  if (W <= 0 || H <= 0 || W > maxTexture || H > maxTexture)
+  if (W <= 0 || H <= 0 || tile[2] > maxTexture || tile[3] > maxTexture)
   {
-    vtkErrorMacro(<< "panorama of " << W << " x " << H << " pixels: each side must be 1.."
-                  << maxTexture << " (GL_MAX_TEXTURE_SIZE)");
+    if (this->Tile[2] > 0)
+      vtkErrorMacro(<< "panorama tile of " << tile[2] << " x " << tile[3] << " pixels: each side must be 1.."
+                    << maxTexture << " (GL_MAX_TEXTURE_SIZE)");
+    else
+      vtkErrorMacro(<< "panorama of " << W << " x " << H << " pixels: each side must be 1.." << maxTexture
+                    << " (GL_MAX_TEXTURE_SIZE); render it in tiles (SetTile, vtkPanoramaTileWriter)");
+    in.Rendered = false;
+    return;
+  }
+  if (this->Tile[2] > 0 && in.Thematic.On && in.Thematic.Mode == 3)
+  {
+    vtkErrorMacro(<< "a panorama-space raster needs the whole panorama, not a tile");
     in.Rendered = false;
     return;
   }
@@ -562,8 +614,9 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
 
   // ---- Render targets.
   bool redraw = rebuild || !in.Rendered || in.DrawnBackground[0] != this->Background[0] ||
-    in.DrawnBackground[1] != this->Background[1] || in.DrawnBackground[2] != this->Background[2];
-  if (this->UpdateTargets(win, W, H))
+    in.DrawnBackground[1] != this->Background[1] || in.DrawnBackground[2] != this->Background[2] ||
+    !std::equal(tile, tile + 4, in.DrawnTile);
+  if (this->UpdateTargets(win, tile[2], tile[3]))
     redraw = true;
   vtkShaderProgram* program = this->ReadyProgram(win, rebuild);
   if (!program)
@@ -574,7 +627,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   // Only the display changes (zoom, pan, frustum overlay): no new synthesis.
   this->LastRenderSynthesized = redraw;
   if (redraw)
-    this->Synthesize(win, program, W, H);
+    this->Synthesize(win, program, tile);
   else
     in.VAO->Release();
   if (!this->Stylize(win, redraw))
@@ -889,6 +942,11 @@ void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastRenderSynthesized: " << (this->LastRenderSynthesized ? "yes" : "no")
      << "\n";
   os << indent << "MaximumSize: " << this->MaximumSize << "\n";
+  if (this->Tile[2] > 0)
+    os << indent << "Tile: " << this->Tile[0] << " " << this->Tile[1] << " " << this->Tile[2] << " x "
+       << this->Tile[3] << "\n";
+  else
+    os << indent << "Tile: (the whole panorama)\n";
   os << indent << "SceneBuilder:\n";
   this->SceneBuilder->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Stylization:\n";

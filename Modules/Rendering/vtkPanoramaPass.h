@@ -227,6 +227,25 @@ public:
   int GetWidth() const;
   int GetHeight() const;
 
+  ///@{
+  /**
+   * Render one tile of the panorama only: the rectangle of `width` x
+   * `height` pixels whose bottom-left pixel is (x0, y0) (panorama pixels,
+   * origin bottom left), so that a panorama larger than the GL target
+   * limit can be made tile by tile (Pasewaldt et al. 2013, sec. 7). The
+   * targets, ReadBack() and the stylization are then of the tile's size;
+   * the cameras, the scene and its culling stay those of the whole
+   * panorama (a new tile needs a new synthesis, no new setup). Part of a
+   * tile may lie outside the panorama (an apron at its border): it shows
+   * background. A size of 0 (default) renders the whole panorama.
+   * A panorama-space raster (SetPanoramaRaster) needs the whole panorama.
+   */
+  void SetTile(int x0, int y0, int width, int height);
+  void ClearTile() { this->SetTile(0, 0, 0, 0); }
+  /** The tile rendered (x0, y0, width, height); the whole panorama when no tile is set. */
+  void GetTile(int tile[4]) const;
+  ///@}
+
   /**
    * Copies the targets of the last Render() into `image` (W x H x 1) as
    * point arrays Color (uchar RGBA), WorldPosition (float 3), CameraId
@@ -280,6 +299,7 @@ private:
   double LastReadBackTime = 0;
   long long LastTriangleCount = 0;
   int MaximumSize = 0;
+  int Tile[4] = { 0, 0, 0, 0 };
   bool LastRenderSynthesized = false;
   vtkPanoramaSceneBuilder* SceneBuilder;
   vtkPanoramaDisplayPass* DisplayPass;
@@ -291,7 +311,7 @@ private:
     const std::vector<std::pair<const vtkObject*, vtkMTimeType>>& stamp);
   bool UpdateTargets(vtkOpenGLRenderWindow* win, int width, int height);
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* win, bool rebuilt);
-  void Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, int width, int height);
+  void Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, const int tile[4]);
   void SynthesisTimeFromTimer(bool wait);
   bool Stylize(vtkOpenGLRenderWindow* win, bool synthesized);
   ///@}

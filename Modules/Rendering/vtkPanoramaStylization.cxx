@@ -208,8 +208,7 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
   }
   else
   {
-    // The blurs' radius covers 3 sigma of the wider Gaussian.
-    const int radius = static_cast<int>(std::ceil(3.0 * this->K * this->Sigma));
+    const int radius = this->GetApron();
     auto common = [&](vtkShaderProgram* prog) {
       prog->SetUniformi("colorTexture", color->GetTextureUnit());
       prog->SetUniform2i("size", size);
@@ -242,6 +241,14 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
   in.TimerPending = true;
   ostate->PopFramebufferBindings();
   return true;
+}
+
+int vtkPanoramaStylization::GetApron() const
+{
+  if (this->Style == XDoG)
+    // The blurs' radius covers 3 sigma of the wider Gaussian.
+    return static_cast<int>(std::ceil(3.0 * this->K * this->Sigma));
+  return this->Style == None ? 0 : 1;
 }
 
 void vtkPanoramaStylization::PrintSelf(ostream& os, vtkIndent indent)

@@ -132,6 +132,14 @@ public:
   bool Apply(vtkOpenGLRenderWindow* window, vtkTextureObject* color, vtkTextureObject* position,
     vtkTextureObject* normal, int width, int height);
 
+  /**
+   * How many pixels around an output pixel the style reads (0 for None, 1
+   * for the edges' neighbours, the blur radius for XDoG): a tile rendered
+   * with this much more on each side (clamped at the panorama's border)
+   * stylizes its inner part exactly as the whole panorama would.
+   */
+  int GetApron() const;
+
   /** The stylized colour of the last Apply(), and the framebuffer it is attached to (read-back). */
   vtkTextureObject* GetOutput() const;
   vtkOpenGLFramebufferObject* GetFramebuffer() const;

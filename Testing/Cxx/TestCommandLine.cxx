@@ -294,10 +294,20 @@ TEST(PanoramaCli, BadSizesAreRejectedAndNothingIsWritten)
   Result zero = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 0 -o '" + png + "'");
   EXPECT_EQ(zero.Code, 2);
   EXPECT_NE(zero.Err.find("--max-size must be a positive whole number"), std::string::npos) << zero.Err;
-  Result huge = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 100000 -o '" + png + "'");
-  EXPECT_EQ(huge.Code, 4);
-  EXPECT_NE(huge.Err.find("GL_MAX_TEXTURE_SIZE"), std::string::npos) << huge.Err;
+  // Beyond one render target the panorama is tiled (PanoramaCli.BeyondOneRenderTarget...);
+  // beyond a million pixels a side it is refused before anything is read.
+  Result huge = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 2000000 -o '" + png + "'");
+  EXPECT_EQ(huge.Code, 2);
+  EXPECT_NE(huge.Err.find("--max-size must be a positive whole number"), std::string::npos) << huge.Err;
+  Result tile = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --tile 8x4096 -o '" + png + "'");
+  EXPECT_EQ(tile.Code, 2);
+  EXPECT_NE(tile.Err.find("--tile must be WIDTHxHEIGHT, each 16 to 16384 pixels, not '8x4096'"), std::string::npos)
+    << tile.Err;
+  Result vti = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --tile 64x64 -o '" + png + ".vti'");
+  EXPECT_EQ(vti.Code, 2);
+  EXPECT_NE(vti.Err.find("a tiled panorama is written as PNG and OpenEXR, not .vti"), std::string::npos) << vti.Err;
   EXPECT_FALSE(Exists(png)) << "no output after a failure";
+  EXPECT_FALSE(Exists(png + ".vti"));
   Result near = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --near -1 -o '" + png + "'");
   EXPECT_EQ(near.Code, 2);
   EXPECT_FALSE(Exists(png));
@@ -368,6 +378,43 @@ TEST(PanoramaCli, ExrLayersAndCompression)
   // 4 / 40 plus the header and line offsets, which weigh on a small image.
   EXPECT_GT(depth / all, 4.0 / 40.0);
   EXPECT_LT(depth / all, 0.15);
+}
+
+// Beyond 16384 px (the least render target OpenGL 4.5 allows; llvmpipe's
+// limit) the panorama is made in tiles: the PNG has the full size, the
+// OpenEXR is tiled, the report counts the tiles. Rendered whole it fails
+// (GL_MAX_TEXTURE_SIZE), so this passes only through the tiles.
+TEST(PanoramaCli, BeyondOneRenderTargetItIsWrittenInTiles)
+{
+  const std::string dir = std::string(URBANLENS_TEMP_DIR);
+  const std::string png = dir + "/cli_tiled.png", exr = dir + "/cli_tiled.exr";
+  std::remove(png.c_str());
+  std::remove(exr.c_str());
+  Result r = Urbanlens("panorama " + Data("berlin_open_data_sample_data.citygml") +
+    " --building BLDG_0003000f001c079c --layout strip --max-size 20000 --exr-layers color,camera --json -o '" + png +
+    "' --gbuffer '" + exr + "'");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  Json::Value report = Parse(r.Out);
+  EXPECT_EQ(report["width"].asInt(), 20000);
+  const int height = report["height"].asInt();
+  EXPECT_GT(height, 256);
+  EXPECT_EQ(report["tiles"].asInt(), 5 * ((height + 255) / 256)); // 4096 x 256 tiles
+  // The PNG's own header (IHDR: width and height, big-endian, at byte 16).
+  std::ifstream in(png, std::ios::binary);
+  std::vector<unsigned char> head(24);
+  ASSERT_TRUE(in.read(reinterpret_cast<char*>(head.data()), 24));
+  auto be = [&](int at) { return (head[at] << 24) | (head[at + 1] << 16) | (head[at + 2] << 8) | head[at + 3]; };
+  EXPECT_EQ(be(16), 20000);
+  EXPECT_EQ(be(20), height);
+  // OpenEXR's version field: bit 9 (0x200) is set for a single-part tiled file.
+  std::ifstream e(exr, std::ios::binary);
+  unsigned char magic[8];
+  ASSERT_TRUE(e.read(reinterpret_cast<char*>(magic), 8));
+  EXPECT_EQ(magic[0], 0x76);
+  EXPECT_EQ(magic[1], 0x2f);
+  EXPECT_NE(magic[5] & 0x02, 0) << "a tiled OpenEXR";
+  std::remove(png.c_str());
+  std::remove(exr.c_str());
 }
 
 TEST(PanoramaCli, BuildingWithoutWallsIsAClearError)

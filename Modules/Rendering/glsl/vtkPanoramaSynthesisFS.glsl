@@ -15,6 +15,8 @@ uniform sampler2DArray thematicValues;
 uniform sampler2D colorTable;
 uniform vec2 thematicRange;
 uniform sampler2D panoramaRaster;
+// The tile's bottom-left pixel in the panorama (0, 0 without tiles).
+uniform ivec2 tileOrigin;
 in float value;
 //VTK::Output::Dec
 #if THEMATIC
@@ -24,7 +26,7 @@ vec3 ThematicColor(float v)
 {
   if (isnan(v))
   {
-    return mod(floor((gl_FragCoord.x + gl_FragCoord.y) / 4.0), 2.0) < 1.0 ? vec3(0.42) : vec3(0.62);
+    return mod(floor((gl_FragCoord.x + gl_FragCoord.y + float(tileOrigin.x + tileOrigin.y)) / 4.0), 2.0) < 1.0 ? vec3(0.42) : vec3(0.62);
   }
   float t = clamp((v - thematicRange.x) / (thematicRange.y - thematicRange.x), 0.0, 1.0);
   return texelFetch(colorTable, ivec2(int(t * 255.0 + 0.5), 0), 0).rgb;
@@ -46,7 +48,7 @@ void main()
   float thematicValue = value;
 #else
   // One raster in panorama space: pixel for pixel.
-  float thematicValue = texelFetch(panoramaRaster, ivec2(gl_FragCoord.xy), 0).r;
+  float thematicValue = texelFetch(panoramaRaster, ivec2(gl_FragCoord.xy) + tileOrigin, 0).r;
 #endif
   base = ThematicColor(thematicValue);
 #endif

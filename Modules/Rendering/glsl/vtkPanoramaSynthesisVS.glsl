@@ -15,6 +15,9 @@ in vec2 uvMC;
 in float layerMC;
 in float valueMC;
 uniform sampler2D cameras;
+// The tile rendered: (x scale, y scale, x offset, y offset) from the whole
+// panorama's normalized device coordinates to the tile's.
+uniform vec4 tileMap;
 out vec2 uv;
 flat out float layer;
 out float value;
@@ -50,7 +53,7 @@ void main()
   // Squeeze the camera's window into its rectangle. (Scale and offset, not
   // mix: a full-height camera keeps clip.y to the bit.)
   float y = clip.y * (0.5 * (vy.y - vy.x)) + 0.5 * (vy.y + vy.x);
-  gl_Position = vec4(mix(vp.x, vp.y, 0.5 * (clip.x + 1.0)), y, clip.z, 1.0);
+  gl_Position = vec4(vec2(mix(vp.x, vp.y, 0.5 * (clip.x + 1.0)), y) * tileMap.xy + tileMap.zw, clip.z, 1.0);
   positionDepth = vec4(vertexMC, 0.5 * (clip.z * (vp.w - vp.z) + vp.w + vp.z));
   vec3 viewDirection = normalize(r2.xyz);
   vec3 n = dot(normalMC, viewDirection) > 0.0 ? -normalMC : normalMC;

@@ -23,3 +23,12 @@ target_compile_definitions(TestPanoramaStylization PRIVATE
   URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 urbanlens_gtest(TestPanoramaStylization RENDERING)
+
+# Tile-based synthesis: PNG and tiled OpenEXR from pieces against the whole panorama.
+add_executable(TestPanoramaTiles TestPanoramaTiles.cxx)
+target_link_libraries(TestPanoramaTiles PRIVATE
+  UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::IOImage OpenEXR::OpenEXR GTest::gtest_main)
+target_compile_definitions(TestPanoramaTiles PRIVATE
+  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+urbanlens_gtest(TestPanoramaTiles RENDERING)

@@ -89,6 +89,22 @@ TEST(PanoramaGeometry, WhatHidesBehindTheFacadeIsNotDrawn)
   EXPECT_EQ(v.size(), 6u);
 }
 
+// A camera beyond the depth buffer's pixel limit is clipped but keeps its
+// hidden pieces (the same picture; memory bounded for gigapixel tiles).
+TEST(PanoramaGeometry, HugeCamerasAreClippedButNotDepthTested)
+{
+  Camera big = Front(10);
+  big.X1 = 4000; // 4000 x 2100 px: just above 2^23
+  big.Y1 = 2100;
+  ASSERT_GT(static_cast<long long>(big.X1) * big.Y1, urbanlens::MaximumCullingPixels);
+  const std::vector<Vertex> v = urbanlens::AssignToCameras(House(10), { big }, 2100, urbanlens::Culling::Hidden);
+  EXPECT_EQ(Polygons(v), std::set<int>({ 1, 2 })) << "the back wall is kept, the sides are still edge-on";
+  Camera fits = big;
+  fits.Y1 = 2000; // 4000 x 2000 px: under it, culled as usual
+  const std::vector<Vertex> w = urbanlens::AssignToCameras(House(10), { fits }, 2000, urbanlens::Culling::Hidden);
+  EXPECT_EQ(Polygons(w), std::set<int>({ 1 }));
+}
+
 TEST(PanoramaGeometry, WhatRisesAboveTheFacadeIsDrawnAndComesLater)
 {
   const std::vector<Vertex> v = urbanlens::AssignToCameras(House(14), { Front(14) }, 140, urbanlens::Culling::Hidden);

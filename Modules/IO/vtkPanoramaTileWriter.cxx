@@ -1,0 +1,320 @@
+#include "vtkPanoramaTileWriter.h"
+
+#include "GBufferEXRChannels.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkExecutive.h"
+#include "vtkGBufferEXRWriter.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <OpenEXR/ImfTileDescription.h>
+#include <OpenEXR/ImfTiledOutputFile.h>
+
+#include <png.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <vector>
+#include <unistd.h>
+
+vtkStandardNewMacro(vtkPanoramaTileWriter);
+
+namespace
+{
+// An RGBA PNG written row by row. libpng reports errors by longjmp: every
+// call into it sits in a function of its own with its setjmp, and nothing
+// with a destructor lives in those frames.
+class PngStream
+{
+public:
+  ~PngStream()
+  {
+    if (this->Png)
+      png_destroy_write_struct(&this->Png, &this->Info);
+    if (this->File)
+      std::fclose(this->File);
+  }
+
+  bool Open(const std::string& path, int width, int height, int level, std::string& error)
+  {
+    this->File = std::fopen(path.c_str(), "wb");
+    if (!this->File)
+    {
+      error = path + ": cannot write: " + std::strerror(errno);
+      return false;
+    }
+    this->Png = png_create_write_struct(PNG_LIBPNG_VER_STRING, this, &PngStream::OnError, &PngStream::OnWarning);
+    this->Info = this->Png ? png_create_info_struct(this->Png) : nullptr;
+    if (!this->Info)
+    {
+      error = path + ": cannot start the PNG (out of memory)";
+      return false;
+    }
+    if (!this->Begin(width, height, level))
+    {
+      error = path + ": cannot write the PNG: " + this->Message;
+      return false;
+    }
+    return true;
+  }
+
+  bool Rows(const unsigned char* rows, int count, std::size_t rowBytes, std::string& error)
+  {
+    if (setjmp(png_jmpbuf(this->Png)))
+    {
+      error = "cannot write the PNG: " + this->Message;
+      return false;
+    }
+    for (int r = 0; r < count; ++r)
+      png_write_row(this->Png, rows + r * rowBytes);
+    return true;
+  }
+
+  bool Close(std::string& error)
+  {
+    if (setjmp(png_jmpbuf(this->Png)))
+    {
+      error = "cannot finish the PNG: " + this->Message;
+      return false;
+    }
+    png_write_end(this->Png, this->Info);
+    png_destroy_write_struct(&this->Png, &this->Info);
+    this->Png = nullptr;
+    const bool flushed = std::fflush(this->File) == 0 && !std::ferror(this->File);
+    const int saved = errno;
+    const bool closed = std::fclose(this->File) == 0;
+    this->File = nullptr;
+    if (!flushed || !closed)
+    {
+      error = std::string("cannot write the PNG: ") + std::strerror(flushed ? errno : saved);
+      return false;
+    }
+    return true;
+  }
+
+private:
+  bool Begin(int width, int height, int level)
+  {
+    if (setjmp(png_jmpbuf(this->Png)))
+      return false;
+    png_init_io(this->Png, this->File);
+    png_set_compression_level(this->Png, level);
+    png_set_IHDR(this->Png, this->Info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+      PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(this->Png, this->Info);
+    return true;
+  }
+
+  static void OnError(png_structp png, png_const_charp message)
+  {
+    auto* self = static_cast<PngStream*>(png_get_error_ptr(png));
+    // A failed fwrite shows as libpng's "Write Error": the OS says why.
+    self->Message = std::string(message) + (errno ? std::string(" (") + std::strerror(errno) + ")" : "");
+    png_longjmp(png, 1);
+  }
+  static void OnWarning(png_structp, png_const_charp) {}
+
+  std::FILE* File = nullptr;
+  png_structp Png = nullptr;
+  png_infop Info = nullptr;
+  std::string Message;
+};
+
+// A name beside the target, unique to this process.
+std::string Temporary(const std::string& target)
+{
+  return target + ".part" + std::to_string(::getpid());
+}
+}
+
+vtkPanoramaTileWriter::~vtkPanoramaTileWriter()
+{
+  this->SetFileName(nullptr);
+  this->SetEXRFileName(nullptr);
+}
+
+int vtkPanoramaTileWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+void vtkPanoramaTileWriter::WriteData()
+{
+  this->Write();
+}
+
+int vtkPanoramaTileWriter::Write()
+{
+  this->LastError.clear();
+  this->LastTileCount = 0;
+  const std::string png = this->FileName ? this->FileName : "";
+  const std::string exr = this->EXRFileName ? this->EXRFileName : "";
+  const std::string name = png.empty() ? exr : png;
+  std::string pngTemporary, exrTemporary;
+  auto fail = [&](const std::string& message) {
+    if (!pngTemporary.empty())
+      std::remove(pngTemporary.c_str());
+    if (!exrTemporary.empty())
+      std::remove(exrTemporary.c_str());
+    this->LastError = message;
+    vtkErrorMacro(<< message);
+    return 0;
+  };
+  if (png.empty() && exr.empty())
+    return fail("neither FileName (PNG) nor EXRFileName (OpenEXR) is set");
+  vtkAlgorithmOutput* connection = this->GetNumberOfInputConnections(0) ? this->GetInputConnection(0, 0) : nullptr;
+  vtkAlgorithm* source = connection ? connection->GetProducer() : nullptr;
+  if (!source)
+    return fail(name + ": no input connection (connect vtkMCOPPanorama's output port)");
+  const int port = connection->GetIndex();
+  source->UpdateInformation();
+  vtkInformation* sourceInfo = source->GetOutputInformation(port);
+  int whole[6];
+  if (!sourceInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    return fail(name + ": the input announces no whole extent");
+  sourceInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  const int W = whole[1] - whole[0] + 1, H = whole[3] - whole[2] + 1;
+  if (W < 1 || H < 1 || whole[5] != whole[4])
+    return fail(name + ": the input's whole extent is not a 2-D image");
+  const int tw = std::min(std::max(this->TileSize[0], 16), 16384);
+  const int th = std::min(std::max(this->TileSize[1], 16), 16384);
+  const int columns = (W + tw - 1) / tw, bands = (H + th - 1) / th;
+  const int layers = this->Layers;
+
+  PngStream pngStream;
+  std::unique_ptr<Imf::TiledOutputFile> exrFile;
+  std::vector<unsigned char> band; // the PNG's rows of one band, top down
+  if (!png.empty())
+  {
+    pngTemporary = Temporary(png);
+    std::string error;
+    if (!pngStream.Open(pngTemporary, W, H, this->PNGCompressionLevel, error))
+      return fail(png + ": " + error.substr(error.find(": ") + 2));
+    band.resize(static_cast<std::size_t>(W) * 4 * th);
+  }
+  const int threads = urbanlens::ReadyEXRThreads(this->NumberOfThreads);
+  std::vector<half> rgba;
+  vtkNew<vtkImageData> cropped;
+  for (int b = 0; b < bands; ++b)
+  {
+    // EXR/PNG rows [top, top + rows) of the band; VTK's rows run the other way.
+    const int top = b * th, rows = std::min(th, H - top);
+    const int yHigh = whole[3] - top, yLow = yHigh - rows + 1;
+    for (int c = 0; c < columns; ++c)
+    {
+      const int x0 = whole[0] + c * tw, x1 = std::min(whole[1], x0 + tw - 1);
+      const int piece[6] = { x0, x1, yLow, yHigh, whole[4], whole[4] };
+      if (!source->UpdateExtent(piece))
+        return fail(name + ": the input failed to produce tile " + std::to_string(this->LastTileCount + 1) +
+          " (see the errors above)");
+      ++this->LastTileCount;
+      vtkImageData* image = vtkImageData::SafeDownCast(source->GetOutputDataObject(port));
+      int have[6];
+      if (image)
+        image->GetExtent(have);
+      if (!image || have[0] > x0 || have[1] < x1 || have[2] > yLow || have[3] < yHigh)
+        return fail(name + ": the input did not produce the tile asked for");
+      if (!std::equal(have, have + 4, piece))
+      {
+        // More than asked for (e.g. the whole image was up to date): cut the tile out.
+        cropped->ShallowCopy(image);
+        cropped->Crop(piece);
+        image = cropped;
+      }
+      urbanlens::GBufferArrays arrays;
+      std::string error;
+      if (!urbanlens::FindGBufferArrays(image, (exr.empty() ? 0 : layers) | (png.empty() ? 0 : 1), name, arrays, error))
+        return fail(error);
+      const int pw = x1 - x0 + 1;
+      if (!png.empty())
+      {
+        const unsigned char* src = arrays.Color->GetPointer(0);
+        for (int r = 0; r < rows; ++r)
+          std::memcpy(band.data() + (static_cast<std::size_t>(r) * W + (x0 - whole[0])) * 4,
+            src + static_cast<std::size_t>(rows - 1 - r) * pw * 4, static_cast<std::size_t>(pw) * 4);
+      }
+      if (exr.empty())
+        continue;
+      try
+      {
+        if (!exrFile)
+        {
+          // The header needs the georeference, which comes with the first tile.
+          Imf::Header header(W, H);
+          header.compression() = static_cast<Imf::Compression>(this->Compression);
+          header.setTileDescription(Imf::TileDescription(tw, th, Imf::ONE_LEVEL));
+          urbanlens::DeclareGBufferChannels(layers, header);
+          urbanlens::InsertGeoreference(image->GetFieldData(), header);
+          exrTemporary = Temporary(exr);
+          exrFile.reset(new Imf::TiledOutputFile(exrTemporary.c_str(), header, threads));
+        }
+        Imf::FrameBuffer frameBuffer;
+        if (!(layers & vtkGBufferEXRWriter::ColorLayer))
+          arrays.Color = nullptr;
+        urbanlens::InsertGBufferSlices(arrays, pw, rows, x0 - whole[0], top, rgba, frameBuffer);
+        exrFile->setFrameBuffer(frameBuffer);
+        exrFile->writeTile(c, b);
+      }
+      catch (const std::exception& e)
+      {
+        exrFile.reset();
+        return fail(exr + ": cannot write OpenEXR: " + e.what());
+      }
+    }
+    if (!png.empty())
+    {
+      std::string error;
+      if (!pngStream.Rows(band.data(), rows, static_cast<std::size_t>(W) * 4, error))
+        return fail(png + ": " + error);
+    }
+    this->UpdateProgress(static_cast<double>(b + 1) / bands);
+  }
+  try
+  {
+    exrFile.reset(); // writes the tile offsets and closes the file
+  }
+  catch (const std::exception& e)
+  {
+    return fail(exr + ": cannot finish OpenEXR: " + e.what());
+  }
+  if (!png.empty())
+  {
+    std::string error;
+    if (!pngStream.Close(error))
+      return fail(png + ": " + error);
+  }
+  // One set: both in place, or neither.
+  if (!exr.empty() && std::rename(exrTemporary.c_str(), exr.c_str()) != 0)
+    return fail(exr + ": cannot move the finished file into place: " + std::strerror(errno));
+  if (!png.empty() && std::rename(pngTemporary.c_str(), png.c_str()) != 0)
+  {
+    const std::string reason = std::strerror(errno);
+    std::remove(exr.c_str());
+    return fail(png + ": cannot move the finished file into place: " + reason);
+  }
+  return 1;
+}
+
+void vtkPanoramaTileWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "EXRFileName: " << (this->EXRFileName ? this->EXRFileName : "(none)") << "\n";
+  os << indent << "TileSize: " << this->TileSize[0] << " x " << this->TileSize[1] << "\n";
+  os << indent << "Layers: " << this->Layers << "\n";
+  os << indent << "Compression: " << vtkGBufferEXRWriter::GetCompressionName(this->Compression) << "\n";
+  os << indent << "PNGCompressionLevel: " << this->PNGCompressionLevel << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << (this->NumberOfThreads ? "" : " (one per core)")
+     << "\n";
+  os << indent << "LastTileCount: " << this->LastTileCount << "\n";
+}

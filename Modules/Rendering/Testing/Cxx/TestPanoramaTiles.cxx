@@ -1,0 +1,246 @@
+// Tile-based synthesis (Pasewaldt et al. 2013, sec. 7): a panorama asked for
+// piece by piece (update extents of vtkMCOPPanorama, streamed by
+// vtkPanoramaTileWriter into a PNG and a tiled OpenEXR) against the same
+// panorama rendered whole in one render target by a second, independent
+// pipeline. Tiles of odd sizes so that the last column and band are partial.
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkFacadeExtractor.h"
+#include "vtkGBufferEXRWriter.h"
+#include "vtkMCOPCameraRig.h"
+#include "vtkMCOPPanorama.h"
+#include "vtkPanoramaPass.h"
+#include "vtkPanoramaStylization.h"
+#include "vtkPanoramaTileWriter.h"
+
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPointData.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfTiledInputFile.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+#include <dirent.h>
+#include <sys/stat.h>
+
+namespace
+{
+// Reader -> façades -> rig of one building -> panorama filter.
+struct Building
+{
+  vtkNew<vtkCityGMLBuildingReader> Reader;
+  vtkNew<vtkFacadeExtractor> Extractor;
+  vtkNew<vtkCityGMLTriangulator> Triangulator;
+  vtkNew<vtkMCOPCameraRig> Rig;
+  vtkNew<vtkMCOPPanorama> Panorama;
+
+  Building(const char* file, const char* id, int maxSize, int style)
+  {
+    this->Reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/" + file).c_str());
+    this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
+    this->Extractor->Update();
+    vtkTable* buildings = this->Extractor->GetBuildingTable();
+    int index = 0;
+    for (vtkIdType b = 0; b < buildings->GetNumberOfRows(); ++b)
+      if (buildings->GetValueByName(b, "BuildingId").ToString() == id)
+        index = static_cast<int>(b);
+    this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
+    this->Rig->SetBuildingIndex(index);
+    this->Rig->SetMaximumSize(maxSize);
+    this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
+    this->Panorama->SetInputConnection(0, this->Triangulator->GetOutputPort());
+    this->Panorama->SetCameraRigConnection(this->Rig->GetOutputPort());
+    this->Panorama->GetStylization()->SetStyle(style);
+  }
+};
+
+bool Exists(const std::string& path)
+{
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+// Entries of `dir` whose name holds ".part" (temporary files left behind).
+int Temporaries(const std::string& dir)
+{
+  int count = 0;
+  if (DIR* d = ::opendir(dir.c_str()))
+  {
+    while (dirent* e = ::readdir(d))
+      count += std::strstr(e->d_name, ".part") != nullptr;
+    ::closedir(d);
+  }
+  return count;
+}
+
+struct Case
+{
+  const char* Name;
+  int Style;
+  int TileWidth, TileHeight;
+};
+
+class PanoramaTiles : public ::testing::TestWithParam<Case>
+{
+};
+}
+
+// Every pixel of the PNG and every G-buffer value of the tiled OpenEXR
+// equals the whole panorama's, for each style (a style reads pixels around
+// each one: the tiles carry an apron for it).
+TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
+{
+  const Case& c = GetParam();
+  const char* file = "berlin_open_data_sample_data.citygml";
+  const char* building = "BLDG_0003000f001c079c"; // 96 walls, rows layout
+  Building whole(file, building, 700, c.Style);
+  whole.Panorama->Update();
+  vtkImageData* reference = whole.Panorama->GetOutput();
+  int dims[3];
+  reference->GetDimensions(dims);
+  const int W = dims[0], H = dims[1];
+  ASSERT_GT(W, 2 * c.TileWidth);
+  ASSERT_GT(H, 2 * c.TileHeight);
+
+  const std::string dir = URBANLENS_TEMP_DIR;
+  const std::string png = dir + "/tiles_" + c.Name + ".png", exr = dir + "/tiles_" + c.Name + ".exr";
+  std::remove(png.c_str());
+  std::remove(exr.c_str());
+  Building tiled(file, building, 700, c.Style);
+  vtkNew<vtkPanoramaTileWriter> writer;
+  writer->SetInputConnection(tiled.Panorama->GetOutputPort());
+  writer->SetFileName(png.c_str());
+  writer->SetEXRFileName(exr.c_str());
+  writer->SetTileSize(c.TileWidth, c.TileHeight);
+  ASSERT_EQ(writer->Write(), 1) << writer->GetLastError();
+  const int columns = (W + c.TileWidth - 1) / c.TileWidth, bands = (H + c.TileHeight - 1) / c.TileHeight;
+  EXPECT_EQ(writer->GetLastTileCount(), columns * bands);
+  // It was rendered in pieces: the filter's output is the last tile, not the whole.
+  int last[6];
+  tiled.Panorama->GetOutput()->GetExtent(last);
+  EXPECT_EQ(last[0], (columns - 1) * c.TileWidth);
+  EXPECT_EQ(last[1], W - 1);
+  EXPECT_EQ(last[2], 0);
+  EXPECT_EQ(last[3], H - 1 - (bands - 1) * c.TileHeight);
+  EXPECT_EQ(Temporaries(dir), 0);
+
+  auto* color = vtkUnsignedCharArray::SafeDownCast(reference->GetPointData()->GetArray("Color"));
+  auto* camera = vtkIntArray::SafeDownCast(reference->GetPointData()->GetArray("CameraId"));
+  auto* depth = vtkFloatArray::SafeDownCast(reference->GetPointData()->GetArray("Depth"));
+  auto* position = vtkFloatArray::SafeDownCast(reference->GetPointData()->GetArray("WorldPosition"));
+  ASSERT_TRUE(color && camera && depth && position);
+
+  // The PNG (vtkPNGReader gives VTK's bottom-up rows).
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(png.c_str());
+  reader->Update();
+  int pngDims[3];
+  reader->GetOutput()->GetDimensions(pngDims);
+  ASSERT_EQ(pngDims[0], W);
+  ASSERT_EQ(pngDims[1], H);
+  auto* pngColor = vtkUnsignedCharArray::SafeDownCast(reader->GetOutput()->GetPointData()->GetScalars());
+  ASSERT_TRUE(pngColor && pngColor->GetNumberOfComponents() == 4);
+  long long pngDiffer = 0;
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(W) * H; ++i)
+    for (int k = 0; k < 4; ++k)
+      pngDiffer += pngColor->GetValue(4 * i + k) != color->GetValue(4 * i + k);
+
+  // The OpenEXR: tiled, of the tile size, every layer.
+  Imf::TiledInputFile tiles(exr.c_str());
+  EXPECT_EQ(static_cast<int>(tiles.tileXSize()), c.TileWidth);
+  EXPECT_EQ(static_cast<int>(tiles.tileYSize()), c.TileHeight);
+  Imf::InputFile in(exr.c_str());
+  const Imath::Box2i window = in.header().dataWindow();
+  ASSERT_EQ(window.max.x - window.min.x + 1, W);
+  ASSERT_EQ(window.max.y - window.min.y + 1, H);
+  for (const char* name : { "R", "G", "B", "A", "P.x", "P.y", "P.z", "N.x", "N.y", "N.z", "Z", "CameraId" })
+    EXPECT_NE(in.header().channels().findChannel(name), nullptr) << name;
+  const std::size_t n = static_cast<std::size_t>(W) * H;
+  std::vector<half> alpha(n);
+  std::vector<float> z(n), px(n);
+  std::vector<unsigned int> id(n);
+  Imf::FrameBuffer fb;
+  fb.insert("A", Imf::Slice(Imf::HALF, reinterpret_cast<char*>(alpha.data()), sizeof(half), sizeof(half) * W));
+  fb.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(z.data()), sizeof(float), sizeof(float) * W));
+  fb.insert("P.x", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(px.data()), sizeof(float), sizeof(float) * W));
+  fb.insert(
+    "CameraId", Imf::Slice(Imf::UINT, reinterpret_cast<char*>(id.data()), sizeof(unsigned), sizeof(unsigned) * W));
+  in.setFrameBuffer(fb);
+  in.readPixels(window.min.y, window.max.y);
+  // Coverage, camera ids and colour to the bit; depth and positions to a
+  // hundredth of a pixel's size: a tile moves the triangles' screen
+  // coordinates (the whole panorama's mapped onto the tile), which changes
+  // the rasterizer's interpolation in the last bits of float32 (1e-7 m on a
+  // façade seen head-on, up to 0.7 mm on walls seen edge-on, where the depth
+  // runs metres per pixel), never which surface a pixel shows.
+  const double pixelSize = reference->GetSpacing()[0];
+  long long exrDiffer = 0, covered = 0;
+  double worst = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+    {
+      const std::size_t e = static_cast<std::size_t>(y) * W + x;     // EXR: top down
+      const vtkIdType v = static_cast<vtkIdType>(H - 1 - y) * W + x; // VTK: bottom up
+      const int cam = camera->GetValue(v);
+      covered += cam >= 0;
+      const bool same = static_cast<int>(id[e]) == cam &&
+        static_cast<int>(std::lround(255.0f * alpha[e])) == color->GetValue(4 * v + 3);
+      exrDiffer += !same;
+      if (same && cam >= 0)
+        worst = std::max({ worst, std::fabs(static_cast<double>(z[e]) - depth->GetValue(v)),
+          std::fabs(static_cast<double>(px[e]) - position->GetComponent(v, 0)) });
+      else if (same && !(std::isnan(z[e]) && std::isnan(px[e])))
+        ++exrDiffer; // background: NaN as in the whole image
+    }
+  EXPECT_LE(worst, 0.01 * pixelSize) << "m, largest depth or position difference; pixel " << pixelSize << " m";
+  EXPECT_GT(covered, static_cast<long long>(n) / 4);
+  EXPECT_EQ(pngDiffer, 0) << "of " << n << " pixels";
+  EXPECT_EQ(exrDiffer, 0) << "of " << n << " pixels";
+  std::remove(png.c_str());
+  std::remove(exr.c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Styles, PanoramaTiles,
+  ::testing::Values(Case{ "plain", vtkPanoramaStylization::None, 200, 64 },
+    Case{ "edges", vtkPanoramaStylization::Edges, 256, 48 }, Case{ "xdog", vtkPanoramaStylization::XDoG, 160, 80 }),
+  [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.Name); });
+
+// A failure (here: the EXR's folder does not exist) leaves neither file and
+// no temporary, and says which file and why.
+TEST(PanoramaTileWriter, AFailureLeavesNeitherFile)
+{
+  const std::string dir = URBANLENS_TEMP_DIR;
+  const std::string png = dir + "/tiles_failed.png", exr = dir + "/no_such_folder/tiles_failed.exr";
+  std::remove(png.c_str());
+  Building b("berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 400, vtkPanoramaStylization::None);
+  vtkNew<vtkPanoramaTileWriter> writer;
+  writer->SetInputConnection(b.Panorama->GetOutputPort());
+  writer->SetFileName(png.c_str());
+  writer->SetEXRFileName(exr.c_str());
+  writer->SetTileSize(128, 64);
+  EXPECT_EQ(writer->Write(), 0);
+  const std::string error = writer->GetLastError();
+  EXPECT_NE(error.find(exr + ": cannot write OpenEXR"), std::string::npos) << error;
+  EXPECT_FALSE(Exists(png));
+  EXPECT_EQ(Temporaries(dir), 0);
+  // Nothing to stream from is an error too, not a crash.
+  vtkNew<vtkPanoramaTileWriter> alone;
+  alone->SetFileName(png.c_str());
+  EXPECT_EQ(alone->Write(), 0);
+  EXPECT_NE(std::string(alone->GetLastError()).find("no input connection"), std::string::npos);
+}
