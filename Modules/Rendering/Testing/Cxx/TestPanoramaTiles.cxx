@@ -75,14 +75,15 @@ bool Exists(const std::string& path)
   return ::stat(path.c_str(), &st) == 0;
 }
 
-// Entries of `dir` whose name holds ".part" (temporary files left behind).
-int Temporaries(const std::string& dir)
+// Entries of `dir` named `prefix`... holding ".part" (temporary files left
+// behind; other tests write theirs to the same folder at the same time).
+int Temporaries(const std::string& dir, const std::string& prefix = "tiles_")
 {
   int count = 0;
   if (DIR* d = ::opendir(dir.c_str()))
   {
     while (dirent* e = ::readdir(d))
-      count += std::strstr(e->d_name, ".part") != nullptr;
+      count += std::strncmp(e->d_name, prefix.c_str(), prefix.size()) == 0 && std::strstr(e->d_name, ".part");
     ::closedir(d);
   }
   return count;
