@@ -4,11 +4,7 @@
 //
 // Baselines live in ../Data/Baseline; URBANLENS_UPDATE_BASELINES=1 rewrites
 // them (and skips the comparison; look at every one before committing).
-#include "vtkCityGMLBuildingReader.h"
-#include "vtkCityGMLTriangulator.h"
-#include "vtkFacadeExtractor.h"
-#include "vtkMCOPCameraRig.h"
-#include "vtkMCOPPanorama.h"
+#include "PanoramaTestPipeline.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
 
@@ -34,32 +30,13 @@
 
 namespace
 {
-// Reader -> façades -> rig of one building -> panorama filter.
-struct Building
+// The pipeline of one building, in the single-row layout of the baselines.
+struct Building : PanoramaTestPipeline
 {
-  vtkNew<vtkCityGMLBuildingReader> Reader;
-  vtkNew<vtkFacadeExtractor> Extractor;
-  vtkNew<vtkCityGMLTriangulator> Triangulator;
-  vtkNew<vtkMCOPCameraRig> Rig;
-  vtkNew<vtkMCOPPanorama> Panorama;
-
   Building(const char* file, const char* id, int maxSize)
+    : PanoramaTestPipeline(file, id, maxSize)
   {
-    this->Reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/" + file).c_str());
-    this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
-    this->Extractor->Update();
-    vtkTable* buildings = this->Extractor->GetBuildingTable();
-    int index = 0;
-    for (vtkIdType b = 0; b < buildings->GetNumberOfRows(); ++b)
-      if (buildings->GetValueByName(b, "BuildingId").ToString() == id)
-        index = static_cast<int>(b);
-    this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
-    this->Rig->SetBuildingIndex(index);
-    this->Rig->SetMaximumSize(maxSize);
-    this->Rig->SetLayout(vtkMCOPCameraRig::Strip); // the baselines are of the single-row layout
-    this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
-    this->Panorama->SetInputConnection(0, this->Triangulator->GetOutputPort());
-    this->Panorama->SetCameraRigConnection(this->Rig->GetOutputPort());
+    this->Rig->SetLayout(vtkMCOPCameraRig::Strip);
   }
 };
 

@@ -3,12 +3,8 @@
 // vtkPanoramaTileWriter into a PNG and a tiled OpenEXR) against the same
 // panorama rendered whole in one render target by a second, independent
 // pipeline. Tiles of odd sizes so that the last column and band are partial.
-#include "vtkCityGMLBuildingReader.h"
-#include "vtkCityGMLTriangulator.h"
-#include "vtkFacadeExtractor.h"
+#include "PanoramaTestPipeline.h"
 #include "vtkGBufferEXRWriter.h"
-#include "vtkMCOPCameraRig.h"
-#include "vtkMCOPPanorama.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
 #include "vtkPanoramaTileWriter.h"
@@ -40,31 +36,12 @@
 
 namespace
 {
-// Reader -> façades -> rig of one building -> panorama filter.
-struct Building
+// The pipeline of one building with a style.
+struct Building : PanoramaTestPipeline
 {
-  vtkNew<vtkCityGMLBuildingReader> Reader;
-  vtkNew<vtkFacadeExtractor> Extractor;
-  vtkNew<vtkCityGMLTriangulator> Triangulator;
-  vtkNew<vtkMCOPCameraRig> Rig;
-  vtkNew<vtkMCOPPanorama> Panorama;
-
   Building(const char* file, const char* id, int maxSize, int style)
+    : PanoramaTestPipeline(file, id, maxSize)
   {
-    this->Reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/" + file).c_str());
-    this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
-    this->Extractor->Update();
-    vtkTable* buildings = this->Extractor->GetBuildingTable();
-    int index = 0;
-    for (vtkIdType b = 0; b < buildings->GetNumberOfRows(); ++b)
-      if (buildings->GetValueByName(b, "BuildingId").ToString() == id)
-        index = static_cast<int>(b);
-    this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
-    this->Rig->SetBuildingIndex(index);
-    this->Rig->SetMaximumSize(maxSize);
-    this->Triangulator->SetInputConnection(this->Reader->GetOutputPort());
-    this->Panorama->SetInputConnection(0, this->Triangulator->GetOutputPort());
-    this->Panorama->SetCameraRigConnection(this->Rig->GetOutputPort());
     this->Panorama->GetStylization()->SetStyle(style);
   }
 };
