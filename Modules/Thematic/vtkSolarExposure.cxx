@@ -24,6 +24,8 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <utility>
+#include <vector>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -279,6 +281,18 @@ bool vtkSolarExposure::Write(const std::string& directory)
   root["description"] = "annual direct solar irradiation, normalised by normalisation_kwh_m2";
   root["normalisation_kwh_m2"] = this->Maximum;
   root["rasters"] = Json::Value(Json::arrayValue);
+  // One set: every raster and the index are written to temporary names
+  // first, and moved into place only when all of them are complete, so a
+  // failure (a full disk, a name taken by a folder) leaves the previous
+  // set, never new rasters beside an old index.
+  const std::string suffix = ".part" + std::to_string(::getpid());
+  std::vector<std::pair<std::string, std::string>> staged; // temporary, target
+  auto fail = [&](const std::string& message) {
+    for (const auto& f : staged)
+      std::remove(f.first.c_str());
+    this->ErrorMessage = message;
+    return false;
+  };
   for (const auto& kv : this->Internal->Absolute)
   {
     const vtkIdType r = kv.first;
@@ -288,12 +302,11 @@ bool vtkSolarExposure::Write(const std::string& directory)
     for (char ch : building)
       safe += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ? ch : '_';
     const std::string name = safe + "_facade" + std::to_string(facade) + ".exr";
+    const std::string target = directory + "/" + name, temporary = target + suffix + ".exr";
     std::string error;
-    if (!vtkFacadeRasters::WriteRaster(directory + "/" + name, *this->Rasters->GetRasterOfFacade(r), error))
-    {
-      this->ErrorMessage = error;
-      return false;
-    }
+    if (!vtkFacadeRasters::WriteRaster(temporary, *this->Rasters->GetRasterOfFacade(r), error))
+      return fail(target + error.substr(temporary.size()));
+    staged.emplace_back(temporary, target);
     Json::Value e;
     e["building"] = building;
     e["facade"] = facade;
@@ -303,26 +316,34 @@ bool vtkSolarExposure::Write(const std::string& directory)
   }
   Json::StreamWriterBuilder w;
   w["indentation"] = "  ";
-  // Atomic: a full disk must not leave a 0-byte index over a good one.
   const std::string index = directory + "/index.json";
-  const std::string temporary = index + ".part" + std::to_string(::getpid());
+  const std::string temporary = index + suffix;
   {
     std::ofstream out(temporary);
     out << Json::writeString(w, root) << "\n";
     out.close();
     if (!out)
     {
-      this->ErrorMessage = index + ": cannot write: " + std::strerror(errno);
+      const std::string reason = std::strerror(errno);
       std::remove(temporary.c_str());
-      return false;
+      return fail(index + ": cannot write: " + reason);
     }
   }
-  if (std::rename(temporary.c_str(), index.c_str()) != 0)
+  staged.emplace_back(temporary, index); // the index last: it names the rest
+  // A target taken by a folder cannot be replaced: found before anything moves.
+  for (const auto& f : staged)
   {
-    this->ErrorMessage = index + ": cannot write: " + std::strerror(errno);
-    std::remove(temporary.c_str());
-    return false;
+    struct stat st;
+    if (::stat(f.second.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+      return fail(f.second + ": cannot write: " + std::strerror(EISDIR));
   }
+  for (std::size_t i = 0; i < staged.size(); ++i)
+    if (std::rename(staged[i].first.c_str(), staged[i].second.c_str()) != 0)
+    {
+      const std::string reason = std::strerror(errno);
+      staged.erase(staged.begin(), staged.begin() + static_cast<std::ptrdiff_t>(i));
+      return fail(staged.front().second + ": cannot write: " + reason);
+    }
   return true;
 }
 

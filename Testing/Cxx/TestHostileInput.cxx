@@ -754,7 +754,7 @@ TEST(HostileBatch, KilledBatchKeepsItsReportAndRemovesTemporaries)
   }
 }
 
-TEST(HostileBatch, SolarIndexIsWrittenAtomicallyWithTheOSError)
+TEST(HostileBatch, SolarRastersAndIndexAreOneSetWithTheOSError)
 {
   const std::string dir = Folder(), gml = Box(dir), out = dir + "/solar";
   // index.json occupied by a non-empty folder: the rename onto it fails.
@@ -763,8 +763,12 @@ TEST(HostileBatch, SolarIndexIsWrittenAtomicallyWithTheOSError)
   EXPECT_EQ(r.Code, 4) << r.Err;
   EXPECT_NE(r.Err.find(out + "/index.json: cannot write: "), std::string::npos) << r.Err;
   EXPECT_TRUE(Exists(out + "/index.json/keep"));
+  // The rasters and the index are one set: none of the rasters either.
   for (const std::string& e : Entries(out))
+  {
     EXPECT_EQ(e.find(".part"), std::string::npos) << "left behind: " << e;
+    EXPECT_EQ(e.find(".exr"), std::string::npos) << "a raster without its index: " << e;
+  }
   // And the normal case still writes a readable index.
   const std::string good = dir + "/good";
   r = Urbanlens(dir, "solar " + Q(gml) + " --resolution 2 --step 120 -o " + Q(good));
