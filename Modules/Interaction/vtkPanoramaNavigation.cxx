@@ -85,6 +85,41 @@ bool vtkPanoramaNavigation::OrthogonalView(double px, double py, Pose& pose, dou
   return true;
 }
 
+double vtkPanoramaNavigation::HoverCamDistance(int camera) const
+{
+  vtkDataArray* h = this->Rig ? vtkDataArray::SafeDownCast(this->Rig->GetColumnByName("WindowHeight")) : nullptr;
+  if (!h || camera < 0 || camera >= h->GetNumberOfTuples())
+    return -1;
+  const double t = std::tan(0.5 * this->ViewAngle * 3.14159265358979323846 / 180.0);
+  return h->GetTuple1(camera) / (2.0 * this->HoverCamFill * t);
+}
+
+bool vtkPanoramaNavigation::HoverCamView(double px, double py, Pose& pose) const
+{
+  double p[3], n[3];
+  int c = -1;
+  if (!this->Pick(px, py, p, n, &c))
+    return false;
+  vtkDataArray* focal = vtkDataArray::SafeDownCast(this->Rig->GetColumnByName("FocalPoint"));
+  vtkDataArray* up = vtkDataArray::SafeDownCast(this->Rig->GetColumnByName("ViewUp"));
+  const double d = this->HoverCamDistance(c);
+  if (!focal || !up || d <= 0)
+    return false;
+  double f[3], u[3];
+  focal->GetTuple(c, f);
+  up->GetTuple(c, u);
+  // Up to the window's middle: a point picked low on the wall would
+  // otherwise leave its top out of the view.
+  const double shift = (f[0] - p[0]) * u[0] + (f[1] - p[1]) * u[1] + (f[2] - p[2]) * u[2];
+  for (int k = 0; k < 3; ++k)
+  {
+    pose.FocalPoint[k] = p[k] + shift * u[k];
+    pose.Position[k] = pose.FocalPoint[k] + d * n[k];
+    pose.ViewUp[k] = u[k];
+  }
+  return true;
+}
+
 int vtkPanoramaNavigation::Glide(
   double px, double py, double dx, double& outPx, double& outPy, Pose& pose, bool& viewed) const
 {
@@ -96,7 +131,7 @@ int vtkPanoramaNavigation::Glide(
   const int from = vtkMCOPCameraTable::CameraAt(cameras, px, py);
   const int to = vtkMCOPCameraTable::Along(cameras, from, px, py, dx, outPx, outPy);
   if (to >= 0)
-    viewed = this->OrthogonalView(outPx, outPy, pose);
+    viewed = this->HoverCamView(outPx, outPy, pose);
   return to;
 }
 
@@ -175,6 +210,8 @@ void vtkPanoramaNavigation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Distance: " << this->Distance << "\n";
+  os << indent << "HoverCamFill: " << this->HoverCamFill << "\n";
+  os << indent << "ViewAngle: " << this->ViewAngle << "\n";
   os << indent << "GBuffers: " << this->GBuffers << "\n";
   os << indent << "Rig: " << this->Rig << "\n";
 }

@@ -11,7 +11,10 @@
  *   the point along the normal (an orthogonal view) from a distance;
  * - HoverCam: the same view for every pixel the mouse passes, at a constant
  *   distance, so moving along the overview glides along the façades and
- *   around corners; Glide() moves along the footprint itself, on from the
+ *   around corners; the distance follows from the detail camera's view
+ *   angle so that the façade's window height fills HoverCamFill of the view
+ *   (two thirds by default: close enough to read the façade, far enough to
+ *   keep the street and the neighbours in sight); Glide() moves along the footprint itself, on from the
  *   end of a row into the next and round a courtyard's closed ring
  *   (vtkMCOPCameraTable::Along);
  * - sketching: a polyline drawn on the overview becomes a camera path
@@ -62,6 +65,31 @@ public:
   vtkGetMacro(Distance, double);
   ///@}
 
+  ///@{
+  /**
+   * Share of the view's height that the façade's window height (the rig
+   * camera's WindowHeight) fills in HoverCam views (default 2/3).
+   */
+  vtkSetClampMacro(HoverCamFill, double, 0.05, 1.0);
+  vtkGetMacro(HoverCamFill, double);
+  ///@}
+
+  ///@{
+  /** The detail camera's vertical view angle (degrees, default 30) for the HoverCam distance. */
+  vtkSetClampMacro(ViewAngle, double, 1.0, 179.0);
+  vtkGetMacro(ViewAngle, double);
+  ///@}
+
+  /** HoverCam distance (m) for panorama camera `camera`: WindowHeight / (2 HoverCamFill tan(ViewAngle / 2)); -1 if none. */
+  double HoverCamDistance(int camera) const;
+
+  /**
+   * The HoverCam view of pixel (px, py): orthogonal to the façade at
+   * HoverCamDistance, at the picked point's place along the façade and at
+   * the window's middle height, so that the whole window height is framed.
+   */
+  bool HoverCamView(double px, double py, Pose& pose) const;
+
   /**
    * What the panorama shows at pixel (px, py) (continuous coordinates,
    * origin bottom left): the 3D point, the outward normal of the façade
@@ -75,7 +103,7 @@ public:
   /**
    * HoverCam along the footprint: from pixel (px, py), `dx` pixel columns
    * on in footprint order (across row ends, round closed rings), the pixel
-   * reached (outPx, outPy) and, where it shows the model, its orthogonal
+   * reached (outPx, outPy) and, where it shows the model, its HoverCam
    * view. Returns the camera reached, -1 where (px, py) is in no camera's
    * rectangle; `pose` is set only where `viewed` comes back true.
    */
@@ -109,6 +137,8 @@ private:
   vtkImageData* GBuffers = nullptr;
   vtkTable* Rig = nullptr;
   double Distance = 15.0;
+  double HoverCamFill = 2.0 / 3.0;
+  double ViewAngle = 30.0;
 };
 
 #endif

@@ -5,3 +5,10 @@ target_compile_definitions(TestPanoramaNavigation PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 urbanlens_gtest(TestPanoramaNavigation RENDERING)
+
+# Geometry only: no display.
+add_executable(TestViewObstruction TestViewObstruction.cxx)
+target_link_libraries(TestViewObstruction PRIVATE
+  UrbanLens::Interaction UrbanLens::Facades UrbanLens::IO VTK::RenderingCore GTest::gtest_main)
+target_compile_definitions(TestViewObstruction PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
+urbanlens_gtest(TestViewObstruction)

@@ -10,6 +10,7 @@
 #include "vtkPanoramaNavigation.h"
 
 #include "vtkCamera.h"
+#include "vtkMatrix4x4.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -20,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -97,6 +99,53 @@ TEST_F(Fixture, HoverCamKeepsItsDistanceAcrossAFacadeCorner)
   EXPECT_NE(cameras.front(), cameras.back()) << "the sweep must cross the corner";
   for (double d : distances)
     EXPECT_NEAR(d, this->Nav->GetDistance(), 1e-9);
+}
+
+// The share of the view's height between the façade window's top and bottom
+// at the picked point, projected with the camera's own composite matrix.
+TEST_F(Fixture, HoverCamFramesTheFacadeInTwoThirdsOfTheViewHeight)
+{
+  EXPECT_NEAR(this->Nav->GetHoverCamFill(), 2.0 / 3.0, 1e-12) << "the default";
+  int dims[3];
+  this->Panorama->GetOutput()->GetDimensions(dims);
+  const double aspect = 1.5;
+  for (const double angle : { 30.0, 45.0 })
+    for (const double fill : { 2.0 / 3.0, 0.4 })
+    {
+      this->Nav->SetViewAngle(angle);
+      this->Nav->SetHoverCamFill(fill);
+      for (vtkIdType c = 0; c < 3; ++c)
+      {
+        const double px = 0.5 * (this->Cam("ViewportX0", c) + this->Cam("ViewportX1", c)) + 0.5;
+        const double py = dims[1] * 0.25 + 0.5; // low on the wall
+        double p[3], n[3];
+        ASSERT_TRUE(this->Nav->Pick(px, py, p, n));
+        vtkPanoramaNavigation::Pose pose;
+        ASSERT_TRUE(this->Nav->HoverCamView(px, py, pose));
+        vtkNew<vtkCamera> camera;
+        vtkPanoramaNavigation::Apply(pose, camera);
+        camera->SetViewAngle(angle);
+        camera->SetClippingRange(0.1, 1000);
+        const double h = this->Cam("WindowHeight", c), zMid = this->Cam("FocalPoint", c, 2);
+        double ndc[2];
+        for (int e = 0; e < 2; ++e)
+        {
+          const double world[4] = { p[0], p[1], zMid + (e ? 0.5 : -0.5) * h, 1 };
+          double clip[4];
+          camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1)->MultiplyPoint(world, clip);
+          ndc[e] = clip[1] / clip[3];
+        }
+        EXPECT_NEAR((ndc[1] - ndc[0]) / 2.0, fill, 1e-3) << "camera " << c << ", view angle " << angle;
+        EXPECT_NEAR(0.5 * (ndc[0] + ndc[1]), 0.0, 1e-3) << "the window is centred vertically";
+        EXPECT_NEAR(camera->GetDistance(), this->Nav->HoverCamDistance(static_cast<int>(c)), 1e-9);
+      }
+    }
+  this->Nav->SetHoverCamFill(5.0);
+  EXPECT_EQ(this->Nav->GetHoverCamFill(), 1.0) << "clamped";
+  std::ostringstream os;
+  this->Nav->Print(os);
+  for (const char* setting : { "Distance: ", "HoverCamFill: 1", "ViewAngle: 45" })
+    EXPECT_NE(os.str().find(setting), std::string::npos) << setting;
 }
 
 TEST_F(Fixture, SketchGivesAPathThroughTheSketchedPoints)
