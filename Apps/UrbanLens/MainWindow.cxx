@@ -154,6 +154,19 @@ MainWindow::MainWindow(QWidget* parent)
   this->NeighbourMapper->ScalarVisibilityOff();
   this->NeighbourActor->GetProperty()->SetAmbient(0.5);
   this->NeighbourActor->GetProperty()->SetDiffuse(0.5);
+  // Neighbours in front of the façade looked at: translucent (the second
+  // pass only while some are), seen through but still there for orientation,
+  // and never picked, so that clicks reach the façade behind them.
+  this->DetailRenderer->AddActor(this->SeeThroughActor);
+  this->SeeThroughActor->SetMapper(this->SeeThroughMapper);
+  this->SeeThroughMapper->ScalarVisibilityOff();
+  vtkNew<vtkProperty> seeThrough;
+  seeThrough->DeepCopy(this->NeighbourActor->GetProperty());
+  seeThrough->SetOpacity(0.15);
+  this->SeeThroughActor->SetProperty(seeThrough);
+  this->SeeThroughActor->PickableOff();
+  this->SeeThroughActor->SetVisibility(false);
+  this->Obstruction->SetBuildingArrayName("BuildingIndex");
   // Surface types in the overview's colours (the one palette of every view).
   vtkNew<vtkLookupTable> types;
   types->SetNumberOfTableValues(vtkUrbanLensPalette::NumberOfSurfaceTypes);
@@ -176,6 +189,9 @@ MainWindow::MainWindow(QWidget* parent)
   detailStyle->Click = [this](int x, int y) { this->DetailClick(x, y); };
   detailStyle->Hover = [this](int x, int y) { this->DetailHover(x, y); };
   this->DetailWidget->interactor()->SetInteractorStyle(detailStyle);
+  // The user moving the detail camera himself leaves the façade view: the
+  // neighbours come back.
+  detailStyle->AddObserver(vtkCommand::StartInteractionEvent, this, &MainWindow::RestoreNeighbours);
   this->Picker->SetTolerance(0.0005);
   // Measurements, drawn in the detail view (and as overlays on the overview).
   vtkNew<vtkPolyDataMapper> measurementMapper;
@@ -209,15 +225,20 @@ MainWindow::MainWindow(QWidget* parent)
       this->Identify(p);
     vtkPanoramaNavigation::Pose pose;
     if (this->Navigation->OrthogonalView(px, py, pose, this->DetailRenderer->GetActiveCamera()->GetDistance()))
+    {
+      this->ClearViewTo(pose);
       this->FlyTo(pose);
+    }
   };
   this->Style->Hover = [this](double px, double py) {
     this->ShowStatus(px, py);
     if (this->CurrentMode == HoverCam)
     {
       vtkPanoramaNavigation::Pose pose;
-      if (this->Navigation->OrthogonalView(px, py, pose))
+      this->Navigation->SetViewAngle(this->DetailRenderer->GetActiveCamera()->GetViewAngle());
+      if (this->Navigation->HoverCamView(px, py, pose))
       {
+        this->ClearViewTo(pose);
         vtkPanoramaNavigation::Apply(pose, this->DetailRenderer->GetActiveCamera());
         this->DetailRenderer->ResetCameraClippingRange();
         this->DetailWindow->Render(); // its end renders the overview with the new frustum
@@ -303,6 +324,16 @@ MainWindow::MainWindow(QWidget* parent)
   form->addRow("panorama size (px)", this->SizeBox);
   form->addRow("near (m in front)", this->NearBox);
   form->addRow("far (m behind)", this->FarBox);
+  this->HoverFillBox = new QDoubleSpinBox(settings);
+  this->HoverFillBox->setObjectName("HoverCamFill");
+  this->HoverFillBox->setRange(5, 100);
+  this->HoverFillBox->setDecimals(0);
+  this->HoverFillBox->setSuffix(" %");
+  this->HoverFillBox->setValue(100.0 * this->Navigation->GetHoverCamFill());
+  this->HoverFillBox->setToolTip("HoverCam: share of the detail view's height the façade fills; the distance follows");
+  form->addRow("HoverCam façade height", this->HoverFillBox);
+  connect(this->HoverFillBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+    [this](double percent) { this->Navigation->SetHoverCamFill(percent / 100.0); });
   auto* sdock = new QDockWidget("Panorama", this);
   sdock->setObjectName("PanoramaDock");
   sdock->setWidget(settings);
@@ -565,6 +596,59 @@ void MainWindow::RestoreLayout()
     this->SizeBox->setValue(settings.value("panorama/size").toInt());
   if (settings.contains("colour/map"))
     this->SetColorMap(settings.value("colour/map").toString().toStdString());
+  if (settings.contains("hovercam/fill"))
+    this->SetHoverCamFill(settings.value("hovercam/fill").toDouble());
+}
+
+void MainWindow::SetHoverCamFill(double fill)
+{
+  this->Navigation->SetHoverCamFill(fill);
+  this->HoverFillBox->setValue(100.0 * this->Navigation->GetHoverCamFill());
+}
+
+void MainWindow::SetSeeThroughOpacity(double opacity)
+{
+  this->SeeThroughActor->GetProperty()->SetOpacity(opacity);
+  this->SeeThroughActor->SetVisibility(!this->SeeThrough.empty() && opacity > 0);
+}
+
+void MainWindow::ClearViewTo(const vtkPanoramaNavigation::Pose& target)
+{
+  if (!this->Neighbours)
+    return;
+  vtkNew<vtkCamera> camera;
+  camera->DeepCopy(this->DetailRenderer->GetActiveCamera());
+  vtkPanoramaNavigation::Apply(target, camera);
+  const int* size = this->DetailWindow->GetSize();
+  this->SetSeeThrough(this->Obstruction->Find(camera, size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0));
+}
+
+void MainWindow::SetSeeThrough(const std::vector<int>& buildings)
+{
+  if (buildings == this->SeeThrough || !this->Neighbours)
+    return;
+  this->SeeThrough = buildings;
+  if (buildings.empty())
+  {
+    this->NeighbourMapper->SetInputData(this->Neighbours);
+    this->SeeThroughActor->SetVisibility(false);
+    if (this->DetailWidget->isVisible())
+      this->DetailWindow->Render();
+    return;
+  }
+  // One pass over the neighbours' cells: a 0/1 mask split by threshold.
+  vtkNew<vtkPolyData> marked;
+  marked->ShallowCopy(this->Neighbours);
+  vtkDataArray* ids = this->Neighbours->GetCellData()->GetArray("BuildingIndex");
+  vtkNew<vtkIntArray> mask;
+  mask->SetName("SeeThrough");
+  mask->SetNumberOfValues(marked->GetNumberOfCells());
+  for (vtkIdType c = 0; c < marked->GetNumberOfCells(); ++c)
+    mask->SetValue(c, std::binary_search(buildings.begin(), buildings.end(), static_cast<int>(ids->GetTuple1(c))));
+  marked->GetCellData()->AddArray(mask);
+  this->NeighbourMapper->SetInputData(CellsWith(marked, "SeeThrough", 1, true));
+  this->SeeThroughMapper->SetInputData(CellsWith(marked, "SeeThrough", 1, false));
+  this->SeeThroughActor->SetVisibility(this->SeeThroughActor->GetProperty()->GetOpacity() > 0);
 }
 
 void MainWindow::closeEvent(QCloseEvent* e)
@@ -576,6 +660,7 @@ void MainWindow::closeEvent(QCloseEvent* e)
     settings.setValue("window/state", this->saveState());
     settings.setValue("panorama/size", this->SizeBox->value());
     settings.setValue("colour/map", QString::fromStdString(this->ColorMap));
+    settings.setValue("hovercam/fill", this->Navigation->GetHoverCamFill());
   }
   this->QMainWindow::closeEvent(e);
 }
@@ -583,6 +668,7 @@ void MainWindow::closeEvent(QCloseEvent* e)
 void MainWindow::SetMode(Mode mode)
 {
   this->CurrentMode = mode;
+  this->SetSeeThrough({});
   this->ModeActions[mode]->setChecked(true);
   this->Style->PanWithLeftButton = mode == Navigate || mode == HoverCam;
   this->HavePoint = false;
@@ -724,7 +810,11 @@ bool MainWindow::SelectBuilding(int index)
   // (X3DMaterial where the file has one, the surface type's colour elsewhere).
   selected->GetCellData()->AddArray(vtkPanoramaAppearance::NewAppearanceColors(selected));
   this->SelectedMapper->SetInputData(selected);
-  this->NeighbourMapper->SetInputData(CellsWith(all, "BuildingIndex", index, true));
+  this->SeeThrough.clear();
+  this->SeeThroughActor->SetVisibility(false);
+  this->Neighbours = CellsWith(all, "BuildingIndex", index, true);
+  this->NeighbourMapper->SetInputData(this->Neighbours);
+  this->Obstruction->SetInputData(this->Neighbours);
   this->OverviewMapper->SetInputData(all);
   this->RebuildPanorama();
 
@@ -921,6 +1011,7 @@ bool MainWindow::GoToBookmark(const std::string& name, bool animate)
   this->DetailRenderer->GetActiveCamera()->SetViewAngle(b->ViewAngle);
   this->Pass->SetDisplayZoom(b->OverviewZoom);
   this->Pass->SetDisplayCenter(b->OverviewCenter[0], b->OverviewCenter[1]);
+  this->SetSeeThrough({});
   if (animate)
   {
     this->FlyTo(pose);
@@ -1158,6 +1249,7 @@ void MainWindow::ViewFrom(double azimuth, double elevation)
   double b[6];
   this->SelectedMapper->GetInput()->GetBounds(b);
   const int* size = this->DetailWindow->GetSize();
+  this->SetSeeThrough({});
   vtkCamera* cam = this->DetailRenderer->GetActiveCamera();
   vtkCameraHabits::Frame(cam, b, azimuth, elevation, size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0);
   this->DetailRenderer->ResetCameraClippingRange();

@@ -11,6 +11,7 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkPanoramaNavigation.h"
+#include "vtkViewObstruction.h"
 #include "vtkSmartPointer.h"
 
 #include "Readout.h"
@@ -123,6 +124,23 @@ public:
   void SetParallelProjection(bool parallel);
   ///@}
 
+  /**
+   * Neighbours made transparent in the detail view because they stand
+   * between the detail camera and the façade it flies to or hovers over
+   * (building indices, ascending). Cleared when the user moves the detail
+   * camera himself, changes mode or building, or takes a standard view,
+   * bookmark or zoom-fit.
+   */
+  const std::vector<int>& GetSeeThroughNeighbours() const { return this->SeeThrough; }
+  /** Opacity of those neighbours (default 0.15; 0 hides them). */
+  void SetSeeThroughOpacity(double opacity);
+
+  ///@{
+  /** HoverCam: share of the view's height the façade fills (0.05 to 1, default 2/3), kept in QSettings. */
+  void SetHoverCamFill(double fill);
+  double GetHoverCamFill() const { return this->Navigation->GetHoverCamFill(); }
+  ///@}
+
   /** Render both views now. */
   void RenderAll();
 
@@ -173,6 +191,10 @@ private:
   bool Fail(const QString& message);
   void RebuildPanorama();
   void FlyTo(const vtkPanoramaNavigation::Pose& target, int milliseconds = 500);
+  /** Makes the neighbours in front of the façade seen from `target` transparent. */
+  void ClearViewTo(const vtkPanoramaNavigation::Pose& target);
+  void SetSeeThrough(const std::vector<int>& buildings);
+  void RestoreNeighbours() { this->SetSeeThrough({}); }
   void FlyPath(const std::vector<vtkPanoramaNavigation::Pose>& path);
   void UpdateFrustum();
   void ShowStatus(double px, double py);
@@ -211,6 +233,7 @@ private:
   QAction* RowsAction;
   QDoubleSpinBox* NearBox;
   QDoubleSpinBox* FarBox;
+  QDoubleSpinBox* HoverFillBox;
 
   vtkNew<vtkGenericOpenGLRenderWindow> DetailWindow;
   vtkNew<vtkGenericOpenGLRenderWindow> OverviewWindow;
@@ -227,6 +250,12 @@ private:
   vtkNew<vtkPolyDataMapper> OverviewMapper;
   vtkNew<vtkActor> SelectedActor;
   vtkNew<vtkActor> NeighbourActor;
+  // The neighbours in front of the façade, apart so that only they turn translucent.
+  vtkNew<vtkPolyDataMapper> SeeThroughMapper;
+  vtkNew<vtkActor> SeeThroughActor;
+  vtkSmartPointer<vtkPolyData> Neighbours;
+  std::vector<int> SeeThrough;
+  vtkNew<vtkViewObstruction> Obstruction;
   vtkNew<vtkActor> OverviewActor;
   vtkNew<vtkImageData> GBuffers;
   vtkNew<vtkPanoramaNavigation> Navigation;

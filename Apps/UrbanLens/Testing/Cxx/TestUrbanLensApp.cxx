@@ -12,6 +12,8 @@
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkBookmarkStore.h"
 #include "vtkCamera.h"
+#include "vtkCellPicker.h"
+#include "vtkMatrix4x4.h"
 #include "vtkCell.h"
 #include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
@@ -35,6 +37,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -205,10 +208,51 @@ TEST_F(App, HoverCamKeepsTheDistanceAcrossACorner)
     vtkCamera* camera = Window->GetDetailRenderer()->GetActiveCamera();
     double pos[3];
     camera->GetPosition(pos);
-    EXPECT_NEAR(vtkPanoramaNavigation::Distance3D(pos, p), Window->GetNavigation()->GetDistance(), 1e-6);
+    // The distance of the façade window's height (the same window for every façade).
+    double f[3];
+    camera->GetFocalPoint(f);
+    EXPECT_NEAR(vtkPanoramaNavigation::Distance3D(pos, f), Window->GetNavigation()->HoverCamDistance(cams.front()), 1e-6);
   }
   ASSERT_GT(cams.size(), 10u);
   EXPECT_NE(cams.front(), cams.back()) << "the sweep crosses the corner";
+}
+
+// The settings box sets the share; hovering then frames the façade
+// window's height in that share of the detail view, measured by projecting
+// its top and bottom with the detail camera's own matrix.
+TEST_F(App, HoverCamFramesTheFacadeAsTheSettingSays)
+{
+  auto* box = Window->findChild<QDoubleSpinBox*>("HoverCamFill");
+  ASSERT_TRUE(box);
+  EXPECT_NEAR(box->value(), 67, 0.5) << "two thirds by default";
+  EXPECT_NEAR(Window->GetHoverCamFill(), 2.0 / 3.0, 1e-9);
+  Window->SetMode(MainWindow::HoverCam);
+  QWidget* ov = Window->GetOverviewWidget();
+  for (const double percent : { 60.0, 45.0 })
+  {
+    box->setValue(percent);
+    EXPECT_NEAR(Window->GetHoverCamFill(), percent / 100.0, 1e-9);
+    const double x = 0.5 * (Rig("ViewportX0", 1) + Rig("ViewportX1", 1));
+    const QPoint q = Window->OverviewPointOf(x, Window->GetPanoramaPass()->GetHeight() * 0.3);
+    Send(ov, QEvent::MouseMove, q, Qt::NoButton, Qt::NoButton);
+    double px, py, p[3], n[3];
+    int cam;
+    ASSERT_TRUE(PixelAt(q, px, py) && Window->GetNavigation()->Pick(px, py, p, n, &cam));
+    vtkCamera* camera = Window->GetDetailRenderer()->GetActiveCamera();
+    const int* size = Window->GetDetailWidget()->renderWindow()->GetSize();
+    const double aspect = static_cast<double>(size[0]) / size[1];
+    const double h = Rig("WindowHeight", cam), zMid = Rig("FocalPoint", cam, 2);
+    double ndc[2];
+    for (int e = 0; e < 2; ++e)
+    {
+      const double world[4] = { p[0], p[1], zMid + (e ? 0.5 : -0.5) * h, 1 };
+      double clip[4];
+      camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1)->MultiplyPoint(world, clip);
+      ndc[e] = clip[1] / clip[3];
+    }
+    EXPECT_NEAR((ndc[1] - ndc[0]) / 2.0, percent / 100.0, 0.005) << percent << " %";
+  }
+  Window->SetHoverCamFill(2.0 / 3.0);
 }
 
 TEST_F(App, SketchedPathIsFlownThroughTheSketchedPoints)
@@ -301,6 +345,71 @@ TEST(AppDistrict, PickingABuildingInTheDetailViewSelectsIt)
       changed = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt() != before;
     }
   EXPECT_TRUE(changed) << "a click on another building selects it (and rebuilds its panorama)";
+}
+
+// Navigate on the Berlin block: clicks on façades spread over the overview.
+// After each flight the ray through the middle of the detail view (the
+// façade's clicked point) meets no opaque neighbour: the ones in front are
+// see-through, and come back when the user orbits or changes mode.
+TEST(AppDistrict, NavigateSeesThroughTheNeighboursInFront)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+    "BLDG_0003000f001c079c"));
+  Window->SetMode(MainWindow::Navigate);
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  const int selected = rig->GetValueByName(0, "BuildingIndex").ToInt();
+  const vtkIdType cameras = rig->GetNumberOfRows();
+  QWidget* ov = Window->GetOverviewWidget();
+  QWidget* dw = Window->GetDetailWidget();
+  vtkNew<vtkCellPicker> picker;
+  picker->SetTolerance(0);
+  int clicks = 0, seeThrough = 0;
+  for (vtkIdType c = 0; c < cameras; c += std::max<vtkIdType>(1, cameras / 12))
+  {
+    const double x0 = rig->GetValueByName(c, "ViewportX0").ToDouble(), x1 = rig->GetValueByName(c, "ViewportX1").ToDouble();
+    if (x1 - x0 < 6)
+      continue;
+    const double y = Window->GetPanoramaPass()->GetHeight() * 0.15;
+    const QPoint q = Window->OverviewPointOf(0.5 * (x0 + x1), y);
+    double px, py, p[3], n[3];
+    if (!PixelAt(q, px, py) || !Window->GetNavigation()->Pick(px, py, p, n))
+      continue;
+    Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+    Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+    WaitForFlight();
+    ++clicks;
+    seeThrough += !Window->GetSeeThroughNeighbours().empty();
+    const int* size = Window->GetDetailWidget()->renderWindow()->GetSize();
+    ASSERT_TRUE(picker->Pick(size[0] / 2.0, size[1] / 2.0, 0, Window->GetDetailRenderer()));
+    ASSERT_TRUE(picker->GetDataSet());
+    vtkDataArray* ids = picker->GetDataSet()->GetCellData()->GetArray("BuildingIndex");
+    ASSERT_TRUE(ids);
+    EXPECT_EQ(static_cast<int>(ids->GetTuple1(picker->GetCellId())), selected)
+      << "camera " << c << ": the view's middle shows the clicked façade, not a neighbour";
+  }
+  std::cout << "Navigate on the Berlin block: " << clicks << " clicks, " << seeThrough
+            << " with neighbours made see-through\n";
+  EXPECT_GE(clicks, 6);
+  ASSERT_GT(seeThrough, 0) << "some façades of the block lie behind neighbours";
+  // Orbiting by hand leaves the façade view: the neighbours come back.
+  for (vtkIdType c = 0; c < cameras && Window->GetSeeThroughNeighbours().empty(); ++c)
+  {
+    const double x = 0.5 * (rig->GetValueByName(c, "ViewportX0").ToDouble() + rig->GetValueByName(c, "ViewportX1").ToDouble());
+    const QPoint q = Window->OverviewPointOf(x, Window->GetPanoramaPass()->GetHeight() * 0.15);
+    Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+    Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+    WaitForFlight();
+  }
+  ASSERT_FALSE(Window->GetSeeThroughNeighbours().empty());
+  QPoint at(dw->width() / 2, dw->height() / 2);
+  Send(dw, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 0; i < 5; ++i)
+  {
+    at += QPoint(10, 0);
+    Send(dw, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton);
+  }
+  Send(dw, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+  EXPECT_TRUE(Window->GetSeeThroughNeighbours().empty()) << "orbiting brings the neighbours back";
 }
 
 // One action each way between the panorama of a building and the city mode.
@@ -1262,6 +1371,7 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&first));
     first.findChild<QDockWidget*>("PanoramaDock")->close();
     first.SetColorMap("inferno");
+    first.SetHoverCamFill(0.5);
     first.close();
   }
   MainWindow second;
@@ -1273,12 +1383,14 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
   auto boxes = second.findChildren<QComboBox*>();
   EXPECT_TRUE(std::any_of(boxes.begin(), boxes.end(), [](QComboBox* b) { return b->currentText() == "inferno"; }))
     << "the colour map is the last one chosen";
+  EXPECT_NEAR(second.GetHoverCamFill(), 0.5, 1e-9) << "the HoverCam setting comes back";
   // A window that was not asked to restore leaves the settings alone.
   MainWindow third;
   third.show();
   EXPECT_TRUE(third.findChild<QDockWidget*>("PanoramaDock")->isVisible());
   second.findChild<QDockWidget*>("PanoramaDock")->show();
   second.SetColorMap("viridis");
+  second.SetHoverCamFill(2.0 / 3.0);
   second.close();
 }
 }
