@@ -545,6 +545,19 @@ void MainWindow::BuildMenus()
     modeBar->addAction(a);
   }
   this->ModeActions[this->CurrentMode]->setChecked(true);
+  // History beside the modes: one toolbar, the keys of a browser.
+  modeBar->addSeparator();
+  this->BackAction = view->addAction("&Back", this, [this]() { this->GoBack(); }, QKeySequence(Qt::ALT | Qt::Key_Left));
+  this->ForwardAction =
+    view->addAction("For&ward", this, [this]() { this->GoForward(); }, QKeySequence(Qt::ALT | Qt::Key_Right));
+  this->BackAction->setIconText("Back");
+  this->ForwardAction->setIconText("Forward");
+  this->BackAction->setToolTip("Previous view of the detail camera (Alt+Left)");
+  this->ForwardAction->setToolTip("Next view of the detail camera (Alt+Right)");
+  modeBar->addAction(this->BackAction);
+  modeBar->addAction(this->ForwardAction);
+  this->BackAction->setEnabled(false);
+  this->ForwardAction->setEnabled(false);
   mode->addSeparator();
   mode->addAction("&Clear measurements", this, [this]() { this->ClearMeasurements(); }, QKeySequence::Delete);
 
@@ -598,6 +611,39 @@ void MainWindow::RestoreLayout()
     this->SetColorMap(settings.value("colour/map").toString().toStdString());
   if (settings.contains("hovercam/fill"))
     this->SetHoverCamFill(settings.value("hovercam/fill").toDouble());
+}
+
+void MainWindow::RecordView()
+{
+  this->History->Push(vtkPanoramaNavigation::FromCamera(this->DetailRenderer->GetActiveCamera()));
+  this->BackAction->setEnabled(this->History->CanGoBack());
+  this->ForwardAction->setEnabled(this->History->CanGoForward());
+}
+
+void MainWindow::StepHistory(bool back)
+{
+  vtkPanoramaNavigation::Pose pose;
+  if (!(back ? this->History->Back(pose) : this->History->Forward(pose)))
+    return;
+  this->BackAction->setEnabled(this->History->CanGoBack());
+  this->ForwardAction->setEnabled(this->History->CanGoForward());
+  this->SetSeeThrough({});
+  this->FlyTo(pose, 300);
+  this->FlightFromHistory = true;
+}
+
+bool MainWindow::GoBack()
+{
+  const bool can = this->History->CanGoBack();
+  this->StepHistory(true);
+  return can;
+}
+
+bool MainWindow::GoForward()
+{
+  const bool can = this->History->CanGoForward();
+  this->StepHistory(false);
+  return can;
 }
 
 void MainWindow::SetHoverCamFill(double fill)
@@ -833,6 +879,10 @@ bool MainWindow::SelectBuilding(int index)
   this->DetailRenderer->ResetCameraClippingRange();
   this->Pass->ResetDisplay();
   this->Navigation->SetDistance(std::max(5.0, r));
+  // Each building has its own history, starting from its first view.
+  this->Animation.stop();
+  this->History->Clear();
+  this->RecordView();
   this->BuildDetailPhotos();
   this->SetColoring(this->OverviewColoring, this->DetailColoring);
   this->AddBookmark("start");
@@ -930,6 +980,8 @@ QPoint MainWindow::OverviewPointOf(double px, double py) const
 
 void MainWindow::FlyTo(const vtkPanoramaNavigation::Pose& target, int milliseconds)
 {
+  // A flight replacing one from the history is a new step; StepHistory marks its own after this.
+  this->FlightFromHistory = false;
   this->FlightPath = { vtkPanoramaNavigation::FromCamera(this->DetailRenderer->GetActiveCamera()), target };
   this->FlightDuration = milliseconds;
   this->FlightStart = NowMs();
@@ -940,6 +992,7 @@ void MainWindow::FlyPath(const std::vector<vtkPanoramaNavigation::Pose>& path)
 {
   if (path.empty())
     return;
+  this->FlightFromHistory = false;
   // The paper delays the flight a moment after the sketch ends, so the user
   // sees the sketch before the view moves.
   this->FlightPath = { vtkPanoramaNavigation::FromCamera(this->DetailRenderer->GetActiveCamera()) };
@@ -962,7 +1015,12 @@ void MainWindow::AnimationStep()
   this->DetailRenderer->ResetCameraClippingRange();
   this->DetailWindow->Render();
   if (t >= 1.0)
+  {
     this->Animation.stop();
+    if (!this->FlightFromHistory)
+      this->RecordView();
+    this->FlightFromHistory = false;
+  }
 }
 
 void MainWindow::ShowStatus(double px, double py)
@@ -1021,6 +1079,7 @@ bool MainWindow::GoToBookmark(const std::string& name, bool animate)
     vtkPanoramaNavigation::Apply(pose, this->DetailRenderer->GetActiveCamera());
     this->DetailRenderer->ResetCameraClippingRange();
     this->RenderAll();
+    this->RecordView();
   }
   return true;
 }
@@ -1254,6 +1313,7 @@ void MainWindow::ViewFrom(double azimuth, double elevation)
   vtkCameraHabits::Frame(cam, b, azimuth, elevation, size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0);
   this->DetailRenderer->ResetCameraClippingRange();
   this->DetailWindow->Render();
+  this->RecordView();
 }
 
 void MainWindow::ZoomToFit()

@@ -11,6 +11,7 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkPanoramaNavigation.h"
+#include "vtkViewHistory.h"
 #include "vtkViewObstruction.h"
 #include "vtkSmartPointer.h"
 
@@ -141,6 +142,18 @@ public:
   double GetHoverCamFill() const { return this->Navigation->GetHoverCamFill(); }
   ///@}
 
+  ///@{
+  /**
+   * View history of the detail camera (Alt+Left / Alt+Right, View menu and
+   * toolbar): one entry per completed flight, standard view or zoom-fit.
+   */
+  bool GoBack();
+  bool GoForward();
+  vtkViewHistory* GetHistory() { return this->History; }
+  QAction* GetBackAction() { return this->BackAction; }
+  QAction* GetForwardAction() { return this->ForwardAction; }
+  ///@}
+
   /** Render both views now. */
   void RenderAll();
 
@@ -195,6 +208,9 @@ private:
   void ClearViewTo(const vtkPanoramaNavigation::Pose& target);
   void SetSeeThrough(const std::vector<int>& buildings);
   void RestoreNeighbours() { this->SetSeeThrough({}); }
+  /** The detail camera's pose as the newest history entry. */
+  void RecordView();
+  void StepHistory(bool back);
   void FlyPath(const std::vector<vtkPanoramaNavigation::Pose>& path);
   void UpdateFrustum();
   void ShowStatus(double px, double py);
@@ -222,6 +238,10 @@ private:
   QActionGroup* ModeGroup = nullptr;
   QAction* ModeActions[4] = { nullptr, nullptr, nullptr, nullptr };
   QAction* ParallelAction = nullptr;
+  QAction* BackAction = nullptr;
+  QAction* ForwardAction = nullptr;
+  vtkNew<vtkViewHistory> History;
+  bool FlightFromHistory = false; // its end is no new entry
   bool KeepLayout = false;
   int Lod = -1;
   QString Crs;

@@ -54,6 +54,8 @@
 #include <QRegularExpression>
 #include <QStatusBar>
 #include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
 #include <QUrl>
 #include <QSurfaceFormat>
 #include <QTest>
@@ -253,6 +255,64 @@ TEST_F(App, HoverCamFramesTheFacadeAsTheSettingSays)
     EXPECT_NEAR((ndc[1] - ndc[0]) / 2.0, percent / 100.0, 0.005) << percent << " %";
   }
   Window->SetHoverCamFill(2.0 / 3.0);
+}
+
+// History: a standard view and a Navigate flight are entries, HoverCam
+// moves are not; Alt+Left goes back, the toolbar's Forward comes back.
+TEST_F(App, HistoryStepsThroughCompletedViewsOnly)
+{
+  auto pose = []() { return vtkPanoramaNavigation::FromCamera(Window->GetDetailRenderer()->GetActiveCamera()); };
+  auto expectAt = [](const vtkPanoramaNavigation::Pose& a, const vtkPanoramaNavigation::Pose& b, const char* what) {
+    EXPECT_LT(vtkPanoramaNavigation::Distance3D(a.Position.data(), b.Position.data()), 1e-6) << what;
+    EXPECT_LT(vtkPanoramaNavigation::Distance3D(a.FocalPoint.data(), b.FocalPoint.data()), 1e-6) << what;
+  };
+  EXPECT_EQ(Window->GetHistory()->GetNumberOfEntries(), 1) << "the opening view";
+  EXPECT_FALSE(Window->GetBackAction()->isEnabled());
+  Window->ViewFrom(90, 20);
+  const auto north = pose();
+  const QPoint q = Window->OverviewPointOf(0.5 * (Rig("ViewportX0", 2) + Rig("ViewportX1", 2)),
+    Window->GetPanoramaPass()->GetHeight() / 3.0);
+  QWidget* ov = Window->GetOverviewWidget();
+  Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+  Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+  WaitForFlight();
+  const auto facade = pose();
+  EXPECT_EQ(Window->GetHistory()->GetNumberOfEntries(), 3);
+  Window->SetMode(MainWindow::HoverCam);
+  for (int dx = 0; dx < 30; dx += 5)
+    Send(ov, QEvent::MouseMove, q + QPoint(dx, 0), Qt::NoButton, Qt::NoButton);
+  EXPECT_EQ(Window->GetHistory()->GetNumberOfEntries(), 3) << "no entry per mouse move";
+  Window->SetMode(MainWindow::Navigate);
+
+  Window->activateWindow();
+  QTest::qWaitForWindowActive(Window.get());
+  const auto start = Window->GetBookmarks()->Find("start");
+  ASSERT_TRUE(start);
+  // Back from where HoverCam left the camera: the entry before the current
+  // one (the façade), i.e. north; then the opening view.
+  QTest::keyClick(Window.get(), Qt::Key_Left, Qt::AltModifier);
+  WaitForFlight();
+  expectAt(pose(), north, "Alt+Left");
+  QTest::keyClick(Window.get(), Qt::Key_Left, Qt::AltModifier);
+  WaitForFlight();
+  vtkPanoramaNavigation::Pose opening;
+  opening.Position = start->Position;
+  opening.FocalPoint = start->FocalPoint;
+  expectAt(pose(), opening, "Alt+Left again: the opening view");
+  EXPECT_EQ(Window->GetHistory()->GetCurrentIndex(), 0);
+  EXPECT_FALSE(Window->GetBackAction()->isEnabled());
+  auto* bar = Window->findChild<QToolBar*>("ModeToolBar");
+  ASSERT_TRUE(bar);
+  auto* forward = qobject_cast<QToolButton*>(bar->widgetForAction(Window->GetForwardAction()));
+  ASSERT_TRUE(forward);
+  QTest::mouseClick(forward, Qt::LeftButton);
+  WaitForFlight();
+  expectAt(pose(), north, "the toolbar's Forward");
+  QTest::mouseClick(forward, Qt::LeftButton);
+  WaitForFlight();
+  expectAt(pose(), facade, "forward again");
+  EXPECT_FALSE(Window->GetForwardAction()->isEnabled());
+  EXPECT_EQ(Window->GetHistory()->GetNumberOfEntries(), 3) << "stepping adds no entries";
 }
 
 TEST_F(App, SketchedPathIsFlownThroughTheSketchedPoints)

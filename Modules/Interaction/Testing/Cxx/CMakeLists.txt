@@ -12,3 +12,7 @@ target_link_libraries(TestViewObstruction PRIVATE
   UrbanLens::Interaction UrbanLens::Facades UrbanLens::IO VTK::RenderingCore GTest::gtest_main)
 target_compile_definitions(TestViewObstruction PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
 urbanlens_gtest(TestViewObstruction)
+
+add_executable(TestViewHistory TestViewHistory.cxx)
+target_link_libraries(TestViewHistory PRIVATE UrbanLens::Interaction GTest::gtest_main)
+urbanlens_gtest(TestViewHistory)
