@@ -80,6 +80,11 @@ void vtkViewObstruction::SetInputData(vtkPolyData* surfaces)
   this->Modified();
 }
 
+vtkPolyData* vtkViewObstruction::GetInput() const
+{
+  return this->Input;
+}
+
 std::vector<int> vtkViewObstruction::Find(vtkCamera* camera, double aspect) const
 {
   std::vector<int> result;

@@ -38,7 +38,7 @@ public:
 
   /** The buildings' surfaces, with a per-cell building id. */
   void SetInputData(vtkPolyData* surfaces);
-  vtkPolyData* GetInput() const { return this->Input; }
+  vtkPolyData* GetInput() const;
 
   ///@{
   /** Name of the per-cell building id array (default "BuildingIndex"). */
