@@ -238,7 +238,7 @@ MainWindow::MainWindow(QWidget* parent)
       this->Navigation->SetViewAngle(this->DetailRenderer->GetActiveCamera()->GetViewAngle());
       if (this->Navigation->HoverCamView(px, py, pose))
       {
-        this->ClearViewTo(pose);
+        this->ClearViewTo(pose, true);
         vtkPanoramaNavigation::Apply(pose, this->DetailRenderer->GetActiveCamera());
         this->DetailRenderer->ResetCameraClippingRange();
         this->DetailWindow->Render(); // its end renders the overview with the new frustum
@@ -655,10 +655,10 @@ void MainWindow::SetHoverCamFill(double fill)
 void MainWindow::SetSeeThroughOpacity(double opacity)
 {
   this->SeeThroughActor->GetProperty()->SetOpacity(opacity);
-  this->SeeThroughActor->SetVisibility(!this->SeeThrough.empty() && opacity > 0);
+  this->SeeThroughActor->SetVisibility(!this->SeeThrough.empty() && !this->SeeThroughHidden && opacity > 0);
 }
 
-void MainWindow::ClearViewTo(const vtkPanoramaNavigation::Pose& target)
+void MainWindow::ClearViewTo(const vtkPanoramaNavigation::Pose& target, bool hide)
 {
   if (!this->Neighbours)
     return;
@@ -666,14 +666,23 @@ void MainWindow::ClearViewTo(const vtkPanoramaNavigation::Pose& target)
   camera->DeepCopy(this->DetailRenderer->GetActiveCamera());
   vtkPanoramaNavigation::Apply(target, camera);
   const int* size = this->DetailWindow->GetSize();
-  this->SetSeeThrough(this->Obstruction->Find(camera, size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0));
+  this->SetSeeThrough(
+    this->Obstruction->Find(camera, size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0), hide);
 }
 
-void MainWindow::SetSeeThrough(const std::vector<int>& buildings)
+void MainWindow::SetSeeThrough(const std::vector<int>& buildings, bool hide)
 {
-  if (buildings == this->SeeThrough || !this->Neighbours)
+  if (!this->Neighbours)
     return;
+  if (buildings == this->SeeThrough)
+  {
+    this->SeeThroughHidden = hide;
+    this->SeeThroughActor->SetVisibility(
+      !buildings.empty() && !hide && this->SeeThroughActor->GetProperty()->GetOpacity() > 0);
+    return;
+  }
   this->SeeThrough = buildings;
+  this->SeeThroughHidden = hide;
   if (buildings.empty())
   {
     this->NeighbourMapper->SetInputData(this->Neighbours);
@@ -694,7 +703,7 @@ void MainWindow::SetSeeThrough(const std::vector<int>& buildings)
   marked->GetCellData()->AddArray(mask);
   this->NeighbourMapper->SetInputData(CellsWith(marked, "SeeThrough", 1, true));
   this->SeeThroughMapper->SetInputData(CellsWith(marked, "SeeThrough", 1, false));
-  this->SeeThroughActor->SetVisibility(this->SeeThroughActor->GetProperty()->GetOpacity() > 0);
+  this->SeeThroughActor->SetVisibility(!hide && this->SeeThroughActor->GetProperty()->GetOpacity() > 0);
 }
 
 void MainWindow::closeEvent(QCloseEvent* e)

@@ -127,8 +127,8 @@ public:
 
   /**
    * Neighbours made transparent in the detail view because they stand
-   * between the detail camera and the façade it flies to or hovers over
-   * (building indices, ascending). Cleared when the user moves the detail
+   * between the detail camera and the façade it flies to (translucent) or
+   * hovers over in HoverCam (left out) (building indices, ascending). Cleared when the user moves the detail
    * camera himself, changes mode or building, or takes a standard view,
    * bookmark or zoom-fit.
    */
@@ -204,9 +204,13 @@ private:
   bool Fail(const QString& message);
   void RebuildPanorama();
   void FlyTo(const vtkPanoramaNavigation::Pose& target, int milliseconds = 500);
-  /** Makes the neighbours in front of the façade seen from `target` transparent. */
-  void ClearViewTo(const vtkPanoramaNavigation::Pose& target);
-  void SetSeeThrough(const std::vector<int>& buildings);
+  /**
+   * Makes the neighbours in front of the façade seen from `target`
+   * see-through; `hide`: leaves them out instead (HoverCam: the translucent
+   * pass would cost a third of its frame rate on software GL).
+   */
+  void ClearViewTo(const vtkPanoramaNavigation::Pose& target, bool hide = false);
+  void SetSeeThrough(const std::vector<int>& buildings, bool hide = false);
   void RestoreNeighbours() { this->SetSeeThrough({}); }
   /** The detail camera's pose as the newest history entry. */
   void RecordView();
@@ -275,6 +279,7 @@ private:
   vtkNew<vtkActor> SeeThroughActor;
   vtkSmartPointer<vtkPolyData> Neighbours;
   std::vector<int> SeeThrough;
+  bool SeeThroughHidden = false;
   vtkNew<vtkViewObstruction> Obstruction;
   vtkNew<vtkActor> OverviewActor;
   vtkNew<vtkImageData> GBuffers;
