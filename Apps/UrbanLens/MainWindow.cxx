@@ -652,6 +652,11 @@ void MainWindow::SetHoverCamFill(double fill)
   this->HoverFillBox->setValue(100.0 * this->Navigation->GetHoverCamFill());
 }
 
+bool MainWindow::AreSeeThroughNeighboursDrawn() const
+{
+  return this->SeeThroughActor->GetVisibility() != 0;
+}
+
 void MainWindow::SetSeeThroughOpacity(double opacity)
 {
   this->SeeThroughActor->GetProperty()->SetOpacity(opacity);

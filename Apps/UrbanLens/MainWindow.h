@@ -133,6 +133,8 @@ public:
    * bookmark or zoom-fit.
    */
   const std::vector<int>& GetSeeThroughNeighbours() const { return this->SeeThrough; }
+  /** Whether those neighbours are drawn (translucent) rather than left out. */
+  bool AreSeeThroughNeighboursDrawn() const;
   /** Opacity of those neighbours (default 0.15; 0 hides them). */
   void SetSeeThroughOpacity(double opacity);
 

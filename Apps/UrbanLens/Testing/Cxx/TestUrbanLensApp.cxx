@@ -472,6 +472,43 @@ TEST(AppDistrict, NavigateSeesThroughTheNeighboursInFront)
   EXPECT_TRUE(Window->GetSeeThroughNeighbours().empty()) << "orbiting brings the neighbours back";
 }
 
+// HoverCam on the Berlin block: where neighbours stand in front of the
+// hovered façade they are left out (not drawn translucent: frame rate), the
+// view's middle shows the façade, and a change of mode brings them back.
+TEST(AppDistrict, HoverCamLeavesTheNeighboursInFrontOut)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+    "BLDG_0003000f001c079c"));
+  Window->SetMode(MainWindow::HoverCam);
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  const int selected = rig->GetValueByName(0, "BuildingIndex").ToInt();
+  QWidget* ov = Window->GetOverviewWidget();
+  vtkNew<vtkCellPicker> picker;
+  picker->SetTolerance(0);
+  int blocked = 0;
+  for (vtkIdType c = 0; c < rig->GetNumberOfRows() && blocked < 3; ++c)
+  {
+    const double x = 0.5 * (rig->GetValueByName(c, "ViewportX0").ToDouble() + rig->GetValueByName(c, "ViewportX1").ToDouble());
+    const QPoint q = Window->OverviewPointOf(x, Window->GetPanoramaPass()->GetHeight() * 0.15);
+    double px, py, p[3], n[3];
+    if (!PixelAt(q, px, py) || !Window->GetNavigation()->Pick(px, py, p, n))
+      continue;
+    Send(ov, QEvent::MouseMove, q, Qt::NoButton, Qt::NoButton);
+    if (Window->GetSeeThroughNeighbours().empty())
+      continue;
+    ++blocked;
+    EXPECT_FALSE(Window->AreSeeThroughNeighboursDrawn()) << "camera " << c;
+    const int* size = Window->GetDetailWidget()->renderWindow()->GetSize();
+    ASSERT_TRUE(picker->Pick(size[0] / 2.0, size[1] / 2.0, 0, Window->GetDetailRenderer()));
+    ASSERT_TRUE(picker->GetDataSet());
+    EXPECT_EQ(static_cast<int>(picker->GetDataSet()->GetCellData()->GetArray("BuildingIndex")->GetTuple1(picker->GetCellId())),
+      selected) << "camera " << c;
+  }
+  ASSERT_GT(blocked, 0) << "some hovered façades lie behind neighbours";
+  Window->SetMode(MainWindow::Navigate);
+  EXPECT_TRUE(Window->GetSeeThroughNeighbours().empty()) << "another mode brings them back";
+}
+
 // One action each way between the panorama of a building and the city mode.
 TEST(AppDistrict, CityViewOfThisFileAndBack)
 {
