@@ -11,6 +11,8 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkPanoramaNavigation.h"
+#include "vtkViewHistory.h"
+#include "vtkViewObstruction.h"
 #include "vtkSmartPointer.h"
 
 #include "Readout.h"
@@ -123,6 +125,37 @@ public:
   void SetParallelProjection(bool parallel);
   ///@}
 
+  /**
+   * Neighbours made transparent in the detail view because they stand
+   * between the detail camera and the façade it flies to (translucent) or
+   * hovers over in HoverCam (left out) (building indices, ascending). Cleared when the user moves the detail
+   * camera himself, changes mode or building, or takes a standard view,
+   * bookmark or zoom-fit.
+   */
+  const std::vector<int>& GetSeeThroughNeighbours() const { return this->SeeThrough; }
+  /** Whether those neighbours are drawn (translucent) rather than left out. */
+  bool AreSeeThroughNeighboursDrawn() const;
+  /** Opacity of those neighbours (default 0.15; 0 hides them). */
+  void SetSeeThroughOpacity(double opacity);
+
+  ///@{
+  /** HoverCam: share of the view's height the façade fills (0.05 to 1, default 2/3), kept in QSettings. */
+  void SetHoverCamFill(double fill);
+  double GetHoverCamFill() const { return this->Navigation->GetHoverCamFill(); }
+  ///@}
+
+  ///@{
+  /**
+   * View history of the detail camera (Alt+Left / Alt+Right, View menu and
+   * toolbar): one entry per completed flight, standard view or zoom-fit.
+   */
+  bool GoBack();
+  bool GoForward();
+  vtkViewHistory* GetHistory() { return this->History; }
+  QAction* GetBackAction() { return this->BackAction; }
+  QAction* GetForwardAction() { return this->ForwardAction; }
+  ///@}
+
   /** Render both views now. */
   void RenderAll();
 
@@ -173,6 +206,17 @@ private:
   bool Fail(const QString& message);
   void RebuildPanorama();
   void FlyTo(const vtkPanoramaNavigation::Pose& target, int milliseconds = 500);
+  /**
+   * Makes the neighbours in front of the façade seen from `target`
+   * see-through; `hide`: leaves them out instead (HoverCam: the translucent
+   * pass would cost a third of its frame rate on software GL).
+   */
+  void ClearViewTo(const vtkPanoramaNavigation::Pose& target, bool hide = false);
+  void SetSeeThrough(const std::vector<int>& buildings, bool hide = false);
+  void RestoreNeighbours() { this->SetSeeThrough({}); }
+  /** The detail camera's pose as the newest history entry. */
+  void RecordView();
+  void StepHistory(bool back);
   void FlyPath(const std::vector<vtkPanoramaNavigation::Pose>& path);
   void UpdateFrustum();
   void ShowStatus(double px, double py);
@@ -200,6 +244,10 @@ private:
   QActionGroup* ModeGroup = nullptr;
   QAction* ModeActions[4] = { nullptr, nullptr, nullptr, nullptr };
   QAction* ParallelAction = nullptr;
+  QAction* BackAction = nullptr;
+  QAction* ForwardAction = nullptr;
+  vtkNew<vtkViewHistory> History;
+  bool FlightFromHistory = false; // its end is no new entry
   bool KeepLayout = false;
   int Lod = -1;
   QString Crs;
@@ -211,6 +259,7 @@ private:
   QAction* RowsAction;
   QDoubleSpinBox* NearBox;
   QDoubleSpinBox* FarBox;
+  QDoubleSpinBox* HoverFillBox;
 
   vtkNew<vtkGenericOpenGLRenderWindow> DetailWindow;
   vtkNew<vtkGenericOpenGLRenderWindow> OverviewWindow;
@@ -227,6 +276,13 @@ private:
   vtkNew<vtkPolyDataMapper> OverviewMapper;
   vtkNew<vtkActor> SelectedActor;
   vtkNew<vtkActor> NeighbourActor;
+  // The neighbours in front of the façade, apart so that only they turn translucent.
+  vtkNew<vtkPolyDataMapper> SeeThroughMapper;
+  vtkNew<vtkActor> SeeThroughActor;
+  vtkSmartPointer<vtkPolyData> Neighbours;
+  std::vector<int> SeeThrough;
+  bool SeeThroughHidden = false;
+  vtkNew<vtkViewObstruction> Obstruction;
   vtkNew<vtkActor> OverviewActor;
   vtkNew<vtkImageData> GBuffers;
   vtkNew<vtkPanoramaNavigation> Navigation;
