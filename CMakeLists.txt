@@ -49,6 +49,9 @@ if (URBANLENS_BUILD_TESTING)
   include(cmake/UrbanLensTesting.cmake)
   set(URBANLENS_DATA_DIR "${CMAKE_SOURCE_DIR}/Data")
   set(URBANLENS_TEST_DATA_DIR "${CMAKE_SOURCE_DIR}/Testing/Data")
+  # The tests' scratch folder (URBANLENS_TEMP_DIR): ctest makes it on its
+  # first run, a test binary started by hand before that would find none.
+  file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
 endif ()
 
 vtk_module_find_modules(_urbanlens_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
