@@ -5,7 +5,11 @@ set(_prefix "${CMAKE_BINARY_DIR}/Testing/Temporary/install-prefix")
 set(_consumer "${CMAKE_BINARY_DIR}/Testing/Temporary/consumer")
 set(_consumer_args -G "${CMAKE_GENERATOR}" "-DCMAKE_PREFIX_PATH=${_prefix}"
   "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DCMAKE_C_COMPILER=${CMAKE_C_COMPILER}"
-  "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}")
+  "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
+  # The consumer builds as this build does: a sanitized build's libraries
+  # need a sanitized executable (their runtime) to link against.
+  "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS}"
+  "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}")
 add_test(NAME Package.Install
   COMMAND "${CMAKE_COMMAND}" "-DBUILD=${CMAKE_BINARY_DIR}" "-DPREFIX=${_prefix}" "-DCONSUMER=${_consumer}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Install.cmake")
