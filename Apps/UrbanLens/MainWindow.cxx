@@ -1387,6 +1387,7 @@ bool MainWindow::LoadRasters(const QString& indexFile)
     return this->Fail(QString::fromStdString(this->Rasters->GetErrorMessage()));
   this->HaveRasters = true;
   this->RasterTitle = QFileInfo(indexFile).completeBaseName();
+  this->RasterScale = 1.0;
   return true;
 }
 
@@ -1411,7 +1412,9 @@ bool MainWindow::ComputeSolar(double resolution)
     if (const auto* raster = solar->GetRasters()->GetRasterOfFacade(r))
       this->Rasters->SetRaster(r, *raster);
   this->HaveRasters = true;
-  this->RasterTitle = QString("solar, x %1 kWh/m2").arg(solar->GetMaximum(), 0, 'f', 0);
+  // The legend in absolute units: the rasters hold the value / the maximum.
+  this->RasterTitle = QString::fromUtf8("kWh/m\u00b2/yr");
+  this->RasterScale = solar->GetMaximum() > 0 ? solar->GetMaximum() : 1.0;
   this->statusBar()->showMessage(QString("solar exposure: up to %1 kWh/m² a year").arg(solar->GetMaximum(), 0, 'f', 0), 5000);
   return true;
 }
@@ -1431,7 +1434,7 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
   this->OverviewColoringBox->setCurrentIndex(overview);
   this->DetailColoringBox->setCurrentIndex(detail);
   vtkSmartPointer<vtkLookupTable> lut;
-  lut.TakeReference(vtkThematicColorMap::NewLookupTable(this->ColorMap, 0.0, 1.0));
+  lut.TakeReference(vtkThematicColorMap::NewLookupTable(this->ColorMap, 0.0, this->RasterScale));
 
   // Overview: the pass's own mappings.
   this->Pass->SetUseTextures(overview == PhotoColors);
@@ -1450,6 +1453,9 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
   {
     this->Pass->ClearThematic();
   }
+  // Whole units where the values are large (kWh), two decimals in [0, 1].
+  for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
+    bar->SetLabelFormat(this->RasterScale >= 10 ? "%.0f" : "%.2f");
   this->OverviewLegend->SetLookupTable(lut);
   this->OverviewLegend->SetTitle(this->RasterTitle.toUtf8().constData());
   this->OverviewLegend->SetVisibility(overview == ThematicColors);

@@ -164,6 +164,8 @@ public:
   QVTKOpenGLNativeWidget* GetOverviewWidget() { return this->OverviewWidget; }
   vtkRenderer* GetDetailRenderer();
   vtkPanoramaPass* GetPanoramaPass() { return this->Pass; }
+  /** The overview's thematic legend (tests read its range and title). */
+  vtkScalarBarActor* GetOverviewLegend() { return this->OverviewLegend; }
   vtkPanoramaNavigation* GetNavigation() { return this->Navigation; }
   bool IsAnimating() const { return this->Animation.isActive(); }
   const std::vector<double>& GetDistances() const { return this->Distances; }
@@ -311,6 +313,9 @@ private:
   vtkNew<vtkFacadeRasters> Rasters;
   bool HaveRasters = false;
   QString RasterTitle;
+  // What a raster value of 1 stands for in the legend's units (the solar
+  // computation's normalisation, kWh/m² a year); 1 for rasters given in [0, 1].
+  double RasterScale = 1.0;
   std::string ColorMap = "viridis";
   Coloring OverviewColoring = SurfaceColors, DetailColoring = SurfaceColors;
   QComboBox* OverviewColoringBox;

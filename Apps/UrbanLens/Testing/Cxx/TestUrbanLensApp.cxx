@@ -18,6 +18,9 @@
 #include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
+#include "vtkFacadeExtractor.h"
+#include "vtkScalarsToColors.h"
+#include "vtkSolarExposure.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkDataArray.h"
@@ -565,6 +568,32 @@ TEST(AppThematic, SolarOverviewAndPhotoDetailScreenshot)
   Window->SetColorMap("inferno");
   Window->SetColoring(MainWindow::ThematicColors, MainWindow::PhotoColors);
   EXPECT_TRUE(Window->GetPanoramaPass()->GetThematic());
+  // The legend in absolute units: 0 to the building's maximum, computed
+  // here again straight from the modules (the rasters hold value / maximum).
+  {
+    const std::string file =
+      std::string(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml";
+    vtkNew<vtkCityGMLBuildingReader> reader;
+    reader->SetFileName(file.c_str());
+    vtkNew<vtkFacadeExtractor> extractor;
+    extractor->SetInputConnection(reader->GetOutputPort());
+    vtkNew<vtkCityGMLTriangulator> triangulator;
+    triangulator->SetInputConnection(reader->GetOutputPort());
+    extractor->Update();
+    triangulator->Update();
+    vtkNew<vtkSolarExposure> solar;
+    solar->SetGeometry(triangulator->GetOutput());
+    solar->SetFacades(extractor->GetFacadeTable());
+    solar->SetBuildingIndex(0);
+    solar->SetResolution(1.0);
+    ASSERT_TRUE(solar->Compute()) << solar->GetErrorMessage();
+    ASSERT_GT(solar->GetMaximum(), 100.0);
+    const double* range = Window->GetOverviewLegend()->GetLookupTable()->GetRange();
+    EXPECT_EQ(range[0], 0.0);
+    EXPECT_NEAR(range[1], solar->GetMaximum(), 1e-9 * solar->GetMaximum());
+    EXPECT_NE(std::string(Window->GetOverviewLegend()->GetTitle()).find("kWh/m"), std::string::npos);
+    EXPECT_STREQ(Window->GetOverviewLegend()->GetLabelFormat(), "%.0f");
+  }
   Window->statusBar()->showMessage("solar exposure computed");
   Window->RenderAll();
   QTest::qWait(100);
