@@ -547,9 +547,9 @@ void MainWindow::BuildMenus()
   this->ModeActions[this->CurrentMode]->setChecked(true);
   // History beside the modes: one toolbar, the keys of a browser.
   modeBar->addSeparator();
-  this->BackAction = view->addAction("&Back", this, [this]() { this->GoBack(); }, QKeySequence(Qt::ALT | Qt::Key_Left));
+  this->BackAction = view->addAction("&Back", this, [this]() { this->StepHistory(true); }, QKeySequence(Qt::ALT | Qt::Key_Left));
   this->ForwardAction =
-    view->addAction("For&ward", this, [this]() { this->GoForward(); }, QKeySequence(Qt::ALT | Qt::Key_Right));
+    view->addAction("For&ward", this, [this]() { this->StepHistory(false); }, QKeySequence(Qt::ALT | Qt::Key_Right));
   this->BackAction->setIconText("Back");
   this->ForwardAction->setIconText("Forward");
   this->BackAction->setToolTip("Previous view of the detail camera (Alt+Left)");
@@ -616,40 +616,39 @@ void MainWindow::RestoreLayout()
 void MainWindow::RecordView()
 {
   this->History->Push(vtkPanoramaNavigation::FromCamera(this->DetailRenderer->GetActiveCamera()));
+  this->UpdateHistoryActions();
+}
+
+void MainWindow::UpdateHistoryActions()
+{
   this->BackAction->setEnabled(this->History->CanGoBack());
   this->ForwardAction->setEnabled(this->History->CanGoForward());
 }
 
-void MainWindow::StepHistory(bool back)
+bool MainWindow::StepHistory(bool back)
 {
   vtkPanoramaNavigation::Pose pose;
   if (!(back ? this->History->Back(pose) : this->History->Forward(pose)))
-    return;
-  this->BackAction->setEnabled(this->History->CanGoBack());
-  this->ForwardAction->setEnabled(this->History->CanGoForward());
+    return false;
+  this->UpdateHistoryActions();
   this->SetSeeThrough({});
   this->FlyTo(pose, 300);
   this->FlightFromHistory = true;
-}
-
-bool MainWindow::GoBack()
-{
-  const bool can = this->History->CanGoBack();
-  this->StepHistory(true);
-  return can;
-}
-
-bool MainWindow::GoForward()
-{
-  const bool can = this->History->CanGoForward();
-  this->StepHistory(false);
-  return can;
+  return true;
 }
 
 void MainWindow::SetHoverCamFill(double fill)
 {
   this->Navigation->SetHoverCamFill(fill);
   this->HoverFillBox->setValue(100.0 * this->Navigation->GetHoverCamFill());
+}
+
+// Drawn translucent while some neighbours are see-through, unless hidden
+// (HoverCam) or fully transparent.
+void MainWindow::ShowSeeThrough()
+{
+  this->SeeThroughActor->SetVisibility(
+    !this->SeeThrough.empty() && !this->SeeThroughHidden && this->SeeThroughActor->GetProperty()->GetOpacity() > 0);
 }
 
 bool MainWindow::AreSeeThroughNeighboursDrawn() const
@@ -660,7 +659,7 @@ bool MainWindow::AreSeeThroughNeighboursDrawn() const
 void MainWindow::SetSeeThroughOpacity(double opacity)
 {
   this->SeeThroughActor->GetProperty()->SetOpacity(opacity);
-  this->SeeThroughActor->SetVisibility(!this->SeeThrough.empty() && !this->SeeThroughHidden && opacity > 0);
+  this->ShowSeeThrough();
 }
 
 void MainWindow::ClearViewTo(const vtkPanoramaNavigation::Pose& target, bool hide)
@@ -682,8 +681,7 @@ void MainWindow::SetSeeThrough(const std::vector<int>& buildings, bool hide)
   if (buildings == this->SeeThrough)
   {
     this->SeeThroughHidden = hide;
-    this->SeeThroughActor->SetVisibility(
-      !buildings.empty() && !hide && this->SeeThroughActor->GetProperty()->GetOpacity() > 0);
+    this->ShowSeeThrough();
     return;
   }
   this->SeeThrough = buildings;
@@ -708,7 +706,7 @@ void MainWindow::SetSeeThrough(const std::vector<int>& buildings, bool hide)
   marked->GetCellData()->AddArray(mask);
   this->NeighbourMapper->SetInputData(CellsWith(marked, "SeeThrough", 1, true));
   this->SeeThroughMapper->SetInputData(CellsWith(marked, "SeeThrough", 1, false));
-  this->SeeThroughActor->SetVisibility(!hide && this->SeeThroughActor->GetProperty()->GetOpacity() > 0);
+  this->ShowSeeThrough();
 }
 
 void MainWindow::closeEvent(QCloseEvent* e)

@@ -149,8 +149,9 @@ public:
    * View history of the detail camera (Alt+Left / Alt+Right, View menu and
    * toolbar): one entry per completed flight, standard view or zoom-fit.
    */
-  bool GoBack();
-  bool GoForward();
+  bool StepHistory(bool back);
+  bool GoBack() { return this->StepHistory(true); }
+  bool GoForward() { return this->StepHistory(false); }
   vtkViewHistory* GetHistory() { return this->History; }
   QAction* GetBackAction() { return this->BackAction; }
   QAction* GetForwardAction() { return this->ForwardAction; }
@@ -218,7 +219,8 @@ private:
   void RestoreNeighbours() { this->SetSeeThrough({}); }
   /** The detail camera's pose as the newest history entry. */
   void RecordView();
-  void StepHistory(bool back);
+  void UpdateHistoryActions();
+  void ShowSeeThrough();
   void FlyPath(const std::vector<vtkPanoramaNavigation::Pose>& path);
   void UpdateFrustum();
   void ShowStatus(double px, double py);

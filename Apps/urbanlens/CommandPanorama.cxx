@@ -243,24 +243,10 @@ struct PanoramaOptions
 // A panorama beyond one render target: vtkPanoramaTileWriter asks the
 // panorama for one tile after another and streams them into the PNG and a
 // tiled OpenEXR (both or neither). The façade marks are left out: they are
-// drawn on a whole image.
-int RenderTiled(const PanoramaOptions& options, vtkMCOPCameraRig& rig, vtkMCOPPanorama& panorama,
-  LoadedCity& city, const std::string& id, const std::string& out, const std::string& gbuffer, bool all,
-  const std::string& name, bool vti, bool wholeRasterFree, int exrLayers, int exrCompression,
-  const int tileSize[2], std::chrono::steady_clock::time_point start, bool json, std::ostringstream& jsonText)
+// drawn on a whole image. Returns the tiles written, 0 after an error.
+int WriteTiled(vtkMCOPPanorama& panorama, LoadedCity& city, const std::string& picture, const std::string& exr,
+  int exrLayers, int exrCompression, const int tileSize[2])
 {
-  if (vti || !wholeRasterFree)
-  {
-    std::cerr << "urbanlens: error: " << (vti ? out : options.PanoramaRaster) << ": "
-              << (vti ? "a tiled panorama is written as PNG and OpenEXR, not .vti"
-                      : "a panorama-space raster needs the whole panorama in one render target, not tiles")
-              << "\n";
-    return ExitUsage;
-  }
-  const std::string picture = all ? out + "/" + name + ".png" : out;
-  std::string exr;
-  if (!gbuffer.empty())
-    exr = all ? gbuffer + "/" + name + ".exr" : gbuffer;
   vtkNew<vtkPanoramaTileWriter> writer;
   writer->SetInputConnection(panorama.GetOutputPort());
   writer->SetFileName(picture.c_str());
@@ -270,49 +256,12 @@ int RenderTiled(const PanoramaOptions& options, vtkMCOPCameraRig& rig, vtkMCOPPa
   writer->SetLayers(exrLayers);
   writer->SetCompression(exrCompression);
   city.Messages.Watch(writer);
-  const auto writeStart = std::chrono::steady_clock::now();
   if (!writer->Write())
   {
     PrintMessages(city.Messages);
-    return ExitFailure;
+    return 0;
   }
-  const auto end = std::chrono::steady_clock::now();
-  int size[2] = { 0, 0 };
-  vtkMCOPCameraTable::GetPanoramaSize(rig.GetOutput(), size[0], size[1]);
-  auto* pixel = vtkDataArray::SafeDownCast(rig.GetOutput()->GetFieldData()->GetArray("PixelSize"));
-  const double pixelSize = pixel ? pixel->GetTuple1(0) : NAN;
-  const vtkIdType cameras = rig.GetOutput()->GetNumberOfRows();
-  const double tilesMs = std::chrono::duration<double, std::milli>(end - writeStart).count();
-  const double total = std::chrono::duration<double, std::milli>(end - start).count();
-  if (json)
-  {
-    jsonText.str("");
-    JsonWriter w(jsonText);
-    w.BeginObject().Value("building", id).Value("cameras", static_cast<long long>(cameras));
-    w.Value("width", size[0]).Value("height", size[1]);
-    w.Value("pixel_size_m", pixelSize).Value("pixels_per_m", 1.0 / pixelSize);
-    WriteLayout(w, rig.GetOutput());
-    w.Value("tiles", writer->GetLastTileCount());
-    const double tile[2] = { static_cast<double>(tileSize[0]), static_cast<double>(tileSize[1]) };
-    w.Array("tile_size", tile, 2);
-    w.BeginObject("timings_ms")
-      .Value("setup", panorama.GetLastSetupTime())
-      .Value("tiles", tilesMs)
-      .Value("total", total)
-      .EndObject();
-    w.BeginObject("outputs").Value("png", picture);
-    if (!exr.empty())
-      w.Value("exr", exr);
-    w.EndObject().EndObject();
-    if (!all)
-      std::cout << jsonText.str() << "\n";
-  }
-  else
-    std::cout << id << ": " << cameras << " cameras, " << size[0] << " x " << size[1] << " px in "
-              << writer->GetLastTileCount() << " tiles of " << tileSize[0] << " x " << tileSize[1] << ", "
-              << pixelSize << " m/px, " << tilesMs << " ms -> " << picture << (exr.empty() ? "" : " + " + exr)
-              << "\n";
-  return ExitOk;
+  return writer->GetLastTileCount();
 }
 
 int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
@@ -402,19 +351,19 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     std::cerr << "urbanlens: error: --max-size must be a positive whole number of pixels, not '" << v << "'\n";
     return ExitUsage;
   }
-  // Tiles: asked for, or needed beyond 16384 px, the least GL_MAX_TEXTURE_SIZE
-  // OpenGL 4.5 allows (what one render target surely holds).
+  // Tiles: asked for, or needed beyond what one render target surely holds.
   int tileSize[2] = { 4096, 256 };
   if (!options.Tile.empty())
   {
     const std::size_t x = options.Tile.find('x');
+    const double low = vtkPanoramaTileWriter::MinimumTileSize, high = vtkPanoramaTileWriter::TargetSizeLimit;
     double tw = 0, th = 0;
     if (x == std::string::npos || !ParseNumber(options.Tile.substr(0, x), tw) ||
-      !ParseNumber(options.Tile.substr(x + 1), th) || tw != std::floor(tw) || th != std::floor(th) || tw < 16 ||
-      th < 16 || tw > 16384 || th > 16384)
+      !ParseNumber(options.Tile.substr(x + 1), th) || tw != std::floor(tw) || th != std::floor(th) || tw < low ||
+      th < low || tw > high || th > high)
     {
-      std::cerr << "urbanlens: error: --tile must be WIDTHxHEIGHT, each 16 to 16384 pixels, not '" << options.Tile
-                << "'\n";
+      std::cerr << "urbanlens: error: --tile must be WIDTHxHEIGHT, each " << low << " to " << high
+                << " pixels, not '" << options.Tile << "'\n";
       return ExitUsage;
     }
     tileSize[0] = static_cast<int>(tw);
@@ -708,33 +657,33 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       panorama->Modified();
     }
     rig->Update();
-    int panoramaSize[2] = { 0, 0 };
-    vtkMCOPCameraTable::GetPanoramaSize(rig->GetOutput(), panoramaSize[0], panoramaSize[1]);
-    if (!options.Tile.empty() || std::max(panoramaSize[0], panoramaSize[1]) > 16384)
+    vtkTable* table = rig->GetOutput();
+    int size[2] = { 0, 0 };
+    vtkMCOPCameraTable::GetPanoramaSize(table, size[0], size[1]);
+    const bool tiled = !options.Tile.empty() || std::max(size[0], size[1]) > vtkPanoramaTileWriter::TargetSizeLimit;
+    if (tiled && (vti || !panoramaRaster.empty()))
     {
-      const int code = RenderTiled(options, *rig, *panorama, city, id, out, gbuffer, all, names[c], vti,
-        panoramaRaster.empty(), exrLayers, exrCompression, tileSize, start, json, jsonText);
-      if (code != ExitOk)
-        return finish(code);
-      if (json && all && streamed)
-      {
-        std::cout << (firstEntry ? "\n" : ",\n") << jsonText.str() << std::flush;
-        firstEntry = false;
-      }
-      else if (json && all)
-        reports.push_back(ordered(c, jsonText.str()));
-      if (all)
-      {
-        std::ostringstream entry;
-        JsonWriter w(entry);
-        w.BeginObject().Value("building", id).Value("png", out + "/" + names[c] + ".png");
-        if (!gbuffer.empty())
-          w.Value("exr", gbuffer + "/" + names[c] + ".exr");
-        w.Value("rank", ranks.Rank()).EndObject();
-        indexEntries.push_back(ordered(c, entry.str()));
-      }
-      continue;
+      std::cerr << "urbanlens: error: " << (vti ? out : panoramaRaster) << ": "
+                << (vti ? "a tiled panorama is written as PNG and OpenEXR, not .vti"
+                        : "a panorama-space raster needs the whole panorama in one render target, not tiles")
+                << "\n";
+      return finish(ExitUsage);
     }
+    const std::string picture = all ? out + "/" + names[c] + ".png" : out;
+    std::string exr;
+    if (!gbuffer.empty())
+      exr = all ? gbuffer + "/" + names[c] + ".exr" : gbuffer;
+    const auto writeStart = std::chrono::steady_clock::now();
+    auto pngDone = writeStart;
+    int tiles = 0;
+    if (tiled)
+    {
+      if (!(tiles = WriteTiled(*panorama, city, picture, exr, exrLayers, exrCompression, tileSize)))
+        return finish(ExitFailure);
+      printWarnings();
+    }
+    else
+    {
     panorama->Update();
     if (!city.Messages.Errors.empty())
     {
@@ -745,18 +694,13 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     printWarnings();
     vtkImageData* image = panorama->GetOutput();
     // Marks and labels go into the gaps between rows: the G-buffers stay.
-    marks->Draw(image, rig->GetOutput());
-    const std::string picture = all ? out + "/" + names[c] + ".png" : out;
-    std::string exr;
-    if (!gbuffer.empty())
-      exr = all ? gbuffer + "/" + names[c] + ".exr" : gbuffer;
+    marks->Draw(image, table);
     // The picture (PNG or VTI) and the EXR are one set: both are written to
     // temporary names and renamed only when both are complete, so a failure
     // leaves the previous pair (or nothing), never a new PNG beside a stale EXR.
     const std::string imageTemporary = picture + TemporarySuffix() + (vti ? ".vti" : ".png");
     const std::string exrTemporary = exr + TemporarySuffix() + ".exr";
     std::string error;
-    const auto writeStart = std::chrono::steady_clock::now();
     vtkNew<vtkXMLImageDataWriter> vtiWriter;
     vtiWriter->SetInputData(image);
     if (vti ? !WriteVTKXML(vtiWriter, imageTemporary, picture, error) : !WritePNG(image, imageTemporary, picture, error))
@@ -764,7 +708,7 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       std::cerr << "urbanlens: error: " << error << "\n";
       return finish(ExitFailure);
     }
-    const auto pngDone = std::chrono::steady_clock::now();
+    pngDone = std::chrono::steady_clock::now();
     if (!exr.empty())
     {
       vtkNew<vtkGBufferEXRWriter> writer;
@@ -790,6 +734,7 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       std::remove(exrTemporary.c_str());
       return finish(ExitFailure);
     }
+    }
     const auto end = std::chrono::steady_clock::now();
     const double total = std::chrono::duration<double, std::milli>(end - start).count();
     const double pngMs = std::chrono::duration<double, std::milli>(pngDone - writeStart).count();
@@ -804,14 +749,14 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       w.Value("rank", ranks.Rank()).EndObject();
       indexEntries.push_back(ordered(c, entry.str()));
     }
-    vtkFieldData* fd = image->GetFieldData();
+    // The rig's field data: the image's is a copy of it, and a tiled run has no whole image.
+    vtkFieldData* fd = table->GetFieldData();
     auto field = [fd](const char* name) {
       auto* a = vtkDataArray::SafeDownCast(fd->GetArray(name));
       return a ? a->GetTuple1(0) : NAN;
     };
-    int dims[3];
-    image->GetDimensions(dims);
-    const vtkIdType cameras = rig->GetOutput()->GetNumberOfRows();
+    const vtkIdType cameras = table->GetNumberOfRows();
+    const double tileSizes[2] = { static_cast<double>(tileSize[0]), static_cast<double>(tileSize[1]) };
     if (json)
     {
       jsonText.str("");
@@ -820,20 +765,28 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       w.Value("building", id);
       w.Value("facades", buildings->GetValueByName(b, "Facades").ToInt());
       w.Value("cameras", static_cast<long long>(cameras));
-      w.Value("width", dims[0]).Value("height", dims[1]);
+      w.Value("width", size[0]).Value("height", size[1]);
       w.Value("pixel_size_m", field("PixelSize"));
       w.Value("pixels_per_m", 1.0 / field("PixelSize"));
-      WriteLayout(w, rig->GetOutput());
+      WriteLayout(w, table);
       w.Value("triangles", static_cast<long long>(panorama->GetLastTriangleCount()));
-      w.BeginObject("timings_ms")
-        .Value("setup", panorama->GetLastSetupTime())
-        .Value("synthesis", panorama->GetLastSynthesisTime())
-        .Value("stylization", panorama->GetLastStylizationTime())
-        .Value("readback", panorama->GetLastReadBackTime())
-        .Value(vti ? "vti" : "png", pngMs)
-        .Value("exr", exr.empty() ? NAN : exrMs)
-        .Value("total", total)
-        .EndObject();
+      if (tiled)
+      {
+        w.Value("tiles", tiles).Array("tile_size", tileSizes, 2);
+        // Rendering and writing interleave tile by tile: one figure for both.
+        w.BeginObject("timings_ms")
+          .Value("setup", panorama->GetLastSetupTime())
+          .Value("tiles", std::chrono::duration<double, std::milli>(end - writeStart).count());
+      }
+      else
+        w.BeginObject("timings_ms")
+          .Value("setup", panorama->GetLastSetupTime())
+          .Value("synthesis", panorama->GetLastSynthesisTime())
+          .Value("stylization", panorama->GetLastStylizationTime())
+          .Value("readback", panorama->GetLastReadBackTime())
+          .Value(vti ? "vti" : "png", pngMs)
+          .Value("exr", exr.empty() ? NAN : exrMs);
+      w.Value("total", total).EndObject();
       w.BeginObject("outputs").Value(vti ? "vti" : "png", picture);
       if (!exr.empty())
         w.Value("exr", exr);
@@ -854,10 +807,15 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       std::cout << id << ": " << cameras << " cameras";
       if (generalize > 0)
         std::cout << " (" << field("FacadesSelected") << " before generalizing)";
-      std::cout << ", " << dims[0] << " x " << dims[1] << " px, " << LayoutRowCount(rig->GetOutput())
-                << " rows, " << field("PixelSize") << " m/px, synthesis " << panorama->GetLastSynthesisTime()
-                << " ms, read-back " << panorama->GetLastReadBackTime() << " ms -> " << picture
-                << (exr.empty() ? "" : " + " + exr) << "\n";
+      std::cout << ", " << size[0] << " x " << size[1] << " px, " << LayoutRowCount(table) << " rows, "
+                << field("PixelSize") << " m/px, ";
+      if (tiled)
+        std::cout << tiles << " tiles of " << tileSize[0] << " x " << tileSize[1] << " in "
+                  << std::chrono::duration<double, std::milli>(end - writeStart).count() << " ms";
+      else
+        std::cout << "synthesis " << panorama->GetLastSynthesisTime() << " ms, read-back "
+                  << panorama->GetLastReadBackTime() << " ms";
+      std::cout << " -> " << picture << (exr.empty() ? "" : " + " + exr) << "\n";
     }
   }
   if (json && !all)

@@ -49,19 +49,19 @@ public:
     this->File = std::fopen(path.c_str(), "wb");
     if (!this->File)
     {
-      error = path + ": cannot write: " + std::strerror(errno);
+      error = std::string("cannot write: ") + std::strerror(errno);
       return false;
     }
     this->Png = png_create_write_struct(PNG_LIBPNG_VER_STRING, this, &PngStream::OnError, &PngStream::OnWarning);
     this->Info = this->Png ? png_create_info_struct(this->Png) : nullptr;
     if (!this->Info)
     {
-      error = path + ": cannot start the PNG (out of memory)";
+      error = "cannot start the PNG (out of memory)";
       return false;
     }
     if (!this->Begin(width, height, level))
     {
-      error = path + ": cannot write the PNG: " + this->Message;
+      error = "cannot write the PNG: " + this->Message;
       return false;
     }
     return true;
@@ -186,8 +186,8 @@ int vtkPanoramaTileWriter::Write()
   const int W = whole[1] - whole[0] + 1, H = whole[3] - whole[2] + 1;
   if (W < 1 || H < 1 || whole[5] != whole[4])
     return fail(name + ": the input's whole extent is not a 2-D image");
-  const int tw = std::min(std::max(this->TileSize[0], 16), 16384);
-  const int th = std::min(std::max(this->TileSize[1], 16), 16384);
+  const int tw = std::min(std::max(this->TileSize[0], int(MinimumTileSize)), int(TargetSizeLimit));
+  const int th = std::min(std::max(this->TileSize[1], int(MinimumTileSize)), int(TargetSizeLimit));
   const int columns = (W + tw - 1) / tw, bands = (H + th - 1) / th;
   const int layers = this->Layers;
 
@@ -199,7 +199,7 @@ int vtkPanoramaTileWriter::Write()
     pngTemporary = Temporary(png);
     std::string error;
     if (!pngStream.Open(pngTemporary, W, H, this->PNGCompressionLevel, error))
-      return fail(png + ": " + error.substr(error.find(": ") + 2));
+      return fail(png + ": " + error);
     band.resize(static_cast<std::size_t>(W) * 4 * th);
   }
   const int threads = urbanlens::ReadyEXRThreads(this->NumberOfThreads);
@@ -233,7 +233,7 @@ int vtkPanoramaTileWriter::Write()
       }
       urbanlens::GBufferArrays arrays;
       std::string error;
-      if (!urbanlens::FindGBufferArrays(image, (exr.empty() ? 0 : layers) | (png.empty() ? 0 : 1), name, arrays, error))
+      if (!urbanlens::FindGBufferArrays(image, (exr.empty() ? 0 : layers) | (png.empty() ? 0 : int(vtkGBufferEXRWriter::ColorLayer)), name, arrays, error))
         return fail(error);
       const int pw = x1 - x0 + 1;
       if (!png.empty())

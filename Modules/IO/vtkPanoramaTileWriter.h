@@ -26,6 +26,7 @@
 #define vtkPanoramaTileWriter_h
 
 #include "UrbanLensIOModule.h"
+#include "vtkGBufferEXRWriter.h" // Layer and Compressions values
 #include "vtkWriter.h"
 
 #include <string>
@@ -49,11 +50,18 @@ public:
   vtkGetStringMacro(EXRFileName);
   ///@}
 
+  enum
+  {
+    /** The least GL_MAX_TEXTURE_SIZE OpenGL 4.5 allows: what one render target surely holds. */
+    TargetSizeLimit = 16384,
+    MinimumTileSize = 16
+  };
+
   ///@{
   /**
-   * Width and height of a tile in pixels (default 4096 x 256; each 16 to
-   * 16384, the least GL_MAX_TEXTURE_SIZE that OpenGL 4.5 allows): the piece
-   * asked of the input at a time, and the OpenEXR's tile size.
+   * Width and height of a tile in pixels (default 4096 x 256; each
+   * MinimumTileSize to TargetSizeLimit): the piece asked of the input at a
+   * time, and the OpenEXR's tile size.
    */
   vtkSetVector2Macro(TileSize, int);
   vtkGetVector2Macro(TileSize, int);
@@ -61,13 +69,13 @@ public:
 
   ///@{
   /** OpenEXR layers, as vtkGBufferEXRWriter::Layer bits (default all). */
-  vtkSetClampMacro(Layers, int, 1, 31);
+  vtkSetClampMacro(Layers, int, 1, vtkGBufferEXRWriter::AllLayers);
   vtkGetMacro(Layers, int);
   ///@}
 
   ///@{
   /** OpenEXR compression, as vtkGBufferEXRWriter::Compressions (default ZIP). */
-  vtkSetClampMacro(Compression, int, 0, 4);
+  vtkSetClampMacro(Compression, int, vtkGBufferEXRWriter::NoCompression, vtkGBufferEXRWriter::PIZ);
   vtkGetMacro(Compression, int);
   ///@}
 
@@ -105,8 +113,8 @@ private:
   char* FileName = nullptr;
   char* EXRFileName = nullptr;
   int TileSize[2] = { 4096, 256 };
-  int Layers = 31;
-  int Compression = 3;
+  int Layers = vtkGBufferEXRWriter::AllLayers;
+  int Compression = vtkGBufferEXRWriter::ZIP;
   int PNGCompressionLevel = 5;
   int NumberOfThreads = 0;
   int LastTileCount = 0;
