@@ -4,6 +4,8 @@
 #   bash scripts/fuzz.sh [SECONDS] [TARGET...]
 # Long runs, e.g. an hour each, keeping the grown corpus between runs:
 #   URBANLENS_FUZZ_CORPUS=$HOME/urbanlens-corpus bash scripts/fuzz.sh 3600
+# On an idle machine URBANLENS_FUZZ_FORK=N runs N fuzzing processes at once
+# (libFuzzer's -fork; executions are then counted on its "#N" lines).
 # Seeds: generated ones (MakeFuzzSeeds) and the project's own samples in
 # Data/ and Testing/Data/ (licences in Data/SOURCES.md). A crash leaves its
 # input as build-asan/fuzz/crash-* and fails the script.
@@ -39,7 +41,8 @@ for t in "${targets[@]}"; do
   echo "fuzz: $t for ${seconds}s"
   # -rss_limit_mb / -timeout: an input needing > 2 GB or > 20 s is a finding.
   if ! (cd "$work" && "$bin/$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
-        -max_len=262144 -print_final_stats=1 "$corpus/$t" "$seeds/${seedOf[$t]}" >"$log" 2>&1); then
+        -max_len=262144 -print_final_stats=1 ${URBANLENS_FUZZ_FORK:+-fork=$URBANLENS_FUZZ_FORK} \
+        "$corpus/$t" "$seeds/${seedOf[$t]}" >"$log" 2>&1); then
     status=1
     echo "fuzz: $t FAILED (see $log):"
     grep -m 5 -E "ERROR|SUMMARY|Test unit written" "$log" || tail -20 "$log"

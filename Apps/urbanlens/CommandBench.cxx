@@ -43,6 +43,7 @@
 #include "vtkTable.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtk_glew.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -88,6 +89,10 @@ struct Row
   double StockCold = NAN; // first stock run: geometry upload included
   double FirstFrame = NAN, FirstExr = NAN, StockFirst = NAN; // fresh panoramas, files written
   double FloatExr = NAN; // the same EXR as 12 float planes, one thread
+  double FirstSetup = NAN, FirstReadBack = NAN; // the first frame's own stages
+  // The first frame's G-buffers written again with each compression:
+  // milliseconds and megabytes, in vtkGBufferEXRWriter::Compressions order.
+  double ExrMs[5] = { NAN, NAN, NAN, NAN, NAN }, ExrMB[5] = { NAN, NAN, NAN, NAN, NAN };
   double Covered = NAN, OneCameraCovered = NAN; // fraction of the pixels showing geometry
   double OneCameraSynthesis = NAN;
 };
@@ -380,7 +385,7 @@ struct Bench
   // What a user waits for once the file is read: a fresh window and pass,
   // the CPU setup, target allocation, synthesis, stylization (edges), the
   // first read-back into fresh memory, the PNG and the EXR written.
-  double FirstFrame(const Model& m, vtkTable* rig, double& exrMs)
+  double FirstFrame(const Model& m, vtkTable* rig, Row& row)
   {
     const std::string png = this->Scratch + "/first.png", exr = this->Scratch + "/first.exr";
     const auto t0 = Clock::now();
@@ -399,12 +404,27 @@ struct Bench
     writer->SetFileName(exr.c_str());
     writer->Write();
     const auto t2 = Clock::now();
-    exrMs = Ms(t1, t2);
-    this->LastFloatExr = FloatPlanesExr(image, this->Scratch + "/float.exr");
+    row.FirstExr = Ms(t1, t2);
+    row.FirstSetup = pass->GetLastSetupTime();
+    row.FirstReadBack = pass->GetLastReadBackTime();
+    row.FloatExr = FloatPlanesExr(image, this->Scratch + "/float.exr");
+    // The same G-buffers with each compression, the file cache warm: what
+    // the choice costs in time and space.
+    for (int c = vtkGBufferEXRWriter::NoCompression; c <= vtkGBufferEXRWriter::PIZ; ++c)
+    {
+      const std::string path = this->Scratch + "/compression.exr";
+      vtkNew<vtkGBufferEXRWriter> again;
+      again->SetInputData(image);
+      again->SetFileName(path.c_str());
+      again->SetCompression(c);
+      const auto c0 = Clock::now();
+      again->Write();
+      row.ExrMs[c] = Ms(c0, Clock::now());
+      row.ExrMB[c] = vtksys::SystemTools::FileLength(path) / 1e6;
+    }
     pass->ReleaseGraphicsResources(window);
     return Ms(t0, t2);
   }
-  double LastFloatExr = NAN;
 
   // The obvious alternative to vtkGBufferEXRWriter, as the CLI wrote it
   // before issue 13: every value through GetComponent into 12 new float32
@@ -486,8 +506,7 @@ struct Bench
     row.Model = label;
     vtkSmartPointer<vtkTable> rig = RigFor(m, pixels, 16384);
     // First frames before the warm runs, each in fresh windows.
-    row.FirstFrame = this->FirstFrame(m, rig, row.FirstExr);
-    row.FloatExr = this->LastFloatExr;
+    row.FirstFrame = this->FirstFrame(m, rig, row);
     this->Ours(m, rig, row);
     if (this->OursOnly)
       return row;
@@ -867,6 +886,18 @@ int RunBench(const BenchOptions& options, const std::string& self)
       md << "| " << r.Model << " | " << r.Cameras << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | " << Fixed(r.FirstFrame)
          << " | " << Fixed(r.FirstExr) << " | " << Fixed(r.FloatExr) << " | " << Fixed(r.StockFirst) << " | " << Fixed(r.StockFirst / r.FirstFrame, 2)
          << " |\n";
+    md << "\n| model | pixels | first frame: setup ms | first read-back ms |";
+    for (int c = vtkGBufferEXRWriter::NoCompression; c <= vtkGBufferEXRWriter::PIZ; ++c)
+      md << " EXR " << vtkGBufferEXRWriter::GetCompressionName(c) << " ms (MB) |";
+    md << "\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const Row& r : rows)
+    {
+      md << "| " << r.Model << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | " << Fixed(r.FirstSetup) << " | "
+         << Fixed(r.FirstReadBack) << " |";
+      for (int c = 0; c < 5; ++c)
+        md << " " << Fixed(r.ExrMs[c]) << " (" << Fixed(r.ExrMB[c], 1) << ") |";
+      md << "\n";
+    }
   };
   // Synthesis per covered pixel: each covered pixel is shaded and
   // written, the background only cleared.
@@ -1008,6 +1039,12 @@ int RunBench(const BenchOptions& options, const std::string& self)
           .Value("first_frame_exr_ms", r.FirstExr)
           .Value("exr_float_planes_ms", r.FloatExr)
           .Value("stock_first_ms", r.StockFirst)
+          .Value("first_setup_ms", r.FirstSetup)
+          .Value("first_readback_ms", r.FirstReadBack);
+        w.BeginObject("exr_by_compression");
+        for (int c = vtkGBufferEXRWriter::NoCompression; c <= vtkGBufferEXRWriter::PIZ; ++c)
+          w.BeginObject(vtkGBufferEXRWriter::GetCompressionName(c)).Value("ms", r.ExrMs[c]).Value("mb", r.ExrMB[c]).EndObject();
+        w.EndObject()
           .Value("one_camera_synthesis_ms", r.OneCameraSynthesis)
           .EndObject();
       }

@@ -279,7 +279,7 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     return ExitUsage;
   }
   int layout = vtkMCOPCameraRig::Rows, exrLayers = vtkGBufferEXRWriter::AllLayers,
-      exrCompression = vtkGBufferEXRWriter::ZIP;
+      exrCompression = vtkGBufferEXRWriter::PIZ;
   double aspect = 3.0, generalize = 0.0;
   const bool facadeNumbers = options.FacadeNumbers;
   if (options.Layout != "rows" && options.Layout != "strip")
@@ -880,7 +880,7 @@ Command AddPanoramaCommand(CLI::App& cli)
     ->type_name("M");
   app->add_option("--exr-layers", options->ExrLayers, "G-buffer layers written (default all)")
     ->type_name("color,position,normal,depth,camera|all");
-  app->add_option("--exr-compression", options->ExrCompression, "EXR compression (default zip)")
+  app->add_option("--exr-compression", options->ExrCompression, "EXR compression (default piz)")
     ->type_name("none|rle|zips|zip|piz");
   app->add_option("--style", options->Style, "stylization of the colour from the G-buffers (default none)")
     ->type_name("none|edges|xdog");

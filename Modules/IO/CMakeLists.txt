@@ -9,7 +9,8 @@ set(classes
   vtkCityObjectInfo
   vtkMeasurementWriter
   vtkBuildingPartitioner
-  vtkPanoramaTileWriter)
+  vtkPanoramaTileWriter
+  vtkUrbanLensHugePages)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}

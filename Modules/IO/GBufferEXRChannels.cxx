@@ -81,7 +81,7 @@ void DeclareGBufferChannels(int layers, Imf::Header& header)
     channels.insert("CameraId", Imf::Channel(Imf::UINT));
 }
 
-void InsertGBufferSlices(const GBufferArrays& arrays, int W, int H, int x0, int y0, std::vector<half>& rgba,
+void InsertGBufferSlices(const GBufferArrays& arrays, int W, int H, int x0, int y0, HalfBuffer& rgba,
   Imf::FrameBuffer& fb)
 {
   // OpenEXR finds pixel (x, y) of the data window at base + x xStride +

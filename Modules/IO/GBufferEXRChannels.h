@@ -6,6 +6,8 @@
 #ifndef GBufferEXRChannels_h
 #define GBufferEXRChannels_h
 
+#include "vtkUrbanLensHugePages.h"
+
 #include <Imath/half.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
@@ -21,6 +23,9 @@ class vtkUnsignedCharArray;
 
 namespace urbanlens
 {
+/** The EXR's converted colour: 8 bytes a pixel, advised as huge pages. */
+using HalfBuffer = std::vector<half, HugePageAllocator<half>>;
+
 struct GBufferArrays
 {
   vtkUnsignedCharArray* Color = nullptr;
@@ -48,7 +53,7 @@ void DeclareGBufferChannels(int layers, Imf::Header& header);
  * as it is; the colour is converted into `rgba` (kept alive by the caller).
  */
 void InsertGBufferSlices(const GBufferArrays& arrays, int width, int height, int x0, int y0,
-  std::vector<half>& rgba, Imf::FrameBuffer& frameBuffer);
+  HalfBuffer& rgba, Imf::FrameBuffer& frameBuffer);
 
 /** `urbanlens.origin`, `.srsName`, `.crs`, `.epsg`, `.pixelSize` from a panorama's field data. */
 void InsertGeoreference(vtkFieldData* fieldData, Imf::Header& header);

@@ -106,7 +106,7 @@ void vtkGBufferEXRWriter::WriteData()
   urbanlens::DeclareGBufferChannels(this->Layers, header);
   urbanlens::InsertGeoreference(image->GetFieldData(), header);
   Imf::FrameBuffer fb;
-  std::vector<half> rgba;
+  urbanlens::HalfBuffer rgba;
   urbanlens::InsertGBufferSlices(arrays, W, H, 0, 0, rgba, fb);
 
   const std::string target = this->FileName;

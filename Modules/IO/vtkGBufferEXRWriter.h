@@ -73,7 +73,11 @@ public:
   };
 
   ///@{
-  /** Lossless compression (OpenEXR's: none, rle, zips, zip, piz; default zip). */
+  /**
+   * Lossless compression (OpenEXR's: none, rle, zips, zip, piz; default
+   * piz: on a 4.9 MP panorama's G-buffers 1.5 times as fast as zip and a
+   * quarter smaller, `urbanlens bench`'s compression table).
+   */
   vtkSetClampMacro(Compression, int, NoCompression, PIZ);
   vtkGetMacro(Compression, int);
   static const char* GetCompressionName(int compression);
@@ -102,7 +106,7 @@ private:
 
   char* FileName = nullptr;
   int Layers = AllLayers;
-  int Compression = ZIP;
+  int Compression = PIZ;
   int NumberOfThreads = 0;
   std::string LastError;
 };

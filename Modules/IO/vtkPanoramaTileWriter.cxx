@@ -203,7 +203,7 @@ int vtkPanoramaTileWriter::Write()
     band.resize(static_cast<std::size_t>(W) * 4 * th);
   }
   const int threads = urbanlens::ReadyEXRThreads(this->NumberOfThreads);
-  std::vector<half> rgba;
+  urbanlens::HalfBuffer rgba;
   vtkNew<vtkImageData> cropped;
   for (int b = 0; b < bands; ++b)
   {

@@ -74,7 +74,7 @@ public:
   ///@}
 
   ///@{
-  /** OpenEXR compression, as vtkGBufferEXRWriter::Compressions (default ZIP). */
+  /** OpenEXR compression, as vtkGBufferEXRWriter::Compressions (default PIZ). */
   vtkSetClampMacro(Compression, int, vtkGBufferEXRWriter::NoCompression, vtkGBufferEXRWriter::PIZ);
   vtkGetMacro(Compression, int);
   ///@}
@@ -114,7 +114,7 @@ private:
   char* EXRFileName = nullptr;
   int TileSize[2] = { 4096, 256 };
   int Layers = vtkGBufferEXRWriter::AllLayers;
-  int Compression = vtkGBufferEXRWriter::ZIP;
+  int Compression = vtkGBufferEXRWriter::PIZ;
   int PNGCompressionLevel = 5;
   int NumberOfThreads = 0;
   int LastTileCount = 0;

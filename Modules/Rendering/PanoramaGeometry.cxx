@@ -1,4 +1,5 @@
 #include "PanoramaGeometry.h"
+#include "vtkUrbanLensHugePages.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +9,10 @@ namespace urbanlens
 {
 namespace
 {
+// Up to MaximumCullingPixels doubles (64 MB), touched afresh by every
+// panorama: advised as huge pages.
+using DepthBuffer = std::vector<double, HugePageAllocator<double>>;
+
 // A corner of a triangle being clipped: camera coordinates (right, up,
 // depth) and what is interpolated along its edges.
 struct ClipVertex
@@ -137,7 +142,7 @@ double Margin(const Camera& cam, double largest, int width, int height)
 //   over the margin, and the float rounding of depths, against it.
 // Whatever sets a depth is itself kept, since it is nearest there.
 void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, const std::vector<ClipVertex>& clipped,
-  const Camera& cam, int panoramaHeight, int panoramaWidth, std::vector<double>& depthBuffer)
+  const Camera& cam, int panoramaHeight, int panoramaWidth, DepthBuffer& depthBuffer)
 {
   // The camera's own pixel grid: its rectangle of the panorama.
   const int width = cam.X1 - cam.X0, height = cam.Y1 - cam.Y0;
@@ -393,7 +398,7 @@ std::vector<Vertex> AssignToCameras(
   // Reused from camera to camera.
   std::vector<Piece> pieces;
   std::vector<ClipVertex> clipped;
-  std::vector<double> depthScratch;
+  DepthBuffer depthScratch;
   // Each triangle's own unit normal (zero when degenerate), for all cameras.
   std::vector<Vec3> planeNormals(tris.size());
   for (std::size_t i = 0; i < tris.size(); ++i)

@@ -29,6 +29,7 @@
 #include "vtkPointData.h"
 #include "vtkRenderState.h"
 #include "vtkShaderProgram.h"
+#include "vtkUrbanLensHugePages.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 #include "vtkTextureObject.h"
@@ -188,7 +189,7 @@ struct vtkPanoramaPass::Internals
   std::size_t VertexCount = 0;
   int Width = 0, Height = 0;
   bool Rendered = false;
-  std::vector<float> Staging;
+  std::vector<float, urbanlens::HugePageAllocator<float>> Staging;
   vtkShaderProgram* VAOProgram = nullptr;
   vtkOpenGLVertexArrayObject* VAOAttributes = nullptr;
   ThematicMapping Thematic;
@@ -834,7 +835,8 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
       vtkNew<T> fresh;
       fresh->SetName(name);
       fresh->SetNumberOfComponents(comps);
-      fresh->SetNumberOfTuples(static_cast<vtkIdType>(n));
+      if (!vtkUrbanLensHugePages::AllocateTuples(fresh, static_cast<vtkIdType>(n)))
+        fresh->SetNumberOfTuples(static_cast<vtkIdType>(n));
       pd->AddArray(fresh);
       a = fresh;
     }
@@ -850,7 +852,7 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
   image->Modified();
 
   // The float targets come back as they are and are split into their arrays.
-  std::vector<float>& rgba = in.Staging;
+  auto& rgba = in.Staging;
   rgba.resize(n * 4);
   vtkOpenGLState* ostate = win->GetState();
   ostate->PushReadFramebufferBinding();

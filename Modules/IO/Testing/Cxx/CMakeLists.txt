@@ -19,3 +19,7 @@ target_compile_definitions(TestCityJSONBuildingReader PRIVATE
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 urbanlens_gtest(TestCityJSONBuildingReader)
 target_include_directories(TestCityJSONBuildingReader PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
+
+add_executable(TestUrbanLensHugePages TestUrbanLensHugePages.cxx)
+target_link_libraries(TestUrbanLensHugePages PRIVATE UrbanLens::IO GTest::gtest_main)
+urbanlens_gtest(TestUrbanLensHugePages)

@@ -1,0 +1,117 @@
+// vtkUrbanLensHugePages: the memory it gives VTK arrays is theirs, usable
+// and freed with them; and where the kernel's transparent huge pages are
+// on for advised memory, the kernel's own account (/proc/self/smaps) shows
+// huge pages in it once touched.
+#include "vtkUrbanLensHugePages.h"
+
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkSOADataArrayTemplate.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+// The kernel's setting: "always", "madvise" or "never" (empty off Linux).
+std::string TransparentHugePages()
+{
+  std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string line;
+  std::getline(in, line);
+  const auto open = line.find('['), close = line.find(']');
+  return open == std::string::npos || close == std::string::npos ? "" : line.substr(open + 1, close - open - 1);
+}
+
+// AnonHugePages (kB) of the mapping of /proc/self/smaps that holds `p`.
+long HugeKilobytesAt(const void* p)
+{
+  const auto address = reinterpret_cast<std::uintptr_t>(p);
+  std::ifstream in("/proc/self/smaps");
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line))
+  {
+    std::uintptr_t lo = 0, hi = 0;
+    char dash = 0;
+    std::istringstream range(line);
+    if (range >> std::hex >> lo >> dash >> hi && dash == '-')
+    {
+      inside = lo <= address && address < hi;
+      continue;
+    }
+    if (inside && line.rfind("AnonHugePages:", 0) == 0)
+      return std::stol(line.substr(14));
+  }
+  return -1;
+}
+}
+
+TEST(HugePages, BigArraysGetAlignedMemoryTheyOwn)
+{
+  vtkNew<vtkFloatArray> a;
+  a->SetNumberOfComponents(3);
+  const vtkIdType tuples = 3 << 20; // 36 MB
+  ASSERT_TRUE(vtkUrbanLensHugePages::AllocateTuples(a, tuples));
+  EXPECT_EQ(a->GetNumberOfTuples(), tuples);
+  EXPECT_EQ(a->GetNumberOfComponents(), 3);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a->GetPointer(0)) % vtkUrbanLensHugePages::PageSize, 0u);
+  for (vtkIdType i = 0; i < tuples; ++i)
+    a->SetTypedTuple(i, std::vector<float>{ float(i), 1, 2 }.data());
+  EXPECT_EQ(a->GetComponent(tuples - 1, 0), float(tuples - 1));
+  // Resizing keeps the values (VTK reallocates the memory it was given).
+  a->Resize(tuples + 10);
+  EXPECT_EQ(a->GetComponent(tuples - 1, 0), float(tuples - 1));
+}
+
+TEST(HugePages, SmallArraysAndEveryPlainType)
+{
+  vtkNew<vtkUnsignedCharArray> small;
+  small->SetNumberOfComponents(4);
+  ASSERT_TRUE(vtkUrbanLensHugePages::AllocateTuples(small, 10));
+  EXPECT_EQ(small->GetNumberOfValues(), 40);
+  std::memset(small->GetPointer(0), 7, 40);
+  vtkNew<vtkIntArray> ids;
+  ASSERT_TRUE(vtkUrbanLensHugePages::AllocateTuples(ids, 1 << 20));
+  ids->SetValue((1 << 20) - 1, -1);
+  EXPECT_EQ(ids->GetValue((1 << 20) - 1), -1);
+  vtkNew<vtkIntArray> none;
+  EXPECT_TRUE(vtkUrbanLensHugePages::AllocateTuples(none, 0));
+  EXPECT_EQ(none->GetNumberOfTuples(), 0);
+}
+
+TEST(HugePages, ArraysThatDoNotOwnPlainMemoryAreLeftAsTheyWere)
+{
+  vtkNew<vtkSOADataArrayTemplate<float>> soa;
+  soa->SetNumberOfComponents(3);
+  soa->SetNumberOfTuples(5);
+  EXPECT_FALSE(vtkUrbanLensHugePages::AllocateTuples(soa, 1 << 20));
+  EXPECT_EQ(soa->GetNumberOfTuples(), 5);
+  EXPECT_FALSE(vtkUrbanLensHugePages::AllocateTuples(nullptr, 10));
+  vtkNew<vtkFloatArray> a;
+  EXPECT_FALSE(vtkUrbanLensHugePages::AllocateTuples(a, -1));
+}
+
+TEST(HugePages, TheKernelBacksTouchedMemoryWithHugePages)
+{
+  const std::string thp = TransparentHugePages();
+  if (thp != "madvise" && thp != "always")
+    GTEST_SKIP() << "transparent huge pages are '" << thp << "' here: no huge page to see";
+  constexpr std::size_t bytes = 64 << 20;
+  char* p = static_cast<char*>(vtkUrbanLensHugePages::Allocate(bytes));
+  ASSERT_NE(p, nullptr);
+  std::memset(p, 1, bytes);
+  const long kb = HugeKilobytesAt(p);
+  std::free(p);
+  // The kernel may fall short of huge pages when memory is fragmented, but
+  // not of every one of 32.
+  EXPECT_GT(kb, 0) << "no huge page in the advised 64 MB block";
+}
