@@ -36,6 +36,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaPass.h"
+#include "vtkPanoramaSceneBuilder.h"
 #include "vtkPanoramaStylization.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -90,6 +91,7 @@ struct Row
   double FirstFrame = NAN, FirstExr = NAN, StockFirst = NAN; // fresh panoramas, files written
   double FloatExr = NAN; // the same EXR as 12 float planes, one thread
   double FirstSetup = NAN, FirstReadBack = NAN; // the first frame's own stages
+  double BuildIndexed = NAN, BuildBrute = NAN; // CPU scene build with the R-tree and without
   // The first frame's G-buffers written again with each compression:
   // milliseconds and megabytes, in vtkGBufferEXRWriter::Compressions order.
   double ExrMs[5] = { NAN, NAN, NAN, NAN, NAN }, ExrMB[5] = { NAN, NAN, NAN, NAN, NAN };
@@ -279,6 +281,22 @@ struct Bench
     vtkNew<vtkImageData> image;
     window->Render();
     row.Setup = pass->GetLastSetupTime();
+    // The CPU scene build alone (clipping, culling), with the R-tree of the
+    // triangles and with every camera looking at every triangle.
+    for (bool indexed : { true, false })
+    {
+      vtkNew<vtkPanoramaSceneBuilder> builder;
+      builder->SetSpatialIndex(indexed);
+      vtkProp* props[] = { scene.Actor };
+      std::vector<double> t;
+      for (int i = 0; i < std::max(1, this->Repeat / 2); ++i)
+      {
+        const auto b0 = Clock::now();
+        builder->Build(rig, props, 1);
+        t.push_back(Ms(b0, Clock::now()));
+      }
+      (indexed ? row.BuildIndexed : row.BuildBrute) = Median(t);
+    }
     pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), image);
     std::vector<double> synth, read, total;
     for (int i = 0; i < this->Repeat; ++i)
@@ -886,13 +904,14 @@ int RunBench(const BenchOptions& options, const std::string& self)
       md << "| " << r.Model << " | " << r.Cameras << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | " << Fixed(r.FirstFrame)
          << " | " << Fixed(r.FirstExr) << " | " << Fixed(r.FloatExr) << " | " << Fixed(r.StockFirst) << " | " << Fixed(r.StockFirst / r.FirstFrame, 2)
          << " |\n";
-    md << "\n| model | pixels | first frame: setup ms | first read-back ms |";
+    md << "\n| model | pixels | CPU scene build ms, R-tree | the same, every triangle | every triangle/R-tree | first frame: setup ms | first read-back ms |";
     for (int c = vtkGBufferEXRWriter::NoCompression; c <= vtkGBufferEXRWriter::PIZ; ++c)
       md << " EXR " << vtkGBufferEXRWriter::GetCompressionName(c) << " ms (MB) |";
-    md << "\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    md << "\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const Row& r : rows)
     {
-      md << "| " << r.Model << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | " << Fixed(r.FirstSetup) << " | "
+      md << "| " << r.Model << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | " << Fixed(r.BuildIndexed) << " | "
+         << Fixed(r.BuildBrute) << " | " << Fixed(r.BuildBrute / r.BuildIndexed, 2) << " | " << Fixed(r.FirstSetup) << " | "
          << Fixed(r.FirstReadBack) << " |";
       for (int c = 0; c < 5; ++c)
         md << " " << Fixed(r.ExrMs[c]) << " (" << Fixed(r.ExrMB[c], 1) << ") |";
@@ -1040,7 +1059,9 @@ int RunBench(const BenchOptions& options, const std::string& self)
           .Value("exr_float_planes_ms", r.FloatExr)
           .Value("stock_first_ms", r.StockFirst)
           .Value("first_setup_ms", r.FirstSetup)
-          .Value("first_readback_ms", r.FirstReadBack);
+          .Value("first_readback_ms", r.FirstReadBack)
+          .Value("scene_build_rtree_ms", r.BuildIndexed)
+          .Value("scene_build_every_triangle_ms", r.BuildBrute);
         w.BeginObject("exr_by_compression");
         for (int c = vtkGBufferEXRWriter::NoCompression; c <= vtkGBufferEXRWriter::PIZ; ++c)
           w.BeginObject(vtkGBufferEXRWriter::GetCompressionName(c)).Value("ms", r.ExrMs[c]).Value("mb", r.ExrMB[c]).EndObject();

@@ -1,9 +1,14 @@
 #include "PanoramaGeometry.h"
 #include "vtkUrbanLensHugePages.h"
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <memory>
 
 namespace urbanlens
 {
@@ -362,6 +367,76 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
   pieces.resize(kept);
 }
 
+// The triangles near each camera's box. Every camera used to look at every
+// triangle: 793 cameras x 10 000 triangles on a city block, most of them
+// nowhere near.
+class TriangleIndex
+{
+public:
+  explicit TriangleIndex(const std::vector<Triangle>& tris)
+  {
+    std::vector<Entry> entries;
+    entries.reserve(tris.size());
+    for (std::size_t i = 0; i < tris.size(); ++i)
+    {
+      const Triangle& t = tris[i];
+      Point lo(t.P[0][0], t.P[0][1], t.P[0][2]), hi = lo;
+      for (int k = 1; k < 3; ++k)
+      {
+        lo.set<0>(std::min<double>(lo.get<0>(), t.P[k][0]));
+        lo.set<1>(std::min<double>(lo.get<1>(), t.P[k][1]));
+        lo.set<2>(std::min<double>(lo.get<2>(), t.P[k][2]));
+        hi.set<0>(std::max<double>(hi.get<0>(), t.P[k][0]));
+        hi.set<1>(std::max<double>(hi.get<1>(), t.P[k][1]));
+        hi.set<2>(std::max<double>(hi.get<2>(), t.P[k][2]));
+      }
+      entries.emplace_back(Box(lo, hi), i);
+    }
+    // Bulk loading (packing): one pass, a better tree than inserting.
+    this->Tree = RTree(entries.begin(), entries.end());
+  }
+
+  // The indices, ascending, of the triangles whose boxes meet the world
+  // box around the camera's box. That box is grown by 1 cm and by the
+  // rounding of the camera-frame test, so that every triangle the exact
+  // test would keep is among them; the rest the exact test drops anyway.
+  void Near(const Camera& cam, std::vector<std::size_t>& out) const
+  {
+    double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+    for (double r : { -cam.HalfW, cam.HalfW })
+      for (double u : { -cam.HalfH, cam.HalfH })
+        for (double d : { cam.Near, cam.Far })
+          for (int a = 0; a < 3; ++a)
+          {
+            const double x = cam.Pos[a] + r * cam.Right[a] + u * cam.Up[a] + d * cam.Dir[a];
+            lo[a] = std::min(lo[a], x);
+            hi[a] = std::max(hi[a], x);
+          }
+    for (int a = 0; a < 3; ++a)
+    {
+      const double pad = 1e-2 + 1e-9 * (std::fabs(lo[a]) + std::fabs(hi[a]));
+      lo[a] -= pad;
+      hi[a] += pad;
+    }
+    this->Hits.clear();
+    this->Tree.query(boost::geometry::index::intersects(Box(Point(lo[0], lo[1], lo[2]), Point(hi[0], hi[1], hi[2]))),
+      std::back_inserter(this->Hits));
+    out.clear();
+    for (const Entry& e : this->Hits)
+      out.push_back(e.second);
+    // The input order: pieces at equal depth keep their draw order.
+    std::sort(out.begin(), out.end());
+  }
+
+private:
+  using Point = boost::geometry::model::point<double, 3, boost::geometry::cs::cartesian>;
+  using Box = boost::geometry::model::box<Point>;
+  using Entry = std::pair<Box, std::size_t>;
+  using RTree = boost::geometry::index::rtree<Entry, boost::geometry::index::rstar<16>>;
+  RTree Tree;
+  mutable std::vector<Entry> Hits;
+};
+
 Vertex MakeVertex(const Triangle& t, const ClipVertex& c, std::size_t camera)
 {
   Vertex v;
@@ -378,8 +453,8 @@ Vertex MakeVertex(const Triangle& t, const ClipVertex& c, std::size_t camera)
 }
 }
 
-std::vector<Vertex> AssignToCameras(
-  const std::vector<Triangle>& input, const std::vector<Camera>& cameras, int height, Culling culling)
+std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input, const std::vector<Camera>& cameras,
+  int height, Culling culling, bool spatialIndex)
 {
   // Triangles with a non-finite coordinate or normal cover nothing sure.
   std::vector<Triangle> tris;
@@ -412,6 +487,10 @@ std::vector<Vertex> AssignToCameras(
   int width = 0;
   for (const Camera& cam : cameras)
     width = std::max(width, cam.X1);
+  std::unique_ptr<TriangleIndex> index;
+  if (spatialIndex && culling != Culling::None)
+    index.reset(new TriangleIndex(tris));
+  std::vector<std::size_t> near;
   for (std::size_t c = 0; c < cameras.size(); ++c)
   {
     const Camera& cam = cameras[c];
@@ -436,8 +515,12 @@ std::vector<Vertex> AssignToCameras(
     clipped.clear();
     const double pixelSize = 2 * cam.HalfW / (cam.X1 - cam.X0);
     const double minimumPieceArea = 1e-3 * pixelSize * pixelSize;
-    for (std::size_t i = 0; i < tris.size(); ++i)
+    if (index)
+      index->Near(cam, near);
+    const std::size_t candidates = index ? near.size() : tris.size();
+    for (std::size_t j = 0; j < candidates; ++j)
     {
+      const std::size_t i = index ? near[j] : j;
       const Triangle& t = tris[i];
       ClipPolygon polygon;
       double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };

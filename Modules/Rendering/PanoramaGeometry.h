@@ -77,9 +77,14 @@ constexpr long long MaximumCullingPixels = 1LL << 23;
  * The vertex stream for all cameras, each camera's pieces near first
  * (unless Culling::None). `height` is the panorama's, in pixels. Triangles with
  * a non-finite coordinate are left out; so are cameras with an empty box.
+ *
+ * With `spatialIndex` (the default) each camera only looks at the
+ * triangles an R-tree of their bounding boxes finds near its box, in
+ * their input order; without it at every triangle (the tests' oracle: the
+ * stream is the same to the bit).
  */
-std::vector<Vertex> AssignToCameras(
-  const std::vector<Triangle>& tris, const std::vector<Camera>& cameras, int height, Culling culling);
+std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& tris, const std::vector<Camera>& cameras,
+  int height, Culling culling, bool spatialIndex = true);
 }
 
 #endif

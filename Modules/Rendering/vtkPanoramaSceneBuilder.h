@@ -53,6 +53,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Whether each camera looks only at the triangles an R-tree finds near
+   * its box (default on) or at every triangle. The pieces are the same to
+   * the bit; off is the benchmark's baseline.
+   */
+  vtkSetMacro(SpatialIndex, bool);
+  vtkGetMacro(SpatialIndex, bool);
+  vtkBooleanMacro(SpatialIndex, bool);
+  ///@}
+
+  ///@{
   /** Point or cell array whose first component becomes the vertices' thematic value (none: empty). */
   void SetThematicArray(const std::string& name);
   const std::string& GetThematicArray() const { return this->ThematicArray; }
@@ -107,6 +118,7 @@ private:
   void operator=(const vtkPanoramaSceneBuilder&) = delete;
 
   int Culling = HiddenCulling;
+  bool SpatialIndex = true;
   std::string ThematicArray;
   vtkPanoramaAppearance* Appearance;
   int BuiltProps = 0;

@@ -1081,7 +1081,7 @@ TEST(PanoramaPass, PrintSelfShowsEverySetting)
   for (const char* setting : { "CameraRig", "SlabCulling", "HiddenCulling", "UseTextures",
          "DisplayColor", "Background", "Zoom: 3.5", "Center: 12.25 7.5", "ShowFrustum: On",
          "Markers: 1", "Thematic: array", "ThematicArray: Height", "ThematicRange: -2 9",
-         "ColorTable", "Culling: Hidden", "PhotoSize", "LastSynthesisTime" })
+         "ColorTable", "Culling: Hidden", "SpatialIndex: On", "PhotoSize", "LastSynthesisTime" })
     EXPECT_NE(text.find(setting), std::string::npos) << setting << " missing from\n" << text;
 }
 

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <random>
 #include <set>
 
 namespace
@@ -224,4 +226,56 @@ TEST(PanoramaGeometry, ClipOnlyKeepsHiddenPieces)
   const std::vector<Vertex> clip = urbanlens::AssignToCameras(House(10), { Front(10) }, 100, urbanlens::Culling::Clip);
   EXPECT_EQ(Polygons(clip), std::set<int>({ 1, 2 }));
 }
+}
+
+// The R-tree only narrows which triangles each camera looks at: on a random
+// block of houses, with cameras turned every way (tilted ones too, whose
+// world box is much larger than their slab), the vertex stream is the
+// brute-force one to the bit, for both cullings. (The oracle is the same
+// function looking at every triangle.)
+TEST(PanoramaGeometry, TheSpatialIndexChangesNothing)
+{
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> place(0, 300), size(4, 25), height(3, 40), turn(0, 2 * 3.14159265358979);
+  std::vector<Triangle> tris;
+  long long polygon = 0;
+  for (int h = 0; h < 150; ++h)
+  {
+    const double x = place(random), y = place(random), w = size(random), d = size(random), z = height(random);
+    const double a = turn(random), c = std::cos(a), s = std::sin(a);
+    auto at = [&](double u, double v, double up) -> P3 { return { x + c * u - s * v, y + s * u + c * v, up }; };
+    Quad(tris, ++polygon, at(0, 0, 0), at(w, 0, 0), at(w, 0, z), at(0, 0, z));
+    Quad(tris, ++polygon, at(w, 0, 0), at(w, d, 0), at(w, d, z), at(w, 0, z));
+    Quad(tris, ++polygon, at(w, d, 0), at(0, d, 0), at(0, d, z), at(w, d, z));
+    Quad(tris, ++polygon, at(0, d, 0), at(0, 0, 0), at(0, 0, z), at(0, d, z));
+    Quad(tris, ++polygon, at(0, 0, z), at(w, 0, z), at(w, d, z), at(0, d, z));
+  }
+  std::vector<Camera> cameras;
+  int x0 = 0;
+  for (int k = 0; k < 120; ++k)
+  {
+    Camera cam;
+    const double a = turn(random), tilt = k % 4 == 0 ? 0.6 * std::sin(turn(random)) : 0.0;
+    cam.Dir = { std::cos(a) * std::cos(tilt), std::sin(a) * std::cos(tilt), std::sin(tilt) };
+    cam.Up = { -std::cos(a) * std::sin(tilt), -std::sin(a) * std::sin(tilt), std::cos(tilt) };
+    cam.Right = urbanlens::Cross(cam.Dir, cam.Up);
+    cam.Pos = { place(random), place(random), height(random) / 2 };
+    cam.HalfW = size(random) / 2;
+    cam.HalfH = 12;
+    cam.Near = 0.5;
+    cam.Far = 5 + place(random) / 5;
+    cam.X0 = x0;
+    cam.X1 = x0 += static_cast<int>(10 * 2 * cam.HalfW);
+    cam.Y0 = 0;
+    cam.Y1 = 240;
+    cameras.push_back(cam);
+  }
+  for (auto culling : { urbanlens::Culling::Clip, urbanlens::Culling::Hidden })
+  {
+    const std::vector<Vertex> indexed = urbanlens::AssignToCameras(tris, cameras, 240, culling, true);
+    const std::vector<Vertex> brute = urbanlens::AssignToCameras(tris, cameras, 240, culling, false);
+    ASSERT_GT(brute.size(), 3000u) << "the cameras see something";
+    ASSERT_EQ(indexed.size(), brute.size());
+    EXPECT_EQ(std::memcmp(indexed.data(), brute.data(), brute.size() * sizeof(Vertex)), 0);
+  }
 }

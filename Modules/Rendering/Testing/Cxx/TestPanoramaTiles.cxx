@@ -53,8 +53,9 @@ bool Exists(const std::string& path)
 }
 
 // Entries of `dir` named `prefix`... holding ".part" (temporary files left
-// behind; other tests write theirs to the same folder at the same time).
-int Temporaries(const std::string& dir, const std::string& prefix = "tiles_")
+// behind; other tests, the other cases of this one too, write theirs to
+// the same folder at the same time: each counts only its own names).
+int Temporaries(const std::string& dir, const std::string& prefix)
 {
   int count = 0;
   if (DIR* d = ::opendir(dir.c_str()))
@@ -115,7 +116,7 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
   EXPECT_EQ(last[1], W - 1);
   EXPECT_EQ(last[2], 0);
   EXPECT_EQ(last[3], H - 1 - (bands - 1) * c.TileHeight);
-  EXPECT_EQ(Temporaries(dir), 0);
+  EXPECT_EQ(Temporaries(dir, std::string("tiles_") + c.Name + "."), 0);
 
   auto* color = vtkUnsignedCharArray::SafeDownCast(reference->GetPointData()->GetArray("Color"));
   auto* camera = vtkIntArray::SafeDownCast(reference->GetPointData()->GetArray("CameraId"));
@@ -215,7 +216,7 @@ TEST(PanoramaTileWriter, AFailureLeavesNeitherFile)
   const std::string error = writer->GetLastError();
   EXPECT_NE(error.find(exr + ": cannot write OpenEXR"), std::string::npos) << error;
   EXPECT_FALSE(Exists(png));
-  EXPECT_EQ(Temporaries(dir), 0);
+  EXPECT_EQ(Temporaries(dir, "tiles_failed."), 0);
   // Nothing to stream from is an error too, not a crash.
   vtkNew<vtkPanoramaTileWriter> alone;
   alone->SetFileName(png.c_str());
