@@ -57,7 +57,7 @@ const char* Usage = "usage: urbanlens panorama FILE [--building ID | --all] [-o 
                     "[--exr-compression none|rle|zips|zip|piz] [--max-size PIXELS] [--layout rows|strip] [--aspect RATIO] "
                     "[--facade-numbers] [--generalize M] [--near M] [--far M] [--thematic INDEX.json | "
                     "--thematic-array NAME | --panorama-raster FILE] [--colormap NAME] [--range MIN MAX] "
-                    "[--style none|edges|xdog] [--edge-depth M] [--edge-angle DEG] [--xdog-sigma PX] "
+                    "[--style none|edges|xdog] [--edge-depth M] [--edge-angle DEG] [--no-surface-edges] [--xdog-sigma PX] "
                     "[--xdog-k K] [--xdog-p P] [--xdog-epsilon E] [--xdog-phi PHI] [--xdog-color MIX] [--json] "
                     "[--keep-going]";
 
@@ -236,7 +236,7 @@ struct PanoramaOptions
   std::string ProgressMode;
   std::string Layout = "rows", Aspect, Generalize, ExrLayers, ExrCompression, Style, Tile;
   std::map<std::string, std::string> StyleValues; // --edge-depth etc., checked in RunPanorama
-  bool All = false, Json = false, KeepGoing = false, FacadeNumbers = false;
+  bool All = false, Json = false, KeepGoing = false, FacadeNumbers = false, NoSurfaceEdges = false;
   ReaderOptions Reader;
 };
 
@@ -326,6 +326,7 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     }
     style->SetStyle(st);
   }
+  style->SetSurfaceEdges(!options.NoSurfaceEdges);
   for (const auto& given : options.StyleValues)
   {
     const StyleParameter* sp = FindStyleParameter(given.first);
@@ -892,6 +893,8 @@ Command AddPanoramaCommand(CLI::App& cli)
          "stylization parameter (" + Shortest(sp.Minimum) + " to " + Shortest(sp.Maximum) + ")")
       ->type_name("X");
   }
+  app->add_flag("--no-surface-edges", options->NoSurfaceEdges,
+    "edges: only depth and normal steps, not where one thematic surface meets another");
   app->add_flag("--json", options->Json, "a JSON report on stdout (with --all one object a line)");
   app->add_flag("--keep-going", options->KeepGoing, "render the valid rest of a file with errors");
   AddProgressOption(*app, options->ProgressMode);

@@ -449,6 +449,7 @@ Vertex MakeVertex(const Triangle& t, const ClipVertex& c, std::size_t camera)
   v.UV[1] = static_cast<float>(c.UV[1]);
   v.Layer = t.Layer;
   v.Value = static_cast<float>(c.Value);
+  v.Surface = t.Surface;
   return v;
 }
 }

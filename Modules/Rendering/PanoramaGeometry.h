@@ -11,7 +11,7 @@
 
 namespace urbanlens
 {
-// One vertex of one triangle as drawn for one camera (48 bytes).
+// One vertex of one triangle as drawn for one camera (52 bytes).
 struct Vertex
 {
   float Position[3];
@@ -21,6 +21,7 @@ struct Vertex
   float UV[2];
   float Layer; // photo texture layer, -1 for none
   float Value; // thematic value from a VTK array (NaN: none)
+  float Surface; // the thematic surface's number (exact below 2^24)
 };
 
 // An input triangle in world coordinates, with its face normal and what
@@ -34,6 +35,7 @@ struct Triangle
   float Layer;
   float Value[3];
   long long Polygon; // source polygon: its triangles share it
+  float Surface;     // its thematic surface (the reader's SurfaceId), numbered
 };
 
 using Vec3 = std::array<double, 3>;

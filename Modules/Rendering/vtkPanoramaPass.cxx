@@ -175,7 +175,10 @@ struct ThematicMapping
 struct vtkPanoramaPass::Internals
 {
   vtkSmartPointer<vtkOpenGLFramebufferObject> FBO;
-  vtkSmartPointer<vtkTextureObject> Targets[3];
+  // Colour, position + camera, normal + depth; and the surface numbers
+  // (R32F), made and drawn only while the edge style needs them.
+  vtkSmartPointer<vtkTextureObject> Targets[4];
+  bool DrawnSurfaces = false;
   vtkSmartPointer<vtkTextureObject> CameraTexture;
   vtkSmartPointer<vtkPanoramaArrayTexture> PhotoTexture;
   vtkSmartPointer<vtkOpenGLBufferObject> VBO;
@@ -392,25 +395,41 @@ bool vtkPanoramaPass::UploadScene(const vtkRenderState* s, vtkOpenGLRenderWindow
 }
 
 // The three colour targets (8-bit colour, two float G-buffers) and depth,
-// made anew when the panorama's size changes. Returns whether they were.
-bool vtkPanoramaPass::UpdateTargets(vtkOpenGLRenderWindow* win, int W, int H)
+// made anew when the panorama's size changes; the surface target added
+// when `surfaces` first asks for it. Returns whether any was made.
+bool vtkPanoramaPass::UpdateTargets(vtkOpenGLRenderWindow* win, int W, int H, bool surfaces)
 {
   Internals& in = *this->Internal;
   if (in.FBO && in.Width == W && in.Height == H)
-    return false;
+  {
+    if (!surfaces || in.Targets[3])
+      return false;
+    urbanlens::RemakeTarget(in.Targets[3], win, W, H, 1, VTK_FLOAT);
+    win->GetState()->PushFramebufferBindings();
+    in.FBO->Bind();
+    in.FBO->AddColorAttachment(3, in.Targets[3]);
+    win->GetState()->PopFramebufferBindings();
+    return true;
+  }
   vtkOpenGLState* ostate = win->GetState();
   // Colour in 8 bits (all PNG needs); the G-buffers in 32-bit float.
   // Every byte per pixel counts on a software rasterizer.
   for (int i = 0; i < 3; ++i)
     urbanlens::RemakeTarget(in.Targets[i], win, W, H, 4, i == 0 ? VTK_UNSIGNED_CHAR : VTK_FLOAT);
+  if (in.Targets[3])
+    in.Targets[3]->ReleaseGraphicsResources(win);
+  in.Targets[3] = nullptr;
+  if (surfaces)
+    urbanlens::RemakeTarget(in.Targets[3], win, W, H, 1, VTK_FLOAT);
   if (in.FBO)
     in.FBO->ReleaseGraphicsResources(win);
   in.FBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
   in.FBO->SetContext(win);
   ostate->PushFramebufferBindings();
   in.FBO->Bind();
-  for (unsigned int i = 0; i < 3; ++i)
-    in.FBO->AddColorAttachment(i, in.Targets[i]);
+  for (unsigned int i = 0; i < 4; ++i)
+    if (in.Targets[i])
+      in.FBO->AddColorAttachment(i, in.Targets[i]);
   in.FBO->AddDepthAttachment();
   ostate->PopFramebufferBindings();
   in.Width = W;
@@ -424,12 +443,13 @@ vtkShaderProgram* vtkPanoramaPass::ReadyProgram(vtkOpenGLRenderWindow* win, bool
 {
   Internals& in = *this->Internal;
   const int thematicMode = in.Thematic.On ? in.Thematic.Mode : 0;
+  const std::string surfaces = std::string("\n#define SURFACES ") + (this->NeedsSurfaces() ? "1" : "0");
   const std::string fragment = Variant(vtkPanoramaSynthesisFS,
     "#define PHOTOS " + std::to_string(in.PhotoLayers > 0 ? 1 : 0) + "\n#define THEMATIC " +
-      std::to_string(thematicMode));
+      std::to_string(thematicMode) + surfaces);
   const std::string vertex = Variant(vtkPanoramaSynthesisVS,
     std::string("#define GPU_CLIP ") +
-      (in.BuiltCulling == vtkPanoramaSceneBuilder::NoCulling ? "1" : "0"));
+      (in.BuiltCulling == vtkPanoramaSceneBuilder::NoCulling ? "1" : "0") + surfaces);
   vtkShaderProgram* program =
     win->GetShaderCache()->ReadyShaderProgram(vertex.c_str(), fragment.c_str(), "");
   if (!program)
@@ -465,7 +485,8 @@ vtkShaderProgram* vtkPanoramaPass::ReadyProgram(vtkOpenGLRenderWindow* win, bool
       { "cameraMC", offsetof(Vertex, Camera), VTK_FLOAT, 1, false },
       { "uvMC", offsetof(Vertex, UV), VTK_FLOAT, 2, false },
       { "layerMC", offsetof(Vertex, Layer), VTK_FLOAT, 1, false },
-      { "valueMC", offsetof(Vertex, Value), VTK_FLOAT, 1, false } };
+      { "valueMC", offsetof(Vertex, Value), VTK_FLOAT, 1, false },
+      { "surfaceMC", offsetof(Vertex, Surface), VTK_FLOAT, 1, false } };
     for (const Attribute& a : attributes)
       if (program->IsAttributeUsed(a.Name))
         in.VAO->AddAttributeArray(program, in.VBO, a.Name, static_cast<int>(a.Offset), stride,
@@ -483,7 +504,9 @@ void vtkPanoramaPass::Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* p
   vtkOpenGLState* ostate = win->GetState();
   ostate->PushFramebufferBindings();
   in.FBO->Bind();
-  in.FBO->ActivateDrawBuffers(3);
+  const bool surfaces = this->NeedsSurfaces();
+  in.FBO->ActivateDrawBuffers(surfaces ? 4 : 3);
+  in.DrawnSurfaces = surfaces;
   ostate->vtkglViewport(0, 0, tile[2], tile[3]);
   ostate->vtkglDisable(GL_SCISSOR_TEST);
   ostate->vtkglDepthMask(GL_TRUE);
@@ -617,8 +640,10 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   bool redraw = rebuild || !in.Rendered || in.DrawnBackground[0] != this->Background[0] ||
     in.DrawnBackground[1] != this->Background[1] || in.DrawnBackground[2] != this->Background[2] ||
     !std::equal(tile, tile + 4, in.DrawnTile);
-  if (this->UpdateTargets(win, tile[2], tile[3]))
+  if (this->UpdateTargets(win, tile[2], tile[3], this->NeedsSurfaces()))
     redraw = true;
+  if (this->NeedsSurfaces() && !in.DrawnSurfaces)
+    redraw = true; // the edge style was chosen after the last synthesis
   vtkShaderProgram* program = this->ReadyProgram(win, rebuild);
   if (!program)
     return;
@@ -660,7 +685,8 @@ bool vtkPanoramaPass::Stylize(vtkOpenGLRenderWindow* win, bool synthesized)
   }
   if (in.Stylized && !synthesized && style->GetMTime() <= in.StylizedTime)
     return true;
-  in.Stylized = style->Apply(win, in.Targets[0], in.Targets[1], in.Targets[2], in.Width, in.Height);
+  in.Stylized = style->Apply(win, in.Targets[0], in.Targets[1], in.Targets[2], in.Width, in.Height,
+    in.DrawnSurfaces ? in.Targets[3].GetPointer() : nullptr);
   in.StylizedTime = style->GetMTime();
   if (!in.Stylized)
   {
@@ -801,6 +827,12 @@ void vtkPanoramaPass::SetThematicRange(double minimum, double maximum)
   this->Internal->Rendered = false;
 }
 
+bool vtkPanoramaPass::NeedsSurfaces() const
+{
+  return this->Stylization->GetStyle() == vtkPanoramaStylization::Edges &&
+    this->Stylization->GetSurfaceEdges();
+}
+
 void vtkPanoramaPass::Invalidate()
 {
   this->Internal->Rendered = false;
@@ -902,6 +934,21 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
       nrm[3 * i + 2] = covered ? src[4 * i + 2] : 0.0f;
       d[i] = covered ? src[4 * i + 3] : nan;
     }
+  }
+  // The surface numbers where the edge style drew them (-1 on background);
+  // without them no stale array stays behind from an earlier frame.
+  if (in.DrawnSurfaces && in.Targets[3])
+  {
+    vtkIntArray* surface = array(static_cast<vtkIntArray*>(nullptr), "SurfaceId", 1);
+    in.FBO->ActivateReadBuffer(3);
+    glReadPixels(0, 0, W, H, GL_RED, GL_FLOAT, rgba.data());
+    int* __restrict out = surface->GetPointer(0);
+    for (std::size_t i = 0; i < n; ++i)
+      out[i] = rgba8[4 * i + 3] != 0 ? static_cast<int>(src[i]) : -1;
+  }
+  else
+  {
+    pd->RemoveArray("SurfaceId");
   }
   ostate->PopReadFramebufferBinding();
   auto t1 = std::chrono::steady_clock::now();

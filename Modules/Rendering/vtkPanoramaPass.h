@@ -309,7 +309,8 @@ private:
   /** The steps of Render(): scene upload, targets, shader variant, the one draw, its timing. */
   bool UploadScene(const vtkRenderState* s, vtkOpenGLRenderWindow* win, int culling,
     const std::vector<std::pair<const vtkObject*, vtkMTimeType>>& stamp);
-  bool UpdateTargets(vtkOpenGLRenderWindow* win, int width, int height);
+  bool UpdateTargets(vtkOpenGLRenderWindow* win, int width, int height, bool surfaces);
+  bool NeedsSurfaces() const; // the edge style reads the surface target
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* win, bool rebuilt);
   void Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, const int tile[4]);
   void SynthesisTimeFromTimer(bool wait);

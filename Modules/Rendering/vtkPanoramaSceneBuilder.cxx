@@ -25,8 +25,21 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <unordered_map>
 
 vtkStandardNewMacro(vtkPanoramaSceneBuilder);
+
+namespace
+{
+// Surface numbers travel as floats (a vertex attribute, a float target):
+// exact below 2^24, and past that they repeat (two surfaces 16.7 million
+// apart could then share one).
+float NextSurface(long long& count)
+{
+  return static_cast<float>(count++ % (1LL << 24));
+}
+}
 
 using urbanlens::Camera;
 using urbanlens::Cross;
@@ -177,6 +190,8 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
 
   std::vector<Triangle> tris;
   this->Appearance->ClearPhotos();
+  long long surfaces = 0;
+  std::unordered_map<long long, float> polygonNumber;
   for (int i = 0; i < count; ++i)
   {
     vtkActor* actor;
@@ -193,6 +208,11 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
     auto* normals = vtkDataArray::SafeDownCast(pd->GetCellData()->GetArray("Normal"));
     // The triangulator's PolygonIndex ties triangles to their polygon.
     vtkDataArray* polygonIndex = pd->GetCellData()->GetArray("PolygonIndex");
+    // Thematic surfaces, numbered across actors for the stylization's
+    // surface edges (coplanar surfaces that meet: a window flush with its
+    // wall). Without the reader's SurfaceId each polygon is one.
+    auto* surfaceIds = vtkStringArray::SafeDownCast(pd->GetCellData()->GetAbstractArray("SurfaceId"));
+    std::unordered_map<std::string, float> surfaceNumber;
     const long long polygonBase = static_cast<long long>(i) << 40; // actor i
     // Thematic values from a named point or cell array (first component).
     vtkDataArray* pointValues = nullptr;
@@ -265,6 +285,20 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
       Triangle t;
       t.Polygon =
         polygonBase + (polygonIndex ? static_cast<long long>(polygonIndex->GetTuple1(poly)) : poly);
+      if (surfaceIds && poly < surfaceIds->GetNumberOfValues())
+      {
+        const auto found = surfaceNumber.emplace(surfaceIds->GetValue(poly), 0.0f);
+        if (found.second)
+          found.first->second = NextSurface(surfaces);
+        t.Surface = found.first->second;
+      }
+      else
+      {
+        const auto found = polygonNumber.emplace(t.Polygon, 0.0f);
+        if (found.second)
+          found.first->second = NextSurface(surfaces);
+        t.Surface = found.first->second;
+      }
       vtkPanoramaAppearance::GetCellColor(materials, types, actorColor, poly, t.C);
       for (int k = 0; k < 3; ++k)
         t.N[k] = static_cast<float>(nrm[k]);

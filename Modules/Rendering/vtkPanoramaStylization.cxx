@@ -37,21 +37,21 @@ void Ready(vtkSmartPointer<vtkTextureObject>& t, vtkOpenGLRenderWindow* win, int
 
 struct vtkPanoramaStylization::Internals
 {
-  std::unique_ptr<vtkOpenGLQuadHelper> Quads[3]; // STAGE 1, 2, 3
+  std::unique_ptr<vtkOpenGLQuadHelper> Quads[4]; // STAGE 1, 2, 3; 1 with surfaces
   vtkSmartPointer<vtkTextureObject> Output, Blur;
   vtkSmartPointer<vtkOpenGLFramebufferObject> OutputFBO, BlurFBO;
   vtkOpenGLRenderTimer Timer;
   bool TimerPending = false;
   double LastTime = 0;
 
-  vtkShaderProgram* Program(vtkOpenGLRenderWindow* win, int stage)
+  vtkShaderProgram* Program(vtkOpenGLRenderWindow* win, int stage, bool surfaces = false)
   {
-    std::unique_ptr<vtkOpenGLQuadHelper>& quad = this->Quads[stage - 1];
+    std::unique_ptr<vtkOpenGLQuadHelper>& quad = this->Quads[surfaces ? 3 : stage - 1];
     if (!quad)
     {
       std::string fragment = vtkPanoramaStylizationFS;
-      vtkShaderProgram::Substitute(
-        fragment, "//URBANLENS::Variant", "#define STAGE " + std::to_string(stage));
+      vtkShaderProgram::Substitute(fragment, "//URBANLENS::Variant",
+        "#define STAGE " + std::to_string(stage) + "\n#define SURFACES " + (surfaces ? "1" : "0"));
       quad.reset(new vtkOpenGLQuadHelper(win,
         vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fragment.c_str(), ""));
     }
@@ -154,7 +154,7 @@ void vtkPanoramaStylization::ReleaseGraphicsResources(vtkWindow* w)
 }
 
 bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject* color,
-  vtkTextureObject* position, vtkTextureObject* normal, int W, int H)
+  vtkTextureObject* position, vtkTextureObject* normal, int W, int H, vtkTextureObject* surface)
 {
   Internals& in = *this->Internal;
   if (this->Style == None || !win || !color || !position || !normal || W <= 0 || H <= 0)
@@ -162,6 +162,8 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
   vtkOpenGLState* ostate = win->GetState();
   Ready(in.Output, win, W, H, 4, VTK_UNSIGNED_CHAR);
   const bool xdog = this->Style == XDoG;
+  if (xdog || !this->SurfaceEdges)
+    surface = nullptr;
   if (xdog)
     Ready(in.Blur, win, W, H, 2, VTK_FLOAT);
 
@@ -169,7 +171,7 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
   vtkShaderProgram* programs[2] = { nullptr, nullptr };
   const int stages[2] = { xdog ? 2 : 1, 3 };
   for (int i = 0; i < (xdog ? 2 : 1); ++i)
-    if (!(programs[i] = in.Program(win, stages[i])))
+    if (!(programs[i] = in.Program(win, stages[i], surface != nullptr)))
     {
       vtkErrorMacro(<< "the " << GetStyleName(this->Style) << " stylization shader did not compile");
       return false;
@@ -188,6 +190,8 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
   color->Activate();
   position->Activate();
   normal->Activate();
+  if (surface)
+    surface->Activate();
   const int size[2] = { W, H };
   const float rgb[3] = { static_cast<float>(this->EdgeColor[0]),
     static_cast<float>(this->EdgeColor[1]), static_cast<float>(this->EdgeColor[2]) };
@@ -199,12 +203,14 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
     prog->SetUniformi("colorTexture", color->GetTextureUnit());
     prog->SetUniformi("positionTexture", position->GetTextureUnit());
     prog->SetUniformi("normalTexture", normal->GetTextureUnit());
+    if (surface)
+      prog->SetUniformi("surfaceTexture", surface->GetTextureUnit());
     prog->SetUniform2i("size", size);
     prog->SetUniformf("depthThreshold", static_cast<float>(this->DepthThreshold));
     prog->SetUniformf(
       "normalCosine", static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(this->NormalAngle))));
     prog->SetUniform3f("edgeColor", rgb);
-    in.Quads[0]->Render();
+    in.Quads[surface ? 3 : 0]->Render();
   }
   else
   {
@@ -234,6 +240,8 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
     in.Quads[2]->Render();
     in.Blur->Deactivate();
   }
+  if (surface)
+    surface->Deactivate();
   normal->Deactivate();
   position->Deactivate();
   color->Deactivate();
@@ -257,6 +265,7 @@ void vtkPanoramaStylization::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Style: " << GetStyleName(this->Style) << "\n";
   os << indent << "DepthThreshold: " << this->DepthThreshold << " m\n";
   os << indent << "NormalAngle: " << this->NormalAngle << " degrees\n";
+  os << indent << "SurfaceEdges: " << (this->SurfaceEdges ? "On" : "Off") << "\n";
   os << indent << "EdgeColor: " << this->EdgeColor[0] << " " << this->EdgeColor[1] << " "
      << this->EdgeColor[2] << "\n";
   os << indent << "Sigma: " << this->Sigma << " px\n";

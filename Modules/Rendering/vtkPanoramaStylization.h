@@ -16,9 +16,14 @@
  *   neighbours (inside the panorama) is background, belongs to another
  *   camera, lies more than DepthThreshold metres away along the view, or
  *   has a normal more than NormalAngle degrees off. Both sides of a
- *   discontinuity are marked, so a line is two pixels wide. The G-buffer
- *   carries no surface id, so coplanar polygons meeting in a plane are not
- *   told apart (their depth and normal agree).
+ *   discontinuity are marked, so a line is two pixels wide. With
+ *   SurfaceEdges (default on) a neighbour of another thematic surface is
+ *   an edge too, read from the pass's surface target: coplanar surfaces
+ *   that meet (a window flush with its wall, two façades of one plane),
+ *   whose depth and normal agree. Where such a boundary runs through the
+ *   middle of pixels, a tile of a tiled panorama (whose triangles are
+ *   mapped onto the tile, not drawn where they were) may put it one pixel
+ *   off the whole panorama's; the other criteria match to the bit.
  * - XDoG (Winnemöller, Kyprianidis and Olsen 2012, "XDoG: An eXtended
  *   difference-of-Gaussians compendium", eq. 5 and 7): on the luminance L
  *   of the colour, S = (1 + p) G_sigma(L) - p G_{k sigma}(L), then
@@ -82,6 +87,13 @@ public:
   ///@}
 
   ///@{
+  /** Edges: where one thematic surface meets another, an edge too (default on). */
+  vtkSetMacro(SurfaceEdges, bool);
+  vtkGetMacro(SurfaceEdges, bool);
+  vtkBooleanMacro(SurfaceEdges, bool);
+  ///@}
+
+  ///@{
   /** Edges: colour of edge pixels (default black). */
   vtkSetVector3Macro(EdgeColor, double);
   vtkGetVector3Macro(EdgeColor, double);
@@ -125,12 +137,12 @@ public:
 
   /**
    * Runs the style on the targets of a W x H panorama (colour RGBA8,
-   * position + camera id, normal + depth) into GetOutput(). Needs the
-   * window's context current. False (with an error) if a shader did not
-   * compile or the style is None.
+   * position + camera id, normal + depth; for Edges optionally the surface
+   * numbers, R32F) into GetOutput(). Needs the window's context current.
+   * False (with an error) if a shader did not compile or the style is None.
    */
   bool Apply(vtkOpenGLRenderWindow* window, vtkTextureObject* color, vtkTextureObject* position,
-    vtkTextureObject* normal, int width, int height);
+    vtkTextureObject* normal, int width, int height, vtkTextureObject* surface = nullptr);
 
   /**
    * How many pixels around an output pixel the style reads (0 for None, 1
@@ -163,6 +175,7 @@ private:
   int Style = None;
   double DepthThreshold = 0.5;
   double NormalAngle = 30.0;
+  bool SurfaceEdges = true;
   double EdgeColor[3] = { 0.0, 0.0, 0.0 };
   double Sigma = 1.0;
   double K = 1.6;

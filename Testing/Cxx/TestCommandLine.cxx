@@ -349,6 +349,19 @@ TEST(PanoramaCli, StyleOptions)
   EXPECT_EQ(none["timings_ms"]["stylization"].asDouble(), 0.0);
   EXPECT_GT(edges["timings_ms"]["stylization"].asDouble(), 0.0);
   EXPECT_GT(xdog["timings_ms"]["stylization"].asDouble(), 0.0);
+  // The LoD3 house's windows lie in their walls' planes: only the surface
+  // edges outline them, and --no-surface-edges leaves them out.
+  auto lod3 = [&](const std::string& flag) {
+    const std::string png = dir + "/cli_style_lod3" + (flag.empty() ? "" : "_nosurf") + ".png";
+    Result r = Urbanlens("panorama " + Data("Building_LOD3-EPSG25832.gml") + " --max-size 600 --style edges " + flag +
+      " -o '" + png + "'");
+    EXPECT_EQ(r.Code, 0) << r.Err;
+    std::ifstream file(png, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(file), {});
+  };
+  const std::string withSurfaces = lod3(""), without = lod3("--no-surface-edges");
+  ASSERT_FALSE(withSurfaces.empty());
+  EXPECT_NE(withSurfaces, without);
 }
 
 // --exr-layers and --exr-compression: bad names are usage errors; fewer

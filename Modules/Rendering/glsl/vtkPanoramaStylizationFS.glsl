@@ -1,13 +1,15 @@
 //VTK::System::Dec
 //URBANLENS::Variant
 // vtkPanoramaStylization, one full-panorama quad per stage (STAGE):
-// 1 edges from the G-buffers, 2 XDoG's horizontal blur of the luminance
+// 1 edges from the G-buffers (SURFACES 1: also where the thematic surface
+// changes), 2 XDoG's horizontal blur of the luminance
 // (both Gaussians at once), 3 XDoG's vertical blur and soft threshold.
 // Pixels are addressed with texelFetch: the output has the panorama's size.
 in vec2 texCoord;
 uniform sampler2D colorTexture;    // RGBA8, alpha 0 on background
 uniform sampler2D positionTexture; // xyz, camera id
 uniform sampler2D normalTexture;   // normal, depth
+uniform sampler2D surfaceTexture;  // SURFACES: the surface number (r)
 uniform sampler2D blurTexture;     // STAGE 3: both horizontal blurs (r, g)
 uniform ivec2 size;
 uniform float depthThreshold;
@@ -42,6 +44,9 @@ void main()
   // neighbours are compared.
   float camera = texelFetch(positionTexture, p, 0).w;
   vec4 nd = texelFetch(normalTexture, p, 0);
+#if SURFACES
+  float surface = texelFetch(surfaceTexture, p, 0).r;
+#endif
   bool edge = false;
   for (int i = 0; i < 4; ++i)
   {
@@ -59,6 +64,13 @@ void main()
       edge = true;
       break;
     }
+#if SURFACES
+    if (texelFetch(surfaceTexture, q, 0).r != surface)
+    {
+      edge = true;
+      break;
+    }
+#endif
   }
   gl_FragData[0] = edge ? vec4(edgeColor, c.a) : c;
 #elif STAGE == 2

@@ -1,7 +1,8 @@
 //VTK::System::Dec
 //URBANLENS::Variant
 // vtkPanoramaPass, the one draw: colour (plain, photograph or thematic)
-// and the two G-buffers. Variants by preprocessor (PHOTOS, THEMATIC 0-3),
+// and the two G-buffers (SURFACES: and the surface numbers). Variants by
+// preprocessor (PHOTOS, THEMATIC 0-3, SURFACES),
 // not by uniform branches: a software rasterizer pays for every branch of
 // every fragment.
 in vec4 positionDepth;
@@ -18,6 +19,9 @@ uniform sampler2D panoramaRaster;
 // The tile's bottom-left pixel in the panorama (0, 0 without tiles).
 uniform ivec2 tileOrigin;
 in float value;
+#if SURFACES
+flat in float surface;
+#endif
 //VTK::Output::Dec
 #if THEMATIC
 // A thematic value through the colour table; NaN (no data) as grey stripes,
@@ -78,4 +82,7 @@ void main()
   gl_FragData[0] = vec4(base, 1.0);
   gl_FragData[1] = vec4(positionDepth.xyz, normalCamera.w);
   gl_FragData[2] = vec4(normalCamera.xyz, positionDepth.w);
+#if SURFACES
+  gl_FragData[3] = vec4(surface, 0.0, 0.0, 1.0);
+#endif
 }

@@ -6,7 +6,8 @@
 // three rows of the world -> clip matrix, then viewport NDC x0, x1, near,
 // far, then viewport NDC y0, y1), then squeezed into the camera's
 // rectangle of the panorama (vtkMCOPCameraTable).
-// Variant: GPU_CLIP (1 = the GPU clips to the camera's window).
+// Variants: GPU_CLIP (1 = the GPU clips to the camera's window), SURFACES
+// (1 = the thematic surface's number goes to the fourth target).
 in vec3 vertexMC;
 in vec3 normalMC;
 in vec4 colorMC;
@@ -14,6 +15,10 @@ in float cameraMC;
 in vec2 uvMC;
 in float layerMC;
 in float valueMC;
+#if SURFACES
+in float surfaceMC;
+flat out float surface;
+#endif
 uniform sampler2D cameras;
 // The tile rendered: (x scale, y scale, x offset, y offset) from the whole
 // panorama's normalized device coordinates to the tile's.
@@ -66,4 +71,7 @@ void main()
   uv = uvMC;
   layer = layerMC;
   value = valueMC;
+#if SURFACES
+  surface = surfaceMC;
+#endif
 }

@@ -51,6 +51,8 @@ const File Files[] = {
   { "SIG3DHouse", "Building_LOD2-EPSG25832.gml", "" },
   { "BerlinMostWalls", "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c" },
   { "DEBTextured", "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "" },
+  // LoD3: windows and doors are surfaces of their own in their walls.
+  { "SIG3DHouseLoD3", "Building_LOD3-EPSG25832.gml", "" },
 };
 
 template <typename T>
@@ -67,7 +69,7 @@ T* Array(vtkImageData* image, const char* name)
 // from the G-buffers read back without a style.
 TEST(PanoramaStylization, EdgesAreExactlyWhereTheGBuffersAreDiscontinuous)
 {
-  long long causes[4] = { 0, 0, 0, 0 }; // background, camera, depth, normal
+  long long causes[5] = { 0, 0, 0, 0, 0 }; // background, camera, depth, normal, surface alone
   for (const File& f : Files)
   {
     SCOPED_TRACE(f.Name);
@@ -95,6 +97,10 @@ TEST(PanoramaStylization, EdgesAreExactlyWhereTheGBuffersAreDiscontinuous)
     auto* depth = Array<vtkFloatArray>(plain, "Depth");
     auto* normal = Array<vtkFloatArray>(plain, "Normal");
     ASSERT_TRUE(color && out && camera && depth && normal);
+    // The surface numbers come back with the edge style only.
+    EXPECT_EQ(plain->GetPointData()->GetArray("SurfaceId"), nullptr);
+    auto* surface = Array<vtkIntArray>(styled, "SurfaceId");
+    ASSERT_TRUE(surface);
     // The G-buffers are not the stylization's to change.
     for (const char* name : { "CameraId", "Depth", "Normal", "WorldPosition" })
     {
@@ -108,7 +114,7 @@ TEST(PanoramaStylization, EdgesAreExactlyWhereTheGBuffersAreDiscontinuous)
 
     const float cosine = static_cast<float>(std::cos(angle * M_PI / 180.0));
     long long covered = 0, edges = 0, byCamera = 0, byBackground = 0, byDepth = 0,
-              byNormal = 0, undecided = 0, wrong = 0;
+              byNormal = 0, bySurfaceAlone = 0, undecided = 0, wrong = 0;
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x)
       {
@@ -118,6 +124,7 @@ TEST(PanoramaStylization, EdgesAreExactlyWhereTheGBuffersAreDiscontinuous)
         if (c >= 0)
         {
           ++covered;
+          EXPECT_GE(surface->GetValue(i), 0) << "a covered pixel without its surface";
           const int dx[4] = { 1, -1, 0, 0 }, dy[4] = { 0, 0, 1, -1 };
           for (int k = 0; k < 4; ++k)
           {
@@ -155,6 +162,14 @@ TEST(PanoramaStylization, EdgesAreExactlyWhereTheGBuffersAreDiscontinuous)
               edge = true;
               ++byNormal;
             }
+            // Another thematic surface of the same depth and normal (a
+            // window flush with its wall): an edge only the surface target
+            // can tell.
+            if (surface->GetValue(j) != surface->GetValue(i))
+            {
+              bySurfaceAlone += !(dd > threshold) && !(dot < cosine);
+              edge = true;
+            }
           }
         }
         if (borderline && !edge)
@@ -186,10 +201,12 @@ TEST(PanoramaStylization, EdgesAreExactlyWhereTheGBuffersAreDiscontinuous)
     causes[1] += byCamera;
     causes[2] += byDepth;
     causes[3] += byNormal;
+    causes[4] += bySurfaceAlone;
     EXPECT_LT(undecided, covered / 1000 + 1);
     std::cout << f.Name << ": " << W << " x " << H << ", " << covered << " covered, " << edges
               << " edges (neighbour pairs: background " << byBackground << ", camera " << byCamera
-              << ", depth " << byDepth << ", normal " << byNormal << "), " << undecided
+              << ", depth " << byDepth << ", normal " << byNormal << ", surface alone " << bySurfaceAlone
+              << "), " << undecided
               << " undecided\n";
   }
   // Every cause is exercised somewhere (the Berlin strip has no background).
@@ -205,6 +222,8 @@ TEST(PanoramaStylization, DepthAndNormalStepsEachAddEdges)
   Building b("berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 800);
   vtkPanoramaStylization* style = b.Panorama->GetStylization();
   style->SetStyleToEdges();
+  // Surface boundaries mark most depth and normal steps already.
+  style->SurfaceEdgesOff();
   auto count = [&](double depth, double angle) {
     style->SetDepthThreshold(depth);
     style->SetNormalAngle(angle);
@@ -244,7 +263,7 @@ TEST(PanoramaStylization, ClampsAndPrintsEverySetting)
   s->SetEdgeColor(0.25, 0.5, 1);
   std::ostringstream text;
   s->Print(text);
-  for (const char* setting : { "Style: xdog", "DepthThreshold: 0.75", "NormalAngle: 180",
+  for (const char* setting : { "Style: xdog", "DepthThreshold: 0.75", "NormalAngle: 180", "SurfaceEdges: On",
          "EdgeColor: 0.25 0.5 1", "Sigma: ", "K: 1.6", "Sharpness: 20", "Epsilon: 0.3", "Phi: 10",
          "ColorMix: 0", "LastTime" })
     EXPECT_NE(text.str().find(setting), std::string::npos) << setting << " missing from\n"
@@ -314,6 +333,7 @@ INSTANTIATE_TEST_SUITE_P(PanoramaStylization, StyleImage,
     std::make_pair(int(vtkPanoramaStylization::Edges), 0),
     std::make_pair(int(vtkPanoramaStylization::Edges), 1),
     std::make_pair(int(vtkPanoramaStylization::Edges), 2),
+    std::make_pair(int(vtkPanoramaStylization::Edges), 3),
     std::make_pair(int(vtkPanoramaStylization::XDoG), 0),
     std::make_pair(int(vtkPanoramaStylization::XDoG), 2)),
   [](const ::testing::TestParamInfo<std::pair<int, int>>& info) {

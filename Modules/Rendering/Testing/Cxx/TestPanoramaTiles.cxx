@@ -39,10 +39,11 @@ namespace
 // The pipeline of one building with a style.
 struct Building : PanoramaTestPipeline
 {
-  Building(const char* file, const char* id, int maxSize, int style)
+  Building(const char* file, const char* id, int maxSize, int style, bool surfaceEdges = false)
     : PanoramaTestPipeline(file, id, maxSize)
   {
     this->Panorama->GetStylization()->SetStyle(style);
+    this->Panorama->GetStylization()->SetSurfaceEdges(surfaceEdges);
   }
 };
 
@@ -72,6 +73,9 @@ struct Case
   const char* Name;
   int Style;
   int TileWidth, TileHeight;
+  // Edges where thematic surfaces meet too: a coplanar boundary through
+  // the middle of pixels may come one pixel off in a tile.
+  bool SurfaceEdges = false;
 };
 
 class PanoramaTiles : public ::testing::TestWithParam<Case>
@@ -87,7 +91,7 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
   const Case& c = GetParam();
   const char* file = "berlin_open_data_sample_data.citygml";
   const char* building = "BLDG_0003000f001c079c"; // 96 walls, rows layout
-  Building whole(file, building, 700, c.Style);
+  Building whole(file, building, 700, c.Style, c.SurfaceEdges);
   whole.Panorama->Update();
   vtkImageData* reference = whole.Panorama->GetOutput();
   int dims[3];
@@ -100,7 +104,7 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
   const std::string png = dir + "/tiles_" + c.Name + ".png", exr = dir + "/tiles_" + c.Name + ".exr";
   std::remove(png.c_str());
   std::remove(exr.c_str());
-  Building tiled(file, building, 700, c.Style);
+  Building tiled(file, building, 700, c.Style, c.SurfaceEdges);
   vtkNew<vtkPanoramaTileWriter> writer;
   writer->SetInputConnection(tiled.Panorama->GetOutputPort());
   writer->SetFileName(png.c_str());
@@ -134,10 +138,35 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
   ASSERT_EQ(pngDims[1], H);
   auto* pngColor = vtkUnsignedCharArray::SafeDownCast(reader->GetOutput()->GetPointData()->GetScalars());
   ASSERT_TRUE(pngColor && pngColor->GetNumberOfComponents() == 4);
-  long long pngDiffer = 0;
-  for (vtkIdType i = 0; i < static_cast<vtkIdType>(W) * H; ++i)
-    for (int k = 0; k < 4; ++k)
-      pngDiffer += pngColor->GetValue(4 * i + k) != color->GetValue(4 * i + k);
+  long long pngDiffer = 0, shifted = 0, edgePixels = 0;
+  auto isEdge = [](vtkUnsignedCharArray* a, vtkIdType i) {
+    return a->GetValue(4 * i) == 0 && a->GetValue(4 * i + 1) == 0 && a->GetValue(4 * i + 2) == 0 &&
+      a->GetValue(4 * i + 3) != 0;
+  };
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+    {
+      const vtkIdType i = static_cast<vtkIdType>(y) * W + x;
+      edgePixels += isEdge(color, i);
+      bool differ = false;
+      for (int k = 0; k < 4; ++k)
+        differ = differ || pngColor->GetValue(4 * i + k) != color->GetValue(4 * i + k);
+      if (!differ)
+        continue;
+      // Surface edges: where a coplanar boundary (or a surface thinner
+      // than a pixel) runs through pixels, a tile may draw it a pixel off or
+      // not at all. Such an edge pixel is the only difference allowed;
+      // colour, coverage and every other edge stay to the bit.
+      const bool surfaceLine = c.SurfaceEdges && (isEdge(color, i) || isEdge(pngColor, i)) &&
+        color->GetValue(4 * i + 3) == pngColor->GetValue(4 * i + 3);
+      (surfaceLine ? shifted : pngDiffer) += 1;
+    }
+  if (c.SurfaceEdges)
+  {
+    std::cout << shifted << " of " << edgePixels << " edge pixels differ\n";
+    EXPECT_GT(edgePixels, 0);
+    EXPECT_LE(shifted, edgePixels / 10) << "surface edge pixels that differ, of " << edgePixels;
+  }
 
   // The OpenEXR: tiled, of the tile size, every layer.
   Imf::TiledInputFile tiles(exr.c_str());
@@ -196,7 +225,8 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
 
 INSTANTIATE_TEST_SUITE_P(Styles, PanoramaTiles,
   ::testing::Values(Case{ "plain", vtkPanoramaStylization::None, 200, 64 },
-    Case{ "edges", vtkPanoramaStylization::Edges, 256, 48 }, Case{ "xdog", vtkPanoramaStylization::XDoG, 160, 80 }),
+    Case{ "edges", vtkPanoramaStylization::Edges, 256, 48 }, Case{ "xdog", vtkPanoramaStylization::XDoG, 160, 80 },
+    Case{ "surfaces", vtkPanoramaStylization::Edges, 256, 48, true }),
   [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.Name); });
 
 // A failure (here: the EXR's folder does not exist) leaves neither file and
