@@ -42,7 +42,7 @@ bool NumberIn(const std::string& text, double& value, double lo, double hi)
   return !text.empty() && end && *end == '\0' && std::isfinite(value) && value >= lo && value <= hi;
 }
 
-int RunSolar(SolarOptions& options)
+int RunSolar(SolarOptions& options, const Ranks& ranks)
 {
   const std::string file = options.File, building = options.Building, out = options.Output;
   double resolution = 1.0, step = 60.0;
@@ -104,30 +104,81 @@ int RunSolar(SolarOptions& options)
   solar->SetResolution(resolution);
   solar->SetTimeStepMinutes(step);
   solar->SetShadows(shadows);
+  // Under mpirun every rank computes its share of the façades (round
+  // robin); alone, the one piece is all of them.
+  solar->SetPiece(ranks.Rank());
+  solar->SetNumberOfPieces(ranks.Size());
   progress.Watch(solar, "solar");
   const auto t0 = std::chrono::steady_clock::now();
+  // Every step below is collective: a rank that fails still takes part, so
+  // that none waits for it forever, and the run's code is the worst one.
+  int code = ExitOk;
   if (!solar->Compute())
   {
     std::cerr << "urbanlens: error: " << file << ": " << solar->GetErrorMessage() << "\n";
-    return ExitBadInput;
+    code = ExitBadInput;
   }
   progress.EndLine();
+  if ((code = ranks.WorstCode(code)) != ExitOk)
+    return code;
+  // One scale for every rank's rasters: the largest of their maxima.
+  solar->SetNormalisation(ranks.Maximum(solar->GetMaximum()));
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ::mkdir(out.c_str(), 0755);
   RemoveTemporariesOnSignal(out); // a killed run leaves no *.part* raster
-  if (!solar->Write(out))
+  // One set across the ranks: each stages its rasters; only when all have
+  // does any move them into place, and rank 0 the index of all last.
+  std::vector<std::string> entries;
+  if (!solar->StageRasters(out, entries))
   {
     std::cerr << "urbanlens: error: " << solar->GetErrorMessage() << "\n";
-    return ExitFailure;
+    code = ExitFailure;
   }
+  const std::vector<std::string> all = ranks.GatherToRoot(entries);
+  const std::vector<std::string> shares = ranks.GatherToRoot({ std::to_string(entries.size()) });
+  if (code == ExitOk && ranks.Rank() == 0 && !solar->StageIndex(out, all))
+  {
+    std::cerr << "urbanlens: error: " << solar->GetErrorMessage() << "\n";
+    code = ExitFailure;
+  }
+  if ((code = ranks.WorstCode(code)) != ExitOk)
+  {
+    solar->DiscardStaged();
+    return code;
+  }
+  if (!solar->CommitRasters())
+  {
+    std::cerr << "urbanlens: error: " << solar->GetErrorMessage() << "\n";
+    code = ExitFailure;
+  }
+  if ((code = ranks.WorstCode(code)) != ExitOk)
+  {
+    solar->DiscardStaged();
+    return code;
+  }
+  if (ranks.Rank() == 0 && !solar->CommitIndex())
+  {
+    std::cerr << "urbanlens: error: " << solar->GetErrorMessage() << "\n";
+    code = ExitFailure;
+  }
+  if ((code = ranks.WorstCode(code)) != ExitOk || ranks.Rank() != 0)
+    return code;
+  const long long rays = ranks.Size() > 1 ? -1 : solar->GetRayCount();
   if (json)
   {
     JsonWriter w(std::cout);
     w.BeginObject()
       .Value("file", file)
-      .Value("facades", solar->GetRasters()->GetNumberOfRasters())
-      .Value("maximum_kwh_m2", solar->GetMaximum())
-      .Value("rays", solar->GetRayCount())
+      .Value("facades", static_cast<int>(all.size()))
+      .Value("maximum_kwh_m2", solar->GetNormalisation())
+      .Value("ranks", ranks.Size());
+    w.BeginArray("facades_per_rank");
+    for (const std::string& share : shares)
+      w.Value(nullptr, std::stoi(share));
+    w.EndArray();
+    if (rays >= 0)
+      w.Value("rays", rays);
+    w
       .Value("time_ms", ms)
       .Value("index", out + "/index.json")
       .EndObject();
@@ -135,9 +186,12 @@ int RunSolar(SolarOptions& options)
   }
   else
   {
-    std::cout << solar->GetRasters()->GetNumberOfRasters() << " façade rasters, maximum " << solar->GetMaximum()
-              << " kWh/m2 per year, " << solar->GetRayCount() << " shadow rays, " << ms << " ms -> " << out
-              << "/index.json\n";
+    std::cout << all.size() << " façade rasters, maximum " << solar->GetNormalisation() << " kWh/m2 per year, ";
+    if (rays >= 0)
+      std::cout << rays << " shadow rays, ";
+    else
+      std::cout << ranks.Size() << " ranks, ";
+    std::cout << ms << " ms -> " << out << "/index.json\n";
   }
   return ExitOk;
 }
@@ -159,5 +213,5 @@ Command AddSolarCommand(CLI::App& cli)
   app->add_flag("--json", options->Json, "a JSON summary on stdout");
   AddProgressOption(*app, options->ProgressMode);
   AddReaderOptions(*app, options->Reader);
-  return { app, [options](const Ranks&) { return RunSolar(*options); }, false };
+  return { app, [options](const Ranks& ranks) { return RunSolar(*options, ranks); }, false };
 }

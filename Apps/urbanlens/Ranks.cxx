@@ -86,3 +86,14 @@ int Ranks::WorstCode(int code) const
 #endif
   return worst;
 }
+
+double Ranks::Maximum(double value) const
+{
+  if (!this->Controller)
+    return value;
+  double largest = value;
+#ifdef URBANLENS_HAVE_MPI
+  this->Controller->AllReduce(&value, &largest, 1, vtkCommunicator::MAX_OP);
+#endif
+  return largest;
+}

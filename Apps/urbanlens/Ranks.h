@@ -31,6 +31,9 @@ public:
   /** Collective: the largest exit code of all ranks, on every rank (one failure fails the run). */
   int WorstCode(int code) const;
 
+  /** Collective: the largest of the ranks' values, on every rank. */
+  double Maximum(double value) const;
+
 private:
   vtkMultiProcessController* Controller = nullptr;
   int Id = 0;

@@ -16,6 +16,7 @@
 
 #include <json/json.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -24,6 +25,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <utility>
 #include <vector>
 #include <sys/stat.h>
@@ -34,7 +36,42 @@ vtkStandardNewMacro(vtkSolarExposure);
 struct vtkSolarExposure::Internals
 {
   std::map<vtkIdType, vtkFacadeRasters::Raster> Absolute; // kWh/m² per cell
+  // Written under temporary names, not yet moved: (temporary, target).
+  std::vector<std::pair<std::string, std::string>> StagedRasters, StagedIndex;
 };
+
+namespace
+{
+// Whether `path` is a folder (a target that a file cannot replace).
+bool IsFolder(const std::string& path)
+{
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+// A temporary name beside `target`, of this process.
+std::string Temporary(const std::string& target, const std::string& extension)
+{
+  return target + ".part" + std::to_string(::getpid()) + extension;
+}
+
+// Moves `staged` into place in order; on failure removes what has not
+// moved. Returns the failure's message, empty on success.
+std::string MoveIntoPlace(std::vector<std::pair<std::string, std::string>>& staged)
+{
+  for (std::size_t i = 0; i < staged.size(); ++i)
+    if (std::rename(staged[i].first.c_str(), staged[i].second.c_str()) != 0)
+    {
+      const std::string message = staged[i].second + ": cannot write: " + std::strerror(errno);
+      for (std::size_t k = i; k < staged.size(); ++k)
+        std::remove(staged[k].first.c_str());
+      staged.clear();
+      return message;
+    }
+  staged.clear();
+  return std::string();
+}
+}
 
 vtkSolarExposure::vtkSolarExposure()
   : Latitude(std::numeric_limits<double>::quiet_NaN())
@@ -46,6 +83,7 @@ vtkSolarExposure::vtkSolarExposure()
 
 vtkSolarExposure::~vtkSolarExposure()
 {
+  this->DiscardStaged(); // staged but never committed: no temporaries left
   this->SetGeometry(nullptr);
   this->SetFacades(nullptr);
   this->Rasters->Delete();
@@ -122,6 +160,7 @@ bool vtkSolarExposure::Compute()
   this->Rasters->Clear();
   this->Internal->Absolute.clear();
   this->Maximum = 0;
+  this->Normalisation = 0;
   this->RayCount = 0;
   if (!this->Geometry || !this->Facades)
   {
@@ -190,6 +229,7 @@ bool vtkSolarExposure::Compute()
   this->Geometry->GetBounds(bounds);
   const double reach = 2.0 * std::sqrt(vtkMath::Distance2BetweenPoints(bounds, bounds + 3) + 1.0) + 10.0;
   const vtkIdType rows = this->Facades->GetNumberOfRows();
+  long long selected = 0; // façades of the selection, all pieces'
   for (vtkIdType r = 0; r < rows; ++r)
   {
     // ProgressEvent as vtkAlgorithm::UpdateProgress sends it: the fraction of façades done.
@@ -197,6 +237,8 @@ bool vtkSolarExposure::Compute()
     this->InvokeEvent(vtkCommand::ProgressEvent, &done);
     if (this->BuildingIndex >= 0 && static_cast<int>(bcol->GetTuple1(r)) != this->BuildingIndex)
       continue;
+    if (selected++ % this->NumberOfPieces != this->Piece)
+      continue; // another piece's
     double c[3], n[3], ri[3], u[3];
     centre->GetTuple(r, c);
     normal->GetTuple(r, n);
@@ -241,20 +283,27 @@ bool vtkSolarExposure::Compute()
   }
   double finished = 1.0;
   this->InvokeEvent(vtkCommand::ProgressEvent, &finished);
-  if (this->Internal->Absolute.empty())
+  if (selected == 0)
   {
     this->ErrorMessage = "solar exposure: no façades selected";
     return false;
   }
+  this->SetNormalisation(this->Maximum);
+  this->ErrorMessage.clear();
+  return true;
+}
+
+void vtkSolarExposure::SetNormalisation(double maximum)
+{
+  this->Normalisation = maximum;
   for (auto& kv : this->Internal->Absolute)
   {
     vtkFacadeRasters::Raster normalised = kv.second;
     for (float& v : normalised.Values)
-      v = this->Maximum > 0 ? static_cast<float>(v / this->Maximum) : 0.0f;
+      v = maximum > 0 ? static_cast<float>(v / maximum) : 0.0f;
     this->Rasters->SetRaster(kv.first, normalised);
   }
-  this->ErrorMessage.clear();
-  return true;
+  this->Modified();
 }
 
 double vtkSolarExposure::GetCellValue(vtkIdType facadeRow, int i, int j) const
@@ -276,23 +325,30 @@ double vtkSolarExposure::GetFacadeMean(vtkIdType facadeRow) const
 
 bool vtkSolarExposure::Write(const std::string& directory)
 {
+  std::vector<std::string> entries;
+  if (!this->StageRasters(directory, entries) || !this->StageIndex(directory, entries))
+  {
+    this->DiscardStaged();
+    return false;
+  }
+  return this->CommitRasters() && this->CommitIndex();
+}
+
+bool vtkSolarExposure::StageRasters(const std::string& directory, std::vector<std::string>& entries)
+{
   ::mkdir(directory.c_str(), 0755);
-  Json::Value root;
-  root["description"] = "annual direct solar irradiation, normalised by normalisation_kwh_m2";
-  root["normalisation_kwh_m2"] = this->Maximum;
-  root["rasters"] = Json::Value(Json::arrayValue);
   // One set: every raster and the index are written to temporary names
   // first, and moved into place only when all of them are complete, so a
   // failure (a full disk, a name taken by a folder) leaves the previous
   // set, never new rasters beside an old index.
-  const std::string suffix = ".part" + std::to_string(::getpid());
-  std::vector<std::pair<std::string, std::string>> staged; // temporary, target
+  auto& staged = this->Internal->StagedRasters;
   auto fail = [&](const std::string& message) {
-    for (const auto& f : staged)
-      std::remove(f.first.c_str());
+    this->DiscardStaged();
     this->ErrorMessage = message;
     return false;
   };
+  Json::StreamWriterBuilder compact;
+  compact["indentation"] = "";
   for (const auto& kv : this->Internal->Absolute)
   {
     const vtkIdType r = kv.first;
@@ -302,7 +358,10 @@ bool vtkSolarExposure::Write(const std::string& directory)
     for (char ch : building)
       safe += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ? ch : '_';
     const std::string name = safe + "_facade" + std::to_string(facade) + ".exr";
-    const std::string target = directory + "/" + name, temporary = target + suffix + ".exr";
+    const std::string target = directory + "/" + name, temporary = Temporary(target, ".exr");
+    // A target taken by a folder cannot be replaced: found before anything moves.
+    if (IsFolder(target))
+      return fail(target + ": cannot write: " + std::strerror(EISDIR));
     std::string error;
     if (!vtkFacadeRasters::WriteRaster(temporary, *this->Rasters->GetRasterOfFacade(r), error))
       return fail(target + error.substr(temporary.size()));
@@ -312,39 +371,91 @@ bool vtkSolarExposure::Write(const std::string& directory)
     e["facade"] = facade;
     e["file"] = name;
     e["mean_kwh_m2"] = this->GetFacadeMean(r);
-    root["rasters"].append(e);
+    e["facade_row"] = static_cast<Json::Int64>(r); // the index's order, whichever piece wrote it
+    entries.push_back(Json::writeString(compact, e));
   }
+  return true;
+}
+
+bool vtkSolarExposure::StageIndex(const std::string& directory, const std::vector<std::string>& entries)
+{
+  Json::Value root;
+  root["description"] = "annual direct solar irradiation, normalised by normalisation_kwh_m2";
+  root["normalisation_kwh_m2"] = this->Normalisation;
+  root["rasters"] = Json::Value(Json::arrayValue);
+  Json::CharReaderBuilder reader;
+  std::vector<Json::Value> parsed;
+  for (const std::string& text : entries)
+  {
+    Json::Value e;
+    std::string errors;
+    std::istringstream in(text);
+    if (!Json::parseFromStream(reader, in, &e, &errors))
+    {
+      this->DiscardStaged();
+      this->ErrorMessage = directory + "/index.json: a raster entry is not JSON: " + errors;
+      return false;
+    }
+    parsed.push_back(e);
+  }
+  // In façade-table order, as one process writes them.
+  std::stable_sort(parsed.begin(), parsed.end(), [](const Json::Value& a, const Json::Value& b) {
+    return a["facade_row"].asInt64() < b["facade_row"].asInt64();
+  });
+  for (const Json::Value& e : parsed)
+    root["rasters"].append(e);
   Json::StreamWriterBuilder w;
   w["indentation"] = "  ";
   const std::string index = directory + "/index.json";
-  const std::string temporary = index + suffix;
+  if (IsFolder(index))
   {
-    std::ofstream out(temporary);
-    out << Json::writeString(w, root) << "\n";
-    out.close();
-    if (!out)
-    {
-      const std::string reason = std::strerror(errno);
-      std::remove(temporary.c_str());
-      return fail(index + ": cannot write: " + reason);
-    }
+    this->DiscardStaged();
+    this->ErrorMessage = index + ": cannot write: " + std::strerror(EISDIR);
+    return false;
   }
-  staged.emplace_back(temporary, index); // the index last: it names the rest
-  // A target taken by a folder cannot be replaced: found before anything moves.
-  for (const auto& f : staged)
+  const std::string temporary = Temporary(index, "");
+  std::ofstream out(temporary);
+  out << Json::writeString(w, root) << "\n";
+  out.close();
+  if (!out)
   {
-    struct stat st;
-    if (::stat(f.second.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-      return fail(f.second + ": cannot write: " + std::strerror(EISDIR));
+    const std::string reason = std::strerror(errno);
+    std::remove(temporary.c_str());
+    this->DiscardStaged();
+    this->ErrorMessage = index + ": cannot write: " + reason;
+    return false;
   }
-  for (std::size_t i = 0; i < staged.size(); ++i)
-    if (std::rename(staged[i].first.c_str(), staged[i].second.c_str()) != 0)
-    {
-      const std::string reason = std::strerror(errno);
-      staged.erase(staged.begin(), staged.begin() + static_cast<std::ptrdiff_t>(i));
-      return fail(staged.front().second + ": cannot write: " + reason);
-    }
+  this->Internal->StagedIndex.emplace_back(temporary, index);
   return true;
+}
+
+bool vtkSolarExposure::CommitRasters()
+{
+  const std::string error = MoveIntoPlace(this->Internal->StagedRasters);
+  if (error.empty())
+    return true;
+  this->DiscardStaged();
+  this->ErrorMessage = error;
+  return false;
+}
+
+bool vtkSolarExposure::CommitIndex()
+{
+  const std::string error = MoveIntoPlace(this->Internal->StagedIndex);
+  if (error.empty())
+    return true;
+  this->ErrorMessage = error;
+  return false;
+}
+
+void vtkSolarExposure::DiscardStaged()
+{
+  for (auto* staged : { &this->Internal->StagedRasters, &this->Internal->StagedIndex })
+  {
+    for (const auto& f : *staged)
+      std::remove(f.first.c_str());
+    staged->clear();
+  }
 }
 
 void vtkSolarExposure::PrintSelf(ostream& os, vtkIndent indent)
@@ -357,5 +468,7 @@ void vtkSolarExposure::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Shadows: " << (this->Shadows ? "On" : "Off") << "\n";
   os << indent << "Latitude: " << this->Latitude << "\n";
   os << indent << "Longitude: " << this->Longitude << "\n";
+  os << indent << "Piece: " << this->Piece << " of " << this->NumberOfPieces << "\n";
   os << indent << "Maximum (last run): " << this->Maximum << " kWh/m2\n";
+  os << indent << "Normalisation: " << this->Normalisation << " kWh/m2\n";
 }

@@ -25,6 +25,14 @@
  * GetRasters() holds the values normalised by GetMaximum() to [0, 1], ready
  * for vtkPanoramaPass's thematic mapping; Write() stores them as EXR files
  * with a raster index.
+ *
+ * Pieces: with NumberOfPieces > 1 this object computes only its Piece of
+ * the selected façades (round robin, so shares differ by one façade at
+ * most), as each rank of an MPI run does. The ranks then agree on one
+ * normalisation (SetNormalisation: the largest of their maxima), stage
+ * their rasters (StageRasters), and only when every rank has staged its
+ * own do they move them into place (CommitRasters) and rank 0 the index of
+ * all (StageIndex, CommitIndex): one set, as Write() gives a single process.
  */
 #ifndef vtkSolarExposure_h
 #define vtkSolarExposure_h
@@ -33,6 +41,7 @@
 #include "vtkObject.h"
 
 #include <string>
+#include <vector>
 
 class vtkFacadeRasters;
 class vtkPolyData;
@@ -90,8 +99,30 @@ public:
   vtkGetMacro(Longitude, double);
   ///@}
 
-  /** Runs the analysis; false with GetErrorMessage() on failure. */
+  ///@{
+  /** This object's piece of the selected façades, of NumberOfPieces (default 0 of 1: all). */
+  vtkSetClampMacro(Piece, int, 0, VTK_INT_MAX);
+  vtkGetMacro(Piece, int);
+  vtkSetClampMacro(NumberOfPieces, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfPieces, int);
+  ///@}
+
+  /**
+   * Runs the analysis; false with GetErrorMessage() on failure (a piece
+   * may be empty where there are more pieces than façades; the selection
+   * as a whole may not).
+   */
   bool Compute();
+
+  ///@{
+  /**
+   * The kWh/m² that 1 in the rasters means: GetMaximum() after Compute();
+   * set it to the largest maximum of all pieces so that every piece's
+   * rasters share one scale (the rasters are normalised again).
+   */
+  void SetNormalisation(double kWhPerSquareMetre);
+  double GetNormalisation() const { return this->Normalisation; }
+  ///@}
 
   /** Normalised rasters per façade-table row. */
   vtkFacadeRasters* GetRasters() { return this->Rasters; }
@@ -104,8 +135,30 @@ public:
   /** Rays cast in the last Compute(). */
   long long GetRayCount() const { return this->RayCount; }
 
-  /** Writes one EXR per façade and `index.json` into `directory`. */
+  /**
+   * Writes one EXR per façade and `index.json` into `directory`, as one
+   * set: everything to temporary names first, moved into place only when
+   * all are complete (StageRasters, StageIndex, CommitRasters, CommitIndex).
+   */
   bool Write(const std::string& directory);
+
+  ///@{
+  /**
+   * The steps of Write(), for pieces written by several processes.
+   * StageRasters writes this piece's rasters to temporary names and gives
+   * each one's index entry (a JSON object as text); StageIndex writes the
+   * index of `entries` (every piece's) to a temporary name; a target taken
+   * by a folder fails either before anything moves. CommitRasters and
+   * CommitIndex move what was staged into place, the index last (it names
+   * the rest); DiscardStaged removes it. False with GetErrorMessage(), the
+   * staged files removed.
+   */
+  bool StageRasters(const std::string& directory, std::vector<std::string>& entries);
+  bool StageIndex(const std::string& directory, const std::vector<std::string>& entries);
+  bool CommitRasters();
+  bool CommitIndex();
+  void DiscardStaged();
+  ///@}
 
   const std::string& GetErrorMessage() const { return this->ErrorMessage; }
 
@@ -136,6 +189,9 @@ private:
   double Longitude;
   vtkFacadeRasters* Rasters;
   double Maximum = 0.0;
+  double Normalisation = 0.0;
+  int Piece = 0;
+  int NumberOfPieces = 1;
   long long RayCount = 0;
   std::string ErrorMessage;
   struct Internals;

@@ -72,4 +72,40 @@ TEST(MpiBatch, EveryBuildingOnceOnTwoRanks)
     EXPECT_EQ(entry["png"].asString(), report[b]["outputs"]["png"].asString());
   }
 }
+
+// solar on two ranks: each computes its share of the façades; one index
+// from rank 0, in the one process's order, with one normalisation, and
+// every raster byte for byte the one process's.
+TEST(MpiBatch, SolarOnTwoRanksIsTheOneProcessSet)
+{
+  const std::string one = std::string(URBANLENS_TEMP_DIR) + "/mpi_solar_one",
+                    two = std::string(URBANLENS_TEMP_DIR) + "/mpi_solar_two";
+  const std::string args = "solar " + Data("berlin_open_data_sample_data.citygml") +
+    " --building BLDG_0003000f001c079c --resolution 2 --step 120 --json -o ";
+  const Result single = Urbanlens(args + "'" + one + "'");
+  ASSERT_EQ(single.Code, 0) << single.Err;
+  const Result r = OnRanks(2, args + "'" + two + "'");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const Json::Value report = Parse(r.Out), reference = Parse(single.Out);
+  EXPECT_EQ(report["ranks"].asInt(), 2);
+  EXPECT_EQ(report["facades"].asInt(), reference["facades"].asInt());
+  // Both ranks worked: round robin, shares one façade apart at most.
+  ASSERT_EQ(report["facades_per_rank"].size(), 2u) << r.Out;
+  EXPECT_LE(std::abs(report["facades_per_rank"][0].asInt() - report["facades_per_rank"][1].asInt()), 1);
+  EXPECT_EQ(report["facades_per_rank"][0].asInt() + report["facades_per_rank"][1].asInt(), report["facades"].asInt());
+  EXPECT_EQ(report["maximum_kwh_m2"].asDouble(), reference["maximum_kwh_m2"].asDouble());
+  const Json::Value index = Parse(Slurp(two + "/index.json")), index1 = Parse(Slurp(one + "/index.json"));
+  EXPECT_EQ(index["normalisation_kwh_m2"].asDouble(), index1["normalisation_kwh_m2"].asDouble());
+  ASSERT_EQ(index["rasters"].size(), index1["rasters"].size());
+  ASSERT_GT(index["rasters"].size(), 50u);
+  for (Json::ArrayIndex k = 0; k < index["rasters"].size(); ++k)
+  {
+    const std::string file = index["rasters"][k]["file"].asString();
+    EXPECT_EQ(file, index1["rasters"][k]["file"].asString()) << k;
+    EXPECT_EQ(index["rasters"][k]["mean_kwh_m2"].asDouble(), index1["rasters"][k]["mean_kwh_m2"].asDouble()) << file;
+    const std::string raster = Slurp(two + "/" + file);
+    EXPECT_FALSE(raster.empty()) << file;
+    EXPECT_TRUE(raster == Slurp(one + "/" + file)) << file << " differs";
+  }
+}
 }

@@ -42,6 +42,7 @@
 #include <array>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <cstdlib>
 #include <cmath>
 #include <fstream>
@@ -620,5 +621,53 @@ TEST(SolarExposure, RastersRoundTripThroughTheIndex)
     for (std::size_t i = 0; i < a->Values.size(); ++i)
       EXPECT_FLOAT_EQ(a->Values[i], b->Values[i]);
   }
+}
+
+// Pieces (the ranks of an MPI run) split the façades round robin; together,
+// normalised by the largest of their maxima, they are the whole run's
+// rasters value for value, and an empty piece is no error.
+TEST(SolarExposure, PiecesTogetherAreTheWholeRun)
+{
+  auto pd = Boxes({ { { 0, 10, 0, 10, 0, 6 } }, { { 14, 20, -3, 4, 0, 9 } } });
+  Scene whole(pd);
+  ASSERT_TRUE(whole.Solar->Compute()) << whole.Solar->GetErrorMessage();
+  vtkTable* ft = whole.Extractor->GetFacadeTable();
+  const int pieces = 3;
+  std::vector<std::unique_ptr<Scene>> parts;
+  double largest = 0;
+  for (int p = 0; p < pieces; ++p)
+  {
+    parts.emplace_back(new Scene(pd));
+    parts.back()->Solar->SetNumberOfPieces(pieces);
+    parts.back()->Solar->SetPiece(p);
+    ASSERT_TRUE(parts.back()->Solar->Compute()) << parts.back()->Solar->GetErrorMessage();
+    largest = std::max(largest, parts.back()->Solar->GetMaximum());
+  }
+  EXPECT_EQ(largest, whole.Solar->GetMaximum());
+  int owned = 0;
+  for (vtkIdType r = 0; r < ft->GetNumberOfRows(); ++r)
+  {
+    const auto* expected = whole.Solar->GetRasters()->GetRasterOfFacade(r);
+    ASSERT_TRUE(expected);
+    int owners = 0;
+    for (auto& part : parts)
+    {
+      part->Solar->SetNormalisation(largest);
+      const auto* mine = part->Solar->GetRasters()->GetRasterOfFacade(r);
+      if (!mine)
+        continue;
+      ++owners;
+      ASSERT_EQ(mine->Values, expected->Values) << "facade row " << r;
+    }
+    EXPECT_EQ(owners, 1) << "facade row " << r;
+    owned += owners;
+  }
+  EXPECT_EQ(owned, ft->GetNumberOfRows());
+  // More pieces than façades: the extra ones are empty, not failures.
+  Scene extra(pd);
+  extra.Solar->SetNumberOfPieces(1000);
+  extra.Solar->SetPiece(999);
+  EXPECT_TRUE(extra.Solar->Compute()) << extra.Solar->GetErrorMessage();
+  EXPECT_EQ(extra.Solar->GetRasters()->GetNumberOfRasters(), 0);
 }
 }
