@@ -12,6 +12,7 @@
 #include "vtkBookmarkStore.h"
 #include "vtkCamera.h"
 #include "vtkCameraHabits.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkPoints.h"
 #include "vtkPolyDataMapper.h"
@@ -63,7 +64,10 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QProgressBar>
+#include <QCheckBox>
 #include <QComboBox>
+#include <QProgressDialog>
+#include <QSignalBlocker>
 #include <QPushButton>
 #include <QDateTime>
 #include <QDockWidget>
@@ -356,6 +360,35 @@ MainWindow::MainWindow(QWidget* parent)
   cform->addRow("overview", this->OverviewColoringBox);
   cform->addRow("detail view", this->DetailColoringBox);
   cform->addRow("colour map", this->ColorMapBox);
+  // The legend's range, in its units: automatic (the data's) or the user's.
+  this->RangeAutoBox = new QCheckBox("auto (the data's range)", colouring);
+  this->RangeAutoBox->setObjectName("ThematicRangeAuto");
+  this->RangeAutoBox->setChecked(true);
+  this->RangeMinBox = new QDoubleSpinBox(colouring);
+  this->RangeMaxBox = new QDoubleSpinBox(colouring);
+  this->RangeMinBox->setObjectName("ThematicMinimum");
+  this->RangeMaxBox->setObjectName("ThematicMaximum");
+  for (QDoubleSpinBox* box : { this->RangeMinBox, this->RangeMaxBox })
+  {
+    box->setRange(-1e9, 1e9);
+    box->setDecimals(2);
+    box->setKeyboardTracking(false);
+    box->setEnabled(false);
+  }
+  cform->addRow("legend range", this->RangeAutoBox);
+  cform->addRow("  minimum", this->RangeMinBox);
+  cform->addRow("  maximum", this->RangeMaxBox);
+  connect(this->RangeAutoBox, &QCheckBox::toggled, this, [this](bool automatic) {
+    if (automatic)
+      this->SetThematicRangeAuto();
+    else
+      this->SetThematicRange(this->RangeMinBox->value(), this->RangeMaxBox->value());
+  });
+  for (QDoubleSpinBox* box : { this->RangeMinBox, this->RangeMaxBox })
+    connect(box, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [this](double) {
+      if (!this->RangeAutoBox->isChecked())
+        this->SetThematicRange(this->RangeMinBox->value(), this->RangeMaxBox->value());
+    });
   cform->addRow(load);
   cform->addRow(solar);
   auto* cdock = new QDockWidget("Colouring", this);
@@ -611,6 +644,10 @@ void MainWindow::RestoreLayout()
     this->SetColorMap(settings.value("colour/map").toString().toStdString());
   if (settings.contains("hovercam/fill"))
     this->SetHoverCamFill(settings.value("hovercam/fill").toDouble());
+  if (settings.value("thematic/auto", true).toBool())
+    this->SetThematicRangeAuto();
+  else
+    this->SetThematicRange(settings.value("thematic/minimum").toDouble(), settings.value("thematic/maximum").toDouble());
 }
 
 void MainWindow::RecordView()
@@ -719,6 +756,9 @@ void MainWindow::closeEvent(QCloseEvent* e)
     settings.setValue("panorama/size", this->SizeBox->value());
     settings.setValue("colour/map", QString::fromStdString(this->ColorMap));
     settings.setValue("hovercam/fill", this->Navigation->GetHoverCamFill());
+    settings.setValue("thematic/auto", this->RangeAuto);
+    settings.setValue("thematic/minimum", this->RangeUser[0]);
+    settings.setValue("thematic/maximum", this->RangeUser[1]);
   }
   this->QMainWindow::closeEvent(e);
 }
@@ -1052,6 +1092,8 @@ void MainWindow::ShowStatus(double px, double py)
   const QString surface = Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
   if (!surface.isEmpty())
     text += "  " + surface;
+  if (this->OverviewColoring == ThematicColors)
+    text += this->ThematicValueText(p);
   this->Status->setText(text);
 }
 
@@ -1310,6 +1352,8 @@ void MainWindow::DetailHover(int x, int y)
   const QString surface = Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
   if (!surface.isEmpty())
     text += "  " + surface;
+  if (this->DetailColoring == ThematicColors)
+    text += this->ThematicValueText(p);
   this->Status->setText(text);
 }
 
@@ -1401,8 +1445,47 @@ bool MainWindow::ComputeSolar(double resolution)
   solar->SetFacades(this->Extractor->GetFacadeTable());
   solar->SetBuildingIndex(this->Building);
   solar->SetResolution(resolution);
-  bool ok = false;
-  this->Busy("computing solar exposure...", [&]() { ok = solar->Compute(); });
+  // A progress dialog with Cancel: the computation's ProgressEvent keeps the
+  // dialog live (events at most every 30 ms) and a cancel aborts it. The
+  // result is applied only after a complete run, so a cancel leaves the
+  // rasters and colouring shown before.
+  QProgressDialog progress("Computing the solar exposure...", "Cancel", 0, 1000, this);
+  progress.setObjectName("SolarProgress");
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(0);
+  progress.setAutoReset(false);
+  progress.setValue(0);
+  struct Run
+  {
+    QProgressDialog* Dialog;
+    double Last;
+  } run{ &progress, -1e9 };
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&run);
+  onProgress->SetCallback([](vtkObject* caller, unsigned long, void* client, void* data) {
+    auto* r = static_cast<Run*>(client);
+    const double now = NowMs();
+    if (now - r->Last >= 30)
+    {
+      r->Dialog->setValue(static_cast<int>(1000 * *static_cast<double*>(data)));
+      QApplication::processEvents();
+      r->Last = now;
+    }
+    if (r->Dialog->wasCanceled())
+      static_cast<vtkSolarExposure*>(caller)->AbortExecuteOn();
+  });
+  solar->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  this->statusBar()->showMessage("computing the solar exposure...");
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  const bool ok = solar->Compute();
+  QApplication::restoreOverrideCursor();
+  progress.close();
+  this->SolarCancelled = solar->GetAborted();
+  if (this->SolarCancelled)
+  {
+    this->statusBar()->showMessage("solar exposure cancelled: the colouring shown before stays", 5000);
+    return false;
+  }
   if (!ok)
     return this->Fail(QString::fromStdString(solar->GetErrorMessage()));
   this->Rasters->Clear();
@@ -1431,8 +1514,11 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
   this->DetailColoring = detail;
   this->OverviewColoringBox->setCurrentIndex(overview);
   this->DetailColoringBox->setCurrentIndex(detail);
+  double range[2];
+  this->GetThematicRange(range);
   vtkSmartPointer<vtkLookupTable> lut;
-  lut.TakeReference(vtkThematicColorMap::NewLookupTable(this->ColorMap, 0.0, this->RasterScale));
+  lut.TakeReference(vtkThematicColorMap::NewLookupTable(this->ColorMap, range[0], range[1]));
+  this->ShowThematicRange();
 
   // Overview: the pass's own mappings.
   this->Pass->SetUseTextures(overview == PhotoColors);
@@ -1444,7 +1530,8 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
     unsigned char table[1024];
     vtkThematicColorMap::GetTable(this->ColorMap, table);
     this->Pass->SetColorTable(table);
-    this->Pass->SetThematicRange(0, 1);
+    // The rasters hold legend values / RasterScale.
+    this->Pass->SetThematicRange(range[0] / this->RasterScale, range[1] / this->RasterScale);
     this->Pass->SetThematic(w, h, n, layers, frames);
   }
   else
@@ -1453,7 +1540,7 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
   }
   // Whole units where the values are large (kWh), two decimals in [0, 1].
   for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
-    bar->SetLabelFormat(this->RasterScale >= 10 ? "%.0f" : "%.2f");
+    bar->SetLabelFormat(range[1] - range[0] >= 10 ? "%.0f" : "%.2f");
   this->OverviewLegend->SetLookupTable(lut);
   this->OverviewLegend->SetTitle(this->RasterTitle.toUtf8().constData());
   this->OverviewLegend->SetVisibility(overview == ThematicColors);
@@ -1562,6 +1649,9 @@ void MainWindow::BuildDetailThematic()
   mapping->SetRasters(this->Rasters);
   mapping->SetBuildingIndex(this->Building);
   mapping->SetColorMap(this->ColorMap.c_str());
+  double range[2];
+  this->GetThematicRange(range);
+  mapping->SetValueRange(range[0] / this->RasterScale, range[1] / this->RasterScale);
   mapping->Update();
   vtkPolyData* facades = mapping->GetOutput();
   vtkImageData* atlas = mapping->GetAtlas();
@@ -1576,4 +1666,58 @@ void MainWindow::BuildDetailThematic()
   this->ThematicActor->SetTexture(texture);
   this->ThematicActor->GetProperty()->SetLighting(false);
   this->ThematicActor->PickableOff();
+}
+
+void MainWindow::SetThematicRange(double minimum, double maximum)
+{
+  this->RangeAuto = false;
+  this->RangeUser[0] = minimum;
+  // An empty or inverted range would divide by zero in the mappings.
+  this->RangeUser[1] = maximum > minimum ? maximum : minimum + 1e-6 * std::max(1.0, std::fabs(minimum));
+  this->SetColoring(this->OverviewColoring, this->DetailColoring);
+}
+
+void MainWindow::SetThematicRangeAuto()
+{
+  this->RangeAuto = true;
+  this->SetColoring(this->OverviewColoring, this->DetailColoring);
+}
+
+void MainWindow::GetThematicRange(double range[2]) const
+{
+  if (this->RangeAuto)
+  {
+    // The data's range: the rasters hold values / RasterScale in [0, 1].
+    range[0] = 0.0;
+    range[1] = this->RasterScale;
+    return;
+  }
+  range[0] = this->RangeUser[0];
+  range[1] = this->RangeUser[1];
+}
+
+void MainWindow::ShowThematicRange()
+{
+  double range[2];
+  this->GetThematicRange(range);
+  const QSignalBlocker a(this->RangeAutoBox), b(this->RangeMinBox), c(this->RangeMaxBox);
+  this->RangeAutoBox->setChecked(this->RangeAuto);
+  this->RangeMinBox->setEnabled(!this->RangeAuto);
+  this->RangeMaxBox->setEnabled(!this->RangeAuto);
+  this->RangeMinBox->setValue(range[0]);
+  this->RangeMaxBox->setValue(range[1]);
+}
+
+QString MainWindow::ThematicValueText(const double p[3]) const
+{
+  if (!this->HaveRasters || this->Building < 0)
+    return QString();
+  float v;
+  if (this->Rasters->ValueAt(this->Extractor->GetFacadeTable(), this->Building, p, v) < 0)
+    return QString();
+  if (std::isnan(v))
+    return "  value: no data";
+  // One decimal more than the legend's labels.
+  const double value = v * this->RasterScale;
+  return QString("  value %1 %2").arg(value, 0, 'f', this->RasterScale >= 10 ? 1 : 3).arg(this->RasterTitle);
 }

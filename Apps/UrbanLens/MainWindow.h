@@ -26,6 +26,7 @@
 
 class QActionGroup;
 class QAction;
+class QCheckBox;
 class QComboBox;
 class ErrorReporter;
 class QLabel;
@@ -165,8 +166,11 @@ public:
   QVTKOpenGLNativeWidget* GetOverviewWidget() { return this->OverviewWidget; }
   vtkRenderer* GetDetailRenderer();
   vtkPanoramaPass* GetPanoramaPass() { return this->Pass; }
-  /** The overview's thematic legend (tests read its range and title). */
+  /** The thematic legends (tests read their range and title). */
   vtkScalarBarActor* GetOverviewLegend() { return this->OverviewLegend; }
+  vtkScalarBarActor* GetDetailLegend() { return this->DetailLegend; }
+  /** The detail view's thematic façades (textured with the atlas). */
+  vtkActor* GetDetailThematicActor() { return this->ThematicActor; }
   vtkPanoramaNavigation* GetNavigation() { return this->Navigation; }
   bool IsAnimating() const { return this->Animation.isActive(); }
   const std::vector<double>& GetDistances() const { return this->Distances; }
@@ -187,8 +191,29 @@ public:
   /** Each view has its own mapping (e.g. thematic overview, photographs in the detail view). */
   void SetColoring(Coloring overview, Coloring detail);
   bool LoadRasters(const QString& indexFile);
+  /**
+   * Computes the selected building's solar exposure with a progress dialog
+   * whose Cancel stops it (false then, GetSolarCancelled() true, and the
+   * rasters, legend and colouring shown before stay as they were).
+   */
   bool ComputeSolar(double resolution = 1.0);
+  bool GetSolarCancelled() const { return this->SolarCancelled; }
   void SetColorMap(const std::string& name);
+
+  ///@{
+  /**
+   * The thematic legend's range in its units (e.g. kWh/m²/yr), used by the
+   * legends of both views, the overview's colour mapping and the detail
+   * view's atlas: set by the user (the Colouring panel, kept in QSettings)
+   * or automatic, the range of the data (0 to the solar maximum, 0 to 1
+   * for loaded rasters).
+   */
+  void SetThematicRange(double minimum, double maximum);
+  void SetThematicRangeAuto();
+  bool IsThematicRangeAuto() const { return this->RangeAuto; }
+  /** The range in use now, in the legend's units. */
+  void GetThematicRange(double range[2]) const;
+  ///@}
 
   /** Restores the window layout and last settings (QSettings) and saves them on close; main() asks for it, tests do not. */
   void RestoreLayout();
@@ -236,6 +261,9 @@ private:
   void Maximise(int which); // 0 detail, 1 overview, 2 both
   void BuildDetailPhotos();
   void BuildDetailThematic();
+  /** "  value 123.4 kWh/m²/yr" for local point p where thematic colours are shown, else empty. */
+  QString ThematicValueText(const double p[3]) const;
+  void ShowThematicRange();
 
   QVTKOpenGLNativeWidget* DetailWidget;
   QVTKOpenGLNativeWidget* OverviewWidget;
@@ -323,6 +351,12 @@ private:
   QComboBox* OverviewColoringBox;
   QComboBox* DetailColoringBox;
   QComboBox* ColorMapBox;
+  bool RangeAuto = true;
+  double RangeUser[2] = { 0.0, 1.0 };
+  QCheckBox* RangeAutoBox;
+  QDoubleSpinBox* RangeMinBox;
+  QDoubleSpinBox* RangeMaxBox;
+  bool SolarCancelled = false;
   std::vector<vtkSmartPointer<vtkActor>> PhotoActors;
   vtkNew<vtkActor> ThematicActor;
   vtkNew<vtkRenderer> OverviewLegendRenderer;

@@ -86,6 +86,7 @@ int vtkFacadeAtlas::RequestData(
     return 0;
   }
 
+  const double span = this->ValueRange[1] > this->ValueRange[0] ? this->ValueRange[1] - this->ValueRange[0] : 1e-12;
   // The tiles: one per façade of the building, in façade-table order.
   std::vector<vtkIdType> rows;
   for (vtkIdType r = 0; r < ft->GetNumberOfRows(); ++r)
@@ -118,7 +119,9 @@ int vtkFacadeAtlas::RequestData(
         }
         else
         {
-          const int e = static_cast<int>(std::min(1.0f, std::max(0.0f, v)) * 255.0f + 0.5f);
+          // The shader's rule (vtkPanoramaPass): clamp((v - min) / (max - min)), nearest of 256 entries.
+          const double t = (v - this->ValueRange[0]) / span;
+          const int e = static_cast<int>(std::min(1.0, std::max(0.0, t)) * 255.0 + 0.5);
           std::copy(table + 4 * e, table + 4 * e + 3, p);
         }
         p[3] = 255;
@@ -186,6 +189,7 @@ void vtkFacadeAtlas::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Rasters: " << this->Rasters.GetPointer() << "\n";
   os << indent << "BuildingIndex: " << this->BuildingIndex << "\n";
   os << indent << "ColorMap: " << this->ColorMap << "\n";
+  os << indent << "ValueRange: " << this->ValueRange[0] << " " << this->ValueRange[1] << "\n";
   os << indent << "TileSize: " << this->TileSize << "\n";
   int dims[3];
   this->Atlas->GetDimensions(dims);

@@ -61,6 +61,16 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The raster values mapped to the colour map's first and last entries
+   * (default 0 and 1; values outside are clamped to the ends). A user's
+   * legend range, in the rasters' own units.
+   */
+  vtkSetVector2Macro(ValueRange, double);
+  vtkGetVector2Macro(ValueRange, double);
+  ///@}
+
+  ///@{
   /** Side of one façade's tile in pixels (default 64). */
   vtkSetClampMacro(TileSize, int, 1, 4096);
   vtkGetMacro(TileSize, int);
@@ -85,6 +95,7 @@ private:
   int BuildingIndex = 0;
   std::string ColorMap = "viridis";
   int TileSize = 64;
+  double ValueRange[2] = { 0.0, 1.0 };
 };
 
 #endif

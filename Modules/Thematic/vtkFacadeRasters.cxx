@@ -3,6 +3,7 @@
 #include "vtkMCOPCameraTable.h"
 
 #include "vtkDataArray.h"
+#include "vtkMath.h"
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -446,6 +447,51 @@ void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vect
     for (int j = 0; j < used[l]->Height; ++j)
       for (int i = 0; i < used[l]->Width; ++i)
         layers[(l * height + j) * width + i] = used[l]->At(i, j);
+}
+
+vtkIdType vtkFacadeRasters::ValueAt(vtkTable* facades, int building, const double p[3], float& value) const
+{
+  value = std::numeric_limits<float>::quiet_NaN();
+  auto col = [facades](const char* n) { return facades ? vtkDataArray::SafeDownCast(facades->GetColumnByName(n)) : nullptr; };
+  vtkDataArray *bcol = col("BuildingIndex"), *centre = col("Centre"), *right = col("Right"), *up = col("Up"),
+               *width = col("Width"), *height = col("Height"), *planarity = col("Planarity");
+  if (!bcol || !centre || !right || !up || !width || !height)
+    return -1;
+  vtkIdType best = -1;
+  double bestOff = VTK_DOUBLE_MAX, bestU = 0, bestV = 0;
+  for (vtkIdType r = 0; r < facades->GetNumberOfRows(); ++r)
+  {
+    if (building >= 0 && static_cast<int>(bcol->GetTuple1(r)) != building)
+      continue;
+    double c[3], ri[3], u[3];
+    centre->GetTuple(r, c);
+    right->GetTuple(r, ri);
+    up->GetTuple(r, u);
+    const double w = width->GetTuple1(r), h = height->GetTuple1(r);
+    double d[3];
+    for (int k = 0; k < 3; ++k)
+      d[k] = p[k] - (c[k] - 0.5 * w * ri[k] - 0.5 * h * u[k]);
+    double n[3];
+    vtkMath::Cross(ri, u, n);
+    const double a = vtkMath::Dot(d, ri), b = vtkMath::Dot(d, u), off = std::fabs(vtkMath::Dot(d, n));
+    const double tolerance = std::max(0.05, (planarity ? planarity->GetTuple1(r) : 0.0) + 0.02);
+    if (off < tolerance && off < bestOff && a >= -1e-3 && a <= w + 1e-3 && b >= -1e-3 && b <= h + 1e-3)
+    {
+      best = r;
+      bestOff = off;
+      bestU = a / w;
+      bestV = b / h;
+    }
+  }
+  if (best < 0)
+    return -1;
+  if (const Raster* raster = this->GetRasterOfFacade(best))
+  {
+    const int i = std::min(raster->Width - 1, std::max(0, static_cast<int>(std::floor(bestU * raster->Width))));
+    const int j = std::min(raster->Height - 1, std::max(0, static_cast<int>(std::floor(bestV * raster->Height))));
+    value = raster->At(i, j);
+  }
+  return best;
 }
 
 void vtkFacadeRasters::PrintSelf(ostream& os, vtkIndent indent)

@@ -94,6 +94,17 @@ public:
   void BuildTextures(vtkTable* rig, vtkTable* facades, std::vector<float>& layers, int& width, int& height,
     int& count, std::vector<float>& frames) const;
 
+  /**
+   * The raster value at local point `p` on a façade, sampled as the
+   * panorama's thematic mapping samples it (nearest cell of the façade's
+   * (u, v) frame): the façade-table row of the façade of `building` (-1:
+   * any) whose rectangle holds p within its on-plane tolerance (its
+   * planarity + 2 cm, at least 5 cm), or -1 (value NaN) where p lies on
+   * none. `value` is NaN where that façade has no raster or no data there.
+   * Where façades meet (a corner) the nearest plane wins.
+   */
+  vtkIdType ValueAt(vtkTable* facades, int building, const double p[3], float& value) const;
+
   ///@{
   /** Raster files. ReadRaster takes EXR or anything vtkImageReader2Factory reads. */
   static bool ReadRaster(const std::string& file, const std::string& channel, Raster& raster, std::string& error);

@@ -123,6 +123,8 @@ bool vtkSolarExposure::Compute()
   this->Internal->Absolute.clear();
   this->Maximum = 0;
   this->RayCount = 0;
+  this->AbortExecute = false;
+  this->Aborted = false;
   if (!this->Geometry || !this->Facades)
   {
     this->ErrorMessage = "solar exposure needs the geometry and the façade table";
@@ -190,11 +192,21 @@ bool vtkSolarExposure::Compute()
   this->Geometry->GetBounds(bounds);
   const double reach = 2.0 * std::sqrt(vtkMath::Distance2BetweenPoints(bounds, bounds + 3) + 1.0) + 10.0;
   const vtkIdType rows = this->Facades->GetNumberOfRows();
+  // Nothing of an aborted run is kept.
+  auto abort = [this]() {
+    this->Internal->Absolute.clear();
+    this->Maximum = 0;
+    this->Aborted = true;
+    this->ErrorMessage = "solar exposure: cancelled";
+    return false;
+  };
   for (vtkIdType r = 0; r < rows; ++r)
   {
     // ProgressEvent as vtkAlgorithm::UpdateProgress sends it: the fraction of façades done.
     double done = static_cast<double>(r) / rows;
     this->InvokeEvent(vtkCommand::ProgressEvent, &done);
+    if (this->AbortExecute)
+      return abort();
     if (this->BuildingIndex >= 0 && static_cast<int>(bcol->GetTuple1(r)) != this->BuildingIndex)
       continue;
     double c[3], n[3], ri[3], u[3];
@@ -209,6 +221,11 @@ bool vtkSolarExposure::Compute()
     raster.Values.assign(static_cast<std::size_t>(raster.Width) * raster.Height, 0.0f);
     for (int j = 0; j < raster.Height; ++j)
     {
+      // ProgressEvent after every raster row: the observer may abort here.
+      double fraction = (r + static_cast<double>(j) / raster.Height) / rows;
+      this->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
+      if (this->AbortExecute)
+        return abort();
       for (int i = 0; i < raster.Width; ++i)
       {
         const double a = (i + 0.5) * w / raster.Width - 0.5 * w, b = (j + 0.5) * h / raster.Height - 0.5 * h;
@@ -276,6 +293,12 @@ double vtkSolarExposure::GetFacadeMean(vtkIdType facadeRow) const
 
 bool vtkSolarExposure::Write(const std::string& directory)
 {
+  if (this->Internal->Absolute.empty())
+  {
+    // Before a Compute(), or after a failed or aborted one: no partial set.
+    this->ErrorMessage = directory + ": no solar exposure to write (no completed Compute())";
+    return false;
+  }
   ::mkdir(directory.c_str(), 0755);
   Json::Value root;
   root["description"] = "annual direct solar irradiation, normalised by normalisation_kwh_m2";
@@ -355,6 +378,8 @@ void vtkSolarExposure::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TimeStepMinutes: " << this->TimeStepMinutes << "\n";
   os << indent << "Year: " << this->Year << "\n";
   os << indent << "Shadows: " << (this->Shadows ? "On" : "Off") << "\n";
+  os << indent << "AbortExecute: " << (this->AbortExecute ? "On" : "Off") << "\n";
+  os << indent << "Aborted (last run): " << (this->Aborted ? "yes" : "no") << "\n";
   os << indent << "Latitude: " << this->Latitude << "\n";
   os << indent << "Longitude: " << this->Longitude << "\n";
   os << indent << "Maximum (last run): " << this->Maximum << " kWh/m2\n";

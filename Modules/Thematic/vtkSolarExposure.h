@@ -25,6 +25,12 @@
  * GetRasters() holds the values normalised by GetMaximum() to [0, 1], ready
  * for vtkPanoramaPass's thematic mapping; Write() stores them as EXR files
  * with a raster index.
+ *
+ * Compute() sends vtkCommand::ProgressEvent (call data: a double, the
+ * fraction done) after every raster row of every façade. An observer may
+ * call AbortExecuteOn() to stop it, the vtkAlgorithm way: Compute() then
+ * returns false at the next row with GetAborted() true, and nothing of the
+ * run is kept (no rasters, maximum 0, Write() refuses).
  */
 #ifndef vtkSolarExposure_h
 #define vtkSolarExposure_h
@@ -90,7 +96,20 @@ public:
   vtkGetMacro(Longitude, double);
   ///@}
 
-  /** Runs the analysis; false with GetErrorMessage() on failure. */
+  ///@{
+  /**
+   * Set (by a ProgressEvent observer) to stop a running Compute(); cleared
+   * when Compute() starts (default off).
+   */
+  vtkSetMacro(AbortExecute, bool);
+  vtkGetMacro(AbortExecute, bool);
+  vtkBooleanMacro(AbortExecute, bool);
+  ///@}
+
+  /** Whether the last Compute() was stopped by AbortExecute (its result discarded). */
+  vtkGetMacro(Aborted, bool);
+
+  /** Runs the analysis; false with GetErrorMessage() on failure or abort. */
   bool Compute();
 
   /** Normalised rasters per façade-table row. */
@@ -132,6 +151,8 @@ private:
   double TimeStepMinutes = 60.0;
   int Year = 2025;
   bool Shadows = true;
+  bool AbortExecute = false;
+  bool Aborted = false;
   double Latitude;
   double Longitude;
   vtkFacadeRasters* Rasters;

@@ -35,6 +35,18 @@
 #include "vtkTable.h"
 #include "vtkUrbanLensCRS.h"
 
+#include <QCheckBox>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <set>
+#include <chrono>
+#include "vtkFacadeRasters.h"
+#include "vtkThematicColorMap.h"
+#include "vtkScalarBarActor.h"
+#include "vtkTexture.h"
+#include "vtkActor.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkLookupTable.h"
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -633,6 +645,385 @@ TEST_F(App, MainWindowScreenshot)
   Window->RenderAll();
   QTest::qWait(100);
   ExpectWindowMatches("TestUrbanLensAppMainWindow");
+}
+}
+
+
+namespace
+{
+// ---- Thematic range, value readout and solar cancel, on gradient rasters
+// written here: façade-table row r's raster is nx x ny cells of value
+// 100 r + 10 j + i (column i from the façade's left end, row j from its
+// bottom), so the value under any point is known from its place alone.
+constexpr int GradientNX = 3, GradientNY = 4;
+
+double NowMilliseconds()
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// The error boxes shown now (closed).
+QStringList TakeAppErrorBoxes()
+{
+  QStringList texts;
+  for (QWidget* w : QApplication::topLevelWidgets())
+    if (auto* box = qobject_cast<QMessageBox*>(w))
+      if (box->objectName() == "UrbanLensError" && box->isVisible())
+      {
+        texts << box->text();
+        box->close();
+      }
+  return texts;
+}
+
+double GradientValue(vtkIdType row, int i, int j)
+{
+  return 100.0 * row + 10.0 * j + i;
+}
+
+QString WriteGradientRasters()
+{
+  const QString dir = QString(URBANLENS_TEMP_DIR) + "/gradient_rasters";
+  QDir().mkpath(dir);
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  const std::string file = Window->GetFileName().toStdString();
+  reader->SetFileName(file.c_str());
+  vtkNew<vtkFacadeExtractor> extractor;
+  extractor->SetInputConnection(reader->GetOutputPort());
+  extractor->Update();
+  vtkTable* ft = extractor->GetFacadeTable();
+  QJsonArray entries;
+  for (vtkIdType r = 0; r < ft->GetNumberOfRows(); ++r)
+  {
+    vtkFacadeRasters::Raster raster;
+    raster.Width = GradientNX;
+    raster.Height = GradientNY;
+    for (int j = 0; j < GradientNY; ++j)
+      for (int i = 0; i < GradientNX; ++i)
+        raster.Values.push_back(static_cast<float>(GradientValue(r, i, j)));
+    const QString name = QString("f%1.exr").arg(r);
+    std::string error;
+    EXPECT_TRUE(vtkFacadeRasters::WriteRaster((dir + "/" + name).toStdString(), raster, error)) << error;
+    QJsonObject e;
+    e["building"] = QString::fromStdString(ft->GetValueByName(r, "BuildingId").ToString());
+    e["facade"] = ft->GetValueByName(r, "FacadeIndex").ToInt();
+    e["file"] = name;
+    entries.append(e);
+  }
+  QJsonObject root;
+  root["rasters"] = entries;
+  QFile index(dir + "/index.json");
+  EXPECT_TRUE(index.open(QIODevice::WriteOnly));
+  index.write(QJsonDocument(root).toJson());
+  return index.fileName();
+}
+
+// A panorama pixel on a façade with its expected raster value, found from
+// the G-buffer point's place on the façade: its height above the façade's
+// Bottom (z) and its horizontal distance from the façade's left end, not
+// through the façade's (u, v) frame.
+struct Sample
+{
+  double Px, Py;
+  double Point[3];
+  vtkIdType Row;
+  double Value;
+  QPoint At; // the overview widget's point of the pixel
+};
+
+std::vector<Sample> GradientSamples(vtkTable* facades)
+{
+  std::vector<Sample> samples;
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  auto col = [facades](const char* n) { return vtkDataArray::SafeDownCast(facades->GetColumnByName(n)); };
+  for (vtkIdType c = 0; c < rig->GetNumberOfRows(); ++c)
+  {
+    const double x0 = rig->GetValueByName(c, "ViewportX0").ToDouble(), x1 = rig->GetValueByName(c, "ViewportX1").ToDouble();
+    for (double fx : { 0.17, 0.5, 0.83 })
+      for (double fy : { 0.12, 0.37, 0.62, 0.87 })
+      {
+        const QPoint q = Window->OverviewPointOf(x0 + fx * (x1 - x0), fy * h);
+        Sample s;
+        s.At = q;
+        double n[3];
+        int cam;
+        if (!PixelAt(q, s.Px, s.Py) || !Window->GetNavigation()->Pick(s.Px, s.Py, s.Point, n, &cam) || cam != c)
+          continue;
+        s.Row = static_cast<vtkIdType>(rig->GetValueByName(c, "FacadeRow").ToDouble());
+        double centre[3], right[3], normal[3];
+        col("Centre")->GetTuple(s.Row, centre);
+        col("Right")->GetTuple(s.Row, right);
+        col("Normal")->GetTuple(s.Row, normal);
+        const double w = col("Width")->GetTuple1(s.Row), height = col("Height")->GetTuple1(s.Row),
+                     bottom = col("Bottom")->GetTuple1(s.Row);
+        // On the wall (not a roof or the ground seen by its camera).
+        double off = 0;
+        for (int k = 0; k < 3; ++k)
+          off += (s.Point[k] - centre[k]) * normal[k];
+        if (std::fabs(off) > 0.02)
+          continue;
+        const double left[2] = { centre[0] - 0.5 * w * right[0], centre[1] - 0.5 * w * right[1] };
+        const double along = std::hypot(s.Point[0] - left[0], s.Point[1] - left[1]) / w * GradientNX;
+        const double up = (s.Point[2] - bottom) / height * GradientNY;
+        // Clear of the cells' borders.
+        if (along - std::floor(along) < 0.1 || along - std::floor(along) > 0.9 || up - std::floor(up) < 0.1 ||
+          up - std::floor(up) > 0.9 || along >= GradientNX || up >= GradientNY || up < 0)
+          continue;
+        s.Value = GradientValue(s.Row, static_cast<int>(along), static_cast<int>(up));
+        samples.push_back(s);
+      }
+  }
+  return samples;
+}
+
+vtkTable* FacadeTableOfTheOpenFile(vtkFacadeExtractor* extractor, vtkCityGMLBuildingReader* reader)
+{
+  const std::string file = Window->GetFileName().toStdString();
+  reader->SetFileName(file.c_str());
+  extractor->SetInputConnection(reader->GetOutputPort());
+  extractor->Update();
+  return extractor->GetFacadeTable();
+}
+
+double ReadoutValue()
+{
+  const QRegularExpression value("value (-?[0-9.]+)");
+  const auto m = value.match(Window->GetReadout()->text());
+  return m.hasMatch() ? m.captured(1).toDouble() : std::nan("");
+}
+
+// The overview's colour of panorama pixel (px, py), as the pass drew it.
+std::array<int, 3> OverviewColor(double px, double py)
+{
+  Window->GetOverviewWidget()->makeCurrent();
+  vtkNew<vtkImageData> image;
+  EXPECT_TRUE(Window->GetPanoramaPass()->ReadBack(
+    vtkOpenGLRenderWindow::SafeDownCast(Window->GetOverviewWidget()->renderWindow()), image));
+  vtkDataArray* color = image->GetPointData()->GetArray("Color");
+  const vtkIdType id = static_cast<vtkIdType>(std::floor(py)) * Window->GetPanoramaPass()->GetWidth() +
+    static_cast<vtkIdType>(std::floor(px));
+  return { { static_cast<int>(color->GetComponent(id, 0)), static_cast<int>(color->GetComponent(id, 1)),
+    static_cast<int>(color->GetComponent(id, 2)) } };
+}
+
+// The colour map's entry for value v in [lo, hi]: the nearest of its 256
+// entries (ties may round either way in the shader's float arithmetic).
+bool IsEntryOf(const std::array<int, 3>& c, const unsigned char* table, double v, double lo, double hi)
+{
+  const double t = std::min(1.0, std::max(0.0, (v - lo) / (hi - lo))) * 255.0;
+  for (int e : { static_cast<int>(std::floor(t)), static_cast<int>(std::ceil(t)) })
+    if (c[0] == table[4 * e] && c[1] == table[4 * e + 1] && c[2] == table[4 * e + 2])
+      return true;
+  return false;
+}
+
+class AppGradient : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+    Window->SetMode(MainWindow::Navigate);
+    Window->SetColorMap("viridis");
+    ASSERT_TRUE(Window->LoadRasters(WriteGradientRasters()));
+    Window->SetThematicRangeAuto();
+    Window->SetColoring(MainWindow::ThematicColors, MainWindow::ThematicColors);
+    ASSERT_TRUE(vtkThematicColorMap::GetTable("viridis", this->Table));
+    this->Facades = FacadeTableOfTheOpenFile(this->Extractor, this->Reader);
+    this->Samples = GradientSamples(this->Facades);
+    ASSERT_GE(this->Samples.size(), 12u) << "façade pixels clear of the cells' borders";
+    std::sort(this->Samples.begin(), this->Samples.end(), [](const Sample& a, const Sample& b) { return a.Value < b.Value; });
+  }
+  void TearDown() override
+  {
+    Window->SetThematicRangeAuto();
+    Window->SetColoring(MainWindow::SurfaceColors, MainWindow::SurfaceColors);
+  }
+  unsigned char Table[1024];
+  vtkNew<vtkCityGMLBuildingReader> Reader;
+  vtkNew<vtkFacadeExtractor> Extractor;
+  vtkTable* Facades = nullptr;
+  std::vector<Sample> Samples;
+};
+
+// The user's range, set in the Colouring panel, reaches both legends, the
+// overview's mapping and the detail view's atlas; "auto" brings back the
+// data's range.
+TEST_F(AppGradient, UserRangeRecoloursBothViewsAndTheLegends)
+{
+  const Sample& low = this->Samples[this->Samples.size() / 4];
+  const Sample& high = this->Samples[3 * this->Samples.size() / 4];
+  ASSERT_LT(low.Value, high.Value);
+  auto* automatic = Window->findChild<QCheckBox*>("ThematicRangeAuto");
+  auto* minimum = Window->findChild<QDoubleSpinBox*>("ThematicMinimum");
+  auto* maximum = Window->findChild<QDoubleSpinBox*>("ThematicMaximum");
+  ASSERT_TRUE(automatic && minimum && maximum);
+  EXPECT_TRUE(automatic->isChecked());
+  EXPECT_FALSE(minimum->isEnabled());
+  // Auto: the rasters' nominal [0, 1]; every gradient value is above it.
+  EXPECT_EQ(Window->GetOverviewLegend()->GetLookupTable()->GetRange()[1], 1.0);
+  EXPECT_TRUE(IsEntryOf(OverviewColor(low.Px, low.Py), this->Table, 1.0, 0.0, 1.0));
+  automatic->setChecked(false);
+  EXPECT_TRUE(minimum->isEnabled());
+  minimum->setValue(low.Value);
+  maximum->setValue(high.Value);
+  EXPECT_FALSE(Window->IsThematicRangeAuto());
+  Window->RenderAll();
+  for (vtkScalarBarActor* legend : { Window->GetOverviewLegend(), Window->GetDetailLegend() })
+  {
+    const double* r = legend->GetLookupTable()->GetRange();
+    EXPECT_EQ(r[0], low.Value);
+    EXPECT_EQ(r[1], high.Value);
+    // The labels: five from the range's ends, whole numbers for a range of tens.
+    EXPECT_EQ(legend->GetNumberOfLabels(), 5);
+    EXPECT_STREQ(legend->GetLabelFormat(), high.Value - low.Value >= 10 ? "%.0f" : "%.2f");
+  }
+  // Every sample's overview colour is its value's entry in the new range.
+  int checked = 0;
+  for (const Sample& s : this->Samples)
+  {
+    const auto c = OverviewColor(s.Px, s.Py);
+    EXPECT_TRUE(IsEntryOf(c, this->Table, s.Value, low.Value, high.Value))
+      << "value " << s.Value << " at (" << s.Px << ", " << s.Py << "): " << c[0] << " " << c[1] << " " << c[2];
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(this->Samples.size()));
+  // The detail view's atlas: every pixel of every façade's tile is its
+  // cell's value through the same range.
+  vtkTexture* texture = Window->GetDetailThematicActor()->GetTexture();
+  ASSERT_TRUE(texture);
+  vtkImageData* atlas = vtkImageData::SafeDownCast(texture->GetInput());
+  ASSERT_TRUE(atlas);
+  int dims[3];
+  atlas->GetDimensions(dims);
+  std::vector<vtkIdType> rows;
+  const int building = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
+  for (vtkIdType r = 0; r < this->Facades->GetNumberOfRows(); ++r)
+    if (this->Facades->GetValueByName(r, "BuildingIndex").ToInt() == building)
+      rows.push_back(r);
+  ASSERT_FALSE(rows.empty());
+  const int grid = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(rows.size()))));
+  const int tile = dims[0] / grid;
+  long wrong = 0, pixels = 0;
+  vtkDataArray* rgba = atlas->GetPointData()->GetScalars();
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    for (int j = 0; j < tile; ++j)
+      for (int i = 0; i < tile; ++i)
+      {
+        const int x = static_cast<int>(k % grid) * tile + i, y = static_cast<int>(k / grid) * tile + j;
+        const vtkIdType id = static_cast<vtkIdType>(y) * dims[0] + x;
+        const std::array<int, 3> c{ { static_cast<int>(rgba->GetComponent(id, 0)),
+          static_cast<int>(rgba->GetComponent(id, 1)), static_cast<int>(rgba->GetComponent(id, 2)) } };
+        const double v = GradientValue(rows[k], i * GradientNX / tile, j * GradientNY / tile);
+        wrong += !IsEntryOf(c, this->Table, v, low.Value, high.Value);
+        ++pixels;
+      }
+  EXPECT_EQ(wrong, 0) << "of " << pixels << " atlas pixels";
+  EXPECT_EQ(pixels, static_cast<long>(rows.size()) * tile * tile);
+  // Auto again: the data's range, in the boxes too.
+  automatic->setChecked(true);
+  EXPECT_TRUE(Window->IsThematicRangeAuto());
+  EXPECT_EQ(Window->GetOverviewLegend()->GetLookupTable()->GetRange()[1], 1.0);
+  EXPECT_EQ(maximum->value(), 1.0);
+  EXPECT_TRUE(IsEntryOf(OverviewColor(low.Px, low.Py), this->Table, 1.0, 0.0, 1.0));
+}
+
+// Hovering a façade pixel of either view shows the raster's value there.
+TEST_F(AppGradient, ReadoutShowsTheValueUnderTheMouseInBothViews)
+{
+  QWidget* ov = Window->GetOverviewWidget();
+  int shown = 0;
+  std::set<vtkIdType> facades;
+  for (const Sample& s : this->Samples)
+  {
+    Send(ov, QEvent::MouseMove, s.At, Qt::NoButton, Qt::NoButton);
+    EXPECT_EQ(ReadoutValue(), s.Value) << Window->GetReadout()->text().toStdString();
+    shown += ReadoutValue() == s.Value;
+    facades.insert(s.Row);
+  }
+  EXPECT_EQ(shown, static_cast<int>(this->Samples.size()));
+  EXPECT_GE(facades.size(), 3u);
+  // The detail view: the same points where the detail camera sees them.
+  vtkRenderer* ren = Window->GetDetailRenderer();
+  QWidget* dw = Window->GetDetailWidget();
+  const int hd = Window->GetDetailWidget()->renderWindow()->GetSize()[1];
+  const double ratio = dw->devicePixelRatioF();
+  vtkNew<vtkCellPicker> picker;
+  picker->SetTolerance(0);
+  int detail = 0;
+  for (const Sample& s : this->Samples)
+  {
+    ren->SetWorldPoint(s.Point[0], s.Point[1], s.Point[2], 1.0);
+    ren->WorldToDisplay();
+    double d[3];
+    ren->GetDisplayPoint(d);
+    const QPoint q(static_cast<int>(d[0] / ratio), static_cast<int>((hd - 1 - d[1]) / ratio));
+    if (!picker->Pick(q.x() * ratio, hd - 1 - q.y() * ratio, 0, ren))
+      continue;
+    double hit[3];
+    picker->GetPickPosition(hit);
+    if (vtkMath::Distance2BetweenPoints(hit, s.Point) > 0.05 * 0.05)
+      continue; // hidden in the detail view
+    Send(dw, QEvent::MouseMove, q, Qt::NoButton, Qt::NoButton);
+    EXPECT_EQ(ReadoutValue(), s.Value) << Window->GetReadout()->text().toStdString();
+    ++detail;
+  }
+  EXPECT_GE(detail, 3) << "sample points seen by the detail camera";
+  // Surface colours: no value.
+  Window->SetColoring(MainWindow::SurfaceColors, MainWindow::SurfaceColors);
+  Send(ov, QEvent::MouseMove, this->Samples.front().At, Qt::NoButton, Qt::NoButton);
+  EXPECT_TRUE(std::isnan(ReadoutValue())) << Window->GetReadout()->text().toStdString();
+}
+
+// Cancel in the solar computation's progress dialog, once it has shown some
+// progress: ComputeSolar returns at once and the gradient rasters, legend
+// and colours stay.
+TEST_F(AppGradient, CancellingTheSolarComputationKeepsThePreviousState)
+{
+  const Sample& s = this->Samples[this->Samples.size() / 2];
+  Window->SetThematicRange(this->Samples.front().Value, this->Samples.back().Value);
+  const auto before = OverviewColor(s.Px, s.Py);
+  const std::string title = Window->GetOverviewLegend()->GetTitle();
+  double cancelledAt = 0;
+  int progressSeen = 0;
+  QTimer poll;
+  poll.setInterval(5);
+  QObject::connect(&poll, &QTimer::timeout, [&]() {
+    auto* dialog = Window->findChild<QProgressDialog*>("SolarProgress");
+    if (!dialog || !dialog->isVisible() || cancelledAt > 0)
+      return;
+    progressSeen = std::max(progressSeen, dialog->value());
+    if (dialog->value() < 1)
+      return;
+    auto* cancel = dialog->findChild<QPushButton*>();
+    ASSERT_TRUE(cancel);
+    cancelledAt = NowMilliseconds();
+    QTest::mouseClick(cancel, Qt::LeftButton);
+  });
+  poll.start();
+  const double start = NowMilliseconds();
+  EXPECT_FALSE(Window->ComputeSolar(0.25));
+  const double end = NowMilliseconds();
+  poll.stop();
+  ASSERT_GT(cancelledAt, 0) << "the dialog showed progress";
+  EXPECT_TRUE(Window->GetSolarCancelled());
+  std::cout << "solar exposure cancelled " << cancelledAt - start << " ms after its start, returned "
+            << end - cancelledAt << " ms after the cancel\n";
+  EXPECT_LT(end - cancelledAt, 1000) << "the cancel takes effect within a raster row";
+  EXPECT_TRUE(TakeAppErrorBoxes().isEmpty()) << "a cancel is no error";
+  EXPECT_EQ(std::string(Window->GetOverviewLegend()->GetTitle()), title);
+  EXPECT_EQ(Window->GetOverviewLegend()->GetLookupTable()->GetRange()[1], this->Samples.back().Value);
+  EXPECT_TRUE(Window->GetPanoramaPass()->GetThematic());
+  Window->RenderAll();
+  EXPECT_EQ(OverviewColor(s.Px, s.Py), before) << "the same colours";
+  Send(Window->GetOverviewWidget(), QEvent::MouseMove, s.At, Qt::NoButton, Qt::NoButton);
+  EXPECT_EQ(ReadoutValue(), s.Value) << "the same rasters";
+  // Not cancelled, the computation replaces them.
+  ASSERT_TRUE(Window->ComputeSolar(1.0));
+  EXPECT_FALSE(Window->GetSolarCancelled());
+  Window->SetColoring(MainWindow::ThematicColors, MainWindow::ThematicColors); // as the button does
+  EXPECT_NE(std::string(Window->GetOverviewLegend()->GetTitle()), title);
 }
 }
 
@@ -1498,6 +1889,7 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
     first.findChild<QDockWidget*>("PanoramaDock")->close();
     first.SetColorMap("inferno");
     first.SetHoverCamFill(0.5);
+    first.SetThematicRange(120, 480);
     first.close();
   }
   MainWindow second;
@@ -1510,6 +1902,12 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
   EXPECT_TRUE(std::any_of(boxes.begin(), boxes.end(), [](QComboBox* b) { return b->currentText() == "inferno"; }))
     << "the colour map is the last one chosen";
   EXPECT_NEAR(second.GetHoverCamFill(), 0.5, 1e-9) << "the HoverCam setting comes back";
+  EXPECT_FALSE(second.IsThematicRangeAuto()) << "the user's legend range comes back";
+  double range[2];
+  second.GetThematicRange(range);
+  EXPECT_EQ(range[0], 120.0);
+  EXPECT_EQ(range[1], 480.0);
+  EXPECT_EQ(second.findChild<QDoubleSpinBox*>("ThematicMaximum")->value(), 480.0);
   // A window that was not asked to restore leaves the settings alone.
   MainWindow third;
   third.show();
@@ -1517,6 +1915,7 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
   second.findChild<QDockWidget*>("PanoramaDock")->show();
   second.SetColorMap("viridis");
   second.SetHoverCamFill(2.0 / 3.0);
+  second.SetThematicRangeAuto();
   second.close();
 }
 }

@@ -39,6 +39,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <sstream>
+
 #include <array>
 #include <cstdio>
 #include <map>
@@ -620,5 +624,48 @@ TEST(SolarExposure, RastersRoundTripThroughTheIndex)
     for (std::size_t i = 0; i < a->Values.size(); ++i)
       EXPECT_FLOAT_EQ(a->Values[i], b->Values[i]);
   }
+}
+
+// Aborting the vtkAlgorithm way: an observer of the first ProgressEvent
+// sets AbortExecute. Compute() stops there, says so, and keeps nothing of
+// the run (nor of the run before it); Write() refuses rather than writing a
+// partial set; the next Compute() runs in full again.
+TEST(SolarExposure, AbortAfterTheFirstProgressEventKeepsNothing)
+{
+  auto pd = Boxes({ { { 0, 10, 0, 10, 0, 6 } }, { { 14, 24, 0, 10, 0, 9 } } });
+  Scene s(pd);
+  ASSERT_TRUE(s.Solar->Compute());
+  const long long fullRays = s.Solar->GetRayCount();
+  const double fullMaximum = s.Solar->GetMaximum();
+  ASSERT_GT(s.Solar->GetRasters()->GetNumberOfRasters(), 0);
+  std::vector<double> fractions;
+  vtkNew<vtkCallbackCommand> abort;
+  abort->SetClientData(&fractions);
+  abort->SetCallback([](vtkObject* caller, unsigned long, void* client, void* data) {
+    static_cast<std::vector<double>*>(client)->push_back(*static_cast<double*>(data));
+    static_cast<vtkSolarExposure*>(caller)->AbortExecuteOn();
+  });
+  const unsigned long tag = s.Solar->AddObserver(vtkCommand::ProgressEvent, abort);
+  EXPECT_FALSE(s.Solar->Compute());
+  EXPECT_EQ(fractions.size(), 1u) << "no progress after the abort";
+  EXPECT_TRUE(s.Solar->GetAborted());
+  EXPECT_NE(s.Solar->GetErrorMessage().find("cancelled"), std::string::npos) << s.Solar->GetErrorMessage();
+  EXPECT_EQ(s.Solar->GetRasters()->GetNumberOfRasters(), 0) << "no raster of the aborted (or the earlier) run";
+  EXPECT_EQ(s.Solar->GetMaximum(), 0.0);
+  EXPECT_LT(s.Solar->GetRayCount(), fullRays / 10) << "stopped at the first row, not at the end";
+  const std::string dir = Temp + "/solar_aborted";
+  std::remove((dir + "/index.json").c_str()); // left by an earlier run
+  EXPECT_FALSE(s.Solar->Write(dir));
+  struct stat st;
+  EXPECT_NE(::stat((dir + "/index.json").c_str(), &st), 0) << "no index written";
+  std::ostringstream printed;
+  s.Solar->Print(printed);
+  EXPECT_NE(printed.str().find("AbortExecute: On"), std::string::npos) << printed.str();
+  // The flag is the caller's for one run: the next Compute() clears it and runs in full.
+  s.Solar->RemoveObserver(tag);
+  ASSERT_TRUE(s.Solar->Compute());
+  EXPECT_FALSE(s.Solar->GetAborted());
+  EXPECT_EQ(s.Solar->GetRayCount(), fullRays);
+  EXPECT_EQ(s.Solar->GetMaximum(), fullMaximum);
 }
 }
