@@ -13,6 +13,7 @@
 #include "vtkCamera.h"
 #include "vtkCameraHabits.h"
 #include "vtkCallbackCommand.h"
+#include "vtkTextActor.h"
 #include "vtkCellArray.h"
 #include "vtkPoints.h"
 #include "vtkPolyDataMapper.h"
@@ -221,7 +222,7 @@ MainWindow::MainWindow(QWidget* parent)
     {
       double p[3], n[3];
       if (this->Navigation->Pick(px, py, p, n))
-        this->MeasureAt(p, px, py);
+        this->MeasureAt(p, px, py, this->OverviewMetresPerPixel(px, py));
       return;
     }
     double p[3], n[3];
@@ -287,6 +288,9 @@ MainWindow::MainWindow(QWidget* parent)
   };
   this->OverviewWidget->interactor()->SetInteractorStyle(this->Style);
 
+  // The overview's measurement labels follow its pan and zoom.
+  this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceOverviewLabels);
+  this->DetailWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceDetailLabels);
   // Every detail frame updates the overview's frustum highlight.
   this->DetailWindow->AddObserver(vtkCommand::EndEvent, this, &MainWindow::UpdateFrustum);
 
@@ -338,6 +342,14 @@ MainWindow::MainWindow(QWidget* parent)
   form->addRow("HoverCam façade height", this->HoverFillBox);
   connect(this->HoverFillBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
     [this](double percent) { this->Navigation->SetHoverCamFill(percent / 100.0); });
+  this->SnapBox = new QSpinBox(settings);
+  this->SnapBox->setObjectName("SnapPixels");
+  this->SnapBox->setRange(0, 50);
+  this->SnapBox->setValue(8);
+  this->SnapBox->setSuffix(" px");
+  this->SnapBox->setSpecialValueText("off");
+  this->SnapBox->setToolTip("Measure: clicks snap to the nearest corner (else edge) of the clicked polygon within this distance");
+  form->addRow("measure: snap within", this->SnapBox);
   auto* sdock = new QDockWidget("Panorama", this);
   sdock->setObjectName("PanoramaDock");
   sdock->setWidget(settings);
@@ -592,7 +604,9 @@ void MainWindow::BuildMenus()
   this->BackAction->setEnabled(false);
   this->ForwardAction->setEnabled(false);
   mode->addSeparator();
-  mode->addAction("&Clear measurements", this, [this]() { this->ClearMeasurements(); }, QKeySequence::Delete);
+  mode->addAction("&Delete selected measurement", this,
+    [this]() { this->RemoveMeasurement(this->MeasurementList->currentRow()); }, QKeySequence::Delete);
+  mode->addAction("&Clear measurements", this, [this]() { this->ClearMeasurements(); }, QKeySequence("Shift+Del"));
 
   QMenu* marks = this->menuBar()->addMenu("&Bookmarks");
   marks->addAction("&Add bookmark...", this, [this]() {
@@ -644,6 +658,8 @@ void MainWindow::RestoreLayout()
     this->SetColorMap(settings.value("colour/map").toString().toStdString());
   if (settings.contains("hovercam/fill"))
     this->SetHoverCamFill(settings.value("hovercam/fill").toDouble());
+  if (settings.contains("measure/snap"))
+    this->SetSnapPixels(settings.value("measure/snap").toInt());
   if (settings.value("thematic/auto", true).toBool())
     this->SetThematicRangeAuto();
   else
@@ -756,6 +772,7 @@ void MainWindow::closeEvent(QCloseEvent* e)
     settings.setValue("panorama/size", this->SizeBox->value());
     settings.setValue("colour/map", QString::fromStdString(this->ColorMap));
     settings.setValue("hovercam/fill", this->Navigation->GetHoverCamFill());
+    settings.setValue("measure/snap", this->SnapBox->value());
     settings.setValue("thematic/auto", this->RangeAuto);
     settings.setValue("thematic/minimum", this->RangeUser[0]);
     settings.setValue("thematic/maximum", this->RangeUser[1]);
@@ -851,6 +868,7 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   this->Extractor = extractor;
   this->Triangulator = triangulator;
   this->Where.SetModel(reader, triangulator->GetOutput());
+  this->Snapper->SetPolygons(reader->GetOutput());
   this->Identification->ClearSurface();
   this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
   this->FileName = file;
@@ -1200,17 +1218,157 @@ void MainWindow::Maximise(int which)
 
 void MainWindow::ClearMeasurements()
 {
+  for (const ShownMeasurement& m : this->Shown)
+  {
+    this->DetailRenderer->RemoveActor2D(m.DetailLabel);
+    if (m.OverviewLabel)
+      this->OverviewLegendRenderer->RemoveActor2D(m.OverviewLabel);
+  }
+  this->Shown.clear();
+  this->HavePoint = false;
+  this->RefreshMeasurements();
+  if (this->Building >= 0)
+    this->RenderAll();
+}
+
+bool MainWindow::RemoveMeasurement(int index)
+{
+  if (index < 0 || index >= static_cast<int>(this->Shown.size()))
+    return false;
+  const ShownMeasurement& m = this->Shown[static_cast<std::size_t>(index)];
+  this->DetailRenderer->RemoveActor2D(m.DetailLabel);
+  if (m.OverviewLabel)
+    this->OverviewLegendRenderer->RemoveActor2D(m.OverviewLabel);
+  this->Shown.erase(this->Shown.begin() + index);
+  this->RefreshMeasurements();
+  // The row below (or the new last one) is the selection: Delete again goes on.
+  this->MeasurementList->setCurrentRow(std::min(index, this->MeasurementList->count() - 1));
+  if (this->Building >= 0)
+    this->RenderAll();
+  return true;
+}
+
+void MainWindow::RefreshMeasurements()
+{
   this->MeasurementList->clear();
   this->Distances.clear();
   this->Areas.clear();
   this->Measurements.clear();
   this->MarkerSegments.clear();
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  for (const ShownMeasurement& m : this->Shown)
+  {
+    (m.Data.Area ? this->Areas : this->Distances).push_back(m.Data.Value);
+    this->Measurements.push_back(m.Data);
+    this->MeasurementList->addItem((m.Data.Area ? "area " : "distance ") + m.Text);
+    this->MarkerSegments.insert(this->MarkerSegments.end(), m.Markers.begin(), m.Markers.end());
+    if (!m.Data.Area && m.Data.Points.size() == 2)
+    {
+      const vtkIdType ids[2] = { pts->InsertNextPoint(m.Data.Points[0].data()),
+        pts->InsertNextPoint(m.Data.Points[1].data()) };
+      lines->InsertNextCell(2, ids);
+    }
+  }
   this->MeasurementLines->Initialize();
+  this->MeasurementLines->SetPoints(pts);
+  this->MeasurementLines->SetLines(lines);
   this->MeasurementLines->Modified();
-  this->HavePoint = false;
   this->UpdateMarkers();
-  if (this->Building >= 0)
-    this->RenderAll();
+}
+
+void MainWindow::AddShown(ShownMeasurement m)
+{
+  // A label with the value in each view: dark blue on white, unlike the
+  // red measurement lines and any colour map's end.
+  auto style = [](vtkTextProperty* t) {
+    t->SetFontSize(13);
+    t->BoldOn();
+    t->SetColor(0.05, 0.1, 0.45);
+    t->SetBackgroundColor(1, 1, 1);
+    t->SetBackgroundOpacity(0.85);
+    t->SetJustificationToCentered();
+    t->SetVerticalJustificationToCentered();
+  };
+  // 2D text over each view (never hidden by the model), placed before
+  // every frame just above the measurement's middle.
+  m.DetailLabel = vtkSmartPointer<vtkTextActor>::New();
+  m.DetailLabel->SetInput(m.Text.toUtf8().constData());
+  m.DetailLabel->PickableOff();
+  style(m.DetailLabel->GetTextProperty());
+  this->DetailRenderer->AddActor2D(m.DetailLabel);
+  if (m.Pixel[0] >= 0)
+  {
+    m.OverviewLabel = vtkSmartPointer<vtkTextActor>::New();
+    m.OverviewLabel->SetInput(m.Text.toUtf8().constData());
+    style(m.OverviewLabel->GetTextProperty());
+    m.OverviewLabel->PickableOff();
+    this->OverviewLegendRenderer->AddActor2D(m.OverviewLabel);
+  }
+  this->Shown.push_back(m);
+  this->RefreshMeasurements();
+  this->PlaceOverviewLabels();
+  this->PlaceDetailLabels();
+  this->RenderAll();
+}
+
+void MainWindow::PlaceOverviewLabels()
+{
+  for (const ShownMeasurement& m : this->Shown)
+    if (m.OverviewLabel)
+    {
+      double x = 0, y = 0;
+      this->Pass->GetViewport()->PanoramaToDisplay(m.Pixel[0], m.Pixel[1], x, y);
+      m.OverviewLabel->SetDisplayPosition(static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)) + LabelOffset);
+    }
+}
+
+void MainWindow::PlaceDetailLabels()
+{
+  for (const ShownMeasurement& m : this->Shown)
+  {
+    this->DetailRenderer->SetWorldPoint(m.Anchor[0], m.Anchor[1], m.Anchor[2], 1.0);
+    this->DetailRenderer->WorldToDisplay();
+    double d[3];
+    this->DetailRenderer->GetDisplayPoint(d);
+    // Behind the camera: not shown.
+    m.DetailLabel->SetVisibility(d[2] >= 0 && d[2] <= 1);
+    m.DetailLabel->SetDisplayPosition(static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1])) + LabelOffset);
+  }
+}
+
+vtkTextActor* MainWindow::GetDetailLabel(int index)
+{
+  return index >= 0 && index < static_cast<int>(this->Shown.size()) ? this->Shown[index].DetailLabel.GetPointer() : nullptr;
+}
+
+vtkTextActor* MainWindow::GetOverviewLabel(int index)
+{
+  return index >= 0 && index < static_cast<int>(this->Shown.size()) ? this->Shown[index].OverviewLabel.GetPointer() : nullptr;
+}
+
+void MainWindow::SetSnapPixels(int pixels)
+{
+  this->SnapBox->setValue(pixels);
+}
+
+int MainWindow::GetSnapPixels() const
+{
+  return this->SnapBox->value();
+}
+
+double MainWindow::OverviewMetresPerPixel(double px, double py) const
+{
+  vtkTable* rig = this->Navigation->GetRig();
+  vtkDataArray* size = rig ? rig->GetFieldData()->GetArray("PixelSize") : nullptr;
+  if (!size)
+    return 0.0;
+  // Screen pixels per panorama pixel at the display's zoom.
+  double x0, y0, x1, y1;
+  this->Pass->GetViewport()->PanoramaToDisplay(px, py, x0, y0);
+  this->Pass->GetViewport()->PanoramaToDisplay(px + 1, py, x1, y1);
+  const double scale = std::hypot(x1 - x0, y1 - y0);
+  return scale > 0 ? size->GetTuple1(0) / scale : 0.0;
 }
 
 bool MainWindow::ExportMeasurements(const QString& file)
@@ -1226,47 +1384,49 @@ bool MainWindow::ExportMeasurements(const QString& file)
   return true;
 }
 
-void MainWindow::AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance)
+void MainWindow::AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance,
+  const std::array<double, 2>& pixelA, const std::array<double, 2>& pixelB)
 {
-  this->Distances.push_back(distance);
-  this->Measurements.push_back({ false, distance, { a, b } });
-  this->MeasurementList->addItem(QString("distance %1 m").arg(distance, 0, 'f', 2));
-  vtkPoints* pts = this->MeasurementLines->GetPoints();
-  if (!pts)
+  ShownMeasurement m;
+  m.Data = { false, distance, { a, b } };
+  m.Text = QString("%1 m").arg(distance, 0, 'f', 2);
+  for (int k = 0; k < 3; ++k)
+    m.Anchor[k] = 0.5 * (a[k] + b[k]);
+  // Where both ends lie on the panorama the segment is drawn over it, the
+  // label at its middle; else the label where the panorama shows the
+  // segment's middle (or its second end).
+  if (pixelA[0] >= 0 && pixelB[0] >= 0)
   {
-    vtkNew<vtkPoints> fresh;
-    this->MeasurementLines->SetPoints(fresh);
-    vtkNew<vtkCellArray> lines;
-    this->MeasurementLines->SetLines(lines);
-    pts = fresh;
+    m.Markers.push_back({ { pixelA[0], pixelA[1], pixelB[0], pixelB[1] } });
+    m.Pixel = { { 0.5 * (pixelA[0] + pixelB[0]), 0.5 * (pixelA[1] + pixelB[1]) } };
   }
-  const vtkIdType ids[2] = { pts->InsertNextPoint(a.data()), pts->InsertNextPoint(b.data()) };
-  this->MeasurementLines->GetLines()->InsertNextCell(2, ids);
-  this->MeasurementLines->Modified();
-  this->UpdateMarkers();
-  this->RenderAll();
+  else if (!this->Navigation->PixelOf(m.Anchor.data(), m.Pixel[0], m.Pixel[1]) &&
+    !this->Navigation->PixelOf(b.data(), m.Pixel[0], m.Pixel[1]))
+    m.Pixel = { { -1, -1 } };
+  this->AddShown(m);
 }
 
 void MainWindow::AddArea(double x0, double y0, double x1, double y1, double area)
 {
-  this->Areas.push_back(area);
+  ShownMeasurement m;
   // The outline for the export: the rectangle's corners where they lie on the model.
-  vtkMeasurementWriter::Measurement m{ true, area, {} };
+  m.Data = { true, area, {} };
   for (const auto& corner : { std::array<double, 2>{ { x0, y0 } }, std::array<double, 2>{ { x1, y0 } },
          std::array<double, 2>{ { x1, y1 } }, std::array<double, 2>{ { x0, y1 } } })
   {
     double p[3], n[3];
     if (this->Navigation->Pick(corner[0], corner[1], p, n))
-      m.Points.push_back({ { p[0], p[1], p[2] } });
+      m.Data.Points.push_back({ { p[0], p[1], p[2] } });
   }
-  this->Measurements.push_back(m);
-  this->MeasurementList->addItem(QString("area %1 m²").arg(area, 0, 'f', 2));
-  this->MarkerSegments.push_back({ { x0, y0, x1, y0 } });
-  this->MarkerSegments.push_back({ { x1, y0, x1, y1 } });
-  this->MarkerSegments.push_back({ { x1, y1, x0, y1 } });
-  this->MarkerSegments.push_back({ { x0, y1, x0, y0 } });
-  this->UpdateMarkers();
-  this->RenderAll();
+  m.Text = QString("%1 m²").arg(area, 0, 'f', 2);
+  m.Markers = { { { x0, y0, x1, y0 } }, { { x1, y0, x1, y1 } }, { { x1, y1, x0, y1 } }, { { x0, y1, x0, y0 } } };
+  m.Pixel = { { 0.5 * (x0 + x1), 0.5 * (y0 + y1) } };
+  double p[3], n[3];
+  if (this->Navigation->Pick(m.Pixel[0], m.Pixel[1], p, n))
+    m.Anchor = { { p[0], p[1], p[2] } };
+  else if (!m.Data.Points.empty())
+    m.Anchor = m.Data.Points.front();
+  this->AddShown(m);
 }
 
 void MainWindow::UpdateMarkers(const std::vector<std::array<double, 4>>& live)
@@ -1297,10 +1457,22 @@ std::vector<std::array<double, 4>> MainWindow::SketchOutline(const std::vector<s
   return segments;
 }
 
-void MainWindow::MeasureAt(const double p[3], double px, double py)
+void MainWindow::MeasureAt(const double picked[3], double px, double py, double metresPerPixel)
 {
-  // Two clicks, in either view: the first point waits for the second. Where
-  // both lie on the panorama (px >= 0) the segment is also drawn over it.
+  // Snapped to the clicked polygon's nearest corner (else edge) within the
+  // setting's pixels at this click's scale.
+  double p[3] = { picked[0], picked[1], picked[2] };
+  vtkPolyData* triangles = this->Where.GetTriangles();
+  vtkDataArray* polygon = triangles ? triangles->GetCellData()->GetArray("PolygonIndex") : nullptr;
+  const vtkIdType cell = this->Where.SurfaceCellAt(picked);
+  if (polygon && cell >= 0 && this->SnapBox->value() > 0 && metresPerPixel > 0)
+  {
+    this->Snapper->SetTolerance(this->SnapBox->value() * metresPerPixel);
+    if (this->Snapper->Snap(static_cast<vtkIdType>(polygon->GetTuple1(cell)), picked, p) != vtkMeasurementSnap::None &&
+      px >= 0)
+      this->Navigation->PixelOf(p, px, py, 0.05 + metresPerPixel); // the marker from the snapped point
+  }
+  // Two clicks, in either view: the first point waits for the second.
   if (!this->HavePoint)
   {
     this->FirstPoint = { { p[0], p[1], p[2] } };
@@ -1310,10 +1482,8 @@ void MainWindow::MeasureAt(const double p[3], double px, double py)
     return;
   }
   const double d = vtkPanoramaNavigation::Distance3D(this->FirstPoint.data(), p);
-  if (this->FirstPixel[0] >= 0 && px >= 0)
-    this->MarkerSegments.push_back({ { this->FirstPixel[0], this->FirstPixel[1], px, py } });
-  this->AddMeasurement(this->FirstPoint, { { p[0], p[1], p[2] } }, d);
   this->HavePoint = false;
+  this->AddMeasurement(this->FirstPoint, { { p[0], p[1], p[2] } }, d, this->FirstPixel, { { px, py } });
 }
 
 void MainWindow::DetailClick(int x, int y)
@@ -1324,7 +1494,8 @@ void MainWindow::DetailClick(int x, int y)
   this->Picker->GetPickPosition(p);
   if (this->CurrentMode == Measure)
   {
-    this->MeasureAt(p, -1, -1); // not on the panorama: no overlay segment
+    this->MeasureAt(p, -1, -1, // not on the panorama: no overlay segment
+      vtkMeasurementSnap::MetresPerPixel(this->DetailRenderer->GetActiveCamera(), p, this->DetailWindow->GetSize()[1]));
     return;
   }
   this->Identify(p);

@@ -6,6 +6,7 @@
 
 #include "vtkCellPicker.h"
 #include "vtkMeasurementWriter.h"
+#include "vtkMeasurementSnap.h"
 #include "vtkFacadeRasters.h"
 #include "vtkScalarBarActor.h"
 #include "vtkNew.h"
@@ -36,6 +37,7 @@ class QSpinBox;
 class QDoubleSpinBox;
 class QVTKOpenGLNativeWidget;
 class vtkActor;
+class vtkTextActor;
 class vtkCellPicker;
 class vtkPolyData;
 class vtkBookmarkStore;
@@ -177,6 +179,29 @@ public:
   const std::vector<double>& GetAreas() const { return this->Areas; }
   /** Removes every measurement from the list and both views. */
   void ClearMeasurements();
+  /** Removes measurement `index` (the list's row) from the list, both views and the export. */
+  bool RemoveMeasurement(int index);
+  /** The measurements in the export's form (points in local coordinates), in the list's order. */
+  const std::vector<vtkMeasurementWriter::Measurement>& GetMeasurements() const { return this->Measurements; }
+  QListWidget* GetMeasurementList() { return this->MeasurementList; }
+  ///@{
+  /**
+   * Measuring clicks snap to the nearest vertex (else edge) of the clicked
+   * polygon within this many screen pixels (0: off; default 8), kept in QSettings.
+   */
+  void SetSnapPixels(int pixels);
+  int GetSnapPixels() const;
+  ///@}
+  ///@{
+  /**
+   * The value labels of measurement `index`, drawn just above its middle
+   * (LabelOffset pixels): in the detail view and on the overview (nullptr
+   * there if the panorama does not show it).
+   */
+  vtkTextActor* GetDetailLabel(int index);
+  static constexpr int LabelOffset = 14;
+  vtkTextActor* GetOverviewLabel(int index);
+  ///@}
   /** The measurement list as CSV or GeoJSON (by the extension: .csv, else GeoJSON) in CRS coordinates. */
   bool ExportMeasurements(const QString& file);
   /** Widget coordinates (Qt, top-left origin) of a panorama pixel in the overview. */
@@ -253,9 +278,28 @@ private:
   void DetailClick(int x, int y);
   void DetailHover(int x, int y);
   /** A measuring click at world point p (panorama pixel px, py; -1 from the detail view). */
-  void MeasureAt(const double p[3], double px, double py);
-  void AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance);
+  void MeasureAt(const double p[3], double px, double py, double metresPerPixel);
+  /** Metres that a screen pixel of the overview spans at panorama pixel (px, py). */
+  double OverviewMetresPerPixel(double px, double py) const;
+  void AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance,
+    const std::array<double, 2>& pixelA, const std::array<double, 2>& pixelB);
   void AddArea(double x0, double y0, double x1, double y1, double area);
+  struct ShownMeasurement
+  {
+    vtkMeasurementWriter::Measurement Data;
+    QString Text; // the label's "12.34 m"
+    std::vector<std::array<double, 4>> Markers; // overview segments, panorama pixels
+    std::array<double, 3> Anchor{ { 0, 0, 0 } }; // the detail label's point
+    std::array<double, 2> Pixel{ { -1, -1 } }; // the overview label's panorama pixel (-1: none)
+    vtkSmartPointer<vtkTextActor> DetailLabel;
+    vtkSmartPointer<vtkTextActor> OverviewLabel;
+  };
+  void AddShown(ShownMeasurement m);
+  /** The lists, lines, markers and export entries again from Shown. */
+  void RefreshMeasurements();
+  /** The labels' display positions for the views' cameras now (before each frame). */
+  void PlaceOverviewLabels();
+  void PlaceDetailLabels();
   void UpdateMarkers(const std::vector<std::array<double, 4>>& live = {});
   static std::vector<std::array<double, 4>> SketchOutline(const std::vector<std::array<double, 2>>& pixels);
   void Maximise(int which); // 0 detail, 1 overview, 2 both
@@ -335,6 +379,9 @@ private:
   std::array<double, 2> RectangleStart{ { -1, -1 } };
   std::vector<double> Distances, Areas;
   std::vector<vtkMeasurementWriter::Measurement> Measurements; // for the export
+  std::vector<ShownMeasurement> Shown;
+  vtkNew<vtkMeasurementSnap> Snapper;
+  QSpinBox* SnapBox;
   std::vector<std::array<double, 4>> MarkerSegments; // panorama pixels
   std::array<double, 2> FirstPixel{ { -1, -1 } };
   vtkNew<vtkPolyData> MeasurementLines;

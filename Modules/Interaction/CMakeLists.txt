@@ -1,3 +1,3 @@
 vtk_module_add_module(UrbanLens::Interaction
-  CLASSES vtkPanoramaNavigation vtkBookmarkStore vtkCameraHabits vtkViewObstruction vtkViewHistory)
+  CLASSES vtkPanoramaNavigation vtkBookmarkStore vtkCameraHabits vtkViewObstruction vtkViewHistory vtkMeasurementSnap)
 vtk_module_link(UrbanLens::Interaction PRIVATE JsonCpp::JsonCpp)

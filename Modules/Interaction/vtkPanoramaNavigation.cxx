@@ -68,6 +68,39 @@ bool vtkPanoramaNavigation::Pick(double px, double py, double position[3], doubl
   return true;
 }
 
+bool vtkPanoramaNavigation::PixelOf(const double p[3], double& px, double& py, double tolerance) const
+{
+  if (!this->GBuffers)
+    return false;
+  vtkPointData* pd = this->GBuffers->GetPointData();
+  vtkDataArray* cam = pd->GetArray("CameraId");
+  vtkDataArray* pos = pd->GetArray("WorldPosition");
+  if (!cam || !pos)
+    return false;
+  int dims[3];
+  this->GBuffers->GetDimensions(dims);
+  double best = tolerance * tolerance;
+  vtkIdType found = -1;
+  for (vtkIdType id = 0; id < pos->GetNumberOfTuples(); ++id)
+  {
+    if (cam->GetTuple1(id) < 0)
+      continue;
+    double q[3];
+    pos->GetTuple(id, q);
+    const double d2 = (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]);
+    if (d2 <= best)
+    {
+      best = d2;
+      found = id;
+    }
+  }
+  if (found < 0)
+    return false;
+  px = static_cast<double>(found % dims[0]) + 0.5;
+  py = static_cast<double>(found / dims[0]) + 0.5;
+  return true;
+}
+
 bool vtkPanoramaNavigation::OrthogonalView(double px, double py, Pose& pose, double distance) const
 {
   double p[3], n[3];

@@ -97,6 +97,13 @@ public:
    */
   bool Pick(double px, double py, double position[3], double normal[3], int* camera = nullptr) const;
 
+  /**
+   * The reverse of Pick: the centre of the panorama pixel whose G-buffer
+   * point lies nearest world point p, if within `tolerance` metres (false
+   * where the panorama does not show p). A search of every pixel.
+   */
+  bool PixelOf(const double p[3], double& px, double& py, double tolerance = 0.1) const;
+
   /** The orthogonal view of a picked pixel at `distance` (Distance when < 0). */
   bool OrthogonalView(double px, double py, Pose& pose, double distance = -1) const;
 

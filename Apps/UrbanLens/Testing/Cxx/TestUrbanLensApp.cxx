@@ -47,6 +47,8 @@
 #include "vtkActor.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkLookupTable.h"
+#include "vtkTextActor.h"
+#include <QListWidget>
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -172,8 +174,12 @@ protected:
   {
     ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
     Window->SetMode(MainWindow::Navigate);
+    // The measuring tests here compare with the G-buffer's own points:
+    // snapping, which moves them, has its own tests (AppMeasure).
+    Window->SetSnapPixels(0);
     QTest::qWait(50);
   }
+  void TearDown() override { Window->SetSnapPixels(8); } // the default, for the tests after
   double Rig(const char* col, vtkIdType row, int comp = 0)
   {
     return vtkDataArray::SafeDownCast(Window->GetNavigation()->GetRig()->GetColumnByName(col))->GetComponent(row, comp);
@@ -1917,6 +1923,281 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
   second.SetHoverCamFill(2.0 / 3.0);
   second.SetThematicRangeAuto();
   second.close();
+}
+}
+
+
+namespace
+{
+// ---- Measurement snapping, value labels and single delete.
+void ClickOverview(QPoint q)
+{
+  QWidget* ov = Window->GetOverviewWidget();
+  Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+  Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+}
+
+// A wall vertex of the shown building as the reader gives it, the widget
+// point of the panorama pixel nearest it, and a click a few screen pixels
+// off it that still lands on the same wall, away from the vertex.
+struct Corner
+{
+  double Vertex[3];
+  QPoint Click;
+  double Missed; // metres between the click's point and the vertex
+};
+
+std::vector<Corner> WallCorners(vtkCityGMLBuildingReader* reader, int offset)
+{
+  std::vector<Corner> corners;
+  vtkPolyData* rings = reader->GetOutput();
+  vtkDataArray* type = rings->GetCellData()->GetArray("SurfaceType");
+  vtkDataArray* building = rings->GetCellData()->GetArray("BuildingIndex");
+  const int shown = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
+  vtkImageData* g = Window->GetNavigation()->GetGBuffers();
+  vtkDataArray* pos = g->GetPointData()->GetArray("WorldPosition");
+  vtkDataArray* cam = g->GetPointData()->GetArray("CameraId");
+  int dims[3];
+  g->GetDimensions(dims);
+  for (vtkIdType c = 0; c < rings->GetNumberOfCells(); ++c)
+  {
+    if (type->GetTuple1(c) != vtkCityGMLBuildingReader::WallSurface || building->GetTuple1(c) != shown)
+      continue;
+    vtkIdType n;
+    const vtkIdType* ids;
+    rings->GetCellPoints(c, n, ids);
+    // The wall's plane (Newell's normal), to tell a click on this wall.
+    double normal[3] = { 0, 0, 0 }, a[3], b[3];
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      rings->GetPoint(ids[k], a);
+      rings->GetPoint(ids[(k + 1) % n], b);
+      normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+      normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    vtkMath::Normalize(normal);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      Corner corner;
+      rings->GetPoint(ids[k], corner.Vertex);
+      double best = 0.1 * 0.1;
+      vtkIdType found = -1;
+      for (vtkIdType id = 0; id < pos->GetNumberOfTuples(); ++id)
+      {
+        if (cam->GetTuple1(id) < 0)
+          continue;
+        double q[3];
+        pos->GetTuple(id, q);
+        const double d2 = vtkMath::Distance2BetweenPoints(q, corner.Vertex);
+        if (d2 < best)
+        {
+          best = d2;
+          found = id;
+        }
+      }
+      if (found < 0)
+        continue;
+      const QPoint at = Window->OverviewPointOf(found % dims[0] + 0.5, found / dims[0] + 0.5);
+      for (const QPoint d : { QPoint(offset, offset), QPoint(-offset, offset), QPoint(offset, -offset), QPoint(-offset, -offset) })
+      {
+        double px, py, p[3], nn[3];
+        if (!PixelAt(at + d, px, py) || !Window->GetNavigation()->Pick(px, py, p, nn))
+          continue;
+        const double off[3] = { p[0] - corner.Vertex[0], p[1] - corner.Vertex[1], p[2] - corner.Vertex[2] };
+        corner.Missed = std::sqrt(vtkMath::Dot(off, off));
+        if (std::fabs(vtkMath::Dot(off, normal)) < 0.01 && corner.Missed > 0.05)
+        {
+          corner.Click = at + d;
+          corners.push_back(corner);
+          break;
+        }
+      }
+    }
+  }
+  return corners;
+}
+
+class AppMeasure : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+    Window->SetMode(MainWindow::Measure);
+    Window->SetSnapPixels(8);
+    this->Reader->SetFileName(URBANLENS_DATA_DIR "/CityGML_v2.gml");
+    this->Reader->Update();
+  }
+  void TearDown() override
+  {
+    Window->SetSnapPixels(8);
+    Window->SetMode(MainWindow::Navigate);
+  }
+  vtkNew<vtkCityGMLBuildingReader> Reader;
+};
+
+// Two clicks 3 screen pixels (diagonally) off two wall corners: the
+// measurement runs between the corners exactly, as the file gives them;
+// with snapping off the same clicks measure the clicked points.
+TEST_F(AppMeasure, ClicksNearACornerSnapToItExactly)
+{
+  const std::vector<Corner> corners = WallCorners(this->Reader, 3);
+  ASSERT_GE(corners.size(), 4u) << "wall corners seen by the panorama";
+  const Corner& a = corners.front();
+  const Corner* b = nullptr;
+  for (const Corner& c : corners)
+    if (vtkMath::Distance2BetweenPoints(c.Vertex, a.Vertex) > 1.0)
+    {
+      b = &c;
+      break;
+    }
+  ASSERT_TRUE(b);
+  ClickOverview(a.Click);
+  ClickOverview(b->Click);
+  ASSERT_EQ(Window->GetMeasurements().size(), 1u);
+  const auto& m = Window->GetMeasurements().back();
+  ASSERT_EQ(m.Points.size(), 2u);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_EQ(m.Points[0][k], a.Vertex[k]) << "axis " << k << ", the click was " << a.Missed << " m off";
+    EXPECT_EQ(m.Points[1][k], b->Vertex[k]) << "axis " << k << ", the click was " << b->Missed << " m off";
+  }
+  EXPECT_EQ(m.Value, std::sqrt(vtkMath::Distance2BetweenPoints(a.Vertex, b->Vertex)));
+  std::cout << "snapping: clicks " << a.Missed << " m and " << b->Missed << " m (3 px diagonally) off the corners\n";
+  // Off: the clicked points themselves.
+  Window->SetSnapPixels(0);
+  ClickOverview(a.Click);
+  ClickOverview(b->Click);
+  ASSERT_EQ(Window->GetMeasurements().size(), 2u);
+  EXPECT_GT(std::sqrt(vtkMath::Distance2BetweenPoints(Window->GetMeasurements().back().Points[0].data(), a.Vertex)), 0.05);
+  // Every corner found snaps, not only the first two.
+  Window->SetSnapPixels(8);
+  int snapped = 0;
+  for (const Corner& c : corners)
+  {
+    ClickOverview(c.Click);
+    ClickOverview(b->Click);
+    const auto& p = Window->GetMeasurements().back().Points[0];
+    snapped += p[0] == c.Vertex[0] && p[1] == c.Vertex[1] && p[2] == c.Vertex[2];
+  }
+  EXPECT_EQ(snapped, static_cast<int>(corners.size()));
+  // 12 pixels off is beyond the 8-pixel setting: no snap.
+  const std::vector<Corner> far = WallCorners(this->Reader, 9);
+  ASSERT_FALSE(far.empty());
+  ClickOverview(far.front().Click);
+  ClickOverview(b->Click);
+  const auto& p = Window->GetMeasurements().back().Points[0];
+  EXPECT_FALSE(p[0] == far.front().Vertex[0] && p[1] == far.front().Vertex[1] && p[2] == far.front().Vertex[2])
+    << "snapped from " << far.front().Missed << " m";
+}
+
+// Label-coloured pixels (dark blue text on white) in a box around q.
+int LabelPixelsNear(const QImage& img, QPoint q, int dx = 40, int dy = 7)
+{
+  q.ry() -= MainWindow::LabelOffset; // drawn above the point
+  int n = 0;
+  for (int y = std::max(0, q.y() - dy); y <= std::min(img.height() - 1, q.y() + dy); ++y)
+    for (int x = std::max(0, q.x() - dx); x <= std::min(img.width() - 1, q.x() + dx); ++x)
+    {
+      const QRgb c = img.pixel(x, y);
+      n += qBlue(c) > 70 && qBlue(c) > qRed(c) + 40 && qBlue(c) > qGreen(c) + 25 && qRed(c) < 90;
+    }
+  return n;
+}
+
+QPoint DetailPointOf(const std::array<double, 3>& p)
+{
+  vtkRenderer* ren = Window->GetDetailRenderer();
+  ren->SetWorldPoint(p[0], p[1], p[2], 1.0);
+  ren->WorldToDisplay();
+  double d[3];
+  ren->GetDisplayPoint(d);
+  const int h = Window->GetDetailWidget()->renderWindow()->GetSize()[1];
+  const double ratio = Window->GetDetailWidget()->devicePixelRatioF();
+  return QPoint(static_cast<int>(d[0] / ratio), static_cast<int>((h - 1 - d[1]) / ratio));
+}
+
+// Three distances: each has its value as a label in both views (at the
+// segment's middle); Delete on the selected one takes it alone out of the
+// list, the numbers, the export, the lines and the labels.
+TEST_F(AppMeasure, LabelsInBothViewsAndDeleteOfTheSelectedOne)
+{
+  Window->SetSnapPixels(0);
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  auto rig = [](const char* col, vtkIdType row) {
+    return Window->GetNavigation()->GetRig()->GetValueByName(row, col).ToDouble();
+  };
+  const double ys[3] = { 0.35 * h, 0.5 * h, 0.65 * h };
+  const double x0 = rig("ViewportX0", 1) + 20, x1 = rig("ViewportX0", 3) + 20;
+  Window->RenderAll();
+  const QImage emptyOverview = Window->GetOverviewWidget()->grabFramebuffer();
+  for (double y : ys)
+  {
+    ClickOverview(Window->OverviewPointOf(x0, y));
+    ClickOverview(Window->OverviewPointOf(x1, y));
+  }
+  ASSERT_EQ(Window->GetDistances().size(), 3u);
+  // A view the labels' points face: from the south-east, above (the opening view).
+  ASSERT_TRUE(Window->GoToBookmark("start", false));
+  Window->RenderAll();
+  const QImage overview = Window->GetOverviewWidget()->grabFramebuffer();
+  const QImage detail = Window->GetDetailWidget()->grabFramebuffer();
+  overview.save(QString(URBANLENS_TEMP_DIR) + "/measure_labels_overview.png");
+  detail.save(QString(URBANLENS_TEMP_DIR) + "/measure_labels_detail.png");
+  std::vector<QPoint> at;
+  for (int i = 0; i < 3; ++i)
+  {
+    const auto& m = Window->GetMeasurements()[i];
+    const QString text = QString("%1 m").arg(Window->GetDistances()[i], 0, 'f', 2);
+    vtkTextActor* o = Window->GetOverviewLabel(i);
+    vtkTextActor* d = Window->GetDetailLabel(i);
+    ASSERT_TRUE(o && d);
+    EXPECT_EQ(QString(o->GetInput()), text);
+    EXPECT_EQ(QString(d->GetInput()), text);
+    const QPoint q = Window->OverviewPointOf(0.5 * (x0 + x1), ys[i]);
+    at.push_back(q);
+    EXPECT_EQ(LabelPixelsNear(emptyOverview, q), 0);
+    EXPECT_GT(LabelPixelsNear(overview, q), 20) << "label " << i << " drawn on the overview at its segment's middle";
+    const std::array<double, 3> mid{ { 0.5 * (m.Points[0][0] + m.Points[1][0]), 0.5 * (m.Points[0][1] + m.Points[1][1]),
+      0.5 * (m.Points[0][2] + m.Points[1][2]) } };
+    EXPECT_GT(LabelPixelsNear(detail, DetailPointOf(mid)), 20) << "label " << i << " drawn in the detail view at its segment's middle";
+  }
+  // Delete the middle one: select it in the list and press Delete.
+  const auto first = Window->GetMeasurements()[0], last = Window->GetMeasurements()[2];
+  const double d0 = Window->GetDistances()[0], d2 = Window->GetDistances()[2];
+  QListWidget* list = Window->GetMeasurementList();
+  for (QDockWidget* dock : Window->findChildren<QDockWidget*>())
+    if (dock->windowTitle() == "Measurements")
+      dock->raise();
+  Window->activateWindow();
+  QTest::qWaitForWindowActive(Window.get());
+  list->setCurrentRow(1);
+  list->setFocus();
+  QTest::keyClick(list, Qt::Key_Delete);
+  ASSERT_EQ(Window->GetDistances().size(), 2u) << "one measurement deleted, not all";
+  EXPECT_EQ(Window->GetDistances()[0], d0);
+  EXPECT_EQ(Window->GetDistances()[1], d2);
+  ASSERT_EQ(list->count(), 2);
+  EXPECT_EQ(Window->GetMeasurements()[0].Points, first.Points);
+  EXPECT_EQ(Window->GetMeasurements()[1].Points, last.Points);
+  EXPECT_EQ(Window->GetOverviewLabel(2), nullptr);
+  Window->RenderAll();
+  const QImage after = Window->GetOverviewWidget()->grabFramebuffer();
+  EXPECT_EQ(LabelPixelsNear(after, at[1]), 0) << "its label is gone from the overview";
+  EXPECT_EQ(RedNear(after, Window->OverviewPointOf(0.75 * x0 + 0.25 * x1, ys[1])), 0) << "and its line";
+  EXPECT_GT(RedNear(after, Window->OverviewPointOf(0.75 * x0 + 0.25 * x1, ys[0])), 0) << "the others stay";
+  EXPECT_GT(LabelPixelsNear(after, at[0]), 20);
+  EXPECT_GT(LabelPixelsNear(after, at[2]), 20);
+  const QImage detailAfter = Window->GetDetailWidget()->grabFramebuffer();
+  EXPECT_GT(LabelPixelsNear(detailAfter, DetailPointOf({ { 0.5 * (first.Points[0][0] + first.Points[1][0]),
+    0.5 * (first.Points[0][1] + first.Points[1][1]), 0.5 * (first.Points[0][2] + first.Points[1][2]) } })), 20);
+  EXPECT_EQ(list->currentRow(), 1) << "the next one is selected";
+  // Delete again takes the last; Shift+Delete clears.
+  QTest::keyClick(list, Qt::Key_Delete);
+  EXPECT_EQ(Window->GetDistances(), std::vector<double>{ d0 });
+  QTest::keyClick(list, Qt::Key_Delete, Qt::ShiftModifier);
+  EXPECT_TRUE(Window->GetDistances().empty());
 }
 }
 
