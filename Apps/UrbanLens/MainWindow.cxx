@@ -289,6 +289,7 @@ MainWindow::MainWindow(QWidget* parent)
   this->OverviewWidget->interactor()->SetInteractorStyle(this->Style);
 
   // The overview's measurement labels follow its pan and zoom.
+  this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::LayoutOverview);
   this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceOverviewLabels);
   this->DetailWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceDetailLabels);
   // Every detail frame updates the overview's frustum highlight.
@@ -424,12 +425,19 @@ MainWindow::MainWindow(QWidget* parent)
     if (this->ComputeSolar())
       this->SetColoring(ThematicColors, this->DetailColoring);
   });
-  // Legends: a scalar bar in each view (the overview's on a layer above the panorama).
+  // Legends: a scalar bar in each view (the overview's in a strip beside the panorama).
   this->OverviewWindow->SetNumberOfLayers(2);
-  this->OverviewLegendRenderer->SetLayer(1);
+  // Its own strip beside the panorama (LayoutOverview), cleared to the
+  // panorama's background.
+  this->OverviewLegendRenderer->SetLayer(0);
+  this->OverviewLegendRenderer->SetBackground(0.97, 0.97, 0.97);
   this->OverviewLegendRenderer->InteractiveOff();
   this->OverviewLegendRenderer->AddActor2D(this->OverviewLegend);
   this->OverviewWindow->AddRenderer(this->OverviewLegendRenderer);
+  // Measurement labels over the whole overview, above the panorama.
+  this->OverviewLabelRenderer->SetLayer(1);
+  this->OverviewLabelRenderer->InteractiveOff();
+  this->OverviewWindow->AddRenderer(this->OverviewLabelRenderer);
   this->DetailRenderer->AddActor2D(this->DetailLegend);
   for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
   {
@@ -447,6 +455,11 @@ MainWindow::MainWindow(QWidget* parent)
     bar->SetWidth(0.12);
     bar->SetHeight(0.84);
   }
+  // The overview's legend has a strip of its own (LayoutOverview): the
+  // bar fills it.
+  this->OverviewLegend->SetPosition(0.08, 0.06);
+  this->OverviewLegend->SetWidth(0.84);
+  this->OverviewLegend->SetHeight(0.88);
   this->DetailRenderer->AddActor(this->ThematicActor);
   this->ThematicActor->SetVisibility(false);
 
@@ -1222,7 +1235,7 @@ void MainWindow::ClearMeasurements()
   {
     this->DetailRenderer->RemoveActor2D(m.DetailLabel);
     if (m.OverviewLabel)
-      this->OverviewLegendRenderer->RemoveActor2D(m.OverviewLabel);
+      this->OverviewLabelRenderer->RemoveActor2D(m.OverviewLabel);
   }
   this->Shown.clear();
   this->HavePoint = false;
@@ -1238,7 +1251,7 @@ bool MainWindow::RemoveMeasurement(int index)
   const ShownMeasurement& m = this->Shown[static_cast<std::size_t>(index)];
   this->DetailRenderer->RemoveActor2D(m.DetailLabel);
   if (m.OverviewLabel)
-    this->OverviewLegendRenderer->RemoveActor2D(m.OverviewLabel);
+    this->OverviewLabelRenderer->RemoveActor2D(m.OverviewLabel);
   this->Shown.erase(this->Shown.begin() + index);
   this->RefreshMeasurements();
   // The row below (or the new last one) is the selection: Delete again goes on.
@@ -1303,7 +1316,7 @@ void MainWindow::AddShown(ShownMeasurement m)
     m.OverviewLabel->SetInput(m.Text.toUtf8().constData());
     style(m.OverviewLabel->GetTextProperty());
     m.OverviewLabel->PickableOff();
-    this->OverviewLegendRenderer->AddActor2D(m.OverviewLabel);
+    this->OverviewLabelRenderer->AddActor2D(m.OverviewLabel);
   }
   this->Shown.push_back(m);
   this->RefreshMeasurements();
@@ -1891,4 +1904,22 @@ QString MainWindow::ThematicValueText(const double p[3]) const
   // One decimal more than the legend's labels.
   const double value = v * this->RasterScale;
   return QString("  value %1 %2").arg(value, 0, 'f', this->RasterScale >= 10 ? 1 : 3).arg(this->RasterTitle);
+}
+
+void MainWindow::LayoutOverview()
+{
+  // While the legend is shown it has a strip at the right of the overview
+  // and the panorama fits the rest, so that the legend never covers it.
+  const int* size = this->OverviewWindow->GetSize();
+  const double strip =
+    this->OverviewLegend->GetVisibility() && size[0] > 0 ? std::min(0.3, OverviewLegendWidth / static_cast<double>(size[0])) : 0.0;
+  double* v = this->OverviewRenderer->GetViewport();
+  if (std::fabs(v[2] - (1.0 - strip)) > 1e-12)
+  {
+    this->OverviewRenderer->SetViewport(0, 0, 1.0 - strip, 1);
+    this->Pass->Invalidate();
+  }
+  this->OverviewLegendRenderer->SetDraw(strip > 0);
+  if (strip > 0)
+    this->OverviewLegendRenderer->SetViewport(1.0 - strip, 0, 1, 1);
 }

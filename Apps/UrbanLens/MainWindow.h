@@ -200,6 +200,8 @@ public:
    */
   vtkTextActor* GetDetailLabel(int index);
   static constexpr int LabelOffset = 14;
+  /** Width in screen pixels of the overview's legend strip (while the legend is shown). */
+  static constexpr int OverviewLegendWidth = 120;
   vtkTextActor* GetOverviewLabel(int index);
   ///@}
   /** The measurement list as CSV or GeoJSON (by the extension: .csv, else GeoJSON) in CRS coordinates. */
@@ -300,6 +302,8 @@ private:
   /** The labels' display positions for the views' cameras now (before each frame). */
   void PlaceOverviewLabels();
   void PlaceDetailLabels();
+  /** The overview's renderers: the legend's strip (while shown) and the panorama's part beside it. */
+  void LayoutOverview();
   void UpdateMarkers(const std::vector<std::array<double, 4>>& live = {});
   static std::vector<std::array<double, 4>> SketchOutline(const std::vector<std::array<double, 2>>& pixels);
   void Maximise(int which); // 0 detail, 1 overview, 2 both
@@ -407,6 +411,7 @@ private:
   std::vector<vtkSmartPointer<vtkActor>> PhotoActors;
   vtkNew<vtkActor> ThematicActor;
   vtkNew<vtkRenderer> OverviewLegendRenderer;
+  vtkNew<vtkRenderer> OverviewLabelRenderer;
   vtkNew<vtkScalarBarActor> DetailLegend;
   vtkNew<vtkScalarBarActor> OverviewLegend;
 };

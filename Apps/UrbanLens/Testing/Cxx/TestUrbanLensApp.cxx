@@ -737,12 +737,39 @@ struct Sample
   QPoint At; // the overview widget's point of the pixel
 };
 
+// The gradient's value at point p of façade-table row `row`; false where p
+// is not on that wall or lies within 10 % of a cell of its border.
+bool GradientAt(vtkTable* facades, vtkIdType row, const double p[3], double& value)
+{
+  auto col = [facades](const char* n) { return vtkDataArray::SafeDownCast(facades->GetColumnByName(n)); };
+  double centre[3], right[3], normal[3];
+  col("Centre")->GetTuple(row, centre);
+  col("Right")->GetTuple(row, right);
+  col("Normal")->GetTuple(row, normal);
+  const double w = col("Width")->GetTuple1(row), height = col("Height")->GetTuple1(row),
+               bottom = col("Bottom")->GetTuple1(row);
+  // On the wall (not a roof or the ground seen by its camera).
+  double off = 0;
+  for (int k = 0; k < 3; ++k)
+    off += (p[k] - centre[k]) * normal[k];
+  if (std::fabs(off) > 0.02)
+    return false;
+  const double left[2] = { centre[0] - 0.5 * w * right[0], centre[1] - 0.5 * w * right[1] };
+  const double along = std::hypot(p[0] - left[0], p[1] - left[1]) / w * GradientNX;
+  const double up = (p[2] - bottom) / height * GradientNY;
+  // Clear of the cells' borders.
+  if (along - std::floor(along) < 0.1 || along - std::floor(along) > 0.9 || up - std::floor(up) < 0.1 ||
+    up - std::floor(up) > 0.9 || along >= GradientNX || up >= GradientNY || up < 0)
+    return false;
+  value = GradientValue(row, static_cast<int>(along), static_cast<int>(up));
+  return true;
+}
+
 std::vector<Sample> GradientSamples(vtkTable* facades)
 {
   std::vector<Sample> samples;
   vtkTable* rig = Window->GetNavigation()->GetRig();
   const int h = Window->GetPanoramaPass()->GetHeight();
-  auto col = [facades](const char* n) { return vtkDataArray::SafeDownCast(facades->GetColumnByName(n)); };
   for (vtkIdType c = 0; c < rig->GetNumberOfRows(); ++c)
   {
     const double x0 = rig->GetValueByName(c, "ViewportX0").ToDouble(), x1 = rig->GetValueByName(c, "ViewportX1").ToDouble();
@@ -757,26 +784,8 @@ std::vector<Sample> GradientSamples(vtkTable* facades)
         if (!PixelAt(q, s.Px, s.Py) || !Window->GetNavigation()->Pick(s.Px, s.Py, s.Point, n, &cam) || cam != c)
           continue;
         s.Row = static_cast<vtkIdType>(rig->GetValueByName(c, "FacadeRow").ToDouble());
-        double centre[3], right[3], normal[3];
-        col("Centre")->GetTuple(s.Row, centre);
-        col("Right")->GetTuple(s.Row, right);
-        col("Normal")->GetTuple(s.Row, normal);
-        const double w = col("Width")->GetTuple1(s.Row), height = col("Height")->GetTuple1(s.Row),
-                     bottom = col("Bottom")->GetTuple1(s.Row);
-        // On the wall (not a roof or the ground seen by its camera).
-        double off = 0;
-        for (int k = 0; k < 3; ++k)
-          off += (s.Point[k] - centre[k]) * normal[k];
-        if (std::fabs(off) > 0.02)
+        if (!GradientAt(facades, s.Row, s.Point, s.Value))
           continue;
-        const double left[2] = { centre[0] - 0.5 * w * right[0], centre[1] - 0.5 * w * right[1] };
-        const double along = std::hypot(s.Point[0] - left[0], s.Point[1] - left[1]) / w * GradientNX;
-        const double up = (s.Point[2] - bottom) / height * GradientNY;
-        // Clear of the cells' borders.
-        if (along - std::floor(along) < 0.1 || along - std::floor(along) > 0.9 || up - std::floor(up) < 0.1 ||
-          up - std::floor(up) > 0.9 || along >= GradientNX || up >= GradientNY || up < 0)
-          continue;
-        s.Value = GradientValue(s.Row, static_cast<int>(along), static_cast<int>(up));
         samples.push_back(s);
       }
   }
@@ -955,8 +964,10 @@ TEST_F(AppGradient, ReadoutShowsTheValueUnderTheMouseInBothViews)
   QWidget* dw = Window->GetDetailWidget();
   const int hd = Window->GetDetailWidget()->renderWindow()->GetSize()[1];
   const double ratio = dw->devicePixelRatioF();
+  // The app's own picking (a cell picker of tolerance 0.0005): near a
+  // silhouette it may pick the edge of the façade in front.
   vtkNew<vtkCellPicker> picker;
-  picker->SetTolerance(0);
+  picker->SetTolerance(0.0005);
   int detail = 0;
   for (const Sample& s : this->Samples)
   {
@@ -969,10 +980,11 @@ TEST_F(AppGradient, ReadoutShowsTheValueUnderTheMouseInBothViews)
       continue;
     double hit[3];
     picker->GetPickPosition(hit);
-    if (vtkMath::Distance2BetweenPoints(hit, s.Point) > 0.05 * 0.05)
-      continue; // hidden in the detail view
+    double expected;
+    if (vtkMath::Distance2BetweenPoints(hit, s.Point) > 0.05 * 0.05 || !GradientAt(this->Facades, s.Row, hit, expected))
+      continue; // hidden in the detail view, or the point seen there is near a border
     Send(dw, QEvent::MouseMove, q, Qt::NoButton, Qt::NoButton);
-    EXPECT_EQ(ReadoutValue(), s.Value) << Window->GetReadout()->text().toStdString();
+    EXPECT_EQ(ReadoutValue(), expected) << Window->GetReadout()->text().toStdString();
     ++detail;
   }
   EXPECT_GE(detail, 3) << "sample points seen by the detail camera";
@@ -2198,6 +2210,83 @@ TEST_F(AppMeasure, LabelsInBothViewsAndDeleteOfTheSelectedOne)
   EXPECT_EQ(Window->GetDistances(), std::vector<double>{ d0 });
   QTest::keyClick(list, Qt::Key_Delete, Qt::ShiftModifier);
   EXPECT_TRUE(Window->GetDistances().empty());
+}
+}
+
+
+namespace
+{
+// The overview's legend stands beside the panorama: the panorama's last
+// columns show on screen what the pass drew there (not the legend), and
+// the legend's bar is drawn right of the panorama's right edge.
+TEST(AppLegend, BesideThePanoramaNotOverIt)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml"));
+  ASSERT_TRUE(Window->ComputeSolar(1.0));
+  Window->SetColorMap("inferno");
+  Window->SetThematicRangeAuto();
+  Window->SetColoring(MainWindow::ThematicColors, MainWindow::SurfaceColors);
+  Window->GetPanoramaPass()->ResetDisplay();
+  Window->RenderAll();
+  const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
+  const int W = Window->GetPanoramaPass()->GetWidth(), H = Window->GetPanoramaPass()->GetHeight();
+  // A grid over the whole panorama (every 6th pixel both ways): where the
+  // pass drew a façade in a uniform 5 x 5 neighbourhood, the screen shows
+  // that colour, i.e. no legend (or anything else) covers it.
+  Window->GetOverviewWidget()->makeCurrent();
+  vtkNew<vtkImageData> drawn;
+  ASSERT_TRUE(Window->GetPanoramaPass()->ReadBack(
+    vtkOpenGLRenderWindow::SafeDownCast(Window->GetOverviewWidget()->renderWindow()), drawn));
+  vtkDataArray* color = drawn->GetPointData()->GetArray("Color");
+  auto at = [&](int x, int y, int k) { return static_cast<int>(color->GetComponent(static_cast<vtkIdType>(y) * W + x, k)); };
+  int compared = 0, same = 0, rightmost = 0;
+  for (int py = 3; py < H - 3; py += 6)
+    for (int px = 3; px < W - 3; px += 6)
+    {
+      double p[3], n[3];
+      if (!Window->GetNavigation()->Pick(px + 0.5, py + 0.5, p, n))
+        continue;
+      bool uniform = true;
+      for (int dy = -2; dy <= 2 && uniform; ++dy)
+        for (int dx = -2; dx <= 2 && uniform; ++dx)
+          for (int k = 0; k < 3; ++k)
+            uniform = uniform && at(px + dx, py + dy, k) == at(px, py, k);
+      if (!uniform)
+        continue;
+      const QPoint q = Window->OverviewPointOf(px + 0.5, py + 0.5);
+      ASSERT_TRUE(img.rect().contains(q));
+      const QRgb c = img.pixel(q);
+      ++compared;
+      const bool ok = std::abs(qRed(c) - at(px, py, 0)) <= 8 && std::abs(qGreen(c) - at(px, py, 1)) <= 8 &&
+        std::abs(qBlue(c) - at(px, py, 2)) <= 8;
+      same += ok;
+      rightmost = ok ? std::max(rightmost, px) : rightmost;
+    }
+  ASSERT_GT(compared, 500);
+  EXPECT_EQ(same, compared) << "panorama pixels covered on screen";
+  EXPECT_GT(rightmost, W - 12) << "the panorama's right end is visible";
+  // The legend: the colour map's colours right of the panorama.
+  unsigned char table[1024];
+  ASSERT_TRUE(vtkThematicColorMap::GetTable("inferno", table));
+  const int right = Window->OverviewPointOf(W, H / 2.0).x();
+  int legend = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = right + 1; x < img.width(); ++x)
+    {
+      const QRgb c = img.pixel(x, y);
+      if (std::max({ qRed(c), qGreen(c), qBlue(c) }) - std::min({ qRed(c), qGreen(c), qBlue(c) }) < 40)
+        continue; // the background, text and greys
+      for (int e = 0; e < 256; ++e)
+        if (std::abs(qRed(c) - table[4 * e]) <= 3 && std::abs(qGreen(c) - table[4 * e + 1]) <= 3 &&
+          std::abs(qBlue(c) - table[4 * e + 2]) <= 3)
+        {
+          ++legend;
+          break;
+        }
+    }
+  EXPECT_GT(legend, 1000) << "the legend's bar is drawn beside the panorama";
+  EXPECT_LT(right, img.width() - 100) << "room for the legend";
+  Window->SetColoring(MainWindow::SurfaceColors, MainWindow::SurfaceColors);
 }
 }
 
