@@ -16,3 +16,8 @@ urbanlens_gtest(TestViewObstruction)
 add_executable(TestViewHistory TestViewHistory.cxx)
 target_link_libraries(TestViewHistory PRIVATE UrbanLens::Interaction GTest::gtest_main)
 urbanlens_gtest(TestViewHistory)
+
+# Geometry only: no display.
+add_executable(TestMeasurementSnap TestMeasurementSnap.cxx)
+target_link_libraries(TestMeasurementSnap PRIVATE UrbanLens::Interaction VTK::RenderingCore GTest::gtest_main)
+urbanlens_gtest(TestMeasurementSnap)

@@ -190,6 +190,43 @@ TEST_F(Fixture, DistanceAndAreaMeasurements)
   EXPECT_NEAR(area, 20 * 10 * s * s, 1e-9);
 }
 
+// PixelOf against the G-buffer's own array: the point of a façade pixel
+// gives back that pixel's centre (or a pixel holding the very same point);
+// a point 1 m in front of the wall is shown nowhere.
+TEST_F(Fixture, PixelOfIsTheReverseOfThePositionArray)
+{
+  vtkImageData* g = this->Panorama->GetOutput();
+  int dims[3];
+  g->GetDimensions(dims);
+  vtkDataArray* pos = g->GetPointData()->GetArray("WorldPosition");
+  vtkDataArray* cam = g->GetPointData()->GetArray("CameraId");
+  int checked = 0;
+  for (int j = 3; j < dims[1]; j += 37)
+    for (int i = 5; i < dims[0]; i += 53)
+    {
+      const vtkIdType id = static_cast<vtkIdType>(j) * dims[0] + i;
+      if (cam->GetTuple1(id) < 0)
+        continue;
+      double p[3];
+      pos->GetTuple(id, p);
+      double px, py;
+      ASSERT_TRUE(this->Nav->PixelOf(p, px, py));
+      const vtkIdType found = static_cast<vtkIdType>(std::floor(py)) * dims[0] + static_cast<vtkIdType>(std::floor(px));
+      double q[3];
+      pos->GetTuple(found, q);
+      EXPECT_TRUE(found == id || (q[0] == p[0] && q[1] == p[1] && q[2] == p[2])) << i << " " << j;
+      EXPECT_EQ(px - std::floor(px), 0.5);
+      ++checked;
+      // In front of the wall by 1 m (its camera looks against the normal).
+      double n[3];
+      vtkDataArray::SafeDownCast(this->Rig->GetOutput()->GetColumnByName("Direction"))
+        ->GetTuple(static_cast<vtkIdType>(cam->GetTuple1(id)), n);
+      const double off[3] = { p[0] - n[0], p[1] - n[1], p[2] - n[2] };
+      EXPECT_FALSE(this->Nav->PixelOf(off, px, py, 0.1)) << i << " " << j;
+    }
+  EXPECT_GT(checked, 20);
+}
+
 TEST(BookmarkStore, RoundTripThroughTheFile)
 {
   vtkNew<vtkBookmarkStore> store;
