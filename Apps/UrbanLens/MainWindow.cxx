@@ -90,8 +90,13 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
+#include <QHBoxLayout>
+#include <QVBoxLayout>
 
 #include <algorithm>
+#include <functional>
 #include <chrono>
 #include <limits>
 #include <cmath>
@@ -119,6 +124,25 @@ vtkSmartPointer<vtkPolyData> CellsWith(vtkPolyData* all, const char* name, int v
   g->SetInputConnection(t->GetOutputPort());
   g->Update();
   return g->GetOutput();
+}
+
+// The cells of building `building` of the triangulated model whose SurfaceId
+// `keep` accepts (the model's own cells: threshold's output loses the
+// string ids).
+vtkSmartPointer<vtkPolyData> SurfacesWhere(
+  vtkPolyData* model, int building, const std::function<bool(const std::string&)>& keep)
+{
+  auto* surface = vtkStringArray::SafeDownCast(model->GetCellData()->GetAbstractArray("SurfaceId"));
+  vtkDataArray* buildings = model->GetCellData()->GetArray("BuildingIndex");
+  vtkNew<vtkPolyData> marked;
+  marked->ShallowCopy(model);
+  vtkNew<vtkIntArray> mask;
+  mask->SetName("Kept");
+  mask->SetNumberOfValues(model->GetNumberOfCells());
+  for (vtkIdType c = 0; c < model->GetNumberOfCells(); ++c)
+    mask->SetValue(c, surface && buildings && static_cast<int>(buildings->GetTuple1(c)) == building && keep(surface->GetValue(c)));
+  marked->GetCellData()->AddArray(mask);
+  return CellsWith(marked, "Kept", 1, false);
 }
 }
 
@@ -318,6 +342,48 @@ MainWindow::MainWindow(QWidget* parent)
   this->addDockWidget(Qt::LeftDockWidgetArea, idock);
   this->tabifyDockWidget(mdock, idock);
   mdock->raise();
+  // Objects: the shown building's tree, with hide / isolate.
+  auto* objects = new QWidget(this);
+  auto* olayout = new QVBoxLayout(objects);
+  olayout->setContentsMargins(0, 0, 0, 0);
+  this->ObjectTree = new QTreeWidget(objects);
+  this->ObjectTree->setObjectName("ObjectTree");
+  this->ObjectTree->setHeaderHidden(true);
+  olayout->addWidget(this->ObjectTree);
+  auto* obuttons = new QHBoxLayout();
+  auto* isolate = new QPushButton("Isolate", objects);
+  auto* hide = new QPushButton("Hide", objects);
+  auto* showAll = new QPushButton("Show all", objects);
+  isolate->setObjectName("IsolateObject");
+  hide->setObjectName("HideObject");
+  showAll->setObjectName("ShowAllObjects");
+  for (QPushButton* b : { isolate, hide, showAll })
+    obuttons->addWidget(b);
+  olayout->addLayout(obuttons);
+  auto* odock = new QDockWidget("Objects", this);
+  odock->setObjectName("ObjectsDock");
+  odock->setWidget(objects);
+  this->addDockWidget(Qt::LeftDockWidgetArea, odock);
+  this->tabifyDockWidget(idock, odock);
+  mdock->raise();
+  auto current = [this]() {
+    QTreeWidgetItem* item = this->ObjectTree->currentItem();
+    return item ? item->data(0, Qt::UserRole).toInt() : -1;
+  };
+  connect(this->ObjectTree, &QTreeWidget::currentItemChanged, this, [this, current]() { this->SelectObject(current()); });
+  connect(isolate, &QPushButton::clicked, this, [this, current]() { this->IsolateObject(current()); });
+  connect(hide, &QPushButton::clicked, this, [this, current]() { this->HideObject(current()); });
+  connect(showAll, &QPushButton::clicked, this, [this]() { this->ShowAllObjects(); });
+  // The selected object's surfaces drawn over the building in a highlight colour.
+  this->HighlightActor->SetMapper(this->HighlightMapper);
+  this->HighlightMapper->ScalarVisibilityOff();
+  this->HighlightMapper->SetResolveCoincidentTopologyToPolygonOffset();
+  this->HighlightMapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -2);
+  this->HighlightActor->GetProperty()->SetColor(1.0, 0.8, 0.0);
+  this->HighlightActor->GetProperty()->SetLighting(false);
+  this->HighlightActor->PickableOff();
+  this->HighlightActor->SetVisibility(false);
+  this->DetailRenderer->AddActor(this->HighlightActor);
   auto* settings = new QWidget(this);
   auto* form = new QFormLayout(settings);
   this->SizeBox = new QSpinBox(settings);
@@ -713,8 +779,8 @@ void MainWindow::SetHoverCamFill(double fill)
 // (HoverCam) or fully transparent.
 void MainWindow::ShowSeeThrough()
 {
-  this->SeeThroughActor->SetVisibility(
-    !this->SeeThrough.empty() && !this->SeeThroughHidden && this->SeeThroughActor->GetProperty()->GetOpacity() > 0);
+  this->SeeThroughActor->SetVisibility(!this->SeeThrough.empty() && !this->SeeThroughHidden &&
+    this->SeeThroughActor->GetProperty()->GetOpacity() > 0 && this->IsolatedSurfaces.empty());
 }
 
 bool MainWindow::AreSeeThroughNeighboursDrawn() const
@@ -939,6 +1005,11 @@ bool MainWindow::SelectBuilding(int index)
   // (X3DMaterial where the file has one, the surface type's colour elsewhere).
   selected->GetCellData()->AddArray(vtkPanoramaAppearance::NewAppearanceColors(selected));
   this->SelectedMapper->SetInputData(selected);
+  this->SelectedAll = selected;
+  this->HiddenSurfaces.clear();
+  this->IsolatedSurfaces.clear();
+  this->NeighbourActor->SetVisibility(true);
+  this->FillObjectTree();
   this->SeeThrough.clear();
   this->SeeThroughActor->SetVisibility(false);
   this->Neighbours = CellsWith(all, "BuildingIndex", index, true);
@@ -1745,7 +1816,9 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
   }
   if (detail == ThematicColors)
     this->BuildDetailThematic();
-  this->ThematicActor->SetVisibility(detail == ThematicColors);
+  // The atlas covers the whole building: not while objects are hidden or isolated.
+  this->ThematicActor->SetVisibility(
+    detail == ThematicColors && this->HiddenSurfaces.empty() && this->IsolatedSurfaces.empty());
   this->DetailLegend->SetLookupTable(lut);
   this->DetailLegend->SetTitle(this->RasterTitle.toUtf8().constData());
   this->DetailLegend->SetVisibility(detail == ThematicColors);
@@ -1922,4 +1995,119 @@ void MainWindow::LayoutOverview()
   this->OverviewLegendRenderer->SetDraw(strip > 0);
   if (strip > 0)
     this->OverviewLegendRenderer->SetViewport(1.0 - strip, 0, 1, 1);
+}
+
+void MainWindow::FillObjectTree()
+{
+  const QSignalBlocker block(this->ObjectTree);
+  this->ObjectTree->clear();
+  this->HighlightActor->SetVisibility(false);
+  if (!this->Objects->Build(this->Reader->GetOutput(), this->Building))
+    return;
+  const auto& nodes = this->Objects->GetNodes();
+  std::vector<QTreeWidgetItem*> items(nodes.size(), nullptr);
+  // Parents come before their children except openings, which may name a
+  // later wall: two passes.
+  std::vector<int> order;
+  for (int n = 0; n < static_cast<int>(nodes.size()); ++n)
+    if (nodes[n].Kind != vtkCityObjectTree::Opening)
+      order.push_back(n);
+  for (int n = 0; n < static_cast<int>(nodes.size()); ++n)
+    if (nodes[n].Kind == vtkCityObjectTree::Opening)
+      order.push_back(n);
+  for (int n : order)
+  {
+    const auto& node = nodes[n];
+    const QString id = QString::fromStdString(node.Id);
+    const QString label = node.Kind == vtkCityObjectTree::Building ? "Building " + id
+      : node.Kind == vtkCityObjectTree::Part                       ? "Part " + id
+                                                                    : QString::fromStdString(node.Type) + " " + id;
+    QTreeWidgetItem* item = node.Parent < 0 ? new QTreeWidgetItem(this->ObjectTree) : new QTreeWidgetItem(items[node.Parent]);
+    item->setText(0, label);
+    item->setData(0, Qt::UserRole, n);
+    items[n] = item;
+  }
+  this->ObjectTree->expandToDepth(1);
+}
+
+bool MainWindow::SelectObject(int node)
+{
+  const auto& nodes = this->Objects->GetNodes();
+  if (node < 0 || node >= static_cast<int>(nodes.size()) || !this->SelectedAll)
+  {
+    this->HighlightActor->SetVisibility(false);
+    return false;
+  }
+  const auto ids = this->Objects->GetSurfaceIds(node);
+  const std::set<std::string> lit(ids.begin(), ids.end());
+  this->HighlightMapper->SetInputData(SurfacesWhere(
+    this->Triangulator->GetOutput(), this->Building, [&lit](const std::string& id) { return lit.count(id) > 0; }));
+  this->HighlightActor->SetVisibility(true);
+  // The tree shows the selection too (when called from elsewhere).
+  for (QTreeWidgetItemIterator it(this->ObjectTree); *it; ++it)
+    if ((*it)->data(0, Qt::UserRole).toInt() == node && this->ObjectTree->currentItem() != *it)
+    {
+      const QSignalBlocker block(this->ObjectTree);
+      this->ObjectTree->setCurrentItem(*it);
+    }
+  vtkCityObjectInfo::Surface surface;
+  const auto& n = nodes[static_cast<std::size_t>(node)];
+  if ((n.Kind == vtkCityObjectTree::Surface || n.Kind == vtkCityObjectTree::Opening) &&
+    vtkCityObjectInfo::DescribeSurface(this->Reader->GetOutput(), this->Building, n.Id, surface))
+    this->Identification->ShowSurface(surface,
+      vtkCityObjectInfo::GetBuildingAttributes(this->Reader->GetOutput()->GetFieldData(), this->Building),
+      "(selected in Objects)");
+  else
+    this->Identification->ClearSurface();
+  this->DetailWindow->Render();
+  return true;
+}
+
+void MainWindow::HideObject(int node)
+{
+  const auto ids = this->Objects->GetSurfaceIds(node);
+  this->HiddenSurfaces.insert(ids.begin(), ids.end());
+  this->ApplyObjectVisibility();
+}
+
+void MainWindow::IsolateObject(int node)
+{
+  const auto ids = this->Objects->GetSurfaceIds(node);
+  if (ids.empty())
+    return;
+  this->IsolatedSurfaces = { ids.begin(), ids.end() };
+  this->ApplyObjectVisibility();
+}
+
+void MainWindow::ShowAllObjects()
+{
+  this->HiddenSurfaces.clear();
+  this->IsolatedSurfaces.clear();
+  this->ApplyObjectVisibility();
+}
+
+vtkPolyData* MainWindow::GetDetailBuilding()
+{
+  return this->SelectedMapper->GetInput();
+}
+
+void MainWindow::ApplyObjectVisibility()
+{
+  if (!this->SelectedAll)
+    return;
+  vtkSmartPointer<vtkPolyData> shown = this->SelectedAll;
+  if (!this->IsolatedSurfaces.empty() || !this->HiddenSurfaces.empty())
+  {
+    shown = SurfacesWhere(this->Triangulator->GetOutput(), this->Building, [this](const std::string& id) {
+      return (this->IsolatedSurfaces.empty() || this->IsolatedSurfaces.count(id)) && !this->HiddenSurfaces.count(id);
+    });
+    shown->GetCellData()->AddArray(vtkPanoramaAppearance::NewAppearanceColors(shown));
+  }
+  this->SelectedMapper->SetInputData(shown);
+  // Isolated: the object alone, without the neighbours.
+  this->NeighbourActor->SetVisibility(this->IsolatedSurfaces.empty());
+  this->ShowSeeThrough();
+  this->BuildDetailPhotos();
+  this->SetColoring(this->OverviewColoring, this->DetailColoring);
+  this->DetailWindow->Render();
 }

@@ -7,6 +7,7 @@
 #include "vtkCellPicker.h"
 #include "vtkMeasurementWriter.h"
 #include "vtkMeasurementSnap.h"
+#include "vtkCityObjectTree.h"
 #include "vtkFacadeRasters.h"
 #include "vtkScalarBarActor.h"
 #include "vtkNew.h"
@@ -22,6 +23,7 @@
 #include <QTimer>
 
 #include <array>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,7 @@ class ErrorReporter;
 class QLabel;
 class QProgressBar;
 class QListWidget;
+class QTreeWidget;
 class QSpinBox;
 class QDoubleSpinBox;
 class QVTKOpenGLNativeWidget;
@@ -90,6 +93,27 @@ public:
   ErrorReporter* GetErrorReporter() { return this->Errors; }
   /** The File > Open Recent entries, newest first. */
   QStringList GetRecentFiles() const;
+  ///@{
+  /**
+   * The Objects panel: the shown building's tree (building › parts ›
+   * surfaces › openings, vtkCityObjectTree). Selecting a node highlights
+   * its surfaces in the detail view and shows a surface in the Identify
+   * panel; Hide leaves its surfaces out of the detail view, Isolate shows
+   * only them (no neighbours), Show all undoes both. Node numbers are the
+   * tree's (GetObjects()->GetNodes()).
+   */
+  QTreeWidget* GetObjectTree() { return this->ObjectTree; }
+  vtkCityObjectTree* GetObjects() { return this->Objects; }
+  bool SelectObject(int node);
+  void HideObject(int node);
+  void IsolateObject(int node);
+  void ShowAllObjects();
+  /** The selected building's triangles drawn in the detail view now. */
+  vtkPolyData* GetDetailBuilding();
+  vtkActor* GetHighlightActor() { return this->HighlightActor; }
+  vtkActor* GetNeighbourActor() { return this->NeighbourActor; }
+  ///@}
+
   /** The status bar's permanent readout (coordinates, ids under the mouse). */
   QLabel* GetReadout() { return this->Status; }
   QAction* GetModeAction(Mode mode) { return this->ModeActions[mode]; }
@@ -308,6 +332,8 @@ private:
   static std::vector<std::array<double, 4>> SketchOutline(const std::vector<std::array<double, 2>>& pixels);
   void Maximise(int which); // 0 detail, 1 overview, 2 both
   void BuildDetailPhotos();
+  void FillObjectTree();
+  void ApplyObjectVisibility();
   void BuildDetailThematic();
   /** "  value 123.4 kWh/m²/yr" for local point p where thematic colours are shown, else empty. */
   QString ThematicValueText(const double p[3]) const;
@@ -410,6 +436,12 @@ private:
   bool SolarCancelled = false;
   std::vector<vtkSmartPointer<vtkActor>> PhotoActors;
   vtkNew<vtkActor> ThematicActor;
+  vtkNew<vtkCityObjectTree> Objects;
+  QTreeWidget* ObjectTree;
+  vtkSmartPointer<vtkPolyData> SelectedAll; // the building's triangles, all of them
+  std::set<std::string> HiddenSurfaces, IsolatedSurfaces;
+  vtkNew<vtkPolyDataMapper> HighlightMapper;
+  vtkNew<vtkActor> HighlightActor;
   vtkNew<vtkRenderer> OverviewLegendRenderer;
   vtkNew<vtkRenderer> OverviewLabelRenderer;
   vtkNew<vtkScalarBarActor> DetailLegend;

@@ -7,6 +7,7 @@ set(classes
   vtkUrbanLensImageReader
   vtkUrbanLensLocalFrame
   vtkCityObjectInfo
+  vtkCityObjectTree
   vtkMeasurementWriter
   vtkBuildingPartitioner
   vtkPanoramaTileWriter)

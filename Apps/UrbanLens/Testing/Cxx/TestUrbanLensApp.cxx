@@ -49,6 +49,9 @@
 #include "vtkLookupTable.h"
 #include "vtkTextActor.h"
 #include <QListWidget>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
+#include "vtkMapper.h"
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -2287,6 +2290,172 @@ TEST(AppLegend, BesideThePanoramaNotOverIt)
   EXPECT_GT(legend, 1000) << "the legend's bar is drawn beside the panorama";
   EXPECT_LT(right, img.width() - 100) << "room for the legend";
   Window->SetColoring(MainWindow::SurfaceColors, MainWindow::SurfaceColors);
+}
+}
+
+
+namespace
+{
+// ---- The Objects panel, on the LoD3 sample: its tree against the CityGML
+// text, and select / hide / isolate against an independent triangulation.
+std::string FileText(const QString& file)
+{
+  QFile f(file);
+  f.open(QIODevice::ReadOnly);
+  return f.readAll().toStdString();
+}
+
+int Elements(const std::string& text, const std::string& element)
+{
+  int n = 0;
+  for (std::size_t at = text.find(element); at != std::string::npos; at = text.find(element, at + 1))
+    n += text[at + element.size()] == ' ' || text[at + element.size()] == '>';
+  return n;
+}
+
+QTreeWidgetItem* ItemStarting(QTreeWidget* tree, const QString& prefix, int skip = 0)
+{
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+    if ((*it)->text(0).startsWith(prefix) && skip-- == 0)
+      return *it;
+  return nullptr;
+}
+
+// Triangles of the oracle's building 0 whose SurfaceId is in `ids` (all when empty).
+vtkIdType Triangles(vtkPolyData* t, const std::set<std::string>& ids)
+{
+  auto* s = vtkStringArray::SafeDownCast(t->GetCellData()->GetAbstractArray("SurfaceId"));
+  vtkDataArray* b = t->GetCellData()->GetArray("BuildingIndex");
+  vtkIdType n = 0;
+  for (vtkIdType c = 0; c < t->GetNumberOfCells(); ++c)
+    n += b->GetTuple1(c) == 0 && (ids.empty() || ids.count(s->GetValue(c)));
+  return n;
+}
+
+// Total area and bounds of the triangles of `t` (of building 0 with SurfaceId
+// in `ids` where given): what the drawn pieces are compared by, as they lose
+// the string ids.
+std::array<double, 7> AreaAndBounds(vtkPolyData* t, const std::set<std::string>* ids = nullptr)
+{
+  auto* s = vtkStringArray::SafeDownCast(t->GetCellData()->GetAbstractArray("SurfaceId"));
+  vtkDataArray* b = t->GetCellData()->GetArray("BuildingIndex");
+  std::array<double, 7> r{ { 0, 1e30, -1e30, 1e30, -1e30, 1e30, -1e30 } };
+  for (vtkIdType c = 0; c < t->GetNumberOfCells(); ++c)
+  {
+    if (ids && (b->GetTuple1(c) != 0 || !ids->count(s->GetValue(c))))
+      continue;
+    vtkIdType n;
+    const vtkIdType* p;
+    t->GetCellPoints(c, n, p);
+    double a[3], bb[3], cc[3];
+    t->GetPoint(p[0], a);
+    t->GetPoint(p[1], bb);
+    t->GetPoint(p[2], cc);
+    const double u[3] = { bb[0] - a[0], bb[1] - a[1], bb[2] - a[2] }, v[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
+    double x[3];
+    vtkMath::Cross(u, v, x);
+    r[0] += 0.5 * vtkMath::Norm(x);
+    for (const double* q : { a, bb, cc })
+      for (int k = 0; k < 3; ++k)
+      {
+        r[1 + 2 * k] = std::min(r[1 + 2 * k], q[k]);
+        r[2 + 2 * k] = std::max(r[2 + 2 * k], q[k]);
+      }
+  }
+  return r;
+}
+
+void ExpectSameTriangles(const std::array<double, 7>& a, const std::array<double, 7>& b, const char* what)
+{
+  for (int k = 0; k < 7; ++k)
+    EXPECT_NEAR(a[k], b[k], 1e-4) << what << " [" << k << "]";
+}
+
+TEST(AppObjects, TreeSelectHideAndIsolate)
+{
+  const QString file = QString(URBANLENS_DATA_DIR) + "/Building_LOD3-EPSG25832.gml";
+  ASSERT_TRUE(Window->OpenFile(file));
+  const std::string text = FileText(file);
+  QTreeWidget* tree = Window->GetObjectTree();
+  ASSERT_EQ(tree->topLevelItemCount(), 1);
+  EXPECT_TRUE(tree->topLevelItem(0)->text(0).startsWith("Building "));
+  // One item per thematic surface and opening of the file.
+  std::map<std::string, int> kinds;
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+    ++kinds[(*it)->text(0).section(' ', 0, 0).toStdString()];
+  EXPECT_EQ(kinds["Wall"], Elements(text, "<bldg:WallSurface"));
+  EXPECT_EQ(kinds["Roof"], Elements(text, "<bldg:RoofSurface"));
+  EXPECT_EQ(kinds["Ground"], Elements(text, "<bldg:GroundSurface"));
+  EXPECT_EQ(kinds["Window"], Elements(text, "<bldg:Window"));
+  EXPECT_EQ(kinds["Door"], Elements(text, "<bldg:Door"));
+  // The first window of the text, under the first wall (the file nests it there).
+  const std::string tag = "<bldg:Window gml:id=\"";
+  const std::size_t q = text.find(tag) + tag.size();
+  const std::string windowId = text.substr(q, text.find('"', q) - q);
+  QTreeWidgetItem* window = ItemStarting(tree, QString::fromStdString("Window " + windowId));
+  ASSERT_TRUE(window);
+  ASSERT_TRUE(window->parent());
+  EXPECT_EQ(window->parent(), ItemStarting(tree, "Wall ")) << "under the first wall";
+  Surfaces oracle(file);
+  vtkPolyData* all = oracle.Triangles->GetOutput();
+  const vtkIdType total = Triangles(all, {});
+  EXPECT_EQ(Window->GetDetailBuilding()->GetNumberOfCells(), total);
+
+  // Select: the window highlighted (its triangles), and identified.
+  tree->setCurrentItem(window);
+  ASSERT_TRUE(Window->GetHighlightActor()->GetVisibility());
+  vtkPolyData* lit = vtkPolyData::SafeDownCast(Window->GetHighlightActor()->GetMapper()->GetInput());
+  ASSERT_TRUE(lit);
+  EXPECT_EQ(lit->GetNumberOfCells(), Triangles(all, { windowId }));
+  const std::set<std::string> windowOnly{ windowId };
+  ExpectSameTriangles(AreaAndBounds(lit), AreaAndBounds(all, &windowOnly), "the highlight is the window");
+  EXPECT_EQ(Window->GetIdentifyPanel()->ValueOf("gml:id").toStdString(), windowId);
+  EXPECT_EQ(Window->GetIdentifyPanel()->ValueOf("type"), "Window");
+  Window->RenderAll();
+  const QImage img = Window->GetDetailWidget()->grabFramebuffer();
+  long yellow = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x)
+    {
+      const QRgb c = img.pixel(x, y);
+      yellow += qRed(c) > 240 && qGreen(c) > 190 && qGreen(c) < 220 && qBlue(c) < 20;
+    }
+  EXPECT_GT(yellow, 50) << "the highlight is drawn";
+
+  // Hide the first wall: it and its openings leave the detail view.
+  QTreeWidgetItem* wall = ItemStarting(tree, "Wall ");
+  std::set<std::string> wallAndOpenings{ wall->text(0).section(' ', 1).toStdString() };
+  for (int c = 0; c < wall->childCount(); ++c)
+    wallAndOpenings.insert(wall->child(c)->text(0).section(' ', 1).toStdString());
+  EXPECT_EQ(wallAndOpenings.size(), 3u) << "the wall and its two windows";
+  tree->setCurrentItem(wall);
+  QTest::mouseClick(Window->findChild<QPushButton*>("HideObject"), Qt::LeftButton);
+  vtkPolyData* shown = Window->GetDetailBuilding();
+  EXPECT_EQ(shown->GetNumberOfCells(), total - Triangles(all, wallAndOpenings));
+  std::set<std::string> others;
+  {
+    auto* ids = vtkStringArray::SafeDownCast(all->GetCellData()->GetAbstractArray("SurfaceId"));
+    for (vtkIdType c = 0; c < all->GetNumberOfCells(); ++c)
+      if (!wallAndOpenings.count(ids->GetValue(c)))
+        others.insert(ids->GetValue(c));
+  }
+  const double hiddenArea = AreaAndBounds(all, &wallAndOpenings)[0];
+  EXPECT_GT(hiddenArea, 1.0);
+  EXPECT_NEAR(AreaAndBounds(shown)[0], AreaAndBounds(all, &others)[0], 1e-3) << "all but the wall and its windows";
+  // Isolate the door: only its triangles, no neighbours.
+  const std::string doorTag = "<bldg:Door gml:id=\"";
+  const std::size_t d = text.find(doorTag) + doorTag.size();
+  const std::string doorId = text.substr(d, text.find('"', d) - d);
+  tree->setCurrentItem(ItemStarting(tree, QString::fromStdString("Door " + doorId)));
+  QTest::mouseClick(Window->findChild<QPushButton*>("IsolateObject"), Qt::LeftButton);
+  const std::set<std::string> doorOnly{ doorId };
+  ExpectSameTriangles(AreaAndBounds(Window->GetDetailBuilding()), AreaAndBounds(all, &doorOnly), "the door alone");
+  EXPECT_EQ(Window->GetDetailBuilding()->GetNumberOfCells(), Triangles(all, { doorId }));
+  EXPECT_FALSE(Window->GetNeighbourActor()->GetVisibility());
+  // Show all: the whole building and the neighbours again.
+  QTest::mouseClick(Window->findChild<QPushButton*>("ShowAllObjects"), Qt::LeftButton);
+  EXPECT_EQ(Window->GetDetailBuilding()->GetNumberOfCells(), total);
+  EXPECT_TRUE(Window->GetNeighbourActor()->GetVisibility());
 }
 }
 

@@ -19,3 +19,8 @@ target_compile_definitions(TestCityJSONBuildingReader PRIVATE
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 urbanlens_gtest(TestCityJSONBuildingReader)
 target_include_directories(TestCityJSONBuildingReader PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
+
+add_executable(TestCityObjectTree TestCityObjectTree.cxx)
+target_link_libraries(TestCityObjectTree PRIVATE UrbanLens::IO GTest::gtest_main)
+target_compile_definitions(TestCityObjectTree PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
+urbanlens_gtest(TestCityObjectTree)
