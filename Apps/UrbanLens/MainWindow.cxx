@@ -12,6 +12,8 @@
 #include "vtkBookmarkStore.h"
 #include "vtkCamera.h"
 #include "vtkCameraHabits.h"
+#include "vtkCallbackCommand.h"
+#include "vtkTextActor.h"
 #include "vtkCellArray.h"
 #include "vtkPoints.h"
 #include "vtkPolyDataMapper.h"
@@ -63,7 +65,10 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QProgressBar>
+#include <QCheckBox>
 #include <QComboBox>
+#include <QProgressDialog>
+#include <QSignalBlocker>
 #include <QPushButton>
 #include <QDateTime>
 #include <QDockWidget>
@@ -85,8 +90,13 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
+#include <QHBoxLayout>
+#include <QVBoxLayout>
 
 #include <algorithm>
+#include <functional>
 #include <chrono>
 #include <limits>
 #include <cmath>
@@ -114,6 +124,25 @@ vtkSmartPointer<vtkPolyData> CellsWith(vtkPolyData* all, const char* name, int v
   g->SetInputConnection(t->GetOutputPort());
   g->Update();
   return g->GetOutput();
+}
+
+// The cells of building `building` of the triangulated model whose SurfaceId
+// `keep` accepts (the model's own cells: threshold's output loses the
+// string ids).
+vtkSmartPointer<vtkPolyData> SurfacesWhere(
+  vtkPolyData* model, int building, const std::function<bool(const std::string&)>& keep)
+{
+  auto* surface = vtkStringArray::SafeDownCast(model->GetCellData()->GetAbstractArray("SurfaceId"));
+  vtkDataArray* buildings = model->GetCellData()->GetArray("BuildingIndex");
+  vtkNew<vtkPolyData> marked;
+  marked->ShallowCopy(model);
+  vtkNew<vtkIntArray> mask;
+  mask->SetName("Kept");
+  mask->SetNumberOfValues(model->GetNumberOfCells());
+  for (vtkIdType c = 0; c < model->GetNumberOfCells(); ++c)
+    mask->SetValue(c, surface && buildings && static_cast<int>(buildings->GetTuple1(c)) == building && keep(surface->GetValue(c)));
+  marked->GetCellData()->AddArray(mask);
+  return CellsWith(marked, "Kept", 1, false);
 }
 }
 
@@ -217,7 +246,7 @@ MainWindow::MainWindow(QWidget* parent)
     {
       double p[3], n[3];
       if (this->Navigation->Pick(px, py, p, n))
-        this->MeasureAt(p, px, py);
+        this->MeasureAt(p, px, py, this->OverviewMetresPerPixel(px, py));
       return;
     }
     double p[3], n[3];
@@ -283,6 +312,10 @@ MainWindow::MainWindow(QWidget* parent)
   };
   this->OverviewWidget->interactor()->SetInteractorStyle(this->Style);
 
+  // The overview's measurement labels follow its pan and zoom.
+  this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::LayoutOverview);
+  this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceOverviewLabels);
+  this->DetailWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceDetailLabels);
   // Every detail frame updates the overview's frustum highlight.
   this->DetailWindow->AddObserver(vtkCommand::EndEvent, this, &MainWindow::UpdateFrustum);
 
@@ -309,6 +342,48 @@ MainWindow::MainWindow(QWidget* parent)
   this->addDockWidget(Qt::LeftDockWidgetArea, idock);
   this->tabifyDockWidget(mdock, idock);
   mdock->raise();
+  // Objects: the shown building's tree, with hide / isolate.
+  auto* objects = new QWidget(this);
+  auto* olayout = new QVBoxLayout(objects);
+  olayout->setContentsMargins(0, 0, 0, 0);
+  this->ObjectTree = new QTreeWidget(objects);
+  this->ObjectTree->setObjectName("ObjectTree");
+  this->ObjectTree->setHeaderHidden(true);
+  olayout->addWidget(this->ObjectTree);
+  auto* obuttons = new QHBoxLayout();
+  auto* isolate = new QPushButton("Isolate", objects);
+  auto* hide = new QPushButton("Hide", objects);
+  auto* showAll = new QPushButton("Show all", objects);
+  isolate->setObjectName("IsolateObject");
+  hide->setObjectName("HideObject");
+  showAll->setObjectName("ShowAllObjects");
+  for (QPushButton* b : { isolate, hide, showAll })
+    obuttons->addWidget(b);
+  olayout->addLayout(obuttons);
+  auto* odock = new QDockWidget("Objects", this);
+  odock->setObjectName("ObjectsDock");
+  odock->setWidget(objects);
+  this->addDockWidget(Qt::LeftDockWidgetArea, odock);
+  this->tabifyDockWidget(idock, odock);
+  mdock->raise();
+  auto current = [this]() {
+    QTreeWidgetItem* item = this->ObjectTree->currentItem();
+    return item ? item->data(0, Qt::UserRole).toInt() : -1;
+  };
+  connect(this->ObjectTree, &QTreeWidget::currentItemChanged, this, [this, current]() { this->SelectObject(current()); });
+  connect(isolate, &QPushButton::clicked, this, [this, current]() { this->IsolateObject(current()); });
+  connect(hide, &QPushButton::clicked, this, [this, current]() { this->HideObject(current()); });
+  connect(showAll, &QPushButton::clicked, this, [this]() { this->ShowAllObjects(); });
+  // The selected object's surfaces drawn over the building in a highlight colour.
+  this->HighlightActor->SetMapper(this->HighlightMapper);
+  this->HighlightMapper->ScalarVisibilityOff();
+  this->HighlightMapper->SetResolveCoincidentTopologyToPolygonOffset();
+  this->HighlightMapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -2);
+  this->HighlightActor->GetProperty()->SetColor(1.0, 0.8, 0.0);
+  this->HighlightActor->GetProperty()->SetLighting(false);
+  this->HighlightActor->PickableOff();
+  this->HighlightActor->SetVisibility(false);
+  this->DetailRenderer->AddActor(this->HighlightActor);
   auto* settings = new QWidget(this);
   auto* form = new QFormLayout(settings);
   this->SizeBox = new QSpinBox(settings);
@@ -334,6 +409,14 @@ MainWindow::MainWindow(QWidget* parent)
   form->addRow("HoverCam façade height", this->HoverFillBox);
   connect(this->HoverFillBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
     [this](double percent) { this->Navigation->SetHoverCamFill(percent / 100.0); });
+  this->SnapBox = new QSpinBox(settings);
+  this->SnapBox->setObjectName("SnapPixels");
+  this->SnapBox->setRange(0, 50);
+  this->SnapBox->setValue(8);
+  this->SnapBox->setSuffix(" px");
+  this->SnapBox->setSpecialValueText("off");
+  this->SnapBox->setToolTip("Measure: clicks snap to the nearest corner (else edge) of the clicked polygon within this distance");
+  form->addRow("measure: snap within", this->SnapBox);
   auto* sdock = new QDockWidget("Panorama", this);
   sdock->setObjectName("PanoramaDock");
   sdock->setWidget(settings);
@@ -356,6 +439,35 @@ MainWindow::MainWindow(QWidget* parent)
   cform->addRow("overview", this->OverviewColoringBox);
   cform->addRow("detail view", this->DetailColoringBox);
   cform->addRow("colour map", this->ColorMapBox);
+  // The legend's range, in its units: automatic (the data's) or the user's.
+  this->RangeAutoBox = new QCheckBox("auto (the data's range)", colouring);
+  this->RangeAutoBox->setObjectName("ThematicRangeAuto");
+  this->RangeAutoBox->setChecked(true);
+  this->RangeMinBox = new QDoubleSpinBox(colouring);
+  this->RangeMaxBox = new QDoubleSpinBox(colouring);
+  this->RangeMinBox->setObjectName("ThematicMinimum");
+  this->RangeMaxBox->setObjectName("ThematicMaximum");
+  for (QDoubleSpinBox* box : { this->RangeMinBox, this->RangeMaxBox })
+  {
+    box->setRange(-1e9, 1e9);
+    box->setDecimals(2);
+    box->setKeyboardTracking(false);
+    box->setEnabled(false);
+  }
+  cform->addRow("legend range", this->RangeAutoBox);
+  cform->addRow("  minimum", this->RangeMinBox);
+  cform->addRow("  maximum", this->RangeMaxBox);
+  connect(this->RangeAutoBox, &QCheckBox::toggled, this, [this](bool automatic) {
+    if (automatic)
+      this->SetThematicRangeAuto();
+    else
+      this->SetThematicRange(this->RangeMinBox->value(), this->RangeMaxBox->value());
+  });
+  for (QDoubleSpinBox* box : { this->RangeMinBox, this->RangeMaxBox })
+    connect(box, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [this](double) {
+      if (!this->RangeAutoBox->isChecked())
+        this->SetThematicRange(this->RangeMinBox->value(), this->RangeMaxBox->value());
+    });
   cform->addRow(load);
   cform->addRow(solar);
   auto* cdock = new QDockWidget("Colouring", this);
@@ -379,12 +491,19 @@ MainWindow::MainWindow(QWidget* parent)
     if (this->ComputeSolar())
       this->SetColoring(ThematicColors, this->DetailColoring);
   });
-  // Legends: a scalar bar in each view (the overview's on a layer above the panorama).
+  // Legends: a scalar bar in each view (the overview's in a strip beside the panorama).
   this->OverviewWindow->SetNumberOfLayers(2);
-  this->OverviewLegendRenderer->SetLayer(1);
+  // Its own strip beside the panorama (LayoutOverview), cleared to the
+  // panorama's background.
+  this->OverviewLegendRenderer->SetLayer(0);
+  this->OverviewLegendRenderer->SetBackground(0.97, 0.97, 0.97);
   this->OverviewLegendRenderer->InteractiveOff();
   this->OverviewLegendRenderer->AddActor2D(this->OverviewLegend);
   this->OverviewWindow->AddRenderer(this->OverviewLegendRenderer);
+  // Measurement labels over the whole overview, above the panorama.
+  this->OverviewLabelRenderer->SetLayer(1);
+  this->OverviewLabelRenderer->InteractiveOff();
+  this->OverviewWindow->AddRenderer(this->OverviewLabelRenderer);
   this->DetailRenderer->AddActor2D(this->DetailLegend);
   for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
   {
@@ -402,6 +521,11 @@ MainWindow::MainWindow(QWidget* parent)
     bar->SetWidth(0.12);
     bar->SetHeight(0.84);
   }
+  // The overview's legend has a strip of its own (LayoutOverview): the
+  // bar fills it.
+  this->OverviewLegend->SetPosition(0.08, 0.06);
+  this->OverviewLegend->SetWidth(0.84);
+  this->OverviewLegend->SetHeight(0.88);
   this->DetailRenderer->AddActor(this->ThematicActor);
   this->ThematicActor->SetVisibility(false);
 
@@ -559,7 +683,9 @@ void MainWindow::BuildMenus()
   this->BackAction->setEnabled(false);
   this->ForwardAction->setEnabled(false);
   mode->addSeparator();
-  mode->addAction("&Clear measurements", this, [this]() { this->ClearMeasurements(); }, QKeySequence::Delete);
+  mode->addAction("&Delete selected measurement", this,
+    [this]() { this->RemoveMeasurement(this->MeasurementList->currentRow()); }, QKeySequence::Delete);
+  mode->addAction("&Clear measurements", this, [this]() { this->ClearMeasurements(); }, QKeySequence("Shift+Del"));
 
   QMenu* marks = this->menuBar()->addMenu("&Bookmarks");
   marks->addAction("&Add bookmark...", this, [this]() {
@@ -611,6 +737,12 @@ void MainWindow::RestoreLayout()
     this->SetColorMap(settings.value("colour/map").toString().toStdString());
   if (settings.contains("hovercam/fill"))
     this->SetHoverCamFill(settings.value("hovercam/fill").toDouble());
+  if (settings.contains("measure/snap"))
+    this->SetSnapPixels(settings.value("measure/snap").toInt());
+  if (settings.value("thematic/auto", true).toBool())
+    this->SetThematicRangeAuto();
+  else
+    this->SetThematicRange(settings.value("thematic/minimum").toDouble(), settings.value("thematic/maximum").toDouble());
 }
 
 void MainWindow::RecordView()
@@ -647,8 +779,8 @@ void MainWindow::SetHoverCamFill(double fill)
 // (HoverCam) or fully transparent.
 void MainWindow::ShowSeeThrough()
 {
-  this->SeeThroughActor->SetVisibility(
-    !this->SeeThrough.empty() && !this->SeeThroughHidden && this->SeeThroughActor->GetProperty()->GetOpacity() > 0);
+  this->SeeThroughActor->SetVisibility(!this->SeeThrough.empty() && !this->SeeThroughHidden &&
+    this->SeeThroughActor->GetProperty()->GetOpacity() > 0 && this->IsolatedSurfaces.empty());
 }
 
 bool MainWindow::AreSeeThroughNeighboursDrawn() const
@@ -719,6 +851,10 @@ void MainWindow::closeEvent(QCloseEvent* e)
     settings.setValue("panorama/size", this->SizeBox->value());
     settings.setValue("colour/map", QString::fromStdString(this->ColorMap));
     settings.setValue("hovercam/fill", this->Navigation->GetHoverCamFill());
+    settings.setValue("measure/snap", this->SnapBox->value());
+    settings.setValue("thematic/auto", this->RangeAuto);
+    settings.setValue("thematic/minimum", this->RangeUser[0]);
+    settings.setValue("thematic/maximum", this->RangeUser[1]);
   }
   this->QMainWindow::closeEvent(e);
 }
@@ -811,6 +947,7 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   this->Extractor = extractor;
   this->Triangulator = triangulator;
   this->Where.SetModel(reader, triangulator->GetOutput());
+  this->Snapper->SetPolygons(reader->GetOutput());
   this->Identification->ClearSurface();
   this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
   this->FileName = file;
@@ -868,6 +1005,11 @@ bool MainWindow::SelectBuilding(int index)
   // (X3DMaterial where the file has one, the surface type's colour elsewhere).
   selected->GetCellData()->AddArray(vtkPanoramaAppearance::NewAppearanceColors(selected));
   this->SelectedMapper->SetInputData(selected);
+  this->SelectedAll = selected;
+  this->HiddenSurfaces.clear();
+  this->IsolatedSurfaces.clear();
+  this->NeighbourActor->SetVisibility(true);
+  this->FillObjectTree();
   this->SeeThrough.clear();
   this->SeeThroughActor->SetVisibility(false);
   this->Neighbours = CellsWith(all, "BuildingIndex", index, true);
@@ -1052,6 +1194,8 @@ void MainWindow::ShowStatus(double px, double py)
   const QString surface = Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
   if (!surface.isEmpty())
     text += "  " + surface;
+  if (this->OverviewColoring == ThematicColors)
+    text += this->ThematicValueText(p);
   this->Status->setText(text);
 }
 
@@ -1158,17 +1302,157 @@ void MainWindow::Maximise(int which)
 
 void MainWindow::ClearMeasurements()
 {
+  for (const ShownMeasurement& m : this->Shown)
+  {
+    this->DetailRenderer->RemoveActor2D(m.DetailLabel);
+    if (m.OverviewLabel)
+      this->OverviewLabelRenderer->RemoveActor2D(m.OverviewLabel);
+  }
+  this->Shown.clear();
+  this->HavePoint = false;
+  this->RefreshMeasurements();
+  if (this->Building >= 0)
+    this->RenderAll();
+}
+
+bool MainWindow::RemoveMeasurement(int index)
+{
+  if (index < 0 || index >= static_cast<int>(this->Shown.size()))
+    return false;
+  const ShownMeasurement& m = this->Shown[static_cast<std::size_t>(index)];
+  this->DetailRenderer->RemoveActor2D(m.DetailLabel);
+  if (m.OverviewLabel)
+    this->OverviewLabelRenderer->RemoveActor2D(m.OverviewLabel);
+  this->Shown.erase(this->Shown.begin() + index);
+  this->RefreshMeasurements();
+  // The row below (or the new last one) is the selection: Delete again goes on.
+  this->MeasurementList->setCurrentRow(std::min(index, this->MeasurementList->count() - 1));
+  if (this->Building >= 0)
+    this->RenderAll();
+  return true;
+}
+
+void MainWindow::RefreshMeasurements()
+{
   this->MeasurementList->clear();
   this->Distances.clear();
   this->Areas.clear();
   this->Measurements.clear();
   this->MarkerSegments.clear();
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  for (const ShownMeasurement& m : this->Shown)
+  {
+    (m.Data.Area ? this->Areas : this->Distances).push_back(m.Data.Value);
+    this->Measurements.push_back(m.Data);
+    this->MeasurementList->addItem((m.Data.Area ? "area " : "distance ") + m.Text);
+    this->MarkerSegments.insert(this->MarkerSegments.end(), m.Markers.begin(), m.Markers.end());
+    if (!m.Data.Area && m.Data.Points.size() == 2)
+    {
+      const vtkIdType ids[2] = { pts->InsertNextPoint(m.Data.Points[0].data()),
+        pts->InsertNextPoint(m.Data.Points[1].data()) };
+      lines->InsertNextCell(2, ids);
+    }
+  }
   this->MeasurementLines->Initialize();
+  this->MeasurementLines->SetPoints(pts);
+  this->MeasurementLines->SetLines(lines);
   this->MeasurementLines->Modified();
-  this->HavePoint = false;
   this->UpdateMarkers();
-  if (this->Building >= 0)
-    this->RenderAll();
+}
+
+void MainWindow::AddShown(ShownMeasurement m)
+{
+  // A label with the value in each view: dark blue on white, unlike the
+  // red measurement lines and any colour map's end.
+  auto style = [](vtkTextProperty* t) {
+    t->SetFontSize(13);
+    t->BoldOn();
+    t->SetColor(0.05, 0.1, 0.45);
+    t->SetBackgroundColor(1, 1, 1);
+    t->SetBackgroundOpacity(0.85);
+    t->SetJustificationToCentered();
+    t->SetVerticalJustificationToCentered();
+  };
+  // 2D text over each view (never hidden by the model), placed before
+  // every frame just above the measurement's middle.
+  m.DetailLabel = vtkSmartPointer<vtkTextActor>::New();
+  m.DetailLabel->SetInput(m.Text.toUtf8().constData());
+  m.DetailLabel->PickableOff();
+  style(m.DetailLabel->GetTextProperty());
+  this->DetailRenderer->AddActor2D(m.DetailLabel);
+  if (m.Pixel[0] >= 0)
+  {
+    m.OverviewLabel = vtkSmartPointer<vtkTextActor>::New();
+    m.OverviewLabel->SetInput(m.Text.toUtf8().constData());
+    style(m.OverviewLabel->GetTextProperty());
+    m.OverviewLabel->PickableOff();
+    this->OverviewLabelRenderer->AddActor2D(m.OverviewLabel);
+  }
+  this->Shown.push_back(m);
+  this->RefreshMeasurements();
+  this->PlaceOverviewLabels();
+  this->PlaceDetailLabels();
+  this->RenderAll();
+}
+
+void MainWindow::PlaceOverviewLabels()
+{
+  for (const ShownMeasurement& m : this->Shown)
+    if (m.OverviewLabel)
+    {
+      double x = 0, y = 0;
+      this->Pass->GetViewport()->PanoramaToDisplay(m.Pixel[0], m.Pixel[1], x, y);
+      m.OverviewLabel->SetDisplayPosition(static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)) + LabelOffset);
+    }
+}
+
+void MainWindow::PlaceDetailLabels()
+{
+  for (const ShownMeasurement& m : this->Shown)
+  {
+    this->DetailRenderer->SetWorldPoint(m.Anchor[0], m.Anchor[1], m.Anchor[2], 1.0);
+    this->DetailRenderer->WorldToDisplay();
+    double d[3];
+    this->DetailRenderer->GetDisplayPoint(d);
+    // Behind the camera: not shown.
+    m.DetailLabel->SetVisibility(d[2] >= 0 && d[2] <= 1);
+    m.DetailLabel->SetDisplayPosition(static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1])) + LabelOffset);
+  }
+}
+
+vtkTextActor* MainWindow::GetDetailLabel(int index)
+{
+  return index >= 0 && index < static_cast<int>(this->Shown.size()) ? this->Shown[index].DetailLabel.GetPointer() : nullptr;
+}
+
+vtkTextActor* MainWindow::GetOverviewLabel(int index)
+{
+  return index >= 0 && index < static_cast<int>(this->Shown.size()) ? this->Shown[index].OverviewLabel.GetPointer() : nullptr;
+}
+
+void MainWindow::SetSnapPixels(int pixels)
+{
+  this->SnapBox->setValue(pixels);
+}
+
+int MainWindow::GetSnapPixels() const
+{
+  return this->SnapBox->value();
+}
+
+double MainWindow::OverviewMetresPerPixel(double px, double py) const
+{
+  vtkTable* rig = this->Navigation->GetRig();
+  vtkDataArray* size = rig ? rig->GetFieldData()->GetArray("PixelSize") : nullptr;
+  if (!size)
+    return 0.0;
+  // Screen pixels per panorama pixel at the display's zoom.
+  double x0, y0, x1, y1;
+  this->Pass->GetViewport()->PanoramaToDisplay(px, py, x0, y0);
+  this->Pass->GetViewport()->PanoramaToDisplay(px + 1, py, x1, y1);
+  const double scale = std::hypot(x1 - x0, y1 - y0);
+  return scale > 0 ? size->GetTuple1(0) / scale : 0.0;
 }
 
 bool MainWindow::ExportMeasurements(const QString& file)
@@ -1184,47 +1468,49 @@ bool MainWindow::ExportMeasurements(const QString& file)
   return true;
 }
 
-void MainWindow::AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance)
+void MainWindow::AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance,
+  const std::array<double, 2>& pixelA, const std::array<double, 2>& pixelB)
 {
-  this->Distances.push_back(distance);
-  this->Measurements.push_back({ false, distance, { a, b } });
-  this->MeasurementList->addItem(QString("distance %1 m").arg(distance, 0, 'f', 2));
-  vtkPoints* pts = this->MeasurementLines->GetPoints();
-  if (!pts)
+  ShownMeasurement m;
+  m.Data = { false, distance, { a, b } };
+  m.Text = QString("%1 m").arg(distance, 0, 'f', 2);
+  for (int k = 0; k < 3; ++k)
+    m.Anchor[k] = 0.5 * (a[k] + b[k]);
+  // Where both ends lie on the panorama the segment is drawn over it, the
+  // label at its middle; else the label where the panorama shows the
+  // segment's middle (or its second end).
+  if (pixelA[0] >= 0 && pixelB[0] >= 0)
   {
-    vtkNew<vtkPoints> fresh;
-    this->MeasurementLines->SetPoints(fresh);
-    vtkNew<vtkCellArray> lines;
-    this->MeasurementLines->SetLines(lines);
-    pts = fresh;
+    m.Markers.push_back({ { pixelA[0], pixelA[1], pixelB[0], pixelB[1] } });
+    m.Pixel = { { 0.5 * (pixelA[0] + pixelB[0]), 0.5 * (pixelA[1] + pixelB[1]) } };
   }
-  const vtkIdType ids[2] = { pts->InsertNextPoint(a.data()), pts->InsertNextPoint(b.data()) };
-  this->MeasurementLines->GetLines()->InsertNextCell(2, ids);
-  this->MeasurementLines->Modified();
-  this->UpdateMarkers();
-  this->RenderAll();
+  else if (!this->Navigation->PixelOf(m.Anchor.data(), m.Pixel[0], m.Pixel[1]) &&
+    !this->Navigation->PixelOf(b.data(), m.Pixel[0], m.Pixel[1]))
+    m.Pixel = { { -1, -1 } };
+  this->AddShown(m);
 }
 
 void MainWindow::AddArea(double x0, double y0, double x1, double y1, double area)
 {
-  this->Areas.push_back(area);
+  ShownMeasurement m;
   // The outline for the export: the rectangle's corners where they lie on the model.
-  vtkMeasurementWriter::Measurement m{ true, area, {} };
+  m.Data = { true, area, {} };
   for (const auto& corner : { std::array<double, 2>{ { x0, y0 } }, std::array<double, 2>{ { x1, y0 } },
          std::array<double, 2>{ { x1, y1 } }, std::array<double, 2>{ { x0, y1 } } })
   {
     double p[3], n[3];
     if (this->Navigation->Pick(corner[0], corner[1], p, n))
-      m.Points.push_back({ { p[0], p[1], p[2] } });
+      m.Data.Points.push_back({ { p[0], p[1], p[2] } });
   }
-  this->Measurements.push_back(m);
-  this->MeasurementList->addItem(QString("area %1 m²").arg(area, 0, 'f', 2));
-  this->MarkerSegments.push_back({ { x0, y0, x1, y0 } });
-  this->MarkerSegments.push_back({ { x1, y0, x1, y1 } });
-  this->MarkerSegments.push_back({ { x1, y1, x0, y1 } });
-  this->MarkerSegments.push_back({ { x0, y1, x0, y0 } });
-  this->UpdateMarkers();
-  this->RenderAll();
+  m.Text = QString("%1 m²").arg(area, 0, 'f', 2);
+  m.Markers = { { { x0, y0, x1, y0 } }, { { x1, y0, x1, y1 } }, { { x1, y1, x0, y1 } }, { { x0, y1, x0, y0 } } };
+  m.Pixel = { { 0.5 * (x0 + x1), 0.5 * (y0 + y1) } };
+  double p[3], n[3];
+  if (this->Navigation->Pick(m.Pixel[0], m.Pixel[1], p, n))
+    m.Anchor = { { p[0], p[1], p[2] } };
+  else if (!m.Data.Points.empty())
+    m.Anchor = m.Data.Points.front();
+  this->AddShown(m);
 }
 
 void MainWindow::UpdateMarkers(const std::vector<std::array<double, 4>>& live)
@@ -1255,10 +1541,22 @@ std::vector<std::array<double, 4>> MainWindow::SketchOutline(const std::vector<s
   return segments;
 }
 
-void MainWindow::MeasureAt(const double p[3], double px, double py)
+void MainWindow::MeasureAt(const double picked[3], double px, double py, double metresPerPixel)
 {
-  // Two clicks, in either view: the first point waits for the second. Where
-  // both lie on the panorama (px >= 0) the segment is also drawn over it.
+  // Snapped to the clicked polygon's nearest corner (else edge) within the
+  // setting's pixels at this click's scale.
+  double p[3] = { picked[0], picked[1], picked[2] };
+  vtkPolyData* triangles = this->Where.GetTriangles();
+  vtkDataArray* polygon = triangles ? triangles->GetCellData()->GetArray("PolygonIndex") : nullptr;
+  const vtkIdType cell = this->Where.SurfaceCellAt(picked);
+  if (polygon && cell >= 0 && this->SnapBox->value() > 0 && metresPerPixel > 0)
+  {
+    this->Snapper->SetTolerance(this->SnapBox->value() * metresPerPixel);
+    if (this->Snapper->Snap(static_cast<vtkIdType>(polygon->GetTuple1(cell)), picked, p) != vtkMeasurementSnap::None &&
+      px >= 0)
+      this->Navigation->PixelOf(p, px, py, 0.05 + metresPerPixel); // the marker from the snapped point
+  }
+  // Two clicks, in either view: the first point waits for the second.
   if (!this->HavePoint)
   {
     this->FirstPoint = { { p[0], p[1], p[2] } };
@@ -1268,10 +1566,8 @@ void MainWindow::MeasureAt(const double p[3], double px, double py)
     return;
   }
   const double d = vtkPanoramaNavigation::Distance3D(this->FirstPoint.data(), p);
-  if (this->FirstPixel[0] >= 0 && px >= 0)
-    this->MarkerSegments.push_back({ { this->FirstPixel[0], this->FirstPixel[1], px, py } });
-  this->AddMeasurement(this->FirstPoint, { { p[0], p[1], p[2] } }, d);
   this->HavePoint = false;
+  this->AddMeasurement(this->FirstPoint, { { p[0], p[1], p[2] } }, d, this->FirstPixel, { { px, py } });
 }
 
 void MainWindow::DetailClick(int x, int y)
@@ -1282,7 +1578,8 @@ void MainWindow::DetailClick(int x, int y)
   this->Picker->GetPickPosition(p);
   if (this->CurrentMode == Measure)
   {
-    this->MeasureAt(p, -1, -1); // not on the panorama: no overlay segment
+    this->MeasureAt(p, -1, -1, // not on the panorama: no overlay segment
+      vtkMeasurementSnap::MetresPerPixel(this->DetailRenderer->GetActiveCamera(), p, this->DetailWindow->GetSize()[1]));
     return;
   }
   this->Identify(p);
@@ -1310,6 +1607,8 @@ void MainWindow::DetailHover(int x, int y)
   const QString surface = Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
   if (!surface.isEmpty())
     text += "  " + surface;
+  if (this->DetailColoring == ThematicColors)
+    text += this->ThematicValueText(p);
   this->Status->setText(text);
 }
 
@@ -1401,8 +1700,47 @@ bool MainWindow::ComputeSolar(double resolution)
   solar->SetFacades(this->Extractor->GetFacadeTable());
   solar->SetBuildingIndex(this->Building);
   solar->SetResolution(resolution);
-  bool ok = false;
-  this->Busy("computing solar exposure...", [&]() { ok = solar->Compute(); });
+  // A progress dialog with Cancel: the computation's ProgressEvent keeps the
+  // dialog live (events at most every 30 ms) and a cancel aborts it. The
+  // result is applied only after a complete run, so a cancel leaves the
+  // rasters and colouring shown before.
+  QProgressDialog progress("Computing the solar exposure...", "Cancel", 0, 1000, this);
+  progress.setObjectName("SolarProgress");
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(0);
+  progress.setAutoReset(false);
+  progress.setValue(0);
+  struct Run
+  {
+    QProgressDialog* Dialog;
+    double Last;
+  } run{ &progress, -1e9 };
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&run);
+  onProgress->SetCallback([](vtkObject* caller, unsigned long, void* client, void* data) {
+    auto* r = static_cast<Run*>(client);
+    const double now = NowMs();
+    if (now - r->Last >= 30)
+    {
+      r->Dialog->setValue(static_cast<int>(1000 * *static_cast<double*>(data)));
+      QApplication::processEvents();
+      r->Last = now;
+    }
+    if (r->Dialog->wasCanceled())
+      static_cast<vtkSolarExposure*>(caller)->AbortExecuteOn();
+  });
+  solar->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  this->statusBar()->showMessage("computing the solar exposure...");
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  const bool ok = solar->Compute();
+  QApplication::restoreOverrideCursor();
+  progress.close();
+  this->SolarCancelled = solar->GetAborted();
+  if (this->SolarCancelled)
+  {
+    this->statusBar()->showMessage("solar exposure cancelled: the colouring shown before stays", 5000);
+    return false;
+  }
   if (!ok)
     return this->Fail(QString::fromStdString(solar->GetErrorMessage()));
   this->Rasters->Clear();
@@ -1431,8 +1769,11 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
   this->DetailColoring = detail;
   this->OverviewColoringBox->setCurrentIndex(overview);
   this->DetailColoringBox->setCurrentIndex(detail);
+  double range[2];
+  this->GetThematicRange(range);
   vtkSmartPointer<vtkLookupTable> lut;
-  lut.TakeReference(vtkThematicColorMap::NewLookupTable(this->ColorMap, 0.0, this->RasterScale));
+  lut.TakeReference(vtkThematicColorMap::NewLookupTable(this->ColorMap, range[0], range[1]));
+  this->ShowThematicRange();
 
   // Overview: the pass's own mappings.
   this->Pass->SetUseTextures(overview == PhotoColors);
@@ -1444,7 +1785,8 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
     unsigned char table[1024];
     vtkThematicColorMap::GetTable(this->ColorMap, table);
     this->Pass->SetColorTable(table);
-    this->Pass->SetThematicRange(0, 1);
+    // The rasters hold legend values / RasterScale.
+    this->Pass->SetThematicRange(range[0] / this->RasterScale, range[1] / this->RasterScale);
     this->Pass->SetThematic(w, h, n, layers, frames);
   }
   else
@@ -1453,7 +1795,7 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
   }
   // Whole units where the values are large (kWh), two decimals in [0, 1].
   for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
-    bar->SetLabelFormat(this->RasterScale >= 10 ? "%.0f" : "%.2f");
+    bar->SetLabelFormat(range[1] - range[0] >= 10 ? "%.0f" : "%.2f");
   this->OverviewLegend->SetLookupTable(lut);
   this->OverviewLegend->SetTitle(this->RasterTitle.toUtf8().constData());
   this->OverviewLegend->SetVisibility(overview == ThematicColors);
@@ -1474,7 +1816,9 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
   }
   if (detail == ThematicColors)
     this->BuildDetailThematic();
-  this->ThematicActor->SetVisibility(detail == ThematicColors);
+  // The atlas covers the whole building: not while objects are hidden or isolated.
+  this->ThematicActor->SetVisibility(
+    detail == ThematicColors && this->HiddenSurfaces.empty() && this->IsolatedSurfaces.empty());
   this->DetailLegend->SetLookupTable(lut);
   this->DetailLegend->SetTitle(this->RasterTitle.toUtf8().constData());
   this->DetailLegend->SetVisibility(detail == ThematicColors);
@@ -1562,6 +1906,9 @@ void MainWindow::BuildDetailThematic()
   mapping->SetRasters(this->Rasters);
   mapping->SetBuildingIndex(this->Building);
   mapping->SetColorMap(this->ColorMap.c_str());
+  double range[2];
+  this->GetThematicRange(range);
+  mapping->SetValueRange(range[0] / this->RasterScale, range[1] / this->RasterScale);
   mapping->Update();
   vtkPolyData* facades = mapping->GetOutput();
   vtkImageData* atlas = mapping->GetAtlas();
@@ -1576,4 +1923,191 @@ void MainWindow::BuildDetailThematic()
   this->ThematicActor->SetTexture(texture);
   this->ThematicActor->GetProperty()->SetLighting(false);
   this->ThematicActor->PickableOff();
+}
+
+void MainWindow::SetThematicRange(double minimum, double maximum)
+{
+  this->RangeAuto = false;
+  this->RangeUser[0] = minimum;
+  // An empty or inverted range would divide by zero in the mappings.
+  this->RangeUser[1] = maximum > minimum ? maximum : minimum + 1e-6 * std::max(1.0, std::fabs(minimum));
+  this->SetColoring(this->OverviewColoring, this->DetailColoring);
+}
+
+void MainWindow::SetThematicRangeAuto()
+{
+  this->RangeAuto = true;
+  this->SetColoring(this->OverviewColoring, this->DetailColoring);
+}
+
+void MainWindow::GetThematicRange(double range[2]) const
+{
+  if (this->RangeAuto)
+  {
+    // The data's range: the rasters hold values / RasterScale in [0, 1].
+    range[0] = 0.0;
+    range[1] = this->RasterScale;
+    return;
+  }
+  range[0] = this->RangeUser[0];
+  range[1] = this->RangeUser[1];
+}
+
+void MainWindow::ShowThematicRange()
+{
+  double range[2];
+  this->GetThematicRange(range);
+  const QSignalBlocker a(this->RangeAutoBox), b(this->RangeMinBox), c(this->RangeMaxBox);
+  this->RangeAutoBox->setChecked(this->RangeAuto);
+  this->RangeMinBox->setEnabled(!this->RangeAuto);
+  this->RangeMaxBox->setEnabled(!this->RangeAuto);
+  this->RangeMinBox->setValue(range[0]);
+  this->RangeMaxBox->setValue(range[1]);
+}
+
+QString MainWindow::ThematicValueText(const double p[3]) const
+{
+  if (!this->HaveRasters || this->Building < 0)
+    return QString();
+  float v;
+  if (this->Rasters->ValueAt(this->Extractor->GetFacadeTable(), this->Building, p, v) < 0)
+    return QString();
+  if (std::isnan(v))
+    return "  value: no data";
+  // One decimal more than the legend's labels.
+  const double value = v * this->RasterScale;
+  return QString("  value %1 %2").arg(value, 0, 'f', this->RasterScale >= 10 ? 1 : 3).arg(this->RasterTitle);
+}
+
+void MainWindow::LayoutOverview()
+{
+  // While the legend is shown it has a strip at the right of the overview
+  // and the panorama fits the rest, so that the legend never covers it.
+  const int* size = this->OverviewWindow->GetSize();
+  const double strip =
+    this->OverviewLegend->GetVisibility() && size[0] > 0 ? std::min(0.3, OverviewLegendWidth / static_cast<double>(size[0])) : 0.0;
+  double* v = this->OverviewRenderer->GetViewport();
+  if (std::fabs(v[2] - (1.0 - strip)) > 1e-12)
+  {
+    this->OverviewRenderer->SetViewport(0, 0, 1.0 - strip, 1);
+    this->Pass->Invalidate();
+  }
+  this->OverviewLegendRenderer->SetDraw(strip > 0);
+  if (strip > 0)
+    this->OverviewLegendRenderer->SetViewport(1.0 - strip, 0, 1, 1);
+}
+
+void MainWindow::FillObjectTree()
+{
+  const QSignalBlocker block(this->ObjectTree);
+  this->ObjectTree->clear();
+  this->HighlightActor->SetVisibility(false);
+  if (!this->Objects->Build(this->Reader->GetOutput(), this->Building))
+    return;
+  const auto& nodes = this->Objects->GetNodes();
+  std::vector<QTreeWidgetItem*> items(nodes.size(), nullptr);
+  // Parents come before their children except openings, which may name a
+  // later wall: two passes.
+  std::vector<int> order;
+  for (int n = 0; n < static_cast<int>(nodes.size()); ++n)
+    if (nodes[n].Kind != vtkCityObjectTree::Opening)
+      order.push_back(n);
+  for (int n = 0; n < static_cast<int>(nodes.size()); ++n)
+    if (nodes[n].Kind == vtkCityObjectTree::Opening)
+      order.push_back(n);
+  for (int n : order)
+  {
+    const auto& node = nodes[n];
+    const QString id = QString::fromStdString(node.Id);
+    const QString label = node.Kind == vtkCityObjectTree::Building ? "Building " + id
+      : node.Kind == vtkCityObjectTree::Part                       ? "Part " + id
+                                                                    : QString::fromStdString(node.Type) + " " + id;
+    QTreeWidgetItem* item = node.Parent < 0 ? new QTreeWidgetItem(this->ObjectTree) : new QTreeWidgetItem(items[node.Parent]);
+    item->setText(0, label);
+    item->setData(0, Qt::UserRole, n);
+    items[n] = item;
+  }
+  this->ObjectTree->expandToDepth(1);
+}
+
+bool MainWindow::SelectObject(int node)
+{
+  const auto& nodes = this->Objects->GetNodes();
+  if (node < 0 || node >= static_cast<int>(nodes.size()) || !this->SelectedAll)
+  {
+    this->HighlightActor->SetVisibility(false);
+    return false;
+  }
+  const auto ids = this->Objects->GetSurfaceIds(node);
+  const std::set<std::string> lit(ids.begin(), ids.end());
+  this->HighlightMapper->SetInputData(SurfacesWhere(
+    this->Triangulator->GetOutput(), this->Building, [&lit](const std::string& id) { return lit.count(id) > 0; }));
+  this->HighlightActor->SetVisibility(true);
+  // The tree shows the selection too (when called from elsewhere).
+  for (QTreeWidgetItemIterator it(this->ObjectTree); *it; ++it)
+    if ((*it)->data(0, Qt::UserRole).toInt() == node && this->ObjectTree->currentItem() != *it)
+    {
+      const QSignalBlocker block(this->ObjectTree);
+      this->ObjectTree->setCurrentItem(*it);
+    }
+  vtkCityObjectInfo::Surface surface;
+  const auto& n = nodes[static_cast<std::size_t>(node)];
+  if ((n.Kind == vtkCityObjectTree::Surface || n.Kind == vtkCityObjectTree::Opening) &&
+    vtkCityObjectInfo::DescribeSurface(this->Reader->GetOutput(), this->Building, n.Id, surface))
+    this->Identification->ShowSurface(surface,
+      vtkCityObjectInfo::GetBuildingAttributes(this->Reader->GetOutput()->GetFieldData(), this->Building),
+      "(selected in Objects)");
+  else
+    this->Identification->ClearSurface();
+  this->DetailWindow->Render();
+  return true;
+}
+
+void MainWindow::HideObject(int node)
+{
+  const auto ids = this->Objects->GetSurfaceIds(node);
+  this->HiddenSurfaces.insert(ids.begin(), ids.end());
+  this->ApplyObjectVisibility();
+}
+
+void MainWindow::IsolateObject(int node)
+{
+  const auto ids = this->Objects->GetSurfaceIds(node);
+  if (ids.empty())
+    return;
+  this->IsolatedSurfaces = { ids.begin(), ids.end() };
+  this->ApplyObjectVisibility();
+}
+
+void MainWindow::ShowAllObjects()
+{
+  this->HiddenSurfaces.clear();
+  this->IsolatedSurfaces.clear();
+  this->ApplyObjectVisibility();
+}
+
+vtkPolyData* MainWindow::GetDetailBuilding()
+{
+  return this->SelectedMapper->GetInput();
+}
+
+void MainWindow::ApplyObjectVisibility()
+{
+  if (!this->SelectedAll)
+    return;
+  vtkSmartPointer<vtkPolyData> shown = this->SelectedAll;
+  if (!this->IsolatedSurfaces.empty() || !this->HiddenSurfaces.empty())
+  {
+    shown = SurfacesWhere(this->Triangulator->GetOutput(), this->Building, [this](const std::string& id) {
+      return (this->IsolatedSurfaces.empty() || this->IsolatedSurfaces.count(id)) && !this->HiddenSurfaces.count(id);
+    });
+    shown->GetCellData()->AddArray(vtkPanoramaAppearance::NewAppearanceColors(shown));
+  }
+  this->SelectedMapper->SetInputData(shown);
+  // Isolated: the object alone, without the neighbours.
+  this->NeighbourActor->SetVisibility(this->IsolatedSurfaces.empty());
+  this->ShowSeeThrough();
+  this->BuildDetailPhotos();
+  this->SetColoring(this->OverviewColoring, this->DetailColoring);
+  this->DetailWindow->Render();
 }

@@ -6,6 +6,8 @@
 
 #include "vtkCellPicker.h"
 #include "vtkMeasurementWriter.h"
+#include "vtkMeasurementSnap.h"
+#include "vtkCityObjectTree.h"
 #include "vtkFacadeRasters.h"
 #include "vtkScalarBarActor.h"
 #include "vtkNew.h"
@@ -21,20 +23,24 @@
 #include <QTimer>
 
 #include <array>
+#include <set>
 #include <string>
 #include <vector>
 
 class QActionGroup;
 class QAction;
+class QCheckBox;
 class QComboBox;
 class ErrorReporter;
 class QLabel;
 class QProgressBar;
 class QListWidget;
+class QTreeWidget;
 class QSpinBox;
 class QDoubleSpinBox;
 class QVTKOpenGLNativeWidget;
 class vtkActor;
+class vtkTextActor;
 class vtkCellPicker;
 class vtkPolyData;
 class vtkBookmarkStore;
@@ -87,6 +93,27 @@ public:
   ErrorReporter* GetErrorReporter() { return this->Errors; }
   /** The File > Open Recent entries, newest first. */
   QStringList GetRecentFiles() const;
+  ///@{
+  /**
+   * The Objects panel: the shown building's tree (building › parts ›
+   * surfaces › openings, vtkCityObjectTree). Selecting a node highlights
+   * its surfaces in the detail view and shows a surface in the Identify
+   * panel; Hide leaves its surfaces out of the detail view, Isolate shows
+   * only them (no neighbours), Show all undoes both. Node numbers are the
+   * tree's (GetObjects()->GetNodes()).
+   */
+  QTreeWidget* GetObjectTree() { return this->ObjectTree; }
+  vtkCityObjectTree* GetObjects() { return this->Objects; }
+  bool SelectObject(int node);
+  void HideObject(int node);
+  void IsolateObject(int node);
+  void ShowAllObjects();
+  /** The selected building's triangles drawn in the detail view now. */
+  vtkPolyData* GetDetailBuilding();
+  vtkActor* GetHighlightActor() { return this->HighlightActor; }
+  vtkActor* GetNeighbourActor() { return this->NeighbourActor; }
+  ///@}
+
   /** The status bar's permanent readout (coordinates, ids under the mouse). */
   QLabel* GetReadout() { return this->Status; }
   QAction* GetModeAction(Mode mode) { return this->ModeActions[mode]; }
@@ -165,14 +192,42 @@ public:
   QVTKOpenGLNativeWidget* GetOverviewWidget() { return this->OverviewWidget; }
   vtkRenderer* GetDetailRenderer();
   vtkPanoramaPass* GetPanoramaPass() { return this->Pass; }
-  /** The overview's thematic legend (tests read its range and title). */
+  /** The thematic legends (tests read their range and title). */
   vtkScalarBarActor* GetOverviewLegend() { return this->OverviewLegend; }
+  vtkScalarBarActor* GetDetailLegend() { return this->DetailLegend; }
+  /** The detail view's thematic façades (textured with the atlas). */
+  vtkActor* GetDetailThematicActor() { return this->ThematicActor; }
   vtkPanoramaNavigation* GetNavigation() { return this->Navigation; }
   bool IsAnimating() const { return this->Animation.isActive(); }
   const std::vector<double>& GetDistances() const { return this->Distances; }
   const std::vector<double>& GetAreas() const { return this->Areas; }
   /** Removes every measurement from the list and both views. */
   void ClearMeasurements();
+  /** Removes measurement `index` (the list's row) from the list, both views and the export. */
+  bool RemoveMeasurement(int index);
+  /** The measurements in the export's form (points in local coordinates), in the list's order. */
+  const std::vector<vtkMeasurementWriter::Measurement>& GetMeasurements() const { return this->Measurements; }
+  QListWidget* GetMeasurementList() { return this->MeasurementList; }
+  ///@{
+  /**
+   * Measuring clicks snap to the nearest vertex (else edge) of the clicked
+   * polygon within this many screen pixels (0: off; default 8), kept in QSettings.
+   */
+  void SetSnapPixels(int pixels);
+  int GetSnapPixels() const;
+  ///@}
+  ///@{
+  /**
+   * The value labels of measurement `index`, drawn just above its middle
+   * (LabelOffset pixels): in the detail view and on the overview (nullptr
+   * there if the panorama does not show it).
+   */
+  vtkTextActor* GetDetailLabel(int index);
+  static constexpr int LabelOffset = 14;
+  /** Width in screen pixels of the overview's legend strip (while the legend is shown). */
+  static constexpr int OverviewLegendWidth = 120;
+  vtkTextActor* GetOverviewLabel(int index);
+  ///@}
   /** The measurement list as CSV or GeoJSON (by the extension: .csv, else GeoJSON) in CRS coordinates. */
   bool ExportMeasurements(const QString& file);
   /** Widget coordinates (Qt, top-left origin) of a panorama pixel in the overview. */
@@ -187,8 +242,29 @@ public:
   /** Each view has its own mapping (e.g. thematic overview, photographs in the detail view). */
   void SetColoring(Coloring overview, Coloring detail);
   bool LoadRasters(const QString& indexFile);
+  /**
+   * Computes the selected building's solar exposure with a progress dialog
+   * whose Cancel stops it (false then, GetSolarCancelled() true, and the
+   * rasters, legend and colouring shown before stay as they were).
+   */
   bool ComputeSolar(double resolution = 1.0);
+  bool GetSolarCancelled() const { return this->SolarCancelled; }
   void SetColorMap(const std::string& name);
+
+  ///@{
+  /**
+   * The thematic legend's range in its units (e.g. kWh/m²/yr), used by the
+   * legends of both views, the overview's colour mapping and the detail
+   * view's atlas: set by the user (the Colouring panel, kept in QSettings)
+   * or automatic, the range of the data (0 to the solar maximum, 0 to 1
+   * for loaded rasters).
+   */
+  void SetThematicRange(double minimum, double maximum);
+  void SetThematicRangeAuto();
+  bool IsThematicRangeAuto() const { return this->RangeAuto; }
+  /** The range in use now, in the legend's units. */
+  void GetThematicRange(double range[2]) const;
+  ///@}
 
   /** Restores the window layout and last settings (QSettings) and saves them on close; main() asks for it, tests do not. */
   void RestoreLayout();
@@ -228,14 +304,40 @@ private:
   void DetailClick(int x, int y);
   void DetailHover(int x, int y);
   /** A measuring click at world point p (panorama pixel px, py; -1 from the detail view). */
-  void MeasureAt(const double p[3], double px, double py);
-  void AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance);
+  void MeasureAt(const double p[3], double px, double py, double metresPerPixel);
+  /** Metres that a screen pixel of the overview spans at panorama pixel (px, py). */
+  double OverviewMetresPerPixel(double px, double py) const;
+  void AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance,
+    const std::array<double, 2>& pixelA, const std::array<double, 2>& pixelB);
   void AddArea(double x0, double y0, double x1, double y1, double area);
+  struct ShownMeasurement
+  {
+    vtkMeasurementWriter::Measurement Data;
+    QString Text; // the label's "12.34 m"
+    std::vector<std::array<double, 4>> Markers; // overview segments, panorama pixels
+    std::array<double, 3> Anchor{ { 0, 0, 0 } }; // the detail label's point
+    std::array<double, 2> Pixel{ { -1, -1 } }; // the overview label's panorama pixel (-1: none)
+    vtkSmartPointer<vtkTextActor> DetailLabel;
+    vtkSmartPointer<vtkTextActor> OverviewLabel;
+  };
+  void AddShown(ShownMeasurement m);
+  /** The lists, lines, markers and export entries again from Shown. */
+  void RefreshMeasurements();
+  /** The labels' display positions for the views' cameras now (before each frame). */
+  void PlaceOverviewLabels();
+  void PlaceDetailLabels();
+  /** The overview's renderers: the legend's strip (while shown) and the panorama's part beside it. */
+  void LayoutOverview();
   void UpdateMarkers(const std::vector<std::array<double, 4>>& live = {});
   static std::vector<std::array<double, 4>> SketchOutline(const std::vector<std::array<double, 2>>& pixels);
   void Maximise(int which); // 0 detail, 1 overview, 2 both
   void BuildDetailPhotos();
+  void FillObjectTree();
+  void ApplyObjectVisibility();
   void BuildDetailThematic();
+  /** "  value 123.4 kWh/m²/yr" for local point p where thematic colours are shown, else empty. */
+  QString ThematicValueText(const double p[3]) const;
+  void ShowThematicRange();
 
   QVTKOpenGLNativeWidget* DetailWidget;
   QVTKOpenGLNativeWidget* OverviewWidget;
@@ -307,6 +409,9 @@ private:
   std::array<double, 2> RectangleStart{ { -1, -1 } };
   std::vector<double> Distances, Areas;
   std::vector<vtkMeasurementWriter::Measurement> Measurements; // for the export
+  std::vector<ShownMeasurement> Shown;
+  vtkNew<vtkMeasurementSnap> Snapper;
+  QSpinBox* SnapBox;
   std::vector<std::array<double, 4>> MarkerSegments; // panorama pixels
   std::array<double, 2> FirstPixel{ { -1, -1 } };
   vtkNew<vtkPolyData> MeasurementLines;
@@ -323,9 +428,22 @@ private:
   QComboBox* OverviewColoringBox;
   QComboBox* DetailColoringBox;
   QComboBox* ColorMapBox;
+  bool RangeAuto = true;
+  double RangeUser[2] = { 0.0, 1.0 };
+  QCheckBox* RangeAutoBox;
+  QDoubleSpinBox* RangeMinBox;
+  QDoubleSpinBox* RangeMaxBox;
+  bool SolarCancelled = false;
   std::vector<vtkSmartPointer<vtkActor>> PhotoActors;
   vtkNew<vtkActor> ThematicActor;
+  vtkNew<vtkCityObjectTree> Objects;
+  QTreeWidget* ObjectTree;
+  vtkSmartPointer<vtkPolyData> SelectedAll; // the building's triangles, all of them
+  std::set<std::string> HiddenSurfaces, IsolatedSurfaces;
+  vtkNew<vtkPolyDataMapper> HighlightMapper;
+  vtkNew<vtkActor> HighlightActor;
   vtkNew<vtkRenderer> OverviewLegendRenderer;
+  vtkNew<vtkRenderer> OverviewLabelRenderer;
   vtkNew<vtkScalarBarActor> DetailLegend;
   vtkNew<vtkScalarBarActor> OverviewLegend;
 };

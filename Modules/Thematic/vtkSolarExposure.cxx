@@ -36,6 +36,7 @@ vtkStandardNewMacro(vtkSolarExposure);
 struct vtkSolarExposure::Internals
 {
   std::map<vtkIdType, vtkFacadeRasters::Raster> Absolute; // kWh/m² per cell
+  bool Complete = false; // the last Compute() ran to its end (a piece may still be empty)
   // Written under temporary names, not yet moved: (temporary, target).
   std::vector<std::pair<std::string, std::string>> StagedRasters, StagedIndex;
 };
@@ -159,9 +160,12 @@ bool vtkSolarExposure::Compute()
 {
   this->Rasters->Clear();
   this->Internal->Absolute.clear();
+  this->Internal->Complete = false;
   this->Maximum = 0;
   this->Normalisation = 0;
   this->RayCount = 0;
+  this->AbortExecute = false;
+  this->Aborted = false;
   if (!this->Geometry || !this->Facades)
   {
     this->ErrorMessage = "solar exposure needs the geometry and the façade table";
@@ -230,11 +234,21 @@ bool vtkSolarExposure::Compute()
   const double reach = 2.0 * std::sqrt(vtkMath::Distance2BetweenPoints(bounds, bounds + 3) + 1.0) + 10.0;
   const vtkIdType rows = this->Facades->GetNumberOfRows();
   long long selected = 0; // façades of the selection, all pieces'
+  // Nothing of an aborted run is kept.
+  auto abort = [this]() {
+    this->Internal->Absolute.clear();
+    this->Maximum = 0;
+    this->Aborted = true;
+    this->ErrorMessage = "solar exposure: cancelled";
+    return false;
+  };
   for (vtkIdType r = 0; r < rows; ++r)
   {
     // ProgressEvent as vtkAlgorithm::UpdateProgress sends it: the fraction of façades done.
     double done = static_cast<double>(r) / rows;
     this->InvokeEvent(vtkCommand::ProgressEvent, &done);
+    if (this->AbortExecute)
+      return abort();
     if (this->BuildingIndex >= 0 && static_cast<int>(bcol->GetTuple1(r)) != this->BuildingIndex)
       continue;
     if (selected++ % this->NumberOfPieces != this->Piece)
@@ -251,6 +265,11 @@ bool vtkSolarExposure::Compute()
     raster.Values.assign(static_cast<std::size_t>(raster.Width) * raster.Height, 0.0f);
     for (int j = 0; j < raster.Height; ++j)
     {
+      // ProgressEvent after every raster row: the observer may abort here.
+      double fraction = (r + static_cast<double>(j) / raster.Height) / rows;
+      this->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
+      if (this->AbortExecute)
+        return abort();
       for (int i = 0; i < raster.Width; ++i)
       {
         const double a = (i + 0.5) * w / raster.Width - 0.5 * w, b = (j + 0.5) * h / raster.Height - 0.5 * h;
@@ -289,6 +308,7 @@ bool vtkSolarExposure::Compute()
     return false;
   }
   this->SetNormalisation(this->Maximum);
+  this->Internal->Complete = true;
   this->ErrorMessage.clear();
   return true;
 }
@@ -336,6 +356,12 @@ bool vtkSolarExposure::Write(const std::string& directory)
 
 bool vtkSolarExposure::StageRasters(const std::string& directory, std::vector<std::string>& entries)
 {
+  if (!this->Internal->Complete)
+  {
+    // Before a Compute(), or after a failed or aborted one: no partial set.
+    this->ErrorMessage = directory + ": no solar exposure to write (no completed Compute())";
+    return false;
+  }
   ::mkdir(directory.c_str(), 0755);
   // One set: every raster and the index are written to temporary names
   // first, and moved into place only when all of them are complete, so a
@@ -466,6 +492,8 @@ void vtkSolarExposure::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TimeStepMinutes: " << this->TimeStepMinutes << "\n";
   os << indent << "Year: " << this->Year << "\n";
   os << indent << "Shadows: " << (this->Shadows ? "On" : "Off") << "\n";
+  os << indent << "AbortExecute: " << (this->AbortExecute ? "On" : "Off") << "\n";
+  os << indent << "Aborted (last run): " << (this->Aborted ? "yes" : "no") << "\n";
   os << indent << "Latitude: " << this->Latitude << "\n";
   os << indent << "Longitude: " << this->Longitude << "\n";
   os << indent << "Piece: " << this->Piece << " of " << this->NumberOfPieces << "\n";

@@ -33,6 +33,12 @@
  * their rasters (StageRasters), and only when every rank has staged its
  * own do they move them into place (CommitRasters) and rank 0 the index of
  * all (StageIndex, CommitIndex): one set, as Write() gives a single process.
+ *
+ * Compute() sends vtkCommand::ProgressEvent (call data: a double, the
+ * fraction done) after every raster row of every façade. An observer may
+ * call AbortExecuteOn() to stop it, the vtkAlgorithm way: Compute() then
+ * returns false at the next row with GetAborted() true, and nothing of the
+ * run is kept (no rasters, maximum 0, Write() refuses).
  */
 #ifndef vtkSolarExposure_h
 #define vtkSolarExposure_h
@@ -107,10 +113,23 @@ public:
   vtkGetMacro(NumberOfPieces, int);
   ///@}
 
+  ///@{
   /**
-   * Runs the analysis; false with GetErrorMessage() on failure (a piece
-   * may be empty where there are more pieces than façades; the selection
-   * as a whole may not).
+   * Set (by a ProgressEvent observer) to stop a running Compute(); cleared
+   * when Compute() starts (default off).
+   */
+  vtkSetMacro(AbortExecute, bool);
+  vtkGetMacro(AbortExecute, bool);
+  vtkBooleanMacro(AbortExecute, bool);
+  ///@}
+
+  /** Whether the last Compute() was stopped by AbortExecute (its result discarded). */
+  vtkGetMacro(Aborted, bool);
+
+  /**
+   * Runs the analysis; false with GetErrorMessage() on failure or abort (a
+   * piece may be empty where there are more pieces than façades; the
+   * selection as a whole may not).
    */
   bool Compute();
 
@@ -185,6 +204,8 @@ private:
   double TimeStepMinutes = 60.0;
   int Year = 2025;
   bool Shadows = true;
+  bool AbortExecute = false;
+  bool Aborted = false;
   double Latitude;
   double Longitude;
   vtkFacadeRasters* Rasters;

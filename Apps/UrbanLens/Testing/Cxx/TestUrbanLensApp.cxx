@@ -35,6 +35,23 @@
 #include "vtkTable.h"
 #include "vtkUrbanLensCRS.h"
 
+#include <QCheckBox>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <set>
+#include <chrono>
+#include "vtkFacadeRasters.h"
+#include "vtkThematicColorMap.h"
+#include "vtkScalarBarActor.h"
+#include "vtkTexture.h"
+#include "vtkActor.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkLookupTable.h"
+#include "vtkTextActor.h"
+#include <QListWidget>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
+#include "vtkMapper.h"
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -160,8 +177,12 @@ protected:
   {
     ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
     Window->SetMode(MainWindow::Navigate);
+    // The measuring tests here compare with the G-buffer's own points:
+    // snapping, which moves them, has its own tests (AppMeasure).
+    Window->SetSnapPixels(0);
     QTest::qWait(50);
   }
+  void TearDown() override { Window->SetSnapPixels(8); } // the default, for the tests after
   double Rig(const char* col, vtkIdType row, int comp = 0)
   {
     return vtkDataArray::SafeDownCast(Window->GetNavigation()->GetRig()->GetColumnByName(col))->GetComponent(row, comp);
@@ -633,6 +654,397 @@ TEST_F(App, MainWindowScreenshot)
   Window->RenderAll();
   QTest::qWait(100);
   ExpectWindowMatches("TestUrbanLensAppMainWindow");
+}
+}
+
+
+namespace
+{
+// ---- Thematic range, value readout and solar cancel, on gradient rasters
+// written here: façade-table row r's raster is nx x ny cells of value
+// 100 r + 10 j + i (column i from the façade's left end, row j from its
+// bottom), so the value under any point is known from its place alone.
+constexpr int GradientNX = 3, GradientNY = 4;
+
+double NowMilliseconds()
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// The error boxes shown now (closed).
+QStringList TakeAppErrorBoxes()
+{
+  QStringList texts;
+  for (QWidget* w : QApplication::topLevelWidgets())
+    if (auto* box = qobject_cast<QMessageBox*>(w))
+      if (box->objectName() == "UrbanLensError" && box->isVisible())
+      {
+        texts << box->text();
+        box->close();
+      }
+  return texts;
+}
+
+double GradientValue(vtkIdType row, int i, int j)
+{
+  return 100.0 * row + 10.0 * j + i;
+}
+
+QString WriteGradientRasters()
+{
+  const QString dir = QString(URBANLENS_TEMP_DIR) + "/gradient_rasters";
+  QDir().mkpath(dir);
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  const std::string file = Window->GetFileName().toStdString();
+  reader->SetFileName(file.c_str());
+  vtkNew<vtkFacadeExtractor> extractor;
+  extractor->SetInputConnection(reader->GetOutputPort());
+  extractor->Update();
+  vtkTable* ft = extractor->GetFacadeTable();
+  QJsonArray entries;
+  for (vtkIdType r = 0; r < ft->GetNumberOfRows(); ++r)
+  {
+    vtkFacadeRasters::Raster raster;
+    raster.Width = GradientNX;
+    raster.Height = GradientNY;
+    for (int j = 0; j < GradientNY; ++j)
+      for (int i = 0; i < GradientNX; ++i)
+        raster.Values.push_back(static_cast<float>(GradientValue(r, i, j)));
+    const QString name = QString("f%1.exr").arg(r);
+    std::string error;
+    EXPECT_TRUE(vtkFacadeRasters::WriteRaster((dir + "/" + name).toStdString(), raster, error)) << error;
+    QJsonObject e;
+    e["building"] = QString::fromStdString(ft->GetValueByName(r, "BuildingId").ToString());
+    e["facade"] = ft->GetValueByName(r, "FacadeIndex").ToInt();
+    e["file"] = name;
+    entries.append(e);
+  }
+  QJsonObject root;
+  root["rasters"] = entries;
+  QFile index(dir + "/index.json");
+  EXPECT_TRUE(index.open(QIODevice::WriteOnly));
+  index.write(QJsonDocument(root).toJson());
+  return index.fileName();
+}
+
+// A panorama pixel on a façade with its expected raster value, found from
+// the G-buffer point's place on the façade: its height above the façade's
+// Bottom (z) and its horizontal distance from the façade's left end, not
+// through the façade's (u, v) frame.
+struct Sample
+{
+  double Px, Py;
+  double Point[3];
+  vtkIdType Row;
+  double Value;
+  QPoint At; // the overview widget's point of the pixel
+};
+
+// The gradient's value at point p of façade-table row `row`; false where p
+// is not on that wall or lies within 10 % of a cell of its border.
+bool GradientAt(vtkTable* facades, vtkIdType row, const double p[3], double& value)
+{
+  auto col = [facades](const char* n) { return vtkDataArray::SafeDownCast(facades->GetColumnByName(n)); };
+  double centre[3], right[3], normal[3];
+  col("Centre")->GetTuple(row, centre);
+  col("Right")->GetTuple(row, right);
+  col("Normal")->GetTuple(row, normal);
+  const double w = col("Width")->GetTuple1(row), height = col("Height")->GetTuple1(row),
+               bottom = col("Bottom")->GetTuple1(row);
+  // On the wall (not a roof or the ground seen by its camera).
+  double off = 0;
+  for (int k = 0; k < 3; ++k)
+    off += (p[k] - centre[k]) * normal[k];
+  if (std::fabs(off) > 0.02)
+    return false;
+  const double left[2] = { centre[0] - 0.5 * w * right[0], centre[1] - 0.5 * w * right[1] };
+  const double along = std::hypot(p[0] - left[0], p[1] - left[1]) / w * GradientNX;
+  const double up = (p[2] - bottom) / height * GradientNY;
+  // Clear of the cells' borders.
+  if (along - std::floor(along) < 0.1 || along - std::floor(along) > 0.9 || up - std::floor(up) < 0.1 ||
+    up - std::floor(up) > 0.9 || along >= GradientNX || up >= GradientNY || up < 0)
+    return false;
+  value = GradientValue(row, static_cast<int>(along), static_cast<int>(up));
+  return true;
+}
+
+std::vector<Sample> GradientSamples(vtkTable* facades)
+{
+  std::vector<Sample> samples;
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  for (vtkIdType c = 0; c < rig->GetNumberOfRows(); ++c)
+  {
+    const double x0 = rig->GetValueByName(c, "ViewportX0").ToDouble(), x1 = rig->GetValueByName(c, "ViewportX1").ToDouble();
+    for (double fx : { 0.17, 0.5, 0.83 })
+      for (double fy : { 0.12, 0.37, 0.62, 0.87 })
+      {
+        const QPoint q = Window->OverviewPointOf(x0 + fx * (x1 - x0), fy * h);
+        Sample s;
+        s.At = q;
+        double n[3];
+        int cam;
+        if (!PixelAt(q, s.Px, s.Py) || !Window->GetNavigation()->Pick(s.Px, s.Py, s.Point, n, &cam) || cam != c)
+          continue;
+        s.Row = static_cast<vtkIdType>(rig->GetValueByName(c, "FacadeRow").ToDouble());
+        if (!GradientAt(facades, s.Row, s.Point, s.Value))
+          continue;
+        samples.push_back(s);
+      }
+  }
+  return samples;
+}
+
+vtkTable* FacadeTableOfTheOpenFile(vtkFacadeExtractor* extractor, vtkCityGMLBuildingReader* reader)
+{
+  const std::string file = Window->GetFileName().toStdString();
+  reader->SetFileName(file.c_str());
+  extractor->SetInputConnection(reader->GetOutputPort());
+  extractor->Update();
+  return extractor->GetFacadeTable();
+}
+
+double ReadoutValue()
+{
+  const QRegularExpression value("value (-?[0-9.]+)");
+  const auto m = value.match(Window->GetReadout()->text());
+  return m.hasMatch() ? m.captured(1).toDouble() : std::nan("");
+}
+
+// The overview's colour of panorama pixel (px, py), as the pass drew it.
+std::array<int, 3> OverviewColor(double px, double py)
+{
+  Window->GetOverviewWidget()->makeCurrent();
+  vtkNew<vtkImageData> image;
+  EXPECT_TRUE(Window->GetPanoramaPass()->ReadBack(
+    vtkOpenGLRenderWindow::SafeDownCast(Window->GetOverviewWidget()->renderWindow()), image));
+  vtkDataArray* color = image->GetPointData()->GetArray("Color");
+  const vtkIdType id = static_cast<vtkIdType>(std::floor(py)) * Window->GetPanoramaPass()->GetWidth() +
+    static_cast<vtkIdType>(std::floor(px));
+  return { { static_cast<int>(color->GetComponent(id, 0)), static_cast<int>(color->GetComponent(id, 1)),
+    static_cast<int>(color->GetComponent(id, 2)) } };
+}
+
+// The colour map's entry for value v in [lo, hi]: the nearest of its 256
+// entries (ties may round either way in the shader's float arithmetic).
+bool IsEntryOf(const std::array<int, 3>& c, const unsigned char* table, double v, double lo, double hi)
+{
+  const double t = std::min(1.0, std::max(0.0, (v - lo) / (hi - lo))) * 255.0;
+  for (int e : { static_cast<int>(std::floor(t)), static_cast<int>(std::ceil(t)) })
+    if (c[0] == table[4 * e] && c[1] == table[4 * e + 1] && c[2] == table[4 * e + 2])
+      return true;
+  return false;
+}
+
+class AppGradient : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+    Window->SetMode(MainWindow::Navigate);
+    Window->SetColorMap("viridis");
+    ASSERT_TRUE(Window->LoadRasters(WriteGradientRasters()));
+    Window->SetThematicRangeAuto();
+    Window->SetColoring(MainWindow::ThematicColors, MainWindow::ThematicColors);
+    ASSERT_TRUE(vtkThematicColorMap::GetTable("viridis", this->Table));
+    this->Facades = FacadeTableOfTheOpenFile(this->Extractor, this->Reader);
+    this->Samples = GradientSamples(this->Facades);
+    ASSERT_GE(this->Samples.size(), 12u) << "façade pixels clear of the cells' borders";
+    std::sort(this->Samples.begin(), this->Samples.end(), [](const Sample& a, const Sample& b) { return a.Value < b.Value; });
+  }
+  void TearDown() override
+  {
+    Window->SetThematicRangeAuto();
+    Window->SetColoring(MainWindow::SurfaceColors, MainWindow::SurfaceColors);
+  }
+  unsigned char Table[1024];
+  vtkNew<vtkCityGMLBuildingReader> Reader;
+  vtkNew<vtkFacadeExtractor> Extractor;
+  vtkTable* Facades = nullptr;
+  std::vector<Sample> Samples;
+};
+
+// The user's range, set in the Colouring panel, reaches both legends, the
+// overview's mapping and the detail view's atlas; "auto" brings back the
+// data's range.
+TEST_F(AppGradient, UserRangeRecoloursBothViewsAndTheLegends)
+{
+  const Sample& low = this->Samples[this->Samples.size() / 4];
+  const Sample& high = this->Samples[3 * this->Samples.size() / 4];
+  ASSERT_LT(low.Value, high.Value);
+  auto* automatic = Window->findChild<QCheckBox*>("ThematicRangeAuto");
+  auto* minimum = Window->findChild<QDoubleSpinBox*>("ThematicMinimum");
+  auto* maximum = Window->findChild<QDoubleSpinBox*>("ThematicMaximum");
+  ASSERT_TRUE(automatic && minimum && maximum);
+  EXPECT_TRUE(automatic->isChecked());
+  EXPECT_FALSE(minimum->isEnabled());
+  // Auto: the rasters' nominal [0, 1]; every gradient value is above it.
+  EXPECT_EQ(Window->GetOverviewLegend()->GetLookupTable()->GetRange()[1], 1.0);
+  EXPECT_TRUE(IsEntryOf(OverviewColor(low.Px, low.Py), this->Table, 1.0, 0.0, 1.0));
+  automatic->setChecked(false);
+  EXPECT_TRUE(minimum->isEnabled());
+  minimum->setValue(low.Value);
+  maximum->setValue(high.Value);
+  EXPECT_FALSE(Window->IsThematicRangeAuto());
+  Window->RenderAll();
+  for (vtkScalarBarActor* legend : { Window->GetOverviewLegend(), Window->GetDetailLegend() })
+  {
+    const double* r = legend->GetLookupTable()->GetRange();
+    EXPECT_EQ(r[0], low.Value);
+    EXPECT_EQ(r[1], high.Value);
+    // The labels: five from the range's ends, whole numbers for a range of tens.
+    EXPECT_EQ(legend->GetNumberOfLabels(), 5);
+    EXPECT_STREQ(legend->GetLabelFormat(), high.Value - low.Value >= 10 ? "%.0f" : "%.2f");
+  }
+  // Every sample's overview colour is its value's entry in the new range.
+  int checked = 0;
+  for (const Sample& s : this->Samples)
+  {
+    const auto c = OverviewColor(s.Px, s.Py);
+    EXPECT_TRUE(IsEntryOf(c, this->Table, s.Value, low.Value, high.Value))
+      << "value " << s.Value << " at (" << s.Px << ", " << s.Py << "): " << c[0] << " " << c[1] << " " << c[2];
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(this->Samples.size()));
+  // The detail view's atlas: every pixel of every façade's tile is its
+  // cell's value through the same range.
+  vtkTexture* texture = Window->GetDetailThematicActor()->GetTexture();
+  ASSERT_TRUE(texture);
+  vtkImageData* atlas = vtkImageData::SafeDownCast(texture->GetInput());
+  ASSERT_TRUE(atlas);
+  int dims[3];
+  atlas->GetDimensions(dims);
+  std::vector<vtkIdType> rows;
+  const int building = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
+  for (vtkIdType r = 0; r < this->Facades->GetNumberOfRows(); ++r)
+    if (this->Facades->GetValueByName(r, "BuildingIndex").ToInt() == building)
+      rows.push_back(r);
+  ASSERT_FALSE(rows.empty());
+  const int grid = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(rows.size()))));
+  const int tile = dims[0] / grid;
+  long wrong = 0, pixels = 0;
+  vtkDataArray* rgba = atlas->GetPointData()->GetScalars();
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    for (int j = 0; j < tile; ++j)
+      for (int i = 0; i < tile; ++i)
+      {
+        const int x = static_cast<int>(k % grid) * tile + i, y = static_cast<int>(k / grid) * tile + j;
+        const vtkIdType id = static_cast<vtkIdType>(y) * dims[0] + x;
+        const std::array<int, 3> c{ { static_cast<int>(rgba->GetComponent(id, 0)),
+          static_cast<int>(rgba->GetComponent(id, 1)), static_cast<int>(rgba->GetComponent(id, 2)) } };
+        const double v = GradientValue(rows[k], i * GradientNX / tile, j * GradientNY / tile);
+        wrong += !IsEntryOf(c, this->Table, v, low.Value, high.Value);
+        ++pixels;
+      }
+  EXPECT_EQ(wrong, 0) << "of " << pixels << " atlas pixels";
+  EXPECT_EQ(pixels, static_cast<long>(rows.size()) * tile * tile);
+  // Auto again: the data's range, in the boxes too.
+  automatic->setChecked(true);
+  EXPECT_TRUE(Window->IsThematicRangeAuto());
+  EXPECT_EQ(Window->GetOverviewLegend()->GetLookupTable()->GetRange()[1], 1.0);
+  EXPECT_EQ(maximum->value(), 1.0);
+  EXPECT_TRUE(IsEntryOf(OverviewColor(low.Px, low.Py), this->Table, 1.0, 0.0, 1.0));
+}
+
+// Hovering a façade pixel of either view shows the raster's value there.
+TEST_F(AppGradient, ReadoutShowsTheValueUnderTheMouseInBothViews)
+{
+  QWidget* ov = Window->GetOverviewWidget();
+  int shown = 0;
+  std::set<vtkIdType> facades;
+  for (const Sample& s : this->Samples)
+  {
+    Send(ov, QEvent::MouseMove, s.At, Qt::NoButton, Qt::NoButton);
+    EXPECT_EQ(ReadoutValue(), s.Value) << Window->GetReadout()->text().toStdString();
+    shown += ReadoutValue() == s.Value;
+    facades.insert(s.Row);
+  }
+  EXPECT_EQ(shown, static_cast<int>(this->Samples.size()));
+  EXPECT_GE(facades.size(), 3u);
+  // The detail view: the same points where the detail camera sees them.
+  vtkRenderer* ren = Window->GetDetailRenderer();
+  QWidget* dw = Window->GetDetailWidget();
+  const int hd = Window->GetDetailWidget()->renderWindow()->GetSize()[1];
+  const double ratio = dw->devicePixelRatioF();
+  // The app's own picking (a cell picker of tolerance 0.0005): near a
+  // silhouette it may pick the edge of the façade in front.
+  vtkNew<vtkCellPicker> picker;
+  picker->SetTolerance(0.0005);
+  int detail = 0;
+  for (const Sample& s : this->Samples)
+  {
+    ren->SetWorldPoint(s.Point[0], s.Point[1], s.Point[2], 1.0);
+    ren->WorldToDisplay();
+    double d[3];
+    ren->GetDisplayPoint(d);
+    const QPoint q(static_cast<int>(d[0] / ratio), static_cast<int>((hd - 1 - d[1]) / ratio));
+    if (!picker->Pick(q.x() * ratio, hd - 1 - q.y() * ratio, 0, ren))
+      continue;
+    double hit[3];
+    picker->GetPickPosition(hit);
+    double expected;
+    if (vtkMath::Distance2BetweenPoints(hit, s.Point) > 0.05 * 0.05 || !GradientAt(this->Facades, s.Row, hit, expected))
+      continue; // hidden in the detail view, or the point seen there is near a border
+    Send(dw, QEvent::MouseMove, q, Qt::NoButton, Qt::NoButton);
+    EXPECT_EQ(ReadoutValue(), expected) << Window->GetReadout()->text().toStdString();
+    ++detail;
+  }
+  EXPECT_GE(detail, 3) << "sample points seen by the detail camera";
+  // Surface colours: no value.
+  Window->SetColoring(MainWindow::SurfaceColors, MainWindow::SurfaceColors);
+  Send(ov, QEvent::MouseMove, this->Samples.front().At, Qt::NoButton, Qt::NoButton);
+  EXPECT_TRUE(std::isnan(ReadoutValue())) << Window->GetReadout()->text().toStdString();
+}
+
+// Cancel in the solar computation's progress dialog, once it has shown some
+// progress: ComputeSolar returns at once and the gradient rasters, legend
+// and colours stay.
+TEST_F(AppGradient, CancellingTheSolarComputationKeepsThePreviousState)
+{
+  const Sample& s = this->Samples[this->Samples.size() / 2];
+  Window->SetThematicRange(this->Samples.front().Value, this->Samples.back().Value);
+  const auto before = OverviewColor(s.Px, s.Py);
+  const std::string title = Window->GetOverviewLegend()->GetTitle();
+  double cancelledAt = 0;
+  int progressSeen = 0;
+  QTimer poll;
+  poll.setInterval(5);
+  QObject::connect(&poll, &QTimer::timeout, [&]() {
+    auto* dialog = Window->findChild<QProgressDialog*>("SolarProgress");
+    if (!dialog || !dialog->isVisible() || cancelledAt > 0)
+      return;
+    progressSeen = std::max(progressSeen, dialog->value());
+    if (dialog->value() < 1)
+      return;
+    auto* cancel = dialog->findChild<QPushButton*>();
+    ASSERT_TRUE(cancel);
+    cancelledAt = NowMilliseconds();
+    QTest::mouseClick(cancel, Qt::LeftButton);
+  });
+  poll.start();
+  const double start = NowMilliseconds();
+  EXPECT_FALSE(Window->ComputeSolar(0.25));
+  const double end = NowMilliseconds();
+  poll.stop();
+  ASSERT_GT(cancelledAt, 0) << "the dialog showed progress";
+  EXPECT_TRUE(Window->GetSolarCancelled());
+  std::cout << "solar exposure cancelled " << cancelledAt - start << " ms after its start, returned "
+            << end - cancelledAt << " ms after the cancel\n";
+  EXPECT_LT(end - cancelledAt, 1000) << "the cancel takes effect within a raster row";
+  EXPECT_TRUE(TakeAppErrorBoxes().isEmpty()) << "a cancel is no error";
+  EXPECT_EQ(std::string(Window->GetOverviewLegend()->GetTitle()), title);
+  EXPECT_EQ(Window->GetOverviewLegend()->GetLookupTable()->GetRange()[1], this->Samples.back().Value);
+  EXPECT_TRUE(Window->GetPanoramaPass()->GetThematic());
+  Window->RenderAll();
+  EXPECT_EQ(OverviewColor(s.Px, s.Py), before) << "the same colours";
+  Send(Window->GetOverviewWidget(), QEvent::MouseMove, s.At, Qt::NoButton, Qt::NoButton);
+  EXPECT_EQ(ReadoutValue(), s.Value) << "the same rasters";
+  // Not cancelled, the computation replaces them.
+  ASSERT_TRUE(Window->ComputeSolar(1.0));
+  EXPECT_FALSE(Window->GetSolarCancelled());
+  Window->SetColoring(MainWindow::ThematicColors, MainWindow::ThematicColors); // as the button does
+  EXPECT_NE(std::string(Window->GetOverviewLegend()->GetTitle()), title);
 }
 }
 
@@ -1498,6 +1910,7 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
     first.findChild<QDockWidget*>("PanoramaDock")->close();
     first.SetColorMap("inferno");
     first.SetHoverCamFill(0.5);
+    first.SetThematicRange(120, 480);
     first.close();
   }
   MainWindow second;
@@ -1510,6 +1923,12 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
   EXPECT_TRUE(std::any_of(boxes.begin(), boxes.end(), [](QComboBox* b) { return b->currentText() == "inferno"; }))
     << "the colour map is the last one chosen";
   EXPECT_NEAR(second.GetHoverCamFill(), 0.5, 1e-9) << "the HoverCam setting comes back";
+  EXPECT_FALSE(second.IsThematicRangeAuto()) << "the user's legend range comes back";
+  double range[2];
+  second.GetThematicRange(range);
+  EXPECT_EQ(range[0], 120.0);
+  EXPECT_EQ(range[1], 480.0);
+  EXPECT_EQ(second.findChild<QDoubleSpinBox*>("ThematicMaximum")->value(), 480.0);
   // A window that was not asked to restore leaves the settings alone.
   MainWindow third;
   third.show();
@@ -1517,7 +1936,526 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
   second.findChild<QDockWidget*>("PanoramaDock")->show();
   second.SetColorMap("viridis");
   second.SetHoverCamFill(2.0 / 3.0);
+  second.SetThematicRangeAuto();
   second.close();
+}
+}
+
+
+namespace
+{
+// ---- Measurement snapping, value labels and single delete.
+void ClickOverview(QPoint q)
+{
+  QWidget* ov = Window->GetOverviewWidget();
+  Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+  Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+}
+
+// A wall vertex of the shown building as the reader gives it, the widget
+// point of the panorama pixel nearest it, and a click a few screen pixels
+// off it that still lands on the same wall, away from the vertex.
+struct Corner
+{
+  double Vertex[3];
+  QPoint Click;
+  double Missed; // metres between the click's point and the vertex
+};
+
+std::vector<Corner> WallCorners(vtkCityGMLBuildingReader* reader, int offset)
+{
+  std::vector<Corner> corners;
+  vtkPolyData* rings = reader->GetOutput();
+  vtkDataArray* type = rings->GetCellData()->GetArray("SurfaceType");
+  vtkDataArray* building = rings->GetCellData()->GetArray("BuildingIndex");
+  const int shown = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
+  vtkImageData* g = Window->GetNavigation()->GetGBuffers();
+  vtkDataArray* pos = g->GetPointData()->GetArray("WorldPosition");
+  vtkDataArray* cam = g->GetPointData()->GetArray("CameraId");
+  int dims[3];
+  g->GetDimensions(dims);
+  for (vtkIdType c = 0; c < rings->GetNumberOfCells(); ++c)
+  {
+    if (type->GetTuple1(c) != vtkCityGMLBuildingReader::WallSurface || building->GetTuple1(c) != shown)
+      continue;
+    vtkIdType n;
+    const vtkIdType* ids;
+    rings->GetCellPoints(c, n, ids);
+    // The wall's plane (Newell's normal), to tell a click on this wall.
+    double normal[3] = { 0, 0, 0 }, a[3], b[3];
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      rings->GetPoint(ids[k], a);
+      rings->GetPoint(ids[(k + 1) % n], b);
+      normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+      normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    vtkMath::Normalize(normal);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      Corner corner;
+      rings->GetPoint(ids[k], corner.Vertex);
+      double best = 0.1 * 0.1;
+      vtkIdType found = -1;
+      for (vtkIdType id = 0; id < pos->GetNumberOfTuples(); ++id)
+      {
+        if (cam->GetTuple1(id) < 0)
+          continue;
+        double q[3];
+        pos->GetTuple(id, q);
+        const double d2 = vtkMath::Distance2BetweenPoints(q, corner.Vertex);
+        if (d2 < best)
+        {
+          best = d2;
+          found = id;
+        }
+      }
+      if (found < 0)
+        continue;
+      const QPoint at = Window->OverviewPointOf(found % dims[0] + 0.5, found / dims[0] + 0.5);
+      for (const QPoint d : { QPoint(offset, offset), QPoint(-offset, offset), QPoint(offset, -offset), QPoint(-offset, -offset) })
+      {
+        double px, py, p[3], nn[3];
+        if (!PixelAt(at + d, px, py) || !Window->GetNavigation()->Pick(px, py, p, nn))
+          continue;
+        const double off[3] = { p[0] - corner.Vertex[0], p[1] - corner.Vertex[1], p[2] - corner.Vertex[2] };
+        corner.Missed = std::sqrt(vtkMath::Dot(off, off));
+        if (std::fabs(vtkMath::Dot(off, normal)) < 0.01 && corner.Missed > 0.05)
+        {
+          corner.Click = at + d;
+          corners.push_back(corner);
+          break;
+        }
+      }
+    }
+  }
+  return corners;
+}
+
+class AppMeasure : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+    Window->SetMode(MainWindow::Measure);
+    Window->SetSnapPixels(8);
+    this->Reader->SetFileName(URBANLENS_DATA_DIR "/CityGML_v2.gml");
+    this->Reader->Update();
+  }
+  void TearDown() override
+  {
+    Window->SetSnapPixels(8);
+    Window->SetMode(MainWindow::Navigate);
+  }
+  vtkNew<vtkCityGMLBuildingReader> Reader;
+};
+
+// Two clicks 3 screen pixels (diagonally) off two wall corners: the
+// measurement runs between the corners exactly, as the file gives them;
+// with snapping off the same clicks measure the clicked points.
+TEST_F(AppMeasure, ClicksNearACornerSnapToItExactly)
+{
+  const std::vector<Corner> corners = WallCorners(this->Reader, 3);
+  ASSERT_GE(corners.size(), 4u) << "wall corners seen by the panorama";
+  const Corner& a = corners.front();
+  const Corner* b = nullptr;
+  for (const Corner& c : corners)
+    if (vtkMath::Distance2BetweenPoints(c.Vertex, a.Vertex) > 1.0)
+    {
+      b = &c;
+      break;
+    }
+  ASSERT_TRUE(b);
+  ClickOverview(a.Click);
+  ClickOverview(b->Click);
+  ASSERT_EQ(Window->GetMeasurements().size(), 1u);
+  const auto& m = Window->GetMeasurements().back();
+  ASSERT_EQ(m.Points.size(), 2u);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_EQ(m.Points[0][k], a.Vertex[k]) << "axis " << k << ", the click was " << a.Missed << " m off";
+    EXPECT_EQ(m.Points[1][k], b->Vertex[k]) << "axis " << k << ", the click was " << b->Missed << " m off";
+  }
+  EXPECT_EQ(m.Value, std::sqrt(vtkMath::Distance2BetweenPoints(a.Vertex, b->Vertex)));
+  std::cout << "snapping: clicks " << a.Missed << " m and " << b->Missed << " m (3 px diagonally) off the corners\n";
+  // Off: the clicked points themselves.
+  Window->SetSnapPixels(0);
+  ClickOverview(a.Click);
+  ClickOverview(b->Click);
+  ASSERT_EQ(Window->GetMeasurements().size(), 2u);
+  EXPECT_GT(std::sqrt(vtkMath::Distance2BetweenPoints(Window->GetMeasurements().back().Points[0].data(), a.Vertex)), 0.05);
+  // Every corner found snaps, not only the first two.
+  Window->SetSnapPixels(8);
+  int snapped = 0;
+  for (const Corner& c : corners)
+  {
+    ClickOverview(c.Click);
+    ClickOverview(b->Click);
+    const auto& p = Window->GetMeasurements().back().Points[0];
+    snapped += p[0] == c.Vertex[0] && p[1] == c.Vertex[1] && p[2] == c.Vertex[2];
+  }
+  EXPECT_EQ(snapped, static_cast<int>(corners.size()));
+  // 12 pixels off is beyond the 8-pixel setting: no snap.
+  const std::vector<Corner> far = WallCorners(this->Reader, 9);
+  ASSERT_FALSE(far.empty());
+  ClickOverview(far.front().Click);
+  ClickOverview(b->Click);
+  const auto& p = Window->GetMeasurements().back().Points[0];
+  EXPECT_FALSE(p[0] == far.front().Vertex[0] && p[1] == far.front().Vertex[1] && p[2] == far.front().Vertex[2])
+    << "snapped from " << far.front().Missed << " m";
+}
+
+// Label-coloured pixels (dark blue text on white) in a box around q.
+int LabelPixelsNear(const QImage& img, QPoint q, int dx = 40, int dy = 7)
+{
+  q.ry() -= MainWindow::LabelOffset; // drawn above the point
+  int n = 0;
+  for (int y = std::max(0, q.y() - dy); y <= std::min(img.height() - 1, q.y() + dy); ++y)
+    for (int x = std::max(0, q.x() - dx); x <= std::min(img.width() - 1, q.x() + dx); ++x)
+    {
+      const QRgb c = img.pixel(x, y);
+      n += qBlue(c) > 70 && qBlue(c) > qRed(c) + 40 && qBlue(c) > qGreen(c) + 25 && qRed(c) < 90;
+    }
+  return n;
+}
+
+QPoint DetailPointOf(const std::array<double, 3>& p)
+{
+  vtkRenderer* ren = Window->GetDetailRenderer();
+  ren->SetWorldPoint(p[0], p[1], p[2], 1.0);
+  ren->WorldToDisplay();
+  double d[3];
+  ren->GetDisplayPoint(d);
+  const int h = Window->GetDetailWidget()->renderWindow()->GetSize()[1];
+  const double ratio = Window->GetDetailWidget()->devicePixelRatioF();
+  return QPoint(static_cast<int>(d[0] / ratio), static_cast<int>((h - 1 - d[1]) / ratio));
+}
+
+// Three distances: each has its value as a label in both views (at the
+// segment's middle); Delete on the selected one takes it alone out of the
+// list, the numbers, the export, the lines and the labels.
+TEST_F(AppMeasure, LabelsInBothViewsAndDeleteOfTheSelectedOne)
+{
+  Window->SetSnapPixels(0);
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  auto rig = [](const char* col, vtkIdType row) {
+    return Window->GetNavigation()->GetRig()->GetValueByName(row, col).ToDouble();
+  };
+  const double ys[3] = { 0.35 * h, 0.5 * h, 0.65 * h };
+  const double x0 = rig("ViewportX0", 1) + 20, x1 = rig("ViewportX0", 3) + 20;
+  Window->RenderAll();
+  const QImage emptyOverview = Window->GetOverviewWidget()->grabFramebuffer();
+  for (double y : ys)
+  {
+    ClickOverview(Window->OverviewPointOf(x0, y));
+    ClickOverview(Window->OverviewPointOf(x1, y));
+  }
+  ASSERT_EQ(Window->GetDistances().size(), 3u);
+  // A view the labels' points face: from the south-east, above (the opening view).
+  ASSERT_TRUE(Window->GoToBookmark("start", false));
+  Window->RenderAll();
+  const QImage overview = Window->GetOverviewWidget()->grabFramebuffer();
+  const QImage detail = Window->GetDetailWidget()->grabFramebuffer();
+  overview.save(QString(URBANLENS_TEMP_DIR) + "/measure_labels_overview.png");
+  detail.save(QString(URBANLENS_TEMP_DIR) + "/measure_labels_detail.png");
+  std::vector<QPoint> at;
+  for (int i = 0; i < 3; ++i)
+  {
+    const auto& m = Window->GetMeasurements()[i];
+    const QString text = QString("%1 m").arg(Window->GetDistances()[i], 0, 'f', 2);
+    vtkTextActor* o = Window->GetOverviewLabel(i);
+    vtkTextActor* d = Window->GetDetailLabel(i);
+    ASSERT_TRUE(o && d);
+    EXPECT_EQ(QString(o->GetInput()), text);
+    EXPECT_EQ(QString(d->GetInput()), text);
+    const QPoint q = Window->OverviewPointOf(0.5 * (x0 + x1), ys[i]);
+    at.push_back(q);
+    EXPECT_EQ(LabelPixelsNear(emptyOverview, q), 0);
+    EXPECT_GT(LabelPixelsNear(overview, q), 20) << "label " << i << " drawn on the overview at its segment's middle";
+    const std::array<double, 3> mid{ { 0.5 * (m.Points[0][0] + m.Points[1][0]), 0.5 * (m.Points[0][1] + m.Points[1][1]),
+      0.5 * (m.Points[0][2] + m.Points[1][2]) } };
+    EXPECT_GT(LabelPixelsNear(detail, DetailPointOf(mid)), 20) << "label " << i << " drawn in the detail view at its segment's middle";
+  }
+  // Delete the middle one: select it in the list and press Delete.
+  const auto first = Window->GetMeasurements()[0], last = Window->GetMeasurements()[2];
+  const double d0 = Window->GetDistances()[0], d2 = Window->GetDistances()[2];
+  QListWidget* list = Window->GetMeasurementList();
+  for (QDockWidget* dock : Window->findChildren<QDockWidget*>())
+    if (dock->windowTitle() == "Measurements")
+      dock->raise();
+  Window->activateWindow();
+  QTest::qWaitForWindowActive(Window.get());
+  list->setCurrentRow(1);
+  list->setFocus();
+  QTest::keyClick(list, Qt::Key_Delete);
+  ASSERT_EQ(Window->GetDistances().size(), 2u) << "one measurement deleted, not all";
+  EXPECT_EQ(Window->GetDistances()[0], d0);
+  EXPECT_EQ(Window->GetDistances()[1], d2);
+  ASSERT_EQ(list->count(), 2);
+  EXPECT_EQ(Window->GetMeasurements()[0].Points, first.Points);
+  EXPECT_EQ(Window->GetMeasurements()[1].Points, last.Points);
+  EXPECT_EQ(Window->GetOverviewLabel(2), nullptr);
+  Window->RenderAll();
+  const QImage after = Window->GetOverviewWidget()->grabFramebuffer();
+  EXPECT_EQ(LabelPixelsNear(after, at[1]), 0) << "its label is gone from the overview";
+  EXPECT_EQ(RedNear(after, Window->OverviewPointOf(0.75 * x0 + 0.25 * x1, ys[1])), 0) << "and its line";
+  EXPECT_GT(RedNear(after, Window->OverviewPointOf(0.75 * x0 + 0.25 * x1, ys[0])), 0) << "the others stay";
+  EXPECT_GT(LabelPixelsNear(after, at[0]), 20);
+  EXPECT_GT(LabelPixelsNear(after, at[2]), 20);
+  const QImage detailAfter = Window->GetDetailWidget()->grabFramebuffer();
+  EXPECT_GT(LabelPixelsNear(detailAfter, DetailPointOf({ { 0.5 * (first.Points[0][0] + first.Points[1][0]),
+    0.5 * (first.Points[0][1] + first.Points[1][1]), 0.5 * (first.Points[0][2] + first.Points[1][2]) } })), 20);
+  EXPECT_EQ(list->currentRow(), 1) << "the next one is selected";
+  // Delete again takes the last; Shift+Delete clears.
+  QTest::keyClick(list, Qt::Key_Delete);
+  EXPECT_EQ(Window->GetDistances(), std::vector<double>{ d0 });
+  QTest::keyClick(list, Qt::Key_Delete, Qt::ShiftModifier);
+  EXPECT_TRUE(Window->GetDistances().empty());
+}
+}
+
+
+namespace
+{
+// The overview's legend stands beside the panorama: the panorama's last
+// columns show on screen what the pass drew there (not the legend), and
+// the legend's bar is drawn right of the panorama's right edge.
+TEST(AppLegend, BesideThePanoramaNotOverIt)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml"));
+  ASSERT_TRUE(Window->ComputeSolar(1.0));
+  Window->SetColorMap("inferno");
+  Window->SetThematicRangeAuto();
+  Window->SetColoring(MainWindow::ThematicColors, MainWindow::SurfaceColors);
+  Window->GetPanoramaPass()->ResetDisplay();
+  Window->RenderAll();
+  const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
+  const int W = Window->GetPanoramaPass()->GetWidth(), H = Window->GetPanoramaPass()->GetHeight();
+  // A grid over the whole panorama (every 6th pixel both ways): where the
+  // pass drew a façade in a uniform 5 x 5 neighbourhood, the screen shows
+  // that colour, i.e. no legend (or anything else) covers it.
+  Window->GetOverviewWidget()->makeCurrent();
+  vtkNew<vtkImageData> drawn;
+  ASSERT_TRUE(Window->GetPanoramaPass()->ReadBack(
+    vtkOpenGLRenderWindow::SafeDownCast(Window->GetOverviewWidget()->renderWindow()), drawn));
+  vtkDataArray* color = drawn->GetPointData()->GetArray("Color");
+  auto at = [&](int x, int y, int k) { return static_cast<int>(color->GetComponent(static_cast<vtkIdType>(y) * W + x, k)); };
+  int compared = 0, same = 0, rightmost = 0;
+  for (int py = 3; py < H - 3; py += 6)
+    for (int px = 3; px < W - 3; px += 6)
+    {
+      double p[3], n[3];
+      if (!Window->GetNavigation()->Pick(px + 0.5, py + 0.5, p, n))
+        continue;
+      bool uniform = true;
+      for (int dy = -2; dy <= 2 && uniform; ++dy)
+        for (int dx = -2; dx <= 2 && uniform; ++dx)
+          for (int k = 0; k < 3; ++k)
+            uniform = uniform && at(px + dx, py + dy, k) == at(px, py, k);
+      if (!uniform)
+        continue;
+      const QPoint q = Window->OverviewPointOf(px + 0.5, py + 0.5);
+      ASSERT_TRUE(img.rect().contains(q));
+      const QRgb c = img.pixel(q);
+      ++compared;
+      const bool ok = std::abs(qRed(c) - at(px, py, 0)) <= 8 && std::abs(qGreen(c) - at(px, py, 1)) <= 8 &&
+        std::abs(qBlue(c) - at(px, py, 2)) <= 8;
+      same += ok;
+      rightmost = ok ? std::max(rightmost, px) : rightmost;
+    }
+  ASSERT_GT(compared, 500);
+  EXPECT_EQ(same, compared) << "panorama pixels covered on screen";
+  EXPECT_GT(rightmost, W - 12) << "the panorama's right end is visible";
+  // The legend: the colour map's colours right of the panorama.
+  unsigned char table[1024];
+  ASSERT_TRUE(vtkThematicColorMap::GetTable("inferno", table));
+  const int right = Window->OverviewPointOf(W, H / 2.0).x();
+  int legend = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = right + 1; x < img.width(); ++x)
+    {
+      const QRgb c = img.pixel(x, y);
+      if (std::max({ qRed(c), qGreen(c), qBlue(c) }) - std::min({ qRed(c), qGreen(c), qBlue(c) }) < 40)
+        continue; // the background, text and greys
+      for (int e = 0; e < 256; ++e)
+        if (std::abs(qRed(c) - table[4 * e]) <= 3 && std::abs(qGreen(c) - table[4 * e + 1]) <= 3 &&
+          std::abs(qBlue(c) - table[4 * e + 2]) <= 3)
+        {
+          ++legend;
+          break;
+        }
+    }
+  EXPECT_GT(legend, 1000) << "the legend's bar is drawn beside the panorama";
+  EXPECT_LT(right, img.width() - 100) << "room for the legend";
+  Window->SetColoring(MainWindow::SurfaceColors, MainWindow::SurfaceColors);
+}
+}
+
+
+namespace
+{
+// ---- The Objects panel, on the LoD3 sample: its tree against the CityGML
+// text, and select / hide / isolate against an independent triangulation.
+std::string FileText(const QString& file)
+{
+  QFile f(file);
+  f.open(QIODevice::ReadOnly);
+  return f.readAll().toStdString();
+}
+
+int Elements(const std::string& text, const std::string& element)
+{
+  int n = 0;
+  for (std::size_t at = text.find(element); at != std::string::npos; at = text.find(element, at + 1))
+    n += text[at + element.size()] == ' ' || text[at + element.size()] == '>';
+  return n;
+}
+
+QTreeWidgetItem* ItemStarting(QTreeWidget* tree, const QString& prefix, int skip = 0)
+{
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+    if ((*it)->text(0).startsWith(prefix) && skip-- == 0)
+      return *it;
+  return nullptr;
+}
+
+// Triangles of the oracle's building 0 whose SurfaceId is in `ids` (all when empty).
+vtkIdType Triangles(vtkPolyData* t, const std::set<std::string>& ids)
+{
+  auto* s = vtkStringArray::SafeDownCast(t->GetCellData()->GetAbstractArray("SurfaceId"));
+  vtkDataArray* b = t->GetCellData()->GetArray("BuildingIndex");
+  vtkIdType n = 0;
+  for (vtkIdType c = 0; c < t->GetNumberOfCells(); ++c)
+    n += b->GetTuple1(c) == 0 && (ids.empty() || ids.count(s->GetValue(c)));
+  return n;
+}
+
+// Total area and bounds of the triangles of `t` (of building 0 with SurfaceId
+// in `ids` where given): what the drawn pieces are compared by, as they lose
+// the string ids.
+std::array<double, 7> AreaAndBounds(vtkPolyData* t, const std::set<std::string>* ids = nullptr)
+{
+  auto* s = vtkStringArray::SafeDownCast(t->GetCellData()->GetAbstractArray("SurfaceId"));
+  vtkDataArray* b = t->GetCellData()->GetArray("BuildingIndex");
+  std::array<double, 7> r{ { 0, 1e30, -1e30, 1e30, -1e30, 1e30, -1e30 } };
+  for (vtkIdType c = 0; c < t->GetNumberOfCells(); ++c)
+  {
+    if (ids && (b->GetTuple1(c) != 0 || !ids->count(s->GetValue(c))))
+      continue;
+    vtkIdType n;
+    const vtkIdType* p;
+    t->GetCellPoints(c, n, p);
+    double a[3], bb[3], cc[3];
+    t->GetPoint(p[0], a);
+    t->GetPoint(p[1], bb);
+    t->GetPoint(p[2], cc);
+    const double u[3] = { bb[0] - a[0], bb[1] - a[1], bb[2] - a[2] }, v[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
+    double x[3];
+    vtkMath::Cross(u, v, x);
+    r[0] += 0.5 * vtkMath::Norm(x);
+    for (const double* q : { a, bb, cc })
+      for (int k = 0; k < 3; ++k)
+      {
+        r[1 + 2 * k] = std::min(r[1 + 2 * k], q[k]);
+        r[2 + 2 * k] = std::max(r[2 + 2 * k], q[k]);
+      }
+  }
+  return r;
+}
+
+void ExpectSameTriangles(const std::array<double, 7>& a, const std::array<double, 7>& b, const char* what)
+{
+  for (int k = 0; k < 7; ++k)
+    EXPECT_NEAR(a[k], b[k], 1e-4) << what << " [" << k << "]";
+}
+
+TEST(AppObjects, TreeSelectHideAndIsolate)
+{
+  const QString file = QString(URBANLENS_DATA_DIR) + "/Building_LOD3-EPSG25832.gml";
+  ASSERT_TRUE(Window->OpenFile(file));
+  const std::string text = FileText(file);
+  QTreeWidget* tree = Window->GetObjectTree();
+  ASSERT_EQ(tree->topLevelItemCount(), 1);
+  EXPECT_TRUE(tree->topLevelItem(0)->text(0).startsWith("Building "));
+  // One item per thematic surface and opening of the file.
+  std::map<std::string, int> kinds;
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+    ++kinds[(*it)->text(0).section(' ', 0, 0).toStdString()];
+  EXPECT_EQ(kinds["Wall"], Elements(text, "<bldg:WallSurface"));
+  EXPECT_EQ(kinds["Roof"], Elements(text, "<bldg:RoofSurface"));
+  EXPECT_EQ(kinds["Ground"], Elements(text, "<bldg:GroundSurface"));
+  EXPECT_EQ(kinds["Window"], Elements(text, "<bldg:Window"));
+  EXPECT_EQ(kinds["Door"], Elements(text, "<bldg:Door"));
+  // The first window of the text, under the first wall (the file nests it there).
+  const std::string tag = "<bldg:Window gml:id=\"";
+  const std::size_t q = text.find(tag) + tag.size();
+  const std::string windowId = text.substr(q, text.find('"', q) - q);
+  QTreeWidgetItem* window = ItemStarting(tree, QString::fromStdString("Window " + windowId));
+  ASSERT_TRUE(window);
+  ASSERT_TRUE(window->parent());
+  EXPECT_EQ(window->parent(), ItemStarting(tree, "Wall ")) << "under the first wall";
+  Surfaces oracle(file);
+  vtkPolyData* all = oracle.Triangles->GetOutput();
+  const vtkIdType total = Triangles(all, {});
+  EXPECT_EQ(Window->GetDetailBuilding()->GetNumberOfCells(), total);
+
+  // Select: the window highlighted (its triangles), and identified.
+  tree->setCurrentItem(window);
+  ASSERT_TRUE(Window->GetHighlightActor()->GetVisibility());
+  vtkPolyData* lit = vtkPolyData::SafeDownCast(Window->GetHighlightActor()->GetMapper()->GetInput());
+  ASSERT_TRUE(lit);
+  EXPECT_EQ(lit->GetNumberOfCells(), Triangles(all, { windowId }));
+  const std::set<std::string> windowOnly{ windowId };
+  ExpectSameTriangles(AreaAndBounds(lit), AreaAndBounds(all, &windowOnly), "the highlight is the window");
+  EXPECT_EQ(Window->GetIdentifyPanel()->ValueOf("gml:id").toStdString(), windowId);
+  EXPECT_EQ(Window->GetIdentifyPanel()->ValueOf("type"), "Window");
+  Window->RenderAll();
+  const QImage img = Window->GetDetailWidget()->grabFramebuffer();
+  long yellow = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x)
+    {
+      const QRgb c = img.pixel(x, y);
+      yellow += qRed(c) > 240 && qGreen(c) > 190 && qGreen(c) < 220 && qBlue(c) < 20;
+    }
+  EXPECT_GT(yellow, 50) << "the highlight is drawn";
+
+  // Hide the first wall: it and its openings leave the detail view.
+  QTreeWidgetItem* wall = ItemStarting(tree, "Wall ");
+  std::set<std::string> wallAndOpenings{ wall->text(0).section(' ', 1).toStdString() };
+  for (int c = 0; c < wall->childCount(); ++c)
+    wallAndOpenings.insert(wall->child(c)->text(0).section(' ', 1).toStdString());
+  EXPECT_EQ(wallAndOpenings.size(), 3u) << "the wall and its two windows";
+  tree->setCurrentItem(wall);
+  QTest::mouseClick(Window->findChild<QPushButton*>("HideObject"), Qt::LeftButton);
+  vtkPolyData* shown = Window->GetDetailBuilding();
+  EXPECT_EQ(shown->GetNumberOfCells(), total - Triangles(all, wallAndOpenings));
+  std::set<std::string> others;
+  {
+    auto* ids = vtkStringArray::SafeDownCast(all->GetCellData()->GetAbstractArray("SurfaceId"));
+    for (vtkIdType c = 0; c < all->GetNumberOfCells(); ++c)
+      if (!wallAndOpenings.count(ids->GetValue(c)))
+        others.insert(ids->GetValue(c));
+  }
+  const double hiddenArea = AreaAndBounds(all, &wallAndOpenings)[0];
+  EXPECT_GT(hiddenArea, 1.0);
+  EXPECT_NEAR(AreaAndBounds(shown)[0], AreaAndBounds(all, &others)[0], 1e-3) << "all but the wall and its windows";
+  // Isolate the door: only its triangles, no neighbours.
+  const std::string doorTag = "<bldg:Door gml:id=\"";
+  const std::size_t d = text.find(doorTag) + doorTag.size();
+  const std::string doorId = text.substr(d, text.find('"', d) - d);
+  tree->setCurrentItem(ItemStarting(tree, QString::fromStdString("Door " + doorId)));
+  QTest::mouseClick(Window->findChild<QPushButton*>("IsolateObject"), Qt::LeftButton);
+  const std::set<std::string> doorOnly{ doorId };
+  ExpectSameTriangles(AreaAndBounds(Window->GetDetailBuilding()), AreaAndBounds(all, &doorOnly), "the door alone");
+  EXPECT_EQ(Window->GetDetailBuilding()->GetNumberOfCells(), Triangles(all, { doorId }));
+  EXPECT_FALSE(Window->GetNeighbourActor()->GetVisibility());
+  // Show all: the whole building and the neighbours again.
+  QTest::mouseClick(Window->findChild<QPushButton*>("ShowAllObjects"), Qt::LeftButton);
+  EXPECT_EQ(Window->GetDetailBuilding()->GetNumberOfCells(), total);
+  EXPECT_TRUE(Window->GetNeighbourActor()->GetVisibility());
 }
 }
 

@@ -23,3 +23,8 @@ target_include_directories(TestCityJSONBuildingReader PRIVATE "${CMAKE_SOURCE_DI
 add_executable(TestUrbanLensHugePages TestUrbanLensHugePages.cxx)
 target_link_libraries(TestUrbanLensHugePages PRIVATE UrbanLens::IO GTest::gtest_main)
 urbanlens_gtest(TestUrbanLensHugePages)
+
+add_executable(TestCityObjectTree TestCityObjectTree.cxx)
+target_link_libraries(TestCityObjectTree PRIVATE UrbanLens::IO GTest::gtest_main)
+target_compile_definitions(TestCityObjectTree PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
+urbanlens_gtest(TestCityObjectTree)
