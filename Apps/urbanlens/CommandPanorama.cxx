@@ -242,8 +242,8 @@ struct PanoramaOptions
 
 // A panorama beyond one render target: vtkPanoramaTileWriter asks the
 // panorama for one tile after another and streams them into the PNG and a
-// tiled OpenEXR (both or neither). The façade marks are left out: they are
-// drawn on a whole image. Returns the tiles written, 0 after an error.
+// tiled OpenEXR (both or neither); each tile comes with its part of the
+// façade marks. Returns the tiles written, 0 after an error.
 int WriteTiled(vtkMCOPPanorama& panorama, LoadedCity& city, const std::string& picture, const std::string& exr,
   int exrLayers, int exrCompression, const int tileSize[2])
 {
@@ -520,8 +520,11 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   rig->SetLayout(layout);
   rig->SetTargetAspect(aspect);
   rig->SetGeneralizeTolerance(generalize);
+  // Ticks, ring labels and façade numbers in the rows' gaps, drawn by the
+  // panorama itself so that tiles carry their part of them too.
   vtkNew<vtkPanoramaLayoutMarks> marks;
   marks->SetFacadeNumbers(facadeNumbers);
+  panorama->SetLayoutMarks(marks);
   panorama->SetInputConnection(0, triangulator->GetOutputPort());
   panorama->SetCameraRigConnection(rig->GetOutputPort());
   city.Messages.Watch(triangulator);
@@ -694,8 +697,6 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     }
     printWarnings();
     vtkImageData* image = panorama->GetOutput();
-    // Marks and labels go into the gaps between rows: the G-buffers stay.
-    marks->Draw(image, table);
     // The picture (PNG or VTI) and the EXR are one set: both are written to
     // temporary names and renamed only when both are complete, so a failure
     // leaves the previous pair (or nothing), never a new PNG beside a stale EXR.

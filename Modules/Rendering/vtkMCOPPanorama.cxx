@@ -13,6 +13,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaPass.h"
+#include "vtkPanoramaLayoutMarks.h"
 #include "vtkPanoramaStylization.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -285,6 +286,10 @@ int vtkMCOPPanorama::RequestData(
     viewports->InsertNextTypedTuple(v);
   }
   fd->AddArray(viewports);
+  // Into the gaps between rows only: the G-buffers stay what the cameras
+  // saw. (After the field data: a tile is known by its PanoramaSize.)
+  if (this->LayoutMarks)
+    this->LayoutMarks->Draw(output, rig);
   // Timings stay out of the output: two runs must write the same file.
   this->LastSetupTime = this->Pass->GetLastSetupTime();
   this->LastSynthesisTime = this->Pass->GetLastSynthesisTime();
@@ -303,6 +308,9 @@ void vtkMCOPPanorama::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Background: " << this->Background[0] << " " << this->Background[1] << " "
      << this->Background[2] << "\n";
   os << indent << "RenderWindow: " << this->Window.GetPointer() << "\n";
+  os << indent << "LayoutMarks: " << this->LayoutMarks.GetPointer() << "\n";
+  if (this->LayoutMarks)
+    this->LayoutMarks->PrintSelf(os, indent.GetNextIndent());
   os << indent << "LastSetupTime: " << this->LastSetupTime << " ms\n";
   os << indent << "LastSynthesisTime: " << this->LastSynthesisTime << " ms\n";
   os << indent << "LastStylizationTime: " << this->LastStylizationTime << " ms\n";
@@ -324,5 +332,19 @@ vtkPanoramaStylization* vtkMCOPPanorama::GetStylization()
 
 vtkMTimeType vtkMCOPPanorama::GetMTime()
 {
-  return std::max(this->Superclass::GetMTime(), this->Pass->GetStylization()->GetMTime());
+  vtkMTimeType t = std::max(this->Superclass::GetMTime(), this->Pass->GetStylization()->GetMTime());
+  return this->LayoutMarks ? std::max(t, this->LayoutMarks->GetMTime()) : t;
+}
+
+vtkPanoramaLayoutMarks* vtkMCOPPanorama::GetLayoutMarks()
+{
+  return this->LayoutMarks;
+}
+
+void vtkMCOPPanorama::SetLayoutMarks(vtkPanoramaLayoutMarks* marks)
+{
+  if (this->LayoutMarks == marks)
+    return;
+  this->LayoutMarks = marks;
+  this->Modified();
 }

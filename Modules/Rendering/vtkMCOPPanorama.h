@@ -43,6 +43,7 @@ class vtkActor;
 class vtkPanoramaPass;
 class vtkPanoramaStylization;
 class vtkPolyData;
+class vtkPanoramaLayoutMarks;
 class vtkPolyDataMapper;
 class vtkTable;
 class vtkRenderWindow;
@@ -97,7 +98,18 @@ public:
   /** The pass's post-process stage (style None by default); its changes re-execute the filter. */
   vtkPanoramaStylization* GetStylization();
 
-  /** Includes the stylization's settings. */
+  ///@{
+  /**
+   * Façade-boundary ticks, ring labels and façade numbers drawn into the
+   * output's colours in the gaps of the rows layout (none by default). In
+   * the filter, not after it, so that a tile asked for by a streaming
+   * writer (vtkPanoramaTileWriter) carries its part of them too.
+   */
+  void SetLayoutMarks(vtkPanoramaLayoutMarks* marks);
+  vtkPanoramaLayoutMarks* GetLayoutMarks();
+  ///@}
+
+  /** Includes the stylization's and the marks' settings. */
   vtkMTimeType GetMTime() override;
 
 protected:
@@ -124,6 +136,7 @@ private:
   vtkSmartPointer<vtkActor> Actor;
   vtkSmartPointer<vtkPolyDataMapper> Mapper;
   vtkSmartPointer<vtkPanoramaPass> Pass;
+  vtkSmartPointer<vtkPanoramaLayoutMarks> LayoutMarks;
   // The inputs last copied for the pass, to reuse its scene across tiles.
   vtkSmartPointer<vtkPolyData> GeometryCopy;
   vtkSmartPointer<vtkTable> RigCopy;

@@ -29,22 +29,33 @@ std::string vtkPanoramaLayoutMarks::RingLabel(int kind, int ordinal)
 
 bool vtkPanoramaLayoutMarks::Draw(vtkImageData* image, vtkTable* rig) const
 {
-  int dims[3], width, height;
+  int dims[3], width, height, piece[6];
   image->GetDimensions(dims);
+  image->GetExtent(piece);
   auto* color = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetArray("Color"));
   auto* rows = vtkIntArray::SafeDownCast(rig->GetFieldData()->GetArray("LayoutRows"));
   std::vector<vtkMCOPCameraTable::Camera> cameras;
   std::string error;
   if (!color || color->GetNumberOfComponents() != 4 || !rows || rows->GetNumberOfComponents() != 6 ||
-    !vtkMCOPCameraTable::GetPanoramaSize(rig, width, height) || width != dims[0] || height != dims[1] ||
-    !vtkMCOPCameraTable::Read(rig, cameras, error))
+    !vtkMCOPCameraTable::GetPanoramaSize(rig, width, height) || !vtkMCOPCameraTable::Read(rig, cameras, error))
+    return false;
+  // The whole panorama, or a tile of it (its extent in the panorama's
+  // pixels): what falls outside the tile is left for the tiles it is in.
+  // A tile says which panorama it belongs to (vtkMCOPPanorama's output
+  // carries the rig's PanoramaSize); an image without it must be whole.
+  auto* own = vtkIntArray::SafeDownCast(image->GetFieldData()->GetArray("PanoramaSize"));
+  const bool whole = dims[0] == width && dims[1] == height && piece[0] == 0 && piece[2] == 0;
+  if (own ? own->GetNumberOfValues() < 2 || own->GetValue(0) != width || own->GetValue(1) != height : !whole)
+    return false;
+  if (piece[0] < 0 || piece[2] < 0 || piece[1] >= width || piece[3] >= height || piece[1] < piece[0] ||
+    piece[3] < piece[2] || color->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
     return false;
   unsigned char* rgba = color->GetPointer(0);
   const unsigned char ink[3] = { 60, 60, 60 };
   auto put = [&](int x, int y, const unsigned char* c, double alpha) {
-    if (x < 0 || y < 0 || x >= width || y >= height)
+    if (x < piece[0] || y < piece[2] || x > piece[1] || y > piece[3])
       return;
-    unsigned char* p = rgba + 4 * (static_cast<vtkIdType>(y) * width + x);
+    unsigned char* p = rgba + 4 * (static_cast<vtkIdType>(y - piece[2]) * dims[0] + (x - piece[0]));
     // The gaps are background (alpha 0): what is drawn there shows.
     for (int k = 0; k < 3; ++k)
       p[k] = static_cast<unsigned char>((p[3] ? p[k] : 255) * (1 - alpha) + alpha * c[k] + 0.5);
@@ -90,6 +101,10 @@ bool vtkPanoramaLayoutMarks::Draw(vtkImageData* image, vtkTable* rig) const
     const int gap = y0 - gapBottom;
     if (ring < 0 || gap < 3 || first < 0 || last >= static_cast<int>(cameras.size()))
       continue;
+    // A gap the tile does not reach (with a gap's height to spare for
+    // glyphs reaching below it): nothing of this row's marks to draw.
+    if (y0 <= piece[2] || gapBottom - gap > piece[3])
+      continue;
     const int tick = std::max(2, gap / 3);
     const int textSize = gap - tick - 1;
     // The ring's label where its first row begins; façade numbers keep clear of it.
@@ -108,7 +123,8 @@ bool vtkPanoramaLayoutMarks::Draw(vtkImageData* image, vtkTable* rig) const
       for (int x : { cam.ViewportX0, cam.ViewportX1 - 1 })
         for (int y = y0 - tick; y < y0; ++y)
           put(x, y, ink, 1.0);
-      if (!this->FacadeNumbers || cam.ViewportX0 < labelEnd || !text || textSize < 6)
+      if (!this->FacadeNumbers || cam.ViewportX0 < labelEnd || !text || textSize < 6 ||
+        cam.ViewportX1 <= piece[0] || cam.ViewportX0 > piece[1])
         continue;
       std::string n = std::to_string(cam.FacadeIndex);
       if (cam.FacadeCount > 1)

@@ -47,9 +47,12 @@ public:
   static std::string RingLabel(int kind, int ordinal);
 
   /**
-   * Draws into `image`'s Color array (RGBA, the panorama's size) from the
-   * camera table `rig`. False (and nothing drawn) where the sizes differ
-   * or the table lacks its layout.
+   * Draws into `image`'s Color array (RGBA) from the camera table `rig`:
+   * the whole panorama, or a tile of it placed by its extent (the
+   * panorama's pixels; the tiles put together show the whole one's marks,
+   * each drawing only what falls inside it). False (and nothing drawn)
+   * where the extent lies outside the panorama or the table lacks its
+   * layout.
    */
   bool Draw(vtkImageData* image, vtkTable* rig) const;
 

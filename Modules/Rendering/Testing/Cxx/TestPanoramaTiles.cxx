@@ -7,6 +7,7 @@
 #include "vtkGBufferEXRWriter.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
+#include "vtkPanoramaLayoutMarks.h"
 #include "vtkPanoramaTileWriter.h"
 
 #include "vtkFloatArray.h"
@@ -39,12 +40,18 @@ namespace
 // The pipeline of one building with a style.
 struct Building : PanoramaTestPipeline
 {
-  Building(const char* file, const char* id, int maxSize, int style, bool surfaceEdges = false)
+  Building(const char* file, const char* id, int maxSize, int style, bool surfaceEdges = false, bool marks = false)
     : PanoramaTestPipeline(file, id, maxSize)
   {
     this->Panorama->GetStylization()->SetStyle(style);
     this->Panorama->GetStylization()->SetSurfaceEdges(surfaceEdges);
+    if (marks)
+    {
+      this->Marks->FacadeNumbersOn();
+      this->Panorama->SetLayoutMarks(this->Marks);
+    }
   }
+  vtkNew<vtkPanoramaLayoutMarks> Marks;
 };
 
 bool Exists(const std::string& path)
@@ -76,6 +83,8 @@ struct Case
   // Edges where thematic surfaces meet too: a coplanar boundary through
   // the middle of pixels may come one pixel off in a tile.
   bool SurfaceEdges = false;
+  // The rows' façade ticks, ring labels and numbers, cut by the tiles.
+  bool Marks = false;
 };
 
 class PanoramaTiles : public ::testing::TestWithParam<Case>
@@ -91,7 +100,7 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
   const Case& c = GetParam();
   const char* file = "berlin_open_data_sample_data.citygml";
   const char* building = "BLDG_0003000f001c079c"; // 96 walls, rows layout
-  Building whole(file, building, 700, c.Style, c.SurfaceEdges);
+  Building whole(file, building, 700, c.Style, c.SurfaceEdges, c.Marks);
   whole.Panorama->Update();
   vtkImageData* reference = whole.Panorama->GetOutput();
   int dims[3];
@@ -104,7 +113,7 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
   const std::string png = dir + "/tiles_" + c.Name + ".png", exr = dir + "/tiles_" + c.Name + ".exr";
   std::remove(png.c_str());
   std::remove(exr.c_str());
-  Building tiled(file, building, 700, c.Style, c.SurfaceEdges);
+  Building tiled(file, building, 700, c.Style, c.SurfaceEdges, c.Marks);
   vtkNew<vtkPanoramaTileWriter> writer;
   writer->SetInputConnection(tiled.Panorama->GetOutputPort());
   writer->SetFileName(png.c_str());
@@ -161,6 +170,14 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
         color->GetValue(4 * i + 3) == pngColor->GetValue(4 * i + 3);
       (surfaceLine ? shifted : pngDiffer) += 1;
     }
+  if (c.Marks)
+  {
+    // The marks are there to be cut: ink (60, 60, 60) in the gaps.
+    long long ink = 0;
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(W) * H; ++i)
+      ink += color->GetValue(4 * i) == 60 && color->GetValue(4 * i + 1) == 60 && color->GetValue(4 * i + 2) == 60;
+    EXPECT_GT(ink, 500) << "no façade marks drawn";
+  }
   if (c.SurfaceEdges)
   {
     std::cout << shifted << " of " << edgePixels << " edge pixels differ\n";
@@ -226,7 +243,8 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
 INSTANTIATE_TEST_SUITE_P(Styles, PanoramaTiles,
   ::testing::Values(Case{ "plain", vtkPanoramaStylization::None, 200, 64 },
     Case{ "edges", vtkPanoramaStylization::Edges, 256, 48 }, Case{ "xdog", vtkPanoramaStylization::XDoG, 160, 80 },
-    Case{ "surfaces", vtkPanoramaStylization::Edges, 256, 48, true }),
+    Case{ "surfaces", vtkPanoramaStylization::Edges, 256, 48, true },
+    Case{ "marks", vtkPanoramaStylization::None, 96, 20, false, true }),
   [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.Name); });
 
 // A failure (here: the EXR's folder does not exist) leaves neither file and
