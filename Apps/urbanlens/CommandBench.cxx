@@ -496,6 +496,36 @@ struct Bench
     return Ms(t0, Clock::now());
   }
 
+  // panorama --all: every building of `m` after the other through one
+  // pass (a new rig each, the whole city's geometry), each read back;
+  // the targets kept while they fit, or made anew at each size. Returns
+  // the whole batch's wall time (ms); `buildings` gets their number.
+  double Batch(const Model& m, bool keepTargets, int maxSide, int& buildings)
+  {
+    OursScene scene(m.Geometry, nullptr);
+    scene.Pass->SetKeepTargets(keepTargets);
+    vtkDataArray* index = vtkDataArray::SafeDownCast(m.Facades->GetColumnByName("BuildingIndex"));
+    buildings = 0;
+    for (vtkIdType r = 0; index && r < index->GetNumberOfTuples(); ++r)
+      buildings = std::max(buildings, static_cast<int>(index->GetTuple1(r)) + 1);
+    vtkNew<vtkImageData> image;
+    const auto t0 = Clock::now();
+    for (int b = 0; b < buildings; ++b)
+    {
+      vtkNew<vtkMCOPCameraRig> rig;
+      rig->SetInputData(m.Facades);
+      rig->SetBuildingIndex(b);
+      rig->SetMaximumSize(maxSide);
+      rig->Update();
+      scene.Pass->SetCameraRig(rig->GetOutput());
+      scene.Window->Render();
+      scene.Pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(scene.Window), image);
+    }
+    const double ms = Ms(t0, Clock::now());
+    scene.Pass->ReleaseGraphicsResources(scene.Window);
+    return ms;
+  }
+
   // One camera, the same geometry, the same pixel count.
   double Single(const Model& m, int W, int H)
   {
@@ -789,6 +819,28 @@ int RunBench(const BenchOptions& options, const std::string& self)
       pixelRows.push_back(bench.Measure(models[2], px, false, models[2].Name));
   }
 
+  // Building after building (panorama --all): targets kept against made
+  // anew, alternating so that neither gets the warmer machine.
+  struct BatchRow
+  {
+    int Buildings = 0;
+    double Kept = NAN, Remade = NAN;
+  } batch;
+  if (wanted(models[3].Name) && models[3].Geometry)
+  {
+    std::cerr << "urbanlens bench: building after building\n";
+    std::vector<double> kept, remade;
+    int warm = 0;
+    bench.Batch(models[3], true, 2048, warm); // shaders compiled, caches warm
+    for (int i = 0; i < std::max(1, bench.Repeat / 4); ++i)
+    {
+      remade.push_back(bench.Batch(models[3], false, 2048, batch.Buildings));
+      kept.push_back(bench.Batch(models[3], true, 2048, batch.Buildings));
+    }
+    batch.Kept = Median(kept);
+    batch.Remade = Median(remade);
+  }
+
   struct ReaderRow
   {
     std::string File;
@@ -960,6 +1012,14 @@ int RunBench(const BenchOptions& options, const std::string& self)
   stageTable(pixelRows);
   firstTable(pixelRows);
   baselineTable(pixelRows);
+  md << "\n## Building after building (panorama --all)\n\n"
+     << "Every building of the Berlin district in turn through one pass (its own rig, `--max-size` 2048, rows "
+        "layout, the district's geometry, each panorama read back), with the render targets kept while the "
+        "next panorama fits them (vtkPanoramaPass::KeepTargets, the default) and made anew at every size (the "
+        "baseline); median of alternating runs after a warm-up.\n\n"
+     << "| buildings | targets kept ms | made anew ms | anew/kept |\n|---:|---:|---:|---:|\n"
+     << "| " << batch.Buildings << " | " << Fixed(batch.Kept) << " | " << Fixed(batch.Remade) << " | "
+     << Fixed(batch.Remade / batch.Kept, 2) << " |\n";
   md << "\n## Reader: vtkCityGMLBuildingReader against VTK's vtkCityGMLReader (LOD 2)\n\n"
      << "Each measurement runs in a fresh process: *cold* is its first read (includes first-use costs "
         "such as page faults in the libraries), *warm* the median of five more reads in that process. "
@@ -1069,6 +1129,13 @@ int RunBench(const BenchOptions& options, const std::string& self)
           .Value("one_camera_synthesis_ms", r.OneCameraSynthesis)
           .EndObject();
       }
+    if (batch.Buildings > 0)
+      w.BeginObject()
+        .Value("model", "building after building")
+        .Value("buildings", batch.Buildings)
+        .Value("targets_kept_ms", batch.Kept)
+        .Value("targets_made_anew_ms", batch.Remade)
+        .EndObject();
     w.EndArray();
     w.Finish();
   }

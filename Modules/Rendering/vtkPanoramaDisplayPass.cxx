@@ -125,6 +125,16 @@ void vtkPanoramaDisplayPass::Render(const vtkRenderState* s)
   this->PositionTexture->Activate();
   prog->SetUniformi("colorTexture", this->ColorTexture->GetTextureUnit());
   prog->SetUniformi("positionTexture", this->PositionTexture->GetTextureUnit());
+  // 1 exactly where a texture is the panorama's size (tc * 1 is tc to the bit).
+  auto share = [W, H](vtkTextureObject* t, float s[2]) {
+    s[0] = t->GetWidth() ? static_cast<float>(static_cast<double>(W) / t->GetWidth()) : 1.0f;
+    s[1] = t->GetHeight() ? static_cast<float>(static_cast<double>(H) / t->GetHeight()) : 1.0f;
+  };
+  float colorScale[2], positionScale[2];
+  share(this->ColorTexture, colorScale);
+  share(this->PositionTexture, positionScale);
+  prog->SetUniform2f("colorScale", colorScale);
+  prog->SetUniform2f("positionScale", positionScale);
   prog->SetUniform4f("window", window);
   const float bg[3] = { static_cast<float>(this->Background[0]),
     static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]) };

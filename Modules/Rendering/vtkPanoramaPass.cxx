@@ -190,7 +190,8 @@ struct vtkPanoramaPass::Internals
   bool BuiltTextures = true;
   std::string BuiltArray;
   std::size_t VertexCount = 0;
-  int Width = 0, Height = 0;
+  int Width = 0, Height = 0; // the panorama (or tile) drawn
+  int Capacity[2] = { 0, 0 }; // the targets' size: at least Width x Height
   bool Rendered = false;
   std::vector<float, urbanlens::HugePageAllocator<float>> Staging;
   vtkShaderProgram* VAOProgram = nullptr;
@@ -304,6 +305,7 @@ void vtkPanoramaPass::ReleaseGraphicsResources(vtkWindow* w)
   in.VAO = nullptr;
   in.BuiltStamp.clear();
   in.Width = in.Height = 0;
+  in.Capacity[0] = in.Capacity[1] = 0;
   in.Rendered = false;
   this->Superclass::ReleaseGraphicsResources(w);
 }
@@ -395,32 +397,52 @@ bool vtkPanoramaPass::UploadScene(const vtkRenderState* s, vtkOpenGLRenderWindow
 }
 
 // The three colour targets (8-bit colour, two float G-buffers) and depth,
-// made anew when the panorama's size changes; the surface target added
-// when `surfaces` first asks for it. Returns whether any was made.
+// kept while panoramas fit them and grown when one does not; the surface
+// target added when `surfaces` first asks for it. The panorama is drawn
+// into the bottom-left W x H of the targets. Returns whether the size
+// drawn or any target changed.
+//
+// A new target costs more than its draw on a software rasterizer (the
+// driver zero-fills it, every page faulted in afresh: ~40 bytes a pixel),
+// and `panorama --all` or the app's overview go from building to building.
 bool vtkPanoramaPass::UpdateTargets(vtkOpenGLRenderWindow* win, int W, int H, bool surfaces)
 {
   Internals& in = *this->Internal;
-  if (in.FBO && in.Width == W && in.Height == H)
+  const bool fits = this->KeepTargets ? W <= in.Capacity[0] && H <= in.Capacity[1]
+                                       : W == in.Capacity[0] && H == in.Capacity[1];
+  if (in.FBO && fits)
   {
+    const bool resized = in.Width != W || in.Height != H;
+    in.Width = W;
+    in.Height = H;
     if (!surfaces || in.Targets[3])
-      return false;
-    urbanlens::RemakeTarget(in.Targets[3], win, W, H, 1, VTK_FLOAT);
+      return resized;
+    urbanlens::RemakeTarget(in.Targets[3], win, in.Capacity[0], in.Capacity[1], 1, VTK_FLOAT);
     win->GetState()->PushFramebufferBindings();
     in.FBO->Bind();
     in.FBO->AddColorAttachment(3, in.Targets[3]);
     win->GetState()->PopFramebufferBindings();
     return true;
   }
+  // Grown to hold the old size and the new one, unless that would be more
+  // than twice the pixels asked for (a tall panorama after a wide one):
+  // then exactly the new size.
+  int cw = std::max(W, in.FBO ? in.Capacity[0] : 0), ch = std::max(H, in.FBO ? in.Capacity[1] : 0);
+  if (!this->KeepTargets || static_cast<double>(cw) * ch > 2.0 * W * H)
+  {
+    cw = W;
+    ch = H;
+  }
   vtkOpenGLState* ostate = win->GetState();
   // Colour in 8 bits (all PNG needs); the G-buffers in 32-bit float.
   // Every byte per pixel counts on a software rasterizer.
   for (int i = 0; i < 3; ++i)
-    urbanlens::RemakeTarget(in.Targets[i], win, W, H, 4, i == 0 ? VTK_UNSIGNED_CHAR : VTK_FLOAT);
+    urbanlens::RemakeTarget(in.Targets[i], win, cw, ch, 4, i == 0 ? VTK_UNSIGNED_CHAR : VTK_FLOAT);
   if (in.Targets[3])
     in.Targets[3]->ReleaseGraphicsResources(win);
   in.Targets[3] = nullptr;
   if (surfaces)
-    urbanlens::RemakeTarget(in.Targets[3], win, W, H, 1, VTK_FLOAT);
+    urbanlens::RemakeTarget(in.Targets[3], win, cw, ch, 1, VTK_FLOAT);
   if (in.FBO)
     in.FBO->ReleaseGraphicsResources(win);
   in.FBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
@@ -432,9 +454,17 @@ bool vtkPanoramaPass::UpdateTargets(vtkOpenGLRenderWindow* win, int W, int H, bo
       in.FBO->AddColorAttachment(i, in.Targets[i]);
   in.FBO->AddDepthAttachment();
   ostate->PopFramebufferBindings();
+  in.Capacity[0] = cw;
+  in.Capacity[1] = ch;
   in.Width = W;
   in.Height = H;
   return true;
+}
+
+void vtkPanoramaPass::GetTargetCapacity(int capacity[2]) const
+{
+  capacity[0] = this->Internal->Capacity[0];
+  capacity[1] = this->Internal->Capacity[1];
 }
 
 // The shader variant of the current state, and the vertex layout bound to
@@ -520,9 +550,13 @@ void vtkPanoramaPass::Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* p
   // whole draw of a 1 MP panorama.
   const float background[4] = { static_cast<float>(this->Background[0]),
     static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]), 0.0f };
+  // Only the part drawn: the targets may be larger (kept from a larger panorama).
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  ostate->vtkglScissor(0, 0, tile[2], tile[3]);
   glClearBufferfv(GL_COLOR, 0, background);
   const float one = 1.0f;
   glClearBufferfv(GL_DEPTH, 0, &one);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_LEQUAL);
   ostate->vtkglDisable(GL_BLEND);
@@ -971,6 +1005,8 @@ void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Background: " << this->Background[0] << " " << this->Background[1] << " "
      << this->Background[2] << "\n";
   os << indent << "Size: " << this->GetWidth() << " x " << this->GetHeight() << "\n";
+  os << indent << "TargetCapacity: " << in.Capacity[0] << " x " << in.Capacity[1] << "\n";
+  os << indent << "KeepTargets: " << (this->KeepTargets ? "On" : "Off") << "\n";
   static const char* modes[] = { "off", "facade rasters", "array", "panorama raster" };
   const ThematicMapping& t = in.Thematic;
   os << indent << "Thematic: " << modes[t.On ? t.Mode : 0] << "\n";

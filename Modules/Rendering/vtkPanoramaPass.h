@@ -227,6 +227,24 @@ public:
   int GetWidth() const;
   int GetHeight() const;
 
+  /**
+   * The render targets' size: kept from panorama to panorama while they
+   * fit (the panorama is drawn into the bottom-left part), grown when one
+   * does not; 0 x 0 before the first render.
+   */
+  void GetTargetCapacity(int capacity[2]) const;
+
+  ///@{
+  /**
+   * Keep the targets for panoramas that fit them (default on); off makes
+   * them anew at every change of size (what a pass did before: less memory
+   * held after a large panorama, the benchmark's baseline).
+   */
+  vtkSetMacro(KeepTargets, bool);
+  vtkGetMacro(KeepTargets, bool);
+  vtkBooleanMacro(KeepTargets, bool);
+  ///@}
+
   ///@{
   /**
    * Render one tile of the panorama only: the rectangle of `width` x
@@ -299,6 +317,7 @@ private:
   double LastReadBackTime = 0;
   long long LastTriangleCount = 0;
   int MaximumSize = 0;
+  bool KeepTargets = true;
   int Tile[4] = { 0, 0, 0, 0 };
   bool LastRenderSynthesized = false;
   vtkPanoramaSceneBuilder* SceneBuilder;

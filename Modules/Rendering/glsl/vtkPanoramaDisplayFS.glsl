@@ -7,6 +7,10 @@
 in vec2 texCoord;
 uniform sampler2D colorTexture;
 uniform sampler2D positionTexture;
+// The panorama's share of each texture (the pass's targets may be larger
+// than the panorama they hold: kept from a larger one).
+uniform vec2 colorScale;
+uniform vec2 positionScale;
 uniform vec4 window;
 uniform vec3 background;
 uniform mat4 frustum;
@@ -24,14 +28,14 @@ void main()
     gl_FragData[0] = vec4(background, 1.0);
     return;
   }
-  vec4 color = texture(colorTexture, tc);
+  vec4 color = texture(colorTexture, tc * colorScale);
   vec3 c = color.rgb;
 #if FRUSTUM
   {
     // Pixels outside the frustum are washed out; those inside keep their
     // true colours, so that thematic values still read against the legend.
     // Background pixels (alpha 0) have no position.
-    vec4 p = texture(positionTexture, tc);
+    vec4 p = texture(positionTexture, tc * positionScale);
     if (color.a > 0.5)
     {
       vec4 q = frustum * vec4(p.xyz, 1.0);

@@ -1081,7 +1081,8 @@ TEST(PanoramaPass, PrintSelfShowsEverySetting)
   for (const char* setting : { "CameraRig", "SlabCulling", "HiddenCulling", "UseTextures",
          "DisplayColor", "Background", "Zoom: 3.5", "Center: 12.25 7.5", "ShowFrustum: On",
          "Markers: 1", "Thematic: array", "ThematicArray: Height", "ThematicRange: -2 9",
-         "ColorTable", "Culling: Hidden", "SpatialIndex: On", "PhotoSize", "LastSynthesisTime" })
+         "ColorTable", "Culling: Hidden", "SpatialIndex: On", "PhotoSize", "LastSynthesisTime",
+         "TargetCapacity", "KeepTargets: On" })
     EXPECT_NE(text.find(setting), std::string::npos) << setting << " missing from\n" << text;
 }
 
@@ -1319,4 +1320,72 @@ TEST(MCOPPanorama, PrintSelfShowsEverySetting)
          "RenderWindow", "LastSetupTime", "LastSynthesisTime", "LastReadBackTime", "LastTriangleCount",
          "PanoramaPass" })
     EXPECT_NE(text.find(setting), std::string::npos) << setting << " missing from\n" << text;
+}
+
+namespace
+{
+// The window's pixels as they are shown (RGB).
+vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkSmartPointer<vtkImageData> image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+}
+
+// One pass from building to building (panorama --all, the app's overview)
+// keeps its render targets while the next panorama fits them and grows
+// them when it does not: a smaller panorama drawn into the larger targets
+// is the one a fresh pass draws, in every G-buffer array to the bit and on
+// screen pixel for pixel (the display samples the panorama's share).
+TEST(PanoramaPass, TargetsAreKeptForSmallerPanoramasAndGrownForLarger)
+{
+  Pipeline big("berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 900, Rows);
+  Pipeline small("FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", "", 500);
+  Pipeline wide("berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 1400, Strip);
+  PanoramaWindow shared(big);
+  int capacity[2];
+  shared.Pass->GetTargetCapacity(capacity);
+  EXPECT_EQ(capacity[0], shared.Width);
+  EXPECT_EQ(capacity[1], shared.Height);
+  vtkOpenGLRenderWindow* win = vtkOpenGLRenderWindow::SafeDownCast(shared.Window);
+  for (Pipeline* next : { &small, &wide })
+  {
+    PanoramaWindow fresh(*next);
+    // The shared pass shows the next building in a window of its size.
+    shared.Pass->SetCameraRig(next->Cameras());
+    shared.Mapper->SetInputConnection(next->Triangulator->GetOutputPort());
+    shared.Window->SetSize(fresh.Width, fresh.Height);
+    shared.Window->Render();
+    shared.Pass->GetTargetCapacity(capacity);
+    if (next == &small)
+    {
+      // Kept: the small house fits the Berlin building's targets.
+      int bigSize[2] = { 0, 0 };
+      vtkMCOPCameraTable::GetPanoramaSize(big.Cameras(), bigSize[0], bigSize[1]);
+      EXPECT_EQ(capacity[0], bigSize[0]);
+      EXPECT_EQ(capacity[1], bigSize[1]);
+      ASSERT_LT(fresh.Width * fresh.Height, capacity[0] * capacity[1] / 2);
+    }
+    else
+    {
+      // Grown: wider than the targets (and within twice the pixels asked).
+      EXPECT_GE(capacity[0], fresh.Width);
+      EXPECT_GE(capacity[1], fresh.Height);
+    }
+    vtkNew<vtkImageData> kept, own;
+    ASSERT_TRUE(shared.Pass->ReadBack(win, kept));
+    ASSERT_TRUE(fresh.Pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(fresh.Window), own));
+    ExpectSameImage(own, kept, next == &small ? "kept targets" : "grown targets");
+    vtkSmartPointer<vtkImageData> a = Grab(shared.Window), b = Grab(fresh.Window);
+    auto* pa = vtkDataArray::SafeDownCast(a->GetPointData()->GetScalars());
+    auto* pb = vtkDataArray::SafeDownCast(b->GetPointData()->GetScalars());
+    ASSERT_TRUE(pa && pb);
+    ASSERT_EQ(pa->GetNumberOfValues(), pb->GetNumberOfValues());
+    EXPECT_EQ(DifferentValues(pa, pb), 0) << "the screen differs";
+  }
 }
