@@ -11,7 +11,8 @@ set(classes
   vtkMeasurementWriter
   vtkBuildingPartitioner
   vtkPanoramaTileWriter
-  vtkUrbanLensHugePages)
+  vtkUrbanLensHugePages
+  vtkUrbanLensFileSet)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}

@@ -28,3 +28,8 @@ add_executable(TestCityObjectTree TestCityObjectTree.cxx)
 target_link_libraries(TestCityObjectTree PRIVATE UrbanLens::IO GTest::gtest_main)
 target_compile_definitions(TestCityObjectTree PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
 urbanlens_gtest(TestCityObjectTree)
+
+add_executable(TestUrbanLensFileSet TestUrbanLensFileSet.cxx)
+target_link_libraries(TestUrbanLensFileSet PRIVATE UrbanLens::IO GTest::gtest_main)
+target_compile_definitions(TestUrbanLensFileSet PRIVATE URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+urbanlens_gtest(TestUrbanLensFileSet)
