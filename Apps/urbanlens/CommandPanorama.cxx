@@ -30,6 +30,7 @@
 #include "vtkMCOPCameraTable.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
+#include "vtkUrbanLensFileSet.h"
 #include "vtkUrbanLensImageReader.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkFacadeRasters.h"
@@ -699,13 +700,17 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     // The picture (PNG or VTI) and the EXR are one set: both are written to
     // temporary names and renamed only when both are complete, so a failure
     // leaves the previous pair (or nothing), never a new PNG beside a stale EXR.
-    const std::string imageTemporary = picture + TemporarySuffix() + (vti ? ".vti" : ".png");
-    const std::string exrTemporary = exr + TemporarySuffix() + ".exr";
-    std::string error;
+    // The EXR moves first; a name taken by a folder is refused here.
+    vtkNew<vtkUrbanLensFileSet> files;
+    const std::string exrTemporary = exr.empty() ? std::string() : files->Stage(exr, ".exr");
+    const std::string imageTemporary = files->Stage(picture, vti ? ".vti" : ".png");
+    std::string error = files->GetErrorMessage();
     vtkNew<vtkXMLImageDataWriter> vtiWriter;
     vtiWriter->SetInputData(image);
-    if (vti ? !WriteVTKXML(vtiWriter, imageTemporary, picture, error) : !WritePNG(image, imageTemporary, picture, error))
+    if (!error.empty() ||
+      (vti ? !WriteVTKXML(vtiWriter, imageTemporary, picture, error) : !WritePNG(image, imageTemporary, picture, error)))
     {
+      files->Discard(); // before the ranks gather: no temporary waits on them
       std::cerr << "urbanlens: error: " << error << "\n";
       return finish(ExitFailure);
     }
@@ -721,18 +726,14 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       writer->Write();
       if (*writer->GetLastError())
       {
-        std::remove(imageTemporary.c_str());
-        std::remove(exrTemporary.c_str());
+        files->Discard();
         PrintMessages(city.Messages);
         return finish(ExitFailure);
       }
     }
-    if ((!exr.empty() && std::rename(exrTemporary.c_str(), exr.c_str()) != 0) ||
-      std::rename(imageTemporary.c_str(), picture.c_str()) != 0)
+    if (!files->Commit())
     {
-      std::cerr << "urbanlens: error: " << picture << ": cannot write: " << std::strerror(errno) << "\n";
-      std::remove(imageTemporary.c_str());
-      std::remove(exrTemporary.c_str());
+      std::cerr << "urbanlens: error: " << files->GetErrorMessage() << "\n";
       return finish(ExitFailure);
     }
     }

@@ -1,12 +1,11 @@
 #include "OutputFiles.h"
 
-#include "TempFiles.h"
-
 #include "vtkErrorCode.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUrbanLensFileSet.h"
 #include "vtkXMLWriter.h"
 #include "vtkXMLWriterBase.h"
 #include "vtksys/Directory.hxx"
@@ -66,30 +65,20 @@ bool WritePNG(vtkImageData* image, const std::string& temporary, const std::stri
   return WriteBytes(temporary, shown, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()), error);
 }
 
-namespace
-{
-// A complete temporary takes the asked name; on failure it is removed.
-bool RenameInPlace(const std::string& temporary, const std::string& path, std::string& error)
-{
-  if (std::rename(temporary.c_str(), path.c_str()) == 0)
-    return true;
-  error = path + ": cannot write: " + std::strerror(errno);
-  std::remove(temporary.c_str());
-  return false;
-}
-}
-
 bool WriteTextAtomically(const std::string& path, const std::string& text, std::string& error)
 {
-  const std::string temporary = path + TemporarySuffix() + LowerExtension(path);
-  return WriteBytes(temporary, path, reinterpret_cast<const unsigned char*>(text.data()), text.size(), error) &&
-    RenameInPlace(temporary, path, error);
+  auto write = [&](const std::string& temporary, std::string& message) {
+    return WriteBytes(temporary, path, reinterpret_cast<const unsigned char*>(text.data()), text.size(), message);
+  };
+  return vtkUrbanLensFileSet::WriteFile(path, LowerExtension(path), write, error);
 }
 
 bool WritePNGAtomically(vtkImageData* image, const std::string& path, std::string& error)
 {
-  const std::string temporary = path + TemporarySuffix() + ".png";
-  return WritePNG(image, temporary, path, error) && RenameInPlace(temporary, path, error);
+  auto write = [&](const std::string& temporary, std::string& message) {
+    return WritePNG(image, temporary, path, message);
+  };
+  return vtkUrbanLensFileSet::WriteFile(path, ".png", write, error);
 }
 
 bool WriteVTKXML(vtkXMLWriter* writer, const std::string& temporary, const std::string& shown, std::string& error)
@@ -149,8 +138,10 @@ bool WriteVTKAtomically(vtkXMLWriterBase* writer, const std::string& path, std::
   {
     if (single->IsA("vtkXMLCompositeDataWriter") == 0)
     {
-      const std::string temporary = path + TemporarySuffix() + LowerExtension(path);
-      return WriteVTKXML(single, temporary, path, error) && RenameInPlace(temporary, path, error);
+      auto write = [&](const std::string& temporary, std::string& message) {
+        return WriteVTKXML(single, temporary, path, message);
+      };
+      return vtkUrbanLensFileSet::WriteFile(path, LowerExtension(path), write, error);
     }
   }
   // A composite writes a file and a folder of pieces named after it: both
@@ -159,7 +150,7 @@ bool WriteVTKAtomically(vtkXMLWriterBase* writer, const std::string& path, std::
   if (folder.empty())
     folder = ".";
   const std::string name = vtksys::SystemTools::GetFilenameName(path);
-  const std::string temporary = folder + "/" + name + TemporarySuffix();
+  const std::string temporary = folder + "/" + name + vtkUrbanLensFileSet::GetTemporaryMarker();
   if (!vtksys::SystemTools::MakeDirectory(temporary))
   {
     error = path + ": cannot write: " + std::strerror(errno);

@@ -1,5 +1,7 @@
 #include "TempFiles.h"
 
+#include "vtkUrbanLensFileSet.h"
+
 #include <atomic>
 #include <csignal>
 #include <cstring>
@@ -54,11 +56,6 @@ void OnSignal(int signal)
 }
 }
 
-std::string TemporarySuffix()
-{
-  return ".part" + std::to_string(::getpid());
-}
-
 void RemoveTemporariesOnSignal(const std::string& directory)
 {
   if (Count.load() >= MaxDirectories)
@@ -68,7 +65,7 @@ void RemoveTemporariesOnSignal(const std::string& directory)
     return;
   if (Count.load() == 0)
   {
-    std::strncpy(Marker, TemporarySuffix().c_str(), sizeof(Marker) - 1);
+    std::strncpy(Marker, vtkUrbanLensFileSet::GetTemporaryMarker().c_str(), sizeof(Marker) - 1);
     struct sigaction action;
     std::memset(&action, 0, sizeof(action));
     action.sa_handler = OnSignal;

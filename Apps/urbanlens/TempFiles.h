@@ -1,4 +1,4 @@
-// Temporary files of this process (every writer names them "*.part<pid>*")
+// Temporary files of this process (vtkUrbanLensFileSet names them "*.part<pid>*")
 // are removed when a signal ends the process, so a killed batch leaves no
 // half-written file behind. The normal exit paths remove their own.
 #ifndef TempFiles_h
@@ -13,8 +13,5 @@
  * run in the handler (getdents64, unlinkat, raise).
  */
 void RemoveTemporariesOnSignal(const std::string& directory);
-
-/** The "." + "part<pid>" marker writers put in temporary names. */
-std::string TemporarySuffix();
 
 #endif

@@ -5,6 +5,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkObjectFactory.h"
+#include "vtkUrbanLensFileSet.h"
 
 #include <Imath/half.h>
 
@@ -15,7 +16,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <vector>
-#include <unistd.h>
 
 vtkStandardNewMacro(vtkGBufferEXRWriter);
 
@@ -110,25 +110,16 @@ void vtkGBufferEXRWriter::WriteData()
   urbanlens::InsertGBufferSlices(arrays, W, H, 0, 0, rgba, fb);
 
   const std::string target = this->FileName;
-  const std::string temporary = target + ".part" + std::to_string(::getpid());
-  try
-  {
+  auto write = [&](const std::string& temporary, std::string& message) {
+    message = target + ": cannot write OpenEXR: "; // what OpenEXR throws follows
     const int threads = urbanlens::ReadyEXRThreads(this->NumberOfThreads);
     Imf::OutputFile file(temporary.c_str(), header, threads);
     file.setFrameBuffer(fb);
     file.writePixels(H);
-  }
-  catch (const std::exception& e)
-  {
-    std::remove(temporary.c_str());
-    fail(target + ": cannot write OpenEXR: " + e.what());
-    return;
-  }
-  if (std::rename(temporary.c_str(), target.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    fail(target + ": cannot move the finished file into place");
-  }
+    return true;
+  };
+  if (!vtkUrbanLensFileSet::WriteFile(target, std::string(), write, error))
+    fail(error);
 }
 
 void vtkGBufferEXRWriter::PrintSelf(ostream& os, vtkIndent indent)

@@ -1,44 +1,16 @@
 #include "vtkMeasurementWriter.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkUrbanLensFileSet.h"
 #include "vtkUrbanLensLocalFrame.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
-#include <unistd.h>
 
 vtkStandardNewMacro(vtkMeasurementWriter);
 
 namespace
 {
-bool WriteAtomically(const std::string& file, const std::string& text, std::string& error)
-{
-  const std::string temporary = file + ".part" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out)
-    {
-      error = file + ": cannot write: " + std::strerror(errno);
-      std::remove(temporary.c_str());
-      return false;
-    }
-  }
-  if (std::rename(temporary.c_str(), file.c_str()) != 0)
-  {
-    error = file + ": cannot write: " + std::strerror(errno);
-    std::remove(temporary.c_str());
-    return false;
-  }
-  error.clear();
-  return true;
-}
-
 // Degrees need 9 decimals for millimetres, metres 3.
 int Decimals(const vtkUrbanLensLocalFrame* frame)
 {
@@ -78,7 +50,7 @@ bool vtkMeasurementWriter::WriteCSV(const std::string& file, const std::vector<M
         << c[1] << "," << std::setprecision(3) << c[2] << "\n";
     }
   }
-  return WriteAtomically(file, s.str(), error);
+  return vtkUrbanLensFileSet::WriteText(file, s.str(), error);
 }
 
 bool vtkMeasurementWriter::WriteGeoJSON(const std::string& file, const std::vector<Measurement>& measurements,
@@ -107,5 +79,5 @@ bool vtkMeasurementWriter::WriteGeoJSON(const std::string& file, const std::vect
     s << (e.Area ? "]]" : "]") << "}}";
   }
   s << "\n ]}\n";
-  return WriteAtomically(file, s.str(), error);
+  return vtkUrbanLensFileSet::WriteText(file, s.str(), error);
 }

@@ -11,6 +11,7 @@
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUrbanLensFileSet.h"
 
 #include <OpenEXR/ImfTileDescription.h>
 #include <OpenEXR/ImfTiledOutputFile.h>
@@ -128,12 +129,6 @@ private:
   png_infop Info = nullptr;
   std::string Message;
 };
-
-// A name beside the target, unique to this process.
-std::string Temporary(const std::string& target)
-{
-  return target + ".part" + std::to_string(::getpid());
-}
 }
 
 vtkPanoramaTileWriter::~vtkPanoramaTileWriter()
@@ -160,18 +155,21 @@ int vtkPanoramaTileWriter::Write()
   const std::string png = this->FileName ? this->FileName : "";
   const std::string exr = this->EXRFileName ? this->EXRFileName : "";
   const std::string name = png.empty() ? exr : png;
-  std::string pngTemporary, exrTemporary;
+  // One set: both in place, or neither. The EXR is moved first, as before.
+  vtkNew<vtkUrbanLensFileSet> files;
   auto fail = [&](const std::string& message) {
-    if (!pngTemporary.empty())
-      std::remove(pngTemporary.c_str());
-    if (!exrTemporary.empty())
-      std::remove(exrTemporary.c_str());
+    files->Discard();
     this->LastError = message;
     vtkErrorMacro(<< message);
     return 0;
   };
   if (png.empty() && exr.empty())
     return fail("neither FileName (PNG) nor EXRFileName (OpenEXR) is set");
+  // A target taken by a folder is refused before any tile is asked for.
+  const std::string exrTemporary = exr.empty() ? std::string() : files->Stage(exr);
+  const std::string pngTemporary = png.empty() ? std::string() : files->Stage(png);
+  if (files->GetNumberOfStaged() != !exr.empty() + !png.empty())
+    return fail(files->GetErrorMessage());
   vtkAlgorithmOutput* connection = this->GetNumberOfInputConnections(0) ? this->GetInputConnection(0, 0) : nullptr;
   vtkAlgorithm* source = connection ? connection->GetProducer() : nullptr;
   if (!source)
@@ -196,7 +194,6 @@ int vtkPanoramaTileWriter::Write()
   std::vector<unsigned char> band; // the PNG's rows of one band, top down
   if (!png.empty())
   {
-    pngTemporary = Temporary(png);
     std::string error;
     if (!pngStream.Open(pngTemporary, W, H, this->PNGCompressionLevel, error))
       return fail(png + ": " + error);
@@ -255,7 +252,6 @@ int vtkPanoramaTileWriter::Write()
           header.setTileDescription(Imf::TileDescription(tw, th, Imf::ONE_LEVEL));
           urbanlens::DeclareGBufferChannels(layers, header);
           urbanlens::InsertGeoreference(image->GetFieldData(), header);
-          exrTemporary = Temporary(exr);
           exrFile.reset(new Imf::TiledOutputFile(exrTemporary.c_str(), header, threads));
         }
         Imf::FrameBuffer frameBuffer;
@@ -293,14 +289,12 @@ int vtkPanoramaTileWriter::Write()
     if (!pngStream.Close(error))
       return fail(png + ": " + error);
   }
-  // One set: both in place, or neither.
-  if (!exr.empty() && std::rename(exrTemporary.c_str(), exr.c_str()) != 0)
-    return fail(exr + ": cannot move the finished file into place: " + std::strerror(errno));
-  if (!png.empty() && std::rename(pngTemporary.c_str(), png.c_str()) != 0)
+  if (!files->Commit())
   {
-    const std::string reason = std::strerror(errno);
-    std::remove(exr.c_str());
-    return fail(png + ": cannot move the finished file into place: " + reason);
+    // The EXR moved but the PNG did not: the new EXR goes too, so neither is new.
+    if (files->GetNumberOfMoved() > 0)
+      std::remove(exr.c_str());
+    return fail(files->GetErrorMessage());
   }
   return 1;
 }

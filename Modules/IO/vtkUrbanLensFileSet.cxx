@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -104,7 +105,18 @@ bool vtkUrbanLensFileSet::WriteFile(const std::string& target, const std::string
     error = file->GetErrorMessage();
     return false;
   }
-  if (!write(temporary, error))
+  error.clear();
+  bool written = false;
+  try
+  {
+    written = write(temporary, error);
+  }
+  catch (const std::exception& e)
+  {
+    // OpenEXR reports failures so; `write` said what it was doing.
+    error = (error.empty() ? target + ": " : error) + e.what();
+  }
+  if (!written)
     return false; // `file` removes the temporary as it goes
   if (!file->Commit())
   {

@@ -73,7 +73,9 @@ public:
   /**
    * The single-file case: `write` writes the file to the temporary name it
    * is given (false with its own message in `error`); the temporary is then
-   * moved onto `target`, or removed on any failure.
+   * moved onto `target`, or removed on any failure. A `write` that throws
+   * std::exception (as OpenEXR does) fails with what it had put in `error`
+   * (e.g. "<target>: cannot write OpenEXR: ") followed by the exception's text.
    */
   static bool WriteFile(const std::string& target, const std::string& extension,
     const std::function<bool(const std::string& temporary, std::string& error)>& write, std::string& error);

@@ -2,6 +2,7 @@
 
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkUrbanLensFileSet.h"
 
 #include <json/json.h>
 #include <utf8.h> // utfcpp
@@ -121,26 +122,7 @@ bool vtkBookmarkStore::Save(const std::string& file)
   Json::StreamWriterBuilder w;
   w["indentation"] = "  ";
   w["precision"] = 17;
-  const std::string temporary = file + ".part" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary);
-    out << Json::writeString(w, root) << "\n";
-    out.close();
-    if (!out)
-    {
-      this->ErrorMessage = file + ": cannot write bookmarks: " + std::strerror(errno);
-      std::remove(temporary.c_str());
-      return false;
-    }
-  }
-  if (std::rename(temporary.c_str(), file.c_str()) != 0)
-  {
-    this->ErrorMessage = file + ": cannot write bookmarks: " + std::strerror(errno);
-    std::remove(temporary.c_str());
-    return false;
-  }
-  this->ErrorMessage.clear();
-  return true;
+  return vtkUrbanLensFileSet::WriteText(file, Json::writeString(w, root) + "\n", this->ErrorMessage);
 }
 
 bool vtkBookmarkStore::SaveMerged(const std::string& file)

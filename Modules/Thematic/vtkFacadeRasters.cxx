@@ -9,6 +9,7 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
+#include "vtkUrbanLensFileSet.h"
 #include "vtkUrbanLensImageReader.h"
 #include "vtkNew.h"
 
@@ -164,9 +165,8 @@ bool vtkFacadeRasters::WriteRaster(const std::string& file, const Raster& raster
   for (int j = 0; j < H; ++j)
     std::copy(&raster.Values[static_cast<std::size_t>(j) * W], &raster.Values[static_cast<std::size_t>(j + 1) * W],
       &topDown[static_cast<std::size_t>(H - 1 - j) * W]);
-  const std::string temporary = file + ".part" + std::to_string(::getpid());
-  try
-  {
+  auto write = [&](const std::string& temporary, std::string& message) {
+    message = file + ": cannot write OpenEXR raster: "; // what OpenEXR throws follows
     Imf::Header header(W, H);
     header.compression() = Imf::ZIP_COMPRESSION;
     header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
@@ -175,20 +175,9 @@ bool vtkFacadeRasters::WriteRaster(const std::string& file, const Raster& raster
     Imf::OutputFile out(temporary.c_str(), header);
     out.setFrameBuffer(fb);
     out.writePixels(H);
-  }
-  catch (const std::exception& e)
-  {
-    std::remove(temporary.c_str());
-    error = file + ": cannot write OpenEXR raster: " + e.what();
-    return false;
-  }
-  if (std::rename(temporary.c_str(), file.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    error = file + ": cannot write raster";
-    return false;
-  }
-  return true;
+    return true;
+  };
+  return vtkUrbanLensFileSet::WriteFile(file, std::string(), write, error);
 }
 
 void vtkFacadeRasters::Clear()

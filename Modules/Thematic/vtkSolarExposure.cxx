@@ -13,6 +13,7 @@
 #include "vtkPolyData.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkTable.h"
+#include "vtkUrbanLensFileSet.h"
 
 #include <json/json.h>
 
@@ -37,42 +38,10 @@ struct vtkSolarExposure::Internals
 {
   std::map<vtkIdType, vtkFacadeRasters::Raster> Absolute; // kWh/m² per cell
   bool Complete = false; // the last Compute() ran to its end (a piece may still be empty)
-  // Written under temporary names, not yet moved: (temporary, target).
-  std::vector<std::pair<std::string, std::string>> StagedRasters, StagedIndex;
+  // Written under temporary names, not yet moved. Two sets: under MPI every
+  // rank commits its rasters, and only then rank 0 the index that names them.
+  vtkNew<vtkUrbanLensFileSet> StagedRasters, StagedIndex;
 };
-
-namespace
-{
-// Whether `path` is a folder (a target that a file cannot replace).
-bool IsFolder(const std::string& path)
-{
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
-
-// A temporary name beside `target`, of this process.
-std::string Temporary(const std::string& target, const std::string& extension)
-{
-  return target + ".part" + std::to_string(::getpid()) + extension;
-}
-
-// Moves `staged` into place in order; on failure removes what has not
-// moved. Returns the failure's message, empty on success.
-std::string MoveIntoPlace(std::vector<std::pair<std::string, std::string>>& staged)
-{
-  for (std::size_t i = 0; i < staged.size(); ++i)
-    if (std::rename(staged[i].first.c_str(), staged[i].second.c_str()) != 0)
-    {
-      const std::string message = staged[i].second + ": cannot write: " + std::strerror(errno);
-      for (std::size_t k = i; k < staged.size(); ++k)
-        std::remove(staged[k].first.c_str());
-      staged.clear();
-      return message;
-    }
-  staged.clear();
-  return std::string();
-}
-}
 
 vtkSolarExposure::vtkSolarExposure()
   : Latitude(std::numeric_limits<double>::quiet_NaN())
@@ -367,7 +336,7 @@ bool vtkSolarExposure::StageRasters(const std::string& directory, std::vector<st
   // first, and moved into place only when all of them are complete, so a
   // failure (a full disk, a name taken by a folder) leaves the previous
   // set, never new rasters beside an old index.
-  auto& staged = this->Internal->StagedRasters;
+  vtkUrbanLensFileSet* staged = this->Internal->StagedRasters;
   auto fail = [&](const std::string& message) {
     this->DiscardStaged();
     this->ErrorMessage = message;
@@ -384,14 +353,13 @@ bool vtkSolarExposure::StageRasters(const std::string& directory, std::vector<st
     for (char ch : building)
       safe += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ? ch : '_';
     const std::string name = safe + "_facade" + std::to_string(facade) + ".exr";
-    const std::string target = directory + "/" + name, temporary = Temporary(target, ".exr");
+    const std::string target = directory + "/" + name, temporary = staged->Stage(target, ".exr");
     // A target taken by a folder cannot be replaced: found before anything moves.
-    if (IsFolder(target))
-      return fail(target + ": cannot write: " + std::strerror(EISDIR));
+    if (temporary.empty())
+      return fail(staged->GetErrorMessage());
     std::string error;
     if (!vtkFacadeRasters::WriteRaster(temporary, *this->Rasters->GetRasterOfFacade(r), error))
       return fail(target + error.substr(temporary.size()));
-    staged.emplace_back(temporary, target);
     Json::Value e;
     e["building"] = building;
     e["facade"] = facade;
@@ -432,56 +400,38 @@ bool vtkSolarExposure::StageIndex(const std::string& directory, const std::vecto
     root["rasters"].append(e);
   Json::StreamWriterBuilder w;
   w["indentation"] = "  ";
-  const std::string index = directory + "/index.json";
-  if (IsFolder(index))
+  // A folder as index.json is refused here, before anything moves.
+  vtkUrbanLensFileSet* staged = this->Internal->StagedIndex;
+  if (!staged->StageText(directory + "/index.json", Json::writeString(w, root) + "\n"))
   {
     this->DiscardStaged();
-    this->ErrorMessage = index + ": cannot write: " + std::strerror(EISDIR);
+    this->ErrorMessage = staged->GetErrorMessage();
     return false;
   }
-  const std::string temporary = Temporary(index, "");
-  std::ofstream out(temporary);
-  out << Json::writeString(w, root) << "\n";
-  out.close();
-  if (!out)
-  {
-    const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    this->DiscardStaged();
-    this->ErrorMessage = index + ": cannot write: " + reason;
-    return false;
-  }
-  this->Internal->StagedIndex.emplace_back(temporary, index);
   return true;
 }
 
 bool vtkSolarExposure::CommitRasters()
 {
-  const std::string error = MoveIntoPlace(this->Internal->StagedRasters);
-  if (error.empty())
+  if (this->Internal->StagedRasters->Commit())
     return true;
   this->DiscardStaged();
-  this->ErrorMessage = error;
+  this->ErrorMessage = this->Internal->StagedRasters->GetErrorMessage();
   return false;
 }
 
 bool vtkSolarExposure::CommitIndex()
 {
-  const std::string error = MoveIntoPlace(this->Internal->StagedIndex);
-  if (error.empty())
+  if (this->Internal->StagedIndex->Commit())
     return true;
-  this->ErrorMessage = error;
+  this->ErrorMessage = this->Internal->StagedIndex->GetErrorMessage();
   return false;
 }
 
 void vtkSolarExposure::DiscardStaged()
 {
-  for (auto* staged : { &this->Internal->StagedRasters, &this->Internal->StagedIndex })
-  {
-    for (const auto& f : *staged)
-      std::remove(f.first.c_str());
-    staged->clear();
-  }
+  this->Internal->StagedRasters->Discard();
+  this->Internal->StagedIndex->Discard();
 }
 
 void vtkSolarExposure::PrintSelf(ostream& os, vtkIndent indent)

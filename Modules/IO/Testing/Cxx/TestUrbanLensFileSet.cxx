@@ -12,7 +12,9 @@
 #include <cstdlib>
 #include <dirent.h>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -45,9 +47,7 @@ std::vector<std::string> Entries(const std::string& dir)
 std::string Slurp(const std::string& file)
 {
   std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 bool Exists(const std::string& path)
@@ -212,6 +212,16 @@ TEST(UrbanLensFileSet, SingleFilesAreWrittenWholeOrNotAtAll)
     },
     error));
   EXPECT_EQ(error, "disk full");
+  EXPECT_EQ(Slurp(dir + "/w.bin"), "old");
+  // One that throws (as OpenEXR does): its message, then the exception's.
+  EXPECT_FALSE(vtkUrbanLensFileSet::WriteFile(dir + "/w.bin", "",
+    [&](const std::string& temporary, std::string& e) -> bool {
+      e = dir + "/w.bin: cannot write OpenEXR: ";
+      Put(temporary, "half");
+      throw std::runtime_error("no space");
+    },
+    error));
+  EXPECT_EQ(error, dir + "/w.bin: cannot write OpenEXR: no space");
   EXPECT_EQ(Slurp(dir + "/w.bin"), "old");
   ASSERT_EQ(::mkdir((dir + "/d").c_str(), 0755), 0);
   EXPECT_FALSE(vtkUrbanLensFileSet::WriteText(dir + "/d", "x", error));
