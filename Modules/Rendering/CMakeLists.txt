@@ -15,5 +15,6 @@ endforeach ()
 vtk_module_add_module(UrbanLens::Rendering
   CLASSES vtkPanoramaPass vtkMCOPPanorama vtkUrbanLensPalette vtkPanoramaAppearance
     vtkPanoramaSceneBuilder vtkPanoramaViewport vtkPanoramaDisplayPass vtkPanoramaStylization vtkPanoramaLayoutMarks
+    vtkPanoramaLayoutOverlay
   SOURCES PanoramaGeometry.cxx vtkPanoramaArrayTexture.cxx ${shader_sources}
   PRIVATE_HEADERS PanoramaGeometry.h PanoramaTarget.h vtkPanoramaArrayTexture.h ${shader_headers})

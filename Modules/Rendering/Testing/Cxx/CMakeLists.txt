@@ -32,3 +32,10 @@ target_compile_definitions(TestPanoramaTiles PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 urbanlens_gtest(TestPanoramaTiles RENDERING)
+
+# The row layout's marks as overlay geometry, against the camera table: no display.
+add_executable(TestPanoramaLayoutOverlay TestPanoramaLayoutOverlay.cxx)
+target_link_libraries(TestPanoramaLayoutOverlay PRIVATE
+  UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO GTest::gtest_main)
+target_compile_definitions(TestPanoramaLayoutOverlay PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
+urbanlens_gtest(TestPanoramaLayoutOverlay)
