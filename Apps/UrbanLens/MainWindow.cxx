@@ -59,6 +59,10 @@
 #include "vtkFacadeAtlas.h"
 #include "vtkPanoramaAppearance.h"
 #include "vtkPanoramaViewport.h"
+#include "vtkPanoramaLayoutOverlay.h"
+#include "vtkActor2D.h"
+#include "vtkPolyDataMapper2D.h"
+#include "vtkProperty2D.h"
 #include "vtkUrbanLensPalette.h"
 
 #include <QAction>
@@ -315,6 +319,7 @@ MainWindow::MainWindow(QWidget* parent)
   // The overview's measurement labels follow its pan and zoom.
   this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::LayoutOverview);
   this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceOverviewLabels);
+  this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceLayoutMarks);
   this->DetailWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceDetailLabels);
   // Every detail frame updates the overview's frustum highlight.
   this->DetailWindow->AddObserver(vtkCommand::EndEvent, this, &MainWindow::UpdateFrustum);
@@ -504,6 +509,15 @@ MainWindow::MainWindow(QWidget* parent)
   this->OverviewLabelRenderer->SetLayer(1);
   this->OverviewLabelRenderer->InteractiveOff();
   this->OverviewWindow->AddRenderer(this->OverviewLabelRenderer);
+  // The layout's marks (façade boundaries, ring labels) over the panorama's
+  // gaps, in display pixels: placed again before every frame.
+  vtkNew<vtkPolyDataMapper2D> tickMapper;
+  tickMapper->SetInputData(this->LayoutTicks);
+  this->LayoutTickActor->SetMapper(tickMapper);
+  this->LayoutTickActor->GetProperty()->SetColor(60 / 255.0, 60 / 255.0, 60 / 255.0);
+  this->LayoutTickActor->GetProperty()->SetLineWidth(1);
+  this->LayoutTickActor->PickableOff();
+  this->OverviewLabelRenderer->AddActor2D(this->LayoutTickActor);
   this->DetailRenderer->AddActor2D(this->DetailLegend);
   for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
   {
@@ -629,14 +643,19 @@ void MainWindow::BuildMenus()
   for (int s : { vtkPanoramaStylization::None, vtkPanoramaStylization::Edges, vtkPanoramaStylization::XDoG })
   {
     static const char* const labels[] = { "&None", "&Edges (depth, normal, camera)", "&XDoG" };
-    QAction* a = stylization->addAction(labels[s], this, [this, s]() {
-      this->Pass->GetStylization()->SetStyle(s);
-      this->OverviewWindow->Render();
-    });
+    QAction* a = stylization->addAction(labels[s], this, [this, s]() { this->SetOverviewStylization(s); });
     a->setCheckable(true);
     a->setChecked(s == this->Pass->GetStylization()->GetStyle());
     styles->addAction(a);
+    this->StyleActions.push_back(a);
   }
+  // Façade numbers under the cameras, in the gaps with the boundaries' ticks.
+  this->FacadeNumbersAction = view->addAction("Overview: façade &numbers");
+  this->FacadeNumbersAction->setCheckable(true);
+  connect(this->FacadeNumbersAction, &QAction::toggled, this, [this](bool on) {
+    this->LayoutOverlay->SetFacadeNumbers(on);
+    this->OverviewWindow->Render();
+  });
   view->addAction("Save detail view screenshot...", this, [this]() {
     const QString f = QFileDialog::getSaveFileName(this, "Save detail view", "detail.png", "PNG (*.png)");
     if (!f.isEmpty())
@@ -739,6 +758,10 @@ void MainWindow::RestoreLayout()
     this->SetHoverCamFill(settings.value("hovercam/fill").toDouble());
   if (settings.contains("measure/snap"))
     this->SetSnapPixels(settings.value("measure/snap").toInt());
+  if (settings.contains("overview/facadeNumbers"))
+    this->SetFacadeNumbers(settings.value("overview/facadeNumbers").toBool());
+  if (settings.contains("overview/stylization"))
+    this->SetOverviewStylization(settings.value("overview/stylization").toInt());
   if (settings.value("thematic/auto", true).toBool())
     this->SetThematicRangeAuto();
   else
@@ -853,6 +876,8 @@ void MainWindow::closeEvent(QCloseEvent* e)
     settings.setValue("hovercam/fill", this->Navigation->GetHoverCamFill());
     settings.setValue("measure/snap", this->SnapBox->value());
     settings.setValue("thematic/auto", this->RangeAuto);
+    settings.setValue("overview/facadeNumbers", this->GetFacadeNumbers());
+    settings.setValue("overview/stylization", this->GetOverviewStylization());
     settings.setValue("thematic/minimum", this->RangeUser[0]);
     settings.setValue("thematic/maximum", this->RangeUser[1]);
   }
@@ -1069,6 +1094,7 @@ void MainWindow::RebuildPanorama()
   vtkNew<vtkTable> rig;
   rig->DeepCopy(this->Rig->GetOutput());
   this->Pass->SetCameraRig(rig);
+  this->LayoutOverlay->Build(rig);
   this->OverviewWindow->Render();
   // The G-buffers come back once per panorama, for picking on the CPU.
   this->OverviewWidget->makeCurrent();
@@ -1405,6 +1431,81 @@ void MainWindow::PlaceOverviewLabels()
       this->Pass->GetViewport()->PanoramaToDisplay(m.Pixel[0], m.Pixel[1], x, y);
       m.OverviewLabel->SetDisplayPosition(static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)) + LabelOffset);
     }
+}
+
+void MainWindow::PlaceLayoutMarks()
+{
+  // The display's mapping as it will draw this frame: its zoom and centre,
+  // the panorama renderer's size now (the pass learns it only while drawing).
+  vtkPanoramaViewport* shown = this->Pass->GetViewport();
+  vtkNew<vtkPanoramaViewport> viewport;
+  viewport->SetPanoramaSize(shown->GetPanoramaSize());
+  const int* size = this->OverviewRenderer->GetSize();
+  viewport->SetViewportSize(size[0], size[1]);
+  viewport->SetZoom(shown->GetZoom());
+  double c[2];
+  shown->GetCenter(c);
+  viewport->SetCenter(c[0], c[1]);
+  std::vector<vtkPanoramaLayoutOverlay::Placed> labels;
+  this->LayoutOverlay->Place(viewport, this->LayoutTicks, labels);
+  while (this->LayoutLabels.size() < labels.size())
+  {
+    auto t = vtkSmartPointer<vtkTextActor>::New();
+    t->PickableOff();
+    vtkTextProperty* p = t->GetTextProperty();
+    p->SetFontFamilyToArial();
+    p->SetColor(60 / 255.0, 60 / 255.0, 60 / 255.0);
+    p->SetJustificationToLeft();
+    p->SetVerticalJustificationToTop();
+    // Legible where a small gap makes it reach over the next row's top.
+    p->SetBackgroundColor(0.97, 0.97, 0.97);
+    p->SetBackgroundOpacity(0.8);
+    this->OverviewLabelRenderer->AddActor2D(t);
+    this->LayoutLabels.push_back(t);
+  }
+  for (std::size_t i = 0; i < this->LayoutLabels.size(); ++i)
+  {
+    vtkTextActor* t = this->LayoutLabels[i];
+    t->SetVisibility(i < labels.size());
+    if (i >= labels.size())
+      continue;
+    t->SetInput(labels[i].Text.c_str());
+    t->GetTextProperty()->SetFontSize(labels[i].FontSize);
+    t->SetDisplayPosition(static_cast<int>(std::lround(labels[i].X)), static_cast<int>(std::lround(labels[i].Y)));
+  }
+}
+
+std::vector<vtkTextActor*> MainWindow::GetLayoutLabels() const
+{
+  std::vector<vtkTextActor*> shown;
+  for (const auto& t : this->LayoutLabels)
+    if (t->GetVisibility())
+      shown.push_back(t);
+  return shown;
+}
+
+void MainWindow::SetFacadeNumbers(bool on)
+{
+  this->FacadeNumbersAction->setChecked(on); // toggled: the overlay and a new frame
+}
+
+bool MainWindow::GetFacadeNumbers() const
+{
+  return this->LayoutOverlay->GetFacadeNumbers();
+}
+
+void MainWindow::SetOverviewStylization(int style)
+{
+  if (style < 0 || style >= static_cast<int>(this->StyleActions.size()))
+    return;
+  this->StyleActions[style]->setChecked(true);
+  this->Pass->GetStylization()->SetStyle(style);
+  this->OverviewWindow->Render();
+}
+
+int MainWindow::GetOverviewStylization() const
+{
+  return this->Pass->GetStylization()->GetStyle();
 }
 
 void MainWindow::PlaceDetailLabels()

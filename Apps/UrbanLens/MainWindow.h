@@ -52,6 +52,8 @@ class vtkImageData;
 class vtkMCOPCameraRig;
 class vtkOpenGLRenderer;
 class vtkPanoramaPass;
+class vtkPanoramaLayoutOverlay;
+class vtkActor2D;
 class vtkPolyDataMapper;
 class vtkRenderer;
 class vtkTable;
@@ -198,6 +200,22 @@ public:
   /** The detail view's thematic façades (textured with the atlas). */
   vtkActor* GetDetailThematicActor() { return this->ThematicActor; }
   vtkPanoramaNavigation* GetNavigation() { return this->Navigation; }
+  /**
+   * The overview's layout marks (vtkPanoramaLayoutOverlay): a tick at every
+   * façade boundary and each ring's label in the gaps between the rows,
+   * placed before every overview frame; façade numbers while on (the View
+   * menu, kept in QSettings; default off).
+   */
+  void SetFacadeNumbers(bool on);
+  bool GetFacadeNumbers() const;
+  vtkPanoramaLayoutOverlay* GetLayoutOverlay() { return this->LayoutOverlay; }
+  /** The ticks as last placed: line cells, points in the overview's display pixels. */
+  vtkPolyData* GetLayoutTicks() { return this->LayoutTicks; }
+  /** The labels shown in the last overview frame (ring labels, façade numbers). */
+  std::vector<vtkTextActor*> GetLayoutLabels() const;
+  /** The overview's stylization (vtkPanoramaStylization::None, Edges or XDoG; the View menu), kept in QSettings. */
+  void SetOverviewStylization(int style);
+  int GetOverviewStylization() const;
   bool IsAnimating() const { return this->Animation.isActive(); }
   const std::vector<double>& GetDistances() const { return this->Distances; }
   const std::vector<double>& GetAreas() const { return this->Areas; }
@@ -326,6 +344,8 @@ private:
   /** The labels' display positions for the views' cameras now (before each frame). */
   void PlaceOverviewLabels();
   void PlaceDetailLabels();
+  /** The layout marks' ticks and labels for the overview's zoom and pan now (before each frame). */
+  void PlaceLayoutMarks();
   /** The overview's renderers: the legend's strip (while shown) and the panorama's part beside it. */
   void LayoutOverview();
   void UpdateMarkers(const std::vector<std::array<double, 4>>& live = {});
@@ -363,6 +383,8 @@ private:
   void Busy(const QString& what, F work);
   QSpinBox* SizeBox;
   QAction* RowsAction;
+  QAction* FacadeNumbersAction;
+  std::vector<QAction*> StyleActions;
   QDoubleSpinBox* NearBox;
   QDoubleSpinBox* FarBox;
   QDoubleSpinBox* HoverFillBox;
@@ -444,6 +466,10 @@ private:
   vtkNew<vtkActor> HighlightActor;
   vtkNew<vtkRenderer> OverviewLegendRenderer;
   vtkNew<vtkRenderer> OverviewLabelRenderer;
+  vtkNew<vtkPanoramaLayoutOverlay> LayoutOverlay;
+  vtkNew<vtkPolyData> LayoutTicks;
+  vtkNew<vtkActor2D> LayoutTickActor;
+  std::vector<vtkSmartPointer<vtkTextActor>> LayoutLabels;
   vtkNew<vtkScalarBarActor> DetailLegend;
   vtkNew<vtkScalarBarActor> OverviewLegend;
 };

@@ -29,6 +29,10 @@
 #include "vtkNew.h"
 #include "vtkPanoramaNavigation.h"
 #include "vtkPanoramaPass.h"
+#include "vtkPanoramaStylization.h"
+#include "vtkPanoramaViewport.h"
+#include "vtkUnsignedCharArray.h"
+#include <cstring>
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -1869,6 +1873,179 @@ QAction* MenuAction(MainWindow& w, const QString& menuTitle, const QString& text
   return nullptr;
 }
 
+// The overview in rows: the layout's marks (vtkPanoramaLayoutOverlay) are
+// overlay geometry placed before every frame. At two zoom/pan states the
+// tick of a camera boundary named by the camera table must lie where the
+// viewport's definition (zoom 1 fits with the aspect kept, the centre at
+// the middle) puts that boundary, and the grabbed overview must show the
+// tick's ink there.
+class AppRows : public App
+{
+protected:
+  void SetUp() override
+  {
+    Window->SetPanoramaLayout(vtkMCOPCameraRig::Rows);
+    App::SetUp();
+  }
+  void TearDown() override
+  {
+    Window->SetFacadeNumbers(false);
+    Window->SetOverviewStylization(0);
+    Window->GetPanoramaPass()->ResetDisplay();
+    Window->SetPanoramaLayout(vtkMCOPCameraRig::Strip);
+    App::TearDown();
+  }
+  // The overview as drawn, top row first (Qt's order).
+  QImage Overview()
+  {
+    Window->RenderAll();
+    QTest::qWait(50);
+    return Window->GetOverviewWidget()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+  }
+};
+
+TEST_F(AppRows, LayoutMarksStayOnTheFacadeBoundariesAtEveryZoomAndPan)
+{
+  vtkPanoramaPass* pass = Window->GetPanoramaPass();
+  const int W = pass->GetWidth(), H = pass->GetHeight();
+  ASSERT_GT(Window->GetNavigation()->GetRig()->GetNumberOfRows(), 3);
+  // The right edge of camera 2 (the left edge of camera 3), hanging from its row's bottom.
+  const double bx = Rig("ViewportX1", 2), by = Rig("ViewportY0", 2);
+  ASSERT_GT(by, 2) << "rows have a gap below them";
+  struct State { double Zoom, Cx, Cy; };
+  for (const State& s : { State{ 1.0, 0.5 * W, 0.5 * H }, State{ 2.5, bx - 0.1 * W, by + 0.05 * H } })
+  {
+    SCOPED_TRACE(s.Zoom);
+    pass->SetDisplayZoom(s.Zoom);
+    pass->SetDisplayCenter(s.Cx, s.Cy);
+    const QImage shot = this->Overview();
+    const int* view = pass->GetViewport()->GetViewportSize();
+    const double scale = std::min(static_cast<double>(view[0]) / W, static_cast<double>(view[1]) / H) * s.Zoom;
+    const double x = 0.5 * view[0] + (bx - s.Cx) * scale, y = 0.5 * view[1] + (by - s.Cy) * scale;
+    ASSERT_GT(x, 10);
+    ASSERT_LT(x, view[0] - 10);
+    vtkPolyData* ticks = Window->GetLayoutTicks();
+    int found = -1;
+    for (vtkIdType p = 0; p + 1 < ticks->GetNumberOfPoints(); p += 2)
+      if (std::fabs(ticks->GetPoint(p)[0] - x) < 1e-6 && std::fabs(ticks->GetPoint(p)[1] - y) < 1e-6)
+        found = static_cast<int>(p);
+    ASSERT_GE(found, 0) << "no tick at the boundary's screen position " << x << ", " << y;
+    const double bottom = ticks->GetPoint(found + 1)[1];
+    EXPECT_LT(bottom, y - 1) << "the tick reaches down into the gap";
+    EXPECT_NEAR(ticks->GetPoint(found + 1)[0], x, 1e-6) << "and stands upright";
+    // The drawn ink: in the tick's column (a line on a pixel border may take either side).
+    const int row = shot.height() - 1 - static_cast<int>(std::floor(0.5 * (y + bottom)));
+    int ink = 0;
+    for (int dx = -1; dx <= 0; ++dx)
+    {
+      const QRgb c = shot.pixel(static_cast<int>(std::floor(x)) + dx, row);
+      ink += qRed(c) == 60 && qGreen(c) == 60 && qBlue(c) == 60;
+    }
+    EXPECT_GE(ink, 1) << "the overview shows the tick at column " << x << ", Qt row " << row;
+    // ... and not half way to the next boundary, in the same gap.
+    const double mid = 0.5 * view[0] + (0.5 * (Rig("ViewportX0", 3) + Rig("ViewportX1", 3)) - s.Cx) * scale;
+    const QRgb gap = shot.pixel(static_cast<int>(std::floor(mid)), row);
+    EXPECT_FALSE(qRed(gap) == 60 && qGreen(gap) == 60 && qBlue(gap) == 60);
+  }
+  // The ring's label is shown.
+  std::vector<vtkTextActor*> labels = Window->GetLayoutLabels();
+  ASSERT_FALSE(labels.empty());
+  EXPECT_STREQ(labels.front()->GetInput(), "outer ring");
+  Window->SetFacadeNumbers(true);
+  this->Overview();
+  EXPECT_GT(Window->GetLayoutLabels().size(), labels.size()) << "façade numbers join the ring's label";
+}
+
+TEST_F(AppRows, LayoutMarksScreenshot)
+{
+  ASSERT_TRUE(Window->GoToBookmark("start", false));
+  Window->SetFacadeNumbers(true);
+  // The first row's left part and the gap below it: ticks, the ring's label, façade numbers.
+  vtkPanoramaPass* pass = Window->GetPanoramaPass();
+  pass->SetDisplayZoom(4);
+  pass->SetDisplayCenter(0.25 * pass->GetWidth(), Rig("ViewportY0", 0) + 100);
+  Window->statusBar()->showMessage("mode: navigate");
+  Window->RenderAll();
+  QTest::qWait(100);
+  ExpectWindowMatches("TestUrbanLensAppLayoutMarks");
+}
+
+// The overview's stylization toggle, driven through the View menu: Edges
+// changes the overview exactly at the screen pixels whose panorama pixel
+// the pass's read-back shows changed (to the edge colour), and None brings
+// back the first picture bit for bit.
+TEST_F(AppRows, StylizationToggleChangesTheOverviewWhereTheReadBackSays)
+{
+  vtkPanoramaPass* pass = Window->GetPanoramaPass();
+  pass->ResetDisplay();
+  QAction* none = MenuAction(*Window, "Overview &stylization", "&None");
+  QAction* edges = MenuAction(*Window, "Overview &stylization", "&Edges (depth, normal, camera)");
+  ASSERT_NE(none, nullptr);
+  ASSERT_NE(edges, nullptr);
+  auto readBack = [&](vtkImageData* image) {
+    Window->GetOverviewWidget()->makeCurrent();
+    ASSERT_TRUE(pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(Window->GetOverviewWidget()->renderWindow()), image));
+  };
+  none->trigger();
+  const QImage before = this->Overview();
+  vtkNew<vtkImageData> plain;
+  readBack(plain);
+  edges->trigger();
+  EXPECT_EQ(Window->GetOverviewStylization(), 1);
+  EXPECT_TRUE(edges->isChecked());
+  const QImage styled = this->Overview();
+  vtkNew<vtkImageData> outlined;
+  readBack(outlined);
+  auto* a = vtkUnsignedCharArray::SafeDownCast(plain->GetPointData()->GetArray("Color"));
+  auto* b = vtkUnsignedCharArray::SafeDownCast(outlined->GetPointData()->GetArray("Color"));
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  const int W = pass->GetWidth();
+  double edge[3];
+  pass->GetStylization()->GetEdgeColor(edge);
+  long changedPanorama = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+    if (std::memcmp(a->GetPointer(4 * i), b->GetPointer(4 * i), 4) != 0)
+    {
+      ++changedPanorama;
+      for (int k = 0; k < 3; ++k)
+        ASSERT_EQ(b->GetValue(4 * i + k), static_cast<int>(std::lround(255 * edge[k]))) << "a changed pixel takes the edge colour";
+    }
+  ASSERT_GT(changedPanorama, 200);
+  // Every screen pixel of the panorama's part, unless its centre lies on a panorama pixel's border.
+  const int* view = pass->GetViewport()->GetViewportSize();
+  long compared = 0, changedScreen = 0, wrong = 0, underTicks = 0;
+  for (int j = 0; j < before.height(); ++j)
+    for (int i = 0; i < view[0] && i < before.width(); ++i)
+    {
+      double px, py;
+      if (!pass->GetViewport()->DisplayToPanorama(i + 0.5, before.height() - 1 - j + 0.5, px, py))
+        continue;
+      const double fx = px - std::floor(px), fy = py - std::floor(py);
+      if (fx < 0.02 || fx > 0.98 || fy < 0.02 || fy > 0.98)
+        continue;
+      const vtkIdType p = static_cast<vtkIdType>(std::floor(py)) * W + static_cast<vtkIdType>(std::floor(px));
+      const bool should = std::memcmp(a->GetPointer(4 * p), b->GetPointer(4 * p), 4) != 0;
+      const bool did = before.pixel(i, j) != styled.pixel(i, j);
+      // The layout's ticks, drawn over both pictures, may cover a row's edge pixel.
+      if (!did && before.pixel(i, j) == qRgb(60, 60, 60))
+      {
+        ++underTicks;
+        continue;
+      }
+      ++compared;
+      changedScreen += did;
+      wrong += should != did;
+    }
+  EXPECT_EQ(wrong, 0) << "of " << compared << " screen pixels, " << changedScreen << " changed";
+  EXPECT_GT(changedScreen, 100);
+  EXPECT_GT(compared, view[0] * view[1] / 4);
+  EXPECT_LT(underTicks, compared / 100);
+  none->trigger();
+  EXPECT_EQ(Window->GetOverviewStylization(), 0);
+  EXPECT_TRUE(this->Overview() == before) << "None restores the first picture bit for bit";
+}
+
 TEST(AppWindow, AboutNamesTheVersionAndTheDataCredits)
 {
   QString text;
@@ -1911,6 +2088,15 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
     first.SetColorMap("inferno");
     first.SetHoverCamFill(0.5);
     first.SetThematicRange(120, 480);
+    // The overview's stylization and façade numbers, through the View menu.
+    QAction* edges = MenuAction(first, "Overview &stylization", "&Edges (depth, normal, camera)");
+    QAction* numbers = MenuAction(first, "&View", "Overview: façade &numbers");
+    ASSERT_NE(edges, nullptr);
+    ASSERT_NE(numbers, nullptr);
+    edges->trigger();
+    numbers->trigger();
+    ASSERT_EQ(first.GetOverviewStylization(), 1);
+    ASSERT_TRUE(first.GetFacadeNumbers());
     first.close();
   }
   MainWindow second;
@@ -1929,6 +2115,13 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
   EXPECT_EQ(range[0], 120.0);
   EXPECT_EQ(range[1], 480.0);
   EXPECT_EQ(second.findChild<QDoubleSpinBox*>("ThematicMaximum")->value(), 480.0);
+  EXPECT_EQ(second.GetOverviewStylization(), 1) << "the overview's stylization comes back";
+  EXPECT_EQ(second.GetPanoramaPass()->GetStylization()->GetStyle(), 1);
+  QAction* edges = MenuAction(second, "Overview &stylization", "&Edges (depth, normal, camera)");
+  ASSERT_NE(edges, nullptr);
+  EXPECT_TRUE(edges->isChecked()) << "and its menu entry is ticked";
+  EXPECT_TRUE(second.GetFacadeNumbers()) << "the façade numbers come back";
+  EXPECT_TRUE(MenuAction(second, "&View", "Overview: façade &numbers")->isChecked());
   // A window that was not asked to restore leaves the settings alone.
   MainWindow third;
   third.show();
@@ -1937,6 +2130,8 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
   second.SetColorMap("viridis");
   second.SetHoverCamFill(2.0 / 3.0);
   second.SetThematicRangeAuto();
+  second.SetOverviewStylization(0);
+  second.SetFacadeNumbers(false);
   second.close();
 }
 }
