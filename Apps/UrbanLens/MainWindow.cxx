@@ -315,6 +315,7 @@ MainWindow::MainWindow(QWidget* parent)
   // The overview's measurement labels follow its pan and zoom.
   this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::LayoutOverview);
   this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceOverviewLabels);
+  this->DetailWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::LayoutDetail);
   this->DetailWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceDetailLabels);
   // Every detail frame updates the overview's frustum highlight.
   this->DetailWindow->AddObserver(vtkCommand::EndEvent, this, &MainWindow::UpdateFrustum);
@@ -504,7 +505,14 @@ MainWindow::MainWindow(QWidget* parent)
   this->OverviewLabelRenderer->SetLayer(1);
   this->OverviewLabelRenderer->InteractiveOff();
   this->OverviewWindow->AddRenderer(this->OverviewLabelRenderer);
-  this->DetailRenderer->AddActor2D(this->DetailLegend);
+  // The detail view's legend, likewise in a strip of its own (LayoutDetail)
+  // beside the model's part of the view, so that it never covers the model.
+  this->DetailLegendRenderer->SetBackground(0.92, 0.94, 0.97);
+  this->DetailLegendRenderer->InteractiveOff();
+  this->DetailLegendRenderer->SetDraw(false);
+  this->DetailLegendRenderer->SetViewport(1.0, 0, 1, 1);
+  this->DetailLegendRenderer->AddActor2D(this->DetailLegend);
+  this->DetailWindow->AddRenderer(this->DetailLegendRenderer);
   for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
   {
     bar->SetVisibility(false);
@@ -523,9 +531,12 @@ MainWindow::MainWindow(QWidget* parent)
   }
   // The overview's legend has a strip of its own (LayoutOverview): the
   // bar fills it.
-  this->OverviewLegend->SetPosition(0.08, 0.06);
-  this->OverviewLegend->SetWidth(0.84);
-  this->OverviewLegend->SetHeight(0.88);
+  for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
+  {
+    bar->SetPosition(0.08, 0.06);
+    bar->SetWidth(0.84);
+    bar->SetHeight(0.88);
+  }
   this->DetailRenderer->AddActor(this->ThematicActor);
   this->ThematicActor->SetVisibility(false);
 
@@ -801,9 +812,7 @@ void MainWindow::ClearViewTo(const vtkPanoramaNavigation::Pose& target, bool hid
   vtkNew<vtkCamera> camera;
   camera->DeepCopy(this->DetailRenderer->GetActiveCamera());
   vtkPanoramaNavigation::Apply(target, camera);
-  const int* size = this->DetailWindow->GetSize();
-  this->SetSeeThrough(
-    this->Obstruction->Find(camera, size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0), hide);
+  this->SetSeeThrough(this->Obstruction->Find(camera, this->DetailAspect()), hide);
 }
 
 void MainWindow::SetSeeThrough(const std::vector<int>& buildings, bool hide)
@@ -1115,8 +1124,7 @@ void MainWindow::RenderAll()
 
 void MainWindow::UpdateFrustum()
 {
-  int* size = this->DetailWindow->GetSize();
-  const double aspect = size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0;
+  const double aspect = this->DetailAspect();
   vtkCamera* cam = this->DetailRenderer->GetActiveCamera();
   this->Pass->SetFrustum(cam->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
   this->OverviewWindow->Render();
@@ -1618,10 +1626,9 @@ void MainWindow::ViewFrom(double azimuth, double elevation)
     return;
   double b[6];
   this->SelectedMapper->GetInput()->GetBounds(b);
-  const int* size = this->DetailWindow->GetSize();
   this->SetSeeThrough({});
   vtkCamera* cam = this->DetailRenderer->GetActiveCamera();
-  vtkCameraHabits::Frame(cam, b, azimuth, elevation, size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0);
+  vtkCameraHabits::Frame(cam, b, azimuth, elevation, this->DetailAspect());
   this->DetailRenderer->ResetCameraClippingRange();
   this->DetailWindow->Render();
   this->RecordView();
@@ -1995,6 +2002,32 @@ void MainWindow::LayoutOverview()
   this->OverviewLegendRenderer->SetDraw(strip > 0);
   if (strip > 0)
     this->OverviewLegendRenderer->SetViewport(1.0 - strip, 0, 1, 1);
+}
+
+void MainWindow::LayoutDetail()
+{
+  // While the detail view is thematic its legend has a strip at the right
+  // and the model's renderer the rest: the legend never covers the model.
+  const int* size = this->DetailWindow->GetSize();
+  const double strip = this->DetailColoring == ThematicColors && size[0] > 0
+    ? std::min(0.3, DetailLegendWidth / static_cast<double>(size[0]))
+    : 0.0;
+  const double* v = this->DetailRenderer->GetViewport();
+  if (std::fabs(v[2] - (1.0 - strip)) > 1e-12)
+    this->DetailRenderer->SetViewport(0, 0, 1.0 - strip, 1);
+  this->DetailLegendRenderer->SetDraw(strip > 0);
+  if (strip > 0)
+    this->DetailLegendRenderer->SetViewport(1.0 - strip, 0, 1, 1);
+}
+
+double MainWindow::DetailAspect()
+{
+  // The model's part of the detail view (beside the legend's strip, if any).
+  this->LayoutDetail();
+  const int* size = this->DetailWindow->GetSize();
+  const double* v = this->DetailRenderer->GetViewport();
+  const double w = (v[2] - v[0]) * size[0], h = (v[3] - v[1]) * size[1];
+  return h > 0 ? w / h : 1.0;
 }
 
 void MainWindow::FillObjectTree()

@@ -226,6 +226,10 @@ public:
   static constexpr int LabelOffset = 14;
   /** Width in screen pixels of the overview's legend strip (while the legend is shown). */
   static constexpr int OverviewLegendWidth = 120;
+  /** Width in screen pixels of the detail view's legend strip (while the detail view is thematic). */
+  static constexpr int DetailLegendWidth = 120;
+  /** The detail view's legend strip renderer (tests read its viewport). */
+  vtkRenderer* GetDetailLegendRenderer() { return this->DetailLegendRenderer; }
   vtkTextActor* GetOverviewLabel(int index);
   ///@}
   /** The measurement list as CSV or GeoJSON (by the extension: .csv, else GeoJSON) in CRS coordinates. */
@@ -328,6 +332,10 @@ private:
   void PlaceDetailLabels();
   /** The overview's renderers: the legend's strip (while shown) and the panorama's part beside it. */
   void LayoutOverview();
+  /** The detail view's renderers: the legend's strip (while the detail view is thematic) and the model's part beside it. */
+  void LayoutDetail();
+  /** Width over height of the model's part of the detail view. */
+  double DetailAspect();
   void UpdateMarkers(const std::vector<std::array<double, 4>>& live = {});
   static std::vector<std::array<double, 4>> SketchOutline(const std::vector<std::array<double, 2>>& pixels);
   void Maximise(int which); // 0 detail, 1 overview, 2 both
@@ -443,6 +451,7 @@ private:
   vtkNew<vtkPolyDataMapper> HighlightMapper;
   vtkNew<vtkActor> HighlightActor;
   vtkNew<vtkRenderer> OverviewLegendRenderer;
+  vtkNew<vtkRenderer> DetailLegendRenderer;
   vtkNew<vtkRenderer> OverviewLabelRenderer;
   vtkNew<vtkScalarBarActor> DetailLegend;
   vtkNew<vtkScalarBarActor> OverviewLegend;

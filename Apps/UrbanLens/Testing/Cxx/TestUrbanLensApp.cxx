@@ -2459,6 +2459,98 @@ TEST(AppObjects, TreeSelectHideAndIsolate)
 }
 }
 
+namespace
+{
+// The detail view's depth buffer (window pixels, bottom-up) as the GPU left it after its last frame.
+std::vector<float> DetailDepth(int& w, int& h)
+{
+  Window->GetDetailWidget()->makeCurrent();
+  vtkRenderWindow* rw = Window->GetDetailWidget()->renderWindow();
+  w = rw->GetSize()[0];
+  h = rw->GetSize()[1];
+  std::vector<float> z(static_cast<std::size_t>(w) * h, 1.0f);
+  rw->GetZbufferData(0, 0, w - 1, h - 1, z.data());
+  return z;
+}
+
+// The detail view's thematic legend covers no pixel of the model. Oracle:
+// the same view rendered without the legend (the legend actor alone hidden,
+// the layout kept): its model pixels are where the GPU's depth buffer holds
+// geometry, and the legend's pixels are those that differ from it; the view is
+// close enough that the building reaches past the right edge, where the
+// legend used to stand over it.
+TEST(AppLegend, DetailLegendNeverCoversTheModel)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml"));
+  ASSERT_TRUE(Window->ComputeSolar(1.0));
+  Window->SetColorMap("inferno");
+  Window->SetThematicRangeAuto();
+  Window->SetColoring(MainWindow::SurfaceColors, MainWindow::ThematicColors);
+  ASSERT_TRUE(Window->GetDetailLegend()->GetVisibility());
+  vtkCamera* cam = Window->GetDetailRenderer()->GetActiveCamera();
+  cam->Dolly(2.5);
+  Window->GetDetailRenderer()->ResetCameraClippingRange();
+  Window->statusBar()->showMessage("detail legend");
+  Window->RenderAll();
+  const QImage with = Window->GetDetailWidget()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+  Window->GetDetailLegend()->SetVisibility(false);
+  Window->RenderAll();
+  const QImage without = Window->GetDetailWidget()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+  // The depth of the frame without the legend (the scalar bar writes depth 0 where it draws).
+  int w = 0, h = 0;
+  const std::vector<float> z = DetailDepth(w, h);
+  ASSERT_EQ(with.width(), w);
+  ASSERT_EQ(with.height(), h);
+  Window->GetDetailLegend()->SetVisibility(true);
+  long legend = 0, model = 0, overlap = 0, modelRightQuarter = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+    {
+      const QRgb a = with.pixel(x, y), b = without.pixel(x, y);
+      const bool isLegend = std::max({ std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                              std::abs(qBlue(a) - qBlue(b)) }) > 0;
+      const bool isModel = z[static_cast<std::size_t>(h - 1 - y) * w + x] < 1.0f;
+      legend += isLegend;
+      model += isModel;
+      overlap += isLegend && isModel;
+      modelRightQuarter += isModel && x > w - w / 4 - MainWindow::DetailLegendWidth;
+    }
+  EXPECT_GT(legend, 2000) << "the legend is drawn";
+  EXPECT_GT(model, w * h / 4) << "the model fills much of the view";
+  EXPECT_GT(modelRightQuarter, 1000) << "and reaches towards the legend";
+  EXPECT_EQ(overlap, 0) << "legend pixels over the model";
+  // The legend's strip: the rightmost DetailLegendWidth pixels, no model there.
+  long modelInStrip = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = w - MainWindow::DetailLegendWidth + 1; x < w; ++x)
+      modelInStrip += z[static_cast<std::size_t>(h - 1 - y) * w + x] < 1.0f;
+  EXPECT_EQ(modelInStrip, 0);
+  // And no legend pixel inside the model's renderer: a strip that only
+  // cleared over the model (hiding it in both frames) fails here.
+  const double* v = Window->GetDetailRenderer()->GetViewport();
+  const int modelRight = static_cast<int>(std::lround(v[2] * w));
+  long legendOverModelRenderer = 0, modelAtEdge = 0;
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < modelRight; ++x)
+    {
+      const QRgb a = with.pixel(x, y), b = without.pixel(x, y);
+      legendOverModelRenderer += a != b;
+    }
+    modelAtEdge += z[static_cast<std::size_t>(h - 1 - y) * w + modelRight - 1] < 1.0f;
+  }
+  EXPECT_EQ(legendOverModelRenderer, 0);
+  EXPECT_LE(modelRight, w - MainWindow::DetailLegendWidth + 1) << "the strip is the legend's";
+  EXPECT_GT(modelAtEdge, h / 4) << modelAtEdge << " of " << h << ": the model runs up to the strip (this view would have had it under the legend)";
+  Window->RenderAll();
+  QTest::qWait(100);
+  ExpectWindowMatches("TestUrbanLensAppDetailLegend");
+  Window->SetColoring(MainWindow::SurfaceColors, MainWindow::SurfaceColors);
+  EXPECT_FALSE(Window->GetDetailLegendRenderer()->GetDraw()) << "no strip without the legend";
+}
+
+}
+
 int main(int argc, char* argv[])
 {
   ::testing::InitGoogleTest(&argc, argv);
