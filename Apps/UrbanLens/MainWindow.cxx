@@ -1417,14 +1417,27 @@ void MainWindow::PlaceOverviewLabels()
 
 void MainWindow::PlaceDetailLabels()
 {
+  if (!this->Shown.empty())
+  {
+    std::vector<vtkPolyData*> surfaces;
+    if (this->SelectedActor->GetVisibility())
+      surfaces.push_back(this->SelectedMapper->GetInput());
+    if (this->NeighbourActor->GetVisibility())
+      surfaces.push_back(vtkPolyData::SafeDownCast(this->NeighbourMapper->GetInput()));
+    this->LabelOcclusion->SetSurfaces(surfaces);
+  }
   for (const ShownMeasurement& m : this->Shown)
   {
     this->DetailRenderer->SetWorldPoint(m.Anchor[0], m.Anchor[1], m.Anchor[2], 1.0);
     this->DetailRenderer->WorldToDisplay();
     double d[3];
     this->DetailRenderer->GetDisplayPoint(d);
-    // Behind the camera: not shown.
-    m.DetailLabel->SetVisibility(d[2] >= 0 && d[2] <= 1);
+    // Behind the camera, or hidden from it by the model: not shown. The
+    // occlusion is a ray cast against the drawn opaque geometry (the
+    // building and the opaque neighbours; vtkLabelOcclusion, vtkCellLocator),
+    // not a z-buffer read: it is known before the frame that draws the label.
+    m.DetailLabel->SetVisibility(d[2] >= 0 && d[2] <= 1 &&
+      !this->LabelOcclusion->IsOccluded(this->DetailRenderer->GetActiveCamera(), m.Anchor.data()));
     m.DetailLabel->SetDisplayPosition(static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1])) + LabelOffset);
   }
 }

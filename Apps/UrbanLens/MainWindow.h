@@ -15,6 +15,7 @@
 #include "vtkPanoramaNavigation.h"
 #include "vtkViewHistory.h"
 #include "vtkViewObstruction.h"
+#include "vtkLabelOcclusion.h"
 #include "vtkSmartPointer.h"
 
 #include "Readout.h"
@@ -452,6 +453,7 @@ private:
   vtkNew<vtkActor> HighlightActor;
   vtkNew<vtkRenderer> OverviewLegendRenderer;
   vtkNew<vtkRenderer> DetailLegendRenderer;
+  vtkNew<vtkLabelOcclusion> LabelOcclusion; // detail labels of points hidden by the model
   vtkNew<vtkRenderer> OverviewLabelRenderer;
   vtkNew<vtkScalarBarActor> DetailLegend;
   vtkNew<vtkScalarBarActor> OverviewLegend;

@@ -2549,6 +2549,72 @@ TEST(AppLegend, DetailLegendNeverCoversTheModel)
   EXPECT_FALSE(Window->GetDetailLegendRenderer()->GetDraw()) << "no strip without the legend";
 }
 
+// A measurement label hides while its point is behind the model: a
+// measurement on a wall, seen from in front (label shown) and from behind
+// the building (hidden). Oracle: the GPU's depth buffer at the label's
+// point, against the point's own depth.
+TEST_F(AppMeasure, LabelHiddenWhileItsPointIsBehindTheModel)
+{
+  Window->SetSnapPixels(0);
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  const double x0 = Window->GetNavigation()->GetRig()->GetValueByName(1, "ViewportX0").ToDouble() + 20;
+  ClickOverview(Window->OverviewPointOf(x0, 0.5 * h));
+  ClickOverview(Window->OverviewPointOf(x0 + 25, 0.5 * h));
+  ASSERT_EQ(Window->GetMeasurements().size(), 1u);
+  const auto& m = Window->GetMeasurements()[0];
+  const double mid[3] = { 0.5 * (m.Points[0][0] + m.Points[1][0]), 0.5 * (m.Points[0][1] + m.Points[1][1]),
+    0.5 * (m.Points[0][2] + m.Points[1][2]) };
+  double p[3], n[3];
+  ASSERT_TRUE(Window->GetNavigation()->Pick(x0 + 12.5, 0.5 * h, p, n));
+  double b[6];
+  Window->GetDetailBuilding()->GetBounds(b);
+  const double across = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]));
+  vtkCamera* cam = Window->GetDetailRenderer()->GetActiveCamera();
+  auto lookFrom = [&](double distance) {
+    cam->SetFocalPoint(mid);
+    cam->SetPosition(mid[0] + distance * n[0], mid[1] + distance * n[1], mid[2] + distance * n[2]);
+    cam->SetViewUp(0, 0, 1);
+    Window->GetDetailRenderer()->ResetCameraClippingRange();
+    Window->RenderAll();
+  };
+  // What the depth buffer says: something nearer than the point at its pixel.
+  auto hiddenByDepth = [&]() {
+    vtkRenderer* ren = Window->GetDetailRenderer();
+    ren->SetWorldPoint(mid[0], mid[1], mid[2], 1.0);
+    ren->WorldToDisplay();
+    double d[3];
+    ren->GetDisplayPoint(d);
+    int w = 0, wh = 0;
+    const std::vector<float> z = DetailDepth(w, wh);
+    const int x = static_cast<int>(d[0]), y = static_cast<int>(d[1]);
+    EXPECT_TRUE(x >= 0 && x < w && y >= 0 && y < wh);
+    const float depth = z[static_cast<std::size_t>(y) * w + x];
+    EXPECT_LT(depth, 1.0f) << "geometry at the point's pixel";
+    return depth < d[2] - 1e-4;
+  };
+  struct View
+  {
+    const char* Name;
+    double Distance;
+    bool Hidden;
+  };
+  for (const View& v : { View{ "in front", 12.0, false }, View{ "behind the building", -2.0 * across, true },
+         View{ "in front again", 12.0, false } })
+  {
+    lookFrom(v.Distance);
+    vtkTextActor* label = Window->GetDetailLabel(0);
+    ASSERT_TRUE(label);
+    EXPECT_EQ(hiddenByDepth(), v.Hidden) << v.Name << ": the oracle's verdict";
+    EXPECT_EQ(label->GetVisibility() == 0, v.Hidden) << v.Name;
+    const QImage img = Window->GetDetailWidget()->grabFramebuffer();
+    const int pixels = LabelPixelsNear(img, DetailPointOf({ { mid[0], mid[1], mid[2] } }));
+    if (v.Hidden)
+      EXPECT_EQ(pixels, 0) << v.Name << ": no label drawn";
+    else
+      EXPECT_GT(pixels, 20) << v.Name << ": the label drawn";
+  }
+}
+
 }
 
 int main(int argc, char* argv[])
