@@ -252,8 +252,10 @@ MainWindow::MainWindow(QWidget* parent)
     double p[3], n[3];
     if (this->Navigation->Pick(px, py, p, n))
       this->Identify(p);
+    // Navigate frames the façade: its window height fills HoverCamFill of the view.
     vtkPanoramaNavigation::Pose pose;
-    if (this->Navigation->OrthogonalView(px, py, pose, this->DetailRenderer->GetActiveCamera()->GetDistance()))
+    this->Navigation->SetViewAngle(this->DetailRenderer->GetActiveCamera()->GetViewAngle());
+    if (this->Navigation->NavigateView(px, py, pose))
     {
       this->ClearViewTo(pose);
       this->FlyTo(pose);

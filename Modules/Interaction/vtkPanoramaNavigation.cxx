@@ -118,6 +118,15 @@ bool vtkPanoramaNavigation::OrthogonalView(double px, double py, Pose& pose, dou
   return true;
 }
 
+bool vtkPanoramaNavigation::NavigateView(double px, double py, Pose& pose) const
+{
+  double p[3], n[3];
+  int c = -1;
+  if (!this->Pick(px, py, p, n, &c))
+    return false;
+  return this->OrthogonalView(px, py, pose, this->HoverCamDistance(c));
+}
+
 double vtkPanoramaNavigation::HoverCamDistance(int camera) const
 {
   vtkDataArray* h = this->Rig ? vtkDataArray::SafeDownCast(this->Rig->GetColumnByName("WindowHeight")) : nullptr;

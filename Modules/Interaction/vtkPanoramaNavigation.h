@@ -8,7 +8,8 @@
  *
  * - point-and-click: a panorama pixel gives a 3D point (its G-buffer
  *   position) and the façade's outward normal; the detail camera looks at
- *   the point along the normal (an orthogonal view) from a distance;
+ *   the point along the normal (an orthogonal view); NavigateView stands
+ *   at the HoverCam distance, so that the façade is framed as in HoverCam;
  * - HoverCam: the same view for every pixel the mouse passes, at a constant
  *   distance, so moving along the overview glides along the façades and
  *   around corners; the distance follows from the detail camera's view
@@ -106,6 +107,15 @@ public:
 
   /** The orthogonal view of a picked pixel at `distance` (Distance when < 0). */
   bool OrthogonalView(double px, double py, Pose& pose, double distance = -1) const;
+
+  /**
+   * Click-to-navigate's view of pixel (px, py): the orthogonal view of the
+   * picked point (the point stays in the middle of the view) at the HoverCam
+   * distance of the pixel's camera, so that the façade's window height fills
+   * HoverCamFill of the view's height (ViewAngle is the detail camera's);
+   * at Distance where the rig has no window height.
+   */
+  bool NavigateView(double px, double py, Pose& pose) const;
 
   /**
    * HoverCam along the footprint: from pixel (px, py), `dx` pixel columns

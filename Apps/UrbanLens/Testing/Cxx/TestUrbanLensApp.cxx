@@ -2615,6 +2615,71 @@ TEST_F(AppMeasure, LabelHiddenWhileItsPointIsBehindTheModel)
   }
 }
 
+// Navigate frames the façade: after a click on a shipped building's
+// tallest façade, the façade's height (the façade table's Top - Bottom, read
+// by a separate extractor) projected by the detail camera fills about two
+// thirds (HoverCamFill) of the model's part of the view.
+TEST(AppNavigate, FramesTheFacadeAtTheHoverCamFill)
+{
+  const QString file = QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml";
+  ASSERT_TRUE(Window->OpenFile(file));
+  Window->SetMode(MainWindow::Navigate);
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(file.toUtf8().constData());
+  vtkNew<vtkFacadeExtractor> extractor;
+  extractor->SetInputConnection(reader->GetOutputPort());
+  extractor->Update();
+  vtkTable* facades = extractor->GetFacadeTable();
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  int best = -1;
+  double tallest = 0;
+  for (vtkIdType c = 0; c < rig->GetNumberOfRows(); ++c)
+  {
+    const vtkIdType row = rig->GetValueByName(c, "FacadeRow").ToInt();
+    const double height = facades->GetValueByName(row, "Top").ToDouble() - facades->GetValueByName(row, "Bottom").ToDouble();
+    if (height > tallest)
+    {
+      tallest = height;
+      best = static_cast<int>(c);
+    }
+  }
+  ASSERT_GE(best, 0);
+  ASSERT_GT(tallest, 2.0);
+  // The first view is farther: the test must see the distance change.
+  const double tx = 0.5 * (rig->GetValueByName(best, "ViewportX0").ToDouble() + rig->GetValueByName(best, "ViewportX1").ToDouble());
+  const double ty = 0.5 * (rig->GetValueByName(best, "ViewportY0").ToDouble() + rig->GetValueByName(best, "ViewportY1").ToDouble());
+  for (int round = 0; round < 2; ++round)
+  {
+    // From the opening view, and again from a view twice as far.
+    if (round == 1)
+    {
+      Window->GetDetailRenderer()->GetActiveCamera()->Dolly(0.5);
+      Window->RenderAll();
+    }
+    const QPoint q = Window->OverviewPointOf(tx, ty);
+    double px, py, p[3], n[3];
+    ASSERT_TRUE(PixelAt(q, px, py));
+    ASSERT_TRUE(Window->GetNavigation()->Pick(px, py, p, n));
+    ClickOverview(q);
+    WaitForFlight();
+    Window->RenderAll();
+    vtkRenderer* ren = Window->GetDetailRenderer();
+    double ends[2];
+    for (int e = 0; e < 2; ++e)
+    {
+      ren->SetWorldPoint(p[0], p[1], p[2] + e * tallest, 1.0);
+      ren->WorldToDisplay();
+      double d[3];
+      ren->GetDisplayPoint(d);
+      ends[e] = d[1];
+    }
+    const int* size = ren->GetSize(); // the renderer's own pixels
+    const double fill = (ends[1] - ends[0]) / size[1];
+    EXPECT_GE(fill, 0.6) << "round " << round;
+    EXPECT_LE(fill, 0.72) << "round " << round;
+    std::cout << "Navigate: the façade fills " << fill << " of the view's height (round " << round << ")\n";
+  }
+}
 }
 
 int main(int argc, char* argv[])
