@@ -1434,12 +1434,20 @@ void MainWindow::PlaceDetailLabels()
     this->DetailRenderer->WorldToDisplay();
     double d[3];
     this->DetailRenderer->GetDisplayPoint(d);
-    // Behind the camera, or hidden from it by the model: not shown. The
-    // occlusion is a ray cast against the drawn opaque geometry (the
-    // building and the opaque neighbours; vtkLabelOcclusion, vtkCellLocator),
-    // not a z-buffer read: it is known before the frame that draws the label.
-    m.DetailLabel->SetVisibility(d[2] >= 0 && d[2] <= 1 &&
-      !this->LabelOcclusion->IsOccluded(this->DetailRenderer->GetActiveCamera(), m.Anchor.data()));
+    // Behind the camera, or every measured point hidden from it by the
+    // model: not shown (a distance across the building has its middle
+    // inside it, yet is seen while one of its ends is). The occlusion is a
+    // ray cast against the drawn opaque geometry (the building and the
+    // opaque neighbours; vtkLabelOcclusion, vtkCellLocator), not a z-buffer
+    // read: it is known before the frame that draws the label.
+    bool hidden = !m.Data.Points.empty();
+    for (const auto& q : m.Data.Points)
+      if (!this->LabelOcclusion->IsOccluded(this->DetailRenderer->GetActiveCamera(), q.data()))
+      {
+        hidden = false;
+        break;
+      }
+    m.DetailLabel->SetVisibility(d[2] >= 0 && d[2] <= 1 && !hidden);
     m.DetailLabel->SetDisplayPosition(static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1])) + LabelOffset);
   }
 }

@@ -2551,8 +2551,8 @@ TEST(AppLegend, DetailLegendNeverCoversTheModel)
 
 // A measurement label hides while its point is behind the model: a
 // measurement on a wall, seen from in front (label shown) and from behind
-// the building (hidden). Oracle: the GPU's depth buffer at the label's
-// point, against the point's own depth.
+// the building (hidden). Oracle: the GPU's depth buffer at the measured
+// points' pixels, against the points' own depths.
 TEST_F(AppMeasure, LabelHiddenWhileItsPointIsBehindTheModel)
 {
   Window->SetSnapPixels(0);
@@ -2577,10 +2577,10 @@ TEST_F(AppMeasure, LabelHiddenWhileItsPointIsBehindTheModel)
     Window->GetDetailRenderer()->ResetCameraClippingRange();
     Window->RenderAll();
   };
-  // What the depth buffer says: something nearer than the point at its pixel.
-  auto hiddenByDepth = [&]() {
+  // What the depth buffer says: something nearer than point q at its pixel.
+  auto hiddenByDepth = [&](const std::array<double, 3>& q) {
     vtkRenderer* ren = Window->GetDetailRenderer();
-    ren->SetWorldPoint(mid[0], mid[1], mid[2], 1.0);
+    ren->SetWorldPoint(q[0], q[1], q[2], 1.0);
     ren->WorldToDisplay();
     double d[3];
     ren->GetDisplayPoint(d);
@@ -2604,7 +2604,9 @@ TEST_F(AppMeasure, LabelHiddenWhileItsPointIsBehindTheModel)
     lookFrom(v.Distance);
     vtkTextActor* label = Window->GetDetailLabel(0);
     ASSERT_TRUE(label);
-    EXPECT_EQ(hiddenByDepth(), v.Hidden) << v.Name << ": the oracle's verdict";
+    // Hidden where both measured points are (the rule: shown while one is seen).
+    for (const auto& q : m.Points)
+      EXPECT_EQ(hiddenByDepth(q), v.Hidden) << v.Name << ": the oracle's verdict";
     EXPECT_EQ(label->GetVisibility() == 0, v.Hidden) << v.Name;
     const QImage img = Window->GetDetailWidget()->grabFramebuffer();
     const int pixels = LabelPixelsNear(img, DetailPointOf({ { mid[0], mid[1], mid[2] } }));
