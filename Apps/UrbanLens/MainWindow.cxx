@@ -256,8 +256,10 @@ MainWindow::MainWindow(QWidget* parent)
     double p[3], n[3];
     if (this->Navigation->Pick(px, py, p, n))
       this->Identify(p);
+    // Navigate frames the façade: its window height fills HoverCamFill of the view.
     vtkPanoramaNavigation::Pose pose;
-    if (this->Navigation->OrthogonalView(px, py, pose, this->DetailRenderer->GetActiveCamera()->GetDistance()))
+    this->Navigation->SetViewAngle(this->DetailRenderer->GetActiveCamera()->GetViewAngle());
+    if (this->Navigation->NavigateView(px, py, pose))
     {
       this->ClearViewTo(pose);
       this->FlyTo(pose);
@@ -320,6 +322,7 @@ MainWindow::MainWindow(QWidget* parent)
   this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::LayoutOverview);
   this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceOverviewLabels);
   this->OverviewWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceLayoutMarks);
+  this->DetailWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::LayoutDetail);
   this->DetailWindow->AddObserver(vtkCommand::StartEvent, this, &MainWindow::PlaceDetailLabels);
   // Every detail frame updates the overview's frustum highlight.
   this->DetailWindow->AddObserver(vtkCommand::EndEvent, this, &MainWindow::UpdateFrustum);
@@ -518,7 +521,14 @@ MainWindow::MainWindow(QWidget* parent)
   this->LayoutTickActor->GetProperty()->SetLineWidth(1);
   this->LayoutTickActor->PickableOff();
   this->OverviewLabelRenderer->AddActor2D(this->LayoutTickActor);
-  this->DetailRenderer->AddActor2D(this->DetailLegend);
+  // The detail view's legend, likewise in a strip of its own (LayoutDetail)
+  // beside the model's part of the view, so that it never covers the model.
+  this->DetailLegendRenderer->SetBackground(0.92, 0.94, 0.97);
+  this->DetailLegendRenderer->InteractiveOff();
+  this->DetailLegendRenderer->SetDraw(false);
+  this->DetailLegendRenderer->SetViewport(1.0, 0, 1, 1);
+  this->DetailLegendRenderer->AddActor2D(this->DetailLegend);
+  this->DetailWindow->AddRenderer(this->DetailLegendRenderer);
   for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
   {
     bar->SetVisibility(false);
@@ -537,9 +547,12 @@ MainWindow::MainWindow(QWidget* parent)
   }
   // The overview's legend has a strip of its own (LayoutOverview): the
   // bar fills it.
-  this->OverviewLegend->SetPosition(0.08, 0.06);
-  this->OverviewLegend->SetWidth(0.84);
-  this->OverviewLegend->SetHeight(0.88);
+  for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
+  {
+    bar->SetPosition(0.08, 0.06);
+    bar->SetWidth(0.84);
+    bar->SetHeight(0.88);
+  }
   this->DetailRenderer->AddActor(this->ThematicActor);
   this->ThematicActor->SetVisibility(false);
 
@@ -824,9 +837,7 @@ void MainWindow::ClearViewTo(const vtkPanoramaNavigation::Pose& target, bool hid
   vtkNew<vtkCamera> camera;
   camera->DeepCopy(this->DetailRenderer->GetActiveCamera());
   vtkPanoramaNavigation::Apply(target, camera);
-  const int* size = this->DetailWindow->GetSize();
-  this->SetSeeThrough(
-    this->Obstruction->Find(camera, size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0), hide);
+  this->SetSeeThrough(this->Obstruction->Find(camera, this->DetailAspect()), hide);
 }
 
 void MainWindow::SetSeeThrough(const std::vector<int>& buildings, bool hide)
@@ -1141,8 +1152,7 @@ void MainWindow::RenderAll()
 
 void MainWindow::UpdateFrustum()
 {
-  int* size = this->DetailWindow->GetSize();
-  const double aspect = size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0;
+  const double aspect = this->DetailAspect();
   vtkCamera* cam = this->DetailRenderer->GetActiveCamera();
   this->Pass->SetFrustum(cam->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
   this->OverviewWindow->Render();
@@ -1510,14 +1520,35 @@ int MainWindow::GetOverviewStylization() const
 
 void MainWindow::PlaceDetailLabels()
 {
+  if (!this->Shown.empty())
+  {
+    std::vector<vtkPolyData*> surfaces;
+    if (this->SelectedActor->GetVisibility())
+      surfaces.push_back(this->SelectedMapper->GetInput());
+    if (this->NeighbourActor->GetVisibility())
+      surfaces.push_back(vtkPolyData::SafeDownCast(this->NeighbourMapper->GetInput()));
+    this->LabelOcclusion->SetSurfaces(surfaces);
+  }
   for (const ShownMeasurement& m : this->Shown)
   {
     this->DetailRenderer->SetWorldPoint(m.Anchor[0], m.Anchor[1], m.Anchor[2], 1.0);
     this->DetailRenderer->WorldToDisplay();
     double d[3];
     this->DetailRenderer->GetDisplayPoint(d);
-    // Behind the camera: not shown.
-    m.DetailLabel->SetVisibility(d[2] >= 0 && d[2] <= 1);
+    // Behind the camera, or every measured point hidden from it by the
+    // model: not shown (a distance across the building has its middle
+    // inside it, yet is seen while one of its ends is). The occlusion is a
+    // ray cast against the drawn opaque geometry (the building and the
+    // opaque neighbours; vtkLabelOcclusion, vtkCellLocator), not a z-buffer
+    // read: it is known before the frame that draws the label.
+    bool hidden = !m.Data.Points.empty();
+    for (const auto& q : m.Data.Points)
+      if (!this->LabelOcclusion->IsOccluded(this->DetailRenderer->GetActiveCamera(), q.data()))
+      {
+        hidden = false;
+        break;
+      }
+    m.DetailLabel->SetVisibility(d[2] >= 0 && d[2] <= 1 && !hidden);
     m.DetailLabel->SetDisplayPosition(static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1])) + LabelOffset);
   }
 }
@@ -1719,10 +1750,9 @@ void MainWindow::ViewFrom(double azimuth, double elevation)
     return;
   double b[6];
   this->SelectedMapper->GetInput()->GetBounds(b);
-  const int* size = this->DetailWindow->GetSize();
   this->SetSeeThrough({});
   vtkCamera* cam = this->DetailRenderer->GetActiveCamera();
-  vtkCameraHabits::Frame(cam, b, azimuth, elevation, size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0);
+  vtkCameraHabits::Frame(cam, b, azimuth, elevation, this->DetailAspect());
   this->DetailRenderer->ResetCameraClippingRange();
   this->DetailWindow->Render();
   this->RecordView();
@@ -2096,6 +2126,32 @@ void MainWindow::LayoutOverview()
   this->OverviewLegendRenderer->SetDraw(strip > 0);
   if (strip > 0)
     this->OverviewLegendRenderer->SetViewport(1.0 - strip, 0, 1, 1);
+}
+
+void MainWindow::LayoutDetail()
+{
+  // While the detail view is thematic its legend has a strip at the right
+  // and the model's renderer the rest: the legend never covers the model.
+  const int* size = this->DetailWindow->GetSize();
+  const double strip = this->DetailColoring == ThematicColors && size[0] > 0
+    ? std::min(0.3, DetailLegendWidth / static_cast<double>(size[0]))
+    : 0.0;
+  const double* v = this->DetailRenderer->GetViewport();
+  if (std::fabs(v[2] - (1.0 - strip)) > 1e-12)
+    this->DetailRenderer->SetViewport(0, 0, 1.0 - strip, 1);
+  this->DetailLegendRenderer->SetDraw(strip > 0);
+  if (strip > 0)
+    this->DetailLegendRenderer->SetViewport(1.0 - strip, 0, 1, 1);
+}
+
+double MainWindow::DetailAspect()
+{
+  // The model's part of the detail view (beside the legend's strip, if any).
+  this->LayoutDetail();
+  const int* size = this->DetailWindow->GetSize();
+  const double* v = this->DetailRenderer->GetViewport();
+  const double w = (v[2] - v[0]) * size[0], h = (v[3] - v[1]) * size[1];
+  return h > 0 ? w / h : 1.0;
 }
 
 void MainWindow::FillObjectTree()

@@ -2654,6 +2654,231 @@ TEST(AppObjects, TreeSelectHideAndIsolate)
 }
 }
 
+namespace
+{
+// The detail view's depth buffer (window pixels, bottom-up) as the GPU left it after its last frame.
+std::vector<float> DetailDepth(int& w, int& h)
+{
+  Window->GetDetailWidget()->makeCurrent();
+  vtkRenderWindow* rw = Window->GetDetailWidget()->renderWindow();
+  w = rw->GetSize()[0];
+  h = rw->GetSize()[1];
+  std::vector<float> z(static_cast<std::size_t>(w) * h, 1.0f);
+  rw->GetZbufferData(0, 0, w - 1, h - 1, z.data());
+  return z;
+}
+
+// The detail view's thematic legend covers no pixel of the model. Oracle:
+// the same view rendered without the legend (the legend actor alone hidden,
+// the layout kept): its model pixels are where the GPU's depth buffer holds
+// geometry, and the legend's pixels are those that differ from it; the view is
+// close enough that the building reaches past the right edge, where the
+// legend used to stand over it.
+TEST(AppLegend, DetailLegendNeverCoversTheModel)
+{
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml"));
+  ASSERT_TRUE(Window->ComputeSolar(1.0));
+  Window->SetColorMap("inferno");
+  Window->SetThematicRangeAuto();
+  Window->SetColoring(MainWindow::SurfaceColors, MainWindow::ThematicColors);
+  ASSERT_TRUE(Window->GetDetailLegend()->GetVisibility());
+  vtkCamera* cam = Window->GetDetailRenderer()->GetActiveCamera();
+  cam->Dolly(2.5);
+  Window->GetDetailRenderer()->ResetCameraClippingRange();
+  Window->statusBar()->showMessage("detail legend");
+  Window->RenderAll();
+  const QImage with = Window->GetDetailWidget()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+  Window->GetDetailLegend()->SetVisibility(false);
+  Window->RenderAll();
+  const QImage without = Window->GetDetailWidget()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+  // The depth of the frame without the legend (the scalar bar writes depth 0 where it draws).
+  int w = 0, h = 0;
+  const std::vector<float> z = DetailDepth(w, h);
+  ASSERT_EQ(with.width(), w);
+  ASSERT_EQ(with.height(), h);
+  Window->GetDetailLegend()->SetVisibility(true);
+  long legend = 0, model = 0, overlap = 0, modelRightQuarter = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+    {
+      const QRgb a = with.pixel(x, y), b = without.pixel(x, y);
+      const bool isLegend = std::max({ std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                              std::abs(qBlue(a) - qBlue(b)) }) > 0;
+      const bool isModel = z[static_cast<std::size_t>(h - 1 - y) * w + x] < 1.0f;
+      legend += isLegend;
+      model += isModel;
+      overlap += isLegend && isModel;
+      modelRightQuarter += isModel && x > w - w / 4 - MainWindow::DetailLegendWidth;
+    }
+  EXPECT_GT(legend, 2000) << "the legend is drawn";
+  EXPECT_GT(model, w * h / 4) << "the model fills much of the view";
+  EXPECT_GT(modelRightQuarter, 1000) << "and reaches towards the legend";
+  EXPECT_EQ(overlap, 0) << "legend pixels over the model";
+  // The legend's strip: the rightmost DetailLegendWidth pixels, no model there.
+  long modelInStrip = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = w - MainWindow::DetailLegendWidth + 1; x < w; ++x)
+      modelInStrip += z[static_cast<std::size_t>(h - 1 - y) * w + x] < 1.0f;
+  EXPECT_EQ(modelInStrip, 0);
+  // And no legend pixel inside the model's renderer: a strip that only
+  // cleared over the model (hiding it in both frames) fails here.
+  const double* v = Window->GetDetailRenderer()->GetViewport();
+  const int modelRight = static_cast<int>(std::lround(v[2] * w));
+  long legendOverModelRenderer = 0, modelAtEdge = 0;
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < modelRight; ++x)
+    {
+      const QRgb a = with.pixel(x, y), b = without.pixel(x, y);
+      legendOverModelRenderer += a != b;
+    }
+    modelAtEdge += z[static_cast<std::size_t>(h - 1 - y) * w + modelRight - 1] < 1.0f;
+  }
+  EXPECT_EQ(legendOverModelRenderer, 0);
+  EXPECT_LE(modelRight, w - MainWindow::DetailLegendWidth + 1) << "the strip is the legend's";
+  EXPECT_GT(modelAtEdge, h / 4) << modelAtEdge << " of " << h << ": the model runs up to the strip (this view would have had it under the legend)";
+  Window->RenderAll();
+  QTest::qWait(100);
+  ExpectWindowMatches("TestUrbanLensAppDetailLegend");
+  Window->SetColoring(MainWindow::SurfaceColors, MainWindow::SurfaceColors);
+  EXPECT_FALSE(Window->GetDetailLegendRenderer()->GetDraw()) << "no strip without the legend";
+}
+
+// A measurement label hides while its point is behind the model: a
+// measurement on a wall, seen from in front (label shown) and from behind
+// the building (hidden). Oracle: the GPU's depth buffer at the measured
+// points' pixels, against the points' own depths.
+TEST_F(AppMeasure, LabelHiddenWhileItsPointIsBehindTheModel)
+{
+  Window->SetSnapPixels(0);
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  const double x0 = Window->GetNavigation()->GetRig()->GetValueByName(1, "ViewportX0").ToDouble() + 20;
+  ClickOverview(Window->OverviewPointOf(x0, 0.5 * h));
+  ClickOverview(Window->OverviewPointOf(x0 + 25, 0.5 * h));
+  ASSERT_EQ(Window->GetMeasurements().size(), 1u);
+  const auto& m = Window->GetMeasurements()[0];
+  const double mid[3] = { 0.5 * (m.Points[0][0] + m.Points[1][0]), 0.5 * (m.Points[0][1] + m.Points[1][1]),
+    0.5 * (m.Points[0][2] + m.Points[1][2]) };
+  double p[3], n[3];
+  ASSERT_TRUE(Window->GetNavigation()->Pick(x0 + 12.5, 0.5 * h, p, n));
+  double b[6];
+  Window->GetDetailBuilding()->GetBounds(b);
+  const double across = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]));
+  vtkCamera* cam = Window->GetDetailRenderer()->GetActiveCamera();
+  auto lookFrom = [&](double distance) {
+    cam->SetFocalPoint(mid);
+    cam->SetPosition(mid[0] + distance * n[0], mid[1] + distance * n[1], mid[2] + distance * n[2]);
+    cam->SetViewUp(0, 0, 1);
+    Window->GetDetailRenderer()->ResetCameraClippingRange();
+    Window->RenderAll();
+  };
+  // What the depth buffer says: something nearer than point q at its pixel.
+  auto hiddenByDepth = [&](const std::array<double, 3>& q) {
+    vtkRenderer* ren = Window->GetDetailRenderer();
+    ren->SetWorldPoint(q[0], q[1], q[2], 1.0);
+    ren->WorldToDisplay();
+    double d[3];
+    ren->GetDisplayPoint(d);
+    int w = 0, wh = 0;
+    const std::vector<float> z = DetailDepth(w, wh);
+    const int x = static_cast<int>(d[0]), y = static_cast<int>(d[1]);
+    EXPECT_TRUE(x >= 0 && x < w && y >= 0 && y < wh);
+    const float depth = z[static_cast<std::size_t>(y) * w + x];
+    EXPECT_LT(depth, 1.0f) << "geometry at the point's pixel";
+    return depth < d[2] - 1e-4;
+  };
+  struct View
+  {
+    const char* Name;
+    double Distance;
+    bool Hidden;
+  };
+  for (const View& v : { View{ "in front", 12.0, false }, View{ "behind the building", -2.0 * across, true },
+         View{ "in front again", 12.0, false } })
+  {
+    lookFrom(v.Distance);
+    vtkTextActor* label = Window->GetDetailLabel(0);
+    ASSERT_TRUE(label);
+    // Hidden where both measured points are (the rule: shown while one is seen).
+    for (const auto& q : m.Points)
+      EXPECT_EQ(hiddenByDepth(q), v.Hidden) << v.Name << ": the oracle's verdict";
+    EXPECT_EQ(label->GetVisibility() == 0, v.Hidden) << v.Name;
+    const QImage img = Window->GetDetailWidget()->grabFramebuffer();
+    const int pixels = LabelPixelsNear(img, DetailPointOf({ { mid[0], mid[1], mid[2] } }));
+    if (v.Hidden)
+      EXPECT_EQ(pixels, 0) << v.Name << ": no label drawn";
+    else
+      EXPECT_GT(pixels, 20) << v.Name << ": the label drawn";
+  }
+}
+
+// Navigate frames the façade: after a click on a shipped building's
+// tallest façade, the façade's height (the façade table's Top - Bottom, read
+// by a separate extractor) projected by the detail camera fills about two
+// thirds (HoverCamFill) of the model's part of the view.
+TEST(AppNavigate, FramesTheFacadeAtTheHoverCamFill)
+{
+  const QString file = QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml";
+  ASSERT_TRUE(Window->OpenFile(file));
+  Window->SetMode(MainWindow::Navigate);
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(file.toUtf8().constData());
+  vtkNew<vtkFacadeExtractor> extractor;
+  extractor->SetInputConnection(reader->GetOutputPort());
+  extractor->Update();
+  vtkTable* facades = extractor->GetFacadeTable();
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  int best = -1;
+  double tallest = 0;
+  for (vtkIdType c = 0; c < rig->GetNumberOfRows(); ++c)
+  {
+    const vtkIdType row = rig->GetValueByName(c, "FacadeRow").ToInt();
+    const double height = facades->GetValueByName(row, "Top").ToDouble() - facades->GetValueByName(row, "Bottom").ToDouble();
+    if (height > tallest)
+    {
+      tallest = height;
+      best = static_cast<int>(c);
+    }
+  }
+  ASSERT_GE(best, 0);
+  ASSERT_GT(tallest, 2.0);
+  // The first view is farther: the test must see the distance change.
+  const double tx = 0.5 * (rig->GetValueByName(best, "ViewportX0").ToDouble() + rig->GetValueByName(best, "ViewportX1").ToDouble());
+  const double ty = 0.5 * (rig->GetValueByName(best, "ViewportY0").ToDouble() + rig->GetValueByName(best, "ViewportY1").ToDouble());
+  for (int round = 0; round < 2; ++round)
+  {
+    // From the opening view, and again from a view twice as far.
+    if (round == 1)
+    {
+      Window->GetDetailRenderer()->GetActiveCamera()->Dolly(0.5);
+      Window->RenderAll();
+    }
+    const QPoint q = Window->OverviewPointOf(tx, ty);
+    double px, py, p[3], n[3];
+    ASSERT_TRUE(PixelAt(q, px, py));
+    ASSERT_TRUE(Window->GetNavigation()->Pick(px, py, p, n));
+    ClickOverview(q);
+    WaitForFlight();
+    Window->RenderAll();
+    vtkRenderer* ren = Window->GetDetailRenderer();
+    double ends[2];
+    for (int e = 0; e < 2; ++e)
+    {
+      ren->SetWorldPoint(p[0], p[1], p[2] + e * tallest, 1.0);
+      ren->WorldToDisplay();
+      double d[3];
+      ren->GetDisplayPoint(d);
+      ends[e] = d[1];
+    }
+    const int* size = ren->GetSize(); // the renderer's own pixels
+    const double fill = (ends[1] - ends[0]) / size[1];
+    EXPECT_GE(fill, 0.6) << "round " << round;
+    EXPECT_LE(fill, 0.72) << "round " << round;
+    std::cout << "Navigate: the façade fills " << fill << " of the view's height (round " << round << ")\n";
+  }
+}
+}
+
 int main(int argc, char* argv[])
 {
   ::testing::InitGoogleTest(&argc, argv);
