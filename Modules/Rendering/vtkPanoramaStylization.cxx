@@ -44,7 +44,9 @@ struct vtkPanoramaStylization::Internals
   bool TimerPending = false;
   double LastTime = 0;
 
-  vtkShaderProgram* Program(vtkOpenGLRenderWindow* win, int stage, bool surfaces = false)
+  // The quad of a stage's variant, its program compiled and bound (its
+  // Program null where it did not compile).
+  vtkOpenGLQuadHelper* Quad(vtkOpenGLRenderWindow* win, int stage, bool surfaces)
   {
     std::unique_ptr<vtkOpenGLQuadHelper>& quad = this->Quads[surfaces ? 3 : stage - 1];
     if (!quad)
@@ -59,7 +61,7 @@ struct vtkPanoramaStylization::Internals
     {
       win->GetShaderCache()->ReadyShaderProgram(quad->Program);
     }
-    return quad->Program;
+    return quad.get();
   }
 
   // One framebuffer per output; attaching again follows a remade texture.
@@ -168,10 +170,10 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
     Ready(in.Blur, win, W, H, 2, VTK_FLOAT);
 
   // Program of each stage first: compiling may change the bound state.
-  vtkShaderProgram* programs[2] = { nullptr, nullptr };
+  vtkOpenGLQuadHelper* quads[2] = { nullptr, nullptr };
   const int stages[2] = { xdog ? 2 : 1, 3 };
   for (int i = 0; i < (xdog ? 2 : 1); ++i)
-    if (!(programs[i] = in.Program(win, stages[i], surface != nullptr)))
+    if (!(quads[i] = in.Quad(win, stages[i], surface != nullptr))->Program)
     {
       vtkErrorMacro(<< "the " << GetStyleName(this->Style) << " stylization shader did not compile");
       return false;
@@ -198,7 +200,7 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
   if (!xdog)
   {
     in.Attach(in.OutputFBO, in.Output, win);
-    vtkShaderProgram* prog = programs[0];
+    vtkShaderProgram* prog = quads[0]->Program;
     win->GetShaderCache()->ReadyShaderProgram(prog);
     prog->SetUniformi("colorTexture", color->GetTextureUnit());
     prog->SetUniformi("positionTexture", position->GetTextureUnit());
@@ -210,7 +212,7 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
     prog->SetUniformf(
       "normalCosine", static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(this->NormalAngle))));
     prog->SetUniform3f("edgeColor", rgb);
-    in.Quads[surface ? 3 : 0]->Render();
+    quads[0]->Render();
   }
   else
   {
@@ -223,13 +225,13 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
       prog->SetUniformi("radius", radius);
     };
     in.Attach(in.BlurFBO, in.Blur, win);
-    win->GetShaderCache()->ReadyShaderProgram(programs[0]);
-    common(programs[0]);
-    in.Quads[1]->Render();
+    win->GetShaderCache()->ReadyShaderProgram(quads[0]->Program);
+    common(quads[0]->Program);
+    quads[0]->Render();
 
     in.Attach(in.OutputFBO, in.Output, win);
     in.Blur->Activate();
-    vtkShaderProgram* prog = programs[1];
+    vtkShaderProgram* prog = quads[1]->Program;
     win->GetShaderCache()->ReadyShaderProgram(prog);
     common(prog);
     prog->SetUniformi("blurTexture", in.Blur->GetTextureUnit());
@@ -237,7 +239,7 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
     prog->SetUniformf("epsilon", static_cast<float>(this->Epsilon));
     prog->SetUniformf("phi", static_cast<float>(this->Phi));
     prog->SetUniformf("colorMix", static_cast<float>(this->ColorMix));
-    in.Quads[2]->Render();
+    quads[1]->Render();
     in.Blur->Deactivate();
   }
   if (surface)

@@ -19,18 +19,13 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
 #include <utility>
 #include <vector>
 #include <sys/stat.h>
-#include <unistd.h>
 
 vtkStandardNewMacro(vtkSolarExposure);
 
