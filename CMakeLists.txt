@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.16)
 # C is enabled because VTK's MPI lookup in find_package(VTK) needs it.
 project(UrbanLens VERSION 0.1.0 LANGUAGES C CXX)

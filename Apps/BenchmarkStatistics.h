@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The statistics the benchmarks of both apps report. The median (the CLI's `urbanlens
 // bench` and the desktop app's --fps-benchmark): of an even count, the mean
 // of the middle two; of none, NaN (shown as "-", not as 0 ms).

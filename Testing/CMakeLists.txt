@@ -1,5 +1,9 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests of the command-line program as a user runs it.
 add_subdirectory(Cxx)
+
+# The source tree itself (Style.*).
+add_subdirectory(Style)
 
 
 # The installed package as another project sees it (Package.*).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Binary packages of an install: `cpack -G TGZ` or `cpack -G DEB` in the
 # build tree (both configured; `cpack` alone makes both).
 install(FILES LICENSE CHANGELOG.md README.md DESTINATION "${CMAKE_INSTALL_DOCDIR}")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Test registration with the labels every test carries, set in one place:
 #   urbanlens_gtest(<target> [RENDERING | RENDERING_TESTS <gtest filter>] [TIMEOUT <s>])
 #   urbanlens_test_labels(<test>... [RENDERING])

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Decides whether the Python wrapping is built (_urbanlens_wrap_python).
 # AUTO: when the VTK found was built with Python wrapping (Debian's
 # libvtk9-dev with python3-vtk9) and its Python development files are

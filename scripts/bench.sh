@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs every benchmark and regenerates Documentation/benchmarks.md: the
 # panorama, scaling and reader tables of `urbanlens bench`, then the desktop
 # app's interactive rate on the Berlin district's building with most walls.

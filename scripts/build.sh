@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Configures and builds UrbanLens in ./build (Release, Ninja).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes Modules/Thematic/data/ColorMaps.txt from matplotlib's published
 tables (matplotlib/_cm_listed.py), values copied as text, not recomputed.
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # README command 1: install, build, and run the main job on the bundled sample
 # data: the multi-perspective panorama of a Bavarian building (PNG + G-buffer EXR).
 set -euo pipefail

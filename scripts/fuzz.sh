@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs the libFuzzer targets (built by scripts/sanitize.sh --build, with
 # ASan + UBSan on) for SECONDS each (default 60; CI's short run).
 #   bash scripts/fuzz.sh [SECONDS] [TARGET...]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs UrbanLens' build and test dependencies from Debian 12's packages.
 # Idempotent: does nothing when everything is already installed.
 set -euo pipefail

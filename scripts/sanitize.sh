@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # ASan + UBSan build of UrbanLens in ./build-asan (clang), with the libFuzzer
 # targets, then the test suite under the sanitizers (CI runs this).
 #   bash scripts/sanitize.sh            # build + the sanitizer suite

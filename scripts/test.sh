@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # README command 2 (and CI): install, build, and run the whole test suite.
 # Rendering tests need an X server: Debian's VTK has no OSMesa/EGL, so the
 # suite runs under a virtual framebuffer. -noreset: an X server resets when its

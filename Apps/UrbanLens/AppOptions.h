@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The app's command line, parsed before any QApplication exists: `--help`
 // and argument errors must work where no display can be opened.
 #ifndef AppOptions_h

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The Qt desktop app: widgets and wiring over the UrbanLens modules.
 find_package(Qt5 COMPONENTS Widgets Test REQUIRED)
 set(CMAKE_AUTOMOC ON)

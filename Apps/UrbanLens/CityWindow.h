@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The city mode of the app: a whole file in the perception-motivated city
 // view (vtkCityView), the focus set by clicking buildings, its settings in a
 // panel. Widgets and wiring only; the algorithms are UrbanLens::CityView's.

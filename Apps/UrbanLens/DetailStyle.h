@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Interaction in the 3D detail view: the trackball camera's pan and zoom
 // with turntable rotation (no roll, never upside down), plus a click (press
 // and release without dragging) and hover callbacks for picking buildings,

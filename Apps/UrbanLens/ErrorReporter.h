@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Errors the user must see: a message box over the window plus the status
 // bar's message area. The box is opened window-modal without blocking (a
 // nested event loop would stall scripted runs and tests); Reported() lets a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Interactive-rate benchmark of the desktop app (a benchmark, not a test):
 // frames per second while orbiting the detail view and while HoverCam
 // follows the mouse over the overview, each view at a given size.

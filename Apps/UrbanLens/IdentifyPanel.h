@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Identify panel: what is known of the surface last clicked (ids, type,
 // building and part, area, orientation, the building's CityGML attributes,
 // where it was clicked). Display only: vtkCityObjectInfo computes it.

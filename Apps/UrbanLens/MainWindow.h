@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The UrbanLens desktop window: a 3D perspective detail view and the
 // panorama overview of the selected building, linked both ways. Widgets and
 // wiring only: the algorithms live in the UrbanLens modules.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Interaction in the panorama overview: pan and zoom only (no rotation),
 // and the gestures that drive the detail view, forwarded to MainWindow.
 #ifndef OverviewStyle_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The status bar's permanent readout: where the mouse is (in the file's CRS,
 // and latitude/longitude beside local metres for geographic files) and which
 // surface it is on. The surface is looked up from the picked point in the

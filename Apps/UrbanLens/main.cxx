@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The desktop app's entry point; AppOptions.h has the command line.
 #include "AppOptions.h"
 #include "CityWindow.h"

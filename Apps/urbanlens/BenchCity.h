@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The city view's rows of `urbanlens bench`: the multi-style frame against a
 // plain VTK render of the same polydata, the cost of a focus change, and the
 // weights with the R-tree for 20 000 buildings (Pan et al. 2013, Table 1).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Glue shared by the CLI commands: read a CityGML file and extract its
 // façades, collecting VTK's error and warning events as one-line messages.
 #ifndef CityLoader_h

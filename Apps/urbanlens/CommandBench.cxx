@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `urbanlens bench [--quick] [--json] [--markdown FILE] [--repeat N] [--only TEXT] [--ours-only]`
 //
 // Measures, in one run, the panorama against what a user would do with stock

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `urbanlens city FILE --focus ID ... -o OUT.png`: the perception-motivated
 // city view (Pan et al. 2013) of a whole file, rendered once.
 #include "CityLoader.h"

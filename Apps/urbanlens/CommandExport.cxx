@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `urbanlens export FILE -o OUT.vtp|OUT.vtm|OUT.vtpc [--building ID] [--keep-going]`:
 // the reader's polygons with every array in VTK's own XML formats.
 #include "CityLoader.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `urbanlens info FILE [--building ID] [--json] [--keep-going]`
 #include "CityLoader.h"
 #include "CommandLine.h"

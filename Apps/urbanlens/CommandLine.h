@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // How every command declares itself to CLI11, and the reader options they share.
 #ifndef CommandLine_h
 #define CommandLine_h

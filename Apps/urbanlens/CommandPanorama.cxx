@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `urbanlens panorama FILE [--building ID | --all] [-o OUT] [--gbuffer OUT.exr]
 //  [--max-size PIXELS] [--layout rows|strip] [--aspect W:H] [--facade-numbers]
 //  [--generalize M] [--near M] [--far M] [--style none|edges|xdog] [style parameters]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `urbanlens solar FILE [--building ID] [--resolution M] [--step MINUTES]
 //  [--no-shadows] -o DIR [--json]`
 #include "CityLoader.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The CLI's sub-commands. Each command's file declares its own options on a
 // CLI11 sub-command (one Add* function per command) and runs it once parsed.
 #ifndef Commands_h

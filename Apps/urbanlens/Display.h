@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Debian's VTK renders through X (no OSMesa/EGL). Rendering commands make
 // sure a display is reachable first, so they never die in VTK's X abort.
 #ifndef Display_h

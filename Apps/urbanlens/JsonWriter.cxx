@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "JsonWriter.h"
 
 #include <utf8.h> // utfcpp

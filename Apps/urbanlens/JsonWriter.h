@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A minimal streaming JSON writer for the CLI's --json output: keys in the
 // order written, numbers with enough digits to round-trip, NaN as null.
 #ifndef JsonWriter_h

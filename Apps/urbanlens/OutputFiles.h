@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // How the CLI writes its outputs: the OS's own error on failure, and files
 // that appear only when complete (written to a temporary, then renamed).
 #ifndef OutputFiles_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A command's progress on stderr, fed by the modules' ProgressEvents
 // (UpdateProgress) and by batch steps: a bar with count and ETA when stderr
 // is a terminal, one JSON object a line with --progress json, else nothing.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The processes of one run. Under mpirun, in a build with VTK's ParallelMPI,
 // they are the ranks of VTK's vtkMPIController; otherwise this process alone
 // (MPI is not even initialised, so a plain run pays nothing for it).

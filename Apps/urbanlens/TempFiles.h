@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Temporary files of this process (vtkUrbanLensFileSet names them "*.part<pid>*")
 // are removed when a signal ends the process, so a killed batch leaves no
 // half-written file behind. The normal exit paths remove their own.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // urbanlens: the headless command-line front end of UrbanLens.
 #include "CityLoader.h"
 #include "CommandLine.h"

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """The MCOP panorama of a CityGML building from Python, with its G-buffers.
 
     python3 panorama.py FILE.gml OUTPUT_DIR [BUILDING_INDEX]

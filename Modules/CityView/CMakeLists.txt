@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The pass's GLSL lives in .glsl files, compiled in as C strings.
 set(_cityview_shaders)
 foreach (_shader IN ITEMS vtkMultiStyleWeightsVS vtkMultiStyleSurfaceFS vtkMultiStyleLineFS)

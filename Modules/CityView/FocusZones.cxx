@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "FocusZones.h"
 
 #include <boost/geometry.hpp>

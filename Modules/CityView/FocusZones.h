@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to UrbanLens::CityView: the paper's zone functions (Pan et al.
 // 2013, Eq. 2), the distance metrics of its §4.2.1 and the per-building rank
 // from an R-tree of footprint boxes. Kept free of VTK so that the tests can

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBuildingStyleGeometry
  * @brief   Building surfaces ready for vtkMultiStylePass: each point knows its building.

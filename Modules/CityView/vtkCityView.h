@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCityView
  * @brief   The perception-motivated city view assembled: styled buildings, crease lines, focus weights and the pass.

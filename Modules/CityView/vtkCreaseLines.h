@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCreaseLines
  * @brief   Crease and border lines of building surfaces, each with its building.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFocusStyleWeights
  * @brief   Proportions of Phong, Gooch and line drawing from the distance to focus points (Pan et al. 2013, Eq. 1–3).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMultiStylePass.h"
 
 #include "vtkFocusStyleWeights.h"

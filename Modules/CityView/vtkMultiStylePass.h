@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkMultiStylePass
  * @brief   Render pass of the perception-motivated city view: Phong, Gooch and crease lines blended by focus distance.

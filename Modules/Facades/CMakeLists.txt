@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 vtk_module_add_module(UrbanLens::Facades
   CLASSES vtkFacadeExtractor vtkMCOPCameraRig vtkCityGMLTriangulator
   SOURCES FootprintPolygons.cxx vtkMCOPCameraTable.cxx MCOPLayout.cxx FootprintGeneralization.cxx

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to UrbanLens::Facades: the generalized camera path of
 // vtkMCOPCameraRig (Pasewaldt et al. 2013, sec. 7). Consecutive façades of
 // one ring whose base ends all lie within a tolerance of one straight line

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "FootprintPolygons.h"
 
 #include <CGAL/Boolean_set_operations_2.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to UrbanLens::Facades: the 2D polygon work behind footprints,
 // done with CGAL's exact kernel so that unions and orientations are robust.
 // CGAL stays inside FootprintPolygons.cxx; nothing here includes it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to UrbanLens::Facades: where vtkMCOPCameraRig puts its cameras.
 // Pure arithmetic on widths in metres, so that it can be checked alone;
 // the placement it yields is written to the camera table

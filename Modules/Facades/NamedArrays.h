@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to UrbanLens::Facades: named arrays for the columns of the
 // output tables, which are many and all made the same way.
 #ifndef NamedArrays_h

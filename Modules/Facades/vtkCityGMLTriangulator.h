@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCityGMLTriangulator
  * @brief   Triangulates the ring polygons of vtkCityGMLBuildingReader, holes respected.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFacadeExtractor
  * @brief   Per building: footprint, and the walls as planar façades in counter-clockwise footprint order.

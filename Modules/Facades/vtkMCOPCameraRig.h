@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkMCOPCameraRig
  * @brief   One orthographic camera per façade, laid out side by side: the multi-perspective panorama rig.

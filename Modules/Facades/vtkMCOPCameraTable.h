@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkMCOPCameraTable
  * @brief   The camera table of an MCOP panorama, as one documented type.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The OpenEXR side of a panorama's G-buffers, shared by the scanline writer
 // (vtkGBufferEXRWriter, the whole image) and the tiled one
 // (vtkPanoramaTileWriter, piece by piece): which arrays each layer needs,

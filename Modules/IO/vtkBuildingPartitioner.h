@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBuildingPartitioner
  * @brief   Splits the reader's polygons into one partition per building.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBuildingPolygonBuilder
  * @brief   Builds polydata in vtkCityGMLBuildingReader's schema from polygons given in code.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLBuildingReaderInternal.h"
 

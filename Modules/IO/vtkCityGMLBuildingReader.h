@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCityGMLBuildingReader
  * @brief   Reads CityGML 1.0, 2.0 and 3.0 buildings as polygons with their semantics.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to UrbanLens::IO: the reader-independent form of a parsed city
 // file that vtkCityGMLBuildingReader turns into its output (LoD selection,
 // surface ids, plausibility, CRS, local frame). The CityGML parser and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCityJSONBuildingReader
  * @brief   Reads CityJSON 1.0, 1.1 and 2.0 buildings into vtkCityGMLBuildingReader's output schema.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCityObjectInfo
  * @brief   What an analyst asks of a picked surface: ids, type, building and part, area, orientation, attributes.

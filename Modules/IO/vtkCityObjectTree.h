@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCityObjectTree
  * @brief   One building's objects as a tree: building › parts › surfaces › openings.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkGBufferEXRWriter
  * @brief   Writes a panorama image with its G-buffers as one multi-channel OpenEXR file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMeasurementWriter.h"
 
 #include "vtkObjectFactory.h"

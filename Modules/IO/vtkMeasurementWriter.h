@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkMeasurementWriter
  * @brief   Writes distance and area measurements in the file's CRS as CSV or GeoJSON.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaTileWriter
  * @brief   Writes a panorama of any size piece by piece: a PNG and a tiled multi-layer OpenEXR.

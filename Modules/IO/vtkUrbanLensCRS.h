@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkUrbanLensCRS
  * @brief   Understands a CityGML srsName and maps CRS coordinates to latitude/longitude with PROJ.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkUrbanLensFileSet
  * @brief   Files that appear in place together, only when all are complete.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkUrbanLensHugePages.h"
 
 #include "vtkAOSDataArrayTemplate.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkUrbanLensHugePages
  * @brief   Memory for the panorama's big buffers, advised as transparent huge pages.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkUrbanLensImageReader
  * @brief   Reads a 2-D image (texture or raster) from an untrusted file, refusing what would crash or exhaust memory.

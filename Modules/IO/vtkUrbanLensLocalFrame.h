@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkUrbanLensLocalFrame
  * @brief   A reader's local metric frame mapped back to the file's CRS and to latitude/longitude.

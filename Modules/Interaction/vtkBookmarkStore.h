@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBookmarkStore
  * @brief   Named visual bookmarks of a detail camera and an overview, kept in a small JSON file.

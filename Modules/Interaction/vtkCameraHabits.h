@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCameraHabits
  * @brief   The camera moves an analyst expects of a 3D view: turntable rotation, standard views, zoom to fit, projection toggle.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkLabelOcclusion
  * @brief   Whether a labelled 3D point is hidden from a camera by the model.

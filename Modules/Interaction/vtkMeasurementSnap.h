@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkMeasurementSnap
  * @brief   Snaps a measuring click to the nearest vertex (or edge) of the polygon it hit.

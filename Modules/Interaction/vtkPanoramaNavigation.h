@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaNavigation
  * @brief   The panorama overview as interaction proxy for a 3D detail view.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkViewHistory
  * @brief   Back and forward through the detail camera's completed views.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkViewObstruction
  * @brief   Which buildings stand between a detail camera and the façade it looks at.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Shaders live in glsl/ and are compiled in as C strings (VTK's own way).
 include("${VTK_DIR}/vtkEncodeString.cmake")
 set(shader_sources)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to UrbanLens::Rendering: the geometry vtkPanoramaPass draws,
 // prepared on the CPU. Every triangle is clipped to each camera's box,
 // culled where that camera cannot see it and ordered near first; what is

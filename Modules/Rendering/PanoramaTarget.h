@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to UrbanLens::Rendering: one render target of the panorama's
 // size, as the synthesis and the stylization attach them (read with
 // texelFetch or nearest sampling only, never past the edge).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkMCOPPanorama
  * @brief   Renders the MCOP panorama of a building into a vtkImageData with G-buffers.

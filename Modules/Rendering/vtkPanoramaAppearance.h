@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaAppearance
  * @brief   What a surface looks like in UrbanLens: its colour rule and its photographs.

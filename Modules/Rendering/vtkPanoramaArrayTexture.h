@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to UrbanLens::Rendering: a 2D array texture as a vtkTextureObject.
 // VTK 9.1's vtkTextureObject makes 1D, 2D, 3D and cube textures but no
 // GL_TEXTURE_2D_ARRAY; the photo layers and the façade rasters need one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaDisplayPass
  * @brief   Shows a synthesised panorama in the renderer's viewport: zoom, pan, frustum, markers.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaLayoutMarks
  * @brief   Draws where one façade ends and the next begins, and what each row shows, into a panorama's colours.

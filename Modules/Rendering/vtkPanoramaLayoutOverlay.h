@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaLayoutOverlay
  * @brief   The row layout's marks (façade boundaries, ring labels, façade numbers) as screen overlay geometry.

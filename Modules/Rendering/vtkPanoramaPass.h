@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaPass
  * @brief   Synthesises every camera of an MCOP rig into one set of render targets, in one draw call.

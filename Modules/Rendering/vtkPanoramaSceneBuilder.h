@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaSceneBuilder
  * @brief   The CPU half of the panorama: actors -> triangles clipped, culled and ordered per camera.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaStylization
  * @brief   Post-process stage of the panorama: edge enhancement from the G-buffers, or XDoG on the colour.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaViewport
  * @brief   Where the panorama lies on screen: zoom and centre, mapped both ways.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkUrbanLensPalette
  * @brief   The one colour per CityGML surface type that every UrbanLens view shows.

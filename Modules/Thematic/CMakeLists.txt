@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # matplotlib's published colour tables, compiled in as one C string.
 vtk_encode_string(
   INPUT         "data/ColorMaps.txt"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFacadeAtlas
  * @brief   One building's façades textured with their rasters: an atlas image and UV coordinates.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFacadeRasters
  * @brief   Thematic rasters on façades, named by surface gml:id in a small JSON index.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSolarExposure
  * @brief   Annual direct solar irradiation of façades, with shadows cast by the other buildings.

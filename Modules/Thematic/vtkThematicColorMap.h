@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkThematicColorMap
  * @brief   The colour maps users expect for thematic data, as 256-entry tables.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The tests that run a rendering command (panorama, solar + panorama, city,
 # bench): found by running `env -u DISPLAY URBANLENS_NO_XVFB=1 ctest -LE
 # rendering`, where each of them fails. A new test of such a command goes

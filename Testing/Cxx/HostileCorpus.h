@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Generators of small hostile inputs: CityGML boxes with chosen ids and
 // textures, PNG files built byte by byte (valid, truncated, or claiming a
 // huge size), 3-D MetaImages and type-wrong JSON. Nothing is copied from a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `urbanlens city` as a user runs it: every shipped file, the JSON report
 // against independent counts, focus points in CRS coordinates, landmarks,
 // and the errors for bad settings and bad input.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `urbanlens export` and `panorama -o OUT.vti` read back by VTK's own XML
 // readers: every array of the reader's output (or of the panorama) must come
 // back, with the same values, in the layout each format promises.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Hostile and broken input (issue 16): every case is generated here
 // (HostileCorpus.h), run as a user would run it, and asserted to end with
 // the documented exit code, one clear line naming the file, no output left

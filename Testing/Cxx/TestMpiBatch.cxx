@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // panorama --all on two MPI ranks (mpirun -n 2 --oversubscribe): every
 // building rendered once, by one of the ranks, both ranks used, one merged
 // --json report and one index from rank 0, the same pictures as one process.

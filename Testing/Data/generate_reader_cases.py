@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 # Usage: python3 Testing/Data/generate_reader_cases.py Testing/Data
 # Writes the synthetic reader test files (run once; the files are committed).
 import sys

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets (clang only: configure with URBANLENS_FUZZ=ON, as
 # scripts/sanitize.sh does, which also instruments the modules with
 # -fsanitize=fuzzer-no-link so that coverage reaches into them).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: the bookmark file. Whatever Load accepts must survive
 // Save and Load unchanged (a property, not just "no crash").
 #include "FuzzCommon.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: the CityGML reader, then the façade extraction (the
 // CGAL footprint union included) on whatever the reader accepted.
 #include "FuzzCommon.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the libFuzzer targets: inputs go through a file (the classes
 // under test read files), VTK's messages are silenced (errors are expected
 // and would only slow the run), and nothing is left behind.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: the raster index and the raster readers. The first
 // byte picks what the rest is: a raster index (JSON) over a fixed
 // generated box building and its raster files, or a raster image given as

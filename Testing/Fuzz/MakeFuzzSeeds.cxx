@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Writes the generated seed corpora of the fuzz targets:
 // MakeFuzzSeeds DIR -> DIR/rasters/*, DIR/bookmarks/*, DIR/citygml/*.
 // The CityGML seeds are completed by the project's own samples (Data/,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Runs the urbanlens program as a user does, for the command-line tests.
 #ifndef UrbanLensCli_h
 #define UrbanLensCli_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Readable, stable names for value-parameterised tests over data files.
 #ifndef UrbanLensTestNames_h
 #define UrbanLensTestNames_h

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The installed package as another project sees it: ctest installs this build
 # into a prefix under the build tree, then configures, builds and runs
 # Testing/Package/Consumer against it with find_package(UrbanLens COMPONENTS ...).

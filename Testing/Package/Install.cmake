@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Package.Install: a fresh install of the build into PREFIX, with the
 # consumer's build trees removed, so that nothing left from an earlier run
 # (a file since deleted, a cached UrbanLens_DIR) can make the tests pass.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Python wrapping of every UrbanLens module: `import urbanlens`.
 # The package goes where VTK's own Python package lives (Debian:
 # lib/python3/dist-packages, beside vtkmodules), so that an install into the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Crease lines with partial visibility (Pan et al. 2013, Sec. 5): the line
 // fragment is compared with the scene depth in a (2R+1)^2 neighbourhood, each
 // comparison weighted by a Gaussian, so a line half hidden behind a building

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Blend of the three styles on building surfaces (Pan et al. 2013, Eq. 1):
 // VTK's own Phong result, Gooch's cool-to-warm shading (Gooch et al. 1998)
 // of the same diffuse colour, and the paper colour of the line style (the

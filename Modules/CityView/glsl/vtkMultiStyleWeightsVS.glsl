@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Style weights of a vertex (Pan et al. 2013, Eq. 2 and 3) from its distance
 // to the focus points, or from its building's row of the per-building table
 // (landmarks, per-building composition, rank metric). Declarations and

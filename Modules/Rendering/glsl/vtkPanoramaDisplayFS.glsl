@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::System::Dec
 //URBANLENS::Variant
 // vtkPanoramaDisplayPass: shows the colour target in the viewport (zoomed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::System::Dec
 //URBANLENS::Variant
 // vtkPanoramaStylization, one full-panorama quad per stage (STAGE):

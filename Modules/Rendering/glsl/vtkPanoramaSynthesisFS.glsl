@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 //VTK::System::Dec
 //URBANLENS::Variant
 // vtkPanoramaPass, the one draw: colour (plain, photograph or thematic)

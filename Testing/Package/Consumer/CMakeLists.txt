@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A project of its own that uses an installed UrbanLens, as a user's would
 # (Testing/CMakeLists.txt configures, builds and runs it against the install
 # tree). URBANLENS_EXTRA_COMPONENT asks for one more component: the test of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reads a CityGML file with the installed UrbanLens::IO and builds the
 // installed UrbanLens::Rendering's palette: exits 0 only when the reader
 // gives buildings with a local origin and walls and roofs differ in colour.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Imports urbanlens from an install prefix (PYTHONPATH set by ctest) and
 checks that the package and the UrbanLens libraries it loads both come from
 that prefix: the extension modules' relative runpath, not the build tree.

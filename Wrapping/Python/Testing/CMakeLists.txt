@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Python tests run the interpreter VTK was built for (Debian: /usr/bin/python3)
 # on the package in the build tree. They need numpy for vtk.util.numpy_support:
 # without it they are not registered (and CMake says so), never passed.

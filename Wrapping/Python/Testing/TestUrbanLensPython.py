@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Python wrapping end to end: a CityGML file read, its façades
 extracted, the panorama rendered and its G-buffers checked against the
 camera and façade tables, and the city view rendered once.

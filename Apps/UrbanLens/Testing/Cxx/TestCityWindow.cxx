@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The app's city mode under Xvfb: clicks set the focus (ctrl adds and
 // removes), the zoom animation ends on the building, a bad file leaves the
 // city shown, and the focus reaches the rendered picture.

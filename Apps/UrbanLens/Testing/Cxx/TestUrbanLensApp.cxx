@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The real desktop app under Xvfb, driven with Qt mouse events: click-to-
 // navigate, HoverCam, sketched paths, measurement, bookmarks, and a
 // screenshot regression of the main window.
@@ -107,9 +108,20 @@ void Send(QWidget* w, QEvent::Type type, QPoint p, Qt::MouseButton button, Qt::M
 
 void WaitForFlight()
 {
-  for (int i = 0; i < 300 && Window->IsAnimating(); ++i)
+  // Generous: a flight's frames come slowly under the sanitizers.
+  for (int i = 0; i < 1500 && Window->IsAnimating(); ++i)
     QTest::qWait(20);
   ASSERT_FALSE(Window->IsAnimating());
+}
+
+// Key shortcuts reach only the active window. Without a window manager
+// (Xvfb) activateWindow() may not be granted in time under load, so Qt's
+// own notion of the active window is set as well, and the wait is checked.
+void ActivateWindow()
+{
+  Window->activateWindow();
+  QApplication::setActiveWindow(Window.get());
+  ASSERT_TRUE(QTest::qWaitForWindowActive(Window.get(), 20000));
 }
 
 // The panorama pixel the app picks for a Qt click at `p` in the overview.
@@ -312,8 +324,7 @@ TEST_F(App, HistoryStepsThroughCompletedViewsOnly)
   EXPECT_EQ(Window->GetHistory()->GetNumberOfEntries(), 3) << "no entry per mouse move";
   Window->SetMode(MainWindow::Navigate);
 
-  Window->activateWindow();
-  QTest::qWaitForWindowActive(Window.get());
+  ActivateWindow();
   const auto start = Window->GetBookmarks()->Find("start");
   ASSERT_TRUE(start);
   // Back from where HoverCam left the camera: the entry before the current
@@ -2380,8 +2391,7 @@ TEST_F(AppMeasure, LabelsInBothViewsAndDeleteOfTheSelectedOne)
   for (QDockWidget* dock : Window->findChildren<QDockWidget*>())
     if (dock->windowTitle() == "Measurements")
       dock->raise();
-  Window->activateWindow();
-  QTest::qWaitForWindowActive(Window.get());
+  ActivateWindow();
   list->setCurrentRow(1);
   list->setFocus();
   QTest::keyClick(list, Qt::Key_Delete);

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Weights, ranks, crease lines and style geometry: no display.
 add_executable(TestFocusStyleWeights TestFocusStyleWeights.cxx)
 target_link_libraries(TestFocusStyleWeights PRIVATE

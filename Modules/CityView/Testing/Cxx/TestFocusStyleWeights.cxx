@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The city view's CPU side: Eq. 2, the metrics, the R-tree rank against
 // brute force, multi-focus and landmarks, crease lines and style geometry.
 #include "FocusZones.h"

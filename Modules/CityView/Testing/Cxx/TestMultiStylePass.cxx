@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The multi-style pass on real data: GPU weights against the CPU weights at
 // ray-cast hits (an oracle independent of the rasteriser), regression
 // images of the paper's figures, and a half-hidden line that fades.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(TestFacadeExtractor TestFacadeExtractor.cxx)
 target_link_libraries(TestFacadeExtractor PRIVATE
   UrbanLens::Facades UrbanLens::IO GTest::gtest_main)

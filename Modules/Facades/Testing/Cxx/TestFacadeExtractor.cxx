@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of vtkFacadeExtractor on every shipped CityGML file and on synthetic
 // buildings: footprint orientation and area, façade planarity, outward
 // normals, counter-clockwise order with consecutive façades adjacent, n >= m,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The rig's layouts and its generalized camera path on real buildings,
 // judged by what the camera table and the façade table say, not by the
 // rig's own arithmetic.

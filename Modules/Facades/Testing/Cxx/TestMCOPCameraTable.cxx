@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The camera table's one type against the table the rig writes, and the
 // thematic façade frame against the way the panorama's shader reads it.
 #include "vtkCityGMLBuildingReader.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # PROJ itself is the oracle for the reader's latitude/longitude.
 find_package(PROJ CONFIG REQUIRED)
 find_package(GeographicLib QUIET)

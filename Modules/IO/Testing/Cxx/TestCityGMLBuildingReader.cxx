@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of vtkCityGMLBuildingReader on every shipped CityGML file, a synthetic
 // lat/lon file and the bad-input corpus. Expected counts are the ones counted
 // from the files in Data/SOURCES.md; libcitygml serves as an independent

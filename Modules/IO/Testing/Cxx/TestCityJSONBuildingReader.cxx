@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of vtkCityJSONBuildingReader on the shipped CityJSON files (counts
 // from an independent count of the JSON, see Data/SOURCES.md), its schema
 // against vtkCityGMLBuildingReader's, PROJ as the lat/lon oracle, and bad input.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkCityObjectTree against the CityGML text itself: the surfaces of each
 // kind are the file's thematic-surface elements, and each opening hangs
 // under the WallSurface element whose text holds its bldg:opening (the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkUrbanLensFileSet: staged files appear only on Commit(), all together;
 // a failure mid-set, a discard or a destruction without commit leaves no
 // temporary and no new file; temporaries are named "<target>.part<pid>...",

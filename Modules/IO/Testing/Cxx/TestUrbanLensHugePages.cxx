@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkUrbanLensHugePages: the memory it gives VTK arrays is theirs, usable
 // and freed with them; and where the kernel's transparent huge pages are
 // on for advised memory, the kernel's own account (/proc/self/smaps) shows

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(TestPanoramaNavigation TestPanoramaNavigation.cxx)
 target_link_libraries(TestPanoramaNavigation PRIVATE
   UrbanLens::Interaction UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::RenderingCore GTest::gtest_main)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkMeasurementSnap on polygons built here, with the expected points known
 // by construction: a 10 x 6 m wall (polygon 0) with a window hole (a second
 // ring of polygon 0), and a second wall (polygon 1) beside it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Overview-as-proxy navigation on a real panorama: orthogonal views from
 // clicked pixels, HoverCam across a façade corner, sketched paths,
 // measurement, and bookmarks through their file.

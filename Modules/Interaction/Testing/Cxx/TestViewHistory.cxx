@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkViewHistory: browser semantics on poses told apart by their x.
 #include "vtkViewHistory.h"
 

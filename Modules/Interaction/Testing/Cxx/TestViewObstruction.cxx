@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkViewObstruction against an independent oracle: a brute-force ray cast
 // through a dense grid of the view, against every triangle, recording the
 // buildings hit before the focal plane. Hand-built boxes first (the

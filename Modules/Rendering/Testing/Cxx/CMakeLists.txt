@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(TestPanorama TestPanorama.cxx)
 target_link_libraries(TestPanorama PRIVATE
   UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::TestingRendering VTK::RenderingOpenGL2 VTK::IOImage

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The pipeline the panorama tests render through: reader -> façades ->
 // camera rig of one building -> panorama filter, on a file of Data/.
 #ifndef PanoramaTestPipeline_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression images and G-buffer checks of the MCOP panorama on real files.
 //
 // Baselines live in ../Data/Baseline; URBANLENS_UPDATE_BASELINES=1 rewrites

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The CPU side of the panorama: clipping to each camera's box, culling of
 // what a camera cannot see, near-first order. No GPU needed.
 #include "PanoramaGeometry.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The row layout's marks as overlay geometry: every tick must stand on a
 // camera boundary named by the camera table's own columns, and its screen
 // position must be that boundary under the display's zoom and pan,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The panorama's stylization stage (vtkPanoramaStylization) on real files:
 // the edge pixels against a CPU reference computed from the read-back
 // G-buffers of the same rig, and one regression image per style.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tile-based synthesis (Pasewaldt et al. 2013, sec. 7): a panorama asked for
 // piece by piece (update extents of vtkMCOPPanorama, streamed by
 // vtkPanoramaTileWriter into a PNG and a tiled OpenEXR) against the same

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(TestThematic TestThematic.cxx)
 target_link_libraries(TestThematic PRIVATE
   UrbanLens::Thematic UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::RenderingCore VTK::IOImage OpenEXR::OpenEXR GTest::gtest_main)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The atlas of the app's thematic detail view: tiles in façade order, the
 // colour map's colours, no-data stripes, and texture coordinates that land
 // each façade corner on its own tile's corner.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Thematic data on façades: colour maps, the exact raster-to-pixel mapping
 // of the panorama, no-data cells, bad rasters, and the solar exposure
 // analysis checked against physics.
