@@ -34,8 +34,8 @@ struct Goal
   {
     if (!this->Rows)
       return "not measured";
-    return std::string(this->Met == this->Rows ? "met" : "missed") + " (" + std::to_string(this->Met) + " of " +
-      std::to_string(this->Rows) + " rows)";
+    return std::string(this->Met == this->Rows ? "met" : "missed") + " (" +
+      std::to_string(this->Met) + " of " + std::to_string(this->Rows) + " rows)";
   }
 };
 }

@@ -20,11 +20,14 @@ namespace
 // QApplication removes these from argv itself; they must not be errors here.
 bool IsQtOption(const std::string& a, bool& takesValue)
 {
-  static const char* withValue[] = { "-platform", "-platformpluginpath", "-platformtheme", "-plugin", "-display",
-    "-style", "-stylesheet", "-geometry", "-qwindowgeometry", "-qwindowtitle", "-qwindowicon", "-session" };
+  static const char* withValue[] = { "-platform", "-platformpluginpath", "-platformtheme",
+    "-plugin", "-display", "-style", "-stylesheet", "-geometry", "-qwindowgeometry",
+    "-qwindowtitle", "-qwindowicon", "-session" };
   static const char* alone[] = { "-reverse", "-widgetcount", "-nograb", "-dograb", "-sync" };
-  takesValue = std::any_of(std::begin(withValue), std::end(withValue), [&](const char* o) { return a == o; });
-  return takesValue || std::any_of(std::begin(alone), std::end(alone), [&](const char* o) { return a == o; });
+  takesValue =
+    std::any_of(std::begin(withValue), std::end(withValue), [&](const char* o) { return a == o; });
+  return takesValue ||
+    std::any_of(std::begin(alone), std::end(alone), [&](const char* o) { return a == o; });
 }
 }
 
@@ -46,9 +49,10 @@ bool ParseAppOptions(const std::vector<std::string>& args, AppOptions& o, std::s
     bool qtValue = false;
     // The options that take one string as it is.
     const std::pair<const char*, std::string*> plain[] = { { "--building", &o.Building },
-      { "--screenshot", &o.Screenshot }, { "--bookmarks", &o.Bookmarks }, { "--append-markdown", &o.FpsMarkdown } };
-    const auto* option =
-      std::find_if(std::begin(plain), std::end(plain), [&](const std::pair<const char*, std::string*>& p) { return a == p.first; });
+      { "--screenshot", &o.Screenshot }, { "--bookmarks", &o.Bookmarks },
+      { "--append-markdown", &o.FpsMarkdown } };
+    const auto* option = std::find_if(std::begin(plain), std::end(plain),
+      [&](const std::pair<const char*, std::string*>& p) { return a == p.first; });
     if (option != std::end(plain))
     {
       if (!value(i, *option->second))
@@ -80,7 +84,8 @@ bool ParseAppOptions(const std::vector<std::string>& args, AppOptions& o, std::s
       vtkNew<vtkUrbanLensCRS> crs;
       if (!crs->SetSrsName(v))
       {
-        error = "--crs '" + v + "' is not a CRS PROJ knows (give EPSG:N, a URN or a name such as CH1903)";
+        error =
+          "--crs '" + v + "' is not a CRS PROJ knows (give EPSG:N, a URN or a name such as CH1903)";
         return false;
       }
       o.Crs = v;

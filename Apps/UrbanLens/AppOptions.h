@@ -15,8 +15,8 @@ struct AppOptions
   std::string Bookmarks;
   std::string FpsMarkdown;
   std::vector<std::string> Focus;
-  int Lod = -1;     ///< -1: each building's highest LoD (the CLI's default)
-  std::string Crs;  ///< overrides the file's srsName when not empty
+  int Lod = -1;    ///< -1: each building's highest LoD (the CLI's default)
+  std::string Crs; ///< overrides the file's srsName when not empty
   bool City = false;
   bool Fps = false;
   bool Help = false;

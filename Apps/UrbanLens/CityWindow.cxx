@@ -52,8 +52,7 @@ public:
   explicit ClickFilter(CityWindow* w)
     : QObject(w)
     , Window(w)
-  {
-  }
+  {}
   bool eventFilter(QObject*, QEvent* e) override
   {
     if (e->type() == QEvent::MouseButtonPress)
@@ -182,7 +181,8 @@ void CityWindow::BuildPanel()
   connect(this->Lines, &QCheckBox::toggled, this, apply);
   connect(addLandmark, &QPushButton::clicked, this, [this]() {
     if (!this->Selected.empty() &&
-      this->Landmarks->findItems(QString::fromStdString(this->Selected), Qt::MatchExactly).isEmpty())
+      this->Landmarks->findItems(QString::fromStdString(this->Selected), Qt::MatchExactly)
+        .isEmpty())
       this->Landmarks->addItem(QString::fromStdString(this->Selected));
     this->ApplySettings();
   });
@@ -202,10 +202,13 @@ void CityWindow::BuildPanel()
     this->Renderer->ResetCamera();
     this->Render();
   });
-  view->addAction("&Panorama of the selected building", this, [this]() {
-    if (!this->Selected.empty())
-      emit this->PanoramaRequested(this->FileName, QString::fromStdString(this->Selected));
-  }, QKeySequence("P"));
+  view->addAction(
+    "&Panorama of the selected building", this,
+    [this]() {
+      if (!this->Selected.empty())
+        emit this->PanoramaRequested(this->FileName, QString::fromStdString(this->Selected));
+    },
+    QKeySequence("P"));
 }
 
 bool CityWindow::OpenFile(const QString& file, bool quiet)
@@ -220,9 +223,11 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   vtkObject::GlobalWarningDisplayOn();
   if (probe->GetOutput()->GetNumberOfCells() == 0)
   {
-    const std::string why = probe->GetErrorMessages().empty() ? "no building surfaces" : probe->GetErrorMessages()[0];
+    const std::string why =
+      probe->GetErrorMessages().empty() ? "no building surfaces" : probe->GetErrorMessages()[0];
     if (!quiet)
-      QMessageBox::warning(this, "UrbanLens", QString::fromStdString(file.toStdString() + ": " + why));
+      QMessageBox::warning(
+        this, "UrbanLens", QString::fromStdString(file.toStdString() + ": " + why));
     this->statusBar()->showMessage(QString::fromStdString(why));
     return false; // the file shown before stays
   }
@@ -262,7 +267,8 @@ void CityWindow::ApplySettings()
   w->SetComposition(this->Composition->currentIndex());
   w->SetMultiFocus(this->MultiFocus->currentIndex());
   w->SetZones(this->Zone[0]->value(), this->Zone[1]->value(), this->Zone[2]->value());
-  w->SetRankZones(this->RankZone[0]->value(), this->RankZone[1]->value(), this->RankZone[2]->value());
+  w->SetRankZones(
+    this->RankZone[0]->value(), this->RankZone[1]->value(), this->RankZone[2]->value());
   w->RemoveAllLandmarks();
   for (int i = 0; i < this->Landmarks->count(); ++i)
     w->AddLandmark(this->Landmarks->item(i)->text().toStdString());
@@ -287,7 +293,8 @@ void CityWindow::UpdateFocusLabel()
   QString text;
   for (const auto& id : foci)
     text += (text.isEmpty() ? "" : ", ") + QString::fromStdString(id);
-  this->FocusLabel->setText(text.isEmpty() ? "the city's centre (click a building; ctrl-click adds)" : text);
+  this->FocusLabel->setText(
+    text.isEmpty() ? "the city's centre (click a building; ctrl-click adds)" : text);
 }
 
 std::string CityWindow::BuildingAt(const QPoint& p)
@@ -297,8 +304,11 @@ std::string CityWindow::BuildingAt(const QPoint& p)
   if (!this->Picker->Pick(p.x() * ratio, h - 1 - p.y() * ratio, 0.0, this->Renderer))
     return std::string();
   vtkDataSet* data = this->Picker->GetDataSet();
-  auto* index = data ? vtkIntArray::SafeDownCast(data->GetCellData()->GetArray("BuildingIndex")) : nullptr;
-  auto* ids = data ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("BuildingIds")) : nullptr;
+  auto* index =
+    data ? vtkIntArray::SafeDownCast(data->GetCellData()->GetArray("BuildingIndex")) : nullptr;
+  auto* ids = data
+    ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("BuildingIds"))
+    : nullptr;
   const vtkIdType cell = this->Picker->GetCellId();
   if (!index || !ids || cell < 0 || cell >= index->GetNumberOfTuples())
     return std::string();

@@ -24,7 +24,8 @@ void DetailStyle::OnLeftButtonUp()
 {
   this->Superclass::OnLeftButtonUp();
   const int* p = this->Interactor->GetEventPosition();
-  if (this->Down && std::abs(p[0] - this->Press[0]) <= 3 && std::abs(p[1] - this->Press[1]) <= 3 && this->Click)
+  if (this->Down && std::abs(p[0] - this->Press[0]) <= 3 && std::abs(p[1] - this->Press[1]) <= 3 &&
+    this->Click)
     this->Click(p[0], p[1]);
   this->Down = false;
 }
@@ -46,7 +47,8 @@ void DetailStyle::Rotate()
   const int* size = this->CurrentRenderer->GetRenderWindow()->GetSize();
   // The trackball's rate (20 degrees per window width), as a turntable.
   vtkCameraHabits::Turntable(this->CurrentRenderer->GetActiveCamera(),
-    -20.0 / std::max(1, size[0]) * dx * this->MotionFactor, -20.0 / std::max(1, size[1]) * dy * this->MotionFactor);
+    -20.0 / std::max(1, size[0]) * dx * this->MotionFactor,
+    -20.0 / std::max(1, size[1]) * dy * this->MotionFactor);
   if (this->AutoAdjustCameraClippingRange)
     this->CurrentRenderer->ResetCameraClippingRange();
   if (rwi->GetLightFollowCamera())

@@ -8,8 +8,7 @@
 ErrorReporter::ErrorReporter(QMainWindow* window)
   : QObject(window)
   , Window(window)
-{
-}
+{}
 
 void ErrorReporter::Report(const QString& message)
 {
@@ -17,7 +16,8 @@ void ErrorReporter::Report(const QString& message)
   ++this->Count;
   // No timeout: an error stays in the message area until the next message.
   this->Window->statusBar()->showMessage(message);
-  auto* box = new QMessageBox(QMessageBox::Warning, "UrbanLens", message, QMessageBox::Ok, this->Window);
+  auto* box =
+    new QMessageBox(QMessageBox::Warning, "UrbanLens", message, QMessageBox::Ok, this->Window);
   box->setObjectName("UrbanLensError");
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();

@@ -54,7 +54,8 @@ QString RunFpsBenchmark(MainWindow& window, int width, int height, int frames)
   for (int i = 0; i < frames; ++i)
   {
     const QPoint p = window.OverviewPointOf((i + 0.5) * W / frames, 0.4 * H);
-    QMouseEvent e(QEvent::MouseMove, p, ov->mapToGlobal(p), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QMouseEvent e(
+      QEvent::MouseMove, p, ov->mapToGlobal(p), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
     const auto t0 = Clock::now();
     QApplication::sendEvent(ov, &e);
     hover.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
@@ -71,16 +72,25 @@ QString RunFpsBenchmark(MainWindow& window, int width, int height, int frames)
   const double mv = Median(overviewOnly);
   const double mo = Median(orbit), mh = Median(hover);
   QString md;
-  md += QString("## Desktop app: interactive rate\n\n"
-                "Each view %1 x %2 pixels; median of %3 frames; a frame renders the detail view and the "
-                "overview (display with the GPU frustum overlay; the panorama itself is not re-synthesized). "
-                "Produced by `scripts/bench.sh`.\n\n")
+  md += QString(
+    "## Desktop app: interactive rate\n\n"
+    "Each view %1 x %2 pixels; median of %3 frames; a frame renders the detail view and the "
+    "overview (display with the GPU frustum overlay; the panorama itself is not re-synthesized). "
+    "Produced by `scripts/bench.sh`.\n\n")
           .arg(width)
           .arg(height)
           .arg(frames);
   md += "| interaction | ms / frame | fps | goal >= 30 fps |\n|---|---:|---:|---|\n";
-  md += QString("| orbit the detail view | %1 | %2 | %3 |\n").arg(mo, 0, 'f', 1).arg(1000.0 / mo, 0, 'f', 1).arg(1000.0 / mo >= 30 ? "met" : "missed");
-  md += QString("| HoverCam over the overview | %1 | %2 | %3 |\n").arg(mh, 0, 'f', 1).arg(1000.0 / mh, 0, 'f', 1).arg(1000.0 / mh >= 30 ? "met" : "missed");
-  md += QString("\nOf a frame, the overview alone (display + frustum overlay + Qt's composition) takes %1 ms.\n").arg(mv, 0, 'f', 1);
+  md += QString("| orbit the detail view | %1 | %2 | %3 |\n")
+          .arg(mo, 0, 'f', 1)
+          .arg(1000.0 / mo, 0, 'f', 1)
+          .arg(1000.0 / mo >= 30 ? "met" : "missed");
+  md += QString("| HoverCam over the overview | %1 | %2 | %3 |\n")
+          .arg(mh, 0, 'f', 1)
+          .arg(1000.0 / mh, 0, 'f', 1)
+          .arg(1000.0 / mh >= 30 ? "met" : "missed");
+  md += QString("\nOf a frame, the overview alone (display + frustum overlay + Qt's composition) "
+                "takes %1 ms.\n")
+          .arg(mv, 0, 'f', 1);
   return md;
 }

@@ -23,7 +23,8 @@ public:
     const std::vector<std::pair<std::string, std::string>>& attributes, const QString& position);
   void ClearSurface();
 
-  /** The value shown for `key` ("gml:id", "area (m²)", an attribute name, ...); empty where none. */
+  /** The value shown for `key` ("gml:id", "area (m²)", an attribute name, ...); empty where none.
+   */
   QString ValueOf(const QString& key) const;
 };
 

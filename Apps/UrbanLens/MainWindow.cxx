@@ -10,71 +10,66 @@
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkActor.h"
+#include "vtkActor2D.h"
 #include "vtkBookmarkStore.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCameraHabits.h"
-#include "vtkCallbackCommand.h"
-#include "vtkTextActor.h"
 #include "vtkCellArray.h"
-#include "vtkPoints.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
 #include "vtkCityJSONBuildingReader.h"
 #include "vtkCityObjectInfo.h"
-#include "vtkCityGMLTriangulator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFacadeAtlas.h"
 #include "vtkFacadeExtractor.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkGeometryFilter.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
-#include "vtkUnsignedCharArray.h"
-#include "vtkLookupTable.h"
 #include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkLookupTable.h"
 #include "vtkMCOPCameraRig.h"
-#include "vtkMath.h"
 #include "vtkMCOPCameraTable.h"
+#include "vtkMath.h"
 #include "vtkOpenGLRenderer.h"
+#include "vtkPanoramaAppearance.h"
+#include "vtkPanoramaLayoutOverlay.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
+#include "vtkPanoramaViewport.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkPolyDataMapper2D.h"
 #include "vtkProperty.h"
+#include "vtkProperty2D.h"
 #include "vtkRenderWindowInteractor.h"
-#include "vtkStringArray.h"
-#include "vtkTable.h"
-#include "vtkThreshold.h"
-#include "vtkGeometryFilter.h"
-#include "vtkUrbanLensCRS.h"
-#include "vtkVersionMacros.h"
-#include "vtkFloatArray.h"
-#include "vtkUrbanLensImageReader.h"
 #include "vtkScalarBarActor.h"
 #include "vtkSolarExposure.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkTextActor.h"
 #include "vtkTextProperty.h"
 #include "vtkTexture.h"
 #include "vtkThematicColorMap.h"
-#include "vtkFacadeAtlas.h"
-#include "vtkPanoramaAppearance.h"
-#include "vtkPanoramaViewport.h"
-#include "vtkPanoramaLayoutOverlay.h"
-#include "vtkActor2D.h"
-#include "vtkPolyDataMapper2D.h"
-#include "vtkProperty2D.h"
+#include "vtkThreshold.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUrbanLensCRS.h"
+#include "vtkUrbanLensImageReader.h"
 #include "vtkUrbanLensPalette.h"
+#include "vtkVersionMacros.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
-#include <QProgressBar>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QProgressDialog>
-#include <QSignalBlocker>
-#include <QPushButton>
 #include <QDateTime>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -82,29 +77,33 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressBar>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSizePolicy>
-#include <QVariant>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
-#include <QHBoxLayout>
 #include <QVBoxLayout>
+#include <QVariant>
 
 #include <algorithm>
-#include <functional>
 #include <chrono>
-#include <limits>
 #include <cmath>
+#include <functional>
+#include <limits>
 
 namespace
 {
@@ -145,7 +144,9 @@ vtkSmartPointer<vtkPolyData> SurfacesWhere(
   mask->SetName("Kept");
   mask->SetNumberOfValues(model->GetNumberOfCells());
   for (vtkIdType c = 0; c < model->GetNumberOfCells(); ++c)
-    mask->SetValue(c, surface && buildings && static_cast<int>(buildings->GetTuple1(c)) == building && keep(surface->GetValue(c)));
+    mask->SetValue(c,
+      surface && buildings && static_cast<int>(buildings->GetTuple1(c)) == building &&
+        keep(surface->GetValue(c)));
   marked->GetCellData()->AddArray(mask);
   return CellsWith(marked, "Kept", 1, false);
 }
@@ -297,7 +298,8 @@ MainWindow::MainWindow(QWidget* parent)
       if (this->RectangleStart[0] < 0)
         this->RectangleStart = { { press[0] >= 0 ? press[0] : px, press[1] >= 0 ? press[1] : py } };
       const double x0 = this->RectangleStart[0], y0 = this->RectangleStart[1];
-      this->UpdateMarkers({ { { x0, y0, px, y0 } }, { { px, y0, px, py } }, { { px, py, x0, py } }, { { x0, py, x0, y0 } } });
+      this->UpdateMarkers({ { { x0, y0, px, y0 } }, { { px, y0, px, py } }, { { px, py, x0, py } },
+        { { x0, py, x0, y0 } } });
       this->statusBar()->showMessage(
         QString("area %1 m²").arg(this->Navigation->RectangleArea(x0, y0, px, py), 0, 'f', 2));
       this->OverviewWindow->Render();
@@ -312,7 +314,8 @@ MainWindow::MainWindow(QWidget* parent)
     }
     else if (this->CurrentMode == Measure && this->RectangleStart[0] >= 0)
     {
-      const double a = this->Navigation->RectangleArea(this->RectangleStart[0], this->RectangleStart[1], px, py);
+      const double a =
+        this->Navigation->RectangleArea(this->RectangleStart[0], this->RectangleStart[1], px, py);
       this->AddArea(this->RectangleStart[0], this->RectangleStart[1], px, py, a);
       this->RectangleStart = { { -1, -1 } };
     }
@@ -379,8 +382,10 @@ MainWindow::MainWindow(QWidget* parent)
     QTreeWidgetItem* item = this->ObjectTree->currentItem();
     return item ? item->data(0, Qt::UserRole).toInt() : -1;
   };
-  connect(this->ObjectTree, &QTreeWidget::currentItemChanged, this, [this, current]() { this->SelectObject(current()); });
-  connect(isolate, &QPushButton::clicked, this, [this, current]() { this->IsolateObject(current()); });
+  connect(this->ObjectTree, &QTreeWidget::currentItemChanged, this,
+    [this, current]() { this->SelectObject(current()); });
+  connect(
+    isolate, &QPushButton::clicked, this, [this, current]() { this->IsolateObject(current()); });
   connect(hide, &QPushButton::clicked, this, [this, current]() { this->HideObject(current()); });
   connect(showAll, &QPushButton::clicked, this, [this]() { this->ShowAllObjects(); });
   // The selected object's surfaces drawn over the building in a highlight colour.
@@ -414,7 +419,8 @@ MainWindow::MainWindow(QWidget* parent)
   this->HoverFillBox->setDecimals(0);
   this->HoverFillBox->setSuffix(" %");
   this->HoverFillBox->setValue(100.0 * this->Navigation->GetHoverCamFill());
-  this->HoverFillBox->setToolTip("HoverCam: share of the detail view's height the façade fills; the distance follows");
+  this->HoverFillBox->setToolTip(
+    "HoverCam: share of the detail view's height the façade fills; the distance follows");
   form->addRow("HoverCam façade height", this->HoverFillBox);
   connect(this->HoverFillBox, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
     [this](double percent) { this->Navigation->SetHoverCamFill(percent / 100.0); });
@@ -424,13 +430,15 @@ MainWindow::MainWindow(QWidget* parent)
   this->SnapBox->setValue(8);
   this->SnapBox->setSuffix(" px");
   this->SnapBox->setSpecialValueText("off");
-  this->SnapBox->setToolTip("Measure: clicks snap to the nearest corner (else edge) of the clicked polygon within this distance");
+  this->SnapBox->setToolTip("Measure: clicks snap to the nearest corner (else edge) of the clicked "
+                            "polygon within this distance");
   form->addRow("measure: snap within", this->SnapBox);
   auto* sdock = new QDockWidget("Panorama", this);
   sdock->setObjectName("PanoramaDock");
   sdock->setWidget(settings);
   this->addDockWidget(Qt::LeftDockWidgetArea, sdock);
-  for (QAbstractSpinBox* b : std::initializer_list<QAbstractSpinBox*>{ this->SizeBox, this->NearBox, this->FarBox })
+  for (QAbstractSpinBox* b :
+    std::initializer_list<QAbstractSpinBox*>{ this->SizeBox, this->NearBox, this->FarBox })
     connect(b, &QAbstractSpinBox::editingFinished, this, [this]() { this->RebuildPanorama(); });
 
   // Colouring: each view has its own mapping.
@@ -492,7 +500,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(this->ColorMapBox, QOverload<int>::of(&QComboBox::activated), this,
     [this](int) { this->SetColorMap(this->ColorMapBox->currentText().toStdString()); });
   connect(load, &QPushButton::clicked, this, [this]() {
-    const QString f = QFileDialog::getOpenFileName(this, "Raster index", QString(), "JSON (*.json)");
+    const QString f =
+      QFileDialog::getOpenFileName(this, "Raster index", QString(), "JSON (*.json)");
     if (!f.isEmpty() && this->LoadRasters(f))
       this->SetColoring(ThematicColors, this->DetailColoring);
   });
@@ -530,7 +539,8 @@ MainWindow::MainWindow(QWidget* parent)
   this->DetailLegendRenderer->SetViewport(1.0, 0, 1, 1);
   this->DetailLegendRenderer->AddActor2D(this->DetailLegend);
   this->DetailWindow->AddRenderer(this->DetailLegendRenderer);
-  for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
+  for (vtkScalarBarActor* bar :
+    { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
   {
     bar->SetVisibility(false);
     bar->SetNumberOfLabels(5);
@@ -548,7 +558,8 @@ MainWindow::MainWindow(QWidget* parent)
   }
   // The overview's legend has a strip of its own (LayoutOverview): the
   // bar fills it.
-  for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
+  for (vtkScalarBarActor* bar :
+    { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
   {
     bar->SetPosition(0.08, 0.06);
     bar->SetWidth(0.84);
@@ -600,8 +611,8 @@ void MainWindow::BuildMenus()
       recent->addAction(f, this, [this, f]() { this->OpenFile(f); });
   });
   file->addAction("&Export measurements...", this, [this]() {
-    const QString f = QFileDialog::getSaveFileName(
-      this, "Export measurements", "measurements.geojson", "GeoJSON (*.geojson *.json);;CSV (*.csv)");
+    const QString f = QFileDialog::getSaveFileName(this, "Export measurements",
+      "measurements.geojson", "GeoJSON (*.geojson *.json);;CSV (*.csv)");
     if (!f.isEmpty())
       this->ExportMeasurements(f);
   });
@@ -613,19 +624,26 @@ void MainWindow::BuildMenus()
   view->addAction("Maximise &overview", this, [this]() { this->Maximise(1); });
   view->addAction("&Both views", this, [this]() { this->Maximise(2); });
   view->addSeparator();
-  view->addAction("&Reset view", this, [this]() { this->GoToBookmark("start"); }, QKeySequence(Qt::Key_Home));
-  view->addAction("&Zoom to fit", this, [this]() { this->ZoomToFit(); }, QKeySequence("F"));
-  const std::pair<const char*, std::array<double, 3>> standard[] = { { "&Top view", { { 0, 90, Qt::Key_T } } },
-    { "From the &north", { { 90, 20, Qt::Key_N } } }, { "From the &east", { { 0, 20, Qt::Key_E } } },
-    { "From the &south", { { 270, 20, Qt::Key_S } } }, { "From the &west", { { 180, 20, Qt::Key_W } } } };
+  view->addAction(
+    "&Reset view", this, [this]() { this->GoToBookmark("start"); }, QKeySequence(Qt::Key_Home));
+  view->addAction(
+    "&Zoom to fit", this, [this]() { this->ZoomToFit(); }, QKeySequence("F"));
+  const std::pair<const char*, std::array<double, 3>> standard[] = {
+    { "&Top view", { { 0, 90, Qt::Key_T } } }, { "From the &north", { { 90, 20, Qt::Key_N } } },
+    { "From the &east", { { 0, 20, Qt::Key_E } } },
+    { "From the &south", { { 270, 20, Qt::Key_S } } },
+    { "From the &west", { { 180, 20, Qt::Key_W } } }
+  };
   for (const auto& v : standard)
   {
     const double azimuth = v.second[0], elevation = v.second[1];
-    view->addAction(v.first, this, [this, azimuth, elevation]() { this->ViewFrom(azimuth, elevation); },
+    view->addAction(
+      v.first, this, [this, azimuth, elevation]() { this->ViewFrom(azimuth, elevation); },
       QKeySequence(static_cast<int>(v.second[2])));
   }
-  this->ParallelAction = view->addAction("&Orthographic projection", this,
-    [this](bool on) { this->SetParallelProjection(on); }, QKeySequence("O"));
+  this->ParallelAction = view->addAction(
+    "&Orthographic projection", this, [this](bool on) { this->SetParallelProjection(on); },
+    QKeySequence("O"));
   this->ParallelAction->setCheckable(true);
   view->addSeparator();
   // Closed panels come back from here.
@@ -642,22 +660,28 @@ void MainWindow::BuildMenus()
   this->RowsAction->setCheckable(true);
   this->RowsAction->setChecked(true);
   connect(this->RowsAction, &QAction::toggled, this, [this]() { this->RebuildPanorama(); });
-  view->addAction("Overview: zoom to one &row", this, [this]() {
-    double c[2];
-    this->Pass->GetDisplayCenter(c);
-    this->ZoomToRow(c[0], c[1]);
-  }, QKeySequence("Ctrl+R"));
+  view->addAction(
+    "Overview: zoom to one &row", this,
+    [this]() {
+      double c[2];
+      this->Pass->GetDisplayCenter(c);
+      this->ZoomToRow(c[0], c[1]);
+    },
+    QKeySequence("Ctrl+R"));
   // The city mode of the same file; its "panorama of the selected building"
   // comes back here: one action each way.
-  view->addAction("&City view of this file", this, [this]() { this->ShowCityView(); }, QKeySequence("C"));
+  view->addAction(
+    "&City view of this file", this, [this]() { this->ShowCityView(); }, QKeySequence("C"));
   // The overview's stylization (the paper's sec. 5.2): re-runs only the
   // post-process stage, not the synthesis.
   QMenu* stylization = view->addMenu("Overview &stylization");
   QActionGroup* styles = new QActionGroup(stylization);
-  for (int s : { vtkPanoramaStylization::None, vtkPanoramaStylization::Edges, vtkPanoramaStylization::XDoG })
+  for (int s :
+    { vtkPanoramaStylization::None, vtkPanoramaStylization::Edges, vtkPanoramaStylization::XDoG })
   {
     static const char* const labels[] = { "&None", "&Edges (depth, normal, camera)", "&XDoG" };
-    QAction* a = stylization->addAction(labels[s], this, [this, s]() { this->SetOverviewStylization(s); });
+    QAction* a =
+      stylization->addAction(labels[s], this, [this, s]() { this->SetOverviewStylization(s); });
     a->setCheckable(true);
     a->setChecked(s == this->Pass->GetStylization()->GetStyle());
     styles->addAction(a);
@@ -671,12 +695,14 @@ void MainWindow::BuildMenus()
     this->OverviewWindow->Render();
   });
   view->addAction("Save detail view screenshot...", this, [this]() {
-    const QString f = QFileDialog::getSaveFileName(this, "Save detail view", "detail.png", "PNG (*.png)");
+    const QString f =
+      QFileDialog::getSaveFileName(this, "Save detail view", "detail.png", "PNG (*.png)");
     if (!f.isEmpty())
       this->DetailWidget->grabFramebuffer().save(f);
   });
   view->addAction("Save overview screenshot...", this, [this]() {
-    const QString f = QFileDialog::getSaveFileName(this, "Save overview", "overview.png", "PNG (*.png)");
+    const QString f =
+      QFileDialog::getSaveFileName(this, "Save overview", "overview.png", "PNG (*.png)");
     if (!f.isEmpty())
       this->OverviewWidget->grabFramebuffer().save(f);
   });
@@ -687,8 +713,9 @@ void MainWindow::BuildMenus()
   modeBar->setObjectName("ModeToolBar");
   this->ModeGroup = new QActionGroup(this);
   this->ModeGroup->setExclusive(true);
-  const std::pair<const char*, Mode> modes[] = { { "&Navigate (click)", Navigate }, { "&HoverCam", HoverCam },
-    { "&Sketch path", Sketch }, { "&Measure (click twice; shift-drag: area)", Measure } };
+  const std::pair<const char*, Mode> modes[] = { { "&Navigate (click)", Navigate },
+    { "&HoverCam", HoverCam }, { "&Sketch path", Sketch },
+    { "&Measure (click twice; shift-drag: area)", Measure } };
   const char* shortNames[] = { "Navigate", "HoverCam", "Sketch", "Measure" };
   for (const auto& m : modes)
   {
@@ -704,9 +731,11 @@ void MainWindow::BuildMenus()
   this->ModeActions[this->CurrentMode]->setChecked(true);
   // History beside the modes: one toolbar, the keys of a browser.
   modeBar->addSeparator();
-  this->BackAction = view->addAction("&Back", this, [this]() { this->StepHistory(true); }, QKeySequence(Qt::ALT | Qt::Key_Left));
-  this->ForwardAction =
-    view->addAction("For&ward", this, [this]() { this->StepHistory(false); }, QKeySequence(Qt::ALT | Qt::Key_Right));
+  this->BackAction = view->addAction(
+    "&Back", this, [this]() { this->StepHistory(true); }, QKeySequence(Qt::ALT | Qt::Key_Left));
+  this->ForwardAction = view->addAction(
+    "For&ward", this, [this]() { this->StepHistory(false); },
+    QKeySequence(Qt::ALT | Qt::Key_Right));
   this->BackAction->setIconText("Back");
   this->ForwardAction->setIconText("Forward");
   this->BackAction->setToolTip("Previous view of the detail camera (Alt+Left)");
@@ -716,14 +745,19 @@ void MainWindow::BuildMenus()
   this->BackAction->setEnabled(false);
   this->ForwardAction->setEnabled(false);
   mode->addSeparator();
-  mode->addAction("&Delete selected measurement", this,
-    [this]() { this->RemoveMeasurement(this->MeasurementList->currentRow()); }, QKeySequence::Delete);
-  mode->addAction("&Clear measurements", this, [this]() { this->ClearMeasurements(); }, QKeySequence("Shift+Del"));
+  mode->addAction(
+    "&Delete selected measurement", this,
+    [this]() { this->RemoveMeasurement(this->MeasurementList->currentRow()); },
+    QKeySequence::Delete);
+  mode->addAction(
+    "&Clear measurements", this, [this]() { this->ClearMeasurements(); },
+    QKeySequence("Shift+Del"));
 
   QMenu* marks = this->menuBar()->addMenu("&Bookmarks");
   marks->addAction("&Add bookmark...", this, [this]() {
     bool ok = false;
-    const QString name = QInputDialog::getText(this, "Bookmark", "Name:", QLineEdit::Normal, "", &ok);
+    const QString name =
+      QInputDialog::getText(this, "Bookmark", "Name:", QLineEdit::Normal, "", &ok);
     if (ok && !name.isEmpty())
     {
       this->AddBookmark(name.toStdString());
@@ -736,7 +770,8 @@ void MainWindow::BuildMenus()
     for (const auto& b : this->Bookmarks->GetBookmarks())
     {
       const std::string name = b.Name;
-      go->addAction(QString::fromStdString(name), this, [this, name]() { this->GoToBookmark(name); });
+      go->addAction(
+        QString::fromStdString(name), this, [this, name]() { this->GoToBookmark(name); });
     }
   });
 
@@ -747,12 +782,13 @@ void MainWindow::BuildMenus()
 void MainWindow::ShowAbout()
 {
   QMessageBox::about(this, "About UrbanLens",
-    QString("<b>UrbanLens %1</b><p>Exploring 3D CityGML and CityJSON building models: a perspective "
-            "detail view linked to a multi-perspective panorama of the building's façades.</p>"
-            "<p>Built with VTK %2 and Qt %3.</p>"
-            "<p>Sample data: the files in Data/ come from public CityGML and CityJSON sources "
-            "(Berlin, Potsdam, Bavaria, NRW, KIT, TU Delft, Rotterdam, Zürich, 3DCityDB); "
-            "Data/SOURCES.md names each source and its licence.</p>")
+    QString(
+      "<b>UrbanLens %1</b><p>Exploring 3D CityGML and CityJSON building models: a perspective "
+      "detail view linked to a multi-perspective panorama of the building's façades.</p>"
+      "<p>Built with VTK %2 and Qt %3.</p>"
+      "<p>Sample data: the files in Data/ come from public CityGML and CityJSON sources "
+      "(Berlin, Potsdam, Bavaria, NRW, KIT, TU Delft, Rotterdam, Zürich, 3DCityDB); "
+      "Data/SOURCES.md names each source and its licence.</p>")
       .arg(URBANLENS_VERSION)
       .arg(VTK_VERSION)
       .arg(QT_VERSION_STR));
@@ -779,7 +815,8 @@ void MainWindow::RestoreLayout()
   if (settings.value("thematic/auto", true).toBool())
     this->SetThematicRangeAuto();
   else
-    this->SetThematicRange(settings.value("thematic/minimum").toDouble(), settings.value("thematic/maximum").toDouble());
+    this->SetThematicRange(
+      settings.value("thematic/minimum").toDouble(), settings.value("thematic/maximum").toDouble());
 }
 
 void MainWindow::RecordView()
@@ -869,7 +906,8 @@ void MainWindow::SetSeeThrough(const std::vector<int>& buildings, bool hide)
   mask->SetName("SeeThrough");
   mask->SetNumberOfValues(marked->GetNumberOfCells());
   for (vtkIdType c = 0; c < marked->GetNumberOfCells(); ++c)
-    mask->SetValue(c, std::binary_search(buildings.begin(), buildings.end(), static_cast<int>(ids->GetTuple1(c))));
+    mask->SetValue(c,
+      std::binary_search(buildings.begin(), buildings.end(), static_cast<int>(ids->GetTuple1(c))));
   marked->GetCellData()->AddArray(mask);
   this->NeighbourMapper->SetInputData(CellsWith(marked, "SeeThrough", 1, true));
   this->SeeThroughMapper->SetInputData(CellsWith(marked, "SeeThrough", 1, false));
@@ -953,7 +991,8 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   if (reader->GetOutput()->GetNumberOfCells() == 0)
   {
     const auto& errors = reader->GetErrorMessages();
-    const QString reason = errors.empty() ? file + ": no building surfaces" : QString::fromStdString(errors.front());
+    const QString reason =
+      errors.empty() ? file + ": no building surfaces" : QString::fromStdString(errors.front());
     // The reader's messages name the file; the fallback names it here.
     return this->Fail(reason.contains(file) ? reason : file + ": " + reason);
   }
@@ -969,7 +1008,8 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
     if (building.isEmpty() ? walls : id == building)
     {
       if (!walls)
-        return this->Fail(file + ": building '" + building + "' has no walls to show in a panorama");
+        return this->Fail(
+          file + ": building '" + building + "' has no walls to show in a panorama");
       chosen = static_cast<int>(b);
     }
   }
@@ -1023,7 +1063,8 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
 bool MainWindow::SelectBuilding(int index)
 {
   vtkTable* bt = this->Extractor->GetBuildingTable();
-  if (index < 0 || index >= bt->GetNumberOfRows() || bt->GetValueByName(index, "Facades").ToInt() == 0)
+  if (index < 0 || index >= bt->GetNumberOfRows() ||
+    bt->GetValueByName(index, "Facades").ToInt() == 0)
   {
     this->statusBar()->showMessage("this building has no walls to show in a panorama");
     // The list shows the building still on display.
@@ -1061,7 +1102,9 @@ bool MainWindow::SelectBuilding(int index)
   double b[6];
   this->SelectedMapper->GetInput()->GetBounds(b);
   const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const double r = 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  const double r = 0.5 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
   cam->SetFocalPoint(c);
   // About 4 radii away: the whole building fits the 30° view with a margin.
   cam->SetPosition(c[0] + 2.1 * r, c[1] - 2.9 * r, c[2] + 1.8 * r);
@@ -1081,7 +1124,7 @@ bool MainWindow::SelectBuilding(int index)
   return true;
 }
 
-template <typename F>
+template<typename F>
 void MainWindow::Busy(const QString& what, F work)
 {
   this->statusBar()->showMessage(what);
@@ -1099,7 +1142,8 @@ void MainWindow::RebuildPanorama()
     return;
   this->Rig->SetBuildingIndex(this->Building);
   this->Rig->SetMaximumSize(this->SizeBox->value());
-  this->Rig->SetLayout(this->RowsAction->isChecked() ? vtkMCOPCameraRig::Rows : vtkMCOPCameraRig::Strip);
+  this->Rig->SetLayout(
+    this->RowsAction->isChecked() ? vtkMCOPCameraRig::Rows : vtkMCOPCameraRig::Strip);
   this->Rig->SetNearDistance(this->NearBox->value());
   this->Rig->SetFarDistance(this->FarBox->value() < 0 ? -1 : this->FarBox->value());
   this->Busy("building the panorama...", [this]() { this->Rig->Update(); });
@@ -1112,11 +1156,12 @@ void MainWindow::RebuildPanorama()
   this->OverviewWidget->makeCurrent();
   this->Pass->ReadBack(this->OverviewWindow, this->GBuffers);
   this->Navigation->SetPanorama(this->GBuffers, rig);
-  this->statusBar()->showMessage(QString("panorama: %1 cameras, %2 x %3 px, %4 m/px")
-                                   .arg(rig->GetNumberOfRows())
-                                   .arg(this->Pass->GetWidth())
-                                   .arg(this->Pass->GetHeight())
-                                   .arg(rig->GetFieldData()->GetArray("PixelSize")->GetTuple1(0), 0, 'f', 3),
+  this->statusBar()->showMessage(
+    QString("panorama: %1 cameras, %2 x %3 px, %4 m/px")
+      .arg(rig->GetNumberOfRows())
+      .arg(this->Pass->GetWidth())
+      .arg(this->Pass->GetHeight())
+      .arg(rig->GetFieldData()->GetArray("PixelSize")->GetTuple1(0), 0, 'f', 3),
     5000);
 }
 
@@ -1139,7 +1184,8 @@ void MainWindow::ZoomToRow(double px, double py)
   const int W = this->Pass->GetWidth(), H = this->Pass->GetHeight();
   const int* view = this->OverviewWindow->GetSize();
   const double fit = std::min(static_cast<double>(view[0]) / W, static_cast<double>(view[1]) / H);
-  const double rowFit = static_cast<double>(view[1]) / std::max(1, cameras[c].ViewportY1 - cameras[c].ViewportY0);
+  const double rowFit =
+    static_cast<double>(view[1]) / std::max(1, cameras[c].ViewportY1 - cameras[c].ViewportY0);
   this->Pass->SetDisplayZoom(rowFit / fit);
   this->Pass->SetDisplayCenter(px, 0.5 * (cameras[c].ViewportY0 + cameras[c].ViewportY1));
   this->OverviewWindow->Render();
@@ -1166,14 +1212,16 @@ QPoint MainWindow::OverviewPointOf(double px, double py) const
   // VTK's event y is flipped: y_vtk = height - 1 - y_qt.
   const int* size = this->OverviewWindow->GetSize();
   const double ratio = this->OverviewWidget->devicePixelRatioF();
-  return QPoint(static_cast<int>(std::floor(x) / ratio), static_cast<int>((size[1] - 1 - std::floor(y)) / ratio));
+  return QPoint(static_cast<int>(std::floor(x) / ratio),
+    static_cast<int>((size[1] - 1 - std::floor(y)) / ratio));
 }
 
 void MainWindow::FlyTo(const vtkPanoramaNavigation::Pose& target, int milliseconds)
 {
   // A flight replacing one from the history is a new step; StepHistory marks its own after this.
   this->FlightFromHistory = false;
-  this->FlightPath = { vtkPanoramaNavigation::FromCamera(this->DetailRenderer->GetActiveCamera()), target };
+  this->FlightPath = { vtkPanoramaNavigation::FromCamera(this->DetailRenderer->GetActiveCamera()),
+    target };
   this->FlightDuration = milliseconds;
   this->FlightStart = NowMs();
   this->Animation.start();
@@ -1201,7 +1249,8 @@ void MainWindow::AnimationStep()
   const double segments = static_cast<double>(this->FlightPath.size() - 1);
   const double u = std::min(1.0, t) * segments;
   const std::size_t i = std::min(static_cast<std::size_t>(u), this->FlightPath.size() - 2);
-  const auto pose = vtkPanoramaNavigation::Interpolate(this->FlightPath[i], this->FlightPath[i + 1], u - i);
+  const auto pose =
+    vtkPanoramaNavigation::Interpolate(this->FlightPath[i], this->FlightPath[i + 1], u - i);
   vtkPanoramaNavigation::Apply(pose, this->DetailRenderer->GetActiveCamera());
   this->DetailRenderer->ResetCameraClippingRange();
   this->DetailWindow->Render();
@@ -1225,10 +1274,12 @@ void MainWindow::ShowStatus(double px, double py)
   }
   // The surface is the one under the point: a façade camera also sees
   // roofs and ground, which are not its wall.
-  const int facade =
-    static_cast<int>(vtkDataArray::SafeDownCast(this->Navigation->GetRig()->GetColumnByName("FacadeIndex"))->GetTuple1(cam));
+  const int facade = static_cast<int>(
+    vtkDataArray::SafeDownCast(this->Navigation->GetRig()->GetColumnByName("FacadeIndex"))
+      ->GetTuple1(cam));
   QString text = QString("facade %1  %2").arg(facade).arg(this->Where.Position(p));
-  const QString surface = Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
+  const QString surface =
+    Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
   if (!surface.isEmpty())
     text += "  " + surface;
   if (this->OverviewColoring == ThematicColors)
@@ -1298,14 +1349,16 @@ bool MainWindow::LoadBookmarks(const QString& file)
 void MainWindow::OpenDialog()
 {
   const QString f = QFileDialog::getOpenFileName(this, "Open city model", QString(),
-    "City models (*.gml *.xml *.citygml *.json *.gz);;CityGML (*.gml *.xml *.citygml *.gz);;CityJSON (*.json);;All files (*)");
+    "City models (*.gml *.xml *.citygml *.json *.gz);;CityGML (*.gml *.xml *.citygml "
+    "*.gz);;CityJSON (*.json);;All files (*)");
   if (!f.isEmpty())
     this->OpenFile(f);
 }
 
 void MainWindow::SaveScreenshot()
 {
-  const QString f = QFileDialog::getSaveFileName(this, "Save screenshot", "urbanlens.png", "PNG (*.png)");
+  const QString f =
+    QFileDialog::getSaveFileName(this, "Save screenshot", "urbanlens.png", "PNG (*.png)");
   if (!f.isEmpty())
     this->grab().save(f);
 }
@@ -1440,7 +1493,8 @@ void MainWindow::PlaceOverviewLabels()
     {
       double x = 0, y = 0;
       this->Pass->GetViewport()->PanoramaToDisplay(m.Pixel[0], m.Pixel[1], x, y);
-      m.OverviewLabel->SetDisplayPosition(static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)) + LabelOffset);
+      m.OverviewLabel->SetDisplayPosition(
+        static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)) + LabelOffset);
     }
 }
 
@@ -1482,7 +1536,8 @@ void MainWindow::PlaceLayoutMarks()
       continue;
     t->SetInput(labels[i].Text.c_str());
     t->GetTextProperty()->SetFontSize(labels[i].FontSize);
-    t->SetDisplayPosition(static_cast<int>(std::lround(labels[i].X)), static_cast<int>(std::lround(labels[i].Y)));
+    t->SetDisplayPosition(
+      static_cast<int>(std::lround(labels[i].X)), static_cast<int>(std::lround(labels[i].Y)));
   }
 }
 
@@ -1550,18 +1605,23 @@ void MainWindow::PlaceDetailLabels()
         break;
       }
     m.DetailLabel->SetVisibility(d[2] >= 0 && d[2] <= 1 && !hidden);
-    m.DetailLabel->SetDisplayPosition(static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1])) + LabelOffset);
+    m.DetailLabel->SetDisplayPosition(
+      static_cast<int>(std::lround(d[0])), static_cast<int>(std::lround(d[1])) + LabelOffset);
   }
 }
 
 vtkTextActor* MainWindow::GetDetailLabel(int index)
 {
-  return index >= 0 && index < static_cast<int>(this->Shown.size()) ? this->Shown[index].DetailLabel.GetPointer() : nullptr;
+  return index >= 0 && index < static_cast<int>(this->Shown.size())
+    ? this->Shown[index].DetailLabel.GetPointer()
+    : nullptr;
 }
 
 vtkTextActor* MainWindow::GetOverviewLabel(int index)
 {
-  return index >= 0 && index < static_cast<int>(this->Shown.size()) ? this->Shown[index].OverviewLabel.GetPointer() : nullptr;
+  return index >= 0 && index < static_cast<int>(this->Shown.size())
+    ? this->Shown[index].OverviewLabel.GetPointer()
+    : nullptr;
 }
 
 void MainWindow::SetSnapPixels(int pixels)
@@ -1592,17 +1652,19 @@ bool MainWindow::ExportMeasurements(const QString& file)
 {
   std::string error;
   const bool ok = file.endsWith(".csv", Qt::CaseInsensitive)
-    ? vtkMeasurementWriter::WriteCSV(file.toLocal8Bit().constData(), this->Measurements, this->Where.GetFrame(), error)
-    : vtkMeasurementWriter::WriteGeoJSON(file.toLocal8Bit().constData(), this->Measurements, this->Where.GetFrame(),
-        this->Reader->GetCRS()->GetSrsName(), error);
+    ? vtkMeasurementWriter::WriteCSV(
+        file.toLocal8Bit().constData(), this->Measurements, this->Where.GetFrame(), error)
+    : vtkMeasurementWriter::WriteGeoJSON(file.toLocal8Bit().constData(), this->Measurements,
+        this->Where.GetFrame(), this->Reader->GetCRS()->GetSrsName(), error);
   if (!ok)
     return this->Fail(QString::fromStdString(error));
-  this->statusBar()->showMessage(QString("%1 measurements written to %2").arg(this->Measurements.size()).arg(file), 5000);
+  this->statusBar()->showMessage(
+    QString("%1 measurements written to %2").arg(this->Measurements.size()).arg(file), 5000);
   return true;
 }
 
-void MainWindow::AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance,
-  const std::array<double, 2>& pixelA, const std::array<double, 2>& pixelB)
+void MainWindow::AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b,
+  double distance, const std::array<double, 2>& pixelA, const std::array<double, 2>& pixelB)
 {
   ShownMeasurement m;
   m.Data = { false, distance, { a, b } };
@@ -1628,15 +1690,17 @@ void MainWindow::AddArea(double x0, double y0, double x1, double y1, double area
   ShownMeasurement m;
   // The outline for the export: the rectangle's corners where they lie on the model.
   m.Data = { true, area, {} };
-  for (const auto& corner : { std::array<double, 2>{ { x0, y0 } }, std::array<double, 2>{ { x1, y0 } },
-         std::array<double, 2>{ { x1, y1 } }, std::array<double, 2>{ { x0, y1 } } })
+  for (const auto& corner :
+    { std::array<double, 2>{ { x0, y0 } }, std::array<double, 2>{ { x1, y0 } },
+      std::array<double, 2>{ { x1, y1 } }, std::array<double, 2>{ { x0, y1 } } })
   {
     double p[3], n[3];
     if (this->Navigation->Pick(corner[0], corner[1], p, n))
       m.Data.Points.push_back({ { p[0], p[1], p[2] } });
   }
   m.Text = QString("%1 m²").arg(area, 0, 'f', 2);
-  m.Markers = { { { x0, y0, x1, y0 } }, { { x1, y0, x1, y1 } }, { { x1, y1, x0, y1 } }, { { x0, y1, x0, y0 } } };
+  m.Markers = { { { x0, y0, x1, y0 } }, { { x1, y0, x1, y1 } }, { { x1, y1, x0, y1 } },
+    { { x0, y1, x0, y0 } } };
   m.Pixel = { { 0.5 * (x0 + x1), 0.5 * (y0 + y1) } };
   double p[3], n[3];
   if (this->Navigation->Pick(m.Pixel[0], m.Pixel[1], p, n))
@@ -1657,7 +1721,8 @@ void MainWindow::UpdateMarkers(const std::vector<std::array<double, 4>>& live)
     all.begin() + static_cast<std::ptrdiff_t>(n > 16 ? n - 16 : 0), all.end()));
 }
 
-std::vector<std::array<double, 4>> MainWindow::SketchOutline(const std::vector<std::array<double, 2>>& pixels)
+std::vector<std::array<double, 4>> MainWindow::SketchOutline(
+  const std::vector<std::array<double, 2>>& pixels)
 {
   // At most 12 segments (the overlay has 16): every k-th sketched point.
   std::vector<std::array<double, 4>> segments;
@@ -1685,9 +1750,11 @@ void MainWindow::MeasureAt(const double picked[3], double px, double py, double 
   if (polygon && cell >= 0 && this->SnapBox->value() > 0 && metresPerPixel > 0)
   {
     this->Snapper->SetTolerance(this->SnapBox->value() * metresPerPixel);
-    if (this->Snapper->Snap(static_cast<vtkIdType>(polygon->GetTuple1(cell)), picked, p) != vtkMeasurementSnap::None &&
+    if (this->Snapper->Snap(static_cast<vtkIdType>(polygon->GetTuple1(cell)), picked, p) !=
+        vtkMeasurementSnap::None &&
       px >= 0)
-      this->Navigation->PixelOf(p, px, py, 0.05 + metresPerPixel); // the marker from the snapped point
+      this->Navigation->PixelOf(
+        p, px, py, 0.05 + metresPerPixel); // the marker from the snapped point
   }
   // Two clicks, in either view: the first point waits for the second.
   if (!this->HavePoint)
@@ -1700,7 +1767,8 @@ void MainWindow::MeasureAt(const double picked[3], double px, double py, double 
   }
   const double d = vtkPanoramaNavigation::Distance3D(this->FirstPoint.data(), p);
   this->HavePoint = false;
-  this->AddMeasurement(this->FirstPoint, { { p[0], p[1], p[2] } }, d, this->FirstPixel, { { px, py } });
+  this->AddMeasurement(
+    this->FirstPoint, { { p[0], p[1], p[2] } }, d, this->FirstPixel, { { px, py } });
 }
 
 void MainWindow::DetailClick(int x, int y)
@@ -1712,7 +1780,8 @@ void MainWindow::DetailClick(int x, int y)
   if (this->CurrentMode == Measure)
   {
     this->MeasureAt(p, -1, -1, // not on the panorama: no overlay segment
-      vtkMeasurementSnap::MetresPerPixel(this->DetailRenderer->GetActiveCamera(), p, this->DetailWindow->GetSize()[1]));
+      vtkMeasurementSnap::MetresPerPixel(
+        this->DetailRenderer->GetActiveCamera(), p, this->DetailWindow->GetSize()[1]));
     return;
   }
   this->Identify(p);
@@ -1737,7 +1806,8 @@ void MainWindow::DetailHover(int x, int y)
   this->Picker->GetPickPosition(p);
   QString text = this->Where.Position(p);
   // Looked up in the whole model: the drawn pieces lose the string ids.
-  const QString surface = Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
+  const QString surface =
+    Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
   if (!surface.isEmpty())
     text += "  " + surface;
   if (this->DetailColoring == ThematicColors)
@@ -1781,12 +1851,15 @@ void MainWindow::Identify(const double p[3])
 {
   vtkPolyData* triangles = this->Where.GetTriangles();
   const vtkIdType cell = this->Where.SurfaceCellAt(p);
-  auto* ids = triangles ? vtkStringArray::SafeDownCast(triangles->GetCellData()->GetAbstractArray("SurfaceId")) : nullptr;
-  vtkDataArray* building = triangles ? triangles->GetCellData()->GetArray("BuildingIndex") : nullptr;
+  auto* ids = triangles
+    ? vtkStringArray::SafeDownCast(triangles->GetCellData()->GetAbstractArray("SurfaceId"))
+    : nullptr;
+  vtkDataArray* building =
+    triangles ? triangles->GetCellData()->GetArray("BuildingIndex") : nullptr;
   vtkCityObjectInfo::Surface surface;
   if (cell < 0 || !ids || !building ||
-    !vtkCityObjectInfo::DescribeSurface(
-      this->Reader->GetOutput(), static_cast<int>(building->GetTuple1(cell)), ids->GetValue(cell), surface))
+    !vtkCityObjectInfo::DescribeSurface(this->Reader->GetOutput(),
+      static_cast<int>(building->GetTuple1(cell)), ids->GetValue(cell), surface))
   {
     this->Identification->ClearSurface();
     return;
@@ -1794,7 +1867,8 @@ void MainWindow::Identify(const double p[3])
   if (auto* dock = qobject_cast<QDockWidget*>(this->Identification->parentWidget()))
     dock->raise();
   this->Identification->ShowSurface(surface,
-    vtkCityObjectInfo::GetBuildingAttributes(this->Reader->GetOutput()->GetFieldData(), surface.BuildingIndex),
+    vtkCityObjectInfo::GetBuildingAttributes(
+      this->Reader->GetOutput()->GetFieldData(), surface.BuildingIndex),
     this->Where.Position(p));
 }
 
@@ -1870,7 +1944,8 @@ bool MainWindow::ComputeSolar(double resolution)
   this->SolarCancelled = solar->GetAborted();
   if (this->SolarCancelled)
   {
-    this->statusBar()->showMessage("solar exposure cancelled: the colouring shown before stays", 5000);
+    this->statusBar()->showMessage(
+      "solar exposure cancelled: the colouring shown before stays", 5000);
     return false;
   }
   if (!ok)
@@ -1883,7 +1958,8 @@ bool MainWindow::ComputeSolar(double resolution)
   // The legend in absolute units: the rasters hold the value / the maximum.
   this->RasterTitle = QString::fromUtf8("kWh/m\u00b2/yr");
   this->RasterScale = solar->GetMaximum() > 0 ? solar->GetMaximum() : 1.0;
-  this->statusBar()->showMessage(QString("solar exposure: up to %1 kWh/m² a year").arg(solar->GetMaximum(), 0, 'f', 0), 5000);
+  this->statusBar()->showMessage(
+    QString("solar exposure: up to %1 kWh/m² a year").arg(solar->GetMaximum(), 0, 'f', 0), 5000);
   return true;
 }
 
@@ -1913,7 +1989,8 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
   {
     std::vector<float> layers, frames;
     int w, h, n;
-    this->Rasters->BuildTextures(this->Navigation->GetRig(), this->Extractor->GetFacadeTable(), layers, w, h, n, frames);
+    this->Rasters->BuildTextures(
+      this->Navigation->GetRig(), this->Extractor->GetFacadeTable(), layers, w, h, n, frames);
     unsigned char table[1024];
     vtkThematicColorMap::GetTable(this->ColorMap, table);
     this->Pass->SetColorTable(table);
@@ -1926,7 +2003,8 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
     this->Pass->ClearThematic();
   }
   // Whole units where the values are large (kWh), two decimals in [0, 1].
-  for (vtkScalarBarActor* bar : { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
+  for (vtkScalarBarActor* bar :
+    { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
     bar->SetLabelFormat(range[1] - range[0] >= 10 ? "%.0f" : "%.2f");
   this->OverviewLegend->SetLookupTable(lut);
   this->OverviewLegend->SetTitle(this->RasterTitle.toUtf8().constData());
@@ -1974,17 +2052,19 @@ CityWindow* MainWindow::ShowCityView()
   {
     this->City = new CityWindow(this);
     this->City->setWindowFlag(Qt::Window);
-    connect(this->City, &CityWindow::PanoramaRequested, this, [this](const QString& f, const QString& b) {
-      this->OpenFile(f, b);
-      this->raise();
-      this->activateWindow();
-    });
+    connect(
+      this->City, &CityWindow::PanoramaRequested, this, [this](const QString& f, const QString& b) {
+        this->OpenFile(f, b);
+        this->raise();
+        this->activateWindow();
+      });
   }
   this->City->show();
   this->City->OpenFile(this->FileName);
   if (this->Building >= 0)
     this->City->FocusOn(
-      this->Extractor->GetBuildingTable()->GetValueByName(this->Building, "BuildingId").ToString(), false);
+      this->Extractor->GetBuildingTable()->GetValueByName(this->Building, "BuildingId").ToString(),
+      false);
   this->City->raise();
   return this->City;
 }
@@ -1995,12 +2075,14 @@ void MainWindow::BuildDetailPhotos()
     this->DetailRenderer->RemoveActor(a);
   this->PhotoActors.clear();
   vtkPolyData* building = this->SelectedMapper->GetInput();
-  auto* files = vtkStringArray::SafeDownCast(this->Reader->GetOutput()->GetFieldData()->GetAbstractArray("TextureFiles"));
+  auto* files = vtkStringArray::SafeDownCast(
+    this->Reader->GetOutput()->GetFieldData()->GetAbstractArray("TextureFiles"));
   if (!building || !files || !building->GetPointData()->GetTCoords())
     return;
   for (vtkIdType t = 0; t < files->GetNumberOfValues(); ++t)
   {
-    vtkSmartPointer<vtkPolyData> part = CellsWith(building, "TextureIndex", static_cast<int>(t), false);
+    vtkSmartPointer<vtkPolyData> part =
+      CellsWith(building, "TextureIndex", static_cast<int>(t), false);
     if (part->GetNumberOfCells() == 0)
       continue;
     // The safe reader: a truncated PNG crashes VTK 9.1's own reader.
@@ -2062,7 +2144,8 @@ void MainWindow::SetThematicRange(double minimum, double maximum)
   this->RangeAuto = false;
   this->RangeUser[0] = minimum;
   // An empty or inverted range would divide by zero in the mappings.
-  this->RangeUser[1] = maximum > minimum ? maximum : minimum + 1e-6 * std::max(1.0, std::fabs(minimum));
+  this->RangeUser[1] =
+    maximum > minimum ? maximum : minimum + 1e-6 * std::max(1.0, std::fabs(minimum));
   this->SetColoring(this->OverviewColoring, this->DetailColoring);
 }
 
@@ -2108,7 +2191,9 @@ QString MainWindow::ThematicValueText(const double p[3]) const
     return "  value: no data";
   // One decimal more than the legend's labels.
   const double value = v * this->RasterScale;
-  return QString("  value %1 %2").arg(value, 0, 'f', this->RasterScale >= 10 ? 1 : 3).arg(this->RasterTitle);
+  return QString("  value %1 %2")
+    .arg(value, 0, 'f', this->RasterScale >= 10 ? 1 : 3)
+    .arg(this->RasterTitle);
 }
 
 void MainWindow::LayoutOverview()
@@ -2116,8 +2201,9 @@ void MainWindow::LayoutOverview()
   // While the legend is shown it has a strip at the right of the overview
   // and the panorama fits the rest, so that the legend never covers it.
   const int* size = this->OverviewWindow->GetSize();
-  const double strip =
-    this->OverviewLegend->GetVisibility() && size[0] > 0 ? std::min(0.3, OverviewLegendWidth / static_cast<double>(size[0])) : 0.0;
+  const double strip = this->OverviewLegend->GetVisibility() && size[0] > 0
+    ? std::min(0.3, OverviewLegendWidth / static_cast<double>(size[0]))
+    : 0.0;
   double* v = this->OverviewRenderer->GetViewport();
   if (std::fabs(v[2] - (1.0 - strip)) > 1e-12)
   {
@@ -2179,8 +2265,9 @@ void MainWindow::FillObjectTree()
     const QString id = QString::fromStdString(node.Id);
     const QString label = node.Kind == vtkCityObjectTree::Building ? "Building " + id
       : node.Kind == vtkCityObjectTree::Part                       ? "Part " + id
-                                                                    : QString::fromStdString(node.Type) + " " + id;
-    QTreeWidgetItem* item = node.Parent < 0 ? new QTreeWidgetItem(this->ObjectTree) : new QTreeWidgetItem(items[node.Parent]);
+                                             : QString::fromStdString(node.Type) + " " + id;
+    QTreeWidgetItem* item = node.Parent < 0 ? new QTreeWidgetItem(this->ObjectTree)
+                                            : new QTreeWidgetItem(items[node.Parent]);
     item->setText(0, label);
     item->setData(0, Qt::UserRole, n);
     items[n] = item;
@@ -2198,8 +2285,8 @@ bool MainWindow::SelectObject(int node)
   }
   const auto ids = this->Objects->GetSurfaceIds(node);
   const std::set<std::string> lit(ids.begin(), ids.end());
-  this->HighlightMapper->SetInputData(SurfacesWhere(
-    this->Triangulator->GetOutput(), this->Building, [&lit](const std::string& id) { return lit.count(id) > 0; }));
+  this->HighlightMapper->SetInputData(SurfacesWhere(this->Triangulator->GetOutput(), this->Building,
+    [&lit](const std::string& id) { return lit.count(id) > 0; }));
   this->HighlightActor->SetVisibility(true);
   // The tree shows the selection too (when called from elsewhere).
   for (QTreeWidgetItemIterator it(this->ObjectTree); *it; ++it)
@@ -2213,7 +2300,8 @@ bool MainWindow::SelectObject(int node)
   if ((n.Kind == vtkCityObjectTree::Surface || n.Kind == vtkCityObjectTree::Opening) &&
     vtkCityObjectInfo::DescribeSurface(this->Reader->GetOutput(), this->Building, n.Id, surface))
     this->Identification->ShowSurface(surface,
-      vtkCityObjectInfo::GetBuildingAttributes(this->Reader->GetOutput()->GetFieldData(), this->Building),
+      vtkCityObjectInfo::GetBuildingAttributes(
+        this->Reader->GetOutput()->GetFieldData(), this->Building),
       "(selected in Objects)");
   else
     this->Identification->ClearSurface();
@@ -2256,9 +2344,11 @@ void MainWindow::ApplyObjectVisibility()
   vtkSmartPointer<vtkPolyData> shown = this->SelectedAll;
   if (!this->IsolatedSurfaces.empty() || !this->HiddenSurfaces.empty())
   {
-    shown = SurfacesWhere(this->Triangulator->GetOutput(), this->Building, [this](const std::string& id) {
-      return (this->IsolatedSurfaces.empty() || this->IsolatedSurfaces.count(id)) && !this->HiddenSurfaces.count(id);
-    });
+    shown =
+      SurfacesWhere(this->Triangulator->GetOutput(), this->Building, [this](const std::string& id) {
+        return (this->IsolatedSurfaces.empty() || this->IsolatedSurfaces.count(id)) &&
+          !this->HiddenSurfaces.count(id);
+      });
     shown->GetCellData()->AddArray(vtkPanoramaAppearance::NewAppearanceColors(shown));
   }
   this->SelectedMapper->SetInputData(shown);

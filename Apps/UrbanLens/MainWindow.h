@@ -6,18 +6,18 @@
 #define MainWindow_h
 
 #include "vtkCellPicker.h"
-#include "vtkMeasurementWriter.h"
-#include "vtkMeasurementSnap.h"
 #include "vtkCityObjectTree.h"
 #include "vtkFacadeRasters.h"
-#include "vtkScalarBarActor.h"
+#include "vtkLabelOcclusion.h"
+#include "vtkMeasurementSnap.h"
+#include "vtkMeasurementWriter.h"
 #include "vtkNew.h"
-#include "vtkPolyData.h"
 #include "vtkPanoramaNavigation.h"
+#include "vtkPolyData.h"
+#include "vtkScalarBarActor.h"
+#include "vtkSmartPointer.h"
 #include "vtkViewHistory.h"
 #include "vtkViewObstruction.h"
-#include "vtkLabelOcclusion.h"
-#include "vtkSmartPointer.h"
 
 #include "Readout.h"
 
@@ -69,19 +69,21 @@ class MainWindow : public QMainWindow
 public:
   enum Mode
   {
-    Navigate,   ///< click: fly to an orthogonal view
-    HoverCam,   ///< mouse move: the detail camera follows along the façades
-    Sketch,     ///< drag: sketch a camera path, flown after release
-    Measure     ///< two clicks: distance; shift-drag: area
+    Navigate, ///< click: fly to an orthogonal view
+    HoverCam, ///< mouse move: the detail camera follows along the façades
+    Sketch,   ///< drag: sketch a camera path, flown after release
+    Measure   ///< two clicks: distance; shift-drag: area
   };
 
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  /** The overview's layout (vtkMCOPCameraRig::Rows or Strip), rebuilt at once when a building is shown. */
+  /** The overview's layout (vtkMCOPCameraRig::Rows or Strip), rebuilt at once when a building is
+   * shown. */
   void SetPanoramaLayout(int layout);
 
-  /** Zooms the overview so that one row of façades fills its height, centred on panorama pixel (px, py). */
+  /** Zooms the overview so that one row of façades fills its height, centred on panorama pixel (px,
+   * py). */
   void ZoomToRow(double px, double py);
 
   /**
@@ -159,9 +161,9 @@ public:
   /**
    * Neighbours made transparent in the detail view because they stand
    * between the detail camera and the façade it flies to (translucent) or
-   * hovers over in HoverCam (left out) (building indices, ascending). Cleared when the user moves the detail
-   * camera himself, changes mode or building, or takes a standard view,
-   * bookmark or zoom-fit.
+   * hovers over in HoverCam (left out) (building indices, ascending). Cleared when the user moves
+   * the detail camera himself, changes mode or building, or takes a standard view, bookmark or
+   * zoom-fit.
    */
   const std::vector<int>& GetSeeThroughNeighbours() const { return this->SeeThrough; }
   /** Whether those neighbours are drawn (translucent) rather than left out. */
@@ -170,7 +172,8 @@ public:
   void SetSeeThroughOpacity(double opacity);
 
   ///@{
-  /** HoverCam: share of the view's height the façade fills (0.05 to 1, default 2/3), kept in QSettings. */
+  /** HoverCam: share of the view's height the façade fills (0.05 to 1, default 2/3), kept in
+   * QSettings. */
   void SetHoverCamFill(double fill);
   double GetHoverCamFill() const { return this->Navigation->GetHoverCamFill(); }
   ///@}
@@ -215,7 +218,8 @@ public:
   vtkPolyData* GetLayoutTicks() { return this->LayoutTicks; }
   /** The labels shown in the last overview frame (ring labels, façade numbers). */
   std::vector<vtkTextActor*> GetLayoutLabels() const;
-  /** The overview's stylization (vtkPanoramaStylization::None, Edges or XDoG; the View menu), kept in QSettings. */
+  /** The overview's stylization (vtkPanoramaStylization::None, Edges or XDoG; the View menu), kept
+   * in QSettings. */
   void SetOverviewStylization(int style);
   int GetOverviewStylization() const;
   bool IsAnimating() const { return this->Animation.isActive(); }
@@ -226,7 +230,10 @@ public:
   /** Removes measurement `index` (the list's row) from the list, both views and the export. */
   bool RemoveMeasurement(int index);
   /** The measurements in the export's form (points in local coordinates), in the list's order. */
-  const std::vector<vtkMeasurementWriter::Measurement>& GetMeasurements() const { return this->Measurements; }
+  const std::vector<vtkMeasurementWriter::Measurement>& GetMeasurements() const
+  {
+    return this->Measurements;
+  }
   QListWidget* GetMeasurementList() { return this->MeasurementList; }
   ///@{
   /**
@@ -246,13 +253,15 @@ public:
   static constexpr int LabelOffset = 14;
   /** Width in screen pixels of the overview's legend strip (while the legend is shown). */
   static constexpr int OverviewLegendWidth = 120;
-  /** Width in screen pixels of the detail view's legend strip (while the detail view is thematic). */
+  /** Width in screen pixels of the detail view's legend strip (while the detail view is thematic).
+   */
   static constexpr int DetailLegendWidth = 120;
   /** The detail view's legend strip renderer (tests read its viewport). */
   vtkRenderer* GetDetailLegendRenderer() { return this->DetailLegendRenderer; }
   vtkTextActor* GetOverviewLabel(int index);
   ///@}
-  /** The measurement list as CSV or GeoJSON (by the extension: .csv, else GeoJSON) in CRS coordinates. */
+  /** The measurement list as CSV or GeoJSON (by the extension: .csv, else GeoJSON) in CRS
+   * coordinates. */
   bool ExportMeasurements(const QString& file);
   /** Widget coordinates (Qt, top-left origin) of a panorama pixel in the overview. */
   QPoint OverviewPointOf(double px, double py) const;
@@ -290,7 +299,8 @@ public:
   void GetThematicRange(double range[2]) const;
   ///@}
 
-  /** Restores the window layout and last settings (QSettings) and saves them on close; main() asks for it, tests do not. */
+  /** Restores the window layout and last settings (QSettings) and saves them on close; main() asks
+   * for it, tests do not. */
   void RestoreLayout();
 
 public slots:
@@ -331,16 +341,16 @@ private:
   void MeasureAt(const double p[3], double px, double py, double metresPerPixel);
   /** Metres that a screen pixel of the overview spans at panorama pixel (px, py). */
   double OverviewMetresPerPixel(double px, double py) const;
-  void AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b, double distance,
-    const std::array<double, 2>& pixelA, const std::array<double, 2>& pixelB);
+  void AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b,
+    double distance, const std::array<double, 2>& pixelA, const std::array<double, 2>& pixelB);
   void AddArea(double x0, double y0, double x1, double y1, double area);
   struct ShownMeasurement
   {
     vtkMeasurementWriter::Measurement Data;
-    QString Text; // the label's "12.34 m"
-    std::vector<std::array<double, 4>> Markers; // overview segments, panorama pixels
+    QString Text;                                // the label's "12.34 m"
+    std::vector<std::array<double, 4>> Markers;  // overview segments, panorama pixels
     std::array<double, 3> Anchor{ { 0, 0, 0 } }; // the detail label's point
-    std::array<double, 2> Pixel{ { -1, -1 } }; // the overview label's panorama pixel (-1: none)
+    std::array<double, 2> Pixel{ { -1, -1 } };   // the overview label's panorama pixel (-1: none)
     vtkSmartPointer<vtkTextActor> DetailLabel;
     vtkSmartPointer<vtkTextActor> OverviewLabel;
   };
@@ -352,14 +362,17 @@ private:
   void PlaceDetailLabels();
   /** The layout marks' ticks and labels for the overview's zoom and pan now (before each frame). */
   void PlaceLayoutMarks();
-  /** The overview's renderers: the legend's strip (while shown) and the panorama's part beside it. */
+  /** The overview's renderers: the legend's strip (while shown) and the panorama's part beside it.
+   */
   void LayoutOverview();
-  /** The detail view's renderers: the legend's strip (while the detail view is thematic) and the model's part beside it. */
+  /** The detail view's renderers: the legend's strip (while the detail view is thematic) and the
+   * model's part beside it. */
   void LayoutDetail();
   /** Width over height of the model's part of the detail view. */
   double DetailAspect();
   void UpdateMarkers(const std::vector<std::array<double, 4>>& live = {});
-  static std::vector<std::array<double, 4>> SketchOutline(const std::vector<std::array<double, 2>>& pixels);
+  static std::vector<std::array<double, 4>> SketchOutline(
+    const std::vector<std::array<double, 2>>& pixels);
   void Maximise(int which); // 0 detail, 1 overview, 2 both
   void BuildDetailPhotos();
   void FillObjectTree();
@@ -389,7 +402,7 @@ private:
   QString Crs;
   QProgressBar* Progress;
   // Shows the busy indicator while `work` runs (GL work stays on this thread).
-  template <typename F>
+  template<typename F>
   void Busy(const QString& what, F work);
   QSpinBox* SizeBox;
   QAction* RowsAction;

@@ -26,7 +26,8 @@ bool OverviewStyle::ToPanorama(double& px, double& py) const
 
 void OverviewStyle::OnLeftButtonDown()
 {
-  this->FindPokedRenderer(this->Interactor->GetEventPosition()[0], this->Interactor->GetEventPosition()[1]);
+  this->FindPokedRenderer(
+    this->Interactor->GetEventPosition()[0], this->Interactor->GetEventPosition()[1]);
   this->Left = true;
   this->Dragged = false;
   this->Interactor->GetEventPosition(this->Last);
@@ -48,7 +49,8 @@ void OverviewStyle::OnLeftButtonUp()
 
 void OverviewStyle::OnMiddleButtonDown()
 {
-  this->FindPokedRenderer(this->Interactor->GetEventPosition()[0], this->Interactor->GetEventPosition()[1]);
+  this->FindPokedRenderer(
+    this->Interactor->GetEventPosition()[0], this->Interactor->GetEventPosition()[1]);
   this->Middle = true;
   this->Interactor->GetEventPosition(this->Last);
 }
@@ -71,7 +73,8 @@ void OverviewStyle::OnMouseMove()
     double c[2];
     this->Pass->GetDisplayCenter(c);
     const double s = this->Pass->GetDisplayScale();
-    this->Pass->SetDisplayCenter(c[0] - (p[0] - this->Last[0]) / s, c[1] - (p[1] - this->Last[1]) / s);
+    this->Pass->SetDisplayCenter(
+      c[0] - (p[0] - this->Last[0]) / s, c[1] - (p[1] - this->Last[1]) / s);
     if (this->Changed)
       this->Changed();
   }
@@ -89,7 +92,8 @@ void OverviewStyle::Zoom(double factor)
 {
   if (!this->Pass)
     return;
-  this->FindPokedRenderer(this->Interactor->GetEventPosition()[0], this->Interactor->GetEventPosition()[1]);
+  this->FindPokedRenderer(
+    this->Interactor->GetEventPosition()[0], this->Interactor->GetEventPosition()[1]);
   // Zoom about the pixel under the mouse: it stays where it is.
   double before[2], after[2], c[2];
   this->ToPanorama(before[0], before[1]);

@@ -18,9 +18,10 @@ public:
 
   vtkPanoramaPass* Pass = nullptr;
   // Called with panorama pixel coordinates.
-  std::function<void(double, double)> Click;      // a press and release without dragging
-  std::function<void(double, double)> Hover;      // every mouse move
-  std::function<void(double, double, bool)> Drag; // left-button drag with the modifier (shift) state
+  std::function<void(double, double)> Click; // a press and release without dragging
+  std::function<void(double, double)> Hover; // every mouse move
+  std::function<void(double, double, bool)>
+    Drag; // left-button drag with the modifier (shift) state
   std::function<void(double, double, bool)> Release;
   std::function<void()> Changed; // zoom or pan changed: re-render
   bool PanWithLeftButton = true;
@@ -37,7 +38,8 @@ public:
   /** Panorama pixel under the interactor's event position. */
   bool ToPanorama(double& px, double& py) const;
 
-  /** The panorama pixel where the left button went down (drags start there, not at their first motion). */
+  /** The panorama pixel where the left button went down (drags start there, not at their first
+   * motion). */
   const double* GetPressPixel() const { return this->PressPixel; }
 
 private:

@@ -34,7 +34,8 @@ QString Readout::Position(const double local[3]) const
       .arg(local[0], 0, 'f', 2)
       .arg(local[1], 0, 'f', 2)
       .arg(local[2], 0, 'f', 2);
-  QString text = QString("CRS %1 %2 %3").arg(crs[0], 0, 'f', 2).arg(crs[1], 0, 'f', 2).arg(crs[2], 0, 'f', 2);
+  QString text =
+    QString("CRS %1 %2 %3").arg(crs[0], 0, 'f', 2).arg(crs[1], 0, 'f', 2).arg(crs[2], 0, 'f', 2);
   if (this->Frame->ToLatLon(local, llh))
     text += QString("  lat %1 lon %2").arg(llh[0], 0, 'f', 6).arg(llh[1], 0, 'f', 6);
   return text;
@@ -58,8 +59,9 @@ QString Readout::Surface(vtkDataSet* cells, vtkIdType cell)
     return QString();
   vtkDataArray* type = cells->GetCellData()->GetArray("SurfaceType");
   auto* id = vtkStringArray::SafeDownCast(cells->GetCellData()->GetAbstractArray("SurfaceId"));
-  QString text = type ? QString(vtkCityGMLBuildingReader::GetSurfaceTypeName(static_cast<int>(type->GetTuple1(cell))))
-                      : QString("surface");
+  QString text = type
+    ? QString(vtkCityGMLBuildingReader::GetSurfaceTypeName(static_cast<int>(type->GetTuple1(cell))))
+    : QString("surface");
   const QString sid = id ? QString::fromStdString(id->GetValue(cell)) : QString();
   return sid.isEmpty() ? text : text + " " + sid;
 }

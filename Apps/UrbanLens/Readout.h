@@ -27,7 +27,8 @@ public:
   /** The open model: its reader (for the CRS) and its triangles (for the surfaces). */
   void SetModel(vtkCityGMLBuildingReader* reader, vtkPolyData* triangles);
 
-  /** "CRS x y z  lat .. lon .." (projected) or "lat .. lon .. h ..  local E .. N .. U .. m" (geographic). */
+  /** "CRS x y z  lat .. lon .." (projected) or "lat .. lon .. h ..  local E .. N .. U .. m"
+   * (geographic). */
   QString Position(const double local[3]) const;
 
   /** The triangle of the model nearest to `local` (within 5 cm), or -1. */

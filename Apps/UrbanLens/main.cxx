@@ -53,12 +53,13 @@ int main(int argc, char* argv[])
     // detail+overview window for it.
     CityWindow cityWindow;
     std::unique_ptr<MainWindow> panorama;
-    QObject::connect(&cityWindow, &CityWindow::PanoramaRequested, [&](const QString& f, const QString& b) {
-      if (!panorama)
-        panorama.reset(new MainWindow);
-      panorama->show();
-      panorama->OpenFile(f, b);
-    });
+    QObject::connect(
+      &cityWindow, &CityWindow::PanoramaRequested, [&](const QString& f, const QString& b) {
+        if (!panorama)
+          panorama.reset(new MainWindow);
+        panorama->show();
+        panorama->OpenFile(f, b);
+      });
     cityWindow.show();
     if (!file.isEmpty() && !cityWindow.OpenFile(file, !screenshot.isEmpty()))
     {
@@ -67,7 +68,8 @@ int main(int argc, char* argv[])
         return 3;
     }
     for (const QString& id : focus)
-      if (!(focus.size() == 1 ? cityWindow.FocusOn(id.toStdString(), false) : cityWindow.ToggleFocus(id.toStdString())))
+      if (!(focus.size() == 1 ? cityWindow.FocusOn(id.toStdString(), false)
+                              : cityWindow.ToggleFocus(id.toStdString())))
       {
         std::cerr << "UrbanLens: error: no building with gml:id '" << id.toStdString() << "'\n";
         return 2;
@@ -92,7 +94,8 @@ int main(int argc, char* argv[])
   // scripted runs (screenshot, benchmark) end with an exit status instead.
   if (!file.isEmpty() && !window.OpenFile(file, building))
   {
-    std::cerr << "UrbanLens: error: " << window.GetErrorReporter()->GetLastMessage().toStdString() << "\n";
+    std::cerr << "UrbanLens: error: " << window.GetErrorReporter()->GetLastMessage().toStdString()
+              << "\n";
     if (!screenshot.isEmpty() || fps)
       return 3;
   }

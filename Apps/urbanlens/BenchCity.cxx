@@ -28,9 +28,9 @@
 #include "vtkTrivialProducer.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -97,7 +97,8 @@ vtkSmartPointer<vtkPolyData> Replicate(vtkPolyData* city, int nx, int ny)
   out->SetPolys(polys);
   auto* outBuilding = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("BuildingIndex"));
   for (vtkIdType c = 0; c < cellOut; ++c)
-    outBuilding->SetValue(c, building->GetValue(c % city->GetNumberOfCells()) +
+    outBuilding->SetValue(c,
+      building->GetValue(c % city->GetNumberOfCells()) +
         static_cast<int>((c / city->GetNumberOfCells()) * nb));
   out->GetFieldData()->AddArray(outIds);
   return out;
@@ -124,7 +125,8 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
   vtkPolyData* berlin = triangles->GetOutput();
   if (berlin->GetNumberOfCells() == 0)
   {
-    std::cerr << "urbanlens: error: bench: the Berlin district could not be read from " << dataDir << "\n";
+    std::cerr << "urbanlens: error: bench: the Berlin district could not be read from " << dataDir
+              << "\n";
     return false;
   }
 
@@ -144,7 +146,8 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
     // The plain render: stock mapper, Phong, the same colours and lights.
     view->GetStyleGeometry()->Update();
     vtkNew<vtkPolyDataMapper> plainMapper;
-    plainMapper->SetInputConnection(view->GetBuildingActor()->GetMapper()->GetInputConnection(0, 0));
+    plainMapper->SetInputConnection(
+      view->GetBuildingActor()->GetMapper()->GetInputConnection(0, 0));
     plainMapper->SetScalarModeToUseCellFieldData();
     plainMapper->SelectColorArray("StyleColor");
     plainMapper->SetColorModeToDirectScalars();
@@ -169,9 +172,9 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
     const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
     view->LookAt(styled, centre, 200.0, 35.0, 0.0);
 
-    const std::vector<std::pair<int, int>> sizes =
-      quick ? std::vector<std::pair<int, int>>{ { 1024, 768 } }
-            : std::vector<std::pair<int, int>>{ { 1920, 1080 }, { 1024, 768 }, { 800, 600 } };
+    const std::vector<std::pair<int, int>> sizes = quick
+      ? std::vector<std::pair<int, int>>{ { 1024, 768 } }
+      : std::vector<std::pair<int, int>>{ { 1920, 1080 }, { 1024, 768 }, { 800, 600 } };
     for (const auto& size : sizes)
     {
       std::cerr << "urbanlens bench: city view " << size.first << "x" << size.second << "\n";
@@ -243,7 +246,8 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
         w->RemoveAllFocusBuildings();
         w->AddFocusBuilding(ids->GetValue(9000 + k));
         w->SetMetric(metric);
-        w->SetComposition(points ? vtkFocusStyleWeights::PerPoint : vtkFocusStyleWeights::PerBuilding);
+        w->SetComposition(
+          points ? vtkFocusStyleWeights::PerPoint : vtkFocusStyleWeights::PerBuilding);
         w->SetComputePointWeights(points);
         if (warm && k == 0)
           w->Update(); // the first computation fills the cache
@@ -266,45 +270,57 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
   return true;
 }
 
-void CityBenchMarkdown(
-  std::ostream& md, const std::vector<CityBenchRow>& rows, const std::vector<CityWeightsRow>& weights)
+void CityBenchMarkdown(std::ostream& md, const std::vector<CityBenchRow>& rows,
+  const std::vector<CityWeightsRow>& weights)
 {
   if (rows.empty() && weights.empty())
     return;
   md << "\n## The perception-motivated city view (Pan et al. 2013, Table 1)\n\n"
-     << "The paper's campus model had about 100 K faces and 40 K lines (30.1 / 78.4 / 92.6 fps at 1920x1080 / "
-        "1024x768 / 800x600 on a GTX 280). No single real file here is that large, so the Berlin district "
+     << "The paper's campus model had about 100 K faces and 40 K lines (30.1 / 78.4 / 92.6 fps at "
+        "1920x1080 / "
+        "1024x768 / 800x600 on a GTX 280). No single real file here is that large, so the Berlin "
+        "district "
         "(61 real buildings) is copied 25 times on a 5 x 5 grid. *multi-style* = a warm frame of "
-        "vtkMultiStylePass (Phong, Gooch and crease lines blended, partial line visibility, weights on the GPU), "
-        "*plain VTK* = the same polydata with a stock vtkPolyDataMapper, Phong, same colours, lights and window, "
-        "*focus change* = the frame after a new focus building (CPU weights per building, table upload, no "
-        "geometry upload), *first frame* = the first multi-style frame of the process (shaders compiled, "
-        "geometry uploaded). Wall-clock per frame, `WaitForCompletion`-fenced; stage times from one more frame with "
+        "vtkMultiStylePass (Phong, Gooch and crease lines blended, partial line visibility, "
+        "weights on the GPU), "
+        "*plain VTK* = the same polydata with a stock vtkPolyDataMapper, Phong, same colours, "
+        "lights and window, "
+        "*focus change* = the frame after a new focus building (CPU weights per building, table "
+        "upload, no "
+        "geometry upload), *first frame* = the first multi-style frame of the process (shaders "
+        "compiled, "
+        "geometry uploaded). Wall-clock per frame, `WaitForCompletion`-fenced; stage times from "
+        "one more frame with "
         "glFinish fences between the stages (llvmpipe's timer queries say little).\n\n"
-     << "| model | buildings | triangles | crease lines | size | multi-style ms | fps | plain VTK ms | "
-        "multi-style / plain | focus change ms | first frame ms | stages: geometry / lines / copy ms |\n"
+     << "| model | buildings | triangles | crease lines | size | multi-style ms | fps | plain VTK "
+        "ms | "
+        "multi-style / plain | focus change ms | first frame ms | stages: geometry / lines / copy "
+        "ms |\n"
         "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
   urbanlens::Goal ratioGoal, changeGoal;
   for (const CityBenchRow& r : rows)
   {
-    md << "| " << r.Model << " | " << r.Buildings << " | " << r.Triangles << " | " << r.CreaseLines << " | "
-       << r.Width << "x" << r.Height << " | " << F(r.MultiStyle) << " | " << F(1000.0 / r.MultiStyle) << " | "
-       << F(r.PlainVtk) << " | " << F(r.MultiStyle / r.PlainVtk, 2) << " | " << F(r.FocusChange) << " | "
-       << F(r.FirstFrame) << " | " << F(r.GpuGeometry) << " / " << F(r.GpuLines) << " / " << F(r.GpuCopy)
-       << " |\n";
+    md << "| " << r.Model << " | " << r.Buildings << " | " << r.Triangles << " | " << r.CreaseLines
+       << " | " << r.Width << "x" << r.Height << " | " << F(r.MultiStyle) << " | "
+       << F(1000.0 / r.MultiStyle) << " | " << F(r.PlainVtk) << " | "
+       << F(r.MultiStyle / r.PlainVtk, 2) << " | " << F(r.FocusChange) << " | " << F(r.FirstFrame)
+       << " | " << F(r.GpuGeometry) << " / " << F(r.GpuLines) << " / " << F(r.GpuCopy) << " |\n";
     ratioGoal.Add(r.MultiStyle <= 1.5 * r.PlainVtk);
     changeGoal.Add(r.FocusChange - r.MultiStyle <= r.MultiStyle);
   }
   if (!weights.empty())
   {
-    md << "\n*cold* = a new vtkFocusStyleWeights (bounding boxes from every point, R-tree built), *focus change* = "
+    md << "\n*cold* = a new vtkFocusStyleWeights (bounding boxes from every point, R-tree built), "
+          "*focus change* = "
           "the same filter after a new focus building (geometry cached: what a click costs).\n\n"
-          "| weights | buildings | points | cold, ground ms | cold, rank (R-tree) ms | focus change, ground ms | "
-          "focus change, rank ms | per point on the CPU (reports) ms |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+          "| weights | buildings | points | cold, ground ms | cold, rank (R-tree) ms | focus "
+          "change, ground ms | "
+          "focus change, rank ms | per point on the CPU (reports) ms "
+          "|\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const CityWeightsRow& w : weights)
-      md << "| Berlin district x 324 | " << w.Buildings << " | " << w.Points << " | " << F(w.PerBuilding, 2)
-         << " | " << F(w.Rank, 2) << " | " << F(w.PerBuildingWarm, 2) << " | " << F(w.RankWarm, 2) << " | "
-         << F(w.PerPoint, 2) << " |\n";
+      md << "| Berlin district x 324 | " << w.Buildings << " | " << w.Points << " | "
+         << F(w.PerBuilding, 2) << " | " << F(w.Rank, 2) << " | " << F(w.PerBuildingWarm, 2)
+         << " | " << F(w.RankWarm, 2) << " | " << F(w.PerPoint, 2) << " |\n";
   }
   md << "\n| goal | verdict |\n|---|---|\n";
   if (!rows.empty())
@@ -314,14 +330,15 @@ void CityBenchMarkdown(
   }
   for (const CityWeightsRow& w : weights)
     md << "| weights + R-tree for 20 000 buildings <= 50 ms (cold: boxes and tree built) | "
-       << (std::max(w.PerBuilding, w.Rank) <= 50 ? "met" : "missed") << " (" << F(std::max(w.PerBuilding, w.Rank))
-       << " ms) |\n"
+       << (std::max(w.PerBuilding, w.Rank) <= 50 ? "met" : "missed") << " ("
+       << F(std::max(w.PerBuilding, w.Rank)) << " ms) |\n"
        << "| the same on a focus change (geometry cached) | "
        << (std::max(w.PerBuildingWarm, w.RankWarm) <= 50 ? "met" : "missed") << " ("
        << F(std::max(w.PerBuildingWarm, w.RankWarm)) << " ms) |\n";
 }
 
-void CityBenchJson(JsonWriter& w, const std::vector<CityBenchRow>& rows, const std::vector<CityWeightsRow>& weights)
+void CityBenchJson(
+  JsonWriter& w, const std::vector<CityBenchRow>& rows, const std::vector<CityWeightsRow>& weights)
 {
   for (const CityBenchRow& r : rows)
     w.BeginObject()

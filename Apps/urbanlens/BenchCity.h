@@ -32,8 +32,9 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
   const std::function<bool(const std::string&)>& wanted, std::vector<CityBenchRow>& rows,
   std::vector<CityWeightsRow>& weights);
 
-void CityBenchMarkdown(
-  std::ostream& md, const std::vector<CityBenchRow>& rows, const std::vector<CityWeightsRow>& weights);
-void CityBenchJson(JsonWriter& w, const std::vector<CityBenchRow>& rows, const std::vector<CityWeightsRow>& weights);
+void CityBenchMarkdown(std::ostream& md, const std::vector<CityBenchRow>& rows,
+  const std::vector<CityWeightsRow>& weights);
+void CityBenchJson(
+  JsonWriter& w, const std::vector<CityBenchRow>& rows, const std::vector<CityWeightsRow>& weights);
 
 #endif

@@ -6,7 +6,6 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityJSONBuildingReader.h"
-#include "vtkUrbanLensImageReader.h"
 #include "vtkCommand.h"
 #include "vtkFacadeExtractor.h"
 #include "vtkLogger.h"
@@ -15,6 +14,7 @@
 #include "vtkOutputWindow.h"
 #include "vtkPolyData.h"
 #include "vtkUrbanLensCRS.h"
+#include "vtkUrbanLensImageReader.h"
 
 #include <iostream>
 
@@ -27,7 +27,8 @@ void Collect(vtkObject*, unsigned long event, void* clientData, void* callData)
   // vtkErrorMacro text is "ERROR: In FILE, line N\nCLASS (ADDRESS): message":
   // keep the message, which already names the input file.
   const std::size_t nl = text.find('\n');
-  if (nl != std::string::npos && (text.compare(0, 4, "ERRO") == 0 || text.compare(0, 4, "Warn") == 0))
+  if (nl != std::string::npos &&
+    (text.compare(0, 4, "ERRO") == 0 || text.compare(0, 4, "Warn") == 0))
   {
     const std::size_t colon = text.find("): ", nl);
     if (colon != std::string::npos)
@@ -60,7 +61,8 @@ public:
     // "ERROR: In FILE, line N\nCLASS (ADDRESS): message" (and "Warning: ..."):
     // keep the message.
     const std::size_t colon = t.find("): ");
-    if (colon != std::string::npos && (t.compare(0, 5, "ERROR") == 0 || t.compare(0, 7, "Warning") == 0))
+    if (colon != std::string::npos &&
+      (t.compare(0, 5, "ERROR") == 0 || t.compare(0, 7, "Warning") == 0))
       t = t.substr(colon + 3);
     while (!t.empty() && (t.back() == '\n' || t.back() == ' '))
       t.pop_back();
@@ -133,7 +135,8 @@ vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(
   return reader;
 }
 
-bool ReadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
+bool ReadCity(
+  const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
 {
   city.Reader = OpenReader(file, city.Options, city.Messages);
   if (!buildingId.empty())
@@ -145,11 +148,13 @@ bool ReadCity(const std::string& file, const std::string& buildingId, bool keepG
     city.ProgressOutput->Watch(city.Reader, "read");
   city.Reader->Update();
   // A fatal reader error leaves no output; any error fails unless keepGoing.
-  const bool fatal = city.Reader->GetOutput()->GetNumberOfCells() == 0 && !city.Messages.Errors.empty();
+  const bool fatal =
+    city.Reader->GetOutput()->GetNumberOfCells() == 0 && !city.Messages.Errors.empty();
   return !fatal && (keepGoing || city.Messages.Errors.empty());
 }
 
-bool LoadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
+bool LoadCity(
+  const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
 {
   if (!ReadCity(file, buildingId, keepGoing, city))
   {

@@ -55,7 +55,8 @@ struct LoadedCity
  */
 bool CheckModelFile(const std::string& file);
 
-/** A reader for `file` (CityJSON or CityGML by extension or content) with the options set, watched by `messages`. */
+/** A reader for `file` (CityJSON or CityGML by extension or content) with the options set, watched
+ * by `messages`. */
 vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(
   const std::string& file, const ReaderOptions& options, MessageCollector& messages);
 
@@ -63,7 +64,8 @@ vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(
  * Reads `file` (only `buildingId` when not empty) into city.Reader; false
  * as LoadCity, without the façade extraction (city.Extractor stays null).
  */
-bool ReadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city);
+bool ReadCity(
+  const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city);
 
 /**
  * Reads `file` (only `buildingId` when not empty) and runs the façade
@@ -71,7 +73,8 @@ bool ReadCity(const std::string& file, const std::string& buildingId, bool keepG
  * file could not be read or had errors (unless keepGoing is set, in which
  * case the valid rest is used and only a fatal error fails).
  */
-bool LoadCity(const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city);
+bool LoadCity(
+  const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city);
 
 /** Routes VTK's output window to one-line stderr messages. */
 void InstallCliOutputWindow();

@@ -12,9 +12,9 @@
 #include "CityLoader.h"
 #include "CommandLine.h"
 #include "Commands.h"
-#include "Ranks.h"
 #include "JsonWriter.h"
 #include "OutputFiles.h"
+#include "Ranks.h"
 
 #include "vtkActor.h"
 #include "vtkBuildingPolygonBuilder.h"
@@ -90,9 +90,9 @@ struct Row
   double Stock = NAN, StockNoAA = NAN, Single = NAN, OneCamera = NAN;
   double StockCold = NAN; // first stock run: geometry upload included
   double FirstFrame = NAN, FirstExr = NAN, StockFirst = NAN; // fresh panoramas, files written
-  double FloatExr = NAN; // the same EXR as 12 float planes, one thread
+  double FloatExr = NAN;                        // the same EXR as 12 float planes, one thread
   double FirstSetup = NAN, FirstReadBack = NAN; // the first frame's own stages
-  double BuildIndexed = NAN, BuildBrute = NAN; // CPU scene build with the R-tree and without
+  double BuildIndexed = NAN, BuildBrute = NAN;  // CPU scene build with the R-tree and without
   // The first frame's G-buffers written again with each compression:
   // milliseconds and megabytes, in vtkGBufferEXRWriter::Compressions order.
   double ExrMs[5] = { NAN, NAN, NAN, NAN, NAN }, ExrMB[5] = { NAN, NAN, NAN, NAN, NAN };
@@ -109,7 +109,8 @@ struct Model
   int Building = 0; // -1: all buildings
 };
 
-Model FromFile(const std::string& name, const std::string& file, const std::string& buildingId, bool all)
+Model FromFile(
+  const std::string& name, const std::string& file, const std::string& buildingId, bool all)
 {
   LoadedCity city;
   Model m;
@@ -175,7 +176,8 @@ vtkSmartPointer<vtkTable> RigFor(const Model& m, double pixels, int maxSide)
   rig->SetBuildingIndex(m.Building);
   rig->SetMaximumSize(1000);
   rig->Update();
-  auto* size = vtkIntArray::SafeDownCast(rig->GetOutput()->GetFieldData()->GetArray("PanoramaSize"));
+  auto* size =
+    vtkIntArray::SafeDownCast(rig->GetOutput()->GetFieldData()->GetArray("PanoramaSize"));
   const double aspect = static_cast<double>(std::max(size->GetValue(0), size->GetValue(1))) /
     std::min(size->GetValue(0), size->GetValue(1));
   const int side = std::min(maxSide, static_cast<int>(std::lround(std::sqrt(pixels * aspect))));
@@ -258,7 +260,7 @@ struct Bench
 {
   int Repeat = 5;
   bool OursOnly = false; // --ours-only: no stock, single or 1-camera baselines (profiling)
-  std::string Scratch; // folder of the first frames' files
+  std::string Scratch;   // folder of the first frames' files
   vtkNew<vtkRenderWindow> Window;
   std::string Renderer;
 
@@ -328,7 +330,8 @@ struct Bench
         if (i > 0) // the first compiles the style's shaders
           times.push_back(pass->GetLastStylizationTime());
       }
-      (style == vtkPanoramaStylization::Edges ? row.Stylization : row.StylizationXDoG) = Median(times);
+      (style == vtkPanoramaStylization::Edges ? row.Stylization : row.StylizationXDoG) =
+        Median(times);
     }
     pass->GetStylization()->SetStyleToNone();
     int dims[3];
@@ -383,7 +386,8 @@ struct Bench
   }
 
   // Stock VTK, warm median; `cold` gets the first run (uploads included).
-  double Stock(const Model& m, vtkTable* rig, int H, bool defaultMultisampling, double* cold = nullptr)
+  double Stock(
+    const Model& m, vtkTable* rig, int H, bool defaultMultisampling, double* cold = nullptr)
   {
     StockScene scene(m.Geometry, defaultMultisampling);
     auto once = [&]() { StockPanorama(scene, rig, H); };
@@ -454,10 +458,11 @@ struct Bench
     int dims[3];
     image->GetDimensions(dims);
     const int W = dims[0], H = dims[1];
-    const std::pair<const char*, int> sources[] = { { "Color", 0 }, { "Color", 1 }, { "Color", 2 }, { "Color", 3 },
-      { "WorldPosition", 0 }, { "WorldPosition", 1 }, { "WorldPosition", 2 }, { "Normal", 0 }, { "Normal", 1 },
-      { "Normal", 2 }, { "Depth", 0 }, { "CameraId", 0 } };
-    const char* names[] = { "R", "G", "B", "A", "P.x", "P.y", "P.z", "N.x", "N.y", "N.z", "Z", "CameraId" };
+    const std::pair<const char*, int> sources[] = { { "Color", 0 }, { "Color", 1 }, { "Color", 2 },
+      { "Color", 3 }, { "WorldPosition", 0 }, { "WorldPosition", 1 }, { "WorldPosition", 2 },
+      { "Normal", 0 }, { "Normal", 1 }, { "Normal", 2 }, { "Depth", 0 }, { "CameraId", 0 } };
+    const char* names[] = { "R", "G", "B", "A", "P.x", "P.y", "P.z", "N.x", "N.y", "N.z", "Z",
+      "CameraId" };
     std::vector<std::vector<float>> planes;
     Imf::Header header(W, H);
     header.compression() = Imf::ZIP_COMPRESSION;
@@ -470,11 +475,14 @@ struct Bench
       for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x)
           plane[static_cast<std::size_t>(y) * W + x] =
-            static_cast<float>(a->GetComponent(static_cast<vtkIdType>(H - 1 - y) * W + x, sources[c].second)) * scale;
+            static_cast<float>(
+              a->GetComponent(static_cast<vtkIdType>(H - 1 - y) * W + x, sources[c].second)) *
+            scale;
       planes.push_back(std::move(plane));
       header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
-      fb.insert(names[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes.back().data()), sizeof(float),
-                            sizeof(float) * W));
+      fb.insert(names[c],
+        Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(planes.back().data()), sizeof(float),
+          sizeof(float) * W));
     }
     {
       Imf::OutputFile file(path.c_str(), header, 0);
@@ -583,7 +591,8 @@ struct ReadResult
   bool Ok = false;
 };
 
-ReadResult ReadInChild(const std::string& self, const std::string& which, const std::string& file, bool once = false)
+ReadResult ReadInChild(
+  const std::string& self, const std::string& which, const std::string& file, bool once = false)
 {
   ReadResult r;
   int fd[2];
@@ -595,9 +604,11 @@ ReadResult ReadInChild(const std::string& self, const std::string& which, const 
     ::dup2(fd[1], 1);
     ::close(fd[0]);
     if (once)
-      ::execl(self.c_str(), self.c_str(), "bench-read", which.c_str(), file.c_str(), "once", static_cast<char*>(nullptr));
+      ::execl(self.c_str(), self.c_str(), "bench-read", which.c_str(), file.c_str(), "once",
+        static_cast<char*>(nullptr));
     else
-      ::execl(self.c_str(), self.c_str(), "bench-read", which.c_str(), file.c_str(), static_cast<char*>(nullptr));
+      ::execl(self.c_str(), self.c_str(), "bench-read", which.c_str(), file.c_str(),
+        static_cast<char*>(nullptr));
     ::_exit(127);
   }
   ::close(fd[1]);
@@ -764,14 +775,17 @@ int RunBench(const BenchOptions& options, const std::string& self)
   const std::string data = dataDir + "/";
   // --only: the rows whose model or file name contains TEXT (profiling one
   // case without the rest of the run).
-  auto wanted = [&only](const std::string& name) { return only.empty() || name.find(only) != std::string::npos; };
+  auto wanted = [&only](const std::string& name) {
+    return only.empty() || name.find(only) != std::string::npos;
+  };
   Bench bench;
   bench.Repeat = repeat;
   bench.OursOnly = oursOnly;
   char scratch[] = "/tmp/urbanlens-bench-XXXXXX";
   if (!::mkdtemp(scratch))
   {
-    std::cerr << "urbanlens: error: cannot create a scratch folder in /tmp: " << std::strerror(errno) << "\n";
+    std::cerr << "urbanlens: error: cannot create a scratch folder in /tmp: "
+              << std::strerror(errno) << "\n";
     return ExitFailure;
   }
   bench.Scratch = scratch;
@@ -789,11 +803,15 @@ int RunBench(const BenchOptions& options, const std::string& self)
   std::vector<Row> table1, scaling, pixelRows;
 
   std::cerr << "urbanlens bench: preparing models\n";
-  std::vector<Model> models = { FromFile("SIG3D house", data + "Building_LOD2-EPSG25832.gml", "", false),
+  std::vector<Model> models = {
+    FromFile("SIG3D house", data + "Building_LOD2-EPSG25832.gml", "", false),
     FromFile("80-wall round", data + "LoD2_32_330_5731_1_NW.gml", "", false),
-    FromFile("Berlin, most walls", data + "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", false),
-    FromFile("Berlin, all 61 as one block", data + "berlin_open_data_sample_data.citygml", "", true) };
-  const std::vector<double> sizes = quick ? std::vector<double>{ 1.07e6 } : std::vector<double>{ 1.07e6, 5.5e6 };
+    FromFile("Berlin, most walls", data + "berlin_open_data_sample_data.citygml",
+      "BLDG_0003000f001c079c", false),
+    FromFile("Berlin, all 61 as one block", data + "berlin_open_data_sample_data.citygml", "", true)
+  };
+  const std::vector<double> sizes =
+    quick ? std::vector<double>{ 1.07e6 } : std::vector<double>{ 1.07e6, 5.5e6 };
   for (const Model& m : models)
   {
     if (!m.Geometry)
@@ -806,15 +824,18 @@ int RunBench(const BenchOptions& options, const std::string& self)
       table1.push_back(bench.Measure(m, px, true, m.Name));
     }
   }
-  const std::vector<int> towers = quick ? std::vector<int>{ 5, 40, 160 } : std::vector<int>{ 5, 20, 40, 80, 160, 320, 600 };
+  const std::vector<int> towers =
+    quick ? std::vector<int>{ 5, 40, 160 } : std::vector<int>{ 5, 20, 40, 80, 160, 320, 600 };
   for (int n : towers)
   {
     if (!wanted("tower, " + std::to_string(n) + " walls"))
       continue;
     std::cerr << "urbanlens bench: tower of " << n << " walls\n";
-    scaling.push_back(bench.Measure(Tower(n), 1.07e6, n <= 320 || !quick, "tower, " + std::to_string(n) + " walls"));
+    scaling.push_back(bench.Measure(
+      Tower(n), 1.07e6, n <= 320 || !quick, "tower, " + std::to_string(n) + " walls"));
   }
-  for (double px : quick ? std::vector<double>{ 0.25e6, 1e6 } : std::vector<double>{ 0.25e6, 1e6, 4e6, 8e6 })
+  for (double px :
+    quick ? std::vector<double>{ 0.25e6, 1e6 } : std::vector<double>{ 0.25e6, 1e6, 4e6, 8e6 })
   {
     if (wanted(models[2].Name))
       pixelRows.push_back(bench.Measure(models[2], px, false, models[2].Name));
@@ -850,9 +871,10 @@ int RunBench(const BenchOptions& options, const std::string& self)
   };
   std::vector<ReaderRow> readers;
   int bigReaderRow = -1;
-  for (const char* f : { "berlin_open_data_sample_data.citygml", "lod2_buildings_v3.gml", "LoD2_32_330_5731_1_NW.gml",
-         "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "CityGML_v2.gml",
-         "Building_LOD2-EPSG25832.gml", "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml" })
+  for (const char* f :
+    { "berlin_open_data_sample_data.citygml", "lod2_buildings_v3.gml", "LoD2_32_330_5731_1_NW.gml",
+      "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "CityGML_v2.gml",
+      "Building_LOD2-EPSG25832.gml", "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml" })
   {
     if (!wanted(f))
       continue;
@@ -888,7 +910,8 @@ int RunBench(const BenchOptions& options, const std::string& self)
       struct stat st;
       ::stat(big.c_str(), &st);
       ReaderRow r{ "berlin x" + std::to_string(static_cast<long long>(st.st_size / 932125)) +
-          " (replicated, unique ids; cold reads)", st.st_size / 1.0e6, {}, {} };
+          " (replicated, unique ids; cold reads)",
+        st.st_size / 1.0e6, {}, {} };
       r.Ours = ReadInChild(self, "urbanlens", big, true);
       r.Vtk = ReadInChild(self, "vtk", big, true);
       readers.push_back(r);
@@ -910,61 +933,87 @@ int RunBench(const BenchOptions& options, const std::string& self)
   md << "# UrbanLens benchmarks\n\n"
      << "Produced by `./build/bin/urbanlens bench" << (quick ? " --quick" : "")
      << (only.empty() ? "" : " --only '" + only + "'") << (oursOnly ? " --ours-only" : "")
-     << (repeat != 9 ? " --repeat " + std::to_string(repeat) : "") << " --markdown Documentation/benchmarks.md`"
+     << (repeat != 9 ? " --repeat " + std::to_string(repeat) : "")
+     << " --markdown Documentation/benchmarks.md`"
      << " on " << date << ".\n\n"
-     << "Machine: " << CpuName() << ", " << ::sysconf(_SC_NPROCESSORS_ONLN) << " cores; renderer: "
-     << bench.Renderer << ". Every time is the median of " << repeat
-     << " runs after a warm-up run (the stock columns, a second or more each at hundreds of cameras: of "
+     << "Machine: " << CpuName() << ", " << ::sysconf(_SC_NPROCESSORS_ONLN)
+     << " cores; renderer: " << bench.Renderer << ". Every time is the median of " << repeat
+     << " runs after a warm-up run (the stock columns, a second or more each at hundreds of "
+        "cameras: of "
      << std::max(1, repeat / 2) << "), all measured in this one run.\n\n"
-     << "Columns: *drawn triangles* = triangles sent to the GPU, one per camera that can see it (after culling), *synthesis* = clearing the targets and the panorama draw (GPU time, vtkOpenGLRenderTimer), *read-back* = copying colour and both "
-        "float G-buffers to the CPU, *total* = render + read-back of a warm frame (geometry already on "
-        "the GPU; the one-time *setup* — shaders, targets, clipping, culling and upload — is listed apart), *stock* = stock VTK "
-        "with one orthographic render per façade into its own window size, vtkWindowToImageFilter and "
-        "vtkImageAppend (what a user would write), with VTK's defaults (8x multisampling), and the same "
-        "without multisampling (*stock no-MSAA*; the panorama has none, since G-buffer values must not be "
+     << "Columns: *drawn triangles* = triangles sent to the GPU, one per camera that can see it "
+        "(after culling), *synthesis* = clearing the targets and the panorama draw (GPU time, "
+        "vtkOpenGLRenderTimer), *read-back* = copying colour and both "
+        "float G-buffers to the CPU, *total* = render + read-back of a warm frame (geometry "
+        "already on "
+        "the GPU; the one-time *setup* — shaders, targets, clipping, culling and upload — is "
+        "listed apart), *stock* = stock VTK "
+        "with one orthographic render per façade into its own window size, vtkWindowToImageFilter "
+        "and "
+        "vtkImageAppend (what a user would write), with VTK's defaults (8x multisampling), and the "
+        "same "
+        "without multisampling (*stock no-MSAA*; the panorama has none, since G-buffer values must "
+        "not be "
         "blended), *single* = one single-camera render + grab of the "
-        "same geometry into the same pixel count with stock VTK (8-bit colour only), *ours 1-camera* = our pass with "
-        "a one-camera rig (the whole model seen from the south) into the same pixels, G-buffers and read-back, "
-        "*covered %* = the share of the panorama's pixels that show geometry, for ours and for that one camera "
-        "(each covered pixel is shaded and written; the background is only cleared), *cold* = the first "
-        "frame: for ours *setup* (shaders compiled on first use, targets allocated, clipping, culling, upload) "
-        "+ *total*, for stock its first run (its own shaders and uploads), *synthesis ns per covered pixel* = the synthesis time over the covered "
-        "pixels, for ours and for that one camera (the synthesis includes clearing the whole frame, which "
-        "weighs more where fewer pixels are covered; the tower series below compares at equal coverage). "
+        "same geometry into the same pixel count with stock VTK (8-bit colour only), *ours "
+        "1-camera* = our pass with "
+        "a one-camera rig (the whole model seen from the south) into the same pixels, G-buffers "
+        "and read-back, "
+        "*covered %* = the share of the panorama's pixels that show geometry, for ours and for "
+        "that one camera "
+        "(each covered pixel is shaded and written; the background is only cleared), *cold* = the "
+        "first "
+        "frame: for ours *setup* (shaders compiled on first use, targets allocated, clipping, "
+        "culling, upload) "
+        "+ *total*, for stock its first run (its own shaders and uploads), *synthesis ns per "
+        "covered pixel* = the synthesis time over the covered "
+        "pixels, for ours and for that one camera (the synthesis includes clearing the whole "
+        "frame, which "
+        "weighs more where fewer pixels are covered; the tower series below compares at equal "
+        "coverage). "
         "Multisampling is off in *single* and *ours*. *stylization* = the post-process stage alone "
-        "(vtkPanoramaStylization, GPU time) on the same synthesis, edge enhancement from the G-buffers / XDoG on "
-        "the colour; not part of *total*. *first frame* = all a fresh panorama costs once the file is read "
-        "(new window and pass, CPU setup, target allocation, synthesis, edge stylization, first read-back, PNG and "
-        "G-buffer EXR written), against *stock first* = stock VTK's first panorama in a fresh window (one render + "
+        "(vtkPanoramaStylization, GPU time) on the same synthesis, edge enhancement from the "
+        "G-buffers / XDoG on "
+        "the colour; not part of *total*. *first frame* = all a fresh panorama costs once the file "
+        "is read "
+        "(new window and pass, CPU setup, target allocation, synthesis, edge stylization, first "
+        "read-back, PNG and "
+        "G-buffer EXR written), against *stock first* = stock VTK's first panorama in a fresh "
+        "window (one render + "
         "grab per façade, no multisampling, like ours) and its PNG.\n\n";
   // Two tables per series: the paper's stages, then the baselines.
   auto stageTable = [&md](const std::vector<Row>& rows) {
-    md << "| model | vertices | drawn triangles | cameras | pixels | covered % | setup ms | synthesis ms | "
-          "stylization ms, edges / XDoG | read-back ms | total ms |\n|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n";
+    md << "| model | vertices | drawn triangles | cameras | pixels | covered % | setup ms | "
+          "synthesis ms | "
+          "stylization ms, edges / XDoG | read-back ms | total ms "
+          "|\n|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|\n";
     for (const Row& r : rows)
-      md << "| " << r.Model << " | " << r.Vertices << " | " << r.Triangles << " | " << r.Cameras << " | " << r.Width
-         << "x" << r.Height << " (" << Fixed(r.Pixels / 1e6, 2) << " MP) | " << Fixed(100 * r.Covered, 0) << " | "
-         << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2) << " | " << Fixed(r.Stylization, 2) << " / "
-         << Fixed(r.StylizationXDoG, 2) << " | " << Fixed(r.ReadBack) << " | "
-         << Fixed(r.Total) << " |\n";
+      md << "| " << r.Model << " | " << r.Vertices << " | " << r.Triangles << " | " << r.Cameras
+         << " | " << r.Width << "x" << r.Height << " (" << Fixed(r.Pixels / 1e6, 2) << " MP) | "
+         << Fixed(100 * r.Covered, 0) << " | " << Fixed(r.Setup) << " | " << Fixed(r.Synthesis, 2)
+         << " | " << Fixed(r.Stylization, 2) << " / " << Fixed(r.StylizationXDoG, 2) << " | "
+         << Fixed(r.ReadBack) << " | " << Fixed(r.Total) << " |\n";
   };
   // What a user waits for: the first frame, files written, against stock
   // VTK's first panorama in the same run.
   auto firstTable = [&md](const std::vector<Row>& rows) {
-    md << "\n| model | cameras | pixels | first frame ms (ours) | of which EXR ms | EXR as 12 float planes, 1 thread ms | "
+    md << "\n| model | cameras | pixels | first frame ms (ours) | of which EXR ms | EXR as 12 "
+          "float planes, 1 thread ms | "
           "stock first ms | stock first/ours |\n|---|---:|---|---:|---:|---:|---:|---:|\n";
     for (const Row& r : rows)
-      md << "| " << r.Model << " | " << r.Cameras << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | " << Fixed(r.FirstFrame)
-         << " | " << Fixed(r.FirstExr) << " | " << Fixed(r.FloatExr) << " | " << Fixed(r.StockFirst) << " | " << Fixed(r.StockFirst / r.FirstFrame, 2)
-         << " |\n";
-    md << "\n| model | pixels | CPU scene build ms, R-tree | the same, every triangle | every triangle/R-tree | first frame: setup ms | first read-back ms |";
+      md << "| " << r.Model << " | " << r.Cameras << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | "
+         << Fixed(r.FirstFrame) << " | " << Fixed(r.FirstExr) << " | " << Fixed(r.FloatExr) << " | "
+         << Fixed(r.StockFirst) << " | " << Fixed(r.StockFirst / r.FirstFrame, 2) << " |\n";
+    md << "\n| model | pixels | CPU scene build ms, R-tree | the same, every triangle | every "
+          "triangle/R-tree | first frame: setup ms | first read-back ms |";
     for (int c = vtkGBufferEXRWriter::NoCompression; c <= vtkGBufferEXRWriter::PIZ; ++c)
       md << " EXR " << vtkGBufferEXRWriter::GetCompressionName(c) << " ms (MB) |";
     md << "\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const Row& r : rows)
     {
-      md << "| " << r.Model << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | " << Fixed(r.BuildIndexed) << " | "
-         << Fixed(r.BuildBrute) << " | " << Fixed(r.BuildBrute / r.BuildIndexed, 2) << " | " << Fixed(r.FirstSetup) << " | "
+      md << "| " << r.Model << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | "
+         << Fixed(r.BuildIndexed) << " | " << Fixed(r.BuildBrute) << " | "
+         << Fixed(r.BuildBrute / r.BuildIndexed, 2) << " | " << Fixed(r.FirstSetup) << " | "
          << Fixed(r.FirstReadBack) << " |";
       for (int c = 0; c < 5; ++c)
         md << " " << Fixed(r.ExrMs[c]) << " (" << Fixed(r.ExrMB[c], 1) << ") |";
@@ -973,26 +1022,36 @@ int RunBench(const BenchOptions& options, const std::string& self)
   };
   // Synthesis per covered pixel: each covered pixel is shaded and
   // written, the background only cleared.
-  auto perCovered = [](double ms, double covered, long long pixels) { return 1e6 * ms / (covered * pixels); };
+  auto perCovered = [](double ms, double covered, long long pixels) {
+    return 1e6 * ms / (covered * pixels);
+  };
   auto baselineTable = [&md, &perCovered](const std::vector<Row>& rows) {
-    md << "\n| model | cameras | pixels | total ms | stock ms | stock no-MSAA ms | single ms | ours 1-camera ms | "
-          "1-camera covered % | stock/ours | stock no-MSAA/ours | ours/1-camera | ours/single | cold: setup + "
-          "total ms | cold: stock ms | cold: stock/ours | synthesis ns per covered pixel, ours | the same, 1-camera |\n"
-          "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    md << "\n| model | cameras | pixels | total ms | stock ms | stock no-MSAA ms | single ms | "
+          "ours 1-camera ms | "
+          "1-camera covered % | stock/ours | stock no-MSAA/ours | ours/1-camera | ours/single | "
+          "cold: setup + "
+          "total ms | cold: stock ms | cold: stock/ours | synthesis ns per covered pixel, ours | "
+          "the same, 1-camera |\n"
+          "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:"
+          "|\n";
     for (const Row& r : rows)
-      md << "| " << r.Model << " | " << r.Cameras << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | " << Fixed(r.Total)
-         << " | " << Fixed(r.Stock) << " | " << Fixed(r.StockNoAA) << " | " << Fixed(r.Single) << " | "
-         << Fixed(r.OneCamera) << " | " << Fixed(100 * r.OneCameraCovered, 0) << " | " << Fixed(r.Stock / r.Total, 1)
-         << " | " << Fixed(r.StockNoAA / r.Total, 1) << " | " << Fixed(r.Total / r.OneCamera, 2) << " | "
-         << Fixed(r.Total / r.Single, 2) << " | " << Fixed(r.Setup + r.Total) << " | " << Fixed(r.StockCold) << " | "
-         << Fixed(r.StockCold / (r.Setup + r.Total), 1) << " | " << Fixed(perCovered(r.Synthesis, r.Covered, r.Pixels), 1) << " | "
+      md << "| " << r.Model << " | " << r.Cameras << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | "
+         << Fixed(r.Total) << " | " << Fixed(r.Stock) << " | " << Fixed(r.StockNoAA) << " | "
+         << Fixed(r.Single) << " | " << Fixed(r.OneCamera) << " | "
+         << Fixed(100 * r.OneCameraCovered, 0) << " | " << Fixed(r.Stock / r.Total, 1) << " | "
+         << Fixed(r.StockNoAA / r.Total, 1) << " | " << Fixed(r.Total / r.OneCamera, 2) << " | "
+         << Fixed(r.Total / r.Single, 2) << " | " << Fixed(r.Setup + r.Total) << " | "
+         << Fixed(r.StockCold) << " | " << Fixed(r.StockCold / (r.Setup + r.Total), 1) << " | "
+         << Fixed(perCovered(r.Synthesis, r.Covered, r.Pixels), 1) << " | "
          << Fixed(perCovered(r.OneCameraSynthesis, r.OneCameraCovered, r.Pixels), 1) << " |\n";
   };
   md << "## Panorama stages (the paper's Table 1) against stock VTK and a single camera\n\n";
   stageTable(table1);
   firstTable(table1);
-  md << "\nPaper (GTX 580): 22.7k vertices, 11 cameras, 5.58 MP: synthesis 1.45 ms, read-back 262.75 ms, "
-        "total 669.95 ms; 1.1M vertices, 49 cameras: synthesis 10.16 ms (Pasewaldt et al. 2013, Table 1).\n";
+  md << "\nPaper (GTX 580): 22.7k vertices, 11 cameras, 5.58 MP: synthesis 1.45 ms, read-back "
+        "262.75 ms, "
+        "total 669.95 ms; 1.1M vertices, 49 cameras: synthesis 10.16 ms (Pasewaldt et al. 2013, "
+        "Table 1).\n";
   baselineTable(table1);
   md << "\n## Scaling with the number of cameras (generated round towers, ~1 MP)\n\n";
   stageTable(scaling);
@@ -1004,9 +1063,10 @@ int RunBench(const BenchOptions& options, const std::string& self)
     // the same size): the cost at equal coverage against the camera count.
     const Row& a = scaling.front();
     const Row& b = scaling.back();
-    md << "\nFrom " << a.Cameras << " to " << b.Cameras << " cameras (x" << Fixed(double(b.Cameras) / a.Cameras, 0)
-       << ", coverage " << Fixed(100 * a.Covered, 0) << " % and " << Fixed(100 * b.Covered, 0)
-       << " %) the total grows x" << Fixed(b.Total / a.Total, 2) << " and the synthesis x"
+    md << "\nFrom " << a.Cameras << " to " << b.Cameras << " cameras (x"
+       << Fixed(double(b.Cameras) / a.Cameras, 0) << ", coverage " << Fixed(100 * a.Covered, 0)
+       << " % and " << Fixed(100 * b.Covered, 0) << " %) the total grows x"
+       << Fixed(b.Total / a.Total, 2) << " and the synthesis x"
        << Fixed(b.Synthesis / a.Synthesis, 2) << ".\n";
   }
   md << "\n## Scaling with the number of pixels (" << models[2].Name << ")\n\n";
@@ -1014,35 +1074,44 @@ int RunBench(const BenchOptions& options, const std::string& self)
   firstTable(pixelRows);
   baselineTable(pixelRows);
   md << "\n## Building after building (panorama --all)\n\n"
-     << "Every building of the Berlin district in turn through one pass (its own rig, `--max-size` 2048, rows "
-        "layout, the district's geometry, each panorama read back), with the render targets kept while the "
-        "next panorama fits them (vtkPanoramaPass::KeepTargets, the default) and made anew at every size (the "
+     << "Every building of the Berlin district in turn through one pass (its own rig, `--max-size` "
+        "2048, rows "
+        "layout, the district's geometry, each panorama read back), with the render targets kept "
+        "while the "
+        "next panorama fits them (vtkPanoramaPass::KeepTargets, the default) and made anew at "
+        "every size (the "
         "baseline); median of alternating runs after a warm-up.\n\n"
      << "| buildings | targets kept ms | made anew ms | anew/kept |\n|---:|---:|---:|---:|\n"
-     << "| " << batch.Buildings << " | " << Fixed(batch.Kept) << " | " << Fixed(batch.Remade) << " | "
-     << Fixed(batch.Remade / batch.Kept, 2) << " |\n";
-  md << "\n## Reader: vtkCityGMLBuildingReader against VTK's vtkCityGMLReader (LOD 2)\n\n"
-     << "Each measurement runs in a fresh process: *cold* is its first read (includes first-use costs "
-        "such as page faults in the libraries), *warm* the median of five more reads in that process. "
-        "*Peak* is how far the first read raised the process's resident-set high-water mark (VmHWM, "
-        "reset just before it).\n\n"
-     << "| file | MB | ours cold ms | ours warm ms | ours warm MB/s | VTK cold ms | VTK warm ms | VTK warm MB/s "
-        "| speed-up cold | speed-up warm | ours peak MB | ours peak / file | VTK peak MB |\n"
-     << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+     << "| " << batch.Buildings << " | " << Fixed(batch.Kept) << " | " << Fixed(batch.Remade)
+     << " | " << Fixed(batch.Remade / batch.Kept, 2) << " |\n";
+  md
+    << "\n## Reader: vtkCityGMLBuildingReader against VTK's vtkCityGMLReader (LOD 2)\n\n"
+    << "Each measurement runs in a fresh process: *cold* is its first read (includes first-use "
+       "costs "
+       "such as page faults in the libraries), *warm* the median of five more reads in that "
+       "process. "
+       "*Peak* is how far the first read raised the process's resident-set high-water mark (VmHWM, "
+       "reset just before it).\n\n"
+    << "| file | MB | ours cold ms | ours warm ms | ours warm MB/s | VTK cold ms | VTK warm ms | "
+       "VTK warm MB/s "
+       "| speed-up cold | speed-up warm | ours peak MB | ours peak / file | VTK peak MB |\n"
+    << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const ReaderRow& r : readers)
   {
     const double ourPeak = r.Ours.PeakKB / 1024.0, vtkPeak = r.Vtk.PeakKB / 1024.0;
     md << "| " << r.File << " | " << Fixed(r.MB, 3) << " | " << Fixed(r.Ours.Ms, 2) << " | "
        << Fixed(r.Ours.WarmMs, 2) << " | " << Fixed(r.MB / (r.Ours.WarmMs / 1000)) << " | "
-       << (r.Vtk.Ok ? Fixed(r.Vtk.Ms, 2) : "failed (no 3.0)") << " | " << (r.Vtk.Ok ? Fixed(r.Vtk.WarmMs, 2) : "-")
-       << " | " << (r.Vtk.Ok ? Fixed(r.MB / (r.Vtk.WarmMs / 1000)) : "-") << " | "
+       << (r.Vtk.Ok ? Fixed(r.Vtk.Ms, 2) : "failed (no 3.0)") << " | "
+       << (r.Vtk.Ok ? Fixed(r.Vtk.WarmMs, 2) : "-") << " | "
+       << (r.Vtk.Ok ? Fixed(r.MB / (r.Vtk.WarmMs / 1000)) : "-") << " | "
        << (r.Vtk.Ok ? Fixed(r.Vtk.Ms / r.Ours.Ms, 1) : "-") << " | "
-       << (r.Vtk.Ok ? Fixed(r.Vtk.WarmMs / r.Ours.WarmMs, 1) : "-") << " | " << Fixed(ourPeak) << " | "
-       << Fixed(ourPeak / r.MB, 1) << " | " << (r.Vtk.Ok ? Fixed(vtkPeak) : "-") << " |\n";
+       << (r.Vtk.Ok ? Fixed(r.Vtk.WarmMs / r.Ours.WarmMs, 1) : "-") << " | " << Fixed(ourPeak)
+       << " | " << Fixed(ourPeak / r.MB, 1) << " | " << (r.Vtk.Ok ? Fixed(vtkPeak) : "-") << " |\n";
   }
   // Goal check, from the rows above: how many of the rows it applies to
   // meet it.
-  urbanlens::Goal stockGoal, stockNoAAGoal, flatGoal, singleGoal, readerGoal, memoryGoal, firstGoal, firstBigGoal;
+  urbanlens::Goal stockGoal, stockNoAAGoal, flatGoal, singleGoal, readerGoal, memoryGoal, firstGoal,
+    firstBigGoal;
   for (const std::vector<Row>* rows : { &table1, &scaling })
     for (const Row& r : *rows)
     {
@@ -1076,15 +1145,22 @@ int RunBench(const BenchOptions& options, const std::string& self)
     bigGoal.Add(r.MB / (r.Ours.WarmMs / 1000) >= 50 && r.Ours.PeakKB / 1024.0 / r.MB <= 3);
   }
   md << "\n## Goals (issue 4)\n\n| goal | verdict |\n|---|---|\n"
-     << "| stock/ours >= 5 at >= 40 cameras, stock with VTK's defaults | " << stockGoal.Verdict() << " |\n"
+     << "| stock/ours >= 5 at >= 40 cameras, stock with VTK's defaults | " << stockGoal.Verdict()
+     << " |\n"
      << "| the same against stock without multisampling | " << stockNoAAGoal.Verdict() << " |\n"
-     << "| first frame (files written) faster than stock VTK's first panorama, every row | " << firstGoal.Verdict() << " |\n"
-     << "| the same >= 3x at >= 40 cameras and >= 4 MP (issue 13) | " << firstBigGoal.Verdict() << " |\n"
+     << "| first frame (files written) faster than stock VTK's first panorama, every row | "
+     << firstGoal.Verdict() << " |\n"
+     << "| the same >= 3x at >= 40 cameras and >= 4 MP (issue 13) | " << firstBigGoal.Verdict()
+     << " |\n"
      << "| ours/1-camera <= 1.3: flat in the number of cameras | " << flatGoal.Verdict() << " |\n"
-     << "| ours/single <= 1.3 against stock VTK's 8-bit single render | " << singleGoal.Verdict() << " |\n"
-     << "| reader >= 2x VTK's warm throughput (files VTK reads) | " << readerGoal.Verdict() << " |\n"
-     << "| reader peak memory <= 5x the file size (files over 0.5 MB) | " << memoryGoal.Verdict() << " |\n"
-     << "| reader >= 50 MB/s and peak <= 3x the file on the >= 200 MB file (issue 12) | " << bigGoal.Verdict() << " |\n";
+     << "| ours/single <= 1.3 against stock VTK's 8-bit single render | " << singleGoal.Verdict()
+     << " |\n"
+     << "| reader >= 2x VTK's warm throughput (files VTK reads) | " << readerGoal.Verdict()
+     << " |\n"
+     << "| reader peak memory <= 5x the file size (files over 0.5 MB) | " << memoryGoal.Verdict()
+     << " |\n"
+     << "| reader >= 50 MB/s and peak <= 3x the file on the >= 200 MB file (issue 12) | "
+     << bigGoal.Verdict() << " |\n";
 
   CityBenchMarkdown(md, cityRows, cityWeights);
 
@@ -1125,10 +1201,11 @@ int RunBench(const BenchOptions& options, const std::string& self)
           .Value("scene_build_every_triangle_ms", r.BuildBrute);
         w.BeginObject("exr_by_compression");
         for (int c = vtkGBufferEXRWriter::NoCompression; c <= vtkGBufferEXRWriter::PIZ; ++c)
-          w.BeginObject(vtkGBufferEXRWriter::GetCompressionName(c)).Value("ms", r.ExrMs[c]).Value("mb", r.ExrMB[c]).EndObject();
-        w.EndObject()
-          .Value("one_camera_synthesis_ms", r.OneCameraSynthesis)
-          .EndObject();
+          w.BeginObject(vtkGBufferEXRWriter::GetCompressionName(c))
+            .Value("ms", r.ExrMs[c])
+            .Value("mb", r.ExrMB[c])
+            .EndObject();
+        w.EndObject().Value("one_camera_synthesis_ms", r.OneCameraSynthesis).EndObject();
       }
     if (batch.Buildings > 0)
       w.BeginObject()
@@ -1167,8 +1244,10 @@ Command AddBenchCommand(CLI::App& cli)
     "reader against VTK's vtkCityGMLReader. Data from the source tree's Data/\n"
     "(or $URBANLENS_DATA). See Documentation/benchmarks.md.");
   app->add_flag("--quick", options->Quick, "one size per model");
-  app->add_option("--repeat", options->Repeat, "repetitions per measurement (default 9)")->type_name("N");
-  app->add_option("--only", options->Only, "only the rows whose model or file name contains TEXT")->type_name("TEXT");
+  app->add_option("--repeat", options->Repeat, "repetitions per measurement (default 9)")
+    ->type_name("N");
+  app->add_option("--only", options->Only, "only the rows whose model or file name contains TEXT")
+    ->type_name("TEXT");
   app->add_flag("--ours-only", options->OursOnly, "leave out the stock VTK comparisons");
   app->add_flag("--json", options->Json, "the tables as JSON on stdout");
   app->add_option("--markdown", options->Markdown, "the tables as Markdown")->type_name("FILE");

@@ -4,9 +4,9 @@
 #include "CityLoader.h"
 #include "CommandLine.h"
 #include "Commands.h"
-#include "Ranks.h"
 #include "JsonWriter.h"
 #include "OutputFiles.h"
+#include "Ranks.h"
 #include "TempFiles.h"
 
 #include "vtkCityGMLBuildingReader.h"
@@ -36,8 +36,10 @@
 namespace
 {
 const char* Usage =
-  "usage: urbanlens city FILE --focus ID [--focus ID ...] [--focus-point X,Y[,Z]] [--landmark ID ...] "
-  "[--landmarks FILE.json] [--metric 3d|ground|cityblock|rank] [--zones D0,D1,D2] [--rank-zones N0,N1,N2] "
+  "usage: urbanlens city FILE --focus ID [--focus ID ...] [--focus-point X,Y[,Z]] [--landmark ID "
+  "...] "
+  "[--landmarks FILE.json] [--metric 3d|ground|cityblock|rank] [--zones D0,D1,D2] [--rank-zones "
+  "N0,N1,N2] "
   "[--composition point|building] [--multi-focus nearest|inverse] [--size WxH] "
   "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--no-lines] [--feature-angle DEG] [--lod N] "
   "[--crs EPSG:N] -o OUT.png [--json] [--keep-going]";
@@ -49,7 +51,8 @@ double Ms(Clock::time_point a, Clock::time_point b)
 }
 
 // "a,b,c" into finite numbers; count 2 or 3 where `optionalThird`.
-bool ParseList(const std::string& text, std::vector<double>& values, std::size_t count, bool optionalThird = false)
+bool ParseList(const std::string& text, std::vector<double>& values, std::size_t count,
+  bool optionalThird = false)
 {
   values.clear();
   std::stringstream in(text);
@@ -73,8 +76,8 @@ int Fail(const std::string& message, int code)
 
 struct CityOptions
 {
-  std::string File, Output, LandmarkFile, Metric, Zones, RankZones, Composition, MultiFocus, Size, View,
-    FeatureAngle;
+  std::string File, Output, LandmarkFile, Metric, Zones, RankZones, Composition, MultiFocus, Size,
+    View, FeatureAngle;
   std::vector<std::string> Focus, FocusPoints, Landmarks;
   bool Json = false, KeepGoing = false, ZoneView = false, NoLines = false;
   ReaderOptions Reader;
@@ -116,7 +119,8 @@ int RunCity(CityOptions& options)
   if (const std::string& v = options.Zones; !v.empty())
   {
     if (!ParseList(v, zones, 3) || !(zones[0] >= 0 && zones[0] < zones[1] && zones[1] < zones[2]))
-      return Fail("--zones needs D0,D1,D2 in metres with 0 <= D0 < D1 < D2, not '" + v + "'", ExitUsage);
+      return Fail(
+        "--zones needs D0,D1,D2 in metres with 0 <= D0 < D1 < D2, not '" + v + "'", ExitUsage);
   }
   if (const std::string& v = options.RankZones; !v.empty())
   {
@@ -124,7 +128,10 @@ int RunCity(CityOptions& options)
       rankZones[0] > 1e6 || rankZones[1] > 1e6 || rankZones[2] > 1e6 ||
       rankZones[0] != std::floor(rankZones[0]) || rankZones[1] != std::floor(rankZones[1]) ||
       rankZones[2] != std::floor(rankZones[2]))
-      return Fail("--rank-zones needs N0,N1,N2, whole numbers of buildings from 1 to 1000000, not '" + v + "'", ExitUsage);
+      return Fail(
+        "--rank-zones needs N0,N1,N2, whole numbers of buildings from 1 to 1000000, not '" + v +
+          "'",
+        ExitUsage);
   }
   if (const std::string& v = options.Composition; !v.empty())
   {
@@ -136,14 +143,15 @@ int RunCity(CityOptions& options)
   {
     if (v != "nearest" && v != "inverse")
       return Fail("--multi-focus is nearest or inverse, not '" + v + "'", ExitUsage);
-    multiFocus = v == "nearest" ? vtkFocusStyleWeights::NearestFocus : vtkFocusStyleWeights::InverseDistance;
+    multiFocus =
+      v == "nearest" ? vtkFocusStyleWeights::NearestFocus : vtkFocusStyleWeights::InverseDistance;
   }
   if (const std::string& v = options.Size; !v.empty())
   {
     int w = 0, h = 0;
     char x = 0, rest = 0;
-    if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 16 || h < 16 || w > 8192 ||
-      h > 8192)
+    if (std::sscanf(v.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 16 ||
+      h < 16 || w > 8192 || h > 8192)
       return Fail("--size needs WxH, 16 to 8192 pixels each, not '" + v + "'", ExitUsage);
     width = w;
     height = h;
@@ -152,7 +160,8 @@ int RunCity(CityOptions& options)
   {
     if (!ParseList(v, view, 3) || view[1] < -90 || view[1] > 90)
       return Fail("--view needs AZIMUTH,ELEVATION,DISTANCE (degrees, degrees in -90..90, metres; "
-                  "distance 0 fits the city), not '" + v + "'",
+                  "distance 0 fits the city), not '" +
+          v + "'",
         ExitUsage);
   }
   if (const std::string& v = options.FeatureAngle; !v.empty())
@@ -163,18 +172,23 @@ int RunCity(CityOptions& options)
       return Fail("--feature-angle needs degrees in 0..180, not '" + v + "'", ExitUsage);
   }
   if (file.empty() || out.empty())
-    return Fail(std::string(file.empty() ? "no input file" : "no output (-o OUT.png)") + "\n" + Usage, ExitUsage);
+    return Fail(
+      std::string(file.empty() ? "no input file" : "no output (-o OUT.png)") + "\n" + Usage,
+      ExitUsage);
   if (focus.empty() && focusPoints.empty())
     return Fail("no focus: give --focus ID or --focus-point X,Y[,Z]", ExitUsage);
-  if (focus.size() + focusPoints.size() > static_cast<std::size_t>(vtkFocusStyleWeights::MaximumFocusPoints))
-    return Fail("at most " + std::to_string(vtkFocusStyleWeights::MaximumFocusPoints) + " foci", ExitUsage);
+  if (focus.size() + focusPoints.size() >
+    static_cast<std::size_t>(vtkFocusStyleWeights::MaximumFocusPoints))
+    return Fail(
+      "at most " + std::to_string(vtkFocusStyleWeights::MaximumFocusPoints) + " foci", ExitUsage);
   if (vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(out)) != ".png")
     return Fail(out + ": the city view is written as PNG (give OUT.png)", ExitUsage);
 
   const auto start = Clock::now();
   // Landmarks: --landmark ids, --landmarks FILE, and FILE.landmarks.json beside the data.
   const std::string besideData = file + ".landmarks.json";
-  for (const std::string& path : { landmarkFile, vtksys::SystemTools::FileExists(besideData, true) ? besideData : "" })
+  for (const std::string& path :
+    { landmarkFile, vtksys::SystemTools::FileExists(besideData, true) ? besideData : "" })
   {
     if (path.empty())
       continue;
@@ -208,8 +222,9 @@ int RunCity(CityOptions& options)
   for (const auto* list : { &focus, &landmarks })
     for (const std::string& id : *list)
       if (!ids || ids->LookupValue(id) < 0)
-        return Fail(file + ": no building with gml:id '" + id + "' (" + std::string(list == &focus ? "--focus" : "landmark") +
-            "); the file has " + std::to_string(ids ? ids->GetNumberOfValues() : 0) + " buildings, e.g. " +
+        return Fail(file + ": no building with gml:id '" + id + "' (" +
+            std::string(list == &focus ? "--focus" : "landmark") + "); the file has " +
+            std::to_string(ids ? ids->GetNumberOfValues() : 0) + " buildings, e.g. " +
             (ids && ids->GetNumberOfValues() ? ids->GetValue(0) : std::string("none")),
           ExitUsage);
 
@@ -223,7 +238,8 @@ int RunCity(CityOptions& options)
       return Fail(file + ": --focus-point needs a projected CRS (this file's local frame is '" +
           frame->GetValue(0) + "'); use --focus ID",
         ExitUsage);
-    localFocus.push_back({ p[0] - origin[0], p[1] - origin[1], p.size() > 2 ? p[2] - origin[2] : 0.0 });
+    localFocus.push_back(
+      { p[0] - origin[0], p[1] - origin[1], p.size() > 2 ? p[2] - origin[2] : 0.0 });
   }
 
   vtkNew<vtkCityView> cityView;
@@ -239,7 +255,8 @@ int RunCity(CityOptions& options)
       w->AddLandmark(id);
     w->SetMetric(metric);
     w->SetZones(zones.data());
-    w->SetRankZones(static_cast<int>(rankZones[0]), static_cast<int>(rankZones[1]), static_cast<int>(rankZones[2]));
+    w->SetRankZones(static_cast<int>(rankZones[0]), static_cast<int>(rankZones[1]),
+      static_cast<int>(rankZones[2]));
     w->SetComposition(composition);
     w->SetMultiFocus(multiFocus);
   };
@@ -305,16 +322,19 @@ int RunCity(CityOptions& options)
   if (json)
   {
     vtkPolyData* weighted = weights->GetOutput();
-    auto* counts = vtkIntArray::SafeDownCast(weighted->GetFieldData()->GetArray("ZoneBuildingCounts"));
+    auto* counts =
+      vtkIntArray::SafeDownCast(weighted->GetFieldData()->GetArray("ZoneBuildingCounts"));
     JsonWriter w(std::cout);
     w.BeginObject();
     w.Value("file", file).Value("output", out);
     w.Value("buildings", static_cast<long long>(ids ? ids->GetNumberOfValues() : 0));
     w.Value("triangles", static_cast<long long>(city->GetNumberOfPolys()));
-    w.Value("crease_lines", static_cast<long long>(cityView->GetCreaseLines()->GetOutput()->GetNumberOfLines()));
+    w.Value("crease_lines",
+      static_cast<long long>(cityView->GetCreaseLines()->GetOutput()->GetNumberOfLines()));
     w.Value("metric", vtkFocusStyleWeights::GetMetricName(metric));
     w.Value("composition", composition == vtkFocusStyleWeights::PerPoint ? "point" : "building");
-    w.Value("multi_focus", multiFocus == vtkFocusStyleWeights::NearestFocus ? "nearest" : "inverse");
+    w.Value(
+      "multi_focus", multiFocus == vtkFocusStyleWeights::NearestFocus ? "nearest" : "inverse");
     w.Array("zones", weights->GetEffectiveZones(), 3);
     w.BeginObject("focus");
     w.BeginArray("ids");
@@ -363,27 +383,43 @@ Command AddCityCommand(CLI::App& cli)
     "FILE.landmarks.json beside the data, or a generic attribute \"landmark\").\n"
     "See Documentation/cityview.md.");
   // Lists given as --focus A --focus B: each occurrence adds.
-  auto each = [](CLI::Option* option) { option->multi_option_policy(CLI::MultiOptionPolicy::TakeAll); };
+  auto each = [](CLI::Option* option) {
+    option->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  };
   app->add_option("FILE", options->File, "CityGML or CityJSON model");
   app->add_option("-o,--output", options->Output, "the picture")->type_name("OUT.png");
-  each(app->add_option("--focus", options->Focus, "a focus building (gml:id), repeatable")->type_name("ID"));
-  each(app->add_option("--focus-point", options->FocusPoints, "a focus point in the file's CRS, repeatable")
+  each(app->add_option("--focus", options->Focus, "a focus building (gml:id), repeatable")
+         ->type_name("ID"));
+  each(app
+         ->add_option(
+           "--focus-point", options->FocusPoints, "a focus point in the file's CRS, repeatable")
          ->type_name("X,Y[,Z]"));
-  each(app->add_option("--landmark", options->Landmarks, "a landmark building (gml:id), repeatable")->type_name("ID"));
-  app->add_option("--landmarks", options->LandmarkFile, "landmark ids as a JSON list")->type_name("FILE.json");
-  app->add_option("--metric", options->Metric, "distance metric (default ground)")->type_name("3d|ground|cityblock|rank");
-  app->add_option("--zones", options->Zones, "zone distances in metres (default 30,90,200)")->type_name("D0,D1,D2");
-  app->add_option("--rank-zones", options->RankZones, "buildings per zone for the rank metric (default 3,10,30)")
+  each(app->add_option("--landmark", options->Landmarks, "a landmark building (gml:id), repeatable")
+         ->type_name("ID"));
+  app->add_option("--landmarks", options->LandmarkFile, "landmark ids as a JSON list")
+    ->type_name("FILE.json");
+  app->add_option("--metric", options->Metric, "distance metric (default ground)")
+    ->type_name("3d|ground|cityblock|rank");
+  app->add_option("--zones", options->Zones, "zone distances in metres (default 30,90,200)")
+    ->type_name("D0,D1,D2");
+  app
+    ->add_option("--rank-zones", options->RankZones,
+      "buildings per zone for the rank metric (default 3,10,30)")
     ->type_name("N0,N1,N2");
-  app->add_option("--composition", options->Composition, "style weights per point or per building (default point)")
+  app
+    ->add_option("--composition", options->Composition,
+      "style weights per point or per building (default point)")
     ->type_name("point|building");
-  app->add_option("--multi-focus", options->MultiFocus, "how several foci combine (default nearest)")
+  app
+    ->add_option("--multi-focus", options->MultiFocus, "how several foci combine (default nearest)")
     ->type_name("nearest|inverse");
   app->add_option("--size", options->Size, "picture size (default 1280x960)")->type_name("WxH");
-  app->add_option("--view", options->View, "camera (default: fitted)")->type_name("AZIMUTH,ELEVATION,DISTANCE");
+  app->add_option("--view", options->View, "camera (default: fitted)")
+    ->type_name("AZIMUTH,ELEVATION,DISTANCE");
   app->add_flag("--zone-view", options->ZoneView, "colour the zones instead of the styles");
   app->add_flag("--no-lines", options->NoLines, "no crease lines");
-  app->add_option("--feature-angle", options->FeatureAngle, "crease angle in degrees (default 30)")->type_name("DEG");
+  app->add_option("--feature-angle", options->FeatureAngle, "crease angle in degrees (default 30)")
+    ->type_name("DEG");
   app->add_flag("--json", options->Json, "a JSON report on stdout");
   app->add_flag("--keep-going", options->KeepGoing, "render the valid rest of a file with errors");
   AddReaderOptions(*app, options->Reader);

@@ -4,8 +4,8 @@
 #include "CityLoader.h"
 #include "CommandLine.h"
 #include "Commands.h"
-#include "Ranks.h"
 #include "OutputFiles.h"
+#include "Ranks.h"
 #include "TempFiles.h"
 
 #include "vtkBuildingPartitioner.h"
@@ -42,7 +42,8 @@ vtkSmartPointer<vtkMultiBlockDataSet> BlocksOf(vtkPartitionedDataSetCollection* 
   {
     blocks->SetBlock(b, buildings->GetPartition(b, 0));
     if (buildings->HasMetaData(b) && buildings->GetMetaData(b)->Has(vtkCompositeDataSet::NAME()))
-      blocks->GetMetaData(b)->Set(vtkCompositeDataSet::NAME(), buildings->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()));
+      blocks->GetMetaData(b)->Set(
+        vtkCompositeDataSet::NAME(), buildings->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()));
   }
   return blocks;
 }
@@ -76,7 +77,8 @@ int RunExport(ExportOptions& options)
   if (polygons->GetNumberOfCells() == 0)
   {
     std::cerr << "urbanlens: error: " << options.File << ": "
-              << (options.Building.empty() ? "has no building polygons" : "no building '" + options.Building + "'")
+              << (options.Building.empty() ? "has no building polygons"
+                                           : "no building '" + options.Building + "'")
               << "\n";
     return ExitBadInput;
   }
@@ -120,7 +122,8 @@ int RunExport(ExportOptions& options)
   progress.EndLine();
   std::cout << polygons->GetNumberOfCells() << " polygons";
   if (format != ".vtp")
-    std::cout << " in " << partitioner->GetOutput()->GetNumberOfPartitionedDataSets() << " buildings";
+    std::cout << " in " << partitioner->GetOutput()->GetNumberOfPartitionedDataSets()
+              << " buildings";
   std::cout << " -> " << options.Output << "\n";
   return ExitOk;
 }

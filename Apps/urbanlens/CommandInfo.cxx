@@ -3,8 +3,8 @@
 #include "CityLoader.h"
 #include "CommandLine.h"
 #include "Commands.h"
-#include "Ranks.h"
 #include "JsonWriter.h"
+#include "Ranks.h"
 
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkDataArray.h"
@@ -14,8 +14,8 @@
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
 #include "vtkNew.h"
-#include "vtkSmartPointer.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUrbanLensCRS.h"
@@ -36,8 +36,9 @@ std::string FieldString(vtkFieldData* fd, const char* name)
   return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
 }
 
-const char* Usage = "usage: urbanlens info FILE [--building ID] [--facades] [--json] [--keep-going] "
-                    "[--lod 0-4] [--crs EPSG:N] [--generalize M [--max-size PIXELS]]";
+const char* Usage =
+  "usage: urbanlens info FILE [--building ID] [--facades] [--json] [--keep-going] "
+  "[--lod 0-4] [--crs EPSG:N] [--generalize M [--max-size PIXELS]]";
 
 // The camera path of a building's panorama (rows layout): cameras with and
 // without generalizing, and the pixels a metre at that size.
@@ -79,7 +80,10 @@ void WriteAttributes(JsonWriter& w, vtkFieldData* fd, vtkIdType building)
   for (vtkIdType i = 0; index && name && value && i < index->GetNumberOfValues(); ++i)
   {
     if (index->GetValue(i) == building)
-      w.BeginObject().Value("name", name->GetValue(i)).Value("value", value->GetValue(i)).EndObject();
+      w.BeginObject()
+        .Value("name", name->GetValue(i))
+        .Value("value", value->GetValue(i))
+        .EndObject();
   }
   w.EndArray();
 }
@@ -173,9 +177,11 @@ int RunInfo(InfoOptions& options)
       (tolerance ? x >= 0 && x <= 1000 : x >= 1 && x <= 1e6 && x == std::floor(x));
     if (!good)
     {
-      std::cerr << "urbanlens: error: " << (tolerance ? "--generalize" : "--max-size") << " must be "
-                << (tolerance ? "a tolerance from 0 to 1000 m" : "a positive whole number of pixels") << ", not '"
-                << *given << "'\n";
+      std::cerr << "urbanlens: error: " << (tolerance ? "--generalize" : "--max-size")
+                << " must be "
+                << (tolerance ? "a tolerance from 0 to 1000 m"
+                              : "a positive whole number of pixels")
+                << ", not '" << *given << "'\n";
       return ExitUsage;
     }
     (tolerance ? generalize : maxSize) = x;
@@ -320,8 +326,8 @@ int RunInfo(InfoOptions& options)
     if (rig && col("Facades")->GetVariantValue(b).ToInt() > 0)
     {
       const CameraPath path = CameraPathOf(rig, static_cast<int>(b));
-      std::cout << std::setw(9) << path.After << " (" << std::setw(6) << path.Before << ")" << std::setw(7)
-                << path.PixelsPerMetre;
+      std::cout << std::setw(9) << path.After << " (" << std::setw(6) << path.Before << ")"
+                << std::setw(7) << path.PixelsPerMetre;
     }
     std::cout << "\n";
   }
@@ -339,10 +345,14 @@ Command AddInfoCommand(CLI::App& cli)
   app->add_option("FILE", options->File, "CityGML or CityJSON model");
   app->add_option("--building", options->Building, "only this building (gml:id)")->type_name("ID");
   app->add_flag("--facades", options->Facades, "add the facade table of each building");
-  app->add_option("--generalize", options->Generalize,
-    "per building, the panorama's cameras before/after generalizing with this tolerance and its pixels per metre")
+  app
+    ->add_option("--generalize", options->Generalize,
+      "per building, the panorama's cameras before/after generalizing with this tolerance and its "
+      "pixels per metre")
     ->type_name("M");
-  app->add_option("--max-size", options->MaxSize, "the panorama size for --generalize (default 2048)")
+  app
+    ->add_option(
+      "--max-size", options->MaxSize, "the panorama size for --generalize (default 2048)")
     ->type_name("PIXELS");
   app->add_flag("--json", options->Json, "one JSON document on stdout");
   app->add_flag("--keep-going", options->KeepGoing, "report the valid rest of a file with errors");

@@ -30,6 +30,7 @@ void AddProgressOption(CLI::App& command, std::string& mode);
  * The values of the reader options and of --progress checked (one error
  * line and false for a bad one), the Lod set and the progress mode returned.
  */
-bool CheckReaderAndProgress(ReaderOptions& reader, const std::string& progressText, Progress::Mode& mode);
+bool CheckReaderAndProgress(
+  ReaderOptions& reader, const std::string& progressText, Progress::Mode& mode);
 
 #endif

@@ -6,62 +6,64 @@
 #include "CityLoader.h"
 #include "CommandLine.h"
 #include "Commands.h"
-#include "Ranks.h"
 #include "JsonWriter.h"
 #include "OutputFiles.h"
+#include "Ranks.h"
 #include "TempFiles.h"
 
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkDoubleArray.h"
 #include "vtkFacadeExtractor.h"
+#include "vtkFacadeRasters.h"
 #include "vtkFieldData.h"
 #include "vtkGBufferEXRWriter.h"
-#include "vtkPanoramaTileWriter.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
+#include "vtkMCOPCameraTable.h"
 #include "vtkMCOPPanorama.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPanoramaLayoutMarks.h"
-#include "vtkXMLImageDataWriter.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
-#include "vtkMCOPCameraTable.h"
+#include "vtkPanoramaTileWriter.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
+#include "vtkThematicColorMap.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUrbanLensFileSet.h"
 #include "vtkUrbanLensImageReader.h"
-#include "vtkUnsignedCharArray.h"
-#include "vtkFacadeRasters.h"
-#include "vtkThematicColorMap.h"
+#include "vtkXMLImageDataWriter.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
-#include <sstream>
-#include <cerrno>
 #include <cstring>
 #include <fcntl.h>
-#include <algorithm>
+#include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
 
 namespace
 {
-const char* Usage = "usage: urbanlens panorama FILE [--building ID | --all] [-o OUT.png|DIR] "
-                    "[--gbuffer OUT.exr|DIR] [--exr-layers color,position,normal,depth,camera|all] "
-                    "[--exr-compression none|rle|zips|zip|piz] [--max-size PIXELS] [--layout rows|strip] [--aspect RATIO] "
-                    "[--facade-numbers] [--generalize M] [--near M] [--far M] [--thematic INDEX.json | "
-                    "--thematic-array NAME | --panorama-raster FILE] [--colormap NAME] [--range MIN MAX] "
-                    "[--style none|edges|xdog] [--edge-depth M] [--edge-angle DEG] [--no-surface-edges] [--xdog-sigma PX] "
-                    "[--xdog-k K] [--xdog-p P] [--xdog-epsilon E] [--xdog-phi PHI] [--xdog-color MIX] [--json] "
-                    "[--keep-going]";
+const char* Usage =
+  "usage: urbanlens panorama FILE [--building ID | --all] [-o OUT.png|DIR] "
+  "[--gbuffer OUT.exr|DIR] [--exr-layers color,position,normal,depth,camera|all] "
+  "[--exr-compression none|rle|zips|zip|piz] [--max-size PIXELS] [--layout rows|strip] [--aspect "
+  "RATIO] "
+  "[--facade-numbers] [--generalize M] [--near M] [--far M] [--thematic INDEX.json | "
+  "--thematic-array NAME | --panorama-raster FILE] [--colormap NAME] [--range MIN MAX] "
+  "[--style none|edges|xdog] [--edge-depth M] [--edge-angle DEG] [--no-surface-edges] "
+  "[--xdog-sigma PX] "
+  "[--xdog-k K] [--xdog-p P] [--xdog-epsilon E] [--xdog-phi PHI] [--xdog-color MIX] [--json] "
+  "[--keep-going]";
 
 bool ParseNumber(const std::string& text, double& value)
 {
@@ -101,7 +103,8 @@ std::string Sanitize(const std::string& id)
 {
   std::string s;
   for (char c : id)
-    s += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+    s +=
+      (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
   return s.empty() ? std::string("building") : s;
 }
 
@@ -113,7 +116,8 @@ bool IsDirectory(const std::string& path)
 
 // Output names of --all: a building's sanitised id, made unique with _2,
 // _3, ... when ids repeat or differ only in characters a file name drops.
-std::vector<std::string> UniqueNames(const std::vector<std::string>& ids, std::vector<std::string>& warnings)
+std::vector<std::string> UniqueNames(
+  const std::vector<std::string>& ids, std::vector<std::string>& warnings)
 {
   std::vector<std::string> names;
   std::set<std::string> used;
@@ -124,8 +128,8 @@ std::vector<std::string> UniqueNames(const std::vector<std::string>& ids, std::v
     for (int k = 2; used.count(name); ++k)
       name = base + "_" + std::to_string(k);
     if (name != base)
-      warnings.push_back("building '" + id + "' has the output name of an earlier building; written as '" + name +
-        "'");
+      warnings.push_back("building '" + id +
+        "' has the output name of an earlier building; written as '" + name + "'");
     used.insert(name);
     names.push_back(name);
   }
@@ -167,8 +171,13 @@ void WriteLayout(JsonWriter& w, vtkTable* rig)
   {
     int row[6];
     rows->GetTypedTuple(r, row);
-    w.BeginObject().Value("ring", row[0]).Value("kind", row[1] < 0 ? "strip" : RingKindName(row[1]));
-    w.Value("y0", row[2]).Value("y1", row[3]).Value("first_camera", row[4]).Value("last_camera", row[5]);
+    w.BeginObject()
+      .Value("ring", row[0])
+      .Value("kind", row[1] < 0 ? "strip" : RingKindName(row[1]));
+    w.Value("y0", row[2])
+      .Value("y1", row[3])
+      .Value("first_camera", row[4])
+      .Value("last_camera", row[5]);
     w.EndObject();
   }
   w.EndArray();
@@ -181,7 +190,8 @@ void WriteLayout(JsonWriter& w, vtkTable* rig)
   std::vector<Ring> rings;
   for (const vtkMCOPCameraTable::Camera& c : cameras)
   {
-    auto it = std::find_if(rings.begin(), rings.end(), [&c](const Ring& g) { return g.Index == c.Ring; });
+    auto it =
+      std::find_if(rings.begin(), rings.end(), [&c](const Ring& g) { return g.Index == c.Ring; });
     if (it == rings.end())
     {
       auto* kinds = vtkIntArray::SafeDownCast(fd->GetArray("RingKinds"));
@@ -209,7 +219,10 @@ void WriteLayout(JsonWriter& w, vtkTable* rig)
   w.BeginArray("camera_places");
   for (const vtkMCOPCameraTable::Camera& c : cameras)
   {
-    w.BeginObject().Value("facade", c.FacadeIndex).Value("facades", c.FacadeCount).Value("ring", c.Ring);
+    w.BeginObject()
+      .Value("facade", c.FacadeIndex)
+      .Value("facades", c.FacadeCount)
+      .Value("ring", c.Ring);
     w.Value("row", c.LayoutRow).Value("x0", c.ViewportX0).Value("y0", c.ViewportY0);
     w.Value("x1", c.ViewportX1).Value("y1", c.ViewportY1);
     w.EndObject();
@@ -222,8 +235,8 @@ void WriteLayout(JsonWriter& w, vtkTable* rig)
 bool WriteBatchIndex(const std::string& path, const std::string& file, int ranks,
   const std::vector<std::string>& entries, std::string& error)
 {
-  std::string document =
-    "{\"file\": " + JsonWriter::Escape(file) + ", \"ranks\": " + std::to_string(ranks) + ", \"buildings\": [";
+  std::string document = "{\"file\": " + JsonWriter::Escape(file) +
+    ", \"ranks\": " + std::to_string(ranks) + ", \"buildings\": [";
   for (std::size_t k = 0; k < entries.size(); ++k)
     document += (k ? ",\n  " : "\n  ") + entries[k];
   document += "\n]}\n";
@@ -246,8 +259,8 @@ struct PanoramaOptions
 // panorama for one tile after another and streams them into the PNG and a
 // tiled OpenEXR (both or neither); each tile comes with its part of the
 // façade marks. Returns the tiles written, 0 after an error.
-int WriteTiled(vtkMCOPPanorama& panorama, LoadedCity& city, const std::string& picture, const std::string& exr,
-  int exrLayers, int exrCompression, const int tileSize[2])
+int WriteTiled(vtkMCOPPanorama& panorama, LoadedCity& city, const std::string& picture,
+  const std::string& exr, int exrLayers, int exrCompression, const int tileSize[2])
 {
   vtkNew<vtkPanoramaTileWriter> writer;
   writer->SetInputConnection(panorama.GetOutputPort());
@@ -268,7 +281,8 @@ int WriteTiled(vtkMCOPPanorama& panorama, LoadedCity& city, const std::string& p
 
 int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
 {
-  std::string file = options.File, building = options.Building, out = options.Output, gbuffer = options.GBuffer;
+  std::string file = options.File, building = options.Building, out = options.Output,
+              gbuffer = options.GBuffer;
   const std::string thematic = options.Thematic, thematicArray = options.ThematicArray,
                     panoramaRaster = options.PanoramaRaster, colormap = options.Colormap;
   double rangeMin = 0.0, rangeMax = 1.0;
@@ -277,7 +291,8 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   unsigned char probe[1024];
   if (!vtkThematicColorMap::GetTable(colormap, probe))
   {
-    std::cerr << "urbanlens: error: unknown colour map '" << colormap << "' (viridis, inferno, plasma, cividis, coolwarm, grey)\n";
+    std::cerr << "urbanlens: error: unknown colour map '" << colormap
+              << "' (viridis, inferno, plasma, cividis, coolwarm, grey)\n";
     return ExitUsage;
   }
   int layout = vtkMCOPCameraRig::Rows, exrLayers = vtkGBufferEXRWriter::AllLayers,
@@ -286,31 +301,36 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   const bool facadeNumbers = options.FacadeNumbers;
   if (options.Layout != "rows" && options.Layout != "strip")
   {
-    std::cerr << "urbanlens: error: --layout must be 'rows' or 'strip', not '" << options.Layout << "'\n";
+    std::cerr << "urbanlens: error: --layout must be 'rows' or 'strip', not '" << options.Layout
+              << "'\n";
     return ExitUsage;
   }
   layout = options.Layout == "rows" ? vtkMCOPCameraRig::Rows : vtkMCOPCameraRig::Strip;
-  if (!options.Aspect.empty() && (!ParseNumber(options.Aspect, aspect) || aspect < 0.1 || aspect > 100))
+  if (!options.Aspect.empty() &&
+    (!ParseNumber(options.Aspect, aspect) || aspect < 0.1 || aspect > 100))
   {
-    std::cerr << "urbanlens: error: --aspect must be a width : height ratio from 0.1 to 100, not '" << options.Aspect
-              << "'\n";
+    std::cerr << "urbanlens: error: --aspect must be a width : height ratio from 0.1 to 100, not '"
+              << options.Aspect << "'\n";
     return ExitUsage;
   }
   if (!options.Generalize.empty() &&
     (!ParseNumber(options.Generalize, generalize) || generalize < 0 || generalize > 1000))
   {
-    std::cerr << "urbanlens: error: --generalize must be a tolerance from 0 to 1000 m, not '" << options.Generalize
-              << "'\n";
+    std::cerr << "urbanlens: error: --generalize must be a tolerance from 0 to 1000 m, not '"
+              << options.Generalize << "'\n";
     return ExitUsage;
   }
-  if (!options.ExrLayers.empty() && !vtkGBufferEXRWriter::LayersFromNames(options.ExrLayers, exrLayers))
+  if (!options.ExrLayers.empty() &&
+    !vtkGBufferEXRWriter::LayersFromNames(options.ExrLayers, exrLayers))
   {
-    std::cerr << "urbanlens: error: --exr-layers takes a comma-separated list of color, position, normal, "
-                 "depth, camera, or all; not '"
-              << options.ExrLayers << "'\n";
+    std::cerr
+      << "urbanlens: error: --exr-layers takes a comma-separated list of color, position, normal, "
+         "depth, camera, or all; not '"
+      << options.ExrLayers << "'\n";
     return ExitUsage;
   }
-  if (!options.ExrCompression.empty() && !vtkGBufferEXRWriter::CompressionFromName(options.ExrCompression, exrCompression))
+  if (!options.ExrCompression.empty() &&
+    !vtkGBufferEXRWriter::CompressionFromName(options.ExrCompression, exrCompression))
   {
     std::cerr << "urbanlens: error: --exr-compression must be none, rle, zips, zip or piz, not '"
               << options.ExrCompression << "'\n";
@@ -323,7 +343,8 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     int st = 0;
     if (!vtkPanoramaStylization::StyleFromName(options.Style.c_str(), st))
     {
-      std::cerr << "urbanlens: error: --style must be none, edges or xdog, not '" << options.Style << "'\n";
+      std::cerr << "urbanlens: error: --style must be none, edges or xdog, not '" << options.Style
+                << "'\n";
       return ExitUsage;
     }
     style->SetStyle(st);
@@ -335,8 +356,9 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     double number = 0;
     if (!sp || !ParseNumber(given.second, number) || number < sp->Minimum || number > sp->Maximum)
     {
-      std::cerr << "urbanlens: error: " << given.first << " must be a number in [" << (sp ? sp->Minimum : 0) << ", "
-                << (sp ? sp->Maximum : 0) << "], not '" << given.second << "'\n";
+      std::cerr << "urbanlens: error: " << given.first << " must be a number in ["
+                << (sp ? sp->Minimum : 0) << ", " << (sp ? sp->Maximum : 0) << "], not '"
+                << given.second << "'\n";
       return ExitUsage;
     }
     (style->*(sp->Set))(number);
@@ -349,9 +371,11 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     return ExitUsage;
   }
   const std::string& v = options.MaxSize;
-  if (!v.empty() && (!ParseNumber(v, maxSize) || maxSize < 1 || maxSize != std::floor(maxSize) || maxSize > 1e6))
+  if (!v.empty() &&
+    (!ParseNumber(v, maxSize) || maxSize < 1 || maxSize != std::floor(maxSize) || maxSize > 1e6))
   {
-    std::cerr << "urbanlens: error: --max-size must be a positive whole number of pixels, not '" << v << "'\n";
+    std::cerr << "urbanlens: error: --max-size must be a positive whole number of pixels, not '"
+              << v << "'\n";
     return ExitUsage;
   }
   // Tiles: asked for, or needed beyond what one render target surely holds.
@@ -359,11 +383,12 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   if (!options.Tile.empty())
   {
     const std::size_t x = options.Tile.find('x');
-    const double low = vtkPanoramaTileWriter::MinimumTileSize, high = vtkPanoramaTileWriter::TargetSizeLimit;
+    const double low = vtkPanoramaTileWriter::MinimumTileSize,
+                 high = vtkPanoramaTileWriter::TargetSizeLimit;
     double tw = 0, th = 0;
     if (x == std::string::npos || !ParseNumber(options.Tile.substr(0, x), tw) ||
-      !ParseNumber(options.Tile.substr(x + 1), th) || tw != std::floor(tw) || th != std::floor(th) || tw < low ||
-      th < low || tw > high || th > high)
+      !ParseNumber(options.Tile.substr(x + 1), th) || tw != std::floor(tw) ||
+      th != std::floor(th) || tw < low || th < low || tw > high || th > high)
     {
       std::cerr << "urbanlens: error: --tile must be WIDTHxHEIGHT, each " << low << " to " << high
                 << " pixels, not '" << options.Tile << "'\n";
@@ -374,12 +399,15 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   }
   if (!options.Near.empty() && (!ParseNumber(options.Near, nearDistance) || nearDistance <= 0))
   {
-    std::cerr << "urbanlens: error: --near must be a distance > 0 m, not '" << options.Near << "'\n";
+    std::cerr << "urbanlens: error: --near must be a distance > 0 m, not '" << options.Near
+              << "'\n";
     return ExitUsage;
   }
-  if (!options.Far.empty() && options.Far != "auto" && (!ParseNumber(options.Far, farDistance) || farDistance < 0))
+  if (!options.Far.empty() && options.Far != "auto" &&
+    (!ParseNumber(options.Far, farDistance) || farDistance < 0))
   {
-    std::cerr << "urbanlens: error: --far must be a distance >= 0 m or 'auto', not '" << options.Far << "'\n";
+    std::cerr << "urbanlens: error: --far must be a distance >= 0 m or 'auto', not '" << options.Far
+              << "'\n";
     return ExitUsage;
   }
   Progress::Mode progressMode;
@@ -405,8 +433,9 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   if (generalize > 0 && !thematic.empty())
   {
     // A merged camera has one façade frame: the others' rasters would be missing.
-    std::cerr << "urbanlens: error: --generalize and --thematic exclude each other (a merged camera shows "
-                 "one façade raster)\n";
+    std::cerr
+      << "urbanlens: error: --generalize and --thematic exclude each other (a merged camera shows "
+         "one façade raster)\n";
     return ExitUsage;
   }
   if (all && !building.empty())
@@ -452,8 +481,8 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   if (chosen.size() > 1 && !all)
   {
     // One output name for several buildings would keep only the last.
-    std::cerr << "urbanlens: error: " << file << ": gml:id '" << building << "' names " << chosen.size()
-              << " buildings; --all writes each under its own name\n";
+    std::cerr << "urbanlens: error: " << file << ": gml:id '" << building << "' names "
+              << chosen.size() << " buildings; --all writes each under its own name\n";
     return ExitBadInput;
   }
   if (chosen.empty())
@@ -588,7 +617,8 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   // document, one index, whichever rank failed.
   auto finish = [&](int code) {
     code = ranks.WorstCode(code);
-    std::vector<std::string> merged = ranks.GatherToRoot(reports), index = ranks.GatherToRoot(indexEntries);
+    std::vector<std::string> merged = ranks.GatherToRoot(reports),
+                             index = ranks.GatherToRoot(indexEntries);
     if (all && ranks.Rank() == 0)
     {
       std::sort(merged.begin(), merged.end());
@@ -647,7 +677,8 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       rig->Update();
       std::vector<float> layers, frames;
       int lw, lh, ln;
-      rasters->BuildTextures(rig->GetOutput(), city.Extractor->GetFacadeTable(), layers, lw, lh, ln, frames);
+      rasters->BuildTextures(
+        rig->GetOutput(), city.Extractor->GetFacadeTable(), layers, lw, lh, ln, frames);
       panorama->GetPanoramaPass()->SetThematic(lw, lh, ln, layers, frames);
       panorama->Modified();
     }
@@ -655,7 +686,8 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     {
       rig->Update();
       panorama->GetPanoramaPass()->SetCameraRig(rig->GetOutput());
-      if (!panorama->GetPanoramaPass()->SetPanoramaRaster(panoramaValues.Width, panoramaValues.Height, panoramaValues.Values))
+      if (!panorama->GetPanoramaPass()->SetPanoramaRaster(
+            panoramaValues.Width, panoramaValues.Height, panoramaValues.Values))
       {
         PrintMessages(city.Messages);
         return finish(ExitBadInput);
@@ -666,13 +698,16 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     vtkTable* table = rig->GetOutput();
     int size[2] = { 0, 0 };
     vtkMCOPCameraTable::GetPanoramaSize(table, size[0], size[1]);
-    const bool tiled = !options.Tile.empty() || std::max(size[0], size[1]) > vtkPanoramaTileWriter::TargetSizeLimit;
+    const bool tiled =
+      !options.Tile.empty() || std::max(size[0], size[1]) > vtkPanoramaTileWriter::TargetSizeLimit;
     if (tiled && (vti || !panoramaRaster.empty()))
     {
-      std::cerr << "urbanlens: error: " << (vti ? out : panoramaRaster) << ": "
-                << (vti ? "a tiled panorama is written as PNG and OpenEXR, not .vti"
-                        : "a panorama-space raster needs the whole panorama in one render target, not tiles")
-                << "\n";
+      std::cerr
+        << "urbanlens: error: " << (vti ? out : panoramaRaster) << ": "
+        << (vti
+               ? "a tiled panorama is written as PNG and OpenEXR, not .vti"
+               : "a panorama-space raster needs the whole panorama in one render target, not tiles")
+        << "\n";
       return finish(ExitUsage);
     }
     const std::string picture = all ? out + "/" + names[c] + ".png" : out;
@@ -690,54 +725,55 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     }
     else
     {
-    panorama->Update();
-    if (!city.Messages.Errors.empty())
-    {
-      PrintMessages(city.Messages);
-      ++failures;
-      continue;
-    }
-    printWarnings();
-    vtkImageData* image = panorama->GetOutput();
-    // The picture (PNG or VTI) and the EXR are one set: both are written to
-    // temporary names and renamed only when both are complete, so a failure
-    // leaves the previous pair (or nothing), never a new PNG beside a stale EXR.
-    // The EXR moves first; a name taken by a folder is refused here.
-    vtkNew<vtkUrbanLensFileSet> files;
-    const std::string exrTemporary = exr.empty() ? std::string() : files->Stage(exr, ".exr");
-    const std::string imageTemporary = files->Stage(picture, vti ? ".vti" : ".png");
-    std::string error = files->GetErrorMessage();
-    vtkNew<vtkXMLImageDataWriter> vtiWriter;
-    vtiWriter->SetInputData(image);
-    if (!error.empty() ||
-      (vti ? !WriteVTKXML(vtiWriter, imageTemporary, picture, error) : !WritePNG(image, imageTemporary, picture, error)))
-    {
-      files->Discard(); // before the ranks gather: no temporary waits on them
-      std::cerr << "urbanlens: error: " << error << "\n";
-      return finish(ExitFailure);
-    }
-    pngDone = std::chrono::steady_clock::now();
-    if (!exr.empty())
-    {
-      vtkNew<vtkGBufferEXRWriter> writer;
-      writer->SetInputData(image);
-      writer->SetFileName(exrTemporary.c_str());
-      writer->SetLayers(exrLayers);
-      writer->SetCompression(exrCompression);
-      city.Messages.Watch(writer);
-      writer->Write();
-      if (*writer->GetLastError())
+      panorama->Update();
+      if (!city.Messages.Errors.empty())
       {
-        files->Discard();
         PrintMessages(city.Messages);
+        ++failures;
+        continue;
+      }
+      printWarnings();
+      vtkImageData* image = panorama->GetOutput();
+      // The picture (PNG or VTI) and the EXR are one set: both are written to
+      // temporary names and renamed only when both are complete, so a failure
+      // leaves the previous pair (or nothing), never a new PNG beside a stale EXR.
+      // The EXR moves first; a name taken by a folder is refused here.
+      vtkNew<vtkUrbanLensFileSet> files;
+      const std::string exrTemporary = exr.empty() ? std::string() : files->Stage(exr, ".exr");
+      const std::string imageTemporary = files->Stage(picture, vti ? ".vti" : ".png");
+      std::string error = files->GetErrorMessage();
+      vtkNew<vtkXMLImageDataWriter> vtiWriter;
+      vtiWriter->SetInputData(image);
+      if (!error.empty() ||
+        (vti ? !WriteVTKXML(vtiWriter, imageTemporary, picture, error)
+             : !WritePNG(image, imageTemporary, picture, error)))
+      {
+        files->Discard(); // before the ranks gather: no temporary waits on them
+        std::cerr << "urbanlens: error: " << error << "\n";
         return finish(ExitFailure);
       }
-    }
-    if (!files->Commit())
-    {
-      std::cerr << "urbanlens: error: " << files->GetErrorMessage() << "\n";
-      return finish(ExitFailure);
-    }
+      pngDone = std::chrono::steady_clock::now();
+      if (!exr.empty())
+      {
+        vtkNew<vtkGBufferEXRWriter> writer;
+        writer->SetInputData(image);
+        writer->SetFileName(exrTemporary.c_str());
+        writer->SetLayers(exrLayers);
+        writer->SetCompression(exrCompression);
+        city.Messages.Watch(writer);
+        writer->Write();
+        if (*writer->GetLastError())
+        {
+          files->Discard();
+          PrintMessages(city.Messages);
+          return finish(ExitFailure);
+        }
+      }
+      if (!files->Commit())
+      {
+        std::cerr << "urbanlens: error: " << files->GetErrorMessage() << "\n";
+        return finish(ExitFailure);
+      }
     }
     const auto end = std::chrono::steady_clock::now();
     const double total = std::chrono::duration<double, std::milli>(end - start).count();
@@ -760,7 +796,8 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       return a ? a->GetTuple1(0) : NAN;
     };
     const vtkIdType cameras = table->GetNumberOfRows();
-    const double tileSizes[2] = { static_cast<double>(tileSize[0]), static_cast<double>(tileSize[1]) };
+    const double tileSizes[2] = { static_cast<double>(tileSize[0]),
+      static_cast<double>(tileSize[1]) };
     if (json)
     {
       jsonText.str("");
@@ -811,8 +848,8 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       std::cout << id << ": " << cameras << " cameras";
       if (generalize > 0)
         std::cout << " (" << field("FacadesSelected") << " before generalizing)";
-      std::cout << ", " << size[0] << " x " << size[1] << " px, " << LayoutRowCount(table) << " rows, "
-                << field("PixelSize") << " m/px, ";
+      std::cout << ", " << size[0] << " x " << size[1] << " px, " << LayoutRowCount(table)
+                << " rows, " << field("PixelSize") << " m/px, ";
       if (tiled)
         std::cout << tiles << " tiles of " << tileSize[0] << " x " << tileSize[1] << " in "
                   << std::chrono::duration<double, std::milli>(end - writeStart).count() << " ms";
@@ -841,59 +878,89 @@ std::string Shortest(double v)
 Command AddPanoramaCommand(CLI::App& cli)
 {
   auto options = std::make_shared<PanoramaOptions>();
-  CLI::App* app = NewCommand(cli, "panorama", "the multi-perspective panorama of a building's facades",
-    "The multi-perspective panorama of a building's facades (one orthographic\n"
-    "camera per facade, side by side) as PNG, or as VTK image data (.vti) with\n"
-    "the colour and every G-buffer array (WorldPosition, CameraId, Normal,\n"
-    "Depth; spacing = the pixel size in metres), and its G-buffers as OpenEXR.\n"
-    "With --all, OUT and --gbuffer are directories (one file per building).\n"
-    "Thematic colouring (see Documentation/thematic.md): --thematic,\n"
-    "--thematic-array or --panorama-raster with --colormap (viridis, inferno,\n"
-    "plasma, cividis, coolwarm, grey) and --range; NaN = no data, grey stripes.");
+  CLI::App* app =
+    NewCommand(cli, "panorama", "the multi-perspective panorama of a building's facades",
+      "The multi-perspective panorama of a building's facades (one orthographic\n"
+      "camera per facade, side by side) as PNG, or as VTK image data (.vti) with\n"
+      "the colour and every G-buffer array (WorldPosition, CameraId, Normal,\n"
+      "Depth; spacing = the pixel size in metres), and its G-buffers as OpenEXR.\n"
+      "With --all, OUT and --gbuffer are directories (one file per building).\n"
+      "Thematic colouring (see Documentation/thematic.md): --thematic,\n"
+      "--thematic-array or --panorama-raster with --colormap (viridis, inferno,\n"
+      "plasma, cividis, coolwarm, grey) and --range; NaN = no data, grey stripes.");
   app->add_option("FILE", options->File, "CityGML or CityJSON model");
   app->add_option("--building", options->Building, "the building (gml:id)")->type_name("ID");
   app->add_flag("--all", options->All, "every building, one file each");
-  app->add_option("-o,--output", options->Output, "OUT.png or OUT.vti; with --all a directory (default panoramas)")
+  app
+    ->add_option("-o,--output", options->Output,
+      "OUT.png or OUT.vti; with --all a directory (default panoramas)")
     ->type_name("OUT");
   app->add_option("--gbuffer", options->GBuffer, "G-buffers as OpenEXR (with --all a directory)")
     ->type_name("OUT.exr|DIR");
-  app->add_option("--max-size", options->MaxSize,
-       "the panorama's longest side (default 2048; beyond 16384 it is rendered in tiles)")
+  app
+    ->add_option("--max-size", options->MaxSize,
+      "the panorama's longest side (default 2048; beyond 16384 it is rendered in tiles)")
     ->type_name("PIXELS");
-  app->add_option("--tile", options->Tile,
-       "render and write in tiles of this size (default 4096x256 where needed): PNG and a tiled OpenEXR")
+  app
+    ->add_option("--tile", options->Tile,
+      "render and write in tiles of this size (default 4096x256 where needed): PNG and a tiled "
+      "OpenEXR")
     ->type_name("WxH");
-  app->add_option("--near", options->Near, "metres kept in front of each facade (default 1)")->type_name("M");
-  app->add_option("--far", options->Far, "metres behind it (default auto: the building's depth + 1)")->type_name("M|auto");
-  app->add_option("--thematic", options->Thematic, "colour by the rasters of this index (solar's index.json)")
+  app->add_option("--near", options->Near, "metres kept in front of each facade (default 1)")
+    ->type_name("M");
+  app
+    ->add_option("--far", options->Far, "metres behind it (default auto: the building's depth + 1)")
+    ->type_name("M|auto");
+  app
+    ->add_option(
+      "--thematic", options->Thematic, "colour by the rasters of this index (solar's index.json)")
     ->type_name("INDEX.json");
-  app->add_option("--thematic-array", options->ThematicArray, "colour by a point or cell array of the geometry")
+  app
+    ->add_option(
+      "--thematic-array", options->ThematicArray, "colour by a point or cell array of the geometry")
     ->type_name("NAME");
-  app->add_option("--panorama-raster", options->PanoramaRaster, "colour by one raster in panorama space")
+  app
+    ->add_option(
+      "--panorama-raster", options->PanoramaRaster, "colour by one raster in panorama space")
     ->type_name("FILE");
-  app->add_option("--colormap", options->Colormap, "colour map of the thematic value (default viridis)")
+  app
+    ->add_option(
+      "--colormap", options->Colormap, "colour map of the thematic value (default viridis)")
     ->type_name("NAME");
-  app->add_option("--range", options->Range, "values mapped to the colour map's ends")->expected(2)->type_name("MIN MAX");
-  app->add_option("--layout", options->Layout,
-    "rows (default): the outer ring wrapped into rows near --aspect, each courtyard in rows of its own, "
-    "facade boundaries marked; strip: one row")->type_name("rows|strip");
-  app->add_option("--aspect", options->Aspect, "target width : height of the rows layout (default 3)")
+  app->add_option("--range", options->Range, "values mapped to the colour map's ends")
+    ->expected(2)
+    ->type_name("MIN MAX");
+  app
+    ->add_option("--layout", options->Layout,
+      "rows (default): the outer ring wrapped into rows near --aspect, each courtyard in rows of "
+      "its own, "
+      "facade boundaries marked; strip: one row")
+    ->type_name("rows|strip");
+  app
+    ->add_option(
+      "--aspect", options->Aspect, "target width : height of the rows layout (default 3)")
     ->type_name("RATIO");
-  app->add_flag("--facade-numbers", options->FacadeNumbers, "number the facades below their cameras");
-  app->add_option("--generalize", options->Generalize, "facades within M m of one line share a camera")
+  app->add_flag(
+    "--facade-numbers", options->FacadeNumbers, "number the facades below their cameras");
+  app
+    ->add_option(
+      "--generalize", options->Generalize, "facades within M m of one line share a camera")
     ->type_name("M");
   app->add_option("--exr-layers", options->ExrLayers, "G-buffer layers written (default all)")
     ->type_name("color,position,normal,depth,camera|all");
   app->add_option("--exr-compression", options->ExrCompression, "EXR compression (default piz)")
     ->type_name("none|rle|zips|zip|piz");
-  app->add_option("--style", options->Style, "stylization of the colour from the G-buffers (default none)")
+  app
+    ->add_option(
+      "--style", options->Style, "stylization of the colour from the G-buffers (default none)")
     ->type_name("none|edges|xdog");
   for (const StyleParameter& sp : StyleParameters)
   {
     const std::string name = sp.Option;
-    app->add_option_function<std::string>(
-         name, [options, name](const std::string& v) { options->StyleValues[name] = v; },
-         "stylization parameter (" + Shortest(sp.Minimum) + " to " + Shortest(sp.Maximum) + ")")
+    app
+      ->add_option_function<std::string>(
+        name, [options, name](const std::string& v) { options->StyleValues[name] = v; },
+        "stylization parameter (" + Shortest(sp.Minimum) + " to " + Shortest(sp.Maximum) + ")")
       ->type_name("X");
   }
   app->add_flag("--no-surface-edges", options->NoSurfaceEdges,

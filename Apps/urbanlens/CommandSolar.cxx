@@ -4,16 +4,16 @@
 #include "CityLoader.h"
 #include "CommandLine.h"
 #include "Commands.h"
-#include "Ranks.h"
 #include "JsonWriter.h"
+#include "Ranks.h"
 #include "TempFiles.h"
 
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkFacadeExtractor.h"
+#include "vtkFacadeRasters.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
-#include "vtkFacadeRasters.h"
 #include "vtkSolarExposure.h"
 #include "vtkTable.h"
 #include "vtkUrbanLensImageReader.h"
@@ -65,7 +65,8 @@ int RunSolar(SolarOptions& options, const Ranks& ranks)
   Progress progress(progressMode);
   if (file.empty() || out.empty())
   {
-    std::cerr << "urbanlens: error: " << (file.empty() ? "no input file" : "no output directory (-o DIR)") << "\n"
+    std::cerr << "urbanlens: error: "
+              << (file.empty() ? "no input file" : "no output directory (-o DIR)") << "\n"
               << Usage << "\n";
     return ExitUsage;
   }
@@ -124,7 +125,8 @@ int RunSolar(SolarOptions& options, const Ranks& ranks)
     return code;
   // One scale for every rank's rasters: the largest of their maxima.
   solar->SetNormalisation(ranks.Maximum(solar->GetMaximum()));
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double ms =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ::mkdir(out.c_str(), 0755);
   RemoveTemporariesOnSignal(out); // a killed run leaves no *.part* raster
   // One set across the ranks: each stages its rasters; only when all have
@@ -179,15 +181,13 @@ int RunSolar(SolarOptions& options, const Ranks& ranks)
     w.EndArray();
     if (rays >= 0)
       w.Value("rays", rays);
-    w
-      .Value("time_ms", ms)
-      .Value("index", out + "/index.json")
-      .EndObject();
+    w.Value("time_ms", ms).Value("index", out + "/index.json").EndObject();
     w.Finish();
   }
   else
   {
-    std::cout << all.size() << " façade rasters, maximum " << solar->GetNormalisation() << " kWh/m2 per year, ";
+    std::cout << all.size() << " façade rasters, maximum " << solar->GetNormalisation()
+              << " kWh/m2 per year, ";
     if (rays >= 0)
       std::cout << rays << " shadow rays, ";
     else
@@ -206,10 +206,14 @@ Command AddSolarCommand(CLI::App& cli)
     "positions, shadows of all buildings by ray casting), as EXR rasters with\n"
     "an index.json that `panorama --thematic` reads.");
   app->add_option("FILE", options->File, "CityGML or CityJSON model");
-  app->add_option("-o,--output", options->Output, "output directory (rasters and index.json)")->type_name("DIR");
-  app->add_option("--building", options->Building, "only this building's facades (gml:id)")->type_name("ID");
-  app->add_option("--resolution", options->Resolution, "raster cell size, 0.05..100 m (default 1)")->type_name("M");
-  app->add_option("--step", options->Step, "time step, 1..240 minutes (default 60)")->type_name("MINUTES");
+  app->add_option("-o,--output", options->Output, "output directory (rasters and index.json)")
+    ->type_name("DIR");
+  app->add_option("--building", options->Building, "only this building's facades (gml:id)")
+    ->type_name("ID");
+  app->add_option("--resolution", options->Resolution, "raster cell size, 0.05..100 m (default 1)")
+    ->type_name("M");
+  app->add_option("--step", options->Step, "time step, 1..240 minutes (default 60)")
+    ->type_name("MINUTES");
   app->add_flag("--no-shadows", options->NoShadows, "leave out the shadows of the other buildings");
   app->add_flag("--json", options->Json, "a JSON summary on stdout");
   AddProgressOption(*app, options->ProgressMode);

@@ -34,9 +34,9 @@ Command AddBenchReadCommand(CLI::App& cli);
 enum ExitCode
 {
   ExitOk = 0,
-  ExitUsage = 2,     // bad command line
-  ExitBadInput = 3,  // the input file could not be read or had errors
-  ExitFailure = 4    // rendering or writing failed
+  ExitUsage = 2,    // bad command line
+  ExitBadInput = 3, // the input file could not be read or had errors
+  ExitFailure = 4   // rendering or writing failed
 };
 
 #endif

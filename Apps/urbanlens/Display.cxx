@@ -46,7 +46,8 @@ bool EnsureDisplay(int argc, char* argv[])
 {
   if (CanOpenDisplay())
     return true;
-  if (!std::getenv("URBANLENS_NO_XVFB") && !std::getenv("URBANLENS_UNDER_XVFB") && InPath("xvfb-run"))
+  if (!std::getenv("URBANLENS_NO_XVFB") && !std::getenv("URBANLENS_UNDER_XVFB") &&
+    InPath("xvfb-run"))
   {
     ::setenv("URBANLENS_UNDER_XVFB", "1", 1);
     std::vector<char*> args = { const_cast<char*>("xvfb-run"), const_cast<char*>("-a"),

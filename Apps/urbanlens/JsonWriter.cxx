@@ -4,9 +4,9 @@
 #include <utf8.h> // utfcpp
 
 #include <cmath>
-#include <iterator>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 
 std::string JsonWriter::Escape(const std::string& in)
 {
@@ -20,11 +20,21 @@ std::string JsonWriter::Escape(const std::string& in)
   {
     switch (c)
     {
-      case '"': r += "\\\""; break;
-      case '\\': r += "\\\\"; break;
-      case '\n': r += "\\n"; break;
-      case '\t': r += "\\t"; break;
-      case '\r': r += "\\r"; break;
+      case '"':
+        r += "\\\"";
+        break;
+      case '\\':
+        r += "\\\\";
+        break;
+      case '\n':
+        r += "\\n";
+        break;
+      case '\t':
+        r += "\\t";
+        break;
+      case '\r':
+        r += "\\r";
+        break;
       default:
         if (c < 0x20)
         {

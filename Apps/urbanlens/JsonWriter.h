@@ -13,8 +13,7 @@ class JsonWriter
 public:
   explicit JsonWriter(std::ostream& os)
     : Out(os)
-  {
-  }
+  {}
   JsonWriter& BeginObject(const char* key = nullptr);
   JsonWriter& EndObject();
   JsonWriter& BeginArray(const char* key = nullptr);

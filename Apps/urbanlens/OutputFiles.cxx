@@ -18,8 +18,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-bool WriteBytes(const std::string& path, const std::string& shown, const unsigned char* data, std::size_t size,
-  std::string& error)
+bool WriteBytes(const std::string& path, const std::string& shown, const unsigned char* data,
+  std::size_t size, std::string& error)
 {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0)
@@ -51,7 +51,8 @@ bool WriteBytes(const std::string& path, const std::string& shown, const unsigne
   return true;
 }
 
-bool WritePNG(vtkImageData* image, const std::string& temporary, const std::string& shown, std::string& error)
+bool WritePNG(
+  vtkImageData* image, const std::string& temporary, const std::string& shown, std::string& error)
 {
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputData(image);
@@ -63,13 +64,15 @@ bool WritePNG(vtkImageData* image, const std::string& temporary, const std::stri
     error = shown + ": cannot encode PNG";
     return false;
   }
-  return WriteBytes(temporary, shown, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()), error);
+  return WriteBytes(temporary, shown, bytes->GetPointer(0),
+    static_cast<std::size_t>(bytes->GetNumberOfValues()), error);
 }
 
 bool WriteTextAtomically(const std::string& path, const std::string& text, std::string& error)
 {
   auto write = [&](const std::string& temporary, std::string& message) {
-    return WriteBytes(temporary, path, reinterpret_cast<const unsigned char*>(text.data()), text.size(), message);
+    return WriteBytes(
+      temporary, path, reinterpret_cast<const unsigned char*>(text.data()), text.size(), message);
   };
   return vtkUrbanLensFileSet::WriteFile(path, LowerExtension(path), write, error);
 }
@@ -82,7 +85,8 @@ bool WritePNGAtomically(vtkImageData* image, const std::string& path, std::strin
   return vtkUrbanLensFileSet::WriteFile(path, ".png", write, error);
 }
 
-bool WriteVTKXML(vtkXMLWriter* writer, const std::string& temporary, const std::string& shown, std::string& error)
+bool WriteVTKXML(
+  vtkXMLWriter* writer, const std::string& temporary, const std::string& shown, std::string& error)
 {
   writer->WriteToOutputStringOn();
   if (writer->Write() != 1 || writer->GetErrorCode() != 0)
@@ -107,7 +111,8 @@ namespace
 {
 // Moves every entry of `from` into `to`, replacing what is there under the
 // same name (an older export's folder of pieces included).
-bool MoveEntries(const std::string& from, const std::string& to, const std::string& shown, std::string& error)
+bool MoveEntries(
+  const std::string& from, const std::string& to, const std::string& shown, std::string& error)
 {
   vtksys::Directory entries;
   if (!entries.Load(from))
@@ -160,7 +165,8 @@ bool WriteVTKAtomically(vtkXMLWriterBase* writer, const std::string& path, std::
   writer->SetFileName((temporary + "/" + name).c_str());
   const bool written = writer->Write() == 1 && writer->GetErrorCode() == 0;
   if (!written)
-    error = path + ": cannot write (" + vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()) + ")";
+    error = path + ": cannot write (" +
+      vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()) + ")";
   const bool moved = written && MoveEntries(temporary, folder, path, error);
   vtksys::SystemTools::RemoveADirectory(temporary);
   return moved;

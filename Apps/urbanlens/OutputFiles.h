@@ -16,11 +16,12 @@ class vtkXMLWriterBase;
  * report every write failure as "Ran out of disk space"); messages name
  * `shown`, the file the user asked for, not the temporary.
  */
-bool WriteBytes(
-  const std::string& path, const std::string& shown, const unsigned char* data, std::size_t size, std::string& error);
+bool WriteBytes(const std::string& path, const std::string& shown, const unsigned char* data,
+  std::size_t size, std::string& error);
 
 /** The PNG of `image`, encoded in memory and written to `temporary`. */
-bool WritePNG(vtkImageData* image, const std::string& temporary, const std::string& shown, std::string& error);
+bool WritePNG(
+  vtkImageData* image, const std::string& temporary, const std::string& shown, std::string& error);
 
 /** The PNG written beside `path` under a temporary name and renamed when complete. */
 bool WritePNGAtomically(vtkImageData* image, const std::string& path, std::string& error);
@@ -29,7 +30,8 @@ bool WritePNGAtomically(vtkImageData* image, const std::string& path, std::strin
  * The XML file of `writer` (a single-file VTK XML writer, its input set),
  * made in memory and written to `temporary`; messages name `shown`.
  */
-bool WriteVTKXML(vtkXMLWriter* writer, const std::string& temporary, const std::string& shown, std::string& error);
+bool WriteVTKXML(
+  vtkXMLWriter* writer, const std::string& temporary, const std::string& shown, std::string& error);
 
 /**
  * `path` written by `writer` (its input set): a single-file format (.vtp,

@@ -60,8 +60,7 @@ bool Progress::ParseMode(const std::string& text, Mode& mode)
 
 Progress::Progress(Mode mode)
   : Output(mode)
-{
-}
+{}
 
 Progress::~Progress()
 {
@@ -98,7 +97,8 @@ void Progress::EndLine()
   }
 }
 
-void Progress::Report(const std::string& stage, double fraction, long done, long total, const std::string& item)
+void Progress::Report(
+  const std::string& stage, double fraction, long done, long total, const std::string& item)
 {
   if (this->Output == None || !std::isfinite(fraction))
     return;
@@ -139,8 +139,8 @@ void Progress::Report(const std::string& stage, double fraction, long done, long
   }
   const int width = 30, filled = static_cast<int>(std::lround(std::min(1.0, fraction) * width));
   std::ostringstream bar;
-  bar << "\r" << stage << " [" << std::string(filled, '#') << std::string(width - filled, '.') << "] "
-      << static_cast<int>(std::lround(100 * std::min(1.0, fraction))) << "%";
+  bar << "\r" << stage << " [" << std::string(filled, '#') << std::string(width - filled, '.')
+      << "] " << static_cast<int>(std::lround(100 * std::min(1.0, fraction))) << "%";
   if (step)
     bar << " " << done << "/" << total;
   bar << " " << MinutesSeconds(elapsed);

@@ -32,7 +32,8 @@ public:
   void Watch(vtkObject* object, const std::string& stage);
 
   /** A batch step: `done` of `total` items finished, the last one `item`. */
-  void Step(const std::string& stage, long done, long total, const std::string& item = std::string());
+  void Step(
+    const std::string& stage, long done, long total, const std::string& item = std::string());
 
   /** Reports a fraction of `stage` (what Watch's observers call). */
   void Fraction(const std::string& stage, double fraction);
@@ -42,7 +43,8 @@ public:
 
 private:
   using Clock = std::chrono::steady_clock;
-  void Report(const std::string& stage, double fraction, long done, long total, const std::string& item);
+  void Report(
+    const std::string& stage, double fraction, long done, long total, const std::string& item);
 
   Mode Output;
   std::string Stage;

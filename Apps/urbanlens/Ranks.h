@@ -23,7 +23,8 @@ public:
   int Rank() const { return this->Id; }
   int Size() const { return this->Count; }
 
-  /** Whether item `item` of a batch is this rank's: round robin, so shares differ by one at most. */
+  /** Whether item `item` of a batch is this rank's: round robin, so shares differ by one at most.
+   */
   bool Owns(std::size_t item) const { return static_cast<int>(item % this->Count) == this->Id; }
 
   /** Collective: every rank's texts, on rank 0 in rank order; nothing on the others. */

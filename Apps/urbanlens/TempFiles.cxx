@@ -61,7 +61,8 @@ void RemoveTemporariesOnSignal(const std::string& directory)
 {
   if (Count.load() >= MaxDirectories)
     return;
-  const int fd = ::open(directory.empty() ? "." : directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int fd =
+    ::open(directory.empty() ? "." : directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0)
     return;
   if (Count.load() == 0)

@@ -33,8 +33,9 @@ int main(int argc, char* argv[])
   cli.set_version_flag("--version", std::string("urbanlens ") + URBANLENS_VERSION);
   cli.footer(Footer);
   cli.require_subcommand(1);
-  std::vector<Command> commands = { AddInfoCommand(cli), AddPanoramaCommand(cli), AddSolarCommand(cli),
-    AddCityCommand(cli), AddExportCommand(cli), AddBenchCommand(cli), AddBenchReadCommand(cli) };
+  std::vector<Command> commands = { AddInfoCommand(cli), AddPanoramaCommand(cli),
+    AddSolarCommand(cli), AddCityCommand(cli), AddExportCommand(cli), AddBenchCommand(cli),
+    AddBenchReadCommand(cli) };
 
   const std::string first = argc > 1 ? argv[1] : "";
   if (argc < 2 || first == "help")
@@ -72,7 +73,8 @@ int main(int argc, char* argv[])
   catch (const CLI::ParseError& error)
   {
     std::cerr << "urbanlens: error: " << error.what() << " (try urbanlens "
-              << (cli.get_subcommands().empty() ? "" : cli.get_subcommands()[0]->get_name() + " ") << "--help)\n";
+              << (cli.get_subcommands().empty() ? "" : cli.get_subcommands()[0]->get_name() + " ")
+              << "--help)\n";
     return ExitUsage;
   }
   for (const Command& command : commands)

@@ -130,7 +130,8 @@ std::vector<int> FootprintRanking::Rank(const std::array<double, 4>& focus, int 
   const Box2 focusBox = ToBox(focus);
   // The count nearest boxes; the last one's distance bounds the candidates.
   std::vector<Entry> nearest;
-  this->Impl->RTree.query(bgi::nearest(focusBox, static_cast<unsigned>(count)), std::back_inserter(nearest));
+  this->Impl->RTree.query(
+    bgi::nearest(focusBox, static_cast<unsigned>(count)), std::back_inserter(nearest));
   double limit = 0.0;
   for (const Entry& e : nearest)
     limit = std::max(limit, FootprintBoxDistance(this->Boxes[e.second], focus));

@@ -11,26 +11,26 @@
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkFieldData.h"
-#include "vtkIntArray.h"
-#include "vtkLightKit.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
-#include "vtkTexture.h"
-#include "vtkUrbanLensImageReader.h"
-#include "vtkUrbanLensPalette.h"
-#include "vtkFloatArray.h"
-#include "vtkPlaneSource.h"
-#include "vtkPointData.h"
+#include "vtkIntArray.h"
+#include "vtkLightKit.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkStringArray.h"
+#include "vtkTexture.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUrbanLensImageReader.h"
+#include "vtkUrbanLensPalette.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,21 +57,24 @@ protected:
     vtkPolyData* output = vtkPolyData::GetData(out);
     output->ShallowCopy(input);
     vtkDataArray* types = input->GetCellData()->GetArray("SurfaceType");
-    auto* material = vtkUnsignedCharArray::SafeDownCast(input->GetCellData()->GetArray("MaterialColor"));
+    auto* material =
+      vtkUnsignedCharArray::SafeDownCast(input->GetCellData()->GetArray("MaterialColor"));
     vtkNew<vtkUnsignedCharArray> colors;
     colors->SetName("StyleColor");
     colors->SetNumberOfComponents(3);
     colors->SetNumberOfTuples(input->GetNumberOfCells());
     for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
     {
-      if (material && material->GetNumberOfComponents() == 4 && material->GetTypedComponent(c, 3) > 0)
+      if (material && material->GetNumberOfComponents() == 4 &&
+        material->GetTypedComponent(c, 3) > 0)
       {
         for (int k = 0; k < 3; ++k)
           colors->SetTypedComponent(c, k, material->GetTypedComponent(c, k));
         continue;
       }
       unsigned char rgb[3];
-      vtkUrbanLensPalette::GetSurfaceColor(types ? static_cast<int>(types->GetComponent(c, 0)) : 0, rgb);
+      vtkUrbanLensPalette::GetSurfaceColor(
+        types ? static_cast<int>(types->GetComponent(c, 0)) : 0, rgb);
       for (int k = 0; k < 3; ++k)
         colors->SetTypedComponent(c, k, rgb[k]);
     }
@@ -306,7 +309,8 @@ void vtkCityView::Install(vtkRenderer* renderer)
   in.Colors->Update();
   vtkPolyData* colored = in.Colors->GetOutput();
   auto* texture = vtkIntArray::SafeDownCast(colored->GetCellData()->GetArray("TextureIndex"));
-  auto* files = vtkStringArray::SafeDownCast(colored->GetFieldData()->GetAbstractArray("TextureFiles"));
+  auto* files =
+    vtkStringArray::SafeDownCast(colored->GetFieldData()->GetAbstractArray("TextureFiles"));
   std::set<int> shown;
   if (texture && files && colored->GetPointData()->GetTCoords())
   {
@@ -331,7 +335,8 @@ void vtkCityView::Install(vtkRenderer* renderer)
       }
       vtkNew<vtkImageData> image;
       std::string error;
-      if (!vtkUrbanLensImageReader::ReadImage(files->GetValue(entry.first), image, error, 16LL << 20))
+      if (!vtkUrbanLensImageReader::ReadImage(
+            files->GetValue(entry.first), image, error, 16LL << 20))
       {
         vtkWarningMacro(<< error << "; its surfaces keep their colours");
         continue;
@@ -399,8 +404,8 @@ bool vtkCityView::FocusCamera(const std::string& id, vtkCamera* current, vtkCame
   const vtkIdType b = ids->LookupValue(id);
   if (b < 0)
     return false;
-  double box[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
-    -VTK_DOUBLE_MAX };
+  double box[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   for (vtkIdType c = 0; c < data->GetNumberOfCells(); ++c)
   {
     if (building->GetValue(c) != b)
@@ -415,7 +420,8 @@ bool vtkCityView::FocusCamera(const std::string& id, vtkCamera* current, vtkCame
   }
   if (box[0] > box[1])
     return false;
-  const double centre[3] = { 0.5 * (box[0] + box[1]), 0.5 * (box[2] + box[3]), 0.5 * (box[4] + box[5]) };
+  const double centre[3] = { 0.5 * (box[0] + box[1]), 0.5 * (box[2] + box[3]),
+    0.5 * (box[4] + box[5]) };
   const double radius = 0.5 *
     std::sqrt((box[1] - box[0]) * (box[1] - box[0]) + (box[3] - box[2]) * (box[3] - box[2]) +
       (box[5] - box[4]) * (box[5] - box[4]));
@@ -433,8 +439,8 @@ bool vtkCityView::FocusCamera(const std::string& id, vtkCamera* current, vtkCame
   return true;
 }
 
-void vtkCityView::LookAt(vtkRenderer* renderer, const double target[3], double azimuth, double elevation,
-  double distance, double fitRadius)
+void vtkCityView::LookAt(vtkRenderer* renderer, const double target[3], double azimuth,
+  double elevation, double distance, double fitRadius)
 {
   Internals& in = *this->Internal;
   in.Geometry->Update();
@@ -455,13 +461,14 @@ void vtkCityView::LookAt(vtkRenderer* renderer, const double target[3], double a
     }
     if (fitRadius > 0.0)
       radius = std::min(radius, fitRadius);
-    distance = std::max(radius, 1.0) / std::sin(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0);
+    distance =
+      std::max(radius, 1.0) / std::sin(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0);
     if (camera->GetParallelProjection())
       camera->SetParallelScale(radius);
   }
   camera->SetFocalPoint(target);
-  camera->SetPosition(
-    target[0] + distance * towards[0], target[1] + distance * towards[1], target[2] + distance * towards[2]);
+  camera->SetPosition(target[0] + distance * towards[0], target[1] + distance * towards[1],
+    target[2] + distance * towards[2]);
   camera->SetViewUp(0.0, 0.0, 1.0);
   if (std::abs(elevation) > 89.9)
     camera->SetViewUp(-std::sin(a), -std::cos(a), 0.0);
@@ -489,7 +496,8 @@ void vtkCityView::InterpolateCamera(vtkCamera* from, vtkCamera* to, double t, vt
   result->SetPosition(p);
   result->SetFocalPoint(f);
   result->SetViewUp(u);
-  result->SetParallelScale(from->GetParallelScale() + s * (to->GetParallelScale() - from->GetParallelScale()));
+  result->SetParallelScale(
+    from->GetParallelScale() + s * (to->GetParallelScale() - from->GetParallelScale()));
   result->OrthogonalizeViewUp();
 }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCityView
- * @brief   The perception-motivated city view assembled: styled buildings, crease lines, focus weights and the pass.
+ * @brief   The perception-motivated city view assembled: styled buildings, crease lines, focus
+ * weights and the pass.
  *
  * Wiring only, so that the CLI, the app, the benchmark and the tests build
  * one and the same view: the input (triangles of vtkCityGMLTriangulator)
@@ -87,8 +88,8 @@ public:
    * with radius > 0, the sphere of that radius around the target where it
    * is smaller than the city.
    */
-  void LookAt(vtkRenderer* renderer, const double target[3], double azimuth, double elevation, double distance,
-    double radius = 0.0);
+  void LookAt(vtkRenderer* renderer, const double target[3], double azimuth, double elevation,
+    double distance, double radius = 0.0);
 
   /** Camera between `from` (t = 0) and `to` (t = 1), eased in and out. */
   static void InterpolateCamera(vtkCamera* from, vtkCamera* to, double t, vtkCamera* result);

@@ -72,7 +72,8 @@ int vtkCreaseLines::RequestData(
     {
       double x[3];
       points->GetPoint(p, x);
-      const GridKey key{ std::llround(x[0] * inv), std::llround(x[1] * inv), std::llround(x[2] * inv) };
+      const GridKey key{ std::llround(x[0] * inv), std::llround(x[1] * inv),
+        std::llround(x[2] * inv) };
       merged[p] = grid.emplace(key, static_cast<vtkIdType>(grid.size())).first->second;
     }
   }
@@ -101,7 +102,8 @@ int vtkCreaseLines::RequestData(
         continue;
       if (ma > mb)
         std::swap(ma, mb);
-      EdgeUse& use = edges[(static_cast<unsigned long long>(ma) << 32) | static_cast<unsigned long long>(mb)];
+      EdgeUse& use =
+        edges[(static_cast<unsigned long long>(ma) << 32) | static_cast<unsigned long long>(mb)];
       if (use.Count == 0)
       {
         use.FirstCell = cellId;
@@ -144,7 +146,8 @@ int vtkCreaseLines::RequestData(
   // building meet in a straight line joins them, so a run is one line.
   std::unordered_map<unsigned long long, std::vector<std::size_t>> incident;
   auto key = [](vtkIdType v, int b) {
-    return (static_cast<unsigned long long>(v) << 24) ^ static_cast<unsigned long long>(b & 0xffffff);
+    return (static_cast<unsigned long long>(v) << 24) ^
+      static_cast<unsigned long long>(b & 0xffffff);
   };
   for (std::size_t e = 0; e < kept.size(); ++e)
   {

@@ -5,7 +5,6 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
-#include "vtkSmartPointer.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -21,18 +20,19 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
 #include <json/json.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <cctype>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
+#include <sstream>
 
 vtkStandardNewMacro(vtkFocusStyleWeights);
 
@@ -53,9 +53,8 @@ bool IsTrue(std::string v)
 bool SameName(const std::string& a, const std::string& b)
 {
   return a.size() == b.size() &&
-    std::equal(a.begin(), a.end(), b.begin(), [](unsigned char x, unsigned char y) {
-      return std::tolower(x) == std::tolower(y);
-    });
+    std::equal(a.begin(), a.end(), b.begin(),
+      [](unsigned char x, unsigned char y) { return std::tolower(x) == std::tolower(y); });
 }
 
 // Landmark building indices from the attribute table the reader writes.
@@ -68,8 +67,8 @@ void AttributeLandmarks(vtkFieldData* fd, const std::string& name, std::vector<c
   auto* values = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeValue"));
   if (!index || !names || !values)
     return;
-  const vtkIdType n =
-    std::min({ index->GetNumberOfTuples(), names->GetNumberOfValues(), values->GetNumberOfValues() });
+  const vtkIdType n = std::min(
+    { index->GetNumberOfTuples(), names->GetNumberOfValues(), values->GetNumberOfValues() });
   for (vtkIdType i = 0; i < n; ++i)
   {
     const int b = index->GetValue(i);
@@ -102,17 +101,21 @@ vtkFocusStyleWeights::~vtkFocusStyleWeights() = default;
 
 void vtkFocusStyleWeights::UpdateGeometryCache(vtkPolyData* input, int nb)
 {
-  const vtkMTimeType time = std::max(input->GetMTime(), input->GetPoints() ? input->GetPoints()->GetMTime() : 0);
-  if (input == this->CachedInput && time == this->CachedTime && static_cast<int>(this->Boxes.size()) == nb)
+  const vtkMTimeType time =
+    std::max(input->GetMTime(), input->GetPoints() ? input->GetPoints()->GetMTime() : 0);
+  if (input == this->CachedInput && time == this->CachedTime &&
+    static_cast<int>(this->Boxes.size()) == nb)
     return;
   auto* cellBuilding = vtkIntArray::SafeDownCast(input->GetCellData()->GetArray("BuildingIndex"));
   this->Boxes.assign(nb,
-    { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX });
+    { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
+      -VTK_DOUBLE_MAX });
   const vtkIdType np = input->GetNumberOfPoints();
   this->PointBuilding.assign(np, -1);
   // Each cell's building onto its points, then one pass over the points.
   vtkIdType cellId = 0;
-  for (vtkCellArray* cells : { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
+  for (vtkCellArray* cells :
+    { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
   {
     if (!cells)
       continue;
@@ -130,7 +133,8 @@ void vtkFocusStyleWeights::UpdateGeometryCache(vtkPolyData* input, int nb)
     }
   }
   // The reader's points are float32: read them straight from the array.
-  auto* floats = input->GetPoints() ? vtkFloatArray::SafeDownCast(input->GetPoints()->GetData()) : nullptr;
+  auto* floats =
+    input->GetPoints() ? vtkFloatArray::SafeDownCast(input->GetPoints()->GetData()) : nullptr;
   const float* raw = floats ? floats->GetPointer(0) : nullptr;
   for (vtkIdType p = 0; p < np; ++p)
   {
@@ -160,7 +164,8 @@ void vtkFocusStyleWeights::UpdateGeometryCache(vtkPolyData* input, int nb)
     if (this->Boxes[b][0] <= this->Boxes[b][1])
     {
       this->TreeIndex.push_back(b);
-      treeBoxes.push_back({ this->Boxes[b][0], this->Boxes[b][1], this->Boxes[b][2], this->Boxes[b][3] });
+      treeBoxes.push_back(
+        { this->Boxes[b][0], this->Boxes[b][1], this->Boxes[b][2], this->Boxes[b][3] });
     }
   this->Ranking.reset(new urbanlens::FootprintRanking(treeBoxes));
   this->CachedInput = input;
@@ -290,14 +295,15 @@ int vtkFocusStyleWeights::RequestData(
   const double* z = this->Zones;
   if (this->Metric != BuildingRank && !(z[0] >= 0.0 && z[0] < z[1] && z[1] < z[2]))
   {
-    vtkErrorMacro("zones must increase: 0 <= d0 < d1 < d2, not " << z[0] << ", " << z[1] << ", " << z[2]);
+    vtkErrorMacro(
+      "zones must increase: 0 <= d0 < d1 < d2, not " << z[0] << ", " << z[1] << ", " << z[2]);
     return 0;
   }
   const int* nz = this->RankZones;
   if (this->Metric == BuildingRank && (nz[0] < 1 || nz[1] < 1 || nz[2] < 1))
   {
-    vtkErrorMacro("rank zones need at least one building each, not " << nz[0] << ", " << nz[1] << ", "
-                                                                     << nz[2]);
+    vtkErrorMacro("rank zones need at least one building each, not " << nz[0] << ", " << nz[1]
+                                                                     << ", " << nz[2]);
     return 0;
   }
 
@@ -317,7 +323,8 @@ int vtkFocusStyleWeights::RequestData(
     auto it = byId.find(id);
     if (it == byId.end())
     {
-      vtkErrorMacro("no building with gml:id '" << id << "' (the input has " << nb << " buildings)");
+      vtkErrorMacro(
+        "no building with gml:id '" << id << "' (the input has " << nb << " buildings)");
       return 0;
     }
     const auto& box = boxes[it->second];
@@ -416,8 +423,9 @@ int vtkFocusStyleWeights::RequestData(
   std::vector<std::array<double, 3>> buildingWeights(nb);
   for (int b = 0; b < nb; ++b)
   {
-    buildingWeights[b] = landmark[b] ? std::array<double, 3>{ 1.0, 0.0, 0.0 }
-                                     : urbanlens::CombineFoci(buildingDistance[b], mode, ez[0], ez[1], ez[2]);
+    buildingWeights[b] = landmark[b]
+      ? std::array<double, 3>{ 1.0, 0.0, 0.0 }
+      : urbanlens::CombineFoci(buildingDistance[b], mode, ez[0], ez[1], ez[2]);
     const auto& w = buildingWeights[b];
     table->SetTuple4(b, w[0], w[1], w[2], landmark[b] ? 1.0 : 0.0);
     nearest->SetValue(b, *std::min_element(buildingDistance[b].begin(), buildingDistance[b].end()));
@@ -503,11 +511,14 @@ void vtkFocusStyleWeights::PrintSelf(ostream& os, vtkIndent indent)
     os << " " << id;
   os << "\n" << indent << "LandmarkAttribute: " << this->LandmarkAttribute << "\n";
   os << indent << "Metric: " << GetMetricName(this->Metric) << "\n";
-  os << indent << "Zones: " << this->Zones[0] << ", " << this->Zones[1] << ", " << this->Zones[2] << "\n";
+  os << indent << "Zones: " << this->Zones[0] << ", " << this->Zones[1] << ", " << this->Zones[2]
+     << "\n";
   os << indent << "RankZones: " << this->RankZones[0] << ", " << this->RankZones[1] << ", "
      << this->RankZones[2] << "\n";
-  os << indent << "Composition: " << (this->Composition == PerPoint ? "PerPoint" : "PerBuilding") << "\n";
-  os << indent << "MultiFocus: " << (this->MultiFocus == NearestFocus ? "NearestFocus" : "InverseDistance")
+  os << indent << "Composition: " << (this->Composition == PerPoint ? "PerPoint" : "PerBuilding")
+     << "\n";
+  os << indent
+     << "MultiFocus: " << (this->MultiFocus == NearestFocus ? "NearestFocus" : "InverseDistance")
      << "\n";
   os << indent << "ComputePointWeights: " << this->ComputePointWeights << "\n";
 }

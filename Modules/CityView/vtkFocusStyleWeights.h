@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFocusStyleWeights
- * @brief   Proportions of Phong, Gooch and line drawing from the distance to focus points (Pan et al. 2013, Eq. 1–3).
+ * @brief   Proportions of Phong, Gooch and line drawing from the distance to focus points (Pan et
+ * al. 2013, Eq. 1–3).
  *
  * Input: polygons or triangles of vtkCityGMLBuildingReader (or of
  * vtkCityGMLTriangulator) with the cell array `BuildingIndex` and the field
@@ -116,7 +117,8 @@ public:
    * plain array of ids. Returns false with a one-line error naming the file
    * and what is wrong.
    */
-  static bool ReadLandmarkFile(const std::string& path, std::vector<std::string>& ids, std::string& error);
+  static bool ReadLandmarkFile(
+    const std::string& path, std::vector<std::string>& ids, std::string& error);
 
   ///@{
   /** Name of the CityGML attribute that tags landmarks (default "landmark"; empty: none). */

@@ -34,8 +34,8 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
-#include <chrono>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -162,15 +162,18 @@ bool vtkMultiStylePass::PreReplaceShaderValues(std::string& vertexShader, std::s
   vtkShaderProgram::Substitute(vertexShader, "//VTK::CustomUniforms::Dec",
     std::string("//VTK::CustomUniforms::Dec\n") + vtkMultiStyleWeightsVS);
   vtkShaderProgram::Substitute(vertexShader, "//VTK::CustomEnd::Impl",
-    "msWeightsVSOutput = msStyleWeights(vertexMC.xyz, styleBuildingIndex);\n//VTK::CustomEnd::Impl");
+    "msWeightsVSOutput = msStyleWeights(vertexMC.xyz, "
+    "styleBuildingIndex);\n//VTK::CustomEnd::Impl");
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::CustomUniforms::Dec",
-    std::string("//VTK::CustomUniforms::Dec\n") + (line ? vtkMultiStyleLineFS : vtkMultiStyleSurfaceFS));
+    std::string("//VTK::CustomUniforms::Dec\n") +
+      (line ? vtkMultiStyleLineFS : vtkMultiStyleSurfaceFS));
   // After VTK's lighting and textures, before its depth peeling and picking.
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPeeling::Impl",
-    std::string(line ? "if (msWeightsVSOutput.z <= 0.0) discard;\n"
-                       "gl_FragData[0] = vec4(msLineColor, msLineVisibility() * "
-                       "min(msWeightsVSOutput.z, 1.0));\n"
-                     : "gl_FragData[0].rgb = msBlend(gl_FragData[0].rgb, diffuseColor, normalVCVSOutput);\n") +
+    std::string(line
+        ? "if (msWeightsVSOutput.z <= 0.0) discard;\n"
+          "gl_FragData[0] = vec4(msLineColor, msLineVisibility() * "
+          "min(msWeightsVSOutput.z, 1.0));\n"
+        : "gl_FragData[0].rgb = msBlend(gl_FragData[0].rgb, diffuseColor, normalVCVSOutput);\n") +
       "//VTK::DepthPeeling::Impl");
   return true;
 }
@@ -240,7 +243,8 @@ void vtkMultiStylePass::EndStage(int k)
   {
     glFinish();
     this->StageTimes[k] =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - in.StageStart[k]).count();
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - in.StageStart[k])
+        .count();
   }
   else if (in.Timers[k].Started() && !in.Timers[k].Stopped())
     in.Timers[k].Stop();
@@ -289,12 +293,13 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
     vtkFocusStyleWeights* fw = this->FocusWeights;
     fw->Update();
     vtkPolyData* out = fw->GetOutput();
-    auto* table = vtkFloatArray::SafeDownCast(out->GetFieldData()->GetArray("BuildingStyleWeights"));
+    auto* table =
+      vtkFloatArray::SafeDownCast(out->GetFieldData()->GetArray("BuildingStyleWeights"));
     if (table)
     {
       const auto& focus = fw->GetFocusPoints();
-      in.FocusCount =
-        static_cast<int>(std::min<std::size_t>(focus.size(), vtkFocusStyleWeights::MaximumFocusPoints));
+      in.FocusCount = static_cast<int>(
+        std::min<std::size_t>(focus.size(), vtkFocusStyleWeights::MaximumFocusPoints));
       for (int i = 0; i < in.FocusCount; ++i)
         for (int k = 0; k < 3; ++k)
           in.Focus[3 * i + k] = static_cast<float>(focus[i][k]);
@@ -309,7 +314,8 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
       const vtkIdType n = std::max<vtkIdType>(table->GetNumberOfTuples(), 1);
       const int rows = static_cast<int>((n + TableWidth - 1) / TableWidth);
       in.TableData.assign(static_cast<std::size_t>(TableWidth) * rows * 4, 0.f);
-      std::copy(table->GetPointer(0), table->GetPointer(0) + 4 * table->GetNumberOfTuples(), in.TableData.begin());
+      std::copy(table->GetPointer(0), table->GetPointer(0) + 4 * table->GetNumberOfTuples(),
+        in.TableData.begin());
       if (!in.Table)
       {
         in.Table = vtkSmartPointer<vtkTextureObject>::New();
@@ -423,7 +429,8 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
     ostate->vtkglScissor(0, 0, w, h);
     ostate->vtkglDisable(GL_DEPTH_TEST);
     ostate->vtkglEnable(GL_BLEND);
-    ostate->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    ostate->vtkglBlendFuncSeparate(
+      GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     vtkRenderState lineState(r);
     lineState.SetPropArrayAndCount(lines.data(), static_cast<int>(lines.size()));
     lineState.SetFrameBuffer(in.Framebuffer);
@@ -444,9 +451,11 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
   if (!in.Copy)
   {
     std::string fs = vtkOpenGLRenderUtilities::GetFullScreenQuadFragmentShaderTemplate();
-    vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Decl", "uniform sampler2D msColor;\nuniform sampler2D msDepth;\n");
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::FSQ::Decl", "uniform sampler2D msColor;\nuniform sampler2D msDepth;\n");
     vtkShaderProgram::Substitute(fs, "//VTK::FSQ::Impl",
-      "  gl_FragData[0] = texture(msColor, texCoord);\n  gl_FragDepth = texture(msDepth, texCoord).r;\n");
+      "  gl_FragData[0] = texture(msColor, texCoord);\n  gl_FragDepth = texture(msDepth, "
+      "texCoord).r;\n");
     in.Copy.reset(new vtkOpenGLQuadHelper(
       renWin, vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
   }
@@ -521,8 +530,9 @@ void vtkMultiStylePass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DepthTolerance: " << this->DepthTolerance << "\n";
   os << indent << "DepthOffset: " << this->DepthOffset << "\n";
   os << indent << "ZoneView: " << this->ZoneView << "\n";
-  os << indent << "FixedWeights: " << (this->UseFixedWeights ? "" : "(off) ") << this->FixedWeights[0]
-     << ", " << this->FixedWeights[1] << ", " << this->FixedWeights[2] << "\n";
+  os << indent << "FixedWeights: " << (this->UseFixedWeights ? "" : "(off) ")
+     << this->FixedWeights[0] << ", " << this->FixedWeights[1] << ", " << this->FixedWeights[2]
+     << "\n";
   os << indent << "FenceStages: " << this->FenceStages << "\n";
   os << indent << "TableUploads: " << this->TableUploads << "\n";
   os << indent << "StageTimes (ms): " << this->StageTimes[0] << ", " << this->StageTimes[1] << ", "

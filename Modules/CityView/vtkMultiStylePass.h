@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkMultiStylePass
- * @brief   Render pass of the perception-motivated city view: Phong, Gooch and crease lines blended by focus distance.
+ * @brief   Render pass of the perception-motivated city view: Phong, Gooch and crease lines blended
+ * by focus distance.
  *
  * Pan et al. 2013 (§4–§5): every vertex gets the proportions (f_p, f_n, f_l)
  * of the three styles from its distance to the focus points (Eq. 2, 3); the
@@ -96,7 +97,8 @@ public:
   ///@}
 
   ///@{
-  /** Shares of the object colour in the cool and warm tones (Gooch's alpha and beta; default 0.25, 0.5). */
+  /** Shares of the object colour in the cool and warm tones (Gooch's alpha and beta; default 0.25,
+   * 0.5). */
   vtkSetClampMacro(GoochAlpha, double, 0.0, 1.0);
   vtkGetMacro(GoochAlpha, double);
   vtkSetClampMacro(GoochBeta, double, 0.0, 1.0);
@@ -110,7 +112,8 @@ public:
   ///@}
 
   ///@{
-  /** Colour of surfaces in the line style (default near white) and of the lines (default dark grey). */
+  /** Colour of surfaces in the line style (default near white) and of the lines (default dark
+   * grey). */
   vtkSetVector3Macro(PaperColor, double);
   vtkGetVector3Macro(PaperColor, double);
   vtkSetVector3Macro(LineColor, double);
@@ -118,7 +121,8 @@ public:
   ///@}
 
   ///@{
-  /** Radius (pixels) of the line-visibility neighbourhood and its Gaussian's sigma (default 2, 1.2). */
+  /** Radius (pixels) of the line-visibility neighbourhood and its Gaussian's sigma (default
+   * 2, 1.2). */
   vtkSetClampMacro(VisibilityRadius, int, 0, 8);
   vtkGetMacro(VisibilityRadius, int);
   vtkSetClampMacro(VisibilitySigma, double, 0.1, 16.0);
@@ -138,7 +142,8 @@ public:
   ///@}
 
   ///@{
-  /** Show the zones (red Phong, blue Gooch, yellow lines, blended) instead of the styles: paper Fig. 4's distance field. */
+  /** Show the zones (red Phong, blue Gooch, yellow lines, blended) instead of the styles: paper
+   * Fig. 4's distance field. */
   vtkSetMacro(ZoneView, bool);
   vtkGetMacro(ZoneView, bool);
   vtkBooleanMacro(ZoneView, bool);

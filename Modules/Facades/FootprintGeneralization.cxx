@@ -9,7 +9,8 @@ namespace urbanlens
 namespace
 {
 // Distance of p from the segment a b: across its line, or beyond an end.
-double FromSegment(const std::array<double, 2>& p, const std::array<double, 2>& a, const std::array<double, 2>& b)
+double FromSegment(
+  const std::array<double, 2>& p, const std::array<double, 2>& a, const std::array<double, 2>& b)
 {
   const double dx = b[0] - a[0], dy = b[1] - a[1];
   const double length = std::hypot(dx, dy);
@@ -39,10 +40,12 @@ std::vector<FacadeGroup> GroupFacades(const std::vector<FacadeBase>& bases, doub
         const std::array<double, 2>& end = bases[j].End;
         const double cx = end[0] - g.Start[0], cy = end[1] - g.Start[1];
         // The candidate must not run back against the chord.
-        const double bx = bases[j].End[0] - bases[j].Start[0], by = bases[j].End[1] - bases[j].Start[1];
+        const double bx = bases[j].End[0] - bases[j].Start[0],
+                     by = bases[j].End[1] - bases[j].Start[1];
         bool fits = cx * bx + cy * by >= 0 && std::hypot(cx, cy) > tolerance;
         for (int k = i; fits && k <= j; ++k)
-          fits = FromSegment(bases[k].Start, g.Start, end) <= tolerance && FromSegment(bases[k].End, g.Start, end) <= tolerance;
+          fits = FromSegment(bases[k].Start, g.Start, end) <= tolerance &&
+            FromSegment(bases[k].End, g.Start, end) <= tolerance;
         if (!fits)
           break;
         g.Count = j - i + 1;

@@ -30,8 +30,8 @@ struct FacadeGroup
 /**
  * Greedy, in footprint order: a group grows while every base end of its
  * façades lies within `tolerance` (m) of the segment from its first start
- * to the candidate's end (so also within the camera's window), and that line runs the way the façades face (the
- * candidate's base is not against it). tolerance <= 0: one façade a group.
+ * to the candidate's end (so also within the camera's window), and that line runs the way the
+ * façades face (the candidate's base is not against it). tolerance <= 0: one façade a group.
  */
 std::vector<FacadeGroup> GroupFacades(const std::vector<FacadeBase>& bases, double tolerance);
 }

@@ -28,7 +28,8 @@ using CPolygonSet = CGAL::Polygon_set_2<Kernel>;
 bool SnappedFinite(const Ring2& ring, double grid)
 {
   for (const Point2& q : ring)
-    if (!std::isfinite(std::round(q[0] / grid) * grid) || !std::isfinite(std::round(q[1] / grid) * grid))
+    if (!std::isfinite(std::round(q[0] / grid) * grid) ||
+      !std::isfinite(std::round(q[1] / grid) * grid))
       return false;
   return true;
 }
@@ -130,7 +131,8 @@ void SnapTogether(std::vector<PolygonWithHoles2>& polys, double eps)
             continue;
           const Point2 q = { u[0] + t * dx, u[1] + t * dy };
           const double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]);
-          const bool nearEnd = (p[0] - u[0]) * (p[0] - u[0]) + (p[1] - u[1]) * (p[1] - u[1]) <= eps2 ||
+          const bool nearEnd =
+            (p[0] - u[0]) * (p[0] - u[0]) + (p[1] - u[1]) * (p[1] - u[1]) <= eps2 ||
             (p[0] - v[0]) * (p[0] - v[0]) + (p[1] - v[1]) * (p[1] - v[1]) <= eps2;
           if (d2 <= eps2 && !nearEnd)
           {
@@ -165,7 +167,8 @@ bool UnionPolygons(std::vector<PolygonWithHoles2> input, double grid, double sna
     if (!SnappedFinite(input[i].Outer, grid))
     {
       std::ostringstream s;
-      s << "ground polygon " << i << " has a non-finite or out-of-range coordinate; left out of the footprint";
+      s << "ground polygon " << i
+        << " has a non-finite or out-of-range coordinate; left out of the footprint";
       out.Warnings.push_back(s.str());
       continue;
     }
@@ -173,7 +176,8 @@ bool UnionPolygons(std::vector<PolygonWithHoles2> input, double grid, double sna
     if (outer.is_empty() || !outer.is_simple() || outer.area() == 0)
     {
       std::ostringstream s;
-      s << "ground polygon " << i << " is degenerate or self-intersecting; left out of the footprint";
+      s << "ground polygon " << i
+        << " is degenerate or self-intersecting; left out of the footprint";
       out.Warnings.push_back(s.str());
       continue;
     }

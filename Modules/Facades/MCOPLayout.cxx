@@ -27,7 +27,8 @@ std::vector<LayoutRow> WrapRows(const std::vector<LayoutItem>& items, double lim
   return rows;
 }
 
-double ChooseRowLimit(const std::vector<LayoutItem>& items, double height, double gap, double aspect)
+double ChooseRowLimit(
+  const std::vector<LayoutItem>& items, double height, double gap, double aspect)
 {
   double total = 0, widest = 0;
   for (const LayoutItem& item : items)

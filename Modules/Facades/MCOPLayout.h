@@ -38,7 +38,8 @@ std::vector<LayoutRow> WrapRows(const std::vector<LayoutItem>& items, double lim
  * a ratio, so 2:1 and 8:1 are equally far from 4:1). One row when nothing
  * wrapped is closer.
  */
-double ChooseRowLimit(const std::vector<LayoutItem>& items, double height, double gap, double aspect);
+double ChooseRowLimit(
+  const std::vector<LayoutItem>& items, double height, double gap, double aspect);
 }
 
 #endif

@@ -8,7 +8,7 @@
 
 namespace urbanlens
 {
-template <typename T>
+template<typename T>
 vtkSmartPointer<T> NamedArray(const char* name, int components = 1)
 {
   auto a = vtkSmartPointer<T>::New();

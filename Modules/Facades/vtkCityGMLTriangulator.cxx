@@ -4,6 +4,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkContourTriangulator.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -17,7 +18,6 @@
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
 #include "vtkStringArray.h"
-#include "vtkFieldData.h"
 
 #include <cmath>
 
@@ -78,8 +78,8 @@ int vtkCityGMLTriangulator::RequestData(
       {
         for (vtkIdType k = 0; k + 2 < triIds->GetNumberOfIds(); k += 3)
         {
-          tris->InsertNextCell(
-            { ids->GetId(triIds->GetId(k)), ids->GetId(triIds->GetId(k + 1)), ids->GetId(triIds->GetId(k + 2)) });
+          tris->InsertNextCell({ ids->GetId(triIds->GetId(k)), ids->GetId(triIds->GetId(k + 1)),
+            ids->GetId(triIds->GetId(k + 2)) });
         }
       }
     }
@@ -97,7 +97,8 @@ int vtkCityGMLTriangulator::RequestData(
           lines->InsertNextCell({ ids->GetId(i), ids->GetId((i + 1) % m) });
       }
       contours->SetLines(lines);
-      vtkContourTriangulator::TriangulateContours(contours, 0, lines->GetNumberOfCells(), tris, normal);
+      vtkContourTriangulator::TriangulateContours(
+        contours, 0, lines->GetNumberOfCells(), tris, normal);
     }
     const vtkIdType made = tris->GetNumberOfCells() - before;
     if (made == 0)
@@ -110,12 +111,15 @@ int vtkCityGMLTriangulator::RequestData(
     c = end;
   }
   auto* file = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("FileName"));
-  const std::string prefix = file && file->GetNumberOfValues() ? file->GetValue(0) + ": " : std::string();
+  const std::string prefix =
+    file && file->GetNumberOfValues() ? file->GetValue(0) + ": " : std::string();
   if (skipped)
-    vtkWarningMacro(<< prefix << skipped << " polygon(s) could not be triangulated (degenerate) and were left out");
+    vtkWarningMacro(<< prefix << skipped
+                    << " polygon(s) could not be triangulated (degenerate) and were left out");
   if (overLimits)
-    vtkWarningMacro(<< prefix << overLimits << " polygon(s) with more than " << this->MaximumPolygonPoints
-                    << " points or " << this->MaximumRings << " rings were left out (MaximumPolygonPoints, "
+    vtkWarningMacro(<< prefix << overLimits << " polygon(s) with more than "
+                    << this->MaximumPolygonPoints << " points or " << this->MaximumRings
+                    << " rings were left out (MaximumPolygonPoints, "
                     << "MaximumRings)");
   output->SetPoints(input->GetPoints());
   output->GetPointData()->PassData(input->GetPointData());

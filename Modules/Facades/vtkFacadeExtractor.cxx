@@ -49,15 +49,30 @@ using Vec3 = std::array<double, 3>;
 using urbanlens::Point2;
 using urbanlens::Ring2;
 
-Vec3 Sub(const Vec3& a, const Vec3& b) { return { a[0] - b[0], a[1] - b[1], a[2] - b[2] }; }
-Vec3 Add(const Vec3& a, const Vec3& b) { return { a[0] + b[0], a[1] + b[1], a[2] + b[2] }; }
-Vec3 Scale(const Vec3& a, double s) { return { a[0] * s, a[1] * s, a[2] * s }; }
-double Dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 Sub(const Vec3& a, const Vec3& b)
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+Vec3 Add(const Vec3& a, const Vec3& b)
+{
+  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
+}
+Vec3 Scale(const Vec3& a, double s)
+{
+  return { a[0] * s, a[1] * s, a[2] * s };
+}
+double Dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 Vec3 Cross(const Vec3& a, const Vec3& b)
 {
   return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
 }
-double Norm(const Vec3& a) { return std::sqrt(Dot(a, a)); }
+double Norm(const Vec3& a)
+{
+  return std::sqrt(Dot(a, a));
+}
 Vec3 Normalized(const Vec3& a)
 {
   const double n = Norm(a);
@@ -182,8 +197,8 @@ struct ArcRing
 // Rotate a ring so that it starts at its south-west-most vertex (min x + y).
 void StartAtSouthWest(Ring2& r)
 {
-  auto it = std::min_element(r.begin(), r.end(),
-    [](const Point2& a, const Point2& b) { return a[0] + a[1] < b[0] + b[1]; });
+  auto it = std::min_element(
+    r.begin(), r.end(), [](const Point2& a, const Point2& b) { return a[0] + a[1] < b[0] + b[1]; });
   std::rotate(r.begin(), it, r.end());
 }
 
@@ -402,8 +417,8 @@ void SplitWallsIntoPlanarPieces(vtkPolyData* input, const BuildingCells& bc, con
       for (vtkIdType k = 0; k + 2 < tris->GetNumberOfIds(); k += 3)
       {
         Piece tri;
-        if (MakePiece({ pts[tris->GetId(k)], pts[tris->GetId(k + 1)], pts[tris->GetId(k + 2)] },
-              sid, tri))
+        if (MakePiece(
+              { pts[tris->GetId(k)], pts[tris->GetId(k + 1)], pts[tris->GetId(k + 2)] }, sid, tri))
         {
           pieces.push_back(std::move(tri));
           piecesOfWall.back().push_back(pieces.size() - 1);
@@ -517,7 +532,8 @@ bool BuildFootprint(vtkObject* self, const std::string& bid, const BuildingCells
     for (auto& g : bc.Grounds)
       if (!g.second.Outer.empty())
         polys.push_back(g.second);
-    haveFootprint = urbanlens::UnionPolygons(polys, set.SnapGrid, set.GroundSnapDistance, set.MinimumCourtyardWidth, fp);
+    haveFootprint = urbanlens::UnionPolygons(
+      polys, set.SnapGrid, set.GroundSnapDistance, set.MinimumCourtyardWidth, fp);
     for (const std::string& w : fp.Warnings)
       vtkWarningWithObjectMacro(self, << "building " << bid << ": " << w);
   }
@@ -538,20 +554,23 @@ bool BuildFootprint(vtkObject* self, const std::string& bid, const BuildingCells
     Ring2 loop = ChainSegments(segs, std::max(0.05, 0.2 * set.FootprintTolerance));
     if (!loop.empty())
     {
-      haveFootprint = urbanlens::UnionPolygons({ { loop, {} } }, set.SnapGrid, set.GroundSnapDistance, set.MinimumCourtyardWidth, fp);
+      haveFootprint = urbanlens::UnionPolygons(
+        { { loop, {} } }, set.SnapGrid, set.GroundSnapDistance, set.MinimumCourtyardWidth, fp);
     }
     if (!haveFootprint && all.size() >= 3)
     {
-      vtkWarningWithObjectMacro(self, << "building " << bid
-                      << ": no GroundSurface and the wall bases do not close; the footprint is "
-                         "their convex hull");
-      haveFootprint = urbanlens::UnionPolygons(
-        { { urbanlens::ConvexHull(all), {} } }, set.SnapGrid, set.GroundSnapDistance, set.MinimumCourtyardWidth, fp);
+      vtkWarningWithObjectMacro(
+        self, << "building " << bid
+              << ": no GroundSurface and the wall bases do not close; the footprint is "
+                 "their convex hull");
+      haveFootprint = urbanlens::UnionPolygons({ { urbanlens::ConvexHull(all), {} } }, set.SnapGrid,
+        set.GroundSnapDistance, set.MinimumCourtyardWidth, fp);
     }
   }
   if (!haveFootprint)
   {
-    vtkWarningWithObjectMacro(self, << "building " << bid << ": no footprint (no usable ground surface or walls)");
+    vtkWarningWithObjectMacro(
+      self, << "building " << bid << ": no footprint (no usable ground surface or walls)");
   }
   return haveFootprint;
 }
@@ -559,8 +578,8 @@ bool BuildFootprint(vtkObject* self, const std::string& bid, const BuildingCells
 // Step 5: each façade placed on the footprint ring its base runs along,
 // turned outward (to the right of the ring), and ordered by ring and arc
 // length. The rings are rotated to start at their south-west-most vertex.
-void PlaceOnFootprint(std::vector<Facade>& facades, urbanlens::FootprintResult& fp,
-  const Settings& set)
+void PlaceOnFootprint(
+  std::vector<Facade>& facades, urbanlens::FootprintResult& fp, const Settings& set)
 {
   std::vector<ArcRing> rings;
   for (Ring2& r : fp.Rings)
@@ -747,9 +766,9 @@ struct Outputs
     facadeGeometry->GetCellData()->AddArray(gSurface);
     facadeGeometry->GetFieldData()->PassData(input->GetFieldData());
 
-    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ tBuilding, tBuildingId, tIndex,
-           tRing, tOn, tWall, tCentre, tNormal, tRight, tUp, tWidth, tHeight, tBottom, tTop, tArc0,
-           tArc1, tPlanarity, tRingKind })
+    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ tBuilding, tBuildingId,
+           tIndex, tRing, tOn, tWall, tCentre, tNormal, tRight, tUp, tWidth, tHeight, tBottom, tTop,
+           tArc0, tArc1, tPlanarity, tRingKind })
       facadeTable->AddColumn(a);
     facadeTable->GetFieldData()->PassData(input->GetFieldData());
 
@@ -759,8 +778,8 @@ struct Outputs
     footprints->GetCellData()->AddArray(fRing);
     footprints->GetCellData()->AddArray(fKind);
 
-    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ bIndex, bId, bWalls, bRoofs,
-           bGrounds, bClosures, bFacades, bArea, bDerived, bGround, bHeight })
+    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ bIndex, bId, bWalls,
+           bRoofs, bGrounds, bClosures, bFacades, bArea, bDerived, bGround, bHeight })
       buildingTable->AddColumn(a);
   }
 };
@@ -775,7 +794,8 @@ int vtkFacadeExtractor::RequestData(
   auto* surfaceIds = vtkStringArray::SafeDownCast(cd->GetAbstractArray("SurfaceId"));
   auto* buildingIndex = vtkIntArray::SafeDownCast(cd->GetArray("BuildingIndex"));
   auto* ringIndex = vtkIntArray::SafeDownCast(cd->GetArray("RingIndex"));
-  auto* buildingIds = vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("BuildingIds"));
+  auto* buildingIds =
+    vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("BuildingIds"));
   if (!types || !surfaceIds || !buildingIndex || !ringIndex || !buildingIds)
   {
     vtkErrorMacro(<< "input lacks the CityGML semantics (SurfaceType, SurfaceId, BuildingIndex, "

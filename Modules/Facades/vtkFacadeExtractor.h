@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkFacadeExtractor
- * @brief   Per building: footprint, and the walls as planar façades in counter-clockwise footprint order.
+ * @brief   Per building: footprint, and the walls as planar façades in counter-clockwise footprint
+ * order.
  *
  * Input: the polygons of vtkCityGMLBuildingReader (cell arrays SurfaceType,
  * SurfaceId, BuildingIndex, RingIndex; field array BuildingIds).
@@ -33,8 +34,8 @@
  *   input order and façades in footprint order: `BuildingIndex`,
  *   `BuildingId`, `FacadeIndex`, `Ring` (0 outer ring, k > 0 further rings),
  *   `OnFootprint`, `WallIds`, `Centre`(3), `Normal`(3), `Right`(3), `Up`(3),
- *   `Width`, `Height`, `Bottom`, `Top`, `ArcStart`, `ArcEnd`, `Planarity`, `RingKind` (the kind of its ring, as on
- *   port 2);
+ *   `Width`, `Height`, `Bottom`, `Top`, `ArcStart`, `ArcEnd`, `Planarity`, `RingKind` (the kind of
+ * its ring, as on port 2);
  * - port 2 (vtkPolyData): footprint rings as polygons at the building's
  *   ground height, cell arrays `BuildingIndex`, `RingIndex`, `RingKind`
  *   (0 outer, 1 courtyard, 2 further piece);

@@ -136,7 +136,8 @@ int vtkMCOPCameraRig::RequestData(
     const double shift = std::fabs(u[2]) > 1e-6 ? (zMid - c[2]) / u[2] : 0.0;
     const double focal[3] = { c[0] + shift * u[0], c[1] + shift * u[1], c[2] + shift * u[2] };
     const double stand = this->NearDistance + slack;
-    const double position[3] = { focal[0] + stand * n[0], focal[1] + stand * n[1], focal[2] + stand * n[2] };
+    const double position[3] = { focal[0] + stand * n[0], focal[1] + stand * n[1],
+      focal[2] + stand * n[2] };
     const double direction[3] = { -n[0], -n[1], -n[2] };
     // Automatic far: the deepest façade of the building behind this plane.
     const double far = this->FarDistance < 0 ? deepest(c, n, b) + slack : this->FarDistance;
@@ -176,8 +177,8 @@ int vtkMCOPCameraRig::RequestData(
     // is in pixels, the metres it takes are known only with the pixel size).
     gap = this->RowGap;
     const double gapShare = static_cast<double>(gap) / this->MaximumSize * std::max(total, height);
-    layoutRows = urbanlens::WrapRows(
-      items, urbanlens::ChooseRowLimit(items, height, std::min(gapShare, height), this->TargetAspect));
+    layoutRows = urbanlens::WrapRows(items,
+      urbanlens::ChooseRowLimit(items, height, std::min(gapShare, height), this->TargetAspect));
   }
   const int numRows = static_cast<int>(layoutRows.size());
   double widest = 0;
@@ -197,8 +198,9 @@ int vtkMCOPCameraRig::RequestData(
   int panoramaWidth = 1;
   for (const urbanlens::LayoutRow& row : layoutRows)
     panoramaWidth = std::max(panoramaWidth, static_cast<int>(std::lround(row.Width / pixel)));
-  const int panoramaHeight =
-    numRows == 1 && gap == 0 ? std::max(1, static_cast<int>(std::lround(height / pixel))) : numRows * (rowPixels + gap);
+  const int panoramaHeight = numRows == 1 && gap == 0
+    ? std::max(1, static_cast<int>(std::lround(height / pixel)))
+    : numRows * (rowPixels + gap);
   vtkNew<vtkIntArray> rowTable;
   rowTable->SetName("LayoutRows");
   rowTable->SetNumberOfComponents(6);
@@ -221,9 +223,10 @@ int vtkMCOPCameraRig::RequestData(
       cam.ViewportY1 = y1;
       cam.LayoutRow = k;
     }
-    const int kind = ringKind ? static_cast<int>(ringKind->GetTuple1(rows[groups[row.First].First])) : 0;
-    const int entry[6] = { this->Layout == Strip ? -1 : cameras[row.First].Ring, this->Layout == Strip ? -1 : kind, y0, y1,
-      row.First, row.Last };
+    const int kind =
+      ringKind ? static_cast<int>(ringKind->GetTuple1(rows[groups[row.First].First])) : 0;
+    const int entry[6] = { this->Layout == Strip ? -1 : cameras[row.First].Ring,
+      this->Layout == Strip ? -1 : kind, y0, y1, row.First, row.Last };
     rowTable->InsertNextTypedTuple(entry);
   }
   vtkMCOPCameraTable::AddColumns(rig, cameras);
@@ -264,8 +267,8 @@ int vtkMCOPCameraRig::RequestData(
 void vtkMCOPCameraRig::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "BuildingIndex: " << this->BuildingIndex << (this->BuildingIndex < 0 ? " (all)" : "")
-     << "\n";
+  os << indent << "BuildingIndex: " << this->BuildingIndex
+     << (this->BuildingIndex < 0 ? " (all)" : "") << "\n";
   os << indent << "MaximumSize: " << this->MaximumSize << "\n";
   os << indent << "NearDistance: " << this->NearDistance << "\n";
   os << indent << "Layout: " << (this->Layout == Strip ? "Strip" : "Rows") << "\n";
@@ -273,6 +276,6 @@ void vtkMCOPCameraRig::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RowGap: " << this->RowGap << "\n";
   os << indent << "GeneralizeTolerance: " << this->GeneralizeTolerance
      << (this->GeneralizeTolerance > 0 ? "" : " (one camera per façade)") << "\n";
-  os << indent << "FarDistance: " << this->FarDistance << (this->FarDistance < 0 ? " (automatic)" : "")
-     << "\n";
+  os << indent << "FarDistance: " << this->FarDistance
+     << (this->FarDistance < 0 ? " (automatic)" : "") << "\n";
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkMCOPCameraRig
- * @brief   One orthographic camera per façade, laid out side by side: the multi-perspective panorama rig.
+ * @brief   One orthographic camera per façade, laid out side by side: the multi-perspective
+ * panorama rig.
  *
  * Input: the façade table of vtkFacadeExtractor. For the façades of one
  * building (or of all buildings, BuildingIndex = -1) in footprint order, it
@@ -57,7 +58,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** Building whose façades get cameras; -1 puts all buildings' façades in one panorama (default 0). */
+  /** Building whose façades get cameras; -1 puts all buildings' façades in one panorama (default
+   * 0). */
   vtkSetClampMacro(BuildingIndex, int, -1, VTK_INT_MAX);
   vtkGetMacro(BuildingIndex, int);
   ///@}
@@ -95,13 +97,15 @@ public:
   ///@}
 
   ///@{
-  /** Generalized camera path: merge façades within this distance (m) of one line; 0 = off (default). */
+  /** Generalized camera path: merge façades within this distance (m) of one line; 0 = off
+   * (default). */
   vtkSetClampMacro(GeneralizeTolerance, double, 0.0, 1000.0);
   vtkGetMacro(GeneralizeTolerance, double);
   ///@}
 
   ///@{
-  /** How far (m) in front of the façade plane the camera stands, i.e. what is kept in front (default 1). */
+  /** How far (m) in front of the façade plane the camera stands, i.e. what is kept in front
+   * (default 1). */
   vtkSetClampMacro(NearDistance, double, 0.001, 1.0e5);
   vtkGetMacro(NearDistance, double);
   ///@}

@@ -82,8 +82,9 @@ void vtkMCOPCameraTable::AddColumns(vtkTable* table, const std::vector<Camera>& 
     cLayoutRow->InsertNextValue(c.LayoutRow);
     cCount->InsertNextValue(c.FacadeCount);
   }
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ cRow, cBuilding, cIndex,
-         cPos, cFocal, cUp, cDir, cW, cH, cNear, cFar, cX0, cX1, cY0, cY1, cRing, cLayoutRow, cCount })
+  for (vtkAbstractArray* a :
+    std::initializer_list<vtkAbstractArray*>{ cRow, cBuilding, cIndex, cPos, cFocal, cUp, cDir, cW,
+      cH, cNear, cFar, cX0, cX1, cY0, cY1, cRing, cLayoutRow, cCount })
     table->AddColumn(a);
 }
 
@@ -179,7 +180,8 @@ int vtkMCOPCameraTable::CameraAt(const std::vector<Camera>& cameras, double px, 
 
 void vtkMCOPCameraTable::PixelToWindow(const Camera& c, double px, double py, double& x, double& y)
 {
-  const int w = std::max(1, c.ViewportX1 - c.ViewportX0), h = std::max(1, c.ViewportY1 - c.ViewportY0);
+  const int w = std::max(1, c.ViewportX1 - c.ViewportX0),
+            h = std::max(1, c.ViewportY1 - c.ViewportY0);
   x = ((px - c.ViewportX0) / w - 0.5) * c.WindowWidth;
   y = ((py - c.ViewportY0) / h - 0.5) * c.WindowHeight;
 }
@@ -191,20 +193,23 @@ void vtkMCOPCameraTable::WindowToPixel(const Camera& c, double x, double y, doub
   py = c.ViewportY0 + (c.WindowHeight > 0 ? y / c.WindowHeight + 0.5 : 0.5) * h;
 }
 
-int vtkMCOPCameraTable::Along(
-  const std::vector<Camera>& cameras, int camera, double px, double py, double dx, double& outPx, double& outPy)
+int vtkMCOPCameraTable::Along(const std::vector<Camera>& cameras, int camera, double px, double py,
+  double dx, double& outPx, double& outPy)
 {
   if (camera < 0 || camera >= static_cast<int>(cameras.size()))
     return -1;
   // The ring's cameras in footprint order (the table's order).
   std::vector<int> ring;
   for (std::size_t k = 0; k < cameras.size(); ++k)
-    if (cameras[k].Ring == cameras[camera].Ring && cameras[k].BuildingIndex == cameras[camera].BuildingIndex)
+    if (cameras[k].Ring == cameras[camera].Ring &&
+      cameras[k].BuildingIndex == cameras[camera].BuildingIndex)
       ring.push_back(static_cast<int>(k));
-  std::size_t at = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), camera) - ring.begin());
+  std::size_t at =
+    static_cast<std::size_t>(std::find(ring.begin(), ring.end(), camera) - ring.begin());
   const Camera* c = &cameras[camera];
   // The height within the window is kept: rows may lie at other pixel rows.
-  const double t = c->ViewportY1 > c->ViewportY0 ? (py - c->ViewportY0) / (c->ViewportY1 - c->ViewportY0) : 0.5;
+  const double t =
+    c->ViewportY1 > c->ViewportY0 ? (py - c->ViewportY0) / (c->ViewportY1 - c->ViewportY0) : 0.5;
   double x = px - c->ViewportX0 + dx; // columns from the camera's left edge
   // Whole turns of the ring are skipped (a ring of empty cameras ends the walk).
   long long turn = 0;

@@ -11,14 +11,14 @@
  * |---|---|---|
  * | FacadeRow | int | row in vtkFacadeExtractor's façade table (-1: none) |
  * | BuildingIndex, FacadeIndex | int | the façade's building and its place in the footprint |
- * | Position, FocalPoint, ViewUp, Direction | double x 3 | the orthographic camera (local frame, m) |
- * | WindowWidth, WindowHeight | double | the view window (m) |
- * | ClipNear, ClipFar | double | distances from the camera (m) |
- * | ViewportX0, ViewportX1 | int | the camera's pixel columns [x0, x1) of the panorama |
- * | ViewportY0, ViewportY1 | int | its pixel rows [y0, y1) (origin bottom left; absent or y1 = -1: the full height) |
- * | Ring | int | the footprint ring of its façades (0 outer; absent: 0) |
- * | LayoutRow | int | the row of the layout it is drawn in, 0 at the top (absent: 0) |
- * | FacadeCount | int | façades it covers: rows FacadeRow .. FacadeRow + count - 1 (absent: 1) |
+ * | Position, FocalPoint, ViewUp, Direction | double x 3 | the orthographic camera (local frame, m)
+ * | | WindowWidth, WindowHeight | double | the view window (m) | | ClipNear, ClipFar | double |
+ * distances from the camera (m) | | ViewportX0, ViewportX1 | int | the camera's pixel columns [x0,
+ * x1) of the panorama | | ViewportY0, ViewportY1 | int | its pixel rows [y0, y1) (origin bottom
+ * left; absent or y1 = -1: the full height) | | Ring | int | the footprint ring of its façades (0
+ * outer; absent: 0) | | LayoutRow | int | the row of the layout it is drawn in, 0 at the top
+ * (absent: 0) | | FacadeCount | int | façades it covers: rows FacadeRow .. FacadeRow + count - 1
+ * (absent: 1) |
  *
  * The rectangle [x0, x1) x [y0, y1) is the camera's place in the shared
  * target, and this class is the one place that reads it: synthesis
@@ -113,7 +113,8 @@ public:
    */
   static bool Read(vtkTable* table, std::vector<Camera>& cameras, std::string& error);
 
-  /** The camera whose rectangle holds panorama pixel (px, py) (continuous, bottom left); -1: none. */
+  /** The camera whose rectangle holds panorama pixel (px, py) (continuous, bottom left); -1: none.
+   */
   static int CameraAt(const std::vector<Camera>& cameras, double px, double py);
 
   /** Panorama pixel (px, py) in camera `c`'s window: (x, y) in metres from the window's centre. */

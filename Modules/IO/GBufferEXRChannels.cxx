@@ -34,8 +34,8 @@ const char* const PositionNames[] = { "P.x", "P.y", "P.z" };
 const char* const NormalNames[] = { "N.x", "N.y", "N.z" };
 }
 
-bool FindGBufferArrays(
-  vtkImageData* image, int layers, const std::string& fileName, GBufferArrays& arrays, std::string& error)
+bool FindGBufferArrays(vtkImageData* image, int layers, const std::string& fileName,
+  GBufferArrays& arrays, std::string& error)
 {
   int dims[3];
   image->GetDimensions(dims);
@@ -50,8 +50,8 @@ bool FindGBufferArrays(
     {
       into = nullptr;
       error = fileName + ": the image lacks the " + std::to_string(components) + "-component " +
-        vtkImageScalarTypeNameMacro(vtkTypeTraits<typename T::ValueType>::VTK_TYPE_ID) + " point array '" + name +
-        "' of a panorama (connect vtkMCOPPanorama)";
+        vtkImageScalarTypeNameMacro(vtkTypeTraits<typename T::ValueType>::VTK_TYPE_ID) +
+        " point array '" + name + "' of a panorama (connect vtkMCOPPanorama)";
       return false;
     }
     return true;
@@ -82,8 +82,8 @@ void DeclareGBufferChannels(int layers, Imf::Header& header)
     channels.insert("CameraId", Imf::Channel(Imf::UINT));
 }
 
-void InsertGBufferSlices(const GBufferArrays& arrays, int W, int H, int x0, int y0, HalfBuffer& rgba,
-  Imf::FrameBuffer& fb)
+void InsertGBufferSlices(
+  const GBufferArrays& arrays, int W, int H, int x0, int y0, HalfBuffer& rgba, Imf::FrameBuffer& fb)
 {
   // OpenEXR finds pixel (x, y) of the data window at base + x xStride +
   // y yStride, in size_t arithmetic: a base moved back by the piece's
@@ -92,11 +92,14 @@ void InsertGBufferSlices(const GBufferArrays& arrays, int W, int H, int x0, int 
   auto insert = [&](const char* name, Imf::PixelType type, const void* data, std::size_t pixelBytes,
                   std::size_t offset) {
     const std::ptrdiff_t rowBytes = static_cast<std::ptrdiff_t>(pixelBytes) * W;
-    const std::uintptr_t top = reinterpret_cast<std::uintptr_t>(data) + static_cast<std::uintptr_t>(rowBytes) * (H - 1) + offset;
-    const std::uintptr_t base = top - static_cast<std::uintptr_t>(pixelBytes) * static_cast<std::uintptr_t>(x0) +
+    const std::uintptr_t top = reinterpret_cast<std::uintptr_t>(data) +
+      static_cast<std::uintptr_t>(rowBytes) * (H - 1) + offset;
+    const std::uintptr_t base = top -
+      static_cast<std::uintptr_t>(pixelBytes) * static_cast<std::uintptr_t>(x0) +
       static_cast<std::uintptr_t>(rowBytes) * static_cast<std::uintptr_t>(y0);
-    fb.insert(name, Imf::Slice(type, reinterpret_cast<char*>(base), pixelBytes,
-                      static_cast<std::size_t>(-rowBytes)));
+    fb.insert(name,
+      Imf::Slice(
+        type, reinterpret_cast<char*>(base), pixelBytes, static_cast<std::size_t>(-rowBytes)));
   };
   if (arrays.Color)
   {
@@ -127,9 +130,11 @@ void InsertGBufferSlices(const GBufferArrays& arrays, int W, int H, int x0, int 
   for (int k = 0; k < 3; ++k)
   {
     if (arrays.Position)
-      insert(PositionNames[k], Imf::FLOAT, arrays.Position->GetPointer(0), 3 * sizeof(float), k * sizeof(float));
+      insert(PositionNames[k], Imf::FLOAT, arrays.Position->GetPointer(0), 3 * sizeof(float),
+        k * sizeof(float));
     if (arrays.Normal)
-      insert(NormalNames[k], Imf::FLOAT, arrays.Normal->GetPointer(0), 3 * sizeof(float), k * sizeof(float));
+      insert(NormalNames[k], Imf::FLOAT, arrays.Normal->GetPointer(0), 3 * sizeof(float),
+        k * sizeof(float));
   }
   if (arrays.Depth)
     insert("Z", Imf::FLOAT, arrays.Depth->GetPointer(0), sizeof(float), 0);
@@ -159,7 +164,8 @@ void InsertGeoreference(vtkFieldData* fd, Imf::Header& header)
 
 int ReadyEXRThreads(int threads)
 {
-  const int count = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int count =
+    threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // OpenEXR's pool is one per process: grown, never shrunk, so that
   // concurrent writers keep theirs.
   if (Imf::globalThreadCount() < count)

@@ -41,10 +41,11 @@ struct GBufferArrays
  * bits), of the panorama's types and sizes; false with a message naming
  * `fileName` and the missing array otherwise.
  */
-bool FindGBufferArrays(vtkImageData* image, int layers, const std::string& fileName, GBufferArrays& arrays,
-  std::string& error);
+bool FindGBufferArrays(vtkImageData* image, int layers, const std::string& fileName,
+  GBufferArrays& arrays, std::string& error);
 
-/** The channels of `layers` in `header`: colour as HALF, positions, normals and depth FLOAT, the camera id UINT. */
+/** The channels of `layers` in `header`: colour as HALF, positions, normals and depth FLOAT, the
+ * camera id UINT. */
 void DeclareGBufferChannels(int layers, Imf::Header& header);
 
 /**

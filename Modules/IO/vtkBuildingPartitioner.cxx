@@ -69,7 +69,8 @@ int vtkBuildingPartitioner::RequestData(
     partitions->SetPartition(0, piece);
     output->SetPartitionedDataSet(static_cast<unsigned int>(b), partitions);
     if (ids && b < ids->GetNumberOfValues())
-      output->GetMetaData(static_cast<unsigned int>(b))->Set(vtkCompositeDataSet::NAME(), ids->GetValue(b).c_str());
+      output->GetMetaData(static_cast<unsigned int>(b))
+        ->Set(vtkCompositeDataSet::NAME(), ids->GetValue(b).c_str());
     this->UpdateProgress(static_cast<double>(b + 1) / static_cast<double>(buildings));
   }
   return 1;

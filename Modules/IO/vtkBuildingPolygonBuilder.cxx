@@ -22,11 +22,13 @@ int vtkBuildingPolygonBuilder::AddBuilding(const std::string& id)
   return static_cast<int>(this->Buildings.size()) - 1;
 }
 
-void vtkBuildingPolygonBuilder::AddPolygon(const Ring& exterior, int surfaceType, const std::string& surfaceId)
+void vtkBuildingPolygonBuilder::AddPolygon(
+  const Ring& exterior, int surfaceType, const std::string& surfaceId)
 {
   if (this->Buildings.empty())
     this->AddBuilding("building_1");
-  this->Polygons.push_back({ exterior, surfaceType, surfaceId, static_cast<int>(this->Buildings.size()) - 1 });
+  this->Polygons.push_back(
+    { exterior, surfaceType, surfaceId, static_cast<int>(this->Buildings.size()) - 1 });
   this->Modified();
 }
 
@@ -80,8 +82,8 @@ vtkSmartPointer<vtkPolyData> vtkBuildingPolygonBuilder::Build() const
   pd->SetPoints(points);
   pd->SetPolys(polys);
   vtkCellData* cd = pd->GetCellData();
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ type, surfaceId, polygonId, buildingId,
-         partId, buildingIndex, polygonIndex, ringIndex, lod, textureIndex })
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ type, surfaceId, polygonId,
+         buildingId, partId, buildingIndex, polygonIndex, ringIndex, lod, textureIndex })
     cd->AddArray(a);
   cd->SetScalars(type);
   pd->GetFieldData()->AddArray(ids);

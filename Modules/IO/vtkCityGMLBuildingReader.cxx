@@ -41,8 +41,8 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <unordered_map>
 #include <string_view>
+#include <unordered_map>
 #include <unordered_set>
 
 vtkStandardNewMacro(vtkCityGMLBuildingReader);
@@ -167,8 +167,8 @@ bool IsInterior(const char* local)
 // "lod2MultiSurface", "lod2Solid", ... -> 2; anything else -> -1.
 int LodOf(const char* local)
 {
-  if (local[0] == 'l' && local[1] == 'o' && local[2] == 'd' && local[3] >= '0' &&
-    local[3] <= '4' && local[4] != '\0')
+  if (local[0] == 'l' && local[1] == 'o' && local[2] == 'd' && local[3] >= '0' && local[3] <= '4' &&
+    local[4] != '\0')
   {
     return local[3] - '0';
   }
@@ -233,14 +233,13 @@ public:
   Parser(const std::string& file, bool textures)
     : FileName(file)
     , ReadTextures(textures)
-  {
-  }
+  {}
 
   bool Parse();
 
   std::string FileName;
   bool ReadTextures;
-  std::function<void(double)> Progress; // the fraction of the file's bytes parsed
+  std::function<void(double)> Progress;   // the fraction of the file's bytes parsed
   std::unordered_set<std::string> Wanted; // building/part ids whose geometry is kept; empty: all
   std::size_t MaximumTagLength = 1 << 20;
   std::size_t MaximumIdLength = 4096;
@@ -285,12 +284,13 @@ private:
   std::vector<std::pair<int, std::string>> Parts;
   std::vector<std::pair<int, int>> Lods;
   std::vector<std::pair<int, int>> SurfaceStack; // (depth, index into Surfaces), innermost last
-  int SkipDepth = -1;         // inside a LoD4 interior
-  int AttributeDepth = -1;    // inside a building attribute element
-  int AttributeKind = 0;      // 1 simple (its text), 2 gen 1.0/2.0 (name=, <value>), 3 gen 3.0 (<name>, <value>)
+  int SkipDepth = -1;                            // inside a LoD4 interior
+  int AttributeDepth = -1;                       // inside a building attribute element
+  int AttributeKind =
+    0; // 1 simple (its text), 2 gen 1.0/2.0 (name=, <value>), 3 gen 3.0 (<name>, <value>)
   std::string AttributeName, AttributeValue;
-  int LodKind = -1;           // surface type a lod0FootPrint/lod0RoofEdge implies
-  int InstallationDepth = -1; // inside a BuildingInstallation
+  int LodKind = -1;            // surface type a lod0FootPrint/lod0RoofEdge implies
+  int InstallationDepth = -1;  // inside a BuildingInstallation
   std::vector<int> Dimensions; // (depth, srsDimension) pairs flattened
   int PolygonDepth = -1;
   Polygon Current;
@@ -462,7 +462,8 @@ void Parser::Start(const char* name, const char** atts)
     }
     else
     {
-      this->Parts.emplace_back(this->Depth, id ? id : "part_" + std::to_string(this->Parts.size() + 1));
+      this->Parts.emplace_back(
+        this->Depth, id ? id : "part_" + std::to_string(this->Parts.size() + 1));
       this->BuildingWanted = this->BuildingWanted || this->Wanted.count(this->Parts.back().second);
     }
     return;
@@ -482,7 +483,8 @@ void Parser::Start(const char* name, const char** atts)
     }
     return;
   }
-  if (this->PolygonDepth < 0 && this->Depth == (this->Parts.empty() ? this->BuildingDepth : this->Parts.back().first) + 1)
+  if (this->PolygonDepth < 0 &&
+    this->Depth == (this->Parts.empty() ? this->BuildingDepth : this->Parts.back().first) + 1)
   {
     const int kind = BuildingAttributeKind(local);
     if (kind)
@@ -571,7 +573,8 @@ void Parser::Start(const char* name, const char** atts)
       this->Current.Building = static_cast<int>(this->BuildingIds.size()) - 1;
       this->Current.PartId = this->Parts.empty() ? std::string() : this->Parts.back().second;
       this->Current.LOD = currentLod;
-      this->Current.Container = this->Containers.empty() ? std::string() : this->Containers.back().second;
+      this->Current.Container =
+        this->Containers.empty() ? std::string() : this->Containers.back().second;
       this->Current.Installation = this->InstallationDepth >= 0;
       if (surfaceIndex >= 0)
       {
@@ -747,7 +750,8 @@ void Parser::End(const char* name)
       {
         std::vector<double> rgb;
         if (ParseNumbers(this->Text, rgb, false) && rgb.size() >= 3)
-          this->MaterialColor = { { static_cast<float>(rgb[0]), static_cast<float>(rgb[1]), static_cast<float>(rgb[2]) } };
+          this->MaterialColor = { { static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
+            static_cast<float>(rgb[2]) } };
         else
           this->Error(name, "is not an RGB colour; material colour ignored");
         break;
@@ -760,8 +764,8 @@ void Parser::End(const char* name)
         std::vector<double> uv;
         if (!ParseNumbers(this->Text, uv, false) || uv.size() % 2 != 0)
         {
-          this->Error(name, "has malformed texture coordinates for ring '" + this->TexRing +
-              "'; texture ignored");
+          this->Error(name,
+            "has malformed texture coordinates for ring '" + this->TexRing + "'; texture ignored");
         }
         else if (this->TextureImage >= 0 && !this->TexRing.empty() &&
           !this->RingTextures.count(this->TexRing))
@@ -813,9 +817,11 @@ void Parser::End(const char* name)
   else if (this->Depth == this->PolygonDepth)
   {
     this->PolygonDepth = -1;
-    if (this->Current.Valid && (this->Current.Rings.empty() || this->Current.Rings[0].Coords.empty()))
+    if (this->Current.Valid &&
+      (this->Current.Rings.empty() || this->Current.Rings[0].Coords.empty()))
     {
-      this->Error(name, "in polygon '" + this->Current.Id + "' has no exterior ring; polygon skipped");
+      this->Error(
+        name, "in polygon '" + this->Current.Id + "' has no exterior ring; polygon skipped");
       this->Current.Valid = false;
     }
     if (this->Current.Valid && !this->HasRegion && !this->IsWanted(this->Current))
@@ -900,7 +906,8 @@ bool Parser::IsWanted(const Polygon& p) const
 // neighbourhood, never the whole file.
 void Parser::DropUnwantedOutsideRegion()
 {
-  const auto first = this->Polygons.begin() + static_cast<std::ptrdiff_t>(this->BuildingFirstPolygon);
+  const auto first =
+    this->Polygons.begin() + static_cast<std::ptrdiff_t>(this->BuildingFirstPolygon);
   double box[4];
   EmptyBox(box);
   bool any = false;
@@ -940,7 +947,8 @@ bool Parser::TagLengthWithinLimit(const char* data, std::size_t n, std::size_t t
       this->TagStart = total - n + static_cast<std::size_t>(p - data);
       ++p;
     }
-    const char* close = static_cast<const char*>(std::memchr(p, '>', static_cast<std::size_t>(end - p)));
+    const char* close =
+      static_cast<const char*>(std::memchr(p, '>', static_cast<std::size_t>(end - p)));
     this->TagLength += static_cast<std::size_t>((close ? close : end) - p);
     if (this->TagLength > this->MaximumTagLength)
     {
@@ -963,11 +971,13 @@ bool Parser::IdLengthWithinLimit(const char* name, const char** atts)
 {
   for (int i = 0; atts[i]; i += 2)
   {
-    if (std::strcmp(LocalName(atts[i]), "id") == 0 && std::strlen(atts[i + 1]) > this->MaximumIdLength)
+    if (std::strcmp(LocalName(atts[i]), "id") == 0 &&
+      std::strlen(atts[i + 1]) > this->MaximumIdLength)
     {
       std::ostringstream s;
-      s << this->FileName << ":" << XML_GetCurrentLineNumber(this->X) << ": <" << name << "> has a gml:id of "
-        << std::strlen(atts[i + 1]) << " bytes (more than MaximumIdLength " << this->MaximumIdLength << ")";
+      s << this->FileName << ":" << XML_GetCurrentLineNumber(this->X) << ": <" << name
+        << "> has a gml:id of " << std::strlen(atts[i + 1]) << " bytes (more than MaximumIdLength "
+        << this->MaximumIdLength << ")";
       this->Fatal = s.str();
       XML_StopParser(this->X, XML_FALSE);
       return false;
@@ -1005,14 +1015,15 @@ bool Parser::Parse()
   bool ok = true;
   std::size_t total = 0;
   struct stat st;
-  const double fileSize = ::stat(this->FileName.c_str(), &st) == 0 ? static_cast<double>(st.st_size) : 0.0;
+  const double fileSize =
+    ::stat(this->FileName.c_str(), &st) == 0 ? static_cast<double>(st.st_size) : 0.0;
   while (ok)
   {
     const int got = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()));
     if (got < 0 || (got < static_cast<int>(buffer.size()) && !gzeof(in)))
     {
-      this->Fatal = this->FileName + ": cannot read " + (gzdirect(in) ? "file" : "gzip data") + " after " +
-        std::to_string(total) + " bytes: " + GzMessage(in);
+      this->Fatal = this->FileName + ": cannot read " + (gzdirect(in) ? "file" : "gzip data") +
+        " after " + std::to_string(total) + " bytes: " + GzMessage(in);
       ok = false;
       break;
     }
@@ -1025,8 +1036,8 @@ bool Parser::Parse()
       const char* what = gzerror(in, &code);
       if (code != Z_OK && code != Z_STREAM_END)
       {
-        this->Fatal = this->FileName + ": gzip data is truncated or corrupt after " + std::to_string(total) +
-          " bytes: " + GzMessage(in);
+        this->Fatal = this->FileName + ": gzip data is truncated or corrupt after " +
+          std::to_string(total) + " bytes: " + GzMessage(in);
         ok = false;
         break;
       }
@@ -1057,7 +1068,8 @@ bool Parser::Parse()
       ok = false;
     }
     if (this->Progress && fileSize > 0)
-      this->Progress(std::min(1.0, static_cast<double>(gzoffset(in)) / fileSize)); // compressed bytes for .gz
+      this->Progress(
+        std::min(1.0, static_cast<double>(gzoffset(in)) / fileSize)); // compressed bytes for .gz
     if (last)
     {
       break;
@@ -1149,7 +1161,8 @@ int vtkCityGMLBuildingReader::ClassifyByNormal(double nz, double polygonMinZ, do
   }
   if (nz < -WallNormalLimit)
   {
-    return polygonMinZ <= buildingMinZ + GroundHeightTolerance ? GroundSurface : OuterCeilingSurface;
+    return polygonMinZ <= buildingMinZ + GroundHeightTolerance ? GroundSurface
+                                                               : OuterCeilingSurface;
   }
   return WallSurface;
 }
@@ -1171,7 +1184,8 @@ int ClassifyUnthematicPolygons(std::vector<Polygon>& polys)
   for (auto& u : units)
   {
     std::vector<Polygon*>& members = u.second;
-    if (std::any_of(members.begin(), members.end(), [](const Polygon* p) { return p->Surface >= 0; }))
+    if (std::any_of(
+          members.begin(), members.end(), [](const Polygon* p) { return p->Surface >= 0; }))
     {
       continue;
     }
@@ -1220,7 +1234,8 @@ int ClassifyUnthematicPolygons(std::vector<Polygon>& polys)
       double pzmin = std::numeric_limits<double>::max();
       for (std::size_t i = 2; i < c.size(); i += 3)
         pzmin = std::min(pzmin, c[i]);
-      p->SurfaceType = vtkCityGMLBuildingReader::ClassifyByNormal(orientation * n[2] / len, pzmin, zmin);
+      p->SurfaceType =
+        vtkCityGMLBuildingReader::ClassifyByNormal(orientation * n[2] / len, pzmin, zmin);
       p->Derived = true;
     }
   }
@@ -1301,7 +1316,7 @@ void SwapAxes(std::vector<Polygon>& polys)
 
 // Leaves out every building that has a polygon for which bad(polygon)
 // holds, with one line naming the first few. Returns how many were left out.
-template <typename Bad>
+template<typename Bad>
 int DropBuildings(std::vector<Polygon>& polys, const std::vector<std::string>& ids, Bad bad,
   const std::string& what, std::vector<std::string>& warnings, const std::string& file)
 {
@@ -1323,8 +1338,8 @@ int DropBuildings(std::vector<Polygon>& polys, const std::vector<std::string>& i
   if (dropped.empty())
     return 0;
   std::ostringstream s;
-  s << file << ": " << dropped.size() << (dropped.size() == 1 ? " building" : " buildings") << " left out: "
-    << what << " (";
+  s << file << ": " << dropped.size() << (dropped.size() == 1 ? " building" : " buildings")
+    << " left out: " << what << " (";
   int n = 0;
   for (int b : dropped)
   {
@@ -1354,7 +1369,9 @@ std::vector<double> RawVolumes(const std::vector<Polygon>& polys)
     if (it == acc.end())
     {
       const double* c = p.Rings[0].Coords.data();
-      it = acc.emplace(p.Building, std::make_pair(std::array<double, 3>{ { c[0], c[1], c[2] } }, 0.0)).first;
+      it =
+        acc.emplace(p.Building, std::make_pair(std::array<double, 3>{ { c[0], c[1], c[2] } }, 0.0))
+          .first;
     }
     const std::array<double, 3>& o = it->second.first;
     for (const Ring& r : p.Rings)
@@ -1377,7 +1394,8 @@ std::vector<double> RawVolumes(const std::vector<Polygon>& polys)
 bool CheckCoordinates(std::vector<Polygon>& polys, const std::vector<std::string>& ids,
   vtkUrbanLensCRS* crs, const std::string& file, std::vector<std::string>& warnings)
 {
-  DropBuildings(polys, ids,
+  DropBuildings(
+    polys, ids,
     [](const Polygon& p, std::string& detail) {
       for (const Ring& r : p.Rings)
         for (std::size_t i = 0; i < r.Coords.size(); i += 3)
@@ -1385,7 +1403,8 @@ bool CheckCoordinates(std::vector<Polygon>& polys, const std::vector<std::string
             std::fabs(r.Coords[i + 1]) > MaxPlausibleCoordinate ||
             std::fabs(r.Coords[i + 2]) > MaxPlausibleHeight)
           {
-            detail = "point " + Num(r.Coords[i]) + " " + Num(r.Coords[i + 1]) + " " + Num(r.Coords[i + 2]);
+            detail =
+              "point " + Num(r.Coords[i]) + " " + Num(r.Coords[i + 1]) + " " + Num(r.Coords[i + 2]);
             return true;
           }
       return false;
@@ -1421,16 +1440,18 @@ bool CheckCoordinates(std::vector<Polygon>& polys, const std::vector<std::string
     const bool lonLat = within(0, 180) && within(1, 90);
     if (!latLon && lonLat)
     {
-      warnings.push_back(file + ": the first coordinate reaches " + Num(std::fabs(lo[0]) > hi[0] ? lo[0] : hi[0]) +
-        ", not a latitude of the geographic CRS " + code +
-        ": coordinates read as longitude, latitude (axes swapped)");
+      warnings.push_back(file + ": the first coordinate reaches " +
+        Num(std::fabs(lo[0]) > hi[0] ? lo[0] : hi[0]) + ", not a latitude of the geographic CRS " +
+        code + ": coordinates read as longitude, latitude (axes swapped)");
       SwapAxes(polys);
     }
     else if (!latLon)
     {
-      warnings.push_back(file + ": coordinates up to " + Num(std::max(std::fabs(lo[0]), std::fabs(hi[0]))) +
+      warnings.push_back(file + ": coordinates up to " +
+        Num(std::max(std::fabs(lo[0]), std::fabs(hi[0]))) +
         " cannot be degrees of the geographic CRS " + code +
-        " (metres?): read as metres in an unknown CRS, without latitude/longitude; name the right CRS with --crs");
+        " (metres?): read as metres in an unknown CRS, without latitude/longitude; name the right "
+        "CRS with --crs");
       crs->SetSrsName("");
       return false;
     }
@@ -1444,9 +1465,12 @@ bool CheckCoordinates(std::vector<Polygon>& polys, const std::vector<std::string
         (v < 0 ? negative : positive) += v != 0;
       if (positive > 0 && positive >= 3 * negative)
       {
-        warnings.push_back(file + ": " + std::to_string(positive) + " of " + std::to_string(positive + negative) +
-          " building shells turn clockwise when read latitude first, as when longitude is written first: "
-          "coordinates read as longitude, latitude (axes swapped) for the geographic CRS " + code);
+        warnings.push_back(file + ": " + std::to_string(positive) + " of " +
+          std::to_string(positive + negative) +
+          " building shells turn clockwise when read latitude first, as when longitude is written "
+          "first: "
+          "coordinates read as longitude, latitude (axes swapped) for the geographic CRS " +
+          code);
         SwapAxes(polys);
       }
     }
@@ -1461,8 +1485,8 @@ bool CheckCoordinates(std::vector<Polygon>& polys, const std::vector<std::string
     const double swapped[3] = { c[1], c[0], 0.0 };
     auto inside = [&](const double* p, double margin) {
       double llh[3];
-      return crs->ToGeographic(p, llh) && llh[1] >= area[0] - margin && llh[1] <= area[2] + margin &&
-        llh[0] >= area[1] - margin && llh[0] <= area[3] + margin;
+      return crs->ToGeographic(p, llh) && llh[1] >= area[0] - margin &&
+        llh[1] <= area[2] + margin && llh[0] >= area[1] - margin && llh[0] <= area[3] + margin;
     };
     // Data in a UTM or Gauss-Krüger zone often reaches several degrees
     // beyond the zone's official area of use.
@@ -1470,14 +1494,15 @@ bool CheckCoordinates(std::vector<Polygon>& polys, const std::vector<std::string
     if (!inside(c, margin) && inside(swapped, 0.0))
     {
       warnings.push_back(file + ": coordinates (centre " + Num(c[0]) + " " + Num(c[1]) +
-        ") lie outside the area of use of " + code + " but inside it with the axes swapped: read as northing, easting");
+        ") lie outside the area of use of " + code +
+        " but inside it with the axes swapped: read as northing, easting");
       SwapAxes(polys);
     }
     else if (!inside(c, 0.0))
     {
       warnings.push_back(file + ": coordinates (centre " + Num(c[0]) + " " + Num(c[1]) +
-        ") lie outside the area of use of " + code + " (longitude " + Num(area[0]) + " to " + Num(area[2]) +
-        ", latitude " + Num(area[1]) + " to " + Num(area[3]) +
+        ") lie outside the area of use of " + code + " (longitude " + Num(area[0]) + " to " +
+        Num(area[2]) + ", latitude " + Num(area[1]) + " to " + Num(area[3]) +
         "): latitude/longitude may be meaningless; name the right CRS with --crs");
     }
   }
@@ -1490,7 +1515,8 @@ bool CheckCoordinates(std::vector<Polygon>& polys, const std::vector<std::string
 int DropImplausibleLocal(std::vector<Polygon>& polys, const std::vector<std::string>& ids,
   std::vector<std::string>& warnings, const std::string& file)
 {
-  return DropBuildings(polys, ids,
+  return DropBuildings(
+    polys, ids,
     [](const Polygon& p, std::string& detail) {
       for (const Ring& r : p.Rings)
         for (std::size_t i = 0; i < r.Coords.size(); ++i)
@@ -1523,8 +1549,8 @@ void CountRingDefects(const std::vector<Polygon>& polys, const std::vector<std::
     {
       if (r.Coords.empty())
         continue;
-      const std::string where = (p.Id.empty() ? "a polygon" : "polygon '" + p.Id + "'") + " of building '" +
-        (p.Building >= 0 ? ids[p.Building] : std::string("?")) + "'";
+      const std::string where = (p.Id.empty() ? "a polygon" : "polygon '" + p.Id + "'") +
+        " of building '" + (p.Building >= 0 ? ids[p.Building] : std::string("?")) + "'";
       if (!r.Closed && unclosed++ == 0)
         unclosedExample = where;
       const std::size_t n = r.Coords.size() / 3;
@@ -1566,7 +1592,8 @@ void CountRingDefects(const std::vector<Polygon>& polys, const std::vector<std::
         if (len > spreadLen)
           spreadLen = len, std::copy(c, c + 3, spread);
       }
-      const double newell = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+      const double newell =
+        std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
       const double* axis = newell > 1e-3 * spreadLen ? normal : spread;
       int drop = 0;
       for (int k = 1; k < 3; ++k)
@@ -1586,7 +1613,8 @@ void CountRingDefects(const std::vector<Polygon>& polys, const std::vector<std::
       unclosedExample);
   if (selfIntersecting)
     warnings.push_back(file + ": " + std::to_string(selfIntersecting) +
-      " rings intersect themselves (kept; their triangulation may be wrong), e.g. in " + crossingExample);
+      " rings intersect themselves (kept; their triangulation may be wrong), e.g. in " +
+      crossingExample);
 }
 
 std::size_t CountBuildings(const std::vector<Polygon>& polys)
@@ -1620,15 +1648,24 @@ const char* vtkCityGMLBuildingReader::GetSurfaceTypeName(int type)
 {
   switch (type)
   {
-    case WallSurface: return "Wall";
-    case RoofSurface: return "Roof";
-    case GroundSurface: return "Ground";
-    case ClosureSurface: return "Closure";
-    case OuterCeilingSurface: return "OuterCeiling";
-    case OuterFloorSurface: return "OuterFloor";
-    case WindowSurface: return "Window";
-    case DoorSurface: return "Door";
-    default: return "Other";
+    case WallSurface:
+      return "Wall";
+    case RoofSurface:
+      return "Roof";
+    case GroundSurface:
+      return "Ground";
+    case ClosureSurface:
+      return "Closure";
+    case OuterCeilingSurface:
+      return "OuterCeiling";
+    case OuterFloorSurface:
+      return "OuterFloor";
+    case WindowSurface:
+      return "Window";
+    case DoorSurface:
+      return "Door";
+    default:
+      return "Other";
   }
 }
 
@@ -1664,8 +1701,9 @@ double NeighbourhoodGrowth(const std::string& srsName, double radius)
 }
 
 // The x/y box of the polygons `wanted` accepts, grown by `grow`.
-template <typename Wanted>
-void NeighbourhoodOf(const std::vector<Polygon>& polys, Wanted wanted, double grow, double region[4])
+template<typename Wanted>
+void NeighbourhoodOf(
+  const std::vector<Polygon>& polys, Wanted wanted, double grow, double region[4])
 {
   EmptyBox(region);
   for (const Polygon& p : polys)
@@ -1683,7 +1721,8 @@ bool vtkCityGMLBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
   // Parsing is most of the time (the first 80 % of the progress; two passes
   // share it), building the polygons the last fifth.
   auto configured = [this](Parser& parser, double from, double span) {
-    parser.Progress = [this, from, span](double fraction) { this->UpdateProgress(from + span * fraction); };
+    parser.Progress = [this, from, span](
+                        double fraction) { this->UpdateProgress(from + span * fraction); };
     parser.Wanted.insert(this->BuildingIds.begin(), this->BuildingIds.end());
     parser.MaximumTagLength = static_cast<std::size_t>(this->MaximumTagLength);
     parser.MaximumIdLength = static_cast<std::size_t>(this->MaximumIdLength);
@@ -1692,13 +1731,16 @@ bool vtkCityGMLBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
   const bool twoPasses = this->NeighbourhoodRadius >= 0 && !this->BuildingIds.empty();
   configured(parser, 0.0, twoPasses ? 0.4 : 0.8);
   bool ok = parser.Parse();
-  if (ok && this->NeighbourhoodRadius >= 0 && !this->BuildingIds.empty() && !parser.Polygons.empty())
+  if (ok && this->NeighbourhoodRadius >= 0 && !this->BuildingIds.empty() &&
+    !parser.Polygons.empty())
   {
     // Second pass: the asked buildings' box is known only now. Streaming
     // twice costs time; holding every building of a huge file costs memory.
     double region[4];
-    NeighbourhoodOf(parser.Polygons, [](const Polygon&) { return true; },
-      NeighbourhoodGrowth(this->SrsNameOverride && *this->SrsNameOverride ? this->SrsNameOverride : parser.SrsName,
+    NeighbourhoodOf(
+      parser.Polygons, [](const Polygon&) { return true; },
+      NeighbourhoodGrowth(
+        this->SrsNameOverride && *this->SrsNameOverride ? this->SrsNameOverride : parser.SrsName,
         this->NeighbourhoodRadius),
       region);
     Parser second(this->FileName, this->ReadTextures);
@@ -1759,7 +1801,8 @@ int vtkCityGMLBuildingReader::RequestData(
   this->SkippedPolygons = parser.Skipped;
   if (!parsed || !parser.Fatal.empty())
   {
-    this->ReportError(parser.Fatal.empty() ? std::string(this->FileName) + ": could not be read" : parser.Fatal);
+    this->ReportError(
+      parser.Fatal.empty() ? std::string(this->FileName) + ": could not be read" : parser.Fatal);
     return 0;
   }
   this->Version = parser.Version.empty() ? "unknown" : parser.Version;
@@ -1816,7 +1859,8 @@ int vtkCityGMLBuildingReader::RequestData(
     {
       double region[4];
       NeighbourhoodOf(polys, isWanted,
-        NeighbourhoodGrowth(overridden ? std::string(this->SrsNameOverride) : parser.SrsName, this->NeighbourhoodRadius),
+        NeighbourhoodGrowth(overridden ? std::string(this->SrsNameOverride) : parser.SrsName,
+          this->NeighbourhoodRadius),
         region);
       std::vector<std::array<double, 4>> boxes(parser.BuildingIds.size());
       for (auto& b : boxes)
@@ -1940,11 +1984,13 @@ int vtkCityGMLBuildingReader::RequestData(
     if (missing)
     {
       vtkWarningMacro(<< this->FileName << ": " << missing << " of " << lodsOf.size()
-                      << " buildings have no LoD" << this->LOD << " geometry and are left out (e.g. "
-                      << example << ")");
+                      << " buildings have no LoD" << this->LOD
+                      << " geometry and are left out (e.g. " << example << ")");
     }
     polys.erase(std::remove_if(polys.begin(), polys.end(),
-                  [&](const Polygon& p) { return unitLod[{ p.Building, p.PartId }] != p.LOD; }),
+                  [&](const Polygon& p) {
+                    return unitLod[{ p.Building, p.PartId }] != p.LOD;
+                  }),
       polys.end());
   }
 
@@ -2003,7 +2049,8 @@ int vtkCityGMLBuildingReader::RequestData(
   // only on output): the classification below needs metric normals. CRS
   // units (US survey feet, ...) become metres.
   const double unit[3] = { geographic ? 1.0 : this->CRS->GetUnitFactor(),
-    geographic ? 1.0 : this->CRS->GetUnitFactor(), geographic ? 1.0 : this->CRS->GetVerticalUnitFactor() };
+    geographic ? 1.0 : this->CRS->GetUnitFactor(),
+    geographic ? 1.0 : this->CRS->GetVerticalUnitFactor() };
   for (Polygon& p : polys)
   {
     for (Ring& r : p.Rings)
@@ -2036,7 +2083,8 @@ int vtkCityGMLBuildingReader::RequestData(
       vtkWarningMacro(<< w);
     if (polys.empty() && !unitLod.empty())
     {
-      this->ReportError(std::string(this->FileName) + ": no building with usable coordinates remains");
+      this->ReportError(
+        std::string(this->FileName) + ": no building with usable coordinates remains");
       return 0;
     }
   }
@@ -2045,10 +2093,11 @@ int vtkCityGMLBuildingReader::RequestData(
   this->DuplicateSurfaceIds = duplicates;
   if (duplicates > 0)
   {
-    vtkWarningMacro(<< this->FileName << ": " << duplicates
-                    << " thematic surfaces repeat the gml:id of an earlier one (invalid GML); each is "
-                       "kept as its own surface (SurfaceId gets a '~N' suffix, SurfaceGmlId keeps the id "
-                       "as written)");
+    vtkWarningMacro(
+      << this->FileName << ": " << duplicates
+      << " thematic surfaces repeat the gml:id of an earlier one (invalid GML); each is "
+         "kept as its own surface (SurfaceId gets a '~N' suffix, SurfaceGmlId keeps the id "
+         "as written)");
   }
   (void)derivedUnits;
 
@@ -2121,7 +2170,8 @@ int vtkCityGMLBuildingReader::RequestData(
   {
     if (buildingMap[p.Building] < 0)
     {
-      buildingMap[p.Building] = static_cast<int>(buildingIds->InsertNextValue(parser.BuildingIds[p.Building]));
+      buildingMap[p.Building] =
+        static_cast<int>(buildingIds->InsertNextValue(parser.BuildingIds[p.Building]));
     }
   }
 
@@ -2188,7 +2238,8 @@ int vtkCityGMLBuildingReader::RequestData(
         if (m != parser.Materials.end())
         {
           for (int k = 0; k < 3; ++k)
-            rgba[k] = static_cast<unsigned char>(std::lround(255.0f * std::min(1.0f, std::max(0.0f, m->second[k]))));
+            rgba[k] = static_cast<unsigned char>(
+              std::lround(255.0f * std::min(1.0f, std::max(0.0f, m->second[k]))));
           rgba[3] = 255;
           anyMaterial = true;
           break;
@@ -2246,7 +2297,8 @@ int vtkCityGMLBuildingReader::RequestData(
   addInt("EPSG", this->CRS->GetEPSG());
   addInt("VerticalEPSG", this->CRS->GetVerticalEPSG());
   addVec("Origin", origin);
-  addVec("UnitFactor", unit); // metres per CRS unit along x, y, z: local = (crs - Origin) * UnitFactor
+  addVec(
+    "UnitFactor", unit); // metres per CRS unit along x, y, z: local = (crs - Origin) * UnitFactor
   addVec("OriginLatLonHeight", originLLH);
   addString("LocalFrame", geographic ? "enu" : "shifted");
   fd->AddArray(buildingIds);
@@ -2301,14 +2353,17 @@ void vtkCityGMLBuildingReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "LOD: " << (this->LOD < 0 ? std::string("highest per building") : std::to_string(this->LOD)) << "\n";
+  os << indent
+     << "LOD: " << (this->LOD < 0 ? std::string("highest per building") : std::to_string(this->LOD))
+     << "\n";
   os << indent << "BuildingIds:";
   for (const std::string& id : this->BuildingIds)
   {
     os << " " << id;
   }
   os << (this->BuildingIds.empty() ? " (all)\n" : "\n");
-  os << indent << "SrsNameOverride: " << (this->SrsNameOverride ? this->SrsNameOverride : "(none)") << "\n";
+  os << indent << "SrsNameOverride: " << (this->SrsNameOverride ? this->SrsNameOverride : "(none)")
+     << "\n";
   os << indent << "OriginMode: " << (this->OriginMode == UserOrigin ? "User" : "Automatic") << "\n";
   os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
      << "\n";

@@ -111,7 +111,8 @@ public:
     DoorSurface = 8,   ///< a bldg:Door / con:Door opening
     NumberOfSurfaceTypes = 9
   };
-  /** "Wall", "Roof", "Ground", "Closure", "OuterCeiling", "OuterFloor", "Window", "Door" or "Other". */
+  /** "Wall", "Roof", "Ground", "Closure", "OuterCeiling", "OuterFloor", "Window", "Door" or
+   * "Other". */
   static const char* GetSurfaceTypeName(int type);
 
   ///@{

@@ -18,9 +18,9 @@ namespace urbanlens_io
 struct Ring
 {
   std::string Id;
-  std::vector<double> Coords;    // x y z, CRS units, closing point removed
-  std::vector<int> SourceIndex;  // index of each kept point in the file's list
-  bool Closed = true;            // GML: the last point repeated the first
+  std::vector<double> Coords;   // x y z, CRS units, closing point removed
+  std::vector<int> SourceIndex; // index of each kept point in the file's list
+  bool Closed = true;           // GML: the last point repeated the first
 };
 
 // One thematic-surface element (WallSurface, ..., Window, Door) of the file.
@@ -39,9 +39,9 @@ struct Polygon
   int SurfaceType = vtkCityGMLBuildingReader::OtherSurface;
   int Surface = -1; // index into ParsedCity::Surfaces, -1 where in no thematic surface
   std::string SurfaceId;
-  bool Derived = false;   // SurfaceType classified from the normal
+  bool Derived = false;      // SurfaceType classified from the normal
   bool Installation = false; // inside a BuildingInstallation: never classified
-  int LodHint = -1;       // lod0FootPrint -> Ground, lod0RoofEdge -> Roof
+  int LodHint = -1;          // lod0FootPrint -> Ground, lod0RoofEdge -> Roof
   int Building = -1;
   std::string PartId;
   std::string Container; // gml:id of the innermost MultiSurface/CompositeSurface/Solid around it

@@ -76,8 +76,7 @@ public:
   Converter(const std::string& file, ParsedCity& city)
     : File(file)
     , City(city)
-  {
-  }
+  {}
 
   bool Convert(const Json::Value& root);
 
@@ -85,8 +84,8 @@ public:
   bool ReadTextures = true;
 
 private:
-  void AddObject(const std::string& id, const Json::Value& object, int building, const std::string& part,
-    bool installation, int depth);
+  void AddObject(const std::string& id, const Json::Value& object, int building,
+    const std::string& part, bool installation, int depth);
   void Walk(const Json::Value& b, const Json::Value& values, const Json::Value& texture, int level,
     const Json::Value& surfaces, const std::string& where);
   void AddRingTexture(const Json::Value& t, Ring& ring, const std::string& where);
@@ -114,8 +113,8 @@ private:
   bool Installation = false;
   int Lod = 0;
 
-  bool Instance(const Json::Value& geom, const Json::Value*& templ, double matrix[16], double reference[3],
-    std::string& problem) const;
+  bool Instance(const Json::Value& geom, const Json::Value*& templ, double matrix[16],
+    double reference[3], std::string& problem) const;
 };
 
 bool Converter::MakeRing(const Json::Value& ring, Ring& out, std::string& problem) const
@@ -131,7 +130,8 @@ bool Converter::MakeRing(const Json::Value& ring, Ring& out, std::string& proble
     const Json::Value& vi = ring[i];
     if (!vi.isIntegral() || vi.asInt64() < 0 || static_cast<Json::ArrayIndex>(vi.asInt64()) >= nv)
     {
-      problem = "vertex index " + AsText(vi) + " (the file has " + std::to_string(nv) + " vertices)";
+      problem =
+        "vertex index " + AsText(vi) + " (the file has " + std::to_string(nv) + " vertices)";
       return false;
     }
     const Json::Value& v = (*this->Vertices)[static_cast<Json::ArrayIndex>(vi.asInt64())];
@@ -145,8 +145,8 @@ bool Converter::MakeRing(const Json::Value& ring, Ring& out, std::string& proble
     {
       const double* m = this->Matrix;
       for (int k = 0; k < 3; ++k)
-        p[k] = m[4 * k] * v[0].asDouble() + m[4 * k + 1] * v[1].asDouble() + m[4 * k + 2] * v[2].asDouble() +
-          m[4 * k + 3] + this->Reference[k];
+        p[k] = m[4 * k] * v[0].asDouble() + m[4 * k + 1] * v[1].asDouble() +
+          m[4 * k + 2] * v[2].asDouble() + m[4 * k + 3] + this->Reference[k];
     }
     else
     {
@@ -164,7 +164,8 @@ bool Converter::MakeRing(const Json::Value& ring, Ring& out, std::string& proble
     out.Coords.insert(out.Coords.end(), p, p + 3);
     out.SourceIndex.push_back(static_cast<int>(i));
   }
-  while (out.SourceIndex.size() > 1 && std::equal(out.Coords.end() - 3, out.Coords.end(), out.Coords.begin()))
+  while (out.SourceIndex.size() > 1 &&
+    std::equal(out.Coords.end() - 3, out.Coords.end(), out.Coords.begin()))
   {
     out.Coords.resize(out.Coords.size() - 3);
     out.SourceIndex.pop_back();
@@ -223,20 +224,23 @@ void Converter::AddRingTexture(const Json::Value& t, Ring& ring, const std::stri
   this->City.RingTextures.emplace(ring.Id, std::move(target));
 }
 
-void Converter::Walk(const Json::Value& b, const Json::Value& values, const Json::Value& texture, int level,
-  const Json::Value& surfaces, const std::string& where)
+void Converter::Walk(const Json::Value& b, const Json::Value& values, const Json::Value& texture,
+  int level, const Json::Value& surfaces, const std::string& where)
 {
   if (!b.isArray())
   {
-    this->City.Errors.push_back(this->File + ": " + where + ": boundaries are not nested arrays; skipped");
+    this->City.Errors.push_back(
+      this->File + ": " + where + ": boundaries are not nested arrays; skipped");
     return;
   }
   if (level > 0)
   {
     for (Json::ArrayIndex i = 0; i < b.size(); ++i)
     {
-      const Json::Value& v = values.isArray() && i < values.size() ? values[i] : Json::Value::nullSingleton();
-      const Json::Value& t = texture.isArray() && i < texture.size() ? texture[i] : Json::Value::nullSingleton();
+      const Json::Value& v =
+        values.isArray() && i < values.size() ? values[i] : Json::Value::nullSingleton();
+      const Json::Value& t =
+        texture.isArray() && i < texture.size() ? texture[i] : Json::Value::nullSingleton();
       this->Walk(b[i], v, t, level - 1, surfaces, where);
     }
     return;
@@ -253,8 +257,8 @@ void Converter::Walk(const Json::Value& b, const Json::Value& values, const Json
     std::string problem;
     if (!this->MakeRing(b[r], ring, problem))
     {
-      this->City.Errors.push_back(this->File + ": " + where + ": a " + (r ? "hole" : "surface") + " has " + problem +
-        (r ? "; hole skipped" : "; surface skipped"));
+      this->City.Errors.push_back(this->File + ": " + where + ": a " + (r ? "hole" : "surface") +
+        " has " + problem + (r ? "; hole skipped" : "; surface skipped"));
       if (r == 0)
       {
         ++this->City.Skipped;
@@ -301,12 +305,15 @@ bool Converter::Instance(const Json::Value& geom, const Json::Value*& templ, dou
   if (!this->Templates || !this->Templates->isArray() || !this->TemplateVertices ||
     !this->TemplateVertices->isArray())
   {
-    problem = "the file has no \"geometry-templates\" with \"templates\" and \"vertices-templates\"";
+    problem =
+      "the file has no \"geometry-templates\" with \"templates\" and \"vertices-templates\"";
     return false;
   }
-  if (!index.isIntegral() || index.asInt64() < 0 || index.asInt64() >= static_cast<Json::Int64>(this->Templates->size()))
+  if (!index.isIntegral() || index.asInt64() < 0 ||
+    index.asInt64() >= static_cast<Json::Int64>(this->Templates->size()))
   {
-    problem = "template " + AsText(index) + " (the file has " + std::to_string(this->Templates->size()) + ")";
+    problem = "template " + AsText(index) + " (the file has " +
+      std::to_string(this->Templates->size()) + ")";
     return false;
   }
   templ = &(*this->Templates)[static_cast<Json::ArrayIndex>(index.asInt64())];
@@ -327,7 +334,8 @@ bool Converter::Instance(const Json::Value& geom, const Json::Value*& templ, dou
   }
   const Json::Value& b = geom["boundaries"];
   const Json::ArrayIndex nv = this->Vertices->size();
-  if (!b.isArray() || b.size() != 1 || !b[0].isIntegral() || b[0].asInt64() < 0 || b[0].asInt64() >= static_cast<Json::Int64>(nv))
+  if (!b.isArray() || b.size() != 1 || !b[0].isIntegral() || b[0].asInt64() < 0 ||
+    b[0].asInt64() >= static_cast<Json::Int64>(nv))
   {
     problem = "boundaries that are not one reference vertex index";
     return false;
@@ -355,7 +363,8 @@ void Converter::AddObject(const std::string& id, const Json::Value& object, int 
   if (attributes.isObject() && !installation)
   {
     for (const std::string& name : attributes.getMemberNames())
-      this->City.Attributes.push_back(BuildingAttribute{ building, name, AsText(attributes[name]) });
+      this->City.Attributes.push_back(
+        BuildingAttribute{ building, name, AsText(attributes[name]) });
   }
   // Per whole LoD, the geometry with the highest sub-LoD (3D BAG: 1.2, 1.3,
   // 2.2); an instance counts with its template's LoD.
@@ -378,8 +387,8 @@ void Converter::AddObject(const std::string& id, const Json::Value& object, int 
       std::string problem;
       if (!this->Instance(*geomp, placed.Template, placed.Matrix, placed.Reference, problem))
       {
-        this->City.Errors.push_back(this->File + ": CityObject '" + id + "' GeometryInstance has " + problem +
-          "; skipped");
+        this->City.Errors.push_back(
+          this->File + ": CityObject '" + id + "' GeometryInstance has " + problem + "; skipped");
         ++this->City.Skipped;
         continue;
       }
@@ -421,11 +430,12 @@ void Converter::AddObject(const std::string& id, const Json::Value& object, int 
     }
     // The first texture theme (by name): one photo layer, as for CityGML.
     const Json::Value& themes = geom["texture"];
-    const Json::Value& texture =
-      themes.isObject() && !themes.getMemberNames().empty() ? themes[themes.getMemberNames()[0]]["values"]
-                                                             : Json::Value::nullSingleton();
+    const Json::Value& texture = themes.isObject() && !themes.getMemberNames().empty()
+      ? themes[themes.getMemberNames()[0]]["values"]
+      : Json::Value::nullSingleton();
     this->Walk(geom["boundaries"], semantics["values"], texture, level, semantics["surfaces"],
-      "CityObject '" + id + "' LoD " + AsText(geom["lod"]) + " " + type + (instance ? " (template instance)" : ""));
+      "CityObject '" + id + "' LoD " + AsText(geom["lod"]) + " " + type +
+        (instance ? " (template instance)" : ""));
     this->Vertices = vertices;
     this->Matrix = nullptr;
   }
@@ -449,7 +459,8 @@ bool Converter::Convert(const Json::Value& root)
 {
   if (!root.isObject() || root["type"] != "CityJSON")
   {
-    this->City.Fatal = this->File + ": not a CityJSON document (no \"type\": \"CityJSON\" at the top)";
+    this->City.Fatal =
+      this->File + ": not a CityJSON document (no \"type\": \"CityJSON\" at the top)";
     return false;
   }
   this->City.Version = "CityJSON " + AsText(root["version"]);
@@ -464,7 +475,8 @@ bool Converter::Convert(const Json::Value& root)
       const Json::Value& t = transform["translate"][k];
       if (!s.isNumeric() || !t.isNumeric())
       {
-        this->City.Fatal = this->File + ": \"transform\" needs three numbers in \"scale\" and in \"translate\"";
+        this->City.Fatal =
+          this->File + ": \"transform\" needs three numbers in \"scale\" and in \"translate\"";
         return false;
       }
       this->Scale[k] = s.asDouble();
@@ -498,7 +510,8 @@ bool Converter::Convert(const Json::Value& root)
   }
   if (!this->Vertices->isArray() || !this->Objects->isObject())
   {
-    this->City.Fatal = this->File + ": a CityJSON document needs \"CityObjects\" (an object) and \"vertices\" (an array)";
+    this->City.Fatal = this->File +
+      ": a CityJSON document needs \"CityObjects\" (an object) and \"vertices\" (an array)";
     return false;
   }
   for (const std::string& id : this->Objects->getMemberNames())

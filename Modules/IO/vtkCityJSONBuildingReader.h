@@ -46,7 +46,8 @@ public:
    */
   static bool CanReadFile(const char* fileName);
 
-  /** A new reader for the file: vtkCityJSONBuildingReader for CityJSON, else vtkCityGMLBuildingReader. */
+  /** A new reader for the file: vtkCityJSONBuildingReader for CityJSON, else
+   * vtkCityGMLBuildingReader. */
   static vtkCityGMLBuildingReader* NewReaderFor(const char* fileName);
 
 protected:

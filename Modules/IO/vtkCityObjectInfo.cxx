@@ -32,7 +32,8 @@ bool vtkCityObjectInfo::DescribeSurface(
   vtkPolyData* polygons, int buildingIndex, const std::string& surfaceId, Surface& s)
 {
   s = Surface();
-  auto* ids = vtkStringArray::SafeDownCast(polygons ? polygons->GetCellData()->GetAbstractArray("SurfaceId") : nullptr);
+  auto* ids = vtkStringArray::SafeDownCast(
+    polygons ? polygons->GetCellData()->GetAbstractArray("SurfaceId") : nullptr);
   vtkDataArray* building = polygons ? polygons->GetCellData()->GetArray("BuildingIndex") : nullptr;
   if (!ids || !building)
     return false;
@@ -48,7 +49,8 @@ bool vtkCityObjectInfo::DescribeSurface(
   s.PartId = StringOf(polygons, "BuildingPartId", first);
   s.BuildingIndex = buildingIndex;
   vtkDataArray* type = polygons->GetCellData()->GetArray("SurfaceType");
-  s.Type = vtkCityGMLBuildingReader::GetSurfaceTypeName(type ? static_cast<int>(type->GetTuple1(first)) : 0);
+  s.Type = vtkCityGMLBuildingReader::GetSurfaceTypeName(
+    type ? static_cast<int>(type->GetTuple1(first)) : 0);
   vtkDataArray* ring = polygons->GetCellData()->GetArray("RingIndex");
   vtkNew<vtkIdList> points;
   double sum[3] = { 0, 0, 0 };
@@ -92,11 +94,14 @@ std::vector<std::pair<std::string, std::string>> vtkCityObjectInfo::GetBuildingA
 {
   std::vector<std::pair<std::string, std::string>> out;
   auto* index = fd ? vtkIntArray::SafeDownCast(fd->GetArray("BuildingAttributeIndex")) : nullptr;
-  auto* name = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeName")) : nullptr;
-  auto* value = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeValue")) : nullptr;
+  auto* name =
+    fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeName")) : nullptr;
+  auto* value =
+    fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeValue")) : nullptr;
   if (!index || !name || !value)
     return out;
-  const vtkIdType n = std::min({ index->GetNumberOfValues(), name->GetNumberOfValues(), value->GetNumberOfValues() });
+  const vtkIdType n =
+    std::min({ index->GetNumberOfValues(), name->GetNumberOfValues(), value->GetNumberOfValues() });
   for (vtkIdType i = 0; i < n; ++i)
     if (index->GetValue(i) == buildingIndex)
       out.emplace_back(name->GetValue(i), value->GetValue(i));

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCityObjectInfo
- * @brief   What an analyst asks of a picked surface: ids, type, building and part, area, orientation, attributes.
+ * @brief   What an analyst asks of a picked surface: ids, type, building and part, area,
+ * orientation, attributes.
  *
  * Works on the building readers' output (or anything derived that keeps
  * their cell arrays, e.g. vtkCityGMLTriangulator's triangles). A surface is
@@ -34,13 +35,13 @@ public:
 
   struct Surface
   {
-    std::string Id;     ///< SurfaceId (unique per file)
-    std::string GmlId;  ///< the gml:id as written (empty where none)
-    std::string Type;   ///< "Wall", "Roof", ...
+    std::string Id;    ///< SurfaceId (unique per file)
+    std::string GmlId; ///< the gml:id as written (empty where none)
+    std::string Type;  ///< "Wall", "Roof", ...
     std::string BuildingId, PartId;
     int BuildingIndex = -1;
     int Polygons = 0;
-    double Area = 0;    ///< m²
+    double Area = 0; ///< m²
     double Normal[3] = { 0, 0, 0 };
     double Azimuth = 0; ///< degrees clockwise from +y, [0, 360)
     double Tilt = 0;    ///< degrees from the upward vertical
@@ -51,10 +52,13 @@ public:
    * reader's output: rings, holes as RingIndex > 0); false where it has no
    * such surface.
    */
-  static bool DescribeSurface(vtkPolyData* polygons, int buildingIndex, const std::string& surfaceId, Surface& surface);
+  static bool DescribeSurface(
+    vtkPolyData* polygons, int buildingIndex, const std::string& surfaceId, Surface& surface);
 
-  /** The building's attributes (name, value), in file order, from the reader's BuildingAttribute* field arrays. */
-  static std::vector<std::pair<std::string, std::string>> GetBuildingAttributes(vtkFieldData* fd, int buildingIndex);
+  /** The building's attributes (name, value), in file order, from the reader's BuildingAttribute*
+   * field arrays. */
+  static std::vector<std::pair<std::string, std::string>> GetBuildingAttributes(
+    vtkFieldData* fd, int buildingIndex);
 
 protected:
   vtkCityObjectInfo() = default;

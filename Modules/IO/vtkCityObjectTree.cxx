@@ -21,8 +21,8 @@ namespace
 {
 struct Ring
 {
-  std::array<double, 6> Bounds{ { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
-    -VTK_DOUBLE_MAX } };
+  std::array<double, 6> Bounds{ { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX } };
   double Centre[3] = { 0, 0, 0 };
   double Normal[3] = { 0, 0, 0 }; // Newell, unit
   bool Hole = false;
@@ -72,7 +72,8 @@ bool vtkCityObjectTree::Build(vtkPolyData* polygons, int buildingIndex)
   vtkDataArray* ring = cd ? cd->GetArray("RingIndex") : nullptr;
   auto* surface = cd ? vtkStringArray::SafeDownCast(cd->GetAbstractArray("SurfaceId")) : nullptr;
   auto* part = cd ? vtkStringArray::SafeDownCast(cd->GetAbstractArray("BuildingPartId")) : nullptr;
-  auto* buildingId = cd ? vtkStringArray::SafeDownCast(cd->GetAbstractArray("BuildingId")) : nullptr;
+  auto* buildingId =
+    cd ? vtkStringArray::SafeDownCast(cd->GetAbstractArray("BuildingId")) : nullptr;
   if (!building || !type || !ring || !surface)
     return false;
   std::map<std::string, int> parts, surfaces;
@@ -111,7 +112,10 @@ bool vtkCityObjectTree::Build(vtkPolyData* polygons, int buildingIndex)
     {
       const int t = static_cast<int>(type->GetTuple1(c));
       Node s;
-      s.Kind = t == vtkCityGMLBuildingReader::WindowSurface || t == vtkCityGMLBuildingReader::DoorSurface ? Opening : Surface;
+      s.Kind =
+        t == vtkCityGMLBuildingReader::WindowSurface || t == vtkCityGMLBuildingReader::DoorSurface
+        ? Opening
+        : Surface;
       s.Id = id;
       s.Type = vtkCityGMLBuildingReader::GetSurfaceTypeName(t);
       s.Parent = parent;
@@ -147,7 +151,8 @@ bool vtkCityObjectTree::Build(vtkPolyData* polygons, int buildingIndex)
           byHole = w.second;
         if (!r.Hole && Inside(r.Bounds, centre, tol))
         {
-          const double d[3] = { centre[0] - r.Centre[0], centre[1] - r.Centre[1], centre[2] - r.Centre[2] };
+          const double d[3] = { centre[0] - r.Centre[0], centre[1] - r.Centre[1],
+            centre[2] - r.Centre[2] };
           const double off = std::fabs(vtkMath::Dot(d, r.Normal));
           if (off <= nearest)
           {

@@ -44,8 +44,9 @@ public:
   struct Node
   {
     int Kind = Building;
-    std::string Id;    ///< BuildingId, BuildingPartId or SurfaceId
-    std::string Type;  ///< the surface type's name ("Wall", "Window", ...); empty for buildings and parts
+    std::string Id; ///< BuildingId, BuildingPartId or SurfaceId
+    std::string
+      Type; ///< the surface type's name ("Wall", "Window", ...); empty for buildings and parts
     int Parent = -1;
     std::vector<int> Children;
   };
@@ -56,7 +57,8 @@ public:
   vtkGetMacro(OpeningTolerance, double);
   ///@}
 
-  /** The tree of building `buildingIndex` of the reader's output `polygons`; false where it has no cells. */
+  /** The tree of building `buildingIndex` of the reader's output `polygons`; false where it has no
+   * cells. */
   bool Build(vtkPolyData* polygons, int buildingIndex);
 
   const std::vector<Node>& GetNodes() const { return this->Nodes; }

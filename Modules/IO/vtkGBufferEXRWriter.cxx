@@ -133,6 +133,6 @@ void vtkGBufferEXRWriter::PrintSelf(ostream& os, vtkIndent indent)
       os << " " << LayerNames[i];
   os << "\n";
   os << indent << "Compression: " << GetCompressionName(this->Compression) << "\n";
-  os << indent << "NumberOfThreads: " << this->NumberOfThreads << (this->NumberOfThreads ? "" : " (one per core)")
-     << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads
+     << (this->NumberOfThreads ? "" : " (one per core)") << "\n";
 }

@@ -60,7 +60,8 @@ public:
   /** The layers written, an OR of Layer values (default AllLayers; at least one). */
   vtkSetClampMacro(Layers, int, 1, AllLayers);
   vtkGetMacro(Layers, int);
-  /** "color,position,normal,depth,camera" (any subset, any order) or "all"; false for anything else. */
+  /** "color,position,normal,depth,camera" (any subset, any order) or "all"; false for anything
+   * else. */
   static bool LayersFromNames(const std::string& names, int& layers);
   ///@}
 

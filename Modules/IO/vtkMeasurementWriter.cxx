@@ -33,8 +33,9 @@ std::string JsonString(const std::string& s)
 }
 }
 
-bool vtkMeasurementWriter::WriteCSV(const std::string& file, const std::vector<Measurement>& measurements,
-  const vtkUrbanLensLocalFrame* frame, std::string& error)
+bool vtkMeasurementWriter::WriteCSV(const std::string& file,
+  const std::vector<Measurement>& measurements, const vtkUrbanLensLocalFrame* frame,
+  std::string& error)
 {
   std::ostringstream s;
   s << (frame->IsGeographic() ? "measurement,kind,value,unit,vertex,lat,lon,h\n"
@@ -46,26 +47,29 @@ bool vtkMeasurementWriter::WriteCSV(const std::string& file, const std::vector<M
     {
       double c[3];
       frame->ToCRS(e.Points[v].data(), c);
-      s << m + 1 << "," << (e.Area ? "area" : "distance") << "," << std::fixed << std::setprecision(3) << e.Value
-        << "," << (e.Area ? "m2" : "m") << "," << v + 1 << std::setprecision(Decimals(frame)) << "," << c[0] << ","
-        << c[1] << "," << std::setprecision(3) << c[2] << "\n";
+      s << m + 1 << "," << (e.Area ? "area" : "distance") << "," << std::fixed
+        << std::setprecision(3) << e.Value << "," << (e.Area ? "m2" : "m") << "," << v + 1
+        << std::setprecision(Decimals(frame)) << "," << c[0] << "," << c[1] << ","
+        << std::setprecision(3) << c[2] << "\n";
     }
   }
   return vtkUrbanLensFileSet::WriteText(file, s.str(), error);
 }
 
-bool vtkMeasurementWriter::WriteGeoJSON(const std::string& file, const std::vector<Measurement>& measurements,
-  const vtkUrbanLensLocalFrame* frame, const std::string& srsName, std::string& error)
+bool vtkMeasurementWriter::WriteGeoJSON(const std::string& file,
+  const std::vector<Measurement>& measurements, const vtkUrbanLensLocalFrame* frame,
+  const std::string& srsName, std::string& error)
 {
   std::ostringstream s;
-  s << "{\"type\": \"FeatureCollection\",\n \"crs\": {\"type\": \"name\", \"properties\": {\"name\": "
+  s << "{\"type\": \"FeatureCollection\",\n \"crs\": {\"type\": \"name\", \"properties\": "
+       "{\"name\": "
     << JsonString(srsName) << "}},\n \"features\": [";
   for (std::size_t m = 0; m < measurements.size(); ++m)
   {
     const Measurement& e = measurements[m];
     s << (m ? ",\n" : "\n") << "  {\"type\": \"Feature\", \"properties\": {\"kind\": \""
-      << (e.Area ? "area" : "distance") << "\", \"value\": " << std::fixed << std::setprecision(3) << e.Value
-      << ", \"unit\": \"" << (e.Area ? "m2" : "m") << "\"}, \"geometry\": {\"type\": \""
+      << (e.Area ? "area" : "distance") << "\", \"value\": " << std::fixed << std::setprecision(3)
+      << e.Value << ", \"unit\": \"" << (e.Area ? "m2" : "m") << "\"}, \"geometry\": {\"type\": \""
       << (e.Area ? "Polygon" : "LineString") << "\", \"coordinates\": " << (e.Area ? "[[" : "[");
     const std::size_t n = e.Points.size() + (e.Area && !e.Points.empty() ? 1 : 0); // rings close
     for (std::size_t v = 0; v < n; ++v)

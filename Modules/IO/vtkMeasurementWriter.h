@@ -34,8 +34,8 @@ public:
 
   struct Measurement
   {
-    bool Area = false;  ///< false: a distance (two points), true: an area (its outline)
-    double Value = 0;   ///< m or m²
+    bool Area = false; ///< false: a distance (two points), true: an area (its outline)
+    double Value = 0;  ///< m or m²
     std::vector<std::array<double, 3>> Points; ///< local metres
   };
 

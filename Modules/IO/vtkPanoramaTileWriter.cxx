@@ -25,8 +25,8 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
-#include <vector>
 #include <unistd.h>
+#include <vector>
 
 vtkStandardNewMacro(vtkPanoramaTileWriter);
 
@@ -54,7 +54,8 @@ public:
       error = std::string("cannot write: ") + std::strerror(errno);
       return false;
     }
-    this->Png = png_create_write_struct(PNG_LIBPNG_VER_STRING, this, &PngStream::OnError, &PngStream::OnWarning);
+    this->Png = png_create_write_struct(
+      PNG_LIBPNG_VER_STRING, this, &PngStream::OnError, &PngStream::OnWarning);
     this->Info = this->Png ? png_create_info_struct(this->Png) : nullptr;
     if (!this->Info)
     {
@@ -110,8 +111,9 @@ private:
       return false;
     png_init_io(this->Png, this->File);
     png_set_compression_level(this->Png, level);
-    png_set_IHDR(this->Png, this->Info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-      PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_IHDR(this->Png, this->Info, static_cast<png_uint_32>(width),
+      static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+      PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(this->Png, this->Info);
     return true;
   }
@@ -120,7 +122,8 @@ private:
   {
     auto* self = static_cast<PngStream*>(png_get_error_ptr(png));
     // A failed fwrite shows as libpng's "Write Error": the OS says why.
-    self->Message = std::string(message) + (errno ? std::string(" (") + std::strerror(errno) + ")" : "");
+    self->Message =
+      std::string(message) + (errno ? std::string(" (") + std::strerror(errno) + ")" : "");
     png_longjmp(png, 1);
   }
   static void OnWarning(png_structp, png_const_charp) {}
@@ -171,7 +174,8 @@ int vtkPanoramaTileWriter::Write()
   const std::string pngTemporary = png.empty() ? std::string() : files->Stage(png);
   if (files->GetNumberOfStaged() != !exr.empty() + !png.empty())
     return fail(files->GetErrorMessage());
-  vtkAlgorithmOutput* connection = this->GetNumberOfInputConnections(0) ? this->GetInputConnection(0, 0) : nullptr;
+  vtkAlgorithmOutput* connection =
+    this->GetNumberOfInputConnections(0) ? this->GetInputConnection(0, 0) : nullptr;
   vtkAlgorithm* source = connection ? connection->GetProducer() : nullptr;
   if (!source)
     return fail(name + ": no input connection (connect vtkMCOPPanorama's output port)");
@@ -213,8 +217,8 @@ int vtkPanoramaTileWriter::Write()
       const int x0 = whole[0] + c * tw, x1 = std::min(whole[1], x0 + tw - 1);
       const int piece[6] = { x0, x1, yLow, yHigh, whole[4], whole[4] };
       if (!source->UpdateExtent(piece))
-        return fail(name + ": the input failed to produce tile " + std::to_string(this->LastTileCount + 1) +
-          " (see the errors above)");
+        return fail(name + ": the input failed to produce tile " +
+          std::to_string(this->LastTileCount + 1) + " (see the errors above)");
       ++this->LastTileCount;
       vtkImageData* image = vtkImageData::SafeDownCast(source->GetOutputDataObject(port));
       int have[6];
@@ -231,7 +235,9 @@ int vtkPanoramaTileWriter::Write()
       }
       urbanlens::GBufferArrays arrays;
       std::string error;
-      if (!urbanlens::FindGBufferArrays(image, (exr.empty() ? 0 : layers) | (png.empty() ? 0 : int(vtkGBufferEXRWriter::ColorLayer)), name, arrays, error))
+      if (!urbanlens::FindGBufferArrays(image,
+            (exr.empty() ? 0 : layers) | (png.empty() ? 0 : int(vtkGBufferEXRWriter::ColorLayer)),
+            name, arrays, error))
         return fail(error);
       const int pw = x1 - x0 + 1;
       if (!png.empty())
@@ -239,7 +245,8 @@ int vtkPanoramaTileWriter::Write()
         const unsigned char* src = arrays.Color->GetPointer(0);
         for (int r = 0; r < rows; ++r)
           std::memcpy(band.data() + (static_cast<std::size_t>(r) * W + (x0 - whole[0])) * 4,
-            src + static_cast<std::size_t>(rows - 1 - r) * pw * 4, static_cast<std::size_t>(pw) * 4);
+            src + static_cast<std::size_t>(rows - 1 - r) * pw * 4,
+            static_cast<std::size_t>(pw) * 4);
       }
       if (exr.empty())
         continue;
@@ -307,9 +314,10 @@ void vtkPanoramaTileWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EXRFileName: " << (this->EXRFileName ? this->EXRFileName : "(none)") << "\n";
   os << indent << "TileSize: " << this->TileSize[0] << " x " << this->TileSize[1] << "\n";
   os << indent << "Layers: " << this->Layers << "\n";
-  os << indent << "Compression: " << vtkGBufferEXRWriter::GetCompressionName(this->Compression) << "\n";
-  os << indent << "PNGCompressionLevel: " << this->PNGCompressionLevel << "\n";
-  os << indent << "NumberOfThreads: " << this->NumberOfThreads << (this->NumberOfThreads ? "" : " (one per core)")
+  os << indent << "Compression: " << vtkGBufferEXRWriter::GetCompressionName(this->Compression)
      << "\n";
+  os << indent << "PNGCompressionLevel: " << this->PNGCompressionLevel << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads
+     << (this->NumberOfThreads ? "" : " (one per core)") << "\n";
   os << indent << "LastTileCount: " << this->LastTileCount << "\n";
 }

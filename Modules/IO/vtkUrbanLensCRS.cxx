@@ -77,7 +77,8 @@ double AxisUnitFactor(PJ_CONTEXT* ctx, PJ* crs, std::string* unitName)
   {
     const char* name = nullptr;
     if (proj_cs_get_axis_count(ctx, cs) > 0 &&
-      proj_cs_get_axis_info(ctx, cs, 0, nullptr, nullptr, nullptr, &factor, &name, nullptr, nullptr) &&
+      proj_cs_get_axis_info(
+        ctx, cs, 0, nullptr, nullptr, nullptr, &factor, &name, nullptr, nullptr) &&
       unitName && name)
     {
       *unitName = name;
@@ -105,7 +106,8 @@ int vtkUrbanLensCRS::EPSGFromName(const std::string& name, bool* longitudeFirst)
       return 25800 + zone;
     if (int gk = NumberAfter(horizontal, "DHDN_3GK"))
       return 31464 + gk;
-    if (horizontal.find("SOLDNER") != std::string::npos && horizontal.find("BERLIN") != std::string::npos)
+    if (horizontal.find("SOLDNER") != std::string::npos &&
+      horizontal.find("BERLIN") != std::string::npos)
       return 3068;
     if (horizontal.find("ETRS89_LON-LAT") != std::string::npos)
     {
@@ -192,8 +194,10 @@ bool vtkUrbanLensCRS::SetSrsName(const std::string& srsName)
     int n = 0;
     while (n < 2 && (pos = up.find("EPSG", pos)) != std::string::npos)
     {
-      std::size_t end = std::min({ up.find(',', pos), up.find('&', pos), up.find("EPSG", pos + 4) });
-      std::string part = up.substr(pos + 4, end == std::string::npos ? std::string::npos : end - pos - 4);
+      std::size_t end =
+        std::min({ up.find(',', pos), up.find('&', pos), up.find("EPSG", pos + 4) });
+      std::string part =
+        up.substr(pos + 4, end == std::string::npos ? std::string::npos : end - pos - 4);
       const std::size_t plus = part.find('+');
       if (plus != std::string::npos)
       {
@@ -325,7 +329,8 @@ bool vtkUrbanLensCRS::Define()
   // To WGS 84 latitude/longitude; normalised so that input and output are
   // easting/longitude first whatever the EPSG axis order.
   PJ* wgs84 = proj_create(ctx, "EPSG:4326");
-  PJ* op = wgs84 ? proj_create_crs_to_crs_from_pj(ctx, horizontal, wgs84, nullptr, nullptr) : nullptr;
+  PJ* op =
+    wgs84 ? proj_create_crs_to_crs_from_pj(ctx, horizontal, wgs84, nullptr, nullptr) : nullptr;
   if (wgs84)
     proj_destroy(wgs84);
   if (op)
@@ -341,12 +346,18 @@ const char* vtkUrbanLensCRS::KindToString(int kind)
 {
   switch (kind)
   {
-    case UTM: return "utm";
-    case GaussKrueger: return "gauss-krueger";
-    case Soldner: return "soldner";
-    case Geographic: return "geographic";
-    case OtherProjected: return "projected";
-    default: return "unknown";
+    case UTM:
+      return "utm";
+    case GaussKrueger:
+      return "gauss-krueger";
+    case Soldner:
+      return "soldner";
+    case Geographic:
+      return "geographic";
+    case OtherProjected:
+      return "projected";
+    default:
+      return "unknown";
   }
 }
 
@@ -354,8 +365,9 @@ std::string vtkUrbanLensCRS::GetDescription() const
 {
   if (this->Kind == Unknown)
   {
-    return this->EPSG ? "unknown CRS (EPSG " + std::to_string(this->EPSG) + " not in PROJ's database)"
-                      : "unknown CRS";
+    return this->EPSG
+      ? "unknown CRS (EPSG " + std::to_string(this->EPSG) + " not in PROJ's database)"
+      : "unknown CRS";
   }
   std::ostringstream s;
   s << this->Name << " (EPSG " << this->EPSG << ")";
@@ -378,12 +390,12 @@ bool vtkUrbanLensCRS::ToGeographic(const double crs[3], double latLonH[3]) const
     return false;
   }
   // Geographic: latitude first; projected: easting first.
-  const PJ_COORD in = this->Kind == Geographic ? proj_coord(crs[1], crs[0], 0, 0)
-                                               : proj_coord(crs[0], crs[1], 0, 0);
+  const PJ_COORD in =
+    this->Kind == Geographic ? proj_coord(crs[1], crs[0], 0, 0) : proj_coord(crs[0], crs[1], 0, 0);
   proj_errno_reset(Pj(this->Transform));
   PJ_COORD out = proj_trans(Pj(this->Transform), PJ_FWD, in);
-  if (proj_errno(Pj(this->Transform)) != 0 || !std::isfinite(out.xy.x) || !std::isfinite(out.xy.y) ||
-    std::fabs(out.xy.y) > 90.0 || std::fabs(out.xy.x) > 360.0)
+  if (proj_errno(Pj(this->Transform)) != 0 || !std::isfinite(out.xy.x) ||
+    !std::isfinite(out.xy.y) || std::fabs(out.xy.y) > 90.0 || std::fabs(out.xy.x) > 360.0)
   {
     return false;
   }
@@ -399,8 +411,8 @@ bool vtkUrbanLensCRS::GetAreaOfUse(double wsen[4]) const
   {
     return false;
   }
-  return proj_get_area_of_use(
-           Ctx(this->Context), Pj(this->Horizontal), &wsen[0], &wsen[1], &wsen[2], &wsen[3], nullptr) &&
+  return proj_get_area_of_use(Ctx(this->Context), Pj(this->Horizontal), &wsen[0], &wsen[1],
+           &wsen[2], &wsen[3], nullptr) &&
     wsen[0] > -1000;
 }
 

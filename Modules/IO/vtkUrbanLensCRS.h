@@ -44,10 +44,10 @@ public:
   enum CRSKind
   {
     Unknown = 0,
-    UTM,          ///< transverse Mercator UTM zone (ETRS89 or WGS84)
-    GaussKrueger, ///< DHDN 3-degree Gauss-Krüger zone (Bessel ellipsoid)
-    Soldner,      ///< DHDN Soldner Berlin (EPSG 3068), Cassini-Soldner
-    Geographic,   ///< latitude, longitude (degrees) [, ellipsoidal height]
+    UTM,           ///< transverse Mercator UTM zone (ETRS89 or WGS84)
+    GaussKrueger,  ///< DHDN 3-degree Gauss-Krüger zone (Bessel ellipsoid)
+    Soldner,       ///< DHDN Soldner Berlin (EPSG 3068), Cassini-Soldner
+    Geographic,    ///< latitude, longitude (degrees) [, ellipsoidal height]
     OtherProjected ///< any other projected CRS PROJ knows
   };
 
@@ -77,10 +77,12 @@ public:
   /** True where the file's geographic coordinates are longitude first (CRS84, AdV LON-LAT). */
   bool GetLongitudeFirst() const { return this->LongitudeFirst; }
 
-  /** A human-readable description from PROJ, e.g. "ETRS89 / UTM zone 33N (EPSG 25833) + DHHN92 height (EPSG 5783)". */
+  /** A human-readable description from PROJ, e.g. "ETRS89 / UTM zone 33N (EPSG 25833) + DHHN92
+   * height (EPSG 5783)". */
   std::string GetDescription() const;
 
-  /** Kind as a short keyword: "utm", "gauss-krueger", "soldner", "geographic", "projected", "unknown". */
+  /** Kind as a short keyword: "utm", "gauss-krueger", "soldner", "geographic", "projected",
+   * "unknown". */
   static const char* KindToString(int kind);
 
   /**

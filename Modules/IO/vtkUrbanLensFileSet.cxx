@@ -97,7 +97,8 @@ void vtkUrbanLensFileSet::Discard()
 }
 
 bool vtkUrbanLensFileSet::WriteFile(const std::string& target, const std::string& extension,
-  const std::function<bool(const std::string& temporary, std::string& error)>& write, std::string& error)
+  const std::function<bool(const std::string& temporary, std::string& error)>& write,
+  std::string& error)
 {
   vtkNew<vtkUrbanLensFileSet> file;
   const std::string temporary = file->Stage(target, extension);
@@ -127,7 +128,8 @@ bool vtkUrbanLensFileSet::WriteFile(const std::string& target, const std::string
   return true;
 }
 
-bool vtkUrbanLensFileSet::WriteText(const std::string& target, const std::string& text, std::string& error)
+bool vtkUrbanLensFileSet::WriteText(
+  const std::string& target, const std::string& text, std::string& error)
 {
   vtkNew<vtkUrbanLensFileSet> file;
   if (!file->StageText(target, text) || !file->Commit())
@@ -147,5 +149,6 @@ void vtkUrbanLensFileSet::PrintSelf(ostream& os, vtkIndent indent)
   for (const auto& file : this->Staged)
     os << indent.GetNextIndent() << file.first << " -> " << file.second << "\n";
   os << indent << "NumberOfMoved (last commit): " << this->NumberOfMoved << "\n";
-  os << indent << "ErrorMessage: " << (this->ErrorMessage.empty() ? "(none)" : this->ErrorMessage) << "\n";
+  os << indent << "ErrorMessage: " << (this->ErrorMessage.empty() ? "(none)" : this->ErrorMessage)
+     << "\n";
 }

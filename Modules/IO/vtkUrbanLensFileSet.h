@@ -79,7 +79,8 @@ public:
    * (e.g. "<target>: cannot write OpenEXR: ") followed by the exception's text.
    */
   static bool WriteFile(const std::string& target, const std::string& extension,
-    const std::function<bool(const std::string& temporary, std::string& error)>& write, std::string& error);
+    const std::function<bool(const std::string& temporary, std::string& error)>& write,
+    std::string& error);
   /** `text` as the file `target`, written and moved in place as above. */
   static bool WriteText(const std::string& target, const std::string& text, std::string& error);
 

@@ -30,11 +30,12 @@ void* vtkUrbanLensHugePages::Allocate(std::size_t bytes)
 
 namespace
 {
-template <class T>
+template<class T>
 bool GiveMemory(vtkAOSDataArrayTemplate<T>* array, vtkIdType tuples)
 {
   const vtkIdType values = tuples * array->GetNumberOfComponents();
-  T* memory = static_cast<T*>(vtkUrbanLensHugePages::Allocate(static_cast<std::size_t>(values) * sizeof(T)));
+  T* memory =
+    static_cast<T*>(vtkUrbanLensHugePages::Allocate(static_cast<std::size_t>(values) * sizeof(T)));
   if (!memory)
     return false;
   array->SetArray(memory, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
@@ -49,7 +50,8 @@ bool vtkUrbanLensHugePages::AllocateTuples(vtkDataArray* array, vtkIdType tuples
     return false;
   switch (array->GetDataType())
   {
-    vtkTemplateMacro(return GiveMemory(static_cast<vtkAOSDataArrayTemplate<VTK_TT>*>(array), tuples));
+    vtkTemplateMacro(
+      return GiveMemory(static_cast<vtkAOSDataArrayTemplate<VTK_TT>*>(array), tuples));
   }
   return false;
 }

@@ -67,15 +67,14 @@ private:
 namespace urbanlens
 {
 /** A std::allocator whose big blocks come from vtkUrbanLensHugePages::Allocate(). */
-template <class T>
+template<class T>
 struct HugePageAllocator
 {
   using value_type = T;
   HugePageAllocator() = default;
-  template <class U>
+  template<class U>
   HugePageAllocator(const HugePageAllocator<U>&) noexcept
-  {
-  }
+  {}
   T* allocate(std::size_t n)
   {
     void* p = vtkUrbanLensHugePages::Allocate(n * sizeof(T));
@@ -84,12 +83,12 @@ struct HugePageAllocator
     return static_cast<T*>(p);
   }
   void deallocate(T* p, std::size_t) noexcept { std::free(p); }
-  template <class U>
+  template<class U>
   bool operator==(const HugePageAllocator<U>&) const noexcept
   {
     return true;
   }
-  template <class U>
+  template<class U>
   bool operator!=(const HugePageAllocator<U>&) const noexcept
   {
     return false;

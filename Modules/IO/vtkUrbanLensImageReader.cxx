@@ -45,7 +45,8 @@ std::string KindOf(mode_t mode)
 
 // Opens without blocking (a FIFO would block open() itself) and checks the
 // type on the descriptor, so a file swapped after the check cannot slip in.
-int OpenRegular(const std::string& file, const char* what, bool allowEmpty, std::string& error, off_t& size)
+int OpenRegular(
+  const std::string& file, const char* what, bool allowEmpty, std::string& error, off_t& size)
 {
   const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0)
@@ -86,7 +87,8 @@ void PngError(png_structp png, png_const_charp message)
   png_longjmp(png, 1);
 }
 
-void PngWarning(png_structp, png_const_charp) {}
+void PngWarning(png_structp, png_const_charp)
+{}
 
 struct PngImage
 {
@@ -228,7 +230,8 @@ bool DecodeJPEG(FILE* f, long long maximumPixels, JpegImage& image, std::string&
 bool IsJPEG(int fd)
 {
   unsigned char magic[3] = { 0 };
-  return ::pread(fd, magic, sizeof(magic), 0) == 3 && magic[0] == 0xff && magic[1] == 0xd8 && magic[2] == 0xff;
+  return ::pread(fd, magic, sizeof(magic), 0) == 3 && magic[0] == 0xff && magic[1] == 0xd8 &&
+    magic[2] == 0xff;
 }
 
 bool IsPNG(int fd)
@@ -310,9 +313,11 @@ bool vtkUrbanLensImageReader::Read(const std::string& file, vtkImageData* output
       return false;
     }
     output->SetDimensions(static_cast<int>(png.Width), static_cast<int>(png.Height), 1);
-    output->AllocateScalars(png.BytesPerSample == 2 ? VTK_UNSIGNED_SHORT : VTK_UNSIGNED_CHAR, png.Components);
+    output->AllocateScalars(
+      png.BytesPerSample == 2 ? VTK_UNSIGNED_SHORT : VTK_UNSIGNED_CHAR, png.Components);
     auto* dst = static_cast<unsigned char*>(output->GetScalarPointer());
-    const std::size_t rowBytes = static_cast<std::size_t>(png.Width) * png.Components * png.BytesPerSample;
+    const std::size_t rowBytes =
+      static_cast<std::size_t>(png.Width) * png.Components * png.BytesPerSample;
     for (png_uint_32 r = 0; r < png.Height; ++r) // VTK rows run bottom up
       std::memcpy(dst + (png.Height - 1 - r) * rowBytes, png.Rows[r], rowBytes);
     return true;
@@ -384,13 +389,14 @@ bool vtkUrbanLensImageReader::Read(const std::string& file, vtkImageData* output
   const long long d = static_cast<long long>(extent[5]) - extent[4] + 1;
   if (reader->GetErrorCode() != 0 || w <= 0 || h <= 0 || d <= 0)
   {
-    this->ErrorMessage = file + ": cannot read image header" + (vtkError.empty() ? "" : ": " + vtkError);
+    this->ErrorMessage =
+      file + ": cannot read image header" + (vtkError.empty() ? "" : ": " + vtkError);
     return false;
   }
   if (d > 1)
   {
-    this->ErrorMessage = file + ": is a 3-D image (" + std::to_string(w) + " x " + std::to_string(h) + " x " +
-      std::to_string(d) + "); a texture or raster is 2-D";
+    this->ErrorMessage = file + ": is a 3-D image (" + std::to_string(w) + " x " +
+      std::to_string(h) + " x " + std::to_string(d) + "); a texture or raster is 2-D";
     return false;
   }
   if (w * h > this->MaximumPixels)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkUrbanLensImageReader
- * @brief   Reads a 2-D image (texture or raster) from an untrusted file, refusing what would crash or exhaust memory.
+ * @brief   Reads a 2-D image (texture or raster) from an untrusted file, refusing what would crash
+ * or exhaust memory.
  *
  * Every image UrbanLens reads comes from a file named by a CityGML model or
  * an index the user did not write, so it is treated as hostile:
@@ -36,7 +37,8 @@ public:
   vtkTypeMacro(vtkUrbanLensImageReader, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /** Default pixel limit: 16384 x 16384 / 4 = 64 Mi pixels, more than any façade photograph or raster. */
+  /** Default pixel limit: 16384 x 16384 / 4 = 64 Mi pixels, more than any façade photograph or
+   * raster. */
   static constexpr long long DefaultMaximumPixels = 64LL * 1024 * 1024;
 
   ///@{

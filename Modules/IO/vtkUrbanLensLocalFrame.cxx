@@ -53,6 +53,7 @@ bool vtkUrbanLensLocalFrame::ToLatLon(const double local[3], double latLonH[3]) 
 void vtkUrbanLensLocalFrame::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2] << "\n";
+  os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
+     << "\n";
   os << indent << "Geographic: " << this->Geographic << "\n";
 }

@@ -13,9 +13,9 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 vtkStandardNewMacro(vtkBookmarkStore);
@@ -65,7 +65,7 @@ const vtkBookmarkStore::Bookmark* vtkBookmarkStore::Find(const std::string& name
 
 namespace
 {
-template <std::size_t N>
+template<std::size_t N>
 Json::Value Array(const std::array<double, N>& a)
 {
   Json::Value v(Json::arrayValue);
@@ -89,7 +89,7 @@ bool ReadNumber(const Json::Value& object, const char* name, double fallback, do
   return true;
 }
 
-template <std::size_t N>
+template<std::size_t N>
 bool Read(const Json::Value& v, std::array<double, N>& a)
 {
   if (!v.isArray() || v.size() != N)
@@ -123,7 +123,8 @@ bool vtkBookmarkStore::Save(const std::string& file)
   Json::StreamWriterBuilder w;
   w["indentation"] = "  ";
   w["precision"] = 17;
-  return vtkUrbanLensFileSet::WriteText(file, Json::writeString(w, root) + "\n", this->ErrorMessage);
+  return vtkUrbanLensFileSet::WriteText(
+    file, Json::writeString(w, root) + "\n", this->ErrorMessage);
 }
 
 bool vtkBookmarkStore::SaveMerged(const std::string& file)
@@ -169,7 +170,8 @@ bool vtkBookmarkStore::Load(const std::string& file)
   }
   if (st.st_size > MaximumFileBytes)
   {
-    this->ErrorMessage = file + ": bookmark file larger than " + std::to_string(MaximumFileBytes) + " bytes";
+    this->ErrorMessage =
+      file + ": bookmark file larger than " + std::to_string(MaximumFileBytes) + " bytes";
     return false;
   }
   std::ifstream in(file);
@@ -202,9 +204,10 @@ bool vtkBookmarkStore::Load(const std::string& file)
   {
     Bookmark bm;
     const std::string which = file + ": bookmark " + std::to_string(loaded.size() + 1);
-    if (!v.isObject() || !v.isMember("name") || !v["name"].isString() || v["name"].asString().empty() ||
-      !Read(v["position"], bm.Position) || !Read(v["focal_point"], bm.FocalPoint) ||
-      !Read(v["view_up"], bm.ViewUp) || !Read(v["overview_center"], bm.OverviewCenter))
+    if (!v.isObject() || !v.isMember("name") || !v["name"].isString() ||
+      v["name"].asString().empty() || !Read(v["position"], bm.Position) ||
+      !Read(v["focal_point"], bm.FocalPoint) || !Read(v["view_up"], bm.ViewUp) ||
+      !Read(v["overview_center"], bm.OverviewCenter))
     {
       this->ErrorMessage = which + " is incomplete";
       return false;
@@ -216,8 +219,9 @@ bool vtkBookmarkStore::Load(const std::string& file)
       this->ErrorMessage = which + " has a name that is not UTF-8";
       return false;
     }
-    if (!ReadNumber(v, "view_angle", 30.0, bm.ViewAngle) || bm.ViewAngle <= 0 || bm.ViewAngle >= 180 ||
-      !ReadNumber(v, "overview_zoom", 1.0, bm.OverviewZoom) || bm.OverviewZoom <= 0)
+    if (!ReadNumber(v, "view_angle", 30.0, bm.ViewAngle) || bm.ViewAngle <= 0 ||
+      bm.ViewAngle >= 180 || !ReadNumber(v, "overview_zoom", 1.0, bm.OverviewZoom) ||
+      bm.OverviewZoom <= 0)
     {
       this->ErrorMessage = which + " has a view angle outside (0, 180) or a zoom <= 0";
       return false;

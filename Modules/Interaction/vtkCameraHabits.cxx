@@ -20,9 +20,10 @@ void vtkCameraHabits::Turntable(vtkCamera* camera, double azimuthDegrees, double
   if (r <= 0)
     return;
   const double limit = vtkMath::RadiansFromDegrees(MaximumElevation);
-  const double elevation =
-    std::max(-limit, std::min(limit, std::asin(std::max(-1.0, std::min(1.0, v[2] / r))) +
-                                       vtkMath::RadiansFromDegrees(elevationDegrees)));
+  const double elevation = std::max(-limit,
+    std::min(limit,
+      std::asin(std::max(-1.0, std::min(1.0, v[2] / r))) +
+        vtkMath::RadiansFromDegrees(elevationDegrees)));
   // Straight down (a top view) has no azimuth of its own: the view up's.
   double azimuth = std::atan2(v[1], v[0]);
   if (std::hypot(v[0], v[1]) < 1e-9 * r)
@@ -38,12 +39,14 @@ void vtkCameraHabits::Turntable(vtkCamera* camera, double azimuthDegrees, double
   camera->OrthogonalizeViewUp();
 }
 
-void vtkCameraHabits::Frame(
-  vtkCamera* camera, const double b[6], double azimuthDegrees, double elevationDegrees, double aspect)
+void vtkCameraHabits::Frame(vtkCamera* camera, const double b[6], double azimuthDegrees,
+  double elevationDegrees, double aspect)
 {
   const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const double radius =
-    std::max(1e-3, 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4])));
+  const double radius = std::max(1e-3,
+    0.5 *
+      std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+        (b[5] - b[4]) * (b[5] - b[4])));
   // The sphere must fit the narrower of the two view angles, with 10 % margin.
   const double half = vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle());
   const double narrow = aspect < 1.0 ? std::atan(std::tan(half) * aspect) : half;
@@ -51,8 +54,8 @@ void vtkCameraHabits::Frame(
   const double az = vtkMath::RadiansFromDegrees(azimuthDegrees);
   const double el = vtkMath::RadiansFromDegrees(elevationDegrees);
   camera->SetFocalPoint(c);
-  camera->SetPosition(c[0] + distance * std::cos(el) * std::cos(az), c[1] + distance * std::cos(el) * std::sin(az),
-    c[2] + distance * std::sin(el));
+  camera->SetPosition(c[0] + distance * std::cos(el) * std::cos(az),
+    c[1] + distance * std::cos(el) * std::sin(az), c[2] + distance * std::sin(el));
   if (std::abs(std::cos(el)) < 1e-9)
     camera->SetViewUp(0, 1, 0); // the top view: north up
   else

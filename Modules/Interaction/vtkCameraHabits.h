@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCameraHabits
- * @brief   The camera moves an analyst expects of a 3D view: turntable rotation, standard views, zoom to fit, projection toggle.
+ * @brief   The camera moves an analyst expects of a 3D view: turntable rotation, standard views,
+ * zoom to fit, projection toggle.
  *
  * Turntable(): azimuth about the world's vertical (+z) through the focal
  * point and elevation clamped short of the poles, with +z kept up, so the
@@ -32,9 +33,10 @@ public:
   static constexpr double MaximumElevation = 89.0;
 
   static void Turntable(vtkCamera* camera, double azimuthDegrees, double elevationDegrees);
-  static void Frame(vtkCamera* camera, const double bounds[6], double azimuthDegrees, double elevationDegrees,
-    double aspect = 1.0);
-  /** Switches to parallel (true) or perspective projection, keeping the size of things at the focal point. */
+  static void Frame(vtkCamera* camera, const double bounds[6], double azimuthDegrees,
+    double elevationDegrees, double aspect = 1.0);
+  /** Switches to parallel (true) or perspective projection, keeping the size of things at the focal
+   * point. */
   static void SetParallel(vtkCamera* camera, bool parallel);
 
 protected:

@@ -2,8 +2,8 @@
 #include "vtkMeasurementSnap.h"
 
 #include "vtkCamera.h"
-#include "vtkCellData.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
@@ -34,7 +34,8 @@ int vtkMeasurementSnap::Snap(vtkIdType polygon, const double p[3], double snappe
   snapped[0] = p[0];
   snapped[1] = p[1];
   snapped[2] = p[2];
-  vtkDataArray* index = this->Polygons ? this->Polygons->GetCellData()->GetArray("PolygonIndex") : nullptr;
+  vtkDataArray* index =
+    this->Polygons ? this->Polygons->GetCellData()->GetArray("PolygonIndex") : nullptr;
   if (!index || polygon < 0 || this->Tolerance <= 0)
     return None;
   const double tol2 = this->Tolerance * this->Tolerance;
@@ -102,7 +103,8 @@ double vtkMeasurementSnap::MetresPerPixel(vtkCamera* camera, const double p[3], 
   camera->GetDirectionOfProjection(dop);
   const double d[3] = { p[0] - eye[0], p[1] - eye[1], p[2] - eye[2] };
   const double depth = std::fabs(vtkMath::Dot(d, dop));
-  return 2.0 * depth * std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0) / heightPixels;
+  return 2.0 * depth * std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0) /
+    heightPixels;
 }
 
 void vtkMeasurementSnap::PrintSelf(ostream& os, vtkIndent indent)

@@ -2,11 +2,11 @@
 #include "vtkPanoramaNavigation.h"
 
 #include "vtkCamera.h"
-#include "vtkMCOPCameraTable.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
+#include "vtkMCOPCameraTable.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkTable.h"
@@ -38,7 +38,8 @@ void vtkPanoramaNavigation::SetPanorama(vtkImageData* gbuffers, vtkTable* rig)
   this->Modified();
 }
 
-bool vtkPanoramaNavigation::Pick(double px, double py, double position[3], double normal[3], int* camera) const
+bool vtkPanoramaNavigation::Pick(
+  double px, double py, double position[3], double normal[3], int* camera) const
 {
   if (!this->GBuffers || !this->Rig)
     return false;
@@ -69,7 +70,8 @@ bool vtkPanoramaNavigation::Pick(double px, double py, double position[3], doubl
   return true;
 }
 
-bool vtkPanoramaNavigation::PixelOf(const double p[3], double& px, double& py, double tolerance) const
+bool vtkPanoramaNavigation::PixelOf(
+  const double p[3], double& px, double& py, double tolerance) const
 {
   if (!this->GBuffers)
     return false;
@@ -88,7 +90,8 @@ bool vtkPanoramaNavigation::PixelOf(const double p[3], double& px, double& py, d
       continue;
     double q[3];
     pos->GetTuple(id, q);
-    const double d2 = (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]);
+    const double d2 =
+      (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]);
     if (d2 <= best)
     {
       best = d2;
@@ -130,7 +133,8 @@ bool vtkPanoramaNavigation::NavigateView(double px, double py, Pose& pose) const
 
 double vtkPanoramaNavigation::HoverCamDistance(int camera) const
 {
-  vtkDataArray* h = this->Rig ? vtkDataArray::SafeDownCast(this->Rig->GetColumnByName("WindowHeight")) : nullptr;
+  vtkDataArray* h =
+    this->Rig ? vtkDataArray::SafeDownCast(this->Rig->GetColumnByName("WindowHeight")) : nullptr;
   if (!h || camera < 0 || camera >= h->GetNumberOfTuples())
     return -1;
   const double t = std::tan(0.5 * this->ViewAngle * 3.14159265358979323846 / 180.0);
@@ -215,7 +219,8 @@ double vtkPanoramaNavigation::RectangleArea(double x0, double y0, double x1, dou
 
 double vtkPanoramaNavigation::Distance3D(const double a[3], const double b[3])
 {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  return std::sqrt(
+    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
 void vtkPanoramaNavigation::Apply(const Pose& pose, vtkCamera* camera)
@@ -235,7 +240,8 @@ vtkPanoramaNavigation::Pose vtkPanoramaNavigation::FromCamera(vtkCamera* camera)
   return p;
 }
 
-vtkPanoramaNavigation::Pose vtkPanoramaNavigation::Interpolate(const Pose& a, const Pose& b, double t)
+vtkPanoramaNavigation::Pose vtkPanoramaNavigation::Interpolate(
+  const Pose& a, const Pose& b, double t)
 {
   t = std::min(1.0, std::max(0.0, t));
   const double s = t * t * (3 - 2 * t); // ease in and out

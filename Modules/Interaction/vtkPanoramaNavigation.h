@@ -16,9 +16,8 @@
  *   around corners; the distance follows from the detail camera's view
  *   angle so that the façade's window height fills HoverCamFill of the view
  *   (two thirds by default: close enough to read the façade, far enough to
- *   keep the street and the neighbours in sight); Glide() moves along the footprint itself, on from the
- *   end of a row into the next and round a courtyard's closed ring
- *   (vtkMCOPCameraTable::Along);
+ *   keep the street and the neighbours in sight); Glide() moves along the footprint itself, on from
+ * the end of a row into the next and round a courtyard's closed ring (vtkMCOPCameraTable::Along);
  * - sketching: a polyline drawn on the overview becomes a camera path
  *   through the sketched 3D points;
  * - measurement: the 3D distance of two picked points, and the façade area
@@ -82,7 +81,8 @@ public:
   vtkGetMacro(ViewAngle, double);
   ///@}
 
-  /** HoverCam distance (m) for panorama camera `camera`: WindowHeight / (2 HoverCamFill tan(ViewAngle / 2)); -1 if none. */
+  /** HoverCam distance (m) for panorama camera `camera`: WindowHeight / (2 HoverCamFill
+   * tan(ViewAngle / 2)); -1 if none. */
   double HoverCamDistance(int camera) const;
 
   /**
@@ -97,7 +97,8 @@ public:
    * origin bottom left): the 3D point, the outward normal of the façade
    * whose camera the pixel belongs to, and that camera. False on background.
    */
-  bool Pick(double px, double py, double position[3], double normal[3], int* camera = nullptr) const;
+  bool Pick(
+    double px, double py, double position[3], double normal[3], int* camera = nullptr) const;
 
   /**
    * The reverse of Pick: the centre of the panorama pixel whose G-buffer
@@ -125,12 +126,14 @@ public:
    * view. Returns the camera reached, -1 where (px, py) is in no camera's
    * rectangle; `pose` is set only where `viewed` comes back true.
    */
-  int Glide(double px, double py, double dx, double& outPx, double& outPy, Pose& pose, bool& viewed) const;
+  int Glide(
+    double px, double py, double dx, double& outPx, double& outPy, Pose& pose, bool& viewed) const;
 
   /** Camera path for a sketched polyline of panorama pixels (background pixels skipped). */
   std::vector<Pose> SketchPath(const std::vector<std::array<double, 2>>& pixels) const;
 
-  /** Façade area (m²) under the pixel rectangle [x0,x1] x [y0,y1]: covered pixels times pixel area. */
+  /** Façade area (m²) under the pixel rectangle [x0,x1] x [y0,y1]: covered pixels times pixel area.
+   */
   double RectangleArea(double x0, double y0, double x1, double y1) const;
 
   /** Euclidean distance of two points. */

@@ -49,8 +49,10 @@ bool vtkViewHistory::Push(const Pose& pose)
   if (this->Current >= 0)
   {
     const Pose& c = this->Entries[this->Current];
-    if (vtkPanoramaNavigation::Distance3D(c.Position.data(), pose.Position.data()) <= this->Tolerance &&
-      vtkPanoramaNavigation::Distance3D(c.FocalPoint.data(), pose.FocalPoint.data()) <= this->Tolerance &&
+    if (vtkPanoramaNavigation::Distance3D(c.Position.data(), pose.Position.data()) <=
+        this->Tolerance &&
+      vtkPanoramaNavigation::Distance3D(c.FocalPoint.data(), pose.FocalPoint.data()) <=
+        this->Tolerance &&
       vtkPanoramaNavigation::Distance3D(EffectiveUp(c).data(), EffectiveUp(pose).data()) <= 1e-6)
       return false;
   }

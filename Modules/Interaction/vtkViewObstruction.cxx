@@ -46,7 +46,8 @@ void Clip(const std::vector<Point>& in, const HalfSpace& h, std::vector<Point>& 
     if ((fa >= 0) != (fb >= 0))
     {
       const double t = fa / (fa - fb);
-      out.push_back({ { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) } });
+      out.push_back(
+        { { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) } });
     }
   }
 }
@@ -157,7 +158,8 @@ std::vector<int> vtkViewObstruction::Find(vtkCamera* camera, double aspect) cons
     bool outside = false;
     for (const HalfSpace& h : planes)
     {
-      outside = std::all_of(poly.begin(), poly.end(), [&h](const Point& q) { return h.Eval(q) < 0; });
+      outside =
+        std::all_of(poly.begin(), poly.end(), [&h](const Point& q) { return h.Eval(q) < 0; });
       if (outside)
         break;
     }

@@ -124,8 +124,10 @@ struct Piece
 double Margin(const Camera& cam, double largest, int width, int height)
 {
   constexpr double ulp = 1.2e-7;
-  const double x = 2 * ulp * (3 * largest / cam.HalfW + 2) * 0.5 * (cam.X1 - cam.X0) + ulp * 0.5 * width;
-  const double y = 2 * ulp * (3 * largest / cam.HalfH + 2) * 0.5 * (cam.Y1 - cam.Y0) + ulp * 0.5 * height;
+  const double x =
+    2 * ulp * (3 * largest / cam.HalfW + 2) * 0.5 * (cam.X1 - cam.X0) + ulp * 0.5 * width;
+  const double y =
+    2 * ulp * (3 * largest / cam.HalfH + 2) * 0.5 * (cam.Y1 - cam.Y0) + ulp * 0.5 * height;
   return std::max(0.01, 1.0 / 256 + 4 * std::max(x, y));
 }
 
@@ -147,8 +149,9 @@ double Margin(const Camera& cam, double largest, int width, int height)
 //   surfaces keep their draw order), counting each depth with its slope
 //   over the margin, and the float rounding of depths, against it.
 // Whatever sets a depth is itself kept, since it is nearest there.
-void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, const std::vector<ClipVertex>& clipped,
-  const Camera& cam, int panoramaHeight, int panoramaWidth, DepthBuffer& depthBuffer)
+void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris,
+  const std::vector<ClipVertex>& clipped, const Camera& cam, int panoramaHeight, int panoramaWidth,
+  DepthBuffer& depthBuffer)
 {
   // The camera's own pixel grid: its rectangle of the panorama.
   const int width = cam.X1 - cam.X0, height = cam.Y1 - cam.Y0;
@@ -177,7 +180,10 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
     double Slack;            // how far the GPU's depth may be off: its slope over the margin
     int Box[4];              // pixel range that might be covered
     double Depth(double x, double y) const { return this->Z0 + this->Dx * x + this->Dy * y; }
-    double Distance(int k, double x, double y) const { return this->A[k] * x + this->B[k] * y + this->C[k]; }
+    double Distance(int k, double x, double y) const
+    {
+      return this->A[k] * x + this->B[k] * y + this->C[k];
+    }
   };
   auto shape = [&](const Piece& piece, Shape& s) {
     s.Count = static_cast<int>(piece.Count);
@@ -235,7 +241,9 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
     }
     // Pixel centres (i + 0.5) within the box grown by the margin, clamped
     // before they become integers.
-    auto index = [](double v, int last) { return static_cast<int>(std::min<double>(std::max(v, -1.0), last + 1.0)); };
+    auto index = [](double v, int last) {
+      return static_cast<int>(std::min<double>(std::max(v, -1.0), last + 1.0));
+    };
     s.Box[0] = std::max(0, index(std::ceil(lo[0] - margin - 0.5), width - 1));
     s.Box[1] = std::min(width - 1, index(std::floor(hi[0] + margin - 0.5), width - 1));
     s.Box[2] = std::max(0, index(std::ceil(lo[1] - margin - 0.5), height - 1));
@@ -255,7 +263,8 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
     for (std::size_t i = 0; i < order.size(); ++i)
       order[i] = i;
     auto polygon = [&](std::size_t i) { return tris[pieces[i].Triangle].Polygon; };
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return polygon(a) < polygon(b); });
+    std::stable_sort(order.begin(), order.end(),
+      [&](std::size_t a, std::size_t b) { return polygon(a) < polygon(b); });
     for (std::size_t g = 0; g < order.size();)
     {
       std::size_t end = g;
@@ -279,7 +288,8 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
             for (int m = 0; m < q.Count; ++m)
             {
               const int mn = (m + 1) % q.Count;
-              if (!(q.X[m] == p.X[kn] && q.Y[m] == p.Y[kn] && q.X[mn] == p.X[k] && q.Y[mn] == p.Y[k]))
+              if (!(q.X[m] == p.X[kn] && q.Y[m] == p.Y[kn] && q.X[mn] == p.X[k] &&
+                    q.Y[mn] == p.Y[k]))
                 continue;
               bool opposite = true, any = false;
               for (int j = 0; j < q.Count; ++j)
@@ -290,7 +300,8 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
                 any = any || d < -1e-9;
                 opposite = opposite && d < 1e-9;
               }
-              const bool meet = std::fabs(p.Depth(p.X[k], p.Y[k]) - q.Depth(p.X[k], p.Y[k])) < 1e-4 &&
+              const bool meet =
+                std::fabs(p.Depth(p.X[k], p.Y[k]) - q.Depth(p.X[k], p.Y[k])) < 1e-4 &&
                 std::fabs(p.Depth(p.X[kn], p.Y[kn]) - q.Depth(p.X[kn], p.Y[kn])) < 1e-4;
               if (opposite && any && meet)
               {
@@ -304,7 +315,8 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
     }
   }
 
-  depthBuffer.assign(static_cast<std::size_t>(width) * height, std::numeric_limits<double>::infinity());
+  depthBuffer.assign(
+    static_cast<std::size_t>(width) * height, std::numeric_limits<double>::infinity());
   for (const Shape& s : shapes)
   {
     if (!s.Plane)
@@ -359,8 +371,9 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris, c
         bool inside = true;
         for (int k = 0; k < s.Count && inside; ++k)
           inside = s.Distance(k, cx, cy) >= -margin;
-        visible =
-          inside && s.Depth(cx, cy) - s.Slack < depthBuffer[static_cast<std::size_t>(y) * width + x] + zTolerance;
+        visible = inside &&
+          s.Depth(cx, cy) - s.Slack <
+            depthBuffer[static_cast<std::size_t>(y) * width + x] + zTolerance;
       }
     if (visible)
       pieces[kept++] = pieces[i];
@@ -420,7 +433,8 @@ public:
       hi[a] += pad;
     }
     this->Hits.clear();
-    this->Tree.query(boost::geometry::index::intersects(Box(Point(lo[0], lo[1], lo[2]), Point(hi[0], hi[1], hi[2]))),
+    this->Tree.query(boost::geometry::index::intersects(
+                       Box(Point(lo[0], lo[1], lo[2]), Point(hi[0], hi[1], hi[2]))),
       std::back_inserter(this->Hits));
     out.clear();
     for (const Entry& e : this->Hits)
@@ -455,8 +469,8 @@ Vertex MakeVertex(const Triangle& t, const ClipVertex& c, std::size_t camera)
 }
 }
 
-std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input, const std::vector<Camera>& cameras,
-  int height, Culling culling, bool spatialIndex)
+std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input,
+  const std::vector<Camera>& cameras, int height, Culling culling, bool spatialIndex)
 {
   // Triangles with a non-finite coordinate or normal cover nothing sure.
   std::vector<Triangle> tris;
@@ -484,7 +498,8 @@ std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input, const st
     const Vec3 n = Cross({ t.P[1][0] - t.P[0][0], t.P[1][1] - t.P[0][1], t.P[1][2] - t.P[0][2] },
       { t.P[2][0] - t.P[0][0], t.P[2][1] - t.P[0][1], t.P[2][2] - t.P[0][2] });
     const double length = std::sqrt(Dot(n, n));
-    planeNormals[i] = length > 0 ? Vec3{ n[0] / length, n[1] / length, n[2] / length } : Vec3{ 0, 0, 0 };
+    planeNormals[i] =
+      length > 0 ? Vec3{ n[0] / length, n[1] / length, n[2] / length } : Vec3{ 0, 0, 0 };
   }
   int width = 0;
   for (const Camera& cam : cameras)
@@ -496,7 +511,8 @@ std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input, const st
   for (std::size_t c = 0; c < cameras.size(); ++c)
   {
     const Camera& cam = cameras[c];
-    if (cam.X1 <= cam.X0 || cam.Y1 <= cam.Y0 || !(cam.HalfW > 0) || !(cam.HalfH > 0) || !(cam.Far > cam.Near))
+    if (cam.X1 <= cam.X0 || cam.Y1 <= cam.Y0 || !(cam.HalfW > 0) || !(cam.HalfH > 0) ||
+      !(cam.Far > cam.Near))
       continue; // narrower than a pixel, or a degenerate box
     if (culling == Culling::None)
     {
@@ -504,7 +520,8 @@ std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input, const st
       for (const Triangle& t : tris)
         for (int k = 0; k < 3; ++k)
         {
-          const ClipVertex v = { {}, { t.P[k][0], t.P[k][1], t.P[k][2] }, { t.UV[k][0], t.UV[k][1] }, t.Value[k] };
+          const ClipVertex v = { {}, { t.P[k][0], t.P[k][1], t.P[k][2] },
+            { t.UV[k][0], t.UV[k][1] }, t.Value[k] };
           vertices.push_back(MakeVertex(t, v, c));
         }
       continue;
@@ -580,8 +597,8 @@ std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input, const st
       CullHidden(pieces, tris, clipped, cam, height, width, depthScratch);
     // Near pieces first: on a software rasterizer, fragments behind what
     // is already drawn fail the early depth test and skip shading.
-    std::stable_sort(
-      pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.Depth < b.Depth; });
+    std::stable_sort(pieces.begin(), pieces.end(),
+      [](const Piece& a, const Piece& b) { return a.Depth < b.Depth; });
     for (const Piece& piece : pieces)
     {
       const Triangle& t = tris[piece.Triangle];

@@ -20,8 +20,8 @@ struct Vertex
   unsigned char Color[4];
   float Camera;
   float UV[2];
-  float Layer; // photo texture layer, -1 for none
-  float Value; // thematic value from a VTK array (NaN: none)
+  float Layer;   // photo texture layer, -1 for none
+  float Value;   // thematic value from a VTK array (NaN: none)
   float Surface; // the thematic surface's number (exact below 2^24)
 };
 
@@ -86,8 +86,8 @@ constexpr long long MaximumCullingPixels = 1LL << 23;
  * their input order; without it at every triangle (the tests' oracle: the
  * stream is the same to the bit).
  */
-std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& tris, const std::vector<Camera>& cameras,
-  int height, Culling culling, bool spatialIndex = true);
+std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& tris,
+  const std::vector<Camera>& cameras, int height, Culling culling, bool spatialIndex = true);
 }
 
 #endif

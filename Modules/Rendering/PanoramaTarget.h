@@ -13,8 +13,8 @@ namespace urbanlens
 {
 // Releases `t` (if any) and makes it a new W x H texture of `components`
 // of `vtkType` (VTK_UNSIGNED_CHAR: 8-bit normalised, VTK_FLOAT: 32-bit).
-inline void RemakeTarget(vtkSmartPointer<vtkTextureObject>& t, vtkOpenGLRenderWindow* win, int W, int H,
-  int components, int vtkType)
+inline void RemakeTarget(vtkSmartPointer<vtkTextureObject>& t, vtkOpenGLRenderWindow* win, int W,
+  int H, int components, int vtkType)
 {
   if (t)
     t->ReleaseGraphicsResources(win);

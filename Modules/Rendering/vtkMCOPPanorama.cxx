@@ -13,8 +13,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
-#include "vtkPanoramaPass.h"
 #include "vtkPanoramaLayoutMarks.h"
+#include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -146,7 +146,8 @@ int vtkMCOPPanorama::RequestInformation(
   // The image size is the rig's data, not its information: bring the rig's
   // table up to date now (it is small and would be computed for RequestData
   // anyway) so that downstream filters and writers see the whole extent.
-  vtkAlgorithm* source = this->GetNumberOfInputConnections(1) ? this->GetInputAlgorithm(1, 0) : nullptr;
+  vtkAlgorithm* source =
+    this->GetNumberOfInputConnections(1) ? this->GetInputAlgorithm(1, 0) : nullptr;
   if (!source)
   {
     vtkErrorMacro(<< "no camera rig on port 1");
@@ -157,7 +158,8 @@ int vtkMCOPPanorama::RequestInformation(
   double spacing[3], origin[3];
   if (!ImageGeometry(vtkTable::GetData(inputVector[1]), extent, spacing, origin))
   {
-    vtkErrorMacro(<< "the camera table on port 1 has no PanoramaSize or no cameras (connect vtkMCOPCameraRig)");
+    vtkErrorMacro(
+      << "the camera table on port 1 has no PanoramaSize or no cameras (connect vtkMCOPCameraRig)");
     return 0;
   }
   vtkInformation* info = outputVector->GetInformationObject(0);
@@ -168,7 +170,8 @@ int vtkMCOPPanorama::RequestInformation(
   return 1;
 }
 
-int vtkMCOPPanorama::RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*)
+int vtkMCOPPanorama::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector*)
 {
   return 1;
 }
@@ -181,7 +184,8 @@ int vtkMCOPPanorama::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector);
   int extent[6];
   double spacing[3], origin[3];
-  if (!geometry || !rig || rig->GetNumberOfRows() == 0 || !ImageGeometry(rig, extent, spacing, origin))
+  if (!geometry || !rig || rig->GetNumberOfRows() == 0 ||
+    !ImageGeometry(rig, extent, spacing, origin))
   {
     vtkErrorMacro(<< "needs building geometry on port 0 and a non-empty camera rig on port 1");
     return 0;
@@ -234,8 +238,8 @@ int vtkMCOPPanorama::RequestData(
   }
   if (piece[1] < piece[0] || piece[3] < piece[2])
   {
-    vtkErrorMacro(<< "the update extent " << piece[0] << ".." << piece[1] << " x " << piece[2] << ".." << piece[3]
-                  << " lies outside the panorama");
+    vtkErrorMacro(<< "the update extent " << piece[0] << ".." << piece[1] << " x " << piece[2]
+                  << ".." << piece[3] << " lies outside the panorama");
     return 0;
   }
   const bool whole = std::equal(piece, piece + 4, extent);

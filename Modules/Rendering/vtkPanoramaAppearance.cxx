@@ -7,14 +7,14 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
-#include "vtkNew.h"
-#include "vtkUrbanLensImageReader.h"
 #include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUrbanLensImageReader.h"
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
@@ -85,8 +85,7 @@ std::vector<int> vtkPanoramaAppearance::AddPhotos(vtkPolyData* pd)
 {
   std::vector<int> layerOf;
   auto* textureIndex = vtkIntArray::SafeDownCast(pd->GetCellData()->GetArray("TextureIndex"));
-  auto* files =
-    vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("TextureFiles"));
+  auto* files = vtkStringArray::SafeDownCast(pd->GetFieldData()->GetAbstractArray("TextureFiles"));
   vtkDataArray* tcoords = pd->GetPointData()->GetTCoords();
   if (!this->UseTextures || !textureIndex || !files || !tcoords)
     return layerOf;

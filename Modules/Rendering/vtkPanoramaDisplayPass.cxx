@@ -33,8 +33,7 @@ vtkPanoramaDisplayPass::vtkPanoramaDisplayPass()
   : Viewport(vtkPanoramaViewport::New())
   , FrustumMatrix(vtkMatrix4x4::New())
   , Internal(new Internals)
-{
-}
+{}
 
 vtkPanoramaDisplayPass::~vtkPanoramaDisplayPass()
 {

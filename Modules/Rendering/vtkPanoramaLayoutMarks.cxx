@@ -37,8 +37,10 @@ bool vtkPanoramaLayoutMarks::Draw(vtkImageData* image, vtkTable* rig) const
   auto* rows = vtkIntArray::SafeDownCast(rig->GetFieldData()->GetArray("LayoutRows"));
   std::vector<vtkMCOPCameraTable::Camera> cameras;
   std::string error;
-  if (!color || color->GetNumberOfComponents() != 4 || !rows || rows->GetNumberOfComponents() != 6 ||
-    !vtkMCOPCameraTable::GetPanoramaSize(rig, width, height) || !vtkMCOPCameraTable::Read(rig, cameras, error))
+  if (!color || color->GetNumberOfComponents() != 4 || !rows ||
+    rows->GetNumberOfComponents() != 6 ||
+    !vtkMCOPCameraTable::GetPanoramaSize(rig, width, height) ||
+    !vtkMCOPCameraTable::Read(rig, cameras, error))
     return false;
   // The whole panorama, or a tile of it (its extent in the panorama's
   // pixels): what falls outside the tile is left for the tiles it is in.
@@ -46,10 +48,12 @@ bool vtkPanoramaLayoutMarks::Draw(vtkImageData* image, vtkTable* rig) const
   // carries the rig's PanoramaSize); an image without it must be whole.
   auto* own = vtkIntArray::SafeDownCast(image->GetFieldData()->GetArray("PanoramaSize"));
   const bool whole = dims[0] == width && dims[1] == height && piece[0] == 0 && piece[2] == 0;
-  if (own ? own->GetNumberOfValues() < 2 || own->GetValue(0) != width || own->GetValue(1) != height : !whole)
+  if (own ? own->GetNumberOfValues() < 2 || own->GetValue(0) != width || own->GetValue(1) != height
+          : !whole)
     return false;
-  if (piece[0] < 0 || piece[2] < 0 || piece[1] >= width || piece[3] >= height || piece[1] < piece[0] ||
-    piece[3] < piece[2] || color->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
+  if (piece[0] < 0 || piece[2] < 0 || piece[1] >= width || piece[3] >= height ||
+    piece[1] < piece[0] || piece[3] < piece[2] ||
+    color->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1])
     return false;
   unsigned char* rgba = color->GetPointer(0);
   const unsigned char ink[3] = { 60, 60, 60 };
@@ -114,7 +118,8 @@ bool vtkPanoramaLayoutMarks::Draw(vtkImageData* image, vtkTable* rig) const
     if (this->RingLabels && ringStart)
     {
       const int ordinal = ++seenOfKind[kind];
-      const int drawn = write(RingLabel(kind, ordinal), cameras[first].ViewportX0 + 3, y0 - tick, textSize, width);
+      const int drawn =
+        write(RingLabel(kind, ordinal), cameras[first].ViewportX0 + 3, y0 - tick, textSize, width);
       if (drawn > 0)
         labelEnd = cameras[first].ViewportX0 + 3 + drawn + 4;
     }
@@ -134,7 +139,8 @@ bool vtkPanoramaLayoutMarks::Draw(vtkImageData* image, vtkTable* rig) const
       int box[4] = { 0, 0, 0, 0 };
       const int room = cam.ViewportX1 - cam.ViewportX0 - 2;
       if (text->GetBoundingBox(font, n, box, 72) && box[1] - box[0] + 1 <= room)
-        write(n, (cam.ViewportX0 + cam.ViewportX1 - (box[1] - box[0] + 1)) / 2, y0 - tick, textSize, room);
+        write(n, (cam.ViewportX0 + cam.ViewportX1 - (box[1] - box[0] + 1)) / 2, y0 - tick, textSize,
+          room);
     }
   }
   color->Modified();

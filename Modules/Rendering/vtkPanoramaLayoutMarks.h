@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaLayoutMarks
- * @brief   Draws where one façade ends and the next begins, and what each row shows, into a panorama's colours.
+ * @brief   Draws where one façade ends and the next begins, and what each row shows, into a
+ * panorama's colours.
  *
  * For a panorama laid out in rows (vtkMCOPCameraRig, Layout Rows), the
  * RowGap pixels below every row are free: Draw() puts a thin tick there
@@ -44,7 +45,8 @@ public:
   vtkBooleanMacro(RingLabels, bool);
   ///@}
 
-  /** The label of a ring of kind `kind` (0 outer, 1 courtyard, 2 further piece), `ordinal` counting from 1 per kind. */
+  /** The label of a ring of kind `kind` (0 outer, 1 courtyard, 2 further piece), `ordinal` counting
+   * from 1 per kind. */
   static std::string RingLabel(int kind, int ordinal);
 
   /**

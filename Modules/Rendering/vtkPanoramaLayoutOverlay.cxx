@@ -31,7 +31,8 @@ void vtkPanoramaLayoutOverlay::Clear()
 bool vtkPanoramaLayoutOverlay::Build(vtkTable* rig)
 {
   this->Clear();
-  auto* rows = rig ? vtkIntArray::SafeDownCast(rig->GetFieldData()->GetArray("LayoutRows")) : nullptr;
+  auto* rows =
+    rig ? vtkIntArray::SafeDownCast(rig->GetFieldData()->GetArray("LayoutRows")) : nullptr;
   std::vector<vtkMCOPCameraTable::Camera> cameras;
   std::string error;
   if (!rows || rows->GetNumberOfComponents() != 6 || !vtkMCOPCameraTable::Read(rig, cameras, error))
@@ -51,7 +52,8 @@ bool vtkPanoramaLayoutOverlay::Build(vtkTable* rig)
       if (rows->GetComponent(s, 3) <= y0)
         gapBottom = std::max(gapBottom, static_cast<int>(rows->GetComponent(s, 3)));
     const int gap = y0 - gapBottom;
-    if (ring < 0 || gap < 3 || first < 0 || last >= static_cast<int>(cameras.size()) || first > last)
+    if (ring < 0 || gap < 3 || first < 0 || last >= static_cast<int>(cameras.size()) ||
+      first > last)
       continue;
     const double tick = std::max(2, gap / 3);
     std::set<int> done;
@@ -140,7 +142,8 @@ bool vtkPanoramaLayoutOverlay::Place(
     for (int pass = 0; pass < 2; ++pass)
       for (const Label& l : this->Labels)
       {
-        if (l.Ring != (pass == 0) || (l.Ring && !this->RingLabels) || (!l.Ring && !this->FacadeNumbers))
+        if (l.Ring != (pass == 0) || (l.Ring && !this->RingLabels) ||
+          (!l.Ring && !this->FacadeNumbers))
           continue;
         const int font = fontFor(l);
         if (font == 0)

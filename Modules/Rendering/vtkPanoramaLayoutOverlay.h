@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaLayoutOverlay
- * @brief   The row layout's marks (façade boundaries, ring labels, façade numbers) as screen overlay geometry.
+ * @brief   The row layout's marks (façade boundaries, ring labels, façade numbers) as screen
+ * overlay geometry.
  *
  * What vtkPanoramaLayoutMarks draws into a panorama's gaps, kept apart from
  * the pixels so that an on-screen display can draw it at any zoom and pan:
@@ -38,7 +39,8 @@ public:
   vtkTypeMacro(vtkPanoramaLayoutOverlay, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /** A tick at a camera boundary: x, from Top (the row's bottom edge) down to Bottom, panorama pixels. */
+  /** A tick at a camera boundary: x, from Top (the row's bottom edge) down to Bottom, panorama
+   * pixels. */
   struct Tick
   {
     double X = 0;
@@ -46,10 +48,11 @@ public:
     double Bottom = 0;
     double GapBottom = 0; // the gap's lower end (the next row's top, or 0)
     int Row = -1;         // index into LayoutRows
-    int Camera = -1; // the camera whose left edge it is (or, at a row's end, its right edge)
+    int Camera = -1;      // the camera whose left edge it is (or, at a row's end, its right edge)
   };
 
-  /** A label: its text, the left end of its room at height Top (panorama pixels), and the room's width. */
+  /** A label: its text, the left end of its room at height Top (panorama pixels), and the room's
+   * width. */
   struct Label
   {
     std::string Text;
@@ -105,7 +108,8 @@ public:
   ///@}
 
   ///@{
-  /** A tick is at least this long on screen (display pixels, default 4), though never longer than its gap. */
+  /** A tick is at least this long on screen (display pixels, default 4), though never longer than
+   * its gap. */
   vtkSetClampMacro(MinimumTickLength, double, 0.0, 100.0);
   vtkGetMacro(MinimumTickLength, double);
   ///@}
@@ -117,7 +121,8 @@ public:
    * MinimumTickLength where that is longer and the gap has room) and the
    * labels shown at that zoom into `labels`: a façade number only where
    * its camera is wide enough on screen for about 0.6 of the font size
-   * per character, and clear of its row's ring label. False before Build() or before the viewport knows its sizes.
+   * per character, and clear of its row's ring label. False before Build() or before the viewport
+   * knows its sizes.
    */
   bool Place(vtkPanoramaViewport* viewport, vtkPolyData* ticks, std::vector<Placed>& labels) const;
 

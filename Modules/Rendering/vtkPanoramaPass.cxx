@@ -13,10 +13,10 @@
 #include "vtkPanoramaViewport.h"
 
 #include "vtkFieldData.h"
-#include "vtkMCOPCameraTable.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
+#include "vtkMCOPCameraTable.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
@@ -30,11 +30,11 @@
 #include "vtkPointData.h"
 #include "vtkRenderState.h"
 #include "vtkShaderProgram.h"
-#include "vtkUrbanLensHugePages.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 #include "vtkTextureObject.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUrbanLensHugePages.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -191,7 +191,7 @@ struct vtkPanoramaPass::Internals
   bool BuiltTextures = true;
   std::string BuiltArray;
   std::size_t VertexCount = 0;
-  int Width = 0, Height = 0; // the panorama (or tile) drawn
+  int Width = 0, Height = 0;  // the panorama (or tile) drawn
   int Capacity[2] = { 0, 0 }; // the targets' size: at least Width x Height
   bool Rendered = false;
   std::vector<float, urbanlens::HugePageAllocator<float>> Staging;
@@ -280,8 +280,8 @@ void vtkPanoramaPass::ReleaseGraphicsResources(vtkWindow* w)
   for (auto& t : in.Targets)
     if (t)
       t->ReleaseGraphicsResources(w);
-  for (auto* t : { in.CameraTexture.GetPointer(),
-         static_cast<vtkTextureObject*>(in.PhotoTexture.GetPointer()) })
+  for (auto* t :
+    { in.CameraTexture.GetPointer(), static_cast<vtkTextureObject*>(in.PhotoTexture.GetPointer()) })
     if (t)
       t->ReleaseGraphicsResources(w);
   if (in.VBO)
@@ -386,8 +386,8 @@ bool vtkPanoramaPass::UploadScene(const vtkRenderState* s, vtkOpenGLRenderWindow
   in.PhotoTexture->SetWrapT(vtkTextureObject::ClampToEdge);
   const unsigned char white[4] = { 255, 255, 255, 255 };
   const int side = photoLayers ? vtkPanoramaAppearance::PhotoSize : 1;
-  in.PhotoTexture->Create2DArrayFromRaw(side, side, std::max(1, photoLayers), 4,
-    VTK_UNSIGNED_CHAR, photoLayers ? appearance->GetPhotoTexels().data() : white);
+  in.PhotoTexture->Create2DArrayFromRaw(side, side, std::max(1, photoLayers), 4, VTK_UNSIGNED_CHAR,
+    photoLayers ? appearance->GetPhotoTexels().data() : white);
   in.PhotoLayers = photoLayers;
   in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
   in.BuiltStamp = stamp;
@@ -410,7 +410,7 @@ bool vtkPanoramaPass::UpdateTargets(vtkOpenGLRenderWindow* win, int W, int H, bo
 {
   Internals& in = *this->Internal;
   const bool fits = this->KeepTargets ? W <= in.Capacity[0] && H <= in.Capacity[1]
-                                       : W == in.Capacity[0] && H == in.Capacity[1];
+                                      : W == in.Capacity[0] && H == in.Capacity[1];
   if (in.FBO && fits)
   {
     const bool resized = in.Width != W || in.Height != H;
@@ -474,7 +474,8 @@ vtkShaderProgram* vtkPanoramaPass::ReadyProgram(vtkOpenGLRenderWindow* win, bool
 {
   Internals& in = *this->Internal;
   const int thematicMode = in.Thematic.On ? in.Thematic.Mode : 0;
-  const std::string surfaces = std::string("\n#define SURFACES ") + (this->NeedsSurfaces() ? "1" : "0");
+  const std::string surfaces =
+    std::string("\n#define SURFACES ") + (this->NeedsSurfaces() ? "1" : "0");
   const std::string fragment = Variant(vtkPanoramaSynthesisFS,
     "#define PHOTOS " + std::to_string(in.PhotoLayers > 0 ? 1 : 0) + "\n#define THEMATIC " +
       std::to_string(thematicMode) + surfaces);
@@ -529,7 +530,8 @@ vtkShaderProgram* vtkPanoramaPass::ReadyProgram(vtkOpenGLRenderWindow* win, bool
 
 // The one draw: clears, every camera's triangles into its columns of the
 // targets, timed on the GPU.
-void vtkPanoramaPass::Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, const int tile[4])
+void vtkPanoramaPass::Synthesize(
+  vtkOpenGLRenderWindow* win, vtkShaderProgram* program, const int tile[4])
 {
   Internals& in = *this->Internal;
   vtkOpenGLState* ostate = win->GetState();
@@ -642,11 +644,12 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   if (W <= 0 || H <= 0 || tile[2] > maxTexture || tile[3] > maxTexture)
   {
     if (this->Tile[2] > 0)
-      vtkErrorMacro(<< "panorama tile of " << tile[2] << " x " << tile[3] << " pixels: each side must be 1.."
-                    << maxTexture << " (GL_MAX_TEXTURE_SIZE)");
+      vtkErrorMacro(<< "panorama tile of " << tile[2] << " x " << tile[3]
+                    << " pixels: each side must be 1.." << maxTexture << " (GL_MAX_TEXTURE_SIZE)");
     else
-      vtkErrorMacro(<< "panorama of " << W << " x " << H << " pixels: each side must be 1.." << maxTexture
-                    << " (GL_MAX_TEXTURE_SIZE); render it in tiles (SetTile, vtkPanoramaTileWriter)");
+      vtkErrorMacro(
+        << "panorama of " << W << " x " << H << " pixels: each side must be 1.." << maxTexture
+        << " (GL_MAX_TEXTURE_SIZE); render it in tiles (SetTile, vtkPanoramaTileWriter)");
     in.Rendered = false;
     return;
   }
@@ -663,8 +666,8 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   vtkPanoramaSceneBuilder::InputStamp stamp =
     builder->GetInputStamp(this->CameraRig, s->GetPropArray(), s->GetPropArrayCount());
   const int culling = !this->SlabCulling ? vtkPanoramaSceneBuilder::NoCulling
-    : this->HiddenCulling                 ? vtkPanoramaSceneBuilder::HiddenCulling
-                                          : vtkPanoramaSceneBuilder::ClipCulling;
+    : this->HiddenCulling                ? vtkPanoramaSceneBuilder::HiddenCulling
+                                         : vtkPanoramaSceneBuilder::ClipCulling;
   const bool rebuild = !in.VBO || stamp != in.BuiltStamp || in.BuiltCulling != culling ||
     in.BuiltTextures != this->UseTextures || in.BuiltArray != in.Thematic.Array;
   if (rebuild && !this->UploadScene(s, win, culling, stamp))
@@ -789,8 +792,8 @@ void vtkPanoramaPass::SetMarkers(const std::vector<std::array<double, 4>>& segme
   this->DisplayPass->SetMarkers(segments);
 }
 
-void vtkPanoramaPass::SetThematic(int width, int height, int layers, const std::vector<float>& values,
-  const std::vector<float>& frames)
+void vtkPanoramaPass::SetThematic(int width, int height, int layers,
+  const std::vector<float>& values, const std::vector<float>& frames)
 {
   Internals& in = *this->Internal;
   in.Thematic.On = true;
@@ -800,7 +803,8 @@ void vtkPanoramaPass::SetThematic(int width, int height, int layers, const std::
   in.Thematic.Size[1] = std::max(1, height);
   in.Thematic.Size[2] = std::max(1, layers);
   in.Thematic.Values = values;
-  in.Thematic.Values.resize(static_cast<std::size_t>(in.Thematic.Size[0]) * in.Thematic.Size[1] * in.Thematic.Size[2],
+  in.Thematic.Values.resize(
+    static_cast<std::size_t>(in.Thematic.Size[0]) * in.Thematic.Size[1] * in.Thematic.Size[2],
     std::numeric_limits<float>::quiet_NaN());
   in.Thematic.Frames = frames;
   in.Rendered = false;
@@ -822,8 +826,8 @@ bool vtkPanoramaPass::SetPanoramaRaster(int width, int height, const std::vector
   if (width != this->GetWidth() || height != this->GetHeight() ||
     values.size() != static_cast<std::size_t>(width) * height)
   {
-    vtkErrorMacro(<< "panorama raster of " << width << " x " << height << " pixels: the panorama is "
-                  << this->GetWidth() << " x " << this->GetHeight());
+    vtkErrorMacro(<< "panorama raster of " << width << " x " << height
+                  << " pixels: the panorama is " << this->GetWidth() << " x " << this->GetHeight());
     return false;
   }
   in.Thematic.On = true;
@@ -897,7 +901,8 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
   auto array = [pd, n](auto* prototype, const char* name, int comps) {
     using T = std::remove_pointer_t<decltype(prototype)>;
     T* a = T::SafeDownCast(pd->GetAbstractArray(name));
-    if (!a || a->GetNumberOfComponents() != comps || a->GetNumberOfTuples() != static_cast<vtkIdType>(n))
+    if (!a || a->GetNumberOfComponents() != comps ||
+      a->GetNumberOfTuples() != static_cast<vtkIdType>(n))
     {
       vtkNew<T> fresh;
       fresh->SetName(name);
@@ -993,7 +998,6 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
   return true;
 }
 
-
 void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -1014,8 +1018,8 @@ void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ThematicArray: " << t.Array << "\n";
   os << indent << "ThematicRasters: " << t.Size[0] << " x " << t.Size[1] << " x " << t.Size[2]
      << ", " << t.Frames.size() / 16 << " camera frames\n";
-  os << indent << "PanoramaRaster: " << t.PanoramaRasterSize[0] << " x "
-     << t.PanoramaRasterSize[1] << "\n";
+  os << indent << "PanoramaRaster: " << t.PanoramaRasterSize[0] << " x " << t.PanoramaRasterSize[1]
+     << "\n";
   os << indent << "ThematicRange: " << t.Range[0] << " " << t.Range[1] << "\n";
   os << indent << "ColorTable: (" << int(t.ColorTable[0]) << " " << int(t.ColorTable[1]) << " "
      << int(t.ColorTable[2]) << ") .. (" << int(t.ColorTable[1020]) << " "
@@ -1025,12 +1029,11 @@ void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastStylizationTime: " << this->LastStylizationTime << " ms (GPU)\n";
   os << indent << "LastReadBackTime: " << this->LastReadBackTime << " ms\n";
   os << indent << "LastTriangleCount: " << this->LastTriangleCount << "\n";
-  os << indent << "LastRenderSynthesized: " << (this->LastRenderSynthesized ? "yes" : "no")
-     << "\n";
+  os << indent << "LastRenderSynthesized: " << (this->LastRenderSynthesized ? "yes" : "no") << "\n";
   os << indent << "MaximumSize: " << this->MaximumSize << "\n";
   if (this->Tile[2] > 0)
-    os << indent << "Tile: " << this->Tile[0] << " " << this->Tile[1] << " " << this->Tile[2] << " x "
-       << this->Tile[3] << "\n";
+    os << indent << "Tile: " << this->Tile[0] << " " << this->Tile[1] << " " << this->Tile[2]
+       << " x " << this->Tile[3] << "\n";
   else
     os << indent << "Tile: (the whole panorama)\n";
   os << indent << "SceneBuilder:\n";

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaPass
- * @brief   Synthesises every camera of an MCOP rig into one set of render targets, in one draw call.
+ * @brief   Synthesises every camera of an MCOP rig into one set of render targets, in one draw
+ * call.
  *
  * The render pass behind the multi-perspective panorama (Pasewaldt et al.
  * 2013, sec. 5): given the camera table of vtkMCOPCameraRig, it renders the
@@ -295,7 +296,8 @@ public:
   long long GetLastTriangleCount() const { return this->LastTriangleCount; }
   ///@}
 
-  /** Largest panorama side the current context supports (GL_MAX_TEXTURE_SIZE); 0 before rendering. */
+  /** Largest panorama side the current context supports (GL_MAX_TEXTURE_SIZE); 0 before rendering.
+   */
   int GetMaximumSize() const { return this->MaximumSize; }
 
 protected:

@@ -119,8 +119,7 @@ bool ReadCameras(vtkTable* rig, int width, int height, std::vector<Camera>& came
 vtkPanoramaSceneBuilder::vtkPanoramaSceneBuilder()
   : Appearance(vtkPanoramaAppearance::New())
   , Internal(new Internals)
-{
-}
+{}
 
 vtkPanoramaSceneBuilder::~vtkPanoramaSceneBuilder()
 {
@@ -212,7 +211,8 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
     // Thematic surfaces, numbered across actors for the stylization's
     // surface edges (coplanar surfaces that meet: a window flush with its
     // wall). Without the reader's SurfaceId each polygon is one.
-    auto* surfaceIds = vtkStringArray::SafeDownCast(pd->GetCellData()->GetAbstractArray("SurfaceId"));
+    auto* surfaceIds =
+      vtkStringArray::SafeDownCast(pd->GetCellData()->GetAbstractArray("SurfaceId"));
     std::unordered_map<std::string, float> surfaceNumber;
     const long long polygonBase = static_cast<long long>(i) << 40; // actor i
     // Thematic values from a named point or cell array (first component).
@@ -341,8 +341,8 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
 
   // Each camera gets the pieces of the triangles it can see.
   const urbanlens::Culling culling = this->Culling == NoCulling ? urbanlens::Culling::None
-    : this->Culling == ClipCulling                               ? urbanlens::Culling::Clip
-                                                                 : urbanlens::Culling::Hidden;
+    : this->Culling == ClipCulling                              ? urbanlens::Culling::Clip
+                                                                : urbanlens::Culling::Hidden;
   in.Vertices = urbanlens::AssignToCameras(tris, in.Cameras, height, culling, this->SpatialIndex);
   return true;
 }

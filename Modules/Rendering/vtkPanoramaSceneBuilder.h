@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaSceneBuilder
- * @brief   The CPU half of the panorama: actors -> triangles clipped, culled and ordered per camera.
+ * @brief   The CPU half of the panorama: actors -> triangles clipped, culled and ordered per
+ * camera.
  *
  * Given the camera table of vtkMCOPCameraRig and the props of a renderer,
  * it gathers the triangles of every visible vtkActor (vtkPolyDataMapper
@@ -42,9 +43,9 @@ public:
   /** What the CPU does before the GPU draws (vtkPanoramaPass's SlabCulling and HiddenCulling). */
   enum CullingModes
   {
-    NoCulling = 0,  ///< every triangle for every camera as it is, for the GPU to clip
-    ClipCulling,    ///< clipped to each camera's box; edge-on ones and slivers left out
-    HiddenCulling   ///< and pieces hidden at every pixel left out too
+    NoCulling = 0, ///< every triangle for every camera as it is, for the GPU to clip
+    ClipCulling,   ///< clipped to each camera's box; edge-on ones and slivers left out
+    HiddenCulling  ///< and pieces hidden at every pixel left out too
   };
 
   ///@{
@@ -65,7 +66,8 @@ public:
   ///@}
 
   ///@{
-  /** Point or cell array whose first component becomes the vertices' thematic value (none: empty). */
+  /** Point or cell array whose first component becomes the vertices' thematic value (none: empty).
+   */
   void SetThematicArray(const std::string& name);
   const std::string& GetThematicArray() const { return this->ThematicArray; }
   ///@}

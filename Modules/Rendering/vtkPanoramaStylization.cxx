@@ -82,8 +82,7 @@ struct vtkPanoramaStylization::Internals
 
 vtkPanoramaStylization::vtkPanoramaStylization()
   : Internal(new Internals)
-{
-}
+{}
 
 vtkPanoramaStylization::~vtkPanoramaStylization() = default;
 
@@ -176,7 +175,8 @@ bool vtkPanoramaStylization::Apply(vtkOpenGLRenderWindow* win, vtkTextureObject*
   for (int i = 0; i < (xdog ? 2 : 1); ++i)
     if (!(quads[i] = in.Quad(win, stages[i], surface != nullptr))->Program)
     {
-      vtkErrorMacro(<< "the " << GetStyleName(this->Style) << " stylization shader did not compile");
+      vtkErrorMacro(<< "the " << GetStyleName(this->Style)
+                    << " stylization shader did not compile");
       return false;
     }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPanoramaStylization
- * @brief   Post-process stage of the panorama: edge enhancement from the G-buffers, or XDoG on the colour.
+ * @brief   Post-process stage of the panorama: edge enhancement from the G-buffers, or XDoG on the
+ * colour.
  *
  * Orthographic cameras at one distance from every façade remove the depth
  * cues a perspective view has; the MCOP paper (Pasewaldt et al. 2013,

@@ -24,7 +24,7 @@ const unsigned char Surface[vtkUrbanLensPalette::NumberOfSurfaceTypes][3] = {
 int Clamped(int surfaceType)
 {
   return surfaceType >= 0 && surfaceType < vtkUrbanLensPalette::NumberOfSurfaceTypes ? surfaceType
-                                                                                       : 0;
+                                                                                     : 0;
 }
 }
 

@@ -24,7 +24,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /** Number of surface types with a colour of their own (codes 0 .. count - 1). */
-  static constexpr int NumberOfSurfaceTypes = 9; // the reader's SurfaceTypes, windows and doors included
+  static constexpr int NumberOfSurfaceTypes =
+    9; // the reader's SurfaceTypes, windows and doors included
 
   ///@{
   /** The colour of a surface type, in bytes or in [0, 1] (byte / 255). */

@@ -28,8 +28,7 @@ vtkStandardNewMacro(vtkFacadeAtlas);
 
 vtkFacadeAtlas::vtkFacadeAtlas()
   : Atlas(vtkSmartPointer<vtkImageData>::New())
-{
-}
+{}
 
 vtkFacadeAtlas::~vtkFacadeAtlas() = default;
 
@@ -87,7 +86,8 @@ int vtkFacadeAtlas::RequestData(
     return 0;
   }
 
-  const double span = this->ValueRange[1] > this->ValueRange[0] ? this->ValueRange[1] - this->ValueRange[0] : 1e-12;
+  const double span =
+    this->ValueRange[1] > this->ValueRange[0] ? this->ValueRange[1] - this->ValueRange[0] : 1e-12;
   // The tiles: one per façade of the building, in façade-table order.
   std::vector<vtkIdType> rows;
   for (vtkIdType r = 0; r < ft->GetNumberOfRows(); ++r)
@@ -120,7 +120,8 @@ int vtkFacadeAtlas::RequestData(
         }
         else
         {
-          // The shader's rule (vtkPanoramaPass): clamp((v - min) / (max - min)), nearest of 256 entries.
+          // The shader's rule (vtkPanoramaPass): clamp((v - min) / (max - min)), nearest of 256
+          // entries.
           const double t = (v - this->ValueRange[0]) / span;
           const int e = static_cast<int>(std::min(1.0, std::max(0.0, t)) * 255.0 + 0.5);
           std::copy(table + 4 * e, table + 4 * e + 3, p);

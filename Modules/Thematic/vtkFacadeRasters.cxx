@@ -4,15 +4,15 @@
 #include "vtkMCOPCameraTable.h"
 
 #include "vtkDataArray.h"
-#include "vtkMath.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 #include "vtkUrbanLensFileSet.h"
 #include "vtkUrbanLensImageReader.h"
-#include "vtkNew.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -24,9 +24,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <unistd.h>
@@ -37,17 +37,19 @@ namespace
 {
 bool EndsWith(const std::string& s, const std::string& suffix)
 {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 }
 
-bool vtkFacadeRasters::ReadRaster(const std::string& file, const std::string& channel, Raster& raster, std::string& error)
+bool vtkFacadeRasters::ReadRaster(
+  const std::string& file, const std::string& channel, Raster& raster, std::string& error)
 {
   return ReadRaster(file, channel, raster, error, DefaultMaximumPixels);
 }
 
-bool vtkFacadeRasters::ReadRaster(
-  const std::string& file, const std::string& channel, Raster& raster, std::string& error, long long maximumPixels)
+bool vtkFacadeRasters::ReadRaster(const std::string& file, const std::string& channel,
+  Raster& raster, std::string& error, long long maximumPixels)
 {
   raster = Raster();
   raster.File = file;
@@ -99,16 +101,19 @@ bool vtkFacadeRasters::ReadRaster(
       const int W = static_cast<int>(W64), H = static_cast<int>(H64);
       std::vector<float> topDown(static_cast<std::size_t>(W) * H);
       Imf::FrameBuffer fb;
-      fb.insert(use, Imf::Slice(Imf::FLOAT,
-                       reinterpret_cast<char*>(topDown.data()) - (dw.min.x + dw.min.y * static_cast<std::ptrdiff_t>(W)) * sizeof(float),
-                       sizeof(float), sizeof(float) * W));
+      fb.insert(use,
+        Imf::Slice(Imf::FLOAT,
+          reinterpret_cast<char*>(topDown.data()) -
+            (dw.min.x + dw.min.y * static_cast<std::ptrdiff_t>(W)) * sizeof(float),
+          sizeof(float), sizeof(float) * W));
       in.setFrameBuffer(fb);
       in.readPixels(dw.min.y, dw.max.y);
       raster.Width = W;
       raster.Height = H;
       raster.Values.resize(topDown.size());
       for (int j = 0; j < H; ++j)
-        std::copy(&topDown[static_cast<std::size_t>(H - 1 - j) * W], &topDown[static_cast<std::size_t>(H - j) * W],
+        std::copy(&topDown[static_cast<std::size_t>(H - 1 - j) * W],
+          &topDown[static_cast<std::size_t>(H - j) * W],
           &raster.Values[static_cast<std::size_t>(j) * W]);
     }
     catch (const std::exception& e)
@@ -139,7 +144,8 @@ bool vtkFacadeRasters::ReadRaster(
         " channels; a thematic raster has one";
       return false;
     }
-    const double scale = s->GetDataTypeMax() > 1 && s->GetDataType() != VTK_FLOAT && s->GetDataType() != VTK_DOUBLE
+    const double scale =
+      s->GetDataTypeMax() > 1 && s->GetDataType() != VTK_FLOAT && s->GetDataType() != VTK_DOUBLE
       ? 1.0 / s->GetDataTypeMax()
       : 1.0;
     raster.Width = dims[0];
@@ -159,12 +165,14 @@ bool vtkFacadeRasters::ReadRaster(
   return true;
 }
 
-bool vtkFacadeRasters::WriteRaster(const std::string& file, const Raster& raster, std::string& error)
+bool vtkFacadeRasters::WriteRaster(
+  const std::string& file, const Raster& raster, std::string& error)
 {
   const int W = raster.Width, H = raster.Height;
   std::vector<float> topDown(raster.Values.size());
   for (int j = 0; j < H; ++j)
-    std::copy(&raster.Values[static_cast<std::size_t>(j) * W], &raster.Values[static_cast<std::size_t>(j + 1) * W],
+    std::copy(&raster.Values[static_cast<std::size_t>(j) * W],
+      &raster.Values[static_cast<std::size_t>(j + 1) * W],
       &topDown[static_cast<std::size_t>(H - 1 - j) * W]);
   auto write = [&](const std::string& temporary, std::string& message) {
     message = file + ": cannot write OpenEXR raster: "; // what OpenEXR throws follows
@@ -172,7 +180,9 @@ bool vtkFacadeRasters::WriteRaster(const std::string& file, const Raster& raster
     header.compression() = Imf::ZIP_COMPRESSION;
     header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
     Imf::FrameBuffer fb;
-    fb.insert("Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(topDown.data()), sizeof(float), sizeof(float) * W));
+    fb.insert("Y",
+      Imf::Slice(
+        Imf::FLOAT, reinterpret_cast<char*>(topDown.data()), sizeof(float), sizeof(float) * W));
     Imf::OutputFile out(temporary.c_str(), header);
     out.setFrameBuffer(fb);
     out.writePixels(H);
@@ -210,7 +220,8 @@ namespace
 bool RealFolder(const std::string& indexFile, std::string& folder)
 {
   const std::size_t slash = indexFile.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? std::string(".") : indexFile.substr(0, slash + 1);
+  const std::string dir =
+    slash == std::string::npos ? std::string(".") : indexFile.substr(0, slash + 1);
   char* real = ::realpath(dir.c_str(), nullptr);
   if (!real)
     return false;
@@ -251,7 +262,8 @@ bool vtkFacadeRasters::Load(const std::string& indexFile, vtkTable* facades)
   std::string error;
   if (!vtkUrbanLensImageReader::CheckRegularFile(indexFile, error))
   {
-    this->ErrorMessage = indexFile + ": cannot read raster index: " + error.substr(indexFile.size() + 2);
+    this->ErrorMessage =
+      indexFile + ": cannot read raster index: " + error.substr(indexFile.size() + 2);
     return false;
   }
   std::ifstream in(indexFile, std::ios::binary);
@@ -260,8 +272,8 @@ bool vtkFacadeRasters::Load(const std::string& indexFile, vtkTable* facades)
   in.seekg(0);
   if (!in || bytes > this->MaximumIndexBytes)
   {
-    this->ErrorMessage = indexFile + ": raster index larger than " + std::to_string(this->MaximumIndexBytes) +
-      " bytes (MaximumIndexBytes)";
+    this->ErrorMessage = indexFile + ": raster index larger than " +
+      std::to_string(this->MaximumIndexBytes) + " bytes (MaximumIndexBytes)";
     return false;
   }
   Json::Value root;
@@ -280,7 +292,8 @@ bool vtkFacadeRasters::Load(const std::string& indexFile, vtkTable* facades)
   if (!parsed || !root.isObject() || !root.isMember("rasters") || !root["rasters"].isArray())
   {
     std::string reason = errors.empty() ? std::string() : errors.substr(0, errors.find('\n'));
-    this->ErrorMessage = indexFile + ": not a raster index (a JSON object with a \"rasters\" list)" +
+    this->ErrorMessage = indexFile +
+      ": not a raster index (a JSON object with a \"rasters\" list)" +
       (reason.empty() ? "" : ": " + reason);
     return false;
   }
@@ -340,7 +353,8 @@ bool vtkFacadeRasters::Load(const std::string& indexFile, vtkTable* facades)
       std::free(real);
       if (resolved.compare(0, folder.size(), folder) != 0)
       {
-        this->ErrorMessage = where + ": raster path '" + e["file"].asString() + "' leaves the index's folder";
+        this->ErrorMessage =
+          where + ": raster path '" + e["file"].asString() + "' leaves the index's folder";
         return false;
       }
     }
@@ -375,8 +389,9 @@ bool vtkFacadeRasters::Load(const std::string& indexFile, vtkTable* facades)
     maxHeight = std::max<long long>(maxHeight, raster.Height);
     if (maxWidth * maxHeight * ++layers > this->MaximumTexturePixels)
     {
-      this->ErrorMessage = indexFile + ": its rasters need " + std::to_string(maxWidth * maxHeight * layers) +
-        " texture pixels, more than the limit of " + std::to_string(this->MaximumTexturePixels);
+      this->ErrorMessage = indexFile + ": its rasters need " +
+        std::to_string(maxWidth * maxHeight * layers) + " texture pixels, more than the limit of " +
+        std::to_string(this->MaximumTexturePixels);
       this->Clear();
       return false;
     }
@@ -388,10 +403,12 @@ bool vtkFacadeRasters::Load(const std::string& indexFile, vtkTable* facades)
   return true;
 }
 
-void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vector<float>& layers, int& width,
-  int& height, int& count, std::vector<float>& frames) const
+void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vector<float>& layers,
+  int& width, int& height, int& count, std::vector<float>& frames) const
 {
-  auto col = [](vtkTable* t, const char* n) { return vtkDataArray::SafeDownCast(t->GetColumnByName(n)); };
+  auto col = [](vtkTable* t, const char* n) {
+    return vtkDataArray::SafeDownCast(t->GetColumnByName(n));
+  };
   vtkDataArray* rows = col(rig, "FacadeRow");
   const vtkIdType n = rig->GetNumberOfRows();
   frames.assign(static_cast<std::size_t>(n) * vtkMCOPCameraTable::FacadeFrame::Floats, 0.0f);
@@ -405,7 +422,8 @@ void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vect
     col(facades, "Centre")->GetTuple(row, centre);
     col(facades, "Right")->GetTuple(row, right);
     col(facades, "Up")->GetTuple(row, up);
-    const double w = col(facades, "Width")->GetTuple1(row), h = col(facades, "Height")->GetTuple1(row);
+    const double w = col(facades, "Width")->GetTuple1(row),
+                 h = col(facades, "Height")->GetTuple1(row);
     for (int k = 0; k < 3; ++k)
     {
       frame.Origin[k] = centre[k] - 0.5 * w * right[k] - 0.5 * h * up[k];
@@ -432,19 +450,24 @@ void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vect
     frame.Pack(&frames[static_cast<std::size_t>(c) * vtkMCOPCameraTable::FacadeFrame::Floats]);
   }
   count = std::max<int>(1, static_cast<int>(used.size()));
-  layers.assign(static_cast<std::size_t>(width) * height * count, std::numeric_limits<float>::quiet_NaN());
+  layers.assign(
+    static_cast<std::size_t>(width) * height * count, std::numeric_limits<float>::quiet_NaN());
   for (std::size_t l = 0; l < used.size(); ++l)
     for (int j = 0; j < used[l]->Height; ++j)
       for (int i = 0; i < used[l]->Width; ++i)
         layers[(l * height + j) * width + i] = used[l]->At(i, j);
 }
 
-vtkIdType vtkFacadeRasters::ValueAt(vtkTable* facades, int building, const double p[3], float& value) const
+vtkIdType vtkFacadeRasters::ValueAt(
+  vtkTable* facades, int building, const double p[3], float& value) const
 {
   value = std::numeric_limits<float>::quiet_NaN();
-  auto col = [facades](const char* n) { return facades ? vtkDataArray::SafeDownCast(facades->GetColumnByName(n)) : nullptr; };
-  vtkDataArray *bcol = col("BuildingIndex"), *centre = col("Centre"), *right = col("Right"), *up = col("Up"),
-               *width = col("Width"), *height = col("Height"), *planarity = col("Planarity");
+  auto col = [facades](const char* n) {
+    return facades ? vtkDataArray::SafeDownCast(facades->GetColumnByName(n)) : nullptr;
+  };
+  vtkDataArray *bcol = col("BuildingIndex"), *centre = col("Centre"), *right = col("Right"),
+               *up = col("Up"), *width = col("Width"), *height = col("Height"),
+               *planarity = col("Planarity");
   if (!bcol || !centre || !right || !up || !width || !height)
     return -1;
   vtkIdType best = -1;
@@ -463,9 +486,11 @@ vtkIdType vtkFacadeRasters::ValueAt(vtkTable* facades, int building, const doubl
       d[k] = p[k] - (c[k] - 0.5 * w * ri[k] - 0.5 * h * u[k]);
     double n[3];
     vtkMath::Cross(ri, u, n);
-    const double a = vtkMath::Dot(d, ri), b = vtkMath::Dot(d, u), off = std::fabs(vtkMath::Dot(d, n));
+    const double a = vtkMath::Dot(d, ri), b = vtkMath::Dot(d, u),
+                 off = std::fabs(vtkMath::Dot(d, n));
     const double tolerance = std::max(0.05, (planarity ? planarity->GetTuple1(r) : 0.0) + 0.02);
-    if (off < tolerance && off < bestOff && a >= -1e-3 && a <= w + 1e-3 && b >= -1e-3 && b <= h + 1e-3)
+    if (off < tolerance && off < bestOff && a >= -1e-3 && a <= w + 1e-3 && b >= -1e-3 &&
+      b <= h + 1e-3)
     {
       best = r;
       bestOff = off;
@@ -477,8 +502,10 @@ vtkIdType vtkFacadeRasters::ValueAt(vtkTable* facades, int building, const doubl
     return -1;
   if (const Raster* raster = this->GetRasterOfFacade(best))
   {
-    const int i = std::min(raster->Width - 1, std::max(0, static_cast<int>(std::floor(bestU * raster->Width))));
-    const int j = std::min(raster->Height - 1, std::max(0, static_cast<int>(std::floor(bestV * raster->Height))));
+    const int i =
+      std::min(raster->Width - 1, std::max(0, static_cast<int>(std::floor(bestU * raster->Width))));
+    const int j = std::min(
+      raster->Height - 1, std::max(0, static_cast<int>(std::floor(bestV * raster->Height))));
     value = raster->At(i, j);
   }
   return best;

@@ -54,7 +54,10 @@ public:
     int Width = 0, Height = 0;
     std::vector<float> Values;
     std::string File;
-    float At(int i, int j) const { return this->Values[static_cast<std::size_t>(j) * this->Width + i]; }
+    float At(int i, int j) const
+    {
+      return this->Values[static_cast<std::size_t>(j) * this->Width + i];
+    }
   };
 
   /** The default MaximumPixels, also the limit of the 4-argument ReadRaster. */
@@ -92,8 +95,8 @@ public:
    * per camera of `rig`: façade origin (left-bottom) xyz + width, right xyz
    * + height, up xyz + layer (-1: none), raster nx, ny, on-plane tolerance (m), 0.
    */
-  void BuildTextures(vtkTable* rig, vtkTable* facades, std::vector<float>& layers, int& width, int& height,
-    int& count, std::vector<float>& frames) const;
+  void BuildTextures(vtkTable* rig, vtkTable* facades, std::vector<float>& layers, int& width,
+    int& height, int& count, std::vector<float>& frames) const;
 
   /**
    * The raster value at local point `p` on a façade, sampled as the
@@ -108,9 +111,10 @@ public:
 
   ///@{
   /** Raster files. ReadRaster takes EXR or anything vtkImageReader2Factory reads. */
-  static bool ReadRaster(const std::string& file, const std::string& channel, Raster& raster, std::string& error);
-  static bool ReadRaster(const std::string& file, const std::string& channel, Raster& raster, std::string& error,
-    long long maximumPixels);
+  static bool ReadRaster(
+    const std::string& file, const std::string& channel, Raster& raster, std::string& error);
+  static bool ReadRaster(const std::string& file, const std::string& channel, Raster& raster,
+    std::string& error, long long maximumPixels);
   static bool WriteRaster(const std::string& file, const Raster& raster, std::string& error);
   ///@}
 

@@ -24,9 +24,9 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <sys/stat.h>
 #include <utility>
 #include <vector>
-#include <sys/stat.h>
 
 vtkStandardNewMacro(vtkSolarExposure);
 
@@ -44,8 +44,7 @@ vtkSolarExposure::vtkSolarExposure()
   , Longitude(std::numeric_limits<double>::quiet_NaN())
   , Rasters(vtkFacadeRasters::New())
   , Internal(new Internals)
-{
-}
+{}
 
 vtkSolarExposure::~vtkSolarExposure()
 {
@@ -68,8 +67,14 @@ void vtkSolarExposure::SetFacades(vtkTable* f)
 
 namespace
 {
-double Rad(double d) { return d * M_PI / 180.0; }
-double Deg(double r) { return r * 180.0 / M_PI; }
+double Rad(double d)
+{
+  return d * M_PI / 180.0;
+}
+double Deg(double r)
+{
+  return r * 180.0 / M_PI;
+}
 
 double JulianDay(int year, int month, int day, double hours)
 {
@@ -79,12 +84,13 @@ double JulianDay(int year, int month, int day, double hours)
     month += 12;
   }
   const int a = year / 100, b = 2 - a + a / 4;
-  return std::floor(365.25 * (year + 4716)) + std::floor(30.6001 * (month + 1)) + day + b - 1524.5 + hours / 24.0;
+  return std::floor(365.25 * (year + 4716)) + std::floor(30.6001 * (month + 1)) + day + b - 1524.5 +
+    hours / 24.0;
 }
 }
 
-void vtkSolarExposure::SunPosition(double latitude, double longitude, int year, int month, int day, double utcHours,
-  double& elevation, double& azimuth)
+void vtkSolarExposure::SunPosition(double latitude, double longitude, int year, int month, int day,
+  double utcHours, double& elevation, double& azimuth)
 {
   const double T = (JulianDay(year, month, day, utcHours) - 2451545.0) / 36525.0;
   const double L0 = std::fmod(280.46646 + T * (36000.76983 + T * 0.0003032), 360.0);
@@ -94,21 +100,26 @@ void vtkSolarExposure::SunPosition(double latitude, double longitude, int year, 
     std::sin(Rad(2 * M)) * (0.019993 - 0.000101 * T) + std::sin(Rad(3 * M)) * 0.000289;
   const double omega = 125.04 - 1934.136 * T;
   const double lambda = L0 + C - 0.00569 - 0.00478 * std::sin(Rad(omega));
-  const double eps0 = 23.0 + (26.0 + (21.448 - T * (46.815 + T * (0.00059 - T * 0.001813))) / 60.0) / 60.0;
+  const double eps0 =
+    23.0 + (26.0 + (21.448 - T * (46.815 + T * (0.00059 - T * 0.001813))) / 60.0) / 60.0;
   const double eps = eps0 + 0.00256 * std::cos(Rad(omega));
   const double decl = std::asin(std::sin(Rad(eps)) * std::sin(Rad(lambda)));
   const double y = std::pow(std::tan(Rad(eps / 2)), 2);
   const double eot = 4.0 *
-    Deg(y * std::sin(2 * Rad(L0)) - 2 * e * std::sin(Rad(M)) + 4 * e * y * std::sin(Rad(M)) * std::cos(2 * Rad(L0)) -
-      0.5 * y * y * std::sin(4 * Rad(L0)) - 1.25 * e * e * std::sin(2 * Rad(M)));
-  const double trueSolarMinutes = std::fmod(utcHours * 60.0 + eot + 4.0 * longitude + 1440.0, 1440.0);
+    Deg(y * std::sin(2 * Rad(L0)) - 2 * e * std::sin(Rad(M)) +
+      4 * e * y * std::sin(Rad(M)) * std::cos(2 * Rad(L0)) - 0.5 * y * y * std::sin(4 * Rad(L0)) -
+      1.25 * e * e * std::sin(2 * Rad(M)));
+  const double trueSolarMinutes =
+    std::fmod(utcHours * 60.0 + eot + 4.0 * longitude + 1440.0, 1440.0);
   const double hourAngle = Rad(trueSolarMinutes / 4.0 - 180.0);
   const double lat = Rad(latitude);
-  const double cosZ = std::sin(lat) * std::sin(decl) + std::cos(lat) * std::cos(decl) * std::cos(hourAngle);
+  const double cosZ =
+    std::sin(lat) * std::sin(decl) + std::cos(lat) * std::cos(decl) * std::cos(hourAngle);
   const double zenith = std::acos(std::max(-1.0, std::min(1.0, cosZ)));
   elevation = 90.0 - Deg(zenith);
   // Azimuth clockwise from north.
-  const double az = std::atan2(std::sin(hourAngle), std::cos(hourAngle) * std::sin(lat) - std::tan(decl) * std::cos(lat));
+  const double az = std::atan2(
+    std::sin(hourAngle), std::cos(hourAngle) * std::sin(lat) - std::tan(decl) * std::cos(lat));
   azimuth = std::fmod(Deg(az) + 180.0 + 360.0, 360.0);
 }
 
@@ -139,7 +150,8 @@ bool vtkSolarExposure::Compute()
   double lat = this->Latitude, lon = this->Longitude;
   if (std::isnan(lat) || std::isnan(lon))
   {
-    auto* llh = vtkDataArray::SafeDownCast(this->Geometry->GetFieldData()->GetArray("OriginLatLonHeight"));
+    auto* llh =
+      vtkDataArray::SafeDownCast(this->Geometry->GetFieldData()->GetArray("OriginLatLonHeight"));
     if (llh)
     {
       lat = llh->GetComponent(0, 0);
@@ -148,7 +160,8 @@ bool vtkSolarExposure::Compute()
   }
   if (!std::isfinite(lat) || !std::isfinite(lon))
   {
-    this->ErrorMessage = "solar exposure: the site's latitude/longitude are unknown (the CRS gives none; set them)";
+    this->ErrorMessage =
+      "solar exposure: the site's latitude/longitude are unknown (the CRS gives none; set them)";
     return false;
   }
 
@@ -186,9 +199,12 @@ bool vtkSolarExposure::Compute()
     locator->BuildLocator();
   }
   vtkNew<vtkGenericCell> cell;
-  auto col = [this](const char* n) { return vtkDataArray::SafeDownCast(this->Facades->GetColumnByName(n)); };
-  vtkDataArray *bcol = col("BuildingIndex"), *centre = col("Centre"), *normal = col("Normal"), *right = col("Right"),
-               *up = col("Up"), *width = col("Width"), *height = col("Height");
+  auto col = [this](const char* n) {
+    return vtkDataArray::SafeDownCast(this->Facades->GetColumnByName(n));
+  };
+  vtkDataArray *bcol = col("BuildingIndex"), *centre = col("Centre"), *normal = col("Normal"),
+               *right = col("Right"), *up = col("Up"), *width = col("Width"),
+               *height = col("Height");
   if (!bcol || !centre || !normal || !right || !up || !width || !height)
   {
     this->ErrorMessage = "solar exposure: the façade table lacks columns of vtkFacadeExtractor";
@@ -196,7 +212,8 @@ bool vtkSolarExposure::Compute()
   }
   double bounds[6];
   this->Geometry->GetBounds(bounds);
-  const double reach = 2.0 * std::sqrt(vtkMath::Distance2BetweenPoints(bounds, bounds + 3) + 1.0) + 10.0;
+  const double reach =
+    2.0 * std::sqrt(vtkMath::Distance2BetweenPoints(bounds, bounds + 3) + 1.0) + 10.0;
   const vtkIdType rows = this->Facades->GetNumberOfRows();
   long long selected = 0; // façades of the selection, all pieces'
   // Nothing of an aborted run is kept.
@@ -237,7 +254,8 @@ bool vtkSolarExposure::Compute()
         return abort();
       for (int i = 0; i < raster.Width; ++i)
       {
-        const double a = (i + 0.5) * w / raster.Width - 0.5 * w, b = (j + 0.5) * h / raster.Height - 0.5 * h;
+        const double a = (i + 0.5) * w / raster.Width - 0.5 * w,
+                     b = (j + 0.5) * h / raster.Height - 0.5 * h;
         double p[3];
         for (int k = 0; k < 3; ++k)
           p[k] = c[k] + a * ri[k] + b * u[k] + 0.05 * n[k]; // just off the wall
@@ -249,7 +267,8 @@ bool vtkSolarExposure::Compute()
             continue;
           if (this->Shadows)
           {
-            const double q[3] = { p[0] + reach * s.Dir[0], p[1] + reach * s.Dir[1], p[2] + reach * s.Dir[2] };
+            const double q[3] = { p[0] + reach * s.Dir[0], p[1] + reach * s.Dir[1],
+              p[2] + reach * s.Dir[2] };
             double t, x[3], pc[3];
             int sub;
             vtkIdType hit;
@@ -259,7 +278,8 @@ bool vtkSolarExposure::Compute()
           }
           sum += s.WattHours * cosine;
         }
-        raster.Values[static_cast<std::size_t>(j) * raster.Width + i] = static_cast<float>(sum / 1000.0);
+        raster.Values[static_cast<std::size_t>(j) * raster.Width + i] =
+          static_cast<float>(sum / 1000.0);
         this->Maximum = std::max(this->Maximum, sum / 1000.0);
       }
     }
@@ -367,7 +387,8 @@ bool vtkSolarExposure::StageRasters(const std::string& directory, std::vector<st
   return true;
 }
 
-bool vtkSolarExposure::StageIndex(const std::string& directory, const std::vector<std::string>& entries)
+bool vtkSolarExposure::StageIndex(
+  const std::string& directory, const std::vector<std::string>& entries)
 {
   Json::Value root;
   root["description"] = "annual direct solar irradiation, normalised by normalisation_kwh_m2";

@@ -184,8 +184,8 @@ public:
 
   ///@{
   /** Sun elevation and azimuth (degrees; azimuth clockwise from north) at a UTC time. */
-  static void SunPosition(double latitude, double longitude, int year, int month, int day, double utcHours,
-    double& elevation, double& azimuth);
+  static void SunPosition(double latitude, double longitude, int year, int month, int day,
+    double utcHours, double& elevation, double& azimuth);
   /** Clear-sky direct normal irradiance (W/m²) for a sun elevation (degrees). */
   static double ClearSkyDNI(double elevation);
   ///@}

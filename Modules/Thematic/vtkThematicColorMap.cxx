@@ -113,7 +113,8 @@ void vtkThematicColorMap::GetNoDataColor(double rgb[3])
   rgb[0] = rgb[1] = rgb[2] = 0.42;
 }
 
-vtkLookupTable* vtkThematicColorMap::NewLookupTable(const std::string& name, double minimum, double maximum)
+vtkLookupTable* vtkThematicColorMap::NewLookupTable(
+  const std::string& name, double minimum, double maximum)
 {
   unsigned char table[256 * 4];
   if (!GetTable(name, table))
@@ -121,7 +122,8 @@ vtkLookupTable* vtkThematicColorMap::NewLookupTable(const std::string& name, dou
   vtkLookupTable* lut = vtkLookupTable::New();
   lut->SetNumberOfTableValues(256);
   for (int i = 0; i < 256; ++i)
-    lut->SetTableValue(i, table[4 * i] / 255.0, table[4 * i + 1] / 255.0, table[4 * i + 2] / 255.0, 1.0);
+    lut->SetTableValue(
+      i, table[4 * i] / 255.0, table[4 * i + 1] / 255.0, table[4 * i + 2] / 255.0, 1.0);
   lut->SetTableRange(minimum, maximum);
   double nan[3];
   GetNoDataColor(nan);

@@ -32,7 +32,8 @@ public:
   /** 256 RGBA entries for `name`; false for an unknown name. */
   static bool GetTable(const std::string& name, unsigned char rgba[256 * 4]);
 
-  /** A vtkLookupTable over [minimum, maximum] with the NaN colour set (nullptr for an unknown name). */
+  /** A vtkLookupTable over [minimum, maximum] with the NaN colour set (nullptr for an unknown
+   * name). */
   static vtkLookupTable* NewLookupTable(const std::string& name, double minimum, double maximum);
 
   /** The no-data colour (a mid grey darker than any preset's middle). */

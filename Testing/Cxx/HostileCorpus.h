@@ -27,8 +27,9 @@ inline void Chunk(std::string& png, const char* type, const std::string& data)
   Put32(png, static_cast<std::uint32_t>(data.size()));
   const std::string body = std::string(type, 4) + data;
   png += body;
-  Put32(png, static_cast<std::uint32_t>(
-               crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
+  Put32(png,
+    static_cast<std::uint32_t>(
+      crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
 }
 
 /**
@@ -36,15 +37,16 @@ inline void Chunk(std::string& png, const char* type, const std::string& data)
  * gradient; its IHDR may claim another size (a "bomb" claims far more
  * pixels than its data holds). The data chunk is zlib-compressed scanlines.
  */
-inline std::string PNG(int w, int h, int channels = 3, std::uint32_t claimW = 0, std::uint32_t claimH = 0)
+inline std::string PNG(
+  int w, int h, int channels = 3, std::uint32_t claimW = 0, std::uint32_t claimH = 0)
 {
   std::string png("\x89PNG\r\n\x1a\n", 8);
   std::string ihdr;
   Put32(ihdr, claimW ? claimW : static_cast<std::uint32_t>(w));
   Put32(ihdr, claimH ? claimH : static_cast<std::uint32_t>(h));
-  ihdr += static_cast<char>(8);                    // bit depth
+  ihdr += static_cast<char>(8);                     // bit depth
   ihdr += static_cast<char>(channels == 1 ? 0 : 2); // grey or RGB
-  ihdr += std::string(3, '\0');                    // deflate, adaptive filter, no interlace
+  ihdr += std::string(3, '\0');                     // deflate, adaptive filter, no interlace
   Chunk(png, "IHDR", ihdr);
   std::string raw;
   for (int y = 0; y < h; ++y)
@@ -110,8 +112,9 @@ inline std::string TIFF(int w, int h, int pages)
 /** A 3-D MetaImage (w x h x d bytes, data in the same file). */
 inline std::string MetaImage3D(int w, int h, int d)
 {
-  std::string s = "ObjectType = Image\nNDims = 3\nDimSize = " + std::to_string(w) + " " + std::to_string(h) + " " +
-    std::to_string(d) + "\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n";
+  std::string s = "ObjectType = Image\nNDims = 3\nDimSize = " + std::to_string(w) + " " +
+    std::to_string(h) + " " + std::to_string(d) +
+    "\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n";
   for (int i = 0; i < w * h * d; ++i)
     s += static_cast<char>(i & 0xff);
   return s;
@@ -138,21 +141,26 @@ inline std::string Boxes(const std::vector<std::string>& ids, const std::string&
                   "xmlns:bldg=\"http://www.opengis.net/citygml/building/2.0\" "
                   "xmlns:app=\"http://www.opengis.net/citygml/appearance/2.0\" "
                   "xmlns:gml=\"http://www.opengis.net/gml\">\n"
-                  "<gml:boundedBy><gml:Envelope srsName=\"EPSG:25833\" srsDimension=\"3\"><gml:lowerCorner>390000 "
-                  "5820000 30</gml:lowerCorner><gml:upperCorner>390010 5820010 35</gml:upperCorner></gml:Envelope>"
+                  "<gml:boundedBy><gml:Envelope srsName=\"EPSG:25833\" "
+                  "srsDimension=\"3\"><gml:lowerCorner>390000 "
+                  "5820000 30</gml:lowerCorner><gml:upperCorner>390010 5820010 "
+                  "35</gml:upperCorner></gml:Envelope>"
                   "</gml:boundedBy>\n";
   std::string appearance;
   for (std::size_t b = 0; b < ids.size(); ++b)
   {
     const double x = 390000 + 20.0 * b, y = 5820000, z = 30;
-    const std::array<double, 3> c[4] = { { x, y, z }, { x + 10, y, z }, { x + 10, y + 10, z }, { x, y + 10, z } };
+    const std::array<double, 3> c[4] = { { x, y, z }, { x + 10, y, z }, { x + 10, y + 10, z },
+      { x, y + 10, z } };
     const std::string tag = "b" + std::to_string(b);
     s += "<core:cityObjectMember><bldg:Building gml:id=\"" + ids[b] + "\">\n";
-    auto surface = [&](const char* type, const std::string& id, const std::vector<std::array<double, 3>>& p) {
+    auto surface = [&](const char* type, const std::string& id,
+                     const std::vector<std::array<double, 3>>& p) {
       s += std::string("<bldg:boundedBy><bldg:") + type + " gml:id=\"" + id +
-        "\"><bldg:lod2MultiSurface><gml:MultiSurface><gml:surfaceMember><gml:Polygon gml:id=\"" + id +
-        "_p\"><gml:exterior>" + Ring(id + "_r", p) +
-        "</gml:exterior></gml:Polygon></gml:surfaceMember></gml:MultiSurface></bldg:lod2MultiSurface></bldg:" +
+        "\"><bldg:lod2MultiSurface><gml:MultiSurface><gml:surfaceMember><gml:Polygon gml:id=\"" +
+        id + "_p\"><gml:exterior>" + Ring(id + "_r", p) +
+        "</gml:exterior></gml:Polygon></gml:surfaceMember></gml:MultiSurface></"
+        "bldg:lod2MultiSurface></bldg:" +
         type + "></bldg:boundedBy>\n";
     };
     for (int k = 0; k < 4; ++k)
@@ -163,9 +171,10 @@ inline std::string Boxes(const std::vector<std::string>& ids, const std::string&
       surface("WallSurface", id, { a, e, { e[0], e[1], z + 5 }, { a[0], a[1], z + 5 } });
       if (!texture.empty())
         appearance += "<app:surfaceDataMember><app:ParameterizedTexture><app:imageURI>" + texture +
-          "</app:imageURI><app:target uri=\"#" + id + "_p\"><app:TexCoordList><app:textureCoordinates ring=\"#" +
-          id + "_r\">0 0 1 0 1 1 0 1 0 0</app:textureCoordinates></app:TexCoordList></app:target>"
-               "</app:ParameterizedTexture></app:surfaceDataMember>\n";
+          "</app:imageURI><app:target uri=\"#" + id +
+          "_p\"><app:TexCoordList><app:textureCoordinates ring=\"#" + id +
+          "_r\">0 0 1 0 1 1 0 1 0 0</app:textureCoordinates></app:TexCoordList></app:target>"
+          "</app:ParameterizedTexture></app:surfaceDataMember>\n";
     }
     std::vector<std::array<double, 3>> roof, ground;
     for (int k = 0; k < 4; ++k)

@@ -7,8 +7,8 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <dirent.h>
 
@@ -56,7 +56,8 @@ std::vector<std::string> ShippedFiles()
     {
       const std::string n = e->d_name;
       for (const char* ext : { ".gml", ".citygml", ".xml", ".json" })
-        if (n.size() > std::string(ext).size() && n.compare(n.size() - std::string(ext).size(), std::string::npos, ext) == 0)
+        if (n.size() > std::string(ext).size() &&
+          n.compare(n.size() - std::string(ext).size(), std::string::npos, ext) == 0)
           files.push_back(n);
     }
     ::closedir(d);
@@ -93,7 +94,8 @@ TEST(CityCommand, EveryShippedFileRendersAndReports)
 TEST(CityCommand, ReportMatchesTheDistrict)
 {
   const std::string out = Temp("berlin.png");
-  const Result r = Urbanlens("city " + Data(Berlin) + " --focus " + Focus + " --size 400x300 -o '" + out + "' --json");
+  const Result r = Urbanlens(
+    "city " + Data(Berlin) + " --focus " + Focus + " --size 400x300 -o '" + out + "' --json");
   ASSERT_EQ(r.Code, 0) << r.Err;
   const Json::Value v = Parse(r.Out);
   EXPECT_EQ(v["buildings"].asInt(), 61); // Data/SOURCES.md: 61 buildings
@@ -109,19 +111,22 @@ TEST(CityCommand, ReportMatchesTheDistrict)
   // The same point given as --focus-point gives the same zones (per point: the
   // building's centre is the focus either way).
   char point[128];
-  std::snprintf(point, sizeof point, "%.6f,%.6f,%.6f", p[0].asDouble(), p[1].asDouble(), p[2].asDouble());
-  const Result r2 = Urbanlens("city " + Data(Berlin) + " --focus-point " + point + " --size 400x300 -o '" + out + "' --json");
+  std::snprintf(
+    point, sizeof point, "%.6f,%.6f,%.6f", p[0].asDouble(), p[1].asDouble(), p[2].asDouble());
+  const Result r2 = Urbanlens(
+    "city " + Data(Berlin) + " --focus-point " + point + " --size 400x300 -o '" + out + "' --json");
   ASSERT_EQ(r2.Code, 0) << r2.Err;
   EXPECT_EQ(Parse(r2.Out)["zone_buildings"], z);
 
   // A far landmark moves one building into the Phong count.
-  const Result r3 = Urbanlens("city " + Data(Berlin) + " --focus " + Focus + " --landmark " + FarBuilding +
+  const Result r3 = Urbanlens("city " + Data(Berlin) + " --focus " + Focus + " --landmark " +
+    FarBuilding + " --zones 5,10,20 --size 400x300 -o '" + out + "' --json");
+  const Result r4 = Urbanlens("city " + Data(Berlin) + " --focus " + Focus +
     " --zones 5,10,20 --size 400x300 -o '" + out + "' --json");
-  const Result r4 = Urbanlens(
-    "city " + Data(Berlin) + " --focus " + Focus + " --zones 5,10,20 --size 400x300 -o '" + out + "' --json");
   ASSERT_EQ(r3.Code, 0);
   ASSERT_EQ(r4.Code, 0);
-  EXPECT_EQ(Parse(r3.Out)["zone_buildings"]["pr"].asInt(), Parse(r4.Out)["zone_buildings"]["pr"].asInt() + 1);
+  EXPECT_EQ(Parse(r3.Out)["zone_buildings"]["pr"].asInt(),
+    Parse(r4.Out)["zone_buildings"]["pr"].asInt() + 1);
   std::remove(out.c_str());
 }
 
@@ -135,13 +140,18 @@ TEST(CityCommand, BadSettingsAndInputAreOneLineErrors)
     const char* Says;
   };
   const std::string empty = Temp("empty.gml");
-  { std::ofstream(empty.c_str()); }
+  {
+    std::ofstream(empty.c_str());
+  }
   const Case cases[] = {
     { "city " + Data(Berlin) + " --focus NOPE -o '" + out + "'", 2, "NOPE" },
-    { "city " + Data(Berlin) + " --focus " + Focus + " --zones 10,5,20 -o '" + out + "'", 2, "--zones" },
-    { "city " + Data(Berlin) + " --focus " + Focus + " --metric manhattan -o '" + out + "'", 2, "--metric" },
+    { "city " + Data(Berlin) + " --focus " + Focus + " --zones 10,5,20 -o '" + out + "'", 2,
+      "--zones" },
+    { "city " + Data(Berlin) + " --focus " + Focus + " --metric manhattan -o '" + out + "'", 2,
+      "--metric" },
     { "city " + Data(Berlin) + " -o '" + out + "'", 2, "no focus" },
-    { "city " + Data(Berlin) + " --focus " + Focus + " --landmark GHOST -o '" + out + "'", 2, "GHOST" },
+    { "city " + Data(Berlin) + " --focus " + Focus + " --landmark GHOST -o '" + out + "'", 2,
+      "GHOST" },
     { "city '" + empty + "' --focus X -o '" + out + "'", 3, "empty.gml" },
     { "city " + Data(Berlin) + " --focus " + Focus + " -o '" + Temp("x.jpg") + "'", 2, "PNG" },
   };

@@ -9,12 +9,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <map>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
@@ -34,8 +34,7 @@ struct InfoCase
 };
 
 class InfoJson : public ::testing::TestWithParam<InfoCase>
-{
-};
+{};
 
 TEST_P(InfoJson, StableKeysAndCounts)
 {
@@ -73,14 +72,15 @@ INSTANTIATE_TEST_SUITE_P(Shipped, InfoJson,
     InfoCase{ "berlin_open_data_sample_data.citygml", "1.0", 61, 793 },
     InfoCase{ "LoD2_32_330_5731_1_NW.gml", "1.0", 1, 80 },
     InfoCase{ "lod2_buildings_v3.gml", "3.0", 100, 400 },
-    InfoCase{ "Potsdam_LoD1.gml", "1.0", 97, 1353 }, InfoCase{ "Building_LOD3-EPSG25832.gml", "2.0", 1, 4 },
-    InfoCase{ "Building_LOD4-EPSG25832.gml", "2.0", 1, 4 }, InfoCase{ "zurich-lod2-citygml1.xml", "1.0", 4, 45 },
-    InfoCase{ "3880_5819.gml", "1.0", 3, 12 }, InfoCase{ "delft.json", "CityJSON 2.0", 160, 4280 }),
+    InfoCase{ "Potsdam_LoD1.gml", "1.0", 97, 1353 },
+    InfoCase{ "Building_LOD3-EPSG25832.gml", "2.0", 1, 4 },
+    InfoCase{ "Building_LOD4-EPSG25832.gml", "2.0", 1, 4 },
+    InfoCase{ "zurich-lod2-citygml1.xml", "1.0", 4, 45 }, InfoCase{ "3880_5819.gml", "1.0", 3, 12 },
+    InfoCase{ "delft.json", "CityJSON 2.0", 160, 4280 }),
   [](const ::testing::TestParamInfo<InfoCase>& info) { return TestNameOfFile(info.param.File); });
 
 class BadFile : public ::testing::TestWithParam<const char*>
-{
-};
+{};
 
 TEST_P(BadFile, OneLineErrorNamingTheFileAndExitThree)
 {
@@ -100,7 +100,8 @@ TEST_P(BadFile, OneLineErrorNamingTheFileAndExitThree)
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadFile,
   ::testing::Values("missing.gml", "empty.gml", "truncated.gml", "malformed.gml", "not_citygml.xml",
-    "bad_polygons.gml", "corrupt.gml.gz", "truncated_gzip.gml.gz", "not_cityjson.json", "broken_json.json"),
+    "bad_polygons.gml", "corrupt.gml.gz", "truncated_gzip.gml.gz", "not_cityjson.json",
+    "broken_json.json"),
   [](const ::testing::TestParamInfo<const char*>& info) { return TestNameOfFile(info.param); });
 
 struct PanoramaCase
@@ -110,21 +111,24 @@ struct PanoramaCase
 };
 
 class PanoramaCli : public ::testing::TestWithParam<PanoramaCase>
-{
-};
+{};
 
 TEST_P(PanoramaCli, WritesPngAndExrAndReportsJson)
 {
   const PanoramaCase& c = GetParam();
   // Named by file: two files with the same façade count run in parallel.
-  const std::string png = std::string(URBANLENS_TEMP_DIR) + "/cli_" + TestNameOfFile(c.File) + ".png";
-  const std::string exr = std::string(URBANLENS_TEMP_DIR) + "/cli_" + TestNameOfFile(c.File) + ".exr";
+  const std::string png =
+    std::string(URBANLENS_TEMP_DIR) + "/cli_" + TestNameOfFile(c.File) + ".png";
+  const std::string exr =
+    std::string(URBANLENS_TEMP_DIR) + "/cli_" + TestNameOfFile(c.File) + ".exr";
   std::remove(png.c_str());
   std::remove(exr.c_str());
-  Result r = Urbanlens("panorama " + Data(c.File) + " -o '" + png + "' --gbuffer '" + exr + "' --max-size 800 --json");
+  Result r = Urbanlens(
+    "panorama " + Data(c.File) + " -o '" + png + "' --gbuffer '" + exr + "' --max-size 800 --json");
   ASSERT_EQ(r.Code, 0) << r.Err;
   Json::Value v = Parse(r.Out);
-  for (const char* key : { "building", "facades", "cameras", "width", "height", "pixel_size_m", "timings_ms", "outputs" })
+  for (const char* key : { "building", "facades", "cameras", "width", "height", "pixel_size_m",
+         "timings_ms", "outputs" })
     ASSERT_TRUE(v.isMember(key)) << key;
   EXPECT_EQ(v["facades"].asInt(), c.Facades);
   EXPECT_EQ(v["cameras"].asInt(), c.Facades);
@@ -141,16 +145,19 @@ TEST_P(PanoramaCli, WritesPngAndExrAndReportsJson)
 
 INSTANTIATE_TEST_SUITE_P(Shipped, PanoramaCli,
   ::testing::Values(PanoramaCase{ "Building_LOD2-EPSG25832.gml", 4 },
-    PanoramaCase{ "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", 4 }, PanoramaCase{ "CityGML_v2.gml", 8 },
+    PanoramaCase{ "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", 4 },
+    PanoramaCase{ "CityGML_v2.gml", 8 },
     PanoramaCase{ "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", 14 },
     PanoramaCase{ "LoD2_32_330_5731_1_NW.gml", 80 }),
-  [](const ::testing::TestParamInfo<PanoramaCase>& info) { return TestNameOfFile(info.param.File); });
+  [](const ::testing::TestParamInfo<PanoramaCase>& info) {
+    return TestNameOfFile(info.param.File);
+  });
 
 TEST(PanoramaCli, AllBuildingsOfTheBerlinDistrict)
 {
   const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_berlin_all";
-  Result r = Urbanlens("panorama " + Data("berlin_open_data_sample_data.citygml") + " --all -o '" + dir +
-    "' --max-size 512 --json");
+  Result r = Urbanlens("panorama " + Data("berlin_open_data_sample_data.citygml") + " --all -o '" +
+    dir + "' --max-size 512 --json");
   ASSERT_EQ(r.Code, 0) << r.Err;
   Json::Value v = Parse(r.Out);
   ASSERT_TRUE(v.isArray());
@@ -212,12 +219,14 @@ TEST(PanoramaCli, AllBuildingsOfTheBerlinDistrict)
     ASSERT_NE(start, std::string::npos);
     const std::size_t end = gml.find("</bldg:Building>", start);
     std::string grounds;
-    for (std::size_t g = gml.find("<bldg:GroundSurface", start); g < end; g = gml.find("<bldg:GroundSurface", g + 1))
+    for (std::size_t g = gml.find("<bldg:GroundSurface", start); g < end;
+         g = gml.find("<bldg:GroundSurface", g + 1))
       grounds += gml.substr(g, gml.find("</bldg:GroundSurface>", g) - g);
     if (count(grounds, "<gml:Polygon") != 1)
       continue;
     ++checked;
-    EXPECT_EQ(courtyards, count(grounds, "<gml:interior")) << "courtyards against the ground polygon's inner rings";
+    EXPECT_EQ(courtyards, count(grounds, "<gml:interior"))
+      << "courtyards against the ground polygon's inner rings";
     withCourtyards += courtyards > 0;
   }
   EXPECT_GE(checked, 20);
@@ -249,7 +258,8 @@ TEST(PanoramaCli, StripLayoutAndGeneralizedCameraPath)
     covered += c["facades"].asInt();
   EXPECT_EQ(covered, 80) << "every façade under one camera";
   // info reports the same camera path per building, without rendering.
-  Result info = Urbanlens("info " + Data("LoD2_32_330_5731_1_NW.gml") + " --generalize 0.3 --max-size 800 --json");
+  Result info = Urbanlens(
+    "info " + Data("LoD2_32_330_5731_1_NW.gml") + " --generalize 0.3 --max-size 800 --json");
   ASSERT_EQ(info.Code, 0) << info.Err;
   const Json::Value path = Parse(info.Out)["buildings"][0]["camera_path"];
   EXPECT_EQ(path["cameras_before"].asInt(), 80);
@@ -266,14 +276,16 @@ TEST(PanoramaCli, StripLayoutAndGeneralizedCameraPath)
 TEST(PanoramaCli, AllBuildingsOfTheCityGML3Grid)
 {
   const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_v3_all";
-  Result r = Urbanlens("panorama " + Data("lod2_buildings_v3.gml") + " --all -o '" + dir + "' --max-size 256 --json");
+  Result r = Urbanlens(
+    "panorama " + Data("lod2_buildings_v3.gml") + " --all -o '" + dir + "' --max-size 256 --json");
   ASSERT_EQ(r.Code, 0) << r.Err;
   EXPECT_EQ(Parse(r.Out).size(), 100u);
 }
 
 TEST(PanoramaCli, UnknownBuildingListsValidIds)
 {
-  Result r = Urbanlens("panorama " + Data("berlin_open_data_sample_data.citygml") + " --building nope -o /dev/null");
+  Result r = Urbanlens(
+    "panorama " + Data("berlin_open_data_sample_data.citygml") + " --building nope -o /dev/null");
   EXPECT_EQ(r.Code, 3);
   // The reader says it (only the asked building and its neighbours are read).
   EXPECT_NE(r.Err.find("no building or building part with gml:id 'nope' (61 buildings; e.g. BLDG_"),
@@ -285,7 +297,9 @@ TEST(PanoramaCli, DistrictNeedsABuildingChoice)
 {
   Result r = Urbanlens("panorama " + Data("berlin_open_data_sample_data.citygml"));
   EXPECT_EQ(r.Code, 3);
-  EXPECT_NE(r.Err.find("has 61 buildings; choose one with --building ID or use --all"), std::string::npos) << r.Err;
+  EXPECT_NE(
+    r.Err.find("has 61 buildings; choose one with --building ID or use --all"), std::string::npos)
+    << r.Err;
 }
 
 TEST(PanoramaCli, BadSizesAreRejectedAndNothingIsWritten)
@@ -294,19 +308,26 @@ TEST(PanoramaCli, BadSizesAreRejectedAndNothingIsWritten)
   std::remove(png.c_str());
   Result zero = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 0 -o '" + png + "'");
   EXPECT_EQ(zero.Code, 2);
-  EXPECT_NE(zero.Err.find("--max-size must be a positive whole number"), std::string::npos) << zero.Err;
+  EXPECT_NE(zero.Err.find("--max-size must be a positive whole number"), std::string::npos)
+    << zero.Err;
   // Beyond one render target the panorama is tiled (PanoramaCli.BeyondOneRenderTarget...);
   // beyond a million pixels a side it is refused before anything is read.
-  Result huge = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 2000000 -o '" + png + "'");
+  Result huge =
+    Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 2000000 -o '" + png + "'");
   EXPECT_EQ(huge.Code, 2);
-  EXPECT_NE(huge.Err.find("--max-size must be a positive whole number"), std::string::npos) << huge.Err;
+  EXPECT_NE(huge.Err.find("--max-size must be a positive whole number"), std::string::npos)
+    << huge.Err;
   Result tile = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --tile 8x4096 -o '" + png + "'");
   EXPECT_EQ(tile.Code, 2);
-  EXPECT_NE(tile.Err.find("--tile must be WIDTHxHEIGHT, each 16 to 16384 pixels, not '8x4096'"), std::string::npos)
+  EXPECT_NE(tile.Err.find("--tile must be WIDTHxHEIGHT, each 16 to 16384 pixels, not '8x4096'"),
+    std::string::npos)
     << tile.Err;
-  Result vti = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --tile 64x64 -o '" + png + ".vti'");
+  Result vti =
+    Urbanlens("panorama " + Data("CityGML_v2.gml") + " --tile 64x64 -o '" + png + ".vti'");
   EXPECT_EQ(vti.Code, 2);
-  EXPECT_NE(vti.Err.find("a tiled panorama is written as PNG and OpenEXR, not .vti"), std::string::npos) << vti.Err;
+  EXPECT_NE(
+    vti.Err.find("a tiled panorama is written as PNG and OpenEXR, not .vti"), std::string::npos)
+    << vti.Err;
   EXPECT_FALSE(Exists(png)) << "no output after a failure";
   EXPECT_FALSE(Exists(png + ".vti"));
   Result near = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --near -1 -o '" + png + "'");
@@ -321,18 +342,22 @@ TEST(PanoramaCli, StyleOptions)
   const std::string dir = std::string(URBANLENS_TEMP_DIR);
   Result bad = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --style toon -o /dev/null");
   EXPECT_EQ(bad.Code, 2);
-  EXPECT_NE(bad.Err.find("--style must be none, edges or xdog, not 'toon'"), std::string::npos) << bad.Err;
-  Result angle = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --style edges --edge-angle 200 -o /dev/null");
+  EXPECT_NE(bad.Err.find("--style must be none, edges or xdog, not 'toon'"), std::string::npos)
+    << bad.Err;
+  Result angle = Urbanlens(
+    "panorama " + Data("CityGML_v2.gml") + " --style edges --edge-angle 200 -o /dev/null");
   EXPECT_EQ(angle.Code, 2);
-  EXPECT_NE(angle.Err.find("--edge-angle must be a number in [0, 180], not '200'"), std::string::npos) << angle.Err;
+  EXPECT_NE(
+    angle.Err.find("--edge-angle must be a number in [0, 180], not '200'"), std::string::npos)
+    << angle.Err;
   Result missing = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --xdog-sigma");
   EXPECT_EQ(missing.Code, 2);
   EXPECT_NE(missing.Err.find("--xdog-sigma: 1 required"), std::string::npos) << missing.Err;
   auto run = [&](const std::string& style, Json::Value& report) {
     const std::string png = dir + "/cli_style_" + style + ".png";
     std::remove(png.c_str());
-    Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 400 --json --style " + style +
-      " --edge-depth 0.3 --xdog-p 18 -o '" + png + "'");
+    Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 400 --json --style " +
+      style + " --edge-depth 0.3 --xdog-p 18 -o '" + png + "'");
     EXPECT_EQ(r.Code, 0) << r.Err;
     Json::CharReaderBuilder builder;
     std::string errors;
@@ -342,7 +367,8 @@ TEST(PanoramaCli, StyleOptions)
     return std::string(std::istreambuf_iterator<char>(file), {});
   };
   Json::Value none, edges, xdog;
-  const std::string plain = run("none", none), edged = run("edges", edges), xdogged = run("xdog", xdog);
+  const std::string plain = run("none", none), edged = run("edges", edges),
+                    xdogged = run("xdog", xdog);
   ASSERT_FALSE(plain.empty());
   EXPECT_NE(plain, edged);
   EXPECT_NE(plain, xdogged);
@@ -354,8 +380,8 @@ TEST(PanoramaCli, StyleOptions)
   // edges outline them, and --no-surface-edges leaves them out.
   auto lod3 = [&](const std::string& flag) {
     const std::string png = dir + "/cli_style_lod3" + (flag.empty() ? "" : "_nosurf") + ".png";
-    Result r = Urbanlens("panorama " + Data("Building_LOD3-EPSG25832.gml") + " --max-size 600 --style edges " + flag +
-      " -o '" + png + "'");
+    Result r = Urbanlens("panorama " + Data("Building_LOD3-EPSG25832.gml") +
+      " --max-size 600 --style edges " + flag + " -o '" + png + "'");
     EXPECT_EQ(r.Code, 0) << r.Err;
     std::ifstream file(png, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(file), {});
@@ -371,18 +397,22 @@ TEST(PanoramaCli, StyleOptions)
 TEST(PanoramaCli, ExrLayersAndCompression)
 {
   const std::string dir = std::string(URBANLENS_TEMP_DIR);
-  Result bad = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --gbuffer x.exr --exr-compression dwaa -o /dev/null");
+  Result bad = Urbanlens(
+    "panorama " + Data("CityGML_v2.gml") + " --gbuffer x.exr --exr-compression dwaa -o /dev/null");
   EXPECT_EQ(bad.Code, 2);
-  EXPECT_NE(bad.Err.find("--exr-compression must be none, rle, zips, zip or piz, not 'dwaa'"), std::string::npos)
+  EXPECT_NE(bad.Err.find("--exr-compression must be none, rle, zips, zip or piz, not 'dwaa'"),
+    std::string::npos)
     << bad.Err;
-  Result layer = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --gbuffer x.exr --exr-layers depth,rgb -o /dev/null");
+  Result layer = Urbanlens(
+    "panorama " + Data("CityGML_v2.gml") + " --gbuffer x.exr --exr-layers depth,rgb -o /dev/null");
   EXPECT_EQ(layer.Code, 2);
   EXPECT_NE(layer.Err.find("not 'depth,rgb'"), std::string::npos) << layer.Err;
   auto size = [&](const std::string& options) {
     const std::string exr = dir + "/cli_layers.exr";
     std::remove(exr.c_str());
-    Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 400 --exr-compression none " + options +
-      " --gbuffer '" + exr + "' -o '" + dir + "/cli_layers.png'");
+    Result r =
+      Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 400 --exr-compression none " +
+        options + " --gbuffer '" + exr + "' -o '" + dir + "/cli_layers.png'");
     EXPECT_EQ(r.Code, 0) << r.Err;
     struct stat st;
     return ::stat(exr.c_str(), &st) == 0 ? static_cast<double>(st.st_size) : 0.0;
@@ -405,8 +435,9 @@ TEST(PanoramaCli, BeyondOneRenderTargetItIsWrittenInTiles)
   std::remove(png.c_str());
   std::remove(exr.c_str());
   Result r = Urbanlens("panorama " + Data("berlin_open_data_sample_data.citygml") +
-    " --building BLDG_0003000f001c079c --layout strip --max-size 20000 --exr-layers color,camera --json -o '" + png +
-    "' --gbuffer '" + exr + "'");
+    " --building BLDG_0003000f001c079c --layout strip --max-size 20000 --exr-layers color,camera "
+    "--json -o '" +
+    png + "' --gbuffer '" + exr + "'");
   ASSERT_EQ(r.Code, 0) << r.Err;
   Json::Value report = Parse(r.Out);
   EXPECT_EQ(report["width"].asInt(), 20000);
@@ -417,7 +448,9 @@ TEST(PanoramaCli, BeyondOneRenderTargetItIsWrittenInTiles)
   std::ifstream in(png, std::ios::binary);
   std::vector<unsigned char> head(24);
   ASSERT_TRUE(in.read(reinterpret_cast<char*>(head.data()), 24));
-  auto be = [&](int at) { return (head[at] << 24) | (head[at + 1] << 16) | (head[at + 2] << 8) | head[at + 3]; };
+  auto be = [&](int at) {
+    return (head[at] << 24) | (head[at + 1] << 16) | (head[at + 2] << 8) | head[at + 3];
+  };
   EXPECT_EQ(be(16), 20000);
   EXPECT_EQ(be(20), height);
   // OpenEXR's version field: bit 9 (0x200) is set for a single-part tiled file.
@@ -433,7 +466,8 @@ TEST(PanoramaCli, BeyondOneRenderTargetItIsWrittenInTiles)
 
 TEST(PanoramaCli, BuildingWithoutWallsIsAClearError)
 {
-  Result r = Urbanlens("panorama '" + std::string(URBANLENS_TEST_DATA_DIR) + "/roof_only.gml' -o /dev/null");
+  Result r =
+    Urbanlens("panorama '" + std::string(URBANLENS_TEST_DATA_DIR) + "/roof_only.gml' -o /dev/null");
   EXPECT_EQ(r.Code, 3);
   EXPECT_NE(r.Err.find("has no walls"), std::string::npos) << r.Err;
 }
@@ -441,12 +475,14 @@ TEST(PanoramaCli, BuildingWithoutWallsIsAClearError)
 TEST(SolarCli, RastersThenAThematicPanorama)
 {
   const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_solar_gk";
-  Result r = Urbanlens("solar " + Data("CityGML_v2.gml") + " --resolution 1 -o '" + dir + "' --json");
+  Result r =
+    Urbanlens("solar " + Data("CityGML_v2.gml") + " --resolution 1 -o '" + dir + "' --json");
   ASSERT_EQ(r.Code, 0) << r.Err;
   Json::Value v = Parse(r.Out);
   EXPECT_EQ(v["facades"].asInt(), 8);
   EXPECT_GT(v["maximum_kwh_m2"].asDouble(), 500);
-  EXPECT_LT(v["maximum_kwh_m2"].asDouble(), 2000) << "clear-sky direct irradiation on a wall at 48 N";
+  EXPECT_LT(v["maximum_kwh_m2"].asDouble(), 2000)
+    << "clear-sky direct irradiation on a wall at 48 N";
   ASSERT_TRUE(Exists(dir + "/index.json"));
   const std::string png = std::string(URBANLENS_TEMP_DIR) + "/cli_thematic.png";
   Result p = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --thematic '" + dir +
@@ -457,20 +493,23 @@ TEST(SolarCli, RastersThenAThematicPanorama)
 
 TEST(SolarCli, BadThematicInputsAreClearErrors)
 {
-  Result cm = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --thematic x.json --colormap rainbow -o /dev/null");
+  Result cm = Urbanlens(
+    "panorama " + Data("CityGML_v2.gml") + " --thematic x.json --colormap rainbow -o /dev/null");
   EXPECT_EQ(cm.Code, 2);
   EXPECT_NE(cm.Err.find("unknown colour map 'rainbow'"), std::string::npos) << cm.Err;
-  Result idx = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --thematic '" + std::string(URBANLENS_DATA_DIR) +
-    "/CityGML_v2.gml' -o /dev/null");
+  Result idx = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --thematic '" +
+    std::string(URBANLENS_DATA_DIR) + "/CityGML_v2.gml' -o /dev/null");
   EXPECT_EQ(idx.Code, 3);
   EXPECT_NE(idx.Err.find("not a raster index"), std::string::npos) << idx.Err;
-  Result res = Urbanlens("solar " + Data("CityGML_v2.gml") + " --resolution 0 -o '" + std::string(URBANLENS_TEMP_DIR) + "/x'");
+  Result res = Urbanlens("solar " + Data("CityGML_v2.gml") + " --resolution 0 -o '" +
+    std::string(URBANLENS_TEMP_DIR) + "/x'");
   EXPECT_EQ(res.Code, 2);
 }
 
 TEST(PanoramaCli, WithoutDisplayItSaysSoInOneLine)
 {
-  Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " -o /dev/null", "env -u DISPLAY URBANLENS_NO_XVFB=1");
+  Result r = Urbanlens(
+    "panorama " + Data("CityGML_v2.gml") + " -o /dev/null", "env -u DISPLAY URBANLENS_NO_XVFB=1");
   EXPECT_EQ(r.Code, 4);
   EXPECT_NE(r.Err.find("no X display"), std::string::npos) << r.Err;
   EXPECT_EQ(std::count(r.Err.begin(), r.Err.end(), '\n'), 1) << r.Err;
@@ -480,7 +519,8 @@ TEST(PanoramaCli, WithoutDisplayItStartsXvfbItself)
 {
   const std::string png = std::string(URBANLENS_TEMP_DIR) + "/cli_xvfb.png";
   std::remove(png.c_str());
-  Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 300 -o '" + png + "'", "env -u DISPLAY");
+  Result r = Urbanlens(
+    "panorama " + Data("CityGML_v2.gml") + " --max-size 300 -o '" + png + "'", "env -u DISPLAY");
   EXPECT_EQ(r.Code, 0) << r.Err;
   EXPECT_TRUE(Exists(png));
 }
@@ -499,8 +539,9 @@ TEST(BenchCli, OneRowAsJson)
   ASSERT_TRUE(Json::parseFromStream(builder, jsonIn, &rows, &errors)) << errors;
   ASSERT_EQ(rows.size(), 1u) << r.Out;
   const Json::Value& row = rows[0];
-  for (const char* key : { "model", "vertices", "cameras", "pixels", "synthesis_ms", "stylization_ms",
-         "stylization_xdog_ms", "readback_ms", "total_ms", "stock_ms", "single_ms" })
+  for (const char* key :
+    { "model", "vertices", "cameras", "pixels", "synthesis_ms", "stylization_ms",
+      "stylization_xdog_ms", "readback_ms", "total_ms", "stock_ms", "single_ms" })
     EXPECT_TRUE(row.isMember(key)) << key;
   EXPECT_EQ(row["model"].asString(), "SIG3D house");
   EXPECT_EQ(row["cameras"].asInt(), 4);
@@ -533,7 +574,8 @@ TEST(ReaderCli, DegreesThatAreMetresNeitherCrashNorMisplace)
   Result info = Urbanlens("info --json " + TestData("geographic_metres.gml"));
   ASSERT_EQ(info.Code, 0) << info.Err;
   EXPECT_NE(info.Err.find("urbanlens: warning: "), std::string::npos);
-  EXPECT_NE(info.Err.find("cannot be degrees of the geographic CRS EPSG:4326"), std::string::npos) << info.Err;
+  EXPECT_NE(info.Err.find("cannot be degrees of the geographic CRS EPSG:4326"), std::string::npos)
+    << info.Err;
   Json::Value v = Parse(info.Out);
   EXPECT_NEAR(v["buildings"][0]["footprint_area"].asDouble(), 200.0, 0.01);
   const std::string png = std::string(URBANLENS_TEMP_DIR) + "/degrees_metres.png";
@@ -560,7 +602,8 @@ TEST(ReaderCli, LodOptionAndTheLodOfEachBuilding)
   // Nothing usable in the requested LoD: exit 3, and it says why.
   r = Urbanlens("info --lod 2 " + Data("Potsdam_LoD1.gml"));
   EXPECT_EQ(r.Code, 3);
-  EXPECT_NE(r.Err.find("none of its 97 buildings has usable LoD2 geometry"), std::string::npos) << r.Err;
+  EXPECT_NE(r.Err.find("none of its 97 buildings has usable LoD2 geometry"), std::string::npos)
+    << r.Err;
   r = Urbanlens("info --lod 7 " + Data("Potsdam_LoD1.gml"));
   EXPECT_EQ(r.Code, 2);
   EXPECT_NE(r.Err.find("--lod must be 0, 1, 2, 3 or 4"), std::string::npos) << r.Err;
@@ -588,7 +631,8 @@ TEST(ReaderCli, CrsOptionOverridesTheFile)
   EXPECT_NEAR(v["origin"]["lon"].asDouble(), 8.54, 0.02);
   r = Urbanlens("info --crs EPSG:99999999 " + Data("zurich-lod2-citygml1.xml"));
   EXPECT_EQ(r.Code, 2);
-  EXPECT_NE(r.Err.find("--crs 'EPSG:99999999' is not a CRS PROJ knows"), std::string::npos) << r.Err;
+  EXPECT_NE(r.Err.find("--crs 'EPSG:99999999' is not a CRS PROJ knows"), std::string::npos)
+    << r.Err;
 }
 }
 
@@ -598,13 +642,17 @@ TEST(Cli, EveryCommandHasHelp)
 {
   const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
     { "info", { "--building", "--facades", "--json", "--keep-going", "--lod", "--crs" } },
-    { "panorama", { "--building", "--all", "--output", "--gbuffer", "--max-size", "--near", "--far", "--thematic",
-                    "--thematic-array", "--panorama-raster", "--colormap", "--range", "--json", "--keep-going",
-                    "--lod", "--crs" } },
-    { "solar", { "--building", "--resolution", "--step", "--no-shadows", "--output", "--json", "--lod", "--crs" } },
-    { "city", { "--focus", "--focus-point", "--landmark", "--landmarks", "--metric", "--zones", "--rank-zones",
-                "--composition", "--multi-focus", "--size", "--view", "--zone-view", "--no-lines",
-                "--feature-angle", "--output", "--json", "--keep-going", "--lod", "--crs" } },
+    { "panorama",
+      { "--building", "--all", "--output", "--gbuffer", "--max-size", "--near", "--far",
+        "--thematic", "--thematic-array", "--panorama-raster", "--colormap", "--range", "--json",
+        "--keep-going", "--lod", "--crs" } },
+    { "solar",
+      { "--building", "--resolution", "--step", "--no-shadows", "--output", "--json", "--lod",
+        "--crs" } },
+    { "city",
+      { "--focus", "--focus-point", "--landmark", "--landmarks", "--metric", "--zones",
+        "--rank-zones", "--composition", "--multi-focus", "--size", "--view", "--zone-view",
+        "--no-lines", "--feature-angle", "--output", "--json", "--keep-going", "--lod", "--crs" } },
     { "export", { "--output", "--building", "--keep-going", "--lod", "--crs" } },
     { "bench", { "--quick", "--repeat", "--only", "--ours-only", "--json", "--markdown" } },
   };
@@ -612,7 +660,9 @@ TEST(Cli, EveryCommandHasHelp)
   ASSERT_EQ(top.Code, 0) << top.Err;
   for (const auto& command : commands)
   {
-    EXPECT_NE(top.Out.find("\n  " + command.first + " "), std::string::npos) << command.first << " not in\n" << top.Out;
+    EXPECT_NE(top.Out.find("\n  " + command.first + " "), std::string::npos)
+      << command.first << " not in\n"
+      << top.Out;
     for (const std::string& flag : { std::string("--help"), std::string("-h") })
     {
       const Result r = Urbanlens(command.first + " " + flag);
@@ -620,7 +670,8 @@ TEST(Cli, EveryCommandHasHelp)
       EXPECT_TRUE(r.Err.empty()) << r.Err;
       EXPECT_NE(r.Out.find("Usage: urbanlens " + command.first), std::string::npos) << r.Out;
       for (const std::string& option : command.second)
-        EXPECT_NE(r.Out.find(option), std::string::npos) << command.first << " --help lacks " << option;
+        EXPECT_NE(r.Out.find(option), std::string::npos)
+          << command.first << " --help lacks " << option;
     }
   }
 }
@@ -646,7 +697,8 @@ TEST(Cli, BadCommandLinesAreUsageErrors)
          Case{ "export " + model + " -o x.vtp extra.gml", "unexpected argument 'extra.gml'" },
          Case{ "export " + model, "--output is required" },
          Case{ "panorama " + model + " --max-size", "--max-size" },
-         Case{ "panorama " + model + " --range 1", "--range" }, Case{ "frobnicate", "unknown command 'frobnicate'" } })
+         Case{ "panorama " + model + " --range 1", "--range" },
+         Case{ "frobnicate", "unknown command 'frobnicate'" } })
   {
     const Result r = Urbanlens(c.Args);
     EXPECT_EQ(r.Code, 2) << c.Args << "\n" << r.Err;
@@ -662,8 +714,8 @@ TEST(Cli, BadCommandLinesAreUsageErrors)
 TEST(ProgressCli, JsonLinesForEveryStageAndEveryBuilding)
 {
   const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_progress_all";
-  const Result r = Urbanlens(
-    "panorama " + Data("berlin_open_data_sample_data.citygml") + " --all -o '" + dir + "' --max-size 64 --json --progress json");
+  const Result r = Urbanlens("panorama " + Data("berlin_open_data_sample_data.citygml") +
+    " --all -o '" + dir + "' --max-size 64 --json --progress json");
   ASSERT_EQ(r.Code, 0) << r.Err;
   const Json::Value report = Parse(r.Out);
   ASSERT_EQ(report.size(), 61u);
@@ -694,7 +746,8 @@ TEST(ProgressCli, JsonLinesForEveryStageAndEveryBuilding)
   {
     const std::vector<double>& f = fractions[stage];
     // Steps between the ends: a stage that reports only 0 and 1 is no progress.
-    EXPECT_GE(std::count_if(f.begin(), f.end(), [](double x) { return x > 0 && x < 1; }), 3) << stage;
+    EXPECT_GE(std::count_if(f.begin(), f.end(), [](double x) { return x > 0 && x < 1; }), 3)
+      << stage;
     EXPECT_TRUE(std::is_sorted(f.begin(), f.end())) << stage;
     ASSERT_FALSE(f.empty()) << stage;
     EXPECT_EQ(f.back(), 1.0) << stage;
@@ -707,7 +760,8 @@ TEST(ProgressCli, JsonLinesForEveryStageAndEveryBuilding)
 TEST(ProgressCli, SolarReportsItsFacades)
 {
   const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_progress_solar";
-  const Result r = Urbanlens("solar " + Data("CityGML_v2.gml") + " --step 240 -o '" + dir + "' --progress json");
+  const Result r =
+    Urbanlens("solar " + Data("CityGML_v2.gml") + " --step 240 -o '" + dir + "' --progress json");
   ASSERT_EQ(r.Code, 0) << r.Err;
   std::vector<double> solar;
   std::istringstream lines(r.Err);
@@ -715,13 +769,16 @@ TEST(ProgressCli, SolarReportsItsFacades)
   while (std::getline(lines, line))
     if (line.rfind("{", 0) == 0 && Parse(line)["stage"].asString() == "solar")
       solar.push_back(Parse(line)["fraction"].asDouble());
-  EXPECT_GE(std::count_if(solar.begin(), solar.end(), [](double x) { return x > 0 && x < 1; }), 3) << r.Err;
+  EXPECT_GE(std::count_if(solar.begin(), solar.end(), [](double x) { return x > 0 && x < 1; }), 3)
+    << r.Err;
   ASSERT_FALSE(solar.empty()) << r.Err;
   EXPECT_TRUE(std::is_sorted(solar.begin(), solar.end()));
   EXPECT_EQ(solar.back(), 1.0);
-  const Result bad = Urbanlens("solar " + Data("CityGML_v2.gml") + " -o '" + dir + "' --progress loud");
+  const Result bad =
+    Urbanlens("solar " + Data("CityGML_v2.gml") + " -o '" + dir + "' --progress loud");
   EXPECT_EQ(bad.Code, 2);
-  EXPECT_NE(bad.Err.find("--progress is auto, bar, json or none, not 'loud'"), std::string::npos) << bad.Err;
+  EXPECT_NE(bad.Err.find("--progress is auto, bar, json or none, not 'loud'"), std::string::npos)
+    << bad.Err;
 }
 
 // The bar (count and ETA) is drawn only when stderr is a terminal: a pseudo
@@ -729,7 +786,8 @@ TEST(ProgressCli, SolarReportsItsFacades)
 TEST(ProgressCli, BarOnlyOnATerminal)
 {
   const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_progress_bar";
-  const std::string args = "panorama " + Data("lod2_buildings_v3.gml") + " --all -o '" + dir + "' --max-size 64";
+  const std::string args =
+    "panorama " + Data("lod2_buildings_v3.gml") + " --all -o '" + dir + "' --max-size 64";
   const Result piped = Urbanlens(args);
   ASSERT_EQ(piped.Code, 0) << piped.Err;
   EXPECT_EQ(piped.Err.find('\r'), std::string::npos) << piped.Err;
@@ -740,7 +798,8 @@ TEST(ProgressCli, BarOnlyOnATerminal)
   std::string quoted; // inner as one single-quoted shell word
   for (char c : inner)
     quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  const int status = std::system(("script -qec '" + quoted + "' '" + typescript + "' >/dev/null 2>&1").c_str());
+  const int status =
+    std::system(("script -qec '" + quoted + "' '" + typescript + "' >/dev/null 2>&1").c_str());
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
   std::ifstream in(typescript);
   std::stringstream text;

@@ -79,8 +79,8 @@ long long Differences(vtkAbstractArray* x, vtkAbstractArray* y, vtkIdType xOffse
 // Every point, cell and field array of `expected` is in `piece` with the same
 // type, components and values; `piece` holds expected's cells from
 // `firstCell` on (the reader writes a building's cells and points together).
-void ExpectArrays(vtkPolyData* expected, vtkPolyData* piece, vtkIdType firstCell, vtkIdType firstPoint,
-  const std::string& where)
+void ExpectArrays(vtkPolyData* expected, vtkPolyData* piece, vtkIdType firstCell,
+  vtkIdType firstPoint, const std::string& where)
 {
   struct Set
   {
@@ -89,9 +89,10 @@ void ExpectArrays(vtkPolyData* expected, vtkPolyData* piece, vtkIdType firstCell
     vtkIdType Offset;
     const char* Kind;
   };
-  for (const Set& set : { Set{ expected->GetPointData(), piece->GetPointData(), firstPoint, "point" },
-         Set{ expected->GetCellData(), piece->GetCellData(), firstCell, "cell" },
-         Set{ expected->GetFieldData(), piece->GetFieldData(), 0, "field" } })
+  for (const Set& set :
+    { Set{ expected->GetPointData(), piece->GetPointData(), firstPoint, "point" },
+      Set{ expected->GetCellData(), piece->GetCellData(), firstCell, "cell" },
+      Set{ expected->GetFieldData(), piece->GetFieldData(), 0, "field" } })
   {
     // The Berlin file has no texture coordinates: no point array to compare.
     if (std::string(set.Kind) != "point")
@@ -102,7 +103,8 @@ void ExpectArrays(vtkPolyData* expected, vtkPolyData* piece, vtkIdType firstCell
       vtkAbstractArray* y = set.Got->GetAbstractArray(x->GetName());
       ASSERT_NE(y, nullptr) << where << ": no " << set.Kind << " array " << x->GetName();
       EXPECT_EQ(x->GetDataType(), y->GetDataType()) << where << ": " << x->GetName();
-      EXPECT_EQ(x->GetNumberOfComponents(), y->GetNumberOfComponents()) << where << ": " << x->GetName();
+      EXPECT_EQ(x->GetNumberOfComponents(), y->GetNumberOfComponents())
+        << where << ": " << x->GetName();
       if (std::string(set.Kind) == "field")
         EXPECT_EQ(x->GetNumberOfTuples(), y->GetNumberOfTuples()) << where << ": " << x->GetName();
       EXPECT_EQ(Differences(x, y, set.Offset), 0) << where << ": " << x->GetName();
@@ -150,7 +152,8 @@ TEST(ExportCli, PolyDataKeepsEveryArray)
 
 // One block or partition per building, named by its gml:id, holding exactly
 // that building's cells with every array.
-void ExpectOnePiecePerBuilding(vtkPolyData* model, unsigned int pieces, const std::function<vtkPolyData*(unsigned int)>& piece,
+void ExpectOnePiecePerBuilding(vtkPolyData* model, unsigned int pieces,
+  const std::function<vtkPolyData*(unsigned int)>& piece,
   const std::function<std::string(unsigned int)>& name, const std::string& where)
 {
   auto* ids = vtkStringArray::SafeDownCast(model->GetFieldData()->GetAbstractArray("BuildingIds"));
@@ -188,7 +191,8 @@ TEST(ExportCli, MultiBlockHasOneNamedBlockPerBuilding)
   ASSERT_NE(blocks, nullptr);
   vtkSmartPointer<vtkPolyData> model = ReadModel(Berlin);
   ExpectOnePiecePerBuilding(
-    model, blocks->GetNumberOfBlocks(), [&](unsigned int b) { return vtkPolyData::SafeDownCast(blocks->GetBlock(b)); },
+    model, blocks->GetNumberOfBlocks(),
+    [&](unsigned int b) { return vtkPolyData::SafeDownCast(blocks->GetBlock(b)); },
     [&](unsigned int b) {
       const char* n = blocks->GetMetaData(b)->Get(vtkCompositeDataSet::NAME());
       return std::string(n ? n : "");
@@ -211,7 +215,9 @@ TEST(ExportCli, PartitionedCollectionHasOneNamedPartitionPerBuilding)
     model, collection->GetNumberOfPartitionedDataSets(),
     [&](unsigned int b) { return vtkPolyData::SafeDownCast(collection->GetPartition(b, 0)); },
     [&](unsigned int b) {
-      const char* n = collection->HasMetaData(b) ? collection->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()) : nullptr;
+      const char* n = collection->HasMetaData(b)
+        ? collection->GetMetaData(b)->Get(vtkCompositeDataSet::NAME())
+        : nullptr;
       return std::string(n ? n : "");
     },
     out);
@@ -219,7 +225,8 @@ TEST(ExportCli, PartitionedCollectionHasOneNamedPartitionPerBuilding)
 
 TEST(ExportCli, UnknownFormatsAreOneLineErrorsAndWriteNothing)
 {
-  for (const std::string& command : { std::string("export ") + Data(Berlin), std::string("panorama ") + Data("CityGML_v2.gml") })
+  for (const std::string& command :
+    { std::string("export ") + Data(Berlin), std::string("panorama ") + Data("CityGML_v2.gml") })
   {
     const std::string out = Temp("model.obj");
     std::remove(out.c_str());
@@ -270,7 +277,8 @@ TEST(PanoramaCli, VtiHoldsTheImageWithEveryGBufferArray)
     if (camera->GetTuple1(i) >= 0)
     {
       ++covered;
-      finite += std::isfinite(position->GetComponent(i, 0)) && std::isfinite(position->GetComponent(i, 2));
+      finite +=
+        std::isfinite(position->GetComponent(i, 0)) && std::isfinite(position->GetComponent(i, 2));
     }
   EXPECT_GT(covered, n / 4);
   EXPECT_EQ(finite, covered);

@@ -9,16 +9,16 @@
 #include "vtkBookmarkStore.h"
 #include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
-#include "vtkPolyData.h"
-#include "vtkSmartPointer.h"
-#include "vtkStringArray.h"
 #include "vtkDataArray.h"
 #include "vtkFacadeRasters.h"
 #include "vtkImageData.h"
-#include "vtkNew.h"
 #include "vtkJPEGReader.h"
+#include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkUrbanLensImageReader.h"
 
 #include <gtest/gtest.h>
@@ -54,7 +54,8 @@ struct Result
 std::string Folder()
 {
   const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/hostile_" + t->test_suite_name() + "_" + t->name();
+  const std::string dir =
+    std::string(URBANLENS_TEMP_DIR) + "/hostile_" + t->test_suite_name() + "_" + t->name();
   std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str());
   return dir;
 }
@@ -72,8 +73,8 @@ Result Urbanlens(const std::string& dir, const std::string& args)
 {
   static int counter = 0;
   const std::string base = dir + "/run" + std::to_string(++counter);
-  const std::string cmd =
-    "timeout 120 '" + std::string(URBANLENS_EXECUTABLE) + "' " + args + " >'" + base + ".out' 2>'" + base + ".err'";
+  const std::string cmd = "timeout 120 '" + std::string(URBANLENS_EXECUTABLE) + "' " + args +
+    " >'" + base + ".out' 2>'" + base + ".err'";
   const auto start = std::chrono::steady_clock::now();
   const int status = std::system(cmd.c_str());
   Result r;
@@ -125,7 +126,8 @@ bool Exists(const std::string& path)
 
 // The refusal every bad input gets: exit 3, one error line naming `file`
 // and containing `reason`, no output p.png and no temporary file in `dir`.
-void ExpectRefused(const Result& r, const std::string& dir, const std::string& file, const std::string& reason)
+void ExpectRefused(
+  const Result& r, const std::string& dir, const std::string& file, const std::string& reason)
 {
   EXPECT_EQ(r.Code, 3) << r.Err;
   const std::vector<std::string> lines = Lines(r.Err);
@@ -168,11 +170,14 @@ TEST(HostileRaster, ThreeDImageIsRefusedNotWrittenPastItsBuffer)
   const std::string dir = Folder(), gml = Box(dir), mha = dir + "/volume.mha";
   hostile::Write(mha, hostile::MetaImage3D(4, 4, 3));
   ExpectRefused(
-    Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(mha) + " -o " + Q(dir + "/p.png")),
+    Urbanlens(
+      dir, "panorama " + Q(gml) + " --panorama-raster " + Q(mha) + " -o " + Q(dir + "/p.png")),
     dir, mha, "vtkMetaImageReader images are not read");
-  hostile::Write(dir + "/index.json", "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": \"volume.mha\"}]}");
-  ExpectRefused(Urbanlens(dir, "panorama " + Q(gml) + " --thematic " + Q(dir + "/index.json") + " -o " +
-                  Q(dir + "/p.png")),
+  hostile::Write(
+    dir + "/index.json", "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": \"volume.mha\"}]}");
+  ExpectRefused(
+    Urbanlens(dir,
+      "panorama " + Q(gml) + " --thematic " + Q(dir + "/index.json") + " -o " + Q(dir + "/p.png")),
     dir, "volume.mha", "vtkMetaImageReader images are not read");
 }
 
@@ -181,8 +186,9 @@ TEST(HostileRaster, ThreePageTIFFIsRefusedAsAVolume)
   const std::string dir = Folder(), gml = Box(dir), tif = dir + "/volume.tif";
   hostile::Write(tif, hostile::TIFF(4, 4, 3));
   ExpectRefused(
-    Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(tif) + " -o " + Q(dir + "/p.png")), dir, tif,
-    "is a 3-D image (4 x 4 x 3); a texture or raster is 2-D");
+    Urbanlens(
+      dir, "panorama " + Q(gml) + " --panorama-raster " + Q(tif) + " -o " + Q(dir + "/p.png")),
+    dir, tif, "is a 3-D image (4 x 4 x 3); a texture or raster is 2-D");
   // One page of the same generator is a raster like any other.
   hostile::Write(dir + "/page.tif", hostile::TIFF(4, 4, 1));
   vtkFacadeRasters::Raster raster;
@@ -197,8 +203,9 @@ TEST(HostileRaster, PNGBombIsRefusedFromItsHeader)
   // 25000 x 25000 claimed, 8 x 8 present: refused before a byte is decoded.
   hostile::Write(bomb, hostile::PNG(8, 8, 1, 25000, 25000));
   ExpectRefused(
-    Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(bomb) + " -o " + Q(dir + "/p.png")), dir,
-    bomb, "25000 x 25000 pixels exceed the limit");
+    Urbanlens(
+      dir, "panorama " + Q(gml) + " --panorama-raster " + Q(bomb) + " -o " + Q(dir + "/p.png")),
+    dir, bomb, "25000 x 25000 pixels exceed the limit");
   EXPECT_LT(ChildPeakMiB(), 1024.0);
 }
 
@@ -207,23 +214,27 @@ TEST(HostileRaster, SpecialFilesAreRefusedByTypeWithoutBlocking)
   const std::string dir = Folder(), gml = Box(dir), fifo = dir + "/fifo.png";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   ExpectRefused(
-    Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(fifo) + " -o " + Q(dir + "/p.png")), dir,
-    fifo, "is a FIFO");
+    Urbanlens(
+      dir, "panorama " + Q(gml) + " --panorama-raster " + Q(fifo) + " -o " + Q(dir + "/p.png")),
+    dir, fifo, "is a FIFO");
   const std::string fifoExr = dir + "/fifo.exr";
   ASSERT_EQ(::mkfifo(fifoExr.c_str(), 0600), 0);
   ExpectRefused(
-    Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(fifoExr) + " -o " + Q(dir + "/p.png")),
+    Urbanlens(
+      dir, "panorama " + Q(gml) + " --panorama-raster " + Q(fifoExr) + " -o " + Q(dir + "/p.png")),
     dir, fifoExr, "is a FIFO");
   const std::string sub = dir + "/folder.png";
   ASSERT_EQ(::mkdir(sub.c_str(), 0700), 0);
   ExpectRefused(
-    Urbanlens(dir, "panorama " + Q(gml) + " --panorama-raster " + Q(sub) + " -o " + Q(dir + "/p.png")), dir,
-    sub, "is a directory");
+    Urbanlens(
+      dir, "panorama " + Q(gml) + " --panorama-raster " + Q(sub) + " -o " + Q(dir + "/p.png")),
+    dir, sub, "is a directory");
   const std::string fifoIndex = dir + "/index.json";
   ASSERT_EQ(::mkfifo(fifoIndex.c_str(), 0600), 0);
   ExpectRefused(
-    Urbanlens(dir, "panorama " + Q(gml) + " --thematic " + Q(fifoIndex) + " -o " + Q(dir + "/p.png")), dir,
-    fifoIndex, "FIFO");
+    Urbanlens(
+      dir, "panorama " + Q(gml) + " --thematic " + Q(fifoIndex) + " -o " + Q(dir + "/p.png")),
+    dir, fifoIndex, "FIFO");
 }
 
 struct IndexCase
@@ -234,8 +245,7 @@ struct IndexCase
 };
 
 class HostileIndex : public ::testing::TestWithParam<IndexCase>
-{
-};
+{};
 
 // Each of these aborted on an uncaught jsoncpp exception, or read a file
 // outside the index's folder.
@@ -244,7 +254,8 @@ TEST_P(HostileIndex, TypeWrongOrEscapingIndexIsOneLineError)
   const std::string dir = Folder(), gml = Box(dir);
   hostile::Write(dir + "/grey.png", hostile::PNG(4, 4, 1));
   hostile::Write(dir + "/../outside_" + GetParam().Name + ".png", hostile::PNG(4, 4, 1));
-  ::symlink(("../outside_" + std::string(GetParam().Name) + ".png").c_str(), (dir + "/link.png").c_str());
+  ::symlink(
+    ("../outside_" + std::string(GetParam().Name) + ".png").c_str(), (dir + "/link.png").c_str());
   const std::string index = dir + "/index.json";
   std::string json = GetParam().Json;
   if (json == "DEEP")
@@ -254,21 +265,26 @@ TEST_P(HostileIndex, TypeWrongOrEscapingIndexIsOneLineError)
     json.replace(at, 7, "../outside_" + std::string(GetParam().Name) + ".png");
   hostile::Write(index, json);
   ExpectRefused(
-    Urbanlens(dir, "panorama " + Q(gml) + " --thematic " + Q(index) + " -o " + Q(dir + "/p.png")), dir, index,
-    GetParam().Reason);
+    Urbanlens(dir, "panorama " + Q(gml) + " --thematic " + Q(index) + " -o " + Q(dir + "/p.png")),
+    dir, index, GetParam().Reason);
 }
 
 INSTANTIATE_TEST_SUITE_P(Generated, HostileIndex,
   ::testing::Values(IndexCase{ "NumberEntry", "{\"rasters\": [1]}", "is not a JSON object" },
     IndexCase{ "NotAnObject", "[1, 2]", "not a raster index" },
     IndexCase{ "RastersObject", "{\"rasters\": {\"file\": \"grey.png\"}}", "not a raster index" },
-    IndexCase{ "FacadeWord", "{\"rasters\": [{\"building\": \"Box\", \"facade\": \"zero\", \"file\": \"grey.png\"}]}",
+    IndexCase{ "FacadeWord",
+      "{\"rasters\": [{\"building\": \"Box\", \"facade\": \"zero\", \"file\": \"grey.png\"}]}",
       "\"facade\" must be a whole number" },
-    IndexCase{ "FacadeNegative", "{\"rasters\": [{\"building\": \"Box\", \"facade\": -1, \"file\": \"grey.png\"}]}",
+    IndexCase{ "FacadeNegative",
+      "{\"rasters\": [{\"building\": \"Box\", \"facade\": -1, \"file\": \"grey.png\"}]}",
       "\"facade\" must be a whole number" },
-    IndexCase{ "FileObject", "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": {}}]}", "has no \"file\" string" },
-    IndexCase{ "SurfaceNumber", "{\"rasters\": [{\"surface\": 7, \"file\": \"grey.png\"}]}", "must be strings" },
-    IndexCase{ "ChannelList", "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": \"grey.png\", \"channel\": []}]}",
+    IndexCase{ "FileObject", "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": {}}]}",
+      "has no \"file\" string" },
+    IndexCase{ "SurfaceNumber", "{\"rasters\": [{\"surface\": 7, \"file\": \"grey.png\"}]}",
+      "must be strings" },
+    IndexCase{ "ChannelList",
+      "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": \"grey.png\", \"channel\": []}]}",
       "must be strings" },
     IndexCase{ "NoTarget", "{\"rasters\": [{\"file\": \"grey.png\"}]}", "names neither" },
     IndexCase{ "DeepNesting", "DEEP", "not a raster index" },
@@ -417,7 +433,8 @@ TEST(HostileImage, FormatsWithUnsafeVTKReadersAreRefused)
   const auto start = std::chrono::steady_clock::now();
   EXPECT_FALSE(vtkUrbanLensImageReader::ReadImage(file, img, error));
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0);
-  EXPECT_EQ(error, file + ": vtkPNMReader images are not read (UrbanLens reads PNG, JPEG, TIFF and BMP)");
+  EXPECT_EQ(
+    error, file + ": vtkPNMReader images are not read (UrbanLens reads PNG, JPEG, TIFF and BMP)");
 }
 
 // ---------------------------------------------------------------- footprints
@@ -425,7 +442,8 @@ TEST(HostileImage, FormatsWithUnsafeVTKReadersAreRefused)
 TEST(HostileGeometry, NonFiniteCoordinatesNeverReachCGAL)
 {
   using urbanlens::PolygonWithHoles2;
-  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN(),
+               inf = std::numeric_limits<double>::infinity();
   PolygonWithHoles2 good;
   good.Outer = { { 0, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 } };
   PolygonWithHoles2 bad;
@@ -439,11 +457,14 @@ TEST(HostileGeometry, NonFiniteCoordinatesNeverReachCGAL)
   ASSERT_TRUE(urbanlens::UnionPolygons({ good, bad, huge, holed }, 1e-3, 0.0, 0.1, out));
   EXPECT_NEAR(out.Area, 100.0, 1e-9); // the 10 x 10 square, counted once; the bad hole ignored
   ASSERT_EQ(out.Warnings.size(), 2u);
-  EXPECT_NE(out.Warnings[0].find("ground polygon 1 has a non-finite"), std::string::npos) << out.Warnings[0];
-  EXPECT_NE(out.Warnings[1].find("ground polygon 2 has a non-finite"), std::string::npos) << out.Warnings[1];
+  EXPECT_NE(out.Warnings[0].find("ground polygon 1 has a non-finite"), std::string::npos)
+    << out.Warnings[0];
+  EXPECT_NE(out.Warnings[1].find("ground polygon 2 has a non-finite"), std::string::npos)
+    << out.Warnings[1];
   EXPECT_FALSE(urbanlens::UnionPolygons({ bad }, 1e-3, 0.05, 0.1, out));
   EXPECT_FALSE(urbanlens::UnionPolygons({ good }, nan, 0.0, 0.1, out));
-  const urbanlens::Ring2 hull = urbanlens::ConvexHull({ { 0, 0 }, { 1, 0 }, { nan, 5 }, { 0, 1 }, { inf, inf } });
+  const urbanlens::Ring2 hull =
+    urbanlens::ConvexHull({ { 0, 0 }, { 1, 0 }, { nan, 5 }, { 0, 1 }, { inf, inf } });
   EXPECT_EQ(hull.size(), 3u);
 }
 
@@ -454,7 +475,8 @@ TEST(HostileXML, OverlongGmlIdIsRefusedWithTheLimitsName)
   const std::string dir = Folder();
   const std::string gml = dir + "/longid.gml";
   hostile::Write(gml, hostile::Boxes({ std::string(5000, 'x') }));
-  ExpectRefused(Urbanlens(dir, "info " + Q(gml)), dir, gml, "gml:id of 5000 bytes (more than MaximumIdLength 4096)");
+  ExpectRefused(Urbanlens(dir, "info " + Q(gml)), dir, gml,
+    "gml:id of 5000 bytes (more than MaximumIdLength 4096)");
   // Ids up to the limit are ordinary.
   hostile::Write(gml, hostile::Boxes({ std::string(4000, 'x') }));
   EXPECT_EQ(Urbanlens(dir, "info " + Q(gml)).Code, 0);
@@ -470,7 +492,8 @@ TEST(HostileXML, HugeTagIsRefusedBeforeExpatRescansIt)
   const std::string at = "<bldg:Building ";
   text.insert(text.find(at) + at.size(), "name=\"" + std::string(3 << 20, 'y') + "\" ");
   hostile::Write(gml, text);
-  ExpectRefused(Urbanlens(dir, "info " + Q(gml)), dir, gml, "longer than 1048576 bytes (MaximumTagLength)");
+  ExpectRefused(
+    Urbanlens(dir, "info " + Q(gml)), dir, gml, "longer than 1048576 bytes (MaximumTagLength)");
 }
 
 // ---------------------------------------------------------------- broken rings
@@ -502,9 +525,10 @@ TEST(HostileGeometry, UnclosedAndSelfIntersectingRingsAreCountedAndWarned)
   };
   const std::string closed1 = hostile::Ring("b0_w1_r", { a1, e1, lift(e1), lift(a1) });
   std::string open1 = closed1;
-  open1.erase(open1.rfind(' '), open1.find("</gml:posList>") - open1.rfind(' ')); // drop z of the closing point
-  open1.erase(open1.rfind(' '));                                                     // and its y
-  open1.erase(open1.rfind(' '));                                                     // and its x
+  open1.erase(open1.rfind(' '),
+    open1.find("</gml:posList>") - open1.rfind(' ')); // drop z of the closing point
+  open1.erase(open1.rfind(' '));                      // and its y
+  open1.erase(open1.rfind(' '));                      // and its x
   open1 += "</gml:posList></gml:LinearRing>";
   replace(closed1, open1);
   replace(hostile::Ring("b0_w2_r", { a2, e2, lift(e2), lift(a2) }),
@@ -532,7 +556,8 @@ std::set<std::string> BuildingsRead(const std::string& gml, double radius)
   reader->SetNeighbourhoodRadius(radius);
   reader->Update();
   std::set<std::string> ids;
-  auto* id = vtkStringArray::SafeDownCast(reader->GetOutput()->GetCellData()->GetAbstractArray("BuildingId"));
+  auto* id = vtkStringArray::SafeDownCast(
+    reader->GetOutput()->GetCellData()->GetAbstractArray("BuildingId"));
   for (vtkIdType c = 0; id && c < id->GetNumberOfValues(); ++c)
     ids.insert(id->GetValue(c));
   return ids;
@@ -576,9 +601,11 @@ TEST(BigFile, PanoramaOfOneBuildingShowsTheNeighboursReadingAllShows)
   const std::size_t end = text.find("</bldg:WallSurface>", wall);
   text.replace(end + 7, 11, "RoofSurface");
   hostile::Write(gml, text);
-  const Result one = Urbanlens(dir, "panorama " + Q(gml) + " --building B0 --near 25 -o " + Q(dir + "/one.png"));
+  const Result one =
+    Urbanlens(dir, "panorama " + Q(gml) + " --building B0 --near 25 -o " + Q(dir + "/one.png"));
   ASSERT_EQ(one.Code, 0) << one.Err;
-  const Result all = Urbanlens(dir, "panorama " + Q(gml) + " --all --near 25 -o " + Q(dir + "/all"));
+  const Result all =
+    Urbanlens(dir, "panorama " + Q(gml) + " --all --near 25 -o " + Q(dir + "/all"));
   ASSERT_EQ(all.Code, 0) << all.Err;
   vtkSmartPointer<vtkImageData> a = ReadPNG(dir + "/one.png"), b = ReadPNG(dir + "/all/B0.png");
   int da[3], db[3];
@@ -602,8 +629,7 @@ TEST(BigFile, PanoramaOfOneBuildingShowsTheNeighboursReadingAllShows)
 // ---------------------------------------------------------------- bookmarks
 
 class HostileBookmarks : public ::testing::TestWithParam<IndexCase>
-{
-};
+{};
 
 TEST_P(HostileBookmarks, TypeWrongFileIsRefusedWithItsReason)
 {
@@ -621,12 +647,14 @@ TEST_P(HostileBookmarks, TypeWrongFileIsRefusedWithItsReason)
   store->Set(kept);
   EXPECT_FALSE(store->Load(file));
   EXPECT_EQ(store->GetErrorMessage().rfind(file + ": ", 0), 0u) << store->GetErrorMessage();
-  EXPECT_NE(store->GetErrorMessage().find(GetParam().Reason), std::string::npos) << store->GetErrorMessage();
+  EXPECT_NE(store->GetErrorMessage().find(GetParam().Reason), std::string::npos)
+    << store->GetErrorMessage();
   ASSERT_EQ(store->GetBookmarks().size(), 1u); // a refused file changes nothing
 }
 
-#define BM(rest) "{\"bookmarks\": [{\"name\": \"a\", \"position\": [0,0,1], \"focal_point\": [0,0,0], " \
-                 "\"view_up\": [0,0,1], \"overview_center\": [0,0]" rest "}]}"
+#define BM(rest)                                                                                   \
+  "{\"bookmarks\": [{\"name\": \"a\", \"position\": [0,0,1], \"focal_point\": [0,0,0], "           \
+  "\"view_up\": [0,0,1], \"overview_center\": [0,0]" rest "}]}"
 
 INSTANTIATE_TEST_SUITE_P(Generated, HostileBookmarks,
   ::testing::Values(IndexCase{ "NumberEntry", "{\"bookmarks\": [1]}", "bookmark 1 is incomplete" },
@@ -634,12 +662,14 @@ INSTANTIATE_TEST_SUITE_P(Generated, HostileBookmarks,
     IndexCase{ "NameNumber", "{\"bookmarks\": [{\"name\": 5}]}", "bookmark 1 is incomplete" },
     IndexCase{ "AngleWord", BM(", \"view_angle\": \"wide\""), "view angle outside" },
     IndexCase{ "ZoomNegative", BM(", \"overview_zoom\": -2"), "zoom <= 0" },
-    IndexCase{ "PositionWords", "{\"bookmarks\": [{\"name\": \"a\", \"position\": [\"x\",0,1]}]}", "incomplete" },
+    IndexCase{ "PositionWords", "{\"bookmarks\": [{\"name\": \"a\", \"position\": [\"x\",0,1]}]}",
+      "incomplete" },
     IndexCase{ "DeepNesting", "DEEP", "not a bookmark file" },
     IndexCase{ "Fifo", "FIFO", "not a regular file" },
     // Found by FuzzBookmarks: loaded, but changed by Save().
-    IndexCase{ "NameNotUtf8", "{\"bookmarks\": [{\"name\": \"s\xff\xffrt\", \"position\": [0,0,1], "
-                              "\"focal_point\": [0,0,0], \"view_up\": [0,0,1], \"overview_center\": [0,0]}]}",
+    IndexCase{ "NameNotUtf8",
+      "{\"bookmarks\": [{\"name\": \"s\xff\xffrt\", \"position\": [0,0,1], "
+      "\"focal_point\": [0,0,0], \"view_up\": [0,0,1], \"overview_center\": [0,0]}]}",
       "has a name that is not UTF-8" }),
   [](const ::testing::TestParamInfo<IndexCase>& info) { return std::string(info.param.Name); });
 
@@ -657,13 +687,13 @@ TEST(HostileBookmarks, ValidFileStillLoads)
 
 // ---------------------------------------------------------------- batches
 
-
 TEST(HostileBatch, CollidingIdsGetUniqueNamesAndAWarning)
 {
   const std::string dir = Folder(), gml = dir + "/twins.gml";
   // "A/B" and "A_B" sanitise alike; "Same" repeats.
   hostile::Write(gml, hostile::Boxes({ "Same", "Same", "A/B", "A_B" }));
-  Result r = Urbanlens(dir, "panorama " + Q(gml) + " --all --json --max-size 128 -o " + Q(dir + "/out"));
+  Result r =
+    Urbanlens(dir, "panorama " + Q(gml) + " --all --json --max-size 128 -o " + Q(dir + "/out"));
   ASSERT_EQ(r.Code, 0) << r.Err;
   const Json::Value v = ParseJson(r.Out);
   ASSERT_TRUE(v.isArray());
@@ -678,7 +708,8 @@ TEST(HostileBatch, CollidingIdsGetUniqueNamesAndAWarning)
   EXPECT_EQ(Entries(dir + "/out").size(), 4u);
   EXPECT_TRUE(Exists(dir + "/out/Same_2.png"));
   EXPECT_TRUE(Exists(dir + "/out/A_B_2.png"));
-  EXPECT_NE(r.Err.find("building 'Same' has the output name of an earlier building; written as 'Same_2'"),
+  EXPECT_NE(
+    r.Err.find("building 'Same' has the output name of an earlier building; written as 'Same_2'"),
     std::string::npos)
     << r.Err;
   // Streamed: "[", one building a line, "]".
@@ -696,8 +727,8 @@ TEST(HostileBatch, FailingGBufferLeavesThePreviousSetAndNoTemporary)
 {
   const std::string dir = Folder(), gml = Box(dir);
   hostile::Write(dir + "/p.png", "OLD");
-  Result r = Urbanlens(dir, "panorama " + Q(gml) + " -o " + Q(dir + "/p.png") + " --gbuffer " +
-      Q(dir + "/missing/p.exr"));
+  Result r = Urbanlens(dir,
+    "panorama " + Q(gml) + " -o " + Q(dir + "/p.png") + " --gbuffer " + Q(dir + "/missing/p.exr"));
   EXPECT_EQ(r.Code, 4) << r.Err;
   EXPECT_EQ(Slurp(dir + "/p.png"), "OLD");
   for (const std::string& e : Entries(dir))
@@ -708,7 +739,8 @@ TEST(HostileBatch, FailingGBufferLeavesThePreviousSetAndNoTemporary)
   EXPECT_EQ(r.Code, 4) << r.Err;
   ASSERT_EQ(Lines(r.Err).size(), 1u) << r.Err;
   // The OS's reason, not VTK's guess, about the file asked for.
-  EXPECT_NE(r.Err.find(dir + "/file/p.png: cannot write: Not a directory"), std::string::npos) << r.Err;
+  EXPECT_NE(r.Err.find(dir + "/file/p.png: cannot write: Not a directory"), std::string::npos)
+    << r.Err;
 }
 
 TEST(HostileBatch, KilledBatchKeepsItsReportAndRemovesTemporaries)
@@ -724,21 +756,23 @@ TEST(HostileBatch, KilledBatchKeepsItsReportAndRemovesTemporaries)
   {
     std::freopen(report.c_str(), "w", stdout);
     std::freopen((dir + "/err.txt").c_str(), "w", stderr);
-    ::execl(URBANLENS_EXECUTABLE, "urbanlens", "panorama", gml.c_str(), "--all", "--json", "--max-size", "256",
-      "-o", out.c_str(), static_cast<char*>(nullptr));
+    ::execl(URBANLENS_EXECUTABLE, "urbanlens", "panorama", gml.c_str(), "--all", "--json",
+      "--max-size", "256", "-o", out.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   // Once two buildings are reported, plant a temporary under the child's name
   // (as if a write were under way) and kill the batch.
   const auto start = std::chrono::steady_clock::now();
-  while (Lines(Slurp(report)).size() < 3 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+  while (Lines(Slurp(report)).size() < 3 &&
+    std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
     ::usleep(20000);
   const std::string planted = out + "/B39.png.part" + std::to_string(child) + ".png";
   hostile::Write(planted, "half");
   ::kill(child, SIGTERM);
   int status = 0;
   ::waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the batch ended before it was killed: " << Slurp(dir + "/err.txt");
+  ASSERT_TRUE(WIFSIGNALED(status))
+    << "the batch ended before it was killed: " << Slurp(dir + "/err.txt");
   EXPECT_EQ(WTERMSIG(status), SIGTERM);
   EXPECT_FALSE(Exists(planted));
   // Every finished building is a complete line of the report.
@@ -781,11 +815,15 @@ TEST(HostileRaster, SpecialFilesAsTheModelAreRefusedByType)
 {
   const std::string dir = Folder(), fifo = dir + "/model.gml";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  ExpectRefused(Urbanlens(dir, "panorama " + Q(fifo) + " -o " + Q(dir + "/p.png")), dir, fifo, "is a FIFO");
-  ExpectRefused(Urbanlens(dir, "solar " + Q(fifo) + " -o " + Q(dir + "/s")), dir, fifo, "is a FIFO");
-  ExpectRefused(Urbanlens(dir, "panorama " + Q(dir) + " -o " + Q(dir + "/p.png")), dir, dir, "is a directory");
+  ExpectRefused(
+    Urbanlens(dir, "panorama " + Q(fifo) + " -o " + Q(dir + "/p.png")), dir, fifo, "is a FIFO");
+  ExpectRefused(
+    Urbanlens(dir, "solar " + Q(fifo) + " -o " + Q(dir + "/s")), dir, fifo, "is a FIFO");
+  ExpectRefused(
+    Urbanlens(dir, "panorama " + Q(dir) + " -o " + Q(dir + "/p.png")), dir, dir, "is a directory");
   ExpectRefused(Urbanlens(dir, "info " + Q(fifo)), dir, fifo, "is a FIFO");
-  ExpectRefused(Urbanlens(dir, "city " + Q(fifo) + " --focus X -o " + Q(dir + "/c.png")), dir, fifo, "is a FIFO");
+  ExpectRefused(Urbanlens(dir, "city " + Q(fifo) + " --focus X -o " + Q(dir + "/c.png")), dir, fifo,
+    "is a FIFO");
 }
 
 TEST(HostileBatch, FailedWriteMidBatchStillPrintsOneValidDocument)
@@ -808,13 +846,17 @@ TEST(HostileBatch, FailedWriteMidBatchStillPrintsOneValidDocument)
 TEST(HostileBatch, JsonStaysUtf8WhateverBytesTheCommandLineHolds)
 {
   const std::string dir = Folder(), gml = Box(dir);
-  const std::string out = dir + "/out\xff\xc3(\xed\xa0\x80.png"; // stray byte, cut sequence, surrogate
+  const std::string out =
+    dir + "/out\xff\xc3(\xed\xa0\x80.png"; // stray byte, cut sequence, surrogate
   Result r = Urbanlens(dir, "panorama " + Q(gml) + " --json --max-size 128 -o " + Q(out));
   ASSERT_EQ(r.Code, 0) << r.Err;
   EXPECT_TRUE(Exists(out));
   hostile::Write(dir + "/report.json", r.Out);
   // iconv, not a copy of our check, decides what is UTF-8.
-  EXPECT_EQ(std::system(("iconv -f UTF-8 -t UTF-8 '" + dir + "/report.json' >/dev/null 2>&1").c_str()), 0) << r.Out;
+  EXPECT_EQ(
+    std::system(("iconv -f UTF-8 -t UTF-8 '" + dir + "/report.json' >/dev/null 2>&1").c_str()), 0)
+    << r.Out;
   const Json::Value v = ParseJson(r.Out);
-  EXPECT_NE(v["outputs"]["png"].asString().find("/out\xef\xbf\xbd\xef\xbf\xbd("), std::string::npos) << r.Out;
+  EXPECT_NE(v["outputs"]["png"].asString().find("/out\xef\xbf\xbd\xef\xbf\xbd("), std::string::npos)
+    << r.Out;
 }

@@ -27,18 +27,23 @@ std::string Slurp(const std::string& path)
 // Runs the batch under mpirun with `ranks` processes (root may run it here).
 Result OnRanks(int ranks, const std::string& args)
 {
-  const std::string env = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1";
+  const std::string env =
+    "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1";
   // Urbanlens() puts the executable first: mpirun takes it as its program.
-  return Urbanlens(args, env + " '" + URBANLENS_MPIEXEC + "' -n " + std::to_string(ranks) + " --oversubscribe");
+  return Urbanlens(
+    args, env + " '" + URBANLENS_MPIEXEC + "' -n " + std::to_string(ranks) + " --oversubscribe");
 }
 
 TEST(MpiBatch, EveryBuildingOnceOnTwoRanks)
 {
-  const std::string one = std::string(URBANLENS_TEMP_DIR) + "/mpi_one", two = std::string(URBANLENS_TEMP_DIR) + "/mpi_two";
+  const std::string one = std::string(URBANLENS_TEMP_DIR) + "/mpi_one",
+                    two = std::string(URBANLENS_TEMP_DIR) + "/mpi_two";
   const std::string model = Data("berlin_open_data_sample_data.citygml");
-  const Result single = Urbanlens("panorama " + model + " --all -o '" + one + "' --max-size 128 --json");
+  const Result single =
+    Urbanlens("panorama " + model + " --all -o '" + one + "' --max-size 128 --json");
   ASSERT_EQ(single.Code, 0) << single.Err;
-  const Result r = OnRanks(2, "panorama " + model + " --all -o '" + two + "' --max-size 128 --json");
+  const Result r =
+    OnRanks(2, "panorama " + model + " --all -o '" + two + "' --max-size 128 --json");
   ASSERT_EQ(r.Code, 0) << r.Err;
   const Json::Value report = Parse(r.Out), reference = Parse(single.Out);
   ASSERT_EQ(report.size(), 61u) << r.Out.substr(0, 500);
@@ -92,10 +97,13 @@ TEST(MpiBatch, SolarOnTwoRanksIsTheOneProcessSet)
   EXPECT_EQ(report["facades"].asInt(), reference["facades"].asInt());
   // Both ranks worked: round robin, shares one façade apart at most.
   ASSERT_EQ(report["facades_per_rank"].size(), 2u) << r.Out;
-  EXPECT_LE(std::abs(report["facades_per_rank"][0].asInt() - report["facades_per_rank"][1].asInt()), 1);
-  EXPECT_EQ(report["facades_per_rank"][0].asInt() + report["facades_per_rank"][1].asInt(), report["facades"].asInt());
+  EXPECT_LE(
+    std::abs(report["facades_per_rank"][0].asInt() - report["facades_per_rank"][1].asInt()), 1);
+  EXPECT_EQ(report["facades_per_rank"][0].asInt() + report["facades_per_rank"][1].asInt(),
+    report["facades"].asInt());
   EXPECT_EQ(report["maximum_kwh_m2"].asDouble(), reference["maximum_kwh_m2"].asDouble());
-  const Json::Value index = Parse(Slurp(two + "/index.json")), index1 = Parse(Slurp(one + "/index.json"));
+  const Json::Value index = Parse(Slurp(two + "/index.json")),
+                    index1 = Parse(Slurp(one + "/index.json"));
   EXPECT_EQ(index["normalisation_kwh_m2"].asDouble(), index1["normalisation_kwh_m2"].asDouble());
   ASSERT_EQ(index["rasters"].size(), index1["rasters"].size());
   ASSERT_GT(index["rasters"].size(), 50u);
@@ -103,7 +111,9 @@ TEST(MpiBatch, SolarOnTwoRanksIsTheOneProcessSet)
   {
     const std::string file = index["rasters"][k]["file"].asString();
     EXPECT_EQ(file, index1["rasters"][k]["file"].asString()) << k;
-    EXPECT_EQ(index["rasters"][k]["mean_kwh_m2"].asDouble(), index1["rasters"][k]["mean_kwh_m2"].asDouble()) << file;
+    EXPECT_EQ(
+      index["rasters"][k]["mean_kwh_m2"].asDouble(), index1["rasters"][k]["mean_kwh_m2"].asDouble())
+      << file;
     const std::string raster = Slurp(two + "/" + file);
     EXPECT_FALSE(raster.empty()) << file;
     EXPECT_TRUE(raster == Slurp(one + "/" + file)) << file << " differs";

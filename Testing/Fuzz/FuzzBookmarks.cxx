@@ -24,8 +24,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     const vtkBookmarkStore::Bookmark& a = store->GetBookmarks()[i];
     const vtkBookmarkStore::Bookmark& b = again->GetBookmarks()[i];
-    if (a.Name != b.Name || a.Position != b.Position || a.FocalPoint != b.FocalPoint || a.ViewUp != b.ViewUp ||
-      a.ViewAngle != b.ViewAngle || a.OverviewZoom != b.OverviewZoom || a.OverviewCenter != b.OverviewCenter)
+    if (a.Name != b.Name || a.Position != b.Position || a.FocalPoint != b.FocalPoint ||
+      a.ViewUp != b.ViewUp || a.ViewAngle != b.ViewAngle || a.OverviewZoom != b.OverviewZoom ||
+      a.OverviewCenter != b.OverviewCenter)
       std::abort();
   }
   return 0;

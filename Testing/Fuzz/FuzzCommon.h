@@ -20,7 +20,8 @@ inline const std::string& Folder()
 {
   static const std::string folder = [] {
     const char* tmp = std::getenv("TMPDIR");
-    std::string dir = std::string(tmp && *tmp ? tmp : "/tmp") + "/urbanlens-fuzz-" + std::to_string(::getpid());
+    std::string dir =
+      std::string(tmp && *tmp ? tmp : "/tmp") + "/urbanlens-fuzz-" + std::to_string(::getpid());
     std::system(("mkdir -p '" + dir + "'").c_str());
     vtkObject::GlobalWarningDisplayOff();
     return dir;

@@ -43,10 +43,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 {
   if (size == 0)
     return 0;
-  static const char* const extensions[] = { ".json", ".png", ".exr", ".jpg", ".tif", ".mha", ".pnm", ".bmp" };
+  static const char* const extensions[] = { ".json", ".png", ".exr", ".jpg", ".tif", ".mha", ".pnm",
+    ".bmp" };
   const int mode = data[0] % 8;
   vtkTable* facades = Facades();
-  const std::string file = fuzz::WriteInput(std::string("input") + extensions[mode], data + 1, size - 1);
+  const std::string file =
+    fuzz::WriteInput(std::string("input") + extensions[mode], data + 1, size - 1);
   if (mode == 0)
   {
     vtkNew<vtkFacadeRasters> rasters;

@@ -19,8 +19,9 @@ int main(int argc, char* argv[])
     hostile::Write(dir + "/rasters/" + name, std::string(1, mode) + bytes);
   };
   raster("index_surface", 0, "{\"rasters\": [{\"surface\": \"b0_w0\", \"file\": \"grey.png\"}]}");
-  raster("index_facade", 0, "{\"rasters\": [{\"building\": \"Box\", \"facade\": 2, \"file\": \"grey.png\", "
-                            "\"channel\": \"Y\"}]}");
+  raster("index_facade", 0,
+    "{\"rasters\": [{\"building\": \"Box\", \"facade\": 2, \"file\": \"grey.png\", "
+    "\"channel\": \"Y\"}]}");
   raster("png_grey", 1, hostile::PNG(5, 4, 1));
   raster("png_rgb", 1, hostile::PNG(3, 3, 3));
   raster("png_cut", 1, hostile::PNG(16, 16, 1).substr(0, 60));
@@ -28,9 +29,12 @@ int main(int argc, char* argv[])
   raster("mha_2d", 5, hostile::MetaImage3D(3, 2, 1));
   raster("pnm", 6, std::string("P5\n3 2\n255\n") + std::string("\x01\x02\x03\x04\x05\x06", 6));
   hostile::Write(dir + "/bookmarks/two",
-    "{\"bookmarks\": [{\"name\": \"start\", \"position\": [1,2,3], \"focal_point\": [0,0,0], \"view_up\": [0,0,1], "
-    "\"view_angle\": 30, \"overview_zoom\": 1.5, \"overview_center\": [10, 20]}, {\"name\": \"b\", \"position\": "
-    "[1e300,-2,0.5], \"focal_point\": [0,1,0], \"view_up\": [0,1,0], \"overview_center\": [0, 0]}]}");
+    "{\"bookmarks\": [{\"name\": \"start\", \"position\": [1,2,3], \"focal_point\": [0,0,0], "
+    "\"view_up\": [0,0,1], "
+    "\"view_angle\": 30, \"overview_zoom\": 1.5, \"overview_center\": [10, 20]}, {\"name\": \"b\", "
+    "\"position\": "
+    "[1e300,-2,0.5], \"focal_point\": [0,1,0], \"view_up\": [0,1,0], \"overview_center\": [0, "
+    "0]}]}");
   hostile::Write(dir + "/bookmarks/empty", "{\"bookmarks\": []}");
   hostile::Write(dir + "/citygml/boxes.gml", hostile::Boxes({ "A", "B" }, "t.png"));
   return 0;

@@ -29,8 +29,8 @@ inline Result Urbanlens(const std::string& args, const std::string& env = "")
 {
   static int counter = 0;
   // ctest runs every case as its own process, two at a time: keep names apart.
-  const std::string base = std::string(URBANLENS_TEMP_DIR) + "/cli" + std::to_string(::getpid()) + "_" +
-    std::to_string(++counter);
+  const std::string base = std::string(URBANLENS_TEMP_DIR) + "/cli" + std::to_string(::getpid()) +
+    "_" + std::to_string(++counter);
   const std::string cmd =
     env + " '" + URBANLENS_EXECUTABLE + "' " + args + " >'" + base + ".out' 2>'" + base + ".err'";
   const int status = std::system(cmd.c_str());

@@ -26,8 +26,8 @@ int main(int argc, char* argv[])
   unsigned char wall[3], roof[3];
   vtkUrbanLensPalette::GetSurfaceColor(vtkCityGMLBuildingReader::WallSurface, wall);
   vtkUrbanLensPalette::GetSurfaceColor(vtkCityGMLBuildingReader::RoofSurface, roof);
-  std::cout << "UrbanLens " << URBANLENS_VERSION << ": " << cells << " polygons, origin " << origin[0] << " "
-            << origin[1] << " " << origin[2] << "\n";
+  std::cout << "UrbanLens " << URBANLENS_VERSION << ": " << cells << " polygons, origin "
+            << origin[0] << " " << origin[1] << " " << origin[2] << "\n";
   if (cells <= 0 || !(std::fabs(origin[0]) + std::fabs(origin[1]) > 0))
     return 1;
   return (wall[0] != roof[0] || wall[1] != roof[1] || wall[2] != roof[2]) ? 0 : 1;

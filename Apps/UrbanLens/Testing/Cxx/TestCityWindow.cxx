@@ -61,7 +61,8 @@ TEST(CityWindow, ClicksSetAndToggleTheFocus)
   EXPECT_TRUE(Window->IsAnimating());
   WaitForFlight();
   vtkNew<vtkCamera> expected;
-  ASSERT_TRUE(Window->GetView()->FocusCamera(hits[0].second, Window->GetRenderer()->GetActiveCamera(), expected));
+  ASSERT_TRUE(Window->GetView()->FocusCamera(
+    hits[0].second, Window->GetRenderer()->GetActiveCamera(), expected));
   double f[3], e[3];
   Window->GetRenderer()->GetActiveCamera()->GetFocalPoint(f);
   expected->GetFocalPoint(e);
@@ -96,7 +97,8 @@ TEST(CityWindow, AFocusChangeChangesThePicture)
     vtkNew<vtkUnsignedCharArray> px;
     vtkRenderWindow* w = Window->GetWidget()->renderWindow();
     w->GetPixelData(0, 0, w->GetSize()[0] - 1, w->GetSize()[1] - 1, 0, px);
-    return std::vector<unsigned char>(px->GetPointer(0), px->GetPointer(0) + px->GetNumberOfValues());
+    return std::vector<unsigned char>(
+      px->GetPointer(0), px->GetPointer(0) + px->GetNumberOfValues());
   };
   const auto before = grab();
   const int uploads = Window->GetView()->GetPass()->GetTableUploads();

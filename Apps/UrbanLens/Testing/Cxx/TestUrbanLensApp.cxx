@@ -7,58 +7,51 @@
 
 #include "CityWindow.h"
 #include "ErrorReporter.h"
-#include "IdentifyPanel.h"
 #include "HostileCorpus.h"
+#include "IdentifyPanel.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkBookmarkStore.h"
 #include "vtkCamera.h"
-#include "vtkCellPicker.h"
-#include "vtkMatrix4x4.h"
 #include "vtkCell.h"
 #include "vtkCellData.h"
+#include "vtkCellPicker.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
-#include "vtkFacadeExtractor.h"
-#include "vtkScalarsToColors.h"
-#include "vtkSolarExposure.h"
-#include "vtkPolyData.h"
-#include "vtkStringArray.h"
 #include "vtkDataArray.h"
+#include "vtkFacadeExtractor.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPanoramaNavigation.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
 #include "vtkPanoramaViewport.h"
-#include "vtkUnsignedCharArray.h"
-#include <cstring>
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkScalarsToColors.h"
+#include "vtkSolarExposure.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUrbanLensCRS.h"
+#include <cstring>
 
-#include <QCheckBox>
-#include <QProgressDialog>
-#include <QPushButton>
-#include <set>
-#include <chrono>
-#include "vtkFacadeRasters.h"
-#include "vtkThematicColorMap.h"
-#include "vtkScalarBarActor.h"
-#include "vtkTexture.h"
 #include "vtkActor.h"
-#include "vtkOpenGLRenderWindow.h"
+#include "vtkFacadeRasters.h"
 #include "vtkLookupTable.h"
-#include "vtkTextActor.h"
-#include <QListWidget>
-#include <QTreeWidget>
-#include <QTreeWidgetItemIterator>
 #include "vtkMapper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkScalarBarActor.h"
+#include "vtkTextActor.h"
+#include "vtkTexture.h"
+#include "vtkThematicColorMap.h"
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -72,27 +65,34 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QMouseEvent>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QStatusBar>
+#include <QSurfaceFormat>
+#include <QTest>
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
 #include <QUrl>
-#include <QSurfaceFormat>
-#include <QTest>
+#include <chrono>
+#include <set>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <map>
-#include <iostream>
 #include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <map>
 #include <memory>
 #include <sys/stat.h>
 
@@ -201,7 +201,8 @@ protected:
   void TearDown() override { Window->SetSnapPixels(8); } // the default, for the tests after
   double Rig(const char* col, vtkIdType row, int comp = 0)
   {
-    return vtkDataArray::SafeDownCast(Window->GetNavigation()->GetRig()->GetColumnByName(col))->GetComponent(row, comp);
+    return vtkDataArray::SafeDownCast(Window->GetNavigation()->GetRig()->GetColumnByName(col))
+      ->GetComponent(row, comp);
   }
 };
 
@@ -253,7 +254,8 @@ TEST_F(App, HoverCamKeepsTheDistanceAcrossACorner)
     // The distance of the façade window's height (the same window for every façade).
     double f[3];
     camera->GetFocalPoint(f);
-    EXPECT_NEAR(vtkPanoramaNavigation::Distance3D(pos, f), Window->GetNavigation()->HoverCamDistance(cams.front()), 1e-6);
+    EXPECT_NEAR(vtkPanoramaNavigation::Distance3D(pos, f),
+      Window->GetNavigation()->HoverCamDistance(cams.front()), 1e-6);
   }
   ASSERT_GT(cams.size(), 10u);
   EXPECT_NE(cams.front(), cams.back()) << "the sweep crosses the corner";
@@ -301,10 +303,15 @@ TEST_F(App, HoverCamFramesTheFacadeAsTheSettingSays)
 // moves are not; Alt+Left goes back, the toolbar's Forward comes back.
 TEST_F(App, HistoryStepsThroughCompletedViewsOnly)
 {
-  auto pose = []() { return vtkPanoramaNavigation::FromCamera(Window->GetDetailRenderer()->GetActiveCamera()); };
-  auto expectAt = [](const vtkPanoramaNavigation::Pose& a, const vtkPanoramaNavigation::Pose& b, const char* what) {
-    EXPECT_LT(vtkPanoramaNavigation::Distance3D(a.Position.data(), b.Position.data()), 1e-6) << what;
-    EXPECT_LT(vtkPanoramaNavigation::Distance3D(a.FocalPoint.data(), b.FocalPoint.data()), 1e-6) << what;
+  auto pose = []() {
+    return vtkPanoramaNavigation::FromCamera(Window->GetDetailRenderer()->GetActiveCamera());
+  };
+  auto expectAt = [](const vtkPanoramaNavigation::Pose& a, const vtkPanoramaNavigation::Pose& b,
+                    const char* what) {
+    EXPECT_LT(vtkPanoramaNavigation::Distance3D(a.Position.data(), b.Position.data()), 1e-6)
+      << what;
+    EXPECT_LT(vtkPanoramaNavigation::Distance3D(a.FocalPoint.data(), b.FocalPoint.data()), 1e-6)
+      << what;
   };
   EXPECT_EQ(Window->GetHistory()->GetNumberOfEntries(), 1) << "the opening view";
   EXPECT_FALSE(Window->GetBackAction()->isEnabled());
@@ -388,7 +395,8 @@ TEST_F(App, DistanceMeasurementMatchesTheGBufferPoints)
   ASSERT_FALSE(Window->GetDistances().empty());
   double pa[2], pb[2], A[3], B[3], n[3];
   ASSERT_TRUE(PixelAt(a, pa[0], pa[1]) && PixelAt(b, pb[0], pb[1]));
-  ASSERT_TRUE(Window->GetNavigation()->Pick(pa[0], pa[1], A, n) && Window->GetNavigation()->Pick(pb[0], pb[1], B, n));
+  ASSERT_TRUE(Window->GetNavigation()->Pick(pa[0], pa[1], A, n) &&
+    Window->GetNavigation()->Pick(pb[0], pb[1], B, n));
   EXPECT_NEAR(Window->GetDistances().back(), vtkPanoramaNavigation::Distance3D(A, B), 1e-9);
 }
 
@@ -406,7 +414,8 @@ TEST_F(App, MeasurementsAreDrawnInBothViews)
   ASSERT_EQ(Window->GetDistances().size(), 1u);
   // The overview draws the segment over the panorama: pixels on its line turn red.
   QImage img = Window->GetOverviewWidget()->grabFramebuffer();
-  const QPoint mid = Window->OverviewPointOf(0.5 * (Rig("ViewportX0", 1) + Rig("ViewportX0", 3)) + 5, h * 0.5);
+  const QPoint mid =
+    Window->OverviewPointOf(0.5 * (Rig("ViewportX0", 1) + Rig("ViewportX0", 3)) + 5, h * 0.5);
   int red = 0;
   for (int dy = -2; dy <= 2; ++dy)
   {
@@ -418,8 +427,9 @@ TEST_F(App, MeasurementsAreDrawnInBothViews)
 
 TEST(AppDistrict, PickingABuildingInTheDetailViewSelectsIt)
 {
-  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
-    "BLDG_0003000f001c079c"));
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "BLDG_0003000f001c079c"));
   Window->SetMode(MainWindow::Navigate);
   vtkRenderer* ren = Window->GetDetailRenderer();
   // Look straight down at the district so that neighbours are visible.
@@ -441,7 +451,8 @@ TEST(AppDistrict, PickingABuildingInTheDetailViewSelectsIt)
       const QPoint q(dw->width() * gx / 8, dw->height() * gy / 8);
       Send(dw, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
       Send(dw, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
-      changed = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt() != before;
+      changed =
+        Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt() != before;
     }
   EXPECT_TRUE(changed) << "a click on another building selects it (and rebuilds its panorama)";
 }
@@ -452,8 +463,9 @@ TEST(AppDistrict, PickingABuildingInTheDetailViewSelectsIt)
 // see-through, and come back when the user orbits or changes mode.
 TEST(AppDistrict, NavigateSeesThroughTheNeighboursInFront)
 {
-  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
-    "BLDG_0003000f001c079c"));
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "BLDG_0003000f001c079c"));
   Window->SetMode(MainWindow::Navigate);
   vtkTable* rig = Window->GetNavigation()->GetRig();
   const int selected = rig->GetValueByName(0, "BuildingIndex").ToInt();
@@ -465,7 +477,8 @@ TEST(AppDistrict, NavigateSeesThroughTheNeighboursInFront)
   int clicks = 0, seeThrough = 0;
   for (vtkIdType c = 0; c < cameras; c += std::max<vtkIdType>(1, cameras / 12))
   {
-    const double x0 = rig->GetValueByName(c, "ViewportX0").ToDouble(), x1 = rig->GetValueByName(c, "ViewportX1").ToDouble();
+    const double x0 = rig->GetValueByName(c, "ViewportX0").ToDouble(),
+                 x1 = rig->GetValueByName(c, "ViewportX1").ToDouble();
     if (x1 - x0 < 6)
       continue;
     const double y = Window->GetPanoramaPass()->GetHeight() * 0.15;
@@ -493,7 +506,9 @@ TEST(AppDistrict, NavigateSeesThroughTheNeighboursInFront)
   // Orbiting by hand leaves the façade view: the neighbours come back.
   for (vtkIdType c = 0; c < cameras && Window->GetSeeThroughNeighbours().empty(); ++c)
   {
-    const double x = 0.5 * (rig->GetValueByName(c, "ViewportX0").ToDouble() + rig->GetValueByName(c, "ViewportX1").ToDouble());
+    const double x = 0.5 *
+      (rig->GetValueByName(c, "ViewportX0").ToDouble() +
+        rig->GetValueByName(c, "ViewportX1").ToDouble());
     const QPoint q = Window->OverviewPointOf(x, Window->GetPanoramaPass()->GetHeight() * 0.15);
     Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
     Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
@@ -516,8 +531,9 @@ TEST(AppDistrict, NavigateSeesThroughTheNeighboursInFront)
 // view's middle shows the façade, and a change of mode brings them back.
 TEST(AppDistrict, HoverCamLeavesTheNeighboursInFrontOut)
 {
-  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
-    "BLDG_0003000f001c079c"));
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "BLDG_0003000f001c079c"));
   Window->SetMode(MainWindow::HoverCam);
   vtkTable* rig = Window->GetNavigation()->GetRig();
   const int selected = rig->GetValueByName(0, "BuildingIndex").ToInt();
@@ -527,7 +543,9 @@ TEST(AppDistrict, HoverCamLeavesTheNeighboursInFrontOut)
   int blocked = 0;
   for (vtkIdType c = 0; c < rig->GetNumberOfRows() && blocked < 3; ++c)
   {
-    const double x = 0.5 * (rig->GetValueByName(c, "ViewportX0").ToDouble() + rig->GetValueByName(c, "ViewportX1").ToDouble());
+    const double x = 0.5 *
+      (rig->GetValueByName(c, "ViewportX0").ToDouble() +
+        rig->GetValueByName(c, "ViewportX1").ToDouble());
     const QPoint q = Window->OverviewPointOf(x, Window->GetPanoramaPass()->GetHeight() * 0.15);
     double px, py, p[3], n[3];
     if (!PixelAt(q, px, py) || !Window->GetNavigation()->Pick(px, py, p, n))
@@ -540,8 +558,12 @@ TEST(AppDistrict, HoverCamLeavesTheNeighboursInFrontOut)
     const int* size = Window->GetDetailWidget()->renderWindow()->GetSize();
     ASSERT_TRUE(picker->Pick(size[0] / 2.0, size[1] / 2.0, 0, Window->GetDetailRenderer()));
     ASSERT_TRUE(picker->GetDataSet());
-    EXPECT_EQ(static_cast<int>(picker->GetDataSet()->GetCellData()->GetArray("BuildingIndex")->GetTuple1(picker->GetCellId())),
-      selected) << "camera " << c;
+    EXPECT_EQ(static_cast<int>(picker->GetDataSet()
+                                 ->GetCellData()
+                                 ->GetArray("BuildingIndex")
+                                 ->GetTuple1(picker->GetCellId())),
+      selected)
+      << "camera " << c;
   }
   ASSERT_GT(blocked, 0) << "some hovered façades lie behind neighbours";
   Window->SetMode(MainWindow::Navigate);
@@ -551,14 +573,15 @@ TEST(AppDistrict, HoverCamLeavesTheNeighboursInFrontOut)
 // One action each way between the panorama of a building and the city mode.
 TEST(AppDistrict, CityViewOfThisFileAndBack)
 {
-  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
-    "BLDG_0003000f001c079c"));
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "BLDG_0003000f001c079c"));
   CityWindow* city = Window->ShowCityView();
   ASSERT_TRUE(city);
   EXPECT_EQ(city->Foci(), std::vector<std::string>{ "BLDG_0003000f001c079c" });
   // The city's "panorama of the selected building" opens that building here.
-  emit city->PanoramaRequested(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
-    "BLDG_0003000e002837ee");
+  emit city->PanoramaRequested(
+    QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml", "BLDG_0003000e002837ee");
   const int shown = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
   vtkTable* buildings = Window->GetBuildingTable();
   EXPECT_EQ(buildings->GetValueByName(shown, "BuildingId").ToString(), "BLDG_0003000e002837ee");
@@ -570,8 +593,9 @@ TEST(AppDistrict, CityViewOfThisFileAndBack)
 // direct colours are black).
 TEST(AppDistrict, NeighboursArePaleGreyNotBlack)
 {
-  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
-    "BLDG_0003000f001c079c"));
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "BLDG_0003000f001c079c"));
   vtkRenderer* ren = Window->GetDetailRenderer();
   vtkCamera* cam = ren->GetActiveCamera();
   double b[6];
@@ -599,7 +623,8 @@ TEST(AppDistrict, NeighboursArePaleGreyNotBlack)
 // overview, the photographs in the detail view; a screenshot regression.
 TEST(AppThematic, SolarOverviewAndPhotoDetailScreenshot)
 {
-  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml"));
+  ASSERT_TRUE(Window->OpenFile(
+    QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml"));
   ASSERT_TRUE(Window->ComputeSolar(1.0));
   Window->SetColorMap("inferno");
   Window->SetColoring(MainWindow::ThematicColors, MainWindow::PhotoColors);
@@ -627,7 +652,8 @@ TEST(AppThematic, SolarOverviewAndPhotoDetailScreenshot)
     const double* range = Window->GetOverviewLegend()->GetLookupTable()->GetRange();
     EXPECT_EQ(range[0], 0.0);
     EXPECT_NEAR(range[1], solar->GetMaximum(), 1e-9 * solar->GetMaximum());
-    EXPECT_NE(std::string(Window->GetOverviewLegend()->GetTitle()).find("kWh/m"), std::string::npos);
+    EXPECT_NE(
+      std::string(Window->GetOverviewLegend()->GetTitle()).find("kWh/m"), std::string::npos);
     EXPECT_STREQ(Window->GetOverviewLegend()->GetLabelFormat(), "%.0f");
   }
   Window->statusBar()->showMessage("solar exposure computed");
@@ -672,7 +698,6 @@ TEST_F(App, MainWindowScreenshot)
 }
 }
 
-
 namespace
 {
 // ---- Thematic range, value readout and solar cancel, on gradient rasters
@@ -683,7 +708,9 @@ constexpr int GradientNX = 3, GradientNY = 4;
 
 double NowMilliseconds()
 {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return std::chrono::duration<double, std::milli>(
+    std::chrono::steady_clock::now().time_since_epoch())
+    .count();
 }
 
 // The error boxes shown now (closed).
@@ -727,7 +754,8 @@ QString WriteGradientRasters()
         raster.Values.push_back(static_cast<float>(GradientValue(r, i, j)));
     const QString name = QString("f%1.exr").arg(r);
     std::string error;
-    EXPECT_TRUE(vtkFacadeRasters::WriteRaster((dir + "/" + name).toStdString(), raster, error)) << error;
+    EXPECT_TRUE(vtkFacadeRasters::WriteRaster((dir + "/" + name).toStdString(), raster, error))
+      << error;
     QJsonObject e;
     e["building"] = QString::fromStdString(ft->GetValueByName(r, "BuildingId").ToString());
     e["facade"] = ft->GetValueByName(r, "FacadeIndex").ToInt();
@@ -759,7 +787,8 @@ struct Sample
 // is not on that wall or lies within 10 % of a cell of its border.
 bool GradientAt(vtkTable* facades, vtkIdType row, const double p[3], double& value)
 {
-  auto col = [facades](const char* n) { return vtkDataArray::SafeDownCast(facades->GetColumnByName(n)); };
+  auto col = [facades](
+               const char* n) { return vtkDataArray::SafeDownCast(facades->GetColumnByName(n)); };
   double centre[3], right[3], normal[3];
   col("Centre")->GetTuple(row, centre);
   col("Right")->GetTuple(row, right);
@@ -776,8 +805,9 @@ bool GradientAt(vtkTable* facades, vtkIdType row, const double p[3], double& val
   const double along = std::hypot(p[0] - left[0], p[1] - left[1]) / w * GradientNX;
   const double up = (p[2] - bottom) / height * GradientNY;
   // Clear of the cells' borders.
-  if (along - std::floor(along) < 0.1 || along - std::floor(along) > 0.9 || up - std::floor(up) < 0.1 ||
-    up - std::floor(up) > 0.9 || along >= GradientNX || up >= GradientNY || up < 0)
+  if (along - std::floor(along) < 0.1 || along - std::floor(along) > 0.9 ||
+    up - std::floor(up) < 0.1 || up - std::floor(up) > 0.9 || along >= GradientNX ||
+    up >= GradientNY || up < 0)
     return false;
   value = GradientValue(row, static_cast<int>(along), static_cast<int>(up));
   return true;
@@ -790,7 +820,8 @@ std::vector<Sample> GradientSamples(vtkTable* facades)
   const int h = Window->GetPanoramaPass()->GetHeight();
   for (vtkIdType c = 0; c < rig->GetNumberOfRows(); ++c)
   {
-    const double x0 = rig->GetValueByName(c, "ViewportX0").ToDouble(), x1 = rig->GetValueByName(c, "ViewportX1").ToDouble();
+    const double x0 = rig->GetValueByName(c, "ViewportX0").ToDouble(),
+                 x1 = rig->GetValueByName(c, "ViewportX1").ToDouble();
     for (double fx : { 0.17, 0.5, 0.83 })
       for (double fy : { 0.12, 0.37, 0.62, 0.87 })
       {
@@ -799,7 +830,8 @@ std::vector<Sample> GradientSamples(vtkTable* facades)
         s.At = q;
         double n[3];
         int cam;
-        if (!PixelAt(q, s.Px, s.Py) || !Window->GetNavigation()->Pick(s.Px, s.Py, s.Point, n, &cam) || cam != c)
+        if (!PixelAt(q, s.Px, s.Py) ||
+          !Window->GetNavigation()->Pick(s.Px, s.Py, s.Point, n, &cam) || cam != c)
           continue;
         s.Row = static_cast<vtkIdType>(rig->GetValueByName(c, "FacadeRow").ToDouble());
         if (!GradientAt(facades, s.Row, s.Point, s.Value))
@@ -834,15 +866,17 @@ std::array<int, 3> OverviewColor(double px, double py)
   EXPECT_TRUE(Window->GetPanoramaPass()->ReadBack(
     vtkOpenGLRenderWindow::SafeDownCast(Window->GetOverviewWidget()->renderWindow()), image));
   vtkDataArray* color = image->GetPointData()->GetArray("Color");
-  const vtkIdType id = static_cast<vtkIdType>(std::floor(py)) * Window->GetPanoramaPass()->GetWidth() +
+  const vtkIdType id =
+    static_cast<vtkIdType>(std::floor(py)) * Window->GetPanoramaPass()->GetWidth() +
     static_cast<vtkIdType>(std::floor(px));
-  return { { static_cast<int>(color->GetComponent(id, 0)), static_cast<int>(color->GetComponent(id, 1)),
-    static_cast<int>(color->GetComponent(id, 2)) } };
+  return { { static_cast<int>(color->GetComponent(id, 0)),
+    static_cast<int>(color->GetComponent(id, 1)), static_cast<int>(color->GetComponent(id, 2)) } };
 }
 
 // The colour map's entry for value v in [lo, hi]: the nearest of its 256
 // entries (ties may round either way in the shader's float arithmetic).
-bool IsEntryOf(const std::array<int, 3>& c, const unsigned char* table, double v, double lo, double hi)
+bool IsEntryOf(
+  const std::array<int, 3>& c, const unsigned char* table, double v, double lo, double hi)
 {
   const double t = std::min(1.0, std::max(0.0, (v - lo) / (hi - lo))) * 255.0;
   for (int e : { static_cast<int>(std::floor(t)), static_cast<int>(std::ceil(t)) })
@@ -866,7 +900,8 @@ protected:
     this->Facades = FacadeTableOfTheOpenFile(this->Extractor, this->Reader);
     this->Samples = GradientSamples(this->Facades);
     ASSERT_GE(this->Samples.size(), 12u) << "façade pixels clear of the cells' borders";
-    std::sort(this->Samples.begin(), this->Samples.end(), [](const Sample& a, const Sample& b) { return a.Value < b.Value; });
+    std::sort(this->Samples.begin(), this->Samples.end(),
+      [](const Sample& a, const Sample& b) { return a.Value < b.Value; });
   }
   void TearDown() override
   {
@@ -918,7 +953,8 @@ TEST_F(AppGradient, UserRangeRecoloursBothViewsAndTheLegends)
   {
     const auto c = OverviewColor(s.Px, s.Py);
     EXPECT_TRUE(IsEntryOf(c, this->Table, s.Value, low.Value, high.Value))
-      << "value " << s.Value << " at (" << s.Px << ", " << s.Py << "): " << c[0] << " " << c[1] << " " << c[2];
+      << "value " << s.Value << " at (" << s.Px << ", " << s.Py << "): " << c[0] << " " << c[1]
+      << " " << c[2];
     ++checked;
   }
   EXPECT_EQ(checked, static_cast<int>(this->Samples.size()));
@@ -931,7 +967,8 @@ TEST_F(AppGradient, UserRangeRecoloursBothViewsAndTheLegends)
   int dims[3];
   atlas->GetDimensions(dims);
   std::vector<vtkIdType> rows;
-  const int building = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
+  const int building =
+    Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
   for (vtkIdType r = 0; r < this->Facades->GetNumberOfRows(); ++r)
     if (this->Facades->GetValueByName(r, "BuildingIndex").ToInt() == building)
       rows.push_back(r);
@@ -944,10 +981,12 @@ TEST_F(AppGradient, UserRangeRecoloursBothViewsAndTheLegends)
     for (int j = 0; j < tile; ++j)
       for (int i = 0; i < tile; ++i)
       {
-        const int x = static_cast<int>(k % grid) * tile + i, y = static_cast<int>(k / grid) * tile + j;
+        const int x = static_cast<int>(k % grid) * tile + i,
+                  y = static_cast<int>(k / grid) * tile + j;
         const vtkIdType id = static_cast<vtkIdType>(y) * dims[0] + x;
         const std::array<int, 3> c{ { static_cast<int>(rgba->GetComponent(id, 0)),
-          static_cast<int>(rgba->GetComponent(id, 1)), static_cast<int>(rgba->GetComponent(id, 2)) } };
+          static_cast<int>(rgba->GetComponent(id, 1)),
+          static_cast<int>(rgba->GetComponent(id, 2)) } };
         const double v = GradientValue(rows[k], i * GradientNX / tile, j * GradientNY / tile);
         wrong += !IsEntryOf(c, this->Table, v, low.Value, high.Value);
         ++pixels;
@@ -999,7 +1038,8 @@ TEST_F(AppGradient, ReadoutShowsTheValueUnderTheMouseInBothViews)
     double hit[3];
     picker->GetPickPosition(hit);
     double expected;
-    if (vtkMath::Distance2BetweenPoints(hit, s.Point) > 0.05 * 0.05 || !GradientAt(this->Facades, s.Row, hit, expected))
+    if (vtkMath::Distance2BetweenPoints(hit, s.Point) > 0.05 * 0.05 ||
+      !GradientAt(this->Facades, s.Row, hit, expected))
       continue; // hidden in the detail view, or the point seen there is near a border
     Send(dw, QEvent::MouseMove, q, Qt::NoButton, Qt::NoButton);
     EXPECT_EQ(ReadoutValue(), expected) << Window->GetReadout()->text().toStdString();
@@ -1044,12 +1084,13 @@ TEST_F(AppGradient, CancellingTheSolarComputationKeepsThePreviousState)
   poll.stop();
   ASSERT_GT(cancelledAt, 0) << "the dialog showed progress";
   EXPECT_TRUE(Window->GetSolarCancelled());
-  std::cout << "solar exposure cancelled " << cancelledAt - start << " ms after its start, returned "
-            << end - cancelledAt << " ms after the cancel\n";
+  std::cout << "solar exposure cancelled " << cancelledAt - start
+            << " ms after its start, returned " << end - cancelledAt << " ms after the cancel\n";
   EXPECT_LT(end - cancelledAt, 1000) << "the cancel takes effect within a raster row";
   EXPECT_TRUE(TakeAppErrorBoxes().isEmpty()) << "a cancel is no error";
   EXPECT_EQ(std::string(Window->GetOverviewLegend()->GetTitle()), title);
-  EXPECT_EQ(Window->GetOverviewLegend()->GetLookupTable()->GetRange()[1], this->Samples.back().Value);
+  EXPECT_EQ(
+    Window->GetOverviewLegend()->GetLookupTable()->GetRange()[1], this->Samples.back().Value);
   EXPECT_TRUE(Window->GetPanoramaPass()->GetThematic());
   Window->RenderAll();
   EXPECT_EQ(OverviewColor(s.Px, s.Py), before) << "the same colours";
@@ -1100,14 +1141,21 @@ std::vector<BadInput> BadInputs()
   const std::string boxes = hostile::Boxes({ "B0" });
   return {
     { "empty.gml", "", [](const std::string& f) { hostile::Write(f, ""); } },
-    { "truncated.gml", "", [boxes](const std::string& f) { hostile::Write(f, boxes.substr(0, boxes.size() / 2)); } },
+    { "truncated.gml", "",
+      [boxes](const std::string& f) { hostile::Write(f, boxes.substr(0, boxes.size() / 2)); } },
     { "nobuildings.gml", "",
       [](const std::string& f) {
-        hostile::Write(f, "<?xml version=\"1.0\"?><core:CityModel xmlns:core=\"http://www.opengis.net/citygml/2.0\"/>");
+        hostile::Write(f,
+          "<?xml version=\"1.0\"?><core:CityModel "
+          "xmlns:core=\"http://www.opengis.net/citygml/2.0\"/>");
       } },
     { "image.gml", "", [](const std::string& f) { hostile::Write(f, hostile::PNG(8, 8)); } },
-    { "wrong.json", "", [](const std::string& f) { hostile::Write(f, "{\"type\": \"CityJSON\", \"CityObjects\": 3}"); } },
-    { "directory.gml", "regular", [](const std::string& f) { QDir().mkpath(QString::fromStdString(f)); }, false },
+    { "wrong.json", "",
+      [](const std::string& f) {
+        hostile::Write(f, "{\"type\": \"CityJSON\", \"CityObjects\": 3}");
+      } },
+    { "directory.gml", "regular",
+      [](const std::string& f) { QDir().mkpath(QString::fromStdString(f)); }, false },
     { "fifo.gml", "regular", [](const std::string& f) { ::mkfifo(f.c_str(), 0600); } },
     { "missing.gml", "", [](const std::string&) {}, false },
   };
@@ -1125,7 +1173,8 @@ void ExpectPreviousFileUsable(const QString& previous, int buildings)
   EXPECT_GT(Window->GetNavigation()->GetRig()->GetNumberOfRows(), 0);
   const int h = Window->GetPanoramaPass()->GetHeight();
   double p[3], n[3];
-  EXPECT_TRUE(Window->GetNavigation()->Pick(0.5 * Window->GetPanoramaPass()->GetWidth(), 0.5 * h, p, n) ||
+  EXPECT_TRUE(
+    Window->GetNavigation()->Pick(0.5 * Window->GetPanoramaPass()->GetWidth(), 0.5 * h, p, n) ||
     Window->GetNavigation()->Pick(10, 0.5 * h, p, n))
     << "the panorama still picks";
 }
@@ -1203,13 +1252,13 @@ bool OpenBy(Route route, const QString& file)
 }
 
 class AppErrors : public ::testing::TestWithParam<Route>
-{
-};
+{};
 
 TEST_P(AppErrors, BadFileIsShownInABoxAndThePreviousFileStaysUsable)
 {
   const QString good = QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml";
-  const std::string dir = Temp("bad_route_" + QString::number(static_cast<int>(GetParam()))).toStdString();
+  const std::string dir =
+    Temp("bad_route_" + QString::number(static_cast<int>(GetParam()))).toStdString();
   QDir(QString::fromStdString(dir)).removeRecursively();
   QDir().mkpath(QString::fromStdString(dir));
   for (const BadInput& bad : BadInputs())
@@ -1235,13 +1284,15 @@ TEST_P(AppErrors, BadFileIsShownInABoxAndThePreviousFileStaysUsable)
     const QString file = QString::fromStdString(path);
     const int reports = Window->GetErrorReporter()->GetNumberOfReports();
     EXPECT_FALSE(OpenBy(GetParam(), file));
-    ASSERT_EQ(Window->GetErrorReporter()->GetNumberOfReports(), reports + 1) << "one error reported";
+    ASSERT_EQ(Window->GetErrorReporter()->GetNumberOfReports(), reports + 1)
+      << "one error reported";
     const QString message = Window->GetErrorReporter()->GetLastMessage();
     EXPECT_TRUE(message.contains(file)) << message.toStdString() << ": names the file";
     EXPECT_TRUE(message.contains(bad.Expect)) << message.toStdString();
     EXPECT_FALSE(message.contains('\n')) << "one line";
     EXPECT_EQ(TakeErrorBoxes(), QStringList{ message }) << "shown in a message box";
-    EXPECT_EQ(Window->statusBar()->currentMessage(), message) << "and in the status bar's message area";
+    EXPECT_EQ(Window->statusBar()->currentMessage(), message)
+      << "and in the status bar's message area";
     ExpectPreviousFileUsable(good, buildings);
   }
   // What crashed before: a panorama change and the solar exposure after a failed open.
@@ -1284,7 +1335,8 @@ TEST(AppErrorsFirst, UnknownBuildingIsAnErrorNotAnotherBuilding)
   const QString berlin = QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml";
   EXPECT_FALSE(Window->OpenFile(berlin, "BLDG_NO_SUCH_ID"));
   const QString message = Window->GetErrorReporter()->GetLastMessage();
-  EXPECT_TRUE(message.contains("BLDG_NO_SUCH_ID") && message.contains(berlin)) << message.toStdString();
+  EXPECT_TRUE(message.contains("BLDG_NO_SUCH_ID") && message.contains(berlin))
+    << message.toStdString();
   EXPECT_EQ(TakeErrorBoxes().size(), 1);
   EXPECT_EQ(Window->GetFileName(), good);
 }
@@ -1345,7 +1397,8 @@ TEST(AppBookmarks, ReloadedOnReopenAndMergedOnSave)
   ASSERT_TRUE(Window->SaveBookmarks(Window->BookmarkFile()));
 
   ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
-  EXPECT_EQ(Window->GetBookmarks()->Find("first session"), nullptr) << "another file, other bookmarks";
+  EXPECT_EQ(Window->GetBookmarks()->Find("first session"), nullptr)
+    << "another file, other bookmarks";
   ASSERT_TRUE(Window->OpenFile(model));
   const auto* again = Window->GetBookmarks()->Find("first session");
   ASSERT_NE(again, nullptr) << "reloaded on reopening the file";
@@ -1464,9 +1517,11 @@ TEST(AppReadout, OverviewNamesTheRoofOrWallUnderTheMouse)
   Surfaces oracle(file);
   QString text;
   std::string id;
-  ASSERT_TRUE(HoverOverviewOn(oracle, vtkCityGMLBuildingReader::RoofSurface, text, id)) << "a roof in the panorama";
+  ASSERT_TRUE(HoverOverviewOn(oracle, vtkCityGMLBuildingReader::RoofSurface, text, id))
+    << "a roof in the panorama";
   EXPECT_EQ(SurfaceNamed(text, "Roof"), id) << text.toStdString();
-  ASSERT_TRUE(HoverOverviewOn(oracle, vtkCityGMLBuildingReader::WallSurface, text, id)) << "a wall in the panorama";
+  ASSERT_TRUE(HoverOverviewOn(oracle, vtkCityGMLBuildingReader::WallSurface, text, id))
+    << "a wall in the panorama";
   EXPECT_EQ(SurfaceNamed(text, "Wall"), id) << text.toStdString();
 }
 
@@ -1477,7 +1532,8 @@ TEST(AppReadout, GeographicFileShowsLatLonAndLocalMetresApart)
   ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_TEST_DATA_DIR) + "/latlon_box.gml"));
   Window->SetMode(MainWindow::Navigate);
   QWidget* dw = Window->GetDetailWidget();
-  Send(dw, QEvent::MouseMove, QPoint(dw->width() / 2, dw->height() / 2), Qt::NoButton, Qt::NoButton);
+  Send(
+    dw, QEvent::MouseMove, QPoint(dw->width() / 2, dw->height() / 2), Qt::NoButton, Qt::NoButton);
   const QString text = Window->GetReadout()->text();
   const QStringList f = text.split(' ', Qt::SkipEmptyParts);
   ASSERT_GE(f.size(), 12) << text.toStdString();
@@ -1490,7 +1546,8 @@ TEST(AppReadout, GeographicFileShowsLatLonAndLocalMetresApart)
   EXPECT_LE(f[3].toDouble(), 139.7671105 + 1e-7);
   EXPECT_TRUE(text.contains("local E")) << text.toStdString();
   EXPECT_FALSE(text.contains("CRS")) << text.toStdString();
-  EXPECT_TRUE(text.contains(QRegularExpression("(Wall|Roof|Ground) [WRG]0"))) << "surface type and id: " << text.toStdString();
+  EXPECT_TRUE(text.contains(QRegularExpression("(Wall|Roof|Ground) [WRG]0")))
+    << "surface type and id: " << text.toStdString();
 }
 }
 
@@ -1518,7 +1575,8 @@ FileWall WidestRectangularWall(const QString& file)
   int count = 0;
   for (auto it = any.globalMatch(text); it.hasNext();)
   {
-    const QStringList v = it.next().captured(1).split(QRegularExpression("\\s+"), Qt::SkipEmptyParts);
+    const QStringList v =
+      it.next().captured(1).split(QRegularExpression("\\s+"), Qt::SkipEmptyParts);
     for (int i = 0; i + 2 < v.size(); i += 3, ++count)
     {
       cx += v[i].toDouble();
@@ -1647,7 +1705,8 @@ TEST(AppCamera, RotationIsATurntableWithoutRollNorUpsideDown)
   EXPECT_GT(lowestUp, 0.0) << "up stays up";
   double d1[3];
   camera->GetDirectionOfProjection(d1);
-  EXPECT_GT(std::acos(std::min(1.0, vtkMath::Dot(d0, d1))), vtkMath::RadiansFromDegrees(10.0)) << "the drags rotated";
+  EXPECT_GT(std::acos(std::min(1.0, vtkMath::Dot(d0, d1))), vtkMath::RadiansFromDegrees(10.0))
+    << "the drags rotated";
 }
 
 TEST(AppCamera, StandardViewsFrameTheWholeBuilding)
@@ -1686,7 +1745,8 @@ TEST(AppCamera, StandardViewsFrameTheWholeBuilding)
     EXPECT_LE(maxX, size[0]);
     EXPECT_GE(minY, 0);
     EXPECT_LE(maxY, size[1]);
-    EXPECT_GT(std::max((maxX - minX) / size[0], (maxY - minY) / size[1]), 0.4) << "fitted, not tiny";
+    EXPECT_GT(std::max((maxX - minX) / size[0], (maxY - minY) / size[1]), 0.4)
+      << "fitted, not tiny";
   }
   // Orthographic and back: what lies at the focal plane keeps its size.
   Window->ViewFrom(270, 20);
@@ -1711,7 +1771,8 @@ TEST(AppCamera, StandardViewsFrameTheWholeBuilding)
 
 namespace
 {
-void SendShift(QWidget* w, QEvent::Type type, QPoint p, Qt::MouseButton button, Qt::MouseButtons buttons)
+void SendShift(
+  QWidget* w, QEvent::Type type, QPoint p, Qt::MouseButton button, Qt::MouseButtons buttons)
 {
   QMouseEvent e(type, p, w->mapToGlobal(p), button, buttons, Qt::ShiftModifier);
   QApplication::sendEvent(w, &e);
@@ -1735,7 +1796,8 @@ TEST_F(App, AreaStartsAtThePressAndIsOutlinedWhileDragging)
   Window->SetMode(MainWindow::Measure);
   QWidget* ov = Window->GetOverviewWidget();
   const int h = Window->GetPanoramaPass()->GetHeight();
-  const double x0 = Rig("ViewportX0", 0) + 10, y0 = h * 0.25, x1 = Rig("ViewportX1", 0) - 10, y1 = h * 0.7;
+  const double x0 = Rig("ViewportX0", 0) + 10, y0 = h * 0.25, x1 = Rig("ViewportX1", 0) - 10,
+               y1 = h * 0.7;
   const QPoint a = Window->OverviewPointOf(x0, y0), b = Window->OverviewPointOf(x1, y1);
   SendShift(ov, QEvent::MouseButtonPress, a, Qt::LeftButton, Qt::LeftButton);
   for (int i = 1; i <= 10; ++i)
@@ -1744,13 +1806,16 @@ TEST_F(App, AreaStartsAtThePressAndIsOutlinedWhileDragging)
   Window->GetOverviewWidget()->renderWindow()->Render();
   const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
   EXPECT_GT(RedNear(img, QPoint((a.x() + b.x()) / 2, a.y())), 0) << "top edge drawn while dragging";
-  EXPECT_GT(RedNear(img, QPoint(b.x(), (a.y() + b.y()) / 2)), 0) << "right edge drawn while dragging";
-  EXPECT_TRUE(Window->statusBar()->currentMessage().startsWith("area ")) << Window->statusBar()->currentMessage().toStdString();
+  EXPECT_GT(RedNear(img, QPoint(b.x(), (a.y() + b.y()) / 2)), 0)
+    << "right edge drawn while dragging";
+  EXPECT_TRUE(Window->statusBar()->currentMessage().startsWith("area "))
+    << Window->statusBar()->currentMessage().toStdString();
   SendShift(ov, QEvent::MouseButtonRelease, b, Qt::LeftButton, Qt::NoButton);
   ASSERT_FALSE(Window->GetAreas().empty());
   double pa[2], pb[2];
   ASSERT_TRUE(PixelAt(a, pa[0], pa[1]) && PixelAt(b, pb[0], pb[1]));
-  EXPECT_NEAR(Window->GetAreas().back(), Window->GetNavigation()->RectangleArea(pa[0], pa[1], pb[0], pb[1]), 1e-9)
+  EXPECT_NEAR(Window->GetAreas().back(),
+    Window->GetNavigation()->RectangleArea(pa[0], pa[1], pb[0], pb[1]), 1e-9)
     << "from the press, not from the first motion";
 }
 
@@ -1800,7 +1865,8 @@ TEST_F(App, MeasurementsExportInCRSCoordinatesAndClear)
   const double* origin = oracle.Reader->GetLocalOrigin();
   double pa[2], pb[2], A[3], B[3], n[3];
   ASSERT_TRUE(PixelAt(a, pa[0], pa[1]) && PixelAt(b, pb[0], pb[1]));
-  ASSERT_TRUE(Window->GetNavigation()->Pick(pa[0], pa[1], A, n) && Window->GetNavigation()->Pick(pb[0], pb[1], B, n));
+  ASSERT_TRUE(Window->GetNavigation()->Pick(pa[0], pa[1], A, n) &&
+    Window->GetNavigation()->Pick(pb[0], pb[1], B, n));
   const QString csv = Temp("measurements.csv"), geojson = Temp("measurements.geojson");
   ASSERT_TRUE(Window->ExportMeasurements(csv));
   ASSERT_TRUE(Window->ExportMeasurements(geojson));
@@ -1853,7 +1919,8 @@ TEST_F(App, MeasurementsExportInCRSCoordinatesAndClear)
   const QJsonArray ring = polygon["coordinates"].toArray()[0].toArray();
   ASSERT_EQ(ring.size(), 5);
   EXPECT_EQ(ring[0], ring[4]) << "a closed ring";
-  EXPECT_NEAR(features[1].toObject()["properties"].toObject()["value"].toDouble(), Window->GetAreas()[0], 1e-3);
+  EXPECT_NEAR(features[1].toObject()["properties"].toObject()["value"].toDouble(),
+    Window->GetAreas()[0], 1e-3);
 
   // Clear: the list, the numbers and the overlay.
   Window->ClearMeasurements();
@@ -1861,7 +1928,8 @@ TEST_F(App, MeasurementsExportInCRSCoordinatesAndClear)
   EXPECT_TRUE(Window->GetAreas().empty());
   Window->GetOverviewWidget()->renderWindow()->Render();
   const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
-  EXPECT_EQ(RedNear(img, QPoint((r0.x() + r1.x()) / 2, r0.y())), 0) << "no rectangle left on the overview";
+  EXPECT_EQ(RedNear(img, QPoint((r0.x() + r1.x()) / 2, r0.y())), 0)
+    << "no rectangle left on the overview";
   ASSERT_TRUE(Window->ExportMeasurements(csv));
   QFile empty(csv);
   ASSERT_TRUE(empty.open(QIODevice::ReadOnly));
@@ -1923,22 +1991,28 @@ TEST_F(AppRows, LayoutMarksStayOnTheFacadeBoundariesAtEveryZoomAndPan)
   // The right edge of camera 2 (the left edge of camera 3), hanging from its row's bottom.
   const double bx = Rig("ViewportX1", 2), by = Rig("ViewportY0", 2);
   ASSERT_GT(by, 2) << "rows have a gap below them";
-  struct State { double Zoom, Cx, Cy; };
-  for (const State& s : { State{ 1.0, 0.5 * W, 0.5 * H }, State{ 2.5, bx - 0.1 * W, by + 0.05 * H } })
+  struct State
+  {
+    double Zoom, Cx, Cy;
+  };
+  for (const State& s :
+    { State{ 1.0, 0.5 * W, 0.5 * H }, State{ 2.5, bx - 0.1 * W, by + 0.05 * H } })
   {
     SCOPED_TRACE(s.Zoom);
     pass->SetDisplayZoom(s.Zoom);
     pass->SetDisplayCenter(s.Cx, s.Cy);
     const QImage shot = this->Overview();
     const int* view = pass->GetViewport()->GetViewportSize();
-    const double scale = std::min(static_cast<double>(view[0]) / W, static_cast<double>(view[1]) / H) * s.Zoom;
+    const double scale =
+      std::min(static_cast<double>(view[0]) / W, static_cast<double>(view[1]) / H) * s.Zoom;
     const double x = 0.5 * view[0] + (bx - s.Cx) * scale, y = 0.5 * view[1] + (by - s.Cy) * scale;
     ASSERT_GT(x, 10);
     ASSERT_LT(x, view[0] - 10);
     vtkPolyData* ticks = Window->GetLayoutTicks();
     int found = -1;
     for (vtkIdType p = 0; p + 1 < ticks->GetNumberOfPoints(); p += 2)
-      if (std::fabs(ticks->GetPoint(p)[0] - x) < 1e-6 && std::fabs(ticks->GetPoint(p)[1] - y) < 1e-6)
+      if (std::fabs(ticks->GetPoint(p)[0] - x) < 1e-6 &&
+        std::fabs(ticks->GetPoint(p)[1] - y) < 1e-6)
         found = static_cast<int>(p);
     ASSERT_GE(found, 0) << "no tick at the boundary's screen position " << x << ", " << y;
     const double bottom = ticks->GetPoint(found + 1)[1];
@@ -1954,7 +2028,8 @@ TEST_F(AppRows, LayoutMarksStayOnTheFacadeBoundariesAtEveryZoomAndPan)
     }
     EXPECT_GE(ink, 1) << "the overview shows the tick at column " << x << ", Qt row " << row;
     // ... and not half way to the next boundary, in the same gap.
-    const double mid = 0.5 * view[0] + (0.5 * (Rig("ViewportX0", 3) + Rig("ViewportX1", 3)) - s.Cx) * scale;
+    const double mid =
+      0.5 * view[0] + (0.5 * (Rig("ViewportX0", 3) + Rig("ViewportX1", 3)) - s.Cx) * scale;
     const QRgb gap = shot.pixel(static_cast<int>(std::floor(mid)), row);
     EXPECT_FALSE(qRed(gap) == 60 && qGreen(gap) == 60 && qBlue(gap) == 60);
   }
@@ -1964,7 +2039,8 @@ TEST_F(AppRows, LayoutMarksStayOnTheFacadeBoundariesAtEveryZoomAndPan)
   EXPECT_STREQ(labels.front()->GetInput(), "outer ring");
   Window->SetFacadeNumbers(true);
   this->Overview();
-  EXPECT_GT(Window->GetLayoutLabels().size(), labels.size()) << "façade numbers join the ring's label";
+  EXPECT_GT(Window->GetLayoutLabels().size(), labels.size())
+    << "façade numbers join the ring's label";
 }
 
 TEST_F(AppRows, LayoutMarksScreenshot)
@@ -1995,7 +2071,8 @@ TEST_F(AppRows, StylizationToggleChangesTheOverviewWhereTheReadBackSays)
   ASSERT_NE(edges, nullptr);
   auto readBack = [&](vtkImageData* image) {
     Window->GetOverviewWidget()->makeCurrent();
-    ASSERT_TRUE(pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(Window->GetOverviewWidget()->renderWindow()), image));
+    ASSERT_TRUE(pass->ReadBack(
+      vtkOpenGLRenderWindow::SafeDownCast(Window->GetOverviewWidget()->renderWindow()), image));
   };
   none->trigger();
   const QImage before = this->Overview();
@@ -2020,7 +2097,8 @@ TEST_F(AppRows, StylizationToggleChangesTheOverviewWhereTheReadBackSays)
     {
       ++changedPanorama;
       for (int k = 0; k < 3; ++k)
-        ASSERT_EQ(b->GetValue(4 * i + k), static_cast<int>(std::lround(255 * edge[k]))) << "a changed pixel takes the edge colour";
+        ASSERT_EQ(b->GetValue(4 * i + k), static_cast<int>(std::lround(255 * edge[k])))
+          << "a changed pixel takes the edge colour";
     }
   ASSERT_GT(changedPanorama, 200);
   // Every screen pixel of the panorama's part, unless its centre lies on a panorama pixel's border.
@@ -2035,7 +2113,8 @@ TEST_F(AppRows, StylizationToggleChangesTheOverviewWhereTheReadBackSays)
       const double fx = px - std::floor(px), fy = py - std::floor(py);
       if (fx < 0.02 || fx > 0.98 || fy < 0.02 || fy > 0.98)
         continue;
-      const vtkIdType p = static_cast<vtkIdType>(std::floor(py)) * W + static_cast<vtkIdType>(std::floor(px));
+      const vtkIdType p =
+        static_cast<vtkIdType>(std::floor(py)) * W + static_cast<vtkIdType>(std::floor(px));
       const bool should = std::memcmp(a->GetPointer(4 * p), b->GetPointer(4 * p), 4) != 0;
       const bool did = before.pixel(i, j) != styled.pixel(i, j);
       // The layout's ticks, drawn over both pictures, may cover a row's edge pixel.
@@ -2114,10 +2193,12 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
   second.RestoreLayout();
   second.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&second));
-  EXPECT_FALSE(second.findChild<QDockWidget*>("PanoramaDock")->isVisible()) << "the closed panel stays closed";
+  EXPECT_FALSE(second.findChild<QDockWidget*>("PanoramaDock")->isVisible())
+    << "the closed panel stays closed";
   EXPECT_TRUE(second.findChild<QDockWidget*>("BuildingsDock")->isVisible());
   auto boxes = second.findChildren<QComboBox*>();
-  EXPECT_TRUE(std::any_of(boxes.begin(), boxes.end(), [](QComboBox* b) { return b->currentText() == "inferno"; }))
+  EXPECT_TRUE(std::any_of(
+    boxes.begin(), boxes.end(), [](QComboBox* b) { return b->currentText() == "inferno"; }))
     << "the colour map is the last one chosen";
   EXPECT_NEAR(second.GetHoverCamFill(), 0.5, 1e-9) << "the HoverCam setting comes back";
   EXPECT_FALSE(second.IsThematicRangeAuto()) << "the user's legend range comes back";
@@ -2146,7 +2227,6 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
   second.close();
 }
 }
-
 
 namespace
 {
@@ -2182,7 +2262,8 @@ std::vector<Corner> WallCorners(vtkCityGMLBuildingReader* reader, int offset)
   g->GetDimensions(dims);
   for (vtkIdType c = 0; c < rings->GetNumberOfCells(); ++c)
   {
-    if (type->GetTuple1(c) != vtkCityGMLBuildingReader::WallSurface || building->GetTuple1(c) != shown)
+    if (type->GetTuple1(c) != vtkCityGMLBuildingReader::WallSurface ||
+      building->GetTuple1(c) != shown)
       continue;
     vtkIdType n;
     const vtkIdType* ids;
@@ -2220,12 +2301,14 @@ std::vector<Corner> WallCorners(vtkCityGMLBuildingReader* reader, int offset)
       if (found < 0)
         continue;
       const QPoint at = Window->OverviewPointOf(found % dims[0] + 0.5, found / dims[0] + 0.5);
-      for (const QPoint d : { QPoint(offset, offset), QPoint(-offset, offset), QPoint(offset, -offset), QPoint(-offset, -offset) })
+      for (const QPoint d : { QPoint(offset, offset), QPoint(-offset, offset),
+             QPoint(offset, -offset), QPoint(-offset, -offset) })
       {
         double px, py, p[3], nn[3];
         if (!PixelAt(at + d, px, py) || !Window->GetNavigation()->Pick(px, py, p, nn))
           continue;
-        const double off[3] = { p[0] - corner.Vertex[0], p[1] - corner.Vertex[1], p[2] - corner.Vertex[2] };
+        const double off[3] = { p[0] - corner.Vertex[0], p[1] - corner.Vertex[1],
+          p[2] - corner.Vertex[2] };
         corner.Missed = std::sqrt(vtkMath::Dot(off, off));
         if (std::fabs(vtkMath::Dot(off, normal)) < 0.01 && corner.Missed > 0.05)
         {
@@ -2281,17 +2364,22 @@ TEST_F(AppMeasure, ClicksNearACornerSnapToItExactly)
   ASSERT_EQ(m.Points.size(), 2u);
   for (int k = 0; k < 3; ++k)
   {
-    EXPECT_EQ(m.Points[0][k], a.Vertex[k]) << "axis " << k << ", the click was " << a.Missed << " m off";
-    EXPECT_EQ(m.Points[1][k], b->Vertex[k]) << "axis " << k << ", the click was " << b->Missed << " m off";
+    EXPECT_EQ(m.Points[0][k], a.Vertex[k])
+      << "axis " << k << ", the click was " << a.Missed << " m off";
+    EXPECT_EQ(m.Points[1][k], b->Vertex[k])
+      << "axis " << k << ", the click was " << b->Missed << " m off";
   }
   EXPECT_EQ(m.Value, std::sqrt(vtkMath::Distance2BetweenPoints(a.Vertex, b->Vertex)));
-  std::cout << "snapping: clicks " << a.Missed << " m and " << b->Missed << " m (3 px diagonally) off the corners\n";
+  std::cout << "snapping: clicks " << a.Missed << " m and " << b->Missed
+            << " m (3 px diagonally) off the corners\n";
   // Off: the clicked points themselves.
   Window->SetSnapPixels(0);
   ClickOverview(a.Click);
   ClickOverview(b->Click);
   ASSERT_EQ(Window->GetMeasurements().size(), 2u);
-  EXPECT_GT(std::sqrt(vtkMath::Distance2BetweenPoints(Window->GetMeasurements().back().Points[0].data(), a.Vertex)), 0.05);
+  EXPECT_GT(std::sqrt(vtkMath::Distance2BetweenPoints(
+              Window->GetMeasurements().back().Points[0].data(), a.Vertex)),
+    0.05);
   // Every corner found snaps, not only the first two.
   Window->SetSnapPixels(8);
   int snapped = 0;
@@ -2309,7 +2397,8 @@ TEST_F(AppMeasure, ClicksNearACornerSnapToItExactly)
   ClickOverview(far.front().Click);
   ClickOverview(b->Click);
   const auto& p = Window->GetMeasurements().back().Points[0];
-  EXPECT_FALSE(p[0] == far.front().Vertex[0] && p[1] == far.front().Vertex[1] && p[2] == far.front().Vertex[2])
+  EXPECT_FALSE(
+    p[0] == far.front().Vertex[0] && p[1] == far.front().Vertex[1] && p[2] == far.front().Vertex[2])
     << "snapped from " << far.front().Missed << " m";
 }
 
@@ -2379,10 +2468,12 @@ TEST_F(AppMeasure, LabelsInBothViewsAndDeleteOfTheSelectedOne)
     const QPoint q = Window->OverviewPointOf(0.5 * (x0 + x1), ys[i]);
     at.push_back(q);
     EXPECT_EQ(LabelPixelsNear(emptyOverview, q), 0);
-    EXPECT_GT(LabelPixelsNear(overview, q), 20) << "label " << i << " drawn on the overview at its segment's middle";
-    const std::array<double, 3> mid{ { 0.5 * (m.Points[0][0] + m.Points[1][0]), 0.5 * (m.Points[0][1] + m.Points[1][1]),
-      0.5 * (m.Points[0][2] + m.Points[1][2]) } };
-    EXPECT_GT(LabelPixelsNear(detail, DetailPointOf(mid)), 20) << "label " << i << " drawn in the detail view at its segment's middle";
+    EXPECT_GT(LabelPixelsNear(overview, q), 20)
+      << "label " << i << " drawn on the overview at its segment's middle";
+    const std::array<double, 3> mid{ { 0.5 * (m.Points[0][0] + m.Points[1][0]),
+      0.5 * (m.Points[0][1] + m.Points[1][1]), 0.5 * (m.Points[0][2] + m.Points[1][2]) } };
+    EXPECT_GT(LabelPixelsNear(detail, DetailPointOf(mid)), 20)
+      << "label " << i << " drawn in the detail view at its segment's middle";
   }
   // Delete the middle one: select it in the list and press Delete.
   const auto first = Window->GetMeasurements()[0], last = Window->GetMeasurements()[2];
@@ -2405,13 +2496,18 @@ TEST_F(AppMeasure, LabelsInBothViewsAndDeleteOfTheSelectedOne)
   Window->RenderAll();
   const QImage after = Window->GetOverviewWidget()->grabFramebuffer();
   EXPECT_EQ(LabelPixelsNear(after, at[1]), 0) << "its label is gone from the overview";
-  EXPECT_EQ(RedNear(after, Window->OverviewPointOf(0.75 * x0 + 0.25 * x1, ys[1])), 0) << "and its line";
-  EXPECT_GT(RedNear(after, Window->OverviewPointOf(0.75 * x0 + 0.25 * x1, ys[0])), 0) << "the others stay";
+  EXPECT_EQ(RedNear(after, Window->OverviewPointOf(0.75 * x0 + 0.25 * x1, ys[1])), 0)
+    << "and its line";
+  EXPECT_GT(RedNear(after, Window->OverviewPointOf(0.75 * x0 + 0.25 * x1, ys[0])), 0)
+    << "the others stay";
   EXPECT_GT(LabelPixelsNear(after, at[0]), 20);
   EXPECT_GT(LabelPixelsNear(after, at[2]), 20);
   const QImage detailAfter = Window->GetDetailWidget()->grabFramebuffer();
-  EXPECT_GT(LabelPixelsNear(detailAfter, DetailPointOf({ { 0.5 * (first.Points[0][0] + first.Points[1][0]),
-    0.5 * (first.Points[0][1] + first.Points[1][1]), 0.5 * (first.Points[0][2] + first.Points[1][2]) } })), 20);
+  EXPECT_GT(LabelPixelsNear(detailAfter,
+              DetailPointOf({ { 0.5 * (first.Points[0][0] + first.Points[1][0]),
+                0.5 * (first.Points[0][1] + first.Points[1][1]),
+                0.5 * (first.Points[0][2] + first.Points[1][2]) } })),
+    20);
   EXPECT_EQ(list->currentRow(), 1) << "the next one is selected";
   // Delete again takes the last; Shift+Delete clears.
   QTest::keyClick(list, Qt::Key_Delete);
@@ -2421,7 +2517,6 @@ TEST_F(AppMeasure, LabelsInBothViewsAndDeleteOfTheSelectedOne)
 }
 }
 
-
 namespace
 {
 // The overview's legend stands beside the panorama: the panorama's last
@@ -2429,7 +2524,8 @@ namespace
 // the legend's bar is drawn right of the panorama's right edge.
 TEST(AppLegend, BesideThePanoramaNotOverIt)
 {
-  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml"));
+  ASSERT_TRUE(Window->OpenFile(
+    QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml"));
   ASSERT_TRUE(Window->ComputeSolar(1.0));
   Window->SetColorMap("inferno");
   Window->SetThematicRangeAuto();
@@ -2446,7 +2542,9 @@ TEST(AppLegend, BesideThePanoramaNotOverIt)
   ASSERT_TRUE(Window->GetPanoramaPass()->ReadBack(
     vtkOpenGLRenderWindow::SafeDownCast(Window->GetOverviewWidget()->renderWindow()), drawn));
   vtkDataArray* color = drawn->GetPointData()->GetArray("Color");
-  auto at = [&](int x, int y, int k) { return static_cast<int>(color->GetComponent(static_cast<vtkIdType>(y) * W + x, k)); };
+  auto at = [&](int x, int y, int k) {
+    return static_cast<int>(color->GetComponent(static_cast<vtkIdType>(y) * W + x, k));
+  };
   int compared = 0, same = 0, rightmost = 0;
   for (int py = 3; py < H - 3; py += 6)
     for (int px = 3; px < W - 3; px += 6)
@@ -2465,8 +2563,8 @@ TEST(AppLegend, BesideThePanoramaNotOverIt)
       ASSERT_TRUE(img.rect().contains(q));
       const QRgb c = img.pixel(q);
       ++compared;
-      const bool ok = std::abs(qRed(c) - at(px, py, 0)) <= 8 && std::abs(qGreen(c) - at(px, py, 1)) <= 8 &&
-        std::abs(qBlue(c) - at(px, py, 2)) <= 8;
+      const bool ok = std::abs(qRed(c) - at(px, py, 0)) <= 8 &&
+        std::abs(qGreen(c) - at(px, py, 1)) <= 8 && std::abs(qBlue(c) - at(px, py, 2)) <= 8;
       same += ok;
       rightmost = ok ? std::max(rightmost, px) : rightmost;
     }
@@ -2482,7 +2580,8 @@ TEST(AppLegend, BesideThePanoramaNotOverIt)
     for (int x = right + 1; x < img.width(); ++x)
     {
       const QRgb c = img.pixel(x, y);
-      if (std::max({ qRed(c), qGreen(c), qBlue(c) }) - std::min({ qRed(c), qGreen(c), qBlue(c) }) < 40)
+      if (std::max({ qRed(c), qGreen(c), qBlue(c) }) - std::min({ qRed(c), qGreen(c), qBlue(c) }) <
+        40)
         continue; // the background, text and greys
       for (int e = 0; e < 256; ++e)
         if (std::abs(qRed(c) - table[4 * e]) <= 3 && std::abs(qGreen(c) - table[4 * e + 1]) <= 3 &&
@@ -2498,7 +2597,6 @@ TEST(AppLegend, BesideThePanoramaNotOverIt)
 }
 }
 
-
 namespace
 {
 // ---- The Objects panel, on the LoD3 sample: its tree against the CityGML
@@ -2513,7 +2611,8 @@ std::string FileText(const QString& file)
 int Elements(const std::string& text, const std::string& element)
 {
   int n = 0;
-  for (std::size_t at = text.find(element); at != std::string::npos; at = text.find(element, at + 1))
+  for (std::size_t at = text.find(element); at != std::string::npos;
+       at = text.find(element, at + 1))
     n += text[at + element.size()] == ' ' || text[at + element.size()] == '>';
   return n;
 }
@@ -2556,7 +2655,8 @@ std::array<double, 7> AreaAndBounds(vtkPolyData* t, const std::set<std::string>*
     t->GetPoint(p[0], a);
     t->GetPoint(p[1], bb);
     t->GetPoint(p[2], cc);
-    const double u[3] = { bb[0] - a[0], bb[1] - a[1], bb[2] - a[2] }, v[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
+    const double u[3] = { bb[0] - a[0], bb[1] - a[1], bb[2] - a[2] },
+                 v[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
     double x[3];
     vtkMath::Cross(u, v, x);
     r[0] += 0.5 * vtkMath::Norm(x);
@@ -2570,7 +2670,8 @@ std::array<double, 7> AreaAndBounds(vtkPolyData* t, const std::set<std::string>*
   return r;
 }
 
-void ExpectSameTriangles(const std::array<double, 7>& a, const std::array<double, 7>& b, const char* what)
+void ExpectSameTriangles(
+  const std::array<double, 7>& a, const std::array<double, 7>& b, const char* what)
 {
   for (int k = 0; k < 7; ++k)
     EXPECT_NEAR(a[k], b[k], 1e-4) << what << " [" << k << "]";
@@ -2609,11 +2710,13 @@ TEST(AppObjects, TreeSelectHideAndIsolate)
   // Select: the window highlighted (its triangles), and identified.
   tree->setCurrentItem(window);
   ASSERT_TRUE(Window->GetHighlightActor()->GetVisibility());
-  vtkPolyData* lit = vtkPolyData::SafeDownCast(Window->GetHighlightActor()->GetMapper()->GetInput());
+  vtkPolyData* lit =
+    vtkPolyData::SafeDownCast(Window->GetHighlightActor()->GetMapper()->GetInput());
   ASSERT_TRUE(lit);
   EXPECT_EQ(lit->GetNumberOfCells(), Triangles(all, { windowId }));
   const std::set<std::string> windowOnly{ windowId };
-  ExpectSameTriangles(AreaAndBounds(lit), AreaAndBounds(all, &windowOnly), "the highlight is the window");
+  ExpectSameTriangles(
+    AreaAndBounds(lit), AreaAndBounds(all, &windowOnly), "the highlight is the window");
   EXPECT_EQ(Window->GetIdentifyPanel()->ValueOf("gml:id").toStdString(), windowId);
   EXPECT_EQ(Window->GetIdentifyPanel()->ValueOf("type"), "Window");
   Window->RenderAll();
@@ -2646,7 +2749,8 @@ TEST(AppObjects, TreeSelectHideAndIsolate)
   }
   const double hiddenArea = AreaAndBounds(all, &wallAndOpenings)[0];
   EXPECT_GT(hiddenArea, 1.0);
-  EXPECT_NEAR(AreaAndBounds(shown)[0], AreaAndBounds(all, &others)[0], 1e-3) << "all but the wall and its windows";
+  EXPECT_NEAR(AreaAndBounds(shown)[0], AreaAndBounds(all, &others)[0], 1e-3)
+    << "all but the wall and its windows";
   // Isolate the door: only its triangles, no neighbours.
   const std::string doorTag = "<bldg:Door gml:id=\"";
   const std::size_t d = text.find(doorTag) + doorTag.size();
@@ -2654,7 +2758,8 @@ TEST(AppObjects, TreeSelectHideAndIsolate)
   tree->setCurrentItem(ItemStarting(tree, QString::fromStdString("Door " + doorId)));
   QTest::mouseClick(Window->findChild<QPushButton*>("IsolateObject"), Qt::LeftButton);
   const std::set<std::string> doorOnly{ doorId };
-  ExpectSameTriangles(AreaAndBounds(Window->GetDetailBuilding()), AreaAndBounds(all, &doorOnly), "the door alone");
+  ExpectSameTriangles(
+    AreaAndBounds(Window->GetDetailBuilding()), AreaAndBounds(all, &doorOnly), "the door alone");
   EXPECT_EQ(Window->GetDetailBuilding()->GetNumberOfCells(), Triangles(all, { doorId }));
   EXPECT_FALSE(Window->GetNeighbourActor()->GetVisibility());
   // Show all: the whole building and the neighbours again.
@@ -2666,7 +2771,8 @@ TEST(AppObjects, TreeSelectHideAndIsolate)
 
 namespace
 {
-// The detail view's depth buffer (window pixels, bottom-up) as the GPU left it after its last frame.
+// The detail view's depth buffer (window pixels, bottom-up) as the GPU left it after its last
+// frame.
 std::vector<float> DetailDepth(int& w, int& h)
 {
   Window->GetDetailWidget()->makeCurrent();
@@ -2686,7 +2792,8 @@ std::vector<float> DetailDepth(int& w, int& h)
 // legend used to stand over it.
 TEST(AppLegend, DetailLegendNeverCoversTheModel)
 {
-  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml"));
+  ASSERT_TRUE(Window->OpenFile(
+    QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml"));
   ASSERT_TRUE(Window->ComputeSolar(1.0));
   Window->SetColorMap("inferno");
   Window->SetThematicRangeAuto();
@@ -2697,10 +2804,12 @@ TEST(AppLegend, DetailLegendNeverCoversTheModel)
   Window->GetDetailRenderer()->ResetCameraClippingRange();
   Window->statusBar()->showMessage("detail legend");
   Window->RenderAll();
-  const QImage with = Window->GetDetailWidget()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+  const QImage with =
+    Window->GetDetailWidget()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
   Window->GetDetailLegend()->SetVisibility(false);
   Window->RenderAll();
-  const QImage without = Window->GetDetailWidget()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+  const QImage without =
+    Window->GetDetailWidget()->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
   // The depth of the frame without the legend (the scalar bar writes depth 0 where it draws).
   int w = 0, h = 0;
   const std::vector<float> z = DetailDepth(w, h);
@@ -2746,7 +2855,9 @@ TEST(AppLegend, DetailLegendNeverCoversTheModel)
   }
   EXPECT_EQ(legendOverModelRenderer, 0);
   EXPECT_LE(modelRight, w - MainWindow::DetailLegendWidth + 1) << "the strip is the legend's";
-  EXPECT_GT(modelAtEdge, h / 4) << modelAtEdge << " of " << h << ": the model runs up to the strip (this view would have had it under the legend)";
+  EXPECT_GT(modelAtEdge, h / 4)
+    << modelAtEdge << " of " << h
+    << ": the model runs up to the strip (this view would have had it under the legend)";
   // No whole-window screenshot here: on a loaded machine the thematic cells
   // of the wall seen at a grazing angle came out in one of two ways (2 774
   // pixels apart, the cause not found), and the checks above are exact.
@@ -2762,13 +2873,14 @@ TEST_F(AppMeasure, LabelHiddenWhileItsPointIsBehindTheModel)
 {
   Window->SetSnapPixels(0);
   const int h = Window->GetPanoramaPass()->GetHeight();
-  const double x0 = Window->GetNavigation()->GetRig()->GetValueByName(1, "ViewportX0").ToDouble() + 20;
+  const double x0 =
+    Window->GetNavigation()->GetRig()->GetValueByName(1, "ViewportX0").ToDouble() + 20;
   ClickOverview(Window->OverviewPointOf(x0, 0.5 * h));
   ClickOverview(Window->OverviewPointOf(x0 + 25, 0.5 * h));
   ASSERT_EQ(Window->GetMeasurements().size(), 1u);
   const auto& m = Window->GetMeasurements()[0];
-  const double mid[3] = { 0.5 * (m.Points[0][0] + m.Points[1][0]), 0.5 * (m.Points[0][1] + m.Points[1][1]),
-    0.5 * (m.Points[0][2] + m.Points[1][2]) };
+  const double mid[3] = { 0.5 * (m.Points[0][0] + m.Points[1][0]),
+    0.5 * (m.Points[0][1] + m.Points[1][1]), 0.5 * (m.Points[0][2] + m.Points[1][2]) };
   double p[3], n[3];
   ASSERT_TRUE(Window->GetNavigation()->Pick(x0 + 12.5, 0.5 * h, p, n));
   double b[6];
@@ -2803,8 +2915,9 @@ TEST_F(AppMeasure, LabelHiddenWhileItsPointIsBehindTheModel)
     double Distance;
     bool Hidden;
   };
-  for (const View& v : { View{ "in front", 12.0, false }, View{ "behind the building", -2.0 * across, true },
-         View{ "in front again", 12.0, false } })
+  for (const View& v :
+    { View{ "in front", 12.0, false }, View{ "behind the building", -2.0 * across, true },
+      View{ "in front again", 12.0, false } })
   {
     lookFrom(v.Distance);
     vtkTextActor* label = Window->GetDetailLabel(0);
@@ -2828,7 +2941,8 @@ TEST_F(AppMeasure, LabelHiddenWhileItsPointIsBehindTheModel)
 // thirds (HoverCamFill) of the model's part of the view.
 TEST(AppNavigate, FramesTheFacadeAtTheHoverCamFill)
 {
-  const QString file = QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml";
+  const QString file =
+    QString(URBANLENS_DATA_DIR) + "/DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml";
   ASSERT_TRUE(Window->OpenFile(file));
   Window->SetMode(MainWindow::Navigate);
   vtkNew<vtkCityGMLBuildingReader> reader;
@@ -2843,7 +2957,8 @@ TEST(AppNavigate, FramesTheFacadeAtTheHoverCamFill)
   for (vtkIdType c = 0; c < rig->GetNumberOfRows(); ++c)
   {
     const vtkIdType row = rig->GetValueByName(c, "FacadeRow").ToInt();
-    const double height = facades->GetValueByName(row, "Top").ToDouble() - facades->GetValueByName(row, "Bottom").ToDouble();
+    const double height = facades->GetValueByName(row, "Top").ToDouble() -
+      facades->GetValueByName(row, "Bottom").ToDouble();
     if (height > tallest)
     {
       tallest = height;
@@ -2853,8 +2968,12 @@ TEST(AppNavigate, FramesTheFacadeAtTheHoverCamFill)
   ASSERT_GE(best, 0);
   ASSERT_GT(tallest, 2.0);
   // The first view is farther: the test must see the distance change.
-  const double tx = 0.5 * (rig->GetValueByName(best, "ViewportX0").ToDouble() + rig->GetValueByName(best, "ViewportX1").ToDouble());
-  const double ty = 0.5 * (rig->GetValueByName(best, "ViewportY0").ToDouble() + rig->GetValueByName(best, "ViewportY1").ToDouble());
+  const double tx = 0.5 *
+    (rig->GetValueByName(best, "ViewportX0").ToDouble() +
+      rig->GetValueByName(best, "ViewportX1").ToDouble());
+  const double ty = 0.5 *
+    (rig->GetValueByName(best, "ViewportY0").ToDouble() +
+      rig->GetValueByName(best, "ViewportY1").ToDouble());
   for (int round = 0; round < 2; ++round)
   {
     // From the opening view, and again from a view twice as far.
@@ -2884,7 +3003,8 @@ TEST(AppNavigate, FramesTheFacadeAtTheHoverCamFill)
     const double fill = (ends[1] - ends[0]) / size[1];
     EXPECT_GE(fill, 0.6) << "round " << round;
     EXPECT_LE(fill, 0.72) << "round " << round;
-    std::cout << "Navigate: the façade fills " << fill << " of the view's height (round " << round << ")\n";
+    std::cout << "Navigate: the façade fills " << fill << " of the view's height (round " << round
+              << ")\n";
   }
 }
 }
@@ -2899,7 +3019,8 @@ int main(int argc, char* argv[])
   // ctest runs each test in a process of its own, and settings one test
   // saves on close (a stylization, façade numbers) must not change what
   // the next one shows (its screenshot was taken from the defaults).
-  const QByteArray config = QByteArray(URBANLENS_TEMP_DIR) + "/config-" + QByteArray::number(QCoreApplication::applicationPid());
+  const QByteArray config = QByteArray(URBANLENS_TEMP_DIR) + "/config-" +
+    QByteArray::number(QCoreApplication::applicationPid());
   QDir(QString::fromUtf8(config)).removeRecursively();
   qputenv("XDG_CONFIG_HOME", config);
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());

@@ -31,7 +31,8 @@ using namespace urbanlens;
 
 namespace
 {
-const std::string Berlin = std::string(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml";
+const std::string Berlin =
+  std::string(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml";
 
 void ExpectWeights(const std::array<double, 3>& w, double p, double n, double l)
 {
@@ -139,7 +140,8 @@ TEST(Metrics, HandComputedDistances)
 namespace
 {
 // Brute force: all boxes sorted by (box distance, centre distance, index).
-std::vector<int> BruteRank(const std::vector<std::array<double, 4>>& boxes, const std::array<double, 4>& f, int n)
+std::vector<int> BruteRank(
+  const std::vector<std::array<double, 4>>& boxes, const std::array<double, 4>& f, int n)
 {
   std::vector<std::tuple<double, double, int>> order;
   const double fcx = 0.5 * (f[0] + f[1]), fcy = 0.5 * (f[2] + f[3]);
@@ -181,7 +183,8 @@ TEST(Rank, RTreeEqualsBruteForceOnASyntheticGrid)
   FootprintRanking ranking(boxes);
   for (int probe : { 0, 777, 10050, 19999 })
     for (int n : { 1, 13, 43, 500 })
-      EXPECT_EQ(ranking.Rank(boxes[probe], n), BruteRank(boxes, boxes[probe], n)) << probe << " " << n;
+      EXPECT_EQ(ranking.Rank(boxes[probe], n), BruteRank(boxes, boxes[probe], n))
+        << probe << " " << n;
   // A free focus point (a degenerate box) between buildings.
   const std::array<double, 4> point = { 1234.5, 1234.5, 987.6, 987.6 };
   EXPECT_EQ(ranking.Rank(point, 43), BruteRank(boxes, point, 43));
@@ -191,7 +194,8 @@ TEST(Rank, RTreeEqualsBruteForceOnTheBerlinDistrict)
 {
   auto triangles = ReadTriangles(Berlin);
   auto* building = vtkIntArray::SafeDownCast(triangles->GetCellData()->GetArray("BuildingIndex"));
-  auto* ids = vtkStringArray::SafeDownCast(triangles->GetFieldData()->GetAbstractArray("BuildingIds"));
+  auto* ids =
+    vtkStringArray::SafeDownCast(triangles->GetFieldData()->GetAbstractArray("BuildingIds"));
   ASSERT_TRUE(building && ids);
   const int nb = static_cast<int>(ids->GetNumberOfValues());
   ASSERT_EQ(nb, 61);
@@ -201,7 +205,8 @@ TEST(Rank, RTreeEqualsBruteForceOnTheBerlinDistrict)
     double cb[6];
     triangles->GetCellBounds(c, cb);
     auto& b = boxes[building->GetValue(c)];
-    b = { std::min(b[0], cb[0]), std::max(b[1], cb[1]), std::min(b[2], cb[2]), std::max(b[3], cb[3]) };
+    b = { std::min(b[0], cb[0]), std::max(b[1], cb[1]), std::min(b[2], cb[2]),
+      std::max(b[3], cb[3]) };
   }
   FootprintRanking ranking(boxes);
   for (int focus = 0; focus < nb; ++focus)
@@ -220,7 +225,8 @@ TEST(Rank, RTreeEqualsBruteForceOnTheBerlinDistrict)
   for (int b = 0; b < nb; ++b)
   {
     const auto r = Row(out, b);
-    const auto w = expected[b] == 0 ? std::array<double, 3>{ 0, 0, 1 } : ZoneWeights(expected[b] / 10.0, 0.2, 0.5, 1.0);
+    const auto w = expected[b] == 0 ? std::array<double, 3>{ 0, 0, 1 }
+                                    : ZoneWeights(expected[b] / 10.0, 0.2, 0.5, 1.0);
     EXPECT_NEAR(r[0], w[0], 1e-6) << b;
     EXPECT_NEAR(r[2], w[2], 1e-6) << b;
   }
@@ -244,13 +250,15 @@ TEST(MultiFocus, APointAtAnyFocusIsFullyPhong)
   ExpectWeights(CombineFoci({ 5.0, 1000.0 }, MultiFocusMode::Nearest, 10, 30, 70), 1, 0, 0);
   // Inverse distance, worked by hand: d = 20 (0.5, 0.5, 0) with weight 1/20,
   // d = 80 (0, 0, 1) with weight 1/80: (0.4, 0.4, 0.2).
-  ExpectWeights(CombineFoci({ 20.0, 80.0 }, MultiFocusMode::InverseDistance, 10, 30, 70), 0.4, 0.4, 0.2);
+  ExpectWeights(
+    CombineFoci({ 20.0, 80.0 }, MultiFocusMode::InverseDistance, 10, 30, 70), 0.4, 0.4, 0.2);
   // The paper's w_i = d_i / sum d would give (0.1, 0.1, 0.8) here: the far focus wins.
   const auto far = CombineFoci({ 20.0, 80.0 }, MultiFocusMode::InverseDistance, 10, 30, 70);
   EXPECT_GT(far[0], 0.1 + 1e-9);
 
   // Through the filter, per point: every focus point's own vertices are Phong.
-  auto city = Boxes({ { 0, 10, 0, 10, 0, 10 }, { 500, 510, 0, 10, 0, 10 }, { 250, 260, 0, 10, 0, 10 } });
+  auto city =
+    Boxes({ { 0, 10, 0, 10, 0, 10 }, { 500, 510, 0, 10, 0, 10 }, { 250, 260, 0, 10, 0, 10 } });
   for (int mode : { vtkFocusStyleWeights::NearestFocus, vtkFocusStyleWeights::InverseDistance })
   {
     vtkNew<vtkFocusStyleWeights> weights;
@@ -261,23 +269,28 @@ TEST(MultiFocus, APointAtAnyFocusIsFullyPhong)
     weights->AddFocusPoint(0, 0, 0);
     weights->AddFocusPoint(510, 10, 10);
     weights->Update();
-    auto* w = vtkFloatArray::SafeDownCast(weights->GetOutput()->GetPointData()->GetArray("StyleWeights"));
+    auto* w =
+      vtkFloatArray::SafeDownCast(weights->GetOutput()->GetPointData()->GetArray("StyleWeights"));
     ASSERT_TRUE(w);
     for (vtkIdType p = 0; p < city->GetNumberOfPoints(); ++p)
     {
       double x[3];
       city->GetPoint(p, x);
-      const bool atFocus = (x[0] == 0 && x[1] == 0 && x[2] == 0) || (x[0] == 510 && x[1] == 10 && x[2] == 10);
+      const bool atFocus =
+        (x[0] == 0 && x[1] == 0 && x[2] == 0) || (x[0] == 510 && x[1] == 10 && x[2] == 10);
       if (atFocus)
         EXPECT_FLOAT_EQ(w->GetTypedComponent(p, 0), 1.0f) << mode;
-      EXPECT_NEAR(w->GetTypedComponent(p, 0) + w->GetTypedComponent(p, 1) + w->GetTypedComponent(p, 2), 1.0, 1e-6);
+      EXPECT_NEAR(
+        w->GetTypedComponent(p, 0) + w->GetTypedComponent(p, 1) + w->GetTypedComponent(p, 2), 1.0,
+        1e-6);
     }
   }
 }
 
 TEST(Weights, LandmarksAreAlwaysPhong)
 {
-  auto city = Boxes({ { 0, 10, 0, 10, 0, 10 }, { 900, 910, 0, 10, 0, 10 }, { 400, 410, 0, 10, 0, 10 } });
+  auto city =
+    Boxes({ { 0, 10, 0, 10, 0, 10 }, { 900, 910, 0, 10, 0, 10 }, { 400, 410, 0, 10, 0, 10 } });
   for (int composition : { vtkFocusStyleWeights::PerPoint, vtkFocusStyleWeights::PerBuilding })
   {
     vtkNew<vtkFocusStyleWeights> weights;
@@ -322,7 +335,8 @@ TEST(Weights, LandmarksAreAlwaysPhong)
 
 TEST(Weights, PerBuildingUsesTheBoxDistanceAndRejectsBadSettings)
 {
-  auto city = Boxes({ { 0, 10, 0, 10, 0, 10 }, { 30, 40, 0, 10, 0, 10 }, { 0, 10, 100, 110, 0, 10 } });
+  auto city =
+    Boxes({ { 0, 10, 0, 10, 0, 10 }, { 30, 40, 0, 10, 0, 10 }, { 0, 10, 100, 110, 0, 10 } });
   vtkNew<vtkFocusStyleWeights> weights;
   weights->SetInputData(city);
   weights->SetComposition(vtkFocusStyleWeights::PerBuilding);

@@ -42,8 +42,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <set>
 #include <cstdlib>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -140,7 +140,8 @@ void CompareWithBaseline(vtkRenderWindow* window, const std::string& name)
 }
 
 // Zone colours of the pass's zone view (red Phong, blue Gooch, yellow lines).
-const double ZoneColour[3][3] = { { 0.86, 0.16, 0.14 }, { 0.18, 0.35, 0.85 }, { 0.96, 0.84, 0.16 } };
+const double ZoneColour[3][3] = { { 0.86, 0.16, 0.14 }, { 0.18, 0.35, 0.85 },
+  { 0.96, 0.84, 0.16 } };
 
 struct Agreement
 {
@@ -156,7 +157,8 @@ Agreement CompareZoneView(CityScene& scene, vtkPolyData* weightedGeometry)
   vtkNew<vtkCellLocator> locator;
   locator->SetDataSet(weightedGeometry);
   locator->BuildLocator();
-  auto* weights = vtkFloatArray::SafeDownCast(weightedGeometry->GetPointData()->GetArray("StyleWeights"));
+  auto* weights =
+    vtkFloatArray::SafeDownCast(weightedGeometry->GetPointData()->GetArray("StyleWeights"));
   auto pixels = Pixels(scene.Window);
   const int* size = scene.Window->GetSize();
   vtkRenderer* ren = scene.Renderer;
@@ -193,10 +195,12 @@ Agreement CompareZoneView(CityScene& scene, vtkPolyData* weightedGeometry)
       for (int k = 0; k < 3; ++k)
         for (int s = 0; s < 3; ++s)
           for (int c = 0; c < 3; ++c)
-            expected[c] += bary[k] * weights->GetTypedComponent(cell->GetPointId(k), s) * ZoneColour[s][c];
+            expected[c] +=
+              bary[k] * weights->GetTypedComponent(cell->GetPointId(k), s) * ZoneColour[s][c];
       double error = 0.0;
       for (int c = 0; c < 3; ++c)
-        error = std::max(error, std::abs(pixels->GetValue(3 * (y * size[0] + x) + c) / 255.0 - expected[c]));
+        error = std::max(
+          error, std::abs(pixels->GetValue(3 * (y * size[0] + x) + c) / 255.0 - expected[c]));
       ++a.Hits;
       a.Matches += error <= 3.0 / 255.0;
       a.WorstError = std::max(a.WorstError, error);
@@ -237,8 +241,7 @@ struct WeightCase
 };
 
 class GpuWeights : public ::testing::TestWithParam<WeightCase>
-{
-};
+{};
 }
 
 TEST_P(GpuWeights, MatchTheCpuAtRayHits)
@@ -259,21 +262,22 @@ TEST_P(GpuWeights, MatchTheCpuAtRayHits)
   scene.Look(-35.0, 45.0, c.Parallel);
   const Agreement a = CompareZoneView(scene, CpuWeights(scene));
   EXPECT_GT(a.Hits, 400);
-  EXPECT_GE(a.Matches, a.Hits * 98 / 100) << a.Matches << " of " << a.Hits << " hits agree, worst error "
-                                          << a.WorstError;
+  EXPECT_GE(a.Matches, a.Hits * 98 / 100)
+    << a.Matches << " of " << a.Hits << " hits agree, worst error " << a.WorstError;
 }
 
 INSTANTIATE_TEST_SUITE_P(CityView, GpuWeights,
-  ::testing::Values(WeightCase{ "Ground_Point", vtkFocusStyleWeights::Ground2D, vtkFocusStyleWeights::PerPoint,
-                      vtkFocusStyleWeights::NearestFocus, false, false },
-    WeightCase{ "Euclid3D_Point_Parallel", vtkFocusStyleWeights::Euclidean3D, vtkFocusStyleWeights::PerPoint,
-      vtkFocusStyleWeights::NearestFocus, false, true },
-    WeightCase{ "CityBlock_Point_TwoInverse", vtkFocusStyleWeights::CityBlock2D, vtkFocusStyleWeights::PerPoint,
-      vtkFocusStyleWeights::InverseDistance, true, false },
-    WeightCase{ "Ground_Building_Two", vtkFocusStyleWeights::Ground2D, vtkFocusStyleWeights::PerBuilding,
-      vtkFocusStyleWeights::NearestFocus, true, false },
-    WeightCase{ "Rank_Building", vtkFocusStyleWeights::BuildingRank, vtkFocusStyleWeights::PerBuilding,
-      vtkFocusStyleWeights::NearestFocus, false, false }),
+  ::testing::Values(
+    WeightCase{ "Ground_Point", vtkFocusStyleWeights::Ground2D, vtkFocusStyleWeights::PerPoint,
+      vtkFocusStyleWeights::NearestFocus, false, false },
+    WeightCase{ "Euclid3D_Point_Parallel", vtkFocusStyleWeights::Euclidean3D,
+      vtkFocusStyleWeights::PerPoint, vtkFocusStyleWeights::NearestFocus, false, true },
+    WeightCase{ "CityBlock_Point_TwoInverse", vtkFocusStyleWeights::CityBlock2D,
+      vtkFocusStyleWeights::PerPoint, vtkFocusStyleWeights::InverseDistance, true, false },
+    WeightCase{ "Ground_Building_Two", vtkFocusStyleWeights::Ground2D,
+      vtkFocusStyleWeights::PerBuilding, vtkFocusStyleWeights::NearestFocus, true, false },
+    WeightCase{ "Rank_Building", vtkFocusStyleWeights::BuildingRank,
+      vtkFocusStyleWeights::PerBuilding, vtkFocusStyleWeights::NearestFocus, false, false }),
   [](const ::testing::TestParamInfo<WeightCase>& info) { return std::string(info.param.Name); });
 
 TEST(MultiStylePass, FocusChangeUploadsNoGeometry)
@@ -284,7 +288,8 @@ TEST(MultiStylePass, FocusChangeUploadsNoGeometry)
   scene.Window->Render();
   vtkPolyData* geometry = scene.View->GetStyleGeometry()->GetOutput();
   const vtkMTimeType geometryTime = geometry->GetMTime();
-  const vtkMTimeType mapperInput = scene.View->GetBuildingActor()->GetMapper()->GetInput()->GetMTime();
+  const vtkMTimeType mapperInput =
+    scene.View->GetBuildingActor()->GetMapper()->GetInput()->GetMTime();
   const int uploads = scene.Pass()->GetTableUploads();
   auto before = Pixels(scene.Window);
   scene.Weights()->RemoveAllFocusBuildings();
@@ -313,8 +318,7 @@ struct ImageCase
 };
 
 class CityImages : public ::testing::TestWithParam<ImageCase>
-{
-};
+{};
 
 TEST_P(CityImages, RegressionImage)
 {
@@ -354,7 +358,8 @@ INSTANTIATE_TEST_SUITE_P(CityView, CityImages,
     ImageCase{ "BuildingSingle", { -1, 0, 0 }, vtkFocusStyleWeights::Ground2D, 1, false, false },
     ImageCase{ "BuildingMulti", { -1, 0, 0 }, vtkFocusStyleWeights::Ground2D, 1, true, false },
     // §4.2.2: a landmark far from the focus stays photorealistic.
-    ImageCase{ "LandmarkFar", { -1, 0, 0 }, vtkFocusStyleWeights::Ground2D, 0, false, false, "BLDG_0003000e00a4fcbf" }),
+    ImageCase{ "LandmarkFar", { -1, 0, 0 }, vtkFocusStyleWeights::Ground2D, 0, false, false,
+      "BLDG_0003000e00a4fcbf" }),
   [](const ::testing::TestParamInfo<ImageCase>& info) { return std::string(info.param.Name); });
 
 namespace
@@ -366,8 +371,10 @@ vtkSmartPointer<vtkPolyData> Box(const double x[6])
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> polys;
   const int faces[6][4][3] = { { { 0, 2, 4 }, { 1, 2, 4 }, { 1, 3, 4 }, { 0, 3, 4 } },
-    { { 0, 2, 5 }, { 1, 2, 5 }, { 1, 3, 5 }, { 0, 3, 5 } }, { { 0, 2, 4 }, { 1, 2, 4 }, { 1, 2, 5 }, { 0, 2, 5 } },
-    { { 0, 3, 4 }, { 1, 3, 4 }, { 1, 3, 5 }, { 0, 3, 5 } }, { { 0, 2, 4 }, { 0, 3, 4 }, { 0, 3, 5 }, { 0, 2, 5 } },
+    { { 0, 2, 5 }, { 1, 2, 5 }, { 1, 3, 5 }, { 0, 3, 5 } },
+    { { 0, 2, 4 }, { 1, 2, 4 }, { 1, 2, 5 }, { 0, 2, 5 } },
+    { { 0, 3, 4 }, { 1, 3, 4 }, { 1, 3, 5 }, { 0, 3, 5 } },
+    { { 0, 2, 4 }, { 0, 3, 4 }, { 0, 3, 5 }, { 0, 2, 5 } },
     { { 1, 2, 4 }, { 1, 3, 4 }, { 1, 3, 5 }, { 1, 2, 5 } } };
   vtkNew<vtkIntArray> building;
   building->SetName("BuildingIndex");

@@ -4,9 +4,9 @@
 // normals, counter-clockwise order with consecutive façades adjacent, n >= m,
 // derived footprints and courtyards.
 #include "vtkCityGMLBuildingReader.h"
-#include "vtkFacadeExtractor.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkCommand.h"
+#include "vtkFacadeExtractor.h"
 #include "vtkIdTypeArray.h"
 #include "vtkSmartPointer.h"
 
@@ -119,7 +119,8 @@ struct Extracted
   vtkTable* Buildings() { return this->Extractor->GetBuildingTable(); }
   double Get(const char* col, vtkIdType row, int comp = 0)
   {
-    return vtkDataArray::SafeDownCast(this->Facades()->GetColumnByName(col))->GetComponent(row, comp);
+    return vtkDataArray::SafeDownCast(this->Facades()->GetColumnByName(col))
+      ->GetComponent(row, comp);
   }
 };
 
@@ -130,8 +131,7 @@ struct FileCase
 };
 
 class ShippedFile : public ::testing::TestWithParam<FileCase>
-{
-};
+{};
 
 TEST_P(ShippedFile, FootprintsAndOrderedPlanarFacades)
 {
@@ -232,7 +232,8 @@ TEST_P(ShippedFile, FootprintsAndOrderedPlanarFacades)
 
 INSTANTIATE_TEST_SUITE_P(AllShippedFiles, ShippedFile,
   ::testing::Values(FileCase{ "Building_LOD2-EPSG25832.gml", true },
-    FileCase{ "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", true }, FileCase{ "CityGML_v2.gml", true },
+    FileCase{ "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", true },
+    FileCase{ "CityGML_v2.gml", true },
     FileCase{ "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", false },
     FileCase{ "berlin_open_data_sample_data.citygml", false },
     FileCase{ "LoD2_32_330_5731_1_NW.gml", true }, FileCase{ "lod2_buildings_v3.gml", true }),
@@ -241,7 +242,8 @@ INSTANTIATE_TEST_SUITE_P(AllShippedFiles, ShippedFile,
 TEST(FacadeExtractor, GroundFootprintAreaMatchesShoelace)
 {
   // Single ground polygon, no holes: the union must be the polygon itself.
-  for (const char* file : { "Building_LOD2-EPSG25832.gml", "CityGML_v2.gml", "LoD2_32_330_5731_1_NW.gml" })
+  for (const char* file :
+    { "Building_LOD2-EPSG25832.gml", "CityGML_v2.gml", "LoD2_32_330_5731_1_NW.gml" })
   {
     Extracted e(DataFile(file));
     vtkPolyData* in = e.Reader->GetOutput();
@@ -253,7 +255,8 @@ TEST(FacadeExtractor, GroundFootprintAreaMatchesShoelace)
         continue;
       area += std::fabs(SignedArea(GroundRing(in, c)));
     }
-    EXPECT_NEAR(e.Buildings()->GetValueByName(0, "FootprintArea").ToDouble(), area, 1e-3 * area) << file;
+    EXPECT_NEAR(e.Buildings()->GetValueByName(0, "FootprintArea").ToDouble(), area, 1e-3 * area)
+      << file;
   }
 }
 
@@ -282,13 +285,15 @@ TEST(FacadeExtractor, WallsTurningCornersAreSplitAndFootprintDerived)
 // Derived footprints on real files: drop the GroundSurfaces and compare.
 TEST(FacadeExtractor, DerivedFootprintMatchesGround)
 {
-  for (const char* file : { "Building_LOD2-EPSG25832.gml", "CityGML_v2.gml", "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml" })
+  for (const char* file :
+    { "Building_LOD2-EPSG25832.gml", "CityGML_v2.gml", "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml" })
   {
     Extracted withGround(DataFile(file));
     vtkPolyData* in = withGround.Reader->GetOutput();
     vtkNew<vtkPolyData> noGround;
     noGround->DeepCopy(in);
-    auto* type = vtkUnsignedCharArray::SafeDownCast(noGround->GetCellData()->GetArray("SurfaceType"));
+    auto* type =
+      vtkUnsignedCharArray::SafeDownCast(noGround->GetCellData()->GetArray("SurfaceType"));
     noGround->BuildLinks();
     for (vtkIdType c = 0; c < noGround->GetNumberOfCells(); ++c)
       if (type->GetValue(c) == vtkCityGMLBuildingReader::GroundSurface)
@@ -332,12 +337,13 @@ TEST(FacadeExtractor, CourtyardsAreExtraRingsFacingInward)
     ++courtyards;
     const int b = bi->GetValue(c);
     auto rings = FootprintRings(fp, b);
-    const int ringIndex = vtkIntArray::SafeDownCast(fp->GetCellData()->GetArray("RingIndex"))->GetValue(c);
+    const int ringIndex =
+      vtkIntArray::SafeDownCast(fp->GetCellData()->GetArray("RingIndex"))->GetValue(c);
     const Ring& hole = rings[ringIndex].second;
     for (vtkIdType r = 0; r < e.Facades()->GetNumberOfRows(); ++r)
     {
-      if (e.Get("BuildingIndex", r) != b || e.Get("Ring", r) != ringIndex || e.Get("OnFootprint", r) != 1 ||
-        e.Get("Width", r) < 1.0)
+      if (e.Get("BuildingIndex", r) != b || e.Get("Ring", r) != ringIndex ||
+        e.Get("OnFootprint", r) != 1 || e.Get("Width", r) < 1.0)
         continue;
       const double cx = e.Get("Centre", r, 0), cy = e.Get("Centre", r, 1);
       EXPECT_TRUE(Inside(hole, cx + 0.2 * e.Get("Normal", r, 0), cy + 0.2 * e.Get("Normal", r, 1)))

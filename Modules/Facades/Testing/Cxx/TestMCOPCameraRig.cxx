@@ -56,7 +56,8 @@ struct City
   }
   double Field(const char* name)
   {
-    return vtkDataArray::SafeDownCast(this->Rig->GetOutput()->GetFieldData()->GetArray(name))->GetTuple1(0);
+    return vtkDataArray::SafeDownCast(this->Rig->GetOutput()->GetFieldData()->GetArray(name))
+      ->GetTuple1(0);
   }
   // Footprint rings with at least one façade, from the extractor's ring polygons (port 2).
   std::set<int> FootprintRingsWithFacades(int building, int kind)
@@ -126,7 +127,8 @@ TEST(MCOPCameraRig, RowsKeepEveryRingApartInFootprintOrderOnTheBerlinDistrict)
         EXPECT_EQ(c.LayoutRow, static_cast<int>(ringOfRow.size())) << "rows follow the cameras";
         if (!ringOfRow.empty())
         {
-          EXPECT_LT(c.ViewportY1, cams[i - 1].ViewportY0) << "a row lies below the one before, a gap between";
+          EXPECT_LT(c.ViewportY1, cams[i - 1].ViewportY0)
+            << "a row lies below the one before, a gap between";
           EXPECT_TRUE(c.Ring == ringOfRow.back() ||
             std::find(ringOfRow.begin(), ringOfRow.end(), c.Ring) == ringOfRow.end())
             << "a ring's rows lie together";
@@ -145,7 +147,8 @@ TEST(MCOPCameraRig, RowsKeepEveryRingApartInFootprintOrderOnTheBerlinDistrict)
     const std::set<int> rings(ringOfRow.begin(), ringOfRow.end());
     for (int courtyard : city.FootprintRingsWithFacades(static_cast<int>(b), 1))
     {
-      EXPECT_TRUE(rings.count(courtyard)) << "courtyard ring " << courtyard << " has rows of its own";
+      EXPECT_TRUE(rings.count(courtyard))
+        << "courtyard ring " << courtyard << " has rows of its own";
       ++courtyardsSeen;
     }
     wrapped += std::count(ringOfRow.begin(), ringOfRow.end(), 0) > 1;
@@ -172,8 +175,8 @@ TEST(MCOPCameraRig, RowsBringTheLongestBerlinBuildingNearTheTargetAspect)
   auto rows = city.Cameras(b);
   vtkMCOPCameraTable::GetPanoramaSize(city.Rig->GetOutput(), W, H);
   const double rowsAspect = static_cast<double>(W) / H;
-  std::cout << "strip " << stripAspect << ":1, rows " << rowsAspect << ":1 in " << rows.back().LayoutRow + 1
-            << " rows\n";
+  std::cout << "strip " << stripAspect << ":1, rows " << rowsAspect << ":1 in "
+            << rows.back().LayoutRow + 1 << " rows\n";
   EXPECT_GT(stripAspect, 20);
   EXPECT_GT(rowsAspect, 2.0);
   EXPECT_LT(rowsAspect, 4.5);
@@ -197,7 +200,8 @@ TEST(MCOPCameraRig, GeneralizedCamerasSeeTheirFacadesWithinTheTolerance)
   };
   for (const Case& k : { Case{ "LoD2_32_330_5731_1_NW.gml", "", 0.3 },
          Case{ "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 0.5 },
-         Case{ "berlin_open_data_sample_data.citygml", "DEB_LOD2_UUID_c35a998b-a396-4642-86bf-b64e3dbf4b5b", 0.5 } })
+         Case{ "berlin_open_data_sample_data.citygml",
+           "DEB_LOD2_UUID_c35a998b-a396-4642-86bf-b64e3dbf4b5b", 0.5 } })
   {
     SCOPED_TRACE(k.File);
     City city(k.File);
@@ -208,7 +212,8 @@ TEST(MCOPCameraRig, GeneralizedCamerasSeeTheirFacadesWithinTheTolerance)
     const auto cams = city.Cameras(b);
     EXPECT_EQ(city.Field("FacadesSelected"), static_cast<double>(exact.size()));
     EXPECT_LT(cams.size(), 0.8 * exact.size()) << "generalizing must merge cameras";
-    std::cout << k.File << " " << k.Building << ": " << exact.size() << " -> " << cams.size() << " cameras\n";
+    std::cout << k.File << " " << k.Building << ": " << exact.size() << " -> " << cams.size()
+              << " cameras\n";
     vtkTable* ft = city.Extractor->GetFacadeTable();
     auto vec = [ft](const char* name, int row, double v[3]) {
       vtkDataArray::SafeDownCast(ft->GetColumnByName(name))->GetTuple(row, v);
@@ -229,13 +234,17 @@ TEST(MCOPCameraRig, GeneralizedCamerasSeeTheirFacadesWithinTheTolerance)
         const double half = 0.5 * ft->GetValueByName(f, "Width").ToDouble();
         for (double s : { -half, half })
         {
-          const double e[3] = { centre[0] + s * fr[0] - c.FocalPoint[0], centre[1] + s * fr[1] - c.FocalPoint[1], 0 };
+          const double e[3] = { centre[0] + s * fr[0] - c.FocalPoint[0],
+            centre[1] + s * fr[1] - c.FocalPoint[1], 0 };
           const double off = e[0] * c.Direction[0] + e[1] * c.Direction[1];
           const double x = e[0] * right[0] + e[1] * right[1];
-          EXPECT_LE(std::fabs(off), k.Tolerance + 1e-6) << "façade " << f << " off its camera's plane";
-          EXPECT_LE(std::fabs(x), 0.5 * c.WindowWidth + k.Tolerance + 1e-6) << "façade " << f << " outside the window";
+          EXPECT_LE(std::fabs(off), k.Tolerance + 1e-6)
+            << "façade " << f << " off its camera's plane";
+          EXPECT_LE(std::fabs(x), 0.5 * c.WindowWidth + k.Tolerance + 1e-6)
+            << "façade " << f << " outside the window";
           // It stands in front of the camera's near plane, behind its far plane.
-          const double dx = centre[0] + s * fr[0] - c.Position[0], dy = centre[1] + s * fr[1] - c.Position[1];
+          const double dx = centre[0] + s * fr[0] - c.Position[0],
+                       dy = centre[1] + s * fr[1] - c.Position[1];
           const double depth = dx * c.Direction[0] + dy * c.Direction[1];
           EXPECT_GT(depth, c.ClipNear);
           EXPECT_LT(depth, c.ClipFar);
@@ -253,8 +262,8 @@ TEST(MCOPCameraRig, PrintSelfShowsEverySetting)
   vtkNew<vtkMCOPCameraRig> rig;
   std::ostringstream os;
   rig->Print(os);
-  for (const char* s : { "BuildingIndex", "MaximumSize", "NearDistance", "FarDistance", "Layout: Rows",
-         "TargetAspect", "RowGap", "GeneralizeTolerance" })
+  for (const char* s : { "BuildingIndex", "MaximumSize", "NearDistance", "FarDistance",
+         "Layout: Rows", "TargetAspect", "RowGap", "GeneralizeTolerance" })
     EXPECT_NE(os.str().find(s), std::string::npos) << s;
 }
 
@@ -277,7 +286,7 @@ TEST(MCOPCameraRig, AllBuildingsKeepTheirRingsApart)
   while (last + 1 < cams.size() && cams[last + 1].BuildingIndex == cams[0].BuildingIndex)
     ++last;
   double px, py;
-  const int to = vtkMCOPCameraTable::Along(cams, static_cast<int>(last), cams[last].ViewportX1 - 0.5,
-    cams[last].ViewportY0 + 1, 1.0, px, py);
+  const int to = vtkMCOPCameraTable::Along(cams, static_cast<int>(last),
+    cams[last].ViewportX1 - 0.5, cams[last].ViewportY0 + 1, 1.0, px, py);
   EXPECT_EQ(cams[to].BuildingIndex, cams[0].BuildingIndex);
 }

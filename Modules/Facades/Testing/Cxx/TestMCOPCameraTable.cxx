@@ -86,7 +86,8 @@ TEST(MCOPCameraTable, ReadsEveryColumnTheRigWrites)
 std::vector<vtkMCOPCameraTable::Camera> TwoRowsAndACourtyard()
 {
   std::vector<vtkMCOPCameraTable::Camera> c(4);
-  const int r[4][5] = { { 0, 100, 60, 100, 0 }, { 100, 150, 60, 100, 0 }, { 0, 80, 10, 50, 0 }, { 0, 40, 0, 8, 1 } };
+  const int r[4][5] = { { 0, 100, 60, 100, 0 }, { 100, 150, 60, 100, 0 }, { 0, 80, 10, 50, 0 },
+    { 0, 40, 0, 8, 1 } };
   for (int k = 0; k < 4; ++k)
   {
     c[k].ViewportX0 = r[k][0];

@@ -4,8 +4,8 @@
 // from the files in Data/SOURCES.md; libcitygml serves as an independent
 // parser for the 1.0 and 2.0 files.
 #include "vtkCityGMLBuildingReader.h"
-#include "vtkUrbanLensLocalFrame.h"
 #include "vtkUrbanLensCRS.h"
+#include "vtkUrbanLensLocalFrame.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
@@ -161,8 +161,7 @@ const FileCase Cases[] = {
 };
 
 class ShippedFile : public ::testing::TestWithParam<FileCase>
-{
-};
+{};
 
 TEST_P(ShippedFile, CountsVersionAndCRS)
 {
@@ -187,7 +186,8 @@ TEST_P(ShippedFile, CountsVersionAndCRS)
   for (vtkIdType b = 0; b < lods->GetNumberOfValues(); ++b)
     EXPECT_EQ(lods->GetValue(b), c.Lod);
   auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
-  auto* derived = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceDerived"));
+  auto* derived =
+    vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceDerived"));
   auto* sid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("SurfaceId"));
   ASSERT_NE(derived, nullptr);
   std::set<std::string> windows, doors;
@@ -252,7 +252,8 @@ void CollectGeometry(const citygml::Geometry& geom, const std::string& type,
     CollectGeometry(geom.getGeometry(g), type, polys);
 }
 
-void CollectLibCityGML(const citygml::CityObject& o, std::map<std::string, std::pair<std::string, TVec3d>>& polys)
+void CollectLibCityGML(
+  const citygml::CityObject& o, std::map<std::string, std::pair<std::string, TVec3d>>& polys)
 {
   for (unsigned g = 0; g < o.getGeometriesCount(); ++g)
   {
@@ -264,8 +265,7 @@ void CollectLibCityGML(const citygml::CityObject& o, std::map<std::string, std::
 }
 
 class LibCityGMLFile : public ::testing::TestWithParam<const char*>
-{
-};
+{};
 
 TEST_P(LibCityGMLFile, SamePolygonsAndCoordinatesWithinOneMillimetre)
 {
@@ -306,7 +306,8 @@ TEST_P(LibCityGMLFile, SamePolygonsAndCoordinatesWithinOneMillimetre)
     }
     auto it = expected.find(pid->GetValue(c));
     ASSERT_NE(it, expected.end()) << "polygon " << pid->GetValue(c) << " unknown to libcitygml";
-    std::string ourType = std::string(vtkCityGMLBuildingReader::GetSurfaceTypeName(type->GetValue(c))) + "Surface";
+    std::string ourType =
+      std::string(vtkCityGMLBuildingReader::GetSurfaceTypeName(type->GetValue(c))) + "Surface";
     if (type->GetValue(c) != vtkCityGMLBuildingReader::OtherSurface)
       EXPECT_EQ(ourType, it->second.first) << pid->GetValue(c);
     double p[3];
@@ -347,7 +348,8 @@ TEST(CityGMLBuildingReader, GaussKruegerOriginAndLatLon)
   EXPECT_NEAR(o[0], 4490663, 30);
   EXPECT_NEAR(o[1], 5322007, 30);
   EXPECT_EQ(o[0], std::round(o[0]));
-  auto* llh = vtkDoubleArray::SafeDownCast(reader->GetOutput()->GetFieldData()->GetArray("OriginLatLonHeight"));
+  auto* llh = vtkDoubleArray::SafeDownCast(
+    reader->GetOutput()->GetFieldData()->GetArray("OriginLatLonHeight"));
   // GK zone 4 (central meridian 12 E): the building lies in Bavaria near 48.0 N, 11.87 E.
   EXPECT_NEAR(llh->GetComponent(0, 0), 48.03, 0.05);
   EXPECT_NEAR(llh->GetComponent(0, 1), 11.87, 0.05);
@@ -370,7 +372,8 @@ TEST(CityGMLBuildingReader, TextureCoordinatesOnDEB)
   EXPECT_EQ(textured, 18);
   // The file's two X3DMaterials (diffuse 0.839 0.306 0.212) target the
   // MultiSurfaces of its 4 roofs.
-  auto* material = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("MaterialColor"));
+  auto* material =
+    vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("MaterialColor"));
   ASSERT_NE(material, nullptr);
   auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
   int coloured = 0;
@@ -392,7 +395,8 @@ TEST(CityGMLBuildingReader, BuildingSelectionAndUnknownId)
   vtkNew<vtkCityGMLBuildingReader> reader;
   reader->SetFileName(DataFile("berlin_open_data_sample_data.citygml").c_str());
   reader->Update();
-  auto* ids = vtkStringArray::SafeDownCast(reader->GetOutput()->GetFieldData()->GetAbstractArray("BuildingIds"));
+  auto* ids = vtkStringArray::SafeDownCast(
+    reader->GetOutput()->GetFieldData()->GetAbstractArray("BuildingIds"));
   const std::string first = ids->GetValue(0), second = ids->GetValue(1);
   reader->AddBuildingId(second);
   reader->Update();
@@ -461,7 +465,8 @@ TEST(CityGMLBuildingReader, SrsNameForms)
     // JGD2011 + JGD2011 (vertical) height: PROJ knows the compound's parts.
     { "EPSG:6697", 6697, 6695, vtkUrbanLensCRS::Geographic },
     { "urn:ogc:def:crs:EPSG::25832+5783", 25832, 5783, vtkUrbanLensCRS::UTM },
-    { "http://www.opengis.net/def/crs-compound?1=http://www.opengis.net/def/crs/EPSG/0/25833&2=http://www.opengis.net/def/crs/EPSG/0/7837",
+    { "http://www.opengis.net/def/crs-compound?1=http://www.opengis.net/def/crs/EPSG/0/"
+      "25833&2=http://www.opengis.net/def/crs/EPSG/0/7837",
       25833, 7837, vtkUrbanLensCRS::UTM },
     { "CH1903", 21781, 0, vtkUrbanLensCRS::OtherProjected },
     { "CH1903+ / LV95", 2056, 0, vtkUrbanLensCRS::OtherProjected },
@@ -501,8 +506,7 @@ struct BadCase
 };
 
 class BadInput : public ::testing::TestWithParam<BadCase>
-{
-};
+{};
 
 TEST_P(BadInput, FatalErrorNamesTheFileAndGivesNoOutput)
 {
@@ -523,7 +527,8 @@ INSTANTIATE_TEST_SUITE_P(Corpus, BadInput,
     BadCase{ "malformed.gml", "mismatched tag" },
     BadCase{ "not_citygml.xml", "not a CityGML document (root element is <kml>" },
     BadCase{ "truncated_gzip.gml.gz", "gzip data is truncated or corrupt after" },
-    BadCase{ "corrupt.gml.gz", "cannot read gzip data after 0 bytes: invalid distance too far back" }),
+    BadCase{
+      "corrupt.gml.gz", "cannot read gzip data after 0 bytes: invalid distance too far back" }),
   [](const ::testing::TestParamInfo<BadCase>& info) { return TestNameOfFile(info.param.File); });
 
 TEST(CityGMLBuildingReader, BadPolygonsAreReportedAndSkipped)
@@ -533,10 +538,12 @@ TEST(CityGMLBuildingReader, BadPolygonsAreReportedAndSkipped)
   ErrorCatcher errors(reader);
   reader->Update();
   EXPECT_TRUE(errors.Has("bad_polygons.gml:"));
-  EXPECT_TRUE(errors.Has("10 coordinate values, not a multiple of srsDimension 3 in polygon 'P_count'"));
+  EXPECT_TRUE(
+    errors.Has("10 coordinate values, not a multiple of srsDimension 3 in polygon 'P_count'"));
   EXPECT_TRUE(errors.Has("NaN or infinite coordinates in polygon 'P_nan'"));
   EXPECT_TRUE(errors.Has("2 distinct points (a ring needs at least 3) in polygon 'P_degenerate'"));
-  EXPECT_TRUE(errors.Has("1 distinct points (a ring needs at least 3) in polygon 'P_good'; interior ring skipped"));
+  EXPECT_TRUE(errors.Has(
+    "1 distinct points (a ring needs at least 3) in polygon 'P_good'; interior ring skipped"));
   EXPECT_TRUE(errors.Has("not a number in polygon 'P_text'"));
   EXPECT_EQ(reader->GetNumberOfSkippedPolygons(), 4);
   // The valid polygon is still read, without its degenerate hole.
@@ -633,8 +640,8 @@ TEST(CityGMLBuildingReader, OneSurfacePerThematicElement)
   EXPECT_EQ(*s["Ids"][R::RoofSurface].begin(), "Ids/Roof[1]");
   EXPECT_EQ(*s["Ids"][R::GroundSurface].begin(), "G1");
   // Four WallSurfaces sharing one gml:id are four walls.
-  EXPECT_EQ(s["Dups"][R::WallSurface],
-    (std::set<std::string>{ "W_dup", "W_dup~2", "W_dup~3", "W_dup~4" }));
+  EXPECT_EQ(
+    s["Dups"][R::WallSurface], (std::set<std::string>{ "W_dup", "W_dup~2", "W_dup~3", "W_dup~4" }));
   auto* gml = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("SurfaceGmlId"));
   auto* type = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceType"));
   auto* bid = vtkStringArray::SafeDownCast(out->GetCellData()->GetAbstractArray("BuildingId"));
@@ -756,8 +763,8 @@ TEST(CityGMLBuildingReader, USSurveyFeetBecomeMetres)
 
 // The way back from local metres: every output point must land on one of
 // the corners as the file writes them (its posList values are the oracle).
-void ExpectCornersOfTheFile(const std::string& file, const double x[2], const double y[2], const double z[2],
-  double xyTolerance, bool latLon)
+void ExpectCornersOfTheFile(const std::string& file, const double x[2], const double y[2],
+  const double z[2], double xyTolerance, bool latLon)
 {
   vtkNew<vtkCityGMLBuildingReader> reader;
   reader->SetFileName(file.c_str());
@@ -784,14 +791,16 @@ void ExpectCornersOfTheFile(const std::string& file, const double x[2], const do
 
 TEST(UrbanLensLocalFrame, GeographicPointsComeBackAsTheFilesLatLon)
 {
-  const double lat[2] = { 35.681, 35.6811802563 }, lon[2] = { 139.767, 139.7671104662 }, h[2] = { 40, 45 };
+  const double lat[2] = { 35.681, 35.6811802563 }, lon[2] = { 139.767, 139.7671104662 },
+               h[2] = { 40, 45 };
   ExpectCornersOfTheFile(TestFile("latlon_box.gml"), lat, lon, h, 1e-8, false);
   ExpectCornersOfTheFile(TestFile("latlon_box.gml"), lat, lon, h, 1e-8, true);
 }
 
 TEST(UrbanLensLocalFrame, FeetPointsComeBackInFeet)
 {
-  const double x[2] = { 987000, 987032.808333 }, y[2] = { 211000, 211065.616667 }, z[2] = { 98.425, 114.829167 };
+  const double x[2] = { 987000, 987032.808333 }, y[2] = { 211000, 211065.616667 },
+               z[2] = { 98.425, 114.829167 };
   ExpectCornersOfTheFile(TestFile("us_feet.gml"), x, y, z, 1e-3, false);
 }
 
@@ -817,8 +826,7 @@ struct PlausibilityCase
 };
 
 class Plausibility : public ::testing::TestWithParam<PlausibilityCase>
-{
-};
+{};
 
 TEST_P(Plausibility, OneWarningRightPlaceRightSize)
 {
@@ -858,7 +866,8 @@ TEST_P(Plausibility, OneWarningRightPlaceRightSize)
     }
     EXPECT_NEAR(hi[0] - lo[0], 10.0, 0.02) << c.File;
     EXPECT_NEAR(hi[2] - lo[2], 5.0, 0.02) << c.File;
-    EXPECT_TRUE(std::fabs(hi[1] - lo[1] - 20.0) < 0.02 || std::fabs(hi[1] - lo[1] - 10.0) < 0.02) << c.File;
+    EXPECT_TRUE(std::fabs(hi[1] - lo[1] - 20.0) < 0.02 || std::fabs(hi[1] - lo[1] - 10.0) < 0.02)
+      << c.File;
   }
   auto* llh = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("OriginLatLonHeight"));
   EXPECT_EQ(std::isfinite(llh->GetComponent(0, 0)), c.LatLon) << c.File;
@@ -870,14 +879,20 @@ TEST_P(Plausibility, OneWarningRightPlaceRightSize)
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, Plausibility,
-  ::testing::Values(
-    PlausibilityCase{ "geographic_metres.gml", "cannot be degrees of the geographic CRS EPSG:4326", false, 0, 0, 1 },
-    PlausibilityCase{ "lonlat_tokyo.gml", "not a latitude of the geographic CRS EPSG:4326", true, 35.681, 139.767, 1 },
-    PlausibilityCase{ "lonlat_berlin.gml", "3 of 3 building shells turn clockwise", true, 52.501, 13.4, 3 },
+  ::testing::Values(PlausibilityCase{ "geographic_metres.gml",
+                      "cannot be degrees of the geographic CRS EPSG:4326", false, 0, 0, 1 },
+    PlausibilityCase{ "lonlat_tokyo.gml", "not a latitude of the geographic CRS EPSG:4326", true,
+      35.681, 139.767, 1 },
+    PlausibilityCase{
+      "lonlat_berlin.gml", "3 of 3 building shells turn clockwise", true, 52.501, 13.4, 3 },
     PlausibilityCase{ "latlon_berlin.gml", "", true, 52.501, 13.4, 3 },
-    PlausibilityCase{ "northing_first.gml", "inside it with the axes swapped", true, 52.519, 13.379, 1 },
-    PlausibilityCase{ "absurd_coordinates.gml", "1 building left out: coordinates too large for any CRS (Absurd", true, 52.519, 13.379, 1 }),
-  [](const ::testing::TestParamInfo<PlausibilityCase>& info) { return TestNameOfFile(info.param.File); });
+    PlausibilityCase{
+      "northing_first.gml", "inside it with the axes swapped", true, 52.519, 13.379, 1 },
+    PlausibilityCase{ "absurd_coordinates.gml",
+      "1 building left out: coordinates too large for any CRS (Absurd", true, 52.519, 13.379, 1 }),
+  [](const ::testing::TestParamInfo<PlausibilityCase>& info) {
+    return TestNameOfFile(info.param.File);
+  });
 
 TEST(CityGMLBuildingReader, LocalCoordinatesInAProjectedCRSAreWarnedAbout)
 {
@@ -928,7 +943,8 @@ std::vector<std::array<std::string, 3>> AttributeRows(vtkPolyData* pd)
   EXPECT_EQ(name->GetNumberOfValues(), index->GetNumberOfValues());
   EXPECT_EQ(value->GetNumberOfValues(), index->GetNumberOfValues());
   for (vtkIdType i = 0; i < index->GetNumberOfValues(); ++i)
-    rows.push_back({ { ids->GetValue(index->GetValue(i)), name->GetValue(i), value->GetValue(i) } });
+    rows.push_back(
+      { { ids->GetValue(index->GetValue(i)), name->GetValue(i), value->GetValue(i) } });
   return rows;
 }
 
@@ -939,11 +955,17 @@ TEST(CityGMLBuildingReader, BuildingAttributesTwoZeroEncoding)
   reader->Update();
   // As the file's comment lists them, in file order; the wall's gml:name is not one.
   const std::vector<std::array<std::string, 3>> expected = {
-    { { "A", "name", "Rathaus" } }, { { "A", "class", "1000" } },
-    { { "A", "function", "31001_3010" } }, { { "A", "function", "31001_2000" } },
-    { { "A", "Landmark", "yes" } }, { { "A", "Floors", "4" } }, { { "A", "Eaves", "12.5" } },
-    { { "A", "yearOfConstruction", "1911" } }, { { "A", "roofType", "1000" } },
-    { { "A", "measuredHeight", "5.0" } }, { { "A", "storeysAboveGround", "4" } },
+    { { "A", "name", "Rathaus" } },
+    { { "A", "class", "1000" } },
+    { { "A", "function", "31001_3010" } },
+    { { "A", "function", "31001_2000" } },
+    { { "A", "Landmark", "yes" } },
+    { { "A", "Floors", "4" } },
+    { { "A", "Eaves", "12.5" } },
+    { { "A", "yearOfConstruction", "1911" } },
+    { { "A", "roofType", "1000" } },
+    { { "A", "measuredHeight", "5.0" } },
+    { { "A", "storeysAboveGround", "4" } },
     { { "A", "PartUse", "shop" } },
   };
   EXPECT_EQ(AttributeRows(reader->GetOutput()), expected);
@@ -961,7 +983,8 @@ TEST(CityGMLBuildingReader, BuildingAttributesThreeZeroEncoding)
   std::map<std::string, std::string> got;
   for (const auto& r : AttributeRows(reader->GetOutput()))
     got[r[1]] = r[2];
-  // Values as written in the file (gen:MeasureAttribute, gen:StringAttribute, con:/bldg: properties).
+  // Values as written in the file (gen:MeasureAttribute, gen:StringAttribute, con:/bldg:
+  // properties).
   EXPECT_EQ(got["GrossPlannedArea"], "120.0");
   EXPECT_EQ(got["ConstructionMethod"], "New Building");
   EXPECT_EQ(got["IsLandmarked"], "NO");
@@ -983,7 +1006,8 @@ TEST(CityGMLBuildingReader, PolygonWrittenTwiceIsKeptOnceWithItsSemantics)
   EXPECT_EQ(n.Walls, 4);
   EXPECT_EQ(n.Roofs, 1);
   EXPECT_EQ(n.Grounds, 1);
-  auto* derived = vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceDerived"));
+  auto* derived =
+    vtkUnsignedCharArray::SafeDownCast(out->GetCellData()->GetArray("SurfaceDerived"));
   for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
     EXPECT_EQ(derived->GetValue(c), 0);
 }

@@ -103,8 +103,7 @@ const JsonCase Cases[] = {
 };
 
 class ShippedCityJSON : public ::testing::TestWithParam<JsonCase>
-{
-};
+{};
 
 TEST_P(ShippedCityJSON, CountsLodAndCRS)
 {
@@ -115,7 +114,8 @@ TEST_P(ShippedCityJSON, CountsLodAndCRS)
   reader->Update();
   EXPECT_EQ(static_cast<int>(errors.Messages.size()), c.Errors);
   if (c.Errors)
-    EXPECT_TRUE(errors.Has("a surface has 2 distinct points (a ring needs at least 3); surface skipped"));
+    EXPECT_TRUE(
+      errors.Has("a surface has 2 distinct points (a ring needs at least 3); surface skipped"));
   vtkPolyData* out = reader->GetOutput();
   auto* ids = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("BuildingIds"));
   ASSERT_NE(ids, nullptr);
@@ -136,7 +136,8 @@ TEST_P(ShippedCityJSON, CountsLodAndCRS)
   {
     // PROJ as the oracle, from the file's horizontal CRS.
     PJ_CONTEXT* ctx = proj_context_create();
-    PJ* op = proj_create_crs_to_crs(ctx, ("EPSG:" + std::to_string(c.EPSG)).c_str(), "EPSG:4326", nullptr);
+    PJ* op =
+      proj_create_crs_to_crs(ctx, ("EPSG:" + std::to_string(c.EPSG)).c_str(), "EPSG:4326", nullptr);
     PJ* norm = proj_normalize_for_visualization(ctx, op);
     const double* o = reader->GetLocalOrigin();
     PJ_COORD r = proj_trans(norm, PJ_FWD, proj_coord(o[0], o[1], 0, 0));
@@ -205,7 +206,8 @@ TEST(CityJSONBuildingReader, ChosenByExtensionOrContent)
   EXPECT_TRUE(vtkCityJSONBuildingReader::CanReadFile(DataFile("delft.json").c_str()));
   EXPECT_FALSE(vtkCityJSONBuildingReader::CanReadFile(DataFile("CityGML_v2.gml").c_str()));
   vtkSmartPointer<vtkCityGMLBuildingReader> r;
-  r.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(DataFile("rotterdam_subset.json").c_str()));
+  r.TakeReference(
+    vtkCityJSONBuildingReader::NewReaderFor(DataFile("rotterdam_subset.json").c_str()));
   EXPECT_TRUE(r->IsA("vtkCityJSONBuildingReader"));
   r.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(DataFile("CityGML_v2.gml").c_str()));
   EXPECT_FALSE(r->IsA("vtkCityJSONBuildingReader"));
@@ -219,8 +221,7 @@ struct BadJson
 };
 
 class BadCityJSON : public ::testing::TestWithParam<BadJson>
-{
-};
+{};
 
 TEST_P(BadCityJSON, OneLineNamingTheFile)
 {
@@ -237,7 +238,8 @@ TEST_P(BadCityJSON, OneLineNamingTheFile)
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadCityJSON,
   ::testing::Values(BadJson{ "not_cityjson.json", "not a CityJSON document", 0 },
-    BadJson{ "broken_json.json", "JSON error", 0 }, BadJson{ "missing.json", "cannot open file", 0 },
+    BadJson{ "broken_json.json", "JSON error", 0 },
+    BadJson{ "missing.json", "cannot open file", 0 },
     BadJson{ "bad_vertex.json", "vertex index 99 (the file has 4 vertices); surface skipped", 1 }),
   [](const ::testing::TestParamInfo<BadJson>& info) { return TestNameOfFile(info.param.File); });
 }
@@ -260,7 +262,8 @@ std::string TemplateCity(const std::string& secondMatrix)
  "A":{"type":"Building","geometry":[{"type":"GeometryInstance","template":0,"boundaries":[0],
    "transformationMatrix":[10,0,0,0, 0,10,0,0, 0,0,5,0, 0,0,0,1]}]},
  "B":{"type":"Building","geometry":[{"type":"GeometryInstance","template":0,"boundaries":[1],
-   "transformationMatrix":)" + secondMatrix + R"(}]}}})";
+   "transformationMatrix":)" +
+    secondMatrix + R"(}]}}})";
 }
 
 std::string WriteTemp(const std::string& name, const std::string& text)
@@ -301,8 +304,8 @@ std::array<double, 6> BuildingBounds(vtkPolyData* pd, const std::string& id)
 TEST(CityJSONBuildingReader, GeometryTemplatesArePlacedByTheirMatrix)
 {
   // Second instance: x' = -6 y, y' = 4 x (a quarter turn, scaled), z' = 3 z.
-  const std::string path = WriteTemp("templates.city.json",
-    TemplateCity("[0,-6,0,0, 4,0,0,0, 0,0,3,0, 0,0,0,1]"));
+  const std::string path =
+    WriteTemp("templates.city.json", TemplateCity("[0,-6,0,0, 4,0,0,0, 0,0,3,0, 0,0,0,1]"));
   vtkNew<vtkCityJSONBuildingReader> reader;
   reader->SetFileName(path.c_str());
   Catcher errors(reader, vtkCommand::ErrorEvent);
@@ -332,8 +335,9 @@ TEST(CityJSONBuildingReader, BrokenInstanceIsOneErrorAndTheRestIsRead)
   reader->SetFileName(path.c_str());
   Catcher errors(reader, vtkCommand::ErrorEvent);
   reader->Update();
-  EXPECT_TRUE(errors.Has(path + ": CityObject 'B' GeometryInstance has a transformationMatrix that is not 16 "
-                                "numbers; skipped"));
+  EXPECT_TRUE(errors.Has(path +
+    ": CityObject 'B' GeometryInstance has a transformationMatrix that is not 16 "
+    "numbers; skipped"));
   EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), 6);
 }
 
@@ -382,7 +386,8 @@ TEST(CityJSONBuildingReader, TexturesGiveTheUVsOfEachWrittenVertex)
     double p[3], uv[2];
     pd->GetPoint(pts[i], p);
     tc->GetTuple(pts[i], uv);
-    const double* o = vtkDoubleArray::SafeDownCast(pd->GetFieldData()->GetArray("Origin"))->GetPointer(0);
+    const double* o =
+      vtkDoubleArray::SafeDownCast(pd->GetFieldData()->GetArray("Origin"))->GetPointer(0);
     EXPECT_NEAR(uv[0], (p[0] + o[0]) / 10.0, 1e-6) << i;
     EXPECT_NEAR(uv[1], (p[2] + o[2]) / 10.0, 1e-6) << i;
   }

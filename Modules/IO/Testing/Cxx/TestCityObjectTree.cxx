@@ -37,7 +37,8 @@ std::vector<std::vector<std::string>> OpeningsPerWall(const std::string& text)
     const std::size_t end = text.find("</bldg:WallSurface>", at);
     walls.emplace_back();
     for (const char* tag : { "<bldg:Window gml:id=\"", "<bldg:Door gml:id=\"" })
-      for (std::size_t o = text.find(tag, at); o != std::string::npos && o < end; o = text.find(tag, o + 1))
+      for (std::size_t o = text.find(tag, at); o != std::string::npos && o < end;
+           o = text.find(tag, o + 1))
       {
         const std::size_t q = o + std::string(tag).size();
         walls.back().push_back(text.substr(q, text.find('"', q) - q));
@@ -49,7 +50,8 @@ std::vector<std::vector<std::string>> OpeningsPerWall(const std::string& text)
 int Count(const std::string& text, const std::string& element)
 {
   int n = 0;
-  for (std::size_t at = text.find(element); at != std::string::npos; at = text.find(element, at + 1))
+  for (std::size_t at = text.find(element); at != std::string::npos;
+       at = text.find(element, at + 1))
     n += text[at + element.size()] == ' ' || text[at + element.size()] == '>';
   return n;
 }
@@ -80,7 +82,8 @@ TEST(CityObjectTree, LoD3OpeningsUnderTheWallsTheFileNestsThemIn)
   EXPECT_EQ(types["Ground"], Count(text, "<bldg:GroundSurface"));
   EXPECT_EQ(types["Window"], Count(text, "<bldg:Window"));
   EXPECT_EQ(types["Door"], Count(text, "<bldg:Door"));
-  EXPECT_EQ(nodes.size(), 1u + Count(text, "<bldg:WallSurface") + Count(text, "<bldg:RoofSurface") +
+  EXPECT_EQ(nodes.size(),
+    1u + Count(text, "<bldg:WallSurface") + Count(text, "<bldg:RoofSurface") +
       Count(text, "<bldg:GroundSurface") + Count(text, "<bldg:Window") + Count(text, "<bldg:Door"));
   const auto expected = OpeningsPerWall(text);
   ASSERT_EQ(walls.size(), expected.size());

@@ -26,7 +26,8 @@ namespace
 // A fresh, empty folder for one test.
 std::string Folder(const std::string& name)
 {
-  const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/fileset_" + std::to_string(::getpid()) + "_" + name;
+  const std::string dir =
+    std::string(URBANLENS_TEMP_DIR) + "/fileset_" + std::to_string(::getpid()) + "_" + name;
   std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str());
   return dir;
 }
@@ -85,7 +86,8 @@ TEST(UrbanLensFileSet, TemporariesAreNamedPartPidBesideTheTarget)
   EXPECT_EQ(set->GetNumberOfStaged(), 2);
   std::ostringstream printed;
   set->Print(printed);
-  EXPECT_NE(printed.str().find("/x/y.png" + marker + ".png -> /x/y.png"), std::string::npos) << printed.str();
+  EXPECT_NE(printed.str().find("/x/y.png" + marker + ".png -> /x/y.png"), std::string::npos)
+    << printed.str();
   EXPECT_NE(printed.str().find("NumberOfStaged: 2"), std::string::npos) << printed.str();
 }
 
@@ -150,12 +152,14 @@ TEST(UrbanLensFileSet, AFailingRenameRemovesWhatHasNotMoved)
   vtkNew<vtkUrbanLensFileSet> set;
   StageThree(set, dir);
   // The 2nd's temporary gone (as if another process took it): its rename fails.
-  ASSERT_EQ(std::remove((dir + "/b.png" + vtkUrbanLensFileSet::GetTemporaryMarker() + ".png").c_str()), 0);
+  ASSERT_EQ(
+    std::remove((dir + "/b.png" + vtkUrbanLensFileSet::GetTemporaryMarker() + ".png").c_str()), 0);
   EXPECT_FALSE(set->Commit());
   EXPECT_EQ(set->GetErrorMessage(), dir + "/b.png: cannot write: No such file or directory");
   EXPECT_EQ(set->GetNumberOfMoved(), 1);
   EXPECT_EQ(set->GetNumberOfStaged(), 0);
-  EXPECT_EQ(Entries(dir), std::vector<std::string>{ "a.txt" }); // moved first; the 3rd's temporary removed
+  EXPECT_EQ(
+    Entries(dir), std::vector<std::string>{ "a.txt" }); // moved first; the 3rd's temporary removed
 }
 
 TEST(UrbanLensFileSet, AFailedWriteOfTheThirdLeavesNothing)
@@ -174,7 +178,8 @@ TEST(UrbanLensFileSet, AFailedWriteOfTheThirdLeavesNothing)
       ASSERT_TRUE(set->StageText(dir + "/a.txt", "A"));
       ASSERT_TRUE(set->StageText(dir + "/b.txt", "B"));
       EXPECT_FALSE(set->StageText(c, "C"));
-      EXPECT_EQ(set->GetErrorMessage().rfind(c + ": cannot write: ", 0), 0u) << set->GetErrorMessage();
+      EXPECT_EQ(set->GetErrorMessage().rfind(c + ": cannot write: ", 0), 0u)
+        << set->GetErrorMessage();
       EXPECT_EQ(set->GetNumberOfStaged(), 2);
     }
     EXPECT_EQ(Entries(dir), std::vector<std::string>{ "locked" }) << c;
@@ -204,7 +209,8 @@ TEST(UrbanLensFileSet, SingleFilesAreWrittenWholeOrNotAtAll)
   EXPECT_EQ(Slurp(dir + "/t.json"), "{}");
   Put(dir + "/w.bin", "old");
   // A writer that fails after writing part of the file: the old one stays.
-  EXPECT_FALSE(vtkUrbanLensFileSet::WriteFile(dir + "/w.bin", ".bin",
+  EXPECT_FALSE(vtkUrbanLensFileSet::WriteFile(
+    dir + "/w.bin", ".bin",
     [&](const std::string& temporary, std::string& e) {
       EXPECT_EQ(temporary, dir + "/w.bin" + vtkUrbanLensFileSet::GetTemporaryMarker() + ".bin");
       Put(temporary, "half");
@@ -215,7 +221,8 @@ TEST(UrbanLensFileSet, SingleFilesAreWrittenWholeOrNotAtAll)
   EXPECT_EQ(error, "disk full");
   EXPECT_EQ(Slurp(dir + "/w.bin"), "old");
   // One that throws (as OpenEXR does): its message, then the exception's.
-  EXPECT_FALSE(vtkUrbanLensFileSet::WriteFile(dir + "/w.bin", "",
+  EXPECT_FALSE(vtkUrbanLensFileSet::WriteFile(
+    dir + "/w.bin", "",
     [&](const std::string& temporary, std::string& e) -> bool {
       e = dir + "/w.bin: cannot write OpenEXR: ";
       Put(temporary, "half");

@@ -29,7 +29,9 @@ std::string TransparentHugePages()
   std::string line;
   std::getline(in, line);
   const auto open = line.find('['), close = line.find(']');
-  return open == std::string::npos || close == std::string::npos ? "" : line.substr(open + 1, close - open - 1);
+  return open == std::string::npos || close == std::string::npos
+    ? ""
+    : line.substr(open + 1, close - open - 1);
 }
 
 // AnonHugePages (kB) of the mapping of /proc/self/smaps that holds `p`.
@@ -64,7 +66,8 @@ TEST(HugePages, BigArraysGetAlignedMemoryTheyOwn)
   ASSERT_TRUE(vtkUrbanLensHugePages::AllocateTuples(a, tuples));
   EXPECT_EQ(a->GetNumberOfTuples(), tuples);
   EXPECT_EQ(a->GetNumberOfComponents(), 3);
-  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a->GetPointer(0)) % vtkUrbanLensHugePages::PageSize, 0u);
+  EXPECT_EQ(
+    reinterpret_cast<std::uintptr_t>(a->GetPointer(0)) % vtkUrbanLensHugePages::PageSize, 0u);
   for (vtkIdType i = 0; i < tuples; ++i)
     a->SetTypedTuple(i, std::vector<float>{ float(i), 1, 2 }.data());
   EXPECT_EQ(a->GetComponent(tuples - 1, 0), float(tuples - 1));

@@ -11,10 +11,10 @@
 #include "vtkPanoramaNavigation.h"
 
 #include "vtkCamera.h"
-#include "vtkMatrix4x4.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkTable.h"
@@ -52,7 +52,8 @@ struct Fixture : public ::testing::Test
   }
   double Cam(const char* col, vtkIdType row, int comp = 0)
   {
-    return vtkDataArray::SafeDownCast(this->Rig->GetOutput()->GetColumnByName(col))->GetComponent(row, comp);
+    return vtkDataArray::SafeDownCast(this->Rig->GetOutput()->GetColumnByName(col))
+      ->GetComponent(row, comp);
   }
 };
 
@@ -67,7 +68,9 @@ TEST_F(Fixture, ClickGivesAnOrthogonalViewOfTheGBufferPoint)
   ASSERT_TRUE(this->Nav->OrthogonalView(px, py, pose, 12.0));
   vtkDataArray* pos = this->Panorama->GetOutput()->GetPointData()->GetArray("WorldPosition");
   double expected[3];
-  pos->GetTuple(static_cast<vtkIdType>(std::floor(py)) * dims[0] + static_cast<vtkIdType>(std::floor(px)), expected);
+  pos->GetTuple(
+    static_cast<vtkIdType>(std::floor(py)) * dims[0] + static_cast<vtkIdType>(std::floor(px)),
+    expected);
   for (int k = 0; k < 3; ++k)
     EXPECT_NEAR(pose.FocalPoint[k], expected[k], 0.01);
   vtkNew<vtkCamera> camera;
@@ -75,7 +78,8 @@ TEST_F(Fixture, ClickGivesAnOrthogonalViewOfTheGBufferPoint)
   double dop[3];
   camera->GetDirectionOfProjection(dop);
   for (int k = 0; k < 3; ++k)
-    EXPECT_NEAR(dop[k], this->Cam("Direction", 2, k), 1e-6) << "looks along the façade's inward normal";
+    EXPECT_NEAR(dop[k], this->Cam("Direction", 2, k), 1e-6)
+      << "looks along the façade's inward normal";
   EXPECT_NEAR(camera->GetDistance(), 12.0, 1e-6);
 }
 
@@ -91,7 +95,8 @@ TEST_F(Fixture, HoverCamKeepsItsDistanceAcrossAFacadeCorner)
     vtkPanoramaNavigation::Pose pose;
     double p[3], n[3];
     int cam;
-    if (!this->Nav->Pick(px, dims[1] * 0.3, p, n, &cam) || !this->Nav->OrthogonalView(px, dims[1] * 0.3, pose))
+    if (!this->Nav->Pick(px, dims[1] * 0.3, p, n, &cam) ||
+      !this->Nav->OrthogonalView(px, dims[1] * 0.3, pose))
       continue;
     distances.push_back(vtkPanoramaNavigation::Distance3D(pose.Position.data(), p));
     cameras.push_back(cam);
@@ -136,7 +141,8 @@ TEST_F(Fixture, HoverCamFramesTheFacadeInTwoThirdsOfTheViewHeight)
           camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1)->MultiplyPoint(world, clip);
           ndc[e] = clip[1] / clip[3];
         }
-        EXPECT_NEAR((ndc[1] - ndc[0]) / 2.0, fill, 1e-3) << "camera " << c << ", view angle " << angle;
+        EXPECT_NEAR((ndc[1] - ndc[0]) / 2.0, fill, 1e-3)
+          << "camera " << c << ", view angle " << angle;
         EXPECT_NEAR(0.5 * (ndc[0] + ndc[1]), 0.0, 1e-3) << "the window is centred vertically";
         EXPECT_NEAR(camera->GetDistance(), this->Nav->HoverCamDistance(static_cast<int>(c)), 1e-9);
       }
@@ -212,7 +218,8 @@ TEST_F(Fixture, PixelOfIsTheReverseOfThePositionArray)
       pos->GetTuple(id, p);
       double px, py;
       ASSERT_TRUE(this->Nav->PixelOf(p, px, py));
-      const vtkIdType found = static_cast<vtkIdType>(std::floor(py)) * dims[0] + static_cast<vtkIdType>(std::floor(px));
+      const vtkIdType found =
+        static_cast<vtkIdType>(std::floor(py)) * dims[0] + static_cast<vtkIdType>(std::floor(px));
       double q[3];
       pos->GetTuple(found, q);
       EXPECT_TRUE(found == id || (q[0] == p[0] && q[1] == p[1] && q[2] == p[2])) << i << " " << j;
@@ -268,7 +275,8 @@ TEST(BookmarkStore, RoundTripThroughTheFile)
 TEST(Glide, CrossesRowEndsAndGoesRoundTheCourtyard)
 {
   vtkNew<vtkCityGMLBuildingReader> reader;
-  reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml").c_str());
+  reader->SetFileName(
+    (std::string(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml").c_str());
   vtkNew<vtkFacadeExtractor> extractor;
   extractor->SetInputConnection(reader->GetOutputPort());
   vtkNew<vtkCityGMLTriangulator> triangulator;
@@ -280,7 +288,8 @@ TEST(Glide, CrossesRowEndsAndGoesRoundTheCourtyard)
   extractor->Update();
   vtkTable* bt = extractor->GetBuildingTable();
   for (vtkIdType b = 0; b < bt->GetNumberOfRows(); ++b)
-    if (bt->GetValueByName(b, "BuildingId").ToString() == "DEB_LOD2_UUID_c35a998b-a396-4642-86bf-b64e3dbf4b5b")
+    if (bt->GetValueByName(b, "BuildingId").ToString() ==
+      "DEB_LOD2_UUID_c35a998b-a396-4642-86bf-b64e3dbf4b5b")
       rig->SetBuildingIndex(static_cast<int>(b));
   vtkNew<vtkMCOPPanorama> panorama;
   panorama->SetInputConnection(0, triangulator->GetOutputPort());
@@ -308,7 +317,9 @@ TEST(Glide, CrossesRowEndsAndGoesRoundTheCourtyard)
   ASSERT_FALSE(rowEnds.empty()) << "the outer ring wraps";
   ASSERT_GE(courtyard.size(), 4u) << "the building has a courtyard in a row of its own";
   // A pixel low in a camera's window (walls are there, roofs vary above).
-  auto low = [&](vtkIdType c) { return cam("ViewportY0", c) + 0.2 * (cam("ViewportY1", c) - cam("ViewportY0", c)); };
+  auto low = [&](vtkIdType c) {
+    return cam("ViewportY0", c) + 0.2 * (cam("ViewportY1", c) - cam("ViewportY0", c));
+  };
   auto check = [&](vtkIdType from, vtkIdType expected) {
     SCOPED_TRACE("from camera " + std::to_string(from));
     const double px = cam("ViewportX1", from) - 1.5, py = low(from);
@@ -318,16 +329,19 @@ TEST(Glide, CrossesRowEndsAndGoesRoundTheCourtyard)
     // 4 px on: 2.5 px past this camera's end.
     ASSERT_EQ(nav->Glide(px, py, 4.0, qx, qy, pose, viewed), expected);
     EXPECT_DOUBLE_EQ(qx, cam("ViewportX0", expected) + 2.5);
-    EXPECT_NEAR((qy - cam("ViewportY0", expected)) / (cam("ViewportY1", expected) - cam("ViewportY0", expected)), 0.2, 1e-9);
+    EXPECT_NEAR((qy - cam("ViewportY0", expected)) /
+        (cam("ViewportY1", expected) - cam("ViewportY0", expected)),
+      0.2, 1e-9);
     // What the G-buffer shows there is the expected camera's, and the pose
     // is the orthogonal view of it: along that camera's direction.
-    const vtkIdType pixel = static_cast<vtkIdType>(std::floor(qy)) * dims[0] + static_cast<vtkIdType>(std::floor(qx));
+    const vtkIdType pixel =
+      static_cast<vtkIdType>(std::floor(qy)) * dims[0] + static_cast<vtkIdType>(std::floor(qx));
     if (ids->GetTuple1(pixel) < 0)
       return; // nothing drawn at that spot (a gap in the model)
     ASSERT_TRUE(viewed);
     EXPECT_EQ(ids->GetTuple1(pixel), expected);
-    const double d[3] = { pose.FocalPoint[0] - pose.Position[0], pose.FocalPoint[1] - pose.Position[1],
-      pose.FocalPoint[2] - pose.Position[2] };
+    const double d[3] = { pose.FocalPoint[0] - pose.Position[0],
+      pose.FocalPoint[1] - pose.Position[1], pose.FocalPoint[2] - pose.Position[2] };
     const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     for (int k = 0; k < 3; ++k)
       EXPECT_NEAR(d[k] / n, cam("Direction", expected, k), 1e-6);
@@ -339,7 +353,9 @@ TEST(Glide, CrossesRowEndsAndGoesRoundTheCourtyard)
   double qx, qy;
   vtkPanoramaNavigation::Pose pose;
   bool viewed;
-  EXPECT_EQ(nav->Glide(cam("ViewportX0", rowEnds[0] + 1) + 1.0, low(rowEnds[0] + 1), -3.0, qx, qy, pose, viewed), rowEnds[0]);
+  EXPECT_EQ(nav->Glide(cam("ViewportX0", rowEnds[0] + 1) + 1.0, low(rowEnds[0] + 1), -3.0, qx, qy,
+              pose, viewed),
+    rowEnds[0]);
   EXPECT_DOUBLE_EQ(qx, cam("ViewportX1", rowEnds[0]) - 2.0);
   // In a gap between rows there is no camera to glide from.
   EXPECT_EQ(nav->Glide(10, cam("ViewportY0", 0) - 2, 4.0, qx, qy, pose, viewed), -1);

@@ -73,6 +73,7 @@ TEST(ViewHistory, OldestEntriesGoFirstAndSettingsArePrinted)
   h->SetTolerance(0.5);
   std::ostringstream os;
   h->Print(os);
-  for (const char* s : { "MaximumSize: 3", "Tolerance: 0.5", "NumberOfEntries: 3", "CurrentIndex: 0" })
+  for (const char* s :
+    { "MaximumSize: 3", "Tolerance: 0.5", "NumberOfEntries: 3", "CurrentIndex: 0" })
     EXPECT_NE(os.str().find(s), std::string::npos) << s;
 }

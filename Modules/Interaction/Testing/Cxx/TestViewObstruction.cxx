@@ -28,9 +28,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <iterator>
-#include <cmath>
 #include <set>
 #include <sstream>
 #include <string>
@@ -39,16 +39,18 @@
 namespace
 {
 // Axis-aligned box as 12 triangles, tagged with building id b.
-void AddBox(vtkPoints* pts, vtkCellArray* tris, vtkIntArray* ids, const double lo[3], const double hi[3], int b)
+void AddBox(vtkPoints* pts, vtkCellArray* tris, vtkIntArray* ids, const double lo[3],
+  const double hi[3], int b)
 {
   const vtkIdType o = pts->GetNumberOfPoints();
   for (int k = 0; k < 8; ++k)
     pts->InsertNextPoint(k & 1 ? hi[0] : lo[0], k & 2 ? hi[1] : lo[1], k & 4 ? hi[2] : lo[2]);
-  const int faces[6][4] = { { 0, 1, 3, 2 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 3, 7, 6 }, { 0, 2, 6, 4 },
-    { 1, 3, 7, 5 } };
+  const int faces[6][4] = { { 0, 1, 3, 2 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 3, 7, 6 },
+    { 0, 2, 6, 4 }, { 1, 3, 7, 5 } };
   for (const auto& f : faces)
   {
-    const vtkIdType t0[3] = { o + f[0], o + f[1], o + f[2] }, t1[3] = { o + f[0], o + f[2], o + f[3] };
+    const vtkIdType t0[3] = { o + f[0], o + f[1], o + f[2] },
+                    t1[3] = { o + f[0], o + f[2], o + f[3] };
     tris->InsertNextCell(3, t0);
     tris->InsertNextCell(3, t1);
     ids->InsertNextValue(b);
@@ -57,7 +59,8 @@ void AddBox(vtkPoints* pts, vtkCellArray* tris, vtkIntArray* ids, const double l
 }
 
 // Möller-Trumbore: ray parameter t of the hit, or -1.
-double Hit(const double o[3], const double d[3], const double a[3], const double b[3], const double c[3])
+double Hit(
+  const double o[3], const double d[3], const double a[3], const double b[3], const double c[3])
 {
   double e1[3], e2[3], p[3], s[3], q[3];
   for (int k = 0; k < 3; ++k)
@@ -84,8 +87,8 @@ double Hit(const double o[3], const double d[3], const double a[3], const double
 // grid over the perspective view before `far` (depth along the view
 // direction); `first` gets the building first hit by the central ray
 // (-1: none before the focal plane).
-std::set<int> RayCast(vtkPolyData* pd, vtkCamera* cam, double aspect, double margin, int excluded, int n, int m,
-  int* first = nullptr)
+std::set<int> RayCast(vtkPolyData* pd, vtkCamera* cam, double aspect, double margin, int excluded,
+  int n, int m, int* first = nullptr)
 {
   double eye[3], dop[3], up[3], right[3];
   cam->GetPosition(eye);
@@ -95,7 +98,8 @@ std::set<int> RayCast(vtkPolyData* pd, vtkCamera* cam, double aspect, double mar
   vtkMath::Normalize(right);
   vtkMath::Cross(right, dop, up);
   const double far = cam->GetDistance() - margin;
-  const double ty = std::tan(vtkMath::RadiansFromDegrees(cam->GetViewAngle()) / 2), tx = ty * aspect;
+  const double ty = std::tan(vtkMath::RadiansFromDegrees(cam->GetViewAngle()) / 2),
+               tx = ty * aspect;
   vtkDataArray* ids = pd->GetCellData()->GetArray("BuildingIndex");
   std::vector<std::array<double, 9>> tri;
   std::vector<int> owner;
@@ -163,7 +167,8 @@ TEST(ViewObstruction, HandBuiltBoxes)
   const double beside[2][3] = { { 30, -20, 0 }, { 40, -10, 10 } }; // outside the side planes
   const double behindCam[2][3] = { { -5, -45, 0 }, { 5, -35, 10 } };
   const double flush[2][3] = { { 5, 0, 0 }, { 15, 10, 10 } }; // the next house in the row
-  const double sliver[2][3] = { { -20, -3, 4 }, { -7.5, -1, 5 } }; // reaches 2 m into the view's left side
+  const double sliver[2][3] = { { -20, -3, 4 },
+    { -7.5, -1, 5 } }; // reaches 2 m into the view's left side
   AddBox(pts, tris, ids, target[0], target[1], 0);
   AddBox(pts, tris, ids, between[0], between[1], 1);
   AddBox(pts, tris, ids, beside[0], beside[1], 2);
@@ -187,7 +192,8 @@ TEST(ViewObstruction, HandBuiltBoxes)
   finder->SetExcludedBuilding(0);
   const std::set<int> found = AsSet(finder->Find(cam, aspect));
   EXPECT_EQ(found, (std::set<int>{ 1, 5 }));
-  EXPECT_EQ(found, RayCast(pd, cam, aspect, finder->GetMargin(), 0, 200, 150)) << "the ray-cast oracle agrees";
+  EXPECT_EQ(found, RayCast(pd, cam, aspect, finder->GetMargin(), 0, 200, 150))
+    << "the ray-cast oracle agrees";
 
   // Without exclusion the target's own front wall lies in the margin slab.
   finder->SetExcludedBuilding(-1);
@@ -199,14 +205,15 @@ TEST(ViewObstruction, HandBuiltBoxes)
 
   // Parallel projection: the view box 2 x ParallelScale high.
   cam->ParallelProjectionOn();
-  cam->SetParallelScale(3);                                  // x in [-4, 4]: reaches the blocker at x >= 2
+  cam->SetParallelScale(3); // x in [-4, 4]: reaches the blocker at x >= 2
   EXPECT_EQ(AsSet(finder->Find(cam, aspect)), (std::set<int>{ 1 }));
-  cam->SetParallelScale(1.4);                                // x in [-1.87, 1.87]
+  cam->SetParallelScale(1.4); // x in [-1.87, 1.87]
   EXPECT_TRUE(finder->Find(cam, aspect).empty());
 
   std::ostringstream os;
   finder->Print(os);
-  for (const char* setting : { "BuildingArrayName: BuildingIndex", "ExcludedBuilding: -1", "Margin: 0.5", "Input: " })
+  for (const char* setting :
+    { "BuildingArrayName: BuildingIndex", "ExcludedBuilding: -1", "Margin: 0.5", "Input: " })
     EXPECT_NE(os.str().find(setting), std::string::npos) << setting;
 }
 
@@ -217,7 +224,8 @@ TEST(ViewObstruction, HandBuiltBoxes)
 TEST(ViewObstruction, BerlinBlockAgreesWithTheRayCast)
 {
   vtkNew<vtkCityGMLBuildingReader> reader;
-  reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml").c_str());
+  reader->SetFileName(
+    (std::string(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml").c_str());
   vtkNew<vtkFacadeExtractor> extractor;
   extractor->SetInputConnection(reader->GetOutputPort());
   vtkNew<vtkCityGMLTriangulator> triangulator;
@@ -258,26 +266,32 @@ TEST(ViewObstruction, BerlinBlockAgreesWithTheRayCast)
     cam->SetViewAngle(30);
     const auto t0 = std::chrono::steady_clock::now();
     const std::set<int> found = AsSet(finder->Find(cam, aspect));
-    findMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    findMs +=
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     int first = -1;
-    const std::set<int> oracle = RayCast(all, cam, aspect, finder->GetMargin(), index, 64, 48, &first);
+    const std::set<int> oracle =
+      RayCast(all, cam, aspect, finder->GetMargin(), index, 64, 48, &first);
     ++views;
     withBlockers += !found.empty();
     for (int b : oracle)
-      EXPECT_TRUE(found.count(b)) << "camera " << c << ": building " << b << " is hit by a ray but not found";
+      EXPECT_TRUE(found.count(b)) << "camera " << c << ": building " << b
+                                  << " is hit by a ray but not found";
     // The grid can step over a sliver the exact clip finds; never more than one per view.
     std::set<int> unseen;
-    std::set_difference(found.begin(), found.end(), oracle.begin(), oracle.end(), std::inserter(unseen, unseen.end()));
+    std::set_difference(found.begin(), found.end(), oracle.begin(), oracle.end(),
+      std::inserter(unseen, unseen.end()));
     EXPECT_LE(unseen.size(), 1u) << "camera " << c;
     extra += static_cast<int>(unseen.size());
     const bool blocked = first >= 0 && first != index;
     blockedBefore += blocked;
     blockedAfter += blocked && !found.count(first);
   }
-  std::cout << "Berlin BLDG_0003000f001c079c: " << views << " façade views at " << distance << " m, " << withBlockers
-            << " with neighbours in the view volume, central ray on a neighbour in " << blockedBefore
-            << ", after hiding " << blockedAfter << "; found beyond the ray grid: " << extra << "; " << findMs / views << " ms per Find over "
-            << all->GetNumberOfCells() << " cells\n";
+  std::cout << "Berlin BLDG_0003000f001c079c: " << views << " façade views at " << distance
+            << " m, " << withBlockers
+            << " with neighbours in the view volume, central ray on a neighbour in "
+            << blockedBefore << ", after hiding " << blockedAfter
+            << "; found beyond the ray grid: " << extra << "; " << findMs / views
+            << " ms per Find over " << all->GetNumberOfCells() << " cells\n";
   EXPECT_EQ(blockedAfter, 0);
   EXPECT_GT(blockedBefore, 0) << "the block has façades behind neighbours (the case this is for)";
 }

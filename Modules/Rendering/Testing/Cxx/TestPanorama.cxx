@@ -17,24 +17,25 @@
 #include "vtkPanoramaViewport.h"
 
 #include "vtkActor.h"
-#include "vtkCamera.h"
-#include "vtkMatrix4x4.h"
-#include "vtkOpenGLRenderWindow.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkPoints.h"
-#include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkMath.h"
+#include "vtkImageExtractComponents.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -45,7 +46,6 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUrbanLensPalette.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkImageExtractComponents.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
 
@@ -58,20 +58,23 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <vector>
-#include <algorithm>
 #include <sys/stat.h>
+#include <vector>
 
 namespace
 {
 using Vec3 = std::array<double, 3>;
-double Dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double Dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 struct Pipeline
 {
@@ -105,7 +108,8 @@ struct Pipeline
   vtkTable* Cameras() { return this->Rig->GetOutput(); }
   double Cam(const char* col, vtkIdType row, int comp = 0)
   {
-    return vtkDataArray::SafeDownCast(this->Cameras()->GetColumnByName(col))->GetComponent(row, comp);
+    return vtkDataArray::SafeDownCast(this->Cameras()->GetColumnByName(col))
+      ->GetComponent(row, comp);
   }
 };
 
@@ -164,18 +168,22 @@ const Case Cases[] = {
   { "SIG3DHouse", "Building_LOD2-EPSG25832.gml", "", Strip, 0, 0.97, 0.25 },
   { "GaussKruegerL", "CityGML_v2.gml", "", Strip, 0, 0.97, 0.25 },
   { "Round80", "LoD2_32_330_5731_1_NW.gml", "", Strip, 0, 0.97, 0.25 },
-  { "BerlinMostWalls", "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", Strip, 0, 0.97, 0.25 },
-  { "DEBTextured", "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", Strip, 0, 0.97, 0.25 },
+  { "BerlinMostWalls", "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", Strip, 0,
+    0.97, 0.25 },
+  { "DEBTextured", "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", Strip, 0, 0.97,
+    0.25 },
   { "FZKHaus3", "FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", "", Strip, 0, 0.97, 0.25 },
-  { "BerlinMostWallsRows", "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", Rows, 0, 0.97, 0.25 },
-  { "BerlinCourtyardRows", "berlin_open_data_sample_data.citygml", BerlinCourtyard, Rows, 0, 0.85, 0.15 },
-  { "BerlinCourtyardGeneralized", "berlin_open_data_sample_data.citygml", BerlinCourtyard, Rows, 0.5, 0.85, 0.15 },
+  { "BerlinMostWallsRows", "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", Rows, 0,
+    0.97, 0.25 },
+  { "BerlinCourtyardRows", "berlin_open_data_sample_data.citygml", BerlinCourtyard, Rows, 0, 0.85,
+    0.15 },
+  { "BerlinCourtyardGeneralized", "berlin_open_data_sample_data.citygml", BerlinCourtyard, Rows,
+    0.5, 0.85, 0.15 },
   { "Round80Generalized", "LoD2_32_330_5731_1_NW.gml", "", Rows, 0.3, 0.97, 0.25 },
 };
 
 class Panorama : public ::testing::TestWithParam<Case>
-{
-};
+{};
 
 TEST_P(Panorama, RegressionImage)
 {
@@ -184,7 +192,8 @@ TEST_P(Panorama, RegressionImage)
   PanoramaWindow view(p);
   vtkRenderWindow* window = view.Window;
 
-  const std::string baseline = std::string(URBANLENS_BASELINE_DIR) + "/TestPanorama" + c.Name + ".png";
+  const std::string baseline =
+    std::string(URBANLENS_BASELINE_DIR) + "/TestPanorama" + c.Name + ".png";
   if (std::getenv("URBANLENS_UPDATE_BASELINES"))
   {
     vtkNew<vtkWindowToImageFilter> grab;
@@ -200,8 +209,8 @@ TEST_P(Panorama, RegressionImage)
   const char* argv[] = { name.c_str(), "-V", baseline.c_str(), "-T", URBANLENS_TEMP_DIR };
   int argc = 5;
   const int result = vtkTesting::Test(argc, const_cast<char**>(argv), window, 10);
-  EXPECT_EQ(result, vtkTesting::PASSED) << "compare " << URBANLENS_TEMP_DIR << "/" << name
-                                        << ".png with " << baseline;
+  EXPECT_EQ(result, vtkTesting::PASSED)
+    << "compare " << URBANLENS_TEMP_DIR << "/" << name << ".png with " << baseline;
 }
 
 // Checks every pixel of the G-buffers against the camera rig and the façades.
@@ -228,27 +237,33 @@ TEST_P(Panorama, GBuffers)
   auto* fid = vtkIntArray::SafeDownCast(facades->GetCellData()->GetArray("FacadeId"));
   vtkTable* ft = p.Extractor->GetFacadeTable();
 
-  long covered = 0, background = 0, facadePixels = 0, onPlane = 0, exactPixels = 0, area = 0, behind = 0;
+  long covered = 0, background = 0, facadePixels = 0, onPlane = 0, exactPixels = 0, area = 0,
+       behind = 0;
   double worstExact = 0;
   // Which camera's rectangle holds each pixel (-1: a gap between rows).
   std::vector<int> owner(static_cast<std::size_t>(W) * H, -1);
   for (vtkIdType k = 0; k < nc; ++k)
   {
-    const int x0 = static_cast<int>(p.Cam("ViewportX0", k)), x1 = static_cast<int>(p.Cam("ViewportX1", k));
-    const int y0 = static_cast<int>(p.Cam("ViewportY0", k)), y1 = static_cast<int>(p.Cam("ViewportY1", k));
+    const int x0 = static_cast<int>(p.Cam("ViewportX0", k)),
+              x1 = static_cast<int>(p.Cam("ViewportX1", k));
+    const int y0 = static_cast<int>(p.Cam("ViewportY0", k)),
+              y1 = static_cast<int>(p.Cam("ViewportY1", k));
     const Vec3 cp = { p.Cam("Position", k, 0), p.Cam("Position", k, 1), p.Cam("Position", k, 2) };
     const Vec3 d = { p.Cam("Direction", k, 0), p.Cam("Direction", k, 1), p.Cam("Direction", k, 2) };
     const Vec3 u = { p.Cam("ViewUp", k, 0), p.Cam("ViewUp", k, 1), p.Cam("ViewUp", k, 2) };
-    const Vec3 r = { d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0] };
+    const Vec3 r = { d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2],
+      d[0] * u[1] - d[1] * u[0] };
     const double ww = p.Cam("WindowWidth", k), wh = p.Cam("WindowHeight", k);
     // The façades under this camera: one, or (generalized) several.
-    const int first = static_cast<int>(p.Cam("FacadeRow", k)), count = static_cast<int>(p.Cam("FacadeCount", k));
+    const int first = static_cast<int>(p.Cam("FacadeRow", k)),
+              count = static_cast<int>(p.Cam("FacadeCount", k));
     struct Facade
     {
       Vec3 C, N;
       bool Planar;
       double Planarity;
-      std::vector<std::vector<std::array<double, 2>>> Shapes; // its polygons in this camera's (x, y)
+      std::vector<std::vector<std::array<double, 2>>>
+        Shapes; // its polygons in this camera's (x, y)
     };
     std::vector<Facade> group(static_cast<std::size_t>(count));
     for (int g = 0; g < count; ++g)
@@ -306,7 +321,8 @@ TEST_P(Panorama, GBuffers)
         if (id < 0)
         {
           ++background;
-          ASSERT_TRUE(std::isnan(P[0]) && std::isnan(depth->GetValue(px))) << "background pixel " << i << "," << j;
+          ASSERT_TRUE(std::isnan(P[0]) && std::isnan(depth->GetValue(px)))
+            << "background pixel " << i << "," << j;
           continue;
         }
         ++covered;
@@ -323,7 +339,8 @@ TEST_P(Panorama, GBuffers)
         // within NearDistance in front of these walls).
         const double x = ((i + 0.5 - x0) / (x1 - x0) - 0.5) * ww;
         const double y = ((j + 0.5 - y0) / (y1 - y0) - 0.5) * wh;
-        const Vec3 o = { cp[0] + r[0] * x + u[0] * y, cp[1] + r[1] * x + u[1] * y, cp[2] + r[2] * x + u[2] * y };
+        const Vec3 o = { cp[0] + r[0] * x + u[0] * y, cp[1] + r[1] * x + u[1] * y,
+          cp[2] + r[2] * x + u[2] * y };
         const Facade* seen = nullptr;
         double tSeen = 1e300;
         for (const Facade& f : group)
@@ -392,13 +409,14 @@ TEST_P(Panorama, GBuffers)
   EXPECT_GT(covered, 0.3 * area);
   EXPECT_GT(facadePixels, 0.25 * area);
   EXPECT_GE(onPlane, c.MinOnPlane * facadePixels) << onPlane << " of " << facadePixels;
-  EXPECT_LE(behind, 0.002 * facadePixels) << behind << " façade pixels show what lies behind the wall";
+  EXPECT_LE(behind, 0.002 * facadePixels)
+    << behind << " façade pixels show what lies behind the wall";
   EXPECT_GT(exactPixels, c.MinExact * onPlane);
   EXPECT_LT(worstExact, 1e-3) << "G-buffer positions must be exact to 1 mm";
   std::cout << c.Name << ": " << W << "x" << H << ", " << covered << " covered, " << background
-            << " background, " << onPlane << "/" << facadePixels << " façade pixels on plane (" << behind
-            << " behind it), worst "
-            << worstExact * 1000 << " mm over " << exactPixels << " pixels of planar façades\n";
+            << " background, " << onPlane << "/" << facadePixels << " façade pixels on plane ("
+            << behind << " behind it), worst " << worstExact * 1000 << " mm over " << exactPixels
+            << " pixels of planar façades\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, Panorama, ::testing::ValuesIn(Cases),
@@ -413,8 +431,7 @@ struct CullingCase
 };
 
 class SlabCulling : public ::testing::TestWithParam<CullingCase>
-{
-};
+{};
 
 TEST_P(SlabCulling, ChangesNothingButTheWork)
 {
@@ -436,7 +453,9 @@ TEST_P(SlabCulling, ChangesNothingButTheWork)
   vtkImageData* b = all.Panorama->GetOutput();
   ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
   const vtkIdType n = a->GetNumberOfPoints();
-  auto array = [](vtkImageData* image, const char* name) { return image->GetPointData()->GetArray(name); };
+  auto array = [](vtkImageData* image, const char* name) {
+    return image->GetPointData()->GetArray(name);
+  };
   {
     vtkDataArray* x = array(a, "CameraId");
     vtkDataArray* y = array(b, "CameraId");
@@ -474,7 +493,8 @@ TEST_P(SlabCulling, ChangesNothingButTheWork)
   {
     if (array(a, "CameraId")->GetTuple1(i) < 0)
     {
-      EXPECT_TRUE(std::isnan(array(a, "Depth")->GetTuple1(i)) && std::isnan(array(b, "Depth")->GetTuple1(i)));
+      EXPECT_TRUE(
+        std::isnan(array(a, "Depth")->GetTuple1(i)) && std::isnan(array(b, "Depth")->GetTuple1(i)));
       continue;
     }
     ++covered;
@@ -485,13 +505,16 @@ TEST_P(SlabCulling, ChangesNothingButTheWork)
     array(b, "Normal")->GetTuple(i, nb);
     for (int k = 0; k < 3; ++k)
       worstPosition = std::max(worstPosition, std::fabs(pa[k] - pb[k]));
-    worstDepth = std::max(worstDepth, std::fabs(array(a, "Depth")->GetTuple1(i) - array(b, "Depth")->GetTuple1(i)));
+    worstDepth = std::max(
+      worstDepth, std::fabs(array(a, "Depth")->GetTuple1(i) - array(b, "Depth")->GetTuple1(i)));
     // Triangles of one slightly non-planar wall differ in normal by far
     // less than a degree: a pixel on their shared edge may go either way.
-    otherNormal += na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2] < std::cos(vtkMath::RadiansFromDegrees(1.0));
+    otherNormal +=
+      na[0] * nb[0] + na[1] * nb[1] + na[2] * nb[2] < std::cos(vtkMath::RadiansFromDegrees(1.0));
   }
-  std::cout << covered << " covered pixels: worst position " << worstPosition * 1000 << " mm, worst depth "
-            << worstDepth * 1000 << " mm, " << otherNormal << " with another surface's normal (over 1 degree off)\n";
+  std::cout << covered << " covered pixels: worst position " << worstPosition * 1000
+            << " mm, worst depth " << worstDepth * 1000 << " mm, " << otherNormal
+            << " with another surface's normal (over 1 degree off)\n";
   EXPECT_GT(covered, n / 4);
   EXPECT_LT(worstPosition, 1e-3);
   EXPECT_LT(worstDepth, 1e-3);
@@ -502,9 +525,11 @@ TEST_P(SlabCulling, ChangesNothingButTheWork)
 }
 
 INSTANTIATE_TEST_SUITE_P(PanoramaPass, SlabCulling,
-  ::testing::Values(CullingCase{ "BerlinMostWalls", "berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 700 },
+  ::testing::Values(CullingCase{ "BerlinMostWalls", "berlin_open_data_sample_data.citygml",
+                      "BLDG_0003000f001c079c", 700 },
     CullingCase{ "Round80", "LoD2_32_330_5731_1_NW.gml", "", 800 },
-    CullingCase{ "DEBTextured", "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", 800 }),
+    CullingCase{
+      "DEBTextured", "DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", 800 }),
   [](const ::testing::TestParamInfo<CullingCase>& info) { return std::string(info.param.Name); });
 
 // Values (components) that differ between two arrays of the same shape,
@@ -553,13 +578,14 @@ TEST(PanoramaPass, HiddenCullingChangesNotOneBitOnTheBerlinDistrict)
         const long long differ = DifferentValues(x, y);
         compared += x->GetNumberOfTuples();
         differing += differ;
-        EXPECT_EQ(differ, 0) << name << " of building " << b << (b < 0 ? " (the whole block)" : "") << " at " << size
-                             << " px";
+        EXPECT_EQ(differ, 0) << name << " of building " << b << (b < 0 ? " (the whole block)" : "")
+                             << " at " << size << " px";
       }
     }
   }
-  std::cout << 2 * (buildings + 1) << " panoramas, " << compared << " array tuples compared, " << differing
-            << " differ; drawn triangles " << drawnWith << " with the test, " << drawnWithout << " without\n";
+  std::cout << 2 * (buildings + 1) << " panoramas, " << compared << " array tuples compared, "
+            << differing << " differ; drawn triangles " << drawnWith << " with the test, "
+            << drawnWithout << " without\n";
   EXPECT_LT(drawnWith * 2, drawnWithout);
 }
 
@@ -580,72 +606,75 @@ TEST(PanoramaPass, HiddenCullingHoldsForWallsAtGrazingAngles)
       for (const unsigned seed : { 1u, 2u, 3u })
         settings.push_back({ pixel, gap, seed });
   for (const Setting& setting : settings)
+  {
+    const double pixel = setting.Pixel, gap = setting.Gap;
+    const unsigned seed = setting.Seed;
+    const double halfW = 0.5 * W * pixel, halfH = 0.5 * H * pixel;
+    const double eye[3] = { 300, 200, 5 }; // looking along +y, up +z
+    vtkMCOPCameraTable::Camera camera;
+    std::copy(eye, eye + 3, camera.Position);
+    camera.WindowWidth = 2 * halfW;
+    camera.WindowHeight = 2 * halfH;
+    camera.ClipNear = 1e-3;
+    camera.ClipFar = 100;
+    camera.ViewportX1 = W;
+    vtkSmartPointer<vtkTable> rig = vtkMCOPCameraTable::New({ camera }, W, H);
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> cells;
+    vtkNew<vtkIntArray> polygons;
+    polygons->SetName("PolygonIndex");
+    // In the camera's frame: x right, y up, z depth.
+    auto add = [&](std::array<std::array<double, 3>, 3> c, int polygon) {
+      vtkIdType ids[3];
+      for (int k = 0; k < 3; ++k)
+        ids[k] = points->InsertNextPoint(eye[0] + c[k][0], eye[1] + c[k][2], eye[2] + c[k][1]);
+      cells->InsertNextCell(3, ids);
+      polygons->InsertNextValue(polygon);
+    };
+    const int slots = 100;
+    unsigned state = seed;
+    auto next = [&state]() { return (state = state * 1664525u + 1013904223u) / 4294967296.0; };
+    for (int t = 0; t < slots; ++t)
     {
-      const double pixel = setting.Pixel, gap = setting.Gap;
-      const unsigned seed = setting.Seed;
-      const double halfW = 0.5 * W * pixel, halfH = 0.5 * H * pixel;
-      const double eye[3] = { 300, 200, 5 }; // looking along +y, up +z
-      vtkMCOPCameraTable::Camera camera;
-      std::copy(eye, eye + 3, camera.Position);
-      camera.WindowWidth = 2 * halfW;
-      camera.WindowHeight = 2 * halfH;
-      camera.ClipNear = 1e-3;
-      camera.ClipFar = 100;
-      camera.ViewportX1 = W;
-      vtkSmartPointer<vtkTable> rig = vtkMCOPCameraTable::New({ camera }, W, H);
-      vtkNew<vtkPoints> points;
-      vtkNew<vtkCellArray> cells;
-      vtkNew<vtkIntArray> polygons;
-      polygons->SetName("PolygonIndex");
-      // In the camera's frame: x right, y up, z depth.
-      auto add = [&](std::array<std::array<double, 3>, 3> c, int polygon) {
-        vtkIdType ids[3];
-        for (int k = 0; k < 3; ++k)
-          ids[k] = points->InsertNextPoint(eye[0] + c[k][0], eye[1] + c[k][2], eye[2] + c[k][1]);
-        cells->InsertNextCell(3, ids);
-        polygons->InsertNextValue(polygon);
-      };
-      const int slots = 100;
-      unsigned state = seed;
-      auto next = [&state]() { return (state = state * 1664525u + 1013904223u) / 4294967296.0; };
-      for (int t = 0; t < slots; ++t)
-      {
-        // A wall 80-90 degrees from facing the camera, of two triangles.
-        const double angle = vtkMath::RadiansFromDegrees(80 + 9.99 * next());
-        const double slope = std::tan(angle) * (next() < 0.5 ? 1 : -1), tilt = 0.2 * (next() - 0.5);
-        const double centre = -halfW + (t + 0.5) * 2 * halfW / slots;
-        const double extent = std::min(0.8 * 2 * halfW / slots, 80 / std::fabs(slope));
-        auto z = [&](double x, double y) { return 50 + slope * (x - centre) + tilt * y; };
-        const double x0 = centre - extent / 2, x1 = centre + extent / 2, y0 = -0.8 * halfH, y1 = 0.8 * halfH;
-        add({ { { x0, y0, z(x0, y0) }, { x1, y0, z(x1, y0) }, { x1, y1, z(x1, y1) } } }, 2 * t);
-        add({ { { x0, y0, z(x0, y0) }, { x1, y1, z(x1, y1) }, { x0, y1, z(x0, y1) } } }, 2 * t);
-        // Well inside it, a triangle `gap` behind.
-        const double b0 = centre - 0.3 * extent, b1 = centre + 0.3 * extent;
-        add({ { { b0, -0.5 * halfH, z(b0, -0.5 * halfH) + gap }, { b1, -0.5 * halfH, z(b1, -0.5 * halfH) + gap },
-              { centre, 0.5 * halfH, z(centre, 0.5 * halfH) + gap } } },
-          2 * t + 1);
-      }
-      vtkNew<vtkPolyData> walls;
-      walls->SetPoints(points);
-      walls->SetPolys(cells);
-      walls->GetCellData()->AddArray(polygons);
-      vtkNew<vtkMCOPPanorama> panorama;
-      panorama->SetInputData(0, walls);
-      panorama->SetInputData(1, rig);
-      panorama->SetHiddenCulling(true);
-      panorama->Update();
-      vtkNew<vtkImageData> culled;
-      culled->DeepCopy(panorama->GetOutput());
-      panorama->SetHiddenCulling(false);
-      panorama->Update();
-      for (const char* name : { "Color", "WorldPosition", "Depth" })
-      {
-        vtkDataArray* a = culled->GetPointData()->GetArray(name);
-        vtkDataArray* b = panorama->GetOutput()->GetPointData()->GetArray(name);
-        const long long differ = DifferentValues(a, b);
-        EXPECT_EQ(differ, 0) << name << " at " << pixel << " m/px, " << gap * 1000 << " mm behind, seed " << seed;
-      }
+      // A wall 80-90 degrees from facing the camera, of two triangles.
+      const double angle = vtkMath::RadiansFromDegrees(80 + 9.99 * next());
+      const double slope = std::tan(angle) * (next() < 0.5 ? 1 : -1), tilt = 0.2 * (next() - 0.5);
+      const double centre = -halfW + (t + 0.5) * 2 * halfW / slots;
+      const double extent = std::min(0.8 * 2 * halfW / slots, 80 / std::fabs(slope));
+      auto z = [&](double x, double y) { return 50 + slope * (x - centre) + tilt * y; };
+      const double x0 = centre - extent / 2, x1 = centre + extent / 2, y0 = -0.8 * halfH,
+                   y1 = 0.8 * halfH;
+      add({ { { x0, y0, z(x0, y0) }, { x1, y0, z(x1, y0) }, { x1, y1, z(x1, y1) } } }, 2 * t);
+      add({ { { x0, y0, z(x0, y0) }, { x1, y1, z(x1, y1) }, { x0, y1, z(x0, y1) } } }, 2 * t);
+      // Well inside it, a triangle `gap` behind.
+      const double b0 = centre - 0.3 * extent, b1 = centre + 0.3 * extent;
+      add({ { { b0, -0.5 * halfH, z(b0, -0.5 * halfH) + gap },
+            { b1, -0.5 * halfH, z(b1, -0.5 * halfH) + gap },
+            { centre, 0.5 * halfH, z(centre, 0.5 * halfH) + gap } } },
+        2 * t + 1);
     }
+    vtkNew<vtkPolyData> walls;
+    walls->SetPoints(points);
+    walls->SetPolys(cells);
+    walls->GetCellData()->AddArray(polygons);
+    vtkNew<vtkMCOPPanorama> panorama;
+    panorama->SetInputData(0, walls);
+    panorama->SetInputData(1, rig);
+    panorama->SetHiddenCulling(true);
+    panorama->Update();
+    vtkNew<vtkImageData> culled;
+    culled->DeepCopy(panorama->GetOutput());
+    panorama->SetHiddenCulling(false);
+    panorama->Update();
+    for (const char* name : { "Color", "WorldPosition", "Depth" })
+    {
+      vtkDataArray* a = culled->GetPointData()->GetArray(name);
+      vtkDataArray* b = panorama->GetOutput()->GetPointData()->GetArray(name);
+      const long long differ = DifferentValues(a, b);
+      EXPECT_EQ(differ, 0) << name << " at " << pixel << " m/px, " << gap * 1000
+                           << " mm behind, seed " << seed;
+    }
+  }
 }
 
 // Colour difference between two panoramas of the same rig: the fraction of
@@ -702,7 +731,8 @@ TEST(PanoramaPass, MissingTextureImagesWarnAndKeepThePlainColour)
   });
   p.Panorama->GetPanoramaPass()->AddObserver(vtkCommand::WarningEvent, cb);
   p.Panorama->Update();
-  EXPECT_NE(warning.find("18 of 18 texture images could not be read"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("18 of 18 texture images could not be read"), std::string::npos)
+    << warning;
   Pipeline plain("DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml", "", 600);
   plain.Panorama->GetPanoramaPass()->UseTexturesOff();
   plain.Panorama->Update();
@@ -757,9 +787,12 @@ TEST(PanoramaPass, FrustumOverlayCoversTheExpectedPixels)
     bool inside = false;
     if (cam->GetValue(i) >= 0)
     {
-      double P[4] = { pos->GetComponent(i, 0), pos->GetComponent(i, 1), pos->GetComponent(i, 2), 1 }, q[4];
+      double P[4] = { pos->GetComponent(i, 0), pos->GetComponent(i, 1), pos->GetComponent(i, 2),
+        1 },
+             q[4];
       m->MultiplyPoint(P, q);
-      inside = q[3] > 0 && std::fabs(q[0]) <= q[3] && std::fabs(q[1]) <= q[3] && std::fabs(q[2]) <= q[3];
+      inside =
+        q[3] > 0 && std::fabs(q[0]) <= q[3] && std::fabs(q[1]) <= q[3] && std::fabs(q[2]) <= q[3];
     }
     bool changed = false;
     for (int k = 0; k < 3; ++k)
@@ -813,10 +846,10 @@ TEST(GBufferEXRWriter, RoundTripWithGeoreference)
   ASSERT_EQ(H, dims[1]);
   EXPECT_EQ(in.header().compression(), Imf::PIZ_COMPRESSION);
   // Each channel in the type its values need, and nothing else.
-  const std::pair<const char*, Imf::PixelType> channels[] = { { "R", Imf::HALF }, { "G", Imf::HALF },
-    { "B", Imf::HALF }, { "A", Imf::HALF }, { "P.x", Imf::FLOAT }, { "P.y", Imf::FLOAT }, { "P.z", Imf::FLOAT },
-    { "N.x", Imf::FLOAT }, { "N.y", Imf::FLOAT }, { "N.z", Imf::FLOAT }, { "Z", Imf::FLOAT },
-    { "CameraId", Imf::UINT } };
+  const std::pair<const char*, Imf::PixelType> channels[] = { { "R", Imf::HALF },
+    { "G", Imf::HALF }, { "B", Imf::HALF }, { "A", Imf::HALF }, { "P.x", Imf::FLOAT },
+    { "P.y", Imf::FLOAT }, { "P.z", Imf::FLOAT }, { "N.x", Imf::FLOAT }, { "N.y", Imf::FLOAT },
+    { "N.z", Imf::FLOAT }, { "Z", Imf::FLOAT }, { "CameraId", Imf::UINT } };
   int count = 0;
   for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it)
     ++count;
@@ -842,14 +875,17 @@ TEST(GBufferEXRWriter, RoundTripWithGeoreference)
   Imf::FrameBuffer fb;
   for (int c = 0; c < 11; ++c)
     fb.insert(channels[c].first,
-      Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(floats[c].data()), sizeof(float), sizeof(float) * W));
-  fb.insert("CameraId", Imf::Slice(Imf::UINT, reinterpret_cast<char*>(ids.data()), sizeof(unsigned int),
-                          sizeof(unsigned int) * W));
+      Imf::Slice(
+        Imf::FLOAT, reinterpret_cast<char*>(floats[c].data()), sizeof(float), sizeof(float) * W));
+  fb.insert("CameraId",
+    Imf::Slice(Imf::UINT, reinterpret_cast<char*>(ids.data()), sizeof(unsigned int),
+      sizeof(unsigned int) * W));
   in.setFrameBuffer(fb);
   in.readPixels(dw.min.y, dw.max.y);
   vtkPointData* pd = image->GetPointData();
   auto* color = vtkUnsignedCharArray::SafeDownCast(pd->GetArray("Color"));
-  vtkDataArray* sources[3] = { pd->GetArray("WorldPosition"), pd->GetArray("Normal"), pd->GetArray("Depth") };
+  vtkDataArray* sources[3] = { pd->GetArray("WorldPosition"), pd->GetArray("Normal"),
+    pd->GetArray("Depth") };
   auto* cam = vtkIntArray::SafeDownCast(pd->GetArray("CameraId"));
   auto same = [](float a, float b) { return a == b || (std::isnan(a) && std::isnan(b)); };
   // Equal pixel for pixel (colour: the 8-bit value back), and not only
@@ -905,7 +941,8 @@ TEST(GBufferEXRWriter, OnlyTheLayersAskedFor)
   std::ostringstream text;
   writer->Print(text);
   for (const char* setting : { "Layers: depth camera", "Compression: none", "NumberOfThreads: 0" })
-    EXPECT_NE(text.str().find(setting), std::string::npos) << setting << " missing from\n" << text.str();
+    EXPECT_NE(text.str().find(setting), std::string::npos) << setting << " missing from\n"
+                                                           << text.str();
 
   vtkNew<vtkImageData> empty;
   empty->SetDimensions(4, 4, 1);
@@ -915,7 +952,8 @@ TEST(GBufferEXRWriter, OnlyTheLayersAskedFor)
   refused->SetInputData(empty);
   refused->SetFileName(bad.c_str());
   refused->Write();
-  EXPECT_NE(std::string(refused->GetLastError()).find(bad + ": the image lacks the 4-component unsigned char point array 'Color'"),
+  EXPECT_NE(std::string(refused->GetLastError())
+              .find(bad + ": the image lacks the 4-component unsigned char point array 'Color'"),
     std::string::npos)
     << refused->GetLastError();
   struct stat st;
@@ -962,7 +1000,8 @@ TEST(PanoramaViewport, MapsBothWaysAsTheDisplayDraws)
       ASSERT_TRUE(viewport->DisplayToPanorama(x, y, qx, qy));
       EXPECT_NEAR(qx, px + 0.5, 1e-9);
       EXPECT_NEAR(qy, py + 0.5, 1e-9);
-      const vtkIdType s = static_cast<vtkIdType>(sy) * dims[0] + sx, g = static_cast<vtkIdType>(py) * W + px;
+      const vtkIdType s = static_cast<vtkIdType>(sy) * dims[0] + sx,
+                      g = static_cast<vtkIdType>(py) * W + px;
       if (colour->GetComponent(g, 3) == 0)
         continue; // background: the display shows the background colour there
       ++checked;
@@ -1021,7 +1060,8 @@ TEST(PanoramaSceneBuilder, KeepsWhatTheCameraSeesAndDropsWhatItCannot)
   vtkSmartPointer<vtkTable> rig = vtkMCOPCameraTable::New({ camera }, 40, 40);
   auto polydata = [](double y) {
     vtkNew<vtkPoints> pts;
-    for (const auto& p : std::vector<std::array<double, 3>>{ { -0.5, y, -0.5 }, { 0.5, y, -0.5 }, { 0.5, y, 0.5 }, { -0.5, y, 0.5 } })
+    for (const auto& p : std::vector<std::array<double, 3>>{
+           { -0.5, y, -0.5 }, { 0.5, y, -0.5 }, { 0.5, y, 0.5 }, { -0.5, y, 0.5 } })
       pts->InsertNextPoint(p.data());
     vtkNew<vtkCellArray> cells;
     const vtkIdType a[3] = { 0, 1, 2 }, b[3] = { 0, 2, 3 };
@@ -1052,16 +1092,17 @@ TEST(PanoramaSceneBuilder, KeepsWhatTheCameraSeesAndDropsWhatItCannot)
   // The pass's clip rows: x = right . p / half width, right = direction x up.
   const auto& t = builder->GetCameraTexels();
   ASSERT_EQ(t.size(), 20u);
-  EXPECT_FLOAT_EQ(t[0], 0.5f); // right (1, 0, 0) / half width 2
-  EXPECT_FLOAT_EQ(t[6], 0.5f); // up (0, 0, 1) / half height 2
-  EXPECT_FLOAT_EQ(t[13], 1.0f); // viewport to NDC x1
+  EXPECT_FLOAT_EQ(t[0], 0.5f);   // right (1, 0, 0) / half width 2
+  EXPECT_FLOAT_EQ(t[6], 0.5f);   // up (0, 0, 1) / half height 2
+  EXPECT_FLOAT_EQ(t[13], 1.0f);  // viewport to NDC x1
   EXPECT_FLOAT_EQ(t[16], -1.0f); // viewport to NDC y0: the full height
   EXPECT_FLOAT_EQ(t[17], 1.0f);
   vtkTable* none = nullptr;
   EXPECT_FALSE(builder->Build(none, props, 3));
   rig->RemoveColumnByName("Direction");
   EXPECT_FALSE(builder->Build(rig, props, 3));
-  EXPECT_NE(builder->GetErrorMessage().find("Direction"), std::string::npos) << builder->GetErrorMessage();
+  EXPECT_NE(builder->GetErrorMessage().find("Direction"), std::string::npos)
+    << builder->GetErrorMessage();
 }
 
 // PrintSelf shows every setting, the display's and the thematic state too
@@ -1079,11 +1120,11 @@ TEST(PanoramaPass, PrintSelfShowsEverySetting)
   std::ostringstream out;
   pass->Print(out);
   const std::string text = out.str();
-  for (const char* setting : { "CameraRig", "SlabCulling", "HiddenCulling", "UseTextures",
-         "DisplayColor", "Background", "Zoom: 3.5", "Center: 12.25 7.5", "ShowFrustum: On",
-         "Markers: 1", "Thematic: array", "ThematicArray: Height", "ThematicRange: -2 9",
-         "ColorTable", "Culling: Hidden", "SpatialIndex: On", "PhotoSize", "LastSynthesisTime",
-         "TargetCapacity", "KeepTargets: On" })
+  for (const char* setting :
+    { "CameraRig", "SlabCulling", "HiddenCulling", "UseTextures", "DisplayColor", "Background",
+      "Zoom: 3.5", "Center: 12.25 7.5", "ShowFrustum: On", "Markers: 1", "Thematic: array",
+      "ThematicArray: Height", "ThematicRange: -2 9", "ColorTable", "Culling: Hidden",
+      "SpatialIndex: On", "PhotoSize", "LastSynthesisTime", "TargetCapacity", "KeepTargets: On" })
     EXPECT_NE(text.find(setting), std::string::npos) << setting << " missing from\n" << text;
 }
 
@@ -1115,7 +1156,9 @@ TEST(PanoramaPass, AnOlderRigSetAgainIsRebuilt)
   ASSERT_NE(first->GetNumberOfPoints(), other->GetNumberOfPoints());
   ASSERT_EQ(first->GetNumberOfPoints(), again->GetNumberOfPoints());
   for (const char* name : { "Color", "CameraId", "Depth", "WorldPosition" })
-    EXPECT_EQ(DifferentValues(first->GetPointData()->GetArray(name), again->GetPointData()->GetArray(name)), 0)
+    EXPECT_EQ(
+      DifferentValues(first->GetPointData()->GetArray(name), again->GetPointData()->GetArray(name)),
+      0)
       << name;
 }
 
@@ -1190,7 +1233,8 @@ void ExpectSameImage(vtkImageData* expected, vtkImageData* image, const std::str
     EXPECT_EQ(ea[k], eb[k]) << route << ": extent component " << k;
   for (int k = 0; k < 3; ++k)
   {
-    EXPECT_DOUBLE_EQ(expected->GetSpacing()[k], image->GetSpacing()[k]) << route << ": spacing " << k;
+    EXPECT_DOUBLE_EQ(expected->GetSpacing()[k], image->GetSpacing()[k])
+      << route << ": spacing " << k;
     EXPECT_DOUBLE_EQ(expected->GetOrigin()[k], image->GetOrigin()[k]) << route << ": origin " << k;
   }
   vtkPointData* pa = expected->GetPointData();
@@ -1202,7 +1246,8 @@ void ExpectSameImage(vtkImageData* expected, vtkImageData* image, const std::str
     ASSERT_NE(y, nullptr) << route << ": no " << x->GetName();
     EXPECT_EQ(x->GetDataType(), y->GetDataType()) << route << ": " << x->GetName();
     ASSERT_EQ(x->GetNumberOfTuples(), y->GetNumberOfTuples()) << route << ": " << x->GetName();
-    ASSERT_EQ(x->GetNumberOfComponents(), y->GetNumberOfComponents()) << route << ": " << x->GetName();
+    ASSERT_EQ(x->GetNumberOfComponents(), y->GetNumberOfComponents())
+      << route << ": " << x->GetName();
     EXPECT_EQ(DifferentValues(x, y), 0) << route << ": " << x->GetName();
   }
 }
@@ -1295,7 +1340,8 @@ TEST(MCOPPanorama, WritingTwiceGivesTheSameBytes)
   std::string bytes[2];
   for (int run = 0; run < 2; ++run)
   {
-    const std::string path = std::string(URBANLENS_TEMP_DIR) + "/PanoramaRun" + std::to_string(run) + ".vti";
+    const std::string path =
+      std::string(URBANLENS_TEMP_DIR) + "/PanoramaRun" + std::to_string(run) + ".vti";
     p.Panorama->Modified(); // render again, not reuse the output
     vtkNew<vtkXMLImageDataWriter> writer;
     writer->SetInputConnection(p.Panorama->GetOutputPort());
@@ -1318,8 +1364,8 @@ TEST(MCOPPanorama, PrintSelfShowsEverySetting)
   panorama->Print(out);
   const std::string text = out.str();
   for (const char* setting : { "SlabCulling: Off", "HiddenCulling: On", "Background: 0.25 0.5 0.75",
-         "RenderWindow", "LastSetupTime", "LastSynthesisTime", "LastReadBackTime", "LastTriangleCount",
-         "PanoramaPass" })
+         "RenderWindow", "LastSetupTime", "LastSynthesisTime", "LastReadBackTime",
+         "LastTriangleCount", "PanoramaPass" })
     EXPECT_NE(text.find(setting), std::string::npos) << setting << " missing from\n" << text;
 }
 

@@ -26,7 +26,8 @@ double vtkMathRadians(double degrees)
 // A planar quad a-b-c-d as two triangles of one polygon.
 void Quad(std::vector<Triangle>& tris, long long polygon, P3 a, P3 b, P3 c, P3 d)
 {
-  const P3 e = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, f = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+  const P3 e = { b[0] - a[0], b[1] - a[1], b[2] - a[2] },
+           f = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
   P3 n = { e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0] };
   const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   for (const auto& corners : { std::array<P3, 3>{ a, b, c }, std::array<P3, 3>{ a, c, d } })
@@ -51,9 +52,9 @@ void Quad(std::vector<Triangle>& tris, long long polygon, P3 a, P3 b, P3 c, P3 d
 std::vector<Triangle> House(double backHeight)
 {
   std::vector<Triangle> tris;
-  Quad(tris, 1, { 0, 0, 0 }, { 20, 0, 0 }, { 20, 0, 10 }, { 0, 0, 10 });                  // front, faces -y
-  Quad(tris, 2, { 20, 8, 0 }, { 0, 8, 0 }, { 0, 8, backHeight }, { 20, 8, backHeight });  // back
-  Quad(tris, 3, { 0, 8, 0 }, { 0, 0, 0 }, { 0, 0, 10 }, { 0, 8, 10 });                    // sides
+  Quad(tris, 1, { 0, 0, 0 }, { 20, 0, 0 }, { 20, 0, 10 }, { 0, 0, 10 }); // front, faces -y
+  Quad(tris, 2, { 20, 8, 0 }, { 0, 8, 0 }, { 0, 8, backHeight }, { 20, 8, backHeight }); // back
+  Quad(tris, 3, { 0, 8, 0 }, { 0, 0, 0 }, { 0, 0, 10 }, { 0, 8, 10 });                   // sides
   Quad(tris, 4, { 20, 0, 0 }, { 20, 8, 0 }, { 20, 8, 10 }, { 20, 0, 10 });
   return tris;
 }
@@ -87,7 +88,8 @@ std::set<int> Polygons(const std::vector<Vertex>& v)
 
 TEST(PanoramaGeometry, WhatHidesBehindTheFacadeIsNotDrawn)
 {
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(House(10), { Front(10) }, 100, urbanlens::Culling::Hidden);
+  const std::vector<Vertex> v =
+    urbanlens::AssignToCameras(House(10), { Front(10) }, 100, urbanlens::Culling::Hidden);
   EXPECT_EQ(Polygons(v), std::set<int>({ 1 })) << "the back wall is hidden, the sides are edge-on";
   EXPECT_EQ(v.size(), 6u);
 }
@@ -100,17 +102,21 @@ TEST(PanoramaGeometry, HugeCamerasAreClippedButNotDepthTested)
   big.X1 = 4000; // 4000 x 2100 px: just above 2^23
   big.Y1 = 2100;
   ASSERT_GT(static_cast<long long>(big.X1) * big.Y1, urbanlens::MaximumCullingPixels);
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(House(10), { big }, 2100, urbanlens::Culling::Hidden);
-  EXPECT_EQ(Polygons(v), std::set<int>({ 1, 2 })) << "the back wall is kept, the sides are still edge-on";
+  const std::vector<Vertex> v =
+    urbanlens::AssignToCameras(House(10), { big }, 2100, urbanlens::Culling::Hidden);
+  EXPECT_EQ(Polygons(v), std::set<int>({ 1, 2 }))
+    << "the back wall is kept, the sides are still edge-on";
   Camera fits = big;
   fits.Y1 = 2000; // 4000 x 2000 px: under it, culled as usual
-  const std::vector<Vertex> w = urbanlens::AssignToCameras(House(10), { fits }, 2000, urbanlens::Culling::Hidden);
+  const std::vector<Vertex> w =
+    urbanlens::AssignToCameras(House(10), { fits }, 2000, urbanlens::Culling::Hidden);
   EXPECT_EQ(Polygons(w), std::set<int>({ 1 }));
 }
 
 TEST(PanoramaGeometry, WhatRisesAboveTheFacadeIsDrawnAndComesLater)
 {
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(House(14), { Front(14) }, 140, urbanlens::Culling::Hidden);
+  const std::vector<Vertex> v =
+    urbanlens::AssignToCameras(House(14), { Front(14) }, 140, urbanlens::Culling::Hidden);
   EXPECT_EQ(Polygons(v), std::set<int>({ 1, 2 }));
   // Near first: the front wall's vertices lead.
   ASSERT_GE(v.size(), 6u);
@@ -124,12 +130,14 @@ TEST(PanoramaGeometry, PiecesAreClippedToTheCameraBox)
   std::vector<Triangle> tris;
   Quad(tris, 7, { -50, 3, 0 }, { 70, 3, 0 }, { 70, 20, 10 }, { -50, 20, 10 });
   const Camera c = Front(10);
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { c }, 100, urbanlens::Culling::Hidden);
+  const std::vector<Vertex> v =
+    urbanlens::AssignToCameras(tris, { c }, 100, urbanlens::Culling::Hidden);
   ASSERT_FALSE(v.empty());
   EXPECT_EQ(v.size() % 3, 0u);
   for (const Vertex& x : v)
   {
-    const double d[3] = { x.Position[0] - c.Pos[0], x.Position[1] - c.Pos[1], x.Position[2] - c.Pos[2] };
+    const double d[3] = { x.Position[0] - c.Pos[0], x.Position[1] - c.Pos[1],
+      x.Position[2] - c.Pos[2] };
     EXPECT_LE(std::fabs(d[0]), c.HalfW + 1e-4);
     EXPECT_LE(std::fabs(d[2]), c.HalfH + 1e-4);
     EXPECT_GE(d[1], c.Near - 1e-4);
@@ -143,7 +151,8 @@ TEST(PanoramaGeometry, CoplanarSurfacesKeepTheirOrder)
   // A closure surface exactly on the front wall: neither hides the other.
   std::vector<Triangle> tris = House(10);
   Quad(tris, 9, { 0, 0, 0 }, { 20, 0, 0 }, { 20, 0, 10 }, { 0, 0, 10 });
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { Front(10) }, 100, urbanlens::Culling::Hidden);
+  const std::vector<Vertex> v =
+    urbanlens::AssignToCameras(tris, { Front(10) }, 100, urbanlens::Culling::Hidden);
   EXPECT_EQ(Polygons(v), std::set<int>({ 1, 9 }));
 }
 
@@ -153,7 +162,8 @@ TEST(PanoramaGeometry, WithoutCullingEveryTriangleGoesToEveryCamera)
   right.X0 = 200;
   right.X1 = 300;
   const std::vector<Triangle> tris = House(10);
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { Front(10), right }, 100, urbanlens::Culling::None);
+  const std::vector<Vertex> v =
+    urbanlens::AssignToCameras(tris, { Front(10), right }, 100, urbanlens::Culling::None);
   EXPECT_EQ(v.size(), 2 * 3 * tris.size());
 }
 
@@ -161,13 +171,16 @@ TEST(PanoramaGeometry, CamerasNarrowerThanAPixelGetNothing)
 {
   Camera c = Front(10);
   c.X1 = c.X0;
-  EXPECT_TRUE(urbanlens::AssignToCameras(House(10), { c }, 100, urbanlens::Culling::Hidden).empty());
+  EXPECT_TRUE(
+    urbanlens::AssignToCameras(House(10), { c }, 100, urbanlens::Culling::Hidden).empty());
   Camera flat = Front(10);
   flat.HalfH = 0;
-  EXPECT_TRUE(urbanlens::AssignToCameras(House(10), { flat }, 100, urbanlens::Culling::Hidden).empty());
+  EXPECT_TRUE(
+    urbanlens::AssignToCameras(House(10), { flat }, 100, urbanlens::Culling::Hidden).empty());
   Camera thin = Front(10);
   thin.Far = thin.Near;
-  EXPECT_TRUE(urbanlens::AssignToCameras(House(10), { thin }, 100, urbanlens::Culling::Hidden).empty());
+  EXPECT_TRUE(
+    urbanlens::AssignToCameras(House(10), { thin }, 100, urbanlens::Culling::Hidden).empty());
 }
 
 // A panel 2 cm in front of a wall whose polygon normal is 0.5 degree off
@@ -183,7 +196,8 @@ TEST(PanoramaGeometry, APanelJustInFrontOfAWallWithAnOffNormalStays)
     t.N[1] = static_cast<float>(-std::cos(tilt));
   }
   Quad(tris, 2, { 8, -0.02, 2 }, { 12, -0.02, 2 }, { 12, -0.02, 6 }, { 8, -0.02, 6 });
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { Front(10) }, 100, urbanlens::Culling::Hidden);
+  const std::vector<Vertex> v =
+    urbanlens::AssignToCameras(tris, { Front(10) }, 100, urbanlens::Culling::Hidden);
   EXPECT_EQ(Polygons(v), std::set<int>({ 1, 2 }));
 }
 
@@ -205,8 +219,10 @@ TEST(PanoramaGeometry, AFoldedPolygonHidesOnlyWhatItSurelyCovers)
   tris.push_back(fold);
   // A narrow wall behind, on the centres of column 50 only.
   Quad(tris, 5, { 5.0, 6, 0 }, { 5.1, 6, 0 }, { 5.1, 6, 10 }, { 5.0, 6, 10 });
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { Front(10) }, 100, urbanlens::Culling::Hidden);
-  EXPECT_TRUE(Polygons(v).count(5)) << "only the fold's own triangle, a hair from its edge, is in front";
+  const std::vector<Vertex> v =
+    urbanlens::AssignToCameras(tris, { Front(10) }, 100, urbanlens::Culling::Hidden);
+  EXPECT_TRUE(Polygons(v).count(5))
+    << "only the fold's own triangle, a hair from its edge, is in front";
 }
 
 // One stray vertex far away (bad data) must not blank the panorama.
@@ -214,8 +230,10 @@ TEST(PanoramaGeometry, AStrayFarVertexLeavesTheRestAlone)
 {
   std::vector<Triangle> tris = House(10);
   Quad(tris, 8, { 1e30f, 0, 0 }, { 1e30f, 1, 0 }, { 1e30f, 1, 1 }, { 1e30f, 0, 1 });
-  Quad(tris, 9, { 0, 0, 0 }, { std::numeric_limits<double>::infinity(), 0, 0 }, { 1, 0, 1 }, { 0, 0, 1 });
-  const std::vector<Vertex> v = urbanlens::AssignToCameras(tris, { Front(10) }, 100, urbanlens::Culling::Hidden);
+  Quad(tris, 9, { 0, 0, 0 }, { std::numeric_limits<double>::infinity(), 0, 0 }, { 1, 0, 1 },
+    { 0, 0, 1 });
+  const std::vector<Vertex> v =
+    urbanlens::AssignToCameras(tris, { Front(10) }, 100, urbanlens::Culling::Hidden);
   EXPECT_TRUE(Polygons(v).count(1)) << "the front wall is still drawn";
   EXPECT_FALSE(Polygons(v).count(9)) << "a triangle with an infinite corner is left out";
 }
@@ -224,7 +242,8 @@ TEST(PanoramaGeometry, AStrayFarVertexLeavesTheRestAlone)
 // comparison runs), the full test drops it.
 TEST(PanoramaGeometry, ClipOnlyKeepsHiddenPieces)
 {
-  const std::vector<Vertex> clip = urbanlens::AssignToCameras(House(10), { Front(10) }, 100, urbanlens::Culling::Clip);
+  const std::vector<Vertex> clip =
+    urbanlens::AssignToCameras(House(10), { Front(10) }, 100, urbanlens::Culling::Clip);
   EXPECT_EQ(Polygons(clip), std::set<int>({ 1, 2 }));
 }
 }
@@ -237,14 +256,18 @@ TEST(PanoramaGeometry, ClipOnlyKeepsHiddenPieces)
 TEST(PanoramaGeometry, TheSpatialIndexChangesNothing)
 {
   std::mt19937 random(13);
-  std::uniform_real_distribution<double> place(0, 300), size(4, 25), height(3, 40), turn(0, 2 * 3.14159265358979);
+  std::uniform_real_distribution<double> place(0, 300), size(4, 25), height(3, 40),
+    turn(0, 2 * 3.14159265358979);
   std::vector<Triangle> tris;
   long long polygon = 0;
   for (int h = 0; h < 150; ++h)
   {
-    const double x = place(random), y = place(random), w = size(random), d = size(random), z = height(random);
+    const double x = place(random), y = place(random), w = size(random), d = size(random),
+                 z = height(random);
     const double a = turn(random), c = std::cos(a), s = std::sin(a);
-    auto at = [&](double u, double v, double up) -> P3 { return { x + c * u - s * v, y + s * u + c * v, up }; };
+    auto at = [&](double u, double v, double up) -> P3 {
+      return { x + c * u - s * v, y + s * u + c * v, up };
+    };
     Quad(tris, ++polygon, at(0, 0, 0), at(w, 0, 0), at(w, 0, z), at(0, 0, z));
     Quad(tris, ++polygon, at(w, 0, 0), at(w, d, 0), at(w, d, z), at(w, 0, z));
     Quad(tris, ++polygon, at(w, d, 0), at(0, d, 0), at(0, d, z), at(w, d, z));
@@ -273,8 +296,10 @@ TEST(PanoramaGeometry, TheSpatialIndexChangesNothing)
   }
   for (auto culling : { urbanlens::Culling::Clip, urbanlens::Culling::Hidden })
   {
-    const std::vector<Vertex> indexed = urbanlens::AssignToCameras(tris, cameras, 240, culling, true);
-    const std::vector<Vertex> brute = urbanlens::AssignToCameras(tris, cameras, 240, culling, false);
+    const std::vector<Vertex> indexed =
+      urbanlens::AssignToCameras(tris, cameras, 240, culling, true);
+    const std::vector<Vertex> brute =
+      urbanlens::AssignToCameras(tris, cameras, 240, culling, false);
     ASSERT_GT(brute.size(), 3000u) << "the cameras see something";
     ASSERT_EQ(indexed.size(), brute.size());
     EXPECT_EQ(std::memcmp(indexed.data(), brute.data(), brute.size() * sizeof(Vertex)), 0);

@@ -34,7 +34,8 @@ struct Courtyard
   vtkNew<vtkMCOPCameraRig> Rig;
   explicit Courtyard(bool rows)
   {
-    this->Reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml").c_str());
+    this->Reader->SetFileName(
+      (std::string(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml").c_str());
     this->Extractor->SetInputConnection(this->Reader->GetOutputPort());
     this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
     this->Rig->SetLayout(rows ? vtkMCOPCameraRig::Rows : vtkMCOPCameraRig::Strip);
@@ -42,14 +43,16 @@ struct Courtyard
     this->Extractor->Update();
     vtkTable* bt = this->Extractor->GetBuildingTable();
     for (vtkIdType b = 0; b < bt->GetNumberOfRows(); ++b)
-      if (bt->GetValueByName(b, "BuildingId").ToString() == "DEB_LOD2_UUID_c35a998b-a396-4642-86bf-b64e3dbf4b5b")
+      if (bt->GetValueByName(b, "BuildingId").ToString() ==
+        "DEB_LOD2_UUID_c35a998b-a396-4642-86bf-b64e3dbf4b5b")
         this->Rig->SetBuildingIndex(static_cast<int>(b));
     this->Rig->Update();
   }
   vtkTable* Table() { return this->Rig->GetOutput(); }
   int Column(const char* name, vtkIdType row)
   {
-    return static_cast<int>(vtkDataArray::SafeDownCast(this->Table()->GetColumnByName(name))->GetTuple1(row));
+    return static_cast<int>(
+      vtkDataArray::SafeDownCast(this->Table()->GetColumnByName(name))->GetTuple1(row));
   }
 };
 }
@@ -119,12 +122,19 @@ TEST(PanoramaLayoutOverlay, PlacedTicksAreTheBoundariesUnderZoomAndPan)
   vtkNew<vtkPanoramaLayoutOverlay> overlay;
   ASSERT_TRUE(overlay->Build(b.Table()));
   overlay->FacadeNumbersOn();
-  const int W = static_cast<int>(vtkDataArray::SafeDownCast(b.Table()->GetFieldData()->GetArray("PanoramaSize"))->GetComponent(0, 0));
-  const int H = static_cast<int>(vtkDataArray::SafeDownCast(b.Table()->GetFieldData()->GetArray("PanoramaSize"))->GetComponent(0, 1));
+  const int W =
+    static_cast<int>(vtkDataArray::SafeDownCast(b.Table()->GetFieldData()->GetArray("PanoramaSize"))
+                       ->GetComponent(0, 0));
+  const int H =
+    static_cast<int>(vtkDataArray::SafeDownCast(b.Table()->GetFieldData()->GetArray("PanoramaSize"))
+                       ->GetComponent(0, 1));
   vtkNew<vtkPanoramaViewport> viewport;
   viewport->SetPanoramaSize(W, H);
   viewport->SetViewportSize(640, 400);
-  struct State { double Zoom, Cx, Cy; };
+  struct State
+  {
+    double Zoom, Cx, Cy;
+  };
   for (const State& s : { State{ 1.0, 0.5 * W, 0.5 * H }, State{ 3.5, 0.3 * W, 0.7 * H } })
   {
     SCOPED_TRACE(s.Zoom);
@@ -154,7 +164,8 @@ TEST(PanoramaLayoutOverlay, PlacedTicksAreTheBoundariesUnderZoomAndPan)
       // ... down into the gap: to Bottom, or 4 screen pixels while the gap has them.
       EXPECT_LE(c[1], sy(tick.Bottom) + 1e-9);
       EXPECT_GE(c[1], sy(tick.GapBottom) - 1e-9);
-      EXPECT_NEAR(a[1] - c[1], std::max(a[1] - sy(tick.Bottom), std::min(4.0, a[1] - sy(tick.GapBottom))), 1e-9);
+      EXPECT_NEAR(a[1] - c[1],
+        std::max(a[1] - sy(tick.Bottom), std::min(4.0, a[1] - sy(tick.GapBottom))), 1e-9);
       ++k;
       ++onScreen;
     }

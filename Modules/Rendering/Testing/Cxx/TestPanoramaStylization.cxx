@@ -56,7 +56,7 @@ const File Files[] = {
   { "SIG3DHouseLoD3", "Building_LOD3-EPSG25832.gml", "" },
 };
 
-template <typename T>
+template<typename T>
 T* Array(vtkImageData* image, const char* name)
 {
   return T::SafeDownCast(image->GetPointData()->GetArray(name));
@@ -108,14 +108,15 @@ TEST(PanoramaStylization, EdgesAreExactlyWhereTheGBuffersAreDiscontinuous)
       auto* a = vtkDataArray::SafeDownCast(plain->GetPointData()->GetArray(name));
       auto* c = vtkDataArray::SafeDownCast(styled->GetPointData()->GetArray(name));
       ASSERT_TRUE(a && c);
-      EXPECT_EQ(0, std::memcmp(a->GetVoidPointer(0), c->GetVoidPointer(0),
-                     static_cast<std::size_t>(a->GetDataSize()) * a->GetDataTypeSize()))
+      EXPECT_EQ(0,
+        std::memcmp(a->GetVoidPointer(0), c->GetVoidPointer(0),
+          static_cast<std::size_t>(a->GetDataSize()) * a->GetDataTypeSize()))
         << name;
     }
 
     const float cosine = static_cast<float>(std::cos(angle * M_PI / 180.0));
-    long long covered = 0, edges = 0, byCamera = 0, byBackground = 0, byDepth = 0,
-              byNormal = 0, bySurfaceAlone = 0, undecided = 0, wrong = 0;
+    long long covered = 0, edges = 0, byCamera = 0, byBackground = 0, byDepth = 0, byNormal = 0,
+              bySurfaceAlone = 0, undecided = 0, wrong = 0;
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x)
       {
@@ -187,9 +188,10 @@ TEST(PanoramaStylization, EdgesAreExactlyWhereTheGBuffersAreDiscontinuous)
         for (int k = 0; k < 4; ++k)
           same = same && out->GetValue(4 * i + k) == expected[k];
         if (!same && ++wrong <= 5)
-          ADD_FAILURE() << "pixel (" << x << ", " << y << "): expected " << (edge ? "an edge" : "no edge")
-                        << ", got " << int(out->GetValue(4 * i)) << " " << int(out->GetValue(4 * i + 1))
-                        << " " << int(out->GetValue(4 * i + 2)) << " " << int(out->GetValue(4 * i + 3));
+          ADD_FAILURE() << "pixel (" << x << ", " << y << "): expected "
+                        << (edge ? "an edge" : "no edge") << ", got " << int(out->GetValue(4 * i))
+                        << " " << int(out->GetValue(4 * i + 1)) << " "
+                        << int(out->GetValue(4 * i + 2)) << " " << int(out->GetValue(4 * i + 3));
       }
     EXPECT_EQ(wrong, 0);
     // The check cannot pass on an empty picture, nor on one all edges.
@@ -206,9 +208,8 @@ TEST(PanoramaStylization, EdgesAreExactlyWhereTheGBuffersAreDiscontinuous)
     EXPECT_LT(undecided, covered / 1000 + 1);
     std::cout << f.Name << ": " << W << " x " << H << ", " << covered << " covered, " << edges
               << " edges (neighbour pairs: background " << byBackground << ", camera " << byCamera
-              << ", depth " << byDepth << ", normal " << byNormal << ", surface alone " << bySurfaceAlone
-              << "), " << undecided
-              << " undecided\n";
+              << ", depth " << byDepth << ", normal " << byNormal << ", surface alone "
+              << bySurfaceAlone << "), " << undecided << " undecided\n";
   }
   // Every cause is exercised somewhere (the Berlin strip has no background).
   for (long long n : causes)
@@ -264,9 +265,9 @@ TEST(PanoramaStylization, ClampsAndPrintsEverySetting)
   s->SetEdgeColor(0.25, 0.5, 1);
   std::ostringstream text;
   s->Print(text);
-  for (const char* setting : { "Style: xdog", "DepthThreshold: 0.75", "NormalAngle: 180", "SurfaceEdges: On",
-         "EdgeColor: 0.25 0.5 1", "Sigma: ", "K: 1.6", "Sharpness: 20", "Epsilon: 0.3", "Phi: 10",
-         "ColorMix: 0", "LastTime" })
+  for (const char* setting : { "Style: xdog", "DepthThreshold: 0.75", "NormalAngle: 180",
+         "SurfaceEdges: On", "EdgeColor: 0.25 0.5 1", "Sigma: ", "K: 1.6", "Sharpness: 20",
+         "Epsilon: 0.3", "Phi: 10", "ColorMix: 0", "LastTime" })
     EXPECT_NE(text.str().find(setting), std::string::npos) << setting << " missing from\n"
                                                            << text.str();
   vtkNew<vtkPanoramaPass> pass;
@@ -278,8 +279,7 @@ TEST(PanoramaStylization, ClampsAndPrintsEverySetting)
 
 // One regression image per style of the panorama's colour as written (RGB).
 class StyleImage : public ::testing::TestWithParam<std::pair<int, int>>
-{
-};
+{};
 
 TEST_P(StyleImage, MatchesItsBaseline)
 {

@@ -6,9 +6,9 @@
 // pipeline. Tiles of odd sizes so that the last column and band are partial.
 #include "PanoramaTestPipeline.h"
 #include "vtkGBufferEXRWriter.h"
+#include "vtkPanoramaLayoutMarks.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
-#include "vtkPanoramaLayoutMarks.h"
 #include "vtkPanoramaTileWriter.h"
 
 #include "vtkFloatArray.h"
@@ -31,17 +31,18 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <string>
-#include <vector>
 #include <dirent.h>
+#include <string>
 #include <sys/stat.h>
+#include <vector>
 
 namespace
 {
 // The pipeline of one building with a style.
 struct Building : PanoramaTestPipeline
 {
-  Building(const char* file, const char* id, int maxSize, int style, bool surfaceEdges = false, bool marks = false)
+  Building(const char* file, const char* id, int maxSize, int style, bool surfaceEdges = false,
+    bool marks = false)
     : PanoramaTestPipeline(file, id, maxSize)
   {
     this->Panorama->GetStylization()->SetStyle(style);
@@ -70,7 +71,8 @@ int Temporaries(const std::string& dir, const std::string& prefix)
   if (DIR* d = ::opendir(dir.c_str()))
   {
     while (dirent* e = ::readdir(d))
-      count += std::strncmp(e->d_name, prefix.c_str(), prefix.size()) == 0 && std::strstr(e->d_name, ".part");
+      count += std::strncmp(e->d_name, prefix.c_str(), prefix.size()) == 0 &&
+        std::strstr(e->d_name, ".part");
     ::closedir(d);
   }
   return count;
@@ -89,8 +91,7 @@ struct Case
 };
 
 class PanoramaTiles : public ::testing::TestWithParam<Case>
-{
-};
+{};
 }
 
 // Every pixel of the PNG and every G-buffer value of the tiled OpenEXR
@@ -111,7 +112,8 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
   ASSERT_GT(H, 2 * c.TileHeight);
 
   const std::string dir = URBANLENS_TEMP_DIR;
-  const std::string png = dir + "/tiles_" + c.Name + ".png", exr = dir + "/tiles_" + c.Name + ".exr";
+  const std::string png = dir + "/tiles_" + c.Name + ".png",
+                    exr = dir + "/tiles_" + c.Name + ".exr";
   std::remove(png.c_str());
   std::remove(exr.c_str());
   Building tiled(file, building, 700, c.Style, c.SurfaceEdges, c.Marks);
@@ -121,7 +123,8 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
   writer->SetEXRFileName(exr.c_str());
   writer->SetTileSize(c.TileWidth, c.TileHeight);
   ASSERT_EQ(writer->Write(), 1) << writer->GetLastError();
-  const int columns = (W + c.TileWidth - 1) / c.TileWidth, bands = (H + c.TileHeight - 1) / c.TileHeight;
+  const int columns = (W + c.TileWidth - 1) / c.TileWidth,
+            bands = (H + c.TileHeight - 1) / c.TileHeight;
   EXPECT_EQ(writer->GetLastTileCount(), columns * bands);
   // It was rendered in pieces: the filter's output is the last tile, not the whole.
   int last[6];
@@ -135,7 +138,8 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
   auto* color = vtkUnsignedCharArray::SafeDownCast(reference->GetPointData()->GetArray("Color"));
   auto* camera = vtkIntArray::SafeDownCast(reference->GetPointData()->GetArray("CameraId"));
   auto* depth = vtkFloatArray::SafeDownCast(reference->GetPointData()->GetArray("Depth"));
-  auto* position = vtkFloatArray::SafeDownCast(reference->GetPointData()->GetArray("WorldPosition"));
+  auto* position =
+    vtkFloatArray::SafeDownCast(reference->GetPointData()->GetArray("WorldPosition"));
   ASSERT_TRUE(color && camera && depth && position);
 
   // The PNG (vtkPNGReader gives VTK's bottom-up rows).
@@ -146,7 +150,8 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
   reader->GetOutput()->GetDimensions(pngDims);
   ASSERT_EQ(pngDims[0], W);
   ASSERT_EQ(pngDims[1], H);
-  auto* pngColor = vtkUnsignedCharArray::SafeDownCast(reader->GetOutput()->GetPointData()->GetScalars());
+  auto* pngColor =
+    vtkUnsignedCharArray::SafeDownCast(reader->GetOutput()->GetPointData()->GetScalars());
   ASSERT_TRUE(pngColor && pngColor->GetNumberOfComponents() == 4);
   long long pngDiffer = 0, shifted = 0, edgePixels = 0;
   auto isEdge = [](vtkUnsignedCharArray* a, vtkIdType i) {
@@ -176,7 +181,8 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
     // The marks are there to be cut: ink (60, 60, 60) in the gaps.
     long long ink = 0;
     for (vtkIdType i = 0; i < static_cast<vtkIdType>(W) * H; ++i)
-      ink += color->GetValue(4 * i) == 60 && color->GetValue(4 * i + 1) == 60 && color->GetValue(4 * i + 2) == 60;
+      ink += color->GetValue(4 * i) == 60 && color->GetValue(4 * i + 1) == 60 &&
+        color->GetValue(4 * i + 2) == 60;
     EXPECT_GT(ink, 500) << "no façade marks drawn";
   }
   if (c.SurfaceEdges)
@@ -194,18 +200,23 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
   const Imath::Box2i window = in.header().dataWindow();
   ASSERT_EQ(window.max.x - window.min.x + 1, W);
   ASSERT_EQ(window.max.y - window.min.y + 1, H);
-  for (const char* name : { "R", "G", "B", "A", "P.x", "P.y", "P.z", "N.x", "N.y", "N.z", "Z", "CameraId" })
+  for (const char* name :
+    { "R", "G", "B", "A", "P.x", "P.y", "P.z", "N.x", "N.y", "N.z", "Z", "CameraId" })
     EXPECT_NE(in.header().channels().findChannel(name), nullptr) << name;
   const std::size_t n = static_cast<std::size_t>(W) * H;
   std::vector<half> alpha(n);
   std::vector<float> z(n), px(n);
   std::vector<unsigned int> id(n);
   Imf::FrameBuffer fb;
-  fb.insert("A", Imf::Slice(Imf::HALF, reinterpret_cast<char*>(alpha.data()), sizeof(half), sizeof(half) * W));
-  fb.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(z.data()), sizeof(float), sizeof(float) * W));
-  fb.insert("P.x", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(px.data()), sizeof(float), sizeof(float) * W));
-  fb.insert(
-    "CameraId", Imf::Slice(Imf::UINT, reinterpret_cast<char*>(id.data()), sizeof(unsigned), sizeof(unsigned) * W));
+  fb.insert("A",
+    Imf::Slice(Imf::HALF, reinterpret_cast<char*>(alpha.data()), sizeof(half), sizeof(half) * W));
+  fb.insert("Z",
+    Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(z.data()), sizeof(float), sizeof(float) * W));
+  fb.insert("P.x",
+    Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(px.data()), sizeof(float), sizeof(float) * W));
+  fb.insert("CameraId",
+    Imf::Slice(
+      Imf::UINT, reinterpret_cast<char*>(id.data()), sizeof(unsigned), sizeof(unsigned) * W));
   in.setFrameBuffer(fb);
   in.readPixels(window.min.y, window.max.y);
   // Coverage, camera ids and colour to the bit; depth and positions to a
@@ -233,7 +244,8 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
       else if (same && !(std::isnan(z[e]) && std::isnan(px[e])))
         ++exrDiffer; // background: NaN as in the whole image
     }
-  EXPECT_LE(worst, 0.01 * pixelSize) << "m, largest depth or position difference; pixel " << pixelSize << " m";
+  EXPECT_LE(worst, 0.01 * pixelSize)
+    << "m, largest depth or position difference; pixel " << pixelSize << " m";
   EXPECT_GT(covered, static_cast<long long>(n) / 4);
   EXPECT_EQ(pngDiffer, 0) << "of " << n << " pixels";
   EXPECT_EQ(exrDiffer, 0) << "of " << n << " pixels";
@@ -243,7 +255,8 @@ TEST_P(PanoramaTiles, PiecesPutTogetherAreTheWholePanorama)
 
 INSTANTIATE_TEST_SUITE_P(Styles, PanoramaTiles,
   ::testing::Values(Case{ "plain", vtkPanoramaStylization::None, 200, 64 },
-    Case{ "edges", vtkPanoramaStylization::Edges, 256, 48 }, Case{ "xdog", vtkPanoramaStylization::XDoG, 160, 80 },
+    Case{ "edges", vtkPanoramaStylization::Edges, 256, 48 },
+    Case{ "xdog", vtkPanoramaStylization::XDoG, 160, 80 },
     Case{ "surfaces", vtkPanoramaStylization::Edges, 256, 48, true },
     Case{ "marks", vtkPanoramaStylization::None, 96, 20, false, true }),
   [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.Name); });
@@ -255,7 +268,8 @@ TEST(PanoramaTileWriter, AFailureLeavesNeitherFile)
   const std::string dir = URBANLENS_TEMP_DIR;
   const std::string png = dir + "/tiles_failed.png", exr = dir + "/no_such_folder/tiles_failed.exr";
   std::remove(png.c_str());
-  Building b("berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 400, vtkPanoramaStylization::None);
+  Building b("berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 400,
+    vtkPanoramaStylization::None);
   vtkNew<vtkPanoramaTileWriter> writer;
   writer->SetInputConnection(b.Panorama->GetOutputPort());
   writer->SetFileName(png.c_str());

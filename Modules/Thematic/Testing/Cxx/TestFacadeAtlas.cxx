@@ -156,8 +156,8 @@ TEST(FacadeAtlas, FacadeCornersLandOnTheirTilesCorners)
     {
       const double s = tc->GetComponent(ids[i], 0) * grid, t = tc->GetComponent(ids[i], 1) * grid;
       // (TCoords are floats: a tile edge is within 1e-6.)
-      inside += s >= best % grid - 1e-6 && s <= best % grid + 1 + 1e-6 &&
-        t >= best / grid - 1e-6 && t <= best / grid + 1 + 1e-6;
+      inside += s >= best % grid - 1e-6 && s <= best % grid + 1 + 1e-6 && t >= best / grid - 1e-6 &&
+        t <= best / grid + 1 + 1e-6;
     }
   }
   EXPECT_EQ(inside, points);

@@ -24,9 +24,9 @@
 #include "vtkIntArray.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
@@ -45,13 +45,13 @@
 #include <sstream>
 
 #include <array>
-#include <cstdio>
-#include <map>
-#include <memory>
-#include <cstdlib>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <memory>
 
 namespace
 {
@@ -112,8 +112,8 @@ TEST(ThematicColorMap, ListedMapsAreMatplotlibsTables)
     int Rgb[3];
   };
   const Entry known[] = { { "viridis", 32, { 71, 45, 123 } }, { "inferno", 128, { 188, 55, 84 } },
-    { "plasma", 255, { 240, 249, 33 } }, { "magma", 200, { 253, 152, 105 } }, { "cividis", 0, { 0, 34, 78 } },
-    { "cividis", 100, { 101, 104, 112 } } };
+    { "plasma", 255, { 240, 249, 33 } }, { "magma", 200, { 253, 152, 105 } },
+    { "cividis", 0, { 0, 34, 78 } }, { "cividis", 100, { 101, 104, 112 } } };
   for (const Entry& e : known)
   {
     unsigned char t[1024];
@@ -127,13 +127,13 @@ TEST(ThematicColorMap, CoolWarmIsMorelandsTable)
 {
   // Moreland, "Diverging Color Maps for Scientific Visualization" (2009):
   // his published 33 samples of cool to warm, 8 bits, at k / 32.
-  const int moreland[33][3] = { { 59, 76, 192 }, { 68, 90, 204 }, { 77, 104, 215 }, { 87, 117, 225 },
-    { 98, 130, 234 }, { 108, 142, 241 }, { 119, 154, 247 }, { 130, 165, 251 }, { 141, 176, 254 },
-    { 152, 185, 255 }, { 163, 194, 255 }, { 174, 201, 253 }, { 184, 208, 249 }, { 194, 213, 244 },
-    { 204, 217, 238 }, { 213, 219, 230 }, { 221, 221, 221 }, { 229, 216, 209 }, { 236, 211, 197 },
-    { 241, 204, 185 }, { 245, 196, 173 }, { 247, 187, 160 }, { 247, 177, 148 }, { 247, 166, 135 },
-    { 244, 154, 123 }, { 241, 141, 111 }, { 236, 127, 99 }, { 229, 112, 88 }, { 222, 96, 77 },
-    { 213, 80, 66 }, { 203, 62, 56 }, { 192, 40, 47 }, { 180, 4, 38 } };
+  const int moreland[33][3] = { { 59, 76, 192 }, { 68, 90, 204 }, { 77, 104, 215 },
+    { 87, 117, 225 }, { 98, 130, 234 }, { 108, 142, 241 }, { 119, 154, 247 }, { 130, 165, 251 },
+    { 141, 176, 254 }, { 152, 185, 255 }, { 163, 194, 255 }, { 174, 201, 253 }, { 184, 208, 249 },
+    { 194, 213, 244 }, { 204, 217, 238 }, { 213, 219, 230 }, { 221, 221, 221 }, { 229, 216, 209 },
+    { 236, 211, 197 }, { 241, 204, 185 }, { 245, 196, 173 }, { 247, 187, 160 }, { 247, 177, 148 },
+    { 247, 166, 135 }, { 244, 154, 123 }, { 241, 141, 111 }, { 236, 127, 99 }, { 229, 112, 88 },
+    { 222, 96, 77 }, { 213, 80, 66 }, { 203, 62, 56 }, { 192, 40, 47 }, { 180, 4, 38 } };
   unsigned char t[1024];
   ASSERT_TRUE(vtkThematicColorMap::GetTable("coolwarm", t));
   for (int k = 0; k <= 32; ++k)
@@ -142,14 +142,17 @@ TEST(ThematicColorMap, CoolWarmIsMorelandsTable)
     // at most one level away along the map; his rounding adds another.
     const int i = static_cast<int>(std::lround(k * 255.0 / 32.0));
     for (int c = 0; c < 3; ++c)
-      EXPECT_NEAR(t[4 * i + c], moreland[k][c], 2) << "sample " << k << " (entry " << i << ") channel " << c;
+      EXPECT_NEAR(t[4 * i + c], moreland[k][c], 2)
+        << "sample " << k << " (entry " << i << ") channel " << c;
   }
 }
 
 TEST(ThematicColorMap, PresetsAndNoData)
 {
   const auto names = vtkThematicColorMap::GetPresetNames();
-  EXPECT_EQ(names, (std::vector<std::string>{ "viridis", "inferno", "plasma", "magma", "cividis", "coolwarm", "grey" }));
+  EXPECT_EQ(names,
+    (std::vector<std::string>{
+      "viridis", "inferno", "plasma", "magma", "cividis", "coolwarm", "grey" }));
   unsigned char t[1024];
   for (const std::string& n : names)
     EXPECT_TRUE(vtkThematicColorMap::GetTable(n, t)) << n;
@@ -157,7 +160,9 @@ TEST(ThematicColorMap, PresetsAndNoData)
   // Viridis' lightness rises all the way (what makes it perceptually ordered).
   for (int i = 1; i < 256; ++i)
   {
-    auto luma = [&t](int e) { return 0.2126 * t[4 * e] + 0.7152 * t[4 * e + 1] + 0.0722 * t[4 * e + 2]; };
+    auto luma = [&t](int e) {
+      return 0.2126 * t[4 * e] + 0.7152 * t[4 * e + 1] + 0.0722 * t[4 * e + 2];
+    };
     EXPECT_GE(luma(i), luma(i - 1) - 0.5) << "entry " << i;
   }
   ASSERT_TRUE(vtkThematicColorMap::GetTable("grey", t));
@@ -173,14 +178,17 @@ TEST(ThematicColorMap, PresetsAndNoData)
 }
 
 // A float EXR with the given channels, all holding `values` (rows top down).
-void WriteExr(const std::string& file, int w, int h, const std::vector<std::string>& channels, std::vector<float> values)
+void WriteExr(const std::string& file, int w, int h, const std::vector<std::string>& channels,
+  std::vector<float> values)
 {
   Imf::Header header(w, h);
   for (const auto& c : channels)
     header.channels().insert(c, Imf::Channel(Imf::FLOAT));
   Imf::FrameBuffer fb;
   for (const auto& c : channels)
-    fb.insert(c, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(values.data()), sizeof(float), sizeof(float) * w));
+    fb.insert(c,
+      Imf::Slice(
+        Imf::FLOAT, reinterpret_cast<char*>(values.data()), sizeof(float), sizeof(float) * w));
   Imf::OutputFile out(file.c_str(), header);
   out.setFrameBuffer(fb);
   out.writePixels(h);
@@ -206,12 +214,16 @@ struct GK
     this->Extractor->Update();
     this->Rig->Update();
   }
-  std::string Wall(int row) { return this->Extractor->GetFacadeTable()->GetValueByName(row, "WallIds").ToString(); }
+  std::string Wall(int row)
+  {
+    return this->Extractor->GetFacadeTable()->GetValueByName(row, "WallIds").ToString();
+  }
 };
 
 void WriteIndex(const std::string& file, const std::string& surface, const std::string& raster)
 {
-  std::ofstream(file) << "{\"rasters\": [{\"surface\": \"" << surface << "\", \"file\": \"" << raster << "\"}]}\n";
+  std::ofstream(file) << "{\"rasters\": [{\"surface\": \"" << surface << "\", \"file\": \""
+                      << raster << "\"}]}\n";
 }
 
 TEST(FacadeRasters, BadRastersAreRejectedWithTheirReason)
@@ -222,21 +234,26 @@ TEST(FacadeRasters, BadRastersAreRejectedWithTheirReason)
   WriteExr(Temp + "/two_channels.exr", 4, 4, { "A", "B" }, std::vector<float>(16, 0.5f));
   WriteIndex(Temp + "/two.json", gk.Wall(0), "two_channels.exr");
   EXPECT_FALSE(rasters->Load(Temp + "/two.json", ft));
-  EXPECT_NE(rasters->GetErrorMessage().find("raster has 2 channels"), std::string::npos) << rasters->GetErrorMessage();
+  EXPECT_NE(rasters->GetErrorMessage().find("raster has 2 channels"), std::string::npos)
+    << rasters->GetErrorMessage();
 
-  WriteExr(Temp + "/nan.exr", 4, 4, { "Y" }, std::vector<float>(16, std::numeric_limits<float>::quiet_NaN()));
+  WriteExr(Temp + "/nan.exr", 4, 4, { "Y" },
+    std::vector<float>(16, std::numeric_limits<float>::quiet_NaN()));
   WriteIndex(Temp + "/nan.json", gk.Wall(0), "nan.exr");
   EXPECT_FALSE(rasters->Load(Temp + "/nan.json", ft));
-  EXPECT_NE(rasters->GetErrorMessage().find("every value is NaN"), std::string::npos) << rasters->GetErrorMessage();
+  EXPECT_NE(rasters->GetErrorMessage().find("every value is NaN"), std::string::npos)
+    << rasters->GetErrorMessage();
 
   WriteExr(Temp + "/ok.exr", 4, 4, { "Y" }, std::vector<float>(16, 0.5f));
   WriteIndex(Temp + "/unknown.json", "GML_no_such_wall", "ok.exr");
   EXPECT_FALSE(rasters->Load(Temp + "/unknown.json", ft));
-  EXPECT_NE(rasters->GetErrorMessage().find("no façade for surface gml:id 'GML_no_such_wall'"), std::string::npos);
+  EXPECT_NE(rasters->GetErrorMessage().find("no façade for surface gml:id 'GML_no_such_wall'"),
+    std::string::npos);
 
   WriteIndex(Temp + "/missing.json", gk.Wall(0), "not_there.exr");
   EXPECT_FALSE(rasters->Load(Temp + "/missing.json", ft));
-  EXPECT_NE(rasters->GetErrorMessage().find("not_there.exr: cannot open raster"), std::string::npos);
+  EXPECT_NE(
+    rasters->GetErrorMessage().find("not_there.exr: cannot open raster"), std::string::npos);
 
   std::ofstream(Temp + "/empty.exr").close();
   WriteIndex(Temp + "/empty.json", gk.Wall(0), "empty.exr");
@@ -258,7 +275,8 @@ TEST(FacadeRasters, RampMapsToThePredictedPixelsAndNaNShowsNoData)
     for (int i = 0; i < nx; ++i)
     {
       const int j = ny - 1 - r; // EXR rows run top down
-      topDown[r * nx + i] = (i == 2 && j == 1) ? std::numeric_limits<float>::quiet_NaN() : (i + nx * j) / 31.0f;
+      topDown[r * nx + i] =
+        (i == 2 && j == 1) ? std::numeric_limits<float>::quiet_NaN() : (i + nx * j) / 31.0f;
     }
   WriteExr(Temp + "/ramp.exr", nx, ny, { "Y" }, topDown);
   WriteIndex(Temp + "/ramp.json", gk.Wall(0), "ramp.exr");
@@ -287,7 +305,8 @@ TEST(FacadeRasters, RampMapsToThePredictedPixelsAndNaNShowsNoData)
   vtkDataArray::SafeDownCast(ft->GetColumnByName("Right"))->GetTuple(0, right);
   vtkDataArray::SafeDownCast(ft->GetColumnByName("Up"))->GetTuple(0, up);
   vtkDataArray::SafeDownCast(ft->GetColumnByName("Normal"))->GetTuple(0, nrm);
-  const double W = ft->GetValueByName(0, "Width").ToDouble(), H = ft->GetValueByName(0, "Height").ToDouble();
+  const double W = ft->GetValueByName(0, "Width").ToDouble(),
+               H = ft->GetValueByName(0, "Height").ToDouble();
   long checked = 0, exact = 0, nodata = 0;
   for (vtkIdType p = 0; p < static_cast<vtkIdType>(dims[0]) * dims[1]; ++p)
   {
@@ -304,7 +323,8 @@ TEST(FacadeRasters, RampMapsToThePredictedPixelsAndNaNShowsNoData)
     const double fu = u / W * nx, fv = v / H * ny;
     if (std::fabs(fu - std::round(fu)) < 1e-3 || std::fabs(fv - std::round(fv)) < 1e-3)
       continue; // on a cell boundary: either cell is right
-    const int i = std::min(nx - 1, static_cast<int>(fu)), j = std::min(ny - 1, static_cast<int>(fv));
+    const int i = std::min(nx - 1, static_cast<int>(fu)),
+              j = std::min(ny - 1, static_cast<int>(fv));
     ++checked;
     const unsigned char r = color->GetValue(4 * p);
     if (i == 2 && j == 1)
@@ -318,7 +338,8 @@ TEST(FacadeRasters, RampMapsToThePredictedPixelsAndNaNShowsNoData)
   ASSERT_GT(checked, 1000);
   EXPECT_GT(nodata, 0);
   const long nanPixels = checked - exact - nodata;
-  EXPECT_LE(nanPixels, checked / 1000) << exact << " exact, " << nodata << " no-data of " << checked;
+  EXPECT_LE(nanPixels, checked / 1000)
+    << exact << " exact, " << nodata << " no-data of " << checked;
 }
 
 // A user's VTK array (here the height of every point) as the thematic value:
@@ -355,7 +376,8 @@ TEST(ThematicArray, PointArrayColoursEveryPixelByItsValue)
     if (cam->GetValue(p) < 0)
       continue;
     ++covered;
-    const int expected = static_cast<int>((pos->GetComponent(p, 2) - b[4]) / (b[5] - b[4]) * 255.0 + 0.5);
+    const int expected =
+      static_cast<int>((pos->GetComponent(p, 2) - b[4]) / (b[5] - b[4]) * 255.0 + 0.5);
     exact += std::abs(color->GetValue(4 * p) - expected) <= 1;
   }
   ASSERT_GT(covered, 10000);
@@ -377,7 +399,8 @@ TEST(ThematicArray, PanoramaSpaceRasterAndItsSize)
   });
   pass->AddObserver(vtkCommand::ErrorEvent, cb);
   pass->SetCameraRig(gk.Rig->GetOutput());
-  EXPECT_FALSE(pass->SetPanoramaRaster(dims[0] + 1, dims[1], std::vector<float>((dims[0] + 1) * dims[1], 0.5f)));
+  EXPECT_FALSE(pass->SetPanoramaRaster(
+    dims[0] + 1, dims[1], std::vector<float>((dims[0] + 1) * dims[1], 0.5f)));
   EXPECT_NE(message.find("the panorama is"), std::string::npos) << message;
   std::vector<float> ramp(static_cast<std::size_t>(dims[0]) * dims[1]);
   for (int j = 0; j < dims[1]; ++j)
@@ -390,8 +413,10 @@ TEST(ThematicArray, PanoramaSpaceRasterAndItsSize)
   pass->SetThematicRange(0, 1);
   gk.Panorama->Modified();
   gk.Panorama->Update();
-  auto* color = vtkUnsignedCharArray::SafeDownCast(gk.Panorama->GetOutput()->GetPointData()->GetArray("Color"));
-  auto* cam = vtkIntArray::SafeDownCast(gk.Panorama->GetOutput()->GetPointData()->GetArray("CameraId"));
+  auto* color =
+    vtkUnsignedCharArray::SafeDownCast(gk.Panorama->GetOutput()->GetPointData()->GetArray("Color"));
+  auto* cam =
+    vtkIntArray::SafeDownCast(gk.Panorama->GetOutput()->GetPointData()->GetArray("CameraId"));
   long covered = 0, exact = 0;
   for (vtkIdType p = 0; p < cam->GetNumberOfTuples(); ++p)
   {
@@ -444,12 +469,15 @@ vtkSmartPointer<vtkPolyData> Boxes(const std::vector<std::array<double, 6>>& box
     {
       const auto& p = c[i];
       const auto& q = c[(i + 1) % 4];
-      builder->AddPolygon({ { p[0], p[1], x[4] }, { q[0], q[1], x[4] }, { q[0], q[1], x[5] }, { p[0], p[1], x[5] } },
+      builder->AddPolygon(
+        { { p[0], p[1], x[4] }, { q[0], q[1], x[4] }, { q[0], q[1], x[5] }, { p[0], p[1], x[5] } },
         vtkCityGMLBuildingReader::WallSurface, name + "_W" + std::to_string(i));
     }
-    builder->AddPolygon({ { c[0][0], c[0][1], x[5] }, { c[1][0], c[1][1], x[5] }, { c[2][0], c[2][1], x[5] }, { c[3][0], c[3][1], x[5] } },
+    builder->AddPolygon({ { c[0][0], c[0][1], x[5] }, { c[1][0], c[1][1], x[5] },
+                          { c[2][0], c[2][1], x[5] }, { c[3][0], c[3][1], x[5] } },
       vtkCityGMLBuildingReader::RoofSurface, name + "_R");
-    builder->AddPolygon({ { c[0][0], c[0][1], x[4] }, { c[3][0], c[3][1], x[4] }, { c[2][0], c[2][1], x[4] }, { c[1][0], c[1][1], x[4] } },
+    builder->AddPolygon({ { c[0][0], c[0][1], x[4] }, { c[3][0], c[3][1], x[4] },
+                          { c[2][0], c[2][1], x[4] }, { c[1][0], c[1][1], x[4] } },
       vtkCityGMLBuildingReader::GroundSurface, name + "_G");
   }
   return builder->Build();
@@ -526,14 +554,16 @@ TEST(SolarExposure, UnshadowedSouthWallMatchesAnIndependentEstimate)
     for (double t = 5.0 / 60; t < 24; t += 10.0 / 60)
     {
       const double ha = (t - 12) * 15 * M_PI / 180;
-      const double sinEl = std::sin(lat) * std::sin(decl) + std::cos(lat) * std::cos(decl) * std::cos(ha);
+      const double sinEl =
+        std::sin(lat) * std::sin(decl) + std::cos(lat) * std::cos(decl) * std::cos(ha);
       if (sinEl <= 0)
         continue;
       const double cosZ = sinEl;
       const double dni = 1353 * std::pow(0.7, std::pow(1 / cosZ, 0.678));
       // Sun vector (east, north, up) from hour angle and declination.
       const double e = -std::cos(decl) * std::sin(ha);
-      const double nn = std::sin(decl) * std::cos(lat) - std::cos(decl) * std::sin(lat) * std::cos(ha);
+      const double nn =
+        std::sin(decl) * std::cos(lat) - std::cos(decl) * std::sin(lat) * std::cos(ha);
       const double cosine = -nn; // south normal (0, -1, 0)
       if (cosine > 0)
         whSum += dni * cosine * (10.0 / 60);
@@ -542,7 +572,8 @@ TEST(SolarExposure, UnshadowedSouthWallMatchesAnIndependentEstimate)
   }
   const double independent = whSum / 1000;
   EXPECT_NEAR(ours, independent, 0.05 * independent) << ours << " vs " << independent << " kWh/m2";
-  std::cout << "unshadowed south wall: " << ours << " kWh/m2, independent estimate " << independent << "\n";
+  std::cout << "unshadowed south wall: " << ours << " kWh/m2, independent estimate " << independent
+            << "\n";
 }
 
 TEST(SolarExposure, AFacadeBehindATallerNeighbourGetsLess)
@@ -573,7 +604,8 @@ TEST(SolarExposure, ThematicPanoramaRegressionImage)
   ASSERT_TRUE(solar->Compute()) << solar->GetErrorMessage();
   std::vector<float> layers, frames;
   int w, h, n;
-  solar->GetRasters()->BuildTextures(gk.Rig->GetOutput(), gk.Extractor->GetFacadeTable(), layers, w, h, n, frames);
+  solar->GetRasters()->BuildTextures(
+    gk.Rig->GetOutput(), gk.Extractor->GetFacadeTable(), layers, w, h, n, frames);
   vtkPanoramaPass* pass = gk.Panorama->GetPanoramaPass();
   pass->SetThematic(w, h, n, layers, frames);
   unsigned char table[1024];
@@ -699,8 +731,10 @@ TEST(SolarExposure, AbortAfterTheFirstProgressEventKeepsNothing)
   EXPECT_FALSE(s.Solar->Compute());
   EXPECT_EQ(fractions.size(), 1u) << "no progress after the abort";
   EXPECT_TRUE(s.Solar->GetAborted());
-  EXPECT_NE(s.Solar->GetErrorMessage().find("cancelled"), std::string::npos) << s.Solar->GetErrorMessage();
-  EXPECT_EQ(s.Solar->GetRasters()->GetNumberOfRasters(), 0) << "no raster of the aborted (or the earlier) run";
+  EXPECT_NE(s.Solar->GetErrorMessage().find("cancelled"), std::string::npos)
+    << s.Solar->GetErrorMessage();
+  EXPECT_EQ(s.Solar->GetRasters()->GetNumberOfRasters(), 0)
+    << "no raster of the aborted (or the earlier) run";
   EXPECT_EQ(s.Solar->GetMaximum(), 0.0);
   EXPECT_LT(s.Solar->GetRayCount(), fullRays / 10) << "stopped at the first row, not at the end";
   const std::string dir = Temp + "/solar_aborted";
