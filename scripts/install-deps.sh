@@ -9,7 +9,7 @@ packages=(
   libcitygml-dev libcgal-dev libgeographiclib-dev libopenexr-dev libexpat1-dev libjsoncpp-dev libx11-dev libboost-dev
   libproj-dev proj-data zlib1g-dev
   libgtest-dev libbenchmark-dev libpng-dev libjpeg-dev libutfcpp-dev libgl1-mesa-dev libcli11-dev
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev clang-format-14
   xvfb xauth mesa-utils libgl1-mesa-dri
   python3-vtk9 python3-dev python3-numpy
 )

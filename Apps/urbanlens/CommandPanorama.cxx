@@ -425,6 +425,9 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     return ExitUsage;
   }
   const bool vti = format == ".vti";
+  // A picture alone needs no float targets: a fresh panorama's setup and
+  // read-back are then a fraction (the .vti and the EXR carry the G-buffers).
+  panorama->SetGBuffers(vti || !gbuffer.empty());
   if (file.empty())
   {
     std::cerr << "urbanlens: error: no input file\n" << Usage << "\n";

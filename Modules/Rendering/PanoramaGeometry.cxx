@@ -149,9 +149,17 @@ double Margin(const Camera& cam, double largest, int width, int height)
 //   surfaces keep their draw order), counting each depth with its slope
 //   over the margin, and the float rounding of depths, against it.
 // Whatever sets a depth is itself kept, since it is nearest there.
+//
+// With `rowSpans` each row of a piece is split where its edges allow: the
+// pixels the exact test would surely find inside (or surely outside) are
+// settled by a bound per row and edge, only those near an edge are tested
+// one by one. The decisions are those of the test at every pixel, to the
+// bit (the bounds keep a safety of a pixel and of the rounding), so the
+// stream is the same; without it every pixel of the box is tested (the
+// tests' oracle and the benchmark's alternative).
 void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris,
   const std::vector<ClipVertex>& clipped, const Camera& cam, int panoramaHeight, int panoramaWidth,
-  DepthBuffer& depthBuffer)
+  DepthBuffer& depthBuffer, bool rowSpans)
 {
   // The camera's own pixel grid: its rectangle of the panorama.
   const int width = cam.X1 - cam.X0, height = cam.Y1 - cam.Y0;
@@ -253,6 +261,47 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris,
   for (std::size_t i = 0; i < pieces.size(); ++i)
     shape(pieces[i], shapes[i]);
 
+  // The pixels [first, last] of row `cy`, within [lo, hi], at which every
+  // edge's distance, as Distance() computes it, is at least `bound`: for
+  // sure (`sure`: the range may miss some) or possibly (the range holds all
+  // of them). Each edge's distance is linear along the row; its threshold
+  // is moved by the rounding of both computations (`eps`) and by a pixel.
+  auto rowRange = [&](const Shape& s, double cy, double bound, bool sure, int lo, int hi,
+                    int& first, int& last) {
+    first = lo;
+    last = hi;
+    // A row of a few pixels is tested faster than its bounds are found
+    // (a city block's hundreds of narrow cameras).
+    if (!rowSpans || s.Box[1] - s.Box[0] < 24)
+    {
+      if (sure)
+        last = first - 1; // nothing sure: every pixel to the exact test
+      return;
+    }
+    for (int k = 0; k < s.Count && first <= last; ++k)
+    {
+      if (s.C[k] == 1e300)
+        continue; // no edge: every distance is huge
+      const double r = s.B[k] * cy + s.C[k];
+      const double eps = 1e-9 * (1 + std::fabs(s.A[k]) * (width + 2) + std::fabs(r));
+      const double t = sure ? bound + eps : bound - eps;
+      if (s.A[k] == 0)
+      {
+        // The exact test computes r here, to the bit.
+        if (!(r >= t))
+          last = first - 1;
+        continue;
+      }
+      // A cx + r >= t, with cx = x + 0.5: a threshold on x.
+      const double q =
+        std::min<double>(std::max<double>((t - r) / s.A[k] - 0.5, lo - 2.0), hi + 2.0);
+      if (s.A[k] > 0)
+        first = std::max(first, static_cast<int>(std::ceil(q)) + (sure ? 1 : -1));
+      else
+        last = std::min(last, static_cast<int>(std::floor(q)) - (sure ? 1 : -1));
+    }
+  };
+
   // Neighbours that tile: two triangles of one polygon with an edge of the
   // same two corners (to the bit; clipping computes them alike) and on
   // opposite sides of it, their depths meeting there. The GPU then covers
@@ -322,9 +371,23 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris,
     if (!s.Plane)
       continue;
     for (int y = s.Box[2]; y <= s.Box[3]; ++y)
-      for (int x = s.Box[0]; x <= s.Box[1]; ++x)
+    {
+      const double cy = y + 0.5;
+      // Outside by 1e-12 anywhere: not set. Inside by the margin everywhere: set.
+      int first, last, sureFirst, sureLast;
+      rowRange(s, cy, -1e-12, false, s.Box[0], s.Box[1], first, last);
+      rowRange(s, cy, margin, true, first, last, sureFirst, sureLast);
+      double* row = depthBuffer.data() + static_cast<std::size_t>(y) * width;
+      for (int x = std::max(sureFirst, first); x <= sureLast; ++x)
+        row[x] = std::min(row[x], s.Depth(x + 0.5, cy) + s.Slack);
+      for (int x = first; x <= last; ++x)
       {
-        const double cx = x + 0.5, cy = y + 0.5;
+        if (x == sureFirst && sureFirst <= sureLast)
+        {
+          x = sureLast;
+          continue;
+        }
+        const double cx = x + 0.5;
         int near = -1, count = 0;
         bool outside = false;
         for (int k = 0; k < s.Count && !outside; ++k)
@@ -355,9 +418,9 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris,
             continue;
           z = std::max(z, o.Depth(cx, cy) + o.Slack);
         }
-        double& depth = depthBuffer[static_cast<std::size_t>(y) * width + x];
-        depth = std::min(depth, z);
+        row[x] = std::min(row[x], z);
       }
+    }
   }
   std::size_t kept = 0;
   for (std::size_t i = 0; i < pieces.size(); ++i)
@@ -365,16 +428,28 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris,
     const Shape& s = shapes[i];
     bool visible = !s.Plane;
     for (int y = s.Box[2]; y <= s.Box[3] && !visible; ++y)
-      for (int x = s.Box[0]; x <= s.Box[1] && !visible; ++x)
+    {
+      const double cy = y + 0.5;
+      int first, last, sureFirst, sureLast;
+      rowRange(s, cy, -margin, false, s.Box[0], s.Box[1], first, last);
+      rowRange(s, cy, -margin, true, first, last, sureFirst, sureLast);
+      const double* row = depthBuffer.data() + static_cast<std::size_t>(y) * width;
+      for (int x = std::max(sureFirst, first); x <= sureLast && !visible; ++x)
+        visible = s.Depth(x + 0.5, cy) - s.Slack < row[x] + zTolerance;
+      for (int x = first; x <= last && !visible; ++x)
       {
-        const double cx = x + 0.5, cy = y + 0.5;
+        if (x == sureFirst && sureFirst <= sureLast)
+        {
+          x = sureLast;
+          continue;
+        }
+        const double cx = x + 0.5;
         bool inside = true;
         for (int k = 0; k < s.Count && inside; ++k)
           inside = s.Distance(k, cx, cy) >= -margin;
-        visible = inside &&
-          s.Depth(cx, cy) - s.Slack <
-            depthBuffer[static_cast<std::size_t>(y) * width + x] + zTolerance;
+        visible = inside && s.Depth(cx, cy) - s.Slack < row[x] + zTolerance;
       }
+    }
     if (visible)
       pieces[kept++] = pieces[i];
   }
@@ -470,7 +545,7 @@ Vertex MakeVertex(const Triangle& t, const ClipVertex& c, std::size_t camera)
 }
 
 std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input,
-  const std::vector<Camera>& cameras, int height, Culling culling, bool spatialIndex)
+  const std::vector<Camera>& cameras, int height, Culling culling, bool spatialIndex, bool rowSpans)
 {
   // Triangles with a non-finite coordinate or normal cover nothing sure.
   std::vector<Triangle> tris;
@@ -594,7 +669,7 @@ std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input,
     }
     if (culling == Culling::Hidden &&
       static_cast<long long>(cam.X1 - cam.X0) * (cam.Y1 - cam.Y0) <= MaximumCullingPixels)
-      CullHidden(pieces, tris, clipped, cam, height, width, depthScratch);
+      CullHidden(pieces, tris, clipped, cam, height, width, depthScratch, rowSpans);
     // Near pieces first: on a software rasterizer, fragments behind what
     // is already drawn fail the early depth test and skip shading.
     std::stable_sort(pieces.begin(), pieces.end(),

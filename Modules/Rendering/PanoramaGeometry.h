@@ -85,9 +85,15 @@ constexpr long long MaximumCullingPixels = 1LL << 23;
  * triangles an R-tree of their bounding boxes finds near its box, in
  * their input order; without it at every triangle (the tests' oracle: the
  * stream is the same to the bit).
+ *
+ * With `rowSpans` (the default) hidden culling settles the pixels surely
+ * inside or outside a piece a row at a time and tests only those near its
+ * edges; without it every pixel of the piece's box (the oracle again: the
+ * same stream to the bit).
  */
 std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& tris,
-  const std::vector<Camera>& cameras, int height, Culling culling, bool spatialIndex = true);
+  const std::vector<Camera>& cameras, int height, Culling culling, bool spatialIndex = true,
+  bool rowSpans = true);
 }
 
 #endif

@@ -72,6 +72,20 @@ bool vtkMCOPPanorama::GetHiddenCulling() const
   return this->Pass->GetHiddenCulling();
 }
 
+void vtkMCOPPanorama::SetGBuffers(bool on)
+{
+  if (on != this->Pass->GetGBuffers())
+  {
+    this->Pass->SetGBuffers(on);
+    this->Modified();
+  }
+}
+
+bool vtkMCOPPanorama::GetGBuffers() const
+{
+  return this->Pass->GetGBuffers();
+}
+
 void vtkMCOPPanorama::SetRenderWindow(vtkRenderWindow* window)
 {
   if (this->Window != window)
@@ -310,6 +324,7 @@ void vtkMCOPPanorama::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SlabCulling: " << (this->GetSlabCulling() ? "On" : "Off") << "\n";
   os << indent << "HiddenCulling: " << (this->GetHiddenCulling() ? "On" : "Off") << "\n";
+  os << indent << "GBuffers: " << (this->GetGBuffers() ? "On" : "Off") << "\n";
   os << indent << "Background: " << this->Background[0] << " " << this->Background[1] << " "
      << this->Background[2] << "\n";
   os << indent << "RenderWindow: " << this->Window.GetPointer() << "\n";

@@ -9,7 +9,8 @@
  * point arrays `Color` (uchar RGBA, the active scalars), `WorldPosition`
  * (float 3, the reader's local frame), `CameraId` (int, -1 on background),
  * `Normal` (float 3, facing the camera) and `Depth` (float, m along the
- * camera's view direction, NaN on background). Field data: the input's
+ * camera's view direction, NaN on background); `Color` alone with GBuffers
+ * off. Field data: the input's
  * georeference (`Origin`, `SrsName`, ...), `PixelSize` and `CameraViewports`
  * (x0, x1 per camera).
  *
@@ -70,6 +71,18 @@ public:
   /** Leave out pieces hidden at every pixel (vtkPanoramaPass::HiddenCulling, default on). */
   void SetHiddenCulling(bool on);
   bool GetHiddenCulling() const;
+  ///@}
+
+  ///@{
+  /**
+   * Whether the output carries the G-buffer arrays (default on). Off, it
+   * has `Color` alone, made without the float targets
+   * (vtkPanoramaPass::GBuffers): for a picture only, a fresh panorama's
+   * setup and read-back are then a fraction. A stylization draws them
+   * regardless, and the output then has them.
+   */
+  void SetGBuffers(bool on);
+  bool GetGBuffers() const;
   ///@}
 
   ///@{

@@ -83,11 +83,14 @@ void vtkPanoramaDisplayPass::Render(const vtkRenderState* s)
   vtkOpenGLRenderer* ren = vtkOpenGLRenderer::SafeDownCast(s->GetRenderer());
   vtkOpenGLRenderWindow* win =
     ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
-  if (!win || !this->ColorTexture || !this->PositionTexture)
+  if (!win || !this->ColorTexture || (this->ShowFrustum && !this->PositionTexture))
   {
-    vtkErrorMacro(<< "needs an OpenGL renderer and the panorama's colour and position textures");
+    vtkErrorMacro(<< "needs an OpenGL renderer and the panorama's colour texture (and, for the "
+                     "frustum overlay, its position texture)");
     return;
   }
+  // Without the frustum the positions are not read: the colour stands in.
+  vtkTextureObject* position = this->PositionTexture ? this->PositionTexture : this->ColorTexture;
   vtkOpenGLState* ostate = win->GetState();
   int vw, vh, vx, vy;
   ren->GetTiledSizeAndOrigin(&vw, &vh, &vx, &vy);
@@ -122,9 +125,10 @@ void vtkPanoramaDisplayPass::Render(const vtkRenderState* s)
   ostate->vtkglViewport(vx, vy, vw, vh);
   ostate->vtkglDisable(GL_DEPTH_TEST);
   this->ColorTexture->Activate();
-  this->PositionTexture->Activate();
+  if (position != this->ColorTexture)
+    position->Activate();
   prog->SetUniformi("colorTexture", this->ColorTexture->GetTextureUnit());
-  prog->SetUniformi("positionTexture", this->PositionTexture->GetTextureUnit());
+  prog->SetUniformi("positionTexture", position->GetTextureUnit());
   // 1 exactly where a texture is the panorama's size (tc * 1 is tc to the bit).
   auto share = [W, H](vtkTextureObject* t, float s[2]) {
     s[0] = t->GetWidth() ? static_cast<float>(static_cast<double>(W) / t->GetWidth()) : 1.0f;
@@ -132,7 +136,7 @@ void vtkPanoramaDisplayPass::Render(const vtkRenderState* s)
   };
   float colorScale[2], positionScale[2];
   share(this->ColorTexture, colorScale);
-  share(this->PositionTexture, positionScale);
+  share(position, positionScale);
   prog->SetUniform2f("colorScale", colorScale);
   prog->SetUniform2f("positionScale", positionScale);
   prog->SetUniform4f("window", window);
@@ -184,7 +188,8 @@ void vtkPanoramaDisplayPass::Render(const vtkRenderState* s)
       in.Quad->Render();
     }
   }
-  this->PositionTexture->Deactivate();
+  if (position != this->ColorTexture)
+    position->Deactivate();
   this->ColorTexture->Deactivate();
   ostate->vtkglEnable(GL_DEPTH_TEST);
 }

@@ -40,7 +40,10 @@ public:
   vtkPanoramaViewport* GetViewport() { return this->Viewport; }
 
   ///@{
-  /** The panorama's colour (RGBA, alpha 0 on background) and world positions (xyz). */
+  /**
+   * The panorama's colour (RGBA, alpha 0 on background) and world positions
+   * (xyz; read only for the frustum overlay).
+   */
   void SetColorTexture(vtkTextureObject* texture);
   void SetPositionTexture(vtkTextureObject* texture);
   ///@}

@@ -180,6 +180,7 @@ struct vtkPanoramaPass::Internals
   // (R32F), made and drawn only while the edge style needs them.
   vtkSmartPointer<vtkTextureObject> Targets[4];
   bool DrawnSurfaces = false;
+  bool DrawnGBuffers = false;
   vtkSmartPointer<vtkTextureObject> CameraTexture;
   vtkSmartPointer<vtkPanoramaArrayTexture> PhotoTexture;
   vtkSmartPointer<vtkOpenGLBufferObject> VBO;
@@ -406,24 +407,36 @@ bool vtkPanoramaPass::UploadScene(const vtkRenderState* s, vtkOpenGLRenderWindow
 // A new target costs more than its draw on a software rasterizer (the
 // driver zero-fills it, every page faulted in afresh: ~40 bytes a pixel),
 // and `panorama --all` or the app's overview go from building to building.
-bool vtkPanoramaPass::UpdateTargets(vtkOpenGLRenderWindow* win, int W, int H, bool surfaces)
+bool vtkPanoramaPass::UpdateTargets(
+  vtkOpenGLRenderWindow* win, int W, int H, bool gbuffers, bool surfaces)
 {
   Internals& in = *this->Internal;
   const bool fits = this->KeepTargets ? W <= in.Capacity[0] && H <= in.Capacity[1]
                                       : W == in.Capacity[0] && H == in.Capacity[1];
+  // Targets are made when first needed and kept while they fit; ones not
+  // needed now are not released (the next frame may want them again).
+  auto attach = [&](bool wanted, unsigned int first, unsigned int last) {
+    bool made = false;
+    for (unsigned int i = first; i <= last; ++i)
+      if (wanted && !in.Targets[i])
+      {
+        urbanlens::RemakeTarget(
+          in.Targets[i], win, in.Capacity[0], in.Capacity[1], i == 3 ? 1 : 4, VTK_FLOAT);
+        win->GetState()->PushFramebufferBindings();
+        in.FBO->Bind();
+        in.FBO->AddColorAttachment(i, in.Targets[i]);
+        win->GetState()->PopFramebufferBindings();
+        made = true;
+      }
+    return made;
+  };
   if (in.FBO && fits)
   {
     const bool resized = in.Width != W || in.Height != H;
     in.Width = W;
     in.Height = H;
-    if (!surfaces || in.Targets[3])
-      return resized;
-    urbanlens::RemakeTarget(in.Targets[3], win, in.Capacity[0], in.Capacity[1], 1, VTK_FLOAT);
-    win->GetState()->PushFramebufferBindings();
-    in.FBO->Bind();
-    in.FBO->AddColorAttachment(3, in.Targets[3]);
-    win->GetState()->PopFramebufferBindings();
-    return true;
+    const bool made = attach(gbuffers || surfaces, 1, 2);
+    return attach(surfaces, 3, 3) || made || resized;
   }
   // Grown to hold the old size and the new one, unless that would be more
   // than twice the pixels asked for (a tall panorama after a wide one):
@@ -437,29 +450,42 @@ bool vtkPanoramaPass::UpdateTargets(vtkOpenGLRenderWindow* win, int W, int H, bo
   vtkOpenGLState* ostate = win->GetState();
   // Colour in 8 bits (all PNG needs); the G-buffers in 32-bit float.
   // Every byte per pixel counts on a software rasterizer.
-  for (int i = 0; i < 3; ++i)
-    urbanlens::RemakeTarget(in.Targets[i], win, cw, ch, 4, i == 0 ? VTK_UNSIGNED_CHAR : VTK_FLOAT);
-  if (in.Targets[3])
-    in.Targets[3]->ReleaseGraphicsResources(win);
-  in.Targets[3] = nullptr;
-  if (surfaces)
-    urbanlens::RemakeTarget(in.Targets[3], win, cw, ch, 1, VTK_FLOAT);
+  urbanlens::RemakeTarget(in.Targets[0], win, cw, ch, 4, VTK_UNSIGNED_CHAR);
+  for (int i = 1; i < 4; ++i)
+  {
+    if (in.Targets[i])
+      in.Targets[i]->ReleaseGraphicsResources(win);
+    in.Targets[i] = nullptr;
+  }
   if (in.FBO)
     in.FBO->ReleaseGraphicsResources(win);
   in.FBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
   in.FBO->SetContext(win);
   ostate->PushFramebufferBindings();
   in.FBO->Bind();
-  for (unsigned int i = 0; i < 4; ++i)
-    if (in.Targets[i])
-      in.FBO->AddColorAttachment(i, in.Targets[i]);
+  in.FBO->AddColorAttachment(0, in.Targets[0]);
   in.FBO->AddDepthAttachment();
   ostate->PopFramebufferBindings();
   in.Capacity[0] = cw;
   in.Capacity[1] = ch;
   in.Width = W;
   in.Height = H;
+  attach(gbuffers || surfaces, 1, 2);
+  attach(surfaces, 3, 3);
   return true;
+}
+
+long long vtkPanoramaPass::GetTargetBytes() const
+{
+  const Internals& in = *this->Internal;
+  if (!in.FBO)
+    return 0;
+  // RGBA8 colour, two RGBA32F G-buffers, R32F surfaces; a 32-bit depth.
+  const int bytes[4] = { 4, 16, 16, 4 };
+  long long perPixel = 4;
+  for (int i = 0; i < 4; ++i)
+    perPixel += in.Targets[i] ? bytes[i] : 0;
+  return perPixel * in.Capacity[0] * in.Capacity[1];
 }
 
 void vtkPanoramaPass::GetTargetCapacity(int capacity[2]) const
@@ -537,9 +563,11 @@ void vtkPanoramaPass::Synthesize(
   vtkOpenGLState* ostate = win->GetState();
   ostate->PushFramebufferBindings();
   in.FBO->Bind();
-  const bool surfaces = this->NeedsSurfaces();
-  in.FBO->ActivateDrawBuffers(surfaces ? 4 : 3);
+  const bool surfaces = this->NeedsSurfaces(), gbuffers = surfaces || this->NeedsGBuffers();
+  // Outputs without a draw buffer are discarded: colour alone writes 4 bytes a pixel.
+  in.FBO->ActivateDrawBuffers(surfaces ? 4 : (gbuffers ? 3 : 1));
   in.DrawnSurfaces = surfaces;
+  in.DrawnGBuffers = gbuffers;
   ostate->vtkglViewport(0, 0, tile[2], tile[3]);
   ostate->vtkglDisable(GL_SCISSOR_TEST);
   ostate->vtkglDepthMask(GL_TRUE);
@@ -678,10 +706,10 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
   bool redraw = rebuild || !in.Rendered || in.DrawnBackground[0] != this->Background[0] ||
     in.DrawnBackground[1] != this->Background[1] || in.DrawnBackground[2] != this->Background[2] ||
     !std::equal(tile, tile + 4, in.DrawnTile);
-  if (this->UpdateTargets(win, tile[2], tile[3], this->NeedsSurfaces()))
+  if (this->UpdateTargets(win, tile[2], tile[3], this->NeedsGBuffers(), this->NeedsSurfaces()))
     redraw = true;
-  if (this->NeedsSurfaces() && !in.DrawnSurfaces)
-    redraw = true; // the edge style was chosen after the last synthesis
+  if ((this->NeedsSurfaces() && !in.DrawnSurfaces) || (this->NeedsGBuffers() && !in.DrawnGBuffers))
+    redraw = true; // the edge style (or a G-buffer reader) was chosen after the last synthesis
   vtkShaderProgram* program = this->ReadyProgram(win, rebuild);
   if (!program)
     return;
@@ -704,7 +732,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     this->DisplayPass->SetBackground(this->Background);
     this->DisplayPass->SetColorTexture(
       in.Stylized ? this->Stylization->GetOutput() : in.Targets[0].GetPointer());
-    this->DisplayPass->SetPositionTexture(in.Targets[1]);
+    this->DisplayPass->SetPositionTexture(in.DrawnGBuffers ? in.Targets[1].GetPointer() : nullptr);
     this->DisplayPass->Render(s);
   }
 }
@@ -866,6 +894,17 @@ void vtkPanoramaPass::SetThematicRange(double minimum, double maximum)
   this->Internal->Rendered = false;
 }
 
+bool vtkPanoramaPass::NeedsGBuffers() const
+{
+  return this->GBuffers || this->Stylization->GetStyle() != vtkPanoramaStylization::None ||
+    this->DisplayPass->GetShowFrustum();
+}
+
+bool vtkPanoramaPass::GetDrewGBuffers() const
+{
+  return this->Internal->DrawnGBuffers;
+}
+
 bool vtkPanoramaPass::NeedsSurfaces() const
 {
   return this->Stylization->GetStyle() == vtkPanoramaStylization::Edges &&
@@ -916,16 +955,8 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
     return a;
   };
   vtkUnsignedCharArray* color = array(static_cast<vtkUnsignedCharArray*>(nullptr), "Color", 4);
-  vtkFloatArray* position = array(static_cast<vtkFloatArray*>(nullptr), "WorldPosition", 3);
-  vtkIntArray* camera = array(static_cast<vtkIntArray*>(nullptr), "CameraId", 1);
-  vtkFloatArray* normal = array(static_cast<vtkFloatArray*>(nullptr), "Normal", 3);
-  vtkFloatArray* depth = array(static_cast<vtkFloatArray*>(nullptr), "Depth", 1);
   pd->SetActiveScalars("Color");
   image->Modified();
-
-  // The float targets come back as they are and are split into their arrays.
-  auto& rgba = in.Staging;
-  rgba.resize(n * 4);
   vtkOpenGLState* ostate = win->GetState();
   ostate->PushReadFramebufferBinding();
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -935,6 +966,26 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
   colorSource->Bind(GL_READ_FRAMEBUFFER);
   colorSource->ActivateReadBuffer(0);
   glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, color->GetPointer(0));
+  if (!in.DrawnGBuffers)
+  {
+    // Colour only: no stale G-buffer array stays behind from an earlier frame.
+    for (const char* name : { "WorldPosition", "CameraId", "Normal", "Depth", "SurfaceId" })
+      pd->RemoveArray(name);
+    ostate->PopReadFramebufferBinding();
+    this->LastReadBackTime =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    this->SynthesisTimeFromTimer(true);
+    this->LastStylizationTime = 0;
+    return true;
+  }
+  vtkFloatArray* position = array(static_cast<vtkFloatArray*>(nullptr), "WorldPosition", 3);
+  vtkIntArray* camera = array(static_cast<vtkIntArray*>(nullptr), "CameraId", 1);
+  vtkFloatArray* normal = array(static_cast<vtkFloatArray*>(nullptr), "Normal", 3);
+  vtkFloatArray* depth = array(static_cast<vtkFloatArray*>(nullptr), "Depth", 1);
+
+  // The float targets come back as they are and are split into their arrays.
+  auto& rgba = in.Staging;
+  rgba.resize(n * 4);
   in.FBO->Bind(GL_READ_FRAMEBUFFER);
   // Each float target is xyz + one scalar, split into their arrays here.
   // The float targets are not cleared: a background pixel (alpha 0) gets
@@ -1010,8 +1061,10 @@ void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Background: " << this->Background[0] << " " << this->Background[1] << " "
      << this->Background[2] << "\n";
   os << indent << "Size: " << this->GetWidth() << " x " << this->GetHeight() << "\n";
-  os << indent << "TargetCapacity: " << in.Capacity[0] << " x " << in.Capacity[1] << "\n";
+  os << indent << "TargetCapacity: " << in.Capacity[0] << " x " << in.Capacity[1] << " ("
+     << this->GetTargetBytes() << " bytes)\n";
   os << indent << "KeepTargets: " << (this->KeepTargets ? "On" : "Off") << "\n";
+  os << indent << "GBuffers: " << (this->GBuffers ? "On" : "Off") << "\n";
   static const char* modes[] = { "off", "facade rasters", "array", "panorama raster" };
   const ThematicMapping& t = in.Thematic;
   os << indent << "Thematic: " << modes[t.On ? t.Mode : 0] << "\n";

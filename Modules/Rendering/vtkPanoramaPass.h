@@ -171,7 +171,8 @@ public:
    * pixels have their G-buffer position inside the frustum given by this
    * world-to-clip matrix (e.g. a detail camera's composite projection):
    * covered pixels outside it are washed out, those inside keep their true
-   * colours. nullptr switches the overlay off. No new synthesis is needed.
+   * colours. nullptr switches the overlay off. No new synthesis is needed
+   * (unless GBuffers is off: the first frame with the overlay draws them).
    */
   void SetFrustum(vtkMatrix4x4* worldToClip);
   bool GetShowFrustum() const;
@@ -236,6 +237,9 @@ public:
    */
   void GetTargetCapacity(int capacity[2]) const;
 
+  /** Bytes the render targets hold on the GPU (or in llvmpipe's memory), depth buffer included. */
+  long long GetTargetBytes() const;
+
   ///@{
   /**
    * Keep the targets for panoramas that fit them (default on); off makes
@@ -246,6 +250,24 @@ public:
   vtkGetMacro(KeepTargets, bool);
   vtkBooleanMacro(KeepTargets, bool);
   ///@}
+
+  ///@{
+  /**
+   * Keep the G-buffers (world position + camera id, normal + depth) beside
+   * the colour (default on). Off, a synthesis writes the colour alone, into
+   * a fifth of the memory (4 bytes a pixel, with the depth test's 4, instead
+   * of 40): a fresh panorama wanted as a picture only does not wait for
+   * 32-bit float targets it never reads. ReadBack() then gives the Color
+   * array only. The stylization and the frustum overlay read the G-buffers:
+   * while either is on they are drawn regardless.
+   */
+  vtkSetMacro(GBuffers, bool);
+  vtkGetMacro(GBuffers, bool);
+  vtkBooleanMacro(GBuffers, bool);
+  ///@}
+
+  /** Whether the last synthesis drew the G-buffers (GBuffers, or needed by a stage). */
+  bool GetDrewGBuffers() const;
 
   ///@{
   /**
@@ -321,6 +343,7 @@ private:
   long long LastTriangleCount = 0;
   int MaximumSize = 0;
   bool KeepTargets = true;
+  bool GBuffers = true;
   int Tile[4] = { 0, 0, 0, 0 };
   bool LastRenderSynthesized = false;
   vtkPanoramaSceneBuilder* SceneBuilder;
@@ -331,7 +354,9 @@ private:
   /** The steps of Render(): scene upload, targets, shader variant, the one draw, its timing. */
   bool UploadScene(const vtkRenderState* s, vtkOpenGLRenderWindow* win, int culling,
     const std::vector<std::pair<const vtkObject*, vtkMTimeType>>& stamp);
-  bool UpdateTargets(vtkOpenGLRenderWindow* win, int width, int height, bool surfaces);
+  bool UpdateTargets(
+    vtkOpenGLRenderWindow* win, int width, int height, bool gbuffers, bool surfaces);
+  bool NeedsGBuffers() const; // GBuffers, or a stage that reads them
   bool NeedsSurfaces() const; // the edge style reads the surface target
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* win, bool rebuilt);
   void Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, const int tile[4]);

@@ -343,7 +343,8 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
   const urbanlens::Culling culling = this->Culling == NoCulling ? urbanlens::Culling::None
     : this->Culling == ClipCulling                              ? urbanlens::Culling::Clip
                                                                 : urbanlens::Culling::Hidden;
-  in.Vertices = urbanlens::AssignToCameras(tris, in.Cameras, height, culling, this->SpatialIndex);
+  in.Vertices = urbanlens::AssignToCameras(
+    tris, in.Cameras, height, culling, this->SpatialIndex, this->RowSpans);
   return true;
 }
 
@@ -353,6 +354,7 @@ void vtkPanoramaSceneBuilder::PrintSelf(ostream& os, vtkIndent indent)
   static const char* names[] = { "None", "Clip", "Hidden" };
   os << indent << "Culling: " << names[this->Culling] << "\n";
   os << indent << "SpatialIndex: " << (this->SpatialIndex ? "On" : "Off") << "\n";
+  os << indent << "RowSpans: " << (this->RowSpans ? "On" : "Off") << "\n";
   os << indent << "ThematicArray: " << this->ThematicArray << "\n";
   os << indent << "Appearance:\n";
   this->Appearance->PrintSelf(os, indent.GetNextIndent());

@@ -66,6 +66,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Whether hidden culling settles the pixels surely inside or outside a
+   * piece a row at a time (default on) or tests every pixel of its box.
+   * The pieces are the same to the bit; off is the benchmark's baseline.
+   */
+  vtkSetMacro(RowSpans, bool);
+  vtkGetMacro(RowSpans, bool);
+  vtkBooleanMacro(RowSpans, bool);
+  ///@}
+
+  ///@{
   /** Point or cell array whose first component becomes the vertices' thematic value (none: empty).
    */
   void SetThematicArray(const std::string& name);
@@ -122,6 +133,7 @@ private:
 
   int Culling = HiddenCulling;
   bool SpatialIndex = true;
+  bool RowSpans = true;
   std::string ThematicArray;
   vtkPanoramaAppearance* Appearance;
   int BuiltProps = 0;

@@ -141,6 +141,19 @@ TEST_P(PanoramaCli, WritesPngAndExrAndReportsJson)
   }
   EXPECT_TRUE(Exists(png));
   EXPECT_TRUE(Exists(exr));
+  // A picture alone is drawn without the G-buffers: the same PNG, byte for byte.
+  const std::string alone =
+    std::string(URBANLENS_TEMP_DIR) + "/cli_" + TestNameOfFile(c.File) + "_alone.png";
+  std::remove(alone.c_str());
+  Result a = Urbanlens("panorama " + Data(c.File) + " -o '" + alone + "' --max-size 800");
+  ASSERT_EQ(a.Code, 0) << a.Err;
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string withGBuffers = bytes(png);
+  EXPECT_GT(withGBuffers.size(), 1000u);
+  EXPECT_TRUE(bytes(alone) == withGBuffers) << "the PNG without --gbuffer differs";
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, PanoramaCli,

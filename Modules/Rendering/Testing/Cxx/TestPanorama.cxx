@@ -123,8 +123,9 @@ struct PanoramaWindow
   vtkNew<vtkPolyDataMapper> Mapper;
   vtkNew<vtkActor> Actor;
   int Width = 0, Height = 0;
-  explicit PanoramaWindow(Pipeline& p)
+  explicit PanoramaWindow(Pipeline& p, bool gbuffers = true)
   {
+    this->Pass->SetGBuffers(gbuffers);
     p.Rig->Update();
     p.Triangulator->Update();
     auto* size = vtkIntArray::SafeDownCast(p.Cameras()->GetFieldData()->GetArray("PanoramaSize"));
@@ -1120,11 +1121,11 @@ TEST(PanoramaPass, PrintSelfShowsEverySetting)
   std::ostringstream out;
   pass->Print(out);
   const std::string text = out.str();
-  for (const char* setting :
-    { "CameraRig", "SlabCulling", "HiddenCulling", "UseTextures", "DisplayColor", "Background",
-      "Zoom: 3.5", "Center: 12.25 7.5", "ShowFrustum: On", "Markers: 1", "Thematic: array",
-      "ThematicArray: Height", "ThematicRange: -2 9", "ColorTable", "Culling: Hidden",
-      "SpatialIndex: On", "PhotoSize", "LastSynthesisTime", "TargetCapacity", "KeepTargets: On" })
+  for (const char* setting : { "CameraRig", "SlabCulling", "HiddenCulling", "UseTextures",
+         "DisplayColor", "Background", "Zoom: 3.5", "Center: 12.25 7.5", "ShowFrustum: On",
+         "Markers: 1", "Thematic: array", "ThematicArray: Height", "ThematicRange: -2 9",
+         "ColorTable", "Culling: Hidden", "SpatialIndex: On", "PhotoSize", "LastSynthesisTime",
+         "TargetCapacity", "KeepTargets: On", "GBuffers: On" })
     EXPECT_NE(text.find(setting), std::string::npos) << setting << " missing from\n" << text;
 }
 
@@ -1435,4 +1436,56 @@ TEST(PanoramaPass, TargetsAreKeptForSmallerPanoramasAndGrownForLarger)
     ASSERT_EQ(pa->GetNumberOfValues(), pb->GetNumberOfValues());
     EXPECT_EQ(DifferentValues(pa, pb), 0) << "the screen differs";
   }
+}
+
+// A picture alone: without the G-buffers the colour is the same to the bit,
+// the read-back has nothing but Color, and the targets hold 8 bytes a pixel
+// instead of 40. A stage that reads the G-buffers (a style, the frustum
+// overlay) brings them back, equal to those of a pass that always had them.
+TEST(PanoramaPass, WithoutGBuffersTheColourIsTheSameInAFifthOfTheMemory)
+{
+  Pipeline p("berlin_open_data_sample_data.citygml", "BLDG_0003000f001c079c", 900, Rows);
+  PanoramaWindow with(p), without(p, false);
+  vtkOpenGLRenderWindow* win = vtkOpenGLRenderWindow::SafeDownCast(without.Window);
+  vtkNew<vtkImageData> all, color;
+  ASSERT_TRUE(with.Pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(with.Window), all));
+  ASSERT_TRUE(without.Pass->ReadBack(win, color));
+  EXPECT_FALSE(without.Pass->GetDrewGBuffers());
+  const long long pixels = static_cast<long long>(with.Width) * with.Height;
+  EXPECT_EQ(with.Pass->GetTargetBytes(), 40 * pixels);
+  EXPECT_EQ(without.Pass->GetTargetBytes(), 8 * pixels);
+  EXPECT_EQ(color->GetPointData()->GetNumberOfArrays(), 1);
+  auto* a = vtkDataArray::SafeDownCast(all->GetPointData()->GetArray("Color"));
+  auto* b = vtkDataArray::SafeDownCast(color->GetPointData()->GetArray("Color"));
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(a->GetNumberOfValues(), b->GetNumberOfValues());
+  EXPECT_EQ(DifferentValues(a, b), 0);
+  EXPECT_GT(a->GetRange(3)[1], 0) << "something was drawn";
+  vtkSmartPointer<vtkImageData> shownWith = Grab(with.Window), shownWithout = Grab(without.Window);
+  EXPECT_EQ(DifferentValues(vtkDataArray::SafeDownCast(shownWith->GetPointData()->GetScalars()),
+              vtkDataArray::SafeDownCast(shownWithout->GetPointData()->GetScalars())),
+    0)
+    << "the screen";
+
+  // The frustum overlay reads the positions: they are drawn again.
+  vtkNew<vtkMatrix4x4> frustum; // identity: a unit cube of the world
+  without.Pass->SetFrustum(frustum);
+  without.Window->Render();
+  EXPECT_TRUE(without.Pass->GetDrewGBuffers());
+  EXPECT_EQ(without.Pass->GetTargetBytes(), 40 * pixels);
+  vtkNew<vtkImageData> again;
+  ASSERT_TRUE(without.Pass->ReadBack(win, again));
+  for (const char* name : { "WorldPosition", "CameraId", "Normal", "Depth" })
+  {
+    auto* x = vtkDataArray::SafeDownCast(all->GetPointData()->GetArray(name));
+    auto* y = vtkDataArray::SafeDownCast(again->GetPointData()->GetArray(name));
+    ASSERT_TRUE(x && y) << name;
+    EXPECT_EQ(DifferentValues(x, y), 0) << name << " drawn again for the frustum";
+  }
+  // Overlay off and G-buffers off again: a new synthesis has Color alone.
+  without.Pass->SetFrustum(nullptr);
+  without.Pass->Invalidate();
+  without.Window->Render();
+  ASSERT_TRUE(without.Pass->ReadBack(win, again));
+  EXPECT_EQ(again->GetPointData()->GetNumberOfArrays(), 1) << "no stale G-buffer array";
 }

@@ -248,17 +248,13 @@ TEST(PanoramaGeometry, ClipOnlyKeepsHiddenPieces)
 }
 }
 
-// The R-tree only narrows which triangles each camera looks at: on a random
-// block of houses, with cameras turned every way (tilted ones too, whose
-// world box is much larger than their slab), the vertex stream is the
-// brute-force one to the bit, for both cullings. (The oracle is the same
-// function looking at every triangle.)
-TEST(PanoramaGeometry, TheSpatialIndexChangesNothing)
+// A random block of houses (a box of five quads each) and cameras turned
+// every way, tilted ones too, whose world box is much larger than their slab.
+void RandomBlock(unsigned seed, std::vector<Triangle>& tris, std::vector<Camera>& cameras)
 {
-  std::mt19937 random(13);
+  std::mt19937 random(seed);
   std::uniform_real_distribution<double> place(0, 300), size(4, 25), height(3, 40),
     turn(0, 2 * 3.14159265358979);
-  std::vector<Triangle> tris;
   long long polygon = 0;
   for (int h = 0; h < 150; ++h)
   {
@@ -274,7 +270,6 @@ TEST(PanoramaGeometry, TheSpatialIndexChangesNothing)
     Quad(tris, ++polygon, at(0, d, 0), at(0, 0, 0), at(0, 0, z), at(0, d, z));
     Quad(tris, ++polygon, at(0, 0, z), at(w, 0, z), at(w, d, z), at(0, d, z));
   }
-  std::vector<Camera> cameras;
   int x0 = 0;
   for (int k = 0; k < 120; ++k)
   {
@@ -294,6 +289,18 @@ TEST(PanoramaGeometry, TheSpatialIndexChangesNothing)
     cam.Y1 = 240;
     cameras.push_back(cam);
   }
+}
+
+// The R-tree only narrows which triangles each camera looks at: on a random
+// block of houses, with cameras turned every way (tilted ones too, whose
+// world box is much larger than their slab), the vertex stream is the
+// brute-force one to the bit, for both cullings. (The oracle is the same
+// function looking at every triangle.)
+TEST(PanoramaGeometry, TheSpatialIndexChangesNothing)
+{
+  std::vector<Triangle> tris;
+  std::vector<Camera> cameras;
+  RandomBlock(13, tris, cameras);
   for (auto culling : { urbanlens::Culling::Clip, urbanlens::Culling::Hidden })
   {
     const std::vector<Vertex> indexed =
@@ -304,4 +311,72 @@ TEST(PanoramaGeometry, TheSpatialIndexChangesNothing)
     ASSERT_EQ(indexed.size(), brute.size());
     EXPECT_EQ(std::memcmp(indexed.data(), brute.data(), brute.size() * sizeof(Vertex)), 0);
   }
+}
+
+// Row spans only skip the per-pixel test where its answer is sure: the
+// stream is the one of testing every pixel, to the bit. Random blocks give
+// edges at every angle; the front camera's scene puts corners on pixel
+// centres, a hair off them and at the margin, edges a hair off the pixel
+// axes, and walls at grazing angles, where a bound off by a rounding would
+// flip a pixel. (The oracle is the same function testing every pixel.)
+TEST(PanoramaGeometry, RowSpansChangeNothing)
+{
+  auto same = [](const std::vector<Triangle>& tris, const std::vector<Camera>& cameras, int height,
+                const char* what) {
+    const std::vector<Vertex> clip =
+      urbanlens::AssignToCameras(tris, cameras, height, urbanlens::Culling::Clip);
+    const std::vector<Vertex> spans =
+      urbanlens::AssignToCameras(tris, cameras, height, urbanlens::Culling::Hidden, true, true);
+    const std::vector<Vertex> every =
+      urbanlens::AssignToCameras(tris, cameras, height, urbanlens::Culling::Hidden, true, false);
+    EXPECT_LT(every.size(), clip.size() * 3 / 4) << what << ": culling has something to do";
+    EXPECT_GT(every.size(), 0u) << what;
+    ASSERT_EQ(spans.size(), every.size()) << what;
+    EXPECT_EQ(std::memcmp(spans.data(), every.data(), every.size() * sizeof(Vertex)), 0) << what;
+  };
+  for (unsigned seed : { 13u, 14u, 15u })
+  {
+    std::vector<Triangle> tris;
+    std::vector<Camera> cameras;
+    RandomBlock(seed, tris, cameras);
+    same(tris, cameras, 240, "random block");
+  }
+  // Front(10): 10 px a metre, pixel centres at (i + 0.5) / 10 m from the
+  // window's left and bottom (x = 0, z = 0 here).
+  std::mt19937 random(7);
+  std::uniform_int_distribution<int> column(-3, 203), row(-3, 103);
+  std::uniform_real_distribution<double> depth(0.6, 11.5), unit(0, 1);
+  const double offsets[] = { 0, 1e-13, -1e-13, 1e-9, -1e-9, 0.01, -0.01, 0.0099999, 0.25, 0.5 };
+  auto corner = [&]() {
+    const double ox = offsets[random() % 10] * (random() % 2 ? 1 : -1) / 10,
+                 oz = offsets[random() % 10] * (random() % 2 ? 1 : -1) / 10;
+    return std::array<double, 2>{ (column(random) + 0.5) / 10 + ox, (row(random) + 0.5) / 10 + oz };
+  };
+  std::vector<Triangle> tris;
+  long long polygon = 0;
+  for (int n = 0; n < 600; ++n)
+  {
+    const double y = depth(random);
+    auto a = corner(), b = corner(), c = corner();
+    if (n % 5 == 0)
+      b[0] = a[0] + 1e-7; // an edge a hair off the vertical
+    if (n % 5 == 1)
+      c[1] = b[1] - 1e-7; // and one a hair off the horizontal
+    // Mostly facing the camera; some tilted, some at grazing angles.
+    const double tilt = n % 3 == 0 ? 0.0 : (n % 3 == 1 ? 0.3 : 20.0) * (unit(random) - 0.5);
+    auto at = [&](const std::array<double, 2>& p) -> P3 {
+      return { p[0], y + tilt * (p[0] - 10) / 20, p[1] };
+    };
+    const P3 pa = at(a), pb = at(b), pc = at(c);
+    if (n % 4 == 0)
+      Quad(tris, ++polygon, pa, pb, pc,
+        { pa[0] + pc[0] - pb[0], pa[1] + pc[1] - pb[1], pa[2] + pc[2] - pb[2] });
+    else
+    {
+      const size_t before = tris.size();
+      Quad(tris, ++polygon, pa, pb, pc, pc);
+      tris.resize(before + 1); // one triangle
+    }
+  }
+  same(tris, { Front(10) }, 100, "corners on pixel centres");
 }
