@@ -23,6 +23,7 @@
 #include "vtkCityObjectInfo.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
 #include "vtkFacadeAtlas.h"
 #include "vtkFacadeExtractor.h"
 #include "vtkFieldData.h"
@@ -1902,9 +1903,29 @@ bool MainWindow::ComputeSolar(double resolution)
     return false;
   }
   vtkNew<vtkSolarExposure> solar;
-  solar->SetGeometry(this->Triangulator->GetOutput());
-  solar->SetFacades(this->Extractor->GetFacadeTable());
+  solar->SetInputConnection(this->Triangulator->GetOutputPort());
+  solar->SetFacadesConnection(this->Extractor->GetOutputPort(1));
   solar->SetBuildingIndex(this->Building);
+  // Its error (one line) goes to the message box, not the terminal; the
+  // executive's "returned failure" dump after it only repeats it.
+  std::string error;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&error);
+  onError->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
+    auto* text = static_cast<std::string*>(client);
+    if (!text->empty() || !data)
+      return;
+    // VTK's text is "ERROR: In FILE, line N\nvtkSolarExposure (0x...): message".
+    *text = static_cast<const char*>(data);
+    const std::size_t object = text->find("): ");
+    if (object != std::string::npos)
+      *text = text->substr(object + 3);
+    while (!text->empty() && (text->back() == '\n' || text->back() == ' '))
+      text->pop_back();
+  });
+  solar->AddObserver(vtkCommand::ErrorEvent, onError);
+  vtkNew<vtkCallbackCommand> quiet;
+  solar->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
   solar->SetResolution(resolution);
   // A progress dialog with Cancel: the computation's ProgressEvent keeps the
   // dialog live (events at most every 30 ms) and a cancel aborts it. The
@@ -1938,7 +1959,7 @@ bool MainWindow::ComputeSolar(double resolution)
   solar->AddObserver(vtkCommand::ProgressEvent, onProgress);
   this->statusBar()->showMessage("computing the solar exposure...");
   QApplication::setOverrideCursor(Qt::WaitCursor);
-  const bool ok = solar->Compute();
+  const bool ok = solar->UpdatePiece(0, 1, 0) != 0;
   QApplication::restoreOverrideCursor();
   progress.close();
   this->SolarCancelled = solar->GetAborted();
@@ -1949,7 +1970,7 @@ bool MainWindow::ComputeSolar(double resolution)
     return false;
   }
   if (!ok)
-    return this->Fail(QString::fromStdString(solar->GetErrorMessage()));
+    return this->Fail(QString::fromStdString(error.empty() ? "solar exposure failed" : error));
   this->Rasters->Clear();
   for (vtkIdType r = 0; r < this->Extractor->GetFacadeTable()->GetNumberOfRows(); ++r)
     if (const auto* raster = solar->GetRasters()->GetRasterOfFacade(r))

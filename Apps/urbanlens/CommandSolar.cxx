@@ -100,24 +100,28 @@ int RunSolar(SolarOptions& options, const Ranks& ranks)
   triangles->Update();
   PrintMessages(city.Messages);
   vtkNew<vtkSolarExposure> solar;
-  solar->SetGeometry(triangles->GetOutput());
-  solar->SetFacades(city.Extractor->GetFacadeTable());
+  // The analysis' errors name no file: collected apart, printed with it.
+  MessageCollector solarMessages;
+  solarMessages.Watch(solar);
+  solar->SetInputConnection(triangles->GetOutputPort());
+  solar->SetFacadesConnection(city.Extractor->GetOutputPort(1));
   solar->SetBuildingIndex(index);
   solar->SetResolution(resolution);
   solar->SetTimeStepMinutes(step);
   solar->SetShadows(shadows);
-  // Under mpirun every rank computes its share of the façades (round
-  // robin); alone, the one piece is all of them.
-  solar->SetPiece(ranks.Rank());
-  solar->SetNumberOfPieces(ranks.Size());
   progress.Watch(solar, "solar");
   const auto t0 = std::chrono::steady_clock::now();
   // Every step below is collective: a rank that fails still takes part, so
   // that none waits for it forever, and the run's code is the worst one.
   int code = ExitOk;
-  if (!solar->Compute())
+  // Under mpirun every rank asks for its piece, its share of the façades
+  // (round robin); alone, the one piece is all of them.
+  if (!solar->UpdatePiece(ranks.Rank(), ranks.Size(), 0))
   {
-    std::cerr << "urbanlens: error: " << file << ": " << solar->GetErrorMessage() << "\n";
+    if (solarMessages.Errors.empty())
+      solarMessages.Errors.push_back("solar exposure failed");
+    for (const std::string& e : solarMessages.Errors)
+      std::cerr << "urbanlens: error: " << file << ": " << e << "\n";
     code = ExitBadInput;
   }
   progress.EndLine();
@@ -134,14 +138,14 @@ int RunSolar(SolarOptions& options, const Ranks& ranks)
   std::vector<std::string> entries;
   if (!solar->StageRasters(out, entries))
   {
-    std::cerr << "urbanlens: error: " << solar->GetErrorMessage() << "\n";
+    std::cerr << "urbanlens: error: " << solar->GetWriteErrorMessage() << "\n";
     code = ExitFailure;
   }
   const std::vector<std::string> all = ranks.GatherToRoot(entries);
   const std::vector<std::string> shares = ranks.GatherToRoot({ std::to_string(entries.size()) });
   if (code == ExitOk && ranks.Rank() == 0 && !solar->StageIndex(out, all))
   {
-    std::cerr << "urbanlens: error: " << solar->GetErrorMessage() << "\n";
+    std::cerr << "urbanlens: error: " << solar->GetWriteErrorMessage() << "\n";
     code = ExitFailure;
   }
   if ((code = ranks.WorstCode(code)) != ExitOk)
@@ -151,7 +155,7 @@ int RunSolar(SolarOptions& options, const Ranks& ranks)
   }
   if (!solar->CommitRasters())
   {
-    std::cerr << "urbanlens: error: " << solar->GetErrorMessage() << "\n";
+    std::cerr << "urbanlens: error: " << solar->GetWriteErrorMessage() << "\n";
     code = ExitFailure;
   }
   if ((code = ranks.WorstCode(code)) != ExitOk)
@@ -161,7 +165,7 @@ int RunSolar(SolarOptions& options, const Ranks& ranks)
   }
   if (ranks.Rank() == 0 && !solar->CommitIndex())
   {
-    std::cerr << "urbanlens: error: " << solar->GetErrorMessage() << "\n";
+    std::cerr << "urbanlens: error: " << solar->GetWriteErrorMessage() << "\n";
     code = ExitFailure;
   }
   if ((code = ranks.WorstCode(code)) != ExitOk || ranks.Rank() != 0)

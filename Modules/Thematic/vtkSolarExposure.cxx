@@ -1,19 +1,32 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSolarExposure.h"
 
-#include "vtkCommand.h"
-
+#include "vtkCellData.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFacadeRasters.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkLongLongArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
+#include "vtkTimeStamp.h"
 #include "vtkUrbanLensFileSet.h"
 
 #include <json/json.h>
@@ -32,8 +45,19 @@ vtkStandardNewMacro(vtkSolarExposure);
 
 struct vtkSolarExposure::Internals
 {
-  std::map<vtkIdType, vtkFacadeRasters::Raster> Absolute; // kWh/m² per cell
-  bool Complete = false; // the last Compute() ran to its end (a piece may still be empty)
+  // One computed façade: kWh/m² per cell, and the names its file and index entry take.
+  struct Facade
+  {
+    vtkFacadeRasters::Raster Absolute;
+    std::string BuildingId;
+    int FacadeIndex = 0;
+    vtkSmartPointer<vtkFloatArray> Normalised; // the output's array, renormalised in place
+  };
+  std::map<vtkIdType, Facade> Facades;           // by façade-table row
+  vtkSmartPointer<vtkDoubleArray> Normalisation; // the output's, set again with the rasters
+  bool Complete = false; // the last update ran to its end (a piece may still be empty)
+  // Newer than any output once a run was aborted: the pipeline then runs it again.
+  vtkTimeStamp AbortedTime;
   // Written under temporary names, not yet moved. Two sets: under MPI every
   // rank commits its rasters, and only then rank 0 the index that names them.
   vtkNew<vtkUrbanLensFileSet> StagedRasters, StagedIndex;
@@ -44,25 +68,89 @@ vtkSolarExposure::vtkSolarExposure()
   , Longitude(std::numeric_limits<double>::quiet_NaN())
   , Rasters(vtkFacadeRasters::New())
   , Internal(new Internals)
-{}
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(1);
+}
 
 vtkSolarExposure::~vtkSolarExposure()
 {
   this->DiscardStaged(); // staged but never committed: no temporaries left
-  this->SetGeometry(nullptr);
-  this->SetFacades(nullptr);
   this->Rasters->Delete();
   delete this->Internal;
 }
 
-void vtkSolarExposure::SetGeometry(vtkPolyData* g)
+void vtkSolarExposure::SetInputData(vtkDataObject* geometry)
 {
-  vtkSetObjectBodyMacro(Geometry, vtkPolyData, g);
+  this->SetInputDataObject(0, geometry);
 }
 
-void vtkSolarExposure::SetFacades(vtkTable* f)
+void vtkSolarExposure::SetInputData(int port, vtkDataObject* input)
 {
-  vtkSetObjectBodyMacro(Facades, vtkTable, f);
+  this->SetInputDataObject(port, input);
+}
+
+void vtkSolarExposure::SetFacadesConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkSolarExposure::SetFacadesData(vtkTable* facades)
+{
+  this->SetInputDataObject(1, facades);
+}
+
+int vtkSolarExposure::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkPolyData" : "vtkTable");
+  return 1;
+}
+
+int vtkSolarExposure::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPartitionedDataSetCollection");
+  return 1;
+}
+
+int vtkSolarExposure::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // Any piece of any number: the façades are dealt out in RequestData.
+  outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
+int vtkSolarExposure::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Every piece needs all of both inputs: the shadows of every building
+  // fall on its façades, and the round robin counts the whole table.
+  for (int port = 0; port < 2; ++port)
+    for (int c = 0; c < inputVector[port]->GetNumberOfInformationObjects(); ++c)
+    {
+      vtkInformation* in = inputVector[port]->GetInformationObject(c);
+      in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+      in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+      in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    }
+  return 1;
+}
+
+int vtkSolarExposure::ComputePipelineMTime(vtkInformation* request,
+  vtkInformationVector** inInfoVec, vtkInformationVector* outInfoVec, int requestFromOutputPort,
+  vtkMTimeType* mtime)
+{
+  if (!this->Superclass::ComputePipelineMTime(
+        request, inInfoVec, outInfoVec, requestFromOutputPort, mtime))
+    return 0;
+  // An aborted run left an empty output the executive takes as up to date;
+  // the abort was for that run only.
+  if (this->Aborted && mtime)
+  {
+    this->Internal->AbortedTime.Modified();
+    *mtime = std::max(*mtime, this->Internal->AbortedTime.GetMTime());
+  }
+  return 1;
 }
 
 namespace
@@ -132,26 +220,41 @@ double vtkSolarExposure::ClearSkyDNI(double elevation)
   return 1353.0 * std::pow(0.7, std::pow(am, 0.678));
 }
 
-bool vtkSolarExposure::Compute()
+int vtkSolarExposure::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkPolyData* geometry = vtkPolyData::GetData(inputVector[0]);
+  vtkTable* facades = vtkTable::GetData(inputVector[1]);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPartitionedDataSetCollection* output = vtkPartitionedDataSetCollection::GetData(outInfo);
+  output->Initialize();
   this->Rasters->Clear();
-  this->Internal->Absolute.clear();
+  this->Internal->Facades.clear();
   this->Internal->Complete = false;
+  this->Internal->Normalisation = nullptr;
   this->Maximum = 0;
   this->Normalisation = 0;
   this->RayCount = 0;
-  this->AbortExecute = false;
   this->Aborted = false;
-  if (!this->Geometry || !this->Facades)
+  // The request's piece, as distributed filters read it; alone: all of it.
+  const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    ? std::max(0, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()))
+    : 0;
+  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? std::max(1, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
+    : 1;
+  this->Piece = piece;
+  this->NumberOfPieces = pieces;
+  if (!geometry || !facades)
   {
-    this->ErrorMessage = "solar exposure needs the geometry and the façade table";
-    return false;
+    vtkErrorMacro(<< "solar exposure needs the geometry and the façade table");
+    return 0;
   }
   double lat = this->Latitude, lon = this->Longitude;
   if (std::isnan(lat) || std::isnan(lon))
   {
     auto* llh =
-      vtkDataArray::SafeDownCast(this->Geometry->GetFieldData()->GetArray("OriginLatLonHeight"));
+      vtkDataArray::SafeDownCast(geometry->GetFieldData()->GetArray("OriginLatLonHeight"));
     if (llh)
     {
       lat = llh->GetComponent(0, 0);
@@ -160,9 +263,9 @@ bool vtkSolarExposure::Compute()
   }
   if (!std::isfinite(lat) || !std::isfinite(lon))
   {
-    this->ErrorMessage =
-      "solar exposure: the site's latitude/longitude are unknown (the CRS gives none; set them)";
-    return false;
+    vtkErrorMacro(<< "solar exposure: the site's latitude/longitude are unknown (the CRS gives "
+                     "none; set them)");
+    return 0;
   }
 
   // Sun directions (east, north, up) with weights in hours x days.
@@ -172,7 +275,7 @@ bool vtkSolarExposure::Compute()
     double WattHours; // per m² normal to the sun
   };
   std::vector<Sample> sun;
-  static const int days[12] = { 31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31 };
+  constexpr int days[12] = { 31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31 };
   const double step = this->TimeStepMinutes / 60.0;
   for (int month = 1; month <= 12; ++month)
   {
@@ -195,45 +298,45 @@ bool vtkSolarExposure::Compute()
   vtkNew<vtkStaticCellLocator> locator;
   if (this->Shadows)
   {
-    locator->SetDataSet(this->Geometry);
+    locator->SetDataSet(geometry);
     locator->BuildLocator();
   }
   vtkNew<vtkGenericCell> cell;
-  auto col = [this](const char* n) {
-    return vtkDataArray::SafeDownCast(this->Facades->GetColumnByName(n));
-  };
+  auto col = [facades](
+               const char* n) { return vtkDataArray::SafeDownCast(facades->GetColumnByName(n)); };
   vtkDataArray *bcol = col("BuildingIndex"), *centre = col("Centre"), *normal = col("Normal"),
                *right = col("Right"), *up = col("Up"), *width = col("Width"),
                *height = col("Height");
   if (!bcol || !centre || !normal || !right || !up || !width || !height)
   {
-    this->ErrorMessage = "solar exposure: the façade table lacks columns of vtkFacadeExtractor";
-    return false;
+    vtkErrorMacro(<< "solar exposure: the façade table lacks columns of vtkFacadeExtractor");
+    return 0;
   }
   double bounds[6];
-  this->Geometry->GetBounds(bounds);
+  geometry->GetBounds(bounds);
   const double reach =
     2.0 * std::sqrt(vtkMath::Distance2BetweenPoints(bounds, bounds + 3) + 1.0) + 10.0;
-  const vtkIdType rows = this->Facades->GetNumberOfRows();
+  const vtkIdType rows = facades->GetNumberOfRows();
   long long selected = 0; // façades of the selection, all pieces'
-  // Nothing of an aborted run is kept.
+  // Nothing of an aborted run is kept; stopping is the caller's wish, no error.
   auto abort = [this]() {
-    this->Internal->Absolute.clear();
+    this->Internal->Facades.clear();
     this->Maximum = 0;
     this->Aborted = true;
-    this->ErrorMessage = "solar exposure: cancelled";
-    return false;
+    return 1;
   };
   for (vtkIdType r = 0; r < rows; ++r)
   {
-    // ProgressEvent as vtkAlgorithm::UpdateProgress sends it: the fraction of façades done.
-    double done = static_cast<double>(r) / rows;
-    this->InvokeEvent(vtkCommand::ProgressEvent, &done);
-    if (this->AbortExecute)
+    // Checked before reporting too: the executive's first ProgressEvent
+    // (0) may already have asked for the abort.
+    if (this->GetAbortExecute())
+      return abort();
+    this->UpdateProgress(static_cast<double>(r) / rows);
+    if (this->GetAbortExecute())
       return abort();
     if (this->BuildingIndex >= 0 && static_cast<int>(bcol->GetTuple1(r)) != this->BuildingIndex)
       continue;
-    if (selected++ % this->NumberOfPieces != this->Piece)
+    if (selected++ % pieces != piece)
       continue; // another piece's
     double c[3], n[3], ri[3], u[3];
     centre->GetTuple(r, c);
@@ -248,9 +351,8 @@ bool vtkSolarExposure::Compute()
     for (int j = 0; j < raster.Height; ++j)
     {
       // ProgressEvent after every raster row: the observer may abort here.
-      double fraction = (r + static_cast<double>(j) / raster.Height) / rows;
-      this->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
-      if (this->AbortExecute)
+      this->UpdateProgress((r + static_cast<double>(j) / raster.Height) / rows);
+      if (this->GetAbortExecute())
         return abort();
       for (int i = 0; i < raster.Width; ++i)
       {
@@ -283,49 +385,130 @@ bool vtkSolarExposure::Compute()
         this->Maximum = std::max(this->Maximum, sum / 1000.0);
       }
     }
-    this->Internal->Absolute[r] = raster;
+    Internals::Facade& facade = this->Internal->Facades[r];
+    facade.Absolute = std::move(raster);
+    facade.BuildingId = facades->GetValueByName(r, "BuildingId").ToString();
+    facade.FacadeIndex = facades->GetValueByName(r, "FacadeIndex").ToInt();
   }
-  double finished = 1.0;
-  this->InvokeEvent(vtkCommand::ProgressEvent, &finished);
   if (selected == 0)
   {
-    this->ErrorMessage = "solar exposure: no façades selected";
-    return false;
+    vtkErrorMacro(<< "solar exposure: no façades selected");
+    return 0;
   }
+
+  // The output: one image on each computed façade.
+  output->SetNumberOfPartitionedDataSets(static_cast<unsigned int>(this->Internal->Facades.size()));
+  unsigned int block = 0;
+  for (auto& kv : this->Internal->Facades)
+  {
+    const vtkIdType r = kv.first;
+    Internals::Facade& facade = kv.second;
+    const vtkFacadeRasters::Raster& raster = facade.Absolute;
+    double c[3], n[3], ri[3], u[3];
+    centre->GetTuple(r, c);
+    normal->GetTuple(r, n);
+    right->GetTuple(r, ri);
+    up->GetTuple(r, u);
+    const double w = width->GetTuple1(r), h = height->GetTuple1(r);
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(raster.Width + 1, raster.Height + 1, 1);
+    image->SetSpacing(w / raster.Width, h / raster.Height, 1.0);
+    image->SetOrigin(c[0] - 0.5 * w * ri[0] - 0.5 * h * u[0],
+      c[1] - 0.5 * w * ri[1] - 0.5 * h * u[1], c[2] - 0.5 * w * ri[2] - 0.5 * h * u[2]);
+    image->SetDirectionMatrix(ri[0], u[0], n[0], ri[1], u[1], n[1], ri[2], u[2], n[2]);
+    const vtkIdType cells = static_cast<vtkIdType>(raster.Values.size());
+    vtkNew<vtkFloatArray> absolute;
+    absolute->SetName("Irradiation");
+    absolute->SetNumberOfValues(cells);
+    std::copy(raster.Values.begin(), raster.Values.end(), absolute->GetPointer(0));
+    image->GetCellData()->SetScalars(absolute);
+    facade.Normalised = vtkSmartPointer<vtkFloatArray>::New();
+    facade.Normalised->SetName("NormalisedIrradiation");
+    facade.Normalised->SetNumberOfValues(cells);
+    image->GetCellData()->AddArray(facade.Normalised);
+    vtkFieldData* fd = image->GetFieldData();
+    vtkNew<vtkIdTypeArray> row;
+    row->SetName("FacadeRow");
+    row->InsertNextValue(r);
+    fd->AddArray(row);
+    vtkNew<vtkIntArray> building, index;
+    building->SetName("BuildingIndex");
+    building->InsertNextValue(static_cast<int>(bcol->GetTuple1(r)));
+    fd->AddArray(building);
+    index->SetName("FacadeIndex");
+    index->InsertNextValue(facade.FacadeIndex);
+    fd->AddArray(index);
+    vtkNew<vtkStringArray> id;
+    id->SetName("BuildingId");
+    id->InsertNextValue(facade.BuildingId);
+    fd->AddArray(id);
+    vtkNew<vtkDoubleArray> mean;
+    mean->SetName("MeanIrradiation");
+    mean->InsertNextValue(this->GetFacadeMean(r));
+    fd->AddArray(mean);
+    output->SetPartition(block, 0, image);
+    output->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(),
+      (facade.BuildingId + "_facade" + std::to_string(facade.FacadeIndex)).c_str());
+    ++block;
+  }
+  auto scalar = [output](vtkDataArray* a, const char* name, double value) {
+    a->SetName(name);
+    a->SetNumberOfTuples(1);
+    a->SetTuple1(0, value);
+    output->GetFieldData()->AddArray(a);
+  };
+  vtkNew<vtkDoubleArray> maximum, normalisation;
+  vtkNew<vtkLongLongArray> rays;
+  vtkNew<vtkIntArray> pieceArray, piecesArray;
+  scalar(maximum, "Maximum", this->Maximum);
+  scalar(normalisation, "Normalisation", this->Maximum);
+  this->Internal->Normalisation = normalisation;
+  scalar(rays, "RayCount", static_cast<double>(this->RayCount));
+  scalar(pieceArray, "Piece", piece);
+  scalar(piecesArray, "NumberOfPieces", pieces);
   this->SetNormalisation(this->Maximum);
   this->Internal->Complete = true;
-  this->ErrorMessage.clear();
-  return true;
+  return 1;
 }
 
 void vtkSolarExposure::SetNormalisation(double maximum)
 {
+  // The results only: the analysis is not modified, so it does not run again.
   this->Normalisation = maximum;
-  for (auto& kv : this->Internal->Absolute)
+  for (auto& kv : this->Internal->Facades)
   {
-    vtkFacadeRasters::Raster normalised = kv.second;
+    vtkFacadeRasters::Raster normalised = kv.second.Absolute;
     for (float& v : normalised.Values)
       v = maximum > 0 ? static_cast<float>(v / maximum) : 0.0f;
+    if (vtkFloatArray* out = kv.second.Normalised)
+    {
+      std::copy(normalised.Values.begin(), normalised.Values.end(), out->GetPointer(0));
+      out->Modified();
+    }
     this->Rasters->SetRaster(kv.first, normalised);
   }
-  this->Modified();
+  if (vtkDoubleArray* n = this->Internal->Normalisation)
+  {
+    n->SetValue(0, maximum);
+    n->Modified();
+  }
 }
 
 double vtkSolarExposure::GetCellValue(vtkIdType facadeRow, int i, int j) const
 {
-  auto it = this->Internal->Absolute.find(facadeRow);
-  return it == this->Internal->Absolute.end() ? std::nan("") : it->second.At(i, j);
+  auto it = this->Internal->Facades.find(facadeRow);
+  return it == this->Internal->Facades.end() ? std::nan("") : it->second.Absolute.At(i, j);
 }
 
 double vtkSolarExposure::GetFacadeMean(vtkIdType facadeRow) const
 {
-  auto it = this->Internal->Absolute.find(facadeRow);
-  if (it == this->Internal->Absolute.end())
+  auto it = this->Internal->Facades.find(facadeRow);
+  if (it == this->Internal->Facades.end())
     return std::nan("");
   double s = 0;
-  for (float v : it->second.Values)
+  for (float v : it->second.Absolute.Values)
     s += v;
-  return s / static_cast<double>(it->second.Values.size());
+  return s / static_cast<double>(it->second.Absolute.Values.size());
 }
 
 bool vtkSolarExposure::Write(const std::string& directory)
@@ -343,8 +526,8 @@ bool vtkSolarExposure::StageRasters(const std::string& directory, std::vector<st
 {
   if (!this->Internal->Complete)
   {
-    // Before a Compute(), or after a failed or aborted one: no partial set.
-    this->ErrorMessage = directory + ": no solar exposure to write (no completed Compute())";
+    // Before an update, or after a failed or aborted one: no partial set.
+    this->WriteErrorMessage = directory + ": no solar exposure to write (no completed update)";
     return false;
   }
   ::mkdir(directory.c_str(), 0755);
@@ -355,16 +538,16 @@ bool vtkSolarExposure::StageRasters(const std::string& directory, std::vector<st
   vtkUrbanLensFileSet* staged = this->Internal->StagedRasters;
   auto fail = [&](const std::string& message) {
     this->DiscardStaged();
-    this->ErrorMessage = message;
+    this->WriteErrorMessage = message;
     return false;
   };
   Json::StreamWriterBuilder compact;
   compact["indentation"] = "";
-  for (const auto& kv : this->Internal->Absolute)
+  for (const auto& kv : this->Internal->Facades)
   {
     const vtkIdType r = kv.first;
-    const std::string building = this->Facades->GetValueByName(r, "BuildingId").ToString();
-    const int facade = this->Facades->GetValueByName(r, "FacadeIndex").ToInt();
+    const std::string& building = kv.second.BuildingId;
+    const int facade = kv.second.FacadeIndex;
     std::string safe;
     for (char ch : building)
       safe += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ? ch : '_';
@@ -404,7 +587,7 @@ bool vtkSolarExposure::StageIndex(
     if (!Json::parseFromStream(reader, in, &e, &errors))
     {
       this->DiscardStaged();
-      this->ErrorMessage = directory + "/index.json: a raster entry is not JSON: " + errors;
+      this->WriteErrorMessage = directory + "/index.json: a raster entry is not JSON: " + errors;
       return false;
     }
     parsed.push_back(e);
@@ -422,7 +605,7 @@ bool vtkSolarExposure::StageIndex(
   if (!staged->StageText(directory + "/index.json", Json::writeString(w, root) + "\n"))
   {
     this->DiscardStaged();
-    this->ErrorMessage = staged->GetErrorMessage();
+    this->WriteErrorMessage = staged->GetErrorMessage();
     return false;
   }
   return true;
@@ -433,7 +616,7 @@ bool vtkSolarExposure::CommitRasters()
   if (this->Internal->StagedRasters->Commit())
     return true;
   this->DiscardStaged();
-  this->ErrorMessage = this->Internal->StagedRasters->GetErrorMessage();
+  this->WriteErrorMessage = this->Internal->StagedRasters->GetErrorMessage();
   return false;
 }
 
@@ -441,7 +624,7 @@ bool vtkSolarExposure::CommitIndex()
 {
   if (this->Internal->StagedIndex->Commit())
     return true;
-  this->ErrorMessage = this->Internal->StagedIndex->GetErrorMessage();
+  this->WriteErrorMessage = this->Internal->StagedIndex->GetErrorMessage();
   return false;
 }
 
@@ -459,11 +642,11 @@ void vtkSolarExposure::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TimeStepMinutes: " << this->TimeStepMinutes << "\n";
   os << indent << "Year: " << this->Year << "\n";
   os << indent << "Shadows: " << (this->Shadows ? "On" : "Off") << "\n";
-  os << indent << "AbortExecute: " << (this->AbortExecute ? "On" : "Off") << "\n";
-  os << indent << "Aborted (last run): " << (this->Aborted ? "yes" : "no") << "\n";
   os << indent << "Latitude: " << this->Latitude << "\n";
   os << indent << "Longitude: " << this->Longitude << "\n";
-  os << indent << "Piece: " << this->Piece << " of " << this->NumberOfPieces << "\n";
+  os << indent << "Aborted (last run): " << (this->Aborted ? "yes" : "no") << "\n";
+  os << indent << "Piece (last run): " << this->Piece << " of " << this->NumberOfPieces << "\n";
   os << indent << "Maximum (last run): " << this->Maximum << " kWh/m2\n";
   os << indent << "Normalisation: " << this->Normalisation << " kWh/m2\n";
+  os << indent << "RayCount (last run): " << this->RayCount << "\n";
 }

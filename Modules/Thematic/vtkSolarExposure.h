@@ -21,50 +21,91 @@
  * x and y are taken as east and north (UTM grid convergence, below 2° in a
  * zone, is ignored).
  *
- * Latitude and longitude come from the geometry's field data
- * (OriginLatLonHeight, set by vtkCityGMLBuildingReader) unless set.
- * GetRasters() holds the values normalised by GetMaximum() to [0, 1], ready
- * for vtkPanoramaPass's thematic mapping; Write() stores them as EXR files
- * with a raster index.
+ * Inputs:
+ * - port 0 (vtkPolyData): the shadow-casting triangles in the local frame,
+ *   e.g. vtkCityGMLTriangulator's output. Latitude and longitude come from
+ *   its field data (OriginLatLonHeight, set by vtkCityGMLBuildingReader)
+ *   unless set.
+ * - port 1 (vtkTable): the façade table, vtkFacadeExtractor's output port 1
+ *   (SetFacadesConnection / SetFacadesData).
+ * Both ports are required; every piece reads both inputs whole (piece 0 of
+ * 1), as the shadows of every building fall on every piece's façades.
  *
- * Pieces: with NumberOfPieces > 1 this object computes only its Piece of
- * the selected façades (round robin, so shares differ by one façade at
- * most), as each rank of an MPI run does. The ranks then agree on one
- * normalisation (SetNormalisation: the largest of their maxima), stage
- * their rasters (StageRasters), and only when every rank has staged its
- * own do they move them into place (CommitRasters) and rank 0 the index of
- * all (StageIndex, CommitIndex): one set, as Write() gives a single process.
+ * Output: a vtkPartitionedDataSetCollection with one vtkPartitionedDataSet
+ * per façade computed, in façade-table order, each holding one vtkImageData
+ * of Width x Height cells (the raster; cell (i, j) is raster value (i, j),
+ * rows bottom up). The image lies on its façade: origin at the façade's
+ * left-bottom corner, direction matrix columns Right, Up and Normal of the
+ * façade table, spacing the façade's Width/cols and Height/rows (the values
+ * were computed 5 cm in front of it). Cell arrays: `Irradiation` (float,
+ * annual kWh/m², the active scalars) and `NormalisedIrradiation` (float,
+ * Irradiation / GetNormalisation(), in [0, 1]). Each image's field data:
+ * `FacadeRow` (idtype, the façade-table row), `BuildingIndex`, `FacadeIndex`
+ * (int), `BuildingId` (string) and `MeanIrradiation` (double, kWh/m²); the
+ * collection's metadata names each partitioned data set
+ * "<BuildingId>_facade<FacadeIndex>" (vtkCompositeDataSet::NAME()). The
+ * collection's field data: `Maximum` and `Normalisation` (double, kWh/m²),
+ * `RayCount` (long long), `Piece` and `NumberOfPieces` (int).
  *
- * Compute() sends vtkCommand::ProgressEvent (call data: a double, the
- * fraction done) after every raster row of every façade. An observer may
- * call AbortExecuteOn() to stop it, the vtkAlgorithm way: Compute() then
- * returns false at the next row with GetAborted() true, and nothing of the
- * run is kept (no rasters, maximum 0, Write() refuses).
+ * After Update() the same results are also at hand directly: GetRasters()
+ * holds the values normalised by GetNormalisation() to [0, 1], ready for
+ * vtkPanoramaPass's thematic mapping; GetMaximum(), GetCellValue(),
+ * GetFacadeMean() and GetRayCount() give the absolute values; Write() stores
+ * the rasters as EXR files with a raster index.
+ *
+ * Pieces: the update request's piece (UpdatePiece(piece, pieces, 0), as
+ * each rank of an MPI run asks for its own) selects this run's share of the
+ * selected façades: round robin, so shares differ by one façade at most.
+ * The ranks then agree on one normalisation (SetNormalisation: the largest
+ * of their maxima; the ray casting is not run again), stage their rasters
+ * (StageRasters), and only when every rank has staged its own do they move
+ * them into place (CommitRasters) and rank 0 the index of all (StageIndex,
+ * CommitIndex): one set, as Write() gives a single process.
+ *
+ * Errors are reported with vtkErrorMacro (ErrorEvent) and fail the update:
+ * unknown latitude/longitude, a façade table without vtkFacadeExtractor's
+ * columns, a selection (BuildingIndex) without façades. A piece may be
+ * empty where there are more pieces than façades; the selection as a whole
+ * may not.
+ *
+ * Progress and abort, the vtkAlgorithm way: ProgressEvent after every
+ * raster row of every façade (UpdateProgress, the fraction done); an
+ * observer may call AbortExecuteOn() to stop it at the next row. An aborted
+ * run is no error but keeps nothing (empty output, no rasters, maximum 0,
+ * Write() refuses, GetAborted() true), and is never up to date: the next
+ * Update() runs in full.
  */
 #ifndef vtkSolarExposure_h
 #define vtkSolarExposure_h
 
 #include "UrbanLensThematicModule.h"
-#include "vtkObject.h"
+#include "vtkPartitionedDataSetCollectionAlgorithm.h"
 
 #include <string>
 #include <vector>
 
+class vtkAlgorithmOutput;
+class vtkDataObject;
 class vtkFacadeRasters;
-class vtkPolyData;
 class vtkTable;
 
-class URBANLENSTHEMATIC_EXPORT vtkSolarExposure : public vtkObject
+class URBANLENSTHEMATIC_EXPORT vtkSolarExposure : public vtkPartitionedDataSetCollectionAlgorithm
 {
 public:
   static vtkSolarExposure* New();
-  vtkTypeMacro(vtkSolarExposure, vtkObject);
+  vtkTypeMacro(vtkSolarExposure, vtkPartitionedDataSetCollectionAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** Shadow-casting geometry (triangles, local frame) and the façade table. */
-  void SetGeometry(vtkPolyData* triangles);
-  void SetFacades(vtkTable* facades);
+  /** The geometry (port 0), or the input of `port`, as vtkPolyDataAlgorithm takes them. */
+  void SetInputData(vtkDataObject* geometry);
+  void SetInputData(int port, vtkDataObject* input);
+  ///@}
+
+  ///@{
+  /** The façade table on input port 1 (port 0, the geometry: SetInputConnection/SetInputData). */
+  void SetFacadesConnection(vtkAlgorithmOutput* output);
+  void SetFacadesData(vtkTable* facades);
   ///@}
 
   ///@{
@@ -106,39 +147,22 @@ public:
   vtkGetMacro(Longitude, double);
   ///@}
 
-  ///@{
-  /** This object's piece of the selected façades, of NumberOfPieces (default 0 of 1: all). */
-  vtkSetClampMacro(Piece, int, 0, VTK_INT_MAX);
-  vtkGetMacro(Piece, int);
-  vtkSetClampMacro(NumberOfPieces, int, 1, VTK_INT_MAX);
-  vtkGetMacro(NumberOfPieces, int);
-  ///@}
-
-  ///@{
-  /**
-   * Set (by a ProgressEvent observer) to stop a running Compute(); cleared
-   * when Compute() starts (default off).
-   */
-  vtkSetMacro(AbortExecute, bool);
-  vtkGetMacro(AbortExecute, bool);
-  vtkBooleanMacro(AbortExecute, bool);
-  ///@}
-
-  /** Whether the last Compute() was stopped by AbortExecute (its result discarded). */
+  /** Whether the last update was stopped by AbortExecute (its result discarded). */
   vtkGetMacro(Aborted, bool);
 
-  /**
-   * Runs the analysis; false with GetErrorMessage() on failure or abort (a
-   * piece may be empty where there are more pieces than façades; the
-   * selection as a whole may not).
-   */
-  bool Compute();
+  ///@{
+  /** The piece of the last update (its request), of NumberOfPieces. */
+  int GetPiece() const { return this->Piece; }
+  int GetNumberOfPieces() const { return this->NumberOfPieces; }
+  ///@}
 
   ///@{
   /**
-   * The kWh/m² that 1 in the rasters means: GetMaximum() after Compute();
+   * The kWh/m² that 1 in the rasters means: GetMaximum() after an update;
    * set it to the largest maximum of all pieces so that every piece's
-   * rasters share one scale (the rasters are normalised again).
+   * rasters share one scale (GetRasters() and the output's
+   * NormalisedIrradiation are normalised again, without running the
+   * analysis again).
    */
   void SetNormalisation(double kWhPerSquareMetre);
   double GetNormalisation() const { return this->Normalisation; }
@@ -148,11 +172,11 @@ public:
   vtkFacadeRasters* GetRasters() { return this->Rasters; }
   /** The largest cell value (kWh/m² per year), the normalisation. */
   double GetMaximum() const { return this->Maximum; }
-  /** Annual kWh/m² of one cell (before normalisation). */
+  /** Annual kWh/m² of one cell (before normalisation); NaN for a façade not computed. */
   double GetCellValue(vtkIdType facadeRow, int i, int j) const;
-  /** Mean annual kWh/m² of a façade. */
+  /** Mean annual kWh/m² of a façade; NaN for a façade not computed. */
   double GetFacadeMean(vtkIdType facadeRow) const;
-  /** Rays cast in the last Compute(). */
+  /** Rays cast in the last update. */
   long long GetRayCount() const { return this->RayCount; }
 
   /**
@@ -170,8 +194,8 @@ public:
    * index of `entries` (every piece's) to a temporary name; a target taken
    * by a folder fails either before anything moves. CommitRasters and
    * CommitIndex move what was staged into place, the index last (it names
-   * the rest); DiscardStaged removes it. False with GetErrorMessage(), the
-   * staged files removed.
+   * the rest); DiscardStaged removes it. False with GetWriteErrorMessage(),
+   * the staged files removed; writing needs a completed update.
    */
   bool StageRasters(const std::string& directory, std::vector<std::string>& entries);
   bool StageIndex(const std::string& directory, const std::vector<std::string>& entries);
@@ -180,7 +204,8 @@ public:
   void DiscardStaged();
   ///@}
 
-  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+  /** Why the last Write() or one of its steps failed (one line). */
+  const std::string& GetWriteErrorMessage() const { return this->WriteErrorMessage; }
 
   ///@{
   /** Sun elevation and azimuth (degrees; azimuth clockwise from north) at a UTC time. */
@@ -194,18 +219,23 @@ protected:
   vtkSolarExposure();
   ~vtkSolarExposure() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int ComputePipelineMTime(vtkInformation* request, vtkInformationVector** inInfoVec,
+    vtkInformationVector* outInfoVec, int requestFromOutputPort, vtkMTimeType* mtime) override;
+
 private:
   vtkSolarExposure(const vtkSolarExposure&) = delete;
   void operator=(const vtkSolarExposure&) = delete;
 
-  vtkPolyData* Geometry = nullptr;
-  vtkTable* Facades = nullptr;
   int BuildingIndex = -1;
   double Resolution = 1.0;
   double TimeStepMinutes = 60.0;
   int Year = 2025;
   bool Shadows = true;
-  bool AbortExecute = false;
   bool Aborted = false;
   double Latitude;
   double Longitude;
@@ -215,7 +245,7 @@ private:
   int Piece = 0;
   int NumberOfPieces = 1;
   long long RayCount = 0;
-  std::string ErrorMessage;
+  std::string WriteErrorMessage;
   struct Internals;
   Internals* Internal;
 };

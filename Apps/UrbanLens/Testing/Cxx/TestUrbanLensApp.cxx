@@ -643,11 +643,11 @@ TEST(AppThematic, SolarOverviewAndPhotoDetailScreenshot)
     extractor->Update();
     triangulator->Update();
     vtkNew<vtkSolarExposure> solar;
-    solar->SetGeometry(triangulator->GetOutput());
-    solar->SetFacades(extractor->GetFacadeTable());
+    solar->SetInputConnection(triangulator->GetOutputPort());
+    solar->SetFacadesConnection(extractor->GetOutputPort(1));
     solar->SetBuildingIndex(0);
     solar->SetResolution(1.0);
-    ASSERT_TRUE(solar->Compute()) << solar->GetErrorMessage();
+    ASSERT_TRUE(solar->UpdatePiece(0, 1, 0));
     ASSERT_GT(solar->GetMaximum(), 100.0);
     const double* range = Window->GetOverviewLegend()->GetLookupTable()->GetRange();
     EXPECT_EQ(range[0], 0.0);

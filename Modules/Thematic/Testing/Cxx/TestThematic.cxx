@@ -16,16 +16,21 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -494,8 +499,8 @@ struct Scene
     this->Extractor->Update();
     this->Triangulator->SetInputData(pd);
     this->Triangulator->Update();
-    this->Solar->SetGeometry(this->Triangulator->GetOutput());
-    this->Solar->SetFacades(this->Extractor->GetFacadeTable());
+    this->Solar->SetInputData(this->Triangulator->GetOutput());
+    this->Solar->SetFacadesData(this->Extractor->GetFacadeTable());
     this->Solar->SetLatitude(48.0);
     this->Solar->SetLongitude(11.0);
     this->Solar->SetResolution(2.0);
@@ -526,7 +531,7 @@ TEST(SolarExposure, SouthFacadeGetsMoreThanNorth)
 {
   auto pd = Boxes({ { { 0, 10, 0, 10, 0, 6 } } });
   Scene s(pd);
-  ASSERT_TRUE(s.Solar->Compute()) << s.Solar->GetErrorMessage();
+  ASSERT_TRUE(s.Solar->UpdatePiece(0, 1, 0));
   const double south = s.Facing(0, 0, -1), north = s.Facing(0, 0, 1);
   EXPECT_GT(south, 2 * north) << south << " vs " << north << " kWh/m2";
   std::cout << "48 N: south wall " << south << ", north wall " << north << " kWh/m2 per year\n";
@@ -544,7 +549,7 @@ TEST(SolarExposure, UnshadowedSouthWallMatchesAnIndependentEstimate)
   Scene s(pd);
   s.Solar->ShadowsOff();
   s.Solar->SetTimeStepMinutes(10);
-  ASSERT_TRUE(s.Solar->Compute());
+  ASSERT_TRUE(s.Solar->UpdatePiece(0, 1, 0));
   const double ours = s.Facing(0, 0, -1);
   const double lat = 48.0 * M_PI / 180;
   double whSum = 0;
@@ -581,10 +586,10 @@ TEST(SolarExposure, AFacadeBehindATallerNeighbourGetsLess)
   const std::array<double, 6> small = { { 0, 10, 0, 10, 0, 5 } };
   const std::array<double, 6> tall = { { -5, 15, -16, -6, 0, 30 } }; // 6 m south of it
   Scene alone(Boxes({ small }));
-  ASSERT_TRUE(alone.Solar->Compute());
+  ASSERT_TRUE(alone.Solar->UpdatePiece(0, 1, 0));
   Scene shaded(Boxes({ small, tall }));
   shaded.Solar->SetBuildingIndex(0);
-  ASSERT_TRUE(shaded.Solar->Compute());
+  ASSERT_TRUE(shaded.Solar->UpdatePiece(0, 1, 0));
   const double a = alone.Facing(0, 0, -1), b = shaded.Facing(0, 0, -1);
   EXPECT_LT(b, 0.5 * a) << b << " shaded vs " << a << " alone";
   std::cout << "south wall behind a 30 m neighbour: " << b << " kWh/m2, alone " << a << "\n";
@@ -598,10 +603,10 @@ TEST(SolarExposure, ThematicPanoramaRegressionImage)
   GK gk;
   gk.Triangulator->Update();
   vtkNew<vtkSolarExposure> solar;
-  solar->SetGeometry(gk.Triangulator->GetOutput());
-  solar->SetFacades(gk.Extractor->GetFacadeTable());
+  solar->SetInputConnection(gk.Triangulator->GetOutputPort());
+  solar->SetFacadesConnection(gk.Extractor->GetOutputPort(1));
   solar->SetResolution(0.5);
-  ASSERT_TRUE(solar->Compute()) << solar->GetErrorMessage();
+  ASSERT_TRUE(solar->UpdatePiece(0, 1, 0));
   std::vector<float> layers, frames;
   int w, h, n;
   solar->GetRasters()->BuildTextures(
@@ -643,9 +648,9 @@ TEST(SolarExposure, RastersRoundTripThroughTheIndex)
 {
   auto pd = Boxes({ { { 0, 10, 0, 10, 0, 6 } } });
   Scene s(pd);
-  ASSERT_TRUE(s.Solar->Compute());
+  ASSERT_TRUE(s.Solar->UpdatePiece(0, 1, 0));
   const std::string dir = Temp + "/solar_box";
-  ASSERT_TRUE(s.Solar->Write(dir)) << s.Solar->GetErrorMessage();
+  ASSERT_TRUE(s.Solar->Write(dir)) << s.Solar->GetWriteErrorMessage();
   vtkNew<vtkFacadeRasters> loaded;
   vtkTable* ft = s.Extractor->GetFacadeTable();
   ASSERT_TRUE(loaded->Load(dir + "/index.json", ft)) << loaded->GetErrorMessage();
@@ -667,7 +672,7 @@ TEST(SolarExposure, PiecesTogetherAreTheWholeRun)
 {
   auto pd = Boxes({ { { 0, 10, 0, 10, 0, 6 } }, { { 14, 20, -3, 4, 0, 9 } } });
   Scene whole(pd);
-  ASSERT_TRUE(whole.Solar->Compute()) << whole.Solar->GetErrorMessage();
+  ASSERT_TRUE(whole.Solar->UpdatePiece(0, 1, 0));
   vtkTable* ft = whole.Extractor->GetFacadeTable();
   const int pieces = 3;
   std::vector<std::unique_ptr<Scene>> parts;
@@ -675,9 +680,7 @@ TEST(SolarExposure, PiecesTogetherAreTheWholeRun)
   for (int p = 0; p < pieces; ++p)
   {
     parts.emplace_back(new Scene(pd));
-    parts.back()->Solar->SetNumberOfPieces(pieces);
-    parts.back()->Solar->SetPiece(p);
-    ASSERT_TRUE(parts.back()->Solar->Compute()) << parts.back()->Solar->GetErrorMessage();
+    ASSERT_TRUE(parts.back()->Solar->UpdatePiece(p, pieces, 0));
     largest = std::max(largest, parts.back()->Solar->GetMaximum());
   }
   EXPECT_EQ(largest, whole.Solar->GetMaximum());
@@ -702,21 +705,20 @@ TEST(SolarExposure, PiecesTogetherAreTheWholeRun)
   EXPECT_EQ(owned, ft->GetNumberOfRows());
   // More pieces than façades: the extra ones are empty, not failures.
   Scene extra(pd);
-  extra.Solar->SetNumberOfPieces(1000);
-  extra.Solar->SetPiece(999);
-  EXPECT_TRUE(extra.Solar->Compute()) << extra.Solar->GetErrorMessage();
+  EXPECT_TRUE(extra.Solar->UpdatePiece(999, 1000, 0));
   EXPECT_EQ(extra.Solar->GetRasters()->GetNumberOfRasters(), 0);
 }
 
 // Aborting the vtkAlgorithm way: an observer of the first ProgressEvent
-// sets AbortExecute. Compute() stops there, says so, and keeps nothing of
-// the run (nor of the run before it); Write() refuses rather than writing a
-// partial set; the next Compute() runs in full again.
+// sets AbortExecute. The update stops there, says so (GetAborted; an abort
+// is no error), and keeps nothing of the run (nor of the run before it);
+// Write() refuses rather than writing a partial set; the next update runs
+// in full again.
 TEST(SolarExposure, AbortAfterTheFirstProgressEventKeepsNothing)
 {
   auto pd = Boxes({ { { 0, 10, 0, 10, 0, 6 } }, { { 14, 24, 0, 10, 0, 9 } } });
   Scene s(pd);
-  ASSERT_TRUE(s.Solar->Compute());
+  ASSERT_TRUE(s.Solar->UpdatePiece(0, 1, 0));
   const long long fullRays = s.Solar->GetRayCount();
   const double fullMaximum = s.Solar->GetMaximum();
   ASSERT_GT(s.Solar->GetRasters()->GetNumberOfRasters(), 0);
@@ -728,11 +730,19 @@ TEST(SolarExposure, AbortAfterTheFirstProgressEventKeepsNothing)
     static_cast<vtkSolarExposure*>(caller)->AbortExecuteOn();
   });
   const unsigned long tag = s.Solar->AddObserver(vtkCommand::ProgressEvent, abort);
-  EXPECT_FALSE(s.Solar->Compute());
+  std::string errors;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&errors);
+  onError->SetCallback([](vtkObject*, unsigned long, void* cd, void* call) {
+    *static_cast<std::string*>(cd) += static_cast<const char*>(call);
+  });
+  s.Solar->AddObserver(vtkCommand::ErrorEvent, onError);
+  s.Solar->Modified(); // nothing changed since the first update: a pipeline would not run again
+  s.Solar->UpdatePiece(0, 1, 0);
   EXPECT_EQ(fractions.size(), 1u) << "no progress after the abort";
   EXPECT_TRUE(s.Solar->GetAborted());
-  EXPECT_NE(s.Solar->GetErrorMessage().find("cancelled"), std::string::npos)
-    << s.Solar->GetErrorMessage();
+  EXPECT_EQ(errors, "") << "cancelled, not failed";
+  EXPECT_EQ(s.Solar->GetOutput()->GetNumberOfPartitionedDataSets(), 0u);
   EXPECT_EQ(s.Solar->GetRasters()->GetNumberOfRasters(), 0)
     << "no raster of the aborted (or the earlier) run";
   EXPECT_EQ(s.Solar->GetMaximum(), 0.0);
@@ -745,11 +755,198 @@ TEST(SolarExposure, AbortAfterTheFirstProgressEventKeepsNothing)
   std::ostringstream printed;
   s.Solar->Print(printed);
   EXPECT_NE(printed.str().find("AbortExecute: On"), std::string::npos) << printed.str();
-  // The flag is the caller's for one run: the next Compute() clears it and runs in full.
+  // The flag is the caller's for one run: the next update clears it and runs in full.
   s.Solar->RemoveObserver(tag);
-  ASSERT_TRUE(s.Solar->Compute());
+  ASSERT_TRUE(s.Solar->UpdatePiece(0, 1, 0));
   EXPECT_FALSE(s.Solar->GetAborted());
   EXPECT_EQ(s.Solar->GetRayCount(), fullRays);
   EXPECT_EQ(s.Solar->GetMaximum(), fullMaximum);
 }
+}
+
+namespace
+{
+// Collects an object's ErrorEvent texts.
+struct Errors
+{
+  std::string Text;
+  vtkNew<vtkCallbackCommand> Callback;
+  explicit Errors(vtkObject* o)
+  {
+    this->Callback->SetClientData(&this->Text);
+    this->Callback->SetCallback([](vtkObject*, unsigned long, void* cd, void* call) {
+      *static_cast<std::string*>(cd) += static_cast<const char*>(call);
+    });
+    o->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  }
+};
+
+// Counts an algorithm's executions.
+struct Runs
+{
+  int Count = 0;
+  vtkNew<vtkCallbackCommand> Callback;
+  explicit Runs(vtkObject* o)
+  {
+    this->Callback->SetClientData(&this->Count);
+    this->Callback->SetCallback(
+      [](vtkObject*, unsigned long, void* cd, void*) { ++*static_cast<int*>(cd); });
+    o->AddObserver(vtkCommand::StartEvent, this->Callback);
+  }
+};
+
+double FieldValue(vtkFieldData* fd, const char* name)
+{
+  vtkDataArray* a = fd->GetArray(name);
+  return a ? a->GetTuple1(0) : std::nan("");
+}
+}
+
+// As a pipeline algorithm: the reader's triangles on port 0 and the façade
+// extractor's table on port 1, connected, give the documented collection
+// (one image per façade lying on it), valued as the directly set inputs
+// give them; a piece request deals out the façades without running the
+// inputs again, and a new normalisation does not run the analysis again.
+TEST(SolarExposure, PipelineOutputIsOneImagePerFacade)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/CityGML_v2.gml").c_str());
+  vtkNew<vtkCityGMLTriangulator> triangulator;
+  triangulator->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkFacadeExtractor> extractor;
+  extractor->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkSolarExposure> solar;
+  solar->SetInputConnection(0, triangulator->GetOutputPort());
+  solar->SetFacadesConnection(extractor->GetOutputPort(1));
+  solar->SetResolution(2.0);
+  solar->SetTimeStepMinutes(120);
+  Runs readerRuns(reader), solarRuns(solar);
+  ASSERT_TRUE(solar->UpdatePiece(0, 1, 0));
+  vtkTable* ft = extractor->GetFacadeTable();
+  ASSERT_GT(ft->GetNumberOfRows(), 4);
+
+  // The direct path: the same inputs as data objects.
+  vtkNew<vtkSolarExposure> direct;
+  direct->SetInputData(triangulator->GetOutput());
+  direct->SetFacadesData(ft);
+  direct->SetResolution(2.0);
+  direct->SetTimeStepMinutes(120);
+  ASSERT_TRUE(direct->UpdatePiece(0, 1, 0));
+
+  vtkPartitionedDataSetCollection* out = solar->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPartitionedDataSets(), static_cast<unsigned>(ft->GetNumberOfRows()));
+  EXPECT_EQ(FieldValue(out->GetFieldData(), "Maximum"), direct->GetMaximum());
+  EXPECT_EQ(FieldValue(out->GetFieldData(), "Normalisation"), direct->GetMaximum());
+  EXPECT_EQ(FieldValue(out->GetFieldData(), "RayCount"), direct->GetRayCount());
+  EXPECT_EQ(FieldValue(out->GetFieldData(), "Piece"), 0);
+  EXPECT_EQ(FieldValue(out->GetFieldData(), "NumberOfPieces"), 1);
+  auto* normal = vtkDataArray::SafeDownCast(ft->GetColumnByName("Normal"));
+  for (unsigned b = 0; b < out->GetNumberOfPartitionedDataSets(); ++b)
+  {
+    auto* image = vtkImageData::SafeDownCast(out->GetPartition(b, 0));
+    ASSERT_NE(image, nullptr) << b;
+    vtkFieldData* fd = image->GetFieldData();
+    const vtkIdType r = static_cast<vtkIdType>(FieldValue(fd, "FacadeRow"));
+    EXPECT_EQ(r, static_cast<vtkIdType>(b)) << "façade-table order";
+    const std::string id = ft->GetValueByName(r, "BuildingId").ToString();
+    const int facade = ft->GetValueByName(r, "FacadeIndex").ToInt();
+    auto* ids = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingId"));
+    ASSERT_NE(ids, nullptr);
+    EXPECT_EQ(ids->GetValue(0), id);
+    EXPECT_EQ(FieldValue(fd, "FacadeIndex"), facade);
+    EXPECT_EQ(FieldValue(fd, "BuildingIndex"), ft->GetValueByName(r, "BuildingIndex").ToInt());
+    EXPECT_EQ(FieldValue(fd, "MeanIrradiation"), direct->GetFacadeMean(r));
+    EXPECT_EQ(std::string(out->GetMetaData(b)->Get(vtkCompositeDataSet::NAME())),
+      id + "_facade" + std::to_string(facade));
+    const vtkFacadeRasters::Raster* raster = direct->GetRasters()->GetRasterOfFacade(r);
+    ASSERT_NE(raster, nullptr);
+    int dims[3];
+    image->GetDimensions(dims);
+    ASSERT_EQ(dims[0], raster->Width + 1);
+    ASSERT_EQ(dims[1], raster->Height + 1);
+    vtkDataArray* kwh = image->GetCellData()->GetArray("Irradiation");
+    vtkDataArray* unit = image->GetCellData()->GetArray("NormalisedIrradiation");
+    ASSERT_TRUE(kwh && unit);
+    EXPECT_EQ(image->GetCellData()->GetScalars(), kwh);
+    for (int j = 0; j < raster->Height; ++j)
+      for (int i = 0; i < raster->Width; ++i)
+      {
+        const vtkIdType cell = i + static_cast<vtkIdType>(j) * raster->Width;
+        ASSERT_EQ(kwh->GetTuple1(cell), direct->GetCellValue(r, i, j)) << r << " " << i << " " << j;
+        ASSERT_EQ(unit->GetTuple1(cell), raster->At(i, j)) << r << " " << i << " " << j;
+      }
+    // On its façade: the image's third axis is the façade normal, its
+    // corners 0 and the last the façade's.
+    double d[3], n[3];
+    image->TransformContinuousIndexToPhysicalPoint(0, 0, 1, d);
+    double o[3];
+    image->TransformContinuousIndexToPhysicalPoint(0, 0, 0, o);
+    normal->GetTuple(r, n);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(d[k] - o[k], n[k], 1e-9);
+  }
+  EXPECT_EQ(readerRuns.Count, 1);
+  EXPECT_EQ(solarRuns.Count, 1);
+
+  // One scale for all pieces: the output's normalised values follow, the analysis is not run.
+  const long long rays = solar->GetRayCount();
+  solar->SetNormalisation(2 * solar->GetMaximum());
+  solar->UpdatePiece(0, 1, 0);
+  EXPECT_EQ(solarRuns.Count, 1) << "SetNormalisation ran the analysis again";
+  EXPECT_EQ(solar->GetRayCount(), rays);
+  auto* first = vtkImageData::SafeDownCast(out->GetPartition(0, 0));
+  EXPECT_FLOAT_EQ(first->GetCellData()->GetArray("NormalisedIrradiation")->GetTuple1(0),
+    static_cast<float>(direct->GetCellValue(0, 0, 0) / (2 * direct->GetMaximum())));
+  EXPECT_EQ(FieldValue(out->GetFieldData(), "Normalisation"), 2 * direct->GetMaximum());
+
+  // Piece 1 of 2: the odd rows, the inputs not read again.
+  ASSERT_TRUE(solar->UpdatePiece(1, 2, 0));
+  EXPECT_EQ(solarRuns.Count, 2);
+  EXPECT_EQ(readerRuns.Count, 1) << "the inputs are read whole, once, for any piece";
+  EXPECT_EQ(solar->GetPiece(), 1);
+  EXPECT_EQ(solar->GetNumberOfPieces(), 2);
+  EXPECT_EQ(FieldValue(out->GetFieldData(), "Piece"), 1);
+  ASSERT_EQ(
+    out->GetNumberOfPartitionedDataSets(), static_cast<unsigned>(ft->GetNumberOfRows() / 2));
+  for (unsigned b = 0; b < out->GetNumberOfPartitionedDataSets(); ++b)
+  {
+    vtkFieldData* fd = out->GetPartition(b, 0)->GetFieldData();
+    const vtkIdType r = static_cast<vtkIdType>(FieldValue(fd, "FacadeRow"));
+    EXPECT_EQ(r, 2 * static_cast<vtkIdType>(b) + 1);
+    EXPECT_EQ(solar->GetCellValue(r, 0, 0), direct->GetCellValue(r, 0, 0));
+  }
+}
+
+// Bad input fails the update with a vtkErrorMacro (ErrorEvent) of one line,
+// and leaves nothing: a building without façades, a façade table that is
+// not vtkFacadeExtractor's, a site of unknown latitude.
+TEST(SolarExposure, BadInputIsAnErrorOfTheUpdate)
+{
+  auto pd = Boxes({ { { 0, 10, 0, 10, 0, 6 } } });
+  Scene s(pd);
+  Errors errors(s.Solar);
+  vtkNew<vtkCallbackCommand> quiet; // the executive's "returned failure" repeats it
+  s.Solar->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  auto fails = [&](const std::string& message) {
+    errors.Text.clear();
+    EXPECT_FALSE(s.Solar->UpdatePiece(0, 1, 0)) << message;
+    EXPECT_NE(errors.Text.find(message), std::string::npos) << errors.Text;
+    EXPECT_EQ(errors.Text.find("returned failure"), std::string::npos) << errors.Text;
+    EXPECT_EQ(s.Solar->GetOutput()->GetNumberOfPartitionedDataSets(), 0u);
+    EXPECT_EQ(s.Solar->GetRasters()->GetNumberOfRasters(), 0);
+    EXPECT_EQ(s.Solar->GetMaximum(), 0.0);
+    EXPECT_FALSE(s.Solar->Write(Temp + "/solar_failed"));
+  };
+  ASSERT_TRUE(s.Solar->UpdatePiece(0, 1, 0)) << errors.Text;
+  EXPECT_EQ(errors.Text, "");
+  ASSERT_GT(s.Solar->GetOutput()->GetNumberOfPartitionedDataSets(), 0u);
+  s.Solar->SetBuildingIndex(7); // one building: index 0
+  fails("solar exposure: no façades selected");
+  s.Solar->SetBuildingIndex(-1);
+  vtkNew<vtkTable> empty;
+  s.Solar->SetFacadesData(empty);
+  fails("solar exposure: the façade table lacks columns of vtkFacadeExtractor");
+  s.Solar->SetFacadesData(s.Extractor->GetFacadeTable());
+  s.Solar->SetLatitude(std::nan(""));
+  fails("solar exposure: the site's latitude/longitude are unknown");
 }
