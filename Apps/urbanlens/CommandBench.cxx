@@ -1156,7 +1156,7 @@ int RunBench(const BenchOptions& options, const std::string& self)
   // Goal check, from the rows above: how many of the rows it applies to
   // meet it.
   urbanlens::Goal stockGoal, stockNoAAGoal, flatGoal, singleGoal, readerGoal, memoryGoal, firstGoal,
-    firstBigGoal;
+    firstBigGoal, pictureGoal, pictureBigGoal;
   for (const std::vector<Row>* rows : { &table1, &scaling })
     for (const Row& r : *rows)
     {
@@ -1165,17 +1165,27 @@ int RunBench(const BenchOptions& options, const std::string& self)
         stockGoal.Add(r.Stock / r.Total >= 5);
         stockNoAAGoal.Add(r.StockNoAA / r.Total >= 5);
       }
-      if (std::isfinite(r.StockFirst))
-      {
-        firstGoal.Add(r.StockFirst > r.FirstPicture);
-        if (r.Cameras >= 40 && r.Pixels >= 4e6)
-          firstBigGoal.Add(r.StockFirst / r.FirstPicture >= 3);
-      }
       if (std::isfinite(r.OneCamera))
         flatGoal.Add(r.Total / r.OneCamera <= 1.3);
       if (std::isfinite(r.Single))
         singleGoal.Add(r.Total / r.Single <= 1.3);
     }
+  // Every row with a first frame, the pixel series too (its largest sizes
+  // are the ones the issue's >= 4 MP goal is about).
+  for (const std::vector<Row>* rows : { &table1, &scaling, &pixelRows })
+    for (const Row& r : *rows)
+      if (std::isfinite(r.StockFirst))
+      {
+        // The issue's goal: ours with every file written (PNG, EXR, edge
+        // style) against stock's PNG; and the same job as stock's, a PNG.
+        firstGoal.Add(r.StockFirst > r.FirstFrame);
+        pictureGoal.Add(r.StockFirst > r.FirstPicture);
+        if (r.Cameras >= 40 && r.Pixels >= 4e6)
+        {
+          firstBigGoal.Add(r.StockFirst / r.FirstFrame >= 3);
+          pictureBigGoal.Add(r.StockFirst / r.FirstPicture >= 3);
+        }
+      }
   for (const ReaderRow& r : readers)
   {
     if (r.Vtk.Ok)
@@ -1193,11 +1203,14 @@ int RunBench(const BenchOptions& options, const std::string& self)
      << "| stock/ours >= 5 at >= 40 cameras, stock with VTK's defaults | " << stockGoal.Verdict()
      << " |\n"
      << "| the same against stock without multisampling | " << stockNoAAGoal.Verdict() << " |\n"
-     << "| first PNG (fresh window, file written) faster than stock VTK's first panorama, every "
-        "row | "
+     << "| first frame (fresh window; PNG, edge style and G-buffer EXR written) faster than stock "
+        "VTK's first panorama (its PNG), every row (issue 13) | "
      << firstGoal.Verdict() << " |\n"
      << "| the same >= 3x at >= 40 cameras and >= 4 MP (issue 13) | " << firstBigGoal.Verdict()
      << " |\n"
+     << "| first PNG alone (stock's job) faster than stock VTK's first panorama, every row | "
+     << pictureGoal.Verdict() << " |\n"
+     << "| the same >= 3x at >= 40 cameras and >= 4 MP | " << pictureBigGoal.Verdict() << " |\n"
      << "| ours/1-camera <= 1.3: flat in the number of cameras | " << flatGoal.Verdict() << " |\n"
      << "| ours/single <= 1.3 against stock VTK's 8-bit single render | " << singleGoal.Verdict()
      << " |\n"
