@@ -11,6 +11,7 @@
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkActor.h"
 #include "vtkActor2D.h"
+#include "vtkAlgorithm.h"
 #include "vtkBookmarkStore.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -26,6 +27,7 @@
 #include "vtkExecutive.h"
 #include "vtkFacadeAtlas.h"
 #include "vtkFacadeExtractor.h"
+#include "vtkFacadeRasterReader.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkGenericOpenGLRenderWindow.h"
@@ -151,6 +153,40 @@ vtkSmartPointer<vtkPolyData> SurfacesWhere(
   marked->GetCellData()->AddArray(mask);
   return CellsWith(marked, "Kept", 1, false);
 }
+
+// An algorithm's first error (one line) for the message box, not the
+// terminal; the executive's "returned failure" dump after it only repeats it.
+class AlgorithmError
+{
+public:
+  explicit AlgorithmError(vtkAlgorithm* algorithm)
+  {
+    this->OnError->SetClientData(&this->Message);
+    this->OnError->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
+      auto* text = static_cast<std::string*>(client);
+      if (!text->empty() || !data)
+        return;
+      // VTK's text is "ERROR: In FILE, line N\nCLASS (0x...): message".
+      *text = static_cast<const char*>(data);
+      const std::size_t object = text->find("): ");
+      if (object != std::string::npos)
+        *text = text->substr(object + 3);
+      while (!text->empty() && (text->back() == '\n' || text->back() == ' '))
+        text->pop_back();
+    });
+    algorithm->AddObserver(vtkCommand::ErrorEvent, this->OnError);
+    algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Quiet);
+  }
+  /** The error, or `otherwise` where the algorithm reported none. */
+  QString Text(const char* otherwise) const
+  {
+    return QString::fromStdString(this->Message.empty() ? otherwise : this->Message);
+  }
+
+private:
+  std::string Message;
+  vtkNew<vtkCallbackCommand> OnError, Quiet;
+};
 }
 
 MainWindow::MainWindow(QWidget* parent)
@@ -1887,8 +1923,14 @@ bool MainWindow::LoadRasters(const QString& indexFile)
 {
   if (this->Building < 0)
     return this->Fail(indexFile + ": open a city model before its rasters");
-  if (!this->Rasters->Load(indexFile.toStdString(), this->Extractor->GetFacadeTable()))
-    return this->Fail(QString::fromStdString(this->Rasters->GetErrorMessage()));
+  vtkNew<vtkFacadeRasterReader> reader;
+  reader->SetFileName(indexFile.toStdString().c_str());
+  reader->SetFacadesConnection(this->Extractor->GetOutputPort(1));
+  AlgorithmError error(reader);
+  // A failed read leaves the rasters and colouring shown before.
+  if (!reader->UpdatePiece(0, 1, 0))
+    return this->Fail(error.Text("cannot read the raster index"));
+  this->Rasters = reader->GetRasters();
   this->HaveRasters = true;
   this->RasterTitle = QFileInfo(indexFile).completeBaseName();
   this->RasterScale = 1.0;
@@ -1906,26 +1948,7 @@ bool MainWindow::ComputeSolar(double resolution)
   solar->SetInputConnection(this->Triangulator->GetOutputPort());
   solar->SetFacadesConnection(this->Extractor->GetOutputPort(1));
   solar->SetBuildingIndex(this->Building);
-  // Its error (one line) goes to the message box, not the terminal; the
-  // executive's "returned failure" dump after it only repeats it.
-  std::string error;
-  vtkNew<vtkCallbackCommand> onError;
-  onError->SetClientData(&error);
-  onError->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
-    auto* text = static_cast<std::string*>(client);
-    if (!text->empty() || !data)
-      return;
-    // VTK's text is "ERROR: In FILE, line N\nvtkSolarExposure (0x...): message".
-    *text = static_cast<const char*>(data);
-    const std::size_t object = text->find("): ");
-    if (object != std::string::npos)
-      *text = text->substr(object + 3);
-    while (!text->empty() && (text->back() == '\n' || text->back() == ' '))
-      text->pop_back();
-  });
-  solar->AddObserver(vtkCommand::ErrorEvent, onError);
-  vtkNew<vtkCallbackCommand> quiet;
-  solar->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  AlgorithmError error(solar);
   solar->SetResolution(resolution);
   // A progress dialog with Cancel: the computation's ProgressEvent keeps the
   // dialog live (events at most every 30 ms) and a cancel aborts it. The
@@ -1970,7 +1993,7 @@ bool MainWindow::ComputeSolar(double resolution)
     return false;
   }
   if (!ok)
-    return this->Fail(QString::fromStdString(error.empty() ? "solar exposure failed" : error));
+    return this->Fail(error.Text("solar exposure failed"));
   this->Rasters->Clear();
   for (vtkIdType r = 0; r < this->Extractor->GetFacadeTable()->GetNumberOfRows(); ++r)
     if (const auto* raster = solar->GetRasters()->GetRasterOfFacade(r))

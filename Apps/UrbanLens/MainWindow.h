@@ -462,7 +462,8 @@ private:
   vtkNew<vtkPolyData> MeasurementLines;
   vtkNew<vtkActor> MeasurementActor;
   vtkNew<vtkCellPicker> Picker;
-  vtkNew<vtkFacadeRasters> Rasters;
+  // The shown rasters: computed here, or a raster reader's (LoadRasters).
+  vtkSmartPointer<vtkFacadeRasters> Rasters = vtkSmartPointer<vtkFacadeRasters>::New();
   bool HaveRasters = false;
   QString RasterTitle;
   // What a raster value of 1 stands for in the legend's units (the solar

@@ -15,6 +15,7 @@
 #include "vtkCityGMLTriangulator.h"
 #include "vtkDoubleArray.h"
 #include "vtkFacadeExtractor.h"
+#include "vtkFacadeRasterReader.h"
 #include "vtkFacadeRasters.h"
 #include "vtkFieldData.h"
 #include "vtkGBufferEXRWriter.h"
@@ -572,7 +573,11 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   bool firstEntry = true;
   int failures = 0;
   bool inputProblem = false;
-  vtkNew<vtkFacadeRasters> rasters;
+  // The thematic index's errors name the index: collected apart, printed as they are.
+  vtkNew<vtkFacadeRasterReader> rasterReader;
+  MessageCollector rasterMessages;
+  rasterMessages.Watch(rasterReader);
+  vtkFacadeRasters* rasters = rasterReader->GetRasters();
   vtkFacadeRasters::Raster panoramaValues;
   if (!panoramaRaster.empty())
   {
@@ -594,9 +599,14 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   }
   if (!thematic.empty())
   {
-    if (!rasters->Load(thematic, city.Extractor->GetFacadeTable()))
+    rasterReader->SetFileName(thematic.c_str());
+    rasterReader->SetFacadesConnection(city.Extractor->GetOutputPort(1));
+    if (!rasterReader->UpdatePiece(0, 1, 0))
     {
-      std::cerr << "urbanlens: error: " << rasters->GetErrorMessage() << "\n";
+      if (rasterMessages.Errors.empty())
+        rasterMessages.Errors.push_back(thematic + ": cannot read the raster index");
+      for (const std::string& e : rasterMessages.Errors)
+        std::cerr << "urbanlens: error: " << e << "\n";
       return ExitBadInput;
     }
     unsigned char table[1024];

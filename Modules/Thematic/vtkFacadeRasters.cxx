@@ -3,13 +3,20 @@
 
 #include "vtkMCOPCameraTable.h"
 
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPartitionedDataSetCollection.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUrbanLensFileSet.h"
 #include "vtkUrbanLensImageReader.h"
@@ -401,6 +408,59 @@ bool vtkFacadeRasters::Load(const std::string& indexFile, vtkTable* facades)
   }
   this->ErrorMessage.clear();
   return true;
+}
+
+vtkImageData* vtkFacadeRasters::AddFacadeImage(vtkPartitionedDataSetCollection* collection,
+  vtkTable* facades, vtkIdType row, int columns, int rows)
+{
+  if (!collection || !facades || row < 0 || row >= facades->GetNumberOfRows() || columns < 1 ||
+    rows < 1)
+    return nullptr;
+  auto col = [facades](
+               const char* n) { return vtkDataArray::SafeDownCast(facades->GetColumnByName(n)); };
+  vtkDataArray *bcol = col("BuildingIndex"), *fcol = col("FacadeIndex"), *centre = col("Centre"),
+               *normal = col("Normal"), *right = col("Right"), *up = col("Up"),
+               *width = col("Width"), *height = col("Height");
+  if (!bcol || !fcol || !centre || !normal || !right || !up || !width || !height ||
+    !facades->GetColumnByName("BuildingId"))
+    return nullptr;
+  double c[3], n[3], ri[3], u[3];
+  centre->GetTuple(row, c);
+  normal->GetTuple(row, n);
+  right->GetTuple(row, ri);
+  up->GetTuple(row, u);
+  const double w = width->GetTuple1(row), h = height->GetTuple1(row);
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(columns + 1, rows + 1, 1);
+  image->SetSpacing(w / columns, h / rows, 1.0);
+  // The left-bottom corner, as BuildTextures gives it to the panorama's shader.
+  image->SetOrigin(c[0] - 0.5 * w * ri[0] - 0.5 * h * u[0], c[1] - 0.5 * w * ri[1] - 0.5 * h * u[1],
+    c[2] - 0.5 * w * ri[2] - 0.5 * h * u[2]);
+  image->SetDirectionMatrix(ri[0], u[0], n[0], ri[1], u[1], n[1], ri[2], u[2], n[2]);
+  const std::string building = facades->GetValueByName(row, "BuildingId").ToString();
+  const int facade = facades->GetValueByName(row, "FacadeIndex").ToInt();
+  vtkFieldData* fd = image->GetFieldData();
+  vtkNew<vtkIdTypeArray> rowArray;
+  rowArray->SetName("FacadeRow");
+  rowArray->InsertNextValue(row);
+  fd->AddArray(rowArray);
+  vtkNew<vtkIntArray> buildingIndex, facadeIndex;
+  buildingIndex->SetName("BuildingIndex");
+  buildingIndex->InsertNextValue(static_cast<int>(bcol->GetTuple1(row)));
+  fd->AddArray(buildingIndex);
+  facadeIndex->SetName("FacadeIndex");
+  facadeIndex->InsertNextValue(facade);
+  fd->AddArray(facadeIndex);
+  vtkNew<vtkStringArray> id;
+  id->SetName("BuildingId");
+  id->InsertNextValue(building);
+  fd->AddArray(id);
+  const unsigned int block = collection->GetNumberOfPartitionedDataSets();
+  collection->SetNumberOfPartitionedDataSets(block + 1);
+  collection->SetPartition(block, 0, image);
+  collection->GetMetaData(block)->Set(
+    vtkCompositeDataSet::NAME(), (building + "_facade" + std::to_string(facade)).c_str());
+  return image;
 }
 
 void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vector<float>& layers,

@@ -29,6 +29,10 @@
  * "..", or a symbolic link out), a raster over MaximumPixels, rasters over
  * MaximumTexturePixels together, an index over MaximumIndexBytes, a FIFO or
  * directory, a 3-D image.
+ *
+ * In a pipeline, vtkFacadeRasterReader reads an index with Load and gives
+ * the rasters as images on their façades, reporting these errors with
+ * vtkErrorMacro.
  */
 #ifndef vtkFacadeRasters_h
 #define vtkFacadeRasters_h
@@ -39,6 +43,8 @@
 #include <string>
 #include <vector>
 
+class vtkImageData;
+class vtkPartitionedDataSetCollection;
 class vtkTable;
 
 class URBANLENSTHEMATIC_EXPORT vtkFacadeRasters : public vtkObject
@@ -108,6 +114,22 @@ public:
    * Where façades meet (a corner) the nearest plane wins.
    */
   vtkIdType ValueAt(vtkTable* facades, int building, const double p[3], float& value) const;
+
+  /**
+   * Appends to `collection` a vtkPartitionedDataSet of one vtkImageData of
+   * `columns` x `rows` cells laid on façade-table row `row`, and returns the
+   * image (the collection holds it) for the caller's cell arrays; nullptr,
+   * nothing appended, where `facades` lacks vtkFacadeExtractor's columns or
+   * the row. The layout of vtkSolarExposure's and vtkFacadeRasterReader's
+   * outputs, the mapping above: origin at the façade's left-bottom corner,
+   * direction matrix columns Right, Up and Normal, spacing Width/columns and
+   * Height/rows (cell i + j * columns is raster value (i, j)); field data
+   * `FacadeRow` (idtype), `BuildingIndex`, `FacadeIndex` (int) and
+   * `BuildingId` (string); the partitioned data set named
+   * "<BuildingId>_facade<FacadeIndex>" (vtkCompositeDataSet::NAME()).
+   */
+  static vtkImageData* AddFacadeImage(vtkPartitionedDataSetCollection* collection,
+    vtkTable* facades, vtkIdType row, int columns, int rows);
 
   ///@{
   /** Raster files. ReadRaster takes EXR or anything vtkImageReader2Factory reads. */

@@ -2,14 +2,12 @@
 #include "vtkSolarExposure.h"
 
 #include "vtkCellData.h"
-#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFacadeRasters.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
-#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -18,13 +16,11 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkTimeStamp.h"
 #include "vtkUrbanLensFileSet.h"
@@ -307,7 +303,8 @@ int vtkSolarExposure::RequestData(
   vtkDataArray *bcol = col("BuildingIndex"), *centre = col("Centre"), *normal = col("Normal"),
                *right = col("Right"), *up = col("Up"), *width = col("Width"),
                *height = col("Height");
-  if (!bcol || !centre || !normal || !right || !up || !width || !height)
+  if (!bcol || !centre || !normal || !right || !up || !width || !height ||
+    !facades->GetColumnByName("FacadeIndex") || !facades->GetColumnByName("BuildingId"))
   {
     vtkErrorMacro(<< "solar exposure: the façade table lacks columns of vtkFacadeExtractor");
     return 0;
@@ -397,25 +394,13 @@ int vtkSolarExposure::RequestData(
   }
 
   // The output: one image on each computed façade.
-  output->SetNumberOfPartitionedDataSets(static_cast<unsigned int>(this->Internal->Facades.size()));
-  unsigned int block = 0;
   for (auto& kv : this->Internal->Facades)
   {
     const vtkIdType r = kv.first;
     Internals::Facade& facade = kv.second;
     const vtkFacadeRasters::Raster& raster = facade.Absolute;
-    double c[3], n[3], ri[3], u[3];
-    centre->GetTuple(r, c);
-    normal->GetTuple(r, n);
-    right->GetTuple(r, ri);
-    up->GetTuple(r, u);
-    const double w = width->GetTuple1(r), h = height->GetTuple1(r);
-    vtkNew<vtkImageData> image;
-    image->SetDimensions(raster.Width + 1, raster.Height + 1, 1);
-    image->SetSpacing(w / raster.Width, h / raster.Height, 1.0);
-    image->SetOrigin(c[0] - 0.5 * w * ri[0] - 0.5 * h * u[0],
-      c[1] - 0.5 * w * ri[1] - 0.5 * h * u[1], c[2] - 0.5 * w * ri[2] - 0.5 * h * u[2]);
-    image->SetDirectionMatrix(ri[0], u[0], n[0], ri[1], u[1], n[1], ri[2], u[2], n[2]);
+    vtkImageData* image =
+      vtkFacadeRasters::AddFacadeImage(output, facades, r, raster.Width, raster.Height);
     const vtkIdType cells = static_cast<vtkIdType>(raster.Values.size());
     vtkNew<vtkFloatArray> absolute;
     absolute->SetName("Irradiation");
@@ -426,30 +411,10 @@ int vtkSolarExposure::RequestData(
     facade.Normalised->SetName("NormalisedIrradiation");
     facade.Normalised->SetNumberOfValues(cells);
     image->GetCellData()->AddArray(facade.Normalised);
-    vtkFieldData* fd = image->GetFieldData();
-    vtkNew<vtkIdTypeArray> row;
-    row->SetName("FacadeRow");
-    row->InsertNextValue(r);
-    fd->AddArray(row);
-    vtkNew<vtkIntArray> building, index;
-    building->SetName("BuildingIndex");
-    building->InsertNextValue(static_cast<int>(bcol->GetTuple1(r)));
-    fd->AddArray(building);
-    index->SetName("FacadeIndex");
-    index->InsertNextValue(facade.FacadeIndex);
-    fd->AddArray(index);
-    vtkNew<vtkStringArray> id;
-    id->SetName("BuildingId");
-    id->InsertNextValue(facade.BuildingId);
-    fd->AddArray(id);
     vtkNew<vtkDoubleArray> mean;
     mean->SetName("MeanIrradiation");
     mean->InsertNextValue(this->GetFacadeMean(r));
-    fd->AddArray(mean);
-    output->SetPartition(block, 0, image);
-    output->GetMetaData(block)->Set(vtkCompositeDataSet::NAME(),
-      (facade.BuildingId + "_facade" + std::to_string(facade.FacadeIndex)).c_str());
-    ++block;
+    image->GetFieldData()->AddArray(mean);
   }
   auto scalar = [output](vtkDataArray* a, const char* name, double value) {
     a->SetName(name);

@@ -34,7 +34,8 @@
  * Output: a vtkPartitionedDataSetCollection with one vtkPartitionedDataSet
  * per façade computed, in façade-table order, each holding one vtkImageData
  * of Width x Height cells (the raster; cell (i, j) is raster value (i, j),
- * rows bottom up). The image lies on its façade: origin at the façade's
+ * rows bottom up). The image lies on its façade as vtkFacadeRasterReader's
+ * do (vtkFacadeRasters::AddFacadeImage places both): origin at the façade's
  * left-bottom corner, direction matrix columns Right, Up and Normal of the
  * façade table, spacing the façade's Width/cols and Height/rows (the values
  * were computed 5 cm in front of it). Cell arrays: `Irradiation` (float,

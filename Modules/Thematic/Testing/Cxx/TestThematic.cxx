@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Thematic data on façades: colour maps, the exact raster-to-pixel mapping
-// of the panorama, no-data cells, bad rasters, and the solar exposure
-// analysis checked against physics.
+// of the panorama, no-data cells, bad rasters, the solar exposure
+// analysis checked against physics, and the raster index read back in a
+// pipeline (vtkFacadeRasterReader).
 #include "vtkBuildingPolygonBuilder.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkFacadeExtractor.h"
+#include "vtkFacadeRasterReader.h"
 #include "vtkFacadeRasters.h"
 #include "vtkMCOPCameraRig.h"
 #include "vtkMCOPPanorama.h"
@@ -26,6 +28,7 @@
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkLookupTable.h"
+#include "vtkMatrix3x3.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
@@ -949,4 +952,191 @@ TEST(SolarExposure, BadInputIsAnErrorOfTheUpdate)
   s.Solar->SetFacadesData(s.Extractor->GetFacadeTable());
   s.Solar->SetLatitude(std::nan(""));
   fails("solar exposure: the site's latitude/longitude are unknown");
+}
+
+// The reading side as a pipeline algorithm: solar's rasters written with
+// their index and read back by vtkFacadeRasterReader on the extractor's
+// table are the same images, value for value (`Value` is
+// `NormalisedIrradiation`: EXR floats are stored exactly), laid out alike,
+// and lie on their façades as the table (not the shared placement) says.
+TEST(FacadeRasterReader, PipelineReadsSolarsIndexBackOntoTheSameImages)
+{
+  vtkNew<vtkCityGMLBuildingReader> city;
+  city->SetFileName((std::string(URBANLENS_DATA_DIR) + "/CityGML_v2.gml").c_str());
+  vtkNew<vtkCityGMLTriangulator> triangulator;
+  triangulator->SetInputConnection(city->GetOutputPort());
+  vtkNew<vtkFacadeExtractor> extractor;
+  extractor->SetInputConnection(city->GetOutputPort());
+  vtkNew<vtkSolarExposure> solar;
+  solar->SetInputConnection(0, triangulator->GetOutputPort());
+  solar->SetFacadesConnection(extractor->GetOutputPort(1));
+  solar->SetResolution(1.5);
+  solar->SetTimeStepMinutes(120);
+  ASSERT_TRUE(solar->UpdatePiece(0, 1, 0));
+  const std::string dir = Temp + "/raster_reader_solar";
+  ASSERT_TRUE(solar->Write(dir)) << solar->GetWriteErrorMessage();
+
+  vtkNew<vtkFacadeRasterReader> reader;
+  reader->SetFileName((dir + "/index.json").c_str());
+  reader->SetFacadesConnection(extractor->GetOutputPort(1));
+  Errors errors(reader);
+  Runs cityRuns(city), readerRuns(reader);
+  ASSERT_TRUE(reader->UpdatePiece(0, 1, 0)) << errors.Text;
+  EXPECT_EQ(errors.Text, "");
+  EXPECT_EQ(cityRuns.Count, 0) << "the façade table is read as it is, not made again";
+  reader->UpdatePiece(0, 1, 0);
+  EXPECT_EQ(readerRuns.Count, 1) << "nothing changed: no second read";
+
+  vtkTable* ft = extractor->GetFacadeTable();
+  vtkPartitionedDataSetCollection* expected = solar->GetOutput();
+  vtkPartitionedDataSetCollection* out = reader->GetOutput();
+  ASSERT_GT(ft->GetNumberOfRows(), 4);
+  ASSERT_EQ(out->GetNumberOfPartitionedDataSets(), static_cast<unsigned>(ft->GetNumberOfRows()));
+  ASSERT_EQ(out->GetNumberOfPartitionedDataSets(), expected->GetNumberOfPartitionedDataSets());
+  EXPECT_EQ(reader->GetRasters()->GetNumberOfRasters(), ft->GetNumberOfRows());
+  auto column = [ft](const char* name, vtkIdType r, double* v) {
+    vtkDataArray::SafeDownCast(ft->GetColumnByName(name))->GetTuple(r, v);
+  };
+  for (unsigned b = 0; b < out->GetNumberOfPartitionedDataSets(); ++b)
+  {
+    SCOPED_TRACE("partitioned data set " + std::to_string(b));
+    ASSERT_EQ(out->GetNumberOfPartitions(b), 1u);
+    auto* image = vtkImageData::SafeDownCast(out->GetPartition(b, 0));
+    auto* solars = vtkImageData::SafeDownCast(expected->GetPartition(b, 0));
+    ASSERT_TRUE(image && solars);
+    EXPECT_STREQ(out->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()),
+      expected->GetMetaData(b)->Get(vtkCompositeDataSet::NAME()));
+    int dims[3], solarDims[3];
+    image->GetDimensions(dims);
+    solars->GetDimensions(solarDims);
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(dims[k], solarDims[k]);
+      EXPECT_EQ(image->GetOrigin()[k], solars->GetOrigin()[k]);
+      EXPECT_EQ(image->GetSpacing()[k], solars->GetSpacing()[k]);
+      for (int l = 0; l < 3; ++l)
+        EXPECT_EQ(image->GetDirectionMatrix()->GetElement(k, l),
+          solars->GetDirectionMatrix()->GetElement(k, l));
+    }
+    vtkFieldData* fd = image->GetFieldData();
+    for (const char* name : { "FacadeRow", "BuildingIndex", "FacadeIndex" })
+    {
+      ASSERT_NE(fd->GetArray(name), nullptr) << name;
+      EXPECT_EQ(
+        fd->GetArray(name)->GetDataType(), solars->GetFieldData()->GetArray(name)->GetDataType())
+        << name;
+      EXPECT_EQ(FieldValue(fd, name), FieldValue(solars->GetFieldData(), name)) << name;
+    }
+    const vtkIdType r = static_cast<vtkIdType>(FieldValue(fd, "FacadeRow"));
+    EXPECT_EQ(r, static_cast<vtkIdType>(b)) << "façade-table order";
+    auto* ids = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingId"));
+    ASSERT_NE(ids, nullptr);
+    EXPECT_EQ(ids->GetValue(0), ft->GetValueByName(r, "BuildingId").ToString());
+
+    // The values, cell for cell.
+    auto* value = vtkFloatArray::SafeDownCast(image->GetCellData()->GetArray("Value"));
+    vtkDataArray* normalised = solars->GetCellData()->GetArray("NormalisedIrradiation");
+    ASSERT_TRUE(value && normalised);
+    EXPECT_EQ(image->GetCellData()->GetScalars(), value);
+    ASSERT_EQ(value->GetNumberOfTuples(), image->GetNumberOfCells());
+    ASSERT_EQ(value->GetNumberOfTuples(), normalised->GetNumberOfTuples());
+    for (vtkIdType c = 0; c < value->GetNumberOfTuples(); ++c)
+      ASSERT_EQ(value->GetValue(c), normalised->GetTuple1(c)) << "cell " << c;
+    const vtkFacadeRasters::Raster* raster = reader->GetRasters()->GetRasterOfFacade(r);
+    ASSERT_NE(raster, nullptr);
+    EXPECT_EQ(raster->Values, solar->GetRasters()->GetRasterOfFacade(r)->Values);
+
+    // On its façade, from the table: the cell corners (0, 0) and (cols, rows)
+    // are the façade's left-bottom and right-top corners, the third axis its normal.
+    double c[3], ri[3], u[3], n[3];
+    column("Centre", r, c);
+    column("Right", r, ri);
+    column("Up", r, u);
+    column("Normal", r, n);
+    const double w = ft->GetValueByName(r, "Width").ToDouble(),
+                 h = ft->GetValueByName(r, "Height").ToDouble();
+    double lb[3], rt[3], off[3];
+    image->TransformContinuousIndexToPhysicalPoint(0, 0, 0, lb);
+    image->TransformContinuousIndexToPhysicalPoint(dims[0] - 1, dims[1] - 1, 0, rt);
+    image->TransformContinuousIndexToPhysicalPoint(0, 0, 1, off);
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(lb[k], c[k] - 0.5 * w * ri[k] - 0.5 * h * u[k], 1e-9) << k;
+      EXPECT_NEAR(rt[k], c[k] + 0.5 * w * ri[k] + 0.5 * h * u[k], 1e-9) << k;
+      EXPECT_NEAR(off[k] - lb[k], n[k], 1e-9) << k;
+    }
+  }
+  std::ostringstream printed;
+  reader->Print(printed);
+  for (const char* setting :
+    { "FileName: ", "MaximumPixels: ", "MaximumTexturePixels: ", "MaximumIndexBytes: " })
+    EXPECT_NE(printed.str().find(setting), std::string::npos) << setting;
+}
+
+// Bad input fails the update with one vtkErrorMacro naming the index, the
+// very text vtkFacadeRasters::Load gives, and leaves nothing: no partition,
+// no raster (not even the entries read before the bad one). The limits are
+// the reader's settings.
+TEST(FacadeRasterReader, BadIndexIsAnErrorOfTheUpdateNamingTheFile)
+{
+  GK gk;
+  vtkTable* ft = gk.Extractor->GetFacadeTable();
+  WriteExr(Temp + "/reader_ok.exr", 4, 4, { "Y" }, std::vector<float>(16, 0.25f));
+  WriteIndex(Temp + "/reader_good.json", gk.Wall(0), "reader_ok.exr");
+  const std::string bad = Temp + "/reader_bad.json", half = Temp + "/reader_half.json";
+  std::ofstream(bad) << "[1, 2]\n";
+  std::ofstream(half) << "{\"rasters\": [{\"surface\": \"" << gk.Wall(0)
+                      << "\", \"file\": \"reader_ok.exr\"}, {\"surface\": \"" << gk.Wall(1)
+                      << "\", \"file\": \"reader_missing.exr\"}]}\n";
+
+  vtkNew<vtkFacadeRasterReader> reader;
+  reader->SetFacadesConnection(gk.Extractor->GetOutputPort(1));
+  Errors errors(reader);
+  vtkNew<vtkCallbackCommand> quiet; // the executive's "returned failure" repeats it
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, quiet);
+  auto reads = [&](const std::string& file) {
+    errors.Text.clear();
+    reader->SetFileName(file.c_str());
+    const bool ok = reader->UpdatePiece(0, 1, 0) != 0;
+    EXPECT_TRUE(ok) << errors.Text;
+    EXPECT_GT(reader->GetOutput()->GetNumberOfPartitionedDataSets(), 0u);
+    EXPECT_GT(reader->GetRasters()->GetNumberOfRasters(), 0);
+  };
+  // `named`: the file the message names (the index, or its raster at fault).
+  auto fails = [&](const std::string& file, const std::string& named, const std::string& reason) {
+    SCOPED_TRACE(file);
+    vtkNew<vtkFacadeRasters> direct;
+    direct->SetMaximumPixels(reader->GetMaximumPixels());
+    EXPECT_FALSE(direct->Load(file, ft));
+    const std::string message = direct->GetErrorMessage();
+    EXPECT_NE(message.find(named), std::string::npos) << message;
+    EXPECT_NE(message.find(reason), std::string::npos) << message;
+    errors.Text.clear();
+    reader->SetFileName(file.c_str());
+    EXPECT_FALSE(reader->UpdatePiece(0, 1, 0));
+    // One vtkErrorMacro: "ERROR: In FILE, line N\nCLASS (ADDRESS): " + message.
+    EXPECT_EQ(errors.Text.find("ERROR: In "), 0u) << errors.Text;
+    EXPECT_EQ(errors.Text.find("ERROR: In ", 1), std::string::npos) << errors.Text;
+    const std::size_t at = errors.Text.find("): ");
+    ASSERT_NE(at, std::string::npos) << errors.Text;
+    std::string reported = errors.Text.substr(at + 3);
+    while (!reported.empty() && reported.back() == '\n')
+      reported.pop_back();
+    EXPECT_EQ(reported, message);
+    EXPECT_EQ(reported.find('\n'), std::string::npos) << "one line";
+    EXPECT_EQ(errors.Text.find("returned failure"), std::string::npos) << errors.Text;
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPartitionedDataSets(), 0u);
+    EXPECT_EQ(reader->GetRasters()->GetNumberOfRasters(), 0);
+  };
+  reads(Temp + "/reader_good.json");
+  fails(bad, bad, "not a raster index");
+  reads(Temp + "/reader_good.json");
+  fails(half, "reader_missing.exr", "reader_missing.exr: cannot open raster");
+  const std::string missing = Temp + "/reader_not_there.json";
+  fails(missing, missing, "cannot read raster index");
+  reader->SetMaximumPixels(15);
+  fails(
+    Temp + "/reader_good.json", "reader_ok.exr", "raster of 4 x 4 pixels exceeds the limit of 15");
+  reader->SetMaximumPixels(16);
+  reads(Temp + "/reader_good.json");
 }
