@@ -302,6 +302,31 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris,
     }
   };
 
+  // Walks row `y` of `s` within its box: `exact(x)` at the pixels that may
+  // be within `outer` of the piece but not surely within `inner`, `sure(x)`
+  // at those surely within `inner`; the others are surely outside. Stops,
+  // returning true, as soon as either returns true.
+  auto walkRow = [&](const Shape& s, int y, double outer, double inner, auto&& sure, auto&& exact) {
+    const double cy = y + 0.5;
+    int first, last, sureFirst, sureLast;
+    rowRange(s, cy, outer, false, s.Box[0], s.Box[1], first, last);
+    rowRange(s, cy, inner, true, first, last, sureFirst, sureLast);
+    if (sureFirst > sureLast)
+      sureFirst = sureLast = last + 1; // nothing sure: one exact run
+    else
+      ++sureLast;
+    for (int x = first; x < sureFirst; ++x)
+      if (exact(x))
+        return true;
+    for (int x = sureFirst; x < sureLast; ++x)
+      if (sure(x))
+        return true;
+    for (int x = sureLast; x <= last; ++x)
+      if (exact(x))
+        return true;
+    return false;
+  };
+
   // Neighbours that tile: two triangles of one polygon with an edge of the
   // same two corners (to the bit; clipping computes them alike) and on
   // opposite sides of it, their depths meeting there. The GPU then covers
@@ -373,20 +398,13 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris,
     for (int y = s.Box[2]; y <= s.Box[3]; ++y)
     {
       const double cy = y + 0.5;
-      // Outside by 1e-12 anywhere: not set. Inside by the margin everywhere: set.
-      int first, last, sureFirst, sureLast;
-      rowRange(s, cy, -1e-12, false, s.Box[0], s.Box[1], first, last);
-      rowRange(s, cy, margin, true, first, last, sureFirst, sureLast);
       double* row = depthBuffer.data() + static_cast<std::size_t>(y) * width;
-      for (int x = std::max(sureFirst, first); x <= sureLast; ++x)
+      // Outside by 1e-12 anywhere: not set. Inside by the margin everywhere: set.
+      auto set = [&](int x) {
         row[x] = std::min(row[x], s.Depth(x + 0.5, cy) + s.Slack);
-      for (int x = first; x <= last; ++x)
-      {
-        if (x == sureFirst && sureFirst <= sureLast)
-        {
-          x = sureLast;
-          continue;
-        }
+        return false;
+      };
+      auto exact = [&](int x) {
         const double cx = x + 0.5;
         int near = -1, count = 0;
         bool outside = false;
@@ -401,7 +419,7 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris,
           }
         }
         if (outside || count > 1)
-          continue;
+          return false;
         double z = s.Depth(cx, cy) + s.Slack;
         if (count == 1)
         {
@@ -409,17 +427,19 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris,
           // if this centre is well inside that one's other edges.
           const int q = s.Neighbour[near];
           if (q < 0)
-            continue;
+            return false;
           const Shape& o = shapes[static_cast<std::size_t>(q)];
           bool within = true;
           for (int k = 0; k < o.Count && within; ++k)
             within = k == s.NeighbourEdge[near] || o.Distance(k, cx, cy) >= margin;
           if (!within)
-            continue;
+            return false;
           z = std::max(z, o.Depth(cx, cy) + o.Slack);
         }
         row[x] = std::min(row[x], z);
-      }
+        return false;
+      };
+      walkRow(s, y, -1e-12, margin, set, exact);
     }
   }
   std::size_t kept = 0;
@@ -430,25 +450,15 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris,
     for (int y = s.Box[2]; y <= s.Box[3] && !visible; ++y)
     {
       const double cy = y + 0.5;
-      int first, last, sureFirst, sureLast;
-      rowRange(s, cy, -margin, false, s.Box[0], s.Box[1], first, last);
-      rowRange(s, cy, -margin, true, first, last, sureFirst, sureLast);
       const double* row = depthBuffer.data() + static_cast<std::size_t>(y) * width;
-      for (int x = std::max(sureFirst, first); x <= sureLast && !visible; ++x)
-        visible = s.Depth(x + 0.5, cy) - s.Slack < row[x] + zTolerance;
-      for (int x = first; x <= last && !visible; ++x)
-      {
-        if (x == sureFirst && sureFirst <= sureLast)
-        {
-          x = sureLast;
-          continue;
-        }
-        const double cx = x + 0.5;
+      auto nearer = [&](int x) { return s.Depth(x + 0.5, cy) - s.Slack < row[x] + zTolerance; };
+      auto exact = [&](int x) {
         bool inside = true;
         for (int k = 0; k < s.Count && inside; ++k)
-          inside = s.Distance(k, cx, cy) >= -margin;
-        visible = inside && s.Depth(cx, cy) - s.Slack < row[x] + zTolerance;
-      }
+          inside = s.Distance(k, x + 0.5, cy) >= -margin;
+        return inside && nearer(x);
+      };
+      visible = walkRow(s, y, -margin, -margin, nearer, exact);
     }
     if (visible)
       pieces[kept++] = pieces[i];

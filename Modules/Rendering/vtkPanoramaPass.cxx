@@ -435,7 +435,7 @@ bool vtkPanoramaPass::UpdateTargets(
     const bool resized = in.Width != W || in.Height != H;
     in.Width = W;
     in.Height = H;
-    const bool made = attach(gbuffers || surfaces, 1, 2);
+    const bool made = attach(gbuffers, 1, 2);
     return attach(surfaces, 3, 3) || made || resized;
   }
   // Grown to hold the old size and the new one, unless that would be more
@@ -470,7 +470,7 @@ bool vtkPanoramaPass::UpdateTargets(
   in.Capacity[1] = ch;
   in.Width = W;
   in.Height = H;
-  attach(gbuffers || surfaces, 1, 2);
+  attach(gbuffers, 1, 2);
   attach(surfaces, 3, 3);
   return true;
 }
@@ -563,7 +563,7 @@ void vtkPanoramaPass::Synthesize(
   vtkOpenGLState* ostate = win->GetState();
   ostate->PushFramebufferBindings();
   in.FBO->Bind();
-  const bool surfaces = this->NeedsSurfaces(), gbuffers = surfaces || this->NeedsGBuffers();
+  const bool surfaces = this->NeedsSurfaces(), gbuffers = this->NeedsGBuffers();
   // Outputs without a draw buffer are discarded: colour alone writes 4 bytes a pixel.
   in.FBO->ActivateDrawBuffers(surfaces ? 4 : (gbuffers ? 3 : 1));
   in.DrawnSurfaces = surfaces;
@@ -966,80 +966,77 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
   colorSource->Bind(GL_READ_FRAMEBUFFER);
   colorSource->ActivateReadBuffer(0);
   glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, color->GetPointer(0));
-  if (!in.DrawnGBuffers)
+  if (in.DrawnGBuffers)
+  {
+    vtkFloatArray* position = array(static_cast<vtkFloatArray*>(nullptr), "WorldPosition", 3);
+    vtkIntArray* camera = array(static_cast<vtkIntArray*>(nullptr), "CameraId", 1);
+    vtkFloatArray* normal = array(static_cast<vtkFloatArray*>(nullptr), "Normal", 3);
+    vtkFloatArray* depth = array(static_cast<vtkFloatArray*>(nullptr), "Depth", 1);
+
+    // The float targets come back as they are and are split into their arrays.
+    auto& rgba = in.Staging;
+    rgba.resize(n * 4);
+    in.FBO->Bind(GL_READ_FRAMEBUFFER);
+    // Each float target is xyz + one scalar, split into their arrays here.
+    // The float targets are not cleared: a background pixel (alpha 0) gets
+    // the background values here, (NaN, NaN, NaN), -1, (0, 0, 0) and NaN.
+    const unsigned char* rgba8 = color->GetPointer(0);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float* src = rgba.data();
+    auto read = [&](unsigned int attachment) {
+      in.FBO->ActivateReadBuffer(attachment);
+      glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, rgba.data());
+    };
+    // This copy is bound by memory bandwidth (two threads are no faster, nor
+    // is letting Mesa convert RGBA to RGB in glReadPixels).
+    read(1);
+    {
+      float* __restrict xyz = position->GetPointer(0);
+      int* __restrict cam = camera->GetPointer(0);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const bool covered = rgba8[4 * i + 3] != 0;
+        xyz[3 * i] = covered ? src[4 * i] : nan;
+        xyz[3 * i + 1] = covered ? src[4 * i + 1] : nan;
+        xyz[3 * i + 2] = covered ? src[4 * i + 2] : nan;
+        // Camera ids are exact small integers (converted only where defined).
+        cam[i] = covered ? static_cast<int>(src[4 * i + 3]) : -1;
+      }
+    }
+    read(2);
+    {
+      float* __restrict nrm = normal->GetPointer(0);
+      float* __restrict d = depth->GetPointer(0);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const bool covered = rgba8[4 * i + 3] != 0;
+        nrm[3 * i] = covered ? src[4 * i] : 0.0f;
+        nrm[3 * i + 1] = covered ? src[4 * i + 1] : 0.0f;
+        nrm[3 * i + 2] = covered ? src[4 * i + 2] : 0.0f;
+        d[i] = covered ? src[4 * i + 3] : nan;
+      }
+    }
+    // The surface numbers where the edge style drew them (-1 on background);
+    // without them no stale array stays behind from an earlier frame.
+    if (in.DrawnSurfaces && in.Targets[3])
+    {
+      vtkIntArray* surface = array(static_cast<vtkIntArray*>(nullptr), "SurfaceId", 1);
+      in.FBO->ActivateReadBuffer(3);
+      glReadPixels(0, 0, W, H, GL_RED, GL_FLOAT, rgba.data());
+      int* __restrict out = surface->GetPointer(0);
+      for (std::size_t i = 0; i < n; ++i)
+        out[i] = rgba8[4 * i + 3] != 0 ? static_cast<int>(src[i]) : -1;
+    }
+    else
+    {
+      pd->RemoveArray("SurfaceId");
+    }
+  }
+  else
   {
     // Colour only: no stale G-buffer array stays behind from an earlier frame.
     for (const char* name : { "WorldPosition", "CameraId", "Normal", "Depth", "SurfaceId" })
       pd->RemoveArray(name);
-    ostate->PopReadFramebufferBinding();
-    this->LastReadBackTime =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    this->SynthesisTimeFromTimer(true);
-    this->LastStylizationTime = 0;
-    return true;
-  }
-  vtkFloatArray* position = array(static_cast<vtkFloatArray*>(nullptr), "WorldPosition", 3);
-  vtkIntArray* camera = array(static_cast<vtkIntArray*>(nullptr), "CameraId", 1);
-  vtkFloatArray* normal = array(static_cast<vtkFloatArray*>(nullptr), "Normal", 3);
-  vtkFloatArray* depth = array(static_cast<vtkFloatArray*>(nullptr), "Depth", 1);
-
-  // The float targets come back as they are and are split into their arrays.
-  auto& rgba = in.Staging;
-  rgba.resize(n * 4);
-  in.FBO->Bind(GL_READ_FRAMEBUFFER);
-  // Each float target is xyz + one scalar, split into their arrays here.
-  // The float targets are not cleared: a background pixel (alpha 0) gets
-  // the background values here, (NaN, NaN, NaN), -1, (0, 0, 0) and NaN.
-  const unsigned char* rgba8 = color->GetPointer(0);
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  const float* src = rgba.data();
-  auto read = [&](unsigned int attachment) {
-    in.FBO->ActivateReadBuffer(attachment);
-    glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, rgba.data());
-  };
-  // This copy is bound by memory bandwidth (two threads are no faster, nor
-  // is letting Mesa convert RGBA to RGB in glReadPixels).
-  read(1);
-  {
-    float* __restrict xyz = position->GetPointer(0);
-    int* __restrict cam = camera->GetPointer(0);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const bool covered = rgba8[4 * i + 3] != 0;
-      xyz[3 * i] = covered ? src[4 * i] : nan;
-      xyz[3 * i + 1] = covered ? src[4 * i + 1] : nan;
-      xyz[3 * i + 2] = covered ? src[4 * i + 2] : nan;
-      // Camera ids are exact small integers (converted only where defined).
-      cam[i] = covered ? static_cast<int>(src[4 * i + 3]) : -1;
-    }
-  }
-  read(2);
-  {
-    float* __restrict nrm = normal->GetPointer(0);
-    float* __restrict d = depth->GetPointer(0);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const bool covered = rgba8[4 * i + 3] != 0;
-      nrm[3 * i] = covered ? src[4 * i] : 0.0f;
-      nrm[3 * i + 1] = covered ? src[4 * i + 1] : 0.0f;
-      nrm[3 * i + 2] = covered ? src[4 * i + 2] : 0.0f;
-      d[i] = covered ? src[4 * i + 3] : nan;
-    }
-  }
-  // The surface numbers where the edge style drew them (-1 on background);
-  // without them no stale array stays behind from an earlier frame.
-  if (in.DrawnSurfaces && in.Targets[3])
-  {
-    vtkIntArray* surface = array(static_cast<vtkIntArray*>(nullptr), "SurfaceId", 1);
-    in.FBO->ActivateReadBuffer(3);
-    glReadPixels(0, 0, W, H, GL_RED, GL_FLOAT, rgba.data());
-    int* __restrict out = surface->GetPointer(0);
-    for (std::size_t i = 0; i < n; ++i)
-      out[i] = rgba8[4 * i + 3] != 0 ? static_cast<int>(src[i]) : -1;
-  }
-  else
-  {
-    pd->RemoveArray("SurfaceId");
   }
   ostate->PopReadFramebufferBinding();
   auto t1 = std::chrono::steady_clock::now();

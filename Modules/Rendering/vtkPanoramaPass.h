@@ -356,7 +356,8 @@ private:
     const std::vector<std::pair<const vtkObject*, vtkMTimeType>>& stamp);
   bool UpdateTargets(
     vtkOpenGLRenderWindow* win, int width, int height, bool gbuffers, bool surfaces);
-  bool NeedsGBuffers() const; // GBuffers, or a stage that reads them
+  bool NeedsGBuffers()
+    const; // GBuffers, or a stage that reads them (every style, surfaces included)
   bool NeedsSurfaces() const; // the edge style reads the surface target
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* win, bool rebuilt);
   void Synthesize(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, const int tile[4]);
