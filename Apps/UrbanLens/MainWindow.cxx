@@ -289,7 +289,7 @@ MainWindow::MainWindow(QWidget* parent)
     {
       double p[3], n[3];
       if (this->Navigation->Pick(px, py, p, n))
-        this->MeasureAt(p, px, py, this->OverviewMetresPerPixel(px, py));
+        this->MeasureAt(p, px, py, this->OverviewMetresPerPixel());
       return;
     }
     double p[3], n[3];
@@ -589,15 +589,8 @@ MainWindow::MainWindow(QWidget* parent)
     bar->SetMaximumHeightInPixels(300);
     bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
     bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
-    bar->SetPosition(0.86, 0.08);
-    bar->SetWidth(0.12);
-    bar->SetHeight(0.84);
-  }
-  // The overview's legend has a strip of its own (LayoutOverview): the
-  // bar fills it.
-  for (vtkScalarBarActor* bar :
-    { this->DetailLegend.GetPointer(), this->OverviewLegend.GetPointer() })
-  {
+    // Each legend has a strip of its own (LayoutOverview, LayoutDetail):
+    // the bar fills it.
     bar->SetPosition(0.08, 0.06);
     bar->SetWidth(0.84);
     bar->SetHeight(0.88);
@@ -1518,9 +1511,7 @@ void MainWindow::AddShown(ShownMeasurement m)
   }
   this->Shown.push_back(m);
   this->RefreshMeasurements();
-  this->PlaceOverviewLabels();
-  this->PlaceDetailLabels();
-  this->RenderAll();
+  this->RenderAll(); // each window places its labels as it starts (StartEvent)
 }
 
 void MainWindow::PlaceOverviewLabels()
@@ -1671,17 +1662,14 @@ int MainWindow::GetSnapPixels() const
   return this->SnapBox->value();
 }
 
-double MainWindow::OverviewMetresPerPixel(double px, double py) const
+double MainWindow::OverviewMetresPerPixel() const
 {
   vtkTable* rig = this->Navigation->GetRig();
   vtkDataArray* size = rig ? rig->GetFieldData()->GetArray("PixelSize") : nullptr;
   if (!size)
     return 0.0;
-  // Screen pixels per panorama pixel at the display's zoom.
-  double x0, y0, x1, y1;
-  this->Pass->GetViewport()->PanoramaToDisplay(px, py, x0, y0);
-  this->Pass->GetViewport()->PanoramaToDisplay(px + 1, py, x1, y1);
-  const double scale = std::hypot(x1 - x0, y1 - y0);
+  // Screen pixels per panorama pixel at the display's zoom (one scale everywhere).
+  const double scale = this->Pass->GetViewport()->GetScale();
   return scale > 0 ? size->GetTuple1(0) / scale : 0.0;
 }
 

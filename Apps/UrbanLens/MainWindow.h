@@ -340,7 +340,7 @@ private:
   /** A measuring click at world point p (panorama pixel px, py; -1 from the detail view). */
   void MeasureAt(const double p[3], double px, double py, double metresPerPixel);
   /** Metres that a screen pixel of the overview spans at panorama pixel (px, py). */
-  double OverviewMetresPerPixel(double px, double py) const;
+  double OverviewMetresPerPixel() const;
   void AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b,
     double distance, const std::array<double, 2>& pixelA, const std::array<double, 2>& pixelB);
   void AddArea(double x0, double y0, double x1, double y1, double area);

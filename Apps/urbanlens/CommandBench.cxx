@@ -506,8 +506,6 @@ struct Bench
     return Ms(t0, Clock::now());
   }
 
-  // Stock VTK's first panorama (fresh window, no multisampling, like ours)
-  // and its PNG.
   // A fresh panorama written as a PNG alone, the job stock VTK's first
   // panorama does: `gbuffers` off is the CLI's `panorama -o OUT.png`.
   double FirstPicture(const Model& m, vtkTable* rig, bool gbuffers)
@@ -526,6 +524,8 @@ struct Bench
     return ms;
   }
 
+  // Stock VTK's first panorama (fresh window, no multisampling, like ours)
+  // and its PNG.
   double StockFirst(const Model& m, vtkTable* rig, int H)
   {
     const std::string png = this->Scratch + "/stock.png";

@@ -15,7 +15,6 @@
 #include "vtkCityGMLTriangulator.h"
 #include "vtkDoubleArray.h"
 #include "vtkFacadeExtractor.h"
-#include "vtkFacadeRasterReader.h"
 #include "vtkFacadeRasters.h"
 #include "vtkFieldData.h"
 #include "vtkGBufferEXRWriter.h"
@@ -573,11 +572,9 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   bool firstEntry = true;
   int failures = 0;
   bool inputProblem = false;
-  // The thematic index's errors name the index: collected apart, printed as they are.
-  vtkNew<vtkFacadeRasterReader> rasterReader;
-  MessageCollector rasterMessages;
-  rasterMessages.Watch(rasterReader);
-  vtkFacadeRasters* rasters = rasterReader->GetRasters();
+  // Loaded directly, not through vtkFacadeRasterReader: the panorama needs
+  // the rasters, not the reader's images of them (a copy of every value).
+  vtkNew<vtkFacadeRasters> rasters;
   vtkFacadeRasters::Raster panoramaValues;
   if (!panoramaRaster.empty())
   {
@@ -599,14 +596,9 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   }
   if (!thematic.empty())
   {
-    rasterReader->SetFileName(thematic.c_str());
-    rasterReader->SetFacadesConnection(city.Extractor->GetOutputPort(1));
-    if (!rasterReader->UpdatePiece(0, 1, 0))
+    if (!rasters->Load(thematic, city.Extractor->GetFacadeTable()))
     {
-      if (rasterMessages.Errors.empty())
-        rasterMessages.Errors.push_back(thematic + ": cannot read the raster index");
-      for (const std::string& e : rasterMessages.Errors)
-        std::cerr << "urbanlens: error: " << e << "\n";
+      std::cerr << "urbanlens: error: " << rasters->GetErrorMessage() << "\n";
       return ExitBadInput;
     }
     unsigned char table[1024];

@@ -440,6 +440,9 @@ void vtkSolarExposure::SetNormalisation(double maximum)
 {
   // The results only: the analysis is not modified, so it does not run again.
   this->Normalisation = maximum;
+  // The rasters anew, not added again: this runs after every update and
+  // again when the ranks agree on one scale.
+  this->Rasters->Clear();
   for (auto& kv : this->Internal->Facades)
   {
     vtkFacadeRasters::Raster normalised = kv.second.Absolute;

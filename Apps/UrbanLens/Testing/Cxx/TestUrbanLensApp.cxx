@@ -713,8 +713,8 @@ double NowMilliseconds()
     .count();
 }
 
-// The error boxes shown now (closed).
-QStringList TakeAppErrorBoxes()
+// The error boxes the reporter opened and that are still shown; closes them.
+QStringList TakeErrorBoxes()
 {
   QStringList texts;
   for (QWidget* w : QApplication::topLevelWidgets())
@@ -724,6 +724,7 @@ QStringList TakeAppErrorBoxes()
         texts << box->text();
         box->close();
       }
+  QApplication::processEvents();
   return texts;
 }
 
@@ -1087,7 +1088,7 @@ TEST_F(AppGradient, CancellingTheSolarComputationKeepsThePreviousState)
   std::cout << "solar exposure cancelled " << cancelledAt - start
             << " ms after its start, returned " << end - cancelledAt << " ms after the cancel\n";
   EXPECT_LT(end - cancelledAt, 1000) << "the cancel takes effect within a raster row";
-  EXPECT_TRUE(TakeAppErrorBoxes().isEmpty()) << "a cancel is no error";
+  EXPECT_TRUE(TakeErrorBoxes().isEmpty()) << "a cancel is no error";
   EXPECT_EQ(std::string(Window->GetOverviewLegend()->GetTitle()), title);
   EXPECT_EQ(
     Window->GetOverviewLegend()->GetLookupTable()->GetRange()[1], this->Samples.back().Value);
@@ -1106,21 +1107,6 @@ TEST_F(AppGradient, CancellingTheSolarComputationKeepsThePreviousState)
 
 namespace
 {
-// The error boxes the reporter opened and that are still shown; closes them.
-QStringList TakeErrorBoxes()
-{
-  QStringList texts;
-  for (QWidget* w : QApplication::topLevelWidgets())
-    if (auto* box = qobject_cast<QMessageBox*>(w))
-      if (box->objectName() == "UrbanLensError" && box->isVisible())
-      {
-        texts << box->text();
-        box->close();
-      }
-  QApplication::processEvents();
-  return texts;
-}
-
 QString Temp(const QString& name)
 {
   return QString(URBANLENS_TEMP_DIR) + "/" + name;
