@@ -1051,6 +1051,7 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   triangulator->Update();
 
   this->Reader = reader;
+  this->PhotoTextures.clear(); // another file's photographs
   this->Extractor = extractor;
   this->Triangulator = triangulator;
   this->Where.SetModel(reader, triangulator->GetOutput());
@@ -2058,9 +2059,7 @@ void MainWindow::SetColoring(Coloring overview, Coloring detail)
   }
   if (detail == ThematicColors)
     this->BuildDetailThematic();
-  // The atlas covers the whole building: not while objects are hidden or isolated.
-  this->ThematicActor->SetVisibility(
-    detail == ThematicColors && this->HiddenSurfaces.empty() && this->IsolatedSurfaces.empty());
+  this->ShowThematicAtlas();
   this->DetailLegend->SetLookupTable(lut);
   this->DetailLegend->SetTitle(this->RasterTitle.toUtf8().constData());
   this->DetailLegend->SetVisibility(detail == ThematicColors);
@@ -2117,15 +2116,21 @@ void MainWindow::BuildDetailPhotos()
       CellsWith(building, "TextureIndex", static_cast<int>(t), false);
     if (part->GetNumberOfCells() == 0)
       continue;
-    // The safe reader: a truncated PNG crashes VTK 9.1's own reader.
-    vtkNew<vtkImageData> image;
-    std::string error;
-    if (!vtkUrbanLensImageReader::ReadImage(files->GetValue(t), image, error))
-      continue; // a missing or broken photograph keeps the plain colour
-    vtkNew<vtkTexture> texture;
-    texture->SetInputData(image);
-    texture->InterpolateOn();
-    texture->RepeatOn();
+    // Read once per file opened: hiding or isolating objects cuts the
+    // parts again, not the photographs.
+    vtkSmartPointer<vtkTexture>& texture = this->PhotoTextures[files->GetValue(t)];
+    if (!texture)
+    {
+      // The safe reader: a truncated PNG crashes VTK 9.1's own reader.
+      vtkNew<vtkImageData> image;
+      std::string error;
+      if (!vtkUrbanLensImageReader::ReadImage(files->GetValue(t), image, error))
+        continue; // a missing or broken photograph keeps the plain colour (tried again next time)
+      texture = vtkSmartPointer<vtkTexture>::New();
+      texture->SetInputData(image);
+      texture->InterpolateOn();
+      texture->RepeatOn();
+    }
     vtkNew<vtkPolyDataMapper> m;
     m->SetInputData(part);
     m->ScalarVisibilityOff();
@@ -2388,6 +2393,15 @@ void MainWindow::ApplyObjectVisibility()
   this->NeighbourActor->SetVisibility(this->IsolatedSurfaces.empty());
   this->ShowSeeThrough();
   this->BuildDetailPhotos();
-  this->SetColoring(this->OverviewColoring, this->DetailColoring);
+  // Only the detail view's atlas depends on what is shown: the overview,
+  // the legends and the atlas itself stay as they are.
+  this->ShowThematicAtlas();
   this->DetailWindow->Render();
+}
+
+void MainWindow::ShowThematicAtlas()
+{
+  // The atlas covers the whole building: not while objects are hidden or isolated.
+  this->ThematicActor->SetVisibility(this->DetailColoring == ThematicColors &&
+    this->HiddenSurfaces.empty() && this->IsolatedSurfaces.empty());
 }

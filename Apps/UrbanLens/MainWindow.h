@@ -25,6 +25,7 @@
 #include <QTimer>
 
 #include <array>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -43,6 +44,7 @@ class QDoubleSpinBox;
 class QVTKOpenGLNativeWidget;
 class vtkActor;
 class vtkTextActor;
+class vtkTexture;
 class vtkCellPicker;
 class vtkPolyData;
 class vtkBookmarkStore;
@@ -377,6 +379,7 @@ private:
   void BuildDetailPhotos();
   void FillObjectTree();
   void ApplyObjectVisibility();
+  void ShowThematicAtlas(); // the detail atlas, unless objects are hidden or isolated
   void BuildDetailThematic();
   /** "  value 123.4 kWh/m²/yr" for local point p where thematic colours are shown, else empty. */
   QString ThematicValueText(const double p[3]) const;
@@ -481,6 +484,7 @@ private:
   QDoubleSpinBox* RangeMaxBox;
   bool SolarCancelled = false;
   std::vector<vtkSmartPointer<vtkActor>> PhotoActors;
+  std::map<std::string, vtkSmartPointer<vtkTexture>> PhotoTextures; // by file, this file's
   vtkNew<vtkActor> ThematicActor;
   vtkNew<vtkCityObjectTree> Objects;
   QTreeWidget* ObjectTree;
