@@ -19,10 +19,6 @@ vtkStandardNewMacro(vtkFacadeRasterReader);
 vtkFacadeRasterReader::vtkFacadeRasterReader()
   : Rasters(vtkFacadeRasters::New())
 {
-  // One source of the defaults: vtkFacadeRasters' own.
-  this->MaximumPixels = this->Rasters->GetMaximumPixels();
-  this->MaximumTexturePixels = this->Rasters->GetMaximumTexturePixels();
-  this->MaximumIndexBytes = this->Rasters->GetMaximumIndexBytes();
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
 }
@@ -73,9 +69,6 @@ int vtkFacadeRasterReader::RequestData(
     vtkErrorMacro(<< file << ": a raster index needs the façade table (input port 0)");
     return 0;
   }
-  this->Rasters->SetMaximumPixels(this->MaximumPixels);
-  this->Rasters->SetMaximumTexturePixels(this->MaximumTexturePixels);
-  this->Rasters->SetMaximumIndexBytes(this->MaximumIndexBytes);
   if (!this->Rasters->Load(file, facades))
   {
     // Load may stop after some entries were read: a failed update keeps none.
@@ -106,13 +99,32 @@ int vtkFacadeRasterReader::RequestData(
   return 1;
 }
 
+// The limits live in the rasters (one copy); a change that sticks
+// modifies the reader, so that the pipeline reads again.
+#define URBANLENS_FORWARD_LIMIT(Name)                                                              \
+  void vtkFacadeRasterReader::Set##Name(long long value)                                           \
+  {                                                                                                \
+    const long long before = this->Rasters->Get##Name();                                           \
+    this->Rasters->Set##Name(value);                                                               \
+    if (this->Rasters->Get##Name() != before)                                                      \
+      this->Modified();                                                                            \
+  }                                                                                                \
+  long long vtkFacadeRasterReader::Get##Name() const                                               \
+  {                                                                                                \
+    return this->Rasters->Get##Name();                                                             \
+  }
+URBANLENS_FORWARD_LIMIT(MaximumPixels)
+URBANLENS_FORWARD_LIMIT(MaximumTexturePixels)
+URBANLENS_FORWARD_LIMIT(MaximumIndexBytes)
+#undef URBANLENS_FORWARD_LIMIT
+
 void vtkFacadeRasterReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "MaximumPixels: " << this->MaximumPixels << "\n";
-  os << indent << "MaximumTexturePixels: " << this->MaximumTexturePixels << "\n";
-  os << indent << "MaximumIndexBytes: " << this->MaximumIndexBytes << "\n";
+  os << indent << "MaximumPixels: " << this->GetMaximumPixels() << "\n";
+  os << indent << "MaximumTexturePixels: " << this->GetMaximumTexturePixels() << "\n";
+  os << indent << "MaximumIndexBytes: " << this->GetMaximumIndexBytes() << "\n";
   os << indent << "Rasters:\n";
   this->Rasters->PrintSelf(os, indent.GetNextIndent());
 }

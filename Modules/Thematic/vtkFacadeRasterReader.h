@@ -61,16 +61,16 @@ public:
 
   ///@{
   /**
-   * vtkFacadeRasters' limits, applied at each update (defaults as there):
-   * pixels of one raster, pixels of all rasters as texture layers, bytes
-   * of the index file.
+   * vtkFacadeRasters' limits (GetRasters()'s own, with their ranges and
+   * defaults): pixels of one raster, pixels of all rasters as texture
+   * layers, bytes of the index file. A change re-runs the reader.
    */
-  vtkSetClampMacro(MaximumPixels, long long, 1, 1LL << 40);
-  vtkGetMacro(MaximumPixels, long long);
-  vtkSetClampMacro(MaximumTexturePixels, long long, 1, 1LL << 40);
-  vtkGetMacro(MaximumTexturePixels, long long);
-  vtkSetClampMacro(MaximumIndexBytes, long long, 2, 1LL << 40);
-  vtkGetMacro(MaximumIndexBytes, long long);
+  void SetMaximumPixels(long long pixels);
+  long long GetMaximumPixels() const;
+  void SetMaximumTexturePixels(long long pixels);
+  long long GetMaximumTexturePixels() const;
+  void SetMaximumIndexBytes(long long bytes);
+  long long GetMaximumIndexBytes() const;
   ///@}
 
   /** The rasters of the last update by façade-table row (none after a failed one). */
@@ -89,9 +89,6 @@ private:
   void operator=(const vtkFacadeRasterReader&) = delete;
 
   char* FileName = nullptr;
-  long long MaximumPixels;
-  long long MaximumTexturePixels;
-  long long MaximumIndexBytes;
   vtkFacadeRasters* Rasters;
 };
 
