@@ -2233,39 +2233,40 @@ QString MainWindow::ThematicValueText(const double p[3]) const
     .arg(this->RasterTitle);
 }
 
+namespace
+{
+// A legend's strip at the right of `window` while `shown` (at most 0.3 of
+// the width), the main renderer the rest: the legend never covers the view.
+// Returns whether the main renderer's viewport changed.
+bool LayoutLegendStrip(
+  vtkRenderWindow* window, vtkRenderer* main, vtkRenderer* legend, bool shown, double width)
+{
+  const int* size = window->GetSize();
+  const double strip = shown && size[0] > 0 ? std::min(0.3, width / size[0]) : 0.0;
+  const double* v = main->GetViewport();
+  const bool changed = std::fabs(v[2] - (1.0 - strip)) > 1e-12;
+  if (changed)
+    main->SetViewport(0, 0, 1.0 - strip, 1);
+  legend->SetDraw(strip > 0);
+  if (strip > 0)
+    legend->SetViewport(1.0 - strip, 0, 1, 1);
+  return changed;
+}
+}
+
 void MainWindow::LayoutOverview()
 {
-  // While the legend is shown it has a strip at the right of the overview
-  // and the panorama fits the rest, so that the legend never covers it.
-  const int* size = this->OverviewWindow->GetSize();
-  const double strip = this->OverviewLegend->GetVisibility() && size[0] > 0
-    ? std::min(0.3, OverviewLegendWidth / static_cast<double>(size[0]))
-    : 0.0;
-  double* v = this->OverviewRenderer->GetViewport();
-  if (std::fabs(v[2] - (1.0 - strip)) > 1e-12)
-  {
-    this->OverviewRenderer->SetViewport(0, 0, 1.0 - strip, 1);
+  // The panorama is drawn anew into a viewport of another size.
+  if (LayoutLegendStrip(this->OverviewWindow, this->OverviewRenderer, this->OverviewLegendRenderer,
+        this->OverviewLegend->GetVisibility(), OverviewLegendWidth))
     this->Pass->Invalidate();
-  }
-  this->OverviewLegendRenderer->SetDraw(strip > 0);
-  if (strip > 0)
-    this->OverviewLegendRenderer->SetViewport(1.0 - strip, 0, 1, 1);
 }
 
 void MainWindow::LayoutDetail()
 {
-  // While the detail view is thematic its legend has a strip at the right
-  // and the model's renderer the rest: the legend never covers the model.
-  const int* size = this->DetailWindow->GetSize();
-  const double strip = this->DetailColoring == ThematicColors && size[0] > 0
-    ? std::min(0.3, DetailLegendWidth / static_cast<double>(size[0]))
-    : 0.0;
-  const double* v = this->DetailRenderer->GetViewport();
-  if (std::fabs(v[2] - (1.0 - strip)) > 1e-12)
-    this->DetailRenderer->SetViewport(0, 0, 1.0 - strip, 1);
-  this->DetailLegendRenderer->SetDraw(strip > 0);
-  if (strip > 0)
-    this->DetailLegendRenderer->SetViewport(1.0 - strip, 0, 1, 1);
+  // The detail legend is shown while the detail view is thematic.
+  LayoutLegendStrip(this->DetailWindow, this->DetailRenderer, this->DetailLegendRenderer,
+    this->DetailColoring == ThematicColors, DetailLegendWidth);
 }
 
 double MainWindow::DetailAspect()
