@@ -2308,12 +2308,14 @@ std::vector<Corner> WallCorners(vtkCityGMLBuildingReader* reader, int offset)
   return corners;
 }
 
-class AppMeasure : public ::testing::Test
+// App's file, measuring with snapping on (the default), and the file's own
+// polygons to compare with.
+class AppMeasure : public App
 {
 protected:
   void SetUp() override
   {
-    ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+    App::SetUp();
     Window->SetMode(MainWindow::Measure);
     Window->SetSnapPixels(8);
     this->Reader->SetFileName(URBANLENS_DATA_DIR "/CityGML_v2.gml");
@@ -2321,7 +2323,7 @@ protected:
   }
   void TearDown() override
   {
-    Window->SetSnapPixels(8);
+    App::TearDown();
     Window->SetMode(MainWindow::Navigate);
   }
   vtkNew<vtkCityGMLBuildingReader> Reader;
