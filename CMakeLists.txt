@@ -77,6 +77,7 @@ if (_urbanlens_wrap_python)
   add_subdirectory(Wrapping/Python)
 endif ()
 
+include(cmake/UrbanLensLauncher.cmake)
 add_subdirectory(Apps/urbanlens)
 add_subdirectory(Apps/UrbanLens)
 if (URBANLENS_BUILD_TESTING)

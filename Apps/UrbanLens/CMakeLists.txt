@@ -12,10 +12,11 @@ target_link_libraries(UrbanLensApp PUBLIC
   Qt5::Widgets)
 # Object factories (OpenGL render window, FreeType text for the legends).
 vtk_module_autoinit(TARGETS UrbanLensApp MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
-add_executable(UrbanLens main.cxx FpsBenchmark.cxx)
-target_link_libraries(UrbanLens PRIVATE UrbanLensApp)
-target_include_directories(UrbanLens PRIVATE "${CMAKE_SOURCE_DIR}/Apps")
-install(TARGETS UrbanLens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_executable(UrbanLens_program main.cxx FpsBenchmark.cxx)
+target_link_libraries(UrbanLens_program PRIVATE UrbanLensApp)
+target_include_directories(UrbanLens_program PRIVATE "${CMAKE_SOURCE_DIR}/Apps")
+# bin/UrbanLens is the launcher (huge pages for malloc), the program is in libexec.
+urbanlens_add_launcher(UrbanLens UrbanLens_program)
 
 if (URBANLENS_BUILD_TESTING)
   add_executable(TestUrbanLensApp Testing/Cxx/TestUrbanLensApp.cxx)

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-add_executable(urbanlens
+add_executable(urbanlens_program
   urbanlens.cxx
   JsonWriter.cxx
   CityLoader.cxx
@@ -20,10 +20,10 @@ configure_file(UrbanLensVersion.h.in "${CMAKE_CURRENT_BINARY_DIR}/UrbanLensVersi
 # CLI11 (Debian's libcli11-dev) parses the command line; header-only.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(X11 REQUIRED)
-target_link_libraries(urbanlens PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView OpenEXR::OpenEXR
+target_link_libraries(urbanlens_program PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView OpenEXR::OpenEXR
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML VTK::IOParallelXML VTK::IOCityGML VTK::ImagingCore
   VTK::RenderingOpenGL2 VTK::opengl VTK::glew X11::X11 CLI11::CLI11)
-target_include_directories(urbanlens PRIVATE "${CMAKE_SOURCE_DIR}/Apps" "${CMAKE_CURRENT_BINARY_DIR}")
+target_include_directories(urbanlens_program PRIVATE "${CMAKE_SOURCE_DIR}/Apps" "${CMAKE_CURRENT_BINARY_DIR}")
 # City batches over MPI ranks (panorama --all under mpirun), optional: on
 # where this VTK has ParallelMPI and MPI is found, else one process.
 option(URBANLENS_ENABLE_MPI "Distribute panorama --all over MPI ranks through VTK's vtkMPIController" ON)
@@ -31,11 +31,12 @@ set(URBANLENS_HAVE_MPI OFF CACHE INTERNAL "urbanlens is built with MPI batches")
 if (URBANLENS_ENABLE_MPI)
   find_package(MPI QUIET COMPONENTS C)
   if (MPI_C_FOUND AND TARGET VTK::ParallelMPI)
-    target_compile_definitions(urbanlens PRIVATE URBANLENS_HAVE_MPI)
-    target_link_libraries(urbanlens PRIVATE VTK::ParallelMPI VTK::ParallelCore)
+    target_compile_definitions(urbanlens_program PRIVATE URBANLENS_HAVE_MPI)
+    target_link_libraries(urbanlens_program PRIVATE VTK::ParallelMPI VTK::ParallelCore)
     set(URBANLENS_HAVE_MPI ON CACHE INTERNAL "urbanlens is built with MPI batches")
   endif ()
 endif ()
 message(STATUS "urbanlens MPI batches: ${URBANLENS_HAVE_MPI}")
-target_compile_definitions(urbanlens PRIVATE URBANLENS_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
-install(TARGETS urbanlens RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+target_compile_definitions(urbanlens_program PRIVATE URBANLENS_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
+# bin/urbanlens is the launcher (huge pages for malloc), the program is in libexec.
+urbanlens_add_launcher(urbanlens urbanlens_program)

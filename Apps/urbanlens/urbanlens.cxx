@@ -6,6 +6,7 @@
 #include "Display.h"
 #include "Ranks.h"
 #include "UrbanLensVersion.h"
+#include "vtkUrbanLensHugePages.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -30,7 +31,15 @@ int main(int argc, char* argv[])
   // Before the parse: MPI may take its own arguments out of argv.
   Ranks ranks(&argc, &argv);
   CLI::App cli("urbanlens - explore CityGML buildings", "urbanlens");
-  cli.set_version_flag("--version", std::string("urbanlens ") + URBANLENS_VERSION);
+  // The version, and whether big malloc blocks get huge pages (the
+  // launcher's doing, see Apps/Launcher): it changes every first frame's time.
+  cli.set_version_flag("--version", [] {
+    const std::string kernel = vtkUrbanLensHugePages::KernelSetting();
+    return std::string("urbanlens ") + URBANLENS_VERSION +
+      "\nmemory: huge pages for large allocations: " +
+      (vtkUrbanLensHugePages::MallocGivesHugePages() ? "on" : "off") +
+      " (kernel: " + (kernel.empty() ? "none" : kernel) + ")";
+  });
   cli.footer(Footer);
   cli.require_subcommand(1);
   std::vector<Command> commands = { AddInfoCommand(cli), AddPanoramaCommand(cli),

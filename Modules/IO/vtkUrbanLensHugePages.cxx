@@ -4,7 +4,11 @@
 #include "vtkAOSDataArrayTemplate.h"
 #include "vtkObjectFactory.h"
 
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -56,8 +60,59 @@ bool vtkUrbanLensHugePages::AllocateTuples(vtkDataArray* array, vtkIdType tuples
   return false;
 }
 
+std::string vtkUrbanLensHugePages::KernelSetting()
+{
+  std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string line;
+  std::getline(in, line);
+  const auto open = line.find('['), close = line.find(']');
+  return open == std::string::npos || close == std::string::npos || close < open
+    ? std::string()
+    : line.substr(open + 1, close - open - 1);
+}
+
+long vtkUrbanLensHugePages::HugeKilobytesAt(const void* p)
+{
+  const auto address = reinterpret_cast<std::uintptr_t>(p);
+  std::ifstream in("/proc/self/smaps");
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line))
+  {
+    // A mapping's first line is its range, "lo-hi perms ...".
+    std::uintptr_t lo = 0, hi = 0;
+    char dash = 0;
+    std::istringstream range(line);
+    if (range >> std::hex >> lo >> dash >> hi && dash == '-')
+    {
+      inside = lo <= address && address < hi;
+      continue;
+    }
+    if (inside && line.rfind("AnonHugePages:", 0) == 0)
+      return std::stol(line.substr(14));
+  }
+  return -1;
+}
+
+bool vtkUrbanLensHugePages::MallocGivesHugePages()
+{
+  // Above glibc's largest mmap threshold (32 MiB on 64 bits) the block is a
+  // mapping of its own, so what is seen is malloc's doing, not a neighbour's.
+  constexpr std::size_t bytes = std::size_t(40) << 20;
+  char* p = static_cast<char*>(std::malloc(bytes));
+  if (!p)
+    return false;
+  // 4 MiB in the middle hold at least one whole aligned 2 MiB page.
+  char* middle = p + bytes / 2 - PageSize;
+  std::memset(middle, 1, 2 * PageSize);
+  const long kb = HugeKilobytesAt(middle);
+  std::free(p);
+  return kb > 0;
+}
+
 void vtkUrbanLensHugePages::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PageSize: " << PageSize << " bytes\n";
+  os << indent << "KernelSetting: " << KernelSetting() << "\n";
 }

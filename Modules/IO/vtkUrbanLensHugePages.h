@@ -23,6 +23,7 @@
 #include "vtkObject.h"
 
 #include <cstddef>
+#include <string>
 
 class vtkDataArray;
 
@@ -50,6 +51,30 @@ public:
    * memory is left.
    */
   static bool AllocateTuples(vtkDataArray* array, vtkIdType tuples);
+
+  /**
+   * The kernel's transparent huge page setting: "always", "madvise" or
+   * "never"; empty where there is none (not Linux).
+   */
+  static std::string KernelSetting();
+
+  /**
+   * AnonHugePages of the mapping that holds `p`, in kB, from the kernel's
+   * own account (/proc/self/smaps); -1 where `p` is in no mapping or there
+   * is no such account.
+   */
+  static long HugeKilobytesAt(const void* p);
+
+  /**
+   * Whether plain malloc() now gives big blocks huge pages: 8 MiB are
+   * allocated, touched and looked up with HugeKilobytesAt(). True where
+   * the kernel's setting is "always", or "madvise" with glibc's tunable
+   * glibc.malloc.hugetlb=1, which the launchers of urbanlens and UrbanLens
+   * set (see Apps/Launcher). Then the pages Mesa's llvmpipe allocates for
+   * render targets, VTK's arrays and every other big buffer fault once per
+   * 2 MiB instead of once per 4 KiB.
+   */
+  static bool MallocGivesHugePages();
 
 protected:
   vtkUrbanLensHugePages() = default;

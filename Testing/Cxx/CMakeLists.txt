@@ -18,9 +18,10 @@ string(REPLACE ";" ":" _cli_rendering_tests "${_cli_rendering_tests}")
 string(REPLACE ";" ":" _hostile_rendering_tests "${_hostile_rendering_tests}")
 
 add_executable(TestCommandLine TestCommandLine.cxx)
-target_link_libraries(TestCommandLine PRIVATE JsonCpp::JsonCpp GTest::gtest_main)
+target_link_libraries(TestCommandLine PRIVATE UrbanLens::IO JsonCpp::JsonCpp GTest::gtest_main)
 target_compile_definitions(TestCommandLine PRIVATE
   URBANLENS_EXECUTABLE="$<TARGET_FILE:urbanlens>"
+  URBANLENS_PROGRAM="$<TARGET_FILE:urbanlens_program>"
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary"

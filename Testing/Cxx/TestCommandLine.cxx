@@ -4,7 +4,9 @@
 #include <json/json.h>
 
 #include "UrbanLensCli.h"
+#include "UrbanLensSanitizers.h"
 #include "UrbanLensTestNames.h"
+#include "vtkUrbanLensHugePages.h"
 
 #include <gtest/gtest.h>
 
@@ -693,7 +695,44 @@ TEST(Cli, VersionIsTheProjectVersion)
 {
   const Result r = Urbanlens("--version");
   EXPECT_EQ(r.Code, 0) << r.Err;
-  EXPECT_EQ(r.Out, std::string("urbanlens ") + URBANLENS_PROJECT_VERSION + "\n");
+  EXPECT_EQ(r.Out.substr(0, r.Out.find('\n') + 1),
+    std::string("urbanlens ") + URBANLENS_PROJECT_VERSION + "\n");
+}
+
+// bin/urbanlens is a launcher: the program it starts gets huge pages for
+// its big malloc blocks where the kernel gives them to advised memory, and
+// the program started directly, or with URBANLENS_HUGE_PAGES=0, does not.
+// The program's report is the kernel's own account of a touched block.
+TEST(Cli, TheLauncherGivesTheProgramHugePages)
+{
+  const std::string kernel = vtkUrbanLensHugePages::KernelSetting();
+  auto reported = [](const Result& r) {
+    const std::string key = "memory: huge pages for large allocations: ";
+    const auto at = r.Out.find(key);
+    return at == std::string::npos
+      ? std::string("(none)")
+      : r.Out.substr(at + key.size(), r.Out.find(' ', at + key.size()) - at - key.size());
+  };
+#if URBANLENS_UNDER_ASAN
+  // The sanitizer's allocator maps its own memory: glibc's tunable is not its.
+  const bool launched = kernel == "always";
+#else
+  const bool launched = kernel == "always" || kernel == "madvise";
+#endif
+  const Result viaLauncher = Urbanlens("--version", "env -u GLIBC_TUNABLES");
+  ASSERT_EQ(viaLauncher.Code, 0) << viaLauncher.Err;
+  EXPECT_EQ(reported(viaLauncher), launched ? "on" : "off") << viaLauncher.Out;
+  const Result optedOut = Urbanlens("--version", "env -u GLIBC_TUNABLES URBANLENS_HUGE_PAGES=0");
+  EXPECT_EQ(reported(optedOut), kernel == "always" ? "on" : "off") << optedOut.Out;
+  // The program itself, without the launcher.
+  const std::string out = std::string(URBANLENS_TEMP_DIR) + "/program-version.out";
+  const int code = std::system(
+    ("env -u GLIBC_TUNABLES '" + std::string(URBANLENS_PROGRAM) + "' --version > '" + out + "'")
+      .c_str());
+  ASSERT_EQ(code, 0);
+  std::ifstream in(out);
+  const Result direct{ 0, std::string(std::istreambuf_iterator<char>(in), {}), "" };
+  EXPECT_EQ(reported(direct), kernel == "always" ? "on" : "off") << direct.Out;
 }
 
 // Unknown options, values missing and unknown commands: one line, exit 2.

@@ -23,6 +23,7 @@ target_include_directories(TestCityJSONBuildingReader PRIVATE "${CMAKE_SOURCE_DI
 
 add_executable(TestUrbanLensHugePages TestUrbanLensHugePages.cxx)
 target_link_libraries(TestUrbanLensHugePages PRIVATE UrbanLens::IO GTest::gtest_main)
+target_include_directories(TestUrbanLensHugePages PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
 urbanlens_gtest(TestUrbanLensHugePages)
 
 add_executable(TestCityObjectTree TestCityObjectTree.cxx)

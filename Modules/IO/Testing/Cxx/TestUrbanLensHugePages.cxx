@@ -5,6 +5,8 @@
 // huge pages in it once touched.
 #include "vtkUrbanLensHugePages.h"
 
+#include "UrbanLensSanitizers.h"
+
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -14,49 +16,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
-
-namespace
-{
-// The kernel's setting: "always", "madvise" or "never" (empty off Linux).
-std::string TransparentHugePages()
-{
-  std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
-  std::string line;
-  std::getline(in, line);
-  const auto open = line.find('['), close = line.find(']');
-  return open == std::string::npos || close == std::string::npos
-    ? ""
-    : line.substr(open + 1, close - open - 1);
-}
-
-// AnonHugePages (kB) of the mapping of /proc/self/smaps that holds `p`.
-long HugeKilobytesAt(const void* p)
-{
-  const auto address = reinterpret_cast<std::uintptr_t>(p);
-  std::ifstream in("/proc/self/smaps");
-  std::string line;
-  bool inside = false;
-  while (std::getline(in, line))
-  {
-    std::uintptr_t lo = 0, hi = 0;
-    char dash = 0;
-    std::istringstream range(line);
-    if (range >> std::hex >> lo >> dash >> hi && dash == '-')
-    {
-      inside = lo <= address && address < hi;
-      continue;
-    }
-    if (inside && line.rfind("AnonHugePages:", 0) == 0)
-      return std::stol(line.substr(14));
-  }
-  return -1;
-}
-}
 
 TEST(HugePages, BigArraysGetAlignedMemoryTheyOwn)
 {
@@ -106,16 +69,35 @@ TEST(HugePages, ArraysThatDoNotOwnPlainMemoryAreLeftAsTheyWere)
 
 TEST(HugePages, TheKernelBacksTouchedMemoryWithHugePages)
 {
-  const std::string thp = TransparentHugePages();
+  const std::string thp = vtkUrbanLensHugePages::KernelSetting();
   if (thp != "madvise" && thp != "always")
     GTEST_SKIP() << "transparent huge pages are '" << thp << "' here: no huge page to see";
   constexpr std::size_t bytes = 64 << 20;
   char* p = static_cast<char*>(vtkUrbanLensHugePages::Allocate(bytes));
   ASSERT_NE(p, nullptr);
   std::memset(p, 1, bytes);
-  const long kb = HugeKilobytesAt(p);
+  const long kb = vtkUrbanLensHugePages::HugeKilobytesAt(p);
   std::free(p);
   // The kernel may fall short of huge pages when memory is fragmented, but
   // not of every one of 32.
   EXPECT_GT(kb, 0) << "no huge page in the advised 64 MB block";
+}
+
+// Plain malloc gets huge pages only where the kernel gives them to all, or
+// glibc was told to advise (the launchers' glibc.malloc.hugetlb=1): this
+// test runs without the launcher, so a "madvise" kernel gives none.
+TEST(HugePages, MallocGetsHugePagesOnlyWhereAdvised)
+{
+  const std::string thp = vtkUrbanLensHugePages::KernelSetting();
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  const bool told = tunables && std::strstr(tunables, "glibc.malloc.hugetlb=1");
+#if URBANLENS_UNDER_ASAN
+  // The sanitizer's allocator maps its own memory: glibc's tunable is not its.
+  const bool expected = thp == "always";
+#else
+  const bool expected = thp == "always" || (thp == "madvise" && told);
+#endif
+  EXPECT_EQ(vtkUrbanLensHugePages::MallocGivesHugePages(), expected) << "kernel: " << thp;
+  // The account itself: an address in no mapping has none.
+  EXPECT_EQ(vtkUrbanLensHugePages::HugeKilobytesAt(nullptr), -1);
 }
