@@ -43,6 +43,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkTable.h"
+#include "vtkUrbanLensHugePages.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtk_glew.h"
 #include "vtksys/SystemTools.hxx"
@@ -433,15 +434,14 @@ struct Bench
     window->Render();
     vtkNew<vtkImageData> image;
     pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), image);
+    // As `panorama -o OUT.png --gbuffer OUT.exr` writes them: the EXR on a
+    // thread beside the PNG.
     std::string error;
-    WritePNG(image, png, png, error);
-    const auto t1 = Clock::now();
     vtkNew<vtkGBufferEXRWriter> writer;
-    writer->SetInputData(image);
     writer->SetFileName(exr.c_str());
-    writer->Write();
+    WritePictureBesideEXR(
+      image, writer, [&] { return WritePNG(image, png, png, error); }, &row.FirstExr);
     const auto t2 = Clock::now();
-    row.FirstExr = Ms(t1, t2);
     row.FirstSetup = pass->GetLastSetupTime();
     row.FirstReadBack = pass->GetLastReadBackTime();
     row.FloatExr = FloatPlanesExr(image, this->Scratch + "/float.exr");
@@ -972,7 +972,12 @@ int RunBench(const BenchOptions& options, const std::string& self)
     << " --markdown Documentation/benchmarks.md`"
     << " on " << date << ".\n\n"
     << "Machine: " << CpuName() << ", " << ::sysconf(_SC_NPROCESSORS_ONLN)
-    << " cores; renderer: " << bench.Renderer << ". Every time is the median of " << repeat
+    << " cores; renderer: " << bench.Renderer << "; huge pages for large allocations: "
+    << (vtkUrbanLensHugePages::MallocGivesHugePages() ? "on" : "off")
+    << " (kernel: " << vtkUrbanLensHugePages::KernelSetting()
+    << "; on through bin/urbanlens's launcher, for ours and stock VTK alike). Every time is the "
+       "median of "
+    << repeat
     << " runs after a warm-up run (the stock columns, a second or more each at hundreds of "
        "cameras: of "
     << std::max(1, repeat / 2) << "), all measured in this one run.\n\n"
@@ -1013,7 +1018,8 @@ int RunBench(const BenchOptions& options, const std::string& self)
        "is read "
        "(new window and pass, CPU setup, target allocation, synthesis, edge stylization, first "
        "read-back, PNG and "
-       "G-buffer EXR written), against *stock first* = stock VTK's first panorama in a fresh "
+       "G-buffer EXR written, the EXR on a thread beside the PNG as the CLI writes them), against "
+       "*stock first* = stock VTK's first panorama in a fresh "
        "window (one render + "
        "grab per façade, no multisampling, like ours) and its PNG. *first PNG* = the same job "
        "as stock's: a fresh window and pass, the panorama drawn without the G-buffers "
@@ -1038,8 +1044,9 @@ int RunBench(const BenchOptions& options, const std::string& self)
   // VTK's first panorama in the same run.
   auto firstTable = [&md](const std::vector<Row>& rows) {
     md << "\n| model | cameras | pixels | first PNG ms (ours) | the same with G-buffers | "
-          "stock first PNG ms | stock/ours, PNG | first frame ms (ours: PNG + edges + EXR) | of "
-          "which EXR ms | EXR as 12 float planes, 1 thread ms | stock first/ours, PNG + EXR "
+          "stock first PNG ms | stock/ours, PNG | first frame ms (ours: PNG + edges + EXR) | "
+          "EXR ms (beside the PNG) | EXR as 12 float planes, 1 thread ms | stock first/ours, PNG + "
+          "EXR "
           "|\n|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const Row& r : rows)
       md << "| " << r.Model << " | " << r.Cameras << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | "

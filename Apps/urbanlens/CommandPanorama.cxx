@@ -720,7 +720,8 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     if (!gbuffer.empty())
       exr = all ? gbuffer + "/" + names[c] + ".exr" : gbuffer;
     const auto writeStart = std::chrono::steady_clock::now();
-    auto pngDone = writeStart;
+    auto renderDone = writeStart, pngDone = writeStart;
+    double exrMs = NAN;
     int tiles = 0;
     if (tiled)
     {
@@ -749,30 +750,37 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       std::string error = files->GetErrorMessage();
       vtkNew<vtkXMLImageDataWriter> vtiWriter;
       vtiWriter->SetInputData(image);
-      if (!error.empty() ||
-        (vti ? !WriteVTKXML(vtiWriter, imageTemporary, picture, error)
-             : !WritePNG(image, imageTemporary, picture, error)))
+      vtkNew<vtkGBufferEXRWriter> writer;
+      if (!exr.empty())
+      {
+        writer->SetFileName(exrTemporary.c_str());
+        writer->SetLayers(exrLayers);
+        writer->SetCompression(exrCompression);
+        city.Messages.Watch(writer);
+      }
+      renderDone = std::chrono::steady_clock::now();
+      // The picture here, the EXR on a thread beside it.
+      const bool pictureWritten = error.empty() &&
+        WritePictureBesideEXR(
+          image, exr.empty() ? nullptr : writer.Get(),
+          [&] {
+            const bool ok = vti ? WriteVTKXML(vtiWriter, imageTemporary, picture, error)
+                                : WritePNG(image, imageTemporary, picture, error);
+            pngDone = std::chrono::steady_clock::now();
+            return ok;
+          },
+          &exrMs);
+      if (!pictureWritten)
       {
         files->Discard(); // before the ranks gather: no temporary waits on them
         std::cerr << "urbanlens: error: " << error << "\n";
         return finish(ExitFailure);
       }
-      pngDone = std::chrono::steady_clock::now();
-      if (!exr.empty())
+      if (!exr.empty() && *writer->GetLastError())
       {
-        vtkNew<vtkGBufferEXRWriter> writer;
-        writer->SetInputData(image);
-        writer->SetFileName(exrTemporary.c_str());
-        writer->SetLayers(exrLayers);
-        writer->SetCompression(exrCompression);
-        city.Messages.Watch(writer);
-        writer->Write();
-        if (*writer->GetLastError())
-        {
-          files->Discard();
-          PrintMessages(city.Messages);
-          return finish(ExitFailure);
-        }
+        files->Discard();
+        PrintMessages(city.Messages);
+        return finish(ExitFailure);
       }
       if (!files->Commit())
       {
@@ -782,8 +790,9 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     }
     const auto end = std::chrono::steady_clock::now();
     const double total = std::chrono::duration<double, std::milli>(end - start).count();
-    const double pngMs = std::chrono::duration<double, std::milli>(pngDone - writeStart).count();
-    const double exrMs = std::chrono::duration<double, std::milli>(end - pngDone).count();
+    const double renderMs =
+      std::chrono::duration<double, std::milli>(renderDone - writeStart).count();
+    const double pngMs = std::chrono::duration<double, std::milli>(pngDone - renderDone).count();
     if (all)
     {
       std::ostringstream entry;
@@ -830,8 +839,9 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
           .Value("synthesis", panorama->GetLastSynthesisTime())
           .Value("stylization", panorama->GetLastStylizationTime())
           .Value("readback", panorama->GetLastReadBackTime())
+          .Value("render", renderMs)
           .Value(vti ? "vti" : "png", pngMs)
-          .Value("exr", exr.empty() ? NAN : exrMs);
+          .Value("exr", exrMs);
       w.Value("total", total).EndObject();
       w.BeginObject("outputs").Value(vti ? "vti" : "png", picture);
       if (!exr.empty())

@@ -2,6 +2,7 @@
 #include "OutputFiles.h"
 
 #include "vtkErrorCode.h"
+#include "vtkGBufferEXRWriter.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -13,9 +14,12 @@
 #include "vtksys/SystemTools.hxx"
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <limits>
+#include <thread>
 #include <unistd.h>
 
 bool WriteBytes(const std::string& path, const std::string& shown, const unsigned char* data,
@@ -66,6 +70,40 @@ bool WritePNG(
   }
   return WriteBytes(temporary, shown, bytes->GetPointer(0),
     static_cast<std::size_t>(bytes->GetNumberOfValues()), error);
+}
+
+bool WritePictureBesideEXR(vtkImageData* image, vtkGBufferEXRWriter* exr,
+  const std::function<bool()>& picture, double* exrMs)
+{
+  if (exrMs)
+    *exrMs = std::numeric_limits<double>::quiet_NaN();
+  if (!exr)
+    return picture();
+  // A copy of its own: the two writers' pipelines must not share one data
+  // object's information, only its read-only arrays.
+  vtkNew<vtkImageData> input;
+  input->ShallowCopy(image);
+  exr->SetInputData(input);
+  std::thread worker([exr, exrMs] {
+    const auto t0 = std::chrono::steady_clock::now();
+    exr->Write();
+    if (exrMs)
+      *exrMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  });
+  bool ok = false;
+  try
+  {
+    ok = picture();
+  }
+  catch (...)
+  {
+    worker.join();
+    throw;
+  }
+  worker.join();
+  exr->SetInputData(nullptr);
+  return ok;
 }
 
 bool WriteTextAtomically(const std::string& path, const std::string& text, std::string& error)

@@ -5,8 +5,10 @@
 #define OutputFiles_h
 
 #include <cstddef>
+#include <functional>
 #include <string>
 
+class vtkGBufferEXRWriter;
 class vtkImageData;
 class vtkXMLWriter;
 class vtkXMLWriterBase;
@@ -22,6 +24,19 @@ bool WriteBytes(const std::string& path, const std::string& shown, const unsigne
 /** The PNG of `image`, encoded in memory and written to `temporary`. */
 bool WritePNG(
   vtkImageData* image, const std::string& temporary, const std::string& shown, std::string& error);
+
+/**
+ * Runs `picture` (the PNG or VTI of `image`) here while `exr` (its file
+ * name and settings set, may be null) writes the G-buffers of `image` on a
+ * thread of its own, from a shallow copy (the arrays are only read), and
+ * returns when both are done: the PNG's one-thread zlib and the EXR's
+ * compression overlap instead of following each other. Returns what
+ * `picture` returned; the EXR writer's own errors stay its own
+ * (GetLastError(), its error events, which arrive on that thread).
+ * `exrMs`, where given, gets the EXR's own time (NaN without one).
+ */
+bool WritePictureBesideEXR(vtkImageData* image, vtkGBufferEXRWriter* exr,
+  const std::function<bool()>& picture, double* exrMs = nullptr);
 
 /** The PNG written beside `path` under a temporary name and renamed when complete. */
 bool WritePNGAtomically(vtkImageData* image, const std::string& path, std::string& error);

@@ -136,11 +136,15 @@ TEST_P(PanoramaCli, WritesPngAndExrAndReportsJson)
   EXPECT_EQ(v["cameras"].asInt(), c.Facades);
   EXPECT_EQ(std::max(v["width"].asInt(), v["height"].asInt()), 800);
   // A missing key reads as null, i.e. 0: each must be there and positive.
-  for (const char* key : { "synthesis", "readback", "total" })
+  for (const char* key : { "synthesis", "readback", "render", "png", "exr", "total" })
   {
     ASSERT_TRUE(v["timings_ms"].isMember(key)) << key;
     EXPECT_GT(v["timings_ms"][key].asDouble(), 0.0) << key;
   }
+  // Each stage lies within the whole (the EXR overlaps the PNG: no sum).
+  const Json::Value& t = v["timings_ms"];
+  EXPECT_LE(t["render"].asDouble(), t["total"].asDouble());
+  EXPECT_LE(std::max(t["png"].asDouble(), t["exr"].asDouble()), t["total"].asDouble());
   EXPECT_TRUE(Exists(png));
   EXPECT_TRUE(Exists(exr));
   // A picture alone is drawn without the G-buffers: the same PNG, byte for byte.
