@@ -208,17 +208,14 @@ void vtkFacadeRasters::Clear()
 void vtkFacadeRasters::SetRaster(vtkIdType facadeRow, const Raster& raster)
 {
   this->Rasters.push_back(raster);
-  this->Assignment.emplace_back(facadeRow, static_cast<int>(this->Rasters.size()) - 1);
+  this->Assignment[facadeRow] = static_cast<int>(this->Rasters.size()) - 1;
   this->Modified();
 }
 
 const vtkFacadeRasters::Raster* vtkFacadeRasters::GetRasterOfFacade(vtkIdType facadeRow) const
 {
-  // Later assignments win, as in the index file.
-  for (auto it = this->Assignment.rbegin(); it != this->Assignment.rend(); ++it)
-    if (it->first == facadeRow)
-      return &this->Rasters[it->second];
-  return nullptr;
+  const auto it = this->Assignment.find(facadeRow);
+  return it == this->Assignment.end() ? nullptr : &this->Rasters[it->second];
 }
 
 namespace
@@ -404,7 +401,7 @@ bool vtkFacadeRasters::Load(const std::string& indexFile, vtkTable* facades)
     }
     this->Rasters.push_back(raster);
     for (vtkIdType r : rows)
-      this->Assignment.emplace_back(r, static_cast<int>(this->Rasters.size()) - 1);
+      this->Assignment[r] = static_cast<int>(this->Rasters.size()) - 1;
   }
   this->ErrorMessage.clear();
   return true;

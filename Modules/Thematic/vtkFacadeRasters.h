@@ -41,6 +41,7 @@
 #include "vtkObject.h"
 
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 class vtkImageData;
@@ -154,7 +155,8 @@ private:
   long long MaximumTexturePixels = 256LL * 1024 * 1024;
   long long MaximumIndexBytes = 16LL * 1024 * 1024;
   std::vector<Raster> Rasters;
-  std::vector<std::pair<vtkIdType, int>> Assignment; // façade row -> raster
+  // Façade row -> raster; a later assignment replaces an earlier one, as in the index file.
+  std::unordered_map<vtkIdType, int> Assignment;
   std::string ErrorMessage;
 };
 

@@ -272,6 +272,32 @@ TEST(FacadeRasters, BadRastersAreRejectedWithTheirReason)
   EXPECT_TRUE(rasters->Load(Temp + "/good.json", ft)) << rasters->GetErrorMessage();
 }
 
+// A façade given a raster twice shows the later one, as a later entry of an
+// index file replaces an earlier one; a façade given none has none.
+TEST(FacadeRasters, ALaterRasterOfAFacadeReplacesTheEarlierOne)
+{
+  vtkNew<vtkFacadeRasters> rasters;
+  vtkFacadeRasters::Raster first, second, other;
+  first.Width = first.Height = 1;
+  first.Values = { 0.25f };
+  second.Width = 2;
+  second.Height = 1;
+  second.Values = { 0.5f, 0.75f };
+  other.Width = other.Height = 1;
+  other.Values = { 1.0f };
+  rasters->SetRaster(3, first);
+  rasters->SetRaster(7, other);
+  rasters->SetRaster(3, second);
+  const vtkFacadeRasters::Raster* shown = rasters->GetRasterOfFacade(3);
+  ASSERT_NE(shown, nullptr);
+  EXPECT_EQ(shown->Values, second.Values);
+  ASSERT_NE(rasters->GetRasterOfFacade(7), nullptr);
+  EXPECT_EQ(rasters->GetRasterOfFacade(7)->Values, other.Values);
+  EXPECT_EQ(rasters->GetRasterOfFacade(4), nullptr);
+  rasters->Clear();
+  EXPECT_EQ(rasters->GetRasterOfFacade(3), nullptr);
+}
+
 // A ramp raster on façade 0 maps to exactly the panorama pixels its
 // parameterization predicts; NaN cells show the no-data stripes.
 TEST(FacadeRasters, RampMapsToThePredictedPixelsAndNaNShowsNoData)
