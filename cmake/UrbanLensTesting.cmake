@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Test registration with the labels every test carries, set in one place:
-#   urbanlens_gtest(<target> [RENDERING | RENDERING_TESTS <gtest filter>] [TIMEOUT <s>])
+#   urbanlens_gtest(<target> [RENDERING | RENDERING_TESTS <gtest filter>] [TIMEOUT <s>] [WINDOWS])
 #   urbanlens_test_labels(<test>... [RENDERING])
 # Every test gets the label of the part of the tree it is registered in (IO,
 # Facades, Rendering, Thematic, Interaction, CityView from Modules/<name>/,
@@ -9,7 +9,11 @@
 # RENDERING adds `rendering` for tests that need an X server and OpenGL
 # (`ctest -LE rendering` runs the rest without a display); RENDERING_TESTS
 # adds it only to the tests that match the filter (the CLI executables hold
-# both kinds).
+# both kinds). WINDOWS: the tests show Qt windows and send them keys; they
+# hold the resource lock `x_keyboard_focus`, so no two of them run at once:
+# the suite shares one X server without a window manager, where the window
+# activated last takes the keyboard focus, and a key sent to the other's
+# window then reaches no shortcut.
 #
 # Why directory labels: gtest_discover_tests passes its PROPERTIES through a
 # script that splits every list, so `LABELS "a;b"` became LABELS a and a
@@ -37,10 +41,13 @@ function (_urbanlens_label_directory)
   endif ()
 endfunction ()
 
-function (_urbanlens_discover target rendering timeout)
+function (_urbanlens_discover target rendering timeout windows)
   set(_properties)
   if (rendering)
     list(APPEND _properties LABELS rendering)
+  endif ()
+  if (windows)
+    list(APPEND _properties RESOURCE_LOCK x_keyboard_focus)
   endif ()
   if (timeout)
     list(APPEND _properties TIMEOUT "${timeout}")
@@ -52,13 +59,13 @@ function (_urbanlens_discover target rendering timeout)
 endfunction ()
 
 function (urbanlens_gtest target)
-  cmake_parse_arguments(PARSE_ARGV 1 _ul "RENDERING" "TIMEOUT;RENDERING_TESTS" "")
+  cmake_parse_arguments(PARSE_ARGV 1 _ul "RENDERING;WINDOWS" "TIMEOUT;RENDERING_TESTS" "")
   _urbanlens_label_directory()
   if (_ul_RENDERING_TESTS)
-    _urbanlens_discover("${target}" ON "${_ul_TIMEOUT}" TEST_FILTER "${_ul_RENDERING_TESTS}")
-    _urbanlens_discover("${target}" OFF "${_ul_TIMEOUT}" TEST_FILTER "-${_ul_RENDERING_TESTS}")
+    _urbanlens_discover("${target}" ON "${_ul_TIMEOUT}" "${_ul_WINDOWS}" TEST_FILTER "${_ul_RENDERING_TESTS}")
+    _urbanlens_discover("${target}" OFF "${_ul_TIMEOUT}" "${_ul_WINDOWS}" TEST_FILTER "-${_ul_RENDERING_TESTS}")
   else ()
-    _urbanlens_discover("${target}" "${_ul_RENDERING}" "${_ul_TIMEOUT}")
+    _urbanlens_discover("${target}" "${_ul_RENDERING}" "${_ul_TIMEOUT}" "${_ul_WINDOWS}")
   endif ()
 endfunction ()
 

@@ -28,7 +28,7 @@ if (URBANLENS_BUILD_TESTING)
     URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
     URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Baseline"
     URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
-  urbanlens_gtest(TestUrbanLensApp RENDERING TIMEOUT 120)
+  urbanlens_gtest(TestUrbanLensApp RENDERING WINDOWS TIMEOUT 120)
 
   # The command line is parsed before any display is opened: --help and an
   # unknown argument must work with DISPLAY unset.
@@ -47,5 +47,5 @@ if (URBANLENS_BUILD_TESTING)
   add_executable(TestCityWindow Testing/Cxx/TestCityWindow.cxx)
   target_link_libraries(TestCityWindow PRIVATE UrbanLensApp Qt5::Test GTest::gtest)
   target_compile_definitions(TestCityWindow PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
-  urbanlens_gtest(TestCityWindow RENDERING TIMEOUT 120)
+  urbanlens_gtest(TestCityWindow RENDERING WINDOWS TIMEOUT 120)
 endif ()
