@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFacadeAtlas.h"
 
+#include "FacadeColumns.h"
+
 #include "vtkFacadeRasters.h"
 #include "vtkThematicColorMap.h"
 
@@ -73,7 +75,7 @@ int vtkFacadeAtlas::RequestData(
   vtkTable* ft = this->FacadeTable;
   auto* fid = vtkIntArray::SafeDownCast(all->GetCellData()->GetArray("FacadeId"));
   auto* bid = vtkIntArray::SafeDownCast(all->GetCellData()->GetArray("BuildingIndex"));
-  if (!ft || !fid || !bid)
+  if (!ft || !fid || !bid || !urbanlens::FacadeColumns(ft).HasRectangle())
   {
     vtkErrorMacro(<< "needs the façade polygons (FacadeId, BuildingIndex) and the façade table "
                      "of vtkFacadeExtractor");
@@ -137,10 +139,7 @@ int vtkFacadeAtlas::RequestData(
   vtkNew<vtkFloatArray> tc;
   tc->SetNumberOfComponents(2);
   tc->SetName("TCoords");
-  auto column = [ft](const char* name) {
-    return vtkDataArray::SafeDownCast(ft->GetColumnByName(name));
-  };
-  vtkDataArray *centres = column("Centre"), *rights = column("Right"), *ups = column("Up");
+  const urbanlens::FacadeColumns placement(ft);
   for (vtkIdType c = 0; c < all->GetNumberOfCells(); ++c)
   {
     if (bid->GetValue(c) != this->BuildingIndex)
@@ -148,12 +147,7 @@ int vtkFacadeAtlas::RequestData(
     const vtkIdType row = fid->GetValue(c);
     const std::size_t k =
       static_cast<std::size_t>(std::find(rows.begin(), rows.end(), row) - rows.begin());
-    double centre[3], right[3], up[3];
-    centres->GetTuple(row, centre);
-    rights->GetTuple(row, right);
-    ups->GetTuple(row, up);
-    const double w = ft->GetValueByName(row, "Width").ToDouble(),
-                 h = ft->GetValueByName(row, "Height").ToDouble();
+    const urbanlens::FacadeColumns::Rectangle f = placement.Of(row);
     vtkIdType n;
     const vtkIdType* ids;
     all->GetCellPoints(c, n, ids);
@@ -165,14 +159,14 @@ int vtkFacadeAtlas::RequestData(
       double u = 0, v = 0;
       for (int a = 0; a < 3; ++a)
       {
-        const double d = p[a] - (centre[a] - 0.5 * w * right[a] - 0.5 * h * up[a]);
-        u += d * right[a];
-        v += d * up[a];
+        const double d = p[a] - f.Corner[a];
+        u += d * f.Right[a];
+        v += d * f.Up[a];
       }
       const double s =
-        (static_cast<int>(k) % grid + std::min(1.0, std::max(0.0, u / w))) * tile / size;
+        (static_cast<int>(k) % grid + std::min(1.0, std::max(0.0, u / f.Width))) * tile / size;
       const double t =
-        (static_cast<int>(k) / grid + std::min(1.0, std::max(0.0, v / h))) * tile / size;
+        (static_cast<int>(k) / grid + std::min(1.0, std::max(0.0, v / f.Height))) * tile / size;
       out.push_back(pts->InsertNextPoint(p));
       tc->InsertNextTuple2(s, t);
     }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFacadeRasters.h"
 
+#include "FacadeColumns.h"
+
 #include "vtkMCOPCameraTable.h"
 
 #include "vtkCompositeDataSet.h"
@@ -413,27 +415,21 @@ vtkImageData* vtkFacadeRasters::AddFacadeImage(vtkPartitionedDataSetCollection* 
   if (!collection || !facades || row < 0 || row >= facades->GetNumberOfRows() || columns < 1 ||
     rows < 1)
     return nullptr;
-  auto col = [facades](
-               const char* n) { return vtkDataArray::SafeDownCast(facades->GetColumnByName(n)); };
-  vtkDataArray *bcol = col("BuildingIndex"), *fcol = col("FacadeIndex"), *centre = col("Centre"),
-               *normal = col("Normal"), *right = col("Right"), *up = col("Up"),
-               *width = col("Width"), *height = col("Height");
-  if (!bcol || !fcol || !centre || !normal || !right || !up || !width || !height ||
+  const urbanlens::FacadeColumns table(facades);
+  vtkDataArray* bcol = vtkDataArray::SafeDownCast(facades->GetColumnByName("BuildingIndex"));
+  if (!bcol || !facades->GetColumnByName("FacadeIndex") || !table.HasRectangle() || !table.Normal ||
     !facades->GetColumnByName("BuildingId"))
     return nullptr;
-  double c[3], n[3], ri[3], u[3];
-  centre->GetTuple(row, c);
-  normal->GetTuple(row, n);
-  right->GetTuple(row, ri);
-  up->GetTuple(row, u);
-  const double w = width->GetTuple1(row), h = height->GetTuple1(row);
+  const urbanlens::FacadeColumns::Rectangle f = table.Of(row);
+  double n[3];
+  table.Normal->GetTuple(row, n);
   vtkNew<vtkImageData> image;
   image->SetDimensions(columns + 1, rows + 1, 1);
-  image->SetSpacing(w / columns, h / rows, 1.0);
+  image->SetSpacing(f.Width / columns, f.Height / rows, 1.0);
   // The left-bottom corner, as BuildTextures gives it to the panorama's shader.
-  image->SetOrigin(c[0] - 0.5 * w * ri[0] - 0.5 * h * u[0], c[1] - 0.5 * w * ri[1] - 0.5 * h * u[1],
-    c[2] - 0.5 * w * ri[2] - 0.5 * h * u[2]);
-  image->SetDirectionMatrix(ri[0], u[0], n[0], ri[1], u[1], n[1], ri[2], u[2], n[2]);
+  image->SetOrigin(f.Corner);
+  image->SetDirectionMatrix(
+    f.Right[0], f.Up[0], n[0], f.Right[1], f.Up[1], n[1], f.Right[2], f.Up[2], n[2]);
   const std::string building = facades->GetValueByName(row, "BuildingId").ToString();
   const int facade = facades->GetValueByName(row, "FacadeIndex").ToInt();
   vtkFieldData* fd = image->GetFieldData();
@@ -463,10 +459,8 @@ vtkImageData* vtkFacadeRasters::AddFacadeImage(vtkPartitionedDataSetCollection* 
 void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vector<float>& layers,
   int& width, int& height, int& count, std::vector<float>& frames) const
 {
-  auto col = [](vtkTable* t, const char* n) {
-    return vtkDataArray::SafeDownCast(t->GetColumnByName(n));
-  };
-  vtkDataArray* rows = col(rig, "FacadeRow");
+  vtkDataArray* rows = vtkDataArray::SafeDownCast(rig->GetColumnByName("FacadeRow"));
+  const urbanlens::FacadeColumns table(facades);
   const vtkIdType n = rig->GetNumberOfRows();
   frames.assign(static_cast<std::size_t>(n) * vtkMCOPCameraTable::FacadeFrame::Floats, 0.0f);
   std::vector<const Raster*> used;
@@ -475,23 +469,17 @@ void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vect
   {
     const vtkIdType row = static_cast<vtkIdType>(rows->GetTuple1(c));
     vtkMCOPCameraTable::FacadeFrame frame;
-    double centre[3], right[3], up[3];
-    col(facades, "Centre")->GetTuple(row, centre);
-    col(facades, "Right")->GetTuple(row, right);
-    col(facades, "Up")->GetTuple(row, up);
-    const double w = col(facades, "Width")->GetTuple1(row),
-                 h = col(facades, "Height")->GetTuple1(row);
+    const urbanlens::FacadeColumns::Rectangle f = table.Of(row);
     for (int k = 0; k < 3; ++k)
     {
-      frame.Origin[k] = centre[k] - 0.5 * w * right[k] - 0.5 * h * up[k];
-      frame.Right[k] = right[k];
-      frame.Up[k] = up[k];
+      frame.Origin[k] = f.Corner[k];
+      frame.Right[k] = f.Right[k];
+      frame.Up[k] = f.Up[k];
     }
-    frame.Width = w;
-    frame.Height = h;
+    frame.Width = f.Width;
+    frame.Height = f.Height;
     // On-plane tolerance: the façade's own planarity plus 2 cm.
-    vtkDataArray* planarity = col(facades, "Planarity");
-    frame.Tolerance = (planarity ? planarity->GetTuple1(row) : 0.0) + 0.02;
+    frame.Tolerance = table.PlanarityOf(row) + 0.02;
     const Raster* r = this->GetRasterOfFacade(row);
     if (r)
     {
@@ -519,13 +507,10 @@ vtkIdType vtkFacadeRasters::ValueAt(
   vtkTable* facades, int building, const double p[3], float& value) const
 {
   value = std::numeric_limits<float>::quiet_NaN();
-  auto col = [facades](const char* n) {
-    return facades ? vtkDataArray::SafeDownCast(facades->GetColumnByName(n)) : nullptr;
-  };
-  vtkDataArray *bcol = col("BuildingIndex"), *centre = col("Centre"), *right = col("Right"),
-               *up = col("Up"), *width = col("Width"), *height = col("Height"),
-               *planarity = col("Planarity");
-  if (!bcol || !centre || !right || !up || !width || !height)
+  const urbanlens::FacadeColumns table(facades);
+  vtkDataArray* bcol =
+    facades ? vtkDataArray::SafeDownCast(facades->GetColumnByName("BuildingIndex")) : nullptr;
+  if (!bcol || !table.HasRectangle())
     return -1;
   vtkIdType best = -1;
   double bestOff = VTK_DOUBLE_MAX, bestU = 0, bestV = 0;
@@ -533,26 +518,22 @@ vtkIdType vtkFacadeRasters::ValueAt(
   {
     if (building >= 0 && static_cast<int>(bcol->GetTuple1(r)) != building)
       continue;
-    double c[3], ri[3], u[3];
-    centre->GetTuple(r, c);
-    right->GetTuple(r, ri);
-    up->GetTuple(r, u);
-    const double w = width->GetTuple1(r), h = height->GetTuple1(r);
+    const urbanlens::FacadeColumns::Rectangle f = table.Of(r);
     double d[3];
     for (int k = 0; k < 3; ++k)
-      d[k] = p[k] - (c[k] - 0.5 * w * ri[k] - 0.5 * h * u[k]);
+      d[k] = p[k] - f.Corner[k];
     double n[3];
-    vtkMath::Cross(ri, u, n);
-    const double a = vtkMath::Dot(d, ri), b = vtkMath::Dot(d, u),
+    vtkMath::Cross(f.Right, f.Up, n);
+    const double a = vtkMath::Dot(d, f.Right), b = vtkMath::Dot(d, f.Up),
                  off = std::fabs(vtkMath::Dot(d, n));
-    const double tolerance = std::max(0.05, (planarity ? planarity->GetTuple1(r) : 0.0) + 0.02);
-    if (off < tolerance && off < bestOff && a >= -1e-3 && a <= w + 1e-3 && b >= -1e-3 &&
-      b <= h + 1e-3)
+    const double tolerance = std::max(0.05, table.PlanarityOf(r) + 0.02);
+    if (off < tolerance && off < bestOff && a >= -1e-3 && a <= f.Width + 1e-3 && b >= -1e-3 &&
+      b <= f.Height + 1e-3)
     {
       best = r;
       bestOff = off;
-      bestU = a / w;
-      bestV = b / h;
+      bestU = a / f.Width;
+      bestV = b / f.Height;
     }
   }
   if (best < 0)
