@@ -12,9 +12,9 @@
 // glibc.malloc.hugetlb=1 makes malloc advise its big blocks (madvise
 // MADV_HUGEPAGE), so they fault once per 2 MiB where the kernel's setting
 // is "madvise" (Debian's default). glibc reads its tunables only when a
-// process starts, hence a launcher, which links nothing but the C library
-// and costs about a millisecond, instead of the program starting itself
-// again (its 114 shared libraries take some 70 ms to load).
+// process starts, hence a launcher, which links no VTK (only the C and C++
+// runtimes) and costs about a millisecond, instead of the program starting
+// itself again (its 114 shared libraries take some 70 ms to load).
 //
 // URBANLENS_HUGE_PAGES=0 leaves malloc as it is; a glibc.malloc.hugetlb
 // already in GLIBC_TUNABLES is kept.

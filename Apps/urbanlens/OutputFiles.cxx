@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "OutputFiles.h"
 
+#include "vtkCellData.h"
 #include "vtkErrorCode.h"
 #include "vtkGBufferEXRWriter.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
+#include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUrbanLensFileSet.h"
 #include "vtkXMLWriter.h"
@@ -15,10 +17,14 @@
 
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <fcntl.h>
 #include <limits>
+#include <pthread.h>
+#include <system_error>
 #include <thread>
 #include <unistd.h>
 
@@ -80,17 +86,51 @@ bool WritePictureBesideEXR(vtkImageData* image, vtkGBufferEXRWriter* exr,
   if (!exr)
     return picture();
   // A copy of its own: the two writers' pipelines must not share one data
-  // object's information, only its read-only arrays.
+  // object's information, only its arrays. VTK creates an array's
+  // information on first use (GetRange does, in the VTI writer), which
+  // modifies the array: made here, the arrays are only read from now on.
   vtkNew<vtkImageData> input;
   input->ShallowCopy(image);
+  for (vtkFieldData* fd : { static_cast<vtkFieldData*>(image->GetPointData()),
+         static_cast<vtkFieldData*>(image->GetCellData()), image->GetFieldData() })
+    for (int i = 0; i < fd->GetNumberOfArrays(); ++i)
+      if (vtkAbstractArray* a = fd->GetAbstractArray(i))
+        a->GetInformation();
   exr->SetInputData(input);
-  std::thread worker([exr, exrMs] {
+  auto writeExr = [exr, exrMs] {
     const auto t0 = std::chrono::steady_clock::now();
     exr->Write();
     if (exrMs)
       *exrMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  });
+  };
+  // Signals that remove the temporaries (TempFiles) wait until both files
+  // are done: the handler runs on this thread, and a temporary the other
+  // one made after its sweep would stay behind.
+  sigset_t block, previous;
+  sigemptyset(&block);
+  for (int s : { SIGINT, SIGTERM, SIGHUP, SIGQUIT })
+    sigaddset(&block, s);
+  pthread_sigmask(SIG_BLOCK, &block, &previous);
+  std::exception_ptr failure;
+  std::thread worker;
+  try
+  {
+    worker = std::thread([&writeExr, &failure] {
+      try
+      {
+        writeExr();
+      }
+      catch (...)
+      {
+        failure = std::current_exception();
+      }
+    });
+  }
+  catch (const std::system_error&)
+  {
+    // No thread to be had (a process limit): one after the other.
+  }
   bool ok = false;
   try
   {
@@ -98,11 +138,19 @@ bool WritePictureBesideEXR(vtkImageData* image, vtkGBufferEXRWriter* exr,
   }
   catch (...)
   {
-    worker.join();
+    if (worker.joinable())
+      worker.join();
+    pthread_sigmask(SIG_SETMASK, &previous, nullptr);
     throw;
   }
-  worker.join();
+  if (worker.joinable())
+    worker.join();
+  else
+    writeExr();
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
   exr->SetInputData(nullptr);
+  if (failure)
+    std::rethrow_exception(failure);
   return ok;
 }
 

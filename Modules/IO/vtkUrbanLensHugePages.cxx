@@ -71,7 +71,11 @@ std::string vtkUrbanLensHugePages::KernelSetting()
     : line.substr(open + 1, close - open - 1);
 }
 
-long vtkUrbanLensHugePages::HugeKilobytesAt(const void* p)
+namespace
+{
+// The value of `field` ("AnonHugePages:") in the /proc/self/smaps entry of
+// the mapping that holds `p`; -1 where there is none.
+long SmapsField(const void* p, const std::string& field)
 {
   const auto address = reinterpret_cast<std::uintptr_t>(p);
   std::ifstream in("/proc/self/smaps");
@@ -88,26 +92,35 @@ long vtkUrbanLensHugePages::HugeKilobytesAt(const void* p)
       inside = lo <= address && address < hi;
       continue;
     }
-    if (inside && line.rfind("AnonHugePages:", 0) == 0)
-      return std::stol(line.substr(14));
+    if (inside && line.rfind(field, 0) == 0)
+      return std::stol(line.substr(field.size()));
   }
   return -1;
+}
+}
+
+long vtkUrbanLensHugePages::HugeKilobytesAt(const void* p)
+{
+  return SmapsField(p, "AnonHugePages:");
+}
+
+bool vtkUrbanLensHugePages::HugePagesAllowedAt(const void* p)
+{
+  return SmapsField(p, "THPeligible:") == 1;
 }
 
 bool vtkUrbanLensHugePages::MallocGivesHugePages()
 {
   // Above glibc's largest mmap threshold (32 MiB on 64 bits) the block is a
   // mapping of its own, so what is seen is malloc's doing, not a neighbour's.
+  // The mapping's setting, not what a touch got: that depends on free memory.
   constexpr std::size_t bytes = std::size_t(40) << 20;
   char* p = static_cast<char*>(std::malloc(bytes));
   if (!p)
     return false;
-  // 4 MiB in the middle hold at least one whole aligned 2 MiB page.
-  char* middle = p + bytes / 2 - PageSize;
-  std::memset(middle, 1, 2 * PageSize);
-  const long kb = HugeKilobytesAt(middle);
+  const bool allowed = HugePagesAllowedAt(p + bytes / 2);
   std::free(p);
-  return kb > 0;
+  return allowed;
 }
 
 void vtkUrbanLensHugePages::PrintSelf(ostream& os, vtkIndent indent)

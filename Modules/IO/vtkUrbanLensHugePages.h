@@ -66,9 +66,16 @@ public:
   static long HugeKilobytesAt(const void* p);
 
   /**
-   * Whether plain malloc() now gives big blocks huge pages: 8 MiB are
-   * allocated, touched and looked up with HugeKilobytesAt(). True where
-   * the kernel's setting is "always", or "madvise" with glibc's tunable
+   * Whether the kernel may back the mapping that holds `p` with huge pages
+   * (THPeligible in /proc/self/smaps): the mapping's setting, where the
+   * huge pages a touch gets depend on what memory is free too.
+   */
+  static bool HugePagesAllowedAt(const void* p);
+
+  /**
+   * Whether plain malloc() now gives big blocks huge pages: the mapping of
+   * a fresh 40 MiB block, as HugePagesAllowedAt() sees it. True where the
+   * kernel's setting is "always", or "madvise" with glibc's tunable
    * glibc.malloc.hugetlb=1, which the launchers of urbanlens and UrbanLens
    * set (see Apps/Launcher). Then the pages Mesa's llvmpipe allocates for
    * render targets, VTK's arrays and every other big buffer fault once per

@@ -36,8 +36,14 @@ set_tests_properties(Package.IncompatibleVersionFails PROPERTIES
   PASS_REGULAR_EXPRESSION "UrbanLensConfig.cmake, version: ${PROJECT_VERSION}"
   FAIL_REGULAR_EXPRESSION "Configuring done"
   FIXTURES_REQUIRED UrbanLensInstalled)
+# The installed command: bin/urbanlens (the launcher, on Linux) starts the
+# installed program, which finds the installed libraries.
+add_test(NAME Package.InstalledCommandRuns COMMAND "${_prefix}/${CMAKE_INSTALL_BINDIR}/urbanlens" --version)
+set_tests_properties(Package.InstalledCommandRuns PROPERTIES
+  PASS_REGULAR_EXPRESSION "^urbanlens ${PROJECT_VERSION}\nmemory: huge pages for large allocations: "
+  FIXTURES_REQUIRED UrbanLensInstalled)
 set(_package_tests Package.Install Package.ConsumerConfigure Package.ConsumerBuild Package.ConsumerRun
-  Package.MissingComponentFails Package.IncompatibleVersionFails)
+  Package.MissingComponentFails Package.IncompatibleVersionFails Package.InstalledCommandRuns)
 # The Python package from the install tree: importable, and loading the
 # installed libraries (its relative runpath), not the build tree's.
 if (_urbanlens_wrap_python)

@@ -75,11 +75,13 @@ TEST(HugePages, TheKernelBacksTouchedMemoryWithHugePages)
   constexpr std::size_t bytes = 64 << 20;
   char* p = static_cast<char*>(vtkUrbanLensHugePages::Allocate(bytes));
   ASSERT_NE(p, nullptr);
+  // Advised: the kernel may give it huge pages (its setting, certain) ...
+  EXPECT_TRUE(vtkUrbanLensHugePages::HugePagesAllowedAt(p));
   std::memset(p, 1, bytes);
   const long kb = vtkUrbanLensHugePages::HugeKilobytesAt(p);
   std::free(p);
-  // The kernel may fall short of huge pages when memory is fragmented, but
-  // not of every one of 32.
+  // ... and does (what it got): it may fall short of huge pages when memory
+  // is fragmented, but not of every one of 32.
   EXPECT_GT(kb, 0) << "no huge page in the advised 64 MB block";
 }
 
