@@ -827,12 +827,8 @@ int RunBench(const BenchOptions& options, const std::string& self)
   struct RemoveScratch
   {
     std::string Dir;
-    ~RemoveScratch()
-    {
-      for (const char* f : { "/first.png", "/first.exr", "/float.exr", "/stock.png" })
-        std::remove((this->Dir + f).c_str());
-      ::rmdir(this->Dir.c_str());
-    }
+    // The whole folder, whatever the runs wrote into it.
+    ~RemoveScratch() { vtksys::SystemTools::RemoveADirectory(this->Dir); }
   } removeScratch{ scratch };
   std::vector<Row> table1, scaling, pixelRows;
 
