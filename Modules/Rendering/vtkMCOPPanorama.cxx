@@ -44,13 +44,24 @@ vtkMCOPPanorama::~vtkMCOPPanorama()
   }
 }
 
+namespace
+{
+// A switch of the pass that is also the panorama's: a change re-runs it.
+template<class Get, class Set>
+void SetPassSwitch(vtkObject* panorama, vtkPanoramaPass* pass, bool on, Get get, Set set)
+{
+  if (on != (pass->*get)())
+  {
+    (pass->*set)(on);
+    panorama->Modified();
+  }
+}
+}
+
 void vtkMCOPPanorama::SetSlabCulling(bool on)
 {
-  if (on != this->Pass->GetSlabCulling())
-  {
-    this->Pass->SetSlabCulling(on);
-    this->Modified();
-  }
+  SetPassSwitch(
+    this, this->Pass, on, &vtkPanoramaPass::GetSlabCulling, &vtkPanoramaPass::SetSlabCulling);
 }
 
 bool vtkMCOPPanorama::GetSlabCulling() const
@@ -60,11 +71,8 @@ bool vtkMCOPPanorama::GetSlabCulling() const
 
 void vtkMCOPPanorama::SetHiddenCulling(bool on)
 {
-  if (on != this->Pass->GetHiddenCulling())
-  {
-    this->Pass->SetHiddenCulling(on);
-    this->Modified();
-  }
+  SetPassSwitch(
+    this, this->Pass, on, &vtkPanoramaPass::GetHiddenCulling, &vtkPanoramaPass::SetHiddenCulling);
 }
 
 bool vtkMCOPPanorama::GetHiddenCulling() const
@@ -74,11 +82,7 @@ bool vtkMCOPPanorama::GetHiddenCulling() const
 
 void vtkMCOPPanorama::SetGBuffers(bool on)
 {
-  if (on != this->Pass->GetGBuffers())
-  {
-    this->Pass->SetGBuffers(on);
-    this->Modified();
-  }
+  SetPassSwitch(this, this->Pass, on, &vtkPanoramaPass::GetGBuffers, &vtkPanoramaPass::SetGBuffers);
 }
 
 bool vtkMCOPPanorama::GetGBuffers() const

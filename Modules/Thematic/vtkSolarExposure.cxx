@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSolarExposure.h"
 
+#include "FacadeColumns.h"
+
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -298,13 +300,10 @@ int vtkSolarExposure::RequestData(
     locator->BuildLocator();
   }
   vtkNew<vtkGenericCell> cell;
-  auto col = [facades](
-               const char* n) { return vtkDataArray::SafeDownCast(facades->GetColumnByName(n)); };
-  vtkDataArray *bcol = col("BuildingIndex"), *centre = col("Centre"), *normal = col("Normal"),
-               *right = col("Right"), *up = col("Up"), *width = col("Width"),
-               *height = col("Height");
-  if (!bcol || !centre || !normal || !right || !up || !width || !height ||
-    !facades->GetColumnByName("FacadeIndex") || !facades->GetColumnByName("BuildingId"))
+  const urbanlens::FacadeColumns table(facades);
+  vtkDataArray* bcol = vtkDataArray::SafeDownCast(facades->GetColumnByName("BuildingIndex"));
+  if (!bcol || !table.HasRectangle() || !table.Normal || !facades->GetColumnByName("FacadeIndex") ||
+    !facades->GetColumnByName("BuildingId"))
   {
     vtkErrorMacro(<< "solar exposure: the façade table lacks columns of vtkFacadeExtractor");
     return 0;
@@ -336,11 +335,12 @@ int vtkSolarExposure::RequestData(
     if (selected++ % pieces != piece)
       continue; // another piece's
     double c[3], n[3], ri[3], u[3];
-    centre->GetTuple(r, c);
-    normal->GetTuple(r, n);
-    right->GetTuple(r, ri);
-    up->GetTuple(r, u);
-    const double w = width->GetTuple1(r), h = height->GetTuple1(r);
+    // From the centre, not the corner: the cell centres as they always were.
+    table.Centre->GetTuple(r, c);
+    table.Normal->GetTuple(r, n);
+    table.Right->GetTuple(r, ri);
+    table.Up->GetTuple(r, u);
+    const double w = table.Width->GetTuple1(r), h = table.Height->GetTuple1(r);
     vtkFacadeRasters::Raster raster;
     raster.Width = std::max(1, static_cast<int>(std::ceil(w / this->Resolution - 1e-9)));
     raster.Height = std::max(1, static_cast<int>(std::ceil(h / this->Resolution - 1e-9)));

@@ -987,15 +987,10 @@ TEST(SolarExposure, BadInputIsAnErrorOfTheUpdate)
 // and lie on their façades as the table (not the shared placement) says.
 TEST(FacadeRasterReader, PipelineReadsSolarsIndexBackOntoTheSameImages)
 {
-  vtkNew<vtkCityGMLBuildingReader> city;
-  city->SetFileName((std::string(URBANLENS_DATA_DIR) + "/CityGML_v2.gml").c_str());
-  vtkNew<vtkCityGMLTriangulator> triangulator;
-  triangulator->SetInputConnection(city->GetOutputPort());
-  vtkNew<vtkFacadeExtractor> extractor;
-  extractor->SetInputConnection(city->GetOutputPort());
+  GK gk; // the same file's reader, triangulator and extractor, connected
   vtkNew<vtkSolarExposure> solar;
-  solar->SetInputConnection(0, triangulator->GetOutputPort());
-  solar->SetFacadesConnection(extractor->GetOutputPort(1));
+  solar->SetInputConnection(0, gk.Triangulator->GetOutputPort());
+  solar->SetFacadesConnection(gk.Extractor->GetOutputPort(1));
   solar->SetResolution(1.5);
   solar->SetTimeStepMinutes(120);
   ASSERT_TRUE(solar->UpdatePiece(0, 1, 0));
@@ -1004,16 +999,16 @@ TEST(FacadeRasterReader, PipelineReadsSolarsIndexBackOntoTheSameImages)
 
   vtkNew<vtkFacadeRasterReader> reader;
   reader->SetFileName((dir + "/index.json").c_str());
-  reader->SetFacadesConnection(extractor->GetOutputPort(1));
+  reader->SetFacadesConnection(gk.Extractor->GetOutputPort(1));
   Errors errors(reader);
-  Runs cityRuns(city), readerRuns(reader);
+  Runs cityRuns(gk.Reader), readerRuns(reader);
   ASSERT_TRUE(reader->UpdatePiece(0, 1, 0)) << errors.Text;
   EXPECT_EQ(errors.Text, "");
   EXPECT_EQ(cityRuns.Count, 0) << "the façade table is read as it is, not made again";
   reader->UpdatePiece(0, 1, 0);
   EXPECT_EQ(readerRuns.Count, 1) << "nothing changed: no second read";
 
-  vtkTable* ft = extractor->GetFacadeTable();
+  vtkTable* ft = gk.Extractor->GetFacadeTable();
   vtkPartitionedDataSetCollection* expected = solar->GetOutput();
   vtkPartitionedDataSetCollection* out = reader->GetOutput();
   ASSERT_GT(ft->GetNumberOfRows(), 4);
