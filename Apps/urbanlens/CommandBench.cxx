@@ -420,30 +420,49 @@ struct Bench
     return Median(t);
   }
 
+  // A fresh window and pass, drawn (with the G-buffers where `gbuffers`, in
+  // the edge style where `edges`), read back into `image` and written as a
+  // PNG, with the G-buffer EXR beside it where `exr` (as `panorama -o
+  // OUT.png --gbuffer OUT.exr` writes them).
+  struct Fresh
+  {
+    double Ms = NAN, Setup = NAN, ReadBack = NAN, Exr = NAN;
+  };
+  Fresh FreshPanorama(
+    const Model& m, vtkTable* rig, bool gbuffers, bool edges, bool exr, vtkImageData* image)
+  {
+    const std::string png = this->Scratch + (exr ? "/first.png" : "/picture.png");
+    const auto t0 = Clock::now();
+    OursScene scene(m.Geometry, rig);
+    scene.Pass->SetGBuffers(gbuffers);
+    if (edges)
+      scene.Pass->GetStylization()->SetStyleToEdges();
+    scene.Window->Render();
+    scene.Pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(scene.Window), image);
+    std::string error;
+    vtkNew<vtkGBufferEXRWriter> writer;
+    writer->SetFileName((this->Scratch + "/first.exr").c_str());
+    Fresh fresh;
+    WritePictureBesideEXR(
+      image, exr ? writer.Get() : nullptr, [&] { return WritePNG(image, png, png, error); },
+      &fresh.Exr);
+    fresh.Ms = Ms(t0, Clock::now());
+    fresh.Setup = scene.Pass->GetLastSetupTime();
+    fresh.ReadBack = scene.Pass->GetLastReadBackTime();
+    scene.Pass->ReleaseGraphicsResources(scene.Window);
+    return fresh;
+  }
+
   // What a user waits for once the file is read: a fresh window and pass,
   // the CPU setup, target allocation, synthesis, stylization (edges), the
   // first read-back into fresh memory, the PNG and the EXR written.
   double FirstFrame(const Model& m, vtkTable* rig, Row& row)
   {
-    const std::string png = this->Scratch + "/first.png", exr = this->Scratch + "/first.exr";
-    const auto t0 = Clock::now();
-    OursScene scene(m.Geometry, rig);
-    vtkRenderWindow* window = scene.Window;
-    vtkPanoramaPass* pass = scene.Pass;
-    pass->GetStylization()->SetStyleToEdges();
-    window->Render();
     vtkNew<vtkImageData> image;
-    pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(window), image);
-    // As `panorama -o OUT.png --gbuffer OUT.exr` writes them: the EXR on a
-    // thread beside the PNG.
-    std::string error;
-    vtkNew<vtkGBufferEXRWriter> writer;
-    writer->SetFileName(exr.c_str());
-    WritePictureBesideEXR(
-      image, writer, [&] { return WritePNG(image, png, png, error); }, &row.FirstExr);
-    const auto t2 = Clock::now();
-    row.FirstSetup = pass->GetLastSetupTime();
-    row.FirstReadBack = pass->GetLastReadBackTime();
+    const Fresh fresh = this->FreshPanorama(m, rig, true, true, true, image);
+    row.FirstExr = fresh.Exr;
+    row.FirstSetup = fresh.Setup;
+    row.FirstReadBack = fresh.ReadBack;
     row.FloatExr = FloatPlanesExr(image, this->Scratch + "/float.exr");
     // The same G-buffers with each compression, the file cache warm: what
     // the choice costs in time and space.
@@ -459,8 +478,7 @@ struct Bench
       row.ExrMs[c] = Ms(c0, Clock::now());
       row.ExrMB[c] = vtksys::SystemTools::FileLength(path) / 1e6;
     }
-    pass->ReleaseGraphicsResources(window);
-    return Ms(t0, t2);
+    return fresh.Ms;
   }
 
   // The obvious alternative to vtkGBufferEXRWriter, as the CLI wrote it
@@ -510,18 +528,8 @@ struct Bench
   // panorama does: `gbuffers` off is the CLI's `panorama -o OUT.png`.
   double FirstPicture(const Model& m, vtkTable* rig, bool gbuffers)
   {
-    const std::string png = this->Scratch + "/picture.png";
-    const auto t0 = Clock::now();
-    OursScene scene(m.Geometry, rig);
-    scene.Pass->SetGBuffers(gbuffers);
-    scene.Window->Render();
     vtkNew<vtkImageData> image;
-    scene.Pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(scene.Window), image);
-    std::string error;
-    WritePNG(image, png, png, error);
-    const double ms = Ms(t0, Clock::now());
-    scene.Pass->ReleaseGraphicsResources(scene.Window);
-    return ms;
+    return this->FreshPanorama(m, rig, gbuffers, false, false, image).Ms;
   }
 
   // Stock VTK's first panorama (fresh window, no multisampling, like ours)

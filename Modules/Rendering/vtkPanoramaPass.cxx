@@ -916,6 +916,25 @@ void vtkPanoramaPass::Invalidate()
   this->Internal->Rendered = false;
 }
 
+namespace
+{
+// One RGBA float target split into an xyz array and a scalar one, the
+// background (colour alpha 0) given `xyzBackground` and `wBackground`.
+template<class W>
+void SplitXYZW(const float* __restrict src, const unsigned char* __restrict rgba8, std::size_t n,
+  float* __restrict xyz, float xyzBackground, W* __restrict w, W wBackground)
+{
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const bool covered = rgba8[4 * i + 3] != 0;
+    xyz[3 * i] = covered ? src[4 * i] : xyzBackground;
+    xyz[3 * i + 1] = covered ? src[4 * i + 1] : xyzBackground;
+    xyz[3 * i + 2] = covered ? src[4 * i + 2] : xyzBackground;
+    w[i] = covered ? static_cast<W>(src[4 * i + 3]) : wBackground;
+  }
+}
+}
+
 bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
 {
   Internals& in = *this->Internal;
@@ -989,33 +1008,11 @@ bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
     };
     // This copy is bound by memory bandwidth (two threads are no faster, nor
     // is letting Mesa convert RGBA to RGB in glReadPixels).
+    // Camera ids are exact small integers (converted only where defined).
     read(1);
-    {
-      float* __restrict xyz = position->GetPointer(0);
-      int* __restrict cam = camera->GetPointer(0);
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        const bool covered = rgba8[4 * i + 3] != 0;
-        xyz[3 * i] = covered ? src[4 * i] : nan;
-        xyz[3 * i + 1] = covered ? src[4 * i + 1] : nan;
-        xyz[3 * i + 2] = covered ? src[4 * i + 2] : nan;
-        // Camera ids are exact small integers (converted only where defined).
-        cam[i] = covered ? static_cast<int>(src[4 * i + 3]) : -1;
-      }
-    }
+    SplitXYZW(src, rgba8, n, position->GetPointer(0), nan, camera->GetPointer(0), -1);
     read(2);
-    {
-      float* __restrict nrm = normal->GetPointer(0);
-      float* __restrict d = depth->GetPointer(0);
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        const bool covered = rgba8[4 * i + 3] != 0;
-        nrm[3 * i] = covered ? src[4 * i] : 0.0f;
-        nrm[3 * i + 1] = covered ? src[4 * i + 1] : 0.0f;
-        nrm[3 * i + 2] = covered ? src[4 * i + 2] : 0.0f;
-        d[i] = covered ? src[4 * i + 3] : nan;
-      }
-    }
+    SplitXYZW(src, rgba8, n, normal->GetPointer(0), 0.0f, depth->GetPointer(0), nan);
     // The surface numbers where the edge style drew them (-1 on background);
     // without them no stale array stays behind from an earlier frame.
     if (in.DrawnSurfaces && in.Targets[3])
