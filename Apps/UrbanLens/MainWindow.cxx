@@ -65,6 +65,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUrbanLensCRS.h"
 #include "vtkUrbanLensImageReader.h"
+#include "vtkUrbanLensMessages.h"
 #include "vtkUrbanLensPalette.h"
 #include "vtkVersionMacros.h"
 
@@ -164,15 +165,8 @@ public:
     this->OnError->SetClientData(&this->Message);
     this->OnError->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
       auto* text = static_cast<std::string*>(client);
-      if (!text->empty() || !data)
-        return;
-      // VTK's text is "ERROR: In FILE, line N\nCLASS (0x...): message".
-      *text = static_cast<const char*>(data);
-      const std::size_t object = text->find("): ");
-      if (object != std::string::npos)
-        *text = text->substr(object + 3);
-      while (!text->empty() && (text->back() == '\n' || text->back() == ' '))
-        text->pop_back();
+      if (text->empty() && data)
+        *text = vtkUrbanLensMessages::MessageOf(static_cast<const char*>(data));
     });
     algorithm->AddObserver(vtkCommand::ErrorEvent, this->OnError);
     algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Quiet);

@@ -15,7 +15,9 @@
 #include "vtkPolyData.h"
 #include "vtkUrbanLensCRS.h"
 #include "vtkUrbanLensImageReader.h"
+#include "vtkUrbanLensMessages.h"
 
+#include <cstring>
 #include <iostream>
 
 namespace
@@ -23,23 +25,8 @@ namespace
 void Collect(vtkObject*, unsigned long event, void* clientData, void* callData)
 {
   auto* self = static_cast<MessageCollector*>(clientData);
-  std::string text = callData ? static_cast<const char*>(callData) : "";
-  // vtkErrorMacro text is "ERROR: In FILE, line N\nCLASS (ADDRESS): message":
-  // keep the message, which already names the input file.
-  const std::size_t nl = text.find('\n');
-  if (nl != std::string::npos &&
-    (text.compare(0, 4, "ERRO") == 0 || text.compare(0, 4, "Warn") == 0))
-  {
-    const std::size_t colon = text.find("): ", nl);
-    if (colon != std::string::npos)
-    {
-      text = text.substr(colon + 3);
-    }
-  }
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-  {
-    text.pop_back();
-  }
+  // The message alone, which already names the input file.
+  const std::string text = vtkUrbanLensMessages::MessageOf(static_cast<const char*>(callData));
   (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings).push_back(text);
 }
 }
@@ -55,17 +42,9 @@ public:
   vtkTypeMacro(CliOutputWindow, vtkOutputWindow);
   void DisplayText(const char* text) override
   {
-    std::string t = text ? text : "";
-    if (t.find("returned failure for request") != std::string::npos)
+    if (text && std::strstr(text, "returned failure for request"))
       return;
-    // "ERROR: In FILE, line N\nCLASS (ADDRESS): message" (and "Warning: ..."):
-    // keep the message.
-    const std::size_t colon = t.find("): ");
-    if (colon != std::string::npos &&
-      (t.compare(0, 5, "ERROR") == 0 || t.compare(0, 7, "Warning") == 0))
-      t = t.substr(colon + 3);
-    while (!t.empty() && (t.back() == '\n' || t.back() == ' '))
-      t.pop_back();
+    const std::string t = vtkUrbanLensMessages::MessageOf(text);
     std::cerr << "urbanlens: vtk: " << t.substr(0, t.find('\n')) << "\n";
   }
 };

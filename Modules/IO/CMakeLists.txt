@@ -13,6 +13,7 @@ set(classes
   vtkBuildingPartitioner
   vtkPanoramaTileWriter
   vtkUrbanLensHugePages
+  vtkUrbanLensMessages
   vtkUrbanLensFileSet)
 
 vtk_module_add_module(UrbanLens::IO

@@ -11,6 +11,7 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUrbanLensMessages.h"
 
 #include <png.h>
 // libjpeg after <cstdio>: its header needs FILE.
@@ -246,15 +247,7 @@ void KeepError(vtkObject*, unsigned long, void* clientData, void* callData)
 {
   auto* text = static_cast<std::string*>(clientData);
   if (text->empty() && callData)
-  {
-    *text = static_cast<const char*>(callData);
-    while (!text->empty() && (text->back() == '\n' || text->back() == ' '))
-      text->pop_back();
-    // VTK's text is "ERROR: In FILE, line N\nvtkXReader (0x...): message".
-    const std::size_t object = text->rfind("): ");
-    if (object != std::string::npos)
-      *text = text->substr(object + 3);
-  }
+    *text = vtkUrbanLensMessages::MessageOf(static_cast<const char*>(callData));
 }
 }
 

@@ -21,6 +21,9 @@ target_compile_definitions(TestCityJSONBuildingReader PRIVATE
 urbanlens_gtest(TestCityJSONBuildingReader)
 target_include_directories(TestCityJSONBuildingReader PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
 
+add_executable(TestUrbanLensMessages TestUrbanLensMessages.cxx)
+target_link_libraries(TestUrbanLensMessages PRIVATE UrbanLens::IO GTest::gtest_main)
+urbanlens_gtest(TestUrbanLensMessages)
 add_executable(TestUrbanLensHugePages TestUrbanLensHugePages.cxx)
 target_link_libraries(TestUrbanLensHugePages PRIVATE UrbanLens::IO GTest::gtest_main)
 target_include_directories(TestUrbanLensHugePages PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
