@@ -803,22 +803,27 @@ int RunBenchRead(const std::vector<std::string>& args)
 struct BenchOptions
 {
   bool Json = false, Quick = false, OursOnly = false;
-  std::string Markdown, Only, Repeat;
+  std::string Markdown, Only;
+  int Repeat = 9;
 };
 
 int RunBench(const BenchOptions& options, const std::string& self)
 {
   const bool json = options.Json, quick = options.Quick, oursOnly = options.OursOnly;
   const std::string markdown = options.Markdown, only = options.Only;
-  const int repeat = options.Repeat.empty() ? 9 : std::max(1, std::atoi(options.Repeat.c_str()));
+  const int repeat = options.Repeat;
   std::string dataDir = URBANLENS_SOURCE_DATA_DIR;
   if (const char* d = std::getenv("URBANLENS_DATA"))
     dataDir = d;
   const std::string data = dataDir + "/";
   // --only: the rows whose model or file name contains TEXT (profiling one
   // case without the rest of the run).
-  auto wanted = [&only](const std::string& name) {
-    return only.empty() || name.find(only) != std::string::npos;
+  // Every row asks, so a TEXT that no row has is found whatever rows exist.
+  bool anyWanted = false;
+  auto wanted = [&only, &anyWanted](const std::string& name) {
+    const bool yes = only.empty() || name.find(only) != std::string::npos;
+    anyWanted = anyWanted || yes;
+    return yes;
   };
   Bench bench;
   bench.Repeat = repeat;
@@ -963,6 +968,14 @@ int RunBench(const BenchOptions& options, const std::string& self)
   if (!BenchCity(dataDir, repeat, quick, wanted, cityRows, cityWeights))
     return ExitBadInput;
 
+  if (!anyWanted)
+  {
+    std::cerr << "urbanlens: error: bench: --only '" << only
+              << "' matches no row (models such as 'SIG3D house', 'tower, 40 walls', "
+                 "'CityGML_v2.gml', 'Berlin district')\n";
+    return ExitUsage;
+  }
+
   // ---- Report.
   std::ostringstream md;
   char date[64];
@@ -972,8 +985,8 @@ int RunBench(const BenchOptions& options, const std::string& self)
     << "# UrbanLens benchmarks\n\n"
     << "Produced by `./build/bin/urbanlens bench" << (quick ? " --quick" : "")
     << (only.empty() ? "" : " --only '" + only + "'") << (oursOnly ? " --ours-only" : "")
-    << (repeat != 9 ? " --repeat " + std::to_string(repeat) : "")
-    << " --markdown Documentation/benchmarks.md`"
+    << (repeat != 9 ? " --repeat " + std::to_string(repeat) : "") << (json ? " --json" : "")
+    << (markdown.empty() ? "" : " --markdown " + markdown) << "`"
     << " on " << date << ".\n\n"
     << "Machine: " << CpuName() << ", " << ::sysconf(_SC_NPROCESSORS_ONLN)
     << " cores; renderer: " << bench.Renderer << "; huge pages for large allocations: "
@@ -1294,15 +1307,11 @@ int RunBench(const BenchOptions& options, const std::string& self)
   {
     std::cout << md.str();
   }
-  if (!markdown.empty())
+  std::string error;
+  if (!markdown.empty() && !WriteTextAtomically(markdown, md.str(), error))
   {
-    std::ofstream out(markdown);
-    out << md.str();
-    if (!out)
-    {
-      std::cerr << "urbanlens: error: cannot write " << markdown << "\n";
-      return ExitFailure;
-    }
+    std::cerr << "urbanlens: error: " << error << "\n";
+    return ExitFailure;
   }
   return ExitOk;
 }
@@ -1318,13 +1327,29 @@ Command AddBenchCommand(CLI::App& cli)
     "(or $URBANLENS_DATA). See Documentation/benchmarks.md.");
   app->add_flag("--quick", options->Quick, "one size per model");
   app->add_option("--repeat", options->Repeat, "repetitions per measurement (default 9)")
-    ->type_name("N");
+    ->type_name("N")
+    ->check(CLI::Range(1, 1000));
   app->add_option("--only", options->Only, "only the rows whose model or file name contains TEXT")
     ->type_name("TEXT");
   app->add_flag("--ours-only", options->OursOnly, "leave out the stock VTK comparisons");
   app->add_flag("--json", options->Json, "the tables as JSON on stdout");
-  app->add_option("--markdown", options->Markdown, "the tables as Markdown")->type_name("FILE");
-  return { app, [options](const Ranks&) { return RunBench(*options, "/proc/self/exe"); }, true };
+  app
+    ->add_option("--markdown", options->Markdown,
+      "the tables as Markdown, written only where named (Documentation/benchmarks.md is "
+      "regenerated whole by scripts/bench.sh)")
+    ->type_name("FILE.md");
+  return { app,
+    [options](const Ranks&) {
+      // Refused before the minutes of measuring, not when writing them.
+      if (std::string error;
+          !CheckOutputs({ { "--markdown", options->Markdown } }, { { ".md" } }, error))
+      {
+        std::cerr << "urbanlens: error: " << error << "\n";
+        return static_cast<int>(ExitUsage);
+      }
+      return RunBench(*options, "/proc/self/exe");
+    },
+    true };
 }
 
 Command AddBenchReadCommand(CLI::App& cli)

@@ -226,7 +226,7 @@ int RunCity(CityOptions& options)
             std::string(list == &focus ? "--focus" : "landmark") + "); the file has " +
             std::to_string(ids ? ids->GetNumberOfValues() : 0) + " buildings, e.g. " +
             (ids && ids->GetNumberOfValues() ? ids->GetValue(0) : std::string("none")),
-          ExitUsage);
+          ExitBadInput); // as --building of the other commands: the file lacks it
 
   // Focus points: CRS coordinates into the reader's local frame.
   auto* frame = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("LocalFrame"));

@@ -153,7 +153,8 @@ void WriteFacades(JsonWriter& w, vtkTable* ft, vtkIdType building)
 
 struct InfoOptions
 {
-  std::string File, Building, Generalize, MaxSize;
+  std::string File, Building, Generalize;
+  int MaxSize = 2048;
   bool Json = false, KeepGoing = false, Facades = false;
   ReaderOptions Reader;
 };
@@ -165,26 +166,19 @@ int RunInfo(InfoOptions& options)
   if (!CheckReaderOptions(options.Reader))
     return ExitUsage;
   const ReaderOptions readerOptions = options.Reader;
-  double generalize = -1, maxSize = 2048;
-  for (const std::string* given : { &options.Generalize, &options.MaxSize })
+  double generalize = -1;
+  const double maxSize = options.MaxSize;
+  if (!options.Generalize.empty())
   {
-    if (given->empty())
-      continue;
-    const bool tolerance = given == &options.Generalize;
     char* end = nullptr;
-    const double x = std::strtod(given->c_str(), &end);
-    const bool good = end && *end == '\0' && std::isfinite(x) &&
-      (tolerance ? x >= 0 && x <= 1000 : x >= 1 && x <= 1e6 && x == std::floor(x));
-    if (!good)
+    const double x = std::strtod(options.Generalize.c_str(), &end);
+    if (!end || *end != '\0' || !std::isfinite(x) || x < 0 || x > 1000)
     {
-      std::cerr << "urbanlens: error: " << (tolerance ? "--generalize" : "--max-size")
-                << " must be "
-                << (tolerance ? "a tolerance from 0 to 1000 m"
-                              : "a positive whole number of pixels")
-                << ", not '" << *given << "'\n";
+      std::cerr << "urbanlens: error: --generalize must be a tolerance from 0 to 1000 m, not '"
+                << options.Generalize << "'\n";
       return ExitUsage;
     }
-    (tolerance ? generalize : maxSize) = x;
+    generalize = x;
   }
   if (file.empty())
   {
@@ -345,15 +339,14 @@ Command AddInfoCommand(CLI::App& cli)
   app->add_option("FILE", options->File, "CityGML or CityJSON model");
   app->add_option("--building", options->Building, "only this building (gml:id)")->type_name("ID");
   app->add_flag("--facades", options->Facades, "add the facade table of each building");
-  app
-    ->add_option("--generalize", options->Generalize,
-      "per building, the panorama's cameras before/after generalizing with this tolerance and its "
-      "pixels per metre")
-    ->type_name("M");
-  app
-    ->add_option(
-      "--max-size", options->MaxSize, "the panorama size for --generalize (default 2048)")
-    ->type_name("PIXELS");
+  CLI::Option* generalize =
+    app
+      ->add_option("--generalize", options->Generalize,
+        "per building, the panorama's cameras before/after generalizing with this tolerance and "
+        "its pixels per metre")
+      ->type_name("M");
+  AddMaxSizeOption(*app, options->MaxSize, "the panorama size for --generalize (default 2048)")
+    ->needs(generalize);
   app->add_flag("--json", options->Json, "one JSON document on stdout");
   app->add_flag("--keep-going", options->KeepGoing, "report the valid rest of a file with errors");
   AddReaderOptions(*app, options->Reader);

@@ -27,6 +27,14 @@ void AddReaderOptions(CLI::App& command, ReaderOptions& options)
     ->type_name("EPSG:N");
 }
 
+CLI::Option* AddMaxSizeOption(CLI::App& command, int& pixels, const std::string& description)
+{
+  // Beyond a million pixels a side no panorama fits in memory, tiled or not.
+  return command.add_option("--max-size", pixels, description)
+    ->type_name("PIXELS")
+    ->check(CLI::Range(1, 1000000));
+}
+
 void AddProgressOption(CLI::App& command, std::string& mode)
 {
   command

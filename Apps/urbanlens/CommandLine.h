@@ -23,6 +23,13 @@ CLI::App* NewCommand(CLI::App& cli, const std::string& name, const std::string& 
 /** Declares --lod and --crs on `command`; CheckReaderOptions() judges their values. */
 void AddReaderOptions(CLI::App& command, ReaderOptions& options);
 
+/**
+ * Declares --max-size PIXELS (the panorama's longest side, a whole number
+ * from 1 to 1 000 000, checked by CLI11) on `command`; returns the option so
+ * that a command can add its relations (`needs`).
+ */
+CLI::Option* AddMaxSizeOption(CLI::App& command, int& pixels, const std::string& description);
+
 /** Declares --progress MODE on `command` (auto, bar, json or none). */
 void AddProgressOption(CLI::App& command, std::string& mode);
 

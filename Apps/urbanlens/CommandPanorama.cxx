@@ -79,17 +79,27 @@ struct StyleParameter
   const char* Option;
   double Minimum, Maximum;
   void (vtkPanoramaStylization::*Set)(double);
+  const char* Style; // the --style it applies to: given with another it would do nothing
 };
 const StyleParameter StyleParameters[] = {
-  { "--edge-depth", 0.0, 1.0e6, &vtkPanoramaStylization::SetDepthThreshold },
-  { "--edge-angle", 0.0, 180.0, &vtkPanoramaStylization::SetNormalAngle },
-  { "--xdog-sigma", 0.3, 10.0, &vtkPanoramaStylization::SetSigma },
-  { "--xdog-k", 1.01, 5.0, &vtkPanoramaStylization::SetK },
-  { "--xdog-p", 0.0, 200.0, &vtkPanoramaStylization::SetSharpness },
-  { "--xdog-epsilon", -1.0, 2.0, &vtkPanoramaStylization::SetEpsilon },
-  { "--xdog-phi", 0.0, 1000.0, &vtkPanoramaStylization::SetPhi },
-  { "--xdog-color", 0.0, 1.0, &vtkPanoramaStylization::SetColorMix },
+  { "--edge-depth", 0.0, 1.0e6, &vtkPanoramaStylization::SetDepthThreshold, "edges" },
+  { "--edge-angle", 0.0, 180.0, &vtkPanoramaStylization::SetNormalAngle, "edges" },
+  { "--xdog-sigma", 0.3, 10.0, &vtkPanoramaStylization::SetSigma, "xdog" },
+  { "--xdog-k", 1.01, 5.0, &vtkPanoramaStylization::SetK, "xdog" },
+  { "--xdog-p", 0.0, 200.0, &vtkPanoramaStylization::SetSharpness, "xdog" },
+  { "--xdog-epsilon", -1.0, 2.0, &vtkPanoramaStylization::SetEpsilon, "xdog" },
+  { "--xdog-phi", 0.0, 1000.0, &vtkPanoramaStylization::SetPhi, "xdog" },
+  { "--xdog-color", 0.0, 1.0, &vtkPanoramaStylization::SetColorMix, "xdog" },
 };
+
+// The colour maps by name, for the help and the unknown-name error.
+std::string ColorMapNames()
+{
+  std::string names;
+  for (const std::string& name : vtkThematicColorMap::GetPresetNames())
+    names += (names.empty() ? "" : ", ") + name;
+  return names;
+}
 
 const StyleParameter* FindStyleParameter(const std::string& option)
 {
@@ -246,12 +256,14 @@ bool WriteBatchIndex(const std::string& path, const std::string& file, int ranks
 struct PanoramaOptions
 {
   std::string File, Building, Output, GBuffer, Thematic, ThematicArray, PanoramaRaster;
-  std::string Colormap = "viridis", MaxSize, Near, Far;
+  std::string Colormap = "viridis", Near, Far;
+  int MaxSize = 2048;
   std::vector<std::string> Range;
   std::string ProgressMode;
   std::string Layout = "rows", Aspect, Generalize, ExrLayers, ExrCompression, Style, Tile;
   std::map<std::string, std::string> StyleValues; // --edge-depth etc., checked in RunPanorama
   bool All = false, Json = false, KeepGoing = false, FacadeNumbers = false, NoSurfaceEdges = false;
+  bool ColormapGiven = false; // --colormap on the command line, not its default
   ReaderOptions Reader;
 };
 
@@ -287,12 +299,13 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
                     panoramaRaster = options.PanoramaRaster, colormap = options.Colormap;
   double rangeMin = 0.0, rangeMax = 1.0;
   const bool all = options.All, json = options.Json, keepGoing = options.KeepGoing;
-  double maxSize = 2048, nearDistance = 1.0, farDistance = -1.0;
+  const int maxSize = options.MaxSize;
+  double nearDistance = 1.0, farDistance = -1.0;
   unsigned char probe[1024];
   if (!vtkThematicColorMap::GetTable(colormap, probe))
   {
-    std::cerr << "urbanlens: error: unknown colour map '" << colormap
-              << "' (viridis, inferno, plasma, cividis, coolwarm, grey)\n";
+    std::cerr << "urbanlens: error: unknown colour map '" << colormap << "' (" << ColorMapNames()
+              << ")\n";
     return ExitUsage;
   }
   int layout = vtkMCOPCameraRig::Rows, exrLayers = vtkGBufferEXRWriter::AllLayers,
@@ -350,9 +363,16 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     style->SetStyle(st);
   }
   style->SetSurfaceEdges(!options.NoSurfaceEdges);
+  const std::string styleName = options.Style.empty() ? std::string("none") : options.Style;
   for (const auto& given : options.StyleValues)
   {
     const StyleParameter* sp = FindStyleParameter(given.first);
+    if (sp && styleName != sp->Style)
+    {
+      std::cerr << "urbanlens: error: " << given.first << " applies to --style " << sp->Style
+                << " only (the style is " << styleName << ")\n";
+      return ExitUsage;
+    }
     double number = 0;
     if (!sp || !ParseNumber(given.second, number) || number < sp->Minimum || number > sp->Maximum)
     {
@@ -363,19 +383,25 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     }
     (style->*(sp->Set))(number);
   }
+  if (options.NoSurfaceEdges && styleName != "edges")
+  {
+    std::cerr << "urbanlens: error: --no-surface-edges applies to --style edges only (the style is "
+              << styleName << ")\n";
+    return ExitUsage;
+  }
+  if ((options.ColormapGiven || !options.Range.empty()) && options.Thematic.empty() &&
+    options.ThematicArray.empty() && options.PanoramaRaster.empty())
+  {
+    std::cerr << "urbanlens: error: " << (options.ColormapGiven ? "--colormap" : "--range")
+              << " colours a thematic value: give --thematic, --thematic-array or "
+                 "--panorama-raster\n";
+    return ExitUsage;
+  }
   if (!options.Range.empty() &&
     (options.Range.size() != 2 || !ParseNumber(options.Range[0], rangeMin) ||
       !ParseNumber(options.Range[1], rangeMax) || rangeMax <= rangeMin))
   {
     std::cerr << "urbanlens: error: --range needs MIN MAX with MIN < MAX\n";
-    return ExitUsage;
-  }
-  const std::string& v = options.MaxSize;
-  if (!v.empty() &&
-    (!ParseNumber(v, maxSize) || maxSize < 1 || maxSize != std::floor(maxSize) || maxSize > 1e6))
-  {
-    std::cerr << "urbanlens: error: --max-size must be a positive whole number of pixels, not '"
-              << v << "'\n";
     return ExitUsage;
   }
   // Tiles: asked for, or needed beyond what one render target surely holds.
@@ -417,11 +443,13 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   Progress progress(progressMode);
   // One building: OUT.png, OUT.vti (the image with every G-buffer array) or,
   // as before, a name without extension (PNG); anything else is refused.
+  // With --all both name folders (a building's PNG and EXR differ by extension).
   const std::string format = all ? std::string(".png") : LowerExtension(out);
-  if (format != ".png" && format != ".vti" && !format.empty())
+  if (std::string error; !all &&
+      !CheckOutputs(
+        { { "-o", out }, { "--gbuffer", gbuffer } }, { { ".png", ".vti", "" }, { ".exr" } }, error))
   {
-    std::cerr << "urbanlens: error: " << out << ": unknown output format '" << format
-              << "' (give OUT.png or OUT.vti)\n";
+    std::cerr << "urbanlens: error: " << error << "\n";
     return ExitUsage;
   }
   const bool vti = format == ".vti";
@@ -439,11 +467,6 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     std::cerr
       << "urbanlens: error: --generalize and --thematic exclude each other (a merged camera shows "
          "one façade raster)\n";
-    return ExitUsage;
-  }
-  if (all && !building.empty())
-  {
-    std::cerr << "urbanlens: error: --building and --all exclude each other\n";
     return ExitUsage;
   }
 
@@ -548,7 +571,7 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   triangulator->SetInputConnection(city.Reader->GetOutputPort());
   vtkNew<vtkMCOPCameraRig> rig;
   rig->SetInputConnection(city.Extractor->GetOutputPort(1));
-  rig->SetMaximumSize(static_cast<int>(maxSize));
+  rig->SetMaximumSize(maxSize);
   rig->SetNearDistance(nearDistance);
   rig->SetFarDistance(farDistance);
   rig->SetLayout(layout);
@@ -778,6 +801,8 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       }
       if (!exr.empty() && *writer->GetLastError())
       {
+        for (std::string& message : city.Messages.Errors)
+          message = files->NameTargets(message);
         files->Discard();
         PrintMessages(city.Messages);
         return finish(ExitFailure);
@@ -901,21 +926,21 @@ Command AddPanoramaCommand(CLI::App& cli)
       "Depth; spacing = the pixel size in metres), and its G-buffers as OpenEXR.\n"
       "With --all, OUT and --gbuffer are directories (one file per building).\n"
       "Thematic colouring (see Documentation/thematic.md): --thematic,\n"
-      "--thematic-array or --panorama-raster with --colormap (viridis, inferno,\n"
-      "plasma, cividis, coolwarm, grey) and --range; NaN = no data, grey stripes.");
+      "--thematic-array or --panorama-raster with --colormap and --range;\n"
+      "NaN = no data, grey stripes.");
   app->add_option("FILE", options->File, "CityGML or CityJSON model");
-  app->add_option("--building", options->Building, "the building (gml:id)")->type_name("ID");
-  app->add_flag("--all", options->All, "every building, one file each");
+  CLI::Option* building =
+    app->add_option("--building", options->Building, "the building (gml:id)")->type_name("ID");
+  app->add_flag("--all", options->All, "every building, one file each")->excludes(building);
   app
     ->add_option("-o,--output", options->Output,
       "OUT.png or OUT.vti; with --all a directory (default panoramas)")
     ->type_name("OUT");
-  app->add_option("--gbuffer", options->GBuffer, "G-buffers as OpenEXR (with --all a directory)")
-    ->type_name("OUT.exr|DIR");
-  app
-    ->add_option("--max-size", options->MaxSize,
-      "the panorama's longest side (default 2048; beyond 16384 it is rendered in tiles)")
-    ->type_name("PIXELS");
+  CLI::Option* gbuffer =
+    app->add_option("--gbuffer", options->GBuffer, "G-buffers as OpenEXR (with --all a directory)")
+      ->type_name("OUT.exr|DIR");
+  AddMaxSizeOption(*app, options->MaxSize,
+    "the panorama's longest side (default 2048; beyond 16384 it is rendered in tiles)");
   app
     ->add_option("--tile", options->Tile,
       "render and write in tiles of this size (default 4096x256 where needed): PNG and a tiled "
@@ -926,22 +951,25 @@ Command AddPanoramaCommand(CLI::App& cli)
   app
     ->add_option("--far", options->Far, "metres behind it (default auto: the building's depth + 1)")
     ->type_name("M|auto");
-  app
-    ->add_option(
-      "--thematic", options->Thematic, "colour by the rasters of this index (solar's index.json)")
-    ->type_name("INDEX.json");
-  app
-    ->add_option(
-      "--thematic-array", options->ThematicArray, "colour by a point or cell array of the geometry")
-    ->type_name("NAME");
+  CLI::Option* thematic = app
+                            ->add_option("--thematic", options->Thematic,
+                              "colour by the rasters of this index (solar's index.json)")
+                            ->type_name("INDEX.json");
+  CLI::Option* thematicArray = app
+                                 ->add_option("--thematic-array", options->ThematicArray,
+                                   "colour by a point or cell array of the geometry")
+                                 ->type_name("NAME")
+                                 ->excludes(thematic);
   app
     ->add_option(
       "--panorama-raster", options->PanoramaRaster, "colour by one raster in panorama space")
-    ->type_name("FILE");
-  app
-    ->add_option(
-      "--colormap", options->Colormap, "colour map of the thematic value (default viridis)")
-    ->type_name("NAME");
+    ->type_name("FILE")
+    ->excludes(thematic, thematicArray);
+  CLI::Option* colormap =
+    app
+      ->add_option("--colormap", options->Colormap,
+        "colour map of the thematic value: " + ColorMapNames() + " (default viridis)")
+      ->type_name("NAME");
   app->add_option("--range", options->Range, "values mapped to the colour map's ends")
     ->expected(2)
     ->type_name("MIN MAX");
@@ -962,9 +990,11 @@ Command AddPanoramaCommand(CLI::App& cli)
       "--generalize", options->Generalize, "facades within M m of one line share a camera")
     ->type_name("M");
   app->add_option("--exr-layers", options->ExrLayers, "G-buffer layers written (default all)")
-    ->type_name("color,position,normal,depth,camera|all");
+    ->type_name("color,position,normal,depth,camera|all")
+    ->needs(gbuffer);
   app->add_option("--exr-compression", options->ExrCompression, "EXR compression (default piz)")
-    ->type_name("none|rle|zips|zip|piz");
+    ->type_name("none|rle|zips|zip|piz")
+    ->needs(gbuffer);
   app
     ->add_option(
       "--style", options->Style, "stylization of the colour from the G-buffers (default none)")
@@ -980,9 +1010,15 @@ Command AddPanoramaCommand(CLI::App& cli)
   }
   app->add_flag("--no-surface-edges", options->NoSurfaceEdges,
     "edges: only depth and normal steps, not where one thematic surface meets another");
-  app->add_flag("--json", options->Json, "a JSON report on stdout (with --all one object a line)");
+  app->add_flag("--json", options->Json,
+    "a JSON report on stdout (with --all a JSON array, one building's object a line)");
   app->add_flag("--keep-going", options->KeepGoing, "render the valid rest of a file with errors");
   AddProgressOption(*app, options->ProgressMode);
   AddReaderOptions(*app, options->Reader);
-  return { app, [options](const Ranks& ranks) { return RunPanorama(*options, ranks); }, true };
+  return { app,
+    [options, colormap](const Ranks& ranks) {
+      options->ColormapGiven = colormap->count() > 0;
+      return RunPanorama(*options, ranks);
+    },
+    true };
 }

@@ -15,6 +15,7 @@
 #include "vtksys/Directory.hxx"
 #include "vtksys/SystemTools.hxx"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -256,4 +257,61 @@ bool WriteVTKAtomically(vtkXMLWriterBase* writer, const std::string& path, std::
   const bool moved = written && MoveEntries(temporary, folder, path, error);
   vtksys::SystemTools::RemoveADirectory(temporary);
   return moved;
+}
+
+std::string ResolvedOutputPath(const std::string& path)
+{
+  const std::string full = vtksys::SystemTools::CollapseFullPath(path);
+  if (vtksys::SystemTools::FileExists(full))
+    return vtksys::SystemTools::GetRealPath(full);
+  // Not there yet: its folder resolved, the name kept as given.
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(full);
+  const std::string name = vtksys::SystemTools::GetFilenameName(full);
+  if (!folder.empty() && vtksys::SystemTools::FileIsDirectory(folder))
+    return vtksys::SystemTools::GetRealPath(folder) + "/" + name;
+  return full;
+}
+
+bool CheckOutputs(const std::vector<OutputOption>& outputs,
+  const std::vector<std::vector<std::string>>& extensions, std::string& error)
+{
+  for (std::size_t a = 0; a < outputs.size(); ++a)
+  {
+    if (outputs[a].Path.empty())
+      continue;
+    for (std::size_t b = 0; b < a; ++b)
+      if (!outputs[b].Path.empty() &&
+        ResolvedOutputPath(outputs[a].Path) == ResolvedOutputPath(outputs[b].Path))
+      {
+        // One would overwrite the other: the user would keep one of two files.
+        error = outputs[b].Option + " and " + outputs[a].Option + " both name '" + outputs[a].Path +
+          "'; give each output a file of its own";
+        return false;
+      }
+  }
+  for (std::size_t k = 0; k < outputs.size(); ++k)
+  {
+    const OutputOption& o = outputs[k];
+    if (o.Path.empty())
+      continue;
+    const std::vector<std::string>& allowed = extensions[k];
+    std::string names;
+    for (const std::string& e : allowed)
+      if (!e.empty())
+        names += (names.empty() ? "" : " or ") + std::string("OUT") + e;
+    if (o.Path.back() == '/' || vtksys::SystemTools::FileIsDirectory(o.Path))
+    {
+      error = o.Path + ": is a folder; " + o.Option + " names a file (give " + names + ")";
+      return false;
+    }
+    const std::string extension = LowerExtension(o.Path);
+    if (allowed.empty() || std::find(allowed.begin(), allowed.end(), extension) != allowed.end())
+      continue;
+    error = o.Path + ": " +
+      (extension.empty() ? std::string("no file extension")
+                         : "unknown output format '" + extension + "'") +
+      " for " + o.Option + " (give " + names + ")";
+    return false;
+  }
+  return true;
 }

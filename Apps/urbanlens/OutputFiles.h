@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 class vtkGBufferEXRWriter;
 class vtkImageData;
@@ -61,5 +62,29 @@ bool WriteTextAtomically(const std::string& path, const std::string& text, std::
 
 /** The lower-case last extension of `path` (".png"), empty when it has none. */
 std::string LowerExtension(const std::string& path);
+
+/**
+ * `path` as the file system will see it: absolute, `.`/`..` and symbolic
+ * links of its folder resolved (the file itself need not exist), so that two
+ * spellings of one file compare equal.
+ */
+std::string ResolvedOutputPath(const std::string& path);
+
+/** An output option and the path it was given (`--gbuffer`, `a.exr`). */
+struct OutputOption
+{
+  std::string Option, Path;
+};
+
+/**
+ * The command line's outputs checked before any input is read: each given
+ * path names its own file (after ResolvedOutputPath), none is an existing
+ * folder, and each file's
+ * extension is one its option writes. `extensions[k]` lists the lower-case
+ * extensions allowed for `outputs[k]` ("" for a name without one); an empty
+ * list takes any. False with one line in `error` naming the option and path.
+ */
+bool CheckOutputs(const std::vector<OutputOption>& outputs,
+  const std::vector<std::vector<std::string>>& extensions, std::string& error);
 
 #endif

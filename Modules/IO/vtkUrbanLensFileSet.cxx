@@ -4,6 +4,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -40,6 +41,28 @@ std::string vtkUrbanLensFileSet::Stage(const std::string& target, const std::str
     return std::string();
   this->Staged.emplace_back(target + GetTemporaryMarker() + extension, target);
   return this->Staged.back().first;
+}
+
+std::string vtkUrbanLensFileSet::NameTargets(const std::string& message) const
+{
+  const std::string marker = GetTemporaryMarker();
+  std::string text = message;
+  // Longest first: one temporary may begin with another's name.
+  auto staged = this->Staged;
+  std::sort(staged.begin(), staged.end(),
+    [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+  for (const auto& file : staged)
+  {
+    for (std::size_t at = text.find(file.first); at != std::string::npos;
+         at = text.find(file.first, at + file.second.size()))
+    {
+      std::size_t end = at + file.first.size();
+      while (text.compare(end, marker.size(), marker) == 0)
+        end += marker.size();
+      text.replace(at, end - at, file.second);
+    }
+  }
+  return text;
 }
 
 bool vtkUrbanLensFileSet::StageText(const std::string& target, const std::string& text)

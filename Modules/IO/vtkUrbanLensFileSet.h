@@ -68,6 +68,14 @@ public:
   int GetNumberOfStaged() const { return static_cast<int>(this->Staged.size()); }
   /** Files the last Commit() moved into place (all on success). */
   int GetNumberOfMoved() const { return this->NumberOfMoved; }
+  /**
+   * `message` (a writer's error about a staged file) with each staged
+   * temporary name, and any temporary a writer made from it in turn
+   * (`<temporary>.part<pid>`), replaced by its target: the user reads the
+   * name they gave, not one that never appears on their disk.
+   */
+  std::string NameTargets(const std::string& message) const;
+
   /** The last failure, one line naming the target; empty after a success. */
   const std::string& GetErrorMessage() const { return this->ErrorMessage; }
 

@@ -526,7 +526,7 @@ bool vtkSolarExposure::StageRasters(const std::string& directory, std::vector<st
       return fail(staged->GetErrorMessage());
     std::string error;
     if (!vtkFacadeRasters::WriteRaster(temporary, *this->Rasters->GetRasterOfFacade(r), error))
-      return fail(target + error.substr(temporary.size()));
+      return fail(staged->NameTargets(error));
     Json::Value e;
     e["building"] = building;
     e["facade"] = facade;

@@ -144,13 +144,13 @@ TEST(CityCommand, BadSettingsAndInputAreOneLineErrors)
     std::ofstream(empty.c_str());
   }
   const Case cases[] = {
-    { "city " + Data(Berlin) + " --focus NOPE -o '" + out + "'", 2, "NOPE" },
+    { "city " + Data(Berlin) + " --focus NOPE -o '" + out + "'", 3, "NOPE" },
     { "city " + Data(Berlin) + " --focus " + Focus + " --zones 10,5,20 -o '" + out + "'", 2,
       "--zones" },
     { "city " + Data(Berlin) + " --focus " + Focus + " --metric manhattan -o '" + out + "'", 2,
       "--metric" },
     { "city " + Data(Berlin) + " -o '" + out + "'", 2, "no focus" },
-    { "city " + Data(Berlin) + " --focus " + Focus + " --landmark GHOST -o '" + out + "'", 2,
+    { "city " + Data(Berlin) + " --focus " + Focus + " --landmark GHOST -o '" + out + "'", 3,
       "GHOST" },
     { "city '" + empty + "' --focus X -o '" + out + "'", 3, "empty.gml" },
     { "city " + Data(Berlin) + " --focus " + Focus + " -o '" + Temp("x.jpg") + "'", 2, "PNG" },

@@ -327,15 +327,15 @@ TEST(PanoramaCli, BadSizesAreRejectedAndNothingIsWritten)
   std::remove(png.c_str());
   Result zero = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 0 -o '" + png + "'");
   EXPECT_EQ(zero.Code, 2);
-  EXPECT_NE(zero.Err.find("--max-size must be a positive whole number"), std::string::npos)
+  EXPECT_NE(zero.Err.find("--max-size: Value 0 not in range 1 to 1000000"), std::string::npos)
     << zero.Err;
   // Beyond one render target the panorama is tiled (PanoramaCli.BeyondOneRenderTarget...);
   // beyond a million pixels a side it is refused before anything is read.
   Result huge =
     Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 2000000 -o '" + png + "'");
   EXPECT_EQ(huge.Code, 2);
-  EXPECT_NE(huge.Err.find("--max-size must be a positive whole number"), std::string::npos)
-    << huge.Err;
+  // The message gives the real limit (it once said "a positive whole number").
+  EXPECT_NE(huge.Err.find("not in range 1 to 1000000"), std::string::npos) << huge.Err;
   Result tile = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --tile 8x4096 -o '" + png + "'");
   EXPECT_EQ(tile.Code, 2);
   EXPECT_NE(tile.Err.find("--tile must be WIDTHxHEIGHT, each 16 to 16384 pixels, not '8x4096'"),
@@ -352,6 +352,66 @@ TEST(PanoramaCli, BadSizesAreRejectedAndNothingIsWritten)
   Result near = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --near -1 -o '" + png + "'");
   EXPECT_EQ(near.Code, 2);
   EXPECT_FALSE(Exists(png));
+}
+
+// Outputs are judged before the model is read (a missing model would be exit
+// 3): two options naming one file would leave one of them, an EXR under
+// another extension would be a file no viewer opens by its name.
+TEST(PanoramaCli, OutputsThatCollideOrHaveTheWrongFormatAreRefusedBeforeReading)
+{
+  const std::string dir = std::string(URBANLENS_TEMP_DIR) + "/cli_outputs";
+  ::mkdir(dir.c_str(), 0755);
+  const std::string missing = "'" + dir + "/no_such_model.gml'";
+  struct Case
+  {
+    std::string Args, Says;
+  };
+  const Case cases[] = {
+    { "-o '" + dir + "/same.png' --gbuffer '" + dir + "/same.png'",
+      "-o and --gbuffer both name '" + dir + "/same.png'" },
+    // One file however it is spelt.
+    { "-o '" + dir + "/same.png' --gbuffer '" + dir + "/../cli_outputs/./same.png'", "both name" },
+    { "-o '" + dir + "/a.png' --gbuffer '" + dir + "/x.tif'",
+      dir + "/x.tif: unknown output format '.tif' for --gbuffer (give OUT.exr)" },
+    { "-o '" + dir + "/a.png' --gbuffer '" + dir + "/x'", "no file extension for --gbuffer" },
+    { "-o '" + dir + "/a.png' --gbuffer '" + dir + "/tdir/'", "tdir/: is a folder" },
+    { "-o '" + dir + "' --gbuffer '" + dir + "/a.exr'", dir + ": is a folder; -o names a file" },
+    { "-o '" + dir + "/a.jpg'", "unknown output format '.jpg' for -o (give OUT.png or OUT.vti)" },
+  };
+  for (const Case& c : cases)
+  {
+    const Result r = Urbanlens("panorama " + missing + " " + c.Args);
+    EXPECT_EQ(r.Code, 2) << c.Args << "\n" << r.Err;
+    EXPECT_NE(r.Err.find(c.Says), std::string::npos) << c.Args << "\n" << r.Err;
+    EXPECT_EQ(std::count(r.Err.begin(), r.Err.end(), '\n'), 1) << r.Err;
+  }
+  // A real model: still refused, and nothing is written under either name.
+  const Result same = Urbanlens("panorama " + Data("CityGML_v2.gml") + " -o '" + dir +
+    "/same.png' --gbuffer '" + dir + "/same.png'");
+  EXPECT_EQ(same.Code, 2) << same.Err;
+  const Result tif = Urbanlens(
+    "panorama " + Data("CityGML_v2.gml") + " -o '" + dir + "/a.png' --gbuffer '" + dir + "/x.tif'");
+  EXPECT_EQ(tif.Code, 2) << tif.Err;
+  for (const char* f : { "/same.png", "/a.png", "/x.tif" })
+    EXPECT_FALSE(Exists(dir + f)) << f;
+}
+
+// A writer's error names the file the user gave, not the temporary it was
+// written to first (once "/proc/a.exr.part123.exr.part123").
+TEST(PanoramaCli, WriteErrorsNameTheGivenPathNotATemporary)
+{
+  const std::string png = std::string(URBANLENS_TEMP_DIR) + "/cli_unwritable_exr.png";
+  std::remove(png.c_str());
+  const Result r =
+    Urbanlens("panorama " + Data("CityGML_v2.gml") + " -o '" + png + "' --gbuffer /proc/a.exr");
+  EXPECT_EQ(r.Code, 4) << r.Err;
+  EXPECT_EQ(r.Err.rfind("urbanlens: error: /proc/a.exr: cannot write OpenEXR", 0), 0u) << r.Err;
+  EXPECT_EQ(r.Err.find(".part"), std::string::npos) << r.Err;
+  EXPECT_FALSE(Exists(png)) << "the PNG and the EXR are one set";
+  const Result solar = Urbanlens("solar " + Data("CityGML_v2.gml") + " -o /proc/s1");
+  EXPECT_EQ(solar.Code, 4) << solar.Err;
+  EXPECT_NE(solar.Err.find("/proc/s1/"), std::string::npos) << solar.Err;
+  EXPECT_EQ(solar.Err.find(".part"), std::string::npos) << solar.Err;
 }
 
 // --style and its parameters: a bad name or value is a usage error naming
@@ -375,8 +435,12 @@ TEST(PanoramaCli, StyleOptions)
   auto run = [&](const std::string& style, Json::Value& report) {
     const std::string png = dir + "/cli_style_" + style + ".png";
     std::remove(png.c_str());
+    // Each style with its own parameter: another style's is refused (BadCommandLines...).
+    const std::string parameter = style == "edges" ? " --edge-depth 0.3"
+      : style == "xdog"                            ? " --xdog-p 18"
+                                                   : "";
     Result r = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --max-size 400 --json --style " +
-      style + " --edge-depth 0.3 --xdog-p 18 -o '" + png + "'");
+      style + parameter + " -o '" + png + "'");
     EXPECT_EQ(r.Code, 0) << r.Err;
     Json::CharReaderBuilder builder;
     std::string errors;
@@ -548,8 +612,23 @@ TEST(PanoramaCli, WithoutDisplayItStartsXvfbItself)
 // figures (a stock render per façade costs more than the one panorama).
 TEST(BenchCli, OneRowAsJson)
 {
-  Result r = Urbanlens("bench --quick --only 'SIG3D' --repeat 1 --json");
+  const std::string md = std::string(URBANLENS_TEMP_DIR) + "/bench_one_row.md";
+  std::remove(md.c_str());
+  Result r = Urbanlens("bench --quick --only 'SIG3D' --repeat 1 --json --markdown '" + md + "'");
   ASSERT_EQ(r.Code, 0) << r.Err;
+  // The Markdown names the command that made it, not one that would
+  // overwrite the committed Documentation/benchmarks.md.
+  std::ifstream mdIn(md);
+  std::string header;
+  std::getline(mdIn, header);
+  std::getline(mdIn, header);
+  std::getline(mdIn, header);
+  EXPECT_EQ(header.rfind("Produced by `./build/bin/urbanlens bench --quick --only 'SIG3D' "
+                         "--repeat 1 --json --markdown " +
+                md + "` on ",
+              0),
+    0u)
+    << header;
   Json::Value rows;
   Json::CharReaderBuilder builder;
   std::string errors;
@@ -573,6 +652,21 @@ TEST(BenchCli, OneRowAsJson)
   // Which of the two is faster is the benchmark's finding, not a test's.
   EXPECT_GT(row["stock_ms"].asDouble(), 0);
   EXPECT_GT(row["covered"].asDouble(), 0.5);
+}
+
+// An --only that no row has once gave exit 0 and empty tables; the models are
+// read first (a few seconds), nothing is measured or written.
+TEST(BenchCli, OnlyMatchingNoRowIsAUsageError)
+{
+  const std::string md = std::string(URBANLENS_TEMP_DIR) + "/bench_no_row.md";
+  std::remove(md.c_str());
+  Result r = Urbanlens("bench --quick --repeat 1 --only NoSuchModel --markdown '" + md + "'");
+  EXPECT_EQ(r.Code, 2) << r.Err;
+  EXPECT_NE(
+    r.Err.find("urbanlens: error: bench: --only 'NoSuchModel' matches no row"), std::string::npos)
+    << r.Err;
+  EXPECT_TRUE(r.Out.empty()) << r.Out;
+  EXPECT_FALSE(Exists(md));
 }
 
 TEST(BenchCli, UnknownArgumentIsAUsageError)
@@ -747,14 +841,37 @@ TEST(Cli, BadCommandLinesAreUsageErrors)
   {
     std::string Args, Says;
   };
-  for (const Case& c : { Case{ "info " + model + " --bogus", "unexpected argument '--bogus'" },
-         Case{ "panorama " + model + " --bogus 3", "unexpected argument '--bogus'" },
-         Case{ "solar " + model + " -o x --frobnicate", "unexpected argument '--frobnicate'" },
-         Case{ "export " + model + " -o x.vtp extra.gml", "unexpected argument 'extra.gml'" },
-         Case{ "export " + model, "--output is required" },
-         Case{ "panorama " + model + " --max-size", "--max-size" },
-         Case{ "panorama " + model + " --range 1", "--range" },
-         Case{ "frobnicate", "unknown command 'frobnicate'" } })
+  for (const Case& c :
+    { Case{ "info " + model + " --bogus", "unexpected argument '--bogus'" },
+      Case{ "panorama " + model + " --bogus 3", "unexpected argument '--bogus'" },
+      Case{ "solar " + model + " -o x --frobnicate", "unexpected argument '--frobnicate'" },
+      Case{ "export " + model + " -o x.vtp extra.gml", "unexpected argument 'extra.gml'" },
+      Case{ "export " + model, "--output is required" },
+      Case{ "panorama " + model + " --max-size", "--max-size" },
+      Case{ "panorama " + model + " --range 1", "--range" },
+      Case{ "frobnicate", "unknown command 'frobnicate'" },
+      // Options that would be ignored silently, and values once taken as 1.
+      Case{ "info " + model + " --max-size 100", "--max-size requires --generalize" },
+      Case{ "panorama " + model + " --edge-depth 0.3",
+        "--edge-depth applies to --style edges only (the style is none)" },
+      Case{ "panorama " + model + " --style xdog --edge-angle 20",
+        "--edge-angle applies to --style edges only (the style is xdog)" },
+      Case{ "panorama " + model + " --style edges --xdog-k 2", "--xdog-k applies to --style xdog" },
+      Case{ "panorama " + model + " --no-surface-edges", "--no-surface-edges applies" },
+      Case{ "panorama " + model + " --exr-layers color", "--exr-layers requires --gbuffer" },
+      Case{
+        "panorama " + model + " --exr-compression zip", "--exr-compression requires --gbuffer" },
+      Case{ "panorama " + model + " --colormap magma", "--colormap colours a thematic value" },
+      Case{ "panorama " + model + " --range 0 1", "--range colours a thematic value" },
+      Case{ "panorama " + model + " --building X --all", "--building excludes --all" },
+      Case{ "panorama " + model + " --thematic a.json --thematic-array H",
+        "--thematic excludes --thematic-array" },
+      Case{ "panorama " + model + " --thematic-array H --colormap rainbow",
+        "(viridis, inferno, plasma, magma, cividis, coolwarm, grey)" },
+      Case{ "bench --repeat abc", "--repeat: Value abc not in range 1 to 1000" },
+      Case{ "bench --repeat 0", "--repeat: Value 0 not in range" },
+      Case{ "bench --repeat -3", "--repeat: Value -3 not in range" },
+      Case{ "bench --markdown bench.txt", "unknown output format '.txt' for --markdown" } })
   {
     const Result r = Urbanlens(c.Args);
     EXPECT_EQ(r.Code, 2) << c.Args << "\n" << r.Err;
