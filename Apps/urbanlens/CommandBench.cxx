@@ -36,6 +36,7 @@
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
+#include "vtkPNGWriter.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaSceneBuilder.h"
 #include "vtkPanoramaStylization.h"
@@ -44,6 +45,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkTable.h"
 #include "vtkUrbanLensHugePages.h"
+#include "vtkUrbanLensPNGWriter.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtk_glew.h"
 #include "vtksys/SystemTools.hxx"
@@ -94,6 +96,14 @@ struct Row
   // A fresh panorama as a PNG alone, as stock VTK's: with the G-buffers
   // (what a pass did before they could be left out) and without.
   double FirstPictureGBuffers = NAN, FirstPicture = NAN;
+  // Where the first PNG's time goes (ours, no G-buffers): the render's wall
+  // time less the pass's setup and synthesis is the new window's GL context
+  // and VTK's own first render; then read-back and the PNG (encoded, written).
+  double FirstRender = NAN, FirstPictureSetup = NAN, FirstSynthesis = NAN,
+         FirstPictureReadBack = NAN, FirstPng = NAN;
+  double StockFirstPng = NAN; // vtkPNGWriter's share of StockFirst
+  // The PNG of the same panorama encoded in memory: ours and vtkPNGWriter's defaults.
+  double PngOurs = NAN, PngVtk = NAN, PngOursMB = NAN, PngVtkMB = NAN;
   double FloatExr = NAN;                        // the same EXR as 12 float planes, one thread
   double FirstSetup = NAN, FirstReadBack = NAN; // the first frame's own stages
   double BuildIndexed = NAN, BuildBrute = NAN;  // CPU scene build with the R-tree and without
@@ -427,6 +437,7 @@ struct Bench
   struct Fresh
   {
     double Ms = NAN, Setup = NAN, ReadBack = NAN, Exr = NAN;
+    double Render = NAN, Synthesis = NAN, ReadBackWall = NAN, Png = NAN; // wall times
   };
   Fresh FreshPanorama(
     const Model& m, vtkTable* rig, bool gbuffers, bool edges, bool exr, vtkImageData* image)
@@ -437,8 +448,11 @@ struct Bench
     scene.Pass->SetGBuffers(gbuffers);
     if (edges)
       scene.Pass->GetStylization()->SetStyleToEdges();
+    const auto r0 = Clock::now();
     scene.Window->Render();
+    const auto r1 = Clock::now();
     scene.Pass->ReadBack(vtkOpenGLRenderWindow::SafeDownCast(scene.Window), image);
+    const auto r2 = Clock::now();
     std::string error;
     vtkNew<vtkGBufferEXRWriter> writer;
     writer->SetFileName((this->Scratch + "/first.exr").c_str());
@@ -446,7 +460,12 @@ struct Bench
     WritePictureBesideEXR(
       image, exr ? writer.Get() : nullptr, [&] { return WritePNG(image, png, png, error); },
       &fresh.Exr);
-    fresh.Ms = Ms(t0, Clock::now());
+    const auto r3 = Clock::now();
+    fresh.Ms = Ms(t0, r3);
+    fresh.Render = Ms(r0, r1);
+    fresh.Synthesis = scene.Pass->GetLastSynthesisTime();
+    fresh.ReadBackWall = Ms(r1, r2);
+    fresh.Png = Ms(r2, r3);
     fresh.Setup = scene.Pass->GetLastSetupTime();
     fresh.ReadBack = scene.Pass->GetLastReadBackTime();
     scene.Pass->ReleaseGraphicsResources(scene.Window);
@@ -526,23 +545,64 @@ struct Bench
 
   // A fresh panorama written as a PNG alone, the job stock VTK's first
   // panorama does: `gbuffers` off is the CLI's `panorama -o OUT.png`.
-  double FirstPicture(const Model& m, vtkTable* rig, bool gbuffers)
+  double FirstPicture(const Model& m, vtkTable* rig, bool gbuffers, Row* stages = nullptr)
   {
     vtkNew<vtkImageData> image;
-    return this->FreshPanorama(m, rig, gbuffers, false, false, image).Ms;
+    const Fresh fresh = this->FreshPanorama(m, rig, gbuffers, false, false, image);
+    if (stages)
+    {
+      stages->FirstRender = fresh.Render;
+      stages->FirstPictureSetup = fresh.Setup;
+      stages->FirstSynthesis = fresh.Synthesis;
+      stages->FirstPictureReadBack = fresh.ReadBackWall;
+      stages->FirstPng = fresh.Png;
+      EncoderComparison(image, *stages);
+    }
+    return fresh.Ms;
+  }
+
+  // The PNG encoders alone on one panorama, in memory: ours against
+  // vtkPNGWriter with its defaults (what stock VTK writes).
+  void EncoderComparison(vtkImageData* image, Row& row)
+  {
+    std::vector<double> ours, stock;
+    for (int i = 0; i < std::max(3, this->Repeat / 3); ++i)
+    {
+      vtkNew<vtkUrbanLensPNGWriter> a;
+      a->SetInputData(image);
+      a->WriteToMemoryOn();
+      const auto t0 = Clock::now();
+      a->Write();
+      ours.push_back(Ms(t0, Clock::now()));
+      row.PngOursMB = a->GetResult() ? a->GetResult()->GetNumberOfValues() / 1e6 : NAN;
+      vtkNew<vtkPNGWriter> b;
+      b->SetInputData(image);
+      b->WriteToMemoryOn();
+      const auto t1 = Clock::now();
+      b->Write();
+      stock.push_back(Ms(t1, Clock::now()));
+      row.PngVtkMB = b->GetResult() ? b->GetResult()->GetNumberOfValues() / 1e6 : NAN;
+    }
+    row.PngOurs = Median(ours);
+    row.PngVtk = Median(stock);
   }
 
   // Stock VTK's first panorama (fresh window, no multisampling, like ours)
-  // and its PNG.
-  double StockFirst(const Model& m, vtkTable* rig, int H)
+  // and its PNG, written by vtkPNGWriter as a stock VTK program would.
+  double StockFirst(const Model& m, vtkTable* rig, int H, double* pngMs)
   {
     const std::string png = this->Scratch + "/stock.png";
     const auto t0 = Clock::now();
     StockScene scene(m.Geometry);
     vtkSmartPointer<vtkImageData> image = StockPanorama(scene, rig, H);
-    std::string error;
-    WritePNG(image, png, png, error);
-    return Ms(t0, Clock::now());
+    const auto t1 = Clock::now();
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputData(image);
+    writer->SetFileName(png.c_str());
+    writer->Write();
+    const auto t2 = Clock::now();
+    *pngMs = Ms(t1, t2);
+    return Ms(t0, t2);
   }
 
   // panorama --all: every building of `m` after the other through one
@@ -605,11 +665,11 @@ struct Bench
     // First frames before the warm runs, each in fresh windows.
     row.FirstFrame = this->FirstFrame(m, rig, row);
     row.FirstPictureGBuffers = this->FirstPicture(m, rig, true);
-    row.FirstPicture = this->FirstPicture(m, rig, false);
+    row.FirstPicture = this->FirstPicture(m, rig, false, &row);
     this->Ours(m, rig, row);
     if (this->OursOnly)
       return row;
-    row.StockFirst = this->StockFirst(m, rig, row.Height);
+    row.StockFirst = this->StockFirst(m, rig, row.Height, &row.StockFirstPng);
     if (stock)
     {
       row.Stock = this->Stock(m, rig, row.Height, true, &row.StockCold);
@@ -1071,6 +1131,18 @@ int RunBench(const BenchOptions& options, const std::string& self)
          << Fixed(r.StockFirst) << " | " << Fixed(r.StockFirst / r.FirstPicture, 2) << " | "
          << Fixed(r.FirstFrame) << " | " << Fixed(r.FirstExr) << " | " << Fixed(r.FloatExr) << " | "
          << Fixed(r.StockFirst / r.FirstFrame, 2) << " |\n";
+    md << "\n| model | cameras | pixels | first PNG: context + VTK's first render ms | setup ms | "
+          "synthesis ms | read-back ms | PNG encoded + written ms | stock first PNG: panorama ms | "
+          "its vtkPNGWriter ms | PNG encoding alone: ours ms (MB) | vtkPNGWriter ms (MB) | "
+          "vtkPNGWriter/ours |\n|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const Row& r : rows)
+      md << "| " << r.Model << " | " << r.Cameras << " | " << Fixed(r.Pixels / 1e6, 2) << " MP | "
+         << Fixed(r.FirstRender - r.FirstPictureSetup - r.FirstSynthesis) << " | "
+         << Fixed(r.FirstPictureSetup) << " | " << Fixed(r.FirstSynthesis) << " | "
+         << Fixed(r.FirstPictureReadBack) << " | " << Fixed(r.FirstPng) << " | "
+         << Fixed(r.StockFirst - r.StockFirstPng) << " | " << Fixed(r.StockFirstPng) << " | "
+         << Fixed(r.PngOurs) << " (" << Fixed(r.PngOursMB, 3) << ") | " << Fixed(r.PngVtk) << " ("
+         << Fixed(r.PngVtkMB, 3) << ") | " << Fixed(r.PngVtk / r.PngOurs, 2) << " |\n";
     md << "\n| model | pixels | CPU scene build ms, R-tree | the same, every triangle | every "
           "triangle/R-tree | R-tree, every pixel tested | every pixel/row spans | first frame: "
           "setup ms | first read-back ms |";
@@ -1280,6 +1352,13 @@ int RunBench(const BenchOptions& options, const std::string& self)
           .Value("stock_first_ms", r.StockFirst)
           .Value("first_png_ms", r.FirstPicture)
           .Value("first_png_gbuffers_ms", r.FirstPictureGBuffers)
+          .Value("first_png_render_ms", r.FirstRender)
+          .Value("first_png_setup_ms", r.FirstPictureSetup)
+          .Value("first_png_readback_ms", r.FirstPictureReadBack)
+          .Value("first_png_write_ms", r.FirstPng)
+          .Value("stock_first_png_write_ms", r.StockFirstPng)
+          .Value("png_encode_ours_ms", r.PngOurs)
+          .Value("png_encode_vtk_ms", r.PngVtk)
           .Value("first_setup_ms", r.FirstSetup)
           .Value("first_readback_ms", r.FirstReadBack)
           .Value("scene_build_rtree_ms", r.BuildIndexed)

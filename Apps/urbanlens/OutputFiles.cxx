@@ -6,10 +6,10 @@
 #include "vtkGBufferEXRWriter.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUrbanLensFileSet.h"
+#include "vtkUrbanLensPNGWriter.h"
 #include "vtkXMLWriter.h"
 #include "vtkXMLWriterBase.h"
 #include "vtksys/Directory.hxx"
@@ -65,12 +65,14 @@ bool WriteBytes(const std::string& path, const std::string& shown, const unsigne
 bool WritePNG(
   vtkImageData* image, const std::string& temporary, const std::string& shown, std::string& error)
 {
-  vtkNew<vtkPNGWriter> writer;
+  // Our encoder, not vtkPNGWriter: one row filter instead of libpng's five
+  // tries per row, 4-5 times as fast for the same pixels (the bench's first PNG).
+  vtkNew<vtkUrbanLensPNGWriter> writer;
   writer->SetInputData(image);
   writer->WriteToMemoryOn();
   writer->Write();
   vtkUnsignedCharArray* bytes = writer->GetResult();
-  if (writer->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0)
+  if (!writer->GetLastError().empty() || !bytes || bytes->GetNumberOfValues() == 0)
   {
     error = shown + ": cannot encode PNG";
     return false;

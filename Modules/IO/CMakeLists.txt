@@ -14,12 +14,13 @@ set(classes
   vtkPanoramaTileWriter
   vtkUrbanLensHugePages
   vtkUrbanLensMessages
-  vtkUrbanLensFileSet)
+  vtkUrbanLensFileSet
+  vtkUrbanLensPNGWriter)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}
-  SOURCES GBufferEXRChannels.cxx
-  PRIVATE_HEADERS vtkCityGMLBuildingReaderInternal.h GBufferEXRChannels.h)
+  SOURCES GBufferEXRChannels.cxx UrbanLensPNGStream.cxx
+  PRIVATE_HEADERS vtkCityGMLBuildingReaderInternal.h GBufferEXRChannels.h UrbanLensPNGStream.h)
 vtk_module_include(UrbanLens::IO PRIVATE "${GeographicLib_INCLUDE_DIRS}")
 vtk_module_link(UrbanLens::IO PRIVATE ${GeographicLib_LIBRARIES})
 vtk_module_link(UrbanLens::IO PRIVATE OpenEXR::OpenEXR)

@@ -2,6 +2,7 @@
 #include "vtkPanoramaTileWriter.h"
 
 #include "GBufferEXRChannels.h"
+#include "UrbanLensPNGStream.h"
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkExecutive.h"
@@ -17,11 +18,8 @@
 #include <OpenEXR/ImfTileDescription.h>
 #include <OpenEXR/ImfTiledOutputFile.h>
 
-#include <png.h>
-
 #include <algorithm>
 #include <cerrno>
-#include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -29,111 +27,6 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkPanoramaTileWriter);
-
-namespace
-{
-// An RGBA PNG written row by row. libpng reports errors by longjmp: every
-// call into it sits in a function of its own with its setjmp, and nothing
-// with a destructor lives in those frames.
-class PngStream
-{
-public:
-  ~PngStream()
-  {
-    if (this->Png)
-      png_destroy_write_struct(&this->Png, &this->Info);
-    if (this->File)
-      std::fclose(this->File);
-  }
-
-  bool Open(const std::string& path, int width, int height, int level, std::string& error)
-  {
-    this->File = std::fopen(path.c_str(), "wb");
-    if (!this->File)
-    {
-      error = std::string("cannot write: ") + std::strerror(errno);
-      return false;
-    }
-    this->Png = png_create_write_struct(
-      PNG_LIBPNG_VER_STRING, this, &PngStream::OnError, &PngStream::OnWarning);
-    this->Info = this->Png ? png_create_info_struct(this->Png) : nullptr;
-    if (!this->Info)
-    {
-      error = "cannot start the PNG (out of memory)";
-      return false;
-    }
-    if (!this->Begin(width, height, level))
-    {
-      error = "cannot write the PNG: " + this->Message;
-      return false;
-    }
-    return true;
-  }
-
-  bool Rows(const unsigned char* rows, int count, std::size_t rowBytes, std::string& error)
-  {
-    if (setjmp(png_jmpbuf(this->Png)))
-    {
-      error = "cannot write the PNG: " + this->Message;
-      return false;
-    }
-    for (int r = 0; r < count; ++r)
-      png_write_row(this->Png, rows + r * rowBytes);
-    return true;
-  }
-
-  bool Close(std::string& error)
-  {
-    if (setjmp(png_jmpbuf(this->Png)))
-    {
-      error = "cannot finish the PNG: " + this->Message;
-      return false;
-    }
-    png_write_end(this->Png, this->Info);
-    png_destroy_write_struct(&this->Png, &this->Info);
-    this->Png = nullptr;
-    const bool flushed = std::fflush(this->File) == 0 && !std::ferror(this->File);
-    const int saved = errno;
-    const bool closed = std::fclose(this->File) == 0;
-    this->File = nullptr;
-    if (!flushed || !closed)
-    {
-      error = std::string("cannot write the PNG: ") + std::strerror(flushed ? errno : saved);
-      return false;
-    }
-    return true;
-  }
-
-private:
-  bool Begin(int width, int height, int level)
-  {
-    if (setjmp(png_jmpbuf(this->Png)))
-      return false;
-    png_init_io(this->Png, this->File);
-    png_set_compression_level(this->Png, level);
-    png_set_IHDR(this->Png, this->Info, static_cast<png_uint_32>(width),
-      static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
-      PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(this->Png, this->Info);
-    return true;
-  }
-
-  static void OnError(png_structp png, png_const_charp message)
-  {
-    auto* self = static_cast<PngStream*>(png_get_error_ptr(png));
-    // A failed fwrite shows as libpng's "Write Error": the OS says why.
-    self->Message =
-      std::string(message) + (errno ? std::string(" (") + std::strerror(errno) + ")" : "");
-    png_longjmp(png, 1);
-  }
-  static void OnWarning(png_structp, png_const_charp) {}
-
-  std::FILE* File = nullptr;
-  png_structp Png = nullptr;
-  png_infop Info = nullptr;
-  std::string Message;
-};
-}
 
 vtkPanoramaTileWriter::~vtkPanoramaTileWriter()
 {
@@ -194,13 +87,15 @@ int vtkPanoramaTileWriter::Write()
   const int columns = (W + tw - 1) / tw, bands = (H + th - 1) / th;
   const int layers = this->Layers;
 
-  PngStream pngStream;
+  urbanlens::PNGStream pngStream;
   std::unique_ptr<Imf::TiledOutputFile> exrFile;
   std::vector<unsigned char> band; // the PNG's rows of one band, top down
   if (!png.empty())
   {
     std::string error;
-    if (!pngStream.Open(pngTemporary, W, H, this->PNGCompressionLevel, error))
+    urbanlens::PNGSettings settings; // those of vtkUrbanLensPNGWriter, the level set here
+    settings.CompressionLevel = this->PNGCompressionLevel;
+    if (!pngStream.Open(pngTemporary, W, H, 4, settings, error))
       return fail(png + ": " + error);
     band.resize(static_cast<std::size_t>(W) * 4 * th);
   }

@@ -81,7 +81,7 @@ public:
   ///@}
 
   ///@{
-  /** zlib level of the PNG (0-9, default 5 as vtkPNGWriter). */
+  /** zlib level of the PNG (0-9, default 1; row filter and strategy as vtkUrbanLensPNGWriter). */
   vtkSetClampMacro(PNGCompressionLevel, int, 0, 9);
   vtkGetMacro(PNGCompressionLevel, int);
   ///@}
@@ -116,7 +116,7 @@ private:
   int TileSize[2] = { 4096, 256 };
   int Layers = vtkGBufferEXRWriter::AllLayers;
   int Compression = vtkGBufferEXRWriter::PIZ;
-  int PNGCompressionLevel = 5;
+  int PNGCompressionLevel = 1;
   int NumberOfThreads = 0;
   int LastTileCount = 0;
   std::string LastError;

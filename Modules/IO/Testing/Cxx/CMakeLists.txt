@@ -38,3 +38,8 @@ add_executable(TestUrbanLensFileSet TestUrbanLensFileSet.cxx)
 target_link_libraries(TestUrbanLensFileSet PRIVATE UrbanLens::IO GTest::gtest_main)
 target_compile_definitions(TestUrbanLensFileSet PRIVATE URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 urbanlens_gtest(TestUrbanLensFileSet)
+
+add_executable(TestUrbanLensPNGWriter TestUrbanLensPNGWriter.cxx)
+target_link_libraries(TestUrbanLensPNGWriter PRIVATE UrbanLens::IO VTK::IOImage GTest::gtest_main)
+target_compile_definitions(TestUrbanLensPNGWriter PRIVATE URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+urbanlens_gtest(TestUrbanLensPNGWriter)
