@@ -36,10 +36,6 @@ std::string FieldString(vtkFieldData* fd, const char* name)
   return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
 }
 
-const char* Usage =
-  "usage: urbanlens info FILE [--building ID] [--facades] [--json] [--keep-going] "
-  "[--lod 0-4] [--crs EPSG:N] [--generalize M [--max-size PIXELS]]";
-
 // The camera path of a building's panorama (rows layout): cameras with and
 // without generalizing, and the pixels a metre at that size.
 struct CameraPath
@@ -153,7 +149,8 @@ void WriteFacades(JsonWriter& w, vtkTable* ft, vtkIdType building)
 
 struct InfoOptions
 {
-  std::string File, Building, Generalize;
+  std::string File, Building;
+  double Generalize = -1; // not asked for
   int MaxSize = 2048;
   bool Json = false, KeepGoing = false, Facades = false;
   ReaderOptions Reader;
@@ -166,25 +163,7 @@ int RunInfo(InfoOptions& options)
   if (!CheckReaderOptions(options.Reader))
     return ExitUsage;
   const ReaderOptions readerOptions = options.Reader;
-  double generalize = -1;
-  const double maxSize = options.MaxSize;
-  if (!options.Generalize.empty())
-  {
-    char* end = nullptr;
-    const double x = std::strtod(options.Generalize.c_str(), &end);
-    if (!end || *end != '\0' || !std::isfinite(x) || x < 0 || x > 1000)
-    {
-      std::cerr << "urbanlens: error: --generalize must be a tolerance from 0 to 1000 m, not '"
-                << options.Generalize << "'\n";
-      return ExitUsage;
-    }
-    generalize = x;
-  }
-  if (file.empty())
-  {
-    std::cerr << "urbanlens: error: no input file\n" << Usage << "\n";
-    return ExitUsage;
-  }
+  const double generalize = options.Generalize, maxSize = options.MaxSize; // < 0: not asked
 
   LoadedCity city;
   city.Options = readerOptions;
@@ -336,7 +315,7 @@ Command AddInfoCommand(CLI::App& cli)
     "CityGML version, CRS, local origin and, per building, surfaces by type,\n"
     "facade count, footprint area and height. --facades adds the facade table\n"
     "(centre, normal, width, heights, footprint arc).");
-  app->add_option("FILE", options->File, "CityGML or CityJSON model");
+  app->add_option("FILE", options->File, "CityGML or CityJSON model")->required();
   app->add_option("--building", options->Building, "only this building (gml:id)")->type_name("ID");
   app->add_flag("--facades", options->Facades, "add the facade table of each building");
   CLI::Option* generalize =
@@ -344,7 +323,8 @@ Command AddInfoCommand(CLI::App& cli)
       ->add_option("--generalize", options->Generalize,
         "per building, the panorama's cameras before/after generalizing with this tolerance and "
         "its pixels per metre")
-      ->type_name("M");
+      ->type_name("M")
+      ->check(CLI::Range(0.0, 1000.0));
   AddMaxSizeOption(*app, options->MaxSize, "the panorama size for --generalize (default 2048)")
     ->needs(generalize);
   app->add_flag("--json", options->Json, "one JSON document on stdout");

@@ -53,17 +53,6 @@
 
 namespace
 {
-const char* Usage =
-  "usage: urbanlens panorama FILE [--building ID | --all] [-o OUT.png|DIR] "
-  "[--gbuffer OUT.exr|DIR] [--exr-layers color,position,normal,depth,camera|all] "
-  "[--exr-compression none|rle|zips|zip|piz] [--max-size PIXELS] [--layout rows|strip] [--aspect "
-  "RATIO] "
-  "[--facade-numbers] [--generalize M] [--near M] [--far M] [--thematic INDEX.json | "
-  "--thematic-array NAME | --panorama-raster FILE] [--colormap NAME] [--range MIN MAX] "
-  "[--style none|edges|xdog] [--edge-depth M] [--edge-angle DEG] [--no-surface-edges] "
-  "[--xdog-sigma PX] "
-  "[--xdog-k K] [--xdog-p P] [--xdog-epsilon E] [--xdog-phi PHI] [--xdog-color MIX] [--json] "
-  "[--keep-going]";
 
 bool ParseNumber(const std::string& text, double& value)
 {
@@ -107,6 +96,26 @@ const StyleParameter* FindStyleParameter(const std::string& option)
     if (option == p.Option)
       return &p;
   return nullptr;
+}
+
+// --tile WIDTHxHEIGHT, each side a whole number of pixels in the tile writer's range.
+CLI::Validator TileSize()
+{
+  return CLI::Validator(
+    [](std::string& v) {
+      const std::size_t x = v.find('x');
+      const double low = vtkPanoramaTileWriter::MinimumTileSize,
+                   high = vtkPanoramaTileWriter::TargetSizeLimit;
+      double tw = 0, th = 0;
+      if (x != std::string::npos && ParseNumber(v.substr(0, x), tw) &&
+        ParseNumber(v.substr(x + 1), th) && tw == std::floor(tw) && th == std::floor(th) &&
+        tw >= low && th >= low && tw <= high && th <= high)
+        return std::string();
+      std::ostringstream why;
+      why << "must be WIDTHxHEIGHT, each " << low << " to " << high << " pixels, not '" << v << "'";
+      return why.str();
+    },
+    "WxH");
 }
 
 std::string Sanitize(const std::string& id)
@@ -256,12 +265,16 @@ bool WriteBatchIndex(const std::string& path, const std::string& file, int ranks
 struct PanoramaOptions
 {
   std::string File, Building, Output, GBuffer, Thematic, ThematicArray, PanoramaRaster;
-  std::string Colormap = "viridis", Near, Far;
+  std::string Colormap = "viridis";
   int MaxSize = 2048;
-  std::vector<std::string> Range;
+  double Near = 1.0, Far = -1.0; // Far < 0: auto (the building's depth + 1)
+  std::vector<double> Range;     // MIN MAX, MIN < MAX (checked by CLI11)
   std::string ProgressMode;
-  std::string Layout = "rows", Aspect, Generalize, ExrLayers, ExrCompression, Style, Tile;
-  std::map<std::string, std::string> StyleValues; // --edge-depth etc., checked in RunPanorama
+  int Layout = vtkMCOPCameraRig::Rows, ExrLayers = vtkGBufferEXRWriter::AllLayers,
+      ExrCompression = vtkGBufferEXRWriter::PIZ, Style = vtkPanoramaStylization::None;
+  double Aspect = 3.0, Generalize = 0.0;
+  int Tile[2] = { 0, 0 };                    // 0 x 0: no --tile
+  std::map<std::string, double> StyleValues; // --edge-depth etc., each in its range
   bool All = false, Json = false, KeepGoing = false, FacadeNumbers = false, NoSurfaceEdges = false;
   bool ColormapGiven = false; // --colormap on the command line, not its default
   ReaderOptions Reader;
@@ -297,91 +310,29 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
               gbuffer = options.GBuffer;
   const std::string thematic = options.Thematic, thematicArray = options.ThematicArray,
                     panoramaRaster = options.PanoramaRaster, colormap = options.Colormap;
-  double rangeMin = 0.0, rangeMax = 1.0;
+  const double rangeMin = options.Range.empty() ? 0.0 : options.Range[0],
+               rangeMax = options.Range.empty() ? 1.0 : options.Range[1];
   const bool all = options.All, json = options.Json, keepGoing = options.KeepGoing;
-  const int maxSize = options.MaxSize;
-  double nearDistance = 1.0, farDistance = -1.0;
-  unsigned char probe[1024];
-  if (!vtkThematicColorMap::GetTable(colormap, probe))
-  {
-    std::cerr << "urbanlens: error: unknown colour map '" << colormap << "' (" << ColorMapNames()
-              << ")\n";
-    return ExitUsage;
-  }
-  int layout = vtkMCOPCameraRig::Rows, exrLayers = vtkGBufferEXRWriter::AllLayers,
-      exrCompression = vtkGBufferEXRWriter::PIZ;
-  double aspect = 3.0, generalize = 0.0;
+  const int maxSize = options.MaxSize, layout = options.Layout, exrLayers = options.ExrLayers,
+            exrCompression = options.ExrCompression;
+  const double nearDistance = options.Near, farDistance = options.Far, aspect = options.Aspect,
+               generalize = options.Generalize;
   const bool facadeNumbers = options.FacadeNumbers;
-  if (options.Layout != "rows" && options.Layout != "strip")
-  {
-    std::cerr << "urbanlens: error: --layout must be 'rows' or 'strip', not '" << options.Layout
-              << "'\n";
-    return ExitUsage;
-  }
-  layout = options.Layout == "rows" ? vtkMCOPCameraRig::Rows : vtkMCOPCameraRig::Strip;
-  if (!options.Aspect.empty() &&
-    (!ParseNumber(options.Aspect, aspect) || aspect < 0.1 || aspect > 100))
-  {
-    std::cerr << "urbanlens: error: --aspect must be a width : height ratio from 0.1 to 100, not '"
-              << options.Aspect << "'\n";
-    return ExitUsage;
-  }
-  if (!options.Generalize.empty() &&
-    (!ParseNumber(options.Generalize, generalize) || generalize < 0 || generalize > 1000))
-  {
-    std::cerr << "urbanlens: error: --generalize must be a tolerance from 0 to 1000 m, not '"
-              << options.Generalize << "'\n";
-    return ExitUsage;
-  }
-  if (!options.ExrLayers.empty() &&
-    !vtkGBufferEXRWriter::LayersFromNames(options.ExrLayers, exrLayers))
-  {
-    std::cerr
-      << "urbanlens: error: --exr-layers takes a comma-separated list of color, position, normal, "
-         "depth, camera, or all; not '"
-      << options.ExrLayers << "'\n";
-    return ExitUsage;
-  }
-  if (!options.ExrCompression.empty() &&
-    !vtkGBufferEXRWriter::CompressionFromName(options.ExrCompression, exrCompression))
-  {
-    std::cerr << "urbanlens: error: --exr-compression must be none, rle, zips, zip or piz, not '"
-              << options.ExrCompression << "'\n";
-    return ExitUsage;
-  }
   vtkNew<vtkMCOPPanorama> panorama;
   vtkPanoramaStylization* style = panorama->GetStylization();
-  if (!options.Style.empty())
-  {
-    int st = 0;
-    if (!vtkPanoramaStylization::StyleFromName(options.Style.c_str(), st))
-    {
-      std::cerr << "urbanlens: error: --style must be none, edges or xdog, not '" << options.Style
-                << "'\n";
-      return ExitUsage;
-    }
-    style->SetStyle(st);
-  }
+  style->SetStyle(options.Style);
   style->SetSurfaceEdges(!options.NoSurfaceEdges);
-  const std::string styleName = options.Style.empty() ? std::string("none") : options.Style;
+  const std::string styleName = vtkPanoramaStylization::GetStyleName(options.Style);
   for (const auto& given : options.StyleValues)
   {
     const StyleParameter* sp = FindStyleParameter(given.first);
-    if (sp && styleName != sp->Style)
+    if (styleName != sp->Style)
     {
       std::cerr << "urbanlens: error: " << given.first << " applies to --style " << sp->Style
                 << " only (the style is " << styleName << ")\n";
       return ExitUsage;
     }
-    double number = 0;
-    if (!sp || !ParseNumber(given.second, number) || number < sp->Minimum || number > sp->Maximum)
-    {
-      std::cerr << "urbanlens: error: " << given.first << " must be a number in ["
-                << (sp ? sp->Minimum : 0) << ", " << (sp ? sp->Maximum : 0) << "], not '"
-                << given.second << "'\n";
-      return ExitUsage;
-    }
-    (style->*(sp->Set))(number);
+    (style->*(sp->Set))(given.second);
   }
   if (options.NoSurfaceEdges && styleName != "edges")
   {
@@ -397,45 +348,10 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
                  "--panorama-raster\n";
     return ExitUsage;
   }
-  if (!options.Range.empty() &&
-    (options.Range.size() != 2 || !ParseNumber(options.Range[0], rangeMin) ||
-      !ParseNumber(options.Range[1], rangeMax) || rangeMax <= rangeMin))
-  {
-    std::cerr << "urbanlens: error: --range needs MIN MAX with MIN < MAX\n";
-    return ExitUsage;
-  }
   // Tiles: asked for, or needed beyond what one render target surely holds.
-  int tileSize[2] = { 4096, 256 };
-  if (!options.Tile.empty())
-  {
-    const std::size_t x = options.Tile.find('x');
-    const double low = vtkPanoramaTileWriter::MinimumTileSize,
-                 high = vtkPanoramaTileWriter::TargetSizeLimit;
-    double tw = 0, th = 0;
-    if (x == std::string::npos || !ParseNumber(options.Tile.substr(0, x), tw) ||
-      !ParseNumber(options.Tile.substr(x + 1), th) || tw != std::floor(tw) ||
-      th != std::floor(th) || tw < low || th < low || tw > high || th > high)
-    {
-      std::cerr << "urbanlens: error: --tile must be WIDTHxHEIGHT, each " << low << " to " << high
-                << " pixels, not '" << options.Tile << "'\n";
-      return ExitUsage;
-    }
-    tileSize[0] = static_cast<int>(tw);
-    tileSize[1] = static_cast<int>(th);
-  }
-  if (!options.Near.empty() && (!ParseNumber(options.Near, nearDistance) || nearDistance <= 0))
-  {
-    std::cerr << "urbanlens: error: --near must be a distance > 0 m, not '" << options.Near
-              << "'\n";
-    return ExitUsage;
-  }
-  if (!options.Far.empty() && options.Far != "auto" &&
-    (!ParseNumber(options.Far, farDistance) || farDistance < 0))
-  {
-    std::cerr << "urbanlens: error: --far must be a distance >= 0 m or 'auto', not '" << options.Far
-              << "'\n";
-    return ExitUsage;
-  }
+  const bool tilesAsked = options.Tile[0] > 0;
+  const int tileSize[2] = { tilesAsked ? options.Tile[0] : 4096,
+    tilesAsked ? options.Tile[1] : 256 };
   Progress::Mode progressMode;
   if (!CheckReaderAndProgress(options.Reader, options.ProgressMode, progressMode))
     return ExitUsage;
@@ -456,11 +372,6 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   // A picture alone needs no float targets: a fresh panorama's setup and
   // read-back are then a fraction (the .vti and the EXR carry the G-buffers).
   panorama->SetGBuffers(vti || !gbuffer.empty());
-  if (file.empty())
-  {
-    std::cerr << "urbanlens: error: no input file\n" << Usage << "\n";
-    return ExitUsage;
-  }
   if (generalize > 0 && !thematic.empty())
   {
     // A merged camera has one façade frame: the others' rasters would be missing.
@@ -727,7 +638,7 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     int size[2] = { 0, 0 };
     vtkMCOPCameraTable::GetPanoramaSize(table, size[0], size[1]);
     const bool tiled =
-      !options.Tile.empty() || std::max(size[0], size[1]) > vtkPanoramaTileWriter::TargetSizeLimit;
+      tilesAsked || std::max(size[0], size[1]) > vtkPanoramaTileWriter::TargetSizeLimit;
     if (tiled && (vti || !panoramaRaster.empty()))
     {
       std::cerr
@@ -928,7 +839,7 @@ Command AddPanoramaCommand(CLI::App& cli)
       "Thematic colouring (see Documentation/thematic.md): --thematic,\n"
       "--thematic-array or --panorama-raster with --colormap and --range;\n"
       "NaN = no data, grey stripes.");
-  app->add_option("FILE", options->File, "CityGML or CityJSON model");
+  app->add_option("FILE", options->File, "CityGML or CityJSON model")->required();
   CLI::Option* building =
     app->add_option("--building", options->Building, "the building (gml:id)")->type_name("ID");
   app->add_flag("--all", options->All, "every building, one file each")->excludes(building);
@@ -942,15 +853,40 @@ Command AddPanoramaCommand(CLI::App& cli)
   AddMaxSizeOption(*app, options->MaxSize,
     "the panorama's longest side (default 2048; beyond 16384 it is rendered in tiles)");
   app
-    ->add_option("--tile", options->Tile,
+    ->add_option_function<std::string>(
+      "--tile",
+      [options](const std::string& v) {
+        const std::size_t x = v.find('x');
+        options->Tile[0] = std::stoi(v.substr(0, x));
+        options->Tile[1] = std::stoi(v.substr(x + 1));
+      },
       "render and write in tiles of this size (default 4096x256 where needed): PNG and a tiled "
       "OpenEXR")
-    ->type_name("WxH");
+    ->type_name("WxH")
+    ->check(TileSize());
   app->add_option("--near", options->Near, "metres kept in front of each facade (default 1)")
-    ->type_name("M");
+    ->type_name("M")
+    ->check(CLI::Validator(
+      [](std::string& v) {
+        double m = 0;
+        return ParseNumber(v, m) && m > 0 ? std::string()
+                                          : "must be a distance > 0 m, not '" + v + "'";
+      },
+      "M > 0"));
   app
-    ->add_option("--far", options->Far, "metres behind it (default auto: the building's depth + 1)")
-    ->type_name("M|auto");
+    ->add_option_function<std::string>(
+      "--far",
+      [options](const std::string& v) { options->Far = v == "auto" ? -1.0 : std::stod(v); },
+      "metres behind it (default auto: the building's depth + 1)")
+    ->type_name("M|auto")
+    ->check(CLI::Validator(
+      [](std::string& v) {
+        double m = 0;
+        return v == "auto" || (ParseNumber(v, m) && m >= 0)
+          ? std::string()
+          : "must be a distance >= 0 m or 'auto', not '" + v + "'";
+      },
+      "M|auto"));
   CLI::Option* thematic = app
                             ->add_option("--thematic", options->Thematic,
                               "colour by the rasters of this index (solar's index.json)")
@@ -969,44 +905,87 @@ Command AddPanoramaCommand(CLI::App& cli)
     app
       ->add_option("--colormap", options->Colormap,
         "colour map of the thematic value: " + ColorMapNames() + " (default viridis)")
-      ->type_name("NAME");
-  app->add_option("--range", options->Range, "values mapped to the colour map's ends")
+      ->type_name("NAME")
+      ->check(CLI::IsMember(vtkThematicColorMap::GetPresetNames()));
+  app
+    ->add_option_function<std::vector<double>>(
+      "--range",
+      [options](const std::vector<double>& v) {
+        if (!(v[0] < v[1]))
+          throw CLI::ValidationError("--range", "needs MIN MAX with MIN < MAX");
+        options->Range = v;
+      },
+      "values mapped to the colour map's ends")
     ->expected(2)
     ->type_name("MIN MAX");
   app
-    ->add_option("--layout", options->Layout,
+    ->add_option_function<std::string>(
+      "--layout",
+      [options](const std::string& v) {
+        options->Layout = v == "rows" ? vtkMCOPCameraRig::Rows : vtkMCOPCameraRig::Strip;
+      },
       "rows (default): the outer ring wrapped into rows near --aspect, each courtyard in rows of "
-      "its own, "
-      "facade boundaries marked; strip: one row")
-    ->type_name("rows|strip");
+      "its own, facade boundaries marked; strip: one row")
+    ->type_name("rows|strip")
+    ->check(CLI::IsMember({ "rows", "strip" }));
   app
     ->add_option(
       "--aspect", options->Aspect, "target width : height of the rows layout (default 3)")
-    ->type_name("RATIO");
+    ->type_name("RATIO")
+    ->check(CLI::Range(0.1, 100.0));
   app->add_flag(
     "--facade-numbers", options->FacadeNumbers, "number the facades below their cameras");
   app
     ->add_option(
       "--generalize", options->Generalize, "facades within M m of one line share a camera")
-    ->type_name("M");
-  app->add_option("--exr-layers", options->ExrLayers, "G-buffer layers written (default all)")
-    ->type_name("color,position,normal,depth,camera|all")
-    ->needs(gbuffer);
-  app->add_option("--exr-compression", options->ExrCompression, "EXR compression (default piz)")
-    ->type_name("none|rle|zips|zip|piz")
-    ->needs(gbuffer);
+    ->type_name("M")
+    ->check(CLI::Range(0.0, 1000.0));
   app
-    ->add_option(
-      "--style", options->Style, "stylization of the colour from the G-buffers (default none)")
-    ->type_name("none|edges|xdog");
+    ->add_option_function<std::string>(
+      "--exr-layers",
+      [options](
+        const std::string& v) { vtkGBufferEXRWriter::LayersFromNames(v, options->ExrLayers); },
+      "G-buffer layers written (default all)")
+    ->type_name("color,position,normal,depth,camera|all")
+    ->needs(gbuffer)
+    ->check(CLI::Validator(
+      [](std::string& v) {
+        int layers = 0;
+        return vtkGBufferEXRWriter::LayersFromNames(v, layers)
+          ? std::string()
+          : "takes a comma-separated list of color, position, normal, depth, camera, or all; "
+            "not '" +
+            v + "'";
+      },
+      "LAYERS"));
+  app
+    ->add_option_function<std::string>(
+      "--exr-compression",
+      [options](const std::string& v) {
+        vtkGBufferEXRWriter::CompressionFromName(v, options->ExrCompression);
+      },
+      "EXR compression (default piz)")
+    ->type_name("none|rle|zips|zip|piz")
+    ->needs(gbuffer)
+    ->check(CLI::IsMember({ "none", "rle", "zips", "zip", "piz" }));
+  app
+    ->add_option_function<std::string>(
+      "--style",
+      [options](
+        const std::string& v) { vtkPanoramaStylization::StyleFromName(v.c_str(), options->Style); },
+      "stylization of the colour from the G-buffers (default none)")
+    ->type_name("none|edges|xdog")
+    ->check(CLI::IsMember({ "none", "edges", "xdog" }));
   for (const StyleParameter& sp : StyleParameters)
   {
     const std::string name = sp.Option;
     app
-      ->add_option_function<std::string>(
-        name, [options, name](const std::string& v) { options->StyleValues[name] = v; },
-        "stylization parameter (" + Shortest(sp.Minimum) + " to " + Shortest(sp.Maximum) + ")")
-      ->type_name("X");
+      ->add_option_function<double>(
+        name, [options, name](double v) { options->StyleValues[name] = v; },
+        "--style " + std::string(sp.Style) + " parameter (" + Shortest(sp.Minimum) + " to " +
+          Shortest(sp.Maximum) + ")")
+      ->type_name("X")
+      ->check(CLI::Range(sp.Minimum, sp.Maximum));
   }
   app->add_flag("--no-surface-edges", options->NoSurfaceEdges,
     "edges: only depth and normal steps, not where one thematic surface meets another");

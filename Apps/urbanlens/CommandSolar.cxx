@@ -25,51 +25,25 @@
 
 namespace
 {
-const char* Usage = "usage: urbanlens solar FILE [--building ID] [--resolution M] [--step MINUTES] "
-                    "[--no-shadows] -o DIR [--json]";
 
 struct SolarOptions
 {
-  std::string File, Building, Output, Resolution, Step, ProgressMode;
+  std::string File, Building, Output, ProgressMode;
+  double Resolution = 1.0, Step = 60.0; // m, minutes: in the ranges CLI11 checks
   bool NoShadows = false, Json = false;
   ReaderOptions Reader;
 };
 
-// A number in [lo, hi] from `text`; false for anything else.
-bool NumberIn(const std::string& text, double& value, double lo, double hi)
-{
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return !text.empty() && end && *end == '\0' && std::isfinite(value) && value >= lo && value <= hi;
-}
-
 int RunSolar(SolarOptions& options, const Ranks& ranks)
 {
   const std::string file = options.File, building = options.Building, out = options.Output;
-  double resolution = 1.0, step = 60.0;
+  const double resolution = options.Resolution, step = options.Step;
   const bool shadows = !options.NoShadows, json = options.Json;
-  if (!options.Resolution.empty() && !NumberIn(options.Resolution, resolution, 0.05, 100))
-  {
-    std::cerr << "urbanlens: error: --resolution must be 0.05..100 m\n";
-    return ExitUsage;
-  }
-  if (!options.Step.empty() && !NumberIn(options.Step, step, 1, 240))
-  {
-    std::cerr << "urbanlens: error: --step must be 1..240 minutes\n";
-    return ExitUsage;
-  }
   Progress::Mode progressMode;
   if (!CheckReaderAndProgress(options.Reader, options.ProgressMode, progressMode))
     return ExitUsage;
   const ReaderOptions readerOptions = options.Reader;
   Progress progress(progressMode);
-  if (file.empty() || out.empty())
-  {
-    std::cerr << "urbanlens: error: "
-              << (file.empty() ? "no input file" : "no output directory (-o DIR)") << "\n"
-              << Usage << "\n";
-    return ExitUsage;
-  }
   // By type before the reader opens it: a FIFO would block forever.
   if (!CheckModelFile(file))
     return ExitBadInput;
@@ -209,15 +183,18 @@ Command AddSolarCommand(CLI::App& cli)
     "Annual direct solar irradiation of every facade (clear sky, NOAA sun\n"
     "positions, shadows of all buildings by ray casting), as EXR rasters with\n"
     "an index.json that `panorama --thematic` reads.");
-  app->add_option("FILE", options->File, "CityGML or CityJSON model");
+  app->add_option("FILE", options->File, "CityGML or CityJSON model")->required();
   app->add_option("-o,--output", options->Output, "output directory (rasters and index.json)")
-    ->type_name("DIR");
+    ->type_name("DIR")
+    ->required();
   app->add_option("--building", options->Building, "only this building's facades (gml:id)")
     ->type_name("ID");
   app->add_option("--resolution", options->Resolution, "raster cell size, 0.05..100 m (default 1)")
-    ->type_name("M");
+    ->type_name("M")
+    ->check(CLI::Range(0.05, 100.0));
   app->add_option("--step", options->Step, "time step, 1..240 minutes (default 60)")
-    ->type_name("MINUTES");
+    ->type_name("MINUTES")
+    ->check(CLI::Range(1.0, 240.0));
   app->add_flag("--no-shadows", options->NoShadows, "leave out the shadows of the other buildings");
   app->add_flag("--json", options->Json, "a JSON summary on stdout");
   AddProgressOption(*app, options->ProgressMode);

@@ -338,7 +338,7 @@ TEST(PanoramaCli, BadSizesAreRejectedAndNothingIsWritten)
   EXPECT_NE(huge.Err.find("not in range 1 to 1000000"), std::string::npos) << huge.Err;
   Result tile = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --tile 8x4096 -o '" + png + "'");
   EXPECT_EQ(tile.Code, 2);
-  EXPECT_NE(tile.Err.find("--tile must be WIDTHxHEIGHT, each 16 to 16384 pixels, not '8x4096'"),
+  EXPECT_NE(tile.Err.find("--tile: must be WIDTHxHEIGHT, each 16 to 16384 pixels, not '8x4096'"),
     std::string::npos)
     << tile.Err;
   Result vti =
@@ -421,13 +421,12 @@ TEST(PanoramaCli, StyleOptions)
   const std::string dir = std::string(URBANLENS_TEMP_DIR);
   Result bad = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --style toon -o /dev/null");
   EXPECT_EQ(bad.Code, 2);
-  EXPECT_NE(bad.Err.find("--style must be none, edges or xdog, not 'toon'"), std::string::npos)
-    << bad.Err;
+  EXPECT_NE(bad.Err.find("--style: toon not in {none,edges,xdog}"), std::string::npos) << bad.Err;
   Result angle = Urbanlens(
     "panorama " + Data("CityGML_v2.gml") + " --style edges --edge-angle 200 -o /dev/null");
   EXPECT_EQ(angle.Code, 2);
-  EXPECT_NE(
-    angle.Err.find("--edge-angle must be a number in [0, 180], not '200'"), std::string::npos)
+  EXPECT_NE(angle.Err.find("--edge-angle: Value 200 not in range 0.000000 to 180.000000"),
+    std::string::npos)
     << angle.Err;
   Result missing = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --xdog-sigma");
   EXPECT_EQ(missing.Code, 2);
@@ -483,8 +482,8 @@ TEST(PanoramaCli, ExrLayersAndCompression)
   Result bad = Urbanlens(
     "panorama " + Data("CityGML_v2.gml") + " --gbuffer x.exr --exr-compression dwaa -o /dev/null");
   EXPECT_EQ(bad.Code, 2);
-  EXPECT_NE(bad.Err.find("--exr-compression must be none, rle, zips, zip or piz, not 'dwaa'"),
-    std::string::npos)
+  EXPECT_NE(
+    bad.Err.find("--exr-compression: dwaa not in {none,rle,zips,zip,piz}"), std::string::npos)
     << bad.Err;
   Result layer = Urbanlens(
     "panorama " + Data("CityGML_v2.gml") + " --gbuffer x.exr --exr-layers depth,rgb -o /dev/null");
@@ -579,7 +578,10 @@ TEST(SolarCli, BadThematicInputsAreClearErrors)
   Result cm = Urbanlens(
     "panorama " + Data("CityGML_v2.gml") + " --thematic x.json --colormap rainbow -o /dev/null");
   EXPECT_EQ(cm.Code, 2);
-  EXPECT_NE(cm.Err.find("unknown colour map 'rainbow'"), std::string::npos) << cm.Err;
+  EXPECT_NE(
+    cm.Err.find("--colormap: rainbow not in {viridis,inferno,plasma,magma,cividis,coolwarm,grey}"),
+    std::string::npos)
+    << cm.Err;
   Result idx = Urbanlens("panorama " + Data("CityGML_v2.gml") + " --thematic '" +
     std::string(URBANLENS_DATA_DIR) + "/CityGML_v2.gml' -o /dev/null");
   EXPECT_EQ(idx.Code, 3);
@@ -867,7 +869,7 @@ TEST(Cli, BadCommandLinesAreUsageErrors)
       Case{ "panorama " + model + " --thematic a.json --thematic-array H",
         "--thematic excludes --thematic-array" },
       Case{ "panorama " + model + " --thematic-array H --colormap rainbow",
-        "(viridis, inferno, plasma, magma, cividis, coolwarm, grey)" },
+        "{viridis,inferno,plasma,magma,cividis,coolwarm,grey}" },
       Case{ "bench --repeat abc", "--repeat: Value abc not in range 1 to 1000" },
       Case{ "bench --repeat 0", "--repeat: Value 0 not in range" },
       Case{ "bench --repeat -3", "--repeat: Value -3 not in range" },
