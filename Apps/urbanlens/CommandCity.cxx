@@ -40,7 +40,7 @@ const char* Usage =
   "...] "
   "[--landmarks FILE.json] [--metric 3d|ground|cityblock|rank] [--zones D0,D1,D2] [--rank-zones "
   "N0,N1,N2] "
-  "[--composition point|building] [--multi-focus nearest|inverse] [--size WxH] "
+  "[--composition point|building] [--multi-focus nearest|inverse|paper] [--size WxH] "
   "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--no-lines] [--feature-angle DEG] [--lod N] "
   "[--crs EPSG:N] -o OUT.png [--json] [--keep-going]";
 
@@ -141,10 +141,11 @@ int RunCity(CityOptions& options)
   }
   if (const std::string& v = options.MultiFocus; !v.empty())
   {
-    if (v != "nearest" && v != "inverse")
-      return Fail("--multi-focus is nearest or inverse, not '" + v + "'", ExitUsage);
-    multiFocus =
-      v == "nearest" ? vtkFocusStyleWeights::NearestFocus : vtkFocusStyleWeights::InverseDistance;
+    if (v != "nearest" && v != "inverse" && v != "paper")
+      return Fail("--multi-focus is nearest, inverse or paper, not '" + v + "'", ExitUsage);
+    multiFocus = v == "nearest" ? vtkFocusStyleWeights::NearestFocus
+      : v == "inverse"          ? vtkFocusStyleWeights::InverseDistance
+                                : vtkFocusStyleWeights::PaperWeights;
   }
   if (const std::string& v = options.Size; !v.empty())
   {
@@ -333,8 +334,7 @@ int RunCity(CityOptions& options)
       static_cast<long long>(cityView->GetCreaseLines()->GetOutput()->GetNumberOfLines()));
     w.Value("metric", vtkFocusStyleWeights::GetMetricName(metric));
     w.Value("composition", composition == vtkFocusStyleWeights::PerPoint ? "point" : "building");
-    w.Value(
-      "multi_focus", multiFocus == vtkFocusStyleWeights::NearestFocus ? "nearest" : "inverse");
+    w.Value("multi_focus", vtkFocusStyleWeights::GetMultiFocusName(multiFocus));
     w.Array("zones", weights->GetEffectiveZones(), 3);
     w.BeginObject("focus");
     w.BeginArray("ids");
@@ -411,8 +411,9 @@ Command AddCityCommand(CLI::App& cli)
       "style weights per point or per building (default point)")
     ->type_name("point|building");
   app
-    ->add_option("--multi-focus", options->MultiFocus, "how several foci combine (default nearest)")
-    ->type_name("nearest|inverse");
+    ->add_option("--multi-focus", options->MultiFocus,
+      "how several foci combine (default nearest; paper: Eq. 3 as printed)")
+    ->type_name("nearest|inverse|paper");
   app->add_option("--size", options->Size, "picture size (default 1280x960)")->type_name("WxH");
   app->add_option("--view", options->View, "camera (default: fitted)")
     ->type_name("AZIMUTH,ELEVATION,DISTANCE");

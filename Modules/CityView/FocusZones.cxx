@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 namespace bg = boost::geometry;
@@ -39,13 +40,33 @@ std::array<double, 3> CombineFoci(
     return ZoneWeights(*std::min_element(d.begin(), d.end()), d0, d1, d2);
   std::array<double, 3> sum = { 0.0, 0.0, 0.0 };
   double total = 0.0;
+  if (mode == MultiFocusMode::Paper)
+  {
+    const bool anyInfinite =
+      std::any_of(d.begin(), d.end(), [](double di) { return !std::isfinite(di); });
+    if (anyInfinite)
+      return ZoneWeights(std::numeric_limits<double>::infinity(), d0, d1, d2);
+    double dsum = 0.0;
+    for (double di : d)
+      dsum += di;
+    for (double di : d)
+    {
+      const double w = dsum > 0.0 ? di / dsum : 1.0 / static_cast<double>(d.size());
+      const auto f = ZoneWeights(di, d0, d1, d2);
+      for (int k = 0; k < 3; ++k)
+        sum[k] += w * f[k];
+    }
+    return sum;
+  }
   for (double di : d)
   {
-    if (di <= 0.0) // at a focus: that focus alone
-      return ZoneWeights(0.0, d0, d1, d2);
+    // Within the Phong zone of a focus: Eq. 2 makes it fully Phong, and as
+    // e_i -> 0 the weight 1/e_i takes all, so the rule stays continuous.
+    if (di <= d0)
+      return ZoneWeights(di, d0, d1, d2);
     if (!std::isfinite(di))
       continue;
-    const double w = 1.0 / di;
+    const double w = 1.0 / (di - d0);
     const auto f = ZoneWeights(di, d0, d1, d2);
     for (int k = 0; k < 3; ++k)
       sum[k] += w * f[k];
@@ -156,5 +177,30 @@ std::vector<int> FootprintRanking::Rank(const std::array<double, 4>& focus, int 
   for (std::size_t i = 0; i < n; ++i)
     rank[std::get<2>(order[i])] = static_cast<int>(i) + 1;
   return rank;
+}
+
+int FootprintRanking::Nearest(double x, double y) const
+{
+  if (this->Boxes.empty())
+    return -1;
+  const std::array<double, 4> point = { x, x, y, y };
+  std::vector<Entry> nearest;
+  this->Impl->RTree.query(bgi::nearest(Point2(x, y), 1u), std::back_inserter(nearest));
+  if (nearest.empty())
+    return -1;
+  const double limit = FootprintBoxDistance(this->Boxes[nearest[0].second], point);
+  const double pad = limit * (1.0 + 1e-12) + 1e-9;
+  const Box2 window(Point2(x - pad, y - pad), Point2(x + pad, y + pad));
+  std::vector<Entry> candidates;
+  this->Impl->RTree.query(bgi::intersects(window), std::back_inserter(candidates));
+  std::tuple<double, double, int> best(std::numeric_limits<double>::infinity(), 0.0, -1);
+  for (const Entry& e : candidates)
+  {
+    const auto& b = this->Boxes[e.second];
+    const double cx = 0.5 * (b[0] + b[1]) - x, cy = 0.5 * (b[2] + b[3]) - y;
+    best =
+      std::min(best, std::make_tuple(FootprintBoxDistance(b, point), cx * cx + cy * cy, e.second));
+  }
+  return std::get<2>(best);
 }
 }

@@ -25,14 +25,22 @@ std::array<double, 3> ZoneWeights(double d, double d0, double d1, double d2);
 enum class MultiFocusMode
 {
   Nearest = 0,
-  InverseDistance = 1
+  InverseDistance = 1,
+  Paper = 2
 };
 
 /**
  * Combines the distances of one point from several foci into (f_p, f_n,
- * f_l): the zones of the nearest focus, or the zone weights of each focus
- * weighted by w_i = (1/d_i) / sum(1/d_j) (a focus at distance 0 takes all;
- * infinite distances weigh 0; with none finite the point is all line).
+ * f_l):
+ * - Nearest: the zones of the nearest focus;
+ * - InverseDistance: the zone weights of each focus weighted by
+ *   w_i = (1/e_i) / sum(1/e_j), e_i = d_i - d0 the distance beyond focus
+ *   i's Phong zone, so that inside d0 of any focus f_p = 1 as Eq. 2 says
+ *   (those foci take all), and the weights are continuous at d0; infinite
+ *   distances weigh 0; with none finite the point is all line;
+ * - Paper: Eq. 3 as printed, w_i = d_i / sum d_j (the farther focus weighs
+ *   more; all at distance 0: equal weights; infinite distances share all
+ *   the weight, i.e. the point is all line).
  */
 std::array<double, 3> CombineFoci(
   const std::vector<double>& d, MultiFocusMode mode, double d0, double d1, double d2);
@@ -61,6 +69,11 @@ public:
   explicit FootprintRanking(const std::vector<std::array<double, 4>>& boxes);
   ~FootprintRanking();
   std::vector<int> Rank(const std::array<double, 4>& focus, int count) const;
+  /**
+   * Index of the box nearest to ground point (x, y), ties broken as in Rank
+   * (centre distance, then index); -1 without boxes.
+   */
+  int Nearest(double x, double y) const;
   FootprintRanking(const FootprintRanking&) = delete;
   FootprintRanking& operator=(const FootprintRanking&) = delete;
 

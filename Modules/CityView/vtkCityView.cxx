@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCityView.h"
 
+#include "FocusZones.h"
+
 #include "vtkBuildingStyleGeometry.h"
 #include "vtkCreaseLines.h"
 #include "vtkFocusStyleWeights.h"
@@ -33,6 +35,7 @@
 #include "vtkUrbanLensPalette.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -173,10 +176,52 @@ struct vtkCityView::Internals
     plane->Update();
     auto ground = vtkSmartPointer<vtkPolyData>::New();
     ground->ShallowCopy(plane->GetOutput());
+    // No building of its own: -2 - k names the building k whose footprint
+    // box is nearest, which the rank metric ranks the ground by
+    // (vtkMultiStyleWeightsVS.glsl; the CPU twin is FindNearestBuilding).
+    std::vector<std::array<double, 4>> boxes;
+    std::vector<int> boxBuilding;
+    {
+      auto* building = vtkIntArray::SafeDownCast(city->GetCellData()->GetArray("BuildingIndex"));
+      std::map<int, std::array<double, 4>> byBuilding;
+      vtkNew<vtkIdList> pts;
+      for (vtkIdType c = 0; building && c < city->GetNumberOfCells(); ++c)
+      {
+        const int bi = building->GetValue(c);
+        if (bi < 0)
+          continue;
+        auto it = byBuilding
+                    .emplace(bi,
+                      std::array<double, 4>{
+                        VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX })
+                    .first;
+        city->GetCellPoints(c, pts);
+        for (vtkIdType k = 0; k < pts->GetNumberOfIds(); ++k)
+        {
+          double x[3];
+          city->GetPoint(pts->GetId(k), x);
+          auto& box = it->second;
+          box = { std::min(box[0], x[0]), std::max(box[1], x[0]), std::min(box[2], x[1]),
+            std::max(box[3], x[1]) };
+        }
+      }
+      for (const auto& entry : byBuilding)
+      {
+        boxBuilding.push_back(entry.first);
+        boxes.push_back(entry.second);
+      }
+    }
+    urbanlens::FootprintRanking ranking(boxes);
     vtkNew<vtkFloatArray> none;
     none->SetName("StyleBuildingIndex");
     none->SetNumberOfTuples(ground->GetNumberOfPoints());
-    none->FillValue(-1.0f);
+    for (vtkIdType p = 0; p < ground->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      ground->GetPoint(p, x);
+      const int t = ranking.Nearest(x[0], x[1]);
+      none->SetValue(p, t >= 0 ? -2.0f - static_cast<float>(boxBuilding[t]) : -1.0f);
+    }
     ground->GetPointData()->AddArray(none);
     ground->GetPointData()->SetNormals(nullptr);
     this->GroundMapper->SetInputData(ground);

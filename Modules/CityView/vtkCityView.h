@@ -100,8 +100,9 @@ public:
   /**
    * Shows the ground under the city as a fine grid styled by its distance
    * to the foci (default off); with the pass's ZoneView it is the paper's
-   * Fig. 4 distance field. Buildings carry no index on it, so it always
-   * follows the point metric.
+   * Fig. 4 distance field. It belongs to no building, so it follows the
+   * point metric; under the rank metric each ground point is ranked as the
+   * building whose footprint box is nearest to it.
    */
   void SetGroundVisible(bool visible);
   vtkActor* GetGroundActor();

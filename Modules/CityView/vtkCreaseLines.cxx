@@ -39,11 +39,32 @@ struct GridHash
 };
 struct EdgeUse
 {
-  vtkIdType FirstCell = -1;
-  vtkIdType FirstA = -1, FirstB = -1; // original point ids of the first use
+  vtkIdType FirstCell = -1, SecondCell = -1;
+  vtkIdType FirstA = -1, FirstB = -1;               // original point ids of the first use
+  bool FirstForward = false, SecondForward = false; // traversed from the lower merged id
   int Count = 0;
+  bool UnorientedCrease = false; // some later use's plane differs from the first's
   bool Crease = false;
 };
+
+// Signed volume (x6) of a polygon's fan against the point c.
+double FanVolume(vtkPoints* points, vtkIdType n, const vtkIdType* ids, const double c[3])
+{
+  double p0[3], p1[3], p2[3], cross[3];
+  points->GetPoint(ids[0], p0);
+  vtkMath::Subtract(p0, c, p0);
+  double volume = 0.0;
+  for (vtkIdType k = 1; k + 1 < n; ++k)
+  {
+    points->GetPoint(ids[k], p1);
+    points->GetPoint(ids[k + 1], p2);
+    vtkMath::Subtract(p1, c, p1);
+    vtkMath::Subtract(p2, c, p2);
+    vtkMath::Cross(p1, p2, cross);
+    volume += vtkMath::Dot(p0, cross);
+  }
+  return volume;
+}
 }
 
 int vtkCreaseLines::RequestData(
@@ -79,11 +100,14 @@ int vtkCreaseLines::RequestData(
   }
 
   const double cosLimit = std::cos(vtkMath::RadiansFromDegrees(this->FeatureAngle));
+  const vtkIdType numCells = input->GetNumberOfCells();
   std::unordered_map<unsigned long long, EdgeUse> edges;
-  std::vector<std::array<double, 3>> normals(input->GetNumberOfCells(), { 0.0, 0.0, 0.0 });
+  std::vector<std::array<double, 3>> normals(numCells, { 0.0, 0.0, 0.0 });
+  std::vector<char> valid(numCells, 0);
   vtkCellArray* polys = input->GetPolys();
+  const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
   vtkNew<vtkIdList> cell;
-  vtkIdType cellId = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  vtkIdType cellId = firstPoly;
   for (polys->InitTraversal(); polys->GetNextCell(cell); ++cellId)
   {
     const vtkIdType n = cell->GetNumberOfIds();
@@ -94,12 +118,14 @@ int vtkCreaseLines::RequestData(
     if (vtkMath::Norm(normal) < 0.5) // degenerate face: its edges say nothing
       continue;
     normals[cellId] = { normal[0], normal[1], normal[2] };
+    valid[cellId] = 1;
     for (vtkIdType k = 0; k < n; ++k)
     {
       const vtkIdType a = cell->GetId(k), b = cell->GetId((k + 1) % n);
       vtkIdType ma = merged[a], mb = merged[b];
       if (ma == mb)
         continue;
+      const bool forward = ma < mb;
       if (ma > mb)
         std::swap(ma, mb);
       EdgeUse& use =
@@ -109,16 +135,137 @@ int vtkCreaseLines::RequestData(
         use.FirstCell = cellId;
         use.FirstA = a;
         use.FirstB = b;
+        use.FirstForward = forward;
       }
       else
       {
+        if (use.Count == 1)
+        {
+          use.SecondCell = cellId;
+          use.SecondForward = forward;
+        }
         const auto& m = normals[use.FirstCell];
-        // Unoriented normals: the winding of CityGML rings is not reliable.
         if (std::abs(vtkMath::Dot(m.data(), normal)) < cosLimit)
-          use.Crease = true;
+          use.UnorientedCrease = true;
       }
       ++use.Count;
     }
+  }
+
+  // CityGML rings are not wound reliably, so the faces are oriented first,
+  // as vtkPolyDataNormals' consistency and auto-orientation do: across each
+  // edge of exactly two faces of one building the neighbour is flipped to
+  // traverse the edge the other way, then each connected piece is flipped
+  // as a whole where its signed volume is negative (inward). The dihedral
+  // angle is then the angle between the oriented normals: up to 180°, so a
+  // steep roof's ridge or an acute plan corner is one, and a feature angle
+  // of 90° or more still finds the sharper edges.
+  std::vector<vtkIdType> adjacencyStart(numCells + 1, 0);
+  std::vector<std::pair<vtkIdType, bool>> adjacency; // neighbour, flipped relative to me
+  {
+    std::vector<std::array<vtkIdType, 2>> pairs;
+    std::vector<bool> pairFlip;
+    for (const auto& entry : edges)
+    {
+      const EdgeUse& use = entry.second;
+      if (use.Count != 2 || use.FirstCell == use.SecondCell ||
+        building->GetValue(use.FirstCell) != building->GetValue(use.SecondCell))
+        continue;
+      pairs.push_back({ use.FirstCell, use.SecondCell });
+      // Consistent neighbours traverse a shared edge in opposite directions.
+      pairFlip.push_back(use.FirstForward == use.SecondForward);
+    }
+    for (const auto& pr : pairs)
+    {
+      ++adjacencyStart[pr[0] + 1];
+      ++adjacencyStart[pr[1] + 1];
+    }
+    for (vtkIdType c = 0; c < numCells; ++c)
+      adjacencyStart[c + 1] += adjacencyStart[c];
+    adjacency.resize(adjacencyStart[numCells]);
+    std::vector<vtkIdType> fill(adjacencyStart.begin(), adjacencyStart.end() - 1);
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+    {
+      adjacency[fill[pairs[i][0]]++] = { pairs[i][1], pairFlip[i] };
+      adjacency[fill[pairs[i][1]]++] = { pairs[i][0], pairFlip[i] };
+    }
+  }
+  std::vector<signed char> orientation(numCells, 0);
+  std::vector<int> piece(numCells, -1);
+  int pieces = 0;
+  {
+    std::vector<vtkIdType> queue;
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      if (!valid[c] || piece[c] >= 0)
+        continue;
+      orientation[c] = 1;
+      piece[c] = pieces;
+      queue.assign(1, c);
+      for (std::size_t q = 0; q < queue.size(); ++q)
+      {
+        const vtkIdType f = queue[q];
+        for (vtkIdType k = adjacencyStart[f]; k < adjacencyStart[f + 1]; ++k)
+        {
+          const vtkIdType g = adjacency[k].first;
+          if (piece[g] >= 0)
+            continue; // a conflict (non-orientable piece) keeps the first choice
+          orientation[g] =
+            static_cast<signed char>(adjacency[k].second ? -orientation[f] : orientation[f]);
+          piece[g] = pieces;
+          queue.push_back(g);
+        }
+      }
+      ++pieces;
+    }
+  }
+  {
+    // Outward: the signed volume of each piece against its own centroid
+    // (also meaningful for shells left open, e.g. without a ground surface).
+    std::vector<std::array<double, 4>> centroid(pieces, { 0.0, 0.0, 0.0, 0.0 });
+    cellId = firstPoly;
+    for (polys->InitTraversal(); polys->GetNextCell(cell); ++cellId)
+    {
+      if (!valid[cellId])
+        continue;
+      auto& c = centroid[piece[cellId]];
+      for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+      {
+        double x[3];
+        points->GetPoint(cell->GetId(k), x);
+        c = { c[0] + x[0], c[1] + x[1], c[2] + x[2], c[3] + 1.0 };
+      }
+    }
+    std::vector<double> volume(pieces, 0.0);
+    cellId = firstPoly;
+    for (polys->InitTraversal(); polys->GetNextCell(cell); ++cellId)
+    {
+      if (!valid[cellId])
+        continue;
+      const auto& c = centroid[piece[cellId]];
+      const double centre[3] = { c[0] / c[3], c[1] / c[3], c[2] / c[3] };
+      volume[piece[cellId]] += orientation[cellId] *
+        FanVolume(points, cell->GetNumberOfIds(), cell->GetPointer(0), centre);
+    }
+    for (vtkIdType c = 0; c < numCells; ++c)
+      if (valid[c] && volume[piece[c]] < 0.0)
+        orientation[c] = static_cast<signed char>(-orientation[c]);
+  }
+  for (auto& entry : edges)
+  {
+    EdgeUse& use = entry.second;
+    if (use.Count == 2 && use.FirstCell != use.SecondCell)
+    {
+      const auto& m = normals[use.FirstCell];
+      const auto& o = normals[use.SecondCell];
+      use.Crease = orientation[use.FirstCell] * orientation[use.SecondCell] *
+          vtkMath::Dot(m.data(), o.data()) <
+        cosLimit;
+    }
+    else if (use.Count > 2)
+      // Three or more faces (e.g. a party wall's edge): which two form the
+      // surface is not known, so the unoriented test stays.
+      use.Crease = use.UnorientedCrease;
   }
 
   // The kept edges, by merged vertex.

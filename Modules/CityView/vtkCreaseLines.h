@@ -15,9 +15,14 @@
  * consistent, so vtkFeatureEdges does not serve as it is: it needs shared
  * points (vtkCleanPolyData first) and consistent orientation, and counts two
  * coplanar faces of opposite winding as a 180° crease. Here vertices are
- * merged on a grid of MergeTolerance, and the angle is taken between the
- * unoriented face normals, so the winding does not matter. Edges shared by
- * faces of different buildings belong to the building of the first face.
+ * merged on a grid of MergeTolerance; then the faces are oriented
+ * consistently (across every edge of exactly two faces of one building) and
+ * outward (each connected piece by its signed volume), and the angle is
+ * taken between the oriented normals, 0 to 180°: a steep roof's ridge and an
+ * acute plan corner are creases, and feature angles of 90° and more work.
+ * Edges of three or more faces (party walls) compare the unoriented normals
+ * of each later face with the first's. Edges shared by faces of different
+ * buildings belong to the building of the first face.
  * Lines that the triangulation adds inside a planar polygon are never
  * creases. Collinear runs of edges become one line (MergeCollinear).
  */
@@ -35,7 +40,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** Smallest angle (degrees) between face normals that makes a crease (default 30). */
+  /** Smallest angle (degrees) between oriented face normals that makes a crease (default 30). */
   vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
   vtkGetMacro(FeatureAngle, double);
   ///@}

@@ -96,6 +96,29 @@ const char* vtkFocusStyleWeights::GetMetricName(int metric)
   }
 }
 
+const char* vtkFocusStyleWeights::GetMultiFocusName(int mode)
+{
+  switch (mode)
+  {
+    case NearestFocus:
+      return "nearest";
+    case InverseDistance:
+      return "inverse";
+    case PaperWeights:
+      return "paper";
+    default:
+      return "unknown";
+  }
+}
+
+int vtkFocusStyleWeights::FindNearestBuilding(double x, double y) const
+{
+  if (!this->Ranking)
+    return -1;
+  const int t = this->Ranking->Nearest(x, y);
+  return t >= 0 ? this->TreeIndex[t] : -1;
+}
+
 vtkFocusStyleWeights::vtkFocusStyleWeights() = default;
 vtkFocusStyleWeights::~vtkFocusStyleWeights() = default;
 
@@ -431,17 +454,14 @@ int vtkFocusStyleWeights::RequestData(
     nearest->SetValue(b, *std::min_element(buildingDistance[b].begin(), buildingDistance[b].end()));
   }
 
-  // Point weights, and each building's mean of them (for the zone counts).
+  // Point weights.
   const bool perPoint = this->Composition == PerPoint && this->Metric != BuildingRank;
-  std::vector<std::array<double, 3>> meanWeights = buildingWeights;
   if (this->ComputePointWeights)
   {
     vtkNew<vtkFloatArray> weights;
     weights->SetName("StyleWeights");
     weights->SetNumberOfComponents(3);
     weights->SetNumberOfTuples(np);
-    std::vector<std::array<double, 3>> sum(nb, { 0.0, 0.0, 0.0 });
-    std::vector<int> count(nb, 0);
     std::vector<double> d(nf);
     for (vtkIdType p = 0; p < np; ++p)
     {
@@ -449,6 +469,14 @@ int vtkFocusStyleWeights::RequestData(
       std::array<double, 3> w;
       if (b >= 0 && (!perPoint || landmark[b]))
         w = buildingWeights[b];
+      else if (this->Metric == BuildingRank)
+      {
+        // No building of its own: ranked as the nearest building.
+        double x[3];
+        input->GetPoint(p, x);
+        const int near = this->FindNearestBuilding(x[0], x[1]);
+        w = near >= 0 ? buildingWeights[near] : std::array<double, 3>{ 0.0, 0.0, 1.0 };
+      }
       else
       {
         double x[3];
@@ -458,21 +486,11 @@ int vtkFocusStyleWeights::RequestData(
         w = urbanlens::CombineFoci(d, mode, ez[0], ez[1], ez[2]);
       }
       weights->SetTuple3(p, w[0], w[1], w[2]);
-      if (b >= 0)
-      {
-        for (int k = 0; k < 3; ++k)
-          sum[b][k] += w[k];
-        ++count[b];
-      }
     }
     output->GetPointData()->AddArray(weights);
-    if (perPoint)
-      for (int b = 0; b < nb; ++b)
-        if (count[b] > 0)
-          for (int k = 0; k < 3; ++k)
-            meanWeights[b][k] = sum[b][k] / count[b];
   }
 
+  // One definition of a building's zone, whatever the composition: its row.
   vtkNew<vtkIntArray> counts;
   counts->SetName("ZoneBuildingCounts");
   counts->SetNumberOfTuples(3);
@@ -481,7 +499,7 @@ int vtkFocusStyleWeights::RequestData(
   {
     if (boxes[b][0] > boxes[b][1])
       continue;
-    const auto& w = meanWeights[b];
+    const auto& w = buildingWeights[b];
     const int style = static_cast<int>(std::max_element(w.begin(), w.end()) - w.begin());
     counts->SetValue(style, counts->GetValue(style) + 1);
   }
@@ -517,8 +535,6 @@ void vtkFocusStyleWeights::PrintSelf(ostream& os, vtkIndent indent)
      << this->RankZones[2] << "\n";
   os << indent << "Composition: " << (this->Composition == PerPoint ? "PerPoint" : "PerBuilding")
      << "\n";
-  os << indent
-     << "MultiFocus: " << (this->MultiFocus == NearestFocus ? "NearestFocus" : "InverseDistance")
-     << "\n";
+  os << indent << "MultiFocus: " << GetMultiFocusName(this->MultiFocus) << "\n";
   os << indent << "ComputePointWeights: " << this->ComputePointWeights << "\n";
 }

@@ -38,9 +38,21 @@
  * so that a point at one focus is not photorealistic when another focus is
  * far. NearestFocus (the default) takes the zones of the nearest focus,
  * i.e. the union of all foci's zones; InverseDistance weighs by
- * w_i = (1/d_i) / sum_j (1/d_j) (the reading of Eq. 3 with the weights
- * inverted). Both make a point at any focus fully Phong. See
- * Documentation/cityview.md.
+ * w_i = (1/e_i) / sum_j (1/e_j) with e_i = d_i - d0, the distance beyond
+ * focus i's Phong zone, so that inside d0 of any focus f_p = 1 (Eq. 2);
+ * PaperWeights is Eq. 3 as printed, for reproducing the paper's figures.
+ * See Documentation/cityview.md.
+ *
+ * A building's zone (ZoneBuildingCounts, the CLI's zone_buildings) is the
+ * style with the largest weight in its row of BuildingStyleWeights: Eq. 2
+ * and 3 at the distance of its bounding box (0 when the box contains the
+ * focus), or its rank, whatever the composition; per-building composition
+ * draws exactly that row.
+ *
+ * Points without a building (BuildingIndex -1, e.g. the ground) follow the
+ * point metric; under the rank metric, where metres mean nothing, they take
+ * the row of the building whose footprint box is nearest on the ground
+ * (FindNearestBuilding).
  *
  * Landmarks (§4.2.2) are always fully Phong: buildings listed with
  * AddLandmark, and buildings whose CityGML attribute named
@@ -86,10 +98,13 @@ public:
   enum MultiFocusModes
   {
     NearestFocus = 0,
-    InverseDistance = 1
+    InverseDistance = 1,
+    PaperWeights = 2
   };
   /** "3d", "ground", "cityblock", "rank". */
   static const char* GetMetricName(int metric);
+  /** "nearest", "inverse", "paper". */
+  static const char* GetMultiFocusName(int mode);
 
   ///@{
   /** Focus buildings by gml:id (of a Building). */
@@ -152,7 +167,7 @@ public:
 
   ///@{
   /** How several foci combine (default NearestFocus). */
-  vtkSetClampMacro(MultiFocus, int, NearestFocus, InverseDistance);
+  vtkSetClampMacro(MultiFocus, int, NearestFocus, PaperWeights);
   vtkGetMacro(MultiFocus, int);
   ///@}
 
@@ -173,6 +188,13 @@ public:
   /** Zone radii in the units of the metric (for the rank metric d0 = n0/n, ...). */
   const double* GetEffectiveZones() const VTK_SIZEHINT(3) { return this->EffectiveZones; }
   ///@}
+
+  /**
+   * Index of the building whose footprint box is nearest to ground point
+   * (x, y) of the local frame (0 inside it; ties: the nearer box centre,
+   * then the lower index), -1 without buildings. Valid after an update.
+   */
+  int FindNearestBuilding(double x, double y) const;
 
   /** Maximum number of focus points (the GPU pass holds them in a uniform array). */
   static constexpr int MaximumFocusPoints = 16;

@@ -4,6 +4,7 @@
 #include "vtkFocusStyleWeights.h"
 #include "vtkMultiStyleLineFS.h"
 #include "vtkMultiStyleSurfaceFS.h"
+#include "vtkMultiStyleWeightsFS.h"
 #include "vtkMultiStyleWeightsVS.h"
 
 #include "vtkCamera.h"
@@ -11,6 +12,10 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -162,17 +167,18 @@ bool vtkMultiStylePass::PreReplaceShaderValues(std::string& vertexShader, std::s
   vtkShaderProgram::Substitute(vertexShader, "//VTK::CustomUniforms::Dec",
     std::string("//VTK::CustomUniforms::Dec\n") + vtkMultiStyleWeightsVS);
   vtkShaderProgram::Substitute(vertexShader, "//VTK::CustomEnd::Impl",
-    "msWeightsVSOutput = msStyleWeights(vertexMC.xyz, "
-    "styleBuildingIndex);\n//VTK::CustomEnd::Impl");
+    "msPositionVSOutput = vertexMC.xyz;\n"
+    "msRowVSOutput = msBuildingRow(styleBuildingIndex);\n//VTK::CustomEnd::Impl");
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::CustomUniforms::Dec",
-    std::string("//VTK::CustomUniforms::Dec\n") +
+    std::string("//VTK::CustomUniforms::Dec\n") + vtkMultiStyleWeightsFS +
       (line ? vtkMultiStyleLineFS : vtkMultiStyleSurfaceFS));
   // After VTK's lighting and textures, before its depth peeling and picking.
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPeeling::Impl",
     std::string(line
-        ? "if (msWeightsVSOutput.z <= 0.0) discard;\n"
+        ? "vec3 msLineWeights = msStyleWeights();\n"
+          "if (msLineWeights.z <= 0.0) discard;\n"
           "gl_FragData[0] = vec4(msLineColor, msLineVisibility() * "
-          "min(msWeightsVSOutput.z, 1.0));\n"
+          "min(msLineWeights.z, 1.0));\n"
         : "gl_FragData[0].rgb = msBlend(gl_FragData[0].rgb, diffuseColor, normalVCVSOutput);\n") +
       "//VTK::DepthPeeling::Impl");
   return true;
@@ -248,6 +254,53 @@ void vtkMultiStylePass::EndStage(int k)
   }
   else if (in.Timers[k].Started() && !in.Timers[k].Stopped())
     in.Timers[k].Stop();
+}
+
+void vtkMultiStylePass::UpdateGoochLight(vtkRenderer* r)
+{
+  // The brightest switched-on light is the key light of Phong's set (a
+  // light kit's fill, head and back lights are fractions of it).
+  vtkLight* key = nullptr;
+  vtkLightCollection* lights = r->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+    if (light->GetSwitch() && light->GetIntensity() > 0.0 &&
+      (!key || light->GetIntensity() > key->GetIntensity()))
+      key = light;
+  double towards[3] = { 0.0, 0.0, 1.0 }; // a headlight
+  if (key && !key->LightTypeIsHeadlight())
+  {
+    // World direction towards the light, as VTK's lighting takes it (camera
+    // lights follow the camera through their transform), into view space.
+    vtkCamera* camera = r->GetActiveCamera();
+    double p[4] = { 0, 0, 0, 1 }, f[4] = { 0, 0, 0, 1 }, world[3];
+    key->GetPosition(p);
+    key->GetFocalPoint(f);
+    if (key->LightTypeIsCameraLight())
+    {
+      // What vtkRenderer::UpdateLightGeometry gives the light before it is drawn.
+      vtkMatrix4x4* toWorld = camera->GetCameraLightTransformMatrix();
+      toWorld->MultiplyPoint(p, p);
+      toWorld->MultiplyPoint(f, f);
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] /= p[3];
+        f[k] /= f[3];
+      }
+    }
+    vtkMath::Subtract(p, f, world);
+    vtkMatrix4x4* view = camera->GetViewTransformMatrix();
+    for (int i = 0; i < 3; ++i)
+      towards[i] = view->GetElement(i, 0) * world[0] + view->GetElement(i, 1) * world[1] +
+        view->GetElement(i, 2) * world[2];
+    if (vtkMath::Normalize(towards) <= 0.0)
+    {
+      towards[0] = towards[1] = 0.0;
+      towards[2] = 1.0;
+    }
+  }
+  std::copy(towards, towards + 3, this->GoochLightDirection);
 }
 
 void vtkMultiStylePass::Render(const vtkRenderState* s)
@@ -353,6 +406,7 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
   }
   vtkCamera* camera = r->GetActiveCamera();
   in.Parallel = camera->GetParallelProjection() ? 1 : 0;
+  this->UpdateGoochLight(r);
 
   // Targets.
   if (!in.Framebuffer)
@@ -522,7 +576,7 @@ void vtkMultiStylePass::PrintSelf(ostream& os, vtkIndent indent)
   v3("WarmColor", this->WarmColor);
   os << indent << "GoochAlpha: " << this->GoochAlpha << "\n";
   os << indent << "GoochBeta: " << this->GoochBeta << "\n";
-  v3("GoochLightDirection", this->GoochLightDirection);
+  v3("GoochLightDirection (last frame)", this->GoochLightDirection);
   v3("PaperColor", this->PaperColor);
   v3("LineColor", this->LineColor);
   os << indent << "VisibilityRadius: " << this->VisibilityRadius << "\n";

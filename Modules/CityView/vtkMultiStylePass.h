@@ -43,6 +43,7 @@ class vtkFocusStyleWeights;
 class vtkOpenGLFramebufferObject;
 class vtkPolyDataMapper;
 class vtkProp;
+class vtkRenderer;
 class vtkRenderPass;
 class vtkTextureObject;
 class vtkWindow;
@@ -105,11 +106,14 @@ public:
   vtkGetMacro(GoochBeta, double);
   ///@}
 
-  ///@{
-  /** Direction towards Gooch's light in view coordinates (default upper left, (-0.4, 0.6, 0.7)). */
-  vtkSetVector3Macro(GoochLightDirection, double);
-  vtkGetVector3Macro(GoochLightDirection, double);
-  ///@}
+  /**
+   * Direction towards the light of Gooch's shading in view coordinates, as
+   * of the last frame: the key light of Phong's lights (the renderer's
+   * brightest switched-on light, e.g. vtkLightKit's key light), so that the
+   * transition zone does not mix two light directions; a headlight (0, 0, 1)
+   * when no light is on.
+   */
+  const double* GetGoochLightDirection() const VTK_SIZEHINT(3) { return this->GoochLightDirection; }
 
   ///@{
   /** Colour of surfaces in the line style (default near white) and of the lines (default dark
@@ -191,6 +195,7 @@ private:
   void operator=(const vtkMultiStylePass&) = delete;
 
   void BeginStage(int stage);
+  void UpdateGoochLight(vtkRenderer* renderer);
   void EndStage(int stage);
 
   struct Internals;
@@ -203,7 +208,7 @@ private:
   double WarmColor[3] = { 0.45, 0.45, 0.0 };
   double GoochAlpha = 0.25;
   double GoochBeta = 0.5;
-  double GoochLightDirection[3] = { -0.4, 0.6, 0.7 };
+  double GoochLightDirection[3] = { 0.0, 0.0, 1.0 };
   double PaperColor[3] = { 0.97, 0.97, 0.95 };
   double LineColor[3] = { 0.12, 0.12, 0.14 };
   int VisibilityRadius = 2;

@@ -130,6 +130,44 @@ TEST(CityCommand, ReportMatchesTheDistrict)
   std::remove(out.c_str());
 }
 
+// One definition of a building's zone: the report does not depend on the
+// composition (the view draws per building exactly that zone).
+TEST(CityCommand, ZoneBuildingsDoNotDependOnTheComposition)
+{
+  const std::string out = Temp("zones.png");
+  Json::Value zones[2];
+  const char* compositions[2] = { "point", "building" };
+  for (int k = 0; k < 2; ++k)
+  {
+    const Result r =
+      Urbanlens("city " + Data(Berlin) + " --focus " + Focus + " --zones 20,60,140 --composition " +
+        compositions[k] + " --size 200x150 -o '" + out + "' --json");
+    ASSERT_EQ(r.Code, 0) << r.Err;
+    zones[k] = Parse(r.Out)["zone_buildings"];
+  }
+  EXPECT_EQ(zones[0], zones[1]);
+  std::remove(out.c_str());
+}
+
+// --multi-focus paper is Eq. 3 as printed: a building at one focus takes the
+// other, far focus's weight, so neither focus building is photorealistic.
+TEST(CityCommand, ThePapersMultiFocusRuleIsSelectable)
+{
+  const std::string out = Temp("paper.png");
+  auto run = [&](const char* rule) {
+    const Result r = Urbanlens("city " + Data(Berlin) + " --focus " + Focus + " --focus " +
+      FarBuilding + " --zones 5,10,20 --composition building --multi-focus " + rule +
+      " --size 200x150 -o '" + out + "' --json");
+    EXPECT_EQ(r.Code, 0) << r.Err;
+    return Parse(r.Out);
+  };
+  const Json::Value nearest = run("nearest"), paper = run("paper");
+  EXPECT_EQ(paper["multi_focus"].asString(), "paper");
+  EXPECT_GE(nearest["zone_buildings"]["pr"].asInt(), 2);
+  EXPECT_EQ(paper["zone_buildings"]["pr"].asInt(), 0);
+  std::remove(out.c_str());
+}
+
 TEST(CityCommand, BadSettingsAndInputAreOneLineErrors)
 {
   const std::string out = Temp("bad.png");

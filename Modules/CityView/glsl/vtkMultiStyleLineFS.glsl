@@ -4,8 +4,7 @@
 // comparison weighted by a Gaussian, so a line half hidden behind a building
 // fades instead of flickering on and off; the result is weighted by the
 // line style's proportion f_l. Inserted into VTK's polydata fragment shader
-// of the crease lines by vtkMultiStylePass.
-in vec3 msWeightsVSOutput;
+// of the crease lines by vtkMultiStylePass, behind vtkMultiStyleWeightsFS.glsl.
 uniform sampler2D msSceneDepth;
 uniform vec2 msViewportOrigin;
 uniform ivec2 msViewportSize;

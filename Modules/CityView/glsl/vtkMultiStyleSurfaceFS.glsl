@@ -3,19 +3,20 @@
 // VTK's own Phong result, Gooch's cool-to-warm shading (Gooch et al. 1998)
 // of the same diffuse colour, and the paper colour of the line style (the
 // lines themselves are drawn afterwards). Inserted into VTK's polydata
-// fragment shader by vtkMultiStylePass, after the lighting and textures.
-in vec3 msWeightsVSOutput;
+// fragment shader by vtkMultiStylePass, after the lighting and textures,
+// behind vtkMultiStyleWeightsFS.glsl.
 uniform vec3 msCoolColor;
 uniform vec3 msWarmColor;
 uniform float msGoochAlpha;
 uniform float msGoochBeta;
-uniform vec3 msGoochLight; // towards the light, view coordinates
+uniform vec3 msGoochLight; // towards Phong's key light, view coordinates
 uniform vec3 msPaperColor;
 uniform int msZoneView;    // 1: the zones' colours instead of the styles
 
 vec3 msBlend(vec3 phong, vec3 kd, vec3 n)
 {
-  vec3 w = msWeightsVSOutput / max(msWeightsVSOutput.x + msWeightsVSOutput.y + msWeightsVSOutput.z, 1e-6);
+  vec3 w = msStyleWeights();
+  w /= max(w.x + w.y + w.z, 1e-6);
   if (msZoneView == 1)
     return w.x * vec3(0.86, 0.16, 0.14) + w.y * vec3(0.18, 0.35, 0.85) + w.z * vec3(0.96, 0.84, 0.16);
   float t = 0.5 * (1.0 + dot(normalize(n), normalize(msGoochLight)));

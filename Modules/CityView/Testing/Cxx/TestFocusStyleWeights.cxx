@@ -13,7 +13,9 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkFocusStyleWeights.h"
+#include "vtkIdList.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -25,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
 #include <string>
 
 using namespace urbanlens;
@@ -248,13 +251,17 @@ TEST(MultiFocus, APointAtAnyFocusIsFullyPhong)
   }
   // Nearest: inside d0 of one focus is fully Phong whatever the others.
   ExpectWeights(CombineFoci({ 5.0, 1000.0 }, MultiFocusMode::Nearest, 10, 30, 70), 1, 0, 0);
-  // Inverse distance, worked by hand: d = 20 (0.5, 0.5, 0) with weight 1/20,
-  // d = 80 (0, 0, 1) with weight 1/80: (0.4, 0.4, 0.2).
-  ExpectWeights(
-    CombineFoci({ 20.0, 80.0 }, MultiFocusMode::InverseDistance, 10, 30, 70), 0.4, 0.4, 0.2);
-  // The paper's w_i = d_i / sum d would give (0.1, 0.1, 0.8) here: the far focus wins.
-  const auto far = CombineFoci({ 20.0, 80.0 }, MultiFocusMode::InverseDistance, 10, 30, 70);
-  EXPECT_GT(far[0], 0.1 + 1e-9);
+  // Inverse distance beyond d0, worked by hand: d = 20 (0.5, 0.5, 0) with
+  // weight 1/(20 - 10), d = 80 (0, 0, 1) with weight 1/(80 - 10):
+  // (0.05, 0.05, 1/70) / (1/10 + 1/70) = (0.4375, 0.4375, 0.125).
+  ExpectWeights(CombineFoci({ 20.0, 80.0 }, MultiFocusMode::InverseDistance, 10, 30, 70), 0.4375,
+    0.4375, 0.125);
+  // The paper's Eq. 3 as printed, w_i = d_i / sum d: w = (0.2, 0.8), so
+  // (0.1, 0.1, 0.8): the far focus wins; at focus A it is all B's lines.
+  ExpectWeights(CombineFoci({ 20.0, 80.0 }, MultiFocusMode::Paper, 10, 30, 70), 0.1, 0.1, 0.8);
+  ExpectWeights(CombineFoci({ 0.0, 500.0 }, MultiFocusMode::Paper, 10, 30, 70), 0, 0, 1);
+  // Both at distance 0: equal weights.
+  ExpectWeights(CombineFoci({ 0.0, 0.0 }, MultiFocusMode::Paper, 10, 30, 70), 1, 0, 0);
 
   // Through the filter, per point: every focus point's own vertices are Phong.
   auto city =
@@ -285,6 +292,37 @@ TEST(MultiFocus, APointAtAnyFocusIsFullyPhong)
         1e-6);
     }
   }
+}
+
+// Eq. 2: inside d0 the point is fully Phong, whichever other foci there are.
+TEST(MultiFocus, InsideD0OfOneOfTwoFociIsFullyPhong)
+{
+  // 5 m from focus A, focus B 500 m away, zones 30/90/200 m.
+  for (auto mode : { MultiFocusMode::Nearest, MultiFocusMode::InverseDistance })
+  {
+    const auto w = CombineFoci({ 5.0, 500.0 }, mode, 30, 90, 200);
+    EXPECT_EQ(w[0], 1.0) << static_cast<int>(mode);
+    EXPECT_EQ(w[2], 0.0) << static_cast<int>(mode);
+    // Just beyond d0 the weights move on continuously from there.
+    const auto beyond = CombineFoci({ 30.01, 500.0 }, mode, 30, 90, 200);
+    EXPECT_GT(beyond[0], 0.99) << static_cast<int>(mode);
+  }
+  // Through the filter, per point: a building 3 to 7 m from focus A.
+  auto city = Boxes({ { 3, 7, -1, 1, 0, 10 }, { 250, 260, 0, 10, 0, 10 } });
+  vtkNew<vtkFocusStyleWeights> weights;
+  weights->SetInputData(city);
+  weights->SetMetric(vtkFocusStyleWeights::Ground2D);
+  weights->SetZones(30, 90, 200);
+  weights->SetMultiFocus(vtkFocusStyleWeights::InverseDistance);
+  weights->AddFocusPoint(0, 0, 0);
+  weights->AddFocusPoint(500, 0, 0);
+  weights->Update();
+  auto* w =
+    vtkFloatArray::SafeDownCast(weights->GetOutput()->GetPointData()->GetArray("StyleWeights"));
+  ASSERT_TRUE(w);
+  for (vtkIdType p = 0; p < 24; ++p) // the first box's points, all within 7.1 m of A
+    EXPECT_EQ(w->GetTypedComponent(p, 0), 1.0f) << p;
+  EXPECT_EQ(Row(weights->GetOutput(), 0)[0], 1.0f);
 }
 
 TEST(Weights, LandmarksAreAlwaysPhong)
@@ -358,6 +396,332 @@ TEST(Weights, PerBuildingUsesTheBoxDistanceAndRejectsBadSettings)
   weights->SetZones(10, 30, 100);
   weights->AddFocusBuilding("nope");
   EXPECT_EQ(weights->GetExecutive()->Update(), 0);
+}
+
+namespace
+{
+// Eq. 2 written out for the oracles below.
+std::array<double, 3> Eq2(double d, double d0, double d1, double d2)
+{
+  if (d <= d0)
+    return { 1, 0, 0 };
+  if (d > d2)
+    return { 0, 0, 1 };
+  if (d <= d1)
+    return { (d1 - d) / (d1 - d0), (d - d0) / (d1 - d0), 0 };
+  return { 0, (d2 - d) / (d2 - d1), (d - d1) / (d2 - d1) };
+}
+}
+
+// A building's zone has one definition: the CLI's zone_buildings (the
+// filter's ZoneBuildingCounts) is the same under either composition, and
+// equal to the zone of Eq. 2 at the distance of the building's box,
+// computed here by brute force from the triangles.
+TEST(Zones, OneDefinitionOfABuildingsZoneWhateverTheComposition)
+{
+  auto triangles = ReadTriangles(Berlin);
+  auto* cellBuilding =
+    vtkIntArray::SafeDownCast(triangles->GetCellData()->GetArray("BuildingIndex"));
+  auto* ids =
+    vtkStringArray::SafeDownCast(triangles->GetFieldData()->GetAbstractArray("BuildingIds"));
+  const int nb = static_cast<int>(ids->GetNumberOfValues());
+  std::vector<std::array<double, 6>> box(nb, { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 });
+  for (vtkIdType c = 0; c < triangles->GetNumberOfCells(); ++c)
+  {
+    const int b = cellBuilding->GetValue(c);
+    vtkNew<vtkIdList> pts;
+    triangles->GetCellPoints(c, pts);
+    for (vtkIdType k = 0; k < pts->GetNumberOfIds(); ++k)
+    {
+      double x[3];
+      triangles->GetPoint(pts->GetId(k), x);
+      for (int a = 0; a < 3; ++a)
+      {
+        box[b][2 * a] = std::min(box[b][2 * a], x[a]);
+        box[b][2 * a + 1] = std::max(box[b][2 * a + 1], x[a]);
+      }
+    }
+  }
+  const int focus = static_cast<int>(ids->LookupValue("BLDG_0003000e002837ee"));
+  ASSERT_GE(focus, 0);
+  const double fx = 0.5 * (box[focus][0] + box[focus][1]),
+               fy = 0.5 * (box[focus][2] + box[focus][3]);
+  int expected[3] = { 0, 0, 0 };
+  for (int b = 0; b < nb; ++b)
+  {
+    if (box[b][0] > box[b][1])
+      continue;
+    const double gx = std::max({ 0.0, box[b][0] - fx, fx - box[b][1] });
+    const double gy = std::max({ 0.0, box[b][2] - fy, fy - box[b][3] });
+    const auto w = Eq2(std::hypot(gx, gy), 20, 60, 140);
+    ++expected[std::max_element(w.begin(), w.end()) - w.begin()];
+  }
+  for (int composition : { vtkFocusStyleWeights::PerPoint, vtkFocusStyleWeights::PerBuilding })
+  {
+    vtkNew<vtkFocusStyleWeights> weights;
+    weights->SetInputData(triangles);
+    weights->SetComposition(composition);
+    weights->SetZones(20, 60, 140);
+    weights->AddFocusBuilding("BLDG_0003000e002837ee");
+    weights->Update();
+    auto* counts = vtkIntArray::SafeDownCast(
+      weights->GetOutput()->GetFieldData()->GetArray("ZoneBuildingCounts"));
+    ASSERT_TRUE(counts);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(counts->GetValue(k), expected[k]) << "composition " << composition << " zone " << k;
+  }
+}
+
+// Under the rank metric a point with no building (the ground) is ranked as
+// the building whose footprint box is nearest, not by metres compared with
+// zones of at most 1.
+TEST(Weights, TheGroundUnderTheRankMetricTakesItsNearestBuildingsRank)
+{
+  const std::vector<std::array<double, 6>> houses = { { 0, 10, 0, 10, 0, 10 },
+    { 40, 50, 0, 10, 0, 10 }, { 100, 110, 0, 10, 0, 10 } };
+  auto city = Boxes(houses);
+  // The ground: a grid of quads that belong to no building.
+  auto* points = city->GetPoints();
+  auto* building = vtkIntArray::SafeDownCast(city->GetCellData()->GetArray("BuildingIndex"));
+  const vtkIdType firstGround = city->GetNumberOfPoints();
+  const int n = 40;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      points->InsertNextPoint(-20 + 150.0 * i / n, -30 + 70.0 * j / n, 0.0);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      const vtkIdType q[4] = { firstGround + j * (n + 1) + i, firstGround + j * (n + 1) + i + 1,
+        firstGround + (j + 1) * (n + 1) + i + 1, firstGround + (j + 1) * (n + 1) + i };
+      city->GetPolys()->InsertNextCell(4, q);
+      building->InsertNextValue(-1);
+    }
+  vtkNew<vtkFocusStyleWeights> weights;
+  weights->SetInputData(city);
+  weights->SetMetric(vtkFocusStyleWeights::BuildingRank);
+  weights->SetRankZones(1, 1, 1); // ranks 1, 2, 3: Phong, Gooch, lines
+  weights->AddFocusBuilding("B0");
+  weights->Update();
+  auto* w =
+    vtkFloatArray::SafeDownCast(weights->GetOutput()->GetPointData()->GetArray("StyleWeights"));
+  ASSERT_TRUE(w);
+  int checked = 0, styles[3] = { 0, 0, 0 };
+  for (vtkIdType p = firstGround; p < city->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    city->GetPoint(p, x);
+    // Brute force: the nearest footprint box (ties, on the bisectors, skipped).
+    double best = 1e300, second = 1e300;
+    int nearest = -1;
+    for (int b = 0; b < 3; ++b)
+    {
+      const double gx = std::max({ 0.0, houses[b][0] - x[0], x[0] - houses[b][1] });
+      const double gy = std::max({ 0.0, houses[b][2] - x[1], x[1] - houses[b][3] });
+      const double d = std::hypot(gx, gy);
+      if (d < best)
+      {
+        second = best;
+        best = d;
+        nearest = b;
+      }
+      else
+        second = std::min(second, d);
+    }
+    if (second - best < 1e-6)
+      continue;
+    ++checked;
+    ++styles[nearest];
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(w->GetTypedComponent(p, k), k == nearest ? 1.0f : 0.0f)
+        << "ground point " << x[0] << ", " << x[1] << " near B" << nearest;
+  }
+  EXPECT_GT(checked, 1500);
+  EXPECT_GT(styles[0], 100);
+  EXPECT_GT(styles[1], 100);
+  EXPECT_GT(styles[2], 100);
+  EXPECT_EQ(weights->FindNearestBuilding(45, -25), 1);
+  EXPECT_EQ(weights->FindNearestBuilding(5, 5), 0);
+}
+
+namespace
+{
+// A convex solid of planar faces, each ring wound outward, the rings of
+// every other face then reversed (CityGML's unreliable winding).
+struct Solid
+{
+  std::vector<std::vector<std::array<double, 3>>> Faces;
+};
+
+Solid GableHouse(double x0, double length, double width, double eaves, double pitchDegrees)
+{
+  const double w = width, h = eaves,
+               ridge = eaves + 0.5 * width * std::tan(vtkMath::RadiansFromDegrees(pitchDegrees));
+  const double x1 = x0 + length;
+  Solid s;
+  s.Faces = {
+    { { x0, 0, 0 }, { x0, w, 0 }, { x1, w, 0 }, { x1, 0, 0 } },                       // ground
+    { { x0, 0, 0 }, { x1, 0, 0 }, { x1, 0, h }, { x0, 0, h } },                       // south wall
+    { { x1, w, 0 }, { x0, w, 0 }, { x0, w, h }, { x1, w, h } },                       // north wall
+    { { x0, w, 0 }, { x0, 0, 0 }, { x0, 0, h }, { x0, w / 2, ridge }, { x0, w, h } }, // west gable
+    { { x1, 0, 0 }, { x1, w, 0 }, { x1, w, h }, { x1, w / 2, ridge }, { x1, 0, h } }, // east gable
+    { { x0, 0, h }, { x1, 0, h }, { x1, w / 2, ridge }, { x0, w / 2, ridge } },       // south roof
+    { { x1, w, h }, { x0, w, h }, { x0, w / 2, ridge }, { x1, w / 2, ridge } },       // north roof
+  };
+  return s;
+}
+
+// A flat-roofed prism on a triangle with a plan corner of `corner` degrees
+// at (x0, 0) (the other two corners share the rest).
+Solid WedgeBlock(double x0, double side, double corner, double height)
+{
+  const double c = vtkMath::RadiansFromDegrees(corner);
+  const std::array<double, 2> p[3] = { { x0, 0 }, { x0 + side, 0 },
+    { x0 + side * std::cos(c), side * std::sin(c) } };
+  Solid s;
+  s.Faces.push_back({ { p[0][0], p[0][1], 0 }, { p[2][0], p[2][1], 0 }, { p[1][0], p[1][1], 0 } });
+  s.Faces.push_back(
+    { { p[0][0], p[0][1], height }, { p[1][0], p[1][1], height }, { p[2][0], p[2][1], height } });
+  for (int k = 0; k < 3; ++k)
+  {
+    const auto& a = p[k];
+    const auto& b = p[(k + 1) % 3];
+    s.Faces.push_back(
+      { { a[0], a[1], 0 }, { b[0], b[1], 0 }, { b[0], b[1], height }, { a[0], a[1], height } });
+  }
+  return s;
+}
+
+using Segment = std::array<std::array<long long, 3>, 2>;
+
+Segment Key(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  std::array<long long, 3> ka, kb;
+  for (int k = 0; k < 3; ++k)
+  {
+    ka[k] = std::llround(a[k] * 1000.0);
+    kb[k] = std::llround(b[k] * 1000.0);
+  }
+  return ka < kb ? Segment{ ka, kb } : Segment{ kb, ka };
+}
+
+std::array<double, 3> Newell(const std::vector<std::array<double, 3>>& f)
+{
+  std::array<double, 3> n = { 0, 0, 0 };
+  for (std::size_t i = 0; i < f.size(); ++i)
+  {
+    const auto& a = f[i];
+    const auto& b = f[(i + 1) % f.size()];
+    n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  return { n[0] / len, n[1] / len, n[2] / len };
+}
+}
+
+// Creases by the dihedral angle, against brute force: every pair of faces
+// of a convex solid, the shared edge found by coordinates, the normals
+// turned to point away from the solid's centroid, the angle between them
+// compared with the feature angle. A gable roof of 80° pitch (its ridge
+// bends the normals by 160°), a 50° one, and a block with a 20° plan corner,
+// their rings wound every which way, at feature angles below and above 90°.
+TEST(CreaseLines, DihedralAnglesOfHandBuiltRoofsAgainstBruteForce)
+{
+  const std::vector<Solid> solids = { GableHouse(0, 12, 6, 5, 80), GableHouse(30, 10, 8, 4, 50),
+    WedgeBlock(60, 20, 20, 9) };
+  vtkNew<vtkPolyData> city;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIntArray> building;
+  building->SetName("BuildingIndex");
+  int face = 0;
+  for (std::size_t b = 0; b < solids.size(); ++b)
+    for (const auto& f : solids[b].Faces)
+    {
+      std::vector<vtkIdType> ring;
+      for (const auto& p : f)
+        ring.push_back(points->InsertNextPoint(p.data()));
+      if (face++ % 2 == 1)
+        std::reverse(ring.begin(), ring.end());
+      polys->InsertNextCell(static_cast<vtkIdType>(ring.size()), ring.data());
+      building->InsertNextValue(static_cast<int>(b));
+    }
+  city->SetPoints(points);
+  city->SetPolys(polys);
+  city->GetCellData()->AddArray(building);
+
+  for (double angle : { 30.0, 60.0, 95.0, 120.0, 150.0, 165.0 })
+  {
+    std::set<Segment> expected;
+    for (const Solid& s : solids)
+    {
+      std::array<double, 3> centroid = { 0, 0, 0 };
+      int count = 0;
+      for (const auto& f : s.Faces)
+        for (const auto& p : f)
+        {
+          for (int k = 0; k < 3; ++k)
+            centroid[k] += p[k];
+          ++count;
+        }
+      for (auto& c : centroid)
+        c /= count;
+      auto outward = [&](const std::vector<std::array<double, 3>>& f) {
+        auto n = Newell(f);
+        double toFace = 0.0;
+        for (int k = 0; k < 3; ++k)
+          toFace += n[k] * (f[0][k] - centroid[k]);
+        if (toFace < 0)
+          n = { -n[0], -n[1], -n[2] };
+        return n;
+      };
+      for (std::size_t i = 0; i < s.Faces.size(); ++i)
+        for (std::size_t j = i + 1; j < s.Faces.size(); ++j)
+        {
+          const auto& fi = s.Faces[i];
+          const auto& fj = s.Faces[j];
+          for (std::size_t a = 0; a < fi.size(); ++a)
+            for (std::size_t c = 0; c < fj.size(); ++c)
+            {
+              const Segment ei = Key(fi[a], fi[(a + 1) % fi.size()]);
+              if (ei != Key(fj[c], fj[(c + 1) % fj.size()]))
+                continue;
+              const auto ni = outward(fi), nj = outward(fj);
+              const double cosine = ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2];
+              const double dihedral =
+                vtkMath::DegreesFromRadians(std::acos(std::max(-1.0, std::min(1.0, cosine))));
+              if (dihedral > angle)
+                expected.insert(ei);
+            }
+        }
+    }
+    vtkNew<vtkCreaseLines> lines;
+    lines->SetInputData(city);
+    lines->SetFeatureAngle(angle);
+    lines->BorderEdgesOff();
+    lines->MergeCollinearOff();
+    lines->Update();
+    vtkPolyData* out = lines->GetOutput();
+    std::set<Segment> found;
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      double a[3], b[3];
+      out->GetPoint(out->GetCell(c)->GetPointId(0), a);
+      out->GetPoint(out->GetCell(c)->GetPointId(1), b);
+      found.insert(Key({ a[0], a[1], a[2] }, { b[0], b[1], b[2] }));
+    }
+    EXPECT_EQ(found, expected) << "feature angle " << angle << ": " << found.size() << " found, "
+                               << expected.size() << " expected";
+    EXPECT_EQ(expected.empty(), angle > 160.0) << angle; // 160°: the sharpest bend here
+  }
+  // The 80° ridge and the 20° corner bend the normals by 160°.
+  vtkNew<vtkCreaseLines> steep;
+  steep->SetInputData(city);
+  steep->SetFeatureAngle(155.0);
+  steep->BorderEdgesOff();
+  steep->Update();
+  EXPECT_EQ(steep->GetOutput()->GetNumberOfLines(), 2); // the ridge and the corner
 }
 
 TEST(CreaseLines, ABoxWithMixedWindingHasTwelveEdges)

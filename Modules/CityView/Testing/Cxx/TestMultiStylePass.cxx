@@ -5,6 +5,7 @@
 //
 // Baselines live in ../Data/Baseline; URBANLENS_UPDATE_BASELINES=1 rewrites
 // them and skips the comparison (look at every image you write).
+#include "FocusZones.h"
 #include "vtkBuildingStyleGeometry.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
@@ -23,6 +24,10 @@
 #include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
 #include "vtkIntArray.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkLightKit.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
@@ -32,6 +37,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSphereSource.h"
 #include "vtkStringArray.h"
 #include "vtkTesting.h"
 #include "vtkTriangle.h"
@@ -41,6 +47,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -149,33 +157,61 @@ struct Agreement
   double WorstError = 0.0;
 };
 
+// The ray through the centre of pixel (x, y): its ends on the near and far planes.
+void PixelRay(vtkRenderer* ren, int x, int y, double ends[2][3])
+{
+  for (int k = 0; k < 2; ++k)
+  {
+    double w[4];
+    ren->SetDisplayPoint(x + 0.5, y + 0.5, k);
+    ren->DisplayToWorld();
+    ren->GetWorldPoint(w);
+    for (int i = 0; i < 3; ++i)
+      ends[k][i] = w[i] / w[3];
+  }
+}
+
+// The largest difference of pixel (x, y) from the zone colours of weights w.
+double ZoneColourError(vtkUnsignedCharArray* pixels, int width, int x, int y, const double w[3])
+{
+  double error = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    double expected = 0.0;
+    for (int s = 0; s < 3; ++s)
+      expected += w[s] * ZoneColour[s][c];
+    error = std::max(error, std::abs(pixels->GetValue(3 * (y * width + x) + c) / 255.0 - expected));
+  }
+  return error;
+}
+
 // For a grid of pixels: the ray through the pixel centre hits a triangle
-// (vtkCellLocator); the expected weights are the CPU vertex weights
-// interpolated at the hit; the pixel must show them in zone colours.
-Agreement CompareZoneView(CityScene& scene, vtkPolyData* weightedGeometry)
+// (vtkCellLocator); the expected weights are those of the CPU at the hit
+// point itself (Eq. 2 and 3 of its distances, or its building's row where
+// that applies), not interpolated from the vertices; the pixel must show
+// them in zone colours.
+Agreement CompareZoneView(
+  CityScene& scene, vtkPolyData* weightedGeometry, vtkFocusStyleWeights* cpu)
 {
   vtkNew<vtkCellLocator> locator;
   locator->SetDataSet(weightedGeometry);
   locator->BuildLocator();
-  auto* weights =
-    vtkFloatArray::SafeDownCast(weightedGeometry->GetPointData()->GetArray("StyleWeights"));
+  auto* table =
+    vtkFloatArray::SafeDownCast(weightedGeometry->GetFieldData()->GetArray("BuildingStyleWeights"));
+  auto* cellBuilding =
+    vtkIntArray::SafeDownCast(weightedGeometry->GetCellData()->GetArray("BuildingIndex"));
+  const bool perBuilding = cpu->GetComposition() == vtkFocusStyleWeights::PerBuilding ||
+    cpu->GetMetric() == vtkFocusStyleWeights::BuildingRank;
+  const double* zones = cpu->GetEffectiveZones();
   auto pixels = Pixels(scene.Window);
   const int* size = scene.Window->GetSize();
-  vtkRenderer* ren = scene.Renderer;
   Agreement a;
   vtkNew<vtkGenericCell> cell;
   for (int y = 4; y < size[1]; y += 9)
     for (int x = 4; x < size[0]; x += 9)
     {
-      double ends[2][4];
-      for (int k = 0; k < 2; ++k)
-      {
-        ren->SetDisplayPoint(x + 0.5, y + 0.5, k);
-        ren->DisplayToWorld();
-        ren->GetWorldPoint(ends[k]);
-        for (int i = 0; i < 3; ++i)
-          ends[k][i] /= ends[k][3];
-      }
+      double ends[2][3];
+      PixelRay(scene.Renderer, x, y, ends);
       double t, hit[3], pcoords[3];
       int subId;
       vtkIdType cellId = -1;
@@ -191,16 +227,23 @@ Agreement CompareZoneView(CityScene& scene, vtkPolyData* weightedGeometry)
       // Pixels on a triangle's border may be rasterised to its neighbour.
       if (std::min({ bary[0], bary[1], bary[2] }) < 0.03)
         continue;
-      double expected[3] = { 0, 0, 0 };
-      for (int k = 0; k < 3; ++k)
-        for (int s = 0; s < 3; ++s)
-          for (int c = 0; c < 3; ++c)
-            expected[c] +=
-              bary[k] * weights->GetTypedComponent(cell->GetPointId(k), s) * ZoneColour[s][c];
-      double error = 0.0;
-      for (int c = 0; c < 3; ++c)
-        error = std::max(
-          error, std::abs(pixels->GetValue(3 * (y * size[0] + x) + c) / 255.0 - expected[c]));
+      const int b = cellBuilding->GetValue(cellId);
+      double expected[3];
+      if (b >= 0 && (perBuilding || table->GetTypedComponent(b, 3) > 0.5))
+        for (int k = 0; k < 3; ++k)
+          expected[k] = table->GetTypedComponent(b, k);
+      else
+      {
+        std::vector<double> d;
+        for (const auto& f : cpu->GetFocusPoints())
+          d.push_back(urbanlens::PointDistance(
+            static_cast<urbanlens::FocusMetric>(cpu->GetMetric()), hit, f.data()));
+        const auto w =
+          urbanlens::CombineFoci(d, static_cast<urbanlens::MultiFocusMode>(cpu->GetMultiFocus()),
+            zones[0], zones[1], zones[2]);
+        std::copy(w.begin(), w.end(), expected);
+      }
+      const double error = ZoneColourError(pixels, size[0], x, y, expected);
       ++a.Hits;
       a.Matches += error <= 3.0 / 255.0;
       a.WorstError = std::max(a.WorstError, error);
@@ -209,9 +252,8 @@ Agreement CompareZoneView(CityScene& scene, vtkPolyData* weightedGeometry)
 }
 
 // The CPU oracle: the same focus settings with point weights, on the pass's geometry.
-vtkSmartPointer<vtkPolyData> CpuWeights(CityScene& scene)
+vtkSmartPointer<vtkPolyData> CpuWeights(CityScene& scene, vtkFocusStyleWeights* cpu)
 {
-  vtkNew<vtkFocusStyleWeights> cpu;
   scene.View->GetStyleGeometry()->Update();
   cpu->SetInputData(scene.View->GetStyleGeometry()->GetOutput());
   vtkFocusStyleWeights* gpu = scene.Weights();
@@ -260,7 +302,8 @@ TEST_P(GpuWeights, MatchTheCpuAtRayHits)
   scene.Pass()->ZoneViewOn();
   scene.View->SetLinesVisible(false);
   scene.Look(-35.0, 45.0, c.Parallel);
-  const Agreement a = CompareZoneView(scene, CpuWeights(scene));
+  vtkNew<vtkFocusStyleWeights> cpu;
+  const Agreement a = CompareZoneView(scene, CpuWeights(scene, cpu), cpu);
   EXPECT_GT(a.Hits, 400);
   EXPECT_GE(a.Matches, a.Hits * 98 / 100)
     << a.Matches << " of " << a.Hits << " hits agree, worst error " << a.WorstError;
@@ -274,6 +317,8 @@ INSTANTIATE_TEST_SUITE_P(CityView, GpuWeights,
       vtkFocusStyleWeights::PerPoint, vtkFocusStyleWeights::NearestFocus, false, true },
     WeightCase{ "CityBlock_Point_TwoInverse", vtkFocusStyleWeights::CityBlock2D,
       vtkFocusStyleWeights::PerPoint, vtkFocusStyleWeights::InverseDistance, true, false },
+    WeightCase{ "Ground_Point_TwoPaper", vtkFocusStyleWeights::Ground2D,
+      vtkFocusStyleWeights::PerPoint, vtkFocusStyleWeights::PaperWeights, true, false },
     WeightCase{ "Ground_Building_Two", vtkFocusStyleWeights::Ground2D,
       vtkFocusStyleWeights::PerBuilding, vtkFocusStyleWeights::NearestFocus, true, false },
     WeightCase{ "Rank_Building", vtkFocusStyleWeights::BuildingRank,
@@ -501,4 +546,351 @@ TEST(MultiStylePass, TheGroundShowsTheDistanceFieldUnderBuildingComposition)
   for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
     reds.insert(pixels->GetValue(3 * i) / 8);
   EXPECT_GE(reds.size(), 5u) << "the ground is one flat colour";
+}
+
+namespace
+{
+// Eq. 2 written out, for oracles that must not share the module's code.
+void Eq2(double d, double d0, double d1, double d2, double w[3])
+{
+  if (d <= d0)
+    w[0] = 1, w[1] = 0, w[2] = 0;
+  else if (d <= d1)
+    w[0] = (d1 - d) / (d1 - d0), w[1] = (d - d0) / (d1 - d0), w[2] = 0;
+  else if (d <= d2)
+    w[0] = 0, w[1] = (d2 - d) / (d2 - d1), w[2] = (d - d1) / (d2 - d1);
+  else
+    w[0] = 0, w[1] = 0, w[2] = 1;
+}
+
+vtkSmartPointer<vtkPolyData> OneBuilding(vtkPoints* points, vtkCellArray* polys)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  vtkNew<vtkIntArray> building;
+  building->SetName("BuildingIndex");
+  building->SetNumberOfTuples(polys->GetNumberOfCells());
+  building->FillValue(0);
+  vtkNew<vtkStringArray> ids;
+  ids->SetName("BuildingIds");
+  ids->InsertNextValue("W");
+  pd->GetCellData()->AddArray(building);
+  pd->GetFieldData()->AddArray(ids);
+  return pd;
+}
+}
+
+// Eq. 2 is not linear in position: a 600 m wall whose two ends lie far
+// beyond d2 but whose middle passes 10 m from the focus must be Phong in the
+// middle. The oracle: a ray cast through each sampled pixel, Eq. 2 at the
+// hit point, against the pixel's zone colour.
+TEST(MultiStylePass, ALongWallIsWeightedPerFragmentNotPerVertex)
+{
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(-300, 10, 0);
+  points->InsertNextPoint(300, 10, 0);
+  points->InsertNextPoint(300, 10, 20);
+  points->InsertNextPoint(-300, 10, 20);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType t1[3] = { 0, 1, 2 }, t2[3] = { 0, 2, 3 };
+  polys->InsertNextCell(3, t1);
+  polys->InsertNextCell(3, t2);
+  auto wall = OneBuilding(points, polys);
+  vtkNew<vtkTrivialProducer> source;
+  source->SetOutput(wall);
+  vtkNew<vtkCityView> view;
+  view->SetInputConnection(source->GetOutputPort());
+  view->GetWeights()->AddFocusPoint(0, 0, 0);
+  view->GetWeights()->SetMetric(vtkFocusStyleWeights::Ground2D);
+  view->GetWeights()->SetZones(20, 60, 140);
+  view->GetPass()->ZoneViewOn();
+  view->SetLinesVisible(false);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(true);
+  window->SetMultiSamples(0);
+  window->SetSize(400, 200);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1, 1, 1);
+  window->AddRenderer(renderer);
+  view->Install(renderer);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 10, 10);
+  camera->SetPosition(0, -140, 10); // x from -80 to 80 m in view: all three zones
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(30);
+  renderer->ResetCameraClippingRange();
+  auto pixels = Pixels(window);
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(wall);
+  locator->BuildLocator();
+  vtkNew<vtkGenericCell> cell;
+  int hits = 0, matches = 0, phong = 0;
+  double worst = 0.0;
+  for (int y = 2; y < 200; y += 4)
+    for (int x = 2; x < 400; x += 4)
+    {
+      double ends[2][3];
+      PixelRay(renderer, x, y, ends);
+      double t, hit[3], pcoords[3];
+      int subId;
+      vtkIdType cellId = -1;
+      if (!locator->IntersectWithLine(ends[0], ends[1], 1e-9, t, hit, pcoords, subId, cellId, cell))
+        continue;
+      if (hit[2] < 0.5 || hit[2] > 19.5 || std::abs(hit[0]) > 299) // off the wall's border
+        continue;
+      double w[3];
+      Eq2(std::hypot(hit[0], hit[1]), 20, 60, 140, w);
+      const double error = ZoneColourError(pixels, 400, x, y, w);
+      ++hits;
+      matches += error <= 3.0 / 255.0;
+      phong += w[0] > 0.5;
+      worst = std::max(worst, error);
+    }
+  EXPECT_GT(hits, 500);
+  EXPECT_GT(phong, 20) << "the view sees the wall's middle";
+  EXPECT_GE(matches, hits * 98 / 100)
+    << matches << " of " << hits << " hits agree, worst error " << worst;
+}
+
+// Under the rank metric the ground is ranked as its nearest building (its
+// footprint box), so the zone view's ground shows the rank zones. Oracle:
+// a ray cast onto the ground, the nearest footprint box by brute force, and
+// that building's row of the CPU table (ranks are checked against brute
+// force elsewhere); the ground grid carries one value per vertex, so pixels
+// in grid cells whose corners are nearest to buildings of other rows are
+// skipped.
+TEST(MultiStylePass, TheGroundUnderTheRankMetricShowsTheRankZones)
+{
+  CityScene scene(BerlinFile, 300, 300);
+  scene.Weights()->AddFocusBuilding(FocusId);
+  scene.Weights()->SetMetric(vtkFocusStyleWeights::BuildingRank);
+  scene.Weights()->SetRankZones(3, 8, 16);
+  scene.Pass()->ZoneViewOn();
+  scene.View->SetGroundVisible(true);
+  scene.View->SetLinesVisible(false);
+  scene.View->GetBuildingActor()->VisibilityOff();
+  scene.Look(0.0, 89.0, true);
+  auto pixels = Pixels(scene.Window);
+
+  vtkPolyData* city = scene.Triangles->GetOutput();
+  auto* cellBuilding = vtkIntArray::SafeDownCast(city->GetCellData()->GetArray("BuildingIndex"));
+  std::vector<std::array<double, 4>> boxes(scene.Weights()
+                                             ->GetOutput()
+                                             ->GetFieldData()
+                                             ->GetArray("BuildingStyleWeights")
+                                             ->GetNumberOfTuples(),
+    { 1e300, -1e300, 1e300, -1e300 });
+  for (vtkIdType c = 0; c < city->GetNumberOfCells(); ++c)
+  {
+    double cb[6];
+    city->GetCellBounds(c, cb);
+    auto& b = boxes[cellBuilding->GetValue(c)];
+    b = { std::min(b[0], cb[0]), std::max(b[1], cb[1]), std::min(b[2], cb[2]),
+      std::max(b[3], cb[3]) };
+  }
+  auto* table = vtkFloatArray::SafeDownCast(
+    scene.Weights()->GetOutput()->GetFieldData()->GetArray("BuildingStyleWeights"));
+  auto rowNear = [&](double x, double y) {
+    double best = 1e300;
+    int nearest = -1;
+    for (std::size_t b = 0; b < boxes.size(); ++b)
+    {
+      if (boxes[b][0] > boxes[b][1])
+        continue;
+      const double gx = std::max({ 0.0, boxes[b][0] - x, x - boxes[b][1] });
+      const double gy = std::max({ 0.0, boxes[b][2] - y, y - boxes[b][3] });
+      if (std::hypot(gx, gy) < best)
+      {
+        best = std::hypot(gx, gy);
+        nearest = static_cast<int>(b);
+      }
+    }
+    std::array<double, 3> w;
+    for (int k = 0; k < 3; ++k)
+      w[k] = table->GetTypedComponent(nearest, k);
+    return w;
+  };
+  vtkDataSet* ground = scene.View->GetGroundActor()->GetMapper()->GetInput();
+  double gb[6];
+  ground->GetBounds(gb);
+  const double cellX = (gb[1] - gb[0]) / 160.0, cellY = (gb[3] - gb[2]) / 160.0;
+  int hits = 0, matches = 0;
+  std::set<int> styles;
+  double worst = 0.0;
+  for (int y = 2; y < 300; y += 5)
+    for (int x = 2; x < 300; x += 5)
+    {
+      double ends[2][3];
+      PixelRay(scene.Renderer, x, y, ends);
+      const double t = (gb[4] - ends[0][2]) / (ends[1][2] - ends[0][2]);
+      const double hx = ends[0][0] + t * (ends[1][0] - ends[0][0]);
+      const double hy = ends[0][1] + t * (ends[1][1] - ends[0][1]);
+      if (hx <= gb[0] || hx >= gb[1] || hy <= gb[2] || hy >= gb[3])
+        continue;
+      const double i = std::floor((hx - gb[0]) / cellX), j = std::floor((hy - gb[2]) / cellY);
+      const auto w = rowNear(hx, hy);
+      bool uniform = true;
+      for (int c = 0; c < 4; ++c)
+        uniform =
+          uniform && rowNear(gb[0] + (i + (c & 1)) * cellX, gb[2] + (j + (c >> 1)) * cellY) == w;
+      if (!uniform)
+        continue;
+      ++hits;
+      const double error = ZoneColourError(pixels, 300, x, y, w.data());
+      matches += error <= 3.0 / 255.0;
+      worst = std::max(worst, error);
+      styles.insert(static_cast<int>(std::max_element(w.begin(), w.end()) - w.begin()));
+    }
+  EXPECT_GT(hits, 1000);
+  EXPECT_EQ(styles.size(), 3u) << "the view shows all three rank zones on the ground";
+  EXPECT_GE(matches, hits * 98 / 100)
+    << matches << " of " << hits << " hits agree, worst error " << worst;
+}
+
+namespace
+{
+// A unit sphere as one styled building in Gooch's style only, lit by
+// `light` alone (or by a light kit when null); returns the pixels.
+struct GoochSphere
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkMultiStylePass> Pass;
+  vtkNew<vtkActor> Actor;
+  double KdColour[3] = { 0.8, 0.6, 0.4 };
+
+  explicit GoochSphere(vtkLight* light)
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetRadius(1.0);
+    sphere->SetThetaResolution(160);
+    sphere->SetPhiResolution(160);
+    sphere->Update();
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->ShallowCopy(sphere->GetOutput());
+    vtkNew<vtkFloatArray> index;
+    index->SetName("StyleBuildingIndex");
+    index->SetNumberOfTuples(pd->GetNumberOfPoints());
+    index->FillValue(0.0f);
+    pd->GetPointData()->AddArray(index);
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(pd);
+    mapper->ScalarVisibilityOff();
+    vtkMultiStylePass::PrepareMapper(mapper);
+    this->Actor->SetMapper(mapper);
+    this->Actor->GetProperty()->SetColor(this->KdColour);
+    this->Actor->GetProperty()->SetInterpolationToPhong();
+    this->Window->SetOffScreenRendering(true);
+    this->Window->SetMultiSamples(0);
+    this->Window->SetSize(200, 200);
+    this->Window->AddRenderer(this->Renderer);
+    this->Renderer->SetBackground(0, 0, 0);
+    this->Renderer->AddActor(this->Actor);
+    this->Renderer->RemoveAllLights();
+    if (light)
+      this->Renderer->AddLight(light);
+    else
+    {
+      vtkNew<vtkLightKit> kit;
+      kit->SetKeyLightIntensity(0.85);
+      kit->AddLightsToRenderer(this->Renderer);
+    }
+    this->Pass->SetFixedWeights(0, 1, 0);
+    this->Renderer->SetPass(this->Pass);
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetPosition(1, -5, 2);
+    camera->SetViewUp(0, 0, 1);
+    camera->SetViewAngle(30);
+    this->Renderer->ResetCameraClippingRange();
+  }
+
+  // Gooch's colour (Gooch et al. 1998, the pass's defaults) at a point of
+  // the sphere lit from world direction l: the sphere's own normal there.
+  void Expected(const double hit[3], const double l[3], double rgb[3]) const
+  {
+    double n[3] = { hit[0], hit[1], hit[2] };
+    vtkMath::Normalize(n);
+    const double t = 0.5 * (1.0 + vtkMath::Dot(n, l));
+    const double cool[3] = { 0.0, 0.0, 0.55 }, warm[3] = { 0.45, 0.45, 0.0 };
+    for (int c = 0; c < 3; ++c)
+      rgb[c] = std::min(1.0,
+        std::max(0.0,
+          t * (warm[c] + 0.5 * this->KdColour[c]) +
+            (1 - t) * (cool[c] + 0.25 * this->KdColour[c])));
+  }
+
+  // Share of sampled sphere pixels within 4/255 of Gooch lit from l (world).
+  double Agreement(const double lightWorld[3], int* hits)
+  {
+    auto pixels = Pixels(this->Window);
+    double l[3] = { lightWorld[0], lightWorld[1], lightWorld[2] };
+    vtkMath::Normalize(l);
+    int n = 0, good = 0;
+    for (int y = 1; y < 200; y += 3)
+      for (int x = 1; x < 200; x += 3)
+      {
+        double ends[2][3];
+        PixelRay(this->Renderer, x, y, ends);
+        // The ray against the unit sphere, analytically.
+        double o[3] = { ends[0][0], ends[0][1], ends[0][2] }, d[3];
+        vtkMath::Subtract(ends[1], ends[0], d);
+        vtkMath::Normalize(d);
+        const double b = vtkMath::Dot(o, d), c = vtkMath::Dot(o, o) - 1.0;
+        const double disc = b * b - c;
+        if (disc < 0.05) // missed, or too close to the silhouette
+          continue;
+        const double s = -b - std::sqrt(disc);
+        const double hit[3] = { o[0] + s * d[0], o[1] + s * d[1], o[2] + s * d[2] };
+        double rgb[3];
+        this->Expected(hit, l, rgb);
+        double error = 0.0;
+        for (int k = 0; k < 3; ++k)
+          error =
+            std::max(error, std::abs(pixels->GetValue(3 * (y * 200 + x) + k) / 255.0 - rgb[k]));
+        ++n;
+        good += error <= 4.0 / 255.0;
+      }
+    *hits = n;
+    return n ? static_cast<double>(good) / n : 0.0;
+  }
+};
+}
+
+// One light: Gooch's shading takes the light that Phong's lighting uses,
+// a scene light placed in the world, or a light kit's key light.
+TEST(MultiStylePass, GoochUsesPhongsLight)
+{
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPositional(false);
+    light->SetPosition(-3, -1, 4); // from the upper left and in front
+    light->SetFocalPoint(0, 0, 0);
+    GoochSphere scene(light);
+    int hits = 0;
+    const double towards[3] = { -3, -1, 4 };
+    EXPECT_GE(scene.Agreement(towards, &hits), 0.97);
+    EXPECT_GT(hits, 1000);
+  }
+  {
+    GoochSphere scene(nullptr);
+    scene.Window->Render();
+    // The key light: the brightest; VTK places it for the frame.
+    vtkLight* key = nullptr;
+    vtkCollectionSimpleIterator it;
+    scene.Renderer->GetLights()->InitTraversal(it);
+    while (vtkLight* light = scene.Renderer->GetLights()->GetNextLight(it))
+      if (!key || light->GetIntensity() > key->GetIntensity())
+        key = light;
+    ASSERT_TRUE(key);
+    double p[3], f[3], towards[3];
+    key->GetTransformedPosition(p);
+    key->GetTransformedFocalPoint(f);
+    vtkMath::Subtract(p, f, towards);
+    int hits = 0;
+    EXPECT_GE(scene.Agreement(towards, &hits), 0.97);
+    EXPECT_GT(hits, 1000);
+  }
 }
