@@ -294,14 +294,17 @@ int RunCity(CityOptions& options)
   for (const auto& c : centres)
     for (int k = 0; k < 3; ++k)
       target[k] += c[k] / centres.size();
-  // By default the foci and their zones fill the view (all of a small
-  // city): the outer zone's radius around the foci's centre.
+  // By default the foci's centre is the middle of the view and the outer
+  // zone around every focus fills it, seen from above at 45 degrees.
   double fit = 0.0;
   if (metric != vtkFocusStyleWeights::BuildingRank)
     for (const auto& c : centres)
       fit = std::max(fit, zones[2] + std::sqrt(vtkMath::Distance2BetweenPoints(c.data(), target)));
-  cityView->LookAt(renderer, target, view.empty() ? 200.0 : view[0], view.empty() ? 35.0 : view[1],
-    view.empty() ? 0.0 : view[2], fit);
+  if (view.empty() && fit > 0.0)
+    cityView->FrameZone(renderer, target, fit, 200.0, 45.0);
+  else
+    cityView->LookAt(renderer, target, view.empty() ? 200.0 : view[0],
+      view.empty() ? 45.0 : view[1], view.empty() ? 0.0 : view[2], fit);
   const auto renderStart = Clock::now();
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;

@@ -521,6 +521,55 @@ void vtkCityView::LookAt(vtkRenderer* renderer, const double target[3], double a
   renderer->ResetCameraClippingRange();
 }
 
+void vtkCityView::FrameZone(
+  vtkRenderer* renderer, const double centre[3], double radius, double azimuth, double elevation)
+{
+  Internals& in = *this->Internal;
+  in.Geometry->Update();
+  double b[6];
+  in.Geometry->GetOutput()->GetBounds(b);
+  const double a = vtkMath::RadiansFromDegrees(azimuth), e = vtkMath::RadiansFromDegrees(elevation);
+  double towards[3] = { std::sin(a) * std::cos(e), std::cos(a) * std::cos(e), std::sin(e) };
+  double up[3] = { 0.0, 0.0, 1.0 };
+  if (std::abs(elevation) > 89.9)
+    up[0] = -std::sin(a), up[1] = -std::cos(a), up[2] = 0.0;
+  // The view's axes: right = up x towards, then up orthogonal to both.
+  double right[3];
+  vtkMath::Cross(up, towards, right);
+  vtkMath::Normalize(right);
+  vtkMath::Cross(towards, right, up);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const int* size = renderer->GetSize();
+  const double aspect = size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0;
+  const double tanV = std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0);
+  const double tanH = tanV * aspect;
+  radius = std::max(radius, 1.0);
+  // Every sample of the cylinder inside the frustum: a point at (x, y) in
+  // the view plane and depth p.towards in front of the centre needs the
+  // camera at least |x|/tan + p.towards away.
+  double distance = 0.0, halfHeight = 0.0;
+  const double zs[2] = { std::min(b[4], centre[2]) - centre[2],
+    std::max(b[5], centre[2]) - centre[2] };
+  for (int k = 0; k < 128; ++k)
+    for (double dz : zs)
+    {
+      const double t = 2.0 * vtkMath::Pi() * k / 128;
+      const double p[3] = { radius * std::cos(t), radius * std::sin(t), dz };
+      const double x = vtkMath::Dot(p, right), y = vtkMath::Dot(p, up),
+                   depth = vtkMath::Dot(p, towards);
+      distance = std::max({ distance, depth + std::abs(x) / tanH, depth + std::abs(y) / tanV });
+      halfHeight = std::max({ halfHeight, std::abs(y), std::abs(x) / aspect });
+    }
+  if (camera->GetParallelProjection())
+    camera->SetParallelScale(halfHeight);
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0] + distance * towards[0], centre[1] + distance * towards[1],
+    centre[2] + distance * towards[2]);
+  camera->SetViewUp(up);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCameraClippingRange();
+}
+
 void vtkCityView::InterpolateCamera(vtkCamera* from, vtkCamera* to, double t, vtkCamera* result)
 {
   t = std::min(1.0, std::max(0.0, t));

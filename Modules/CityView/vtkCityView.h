@@ -91,6 +91,17 @@ public:
   void LookAt(vtkRenderer* renderer, const double target[3], double azimuth, double elevation,
     double distance, double radius = 0.0);
 
+  /**
+   * Points the renderer's camera at `centre` (the focus, or the foci's
+   * centroid) from compass azimuth and elevation (as LookAt), as near as
+   * the whole zone of ground radius `radius` around it (the outer zone d2)
+   * stays in view: the cylinder of that radius from the city's lowest to
+   * its highest point, fitted to the view angle and the window's aspect
+   * (or to the parallel scale), with `centre` at the middle of the view.
+   */
+  void FrameZone(
+    vtkRenderer* renderer, const double centre[3], double radius, double azimuth, double elevation);
+
   /** Camera between `from` (t = 0) and `to` (t = 1), eased in and out. */
   static void InterpolateCamera(vtkCamera* from, vtkCamera* to, double t, vtkCamera* result);
 

@@ -894,3 +894,58 @@ TEST(MultiStylePass, GoochUsesPhongsLight)
     EXPECT_GT(hits, 1000);
   }
 }
+
+// Framing: the focus at the middle of the view, the whole outer zone (a
+// cylinder of radius d2 over the city's height range) in view and filling
+// it, checked with VTK's own world-to-display projection.
+TEST(CityView, FrameZoneCentresTheFocusAndFitsTheOuterZone)
+{
+  for (bool parallel : { false, true })
+    for (double elevation : { 30.0, 45.0, 70.0 })
+    {
+      CityScene scene(BerlinFile, 480, 300);
+      scene.Renderer->GetActiveCamera()->SetParallelProjection(parallel);
+      double b[6];
+      scene.Triangles->GetOutput()->GetBounds(b);
+      const double centre[3] = { 0.5 * (b[0] + b[1]) + 20.0, 0.5 * (b[2] + b[3]) - 10.0,
+        0.5 * (b[4] + b[5]) };
+      const double radius = 150.0;
+      scene.View->FrameZone(scene.Renderer, centre, radius, 200.0, elevation);
+      auto toDisplay = [&](const double p[3], double d[2]) {
+        scene.Renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
+        scene.Renderer->WorldToDisplay();
+        double v[3];
+        scene.Renderer->GetDisplayPoint(v);
+        d[0] = v[0];
+        d[1] = v[1];
+      };
+      double c[2];
+      toDisplay(centre, c);
+      EXPECT_NEAR(c[0], 240.0, 1.0) << elevation << " " << parallel;
+      EXPECT_NEAR(c[1], 150.0, 1.0) << elevation << " " << parallel;
+      double lo[2] = { 1e9, 1e9 }, hi[2] = { -1e9, -1e9 };
+      for (int k = 0; k < 360; ++k)
+        for (double z : { b[4], b[5] })
+        {
+          const double t = vtkMath::RadiansFromDegrees(static_cast<double>(k));
+          const double p[3] = { centre[0] + radius * std::cos(t), centre[1] + radius * std::sin(t),
+            z };
+          double d[2];
+          toDisplay(p, d);
+          for (int a = 0; a < 2; ++a)
+          {
+            lo[a] = std::min(lo[a], d[a]);
+            hi[a] = std::max(hi[a], d[a]);
+          }
+        }
+      // In view ...
+      EXPECT_GE(lo[0], -1.0);
+      EXPECT_GE(lo[1], -1.0);
+      EXPECT_LE(hi[0], 481.0);
+      EXPECT_LE(hi[1], 301.0);
+      // ... and filling it in one direction at least (within 2 %).
+      EXPECT_TRUE(lo[0] < 10.0 || lo[1] < 6.0 || hi[0] > 470.0 || hi[1] > 294.0)
+        << elevation << " " << parallel << ": " << lo[0] << " " << lo[1] << " " << hi[0] << " "
+        << hi[1];
+    }
+}
