@@ -543,7 +543,13 @@ void vtkCityView::FrameZone(
   const double aspect = size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0;
   const double tanV = std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0);
   const double tanH = tanV * aspect;
-  radius = std::max(radius, 1.0);
+  // Beyond the city there is nothing to see: a zone larger than the city
+  // around the centre frames the city (a single house is not a dot).
+  double cityRadius = 0.0;
+  for (int i = 0; i < 4; ++i)
+    cityRadius =
+      std::max(cityRadius, std::hypot(b[i & 1] - centre[0], b[2 + ((i >> 1) & 1)] - centre[1]));
+  radius = std::max(std::min(radius, cityRadius), 1.0);
   // Every sample of the cylinder inside the frustum: a point at (x, y) in
   // the view plane and depth p.towards in front of the centre needs the
   // camera at least |x|/tan + p.towards away.

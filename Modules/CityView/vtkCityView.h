@@ -98,6 +98,8 @@ public:
    * stays in view: the cylinder of that radius from the city's lowest to
    * its highest point, fitted to the view angle and the window's aspect
    * (or to the parallel scale), with `centre` at the middle of the view.
+   * Where the whole city is nearer to the centre than `radius`, the city's
+   * extent around the centre is fitted instead.
    */
   void FrameZone(
     vtkRenderer* renderer, const double centre[3], double radius, double azimuth, double elevation);
