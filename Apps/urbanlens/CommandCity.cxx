@@ -40,7 +40,7 @@ const char* Usage =
   "...] "
   "[--landmarks FILE.json] [--metric 3d|ground|cityblock|rank] [--zones D0,D1,D2] [--rank-zones "
   "N0,N1,N2] "
-  "[--composition point|building] [--multi-focus nearest|inverse] [--size WxH] "
+  "[--composition point|building] [--multi-focus nearest|inverse|paper] [--size WxH] "
   "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--no-lines] [--feature-angle DEG] [--lod N] "
   "[--crs EPSG:N] -o OUT.png [--json] [--keep-going]";
 
@@ -141,10 +141,11 @@ int RunCity(CityOptions& options)
   }
   if (const std::string& v = options.MultiFocus; !v.empty())
   {
-    if (v != "nearest" && v != "inverse")
-      return Fail("--multi-focus is nearest or inverse, not '" + v + "'", ExitUsage);
-    multiFocus =
-      v == "nearest" ? vtkFocusStyleWeights::NearestFocus : vtkFocusStyleWeights::InverseDistance;
+    if (v != "nearest" && v != "inverse" && v != "paper")
+      return Fail("--multi-focus is nearest, inverse or paper, not '" + v + "'", ExitUsage);
+    multiFocus = v == "nearest" ? vtkFocusStyleWeights::NearestFocus
+      : v == "inverse"          ? vtkFocusStyleWeights::InverseDistance
+                                : vtkFocusStyleWeights::PaperWeights;
   }
   if (const std::string& v = options.Size; !v.empty())
   {
@@ -293,14 +294,17 @@ int RunCity(CityOptions& options)
   for (const auto& c : centres)
     for (int k = 0; k < 3; ++k)
       target[k] += c[k] / centres.size();
-  // By default the foci and their zones fill the view (all of a small
-  // city): the outer zone's radius around the foci's centre.
+  // By default the foci's centre is the middle of the view and the outer
+  // zone around every focus fills it, seen from above at 45 degrees.
   double fit = 0.0;
   if (metric != vtkFocusStyleWeights::BuildingRank)
     for (const auto& c : centres)
       fit = std::max(fit, zones[2] + std::sqrt(vtkMath::Distance2BetweenPoints(c.data(), target)));
-  cityView->LookAt(renderer, target, view.empty() ? 200.0 : view[0], view.empty() ? 35.0 : view[1],
-    view.empty() ? 0.0 : view[2], fit);
+  if (view.empty() && fit > 0.0)
+    cityView->FrameZone(renderer, target, fit, 200.0, 45.0);
+  else
+    cityView->LookAt(renderer, target, view.empty() ? 200.0 : view[0],
+      view.empty() ? 45.0 : view[1], view.empty() ? 0.0 : view[2], fit);
   const auto renderStart = Clock::now();
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
@@ -333,8 +337,7 @@ int RunCity(CityOptions& options)
       static_cast<long long>(cityView->GetCreaseLines()->GetOutput()->GetNumberOfLines()));
     w.Value("metric", vtkFocusStyleWeights::GetMetricName(metric));
     w.Value("composition", composition == vtkFocusStyleWeights::PerPoint ? "point" : "building");
-    w.Value(
-      "multi_focus", multiFocus == vtkFocusStyleWeights::NearestFocus ? "nearest" : "inverse");
+    w.Value("multi_focus", vtkFocusStyleWeights::GetMultiFocusName(multiFocus));
     w.Array("zones", weights->GetEffectiveZones(), 3);
     w.BeginObject("focus");
     w.BeginArray("ids");
@@ -411,8 +414,9 @@ Command AddCityCommand(CLI::App& cli)
       "style weights per point or per building (default point)")
     ->type_name("point|building");
   app
-    ->add_option("--multi-focus", options->MultiFocus, "how several foci combine (default nearest)")
-    ->type_name("nearest|inverse");
+    ->add_option("--multi-focus", options->MultiFocus,
+      "how several foci combine (default nearest; paper: Eq. 3 as printed)")
+    ->type_name("nearest|inverse|paper");
   app->add_option("--size", options->Size, "picture size (default 1280x960)")->type_name("WxH");
   app->add_option("--view", options->View, "camera (default: fitted)")
     ->type_name("AZIMUTH,ELEVATION,DISTANCE");

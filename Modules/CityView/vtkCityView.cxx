@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCityView.h"
 
+#include "FocusZones.h"
+
 #include "vtkBuildingStyleGeometry.h"
 #include "vtkCreaseLines.h"
 #include "vtkFocusStyleWeights.h"
@@ -33,6 +35,7 @@
 #include "vtkUrbanLensPalette.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -173,10 +176,52 @@ struct vtkCityView::Internals
     plane->Update();
     auto ground = vtkSmartPointer<vtkPolyData>::New();
     ground->ShallowCopy(plane->GetOutput());
+    // No building of its own: -2 - k names the building k whose footprint
+    // box is nearest, which the rank metric ranks the ground by
+    // (vtkMultiStyleWeightsVS.glsl; the CPU twin is FindNearestBuilding).
+    std::vector<std::array<double, 4>> boxes;
+    std::vector<int> boxBuilding;
+    {
+      auto* building = vtkIntArray::SafeDownCast(city->GetCellData()->GetArray("BuildingIndex"));
+      std::map<int, std::array<double, 4>> byBuilding;
+      vtkNew<vtkIdList> pts;
+      for (vtkIdType c = 0; building && c < city->GetNumberOfCells(); ++c)
+      {
+        const int bi = building->GetValue(c);
+        if (bi < 0)
+          continue;
+        auto it = byBuilding
+                    .emplace(bi,
+                      std::array<double, 4>{
+                        VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX })
+                    .first;
+        city->GetCellPoints(c, pts);
+        for (vtkIdType k = 0; k < pts->GetNumberOfIds(); ++k)
+        {
+          double x[3];
+          city->GetPoint(pts->GetId(k), x);
+          auto& box = it->second;
+          box = { std::min(box[0], x[0]), std::max(box[1], x[0]), std::min(box[2], x[1]),
+            std::max(box[3], x[1]) };
+        }
+      }
+      for (const auto& entry : byBuilding)
+      {
+        boxBuilding.push_back(entry.first);
+        boxes.push_back(entry.second);
+      }
+    }
+    urbanlens::FootprintRanking ranking(boxes);
     vtkNew<vtkFloatArray> none;
     none->SetName("StyleBuildingIndex");
     none->SetNumberOfTuples(ground->GetNumberOfPoints());
-    none->FillValue(-1.0f);
+    for (vtkIdType p = 0; p < ground->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      ground->GetPoint(p, x);
+      const int t = ranking.Nearest(x[0], x[1]);
+      none->SetValue(p, t >= 0 ? -2.0f - static_cast<float>(boxBuilding[t]) : -1.0f);
+    }
     ground->GetPointData()->AddArray(none);
     ground->GetPointData()->SetNormals(nullptr);
     this->GroundMapper->SetInputData(ground);
@@ -472,6 +517,61 @@ void vtkCityView::LookAt(vtkRenderer* renderer, const double target[3], double a
   camera->SetViewUp(0.0, 0.0, 1.0);
   if (std::abs(elevation) > 89.9)
     camera->SetViewUp(-std::sin(a), -std::cos(a), 0.0);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCameraClippingRange();
+}
+
+void vtkCityView::FrameZone(
+  vtkRenderer* renderer, const double centre[3], double radius, double azimuth, double elevation)
+{
+  Internals& in = *this->Internal;
+  in.Geometry->Update();
+  double b[6];
+  in.Geometry->GetOutput()->GetBounds(b);
+  const double a = vtkMath::RadiansFromDegrees(azimuth), e = vtkMath::RadiansFromDegrees(elevation);
+  double towards[3] = { std::sin(a) * std::cos(e), std::cos(a) * std::cos(e), std::sin(e) };
+  double up[3] = { 0.0, 0.0, 1.0 };
+  if (std::abs(elevation) > 89.9)
+    up[0] = -std::sin(a), up[1] = -std::cos(a), up[2] = 0.0;
+  // The view's axes: right = up x towards, then up orthogonal to both.
+  double right[3];
+  vtkMath::Cross(up, towards, right);
+  vtkMath::Normalize(right);
+  vtkMath::Cross(towards, right, up);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const int* size = renderer->GetSize();
+  const double aspect = size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0;
+  const double tanV = std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0);
+  const double tanH = tanV * aspect;
+  // Beyond the city there is nothing to see: a zone larger than the city
+  // around the centre frames the city (a single house is not a dot).
+  double cityRadius = 0.0;
+  for (int i = 0; i < 4; ++i)
+    cityRadius =
+      std::max(cityRadius, std::hypot(b[i & 1] - centre[0], b[2 + ((i >> 1) & 1)] - centre[1]));
+  radius = std::max(std::min(radius, cityRadius), 1.0);
+  // Every sample of the cylinder inside the frustum: a point at (x, y) in
+  // the view plane and depth p.towards in front of the centre needs the
+  // camera at least |x|/tan + p.towards away.
+  double distance = 0.0, halfHeight = 0.0;
+  const double zs[2] = { std::min(b[4], centre[2]) - centre[2],
+    std::max(b[5], centre[2]) - centre[2] };
+  for (int k = 0; k < 128; ++k)
+    for (double dz : zs)
+    {
+      const double t = 2.0 * vtkMath::Pi() * k / 128;
+      const double p[3] = { radius * std::cos(t), radius * std::sin(t), dz };
+      const double x = vtkMath::Dot(p, right), y = vtkMath::Dot(p, up),
+                   depth = vtkMath::Dot(p, towards);
+      distance = std::max({ distance, depth + std::abs(x) / tanH, depth + std::abs(y) / tanV });
+      halfHeight = std::max({ halfHeight, std::abs(y), std::abs(x) / aspect });
+    }
+  if (camera->GetParallelProjection())
+    camera->SetParallelScale(halfHeight);
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0] + distance * towards[0], centre[1] + distance * towards[1],
+    centre[2] + distance * towards[2]);
+  camera->SetViewUp(up);
   camera->OrthogonalizeViewUp();
   renderer->ResetCameraClippingRange();
 }
