@@ -13,7 +13,7 @@ const char* AppUsage =
   "                 [--bookmarks FILE] [--fps-benchmark [--append-markdown FILE]]\n"
   "       UrbanLens FILE --city [--focus ID ...] [--screenshot OUT.png]\n"
   "       UrbanLens --help\n"
-  "FILE is CityGML (.gml, .xml, .citygml) or CityJSON (.json).\n";
+  "FILE is CityGML (.gml, .xml, .citygml, each also gzip-compressed as .gz) or CityJSON (.json).\n";
 
 namespace
 {

@@ -7,6 +7,7 @@
 #include "MainWindow.h"
 
 #include "QVTKOpenGLNativeWidget.h"
+#include "vtkUrbanLensOutputWindow.h"
 
 #include <QApplication>
 #include <QFile>
@@ -34,6 +35,9 @@ int main(int argc, char* argv[])
     std::cout << AppUsage;
     return 0;
   }
+  // VTK's messages nobody observes (a reader's warnings) as one clean line
+  // each, "UrbanLens: warning: ...", as the CLI prints them.
+  vtkUrbanLensOutputWindow::Install("UrbanLens");
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   app.setApplicationName("UrbanLens");

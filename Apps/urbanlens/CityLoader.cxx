@@ -8,16 +8,13 @@
 #include "vtkCityJSONBuildingReader.h"
 #include "vtkCommand.h"
 #include "vtkFacadeExtractor.h"
-#include "vtkLogger.h"
 #include "vtkNew.h"
-#include "vtkObjectFactory.h"
-#include "vtkOutputWindow.h"
 #include "vtkPolyData.h"
 #include "vtkUrbanLensCRS.h"
 #include "vtkUrbanLensImageReader.h"
 #include "vtkUrbanLensMessages.h"
+#include "vtkUrbanLensOutputWindow.h"
 
-#include <cstring>
 #include <iostream>
 
 namespace
@@ -31,33 +28,10 @@ void Collect(vtkObject*, unsigned long event, void* clientData, void* callData)
 }
 }
 
-namespace
-{
-// VTK's own messages in the CLI: one line each on stderr. The executive's
-// "returned failure for request" dump only repeats an error already printed.
-class CliOutputWindow : public vtkOutputWindow
-{
-public:
-  static CliOutputWindow* New();
-  vtkTypeMacro(CliOutputWindow, vtkOutputWindow);
-  void DisplayText(const char* text) override
-  {
-    if (text && std::strstr(text, "returned failure for request"))
-      return;
-    const std::string t = vtkUrbanLensMessages::MessageOf(text);
-    std::cerr << "urbanlens: vtk: " << t.substr(0, t.find('\n')) << "\n";
-  }
-};
-vtkStandardNewMacro(CliOutputWindow);
-}
-
 void InstallCliOutputWindow()
 {
-  // The executive logs pipeline failures through vtkLogger as multi-line
-  // dumps; the error that caused them is reported on its own.
-  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  vtkNew<CliOutputWindow> window;
-  vtkOutputWindow::SetInstance(window);
+  // One implementation for the CLI and the app (UrbanLens::IO).
+  vtkUrbanLensOutputWindow::Install("urbanlens");
 }
 
 void MessageCollector::Watch(vtkObject* object)

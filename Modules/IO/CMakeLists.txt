@@ -14,6 +14,7 @@ set(classes
   vtkPanoramaTileWriter
   vtkUrbanLensHugePages
   vtkUrbanLensMessages
+  vtkUrbanLensOutputWindow
   vtkUrbanLensFileSet)
 
 vtk_module_add_module(UrbanLens::IO

@@ -77,3 +77,23 @@ if (URBANLENS_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   target_include_directories(TestMpiBatch PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
   urbanlens_gtest(TestMpiBatch RENDERING TIMEOUT 600)
 endif ()
+
+# The documentation's shell examples and images, extracted from the Markdown
+# files at run time (issue 28): README.md's and cli.md's urbanlens lines run
+# as typed in a scratch project root, each documented image redrawn by the
+# command printed after it.
+add_executable(TestDocumentedExamples TestDocumentedExamples.cxx)
+target_link_libraries(TestDocumentedExamples PRIVATE
+  VTK::IOImage VTK::IOXML VTK::ImagingCore JsonCpp::JsonCpp GTest::gtest_main)
+target_compile_definitions(TestDocumentedExamples PRIVATE
+  URBANLENS_EXECUTABLE="$<TARGET_FILE:urbanlens>"
+  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+  URBANLENS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  URBANLENS_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+if (URBANLENS_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(TestDocumentedExamples PRIVATE URBANLENS_TEST_MPI)
+endif ()
+add_dependencies(TestDocumentedExamples urbanlens UrbanLens)
+target_include_directories(TestDocumentedExamples PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
+urbanlens_gtest(TestDocumentedExamples RENDERING WINDOWS TIMEOUT 900)

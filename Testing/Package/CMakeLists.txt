@@ -42,8 +42,32 @@ add_test(NAME Package.InstalledCommandRuns COMMAND "${_prefix}/${CMAKE_INSTALL_B
 set_tests_properties(Package.InstalledCommandRuns PROPERTIES
   PASS_REGULAR_EXPRESSION "^urbanlens ${PROJECT_VERSION}\nmemory: huge pages for large allocations: "
   FIXTURES_REQUIRED UrbanLensInstalled)
+# README.md's C++ example and its CMakeLists.txt, taken from README.md when
+# the test runs and built as they stand there against the install tree; the
+# run writes the panorama's .vti (it renders: an X server).
+set(_readme "${CMAKE_BINARY_DIR}/Testing/Temporary/readme-snippet")
+add_test(NAME Package.ReadmeSnippetExtract
+  COMMAND "${CMAKE_COMMAND}" "-DREADME=${CMAKE_SOURCE_DIR}/README.md" "-DOUT=${_readme}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ReadmeSnippet.cmake")
+add_test(NAME Package.ReadmeSnippetConfigure
+  COMMAND "${CMAKE_COMMAND}" -S "${_readme}" -B "${_readme}/build" ${_consumer_args})
+add_test(NAME Package.ReadmeSnippetBuild COMMAND "${CMAKE_COMMAND}" --build "${_readme}/build")
+add_test(NAME Package.ReadmeSnippetRun
+  COMMAND sh -c "rm -f panorama.vti && \"$0\" \"$1\" && grep -q '<VTKFile type=\"ImageData\"' panorama.vti"
+    "${_readme}/build/panorama" "${URBANLENS_DATA_DIR}/CityGML_v2.gml")
+set_tests_properties(Package.ReadmeSnippetRun PROPERTIES WORKING_DIRECTORY "${_readme}")
+set_tests_properties(Package.ReadmeSnippetExtract PROPERTIES
+  FIXTURES_REQUIRED UrbanLensInstalled FIXTURES_SETUP UrbanLensReadmeExtracted)
+set_tests_properties(Package.ReadmeSnippetConfigure PROPERTIES
+  FIXTURES_REQUIRED "UrbanLensInstalled;UrbanLensReadmeExtracted" FIXTURES_SETUP UrbanLensReadmeConfigured)
+set_tests_properties(Package.ReadmeSnippetBuild PROPERTIES
+  FIXTURES_REQUIRED "UrbanLensInstalled;UrbanLensReadmeConfigured" FIXTURES_SETUP UrbanLensReadmeBuilt)
+set_tests_properties(Package.ReadmeSnippetRun PROPERTIES
+  FIXTURES_REQUIRED "UrbanLensInstalled;UrbanLensReadmeBuilt")
 set(_package_tests Package.Install Package.ConsumerConfigure Package.ConsumerBuild Package.ConsumerRun
-  Package.MissingComponentFails Package.IncompatibleVersionFails Package.InstalledCommandRuns)
+  Package.MissingComponentFails Package.IncompatibleVersionFails Package.InstalledCommandRuns
+  Package.ReadmeSnippetExtract Package.ReadmeSnippetConfigure Package.ReadmeSnippetBuild
+  Package.ReadmeSnippetRun)
 # The Python package from the install tree: importable, and loading the
 # installed libraries (its relative runpath), not the build tree's.
 if (_urbanlens_wrap_python)
@@ -65,3 +89,4 @@ set_tests_properties(Package.ConsumerRun PROPERTIES
   FIXTURES_REQUIRED "UrbanLensInstalled;UrbanLensConsumerBuilt")
 set_tests_properties(${_package_tests} PROPERTIES TIMEOUT 300)
 urbanlens_test_labels(${_package_tests})
+urbanlens_test_labels(Package.ReadmeSnippetRun RENDERING)
