@@ -41,8 +41,19 @@ if (URBANLENS_BUILD_TESTING)
   add_test(NAME UrbanLens.BadCrsWithoutDisplay COMMAND sh -c
     "err=$(env -u DISPLAY -u WAYLAND_DISPLAY \"$0\" x.gml --crs EPSG:99999999 2>&1); rc=$?; test $rc -eq 2 && echo \"$err\" | grep -q \"crs 'EPSG:99999999'\""
     $<TARGET_FILE:UrbanLens>)
+  add_test(NAME UrbanLens.HelpNamesGzip COMMAND sh -c
+    "env -u DISPLAY -u WAYLAND_DISPLAY \"$0\" --help | grep -q 'gzip-compressed as .gz'"
+    $<TARGET_FILE:UrbanLens>)
   urbanlens_test_labels(UrbanLens.HelpWithoutDisplay UrbanLens.UnknownArgumentWithoutDisplay
-    UrbanLens.BadCrsWithoutDisplay)
+    UrbanLens.BadCrsWithoutDisplay UrbanLens.HelpNamesGzip)
+  # The console as the CLI's (issue 28): a reader warning nobody observes is
+  # one "UrbanLens: warning:" line naming the file, not VTK's logger line
+  # with colour codes, source position and object address.
+  add_test(NAME UrbanLens.WarningsAreCleanConsoleLines COMMAND sh -c
+    "\"$0\" \"$1\" --building BLDG_0003000e002837ee --screenshot \"$2.png\" 2>\"$2.err\"; rc=$?; cat \"$2.err\"; test $rc -eq 0 && grep -q '^UrbanLens: warning: .*berlin_open_data_sample_data.citygml: 12 polygon(s) could not be triangulated' \"$2.err\" && ! grep -q 'WARN|\\|Warning: In\\|(0x' \"$2.err\" && ! grep -q \"$(printf '\\033')\" \"$2.err\""
+    $<TARGET_FILE:UrbanLens> "${URBANLENS_DATA_DIR}/berlin_open_data_sample_data.citygml"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/app-console")
+  urbanlens_test_labels(UrbanLens.WarningsAreCleanConsoleLines RENDERING)
 
   add_executable(TestCityWindow Testing/Cxx/TestCityWindow.cxx)
   target_link_libraries(TestCityWindow PRIVATE UrbanLensApp Qt5::Test GTest::gtest)

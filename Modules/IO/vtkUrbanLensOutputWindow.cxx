@@ -26,7 +26,12 @@ std::string vtkUrbanLensOutputWindow::LineFor(
 {
   if (!text || std::strstr(text, "returned failure for request"))
     return std::string();
-  const std::string message = vtkUrbanLensMessages::MessageOf(text);
+  std::string message = vtkUrbanLensMessages::MessageOf(text);
+  // vtkGenericWarningMacro's header has no object: "Generic Warning: In
+  // FILE, line N" alone on the first line.
+  const std::size_t nl = message.find('\n');
+  if (message.compare(0, 16, "Generic Warning:") == 0 && nl != std::string::npos)
+    message = message.substr(nl + 1);
   return std::string(programName ? programName : "") + ": " + kind + ": " +
     message.substr(0, message.find('\n'));
 }

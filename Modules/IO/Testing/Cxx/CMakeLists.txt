@@ -38,3 +38,7 @@ add_executable(TestUrbanLensFileSet TestUrbanLensFileSet.cxx)
 target_link_libraries(TestUrbanLensFileSet PRIVATE UrbanLens::IO GTest::gtest_main)
 target_compile_definitions(TestUrbanLensFileSet PRIVATE URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 urbanlens_gtest(TestUrbanLensFileSet)
+
+add_executable(TestUrbanLensOutputWindow TestUrbanLensOutputWindow.cxx)
+target_link_libraries(TestUrbanLensOutputWindow PRIVATE UrbanLens::IO GTest::gtest_main)
+urbanlens_gtest(TestUrbanLensOutputWindow)
