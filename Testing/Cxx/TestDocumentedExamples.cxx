@@ -479,22 +479,21 @@ TEST(DocumentedExamples, CliReferenceRunsAsWritten)
   EXPECT_GE(RunExamplesOf("Documentation/cli.md", "docs-cli"), 1);
 }
 
-TEST(DocumentedImages, ReadmeImagesAreWhatTheirCommandsDraw)
+TEST(DocumentedImages, EachIsWhatTheCommandBesideItDraws)
 {
-  ASSERT_GE(ImagesOf("README.md").size(), 3u);
-  CheckImagesOf("README.md");
-}
-
-TEST(DocumentedImages, DocumentationImagesAreWhatTheirCommandsDraw)
-{
+  std::vector<std::string> docs = { "README.md" };
   DIR* d = ::opendir(URBANLENS_SOURCE_DIR "/Documentation");
   ASSERT_NE(d, nullptr);
-  std::vector<std::string> docs;
   while (dirent* entry = ::readdir(d))
     if (EndsWith(entry->d_name, ".md"))
       docs.push_back(std::string("Documentation/") + entry->d_name);
   ::closedir(d);
-  ASSERT_FALSE(docs.empty());
+  std::size_t images = 0;
   for (const std::string& doc : docs)
+  {
+    images += ImagesOf(doc).size();
     CheckImagesOf(doc);
+  }
+  // A floor, so that an extractor that finds no image cannot pass.
+  EXPECT_GE(images, 4u);
 }
