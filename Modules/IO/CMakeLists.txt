@@ -14,6 +14,7 @@ set(classes
   vtkPanoramaTileWriter
   vtkUrbanLensHugePages
   vtkUrbanLensMessages
+  vtkUrbanLensOutputWindow
   vtkUrbanLensFileSet
   vtkUrbanLensPNGWriter)
 

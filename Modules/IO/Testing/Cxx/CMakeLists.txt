@@ -43,3 +43,7 @@ add_executable(TestUrbanLensPNGWriter TestUrbanLensPNGWriter.cxx)
 target_link_libraries(TestUrbanLensPNGWriter PRIVATE UrbanLens::IO VTK::IOImage GTest::gtest_main)
 target_compile_definitions(TestUrbanLensPNGWriter PRIVATE URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 urbanlens_gtest(TestUrbanLensPNGWriter)
+
+add_executable(TestUrbanLensOutputWindow TestUrbanLensOutputWindow.cxx)
+target_link_libraries(TestUrbanLensOutputWindow PRIVATE UrbanLens::IO GTest::gtest_main)
+urbanlens_gtest(TestUrbanLensOutputWindow)
