@@ -8,6 +8,7 @@
 // reader against VTK's own vtkCityGMLReader. Every figure is a median of
 // --repeat runs after one warm-up run.
 #include "BenchCity.h"
+#include "BenchRings.h"
 #include "BenchmarkStatistics.h"
 #include "CityLoader.h"
 #include "CommandLine.h"
@@ -962,6 +963,9 @@ int RunBench(const BenchOptions& options, const std::string& self)
   std::vector<CityWeightsRow> cityWeights;
   if (!BenchCity(dataDir, repeat, quick, wanted, cityRows, cityWeights))
     return ExitBadInput;
+  RingBench rings;
+  if (!BenchRings(dataDir, scratch, self, repeat, quick, wanted, rings))
+    return ExitBadInput;
 
   // ---- Report.
   std::ostringstream md;
@@ -1233,12 +1237,14 @@ int RunBench(const BenchOptions& options, const std::string& self)
      << bigGoal.Verdict() << " |\n";
 
   CityBenchMarkdown(md, cityRows, cityWeights);
+  RingBenchMarkdown(md, rings);
 
   if (json)
   {
     JsonWriter w(std::cout);
     w.BeginArray();
     CityBenchJson(w, cityRows, cityWeights);
+    RingBenchJson(w, rings);
     for (const std::vector<Row>* rows : { &table1, &scaling, &pixelRows })
       for (const Row& r : *rows)
       {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCityGMLTriangulator.h"
 
+#include "PolygonTriangulation.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkContourTriangulator.h"
@@ -19,7 +21,9 @@
 #include "vtkPolygon.h"
 #include "vtkStringArray.h"
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 vtkStandardNewMacro(vtkCityGMLTriangulator);
 
@@ -39,7 +43,10 @@ int vtkCityGMLTriangulator::RequestData(
   vtkNew<vtkIdList> ids, triIds;
   vtkNew<vtkPolygon> polygon;
   const vtkIdType numCells = input->GetNumberOfCells();
-  int skipped = 0, overLimits = 0;
+  int skipped = 0, overLimits = 0, crossing = 0, simplified = 0;
+  vtkIdType simplifiedFrom = 0, simplifiedTo = 0;
+  std::vector<std::vector<vtkIdType>> rings;
+  std::vector<std::array<vtkIdType, 3>> big;
   for (vtkIdType c = 0; c < numCells;)
   {
     // This polygon's cells: the exterior ring and the interior rings after it.
@@ -68,7 +75,57 @@ int vtkCityGMLTriangulator::RequestData(
     double normal[3];
     vtkPolygon::ComputeNormal(input->GetPoints(), static_cast<int>(n), ids->GetPointer(0), normal);
     const vtkIdType before = tris->GetNumberOfCells();
-    if (end == c + 1)
+    bool done = false;
+    if (total > this->LargePolygonPoints)
+    {
+      rings.assign(static_cast<std::size_t>(end - c), {});
+      for (vtkIdType r = c; r < end; ++r)
+      {
+        vtkIdType size;
+        const vtkIdType* pts;
+        input->GetCellPoints(r, size, pts);
+        rings[r - c].assign(pts, pts + size);
+      }
+      big.clear();
+      if (this->SimplifyTolerance > 0)
+      {
+        // Drawn within the tolerance with fewer points: what the panorama
+        // draws per triangle is cheap, what it does per pair of one
+        // polygon's triangles is not. Whole where the simpler rings cross.
+        std::vector<std::vector<vtkIdType>> simple;
+        vtkIdType kept = 0;
+        for (const auto& ring : rings)
+        {
+          simple.push_back(
+            urbanlens::SimplifyRing(input->GetPoints(), ring, this->SimplifyTolerance));
+          kept += static_cast<vtkIdType>(simple.back().size());
+        }
+        if (kept < total)
+        {
+          done = urbanlens::TriangulateLargePolygon(input->GetPoints(), simple, normal, big);
+          if (done)
+          {
+            ++simplified;
+            simplifiedFrom += total;
+            simplifiedTo += kept;
+          }
+          else
+            big.clear();
+        }
+      }
+      if (!done)
+        done = urbanlens::TriangulateLargePolygon(input->GetPoints(), rings, normal, big);
+      for (const auto& t : big)
+        tris->InsertNextCell({ t[0], t[1], t[2] });
+      // Ear clipping, which takes crossing rings, only where it stays quick.
+      if (!done && total > EarClippingPoints)
+      {
+        ++crossing;
+        c = end;
+        continue;
+      }
+    }
+    if (!done && end == c + 1)
     {
       if (n == 3)
       {
@@ -83,7 +140,7 @@ int vtkCityGMLTriangulator::RequestData(
         }
       }
     }
-    else
+    else if (!done)
     {
       // Polygon with holes: the contour triangulator wants the rings as lines.
       vtkNew<vtkPolyData> contours;
@@ -116,6 +173,14 @@ int vtkCityGMLTriangulator::RequestData(
   if (skipped)
     vtkWarningMacro(<< prefix << skipped
                     << " polygon(s) could not be triangulated (degenerate) and were left out");
+  if (simplified)
+    vtkWarningMacro(<< prefix << simplified << " polygon(s) of more than "
+                    << this->LargePolygonPoints << " points drawn with fewer points, within "
+                    << this->SimplifyTolerance << " m of their rings (" << simplifiedFrom
+                    << " points -> " << simplifiedTo << "; SimplifyTolerance)");
+  if (crossing)
+    vtkWarningMacro(<< prefix << crossing << " polygon(s) with more than " << EarClippingPoints
+                    << " points whose rings cross were left out");
   if (overLimits)
     vtkWarningMacro(<< prefix << overLimits << " polygon(s) with more than "
                     << this->MaximumPolygonPoints << " points or " << this->MaximumRings
@@ -132,6 +197,8 @@ int vtkCityGMLTriangulator::RequestData(
 void vtkCityGMLTriangulator::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "LargePolygonPoints: " << this->LargePolygonPoints << "\n";
+  os << indent << "SimplifyTolerance: " << this->SimplifyTolerance << "\n";
   os << indent << "MaximumPolygonPoints: " << this->MaximumPolygonPoints << "\n";
   os << indent << "MaximumRings: " << this->MaximumRings << "\n";
 }

@@ -3,6 +3,7 @@
 
 #include "FootprintPolygons.h"
 #include "NamedArrays.h"
+#include "PolygonTriangulation.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -31,6 +32,7 @@
 #include <numeric>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 vtkStandardNewMacro(vtkFacadeExtractor);
 
@@ -312,7 +314,11 @@ struct Settings
 {
   double PlanarityTolerance, CosAngleTolerance, FootprintTolerance, SnapGrid, GroundSnapDistance,
     MinimumCourtyardWidth, MinimumWidth, MinimumArea;
+  vtkIdType LargePolygonPoints;
 };
+
+// Ear clipping's limit for big polygons whose edges cross (as the triangulator's).
+constexpr vtkIdType EarClippingPoints = 10000;
 
 // Step 1: what one building's cells give: its surfaces by type, its
 // heights, its ground polygons (by PolygonIndex) and its walls' outer rings
@@ -381,9 +387,11 @@ BuildingCells GatherBuilding(vtkPolyData* input, const std::vector<vtkIdType>& c
 
 // Step 2: each wall's polygons as planar pieces; a polygon that is not
 // planar is triangulated and its triangles find their planes.
-void SplitWallsIntoPlanarPieces(vtkPolyData* input, const BuildingCells& bc, const Settings& set,
-  std::vector<Piece>& pieces, std::vector<std::vector<std::size_t>>& piecesOfWall)
+void SplitWallsIntoPlanarPieces(vtkObject* self, const std::string& bid, vtkPolyData* input,
+  const BuildingCells& bc, const Settings& set, std::vector<Piece>& pieces,
+  std::vector<std::vector<std::size_t>>& piecesOfWall)
 {
+  std::vector<std::array<vtkIdType, 3>> big;
   for (const std::string& sid : bc.WallOrder)
   {
     piecesOfWall.emplace_back();
@@ -403,6 +411,35 @@ void SplitWallsIntoPlanarPieces(vtkPolyData* input, const BuildingCells& bc, con
         pieces.push_back(std::move(whole));
         piecesOfWall.back().push_back(pieces.size() - 1);
         continue;
+      }
+      if (npts > set.LargePolygonPoints)
+      {
+        // Ear clipping is quadratic: a bent wall of 100 000 points took minutes.
+        big.clear();
+        if (urbanlens::TriangulateLargePolygon(input->GetPoints(),
+              { std::vector<vtkIdType>(ids, ids + npts) }, whole.Normal.data(), big))
+        {
+          for (const auto& t : big)
+          {
+            Piece tri;
+            Vec3 corner[3];
+            for (int k = 0; k < 3; ++k)
+              input->GetPoint(t[k], corner[k].data());
+            if (MakePiece({ corner[0], corner[1], corner[2] }, sid, tri))
+            {
+              pieces.push_back(std::move(tri));
+              piecesOfWall.back().push_back(pieces.size() - 1);
+            }
+          }
+          continue;
+        }
+        if (npts > EarClippingPoints)
+        {
+          vtkWarningWithObjectMacro(
+            self, << "building " << bid << ": wall " << sid << ": a polygon of " << npts
+                  << " points whose edges cross is left out of its façades");
+          continue;
+        }
       }
       vtkNew<vtkPolygon> poly;
       poly->GetPoints()->SetNumberOfPoints(npts);
@@ -428,6 +465,51 @@ void SplitWallsIntoPlanarPieces(vtkPolyData* input, const BuildingCells& bc, con
   }
 }
 
+// The clusters of one wall by normal: a cube grid over the unit vectors
+// with cells as wide as the chord of the angle tolerance, so that every
+// normal within the tolerance of a query lies in the 27 cells around it.
+// A wall triangulated into 100 000 pieces no longer tests each against
+// every cluster.
+class NormalGrid
+{
+public:
+  explicit NormalGrid(double cosTolerance)
+  {
+    // Chord of the tolerance, a little more for rounding.
+    const double chord = std::sqrt(std::max(0.0, 2.0 - 2.0 * cosTolerance));
+    this->Cell = std::max(1e-3, 1.001 * chord + 1e-9);
+  }
+  void Add(const Vec3& n, std::size_t cluster)
+  {
+    this->Cells[this->Key(n, 0, 0, 0)].push_back(cluster);
+  }
+  // Clusters in the cells around n, in no particular order.
+  void Near(const Vec3& n, std::vector<std::size_t>& out) const
+  {
+    out.clear();
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j)
+        for (int k = -1; k <= 1; ++k)
+        {
+          auto it = this->Cells.find(this->Key(n, i, j, k));
+          if (it != this->Cells.end())
+            out.insert(out.end(), it->second.begin(), it->second.end());
+        }
+  }
+
+private:
+  long long Key(const Vec3& n, int i, int j, int k) const
+  {
+    // Unit vectors: at most 2 / Cell + 3 cells a side (< 2^20 for any tolerance).
+    auto c = [this](double x, int d) {
+      return static_cast<long long>(std::floor((x + 1.0) / this->Cell)) + d + 2;
+    };
+    return (c(n[0], i) << 42) | (c(n[1], j) << 21) | c(n[2], k);
+  }
+  double Cell;
+  std::unordered_map<long long, std::vector<std::size_t>> Cells;
+};
+
 // Step 3: the pieces of each wall grouped into planes (largest first), each
 // plane a façade with its frame, extent and planarity; too narrow or too
 // small ones are left out.
@@ -448,25 +530,28 @@ std::vector<Facade> GroupPiecesIntoFacades(const std::vector<Piece>& pieces,
       std::vector<const Piece*> Members;
     };
     std::vector<Cluster> clusters;
+    NormalGrid grid(set.CosAngleTolerance);
+    std::vector<std::size_t> near;
     for (std::size_t idx : order)
     {
       const Piece& p = pieces[idx];
-      Cluster* home = nullptr;
-      for (Cluster& cl : clusters)
+      // The first cluster (in the order made) that takes the piece; only
+      // those with a normal near the piece's can.
+      std::size_t home = clusters.size();
+      grid.Near(p.Normal, near);
+      for (std::size_t k : near)
       {
-        if (Dot(cl.Normal, p.Normal) >= set.CosAngleTolerance &&
+        const Cluster& cl = clusters[k];
+        if (k < home && Dot(cl.Normal, p.Normal) >= set.CosAngleTolerance &&
           MaxPlaneDistance(p.Points, cl.Normal, cl.Point) <= set.PlanarityTolerance)
-        {
-          home = &cl;
-          break;
-        }
+          home = k;
       }
-      if (!home)
+      if (home == clusters.size())
       {
         clusters.push_back({ p.Normal, p.Centroid, {} });
-        home = &clusters.back();
+        grid.Add(p.Normal, home);
       }
-      home->Members.push_back(&p);
+      clusters[home].Members.push_back(&p);
     }
     for (Cluster& cl : clusters)
     {
@@ -813,7 +898,7 @@ int vtkFacadeExtractor::RequestData(
   const Settings set = { this->PlanarityTolerance,
     std::cos(vtkMath::RadiansFromDegrees(this->AngleTolerance)), this->FootprintTolerance,
     this->SnapGrid, this->GroundSnapDistance, this->MinimumCourtyardWidth, this->MinimumWidth,
-    this->MinimumArea };
+    this->MinimumArea, this->LargePolygonPoints };
 
   Outputs out;
   for (int b = 0; b < numBuildings; ++b)
@@ -823,7 +908,7 @@ int vtkFacadeExtractor::RequestData(
     const BuildingCells bc = GatherBuilding(input, cellsOf[b], types, surfaceIds, ringIndex);
     std::vector<Piece> pieces;
     std::vector<std::vector<std::size_t>> piecesOfWall;
-    SplitWallsIntoPlanarPieces(input, bc, set, pieces, piecesOfWall);
+    SplitWallsIntoPlanarPieces(this, bid, input, bc, set, pieces, piecesOfWall);
     std::vector<Facade> facades = GroupPiecesIntoFacades(pieces, piecesOfWall, bc.WallOrder, set);
     urbanlens::FootprintResult fp;
     bool derived = false;
@@ -848,4 +933,5 @@ void vtkFacadeExtractor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumCourtyardWidth: " << this->MinimumCourtyardWidth << "\n";
   os << indent << "MinimumWidth: " << this->MinimumWidth << "\n";
   os << indent << "MinimumArea: " << this->MinimumArea << "\n";
+  os << indent << "LargePolygonPoints: " << this->LargePolygonPoints << "\n";
 }

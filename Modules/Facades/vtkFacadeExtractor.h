@@ -99,6 +99,19 @@ public:
   vtkGetMacro(MinimumArea, double);
   ///@}
 
+  ///@{
+  /**
+   * A wall polygon that is not planar is triangulated by ear clipping up to
+   * this many points (default 1000) and above it by a constrained Delaunay
+   * triangulation (CGAL), O(n log n) where ear clipping is quadratic (a bent
+   * wall of 100 000 points took minutes). Where such a polygon's edges cross
+   * it is ear-clipped if it has at most 10 000 points and left out of the
+   * façades with a warning if it has more.
+   */
+  vtkSetClampMacro(LargePolygonPoints, vtkIdType, 3, VTK_ID_MAX);
+  vtkGetMacro(LargePolygonPoints, vtkIdType);
+  ///@}
+
   /** Output helpers. */
   vtkTable* GetFacadeTable();
   vtkPolyData* GetFootprints();
@@ -123,6 +136,7 @@ private:
   double MinimumCourtyardWidth = 1.0;
   double MinimumWidth = 0.0;
   double MinimumArea = 0.0;
+  vtkIdType LargePolygonPoints = 1000;
 };
 
 #endif

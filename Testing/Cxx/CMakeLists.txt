@@ -77,3 +77,8 @@ if (URBANLENS_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   target_include_directories(TestMpiBatch PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
   urbanlens_gtest(TestMpiBatch RENDERING TIMEOUT 600)
 endif ()
+
+# A real building with one wall ring grown to N points (issue 26): for
+# profiling the stages by hand; the bench and the tests use its header.
+add_executable(MakeDenseRing MakeDenseRing.cxx)
+target_include_directories(MakeDenseRing PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")

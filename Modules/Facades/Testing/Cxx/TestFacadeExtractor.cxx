@@ -376,8 +376,9 @@ TEST(FacadeExtractor, InputWithoutSemanticsIsAnError)
 }
 }
 
-// Crafted polygons (tens of thousands of points, hundreds of rings) are left
-// out with a warning instead of costing minutes of ear clipping.
+// Crafted polygons (millions of points, hundreds of rings) are left out with
+// a warning instead of costing minutes; tens of thousands of points no longer
+// go to ear clipping.
 TEST(CityGMLTriangulator, PolygonsBeyondTheLimitsAreLeftOut)
 {
   auto make = [](int points, int holes) {
@@ -418,12 +419,25 @@ TEST(CityGMLTriangulator, PolygonsBeyondTheLimitsAreLeftOut)
   count->SetClientData(&warnings);
   count->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
   t->AddObserver(vtkCommand::WarningEvent, count);
-  // 12 000 points: over the default limit.
+  // 12 000 points: over a limit of 10 000.
   auto big = make(12000, 0);
   t->SetInputData(big);
+  t->SetMaximumPolygonPoints(10000);
   t->Update();
   EXPECT_EQ(t->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_EQ(warnings, 1);
+  // Within the default limit (2 000 000) it is triangulated without ear
+  // clipping, drawn with fewer points (the warning says so).
+  t->SetMaximumPolygonPoints(2000000);
+  t->Update();
+  EXPECT_GT(t->GetOutput()->GetNumberOfCells(), 100);
+  EXPECT_LT(t->GetOutput()->GetNumberOfCells(), 12000);
+  EXPECT_EQ(warnings, 2);
+  t->SetSimplifyTolerance(0);
+  t->Update();
+  EXPECT_EQ(t->GetOutput()->GetNumberOfCells(), 12000 - 2);
+  EXPECT_EQ(warnings, 2);
+  warnings = 1;
   // 300 square holes: over the ring limit.
   auto holey = make(64, 300);
   t->SetInputData(holey);

@@ -1,0 +1,229 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "BenchRings.h"
+
+#include "BenchmarkStatistics.h"
+#include "JsonWriter.h"
+#include "UrbanLensDenseRing.h"
+
+#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
+#include "vtkFacadeExtractor.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkTable.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double Ms(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+std::string Fixed(double v, int digits = 1)
+{
+  if (!std::isfinite(v) || v < 0)
+    return "-";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+// One pass of the three stages, each filter fresh, as `info` and
+// `panorama` run them.
+void Stages(const std::string& file, vtkIdType large, RingBenchRow& row, double& read,
+  double& triangulate, double& facades)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName(file.c_str());
+  auto t0 = Clock::now();
+  reader->Update();
+  auto t1 = Clock::now();
+  vtkNew<vtkCityGMLTriangulator> triangulator;
+  triangulator->SetInputData(reader->GetOutput());
+  triangulator->SetLargePolygonPoints(large);
+  triangulator->Update();
+  auto t2 = Clock::now();
+  vtkNew<vtkFacadeExtractor> extractor;
+  extractor->SetInputData(reader->GetOutput());
+  extractor->SetLargePolygonPoints(large);
+  extractor->Update();
+  auto t3 = Clock::now();
+  read = Ms(t0, t1);
+  triangulate = Ms(t1, t2);
+  facades = Ms(t2, t3);
+  row.Triangles = triangulator->GetOutput()->GetNumberOfCells();
+  row.Facades = extractor->GetFacadeTable()->GetNumberOfRows();
+}
+}
+
+bool BenchRings(const std::string& dataDir, const std::string& scratch, const std::string& self,
+  int repeat, bool quick, const std::function<bool(const std::string&)>& wanted, RingBench& out)
+{
+  if (!wanted("ring"))
+    return true;
+  const std::string source = dataDir + "/CityGML_v2.gml";
+  std::ifstream in(source, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in)
+  {
+    std::cerr << "urbanlens: error: cannot read " << source << "\n";
+    return false;
+  }
+  const std::vector<long long> sizes = quick ? std::vector<long long>{ 10000, 100000 }
+                                             : std::vector<long long>{ 10000, 100000, 1000000 };
+  for (double bulge : { 0.0, 0.5 })
+    for (long long points : sizes)
+    {
+      urbanlens_dense::Options options;
+      options.Points = static_cast<std::size_t>(points);
+      options.Bulge = bulge;
+      const urbanlens_dense::Result dense = urbanlens_dense::Densify(text.str(), options);
+      if (!dense.Error.empty())
+      {
+        std::cerr << "urbanlens: error: " << source << ": " << dense.Error << "\n";
+        return false;
+      }
+      const std::string file = scratch + "/ring.gml";
+      std::ofstream(file, std::ios::binary) << dense.Text;
+      RingBenchRow row;
+      row.Kind = bulge == 0 ? "on its edges" : "bent 0.5 m out of its plane";
+      row.Points = points;
+      row.Distinct = static_cast<long long>(dense.Distinct);
+      std::cerr << "urbanlens bench: ring of " << points << " points, " << row.Kind << "\n";
+      // Fewer repetitions where one takes seconds.
+      const int runs = points >= 1000000 ? std::min(repeat, 3) : repeat;
+      std::vector<double> read, tri, fac;
+      double r, t, f;
+      Stages(file, 1000, row, r, t, f); // warm-up
+      for (int i = 0; i < runs; ++i)
+      {
+        Stages(file, 1000, row, r, t, f);
+        read.push_back(r);
+        tri.push_back(t);
+        fac.push_back(f);
+      }
+      row.Read = urbanlens::Median(read);
+      row.Triangulate = urbanlens::Median(tri);
+      row.FacadesMs = urbanlens::Median(fac);
+      row.Total = row.Read + row.Triangulate + row.FacadesMs;
+      if (points == sizes.front())
+      {
+        // Ear clipping (quadratic) on the smallest ring only: at 100 k points
+        // it takes minutes.
+        RingBenchRow ears = row;
+        Stages(file, VTK_ID_MAX, ears, r, t, f);
+        row.EarTriangulate = t;
+        row.EarFacades = f;
+      }
+      out.Rows.push_back(row);
+    }
+  // The reported case: `urbanlens info` of the bent 200 000-point ring, the
+  // whole command in a fresh process.
+  urbanlens_dense::Options reported;
+  reported.Bulge = 0.5;
+  const std::string file = scratch + "/ring200k.gml";
+  std::ofstream(file, std::ios::binary) << urbanlens_dense::Densify(text.str(), reported).Text;
+  // A shell's /proc/self/exe would be the shell: the program's own path.
+  char exe[4096];
+  const ssize_t len = ::readlink(self.c_str(), exe, sizeof(exe) - 1);
+  const std::string program = len > 0 ? std::string(exe, static_cast<std::size_t>(len)) : self;
+  std::vector<double> info;
+  for (int i = 0; i < std::max(1, repeat / 3); ++i)
+  {
+    auto t0 = Clock::now();
+    const std::string command = "'" + program + "' info '" + file + "' >/dev/null 2>&1";
+    if (std::system(command.c_str()) != 0)
+    {
+      std::cerr << "urbanlens: error: info failed on the 200 000-point ring\n";
+      return false;
+    }
+    info.push_back(Ms(t0, Clock::now()));
+  }
+  out.InfoMs = urbanlens::Median(info);
+  std::remove(file.c_str());
+  std::remove((scratch + "/ring.gml").c_str());
+  return true;
+}
+
+void RingBenchMarkdown(std::ostream& md, const RingBench& bench)
+{
+  if (bench.Rows.empty())
+    return;
+  md << "\n## One wall ring of a real building grown (issue 26)\n\n"
+     << "`Data/CityGML_v2.gml` with its longest wall ring grown to *points* positions, every one "
+        "written twice in a row (half of them distinct, as reported), on the ring's own edges "
+        "or moved up to 0.5 m out of its plane (a bent wall, cut into planar pieces); each stage "
+        "a fresh filter: *read* = vtkCityGMLBuildingReader (parse, ring checks), *triangulate* = "
+        "vtkCityGMLTriangulator (what the panorama draws), *façades* = vtkFacadeExtractor. "
+        "*ear clipping* = the same two stages with every polygon ear-clipped, as before "
+        "(LargePolygonPoints at its maximum), on the smallest ring only. *growth* = the total "
+        "against the row ten times smaller; n log n would give "
+        "10 log(10 n) / log n.\n\n"
+     << "| ring | points | distinct | read ms | triangulate ms | façades ms | total ms | "
+        "triangles | façades | growth | n log n | ear clipping: triangulate ms | ear clipping: "
+        "façades ms |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  urbanlens::Goal growth;
+  for (std::size_t i = 0; i < bench.Rows.size(); ++i)
+  {
+    const RingBenchRow& r = bench.Rows[i];
+    std::string ratio = "-", bound = "-";
+    if (i > 0 && bench.Rows[i - 1].Kind == r.Kind && bench.Rows[i - 1].Points * 10 == r.Points)
+    {
+      const RingBenchRow& p = bench.Rows[i - 1];
+      const double g = r.Total / p.Total;
+      const double n = static_cast<double>(p.Distinct);
+      const double nlogn = 10.0 * std::log(10.0 * n) / std::log(n);
+      ratio = Fixed(g, 2);
+      bound = Fixed(nlogn, 2);
+      growth.Add(g <= nlogn);
+    }
+    md << "| " << r.Kind << " | " << r.Points << " | " << r.Distinct << " | " << Fixed(r.Read)
+       << " | " << Fixed(r.Triangulate) << " | " << Fixed(r.FacadesMs) << " | " << Fixed(r.Total)
+       << " | " << r.Triangles << " | " << r.Facades << " | " << ratio << " | " << bound << " | "
+       << Fixed(r.EarTriangulate) << " | " << Fixed(r.EarFacades) << " |\n";
+  }
+  md << "\n`urbanlens info` of the bent 200 000-point ring, the whole command in a fresh process: "
+     << Fixed(bench.InfoMs) << " ms.\n\n"
+     << "| goal | verdict |\n|---|---|\n"
+     << "| every stage together grows no faster than n log n per decade of points | "
+     << growth.Verdict() << " |\n"
+     << "| `info` of the 200 000-point ring in under 2 s | "
+     << (bench.InfoMs < 0         ? "not measured"
+            : bench.InfoMs < 2000 ? "met"
+                                  : "missed")
+     << " |\n";
+}
+
+void RingBenchJson(JsonWriter& w, const RingBench& bench)
+{
+  for (const RingBenchRow& r : bench.Rows)
+    w.BeginObject()
+      .Value("model", "ring " + r.Kind)
+      .Value("points", r.Points)
+      .Value("distinct", r.Distinct)
+      .Value("read_ms", r.Read)
+      .Value("triangulate_ms", r.Triangulate)
+      .Value("facades_ms", r.FacadesMs)
+      .Value("total_ms", r.Total)
+      .Value("triangles", r.Triangles)
+      .Value("facades", r.Facades)
+      .Value("ear_clipping_triangulate_ms", r.EarTriangulate < 0 ? NAN : r.EarTriangulate)
+      .Value("ear_clipping_facades_ms", r.EarFacades < 0 ? NAN : r.EarFacades)
+      .EndObject();
+  if (bench.InfoMs >= 0)
+    w.BeginObject()
+      .Value("model", "info of the 200 000-point ring")
+      .Value("ms", bench.InfoMs)
+      .EndObject();
+}
