@@ -97,3 +97,8 @@ endif ()
 add_dependencies(TestDocumentedExamples urbanlens UrbanLens)
 target_include_directories(TestDocumentedExamples PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
 urbanlens_gtest(TestDocumentedExamples RENDERING WINDOWS TIMEOUT 900)
+
+# A real building with one wall ring grown to N points (issue 26): for
+# profiling the stages by hand; the bench and the tests use its header.
+add_executable(MakeDenseRing MakeDenseRing.cxx)
+target_include_directories(MakeDenseRing PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
