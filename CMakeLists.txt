@@ -27,7 +27,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersSources
-  IOCore IOImage IOXML IOParallelXML IOCityGML expat jsoncpp ImagingCore opengl glew
+  IOCore IOGeometry IOImage IOXML IOParallelXML IOCityGML expat jsoncpp ImagingCore opengl glew
   GUISupportQt InteractionWidgets RenderingAnnotation RenderingFreeType
   RenderingCore RenderingOpenGL2 InteractionStyle
   TestingCore TestingRendering)

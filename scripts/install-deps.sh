@@ -8,7 +8,7 @@ packages=(
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev
   libcitygml-dev libcgal-dev libgeographiclib-dev libopenexr-dev libexpat1-dev libjsoncpp-dev libx11-dev libboost-dev
   libproj-dev proj-data zlib1g-dev
-  libgtest-dev libbenchmark-dev libpng-dev libjpeg-dev libutfcpp-dev libgl1-mesa-dev libcli11-dev
+  libgtest-dev libbenchmark-dev libpng-dev libjpeg-dev libutfcpp-dev libgl1-mesa-dev libcli11-dev libtinygltf-dev
   clang-14 libclang-rt-14-dev clang-format-14
   xvfb xauth mesa-utils libgl1-mesa-dri
   python3-vtk9 python3-dev python3-numpy

@@ -13,6 +13,7 @@ add_executable(urbanlens_program
   TempFiles.cxx
   OutputFiles.cxx
   CommandExport.cxx
+  GLTFOutput.cxx
   CommandLine.cxx
   Progress.cxx
   Ranks.cxx)
@@ -20,9 +21,11 @@ configure_file(UrbanLensVersion.h.in "${CMAKE_CURRENT_BINARY_DIR}/UrbanLensVersi
 # CLI11 (Debian's libcli11-dev) parses the command line; header-only.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(X11 REQUIRED)
+# tinygltf (Debian's libtinygltf-dev) encodes `export -o OUT.glb|OUT.gltf`.
+find_package(TinyGLTF CONFIG REQUIRED)
 target_link_libraries(urbanlens_program PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView OpenEXR::OpenEXR
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML VTK::IOParallelXML VTK::IOCityGML VTK::ImagingCore
-  VTK::RenderingOpenGL2 VTK::opengl VTK::glew X11::X11 CLI11::CLI11)
+  VTK::RenderingOpenGL2 VTK::opengl VTK::glew X11::X11 CLI11::CLI11 TinyGLTF::TinyGLTF)
 target_include_directories(urbanlens_program PRIVATE "${CMAKE_SOURCE_DIR}/Apps" "${CMAKE_CURRENT_BINARY_DIR}")
 # City batches over MPI ranks (panorama --all under mpirun), optional: on
 # where this VTK has ParallelMPI and MPI is found, else one process.

@@ -1,16 +1,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `urbanlens export FILE -o OUT.vtp|OUT.vtm|OUT.vtpc [--building ID] [--keep-going]`:
-// the reader's polygons with every array in VTK's own XML formats.
+// `urbanlens export FILE -o OUT.vtp|OUT.vtm|OUT.vtpc|OUT.glb|OUT.gltf [--building ID]
+// [--keep-going]`: the reader's polygons with every array in VTK's own XML
+// formats, or the triangulated city as glTF for viewers outside VTK.
 #include "CityLoader.h"
 #include "CommandLine.h"
 #include "Commands.h"
+#include "GLTFOutput.h"
 #include "OutputFiles.h"
 #include "Ranks.h"
 #include "TempFiles.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkBuildingPartitioner.h"
 #include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
@@ -48,6 +53,37 @@ vtkSmartPointer<vtkMultiBlockDataSet> BlocksOf(vtkPartitionedDataSetCollection* 
   return blocks;
 }
 
+// glTF holds triangles: the reader's rings triangulated, holes respected.
+int WriteGLTF(LoadedCity& city, const ExportOptions& options, Progress& progress)
+{
+  vtkNew<vtkCityGMLTriangulator> triangulator;
+  city.Messages.Watch(triangulator);
+  progress.Watch(triangulator, "triangulate");
+  triangulator->SetInputConnection(city.Reader->GetOutputPort());
+  triangulator->Update();
+  PrintMessages(city.Messages);
+  vtkPolyData* triangles = triangulator->GetOutput();
+  std::string bytes, error;
+  if (!EncodeGLTF(triangles, LowerExtension(options.Output) == ".glb", bytes, error))
+  {
+    std::cerr << "urbanlens: error: " << options.File << ": " << error << "\n";
+    return ExitBadInput;
+  }
+  if (!WriteTextAtomically(options.Output, bytes, error))
+  {
+    std::cerr << "urbanlens: error: " << error << "\n";
+    return ExitFailure;
+  }
+  progress.EndLine();
+  std::cout << triangles->GetNumberOfPolys() << " triangles in "
+            << city.Reader->GetOutput()
+                 ->GetFieldData()
+                 ->GetAbstractArray("BuildingIds")
+                 ->GetNumberOfValues()
+            << " buildings -> " << options.Output << "\n";
+  return ExitOk;
+}
+
 int RunExport(ExportOptions& options)
 {
   Progress::Mode progressMode;
@@ -55,10 +91,11 @@ int RunExport(ExportOptions& options)
     return ExitUsage;
   Progress progress(progressMode);
   const std::string format = LowerExtension(options.Output);
-  if (format != ".vtp" && format != ".vtm" && format != ".vtpc")
+  const bool gltf = format == ".glb" || format == ".gltf";
+  if (format != ".vtp" && format != ".vtm" && format != ".vtpc" && !gltf)
   {
     std::cerr << "urbanlens: error: " << options.Output << ": unknown output format '" << format
-              << "' (give OUT.vtp, OUT.vtm or OUT.vtpc)\n";
+              << "' (give OUT.vtp, OUT.vtm, OUT.vtpc, OUT.glb or OUT.gltf)\n";
     return ExitUsage;
   }
   // By type before the reader opens it: a FIFO would block forever.
@@ -84,6 +121,8 @@ int RunExport(ExportOptions& options)
   }
   std::string folder = vtksys::SystemTools::GetFilenamePath(options.Output);
   RemoveTemporariesOnSignal(folder.empty() ? "." : folder);
+  if (gltf)
+    return WriteGLTF(city, options, progress);
 
   vtkSmartPointer<vtkXMLWriterBase> writer;
   vtkNew<vtkBuildingPartitioner> partitioner;
@@ -112,6 +151,9 @@ int RunExport(ExportOptions& options)
       writer = collection;
     }
   }
+  // Inline binary, not VTK's default appended section: ParaView 5.11 on
+  // Debian 12 fails to parse appended data (Documentation/cli.md, "export").
+  writer->SetDataModeToBinary();
   city.Messages.Watch(writer);
   std::string error;
   if (!WriteVTKAtomically(writer, options.Output, error))
@@ -138,9 +180,13 @@ Command AddExportCommand(CLI::App& cli)
     "attributes) for ParaView or any VTK reader: OUT.vtp one polydata, OUT.vtm\n"
     "a multiblock with one block per building (named by gml:id), OUT.vtpc a\n"
     "partitioned dataset collection, one partitioned dataset per building.\n"
-    ".vtm and .vtpc put their pieces in a folder named after OUT beside it.");
+    ".vtm and .vtpc put their pieces in a folder named after OUT beside it.\n"
+    "OUT.glb (binary) or OUT.gltf (JSON, data inline): glTF 2.0 for f3d,\n"
+    "Blender or a browser, one node per building named by its gml:id, its\n"
+    "triangles coloured by surface type as in the panorama, y up.");
   app->add_option("FILE", options->File, "CityGML or CityJSON model")->required();
-  app->add_option("-o,--output", options->Output, "OUT.vtp, OUT.vtm or OUT.vtpc")->required();
+  app->add_option("-o,--output", options->Output, "OUT.vtp, OUT.vtm, OUT.vtpc, OUT.glb or OUT.gltf")
+    ->required();
   app->add_option("--building", options->Building, "only this building (gml:id)")->type_name("ID");
   app->add_flag("--keep-going", options->KeepGoing, "export the valid rest of a file with errors");
   AddProgressOption(*app, options->ProgressMode);

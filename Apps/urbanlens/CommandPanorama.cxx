@@ -750,6 +750,7 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       std::string error = files->GetErrorMessage();
       vtkNew<vtkXMLImageDataWriter> vtiWriter;
       vtiWriter->SetInputData(image);
+      vtiWriter->SetDataModeToBinary(); // inline: what ParaView 5.11 reads (cli.md, export)
       vtkNew<vtkGBufferEXRWriter> writer;
       if (!exr.empty())
       {

@@ -55,7 +55,8 @@ urbanlens_gtest(TestHostileInput TIMEOUT 300 RENDERING_TESTS "${_hostile_renderi
 # Export formats (issue 15): the CLI's files read back by VTK's own readers.
 add_executable(TestExportCommand TestExportCommand.cxx)
 target_link_libraries(TestExportCommand PRIVATE
-  UrbanLens::IO VTK::IOXML VTK::IOParallelXML VTK::IOImage JsonCpp::JsonCpp GTest::gtest_main)
+  UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering VTK::IOXML VTK::IOParallelXML VTK::IOImage VTK::IOGeometry
+  JsonCpp::JsonCpp GTest::gtest_main)
 target_compile_definitions(TestExportCommand PRIVATE
   URBANLENS_EXECUTABLE="$<TARGET_FILE:urbanlens>"
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"

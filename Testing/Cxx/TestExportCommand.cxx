@@ -4,11 +4,16 @@
 // back, with the same values, in the layout each format promises.
 #include "UrbanLensCli.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
+#include "vtkCityGMLTriangulator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkDataObjectTreeIterator.h"
 #include "vtkFieldData.h"
+#include "vtkGLTFDocumentLoader.h"
+#include "vtkGLTFReader.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
@@ -19,16 +24,23 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkUrbanLensPalette.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLMultiBlockDataReader.h"
 #include "vtkXMLPartitionedDataSetCollectionReader.h"
 #include "vtkXMLPolyDataReader.h"
+#include "vtksys/Directory.hxx"
+#include "vtksys/SystemTools.hxx"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <map>
+#include <set>
+#include <sstream>
 #include <string>
 
 using namespace urbanlens_test;
@@ -294,5 +306,193 @@ TEST(PanoramaCli, VtiHoldsTheImageWithEveryGBufferArray)
     for (int k = 0; k < 3; ++k)
       differ += pngColour->GetComponent(i, k) != colour->GetComponent(i, k);
   EXPECT_EQ(differ, 0);
+}
+
+std::string Slurp(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// How often `needle` occurs in `text`.
+int Count(const std::string& text, const std::string& needle)
+{
+  int n = 0;
+  for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
+    ++n;
+  return n;
+}
+
+// ParaView 5.11 on Debian 12 cannot parse an appended data section (see
+// Documentation/cli.md): every file of every export, pieces included, must
+// hold its arrays inline, as base64 inside each DataArray element.
+TEST(ExportCli, EveryXMLFileHoldsItsArraysInlineWithoutAppendedSection)
+{
+  struct Export
+  {
+    std::string Command, Output;
+  };
+  const std::string model = Data("CityGML_v2.gml");
+  std::vector<Export> exports;
+  for (const char* format : { "vtp", "vtm", "vtpc" })
+    exports.push_back({ "export " + model, Temp(std::string("inline_") + format + "." + format) });
+  exports.push_back({ "panorama " + model + " --max-size 300", Temp("inline_panorama.vti") });
+  for (const Export& e : exports)
+  {
+    const Result r = Urbanlens(e.Command + " -o '" + e.Output + "'");
+    ASSERT_EQ(r.Code, 0) << e.Command << "\n" << r.Err;
+    std::vector<std::string> files{ e.Output };
+    // A composite's pieces are in the folder named after it.
+    const std::string pieces = vtksys::SystemTools::GetFilenameWithoutLastExtension(e.Output);
+    const std::string folder = vtksys::SystemTools::GetFilenamePath(e.Output) + "/" + pieces;
+    vtksys::Directory entries;
+    if (entries.Load(folder))
+      for (unsigned long k = 0; k < entries.GetNumberOfFiles(); ++k)
+        if (entries.GetFile(k)[0] != '.')
+          files.push_back(folder + "/" + entries.GetFile(k));
+    const bool composite = vtksys::SystemTools::LowerCase(
+                             vtksys::SystemTools::GetFilenameLastExtension(e.Output)) == ".vtm" ||
+      vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(e.Output)) ==
+        ".vtpc";
+    EXPECT_EQ(files.size(), composite ? 2u : 1u) << e.Output << ": CityGML_v2 has one building";
+    int arrays = 0;
+    for (const std::string& file : files)
+    {
+      const std::string text = Slurp(file);
+      ASSERT_NE(text.find("<VTKFile"), std::string::npos) << file;
+      EXPECT_EQ(text.find("<AppendedData"), std::string::npos) << file;
+      EXPECT_EQ(Count(text, "format=\"appended\""), 0) << file;
+      // Every array element (DataArray, and Array for strings) says its format.
+      const int here = Count(text, "format=\"");
+      EXPECT_EQ(Count(text, "format=\"binary\""), here) << file;
+      EXPECT_GE(here, Count(text, "<DataArray")) << file;
+      arrays += here;
+    }
+    // Points, connectivity and offsets at least, and the reader's arrays.
+    EXPECT_GT(arrays, 10) << e.Output;
+  }
+}
+
+// The glTF scene of a model: node names (in order), triangles per node.
+struct Scene
+{
+  std::vector<std::string> Names;
+  std::vector<vtkIdType> Triangles;
+};
+
+// The scene read back by VTK: node names from its glTF document loader (the
+// reader names its blocks Node_0, Node_1, ...), triangles from vtkGLTFReader,
+// one block per node of the default scene.
+Scene ReadGLTF(const std::string& path)
+{
+  Scene scene;
+  vtkNew<vtkGLTFDocumentLoader> loader;
+  if (!loader->LoadModelMetaDataFromFile(path))
+    return scene;
+  auto document = loader->GetInternalModel();
+  for (int node : document->Scenes[std::max(document->DefaultScene, 0)].Nodes)
+    scene.Names.push_back(document->Nodes[node].Name);
+  vtkNew<vtkGLTFReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto* root = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutput());
+  if (!root)
+    return scene;
+  for (unsigned int b = 0; b < root->GetNumberOfBlocks(); ++b)
+  {
+    vtkIdType triangles = 0;
+    if (auto* tree = vtkDataObjectTree::SafeDownCast(root->GetBlock(b)))
+    {
+      vtkSmartPointer<vtkDataObjectTreeIterator> it;
+      it.TakeReference(tree->NewTreeIterator());
+      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+        if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+          triangles += pd->GetNumberOfPolys();
+    }
+    else if (auto* pd = vtkPolyData::SafeDownCast(root->GetBlock(b)))
+      triangles += pd->GetNumberOfPolys();
+    scene.Triangles.push_back(triangles);
+  }
+  return scene;
+}
+
+// The triangulated model, per building: what the file must hold, no more.
+std::vector<vtkIdType> ExpectedTriangles(const std::string& file, vtkIdType buildings)
+{
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/" + file).c_str());
+  vtkNew<vtkCityGMLTriangulator> triangulator;
+  triangulator->SetInputConnection(reader->GetOutputPort());
+  triangulator->Update();
+  vtkPolyData* triangles = triangulator->GetOutput();
+  std::vector<vtkIdType> count(buildings, 0);
+  vtkDataArray* building = triangles->GetCellData()->GetArray("BuildingIndex");
+  for (vtkIdType c = 0; c < triangles->GetNumberOfCells(); ++c)
+    if (triangles->GetCellType(c) == VTK_TRIANGLE)
+      ++count[static_cast<std::size_t>(building->GetTuple1(c))];
+  return count;
+}
+
+TEST(ExportCli, GltfHasOneNamedNodePerBuildingWithEveryTriangle)
+{
+  vtkSmartPointer<vtkPolyData> model = ReadModel(Berlin);
+  auto* ids = vtkStringArray::SafeDownCast(model->GetFieldData()->GetAbstractArray("BuildingIds"));
+  ASSERT_NE(ids, nullptr);
+  const std::vector<vtkIdType> expected = ExpectedTriangles(Berlin, ids->GetNumberOfValues());
+  for (const char* format : { "glb", "gltf" })
+  {
+    const std::string out = Temp(std::string("berlin.") + format);
+    std::remove(out.c_str());
+    const Result r = Urbanlens("export " + Data(Berlin) + " -o '" + out + "'");
+    ASSERT_EQ(r.Code, 0) << r.Err;
+    const Scene scene = ReadGLTF(out);
+    ASSERT_EQ(scene.Names.size(), static_cast<std::size_t>(ids->GetNumberOfValues())) << out;
+    ASSERT_EQ(scene.Names.size(), 61u) << out;
+    ASSERT_EQ(scene.Triangles.size(), scene.Names.size()) << out;
+    vtkIdType all = 0;
+    for (std::size_t b = 0; b < scene.Names.size(); ++b)
+    {
+      EXPECT_EQ(scene.Names[b], ids->GetValue(static_cast<vtkIdType>(b))) << out << " node " << b;
+      EXPECT_EQ(scene.Triangles[b], expected[b]) << out << " node " << b;
+      all += scene.Triangles[b];
+    }
+    EXPECT_GT(all, 1000) << out;
+    // The file's first bytes: the binary container's magic, or JSON.
+    const std::string bytes = Slurp(out);
+    EXPECT_EQ(bytes.compare(0, 4, "glTF") == 0, std::string(format) == "glb") << out;
+  }
+}
+
+// Each surface type's material, taken back to the sRGB bytes the panorama
+// paints with (glTF's base colour is linear).
+TEST(ExportCli, GltfMaterialsHaveThePanoramaColourOfTheirSurfaceType)
+{
+  const std::string out = Temp("colours.gltf");
+  const Result r = Urbanlens("export " + Data(Berlin) + " -o '" + out + "'");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  Json::Value gltf = Parse(Slurp(out));
+  const std::map<std::string, int> types = { { "Wall", 1 }, { "Roof", 2 }, { "Ground", 3 } };
+  std::set<std::string> seen;
+  for (const Json::Value& material : gltf["materials"])
+  {
+    const std::string name = material["name"].asString();
+    ASSERT_EQ(types.count(name), 1u) << name << ": the Berlin file has walls, roofs and grounds";
+    seen.insert(name);
+    unsigned char rgb[3];
+    vtkUrbanLensPalette::GetSurfaceColor(types.at(name), rgb);
+    const Json::Value& factor = material["pbrMetallicRoughness"]["baseColorFactor"];
+    ASSERT_EQ(factor.size(), 4u) << name;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double linear = factor[k].asDouble();
+      const double srgb =
+        linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+      EXPECT_NEAR(srgb * 255, rgb[k], 0.01) << name << " channel " << k;
+    }
+    EXPECT_TRUE(material["doubleSided"].asBool()) << name;
+  }
+  EXPECT_EQ(seen.size(), 3u);
 }
 }
