@@ -11,6 +11,7 @@
 #   bash scripts/paraview.sh                  make the root if missing, run the
 #                                             ParaView tests (CI runs this)
 #   bash scripts/paraview.sh --make-root      only make the root
+#   bash scripts/paraview.sh --build-plugin   build the plugin in ./build-paraview
 #   bash scripts/paraview.sh --pvpython SCRIPT.py ARGS...
 #                                             run a pvpython script in the root
 #   bash scripts/paraview.sh --shell CMD...   run any command in the root
@@ -28,6 +29,9 @@ packages=(
   paraview-dev python3-paraview g++ cmake ninja-build pkg-config xvfb xauth libgl1-mesa-dri
   libcitygml-dev libcgal-dev libproj-dev proj-data libgeographiclib-dev libopenexr-dev
   libgtest-dev libexpat1-dev libcli11-dev libboost-dev libjsoncpp-dev zlib1g-dev
+  libopenmpi-dev libpng-dev libjpeg-dev
+  libdouble-conversion-dev liblz4-dev liblzma-dev libfreetype-dev libgl2ps-dev libglew-dev libxml2-dev
+  libtiff-dev libtheora-dev libutfcpp-dev libgl-dev libx11-dev libpython3-dev
 )
 
 if [ "$(id -u)" -ne 0 ]; then
@@ -103,13 +107,24 @@ EOF
 
 pvpython_in_root() {
   local plugin=""
-  for f in "$project"/build-paraview/lib*/paraview*/plugins/UrbanLens/UrbanLens.so \
-    "$project"/build-paraview/lib/UrbanLens.so; do
-    [ -f "$f" ] && plugin="$f" && break
-  done
+  [ -f "$project/build-paraview/lib/UrbanLens/UrbanLens.so" ] &&
+    plugin="$project/build-paraview/lib/UrbanLens/UrbanLens.so"
   # -noreset: see scripts/test.sh.
   in_root env URBANLENS_PARAVIEW_PLUGIN="$plugin" \
     xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" pvpython --force-offscreen-rendering "$@"
+}
+
+# The plugin (Plugins/ParaView), built in the root against ParaView's VTK
+# into ./build-paraview.
+build_plugin() {
+  local build="$project/build-paraview"
+  mkdir -p "$build"
+  in_root sh -c "cmake -S '$project/Plugins/ParaView' -B '$build' -G Ninja >'$build/build.log' 2>&1 &&
+    ninja -C '$build' -j ${URBANLENS_JOBS:-2} >>'$build/build.log' 2>&1" || {
+    tail -30 "$build/build.log" >&2
+    echo "paraview.sh: the plugin did not build (log: $build/build.log)" >&2
+    return 1
+  }
 }
 
 # Every XML export of ./build/bin/urbanlens (this system's build) into $1:
@@ -120,11 +135,18 @@ write_exports() {
   local out=$1 urbanlens="${URBANLENS_PARAVIEW_CLI:-$project/build/bin/urbanlens}" model name format
   rm -rf "$out"
   mkdir -p "$out"
-  for model in CityGML_v2.gml berlin_open_data_sample_data.citygml delft.json; do
-    name=${model%%.*}
+  local models=("$project/Data/CityGML_v2.gml" "$project/Data/berlin_open_data_sample_data.citygml"
+    "$project/Data/delft.json")
+  # One CityJSON file of the shared data, where this checkout has it.
+  [ -f "$project/../shared/data/cityjson/multi_lod.json" ] &&
+    models+=("$(cd "$project/../shared/data/cityjson" && pwd)/multi_lod.json")
+  for model in "${models[@]}"; do
+    name=$(basename "$model")
+    name=${name%%.*}
+    printf '%s\t%s\n' "$name" "$model" >>"$out/models.txt"
     for format in vtp vtm vtpc; do
-      "$urbanlens" export "$project/Data/$model" -o "$out/${name}_$format.$format" >"$out/${name}_$format.export.txt" 2>>"$out/warnings.txt"
-      "$urbanlens" info "$project/Data/$model" --json >"$out/${name}_$format.info.json" 2>>"$out/warnings.txt"
+      "$urbanlens" export "$model" -o "$out/${name}_$format.$format" >"$out/${name}_$format.export.txt" 2>>"$out/warnings.txt"
+      "$urbanlens" info "$model" --json >"$out/${name}_$format.info.json" 2>>"$out/warnings.txt"
     done
   done
   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
@@ -134,6 +156,10 @@ write_exports() {
 case "${1:-}" in
 --make-root)
   make_root
+  ;;
+--build-plugin)
+  make_root
+  build_plugin
   ;;
 --pvpython)
   shift
@@ -153,6 +179,8 @@ case "${1:-}" in
   # This system's VTK 9.1 lists what every file holds; ParaView must agree.
   /usr/bin/python3 "$project/Testing/ParaView/TestExports.py" --manifest "$project/build/paraview-exports"
   pvpython_in_root "$project/Testing/ParaView/TestExports.py" --check "$project/build/paraview-exports"
+  build_plugin
+  pvpython_in_root "$project/Testing/ParaView/TestPlugin.py" "$project/build/paraview-exports"
   echo "paraview.sh: ParaView tests took $((SECONDS - start)) s"
   ;;
 *)

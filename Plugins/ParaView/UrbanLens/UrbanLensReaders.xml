@@ -1,0 +1,69 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
+<ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <SourceProxy name="CityGMLBuildingReader"
+                 class="vtkCityGMLBuildingReader"
+                 label="UrbanLens CityGML reader">
+      <Documentation short_help="CityGML buildings with their semantics.">
+        Reads CityGML 1.0, 2.0 and 3.0 buildings (.gml, .xml, .citygml,
+        gzip-compressed .gz) as one polygon cell per ring with the cell arrays
+        SurfaceType, SurfaceId, BuildingId, BuildingIndex, LOD and more, and
+        the CRS, local origin and latitude/longitude as field data.
+      </Documentation>
+      <StringVectorProperty name="FileName"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            animateable="0"
+                            panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The CityGML file to read.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="LOD"
+                         command="SetLOD"
+                         number_of_elements="1"
+                         default_values="-1">
+        <EnumerationDomain name="enum">
+          <Entry value="-1" text="Highest of each building" />
+          <Entry value="0" text="LoD0" />
+          <Entry value="1" text="LoD1" />
+          <Entry value="2" text="LoD2" />
+          <Entry value="3" text="LoD3" />
+          <Entry value="4" text="LoD4" />
+        </EnumerationDomain>
+        <Documentation>The level of detail read; buildings without it are left out.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="SrsNameOverride"
+                            command="SetSrsNameOverride"
+                            number_of_elements="1"
+                            default_values="">
+        <Documentation>A CRS replacing the file's srsName (for example EPSG:25833); empty uses the file's.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ReadTextures"
+                         command="SetReadTextures"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Read the texture coordinates (point array TCoords) and texture file names.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="gml xml citygml gz"
+                       file_description="CityGML buildings (UrbanLens)" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="CityJSONBuildingReader"
+                 class="vtkCityJSONBuildingReader"
+                 base_proxygroup="sources"
+                 base_proxyname="CityGMLBuildingReader"
+                 label="UrbanLens CityJSON reader">
+      <Documentation short_help="CityJSON buildings with their semantics.">
+        Reads CityJSON buildings with the same arrays and field data as the
+        CityGML reader.
+      </Documentation>
+      <Hints>
+        <ReaderFactory extensions="json"
+                       file_description="CityJSON buildings (UrbanLens)" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
