@@ -79,6 +79,15 @@ def main(folder):
         expect(source.SMProxy.GetXMLName() == want, "%s: read by %s" % (path, source.SMProxy.GetXMLName()))
         source.UpdatePipeline()
         got = describe(source.GetClientSideObject().GetOutputDataObject(0))
+        # The buildings as partitions, as the CLI's .vtpc export has them.
+        partitions = simple.UrbanLensBuildingsAsPartitions(Input=source)
+        partitions.UpdatePipeline()
+        split = describe(partitions.GetClientSideObject().GetOutputDataObject(0))
+        vtpc = manifest[stem + "_vtpc.vtpc"]
+        expect([p["name"] for p in split] == [p["name"] for p in vtpc], "%s: partitions named %s" % (path, [p["name"] for p in split][:3]))
+        expect([p["cells"] for p in split] == [p["cells"] for p in vtpc], "%s: cells per partition as in the CLI's .vtpc" % path)
+        expect(split and split[0]["arrays"] == vtpc[0]["arrays"], "%s: the first partition's arrays as in the CLI's .vtpc" % path)
+        simple.Delete(partitions)
         simple.Delete(source)
         expected = manifest[stem + "_vtp.vtp"]
         expect(len(got) == 1, "%s: one polydata" % path)

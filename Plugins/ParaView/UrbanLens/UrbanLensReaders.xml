@@ -66,4 +66,30 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="BuildingPartitioner"
+                 class="vtkBuildingPartitioner"
+                 label="UrbanLens Buildings As Partitions">
+      <Documentation short_help="One partition per building, named by its id.">
+        Splits the reader's polygons into a partitioned dataset collection,
+        one partitioned dataset per building named by its gml:id, every
+        array kept: what the Multiblock Inspector, Extract Block and block
+        selections show by building.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The polygons of an UrbanLens reader (cell array BuildingIndex, field array BuildingIds).</Documentation>
+      </InputProperty>
+      <Hints>
+        <ShowInMenu category="UrbanLens" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>
