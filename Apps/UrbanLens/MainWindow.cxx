@@ -288,7 +288,7 @@ MainWindow::MainWindow(QWidget* parent)
     }
     double p[3], n[3];
     if (this->Navigation->Pick(px, py, p, n))
-      this->Identify(p);
+      this->Identify(p, this->Building); // the overview draws the building's own surfaces
     // Navigate frames the façade: its window height fills HoverCamFill of the view.
     vtkPanoramaNavigation::Pose pose;
     this->Navigation->SetViewAngle(this->DetailRenderer->GetActiveCamera()->GetViewAngle());
@@ -1304,7 +1304,7 @@ void MainWindow::ShowStatus(double px, double py)
       ->GetTuple1(cam));
   QString text = QString("facade %1  %2").arg(facade).arg(this->Where.Position(p));
   const QString surface =
-    Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
+    Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p, this->Building));
   if (!surface.isEmpty())
     text += "  " + surface;
   if (this->OverviewColoring == ThematicColors)
@@ -1766,7 +1766,7 @@ void MainWindow::MeasureAt(const double picked[3], double px, double py, double 
   double p[3] = { picked[0], picked[1], picked[2] };
   vtkPolyData* triangles = this->Where.GetTriangles();
   vtkDataArray* polygon = triangles ? triangles->GetCellData()->GetArray("PolygonIndex") : nullptr;
-  const vtkIdType cell = this->Where.SurfaceCellAt(picked);
+  const vtkIdType cell = this->Where.SurfaceCellAt(picked, this->Building);
   if (polygon && cell >= 0 && this->SnapBox->value() > 0 && metresPerPixel > 0)
   {
     this->Snapper->SetTolerance(this->SnapBox->value() * metresPerPixel);
@@ -1804,9 +1804,11 @@ void MainWindow::DetailClick(int x, int y)
         this->DetailRenderer->GetActiveCamera(), p, this->DetailWindow->GetSize()[1]));
     return;
   }
-  this->Identify(p);
   // Picking a building in the detail view selects it.
   vtkDataArray* b = this->Picker->GetDataSet()->GetCellData()->GetArray("BuildingIndex");
+  this->Identify(p,
+    b && this->Picker->GetCellId() >= 0 ? static_cast<int>(b->GetTuple1(this->Picker->GetCellId()))
+                                        : this->Building);
   if (b && this->Picker->GetCellId() >= 0)
   {
     const int index = static_cast<int>(b->GetTuple1(this->Picker->GetCellId()));
@@ -1867,10 +1869,10 @@ void MainWindow::SetParallelProjection(bool parallel)
   this->DetailWindow->Render();
 }
 
-void MainWindow::Identify(const double p[3])
+void MainWindow::Identify(const double p[3], int preferred)
 {
   vtkPolyData* triangles = this->Where.GetTriangles();
-  const vtkIdType cell = this->Where.SurfaceCellAt(p);
+  const vtkIdType cell = this->Where.SurfaceCellAt(p, preferred);
   auto* ids = triangles
     ? vtkStringArray::SafeDownCast(triangles->GetCellData()->GetAbstractArray("SurfaceId"))
     : nullptr;

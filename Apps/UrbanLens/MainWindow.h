@@ -144,8 +144,11 @@ public:
   vtkBookmarkStore* GetBookmarks() { return this->Bookmarks; }
   ///@}
 
-  /** Shows the surface under local point p in the Identify panel (cleared where none). */
-  void Identify(const double p[3]);
+  /**
+   * Shows the surface under local point p in the Identify panel (cleared
+   * where none); where surfaces coincide there, one of building `preferred`'s.
+   */
+  void Identify(const double p[3], int preferred = -1);
   IdentifyPanel* GetIdentifyPanel() { return this->Identification; }
 
   ///@{

@@ -6,10 +6,13 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkGenericCell.h"
+#include "vtkIdList.h"
 #include "vtkPolyData.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkStringArray.h"
 #include "vtkUrbanLensLocalFrame.h"
+
+#include <cmath>
 
 Readout::Readout() = default;
 Readout::~Readout() = default;
@@ -41,16 +44,46 @@ QString Readout::Position(const double local[3]) const
   return text;
 }
 
-vtkIdType Readout::SurfaceCellAt(const double local[3]) const
+vtkIdType Readout::SurfaceCellAt(const double local[3], int building) const
 {
   if (!this->Triangles || this->Triangles->GetNumberOfCells() == 0)
     return -1;
-  double closest[3], d2 = 0;
-  vtkIdType cell = -1;
+  constexpr double reach = 0.05;
+  const double bounds[6] = { local[0] - reach, local[0] + reach, local[1] - reach, local[1] + reach,
+    local[2] - reach, local[2] + reach };
+  vtkNew<vtkIdList> cells;
+  this->Locator->FindCellsWithinBounds(const_cast<double*>(bounds), cells);
+  vtkDataArray* owner = this->Triangles->GetCellData()->GetArray("BuildingIndex");
+  // The nearest cell; where a neighbour's wall coincides with the building's
+  // own (a party wall), the own one: the panorama draws that one there.
+  vtkNew<vtkGenericCell> cell;
+  double closest[3], pcoords[3], weights[32];
   int sub = 0;
-  vtkNew<vtkGenericCell> scratch;
-  this->Locator->FindClosestPoint(local, closest, scratch, cell, sub, d2);
-  return d2 <= 0.05 * 0.05 ? cell : -1;
+  vtkIdType best = -1, bestOwn = -1;
+  double bestD = reach, bestOwnD = reach;
+  for (vtkIdType k = 0; k < cells->GetNumberOfIds(); ++k)
+  {
+    const vtkIdType c = cells->GetId(k);
+    this->Triangles->GetCell(c, cell);
+    if (cell->GetNumberOfPoints() > 32)
+      continue;
+    double d2 = 0;
+    if (cell->EvaluatePosition(local, closest, sub, pcoords, d2, weights) < 0)
+      continue;
+    const double d = std::sqrt(d2);
+    if (d <= bestD && (best < 0 || d < bestD))
+    {
+      best = c;
+      bestD = d;
+    }
+    if (owner && building >= 0 && static_cast<int>(owner->GetTuple1(c)) == building &&
+      (bestOwn < 0 || d < bestOwnD))
+    {
+      bestOwn = c;
+      bestOwnD = d;
+    }
+  }
+  return bestOwn >= 0 && bestOwnD <= bestD + CoplanarTolerance ? bestOwn : best;
 }
 
 QString Readout::Surface(vtkDataSet* cells, vtkIdType cell)

@@ -31,8 +31,14 @@ public:
    * (geographic). */
   QString Position(const double local[3]) const;
 
-  /** The triangle of the model nearest to `local` (within 5 cm), or -1. */
-  vtkIdType SurfaceCellAt(const double local[3]) const;
+  /**
+   * The triangle of the model nearest to `local` (within 5 cm), or -1. With
+   * `building` >= 0, one of that building's within CoplanarTolerance of the
+   * nearest wins: a party wall's point lies on both houses' walls, and the
+   * panorama of `building` draws its own there (vtkPanoramaSceneBuilder).
+   */
+  vtkIdType SurfaceCellAt(const double local[3], int building = -1) const;
+  static constexpr double CoplanarTolerance = 0.01;
 
   /** "Roof DEB_123_roof" for a cell of `cells` (a dataset with the reader's cell arrays). */
   static QString Surface(vtkDataSet* cells, vtkIdType cell);

@@ -19,6 +19,10 @@ namespace
 // panorama: advised as huge pages.
 using DepthBuffer = std::vector<double, HugePageAllocator<double>>;
 
+// Added to a neighbour's depths on the CPU (culling, draw order): beyond
+// any camera's reach, as the far half of the GPU's depth range is.
+constexpr double NeighbourDepthOffset = 1e6;
+
 // A corner of a triangle being clipped: camera coordinates (right, up,
 // depth) and what is interpolated along its edges.
 struct ClipVertex
@@ -239,6 +243,9 @@ void CullHidden(std::vector<Piece>& pieces, const std::vector<Triangle>& tris,
     // GPU's sub-pixel error there is a depth error too.
     s.Slack = margin * (std::fabs(s.Dx) + std::fabs(s.Dy));
     s.Z0 = e[0][2] - s.Dx * (e[0][0] + cam.HalfW) * sx - s.Dy * (e[0][1] + cam.HalfH) * sy;
+    // Behind every own piece, as the shader's depth ranges have it.
+    if (cam.IsNeighbour(t.Building))
+      s.Z0 += NeighbourDepthOffset;
     double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
     for (int k = 0; k < s.Count; ++k)
     {
@@ -537,14 +544,14 @@ private:
   mutable std::vector<Entry> Hits;
 };
 
-Vertex MakeVertex(const Triangle& t, const ClipVertex& c, std::size_t camera)
+Vertex MakeVertex(const Triangle& t, const ClipVertex& c, std::size_t camera, bool neighbour)
 {
   Vertex v;
   for (int k = 0; k < 3; ++k)
     v.Position[k] = static_cast<float>(c.P[k]);
   std::copy(t.N, t.N + 3, v.Normal);
   std::copy(t.C, t.C + 4, v.Color);
-  v.Camera = static_cast<float>(camera);
+  v.Camera = static_cast<float>(camera) + (neighbour ? NeighbourCameraMark : 0.0f);
   v.UV[0] = static_cast<float>(c.UV[0]);
   v.UV[1] = static_cast<float>(c.UV[1]);
   v.Layer = t.Layer;
@@ -602,13 +609,32 @@ std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input,
     if (culling == Culling::None)
     {
       // Every triangle for every camera; the GPU clips (gl_ClipDistance).
+      // Only a neighbour's near plane is the CPU's: the GPU knows one per camera.
       for (const Triangle& t : tris)
+      {
+        const double nearDepth = cam.NearFor(t.Building);
+        ClipPolygon polygon;
+        polygon.Count = 3;
         for (int k = 0; k < 3; ++k)
         {
-          const ClipVertex v = { {}, { t.P[k][0], t.P[k][1], t.P[k][2] },
-            { t.UV[k][0], t.UV[k][1] }, t.Value[k] };
-          vertices.push_back(MakeVertex(t, v, c));
+          ClipVertex& v = polygon.V[k];
+          const Vec3 d = { t.P[k][0] - cam.Pos[0], t.P[k][1] - cam.Pos[1], t.P[k][2] - cam.Pos[2] };
+          v.E[0] = Dot(d, cam.Right);
+          v.E[1] = Dot(d, cam.Up);
+          v.E[2] = Dot(d, cam.Dir);
+          v.P[0] = t.P[k][0];
+          v.P[1] = t.P[k][1];
+          v.P[2] = t.P[k][2];
+          v.UV[0] = t.UV[k][0];
+          v.UV[1] = t.UV[k][1];
+          v.Value = t.Value[k];
         }
+        if (nearDepth != cam.Near)
+          polygon.Clip(2, -1, -nearDepth);
+        for (int k = 1; k + 1 < polygon.Count; ++k)
+          for (int corner : { 0, k, k + 1 })
+            vertices.push_back(MakeVertex(t, polygon.V[corner], c, cam.IsNeighbour(t.Building)));
+      }
       continue;
     }
     // Each triangle is clipped here to the camera's box. Unclipped, those
@@ -641,9 +667,10 @@ std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input,
           hi[a] = std::max(hi[a], v.E[a]);
         }
       }
+      const double nearDepth = cam.NearFor(t.Building);
       // Most triangles are nowhere near most cameras' boxes.
       if (hi[0] < -cam.HalfW || lo[0] > cam.HalfW || hi[1] < -cam.HalfH || lo[1] > cam.HalfH ||
-        hi[2] < cam.Near || lo[2] > cam.Far)
+        hi[2] < nearDepth || lo[2] > cam.Far)
         continue;
       // Seen exactly edge-on (a flat roof from a horizontal camera), a
       // triangle covers no pixel: skip it (its vertices would still cost).
@@ -662,7 +689,7 @@ std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input,
         v.Value = t.Value[k];
       }
       polygon.Count = 3;
-      if (!polygon.ClipToBox(cam.HalfW, cam.HalfH, cam.Near, cam.Far))
+      if (!polygon.ClipToBox(cam.HalfW, cam.HalfH, nearDepth, cam.Far))
         continue;
       // What is left of a wall round the window's corner is a sliver
       // along the window's side: no pixel centre lies in it.
@@ -675,6 +702,8 @@ std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input,
         piece.Depth = std::min(piece.Depth, polygon.V[k].E[2]);
         clipped.push_back(polygon.V[k]);
       }
+      if (cam.IsNeighbour(t.Building))
+        piece.Depth += NeighbourDepthOffset; // drawn after the own building's
       pieces.push_back(piece);
     }
     if (culling == Culling::Hidden &&
@@ -689,7 +718,8 @@ std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input,
       const Triangle& t = tris[piece.Triangle];
       for (std::size_t k = 1; k + 1 < piece.Count; ++k)
         for (std::size_t corner : { std::size_t(0), k, k + 1 })
-          vertices.push_back(MakeVertex(t, clipped[piece.First + corner], c));
+          vertices.push_back(
+            MakeVertex(t, clipped[piece.First + corner], c, cam.IsNeighbour(t.Building)));
     }
   }
   return vertices;

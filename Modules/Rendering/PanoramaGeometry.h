@@ -6,6 +6,7 @@
 #ifndef PanoramaGeometry_h
 #define PanoramaGeometry_h
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -37,6 +38,7 @@ struct Triangle
   float Value[3];
   long long Polygon; // source polygon: its triangles share it
   float Surface;     // its thematic surface (the reader's SurfaceId), numbered
+  int Building = -1; // the reader's BuildingIndex (-1: unknown, no neighbour rule)
 };
 
 using Vec3 = std::array<double, 3>;
@@ -51,12 +53,36 @@ inline Vec3 Cross(const Vec3& a, const Vec3& b)
 
 // One orthographic camera of the rig: its frame, its box (half window,
 // near, far) and its rectangle [X0, X1) x [Y0, Y1) of the panorama.
+//
+// A camera of building `Building` (>= 0) sees the triangles of other
+// buildings only from depth `NeighbourNear` on (its façade plane and a
+// tolerance behind it), and only where its own building leaves the pixel
+// empty (NeighbourCameraMark). A party wall's camera stands inside the neighbour:
+// the neighbour's coplanar wall, its roof edges on that plane and what of
+// it lies in the near slab would otherwise cover the building's own wall.
 struct Camera
 {
   Vec3 Pos, Right, Up, Dir;
   double HalfW, HalfH, Near, Far;
   int X0, X1, Y0, Y1;
+  int Building = -1;
+  double NeighbourNear = 0;
+  // Whether a triangle of `building` is a neighbour's for this camera.
+  bool IsNeighbour(int building) const
+  {
+    return this->Building >= 0 && building >= 0 && building != this->Building;
+  }
+  // The near depth for a triangle of building `building`.
+  double NearFor(int building) const
+  {
+    return this->IsNeighbour(building) ? std::max(this->Near, this->NeighbourNear) : this->Near;
+  }
 };
+
+// A neighbour's piece comes behind every one of the camera's own building,
+// wherever both cover a pixel (the shader draws them in the far half of the
+// depth range): a vertex's Camera is the camera's id plus this.
+constexpr float NeighbourCameraMark = 0.25f;
 
 // What the CPU does before the GPU draws.
 enum class Culling

@@ -619,6 +619,8 @@ void vtkPanoramaPass::Synthesize(
     glEnable(GL_CLIP_DISTANCE1);
     glEnable(GL_CLIP_DISTANCE2);
     glEnable(GL_CLIP_DISTANCE3);
+    glEnable(GL_CLIP_DISTANCE4);
+    glEnable(GL_CLIP_DISTANCE5);
   }
   else
   {
@@ -632,6 +634,8 @@ void vtkPanoramaPass::Synthesize(
   glDisable(GL_CLIP_DISTANCE1);
   glDisable(GL_CLIP_DISTANCE2);
   glDisable(GL_CLIP_DISTANCE3);
+  glDisable(GL_CLIP_DISTANCE4);
+  glDisable(GL_CLIP_DISTANCE5);
   glDisable(GL_DEPTH_CLAMP);
   in.Thematic.Deactivate();
   in.PhotoTexture->Deactivate();

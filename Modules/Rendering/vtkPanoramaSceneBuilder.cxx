@@ -68,12 +68,18 @@ vtkPolyData* InputOf(vtkProp* prop, vtkActor** actorOut = nullptr)
 }
 
 // The rig's cameras, and their view-projections packed for the shader.
-bool ReadCameras(vtkTable* rig, int width, int height, std::vector<Camera>& cameras,
-  std::vector<float>& texels, std::string& error)
+// `neighbourTolerance` < 0: no neighbour rule (every building's triangles
+// from the camera's near plane on).
+bool ReadCameras(vtkTable* rig, int width, int height, double neighbourTolerance,
+  std::vector<Camera>& cameras, std::vector<float>& texels, std::string& error)
 {
   std::vector<vtkMCOPCameraTable::Camera> table;
   if (!vtkMCOPCameraTable::Read(rig, table, error))
     return false;
+  // A merged camera's façades stand behind its line by up to the tolerance.
+  vtkDataArray* generalize = rig->GetFieldData()->GetArray("GeneralizeTolerance");
+  const double slack =
+    generalize && generalize->GetNumberOfTuples() > 0 ? std::max(0.0, generalize->GetTuple1(0)) : 0;
   constexpr int texelsPerCamera = vtkPanoramaSceneBuilder::CameraTexels;
   const vtkIdType numCameras = static_cast<vtkIdType>(table.size());
   cameras.resize(numCameras);
@@ -94,6 +100,15 @@ bool ReadCameras(vtkTable* rig, int width, int height, std::vector<Camera>& came
     cam.X1 = row.ViewportX1;
     cam.Y0 = row.ViewportY0;
     cam.Y1 = row.ViewportY1;
+    if (neighbourTolerance >= 0)
+    {
+      // The façade plane's depth: the focal point lies on it.
+      const Vec3 focal = { row.FocalPoint[0] - cam.Pos[0], row.FocalPoint[1] - cam.Pos[1],
+        row.FocalPoint[2] - cam.Pos[2] };
+      cam.Building = row.BuildingIndex;
+      cam.NeighbourNear =
+        Dot(focal, cam.Dir) + neighbourTolerance + (row.FacadeCount > 1 ? slack : 0.0);
+    }
     float* t = &texels[static_cast<std::size_t>(c) * texelsPerCamera * 4];
     const double fn = cam.Far - cam.Near;
     for (int k = 0; k < 3; ++k)
@@ -160,6 +175,12 @@ vtkPanoramaSceneBuilder::InputStamp vtkPanoramaSceneBuilder::GetInputStamp(
 {
   InputStamp stamp;
   stamp.emplace_back(rig, rig ? rig->GetMTime() : 0);
+  // The neighbour rule as a value (its tolerance to the micrometre): the
+  // pass sets the culling mode itself, so the builder's own time would
+  // change at every upload.
+  stamp.emplace_back(this,
+    static_cast<vtkMTimeType>(std::llround(this->NeighbourTolerance * 1e6)) * 2 +
+      (this->NeighboursBehindFacade ? 1 : 0));
   for (int i = 0; i < count; ++i)
   {
     vtkActor* actor;
@@ -185,7 +206,9 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
     this->ErrorMessage = "the camera table has no PanoramaSize";
     return false;
   }
-  if (!ReadCameras(rig, width, height, in.Cameras, in.CameraTexels, this->ErrorMessage))
+  if (!ReadCameras(rig, width, height,
+        this->NeighboursBehindFacade ? this->NeighbourTolerance : -1.0, in.Cameras, in.CameraTexels,
+        this->ErrorMessage))
     return false;
 
   std::vector<Triangle> tris;
@@ -208,6 +231,8 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
     auto* normals = vtkDataArray::SafeDownCast(pd->GetCellData()->GetArray("Normal"));
     // The triangulator's PolygonIndex ties triangles to their polygon.
     vtkDataArray* polygonIndex = pd->GetCellData()->GetArray("PolygonIndex");
+    // Whose surface it is: a camera sees its own building's first (Camera::NearFor).
+    vtkDataArray* buildingIndex = pd->GetCellData()->GetArray("BuildingIndex");
     // Thematic surfaces, numbered across actors for the stylization's
     // surface edges (coplanar surfaces that meet: a window flush with its
     // wall). Without the reader's SurfaceId each polygon is one.
@@ -284,6 +309,7 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
           nrm = { nrm[0] / l, nrm[1] / l, nrm[2] / l };
       }
       Triangle t;
+      t.Building = buildingIndex ? static_cast<int>(buildingIndex->GetTuple1(poly)) : -1;
       t.Polygon =
         polygonBase + (polygonIndex ? static_cast<long long>(polygonIndex->GetTuple1(poly)) : poly);
       if (surfaceIds && poly < surfaceIds->GetNumberOfValues())
@@ -356,6 +382,9 @@ void vtkPanoramaSceneBuilder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SpatialIndex: " << (this->SpatialIndex ? "On" : "Off") << "\n";
   os << indent << "RowSpans: " << (this->RowSpans ? "On" : "Off") << "\n";
   os << indent << "ThematicArray: " << this->ThematicArray << "\n";
+  os << indent << "NeighboursBehindFacade: " << (this->NeighboursBehindFacade ? "On" : "Off")
+     << "\n";
+  os << indent << "NeighbourTolerance: " << this->NeighbourTolerance << " m\n";
   os << indent << "Appearance:\n";
   this->Appearance->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Cameras: " << this->Internal->Cameras.size() << "\n";

@@ -77,6 +77,27 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Whether a camera sees the other buildings' surfaces only behind its
+   * façade plane, by NeighbourTolerance (default on). A shared (party)
+   * wall's camera stands inside the neighbour: without this the
+   * neighbour's coplanar wall z-fights with the building's own, the roof
+   * edges that end on the wall show as dotted lines, and what of the
+   * neighbour lies within the near slab cuts notches into the wall. The
+   * building's own geometry (balconies, eaves within the near slab) is
+   * still seen from the near plane on. Needs the reader's BuildingIndex
+   * cell array and the rig's BuildingIndex column; off is the earlier
+   * picture, for comparison.
+   */
+  vtkSetMacro(NeighboursBehindFacade, bool);
+  vtkGetMacro(NeighboursBehindFacade, bool);
+  vtkBooleanMacro(NeighboursBehindFacade, bool);
+  /** How far behind the façade plane (m) neighbours' surfaces start to show (default 0.05). */
+  vtkSetClampMacro(NeighbourTolerance, double, 0.0, 100.0);
+  vtkGetMacro(NeighbourTolerance, double);
+  ///@}
+
+  ///@{
   /** Point or cell array whose first component becomes the vertices' thematic value (none: empty).
    */
   void SetThematicArray(const std::string& name);
@@ -90,7 +111,8 @@ public:
    * What a build depends on: the rig, each actor and its input, each with
    * its modification time. A rebuild is due when the stamp differs from the
    * one built, in any object or time: setting an older rig (or polydata)
-   * again is a change although no time grew.
+   * again is a change although no time grew. The neighbour rule enters as
+   * its settings.
    */
   using InputStamp = std::vector<std::pair<const vtkObject*, vtkMTimeType>>;
   InputStamp GetInputStamp(vtkTable* rig, vtkProp** props, int count) const;
@@ -134,6 +156,8 @@ private:
   int Culling = HiddenCulling;
   bool SpatialIndex = true;
   bool RowSpans = true;
+  bool NeighboursBehindFacade = true;
+  double NeighbourTolerance = 0.05;
   std::string ThematicArray;
   vtkPanoramaAppearance* Appearance;
   int BuiltProps = 0;

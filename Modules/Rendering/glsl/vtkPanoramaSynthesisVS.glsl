@@ -34,7 +34,12 @@ flat out vec4 normalCamera; // normal turned to the camera, camera id
 flat out vec3 shade; // the face's lit colour (flat faces, directional lights)
 void main()
 {
+  // A neighbour's vertex carries the camera id plus a quarter
+  // (urbanlens::NeighbourCameraMark): it goes to the far half of the depth
+  // range, the camera's own building to the near half, so that the own
+  // building wins wherever both cover a pixel.
   int c = int(cameraMC + 0.5);
+  bool neighbour = cameraMC - float(c) > 0.125;
   vec4 r0 = texelFetch(cameras, ivec2(0, c), 0);
   vec4 r1 = texelFetch(cameras, ivec2(1, c), 0);
   vec4 r2 = texelFetch(cameras, ivec2(2, c), 0);
@@ -51,6 +56,9 @@ void main()
   // Rows of cameras lie one above the other: the window's top and bottom too.
   gl_ClipDistance[2] = clip.y + 1.0;
   gl_ClipDistance[3] = 1.0 - clip.y;
+  // Near and far: the halved depth below no longer leaves the clip volume.
+  gl_ClipDistance[4] = clip.z + 1.0;
+  gl_ClipDistance[5] = 1.0 - clip.z;
 #else
   // Clipped on the CPU, a corner on the window's edge may still come out a
   // rounding error beyond it, and llvmpipe would clip its whole batch.
@@ -59,11 +67,14 @@ void main()
   // Squeeze the camera's window into its rectangle. (Scale and offset, not
   // mix: a full-height camera keeps clip.y to the bit.)
   float y = clip.y * (0.5 * (vy.y - vy.x)) + 0.5 * (vy.y + vy.x);
-  gl_Position = vec4(vec2(mix(vp.x, vp.y, 0.5 * (clip.x + 1.0)), y) * tileMap.xy + tileMap.zw, clip.z, 1.0);
+  // A gap between the halves: rounding beyond near or far (depth clamping
+  // keeps it) cannot bring the two together.
+  float z = clamp(0.4995 * clip.z, -0.4995, 0.4995) + (neighbour ? 0.5005 : -0.5005);
+  gl_Position = vec4(vec2(mix(vp.x, vp.y, 0.5 * (clip.x + 1.0)), y) * tileMap.xy + tileMap.zw, z, 1.0);
   positionDepth = vec4(vertexMC, 0.5 * (clip.z * (vp.w - vp.z) + vp.w + vp.z));
   vec3 viewDirection = normalize(r2.xyz);
   vec3 n = dot(normalMC, viewDirection) > 0.0 ? -normalMC : normalMC;
-  normalCamera = vec4(n, cameraMC);
+  normalCamera = vec4(n, float(c));
   // Head light (each façade is seen frontally, so it alone would give every
   // wall the same shade) plus a fixed sky light from the south-west, which
   // tells façades of different orientation apart.

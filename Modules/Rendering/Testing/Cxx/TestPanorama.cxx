@@ -3,6 +3,7 @@
 //
 // Baselines live in ../Data/Baseline; URBANLENS_UPDATE_BASELINES=1 rewrites
 // them from the current rendering (look at every one before committing).
+#include "vtkBuildingPolygonBuilder.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkFacadeExtractor.h"
@@ -14,6 +15,7 @@
 #include "vtkPanoramaLayoutMarks.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaSceneBuilder.h"
+#include "vtkPanoramaStylization.h"
 #include "vtkPanoramaViewport.h"
 
 #include "vtkActor.h"
@@ -25,6 +27,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkImageExtractComponents.h"
 #include "vtkIntArray.h"
@@ -1488,4 +1491,265 @@ TEST(PanoramaPass, WithoutGBuffersTheColourIsTheSameInAFifthOfTheMemory)
   without.Window->Render();
   ASSERT_TRUE(without.Pass->ReadBack(win, again));
   EXPECT_EQ(again->GetPointData()->GetNumberOfArrays(), 1) << "no stale G-buffer array";
+}
+
+// ---- A building in a block: its shared (party) walls.
+namespace
+{
+using Ring = vtkBuildingPolygonBuilder::Ring;
+
+// A convex prism as the reader would deliver it: `profile` (convex, in the
+// plane across `axis`, as (u, z)) from s0 to s1 along the axis (0: x, 1: y).
+// Rings are turned outward; sloped sides are roofs, the bottom the ground.
+void AddPrism(vtkBuildingPolygonBuilder* builder, const std::string& name, int axis, double s0,
+  double s1, const std::vector<std::array<double, 2>>& profile)
+{
+  auto point = [axis](double s, double u, double z) {
+    return axis == 0 ? std::array<double, 3>{ s, u, z } : std::array<double, 3>{ u, s, z };
+  };
+  std::vector<Ring> rings;
+  Ring a, b;
+  for (const auto& p : profile)
+  {
+    a.push_back(point(s0, p[0], p[1]));
+    b.push_back(point(s1, p[0], p[1]));
+  }
+  rings.push_back(a);
+  rings.push_back(b);
+  for (std::size_t k = 0; k < profile.size(); ++k)
+  {
+    const auto& p = profile[k];
+    const auto& q = profile[(k + 1) % profile.size()];
+    rings.push_back({ point(s0, p[0], p[1]), point(s0, q[0], q[1]), point(s1, q[0], q[1]),
+      point(s1, p[0], p[1]) });
+  }
+  Vec3 centre = { 0, 0, 0 };
+  int corners = 0;
+  for (const Ring& r : rings)
+    for (const auto& p : r)
+    {
+      for (int c = 0; c < 3; ++c)
+        centre[c] += p[c];
+      ++corners;
+    }
+  for (double& c : centre)
+    c /= corners;
+  int index = 0;
+  for (Ring& r : rings)
+  {
+    Vec3 n = { 0, 0, 0 }, mid = { 0, 0, 0 };
+    for (std::size_t k = 0; k < r.size(); ++k)
+    {
+      const auto& p = r[k];
+      const auto& q = r[(k + 1) % r.size()];
+      n[0] += (p[1] - q[1]) * (p[2] + q[2]);
+      n[1] += (p[2] - q[2]) * (p[0] + q[0]);
+      n[2] += (p[0] - q[0]) * (p[1] + q[1]);
+      for (int c = 0; c < 3; ++c)
+        mid[c] += p[c] / r.size();
+    }
+    if (Dot(n, { mid[0] - centre[0], mid[1] - centre[1], mid[2] - centre[2] }) < 0)
+      std::reverse(r.begin(), r.end());
+    const double len = std::sqrt(Dot(n, n));
+    const double nz = std::fabs(n[2]) / len;
+    const int type = nz < 1e-6 ? vtkCityGMLBuildingReader::WallSurface
+      : mid[2] < 1e-9          ? vtkCityGMLBuildingReader::GroundSurface
+                               : vtkCityGMLBuildingReader::RoofSurface;
+    builder->AddPolygon(r, type, name + "_s" + std::to_string(index++));
+  }
+}
+
+// A terraced row of four houses along x, sharing their walls: `west`
+// (taller and deeper, its gable covering the own building's west gable),
+// the own building, `east` (a shed roof rising away from the shared wall,
+// lower than the own gable: what of it lies within the near slab covers a
+// band of that gable) and `far`. The own building is added last, so that
+// every neighbour's coplanar wall is drawn before its own.
+struct TerracedRow
+{
+  int Own = -1;
+  int NeighbourSurfaces = 0;
+  vtkSmartPointer<vtkPolyData> Polygons;
+  TerracedRow()
+  {
+    vtkNew<vtkBuildingPolygonBuilder> builder;
+    builder->AddBuilding("west");
+    AddPrism(builder, "west", 0, 0, 6, { { 0, 0 }, { 12, 0 }, { 12, 7 }, { 6, 11 }, { 0, 7 } });
+    builder->AddBuilding("east");
+    AddPrism(builder, "east", 1, 0, 10, { { 12, 0 }, { 18, 0 }, { 18, 10 }, { 12, 5 } });
+    builder->AddBuilding("far");
+    AddPrism(builder, "far", 0, 18, 24, { { 0, 0 }, { 10, 0 }, { 10, 5 }, { 5, 8 }, { 0, 5 } });
+    this->NeighbourSurfaces = 7 + 6 + 7;
+    this->Own = builder->AddBuilding("own");
+    AddPrism(builder, "own", 0, 6, 12, { { 0, 0 }, { 10, 0 }, { 10, 6 }, { 5, 9 }, { 0, 6 } });
+    this->Polygons = builder->Build();
+  }
+};
+
+struct Rendered
+{
+  vtkNew<vtkImageData> Plain, Edges; // the colour as drawn; the surface ids (edge style)
+};
+
+// The own building's panorama over `polygons`, with the rig of `rigSource`
+// (the own building's façades: the same cameras in the row and alone).
+void RenderOwn(vtkPolyData* polygons, vtkTable* rig, bool neighboursBehind, Rendered& out)
+{
+  vtkNew<vtkCityGMLTriangulator> triangulator;
+  triangulator->SetInputData(polygons);
+  vtkNew<vtkMCOPPanorama> panorama;
+  panorama->SetInputConnection(0, triangulator->GetOutputPort());
+  panorama->SetInputData(1, rig);
+  panorama->GetPanoramaPass()->GetSceneBuilder()->SetNeighboursBehindFacade(neighboursBehind);
+  panorama->Update();
+  out.Plain->DeepCopy(panorama->GetOutput());
+  panorama->GetStylization()->SetStyleToEdges();
+  panorama->GetStylization()->SetSurfaceEdges(true);
+  panorama->Update();
+  out.Edges->DeepCopy(panorama->GetOutput());
+}
+
+// The polygons of one building of a reader's output, as if written alone
+// (its BuildingIndex kept, so that the same rig names it).
+vtkSmartPointer<vtkPolyData> OnlyBuilding(vtkPolyData* all, int building)
+{
+  vtkDataArray* index = all->GetCellData()->GetArray("BuildingIndex");
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(all->GetPoints());
+  out->GetFieldData()->ShallowCopy(all->GetFieldData());
+  out->GetPointData()->ShallowCopy(all->GetPointData());
+  vtkNew<vtkCellArray> polys;
+  out->GetCellData()->CopyAllocate(all->GetCellData());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < all->GetNumberOfCells(); ++c)
+  {
+    if (static_cast<int>(index->GetTuple1(c)) != building)
+      continue;
+    all->GetCellPoints(c, ids);
+    out->GetCellData()->CopyData(all->GetCellData(), c, polys->InsertNextCell(ids));
+  }
+  out->SetPolys(polys);
+  return out;
+}
+
+// Pixels the building covers when alone where the panorama in its block
+// shows something else: another colour, position, camera, normal, depth,
+// or (surfaceOffset >= 0) another surface than alone's number plus the offset.
+struct Difference
+{
+  long long Covered = 0, Differing = 0, OtherSurface = 0;
+};
+Difference CompareOwnPixels(Rendered& alone, Rendered& block, int surfaceOffset)
+{
+  Difference d;
+  auto arrays = [](vtkImageData* image, const char* name) {
+    return vtkDataArray::SafeDownCast(image->GetPointData()->GetArray(name));
+  };
+  vtkDataArray* c0 = arrays(alone.Plain, "Color");
+  vtkDataArray* c1 = arrays(block.Plain, "Color");
+  const char* names[] = { "WorldPosition", "CameraId", "Normal", "Depth" };
+  const vtkIdType n = c0->GetNumberOfTuples();
+  EXPECT_EQ(n, c1->GetNumberOfTuples());
+  vtkDataArray* s0 = arrays(alone.Edges, "SurfaceId");
+  vtkDataArray* s1 = arrays(block.Edges, "SurfaceId");
+  EXPECT_TRUE(s0 && s1);
+  for (vtkIdType i = 0; i < n && i < c1->GetNumberOfTuples(); ++i)
+  {
+    if (c0->GetComponent(i, 3) == 0)
+      continue;
+    ++d.Covered;
+    bool same = true;
+    for (int k = 0; k < 4; ++k)
+      same = same && c0->GetComponent(i, k) == c1->GetComponent(i, k);
+    for (const char* name : names)
+    {
+      vtkDataArray* a = arrays(alone.Edges, name);
+      vtkDataArray* b = arrays(block.Edges, name);
+      for (int k = 0; k < a->GetNumberOfComponents(); ++k)
+        same = same && std::fabs(a->GetComponent(i, k) - b->GetComponent(i, k)) <= 1e-4;
+    }
+    if (s0 && s1 && surfaceOffset >= 0 && s1->GetTuple1(i) != s0->GetTuple1(i) + surfaceOffset)
+      ++d.OtherSurface;
+    if (!same)
+      ++d.Differing;
+  }
+  return d;
+}
+}
+
+// The rule: wherever the own building is coplanar with or behind a
+// neighbour at its own façade, its own surface wins, in the colour and in
+// every G-buffer, surface ids included. The oracle is the building alone:
+// every pixel it covers must come out the same in the row.
+TEST(PanoramaBlock, SharedWallsShowTheBuildingsOwnSurfaces)
+{
+  TerracedRow row;
+  vtkNew<vtkFacadeExtractor> extractor;
+  extractor->SetInputData(row.Polygons);
+  vtkNew<vtkMCOPCameraRig> rig;
+  rig->SetInputConnection(extractor->GetOutputPort(1));
+  rig->SetBuildingIndex(row.Own);
+  rig->SetMaximumSize(800);
+  rig->Update();
+  vtkTable* cameras = rig->GetOutput();
+  ASSERT_EQ(cameras->GetNumberOfRows(), 4) << "a house of four walls, two of them shared";
+
+  Rendered own, before, after;
+  RenderOwn(OnlyBuilding(row.Polygons, row.Own), cameras, true, own);
+  // The building is the row's fourth, alone too (its index kept).
+  auto* index = vtkIntArray::SafeDownCast(cameras->GetColumnByName("BuildingIndex"));
+  ASSERT_NE(index, nullptr);
+  for (vtkIdType r = 0; r < cameras->GetNumberOfRows(); ++r)
+    EXPECT_EQ(index->GetValue(r), row.Own);
+  RenderOwn(row.Polygons, cameras, false, before);
+  RenderOwn(row.Polygons, cameras, true, after);
+  const Difference b = CompareOwnPixels(own, before, row.NeighbourSurfaces);
+  const Difference a = CompareOwnPixels(own, after, row.NeighbourSurfaces);
+  std::cout << "terraced row: " << a.Covered
+            << " pixels of the building; neighbours in front: " << b.Differing << " differ, "
+            << b.OtherSurface << " show another surface; behind its façades: " << a.Differing
+            << " differ, " << a.OtherSurface << " show another surface\n";
+  EXPECT_GT(a.Covered, 10000);
+  EXPECT_GT(b.OtherSurface, 0) << "the test's row must show the neighbour without the rule";
+  EXPECT_EQ(a.Differing, 0);
+  EXPECT_EQ(a.OtherSurface, 0);
+  if (std::getenv("URBANLENS_BLOCK_SCREENSHOTS"))
+  {
+    for (auto* pair : { &before, &after })
+    {
+      vtkNew<vtkPNGWriter> png;
+      png->SetInputData(pair->Plain);
+      const std::string name = std::string(URBANLENS_TEMP_DIR) + "/TerracedRow" +
+        (pair == &before ? "Before" : "After") + ".png";
+      png->SetFileName(name.c_str());
+      png->Write();
+    }
+  }
+}
+
+// The real case: the Berlin building's party wall (façade 0). Its
+// panorama in the district equals its panorama written alone in every
+// pixel of the building (surface numbers aside: the district numbers its
+// neighbours' surfaces too).
+TEST(PanoramaBlock, BerlinPartyWallEqualsTheBuildingAlone)
+{
+  Pipeline p("berlin_open_data_sample_data.citygml", "BLDG_0003000e002837e8", 1200, Rows);
+  vtkTable* bt = p.Extractor->GetBuildingTable();
+  ASSERT_EQ(bt->GetValueByName(p.Building, "BuildingId").ToString(), "BLDG_0003000e002837e8");
+  p.Rig->Update();
+  p.Reader->Update();
+  vtkPolyData* district = p.Reader->GetOutput();
+  vtkSmartPointer<vtkPolyData> alone = OnlyBuilding(district, p.Building);
+  Rendered own, before, after;
+  RenderOwn(alone, p.Cameras(), true, own);
+  RenderOwn(district, p.Cameras(), false, before);
+  RenderOwn(district, p.Cameras(), true, after);
+  const Difference b = CompareOwnPixels(own, before, -1);
+  const Difference a = CompareOwnPixels(own, after, -1);
+  std::cout << "Berlin BLDG_0003000e002837e8: " << a.Covered
+            << " pixels of the building; neighbours in front: " << b.Differing
+            << " differ; behind its façades: " << a.Differing << " differ\n";
+  EXPECT_GT(a.Covered, 10000);
+  EXPECT_GT(b.Differing, 0) << "the party wall showed the neighbour before";
+  EXPECT_EQ(a.Differing, 0);
 }
