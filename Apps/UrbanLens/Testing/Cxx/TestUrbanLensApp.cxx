@@ -3025,3 +3025,53 @@ int main(int argc, char* argv[])
   QDir(QString::fromUtf8(config)).removeRecursively();
   return result;
 }
+
+// Identify on a party wall (Berlin BLDG_0003000e002837e8, façade 0): every
+// overview pixel on that wall's plane names the building's own wall, the
+// surface the panorama draws there, not the neighbour's coincident one.
+TEST(AppDistrict, IdentifyOnAPartyWallNamesTheBuildingsOwnWall)
+{
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "BLDG_0003000e002837e8"));
+  Window->RenderAll();
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  const int building = rig->GetValueByName(0, "BuildingIndex").ToInt();
+  vtkIdType row = -1;
+  for (vtkIdType r = 0; r < rig->GetNumberOfRows(); ++r)
+    if (rig->GetValueByName(r, "FacadeIndex").ToInt() == 0)
+      row = r;
+  ASSERT_GE(row, 0);
+  auto column = [rig, row](const char* name, int k) {
+    return vtkDataArray::SafeDownCast(rig->GetColumnByName(name))->GetComponent(row, k);
+  };
+  Window->GetOverviewWidget()->makeCurrent();
+  vtkNew<vtkImageData> image;
+  ASSERT_TRUE(Window->GetPanoramaPass()->ReadBack(
+    vtkOpenGLRenderWindow::SafeDownCast(Window->GetOverviewWidget()->renderWindow()), image));
+  vtkDataArray* camera = image->GetPointData()->GetArray("CameraId");
+  vtkDataArray* position = image->GetPointData()->GetArray("WorldPosition");
+  ASSERT_TRUE(camera && position);
+  int onWall = 0, own = 0;
+  QString other;
+  for (vtkIdType i = 0; i < camera->GetNumberOfTuples(); i += 13)
+  {
+    if (camera->GetTuple1(i) != row)
+      continue;
+    double p[3], off = 0;
+    position->GetTuple(i, p);
+    for (int k = 0; k < 3; ++k)
+      off += (p[k] - column("FocalPoint", k)) * column("Direction", k);
+    if (std::fabs(off) > 0.01)
+      continue; // not on the wall's plane (a roof seen above it)
+    ++onWall;
+    Window->Identify(p, building);
+    const QString named = Window->GetIdentifyPanel()->ValueOf("building");
+    if (named == "BLDG_0003000e002837e8")
+      ++own;
+    else
+      other = named;
+  }
+  EXPECT_GT(onWall, 300);
+  EXPECT_EQ(own, onWall) << "also named: " << other.toStdString();
+}
