@@ -1053,6 +1053,7 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   this->Identification->ClearSurface();
   this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
   this->FileName = file;
+  this->ShownElsewhere.clear(); // another file's buildings
   this->ClearMeasurements();
   this->Status->clear();
   this->HavePoint = false;
@@ -1098,7 +1099,12 @@ bool MainWindow::SelectBuilding(int index)
     this->BuildingList->blockSignals(false);
     return false;
   }
-  this->Building = index;
+  if (index != this->Building)
+  {
+    this->StashMeasurements();
+    this->Building = index;
+    this->RestoreMeasurements(index);
+  }
   this->BuildingList->blockSignals(true);
   this->BuildingList->setCurrentRow(index);
   this->BuildingList->blockSignals(false);
@@ -1428,6 +1434,38 @@ void MainWindow::ClearMeasurements()
   this->RefreshMeasurements();
   if (this->Building >= 0)
     this->RenderAll();
+}
+
+void MainWindow::StashMeasurements()
+{
+  this->HavePoint = false; // a first point waits on its own building only
+  if (this->Building < 0)
+    return;
+  for (const ShownMeasurement& m : this->Shown)
+  {
+    this->DetailRenderer->RemoveActor2D(m.DetailLabel);
+    if (m.OverviewLabel)
+      this->OverviewLabelRenderer->RemoveActor2D(m.OverviewLabel);
+  }
+  this->ShownElsewhere[this->Building] = std::move(this->Shown);
+  this->Shown.clear();
+  this->RefreshMeasurements();
+}
+
+void MainWindow::RestoreMeasurements(int index)
+{
+  const auto kept = this->ShownElsewhere.find(index);
+  if (kept == this->ShownElsewhere.end())
+    return;
+  this->Shown = std::move(kept->second);
+  this->ShownElsewhere.erase(kept);
+  for (const ShownMeasurement& m : this->Shown)
+  {
+    this->DetailRenderer->AddActor2D(m.DetailLabel);
+    if (m.OverviewLabel)
+      this->OverviewLabelRenderer->AddActor2D(m.OverviewLabel);
+  }
+  this->RefreshMeasurements();
 }
 
 bool MainWindow::RemoveMeasurement(int index)

@@ -461,6 +461,12 @@ private:
   std::vector<double> Distances, Areas;
   std::vector<vtkMeasurementWriter::Measurement> Measurements; // for the export
   std::vector<ShownMeasurement> Shown;
+  // The other buildings' measurements, kept while another one is shown:
+  // their overview pixels belong to their own panorama.
+  std::map<int, std::vector<ShownMeasurement>> ShownElsewhere;
+  /** Puts the shown measurements away under the current building / brings back `index`'s. */
+  void StashMeasurements();
+  void RestoreMeasurements(int index);
   vtkNew<vtkMeasurementSnap> Snapper;
   QSpinBox* SnapBox;
   std::vector<std::array<double, 4>> MarkerSegments; // panorama pixels

@@ -25,6 +25,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPanoramaNavigation.h"
+#include "vtkPanoramaDisplayPass.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
 #include "vtkPanoramaViewport.h"
@@ -3074,4 +3075,42 @@ TEST(AppDistrict, IdentifyOnAPartyWallNamesTheBuildingsOwnWall)
   }
   EXPECT_GT(onWall, 300);
   EXPECT_EQ(own, onWall) << "also named: " << other.toStdString();
+}
+
+// A measurement belongs to its building: picking another one shows none of
+// it (neither listed nor drawn on the new panorama), and it comes back with
+// its building.
+TEST(AppDistrict, MeasurementsStayWithTheirBuilding)
+{
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "BLDG_0003000f001c079c"));
+  const int first = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  auto x0 = [rig](vtkIdType r) { return rig->GetValueByName(r, "ViewportX0").ToDouble(); };
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  for (double x : { x0(1) + 5, x0(3) + 5 })
+  {
+    const QPoint q = Window->OverviewPointOf(x, h * 0.5);
+    Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+    Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+  }
+  ASSERT_EQ(Window->GetDistances().size(), 1u);
+  const double distance = Window->GetDistances()[0];
+  EXPECT_FALSE(Window->GetPanoramaPass()->GetDisplayPass()->GetMarkers().empty());
+  int other = first == 0 ? 1 : 0;
+  while (!Window->SelectBuilding(other))
+    ++other;
+  EXPECT_TRUE(Window->GetDistances().empty()) << "the first building's distance is not listed";
+  EXPECT_EQ(Window->GetMeasurementList()->count(), 0);
+  EXPECT_TRUE(Window->GetPanoramaPass()->GetDisplayPass()->GetMarkers().empty())
+    << "nor drawn on the other building's panorama";
+  ASSERT_TRUE(Window->SelectBuilding(first));
+  ASSERT_EQ(Window->GetDistances().size(), 1u) << "it comes back with its building";
+  EXPECT_EQ(Window->GetDistances()[0], distance);
+  EXPECT_FALSE(Window->GetPanoramaPass()->GetDisplayPass()->GetMarkers().empty());
+  Window->ClearMeasurements();
+  Window->SetMode(MainWindow::Navigate);
 }
