@@ -1808,11 +1808,24 @@ void MainWindow::MeasureAt(const double picked[3], double px, double py, double 
   if (polygon && cell >= 0 && this->SnapBox->value() > 0 && metresPerPixel > 0)
   {
     this->Snapper->SetTolerance(this->SnapBox->value() * metresPerPixel);
+    double n[3], q[3], sx = px, sy = py;
+    int camera = -1;
     if (this->Snapper->Snap(static_cast<vtkIdType>(polygon->GetTuple1(cell)), picked, p) !=
         vtkMeasurementSnap::None &&
       px >= 0)
-      this->Navigation->PixelOf(
-        p, px, py, 0.05 + metresPerPixel); // the marker from the snapped point
+    {
+      // The marker from the snapped point, among the clicked camera's own
+      // pixels: a corner shows in the next camera too, perhaps another row.
+      // Where the clicked camera does not show it, no snap.
+      if (this->Navigation->Pick(px, py, q, n, &camera) &&
+        this->Navigation->PixelOf(p, sx, sy, 0.05 + metresPerPixel, camera))
+      {
+        px = sx;
+        py = sy;
+      }
+      else
+        std::copy(picked, picked + 3, p);
+    }
   }
   // Two clicks, in either view: the first point waits for the second.
   if (!this->HavePoint)

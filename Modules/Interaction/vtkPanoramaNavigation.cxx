@@ -71,7 +71,7 @@ bool vtkPanoramaNavigation::Pick(
 }
 
 bool vtkPanoramaNavigation::PixelOf(
-  const double p[3], double& px, double& py, double tolerance) const
+  const double p[3], double& px, double& py, double tolerance, int camera) const
 {
   if (!this->GBuffers)
     return false;
@@ -86,7 +86,8 @@ bool vtkPanoramaNavigation::PixelOf(
   vtkIdType found = -1;
   for (vtkIdType id = 0; id < pos->GetNumberOfTuples(); ++id)
   {
-    if (cam->GetTuple1(id) < 0)
+    const double c = cam->GetTuple1(id);
+    if (c < 0 || (camera >= 0 && c != camera))
       continue;
     double q[3];
     pos->GetTuple(id, q);

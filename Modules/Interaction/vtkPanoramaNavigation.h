@@ -103,9 +103,12 @@ public:
   /**
    * The reverse of Pick: the centre of the panorama pixel whose G-buffer
    * point lies nearest world point p, if within `tolerance` metres (false
-   * where the panorama does not show p). A search of every pixel.
+   * where the panorama does not show p). A search of every pixel, or, with
+   * `camera` >= 0, of that camera's pixels only (a point on a wall's edge
+   * shows in two cameras, perhaps rows apart).
    */
-  bool PixelOf(const double p[3], double& px, double& py, double tolerance = 0.1) const;
+  bool PixelOf(
+    const double p[3], double& px, double& py, double tolerance = 0.1, int camera = -1) const;
 
   /** The orthogonal view of a picked pixel at `distance` (Distance when < 0). */
   bool OrthogonalView(double px, double py, Pose& pose, double distance = -1) const;

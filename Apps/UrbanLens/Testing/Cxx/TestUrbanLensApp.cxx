@@ -24,8 +24,8 @@
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
-#include "vtkPanoramaNavigation.h"
 #include "vtkPanoramaDisplayPass.h"
+#include "vtkPanoramaNavigation.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
 #include "vtkPanoramaViewport.h"
@@ -3113,4 +3113,48 @@ TEST(AppDistrict, MeasurementsStayWithTheirBuilding)
   EXPECT_FALSE(Window->GetPanoramaPass()->GetDisplayPass()->GetMarkers().empty());
   Window->ClearMeasurements();
   Window->SetMode(MainWindow::Navigate);
+}
+
+// Snapping stays within the clicked camera: a click by a wall's edge snaps
+// to the corner, which also shows in the next camera (in the rows layout
+// perhaps another row); the measurement's ends are drawn where the clicked
+// cameras show them (the Berlin courtyard building: two rings, five rows).
+TEST(AppDistrict, SnappingKeepsTheClickedCamerasPixels)
+{
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "DEB_LOD2_UUID_c35a998b-a396-4642-86bf-b64e3dbf4b5b"));
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  auto value = [rig](
+                 const char* name, vtkIdType r) { return rig->GetValueByName(r, name).ToDouble(); };
+  int outside = 0, ends = 0;
+  for (vtkIdType r = 0; r < rig->GetNumberOfRows(); ++r)
+  {
+    const double x0 = value("ViewportX0", r), x1 = value("ViewportX1", r);
+    const double y0 = value("ViewportY0", r), y1 = value("ViewportY1", r);
+    if (x1 - x0 < 8)
+      continue;
+    Window->ClearMeasurements();
+    for (double x : { x0 + 1.5, x1 - 1.5 })
+    {
+      const QPoint q = Window->OverviewPointOf(x, 0.5 * (y0 + y1));
+      Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+      Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+    }
+    if (Window->GetDistances().size() != 1)
+      continue; // a click on background
+    for (const auto& s : Window->GetPanoramaPass()->GetDisplayPass()->GetMarkers())
+      for (int e = 0; e < 2; ++e)
+      {
+        ++ends;
+        const double x = s[2 * e], y = s[2 * e + 1];
+        outside += x < x0 || x > x1 || y < y0 || y > y1;
+      }
+  }
+  Window->ClearMeasurements();
+  Window->SetMode(MainWindow::Navigate);
+  EXPECT_GT(ends, 20);
+  EXPECT_EQ(outside, 0) << "of " << ends << " measurement ends, outside their camera";
 }
