@@ -41,6 +41,7 @@
 #include "vtkMath.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaAppearance.h"
+#include "vtkPanoramaDisplayPass.h"
 #include "vtkPanoramaLayoutOverlay.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
@@ -1506,6 +1507,15 @@ void MainWindow::RefreshMeasurements()
         pts->InsertNextPoint(m.Data.Points[1].data()) };
       lines->InsertNextCell(2, ids);
     }
+    else if (m.Data.Area && m.Data.Points.size() >= 2)
+    {
+      // An area's outline through its corners on the model, closed.
+      std::vector<vtkIdType> ids;
+      for (const auto& p : m.Data.Points)
+        ids.push_back(pts->InsertNextPoint(p.data()));
+      ids.push_back(ids.front());
+      lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    }
   }
   this->MeasurementLines->Initialize();
   this->MeasurementLines->SetPoints(pts);
@@ -1770,19 +1780,20 @@ void MainWindow::AddArea(double x0, double y0, double x1, double y1, double area
 
 void MainWindow::UpdateMarkers(const std::vector<std::array<double, 4>>& live)
 {
-  // The newest 16 segments fit the overview's overlay; a drag in progress
-  // (`live`) comes first.
+  // The newest segments that fit the overview's overlay (64 rectangles; it
+  // had 16 segments, and a fifth area took the first one's outline); a drag
+  // in progress (`live`) comes first.
   std::vector<std::array<double, 4>> all(this->MarkerSegments);
   all.insert(all.end(), live.begin(), live.end());
-  const std::size_t n = all.size();
+  const std::size_t n = all.size(), most = vtkPanoramaDisplayPass::MaximumMarkers;
   this->Pass->SetMarkers(std::vector<std::array<double, 4>>(
-    all.begin() + static_cast<std::ptrdiff_t>(n > 16 ? n - 16 : 0), all.end()));
+    all.begin() + static_cast<std::ptrdiff_t>(n > most ? n - most : 0), all.end()));
 }
 
 std::vector<std::array<double, 4>> MainWindow::SketchOutline(
   const std::vector<std::array<double, 2>>& pixels)
 {
-  // At most 12 segments (the overlay has 16): every k-th sketched point.
+  // At most 12 segments, every k-th sketched point: enough for a path.
   std::vector<std::array<double, 4>> segments;
   if (pixels.size() < 2)
     return segments;

@@ -240,6 +240,8 @@ public:
     return this->Measurements;
   }
   QListWidget* GetMeasurementList() { return this->MeasurementList; }
+  /** The measurements' lines in the detail view (distances, areas' outlines). */
+  vtkPolyData* GetMeasurementLines() { return this->MeasurementLines; }
   ///@{
   /**
    * Measuring clicks snap to the nearest vertex (else edge) of the clicked

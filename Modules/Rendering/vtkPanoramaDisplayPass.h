@@ -64,7 +64,7 @@ public:
   /** Overlay segments (x0, y0, x1, y1 in panorama pixels); the first MaximumMarkers are shown. */
   void SetMarkers(const std::vector<std::array<double, 4>>& segments) { this->Markers = segments; }
   const std::vector<std::array<double, 4>>& GetMarkers() const { return this->Markers; }
-  static constexpr int MaximumMarkers = 16;
+  static constexpr int MaximumMarkers = 256;
 
 protected:
   vtkPanoramaDisplayPass();

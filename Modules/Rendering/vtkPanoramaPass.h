@@ -180,7 +180,7 @@ public:
   /**
    * Overlay segments (x0, y0, x1, y1 in panorama pixels; a point is a
    * segment of length 0), drawn over the display, e.g. measurements. At
-   * most 16 are shown.
+   * most vtkPanoramaDisplayPass::MaximumMarkers (256) are shown.
    */
   void SetMarkers(const std::vector<std::array<double, 4>>& segments);
 

@@ -17,7 +17,7 @@ uniform vec3 background;
 uniform mat4 frustum;
 uniform vec3 frustumColor;
 uniform int markerCount;
-uniform vec4 markers[16]; // segments (x0, y0, x1, y1) in panorama pixels
+uniform vec4 markers[256]; // segments (x0, y0, x1, y1) in panorama pixels
 uniform vec2 panoramaSize;
 uniform float markerWidth; // in panorama pixels
 //VTK::Output::Dec

@@ -1806,6 +1806,40 @@ TEST_F(App, AreaStartsAtThePressAndIsOutlinedWhileDragging)
     << "from the press, not from the first motion";
 }
 
+// Six areas: every one keeps its outline on the overview (the overlay held
+// 16 segments: a fifth area took the first one's) and in the detail view.
+TEST_F(App, EveryAreaIsOutlinedInBothViews)
+{
+  Window->ClearMeasurements();
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  const double x0 = Rig("ViewportX0", 0) + 5, x1 = Rig("ViewportX1", 0) - 5;
+  std::vector<std::pair<QPoint, QPoint>> corners;
+  for (int k = 0; k < 6; ++k)
+  {
+    const double ya = h * (0.15 + 0.12 * k), yb = ya + h * 0.08;
+    const QPoint a = Window->OverviewPointOf(x0, ya), b = Window->OverviewPointOf(x1, yb);
+    SendShift(ov, QEvent::MouseButtonPress, a, Qt::LeftButton, Qt::LeftButton);
+    for (int i = 1; i <= 4; ++i)
+      SendShift(ov, QEvent::MouseMove, a + (b - a) * i / 4, Qt::NoButton, Qt::LeftButton);
+    SendShift(ov, QEvent::MouseButtonRelease, b, Qt::LeftButton, Qt::NoButton);
+    corners.emplace_back(a, b);
+  }
+  ASSERT_EQ(Window->GetAreas().size(), 6u);
+  EXPECT_EQ(Window->GetPanoramaPass()->GetDisplayPass()->GetMarkers().size(), 24u);
+  Window->GetOverviewWidget()->renderWindow()->Render();
+  const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
+  int outlined = 0;
+  for (const auto& c : corners)
+    outlined += RedNear(img, QPoint(c.first.x(), (c.first.y() + c.second.y()) / 2)) > 0;
+  EXPECT_EQ(outlined, 6) << "every rectangle's left edge is on the overview";
+  vtkPolyData* lines = Window->GetMeasurementLines();
+  EXPECT_EQ(lines->GetNumberOfLines(), 6) << "an outline per area in the detail view";
+  Window->ClearMeasurements();
+  Window->SetMode(MainWindow::Navigate);
+}
+
 TEST_F(App, SketchIsDrawnWhileDragging)
 {
   Window->SetMode(MainWindow::Sketch);
