@@ -1330,14 +1330,34 @@ void MainWindow::AddBookmark(const std::string& name)
   b.ViewAngle = this->DetailRenderer->GetActiveCamera()->GetViewAngle();
   b.OverviewZoom = this->Pass->GetDisplayZoom();
   this->Pass->GetDisplayCenter(b.OverviewCenter.data());
+  if (this->Building >= 0)
+    b.Building =
+      this->Extractor->GetBuildingTable()->GetValueByName(this->Building, "BuildingId").ToString();
   this->Bookmarks->Set(b);
 }
 
 bool MainWindow::GoToBookmark(const std::string& name, bool animate)
 {
-  const auto* b = this->Bookmarks->Find(name);
-  if (!b)
+  const auto* found = this->Bookmarks->Find(name);
+  if (!found)
     return false;
+  // A copy: selecting the building sets its "start" bookmark.
+  const vtkBookmarkStore::Bookmark bookmark = *found;
+  const auto* b = &bookmark;
+  // Its building first: the overview's zoom and centre are of its panorama.
+  if (!b->Building.empty() && this->Extractor)
+  {
+    vtkTable* bt = this->Extractor->GetBuildingTable();
+    int index = -1;
+    for (vtkIdType r = 0; r < bt->GetNumberOfRows() && index < 0; ++r)
+      if (bt->GetValueByName(r, "BuildingId").ToString() == b->Building)
+        index = static_cast<int>(r);
+    if (index < 0)
+      return this->Fail(QString::fromStdString(
+        "bookmark '" + name + "': no building '" + b->Building + "' in this file"));
+    if (index != this->Building && !this->SelectBuilding(index))
+      return false;
+  }
   vtkPanoramaNavigation::Pose pose;
   pose.Position = b->Position;
   pose.FocalPoint = b->FocalPoint;

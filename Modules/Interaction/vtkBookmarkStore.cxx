@@ -112,6 +112,8 @@ bool vtkBookmarkStore::Save(const std::string& file)
   {
     Json::Value v;
     v["name"] = b.Name;
+    if (!b.Building.empty())
+      v["building"] = b.Building;
     v["position"] = Array(b.Position);
     v["focal_point"] = Array(b.FocalPoint);
     v["view_up"] = Array(b.ViewUp);
@@ -213,6 +215,15 @@ bool vtkBookmarkStore::Load(const std::string& file)
       return false;
     }
     bm.Name = v["name"].asString();
+    if (v.isMember("building"))
+    {
+      if (!v["building"].isString())
+      {
+        this->ErrorMessage = which + " has a building that is not a string";
+        return false;
+      }
+      bm.Building = v["building"].asString();
+    }
     // JSON text is UTF-8; a name that is not would not survive Save().
     if (!utf8::is_valid(bm.Name.begin(), bm.Name.end()))
     {
@@ -239,5 +250,6 @@ void vtkBookmarkStore::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Bookmarks: " << this->Bookmarks.size() << "\n";
   for (const Bookmark& b : this->Bookmarks)
-    os << indent.GetNextIndent() << b.Name << "\n";
+    os << indent.GetNextIndent() << b.Name << (b.Building.empty() ? "" : " (" + b.Building + ")")
+       << "\n";
 }

@@ -4,8 +4,9 @@
  * @brief   Named visual bookmarks of a detail camera and an overview, kept in a small JSON file.
  *
  * A bookmark holds the detail camera (position, focal point, view up, view
- * angle) and the overview's display (zoom and centre pixel). The file is
- * plain JSON: `{"bookmarks": [{"name", "position", "focal_point",
+ * angle), the overview's display (zoom and centre pixel) and the building
+ * it was made on (its gml:id; empty: none, as in older files). The file is
+ * plain JSON: `{"bookmarks": [{"name", "building", "position", "focal_point",
  * "view_up", "view_angle", "overview_zoom", "overview_center"}]}`.
  * Save() writes to a temporary file and renames it, so a crash never leaves
  * a broken bookmark file.
@@ -34,6 +35,7 @@ public:
     double ViewAngle = 30.0;
     double OverviewZoom = 1.0;
     std::array<double, 2> OverviewCenter{ { 0, 0 } };
+    std::string Building; // the selected building's gml:id (the overview shows its panorama)
   };
 
   /** Adds a bookmark, or replaces the one of the same name. */

@@ -3192,3 +3192,34 @@ TEST(AppDistrict, SnappingKeepsTheClickedCamerasPixels)
   EXPECT_GT(ends, 20);
   EXPECT_EQ(outside, 0) << "of " << ends << " measurement ends, outside their camera";
 }
+
+// A bookmark selects its building: made on one, recalled while another is
+// selected, it shows the first one's panorama and view.
+TEST(AppDistrict, ABookmarkSelectsItsBuilding)
+{
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "BLDG_0003000f001c079c"));
+  auto selected = []() {
+    return Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
+  };
+  const int first = selected();
+  vtkCamera* cam = Window->GetDetailRenderer()->GetActiveCamera();
+  double f[3];
+  cam->GetFocalPoint(f);
+  cam->SetPosition(f[0] + 40, f[1] - 30, f[2] + 25);
+  Window->AddBookmark("first building");
+  double expected[3];
+  cam->GetPosition(expected);
+  int other = first == 0 ? 1 : 0;
+  while (!Window->SelectBuilding(other))
+    ++other;
+  ASSERT_NE(selected(), first);
+  ASSERT_TRUE(Window->GoToBookmark("first building", false));
+  EXPECT_EQ(selected(), first) << "the bookmark's building is selected again";
+  double p[3];
+  cam->GetPosition(p);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(p[k], expected[k], 1e-9);
+  Window->GetBookmarks()->Remove("first building");
+}

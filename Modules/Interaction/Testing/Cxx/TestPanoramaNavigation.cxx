@@ -245,6 +245,7 @@ TEST(BookmarkStore, RoundTripThroughTheFile)
   a.ViewAngle = 42;
   a.OverviewZoom = 2.5;
   a.OverviewCenter = { { 100.5, 30 } };
+  a.Building = "BLDG_0003000e002837e8";
   store->Set(a);
   vtkBookmarkStore::Bookmark b = a;
   b.Name = "north façade";
@@ -262,6 +263,7 @@ TEST(BookmarkStore, RoundTripThroughTheFile)
   EXPECT_EQ(c->ViewAngle, 42);
   EXPECT_EQ(c->OverviewZoom, 2.5);
   EXPECT_EQ(c->OverviewCenter, b.OverviewCenter);
+  EXPECT_EQ(c->Building, "BLDG_0003000e002837e8") << "a bookmark knows its building";
   EXPECT_FALSE(loaded->Load(std::string(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
   EXPECT_NE(loaded->GetErrorMessage().find("not a bookmark file"), std::string::npos);
   EXPECT_EQ(loaded->GetBookmarks().size(), 2u) << "a failed load keeps what was there";
