@@ -1062,8 +1062,13 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   this->Rasters->Clear();
   QSettings settings("UrbanLens", "UrbanLens");
   QStringList recent = settings.value("recent").toStringList();
+  // Absolute and canonical: reopened from any working folder, one entry
+  // however it was named.
+  const QString canonical = QFileInfo(file).canonicalFilePath();
+  const QString entry = canonical.isEmpty() ? QFileInfo(file).absoluteFilePath() : canonical;
+  recent.removeAll(entry);
   recent.removeAll(file);
-  recent.prepend(file);
+  recent.prepend(entry);
   settings.setValue("recent", QVariant(recent.mid(0, 8)));
 
   this->BuildingList->blockSignals(true);

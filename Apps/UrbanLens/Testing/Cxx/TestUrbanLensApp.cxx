@@ -3223,3 +3223,21 @@ TEST(AppDistrict, ABookmarkSelectsItsBuilding)
     EXPECT_NEAR(p[k], expected[k], 1e-9);
   Window->GetBookmarks()->Remove("first building");
 }
+
+// Open Recent keeps absolute, canonical paths: a file opened by a relative
+// name (and through "..") reopens from any other working folder.
+TEST(AppRecent, StoresAbsoluteCanonicalPaths)
+{
+  const QString before = QDir::currentPath();
+  const QString data = QFileInfo(QString(URBANLENS_DATA_DIR)).canonicalFilePath();
+  ASSERT_TRUE(QDir::setCurrent(data));
+  const QString relative = "../" + QFileInfo(data).fileName() + "/CityGML_v2.gml";
+  const bool opened = Window->OpenFile(relative);
+  QDir::setCurrent(before);
+  ASSERT_TRUE(opened);
+  const QStringList recent = Window->GetRecentFiles();
+  ASSERT_FALSE(recent.isEmpty());
+  EXPECT_EQ(recent.front().toStdString(), (data + "/CityGML_v2.gml").toStdString());
+  EXPECT_TRUE(QFileInfo(recent.front()).isAbsolute());
+  EXPECT_TRUE(QFileInfo::exists(recent.front())) << "found from another working folder";
+}
