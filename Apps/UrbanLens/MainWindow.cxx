@@ -41,6 +41,7 @@
 #include "vtkMath.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaAppearance.h"
+#include "vtkPanoramaDisplayPass.h"
 #include "vtkPanoramaLayoutOverlay.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
@@ -288,7 +289,7 @@ MainWindow::MainWindow(QWidget* parent)
     }
     double p[3], n[3];
     if (this->Navigation->Pick(px, py, p, n))
-      this->Identify(p);
+      this->Identify(p, this->Building); // the overview draws the building's own surfaces
     // Navigate frames the façade: its window height fills HoverCamFill of the view.
     vtkPanoramaNavigation::Pose pose;
     this->Navigation->SetViewAngle(this->DetailRenderer->GetActiveCamera()->GetViewAngle());
@@ -1053,6 +1054,7 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   this->Identification->ClearSurface();
   this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
   this->FileName = file;
+  this->ShownElsewhere.clear(); // another file's buildings
   this->ClearMeasurements();
   this->Status->clear();
   this->HavePoint = false;
@@ -1060,8 +1062,13 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   this->Rasters->Clear();
   QSettings settings("UrbanLens", "UrbanLens");
   QStringList recent = settings.value("recent").toStringList();
+  // Absolute and canonical: reopened from any working folder, one entry
+  // however it was named.
+  const QString canonical = QFileInfo(file).canonicalFilePath();
+  const QString entry = canonical.isEmpty() ? QFileInfo(file).absoluteFilePath() : canonical;
+  recent.removeAll(entry);
   recent.removeAll(file);
-  recent.prepend(file);
+  recent.prepend(entry);
   settings.setValue("recent", QVariant(recent.mid(0, 8)));
 
   this->BuildingList->blockSignals(true);
@@ -1098,7 +1105,12 @@ bool MainWindow::SelectBuilding(int index)
     this->BuildingList->blockSignals(false);
     return false;
   }
-  this->Building = index;
+  if (index != this->Building)
+  {
+    this->StashMeasurements();
+    this->Building = index;
+    this->RestoreMeasurements(index);
+  }
   this->BuildingList->blockSignals(true);
   this->BuildingList->setCurrentRow(index);
   this->BuildingList->blockSignals(false);
@@ -1304,7 +1316,7 @@ void MainWindow::ShowStatus(double px, double py)
       ->GetTuple1(cam));
   QString text = QString("facade %1  %2").arg(facade).arg(this->Where.Position(p));
   const QString surface =
-    Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p));
+    Readout::Surface(this->Where.GetTriangles(), this->Where.SurfaceCellAt(p, this->Building));
   if (!surface.isEmpty())
     text += "  " + surface;
   if (this->OverviewColoring == ThematicColors)
@@ -1323,14 +1335,34 @@ void MainWindow::AddBookmark(const std::string& name)
   b.ViewAngle = this->DetailRenderer->GetActiveCamera()->GetViewAngle();
   b.OverviewZoom = this->Pass->GetDisplayZoom();
   this->Pass->GetDisplayCenter(b.OverviewCenter.data());
+  if (this->Building >= 0)
+    b.Building =
+      this->Extractor->GetBuildingTable()->GetValueByName(this->Building, "BuildingId").ToString();
   this->Bookmarks->Set(b);
 }
 
 bool MainWindow::GoToBookmark(const std::string& name, bool animate)
 {
-  const auto* b = this->Bookmarks->Find(name);
-  if (!b)
+  const auto* found = this->Bookmarks->Find(name);
+  if (!found)
     return false;
+  // A copy: selecting the building sets its "start" bookmark.
+  const vtkBookmarkStore::Bookmark bookmark = *found;
+  const auto* b = &bookmark;
+  // Its building first: the overview's zoom and centre are of its panorama.
+  if (!b->Building.empty() && this->Extractor)
+  {
+    vtkTable* bt = this->Extractor->GetBuildingTable();
+    int index = -1;
+    for (vtkIdType r = 0; r < bt->GetNumberOfRows() && index < 0; ++r)
+      if (bt->GetValueByName(r, "BuildingId").ToString() == b->Building)
+        index = static_cast<int>(r);
+    if (index < 0)
+      return this->Fail(QString::fromStdString(
+        "bookmark '" + name + "': no building '" + b->Building + "' in this file"));
+    if (index != this->Building && !this->SelectBuilding(index))
+      return false;
+  }
   vtkPanoramaNavigation::Pose pose;
   pose.Position = b->Position;
   pose.FocalPoint = b->FocalPoint;
@@ -1430,6 +1462,38 @@ void MainWindow::ClearMeasurements()
     this->RenderAll();
 }
 
+void MainWindow::StashMeasurements()
+{
+  this->HavePoint = false; // a first point waits on its own building only
+  if (this->Building < 0)
+    return;
+  for (const ShownMeasurement& m : this->Shown)
+  {
+    this->DetailRenderer->RemoveActor2D(m.DetailLabel);
+    if (m.OverviewLabel)
+      this->OverviewLabelRenderer->RemoveActor2D(m.OverviewLabel);
+  }
+  this->ShownElsewhere[this->Building] = std::move(this->Shown);
+  this->Shown.clear();
+  this->RefreshMeasurements();
+}
+
+void MainWindow::RestoreMeasurements(int index)
+{
+  const auto kept = this->ShownElsewhere.find(index);
+  if (kept == this->ShownElsewhere.end())
+    return;
+  this->Shown = std::move(kept->second);
+  this->ShownElsewhere.erase(kept);
+  for (const ShownMeasurement& m : this->Shown)
+  {
+    this->DetailRenderer->AddActor2D(m.DetailLabel);
+    if (m.OverviewLabel)
+      this->OverviewLabelRenderer->AddActor2D(m.OverviewLabel);
+  }
+  this->RefreshMeasurements();
+}
+
 bool MainWindow::RemoveMeasurement(int index)
 {
   if (index < 0 || index >= static_cast<int>(this->Shown.size()))
@@ -1467,6 +1531,15 @@ void MainWindow::RefreshMeasurements()
       const vtkIdType ids[2] = { pts->InsertNextPoint(m.Data.Points[0].data()),
         pts->InsertNextPoint(m.Data.Points[1].data()) };
       lines->InsertNextCell(2, ids);
+    }
+    else if (m.Data.Area && m.Data.Points.size() >= 2)
+    {
+      // An area's outline through its corners on the model, closed.
+      std::vector<vtkIdType> ids;
+      for (const auto& p : m.Data.Points)
+        ids.push_back(pts->InsertNextPoint(p.data()));
+      ids.push_back(ids.front());
+      lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
     }
   }
   this->MeasurementLines->Initialize();
@@ -1732,19 +1805,20 @@ void MainWindow::AddArea(double x0, double y0, double x1, double y1, double area
 
 void MainWindow::UpdateMarkers(const std::vector<std::array<double, 4>>& live)
 {
-  // The newest 16 segments fit the overview's overlay; a drag in progress
-  // (`live`) comes first.
+  // The newest segments that fit the overview's overlay (64 rectangles; it
+  // had 16 segments, and a fifth area took the first one's outline); a drag
+  // in progress (`live`) comes first.
   std::vector<std::array<double, 4>> all(this->MarkerSegments);
   all.insert(all.end(), live.begin(), live.end());
-  const std::size_t n = all.size();
+  const std::size_t n = all.size(), most = vtkPanoramaDisplayPass::MaximumMarkers;
   this->Pass->SetMarkers(std::vector<std::array<double, 4>>(
-    all.begin() + static_cast<std::ptrdiff_t>(n > 16 ? n - 16 : 0), all.end()));
+    all.begin() + static_cast<std::ptrdiff_t>(n > most ? n - most : 0), all.end()));
 }
 
 std::vector<std::array<double, 4>> MainWindow::SketchOutline(
   const std::vector<std::array<double, 2>>& pixels)
 {
-  // At most 12 segments (the overlay has 16): every k-th sketched point.
+  // At most 12 segments, every k-th sketched point: enough for a path.
   std::vector<std::array<double, 4>> segments;
   if (pixels.size() < 2)
     return segments;
@@ -1766,15 +1840,28 @@ void MainWindow::MeasureAt(const double picked[3], double px, double py, double 
   double p[3] = { picked[0], picked[1], picked[2] };
   vtkPolyData* triangles = this->Where.GetTriangles();
   vtkDataArray* polygon = triangles ? triangles->GetCellData()->GetArray("PolygonIndex") : nullptr;
-  const vtkIdType cell = this->Where.SurfaceCellAt(picked);
+  const vtkIdType cell = this->Where.SurfaceCellAt(picked, this->Building);
   if (polygon && cell >= 0 && this->SnapBox->value() > 0 && metresPerPixel > 0)
   {
     this->Snapper->SetTolerance(this->SnapBox->value() * metresPerPixel);
+    double n[3], q[3], sx = px, sy = py;
+    int camera = -1;
     if (this->Snapper->Snap(static_cast<vtkIdType>(polygon->GetTuple1(cell)), picked, p) !=
         vtkMeasurementSnap::None &&
       px >= 0)
-      this->Navigation->PixelOf(
-        p, px, py, 0.05 + metresPerPixel); // the marker from the snapped point
+    {
+      // The marker from the snapped point, among the clicked camera's own
+      // pixels: a corner shows in the next camera too, perhaps another row.
+      // Where the clicked camera does not show it, no snap.
+      if (this->Navigation->Pick(px, py, q, n, &camera) &&
+        this->Navigation->PixelOf(p, sx, sy, 0.05 + metresPerPixel, camera))
+      {
+        px = sx;
+        py = sy;
+      }
+      else
+        std::copy(picked, picked + 3, p);
+    }
   }
   // Two clicks, in either view: the first point waits for the second.
   if (!this->HavePoint)
@@ -1804,9 +1891,11 @@ void MainWindow::DetailClick(int x, int y)
         this->DetailRenderer->GetActiveCamera(), p, this->DetailWindow->GetSize()[1]));
     return;
   }
-  this->Identify(p);
   // Picking a building in the detail view selects it.
   vtkDataArray* b = this->Picker->GetDataSet()->GetCellData()->GetArray("BuildingIndex");
+  this->Identify(p,
+    b && this->Picker->GetCellId() >= 0 ? static_cast<int>(b->GetTuple1(this->Picker->GetCellId()))
+                                        : this->Building);
   if (b && this->Picker->GetCellId() >= 0)
   {
     const int index = static_cast<int>(b->GetTuple1(this->Picker->GetCellId()));
@@ -1867,10 +1956,10 @@ void MainWindow::SetParallelProjection(bool parallel)
   this->DetailWindow->Render();
 }
 
-void MainWindow::Identify(const double p[3])
+void MainWindow::Identify(const double p[3], int preferred)
 {
   vtkPolyData* triangles = this->Where.GetTriangles();
-  const vtkIdType cell = this->Where.SurfaceCellAt(p);
+  const vtkIdType cell = this->Where.SurfaceCellAt(p, preferred);
   auto* ids = triangles
     ? vtkStringArray::SafeDownCast(triangles->GetCellData()->GetAbstractArray("SurfaceId"))
     : nullptr;

@@ -144,8 +144,11 @@ public:
   vtkBookmarkStore* GetBookmarks() { return this->Bookmarks; }
   ///@}
 
-  /** Shows the surface under local point p in the Identify panel (cleared where none). */
-  void Identify(const double p[3]);
+  /**
+   * Shows the surface under local point p in the Identify panel (cleared
+   * where none); where surfaces coincide there, one of building `preferred`'s.
+   */
+  void Identify(const double p[3], int preferred = -1);
   IdentifyPanel* GetIdentifyPanel() { return this->Identification; }
 
   ///@{
@@ -237,6 +240,8 @@ public:
     return this->Measurements;
   }
   QListWidget* GetMeasurementList() { return this->MeasurementList; }
+  /** The measurements' lines in the detail view (distances, areas' outlines). */
+  vtkPolyData* GetMeasurementLines() { return this->MeasurementLines; }
   ///@{
   /**
    * Measuring clicks snap to the nearest vertex (else edge) of the clicked
@@ -458,6 +463,12 @@ private:
   std::vector<double> Distances, Areas;
   std::vector<vtkMeasurementWriter::Measurement> Measurements; // for the export
   std::vector<ShownMeasurement> Shown;
+  // The other buildings' measurements, kept while another one is shown:
+  // their overview pixels belong to their own panorama.
+  std::map<int, std::vector<ShownMeasurement>> ShownElsewhere;
+  /** Puts the shown measurements away under the current building / brings back `index`'s. */
+  void StashMeasurements();
+  void RestoreMeasurements(int index);
   vtkNew<vtkMeasurementSnap> Snapper;
   QSpinBox* SnapBox;
   std::vector<std::array<double, 4>> MarkerSegments; // panorama pixels

@@ -24,6 +24,7 @@
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkPanoramaDisplayPass.h"
 #include "vtkPanoramaNavigation.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaStylization.h"
@@ -1805,6 +1806,40 @@ TEST_F(App, AreaStartsAtThePressAndIsOutlinedWhileDragging)
     << "from the press, not from the first motion";
 }
 
+// Six areas: every one keeps its outline on the overview (the overlay held
+// 16 segments: a fifth area took the first one's) and in the detail view.
+TEST_F(App, EveryAreaIsOutlinedInBothViews)
+{
+  Window->ClearMeasurements();
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  const double x0 = Rig("ViewportX0", 0) + 5, x1 = Rig("ViewportX1", 0) - 5;
+  std::vector<std::pair<QPoint, QPoint>> corners;
+  for (int k = 0; k < 6; ++k)
+  {
+    const double ya = h * (0.15 + 0.12 * k), yb = ya + h * 0.08;
+    const QPoint a = Window->OverviewPointOf(x0, ya), b = Window->OverviewPointOf(x1, yb);
+    SendShift(ov, QEvent::MouseButtonPress, a, Qt::LeftButton, Qt::LeftButton);
+    for (int i = 1; i <= 4; ++i)
+      SendShift(ov, QEvent::MouseMove, a + (b - a) * i / 4, Qt::NoButton, Qt::LeftButton);
+    SendShift(ov, QEvent::MouseButtonRelease, b, Qt::LeftButton, Qt::NoButton);
+    corners.emplace_back(a, b);
+  }
+  ASSERT_EQ(Window->GetAreas().size(), 6u);
+  EXPECT_EQ(Window->GetPanoramaPass()->GetDisplayPass()->GetMarkers().size(), 24u);
+  Window->GetOverviewWidget()->renderWindow()->Render();
+  const QImage img = Window->GetOverviewWidget()->grabFramebuffer();
+  int outlined = 0;
+  for (const auto& c : corners)
+    outlined += RedNear(img, QPoint(c.first.x(), (c.first.y() + c.second.y()) / 2)) > 0;
+  EXPECT_EQ(outlined, 6) << "every rectangle's left edge is on the overview";
+  vtkPolyData* lines = Window->GetMeasurementLines();
+  EXPECT_EQ(lines->GetNumberOfLines(), 6) << "an outline per area in the detail view";
+  Window->ClearMeasurements();
+  Window->SetMode(MainWindow::Navigate);
+}
+
 TEST_F(App, SketchIsDrawnWhileDragging)
 {
   Window->SetMode(MainWindow::Sketch);
@@ -3024,4 +3059,185 @@ int main(int argc, char* argv[])
   Window.reset();
   QDir(QString::fromUtf8(config)).removeRecursively();
   return result;
+}
+
+// Identify on a party wall (Berlin BLDG_0003000e002837e8, façade 0): every
+// overview pixel on that wall's plane names the building's own wall, the
+// surface the panorama draws there, not the neighbour's coincident one.
+TEST(AppDistrict, IdentifyOnAPartyWallNamesTheBuildingsOwnWall)
+{
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "BLDG_0003000e002837e8"));
+  Window->RenderAll();
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  const int building = rig->GetValueByName(0, "BuildingIndex").ToInt();
+  vtkIdType row = -1;
+  for (vtkIdType r = 0; r < rig->GetNumberOfRows(); ++r)
+    if (rig->GetValueByName(r, "FacadeIndex").ToInt() == 0)
+      row = r;
+  ASSERT_GE(row, 0);
+  auto column = [rig, row](const char* name, int k) {
+    return vtkDataArray::SafeDownCast(rig->GetColumnByName(name))->GetComponent(row, k);
+  };
+  Window->GetOverviewWidget()->makeCurrent();
+  vtkNew<vtkImageData> image;
+  ASSERT_TRUE(Window->GetPanoramaPass()->ReadBack(
+    vtkOpenGLRenderWindow::SafeDownCast(Window->GetOverviewWidget()->renderWindow()), image));
+  vtkDataArray* camera = image->GetPointData()->GetArray("CameraId");
+  vtkDataArray* position = image->GetPointData()->GetArray("WorldPosition");
+  ASSERT_TRUE(camera && position);
+  int onWall = 0, own = 0;
+  QString other;
+  for (vtkIdType i = 0; i < camera->GetNumberOfTuples(); i += 13)
+  {
+    if (camera->GetTuple1(i) != row)
+      continue;
+    double p[3], off = 0;
+    position->GetTuple(i, p);
+    for (int k = 0; k < 3; ++k)
+      off += (p[k] - column("FocalPoint", k)) * column("Direction", k);
+    if (std::fabs(off) > 0.01)
+      continue; // not on the wall's plane (a roof seen above it)
+    ++onWall;
+    Window->Identify(p, building);
+    const QString named = Window->GetIdentifyPanel()->ValueOf("building");
+    if (named == "BLDG_0003000e002837e8")
+      ++own;
+    else
+      other = named;
+  }
+  EXPECT_GT(onWall, 300);
+  EXPECT_EQ(own, onWall) << "also named: " << other.toStdString();
+}
+
+// A measurement belongs to its building: picking another one shows none of
+// it (neither listed nor drawn on the new panorama), and it comes back with
+// its building.
+TEST(AppDistrict, MeasurementsStayWithTheirBuilding)
+{
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "BLDG_0003000f001c079c"));
+  const int first = Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  auto x0 = [rig](vtkIdType r) { return rig->GetValueByName(r, "ViewportX0").ToDouble(); };
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  for (double x : { x0(1) + 5, x0(3) + 5 })
+  {
+    const QPoint q = Window->OverviewPointOf(x, h * 0.5);
+    Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+    Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+  }
+  ASSERT_EQ(Window->GetDistances().size(), 1u);
+  const double distance = Window->GetDistances()[0];
+  EXPECT_FALSE(Window->GetPanoramaPass()->GetDisplayPass()->GetMarkers().empty());
+  int other = first == 0 ? 1 : 0;
+  while (!Window->SelectBuilding(other))
+    ++other;
+  EXPECT_TRUE(Window->GetDistances().empty()) << "the first building's distance is not listed";
+  EXPECT_EQ(Window->GetMeasurementList()->count(), 0);
+  EXPECT_TRUE(Window->GetPanoramaPass()->GetDisplayPass()->GetMarkers().empty())
+    << "nor drawn on the other building's panorama";
+  ASSERT_TRUE(Window->SelectBuilding(first));
+  ASSERT_EQ(Window->GetDistances().size(), 1u) << "it comes back with its building";
+  EXPECT_EQ(Window->GetDistances()[0], distance);
+  EXPECT_FALSE(Window->GetPanoramaPass()->GetDisplayPass()->GetMarkers().empty());
+  Window->ClearMeasurements();
+  Window->SetMode(MainWindow::Navigate);
+}
+
+// Snapping stays within the clicked camera: a click by a wall's edge snaps
+// to the corner, which also shows in the next camera (in the rows layout
+// perhaps another row); the measurement's ends are drawn where the clicked
+// cameras show them (the Berlin courtyard building: two rings, five rows).
+TEST(AppDistrict, SnappingKeepsTheClickedCamerasPixels)
+{
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "DEB_LOD2_UUID_c35a998b-a396-4642-86bf-b64e3dbf4b5b"));
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  auto value = [rig](
+                 const char* name, vtkIdType r) { return rig->GetValueByName(r, name).ToDouble(); };
+  int outside = 0, ends = 0;
+  for (vtkIdType r = 0; r < rig->GetNumberOfRows(); ++r)
+  {
+    const double x0 = value("ViewportX0", r), x1 = value("ViewportX1", r);
+    const double y0 = value("ViewportY0", r), y1 = value("ViewportY1", r);
+    if (x1 - x0 < 8)
+      continue;
+    Window->ClearMeasurements();
+    for (double x : { x0 + 1.5, x1 - 1.5 })
+    {
+      const QPoint q = Window->OverviewPointOf(x, 0.5 * (y0 + y1));
+      Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+      Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+    }
+    if (Window->GetDistances().size() != 1)
+      continue; // a click on background
+    for (const auto& s : Window->GetPanoramaPass()->GetDisplayPass()->GetMarkers())
+      for (int e = 0; e < 2; ++e)
+      {
+        ++ends;
+        const double x = s[2 * e], y = s[2 * e + 1];
+        outside += x < x0 || x > x1 || y < y0 || y > y1;
+      }
+  }
+  Window->ClearMeasurements();
+  Window->SetMode(MainWindow::Navigate);
+  EXPECT_GT(ends, 20);
+  EXPECT_EQ(outside, 0) << "of " << ends << " measurement ends, outside their camera";
+}
+
+// A bookmark selects its building: made on one, recalled while another is
+// selected, it shows the first one's panorama and view.
+TEST(AppDistrict, ABookmarkSelectsItsBuilding)
+{
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "BLDG_0003000f001c079c"));
+  auto selected = []() {
+    return Window->GetNavigation()->GetRig()->GetValueByName(0, "BuildingIndex").ToInt();
+  };
+  const int first = selected();
+  vtkCamera* cam = Window->GetDetailRenderer()->GetActiveCamera();
+  double f[3];
+  cam->GetFocalPoint(f);
+  cam->SetPosition(f[0] + 40, f[1] - 30, f[2] + 25);
+  Window->AddBookmark("first building");
+  double expected[3];
+  cam->GetPosition(expected);
+  int other = first == 0 ? 1 : 0;
+  while (!Window->SelectBuilding(other))
+    ++other;
+  ASSERT_NE(selected(), first);
+  ASSERT_TRUE(Window->GoToBookmark("first building", false));
+  EXPECT_EQ(selected(), first) << "the bookmark's building is selected again";
+  double p[3];
+  cam->GetPosition(p);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(p[k], expected[k], 1e-9);
+  Window->GetBookmarks()->Remove("first building");
+}
+
+// Open Recent keeps absolute, canonical paths: a file opened by a relative
+// name (and through "..") reopens from any other working folder.
+TEST(AppRecent, StoresAbsoluteCanonicalPaths)
+{
+  const QString before = QDir::currentPath();
+  const QString data = QFileInfo(QString(URBANLENS_DATA_DIR)).canonicalFilePath();
+  ASSERT_TRUE(QDir::setCurrent(data));
+  const QString relative = "../" + QFileInfo(data).fileName() + "/CityGML_v2.gml";
+  const bool opened = Window->OpenFile(relative);
+  QDir::setCurrent(before);
+  ASSERT_TRUE(opened);
+  const QStringList recent = Window->GetRecentFiles();
+  ASSERT_FALSE(recent.isEmpty());
+  EXPECT_EQ(recent.front().toStdString(), (data + "/CityGML_v2.gml").toStdString());
+  EXPECT_TRUE(QFileInfo(recent.front()).isAbsolute());
+  EXPECT_TRUE(QFileInfo::exists(recent.front())) << "found from another working folder";
 }
