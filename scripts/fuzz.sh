@@ -13,6 +13,7 @@
 #     bash scripts/fuzz.sh 600
 # and to bring what it found into the kept corpus, minimised (libFuzzer
 # keeps the smallest inputs that cover the same edges):
+#   (with the UBSAN_OPTIONS set below)
 #   build-asan/bin/FuzzCityJSON -merge=1 Testing/Fuzz/corpus/FuzzCityJSON \
 #     $HOME/urbanlens-corpus/FuzzCityJSON
 # URBANLENS_FUZZ_FORK=N runs N fuzzing processes at once (libFuzzer's
