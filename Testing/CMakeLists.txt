@@ -2,6 +2,9 @@
 # Tests of the command-line program as a user runs it.
 add_subdirectory(Cxx)
 
+# Data generators for measurements (MakeCity).
+add_subdirectory(Tools)
+
 # The source tree itself (Style.*).
 add_subdirectory(Style)
 

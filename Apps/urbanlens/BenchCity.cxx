@@ -3,6 +3,7 @@
 
 #include "BenchmarkStatistics.h"
 #include "JsonWriter.h"
+#include "MakeCity.h"
 
 #include "vtkActor.h"
 #include "vtkBuildingStyleGeometry.h"
@@ -26,14 +27,23 @@
 #include "vtkRenderer.h"
 #include "vtkStringArray.h"
 #include "vtkTrivialProducer.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace
 {
@@ -110,6 +120,85 @@ double Frame(vtkRenderWindow* window)
   window->Render();
   window->WaitForCompletion();
   return Ms(a, Clock::now());
+}
+
+// The number after "key": in the city command's JSON report (-1 if absent).
+double ReportNumber(const std::string& text, const std::string& key)
+{
+  const std::size_t at = text.find("\"" + key + "\"");
+  const std::size_t colon = at == std::string::npos ? at : text.find(':', at);
+  if (colon == std::string::npos)
+    return -1;
+  return std::strtod(text.c_str() + colon + 1, nullptr);
+}
+
+// `urbanlens city` of a generated 100 000-building LoD2 city (Testing/Tools/
+// MakeCity.h) in a fresh process, as a user runs it: its own stage timings
+// and its peak RSS from the kernel (wait4), so nothing of the bench's own
+// memory is counted. The file lives in a scratch folder removed after.
+bool CityScaleRow(CityBenchRow& row)
+{
+  char scratch[] = "/tmp/urbanlens-bench-city-XXXXXX";
+  if (!::mkdtemp(scratch))
+    return false;
+  const std::string folder = scratch, file = folder + "/city100k.gml",
+                    picture = folder + "/city.png", report = folder + "/city.json";
+  const long long buildings = 100000;
+  std::cerr << "urbanlens bench: writing a " << buildings << "-building city into " << folder
+            << "\n";
+  bool ok = false;
+  if (std::FILE* out = std::fopen(file.c_str(), "wb"))
+  {
+    urbanlens::CityMaker maker(24);
+    ok = maker.Write(out, buildings);
+    ok = std::fclose(out) == 0 && ok;
+  }
+  struct stat st;
+  if (ok && ::stat(file.c_str(), &st) == 0)
+  {
+    // The focus in the middle of the grid: a full d2 zone of neighbours.
+    const std::string focus = urbanlens::CityMaker::BuildingId(buildings / 2 + 158);
+    std::cerr << "urbanlens bench: urbanlens city on " << st.st_size / 1e6 << " MB\n";
+    const pid_t pid = ::fork();
+    if (pid == 0)
+    {
+      const int fd = ::open(report.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd < 0 || ::dup2(fd, 1) < 0)
+        ::_exit(127);
+      ::execl("/proc/self/exe", "urbanlens", "city", file.c_str(), "--focus", focus.c_str(), "-o",
+        picture.c_str(), "--json", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    int status = 0;
+    struct rusage usage;
+    ok = pid > 0 && ::wait4(pid, &status, 0, &usage) == pid && WIFEXITED(status) &&
+      WEXITSTATUS(status) == 0;
+    std::ifstream in(report);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string json = text.str();
+    if (ok)
+    {
+      row.Model = "generated LoD2 city (Testing/Tools/MakeCity.h, seed 24)";
+      row.Buildings = static_cast<long long>(ReportNumber(json, "buildings"));
+      row.Triangles = static_cast<long long>(ReportNumber(json, "triangles"));
+      row.CreaseLines = static_cast<long long>(ReportNumber(json, "crease_lines"));
+      row.Width = 1280;
+      row.Height = 960;
+      row.FileMb = st.st_size / 1e6;
+      row.ReadMs = ReportNumber(json, "read");
+      row.WeightsMs = ReportNumber(json, "weights");
+      row.LinesMs = ReportNumber(json, "lines");
+      row.RenderMs = ReportNumber(json, "render");
+      row.TotalMs = ReportNumber(json, "total");
+      row.RssMb = usage.ru_maxrss / 1024.0; // kB on Linux
+      row.MultiStyle = row.PlainVtk = row.FocusChange = -1;
+    }
+    else
+      std::cerr << "urbanlens bench: the city command failed on " << file << "\n";
+  }
+  vtksys::SystemTools::RemoveADirectory(folder);
+  return ok;
 }
 }
 
@@ -267,6 +356,14 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
     row.PerPoint = time(vtkFocusStyleWeights::Ground2D, true, false);
     weightRows.push_back(row);
   }
+
+  const std::string scaleModel = "city scale, 100 000 buildings";
+  if (!quick && wanted(scaleModel))
+  {
+    CityBenchRow row;
+    if (CityScaleRow(row))
+      rows.push_back(row);
+  }
   return true;
 }
 
@@ -300,6 +397,8 @@ void CityBenchMarkdown(std::ostream& md, const std::vector<CityBenchRow>& rows,
   urbanlens::Goal ratioGoal, changeGoal;
   for (const CityBenchRow& r : rows)
   {
+    if (r.IsScale())
+      continue;
     md << "| " << r.Model << " | " << r.Buildings << " | " << r.Triangles << " | " << r.CreaseLines
        << " | " << r.Width << "x" << r.Height << " | " << F(r.MultiStyle) << " | "
        << F(1000.0 / r.MultiStyle) << " | " << F(r.PlainVtk) << " | "
@@ -322,12 +421,42 @@ void CityBenchMarkdown(std::ostream& md, const std::vector<CityBenchRow>& rows,
          << F(w.PerBuilding, 2) << " | " << F(w.Rank, 2) << " | " << F(w.PerBuildingWarm, 2)
          << " | " << F(w.RankWarm, 2) << " | " << F(w.PerPoint, 2) << " |\n";
   }
+  for (const CityBenchRow& r : rows)
+  {
+    if (!r.IsScale())
+      continue;
+    md
+      << "\n*city scale* = `urbanlens city FILE --focus ID -o OUT.png --json` in a fresh process "
+         "on "
+         "a generated LoD2 city (Testing/Tools/MakeCity.h): the command's own stage timings "
+         "(*read* = parse and triangulate, *lines* = crease lines) and its peak RSS from the "
+         "kernel.\n\n"
+         "| model | buildings | triangles | crease lines | file MB | read ms | read MB/s | weights "
+         "ms | lines ms | render ms | total ms | RSS MB | RSS / file |\n"
+         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n"
+      << "| " << r.Model << " | " << r.Buildings << " | " << r.Triangles << " | " << r.CreaseLines
+      << " | " << F(r.FileMb) << " | " << F(r.ReadMs, 0) << " | "
+      << F(r.FileMb / (r.ReadMs / 1000.0)) << " | " << F(r.WeightsMs, 0) << " | " << F(r.LinesMs, 0)
+      << " | " << F(r.RenderMs, 0) << " | " << F(r.TotalMs, 0) << " | " << F(r.RssMb, 0) << " | "
+      << F(r.RssMb / r.FileMb, 2) << " |\n";
+  }
   md << "\n| goal | verdict |\n|---|---|\n";
-  if (!rows.empty())
+  if (std::any_of(rows.begin(), rows.end(), [](const CityBenchRow& r) { return !r.IsScale(); }))
   {
     md << "| multi-style frame <= 1.5x the plain VTK frame | " << ratioGoal.Verdict() << " |\n"
        << "| a focus change costs at most one more frame | " << changeGoal.Verdict() << " |\n";
   }
+  for (const CityBenchRow& r : rows)
+    if (r.IsScale())
+    {
+      const double mbs = r.FileMb / (r.ReadMs / 1000.0);
+      md << "| city scale: read >= 150 MB/s | " << (mbs >= 150 ? "met" : "missed") << " (" << F(mbs)
+         << " MB/s) |\n"
+         << "| city scale: RSS <= 2x the file | " << (r.RssMb <= 2 * r.FileMb ? "met" : "missed")
+         << " (" << F(r.RssMb / r.FileMb, 2) << "x) |\n"
+         << "| city scale: `urbanlens city` end to end <= 5 s | "
+         << (r.TotalMs <= 5000 ? "met" : "missed") << " (" << F(r.TotalMs / 1000.0, 2) << " s) |\n";
+    }
   for (const CityWeightsRow& w : weights)
     md << "| weights + R-tree for 20 000 buildings <= 50 ms (cold: boxes and tree built) | "
        << (std::max(w.PerBuilding, w.Rank) <= 50 ? "met" : "missed") << " ("
@@ -341,6 +470,26 @@ void CityBenchJson(
   JsonWriter& w, const std::vector<CityBenchRow>& rows, const std::vector<CityWeightsRow>& weights)
 {
   for (const CityBenchRow& r : rows)
+  {
+    if (r.IsScale())
+    {
+      w.BeginObject()
+        .Value("model", r.Model)
+        .Value("buildings", r.Buildings)
+        .Value("triangles", r.Triangles)
+        .Value("crease_lines", r.CreaseLines)
+        .Value("width", r.Width)
+        .Value("height", r.Height)
+        .Value("file_mb", r.FileMb)
+        .Value("read_ms", r.ReadMs)
+        .Value("weights_ms", r.WeightsMs)
+        .Value("lines_ms", r.LinesMs)
+        .Value("render_ms", r.RenderMs)
+        .Value("total_ms", r.TotalMs)
+        .Value("rss_mb", r.RssMb)
+        .EndObject();
+      continue;
+    }
     w.BeginObject()
       .Value("model", r.Model)
       .Value("buildings", r.Buildings)
@@ -356,6 +505,7 @@ void CityBenchJson(
       .Value("gpu_lines_ms", r.GpuLines)
       .Value("gpu_copy_ms", r.GpuCopy)
       .EndObject();
+  }
   for (const CityWeightsRow& r : weights)
     w.BeginObject()
       .Value("model", "weights, 20 000 buildings")

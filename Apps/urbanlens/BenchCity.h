@@ -19,6 +19,11 @@ struct CityBenchRow
   int Width = 0, Height = 0;
   double MultiStyle = 0, PlainVtk = 0, FocusChange = 0, FirstFrame = 0;
   double GpuGeometry = -1, GpuLines = -1, GpuCopy = -1;
+  // The city-scale row only (a generated file, `urbanlens city` in a fresh
+  // process); < 0 elsewhere.
+  double FileMb = -1, ReadMs = -1, WeightsMs = -1, LinesMs = -1, RenderMs = -1, TotalMs = -1,
+         RssMb = -1;
+  bool IsScale() const { return this->FileMb >= 0; }
 };
 
 struct CityWeightsRow

@@ -277,7 +277,9 @@ int RunCity(CityOptions& options)
     PrintMessages(messages);
     return ExitUsage;
   }
+  const auto linesStart = Clock::now();
   cityView->GetCreaseLines()->Update();
+  const auto linesEnd = Clock::now();
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(true);
@@ -365,6 +367,7 @@ int RunCity(CityOptions& options)
     w.BeginObject("timings_ms");
     w.Value("read", Ms(start, read));
     w.Value("weights", Ms(weightsStart, weightsEnd));
+    w.Value("lines", Ms(linesStart, linesEnd));
     w.Value("render", Ms(renderStart, renderEnd));
     w.Value("total", Ms(start, end));
     w.EndObject();

@@ -102,7 +102,7 @@ TEST(CityCommand, ReportMatchesTheDistrict)
   EXPECT_GT(v["crease_lines"].asInt(), 1000);
   const Json::Value& z = v["zone_buildings"];
   EXPECT_EQ(z["pr"].asInt() + z["npr"].asInt() + z["line"].asInt(), 61);
-  for (const char* key : { "weights", "render", "total" })
+  for (const char* key : { "weights", "lines", "render", "total" })
     EXPECT_TRUE(v["timings_ms"][key].isDouble() && v["timings_ms"][key].asDouble() > 0.0) << key;
   // The focus point is in CRS coordinates (EPSG:25833 northings near 5.8e6 m).
   const Json::Value& p = v["focus"]["points"][0];
