@@ -9,6 +9,7 @@
 #include "Ranks.h"
 #include "TempFiles.h"
 
+#include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkCityView.h"
@@ -206,7 +207,21 @@ int RunCity(CityOptions& options)
   vtkSmartPointer<vtkCityGMLBuildingReader> reader = OpenReader(file, readerOptions, messages);
   vtkNew<vtkCityGMLTriangulator> triangles;
   messages.Watch(triangles);
-  triangles->SetInputConnection(reader->GetOutputPort());
+  reader->Update();
+  {
+    // The view needs no per-polygon strings (ids, by index and field data
+    // here), but the triangulator would copy all five to every triangle: at
+    // 100 000 buildings 8 M strings, a quarter of the peak memory. The
+    // triangulator gets the polygons without them, and the reader's output
+    // is released so that its own strings go before the triangles exist.
+    vtkNew<vtkPolyData> polygons;
+    polygons->ShallowCopy(reader->GetOutput());
+    for (const char* name :
+      { "SurfaceId", "SurfaceGmlId", "PolygonId", "BuildingId", "BuildingPartId" })
+      polygons->GetCellData()->RemoveArray(name);
+    reader->GetOutput()->Initialize();
+    triangles->SetInputData(polygons);
+  }
   triangles->Update();
   vtkPolyData* city = triangles->GetOutput();
   const bool fatal = city->GetNumberOfCells() == 0;

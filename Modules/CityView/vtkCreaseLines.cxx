@@ -16,6 +16,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <unordered_map>
@@ -291,25 +292,33 @@ int vtkCreaseLines::RequestData(
   // Collinear runs: CityGML rings often split one straight edge at vertices
   // of neighbouring polygons. A vertex where exactly two edges of one
   // building meet in a straight line joins them, so a run is one line.
-  std::unordered_map<unsigned long long, std::vector<std::size_t>> incident;
+  // (vertex and building, edge) sorted: the edges at a vertex are one range,
+  // in increasing edge order. A hash map of vectors cost one heap block per
+  // vertex (1.5 M at 100 000 buildings) and a quarter of the stage's time.
   auto key = [](vtkIdType v, int b) {
     return (static_cast<unsigned long long>(v) << 24) ^
       static_cast<unsigned long long>(b & 0xffffff);
   };
+  std::vector<std::pair<unsigned long long, std::size_t>> incident;
+  incident.reserve(2 * kept.size());
   for (std::size_t e = 0; e < kept.size(); ++e)
   {
-    incident[key(kept[e].A, kept[e].Building)].push_back(e);
-    incident[key(kept[e].B, kept[e].Building)].push_back(e);
+    incident.emplace_back(key(kept[e].A, kept[e].Building), e);
+    incident.emplace_back(key(kept[e].B, kept[e].Building), e);
   }
+  std::sort(incident.begin(), incident.end());
   auto point = [&](vtkIdType m, double x[3]) { points->GetPoint(corner[m], x); };
   // The other edge through v when v joins two collinear edges, else -1.
   auto through = [&](vtkIdType v, std::size_t e) -> long long {
     if (!this->MergeCollinear)
       return -1;
-    const auto& list = incident[key(v, kept[e].Building)];
-    if (list.size() != 2)
+    const unsigned long long k = key(v, kept[e].Building);
+    const auto first =
+      std::lower_bound(incident.begin(), incident.end(), std::make_pair(k, std::size_t(0)));
+    if (incident.end() - first < 2 || first[0].first != k || first[1].first != k ||
+      (incident.end() - first > 2 && first[2].first == k))
       return -1;
-    const std::size_t f = list[0] == e ? list[1] : list[0];
+    const std::size_t f = first[0].second == e ? first[1].second : first[0].second;
     double pv[3], pe[3], pf[3];
     point(v, pv);
     point(kept[e].A == v ? kept[e].B : kept[e].A, pe);

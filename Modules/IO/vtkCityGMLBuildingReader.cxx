@@ -633,8 +633,11 @@ void Parser::FinishRing()
   Ring ring;
   ring.Id = this->RingId;
   const char* element = "gml:LinearRing";
-  const std::string where =
-    " in polygon '" + (this->Current.Id.empty() ? std::string("(no id)") : this->Current.Id) + "'";
+  // Built only for a message: every ring of a city would pay for it.
+  auto where = [this] {
+    return " in polygon '" +
+      (this->Current.Id.empty() ? std::string("(no id)") : this->Current.Id) + "'";
+  };
   std::string problem;
   if (this->RingBroken)
   {
@@ -690,11 +693,11 @@ void Parser::FinishRing()
   {
     if (this->Interior)
     {
-      this->Error(element, problem + where + "; interior ring skipped");
+      this->Error(element, problem + where() + "; interior ring skipped");
     }
     else
     {
-      this->Error(element, problem + where + "; polygon skipped");
+      this->Error(element, problem + where() + "; polygon skipped");
       this->Current.Valid = false;
     }
     return;
@@ -703,7 +706,7 @@ void Parser::FinishRing()
   {
     if (!this->Current.Rings.empty() && !this->Current.Rings[0].Coords.empty())
     {
-      this->Error(element, "is a second exterior ring" + where + "; ignored");
+      this->Error(element, "is a second exterior ring" + where() + "; ignored");
       return;
     }
     this->Current.Rings.insert(this->Current.Rings.begin(), std::move(ring));
