@@ -191,7 +191,7 @@ bool CityScaleRow(CityBenchRow& row)
       row.LinesMs = ReportNumber(json, "lines");
       row.RenderMs = ReportNumber(json, "render");
       row.TotalMs = ReportNumber(json, "total");
-      row.RssMb = usage.ru_maxrss / 1024.0; // kB on Linux
+      row.RssMb = usage.ru_maxrss * 1024.0 / 1e6; // KiB on Linux; MB as the file's
       row.MultiStyle = row.PlainVtk = row.FocusChange = -1;
     }
     else
