@@ -34,9 +34,10 @@ add_executable(TestCityCommand TestCityCommand.cxx)
 target_link_libraries(TestCityCommand PRIVATE JsonCpp::JsonCpp VTK::IOImage GTest::gtest_main)
 target_compile_definitions(TestCityCommand PRIVATE
   URBANLENS_EXECUTABLE="$<TARGET_FILE:urbanlens>"
+  URBANLENS_MAKE_CITY="$<TARGET_FILE:MakeCity>"
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
-add_dependencies(TestCityCommand urbanlens)
+add_dependencies(TestCityCommand urbanlens MakeCity)
 target_include_directories(TestCityCommand PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
 urbanlens_gtest(TestCityCommand RENDERING TIMEOUT 300)
 

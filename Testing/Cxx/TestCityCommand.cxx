@@ -13,6 +13,8 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 using namespace urbanlens_test;
@@ -69,6 +71,70 @@ std::vector<std::string> ShippedFiles()
 const char* Berlin = "berlin_open_data_sample_data.citygml";
 const char* Focus = "BLDG_0003000e002837ee";
 const char* FarBuilding = "BLDG_0003000f001c079c";
+
+std::string Slurp(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}
+
+// Testing/Tools/MakeCity, the city-scale generator: the same seed writes the
+// same bytes, and what it writes is what a gable-roofed LoD2 house is, by
+// counts made by hand: 1 ground, 2 eave walls, 2 gables, 2 roof planes (16
+// triangles: 2 + 2 x 2 + 2 x 3 + 2 x 2), 15 creases (4 ground edges, 4
+// corners, 2 eaves, 4 gable verges, the ridge), footprints of 8-14 m by
+// 10-18 m, EPSG:25833, a function attribute and no geometry warnings.
+TEST(CityCommand, GeneratedCityIsDeterministicLoD2Houses)
+{
+  const std::string a = Temp("made_a.gml"), b = Temp("made_b.gml"), c = Temp("made_c.gml");
+  const std::string make = std::string("'") + URBANLENS_MAKE_CITY + "' 30 ";
+  ASSERT_EQ(std::system((make + "'" + a + "'").c_str()), 0);
+  ASSERT_EQ(std::system((make + "'" + b + "'").c_str()), 0);
+  ASSERT_EQ(std::system((make + "'" + c + "' 7").c_str()), 0);
+  EXPECT_EQ(Slurp(a), Slurp(b));
+  EXPECT_NE(Slurp(a), Slurp(c));
+  EXPECT_NE(std::system((make.substr(0, make.size() - 3) + "0 x.gml 2>/dev/null").c_str()), 0);
+
+  const Result info = Urbanlens("info '" + a + "' --json");
+  ASSERT_EQ(info.Code, 0) << info.Err;
+  const Json::Value v = Parse(info.Out);
+  EXPECT_EQ(v["crs"]["epsg"].asInt(), 25833);
+  for (const char* key :
+    { "skipped_polygons", "unclosed_rings", "self_intersecting_rings", "implausible_buildings" })
+    EXPECT_EQ(v["geometry_warnings"][key].asInt(), 0) << key;
+  ASSERT_EQ(v["buildings"].size(), 30u);
+  for (Json::ArrayIndex k = 0; k < 30; ++k)
+  {
+    const Json::Value& building = v["buildings"][k];
+    char id[32];
+    std::snprintf(id, sizeof id, "BLDG_%07u", k);
+    EXPECT_EQ(building["id"].asString(), id);
+    EXPECT_EQ(building["lod"].asInt(), 2);
+    EXPECT_EQ(building["surfaces"]["wall"].asInt(), 4) << id;
+    EXPECT_EQ(building["surfaces"]["roof"].asInt(), 2) << id;
+    EXPECT_EQ(building["surfaces"]["ground"].asInt(), 1) << id;
+    const double area = building["footprint_area"].asDouble();
+    EXPECT_TRUE(area >= 8.0 * 10.0 - 0.5 && area <= 14.0 * 18.0 + 0.5) << id << ": " << area;
+    std::string function;
+    for (const Json::Value& attribute : building["attributes"])
+      if (attribute["name"].asString() == "function")
+        function = attribute["value"].asString();
+    EXPECT_EQ(function.rfind("31001_", 0), 0u) << id;
+  }
+
+  const std::string png = Temp("made.png");
+  const Result city =
+    Urbanlens("city '" + a + "' --focus BLDG_0000015 --size 200x150 -o '" + png + "' --json");
+  ASSERT_EQ(city.Code, 0) << city.Err;
+  const Json::Value report = Parse(city.Out);
+  EXPECT_EQ(report["buildings"].asInt(), 30);
+  EXPECT_EQ(report["triangles"].asInt(), 30 * 16);
+  EXPECT_EQ(report["crease_lines"].asInt(), 30 * 15);
+  for (const std::string& f : { a, b, c, png })
+    std::remove(f.c_str());
 }
 
 TEST(CityCommand, EveryShippedFileRendersAndReports)
