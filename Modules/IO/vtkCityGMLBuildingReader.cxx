@@ -2161,8 +2161,8 @@ int vtkCityGMLBuildingReader::RequestData(
   vtkNew<vtkFloatArray> tcoords;
   tcoords->SetName("TCoords");
   tcoords->SetNumberOfComponents(2);
-  tcoords->SetNumberOfTuples(numPoints);
-  tcoords->Fill(0.0);
+  // Allocated at the first textured ring: most city files have none, and at
+  // 100 000 buildings the zeros were 29 MB at the reader's peak.
   bool anyTexture = false;
 
   // Output building indices follow the file order of the buildings kept.
@@ -2207,6 +2207,11 @@ int vtkCityGMLBuildingReader::RequestData(
         {
           tex = t.Image;
           anyTexture = true;
+          if (tcoords->GetNumberOfTuples() != numPoints)
+          {
+            tcoords->SetNumberOfTuples(numPoints);
+            tcoords->Fill(0.0);
+          }
           for (std::size_t i = 0; i < n; ++i)
           {
             const int s = r.SourceIndex[i];
