@@ -3,7 +3,8 @@
 
 #include "BenchmarkStatistics.h"
 #include "JsonWriter.h"
-#include "MakeCity.h"
+// By path: the generator lives with the tests (Testing/Tools) and is one header.
+#include "../../Testing/Tools/MakeCity.h"
 
 #include "vtkActor.h"
 #include "vtkBuildingStyleGeometry.h"

@@ -23,9 +23,7 @@ find_package(X11 REQUIRED)
 target_link_libraries(urbanlens_program PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView OpenEXR::OpenEXR
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML VTK::IOParallelXML VTK::IOCityGML VTK::ImagingCore
   VTK::RenderingOpenGL2 VTK::opengl VTK::glew X11::X11 CLI11::CLI11)
-# Testing/Tools: the city generator (MakeCity.h) of the bench's city-scale row.
-target_include_directories(urbanlens_program PRIVATE "${CMAKE_SOURCE_DIR}/Apps" "${CMAKE_CURRENT_BINARY_DIR}"
-  "${CMAKE_SOURCE_DIR}/Testing/Tools")
+target_include_directories(urbanlens_program PRIVATE "${CMAKE_SOURCE_DIR}/Apps" "${CMAKE_CURRENT_BINARY_DIR}")
 # City batches over MPI ranks (panorama --all under mpirun), optional: on
 # where this VTK has ParallelMPI and MPI is found, else one process.
 option(URBANLENS_ENABLE_MPI "Distribute panorama --all over MPI ranks through VTK's vtkMPIController" ON)
