@@ -633,8 +633,11 @@ void Parser::FinishRing()
   Ring ring;
   ring.Id = this->RingId;
   const char* element = "gml:LinearRing";
-  const std::string where =
-    " in polygon '" + (this->Current.Id.empty() ? std::string("(no id)") : this->Current.Id) + "'";
+  // Built only for a message: every ring of a city would pay for it.
+  auto where = [this] {
+    return " in polygon '" +
+      (this->Current.Id.empty() ? std::string("(no id)") : this->Current.Id) + "'";
+  };
   std::string problem;
   if (this->RingBroken)
   {
@@ -690,11 +693,11 @@ void Parser::FinishRing()
   {
     if (this->Interior)
     {
-      this->Error(element, problem + where + "; interior ring skipped");
+      this->Error(element, problem + where() + "; interior ring skipped");
     }
     else
     {
-      this->Error(element, problem + where + "; polygon skipped");
+      this->Error(element, problem + where() + "; polygon skipped");
       this->Current.Valid = false;
     }
     return;
@@ -703,7 +706,7 @@ void Parser::FinishRing()
   {
     if (!this->Current.Rings.empty() && !this->Current.Rings[0].Coords.empty())
     {
-      this->Error(element, "is a second exterior ring" + where + "; ignored");
+      this->Error(element, "is a second exterior ring" + where() + "; ignored");
       return;
     }
     this->Current.Rings.insert(this->Current.Rings.begin(), std::move(ring));
@@ -2158,8 +2161,8 @@ int vtkCityGMLBuildingReader::RequestData(
   vtkNew<vtkFloatArray> tcoords;
   tcoords->SetName("TCoords");
   tcoords->SetNumberOfComponents(2);
-  tcoords->SetNumberOfTuples(numPoints);
-  tcoords->Fill(0.0);
+  // Allocated at the first textured ring: most city files have none, and at
+  // 100 000 buildings the zeros were 29 MB at the reader's peak.
   bool anyTexture = false;
 
   // Output building indices follow the file order of the buildings kept.
@@ -2204,6 +2207,11 @@ int vtkCityGMLBuildingReader::RequestData(
         {
           tex = t.Image;
           anyTexture = true;
+          if (tcoords->GetNumberOfTuples() != numPoints)
+          {
+            tcoords->SetNumberOfTuples(numPoints);
+            tcoords->Fill(0.0);
+          }
           for (std::size_t i = 0; i < n; ++i)
           {
             const int s = r.SourceIndex[i];
