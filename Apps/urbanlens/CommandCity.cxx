@@ -9,9 +9,12 @@
 #include "Ranks.h"
 #include "TempFiles.h"
 
+#include "vtkBuildingQuery.h"
+#include "vtkCamera.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkCityView.h"
+#include "vtkCityViewSetup.h"
 #include "vtkCreaseLines.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -27,6 +30,7 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtksys/SystemTools.hxx"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -36,7 +40,9 @@
 namespace
 {
 const char* Usage =
-  "usage: urbanlens city FILE --focus ID [--focus ID ...] [--focus-point X,Y[,Z]] [--landmark ID "
+  "usage: urbanlens city FILE --focus ID [--focus ID ...] [--focus-point X,Y[,Z]] "
+  "[--focus-where NAME=VALUE|NAME>N|NAME<N ...] [--setup FILE.json] [--save-setup FILE.json] "
+  "[--landmark ID "
   "...] "
   "[--landmarks FILE.json] [--metric 3d|ground|cityblock|rank] [--zones D0,D1,D2] [--rank-zones "
   "N0,N1,N2] "
@@ -77,8 +83,8 @@ int Fail(const std::string& message, int code)
 struct CityOptions
 {
   std::string File, Output, LandmarkFile, Metric, Zones, RankZones, Composition, MultiFocus, Size,
-    View, FeatureAngle;
-  std::vector<std::string> Focus, FocusPoints, Landmarks;
+    View, FeatureAngle, Setup, SaveSetup;
+  std::vector<std::string> Focus, FocusPoints, FocusWhere, Landmarks;
   bool Json = false, KeepGoing = false, ZoneView = false, NoLines = false;
   ReaderOptions Reader;
 };
@@ -86,12 +92,29 @@ struct CityOptions
 int RunCity(CityOptions& options)
 {
   const std::string file = options.File, out = options.Output, landmarkFile = options.LandmarkFile;
-  std::vector<std::string> focus = options.Focus;
-  std::vector<std::string> landmarks = options.Landmarks;
-  std::vector<std::vector<double>> focusPoints;
-  int metric = vtkFocusStyleWeights::Ground2D, composition = vtkFocusStyleWeights::PerPoint;
-  int multiFocus = vtkFocusStyleWeights::NearestFocus;
-  std::vector<double> zones = { 30, 90, 200 }, rankZones = { 3, 10, 30 }, view;
+  // A setup file gives the starting values; each option given beside it
+  // replaces that key's value (a list option the whole list).
+  vtkNew<vtkCityViewSetup> setup;
+  if (!options.Setup.empty())
+  {
+    std::string error;
+    if (!setup->Read(options.Setup, error))
+      return Fail(error, ExitBadInput);
+  }
+  const vtkCityViewSetup::Settings& given = setup->GetSettings();
+  auto either = [](const std::vector<std::string>& option, const std::vector<std::string>& key) {
+    return option.empty() ? key : option;
+  };
+  std::vector<std::string> focus = either(options.Focus, given.FocusIds);
+  std::vector<std::string> where = either(options.FocusWhere, given.FocusWhere);
+  std::vector<std::string> landmarks = either(options.Landmarks, given.Landmarks);
+  std::vector<std::vector<double>> focusPoints =
+    options.FocusPoints.empty() ? given.FocusPoints : std::vector<std::vector<double>>();
+  int metric = given.Metric, composition = given.Composition;
+  int multiFocus = given.MultiFocus;
+  std::vector<double> zones(given.Zones, given.Zones + 3), view;
+  std::vector<double> rankZones(given.RankZones, given.RankZones + 3);
+  vtkCityViewSetup::Camera camera = given.View;
   int width = 1280, height = 960;
   double featureAngle = 30.0;
   const bool json = options.Json, keepGoing = options.KeepGoing, zoneView = options.ZoneView;
@@ -176,8 +199,9 @@ int RunCity(CityOptions& options)
     return Fail(
       std::string(file.empty() ? "no input file" : "no output (-o OUT.png)") + "\n" + Usage,
       ExitUsage);
-  if (focus.empty() && focusPoints.empty())
-    return Fail("no focus: give --focus ID or --focus-point X,Y[,Z]", ExitUsage);
+  if (focus.empty() && focusPoints.empty() && where.empty())
+    return Fail(
+      "no focus: give --focus ID, --focus-point X,Y[,Z] or --focus-where NAME=VALUE", ExitUsage);
   if (focus.size() + focusPoints.size() >
     static_cast<std::size_t>(vtkFocusStyleWeights::MaximumFocusPoints))
     return Fail(
@@ -219,15 +243,53 @@ int RunCity(CityOptions& options)
   }
   const auto read = Clock::now();
 
+  {
+    // A saved setup lists the landmarks of every source; reloaded beside the same sources, each
+    // once.
+    std::vector<std::string> unique;
+    for (const std::string& id : landmarks)
+      if (std::find(unique.begin(), unique.end(), id) == unique.end())
+        unique.push_back(id);
+    landmarks.swap(unique);
+  }
+
   auto* ids = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("BuildingIds"));
-  for (const auto* list : { &focus, &landmarks })
+  std::vector<std::string> namedFocus = focus; // before --focus-where adds
+  for (const auto* list : { &namedFocus, &landmarks })
     for (const std::string& id : *list)
       if (!ids || ids->LookupValue(id) < 0)
         return Fail(file + ": no building with gml:id '" + id + "' (" +
-            std::string(list == &focus ? "--focus" : "landmark") + "); the file has " +
+            std::string(list == &namedFocus ? "--focus" : "landmark") + "); the file has " +
             std::to_string(ids ? ids->GetNumberOfValues() : 0) + " buildings, e.g. " +
             (ids && ids->GetNumberOfValues() ? ids->GetValue(0) : std::string("none")),
           ExitBadInput); // as --building of the other commands: the file lacks it
+  // Semantic foci: every building matching any query joins the focus buildings.
+  std::vector<std::vector<std::string>> matched;
+  for (const std::string& text : where)
+  {
+    vtkNew<vtkBuildingQuery> query;
+    std::string error;
+    std::vector<int> buildings;
+    if (!query->SetQuery(text, error))
+      return Fail("--focus-where " + error, ExitUsage);
+    if (!query->Match(city->GetFieldData(), static_cast<int>(ids ? ids->GetNumberOfValues() : 0),
+          buildings, error))
+      return Fail(file + ": --focus-where " + text + ": " + error, ExitBadInput);
+    matched.emplace_back();
+    for (int b : buildings)
+    {
+      const std::string& id = ids->GetValue(b);
+      matched.back().push_back(id);
+      if (std::find(focus.begin(), focus.end(), id) == focus.end())
+        focus.push_back(id);
+    }
+  }
+  if (focus.size() + focusPoints.size() >
+    static_cast<std::size_t>(vtkFocusStyleWeights::MaximumFocusPoints))
+    return Fail(file + ": " + std::to_string(focus.size() + focusPoints.size()) +
+        " foci (with those --focus-where matched); at most " +
+        std::to_string(vtkFocusStyleWeights::MaximumFocusPoints),
+      ExitUsage);
 
   // Focus points: CRS coordinates into the reader's local frame.
   auto* frame = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("LocalFrame"));
@@ -300,7 +362,19 @@ int RunCity(CityOptions& options)
   if (metric != vtkFocusStyleWeights::BuildingRank)
     for (const auto& c : centres)
       fit = std::max(fit, zones[2] + std::sqrt(vtkMath::Distance2BetweenPoints(c.data(), target)));
-  if (view.empty() && fit > 0.0)
+  if (view.empty() && camera.Valid)
+  {
+    // The setup's camera, in CRS coordinates: into the local frame.
+    vtkCamera* c = renderer->GetActiveCamera();
+    c->SetPosition(camera.Position[0] - origin[0], camera.Position[1] - origin[1],
+      camera.Position[2] - origin[2]);
+    c->SetFocalPoint(camera.FocalPoint[0] - origin[0], camera.FocalPoint[1] - origin[1],
+      camera.FocalPoint[2] - origin[2]);
+    c->SetViewUp(camera.ViewUp);
+    c->SetViewAngle(camera.ViewAngle);
+    renderer->ResetCameraClippingRange();
+  }
+  else if (view.empty() && fit > 0.0)
     cityView->FrameZone(renderer, target, fit, 200.0, 45.0);
   else
     cityView->LookAt(renderer, target, view.empty() ? 200.0 : view[0],
@@ -320,6 +394,39 @@ int RunCity(CityOptions& options)
   std::string writeError;
   if (!WritePNGAtomically(grab->GetOutput(), out, writeError))
     return Fail(writeError, ExitFailure);
+  if (!options.SaveSetup.empty())
+  {
+    // What was used, the camera included: loading it gives the same picture.
+    vtkCityViewSetup::Settings used;
+    used.FocusIds = namedFocus;
+    used.FocusPoints = focusPoints;
+    used.FocusWhere = where;
+    used.Landmarks = landmarks;
+    used.Metric = metric;
+    used.Composition = composition;
+    used.MultiFocus = multiFocus;
+    for (int k = 0; k < 3; ++k)
+    {
+      used.Zones[k] = zones[k];
+      used.RankZones[k] = static_cast<int>(rankZones[k]);
+    }
+    vtkCamera* c = renderer->GetActiveCamera();
+    used.View.Valid = true;
+    c->GetPosition(used.View.Position);
+    c->GetFocalPoint(used.View.FocalPoint);
+    c->GetViewUp(used.View.ViewUp);
+    used.View.ViewAngle = c->GetViewAngle();
+    for (int k = 0; k < 3; ++k)
+    {
+      used.View.Position[k] += origin[k];
+      used.View.FocalPoint[k] += origin[k];
+    }
+    vtkNew<vtkCityViewSetup> save;
+    save->SetSettings(used);
+    std::string error;
+    if (!save->Write(options.SaveSetup, error))
+      return Fail(error, ExitFailure);
+  }
   const auto end = Clock::now();
   PrintMessages(messages);
 
@@ -343,6 +450,15 @@ int RunCity(CityOptions& options)
     w.BeginArray("ids");
     for (const auto& id : focus)
       w.Value(nullptr, id);
+    w.EndArray();
+    w.BeginArray("where");
+    for (std::size_t q = 0; q < where.size(); ++q)
+    {
+      w.BeginObject().Value("query", where[q]).BeginArray("ids");
+      for (const auto& id : matched[q])
+        w.Value(nullptr, id);
+      w.EndArray().EndObject();
+    }
     w.EndArray();
     w.BeginArray("points");
     for (const auto& c : centres)
@@ -397,6 +513,21 @@ Command AddCityCommand(CLI::App& cli)
          ->add_option(
            "--focus-point", options->FocusPoints, "a focus point in the file's CRS, repeatable")
          ->type_name("X,Y[,Z]"));
+  each(app
+         ->add_option("--focus-where", options->FocusWhere,
+           "every building whose attribute (as info --json lists) matches is a focus, repeatable")
+         ->type_name("NAME=VALUE|NAME>N|NAME<N")
+         ->check(CLI::Validator(
+           [](std::string& v) {
+             vtkNew<vtkBuildingQuery> query;
+             std::string error;
+             return query->SetQuery(v, error) ? std::string() : error;
+           },
+           "NAME=VALUE|NAME>N|NAME<N")));
+  app->add_option("--setup", options->Setup, "a saved focus setup; options given beside it win")
+    ->type_name("FILE.json");
+  app->add_option("--save-setup", options->SaveSetup, "write the setup used, camera included")
+    ->type_name("FILE.json");
   each(app->add_option("--landmark", options->Landmarks, "a landmark building (gml:id), repeatable")
          ->type_name("ID"));
   app->add_option("--landmarks", options->LandmarkFile, "landmark ids as a JSON list")

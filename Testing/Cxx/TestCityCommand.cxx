@@ -13,6 +13,11 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
 #include <vector>
 
 using namespace urbanlens_test;
@@ -202,4 +207,183 @@ TEST(CityCommand, BadSettingsAndInputAreOneLineErrors)
     EXPECT_FALSE(Exists(out)) << c.Args;
   }
   std::remove(empty.c_str());
+}
+
+namespace
+{
+// The oracle for --focus-where: the buildings `info --json` lists with the
+// attribute value, compared by `keep`.
+std::set<std::string> InfoMatches(const std::string& file, const std::string& name,
+  const std::function<bool(const std::string&)>& keep)
+{
+  const Json::Value v = Parse(Urbanlens("info " + Data(file) + " --json --keep-going").Out);
+  std::set<std::string> ids;
+  for (const Json::Value& b : v["buildings"])
+    for (const Json::Value& a : b["attributes"])
+      if (a["name"].asString() == name && keep(a["value"].asString()))
+        ids.insert(b["id"].asString());
+  return ids;
+}
+
+std::string Slurp(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::set<std::string> Set(const Json::Value& list)
+{
+  std::set<std::string> s;
+  for (const Json::Value& x : list)
+    s.insert(x.asString());
+  return s;
+}
+
+// The pixels of a PNG (empty where it cannot be read).
+std::vector<unsigned char> Pixels(const std::string& png)
+{
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(png.c_str());
+  reader->Update();
+  auto* s = vtkUnsignedCharArray::SafeDownCast(reader->GetOutput()->GetPointData()->GetScalars());
+  if (!s)
+    return {};
+  return std::vector<unsigned char>(s->GetPointer(0), s->GetPointer(0) + s->GetNumberOfValues());
+}
+}
+
+// The paper's "all hospitals": every building whose attribute matches is a focus.
+TEST(CityCommand, FocusWhereFocusesEveryMatchingBuilding)
+{
+  const std::string out = Temp("where.png");
+  const auto roofs =
+    InfoMatches(Berlin, "roofType", [](const std::string& v) { return v == "2100"; });
+  ASSERT_EQ(roofs.size(), 5u); // 37 x 1000, 18 x 1130, 5 x 2100
+  const Result r = Urbanlens("city " + Data(Berlin) + " --focus-where roofType=2100 --focus " +
+    FarBuilding + " --composition building --size 320x240 -o '" + out + "' --json");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  const Json::Value v = Parse(r.Out);
+  ASSERT_EQ(v["focus"]["where"].size(), 1u);
+  EXPECT_EQ(v["focus"]["where"][0]["query"].asString(), "roofType=2100");
+  EXPECT_EQ(Set(v["focus"]["where"][0]["ids"]), roofs);
+  auto all = roofs;
+  all.insert(FarBuilding);
+  EXPECT_EQ(Set(v["focus"]["ids"]), all);
+  EXPECT_EQ(v["focus"]["points"].size(), all.size());
+  // Each focus building is at distance 0 of itself: photorealistic.
+  EXPECT_GE(v["zone_buildings"]["pr"].asInt(), static_cast<int>(all.size()));
+
+  // Numbers: Potsdam's measured heights above a threshold, two queries united.
+  const auto high = InfoMatches("Potsdam_LoD1.gml", "measuredHeight",
+    [](const std::string& h) { return std::atof(h.c_str()) > 58000.0; });
+  const auto block = InfoMatches(
+    "Potsdam_LoD1.gml", "function", [](const std::string& f) { return f == "Doppelhaus"; });
+  ASSERT_FALSE(high.empty());
+  ASSERT_FALSE(block.empty());
+  const Result p = Urbanlens("city " + Data("Potsdam_LoD1.gml") +
+    " --focus-where 'measuredHeight>58000' --focus-where function=Doppelhaus --size 320x240 -o '" +
+    out + "' --json");
+  ASSERT_EQ(p.Code, 0) << p.Err;
+  const Json::Value pv = Parse(p.Out);
+  EXPECT_EQ(Set(pv["focus"]["where"][0]["ids"]), high);
+  EXPECT_EQ(Set(pv["focus"]["where"][1]["ids"]), block);
+  auto united = high;
+  united.insert(block.begin(), block.end());
+  EXPECT_EQ(Set(pv["focus"]["ids"]), united);
+  std::remove(out.c_str());
+}
+
+// --save-setup writes what was used; --setup gives the same picture and report.
+TEST(CityCommand, SetupsRoundTrip)
+{
+  const std::string a = Temp("setup_a.png"), b = Temp("setup_b.png"), c = Temp("setup_c.png");
+  const std::string setup = Temp("setup.json"), again = Temp("setup_again.json");
+  const Result first = Urbanlens("city " + Data(Berlin) + " --focus-where roofType=2100 --focus " +
+    Focus + " --landmark " + FarBuilding +
+    " --zones 20,60,150 --multi-focus inverse --composition building --size 320x240 -o '" + a +
+    "' --json --save-setup '" + setup + "'");
+  ASSERT_EQ(first.Code, 0) << first.Err;
+  const Result second = Urbanlens("city " + Data(Berlin) + " --setup '" + setup +
+    "' --size 320x240 -o '" + b + "' --json --save-setup '" + again + "'");
+  ASSERT_EQ(second.Code, 0) << second.Err;
+  Json::Value r1 = Parse(first.Out), r2 = Parse(second.Out);
+  for (Json::Value* r : { &r1, &r2 })
+  {
+    r->removeMember("timings_ms");
+    r->removeMember("output");
+  }
+  EXPECT_EQ(r1, r2);
+  const auto p1 = Pixels(a), p2 = Pixels(b);
+  ASSERT_FALSE(p1.empty());
+  EXPECT_TRUE(p1 == p2) << "the same camera, the same picture";
+  // Saved again from the loaded setup: the same document.
+  Json::Value s1 = Parse(Slurp(setup)), s2 = Parse(Slurp(again));
+  // The camera's CRS coordinates went through the local frame and back: equal to rounding.
+  for (const char* key : { "position", "focal_point", "view_up" })
+    for (Json::ArrayIndex k = 0; k < 3; ++k)
+      EXPECT_NEAR(s1["camera"][key][k].asDouble(), s2["camera"][key][k].asDouble(), 1e-6) << key;
+  EXPECT_EQ(s1["camera"]["view_angle"], s2["camera"]["view_angle"]);
+  EXPECT_TRUE(s1["camera"]["position"].isArray());
+  s1.removeMember("camera");
+  s2.removeMember("camera");
+  EXPECT_EQ(s1, s2);
+  EXPECT_EQ(s1["zones"][1].asDouble(), 60.0);
+  EXPECT_EQ(s1["focus"]["where"][0].asString(), "roofType=2100");
+  EXPECT_EQ(s1["focus"]["ids"].size(), 1u) << "matched ids are not saved as named foci";
+
+  // An option given beside the setup wins over its key; the rest stays.
+  const Result third = Urbanlens("city " + Data(Berlin) + " --setup '" + setup +
+    "' --zones 5,10,20 --size 320x240 -o '" + c + "' --json");
+  ASSERT_EQ(third.Code, 0) << third.Err;
+  const Json::Value r3 = Parse(third.Out);
+  EXPECT_EQ(r3["zones"][2].asDouble(), 20.0);
+  EXPECT_EQ(r3["multi_focus"].asString(), "inverse");
+  EXPECT_EQ(r3["focus"]["ids"], r1["focus"]["ids"]);
+  EXPECT_FALSE(Pixels(c) == p1) << "other zones, another picture";
+  for (const std::string& f : { a, b, c, setup, again })
+    std::remove(f.c_str());
+}
+
+TEST(CityCommand, BadQueriesAndSetupsAreOneLineErrors)
+{
+  const std::string out = Temp("badsetup.png");
+  const std::string setup = Temp("bad_setup.json");
+  struct Case
+  {
+    std::string Args, Json;
+    int Code;
+    std::vector<std::string> Says;
+  };
+  const std::string city = "city " + Data(Berlin) + " -o '" + out + "' ";
+  const Case cases[] = {
+    { city + "--focus-where roofTyp=2100", "", 3, { Berlin, "'roofTyp'" } },
+    { city + "--focus-where roofType=9999", "", 3, { Berlin, "roofType=9999" } },
+    { city + "--focus-where roofType", "", 2, { "--focus-where", "NAME=VALUE" } },
+    { city + "--focus-where 'roofType>flat'", "", 2, { "--focus-where", "flat" } },
+    { city + "--focus-where roofType=1000", "", 2, { "at most 16" } },
+    { city + "--setup '" + setup + "'", "{\"zones\": [30, 90", 3, { setup, "not valid JSON" } },
+    { city + "--setup '" + setup + "'", R"({"zoom": 1})", 3, { setup, "'zoom'" } },
+    { city + "--setup '" + setup + "'", R"({"zones": [90, 30, 200]})", 3, { setup, "'zones'" } },
+    { city + "--setup '" + setup + "'", R"({"metric": 1})", 3, { setup, "'metric'" } },
+    { city + "--setup '" + setup + "'", R"({"focus": {"ids": ["GHOST"]}})", 3, { "GHOST" } },
+    { city + "--setup '" + setup + "' --focus " + Focus, R"({"rank_zones": [3, 0, 30]})", 3,
+      { setup, "'rank_zones'" } },
+    { city + "--setup '" + Temp("nothing.json") + "' --focus " + Focus, "", 3,
+      { "nothing.json", "cannot open" } },
+  };
+  for (const Case& c : cases)
+  {
+    std::remove(setup.c_str());
+    if (!c.Json.empty())
+      std::ofstream(setup) << c.Json;
+    const Result r = Urbanlens(c.Args);
+    EXPECT_EQ(r.Code, c.Code) << c.Args << "\n" << c.Json << "\n" << r.Err;
+    for (const std::string& say : c.Says)
+      EXPECT_NE(r.Err.find(say), std::string::npos) << say << " in: " << r.Err;
+    EXPECT_EQ(std::count(r.Err.begin(), r.Err.end(), '\n'), 1) << "one line: " << r.Err;
+    EXPECT_FALSE(Exists(out)) << c.Args;
+  }
+  std::remove(setup.c_str());
 }

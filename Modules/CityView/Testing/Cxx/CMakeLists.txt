@@ -18,3 +18,11 @@ target_compile_definitions(TestMultiStylePass PRIVATE
   URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
 urbanlens_gtest(TestMultiStylePass RENDERING)
+
+# Semantic foci against the files' text; the setup document.
+add_executable(TestCityViewSetup TestCityViewSetup.cxx)
+target_link_libraries(TestCityViewSetup PRIVATE UrbanLens::CityView UrbanLens::IO GTest::gtest_main)
+target_compile_definitions(TestCityViewSetup PRIVATE
+  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+urbanlens_gtest(TestCityViewSetup)
