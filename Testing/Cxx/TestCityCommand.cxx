@@ -302,8 +302,9 @@ TEST(CityCommand, SetupsRoundTrip)
   const std::string setup = Temp("setup.json"), again = Temp("setup_again.json");
   const Result first = Urbanlens("city " + Data(Berlin) + " --focus-where roofType=2100 --focus " +
     Focus + " --landmark " + FarBuilding +
-    " --zones 20,60,150 --multi-focus inverse --composition building --size 320x240 -o '" + a +
-    "' --json --save-setup '" + setup + "'");
+    " --zones 20,60,150 --multi-focus inverse --composition building --view 30,60,400"
+    " --size 320x240 -o '" +
+    a + "' --json --save-setup '" + setup + "'");
   ASSERT_EQ(first.Code, 0) << first.Err;
   const Result second = Urbanlens("city " + Data(Berlin) + " --setup '" + setup +
     "' --size 320x240 -o '" + b + "' --json --save-setup '" + again + "'");
@@ -317,7 +318,7 @@ TEST(CityCommand, SetupsRoundTrip)
   EXPECT_EQ(r1, r2);
   const auto p1 = Pixels(a), p2 = Pixels(b);
   ASSERT_FALSE(p1.empty());
-  EXPECT_TRUE(p1 == p2) << "the same camera, the same picture";
+  EXPECT_TRUE(p1 == p2) << "the same camera (not the default view), the same picture";
   // Saved again from the loaded setup: the same document.
   Json::Value s1 = Parse(Slurp(setup)), s2 = Parse(Slurp(again));
   // The camera's CRS coordinates went through the local frame and back: equal to rounding.
