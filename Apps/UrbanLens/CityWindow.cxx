@@ -3,6 +3,7 @@
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkActor.h"
+#include "vtkBuildingQuery.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -31,6 +32,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -112,6 +114,11 @@ void CityWindow::BuildPanel()
   this->FocusLabel = new QLabel("no focus: click a building", panel);
   this->FocusLabel->setWordWrap(true);
   form->addRow("Focus", this->FocusLabel);
+  this->Where = new QLineEdit(panel);
+  this->Where->setObjectName("FocusWhere");
+  this->Where->setPlaceholderText("roofType=2100; measuredHeight>20");
+  this->Where->setToolTip("Every building whose attribute matches is a focus (Enter applies)");
+  form->addRow("Focus where", this->Where);
   this->Metric = new QComboBox(panel);
   this->Metric->addItems({ "3D Euclidean", "2D ground", "2D city block", "per-building rank" });
   this->Metric->setCurrentIndex(vtkFocusStyleWeights::Ground2D);
@@ -177,6 +184,8 @@ void CityWindow::BuildPanel()
     });
     connect(this->RankZone[k], QOverload<int>::of(&QSpinBox::valueChanged), this, apply);
   }
+  connect(this->Where, &QLineEdit::returnPressed, this,
+    [this]() { this->FocusWhere(this->Where->text()); });
   connect(this->ZoneView, &QCheckBox::toggled, this, apply);
   connect(this->Lines, &QCheckBox::toggled, this, apply);
   connect(addLandmark, &QPushButton::clicked, this, [this]() {
@@ -351,6 +360,50 @@ bool CityWindow::FocusOn(const std::string& id, bool animate)
     this->Renderer->GetActiveCamera()->DeepCopy(this->To);
     this->Renderer->ResetCameraClippingRange();
   }
+  this->Render();
+  return true;
+}
+
+bool CityWindow::FocusWhere(const QString& queries, QString* error)
+{
+  auto fail = [&](const std::string& why) {
+    this->statusBar()->showMessage(QString::fromStdString(why));
+    if (error)
+      *error = QString::fromStdString(why);
+    return false;
+  };
+  vtkPolyData* city = this->Triangles->GetOutput();
+  auto* ids = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("BuildingIds"));
+  if (this->FileName.isEmpty() || !ids)
+    return fail("no city open");
+  std::vector<std::string> foci;
+  for (const QString& text : queries.split(';', Qt::SkipEmptyParts))
+  {
+    if (text.trimmed().isEmpty())
+      continue;
+    vtkNew<vtkBuildingQuery> query;
+    std::string why;
+    std::vector<int> buildings;
+    if (!query->SetQuery(text.trimmed().toStdString(), why) ||
+      !query->Match(
+        city->GetFieldData(), static_cast<int>(ids->GetNumberOfValues()), buildings, why))
+      return fail(text.trimmed().toStdString() + ": " + why);
+    for (int b : buildings)
+      if (std::find(foci.begin(), foci.end(), ids->GetValue(b)) == foci.end())
+        foci.push_back(ids->GetValue(b));
+  }
+  if (foci.empty())
+    return fail("no query (NAME=VALUE, NAME>N or NAME<N; several separated by ;)");
+  if (static_cast<int>(foci.size()) > vtkFocusStyleWeights::MaximumFocusPoints)
+    return fail(std::to_string(foci.size()) + " buildings match; at most " +
+      std::to_string(vtkFocusStyleWeights::MaximumFocusPoints) + " foci");
+  vtkFocusStyleWeights* w = this->View->GetWeights();
+  w->RemoveAllFocusPoints();
+  w->RemoveAllFocusBuildings();
+  for (const auto& id : foci)
+    w->AddFocusBuilding(id);
+  this->statusBar()->showMessage(QString("%1 buildings match").arg(foci.size()));
+  this->UpdateFocusLabel();
   this->Render();
   return true;
 }

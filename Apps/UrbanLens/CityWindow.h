@@ -17,6 +17,7 @@
 class QCheckBox;
 class QComboBox;
 class QLabel;
+class QLineEdit;
 class QListWidget;
 class QSlider;
 class QSpinBox;
@@ -40,6 +41,14 @@ public:
   bool OpenFile(const QString& file, bool quiet = false);
   /** Makes `id` the only focus and flies to it (animate) or jumps. False for an unknown id. */
   bool FocusOn(const std::string& id, bool animate = true);
+  /**
+   * The buildings matching any of the `;`-separated attribute queries
+   * (NAME=VALUE, NAME>N, NAME<N, as the CLI's --focus-where) become the foci.
+   * False with a one-line reason in `error` (and the status bar), the foci
+   * unchanged, for a bad query, an attribute no building has, no match, or
+   * more foci than the pass holds.
+   */
+  bool FocusWhere(const QString& queries, QString* error = nullptr);
   /** Adds `id` to the foci or removes it. */
   bool ToggleFocus(const std::string& id);
   /** The building under widget point p (Qt coordinates), empty if none. */
@@ -84,6 +93,7 @@ private:
   QCheckBox* Lines;
   QListWidget* Landmarks;
   QLabel* FocusLabel;
+  QLineEdit* Where;
 
   QTimer Animation;
   vtkNew<vtkCamera> From;

@@ -14,12 +14,16 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <QApplication>
+#include <QLineEdit>
 #include <QSurfaceFormat>
 #include <QTest>
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <memory>
+#include <set>
+#include <sstream>
 
 namespace
 {
@@ -118,6 +122,41 @@ TEST(CityWindow, ABadFileKeepsTheCityShownAndUnknownIdsAreRefused)
   EXPECT_FALSE(Window->FocusOn("no such building", false));
   EXPECT_TRUE(Window->FocusOn("BLDG_0003000f001c079c", false));
   EXPECT_EQ(Window->Foci(), std::vector<std::string>{ "BLDG_0003000f001c079c" });
+}
+
+// The panel's "Focus where" field: the foci are the buildings the file's
+// text gives the roof type 2100 (no BuildingParts there: each building's
+// attributes lie between its start tag and the next one's).
+TEST(CityWindow, FocusWhereFocusesTheMatchingBuildings)
+{
+  ASSERT_TRUE(Window->OpenFile(Berlin, true));
+  std::ifstream in(Berlin, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string t = text.str(), start = "<bldg:Building gml:id=\"";
+  std::set<std::string> expected;
+  for (std::size_t at = t.find(start); at != std::string::npos;)
+  {
+    const std::size_t next = t.find(start, at + 1);
+    const std::string part =
+      t.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    if (part.find("<bldg:roofType>2100<") != std::string::npos)
+      expected.insert(part.substr(start.size(), part.find('"', start.size()) - start.size()));
+    at = next;
+  }
+  ASSERT_EQ(expected.size(), 5u);
+  auto* where = Window->findChild<QLineEdit*>("FocusWhere");
+  ASSERT_NE(where, nullptr);
+  where->setText("roofType=2100");
+  QTest::keyClick(where, Qt::Key_Return);
+  const auto foci = Window->Foci();
+  EXPECT_EQ(std::set<std::string>(foci.begin(), foci.end()), expected);
+  // Refused: the foci stay.
+  QString error;
+  EXPECT_FALSE(Window->FocusWhere("roofTyp=2100", &error));
+  EXPECT_TRUE(error.contains("'roofTyp'")) << error.toStdString();
+  EXPECT_FALSE(Window->FocusWhere("roofType=1000", &error)) << "37 buildings, 16 foci at most";
+  EXPECT_EQ(Window->Foci(), foci);
 }
 
 int main(int argc, char** argv)
