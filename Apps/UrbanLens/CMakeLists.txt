@@ -57,6 +57,7 @@ if (URBANLENS_BUILD_TESTING)
 
   add_executable(TestCityWindow Testing/Cxx/TestCityWindow.cxx)
   target_link_libraries(TestCityWindow PRIVATE UrbanLensApp Qt5::Test GTest::gtest)
-  target_compile_definitions(TestCityWindow PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
+  target_compile_definitions(TestCityWindow PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+    URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
   urbanlens_gtest(TestCityWindow RENDERING WINDOWS TIMEOUT 120)
 endif ()

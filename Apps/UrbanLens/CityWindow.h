@@ -49,6 +49,17 @@ public:
    * more foci than the pass holds.
    */
   bool FocusWhere(const QString& queries, QString* error = nullptr);
+  ///@{
+  /**
+   * The focus setup (vtkCityViewSetup's document, as the CLI's --setup and
+   * --save-setup): foci, landmarks, metric, zones, composition, multi-focus
+   * rule and camera. Open refuses, with one line naming the file and the key
+   * and nothing changed, a bad document and values the panel cannot hold
+   * (zones not whole metres up to 1000, more than 100000 buildings a zone).
+   */
+  bool SaveSetup(const QString& path, QString* error = nullptr);
+  bool OpenSetup(const QString& path, QString* error = nullptr);
+  ///@}
   /** Adds `id` to the foci or removes it. */
   bool ToggleFocus(const std::string& id);
   /** The building under widget point p (Qt coordinates), empty if none. */

@@ -14,12 +14,14 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QLineEdit>
 #include <QSurfaceFormat>
 #include <QTest>
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <set>
@@ -157,6 +159,63 @@ TEST(CityWindow, FocusWhereFocusesTheMatchingBuildings)
   EXPECT_TRUE(error.contains("'roofTyp'")) << error.toStdString();
   EXPECT_FALSE(Window->FocusWhere("roofType=1000", &error)) << "37 buildings, 16 foci at most";
   EXPECT_EQ(Window->Foci(), foci);
+}
+
+namespace
+{
+std::vector<unsigned char> Picture()
+{
+  Window->Render();
+  vtkNew<vtkUnsignedCharArray> px;
+  vtkRenderWindow* w = Window->GetWidget()->renderWindow();
+  w->GetPixelData(0, 0, w->GetSize()[0] - 1, w->GetSize()[1] - 1, 0, px);
+  return std::vector<unsigned char>(px->GetPointer(0), px->GetPointer(0) + px->GetNumberOfValues());
+}
+}
+
+// Save, change everything, open: the same settings, foci, camera and picture.
+TEST(CityWindow, FocusSetupsRoundTrip)
+{
+  ASSERT_TRUE(Window->OpenFile(Berlin, true));
+  ASSERT_TRUE(Window->FocusOn("BLDG_0003000e002837ee", false));
+  ASSERT_TRUE(Window->ToggleFocus("BLDG_0003000f001c079c"));
+  QComboBox* metric[3] = { Window->findChild<QComboBox*>("Metric"), nullptr,
+    Window->findChild<QComboBox*>("MultiFocus") };
+  ASSERT_TRUE(metric[0] && metric[2]);
+  metric[0]->setCurrentIndex(vtkFocusStyleWeights::CityBlock2D);
+  metric[2]->setCurrentIndex(vtkFocusStyleWeights::InverseDistance);
+  vtkCamera* camera = Window->GetRenderer()->GetActiveCamera();
+  camera->Azimuth(25.0);
+  Window->GetRenderer()->ResetCameraClippingRange();
+  const auto foci = Window->Foci();
+  const auto before = Picture();
+  double position[3];
+  camera->GetPosition(position);
+  const std::string path = std::string(URBANLENS_TEMP_DIR) + "/citywindow_setup.json";
+  QString error;
+  ASSERT_TRUE(Window->SaveSetup(QString::fromStdString(path), &error)) << error.toStdString();
+
+  ASSERT_TRUE(Window->FocusOn("BLDG_0003000f001c079c", false));
+  metric[0]->setCurrentIndex(vtkFocusStyleWeights::Euclidean3D);
+  metric[2]->setCurrentIndex(vtkFocusStyleWeights::NearestFocus);
+  ASSERT_NE(Picture(), before);
+
+  ASSERT_TRUE(Window->OpenSetup(QString::fromStdString(path), &error)) << error.toStdString();
+  EXPECT_EQ(Window->Foci(), foci);
+  EXPECT_EQ(metric[0]->currentIndex(), vtkFocusStyleWeights::CityBlock2D);
+  EXPECT_EQ(metric[2]->currentIndex(), vtkFocusStyleWeights::InverseDistance);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(camera->GetPosition()[k], position[k], 1e-6);
+  EXPECT_EQ(Picture(), before);
+
+  // A document the panel cannot hold changes nothing and names the key.
+  {
+    std::ofstream(path) << R"({"zones": [10.5, 20, 30], "metric": "3d"})";
+  }
+  EXPECT_FALSE(Window->OpenSetup(QString::fromStdString(path), &error));
+  EXPECT_TRUE(error.contains("key 'zones'")) << error.toStdString();
+  EXPECT_EQ(metric[0]->currentIndex(), vtkFocusStyleWeights::CityBlock2D);
+  std::remove(path.c_str());
 }
 
 int main(int argc, char** argv)
