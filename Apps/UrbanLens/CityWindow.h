@@ -17,6 +17,7 @@
 class QCheckBox;
 class QComboBox;
 class QLabel;
+class QLineEdit;
 class QListWidget;
 class QSlider;
 class QSpinBox;
@@ -40,6 +41,25 @@ public:
   bool OpenFile(const QString& file, bool quiet = false);
   /** Makes `id` the only focus and flies to it (animate) or jumps. False for an unknown id. */
   bool FocusOn(const std::string& id, bool animate = true);
+  /**
+   * The buildings matching any of the `;`-separated attribute queries
+   * (NAME=VALUE, NAME>N, NAME<N, as the CLI's --focus-where) become the foci.
+   * False with a one-line reason in `error` (and the status bar), the foci
+   * unchanged, for a bad query, an attribute no building has, no match, or
+   * more foci than the pass holds.
+   */
+  bool FocusWhere(const QString& queries, QString* error = nullptr);
+  ///@{
+  /**
+   * The focus setup (vtkCityViewSetup's document, as the CLI's --setup and
+   * --save-setup): foci, landmarks, metric, zones, composition, multi-focus
+   * rule and camera. Open refuses, with one line naming the file and the key
+   * and nothing changed, a bad document and values the panel cannot hold
+   * (zones not whole metres up to 1000, more than 100000 buildings a zone).
+   */
+  bool SaveSetup(const QString& path, QString* error = nullptr);
+  bool OpenSetup(const QString& path, QString* error = nullptr);
+  ///@}
   /** Adds `id` to the foci or removes it. */
   bool ToggleFocus(const std::string& id);
   /** The building under widget point p (Qt coordinates), empty if none. */
@@ -84,6 +104,7 @@ private:
   QCheckBox* Lines;
   QListWidget* Landmarks;
   QLabel* FocusLabel;
+  QLineEdit* Where;
 
   QTimer Animation;
   vtkNew<vtkCamera> From;
