@@ -289,14 +289,6 @@ std::set<std::string> InfoMatches(const std::string& file, const std::string& na
   return ids;
 }
 
-std::string Slurp(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::set<std::string> Set(const Json::Value& list)
 {
   std::set<std::string> s;
