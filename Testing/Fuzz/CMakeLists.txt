@@ -15,6 +15,7 @@ target_link_libraries(FuzzCityJSON PRIVATE UrbanLens::IO UrbanLens::Facades)
 # its main), built with its includes, definitions and libraries.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(X11 REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED) # the export command's glTF encoder
 get_target_property(_cli_sources urbanlens_program SOURCES)
 list(REMOVE_ITEM _cli_sources urbanlens.cxx)
 list(TRANSFORM _cli_sources PREPEND "${CMAKE_SOURCE_DIR}/Apps/urbanlens/")
