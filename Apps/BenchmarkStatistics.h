@@ -6,12 +6,33 @@
 #define BenchmarkStatistics_h
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace urbanlens
 {
+using BenchClock = std::chrono::steady_clock;
+
+/** Milliseconds from `a` to `b`. */
+inline double Ms(BenchClock::time_point a, BenchClock::time_point b)
+{
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+/** `v` with `digits` decimals for a table; "-" for a figure not measured (NaN). */
+inline std::string Fixed(double v, int digits = 1)
+{
+  if (!std::isfinite(v))
+    return "-";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
 inline double Median(std::vector<double> v)
 {
   if (v.empty())

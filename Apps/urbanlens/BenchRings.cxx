@@ -23,19 +23,13 @@
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point a, Clock::time_point b)
-{
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
+using Clock = urbanlens::BenchClock;
+using urbanlens::Ms;
 
+// A negative figure is one not measured here, as NaN is.
 std::string Fixed(double v, int digits = 1)
 {
-  if (!std::isfinite(v) || v < 0)
-    return "-";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
+  return v < 0 ? std::string("-") : urbanlens::Fixed(v, digits);
 }
 
 // One pass of the three stages, each filter fresh, as `info` and

@@ -73,13 +73,10 @@
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point a, Clock::time_point b)
-{
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
+using Clock = urbanlens::BenchClock;
+using urbanlens::Fixed;
 using urbanlens::Median;
+using urbanlens::Ms;
 
 struct Row
 {
@@ -727,15 +724,6 @@ ReadResult ReadInChild(
   std::istringstream in(text);
   in >> r.Ms >> r.WarmMs >> r.PeakKB;
   return r;
-}
-
-std::string Fixed(double v, int digits = 1)
-{
-  if (!std::isfinite(v))
-    return "-";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
 }
 
 // Writes a CityGML file of at least `bytes` made of the source's

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `urbanlens city FILE --focus ID ... -o OUT.png`: the perception-motivated
 // city view (Pan et al. 2013) of a whole file, rendered once.
+#include "BenchmarkStatistics.h" // Ms: the report times its stages as the bench does
 #include "CityLoader.h"
 #include "CommandLine.h"
 #include "Commands.h"
@@ -51,11 +52,8 @@ const char* Usage =
   "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--no-lines] [--feature-angle DEG] [--lod N] "
   "[--crs EPSG:N] -o OUT.png [--json] [--keep-going]";
 
-using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point a, Clock::time_point b)
-{
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
+using Clock = urbanlens::BenchClock;
+using urbanlens::Ms;
 
 // "a,b,c" into finite numbers; count 2 or 3 where `optionalThird`.
 bool ParseList(const std::string& text, std::vector<double>& values, std::size_t count,

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCityViewSetup.h"
 
+#include "CityViewJson.h"
+
 #include "vtkBuildingQuery.h"
 #include "vtkFocusStyleWeights.h"
 #include "vtkMath.h"
@@ -261,42 +263,9 @@ bool vtkCityViewSetup::Check(const Settings& s, std::string& error)
 
 bool vtkCityViewSetup::Read(const std::string& path, std::string& error)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    error = path + ": cannot open setup file";
-    return false;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string& s = text.str();
-  if (s.size() > (16u << 20))
-  {
-    error = path + ": setup file larger than 16 MiB";
-    return false;
-  }
-  Json::CharReaderBuilder builder;
-  builder["collectComments"] = false;
-  builder["stackLimit"] = 64;
-  builder["rejectDupKeys"] = true;
-  builder["failIfExtra"] = true;
-  std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
   Json::Value root;
-  std::string parseError;
-  bool parsed = false;
-  try
-  {
-    parsed = reader->parse(s.data(), s.data() + s.size(), &root, &parseError);
-  }
-  catch (const std::exception& e)
-  {
-    parseError = e.what();
-  }
-  if (!parsed)
-  {
-    error = path + ": not valid JSON (" + parseError.substr(0, parseError.find('\n')) + ")";
+  if (!urbanlens::ReadCityViewJson(path, "setup", true, root, error))
     return false;
-  }
   Settings values;
   try
   {

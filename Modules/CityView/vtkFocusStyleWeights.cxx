@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFocusStyleWeights.h"
 
+#include "CityViewJson.h"
 #include "FocusZones.h"
 
 #include "vtkCellArray.h"
@@ -198,40 +199,9 @@ void vtkFocusStyleWeights::UpdateGeometryCache(vtkPolyData* input, int nb)
 bool vtkFocusStyleWeights::ReadLandmarkFile(
   const std::string& path, std::vector<std::string>& ids, std::string& error)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    error = path + ": cannot open landmark file";
-    return false;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().size() > (16u << 20))
-  {
-    error = path + ": landmark file larger than 16 MiB";
-    return false;
-  }
-  Json::CharReaderBuilder builder;
-  builder["collectComments"] = false;
-  builder["stackLimit"] = 64;
-  std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
   Json::Value root;
-  std::string parseError;
-  const std::string& s = text.str();
-  bool parsed = false;
-  try
-  {
-    parsed = reader->parse(s.data(), s.data() + s.size(), &root, &parseError);
-  }
-  catch (const std::exception& e)
-  {
-    parseError = e.what();
-  }
-  if (!parsed)
-  {
-    error = path + ": not valid JSON (" + parseError.substr(0, parseError.find('\n')) + ")";
+  if (!urbanlens::ReadCityViewJson(path, "landmark", false, root, error))
     return false;
-  }
   const Json::Value* list = &root;
   if (root.isObject())
     list = root.isMember("landmarks") ? &root["landmarks"] : nullptr;

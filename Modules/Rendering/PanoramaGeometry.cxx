@@ -33,6 +33,17 @@ struct ClipVertex
   double Value;
 };
 
+// Corner k of `t` as a clip vertex: its position, texture coordinates and value
+// (the camera-frame E is the caller's, computed where it is needed).
+void SetCorner(ClipVertex& v, const Triangle& t, int k)
+{
+  for (int a = 0; a < 3; ++a)
+    v.P[a] = t.P[k][a];
+  v.UV[0] = t.UV[k][0];
+  v.UV[1] = t.UV[k][1];
+  v.Value = t.Value[k];
+}
+
 ClipVertex Lerp(const ClipVertex& a, const ClipVertex& b, double t)
 {
   ClipVertex v;
@@ -622,12 +633,7 @@ std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input,
           v.E[0] = Dot(d, cam.Right);
           v.E[1] = Dot(d, cam.Up);
           v.E[2] = Dot(d, cam.Dir);
-          v.P[0] = t.P[k][0];
-          v.P[1] = t.P[k][1];
-          v.P[2] = t.P[k][2];
-          v.UV[0] = t.UV[k][0];
-          v.UV[1] = t.UV[k][1];
-          v.Value = t.Value[k];
+          SetCorner(v, t, k);
         }
         if (nearDepth != cam.Near)
           polygon.Clip(2, -1, -nearDepth);
@@ -680,13 +686,7 @@ std::vector<Vertex> AssignToCameras(const std::vector<Triangle>& input,
         continue;
       for (int k = 0; k < 3; ++k)
       {
-        ClipVertex& v = polygon.V[k];
-        v.P[0] = t.P[k][0];
-        v.P[1] = t.P[k][1];
-        v.P[2] = t.P[k][2];
-        v.UV[0] = t.UV[k][0];
-        v.UV[1] = t.UV[k][1];
-        v.Value = t.Value[k];
+        SetCorner(polygon.V[k], t, k);
       }
       polygon.Count = 3;
       if (!polygon.ClipToBox(cam.HalfW, cam.HalfH, nearDepth, cam.Far))
