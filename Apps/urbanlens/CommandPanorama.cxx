@@ -912,7 +912,8 @@ Command AddPanoramaCommand(CLI::App& cli)
     ->add_option_function<std::vector<double>>(
       "--range",
       [options](const std::vector<double>& v) {
-        if (!(v[0] < v[1]))
+        // CLI11 hands over what was given, one value too (`--range 1`).
+        if (v.size() != 2 || !(v[0] < v[1]))
           throw CLI::ValidationError("--range", "needs MIN MAX with MIN < MAX");
         options->Range = v;
       },
