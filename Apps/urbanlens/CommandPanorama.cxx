@@ -444,7 +444,10 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
       out = "panoramas";
     for (const std::string& dir : { out, gbuffer })
     {
-      if (!dir.empty() && !IsDirectory(dir) && ::mkdir(dir.c_str(), 0755) != 0)
+      // Under mpirun every rank makes it: another rank's folder is no error
+      // (a rank leaving here alone would wait for the others' collectives).
+      if (!dir.empty() && !IsDirectory(dir) && ::mkdir(dir.c_str(), 0755) != 0 &&
+        !(errno == EEXIST && IsDirectory(dir)))
       {
         std::cerr << "urbanlens: error: cannot create output directory '" << dir << "'\n";
         return ExitFailure;
