@@ -4,7 +4,7 @@
 #   urbanlens_test_labels(<test>... [RENDERING])
 # Every test gets the label of the part of the tree it is registered in (IO,
 # Facades, Rendering, Thematic, Interaction, CityView from Modules/<name>/,
-# App from Apps/UrbanLens, CLI from Testing/Cxx, Package from
+# App from Apps/Desktop, CLI from Testing/Cxx, Package from
 # Testing/Package, Python from Wrapping/Python), as a directory label;
 # RENDERING adds `rendering` for tests that need an X server and OpenGL
 # (`ctest -LE rendering` runs the rest without a display); RENDERING_TESTS
@@ -24,7 +24,7 @@ function (_urbanlens_label_directory)
   file(RELATIVE_PATH _rel "${CMAKE_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}")
   if (_rel MATCHES "^Modules/([^/]+)")
     set(_label "${CMAKE_MATCH_1}")
-  elseif (_rel MATCHES "^Apps/UrbanLens")
+  elseif (_rel MATCHES "^Apps/Desktop")
     set(_label App)
   elseif (_rel MATCHES "^Wrapping/Python")
     set(_label Python)

@@ -18,9 +18,9 @@ find_package(X11 REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED) # the export command's glTF encoder
 get_target_property(_cli_sources urbanlens_program SOURCES)
 list(REMOVE_ITEM _cli_sources urbanlens.cxx)
-list(TRANSFORM _cli_sources PREPEND "${CMAKE_SOURCE_DIR}/Apps/urbanlens/")
+list(TRANSFORM _cli_sources PREPEND "${CMAKE_SOURCE_DIR}/Apps/Cli/")
 target_sources(FuzzCommandLine PRIVATE ${_cli_sources})
-target_include_directories(FuzzCommandLine PRIVATE "${CMAKE_SOURCE_DIR}/Apps/urbanlens"
+target_include_directories(FuzzCommandLine PRIVATE "${CMAKE_SOURCE_DIR}/Apps/Cli"
   $<TARGET_PROPERTY:urbanlens_program,INCLUDE_DIRECTORIES>)
 target_compile_definitions(FuzzCommandLine PRIVATE
   $<TARGET_PROPERTY:urbanlens_program,COMPILE_DEFINITIONS>)
