@@ -16,6 +16,7 @@
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkCityView.h"
+#include "vtkCityViewLegend.h"
 #include "vtkCityViewSetup.h"
 #include "vtkCreaseLines.h"
 #include "vtkDoubleArray.h"
@@ -49,7 +50,8 @@ const char* Usage =
   "[--landmarks FILE.json] [--metric 3d|ground|cityblock|rank] [--zones D0,D1,D2] [--rank-zones "
   "N0,N1,N2] "
   "[--composition point|building] [--multi-focus nearest|inverse|paper] [--size WxH] "
-  "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--no-lines] [--feature-angle DEG] [--lod N] "
+  "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--legend] [--no-lines] [--feature-angle DEG] "
+  "[--lod N] "
   "[--crs EPSG:N] -o OUT.png [--json] [--keep-going]";
 
 using Clock = urbanlens::BenchClock;
@@ -84,7 +86,7 @@ struct CityOptions
   std::string File, Output, LandmarkFile, Metric, Zones, RankZones, Composition, MultiFocus, Size,
     View, FeatureAngle, Setup, SaveSetup;
   std::vector<std::string> Focus, FocusPoints, FocusWhere, Landmarks;
-  bool Json = false, KeepGoing = false, ZoneView = false, NoLines = false;
+  bool Json = false, KeepGoing = false, ZoneView = false, NoLines = false, Legend = false;
   ReaderOptions Reader;
 };
 
@@ -366,6 +368,13 @@ int RunCity(CityOptions& options)
   cityView->Install(renderer);
   cityView->GetPass()->SetZoneView(zoneView);
   cityView->SetGroundVisible(zoneView);
+  vtkNew<vtkCityViewLegend> legend;
+  if (options.Legend)
+  {
+    legend->SetWeights(cityView->GetWeights());
+    legend->SetPass(cityView->GetPass());
+    legend->Install(window);
+  }
   const auto& centres = weights->GetFocusPoints();
   double target[3] = { 0, 0, 0 };
   for (const auto& c : centres)
@@ -568,6 +577,8 @@ Command AddCityCommand(CLI::App& cli)
   app->add_option("--view", options->View, "camera (default: fitted)")
     ->type_name("AZIMUTH,ELEVATION,DISTANCE");
   app->add_flag("--zone-view", options->ZoneView, "colour the zones instead of the styles");
+  app->add_flag("--legend", options->Legend,
+    "draw the zone legend in the lower left corner: the styles and the zone bounds");
   app->add_flag("--no-lines", options->NoLines, "no crease lines");
   app->add_option("--feature-angle", options->FeatureAngle, "crease angle in degrees (default 30)")
     ->type_name("DEG");

@@ -12,7 +12,7 @@ endforeach ()
 
 vtk_module_add_module(UrbanLens::CityView
   CLASSES vtkFocusStyleWeights vtkCreaseLines vtkBuildingStyleGeometry vtkMultiStylePass vtkCityView
-          vtkBuildingQuery vtkCityViewSetup
+          vtkBuildingQuery vtkCityViewSetup vtkCityViewLegend
   SOURCES FocusZones.cxx CityViewJson.cxx ${_cityview_shaders}
   PRIVATE_HEADERS FocusZones.h CityViewJson.h ${_cityview_shader_headers})
 vtk_module_link(UrbanLens::CityView PRIVATE JsonCpp::JsonCpp)

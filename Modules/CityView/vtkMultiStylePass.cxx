@@ -226,8 +226,27 @@ bool vtkMultiStylePass::SetShaderParameters(
     program->SetUniformf("msGoochBeta", static_cast<float>(this->GoochBeta));
     program->SetUniform3f("msGoochLight", this->GoochLightDirection);
     program->SetUniform3f("msPaperColor", this->PaperColor);
+    float zoneColors[3][3];
+    for (int style = 0; style < 3; ++style)
+    {
+      double rgb[3];
+      vtkMultiStylePass::GetZoneColor(style, rgb);
+      for (int k = 0; k < 3; ++k)
+        zoneColors[style][k] = static_cast<float>(rgb[k]);
+    }
+    program->SetUniform3fv("msZoneColor", 3, zoneColors);
   }
   return true;
+}
+
+void vtkMultiStylePass::GetZoneColor(int style, double rgb[3])
+{
+  // Red, blue and yellow: told apart also by most colour-blind readers, and
+  // none of them a surface type's colour.
+  static const double colors[3][3] = { { 0.86, 0.16, 0.14 }, { 0.18, 0.35, 0.85 },
+    { 0.96, 0.84, 0.16 } };
+  const int s = std::min(std::max(style, 0), 2);
+  std::copy(colors[s], colors[s] + 3, rgb);
 }
 
 void vtkMultiStylePass::BeginStage(int k)

@@ -145,6 +145,12 @@ public:
   vtkGetMacro(DepthOffset, double);
   ///@}
 
+  /**
+   * The colour of a style's zone under ZoneView: 0 Phong, 1 Gooch, 2 lines
+   * (the legend shows the same).
+   */
+  static void GetZoneColor(int style, double rgb[3]);
+
   ///@{
   /** Show the zones (red Phong, blue Gooch, yellow lines, blended) instead of the styles: paper
    * Fig. 4's distance field. */

@@ -444,3 +444,39 @@ TEST(CityCommand, BadQueriesAndSetupsAreOneLineErrors)
   }
   std::remove(setup.c_str());
 }
+
+// --legend: the picture with the legend differs from the one without only in
+// the lower left corner (the legend's box at 13 pt: under 320 x 150 pixels
+// from the corner), and differs there; the zone bounds given are the ones
+// drawn (other zones, other legend pixels, the same city outside it).
+TEST(CityCommand, TheLegendIsDrawnInTheCornerOnly)
+{
+  const std::string plain = Temp("nolegend.png"), with = Temp("legend.png"),
+                    other = Temp("legend_other.png");
+  const std::string common =
+    "city " + Data(Berlin) + " --focus " + Focus + " --size 640x480 --view 200,45,0 -o '";
+  ASSERT_EQ(Urbanlens(common + plain + "'").Code, 0);
+  const Result r = Urbanlens(common + with + "' --legend");
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  ASSERT_EQ(Urbanlens(common + other + "' --legend --zones 20,60,150").Code, 0);
+  const auto p0 = Pixels(plain), p1 = Pixels(with), p2 = Pixels(other);
+  ASSERT_EQ(p0.size(), 640u * 480u * 3u);
+  ASSERT_EQ(p1.size(), p0.size());
+  ASSERT_EQ(p2.size(), p0.size());
+  // vtkPNGReader's first row is the bottom of the picture.
+  auto corner = [](std::size_t i) {
+    const std::size_t pixel = i / 3, x = pixel % 640, rowFromBottom = pixel / 640;
+    return x < 320 && rowFromBottom < 150;
+  };
+  std::size_t outside = 0, inside = 0, legendsDiffer = 0;
+  for (std::size_t i = 0; i < p0.size(); ++i)
+  {
+    (corner(i) ? inside : outside) += p0[i] != p1[i] ? 1 : 0;
+    legendsDiffer += p1[i] != p2[i] && corner(i) ? 1 : 0;
+  }
+  EXPECT_EQ(outside, 0u) << "the legend changed the picture outside the corner";
+  EXPECT_GT(inside, 3000u) << "no legend in the corner";
+  EXPECT_GT(legendsDiffer, 100u) << "other zones, the same legend";
+  for (const std::string& f : { plain, with, other })
+    std::remove(f.c_str());
+}

@@ -12,13 +12,14 @@ uniform float msGoochBeta;
 uniform vec3 msGoochLight; // towards Phong's key light, view coordinates
 uniform vec3 msPaperColor;
 uniform int msZoneView;    // 1: the zones' colours instead of the styles
+uniform vec3 msZoneColor[3]; // Phong, Gooch, line zone (vtkMultiStylePass::GetZoneColor)
 
 vec3 msBlend(vec3 phong, vec3 kd, vec3 n)
 {
   vec3 w = msStyleWeights();
   w /= max(w.x + w.y + w.z, 1e-6);
   if (msZoneView == 1)
-    return w.x * vec3(0.86, 0.16, 0.14) + w.y * vec3(0.18, 0.35, 0.85) + w.z * vec3(0.96, 0.84, 0.16);
+    return w.x * msZoneColor[0] + w.y * msZoneColor[1] + w.z * msZoneColor[2];
   float t = 0.5 * (1.0 + dot(normalize(n), normalize(msGoochLight)));
   vec3 cool = msCoolColor + msGoochAlpha * kd;
   vec3 warm = msWarmColor + msGoochBeta * kd;

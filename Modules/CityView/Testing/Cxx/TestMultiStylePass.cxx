@@ -10,6 +10,7 @@
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkCityView.h"
+#include "vtkCityViewLegend.h"
 #include "vtkCreaseLines.h"
 #include "vtkFocusStyleWeights.h"
 #include "vtkMultiStylePass.h"
@@ -51,6 +52,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -948,4 +950,122 @@ TEST(CityView, FrameZoneCentresTheFocusAndFitsTheOuterZone)
         << elevation << " " << parallel << ": " << lo[0] << " " << lo[1] << " " << hi[0] << " "
         << hi[1];
     }
+}
+
+// The legend's texts are the zone bounds as the documentation states them:
+// metres for the point metrics, buildings (n0, n1, n2) for the rank metric.
+TEST(CityViewLegend, RowsNameTheStylesAndTheZoneBounds)
+{
+  vtkNew<vtkFocusStyleWeights> weights;
+  weights->SetZones(25, 80, 150);
+  vtkNew<vtkCityViewLegend> legend;
+  legend->SetWeights(weights);
+  legend->Update();
+  EXPECT_EQ(legend->GetTitle(), "Ground distance from a focus");
+  EXPECT_EQ(legend->GetRowText(0), "Phong: up to 25 m");
+  EXPECT_EQ(legend->GetRowText(1), "Phong to Gooch: 25 to 80 m");
+  EXPECT_EQ(legend->GetRowText(2), "Gooch to lines: 80 to 150 m");
+  EXPECT_EQ(legend->GetRowText(3), "Lines: beyond 150 m");
+  weights->SetMetric(vtkFocusStyleWeights::Euclidean3D);
+  legend->Update();
+  EXPECT_EQ(legend->GetTitle(), "3D distance from a focus");
+  weights->SetMetric(vtkFocusStyleWeights::BuildingRank);
+  weights->SetRankZones(2, 5, 12);
+  legend->Update();
+  EXPECT_EQ(legend->GetTitle(), "Buildings by rank of distance from a focus");
+  EXPECT_EQ(legend->GetRowText(0), "Phong: the nearest 2");
+  EXPECT_EQ(legend->GetRowText(1), "Phong to Gooch: the next 5");
+  EXPECT_EQ(legend->GetRowText(2), "Gooch to lines: the next 12");
+  EXPECT_EQ(legend->GetRowText(3), "Lines: all other buildings");
+  weights->SetRankZones(1, 5, 12);
+  legend->Update();
+  EXPECT_EQ(legend->GetRowText(0), "Phong: the focus building");
+}
+
+namespace
+{
+// Pixels of exactly this colour (bytes) inside or outside a box.
+int CountColour(
+  vtkUnsignedCharArray* pixels, int width, const int box[4], const double rgb[3], bool inside)
+{
+  int n = 0;
+  const int height = static_cast<int>(pixels->GetNumberOfTuples()) / width;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+    {
+      const bool in = x >= box[0] && x <= box[2] && y >= box[1] && y <= box[3];
+      if (in != inside)
+        continue;
+      bool same = true;
+      for (int c = 0; c < 3; ++c)
+        same = same &&
+          std::abs(pixels->GetValue(3 * (y * width + x) + c) - std::lround(255.0 * rgb[c])) <= 1;
+      n += same ? 1 : 0;
+    }
+  return n;
+}
+}
+
+// Under the zone view the legend's Phong and line swatches have the colours
+// the picture gives the Phong and line zones (the oracle: the documented
+// red and yellow, not the module's table), and the legend changes no pixel
+// of the city outside its box: it draws on a layer of its own, not through
+// the styling pass.
+TEST(CityViewLegend, ZoneViewSwatchesHaveThePicturesColoursAndLeaveTheCityAlone)
+{
+  CityScene scene(BerlinFile, 480, 360);
+  scene.Weights()->AddFocusBuilding(FocusId);
+  scene.Pass()->ZoneViewOn();
+  scene.Look();
+  auto before = Pixels(scene.Window);
+  vtkNew<vtkCityViewLegend> legend;
+  legend->SetWeights(scene.Weights());
+  legend->SetPass(scene.Pass());
+  legend->Install(scene.Window);
+  auto after = Pixels(scene.Window);
+  int box[4];
+  legend->GetBox(box);
+  ASSERT_GT(box[2] - box[0], 100) << "the legend has no width";
+  ASSERT_LT(box[3], 360);
+  const int fontPx = legend->GetFontSize(); // 72 dpi: one point a pixel
+  const int swatch = 3 * fontPx * fontPx;
+  EXPECT_GE(CountColour(after, 480, box, ZoneColour[0], true), swatch * 8 / 10)
+    << "no red (Phong zone) swatch in the legend";
+  EXPECT_GE(CountColour(after, 480, box, ZoneColour[2], true), swatch * 8 / 10)
+    << "no yellow (line zone) swatch in the legend";
+  EXPECT_GT(CountColour(after, 480, box, ZoneColour[0], false), 50)
+    << "the picture shows no Phong zone to compare with";
+  int changed = 0, inBox = 0;
+  for (int y = 0; y < 360; ++y)
+    for (int x = 0; x < 480; ++x)
+    {
+      const bool in = x >= box[0] && x <= box[2] && y >= box[1] && y <= box[3];
+      bool same = true;
+      for (int c = 0; c < 3; ++c)
+        same =
+          same && before->GetValue(3 * (y * 480 + x) + c) == after->GetValue(3 * (y * 480 + x) + c);
+      (in ? inBox : changed) += same ? 0 : 1;
+    }
+  EXPECT_EQ(changed, 0) << "pixels of the city outside the legend changed";
+  EXPECT_GT(inBox, 1000) << "the legend drew nothing";
+  legend->Uninstall(scene.Window);
+  auto removed = Pixels(scene.Window);
+  int differ = 0;
+  for (vtkIdType i = 0; i < before->GetNumberOfValues(); ++i)
+    differ += before->GetValue(i) != removed->GetValue(i) ? 1 : 0;
+  EXPECT_EQ(differ, 0) << "Uninstall left the legend in the picture";
+}
+
+// The styles' legend as the CLI's --legend draws it (looked at: the four
+// rows, Phong's wall colour, the Gooch ramp, the paper with its stroke).
+TEST(CityViewLegend, RegressionImage)
+{
+  CityScene scene(BerlinFile, 640, 480);
+  scene.Weights()->AddFocusBuilding(FocusId);
+  scene.Look();
+  vtkNew<vtkCityViewLegend> legend;
+  legend->SetWeights(scene.Weights());
+  legend->SetPass(scene.Pass());
+  legend->Install(scene.Window);
+  CompareWithBaseline(scene.Window, "TestCityViewLegend");
 }
