@@ -12,6 +12,7 @@
 #include "vtkCityGMLTriangulator.h"
 #include "vtkCityJSONBuildingReader.h"
 #include "vtkCityView.h"
+#include "vtkCityViewLegend.h"
 #include "vtkCityViewSetup.h"
 #include "vtkFieldData.h"
 #include "vtkFocusStyleWeights.h"
@@ -96,6 +97,8 @@ CityWindow::CityWindow(QWidget* parent)
   this->setCentralWidget(this->Widget);
 
   this->View->SetInputConnection(this->Triangles->GetOutputPort());
+  this->Legend->SetWeights(this->View->GetWeights());
+  this->Legend->SetPass(this->View->GetPass());
   this->Picker->PickFromListOn();
   this->Picker->AddPickList(this->View->GetBuildingActor());
   this->Picker->SetTolerance(0.0005);
@@ -157,6 +160,9 @@ void CityWindow::BuildPanel()
   this->Lines = new QCheckBox("crease lines", panel);
   this->Lines->setChecked(true);
   form->addRow(this->Lines);
+  this->ShowLegend = new QCheckBox("zone legend", panel);
+  this->ShowLegend->setChecked(true);
+  form->addRow(this->ShowLegend);
   this->Landmarks = new QListWidget(panel);
   this->Landmarks->setMaximumHeight(90);
   form->addRow("Landmarks", this->Landmarks);
@@ -193,6 +199,7 @@ void CityWindow::BuildPanel()
     [this]() { this->FocusWhere(this->Where->text()); });
   connect(this->ZoneView, &QCheckBox::toggled, this, apply);
   connect(this->Lines, &QCheckBox::toggled, this, apply);
+  connect(this->ShowLegend, &QCheckBox::toggled, this, apply);
   connect(addLandmark, &QPushButton::clicked, this, [this]() {
     if (!this->Selected.empty() &&
       this->Landmarks->findItems(QString::fromStdString(this->Selected), Qt::MatchExactly)
@@ -309,6 +316,10 @@ void CityWindow::ApplySettings()
   this->View->GetPass()->SetZoneView(this->ZoneView->isChecked());
   this->View->SetGroundVisible(this->ZoneView->isChecked());
   this->View->SetLinesVisible(this->Lines->isChecked());
+  if (this->ShowLegend->isChecked())
+    this->Legend->Install(this->RenderWindow); // rebuilt from the settings just made
+  else
+    this->Legend->Uninstall(this->RenderWindow);
   this->Render();
 }
 
@@ -371,6 +382,9 @@ bool CityWindow::FocusOn(const std::string& id, bool animate)
   this->UpdateFocusLabel();
   if (animate)
   {
+    // The styles follow the eye: the last frame's weights blend into the
+    // new focus's over the flight, with no geometry upload.
+    this->View->GetPass()->BeginFocusTransition();
     // The paper's zoom animation (§6): the eye follows the new focus.
     this->From->DeepCopy(this->Renderer->GetActiveCamera());
     this->AnimationStart = QDateTime::currentMSecsSinceEpoch();
@@ -601,8 +615,12 @@ void CityWindow::AnimationStep()
   const double t = (QDateTime::currentMSecsSinceEpoch() - this->AnimationStart) / 700.0;
   vtkCityView::InterpolateCamera(this->From, this->To, t, this->Renderer->GetActiveCamera());
   this->Renderer->ResetCameraClippingRange();
+  this->View->GetPass()->SetTransitionFraction(std::min(t, 1.0));
   if (t >= 1.0)
+  {
     this->Animation.stop();
+    this->View->GetPass()->EndFocusTransition();
+  }
   this->Render();
 }
 

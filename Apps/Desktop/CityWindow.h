@@ -27,6 +27,7 @@ class vtkCellPicker;
 class vtkCityGMLBuildingReader;
 class vtkCityGMLTriangulator;
 class vtkCityView;
+class vtkCityViewLegend;
 class vtkGenericOpenGLRenderWindow;
 class vtkRenderer;
 
@@ -69,6 +70,7 @@ public:
 
   std::vector<std::string> Foci() const;
   vtkCityView* GetView() { return this->View; }
+  vtkCityViewLegend* GetLegend() { return this->Legend; }
   QVTKOpenGLNativeWidget* GetWidget() { return this->Widget; }
   vtkRenderer* GetRenderer() { return this->Renderer; }
   bool IsAnimating() const { return this->Animation.isActive(); }
@@ -90,6 +92,7 @@ private:
   vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
   vtkNew<vtkCityGMLTriangulator> Triangles;
   vtkNew<vtkCityView> View;
+  vtkNew<vtkCityViewLegend> Legend;
   vtkNew<vtkCellPicker> Picker;
   QString FileName;
   std::string Selected;
@@ -102,6 +105,7 @@ private:
   QSpinBox* RankZone[3];
   QCheckBox* ZoneView;
   QCheckBox* Lines;
+  QCheckBox* ShowLegend;
   QListWidget* Landmarks;
   QLabel* FocusLabel;
   QLineEdit* Where;

@@ -90,6 +90,16 @@ struct vtkMultiStylePass::Internals
   float ViewportOrigin[2] = { 0.f, 0.f };
   int Size[2] = { 0, 0 };
   std::vector<float> Kernel; // Gaussian weights, row by row, summing to 1
+
+  // The focus settings a transition starts from (BeginFocusTransition).
+  vtkSmartPointer<vtkTextureObject> PrevTable;
+  std::array<float, 3 * vtkFocusStyleWeights::MaximumFocusPoints> PrevFocus{};
+  int PrevFocusCount = 0;
+  int PrevBuildingCount = 0;
+  int PrevMetric = 1;
+  int PrevPerBuilding = 0;
+  int PrevMultiFocus = 0;
+  float PrevZones[3] = { 30.f, 90.f, 200.f };
 };
 
 void vtkMultiStylePass::SetLineProp(vtkProp* prop)
@@ -168,7 +178,8 @@ bool vtkMultiStylePass::PreReplaceShaderValues(std::string& vertexShader, std::s
     std::string("//VTK::CustomUniforms::Dec\n") + vtkMultiStyleWeightsVS);
   vtkShaderProgram::Substitute(vertexShader, "//VTK::CustomEnd::Impl",
     "msPositionVSOutput = vertexMC.xyz;\n"
-    "msRowVSOutput = msBuildingRow(styleBuildingIndex);\n//VTK::CustomEnd::Impl");
+    "msRowVSOutput = msBuildingRow(styleBuildingIndex);\n"
+    "msPrevRowVSOutput = msPrevBuildingRow(styleBuildingIndex);\n//VTK::CustomEnd::Impl");
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::CustomUniforms::Dec",
     std::string("//VTK::CustomUniforms::Dec\n") + vtkMultiStyleWeightsFS +
       (line ? vtkMultiStyleLineFS : vtkMultiStyleSurfaceFS));
@@ -200,6 +211,21 @@ bool vtkMultiStylePass::SetShaderParameters(
   program->SetUniformi("msBuildingCount", in.BuildingCount);
   if (in.Table)
     program->SetUniformi("msBuildingTable", in.Table->GetTextureUnit());
+  const bool blending = this->TransitionFraction < 1.0 && in.PrevTable;
+  program->SetUniformf(
+    "msTransition", blending ? static_cast<float>(this->TransitionFraction) : 1.f);
+  program->SetUniform3fv(
+    "msPrevFocus", vtkFocusStyleWeights::MaximumFocusPoints, in.PrevFocus.data());
+  program->SetUniformi("msPrevFocusCount", in.PrevFocusCount);
+  program->SetUniformi("msPrevMetric", in.PrevMetric);
+  program->SetUniformi("msPrevPerBuilding", in.PrevPerBuilding);
+  program->SetUniformi("msPrevMultiFocus", in.PrevMultiFocus);
+  program->SetUniform3f("msPrevZones", in.PrevZones);
+  program->SetUniformi("msPrevBuildingCount", blending ? in.PrevBuildingCount : 0);
+  // A sampler must name a unit of the right type even where it is not read.
+  vtkTextureObject* prevTable = blending ? in.PrevTable.Get() : in.Table.Get();
+  if (prevTable)
+    program->SetUniformi("msPrevBuildingTable", prevTable->GetTextureUnit());
   program->SetUniformi("msZoneView", this->ZoneView ? 1 : 0);
   program->SetUniformi("msFixed", this->UseFixedWeights ? 1 : 0);
   program->SetUniform3f("msFixedWeights", this->FixedWeights);
@@ -237,6 +263,39 @@ bool vtkMultiStylePass::SetShaderParameters(
     program->SetUniform3fv("msZoneColor", 3, zoneColors);
   }
   return true;
+}
+
+void vtkMultiStylePass::BeginFocusTransition()
+{
+  Internals& in = *this->Internal;
+  if (!in.Table)
+    return; // nothing drawn yet: nothing to blend from
+  // What the last frame drew becomes the start; the current table object is
+  // kept for it and the next frame uploads the new weights into a new one.
+  in.PrevTable = in.Table;
+  in.Table = nullptr;
+  in.TableSource = 0;
+  in.PrevFocus = in.Focus;
+  in.PrevFocusCount = in.FocusCount;
+  in.PrevBuildingCount = in.BuildingCount;
+  in.PrevMetric = in.Metric;
+  in.PrevPerBuilding = in.PerBuilding;
+  in.PrevMultiFocus = in.MultiFocus;
+  std::copy(in.Zones, in.Zones + 3, in.PrevZones);
+  this->TransitionFraction = 0.0;
+  this->Modified();
+}
+
+void vtkMultiStylePass::EndFocusTransition()
+{
+  this->Internal->PrevTable = nullptr;
+  this->TransitionFraction = 1.0;
+  this->Modified();
+}
+
+bool vtkMultiStylePass::InFocusTransition() const
+{
+  return this->Internal->PrevTable && this->TransitionFraction < 1.0;
 }
 
 void vtkMultiStylePass::GetZoneColor(int style, double rgb[3])
@@ -473,6 +532,9 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
   ostate->vtkglClearDepth(1.0);
   ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
   in.Table->Activate();
+  const bool blending = this->TransitionFraction < 1.0 && in.PrevTable;
+  if (blending)
+    in.PrevTable->Activate();
 
   // Geometry stage: the delegate renders all but the lines, styled where styled.
   {
@@ -515,6 +577,8 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
     this->EndStage(1);
     in.Depth->Deactivate();
   }
+  if (blending)
+    in.PrevTable->Deactivate();
   in.Table->Deactivate();
   in.Framebuffer->RemoveColorAttachments(1);
   in.Framebuffer->RemoveDepthAttachment();
@@ -603,6 +667,7 @@ void vtkMultiStylePass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DepthTolerance: " << this->DepthTolerance << "\n";
   os << indent << "DepthOffset: " << this->DepthOffset << "\n";
   os << indent << "ZoneView: " << this->ZoneView << "\n";
+  os << indent << "TransitionFraction: " << this->TransitionFraction << "\n";
   os << indent << "FixedWeights: " << (this->UseFixedWeights ? "" : "(off) ")
      << this->FixedWeights[0] << ", " << this->FixedWeights[1] << ", " << this->FixedWeights[2]
      << "\n";

@@ -145,6 +145,25 @@ public:
   vtkGetMacro(DepthOffset, double);
   ///@}
 
+  ///@{
+  /**
+   * A smooth focus change (the camera flight's 0.7 s): BeginFocusTransition
+   * keeps the focus settings of the last frame drawn (points, metric, zones,
+   * multi-focus rule and the per-building table) and sets the fraction to 0;
+   * then change the weights' focus, and raise TransitionFraction towards 1
+   * frame by frame: each fragment's weights are (1 - t) times those of the
+   * old settings plus t times the new ones. No geometry is uploaded; the new
+   * table goes into a texture of its own. EndFocusTransition (or a fraction
+   * of 1) drops the old settings. Without a frame drawn before,
+   * BeginFocusTransition does nothing.
+   */
+  void BeginFocusTransition();
+  void EndFocusTransition();
+  bool InFocusTransition() const;
+  vtkSetClampMacro(TransitionFraction, double, 0.0, 1.0);
+  vtkGetMacro(TransitionFraction, double);
+  ///@}
+
   /**
    * The colour of a style's zone under ZoneView: 0 Phong, 1 Gooch, 2 lines
    * (the legend shows the same).
@@ -222,6 +241,7 @@ private:
   double DepthTolerance = 0.004;
   double DepthOffset = 0.1;
   bool ZoneView = false;
+  double TransitionFraction = 1.0;
   bool UseFixedWeights = false;
   bool FenceStages = false;
   double FixedWeights[3] = { 1.0, 0.0, 0.0 };

@@ -6,33 +6,50 @@
 // focus although it passes right by it); and the building's row of the
 // per-building table, which is constant over a building (landmarks,
 // per-building composition, the rank metric). Inserted into VTK's polydata
-// vertex shader by vtkMultiStylePass.
+// vertex shader by vtkMultiStylePass. During a focus transition the row of
+// the previous focus's table goes along too.
 in float styleBuildingIndex;
 out vec3 msPositionVSOutput;
 out vec4 msRowVSOutput; // f_p, f_n, f_l of the building; w = 1 where they apply
+out vec4 msPrevRowVSOutput;
 
 uniform int msMetric;      // 0 3D, 1 ground, 2 city block, 3 rank
 uniform int msPerBuilding; // 1: every vertex takes its building's weights
 uniform sampler2D msBuildingTable; // RGBA: f_p, f_n, f_l, landmark
 uniform int msTableWidth;
 uniform int msBuildingCount; // rows of the table: larger indices have no building
+uniform int msPrevMetric;
+uniform int msPrevPerBuilding;
+uniform sampler2D msPrevBuildingTable;
+uniform int msPrevBuildingCount;
 
-vec4 msBuildingRow(float buildingIndex)
+vec4 msBuildingRowOf(float buildingIndex, sampler2D table, int metric, int perBuilding, int count)
 {
   // -1: no building (-1 must not round to building 0); -2 - k: no building,
   // the nearest building is k (the ground, which follows it under the rank
   // metric, where a distance in metres means nothing).
   int b = buildingIndex > -0.5 ? int(buildingIndex + 0.5) : -1;
   int nearest = buildingIndex < -1.5 ? int(-buildingIndex - 1.5) : -1;
-  if (b < 0 && msMetric == 3)
+  if (b < 0 && metric == 3)
     b = nearest;
-  if (b >= 0 && b < msBuildingCount)
+  if (b >= 0 && b < count)
   {
-    vec4 row = texelFetch(msBuildingTable, ivec2(b % msTableWidth, b / msTableWidth), 0);
-    if (row.a > 0.5 || msPerBuilding == 1 || msMetric == 3)
+    vec4 row = texelFetch(table, ivec2(b % msTableWidth, b / msTableWidth), 0);
+    if (row.a > 0.5 || perBuilding == 1 || metric == 3)
       return vec4(row.rgb, 1.0);
   }
-  if (msMetric == 3) // a point with no building to rank: all lines
+  if (metric == 3) // a point with no building to rank: all lines
     return vec4(0.0, 0.0, 1.0, 1.0);
   return vec4(0.0);
+}
+
+vec4 msBuildingRow(float buildingIndex)
+{
+  return msBuildingRowOf(buildingIndex, msBuildingTable, msMetric, msPerBuilding, msBuildingCount);
+}
+
+vec4 msPrevBuildingRow(float buildingIndex)
+{
+  return msBuildingRowOf(
+    buildingIndex, msPrevBuildingTable, msPrevMetric, msPrevPerBuilding, msPrevBuildingCount);
 }

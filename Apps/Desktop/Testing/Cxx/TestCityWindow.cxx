@@ -5,17 +5,23 @@
 #include "CityWindow.h"
 
 #include "QVTKOpenGLNativeWidget.h"
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCityView.h"
+#include "vtkCityViewLegend.h"
 #include "vtkFocusStyleWeights.h"
+#include "vtkMapper.h"
 #include "vtkMultiStylePass.h"
+#include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLineEdit>
+#include <QSlider>
 #include <QSurfaceFormat>
 #include <QTest>
 
@@ -115,6 +121,70 @@ TEST(CityWindow, AFocusChangeChangesThePicture)
   for (std::size_t i = 0; i < before.size(); ++i)
     differing += before[i] != after[i];
   EXPECT_GT(differing, 10000);
+}
+
+// A click's flight blends the styles too: during it the pass is in a focus
+// transition whose fraction grows, at its end the new focus alone is drawn,
+// and no geometry was uploaded.
+TEST(CityWindow, TheStylesBlendToTheNewFocusOverTheFlight)
+{
+  ASSERT_TRUE(Window->OpenFile(Berlin, true));
+  ASSERT_TRUE(Window->FocusOn("BLDG_0003000e002837ee", false));
+  Window->Render();
+  vtkMultiStylePass* pass = Window->GetView()->GetPass();
+  EXPECT_FALSE(pass->InFocusTransition());
+  vtkPolyData* geometry =
+    vtkPolyData::SafeDownCast(Window->GetView()->GetBuildingActor()->GetMapper()->GetInput());
+  ASSERT_NE(geometry, nullptr);
+  const vtkMTimeType geometryTime = geometry->GetMTime();
+  ASSERT_TRUE(Window->FocusOn("BLDG_0003000f001c079c", true));
+  EXPECT_TRUE(pass->InFocusTransition());
+  EXPECT_LT(pass->GetTransitionFraction(), 1.0);
+  double last = pass->GetTransitionFraction();
+  bool grew = false;
+  for (int i = 0; i < 300 && Window->IsAnimating(); ++i)
+  {
+    QTest::qWait(20);
+    if (Window->IsAnimating())
+    {
+      EXPECT_GE(pass->GetTransitionFraction(), last);
+      grew = grew || pass->GetTransitionFraction() > last;
+      last = pass->GetTransitionFraction();
+    }
+  }
+  ASSERT_FALSE(Window->IsAnimating());
+  EXPECT_TRUE(grew) << "the fraction never moved during the flight";
+  EXPECT_FALSE(pass->InFocusTransition());
+  EXPECT_EQ(pass->GetTransitionFraction(), 1.0);
+  EXPECT_EQ(geometry->GetMTime(), geometryTime);
+}
+
+// The legend beside the city follows the panel's zones and metric, and the
+// panel's check box takes it away.
+TEST(CityWindow, TheLegendFollowsThePanel)
+{
+  ASSERT_TRUE(Window->OpenFile(Berlin, true));
+  vtkCityViewLegend* legend = Window->GetLegend();
+  vtkRenderWindow* w = Window->GetWidget()->renderWindow();
+  EXPECT_TRUE(w->HasRenderer(legend->GetRenderer()));
+  const auto sliders = Window->findChildren<QSlider*>();
+  ASSERT_GE(sliders.size(), 3);
+  sliders[2]->setValue(sliders[2]->value() + 10);
+  const std::string row3 = legend->GetRowText(3);
+  EXPECT_EQ(row3, "Lines: beyond " + std::to_string(sliders[2]->value()) + " m");
+  auto* metric = Window->findChild<QComboBox*>("Metric");
+  ASSERT_NE(metric, nullptr);
+  metric->setCurrentIndex(vtkFocusStyleWeights::BuildingRank);
+  EXPECT_EQ(legend->GetTitle(), "Buildings by rank of distance from a focus");
+  metric->setCurrentIndex(vtkFocusStyleWeights::Ground2D);
+  for (QCheckBox* box : Window->findChildren<QCheckBox*>())
+    if (box->text() == "zone legend")
+      box->setChecked(false);
+  EXPECT_FALSE(w->HasRenderer(legend->GetRenderer()));
+  for (QCheckBox* box : Window->findChildren<QCheckBox*>())
+    if (box->text() == "zone legend")
+      box->setChecked(true);
+  EXPECT_TRUE(w->HasRenderer(legend->GetRenderer()));
 }
 
 TEST(CityWindow, ABadFileKeepsTheCityShownAndUnknownIdsAreRefused)

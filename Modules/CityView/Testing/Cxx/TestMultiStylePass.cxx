@@ -192,12 +192,11 @@ double ZoneColourError(vtkUnsignedCharArray* pixels, int width, int x, int y, co
 // point itself (Eq. 2 and 3 of its distances, or its building's row where
 // that applies), not interpolated from the vertices; the pixel must show
 // them in zone colours.
-Agreement CompareZoneView(
-  CityScene& scene, vtkPolyData* weightedGeometry, vtkFocusStyleWeights* cpu)
+// The CPU's weights at a ray's hit point on cell `cellId`: its building's
+// row where that applies, else Eq. 2 and 3 of the hit point's distances.
+void ExpectedAtHit(vtkPolyData* weightedGeometry, vtkFocusStyleWeights* cpu, vtkIdType cellId,
+  const double hit[3], double expected[3])
 {
-  vtkNew<vtkCellLocator> locator;
-  locator->SetDataSet(weightedGeometry);
-  locator->BuildLocator();
   auto* table =
     vtkFloatArray::SafeDownCast(weightedGeometry->GetFieldData()->GetArray("BuildingStyleWeights"));
   auto* cellBuilding =
@@ -205,6 +204,40 @@ Agreement CompareZoneView(
   const bool perBuilding = cpu->GetComposition() == vtkFocusStyleWeights::PerBuilding ||
     cpu->GetMetric() == vtkFocusStyleWeights::BuildingRank;
   const double* zones = cpu->GetEffectiveZones();
+  const int b = cellBuilding->GetValue(cellId);
+  if (b >= 0 && (perBuilding || table->GetTypedComponent(b, 3) > 0.5))
+  {
+    for (int k = 0; k < 3; ++k)
+      expected[k] = table->GetTypedComponent(b, k);
+    return;
+  }
+  std::vector<double> d;
+  for (const auto& f : cpu->GetFocusPoints())
+    d.push_back(urbanlens::PointDistance(
+      static_cast<urbanlens::FocusMetric>(cpu->GetMetric()), hit, f.data()));
+  const auto w = urbanlens::CombineFoci(
+    d, static_cast<urbanlens::MultiFocusMode>(cpu->GetMultiFocus()), zones[0], zones[1], zones[2]);
+  std::copy(w.begin(), w.end(), expected);
+}
+
+// One focus setting's share of the expected weights (a transition blends two).
+struct WeightShare
+{
+  vtkPolyData* Geometry;
+  vtkFocusStyleWeights* Cpu;
+  double Share;
+};
+
+// For a grid of pixels: the ray through the pixel centre hits a triangle
+// (vtkCellLocator); the expected weights are those of the CPU at the hit
+// point itself (Eq. 2 and 3 of its distances, or its building's row where
+// that applies), not interpolated from the vertices; the pixel must show
+// them in zone colours.
+Agreement CompareZoneView(CityScene& scene, const std::vector<WeightShare>& shares)
+{
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(shares.front().Geometry);
+  locator->BuildLocator();
   auto pixels = Pixels(scene.Window);
   const int* size = scene.Window->GetSize();
   Agreement a;
@@ -224,26 +257,18 @@ Agreement CompareZoneView(
       double bary[3];
       double p[3][3];
       for (int k = 0; k < 3; ++k)
-        weightedGeometry->GetPoint(cell->GetPointId(k), p[k]);
+        shares.front().Geometry->GetPoint(cell->GetPointId(k), p[k]);
       vtkTriangle::BarycentricCoords(hit, p[0], p[1], p[2], bary);
       // Pixels on a triangle's border may be rasterised to its neighbour.
       if (std::min({ bary[0], bary[1], bary[2] }) < 0.03)
         continue;
-      const int b = cellBuilding->GetValue(cellId);
-      double expected[3];
-      if (b >= 0 && (perBuilding || table->GetTypedComponent(b, 3) > 0.5))
-        for (int k = 0; k < 3; ++k)
-          expected[k] = table->GetTypedComponent(b, k);
-      else
+      double expected[3] = { 0.0, 0.0, 0.0 };
+      for (const WeightShare& s : shares)
       {
-        std::vector<double> d;
-        for (const auto& f : cpu->GetFocusPoints())
-          d.push_back(urbanlens::PointDistance(
-            static_cast<urbanlens::FocusMetric>(cpu->GetMetric()), hit, f.data()));
-        const auto w =
-          urbanlens::CombineFoci(d, static_cast<urbanlens::MultiFocusMode>(cpu->GetMultiFocus()),
-            zones[0], zones[1], zones[2]);
-        std::copy(w.begin(), w.end(), expected);
+        double w[3];
+        ExpectedAtHit(s.Geometry, s.Cpu, cellId, hit, w);
+        for (int k = 0; k < 3; ++k)
+          expected[k] += s.Share * w[k];
       }
       const double error = ZoneColourError(pixels, size[0], x, y, expected);
       ++a.Hits;
@@ -251,6 +276,12 @@ Agreement CompareZoneView(
       a.WorstError = std::max(a.WorstError, error);
     }
   return a;
+}
+
+Agreement CompareZoneView(
+  CityScene& scene, vtkPolyData* weightedGeometry, vtkFocusStyleWeights* cpu)
+{
+  return CompareZoneView(scene, { WeightShare{ weightedGeometry, cpu, 1.0 } });
 }
 
 // The CPU oracle: the same focus settings with point weights, on the pass's geometry.
@@ -1068,4 +1099,56 @@ TEST(CityViewLegend, RegressionImage)
   legend->SetPass(scene.Pass());
   legend->Install(scene.Window);
   CompareWithBaseline(scene.Window, "TestCityViewLegend");
+}
+
+// A focus change blends the weights over the camera flight: at fraction t
+// every fragment shows (1 - t) times the old focus's weights plus t times
+// the new one's (the oracle: each focus's CPU weights at the ray-cast hit
+// point, blended), t = 0 is the old picture, t = 1 the new one, and no
+// geometry is uploaded. Per building (a table each) and per point.
+TEST(MultiStylePass, AFocusTransitionBlendsTheWeightsPerFragment)
+{
+  for (int composition : { vtkFocusStyleWeights::PerPoint, vtkFocusStyleWeights::PerBuilding })
+  {
+    CityScene scene(BerlinFile, 480, 360);
+    scene.Weights()->AddFocusBuilding(FocusId);
+    scene.Weights()->SetZones(20, 60, 140);
+    scene.Weights()->SetComposition(composition);
+    scene.Pass()->ZoneViewOn();
+    scene.View->SetLinesVisible(false);
+    scene.Look(-35.0, 45.0);
+    vtkNew<vtkFocusStyleWeights> cpuOld;
+    vtkSmartPointer<vtkPolyData> oldGeometry = CpuWeights(scene, cpuOld);
+    auto oldPicture = Pixels(scene.Window);
+    vtkPolyData* geometry = scene.View->GetStyleGeometry()->GetOutput();
+    const vtkMTimeType geometryTime = geometry->GetMTime();
+
+    scene.Pass()->BeginFocusTransition();
+    EXPECT_TRUE(scene.Pass()->InFocusTransition());
+    scene.Weights()->RemoveAllFocusBuildings();
+    scene.Weights()->AddFocusBuilding(SecondFocusId);
+    scene.Weights()->SetZones(10, 40, 90);
+    vtkNew<vtkFocusStyleWeights> cpuNew;
+    vtkSmartPointer<vtkPolyData> newGeometry = CpuWeights(scene, cpuNew);
+
+    auto start = Pixels(scene.Window);
+    int differ = 0;
+    for (vtkIdType i = 0; i < start->GetNumberOfValues(); ++i)
+      differ += std::abs(start->GetValue(i) - oldPicture->GetValue(i)) > 1 ? 1 : 0;
+    EXPECT_EQ(differ, 0) << "t = 0 is not the old picture (composition " << composition << ")";
+
+    scene.Pass()->SetTransitionFraction(0.3);
+    const Agreement a = CompareZoneView(
+      scene, { WeightShare{ oldGeometry, cpuOld, 0.7 }, WeightShare{ newGeometry, cpuNew, 0.3 } });
+    EXPECT_GT(a.Hits, 400);
+    EXPECT_GE(a.Matches, a.Hits * 98 / 100)
+      << a.Matches << " of " << a.Hits << " hits agree, worst error " << a.WorstError
+      << " (composition " << composition << ")";
+    EXPECT_EQ(geometry->GetMTime(), geometryTime) << "the transition uploaded geometry";
+
+    scene.Pass()->EndFocusTransition();
+    EXPECT_FALSE(scene.Pass()->InFocusTransition());
+    const Agreement b = CompareZoneView(scene, newGeometry, cpuNew);
+    EXPECT_GE(b.Matches, b.Hits * 98 / 100) << "after the transition: not the new focus";
+  }
 }
