@@ -6,6 +6,7 @@
 #include "vtkBuildingQuery.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCameraHabits.h"
 #include "vtkCellData.h"
 #include "vtkCellPicker.h"
 #include "vtkCityGMLBuildingReader.h"
@@ -21,6 +22,7 @@
 #include "vtkInteractorStyleTerrain.h"
 #include "vtkMapper.h"
 #include "vtkMultiStylePass.h"
+#include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -82,6 +84,20 @@ private:
 };
 }
 
+// Turntable rotation (the city never rolls over) with a gentler right-drag
+// dolly: the terrain style's motion factor of 10 zooms a city block out of
+// view in a short drag.
+class GentleTerrainStyle : public vtkInteractorStyleTerrain
+{
+public:
+  static GentleTerrainStyle* New();
+  vtkTypeMacro(GentleTerrainStyle, vtkInteractorStyleTerrain);
+
+protected:
+  GentleTerrainStyle() { this->MotionFactor = 4.0; }
+};
+vtkStandardNewMacro(GentleTerrainStyle);
+
 CityWindow::CityWindow(QWidget* parent)
   : QMainWindow(parent)
 {
@@ -90,9 +106,23 @@ CityWindow::CityWindow(QWidget* parent)
   this->Widget->setRenderWindow(this->RenderWindow);
   this->RenderWindow->AddRenderer(this->Renderer);
   this->Renderer->SetBackground(1.0, 1.0, 1.0);
-  // Turntable rotation: the city never rolls over.
-  vtkNew<vtkInteractorStyleTerrain> style;
+  vtkNew<GentleTerrainStyle> style;
   this->RenderWindow->GetInteractor()->SetInteractorStyle(style);
+  // The wheel zooms towards what is under the cursor (the terrain style
+  // ignores the wheel); the observer takes the event before the style.
+  vtkNew<vtkCallbackCommand> wheel;
+  wheel->SetClientData(this);
+  wheel->SetCallback([](vtkObject* caller, unsigned long event, void* self, void*) {
+    auto* interactor = static_cast<vtkRenderWindowInteractor*>(caller);
+    const int* p = interactor->GetEventPosition();
+    static_cast<CityWindow*>(self)->WheelAt(
+      p[0], p[1], event == vtkCommand::MouseWheelForwardEvent ? 1 : -1);
+  });
+  this->RenderWindow->GetInteractor()->AddObserver(
+    vtkCommand::MouseWheelForwardEvent, wheel, 10.0f);
+  this->RenderWindow->GetInteractor()->AddObserver(
+    vtkCommand::MouseWheelBackwardEvent, wheel, 10.0f);
+  this->WheelCommand = wheel;
   this->Widget->installEventFilter(new ClickFilter(this));
   this->setCentralWidget(this->Widget);
 
@@ -235,10 +265,8 @@ void CityWindow::BuildPanel()
   });
 
   QMenu* view = this->menuBar()->addMenu("&View");
-  view->addAction("&Reset camera", this, [this]() {
-    this->Renderer->ResetCamera();
-    this->Render();
-  });
+  view->addAction(
+    "&Reset camera", this, [this]() { this->ResetCamera(); }, QKeySequence("R"));
   view->addAction(
     "&Panorama of the selected building", this,
     [this]() {
@@ -290,11 +318,59 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   this->Triangles->GetOutput()->GetBounds(b);
   const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[4] };
   this->View->GetWeights()->AddFocusPoint(centre[0], centre[1], centre[2]);
-  this->View->LookAt(this->Renderer, centre, 200.0, 35.0, 0.0);
+  this->ResetCamera();
   this->setWindowTitle("UrbanLens - city view - " + QFileInfo(file).fileName());
   this->ApplySettings();
   this->UpdateFocusLabel();
   return true;
+}
+
+void CityWindow::ResetCamera()
+{
+  // The whole city from the south-south-west, as when the file opened.
+  vtkPolyData* city = this->Triangles->GetOutput();
+  if (!city || city->GetNumberOfPoints() == 0)
+    return;
+  double b[6];
+  city->GetBounds(b);
+  const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[4] };
+  this->View->LookAt(this->Renderer, centre, 200.0, 35.0, 0.0);
+  this->Render();
+}
+
+void CityWindow::WheelAt(int x, int y, int direction)
+{
+  // The world point under the cursor: a building, else the ground plane at
+  // the city's foot, else the focal point.
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  double target[3];
+  camera->GetFocalPoint(target);
+  if (this->Picker->Pick(x, y, 0.0, this->Renderer))
+    this->Picker->GetPickPosition(target);
+  else
+  {
+    double ends[2][3];
+    for (int k = 0; k < 2; ++k)
+    {
+      double w[4];
+      this->Renderer->SetDisplayPoint(x, y, k);
+      this->Renderer->DisplayToWorld();
+      this->Renderer->GetWorldPoint(w);
+      for (int i = 0; i < 3; ++i)
+        ends[k][i] = w[i] / w[3];
+    }
+    double b[6];
+    this->Triangles->GetOutput()->GetBounds(b);
+    const double dz = ends[1][2] - ends[0][2];
+    const double t = dz != 0.0 ? (b[4] - ends[0][2]) / dz : -1.0;
+    if (t > 0.0 && t < 1.0)
+      for (int i = 0; i < 3; ++i)
+        target[i] = ends[0][i] + t * (ends[1][i] - ends[0][i]);
+  }
+  vtkCameraHabits::ZoomTowards(camera, target, direction > 0 ? 1.15 : 1.0 / 1.15);
+  this->Renderer->ResetCameraClippingRange();
+  this->Render();
+  this->WheelCommand->SetAbortFlag(1); // the style must not zoom again
 }
 
 void CityWindow::ApplySettings()
@@ -306,6 +382,13 @@ void CityWindow::ApplySettings()
   w->SetZones(this->Zone[0]->value(), this->Zone[1]->value(), this->Zone[2]->value());
   w->SetRankZones(
     this->RankZone[0]->value(), this->RankZone[1]->value(), this->RankZone[2]->value());
+  // Metres mean nothing under the rank metric, buildings nothing under the others.
+  const bool rank = this->Metric->currentIndex() == vtkFocusStyleWeights::BuildingRank;
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Zone[k]->setEnabled(!rank);
+    this->RankZone[k]->setEnabled(rank);
+  }
   w->RemoveAllLandmarks();
   for (int i = 0; i < this->Landmarks->count(); ++i)
     w->AddLandmark(this->Landmarks->item(i)->text().toStdString());

@@ -28,6 +28,7 @@ class vtkCityGMLBuildingReader;
 class vtkCityGMLTriangulator;
 class vtkCityView;
 class vtkCityViewLegend;
+class vtkCommand;
 class vtkGenericOpenGLRenderWindow;
 class vtkRenderer;
 
@@ -74,6 +75,11 @@ public:
   QVTKOpenGLNativeWidget* GetWidget() { return this->Widget; }
   vtkRenderer* GetRenderer() { return this->Renderer; }
   bool IsAnimating() const { return this->Animation.isActive(); }
+  /** The whole city from the south-south-west, as on opening (View > Reset camera, R). */
+  void ResetCamera();
+  /** A wheel step at display point (x, y) (VTK's, origin lower left): zoom towards what is there.
+   */
+  void WheelAt(int x, int y, int direction);
   void Render();
 
 signals:
@@ -93,6 +99,7 @@ private:
   vtkNew<vtkCityGMLTriangulator> Triangles;
   vtkNew<vtkCityView> View;
   vtkNew<vtkCityViewLegend> Legend;
+  vtkSmartPointer<vtkCommand> WheelCommand;
   vtkNew<vtkCellPicker> Picker;
   QString FileName;
   std::string Selected;

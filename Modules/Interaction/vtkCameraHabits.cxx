@@ -64,6 +64,33 @@ void vtkCameraHabits::Frame(vtkCamera* camera, const double b[6], double azimuth
   camera->SetParallelScale(1.1 * radius / std::min(1.0, aspect));
 }
 
+void vtkCameraHabits::ZoomTowards(vtkCamera* camera, const double target[3], double factor)
+{
+  if (!camera || !(factor > 0.0 && factor <= 100.0))
+    return;
+  double position[3], focal[3];
+  camera->GetPosition(position);
+  camera->GetFocalPoint(focal);
+  for (int k = 0; k < 3; ++k)
+  {
+    position[k] = target[k] + (position[k] - target[k]) / factor;
+    focal[k] = target[k] + (focal[k] - target[k]) / factor;
+  }
+  if (camera->GetParallelProjection())
+  {
+    // The eye's distance does not size a parallel view: keep the position's
+    // distance along the view and shrink the scale instead.
+    double direction[3];
+    camera->GetDirectionOfProjection(direction);
+    const double distance = camera->GetDistance();
+    for (int k = 0; k < 3; ++k)
+      position[k] = focal[k] - distance * direction[k];
+    camera->SetParallelScale(camera->GetParallelScale() / factor);
+  }
+  camera->SetFocalPoint(focal);
+  camera->SetPosition(position);
+}
+
 void vtkCameraHabits::SetParallel(vtkCamera* camera, bool parallel)
 {
   if (parallel && !camera->GetParallelProjection())

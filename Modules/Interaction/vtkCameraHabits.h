@@ -35,6 +35,15 @@ public:
   static void Turntable(vtkCamera* camera, double azimuthDegrees, double elevationDegrees);
   static void Frame(vtkCamera* camera, const double bounds[6], double azimuthDegrees,
     double elevationDegrees, double aspect = 1.0);
+  /**
+   * Zooms by `factor` (> 1 nearer) towards world point `target` (what lies
+   * under the cursor): position and focal point scale about it, so the
+   * target keeps its place on the screen and its distance from the eye
+   * shrinks by the factor (perspective); a parallel camera's scale shrinks
+   * by it and the view centre moves towards the target likewise. Factors
+   * outside (0, 100] are ignored.
+   */
+  static void ZoomTowards(vtkCamera* camera, const double target[3], double factor);
   /** Switches to parallel (true) or perspective projection, keeping the size of things at the focal
    * point. */
   static void SetParallel(vtkCamera* camera, bool parallel);

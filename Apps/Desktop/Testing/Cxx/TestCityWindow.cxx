@@ -7,23 +7,28 @@
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellPicker.h"
 #include "vtkCityView.h"
 #include "vtkCityViewLegend.h"
 #include "vtkFocusStyleWeights.h"
 #include "vtkMapper.h"
+#include "vtkMath.h"
 #include "vtkMultiStylePass.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QLineEdit>
 #include <QSlider>
+#include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTest>
+#include <QWheelEvent>
 
 #include <gtest/gtest.h>
 
@@ -185,6 +190,72 @@ TEST(CityWindow, TheLegendFollowsThePanel)
     if (box->text() == "zone legend")
       box->setChecked(true);
   EXPECT_TRUE(w->HasRenderer(legend->GetRenderer()));
+}
+
+// City navigation: a wheel step over a building zooms towards it (the
+// building stays under the cursor and comes nearer), Reset camera (R)
+// returns to the opening view, and the panel greys out what the metric
+// does not use.
+TEST(CityWindow, TheWheelZoomsTowardsTheCursorAndRResets)
+{
+  ASSERT_TRUE(Window->OpenFile(Berlin, true));
+  Window->Render();
+  vtkCamera* camera = Window->GetRenderer()->GetActiveCamera();
+  vtkNew<vtkCamera> opening;
+  opening->DeepCopy(camera);
+  auto hits = Hits();
+  ASSERT_FALSE(hits.empty());
+  // A hit away from the view's centre: zooming to the centre would move it.
+  const QSize size = Window->GetWidget()->size();
+  std::pair<QPoint, std::string> hit = hits[0];
+  for (const auto& h : hits)
+    if ((h.first - QPoint(size.width() / 2, size.height() / 2)).manhattanLength() >
+      (hit.first - QPoint(size.width() / 2, size.height() / 2)).manhattanLength())
+      hit = h;
+  vtkNew<vtkCellPicker> picker;
+  const double ratio = Window->GetWidget()->devicePixelRatioF();
+  const int h = Window->GetWidget()->renderWindow()->GetSize()[1];
+  ASSERT_TRUE(
+    picker->Pick(hit.first.x() * ratio, h - 1 - hit.first.y() * ratio, 0.0, Window->GetRenderer()));
+  double target[3], eye[3];
+  picker->GetPickPosition(target);
+  camera->GetPosition(eye);
+  const double before = std::sqrt(vtkMath::Distance2BetweenPoints(eye, target));
+  QWheelEvent wheel(QPointF(hit.first), QPointF(Window->GetWidget()->mapToGlobal(hit.first)),
+    QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(Window->GetWidget(), &wheel);
+  camera->GetPosition(eye);
+  const double after = std::sqrt(vtkMath::Distance2BetweenPoints(eye, target));
+  EXPECT_LT(after, before * 0.95) << "the wheel did not zoom in";
+  EXPECT_GT(after, before * 0.6) << "one wheel step zoomed too far";
+  Window->Render();
+  EXPECT_EQ(Window->BuildingAt(hit.first), hit.second) << "the building left the cursor";
+
+  QAction* reset = nullptr;
+  for (QAction* a : Window->findChildren<QAction*>())
+    if (a->text() == "&Reset camera")
+      reset = a;
+  ASSERT_NE(reset, nullptr);
+  EXPECT_EQ(reset->shortcut(), QKeySequence("R"));
+  reset->trigger();
+  double p[3], q[3];
+  camera->GetPosition(p);
+  opening->GetPosition(q);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(p[k], q[k], 1e-6);
+
+  auto* metric = Window->findChild<QComboBox*>("Metric");
+  ASSERT_NE(metric, nullptr);
+  const auto sliders = Window->findChildren<QSlider*>();
+  const auto spins = Window->findChildren<QSpinBox*>();
+  ASSERT_GE(sliders.size(), 3);
+  ASSERT_GE(spins.size(), 3);
+  metric->setCurrentIndex(vtkFocusStyleWeights::BuildingRank);
+  EXPECT_FALSE(sliders[0]->isEnabled());
+  EXPECT_TRUE(spins[0]->isEnabled());
+  metric->setCurrentIndex(vtkFocusStyleWeights::Ground2D);
+  EXPECT_TRUE(sliders[0]->isEnabled());
+  EXPECT_FALSE(spins[0]->isEnabled());
 }
 
 TEST(CityWindow, ABadFileKeepsTheCityShownAndUnknownIdsAreRefused)

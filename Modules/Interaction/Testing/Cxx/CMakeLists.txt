@@ -22,3 +22,7 @@ urbanlens_gtest(TestViewHistory)
 add_executable(TestMeasurementSnap TestMeasurementSnap.cxx)
 target_link_libraries(TestMeasurementSnap PRIVATE UrbanLens::Interaction VTK::RenderingCore GTest::gtest_main)
 urbanlens_gtest(TestMeasurementSnap)
+
+add_executable(TestCameraHabits TestCameraHabits.cxx)
+target_link_libraries(TestCameraHabits PRIVATE UrbanLens::Interaction VTK::RenderingCore GTest::gtest_main)
+urbanlens_gtest(TestCameraHabits)
