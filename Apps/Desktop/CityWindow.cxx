@@ -28,6 +28,7 @@
 #include "vtkRenderer.h"
 #include "vtkStringArray.h"
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
@@ -247,6 +248,13 @@ void CityWindow::BuildPanel()
     else
       this->statusBar()->showMessage("Select a building first (click it)", 4000);
   });
+
+  // One quit for the whole process: Ctrl+Q closes every window (each saves
+  // its settings as it closes), Ctrl+W this one.
+  QMenu* fileMenu = this->menuBar()->addMenu("&File");
+  fileMenu->addAction("&Close window", this, &QWidget::close, QKeySequence::Close);
+  fileMenu->addAction(
+    "&Quit", this, []() { QApplication::closeAllWindows(); }, QKeySequence::Quit);
 
   QMenu* setup = this->menuBar()->addMenu("&Setup");
   setup->addAction("&Open focus setup...", this, [this]() {

@@ -24,6 +24,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QLineEdit>
+#include <QMainWindow>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSurfaceFormat>
@@ -256,6 +257,36 @@ TEST(CityWindow, TheWheelZoomsTowardsTheCursorAndRResets)
   metric->setCurrentIndex(vtkFocusStyleWeights::Ground2D);
   EXPECT_TRUE(sliders[0]->isEnabled());
   EXPECT_FALSE(spins[0]->isEnabled());
+}
+
+// The city window has a File menu: Close window (Ctrl+W) and Quit (Ctrl+Q),
+// which closes every window of the process, not just this one.
+TEST(CityWindow, QuitClosesEveryWindow)
+{
+  QAction* quit = nullptr;
+  QAction* close = nullptr;
+  for (QAction* a : Window->findChildren<QAction*>())
+  {
+    if (a->text() == "&Quit")
+      quit = a;
+    if (a->text() == "&Close window")
+      close = a;
+  }
+  ASSERT_NE(quit, nullptr);
+  ASSERT_NE(close, nullptr);
+  EXPECT_EQ(quit->shortcut(), QKeySequence(QKeySequence::Quit));
+  EXPECT_EQ(close->shortcut(), QKeySequence(QKeySequence::Close));
+  QMainWindow other;
+  other.show();
+  Window->show();
+  ASSERT_TRUE(other.isVisible());
+  quit->trigger();
+  EXPECT_FALSE(other.isVisible()) << "Quit left another window open";
+  EXPECT_FALSE(Window->isVisible());
+  Window->show();
+  close->trigger();
+  EXPECT_FALSE(Window->isVisible());
+  Window->show();
 }
 
 TEST(CityWindow, ABadFileKeepsTheCityShownAndUnknownIdsAreRefused)
