@@ -211,30 +211,27 @@ TEST(HostileRaster, PNGBombIsRefusedFromItsHeader)
 
 TEST(HostileRaster, SpecialFilesAreRefusedByTypeWithoutBlocking)
 {
-  const std::string dir = Folder(), gml = Box(dir), fifo = dir + "/fifo.png";
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  ExpectRefused(
-    Urbanlens(
-      dir, "panorama " + Q(gml) + " --panorama-raster " + Q(fifo) + " -o " + Q(dir + "/p.png")),
-    dir, fifo, "is a FIFO");
-  const std::string fifoExr = dir + "/fifo.exr";
-  ASSERT_EQ(::mkfifo(fifoExr.c_str(), 0600), 0);
-  ExpectRefused(
-    Urbanlens(
-      dir, "panorama " + Q(gml) + " --panorama-raster " + Q(fifoExr) + " -o " + Q(dir + "/p.png")),
-    dir, fifoExr, "is a FIFO");
+  const std::string dir = Folder(), gml = Box(dir);
+  // A special file given where a raster or an index is read: refused by
+  // its type, before anything opens it (a FIFO would block the read).
+  auto refused = [&](const char* option, const std::string& path, const char* reason) {
+    ExpectRefused(
+      Urbanlens(
+        dir, "panorama " + Q(gml) + " " + option + " " + Q(path) + " -o " + Q(dir + "/p.png")),
+      dir, path, reason);
+  };
+  for (const char* name : { "/fifo.png", "/fifo.exr" })
+  {
+    const std::string fifo = dir + name;
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    refused("--panorama-raster", fifo, "is a FIFO");
+  }
   const std::string sub = dir + "/folder.png";
   ASSERT_EQ(::mkdir(sub.c_str(), 0700), 0);
-  ExpectRefused(
-    Urbanlens(
-      dir, "panorama " + Q(gml) + " --panorama-raster " + Q(sub) + " -o " + Q(dir + "/p.png")),
-    dir, sub, "is a directory");
+  refused("--panorama-raster", sub, "is a directory");
   const std::string fifoIndex = dir + "/index.json";
   ASSERT_EQ(::mkfifo(fifoIndex.c_str(), 0600), 0);
-  ExpectRefused(
-    Urbanlens(
-      dir, "panorama " + Q(gml) + " --thematic " + Q(fifoIndex) + " -o " + Q(dir + "/p.png")),
-    dir, fifoIndex, "FIFO");
+  refused("--thematic", fifoIndex, "FIFO");
 }
 
 struct IndexCase
