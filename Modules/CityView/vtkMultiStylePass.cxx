@@ -77,29 +77,27 @@ struct vtkMultiStylePass::Internals
   vtkOpenGLRenderTimer Timers[3];
   std::chrono::steady_clock::time_point StageStart[3];
 
+  // The focus settings of this frame (Now) and those a transition starts
+  // from (Prev, with the table they had; BeginFocusTransition).
+  struct FocusSettings
+  {
+    std::array<float, 3 * vtkFocusStyleWeights::MaximumFocusPoints> Focus{};
+    int FocusCount = 0;
+    int BuildingCount = 0;
+    int Metric = 1;
+    int PerBuilding = 0;
+    int MultiFocus = 0;
+    float Zones[3] = { 30.f, 90.f, 200.f };
+  };
+  FocusSettings Now, Prev;
+  vtkSmartPointer<vtkTextureObject> PrevTable;
+
   // Uniforms of this frame.
-  std::array<float, 3 * vtkFocusStyleWeights::MaximumFocusPoints> Focus{};
-  int FocusCount = 0;
-  int BuildingCount = 0;
-  int Metric = 1;
-  int PerBuilding = 0;
-  int MultiFocus = 0;
-  float Zones[3] = { 30.f, 90.f, 200.f };
   int Parallel = 0;
   float Near = 0.1f, Far = 1000.f;
   float ViewportOrigin[2] = { 0.f, 0.f };
   int Size[2] = { 0, 0 };
   std::vector<float> Kernel; // Gaussian weights, row by row, summing to 1
-
-  // The focus settings a transition starts from (BeginFocusTransition).
-  vtkSmartPointer<vtkTextureObject> PrevTable;
-  std::array<float, 3 * vtkFocusStyleWeights::MaximumFocusPoints> PrevFocus{};
-  int PrevFocusCount = 0;
-  int PrevBuildingCount = 0;
-  int PrevMetric = 1;
-  int PrevPerBuilding = 0;
-  int PrevMultiFocus = 0;
-  float PrevZones[3] = { 30.f, 90.f, 200.f };
 };
 
 void vtkMultiStylePass::SetLineProp(vtkProp* prop)
@@ -201,31 +199,29 @@ bool vtkMultiStylePass::SetShaderParameters(
   if (!program || !IsStyled(mapper) || !program->IsUniformUsed("msFocusCount"))
     return true;
   Internals& in = *this->Internal;
-  program->SetUniform3fv("msFocus", vtkFocusStyleWeights::MaximumFocusPoints, in.Focus.data());
-  program->SetUniformi("msFocusCount", in.FocusCount);
-  program->SetUniformi("msMetric", in.Metric);
-  program->SetUniformi("msPerBuilding", in.PerBuilding);
-  program->SetUniformi("msMultiFocus", in.MultiFocus);
-  program->SetUniform3f("msZones", in.Zones);
-  program->SetUniformi("msTableWidth", TableWidth);
-  program->SetUniformi("msBuildingCount", in.BuildingCount);
-  if (in.Table)
-    program->SetUniformi("msBuildingTable", in.Table->GetTextureUnit());
   const bool blending = this->TransitionFraction < 1.0 && in.PrevTable;
+  // The same uniforms for this frame's focus ("ms...") and the one a
+  // transition starts from ("msPrev..."); a sampler must name a unit of the
+  // right type even where it is not read.
+  auto focusUniforms = [&](const std::string& prefix, const Internals::FocusSettings& f,
+                         vtkTextureObject* table, int buildings) {
+    program->SetUniform3fv(
+      (prefix + "Focus").c_str(), vtkFocusStyleWeights::MaximumFocusPoints, f.Focus.data());
+    program->SetUniformi((prefix + "FocusCount").c_str(), f.FocusCount);
+    program->SetUniformi((prefix + "Metric").c_str(), f.Metric);
+    program->SetUniformi((prefix + "PerBuilding").c_str(), f.PerBuilding);
+    program->SetUniformi((prefix + "MultiFocus").c_str(), f.MultiFocus);
+    program->SetUniform3f((prefix + "Zones").c_str(), f.Zones);
+    program->SetUniformi((prefix + "BuildingCount").c_str(), buildings);
+    if (table)
+      program->SetUniformi((prefix + "BuildingTable").c_str(), table->GetTextureUnit());
+  };
+  focusUniforms("ms", in.Now, in.Table, in.Now.BuildingCount);
+  focusUniforms("msPrev", in.Prev, blending ? in.PrevTable.Get() : in.Table.Get(),
+    blending ? in.Prev.BuildingCount : 0);
+  program->SetUniformi("msTableWidth", TableWidth);
   program->SetUniformf(
     "msTransition", blending ? static_cast<float>(this->TransitionFraction) : 1.f);
-  program->SetUniform3fv(
-    "msPrevFocus", vtkFocusStyleWeights::MaximumFocusPoints, in.PrevFocus.data());
-  program->SetUniformi("msPrevFocusCount", in.PrevFocusCount);
-  program->SetUniformi("msPrevMetric", in.PrevMetric);
-  program->SetUniformi("msPrevPerBuilding", in.PrevPerBuilding);
-  program->SetUniformi("msPrevMultiFocus", in.PrevMultiFocus);
-  program->SetUniform3f("msPrevZones", in.PrevZones);
-  program->SetUniformi("msPrevBuildingCount", blending ? in.PrevBuildingCount : 0);
-  // A sampler must name a unit of the right type even where it is not read.
-  vtkTextureObject* prevTable = blending ? in.PrevTable.Get() : in.Table.Get();
-  if (prevTable)
-    program->SetUniformi("msPrevBuildingTable", prevTable->GetTextureUnit());
   program->SetUniformi("msZoneView", this->ZoneView ? 1 : 0);
   program->SetUniformi("msFixed", this->UseFixedWeights ? 1 : 0);
   program->SetUniform3f("msFixedWeights", this->FixedWeights);
@@ -275,13 +271,7 @@ void vtkMultiStylePass::BeginFocusTransition()
   in.PrevTable = in.Table;
   in.Table = nullptr;
   in.TableSource = 0;
-  in.PrevFocus = in.Focus;
-  in.PrevFocusCount = in.FocusCount;
-  in.PrevBuildingCount = in.BuildingCount;
-  in.PrevMetric = in.Metric;
-  in.PrevPerBuilding = in.PerBuilding;
-  in.PrevMultiFocus = in.MultiFocus;
-  std::copy(in.Zones, in.Zones + 3, in.PrevZones);
+  in.Prev = in.Now;
   this->TransitionFraction = 0.0;
   this->Modified();
 }
@@ -429,16 +419,16 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
     if (table)
     {
       const auto& focus = fw->GetFocusPoints();
-      in.FocusCount = static_cast<int>(
+      in.Now.FocusCount = static_cast<int>(
         std::min<std::size_t>(focus.size(), vtkFocusStyleWeights::MaximumFocusPoints));
-      for (int i = 0; i < in.FocusCount; ++i)
+      for (int i = 0; i < in.Now.FocusCount; ++i)
         for (int k = 0; k < 3; ++k)
-          in.Focus[3 * i + k] = static_cast<float>(focus[i][k]);
-      in.Metric = fw->GetMetric();
-      in.PerBuilding = fw->GetComposition() == vtkFocusStyleWeights::PerBuilding ? 1 : 0;
-      in.MultiFocus = fw->GetMultiFocus();
+          in.Now.Focus[3 * i + k] = static_cast<float>(focus[i][k]);
+      in.Now.Metric = fw->GetMetric();
+      in.Now.PerBuilding = fw->GetComposition() == vtkFocusStyleWeights::PerBuilding ? 1 : 0;
+      in.Now.MultiFocus = fw->GetMultiFocus();
       for (int k = 0; k < 3; ++k)
-        in.Zones[k] = static_cast<float>(fw->GetEffectiveZones()[k]);
+        in.Now.Zones[k] = static_cast<float>(fw->GetEffectiveZones()[k]);
     }
     if (table && (out->GetMTime() != in.TableSource || !in.Table))
     {
@@ -454,7 +444,7 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
       }
       in.Table->Create2DFromRaw(TableWidth, rows, 4, VTK_FLOAT, in.TableData.data());
       in.TableSource = out->GetMTime();
-      in.BuildingCount = static_cast<int>(table->GetNumberOfTuples());
+      in.Now.BuildingCount = static_cast<int>(table->GetNumberOfTuples());
       ++this->TableUploads;
     }
   }
