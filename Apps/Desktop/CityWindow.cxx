@@ -15,6 +15,7 @@
 #include "vtkCityView.h"
 #include "vtkCityViewLegend.h"
 #include "vtkCityViewSetup.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFocusStyleWeights.h"
 #include "vtkGenericOpenGLRenderWindow.h"
@@ -275,6 +276,11 @@ void CityWindow::BuildPanel()
   QMenu* view = this->menuBar()->addMenu("&View");
   view->addAction(
     "&Reset camera", this, [this]() { this->ResetCamera(); }, QKeySequence("R"));
+  view->addAction("Reading &messages", this, [this]() {
+    QMessageBox::information(this, "Reading messages",
+      this->Messages.isEmpty() ? QString("No warnings while reading ") + this->FileName
+                               : this->Messages.join("\n"));
+  });
   view->addAction(
     "&Panorama of the selected building", this,
     [this]() {
@@ -290,10 +296,30 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   vtkSmartPointer<vtkCityGMLBuildingReader> probe;
   probe.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.toLocal8Bit().constData()));
   probe->SetFileName(file.toLocal8Bit().constData());
-  // The errors go to the message box, not the terminal (a process-wide switch).
-  vtkObject::GlobalWarningDisplayOff();
+  // The reader's and the triangulation's errors and warnings go to the
+  // window (message box, status bar, View > Reading messages), not the
+  // terminal: an observer takes them from the output window.
+  QStringList messages;
+  vtkNew<vtkCallbackCommand> collect;
+  collect->SetClientData(&messages);
+  collect->SetCallback([](vtkObject*, unsigned long, void* list, void* text) {
+    if (!text)
+      return;
+    // VTK's text names the source file and the object first: keep the message.
+    QString m = QString::fromUtf8(static_cast<const char*>(text)).trimmed();
+    const int object = m.lastIndexOf("): ");
+    static_cast<QStringList*>(list)->append(object >= 0 ? m.mid(object + 3).trimmed() : m);
+  });
+  const unsigned long probeErrors = probe->AddObserver(vtkCommand::ErrorEvent, collect);
+  const unsigned long probeWarnings = probe->AddObserver(vtkCommand::WarningEvent, collect);
+  // The pipeline's "returned failure" repeats the reader's error.
+  vtkNew<vtkCallbackCommand> ignore;
+  const unsigned long executiveErrors =
+    probe->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, ignore);
   probe->Update();
-  vtkObject::GlobalWarningDisplayOn();
+  probe->RemoveObserver(probeErrors);
+  probe->RemoveObserver(probeWarnings);
+  probe->GetExecutive()->RemoveObserver(executiveErrors);
   if (probe->GetOutput()->GetNumberOfCells() == 0)
   {
     const std::string why =
@@ -306,7 +332,11 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   }
   this->Reader = probe;
   this->Triangles->SetInputConnection(this->Reader->GetOutputPort());
+  const unsigned long triangleWarnings =
+    this->Triangles->AddObserver(vtkCommand::WarningEvent, collect);
   this->Triangles->Update();
+  this->Triangles->RemoveObserver(triangleWarnings);
+  this->Messages = messages;
   // Installed with the first file (nothing to draw before it), again for
   // every file: its photographs get their actors.
   this->View->Install(this->Renderer);
@@ -328,6 +358,14 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   this->View->GetWeights()->AddFocusPoint(centre[0], centre[1], centre[2]);
   this->ResetCamera();
   this->setWindowTitle("UrbanLens - city view - " + QFileInfo(file).fileName());
+  // What was left out is said in the window, the details one click away.
+  if (!this->Messages.isEmpty())
+    this->statusBar()->showMessage(
+      QString("%1 warning(s) while reading (View > Reading messages): %2")
+        .arg(this->Messages.size())
+        .arg(this->Messages.front()));
+  else
+    this->statusBar()->clearMessage();
   this->ApplySettings();
   this->UpdateFocusLabel();
   return true;

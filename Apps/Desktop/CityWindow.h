@@ -9,6 +9,7 @@
 #include "vtkSmartPointer.h"
 
 #include <QMainWindow>
+#include <QStringList>
 #include <QTimer>
 
 #include <string>
@@ -75,6 +76,8 @@ public:
   QVTKOpenGLNativeWidget* GetWidget() { return this->Widget; }
   vtkRenderer* GetRenderer() { return this->Renderer; }
   bool IsAnimating() const { return this->Animation.isActive(); }
+  /** The warnings and errors of reading the file shown (reader and triangulation). */
+  QStringList ReadingMessages() const { return this->Messages; }
   /** The whole city from the south-south-west, as on opening (View > Reset camera, R). */
   void ResetCamera();
   /** A wheel step at display point (x, y) (VTK's, origin lower left): zoom towards what is there.
@@ -102,6 +105,7 @@ private:
   vtkSmartPointer<vtkCommand> WheelCommand;
   vtkNew<vtkCellPicker> Picker;
   QString FileName;
+  QStringList Messages;
   std::string Selected;
 
   QComboBox* Metric;

@@ -27,6 +27,7 @@
 #include <QMainWindow>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QWheelEvent>
@@ -287,6 +288,31 @@ TEST(CityWindow, QuitClosesEveryWindow)
   close->trigger();
   EXPECT_FALSE(Window->isVisible());
   Window->show();
+}
+
+// What reading left out is said in the window: Berlin's 12 polygons that
+// cannot be triangulated are counted in the status bar and listed under
+// View > Reading messages, without VTK's file and line noise.
+TEST(CityWindow, WhatReadingLeftOutIsShownInTheWindow)
+{
+  ASSERT_TRUE(Window->OpenFile(Berlin, true));
+  const QStringList messages = Window->ReadingMessages();
+  ASSERT_FALSE(messages.isEmpty());
+  bool triangulation = false;
+  for (const QString& m : messages)
+  {
+    EXPECT_FALSE(m.contains(".cxx, line")) << m.toStdString();
+    triangulation = triangulation || m.contains("12 polygon(s) could not be triangulated");
+  }
+  EXPECT_TRUE(triangulation) << messages.join(" | ").toStdString();
+  EXPECT_TRUE(Window->statusBar()->currentMessage().contains(
+    QString("%1 warning(s) while reading").arg(messages.size())))
+    << Window->statusBar()->currentMessage().toStdString();
+  // A clean file: no messages, nothing in the status bar.
+  ASSERT_TRUE(
+    Window->OpenFile(URBANLENS_DATA_DIR "/FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", true));
+  EXPECT_TRUE(Window->ReadingMessages().isEmpty())
+    << Window->ReadingMessages().join(" | ").toStdString();
 }
 
 TEST(CityWindow, ABadFileKeepsTheCityShownAndUnknownIdsAreRefused)
