@@ -22,6 +22,7 @@
 #include "vtkIntArray.h"
 #include "vtkInteractorStyleTerrain.h"
 #include "vtkMapper.h"
+#include "vtkMath.h"
 #include "vtkMultiStylePass.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -373,14 +374,34 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
 
 void CityWindow::ResetCamera()
 {
-  // The whole city from the south-south-west, as when the file opened.
+  // As the CLI frames it when the file opens: the foci's centre (the city's
+  // centre before a focus is chosen) in the middle, the outer zone d2 in
+  // view, from the south-south-west at 45 degrees; under the rank metric
+  // the whole city.
   vtkPolyData* city = this->Triangles->GetOutput();
   if (!city || city->GetNumberOfPoints() == 0)
     return;
   double b[6];
   city->GetBounds(b);
-  const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[4] };
-  this->View->LookAt(this->Renderer, centre, 200.0, 35.0, 0.0);
+  double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[4] };
+  vtkFocusStyleWeights* w = this->View->GetWeights();
+  w->Update();
+  const auto& foci = w->GetFocusPoints();
+  if (!foci.empty())
+  {
+    centre[0] = centre[1] = centre[2] = 0.0;
+    for (const auto& f : foci)
+      for (int k = 0; k < 3; ++k)
+        centre[k] += f[k] / foci.size();
+  }
+  double radius = 0.0;
+  for (const auto& f : foci)
+    radius = std::max(
+      radius, w->GetZones()[2] + std::sqrt(vtkMath::Distance2BetweenPoints(f.data(), centre)));
+  if (w->GetMetric() == vtkFocusStyleWeights::BuildingRank || radius <= 0.0)
+    this->View->LookAt(this->Renderer, centre, 200.0, 45.0, 0.0);
+  else
+    this->View->FrameZone(this->Renderer, centre, radius, 200.0, 45.0);
   this->Render();
 }
 
@@ -502,8 +523,19 @@ void CityWindow::ClickAt(const QPoint& p, bool ctrl)
 bool CityWindow::FocusOn(const std::string& id, bool animate)
 {
   vtkFocusStyleWeights* w = this->View->GetWeights();
-  if (!this->View->FocusCamera(id, this->Renderer->GetActiveCamera(), this->To))
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  if (!this->View->FocusCamera(id, camera, this->To))
     return false;
+  if (w->GetMetric() != vtkFocusStyleWeights::BuildingRank)
+  {
+    // As the CLI frames it: the building at the centre, its whole outer
+    // zone d2 in view, from the current direction at 45 degrees (the
+    // paper's figures); the rank metric has no zone in metres.
+    double centre[3];
+    this->To->GetFocalPoint(centre);
+    this->View->ZoneCamera(this->Renderer, centre, w->GetZones()[2],
+      vtkCityView::CompassAzimuth(camera), 45.0, this->To);
+  }
   w->RemoveAllFocusPoints();
   w->RemoveAllFocusBuildings();
   w->AddFocusBuilding(id);

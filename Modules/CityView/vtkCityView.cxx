@@ -576,6 +576,26 @@ void vtkCityView::FrameZone(
   renderer->ResetCameraClippingRange();
 }
 
+void vtkCityView::ZoneCamera(vtkRenderer* renderer, const double centre[3], double radius,
+  double azimuth, double elevation, vtkCamera* result)
+{
+  vtkNew<vtkCamera> saved;
+  saved->DeepCopy(renderer->GetActiveCamera());
+  this->FrameZone(renderer, centre, radius, azimuth, elevation);
+  result->DeepCopy(renderer->GetActiveCamera());
+  renderer->GetActiveCamera()->DeepCopy(saved);
+  renderer->ResetCameraClippingRange();
+}
+
+double vtkCityView::CompassAzimuth(vtkCamera* camera)
+{
+  double eye[3], focal[3];
+  camera->GetPosition(eye);
+  camera->GetFocalPoint(focal);
+  // Clockwise from north, of the eye as seen from the focal point.
+  return vtkMath::DegreesFromRadians(std::atan2(eye[0] - focal[0], eye[1] - focal[1]));
+}
+
 void vtkCityView::InterpolateCamera(vtkCamera* from, vtkCamera* to, double t, vtkCamera* result)
 {
   t = std::min(1.0, std::max(0.0, t));

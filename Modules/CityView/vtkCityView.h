@@ -104,6 +104,11 @@ public:
   void FrameZone(
     vtkRenderer* renderer, const double centre[3], double radius, double azimuth, double elevation);
 
+  /** FrameZone's camera into `result`, the renderer's own camera untouched (a flight's end). */
+  void ZoneCamera(vtkRenderer* renderer, const double centre[3], double radius, double azimuth,
+    double elevation, vtkCamera* result);
+  /** The compass azimuth (as LookAt's) the camera looks from: 180 from the south. */
+  static double CompassAzimuth(vtkCamera* camera);
   /** Camera between `from` (t = 0) and `to` (t = 1), eased in and out. */
   static void InterpolateCamera(vtkCamera* from, vtkCamera* to, double t, vtkCamera* result);
 

@@ -34,6 +34,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -313,6 +314,70 @@ TEST(CityWindow, WhatReadingLeftOutIsShownInTheWindow)
     Window->OpenFile(URBANLENS_DATA_DIR "/FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", true));
   EXPECT_TRUE(Window->ReadingMessages().isEmpty())
     << Window->ReadingMessages().join(" | ").toStdString();
+}
+
+namespace
+{
+// Whether the ground circle of `radius` around `centre` (at the city's foot
+// and top) lies in the view, by the renderer's own world-to-view mapping.
+bool CircleInView(
+  vtkRenderer* renderer, const double centre[3], double radius, double z0, double z1)
+{
+  for (int k = 0; k < 64; ++k)
+    for (double z : { z0, z1 })
+    {
+      const double t = 2.0 * vtkMath::Pi() * k / 64;
+      renderer->SetWorldPoint(
+        centre[0] + radius * std::cos(t), centre[1] + radius * std::sin(t), z, 1.0);
+      renderer->WorldToView();
+      double v[3];
+      renderer->GetViewPoint(v);
+      if (std::abs(v[0]) > 1.001 || std::abs(v[1]) > 1.001)
+        return false;
+    }
+  return true;
+}
+}
+
+// The app frames as the CLI does: on opening the city's centre at the
+// middle of the view with the outer zone d2 around it in view (or the
+// city, where it is smaller), and after a focus change the building's
+// centre at the middle, its d2 zone in view, seen from 45 degrees.
+TEST(CityWindow, TheViewFramesTheFocusAndItsOuterZone)
+{
+  ASSERT_TRUE(Window->OpenFile(Berlin, true));
+  Window->Render();
+  vtkRenderer* renderer = Window->GetRenderer();
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double b[6];
+  Window->GetView()->GetBuildingActor()->GetMapper()->GetInput()->GetBounds(b);
+  double f[3], eye[3];
+  camera->GetFocalPoint(f);
+  EXPECT_NEAR(f[0], 0.5 * (b[0] + b[1]), 1e-6);
+  EXPECT_NEAR(f[1], 0.5 * (b[2] + b[3]), 1e-6);
+  const double cityRadius = 0.5 * std::hypot(b[1] - b[0], b[3] - b[2]);
+  EXPECT_TRUE(CircleInView(renderer, f, std::min(200.0, cityRadius), b[4], b[5]));
+  ASSERT_TRUE(Window->FocusOn("BLDG_0003000e002837ee", false));
+  Window->Render();
+  vtkNew<vtkCamera> building;
+  ASSERT_TRUE(Window->GetView()->FocusCamera("BLDG_0003000e002837ee", camera, building));
+  double c[3];
+  building->GetFocalPoint(c);
+  camera->GetFocalPoint(f);
+  camera->GetPosition(eye);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(f[k], c[k], 1e-6) << "the focus is not at the middle of the view";
+  const double elevation = vtkMath::DegreesFromRadians(
+    std::atan2(eye[2] - f[2], std::hypot(eye[0] - f[0], eye[1] - f[1])));
+  EXPECT_NEAR(elevation, 45.0, 0.5);
+  // The zone around the focus, clipped to the city's extent from it.
+  double reach = 0.0;
+  for (int i = 0; i < 4; ++i)
+    reach = std::max(reach, std::hypot(b[i & 1] - c[0], b[2 + ((i >> 1) & 1)] - c[1]));
+  EXPECT_TRUE(CircleInView(renderer, c, std::min(200.0, reach), b[4], b[5]))
+    << "the outer zone is not in view";
+  // ... and not a tiny city in a big frame: a circle twice as large is not.
+  EXPECT_FALSE(CircleInView(renderer, c, 2.0 * std::min(200.0, reach), b[4], b[5]));
 }
 
 TEST(CityWindow, ABadFileKeepsTheCityShownAndUnknownIdsAreRefused)
