@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The app's command line, parsed before any QApplication exists: `--help`
-// and argument errors must work where no display can be opened.
+// The app's command line (QCommandLineParser), parsed before any
+// QApplication exists: `--help` and argument errors must work where no
+// display can be opened.
 #ifndef AppOptions_h
 #define AppOptions_h
 
@@ -22,13 +23,14 @@ struct AppOptions
   bool Help = false;
 };
 
-/** The usage text printed by --help (and after an argument error). */
-extern const char* AppUsage;
+/** The text printed by --help (and after an argument error): the usage lines and every option. */
+std::string AppHelp();
 
 /**
- * Parses argv (Qt's own options such as `-platform NAME` are skipped, left
- * for QApplication). False with a one-line reason in `error` on an unknown
- * argument, a missing value or an invalid --lod/--crs.
+ * Parses argv (argv[0] is the program; Qt's own options such as
+ * `-platform NAME` are accepted and left for QApplication). False with a
+ * one-line reason in `error` on an unknown argument, a missing value, a
+ * second file, an invalid --lod/--crs, or --focus without --city.
  */
 bool ParseAppOptions(const std::vector<std::string>& args, AppOptions& options, std::string& error);
 

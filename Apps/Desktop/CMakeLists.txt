@@ -1,15 +1,19 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The Qt desktop app: widgets and wiring over the UrbanLens modules.
-find_package(Qt5 COMPONENTS Widgets Test REQUIRED)
+find_package(Qt5 COMPONENTS Widgets Concurrent Test REQUIRED)
 set(CMAKE_AUTOMOC ON)
-add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx DetailStyle.cxx CityWindow.cxx
+# MainWindow keeps the widgets and the wiring; each feature is a controller.
+add_library(UrbanLensApp STATIC MainWindow.cxx MainWindowViews.cxx MainWindowPanels.cxx
+  MeasurementController.cxx ThematicController.cxx SolarJob.cxx ObjectController.cxx
+  FlightController.cxx MenuController.cxx AppCells.cxx
+  OverviewStyle.cxx DetailStyle.cxx CityWindow.cxx
   AppOptions.cxx ErrorReporter.cxx Readout.cxx IdentifyPanel.cxx)
 target_include_directories(UrbanLensApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(UrbanLensApp PRIVATE URBANLENS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(UrbanLensApp PUBLIC
   UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView
   VTK::GUISupportQt VTK::RenderingAnnotation VTK::RenderingFreeType VTK::IOImage VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::FiltersGeneral VTK::FiltersGeometry
-  Qt5::Widgets)
+  Qt5::Widgets Qt5::Concurrent)
 # Object factories (OpenGL render window, FreeType text for the legends).
 vtk_module_autoinit(TARGETS UrbanLensApp MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 add_executable(UrbanLens_program main.cxx FpsBenchmark.cxx)
@@ -19,7 +23,7 @@ target_include_directories(UrbanLens_program PRIVATE "${CMAKE_SOURCE_DIR}/Apps")
 urbanlens_add_launcher(UrbanLens UrbanLens_program)
 
 if (URBANLENS_BUILD_TESTING)
-  add_executable(TestUrbanLensApp Testing/Cxx/TestUrbanLensApp.cxx)
+  add_executable(TestUrbanLensApp Testing/Cxx/TestUrbanLensApp.cxx Testing/Cxx/TestAppControllers.cxx)
   target_link_libraries(TestUrbanLensApp PRIVATE UrbanLensApp Qt5::Test GTest::gtest ZLIB::ZLIB)
   # The project's bad-input corpus (HostileCorpus.h).
   target_include_directories(TestUrbanLensApp PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")

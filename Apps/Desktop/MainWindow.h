@@ -1,88 +1,66 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The UrbanLens desktop window: a 3D perspective detail view and the
 // panorama overview of the selected building, linked both ways. Widgets and
-// wiring only: the algorithms live in the UrbanLens modules.
+// wiring only: each feature is a controller (measurements, thematic and
+// solar, object tree and identify, flights/history/bookmarks, menus) over
+// the shared AppView, and the algorithms live in the UrbanLens modules.
+// MainWindow.cxx builds and opens, MainWindowViews.cxx sets up the two views
+// and their mouse, MainWindowPanels.cxx the docks and the menus' wiring.
 #ifndef MainWindow_h
 #define MainWindow_h
 
-#include "vtkCellPicker.h"
-#include "vtkCityObjectTree.h"
-#include "vtkFacadeRasters.h"
-#include "vtkLabelOcclusion.h"
-#include "vtkMeasurementSnap.h"
-#include "vtkMeasurementWriter.h"
-#include "vtkNew.h"
-#include "vtkPanoramaNavigation.h"
-#include "vtkPolyData.h"
-#include "vtkScalarBarActor.h"
-#include "vtkSmartPointer.h"
-#include "vtkViewHistory.h"
-#include "vtkViewObstruction.h"
+#include "AppEnums.h"
+#include "AppView.h"
+#include "FlightController.h"
+#include "MeasurementController.h"
+#include "MenuController.h"
+#include "ObjectController.h"
+#include "ThematicController.h"
 
-#include "Readout.h"
+#include "vtkCellPicker.h"
+#include "vtkImageData.h"
+#include "vtkMCOPCameraRig.h"
+#include "vtkPanoramaLayoutOverlay.h"
+#include "vtkPanoramaStylization.h"
+#include "vtkScalarBarActor.h"
 
 #include <QMainWindow>
-#include <QTimer>
 
 #include <array>
 #include <map>
-#include <set>
+#include <memory>
 #include <string>
 #include <vector>
 
-class QActionGroup;
 class QAction;
-class QCheckBox;
-class QComboBox;
-class ErrorReporter;
+class QListWidget;
 class QLabel;
 class QProgressBar;
-class QListWidget;
 class QTreeWidget;
 class QSpinBox;
 class QDoubleSpinBox;
 class QVTKOpenGLNativeWidget;
-class vtkActor;
-class vtkTextActor;
-class vtkTexture;
-class vtkCellPicker;
-class vtkPolyData;
-class vtkBookmarkStore;
-class vtkCityGMLBuildingReader;
-class vtkCityGMLTriangulator;
-class vtkFacadeExtractor;
-class vtkGenericOpenGLRenderWindow;
-class vtkImageData;
-class vtkMCOPCameraRig;
-class vtkOpenGLRenderer;
-class vtkPanoramaPass;
-class vtkPanoramaLayoutOverlay;
-class vtkActor2D;
-class vtkPolyDataMapper;
-class vtkRenderer;
-class vtkTable;
-class OverviewStyle;
+class ErrorReporter;
 class IdentifyPanel;
 class CityWindow;
+class OverviewStyle;
+class vtkActor2D;
+class vtkTable;
+class vtkTextActor;
 
-class MainWindow : public QMainWindow
+class MainWindow
+  : public QMainWindow
+  , public AppEnums
+  , protected AppView
 {
   Q_OBJECT
 public:
-  enum Mode
-  {
-    Navigate, ///< click: fly to an orthogonal view
-    HoverCam, ///< mouse move: the detail camera follows along the façades
-    Sketch,   ///< drag: sketch a camera path, flown after release
-    Measure   ///< two clicks: distance; shift-drag: area
-  };
-
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
   /** The overview's layout (vtkMCOPCameraRig::Rows or Strip), rebuilt at once when a building is
    * shown. */
-  void SetPanoramaLayout(int layout);
+  void SetPanoramaLayout(vtkMCOPCameraRig::Layouts layout);
 
   /** Zooms the overview so that one row of façades fills its height, centred on panorama pixel (px,
    * py). */
@@ -111,20 +89,20 @@ public:
    * tree's (GetObjects()->GetNodes()).
    */
   QTreeWidget* GetObjectTree() { return this->ObjectTree; }
-  vtkCityObjectTree* GetObjects() { return this->Objects; }
-  bool SelectObject(int node);
-  void HideObject(int node);
-  void IsolateObject(int node);
-  void ShowAllObjects();
+  vtkCityObjectTree* GetObjects() { return this->Tree->GetObjects(); }
+  bool SelectObject(int node) { return this->Tree->SelectObject(node); }
+  void HideObject(int node) { this->Tree->HideObject(node); }
+  void IsolateObject(int node) { this->Tree->IsolateObject(node); }
+  void ShowAllObjects() { this->Tree->ShowAllObjects(); }
   /** The selected building's triangles drawn in the detail view now. */
-  vtkPolyData* GetDetailBuilding();
-  vtkActor* GetHighlightActor() { return this->HighlightActor; }
+  vtkPolyData* GetDetailBuilding() { return this->SelectedMapper->GetInput(); }
+  vtkActor* GetHighlightActor() { return this->Tree->GetHighlightActor(); }
   vtkActor* GetNeighbourActor() { return this->NeighbourActor; }
   ///@}
 
   /** The status bar's permanent readout (coordinates, ids under the mouse). */
   QLabel* GetReadout() { return this->Status; }
-  QAction* GetModeAction(Mode mode) { return this->ModeActions[mode]; }
+  QAction* GetModeAction(Mode mode) { return this->Menus->GetModeAction(mode); }
   /** Where the bookmarks of the open file live: FILE.bookmarks.json. */
   QString BookmarkFile() const;
   bool SelectBuilding(int index);
@@ -137,18 +115,21 @@ public:
 
   ///@{
   /** Bookmarks: the start view is added on opening a file as "start". */
-  void AddBookmark(const std::string& name);
-  bool GoToBookmark(const std::string& name, bool animate = true);
-  bool SaveBookmarks(const QString& file);
-  bool LoadBookmarks(const QString& file);
-  vtkBookmarkStore* GetBookmarks() { return this->Bookmarks; }
+  void AddBookmark(const std::string& name) { this->Flights->AddBookmark(name); }
+  bool GoToBookmark(const std::string& name, bool animate = true)
+  {
+    return this->Flights->GoToBookmark(name, animate);
+  }
+  bool SaveBookmarks(const QString& file) { return this->Flights->SaveBookmarks(file); }
+  bool LoadBookmarks(const QString& file) { return this->Flights->LoadBookmarks(file); }
+  vtkBookmarkStore* GetBookmarks() { return this->Flights->GetBookmarks(); }
   ///@}
 
   /**
    * Shows the surface under local point p in the Identify panel (cleared
    * where none); where surfaces coincide there, one of building `preferred`'s.
    */
-  void Identify(const double p[3], int preferred = -1);
+  void Identify(const double p[3], int preferred = -1) { this->Tree->Identify(p, preferred); }
   IdentifyPanel* GetIdentifyPanel() { return this->Identification; }
 
   ///@{
@@ -170,11 +151,14 @@ public:
    * the detail camera himself, changes mode or building, or takes a standard view, bookmark or
    * zoom-fit.
    */
-  const std::vector<int>& GetSeeThroughNeighbours() const { return this->SeeThrough; }
+  const std::vector<int>& GetSeeThroughNeighbours() const { return this->Flights->GetSeeThrough(); }
   /** Whether those neighbours are drawn (translucent) rather than left out. */
-  bool AreSeeThroughNeighboursDrawn() const;
+  bool AreSeeThroughNeighboursDrawn() const
+  {
+    return this->Flights->AreSeeThroughNeighboursDrawn();
+  }
   /** Opacity of those neighbours (default 0.15; 0 hides them). */
-  void SetSeeThroughOpacity(double opacity);
+  void SetSeeThroughOpacity(double opacity) { this->Flights->SetSeeThroughOpacity(opacity); }
 
   ///@{
   /** HoverCam: share of the view's height the façade fills (0.05 to 1, default 2/3), kept in
@@ -188,12 +172,12 @@ public:
    * View history of the detail camera (Alt+Left / Alt+Right, View menu and
    * toolbar): one entry per completed flight, standard view or zoom-fit.
    */
-  bool StepHistory(bool back);
+  bool StepHistory(bool back) { return this->Flights->StepHistory(back); }
   bool GoBack() { return this->StepHistory(true); }
   bool GoForward() { return this->StepHistory(false); }
-  vtkViewHistory* GetHistory() { return this->History; }
-  QAction* GetBackAction() { return this->BackAction; }
-  QAction* GetForwardAction() { return this->ForwardAction; }
+  vtkViewHistory* GetHistory() { return this->Flights->GetHistory(); }
+  QAction* GetBackAction() { return this->Menus->GetBackAction(); }
+  QAction* GetForwardAction() { return this->Menus->GetForwardAction(); }
   ///@}
 
   /** Render both views now. */
@@ -202,13 +186,13 @@ public:
   // For tests and automation.
   QVTKOpenGLNativeWidget* GetDetailWidget() { return this->DetailWidget; }
   QVTKOpenGLNativeWidget* GetOverviewWidget() { return this->OverviewWidget; }
-  vtkRenderer* GetDetailRenderer();
+  vtkRenderer* GetDetailRenderer() { return this->DetailRenderer; }
   vtkPanoramaPass* GetPanoramaPass() { return this->Pass; }
   /** The thematic legends (tests read their range and title). */
-  vtkScalarBarActor* GetOverviewLegend() { return this->OverviewLegend; }
-  vtkScalarBarActor* GetDetailLegend() { return this->DetailLegend; }
+  vtkScalarBarActor* GetOverviewLegend() { return this->Thematic->GetOverviewLegend(); }
+  vtkScalarBarActor* GetDetailLegend() { return this->Thematic->GetDetailLegend(); }
   /** The detail view's thematic façades (textured with the atlas). */
-  vtkActor* GetDetailThematicActor() { return this->ThematicActor; }
+  vtkActor* GetDetailThematicActor() { return this->Thematic->GetThematicActor(); }
   vtkPanoramaNavigation* GetNavigation() { return this->Navigation; }
   /**
    * The overview's layout marks (vtkPanoramaLayoutOverlay): a tick at every
@@ -225,23 +209,23 @@ public:
   std::vector<vtkTextActor*> GetLayoutLabels() const;
   /** The overview's stylization (vtkPanoramaStylization::None, Edges or XDoG; the View menu), kept
    * in QSettings. */
-  void SetOverviewStylization(int style);
-  int GetOverviewStylization() const;
-  bool IsAnimating() const { return this->Animation.isActive(); }
-  const std::vector<double>& GetDistances() const { return this->Distances; }
-  const std::vector<double>& GetAreas() const { return this->Areas; }
+  void SetOverviewStylization(vtkPanoramaStylization::Styles style);
+  vtkPanoramaStylization::Styles GetOverviewStylization() const;
+  bool IsAnimating() const { return this->Flights->IsAnimating(); }
+  const std::vector<double>& GetDistances() const { return this->Measures->GetDistances(); }
+  const std::vector<double>& GetAreas() const { return this->Measures->GetAreas(); }
   /** Removes every measurement from the list and both views. */
-  void ClearMeasurements();
+  void ClearMeasurements() { this->Measures->Clear(); }
   /** Removes measurement `index` (the list's row) from the list, both views and the export. */
-  bool RemoveMeasurement(int index);
+  bool RemoveMeasurement(int index) { return this->Measures->Remove(index); }
   /** The measurements in the export's form (points in local coordinates), in the list's order. */
   const std::vector<vtkMeasurementWriter::Measurement>& GetMeasurements() const
   {
-    return this->Measurements;
+    return this->Measures->GetMeasurements();
   }
   QListWidget* GetMeasurementList() { return this->MeasurementList; }
   /** The measurements' lines in the detail view (distances, areas' outlines). */
-  vtkPolyData* GetMeasurementLines() { return this->MeasurementLines; }
+  vtkPolyData* GetMeasurementLines() { return this->Measures->GetLines(); }
   ///@{
   /**
    * Measuring clicks snap to the nearest vertex (else edge) of the clicked
@@ -256,8 +240,8 @@ public:
    * (LabelOffset pixels): in the detail view and on the overview (nullptr
    * there if the panorama does not show it).
    */
-  vtkTextActor* GetDetailLabel(int index);
-  static constexpr int LabelOffset = 14;
+  vtkTextActor* GetDetailLabel(int index) { return this->Measures->GetDetailLabel(index); }
+  static constexpr int LabelOffset = MeasurementController::LabelOffset;
   /** Width in screen pixels of the overview's legend strip (while the legend is shown). */
   static constexpr int OverviewLegendWidth = 120;
   /** Width in screen pixels of the detail view's legend strip (while the detail view is thematic).
@@ -265,7 +249,7 @@ public:
   static constexpr int DetailLegendWidth = 120;
   /** The detail view's legend strip renderer (tests read its viewport). */
   vtkRenderer* GetDetailLegendRenderer() { return this->DetailLegendRenderer; }
-  vtkTextActor* GetOverviewLabel(int index);
+  vtkTextActor* GetOverviewLabel(int index) { return this->Measures->GetOverviewLabel(index); }
   ///@}
   /** The measurement list as CSV or GeoJSON (by the extension: .csv, else GeoJSON) in CRS
    * coordinates. */
@@ -273,23 +257,21 @@ public:
   /** Widget coordinates (Qt, top-left origin) of a panorama pixel in the overview. */
   QPoint OverviewPointOf(double px, double py) const;
 
-  enum Coloring
-  {
-    SurfaceColors = 0,
-    PhotoColors = 1,
-    ThematicColors = 2
-  };
   /** Each view has its own mapping (e.g. thematic overview, photographs in the detail view). */
-  void SetColoring(Coloring overview, Coloring detail);
-  bool LoadRasters(const QString& indexFile);
+  void SetColoring(Coloring overview, Coloring detail)
+  {
+    this->Thematic->SetColoring(overview, detail);
+  }
+  bool LoadRasters(const QString& indexFile) { return this->Thematic->LoadRasters(indexFile); }
   /**
-   * Computes the selected building's solar exposure with a progress dialog
-   * whose Cancel stops it (false then, GetSolarCancelled() true, and the
-   * rasters, legend and colouring shown before stay as they were).
+   * Computes the selected building's solar exposure off the GUI thread
+   * with a progress dialog whose Cancel stops it (false then,
+   * GetSolarCancelled() true, and the rasters, legend and colouring shown
+   * before stay as they were).
    */
-  bool ComputeSolar(double resolution = 1.0);
-  bool GetSolarCancelled() const { return this->SolarCancelled; }
-  void SetColorMap(const std::string& name);
+  bool ComputeSolar(double resolution = 1.0) { return this->Thematic->ComputeSolar(resolution); }
+  bool GetSolarCancelled() const { return this->Thematic->GetSolarCancelled(); }
+  void SetColorMap(const std::string& name) { this->Thematic->SetColorMap(name); }
 
   ///@{
   /**
@@ -299,11 +281,14 @@ public:
    * or automatic, the range of the data (0 to the solar maximum, 0 to 1
    * for loaded rasters).
    */
-  void SetThematicRange(double minimum, double maximum);
-  void SetThematicRangeAuto();
-  bool IsThematicRangeAuto() const { return this->RangeAuto; }
+  void SetThematicRange(double minimum, double maximum)
+  {
+    this->Thematic->SetThematicRange(minimum, maximum);
+  }
+  void SetThematicRangeAuto() { this->Thematic->SetThematicRangeAuto(); }
+  bool IsThematicRangeAuto() const { return this->Thematic->IsThematicRangeAuto(); }
   /** The range in use now, in the legend's units. */
-  void GetThematicRange(double range[2]) const;
+  void GetThematicRange(double range[2]) const { this->Thematic->GetThematicRange(range); }
   ///@}
 
   /** Restores the window layout and last settings (QSettings) and saves them on close; main() asks
@@ -321,52 +306,21 @@ protected:
   void closeEvent(QCloseEvent* e) override;
 
 private:
+  /** The two views' widgets, renderers, actors and mouse handling (MainWindowViews.cxx). */
+  void BuildViews();
+  /** The docks: buildings, measurements, identify, objects, panorama settings, colouring. */
+  void BuildPanels();
+  /** The menus and what each entry does (MainWindowPanels.cxx). */
   void BuildMenus();
   /** Reports `message` and returns false, for OpenFile's failure paths. */
   bool Fail(const QString& message);
   void RebuildPanorama();
-  void FlyTo(const vtkPanoramaNavigation::Pose& target, int milliseconds = 500);
-  /**
-   * Makes the neighbours in front of the façade seen from `target`
-   * see-through; `hide`: leaves them out instead (HoverCam: the translucent
-   * pass would cost a third of its frame rate on software GL).
-   */
-  void ClearViewTo(const vtkPanoramaNavigation::Pose& target, bool hide = false);
-  void SetSeeThrough(const std::vector<int>& buildings, bool hide = false);
-  void RestoreNeighbours() { this->SetSeeThrough({}); }
-  /** The detail camera's pose as the newest history entry. */
-  void RecordView();
-  void UpdateHistoryActions();
-  void ShowSeeThrough();
-  void FlyPath(const std::vector<vtkPanoramaNavigation::Pose>& path);
   void UpdateFrustum();
   void ShowStatus(double px, double py);
-  void AnimationStep();
   void DetailClick(int x, int y);
   void DetailHover(int x, int y);
-  /** A measuring click at world point p (panorama pixel px, py; -1 from the detail view). */
-  void MeasureAt(const double p[3], double px, double py, double metresPerPixel);
   /** Metres that a screen pixel of the overview spans at panorama pixel (px, py). */
   double OverviewMetresPerPixel() const;
-  void AddMeasurement(const std::array<double, 3>& a, const std::array<double, 3>& b,
-    double distance, const std::array<double, 2>& pixelA, const std::array<double, 2>& pixelB);
-  void AddArea(double x0, double y0, double x1, double y1, double area);
-  struct ShownMeasurement
-  {
-    vtkMeasurementWriter::Measurement Data;
-    QString Text;                                // the label's "12.34 m"
-    std::vector<std::array<double, 4>> Markers;  // overview segments, panorama pixels
-    std::array<double, 3> Anchor{ { 0, 0, 0 } }; // the detail label's point
-    std::array<double, 2> Pixel{ { -1, -1 } };   // the overview label's panorama pixel (-1: none)
-    vtkSmartPointer<vtkTextActor> DetailLabel;
-    vtkSmartPointer<vtkTextActor> OverviewLabel;
-  };
-  void AddShown(ShownMeasurement m);
-  /** The lists, lines, markers and export entries again from Shown. */
-  void RefreshMeasurements();
-  /** The labels' display positions for the views' cameras now (before each frame). */
-  void PlaceOverviewLabels();
-  void PlaceDetailLabels();
   /** The layout marks' ticks and labels for the overview's zoom and pan now (before each frame). */
   void PlaceLayoutMarks();
   /** The overview's renderers: the legend's strip (while shown) and the panorama's part beside it.
@@ -377,18 +331,26 @@ private:
   void LayoutDetail();
   /** Width over height of the model's part of the detail view. */
   double DetailAspect();
-  void UpdateMarkers(const std::vector<std::array<double, 4>>& live = {});
-  static std::vector<std::array<double, 4>> SketchOutline(
-    const std::vector<std::array<double, 2>>& pixels);
-  void Maximise(int which); // 0 detail, 1 overview, 2 both
-  void BuildDetailPhotos();
-  void FillObjectTree();
-  void ApplyObjectVisibility();
-  void ShowThematicAtlas(); // the detail atlas, unless objects are hidden or isolated
-  void BuildDetailThematic();
-  /** "  value 123.4 kWh/m²/yr" for local point p where thematic colours are shown, else empty. */
-  QString ThematicValueText(const double p[3]) const;
-  void ShowThematicRange();
+  void Maximise(ShownViews which);
+  // Shows the busy indicator while `work` runs (GL work stays on this thread).
+  template<typename F>
+  void Busy(const QString& what, F work);
+
+  // The features, each over this window's AppView (declared first: the
+  // references below are into them).
+  std::unique_ptr<MeasurementController> Measures;
+  std::unique_ptr<ThematicController> Thematic;
+  std::unique_ptr<ObjectController> Tree;
+  std::unique_ptr<FlightController> Flights;
+  MenuController* Menus = nullptr; // a child of this window, as its menus
+  // The controllers' state under the names OpenFile uses, so that it reads
+  // as before (issue 23's city session replaces it in parallel).
+  bool& HavePoint;
+  std::map<int, std::vector<MeasurementController::Shown>>& ShownElsewhere;
+  vtkSmartPointer<vtkFacadeRasters>& Rasters;
+  bool& HaveRasters;
+  std::map<std::string, vtkSmartPointer<vtkTexture>>& PhotoTextures;
+  vtkBookmarkStore* const Bookmarks;
 
   QVTKOpenGLNativeWidget* DetailWidget;
   QVTKOpenGLNativeWidget* OverviewWidget;
@@ -396,123 +358,32 @@ private:
   QListWidget* MeasurementList;
   QLabel* Status;
   IdentifyPanel* Identification;
-  Readout Where; // the text of Status
   ErrorReporter* Errors;
-  QActionGroup* ModeGroup = nullptr;
-  QAction* ModeActions[4] = { nullptr, nullptr, nullptr, nullptr };
-  QAction* ParallelAction = nullptr;
-  QAction* BackAction = nullptr;
-  QAction* ForwardAction = nullptr;
-  vtkNew<vtkViewHistory> History;
-  bool FlightFromHistory = false; // its end is no new entry
-  bool KeepLayout = false;
-  int Lod = -1;
-  QString Crs;
   QProgressBar* Progress;
-  // Shows the busy indicator while `work` runs (GL work stays on this thread).
-  template<typename F>
-  void Busy(const QString& what, F work);
   QSpinBox* SizeBox;
-  QAction* RowsAction;
-  QAction* FacadeNumbersAction;
-  std::vector<QAction*> StyleActions;
   QDoubleSpinBox* NearBox;
   QDoubleSpinBox* FarBox;
   QDoubleSpinBox* HoverFillBox;
+  QSpinBox* SnapBox;
+  QTreeWidget* ObjectTree;
+  bool KeepLayout = false;
+  int Lod = -1;
+  QString Crs;
 
-  vtkNew<vtkGenericOpenGLRenderWindow> DetailWindow;
-  vtkNew<vtkGenericOpenGLRenderWindow> OverviewWindow;
-  vtkNew<vtkRenderer> DetailRenderer;
-  vtkNew<vtkOpenGLRenderer> OverviewRenderer;
-  vtkNew<vtkPanoramaPass> Pass;
-  // Replaced as a whole by every successful open: a failed one leaves them.
-  vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
-  vtkSmartPointer<vtkFacadeExtractor> Extractor;
-  vtkSmartPointer<vtkCityGMLTriangulator> Triangulator;
-  vtkNew<vtkMCOPCameraRig> Rig;
-  vtkNew<vtkPolyDataMapper> SelectedMapper;
-  vtkNew<vtkPolyDataMapper> NeighbourMapper;
   vtkNew<vtkPolyDataMapper> OverviewMapper;
-  vtkNew<vtkActor> SelectedActor;
-  vtkNew<vtkActor> NeighbourActor;
-  // The neighbours in front of the façade, apart so that only they turn translucent.
-  vtkNew<vtkPolyDataMapper> SeeThroughMapper;
-  vtkNew<vtkActor> SeeThroughActor;
-  vtkSmartPointer<vtkPolyData> Neighbours;
-  std::vector<int> SeeThrough;
-  bool SeeThroughHidden = false;
-  vtkNew<vtkViewObstruction> Obstruction;
   vtkNew<vtkActor> OverviewActor;
   vtkNew<vtkImageData> GBuffers;
-  vtkNew<vtkPanoramaNavigation> Navigation;
-  vtkNew<vtkBookmarkStore> Bookmarks;
+  vtkNew<vtkCellPicker> Picker;
   vtkSmartPointer<OverviewStyle> Style;
-
-  QString FileName;
-  int Building = -1;
   CityWindow* City = nullptr;
   Mode CurrentMode = Navigate;
-  QTimer Animation;
-  std::vector<vtkPanoramaNavigation::Pose> FlightPath;
-  double FlightStart = 0;
-  double FlightDuration = 500;
   std::vector<std::array<double, 2>> SketchPixels;
-  bool HavePoint = false;
-  std::array<double, 3> FirstPoint{ { 0, 0, 0 } };
-  std::array<double, 2> RectangleStart{ { -1, -1 } };
-  std::vector<double> Distances, Areas;
-  std::vector<vtkMeasurementWriter::Measurement> Measurements; // for the export
-  std::vector<ShownMeasurement> Shown;
-  // The other buildings' measurements, kept while another one is shown:
-  // their overview pixels belong to their own panorama.
-  std::map<int, std::vector<ShownMeasurement>> ShownElsewhere;
-  /** Puts the shown measurements away under the current building / brings back `index`'s. */
-  void StashMeasurements();
-  void RestoreMeasurements(int index);
-  vtkNew<vtkMeasurementSnap> Snapper;
-  QSpinBox* SnapBox;
-  std::vector<std::array<double, 4>> MarkerSegments; // panorama pixels
-  std::array<double, 2> FirstPixel{ { -1, -1 } };
-  vtkNew<vtkPolyData> MeasurementLines;
-  vtkNew<vtkActor> MeasurementActor;
-  vtkNew<vtkCellPicker> Picker;
-  // The shown rasters: computed here, or a raster reader's (LoadRasters).
-  vtkSmartPointer<vtkFacadeRasters> Rasters = vtkSmartPointer<vtkFacadeRasters>::New();
-  bool HaveRasters = false;
-  QString RasterTitle;
-  // What a raster value of 1 stands for in the legend's units (the solar
-  // computation's normalisation, kWh/m² a year); 1 for rasters given in [0, 1].
-  double RasterScale = 1.0;
-  std::string ColorMap = "viridis";
-  Coloring OverviewColoring = SurfaceColors, DetailColoring = SurfaceColors;
-  QComboBox* OverviewColoringBox;
-  QComboBox* DetailColoringBox;
-  QComboBox* ColorMapBox;
-  bool RangeAuto = true;
-  double RangeUser[2] = { 0.0, 1.0 };
-  QCheckBox* RangeAutoBox;
-  QDoubleSpinBox* RangeMinBox;
-  QDoubleSpinBox* RangeMaxBox;
-  bool SolarCancelled = false;
-  std::vector<vtkSmartPointer<vtkActor>> PhotoActors;
-  std::map<std::string, vtkSmartPointer<vtkTexture>> PhotoTextures; // by file, this file's
-  vtkNew<vtkActor> ThematicActor;
-  vtkNew<vtkCityObjectTree> Objects;
-  QTreeWidget* ObjectTree;
-  vtkSmartPointer<vtkPolyData> SelectedAll; // the building's triangles, all of them
-  std::set<std::string> HiddenSurfaces, IsolatedSurfaces;
-  vtkNew<vtkPolyDataMapper> HighlightMapper;
-  vtkNew<vtkActor> HighlightActor;
   vtkNew<vtkRenderer> OverviewLegendRenderer;
   vtkNew<vtkRenderer> DetailLegendRenderer;
-  vtkNew<vtkLabelOcclusion> LabelOcclusion; // detail labels of points hidden by the model
-  vtkNew<vtkRenderer> OverviewLabelRenderer;
   vtkNew<vtkPanoramaLayoutOverlay> LayoutOverlay;
   vtkNew<vtkPolyData> LayoutTicks;
   vtkNew<vtkActor2D> LayoutTickActor;
   std::vector<vtkSmartPointer<vtkTextActor>> LayoutLabels;
-  vtkNew<vtkScalarBarActor> DetailLegend;
-  vtkNew<vtkScalarBarActor> OverviewLegend;
 };
 
 #endif

@@ -27,12 +27,12 @@ int main(int argc, char* argv[])
   std::string error;
   if (!ParseAppOptions(std::vector<std::string>(argv, argv + argc), options, error))
   {
-    std::cerr << "UrbanLens: error: " << error << "\n" << AppUsage;
+    std::cerr << "UrbanLens: error: " << error << "\n" << AppHelp();
     return 2;
   }
   if (options.Help)
   {
-    std::cout << AppUsage;
+    std::cout << AppHelp();
     return 0;
   }
   // VTK's messages nobody observes (a reader's warnings) as one clean line

@@ -1990,7 +1990,7 @@ protected:
   void TearDown() override
   {
     Window->SetFacadeNumbers(false);
-    Window->SetOverviewStylization(0);
+    Window->SetOverviewStylization(vtkPanoramaStylization::None);
     Window->GetPanoramaPass()->ResetDisplay();
     Window->SetPanoramaLayout(vtkMCOPCameraRig::Strip);
     App::TearDown();
@@ -2243,7 +2243,7 @@ TEST(AppWindow, LayoutAndSettingsComeBackOnRestart)
   second.SetColorMap("viridis");
   second.SetHoverCamFill(2.0 / 3.0);
   second.SetThematicRangeAuto();
-  second.SetOverviewStylization(0);
+  second.SetOverviewStylization(vtkPanoramaStylization::None);
   second.SetFacadeNumbers(false);
   second.close();
 }
