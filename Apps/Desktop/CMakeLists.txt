@@ -6,7 +6,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(UrbanLensApp STATIC MainWindow.cxx MainWindowViews.cxx MainWindowPanels.cxx
   MeasurementController.cxx ThematicController.cxx SolarJob.cxx ObjectController.cxx
   FlightController.cxx MenuController.cxx AppCells.cxx
-  OverviewStyle.cxx DetailStyle.cxx CityWindow.cxx
+  OverviewStyle.cxx DetailStyle.cxx CityWindow.cxx CityWindowPanel.cxx CityWindowSetups.cxx
   AppOptions.cxx ErrorReporter.cxx Readout.cxx IdentifyPanel.cxx)
 target_include_directories(UrbanLensApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(UrbanLensApp PRIVATE URBANLENS_VERSION="${PROJECT_VERSION}")

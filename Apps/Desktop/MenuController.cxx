@@ -5,6 +5,7 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QApplication>
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QMenu>
@@ -37,7 +38,11 @@ void MenuController::BuildFile(QMainWindow* window)
   });
   file->addAction("&Export measurements...", this, &MenuController::ExportMeasurementsRequested);
   file->addAction("Save &Screenshot...", this, &MenuController::ScreenshotRequested);
-  file->addAction("&Quit", window, &QWidget::close, QKeySequence::Quit);
+  // One quit for the process: with the city window open too, Ctrl+Q used
+  // to hide this window and leave the process running.
+  file->addAction(
+    "&Quit", window, []() { QApplication::closeAllWindows(); }, QKeySequence::Quit);
+  file->addAction("&Close window", window, &QWidget::close, QKeySequence::Close);
 }
 
 void MenuController::BuildView(QMainWindow* window, int style)

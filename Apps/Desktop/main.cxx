@@ -60,7 +60,12 @@ int main(int argc, char* argv[])
     QObject::connect(
       &cityWindow, &CityWindow::PanoramaRequested, [&](const QString& f, const QString& b) {
         if (!panorama)
+        {
+          // The same settings store as the panorama window opened alone:
+          // restored now, saved when it closes.
           panorama.reset(new MainWindow);
+          panorama->RestoreLayout();
+        }
         panorama->show();
         panorama->OpenFile(f, b);
       });

@@ -408,6 +408,17 @@ TEST(AppControllers, MenusEmitWhatTheirEntriesSay)
   ActionNamed(bar, "&View", "From the &north")->trigger();
   EXPECT_EQ(from, (std::vector<double>{ 90, 20 }));
   EXPECT_TRUE(menus.GetStyleActions()[vtkPanoramaStylization::Edges]->isChecked());
+  // Quit closes every window of the process (the city window too), Close this one.
+  QMainWindow other;
+  other.show();
+  window.show();
+  ActionNamed(bar, "&File", "&Close window")->trigger();
+  EXPECT_FALSE(window.isVisible());
+  EXPECT_TRUE(other.isVisible());
+  window.show();
+  ActionNamed(bar, "&File", "&Quit")->trigger();
+  EXPECT_FALSE(other.isVisible()) << "Quit left another window open";
+  EXPECT_FALSE(window.isVisible());
 
   std::vector<AppEnums::Mode> modes;
   QObject::connect(
