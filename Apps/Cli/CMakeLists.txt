@@ -5,6 +5,9 @@ add_executable(urbanlens_program
   CityLoader.cxx
   CommandInfo.cxx
   CommandPanorama.cxx
+  PanoramaReport.cxx
+  PanoramaOptions.cxx
+  PanoramaJob.cxx
   CommandBench.cxx
   CommandSolar.cxx
   CommandCity.cxx
@@ -26,7 +29,7 @@ find_package(X11 REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 target_link_libraries(urbanlens_program PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView OpenEXR::OpenEXR
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML VTK::IOParallelXML VTK::IOCityGML VTK::ImagingCore
-  VTK::RenderingOpenGL2 VTK::opengl VTK::glew X11::X11 CLI11::CLI11 TinyGLTF::TinyGLTF)
+  VTK::RenderingOpenGL2 VTK::opengl VTK::glew X11::X11 CLI11::CLI11 TinyGLTF::TinyGLTF JsonCpp::JsonCpp)
 # Testing/Include: the big-ring generator the bench shares with the tests.
 target_include_directories(urbanlens_program PRIVATE "${CMAKE_SOURCE_DIR}/Apps" "${CMAKE_CURRENT_BINARY_DIR}"
   "${CMAKE_SOURCE_DIR}/Testing/Include")

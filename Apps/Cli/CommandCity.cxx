@@ -5,11 +5,11 @@
 #include "CityLoader.h"
 #include "CommandLine.h"
 #include "Commands.h"
-#include "JsonWriter.h"
 #include "OutputFiles.h"
 #include "Ranks.h"
 #include "TempFiles.h"
 
+#include "UrbanLensJson.h"
 #include "vtkBuildingQuery.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -31,6 +31,8 @@
 #include "vtkStringArray.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtksys/SystemTools.hxx"
+
+#include <json/json.h>
 
 #include <algorithm>
 #include <chrono>
@@ -450,58 +452,54 @@ int RunCity(CityOptions& options)
     vtkPolyData* weighted = weights->GetOutput();
     auto* counts =
       vtkIntArray::SafeDownCast(weighted->GetFieldData()->GetArray("ZoneBuildingCounts"));
-    JsonWriter w(std::cout);
-    w.BeginObject();
-    w.Value("file", file).Value("output", out);
-    w.Value("buildings", static_cast<long long>(ids ? ids->GetNumberOfValues() : 0));
-    w.Value("triangles", static_cast<long long>(city->GetNumberOfPolys()));
-    w.Value("crease_lines",
-      static_cast<long long>(cityView->GetCreaseLines()->GetOutput()->GetNumberOfLines()));
-    w.Value("metric", vtkFocusStyleWeights::GetMetricName(metric));
-    w.Value("composition", composition == vtkFocusStyleWeights::PerPoint ? "point" : "building");
-    w.Value("multi_focus", vtkFocusStyleWeights::GetMultiFocusName(multiFocus));
-    w.Array("zones", weights->GetEffectiveZones(), 3);
-    w.BeginObject("focus");
-    w.BeginArray("ids");
-    for (const auto& id : focus)
-      w.Value(nullptr, id);
-    w.EndArray();
-    w.BeginArray("where");
+    using urbanlens::json::Text;
+    auto texts = [](const std::vector<std::string>& list) {
+      Json::Value a(Json::arrayValue);
+      for (const std::string& t : list)
+        a.append(Text(t));
+      return a;
+    };
+    Json::Value root;
+    root["file"] = Text(file);
+    root["output"] = Text(out);
+    root["buildings"] = static_cast<Json::Int64>(ids ? ids->GetNumberOfValues() : 0);
+    root["triangles"] = static_cast<Json::Int64>(city->GetNumberOfPolys());
+    root["crease_lines"] =
+      static_cast<Json::Int64>(cityView->GetCreaseLines()->GetOutput()->GetNumberOfLines());
+    root["metric"] = vtkFocusStyleWeights::GetMetricName(metric);
+    root["composition"] = composition == vtkFocusStyleWeights::PerPoint ? "point" : "building";
+    root["multi_focus"] = vtkFocusStyleWeights::GetMultiFocusName(multiFocus);
+    root["zones"] = urbanlens::json::Numbers(weights->GetEffectiveZones(), 3);
+    Json::Value& f = root["focus"];
+    f["ids"] = texts(focus);
+    f["where"] = Json::Value(Json::arrayValue);
     for (std::size_t q = 0; q < where.size(); ++q)
     {
-      w.BeginObject().Value("query", where[q]).BeginArray("ids");
-      for (const auto& id : matched[q])
-        w.Value(nullptr, id);
-      w.EndArray().EndObject();
+      Json::Value w;
+      w["query"] = Text(where[q]);
+      w["ids"] = texts(matched[q]);
+      f["where"].append(w);
     }
-    w.EndArray();
-    w.BeginArray("points");
+    f["points"] = Json::Value(Json::arrayValue);
     for (const auto& c : centres)
     {
       const double crs[3] = { c[0] + origin[0], c[1] + origin[1], c[2] + origin[2] };
-      w.Array(nullptr, crs, 3);
+      f["points"].append(urbanlens::json::Numbers(crs, 3));
     }
-    w.EndArray();
-    w.EndObject();
-    w.BeginArray("landmarks");
-    for (const auto& id : landmarks)
-      w.Value(nullptr, id);
-    w.EndArray();
-    w.BeginObject("zone_buildings");
-    w.Value("pr", counts ? counts->GetValue(0) : 0);
-    w.Value("npr", counts ? counts->GetValue(1) : 0);
-    w.Value("line", counts ? counts->GetValue(2) : 0);
-    w.EndObject();
-    w.BeginArray("size").Value(nullptr, width).Value(nullptr, height).EndArray();
-    w.BeginObject("timings_ms");
-    w.Value("read", Ms(start, read));
-    w.Value("weights", Ms(weightsStart, weightsEnd));
-    w.Value("lines", Ms(linesStart, linesEnd));
-    w.Value("render", Ms(renderStart, renderEnd));
-    w.Value("total", Ms(start, end));
-    w.EndObject();
-    w.EndObject();
-    w.Finish();
+    root["landmarks"] = texts(landmarks);
+    Json::Value& zones = root["zone_buildings"];
+    zones["pr"] = counts ? counts->GetValue(0) : 0;
+    zones["npr"] = counts ? counts->GetValue(1) : 0;
+    zones["line"] = counts ? counts->GetValue(2) : 0;
+    root["size"].append(width);
+    root["size"].append(height);
+    Json::Value& t = root["timings_ms"];
+    t["read"] = urbanlens::json::Number(Ms(start, read));
+    t["weights"] = urbanlens::json::Number(Ms(weightsStart, weightsEnd));
+    t["lines"] = urbanlens::json::Number(Ms(linesStart, linesEnd));
+    t["render"] = urbanlens::json::Number(Ms(renderStart, renderEnd));
+    t["total"] = urbanlens::json::Number(Ms(start, end));
+    std::cout << urbanlens::json::Compact(root) << "\n";
   }
   return ExitOk;
 }

@@ -3,9 +3,9 @@
 #include "CityLoader.h"
 #include "CommandLine.h"
 #include "Commands.h"
-#include "JsonWriter.h"
 #include "Ranks.h"
 
+#include "UrbanLensJson.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -23,6 +23,8 @@
 #include "vtkCellData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <json/json.h>
+
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -30,6 +32,9 @@
 
 namespace
 {
+using urbanlens::json::Number;
+using urbanlens::json::Text;
+
 std::string FieldString(vtkFieldData* fd, const char* name)
 {
   auto* a = vtkStringArray::SafeDownCast(fd->GetAbstractArray(name));
@@ -67,21 +72,23 @@ struct BuildingSource
 };
 
 // The building's CityGML attributes (the reader's BuildingAttribute* field arrays), file order.
-void WriteAttributes(JsonWriter& w, vtkFieldData* fd, vtkIdType building)
+Json::Value AttributesJson(vtkFieldData* fd, vtkIdType building)
 {
   auto* index = vtkIntArray::SafeDownCast(fd->GetArray("BuildingAttributeIndex"));
   auto* name = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeName"));
   auto* value = vtkStringArray::SafeDownCast(fd->GetAbstractArray("BuildingAttributeValue"));
-  w.BeginArray("attributes");
+  Json::Value attributes(Json::arrayValue);
   for (vtkIdType i = 0; index && name && value && i < index->GetNumberOfValues(); ++i)
   {
     if (index->GetValue(i) == building)
-      w.BeginObject()
-        .Value("name", name->GetValue(i))
-        .Value("value", value->GetValue(i))
-        .EndObject();
+    {
+      Json::Value a;
+      a["name"] = Text(name->GetValue(i));
+      a["value"] = Text(value->GetValue(i));
+      attributes.append(a);
+    }
   }
-  w.EndArray();
+  return attributes;
 }
 
 std::vector<BuildingSource> SourcesOf(vtkPolyData* pd, vtkIdType nb)
@@ -119,32 +126,32 @@ std::vector<BuildingSource> SourcesOf(vtkPolyData* pd, vtkIdType nb)
 }
 
 // One JSON object per façade row: what the MCOP rig and users build on.
-void WriteFacades(JsonWriter& w, vtkTable* ft, vtkIdType building)
+Json::Value FacadesJson(vtkTable* ft, vtkIdType building)
 {
-  w.BeginArray("facade_table");
+  Json::Value facades(Json::arrayValue);
   for (vtkIdType r = 0; r < ft->GetNumberOfRows(); ++r)
   {
     if (ft->GetValueByName(r, "BuildingIndex").ToInt() != building)
       continue;
-    w.BeginObject();
-    w.Value("index", ft->GetValueByName(r, "FacadeIndex").ToInt());
-    w.Value("walls", ft->GetValueByName(r, "WallIds").ToString());
-    w.Value("ring", ft->GetValueByName(r, "Ring").ToInt());
-    w.Value("on_footprint", ft->GetValueByName(r, "OnFootprint").ToInt() != 0);
+    Json::Value f;
+    f["index"] = ft->GetValueByName(r, "FacadeIndex").ToInt();
+    f["walls"] = Text(ft->GetValueByName(r, "WallIds").ToString());
+    f["ring"] = ft->GetValueByName(r, "Ring").ToInt();
+    f["on_footprint"] = ft->GetValueByName(r, "OnFootprint").ToInt() != 0;
     for (const char* v : { "Centre", "Normal" })
     {
       double t[3];
       vtkDataArray::SafeDownCast(ft->GetColumnByName(v))->GetTuple(r, t);
-      w.Array(v[0] == 'C' ? "centre" : "normal", t, 3);
+      f[v[0] == 'C' ? "centre" : "normal"] = urbanlens::json::Numbers(t, 3);
     }
-    w.Value("width", ft->GetValueByName(r, "Width").ToDouble());
-    w.Value("bottom", ft->GetValueByName(r, "Bottom").ToDouble());
-    w.Value("top", ft->GetValueByName(r, "Top").ToDouble());
-    w.Value("arc_start", ft->GetValueByName(r, "ArcStart").ToDouble());
-    w.Value("arc_end", ft->GetValueByName(r, "ArcEnd").ToDouble());
-    w.EndObject();
+    f["width"] = Number(ft->GetValueByName(r, "Width").ToDouble());
+    f["bottom"] = Number(ft->GetValueByName(r, "Bottom").ToDouble());
+    f["top"] = Number(ft->GetValueByName(r, "Top").ToDouble());
+    f["arc_start"] = Number(ft->GetValueByName(r, "ArcStart").ToDouble());
+    f["arc_end"] = Number(ft->GetValueByName(r, "ArcEnd").ToDouble());
+    facades.append(f);
   }
-  w.EndArray();
+  return facades;
 }
 
 struct InfoOptions
@@ -198,68 +205,64 @@ int RunInfo(InfoOptions& options)
 
   if (json)
   {
-    JsonWriter w(std::cout);
-    w.BeginObject();
-    w.Value("file", file);
-    w.Value("version", reader->GetCityGMLVersion());
-    w.BeginObject("crs")
-      .Value("srs_name", FieldString(fd, "SrsName"))
-      .Value("epsg", crs->GetEPSG())
-      .Value("vertical_epsg", crs->GetVerticalEPSG())
-      .Value("kind", vtkUrbanLensCRS::KindToString(crs->GetKind()))
-      .Value("description", crs->GetDescription())
-      .Value("unit", crs->GetUnitName())
-      .Value("unit_factor", crs->GetUnitFactor())
-      .Value("vertical_unit_factor", crs->GetVerticalUnitFactor())
-      .EndObject();
-    w.BeginObject("origin").Array("crs", origin, 3);
-    w.Value("lat", llh[0]).Value("lon", llh[1]).Value("height", llh[2]);
-    w.Value("local_frame", FieldString(fd, "LocalFrame")).EndObject();
+    Json::Value root;
+    root["file"] = Text(file);
+    root["version"] = Text(reader->GetCityGMLVersion());
+    Json::Value& c = root["crs"];
+    c["srs_name"] = Text(FieldString(fd, "SrsName"));
+    c["epsg"] = crs->GetEPSG();
+    c["vertical_epsg"] = crs->GetVerticalEPSG();
+    c["kind"] = vtkUrbanLensCRS::KindToString(crs->GetKind());
+    c["description"] = Text(crs->GetDescription());
+    c["unit"] = Text(crs->GetUnitName());
+    c["unit_factor"] = Number(crs->GetUnitFactor());
+    c["vertical_unit_factor"] = Number(crs->GetVerticalUnitFactor());
+    Json::Value& o = root["origin"];
+    o["crs"] = urbanlens::json::Numbers(origin, 3);
+    o["lat"] = Number(llh[0]);
+    o["lon"] = Number(llh[1]);
+    o["height"] = Number(llh[2]);
+    o["local_frame"] = Text(FieldString(fd, "LocalFrame"));
     // Accepted-but-broken input, counted (each kind also warned once on stderr).
-    w.BeginObject("geometry_warnings")
-      .Value("skipped_polygons", reader->GetNumberOfSkippedPolygons())
-      .Value("unclosed_rings", reader->GetNumberOfUnclosedRings())
-      .Value("self_intersecting_rings", reader->GetNumberOfSelfIntersectingRings())
-      .Value("implausible_buildings", reader->GetNumberOfImplausibleBuildings())
-      .Value("duplicate_surface_ids", reader->GetNumberOfDuplicateSurfaceIds())
-      .EndObject();
-    w.BeginArray("buildings");
+    Json::Value& g = root["geometry_warnings"];
+    g["skipped_polygons"] = reader->GetNumberOfSkippedPolygons();
+    g["unclosed_rings"] = reader->GetNumberOfUnclosedRings();
+    g["self_intersecting_rings"] = reader->GetNumberOfSelfIntersectingRings();
+    g["implausible_buildings"] = reader->GetNumberOfImplausibleBuildings();
+    g["duplicate_surface_ids"] = reader->GetNumberOfDuplicateSurfaceIds();
+    Json::Value& buildings = root["buildings"] = Json::Value(Json::arrayValue);
     for (vtkIdType b = 0; b < nb; ++b)
     {
-      w.BeginObject();
-      w.Value("id", col("BuildingId")->GetVariantValue(b).ToString());
-      w.BeginObject("surfaces")
-        .Value("wall", col("Walls")->GetVariantValue(b).ToInt())
-        .Value("roof", col("Roofs")->GetVariantValue(b).ToInt())
-        .Value("ground", col("Grounds")->GetVariantValue(b).ToInt())
-        .Value("closure", col("Closures")->GetVariantValue(b).ToInt())
-        .Value("window", sources[b].Windows)
-        .Value("door", sources[b].Doors)
-        .EndObject();
-      w.Value("lod", sources[b].Lod);
-      WriteAttributes(w, fd, b);
-      w.Value("surfaces_derived", sources[b].Derived);
-      w.Value("facades", col("Facades")->GetVariantValue(b).ToInt());
-      w.Value("footprint_area", col("FootprintArea")->GetVariantValue(b).ToDouble());
-      w.Value("footprint_derived", col("FootprintDerived")->GetVariantValue(b).ToInt() != 0);
-      w.Value("height", col("Height")->GetVariantValue(b).ToDouble());
+      Json::Value e;
+      e["id"] = Text(col("BuildingId")->GetVariantValue(b).ToString());
+      Json::Value& surfaces = e["surfaces"];
+      surfaces["wall"] = col("Walls")->GetVariantValue(b).ToInt();
+      surfaces["roof"] = col("Roofs")->GetVariantValue(b).ToInt();
+      surfaces["ground"] = col("Grounds")->GetVariantValue(b).ToInt();
+      surfaces["closure"] = col("Closures")->GetVariantValue(b).ToInt();
+      surfaces["window"] = sources[b].Windows;
+      surfaces["door"] = sources[b].Doors;
+      e["lod"] = sources[b].Lod;
+      e["attributes"] = AttributesJson(fd, b);
+      e["surfaces_derived"] = sources[b].Derived;
+      e["facades"] = col("Facades")->GetVariantValue(b).ToInt();
+      e["footprint_area"] = Number(col("FootprintArea")->GetVariantValue(b).ToDouble());
+      e["footprint_derived"] = col("FootprintDerived")->GetVariantValue(b).ToInt() != 0;
+      e["height"] = Number(col("Height")->GetVariantValue(b).ToDouble());
       if (facades)
-        WriteFacades(w, city.Extractor->GetFacadeTable(), b);
+        e["facade_table"] = FacadesJson(city.Extractor->GetFacadeTable(), b);
       if (rig && col("Facades")->GetVariantValue(b).ToInt() > 0)
       {
         const CameraPath path = CameraPathOf(rig, static_cast<int>(b));
-        w.BeginObject("camera_path")
-          .Value("generalize_m", generalize)
-          .Value("cameras_before", path.Before)
-          .Value("cameras", path.After)
-          .Value("pixels_per_m", path.PixelsPerMetre)
-          .EndObject();
+        Json::Value& p = e["camera_path"];
+        p["generalize_m"] = Number(generalize);
+        p["cameras_before"] = path.Before;
+        p["cameras"] = path.After;
+        p["pixels_per_m"] = Number(path.PixelsPerMetre);
       }
-      w.EndObject();
+      buildings.append(e);
     }
-    w.EndArray();
-    w.EndObject();
-    w.Finish();
+    std::cout << urbanlens::json::Compact(root) << "\n";
     return ExitOk;
   }
 

@@ -4,10 +4,10 @@
 #include "CityLoader.h"
 #include "CommandLine.h"
 #include "Commands.h"
-#include "JsonWriter.h"
 #include "Ranks.h"
 #include "TempFiles.h"
 
+#include "UrbanLensJson.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkFacadeExtractor.h"
@@ -17,6 +17,8 @@
 #include "vtkSolarExposure.h"
 #include "vtkTable.h"
 #include "vtkUrbanLensImageReader.h"
+
+#include <json/json.h>
 
 #include <chrono>
 #include <cmath>
@@ -147,20 +149,19 @@ int RunSolar(SolarOptions& options, const Ranks& ranks)
   const long long rays = ranks.Size() > 1 ? -1 : solar->GetRayCount();
   if (json)
   {
-    JsonWriter w(std::cout);
-    w.BeginObject()
-      .Value("file", file)
-      .Value("facades", static_cast<int>(all.size()))
-      .Value("maximum_kwh_m2", solar->GetNormalisation())
-      .Value("ranks", ranks.Size());
-    w.BeginArray("facades_per_rank");
+    Json::Value root;
+    root["file"] = urbanlens::json::Text(file);
+    root["facades"] = static_cast<int>(all.size());
+    root["maximum_kwh_m2"] = urbanlens::json::Number(solar->GetNormalisation());
+    root["ranks"] = ranks.Size();
+    root["facades_per_rank"] = Json::Value(Json::arrayValue);
     for (const std::string& share : shares)
-      w.Value(nullptr, std::stoi(share));
-    w.EndArray();
+      root["facades_per_rank"].append(std::stoi(share));
     if (rays >= 0)
-      w.Value("rays", rays);
-    w.Value("time_ms", ms).Value("index", out + "/index.json").EndObject();
-    w.Finish();
+      root["rays"] = static_cast<Json::Int64>(rays);
+    root["time_ms"] = urbanlens::json::Number(ms);
+    root["index"] = urbanlens::json::Text(out + "/index.json");
+    std::cout << urbanlens::json::Compact(root) << "\n";
   }
   else
   {

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Progress.h"
 
-#include "JsonWriter.h"
+#include "UrbanLensJson.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
+
+#include <json/json.h>
 
 #include <cmath>
 #include <cstdio>
@@ -126,15 +128,19 @@ void Progress::Report(
   const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : NAN;
   if (this->Output == Json)
   {
-    std::ostringstream line;
-    JsonWriter w(line);
-    w.BeginObject().Value("stage", stage).Value("fraction", fraction);
+    Json::Value line;
+    line["stage"] = urbanlens::json::Text(stage);
+    line["fraction"] = urbanlens::json::Number(fraction);
     if (step)
-      w.Value("done", static_cast<long long>(done)).Value("total", static_cast<long long>(total));
+    {
+      line["done"] = static_cast<Json::Int64>(done);
+      line["total"] = static_cast<Json::Int64>(total);
+    }
     if (!item.empty())
-      w.Value("item", item);
-    w.Value("elapsed_s", elapsed).Value("eta_s", eta).EndObject();
-    std::cerr << line.str() << "\n" << std::flush;
+      line["item"] = urbanlens::json::Text(item);
+    line["elapsed_s"] = urbanlens::json::Number(elapsed);
+    line["eta_s"] = urbanlens::json::Number(eta);
+    std::cerr << urbanlens::json::Compact(line) << "\n" << std::flush;
     return;
   }
   const int width = 30, filled = static_cast<int>(std::lround(std::min(1.0, fraction) * width));

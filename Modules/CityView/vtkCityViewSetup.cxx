@@ -2,6 +2,7 @@
 #include "vtkCityViewSetup.h"
 
 #include "CityViewJson.h"
+#include "UrbanLensJson.h"
 
 #include "vtkBuildingQuery.h"
 #include "vtkFocusStyleWeights.h"
@@ -289,16 +290,16 @@ bool vtkCityViewSetup::Write(const std::string& path, std::string& error) const
   Json::Value& f = root["focus"];
   f["ids"] = Json::Value(Json::arrayValue);
   for (const std::string& id : s.FocusIds)
-    f["ids"].append(id);
+    f["ids"].append(urbanlens::json::Text(id));
   f["points"] = Json::Value(Json::arrayValue);
   for (const auto& p : s.FocusPoints)
     f["points"].append(Array(p.data(), static_cast<int>(p.size())));
   f["where"] = Json::Value(Json::arrayValue);
   for (const std::string& q : s.FocusWhere)
-    f["where"].append(q);
+    f["where"].append(urbanlens::json::Text(q));
   root["landmarks"] = Json::Value(Json::arrayValue);
   for (const std::string& id : s.Landmarks)
-    root["landmarks"].append(id);
+    root["landmarks"].append(urbanlens::json::Text(id));
   root["metric"] = vtkFocusStyleWeights::GetMetricName(s.Metric);
   root["zones"] = Array(s.Zones, 3);
   root["rank_zones"] = Json::Value(Json::arrayValue);
@@ -314,10 +315,8 @@ bool vtkCityViewSetup::Write(const std::string& path, std::string& error) const
     c["view_up"] = Array(s.View.ViewUp, 3);
     c["view_angle"] = s.View.ViewAngle;
   }
-  Json::StreamWriterBuilder builder;
-  builder["indentation"] = "  ";
-  builder["precision"] = 17; // doubles round-trip exactly: the same camera, the same picture
-  const std::string text = Json::writeString(builder, root) + "\n";
+  // Every digit a double needs: the same camera, the same picture.
+  const std::string text = urbanlens::json::Indented(root);
 
   // A reader of `path` never sees half a setup.
   const std::string temporary = path + ".tmp" + std::to_string(::getpid());

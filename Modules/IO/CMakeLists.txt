@@ -20,7 +20,8 @@ set(classes
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}
-  SOURCES GBufferEXRChannels.cxx UrbanLensPNGStream.cxx
+  SOURCES GBufferEXRChannels.cxx UrbanLensPNGStream.cxx UrbanLensJson.cxx
+  HEADERS UrbanLensJson.h
   PRIVATE_HEADERS vtkCityGMLBuildingReaderInternal.h GBufferEXRChannels.h UrbanLensPNGStream.h)
 vtk_module_include(UrbanLens::IO PRIVATE "${GeographicLib_INCLUDE_DIRS}")
 vtk_module_link(UrbanLens::IO PRIVATE ${GeographicLib_LIBRARIES})

@@ -5,6 +5,11 @@
 #include "vtkUrbanLensFileSet.h"
 #include "vtkUrbanLensLocalFrame.h"
 
+#include "UrbanLensJson.h"
+#include "vtk_jsoncpp.h"
+
+#include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 
@@ -18,18 +23,13 @@ int Decimals(const vtkUrbanLensLocalFrame* frame)
   return frame->IsGeographic() ? 9 : 3;
 }
 
-std::string JsonString(const std::string& s)
+// A coordinate or value rounded as the CSV writes it (millimetres or
+// nano-degrees), as a JSON number.
+Json::Value Rounded(double v, int decimals)
 {
-  std::string out = "\"";
-  for (const char c : s)
-  {
-    if (c == '"' || c == '\\')
-      out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20)
-      continue; // a CRS name has no control characters worth keeping
-    out += c;
-  }
-  return out + "\"";
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.*f", decimals, v);
+  return Json::Value(std::strtod(text, nullptr));
 }
 }
 
@@ -60,17 +60,20 @@ bool vtkMeasurementWriter::WriteGeoJSON(const std::string& file,
   const std::vector<Measurement>& measurements, const vtkUrbanLensLocalFrame* frame,
   const std::string& srsName, std::string& error)
 {
-  std::ostringstream s;
-  s << "{\"type\": \"FeatureCollection\",\n \"crs\": {\"type\": \"name\", \"properties\": "
-       "{\"name\": "
-    << JsonString(srsName) << "}},\n \"features\": [";
-  for (std::size_t m = 0; m < measurements.size(); ++m)
+  Json::Value root;
+  root["type"] = "FeatureCollection";
+  root["crs"]["type"] = "name";
+  root["crs"]["properties"]["name"] = urbanlens::json::Text(srsName);
+  Json::Value& features = root["features"] = Json::Value(Json::arrayValue);
+  for (const Measurement& e : measurements)
   {
-    const Measurement& e = measurements[m];
-    s << (m ? ",\n" : "\n") << "  {\"type\": \"Feature\", \"properties\": {\"kind\": \""
-      << (e.Area ? "area" : "distance") << "\", \"value\": " << std::fixed << std::setprecision(3)
-      << e.Value << ", \"unit\": \"" << (e.Area ? "m2" : "m") << "\"}, \"geometry\": {\"type\": \""
-      << (e.Area ? "Polygon" : "LineString") << "\", \"coordinates\": " << (e.Area ? "[[" : "[");
+    Json::Value f;
+    f["type"] = "Feature";
+    f["properties"]["kind"] = e.Area ? "area" : "distance";
+    f["properties"]["value"] = Rounded(e.Value, 3);
+    f["properties"]["unit"] = e.Area ? "m2" : "m";
+    f["geometry"]["type"] = e.Area ? "Polygon" : "LineString";
+    Json::Value line(Json::arrayValue);
     const std::size_t n = e.Points.size() + (e.Area && !e.Points.empty() ? 1 : 0); // rings close
     for (std::size_t v = 0; v < n; ++v)
     {
@@ -78,11 +81,21 @@ bool vtkMeasurementWriter::WriteGeoJSON(const std::string& file,
       frame->ToCRS(e.Points[v % e.Points.size()].data(), c);
       // GeoJSON positions are longitude first.
       const double x = frame->IsGeographic() ? c[1] : c[0], y = frame->IsGeographic() ? c[0] : c[1];
-      s << (v ? ", " : "") << "[" << std::setprecision(Decimals(frame)) << x << ", " << y << ", "
-        << std::setprecision(3) << c[2] << "]";
+      Json::Value position(Json::arrayValue);
+      position.append(Rounded(x, Decimals(frame)));
+      position.append(Rounded(y, Decimals(frame)));
+      position.append(Rounded(c[2], 3));
+      line.append(position);
     }
-    s << (e.Area ? "]]" : "]") << "}}";
+    if (e.Area)
+    {
+      Json::Value rings(Json::arrayValue);
+      rings.append(line);
+      f["geometry"]["coordinates"] = rings;
+    }
+    else
+      f["geometry"]["coordinates"] = line;
+    features.append(f);
   }
-  s << "\n ]}\n";
-  return vtkUrbanLensFileSet::WriteText(file, s.str(), error);
+  return vtkUrbanLensFileSet::WriteText(file, urbanlens::json::Indented(root), error);
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkBookmarkStore.h"
 
+#include "UrbanLensJson.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkUrbanLensFileSet.h"
@@ -111,9 +112,9 @@ bool vtkBookmarkStore::Save(const std::string& file)
   for (const Bookmark& b : this->Bookmarks)
   {
     Json::Value v;
-    v["name"] = b.Name;
+    v["name"] = urbanlens::json::Text(b.Name);
     if (!b.Building.empty())
-      v["building"] = b.Building;
+      v["building"] = urbanlens::json::Text(b.Building);
     v["position"] = Array(b.Position);
     v["focal_point"] = Array(b.FocalPoint);
     v["view_up"] = Array(b.ViewUp);
@@ -122,11 +123,7 @@ bool vtkBookmarkStore::Save(const std::string& file)
     v["overview_center"] = Array(b.OverviewCenter);
     root["bookmarks"].append(v);
   }
-  Json::StreamWriterBuilder w;
-  w["indentation"] = "  ";
-  w["precision"] = 17;
-  return vtkUrbanLensFileSet::WriteText(
-    file, Json::writeString(w, root) + "\n", this->ErrorMessage);
+  return vtkUrbanLensFileSet::WriteText(file, urbanlens::json::Indented(root), this->ErrorMessage);
 }
 
 bool vtkBookmarkStore::SaveMerged(const std::string& file)

@@ -47,3 +47,8 @@ urbanlens_gtest(TestUrbanLensPNGWriter)
 add_executable(TestUrbanLensOutputWindow TestUrbanLensOutputWindow.cxx)
 target_link_libraries(TestUrbanLensOutputWindow PRIVATE UrbanLens::IO GTest::gtest_main)
 urbanlens_gtest(TestUrbanLensOutputWindow)
+
+add_executable(TestMeasurementWriter TestMeasurementWriter.cxx)
+target_link_libraries(TestMeasurementWriter PRIVATE UrbanLens::IO VTK::jsoncpp GTest::gtest_main)
+target_compile_definitions(TestMeasurementWriter PRIVATE URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+urbanlens_gtest(TestMeasurementWriter)
