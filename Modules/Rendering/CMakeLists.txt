@@ -17,5 +17,6 @@ vtk_module_add_module(UrbanLens::Rendering
   CLASSES vtkPanoramaPass vtkMCOPPanorama vtkUrbanLensPalette vtkPanoramaAppearance
     vtkPanoramaSceneBuilder vtkPanoramaViewport vtkPanoramaDisplayPass vtkPanoramaStylization vtkPanoramaLayoutMarks
     vtkPanoramaLayoutOverlay
-  SOURCES PanoramaGeometry.cxx vtkPanoramaArrayTexture.cxx ${shader_sources}
-  PRIVATE_HEADERS PanoramaGeometry.h PanoramaTarget.h vtkPanoramaArrayTexture.h ${shader_headers})
+  SOURCES PanoramaGeometry.cxx vtkPanoramaArrayTexture.cxx vtkPanoramaPassReadBack.cxx ${shader_sources}
+  PRIVATE_HEADERS PanoramaGeometry.h PanoramaTarget.h vtkPanoramaArrayTexture.h vtkPanoramaPassInternals.h
+    ${shader_headers})

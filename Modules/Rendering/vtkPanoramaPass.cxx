@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPanoramaPass.h"
+#include "vtkPanoramaPassInternals.h"
 
 #include "PanoramaGeometry.h"
 #include "PanoramaTarget.h"
@@ -50,7 +51,33 @@ vtkCxxSetObjectMacro(vtkPanoramaPass, CameraRig, vtkTable);
 
 namespace
 {
+using urbanlens::ThematicMapping;
+using urbanlens::ThematicMode;
 using urbanlens::Vertex;
+
+// Capabilities vtkOpenGLState does not track (clip distances, depth
+// clamping): their state before the draw comes back after it.
+class ScopedRawCapability
+{
+public:
+  explicit ScopedRawCapability(GLenum cap)
+    : Cap(cap)
+    , Enabled(glIsEnabled(cap) == GL_TRUE)
+  {}
+  ~ScopedRawCapability()
+  {
+    if (this->Enabled)
+      glEnable(this->Cap);
+    else
+      glDisable(this->Cap);
+  }
+  ScopedRawCapability(const ScopedRawCapability&) = delete;
+  ScopedRawCapability& operator=(const ScopedRawCapability&) = delete;
+
+private:
+  GLenum Cap;
+  bool Enabled;
+};
 
 std::string Variant(const char* source, const std::string& defines)
 {
@@ -59,152 +86,7 @@ std::string Variant(const char* source, const std::string& defines)
   return s;
 }
 
-// The thematic mapping's state and textures (uploaded at the next Render when dirty).
-struct ThematicMapping
-{
-  bool On = false, Dirty = false;
-  int Mode = 1; // 1 façade rasters, 2 VTK array, 3 panorama raster
-  std::string Array;
-  std::vector<float> PanoramaRaster;
-  int PanoramaRasterSize[2] = { 0, 0 };
-  int Size[3] = { 1, 1, 1 };
-  std::vector<float> Values, Frames;
-  unsigned char ColorTable[256 * 4];
-  double Range[2] = { 0.0, 1.0 };
-  vtkSmartPointer<vtkPanoramaArrayTexture> ValueTexture;
-  vtkSmartPointer<vtkTextureObject> FrameTexture, ColorTableTexture, PanoramaRasterTexture;
-
-  void Release(vtkWindow* w)
-  {
-    for (auto* t : { static_cast<vtkTextureObject*>(this->ValueTexture.GetPointer()),
-           this->FrameTexture.GetPointer(), this->ColorTableTexture.GetPointer(),
-           this->PanoramaRasterTexture.GetPointer() })
-      if (t)
-        t->ReleaseGraphicsResources(w);
-    this->ValueTexture = nullptr;
-    this->FrameTexture = nullptr;
-    this->ColorTableTexture = nullptr;
-    this->PanoramaRasterTexture = nullptr;
-    this->Dirty = this->On;
-  }
-
-  // Binds the mapping's textures to `program`; the samplers it does not use
-  // get units of their own type (GL refuses a draw with a sampler2D and a
-  // sampler2DArray on one unit).
-  void Activate(vtkOpenGLRenderWindow* win, vtkShaderProgram* program, vtkTextureObject* any2D,
-    vtkTextureObject* anyArray)
-  {
-    if (!this->On)
-    {
-      program->SetUniformi("thematicValues", anyArray->GetTextureUnit());
-      program->SetUniformi("thematicFrames", any2D->GetTextureUnit());
-      program->SetUniformi("colorTable", any2D->GetTextureUnit());
-      program->SetUniformi("panoramaRaster", any2D->GetTextureUnit());
-      return;
-    }
-    if (this->Dirty || !this->ValueTexture)
-    {
-      if (!this->ValueTexture)
-      {
-        this->ValueTexture = vtkSmartPointer<vtkPanoramaArrayTexture>::New();
-        this->ValueTexture->SetContext(win);
-      }
-      this->ValueTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-      this->ValueTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-      this->ValueTexture->Create2DArrayFromRaw(
-        this->Size[0], this->Size[1], this->Size[2], 1, VTK_FLOAT, this->Values.data());
-      for (auto* t : { &this->FrameTexture, &this->ColorTableTexture })
-      {
-        if (!*t)
-        {
-          *t = vtkSmartPointer<vtkTextureObject>::New();
-          (*t)->SetContext(win);
-        }
-        (*t)->SetMinificationFilter(vtkTextureObject::Nearest);
-        (*t)->SetMagnificationFilter(vtkTextureObject::Nearest);
-      }
-      constexpr unsigned int floats = vtkMCOPCameraTable::FacadeFrame::Floats;
-      const unsigned int cameras =
-        static_cast<unsigned int>(std::max<std::size_t>(1, this->Frames.size() / floats));
-      this->Frames.resize(cameras * floats, -1.0f);
-      this->FrameTexture->Create2DFromRaw(4, cameras, 4, VTK_FLOAT, this->Frames.data());
-      this->ColorTableTexture->Create2DFromRaw(256, 1, 4, VTK_UNSIGNED_CHAR, this->ColorTable);
-      this->Dirty = false;
-    }
-    this->ValueTexture->Activate();
-    program->SetUniformi("thematicValues", this->ValueTexture->GetTextureUnit());
-    this->FrameTexture->Activate();
-    this->ColorTableTexture->Activate();
-    program->SetUniformi("thematicFrames", this->FrameTexture->GetTextureUnit());
-    program->SetUniformi("colorTable", this->ColorTableTexture->GetTextureUnit());
-    const float range[2] = { static_cast<float>(this->Range[0]),
-      static_cast<float>(this->Range[1]) };
-    program->SetUniform2f("thematicRange", range);
-    if (this->Mode == 3)
-    {
-      if (!this->PanoramaRasterTexture)
-      {
-        this->PanoramaRasterTexture = vtkSmartPointer<vtkTextureObject>::New();
-        this->PanoramaRasterTexture->SetContext(win);
-        this->PanoramaRasterTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-        this->PanoramaRasterTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-        this->PanoramaRasterTexture->Create2DFromRaw(this->PanoramaRasterSize[0],
-          this->PanoramaRasterSize[1], 1, VTK_FLOAT, this->PanoramaRaster.data());
-      }
-      this->PanoramaRasterTexture->Activate();
-      program->SetUniformi("panoramaRaster", this->PanoramaRasterTexture->GetTextureUnit());
-    }
-    else
-    {
-      program->SetUniformi("panoramaRaster", any2D->GetTextureUnit());
-    }
-  }
-
-  void Deactivate()
-  {
-    if (!this->On)
-      return;
-    this->ValueTexture->Deactivate();
-    this->FrameTexture->Deactivate();
-    this->ColorTableTexture->Deactivate();
-    if (this->Mode == 3 && this->PanoramaRasterTexture)
-      this->PanoramaRasterTexture->Deactivate();
-  }
-};
 }
-
-struct vtkPanoramaPass::Internals
-{
-  vtkSmartPointer<vtkOpenGLFramebufferObject> FBO;
-  // Colour, position + camera, normal + depth; and the surface numbers
-  // (R32F), made and drawn only while the edge style needs them.
-  vtkSmartPointer<vtkTextureObject> Targets[4];
-  bool DrawnSurfaces = false;
-  bool DrawnGBuffers = false;
-  vtkSmartPointer<vtkTextureObject> CameraTexture;
-  vtkSmartPointer<vtkPanoramaArrayTexture> PhotoTexture;
-  vtkSmartPointer<vtkOpenGLBufferObject> VBO;
-  vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
-  vtkOpenGLRenderTimer Timer;
-  bool TimerPending = false;
-  vtkPanoramaSceneBuilder::InputStamp BuiltStamp; // what the uploaded scene was built from
-  int BuiltCulling = vtkPanoramaSceneBuilder::HiddenCulling;
-  bool BuiltTextures = true;
-  std::string BuiltArray;
-  std::size_t VertexCount = 0;
-  int Width = 0, Height = 0;  // the panorama (or tile) drawn
-  int Capacity[2] = { 0, 0 }; // the targets' size: at least Width x Height
-  bool Rendered = false;
-  std::vector<float, urbanlens::HugePageAllocator<float>> Staging;
-  vtkShaderProgram* VAOProgram = nullptr;
-  vtkOpenGLVertexArrayObject* VAOAttributes = nullptr;
-  ThematicMapping Thematic;
-  double DrawnBackground[3] = { -1, -1, -1 };
-  int DrawnTile[4] = { -1, -1, -1, -1 };
-  int PhotoLayers = 0;
-  bool Stylized = false; // the stylization's output is of the current synthesis
-  vtkMTimeType StylizedTime = 0;
-};
 
 vtkPanoramaPass::vtkPanoramaPass()
   : SceneBuilder(vtkPanoramaSceneBuilder::New())
@@ -346,7 +228,8 @@ bool vtkPanoramaPass::UploadScene(const vtkRenderState* s, vtkOpenGLRenderWindow
   this->NumberOfRenderedProps = builder->GetNumberOfBuiltProps();
   for (const std::string& warning : builder->GetWarnings())
     vtkWarningMacro(<< warning);
-  if (builder->GetThematicArrayMissing() && in.Thematic.On && in.Thematic.Mode == 2)
+  if (builder->GetThematicArrayMissing() && in.Thematic.On &&
+    in.Thematic.Mode == ThematicMode::Array)
     vtkWarningMacro(<< "the geometry has no point or cell array '" << in.Thematic.Array << "'");
 
   if (!in.CameraTexture)
@@ -499,12 +382,12 @@ void vtkPanoramaPass::GetTargetCapacity(int capacity[2]) const
 vtkShaderProgram* vtkPanoramaPass::ReadyProgram(vtkOpenGLRenderWindow* win, bool rebuilt)
 {
   Internals& in = *this->Internal;
-  const int thematicMode = in.Thematic.On ? in.Thematic.Mode : 0;
+  const ThematicMode thematicMode = in.Thematic.On ? in.Thematic.Mode : ThematicMode::Off;
   const std::string surfaces =
     std::string("\n#define SURFACES ") + (this->NeedsSurfaces() ? "1" : "0");
   const std::string fragment = Variant(vtkPanoramaSynthesisFS,
-    "#define PHOTOS " + std::to_string(in.PhotoLayers > 0 ? 1 : 0) + "\n#define THEMATIC " +
-      std::to_string(thematicMode) + surfaces);
+    "#define PHOTOS " + std::to_string(in.PhotoLayers > 0 ? 1 : 0) + "\n" +
+      ThematicDefines(thematicMode) + surfaces);
   const std::string vertex = Variant(vtkPanoramaSynthesisVS,
     std::string("#define GPU_CLIP ") +
       (in.BuiltCulling == vtkPanoramaSceneBuilder::NoCulling ? "1" : "0") + surfaces);
@@ -561,6 +444,22 @@ void vtkPanoramaPass::Synthesize(
 {
   Internals& in = *this->Internal;
   vtkOpenGLState* ostate = win->GetState();
+  // Whatever this draw sets goes back as it was when it returns, so that
+  // the passes after it (the display, an app's overlay) find their state.
+  vtkOpenGLState::ScopedglViewport viewportSaver(ostate);
+  vtkOpenGLState::ScopedglScissor scissorSaver(ostate);
+  vtkOpenGLState::ScopedglEnableDisable scissorTestSaver(ostate, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable depthTestSaver(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable cullSaver(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglDepthFunc depthFuncSaver(ostate);
+  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(ostate);
+  const GLenum rawCaps[] = { GL_CLIP_DISTANCE0, GL_CLIP_DISTANCE1, GL_CLIP_DISTANCE2,
+    GL_CLIP_DISTANCE3, GL_CLIP_DISTANCE4, GL_CLIP_DISTANCE5, GL_DEPTH_CLAMP };
+  const ScopedRawCapability rawSavers[] = { ScopedRawCapability(rawCaps[0]),
+    ScopedRawCapability(rawCaps[1]), ScopedRawCapability(rawCaps[2]),
+    ScopedRawCapability(rawCaps[3]), ScopedRawCapability(rawCaps[4]),
+    ScopedRawCapability(rawCaps[5]), ScopedRawCapability(rawCaps[6]) };
   ostate->PushFramebufferBindings();
   in.FBO->Bind();
   const bool surfaces = this->NeedsSurfaces(), gbuffers = this->NeedsGBuffers();
@@ -613,30 +512,18 @@ void vtkPanoramaPass::Synthesize(
   // left for the GPU (depth clamping keeps rounding at near/far from
   // sending a triangle down llvmpipe's clipping pipeline).
   const bool gpuClip = in.BuiltCulling == vtkPanoramaSceneBuilder::NoCulling;
-  if (gpuClip)
+  for (GLenum cap : rawCaps)
   {
-    glEnable(GL_CLIP_DISTANCE0);
-    glEnable(GL_CLIP_DISTANCE1);
-    glEnable(GL_CLIP_DISTANCE2);
-    glEnable(GL_CLIP_DISTANCE3);
-    glEnable(GL_CLIP_DISTANCE4);
-    glEnable(GL_CLIP_DISTANCE5);
-  }
-  else
-  {
-    glEnable(GL_DEPTH_CLAMP);
+    const bool clamp = cap == GL_DEPTH_CLAMP;
+    if (clamp == !gpuClip)
+      glEnable(cap);
+    else
+      glDisable(cap);
   }
   if (in.VertexCount)
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(in.VertexCount));
   in.Timer.Stop();
   in.TimerPending = true;
-  glDisable(GL_CLIP_DISTANCE0);
-  glDisable(GL_CLIP_DISTANCE1);
-  glDisable(GL_CLIP_DISTANCE2);
-  glDisable(GL_CLIP_DISTANCE3);
-  glDisable(GL_CLIP_DISTANCE4);
-  glDisable(GL_CLIP_DISTANCE5);
-  glDisable(GL_DEPTH_CLAMP);
   in.Thematic.Deactivate();
   in.PhotoTexture->Deactivate();
   in.CameraTexture->Deactivate();
@@ -685,7 +572,7 @@ void vtkPanoramaPass::Render(const vtkRenderState* s)
     in.Rendered = false;
     return;
   }
-  if (this->Tile[2] > 0 && in.Thematic.On && in.Thematic.Mode == 3)
+  if (this->Tile[2] > 0 && in.Thematic.On && in.Thematic.Mode == ThematicMode::PanoramaRaster)
   {
     vtkErrorMacro(<< "a panorama-space raster needs the whole panorama, not a tile");
     in.Rendered = false;
@@ -829,7 +716,7 @@ void vtkPanoramaPass::SetThematic(int width, int height, int layers,
 {
   Internals& in = *this->Internal;
   in.Thematic.On = true;
-  in.Thematic.Mode = 1;
+  in.Thematic.Mode = ThematicMode::FacadeRasters;
   in.Thematic.Dirty = true;
   in.Thematic.Size[0] = std::max(1, width);
   in.Thematic.Size[1] = std::max(1, height);
@@ -846,7 +733,7 @@ void vtkPanoramaPass::SetThematicArray(const std::string& name)
 {
   Internals& in = *this->Internal;
   in.Thematic.On = true;
-  in.Thematic.Mode = 2;
+  in.Thematic.Mode = ThematicMode::Array;
   in.Thematic.Array = name;
   in.Thematic.Dirty = true;
   in.Rendered = false;
@@ -863,7 +750,7 @@ bool vtkPanoramaPass::SetPanoramaRaster(int width, int height, const std::vector
     return false;
   }
   in.Thematic.On = true;
-  in.Thematic.Mode = 3;
+  in.Thematic.Mode = ThematicMode::PanoramaRaster;
   in.Thematic.PanoramaRaster = values;
   in.Thematic.PanoramaRasterSize[0] = width;
   in.Thematic.PanoramaRasterSize[1] = height;
@@ -920,133 +807,6 @@ void vtkPanoramaPass::Invalidate()
   this->Internal->Rendered = false;
 }
 
-namespace
-{
-// One RGBA float target split into an xyz array and a scalar one, the
-// background (colour alpha 0) given `xyzBackground` and `wBackground`.
-template<class W>
-void SplitXYZW(const float* __restrict src, const unsigned char* __restrict rgba8, std::size_t n,
-  float* __restrict xyz, float xyzBackground, W* __restrict w, W wBackground)
-{
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const bool covered = rgba8[4 * i + 3] != 0;
-    xyz[3 * i] = covered ? src[4 * i] : xyzBackground;
-    xyz[3 * i + 1] = covered ? src[4 * i + 1] : xyzBackground;
-    xyz[3 * i + 2] = covered ? src[4 * i + 2] : xyzBackground;
-    w[i] = covered ? static_cast<W>(src[4 * i + 3]) : wBackground;
-  }
-}
-}
-
-bool vtkPanoramaPass::ReadBack(vtkOpenGLRenderWindow* win, vtkImageData* image)
-{
-  Internals& in = *this->Internal;
-  if (!in.Rendered || !in.FBO || !win)
-  {
-    return false;
-  }
-  auto t0 = std::chrono::steady_clock::now();
-  const int W = in.Width, H = in.Height;
-  const std::size_t n = static_cast<std::size_t>(W) * H;
-  // Re-rendering into the same image reuses its arrays and the staging
-  // buffer: fresh 50 MB allocations each frame cost more in page faults on
-  // this kind of machine than the read itself.
-  int dims[3];
-  image->GetDimensions(dims);
-  if (dims[0] != W || dims[1] != H)
-  {
-    image->Initialize();
-    image->SetDimensions(W, H, 1);
-  }
-  vtkPointData* pd = image->GetPointData();
-  auto array = [pd, n](auto* prototype, const char* name, int comps) {
-    using T = std::remove_pointer_t<decltype(prototype)>;
-    T* a = T::SafeDownCast(pd->GetAbstractArray(name));
-    if (!a || a->GetNumberOfComponents() != comps ||
-      a->GetNumberOfTuples() != static_cast<vtkIdType>(n))
-    {
-      vtkNew<T> fresh;
-      fresh->SetName(name);
-      fresh->SetNumberOfComponents(comps);
-      if (!vtkUrbanLensHugePages::AllocateTuples(fresh, static_cast<vtkIdType>(n)))
-        fresh->SetNumberOfTuples(static_cast<vtkIdType>(n));
-      pd->AddArray(fresh);
-      a = fresh;
-    }
-    a->Modified();
-    return a;
-  };
-  vtkUnsignedCharArray* color = array(static_cast<vtkUnsignedCharArray*>(nullptr), "Color", 4);
-  pd->SetActiveScalars("Color");
-  image->Modified();
-  vtkOpenGLState* ostate = win->GetState();
-  ostate->PushReadFramebufferBinding();
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  // Colour as shown: the stylization's output where a style ran.
-  vtkOpenGLFramebufferObject* colorSource =
-    in.Stylized ? this->Stylization->GetFramebuffer() : in.FBO.GetPointer();
-  colorSource->Bind(GL_READ_FRAMEBUFFER);
-  colorSource->ActivateReadBuffer(0);
-  glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, color->GetPointer(0));
-  if (in.DrawnGBuffers)
-  {
-    vtkFloatArray* position = array(static_cast<vtkFloatArray*>(nullptr), "WorldPosition", 3);
-    vtkIntArray* camera = array(static_cast<vtkIntArray*>(nullptr), "CameraId", 1);
-    vtkFloatArray* normal = array(static_cast<vtkFloatArray*>(nullptr), "Normal", 3);
-    vtkFloatArray* depth = array(static_cast<vtkFloatArray*>(nullptr), "Depth", 1);
-
-    // The float targets come back as they are and are split into their arrays.
-    auto& rgba = in.Staging;
-    rgba.resize(n * 4);
-    in.FBO->Bind(GL_READ_FRAMEBUFFER);
-    // Each float target is xyz + one scalar, split into their arrays here.
-    // The float targets are not cleared: a background pixel (alpha 0) gets
-    // the background values here, (NaN, NaN, NaN), -1, (0, 0, 0) and NaN.
-    const unsigned char* rgba8 = color->GetPointer(0);
-    const float nan = std::numeric_limits<float>::quiet_NaN();
-    const float* src = rgba.data();
-    auto read = [&](unsigned int attachment) {
-      in.FBO->ActivateReadBuffer(attachment);
-      glReadPixels(0, 0, W, H, GL_RGBA, GL_FLOAT, rgba.data());
-    };
-    // This copy is bound by memory bandwidth (two threads are no faster, nor
-    // is letting Mesa convert RGBA to RGB in glReadPixels).
-    // Camera ids are exact small integers (converted only where defined).
-    read(1);
-    SplitXYZW(src, rgba8, n, position->GetPointer(0), nan, camera->GetPointer(0), -1);
-    read(2);
-    SplitXYZW(src, rgba8, n, normal->GetPointer(0), 0.0f, depth->GetPointer(0), nan);
-    // The surface numbers where the edge style drew them (-1 on background);
-    // without them no stale array stays behind from an earlier frame.
-    if (in.DrawnSurfaces && in.Targets[3])
-    {
-      vtkIntArray* surface = array(static_cast<vtkIntArray*>(nullptr), "SurfaceId", 1);
-      in.FBO->ActivateReadBuffer(3);
-      glReadPixels(0, 0, W, H, GL_RED, GL_FLOAT, rgba.data());
-      int* __restrict out = surface->GetPointer(0);
-      for (std::size_t i = 0; i < n; ++i)
-        out[i] = rgba8[4 * i + 3] != 0 ? static_cast<int>(src[i]) : -1;
-    }
-    else
-    {
-      pd->RemoveArray("SurfaceId");
-    }
-  }
-  else
-  {
-    // Colour only: no stale G-buffer array stays behind from an earlier frame.
-    for (const char* name : { "WorldPosition", "CameraId", "Normal", "Depth", "SurfaceId" })
-      pd->RemoveArray(name);
-  }
-  ostate->PopReadFramebufferBinding();
-  auto t1 = std::chrono::steady_clock::now();
-  this->LastReadBackTime = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  this->SynthesisTimeFromTimer(true);
-  this->LastStylizationTime = in.Stylized ? this->Stylization->GetLastTime(true) : 0.0;
-  return true;
-}
-
 void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -1065,7 +825,8 @@ void vtkPanoramaPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GBuffers: " << (this->GBuffers ? "On" : "Off") << "\n";
   static const char* modes[] = { "off", "facade rasters", "array", "panorama raster" };
   const ThematicMapping& t = in.Thematic;
-  os << indent << "Thematic: " << modes[t.On ? t.Mode : 0] << "\n";
+  os << indent << "Thematic: " << modes[static_cast<int>(t.On ? t.Mode : ThematicMode::Off)]
+     << "\n";
   os << indent << "ThematicArray: " << t.Array << "\n";
   os << indent << "ThematicRasters: " << t.Size[0] << " x " << t.Size[1] << " x " << t.Size[2]
      << ", " << t.Frames.size() / 16 << " camera frames\n";

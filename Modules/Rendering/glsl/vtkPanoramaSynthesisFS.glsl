@@ -3,7 +3,8 @@
 //URBANLENS::Variant
 // vtkPanoramaPass, the one draw: colour (plain, photograph or thematic)
 // and the two G-buffers (SURFACES: and the surface numbers). Variants by
-// preprocessor (PHOTOS, THEMATIC 0-3, SURFACES),
+// preprocessor (PHOTOS, THEMATIC one of THEMATIC_OFF, THEMATIC_FACADE_RASTERS,
+// THEMATIC_ARRAY, THEMATIC_PANORAMA_RASTER, SURFACES),
 // not by uniform branches: a software rasterizer pays for every branch of
 // every fragment.
 in vec4 positionDepth;
@@ -24,7 +25,7 @@ in float value;
 flat in float surface;
 #endif
 //VTK::Output::Dec
-#if THEMATIC
+#if THEMATIC != THEMATIC_OFF
 // A thematic value through the colour table; NaN (no data) as grey stripes,
 // unlike any colour map.
 vec3 ThematicColor(float v)
@@ -47,8 +48,8 @@ void main()
     base = texture(photos, vec3(fract(uv), layer)).rgb;
   }
 #endif
-#if THEMATIC == 2 || THEMATIC == 3
-#if THEMATIC == 2
+#if THEMATIC == THEMATIC_ARRAY || THEMATIC == THEMATIC_PANORAMA_RASTER
+#if THEMATIC == THEMATIC_ARRAY
   // A VTK array of the geometry, interpolated like any scalar.
   float thematicValue = value;
 #else
@@ -57,7 +58,7 @@ void main()
 #endif
   base = ThematicColor(thematicValue);
 #endif
-#if THEMATIC == 1
+#if THEMATIC == THEMATIC_FACADE_RASTERS
   {
     // The façade raster under this pixel, in the façade's own (u, v) frame,
     // where the pixel lies on the façade's plane (not a roof behind it).

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 add_executable(TestPanorama TestPanorama.cxx)
 target_link_libraries(TestPanorama PRIVATE
-  UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::TestingRendering VTK::RenderingOpenGL2 VTK::IOImage
+  UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::TestingRendering VTK::RenderingOpenGL2 VTK::opengl VTK::IOImage
   VTK::IOXML VTK::ImagingCore OpenEXR::OpenEXR GTest::gtest_main)
 target_compile_definitions(TestPanorama PRIVATE
   URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"

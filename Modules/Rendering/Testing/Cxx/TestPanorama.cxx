@@ -36,13 +36,16 @@
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
+#include "vtkOpenGLState.h"
 #include "vtkPNGWriter.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
+#include "vtkPropCollection.h"
 #include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
+#include "vtkRenderState.h"
 #include "vtkRenderWindow.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
@@ -51,6 +54,7 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
+#include "vtk_glew.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -1752,4 +1756,82 @@ TEST(PanoramaBlock, BerlinPartyWallEqualsTheBuildingAlone)
   EXPECT_GT(a.Covered, 10000);
   EXPECT_GT(b.Differing, 0) << "the party wall showed the neighbour before";
   EXPECT_EQ(a.Differing, 0);
+}
+
+// The pass's draw leaves the GL state as it found it: an unusual state set
+// before (scissor box and test, viewport, depth test, function and mask,
+// blending, culling, depth clamping) reads back the same from GL itself after
+// a fresh synthesis.
+TEST(PanoramaPass, SynthesisRestoresTheGLStateItSets)
+{
+  Pipeline p("FZK-Haus-LoD2-KIT-IAI-KHH-B36-V1__v3.gml", "", 500);
+  PanoramaWindow w(p);
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(w.Window);
+  ASSERT_TRUE(win);
+  win->MakeCurrent();
+  vtkOpenGLState* ostate = win->GetState();
+  ostate->vtkglEnable(GL_SCISSOR_TEST);
+  ostate->vtkglScissor(1, 2, 30, 40);
+  ostate->vtkglViewport(5, 6, 70, 80);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_GREATER);
+  ostate->vtkglDepthMask(GL_FALSE);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglEnable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_CLAMP); // not in vtkOpenGLState's cache
+  struct State
+  {
+    GLboolean Scissor, Depth, Blend, Cull, Clamp, Clip0, DepthMask;
+    GLint ScissorBox[4], Viewport[4], DepthFunc, DrawFramebuffer, ReadFramebuffer;
+  };
+  auto now = [] {
+    State s;
+    s.Scissor = glIsEnabled(GL_SCISSOR_TEST);
+    s.Depth = glIsEnabled(GL_DEPTH_TEST);
+    s.Blend = glIsEnabled(GL_BLEND);
+    s.Cull = glIsEnabled(GL_CULL_FACE);
+    s.Clamp = glIsEnabled(GL_DEPTH_CLAMP);
+    s.Clip0 = glIsEnabled(GL_CLIP_DISTANCE0);
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &s.DepthMask);
+    glGetIntegerv(GL_SCISSOR_BOX, s.ScissorBox);
+    glGetIntegerv(GL_VIEWPORT, s.Viewport);
+    glGetIntegerv(GL_DEPTH_FUNC, &s.DepthFunc);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.DrawFramebuffer);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &s.ReadFramebuffer);
+    return s;
+  };
+  const State before = now();
+  ASSERT_EQ(before.Depth, GL_FALSE); // the state above took
+  ASSERT_EQ(before.Clamp, GL_TRUE);
+
+  // The synthesis alone (no display pass, which draws with its own state).
+  w.Pass->DisplayColorOff();
+  w.Pass->Invalidate();
+  std::vector<vtkProp*> props;
+  vtkPropCollection* collection = w.Renderer->GetViewProps();
+  collection->InitTraversal();
+  while (vtkProp* prop = collection->GetNextProp())
+    props.push_back(prop);
+  vtkRenderState state(w.Renderer);
+  state.SetPropArrayAndCount(props.data(), static_cast<int>(props.size()));
+  w.Pass->Render(&state);
+  ASSERT_TRUE(w.Pass->GetLastRenderSynthesized());
+
+  const State after = now();
+  EXPECT_EQ(after.Scissor, before.Scissor);
+  EXPECT_EQ(after.Depth, before.Depth);
+  EXPECT_EQ(after.Blend, before.Blend);
+  EXPECT_EQ(after.Cull, before.Cull);
+  EXPECT_EQ(after.Clamp, before.Clamp);
+  EXPECT_EQ(after.Clip0, before.Clip0);
+  EXPECT_EQ(after.DepthMask, before.DepthMask);
+  EXPECT_EQ(after.DepthFunc, before.DepthFunc);
+  for (int k = 0; k < 4; ++k)
+  {
+    EXPECT_EQ(after.ScissorBox[k], before.ScissorBox[k]) << k;
+    EXPECT_EQ(after.Viewport[k], before.Viewport[k]) << k;
+  }
+  EXPECT_EQ(after.DrawFramebuffer, before.DrawFramebuffer);
+  EXPECT_EQ(after.ReadFramebuffer, before.ReadFramebuffer);
+  glDisable(GL_DEPTH_CLAMP);
 }
