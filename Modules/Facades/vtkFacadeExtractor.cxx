@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkFacadeExtractor.h"
 
+#include "FacadePieces.h"
 #include "FootprintPolygons.h"
 #include "NamedArrays.h"
 #include "PolygonTriangulation.h"
@@ -23,6 +24,8 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVector.h"
+#include "vtkVectorOperators.h"
 
 #include <algorithm>
 #include <array>
@@ -47,49 +50,13 @@ enum
   Closure = 4
 };
 
-using Vec3 = std::array<double, 3>;
 using urbanlens::Point2;
 using urbanlens::Ring2;
-
-Vec3 Sub(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-Vec3 Add(const Vec3& a, const Vec3& b)
-{
-  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
-}
-Vec3 Scale(const Vec3& a, double s)
-{
-  return { a[0] * s, a[1] * s, a[2] * s };
-}
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec3 Cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-double Norm(const Vec3& a)
-{
-  return std::sqrt(Dot(a, a));
-}
-Vec3 Normalized(const Vec3& a)
-{
-  const double n = Norm(a);
-  return n > 0 ? Scale(a, 1.0 / n) : a;
-}
-
-// One planar piece of a wall: a polygon, or a triangle of a non-planar polygon.
-struct Piece
-{
-  std::vector<Vec3> Points;
-  Vec3 Normal;   // unit
-  Vec3 Centroid; // area centroid (vertex mean is enough for clustering)
-  double Area;
-  std::string SurfaceId;
-};
+using urbanlens::facades::MakePiece;
+using urbanlens::facades::MaxPlaneDistance;
+using urbanlens::facades::NormalGrid;
+using urbanlens::facades::Piece;
+using urbanlens::facades::Vec3;
 
 struct Facade
 {
@@ -102,53 +69,6 @@ struct Facade
   bool OnFootprint = true;
   double ArcStart = 0, ArcEnd = 0, ArcMid = 0;
 };
-
-// Newell normal (unnormalised, length = 2 * area) and vertex mean.
-Vec3 NewellNormal(const std::vector<Vec3>& p)
-{
-  Vec3 n = { 0, 0, 0 };
-  for (std::size_t i = 0; i < p.size(); ++i)
-  {
-    const Vec3& a = p[i];
-    const Vec3& b = p[(i + 1) % p.size()];
-    n[0] += (a[1] - b[1]) * (a[2] + b[2]);
-    n[1] += (a[2] - b[2]) * (a[0] + b[0]);
-    n[2] += (a[0] - b[0]) * (a[1] + b[1]);
-  }
-  return n;
-}
-
-Vec3 Mean(const std::vector<Vec3>& p)
-{
-  Vec3 c = { 0, 0, 0 };
-  for (const Vec3& q : p)
-    c = Add(c, q);
-  return Scale(c, 1.0 / static_cast<double>(p.size()));
-}
-
-double MaxPlaneDistance(const std::vector<Vec3>& p, const Vec3& n, const Vec3& c)
-{
-  double d = 0;
-  for (const Vec3& q : p)
-    d = std::max(d, std::fabs(Dot(Sub(q, c), n)));
-  return d;
-}
-
-bool MakePiece(std::vector<Vec3> pts, const std::string& sid, Piece& piece)
-{
-  Vec3 n = NewellNormal(pts);
-  const double len = Norm(n);
-  if (len < 1e-9)
-  {
-    return false;
-  }
-  piece.Points = std::move(pts);
-  piece.Normal = Scale(n, 1.0 / len);
-  piece.Area = 0.5 * len;
-  piece.Centroid = Mean(piece.Points);
-  piece.SurfaceId = sid;
-  return true;
-}
 
 // A closed ring with cumulative arc lengths, for projecting points onto it.
 struct ArcRing
@@ -402,7 +322,7 @@ void SplitWallsIntoPlanarPieces(vtkObject* self, const std::string& bid, vtkPoly
       input->GetCellPoints(c, npts, ids);
       std::vector<Vec3> pts(npts);
       for (vtkIdType i = 0; i < npts; ++i)
-        input->GetPoint(ids[i], pts[i].data());
+        input->GetPoint(ids[i], pts[i].GetData());
       Piece whole;
       if (!MakePiece(pts, sid, whole))
         continue;
@@ -417,14 +337,14 @@ void SplitWallsIntoPlanarPieces(vtkObject* self, const std::string& bid, vtkPoly
         // Ear clipping is quadratic: a bent wall of 100 000 points took minutes.
         big.clear();
         if (urbanlens::TriangulateLargePolygon(input->GetPoints(),
-              { std::vector<vtkIdType>(ids, ids + npts) }, whole.Normal.data(), big))
+              { std::vector<vtkIdType>(ids, ids + npts) }, whole.Normal.GetData(), big))
         {
           for (const auto& t : big)
           {
             Piece tri;
             Vec3 corner[3];
             for (int k = 0; k < 3; ++k)
-              input->GetPoint(t[k], corner[k].data());
+              input->GetPoint(t[k], corner[k].GetData());
             if (MakePiece({ corner[0], corner[1], corner[2] }, sid, tri))
             {
               pieces.push_back(std::move(tri));
@@ -446,7 +366,7 @@ void SplitWallsIntoPlanarPieces(vtkObject* self, const std::string& bid, vtkPoly
       poly->GetPointIds()->SetNumberOfIds(npts);
       for (vtkIdType i = 0; i < npts; ++i)
       {
-        poly->GetPoints()->SetPoint(i, pts[i].data());
+        poly->GetPoints()->SetPoint(i, pts[i].GetData());
         poly->GetPointIds()->SetId(i, i);
       }
       vtkNew<vtkIdList> tris;
@@ -464,51 +384,6 @@ void SplitWallsIntoPlanarPieces(vtkObject* self, const std::string& bid, vtkPoly
     }
   }
 }
-
-// The clusters of one wall by normal: a cube grid over the unit vectors
-// with cells as wide as the chord of the angle tolerance, so that every
-// normal within the tolerance of a query lies in the 27 cells around it.
-// A wall triangulated into 100 000 pieces no longer tests each against
-// every cluster.
-class NormalGrid
-{
-public:
-  explicit NormalGrid(double cosTolerance)
-  {
-    // Chord of the tolerance, a little more for rounding.
-    const double chord = std::sqrt(std::max(0.0, 2.0 - 2.0 * cosTolerance));
-    this->Cell = std::max(1e-3, 1.001 * chord + 1e-9);
-  }
-  void Add(const Vec3& n, std::size_t cluster)
-  {
-    this->Cells[this->Key(n, 0, 0, 0)].push_back(cluster);
-  }
-  // Clusters in the cells around n, in no particular order.
-  void Near(const Vec3& n, std::vector<std::size_t>& out) const
-  {
-    out.clear();
-    for (int i = -1; i <= 1; ++i)
-      for (int j = -1; j <= 1; ++j)
-        for (int k = -1; k <= 1; ++k)
-        {
-          auto it = this->Cells.find(this->Key(n, i, j, k));
-          if (it != this->Cells.end())
-            out.insert(out.end(), it->second.begin(), it->second.end());
-        }
-  }
-
-private:
-  long long Key(const Vec3& n, int i, int j, int k) const
-  {
-    // Unit vectors: at most 2 / Cell + 3 cells a side (< 2^20 for any tolerance).
-    auto c = [this](double x, int d) {
-      return static_cast<long long>(std::floor((x + 1.0) / this->Cell)) + d + 2;
-    };
-    return (c(n[0], i) << 42) | (c(n[1], j) << 21) | c(n[2], k);
-  }
-  double Cell;
-  std::unordered_map<long long, std::vector<std::size_t>> Cells;
-};
 
 // Step 3: the pieces of each wall grouped into planes (largest first), each
 // plane a façade with its frame, extent and planarity; too narrow or too
@@ -542,7 +417,7 @@ std::vector<Facade> GroupPiecesIntoFacades(const std::vector<Piece>& pieces,
       for (std::size_t k : near)
       {
         const Cluster& cl = clusters[k];
-        if (k < home && Dot(cl.Normal, p.Normal) >= set.CosAngleTolerance &&
+        if (k < home && cl.Normal.Dot(p.Normal) >= set.CosAngleTolerance &&
           MaxPlaneDistance(p.Points, cl.Normal, cl.Point) <= set.PlanarityTolerance)
           home = k;
       }
@@ -561,17 +436,17 @@ std::vector<Facade> GroupPiecesIntoFacades(const std::vector<Piece>& pieces,
       Vec3 n = { 0, 0, 0 }, c = { 0, 0, 0 };
       for (const Piece* p : cl.Members)
       {
-        n = Add(n, Scale(p->Normal, p->Area));
-        c = Add(c, Scale(p->Centroid, p->Area));
+        n = n + p->Normal * p->Area;
+        c = c + p->Centroid * p->Area;
         f.Area += p->Area;
       }
       if (f.Area <= 0)
         continue;
-      f.Normal = Normalized(n);
-      c = Scale(c, 1.0 / f.Area);
-      Vec3 right = Cross({ 0, 0, 1 }, f.Normal);
-      f.Right = Norm(right) > 1e-6 ? Normalized(right) : Vec3{ 1, 0, 0 };
-      f.Up = Cross(f.Normal, f.Right);
+      f.Normal = n.Normalized();
+      c = c * (1.0 / f.Area);
+      const Vec3 right = Vec3(0, 0, 1).Cross(f.Normal);
+      f.Right = right.Norm() > 1e-6 ? right.Normalized() : Vec3(1, 0, 0);
+      f.Up = f.Normal.Cross(f.Right);
       double a0 = std::numeric_limits<double>::max(), a1 = -a0, b0 = a0, b1 = -a0;
       f.Bottom = a0;
       f.Top = -a0;
@@ -579,20 +454,20 @@ std::vector<Facade> GroupPiecesIntoFacades(const std::vector<Piece>& pieces,
       {
         for (const Vec3& q : p->Points)
         {
-          const Vec3 d = Sub(q, c);
-          a0 = std::min(a0, Dot(d, f.Right));
-          a1 = std::max(a1, Dot(d, f.Right));
-          b0 = std::min(b0, Dot(d, f.Up));
-          b1 = std::max(b1, Dot(d, f.Up));
+          const Vec3 d = q - c;
+          a0 = std::min(a0, d.Dot(f.Right));
+          a1 = std::max(a1, d.Dot(f.Right));
+          b0 = std::min(b0, d.Dot(f.Up));
+          b1 = std::max(b1, d.Dot(f.Up));
           f.Bottom = std::min(f.Bottom, q[2]);
           f.Top = std::max(f.Top, q[2]);
-          f.Planarity = std::max(f.Planarity, std::fabs(Dot(d, f.Normal)));
+          f.Planarity = std::max(f.Planarity, std::fabs(d.Dot(f.Normal)));
         }
       }
       f.Width = a1 - a0;
       f.Height = b1 - b0;
-      f.Centre = Add(c, Add(Scale(f.Right, 0.5 * (a0 + a1)), Scale(f.Up, 0.5 * (b0 + b1))));
-      const Vec3 p0 = Add(c, Scale(f.Right, a0)), p1 = Add(c, Scale(f.Right, a1));
+      f.Centre = c + (f.Right * (0.5 * (a0 + a1)) + f.Up * (0.5 * (b0 + b1)));
+      const Vec3 p0 = c + f.Right * a0, p1 = c + f.Right * a1;
       f.Base0 = { p0[0], p0[1] };
       f.Base1 = { p1[0], p1[1] };
       if (f.Width >= set.MinimumWidth && f.Area >= set.MinimumArea)
@@ -700,8 +575,8 @@ void PlaceOnFootprint(
     if (along < 0)
     {
       // The polygon was written inward: outward is to the right of the ring.
-      f.Normal = Scale(f.Normal, -1);
-      f.Right = Scale(f.Right, -1);
+      f.Normal = f.Normal * -1.0;
+      f.Right = f.Right * -1.0;
       std::swap(f.Base0, f.Base1);
     }
     // On the footprint: the whole base close to the ring and running along
@@ -793,10 +668,10 @@ struct Outputs
         f.Ring < static_cast<int>(fp.RingKind.size()) ? fp.RingKind[f.Ring] : 0);
       tOn->InsertNextValue(f.OnFootprint ? 1 : 0);
       tWall->InsertNextValue(f.WallId);
-      tCentre->InsertNextTuple(f.Centre.data());
-      tNormal->InsertNextTuple(f.Normal.data());
-      tRight->InsertNextTuple(f.Right.data());
-      tUp->InsertNextTuple(f.Up.data());
+      tCentre->InsertNextTuple(f.Centre.GetData());
+      tNormal->InsertNextTuple(f.Normal.GetData());
+      tRight->InsertNextTuple(f.Right.GetData());
+      tUp->InsertNextTuple(f.Up.GetData());
       tWidth->InsertNextValue(f.Width);
       tHeight->InsertNextValue(f.Height);
       tBottom->InsertNextValue(f.Bottom);
@@ -808,7 +683,7 @@ struct Outputs
       {
         std::vector<vtkIdType> ids;
         for (const Vec3& q : p->Points)
-          ids.push_back(gPoints->InsertNextPoint(q.data()));
+          ids.push_back(gPoints->InsertNextPoint(q.GetData()));
         gPolys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
         gFacadeId->InsertNextValue(facadeRow);
         gFacadeIndex->InsertNextValue(static_cast<int>(i));
