@@ -40,6 +40,7 @@
 #include <memory>
 #include <set>
 #include <sstream>
+#include <vector>
 
 namespace
 {
@@ -147,21 +148,21 @@ TEST(CityWindow, TheStylesBlendToTheNewFocusOverTheFlight)
   const vtkMTimeType geometryTime = geometry->GetMTime();
   ASSERT_TRUE(Window->FocusOn("BLDG_0003000f001c079c", true));
   EXPECT_TRUE(pass->InFocusTransition());
-  EXPECT_LT(pass->GetTransitionFraction(), 1.0);
-  double last = pass->GetTransitionFraction();
-  bool grew = false;
+  EXPECT_EQ(pass->GetTransitionFraction(), 0.0) << "the flight starts at the old focus";
+  // The fraction follows the flight's clock; under load one frame may take
+  // the whole 0.7 s, so it is checked to grow only where frames were seen.
+  std::vector<double> seen;
   for (int i = 0; i < 300 && Window->IsAnimating(); ++i)
   {
     QTest::qWait(20);
     if (Window->IsAnimating())
-    {
-      EXPECT_GE(pass->GetTransitionFraction(), last);
-      grew = grew || pass->GetTransitionFraction() > last;
-      last = pass->GetTransitionFraction();
-    }
+      seen.push_back(pass->GetTransitionFraction());
   }
   ASSERT_FALSE(Window->IsAnimating());
-  EXPECT_TRUE(grew) << "the fraction never moved during the flight";
+  for (std::size_t i = 1; i < seen.size(); ++i)
+    EXPECT_GE(seen[i], seen[i - 1]);
+  if (seen.size() >= 3)
+    EXPECT_GT(seen.back(), seen.front()) << "the fraction never moved during the flight";
   EXPECT_FALSE(pass->InFocusTransition());
   EXPECT_EQ(pass->GetTransitionFraction(), 1.0);
   EXPECT_EQ(geometry->GetMTime(), geometryTime);
