@@ -74,11 +74,11 @@ bool CheckModelFile(const std::string& file)
   return false;
 }
 
-vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(
+vtkSmartPointer<vtkCityModelReader> OpenReader(
   const std::string& file, const ReaderOptions& options, MessageCollector& messages)
 {
   // CityJSON or CityGML, by the file's extension or content.
-  vtkSmartPointer<vtkCityGMLBuildingReader> reader;
+  vtkSmartPointer<vtkCityModelReader> reader;
   reader.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.c_str()));
   messages.Watch(reader);
   reader->SetFileName(file.c_str());

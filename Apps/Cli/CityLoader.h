@@ -10,7 +10,7 @@
 #include <vector>
 
 class Progress;
-class vtkCityGMLBuildingReader;
+class vtkCityModelReader;
 class vtkFacadeExtractor;
 class vtkObject;
 
@@ -42,7 +42,7 @@ struct LoadedCity
   ReaderOptions Options;
   // With a building id: also read the buildings this near it (metres; < 0: none).
   double NeighbourhoodRadius = -1.0;
-  vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
+  vtkSmartPointer<vtkCityModelReader> Reader;
   vtkSmartPointer<vtkFacadeExtractor> Extractor;
   MessageCollector Messages;
   Progress* ProgressOutput = nullptr; // where set, reading and extraction report to it
@@ -57,7 +57,7 @@ bool CheckModelFile(const std::string& file);
 
 /** A reader for `file` (CityJSON or CityGML by extension or content) with the options set, watched
  * by `messages`. */
-vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(
+vtkSmartPointer<vtkCityModelReader> OpenReader(
   const std::string& file, const ReaderOptions& options, MessageCollector& messages);
 
 /**

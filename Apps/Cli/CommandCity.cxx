@@ -226,7 +226,7 @@ int RunCity(CityOptions& options)
   if (!CheckModelFile(file)) // a FIFO would block the reader forever
     return ExitBadInput;
   MessageCollector messages;
-  vtkSmartPointer<vtkCityGMLBuildingReader> reader = OpenReader(file, readerOptions, messages);
+  vtkSmartPointer<vtkCityModelReader> reader = OpenReader(file, readerOptions, messages);
   vtkNew<vtkCityGMLTriangulator> triangles;
   messages.Watch(triangles);
   reader->Update();

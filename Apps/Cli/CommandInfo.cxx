@@ -175,7 +175,7 @@ int RunInfo(InfoOptions& options)
   {
     return ExitBadInput;
   }
-  vtkCityGMLBuildingReader* reader = city.Reader;
+  vtkCityModelReader* reader = city.Reader;
   // --generalize: each building's camera path as its panorama would have it.
   vtkSmartPointer<vtkMCOPCameraRig> rig;
   if (generalize >= 0)

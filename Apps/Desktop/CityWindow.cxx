@@ -244,7 +244,7 @@ void CityWindow::BuildPanel()
 bool CityWindow::OpenFile(const QString& file, bool quiet)
 {
   // CityGML or CityJSON, by the file's extension or content.
-  vtkSmartPointer<vtkCityGMLBuildingReader> probe;
+  vtkSmartPointer<vtkCityModelReader> probe;
   probe.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.toLocal8Bit().constData()));
   probe->SetFileName(file.toLocal8Bit().constData());
   // The errors go to the message box, not the terminal (a process-wide switch).

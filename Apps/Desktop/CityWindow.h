@@ -24,7 +24,7 @@ class QSpinBox;
 class QVTKOpenGLNativeWidget;
 class vtkCamera;
 class vtkCellPicker;
-class vtkCityGMLBuildingReader;
+class vtkCityModelReader;
 class vtkCityGMLTriangulator;
 class vtkCityView;
 class vtkGenericOpenGLRenderWindow;
@@ -87,7 +87,7 @@ private:
   QVTKOpenGLNativeWidget* Widget;
   vtkNew<vtkGenericOpenGLRenderWindow> RenderWindow;
   vtkNew<vtkRenderer> Renderer;
-  vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
+  vtkSmartPointer<vtkCityModelReader> Reader;
   vtkNew<vtkCityGMLTriangulator> Triangles;
   vtkNew<vtkCityView> View;
   vtkNew<vtkCellPicker> Picker;

@@ -1001,7 +1001,7 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   std::string why;
   if (!vtkUrbanLensImageReader::CheckRegularFile(path, why))
     return this->Fail(QString::fromStdString(why));
-  vtkSmartPointer<vtkCityGMLBuildingReader> reader;
+  vtkSmartPointer<vtkCityModelReader> reader;
   reader.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(path.c_str()));
   reader->SetFileName(path.c_str());
   reader->SetLOD(this->Lod);

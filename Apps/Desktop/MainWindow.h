@@ -48,7 +48,7 @@ class vtkTexture;
 class vtkCellPicker;
 class vtkPolyData;
 class vtkBookmarkStore;
-class vtkCityGMLBuildingReader;
+class vtkCityModelReader;
 class vtkCityGMLTriangulator;
 class vtkFacadeExtractor;
 class vtkGenericOpenGLRenderWindow;
@@ -426,7 +426,7 @@ private:
   vtkNew<vtkOpenGLRenderer> OverviewRenderer;
   vtkNew<vtkPanoramaPass> Pass;
   // Replaced as a whole by every successful open: a failed one leaves them.
-  vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
+  vtkSmartPointer<vtkCityModelReader> Reader;
   vtkSmartPointer<vtkFacadeExtractor> Extractor;
   vtkSmartPointer<vtkCityGMLTriangulator> Triangulator;
   vtkNew<vtkMCOPCameraRig> Rig;

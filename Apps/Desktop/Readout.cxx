@@ -17,7 +17,7 @@
 Readout::Readout() = default;
 Readout::~Readout() = default;
 
-void Readout::SetModel(vtkCityGMLBuildingReader* reader, vtkPolyData* triangles)
+void Readout::SetModel(vtkCityModelReader* reader, vtkPolyData* triangles)
 {
   this->Frame->SetFromReader(reader);
   this->Triangles = triangles;

@@ -12,7 +12,7 @@
 
 #include <QString>
 
-class vtkCityGMLBuildingReader;
+class vtkCityModelReader;
 class vtkDataSet;
 class vtkPolyData;
 class vtkStaticCellLocator;
@@ -25,7 +25,7 @@ public:
   ~Readout();
 
   /** The open model: its reader (for the CRS) and its triangles (for the surfaces). */
-  void SetModel(vtkCityGMLBuildingReader* reader, vtkPolyData* triangles);
+  void SetModel(vtkCityModelReader* reader, vtkPolyData* triangles);
 
   /** "CRS x y z  lat .. lon .." (projected) or "lat .. lon .. h ..  local E .. N .. U .. m"
    * (geographic). */

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
+  vtkCityModelReader
   vtkCityGMLBuildingReader
   vtkCityJSONBuildingReader
   vtkUrbanLensCRS
@@ -20,8 +21,14 @@ set(classes
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}
+  # The readers' rooms (design.md, "Reading"): the parsed form, the CityGML
+  # parser, and the stages vtkCityModelReader runs after any parser.
   SOURCES GBufferEXRChannels.cxx UrbanLensPNGStream.cxx
-  PRIVATE_HEADERS vtkCityGMLBuildingReaderInternal.h GBufferEXRChannels.h UrbanLensPNGStream.h)
+    UrbanLensCityGMLParser.cxx UrbanLensCityGMLStream.cxx UrbanLensCitySelection.cxx
+    UrbanLensCitySurfaces.cxx UrbanLensCoordinateChecks.cxx UrbanLensCityOutput.cxx
+  PRIVATE_HEADERS GBufferEXRChannels.h UrbanLensPNGStream.h UrbanLensParsedCity.h
+    UrbanLensCityGMLParser.h UrbanLensCitySelection.h UrbanLensCitySurfaces.h
+    UrbanLensCoordinateChecks.h UrbanLensCityOutput.h)
 vtk_module_include(UrbanLens::IO PRIVATE "${GeographicLib_INCLUDE_DIRS}")
 vtk_module_link(UrbanLens::IO PRIVATE ${GeographicLib_LIBRARIES})
 vtk_module_link(UrbanLens::IO PRIVATE OpenEXR::OpenEXR)

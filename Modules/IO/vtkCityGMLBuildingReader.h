@@ -3,72 +3,32 @@
  * @class   vtkCityGMLBuildingReader
  * @brief   Reads CityGML 1.0, 2.0 and 3.0 buildings as polygons with their semantics.
  *
+ * The CityGML parser of vtkCityModelReader, which documents the settings,
+ * the output (one polygon cell per ring with SurfaceType, SurfaceId,
+ * BuildingId, ..., the CRS and local origin as field data) and the checks
+ * shared with vtkCityJSONBuildingReader.
+ *
  * Every polygon of the chosen LoD (see SetLOD) that belongs to a `Building`
- * (or one of its `BuildingPart`s) becomes one polygon cell per ring: the exterior ring first
- * (`RingIndex` 0), then its interior rings (`RingIndex` 1, 2, ...). Rings keep
- * their own points, so a polygon's rings never share point ids with another
- * polygon. The triangulated surface, holes respected, is derived from this
- * output by vtkCityGMLTriangulator (UrbanLens::Facades).
+ * (or one of its `BuildingPart`s) is read. LoD0 footprints and roof edges,
+ * LoD1 to LoD4 solids and multi-surfaces are read; LoD3/LoD4 openings
+ * (Window, Door) are surfaces of their own, the walls keep the holes; LoD4
+ * interiors (rooms, furniture, interior installations) are skipped.
+ * Textures are ParameterizedTexture coordinates and images, colours
+ * X3DMaterial diffuse colours.
  *
- * LoD0 footprints and roof edges, LoD1 to LoD4 solids and multi-surfaces are
- * read; LoD3/LoD4 openings (Window, Door) are surfaces of their own, the
- * walls keep the holes; LoD4 interiors (rooms, furniture, interior
- * installations) are skipped.
- *
- * Cell arrays: `SurfaceType` (see SurfaceTypes), `SurfaceId` (one per
- * thematic-surface element, unique: its gml:id, "~N" appended where the file
- * repeats an id, "OWNER/Type[k]" where it has none; a polygon outside any
- * thematic surface is a surface of its own), `SurfaceGmlId` (the gml:id as
- * written, empty where none), `SurfaceDerived` (1 where the type was
- * classified from the normal, see ClassifyByNormal), `PolygonId`,
- * `BuildingId` (the top-level building's gml:id), `BuildingPartId` (innermost
- * BuildingPart, empty if none), `BuildingIndex`, `PolygonIndex`, `RingIndex`,
- * `LOD`, `TextureIndex` (-1 where untextured), and `MaterialColor` (RGBA,
- * alpha 0 where none) where the file has X3DMaterial appearances (the first
- * material naming the polygon, its surface or its MultiSurface wins). Point
- * array `TCoords` where the file has ParameterizedTexture coordinates.
- *
- * Field data: `CityGMLVersion`, `SrsName`, `CRSDescription`, `CRSKind`,
- * `EPSG`, `VerticalEPSG`, `Origin` (double, CRS units; latitude, longitude,
- * height for geographic CRSs), `OriginLatLonHeight` (NaN where unknown),
- * `LocalFrame` ("shifted" or "enu"), `TextureFiles`, `BuildingIds`,
- * `BuildingLOD` (the LoD each output building was read from), `UnitFactor`
- * (metres per CRS unit along x, y, z: local = (CRS - Origin) * UnitFactor),
- * `FileSrsName` (the file's own srsName where SrsNameOverride replaced it).
- *
- * Building attributes, one row per attribute of an output building (its
- * BuildingParts' included), in file order, in three field arrays of equal
- * length: `BuildingAttributeIndex` (vtkIntArray, the building's
- * BuildingIndex), `BuildingAttributeName` and `BuildingAttributeValue`
- * (vtkStringArray, the value as written, trimmed). Read are the generic
- * attributes by their name (1.0/2.0 `gen:stringAttribute name="..."`,
- * int/double/date/uri/measure alike; 3.0 `genericAttribute` holding
- * `gen:StringAttribute` ... with `gen:name`/`gen:value`) and, under their
- * local element names, `name` (gml:name), `class`, `function`, `usage`,
- * `roofType`, `measuredHeight`, `storeysAboveGround`, `storeysBelowGround`,
- * `yearOfConstruction`, `yearOfDemolition`; only direct children of the
- * Building or BuildingPart count (a surface's gml:name does not).
- *
- * City coordinates are large (UTM northings around 5.8e6 m), so points are
- * stored in float32 relative to a local origin kept in double precision;
- * geographic CRSs are converted into a local metric east-north-up frame.
+ * Building attributes read: the generic attributes by their name (1.0/2.0
+ * `gen:stringAttribute name="..."`, int/double/date/uri/measure alike; 3.0
+ * `genericAttribute` holding `gen:StringAttribute` ... with
+ * `gen:name`/`gen:value`) and, under their local element names, `name`
+ * (gml:name), `class`, `function`, `usage`, `roofType`, `measuredHeight`,
+ * `storeysAboveGround`, `storeysBelowGround`, `yearOfConstruction`,
+ * `yearOfDemolition`; only direct children of the Building or BuildingPart
+ * count (a surface's gml:name does not).
  *
  * The XML is parsed with expat (which VTK already carries) in one streaming
  * pass, independent of the CityGML version: elements are matched by local
  * name, so 1.0/2.0 `bldg:boundedBy` and 3.0 `core:boundary` read alike.
- *
  * Files compressed with gzip (`.gml.gz`) are read through zlib, streaming.
- *
- * Plausibility: coordinates that cannot belong to the declared CRS are
- * reported with one warning each, naming the file and what was assumed:
- * geographic values outside +-90/+-180 that fit longitude first are swapped,
- * values that cannot be degrees at all drop the CRS (read as metres, no
- * latitude/longitude); shells that turn clockwise in latitude-first order
- * (longitude written first) are swapped; projected coordinates outside the
- * CRS's area of use but inside it swapped are swapped, otherwise warned
- * about. A building with a coordinate beyond 1e8 (heights 1e5), or whose
- * local coordinates are not finite or over 1000 km from the origin, is left
- * out with a warning; when no building remains that is an error.
  *
  * Bad input is reported with VTK error events whose messages name the file,
  * line and element. Per-polygon problems (a posList whose length is not a
@@ -80,204 +40,25 @@
 #define vtkCityGMLBuildingReader_h
 
 #include "UrbanLensIOModule.h"
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkCityModelReader.h"
 
-#include <string>
-#include <vector>
-
-class vtkUrbanLensCRS;
-namespace urbanlens_io
-{
-struct ParsedCity;
-}
-
-class URBANLENSIO_EXPORT vtkCityGMLBuildingReader : public vtkPolyDataAlgorithm
+class URBANLENSIO_EXPORT vtkCityGMLBuildingReader : public vtkCityModelReader
 {
 public:
   static vtkCityGMLBuildingReader* New();
-  vtkTypeMacro(vtkCityGMLBuildingReader, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkCityGMLBuildingReader, vtkCityModelReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum SurfaceTypes
-  {
-    OtherSurface = 0,
-    WallSurface = 1,
-    RoofSurface = 2,
-    GroundSurface = 3,
-    ClosureSurface = 4,
-    OuterCeilingSurface = 5,
-    OuterFloorSurface = 6,
-    WindowSurface = 7, ///< a bldg:Window / con:Window opening (LoD3, LoD4)
-    DoorSurface = 8,   ///< a bldg:Door / con:Door opening
-    NumberOfSurfaceTypes = 9
-  };
-  /** "Wall", "Roof", "Ground", "Closure", "OuterCeiling", "OuterFloor", "Window", "Door" or
-   * "Other". */
-  static const char* GetSurfaceTypeName(int type);
-
-  ///@{
-  /**
-   * How polygons of buildings without thematic surfaces are classified
-   * (SurfaceDerived 1): by the z component nz of the outward unit normal
-   * (orientation taken from the sign of the shell's volume). |nz| <=
-   * WallNormalLimit (0.17, within about 10 degrees of vertical) is a wall;
-   * nz above it a roof; below -WallNormalLimit a ground surface where the
-   * polygon reaches down to within GroundHeightTolerance (0.1 m) of the
-   * building's lowest point, otherwise an outer ceiling (an overhang).
-   */
-  static constexpr double WallNormalLimit = 0.17;
-  static constexpr double GroundHeightTolerance = 0.1;
-  static int ClassifyByNormal(double nz, double polygonMinZ, double buildingMinZ);
-  ///@}
-
-  enum LODModes
-  {
-    HighestLOD = -1 ///< per building, the highest LoD it has
-  };
-
-  enum OriginModes
-  {
-    AutomaticOrigin = 0, ///< centre of the data's bounding box, whole metres
-    UserOrigin = 1       ///< the Origin set by the user (CRS units)
-  };
-
-  ///@{
-  /** The CityGML file to read. */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
-
-  ///@{
-  /**
-   * Level of detail whose geometry is read: 0 to 4, or HighestLOD (the
-   * default), the highest each building (or building part) has. Buildings
-   * without the requested LoD are left out, with one warning.
-   */
-  vtkSetClampMacro(LOD, int, HighestLOD, 4);
-  vtkGetMacro(LOD, int);
-  ///@}
-
-  ///@{
-  /**
-   * Restrict the output to these buildings (gml:id of a Building or of a
-   * BuildingPart). Empty (the default) reads all buildings. An id not in the
-   * file is an error that lists some ids the file has.
-   */
-  void AddBuildingId(const std::string& id);
-  ///@}
-
-  ///@{
-  /**
-   * With building ids set: also keep every other building whose polygons'
-   * x/y box comes within this many metres of the asked buildings' box (the
-   * neighbours a panorama can show: party walls, occluders). Negative (the
-   * default) keeps the asked buildings only. CityGML files are then read
-   * twice, streaming, so memory holds the neighbourhood, never the whole
-   * file.
-   */
-  vtkSetMacro(NeighbourhoodRadius, double);
-  vtkGetMacro(NeighbourhoodRadius, double);
-  void RemoveAllBuildingIds();
-  int GetNumberOfBuildingIds() const { return static_cast<int>(this->BuildingIds.size()); }
-  ///@}
-
-  ///@{
-  /**
-   * A CRS that replaces the file's srsName (any form SetSrsName of
-   * vtkUrbanLensCRS understands, e.g. "EPSG:25833"); empty (the default)
-   * uses the file's. For files with a missing or wrong srsName.
-   */
-  vtkSetStringMacro(SrsNameOverride);
-  vtkGetStringMacro(SrsNameOverride);
-  ///@}
-
-  ///@{
-  /** How the local origin is chosen (default AutomaticOrigin). */
-  vtkSetClampMacro(OriginMode, int, AutomaticOrigin, UserOrigin);
-  vtkGetMacro(OriginMode, int);
-  ///@}
-
-  ///@{
-  /** Origin for UserOrigin mode, in CRS units (lat, lon, h for geographic CRSs). */
-  vtkSetVector3Macro(Origin, double);
-  vtkGetVector3Macro(Origin, double);
-  ///@}
-
-  ///@{
-  /** Read ParameterizedTexture coordinates and image names (default on). */
-  vtkSetMacro(ReadTextures, bool);
-  vtkGetMacro(ReadTextures, bool);
-  vtkBooleanMacro(ReadTextures, bool);
-  ///@}
-
-  ///@{
-  /**
-   * Limits against crafted files (defaults no real file reaches): the
-   * longest XML tag in bytes (default 1 MiB; expat's cost on one huge tag
-   * grows with its square) and the longest gml:id (default 4096 bytes).
-   * A file beyond either is refused with an error naming the place.
-   */
-  vtkSetClampMacro(MaximumTagLength, vtkIdType, 256, VTK_ID_MAX);
-  vtkGetMacro(MaximumTagLength, vtkIdType);
-  vtkSetClampMacro(MaximumIdLength, vtkIdType, 16, VTK_ID_MAX);
-  vtkGetMacro(MaximumIdLength, vtkIdType);
-  ///@}
-
-  ///@{
-  /** Results of the last update. */
-  const double* GetLocalOrigin() const VTK_SIZEHINT(3) { return this->LocalOrigin; }
-  const std::string& GetCityGMLVersion() const { return this->Version; }
-  vtkUrbanLensCRS* GetCRS() const { return this->CRS; }
-  const std::vector<std::string>& GetErrorMessages() const { return this->Errors; }
-  int GetNumberOfSkippedPolygons() const { return this->SkippedPolygons; }
-  /** Accepted but broken geometry (each also warned once per file). */
-  int GetNumberOfUnclosedRings() const { return this->UnclosedRings; }
-  int GetNumberOfSelfIntersectingRings() const { return this->SelfIntersectingRings; }
-  /** Buildings left out for absurd or non-finite coordinates. */
-  int GetNumberOfImplausibleBuildings() const { return this->ImplausibleBuildings; }
-  /** Thematic surfaces whose gml:id repeats an earlier one. */
-  int GetNumberOfDuplicateSurfaceIds() const { return this->DuplicateSurfaceIds; }
-  ///@}
-
 protected:
-  vtkCityGMLBuildingReader();
-  ~vtkCityGMLBuildingReader() override;
+  vtkCityGMLBuildingReader() = default;
+  ~vtkCityGMLBuildingReader() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  /**
-   * Parses FileName into `city` (raw CRS coordinates, the file's semantics);
-   * RequestData does the rest. Returns false, with city.Fatal set, when
-   * nothing could be read. Subclasses read other formats.
-   */
-  virtual bool ReadFile(urbanlens_io::ParsedCity& city);
+  /** The expat parser (UrbanLensCityGMLParser.h); twice, streaming, for a neighbourhood. */
+  bool ReadFile(urbanlens_io::ParsedCity& city) override;
 
 private:
   vtkCityGMLBuildingReader(const vtkCityGMLBuildingReader&) = delete;
   void operator=(const vtkCityGMLBuildingReader&) = delete;
-
-  void ReportError(const std::string& message);
-
-  char* FileName = nullptr;
-  int LOD = HighestLOD;
-  char* SrsNameOverride = nullptr;
-  std::vector<std::string> BuildingIds;
-  int OriginMode = AutomaticOrigin;
-  double Origin[3] = { 0.0, 0.0, 0.0 };
-  bool ReadTextures = true;
-  vtkIdType MaximumTagLength = 1 << 20;
-  vtkIdType MaximumIdLength = 4096;
-  double NeighbourhoodRadius = -1.0;
-
-  double LocalOrigin[3] = { 0.0, 0.0, 0.0 };
-  std::string Version;
-  vtkUrbanLensCRS* CRS;
-  std::vector<std::string> Errors;
-  int SkippedPolygons = 0;
-  int UnclosedRings = 0;
-  int SelfIntersectingRings = 0;
-  int ImplausibleBuildings = 0;
-  int DuplicateSurfaceIds = 0;
 };
 
 #endif

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCityJSONBuildingReader.h"
 
-#include "vtkCityGMLBuildingReaderInternal.h"
+#include "UrbanLensCitySurfaces.h"
+#include "UrbanLensParsedCity.h"
+#include "vtkCityGMLBuildingReader.h"
 #include "vtkObjectFactory.h"
 #include "vtk_jsoncpp.h"
 
@@ -597,7 +599,7 @@ bool vtkCityJSONBuildingReader::CanReadFile(const char* fileName)
   return false;
 }
 
-vtkCityGMLBuildingReader* vtkCityJSONBuildingReader::NewReaderFor(const char* fileName)
+vtkCityModelReader* vtkCityJSONBuildingReader::NewReaderFor(const char* fileName)
 {
   if (CanReadFile(fileName))
     return vtkCityJSONBuildingReader::New();
@@ -607,5 +609,5 @@ vtkCityGMLBuildingReader* vtkCityJSONBuildingReader::NewReaderFor(const char* fi
 void vtkCityJSONBuildingReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Format: CityJSON 1.0/1.1/2.0 (settings as vtkCityGMLBuildingReader)\n";
+  os << indent << "Format: CityJSON 1.0/1.1/2.0, plain or gzip (settings as vtkCityModelReader)\n";
 }

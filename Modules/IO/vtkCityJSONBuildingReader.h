@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkCityJSONBuildingReader
- * @brief   Reads CityJSON 1.0, 1.1 and 2.0 buildings into vtkCityGMLBuildingReader's output schema.
+ * @brief   Reads CityJSON 1.0, 1.1 and 2.0 buildings into vtkCityModelReader's output schema.
  *
  * CityJSON (https://www.cityjson.org) is the JSON encoding of the CityGML
  * data model, the form the Dutch 3D BAG and many converters publish. This
- * reader fills the same parsed form as the CityGML parser, so everything
- * after parsing is shared with its superclass: LoD selection (SetLOD;
+ * reader fills the same parsed form (UrbanLensParsedCity.h) as its sibling
+ * vtkCityGMLBuildingReader, so everything after parsing is shared through
+ * their superclass vtkCityModelReader: LoD selection (SetLOD;
  * CityJSON's "2.2"-style LoDs count by their whole part, the highest
  * sub-LoD of each whole LoD is used), normal classification of geometry
  * without semantics (SurfaceDerived), surface ids, plausibility checks, the
@@ -31,13 +32,13 @@
 #define vtkCityJSONBuildingReader_h
 
 #include "UrbanLensIOModule.h"
-#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityModelReader.h"
 
-class URBANLENSIO_EXPORT vtkCityJSONBuildingReader : public vtkCityGMLBuildingReader
+class URBANLENSIO_EXPORT vtkCityJSONBuildingReader : public vtkCityModelReader
 {
 public:
   static vtkCityJSONBuildingReader* New();
-  vtkTypeMacro(vtkCityJSONBuildingReader, vtkCityGMLBuildingReader);
+  vtkTypeMacro(vtkCityJSONBuildingReader, vtkCityModelReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
@@ -47,13 +48,14 @@ public:
   static bool CanReadFile(const char* fileName);
 
   /** A new reader for the file: vtkCityJSONBuildingReader for CityJSON, else
-   * vtkCityGMLBuildingReader. */
-  static vtkCityGMLBuildingReader* NewReaderFor(const char* fileName);
+   * vtkCityGMLBuildingReader (the caller owns it). */
+  static vtkCityModelReader* NewReaderFor(const char* fileName);
 
 protected:
   vtkCityJSONBuildingReader() = default;
   ~vtkCityJSONBuildingReader() override = default;
 
+  /** The whole document through jsoncpp, then its buildings into `city`. */
   bool ReadFile(urbanlens_io::ParsedCity& city) override;
 
 private:

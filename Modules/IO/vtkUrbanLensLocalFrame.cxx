@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkUrbanLensLocalFrame.h"
 
-#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityModelReader.h"
 #include "vtkObjectFactory.h"
 #include "vtkUrbanLensCRS.h"
 
@@ -9,7 +9,7 @@
 
 vtkStandardNewMacro(vtkUrbanLensLocalFrame);
 
-void vtkUrbanLensLocalFrame::SetFromReader(vtkCityGMLBuildingReader* reader)
+void vtkUrbanLensLocalFrame::SetFromReader(vtkCityModelReader* reader)
 {
   const double* o = reader->GetLocalOrigin();
   for (int k = 0; k < 3; ++k)

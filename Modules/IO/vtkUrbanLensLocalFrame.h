@@ -19,7 +19,7 @@
 #include "vtkObject.h"
 #include "vtkSmartPointer.h"
 
-class vtkCityGMLBuildingReader;
+class vtkCityModelReader;
 class vtkUrbanLensCRS;
 
 class URBANLENSIO_EXPORT vtkUrbanLensLocalFrame : public vtkObject
@@ -30,7 +30,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /** Takes the origin, units and CRS of the reader's last update. */
-  void SetFromReader(vtkCityGMLBuildingReader* reader);
+  void SetFromReader(vtkCityModelReader* reader);
 
   /** True when the CRS coordinates are latitude, longitude and height. */
   bool IsGeographic() const { return this->Geographic; }

@@ -29,6 +29,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 
 namespace
@@ -205,12 +206,62 @@ TEST(CityJSONBuildingReader, ChosenByExtensionOrContent)
 {
   EXPECT_TRUE(vtkCityJSONBuildingReader::CanReadFile(DataFile("delft.json").c_str()));
   EXPECT_FALSE(vtkCityJSONBuildingReader::CanReadFile(DataFile("CityGML_v2.gml").c_str()));
-  vtkSmartPointer<vtkCityGMLBuildingReader> r;
+  vtkSmartPointer<vtkCityModelReader> r;
   r.TakeReference(
     vtkCityJSONBuildingReader::NewReaderFor(DataFile("rotterdam_subset.json").c_str()));
   EXPECT_TRUE(r->IsA("vtkCityJSONBuildingReader"));
   r.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(DataFile("CityGML_v2.gml").c_str()));
   EXPECT_FALSE(r->IsA("vtkCityJSONBuildingReader"));
+}
+
+// The two readers are siblings under vtkCityModelReader: a CityJSON reader
+// is no CityGML reader, and callers that read either hold the base.
+TEST(CityModelReader, ReadersAreSiblings)
+{
+  vtkNew<vtkCityJSONBuildingReader> json;
+  vtkNew<vtkCityGMLBuildingReader> gml;
+  EXPECT_TRUE(json->IsA("vtkCityModelReader"));
+  EXPECT_TRUE(gml->IsA("vtkCityModelReader"));
+  EXPECT_FALSE(json->IsA("vtkCityGMLBuildingReader"));
+  EXPECT_EQ(vtkCityGMLBuildingReader::SafeDownCast(json.GetPointer()), nullptr);
+}
+
+// Every shared setting lives in the base and is printed by it, for both
+// readers (values chosen so that none is a default).
+TEST(CityModelReader, PrintSelfPrintsEverySetting)
+{
+  vtkSmartPointer<vtkCityModelReader> readers[] = {
+    vtkSmartPointer<vtkCityGMLBuildingReader>::New(),
+    vtkSmartPointer<vtkCityJSONBuildingReader>::New()
+  };
+  for (vtkCityModelReader* r : readers)
+  {
+    r->SetFileName("some/city.file");
+    r->SetLOD(3);
+    r->AddBuildingId("B_one");
+    r->AddBuildingId("B_two");
+    r->SetSrsNameOverride("EPSG:25833");
+    r->SetOriginMode(vtkCityModelReader::UserOrigin);
+    r->SetOrigin(1.5, 2.5, 3.5);
+    r->ReadTexturesOff();
+    r->SetNeighbourhoodRadius(42.5);
+    r->SetMaximumTagLength(12345);
+    r->SetMaximumIdLength(678);
+    std::ostringstream printed;
+    r->Print(printed);
+    const std::string text = printed.str();
+    for (const char* expected :
+      { "FileName: some/city.file\n", "LOD: 3\n", "BuildingIds: B_one B_two\n",
+        "SrsNameOverride: EPSG:25833\n", "OriginMode: User\n", "Origin: 1.5 2.5 3.5\n",
+        "ReadTextures: Off\n", "NeighbourhoodRadius: 42.5 m\n", "MaximumTagLength: 12345\n",
+        "MaximumIdLength: 678\n", "CityGMLVersion (last update): \n", "CRS:\n",
+        "Errors (last update): 0\n", "SkippedPolygons (last update): 0\n" })
+    {
+      EXPECT_NE(text.find(expected), std::string::npos)
+        << r->GetClassName() << " does not print '" << expected << "':\n"
+        << text;
+    }
+  }
 }
 
 struct BadJson

@@ -1,12 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Private to UrbanLens::IO: the reader-independent form of a parsed city
-// file that vtkCityGMLBuildingReader turns into its output (LoD selection,
-// surface ids, plausibility, CRS, local frame). The CityGML parser and
-// vtkCityJSONBuildingReader fill it.
-#ifndef vtkCityGMLBuildingReaderInternal_h
-#define vtkCityGMLBuildingReaderInternal_h
+// Private to UrbanLens::IO: the format-independent form of a parsed city
+// file, the one thing a format's parser hands to vtkCityModelReader.
+//
+// A parser (vtkCityGMLBuildingReader's expat parser, vtkCityJSONBuildingReader's
+// JSON converter) fills a ParsedCity with what the file says, untouched:
+// raw CRS coordinates (x y z as written, axis order unchecked), the file's
+// surfaces, references and attributes, every top-level building id in file
+// order, and one line per problem met. vtkCityModelReader::RequestData then
+// does everything else, the same for every format: building and LoD
+// selection, semantics by reference, repeated polygons, coordinate
+// plausibility, CRS and local frame, classification by normal, surface ids,
+// and every output array and field array.
+#ifndef UrbanLensParsedCity_h
+#define UrbanLensParsedCity_h
 
-#include "vtkCityGMLBuildingReader.h"
+#include "vtkCityModelReader.h"
 
 #include <array>
 #include <string>
@@ -17,7 +25,7 @@ namespace urbanlens_io
 {
 struct Ring
 {
-  std::string Id;
+  std::string Id;               // the key of its texture in ParsedCity::RingTextures, may be empty
   std::vector<double> Coords;   // x y z, CRS units, closing point removed
   std::vector<int> SourceIndex; // index of each kept point in the file's list
   bool Closed = true;           // GML: the last point repeated the first
@@ -26,7 +34,7 @@ struct Ring
 // One thematic-surface element (WallSurface, ..., Window, Door) of the file.
 struct Surface
 {
-  int Type = vtkCityGMLBuildingReader::OtherSurface;
+  int Type = vtkCityModelReader::OtherSurface;
   std::string GmlId; // as written; may be empty or repeated
   std::string Id;    // unique in the output (see AssignSurfaceIds)
   int Building = -1;
@@ -36,13 +44,13 @@ struct Surface
 struct Polygon
 {
   std::string Id;
-  int SurfaceType = vtkCityGMLBuildingReader::OtherSurface;
+  int SurfaceType = vtkCityModelReader::OtherSurface;
   int Surface = -1; // index into ParsedCity::Surfaces, -1 where in no thematic surface
   std::string SurfaceId;
   bool Derived = false;      // SurfaceType classified from the normal
   bool Installation = false; // inside a BuildingInstallation: never classified
   int LodHint = -1;          // lod0FootPrint -> Ground, lod0RoofEdge -> Roof
-  int Building = -1;
+  int Building = -1;         // index into ParsedCity::BuildingIds
   std::string PartId;
   std::string Container; // gml:id of the innermost MultiSurface/CompositeSurface/Solid around it
   int LOD = 0;
@@ -50,6 +58,7 @@ struct Polygon
   bool Valid = true;
 };
 
+// A thematic surface naming a polygon written elsewhere (xlink:href).
 struct Reference
 {
   std::string PolygonId;
@@ -64,7 +73,7 @@ struct BuildingAttribute
 
 struct TextureTarget
 {
-  int Image;
+  int Image; // index into ParsedCity::Images
   std::vector<float> UV;
 };
 
@@ -78,8 +87,8 @@ struct ParsedCity
   std::vector<Surface> Surfaces;
   std::vector<Reference> References;
   std::vector<BuildingAttribute> Attributes;
-  std::vector<std::string> Images;
-  std::unordered_map<std::string, TextureTarget> RingTextures;
+  std::vector<std::string> Images; // as written, relative to the file's folder or absolute
+  std::unordered_map<std::string, TextureTarget> RingTextures; // by Ring::Id
   // X3DMaterial diffuse colours by target gml:id (polygon, surface or geometry aggregate).
   std::unordered_map<std::string, std::array<float, 3>> Materials;
   std::vector<std::string> Errors;   // per-polygon problems, one line each
@@ -87,9 +96,6 @@ struct ParsedCity
   std::string Fatal;                 // set when nothing could be read
   int Skipped = 0;                   // polygons skipped
 };
-
-/** The SurfaceTypes value of a CityGML/CityJSON surface type name, -1 if none. */
-int SurfaceTypeOfName(const char* name);
 }
 
 #endif
