@@ -31,8 +31,7 @@
 struct AppView
 {
   // The open file: replaced as a whole by every successful open (a failed one leaves them).
-  vtkSmartPointer<vtkCityGMLBuildingReader> Reader =
-    vtkSmartPointer<vtkCityGMLBuildingReader>::New();
+  vtkSmartPointer<vtkCityModelReader> Reader = vtkSmartPointer<vtkCityGMLBuildingReader>::New();
   vtkSmartPointer<vtkFacadeExtractor> Extractor = vtkSmartPointer<vtkFacadeExtractor>::New();
   vtkSmartPointer<vtkCityGMLTriangulator> Triangulator =
     vtkSmartPointer<vtkCityGMLTriangulator>::New();

@@ -147,7 +147,7 @@ CityWindow::~CityWindow() = default;
 bool CityWindow::OpenFile(const QString& file, bool quiet)
 {
   // CityGML or CityJSON, by the file's extension or content.
-  vtkSmartPointer<vtkCityGMLBuildingReader> probe;
+  vtkSmartPointer<vtkCityModelReader> probe;
   probe.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.toLocal8Bit().constData()));
   probe->SetFileName(file.toLocal8Bit().constData());
   // The reader's and the triangulation's errors and warnings go to the
