@@ -1,5 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.16)
+# Whether this build folder was configured before (see URBANLENS_BUILD_BENCHMARKS).
+if (DEFINED CACHE{UrbanLens_BINARY_DIR})
+  set(_urbanlens_configured_before ON)
+endif ()
 # C is enabled because VTK's MPI lookup in find_package(VTK) needs it.
 project(UrbanLens VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -11,7 +15,17 @@ endif ()
 
 option(BUILD_SHARED_LIBS "Build the UrbanLens modules as shared libraries" ON)
 option(URBANLENS_BUILD_TESTING "Build the test suite" ON)
-option(URBANLENS_BUILD_BENCHMARKS "Build the benchmark programs" OFF)
+option(URBANLENS_BUILD_BENCHMARKS "Build the bench into the CLI (urbanlens bench, scripts/bench.sh)" ON)
+# The option did nothing and defaulted to OFF before the bench had its own
+# target: a build folder configured then holds that OFF though nobody chose
+# it. It is turned ON once there; a folder's first configuration takes
+# -DURBANLENS_BUILD_BENCHMARKS=OFF as given.
+if (_urbanlens_configured_before AND NOT DEFINED CACHE{_URBANLENS_BENCHMARKS_OPTION_REAL}
+    AND NOT URBANLENS_BUILD_BENCHMARKS)
+  message(STATUS "URBANLENS_BUILD_BENCHMARKS: OFF from before the bench was optional, turned ON")
+  set(URBANLENS_BUILD_BENCHMARKS ON CACHE BOOL "Build the bench into the CLI (urbanlens bench, scripts/bench.sh)" FORCE)
+endif ()
+set(_URBANLENS_BENCHMARKS_OPTION_REAL ON CACHE INTERNAL "URBANLENS_BUILD_BENCHMARKS builds or leaves out the bench")
 option(URBANLENS_FUZZ "Build the libFuzzer targets (clang; see scripts/sanitize.sh)" OFF)
 set(URBANLENS_WRAP_PYTHON AUTO CACHE STRING
   "Python wrapping (import urbanlens): AUTO builds it when VTK's Python wrapping is installed")
@@ -78,6 +92,9 @@ if (_urbanlens_wrap_python)
 endif ()
 
 include(cmake/UrbanLensLauncher.cmake)
+if (URBANLENS_BUILD_BENCHMARKS)
+  add_subdirectory(Apps/Bench)
+endif ()
 add_subdirectory(Apps/Cli)
 add_subdirectory(Apps/Desktop)
 if (URBANLENS_BUILD_TESTING)

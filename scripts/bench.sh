@@ -6,7 +6,20 @@
 # Run it on an otherwise idle machine; it takes a few minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh
+# --help: what the script does and the options it hands to `urbanlens bench`,
+# without building, measuring or touching Documentation/benchmarks.md.
+for arg in "$@"; do
+  if [[ "$arg" == "--help" || "$arg" == "-h" ]]; then
+    echo "usage: bash scripts/bench.sh [urbanlens bench options]"
+    echo "builds (with the bench), runs every benchmark, rewrites Documentation/benchmarks.md"
+    if [[ -x build/bin/urbanlens ]]; then
+      echo
+      ./build/bin/urbanlens bench --help
+    fi
+    exit 0
+  fi
+done
+bash scripts/build.sh -DURBANLENS_BUILD_BENCHMARKS=ON # a folder configured without the bench gets it
 out=Documentation/benchmarks.md
 xvfb-run -a -s "-screen 0 2400x1800x24 -noreset" ./build/bin/urbanlens bench --markdown "$out" "$@"
 xvfb-run -a -s "-screen 0 2400x1800x24 -noreset" ./build/bin/UrbanLens Data/berlin_open_data_sample_data.citygml \

@@ -8,8 +8,6 @@ add_executable(urbanlens_program
   CommandBench.cxx
   CommandSolar.cxx
   CommandCity.cxx
-  BenchCity.cxx
-  BenchRings.cxx
   Display.cxx
   TempFiles.cxx
   OutputFiles.cxx
@@ -27,9 +25,13 @@ find_package(TinyGLTF CONFIG REQUIRED)
 target_link_libraries(urbanlens_program PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView OpenEXR::OpenEXR
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML VTK::IOParallelXML VTK::IOCityGML VTK::ImagingCore
   VTK::RenderingOpenGL2 VTK::opengl VTK::glew X11::X11 CLI11::CLI11 TinyGLTF::TinyGLTF)
-# Testing/Include: the big-ring generator the bench shares with the tests.
-target_include_directories(urbanlens_program PRIVATE "${CMAKE_SOURCE_DIR}/Apps" "${CMAKE_CURRENT_BINARY_DIR}"
-  "${CMAKE_SOURCE_DIR}/Testing/Include")
+target_include_directories(urbanlens_program PRIVATE "${CMAKE_SOURCE_DIR}/Apps" "${CMAKE_CURRENT_BINARY_DIR}")
+# The bench (Apps/Bench) behind `urbanlens bench`; without it the command
+# says that this build has none (CommandBench.cxx).
+if (URBANLENS_BUILD_BENCHMARKS)
+  target_compile_definitions(urbanlens_program PRIVATE URBANLENS_HAVE_BENCH)
+  target_link_libraries(urbanlens_program PRIVATE urbanlens_bench)
+endif ()
 # City batches over MPI ranks (panorama --all under mpirun), optional: on
 # where this VTK has ParallelMPI and MPI is found, else one process.
 option(URBANLENS_ENABLE_MPI "Distribute panorama --all over MPI ranks through VTK's vtkMPIController" ON)

@@ -27,6 +27,9 @@ target_compile_definitions(TestCommandLine PRIVATE
   URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary"
   URBANLENS_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(TestCommandLine urbanlens)
+if (URBANLENS_BUILD_BENCHMARKS)
+  target_compile_definitions(TestCommandLine PRIVATE URBANLENS_HAVE_BENCH)
+endif ()
 urbanlens_gtest(TestCommandLine TIMEOUT 300 RENDERING_TESTS "${_cli_rendering_tests}")
 target_include_directories(TestCommandLine PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include")
 

@@ -610,6 +610,7 @@ TEST(PanoramaCli, WithoutDisplayItStartsXvfbItself)
   EXPECT_TRUE(Exists(png));
 }
 
+#ifdef URBANLENS_HAVE_BENCH
 // The benchmark as scripts read it: one row, every key of issue 4, sane
 // figures (a stock render per façade costs more than the one panorama).
 TEST(BenchCli, OneRowAsJson)
@@ -656,8 +657,9 @@ TEST(BenchCli, OneRowAsJson)
   EXPECT_GT(row["covered"].asDouble(), 0.5);
 }
 
-// An --only that no row has once gave exit 0 and empty tables; the models are
-// read first (a few seconds), nothing is measured or written.
+// An --only that no row has once gave exit 0 and empty tables, then was
+// refused only after the models were read (seconds); it is refused before
+// any work: the error is all that stderr holds, nothing is written.
 TEST(BenchCli, OnlyMatchingNoRowIsAUsageError)
 {
   const std::string md = std::string(URBANLENS_TEMP_DIR) + "/bench_no_row.md";
@@ -667,8 +669,13 @@ TEST(BenchCli, OnlyMatchingNoRowIsAUsageError)
   EXPECT_NE(
     r.Err.find("urbanlens: error: bench: --only 'NoSuchModel' matches no row"), std::string::npos)
     << r.Err;
+  EXPECT_EQ(std::count(r.Err.begin(), r.Err.end(), '\n'), 1) << r.Err;
   EXPECT_TRUE(r.Out.empty()) << r.Out;
   EXPECT_FALSE(Exists(md));
+  // A row of the full run only (the big file) is none of a --quick run's.
+  r = Urbanlens("bench --quick --repeat 1 --only big");
+  EXPECT_EQ(r.Code, 2) << r.Err;
+  EXPECT_EQ(r.Err.rfind("urbanlens: error: bench: --only 'big' matches no row", 0), 0u) << r.Err;
 }
 
 TEST(BenchCli, UnknownArgumentIsAUsageError)
@@ -677,6 +684,22 @@ TEST(BenchCli, UnknownArgumentIsAUsageError)
   EXPECT_EQ(r.Code, 2);
   EXPECT_NE(r.Err.find("unexpected argument '--fast'"), std::string::npos) << r.Err;
 }
+#else
+// Built with URBANLENS_BUILD_BENCHMARKS=OFF: the command is there to say so.
+TEST(BenchCli, ThisBuildHasNoBench)
+{
+  for (const char* args : { "bench", "bench --quick --json", "bench-read urbanlens x.gml" })
+  {
+    const Result r = Urbanlens(args);
+    EXPECT_EQ(r.Code, 2) << args;
+    EXPECT_EQ(r.Err,
+      "urbanlens: error: bench: this build has no bench (configured with "
+      "URBANLENS_BUILD_BENCHMARKS=OFF)\n")
+      << args;
+    EXPECT_TRUE(r.Out.empty()) << r.Out;
+  }
+}
+#endif
 
 std::string TestData(const std::string& f)
 {
@@ -769,7 +792,9 @@ TEST(Cli, EveryCommandHasHelp)
         "--rank-zones", "--composition", "--multi-focus", "--size", "--view", "--zone-view",
         "--no-lines", "--feature-angle", "--output", "--json", "--keep-going", "--lod", "--crs" } },
     { "export", { "--output", "--building", "--keep-going", "--lod", "--crs" } },
+#ifdef URBANLENS_HAVE_BENCH
     { "bench", { "--quick", "--repeat", "--only", "--ours-only", "--json", "--markdown" } },
+#endif
   };
   const Result top = Urbanlens("--help");
   ASSERT_EQ(top.Code, 0) << top.Err;
@@ -844,7 +869,8 @@ TEST(Cli, BadCommandLinesAreUsageErrors)
     std::string Args, Says;
   };
   for (const Case& c :
-    { Case{ "info " + model + " --bogus", "unexpected argument '--bogus'" },
+    {
+      Case{ "info " + model + " --bogus", "unexpected argument '--bogus'" },
       Case{ "panorama " + model + " --bogus 3", "unexpected argument '--bogus'" },
       Case{ "solar " + model + " -o x --frobnicate", "unexpected argument '--frobnicate'" },
       Case{ "export " + model + " -o x.vtp extra.gml", "unexpected argument 'extra.gml'" },
@@ -870,10 +896,13 @@ TEST(Cli, BadCommandLinesAreUsageErrors)
         "--thematic excludes --thematic-array" },
       Case{ "panorama " + model + " --thematic-array H --colormap rainbow",
         "{viridis,inferno,plasma,magma,cividis,coolwarm,grey}" },
+#ifdef URBANLENS_HAVE_BENCH
       Case{ "bench --repeat abc", "--repeat: Value abc not in range 1 to 1000" },
       Case{ "bench --repeat 0", "--repeat: Value 0 not in range" },
       Case{ "bench --repeat -3", "--repeat: Value -3 not in range" },
-      Case{ "bench --markdown bench.txt", "unknown output format '.txt' for --markdown" } })
+      Case{ "bench --markdown bench.txt", "unknown output format '.txt' for --markdown" },
+#endif
+    })
   {
     const Result r = Urbanlens(c.Args);
     EXPECT_EQ(r.Code, 2) << c.Args << "\n" << r.Err;

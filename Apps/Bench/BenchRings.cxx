@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "BenchRings.h"
 
+#include "BenchModels.h"
+#include "BenchProbes.h"
 #include "BenchmarkStatistics.h"
-#include "JsonWriter.h"
 #include "UrbanLensDenseRing.h"
 
 #include "vtkCityGMLBuildingReader.h"
@@ -13,24 +14,19 @@
 #include "vtkTable.h"
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <sstream>
-#include <unistd.h>
 
+namespace urbanlens
+{
+namespace bench
+{
 namespace
 {
 using Clock = urbanlens::BenchClock;
 using urbanlens::Ms;
-
-// A negative figure is one not measured here, as NaN is.
-std::string Fixed(double v, int digits = 1)
-{
-  return v < 0 ? std::string("-") : urbanlens::Fixed(v, digits);
-}
 
 // One pass of the three stages, each filter fresh, as `info` and
 // `panorama` run them.
@@ -63,7 +59,7 @@ void Stages(const std::string& file, vtkIdType large, RingBenchRow& row, double&
 bool BenchRings(const std::string& dataDir, const std::string& scratch, const std::string& self,
   int repeat, bool quick, const std::function<bool(const std::string&)>& wanted, RingBench& out)
 {
-  if (!wanted("ring"))
+  if (!wanted(RingRow))
     return true;
   const std::string source = dataDir + "/CityGML_v2.gml";
   std::ifstream in(source, std::ios::binary);
@@ -129,9 +125,7 @@ bool BenchRings(const std::string& dataDir, const std::string& scratch, const st
   const std::string file = scratch + "/ring200k.gml";
   std::ofstream(file, std::ios::binary) << urbanlens_dense::Densify(text.str(), reported).Text;
   // A shell's /proc/self/exe would be the shell: the program's own path.
-  char exe[4096];
-  const ssize_t len = ::readlink(self.c_str(), exe, sizeof(exe) - 1);
-  const std::string program = len > 0 ? std::string(exe, static_cast<std::size_t>(len)) : self;
+  const std::string program = ProgramPath(self);
   std::vector<double> info;
   for (int i = 0; i < std::max(1, repeat / 3); ++i)
   {
@@ -149,75 +143,5 @@ bool BenchRings(const std::string& dataDir, const std::string& scratch, const st
   std::remove((scratch + "/ring.gml").c_str());
   return true;
 }
-
-void RingBenchMarkdown(std::ostream& md, const RingBench& bench)
-{
-  if (bench.Rows.empty())
-    return;
-  md << "\n## One wall ring of a real building grown (issue 26)\n\n"
-     << "`Data/CityGML_v2.gml` with its longest wall ring grown to *points* positions, every one "
-        "written twice in a row (half of them distinct, as reported), on the ring's own edges "
-        "or moved up to 0.5 m out of its plane (a bent wall, cut into planar pieces); each stage "
-        "a fresh filter: *read* = vtkCityGMLBuildingReader (parse, ring checks), *triangulate* = "
-        "vtkCityGMLTriangulator (what the panorama draws), *façades* = vtkFacadeExtractor. "
-        "*ear clipping* = the same two stages with every polygon ear-clipped, as before "
-        "(LargePolygonPoints at its maximum), on the smallest ring only. *growth* = the total "
-        "against the row ten times smaller; n log n would give "
-        "10 log(10 n) / log n.\n\n"
-     << "| ring | points | distinct | read ms | triangulate ms | façades ms | total ms | "
-        "triangles | façades | growth | n log n | ear clipping: triangulate ms | ear clipping: "
-        "façades ms |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  urbanlens::Goal growth;
-  for (std::size_t i = 0; i < bench.Rows.size(); ++i)
-  {
-    const RingBenchRow& r = bench.Rows[i];
-    std::string ratio = "-", bound = "-";
-    if (i > 0 && bench.Rows[i - 1].Kind == r.Kind && bench.Rows[i - 1].Points * 10 == r.Points)
-    {
-      const RingBenchRow& p = bench.Rows[i - 1];
-      const double g = r.Total / p.Total;
-      const double n = static_cast<double>(p.Distinct);
-      const double nlogn = 10.0 * std::log(10.0 * n) / std::log(n);
-      ratio = Fixed(g, 2);
-      bound = Fixed(nlogn, 2);
-      growth.Add(g <= nlogn);
-    }
-    md << "| " << r.Kind << " | " << r.Points << " | " << r.Distinct << " | " << Fixed(r.Read)
-       << " | " << Fixed(r.Triangulate) << " | " << Fixed(r.FacadesMs) << " | " << Fixed(r.Total)
-       << " | " << r.Triangles << " | " << r.Facades << " | " << ratio << " | " << bound << " | "
-       << Fixed(r.EarTriangulate) << " | " << Fixed(r.EarFacades) << " |\n";
-  }
-  md << "\n`urbanlens info` of the bent 200 000-point ring, the whole command in a fresh process: "
-     << Fixed(bench.InfoMs) << " ms.\n\n"
-     << "| goal | verdict |\n|---|---|\n"
-     << "| every stage together grows no faster than n log n per decade of points | "
-     << growth.Verdict() << " |\n"
-     << "| `info` of the 200 000-point ring in under 2 s | "
-     << (bench.InfoMs < 0         ? "not measured"
-            : bench.InfoMs < 2000 ? "met"
-                                  : "missed")
-     << " |\n";
 }
-
-void RingBenchJson(JsonWriter& w, const RingBench& bench)
-{
-  for (const RingBenchRow& r : bench.Rows)
-    w.BeginObject()
-      .Value("model", "ring " + r.Kind)
-      .Value("points", r.Points)
-      .Value("distinct", r.Distinct)
-      .Value("read_ms", r.Read)
-      .Value("triangulate_ms", r.Triangulate)
-      .Value("facades_ms", r.FacadesMs)
-      .Value("total_ms", r.Total)
-      .Value("triangles", r.Triangles)
-      .Value("facades", r.Facades)
-      .Value("ear_clipping_triangulate_ms", r.EarTriangulate < 0 ? NAN : r.EarTriangulate)
-      .Value("ear_clipping_facades_ms", r.EarFacades < 0 ? NAN : r.EarFacades)
-      .EndObject();
-  if (bench.InfoMs >= 0)
-    w.BeginObject()
-      .Value("model", "info of the 200 000-point ring")
-      .Value("ms", bench.InfoMs)
-      .EndObject();
 }
