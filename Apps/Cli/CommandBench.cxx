@@ -64,22 +64,23 @@ Command AddBenchReadCommand(CLI::App& cli)
 
 namespace
 {
-int NoBench(const Ranks&)
-{
-  std::cerr << "urbanlens: error: bench: this build has no bench (configured with "
-               "URBANLENS_BUILD_BENCHMARKS=OFF)\n";
-  return ExitUsage;
-}
+const char* const NoBench = "this build has no bench (configured with "
+                            "URBANLENS_BUILD_BENCHMARKS=OFF)";
 
-// Whatever follows the command's name is taken, so that the answer is NoBench's.
+// Answers once parsed, whatever follows the command's name (main() would
+// name an unknown option first): a usage error, exit 2; --help still helps.
 Command NoBenchCommand(CLI::App& cli, const std::string& name, const std::string& description)
 {
-  auto args = std::make_shared<std::vector<std::string>>();
   CLI::App* app = NewCommand(cli, name, description,
     "This urbanlens was built without the bench: configure with\n"
     "-DURBANLENS_BUILD_BENCHMARKS=ON (the default) to have it.");
-  app->add_option("ARGS", *args)->expected(-1);
-  return { app, NoBench, false };
+  app->callback([name] { throw CLI::ValidationError(name, NoBench); });
+  return { app,
+    [name](const Ranks&) {
+      std::cerr << "urbanlens: error: " << name << ": " << NoBench << "\n";
+      return static_cast<int>(ExitUsage);
+    },
+    false };
 }
 }
 

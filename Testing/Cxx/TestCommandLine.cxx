@@ -685,19 +685,23 @@ TEST(BenchCli, UnknownArgumentIsAUsageError)
   EXPECT_NE(r.Err.find("unexpected argument '--fast'"), std::string::npos) << r.Err;
 }
 #else
-// Built with URBANLENS_BUILD_BENCHMARKS=OFF: the command is there to say so.
+// Built with URBANLENS_BUILD_BENCHMARKS=OFF: the command is there to say so,
+// whatever options follow it.
 TEST(BenchCli, ThisBuildHasNoBench)
 {
-  for (const char* args : { "bench", "bench --quick --json", "bench-read urbanlens x.gml" })
-  {
-    const Result r = Urbanlens(args);
-    EXPECT_EQ(r.Code, 2) << args;
-    EXPECT_EQ(r.Err,
-      "urbanlens: error: bench: this build has no bench (configured with "
-      "URBANLENS_BUILD_BENCHMARKS=OFF)\n")
-      << args;
-    EXPECT_TRUE(r.Out.empty()) << r.Out;
-  }
+  for (const std::string command : { "bench", "bench-read" })
+    for (const std::string args : { "", " --quick --json", " urbanlens x.gml" })
+    {
+      const Result r = Urbanlens(command + args);
+      EXPECT_EQ(r.Code, 2) << command + args;
+      EXPECT_EQ(r.Err.rfind("urbanlens: error: " + command +
+                    ": this build has no bench (configured with URBANLENS_BUILD_BENCHMARKS=OFF)",
+                  0),
+        0u)
+        << r.Err;
+      EXPECT_EQ(std::count(r.Err.begin(), r.Err.end(), '\n'), 1) << r.Err;
+      EXPECT_TRUE(r.Out.empty()) << r.Out;
+    }
 }
 #endif
 
