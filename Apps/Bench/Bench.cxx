@@ -110,12 +110,7 @@ int Run(const Options& options, const std::string& self)
   }
 
   Results results;
-  results.Quick = options.Quick;
-  results.OursOnly = options.OursOnly;
-  results.Json = options.Json;
-  results.Repeat = options.Repeat;
-  results.Only = options.Only;
-  results.Markdown = options.Markdown;
+  results.Asked = options;
   PanoramaRunner bench;
   bench.Repeat = options.Repeat;
   bench.OursOnly = options.OursOnly;

@@ -7,6 +7,8 @@
 #ifndef Bench_h
 #define Bench_h
 
+#include "BenchRows.h" // Options
+
 #include <string>
 #include <vector>
 
@@ -14,13 +16,6 @@ namespace urbanlens
 {
 namespace bench
 {
-struct Options
-{
-  bool Json = false, Quick = false, OursOnly = false;
-  std::string Markdown, Only;
-  int Repeat = 9;
-};
-
 /**
  * Measures every row `options` asks for and prints the report (JSON or
  * Markdown) on stdout, the Markdown also into options.Markdown where named.

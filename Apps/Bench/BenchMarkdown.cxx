@@ -33,12 +33,12 @@ std::string Markdown(const Results& run)
   std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
   md
     << "# UrbanLens benchmarks\n\n"
-    << "Produced by `./build/bin/urbanlens bench" << (run.Quick ? " --quick" : "")
-    << (run.Only.empty() ? "" : " --only '" + run.Only + "'")
-    << (run.OursOnly ? " --ours-only" : "")
-    << (run.Repeat != 9 ? " --repeat " + std::to_string(run.Repeat) : "")
-    << (run.Json ? " --json" : "") << (run.Markdown.empty() ? "" : " --markdown " + run.Markdown)
-    << "`"
+    << "Produced by `./build/bin/urbanlens bench" << (run.Asked.Quick ? " --quick" : "")
+    << (run.Asked.Only.empty() ? "" : " --only '" + run.Asked.Only + "'")
+    << (run.Asked.OursOnly ? " --ours-only" : "")
+    << (run.Asked.Repeat != 9 ? " --repeat " + std::to_string(run.Asked.Repeat) : "")
+    << (run.Asked.Json ? " --json" : "")
+    << (run.Asked.Markdown.empty() ? "" : " --markdown " + run.Asked.Markdown) << "`"
     << " on " << date << ".\n\n"
     << "Machine: " << CpuName() << ", " << ::sysconf(_SC_NPROCESSORS_ONLN)
     << " cores; renderer: " << run.Renderer << "; huge pages for large allocations: "
@@ -46,10 +46,10 @@ std::string Markdown(const Results& run)
     << " (kernel: " << vtkUrbanLensHugePages::KernelSetting()
     << "; on through bin/urbanlens's launcher, for ours and stock VTK alike). Every time is the "
        "median of "
-    << run.Repeat
+    << run.Asked.Repeat
     << " runs after a warm-up run (the stock columns, a second or more each at hundreds of "
        "cameras: of "
-    << std::max(1, run.Repeat / 2) << "), all measured in this one run.\n\n"
+    << std::max(1, run.Asked.Repeat / 2) << "), all measured in this one run.\n\n"
     << "Columns: *drawn triangles* = triangles sent to the GPU, one per camera that can see it "
        "(after culling), *synthesis* = clearing the targets and the panorama draw (GPU time, "
        "vtkOpenGLRenderTimer), *read-back* = copying colour and both "

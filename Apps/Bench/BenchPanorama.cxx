@@ -420,10 +420,6 @@ double PanoramaRunner::StockFirst(const Model& m, vtkTable* rig, int H, double* 
   return Ms(t0, t2);
 }
 
-// panorama --all: every building of `m` after the other through one
-// pass (a new rig each, the whole city's geometry), each read back;
-// the targets kept while they fit, or made anew at each size. Returns
-// the whole batch's wall time (ms); `buildings` gets their number.
 double PanoramaRunner::Batch(const Model& m, bool keepTargets, int maxSide, int& buildings)
 {
   OursScene scene(m.Geometry, nullptr);

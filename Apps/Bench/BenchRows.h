@@ -107,13 +107,18 @@ struct RingBench
   double InfoMs = -1; // `urbanlens info` of the 200 000-point ring, a fresh process
 };
 
+/** How a run is asked for: `urbanlens bench`'s options. */
+struct Options
+{
+  bool Json = false, Quick = false, OursOnly = false;
+  std::string Markdown, Only;
+  int Repeat = 9;
+};
+
 /** Everything one run measured, and how it was run (for the report's header). */
 struct Results
 {
-  // How the run was asked for, as the report's first lines name it.
-  bool Quick = false, OursOnly = false, Json = false;
-  int Repeat = 9;
-  std::string Only, Markdown;
+  Options Asked;
   std::string Renderer;   // GL_RENDERER, GL_VERSION
   std::string PixelModel; // the model of the pixel series
   std::vector<PanoramaRow> Table1, Scaling, PixelRows;
