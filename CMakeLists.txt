@@ -32,7 +32,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingCore RenderingOpenGL2 InteractionStyle
   TestingCore TestingRendering)
 
-list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+set(URBANLENS_GEOGRAPHICLIB_MODULE_DIR /usr/share/cmake/geographiclib)
+list(APPEND CMAKE_MODULE_PATH "${URBANLENS_GEOGRAPHICLIB_MODULE_DIR}")
 find_package(GeographicLib REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(citygml REQUIRED)
@@ -58,7 +59,7 @@ endif ()
 vtk_module_find_modules(_urbanlens_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
 vtk_module_scan(
   MODULE_FILES      ${_urbanlens_module_files}
-  REQUEST_MODULES   UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView
+  REQUEST_MODULES   UrbanLens::Core UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView
   PROVIDES_MODULES  _urbanlens_modules
   ENABLE_TESTS      ${URBANLENS_BUILD_TESTING})
 
@@ -77,6 +78,15 @@ if (_urbanlens_wrap_python)
   add_subdirectory(Wrapping/Python)
 endif ()
 
+# The installed config finds the third-party packages the modules link
+# (vtk_module_find_package in Modules/*/CMakeLists.txt).
+vtk_module_export_find_packages(
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/UrbanLens"
+  FILE_NAME         "UrbanLens-vtk-module-find-packages.cmake"
+  MODULES           ${_urbanlens_modules})
+
+# Buildings made in code for the tests and the bench: not installed.
+add_subdirectory(Testing/Fixtures)
 include(cmake/UrbanLensLauncher.cmake)
 add_subdirectory(Apps/Cli)
 add_subdirectory(Apps/Desktop)

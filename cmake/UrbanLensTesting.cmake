@@ -1,7 +1,18 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Test registration with the labels every test carries, set in one place:
+#   urbanlens_add_test(<target> [SOURCES <file>...] [LIBRARIES <target>...] [NO_MAIN]
+#     [BASELINE <dir>] [DEFINITIONS <name=value>...] [INCLUDES <dir>...] [DEPENDS <target>...]
+#     [RENDERING | RENDERING_TESTS <gtest filter>] [TIMEOUT <s>] [WINDOWS])
 #   urbanlens_gtest(<target> [RENDERING | RENDERING_TESTS <gtest filter>] [TIMEOUT <s>] [WINDOWS])
 #   urbanlens_test_labels(<test>... [RENDERING])
+# urbanlens_add_test builds a GoogleTest executable (SOURCES, default
+# <target>.cxx; linked to LIBRARIES and gtest_main, or gtest alone with
+# NO_MAIN where the test has its own main) with what every test may look
+# for: URBANLENS_DATA_DIR (Data/), URBANLENS_TEST_DATA_DIR (Testing/Data/),
+# URBANLENS_TEMP_DIR (the build's Testing/Temporary), Testing/Include on its
+# include path, URBANLENS_BASELINE_DIR when BASELINE names the regression
+# images; DEPENDS are built first (the programs a test runs); then it
+# registers the tests with urbanlens_gtest.
 # Every test gets the label of the part of the tree it is registered in (IO,
 # Facades, Rendering, Thematic, Interaction, CityView from Modules/<name>/,
 # App from Apps/Desktop, CLI from Testing/Cxx, Package from
@@ -75,4 +86,47 @@ function (urbanlens_test_labels)
   if (_ul_RENDERING)
     set_tests_properties(${_ul_UNPARSED_ARGUMENTS} PROPERTIES LABELS rendering)
   endif ()
+endfunction ()
+
+function (urbanlens_add_test target)
+  cmake_parse_arguments(PARSE_ARGV 1 _ul "RENDERING;WINDOWS;NO_MAIN" "TIMEOUT;RENDERING_TESTS;BASELINE"
+    "SOURCES;LIBRARIES;DEFINITIONS;INCLUDES;DEPENDS")
+  if (_ul_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "urbanlens_add_test(${target}): unknown arguments ${_ul_UNPARSED_ARGUMENTS}")
+  endif ()
+  if (NOT _ul_SOURCES)
+    set(_ul_SOURCES "${target}.cxx")
+  endif ()
+  add_executable("${target}" ${_ul_SOURCES})
+  if (_ul_NO_MAIN)
+    set(_gtest GTest::gtest)
+  else ()
+    set(_gtest GTest::gtest_main)
+  endif ()
+  target_link_libraries("${target}" PRIVATE ${_ul_LIBRARIES} ${_gtest})
+  target_compile_definitions("${target}" PRIVATE
+    URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
+    URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
+    URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary"
+    ${_ul_DEFINITIONS})
+  if (_ul_BASELINE)
+    target_compile_definitions("${target}" PRIVATE URBANLENS_BASELINE_DIR="${_ul_BASELINE}")
+  endif ()
+  target_include_directories("${target}" PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Include" ${_ul_INCLUDES})
+  if (_ul_DEPENDS)
+    add_dependencies("${target}" ${_ul_DEPENDS})
+  endif ()
+  set(_flags)
+  foreach (_flag IN ITEMS RENDERING WINDOWS)
+    if (_ul_${_flag})
+      list(APPEND _flags ${_flag})
+    endif ()
+  endforeach ()
+  if (_ul_TIMEOUT)
+    list(APPEND _flags TIMEOUT "${_ul_TIMEOUT}")
+  endif ()
+  if (_ul_RENDERING_TESTS)
+    list(APPEND _flags RENDERING_TESTS "${_ul_RENDERING_TESTS}")
+  endif ()
+  urbanlens_gtest("${target}" ${_flags})
 endfunction ()

@@ -17,6 +17,7 @@
 #include "OutputFiles.h"
 #include "Ranks.h"
 
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkActor.h"
 #include "vtkBuildingPolygonBuilder.h"
 #include "vtkCamera.h"
@@ -32,7 +33,6 @@
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
-#include "vtkMCOPCameraTable.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -210,7 +210,7 @@ vtkSmartPointer<vtkTable> OneCameraRig(vtkPolyData* geometry, int W, int H)
   geometry->GetBounds(b);
   const double height = b[5] - b[4], width = height * W / H;
   const double cx = 0.5 * (b[0] + b[1]), cz = 0.5 * (b[4] + b[5]);
-  vtkMCOPCameraTable::Camera cam;
+  UrbanLensMCOPCameraTable::Camera cam;
   const double position[3] = { cx, b[2] - 1, cz }, focal[3] = { cx, b[2], cz };
   std::copy(position, position + 3, cam.Position);
   std::copy(focal, focal + 3, cam.FocalPoint);
@@ -220,7 +220,7 @@ vtkSmartPointer<vtkTable> OneCameraRig(vtkPolyData* geometry, int W, int H)
   cam.ClipFar = b[3] - b[2] + 2;
   cam.ViewportX0 = 0;
   cam.ViewportX1 = W;
-  return vtkMCOPCameraTable::New({ cam }, W, H);
+  return UrbanLensMCOPCameraTable::New({ cam }, W, H);
 }
 
 // What a user writes with stock VTK: one window, one renderer, one actor;
@@ -380,12 +380,12 @@ struct Bench
     vtkRenderWindow* window = scene.Window;
     vtkCamera* cam = scene.Renderer->GetActiveCamera();
     cam->ParallelProjectionOn();
-    std::vector<vtkMCOPCameraTable::Camera> cameras;
+    std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
     std::string error;
-    vtkMCOPCameraTable::Read(rig, cameras, error);
+    UrbanLensMCOPCameraTable::Read(rig, cameras, error);
     vtkNew<vtkImageAppend> append;
     append->SetAppendAxis(0);
-    for (const vtkMCOPCameraTable::Camera& c : cameras)
+    for (const UrbanLensMCOPCameraTable::Camera& c : cameras)
     {
       const int w = c.ViewportX1 - c.ViewportX0;
       if (w <= 0)

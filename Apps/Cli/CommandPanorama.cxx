@@ -11,6 +11,7 @@
 #include "Ranks.h"
 #include "TempFiles.h"
 
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkDoubleArray.h"
@@ -21,7 +22,6 @@
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
-#include "vtkMCOPCameraTable.h"
 #include "vtkMCOPPanorama.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -177,9 +177,9 @@ void WriteLayout(JsonWriter& w, vtkTable* rig)
     auto* a = vtkDataArray::SafeDownCast(fd->GetArray(name));
     return a ? a->GetTuple1(0) : NAN;
   };
-  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
   std::string error;
-  if (!layout || !rows || !vtkMCOPCameraTable::Read(rig, cameras, error))
+  if (!layout || !rows || !UrbanLensMCOPCameraTable::Read(rig, cameras, error))
     return;
   const bool strip = layout->GetValue(0) == vtkMCOPCameraRig::Strip;
   w.Value("layout", strip ? "strip" : "rows");
@@ -207,7 +207,7 @@ void WriteLayout(JsonWriter& w, vtkTable* rig)
     std::vector<int> Rows;
   };
   std::vector<Ring> rings;
-  for (const vtkMCOPCameraTable::Camera& c : cameras)
+  for (const UrbanLensMCOPCameraTable::Camera& c : cameras)
   {
     auto it =
       std::find_if(rings.begin(), rings.end(), [&c](const Ring& g) { return g.Index == c.Ring; });
@@ -236,7 +236,7 @@ void WriteLayout(JsonWriter& w, vtkTable* rig)
   }
   w.EndArray();
   w.BeginArray("camera_places");
-  for (const vtkMCOPCameraTable::Camera& c : cameras)
+  for (const UrbanLensMCOPCameraTable::Camera& c : cameras)
   {
     w.BeginObject()
       .Value("facade", c.FacadeIndex)
@@ -639,7 +639,7 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     rig->Update();
     vtkTable* table = rig->GetOutput();
     int size[2] = { 0, 0 };
-    vtkMCOPCameraTable::GetPanoramaSize(table, size[0], size[1]);
+    UrbanLensMCOPCameraTable::GetPanoramaSize(table, size[0], size[1]);
     const bool tiled =
       tilesAsked || std::max(size[0], size[1]) > vtkPanoramaTileWriter::TargetSizeLimit;
     if (tiled && (vti || !panoramaRaster.empty()))

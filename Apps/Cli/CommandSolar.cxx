@@ -13,8 +13,10 @@
 #include "vtkFacadeExtractor.h"
 #include "vtkFacadeRasters.h"
 #include "vtkNew.h"
+#include "vtkPartitionedDataSetCollection.h"
 #include "vtkPolyData.h"
 #include "vtkSolarExposure.h"
+#include "vtkSolarExposureWriter.h"
 #include "vtkTable.h"
 #include "vtkUrbanLensImageReader.h"
 
@@ -109,37 +111,41 @@ int RunSolar(SolarOptions& options, const Ranks& ranks)
   RemoveTemporariesOnSignal(out); // a killed run leaves no *.part* raster
   // One set across the ranks: each stages its rasters; only when all have
   // does any move them into place, and rank 0 the index of all last.
+  // The output as this rank's update left it: the writer updates nothing.
+  vtkNew<vtkSolarExposureWriter> writer;
+  writer->SetInputData(solar->GetOutput());
+  writer->SetDirectoryName(out.c_str());
   std::vector<std::string> entries;
-  if (!solar->StageRasters(out, entries))
+  if (!writer->StageRasters(entries))
   {
-    std::cerr << "urbanlens: error: " << solar->GetWriteErrorMessage() << "\n";
+    std::cerr << "urbanlens: error: " << writer->GetErrorMessage() << "\n";
     code = ExitFailure;
   }
   const std::vector<std::string> all = ranks.GatherToRoot(entries);
   const std::vector<std::string> shares = ranks.GatherToRoot({ std::to_string(entries.size()) });
-  if (code == ExitOk && ranks.Rank() == 0 && !solar->StageIndex(out, all))
+  if (code == ExitOk && ranks.Rank() == 0 && !writer->StageIndex(all))
   {
-    std::cerr << "urbanlens: error: " << solar->GetWriteErrorMessage() << "\n";
+    std::cerr << "urbanlens: error: " << writer->GetErrorMessage() << "\n";
     code = ExitFailure;
   }
   if ((code = ranks.WorstCode(code)) != ExitOk)
   {
-    solar->DiscardStaged();
+    writer->DiscardStaged();
     return code;
   }
-  if (!solar->CommitRasters())
+  if (!writer->CommitRasters())
   {
-    std::cerr << "urbanlens: error: " << solar->GetWriteErrorMessage() << "\n";
+    std::cerr << "urbanlens: error: " << writer->GetErrorMessage() << "\n";
     code = ExitFailure;
   }
   if ((code = ranks.WorstCode(code)) != ExitOk)
   {
-    solar->DiscardStaged();
+    writer->DiscardStaged();
     return code;
   }
-  if (ranks.Rank() == 0 && !solar->CommitIndex())
+  if (ranks.Rank() == 0 && !writer->CommitIndex())
   {
-    std::cerr << "urbanlens: error: " << solar->GetWriteErrorMessage() << "\n";
+    std::cerr << "urbanlens: error: " << writer->GetErrorMessage() << "\n";
     code = ExitFailure;
   }
   if ((code = ranks.WorstCode(code)) != ExitOk || ranks.Rank() != 0)

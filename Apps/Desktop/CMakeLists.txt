@@ -7,7 +7,7 @@ add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx DetailStyle.cxx
 target_include_directories(UrbanLensApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(UrbanLensApp PRIVATE URBANLENS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(UrbanLensApp PUBLIC
-  UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView
+  UrbanLens::Core UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView
   VTK::GUISupportQt VTK::RenderingAnnotation VTK::RenderingFreeType VTK::IOImage VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::FiltersGeneral VTK::FiltersGeometry
   Qt5::Widgets)
 # Object factories (OpenGL render window, FreeType text for the legends).
@@ -19,16 +19,10 @@ target_include_directories(UrbanLens_program PRIVATE "${CMAKE_SOURCE_DIR}/Apps")
 urbanlens_add_launcher(UrbanLens UrbanLens_program)
 
 if (URBANLENS_BUILD_TESTING)
-  add_executable(TestUrbanLensApp Testing/Cxx/TestUrbanLensApp.cxx)
-  target_link_libraries(TestUrbanLensApp PRIVATE UrbanLensApp Qt5::Test GTest::gtest ZLIB::ZLIB)
-  # The project's bad-input corpus (HostileCorpus.h).
-  target_include_directories(TestUrbanLensApp PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx")
-  target_compile_definitions(TestUrbanLensApp PRIVATE
-    URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
-    URBANLENS_TEST_DATA_DIR="${URBANLENS_TEST_DATA_DIR}"
-    URBANLENS_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Baseline"
-    URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
-  urbanlens_gtest(TestUrbanLensApp RENDERING WINDOWS TIMEOUT 120)
+  # Testing/Cxx: the project's bad-input corpus (HostileCorpus.h).
+  urbanlens_add_test(TestUrbanLensApp SOURCES Testing/Cxx/TestUrbanLensApp.cxx NO_MAIN
+    RENDERING WINDOWS TIMEOUT 120 BASELINE "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Baseline"
+    LIBRARIES UrbanLensApp Qt5::Test ZLIB::ZLIB INCLUDES "${CMAKE_SOURCE_DIR}/Testing/Cxx")
 
   # The command line is parsed before any display is opened: --help and an
   # unknown argument must work with DISPLAY unset.
@@ -55,9 +49,6 @@ if (URBANLENS_BUILD_TESTING)
     "${CMAKE_BINARY_DIR}/Testing/Temporary/app-console")
   urbanlens_test_labels(UrbanLens.WarningsAreCleanConsoleLines RENDERING)
 
-  add_executable(TestCityWindow Testing/Cxx/TestCityWindow.cxx)
-  target_link_libraries(TestCityWindow PRIVATE UrbanLensApp Qt5::Test GTest::gtest)
-  target_compile_definitions(TestCityWindow PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
-    URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
-  urbanlens_gtest(TestCityWindow RENDERING WINDOWS TIMEOUT 120)
+  urbanlens_add_test(TestCityWindow SOURCES Testing/Cxx/TestCityWindow.cxx NO_MAIN RENDERING WINDOWS TIMEOUT 120
+    LIBRARIES UrbanLensApp Qt5::Test)
 endif ()

@@ -9,6 +9,7 @@
 #include "OverviewStyle.h"
 
 #include "QVTKOpenGLNativeWidget.h"
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkActor.h"
 #include "vtkActor2D.h"
 #include "vtkAlgorithm.h"
@@ -37,7 +38,6 @@
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkLookupTable.h"
 #include "vtkMCOPCameraRig.h"
-#include "vtkMCOPCameraTable.h"
 #include "vtkMath.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPanoramaAppearance.h"
@@ -1210,11 +1210,11 @@ void MainWindow::SetPanoramaLayout(int layout)
 void MainWindow::ZoomToRow(double px, double py)
 {
   vtkTable* rig = this->Navigation->GetRig();
-  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
   std::string error;
-  if (!rig || !vtkMCOPCameraTable::Read(rig, cameras, error))
+  if (!rig || !UrbanLensMCOPCameraTable::Read(rig, cameras, error))
     return;
-  int c = vtkMCOPCameraTable::CameraAt(cameras, px, py);
+  int c = UrbanLensMCOPCameraTable::CameraAt(cameras, px, py);
   if (c < 0)
     c = 0;
   // Zoom 1 fits the whole panorama; a row's height then fills the view.

@@ -15,4 +15,3 @@ vtk_module_add_module(UrbanLens::CityView
           vtkBuildingQuery vtkCityViewSetup
   SOURCES FocusZones.cxx CityViewJson.cxx ${_cityview_shaders}
   PRIVATE_HEADERS FocusZones.h CityViewJson.h ${_cityview_shader_headers})
-vtk_module_link(UrbanLens::CityView PRIVATE JsonCpp::JsonCpp)

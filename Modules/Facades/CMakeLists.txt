@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 vtk_module_add_module(UrbanLens::Facades
   CLASSES vtkFacadeExtractor vtkMCOPCameraRig vtkCityGMLTriangulator
-  SOURCES FootprintPolygons.cxx PolygonTriangulation.cxx vtkMCOPCameraTable.cxx MCOPLayout.cxx FootprintGeneralization.cxx
-  HEADERS vtkMCOPCameraTable.h
+  SOURCES FootprintPolygons.cxx PolygonTriangulation.cxx UrbanLensMCOPCameraTable.cxx MCOPLayout.cxx FootprintGeneralization.cxx
+  HEADERS UrbanLensMCOPCameraTable.h
   PRIVATE_HEADERS FootprintPolygons.h PolygonTriangulation.h NamedArrays.h MCOPLayout.h FootprintGeneralization.h)
+vtk_module_find_package(PACKAGE CGAL)
 vtk_module_link(UrbanLens::Facades PRIVATE CGAL::CGAL)

@@ -2,7 +2,7 @@
 // Private to UrbanLens::Facades: where vtkMCOPCameraRig puts its cameras.
 // Pure arithmetic on widths in metres, so that it can be checked alone;
 // the placement it yields is written to the camera table
-// (vtkMCOPCameraTable), which everything else reads.
+// (UrbanLensMCOPCameraTable), which everything else reads.
 #ifndef MCOPLayout_h
 #define MCOPLayout_h
 

@@ -3,7 +3,7 @@
 
 #include "FootprintGeneralization.h"
 #include "MCOPLayout.h"
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -99,7 +99,7 @@ int vtkMCOPCameraRig::RequestData(
     return far + 1.0;
   };
 
-  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
   std::vector<urbanlens::LayoutItem> items;
   for (const urbanlens::FacadeGroup& g : groups)
   {
@@ -142,7 +142,7 @@ int vtkMCOPCameraRig::RequestData(
     // Automatic far: the deepest façade of the building behind this plane.
     const double far = this->FarDistance < 0 ? deepest(c, n, b) + slack : this->FarDistance;
 
-    vtkMCOPCameraTable::Camera cam;
+    UrbanLensMCOPCameraTable::Camera cam;
     cam.FacadeRow = static_cast<int>(r);
     cam.FacadeCount = g.Count;
     cam.BuildingIndex = b;
@@ -213,7 +213,7 @@ int vtkMCOPCameraRig::RequestData(
     double cumulative = 0;
     for (int i = row.First; i <= row.Last; ++i)
     {
-      vtkMCOPCameraTable::Camera& cam = cameras[i];
+      UrbanLensMCOPCameraTable::Camera& cam = cameras[i];
       const int x0 = static_cast<int>(std::lround(cumulative / pixel));
       cumulative += cam.WindowWidth;
       const int x1 = static_cast<int>(std::lround(cumulative / pixel));
@@ -229,7 +229,7 @@ int vtkMCOPCameraRig::RequestData(
       this->Layout == Strip ? -1 : kind, y0, y1, row.First, row.Last };
     rowTable->InsertNextTypedTuple(entry);
   }
-  vtkMCOPCameraTable::AddColumns(rig, cameras);
+  UrbanLensMCOPCameraTable::AddColumns(rig, cameras);
   // The kind of every ring (index = ring), whatever the layout.
   vtkNew<vtkIntArray> kinds;
   kinds->SetName("RingKinds");
@@ -243,7 +243,7 @@ int vtkMCOPCameraRig::RequestData(
 
   vtkFieldData* fd = rig->GetFieldData();
   fd->PassData(facades->GetFieldData());
-  vtkMCOPCameraTable::SetPanoramaSize(rig, panoramaWidth, panoramaHeight);
+  UrbanLensMCOPCameraTable::SetPanoramaSize(rig, panoramaWidth, panoramaHeight);
   auto single = [fd](const char* name, double v) {
     vtkNew<vtkDoubleArray> a;
     a->SetName(name);

@@ -33,7 +33,7 @@
  * line; the synthesis still draws the original geometry.
  *
  * Output: the camera table, one row per camera (its columns and types are
- * those of vtkMCOPCameraTable, which reads and writes them): FacadeRow (row
+ * those of UrbanLensMCOPCameraTable, which reads and writes them): FacadeRow (row
  * in the façade table), BuildingIndex, FacadeIndex, the orthographic camera,
  * its window and clipping range, its rectangle, ring, layout row and
  * façade count. Field data: `PanoramaSize` (width, height in pixels),

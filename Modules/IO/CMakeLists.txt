@@ -4,28 +4,27 @@ set(classes
   vtkCityJSONBuildingReader
   vtkUrbanLensCRS
   vtkGBufferEXRWriter
-  vtkBuildingPolygonBuilder
-  vtkUrbanLensImageReader
   vtkUrbanLensLocalFrame
   vtkCityObjectInfo
   vtkCityObjectTree
   vtkMeasurementWriter
   vtkBuildingPartitioner
   vtkPanoramaTileWriter
-  vtkUrbanLensHugePages
-  vtkUrbanLensMessages
-  vtkUrbanLensOutputWindow
-  vtkUrbanLensFileSet
   vtkUrbanLensPNGWriter)
 
 vtk_module_add_module(UrbanLens::IO
   CLASSES ${classes}
   SOURCES GBufferEXRChannels.cxx UrbanLensPNGStream.cxx
   PRIVATE_HEADERS vtkCityGMLBuildingReaderInternal.h GBufferEXRChannels.h UrbanLensPNGStream.h)
+# The third-party packages through vtk_module_find_package, so that the
+# installed UrbanLensConfig.cmake finds them as well (GeographicLib's find
+# module: the top-level CMakeLists.txt puts it on CMAKE_MODULE_PATH). PROJ
+# (Debian's libproj-dev) defines every CRS and datum shift; zlib reads .gml.gz.
+vtk_module_find_package(PACKAGE GeographicLib)
+vtk_module_find_package(PACKAGE OpenEXR VERSION 3)
+vtk_module_find_package(PACKAGE PROJ CONFIG_MODE)
+vtk_module_find_package(PACKAGE ZLIB)
+vtk_module_find_package(PACKAGE PNG)
 vtk_module_include(UrbanLens::IO PRIVATE "${GeographicLib_INCLUDE_DIRS}")
 vtk_module_link(UrbanLens::IO PRIVATE ${GeographicLib_LIBRARIES})
-vtk_module_link(UrbanLens::IO PRIVATE OpenEXR::OpenEXR)
-# PROJ (Debian's libproj-dev) defines every CRS and datum shift; zlib reads .gml.gz.
-find_package(PROJ CONFIG REQUIRED)
-find_package(ZLIB REQUIRED)
-vtk_module_link(UrbanLens::IO PRIVATE PROJ::proj ZLIB::ZLIB PNG::PNG JPEG::JPEG)
+vtk_module_link(UrbanLens::IO PRIVATE OpenEXR::OpenEXR PROJ::proj ZLIB::ZLIB PNG::PNG)

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPanoramaNavigation.h"
 
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
-#include "vtkMCOPCameraTable.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkTable.h"
@@ -172,12 +172,12 @@ int vtkPanoramaNavigation::Glide(
   double px, double py, double dx, double& outPx, double& outPy, Pose& pose, bool& viewed) const
 {
   viewed = false;
-  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
   std::string error;
-  if (!this->Rig || !vtkMCOPCameraTable::Read(this->Rig, cameras, error))
+  if (!this->Rig || !UrbanLensMCOPCameraTable::Read(this->Rig, cameras, error))
     return -1;
-  const int from = vtkMCOPCameraTable::CameraAt(cameras, px, py);
-  const int to = vtkMCOPCameraTable::Along(cameras, from, px, py, dx, outPx, outPy);
+  const int from = UrbanLensMCOPCameraTable::CameraAt(cameras, px, py);
+  const int to = UrbanLensMCOPCameraTable::Along(cameras, from, px, py, dx, outPx, outPy);
   if (to >= 0)
     viewed = this->HoverCamView(outPx, outPy, pose);
   return to;

@@ -17,7 +17,8 @@
  *   angle so that the façade's window height fills HoverCamFill of the view
  *   (two thirds by default: close enough to read the façade, far enough to
  *   keep the street and the neighbours in sight); Glide() moves along the footprint itself, on from
- * the end of a row into the next and round a courtyard's closed ring (vtkMCOPCameraTable::Along);
+ * the end of a row into the next and round a courtyard's closed ring
+ * (UrbanLensMCOPCameraTable::Along);
  * - sketching: a polyline drawn on the overview becomes a camera path
  *   through the sketched 3D points;
  * - measurement: the 3D distance of two picked points, and the façade area

@@ -14,7 +14,7 @@ foreach (shader IN ITEMS vtkPanoramaSynthesisVS vtkPanoramaSynthesisFS vtkPanora
 endforeach ()
 
 vtk_module_add_module(UrbanLens::Rendering
-  CLASSES vtkPanoramaPass vtkMCOPPanorama vtkUrbanLensPalette vtkPanoramaAppearance
+  CLASSES vtkPanoramaPass vtkMCOPPanorama vtkPanoramaAppearance
     vtkPanoramaSceneBuilder vtkPanoramaViewport vtkPanoramaDisplayPass vtkPanoramaStylization vtkPanoramaLayoutMarks
     vtkPanoramaLayoutOverlay
   SOURCES PanoramaGeometry.cxx vtkPanoramaArrayTexture.cxx ${shader_sources}

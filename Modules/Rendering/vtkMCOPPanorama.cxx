@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMCOPPanorama.h"
 
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 
 #include "vtkActor.h"
 #include "vtkDataArray.h"
@@ -129,7 +129,7 @@ namespace
 bool ImageGeometry(vtkTable* rig, int extent[6], double spacing[3], double origin[3])
 {
   int width = 0, height = 0;
-  if (!vtkMCOPCameraTable::GetPanoramaSize(rig, width, height) || width < 1 || height < 1)
+  if (!UrbanLensMCOPCameraTable::GetPanoramaSize(rig, width, height) || width < 1 || height < 1)
     return false;
   auto scalar = [rig](const char* name, double& value) {
     auto* a = vtkDataArray::SafeDownCast(rig->GetFieldData()->GetArray(name));
@@ -140,9 +140,9 @@ bool ImageGeometry(vtkTable* rig, int extent[6], double spacing[3], double origi
   double px = 0, z0 = 0;
   if (!scalar("PixelSize", px))
   {
-    std::vector<vtkMCOPCameraTable::Camera> cameras;
+    std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
     std::string error;
-    if (vtkMCOPCameraTable::Read(rig, cameras, error) && !cameras.empty())
+    if (UrbanLensMCOPCameraTable::Read(rig, cameras, error) && !cameras.empty())
       px = cameras[0].WindowHeight / height;
   }
   if (!(px > 0) || !std::isfinite(px))
@@ -300,10 +300,10 @@ int vtkMCOPPanorama::RequestData(
   vtkNew<vtkIntArray> viewports;
   viewports->SetName("CameraViewports");
   viewports->SetNumberOfComponents(2);
-  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
   std::string error;
-  vtkMCOPCameraTable::Read(rig, cameras, error); // the pass has read it already
-  for (const vtkMCOPCameraTable::Camera& c : cameras)
+  UrbanLensMCOPCameraTable::Read(rig, cameras, error); // the pass has read it already
+  for (const UrbanLensMCOPCameraTable::Camera& c : cameras)
   {
     const int v[2] = { c.ViewportX0, c.ViewportX1 };
     viewports->InsertNextTypedTuple(v);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPanoramaLayoutMarks.h"
 
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -35,12 +35,12 @@ bool vtkPanoramaLayoutMarks::Draw(vtkImageData* image, vtkTable* rig) const
   image->GetExtent(piece);
   auto* color = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetArray("Color"));
   auto* rows = vtkIntArray::SafeDownCast(rig->GetFieldData()->GetArray("LayoutRows"));
-  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
   std::string error;
   if (!color || color->GetNumberOfComponents() != 4 || !rows ||
     rows->GetNumberOfComponents() != 6 ||
-    !vtkMCOPCameraTable::GetPanoramaSize(rig, width, height) ||
-    !vtkMCOPCameraTable::Read(rig, cameras, error))
+    !UrbanLensMCOPCameraTable::GetPanoramaSize(rig, width, height) ||
+    !UrbanLensMCOPCameraTable::Read(rig, cameras, error))
     return false;
   // The whole panorama, or a tile of it (its extent in the panorama's
   // pixels): what falls outside the tile is left for the tiles it is in.
@@ -125,7 +125,7 @@ bool vtkPanoramaLayoutMarks::Draw(vtkImageData* image, vtkTable* rig) const
     }
     for (int c = first; c <= last; ++c)
     {
-      const vtkMCOPCameraTable::Camera& cam = cameras[c];
+      const UrbanLensMCOPCameraTable::Camera& cam = cameras[c];
       for (int x : { cam.ViewportX0, cam.ViewportX1 - 1 })
         for (int y = y0 - tick; y < y0; ++y)
           put(x, y, ink, 1.0);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPanoramaLayoutOverlay.h"
 
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkPanoramaLayoutMarks.h"
 #include "vtkPanoramaViewport.h"
 
@@ -33,9 +33,10 @@ bool vtkPanoramaLayoutOverlay::Build(vtkTable* rig)
   this->Clear();
   auto* rows =
     rig ? vtkIntArray::SafeDownCast(rig->GetFieldData()->GetArray("LayoutRows")) : nullptr;
-  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
   std::string error;
-  if (!rows || rows->GetNumberOfComponents() != 6 || !vtkMCOPCameraTable::Read(rig, cameras, error))
+  if (!rows || rows->GetNumberOfComponents() != 6 ||
+    !UrbanLensMCOPCameraTable::Read(rig, cameras, error))
     return false;
   std::map<int, int> seenOfKind;
   for (vtkIdType r = 0; r < rows->GetNumberOfTuples(); ++r)
@@ -59,7 +60,7 @@ bool vtkPanoramaLayoutOverlay::Build(vtkTable* rig)
     std::set<int> done;
     for (int c = first; c <= last; ++c)
     {
-      const vtkMCOPCameraTable::Camera& cam = cameras[c];
+      const UrbanLensMCOPCameraTable::Camera& cam = cameras[c];
       for (int x : { cam.ViewportX0, cam.ViewportX1 })
         if (done.insert(x).second)
         {

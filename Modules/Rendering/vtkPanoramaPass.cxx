@@ -12,11 +12,11 @@
 #include "vtkPanoramaSynthesisVS.h"
 #include "vtkPanoramaViewport.h"
 
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
-#include "vtkMCOPCameraTable.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
@@ -123,7 +123,7 @@ struct ThematicMapping
         (*t)->SetMinificationFilter(vtkTextureObject::Nearest);
         (*t)->SetMagnificationFilter(vtkTextureObject::Nearest);
       }
-      constexpr unsigned int floats = vtkMCOPCameraTable::FacadeFrame::Floats;
+      constexpr unsigned int floats = UrbanLensMCOPCameraTable::FacadeFrame::Floats;
       const unsigned int cameras =
         static_cast<unsigned int>(std::max<std::size_t>(1, this->Frames.size() / floats));
       this->Frames.resize(cameras * floats, -1.0f);

@@ -200,7 +200,7 @@ public:
   /**
    * Thematic mapping in the colour target: per-façade rasters as layers of
    * a width x height x layers float array (rows bottom up, NaN = no data)
-   * and one vtkMCOPCameraTable::FacadeFrame (16 floats) per camera, as
+   * and one UrbanLensMCOPCameraTable::FacadeFrame (16 floats) per camera, as
    * vtkFacadeRasters::BuildTextures makes them: where a
    * pixel lies on its camera's façade (within the frame's tolerance, at
    * least 5 cm, of its plane), its colour

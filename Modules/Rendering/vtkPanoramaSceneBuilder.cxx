@@ -4,7 +4,7 @@
 #include "PanoramaGeometry.h"
 #include "vtkPanoramaAppearance.h"
 
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 
 #include "vtkActor.h"
 #include "vtkCellArray.h"
@@ -73,8 +73,8 @@ vtkPolyData* InputOf(vtkProp* prop, vtkActor** actorOut = nullptr)
 bool ReadCameras(vtkTable* rig, int width, int height, double neighbourTolerance,
   std::vector<Camera>& cameras, std::vector<float>& texels, std::string& error)
 {
-  std::vector<vtkMCOPCameraTable::Camera> table;
-  if (!vtkMCOPCameraTable::Read(rig, table, error))
+  std::vector<UrbanLensMCOPCameraTable::Camera> table;
+  if (!UrbanLensMCOPCameraTable::Read(rig, table, error))
     return false;
   // A merged camera's façades stand behind its line by up to the tolerance.
   vtkDataArray* generalize = rig->GetFieldData()->GetArray("GeneralizeTolerance");
@@ -86,7 +86,7 @@ bool ReadCameras(vtkTable* rig, int width, int height, double neighbourTolerance
   texels.assign(static_cast<std::size_t>(numCameras) * texelsPerCamera * 4, 0.0f);
   for (vtkIdType c = 0; c < numCameras; ++c)
   {
-    const vtkMCOPCameraTable::Camera& row = table[c];
+    const UrbanLensMCOPCameraTable::Camera& row = table[c];
     Camera& cam = cameras[c];
     std::copy(row.Position, row.Position + 3, cam.Pos.begin());
     std::copy(row.Direction, row.Direction + 3, cam.Dir.begin());
@@ -201,7 +201,7 @@ bool vtkPanoramaSceneBuilder::Build(vtkTable* rig, vtkProp** props, int count)
   this->ThematicArrayMissing = false;
   this->BuiltProps = 0;
   int width, height;
-  if (!vtkMCOPCameraTable::GetPanoramaSize(rig, width, height))
+  if (!UrbanLensMCOPCameraTable::GetPanoramaSize(rig, width, height))
   {
     this->ErrorMessage = "the camera table has no PanoramaSize";
     return false;

@@ -127,7 +127,7 @@ public:
   /**
    * Texels (RGBA float) per camera in GetCameraTexels(): world -> clip rows
    * x, y, z; viewport (NDC x0, x1, near, far); viewport (NDC y0, y1, 0, 0):
-   * the camera's rectangle of vtkMCOPCameraTable.
+   * the camera's rectangle of UrbanLensMCOPCameraTable.
    */
   static constexpr int CameraTexels = 5;
 

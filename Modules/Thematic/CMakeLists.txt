@@ -7,7 +7,9 @@ vtk_encode_string(
   SOURCE_OUTPUT _colormaps_source)
 
 vtk_module_add_module(UrbanLens::Thematic
-  CLASSES vtkThematicColorMap vtkFacadeRasters vtkFacadeRasterReader vtkSolarExposure vtkFacadeAtlas
+  CLASSES vtkThematicColorMap vtkFacadeRasters vtkFacadeRasterReader vtkSolarExposure vtkSolarExposureWriter
+          vtkFacadeAtlas
   SOURCES "${_colormaps_source}"
   PRIVATE_HEADERS "${_colormaps_header}")
-vtk_module_link(UrbanLens::Thematic PRIVATE OpenEXR::OpenEXR JsonCpp::JsonCpp)
+vtk_module_find_package(PACKAGE OpenEXR VERSION 3)
+vtk_module_link(UrbanLens::Thematic PRIVATE OpenEXR::OpenEXR)

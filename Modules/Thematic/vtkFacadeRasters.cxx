@@ -3,7 +3,7 @@
 
 #include "FacadeColumns.h"
 
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
@@ -462,13 +462,13 @@ void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vect
   vtkDataArray* rows = vtkDataArray::SafeDownCast(rig->GetColumnByName("FacadeRow"));
   const urbanlens::FacadeColumns table(facades);
   const vtkIdType n = rig->GetNumberOfRows();
-  frames.assign(static_cast<std::size_t>(n) * vtkMCOPCameraTable::FacadeFrame::Floats, 0.0f);
+  frames.assign(static_cast<std::size_t>(n) * UrbanLensMCOPCameraTable::FacadeFrame::Floats, 0.0f);
   std::vector<const Raster*> used;
   width = height = 1;
   for (vtkIdType c = 0; c < n; ++c)
   {
     const vtkIdType row = static_cast<vtkIdType>(rows->GetTuple1(c));
-    vtkMCOPCameraTable::FacadeFrame frame;
+    UrbanLensMCOPCameraTable::FacadeFrame frame;
     const urbanlens::FacadeColumns::Rectangle f = table.Of(row);
     for (int k = 0; k < 3; ++k)
     {
@@ -492,7 +492,8 @@ void vtkFacadeRasters::BuildTextures(vtkTable* rig, vtkTable* facades, std::vect
       width = std::max(width, r->Width);
       height = std::max(height, r->Height);
     }
-    frame.Pack(&frames[static_cast<std::size_t>(c) * vtkMCOPCameraTable::FacadeFrame::Floats]);
+    frame.Pack(
+      &frames[static_cast<std::size_t>(c) * UrbanLensMCOPCameraTable::FacadeFrame::Floats]);
   }
   count = std::max<int>(1, static_cast<int>(used.size()));
   layers.assign(

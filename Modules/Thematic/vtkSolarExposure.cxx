@@ -25,17 +25,11 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 #include "vtkTimeStamp.h"
-#include "vtkUrbanLensFileSet.h"
-
-#include <json/json.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
-#include <sstream>
-#include <sys/stat.h>
 #include <utility>
 #include <vector>
 
@@ -43,22 +37,17 @@ vtkStandardNewMacro(vtkSolarExposure);
 
 struct vtkSolarExposure::Internals
 {
-  // One computed façade: kWh/m² per cell, and the names its file and index entry take.
+  // One computed façade: kWh/m² per cell (vtkSolarExposureWriter names its
+  // file from the output image's field data).
   struct Facade
   {
     vtkFacadeRasters::Raster Absolute;
-    std::string BuildingId;
-    int FacadeIndex = 0;
     vtkSmartPointer<vtkFloatArray> Normalised; // the output's array, renormalised in place
   };
   std::map<vtkIdType, Facade> Facades;           // by façade-table row
   vtkSmartPointer<vtkDoubleArray> Normalisation; // the output's, set again with the rasters
-  bool Complete = false; // the last update ran to its end (a piece may still be empty)
   // Newer than any output once a run was aborted: the pipeline then runs it again.
   vtkTimeStamp AbortedTime;
-  // Written under temporary names, not yet moved. Two sets: under MPI every
-  // rank commits its rasters, and only then rank 0 the index that names them.
-  vtkNew<vtkUrbanLensFileSet> StagedRasters, StagedIndex;
 };
 
 vtkSolarExposure::vtkSolarExposure()
@@ -73,7 +62,6 @@ vtkSolarExposure::vtkSolarExposure()
 
 vtkSolarExposure::~vtkSolarExposure()
 {
-  this->DiscardStaged(); // staged but never committed: no temporaries left
   this->Rasters->Delete();
   delete this->Internal;
 }
@@ -228,7 +216,6 @@ int vtkSolarExposure::RequestData(
   output->Initialize();
   this->Rasters->Clear();
   this->Internal->Facades.clear();
-  this->Internal->Complete = false;
   this->Internal->Normalisation = nullptr;
   this->Maximum = 0;
   this->Normalisation = 0;
@@ -384,8 +371,6 @@ int vtkSolarExposure::RequestData(
     }
     Internals::Facade& facade = this->Internal->Facades[r];
     facade.Absolute = std::move(raster);
-    facade.BuildingId = facades->GetValueByName(r, "BuildingId").ToString();
-    facade.FacadeIndex = facades->GetValueByName(r, "FacadeIndex").ToInt();
   }
   if (selected == 0)
   {
@@ -432,7 +417,6 @@ int vtkSolarExposure::RequestData(
   scalar(pieceArray, "Piece", piece);
   scalar(piecesArray, "NumberOfPieces", pieces);
   this->SetNormalisation(this->Maximum);
-  this->Internal->Complete = true;
   return 1;
 }
 
@@ -477,129 +461,6 @@ double vtkSolarExposure::GetFacadeMean(vtkIdType facadeRow) const
   for (float v : it->second.Absolute.Values)
     s += v;
   return s / static_cast<double>(it->second.Absolute.Values.size());
-}
-
-bool vtkSolarExposure::Write(const std::string& directory)
-{
-  std::vector<std::string> entries;
-  if (!this->StageRasters(directory, entries) || !this->StageIndex(directory, entries))
-  {
-    this->DiscardStaged();
-    return false;
-  }
-  return this->CommitRasters() && this->CommitIndex();
-}
-
-bool vtkSolarExposure::StageRasters(const std::string& directory, std::vector<std::string>& entries)
-{
-  if (!this->Internal->Complete)
-  {
-    // Before an update, or after a failed or aborted one: no partial set.
-    this->WriteErrorMessage = directory + ": no solar exposure to write (no completed update)";
-    return false;
-  }
-  ::mkdir(directory.c_str(), 0755);
-  // One set: every raster and the index are written to temporary names
-  // first, and moved into place only when all of them are complete, so a
-  // failure (a full disk, a name taken by a folder) leaves the previous
-  // set, never new rasters beside an old index.
-  vtkUrbanLensFileSet* staged = this->Internal->StagedRasters;
-  auto fail = [&](const std::string& message) {
-    this->DiscardStaged();
-    this->WriteErrorMessage = message;
-    return false;
-  };
-  Json::StreamWriterBuilder compact;
-  compact["indentation"] = "";
-  for (const auto& kv : this->Internal->Facades)
-  {
-    const vtkIdType r = kv.first;
-    const std::string& building = kv.second.BuildingId;
-    const int facade = kv.second.FacadeIndex;
-    std::string safe;
-    for (char ch : building)
-      safe += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ? ch : '_';
-    const std::string name = safe + "_facade" + std::to_string(facade) + ".exr";
-    const std::string target = directory + "/" + name, temporary = staged->Stage(target, ".exr");
-    // A target taken by a folder cannot be replaced: found before anything moves.
-    if (temporary.empty())
-      return fail(staged->GetErrorMessage());
-    std::string error;
-    if (!vtkFacadeRasters::WriteRaster(temporary, *this->Rasters->GetRasterOfFacade(r), error))
-      return fail(staged->NameTargets(error));
-    Json::Value e;
-    e["building"] = building;
-    e["facade"] = facade;
-    e["file"] = name;
-    e["mean_kwh_m2"] = this->GetFacadeMean(r);
-    e["facade_row"] = static_cast<Json::Int64>(r); // the index's order, whichever piece wrote it
-    entries.push_back(Json::writeString(compact, e));
-  }
-  return true;
-}
-
-bool vtkSolarExposure::StageIndex(
-  const std::string& directory, const std::vector<std::string>& entries)
-{
-  Json::Value root;
-  root["description"] = "annual direct solar irradiation, normalised by normalisation_kwh_m2";
-  root["normalisation_kwh_m2"] = this->Normalisation;
-  root["rasters"] = Json::Value(Json::arrayValue);
-  Json::CharReaderBuilder reader;
-  std::vector<Json::Value> parsed;
-  for (const std::string& text : entries)
-  {
-    Json::Value e;
-    std::string errors;
-    std::istringstream in(text);
-    if (!Json::parseFromStream(reader, in, &e, &errors))
-    {
-      this->DiscardStaged();
-      this->WriteErrorMessage = directory + "/index.json: a raster entry is not JSON: " + errors;
-      return false;
-    }
-    parsed.push_back(e);
-  }
-  // In façade-table order, as one process writes them.
-  std::stable_sort(parsed.begin(), parsed.end(), [](const Json::Value& a, const Json::Value& b) {
-    return a["facade_row"].asInt64() < b["facade_row"].asInt64();
-  });
-  for (const Json::Value& e : parsed)
-    root["rasters"].append(e);
-  Json::StreamWriterBuilder w;
-  w["indentation"] = "  ";
-  // A folder as index.json is refused here, before anything moves.
-  vtkUrbanLensFileSet* staged = this->Internal->StagedIndex;
-  if (!staged->StageText(directory + "/index.json", Json::writeString(w, root) + "\n"))
-  {
-    this->DiscardStaged();
-    this->WriteErrorMessage = staged->GetErrorMessage();
-    return false;
-  }
-  return true;
-}
-
-bool vtkSolarExposure::CommitRasters()
-{
-  if (this->Internal->StagedRasters->Commit())
-    return true;
-  this->DiscardStaged();
-  this->WriteErrorMessage = this->Internal->StagedRasters->GetErrorMessage();
-  return false;
-}
-
-bool vtkSolarExposure::CommitIndex()
-{
-  if (this->Internal->StagedIndex->Commit())
-    return true;
-  this->WriteErrorMessage = this->Internal->StagedIndex->GetErrorMessage();
-  return false;
-}
-
-void vtkSolarExposure::DiscardStaged()
-{
-  this->Internal->StagedRasters->Discard();
-  this->Internal->StagedIndex->Discard();
 }
 
 void vtkSolarExposure::PrintSelf(ostream& os, vtkIndent indent)

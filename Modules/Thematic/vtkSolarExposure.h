@@ -51,17 +51,15 @@
  * After Update() the same results are also at hand directly: GetRasters()
  * holds the values normalised by GetNormalisation() to [0, 1], ready for
  * vtkPanoramaPass's thematic mapping; GetMaximum(), GetCellValue(),
- * GetFacadeMean() and GetRayCount() give the absolute values; Write() stores
- * the rasters as EXR files with a raster index.
+ * GetFacadeMean() and GetRayCount() give the absolute values.
+ * vtkSolarExposureWriter writes the output as EXR rasters with their index.
  *
  * Pieces: the update request's piece (UpdatePiece(piece, pieces, 0), as
  * each rank of an MPI run asks for its own) selects this run's share of the
  * selected façades: round robin, so shares differ by one façade at most.
  * The ranks then agree on one normalisation (SetNormalisation: the largest
- * of their maxima; the ray casting is not run again), stage their rasters
- * (StageRasters), and only when every rank has staged its own do they move
- * them into place (CommitRasters) and rank 0 the index of all (StageIndex,
- * CommitIndex): one set, as Write() gives a single process.
+ * of their maxima; the ray casting is not run again), and write one set
+ * with vtkSolarExposureWriter's steps.
  *
  * Errors are reported with vtkErrorMacro (ErrorEvent) and fail the update:
  * unknown latitude/longitude, a façade table without vtkFacadeExtractor's
@@ -73,7 +71,7 @@
  * raster row of every façade (UpdateProgress, the fraction done); an
  * observer may call AbortExecuteOn() to stop it at the next row. An aborted
  * run is no error but keeps nothing (empty output, no rasters, maximum 0,
- * Write() refuses, GetAborted() true), and is never up to date: the next
+ * vtkSolarExposureWriter refuses it, GetAborted() true), and is never up to date: the next
  * Update() runs in full.
  */
 #ifndef vtkSolarExposure_h
@@ -180,34 +178,6 @@ public:
   /** Rays cast in the last update. */
   long long GetRayCount() const { return this->RayCount; }
 
-  /**
-   * Writes one EXR per façade and `index.json` into `directory`, as one
-   * set: everything to temporary names first, moved into place only when
-   * all are complete (StageRasters, StageIndex, CommitRasters, CommitIndex).
-   */
-  bool Write(const std::string& directory);
-
-  ///@{
-  /**
-   * The steps of Write(), for pieces written by several processes.
-   * StageRasters writes this piece's rasters to temporary names and gives
-   * each one's index entry (a JSON object as text); StageIndex writes the
-   * index of `entries` (every piece's) to a temporary name; a target taken
-   * by a folder fails either before anything moves. CommitRasters and
-   * CommitIndex move what was staged into place, the index last (it names
-   * the rest); DiscardStaged removes it. False with GetWriteErrorMessage(),
-   * the staged files removed; writing needs a completed update.
-   */
-  bool StageRasters(const std::string& directory, std::vector<std::string>& entries);
-  bool StageIndex(const std::string& directory, const std::vector<std::string>& entries);
-  bool CommitRasters();
-  bool CommitIndex();
-  void DiscardStaged();
-  ///@}
-
-  /** Why the last Write() or one of its steps failed (one line). */
-  const std::string& GetWriteErrorMessage() const { return this->WriteErrorMessage; }
-
   ///@{
   /** Sun elevation and azimuth (degrees; azimuth clockwise from north) at a UTC time. */
   static void SunPosition(double latitude, double longitude, int year, int month, int day,
@@ -246,7 +216,6 @@ private:
   int Piece = 0;
   int NumberOfPieces = 1;
   long long RayCount = 0;
-  std::string WriteErrorMessage;
   struct Internals;
   Internals* Internal;
 };

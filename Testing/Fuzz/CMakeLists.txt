@@ -8,7 +8,7 @@ foreach (target IN ITEMS FuzzCityGML FuzzRasters FuzzBookmarks FuzzCityJSON Fuzz
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach ()
 target_link_libraries(FuzzCityGML PRIVATE UrbanLens::IO UrbanLens::Facades)
-target_link_libraries(FuzzRasters PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Thematic ZLIB::ZLIB)
+target_link_libraries(FuzzRasters PRIVATE UrbanLens::Core UrbanLens::IO UrbanLens::Facades UrbanLens::Thematic ZLIB::ZLIB)
 target_link_libraries(FuzzBookmarks PRIVATE UrbanLens::Interaction)
 target_link_libraries(FuzzCityJSON PRIVATE UrbanLens::IO UrbanLens::Facades)
 # The command-line front end: the program's own command sources (all but

@@ -2,8 +2,8 @@
 set(_urbanlens_modules "${CMAKE_CURRENT_SOURCE_DIR}/../../../Modules")
 paraview_add_plugin(UrbanLens
   VERSION "${PROJECT_VERSION}"
-  MODULES UrbanLens::IO
-  MODULE_FILES "${_urbanlens_modules}/IO/vtk.module"
+  MODULES UrbanLens::Core UrbanLens::IO
+  MODULE_FILES "${_urbanlens_modules}/Core/vtk.module" "${_urbanlens_modules}/IO/vtk.module"
   # The modules' tests run in the main project, against VTK 9.1.
   MODULE_ARGS TEST_DIRECTORY_NAME NONE
   # Help pages from the XML would need Qt's development packages.

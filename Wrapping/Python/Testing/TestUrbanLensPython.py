@@ -64,7 +64,7 @@ class Pipeline:
 
 class Wrapping(unittest.TestCase):
     def test_every_module_is_importable(self):
-        for short in ("IO", "Facades", "Rendering", "Thematic", "Interaction", "CityView"):
+        for short in ("Core", "IO", "Facades", "Rendering", "Thematic", "Interaction", "CityView"):
             self.assertTrue(hasattr(urbanlens, short), short)
         self.assertIs(urbanlens.IO.vtkCityGMLBuildingReader, vtkCityGMLBuildingReader)
         # Wrapped classes derive from VTK's own Python types.

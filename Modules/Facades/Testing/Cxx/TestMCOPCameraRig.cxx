@@ -2,10 +2,10 @@
 // The rig's layouts and its generalized camera path on real buildings,
 // judged by what the camera table and the façade table say, not by the
 // rig's own arithmetic.
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkFacadeExtractor.h"
 #include "vtkMCOPCameraRig.h"
-#include "vtkMCOPCameraTable.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -45,13 +45,13 @@ struct City
         return static_cast<int>(b);
     return -1;
   }
-  std::vector<vtkMCOPCameraTable::Camera> Cameras(int building)
+  std::vector<UrbanLensMCOPCameraTable::Camera> Cameras(int building)
   {
     this->Rig->SetBuildingIndex(building);
     this->Rig->Update();
-    std::vector<vtkMCOPCameraTable::Camera> cameras;
+    std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
     std::string error;
-    EXPECT_TRUE(vtkMCOPCameraTable::Read(this->Rig->GetOutput(), cameras, error)) << error;
+    EXPECT_TRUE(UrbanLensMCOPCameraTable::Read(this->Rig->GetOutput(), cameras, error)) << error;
     return cameras;
   }
   double Field(const char* name)
@@ -99,7 +99,7 @@ TEST(MCOPCameraRig, RowsKeepEveryRingApartInFootprintOrderOnTheBerlinDistrict)
     SCOPED_TRACE(bt->GetValueByName(b, "BuildingId").ToString());
     const auto cams = city.Cameras(static_cast<int>(b));
     int W, H;
-    ASSERT_TRUE(vtkMCOPCameraTable::GetPanoramaSize(city.Rig->GetOutput(), W, H));
+    ASSERT_TRUE(UrbanLensMCOPCameraTable::GetPanoramaSize(city.Rig->GetOutput(), W, H));
     EXPECT_EQ(std::max(W, H), 1024);
     const double pixel = city.Field("PixelSize");
     std::vector<int> ringOfRow;
@@ -167,13 +167,13 @@ TEST(MCOPCameraRig, RowsBringTheLongestBerlinBuildingNearTheTargetAspect)
   city.Rig->SetLayoutToStrip();
   auto strip = city.Cameras(b);
   int W, H;
-  vtkMCOPCameraTable::GetPanoramaSize(city.Rig->GetOutput(), W, H);
+  UrbanLensMCOPCameraTable::GetPanoramaSize(city.Rig->GetOutput(), W, H);
   const double stripAspect = static_cast<double>(W) / H;
   for (const auto& c : strip)
     EXPECT_EQ(c.LayoutRow, 0);
   city.Rig->SetLayoutToRows();
   auto rows = city.Cameras(b);
-  vtkMCOPCameraTable::GetPanoramaSize(city.Rig->GetOutput(), W, H);
+  UrbanLensMCOPCameraTable::GetPanoramaSize(city.Rig->GetOutput(), W, H);
   const double rowsAspect = static_cast<double>(W) / H;
   std::cout << "strip " << stripAspect << ":1, rows " << rowsAspect << ":1 in "
             << rows.back().LayoutRow + 1 << " rows\n";
@@ -182,7 +182,7 @@ TEST(MCOPCameraRig, RowsBringTheLongestBerlinBuildingNearTheTargetAspect)
   EXPECT_LT(rowsAspect, 4.5);
   city.Rig->SetTargetAspect(1.0);
   city.Cameras(b);
-  vtkMCOPCameraTable::GetPanoramaSize(city.Rig->GetOutput(), W, H);
+  UrbanLensMCOPCameraTable::GetPanoramaSize(city.Rig->GetOutput(), W, H);
   EXPECT_LT(static_cast<double>(W) / H, 1.6) << "the target is a setting";
 }
 
@@ -286,7 +286,7 @@ TEST(MCOPCameraRig, AllBuildingsKeepTheirRingsApart)
   while (last + 1 < cams.size() && cams[last + 1].BuildingIndex == cams[0].BuildingIndex)
     ++last;
   double px, py;
-  const int to = vtkMCOPCameraTable::Along(cams, static_cast<int>(last),
+  const int to = UrbanLensMCOPCameraTable::Along(cams, static_cast<int>(last),
     cams[last].ViewportX1 - 0.5, cams[last].ViewportY0 + 1, 1.0, px, py);
   EXPECT_EQ(cams[to].BuildingIndex, cams[0].BuildingIndex);
 }

@@ -1,24 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
-add_executable(TestPanoramaNavigation TestPanoramaNavigation.cxx)
-target_link_libraries(TestPanoramaNavigation PRIVATE
-  UrbanLens::Interaction UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::RenderingCore GTest::gtest_main)
-target_compile_definitions(TestPanoramaNavigation PRIVATE
-  URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}"
-  URBANLENS_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
-urbanlens_gtest(TestPanoramaNavigation RENDERING)
-
+urbanlens_add_test(TestPanoramaNavigation RENDERING
+  LIBRARIES UrbanLens::Interaction UrbanLens::Rendering UrbanLens::Facades UrbanLens::IO VTK::RenderingCore)
 # Geometry only: no display.
-add_executable(TestViewObstruction TestViewObstruction.cxx)
-target_link_libraries(TestViewObstruction PRIVATE
-  UrbanLens::Interaction UrbanLens::Facades UrbanLens::IO VTK::RenderingCore GTest::gtest_main)
-target_compile_definitions(TestViewObstruction PRIVATE URBANLENS_DATA_DIR="${URBANLENS_DATA_DIR}")
-urbanlens_gtest(TestViewObstruction)
-
-add_executable(TestViewHistory TestViewHistory.cxx)
-target_link_libraries(TestViewHistory PRIVATE UrbanLens::Interaction GTest::gtest_main)
-urbanlens_gtest(TestViewHistory)
-
+urbanlens_add_test(TestViewObstruction
+  LIBRARIES UrbanLens::Interaction UrbanLens::Facades UrbanLens::IO VTK::RenderingCore)
+urbanlens_add_test(TestViewHistory LIBRARIES UrbanLens::Interaction)
 # Geometry only: no display.
-add_executable(TestMeasurementSnap TestMeasurementSnap.cxx)
-target_link_libraries(TestMeasurementSnap PRIVATE UrbanLens::Interaction VTK::RenderingCore GTest::gtest_main)
-urbanlens_gtest(TestMeasurementSnap)
+urbanlens_add_test(TestMeasurementSnap LIBRARIES UrbanLens::Interaction VTK::RenderingCore)

@@ -3,13 +3,13 @@
 //
 // Baselines live in ../Data/Baseline; URBANLENS_UPDATE_BASELINES=1 rewrites
 // them from the current rendering (look at every one before committing).
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkBuildingPolygonBuilder.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkFacadeExtractor.h"
 #include "vtkGBufferEXRWriter.h"
 #include "vtkMCOPCameraRig.h"
-#include "vtkMCOPCameraTable.h"
 #include "vtkMCOPPanorama.h"
 #include "vtkPanoramaAppearance.h"
 #include "vtkPanoramaLayoutMarks.h"
@@ -615,14 +615,14 @@ TEST(PanoramaPass, HiddenCullingHoldsForWallsAtGrazingAngles)
     const unsigned seed = setting.Seed;
     const double halfW = 0.5 * W * pixel, halfH = 0.5 * H * pixel;
     const double eye[3] = { 300, 200, 5 }; // looking along +y, up +z
-    vtkMCOPCameraTable::Camera camera;
+    UrbanLensMCOPCameraTable::Camera camera;
     std::copy(eye, eye + 3, camera.Position);
     camera.WindowWidth = 2 * halfW;
     camera.WindowHeight = 2 * halfH;
     camera.ClipNear = 1e-3;
     camera.ClipFar = 100;
     camera.ViewportX1 = W;
-    vtkSmartPointer<vtkTable> rig = vtkMCOPCameraTable::New({ camera }, W, H);
+    vtkSmartPointer<vtkTable> rig = UrbanLensMCOPCameraTable::New({ camera }, W, H);
     vtkNew<vtkPoints> points;
     vtkNew<vtkCellArray> cells;
     vtkNew<vtkIntArray> polygons;
@@ -1055,13 +1055,13 @@ TEST(PanoramaAppearance, MaterialThenSurfaceTypeThenFallback)
 // far plane; an invisible actor contributes nothing.
 TEST(PanoramaSceneBuilder, KeepsWhatTheCameraSeesAndDropsWhatItCannot)
 {
-  vtkMCOPCameraTable::Camera camera;
+  UrbanLensMCOPCameraTable::Camera camera;
   camera.WindowWidth = 4;
   camera.WindowHeight = 4;
   camera.ClipNear = 0.1;
   camera.ClipFar = 10;
   camera.ViewportX1 = 40;
-  vtkSmartPointer<vtkTable> rig = vtkMCOPCameraTable::New({ camera }, 40, 40);
+  vtkSmartPointer<vtkTable> rig = UrbanLensMCOPCameraTable::New({ camera }, 40, 40);
   auto polydata = [](double y) {
     vtkNew<vtkPoints> pts;
     for (const auto& p : std::vector<std::array<double, 3>>{
@@ -1179,9 +1179,9 @@ TEST(PanoramaLayoutMarks, TicksAtEveryCameraBoundaryAndNothingInsideTheCameras)
   ASSERT_TRUE(color);
   vtkNew<vtkUnsignedCharArray> before;
   before->DeepCopy(color);
-  std::vector<vtkMCOPCameraTable::Camera> cams;
+  std::vector<UrbanLensMCOPCameraTable::Camera> cams;
   std::string error;
-  ASSERT_TRUE(vtkMCOPCameraTable::Read(p.Cameras(), cams, error)) << error;
+  ASSERT_TRUE(UrbanLensMCOPCameraTable::Read(p.Cameras(), cams, error)) << error;
   int dims[3];
   image->GetDimensions(dims);
   const int W = dims[0], H = dims[1];
@@ -1280,7 +1280,7 @@ TEST(MCOPPanorama, OutputPortFeedsWritersAndFilters)
 
   // The independent expectation: the rig's own table.
   int width = 0, height = 0;
-  ASSERT_TRUE(vtkMCOPCameraTable::GetPanoramaSize(p.Cameras(), width, height));
+  ASSERT_TRUE(UrbanLensMCOPCameraTable::GetPanoramaSize(p.Cameras(), width, height));
   const double pixel = p.Cameras()->GetFieldData()->GetArray("PixelSize")->GetTuple1(0);
   const double bottom = p.Cameras()->GetFieldData()->GetArray("WindowBottom")->GetTuple1(0);
   ASSERT_GT(width, 100);
@@ -1417,7 +1417,7 @@ TEST(PanoramaPass, TargetsAreKeptForSmallerPanoramasAndGrownForLarger)
     {
       // Kept: the small house fits the Berlin building's targets.
       int bigSize[2] = { 0, 0 };
-      vtkMCOPCameraTable::GetPanoramaSize(big.Cameras(), bigSize[0], bigSize[1]);
+      UrbanLensMCOPCameraTable::GetPanoramaSize(big.Cameras(), bigSize[0], bigSize[1]);
       EXPECT_EQ(capacity[0], bigSize[0]);
       EXPECT_EQ(capacity[1], bigSize[1]);
       ASSERT_LT(fresh.Width * fresh.Height, capacity[0] * capacity[1] / 2);

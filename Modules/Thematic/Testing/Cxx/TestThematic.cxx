@@ -13,6 +13,7 @@
 #include "vtkMCOPPanorama.h"
 #include "vtkPanoramaPass.h"
 #include "vtkSolarExposure.h"
+#include "vtkSolarExposureWriter.h"
 #include "vtkThematicColorMap.h"
 
 #include "vtkCallbackCommand.h"
@@ -64,6 +65,19 @@
 namespace
 {
 const std::string Temp = URBANLENS_TEMP_DIR;
+
+// The analysis' output as vtkSolarExposureWriter writes it into `dir`;
+// false with the writer's one-line reason in `error`.
+bool WriteSolar(vtkSolarExposure* solar, const std::string& dir, std::string* error = nullptr)
+{
+  vtkNew<vtkSolarExposureWriter> writer;
+  writer->SetInputData(solar->GetOutput());
+  writer->SetDirectoryName(dir.c_str());
+  const bool written = writer->Write() == 1;
+  if (error)
+    *error = writer->GetErrorMessage();
+  return written;
+}
 
 // The data file's tables, read here with a parser of the test's own (the
 // oracle for the 256 entries of each listed map).
@@ -679,7 +693,8 @@ TEST(SolarExposure, RastersRoundTripThroughTheIndex)
   Scene s(pd);
   ASSERT_TRUE(s.Solar->UpdatePiece(0, 1, 0));
   const std::string dir = Temp + "/solar_box";
-  ASSERT_TRUE(s.Solar->Write(dir)) << s.Solar->GetWriteErrorMessage();
+  std::string error;
+  ASSERT_TRUE(WriteSolar(s.Solar, dir, &error)) << error;
   vtkNew<vtkFacadeRasters> loaded;
   vtkTable* ft = s.Extractor->GetFacadeTable();
   ASSERT_TRUE(loaded->Load(dir + "/index.json", ft)) << loaded->GetErrorMessage();
@@ -778,7 +793,9 @@ TEST(SolarExposure, AbortAfterTheFirstProgressEventKeepsNothing)
   EXPECT_LT(s.Solar->GetRayCount(), fullRays / 10) << "stopped at the first row, not at the end";
   const std::string dir = Temp + "/solar_aborted";
   std::remove((dir + "/index.json").c_str()); // left by an earlier run
-  EXPECT_FALSE(s.Solar->Write(dir));
+  std::string error;
+  EXPECT_FALSE(WriteSolar(s.Solar, dir, &error));
+  EXPECT_EQ(error, dir + ": no solar exposure to write (no completed update)");
   struct stat st;
   EXPECT_NE(::stat((dir + "/index.json").c_str(), &st), 0) << "no index written";
   std::ostringstream printed;
@@ -964,7 +981,7 @@ TEST(SolarExposure, BadInputIsAnErrorOfTheUpdate)
     EXPECT_EQ(s.Solar->GetOutput()->GetNumberOfPartitionedDataSets(), 0u);
     EXPECT_EQ(s.Solar->GetRasters()->GetNumberOfRasters(), 0);
     EXPECT_EQ(s.Solar->GetMaximum(), 0.0);
-    EXPECT_FALSE(s.Solar->Write(Temp + "/solar_failed"));
+    EXPECT_FALSE(WriteSolar(s.Solar, Temp + "/solar_failed"));
   };
   ASSERT_TRUE(s.Solar->UpdatePiece(0, 1, 0)) << errors.Text;
   EXPECT_EQ(errors.Text, "");
@@ -995,7 +1012,8 @@ TEST(FacadeRasterReader, PipelineReadsSolarsIndexBackOntoTheSameImages)
   solar->SetTimeStepMinutes(120);
   ASSERT_TRUE(solar->UpdatePiece(0, 1, 0));
   const std::string dir = Temp + "/raster_reader_solar";
-  ASSERT_TRUE(solar->Write(dir)) << solar->GetWriteErrorMessage();
+  std::string error;
+  ASSERT_TRUE(WriteSolar(solar, dir, &error)) << error;
 
   vtkNew<vtkFacadeRasterReader> reader;
   reader->SetFileName((dir + "/index.json").c_str());

@@ -13,12 +13,12 @@
 #ifndef vtkUrbanLensMessages_h
 #define vtkUrbanLensMessages_h
 
-#include "UrbanLensIOModule.h"
+#include "UrbanLensCoreModule.h"
 #include "vtkObject.h"
 
 #include <string>
 
-class URBANLENSIO_EXPORT vtkUrbanLensMessages : public vtkObject
+class URBANLENSCORE_EXPORT vtkUrbanLensMessages : public vtkObject
 {
 public:
   static vtkUrbanLensMessages* New();

@@ -16,12 +16,12 @@
 #ifndef vtkUrbanLensOutputWindow_h
 #define vtkUrbanLensOutputWindow_h
 
-#include "UrbanLensIOModule.h"
+#include "UrbanLensCoreModule.h"
 #include "vtkOutputWindow.h"
 
 #include <string>
 
-class URBANLENSIO_EXPORT vtkUrbanLensOutputWindow : public vtkOutputWindow
+class URBANLENSCORE_EXPORT vtkUrbanLensOutputWindow : public vtkOutputWindow
 {
 public:
   static vtkUrbanLensOutputWindow* New();

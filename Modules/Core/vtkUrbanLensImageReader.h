@@ -23,14 +23,14 @@
 #ifndef vtkUrbanLensImageReader_h
 #define vtkUrbanLensImageReader_h
 
-#include "UrbanLensIOModule.h"
+#include "UrbanLensCoreModule.h"
 #include "vtkObject.h"
 
 #include <string>
 
 class vtkImageData;
 
-class URBANLENSIO_EXPORT vtkUrbanLensImageReader : public vtkObject
+class URBANLENSCORE_EXPORT vtkUrbanLensImageReader : public vtkObject
 {
 public:
   static vtkUrbanLensImageReader* New();

@@ -14,7 +14,7 @@
 #ifndef vtkBuildingPolygonBuilder_h
 #define vtkBuildingPolygonBuilder_h
 
-#include "UrbanLensIOModule.h"
+#include "UrbanLensFixturesModule.h"
 #include "vtkObject.h"
 #include "vtkSmartPointer.h"
 
@@ -24,7 +24,7 @@
 
 class vtkPolyData;
 
-class URBANLENSIO_EXPORT vtkBuildingPolygonBuilder : public vtkObject
+class URBANLENSFIXTURES_EXPORT vtkBuildingPolygonBuilder : public vtkObject
 {
 public:
   static vtkBuildingPolygonBuilder* New();

@@ -13,10 +13,10 @@
 #ifndef vtkUrbanLensPalette_h
 #define vtkUrbanLensPalette_h
 
-#include "UrbanLensRenderingModule.h"
+#include "UrbanLensCoreModule.h"
 #include "vtkObject.h"
 
-class URBANLENSRENDERING_EXPORT vtkUrbanLensPalette : public vtkObject
+class URBANLENSCORE_EXPORT vtkUrbanLensPalette : public vtkObject
 {
 public:
   static vtkUrbanLensPalette* New();

@@ -19,7 +19,7 @@
 #ifndef vtkUrbanLensHugePages_h
 #define vtkUrbanLensHugePages_h
 
-#include "UrbanLensIOModule.h"
+#include "UrbanLensCoreModule.h"
 #include "vtkObject.h"
 
 #include <cstddef>
@@ -27,7 +27,7 @@
 
 class vtkDataArray;
 
-class URBANLENSIO_EXPORT vtkUrbanLensHugePages : public vtkObject
+class URBANLENSCORE_EXPORT vtkUrbanLensHugePages : public vtkObject
 {
 public:
   static vtkUrbanLensHugePages* New();

@@ -23,7 +23,7 @@
 #ifndef vtkUrbanLensFileSet_h
 #define vtkUrbanLensFileSet_h
 
-#include "UrbanLensIOModule.h"
+#include "UrbanLensCoreModule.h"
 #include "vtkObject.h"
 
 #include <functional>
@@ -31,7 +31,7 @@
 #include <utility>
 #include <vector>
 
-class URBANLENSIO_EXPORT vtkUrbanLensFileSet : public vtkObject
+class URBANLENSCORE_EXPORT vtkUrbanLensFileSet : public vtkObject
 {
 public:
   static vtkUrbanLensFileSet* New();

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 
 #include "NamedArrays.h"
 
@@ -12,7 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
-void vtkMCOPCameraTable::FacadeFrame::Pack(float f[Floats]) const
+void UrbanLensMCOPCameraTable::FacadeFrame::Pack(float f[Floats]) const
 {
   for (int k = 0; k < 3; ++k)
   {
@@ -29,7 +29,7 @@ void vtkMCOPCameraTable::FacadeFrame::Pack(float f[Floats]) const
   f[15] = 0.0f;
 }
 
-vtkSmartPointer<vtkTable> vtkMCOPCameraTable::New(
+vtkSmartPointer<vtkTable> UrbanLensMCOPCameraTable::New(
   const std::vector<Camera>& cameras, int width, int height)
 {
   auto table = vtkSmartPointer<vtkTable>::New();
@@ -38,7 +38,7 @@ vtkSmartPointer<vtkTable> vtkMCOPCameraTable::New(
   return table;
 }
 
-void vtkMCOPCameraTable::AddColumns(vtkTable* table, const std::vector<Camera>& cameras)
+void UrbanLensMCOPCameraTable::AddColumns(vtkTable* table, const std::vector<Camera>& cameras)
 {
   auto vec = [](const char* name) { return urbanlens::NamedArray<vtkDoubleArray>(name, 3); };
   auto scalar = [](const char* name) { return urbanlens::NamedArray<vtkDoubleArray>(name); };
@@ -88,7 +88,7 @@ void vtkMCOPCameraTable::AddColumns(vtkTable* table, const std::vector<Camera>& 
     table->AddColumn(a);
 }
 
-void vtkMCOPCameraTable::SetPanoramaSize(vtkTable* table, int width, int height)
+void UrbanLensMCOPCameraTable::SetPanoramaSize(vtkTable* table, int width, int height)
 {
   auto size = urbanlens::NamedArray<vtkIntArray>("PanoramaSize", 2);
   const int wh[2] = { width, height };
@@ -96,7 +96,7 @@ void vtkMCOPCameraTable::SetPanoramaSize(vtkTable* table, int width, int height)
   table->GetFieldData()->AddArray(size);
 }
 
-bool vtkMCOPCameraTable::GetPanoramaSize(vtkTable* table, int& width, int& height)
+bool UrbanLensMCOPCameraTable::GetPanoramaSize(vtkTable* table, int& width, int& height)
 {
   auto* size =
     table ? vtkIntArray::SafeDownCast(table->GetFieldData()->GetArray("PanoramaSize")) : nullptr;
@@ -106,7 +106,8 @@ bool vtkMCOPCameraTable::GetPanoramaSize(vtkTable* table, int& width, int& heigh
   return ok;
 }
 
-bool vtkMCOPCameraTable::Read(vtkTable* table, std::vector<Camera>& cameras, std::string& error)
+bool UrbanLensMCOPCameraTable::Read(
+  vtkTable* table, std::vector<Camera>& cameras, std::string& error)
 {
   auto col = [table](const char* name) {
     return vtkDataArray::SafeDownCast(table->GetColumnByName(name));
@@ -167,7 +168,7 @@ bool vtkMCOPCameraTable::Read(vtkTable* table, std::vector<Camera>& cameras, std
   return true;
 }
 
-int vtkMCOPCameraTable::CameraAt(const std::vector<Camera>& cameras, double px, double py)
+int UrbanLensMCOPCameraTable::CameraAt(const std::vector<Camera>& cameras, double px, double py)
 {
   for (std::size_t k = 0; k < cameras.size(); ++k)
   {
@@ -178,7 +179,8 @@ int vtkMCOPCameraTable::CameraAt(const std::vector<Camera>& cameras, double px, 
   return -1;
 }
 
-void vtkMCOPCameraTable::PixelToWindow(const Camera& c, double px, double py, double& x, double& y)
+void UrbanLensMCOPCameraTable::PixelToWindow(
+  const Camera& c, double px, double py, double& x, double& y)
 {
   const int w = std::max(1, c.ViewportX1 - c.ViewportX0),
             h = std::max(1, c.ViewportY1 - c.ViewportY0);
@@ -186,15 +188,16 @@ void vtkMCOPCameraTable::PixelToWindow(const Camera& c, double px, double py, do
   y = ((py - c.ViewportY0) / h - 0.5) * c.WindowHeight;
 }
 
-void vtkMCOPCameraTable::WindowToPixel(const Camera& c, double x, double y, double& px, double& py)
+void UrbanLensMCOPCameraTable::WindowToPixel(
+  const Camera& c, double x, double y, double& px, double& py)
 {
   const int w = c.ViewportX1 - c.ViewportX0, h = c.ViewportY1 - c.ViewportY0;
   px = c.ViewportX0 + (c.WindowWidth > 0 ? x / c.WindowWidth + 0.5 : 0.5) * w;
   py = c.ViewportY0 + (c.WindowHeight > 0 ? y / c.WindowHeight + 0.5 : 0.5) * h;
 }
 
-int vtkMCOPCameraTable::Along(const std::vector<Camera>& cameras, int camera, double px, double py,
-  double dx, double& outPx, double& outPy)
+int UrbanLensMCOPCameraTable::Along(const std::vector<Camera>& cameras, int camera, double px,
+  double py, double dx, double& outPx, double& outPy)
 {
   if (camera < 0 || camera >= static_cast<int>(cameras.size()))
     return -1;

@@ -1,24 +1,23 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @class   vtkMCOPCameraTable
+ * @class   UrbanLensMCOPCameraTable
  * @brief   The camera table of an MCOP panorama, as one documented type.
  *
  * vtkMCOPCameraRig writes it; vtkPanoramaPass, vtkFacadeRasters, the
  * benchmark and the tests read or write it through this class, so that
  * its columns are typed once. One row per camera:
  *
- * | column | type | meaning |
- * |---|---|---|
- * | FacadeRow | int | row in vtkFacadeExtractor's façade table (-1: none) |
- * | BuildingIndex, FacadeIndex | int | the façade's building and its place in the footprint |
- * | Position, FocalPoint, ViewUp, Direction | double x 3 | the orthographic camera (local frame, m)
- * | | WindowWidth, WindowHeight | double | the view window (m) | | ClipNear, ClipFar | double |
- * distances from the camera (m) | | ViewportX0, ViewportX1 | int | the camera's pixel columns [x0,
- * x1) of the panorama | | ViewportY0, ViewportY1 | int | its pixel rows [y0, y1) (origin bottom
- * left; absent or y1 = -1: the full height) | | Ring | int | the footprint ring of its façades (0
- * outer; absent: 0) | | LayoutRow | int | the row of the layout it is drawn in, 0 at the top
- * (absent: 0) | | FacadeCount | int | façades it covers: rows FacadeRow .. FacadeRow + count - 1
- * (absent: 1) |
+ * - FacadeRow (int): the row in vtkFacadeExtractor's façade table (-1: none)
+ * - BuildingIndex, FacadeIndex (int): the façade's building and its place in the footprint
+ * - Position, FocalPoint, ViewUp, Direction (double x 3): the orthographic camera (local frame, m)
+ * - WindowWidth, WindowHeight (double): the view window (m)
+ * - ClipNear, ClipFar (double): distances from the camera (m)
+ * - ViewportX0, ViewportX1 (int): the camera's pixel columns [x0, x1) of the panorama
+ * - ViewportY0, ViewportY1 (int): its pixel rows [y0, y1) (origin bottom left; absent or
+ *   y1 = -1: the full height)
+ * - Ring (int): the footprint ring of its façades (0 outer; absent: 0)
+ * - LayoutRow (int): the row of the layout it is drawn in, 0 at the top (absent: 0)
+ * - FacadeCount (int): façades it covers, rows FacadeRow .. FacadeRow + count - 1 (absent: 1)
  *
  * The rectangle [x0, x1) x [y0, y1) is the camera's place in the shared
  * target, and this class is the one place that reads it: synthesis
@@ -35,8 +34,8 @@
  * the panorama's thematic shader reads (vtkFacadeRasters::BuildTextures
  * packs them, glsl/vtkPanoramaSynthesisFS.glsl unpacks them).
  */
-#ifndef vtkMCOPCameraTable_h
-#define vtkMCOPCameraTable_h
+#ifndef UrbanLensMCOPCameraTable_h
+#define UrbanLensMCOPCameraTable_h
 
 #include "UrbanLensFacadesModule.h"
 #include "vtkSmartPointer.h"
@@ -47,7 +46,7 @@
 
 class vtkTable;
 
-class URBANLENSFACADES_EXPORT vtkMCOPCameraTable
+class URBANLENSFACADES_EXPORT UrbanLensMCOPCameraTable
 {
 public:
   /** One row of the table. */
