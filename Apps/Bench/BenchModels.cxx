@@ -13,7 +13,7 @@
 #include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -168,7 +168,7 @@ vtkSmartPointer<vtkTable> OneCameraRig(vtkPolyData* geometry, int W, int H)
   geometry->GetBounds(b);
   const double height = b[5] - b[4], width = height * W / H;
   const double cx = 0.5 * (b[0] + b[1]), cz = 0.5 * (b[4] + b[5]);
-  vtkMCOPCameraTable::Camera cam;
+  UrbanLensMCOPCameraTable::Camera cam;
   const double position[3] = { cx, b[2] - 1, cz }, focal[3] = { cx, b[2], cz };
   std::copy(position, position + 3, cam.Position);
   std::copy(focal, focal + 3, cam.FocalPoint);
@@ -178,7 +178,7 @@ vtkSmartPointer<vtkTable> OneCameraRig(vtkPolyData* geometry, int W, int H)
   cam.ClipFar = b[3] - b[2] + 2;
   cam.ViewportX0 = 0;
   cam.ViewportX1 = W;
-  return vtkMCOPCameraTable::New({ cam }, W, H);
+  return UrbanLensMCOPCameraTable::New({ cam }, W, H);
 }
 
 std::string BigReplicatedFile(const std::string& source, double bytes)

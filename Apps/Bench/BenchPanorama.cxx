@@ -12,7 +12,7 @@
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPNGWriter.h"
@@ -104,12 +104,12 @@ vtkSmartPointer<vtkImageData> StockPanorama(StockScene& scene, vtkTable* rig, in
   vtkRenderWindow* window = scene.Window;
   vtkCamera* cam = scene.Renderer->GetActiveCamera();
   cam->ParallelProjectionOn();
-  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
   std::string error;
-  vtkMCOPCameraTable::Read(rig, cameras, error);
+  UrbanLensMCOPCameraTable::Read(rig, cameras, error);
   vtkNew<vtkImageAppend> append;
   append->SetAppendAxis(0);
-  for (const vtkMCOPCameraTable::Camera& c : cameras)
+  for (const UrbanLensMCOPCameraTable::Camera& c : cameras)
   {
     const int w = c.ViewportX1 - c.ViewportX0;
     if (w <= 0)

@@ -24,7 +24,7 @@
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkMCOPPanorama.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"

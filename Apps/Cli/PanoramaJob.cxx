@@ -10,7 +10,7 @@
 #include "vtkFieldData.h"
 #include "vtkGBufferEXRWriter.h"
 #include "vtkImageData.h"
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkMCOPPanorama.h"
 #include "vtkPanoramaPass.h"
 #include "vtkPanoramaTileWriter.h"
@@ -171,7 +171,7 @@ PanoramaJob::Result PanoramaJob::Run(vtkIdType b, const std::string& picture,
   rig->Update();
   vtkTable* table = rig->GetOutput();
   int size[2] = { 0, 0 };
-  vtkMCOPCameraTable::GetPanoramaSize(table, size[0], size[1]);
+  UrbanLensMCOPCameraTable::GetPanoramaSize(table, size[0], size[1]);
   const bool tiled =
     this->TilesAsked || std::max(size[0], size[1]) > vtkPanoramaTileWriter::TargetSizeLimit;
   if (tiled && (vti || !o.PanoramaRaster.empty()))

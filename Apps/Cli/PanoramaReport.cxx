@@ -8,7 +8,7 @@
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkPanoramaLayoutMarks.h"
 #include "vtkTable.h"
 
@@ -39,9 +39,9 @@ void AddLayout(Json::Value& report, vtkTable* rig)
     auto* a = vtkDataArray::SafeDownCast(fd->GetArray(name));
     return a ? a->GetTuple1(0) : NAN;
   };
-  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
   std::string error;
-  if (!layout || !rows || !vtkMCOPCameraTable::Read(rig, cameras, error))
+  if (!layout || !rows || !UrbanLensMCOPCameraTable::Read(rig, cameras, error))
     return;
   const bool strip = layout->GetValue(0) == vtkMCOPCameraRig::Strip;
   report["layout"] = strip ? "strip" : "rows";
@@ -69,7 +69,7 @@ void AddLayout(Json::Value& report, vtkTable* rig)
     std::vector<int> Rows;
   };
   std::vector<Ring> rings;
-  for (const vtkMCOPCameraTable::Camera& c : cameras)
+  for (const UrbanLensMCOPCameraTable::Camera& c : cameras)
   {
     auto it =
       std::find_if(rings.begin(), rings.end(), [&c](const Ring& g) { return g.Index == c.Ring; });
@@ -101,7 +101,7 @@ void AddLayout(Json::Value& report, vtkTable* rig)
     ringList.append(e);
   }
   Json::Value& places = report["camera_places"] = Json::Value(Json::arrayValue);
-  for (const vtkMCOPCameraTable::Camera& c : cameras)
+  for (const UrbanLensMCOPCameraTable::Camera& c : cameras)
   {
     Json::Value e;
     e["facade"] = c.FacadeIndex;

@@ -14,7 +14,7 @@
 #include "vtkCityJSONBuildingReader.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkMath.h"
 #include "vtkPanoramaAppearance.h"
 #include "vtkPanoramaViewport.h"
@@ -395,11 +395,11 @@ void MainWindow::SetPanoramaLayout(vtkMCOPCameraRig::Layouts layout)
 void MainWindow::ZoomToRow(double px, double py)
 {
   vtkTable* rig = this->Navigation->GetRig();
-  std::vector<vtkMCOPCameraTable::Camera> cameras;
+  std::vector<UrbanLensMCOPCameraTable::Camera> cameras;
   std::string error;
-  if (!rig || !vtkMCOPCameraTable::Read(rig, cameras, error))
+  if (!rig || !UrbanLensMCOPCameraTable::Read(rig, cameras, error))
     return;
-  int c = vtkMCOPCameraTable::CameraAt(cameras, px, py);
+  int c = UrbanLensMCOPCameraTable::CameraAt(cameras, px, py);
   if (c < 0)
     c = 0;
   // Zoom 1 fits the whole panorama; a row's height then fills the view.

@@ -7,7 +7,7 @@
 
 #include "vtkPanoramaPass.h"
 
-#include "vtkMCOPCameraTable.h"
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderTimer.h"
@@ -112,7 +112,7 @@ struct ThematicMapping
         (*t)->SetMinificationFilter(vtkTextureObject::Nearest);
         (*t)->SetMagnificationFilter(vtkTextureObject::Nearest);
       }
-      constexpr unsigned int floats = vtkMCOPCameraTable::FacadeFrame::Floats;
+      constexpr unsigned int floats = UrbanLensMCOPCameraTable::FacadeFrame::Floats;
       const unsigned int cameras =
         static_cast<unsigned int>(std::max<std::size_t>(1, this->Frames.size() / floats));
       this->Frames.resize(cameras * floats, -1.0f);

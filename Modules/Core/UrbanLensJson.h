@@ -6,7 +6,7 @@
 #ifndef UrbanLensJson_h
 #define UrbanLensJson_h
 
-#include "UrbanLensIOModule.h"
+#include "UrbanLensCoreModule.h"
 
 #include <string>
 
@@ -26,23 +26,23 @@ namespace json
  * an integer, so that a count or a whole metre held in a double reads back
  * as an integer, as the CLI has always written it.
  */
-URBANLENSIO_EXPORT Json::Value Number(double v);
+URBANLENSCORE_EXPORT Json::Value Number(double v);
 
 /** `n` doubles as an array of Number. */
-URBANLENSIO_EXPORT Json::Value Numbers(const double* v, int n);
+URBANLENSCORE_EXPORT Json::Value Numbers(const double* v, int n);
 
 /**
  * A string as JSON text, which is UTF-8: a byte that is not part of a
  * well-formed sequence (a file name from the command line may hold any)
  * becomes U+FFFD, so that the document stays valid for every parser.
  */
-URBANLENSIO_EXPORT Json::Value Text(const std::string& s);
+URBANLENSCORE_EXPORT Json::Value Text(const std::string& s);
 
 /** One line, without a newline: --json reports and one-object-a-line streams. */
-URBANLENSIO_EXPORT std::string Compact(const Json::Value& v);
+URBANLENSCORE_EXPORT std::string Compact(const Json::Value& v);
 
 /** Indented by two spaces, ending with a newline: files people read and edit. */
-URBANLENSIO_EXPORT std::string Indented(const Json::Value& v);
+URBANLENSCORE_EXPORT std::string Indented(const Json::Value& v);
 }
 }
 
