@@ -58,7 +58,7 @@ endif ()
 vtk_module_find_modules(_urbanlens_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Modules")
 vtk_module_scan(
   MODULE_FILES      ${_urbanlens_module_files}
-  REQUEST_MODULES   UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView
+  REQUEST_MODULES   UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView UrbanLens::Session
   PROVIDES_MODULES  _urbanlens_modules
   ENABLE_TESTS      ${URBANLENS_BUILD_TESTING})
 

@@ -24,7 +24,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(X11 REQUIRED)
 # tinygltf (Debian's libtinygltf-dev) encodes `export -o OUT.glb|OUT.gltf`.
 find_package(TinyGLTF CONFIG REQUIRED)
-target_link_libraries(urbanlens_program PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView OpenEXR::OpenEXR
+target_link_libraries(urbanlens_program PRIVATE UrbanLens::Session UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Thematic UrbanLens::CityView OpenEXR::OpenEXR
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML VTK::IOParallelXML VTK::IOCityGML VTK::ImagingCore
   VTK::RenderingOpenGL2 VTK::opengl VTK::glew X11::X11 CLI11::CLI11 TinyGLTF::TinyGLTF)
 # Testing/Include: the big-ring generator the bench shares with the tests.

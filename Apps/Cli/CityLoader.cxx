@@ -4,14 +4,9 @@
 #include "Progress.h"
 
 #include "vtkCallbackCommand.h"
-#include "vtkCityGMLBuildingReader.h"
-#include "vtkCityJSONBuildingReader.h"
 #include "vtkCommand.h"
-#include "vtkFacadeExtractor.h"
 #include "vtkNew.h"
-#include "vtkPolyData.h"
 #include "vtkUrbanLensCRS.h"
-#include "vtkUrbanLensImageReader.h"
 #include "vtkUrbanLensMessages.h"
 #include "vtkUrbanLensOutputWindow.h"
 
@@ -25,6 +20,15 @@ void Collect(vtkObject*, unsigned long event, void* clientData, void* callData)
   // The message alone, which already names the input file.
   const std::string text = vtkUrbanLensMessages::MessageOf(static_cast<const char*>(callData));
   (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings).push_back(text);
+}
+
+// The session's progress, under the name of the stage reporting ("read", "facades", ...).
+void OnSessionProgress(vtkObject* caller, unsigned long, void* clientData, void* callData)
+{
+  auto* session = static_cast<vtkCitySession*>(caller);
+  if (callData && session->GetProgressText())
+    static_cast<Progress*>(clientData)
+      ->Fraction(session->GetProgressText(), *static_cast<double*>(callData));
 }
 }
 
@@ -65,61 +69,37 @@ bool CheckReaderOptions(ReaderOptions& options)
   return true;
 }
 
-bool CheckModelFile(const std::string& file)
-{
-  std::string notRegular;
-  if (vtkUrbanLensImageReader::CheckRegularFile(file, notRegular))
-    return true;
-  std::cerr << "urbanlens: error: " << notRegular << "\n";
-  return false;
-}
-
-vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(
-  const std::string& file, const ReaderOptions& options, MessageCollector& messages)
-{
-  // CityJSON or CityGML, by the file's extension or content.
-  vtkSmartPointer<vtkCityGMLBuildingReader> reader;
-  reader.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.c_str()));
-  messages.Watch(reader);
-  reader->SetFileName(file.c_str());
-  reader->SetLOD(options.Lod);
-  if (!options.Crs.empty())
-    reader->SetSrsNameOverride(options.Crs.c_str());
-  return reader;
-}
-
 bool ReadCity(
   const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
 {
-  city.Reader = OpenReader(file, city.Options, city.Messages);
-  if (!buildingId.empty())
-  {
-    city.Reader->AddBuildingId(buildingId);
-    city.Reader->SetNeighbourhoodRadius(city.NeighbourhoodRadius);
-  }
+  city.Session = vtkSmartPointer<vtkCitySession>::New();
+  vtkCitySession* session = city.Session;
+  city.Messages.Watch(session);
   if (city.ProgressOutput)
-    city.ProgressOutput->Watch(city.Reader, "read");
-  city.Reader->Update();
-  // A fatal reader error leaves no output; any error fails unless keepGoing.
-  const bool fatal =
-    city.Reader->GetOutput()->GetNumberOfCells() == 0 && !city.Messages.Errors.empty();
-  return !fatal && (keepGoing || city.Messages.Errors.empty());
+  {
+    vtkNew<vtkCallbackCommand> progress;
+    progress->SetCallback(&OnSessionProgress);
+    progress->SetClientData(city.ProgressOutput);
+    session->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  session->SetFileName(file.c_str());
+  session->SetLOD(city.Options.Lod);
+  session->SetSrsNameOverride(city.Options.Crs.c_str());
+  session->SetBuildingId(buildingId.c_str());
+  session->SetNeighbourhoodRadius(city.NeighbourhoodRadius);
+  session->SetKeepGoing(keepGoing);
+  const bool read = session->Open();
+  city.Reader = session->GetReader();
+  return read;
 }
 
 bool LoadCity(
   const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city)
 {
   if (!ReadCity(file, buildingId, keepGoing, city))
-  {
     return false;
-  }
-  city.Extractor = vtkSmartPointer<vtkFacadeExtractor>::New();
-  city.Messages.Watch(city.Extractor);
-  if (city.ProgressOutput)
-    city.ProgressOutput->Watch(city.Extractor, "facades");
-  city.Extractor->SetInputConnection(city.Reader->GetOutputPort());
-  city.Extractor->Update();
-  return city.Messages.Errors.empty() || keepGoing;
+  city.Extractor = city.Session->GetFacades();
+  return city.Extractor != nullptr;
 }
 
 void PrintMessages(const MessageCollector& messages)

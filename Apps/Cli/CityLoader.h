@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Glue shared by the CLI commands: read a CityGML file and extract its
-// façades, collecting VTK's error and warning events as one-line messages.
+// The CLI's side of a vtkCitySession: the command line's reader options, the
+// session's progress on the bar and its messages as "urbanlens:" lines. The
+// file itself is opened, read and turned into façades by the session.
 #ifndef CityLoader_h
 #define CityLoader_h
 
+#include "vtkCitySession.h"
 #include "vtkSmartPointer.h"
 
 #include <string>
 #include <vector>
 
 class Progress;
-class vtkCityGMLBuildingReader;
 class vtkFacadeExtractor;
 class vtkObject;
 
@@ -42,37 +43,27 @@ struct LoadedCity
   ReaderOptions Options;
   // With a building id: also read the buildings this near it (metres; < 0: none).
   double NeighbourhoodRadius = -1.0;
-  vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
-  vtkSmartPointer<vtkFacadeExtractor> Extractor;
-  MessageCollector Messages;
   Progress* ProgressOutput = nullptr; // where set, reading and extraction report to it
+  vtkSmartPointer<vtkCitySession> Session;
+  vtkCitySessionReader* Reader = nullptr;  // the session's, once it read the file
+  vtkFacadeExtractor* Extractor = nullptr; // the session's, once LoadCity extracted the façades
+  // The session's messages, and those of whatever the command watches after.
+  MessageCollector Messages;
 };
 
 /**
- * Refuses what is not a regular file (a FIFO would block the reader forever,
- * a directory is no model) with one "urbanlens: error:" line; call it before
- * any reader opens `file`.
- */
-bool CheckModelFile(const std::string& file);
-
-/** A reader for `file` (CityJSON or CityGML by extension or content) with the options set, watched
- * by `messages`. */
-vtkSmartPointer<vtkCityGMLBuildingReader> OpenReader(
-  const std::string& file, const ReaderOptions& options, MessageCollector& messages);
-
-/**
- * Reads `file` (only `buildingId` when not empty) into city.Reader; false
- * as LoadCity, without the façade extraction (city.Extractor stays null).
+ * Reads `file` (only `buildingId` when not empty) through city.Session,
+ * set up from city.Options. Returns false, with the messages in
+ * city.Messages, when the file was refused (not a regular file: a FIFO
+ * would block the reader forever; city.Reader stays null), could not be
+ * read or had errors (unless keepGoing is set, in which case the valid rest
+ * is used and only a fatal error fails).
  */
 bool ReadCity(
   const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city);
 
-/**
- * Reads `file` (only `buildingId` when not empty) and runs the façade
- * extraction. Returns false, with the messages in city.Messages, when the
- * file could not be read or had errors (unless keepGoing is set, in which
- * case the valid rest is used and only a fatal error fails).
- */
+/** ReadCity, then the session's façade extraction (city.Extractor); false as ReadCity, or after
+ * an error of the extraction without keepGoing. */
 bool LoadCity(
   const std::string& file, const std::string& buildingId, bool keepGoing, LoadedCity& city);
 

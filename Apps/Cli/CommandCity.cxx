@@ -223,13 +223,18 @@ int RunCity(CityOptions& options)
     landmarks.insert(landmarks.end(), ids.begin(), ids.end());
   }
 
-  if (!CheckModelFile(file)) // a FIFO would block the reader forever
+  // Read going on after errors: whether the view can be drawn is judged on the triangles below.
+  LoadedCity loaded;
+  loaded.Options = readerOptions;
+  if (!ReadCity(file, "", true, loaded) && !loaded.Reader) // refused unread
+  {
+    PrintMessages(loaded.Messages);
     return ExitBadInput;
-  MessageCollector messages;
-  vtkSmartPointer<vtkCityGMLBuildingReader> reader = OpenReader(file, readerOptions, messages);
+  }
+  MessageCollector& messages = loaded.Messages;
+  vtkCitySessionReader* reader = loaded.Reader;
   vtkNew<vtkCityGMLTriangulator> triangles;
   messages.Watch(triangles);
-  reader->Update();
   {
     // The view needs no per-polygon strings (ids, by index and field data
     // here), but the triangulator would copy all five to every triangle: at

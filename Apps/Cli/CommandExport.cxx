@@ -98,9 +98,6 @@ int RunExport(ExportOptions& options)
               << "' (give OUT.vtp, OUT.vtm, OUT.vtpc, OUT.glb or OUT.gltf)\n";
     return ExitUsage;
   }
-  // By type before the reader opens it: a FIFO would block forever.
-  if (!CheckModelFile(options.File))
-    return ExitBadInput;
   LoadedCity city;
   city.Options = options.Reader;
   city.ProgressOutput = &progress;

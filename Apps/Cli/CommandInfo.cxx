@@ -167,15 +167,13 @@ int RunInfo(InfoOptions& options)
 
   LoadedCity city;
   city.Options = readerOptions;
-  if (!CheckModelFile(file)) // a FIFO would block the reader forever
-    return ExitBadInput;
   const bool ok = LoadCity(file, building, keepGoing, city);
   PrintMessages(city.Messages);
   if (!ok)
   {
     return ExitBadInput;
   }
-  vtkCityGMLBuildingReader* reader = city.Reader;
+  vtkCitySessionReader* reader = city.Reader;
   // --generalize: each building's camera path as its panorama would have it.
   vtkSmartPointer<vtkMCOPCameraRig> rig;
   if (generalize >= 0)

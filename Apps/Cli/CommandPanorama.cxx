@@ -381,9 +381,6 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
     return ExitUsage;
   }
 
-  // By type before the reader opens it: a FIFO would block forever.
-  if (!CheckModelFile(file))
-    return ExitBadInput;
   LoadedCity city;
   city.Options = readerOptions;
   city.ProgressOutput = &progress;

@@ -44,9 +44,6 @@ int RunSolar(SolarOptions& options, const Ranks& ranks)
     return ExitUsage;
   const ReaderOptions readerOptions = options.Reader;
   Progress progress(progressMode);
-  // By type before the reader opens it: a FIFO would block forever.
-  if (!CheckModelFile(file))
-    return ExitBadInput;
   LoadedCity city;
   city.Options = readerOptions;
   city.ProgressOutput = &progress;

@@ -7,7 +7,7 @@ add_library(UrbanLensApp STATIC MainWindow.cxx OverviewStyle.cxx DetailStyle.cxx
 target_include_directories(UrbanLensApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(UrbanLensApp PRIVATE URBANLENS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(UrbanLensApp PUBLIC
-  UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView
+  UrbanLens::Session UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Interaction UrbanLens::Thematic UrbanLens::CityView
   VTK::GUISupportQt VTK::RenderingAnnotation VTK::RenderingFreeType VTK::IOImage VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::FiltersGeneral VTK::FiltersGeometry
   Qt5::Widgets)
 # Object factories (OpenGL render window, FreeType text for the legends).
