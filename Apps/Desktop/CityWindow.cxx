@@ -10,7 +10,6 @@
 #include "vtkCellPicker.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
-#include "vtkCityJSONBuildingReader.h"
 #include "vtkCityView.h"
 #include "vtkCityViewSetup.h"
 #include "vtkFieldData.h"
@@ -243,25 +242,26 @@ void CityWindow::BuildPanel()
 
 bool CityWindow::OpenFile(const QString& file, bool quiet)
 {
-  // CityGML or CityJSON, by the file's extension or content.
-  vtkSmartPointer<vtkCityGMLBuildingReader> probe;
-  probe.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.toLocal8Bit().constData()));
-  probe->SetFileName(file.toLocal8Bit().constData());
+  // CityGML or CityJSON, by the file's extension or content (the session's choice).
+  vtkNew<vtkCitySession> session;
+  session->SetFileName(file.toLocal8Bit().constData());
+  session->KeepGoingOn(); // what could be read is shown; only an empty file fails
   // The errors go to the message box, not the terminal (a process-wide switch).
   vtkObject::GlobalWarningDisplayOff();
-  probe->Update();
+  const bool read = session->Open();
   vtkObject::GlobalWarningDisplayOn();
-  if (probe->GetOutput()->GetNumberOfCells() == 0)
+  if (!read || session->GetReader()->GetOutput()->GetNumberOfCells() == 0)
   {
     const std::string why =
-      probe->GetErrorMessages().empty() ? "no building surfaces" : probe->GetErrorMessages()[0];
+      session->GetErrorMessages().empty() ? "no building surfaces" : session->GetErrorMessages()[0];
     if (!quiet)
       QMessageBox::warning(
         this, "UrbanLens", QString::fromStdString(file.toStdString() + ": " + why));
     this->statusBar()->showMessage(QString::fromStdString(why));
     return false; // the file shown before stays
   }
-  this->Reader = probe;
+  this->Session = session;
+  this->Reader = session->GetReader();
   this->Triangles->SetInputConnection(this->Reader->GetOutputPort());
   this->Triangles->Update();
   // Installed with the first file (nothing to draw before it), again for

@@ -5,6 +5,7 @@
 #ifndef CityWindow_h
 #define CityWindow_h
 
+#include "vtkCitySession.h" // vtkCitySessionReader
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
@@ -87,7 +88,8 @@ private:
   QVTKOpenGLNativeWidget* Widget;
   vtkNew<vtkGenericOpenGLRenderWindow> RenderWindow;
   vtkNew<vtkRenderer> Renderer;
-  vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
+  vtkSmartPointer<vtkCitySession> Session; // the open file; Reader is its
+  vtkSmartPointer<vtkCitySessionReader> Reader;
   vtkNew<vtkCityGMLTriangulator> Triangles;
   vtkNew<vtkCityView> View;
   vtkNew<vtkCellPicker> Picker;

@@ -20,7 +20,6 @@
 #include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
-#include "vtkCityJSONBuildingReader.h"
 #include "vtkCityObjectInfo.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -994,50 +993,42 @@ bool MainWindow::Fail(const QString& message)
 
 bool MainWindow::OpenFile(const QString& file, const QString& building)
 {
-  // Everything is read into new objects first; the open file's reader,
-  // extractor and triangulator are replaced only once the new file has a
-  // building to show, so that a failed open leaves a working window.
-  const std::string path = file.toLocal8Bit().constData();
-  std::string why;
-  if (!vtkUrbanLensImageReader::CheckRegularFile(path, why))
-    return this->Fail(QString::fromStdString(why));
-  vtkSmartPointer<vtkCityGMLBuildingReader> reader;
-  reader.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(path.c_str()));
-  reader->SetFileName(path.c_str());
-  reader->SetLOD(this->Lod);
-  if (!this->Crs.isEmpty())
-    reader->SetSrsNameOverride(this->Crs.toUtf8().constData());
+  // Everything is read into a new session first; the open file's session
+  // and triangulator are replaced only once the new file has a building to
+  // show, so that a failed open leaves a working window.
+  vtkNew<vtkCitySession> session;
+  session->SetFileName(file.toLocal8Bit().constData());
+  session->SetLOD(this->Lod);
+  session->SetSrsNameOverride(this->Crs.toUtf8().constData());
+  session->KeepGoingOn(); // what could be read is shown; only an empty file fails
   // The reader's errors go to the message box, not the terminal (a
   // process-wide switch, restored on every path).
   const int display = vtkObject::GetGlobalWarningDisplay();
   vtkObject::GlobalWarningDisplayOff();
-  reader->Update();
+  const bool read = session->Open();
   vtkObject::SetGlobalWarningDisplay(display);
-  if (reader->GetOutput()->GetNumberOfCells() == 0)
+  vtkCitySessionReader* reader = session->GetReader();
+  if (!read || reader->GetOutput()->GetNumberOfCells() == 0)
   {
-    const auto& errors = reader->GetErrorMessages();
+    const auto& errors = session->GetErrorMessages();
     const QString reason =
       errors.empty() ? file + ": no building surfaces" : QString::fromStdString(errors.front());
     // The reader's messages name the file; the fallback names it here.
     return this->Fail(reason.contains(file) ? reason : file + ": " + reason);
   }
-  vtkNew<vtkFacadeExtractor> extractor;
-  extractor->SetInputConnection(reader->GetOutputPort());
-  extractor->Update();
+  vtkFacadeExtractor* extractor = session->GetFacades();
   vtkTable* bt = extractor->GetBuildingTable();
+  auto walls = [bt](vtkIdType b) { return bt->GetValueByName(b, "Facades").ToInt() > 0; };
   int chosen = -1;
-  for (vtkIdType b = 0; b < bt->GetNumberOfRows() && chosen < 0; ++b)
+  if (!building.isEmpty())
   {
-    const bool walls = bt->GetValueByName(b, "Facades").ToInt() > 0;
-    const QString id = QString::fromStdString(bt->GetValueByName(b, "BuildingId").ToString());
-    if (building.isEmpty() ? walls : id == building)
-    {
-      if (!walls)
-        return this->Fail(
-          file + ": building '" + building + "' has no walls to show in a panorama");
-      chosen = static_cast<int>(b);
-    }
+    chosen = static_cast<int>(session->FindBuilding(building.toStdString()));
+    if (chosen >= 0 && !walls(chosen))
+      return this->Fail(file + ": building '" + building + "' has no walls to show in a panorama");
   }
+  for (vtkIdType b = 0; building.isEmpty() && b < bt->GetNumberOfRows() && chosen < 0; ++b)
+    if (walls(b))
+      chosen = static_cast<int>(b);
   if (chosen < 0)
     return this->Fail(building.isEmpty() ? file + ": no building has walls to show in a panorama"
                                          : file + ": no building with gml:id '" + building + "'");
@@ -1045,6 +1036,7 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   triangulator->SetInputConnection(reader->GetOutputPort());
   triangulator->Update();
 
+  this->Session = session;
   this->Reader = reader;
   this->PhotoTextures.clear(); // another file's photographs
   this->Extractor = extractor;

@@ -7,6 +7,7 @@
 
 #include "vtkCellPicker.h"
 #include "vtkCityObjectTree.h"
+#include "vtkCitySession.h" // vtkCitySessionReader
 #include "vtkFacadeRasters.h"
 #include "vtkLabelOcclusion.h"
 #include "vtkMeasurementSnap.h"
@@ -426,7 +427,8 @@ private:
   vtkNew<vtkOpenGLRenderer> OverviewRenderer;
   vtkNew<vtkPanoramaPass> Pass;
   // Replaced as a whole by every successful open: a failed one leaves them.
-  vtkSmartPointer<vtkCityGMLBuildingReader> Reader;
+  vtkSmartPointer<vtkCitySession> Session; // the open file; Reader and Extractor are its
+  vtkSmartPointer<vtkCitySessionReader> Reader;
   vtkSmartPointer<vtkFacadeExtractor> Extractor;
   vtkSmartPointer<vtkCityGMLTriangulator> Triangulator;
   vtkNew<vtkMCOPCameraRig> Rig;

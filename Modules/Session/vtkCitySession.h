@@ -23,7 +23,8 @@
  * "facades" or "rig".
  *
  * Per building, by index (0 to GetNumberOfBuildings() - 1, the reader's
- * BuildingIds in file order, FindBuilding() for an id): GetFacades() runs
+ * BuildingIds, also the rows of the extractor's building table;
+ * FindBuilding() for an id): GetFacades() runs
  * vtkFacadeExtractor over the whole file once, when first asked for;
  * GetBuildingFacades(i) is building i's rows of its façade table and
  * GetCameraRig(i) the vtkMCOPCameraRig of its panorama, with the settings
@@ -143,9 +144,10 @@ public:
 
   ///@{
   /**
-   * The buildings read, in file order; FindBuilding gives the index of the
-   * first building with that gml:id, -1 where there is none (an index
-   * built on the first call).
+   * The buildings read, in the reader's order (file order for CityGML; id
+   * order for CityJSON, whose parser sorts the objects); FindBuilding gives
+   * the index of the first building with that gml:id, -1 where there is
+   * none (an index built on the first call). None before a successful Open().
    */
   vtkIdType GetNumberOfBuildings();
   std::string GetBuildingId(vtkIdType index);

@@ -64,7 +64,7 @@ class Pipeline:
 
 class Wrapping(unittest.TestCase):
     def test_every_module_is_importable(self):
-        for short in ("IO", "Facades", "Rendering", "Thematic", "Interaction", "CityView"):
+        for short in ("IO", "Facades", "Rendering", "Thematic", "Interaction", "CityView", "Session"):
             self.assertTrue(hasattr(urbanlens, short), short)
         self.assertIs(urbanlens.IO.vtkCityGMLBuildingReader, vtkCityGMLBuildingReader)
         # Wrapped classes derive from VTK's own Python types.
@@ -103,6 +103,30 @@ class Wrapping(unittest.TestCase):
         # Walls: horizontal unit normals.
         np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1.0, atol=1e-6)
         self.assertLess(np.abs(normals[:, 2]).max(), 1e-3)
+
+
+    def test_session(self):
+        # The session from Python: the reader it chose, the index, and a
+        # building's façade rows and rig against the plain pipeline's tables.
+        s = urbanlens.vtkCitySession()
+        s.SetFileName(os.path.join(DATA_DIR, HOUSE))
+        s.GetCameraRigSettings().SetMaximumSize(600)
+        self.assertTrue(s.Open())
+        self.assertEqual(s.GetReader().GetClassName(), "vtkCityGMLBuildingReader")
+        self.assertEqual(s.GetNumberOfBuildings(), 1)
+        self.assertEqual(s.FindBuilding(s.GetBuildingId(0)), 0)
+        self.assertEqual(tuple(s.GetErrorMessages()), ())
+        p = Pipeline(HOUSE)
+        p.rig.Update()
+        facades = p.extractor.GetFacadeTable()
+        np.testing.assert_array_equal(column(s.GetBuildingFacades(0), "Normal"), column(facades, "Normal"))
+        rig = s.GetCameraRig(0)
+        self.assertIs(s.GetCameraRig(0), rig)
+        self.assertEqual(rig.GetOutput().GetNumberOfRows(), p.rig.GetOutput().GetNumberOfRows())
+        missing = urbanlens.vtkCitySession()
+        missing.SetFileName(os.path.join(DATA_DIR, "no_such_file.gml"))
+        self.assertFalse(missing.Open())
+        self.assertIn("no_such_file.gml", missing.GetErrorMessages()[0])
 
 
 class PanoramaGBuffers(unittest.TestCase):
