@@ -6,24 +6,30 @@
 #include "vtkBuildingQuery.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCameraHabits.h"
 #include "vtkCellData.h"
 #include "vtkCellPicker.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkCityView.h"
+#include "vtkCityViewLegend.h"
 #include "vtkCityViewSetup.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFocusStyleWeights.h"
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkIntArray.h"
 #include "vtkInteractorStyleTerrain.h"
 #include "vtkMapper.h"
+#include "vtkMath.h"
 #include "vtkMultiStylePass.h"
+#include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkStringArray.h"
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
@@ -80,6 +86,20 @@ private:
 };
 }
 
+// Turntable rotation (the city never rolls over) with a gentler right-drag
+// dolly: the terrain style's motion factor of 10 zooms a city block out of
+// view in a short drag.
+class GentleTerrainStyle : public vtkInteractorStyleTerrain
+{
+public:
+  static GentleTerrainStyle* New();
+  vtkTypeMacro(GentleTerrainStyle, vtkInteractorStyleTerrain);
+
+protected:
+  GentleTerrainStyle() { this->MotionFactor = 4.0; }
+};
+vtkStandardNewMacro(GentleTerrainStyle);
+
 CityWindow::CityWindow(QWidget* parent)
   : QMainWindow(parent)
 {
@@ -88,13 +108,29 @@ CityWindow::CityWindow(QWidget* parent)
   this->Widget->setRenderWindow(this->RenderWindow);
   this->RenderWindow->AddRenderer(this->Renderer);
   this->Renderer->SetBackground(1.0, 1.0, 1.0);
-  // Turntable rotation: the city never rolls over.
-  vtkNew<vtkInteractorStyleTerrain> style;
+  vtkNew<GentleTerrainStyle> style;
   this->RenderWindow->GetInteractor()->SetInteractorStyle(style);
+  // The wheel zooms towards what is under the cursor (the terrain style
+  // ignores the wheel); the observer takes the event before the style.
+  vtkNew<vtkCallbackCommand> wheel;
+  wheel->SetClientData(this);
+  wheel->SetCallback([](vtkObject* caller, unsigned long event, void* self, void*) {
+    auto* interactor = static_cast<vtkRenderWindowInteractor*>(caller);
+    const int* p = interactor->GetEventPosition();
+    static_cast<CityWindow*>(self)->WheelAt(
+      p[0], p[1], event == vtkCommand::MouseWheelForwardEvent ? 1 : -1);
+  });
+  this->RenderWindow->GetInteractor()->AddObserver(
+    vtkCommand::MouseWheelForwardEvent, wheel, 10.0f);
+  this->RenderWindow->GetInteractor()->AddObserver(
+    vtkCommand::MouseWheelBackwardEvent, wheel, 10.0f);
+  this->WheelCommand = wheel;
   this->Widget->installEventFilter(new ClickFilter(this));
   this->setCentralWidget(this->Widget);
 
   this->View->SetInputConnection(this->Triangles->GetOutputPort());
+  this->Legend->SetWeights(this->View->GetWeights());
+  this->Legend->SetPass(this->View->GetPass());
   this->Picker->PickFromListOn();
   this->Picker->AddPickList(this->View->GetBuildingActor());
   this->Picker->SetTolerance(0.0005);
@@ -107,149 +143,36 @@ CityWindow::CityWindow(QWidget* parent)
 
 CityWindow::~CityWindow() = default;
 
-void CityWindow::BuildPanel()
-{
-  auto* dock = new QDockWidget("City view", this);
-  dock->setObjectName("CityPanel");
-  auto* panel = new QWidget(dock);
-  auto* form = new QFormLayout(panel);
-  this->FocusLabel = new QLabel("no focus: click a building", panel);
-  this->FocusLabel->setWordWrap(true);
-  form->addRow("Focus", this->FocusLabel);
-  this->Where = new QLineEdit(panel);
-  this->Where->setObjectName("FocusWhere");
-  this->Where->setPlaceholderText("roofType=2100; measuredHeight>20");
-  this->Where->setToolTip("Every building whose attribute matches is a focus (Enter applies)");
-  form->addRow("Focus where", this->Where);
-  this->Metric = new QComboBox(panel);
-  this->Metric->setObjectName("Metric");
-  this->Metric->addItems({ "3D Euclidean", "2D ground", "2D city block", "per-building rank" });
-  this->Metric->setCurrentIndex(vtkFocusStyleWeights::Ground2D);
-  form->addRow("Distance", this->Metric);
-  this->Composition = new QComboBox(panel);
-  this->Composition->addItems({ "per point", "per building" });
-  form->addRow("Composition", this->Composition);
-  this->MultiFocus = new QComboBox(panel);
-  this->MultiFocus->setObjectName("MultiFocus");
-  this->MultiFocus->addItems({ "nearest focus", "inverse distance", "paper (Eq. 3)" });
-  form->addRow("Several foci", this->MultiFocus);
-  const int defaults[3] = { 30, 90, 200 };
-  for (int k = 0; k < 3; ++k)
-  {
-    this->Zone[k] = new QSlider(Qt::Horizontal, panel);
-    this->Zone[k]->setRange(k, 998 + k); // room for d0 < d1 < d2 at both ends
-    this->Zone[k]->setValue(defaults[k]);
-    form->addRow(QString("d%1 (m)").arg(k), this->Zone[k]);
-  }
-  this->ZoneLabel = new QLabel(panel);
-  form->addRow("", this->ZoneLabel);
-  const int rankDefaults[3] = { 3, 10, 30 };
-  for (int k = 0; k < 3; ++k)
-  {
-    this->RankZone[k] = new QSpinBox(panel);
-    this->RankZone[k]->setRange(1, 100000);
-    this->RankZone[k]->setValue(rankDefaults[k]);
-    form->addRow(QString("n%1 (buildings)").arg(k), this->RankZone[k]);
-  }
-  this->ZoneView = new QCheckBox("show zones (distance field on the ground)", panel);
-  form->addRow(this->ZoneView);
-  this->Lines = new QCheckBox("crease lines", panel);
-  this->Lines->setChecked(true);
-  form->addRow(this->Lines);
-  this->Landmarks = new QListWidget(panel);
-  this->Landmarks->setMaximumHeight(90);
-  form->addRow("Landmarks", this->Landmarks);
-  auto* landmarkButtons = new QHBoxLayout;
-  auto* addLandmark = new QPushButton("Tag selected", panel);
-  auto* removeLandmark = new QPushButton("Untag", panel);
-  landmarkButtons->addWidget(addLandmark);
-  landmarkButtons->addWidget(removeLandmark);
-  form->addRow(landmarkButtons);
-  auto* panorama = new QPushButton("Panorama of the selected building", panel);
-  form->addRow(panorama);
-  dock->setWidget(panel);
-  this->addDockWidget(Qt::RightDockWidgetArea, dock);
-
-  auto apply = [this]() { this->ApplySettings(); };
-  connect(this->Metric, QOverload<int>::of(&QComboBox::currentIndexChanged), this, apply);
-  connect(this->Composition, QOverload<int>::of(&QComboBox::currentIndexChanged), this, apply);
-  connect(this->MultiFocus, QOverload<int>::of(&QComboBox::currentIndexChanged), this, apply);
-  for (int k = 0; k < 3; ++k)
-  {
-    // Keep d0 < d1 < d2 while a slider moves.
-    connect(this->Zone[k], &QSlider::valueChanged, this, [this, k](int v) {
-      for (int j = k + 1; j < 3; ++j)
-        if (this->Zone[j]->value() <= v + (j - k) - 1)
-          this->Zone[j]->setValue(v + (j - k));
-      for (int j = k - 1; j >= 0; --j)
-        if (this->Zone[j]->value() >= v - (k - j) + 1)
-          this->Zone[j]->setValue(v - (k - j));
-      this->ApplySettings();
-    });
-    connect(this->RankZone[k], QOverload<int>::of(&QSpinBox::valueChanged), this, apply);
-  }
-  connect(this->Where, &QLineEdit::returnPressed, this,
-    [this]() { this->FocusWhere(this->Where->text()); });
-  connect(this->ZoneView, &QCheckBox::toggled, this, apply);
-  connect(this->Lines, &QCheckBox::toggled, this, apply);
-  connect(addLandmark, &QPushButton::clicked, this, [this]() {
-    if (!this->Selected.empty() &&
-      this->Landmarks->findItems(QString::fromStdString(this->Selected), Qt::MatchExactly)
-        .isEmpty())
-      this->Landmarks->addItem(QString::fromStdString(this->Selected));
-    this->ApplySettings();
-  });
-  connect(removeLandmark, &QPushButton::clicked, this, [this]() {
-    delete this->Landmarks->currentItem();
-    this->ApplySettings();
-  });
-  connect(panorama, &QPushButton::clicked, this, [this]() {
-    if (!this->Selected.empty())
-      emit this->PanoramaRequested(this->FileName, QString::fromStdString(this->Selected));
-    else
-      this->statusBar()->showMessage("Select a building first (click it)", 4000);
-  });
-
-  QMenu* setup = this->menuBar()->addMenu("&Setup");
-  setup->addAction("&Open focus setup...", this, [this]() {
-    const QString path =
-      QFileDialog::getOpenFileName(this, "Open focus setup", QString(), "Setups (*.json)");
-    QString error;
-    if (!path.isEmpty() && !this->OpenSetup(path, &error))
-      QMessageBox::warning(this, "Focus setup", error);
-  });
-  setup->addAction("&Save focus setup...", this, [this]() {
-    const QString path =
-      QFileDialog::getSaveFileName(this, "Save focus setup", QString(), "Setups (*.json)");
-    QString error;
-    if (!path.isEmpty() && !this->SaveSetup(path, &error))
-      QMessageBox::warning(this, "Focus setup", error);
-  });
-
-  QMenu* view = this->menuBar()->addMenu("&View");
-  view->addAction("&Reset camera", this, [this]() {
-    this->Renderer->ResetCamera();
-    this->Render();
-  });
-  view->addAction(
-    "&Panorama of the selected building", this,
-    [this]() {
-      if (!this->Selected.empty())
-        emit this->PanoramaRequested(this->FileName, QString::fromStdString(this->Selected));
-    },
-    QKeySequence("P"));
-}
-
 bool CityWindow::OpenFile(const QString& file, bool quiet)
 {
   // CityGML or CityJSON, by the file's extension or content (the session's choice).
   vtkNew<vtkCitySession> session;
   session->SetFileName(file.toLocal8Bit().constData());
   session->KeepGoingOn(); // what could be read is shown; only an empty file fails
-  // The errors go to the message box, not the terminal (a process-wide switch).
+  // The reader's and the triangulation's errors and warnings go to the
+  // window (message box, status bar, View > Reading messages), not the
+  // terminal: an observer takes them from the output window.
+  QStringList messages;
+  vtkNew<vtkCallbackCommand> collect;
+  collect->SetClientData(&messages);
+  collect->SetCallback([](vtkObject*, unsigned long, void* list, void* text) {
+    if (!text)
+      return;
+    // VTK's text names the source file and the object first: keep the message.
+    QString m = QString::fromUtf8(static_cast<const char*>(text)).trimmed();
+    const int object = m.lastIndexOf("): ");
+    static_cast<QStringList*>(list)->append(object >= 0 ? m.mid(object + 3).trimmed() : m);
+  });
+  // The session passes on its reader's messages.
+  session->AddObserver(vtkCommand::ErrorEvent, collect);
+  session->AddObserver(vtkCommand::WarningEvent, collect);
+  // The pipeline's "returned failure" repeats the reader's error (a
+  // process-wide switch, restored right after).
+  const int display = vtkObject::GetGlobalWarningDisplay();
   vtkObject::GlobalWarningDisplayOff();
   const bool read = session->Open();
-  vtkObject::GlobalWarningDisplayOn();
+  vtkObject::SetGlobalWarningDisplay(display);
+  session->RemoveAllObservers();
   if (!read || session->GetReader()->GetOutput()->GetNumberOfCells() == 0)
   {
     const std::string why =
@@ -263,7 +186,11 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   this->Session = session;
   this->Reader = session->GetReader();
   this->Triangles->SetInputConnection(this->Reader->GetOutputPort());
+  const unsigned long triangleWarnings =
+    this->Triangles->AddObserver(vtkCommand::WarningEvent, collect);
   this->Triangles->Update();
+  this->Triangles->RemoveObserver(triangleWarnings);
+  this->Messages = messages;
   // Installed with the first file (nothing to draw before it), again for
   // every file: its photographs get their actors.
   this->View->Install(this->Renderer);
@@ -283,48 +210,92 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   this->Triangles->GetOutput()->GetBounds(b);
   const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[4] };
   this->View->GetWeights()->AddFocusPoint(centre[0], centre[1], centre[2]);
-  this->View->LookAt(this->Renderer, centre, 200.0, 35.0, 0.0);
+  this->ResetCamera();
   this->setWindowTitle("UrbanLens - city view - " + QFileInfo(file).fileName());
+  // What was left out is said in the window, the details one click away.
+  if (!this->Messages.isEmpty())
+    this->statusBar()->showMessage(
+      QString("%1 warning(s) while reading (View > Reading messages): %2")
+        .arg(this->Messages.size())
+        .arg(this->Messages.front()));
+  else
+    this->statusBar()->clearMessage();
   this->ApplySettings();
   this->UpdateFocusLabel();
   return true;
 }
 
-void CityWindow::ApplySettings()
+void CityWindow::ResetCamera()
 {
+  // As the CLI frames it when the file opens: the foci's centre (the city's
+  // centre before a focus is chosen) in the middle, the outer zone d2 in
+  // view, from the south-south-west at 45 degrees; under the rank metric
+  // the whole city.
+  vtkPolyData* city = this->Triangles->GetOutput();
+  if (!city || city->GetNumberOfPoints() == 0)
+    return;
+  double b[6];
+  city->GetBounds(b);
+  double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[4] };
   vtkFocusStyleWeights* w = this->View->GetWeights();
-  w->SetMetric(this->Metric->currentIndex());
-  w->SetComposition(this->Composition->currentIndex());
-  w->SetMultiFocus(this->MultiFocus->currentIndex());
-  w->SetZones(this->Zone[0]->value(), this->Zone[1]->value(), this->Zone[2]->value());
-  w->SetRankZones(
-    this->RankZone[0]->value(), this->RankZone[1]->value(), this->RankZone[2]->value());
-  w->RemoveAllLandmarks();
-  for (int i = 0; i < this->Landmarks->count(); ++i)
-    w->AddLandmark(this->Landmarks->item(i)->text().toStdString());
-  this->ZoneLabel->setText(QString("zones %1 / %2 / %3 m")
-                             .arg(this->Zone[0]->value())
-                             .arg(this->Zone[1]->value())
-                             .arg(this->Zone[2]->value()));
-  this->View->GetPass()->SetZoneView(this->ZoneView->isChecked());
-  this->View->SetGroundVisible(this->ZoneView->isChecked());
-  this->View->SetLinesVisible(this->Lines->isChecked());
+  w->Update();
+  const auto& foci = w->GetFocusPoints();
+  if (!foci.empty())
+  {
+    centre[0] = centre[1] = centre[2] = 0.0;
+    for (const auto& f : foci)
+      for (int k = 0; k < 3; ++k)
+        centre[k] += f[k] / foci.size();
+  }
+  double radius = 0.0;
+  for (const auto& f : foci)
+    radius = std::max(
+      radius, w->GetZones()[2] + std::sqrt(vtkMath::Distance2BetweenPoints(f.data(), centre)));
+  if (w->GetMetric() == vtkFocusStyleWeights::BuildingRank || radius <= 0.0)
+    this->View->LookAt(this->Renderer, centre, 200.0, 45.0, 0.0);
+  else
+    this->View->FrameZone(this->Renderer, centre, radius, 200.0, 45.0);
   this->Render();
+}
+
+void CityWindow::WheelAt(int x, int y, int direction)
+{
+  // The world point under the cursor: a building, else the ground plane at
+  // the city's foot, else the focal point.
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  double target[3];
+  camera->GetFocalPoint(target);
+  if (this->Picker->Pick(x, y, 0.0, this->Renderer))
+    this->Picker->GetPickPosition(target);
+  else
+  {
+    double ends[2][3];
+    for (int k = 0; k < 2; ++k)
+    {
+      double w[4];
+      this->Renderer->SetDisplayPoint(x, y, k);
+      this->Renderer->DisplayToWorld();
+      this->Renderer->GetWorldPoint(w);
+      for (int i = 0; i < 3; ++i)
+        ends[k][i] = w[i] / w[3];
+    }
+    double b[6];
+    this->Triangles->GetOutput()->GetBounds(b);
+    const double dz = ends[1][2] - ends[0][2];
+    const double t = dz != 0.0 ? (b[4] - ends[0][2]) / dz : -1.0;
+    if (t > 0.0 && t < 1.0)
+      for (int i = 0; i < 3; ++i)
+        target[i] = ends[0][i] + t * (ends[1][i] - ends[0][i]);
+  }
+  vtkCameraHabits::ZoomTowards(camera, target, direction > 0 ? 1.15 : 1.0 / 1.15);
+  this->Renderer->ResetCameraClippingRange();
+  this->Render();
+  this->WheelCommand->SetAbortFlag(1); // the style must not zoom again
 }
 
 std::vector<std::string> CityWindow::Foci() const
 {
   return this->View->GetWeights()->GetFocusBuildings();
-}
-
-void CityWindow::UpdateFocusLabel()
-{
-  const auto foci = this->Foci();
-  QString text;
-  for (const auto& id : foci)
-    text += (text.isEmpty() ? "" : ", ") + QString::fromStdString(id);
-  this->FocusLabel->setText(
-    text.isEmpty() ? "the city's centre (click a building; ctrl-click adds)" : text);
 }
 
 std::string CityWindow::BuildingAt(const QPoint& p)
@@ -362,8 +333,19 @@ void CityWindow::ClickAt(const QPoint& p, bool ctrl)
 bool CityWindow::FocusOn(const std::string& id, bool animate)
 {
   vtkFocusStyleWeights* w = this->View->GetWeights();
-  if (!this->View->FocusCamera(id, this->Renderer->GetActiveCamera(), this->To))
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  if (!this->View->FocusCamera(id, camera, this->To))
     return false;
+  if (w->GetMetric() != vtkFocusStyleWeights::BuildingRank)
+  {
+    // As the CLI frames it: the building at the centre, its whole outer
+    // zone d2 in view, from the current direction at 45 degrees (the
+    // paper's figures); the rank metric has no zone in metres.
+    double centre[3];
+    this->To->GetFocalPoint(centre);
+    this->View->ZoneCamera(this->Renderer, centre, w->GetZones()[2],
+      vtkCityView::CompassAzimuth(camera), 45.0, this->To);
+  }
   w->RemoveAllFocusPoints();
   w->RemoveAllFocusBuildings();
   w->AddFocusBuilding(id);
@@ -371,6 +353,9 @@ bool CityWindow::FocusOn(const std::string& id, bool animate)
   this->UpdateFocusLabel();
   if (animate)
   {
+    // The styles follow the eye: the last frame's weights blend into the
+    // new focus's over the flight, with no geometry upload.
+    this->View->GetPass()->BeginFocusTransition();
     // The paper's zoom animation (§6): the eye follows the new focus.
     this->From->DeepCopy(this->Renderer->GetActiveCamera());
     this->AnimationStart = QDateTime::currentMSecsSinceEpoch();
@@ -382,193 +367,6 @@ bool CityWindow::FocusOn(const std::string& id, bool animate)
     this->Renderer->ResetCameraClippingRange();
   }
   this->Render();
-  return true;
-}
-
-bool CityWindow::FocusWhere(const QString& queries, QString* error)
-{
-  auto fail = [&](const std::string& why) {
-    this->statusBar()->showMessage(QString::fromStdString(why));
-    if (error)
-      *error = QString::fromStdString(why);
-    return false;
-  };
-  vtkPolyData* city = this->Triangles->GetOutput();
-  auto* ids = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("BuildingIds"));
-  if (this->FileName.isEmpty() || !ids)
-    return fail("no city open");
-  std::vector<std::string> foci;
-  for (const QString& text : queries.split(';', Qt::SkipEmptyParts))
-  {
-    if (text.trimmed().isEmpty())
-      continue;
-    vtkNew<vtkBuildingQuery> query;
-    std::string why;
-    std::vector<int> buildings;
-    if (!query->SetQuery(text.trimmed().toStdString(), why) ||
-      !query->Match(
-        city->GetFieldData(), static_cast<int>(ids->GetNumberOfValues()), buildings, why))
-      return fail(text.trimmed().toStdString() + ": " + why);
-    for (int b : buildings)
-      if (std::find(foci.begin(), foci.end(), ids->GetValue(b)) == foci.end())
-        foci.push_back(ids->GetValue(b));
-  }
-  if (foci.empty())
-    return fail("no query (NAME=VALUE, NAME>N or NAME<N; several separated by ;)");
-  if (static_cast<int>(foci.size()) > vtkFocusStyleWeights::MaximumFocusPoints)
-    return fail(std::to_string(foci.size()) + " buildings match; at most " +
-      std::to_string(vtkFocusStyleWeights::MaximumFocusPoints) + " foci");
-  vtkFocusStyleWeights* w = this->View->GetWeights();
-  w->RemoveAllFocusPoints();
-  w->RemoveAllFocusBuildings();
-  for (const auto& id : foci)
-    w->AddFocusBuilding(id);
-  this->statusBar()->showMessage(QString("%1 buildings match").arg(foci.size()));
-  this->UpdateFocusLabel();
-  this->Render();
-  return true;
-}
-
-bool CityWindow::SaveSetup(const QString& path, QString* error)
-{
-  if (this->FileName.isEmpty() || !this->Reader)
-  {
-    if (error)
-      *error = "no city open";
-    return false;
-  }
-  const double* origin = this->Reader->GetLocalOrigin();
-  vtkFocusStyleWeights* w = this->View->GetWeights();
-  vtkCityViewSetup::Settings s;
-  s.FocusIds = w->GetFocusBuildings();
-  for (const auto& p : w->GetFocusPoints())
-    if (s.FocusIds.empty()) // the city's centre stands in for no focus
-      s.FocusPoints.push_back({ p[0] + origin[0], p[1] + origin[1], p[2] + origin[2] });
-  for (int i = 0; i < this->Landmarks->count(); ++i)
-    s.Landmarks.push_back(this->Landmarks->item(i)->text().toStdString());
-  s.Metric = this->Metric->currentIndex();
-  s.Composition = this->Composition->currentIndex();
-  s.MultiFocus = this->MultiFocus->currentIndex();
-  for (int k = 0; k < 3; ++k)
-  {
-    s.Zones[k] = this->Zone[k]->value();
-    s.RankZones[k] = this->RankZone[k]->value();
-  }
-  vtkCamera* c = this->Renderer->GetActiveCamera();
-  s.View.Valid = true;
-  c->GetPosition(s.View.Position);
-  c->GetFocalPoint(s.View.FocalPoint);
-  c->GetViewUp(s.View.ViewUp);
-  s.View.ViewAngle = c->GetViewAngle();
-  for (int k = 0; k < 3; ++k)
-  {
-    s.View.Position[k] += origin[k];
-    s.View.FocalPoint[k] += origin[k];
-  }
-  vtkNew<vtkCityViewSetup> setup;
-  setup->SetSettings(s);
-  std::string why;
-  if (!setup->Write(path.toStdString(), why))
-  {
-    if (error)
-      *error = QString::fromStdString(why);
-    return false;
-  }
-  this->statusBar()->showMessage("saved " + path, 4000);
-  return true;
-}
-
-bool CityWindow::OpenSetup(const QString& path, QString* error)
-{
-  const std::string file = path.toStdString();
-  auto fail = [&](const std::string& why) {
-    if (error)
-      *error = QString::fromStdString(why);
-    return false;
-  };
-  if (this->FileName.isEmpty() || !this->Reader)
-    return fail("no city open");
-  vtkNew<vtkCityViewSetup> setup;
-  std::string why;
-  if (!setup->Read(file, why))
-    return fail(why);
-  const vtkCityViewSetup::Settings& s = setup->GetSettings();
-  for (int k = 0; k < 3; ++k)
-  {
-    if (s.Zones[k] != std::floor(s.Zones[k]) || s.Zones[k] < this->Zone[k]->minimum() ||
-      s.Zones[k] > this->Zone[k]->maximum())
-      return fail(file + ": key 'zones': the panel holds whole metres up to 1000");
-    if (s.RankZones[k] > this->RankZone[k]->maximum())
-      return fail(file + ": key 'rank_zones': the panel holds at most 100000 buildings a zone");
-  }
-  vtkPolyData* city = this->Triangles->GetOutput();
-  auto* ids = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("BuildingIds"));
-  std::vector<std::string> foci = s.FocusIds;
-  for (const std::string& id : s.FocusIds)
-    if (!ids || ids->LookupValue(id) < 0)
-      return fail(file + ": key 'focus.ids': no building '" + id + "' in this city");
-  for (const std::string& id : s.Landmarks)
-    if (!ids || ids->LookupValue(id) < 0)
-      return fail(file + ": key 'landmarks': no building '" + id + "' in this city");
-  for (const std::string& text : s.FocusWhere)
-  {
-    vtkNew<vtkBuildingQuery> query;
-    std::vector<int> buildings;
-    if (!query->SetQuery(text, why) ||
-      !query->Match(
-        city->GetFieldData(), static_cast<int>(ids ? ids->GetNumberOfValues() : 0), buildings, why))
-      return fail(file + ": key 'focus.where': " + text + ": " + why);
-    for (int b : buildings)
-      if (std::find(foci.begin(), foci.end(), ids->GetValue(b)) == foci.end())
-        foci.push_back(ids->GetValue(b));
-  }
-  if (foci.size() + s.FocusPoints.size() >
-    static_cast<std::size_t>(vtkFocusStyleWeights::MaximumFocusPoints))
-    return fail(file + ": key 'focus': more than " +
-      std::to_string(vtkFocusStyleWeights::MaximumFocusPoints) + " foci");
-
-  // Valid: the panel takes the values (each change re-applies), then the foci and the camera.
-  this->Animation.stop();
-  this->Metric->setCurrentIndex(s.Metric);
-  this->Composition->setCurrentIndex(s.Composition);
-  this->MultiFocus->setCurrentIndex(s.MultiFocus);
-  // From d2 down: each value is below those set before, so the sliders' pushes
-  // (d0 < d1 < d2) reach only sliders set afterwards.
-  for (int k = 2; k >= 0; --k)
-    this->Zone[k]->setValue(static_cast<int>(s.Zones[k]));
-  for (int k = 0; k < 3; ++k)
-    this->RankZone[k]->setValue(s.RankZones[k]);
-  this->Landmarks->clear();
-  for (const std::string& id : s.Landmarks)
-    this->Landmarks->addItem(QString::fromStdString(id));
-  const double* origin = this->Reader->GetLocalOrigin();
-  vtkFocusStyleWeights* w = this->View->GetWeights();
-  w->RemoveAllFocusPoints();
-  w->RemoveAllFocusBuildings();
-  for (const auto& id : foci)
-    w->AddFocusBuilding(id);
-  for (const auto& p : s.FocusPoints)
-    w->AddFocusPoint(p[0] - origin[0], p[1] - origin[1], p.size() > 2 ? p[2] - origin[2] : 0.0);
-  if (foci.empty() && s.FocusPoints.empty())
-  {
-    double b[6];
-    city->GetBounds(b);
-    w->AddFocusPoint(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[4]);
-  }
-  if (s.View.Valid)
-  {
-    vtkCamera* c = this->Renderer->GetActiveCamera();
-    c->SetPosition(s.View.Position[0] - origin[0], s.View.Position[1] - origin[1],
-      s.View.Position[2] - origin[2]);
-    c->SetFocalPoint(s.View.FocalPoint[0] - origin[0], s.View.FocalPoint[1] - origin[1],
-      s.View.FocalPoint[2] - origin[2]);
-    c->SetViewUp(s.View.ViewUp);
-    c->SetViewAngle(s.View.ViewAngle);
-    this->Renderer->ResetCameraClippingRange();
-  }
-  this->ApplySettings();
-  this->UpdateFocusLabel();
-  this->statusBar()->showMessage("opened " + path, 4000);
   return true;
 }
 
@@ -601,8 +399,12 @@ void CityWindow::AnimationStep()
   const double t = (QDateTime::currentMSecsSinceEpoch() - this->AnimationStart) / 700.0;
   vtkCityView::InterpolateCamera(this->From, this->To, t, this->Renderer->GetActiveCamera());
   this->Renderer->ResetCameraClippingRange();
+  this->View->GetPass()->SetTransitionFraction(std::min(t, 1.0));
   if (t >= 1.0)
+  {
     this->Animation.stop();
+    this->View->GetPass()->EndFocusTransition();
+  }
   this->Render();
 }
 

@@ -10,6 +10,7 @@
 #include "vtkSmartPointer.h"
 
 #include <QMainWindow>
+#include <QStringList>
 #include <QTimer>
 
 #include <string>
@@ -28,6 +29,8 @@ class vtkCellPicker;
 class vtkCityGMLBuildingReader;
 class vtkCityGMLTriangulator;
 class vtkCityView;
+class vtkCityViewLegend;
+class vtkCommand;
 class vtkGenericOpenGLRenderWindow;
 class vtkRenderer;
 
@@ -70,9 +73,17 @@ public:
 
   std::vector<std::string> Foci() const;
   vtkCityView* GetView() { return this->View; }
+  vtkCityViewLegend* GetLegend() { return this->Legend; }
   QVTKOpenGLNativeWidget* GetWidget() { return this->Widget; }
   vtkRenderer* GetRenderer() { return this->Renderer; }
   bool IsAnimating() const { return this->Animation.isActive(); }
+  /** The warnings and errors of reading the file shown (reader and triangulation). */
+  QStringList ReadingMessages() const { return this->Messages; }
+  /** The whole city from the south-south-west, as on opening (View > Reset camera, R). */
+  void ResetCamera();
+  /** A wheel step at display point (x, y) (VTK's, origin lower left): zoom towards what is there.
+   */
+  void WheelAt(int x, int y, int direction);
   void Render();
 
 signals:
@@ -92,8 +103,11 @@ private:
   vtkSmartPointer<vtkCitySessionReader> Reader;
   vtkNew<vtkCityGMLTriangulator> Triangles;
   vtkNew<vtkCityView> View;
+  vtkNew<vtkCityViewLegend> Legend;
+  vtkSmartPointer<vtkCommand> WheelCommand;
   vtkNew<vtkCellPicker> Picker;
   QString FileName;
+  QStringList Messages;
   std::string Selected;
 
   QComboBox* Metric;
@@ -104,6 +118,7 @@ private:
   QSpinBox* RankZone[3];
   QCheckBox* ZoneView;
   QCheckBox* Lines;
+  QCheckBox* ShowLegend;
   QListWidget* Landmarks;
   QLabel* FocusLabel;
   QLineEdit* Where;

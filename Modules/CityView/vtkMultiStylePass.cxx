@@ -77,14 +77,22 @@ struct vtkMultiStylePass::Internals
   vtkOpenGLRenderTimer Timers[3];
   std::chrono::steady_clock::time_point StageStart[3];
 
+  // The focus settings of this frame (Now) and those a transition starts
+  // from (Prev, with the table they had; BeginFocusTransition).
+  struct FocusSettings
+  {
+    std::array<float, 3 * vtkFocusStyleWeights::MaximumFocusPoints> Focus{};
+    int FocusCount = 0;
+    int BuildingCount = 0;
+    int Metric = 1;
+    int PerBuilding = 0;
+    int MultiFocus = 0;
+    float Zones[3] = { 30.f, 90.f, 200.f };
+  };
+  FocusSettings Now, Prev;
+  vtkSmartPointer<vtkTextureObject> PrevTable;
+
   // Uniforms of this frame.
-  std::array<float, 3 * vtkFocusStyleWeights::MaximumFocusPoints> Focus{};
-  int FocusCount = 0;
-  int BuildingCount = 0;
-  int Metric = 1;
-  int PerBuilding = 0;
-  int MultiFocus = 0;
-  float Zones[3] = { 30.f, 90.f, 200.f };
   int Parallel = 0;
   float Near = 0.1f, Far = 1000.f;
   float ViewportOrigin[2] = { 0.f, 0.f };
@@ -168,7 +176,8 @@ bool vtkMultiStylePass::PreReplaceShaderValues(std::string& vertexShader, std::s
     std::string("//VTK::CustomUniforms::Dec\n") + vtkMultiStyleWeightsVS);
   vtkShaderProgram::Substitute(vertexShader, "//VTK::CustomEnd::Impl",
     "msPositionVSOutput = vertexMC.xyz;\n"
-    "msRowVSOutput = msBuildingRow(styleBuildingIndex);\n//VTK::CustomEnd::Impl");
+    "msRowVSOutput = msBuildingRow(styleBuildingIndex);\n"
+    "msPrevRowVSOutput = msPrevBuildingRow(styleBuildingIndex);\n//VTK::CustomEnd::Impl");
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::CustomUniforms::Dec",
     std::string("//VTK::CustomUniforms::Dec\n") + vtkMultiStyleWeightsFS +
       (line ? vtkMultiStyleLineFS : vtkMultiStyleSurfaceFS));
@@ -190,16 +199,29 @@ bool vtkMultiStylePass::SetShaderParameters(
   if (!program || !IsStyled(mapper) || !program->IsUniformUsed("msFocusCount"))
     return true;
   Internals& in = *this->Internal;
-  program->SetUniform3fv("msFocus", vtkFocusStyleWeights::MaximumFocusPoints, in.Focus.data());
-  program->SetUniformi("msFocusCount", in.FocusCount);
-  program->SetUniformi("msMetric", in.Metric);
-  program->SetUniformi("msPerBuilding", in.PerBuilding);
-  program->SetUniformi("msMultiFocus", in.MultiFocus);
-  program->SetUniform3f("msZones", in.Zones);
+  const bool blending = this->TransitionFraction < 1.0 && in.PrevTable;
+  // The same uniforms for this frame's focus ("ms...") and the one a
+  // transition starts from ("msPrev..."); a sampler must name a unit of the
+  // right type even where it is not read.
+  auto focusUniforms = [&](const std::string& prefix, const Internals::FocusSettings& f,
+                         vtkTextureObject* table, int buildings) {
+    program->SetUniform3fv(
+      (prefix + "Focus").c_str(), vtkFocusStyleWeights::MaximumFocusPoints, f.Focus.data());
+    program->SetUniformi((prefix + "FocusCount").c_str(), f.FocusCount);
+    program->SetUniformi((prefix + "Metric").c_str(), f.Metric);
+    program->SetUniformi((prefix + "PerBuilding").c_str(), f.PerBuilding);
+    program->SetUniformi((prefix + "MultiFocus").c_str(), f.MultiFocus);
+    program->SetUniform3f((prefix + "Zones").c_str(), f.Zones);
+    program->SetUniformi((prefix + "BuildingCount").c_str(), buildings);
+    if (table)
+      program->SetUniformi((prefix + "BuildingTable").c_str(), table->GetTextureUnit());
+  };
+  focusUniforms("ms", in.Now, in.Table, in.Now.BuildingCount);
+  focusUniforms("msPrev", in.Prev, blending ? in.PrevTable.Get() : in.Table.Get(),
+    blending ? in.Prev.BuildingCount : 0);
   program->SetUniformi("msTableWidth", TableWidth);
-  program->SetUniformi("msBuildingCount", in.BuildingCount);
-  if (in.Table)
-    program->SetUniformi("msBuildingTable", in.Table->GetTextureUnit());
+  program->SetUniformf(
+    "msTransition", blending ? static_cast<float>(this->TransitionFraction) : 1.f);
   program->SetUniformi("msZoneView", this->ZoneView ? 1 : 0);
   program->SetUniformi("msFixed", this->UseFixedWeights ? 1 : 0);
   program->SetUniform3f("msFixedWeights", this->FixedWeights);
@@ -226,8 +248,54 @@ bool vtkMultiStylePass::SetShaderParameters(
     program->SetUniformf("msGoochBeta", static_cast<float>(this->GoochBeta));
     program->SetUniform3f("msGoochLight", this->GoochLightDirection);
     program->SetUniform3f("msPaperColor", this->PaperColor);
+    float zoneColors[3][3];
+    for (int style = 0; style < 3; ++style)
+    {
+      double rgb[3];
+      vtkMultiStylePass::GetZoneColor(style, rgb);
+      for (int k = 0; k < 3; ++k)
+        zoneColors[style][k] = static_cast<float>(rgb[k]);
+    }
+    program->SetUniform3fv("msZoneColor", 3, zoneColors);
   }
   return true;
+}
+
+void vtkMultiStylePass::BeginFocusTransition()
+{
+  Internals& in = *this->Internal;
+  if (!in.Table)
+    return; // nothing drawn yet: nothing to blend from
+  // What the last frame drew becomes the start; the current table object is
+  // kept for it and the next frame uploads the new weights into a new one.
+  in.PrevTable = in.Table;
+  in.Table = nullptr;
+  in.TableSource = 0;
+  in.Prev = in.Now;
+  this->TransitionFraction = 0.0;
+  this->Modified();
+}
+
+void vtkMultiStylePass::EndFocusTransition()
+{
+  this->Internal->PrevTable = nullptr;
+  this->TransitionFraction = 1.0;
+  this->Modified();
+}
+
+bool vtkMultiStylePass::InFocusTransition() const
+{
+  return this->Internal->PrevTable && this->TransitionFraction < 1.0;
+}
+
+void vtkMultiStylePass::GetZoneColor(int style, double rgb[3])
+{
+  // Red, blue and yellow: told apart also by most colour-blind readers, and
+  // none of them a surface type's colour.
+  static const double colors[3][3] = { { 0.86, 0.16, 0.14 }, { 0.18, 0.35, 0.85 },
+    { 0.96, 0.84, 0.16 } };
+  const int s = std::min(std::max(style, 0), 2);
+  std::copy(colors[s], colors[s] + 3, rgb);
 }
 
 void vtkMultiStylePass::BeginStage(int k)
@@ -351,16 +419,16 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
     if (table)
     {
       const auto& focus = fw->GetFocusPoints();
-      in.FocusCount = static_cast<int>(
+      in.Now.FocusCount = static_cast<int>(
         std::min<std::size_t>(focus.size(), vtkFocusStyleWeights::MaximumFocusPoints));
-      for (int i = 0; i < in.FocusCount; ++i)
+      for (int i = 0; i < in.Now.FocusCount; ++i)
         for (int k = 0; k < 3; ++k)
-          in.Focus[3 * i + k] = static_cast<float>(focus[i][k]);
-      in.Metric = fw->GetMetric();
-      in.PerBuilding = fw->GetComposition() == vtkFocusStyleWeights::PerBuilding ? 1 : 0;
-      in.MultiFocus = fw->GetMultiFocus();
+          in.Now.Focus[3 * i + k] = static_cast<float>(focus[i][k]);
+      in.Now.Metric = fw->GetMetric();
+      in.Now.PerBuilding = fw->GetComposition() == vtkFocusStyleWeights::PerBuilding ? 1 : 0;
+      in.Now.MultiFocus = fw->GetMultiFocus();
       for (int k = 0; k < 3; ++k)
-        in.Zones[k] = static_cast<float>(fw->GetEffectiveZones()[k]);
+        in.Now.Zones[k] = static_cast<float>(fw->GetEffectiveZones()[k]);
     }
     if (table && (out->GetMTime() != in.TableSource || !in.Table))
     {
@@ -376,7 +444,7 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
       }
       in.Table->Create2DFromRaw(TableWidth, rows, 4, VTK_FLOAT, in.TableData.data());
       in.TableSource = out->GetMTime();
-      in.BuildingCount = static_cast<int>(table->GetNumberOfTuples());
+      in.Now.BuildingCount = static_cast<int>(table->GetNumberOfTuples());
       ++this->TableUploads;
     }
   }
@@ -454,6 +522,9 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
   ostate->vtkglClearDepth(1.0);
   ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
   in.Table->Activate();
+  const bool blending = this->TransitionFraction < 1.0 && in.PrevTable;
+  if (blending)
+    in.PrevTable->Activate();
 
   // Geometry stage: the delegate renders all but the lines, styled where styled.
   {
@@ -496,6 +567,8 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
     this->EndStage(1);
     in.Depth->Deactivate();
   }
+  if (blending)
+    in.PrevTable->Deactivate();
   in.Table->Deactivate();
   in.Framebuffer->RemoveColorAttachments(1);
   in.Framebuffer->RemoveDepthAttachment();
@@ -584,6 +657,7 @@ void vtkMultiStylePass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DepthTolerance: " << this->DepthTolerance << "\n";
   os << indent << "DepthOffset: " << this->DepthOffset << "\n";
   os << indent << "ZoneView: " << this->ZoneView << "\n";
+  os << indent << "TransitionFraction: " << this->TransitionFraction << "\n";
   os << indent << "FixedWeights: " << (this->UseFixedWeights ? "" : "(off) ")
      << this->FixedWeights[0] << ", " << this->FixedWeights[1] << ", " << this->FixedWeights[2]
      << "\n";

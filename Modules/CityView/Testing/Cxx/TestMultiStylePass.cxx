@@ -10,6 +10,7 @@
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkCityView.h"
+#include "vtkCityViewLegend.h"
 #include "vtkCreaseLines.h"
 #include "vtkFocusStyleWeights.h"
 #include "vtkMultiStylePass.h"
@@ -51,6 +52,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -190,12 +192,11 @@ double ZoneColourError(vtkUnsignedCharArray* pixels, int width, int x, int y, co
 // point itself (Eq. 2 and 3 of its distances, or its building's row where
 // that applies), not interpolated from the vertices; the pixel must show
 // them in zone colours.
-Agreement CompareZoneView(
-  CityScene& scene, vtkPolyData* weightedGeometry, vtkFocusStyleWeights* cpu)
+// The CPU's weights at a ray's hit point on cell `cellId`: its building's
+// row where that applies, else Eq. 2 and 3 of the hit point's distances.
+void ExpectedAtHit(vtkPolyData* weightedGeometry, vtkFocusStyleWeights* cpu, vtkIdType cellId,
+  const double hit[3], double expected[3])
 {
-  vtkNew<vtkCellLocator> locator;
-  locator->SetDataSet(weightedGeometry);
-  locator->BuildLocator();
   auto* table =
     vtkFloatArray::SafeDownCast(weightedGeometry->GetFieldData()->GetArray("BuildingStyleWeights"));
   auto* cellBuilding =
@@ -203,6 +204,40 @@ Agreement CompareZoneView(
   const bool perBuilding = cpu->GetComposition() == vtkFocusStyleWeights::PerBuilding ||
     cpu->GetMetric() == vtkFocusStyleWeights::BuildingRank;
   const double* zones = cpu->GetEffectiveZones();
+  const int b = cellBuilding->GetValue(cellId);
+  if (b >= 0 && (perBuilding || table->GetTypedComponent(b, 3) > 0.5))
+  {
+    for (int k = 0; k < 3; ++k)
+      expected[k] = table->GetTypedComponent(b, k);
+    return;
+  }
+  std::vector<double> d;
+  for (const auto& f : cpu->GetFocusPoints())
+    d.push_back(urbanlens::PointDistance(
+      static_cast<urbanlens::FocusMetric>(cpu->GetMetric()), hit, f.data()));
+  const auto w = urbanlens::CombineFoci(
+    d, static_cast<urbanlens::MultiFocusMode>(cpu->GetMultiFocus()), zones[0], zones[1], zones[2]);
+  std::copy(w.begin(), w.end(), expected);
+}
+
+// One focus setting's share of the expected weights (a transition blends two).
+struct WeightShare
+{
+  vtkPolyData* Geometry;
+  vtkFocusStyleWeights* Cpu;
+  double Share;
+};
+
+// For a grid of pixels: the ray through the pixel centre hits a triangle
+// (vtkCellLocator); the expected weights are those of the CPU at the hit
+// point itself (Eq. 2 and 3 of its distances, or its building's row where
+// that applies), not interpolated from the vertices; the pixel must show
+// them in zone colours.
+Agreement CompareZoneView(CityScene& scene, const std::vector<WeightShare>& shares)
+{
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(shares.front().Geometry);
+  locator->BuildLocator();
   auto pixels = Pixels(scene.Window);
   const int* size = scene.Window->GetSize();
   Agreement a;
@@ -222,26 +257,18 @@ Agreement CompareZoneView(
       double bary[3];
       double p[3][3];
       for (int k = 0; k < 3; ++k)
-        weightedGeometry->GetPoint(cell->GetPointId(k), p[k]);
+        shares.front().Geometry->GetPoint(cell->GetPointId(k), p[k]);
       vtkTriangle::BarycentricCoords(hit, p[0], p[1], p[2], bary);
       // Pixels on a triangle's border may be rasterised to its neighbour.
       if (std::min({ bary[0], bary[1], bary[2] }) < 0.03)
         continue;
-      const int b = cellBuilding->GetValue(cellId);
-      double expected[3];
-      if (b >= 0 && (perBuilding || table->GetTypedComponent(b, 3) > 0.5))
-        for (int k = 0; k < 3; ++k)
-          expected[k] = table->GetTypedComponent(b, k);
-      else
+      double expected[3] = { 0.0, 0.0, 0.0 };
+      for (const WeightShare& s : shares)
       {
-        std::vector<double> d;
-        for (const auto& f : cpu->GetFocusPoints())
-          d.push_back(urbanlens::PointDistance(
-            static_cast<urbanlens::FocusMetric>(cpu->GetMetric()), hit, f.data()));
-        const auto w =
-          urbanlens::CombineFoci(d, static_cast<urbanlens::MultiFocusMode>(cpu->GetMultiFocus()),
-            zones[0], zones[1], zones[2]);
-        std::copy(w.begin(), w.end(), expected);
+        double w[3];
+        ExpectedAtHit(s.Geometry, s.Cpu, cellId, hit, w);
+        for (int k = 0; k < 3; ++k)
+          expected[k] += s.Share * w[k];
       }
       const double error = ZoneColourError(pixels, size[0], x, y, expected);
       ++a.Hits;
@@ -249,6 +276,12 @@ Agreement CompareZoneView(
       a.WorstError = std::max(a.WorstError, error);
     }
   return a;
+}
+
+Agreement CompareZoneView(
+  CityScene& scene, vtkPolyData* weightedGeometry, vtkFocusStyleWeights* cpu)
+{
+  return CompareZoneView(scene, { WeightShare{ weightedGeometry, cpu, 1.0 } });
 }
 
 // The CPU oracle: the same focus settings with point weights, on the pass's geometry.
@@ -948,4 +981,174 @@ TEST(CityView, FrameZoneCentresTheFocusAndFitsTheOuterZone)
         << elevation << " " << parallel << ": " << lo[0] << " " << lo[1] << " " << hi[0] << " "
         << hi[1];
     }
+}
+
+// The legend's texts are the zone bounds as the documentation states them:
+// metres for the point metrics, buildings (n0, n1, n2) for the rank metric.
+TEST(CityViewLegend, RowsNameTheStylesAndTheZoneBounds)
+{
+  vtkNew<vtkFocusStyleWeights> weights;
+  weights->SetZones(25, 80, 150);
+  vtkNew<vtkCityViewLegend> legend;
+  legend->SetWeights(weights);
+  legend->Update();
+  EXPECT_EQ(legend->GetTitle(), "Ground distance from a focus");
+  EXPECT_EQ(legend->GetRowText(0), "Phong: up to 25 m");
+  EXPECT_EQ(legend->GetRowText(1), "Phong to Gooch: 25 to 80 m");
+  EXPECT_EQ(legend->GetRowText(2), "Gooch to lines: 80 to 150 m");
+  EXPECT_EQ(legend->GetRowText(3), "Lines: beyond 150 m");
+  weights->SetMetric(vtkFocusStyleWeights::Euclidean3D);
+  legend->Update();
+  EXPECT_EQ(legend->GetTitle(), "3D distance from a focus");
+  weights->SetMetric(vtkFocusStyleWeights::BuildingRank);
+  weights->SetRankZones(2, 5, 12);
+  legend->Update();
+  EXPECT_EQ(legend->GetTitle(), "Buildings by rank of distance from a focus");
+  EXPECT_EQ(legend->GetRowText(0), "Phong: the nearest 2");
+  EXPECT_EQ(legend->GetRowText(1), "Phong to Gooch: the next 5");
+  EXPECT_EQ(legend->GetRowText(2), "Gooch to lines: the next 12");
+  EXPECT_EQ(legend->GetRowText(3), "Lines: all other buildings");
+  weights->SetRankZones(1, 5, 12);
+  legend->Update();
+  EXPECT_EQ(legend->GetRowText(0), "Phong: the focus building");
+}
+
+namespace
+{
+// Pixels of exactly this colour (bytes) inside or outside a box.
+int CountColour(
+  vtkUnsignedCharArray* pixels, int width, const int box[4], const double rgb[3], bool inside)
+{
+  int n = 0;
+  const int height = static_cast<int>(pixels->GetNumberOfTuples()) / width;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+    {
+      const bool in = x >= box[0] && x <= box[2] && y >= box[1] && y <= box[3];
+      if (in != inside)
+        continue;
+      bool same = true;
+      for (int c = 0; c < 3; ++c)
+        same = same &&
+          std::abs(pixels->GetValue(3 * (y * width + x) + c) - std::lround(255.0 * rgb[c])) <= 1;
+      n += same ? 1 : 0;
+    }
+  return n;
+}
+}
+
+// Under the zone view the legend's Phong and line swatches have the colours
+// the picture gives the Phong and line zones (the oracle: the documented
+// red and yellow, not the module's table), and the legend changes no pixel
+// of the city outside its box: it draws on a layer of its own, not through
+// the styling pass.
+TEST(CityViewLegend, ZoneViewSwatchesHaveThePicturesColoursAndLeaveTheCityAlone)
+{
+  CityScene scene(BerlinFile, 480, 360);
+  scene.Weights()->AddFocusBuilding(FocusId);
+  scene.Pass()->ZoneViewOn();
+  scene.Look();
+  auto before = Pixels(scene.Window);
+  vtkNew<vtkCityViewLegend> legend;
+  legend->SetWeights(scene.Weights());
+  legend->SetPass(scene.Pass());
+  legend->Install(scene.Window);
+  auto after = Pixels(scene.Window);
+  int box[4];
+  legend->GetBox(box);
+  ASSERT_GT(box[2] - box[0], 100) << "the legend has no width";
+  ASSERT_LT(box[3], 360);
+  const int fontPx = legend->GetFontSize(); // 72 dpi: one point a pixel
+  const int swatch = 3 * fontPx * fontPx;
+  EXPECT_GE(CountColour(after, 480, box, ZoneColour[0], true), swatch * 8 / 10)
+    << "no red (Phong zone) swatch in the legend";
+  EXPECT_GE(CountColour(after, 480, box, ZoneColour[2], true), swatch * 8 / 10)
+    << "no yellow (line zone) swatch in the legend";
+  EXPECT_GT(CountColour(after, 480, box, ZoneColour[0], false), 50)
+    << "the picture shows no Phong zone to compare with";
+  int changed = 0, inBox = 0;
+  for (int y = 0; y < 360; ++y)
+    for (int x = 0; x < 480; ++x)
+    {
+      const bool in = x >= box[0] && x <= box[2] && y >= box[1] && y <= box[3];
+      bool same = true;
+      for (int c = 0; c < 3; ++c)
+        same =
+          same && before->GetValue(3 * (y * 480 + x) + c) == after->GetValue(3 * (y * 480 + x) + c);
+      (in ? inBox : changed) += same ? 0 : 1;
+    }
+  EXPECT_EQ(changed, 0) << "pixels of the city outside the legend changed";
+  EXPECT_GT(inBox, 1000) << "the legend drew nothing";
+  legend->Uninstall(scene.Window);
+  auto removed = Pixels(scene.Window);
+  int differ = 0;
+  for (vtkIdType i = 0; i < before->GetNumberOfValues(); ++i)
+    differ += before->GetValue(i) != removed->GetValue(i) ? 1 : 0;
+  EXPECT_EQ(differ, 0) << "Uninstall left the legend in the picture";
+}
+
+// The styles' legend as the CLI's --legend draws it (looked at: the four
+// rows, Phong's wall colour, the Gooch ramp, the paper with its stroke).
+TEST(CityViewLegend, RegressionImage)
+{
+  CityScene scene(BerlinFile, 640, 480);
+  scene.Weights()->AddFocusBuilding(FocusId);
+  scene.Look();
+  vtkNew<vtkCityViewLegend> legend;
+  legend->SetWeights(scene.Weights());
+  legend->SetPass(scene.Pass());
+  legend->Install(scene.Window);
+  CompareWithBaseline(scene.Window, "TestCityViewLegend");
+}
+
+// A focus change blends the weights over the camera flight: at fraction t
+// every fragment shows (1 - t) times the old focus's weights plus t times
+// the new one's (the oracle: each focus's CPU weights at the ray-cast hit
+// point, blended), t = 0 is the old picture, t = 1 the new one, and no
+// geometry is uploaded. Per building (a table each) and per point.
+TEST(MultiStylePass, AFocusTransitionBlendsTheWeightsPerFragment)
+{
+  for (int composition : { vtkFocusStyleWeights::PerPoint, vtkFocusStyleWeights::PerBuilding })
+  {
+    CityScene scene(BerlinFile, 480, 360);
+    scene.Weights()->AddFocusBuilding(FocusId);
+    scene.Weights()->SetZones(20, 60, 140);
+    scene.Weights()->SetComposition(composition);
+    scene.Pass()->ZoneViewOn();
+    scene.View->SetLinesVisible(false);
+    scene.Look(-35.0, 45.0);
+    vtkNew<vtkFocusStyleWeights> cpuOld;
+    vtkSmartPointer<vtkPolyData> oldGeometry = CpuWeights(scene, cpuOld);
+    auto oldPicture = Pixels(scene.Window);
+    vtkPolyData* geometry = scene.View->GetStyleGeometry()->GetOutput();
+    const vtkMTimeType geometryTime = geometry->GetMTime();
+
+    scene.Pass()->BeginFocusTransition();
+    EXPECT_TRUE(scene.Pass()->InFocusTransition());
+    scene.Weights()->RemoveAllFocusBuildings();
+    scene.Weights()->AddFocusBuilding(SecondFocusId);
+    scene.Weights()->SetZones(10, 40, 90);
+    vtkNew<vtkFocusStyleWeights> cpuNew;
+    vtkSmartPointer<vtkPolyData> newGeometry = CpuWeights(scene, cpuNew);
+
+    auto start = Pixels(scene.Window);
+    int differ = 0;
+    for (vtkIdType i = 0; i < start->GetNumberOfValues(); ++i)
+      differ += std::abs(start->GetValue(i) - oldPicture->GetValue(i)) > 1 ? 1 : 0;
+    EXPECT_EQ(differ, 0) << "t = 0 is not the old picture (composition " << composition << ")";
+
+    scene.Pass()->SetTransitionFraction(0.3);
+    const Agreement a = CompareZoneView(
+      scene, { WeightShare{ oldGeometry, cpuOld, 0.7 }, WeightShare{ newGeometry, cpuNew, 0.3 } });
+    EXPECT_GT(a.Hits, 400);
+    EXPECT_GE(a.Matches, a.Hits * 98 / 100)
+      << a.Matches << " of " << a.Hits << " hits agree, worst error " << a.WorstError
+      << " (composition " << composition << ")";
+    EXPECT_EQ(geometry->GetMTime(), geometryTime) << "the transition uploaded geometry";
+
+    scene.Pass()->EndFocusTransition();
+    EXPECT_FALSE(scene.Pass()->InFocusTransition());
+    const Agreement b = CompareZoneView(scene, newGeometry, cpuNew);
+    EXPECT_GE(b.Matches, b.Hits * 98 / 100) << "after the transition: not the new focus";
+  }
 }
