@@ -19,7 +19,7 @@ target_include_directories(urbanlens_bench
   PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
   PRIVATE "${CMAKE_SOURCE_DIR}/Apps" "${CMAKE_SOURCE_DIR}/Apps/Cli" "${CMAKE_SOURCE_DIR}/Testing/Include")
 target_link_libraries(urbanlens_bench PRIVATE
-  UrbanLens::Core UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::CityView
+  UrbanLens::Core UrbanLens::Session UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::CityView
   UrbanLens::Fixtures OpenEXR::OpenEXR
   JsonCpp::JsonCpp VTK::CommonCore VTK::CommonDataModel VTK::IOCityGML VTK::IOImage
   VTK::ImagingCore VTK::RenderingOpenGL2 VTK::opengl VTK::glew)

@@ -113,9 +113,6 @@ int RunPanorama(PanoramaOptions& options, const Ranks& ranks)
   // read-back are then a fraction (the .vti and the EXR carry the G-buffers).
   panorama->SetGBuffers(vti || !gbuffer.empty());
 
-  // By type before the reader opens it: a FIFO would block forever.
-  if (!CheckModelFile(file))
-    return ExitBadInput;
   LoadedCity city;
   city.Options = readerOptions;
   city.ProgressOutput = &progress;

@@ -12,6 +12,7 @@
 #include "vtkActor.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
+#include "vtkCitySession.h" // vtkCitySessionReader
 #include "vtkFacadeExtractor.h"
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkMCOPCameraRig.h"
@@ -31,7 +32,7 @@
 struct AppView
 {
   // The open file: replaced as a whole by every successful open (a failed one leaves them).
-  vtkSmartPointer<vtkCityModelReader> Reader = vtkSmartPointer<vtkCityGMLBuildingReader>::New();
+  vtkSmartPointer<vtkCitySessionReader> Reader = vtkSmartPointer<vtkCityGMLBuildingReader>::New();
   vtkSmartPointer<vtkFacadeExtractor> Extractor = vtkSmartPointer<vtkFacadeExtractor>::New();
   vtkSmartPointer<vtkCityGMLTriangulator> Triangulator =
     vtkSmartPointer<vtkCityGMLTriangulator>::New();

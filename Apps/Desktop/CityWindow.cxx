@@ -11,7 +11,6 @@
 #include "vtkCellPicker.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
-#include "vtkCityJSONBuildingReader.h"
 #include "vtkCityView.h"
 #include "vtkCityViewLegend.h"
 #include "vtkCityViewSetup.h"
@@ -146,10 +145,10 @@ CityWindow::~CityWindow() = default;
 
 bool CityWindow::OpenFile(const QString& file, bool quiet)
 {
-  // CityGML or CityJSON, by the file's extension or content.
-  vtkSmartPointer<vtkCityModelReader> probe;
-  probe.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(file.toLocal8Bit().constData()));
-  probe->SetFileName(file.toLocal8Bit().constData());
+  // CityGML or CityJSON, by the file's extension or content (the session's choice).
+  vtkNew<vtkCitySession> session;
+  session->SetFileName(file.toLocal8Bit().constData());
+  session->KeepGoingOn(); // what could be read is shown; only an empty file fails
   // The reader's and the triangulation's errors and warnings go to the
   // window (message box, status bar, View > Reading messages), not the
   // terminal: an observer takes them from the output window.
@@ -164,27 +163,28 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
     const int object = m.lastIndexOf("): ");
     static_cast<QStringList*>(list)->append(object >= 0 ? m.mid(object + 3).trimmed() : m);
   });
-  const unsigned long probeErrors = probe->AddObserver(vtkCommand::ErrorEvent, collect);
-  const unsigned long probeWarnings = probe->AddObserver(vtkCommand::WarningEvent, collect);
-  // The pipeline's "returned failure" repeats the reader's error.
-  vtkNew<vtkCallbackCommand> ignore;
-  const unsigned long executiveErrors =
-    probe->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, ignore);
-  probe->Update();
-  probe->RemoveObserver(probeErrors);
-  probe->RemoveObserver(probeWarnings);
-  probe->GetExecutive()->RemoveObserver(executiveErrors);
-  if (probe->GetOutput()->GetNumberOfCells() == 0)
+  // The session passes on its reader's messages.
+  session->AddObserver(vtkCommand::ErrorEvent, collect);
+  session->AddObserver(vtkCommand::WarningEvent, collect);
+  // The pipeline's "returned failure" repeats the reader's error (a
+  // process-wide switch, restored right after).
+  const int display = vtkObject::GetGlobalWarningDisplay();
+  vtkObject::GlobalWarningDisplayOff();
+  const bool read = session->Open();
+  vtkObject::SetGlobalWarningDisplay(display);
+  session->RemoveAllObservers();
+  if (!read || session->GetReader()->GetOutput()->GetNumberOfCells() == 0)
   {
     const std::string why =
-      probe->GetErrorMessages().empty() ? "no building surfaces" : probe->GetErrorMessages()[0];
+      session->GetErrorMessages().empty() ? "no building surfaces" : session->GetErrorMessages()[0];
     if (!quiet)
       QMessageBox::warning(
         this, "UrbanLens", QString::fromStdString(file.toStdString() + ": " + why));
     this->statusBar()->showMessage(QString::fromStdString(why));
     return false; // the file shown before stays
   }
-  this->Reader = probe;
+  this->Session = session;
+  this->Reader = session->GetReader();
   this->Triangles->SetInputConnection(this->Reader->GetOutputPort());
   const unsigned long triangleWarnings =
     this->Triangles->AddObserver(vtkCommand::WarningEvent, collect);

@@ -5,6 +5,7 @@
 #ifndef CityWindow_h
 #define CityWindow_h
 
+#include "vtkCitySession.h" // vtkCitySessionReader
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
@@ -98,7 +99,8 @@ private:
   QVTKOpenGLNativeWidget* Widget;
   vtkNew<vtkGenericOpenGLRenderWindow> RenderWindow;
   vtkNew<vtkRenderer> Renderer;
-  vtkSmartPointer<vtkCityModelReader> Reader;
+  vtkSmartPointer<vtkCitySession> Session; // the open file; Reader is its
+  vtkSmartPointer<vtkCitySessionReader> Reader;
   vtkNew<vtkCityGMLTriangulator> Triangles;
   vtkNew<vtkCityView> View;
   vtkNew<vtkCityViewLegend> Legend;

@@ -18,6 +18,7 @@
 #include "ThematicController.h"
 
 #include "vtkCellPicker.h"
+#include "vtkCitySession.h"
 #include "vtkImageData.h"
 #include "vtkMCOPCameraRig.h"
 #include "vtkPanoramaLayoutOverlay.h"
@@ -369,6 +370,7 @@ private:
   bool KeepLayout = false;
   int Lod = -1;
   QString Crs;
+  vtkSmartPointer<vtkCitySession> Session; // the open file; Reader and Extractor are its
 
   vtkNew<vtkPolyDataMapper> OverviewMapper;
   vtkNew<vtkActor> OverviewActor;
