@@ -15,14 +15,27 @@ set(BUILD_SHARED_LIBS ON)
 # Only what a server-side plugin needs: all of ParaView would ask for Qt's
 # development packages as well.
 find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
+# The VTK modules the UrbanLens modules use beyond those (the panorama and
+# the city view render), from ParaView's own VTK.
+find_package(VTK REQUIRED COMPONENTS
+  CommonMath FiltersCore FiltersGeneral FiltersSources IOImage
+  RenderingCore RenderingOpenGL2 RenderingFreeType opengl glew expat jsoncpp)
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
-# What Modules/IO links, found here as the top-level CMakeLists.txt does.
+# What the modules link, found here as the top-level CMakeLists.txt does.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
+find_package(CGAL REQUIRED)
+# The modules link the system's jsoncpp as VTK 9.1 names it; ParaView's VTK
+# carries a copy of its own under other names (vtkjsoncpp).
+find_package(jsoncpp CONFIG REQUIRED)
+if (NOT TARGET JsonCpp::JsonCpp)
+  add_library(JsonCpp::JsonCpp INTERFACE IMPORTED)
+  set_target_properties(JsonCpp::JsonCpp PROPERTIES INTERFACE_LINK_LIBRARIES jsoncpp_lib)
+endif ()
 find_package(OpenEXR 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)

@@ -2,13 +2,17 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
     <SourceProxy name="CityGMLBuildingReader"
-                 class="vtkCityGMLBuildingReader"
+                 class="vtkUrbanLensCityReader"
                  label="UrbanLens CityGML reader">
-      <Documentation short_help="CityGML buildings with their semantics.">
+      <Documentation short_help="CityGML buildings with their semantics, one partition per building.">
         Reads CityGML 1.0, 2.0 and 3.0 buildings (.gml, .xml, .citygml,
-        gzip-compressed .gz) as one polygon cell per ring with the cell arrays
-        SurfaceType, SurfaceId, BuildingId, BuildingIndex, LOD and more, and
-        the CRS, local origin and latitude/longitude as field data.
+        gzip-compressed .gz) as a partitioned dataset collection with one
+        partition per building, named by its gml:id (Multiblock Inspector,
+        Extract Block and block selections by building): one polygon cell
+        per ring with the cell arrays SurfaceType, SurfaceId, BuildingId,
+        BuildingIndex, LOD and more, and the CRS, local origin and
+        latitude/longitude as field data. On pvserver the buildings are dealt
+        to the ranks round robin.
       </Documentation>
       <StringVectorProperty name="FileName"
                             command="SetFileName"
@@ -45,6 +49,13 @@
         <BooleanDomain name="bool" />
         <Documentation>Read the texture coordinates (point array TCoords) and texture file names.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="KeepGoing"
+                         command="SetKeepGoing"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Keep the polygons that could be read when the file has errors (the CLI's --keep-going); off, an error gives no output.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="gml xml citygml gz"
                        file_description="CityGML buildings (UrbanLens)" />
@@ -52,13 +63,13 @@
     </SourceProxy>
 
     <SourceProxy name="CityJSONBuildingReader"
-                 class="vtkCityJSONBuildingReader"
+                 class="vtkUrbanLensCityReader"
                  base_proxygroup="sources"
                  base_proxyname="CityGMLBuildingReader"
                  label="UrbanLens CityJSON reader">
       <Documentation short_help="CityJSON buildings with their semantics.">
-        Reads CityJSON buildings with the same arrays and field data as the
-        CityGML reader.
+        Reads CityJSON buildings as partitions with the same arrays and field
+        data as the CityGML reader.
       </Documentation>
       <Hints>
         <ReaderFactory extensions="json"
@@ -85,7 +96,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <Documentation>The polygons of an UrbanLens reader (cell array BuildingIndex, field array BuildingIds).</Documentation>
+        <Documentation>The polygons of an UrbanLens module reader or triangulator (cell array BuildingIndex, field array BuildingIds); the plugin's readers give partitions themselves.</Documentation>
       </InputProperty>
       <Hints>
         <ShowInMenu category="UrbanLens" />
