@@ -153,6 +153,26 @@ write_exports() {
     "$urbanlens" panorama "$project/Data/CityGML_v2.gml" --max-size 400 -o "$out/panorama.vti" >/dev/null
 }
 
+# What ./build/bin/urbanlens makes of the models the filters' test runs the
+# plugin's filters on (TestFilters.py), into $1.
+write_filter_references() {
+  local out=$1 urbanlens="${URBANLENS_PARAVIEW_CLI:-$project/build/bin/urbanlens}"
+  local single="$project/Data/CityGML_v2.gml" berlin="$project/Data/berlin_open_data_sample_data.citygml"
+  local focus=BLDG_0003000e002837ee
+  rm -rf "$out"
+  mkdir -p "$out"
+  local x=(xvfb-run -a -s "-screen 0 1280x1024x24 -noreset")
+  "${x[@]}" "$urbanlens" panorama "$single" --max-size 400 -o "$out/panorama_default.vti" >/dev/null
+  "${x[@]}" "$urbanlens" panorama "$single" --max-size 300 --layout strip --style edges --generalize 0.5 \
+    -o "$out/panorama_strip_edges.vti" >/dev/null
+  "$urbanlens" solar "$single" --step 120 -o "$out/solar" --json >"$out/solar.json"
+  "$urbanlens" info "$berlin" --json --facades >"$out/berlin.info.json" 2>>"$out/warnings.txt"
+  "${x[@]}" "$urbanlens" city "$berlin" --focus $focus --size 64x64 -o "$out/city_ground.png" --json \
+    >"$out/city_ground.json" 2>>"$out/warnings.txt"
+  "${x[@]}" "$urbanlens" city "$berlin" --focus $focus --metric rank --rank-zones 2,5,10 --size 64x64 \
+    -o "$out/city_rank.png" --json >"$out/city_rank.json" 2>>"$out/warnings.txt"
+}
+
 case "${1:-}" in
 --make-root)
   make_root
@@ -181,6 +201,9 @@ case "${1:-}" in
   pvpython_in_root "$project/Testing/ParaView/TestExports.py" --check "$project/build/paraview-exports"
   build_plugin
   pvpython_in_root "$project/Testing/ParaView/TestPlugin.py" "$project/build/paraview-exports"
+  write_filter_references "$project/build/paraview-filters"
+  pvpython_in_root "$project/Testing/ParaView/TestFilters.py" "$project/build/paraview-filters"
+  pvpython_in_root "$project/Testing/ParaView/TestRenderSurfaceTypes.py" "$project/build/paraview-filters/surface_types.png"
   echo "paraview.sh: ParaView tests took $((SECONDS - start)) s"
   ;;
 *)

@@ -32,7 +32,24 @@ bool vtkPanoramaArrayTexture::Create2DArrayFromRaw(unsigned int width, unsigned 
   }
   this->Context->ActivateTexture(this);
   this->CreateTexture();
-  this->Bind();
+  // Bound, and its parameters sent, here: vtkTextureObject::Bind() sends
+  // them through SendParameters(), whose IsBound() knows no
+  // GL_TEXTURE_2D_ARRAY and aborts where VTK keeps its assertions (Debian
+  // 12's ParaView 5.11); VTK 9.1's release build skips the check and sends
+  // these same values. Later binds find them sent (SendParametersTime).
+  glBindTexture(this->Target, this->Handle);
+  glTexParameteri(this->Target, GL_TEXTURE_WRAP_S, this->GetWrapSMode(this->WrapS));
+  glTexParameteri(this->Target, GL_TEXTURE_WRAP_T, this->GetWrapTMode(this->WrapT));
+  glTexParameteri(this->Target, GL_TEXTURE_WRAP_R, this->GetWrapRMode(this->WrapR));
+  glTexParameteri(
+    this->Target, GL_TEXTURE_MIN_FILTER, this->GetMinificationFilterMode(this->MinificationFilter));
+  glTexParameteri(this->Target, GL_TEXTURE_MAG_FILTER,
+    this->GetMagnificationFilterMode(this->MagnificationFilter));
+  glTexParameterf(this->Target, GL_TEXTURE_MIN_LOD, this->MinLOD);
+  glTexParameterf(this->Target, GL_TEXTURE_MAX_LOD, this->MaxLOD);
+  glTexParameteri(this->Target, GL_TEXTURE_BASE_LEVEL, this->BaseLevel);
+  glTexParameteri(this->Target, GL_TEXTURE_MAX_LEVEL, this->MaxLevel);
+  this->SendParametersTime.Modified();
   // Rows are tightly packed (a 1-texel RGBA8 layer or any float row would
   // be fine at 4; photo rows of odd width would not).
   this->Context->GetState()->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);

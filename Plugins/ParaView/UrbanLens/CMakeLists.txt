@@ -21,4 +21,4 @@ paraview_add_plugin(UrbanLens
   MODULE_ARGS TEST_DIRECTORY_NAME NONE
   # Help pages from the XML would need Qt's development packages.
   XML_DOCUMENTATION OFF
-  SERVER_MANAGER_XML UrbanLensReaders.xml)
+  SERVER_MANAGER_XML UrbanLensReaders.xml UrbanLensFilters.xml)

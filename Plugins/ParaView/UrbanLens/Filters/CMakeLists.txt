@@ -3,6 +3,7 @@
 # ParaView's proxies see one input (the city reader's partitions) and
 # plain settings.
 vtk_module_add_module(UrbanLens::ParaViewFilters
-  CLASSES vtkUrbanLensCityReader
+  CLASSES vtkUrbanLensCityReader vtkUrbanLensFacadeFilter vtkUrbanLensPanoramaFilter
+    vtkUrbanLensSolarFilter vtkUrbanLensRasterIndexFilter vtkUrbanLensStyleWeightsFilter
   SOURCES UrbanLensCityInput.cxx
   PRIVATE_HEADERS UrbanLensCityInput.h)
