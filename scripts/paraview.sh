@@ -14,6 +14,8 @@
 #   bash scripts/paraview.sh --build-plugin   build the plugin in ./build-paraview
 #   bash scripts/paraview.sh --pvpython SCRIPT.py ARGS...
 #                                             run a pvpython script in the root
+#   bash scripts/paraview.sh --server-test    the city on `mpirun -n 2 pvserver`
+#                                             with a pvpython client
 #   bash scripts/paraview.sh --shell CMD...   run any command in the root
 #
 # Needs root (mmdebstrap, chroot, mounts). The cache folder is
@@ -153,6 +155,30 @@ write_exports() {
     "$urbanlens" panorama "$project/Data/CityGML_v2.gml" --max-size 400 -o "$out/panorama.vti" >/dev/null
 }
 
+# `mpirun -n 2 pvserver` in the root and a pvpython client on the loopback
+# (TestServer.py): the reader deals the buildings to the two ranks. The
+# server ends when its client disconnects; `timeout` bounds both.
+server_test() {
+  local plugin="$project/build-paraview/lib/UrbanLens/UrbanLens.so"
+  local port=$((20000 + RANDOM % 20000))
+  mkdir -p "$project/build/paraview-filters"
+  in_root env URBANLENS_PARAVIEW_PLUGIN="$plugin" xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
+    bash -c 'port=$1 test=$2 out=$3
+      log=$(mktemp)
+      timeout 300 mpirun --allow-run-as-root --oversubscribe -n 2 \
+        pvserver --force-offscreen-rendering --server-port="$port" >"$log" 2>&1 &
+      server=$!
+      for _ in $(seq 120); do grep -q "Accepting connection" "$log" && break; sleep 0.5; done
+      status=0
+      # The root has no /etc/hosts entry for localhost: the loopback by number.
+      timeout 300 pvpython --force-offscreen-rendering "$test" 127.0.0.1 "$port" 2 "$out" || status=$?
+      # A client that failed may have left the server waiting for it.
+      [ "$status" -eq 0 ] || kill "$server" 2>/dev/null || true
+      wait "$server" || true
+      [ "$status" -eq 0 ] || cat "$log" >&2
+      exit "$status"' -- "$port" "$project/Testing/ParaView/TestServer.py" "$project/build/paraview-filters"
+}
+
 # What ./build/bin/urbanlens makes of the models the filters' test runs the
 # plugin's filters on (TestFilters.py), into $1.
 write_filter_references() {
@@ -186,6 +212,10 @@ case "${1:-}" in
   make_root
   pvpython_in_root "$@"
   ;;
+--server-test)
+  make_root
+  server_test
+  ;;
 --shell)
   shift
   make_root
@@ -204,6 +234,7 @@ case "${1:-}" in
   write_filter_references "$project/build/paraview-filters"
   pvpython_in_root "$project/Testing/ParaView/TestFilters.py" "$project/build/paraview-filters"
   pvpython_in_root "$project/Testing/ParaView/TestRenderSurfaceTypes.py" "$project/build/paraview-filters/surface_types.png"
+  server_test
   echo "paraview.sh: ParaView tests took $((SECONDS - start)) s"
   ;;
 *)

@@ -37,20 +37,8 @@ COLOURS = [
 ]
 
 
-def main(picture, write_baseline):
-    from paraview import simple
-
-    passed = failed = 0
-
-    def expect(condition, what):
-        nonlocal passed, failed
-        if condition:
-            passed += 1
-        else:
-            failed += 1
-            print("FAIL: " + what)
-
-    simple.LoadPlugin(os.environ.get("URBANLENS_PARAVIEW_PLUGIN", ""), remote=False)
+def render(simple, picture):
+    """The reader's output in a 640x480 render view coloured by SurfaceType, saved to picture."""
     reader = simple.UrbanLensCityGMLreader(FileName=MODEL)
     view = simple.CreateRenderView()
     view.ViewSize = [640, 480]
@@ -75,27 +63,50 @@ def main(picture, write_baseline):
     view.CameraViewAngle = 30.0
     simple.Render(view)
     simple.SaveScreenshot(picture, view, ImageResolution=[640, 480])
+
+
+def difference(picture, baseline=BASELINE):
+    """vtkImageDifference's thresholded error of picture against baseline (None: sizes differ)."""
+    from vtkmodules.vtkImagingCore import vtkImageDifference
+    from vtkmodules.vtkIOImage import vtkPNGReader
+
+    images = []
+    for path in (picture, baseline):
+        png = vtkPNGReader()
+        png.SetFileName(path)
+        png.Update()
+        images.append(png.GetOutput())
+    if images[0].GetDimensions() != images[1].GetDimensions():
+        return None
+    diff = vtkImageDifference()
+    diff.SetInputData(images[0])
+    diff.SetImageData(images[1])
+    diff.Update()
+    return diff.GetThresholdedError()
+
+
+def main(picture, write_baseline):
+    from paraview import simple
+
+    passed = failed = 0
+
+    def expect(condition, what):
+        nonlocal passed, failed
+        if condition:
+            passed += 1
+        else:
+            failed += 1
+            print("FAIL: " + what)
+
+    simple.LoadPlugin(os.environ.get("URBANLENS_PARAVIEW_PLUGIN", ""), remote=False)
+    render(simple, picture)
     expect(os.path.isfile(picture), "the render view saved " + picture)
     if write_baseline:
         os.makedirs(os.path.dirname(BASELINE), exist_ok=True)
         shutil.copyfile(picture, BASELINE)
         print("baseline written: " + BASELINE)
-    from vtkmodules.vtkImagingCore import vtkImageDifference
-    from vtkmodules.vtkIOImage import vtkPNGReader
-
-    images = []
-    for path in (picture, BASELINE):
-        png = vtkPNGReader()
-        png.SetFileName(path)
-        png.Update()
-        images.append(png.GetOutput())
-    expect(images[1].GetDimensions() == images[0].GetDimensions(), "picture %s, baseline %s" % (images[0].GetDimensions(), images[1].GetDimensions()))
-    difference = vtkImageDifference()
-    difference.SetInputData(images[0])
-    difference.SetImageData(images[1])
-    difference.Update()
-    error = difference.GetThresholdedError()
-    expect(error <= 20.0, "thresholded error %.2f against %s (at most 20)" % (error, BASELINE))
+    error = difference(picture)
+    expect(error is not None and error <= 20.0, "thresholded error %s against %s (at most 20, same size)" % (error, BASELINE))
     print("%d passed, %d failed" % (passed, failed))
     return 1 if failed else 0
 
