@@ -31,7 +31,15 @@ struct Messages
 void Collect(vtkObject*, unsigned long event, void* clientData, void* callData)
 {
   auto* messages = static_cast<Messages*>(clientData);
-  const std::string text = callData ? static_cast<const char*>(callData) : "";
+  std::string text = callData ? static_cast<const char*>(callData) : "";
+  // VTK's "Warning: In FILE, line N\nCLASS (ADDRESS): TEXT\n\n": TEXT alone,
+  // as this reader's own message says where it comes from.
+  const std::size_t line = text.find('\n');
+  const std::size_t start = line == std::string::npos ? line : text.find("): ", line);
+  if (start != std::string::npos)
+    text = text.substr(start + 3);
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    text.pop_back();
   (event == vtkCommand::ErrorEvent ? messages->Errors : messages->Warnings).push_back(text);
 }
 }
