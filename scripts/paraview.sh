@@ -14,6 +14,8 @@
 #   bash scripts/paraview.sh --build-plugin   build the plugin in ./build-paraview
 #   bash scripts/paraview.sh --pvpython SCRIPT.py ARGS...
 #                                             run a pvpython script in the root
+#   bash scripts/paraview.sh --server-test    the city on `mpirun -n 2 pvserver`
+#                                             with a pvpython client
 #   bash scripts/paraview.sh --shell CMD...   run any command in the root
 #
 # Needs root (mmdebstrap, chroot, mounts). The cache folder is
@@ -153,6 +155,50 @@ write_exports() {
     "$urbanlens" panorama "$project/Data/CityGML_v2.gml" --max-size 400 -o "$out/panorama.vti" >/dev/null
 }
 
+# `mpirun -n 2 pvserver` in the root and a pvpython client on the loopback
+# (TestServer.py): the reader deals the buildings to the two ranks. The
+# server ends when its client disconnects; `timeout` bounds both.
+server_test() {
+  local plugin="$project/build-paraview/lib/UrbanLens/UrbanLens.so"
+  local port=$((20000 + RANDOM % 20000))
+  mkdir -p "$project/build/paraview-filters"
+  in_root env URBANLENS_PARAVIEW_PLUGIN="$plugin" xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
+    bash -c 'port=$1 test=$2 out=$3
+      log=$(mktemp)
+      timeout 300 mpirun --allow-run-as-root --oversubscribe -n 2 \
+        pvserver --force-offscreen-rendering --server-port="$port" >"$log" 2>&1 &
+      server=$!
+      for _ in $(seq 120); do grep -q "Accepting connection" "$log" && break; sleep 0.5; done
+      status=0
+      # The root has no /etc/hosts entry for localhost: the loopback by number.
+      timeout 300 pvpython --force-offscreen-rendering "$test" 127.0.0.1 "$port" 2 "$out" || status=$?
+      # A client that failed may have left the server waiting for it.
+      [ "$status" -eq 0 ] || kill "$server" 2>/dev/null || true
+      wait "$server" || true
+      [ "$status" -eq 0 ] || cat "$log" >&2
+      exit "$status"' -- "$port" "$project/Testing/ParaView/TestServer.py" "$project/build/paraview-filters"
+}
+
+# What ./build/bin/urbanlens makes of the models the filters' test runs the
+# plugin's filters on (TestFilters.py), into $1.
+write_filter_references() {
+  local out=$1 urbanlens="${URBANLENS_PARAVIEW_CLI:-$project/build/bin/urbanlens}"
+  local single="$project/Data/CityGML_v2.gml" berlin="$project/Data/berlin_open_data_sample_data.citygml"
+  local focus=BLDG_0003000e002837ee
+  rm -rf "$out"
+  mkdir -p "$out"
+  local x=(xvfb-run -a -s "-screen 0 1280x1024x24 -noreset")
+  "${x[@]}" "$urbanlens" panorama "$single" --max-size 400 -o "$out/panorama_default.vti" >/dev/null
+  "${x[@]}" "$urbanlens" panorama "$single" --max-size 300 --layout strip --style edges --generalize 0.5 \
+    -o "$out/panorama_strip_edges.vti" >/dev/null
+  "$urbanlens" solar "$single" --step 120 -o "$out/solar" --json >"$out/solar.json"
+  "$urbanlens" info "$berlin" --json --facades >"$out/berlin.info.json" 2>>"$out/warnings.txt"
+  "${x[@]}" "$urbanlens" city "$berlin" --focus $focus --size 64x64 -o "$out/city_ground.png" --json \
+    >"$out/city_ground.json" 2>>"$out/warnings.txt"
+  "${x[@]}" "$urbanlens" city "$berlin" --focus $focus --metric rank --rank-zones 2,5,10 --size 64x64 \
+    -o "$out/city_rank.png" --json >"$out/city_rank.json" 2>>"$out/warnings.txt"
+}
+
 case "${1:-}" in
 --make-root)
   make_root
@@ -165,6 +211,10 @@ case "${1:-}" in
   shift
   make_root
   pvpython_in_root "$@"
+  ;;
+--server-test)
+  make_root
+  server_test
   ;;
 --shell)
   shift
@@ -181,6 +231,10 @@ case "${1:-}" in
   pvpython_in_root "$project/Testing/ParaView/TestExports.py" --check "$project/build/paraview-exports"
   build_plugin
   pvpython_in_root "$project/Testing/ParaView/TestPlugin.py" "$project/build/paraview-exports"
+  write_filter_references "$project/build/paraview-filters"
+  pvpython_in_root "$project/Testing/ParaView/TestFilters.py" "$project/build/paraview-filters"
+  pvpython_in_root "$project/Testing/ParaView/TestRenderSurfaceTypes.py" "$project/build/paraview-filters/surface_types.png"
+  server_test
   echo "paraview.sh: ParaView tests took $((SECONDS - start)) s"
   ;;
 *)
