@@ -80,7 +80,7 @@ int vtkUrbanLensCityReader::RequestData(
     ? std::max(1, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
     : 1;
 
-  vtkSmartPointer<vtkCityGMLBuildingReader> reader;
+  vtkSmartPointer<vtkCityModelReader> reader;
   reader.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(this->FileName));
   reader->SetFileName(this->FileName);
   reader->SetLOD(this->LOD);
