@@ -3,6 +3,7 @@
 
 #include "CityLoader.h"
 
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkBuildingPolygonBuilder.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -13,7 +14,6 @@
 #include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
-#include "UrbanLensMCOPCameraTable.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"

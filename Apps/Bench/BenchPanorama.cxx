@@ -4,6 +4,7 @@
 #include "BenchmarkStatistics.h"
 #include "OutputFiles.h"
 
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
@@ -12,7 +13,6 @@
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
-#include "UrbanLensMCOPCameraTable.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLRenderer.h"
 #include "vtkPNGWriter.h"

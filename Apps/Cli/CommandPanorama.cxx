@@ -14,6 +14,7 @@
 #include "TempFiles.h"
 
 #include "UrbanLensJson.h"
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
 #include "vtkDoubleArray.h"
@@ -24,7 +25,6 @@
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
-#include "UrbanLensMCOPCameraTable.h"
 #include "vtkMCOPPanorama.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"

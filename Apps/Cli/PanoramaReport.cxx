@@ -4,11 +4,11 @@
 #include "OutputFiles.h"
 
 #include "UrbanLensJson.h"
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkMCOPCameraRig.h"
-#include "UrbanLensMCOPCameraTable.h"
 #include "vtkPanoramaLayoutMarks.h"
 #include "vtkTable.h"
 

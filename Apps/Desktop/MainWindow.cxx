@@ -8,12 +8,12 @@
 #include "OverviewStyle.h"
 
 #include "QVTKOpenGLNativeWidget.h"
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkCamera.h"
 #include "vtkCameraHabits.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "UrbanLensMCOPCameraTable.h"
 #include "vtkMath.h"
 #include "vtkPanoramaAppearance.h"
 #include "vtkPanoramaViewport.h"

@@ -13,11 +13,11 @@
 #include "vtkPanoramaSynthesisVS.h"
 #include "vtkPanoramaViewport.h"
 
+#include "UrbanLensMCOPCameraTable.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
-#include "UrbanLensMCOPCameraTable.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
