@@ -20,6 +20,9 @@ import json
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
+
 
 def leaves(data):
     """(name, leaf dataset) for every non-composite leaf, in order."""
@@ -101,17 +104,8 @@ def check(folder):
 
     with open(os.path.join(folder, "manifest.json")) as f:
         expected_files = json.load(f)
-    passed = failed = 0
-    failures = []
-
-    def expect(condition, what):
-        nonlocal passed, failed
-        if condition:
-            passed += 1
-        else:
-            failed += 1
-            failures.append(what)
-            print("FAIL: " + what)
+    checks = Checks()
+    expect = checks.expect
 
     expect(len(expected_files) >= 4, "the manifest lists the exports (%d files)" % len(expected_files))
     for f, expected in sorted(expected_files.items()):
@@ -147,8 +141,7 @@ def check(folder):
             if not f.endswith(".vtp"):
                 names = [g["name"] for g in got]
                 expect(names == buildings, "%s: blocks %s, `info` lists %d buildings" % (f, names[:3], len(buildings)))
-    print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+    return checks.report()
 
 
 if __name__ == "__main__":

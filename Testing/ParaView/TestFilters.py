@@ -30,22 +30,17 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
+
 PROJECT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DATA = os.path.join(PROJECT, "Data")
 SINGLE = os.path.join(DATA, "CityGML_v2.gml")
 BERLIN = os.path.join(DATA, "berlin_open_data_sample_data.citygml")
 FOCUS = "BLDG_0003000e002837ee"
 
-passed = failed = 0
-
-
-def expect(condition, what):
-    global passed, failed
-    if condition:
-        passed += 1
-    else:
-        failed += 1
-        print("FAIL: " + what)
+checks = Checks()
+expect = checks.expect
 
 
 def output(proxy, port=0):
@@ -119,7 +114,7 @@ def main(folder):
     plugin = os.environ.get("URBANLENS_PARAVIEW_PLUGIN", "")
     expect(os.path.isfile(plugin), "URBANLENS_PARAVIEW_PLUGIN names the built plugin ('%s')" % plugin)
     if not os.path.isfile(plugin):
-        print("%d passed, %d failed" % (passed, failed))
+        checks.report()
         return 1
     simple.LoadPlugin(plugin, remote=False)
     import numpy
@@ -210,8 +205,7 @@ def main(folder):
             expect(min(p.max() for p in parts) > 0.5, "style weights %s: every style dominates somewhere" % settings)
         simple.Delete(weights)
 
-    print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+    return checks.report()
 
 
 def array_column(table, name):

@@ -22,26 +22,20 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
 from TestExports import describe  # noqa: E402
 
 
 def main(folder):
     from paraview import simple
 
-    passed = failed = 0
-
-    def expect(condition, what):
-        nonlocal passed, failed
-        if condition:
-            passed += 1
-        else:
-            failed += 1
-            print("FAIL: " + what)
+    checks = Checks()
+    expect = checks.expect
 
     plugin = os.environ.get("URBANLENS_PARAVIEW_PLUGIN", "")
     expect(os.path.isfile(plugin), "URBANLENS_PARAVIEW_PLUGIN names the built plugin ('%s')" % plugin)
     if not os.path.isfile(plugin):
-        print("%d passed, %d failed" % (passed, failed))
+        checks.report()
         return 1
     import paraview
     from paraview import servermanager
@@ -135,8 +129,7 @@ def main(folder):
         expect([(p["name"], p["cells"]) for p in split] == [(p["name"], p["cells"]) for p in vtpc], "%s: Buildings As Partitions on the .vtp export gives the .vtpc's partitions" % path)
         simple.Delete(partitions)
         simple.Delete(vtp)
-    print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+    return checks.report()
 
 
 if __name__ == "__main__":

@@ -18,6 +18,9 @@ import os
 import shutil
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 PROJECT = os.path.dirname(os.path.dirname(HERE))
 MODEL = os.path.join(PROJECT, "Data", "berlin_open_data_sample_data.citygml")
@@ -88,15 +91,8 @@ def difference(picture, baseline=BASELINE):
 def main(picture, write_baseline):
     from paraview import simple
 
-    passed = failed = 0
-
-    def expect(condition, what):
-        nonlocal passed, failed
-        if condition:
-            passed += 1
-        else:
-            failed += 1
-            print("FAIL: " + what)
+    checks = Checks()
+    expect = checks.expect
 
     simple.LoadPlugin(os.environ.get("URBANLENS_PARAVIEW_PLUGIN", ""), remote=False)
     render(simple, picture)
@@ -107,8 +103,7 @@ def main(picture, write_baseline):
         print("baseline written: " + BASELINE)
     error = difference(picture)
     expect(error is not None and error <= 20.0, "thresholded error %s against %s (at most 20, same size)" % (error, BASELINE))
-    print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+    return checks.report()
 
 
 if __name__ == "__main__":

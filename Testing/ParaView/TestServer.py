@@ -19,6 +19,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import Checks  # noqa: E402
 import TestRenderSurfaceTypes  # noqa: E402
 
 PROJECT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -29,15 +30,8 @@ def main(host, port, ranks, out):
     from paraview import servermanager, simple
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
-    passed = failed = 0
-
-    def expect(condition, what):
-        nonlocal passed, failed
-        if condition:
-            passed += 1
-        else:
-            failed += 1
-            print("FAIL: " + what)
+    checks = Checks()
+    expect = checks.expect
 
     # One process first: the file's polygons and buildings.
     plugin = os.environ["URBANLENS_PARAVIEW_PLUGIN"]
@@ -56,7 +50,7 @@ def main(host, port, ranks, out):
         connection = None
     expect(connection is not None, "connected to the pvserver at %s:%d" % (host, port))
     if connection is None:
-        print("%d passed, %d failed" % (passed, failed))
+        checks.report()
         return 1
     expect(servermanager.ActiveConnection.GetNumberOfDataPartitions() == ranks,
            "the server has %d ranks, expected %d" % (servermanager.ActiveConnection.GetNumberOfDataPartitions(), ranks))
@@ -85,8 +79,7 @@ def main(host, port, ranks, out):
     TestRenderSurfaceTypes.render(simple, picture)
     error = TestRenderSurfaceTypes.difference(picture)
     expect(error is not None and error <= 20.0, "the pvserver's picture against the one-process baseline: thresholded error %s (at most 20)" % error)
-    print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+    return checks.report()
 
 
 if __name__ == "__main__":
