@@ -64,10 +64,11 @@ void vtkSolarExposureWriter::WriteData()
     this->CommitIndex();
 }
 
-bool vtkSolarExposureWriter::StageRasters(std::vector<std::string>& entries)
+bool vtkSolarExposureWriter::CheckInput(
+  std::string& directory, vtkPartitionedDataSetCollection*& input)
 {
-  const std::string directory = this->DirectoryName ? this->DirectoryName : "";
-  auto* input = vtkPartitionedDataSetCollection::SafeDownCast(this->GetInputDataObject(0, 0));
+  directory = this->DirectoryName ? this->DirectoryName : "";
+  input = vtkPartitionedDataSetCollection::SafeDownCast(this->GetInputDataObject(0, 0));
   vtkDataArray* normalisation = input
     ? vtkDataArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("Normalisation"))
     : nullptr;
@@ -76,6 +77,15 @@ bool vtkSolarExposureWriter::StageRasters(std::vector<std::string>& entries)
   // Before an update, or after a failed or aborted one: no partial set.
   if (!normalisation || normalisation->GetNumberOfTuples() != 1)
     return this->Fail(directory + ": no solar exposure to write (no completed update)");
+  return true;
+}
+
+bool vtkSolarExposureWriter::StageRasters(std::vector<std::string>& entries)
+{
+  std::string directory;
+  vtkPartitionedDataSetCollection* input = nullptr;
+  if (!this->CheckInput(directory, input))
+    return false;
   ::mkdir(directory.c_str(), 0755);
   vtkUrbanLensFileSet* staged = this->Internal->StagedRasters;
   Json::StreamWriterBuilder compact;
@@ -133,15 +143,12 @@ bool vtkSolarExposureWriter::StageRasters(std::vector<std::string>& entries)
 
 bool vtkSolarExposureWriter::StageIndex(const std::vector<std::string>& entries)
 {
-  const std::string directory = this->DirectoryName ? this->DirectoryName : "";
-  auto* input = vtkPartitionedDataSetCollection::SafeDownCast(this->GetInputDataObject(0, 0));
-  vtkDataArray* normalisation = input
-    ? vtkDataArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("Normalisation"))
-    : nullptr;
-  if (directory.empty())
-    return this->Fail("solar exposure: no directory to write to");
-  if (!normalisation || normalisation->GetNumberOfTuples() != 1)
-    return this->Fail(directory + ": no solar exposure to write (no completed update)");
+  std::string directory;
+  vtkPartitionedDataSetCollection* input = nullptr;
+  if (!this->CheckInput(directory, input))
+    return false;
+  vtkDataArray* normalisation =
+    vtkDataArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("Normalisation"));
   Json::Value root;
   root["description"] = "annual direct solar irradiation, normalised by normalisation_kwh_m2";
   root["normalisation_kwh_m2"] = normalisation->GetTuple1(0);

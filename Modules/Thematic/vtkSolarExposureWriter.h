@@ -44,6 +44,8 @@
 #include <string>
 #include <vector>
 
+class vtkPartitionedDataSetCollection;
+
 class URBANLENSTHEMATIC_EXPORT vtkSolarExposureWriter : public vtkWriter
 {
 public:
@@ -81,6 +83,8 @@ private:
   void operator=(const vtkSolarExposureWriter&) = delete;
 
   bool Fail(const std::string& message);
+  // The directory and the input of a completed update, else false after Fail.
+  bool CheckInput(std::string& directory, vtkPartitionedDataSetCollection*& input);
 
   char* DirectoryName = nullptr;
   std::string ErrorMessage;
