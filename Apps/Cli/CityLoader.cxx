@@ -99,6 +99,9 @@ bool LoadCity(
   if (!ReadCity(file, buildingId, keepGoing, city))
     return false;
   city.Extractor = city.Session->GetFacades();
+  // The bar showed the loading; what a command does next it reports itself
+  // (the session's rigs, made per building later, would interleave theirs).
+  city.Session->RemoveObservers(vtkCommand::ProgressEvent);
   return city.Extractor != nullptr;
 }
 

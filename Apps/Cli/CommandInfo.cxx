@@ -48,11 +48,12 @@ struct CameraPath
   int Before = 0, After = 0;
   double PixelsPerMetre = 0;
 };
-CameraPath CameraPathOf(vtkMCOPCameraRig* rig, int building)
+CameraPath CameraPathOf(vtkCitySession* session, int building)
 {
   CameraPath path;
-  rig->SetBuildingIndex(building);
-  rig->Update();
+  vtkMCOPCameraRig* rig = session->GetCameraRig(building);
+  if (!rig)
+    return path;
   vtkFieldData* fd = rig->GetOutput()->GetFieldData();
   path.After = static_cast<int>(rig->GetOutput()->GetNumberOfRows());
   if (auto* a = vtkDataArray::SafeDownCast(fd->GetArray("FacadesSelected")))
@@ -182,13 +183,13 @@ int RunInfo(InfoOptions& options)
   }
   vtkCitySessionReader* reader = city.Reader;
   // --generalize: each building's camera path as its panorama would have it.
-  vtkSmartPointer<vtkMCOPCameraRig> rig;
-  if (generalize >= 0)
+  // The session makes each building's rig with these settings (and keeps it).
+  const bool rig = generalize >= 0;
+  if (rig)
   {
-    rig = vtkSmartPointer<vtkMCOPCameraRig>::New();
-    rig->SetInputConnection(city.Extractor->GetOutputPort(1));
-    rig->SetGeneralizeTolerance(generalize);
-    rig->SetMaximumSize(static_cast<int>(maxSize));
+    vtkMCOPCameraRig* settings = city.Session->GetCameraRigSettings();
+    settings->SetGeneralizeTolerance(generalize);
+    settings->SetMaximumSize(static_cast<int>(maxSize));
   }
   vtkFieldData* fd = reader->GetOutput()->GetFieldData();
   vtkUrbanLensCRS* crs = reader->GetCRS();
@@ -251,7 +252,7 @@ int RunInfo(InfoOptions& options)
         e["facade_table"] = FacadesJson(city.Extractor->GetFacadeTable(), b);
       if (rig && col("Facades")->GetVariantValue(b).ToInt() > 0)
       {
-        const CameraPath path = CameraPathOf(rig, static_cast<int>(b));
+        const CameraPath path = CameraPathOf(city.Session, static_cast<int>(b));
         Json::Value& p = e["camera_path"];
         p["generalize_m"] = Number(generalize);
         p["cameras_before"] = path.Before;
@@ -299,7 +300,7 @@ int RunInfo(InfoOptions& options)
               << (sources[b].Derived ? "d" : "");
     if (rig && col("Facades")->GetVariantValue(b).ToInt() > 0)
     {
-      const CameraPath path = CameraPathOf(rig, static_cast<int>(b));
+      const CameraPath path = CameraPathOf(city.Session, static_cast<int>(b));
       std::cout << std::setw(9) << path.After << " (" << std::setw(6) << path.Before << ")"
                 << std::setw(7) << path.PixelsPerMetre;
     }

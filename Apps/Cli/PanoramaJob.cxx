@@ -75,8 +75,9 @@ PanoramaJob::PanoramaJob(
   this->TileSize[0] = this->TilesAsked ? options.Tile[0] : 4096;
   this->TileSize[1] = this->TilesAsked ? options.Tile[1] : 256;
   this->Triangulator->SetInputConnection(city.Reader->GetOutputPort());
-  vtkMCOPCameraRig* rig = this->Rig;
-  rig->SetInputConnection(city.Extractor->GetOutputPort(1));
+  // Every building's rig comes from the session (made once, kept); these
+  // are the settings it makes them with.
+  vtkMCOPCameraRig* rig = city.Session->GetCameraRigSettings();
   rig->SetMaximumSize(options.MaxSize);
   rig->SetNearDistance(options.Near);
   rig->SetFarDistance(options.Far);
@@ -88,9 +89,7 @@ PanoramaJob::PanoramaJob(
   this->Marks->SetFacadeNumbers(options.FacadeNumbers);
   panorama->SetLayoutMarks(this->Marks);
   panorama->SetInputConnection(0, this->Triangulator->GetOutputPort());
-  panorama->SetCameraRigConnection(rig->GetOutputPort());
   city.Messages.Watch(this->Triangulator);
-  city.Messages.Watch(rig);
   city.Messages.Watch(panorama);
   city.Messages.Watch(panorama->GetPanoramaPass());
 }
@@ -143,9 +142,14 @@ PanoramaJob::Result PanoramaJob::Run(vtkIdType b, const std::string& picture,
   const PanoramaOptions& o = this->Options;
   LoadedCity& city = this->City;
   vtkMCOPPanorama* panorama = this->Panorama;
-  vtkMCOPCameraRig* rig = this->Rig;
+  vtkMCOPCameraRig* rig = city.Session->GetCameraRig(static_cast<vtkIdType>(b));
+  if (!rig) // the callers skip buildings without façades; a rig failing is an error of its own
+  {
+    PrintMessages(city.Messages);
+    return this->Fail(ExitFailure);
+  }
   const bool vti = this->Vti;
-  rig->SetBuildingIndex(static_cast<int>(b));
+  panorama->SetCameraRigConnection(rig->GetOutputPort());
   if (!o.Thematic.empty())
   {
     rig->Update();

@@ -66,7 +66,6 @@ private:
   int TileSize[2];
   bool TilesAsked;
   vtkNew<vtkCityGMLTriangulator> Triangulator;
-  vtkNew<vtkMCOPCameraRig> Rig;
   vtkNew<vtkPanoramaLayoutMarks> Marks;
   // Loaded directly, not through vtkFacadeRasterReader: the panorama needs
   // the rasters, not the reader's images of them (a copy of every value).
