@@ -40,7 +40,6 @@ struct AppView
   int Building = -1; ///< the shown building's index; -1 before the first open
   Readout Where;     ///< coordinates and surfaces under a point of the open file
   vtkNew<vtkMeasurementSnap> Snapper;
-  vtkNew<vtkMCOPCameraRig> Rig;
 
   // The detail view: the selected building and its neighbours.
   vtkNew<vtkGenericOpenGLRenderWindow> DetailWindow;

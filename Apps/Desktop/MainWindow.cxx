@@ -236,7 +236,6 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   this->Where.SetModel(reader, triangulator->GetOutput());
   this->Snapper->SetPolygons(reader->GetOutput());
   this->Identification->ClearSurface();
-  this->Rig->SetInputConnection(this->Extractor->GetOutputPort(1));
   this->FileName = file;
   this->ShownElsewhere.clear(); // another file's buildings
   this->ClearMeasurements();
@@ -354,15 +353,23 @@ void MainWindow::RebuildPanorama()
 {
   if (this->Building < 0)
     return;
-  this->Rig->SetBuildingIndex(this->Building);
-  this->Rig->SetMaximumSize(this->SizeBox->value());
-  this->Rig->SetLayout(
+  // The building's rig from the session: made once per building and kept,
+  // made again only where a setting changed.
+  if (!this->Session)
+    return;
+  vtkMCOPCameraRig* settings = this->Session->GetCameraRigSettings();
+  settings->SetMaximumSize(this->SizeBox->value());
+  settings->SetLayout(
     this->Menus->GetRowsAction()->isChecked() ? vtkMCOPCameraRig::Rows : vtkMCOPCameraRig::Strip);
-  this->Rig->SetNearDistance(this->NearBox->value());
-  this->Rig->SetFarDistance(this->FarBox->value() < 0 ? -1 : this->FarBox->value());
-  this->Busy("building the panorama...", [this]() { this->Rig->Update(); });
+  settings->SetNearDistance(this->NearBox->value());
+  settings->SetFarDistance(this->FarBox->value() < 0 ? -1 : this->FarBox->value());
+  vtkMCOPCameraRig* buildingRig = nullptr;
+  this->Busy("building the panorama...",
+    [this, &buildingRig]() { buildingRig = this->Session->GetCameraRig(this->Building); });
+  if (!buildingRig)
+    return;
   vtkNew<vtkTable> rig;
-  rig->DeepCopy(this->Rig->GetOutput());
+  rig->DeepCopy(buildingRig->GetOutput());
   this->Pass->SetCameraRig(rig);
   this->LayoutOverlay->Build(rig);
   this->OverviewWindow->Render();
