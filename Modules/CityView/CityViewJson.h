@@ -5,7 +5,7 @@
 #ifndef CityViewJson_h
 #define CityViewJson_h
 
-#include <json/json.h>
+#include "vtk_jsoncpp.h"
 
 #include <string>
 

@@ -10,7 +10,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 
-#include <json/json.h>
+#include "vtk_jsoncpp.h"
 
 #include <cmath>
 #include <cstdio>

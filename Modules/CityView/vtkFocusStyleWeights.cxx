@@ -24,7 +24,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
-#include <json/json.h>
+#include "vtk_jsoncpp.h"
 
 #include <algorithm>
 #include <cctype>

@@ -7,13 +7,12 @@
 #define UrbanLensJson_h
 
 #include "UrbanLensCoreModule.h"
+// VTK's own spelling of jsoncpp: the system's under VTK 9.1, ParaView's
+// copy (whose names are mangled) when the modules build for the plugin;
+// every module includes it so, so that one Json::Value crosses them.
+#include "vtk_jsoncpp.h"
 
 #include <string>
-
-namespace Json
-{
-class Value;
-}
 
 namespace urbanlens
 {

@@ -6,7 +6,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkUrbanLensFileSet.h"
 
-#include <json/json.h>
+#include "vtk_jsoncpp.h"
 #include <utf8.h> // utfcpp
 
 #include <cerrno>

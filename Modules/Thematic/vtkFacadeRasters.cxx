@@ -28,7 +28,7 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
-#include <json/json.h>
+#include "vtk_jsoncpp.h"
 
 #include <algorithm>
 #include <cerrno>

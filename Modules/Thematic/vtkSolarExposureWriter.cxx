@@ -16,7 +16,7 @@
 #include "vtkStringArray.h"
 #include "vtkUrbanLensFileSet.h"
 
-#include <json/json.h>
+#include "vtk_jsoncpp.h"
 
 #include <algorithm>
 #include <cctype>
