@@ -23,12 +23,12 @@
 #include "vtkUrbanLensFileSet.h"
 #include "vtkUrbanLensImageReader.h"
 
+#include "vtk_jsoncpp.h"
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
-#include "vtk_jsoncpp.h"
 
 #include <algorithm>
 #include <cerrno>
