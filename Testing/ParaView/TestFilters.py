@@ -21,7 +21,9 @@ the Data/ file the CLI read, and must give what the CLI gave:
   --facades` lists them;
 - UrbanLens Focus Style Weights: the zone counts of `urbanlens city --json`
   for the rank metric, those of Eq. 2 on the partitions' bounds for the
-  ground metric, the three proportions summing to 1 at every point.
+  ground metric, the three proportions summing to 1 at every point; a
+  focus point (FocusPoints) at the focus building's box centre gives the
+  weights of that building by id, Phong within d0 and lines beyond d2 of it.
 
 Ends with the line 'N passed, N failed'; exits 1 on any failure.
 """
@@ -204,6 +206,29 @@ def main(folder):
             expect(numpy.allclose(parts[0] + parts[1] + parts[2], 1.0, atol=1e-5), "style weights %s: proportions sum to 1" % settings)
             expect(min(p.max() for p in parts) > 0.5, "style weights %s: every style dominates somewhere" % settings)
         simple.Delete(weights)
+
+    # FocusPoints: a free point at the focus building's centre (its 3D box's,
+    # from the partition's bounds here) weighs as the building by id, point
+    # for point; the ground zones around it follow from the points' own
+    # distances; a point elsewhere changes the weights.
+    box_centre = [(focus[0] + focus[1]) / 2, (focus[2] + focus[3]) / 2, (focus[4] + focus[5]) / 2]
+    for metric in ("3D Euclidean", "Ground 2D"):
+        by_id = simple.UrbanLensFocusStyleWeights(Input=berlin, FocusBuildings=[FOCUS], Metric=metric)
+        by_point = simple.UrbanLensFocusStyleWeights(Input=berlin, FocusPoints=box_centre, Metric=metric)
+        a, b = array(output(by_id), "StyleWeights"), array(output(by_point), "StyleWeights")
+        expect(a is not None and b is not None and a.shape == b.shape and numpy.allclose(a, b, atol=1e-6),
+               "style weights %s: FocusPoints at the focus building's centre as FocusBuildings" % metric)
+        if metric == "Ground 2D" and b is not None:
+            points = output(by_point).GetPoints()
+            d = numpy.array([math.hypot(*(numpy.array(points.GetPoint(p)[:2]) - box_centre[:2])) for p in range(points.GetNumberOfPoints())])
+            expect((d < 29.9).any() and numpy.allclose(b[d < 29.9, 0], 1.0), "style weights: Phong within d0 = 30 m of the focus point")
+            expect((d > 200.1).any() and numpy.allclose(b[d > 200.1, 2], 1.0), "style weights: lines beyond d2 = 200 m of the focus point")
+        simple.Delete(by_id)
+        simple.Delete(by_point)
+    moved = simple.UrbanLensFocusStyleWeights(Input=berlin, FocusPoints=[box_centre[0] + 150, box_centre[1], box_centre[2]])
+    c = array(output(moved), "StyleWeights")
+    expect(c is not None and b is not None and not numpy.allclose(c, b, atol=1e-3), "style weights: a focus point 150 m away gives other weights")
+    simple.Delete(moved)
 
     return checks.report()
 

@@ -230,7 +230,7 @@
                  label="UrbanLens Focus Style Weights">
       <Documentation short_help="Phong, Gooch and line proportions of the city view as point arrays.">
         The city view's style weights (Pan et al. 2013): from the distance to
-        the focus buildings, the proportions of Phong shading, Gooch shading
+        the focus buildings or points, the proportions of Phong shading, Gooch shading
         and line drawing, as the point arrays PhongWeight, GoochWeight,
         LineWeight (summing to 1) and StyleWeights, to colour with ParaView's
         own colour maps.
@@ -252,6 +252,16 @@
                             number_of_elements="0">
         <Documentation>The focus buildings by gml:id (the CLI's --focus).</Documentation>
       </StringVectorProperty>
+      <DoubleVectorProperty name="FocusPoints" command="AddFocusPoint"
+                            clean_command="RemoveAllFocusPoints"
+                            repeat_command="1" number_of_elements_per_command="3"
+                            number_of_elements="0">
+        <Documentation>Free focus points x, y, z (m) in the reader's local frame, the
+        coordinates ParaView shows (the CLI's --focus-point takes the CRS's:
+        subtract the field array Origin); none by default, added to the focus
+        buildings. A point at a building's bounding-box centre weighs as that
+        building by id.</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="Landmarks" command="AddLandmark"
                             clean_command="RemoveAllLandmarks"
                             repeat_command="1" number_of_elements_per_command="1"

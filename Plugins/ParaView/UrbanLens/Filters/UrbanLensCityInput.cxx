@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "UrbanLensCityInput.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -47,6 +50,17 @@ vtkSmartPointer<vtkPolyData> CityPolyData(vtkDataObject* input)
   // Every piece carries the reader's field data (georeference, BuildingIds);
   // the collection too, for a rank that holds no building.
   city->GetFieldData()->ShallowCopy(first ? first->GetFieldData() : collection->GetFieldData());
+  return city;
+}
+
+vtkSmartPointer<vtkPolyData> CityInput(vtkAlgorithm* filter, vtkInformationVector** inputVector)
+{
+  vtkInformation* info = inputVector[0]->GetInformationObject(0);
+  vtkSmartPointer<vtkPolyData> city =
+    CityPolyData(info ? info->Get(vtkDataObject::DATA_OBJECT()) : nullptr);
+  if (!city)
+    vtkErrorWithObjectMacro(
+      filter, << "the input is not an UrbanLens city (polydata or partitions)");
   return city;
 }
 

@@ -9,8 +9,10 @@
 
 #include <string>
 
+class vtkAlgorithm;
 class vtkDataObject;
 class vtkInformation;
+class vtkInformationVector;
 class vtkPolyData;
 
 namespace urbanlens_pv
@@ -22,6 +24,13 @@ namespace urbanlens_pv
  * reader's field data. Null for anything else.
  */
 vtkSmartPointer<vtkPolyData> CityPolyData(vtkDataObject* input);
+
+/**
+ * CityPolyData of `filter`'s input on port 0, connection 0; where it is none,
+ * reports the one error every filter gives (through vtkErrorWithObjectMacro,
+ * so it names `filter`) and returns null, for RequestData to return 0.
+ */
+vtkSmartPointer<vtkPolyData> CityInput(vtkAlgorithm* filter, vtkInformationVector** inputVector);
 
 /**
  * The BuildingIndex of gml:id `id` in `city`'s BuildingIds; with `id` empty

@@ -34,13 +34,9 @@ int vtkUrbanLensFacadeFilter::FillOutputPortInformation(int port, vtkInformation
 int vtkUrbanLensFacadeFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkSmartPointer<vtkPolyData> city = urbanlens_pv::CityPolyData(
-    inputVector[0]->GetInformationObject(0)->Get(vtkDataObject::DATA_OBJECT()));
+  vtkSmartPointer<vtkPolyData> city = urbanlens_pv::CityInput(this, inputVector);
   if (!city)
-  {
-    vtkErrorMacro(<< "the input is not an UrbanLens city (polydata or partitions)");
     return 0;
-  }
   vtkNew<vtkFacadeExtractor> extractor;
   extractor->SetPlanarityTolerance(this->PlanarityTolerance);
   extractor->SetAngleTolerance(this->AngleTolerance);

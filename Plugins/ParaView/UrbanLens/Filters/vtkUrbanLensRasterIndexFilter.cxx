@@ -33,13 +33,9 @@ int vtkUrbanLensRasterIndexFilter::RequestData(
     vtkErrorMacro(<< "no FileName (the raster index) set");
     return 0;
   }
-  vtkSmartPointer<vtkPolyData> city = urbanlens_pv::CityPolyData(
-    inputVector[0]->GetInformationObject(0)->Get(vtkDataObject::DATA_OBJECT()));
+  vtkSmartPointer<vtkPolyData> city = urbanlens_pv::CityInput(this, inputVector);
   if (!city)
-  {
-    vtkErrorMacro(<< "the input is not an UrbanLens city (polydata or partitions)");
     return 0;
-  }
   vtkNew<vtkFacadeExtractor> extractor;
   extractor->SetInputData(city);
   vtkNew<vtkFacadeRasterReader> reader;

@@ -35,6 +35,16 @@ void vtkUrbanLensStyleWeightsFilter::RemoveAllFocusBuildings()
   this->Weights->RemoveAllFocusBuildings();
 }
 
+void vtkUrbanLensStyleWeightsFilter::AddFocusPoint(double x, double y, double z)
+{
+  this->Weights->AddFocusPoint(x, y, z);
+}
+
+void vtkUrbanLensStyleWeightsFilter::RemoveAllFocusPoints()
+{
+  this->Weights->RemoveAllFocusPoints();
+}
+
 void vtkUrbanLensStyleWeightsFilter::AddLandmark(const char* id)
 {
   if (id && *id)
@@ -92,13 +102,9 @@ int vtkUrbanLensStyleWeightsFilter::FillInputPortInformation(int, vtkInformation
 int vtkUrbanLensStyleWeightsFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkSmartPointer<vtkPolyData> city = urbanlens_pv::CityPolyData(
-    inputVector[0]->GetInformationObject(0)->Get(vtkDataObject::DATA_OBJECT()));
+  vtkSmartPointer<vtkPolyData> city = urbanlens_pv::CityInput(this, inputVector);
   if (!city)
-  {
-    vtkErrorMacro(<< "the input is not an UrbanLens city (polydata or partitions)");
     return 0;
-  }
   // Weighed where the city view weighs them: on the triangulated surface.
   vtkNew<vtkCityGMLTriangulator> triangles;
   triangles->SetInputData(city);

@@ -5,7 +5,7 @@
  *
  * Input: the buildings of vtkUrbanLensCityReader (or a module reader's
  * polydata). vtkFocusStyleWeights (Pan et al. 2013) computes, from the
- * distance to the focus buildings, the proportions of Phong shading, Gooch
+ * distance to the focus buildings or points, the proportions of Phong shading, Gooch
  * shading and line drawing the city view blends; the output is the city
  * triangulated as the city view draws it (vtkCityGMLTriangulator), one
  * polydata, with them as point arrays to colour by with ParaView's own
@@ -34,6 +34,17 @@ public:
   /** Focus buildings by gml:id (the CLI's --focus). */
   void AddFocusBuilding(const char* id);
   void RemoveAllFocusBuildings();
+  ///@}
+
+  ///@{
+  /**
+   * Free focus points (the CLI's --focus-point, but) in the input's local
+   * frame, the coordinates ParaView shows: a point at a building's centre
+   * (its 3D bounding box's) weighs as that building chosen by id. None by
+   * default; they add to the focus buildings.
+   */
+  void AddFocusPoint(double x, double y, double z);
+  void RemoveAllFocusPoints();
   ///@}
 
   ///@{
