@@ -130,8 +130,9 @@ build_plugin() {
 }
 
 # Every XML export of ./build/bin/urbanlens (this system's build) into $1:
-# each model as .vtp, .vtm and .vtpc with what `info --json` and `export`
-# report about it, and a panorama as .vti. URBANLENS_PARAVIEW_CLI names
+# each model as .vtp, .vtm, .vtpc and .glb with what `info --json` and
+# `export` report about it, a .glb with the city view's colours, and a
+# panorama as .vti. URBANLENS_PARAVIEW_CLI names
 # another urbanlens to test (an older build, say).
 write_exports() {
   local out=$1 urbanlens="${URBANLENS_PARAVIEW_CLI:-$project/build/bin/urbanlens}" model name format
@@ -146,11 +147,16 @@ write_exports() {
     name=$(basename "$model")
     name=${name%%.*}
     printf '%s\t%s\n' "$name" "$model" >>"$out/models.txt"
-    for format in vtp vtm vtpc; do
+    for format in vtp vtm vtpc glb; do
       "$urbanlens" export "$model" -o "$out/${name}_$format.$format" >"$out/${name}_$format.export.txt" 2>>"$out/warnings.txt"
       "$urbanlens" info "$model" --json >"$out/${name}_$format.info.json" 2>>"$out/warnings.txt"
     done
   done
+  # glTF coloured as the city view shades it (export --focus).
+  name=berlin_open_data_sample_data_glbfocus
+  "$urbanlens" export "$project/Data/berlin_open_data_sample_data.citygml" --focus BLDG_0003000e002837ee \
+    -o "$out/$name.glb" >"$out/$name.export.txt" 2>>"$out/warnings.txt"
+  cp "$out/berlin_open_data_sample_data_glb.info.json" "$out/$name.info.json"
   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
     "$urbanlens" panorama "$project/Data/CityGML_v2.gml" --max-size 400 -o "$out/panorama.vti" >/dev/null
 }

@@ -10,6 +10,7 @@ add_executable(urbanlens_program
   CommandBench.cxx
   CommandSolar.cxx
   CommandCity.cxx
+  CityViewOptions.cxx
   Display.cxx
   TempFiles.cxx
   OutputFiles.cxx

@@ -3,6 +3,7 @@
 // city view (Pan et al. 2013) of a whole file, rendered once.
 #include "BenchmarkStatistics.h" // Ms: the report times its stages as the bench does
 #include "CityLoader.h"
+#include "CityViewOptions.h"
 #include "CommandLine.h"
 #include "Commands.h"
 #include "OutputFiles.h"
@@ -85,39 +86,19 @@ int Fail(const std::string& message, int code)
 
 struct CityOptions
 {
-  std::string File, Output, LandmarkFile, Metric, Zones, RankZones, Composition, MultiFocus, Size,
-    View, FeatureAngle, Setup, SaveSetup;
-  std::vector<std::string> Focus, FocusPoints, FocusWhere, Landmarks;
+  std::string File, Output, Size, View, FeatureAngle, SaveSetup;
+  CityViewOptions Focus;
   bool Json = false, KeepGoing = false, ZoneView = false, NoLines = false, Legend = false;
   ReaderOptions Reader;
 };
 
 int RunCity(CityOptions& options)
 {
-  const std::string file = options.File, out = options.Output, landmarkFile = options.LandmarkFile;
-  // A setup file gives the starting values; each option given beside it
-  // replaces that key's value (a list option the whole list).
-  vtkNew<vtkCityViewSetup> setup;
-  if (!options.Setup.empty())
-  {
-    std::string error;
-    if (!setup->Read(options.Setup, error))
-      return Fail(error, ExitBadInput);
-  }
-  const vtkCityViewSetup::Settings& given = setup->GetSettings();
-  auto either = [](const std::vector<std::string>& option, const std::vector<std::string>& key) {
-    return option.empty() ? key : option;
-  };
-  std::vector<std::string> focus = either(options.Focus, given.FocusIds);
-  std::vector<std::string> where = either(options.FocusWhere, given.FocusWhere);
-  std::vector<std::string> landmarks = either(options.Landmarks, given.Landmarks);
-  std::vector<std::vector<double>> focusPoints =
-    options.FocusPoints.empty() ? given.FocusPoints : std::vector<std::vector<double>>();
-  int metric = given.Metric, composition = given.Composition;
-  int multiFocus = given.MultiFocus;
-  std::vector<double> zones(given.Zones, given.Zones + 3), view;
-  std::vector<double> rankZones(given.RankZones, given.RankZones + 3);
-  vtkCityViewSetup::Camera camera = given.View;
+  const std::string file = options.File, out = options.Output;
+  CityViewFocus focusSetup;
+  if (int code = ParseCityViewOptions(options.Focus, focusSetup))
+    return code;
+  std::vector<double> view;
   int width = 1280, height = 960;
   double featureAngle = 30.0;
   const bool json = options.Json, keepGoing = options.KeepGoing, zoneView = options.ZoneView;
@@ -125,54 +106,6 @@ int RunCity(CityOptions& options)
   if (!CheckReaderOptions(options.Reader))
     return ExitUsage;
   const ReaderOptions readerOptions = options.Reader;
-  for (const std::string& v : options.FocusPoints)
-  {
-    std::vector<double> numbers;
-    if (!ParseList(v, numbers, 3, true))
-      return Fail("--focus-point needs X,Y or X,Y,Z in the file's CRS, not '" + v + "'", ExitUsage);
-    focusPoints.push_back(numbers);
-  }
-  if (const std::string& v = options.Metric; !v.empty())
-  {
-    const char* names[] = { "3d", "ground", "cityblock", "rank" };
-    metric = -1;
-    for (int m = 0; m < 4; ++m)
-      if (v == names[m])
-        metric = m;
-    if (metric < 0)
-      return Fail("--metric is 3d, ground, cityblock or rank, not '" + v + "'", ExitUsage);
-  }
-  if (const std::string& v = options.Zones; !v.empty())
-  {
-    if (!ParseList(v, zones, 3) || !(zones[0] >= 0 && zones[0] < zones[1] && zones[1] < zones[2]))
-      return Fail(
-        "--zones needs D0,D1,D2 in metres with 0 <= D0 < D1 < D2, not '" + v + "'", ExitUsage);
-  }
-  if (const std::string& v = options.RankZones; !v.empty())
-  {
-    if (!ParseList(v, rankZones, 3) || rankZones[0] < 1 || rankZones[1] < 1 || rankZones[2] < 1 ||
-      rankZones[0] > 1e6 || rankZones[1] > 1e6 || rankZones[2] > 1e6 ||
-      rankZones[0] != std::floor(rankZones[0]) || rankZones[1] != std::floor(rankZones[1]) ||
-      rankZones[2] != std::floor(rankZones[2]))
-      return Fail(
-        "--rank-zones needs N0,N1,N2, whole numbers of buildings from 1 to 1000000, not '" + v +
-          "'",
-        ExitUsage);
-  }
-  if (const std::string& v = options.Composition; !v.empty())
-  {
-    if (v != "point" && v != "building")
-      return Fail("--composition is point or building, not '" + v + "'", ExitUsage);
-    composition = v == "point" ? vtkFocusStyleWeights::PerPoint : vtkFocusStyleWeights::PerBuilding;
-  }
-  if (const std::string& v = options.MultiFocus; !v.empty())
-  {
-    if (v != "nearest" && v != "inverse" && v != "paper")
-      return Fail("--multi-focus is nearest, inverse or paper, not '" + v + "'", ExitUsage);
-    multiFocus = v == "nearest" ? vtkFocusStyleWeights::NearestFocus
-      : v == "inverse"          ? vtkFocusStyleWeights::InverseDistance
-                                : vtkFocusStyleWeights::PaperWeights;
-  }
   if (const std::string& v = options.Size; !v.empty())
   {
     int w = 0, h = 0;
@@ -202,30 +135,14 @@ int RunCity(CityOptions& options)
     return Fail(
       std::string(file.empty() ? "no input file" : "no output (-o OUT.png)") + "\n" + Usage,
       ExitUsage);
-  if (focus.empty() && focusPoints.empty() && where.empty())
-    return Fail(
-      "no focus: give --focus ID, --focus-point X,Y[,Z] or --focus-where NAME=VALUE", ExitUsage);
-  if (focus.size() + focusPoints.size() >
-    static_cast<std::size_t>(vtkFocusStyleWeights::MaximumFocusPoints))
-    return Fail(
-      "at most " + std::to_string(vtkFocusStyleWeights::MaximumFocusPoints) + " foci", ExitUsage);
+  if (int code = CheckCityViewFoci(focusSetup))
+    return code;
   if (vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(out)) != ".png")
     return Fail(out + ": the city view is written as PNG (give OUT.png)", ExitUsage);
 
   const auto start = Clock::now();
-  // Landmarks: --landmark ids, --landmarks FILE, and FILE.landmarks.json beside the data.
-  const std::string besideData = file + ".landmarks.json";
-  for (const std::string& path :
-    { landmarkFile, vtksys::SystemTools::FileExists(besideData, true) ? besideData : "" })
-  {
-    if (path.empty())
-      continue;
-    std::vector<std::string> ids;
-    std::string error;
-    if (!vtkFocusStyleWeights::ReadLandmarkFile(path, ids, error))
-      return Fail(error, ExitBadInput);
-    landmarks.insert(landmarks.end(), ids.begin(), ids.end());
-  }
+  if (int code = ReadCityViewLandmarks(options.Focus, file, focusSetup))
+    return code;
 
   // Read going on after errors: whether the view can be drawn is judged on the triangles below.
   LoadedCity loaded;
@@ -265,86 +182,17 @@ int RunCity(CityOptions& options)
   }
   const auto read = Clock::now();
 
-  {
-    // A saved setup lists the landmarks of every source; reloaded beside the same sources, each
-    // once.
-    std::vector<std::string> unique;
-    for (const std::string& id : landmarks)
-      if (std::find(unique.begin(), unique.end(), id) == unique.end())
-        unique.push_back(id);
-    landmarks.swap(unique);
-  }
-
-  auto* ids = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("BuildingIds"));
-  std::vector<std::string> namedFocus = focus; // before --focus-where adds
-  for (const auto* list : { &namedFocus, &landmarks })
-    for (const std::string& id : *list)
-      if (!ids || ids->LookupValue(id) < 0)
-        return Fail(file + ": no building with gml:id '" + id + "' (" +
-            std::string(list == &namedFocus ? "--focus" : "landmark") + "); the file has " +
-            std::to_string(ids ? ids->GetNumberOfValues() : 0) + " buildings, e.g. " +
-            (ids && ids->GetNumberOfValues() ? ids->GetValue(0) : std::string("none")),
-          ExitBadInput); // as --building of the other commands: the file lacks it
-  // Semantic foci: every building matching any query joins the focus buildings.
-  std::vector<std::vector<std::string>> matched;
-  for (const std::string& text : where)
-  {
-    vtkNew<vtkBuildingQuery> query;
-    std::string error;
-    std::vector<int> buildings;
-    if (!query->SetQuery(text, error))
-      return Fail("--focus-where " + error, ExitUsage);
-    if (!query->Match(city->GetFieldData(), static_cast<int>(ids ? ids->GetNumberOfValues() : 0),
-          buildings, error))
-      return Fail(file + ": --focus-where " + text + ": " + error, ExitBadInput);
-    matched.emplace_back();
-    for (int b : buildings)
-    {
-      const std::string& id = ids->GetValue(b);
-      matched.back().push_back(id);
-      if (std::find(focus.begin(), focus.end(), id) == focus.end())
-        focus.push_back(id);
-    }
-  }
-  if (focus.size() + focusPoints.size() >
-    static_cast<std::size_t>(vtkFocusStyleWeights::MaximumFocusPoints))
-    return Fail(file + ": " + std::to_string(focus.size() + focusPoints.size()) +
-        " foci (with those --focus-where matched); at most " +
-        std::to_string(vtkFocusStyleWeights::MaximumFocusPoints),
-      ExitUsage);
-
-  // Focus points: CRS coordinates into the reader's local frame.
-  auto* frame = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("LocalFrame"));
   const double* origin = reader->GetLocalOrigin();
-  std::vector<std::array<double, 3>> localFocus;
-  for (const auto& p : focusPoints)
-  {
-    if (frame && frame->GetNumberOfValues() && frame->GetValue(0) != "shifted")
-      return Fail(file + ": --focus-point needs a projected CRS (this file's local frame is '" +
-          frame->GetValue(0) + "'); use --focus ID",
-        ExitUsage);
-    localFocus.push_back(
-      { p[0] - origin[0], p[1] - origin[1], p.size() > 2 ? p[2] - origin[2] : 0.0 });
-  }
+  if (int code = ResolveCityViewFocus(file, city, origin, focusSetup))
+    return code;
+  auto* ids = vtkStringArray::SafeDownCast(city->GetFieldData()->GetAbstractArray("BuildingIds"));
+  const std::vector<std::string>& focus = focusSetup.Focus;
 
   vtkNew<vtkCityView> cityView;
   cityView->SetInputConnection(triangles->GetOutputPort());
   cityView->GetCreaseLines()->SetFeatureAngle(featureAngle);
   cityView->SetLinesVisible(lines);
-  auto configure = [&](vtkFocusStyleWeights* w) {
-    for (const auto& id : focus)
-      w->AddFocusBuilding(id);
-    for (const auto& p : localFocus)
-      w->AddFocusPoint(p[0], p[1], p[2]);
-    for (const auto& id : landmarks)
-      w->AddLandmark(id);
-    w->SetMetric(metric);
-    w->SetZones(zones.data());
-    w->SetRankZones(static_cast<int>(rankZones[0]), static_cast<int>(rankZones[1]),
-      static_cast<int>(rankZones[2]));
-    w->SetComposition(composition);
-    w->SetMultiFocus(multiFocus);
-  };
+  auto configure = [&](vtkFocusStyleWeights* w) { focusSetup.Configure(w); };
   configure(cityView->GetWeights());
 
   // The weights on the CPU (the report's zone counts), timed as the paper's first stage.
@@ -383,33 +231,7 @@ int RunCity(CityOptions& options)
     legend->Install(window);
   }
   const auto& centres = weights->GetFocusPoints();
-  double target[3] = { 0, 0, 0 };
-  for (const auto& c : centres)
-    for (int k = 0; k < 3; ++k)
-      target[k] += c[k] / centres.size();
-  // By default the foci's centre is the middle of the view and the outer
-  // zone around every focus fills it, seen from above at 45 degrees.
-  double fit = 0.0;
-  if (metric != vtkFocusStyleWeights::BuildingRank)
-    for (const auto& c : centres)
-      fit = std::max(fit, zones[2] + std::sqrt(vtkMath::Distance2BetweenPoints(c.data(), target)));
-  if (view.empty() && camera.Valid)
-  {
-    // The setup's camera, in CRS coordinates: into the local frame.
-    vtkCamera* c = renderer->GetActiveCamera();
-    c->SetPosition(camera.Position[0] - origin[0], camera.Position[1] - origin[1],
-      camera.Position[2] - origin[2]);
-    c->SetFocalPoint(camera.FocalPoint[0] - origin[0], camera.FocalPoint[1] - origin[1],
-      camera.FocalPoint[2] - origin[2]);
-    c->SetViewUp(camera.ViewUp);
-    c->SetViewAngle(camera.ViewAngle);
-    renderer->ResetCameraClippingRange();
-  }
-  else if (view.empty() && fit > 0.0)
-    cityView->FrameZone(renderer, target, fit, 200.0, 45.0);
-  else
-    cityView->LookAt(renderer, target, view.empty() ? 200.0 : view[0],
-      view.empty() ? 45.0 : view[1], view.empty() ? 0.0 : view[2], fit);
+  PlaceCityViewCamera(cityView, renderer, focusSetup, centres, origin, view);
   const auto renderStart = Clock::now();
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
@@ -429,17 +251,17 @@ int RunCity(CityOptions& options)
   {
     // What was used, the camera included: loading it gives the same picture.
     vtkCityViewSetup::Settings used;
-    used.FocusIds = namedFocus;
-    used.FocusPoints = focusPoints;
-    used.FocusWhere = where;
-    used.Landmarks = landmarks;
-    used.Metric = metric;
-    used.Composition = composition;
-    used.MultiFocus = multiFocus;
+    used.FocusIds = focusSetup.NamedFocus;
+    used.FocusPoints = focusSetup.FocusPoints;
+    used.FocusWhere = focusSetup.Where;
+    used.Landmarks = focusSetup.Landmarks;
+    used.Metric = focusSetup.Metric;
+    used.Composition = focusSetup.Composition;
+    used.MultiFocus = focusSetup.MultiFocus;
     for (int k = 0; k < 3; ++k)
     {
-      used.Zones[k] = zones[k];
-      used.RankZones[k] = static_cast<int>(rankZones[k]);
+      used.Zones[k] = focusSetup.Zones[k];
+      used.RankZones[k] = static_cast<int>(focusSetup.RankZones[k]);
     }
     vtkCamera* c = renderer->GetActiveCamera();
     used.View.Valid = true;
@@ -480,18 +302,19 @@ int RunCity(CityOptions& options)
     root["triangles"] = static_cast<Json::Int64>(city->GetNumberOfPolys());
     root["crease_lines"] =
       static_cast<Json::Int64>(cityView->GetCreaseLines()->GetOutput()->GetNumberOfLines());
-    root["metric"] = vtkFocusStyleWeights::GetMetricName(metric);
-    root["composition"] = composition == vtkFocusStyleWeights::PerPoint ? "point" : "building";
-    root["multi_focus"] = vtkFocusStyleWeights::GetMultiFocusName(multiFocus);
+    root["metric"] = vtkFocusStyleWeights::GetMetricName(focusSetup.Metric);
+    root["composition"] =
+      focusSetup.Composition == vtkFocusStyleWeights::PerPoint ? "point" : "building";
+    root["multi_focus"] = vtkFocusStyleWeights::GetMultiFocusName(focusSetup.MultiFocus);
     root["zones"] = urbanlens::json::Numbers(weights->GetEffectiveZones(), 3);
     Json::Value& f = root["focus"];
     f["ids"] = texts(focus);
     f["where"] = Json::Value(Json::arrayValue);
-    for (std::size_t q = 0; q < where.size(); ++q)
+    for (std::size_t q = 0; q < focusSetup.Where.size(); ++q)
     {
       Json::Value w;
-      w["query"] = Text(where[q]);
-      w["ids"] = texts(matched[q]);
+      w["query"] = Text(focusSetup.Where[q]);
+      w["ids"] = texts(focusSetup.Matched[q]);
       f["where"].append(w);
     }
     f["points"] = Json::Value(Json::arrayValue);
@@ -500,7 +323,7 @@ int RunCity(CityOptions& options)
       const double crs[3] = { c[0] + origin[0], c[1] + origin[1], c[2] + origin[2] };
       f["points"].append(urbanlens::json::Numbers(crs, 3));
     }
-    root["landmarks"] = texts(landmarks);
+    root["landmarks"] = texts(focusSetup.Landmarks);
     Json::Value& zones = root["zone_buildings"];
     zones["pr"] = counts ? counts->GetValue(0) : 0;
     zones["npr"] = counts ? counts->GetValue(1) : 0;
@@ -529,53 +352,11 @@ Command AddCityCommand(CLI::App& cli)
     "zone for the rank metric); landmarks always Phong (ids, a JSON list,\n"
     "FILE.landmarks.json beside the data, or a generic attribute \"landmark\").\n"
     "See Documentation/cityview.md.");
-  // Lists given as --focus A --focus B: each occurrence adds.
-  auto each = [](CLI::Option* option) {
-    option->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  };
   app->add_option("FILE", options->File, "CityGML or CityJSON model");
   app->add_option("-o,--output", options->Output, "the picture")->type_name("OUT.png");
-  each(app->add_option("--focus", options->Focus, "a focus building (gml:id), repeatable")
-         ->type_name("ID"));
-  each(app
-         ->add_option(
-           "--focus-point", options->FocusPoints, "a focus point in the file's CRS, repeatable")
-         ->type_name("X,Y[,Z]"));
-  each(app
-         ->add_option("--focus-where", options->FocusWhere,
-           "every building whose attribute (as info --json lists) matches is a focus, repeatable")
-         ->type_name("NAME=VALUE|NAME>N|NAME<N")
-         ->check(CLI::Validator(
-           [](std::string& v) {
-             vtkNew<vtkBuildingQuery> query;
-             std::string error;
-             return query->SetQuery(v, error) ? std::string() : error;
-           },
-           "NAME=VALUE|NAME>N|NAME<N")));
-  app->add_option("--setup", options->Setup, "a saved focus setup; options given beside it win")
-    ->type_name("FILE.json");
+  AddCityViewOptions(*app, options->Focus);
   app->add_option("--save-setup", options->SaveSetup, "write the setup used, camera included")
     ->type_name("FILE.json");
-  each(app->add_option("--landmark", options->Landmarks, "a landmark building (gml:id), repeatable")
-         ->type_name("ID"));
-  app->add_option("--landmarks", options->LandmarkFile, "landmark ids as a JSON list")
-    ->type_name("FILE.json");
-  app->add_option("--metric", options->Metric, "distance metric (default ground)")
-    ->type_name("3d|ground|cityblock|rank");
-  app->add_option("--zones", options->Zones, "zone distances in metres (default 30,90,200)")
-    ->type_name("D0,D1,D2");
-  app
-    ->add_option("--rank-zones", options->RankZones,
-      "buildings per zone for the rank metric (default 3,10,30)")
-    ->type_name("N0,N1,N2");
-  app
-    ->add_option("--composition", options->Composition,
-      "style weights per point or per building (default point)")
-    ->type_name("point|building");
-  app
-    ->add_option("--multi-focus", options->MultiFocus,
-      "how several foci combine (default nearest; paper: Eq. 3 as printed)")
-    ->type_name("nearest|inverse|paper");
   app->add_option("--size", options->Size, "picture size (default 1280x960)")->type_name("WxH");
   app->add_option("--view", options->View, "camera (default: fitted)")
     ->type_name("AZIMUTH,ELEVATION,DISTANCE");

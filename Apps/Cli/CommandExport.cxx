@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `urbanlens export FILE -o OUT.vtp|OUT.vtm|OUT.vtpc|OUT.glb|OUT.gltf [--building ID]
-// [--keep-going]`: the reader's polygons with every array in VTK's own XML
-// formats, or the triangulated city as glTF for viewers outside VTK.
+// [--keep-going] [--focus ID ...]`: the reader's polygons with every array in
+// VTK's own XML formats, or the triangulated city as glTF for viewers outside
+// VTK, coloured as the panorama or, with the city command's focus options,
+// as the city view shades it.
 #include "CityLoader.h"
+#include "CityViewOptions.h"
 #include "CommandLine.h"
 #include "Commands.h"
 #include "GLTFOutput.h"
@@ -11,16 +14,29 @@
 #include "TempFiles.h"
 
 #include "vtkAbstractArray.h"
+#include "vtkActor.h"
 #include "vtkBuildingPartitioner.h"
+#include "vtkCamera.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
+#include "vtkCityView.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkFieldData.h"
+#include "vtkFocusStyleWeights.h"
 #include "vtkInformation.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkMultiStylePass.h"
 #include "vtkNew.h"
 #include "vtkPartitionedDataSetCollection.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkXMLMultiBlockDataWriter.h"
 #include "vtkXMLPartitionedDataSetCollectionWriter.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -35,7 +51,84 @@ struct ExportOptions
   std::string File, Output, Building, ProgressMode;
   bool KeepGoing = false;
   ReaderOptions Reader;
+  CityViewOptions View;
+  CityViewFocus Focus; // View judged, once the city is read resolved
 };
+
+// The city view of `triangles` as `urbanlens city` would frame it without
+// --view: its style weights, its camera and the world direction of its key
+// light (the brightest light vtkCityView installs; vtkMultiStylePass gives
+// Gooch's shading that light), and the pass's colours. `weights` keeps the
+// StyleWeights alive.
+void CityViewShading(vtkAlgorithmOutput* triangles, const ExportOptions& options,
+  const double origin[3], vtkFocusStyleWeights* weights, GLTFCityViewColours& colours)
+{
+  options.Focus.Configure(weights);
+  weights->ComputePointWeightsOn();
+  weights->SetInputConnection(triangles);
+  weights->Update();
+  colours.Weights = weights->GetOutput()->GetPointData()->GetArray("StyleWeights");
+
+  vtkNew<vtkCityView> view;
+  view->SetInputConnection(triangles);
+  view->SetMaximumTextures(0); // only the lights and camera are wanted: no photo read
+  options.Focus.Configure(view->GetWeights());
+  // A window of the city command's size, never drawn: the camera's fit needs its aspect.
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(1280, 960);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  view->Install(renderer);
+  PlaceCityViewCamera(view, renderer, options.Focus, weights->GetFocusPoints(), origin, {});
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->GetPosition(colours.Eye);
+  vtkLight* key = nullptr;
+  vtkLightCollection* lights = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+    if (light->GetSwitch() && light->GetIntensity() > 0.0 &&
+      (!key || light->GetIntensity() > key->GetIntensity()))
+      key = light;
+  double p[4] = { 0, 0, 0, 1 }, f[4] = { 0, 0, 0, 1 };
+  if (!key || key->LightTypeIsHeadlight())
+  {
+    camera->GetPosition(p);
+    camera->GetFocalPoint(f);
+  }
+  else
+  {
+    key->GetPosition(p);
+    key->GetFocalPoint(f);
+    if (key->LightTypeIsCameraLight())
+    {
+      // Camera lights sit in the camera's frame; into the world as VTK
+      // places them before drawing.
+      vtkMatrix4x4* toWorld = camera->GetCameraLightTransformMatrix();
+      toWorld->MultiplyPoint(p, p);
+      toWorld->MultiplyPoint(f, f);
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] /= p[3];
+        f[k] /= f[3];
+      }
+    }
+  }
+  vtkMath::Subtract(p, f, colours.Light);
+  if (vtkMath::Normalize(colours.Light) <= 0.0)
+  {
+    colours.Light[0] = colours.Light[1] = 0.0; // a light at its focal point: from above
+    colours.Light[2] = 1.0;
+  }
+  vtkMultiStylePass* pass = view->GetPass();
+  pass->GetCoolColor(colours.Cool);
+  pass->GetWarmColor(colours.Warm);
+  pass->GetPaperColor(colours.Paper);
+  colours.Alpha = pass->GetGoochAlpha();
+  colours.Beta = pass->GetGoochBeta();
+  colours.Diffuse = view->GetBuildingActor()->GetProperty()->GetDiffuse();
+  view->Uninstall(renderer);
+}
 
 // The collection as a multiblock with one polydata block per building,
 // named by its gml:id: what ParaView's block selector and .vtm readers show.
@@ -54,7 +147,7 @@ vtkSmartPointer<vtkMultiBlockDataSet> BlocksOf(vtkPartitionedDataSetCollection* 
 }
 
 // glTF holds triangles: the reader's rings triangulated, holes respected.
-int WriteGLTF(LoadedCity& city, const ExportOptions& options, Progress& progress)
+int WriteGLTF(LoadedCity& city, ExportOptions& options, Progress& progress)
 {
   vtkNew<vtkCityGMLTriangulator> triangulator;
   city.Messages.Watch(triangulator);
@@ -64,7 +157,29 @@ int WriteGLTF(LoadedCity& city, const ExportOptions& options, Progress& progress
   PrintMessages(city.Messages);
   vtkPolyData* triangles = triangulator->GetOutput();
   std::string bytes, error;
-  if (!EncodeGLTF(triangles, LowerExtension(options.Output) == ".glb", bytes, error))
+  const bool binary = LowerExtension(options.Output) == ".glb";
+  bool encoded;
+  if (options.View.Given())
+  {
+    if (int code = ResolveCityViewFocus(
+          options.File, triangles, city.Reader->GetLocalOrigin(), options.Focus))
+      return code;
+    vtkNew<vtkFocusStyleWeights> weights;
+    city.Messages.Watch(weights);
+    GLTFCityViewColours colours;
+    const std::size_t before = city.Messages.Errors.size();
+    CityViewShading(
+      triangulator->GetOutputPort(), options, city.Reader->GetLocalOrigin(), weights, colours);
+    if (city.Messages.Errors.size() > before)
+    {
+      PrintMessages(city.Messages);
+      return ExitUsage;
+    }
+    encoded = EncodeGLTF(weights->GetOutput(), colours, binary, bytes, error);
+  }
+  else
+    encoded = EncodeGLTF(triangles, binary, bytes, error);
+  if (!encoded)
   {
     std::cerr << "urbanlens: error: " << options.File << ": " << error << "\n";
     return ExitBadInput;
@@ -97,6 +212,22 @@ int RunExport(ExportOptions& options)
     std::cerr << "urbanlens: error: " << options.Output << ": unknown output format '" << format
               << "' (give OUT.vtp, OUT.vtm, OUT.vtpc, OUT.glb or OUT.gltf)\n";
     return ExitUsage;
+  }
+  if (options.View.Given())
+  {
+    if (!gltf)
+    {
+      std::cerr << "urbanlens: error: " << options.Output
+                << ": the city view's options (--focus, --zones, ...) colour glTF only (give "
+                   "OUT.glb or OUT.gltf)\n";
+      return ExitUsage;
+    }
+    if (int code = ParseCityViewOptions(options.View, options.Focus))
+      return code;
+    if (int code = CheckCityViewFoci(options.Focus))
+      return code;
+    if (int code = ReadCityViewLandmarks(options.View, options.File, options.Focus))
+      return code;
   }
   LoadedCity city;
   city.Options = options.Reader;
@@ -180,7 +311,13 @@ Command AddExportCommand(CLI::App& cli)
     ".vtm and .vtpc put their pieces in a folder named after OUT beside it.\n"
     "OUT.glb (binary) or OUT.gltf (JSON, data inline): glTF 2.0 for f3d,\n"
     "Blender or a browser, one node per building named by its gml:id, its\n"
-    "triangles coloured by surface type as in the panorama, y up.");
+    "triangles coloured by surface type as in the panorama, y up. With the\n"
+    "city command's focus options (--focus, --focus-point, --focus-where,\n"
+    "--setup, --landmark(s), --metric, --zones, --rank-zones, --composition,\n"
+    "--multi-focus) the glTF's vertices are coloured as the city view shades\n"
+    "them, seen from its default camera: Phong's base colour near the focus,\n"
+    "Gooch's tones around it, the paper colour far away (no crease lines).\n"
+    "See Documentation/cli.md.");
   app->add_option("FILE", options->File, "CityGML or CityJSON model")->required();
   app->add_option("-o,--output", options->Output, "OUT.vtp, OUT.vtm, OUT.vtpc, OUT.glb or OUT.gltf")
     ->required();
@@ -188,5 +325,6 @@ Command AddExportCommand(CLI::App& cli)
   app->add_flag("--keep-going", options->KeepGoing, "export the valid rest of a file with errors");
   AddProgressOption(*app, options->ProgressMode);
   AddReaderOptions(*app, options->Reader);
+  AddCityViewOptions(*app, options->View);
   return { app, [options](const Ranks&) { return RunExport(*options); }, false };
 }

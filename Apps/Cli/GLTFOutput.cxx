@@ -6,8 +6,10 @@
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkMath.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUrbanLensPalette.h"
 
 // Debian's libtinygltf-dev is a compiled library: the header alone, no
@@ -20,6 +22,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -27,10 +30,14 @@ namespace
 {
 // glTF's base colour is linear; the palette's bytes are the sRGB the
 // panorama shows.
+double LinearOf(double c)
+{
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
 double LinearOf(unsigned char byte)
 {
-  const double c = byte / 255.0;
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  return LinearOf(byte / 255.0);
 }
 
 template<typename T>
@@ -56,13 +63,32 @@ int AddView(tinygltf::Model& model, std::size_t offset, std::size_t length, int 
 // One building's triangles of one surface type, with their own points.
 struct Primitive
 {
-  std::vector<float> Positions;
+  std::vector<float> Positions, Colors, Normals;
   std::vector<std::uint32_t> Indices;
   std::unordered_map<vtkIdType, std::uint32_t> Remap;
+  // With per-face normals a point is one vertex per normal it gets.
+  std::map<std::tuple<vtkIdType, long, long, long>, std::uint32_t> ShadedRemap;
 };
+
+// What the city view's pass shades a vertex (vtkMultiStyleSurfaceFS.glsl's
+// msBlend, the Phong term being the unlit base colour), in display colours.
+void CityViewColour(const GLTFCityViewColours& c, const double base[3], const double weights[3],
+  const double n[3], double rgb[3])
+{
+  double w[3] = { weights[0], weights[1], weights[2] };
+  const double sum = std::max(w[0] + w[1] + w[2], 1e-6);
+  const double t = 0.5 * (1.0 + n[0] * c.Light[0] + n[1] * c.Light[1] + n[2] * c.Light[2]);
+  for (int k = 0; k < 3; ++k)
+  {
+    const double kd = c.Diffuse * base[k];
+    const double cool = c.Cool[k] + c.Alpha * kd, warm = c.Warm[k] + c.Beta * kd;
+    const double gooch = std::min(1.0, std::max(0.0, t * warm + (1.0 - t) * cool));
+    rgb[k] = (w[0] * base[k] + w[1] * gooch + w[2] * c.Paper[k]) / sum;
+  }
 }
 
-bool EncodeGLTF(vtkPolyData* triangles, bool binary, std::string& bytes, std::string& error)
+bool Encode(vtkPolyData* triangles, const GLTFCityViewColours* colours, bool binary,
+  std::string& bytes, std::string& error)
 {
   vtkDataArray* buildingIndex = triangles->GetCellData()->GetArray("BuildingIndex");
   vtkDataArray* surfaceType = triangles->GetCellData()->GetArray("SurfaceType");
@@ -71,6 +97,15 @@ bool EncodeGLTF(vtkPolyData* triangles, bool binary, std::string& bytes, std::st
   if (!buildingIndex || !surfaceType || !ids)
   {
     error = "the model has no BuildingIndex, SurfaceType or BuildingIds array";
+    return false;
+  }
+  auto* material =
+    vtkUnsignedCharArray::SafeDownCast(triangles->GetCellData()->GetArray("MaterialColor"));
+  if (colours &&
+    (!colours->Weights || colours->Weights->GetNumberOfComponents() != 3 ||
+      colours->Weights->GetNumberOfTuples() != triangles->GetNumberOfPoints()))
+  {
+    error = "the city view's style weights do not match the triangles";
     return false;
   }
   const vtkIdType buildings = ids->GetNumberOfValues();
@@ -90,6 +125,64 @@ bool EncodeGLTF(vtkPolyData* triangles, bool binary, std::string& bytes, std::st
       continue;
     const int type = static_cast<int>(surfaceType->GetTuple1(cell));
     Primitive& primitive = primitives[{ b, type }];
+    if (colours)
+    {
+      // The face's normal, turned to the side the view's camera sees.
+      double q[3][3], n[3], centre[3] = { 0, 0, 0 }, e1[3], e2[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        triangles->GetPoint(pts[k], q[k]);
+        for (int i = 0; i < 3; ++i)
+          centre[i] += q[k][i] / 3.0;
+      }
+      vtkMath::Subtract(q[1], q[0], e1);
+      vtkMath::Subtract(q[2], q[0], e2);
+      vtkMath::Cross(e1, e2, n);
+      if (vtkMath::Normalize(n) <= 0.0)
+      {
+        n[0] = n[1] = 0.0;
+        n[2] = 1.0;
+      }
+      double toEye[3];
+      vtkMath::Subtract(colours->Eye, centre, toEye);
+      if (vtkMath::Dot(n, toEye) < 0.0)
+        vtkMath::MultiplyScalar(n, -1.0);
+      double base[3];
+      unsigned char rgb[3];
+      if (material && material->GetNumberOfComponents() == 4 &&
+        material->GetTypedComponent(cell, 3) > 0)
+        for (int i = 0; i < 3; ++i)
+          rgb[i] = material->GetTypedComponent(cell, i);
+      else
+        vtkUrbanLensPalette::GetSurfaceColor(type, rgb);
+      for (int i = 0; i < 3; ++i)
+        base[i] = rgb[i] / 255.0;
+      const auto key = [&](vtkIdType id) {
+        return std::make_tuple(
+          id, std::lround(n[0] * 1e6), std::lround(n[1] * 1e6), std::lround(n[2] * 1e6));
+      };
+      for (int k = 0; k < 3; ++k)
+      {
+        auto found = primitive.ShadedRemap.find(key(pts[k]));
+        if (found == primitive.ShadedRemap.end())
+        {
+          const auto index = static_cast<std::uint32_t>(primitive.Positions.size() / 3);
+          found = primitive.ShadedRemap.emplace(key(pts[k]), index).first;
+          primitive.Positions.insert(primitive.Positions.end(),
+            { static_cast<float>(q[k][0]), static_cast<float>(q[k][2]),
+              static_cast<float>(-q[k][1]) });
+          primitive.Normals.insert(primitive.Normals.end(),
+            { static_cast<float>(n[0]), static_cast<float>(n[2]), static_cast<float>(-n[1]) });
+          double weights[3], shaded[3];
+          colours->Weights->GetTuple(pts[k], weights);
+          CityViewColour(*colours, base, weights, n, shaded);
+          for (int i = 0; i < 3; ++i)
+            primitive.Colors.push_back(static_cast<float>(LinearOf(shaded[i])));
+        }
+        primitive.Indices.push_back(found->second);
+      }
+      continue;
+    }
     for (int k = 0; k < 3; ++k)
     {
       auto found = primitive.Remap.find(pts[k]);
@@ -125,8 +218,12 @@ bool EncodeGLTF(vtkPolyData* triangles, bool binary, std::string& bytes, std::st
     vtkUrbanLensPalette::GetSurfaceColor(entry.first, rgb);
     tinygltf::Material material;
     material.name = vtkCityGMLBuildingReader::GetSurfaceTypeName(entry.first);
-    material.pbrMetallicRoughness.baseColorFactor = { LinearOf(rgb[0]), LinearOf(rgb[1]),
-      LinearOf(rgb[2]), 1.0 };
+    // Coloured per vertex: COLOR_0 times a white factor.
+    if (colours)
+      material.pbrMetallicRoughness.baseColorFactor = { 1.0, 1.0, 1.0, 1.0 };
+    else
+      material.pbrMetallicRoughness.baseColorFactor = { LinearOf(rgb[0]), LinearOf(rgb[1]),
+        LinearOf(rgb[2]), 1.0 };
     material.pbrMetallicRoughness.metallicFactor = 0.0;
     material.pbrMetallicRoughness.roughnessFactor = 1.0;
     // CityGML rings are wound either way: no face may vanish from behind.
@@ -166,6 +263,22 @@ bool EncodeGLTF(vtkPolyData* triangles, bool binary, std::string& bytes, std::st
     tinygltf::Primitive triangleList;
     triangleList.attributes["POSITION"] = static_cast<int>(model.accessors.size()) - 2;
     triangleList.indices = static_cast<int>(model.accessors.size()) - 1;
+    if (colours)
+    {
+      for (const auto& attribute : { std::make_pair("COLOR_0", &primitive.Colors),
+             std::make_pair("NORMAL", &primitive.Normals) })
+      {
+        const std::vector<float>& values = *attribute.second;
+        tinygltf::Accessor accessor;
+        accessor.bufferView = AddView(model, Append(buffer, values), values.size() * sizeof(float),
+          TINYGLTF_TARGET_ARRAY_BUFFER);
+        accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+        accessor.type = TINYGLTF_TYPE_VEC3;
+        accessor.count = values.size() / 3;
+        model.accessors.push_back(accessor);
+        triangleList.attributes[attribute.first] = static_cast<int>(model.accessors.size()) - 1;
+      }
+    }
     triangleList.material = materialOf[entry.first.second];
     triangleList.mode = TINYGLTF_MODE_TRIANGLES;
     model.meshes[entry.first.first].primitives.push_back(triangleList);
@@ -211,4 +324,16 @@ bool EncodeGLTF(vtkPolyData* triangles, bool binary, std::string& bytes, std::st
   }
   bytes = out.str();
   return true;
+}
+}
+
+bool EncodeGLTF(vtkPolyData* triangles, bool binary, std::string& bytes, std::string& error)
+{
+  return Encode(triangles, nullptr, binary, bytes, error);
+}
+
+bool EncodeGLTF(vtkPolyData* triangles, const GLTFCityViewColours& colours, bool binary,
+  std::string& bytes, std::string& error)
+{
+  return Encode(triangles, &colours, binary, bytes, error);
 }

@@ -41,7 +41,7 @@ urbanlens_add_test(TestHostileInput TIMEOUT 300 RENDERING_TESTS "${_hostile_rend
 
 # Export formats (issue 15): the CLI's files read back by VTK's own readers.
 urbanlens_add_test(TestExportCommand RENDERING TIMEOUT 300
-  LIBRARIES UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::Core VTK::IOXML VTK::IOParallelXML
+  LIBRARIES UrbanLens::IO UrbanLens::Facades UrbanLens::Rendering UrbanLens::CityView UrbanLens::Core VTK::IOXML VTK::IOParallelXML
     VTK::IOImage VTK::IOGeometry JsonCpp::JsonCpp
   DEFINITIONS URBANLENS_EXECUTABLE="$<TARGET_FILE:urbanlens>"
   DEPENDS urbanlens)

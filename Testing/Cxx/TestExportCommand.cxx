@@ -4,25 +4,36 @@
 // back, with the same values, in the layout each format promises.
 #include "UrbanLensCli.h"
 
+#include "vtkActor.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
+#include "vtkCityView.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkDataObjectTreeIterator.h"
 #include "vtkFieldData.h"
+#include "vtkFocusStyleWeights.h"
 #include "vtkGLTFDocumentLoader.h"
 #include "vtkGLTFReader.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkMultiStylePass.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPartitionedDataSet.h"
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkStringArray.h"
 #include "vtkUrbanLensPalette.h"
 #include "vtkXMLImageDataReader.h"
@@ -35,6 +46,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -42,12 +54,15 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 using namespace urbanlens_test;
 
 namespace
 {
 const char* Berlin = "berlin_open_data_sample_data.citygml";
+const char* Focus = "BLDG_0003000e002837ee"; // a building amid the Berlin sample
 
 std::string Temp(const std::string& name)
 {
@@ -494,5 +509,312 @@ TEST(ExportCli, GltfMaterialsHaveThePanoramaColourOfTheirSurfaceType)
     EXPECT_TRUE(material["doubleSided"].asBool()) << name;
   }
   EXPECT_EQ(seen.size(), 3u);
+}
+
+// The glTF scene's vertices as vtkGLTFReader gives them, per node: the
+// points (glTF's frame), their colours and the triangles.
+struct GLTFVertices
+{
+  std::vector<vtkSmartPointer<vtkPolyData>> Primitives;
+  std::vector<std::size_t> Node; // the node of each primitive
+  std::vector<int> Types;        // its surface type, from its material's name
+};
+
+GLTFVertices ReadGLTFVertices(const std::string& path)
+{
+  GLTFVertices out;
+  // Each node's primitives in order, with their materials' names.
+  vtkNew<vtkGLTFDocumentLoader> loader;
+  if (!loader->LoadModelMetaDataFromFile(path))
+    return out;
+  auto document = loader->GetInternalModel();
+  std::vector<std::vector<int>> types;
+  for (int node : document->Scenes[std::max(document->DefaultScene, 0)].Nodes)
+  {
+    types.emplace_back();
+    const int mesh = document->Nodes[node].Mesh;
+    if (mesh < 0)
+      continue;
+    for (const auto& primitive : document->Meshes[mesh].Primitives)
+    {
+      const std::string name = document->Materials[primitive.Material].Name;
+      int type = -1;
+      for (int t = 0; t < 64 && type < 0; ++t)
+        if (name == vtkCityGMLBuildingReader::GetSurfaceTypeName(t))
+          type = t;
+      types.back().push_back(type);
+    }
+  }
+  vtkNew<vtkGLTFReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto* root = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutput());
+  if (!root)
+    return out;
+  for (unsigned int b = 0; b < root->GetNumberOfBlocks(); ++b)
+  {
+    auto* tree = vtkDataObjectTree::SafeDownCast(root->GetBlock(b));
+    if (!tree)
+      continue;
+    vtkSmartPointer<vtkDataObjectTreeIterator> it;
+    it.TakeReference(tree->NewTreeIterator());
+    std::size_t k = 0;
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        out.Primitives.emplace_back(pd);
+        out.Node.push_back(b);
+        out.Types.push_back(b < types.size() && k < types[b].size() ? types[b][k] : -1);
+        ++k;
+      }
+  }
+  return out;
+}
+
+// glTF's linear colour back to the display value the view computes in.
+double DisplayOf(double linear)
+{
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+}
+
+// The direction towards the key light that the city view's pass gives
+// Gooch's shading when it draws `triangles` from `camera`: a frame of the
+// real view rendered, the pass's view-space direction taken back to the
+// world through the camera's rotation.
+std::array<double, 3> ViewKeyLight(vtkAlgorithmOutput* triangles, vtkCamera* camera,
+  std::array<double, 3>& cool, std::array<double, 3>& warm, std::array<double, 3>& paper,
+  double& alpha, double& beta, double& diffuse)
+{
+  vtkNew<vtkCityView> view;
+  view->SetInputConnection(triangles);
+  view->GetWeights()->AddFocusBuilding(Focus);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(true);
+  window->SetSize(64, 48);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  view->Install(renderer);
+  renderer->GetActiveCamera()->DeepCopy(camera);
+  renderer->ResetCameraClippingRange();
+  window->Render();
+  const double* v = view->GetPass()->GetGoochLightDirection();
+  vtkMatrix4x4* m = renderer->GetActiveCamera()->GetViewTransformMatrix();
+  std::array<double, 3> world;
+  for (int j = 0; j < 3; ++j)
+    world[j] = m->GetElement(0, j) * v[0] + m->GetElement(1, j) * v[1] + m->GetElement(2, j) * v[2];
+  view->GetPass()->GetCoolColor(cool.data());
+  view->GetPass()->GetWarmColor(warm.data());
+  view->GetPass()->GetPaperColor(paper.data());
+  alpha = view->GetPass()->GetGoochAlpha();
+  beta = view->GetPass()->GetGoochBeta();
+  diffuse = view->GetBuildingActor()->GetProperty()->GetDiffuse();
+  return world;
+}
+
+// `export --focus`: every vertex coloured as the city view shades it. The
+// oracles here: the palette for the base colour, the pass's paper colour,
+// and Gooch's formula evaluated at each vertex with the face normal worked
+// out from the glTF's own triangle, the light the rendered view's pass
+// used, and the style weights of the focus computed on this process's
+// triangles (matched to the glTF's vertices by position).
+TEST(ExportCli, GltfWithFocusHasTheCityViewsColours)
+{
+  vtkSmartPointer<vtkPolyData> model = ReadModel(Berlin);
+  auto* ids = vtkStringArray::SafeDownCast(model->GetFieldData()->GetAbstractArray("BuildingIds"));
+  ASSERT_NE(ids, nullptr);
+  const std::vector<vtkIdType> expected = ExpectedTriangles(Berlin, ids->GetNumberOfValues());
+  const std::string out = Temp("city.glb"), setup = Temp("city_setup.json");
+  std::remove(out.c_str());
+  const Result r =
+    Urbanlens("export " + Data(Berlin) + " -o '" + out + "' --focus " + std::string(Focus));
+  ASSERT_EQ(r.Code, 0) << r.Err;
+  // The camera `urbanlens city` frames the same focus with: the export's light follows it.
+  const Result c = Urbanlens("city " + Data(Berlin) + " --focus " + std::string(Focus) +
+    " --size 64x48 -o '" + Temp("city.png") + "' --save-setup '" + setup + "'");
+  ASSERT_EQ(c.Code, 0) << c.Err;
+
+  // Names and triangles as without the options.
+  const Scene scene = ReadGLTF(out);
+  ASSERT_EQ(scene.Names.size(), static_cast<std::size_t>(ids->GetNumberOfValues()));
+  for (std::size_t b = 0; b < scene.Names.size(); ++b)
+  {
+    EXPECT_EQ(scene.Names[b], ids->GetValue(static_cast<vtkIdType>(b))) << b;
+    EXPECT_EQ(scene.Triangles[b], expected[b]) << b;
+  }
+
+  // This process's triangles and weights, the oracle's.
+  vtkNew<vtkCityGMLBuildingReader> reader;
+  reader->SetFileName((std::string(URBANLENS_DATA_DIR) + "/" + Berlin).c_str());
+  vtkNew<vtkCityGMLTriangulator> triangulator;
+  triangulator->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkFocusStyleWeights> weights;
+  weights->SetInputConnection(triangulator->GetOutputPort());
+  weights->AddFocusBuilding(Focus);
+  weights->ComputePointWeightsOn();
+  weights->Update();
+  vtkPolyData* weighted = weights->GetOutput();
+  vtkDataArray* style = weighted->GetPointData()->GetArray("StyleWeights");
+  vtkDataArray* origin = weighted->GetFieldData()->GetArray("Origin");
+  ASSERT_TRUE(style && origin);
+  std::map<std::tuple<long, long, long>, std::array<double, 3>> weightAt;
+  auto key = [](const double p[3]) {
+    return std::make_tuple(
+      std::lround(p[0] * 100), std::lround(p[1] * 100), std::lround(p[2] * 100));
+  };
+  for (vtkIdType p = 0; p < weighted->GetNumberOfPoints(); ++p)
+  {
+    std::array<double, 3> w;
+    style->GetTuple(p, w.data());
+    weightAt[key(weighted->GetPoint(p))] = w;
+  }
+
+  Json::Value saved = Parse(Slurp(setup))["camera"];
+  vtkNew<vtkCamera> camera;
+  double o[3];
+  origin->GetTuple(0, o);
+  camera->SetPosition(saved["position"][0].asDouble() - o[0],
+    saved["position"][1].asDouble() - o[1], saved["position"][2].asDouble() - o[2]);
+  camera->SetFocalPoint(saved["focal_point"][0].asDouble() - o[0],
+    saved["focal_point"][1].asDouble() - o[1], saved["focal_point"][2].asDouble() - o[2]);
+  camera->SetViewUp(
+    saved["view_up"][0].asDouble(), saved["view_up"][1].asDouble(), saved["view_up"][2].asDouble());
+  camera->SetViewAngle(saved["view_angle"].asDouble());
+  std::array<double, 3> cool, warm, paper;
+  double alpha, beta, diffuse;
+  const std::array<double, 3> light =
+    ViewKeyLight(triangulator->GetOutputPort(), camera, cool, warm, paper, alpha, beta, diffuse);
+  const double eye[3] = { camera->GetPosition()[0], camera->GetPosition()[1],
+    camera->GetPosition()[2] };
+
+  const vtkIdType focusIndex = ids->LookupValue(Focus);
+  std::size_t phong = 0, lines = 0, gooch = 0, unmatched = 0;
+  double worst = 0.0, goochFromBase = 0.0, goochFromPaper = 0.0;
+  const GLTFVertices vertices = ReadGLTFVertices(out);
+  ASSERT_FALSE(vertices.Primitives.empty());
+  for (std::size_t i = 0; i < vertices.Primitives.size(); ++i)
+  {
+    vtkPolyData* pd = vertices.Primitives[i];
+    vtkDataArray* colour = pd->GetPointData()->GetArray("COLOR_0");
+    if (!colour)
+      colour = pd->GetPointData()->GetScalars();
+    ASSERT_NE(colour, nullptr) << "primitive " << i << " has no COLOR_0";
+    ASSERT_GE(colour->GetNumberOfComponents(), 3);
+    ASSERT_GE(vertices.Types[i], 0) << "primitive " << i << ": a material named by no surface type";
+    vtkCellArray* cells = pd->GetPolys();
+    vtkIdType npts;
+    const vtkIdType* pts;
+    for (cells->InitTraversal(); cells->GetNextCell(npts, pts);)
+    {
+      ASSERT_EQ(npts, 3);
+      // Back to the local frame: glTF's (x, z, -y).
+      double q[3][3], centre[3] = { 0, 0, 0 };
+      for (int k = 0; k < 3; ++k)
+      {
+        double g[3];
+        pd->GetPoint(pts[k], g);
+        q[k][0] = g[0];
+        q[k][1] = -g[2];
+        q[k][2] = g[1];
+        for (int j = 0; j < 3; ++j)
+          centre[j] += q[k][j] / 3;
+      }
+      double e1[3], e2[3], n[3], toEye[3];
+      vtkMath::Subtract(q[1], q[0], e1);
+      vtkMath::Subtract(q[2], q[0], e2);
+      vtkMath::Cross(e1, e2, n);
+      if (vtkMath::Normalize(n) < 1e-9)
+        continue; // a sliver whose float corners no longer span a plane
+      vtkMath::Subtract(eye, centre, toEye);
+      if (vtkMath::Dot(n, toEye) < 0)
+        vtkMath::MultiplyScalar(n, -1.0);
+      const double t = 0.5 * (1 + n[0] * light[0] + n[1] * light[1] + n[2] * light[2]);
+      for (int k = 0; k < 3; ++k)
+      {
+        auto found = weightAt.find(key(q[k]));
+        if (found == weightAt.end())
+        {
+          ++unmatched;
+          continue;
+        }
+        const std::array<double, 3>& w = found->second;
+        // The surface's palette colour: the primitive's material names its type.
+        double base[3];
+        unsigned char rgb[3];
+        vtkUrbanLensPalette::GetSurfaceColor(vertices.Types[i], rgb);
+        for (int j = 0; j < 3; ++j)
+          base[j] = rgb[j] / 255.0;
+        double want[3], got[3];
+        for (int j = 0; j < 3; ++j)
+        {
+          const double kd = diffuse * base[j];
+          const double g = std::min(
+            1.0, std::max(0.0, t * (warm[j] + beta * kd) + (1 - t) * (cool[j] + alpha * kd)));
+          want[j] = w[0] * base[j] + w[1] * g + w[2] * paper[j];
+          got[j] = DisplayOf(colour->GetComponent(pts[k], j));
+          worst = std::max(worst, std::abs(got[j] - want[j]));
+        }
+        if (vertices.Node[i] == static_cast<std::size_t>(focusIndex) && w[0] == 1.0)
+        {
+          ++phong;
+          for (int j = 0; j < 3; ++j)
+            EXPECT_NEAR(got[j], base[j], 2e-3) << "focus vertex, channel " << j;
+        }
+        if (w[2] == 1.0)
+        {
+          ++lines;
+          for (int j = 0; j < 3; ++j)
+            EXPECT_NEAR(got[j], paper[j], 2e-3) << "vertex beyond d2, channel " << j;
+        }
+        if (w[1] > 0.9)
+        {
+          ++gooch;
+          for (int j = 0; j < 3; ++j)
+          {
+            goochFromBase = std::max(goochFromBase, std::abs(got[j] - base[j]));
+            goochFromPaper = std::max(goochFromPaper, std::abs(got[j] - paper[j]));
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(unmatched, 0u);
+  EXPECT_LT(worst, 2e-3) << "largest difference from f_p·base + f_n·Gooch + f_l·paper";
+  EXPECT_GT(phong, 10u);
+  EXPECT_GT(lines, 1000u);
+  EXPECT_GT(gooch, 10u);
+  // Gooch's tones are neither the base nor the paper colour.
+  EXPECT_GT(goochFromBase, 0.05);
+  EXPECT_GT(goochFromPaper, 0.05);
+}
+
+// The city view's options judged as `urbanlens city` judges them: one line
+// each, a usage error, nothing written.
+TEST(ExportCli, GltfCityViewOptionsRefuseBadValues)
+{
+  const std::string out = Temp("bad.glb");
+  const std::string focus = " --focus " + std::string(Focus);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+    { " -o '" + Temp("bad.vtp") + "'" + focus, "colour glTF only" },
+    { " -o '" + out + "' --metric manhattan" + focus, "--metric is 3d, ground, cityblock or rank" },
+    { " -o '" + out + "' --zones 90,30,200" + focus, "--zones needs D0,D1,D2" },
+    { " -o '" + out + "' --rank-zones 2.5,5,10" + focus, "--rank-zones needs N0,N1,N2" },
+    { " -o '" + out + "' --composition area" + focus, "--composition is point or building" },
+    { " -o '" + out + "' --zones 30,90,200", "no focus" },
+    { " -o '" + out + "' --focus-point 1,x", "--focus-point needs X,Y or X,Y,Z" },
+    { " -o '" + out + "' --focus NO_SUCH_BUILDING", "no building with gml:id 'NO_SUCH_BUILDING'" },
+  };
+  for (const auto& c : cases)
+  {
+    std::remove(out.c_str());
+    const Result r = Urbanlens("export " + Data(Berlin) + c.first);
+    EXPECT_NE(r.Code, 0) << c.first;
+    EXPECT_NE(r.Err.find(c.second), std::string::npos) << c.first << ": " << r.Err;
+    std::size_t errors = 0;
+    for (std::size_t at = r.Err.find("error:"); at != std::string::npos;
+         at = r.Err.find("error:", at + 1))
+      ++errors;
+    EXPECT_EQ(errors, 1u) << c.first << ": " << r.Err;
+    EXPECT_FALSE(vtksys::SystemTools::FileExists(out)) << c.first;
+  }
 }
 }

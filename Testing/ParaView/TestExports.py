@@ -12,7 +12,9 @@ Two halves, run by scripts/paraview.sh:
       opens every file with paraview.simple.OpenDataFile, as File > Open
       does, and requires the same leaves, cells, points and arrays; and, for
       the model exports, the buildings and polygons that `urbanlens info
-      --json` and `urbanlens export` reported.
+      --json` and `urbanlens export` reported; every .glb through
+      ParaView's glTF reader: one block per building, the triangles
+      `export` reported, per-vertex colours on the city view's.
 
 Ends with the line 'N passed, N failed'; exits 1 on any failure.
 """
@@ -141,7 +143,40 @@ def check(folder):
             if not f.endswith(".vtp"):
                 names = [g["name"] for g in got]
                 expect(names == buildings, "%s: blocks %s, `info` lists %d buildings" % (f, names[:3], len(buildings)))
+    check_gltf(folder, expect)
     return checks.report()
+
+
+def check_gltf(folder, expect):
+    """Every .glb opens with ParaView's glTF reader: one block per building,
+    the triangles `export` reported; the city view's (…_glbfocus) with
+    per-vertex colours on every piece."""
+    from paraview import simple
+    from vtkmodules.vtkCommonDataModel import vtkDataObjectTree
+
+    files = sorted(f for f in os.listdir(folder) if f.endswith(".glb"))
+    expect(len(files) >= 4, "the glTF exports are there (%d files)" % len(files))
+    for f in files:
+        stem = f[: -len(".glb")]
+        source = simple.OpenDataFile(os.path.join(folder, f))
+        expect(source is not None and source.GetXMLName() == "glTF 2.0 Reader", f + ": OpenDataFile found ParaView's glTF reader")
+        if source is None:
+            continue
+        source.UpdatePipeline()
+        data = source.GetClientSideObject().GetOutputDataObject(0)
+        pieces = [leaf for _, leaf in leaves(data)]
+        blocks = data.GetNumberOfBlocks() if isinstance(data, vtkDataObjectTree) else 0
+        simple.Delete(source)
+        with open(os.path.join(folder, stem + ".info.json")) as i:
+            buildings = len(json.load(i)["buildings"])
+        with open(os.path.join(folder, stem + ".export.txt")) as s:
+            triangles = int(s.read().split()[0])
+        expect(blocks == buildings, "%s: %d blocks, `info` lists %d buildings" % (f, blocks, buildings))
+        got = sum(p.GetNumberOfPolys() for p in pieces)
+        expect(got == triangles, "%s: %d triangles, `export` wrote %d" % (f, got, triangles))
+        if stem.endswith("_glbfocus"):
+            coloured = [p for p in pieces if p.GetPointData().GetArray("COLOR_0") is not None or p.GetPointData().GetScalars() is not None]
+            expect(len(pieces) > 0 and len(coloured) == len(pieces), "%s: per-vertex colours on %d of %d pieces" % (f, len(coloured), len(pieces)))
 
 
 if __name__ == "__main__":
