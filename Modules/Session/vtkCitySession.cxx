@@ -156,6 +156,7 @@ bool vtkCitySession::Open()
   this->Watch(in.Reader);
   in.Reader->SetFileName(this->FileName);
   in.Reader->SetLOD(this->LOD);
+  in.Reader->SetReadTextures(this->ReadTextures);
   if (this->SrsNameOverride && *this->SrsNameOverride)
     in.Reader->SetSrsNameOverride(this->SrsNameOverride);
   if (this->BuildingId && *this->BuildingId)
@@ -293,6 +294,7 @@ void vtkCitySession::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BuildingId: " << text(this->BuildingId) << "\n";
   os << indent << "NeighbourhoodRadius: " << this->NeighbourhoodRadius << "\n";
   os << indent << "KeepGoing: " << (this->KeepGoing ? "On" : "Off") << "\n";
+  os << indent << "ReadTextures: " << (this->ReadTextures ? "On" : "Off") << "\n";
   vtkMCOPCameraRig* s = this->Internal->RigSettings;
   os << indent << "CameraRigSettings: MaximumSize " << s->GetMaximumSize() << ", Layout "
      << (s->GetLayout() == vtkMCOPCameraRig::Strip ? "Strip" : "Rows") << ", TargetAspect "

@@ -8,7 +8,7 @@
  * Open() refuses what is not a regular file (a FIFO would block the reader
  * forever), chooses the reader by the file's extension or content (CityJSON
  * or CityGML, NewReader()), hands it the settings (LOD, SrsNameOverride,
- * BuildingId with NeighbourhoodRadius) and reads. It fails when nothing
+ * BuildingId with NeighbourhoodRadius, ReadTextures) and reads. It fails when nothing
  * could be read, or when the reader reported an error and KeepGoing is off.
  *
  * Messages: every error and warning of the reader, of the façade extractor
@@ -92,6 +92,16 @@ public:
   vtkGetStringMacro(BuildingId);
   vtkSetMacro(NeighbourhoodRadius, double);
   vtkGetMacro(NeighbourhoodRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * Read the appearance (texture images' names, coordinates) as the
+   * reader's ReadTextures (default on, as the reader's).
+   */
+  vtkSetMacro(ReadTextures, bool);
+  vtkGetMacro(ReadTextures, bool);
+  vtkBooleanMacro(ReadTextures, bool);
   ///@}
 
   ///@{
@@ -187,6 +197,7 @@ private:
   char* BuildingId = nullptr;
   double NeighbourhoodRadius = -1.0;
   bool KeepGoing = false;
+  bool ReadTextures = true;
   std::vector<std::string> Errors, Warnings;
   char* ProgressText = nullptr;
   vtkSetStringMacro(ProgressText);

@@ -17,6 +17,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
@@ -226,6 +227,21 @@ TEST(CitySession, LoDReachesTheReader)
   one->SetLOD(1);
   ASSERT_TRUE(one->Open());
   EXPECT_EQ(lodsOf(one), std::set<int>{ 1 });
+}
+
+TEST(CitySession, ReadTexturesReachesTheReader)
+{
+  // The DEB file's walls carry photographs: texture coordinates when read.
+  const std::string file = DataFile("DEB_LOD2_UUID_cda3726a-7346-4ba8-a393-90964d0c8697.gml");
+  vtkNew<vtkCitySession> session;
+  session->SetFileName(file.c_str());
+  EXPECT_TRUE(session->GetReadTextures()) << "the reader's default";
+  ASSERT_TRUE(session->Open());
+  EXPECT_NE(session->GetReader()->GetOutput()->GetPointData()->GetTCoords(), nullptr);
+  session->ReadTexturesOff();
+  ASSERT_TRUE(session->Open());
+  EXPECT_FALSE(session->GetReader()->GetReadTextures());
+  EXPECT_EQ(session->GetReader()->GetOutput()->GetPointData()->GetTCoords(), nullptr);
 }
 
 TEST(CitySession, CRSOverrideReachesTheReader)

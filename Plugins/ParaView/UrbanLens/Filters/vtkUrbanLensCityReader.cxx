@@ -3,7 +3,7 @@
 
 #include "vtkBuildingPartitioner.h"
 #include "vtkCallbackCommand.h"
-#include "vtkCityJSONBuildingReader.h"
+#include "vtkCitySession.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataAssembly.h"
 #include "vtkFieldData.h"
@@ -17,32 +17,8 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <string>
-#include <vector>
 
 vtkStandardNewMacro(vtkUrbanLensCityReader);
-
-namespace
-{
-struct Messages
-{
-  std::vector<std::string> Errors, Warnings;
-};
-
-void Collect(vtkObject*, unsigned long event, void* clientData, void* callData)
-{
-  auto* messages = static_cast<Messages*>(clientData);
-  std::string text = callData ? static_cast<const char*>(callData) : "";
-  // VTK's "Warning: In FILE, line N\nCLASS (ADDRESS): TEXT\n\n": TEXT alone,
-  // as this reader's own message says where it comes from.
-  const std::size_t line = text.find('\n');
-  const std::size_t start = line == std::string::npos ? line : text.find("): ", line);
-  if (start != std::string::npos)
-    text = text.substr(start + 3);
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-    text.pop_back();
-  (event == vtkCommand::ErrorEvent ? messages->Errors : messages->Warnings).push_back(text);
-}
-}
 
 vtkUrbanLensCityReader::vtkUrbanLensCityReader()
 {
@@ -80,31 +56,32 @@ int vtkUrbanLensCityReader::RequestData(
     ? std::max(1, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
     : 1;
 
-  vtkSmartPointer<vtkCityModelReader> reader;
-  reader.TakeReference(vtkCityJSONBuildingReader::NewReaderFor(this->FileName));
-  reader->SetFileName(this->FileName);
-  reader->SetLOD(this->LOD);
-  if (this->SrsNameOverride && *this->SrsNameOverride)
-    reader->SetSrsNameOverride(this->SrsNameOverride);
-  reader->SetReadTextures(this->ReadTextures);
-  // The reader's messages become this reader's, the error count decides.
-  Messages messages;
-  vtkNew<vtkCallbackCommand> collect;
-  collect->SetCallback(&Collect);
-  collect->SetClientData(&messages);
-  reader->AddObserver(vtkCommand::ErrorEvent, collect);
-  reader->AddObserver(vtkCommand::WarningEvent, collect);
-  reader->Update();
-  for (const std::string& warning : messages.Warnings)
+  // The one path from a file to a city the CLI and the app take: the
+  // session chooses the reader, hands it the settings and keeps its
+  // messages as one line each (VTK's "CLASS (ADDRESS):" header dropped).
+  vtkNew<vtkCitySession> session;
+  session->SetFileName(this->FileName);
+  session->SetLOD(this->LOD);
+  session->SetSrsNameOverride(this->SrsNameOverride);
+  session->SetReadTextures(this->ReadTextures);
+  // Judged below, so that an error without KeepGoing says how to go on.
+  session->KeepGoingOn();
+  // Observed, the messages stay with the session instead of going to the
+  // output window; they come out as this reader's below.
+  vtkNew<vtkCallbackCommand> keep;
+  session->AddObserver(vtkCommand::ErrorEvent, keep);
+  session->AddObserver(vtkCommand::WarningEvent, keep);
+  const bool read = session->Open();
+  for (const std::string& warning : session->GetWarningMessages())
     vtkWarningMacro(<< warning);
-  for (const std::string& error : messages.Errors)
+  for (const std::string& error : session->GetErrorMessages())
     vtkErrorMacro(<< error);
-  vtkPolyData* city = reader->GetOutput();
-  if (city->GetNumberOfCells() == 0 && !messages.Errors.empty())
+  if (!read || !session->GetReader())
     return 0;
-  if (!messages.Errors.empty() && !this->KeepGoing)
+  vtkPolyData* city = session->GetReader()->GetOutput();
+  if (!session->GetErrorMessages().empty() && !this->KeepGoing)
   {
-    vtkErrorMacro(<< this->FileName << ": " << messages.Errors.size()
+    vtkErrorMacro(<< this->FileName << ": " << session->GetErrorMessages().size()
                   << " errors; turn KeepGoing on to use what could be read");
     return 0;
   }

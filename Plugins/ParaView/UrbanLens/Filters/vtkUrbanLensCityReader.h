@@ -3,9 +3,10 @@
  * @class   vtkUrbanLensCityReader
  * @brief   A CityGML or CityJSON file as one partition per building, for ParaView.
  *
- * Reads FileName with vtkCityGMLBuildingReader or vtkCityJSONBuildingReader
- * (by extension or content, vtkCityJSONBuildingReader::NewReaderFor) and
- * splits it with vtkBuildingPartitioner: a vtkPartitionedDataSetCollection
+ * Reads FileName through a vtkCitySession, the CLI's and the app's path
+ * from a file to a city (vtkCityGMLBuildingReader or
+ * vtkCityJSONBuildingReader by extension or content; anything but a regular
+ * file refused), and splits it with vtkBuildingPartitioner: a vtkPartitionedDataSetCollection
  * with one vtkPartitionedDataSet per building, in the file's building order,
  * each named by the building's gml:id (vtkCompositeDataSet::NAME()) and
  * holding one vtkPolyData with the building's polygons and every array of
