@@ -9,14 +9,37 @@ IdentifyPanel::IdentifyPanel(QWidget* parent)
   this->setColumnCount(2);
   this->setHeaderLabels({ "property", "value" });
   this->setRootIsDecorated(true);
-  this->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  // Ids differ at their ends (a building's surfaces share its prefix): a
+  // long value keeps both, its tooltip the whole text. The property column
+  // is the user's to resize; until he does, it fits its names up to 40 %
+  // of the panel, so that an attribute's long name cannot squeeze the values.
+  this->setTextElideMode(Qt::ElideMiddle);
+  this->header()->setSectionResizeMode(0, QHeaderView::Interactive);
+  this->header()->setStretchLastSection(true);
+  connect(this->header(), &QHeaderView::sectionResized, this, [this](int section, int, int) {
+    if (section == 0 && !this->Fitting)
+      this->UserWidth = true;
+  });
   this->ClearSurface();
+}
+
+void IdentifyPanel::FitPropertyColumn()
+{
+  if (this->UserWidth)
+    return;
+  this->Fitting = true;
+  this->resizeColumnToContents(0);
+  const int most = static_cast<int>(0.4 * this->viewport()->width());
+  if (most > 0 && this->columnWidth(0) > most)
+    this->setColumnWidth(0, most);
+  this->Fitting = false;
 }
 
 void IdentifyPanel::ClearSurface()
 {
   this->clear();
-  new QTreeWidgetItem(this, QStringList{ "click a surface", "" });
+  auto* hint = new QTreeWidgetItem(this, QStringList{ "click a surface", "" });
+  hint->setToolTip(0, hint->text(0));
 }
 
 void IdentifyPanel::ShowSurface(const vtkCityObjectInfo::Surface& s,
@@ -26,6 +49,7 @@ void IdentifyPanel::ShowSurface(const vtkCityObjectInfo::Surface& s,
   auto row = [this](QTreeWidgetItem* parent, const QString& key, const QString& value) {
     auto* item = parent ? new QTreeWidgetItem(parent, QStringList{ key, value })
                         : new QTreeWidgetItem(this, QStringList{ key, value });
+    item->setToolTip(0, key);
     item->setToolTip(1, value);
     return item;
   };
@@ -44,6 +68,7 @@ void IdentifyPanel::ShowSurface(const vtkCityObjectInfo::Surface& s,
   for (const auto& a : attributes)
     row(attrs, QString::fromStdString(a.first), QString::fromStdString(a.second));
   this->expandAll();
+  this->FitPropertyColumn();
 }
 
 QString IdentifyPanel::ValueOf(const QString& key) const

@@ -26,6 +26,11 @@ public:
   /** The value shown for `key` ("gml:id", "area (m²)", an attribute name, ...); empty where none.
    */
   QString ValueOf(const QString& key) const;
+
+private:
+  void FitPropertyColumn();
+  bool UserWidth = false; // the user has resized the property column: his width stays
+  bool Fitting = false;
 };
 
 #endif

@@ -24,6 +24,7 @@
 #include "vtkPanoramaLayoutOverlay.h"
 #include "vtkPanoramaStylization.h"
 #include "vtkScalarBarActor.h"
+#include "vtkTextActor.h"
 
 #include <QMainWindow>
 
@@ -208,6 +209,8 @@ public:
   vtkPolyData* GetLayoutTicks() { return this->LayoutTicks; }
   /** The labels shown in the last overview frame (ring labels, façade numbers). */
   std::vector<vtkTextActor*> GetLayoutLabels() const;
+  /** The hint shown on the empty overview (before a file is open). */
+  vtkTextActor* GetOverviewHint() { return this->OverviewHint; }
   /** The overview's stylization (vtkPanoramaStylization::None, Edges or XDoG; the View menu), kept
    * in QSettings. */
   void SetOverviewStylization(vtkPanoramaStylization::Styles style);
@@ -386,6 +389,7 @@ private:
   vtkNew<vtkPolyData> LayoutTicks;
   vtkNew<vtkActor2D> LayoutTickActor;
   std::vector<vtkSmartPointer<vtkTextActor>> LayoutLabels;
+  vtkNew<vtkTextActor> OverviewHint;
 };
 
 #endif

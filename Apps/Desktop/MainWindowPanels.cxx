@@ -24,11 +24,32 @@
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSizePolicy>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace
+{
+// A long panel scrolls inside its dock instead of setting the window's
+// minimum height (the left column was 812 px tall: at 768 px screens the
+// Solar exposure button was cut off, at 800x600 the docks overlapped).
+QScrollArea* Scrolled(QWidget* panel)
+{
+  auto* area = new QScrollArea(panel->parentWidget());
+  area->setWidget(panel);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  area->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+  // Its content's width: no horizontal scrolling where there is room.
+  area->setMinimumWidth(std::min(panel->sizeHint().width(), 280));
+  return area;
+}
+}
 
 void MainWindow::BuildPanels()
 {
@@ -131,7 +152,7 @@ void MainWindow::BuildPanels()
   form->addRow("measure: snap within", this->SnapBox);
   auto* sdock = new QDockWidget("Panorama", this);
   sdock->setObjectName("PanoramaDock");
-  sdock->setWidget(settings);
+  sdock->setWidget(Scrolled(settings));
   this->addDockWidget(Qt::LeftDockWidgetArea, sdock);
   for (QAbstractSpinBox* b :
     std::initializer_list<QAbstractSpinBox*>{ this->SizeBox, this->NearBox, this->FarBox })
@@ -187,7 +208,7 @@ void MainWindow::BuildPanels()
   cform->addRow(solar);
   auto* cdock = new QDockWidget("Colouring", this);
   cdock->setObjectName("ColouringDock");
-  cdock->setWidget(colouring);
+  cdock->setWidget(Scrolled(colouring));
   this->addDockWidget(Qt::LeftDockWidgetArea, cdock);
   auto apply = [this, boxes]() {
     this->SetColoring(static_cast<Coloring>(boxes.OverviewColoring->currentIndex()),
@@ -278,7 +299,13 @@ void MainWindow::BuildMenus()
   });
   connect(m, &M::ScreenshotRequested, this, &MainWindow::SaveScreenshot);
   connect(m, &M::ShowViewsRequested, this, &MainWindow::Maximise);
-  connect(m, &M::ResetViewRequested, this, [this]() { this->GoToBookmark("start"); });
+  connect(m, &M::ResetViewRequested, this, [this]() {
+    this->GoToBookmark("start");
+    // The whole panorama in the overview whatever its size now (the start
+    // view's zoom and centre are of the panorama and overview of then).
+    this->Pass->ResetDisplay();
+    this->OverviewWindow->Render();
+  });
   connect(m, &M::ZoomToFitRequested, this, &MainWindow::ZoomToFit);
   connect(m, &M::ViewFromRequested, this, &MainWindow::ViewFrom);
   connect(m, &M::ParallelProjectionToggled, this, &MainWindow::SetParallelProjection);

@@ -5,6 +5,7 @@
 #include "MainWindow.h"
 
 #include "DetailStyle.h"
+#include "OverviewLabels.h"
 #include "OverviewStyle.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -102,6 +103,18 @@ void MainWindow::BuildViews()
   this->OverviewActor->SetMapper(this->OverviewMapper);
   this->OverviewWindow->AddRenderer(this->OverviewRenderer);
   this->Pass->SetBackground(0.97, 0.97, 0.97);
+  // Before a file is open the pass clears to the renderer's background
+  // (black by default): the panorama's, and a hint how to open one.
+  this->OverviewRenderer->SetBackground(0.97, 0.97, 0.97);
+  this->OverviewHint->SetInput("Open a city model: File > Open (Ctrl+O) or drop a file here");
+  this->OverviewHint->PickableOff();
+  vtkTextProperty* hint = this->OverviewHint->GetTextProperty();
+  hint->SetFontFamilyToArial();
+  hint->SetFontSize(15);
+  hint->SetColor(0.35, 0.35, 0.35);
+  hint->SetJustificationToCentered();
+  hint->SetVerticalJustificationToCentered();
+  this->OverviewLabelRenderer->AddActor2D(this->OverviewHint);
   this->Style = vtkSmartPointer<OverviewStyle>::New();
   this->Style->Pass = this->Pass;
   this->Style->SetDefaultRenderer(this->OverviewRenderer);
@@ -300,7 +313,11 @@ void MainWindow::PlaceLayoutMarks()
     t->GetTextProperty()->SetFontSize(labels[i].FontSize);
     t->SetDisplayPosition(
       static_cast<int>(std::lround(labels[i].X)), static_cast<int>(std::lround(labels[i].Y)));
+    // Read whole by the view's edges ("outer ring" under the bottom row).
+    OverviewLabels::KeepInside(t, this->OverviewLabelRenderer, size[0], size[1]);
   }
+  this->OverviewHint->SetVisibility(this->Building < 0);
+  this->OverviewHint->SetDisplayPosition(size[0] / 2, size[1] / 2);
 }
 
 std::vector<vtkTextActor*> MainWindow::GetLayoutLabels() const

@@ -2,6 +2,7 @@
 #include "MeasurementController.h"
 
 #include "AppView.h"
+#include "OverviewLabels.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -181,8 +182,17 @@ void MeasurementController::PlaceOverviewLabels()
     {
       double x = 0, y = 0;
       this->V.Pass->GetViewport()->PanoramaToDisplay(m.Pixel[0], m.Pixel[1], x, y);
+      // The panorama's part of the overview (left of the legend's strip):
+      // a value whose measurement is out of view is not shown, one by an
+      // edge is shifted in whole.
+      const int* size = this->V.OverviewRenderer->GetSize();
+      const bool inView = x >= 0 && y >= 0 && x <= size[0] && y <= size[1];
+      m.OverviewLabel->SetVisibility(inView);
       m.OverviewLabel->SetDisplayPosition(
         static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)) + LabelOffset);
+      if (inView)
+        OverviewLabels::KeepInside(
+          m.OverviewLabel, this->V.OverviewLabelRenderer, size[0], size[1]);
     }
 }
 

@@ -41,13 +41,22 @@ ThematicController::ThematicController(AppView& view, QObject* parent)
     bar->SetVisibility(false);
     bar->SetNumberOfLabels(5);
     bar->SetMaximumWidthInPixels(110);
-    bar->SetTextPositionToPrecedeScalarBar();
+    bar->SetTextPositionToSucceedScalarBar();
+    bar->SetBarRatio(0.3);
     bar->UnconstrainedFontSizeOn();
     bar->GetLabelTextProperty()->SetFontSize(12);
     bar->GetTitleTextProperty()->SetFontSize(12);
     bar->SetMaximumHeightInPixels(300);
     bar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
     bar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
+    // Upright, unshadowed numbers a few pixels off the bar: VTK's italic
+    // shadowed ones leaned into it.
+    for (vtkTextProperty* text : { bar->GetLabelTextProperty(), bar->GetTitleTextProperty() })
+    {
+      text->ItalicOff();
+      text->ShadowOff();
+    }
+    bar->SetTextPad(4);
     // Each legend has a strip of its own (MainWindow's LayoutOverview,
     // LayoutDetail): the bar fills it.
     bar->SetPosition(0.08, 0.06);
@@ -66,8 +75,43 @@ void ThematicController::Attach(const Widgets& widgets, QWidget* dialogParent)
   this->V.DetailRenderer->AddActor(this->ThematicActor);
 }
 
+void ThematicController::FollowBuilding()
+{
+  vtkTable* facades = this->V.Extractor ? this->V.Extractor->GetFacadeTable() : nullptr;
+  if (this->SolarFacades != facades)
+  {
+    // Another file (the window has dropped its rasters).
+    this->SolarByBuilding.clear();
+    this->SolarData = false;
+    this->SolarBuilding = -1;
+    this->SolarFacades = facades;
+  }
+  if (!this->SolarData || this->SolarBuilding == this->V.Building || this->V.Building < 0 ||
+    this->SolarRunning)
+    return;
+  const auto kept = this->SolarByBuilding.find(this->V.Building);
+  if (kept != this->SolarByBuilding.end())
+  {
+    this->Rasters = kept->second.Rasters;
+    this->RasterScale = kept->second.Maximum > 0 ? kept->second.Maximum : 1.0;
+    this->HaveRasters = true;
+    this->SolarBuilding = this->V.Building;
+    return;
+  }
+  const bool thematic = this->OverviewColoring == AppEnums::ThematicColors ||
+    this->DetailColoring == AppEnums::ThematicColors;
+  if (thematic && this->ComputeSolar(this->SolarResolution))
+    return;
+  // Not computed for this building (or cancelled): no thematic data shown for it.
+  this->Rasters = vtkSmartPointer<vtkFacadeRasters>::New();
+  this->HaveRasters = false;
+  this->RasterScale = 1.0;
+  this->SolarBuilding = this->V.Building;
+}
+
 void ThematicController::SetColoring(Coloring overview, Coloring detail)
 {
+  this->FollowBuilding();
   if (!this->HaveRasters)
   {
     if (overview == AppEnums::ThematicColors || detail == AppEnums::ThematicColors)
@@ -156,6 +200,8 @@ bool ThematicController::LoadRasters(const QString& indexFile)
     return this->V.Report(error.Text("cannot read the raster index"));
   this->Rasters = reader->GetRasters();
   this->HaveRasters = true;
+  this->SolarData = false; // the file's rasters, whichever building is shown
+  this->SolarByBuilding.clear();
   this->RasterTitle = QFileInfo(indexFile).completeBaseName();
   this->RasterScale = 1.0;
   return true;
@@ -205,14 +251,24 @@ bool ThematicController::ComputeSolar(double resolution)
   if (!job.Succeeded())
     return this->V.Report(job.Error());
   vtkSolarExposure* solar = job.GetSolar();
-  this->Rasters->Clear();
+  // A new object: the one shown before may be another building's, kept.
+  vtkNew<vtkFacadeRasters> rasters;
   for (vtkIdType r = 0; r < this->V.Extractor->GetFacadeTable()->GetNumberOfRows(); ++r)
     if (const auto* raster = solar->GetRasters()->GetRasterOfFacade(r))
-      this->Rasters->SetRaster(r, *raster);
+      rasters->SetRaster(r, *raster);
+  this->Rasters = rasters;
   this->HaveRasters = true;
   // The legend in absolute units: the rasters hold the value / the maximum.
   this->RasterTitle = QString::fromUtf8("kWh/m\u00b2/yr");
   this->RasterScale = solar->GetMaximum() > 0 ? solar->GetMaximum() : 1.0;
+  vtkTable* facades = this->V.Extractor->GetFacadeTable();
+  if (this->SolarFacades != facades || !this->SolarData)
+    this->SolarByBuilding.clear();
+  this->SolarFacades = facades;
+  this->SolarData = true;
+  this->SolarBuilding = this->V.Building;
+  this->SolarResolution = resolution;
+  this->SolarByBuilding[this->V.Building] = { this->Rasters, solar->GetMaximum() };
   this->V.ShowMessage(
     QString("solar exposure: up to %1 kWh/m² a year").arg(solar->GetMaximum(), 0, 'f', 0), 5000);
   return true;

@@ -14,6 +14,7 @@
 #include "vtkScalarBarActor.h"
 #include "vtkSmartPointer.h"
 #include "vtkTexture.h"
+#include "vtkWeakPointer.h"
 
 #include <QObject>
 #include <QString>
@@ -28,6 +29,7 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QWidget;
+class vtkTable;
 
 class ThematicController : public QObject
 {
@@ -97,6 +99,12 @@ public:
   std::map<std::string, vtkSmartPointer<vtkTexture>> PhotoTextures; // by file, this file's
 
 private:
+  /**
+   * Solar exposure is of one building: on showing another, its own (kept
+   * from before, else computed where a view is thematic) or none, so that
+   * the legend and its range never say another building's values.
+   */
+  void FollowBuilding();
   void BuildDetailThematic();
   void ShowThematicRange();
 
@@ -113,6 +121,17 @@ private:
   double RangeUser[2] = { 0.0, 1.0 };
   bool SolarCancelled = false;
   bool SolarRunning = false;
+  // The shown rasters are solar exposures, one building's at a time (not loaded ones).
+  bool SolarData = false;
+  int SolarBuilding = -1; // whose exposure Rasters hold
+  double SolarResolution = 1.0;
+  struct Solar
+  {
+    vtkSmartPointer<vtkFacadeRasters> Rasters;
+    double Maximum = 0.0;
+  };
+  std::map<int, Solar> SolarByBuilding;  // of the open file
+  vtkWeakPointer<vtkTable> SolarFacades; // the façade table they are of: another file's are dropped
   std::vector<vtkSmartPointer<vtkActor>> PhotoActors;
   vtkNew<vtkActor> ThematicActor;
   vtkNew<vtkScalarBarActor> DetailLegend;
