@@ -25,13 +25,12 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSizePolicy>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTreeWidget>
 #include <QVBoxLayout>
-
-#include <algorithm>
 
 namespace
 {
@@ -44,9 +43,11 @@ QScrollArea* Scrolled(QWidget* panel)
   area->setWidget(panel);
   area->setWidgetResizable(true);
   area->setFrameShape(QFrame::NoFrame);
-  area->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
-  // Its content's width: no horizontal scrolling where there is room.
-  area->setMinimumWidth(std::min(panel->sizeHint().width(), 280));
+  // As wide as its content and the vertical scroll bar: it scrolls up and
+  // down only.
+  area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  area->setMinimumWidth(
+    panel->minimumSizeHint().width() + area->verticalScrollBar()->sizeHint().width());
   return area;
 }
 }
@@ -210,6 +211,9 @@ void MainWindow::BuildPanels()
   cdock->setObjectName("ColouringDock");
   cdock->setWidget(Scrolled(colouring));
   this->addDockWidget(Qt::LeftDockWidgetArea, cdock);
+  // The panels their whole height where the window has it, the lists the rest.
+  this->resizeDocks({ dock, mdock, sdock, cdock },
+    { 100, 100, settings->sizeHint().height(), colouring->sizeHint().height() }, Qt::Vertical);
   auto apply = [this, boxes]() {
     this->SetColoring(static_cast<Coloring>(boxes.OverviewColoring->currentIndex()),
       static_cast<Coloring>(boxes.DetailColoring->currentIndex()));
