@@ -24,11 +24,33 @@
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSizePolicy>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+
+namespace
+{
+// A long panel scrolls inside its dock instead of setting the window's
+// minimum height (the left column was 812 px tall: at 768 px screens the
+// Solar exposure button was cut off, at 800x600 the docks overlapped).
+QScrollArea* Scrolled(QWidget* panel)
+{
+  auto* area = new QScrollArea(panel->parentWidget());
+  area->setWidget(panel);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  // As wide as its content and the vertical scroll bar: it scrolls up and
+  // down only.
+  area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  area->setMinimumWidth(
+    panel->minimumSizeHint().width() + area->verticalScrollBar()->sizeHint().width());
+  return area;
+}
+}
 
 void MainWindow::BuildPanels()
 {
@@ -131,7 +153,7 @@ void MainWindow::BuildPanels()
   form->addRow("measure: snap within", this->SnapBox);
   auto* sdock = new QDockWidget("Panorama", this);
   sdock->setObjectName("PanoramaDock");
-  sdock->setWidget(settings);
+  sdock->setWidget(Scrolled(settings));
   this->addDockWidget(Qt::LeftDockWidgetArea, sdock);
   for (QAbstractSpinBox* b :
     std::initializer_list<QAbstractSpinBox*>{ this->SizeBox, this->NearBox, this->FarBox })
@@ -187,8 +209,11 @@ void MainWindow::BuildPanels()
   cform->addRow(solar);
   auto* cdock = new QDockWidget("Colouring", this);
   cdock->setObjectName("ColouringDock");
-  cdock->setWidget(colouring);
+  cdock->setWidget(Scrolled(colouring));
   this->addDockWidget(Qt::LeftDockWidgetArea, cdock);
+  // The panels their whole height where the window has it, the lists the rest.
+  this->resizeDocks({ dock, mdock, sdock, cdock },
+    { 100, 100, settings->sizeHint().height(), colouring->sizeHint().height() }, Qt::Vertical);
   auto apply = [this, boxes]() {
     this->SetColoring(static_cast<Coloring>(boxes.OverviewColoring->currentIndex()),
       static_cast<Coloring>(boxes.DetailColoring->currentIndex()));
@@ -278,7 +303,13 @@ void MainWindow::BuildMenus()
   });
   connect(m, &M::ScreenshotRequested, this, &MainWindow::SaveScreenshot);
   connect(m, &M::ShowViewsRequested, this, &MainWindow::Maximise);
-  connect(m, &M::ResetViewRequested, this, [this]() { this->GoToBookmark("start"); });
+  connect(m, &M::ResetViewRequested, this, [this]() {
+    this->GoToBookmark("start");
+    // The whole panorama in the overview whatever its size now (the start
+    // view's zoom and centre are of the panorama and overview of then).
+    this->Pass->ResetDisplay();
+    this->OverviewWindow->Render();
+  });
   connect(m, &M::ZoomToFitRequested, this, &MainWindow::ZoomToFit);
   connect(m, &M::ViewFromRequested, this, &MainWindow::ViewFrom);
   connect(m, &M::ParallelProjectionToggled, this, &MainWindow::SetParallelProjection);
