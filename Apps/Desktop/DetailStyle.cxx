@@ -13,6 +13,17 @@
 
 vtkStandardNewMacro(DetailStyle);
 
+// Kept beside the handlers below and the trackball camera's they inherit.
+std::vector<std::pair<const char*, const char*>> DetailStyle::MouseBindings()
+{
+  return { { "Left drag", "turn about the focal point (turntable: no roll, never upside down)" },
+    { "Shift+left drag, middle drag", "pan" },
+    { "Right drag, Ctrl+Shift+left drag, wheel", "zoom (dolly)" },
+    { "Ctrl+left drag", "spin about the view direction" },
+    { "Click", "Navigate: select the building clicked; Measure: a point of the distance" },
+    { "Hover", "the status bar reads out the position and the surface under the mouse" } };
+}
+
 void DetailStyle::OnLeftButtonDown()
 {
   this->Interactor->GetEventPosition(this->Press);

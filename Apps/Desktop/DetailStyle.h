@@ -9,6 +9,8 @@
 #include "vtkInteractorStyleTrackballCamera.h"
 
 #include <functional>
+#include <utility>
+#include <vector>
 
 class DetailStyle : public vtkInteractorStyleTrackballCamera
 {
@@ -18,6 +20,9 @@ public:
 
   std::function<void(int, int)> Click; // display coordinates
   std::function<void(int, int)> Hover;
+
+  /** What the mouse does here, (gesture, effect), for Help > Keyboard and mouse. */
+  static std::vector<std::pair<const char*, const char*>> MouseBindings();
 
   void OnLeftButtonDown() override;
   void OnLeftButtonUp() override;

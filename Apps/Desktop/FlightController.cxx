@@ -12,6 +12,8 @@
 #include "vtkTable.h"
 
 #include <QAction>
+#include <QFileInfo>
+#include <QLabel>
 
 #include <algorithm>
 
@@ -67,6 +69,9 @@ void FlightController::FlyPath(const std::vector<vtkPanoramaNavigation::Pose>& p
 {
   if (path.empty())
     return;
+  // The path ends facing a façade, perhaps across a neighbour's roof or
+  // from inside the next house of the row.
+  this->ClearViewOfBuilding(path.back());
   this->FlightFromHistory = false;
   // The paper delays the flight a moment after the sketch ends, so the user
   // sees the sketch before the view moves.
@@ -144,7 +149,7 @@ bool FlightController::StepHistory(bool back)
   if (!(back ? this->History->Back(pose) : this->History->Forward(pose)))
     return false;
   this->UpdateHistoryActions();
-  this->SetSeeThrough({});
+  this->ClearViewOfBuilding(pose);
   this->FlyTo(pose, 300);
   this->FlightFromHistory = true;
   return true;
@@ -198,7 +203,7 @@ bool FlightController::GoToBookmark(const std::string& name, bool animate)
   this->V.DetailRenderer->GetActiveCamera()->SetViewAngle(b->ViewAngle);
   this->V.Pass->SetDisplayZoom(b->OverviewZoom);
   this->V.Pass->SetDisplayCenter(b->OverviewCenter[0], b->OverviewCenter[1]);
-  this->SetSeeThrough({});
+  this->ClearViewOfBuilding(pose); // after the view angle: the volume looked through
   if (animate)
   {
     this->FlyTo(pose);
@@ -223,6 +228,59 @@ bool FlightController::SaveBookmarks(const QString& file)
   return ok;
 }
 
+bool FlightController::AddAndSaveBookmark(const std::string& name, const QString& file)
+{
+  const bool replaced = this->Bookmarks->Find(name) != nullptr;
+  this->AddBookmark(name);
+  if (!this->SaveBookmarks(file))
+    return false;
+  this->V.ShowMessage(QString("bookmark '%1' %2, saved to %3")
+                        .arg(QString::fromStdString(name))
+                        .arg(replaced ? "replaced" : "added")
+                        .arg(QFileInfo(file).fileName()),
+    5000);
+  return true;
+}
+
+bool FlightController::RenameBookmark(
+  const std::string& from, const std::string& to, const QString& file)
+{
+  const QString old = QString::fromStdString(from), name = QString::fromStdString(to);
+  QString why;
+  if (!this->Bookmarks->Find(from))
+    why = QString("no bookmark '%1'").arg(old);
+  else if (to.empty())
+    why = "a bookmark needs a name";
+  else if (to != from && this->Bookmarks->Find(to))
+    why = QString("a bookmark '%1' exists already").arg(name);
+  if (!why.isEmpty())
+  {
+    this->V.ShowMessage(QString("bookmark '%1' not renamed: %2").arg(old).arg(why), 5000);
+    return false;
+  }
+  if (to == from)
+    return true;
+  this->Bookmarks->Rename(from, to);
+  if (!this->SaveBookmarks(file))
+    return false;
+  this->V.ShowMessage(QString("bookmark '%1' renamed to '%2'").arg(old).arg(name), 5000);
+  return true;
+}
+
+bool FlightController::DeleteBookmark(const std::string& name, const QString& file)
+{
+  const QString shown = QString::fromStdString(name);
+  if (!this->Bookmarks->Remove(name))
+  {
+    this->V.ShowMessage(QString("no bookmark '%1' to delete").arg(shown), 5000);
+    return false;
+  }
+  if (!this->SaveBookmarks(file))
+    return false;
+  this->V.ShowMessage(QString("bookmark '%1' deleted").arg(shown), 5000);
+  return true;
+}
+
 bool FlightController::LoadBookmarks(const QString& file)
 {
   const bool ok = this->Bookmarks->Load(file.toStdString());
@@ -238,6 +296,7 @@ void FlightController::SetNeighbours(vtkSmartPointer<vtkPolyData> neighbours)
   this->Neighbours = neighbours;
   this->V.NeighbourMapper->SetInputData(neighbours);
   this->Obstruction->SetInputData(neighbours);
+  this->UpdateIndicator();
 }
 
 // Drawn translucent while some neighbours are see-through, unless hidden
@@ -246,6 +305,31 @@ void FlightController::ShowSeeThrough()
 {
   this->SeeThroughActor->SetVisibility(!this->SeeThrough.empty() && !this->SeeThroughHidden &&
     this->SeeThroughActor->GetProperty()->GetOpacity() > 0 && !this->ObjectsIsolated());
+  this->UpdateIndicator();
+}
+
+void FlightController::SetIndicator(QLabel* label)
+{
+  this->Indicator = label;
+  this->UpdateIndicator();
+}
+
+void FlightController::UpdateIndicator()
+{
+  if (!this->Indicator)
+    return;
+  // Isolated objects show no neighbours at all: nothing to say then.
+  const std::size_t n = this->SeeThrough.size();
+  const bool shown = n > 0 && !this->ObjectsIsolated();
+  if (shown)
+    this->Indicator->setText(
+      QString("%1 %2 in front: %3")
+        .arg(n)
+        .arg(n == 1 ? "neighbour" : "neighbours")
+        .arg(this->AreSeeThroughNeighboursDrawn() ? "see-through" : "left out"));
+  else
+    this->Indicator->clear();
+  this->Indicator->setVisible(shown);
 }
 
 bool FlightController::AreSeeThroughNeighboursDrawn() const
@@ -269,6 +353,23 @@ void FlightController::ClearViewTo(const vtkPanoramaNavigation::Pose& target, bo
   this->SetSeeThrough(this->Obstruction->Find(camera, this->DetailAspect()), hide);
 }
 
+void FlightController::ClearViewOfBuilding()
+{
+  this->ClearViewOfBuilding(
+    vtkPanoramaNavigation::FromCamera(this->V.DetailRenderer->GetActiveCamera()));
+}
+
+void FlightController::ClearViewOfBuilding(const vtkPanoramaNavigation::Pose& target)
+{
+  if (!this->Neighbours || !this->V.SelectedMapper->GetInput())
+    return;
+  vtkNew<vtkCamera> camera;
+  camera->DeepCopy(this->V.DetailRenderer->GetActiveCamera());
+  vtkPanoramaNavigation::Apply(target, camera);
+  this->SetSeeThrough(this->Obstruction->FindOccluders(
+    camera, this->DetailAspect(), this->V.SelectedMapper->GetInput()));
+}
+
 void FlightController::SetSeeThrough(const std::vector<int>& buildings, bool hide)
 {
   if (!this->Neighbours)
@@ -285,6 +386,7 @@ void FlightController::SetSeeThrough(const std::vector<int>& buildings, bool hid
   {
     this->V.NeighbourMapper->SetInputData(this->Neighbours);
     this->SeeThroughActor->SetVisibility(false);
+    this->UpdateIndicator();
     if (this->DetailShown())
       this->V.DetailWindow->Render();
     return;

@@ -2,7 +2,7 @@
 // Where the detail camera goes: animated flights (to a pose, along a
 // sketched path), the view history (Back / Forward), the bookmarks, and the
 // neighbours made see-through because they stand in front of the façade
-// flown to. Works on an AppView.
+// flown to or of the building framed. Works on an AppView.
 #ifndef FlightController_h
 #define FlightController_h
 
@@ -27,6 +27,7 @@
 
 struct AppView;
 class QAction;
+class QLabel;
 
 class FlightController : public QObject
 {
@@ -65,12 +66,28 @@ public:
   ///@}
 
   ///@{
-  /** Bookmarks of the detail and overview views, with their building. */
+  /**
+   * Bookmarks of the detail and overview views, with their building. A
+   * bookmark recalled, like a history step, ends on its building: the
+   * neighbours hiding it from there turn see-through (ClearViewOfBuilding).
+   */
   void AddBookmark(const std::string& name);
   bool GoToBookmark(const std::string& name, bool animate = true);
   bool SaveBookmarks(const QString& file);
   bool LoadBookmarks(const QString& file);
   vtkBookmarkStore* GetBookmarks() { return this->Bookmarks; }
+  ///@}
+
+  ///@{
+  /**
+   * The Bookmarks menu's edits, each saved at once to `file` (merged with
+   * what it holds; a deleted or renamed bookmark's old name is left out)
+   * and confirmed in the status bar. Renaming to an empty name or to one
+   * in use, or naming no bookmark, changes nothing and says why.
+   */
+  bool AddAndSaveBookmark(const std::string& name, const QString& file);
+  bool RenameBookmark(const std::string& from, const std::string& to, const QString& file);
+  bool DeleteBookmark(const std::string& name, const QString& file);
   ///@}
 
   ///@{
@@ -82,17 +99,34 @@ public:
    */
   void SetNeighbours(vtkSmartPointer<vtkPolyData> neighbours);
   void ClearViewTo(const vtkPanoramaNavigation::Pose& target, bool hide = false);
+  /**
+   * For a camera move that ends on the shown building as a whole (the
+   * start view, zoom-fit, the standard views, the end of a sketched
+   * flight, a bookmark, a history step): the neighbours that hide any part
+   * of the building seen from `target` turn translucent
+   * (vtkViewObstruction::FindOccluders); none does where nothing hides
+   * it. Without a target, from the detail camera now.
+   */
+  void ClearViewOfBuilding(const vtkPanoramaNavigation::Pose& target);
+  void ClearViewOfBuilding();
   void SetSeeThrough(const std::vector<int>& buildings, bool hide = false);
   void RestoreNeighbours() { this->SetSeeThrough({}); }
   void ShowSeeThrough();
   const std::vector<int>& GetSeeThrough() const { return this->SeeThrough; }
   bool AreSeeThroughNeighboursDrawn() const;
   void SetSeeThroughOpacity(double opacity);
+  /**
+   * The status bar's note of the see-through neighbours ("2 neighbours in
+   * front: see-through", or "left out" in HoverCam), hidden while there
+   * are none (may be null).
+   */
+  void SetIndicator(QLabel* label);
   ///@}
 
 private:
   void AnimationStep();
   void UpdateHistoryActions();
+  void UpdateIndicator();
 
   AppView& V;
   QTimer Animation;
@@ -111,6 +145,7 @@ private:
   std::vector<int> SeeThrough;
   bool SeeThroughHidden = false;
   vtkNew<vtkViewObstruction> Obstruction;
+  QLabel* Indicator = nullptr;
 };
 
 #endif

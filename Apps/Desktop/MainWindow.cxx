@@ -330,6 +330,7 @@ bool MainWindow::SelectBuilding(int index)
   this->Flights->Stop();
   this->Flights->ClearHistory();
   this->Flights->RecordView();
+  this->Flights->ClearViewOfBuilding(); // in a block the start view looks across neighbours
   this->Thematic->BuildDetailPhotos();
   this->SetColoring(this->Thematic->GetOverviewColoring(), this->Thematic->GetDetailColoring());
   this->AddBookmark("start");
@@ -486,10 +487,10 @@ void MainWindow::ViewFrom(double azimuth, double elevation)
     return;
   double b[6];
   this->SelectedMapper->GetInput()->GetBounds(b);
-  this->Flights->SetSeeThrough({});
   vtkCamera* cam = this->DetailRenderer->GetActiveCamera();
   vtkCameraHabits::Frame(cam, b, azimuth, elevation, this->DetailAspect());
   this->DetailRenderer->ResetCameraClippingRange();
+  this->Flights->ClearViewOfBuilding();
   this->DetailWindow->Render();
   this->Flights->RecordView();
 }

@@ -15,6 +15,7 @@
 #include "MeasurementController.h"
 #include "MenuController.h"
 #include "ObjectController.h"
+#include "ReadoutLabel.h"
 #include "ThematicController.h"
 
 #include "vtkCellPicker.h"
@@ -101,8 +102,9 @@ public:
   vtkActor* GetNeighbourActor() { return this->NeighbourActor; }
   ///@}
 
-  /** The status bar's permanent readout (coordinates, ids under the mouse). */
-  QLabel* GetReadout() { return this->Status; }
+  /** The status bar's permanent readout (coordinates, ids under the mouse), elided in the middle.
+   */
+  ReadoutLabel* GetReadout() { return this->Status; }
   QAction* GetModeAction(Mode mode) { return this->Menus->GetModeAction(mode); }
   /** Where the bookmarks of the open file live: FILE.bookmarks.json. */
   QString BookmarkFile() const;
@@ -148,9 +150,12 @@ public:
   /**
    * Neighbours made transparent in the detail view because they stand
    * between the detail camera and the façade it flies to (translucent) or
-   * hovers over in HoverCam (left out) (building indices, ascending). Cleared when the user moves
-   * the detail camera himself, changes mode or building, or takes a standard view, bookmark or
-   * zoom-fit.
+   * hovers over in HoverCam (left out), or hide part of the building after
+   * any other camera move that ends on it: the start view, zoom-fit, a
+   * standard view, a sketched flight, a bookmark or history step
+   * (translucent); building indices, ascending. The status bar says so
+   * while there are some. Cleared when the user moves the detail camera
+   * himself or changes mode.
    */
   const std::vector<int>& GetSeeThroughNeighbours() const { return this->Flights->GetSeeThrough(); }
   /** Whether those neighbours are drawn (translucent) rather than left out. */
@@ -357,7 +362,7 @@ private:
   QVTKOpenGLNativeWidget* OverviewWidget;
   QListWidget* BuildingList;
   QListWidget* MeasurementList;
-  QLabel* Status;
+  ReadoutLabel* Status;
   IdentifyPanel* Identification;
   ErrorReporter* Errors;
   QProgressBar* Progress;

@@ -22,6 +22,7 @@
 #include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSizePolicy>
@@ -244,7 +245,12 @@ void MainWindow::BuildPanels()
   this->Progress->setMaximumWidth(160);
   this->Progress->setVisible(false);
   this->statusBar()->addWidget(this->Progress);
-  this->Status = new QLabel(this);
+  // Says while neighbours are see-through (FlightController); hidden otherwise.
+  auto* seeThrough = new QLabel(this);
+  seeThrough->setObjectName("SeeThroughNote");
+  this->statusBar()->addPermanentWidget(seeThrough, 0);
+  this->Flights->SetIndicator(seeThrough);
+  this->Status = new ReadoutLabel(this);
   this->Status->setObjectName("Readout");
   // A status text that changes with every mouse move must not ask for a
   // new layout (which would resize the render windows); its fixed width
@@ -318,10 +324,19 @@ void MainWindow::BuildMenus()
     const QString name =
       QInputDialog::getText(this, "Bookmark", "Name:", QLineEdit::Normal, "", &ok);
     if (ok && !name.isEmpty())
-    {
-      this->AddBookmark(name.toStdString());
-      this->SaveBookmarks(this->BookmarkFile());
-    }
+      this->Flights->AddAndSaveBookmark(name.toStdString(), this->BookmarkFile());
+  });
+  connect(m, &M::RenameBookmarkRequested, this, [this](const QString& from) {
+    bool ok = false;
+    const QString to =
+      QInputDialog::getText(this, "Rename bookmark", "New name:", QLineEdit::Normal, from, &ok);
+    if (ok)
+      this->Flights->RenameBookmark(from.toStdString(), to.toStdString(), this->BookmarkFile());
+  });
+  connect(m, &M::DeleteBookmarkRequested, this, [this](const QString& name) {
+    if (QMessageBox::question(this, "Delete bookmark", QString("Delete bookmark '%1'?").arg(name),
+          QMessageBox::Yes | QMessageBox::No, QMessageBox::No) == QMessageBox::Yes)
+      this->Flights->DeleteBookmark(name.toStdString(), this->BookmarkFile());
   });
   connect(m, &M::BookmarkRequested, this,
     [this](const QString& name) { this->GoToBookmark(name.toStdString()); });

@@ -52,6 +52,8 @@ void MeasurementController::Clear()
   for (const Shown& m : this->ShownNow)
     this->RemoveLabels(m);
   this->ShownNow.clear();
+  if (this->HavePoint) // its prompt goes with it
+    this->V.ShowMessage(QString(), 0);
   this->HavePoint = false;
   this->Refresh();
   if (this->V.Building >= 0)
@@ -60,7 +62,9 @@ void MeasurementController::Clear()
 
 void MeasurementController::Stash()
 {
-  this->HavePoint = false; // a first point waits on its own building only
+  if (this->HavePoint) // a first point waits on its own building only, and its prompt with it
+    this->V.ShowMessage(QString(), 0);
+  this->HavePoint = false;
   if (this->V.Building < 0)
     return;
   for (const Shown& m : this->ShownNow)
@@ -320,6 +324,8 @@ bool MeasurementController::ReleaseArea(double px, double py)
     this->V.Navigation->RectangleArea(this->RectangleStart[0], this->RectangleStart[1], px, py);
   this->AddArea(this->RectangleStart[0], this->RectangleStart[1], px, py, a);
   this->RectangleStart = { { -1, -1 } };
+  // The drag's running value (no timeout) gives way to the result's.
+  this->V.ShowMessage(QString("area %1 m²").arg(a, 0, 'f', 2), 5000);
   return true;
 }
 
@@ -377,6 +383,8 @@ void MeasurementController::MeasureAt(
   }
   const double d = vtkPanoramaNavigation::Distance3D(this->FirstPoint.data(), p);
   this->HavePoint = false;
+  // The result replaces the prompt, which would otherwise stay (it has no timeout).
+  this->V.ShowMessage(QString("distance %1 m").arg(d, 0, 'f', 2), 5000);
   this->AddMeasurement(
     this->FirstPoint, { { p[0], p[1], p[2] } }, d, this->FirstPixel, { { px, py } });
 }

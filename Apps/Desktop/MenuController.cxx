@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MenuController.h"
 
+#include "DetailStyle.h"
+#include "OverviewStyle.h"
+
 #include "vtkPanoramaStylization.h"
 
 #include <QAction>
@@ -10,6 +13,7 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QToolBar>
 
 #include <array>
@@ -17,13 +21,88 @@
 
 MenuController::MenuController(QMainWindow* window, int style)
   : QObject(window)
+  , Window(window)
 {
   this->BuildFile(window);
   this->BuildView(window, style);
   this->BuildMode(window);
   this->BuildBookmarks(window);
   QMenu* help = window->menuBar()->addMenu("&Help");
+  help->addAction(
+    "&Keyboard and mouse", this, &MenuController::ShowKeyboardAndMouse, QKeySequence::HelpContents);
   help->addAction("&About UrbanLens", this, &MenuController::AboutRequested);
+}
+
+namespace
+{
+QString Plain(QString text)
+{
+  // "&Zoom to fit" and "Save &Screenshot...": the accelerator marks go, a literal "&&" stays one.
+  return text.replace("&&", "\x01").remove('&').replace('\x01', '&').toHtmlEscaped();
+}
+
+// Every action with a shortcut reached from `menu`, under "Menu › Submenu".
+void CollectShortcuts(QMenu* menu, const QString& path, QList<QAction*>& seen, QString& rows)
+{
+  for (QAction* a : menu->actions())
+  {
+    if (a->menu())
+    {
+      CollectShortcuts(a->menu(), path + " › " + Plain(a->menu()->title()), seen, rows);
+      continue;
+    }
+    if (a->shortcuts().isEmpty() || seen.contains(a))
+      continue;
+    seen << a;
+    QStringList keys;
+    for (const QKeySequence& k : a->shortcuts())
+      keys << k.toString(QKeySequence::NativeText).toHtmlEscaped();
+    rows += QString("<tr><td><b>%1</b></td><td>%2 › %3</td></tr>")
+              .arg(keys.join(", "), path, Plain(a->text()));
+  }
+}
+
+QString MouseRows(const std::vector<std::pair<const char*, const char*>>& bindings)
+{
+  QString rows;
+  for (const auto& b : bindings)
+    rows += QString("<tr><td><b>%1</b></td><td>%2</td></tr>")
+              .arg(QString::fromUtf8(b.first).toHtmlEscaped(),
+                QString::fromUtf8(b.second).toHtmlEscaped());
+  return rows;
+}
+}
+
+QString MenuController::KeyboardAndMouse(QMainWindow* window)
+{
+  QList<QAction*> seen;
+  QString keys;
+  for (QAction* m : window->menuBar()->actions())
+    if (m->menu())
+      CollectShortcuts(m->menu(), Plain(m->menu()->title()), seen, keys);
+  // Toolbar entries not in a menu, and shortcuts of the window itself.
+  for (QToolBar* bar : window->findChildren<QToolBar*>(QString(), Qt::FindDirectChildrenOnly))
+  {
+    QMenu toolbar(Plain(bar->windowTitle()));
+    toolbar.addActions(bar->actions());
+    CollectShortcuts(&toolbar, Plain(bar->windowTitle()) + " toolbar", seen, keys);
+  }
+  QMenu own("window");
+  own.addActions(window->actions());
+  CollectShortcuts(&own, "Window", seen, keys);
+  return QString("<h3>Keyboard</h3><table cellspacing=\"4\">%1</table>"
+                 "<h3>Mouse in the detail view (3D)</h3><table cellspacing=\"4\">%2</table>"
+                 "<h3>Mouse in the overview (panorama)</h3><table cellspacing=\"4\">%3</table>")
+    .arg(keys, MouseRows(DetailStyle::MouseBindings()), MouseRows(OverviewStyle::MouseBindings()));
+}
+
+void MenuController::ShowKeyboardAndMouse()
+{
+  QMessageBox box(QMessageBox::NoIcon, "Keyboard and mouse",
+    MenuController::KeyboardAndMouse(this->Window), QMessageBox::Close, this->Window);
+  box.setObjectName("KeyboardAndMouse");
+  box.setTextFormat(Qt::RichText);
+  box.exec();
 }
 
 void MenuController::BuildFile(QMainWindow* window)
@@ -182,6 +261,22 @@ void MenuController::BuildBookmarks(QMainWindow* window)
     go->clear();
     for (const QString& name : this->BookmarkNames())
       go->addAction(name, this, [this, name]() { emit this->BookmarkRequested(name); });
+  });
+  // "start" is each opening's view (Home goes there), made again for
+  // every building shown: neither renamed nor deleted here.
+  QMenu* rename = marks->addMenu("&Rename");
+  connect(rename, &QMenu::aboutToShow, this, [this, rename]() {
+    rename->clear();
+    for (const QString& name : this->BookmarkNames())
+      if (name != "start")
+        rename->addAction(name, this, [this, name]() { emit this->RenameBookmarkRequested(name); });
+  });
+  QMenu* remove = marks->addMenu("&Delete");
+  connect(remove, &QMenu::aboutToShow, this, [this, remove]() {
+    remove->clear();
+    for (const QString& name : this->BookmarkNames())
+      if (name != "start")
+        remove->addAction(name, this, [this, name]() { emit this->DeleteBookmarkRequested(name); });
   });
 }
 

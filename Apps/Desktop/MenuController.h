@@ -44,6 +44,16 @@ public:
   /** The stylization entries, indexed by vtkPanoramaStylization::Styles. */
   const std::vector<QAction*>& GetStyleActions() const { return this->StyleActions; }
 
+  /**
+   * Help > Keyboard and mouse: every shortcut of `window`'s menus and
+   * toolbars, read from their actions as they are now (so that it cannot
+   * go stale), then the mouse in each view (DetailStyle::MouseBindings,
+   * OverviewStyle::MouseBindings). Rich text: one table row each.
+   */
+  static QString KeyboardAndMouse(QMainWindow* window);
+  /** Shows KeyboardAndMouse() of the window in a box (Help > Keyboard and mouse). */
+  void ShowKeyboardAndMouse();
+
 signals:
   void OpenRequested();
   void OpenRecentRequested(const QString& file);
@@ -68,6 +78,9 @@ signals:
   void ClearMeasurementsRequested();
   void AddBookmarkRequested();
   void BookmarkRequested(const QString& name);
+  /** Bookmarks > Rename / Delete: the bookmark chosen (not "start", each opening's own view). */
+  void RenameBookmarkRequested(const QString& name);
+  void DeleteBookmarkRequested(const QString& name);
   void AboutRequested();
 
 private:
@@ -84,6 +97,7 @@ private:
   QAction* RowsAction = nullptr;
   QAction* FacadeNumbersAction = nullptr;
   QMenu* ViewMenu = nullptr;
+  QMainWindow* Window = nullptr;
   std::vector<QAction*> StyleActions;
 };
 

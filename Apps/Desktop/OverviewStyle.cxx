@@ -10,6 +10,18 @@
 
 vtkStandardNewMacro(OverviewStyle);
 
+// Kept beside the handlers below; the modes' effects are MainWindow's callbacks.
+std::vector<std::pair<const char*, const char*>> OverviewStyle::MouseBindings()
+{
+  return { { "Wheel", "zoom about the pixel under the mouse" }, { "Middle drag", "pan" },
+    { "Left drag", "Navigate, HoverCam: pan; Sketch: draw the path the detail camera flies" },
+    { "Shift+left drag", "Measure: an area (a rectangle on a façade)" },
+    { "Click", "Navigate: fly to face the façade clicked; Measure: a point of the distance" },
+    { "Hover",
+      "HoverCam: the detail camera follows the mouse; the status bar reads out the "
+      "position and the surface" } };
+}
+
 bool OverviewStyle::ToPanorama(double& px, double& py) const
 {
   if (!this->Pass || !this->Interactor)

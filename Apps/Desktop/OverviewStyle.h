@@ -7,6 +7,8 @@
 #include "vtkInteractorStyle.h"
 
 #include <functional>
+#include <utility>
+#include <vector>
 
 class vtkPanoramaPass;
 
@@ -25,6 +27,9 @@ public:
   std::function<void(double, double, bool)> Release;
   std::function<void()> Changed; // zoom or pan changed: re-render
   bool PanWithLeftButton = true;
+
+  /** What the mouse does here in each mode, (gesture, effect), for Help > Keyboard and mouse. */
+  static std::vector<std::pair<const char*, const char*>> MouseBindings();
 
   void OnLeftButtonDown() override;
   void OnLeftButtonUp() override;

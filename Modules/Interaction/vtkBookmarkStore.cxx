@@ -29,6 +29,7 @@ constexpr long long MaximumFileBytes = 16LL * 1024 * 1024;
 
 void vtkBookmarkStore::Set(const Bookmark& b)
 {
+  this->Removed.erase(b.Name);
   for (Bookmark& existing : this->Bookmarks)
   {
     if (existing.Name == b.Name)
@@ -49,10 +50,27 @@ bool vtkBookmarkStore::Remove(const std::string& name)
     if (it->Name == name)
     {
       this->Bookmarks.erase(it);
+      this->Removed.insert(name);
       this->Modified();
       return true;
     }
   }
+  return false;
+}
+
+bool vtkBookmarkStore::Rename(const std::string& from, const std::string& to)
+{
+  if (to.empty() || this->Find(to))
+    return false;
+  for (Bookmark& b : this->Bookmarks)
+    if (b.Name == from)
+    {
+      b.Name = to;
+      this->Removed.insert(from);
+      this->Removed.erase(to);
+      this->Modified();
+      return true;
+    }
   return false;
 }
 
@@ -135,6 +153,8 @@ bool vtkBookmarkStore::SaveMerged(const std::string& file)
     this->ErrorMessage = merged->GetErrorMessage() + "; not overwritten";
     return false;
   }
+  for (const std::string& name : this->Removed)
+    merged->Remove(name);
   for (const Bookmark& b : this->Bookmarks)
     merged->Set(b);
   const bool ok = merged->Save(file);
@@ -145,6 +165,7 @@ bool vtkBookmarkStore::SaveMerged(const std::string& file)
 void vtkBookmarkStore::Clear()
 {
   this->Bookmarks.clear();
+  this->Removed.clear();
   this->Modified();
 }
 
@@ -237,6 +258,7 @@ bool vtkBookmarkStore::Load(const std::string& file)
     loaded.push_back(bm);
   }
   this->Bookmarks = loaded;
+  this->Removed.clear();
   this->ErrorMessage.clear();
   this->Modified();
   return true;
@@ -249,4 +271,7 @@ void vtkBookmarkStore::PrintSelf(ostream& os, vtkIndent indent)
   for (const Bookmark& b : this->Bookmarks)
     os << indent.GetNextIndent() << b.Name << (b.Building.empty() ? "" : " (" + b.Building + ")")
        << "\n";
+  os << indent << "Removed (left out of the file on saving): " << this->Removed.size() << "\n";
+  for (const std::string& name : this->Removed)
+    os << indent.GetNextIndent() << name << "\n";
 }

@@ -18,6 +18,7 @@
 #include "vtkObject.h"
 
 #include <array>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,15 @@ public:
 
   /** Adds a bookmark, or replaces the one of the same name. */
   void Set(const Bookmark& b);
+  /** Removes bookmark `name`; false where there is none. SaveMerged() then leaves it out of the
+   * file too. */
   bool Remove(const std::string& name);
+  /**
+   * Gives bookmark `from` the name `to`, in its place in the list; false
+   * (nothing changed) where there is no `from`, or `to` is empty or another
+   * bookmark's name. SaveMerged() then leaves `from` out of the file.
+   */
+  bool Rename(const std::string& from, const std::string& to);
   const Bookmark* Find(const std::string& name) const;
   const std::vector<Bookmark>& GetBookmarks() const { return this->Bookmarks; }
 
@@ -50,7 +59,9 @@ public:
   /**
    * Writes these bookmarks and those `file` already holds under other names
    * (another session's, or ones saved before this store was filled), so
-   * that saving never loses a bookmark; same names take this store's.
+   * that saving never loses a bookmark; same names take this store's. The
+   * names removed or renamed here since the last Clear() or Load() are
+   * left out: a deleted bookmark does not come back from the file.
    * Refuses, with ErrorMessage set, to replace a file it cannot read as
    * bookmarks. This store is left as it was.
    */
@@ -70,6 +81,7 @@ private:
   void operator=(const vtkBookmarkStore&) = delete;
 
   std::vector<Bookmark> Bookmarks;
+  std::set<std::string> Removed; // names SaveMerged leaves out of the file
   std::string ErrorMessage;
 };
 

@@ -13,6 +13,11 @@
  * (each triangle clipped against the six planes of the truncated frustum),
  * not sampled, so a sliver that hides part of the façade is found too.
  *
+ * Find() is for a view of one façade (its focal point on the wall).
+ * FindOccluders() is for a view framing a whole building (its focal point
+ * at the building's centre: the start view, zoom-fit, the standard views):
+ * the buildings that hide some visible part of the target's own surfaces.
+ *
  * Input: triangles (or polygons) with a per-cell building id array
  * (BuildingArrayName, default "BuildingIndex"). Perspective and parallel
  * cameras are handled; the view angle may be vertical or horizontal.
@@ -63,6 +68,35 @@ public:
   vtkGetMacro(Margin, double);
   ///@}
 
+  ///@{
+  /**
+   * Metres by which a surface must lie nearer the eye than the target's to
+   * hide it in FindOccluders() (default 0.05): a neighbour's party wall
+   * coincident with the target's, or a roof flush with its eaves, hides
+   * nothing.
+   */
+  vtkSetClampMacro(DepthTolerance, double, 0.0, 1e3);
+  vtkGetMacro(DepthTolerance, double);
+  ///@}
+
+  /**
+   * Building ids (ascending, each once) of the input that hide some part of
+   * `target`'s surfaces seen by `camera` (viewport aspect width/height):
+   * a polygon whose image overlaps the image of one of the target's
+   * polygons over a positive area and that lies there nearer the eye by
+   * more than DepthTolerance. Exact, not sampled: both are clipped to the
+   * view volume and intersected on the image plane, and the depths are
+   * compared at the overlap's corners and centroid (on the image plane the
+   * reciprocal depth of a plane is affine, so which of two planes is nearer
+   * is decided at the corners). Conservative: the target's polygons hidden
+   * by the target itself count too (its back walls, a courtyard's far
+   * wall), so nothing that hides a visible part is missed, and for closed
+   * buildings that do not reach into each other nothing more is found than
+   * what hides a visible part, but for a neighbour standing in a courtyard
+   * behind the near wing.
+   */
+  std::vector<int> FindOccluders(vtkCamera* camera, double aspect, vtkPolyData* target) const;
+
   /**
    * Building ids (ascending, each once) with a triangle inside the view
    * volume of `camera` (viewport aspect width/height) between the eye and
@@ -82,6 +116,7 @@ private:
   std::string BuildingArrayName = "BuildingIndex";
   int ExcludedBuilding = -1;
   double Margin = 0.5;
+  double DepthTolerance = 0.05;
 };
 
 #endif

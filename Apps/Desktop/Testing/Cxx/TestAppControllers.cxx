@@ -444,6 +444,25 @@ TEST(AppControllers, MenusEmitWhatTheirEntriesSay)
     &menus, &MenuController::BookmarkRequested, [&asked](const QString& n) { asked = n; });
   goTo->menu()->actions()[1]->trigger();
   EXPECT_EQ(asked.toStdString(), "roof");
+  // Rename and Delete offer the bookmarks but "start" (each opening's own view).
+  QString renamed, deleted;
+  QObject::connect(&menus, &MenuController::RenameBookmarkRequested,
+    [&renamed](const QString& n) { renamed = n; });
+  QObject::connect(&menus, &MenuController::DeleteBookmarkRequested,
+    [&deleted](const QString& n) { deleted = n; });
+  for (const char* entry : { "&Rename", "&Delete" })
+  {
+    QAction* sub = ActionNamed(bar, "&Bookmarks", entry);
+    ASSERT_TRUE(sub && sub->menu()) << entry;
+    emit sub->menu()->aboutToShow();
+    ASSERT_EQ(sub->menu()->actions().size(), 1) << entry;
+    EXPECT_EQ(sub->menu()->actions()[0]->text().toStdString(), "roof");
+    sub->menu()->actions()[0]->trigger();
+  }
+  EXPECT_EQ(renamed.toStdString(), "roof");
+  EXPECT_EQ(deleted.toStdString(), "roof");
+  EXPECT_EQ(ActionNamed(bar, "&Help", "&Keyboard and mouse")->shortcut(),
+    QKeySequence(QKeySequence::HelpContents));
 }
 
 // The command line: every option, Qt's own, and each error as one line.

@@ -9,12 +9,14 @@
 #include "ErrorReporter.h"
 #include "HostileCorpus.h"
 #include "IdentifyPanel.h"
+#include "MenuController.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkBookmarkStore.h"
 #include "vtkCamera.h"
 #include "vtkCell.h"
 #include "vtkCellData.h"
+#include "vtkCellLocator.h"
 #include "vtkCellPicker.h"
 #include "vtkCityGMLBuildingReader.h"
 #include "vtkCityGMLTriangulator.h"
@@ -42,10 +44,14 @@
 #include <cstring>
 
 #include "vtkActor.h"
+#include "vtkActorCollection.h"
+#include "vtkCommand.h"
 #include "vtkFacadeRasters.h"
+#include "vtkInteractorObserver.h"
 #include "vtkLookupTable.h"
 #include "vtkMapper.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
 #include "vtkScalarBarActor.h"
 #include "vtkTextActor.h"
 #include "vtkTexture.h"
@@ -60,7 +66,9 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QHelpEvent>
 #include <QImage>
+#include <QInputDialog>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -68,6 +76,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QMouseEvent>
@@ -3240,4 +3249,440 @@ TEST(AppRecent, StoresAbsoluteCanonicalPaths)
   EXPECT_EQ(recent.front().toStdString(), (data + "/CityGML_v2.gml").toStdString());
   EXPECT_TRUE(QFileInfo(recent.front()).isAbsolute());
   EXPECT_TRUE(QFileInfo::exists(recent.front())) << "found from another working folder";
+}
+
+namespace
+{
+// ---- Issue 27, items 8, 13, 14: the view of a building in a block, the
+// status bar's prompt and readout, the bookmarks' edits, the shortcuts.
+
+vtkActor* SelectedBuildingActor()
+{
+  vtkActorCollection* actors = Window->GetDetailRenderer()->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* a = actors->GetNextActor())
+    if (a->GetMapper() && a->GetMapper()->GetInputDataObject(0, 0) == Window->GetDetailBuilding())
+      return a;
+  return nullptr;
+}
+
+// How much of the selected building the detail view shows: rays through a
+// grid over the building's projected box (within the view), picked first
+// against the building alone (where it is drawn at all), then as the app
+// picks a click (what is drawn opaque: see-through neighbours let clicks
+// through), named by the hit cell's building id.
+struct Coverage
+{
+  int Own = 0;       // rays on the building alone
+  int Shown = 0;     // of those, first meeting the building's own surfaces
+  int Neighbour = 0; // of those, first meeting a neighbour
+  double Share() const { return this->Own > 0 ? static_cast<double>(this->Shown) / this->Own : 0; }
+};
+
+Coverage BuildingCoverage(int building)
+{
+  Coverage c;
+  vtkRenderer* ren = Window->GetDetailRenderer();
+  Window->RenderAll();
+  vtkActor* own = SelectedBuildingActor();
+  if (!own)
+    return c;
+  double b[6];
+  Window->GetDetailBuilding()->GetBounds(b);
+  const int* size = ren->GetSize();
+  const int* origin = ren->GetOrigin();
+  double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
+  for (int k = 0; k < 8; ++k)
+  {
+    ren->SetWorldPoint(b[k & 1], b[2 + ((k >> 1) & 1)], b[4 + ((k >> 2) & 1)], 1.0);
+    ren->WorldToDisplay();
+    const double* q = ren->GetDisplayPoint();
+    x0 = std::min(x0, q[0]);
+    x1 = std::max(x1, q[0]);
+    y0 = std::min(y0, q[1]);
+    y1 = std::max(y1, q[1]);
+  }
+  x0 = std::max(x0, origin[0] + 0.5);
+  y0 = std::max(y0, origin[1] + 0.5);
+  x1 = std::min(x1, origin[0] + size[0] - 0.5);
+  y1 = std::min(y1, origin[1] + size[1] - 0.5);
+  if (x1 <= x0 || y1 <= y0)
+    return c;
+  // Locators: the pick of every ray tests the cells near it only.
+  std::vector<vtkSmartPointer<vtkCellLocator>> locators;
+  vtkNew<vtkCellPicker> alone, drawn;
+  for (vtkCellPicker* p : { alone.GetPointer(), drawn.GetPointer() })
+    p->SetTolerance(0);
+  for (vtkActor* a : { own, Window->GetNeighbourActor() })
+  {
+    auto* data = vtkDataSet::SafeDownCast(a->GetMapper()->GetInputDataObject(0, 0));
+    if (!data || data->GetNumberOfCells() == 0)
+      continue;
+    auto l = vtkSmartPointer<vtkCellLocator>::New();
+    l->SetDataSet(data);
+    l->BuildLocator();
+    alone->AddLocator(l);
+    drawn->AddLocator(l);
+    locators.push_back(l);
+  }
+  alone->PickFromListOn();
+  alone->AddPickList(own);
+  const int n = 64;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+    {
+      const double x = x0 + (i + 0.5) * (x1 - x0) / n, y = y0 + (j + 0.5) * (y1 - y0) / n;
+      if (!alone->Pick(x, y, 0, ren))
+        continue;
+      ++c.Own;
+      if (!drawn->Pick(x, y, 0, ren) || !drawn->GetDataSet() || drawn->GetCellId() < 0)
+        continue;
+      vtkDataArray* ids = drawn->GetDataSet()->GetCellData()->GetArray("BuildingIndex");
+      if (!ids)
+        continue;
+      const int hit = static_cast<int>(ids->GetTuple1(drawn->GetCellId()));
+      c.Shown += hit == building;
+      c.Neighbour += hit != building;
+    }
+  return c;
+}
+
+// The user takes the detail camera (what a drag starts): the neighbours come back.
+void UserTakesTheCamera()
+{
+  Window->GetDetailWidget()->interactor()->GetInteractorStyle()->InvokeEvent(
+    vtkCommand::StartInteractionEvent);
+}
+}
+
+// Every camera move that ends on the selected building in a dense block
+// (the start view, F, a standard view, the end of a sketched flight) sees
+// it through the neighbours that hide it: rays through its projected box
+// meet its own surfaces where it is drawn at all, and the status bar says
+// so. Taking the camera brings the neighbours back; the same rays then
+// meet them (the case this is for) and the note goes.
+TEST(AppDistrict, EveryFramingMoveSeesTheBuildingThroughItsNeighbours)
+{
+  Window->SetMode(MainWindow::Navigate); // a mode change brings the neighbours back
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "BLDG_0003000e002837e8"));
+  vtkTable* rig = Window->GetNavigation()->GetRig();
+  const int selected = rig->GetValueByName(0, "BuildingIndex").ToInt();
+  QLabel* note = Window->findChild<QLabel*>("SeeThroughNote");
+  ASSERT_NE(note, nullptr);
+  std::map<std::string, double> hiddenBefore;
+  auto check = [&](const std::string& move) {
+    SCOPED_TRACE(move);
+    const Coverage on = BuildingCoverage(selected);
+    ASSERT_GT(on.Own, 400) << "the building is in the view";
+    EXPECT_GE(on.Share(), 0.97) << on.Neighbour << " of " << on.Own << " rays meet a neighbour";
+    const std::size_t seeThrough = Window->GetSeeThroughNeighbours().size();
+    const bool some = seeThrough > 0;
+    EXPECT_EQ(note->isVisible(), some);
+    if (some)
+      EXPECT_TRUE(note->text().contains("see-through")) << note->text().toStdString();
+    UserTakesTheCamera();
+    EXPECT_TRUE(Window->GetSeeThroughNeighbours().empty());
+    EXPECT_FALSE(note->isVisible()) << "no note without see-through neighbours";
+    const Coverage off = BuildingCoverage(selected);
+    hiddenBefore[move] = 1 - off.Share();
+    std::cout << move << ": " << on.Own << " rays on the building, shown " << on.Share() << " with "
+              << seeThrough << " see-through, " << off.Share() << " with the neighbours opaque\n";
+  };
+  check("start view");
+
+  // Zoom to fit (F) from the north-east, then the view from the south (S): the keys.
+  vtkCamera* cam = Window->GetDetailRenderer()->GetActiveCamera();
+  double f[3];
+  cam->GetFocalPoint(f);
+  cam->SetPosition(f[0] + 60, f[1] + 45, f[2] + 35);
+  cam->SetViewUp(0, 0, 1);
+  ActivateWindow();
+  QTest::keyClick(Window.get(), Qt::Key_F);
+  check("zoom to fit (F)");
+  QTest::keyClick(
+    Window.get(), Qt::Key_F); // again, for the screenshot with the neighbours see-through
+  Window->RenderAll();
+  QTest::qWait(50);
+  const QString shot = QString(URBANLENS_TEMP_DIR) + "/block-see-through-after-F.png";
+  EXPECT_TRUE(Window->grab().save(shot));
+  std::cout << "screenshot: " << shot.toStdString() << "\n";
+  UserTakesTheCamera();
+  QTest::keyClick(Window.get(), Qt::Key_S);
+  check("from the south (S)");
+
+  // A sketch along the party wall (façade 0): the flight ends facing it
+  // from inside the next house of the row.
+  Window->SetMode(MainWindow::Sketch);
+  vtkIdType row = -1;
+  for (vtkIdType r = 0; r < rig->GetNumberOfRows(); ++r)
+    if (rig->GetValueByName(r, "FacadeIndex").ToInt() == 0)
+      row = r;
+  ASSERT_GE(row, 0);
+  const double x0 = rig->GetValueByName(row, "ViewportX0").ToDouble(),
+               x1 = rig->GetValueByName(row, "ViewportX1").ToDouble();
+  const double y = 0.5 *
+    (rig->GetValueByName(row, "ViewportY0").ToDouble() +
+      rig->GetValueByName(row, "ViewportY1").ToDouble());
+  const QPoint last = PressAndDragAlong(x0 + 0.2 * (x1 - x0), x0 + 0.8 * (x1 - x0), y, 12);
+  Send(Window->GetOverviewWidget(), QEvent::MouseButtonRelease, last, Qt::LeftButton, Qt::NoButton);
+  WaitForFlight();
+  check("end of a sketched flight");
+  Window->SetMode(MainWindow::Navigate);
+
+  for (const auto& h : hiddenBefore)
+    std::cout << h.first << ": " << h.second << " of the building hidden by opaque neighbours\n";
+  EXPECT_GT(hiddenBefore["start view"], 0.1) << "the block hides the building from the start view";
+  EXPECT_GT(hiddenBefore["end of a sketched flight"], 0.1) << "and from the party wall's camera";
+}
+
+// The measuring prompt goes when its measurement is finished (the result
+// takes its place) or cleared; it had no timeout and stayed.
+TEST_F(App, NoStalePromptOnceAMeasurementIsFinished)
+{
+  Window->SetMode(MainWindow::Measure);
+  QWidget* ov = Window->GetOverviewWidget();
+  const int h = Window->GetPanoramaPass()->GetHeight();
+  auto click = [ov](double x, double y) {
+    const QPoint q = Window->OverviewPointOf(x, y);
+    Send(ov, QEvent::MouseButtonPress, q, Qt::LeftButton, Qt::LeftButton);
+    Send(ov, QEvent::MouseButtonRelease, q, Qt::LeftButton, Qt::NoButton);
+  };
+  const double xa = 0.5 * (Rig("ViewportX0", 1) + Rig("ViewportX1", 1)),
+               xb = 0.5 * (Rig("ViewportX0", 2) + Rig("ViewportX1", 2));
+  click(xa, h * 0.4);
+  EXPECT_TRUE(Window->statusBar()->currentMessage().contains("second point"));
+  click(xb, h * 0.4);
+  ASSERT_EQ(Window->GetDistances().size(), 1u);
+  const QString after = Window->statusBar()->currentMessage();
+  EXPECT_FALSE(after.contains("second point")) << after.toStdString();
+  EXPECT_EQ(after, QString("distance %1 m").arg(Window->GetDistances()[0], 0, 'f', 2));
+  // A first point, then Clear: no prompt for a point that no longer waits.
+  click(xa, h * 0.4);
+  ASSERT_TRUE(Window->statusBar()->currentMessage().contains("second point"));
+  Window->ClearMeasurements();
+  EXPECT_FALSE(Window->statusBar()->currentMessage().contains("second point"));
+  Window->SetMode(MainWindow::Navigate);
+}
+
+// A readout wider than its label is drawn elided in the middle (the façade
+// and position at its start and the surface id at its end stay), the
+// whole text its tooltip.
+TEST(AppStatus, ReadoutElidedInTheMiddleWithTheWholeTextAsTooltip)
+{
+  ASSERT_TRUE(
+    Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml",
+      "DEB_LOD2_UUID_c35a998b-a396-4642-86bf-b64e3dbf4b5b"));
+  Window->SetMode(MainWindow::Navigate);
+  ReadoutLabel* readout = Window->GetReadout();
+  const int width = readout->contentsRect().width();
+  QWidget* ov = Window->GetOverviewWidget();
+  QString full;
+  for (int gx = 1; gx < 16 && full.isEmpty(); ++gx)
+    for (int gy = 1; gy < 8 && full.isEmpty(); ++gy)
+    {
+      Send(ov, QEvent::MouseMove, QPoint(ov->width() * gx / 16, ov->height() * gy / 8),
+        Qt::NoButton, Qt::NoButton);
+      if (readout->fontMetrics().horizontalAdvance(readout->text()) > width)
+        full = readout->text();
+    }
+  ASSERT_FALSE(full.isEmpty()) << "a readout wider than the label (" << width << " px)";
+  const QString shown = readout->GetShownText();
+  EXPECT_LE(readout->fontMetrics().horizontalAdvance(shown), width);
+  const int cut = shown.indexOf(QChar(0x2026));
+  ASSERT_GT(cut, 0) << shown.toStdString();
+  const QString left = shown.left(cut), right = shown.mid(cut + 1);
+  EXPECT_TRUE(left.startsWith("facade ")) << shown.toStdString();
+  EXPECT_TRUE(full.startsWith(left)) << shown.toStdString();
+  EXPECT_GT(right.size(), 10) << shown.toStdString();
+  EXPECT_TRUE(full.endsWith(right)) << shown.toStdString();
+  EXPECT_GT(std::min(left.size(), right.size()), shown.size() / 4) << "cut in the middle";
+  // What is drawn: the elided text, as a plain label of the same font,
+  // size and alignment draws it.
+  QLabel plain;
+  plain.setFont(readout->font());
+  plain.setPalette(readout->palette());
+  plain.setAlignment(readout->alignment());
+  plain.setContentsMargins(readout->contentsMargins());
+  plain.setFixedSize(readout->size());
+  plain.setText(shown);
+  // Both painted onto white (a child of the status bar has no background of its own).
+  auto painted = [](QWidget* w) {
+    QImage image(w->size(), QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::white);
+    w->render(&image, QPoint(), QRegion(), QWidget::DrawChildren);
+    return image;
+  };
+  const QImage drawn = painted(readout);
+  EXPECT_TRUE(drawn == painted(&plain)) << "the label draws its elided text";
+  QImage blank(readout->size(), QImage::Format_ARGB32_Premultiplied);
+  blank.fill(Qt::white);
+  EXPECT_FALSE(drawn == blank) << "and draws something";
+  // The tooltip is the whole text.
+  QHelpEvent tip(QEvent::ToolTip, QPoint(5, 5), readout->mapToGlobal(QPoint(5, 5)));
+  QApplication::sendEvent(readout, &tip);
+  EXPECT_EQ(readout->toolTip().toStdString(), full.toStdString());
+}
+
+namespace
+{
+// Answers the next modal dialog of type T (QInputDialog, QMessageBox) once it is shown.
+void AnswerInput(const QString& text)
+{
+  QTimer::singleShot(200, [text]() {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* d = qobject_cast<QInputDialog*>(w))
+        if (d->isVisible())
+        {
+          d->setTextValue(text);
+          d->accept();
+        }
+  });
+}
+
+void AnswerYes(const QString& title)
+{
+  QTimer::singleShot(200, [title]() {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(w))
+        if (box->isVisible() && box->windowTitle() == title)
+          box->button(QMessageBox::Yes)->click();
+  });
+}
+
+std::set<std::string> BookmarkNamesIn(const QString& file)
+{
+  vtkNew<vtkBookmarkStore> store;
+  std::set<std::string> names;
+  if (store->Load(file.toStdString()))
+    for (const auto& b : store->GetBookmarks())
+      names.insert(b.Name);
+  return names;
+}
+}
+
+// Bookmarks added, renamed and deleted through the menu: each saved at
+// once and confirmed in the status bar; the file read by a fresh store
+// and the window reopening it have the edits ("start", each opening's own
+// view, is offered for neither).
+TEST(AppBookmarks, RenameAndDeleteFromTheMenuPersist)
+{
+  const QString model = Temp("renamed.gml");
+  QFile::remove(model);
+  ASSERT_TRUE(QFile::copy(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml", model));
+  QFile::remove(model + ".bookmarks.json");
+  ASSERT_TRUE(Window->OpenFile(model));
+  vtkCamera* camera = Window->GetDetailRenderer()->GetActiveCamera();
+  for (const char* name : { "gable", "roof" })
+  {
+    camera->Azimuth(30);
+    AnswerInput(name);
+    MenuAction(*Window, "&Bookmarks", "&Add bookmark...")->trigger();
+    EXPECT_TRUE(
+      Window->statusBar()->currentMessage().startsWith(QString("bookmark '%1' added").arg(name)))
+      << Window->statusBar()->currentMessage().toStdString();
+  }
+  const double gable = Window->GetBookmarks()->Find("gable")->Position[0];
+  EXPECT_EQ(
+    BookmarkNamesIn(Window->BookmarkFile()), (std::set<std::string>{ "start", "gable", "roof" }));
+  EXPECT_EQ(MenuAction(*Window, "&Rename", "start"), nullptr);
+  EXPECT_EQ(MenuAction(*Window, "&Delete", "start"), nullptr);
+
+  QAction* rename = MenuAction(*Window, "&Rename", "gable");
+  ASSERT_NE(rename, nullptr);
+  AnswerInput("west gable");
+  rename->trigger();
+  EXPECT_EQ(Window->statusBar()->currentMessage(), "bookmark 'gable' renamed to 'west gable'");
+  // A name in use is refused, and says so.
+  AnswerInput("roof");
+  MenuAction(*Window, "&Rename", "west gable")->trigger();
+  EXPECT_TRUE(Window->statusBar()->currentMessage().contains("exists already"));
+  QAction* remove = MenuAction(*Window, "&Delete", "roof");
+  ASSERT_NE(remove, nullptr);
+  AnswerYes("Delete bookmark");
+  remove->trigger();
+  EXPECT_EQ(Window->statusBar()->currentMessage(), "bookmark 'roof' deleted");
+
+  EXPECT_EQ(
+    BookmarkNamesIn(Window->BookmarkFile()), (std::set<std::string>{ "start", "west gable" }))
+    << "a fresh store reads the edits from the file";
+  ASSERT_TRUE(Window->OpenFile(QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
+  ASSERT_TRUE(Window->OpenFile(model));
+  EXPECT_EQ(Window->GetBookmarks()->Find("gable"), nullptr);
+  EXPECT_EQ(Window->GetBookmarks()->Find("roof"), nullptr);
+  ASSERT_NE(Window->GetBookmarks()->Find("west gable"), nullptr);
+  EXPECT_EQ(Window->GetBookmarks()->Find("west gable")->Position[0], gable) << "the same view";
+}
+
+namespace
+{
+// Whether `a` is an entry of the main window's own menus or toolbars (not
+// the city window's, a child of it too).
+bool InTheMainWindowsMenus(QAction* a)
+{
+  if (Window->actions().contains(a))
+    return true;
+  for (QWidget* w : a->associatedWidgets())
+    for (QWidget* p = w; p; p = p->parentWidget())
+    {
+      if (p == static_cast<QWidget*>(Window->menuBar()) ||
+        (qobject_cast<QToolBar*>(p) && p->parentWidget() == Window.get()))
+        return true;
+      if (p->isWindow() && !qobject_cast<QMenu*>(p))
+        break;
+    }
+  return false;
+}
+}
+
+// Help > Keyboard and mouse lists every shortcut of the window's actions
+// (enumerated here, not through the menus the text is built from), each
+// beside its entry's name, and the mouse in both views.
+TEST(AppWindow, KeyboardAndMouseListsEveryShortcutOfTheMenus)
+{
+  const QString text = MenuController::KeyboardAndMouse(Window.get());
+  // Its rows: keys, then where the entry is ("View › Zoom to fit").
+  std::vector<std::pair<QStringList, QString>> rows;
+  QRegularExpression row("<tr><td><b>(.*?)</b></td><td>(.*?)</td></tr>");
+  for (auto it = row.globalMatch(text); it.hasNext();)
+  {
+    const auto m = it.next();
+    rows.emplace_back(m.captured(1).split(", "), m.captured(2));
+  }
+  int listed = 0;
+  for (QAction* a : Window->findChildren<QAction*>())
+  {
+    if (a->shortcuts().isEmpty() || !InTheMainWindowsMenus(a))
+      continue;
+    const QString name = QString(a->text()).remove('&').toHtmlEscaped();
+    for (const QKeySequence& k : a->shortcuts())
+    {
+      const QString key = k.toString(QKeySequence::NativeText).toHtmlEscaped();
+      const bool found = std::any_of(rows.begin(), rows.end(),
+        [&](const auto& r) { return r.first.contains(key) && r.second.endsWith(" › " + name); });
+      EXPECT_TRUE(found) << key.toStdString() << " for " << name.toStdString();
+    }
+    ++listed;
+  }
+  std::cout << listed << " actions with shortcuts, " << rows.size() << " rows\n";
+  EXPECT_GE(listed, 20);
+  EXPECT_GE(static_cast<int>(rows.size()), listed) << "and the mouse's";
+  for (const char* mouse : { "Wheel", "Left drag", "Shift+left drag", "Hover" })
+    EXPECT_TRUE(text.contains(mouse)) << mouse;
+  // The Help entry shows that text.
+  QString shown;
+  QTimer::singleShot(300, [&shown]() {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(w))
+        if (box->isVisible() && box->objectName() == "KeyboardAndMouse")
+        {
+          shown = box->text();
+          box->accept();
+        }
+  });
+  QAction* help = MenuAction(*Window, "&Help", "&Keyboard and mouse");
+  ASSERT_NE(help, nullptr);
+  help->trigger();
+  EXPECT_EQ(shown.toStdString(), text.toStdString());
 }

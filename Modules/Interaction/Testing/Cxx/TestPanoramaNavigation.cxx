@@ -22,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -267,6 +268,59 @@ TEST(BookmarkStore, RoundTripThroughTheFile)
   EXPECT_FALSE(loaded->Load(std::string(URBANLENS_DATA_DIR) + "/CityGML_v2.gml"));
   EXPECT_NE(loaded->GetErrorMessage().find("not a bookmark file"), std::string::npos);
   EXPECT_EQ(loaded->GetBookmarks().size(), 2u) << "a failed load keeps what was there";
+}
+
+// Renamed and removed bookmarks stay gone through SaveMerged, which
+// otherwise keeps every name the file holds (another session's): the file
+// is read back by a fresh store, and another session's bookmark survives.
+TEST(BookmarkStore, RenameAndRemoveAreLeftOutOfTheMergedFile)
+{
+  const std::string file = std::string(URBANLENS_TEMP_DIR) + "/bookmarks-edited.json";
+  vtkNew<vtkBookmarkStore> store;
+  vtkBookmarkStore::Bookmark b;
+  for (const char* name : { "roof", "gable", "court" })
+  {
+    b.Name = name;
+    b.Position[0] += 1;
+    store->Set(b);
+  }
+  ASSERT_TRUE(store->Save(file)) << store->GetErrorMessage();
+  // Another session adds to the file meanwhile.
+  vtkNew<vtkBookmarkStore> other;
+  ASSERT_TRUE(other->Load(file));
+  b.Name = "theirs";
+  other->Set(b);
+  ASSERT_TRUE(other->Save(file));
+
+  EXPECT_FALSE(store->Rename("nothing", "x"));
+  EXPECT_FALSE(store->Rename("roof", "gable")) << "a name in use";
+  EXPECT_FALSE(store->Rename("roof", "")) << "no name";
+  const double gablePosition = store->Find("gable")->Position[0];
+  ASSERT_TRUE(store->Rename("gable", "west gable"));
+  EXPECT_EQ(store->GetBookmarks()[1].Name, "west gable") << "in its place";
+  EXPECT_EQ(store->Find("gable"), nullptr);
+  ASSERT_TRUE(store->Remove("court"));
+  EXPECT_FALSE(store->Remove("court"));
+  ASSERT_TRUE(store->SaveMerged(file)) << store->GetErrorMessage();
+
+  vtkNew<vtkBookmarkStore> reloaded;
+  ASSERT_TRUE(reloaded->Load(file)) << reloaded->GetErrorMessage();
+  std::set<std::string> names;
+  for (const auto& m : reloaded->GetBookmarks())
+    names.insert(m.Name);
+  EXPECT_EQ(names, (std::set<std::string>{ "roof", "west gable", "theirs" }));
+  ASSERT_NE(reloaded->Find("west gable"), nullptr);
+  EXPECT_EQ(reloaded->Find("west gable")->Position[0], gablePosition) << "the same view, renamed";
+
+  // A name used again after its removal is saved again.
+  b.Name = "court";
+  store->Set(b);
+  ASSERT_TRUE(store->SaveMerged(file));
+  ASSERT_TRUE(reloaded->Load(file));
+  EXPECT_NE(reloaded->Find("court"), nullptr);
+  std::ostringstream os;
+  store->Print(os);
+  EXPECT_NE(os.str().find("west gable"), std::string::npos) << os.str();
 }
 }
 
