@@ -9,13 +9,19 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QGuiApplication>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
-#include <QMessageBox>
+#include <QScreen>
+#include <QTextBrowser>
 #include <QToolBar>
+#include <QVBoxLayout>
 
+#include <algorithm>
 #include <array>
 #include <utility>
 
@@ -98,11 +104,25 @@ QString MenuController::KeyboardAndMouse(QMainWindow* window)
 
 void MenuController::ShowKeyboardAndMouse()
 {
-  QMessageBox box(QMessageBox::NoIcon, "Keyboard and mouse",
-    MenuController::KeyboardAndMouse(this->Window), QMessageBox::Close, this->Window);
-  box.setObjectName("KeyboardAndMouse");
-  box.setTextFormat(Qt::RichText);
-  box.exec();
+  QDialog dialog(this->Window);
+  dialog.setObjectName("KeyboardAndMouse");
+  dialog.setWindowTitle("Keyboard and mouse");
+  auto* layout = new QVBoxLayout(&dialog);
+  auto* text = new QTextBrowser(&dialog);
+  text->setHtml(MenuController::KeyboardAndMouse(this->Window));
+  layout->addWidget(text);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  layout->addWidget(buttons);
+  // As tall as the text where the screen has room (it is over 1000 pixels),
+  // scrolled where not: an 800 x 600 screen.
+  const int width = 560;
+  text->document()->setTextWidth(width - 40);
+  const QScreen* screen =
+    this->Window->screen() ? this->Window->screen() : QGuiApplication::primaryScreen();
+  const int room = screen ? screen->availableGeometry().height() * 9 / 10 : 600;
+  dialog.resize(width, std::min(room, static_cast<int>(text->document()->size().height()) + 90));
+  dialog.exec();
 }
 
 void MenuController::BuildFile(QMainWindow* window)

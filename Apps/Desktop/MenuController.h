@@ -51,7 +51,7 @@ public:
    * OverviewStyle::MouseBindings). Rich text: one table row each.
    */
   static QString KeyboardAndMouse(QMainWindow* window);
-  /** Shows KeyboardAndMouse() of the window in a box (Help > Keyboard and mouse). */
+  /** Shows KeyboardAndMouse() of the window in a dialog, scrolled where the screen is too low. */
   void ShowKeyboardAndMouse();
 
 signals:

@@ -60,12 +60,14 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialog>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QHelpEvent>
 #include <QImage>
 #include <QInputDialog>
@@ -83,9 +85,12 @@
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QScreen>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTest>
+#include <QTextBrowser>
+#include <QTextDocument>
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
@@ -3670,19 +3675,26 @@ TEST(AppWindow, KeyboardAndMouseListsEveryShortcutOfTheMenus)
   EXPECT_GE(static_cast<int>(rows.size()), listed) << "and the mouse's";
   for (const char* mouse : { "Wheel", "Left drag", "Shift+left drag", "Hover" })
     EXPECT_TRUE(text.contains(mouse)) << mouse;
-  // The Help entry shows that text.
+  // The Help entry shows that text, within the screen's height.
   QString shown;
-  QTimer::singleShot(300, [&shown]() {
+  int height = 0;
+  QTimer::singleShot(300, [&shown, &height]() {
     for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* box = qobject_cast<QMessageBox*>(w))
-        if (box->isVisible() && box->objectName() == "KeyboardAndMouse")
+      if (auto* dialog = qobject_cast<QDialog*>(w))
+        if (dialog->isVisible() && dialog->objectName() == "KeyboardAndMouse")
         {
-          shown = box->text();
-          box->accept();
+          if (auto* browser = dialog->findChild<QTextBrowser*>())
+            shown = browser->toPlainText();
+          height = dialog->frameGeometry().height();
+          dialog->reject();
         }
   });
   QAction* help = MenuAction(*Window, "&Help", "&Keyboard and mouse");
   ASSERT_NE(help, nullptr);
   help->trigger();
-  EXPECT_EQ(shown.toStdString(), text.toStdString());
+  QTextDocument expected;
+  expected.setHtml(text);
+  EXPECT_EQ(shown.toStdString(), expected.toPlainText().toStdString());
+  EXPECT_GT(height, 0);
+  EXPECT_LE(height, QGuiApplication::primaryScreen()->availableGeometry().height());
 }
