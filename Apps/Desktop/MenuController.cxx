@@ -1,29 +1,128 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MenuController.h"
 
+#include "DetailStyle.h"
+#include "OverviewStyle.h"
+
 #include "vtkPanoramaStylization.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QGuiApplication>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
+#include <QScreen>
+#include <QTextBrowser>
 #include <QToolBar>
+#include <QVBoxLayout>
 
+#include <algorithm>
 #include <array>
 #include <utility>
 
 MenuController::MenuController(QMainWindow* window, int style)
   : QObject(window)
+  , Window(window)
 {
   this->BuildFile(window);
   this->BuildView(window, style);
   this->BuildMode(window);
   this->BuildBookmarks(window);
   QMenu* help = window->menuBar()->addMenu("&Help");
+  help->addAction(
+    "&Keyboard and mouse", this, &MenuController::ShowKeyboardAndMouse, QKeySequence::HelpContents);
   help->addAction("&About UrbanLens", this, &MenuController::AboutRequested);
+}
+
+namespace
+{
+QString Plain(QString text)
+{
+  // "&Zoom to fit" and "Save &Screenshot...": the accelerator marks go, a literal "&&" stays one.
+  return text.replace("&&", "\x01").remove('&').replace('\x01', '&').toHtmlEscaped();
+}
+
+// Every action with a shortcut reached from `menu`, under "Menu › Submenu".
+void CollectShortcuts(QMenu* menu, const QString& path, QList<QAction*>& seen, QString& rows)
+{
+  for (QAction* a : menu->actions())
+  {
+    if (a->menu())
+    {
+      CollectShortcuts(a->menu(), path + " › " + Plain(a->menu()->title()), seen, rows);
+      continue;
+    }
+    if (a->shortcuts().isEmpty() || seen.contains(a))
+      continue;
+    seen << a;
+    QStringList keys;
+    for (const QKeySequence& k : a->shortcuts())
+      keys << k.toString(QKeySequence::NativeText).toHtmlEscaped();
+    rows += QString("<tr><td><b>%1</b></td><td>%2 › %3</td></tr>")
+              .arg(keys.join(", "), path, Plain(a->text()));
+  }
+}
+
+QString MouseRows(const std::vector<std::pair<const char*, const char*>>& bindings)
+{
+  QString rows;
+  for (const auto& b : bindings)
+    rows += QString("<tr><td><b>%1</b></td><td>%2</td></tr>")
+              .arg(QString::fromUtf8(b.first).toHtmlEscaped(),
+                QString::fromUtf8(b.second).toHtmlEscaped());
+  return rows;
+}
+}
+
+QString MenuController::KeyboardAndMouse(QMainWindow* window)
+{
+  QList<QAction*> seen;
+  QString keys;
+  for (QAction* m : window->menuBar()->actions())
+    if (m->menu())
+      CollectShortcuts(m->menu(), Plain(m->menu()->title()), seen, keys);
+  // Toolbar entries not in a menu, and shortcuts of the window itself.
+  for (QToolBar* bar : window->findChildren<QToolBar*>(QString(), Qt::FindDirectChildrenOnly))
+  {
+    QMenu toolbar(Plain(bar->windowTitle()));
+    toolbar.addActions(bar->actions());
+    CollectShortcuts(&toolbar, Plain(bar->windowTitle()) + " toolbar", seen, keys);
+  }
+  QMenu own("window");
+  own.addActions(window->actions());
+  CollectShortcuts(&own, "Window", seen, keys);
+  return QString("<h3>Keyboard</h3><table cellspacing=\"4\">%1</table>"
+                 "<h3>Mouse in the detail view (3D)</h3><table cellspacing=\"4\">%2</table>"
+                 "<h3>Mouse in the overview (panorama)</h3><table cellspacing=\"4\">%3</table>")
+    .arg(keys, MouseRows(DetailStyle::MouseBindings()), MouseRows(OverviewStyle::MouseBindings()));
+}
+
+void MenuController::ShowKeyboardAndMouse()
+{
+  QDialog dialog(this->Window);
+  dialog.setObjectName("KeyboardAndMouse");
+  dialog.setWindowTitle("Keyboard and mouse");
+  auto* layout = new QVBoxLayout(&dialog);
+  auto* text = new QTextBrowser(&dialog);
+  text->setHtml(MenuController::KeyboardAndMouse(this->Window));
+  layout->addWidget(text);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  layout->addWidget(buttons);
+  // As tall as the text where the screen has room (it is over 1000 pixels),
+  // scrolled where not: an 800 x 600 screen.
+  const int width = 560;
+  text->document()->setTextWidth(width - 40);
+  const QScreen* screen =
+    this->Window->screen() ? this->Window->screen() : QGuiApplication::primaryScreen();
+  const int room = screen ? screen->availableGeometry().height() * 9 / 10 : 600;
+  dialog.resize(width, std::min(room, static_cast<int>(text->document()->size().height()) + 90));
+  dialog.exec();
 }
 
 void MenuController::BuildFile(QMainWindow* window)
@@ -182,6 +281,22 @@ void MenuController::BuildBookmarks(QMainWindow* window)
     go->clear();
     for (const QString& name : this->BookmarkNames())
       go->addAction(name, this, [this, name]() { emit this->BookmarkRequested(name); });
+  });
+  // "start" is each opening's view (Home goes there), made again for
+  // every building shown: neither renamed nor deleted here.
+  QMenu* rename = marks->addMenu("&Rename");
+  connect(rename, &QMenu::aboutToShow, this, [this, rename]() {
+    rename->clear();
+    for (const QString& name : this->BookmarkNames())
+      if (name != "start")
+        rename->addAction(name, this, [this, name]() { emit this->RenameBookmarkRequested(name); });
+  });
+  QMenu* remove = marks->addMenu("&Delete");
+  connect(remove, &QMenu::aboutToShow, this, [this, remove]() {
+    remove->clear();
+    for (const QString& name : this->BookmarkNames())
+      if (name != "start")
+        remove->addAction(name, this, [this, name]() { emit this->DeleteBookmarkRequested(name); });
   });
 }
 
