@@ -150,12 +150,21 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
     const std::string focusA = "BLDG_0003000e002837ee#12", focusB = "BLDG_0003000f001c079c#6";
     view->GetWeights()->AddFocusBuilding(focusA);
     view->GetCreaseLines()->Update();
+    // The same view with the crease lines as line primitives (the old path,
+    // CreaseLineMode LinePrimitives), measured in the same run.
+    vtkNew<vtkCityView> primitives;
+    primitives->SetCreaseLineMode(vtkMultiStylePass::LinePrimitives);
+    primitives->SetInputConnection(source->GetOutputPort());
+    primitives->GetWeights()->AddFocusBuilding(focusA);
+    primitives->GetCreaseLines()->Update();
 
-    // The plain render: stock mapper, Phong, the same colours and lights.
-    view->GetStyleGeometry()->Update();
+    // The plain render: stock mapper, Phong, the same colours and lights, of
+    // the triangles as they are (the lines-in-surfaces view gives each
+    // triangle its own corners; plain VTK would not).
+    primitives->GetStyleGeometry()->Update();
     vtkNew<vtkPolyDataMapper> plainMapper;
     plainMapper->SetInputConnection(
-      view->GetBuildingActor()->GetMapper()->GetInputConnection(0, 0));
+      primitives->GetBuildingActor()->GetMapper()->GetInputConnection(0, 0));
     plainMapper->SetScalarModeToUseCellFieldData();
     plainMapper->SelectColorArray("StyleColor");
     plainMapper->SetColorModeToDirectScalars();
@@ -166,10 +175,13 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
     vtkNew<vtkRenderWindow> window;
     window->SetOffScreenRendering(true);
     window->SetMultiSamples(0);
-    vtkNew<vtkRenderer> styled, plain;
+    vtkNew<vtkRenderer> styled, plain, old;
     styled->SetBackground(1, 1, 1);
     plain->SetBackground(1, 1, 1);
+    old->SetBackground(1, 1, 1);
     view->Install(styled);
+    primitives->Install(old);
+    old->SetActiveCamera(styled->GetActiveCamera());
     plain->AddActor(plainActor);
     vtkNew<vtkLightKit> lights;
     lights->SetKeyLightIntensity(0.85);
@@ -190,18 +202,21 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
       row.Model = model;
       row.Buildings = ids->GetNumberOfValues();
       row.Triangles = city->GetNumberOfPolys();
-      row.CreaseLines = view->GetCreaseLines()->GetOutput()->GetNumberOfLines();
+      row.CreaseLines = primitives->GetCreaseLines()->GetOutput()->GetNumberOfLines();
       row.Width = size.first;
       row.Height = size.second;
       window->SetSize(size.first, size.second);
-      std::vector<double> ours, stock, change;
+      std::vector<double> ours, stock, change, lines;
       window->AddRenderer(styled);
       row.FirstFrame = rows.empty() ? Frame(window) : -1; // shaders, upload: once per process
       Frame(window);
       window->RemoveRenderer(styled);
-      window->AddRenderer(plain);
-      Frame(window);
-      window->RemoveRenderer(plain);
+      for (vtkRenderer* warm : { plain.Get(), old.Get() })
+      {
+        window->AddRenderer(warm);
+        Frame(window);
+        window->RemoveRenderer(warm);
+      }
       for (int k = 0; k < repeat; ++k)
       {
         window->AddRenderer(styled);
@@ -214,19 +229,35 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
         window->AddRenderer(plain);
         stock.push_back(Frame(window));
         window->RemoveRenderer(plain);
+        // The old path on the same focus as the frame just measured.
+        primitives->GetWeights()->RemoveAllFocusBuildings();
+        primitives->GetWeights()->AddFocusBuilding(k % 2 ? focusA : focusB);
+        window->AddRenderer(old);
+        Frame(window); // its table for the new focus
+        lines.push_back(Frame(window));
+        window->RemoveRenderer(old);
       }
       row.MultiStyle = urbanlens::Median(ours);
       row.PlainVtk = urbanlens::Median(stock);
       row.FocusChange = urbanlens::Median(change);
-      // One more frame with fenced stages: where the time goes.
-      window->AddRenderer(styled);
-      view->GetPass()->FenceStagesOn();
-      Frame(window);
-      view->GetPass()->FenceStagesOff();
-      window->RemoveRenderer(styled);
-      row.GpuGeometry = view->GetPass()->GetGeometryTime();
-      row.GpuLines = view->GetPass()->GetLinesTime();
-      row.GpuCopy = view->GetPass()->GetCopyTime();
+      row.LinePrimitives = urbanlens::Median(lines);
+      // One more frame of each with fenced stages: where the time goes.
+      auto stages = [&](vtkRenderer* ren, vtkCityView* v, double t[3]) {
+        window->AddRenderer(ren);
+        v->GetPass()->FenceStagesOn();
+        Frame(window);
+        v->GetPass()->FenceStagesOff();
+        window->RemoveRenderer(ren);
+        t[0] = v->GetPass()->GetGeometryTime();
+        t[1] = v->GetPass()->GetLinesTime();
+        t[2] = v->GetPass()->GetCopyTime();
+      };
+      double t[3];
+      stages(styled, view, t);
+      row.GpuGeometry = t[0];
+      row.GpuLines = t[1];
+      row.GpuCopy = t[2];
+      stages(old, primitives, row.LinePrimitiveStages);
       rows.push_back(row);
     }
   }

@@ -88,7 +88,11 @@ Json::Value ToJson(const CityBenchRow& r)
     : std::vector<std::pair<const char*, double>>{ { "multistyle_ms", r.MultiStyle },
         { "plain_vtk_ms", r.PlainVtk }, { "focus_change_ms", r.FocusChange },
         { "first_frame_ms", r.FirstFrame }, { "gpu_geometry_ms", r.GpuGeometry },
-        { "gpu_lines_ms", r.GpuLines }, { "gpu_copy_ms", r.GpuCopy } };
+        { "gpu_lines_ms", r.GpuLines }, { "gpu_copy_ms", r.GpuCopy },
+        { "line_primitives_ms", r.LinePrimitives },
+        { "line_primitives_geometry_ms", r.LinePrimitiveStages[0] },
+        { "line_primitives_lines_ms", r.LinePrimitiveStages[1] },
+        { "line_primitives_copy_ms", r.LinePrimitiveStages[2] } };
   for (const auto& f : figures)
     row[f.first] = Number(f.second);
   return row;

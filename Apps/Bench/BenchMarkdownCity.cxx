@@ -33,8 +33,10 @@ void CityMarkdown(std::ostream& md, const Results& run)
         "1024x768 / 800x600 on a GTX 280). No single real file here is that large, so the Berlin "
         "district "
         "(61 real buildings) is copied 25 times on a 5 x 5 grid. *multi-style* = a warm frame of "
-        "vtkMultiStylePass (Phong, Gooch and crease lines blended, partial line visibility, "
-        "weights on the GPU), "
+        "vtkMultiStylePass (Phong, Gooch and crease lines blended, the lines drawn inside the "
+        "surfaces, weights on the GPU), "
+        "*line primitives* = the same frame with the crease lines drawn as line primitives with "
+        "partial visibility (CreaseLineMode LinePrimitives, the old path), "
         "*plain VTK* = the same polydata with a stock vtkPolyDataMapper, Phong, same colours, "
         "lights and window, "
         "*focus change* = the frame after a new focus building (CPU weights per building, table "
@@ -47,8 +49,8 @@ void CityMarkdown(std::ostream& md, const Results& run)
      << "| model | buildings | triangles | crease lines | size | multi-style ms | fps | plain VTK "
         "ms | "
         "multi-style / plain | focus change ms | first frame ms | stages: geometry / lines / copy "
-        "ms |\n"
-        "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
+        "ms | line primitives ms | line primitives / plain | their stages ms |\n"
+        "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---|\n";
   urbanlens::Goal ratioGoal, changeGoal;
   for (const CityBenchRow& r : rows)
   {
@@ -58,7 +60,11 @@ void CityMarkdown(std::ostream& md, const Results& run)
        << " | " << r.Width << "x" << r.Height << " | " << F(r.MultiStyle) << " | "
        << F(1000.0 / r.MultiStyle) << " | " << F(r.PlainVtk) << " | "
        << F(r.MultiStyle / r.PlainVtk, 2) << " | " << F(r.FocusChange) << " | " << F(r.FirstFrame)
-       << " | " << F(r.GpuGeometry) << " / " << F(r.GpuLines) << " / " << F(r.GpuCopy) << " |\n";
+       << " | " << F(r.GpuGeometry) << " / " << F(r.GpuLines) << " / " << F(r.GpuCopy) << " | "
+       << F(r.LinePrimitives) << " | "
+       << (r.LinePrimitives < 0 ? std::string("-") : F(r.LinePrimitives / r.PlainVtk, 2)) << " | "
+       << F(r.LinePrimitiveStages[0]) << " / " << F(r.LinePrimitiveStages[1]) << " / "
+       << F(r.LinePrimitiveStages[2]) << " |\n";
     ratioGoal.Add(r.MultiStyle <= 1.5 * r.PlainVtk);
     changeGoal.Add(r.FocusChange - r.MultiStyle <= r.MultiStyle);
   }

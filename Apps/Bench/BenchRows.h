@@ -78,6 +78,9 @@ struct CityBenchRow
   int Width = 0, Height = 0;
   double MultiStyle = 0, PlainVtk = 0, FocusChange = 0, FirstFrame = 0;
   double GpuGeometry = -1, GpuLines = -1, GpuCopy = -1;
+  // The same frame with the crease lines as line primitives (the old path)
+  // and its geometry / lines / copy stages; < 0 where not measured.
+  double LinePrimitives = -1, LinePrimitiveStages[3] = { -1, -1, -1 };
   // The city-scale row only (a generated file, `urbanlens city` in a fresh
   // process); < 0 elsewhere.
   double FileMb = -1, ReadMs = -1, WeightsMs = -1, LinesMs = -1, RenderMs = -1, TotalMs = -1,

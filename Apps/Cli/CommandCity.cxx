@@ -52,7 +52,8 @@ const char* Usage =
   "[--landmarks FILE.json] [--metric 3d|ground|cityblock|rank] [--zones D0,D1,D2] [--rank-zones "
   "N0,N1,N2] "
   "[--composition point|building] [--multi-focus nearest|inverse|paper] [--size WxH] "
-  "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--legend] [--no-lines] [--feature-angle DEG] "
+  "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--legend] [--no-lines] [--line-primitives] "
+  "[--feature-angle DEG] "
   "[--lod N] "
   "[--crs EPSG:N] -o OUT.png [--json] [--keep-going]";
 
@@ -88,7 +89,8 @@ struct CityOptions
   std::string File, Output, LandmarkFile, Metric, Zones, RankZones, Composition, MultiFocus, Size,
     View, FeatureAngle, Setup, SaveSetup;
   std::vector<std::string> Focus, FocusPoints, FocusWhere, Landmarks;
-  bool Json = false, KeepGoing = false, ZoneView = false, NoLines = false, Legend = false;
+  bool Json = false, KeepGoing = false, ZoneView = false, NoLines = false, Legend = false,
+       LinePrimitives = false;
   ReaderOptions Reader;
 };
 
@@ -331,6 +333,8 @@ int RunCity(CityOptions& options)
   cityView->SetInputConnection(triangles->GetOutputPort());
   cityView->GetCreaseLines()->SetFeatureAngle(featureAngle);
   cityView->SetLinesVisible(lines);
+  if (options.LinePrimitives)
+    cityView->SetCreaseLineMode(vtkMultiStylePass::LinePrimitives);
   auto configure = [&](vtkFocusStyleWeights* w) {
     for (const auto& id : focus)
       w->AddFocusBuilding(id);
@@ -583,6 +587,9 @@ Command AddCityCommand(CLI::App& cli)
   app->add_flag("--legend", options->Legend,
     "draw the zone legend in the lower left corner: the styles and the zone bounds");
   app->add_flag("--no-lines", options->NoLines, "no crease lines");
+  app->add_flag("--line-primitives", options->LinePrimitives,
+    "crease lines as line primitives with partial visibility (slower; default: drawn inside the "
+    "surfaces)");
   app->add_option("--feature-angle", options->FeatureAngle, "crease angle in degrees (default 30)")
     ->type_name("DEG");
   app->add_flag("--json", options->Json, "a JSON report on stdout");

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The pass's GLSL lives in .glsl files, compiled in as C strings.
 set(_cityview_shaders)
-foreach (_shader IN ITEMS vtkMultiStyleWeightsVS vtkMultiStyleWeightsFS vtkMultiStyleSurfaceFS vtkMultiStyleLineFS)
+foreach (_shader IN ITEMS vtkMultiStyleWeightsVS vtkMultiStyleWeightsFS vtkMultiStyleSurfaceFS vtkMultiStyleLineFS
+    vtkMultiStyleCreaseFS)
   vtk_encode_string(
     INPUT         "glsl/${_shader}.glsl"
     HEADER_OUTPUT _header

@@ -264,6 +264,24 @@ vtkCityView::vtkCityView()
   in.Weights->ComputePointWeightsOff();
   in.Pass->SetFocusWeights(in.Weights);
   in.Pass->SetLineProp(in.LineActor);
+  this->SetCreaseLineMode(vtkMultiStylePass::LinesInSurfaces);
+}
+
+void vtkCityView::SetCreaseLineMode(int mode)
+{
+  Internals& in = *this->Internal;
+  in.Pass->SetCreaseLineMode(mode);
+  const bool surfaces = in.Pass->GetCreaseLineMode() == vtkMultiStylePass::LinesInSurfaces;
+  in.Lines->SetGenerateSurfaceEdges(surfaces);
+  vtkAlgorithmOutput* triangles =
+    in.Lines->GetNumberOfInputConnections(0) ? in.Lines->GetInputConnection(0, 0) : nullptr;
+  in.Geometry->SetInputConnection(surfaces ? in.Lines->GetOutputPort(1) : triangles);
+  this->Modified();
+}
+
+int vtkCityView::GetCreaseLineMode()
+{
+  return this->Internal->Pass->GetCreaseLineMode();
 }
 
 vtkCityView::~vtkCityView()
@@ -274,10 +292,9 @@ vtkCityView::~vtkCityView()
 void vtkCityView::SetInputConnection(vtkAlgorithmOutput* triangles)
 {
   Internals& in = *this->Internal;
-  in.Geometry->SetInputConnection(triangles);
   in.Lines->SetInputConnection(triangles);
   in.Weights->SetInputConnection(triangles);
-  this->Modified();
+  this->SetCreaseLineMode(in.Pass->GetCreaseLineMode());
 }
 
 vtkFocusStyleWeights* vtkCityView::GetWeights()

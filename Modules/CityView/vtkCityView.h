@@ -6,8 +6,11 @@
  *
  * Wiring only, so that the CLI, the app, the benchmark and the tests build
  * one and the same view: the input (triangles of vtkCityGMLTriangulator)
- * feeds vtkBuildingStyleGeometry → a mapper coloured by surface type (the
- * file's X3D material where it has one), vtkCreaseLines → the line mapper,
+ * feeds vtkCreaseLines, whose port 1 (the triangles with their crease edges
+ * marked, lines drawn inside the surfaces) feeds vtkBuildingStyleGeometry →
+ * a mapper coloured by surface type (the file's X3D material where it has
+ * one); port 0, the crease lines, feeds the line mapper (drawn as
+ * primitives under CreaseLineMode LinePrimitives),
  * and vtkFocusStyleWeights (point weights off: the pass evaluates them on
  * the GPU); Install puts both actors and the vtkMultiStylePass into a
  * renderer. The focus is set on GetWeights(); a new focus re-renders
@@ -114,6 +117,17 @@ public:
 
   /** Shows lines (default on). */
   void SetLinesVisible(bool visible);
+
+  ///@{
+  /**
+   * How the crease lines are drawn (vtkMultiStylePass::CreaseLineModes;
+   * default LinesInSurfaces): sets the pass's mode and feeds the surfaces
+   * from vtkCreaseLines' port 1 (triangles with their crease edges marked)
+   * or, for LinePrimitives, from the triangles as they are.
+   */
+  void SetCreaseLineMode(int mode);
+  int GetCreaseLineMode();
+  ///@}
 
   /**
    * Shows the ground under the city as a fine grid styled by its distance

@@ -24,6 +24,11 @@
 
 vtkStandardNewMacro(vtkCreaseLines);
 
+vtkCreaseLines::vtkCreaseLines()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
 namespace
 {
 struct GridKey
@@ -269,6 +274,79 @@ int vtkCreaseLines::RequestData(
       use.Crease = use.UnorientedCrease;
   }
 
+  auto isKept = [&](const EdgeUse& use) {
+    return use.Crease || (use.Count == 1 && this->BorderEdges);
+  };
+  if (this->GenerateSurfaceEdges)
+  {
+    // Port 1: every triangle with its own corners, so that a corner can say
+    // 0 for one triangle's crease edge and 1 for its neighbour's diagonal.
+    vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
+    vtkIdType triangles = 0;
+    for (polys->InitTraversal(); polys->GetNextCell(cell);)
+      triangles += std::max<vtkIdType>(cell->GetNumberOfIds() - 2, 0);
+    vtkNew<vtkPoints> surfacePoints;
+    surfacePoints->SetDataType(points->GetDataType());
+    surfacePoints->Allocate(3 * triangles);
+    vtkNew<vtkCellArray> surfaceTriangles;
+    surfaceTriangles->AllocateExact(triangles, 3 * triangles);
+    vtkPointData* outPD = surface->GetPointData();
+    vtkCellData* outCD = surface->GetCellData();
+    outPD->CopyAllocate(input->GetPointData(), 3 * triangles);
+    outCD->CopyAllocate(input->GetCellData(), triangles);
+    vtkNew<vtkFloatArray> edgeDistance;
+    edgeDistance->SetName("StyleCreaseEdge");
+    edgeDistance->SetNumberOfComponents(3);
+    edgeDistance->SetNumberOfTuples(3 * triangles);
+    auto marked = [&](vtkIdType a, vtkIdType b) {
+      vtkIdType ma = merged[a], mb = merged[b];
+      if (ma == mb)
+        return false;
+      if (ma > mb)
+        std::swap(ma, mb);
+      const auto it = edges.find(
+        (static_cast<unsigned long long>(ma) << 32) | static_cast<unsigned long long>(mb));
+      return it != edges.end() && isKept(it->second);
+    };
+    vtkIdType outCell = 0;
+    cellId = firstPoly;
+    for (polys->InitTraversal(); polys->GetNextCell(cell); ++cellId)
+    {
+      const vtkIdType n = cell->GetNumberOfIds();
+      // A fan: only its outer edges (k, k + 1), the first and the last are
+      // the polygon's own; the others are diagonals inside the plane.
+      for (vtkIdType k = 1; k + 1 < n; ++k)
+      {
+        const vtkIdType corner[3] = { cell->GetId(0), cell->GetId(k), cell->GetId(k + 1) };
+        const bool own[3] = { k == 1, true, k + 2 == n };
+        vtkIdType ids[3];
+        for (int c = 0; c < 3; ++c)
+        {
+          ids[c] = surfacePoints->InsertNextPoint(points->GetPoint(corner[c]));
+          outPD->CopyData(input->GetPointData(), corner[c], ids[c]);
+        }
+        for (int e = 0; e < 3; ++e)
+        {
+          const bool line = valid[cellId] && own[e] && marked(corner[e], corner[(e + 1) % 3]);
+          for (int c = 0; c < 3; ++c)
+            edgeDistance->SetTypedComponent(ids[c], e, !line || c == (e + 2) % 3 ? 1.f : 0.f);
+        }
+        surfaceTriangles->InsertNextCell(3, ids);
+        outCD->CopyData(input->GetCellData(), cellId, outCell++);
+      }
+    }
+    surface->SetPoints(surfacePoints);
+    surface->SetPolys(surfaceTriangles);
+    outPD->AddArray(edgeDistance);
+    surface->GetFieldData()->PassData(input->GetFieldData());
+  }
+  if (!this->GenerateLines)
+  {
+    output->GetFieldData()->PassData(input->GetFieldData());
+    this->MergedEdges = 0;
+    return 1;
+  }
+
   // The kept edges, by merged vertex.
   struct Kept
   {
@@ -281,8 +359,7 @@ int vtkCreaseLines::RequestData(
   for (const auto& entry : edges)
   {
     const EdgeUse& use = entry.second;
-    const bool border = use.Count == 1 && this->BorderEdges;
-    if (!use.Crease && !border)
+    if (!isKept(use))
       continue;
     const vtkIdType ma = merged[use.FirstA], mb = merged[use.FirstB];
     corner[ma] = use.FirstA;
@@ -382,5 +459,7 @@ void vtkCreaseLines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BorderEdges: " << this->BorderEdges << "\n";
   os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
   os << indent << "MergeCollinear: " << this->MergeCollinear << "\n";
+  os << indent << "GenerateSurfaceEdges: " << this->GenerateSurfaceEdges << "\n";
+  os << indent << "GenerateLines: " << this->GenerateLines << "\n";
   os << indent << "MergedEdges (last update): " << this->MergedEdges << "\n";
 }

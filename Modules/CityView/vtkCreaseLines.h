@@ -25,6 +25,17 @@
  * buildings belong to the building of the first face.
  * Lines that the triangulation adds inside a planar polygon are never
  * creases. Collinear runs of edges become one line (MergeCollinear).
+ *
+ * With GenerateSurfaceEdges, output port 1 holds the input's polygons as
+ * triangles (polygons fanned from their first point), each with its own
+ * three points, point and cell data copied, and the point array
+ * `StyleCreaseEdge` (3 floats): component k belongs to the triangle's edge
+ * from its corner k to corner k + 1. On an edge that is a crease or a kept
+ * border it is 1 at the opposite corner and 0 at the edge's two, so that
+ * interpolated it is the fragment's barycentric distance to that edge; on
+ * any other edge (a triangulation's diagonal, a flat joint) it is 1 at all
+ * three corners. vtkMultiStylePass draws the lines inside the surfaces from
+ * it (no line primitives).
  */
 #ifndef vtkCreaseLines_h
 #define vtkCreaseLines_h
@@ -69,11 +80,32 @@ public:
   vtkBooleanMacro(MergeCollinear, bool);
   ///@}
 
+  ///@{
+  /**
+   * Also write output port 1, the triangles with their crease edges marked
+   * (default off: the port stays empty).
+   */
+  vtkSetMacro(GenerateSurfaceEdges, bool);
+  vtkGetMacro(GenerateSurfaceEdges, bool);
+  vtkBooleanMacro(GenerateSurfaceEdges, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Write the line cells of output port 0 (default on). Off, port 0 stays
+   * empty: what surface edges alone need is classified, the runs are not
+   * joined.
+   */
+  vtkSetMacro(GenerateLines, bool);
+  vtkGetMacro(GenerateLines, bool);
+  vtkBooleanMacro(GenerateLines, bool);
+  ///@}
+
   /** Edges the last update saved by joining collinear runs. */
   vtkGetMacro(MergedEdges, vtkIdType);
 
 protected:
-  vtkCreaseLines() = default;
+  vtkCreaseLines();
   ~vtkCreaseLines() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -85,6 +117,8 @@ private:
   bool BorderEdges = true;
   double MergeTolerance = 0.001;
   bool MergeCollinear = true;
+  bool GenerateSurfaceEdges = false;
+  bool GenerateLines = true;
   vtkIdType MergedEdges = 0;
 };
 

@@ -2,6 +2,7 @@
 #include "vtkMultiStylePass.h"
 
 #include "vtkFocusStyleWeights.h"
+#include "vtkMultiStyleCreaseFS.h"
 #include "vtkMultiStyleLineFS.h"
 #include "vtkMultiStyleSurfaceFS.h"
 #include "vtkMultiStyleWeightsFS.h"
@@ -33,6 +34,7 @@
 #include "vtkRenderState.h"
 #include "vtkRenderStepsPass.h"
 #include "vtkRenderer.h"
+#include "vtkShader.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
@@ -53,11 +55,19 @@ namespace
 // The style array the pass recognises its geometry by.
 const char* StyleArray = "StyleBuildingIndex";
 
-bool IsStyled(vtkAbstractMapper* mapper)
+// Per-corner edge distances of vtkCreaseLines' port 1: lines in the surface.
+const char* CreaseEdgeArray = "StyleCreaseEdge";
+
+bool HasPointArray(vtkAbstractMapper* mapper, const char* name)
 {
   auto* pm = vtkPolyDataMapper::SafeDownCast(mapper);
   vtkPolyData* input = pm ? pm->GetInput() : nullptr;
-  return input && input->GetPointData()->GetArray(StyleArray);
+  return input && input->GetPointData()->GetArray(name);
+}
+
+bool IsStyled(vtkAbstractMapper* mapper)
+{
+  return HasPointArray(mapper, StyleArray);
 }
 
 // Enough columns for 16.7 million buildings in a texture of at most 4096 rows.
@@ -74,6 +84,7 @@ struct vtkMultiStylePass::Internals
   vtkMTimeType TableSource = 0; // MTime of the weights output last uploaded
   std::vector<float> TableData;
   vtkTimeStamp ShaderTime;
+  std::string Defines; // the shader variant of the last frame (its #defines)
   vtkOpenGLRenderTimer Timers[3];
   std::chrono::steady_clock::time_point StageStart[3];
 
@@ -133,6 +144,9 @@ void vtkMultiStylePass::PrepareMapper(vtkPolyDataMapper* mapper)
     return;
   mapper->MapDataArrayToVertexAttribute(
     "styleBuildingIndex", StyleArray, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  // Bound only where the input has it (and the shader reads it).
+  mapper->MapDataArrayToVertexAttribute(
+    "styleCreaseEdge", CreaseEdgeArray, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
   if (auto* gl = vtkOpenGLPolyDataMapper::SafeDownCast(mapper))
     gl->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
 }
@@ -161,6 +175,17 @@ void vtkMultiStylePass::ClearFixedWeights()
   }
 }
 
+void vtkMultiStylePass::SetCreaseLineMode(int mode)
+{
+  mode = std::min(std::max(mode, 0), 1);
+  if (mode == this->CreaseLineMode)
+    return;
+  this->CreaseLineMode = mode;
+  // The surfaces' fragment code depends on it.
+  this->Internal->ShaderTime.Modified();
+  this->Modified();
+}
+
 vtkMTimeType vtkMultiStylePass::GetShaderStageMTime()
 {
   return this->Internal->ShaderTime.GetMTime();
@@ -172,15 +197,33 @@ bool vtkMultiStylePass::PreReplaceShaderValues(std::string& vertexShader, std::s
   if (!IsStyled(mapper))
     return true;
   const bool line = prop && prop == this->LineProp;
+  const bool creases =
+    !line && this->CreaseLineMode == LinesInSurfaces && HasPointArray(mapper, CreaseEdgeArray);
+  // The settings the branches depend on, as constants: a software
+  // rasteriser runs both sides of a branch on a uniform, so each
+  // combination is a shader of its own (compiled once, then cached).
+  const std::string& defines = this->Internal->Defines;
   vtkShaderProgram::Substitute(vertexShader, "//VTK::CustomUniforms::Dec",
-    std::string("//VTK::CustomUniforms::Dec\n") + vtkMultiStyleWeightsVS);
+    "//VTK::CustomUniforms::Dec\n" + defines + vtkMultiStyleWeightsVS +
+      (creases ? "in vec3 styleCreaseEdge;\nout vec3 msCreaseEdgeVSOutput;\n" : ""));
   vtkShaderProgram::Substitute(vertexShader, "//VTK::CustomEnd::Impl",
-    "msPositionVSOutput = vertexMC.xyz;\n"
-    "msRowVSOutput = msBuildingRow(styleBuildingIndex);\n"
-    "msPrevRowVSOutput = msPrevBuildingRow(styleBuildingIndex);\n//VTK::CustomEnd::Impl");
+    std::string("msPositionVSOutput = vertexMC.xyz;\n"
+                "msRowVSOutput = msBuildingRow(styleBuildingIndex);\n"
+                // The previous table is read only while a transition blends.
+                "#if MS_TRANSITION\n"
+                "msPrevRowVSOutput = msPrevBuildingRow(styleBuildingIndex);\n"
+                "#else\n"
+                "msPrevRowVSOutput = vec4(0.0);\n"
+                "#endif\n") +
+      (creases ? "msCreaseEdgeVSOutput = styleCreaseEdge;\n" : "") + "//VTK::CustomEnd::Impl");
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::CustomUniforms::Dec",
-    std::string("//VTK::CustomUniforms::Dec\n") + vtkMultiStyleWeightsFS +
-      (line ? vtkMultiStyleLineFS : vtkMultiStyleSurfaceFS));
+    "//VTK::CustomUniforms::Dec\n" + defines + vtkMultiStyleWeightsFS +
+      (line ? vtkMultiStyleLineFS : vtkMultiStyleSurfaceFS) +
+      (creases ? vtkMultiStyleCreaseFS : ""));
+  if (creases)
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::UniformFlow::Impl",
+      "vec3 msCreaseDx = dFdx(msCreaseEdgeVSOutput);\n"
+      "vec3 msCreaseDy = dFdy(msCreaseEdgeVSOutput);\n//VTK::UniformFlow::Impl");
   // After VTK's lighting and textures, before its depth peeling and picking.
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPeeling::Impl",
     std::string(line
@@ -188,7 +231,12 @@ bool vtkMultiStylePass::PreReplaceShaderValues(std::string& vertexShader, std::s
           "if (msLineWeights.z <= 0.0) discard;\n"
           "gl_FragData[0] = vec4(msLineColor, msLineVisibility() * "
           "min(msLineWeights.z, 1.0));\n"
-        : "gl_FragData[0].rgb = msBlend(gl_FragData[0].rgb, diffuseColor, normalVCVSOutput);\n") +
+        : "vec3 msWeights = msNormalisedWeights();\n"
+          "gl_FragData[0].rgb = msBlend(gl_FragData[0].rgb, diffuseColor, normalVCVSOutput, "
+          "msWeights);\n") +
+      (creases ? "gl_FragData[0].rgb = mix(gl_FragData[0].rgb, msLineColor, "
+                 "msCreaseCoverage(msCreaseDx, msCreaseDy) * msWeights.z);\n"
+               : "") +
       "//VTK::DepthPeeling::Impl");
   return true;
 }
@@ -196,7 +244,10 @@ bool vtkMultiStylePass::PreReplaceShaderValues(std::string& vertexShader, std::s
 bool vtkMultiStylePass::SetShaderParameters(
   vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop, vtkOpenGLVertexArrayObject*)
 {
-  if (!program || !IsStyled(mapper) || !program->IsUniformUsed("msFocusCount"))
+  // Our program (a uniform need not be used: the variant with fixed
+  // weights, say, has no focus uniforms left).
+  if (!program || !IsStyled(mapper) || !program->GetFragmentShader() ||
+    program->GetFragmentShader()->GetSource().find("msStyleWeights") == std::string::npos)
     return true;
   Internals& in = *this->Internal;
   const bool blending = this->TransitionFraction < 1.0 && in.PrevTable;
@@ -257,6 +308,13 @@ bool vtkMultiStylePass::SetShaderParameters(
         zoneColors[style][k] = static_cast<float>(rgb[k]);
     }
     program->SetUniform3fv("msZoneColor", 3, zoneColors);
+    if (program->IsUniformUsed("msCreaseLines"))
+    {
+      const bool shown = this->LineProp && this->LineProp->GetVisibility();
+      program->SetUniformi("msCreaseLines", shown ? 1 : 0);
+      program->SetUniformf("msLineHalfWidth", static_cast<float>(this->CreaseLineWidth));
+      program->SetUniform3f("msLineColor", this->LineColor);
+    }
   }
   return true;
 }
@@ -476,6 +534,56 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
   in.Parallel = camera->GetParallelProjection() ? 1 : 0;
   this->UpdateGoochLight(r);
 
+  std::vector<vtkProp*> geometry, lines;
+  for (int i = 0; i < s->GetPropArrayCount(); ++i)
+  {
+    vtkProp* p = s->GetPropArray()[i];
+    (p == this->LineProp ? lines : geometry).push_back(p);
+  }
+  const bool blending = this->TransitionFraction < 1.0 && in.PrevTable;
+  {
+    // The shader variant of this frame's settings (see PreReplaceShaderValues).
+    auto flag = [](const char* name, int value) {
+      return std::string("#define ") + name + " " + std::to_string(value) + "\n";
+    };
+    std::string defines = flag("MS_FIXED", this->UseFixedWeights ? 1 : 0) +
+      flag("MS_ZONE_VIEW", this->ZoneView ? 1 : 0) + flag("MS_TRANSITION", blending ? 1 : 0) +
+      flag("MS_METRIC", in.Now.Metric) + flag("MS_MULTI_FOCUS", in.Now.MultiFocus) +
+      flag("MS_PREV_METRIC", blending ? in.Prev.Metric : 0) +
+      flag("MS_PREV_MULTI_FOCUS", blending ? in.Prev.MultiFocus : 0);
+    if (defines != in.Defines)
+    {
+      in.Defines = defines;
+      in.ShaderTime.Modified();
+    }
+  }
+
+  if (this->CreaseLineMode == LinesInSurfaces)
+  {
+    // The lines are in the surfaces and nothing later reads the depth: the
+    // delegate draws straight into the target, one stage, no copy. The line
+    // prop is not drawn (its visibility reaches the surfaces' shaders).
+    in.Table->Activate();
+    if (blending)
+      in.PrevTable->Activate();
+    vtkRenderState direct(r);
+    direct.SetPropArrayAndCount(geometry.data(), static_cast<int>(geometry.size()));
+    direct.SetFrameBuffer(s->GetFrameBuffer());
+    this->BeginStage(0);
+    this->PreRender(&direct);
+    this->DelegatePass->Render(&direct);
+    this->PostRender(&direct);
+    this->EndStage(0);
+    this->NumberOfRenderedProps += this->DelegatePass->GetNumberOfRenderedProps();
+    if (blending)
+      in.PrevTable->Deactivate();
+    in.Table->Deactivate();
+    if (this->FenceStages)
+      this->StageTimes[1] = this->StageTimes[2] = 0.0;
+    vtkOpenGLCheckErrorMacro("failed after the multi-style pass");
+    return;
+  }
+
   // Targets.
   if (!in.Framebuffer)
   {
@@ -503,13 +611,6 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
   in.ViewportOrigin[0] = 0.f;
   in.ViewportOrigin[1] = 0.f;
 
-  std::vector<vtkProp*> geometry, lines;
-  for (int i = 0; i < s->GetPropArrayCount(); ++i)
-  {
-    vtkProp* p = s->GetPropArray()[i];
-    (p == this->LineProp ? lines : geometry).push_back(p);
-  }
-
   ostate->PushFramebufferBindings();
   in.Framebuffer->Bind();
   in.Framebuffer->AddColorAttachment(0, in.Color);
@@ -522,7 +623,6 @@ void vtkMultiStylePass::Render(const vtkRenderState* s)
   ostate->vtkglClearDepth(1.0);
   ostate->vtkglClear(GL_DEPTH_BUFFER_BIT);
   in.Table->Activate();
-  const bool blending = this->TransitionFraction < 1.0 && in.PrevTable;
   if (blending)
     in.PrevTable->Activate();
 
@@ -652,6 +752,9 @@ void vtkMultiStylePass::PrintSelf(ostream& os, vtkIndent indent)
   v3("GoochLightDirection (last frame)", this->GoochLightDirection);
   v3("PaperColor", this->PaperColor);
   v3("LineColor", this->LineColor);
+  os << indent << "CreaseLineMode: "
+     << (this->CreaseLineMode == LinesInSurfaces ? "LinesInSurfaces" : "LinePrimitives") << "\n";
+  os << indent << "CreaseLineWidth: " << this->CreaseLineWidth << "\n";
   os << indent << "VisibilityRadius: " << this->VisibilityRadius << "\n";
   os << indent << "VisibilitySigma: " << this->VisibilitySigma << "\n";
   os << indent << "DepthTolerance: " << this->DepthTolerance << "\n";

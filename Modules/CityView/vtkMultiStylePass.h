@@ -23,6 +23,14 @@
  * (vtkOpenGLQuadHelper) copies colour and depth into the target, so the
  * pass works with multisampled windows and further passes.
  *
+ * By default (CreaseLineMode LinesInSurfaces) the crease lines are not
+ * line primitives: mappers whose input has the point array
+ * `StyleCreaseEdge` (vtkCreaseLines' port 1) draw them inside their own
+ * triangles from barycentric edge distances, visible where the surface is,
+ * and the pass draws the scene straight into the target: one stage, no own
+ * framebuffer, no copy. The line prop then only says whether lines are
+ * shown (its visibility); LinePrimitives draws it as described above.
+ *
  * The weights are computed on the GPU from uniforms (focus points, metric,
  * zones, composition) and a small per-building table (f_p, f_n, f_l,
  * landmark per building, from vtkFocusStyleWeights' BuildingStyleWeights),
@@ -87,6 +95,35 @@ public:
   /** The prop of the crease lines, drawn after the surfaces (none: no lines). */
   void SetLineProp(vtkProp* prop);
   vtkGetObjectMacro(LineProp, vtkProp);
+  ///@}
+
+  enum CreaseLineModes
+  {
+    LinesInSurfaces = 0, ///< inside the surfaces' triangles, from StyleCreaseEdge (default)
+    LinePrimitives = 1   ///< the line prop drawn on top with partial visibility
+  };
+
+  ///@{
+  /**
+   * How the crease lines are drawn (default LinesInSurfaces; see the class
+   * description). LinePrimitives keeps the paper's Gaussian partial
+   * visibility (VisibilityRadius, VisibilitySigma, DepthTolerance,
+   * DepthOffset), at the cost of a line primitive each and a copy.
+   */
+  void SetCreaseLineMode(int mode);
+  vtkGetMacro(CreaseLineMode, int);
+  void SetCreaseLineModeToLinesInSurfaces() { this->SetCreaseLineMode(LinesInSurfaces); }
+  void SetCreaseLineModeToLinePrimitives() { this->SetCreaseLineMode(LinePrimitives); }
+  ///@}
+
+  ///@{
+  /**
+   * Width (pixels) of a line drawn inside the surfaces on each face of its
+   * edge (default 0.75: 1.5 pixels across a crease between two visible
+   * faces, 0.75 along a silhouette, where the far face is hidden).
+   */
+  vtkSetClampMacro(CreaseLineWidth, double, 0.25, 8.0);
+  vtkGetMacro(CreaseLineWidth, double);
   ///@}
 
   ///@{
@@ -202,7 +239,11 @@ public:
   ///@}
 
   ///@{
-  /** Time (ms) of the last measured frame's geometry, lines and copy stages (-1 until known). */
+  /**
+   * Time (ms) of the last measured frame's geometry, lines and copy stages
+   * (-1 until known; lines and copy 0 with LinesInSurfaces, which has one
+   * stage).
+   */
   double GetGeometryTime() const { return this->StageTimes[0]; }
   double GetLinesTime() const { return this->StageTimes[1]; }
   double GetCopyTime() const { return this->StageTimes[2]; }
@@ -236,6 +277,8 @@ private:
   double GoochLightDirection[3] = { 0.0, 0.0, 1.0 };
   double PaperColor[3] = { 0.97, 0.97, 0.95 };
   double LineColor[3] = { 0.12, 0.12, 0.14 };
+  int CreaseLineMode = LinesInSurfaces;
+  double CreaseLineWidth = 0.75;
   int VisibilityRadius = 2;
   double VisibilitySigma = 1.2;
   double DepthTolerance = 0.004;

@@ -14,12 +14,18 @@ uniform vec3 msPaperColor;
 uniform int msZoneView;    // 1: the zones' colours instead of the styles
 uniform vec3 msZoneColor[3]; // Phong, Gooch, line zone (vtkMultiStylePass::GetZoneColor)
 
-vec3 msBlend(vec3 phong, vec3 kd, vec3 n)
+// The style weights of this fragment, normalised.
+vec3 msNormalisedWeights()
 {
   vec3 w = msStyleWeights();
-  w /= max(w.x + w.y + w.z, 1e-6);
-  if (msZoneView == 1)
-    return w.x * msZoneColor[0] + w.y * msZoneColor[1] + w.z * msZoneColor[2];
+  return w / max(w.x + w.y + w.z, 1e-6);
+}
+
+vec3 msBlend(vec3 phong, vec3 kd, vec3 n, vec3 w)
+{
+#if MS_ZONE_VIEW
+  return w.x * msZoneColor[0] + w.y * msZoneColor[1] + w.z * msZoneColor[2];
+#endif
   float t = 0.5 * (1.0 + dot(normalize(n), normalize(msGoochLight)));
   vec3 cool = msCoolColor + msGoochAlpha * kd;
   vec3 warm = msWarmColor + msGoochBeta * kd;

@@ -9,8 +9,8 @@
 // (msPrev*) blend into the new ones: Eq. 1 is linear in the weights, so the
 // picture blends as the weights do, per fragment.
 in vec3 msPositionVSOutput;
-in vec4 msRowVSOutput;
-in vec4 msPrevRowVSOutput;
+flat in vec4 msRowVSOutput;
+flat in vec4 msPrevRowVSOutput;
 
 uniform vec3 msFocus[16];
 uniform int msFocusCount;
@@ -100,14 +100,21 @@ vec3 msWeightsOf(bool prev, vec4 row, int count, int metric, int multiFocus, vec
   return sum / total;
 }
 
+// MS_FIXED, MS_TRANSITION, MS_METRIC, MS_MULTI_FOCUS, MS_PREV_METRIC and
+// MS_PREV_MULTI_FOCUS are #defines of the pass: the settings as constants,
+// so that the compiler drops the branches not taken (a software rasteriser
+// runs both sides of a branch on a uniform for every fragment).
 vec3 msStyleWeights()
 {
-  if (msFixed == 1)
-    return msFixedWeights;
-  vec3 w = msWeightsOf(false, msRowVSOutput, msFocusCount, msMetric, msMultiFocus, msZones);
-  if (msTransition < 1.0)
-    w = mix(msWeightsOf(true, msPrevRowVSOutput, msPrevFocusCount, msPrevMetric,
-              msPrevMultiFocus, msPrevZones),
-      w, msTransition);
+#if MS_FIXED
+  return msFixedWeights;
+#else
+  vec3 w = msWeightsOf(false, msRowVSOutput, msFocusCount, MS_METRIC, MS_MULTI_FOCUS, msZones);
+#if MS_TRANSITION
+  w = mix(msWeightsOf(true, msPrevRowVSOutput, msPrevFocusCount, MS_PREV_METRIC,
+            MS_PREV_MULTI_FOCUS, msPrevZones),
+    w, msTransition);
+#endif
   return w;
+#endif
 }

@@ -7,11 +7,16 @@
 // per-building table, which is constant over a building (landmarks,
 // per-building composition, the rank metric). Inserted into VTK's polydata
 // vertex shader by vtkMultiStylePass. During a focus transition the row of
-// the previous focus's table goes along too.
+// the previous focus's table goes along too. MS_METRIC and MS_PREV_METRIC
+// are #defines of the pass (each setting a shader of its own).
 in float styleBuildingIndex;
 out vec3 msPositionVSOutput;
-out vec4 msRowVSOutput; // f_p, f_n, f_l of the building; w = 1 where they apply
-out vec4 msPrevRowVSOutput;
+// Constant over a building, so flat: no interpolation set up per triangle
+// (on a software rasteriser a varying's plane equations cost per triangle
+// and per pixel). The ground's rows (its nearest building) are its
+// provoking vertex's.
+flat out vec4 msRowVSOutput; // f_p, f_n, f_l of the building; w = 1 where they apply
+flat out vec4 msPrevRowVSOutput;
 
 uniform int msMetric;      // 0 3D, 1 ground, 2 city block, 3 rank
 uniform int msPerBuilding; // 1: every vertex takes its building's weights
@@ -45,11 +50,11 @@ vec4 msBuildingRowOf(float buildingIndex, sampler2D table, int metric, int perBu
 
 vec4 msBuildingRow(float buildingIndex)
 {
-  return msBuildingRowOf(buildingIndex, msBuildingTable, msMetric, msPerBuilding, msBuildingCount);
+  return msBuildingRowOf(buildingIndex, msBuildingTable, MS_METRIC, msPerBuilding, msBuildingCount);
 }
 
 vec4 msPrevBuildingRow(float buildingIndex)
 {
   return msBuildingRowOf(
-    buildingIndex, msPrevBuildingTable, msPrevMetric, msPrevPerBuilding, msPrevBuildingCount);
+    buildingIndex, msPrevBuildingTable, MS_PREV_METRIC, msPrevPerBuilding, msPrevBuildingCount);
 }

@@ -12,3 +12,9 @@ urbanlens_add_test(TestMultiStylePass RENDERING BASELINE "${CMAKE_CURRENT_SOURCE
 
 # Semantic foci against the files' text; the setup document.
 urbanlens_add_test(TestCityViewSetup LIBRARIES UrbanLens::CityView UrbanLens::IO)
+
+# Crease lines inside the surfaces against CPU-projected crease edges of hand-built buildings.
+urbanlens_add_test(TestCityViewCreaseLines RENDERING BASELINE "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
+  LIBRARIES UrbanLens::CityView UrbanLens::Facades UrbanLens::IO VTK::TestingRendering VTK::RenderingOpenGL2
+    VTK::FiltersCore VTK::IOImage
+  INCLUDES "${CMAKE_CURRENT_SOURCE_DIR}/../..")

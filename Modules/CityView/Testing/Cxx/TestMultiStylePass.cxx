@@ -402,6 +402,9 @@ TEST_P(CityImages, RegressionImage)
 {
   const ImageCase& c = GetParam();
   CityScene scene(BerlinFile, 640, 480);
+  // The line-primitive path (its partial visibility); the default, lines in
+  // the surfaces, has TestCityViewCreaseLines.
+  scene.View->SetCreaseLineMode(vtkMultiStylePass::LinePrimitives);
   scene.Weights()->AddFocusBuilding(FocusId);
   if (c.TwoFoci)
     scene.Weights()->AddFocusBuilding(SecondFocusId);
@@ -482,6 +485,7 @@ std::vector<int> EdgeRow(int radius, std::string* screenshot = nullptr)
   vtkNew<vtkTrivialProducer> source;
   source->SetOutput(Box(far));
   vtkNew<vtkCityView> view;
+  view->SetCreaseLineMode(vtkMultiStylePass::LinePrimitives); // partial visibility is theirs
   view->SetInputConnection(source->GetOutputPort());
   view->GetWeights()->AddFocusPoint(-1000, 0, 0);
   view->GetPass()->SetFixedWeights(0, 0, 1);
