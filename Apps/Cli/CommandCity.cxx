@@ -53,7 +53,8 @@ const char* Usage =
   "[--landmarks FILE.json] [--metric 3d|ground|cityblock|rank] [--zones D0,D1,D2] [--rank-zones "
   "N0,N1,N2] "
   "[--composition point|building] [--multi-focus nearest|inverse|paper] [--size WxH] "
-  "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--legend] [--no-lines] [--feature-angle DEG] "
+  "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--legend] [--no-lines] [--line-primitives] "
+  "[--feature-angle DEG] "
   "[--lod N] "
   "[--crs EPSG:N] -o OUT.png [--json] [--keep-going]";
 
@@ -88,7 +89,8 @@ struct CityOptions
 {
   std::string File, Output, Size, View, FeatureAngle, SaveSetup;
   CityViewOptions Focus;
-  bool Json = false, KeepGoing = false, ZoneView = false, NoLines = false, Legend = false;
+  bool Json = false, KeepGoing = false, ZoneView = false, NoLines = false, Legend = false,
+       LinePrimitives = false;
   ReaderOptions Reader;
 };
 
@@ -192,6 +194,8 @@ int RunCity(CityOptions& options)
   cityView->SetInputConnection(triangles->GetOutputPort());
   cityView->GetCreaseLines()->SetFeatureAngle(featureAngle);
   cityView->SetLinesVisible(lines);
+  if (options.LinePrimitives)
+    cityView->SetCreaseLineMode(vtkMultiStylePass::LinePrimitives);
   auto configure = [&](vtkFocusStyleWeights* w) { focusSetup.Configure(w); };
   configure(cityView->GetWeights());
 
@@ -364,6 +368,9 @@ Command AddCityCommand(CLI::App& cli)
   app->add_flag("--legend", options->Legend,
     "draw the zone legend in the lower left corner: the styles and the zone bounds");
   app->add_flag("--no-lines", options->NoLines, "no crease lines");
+  app->add_flag("--line-primitives", options->LinePrimitives,
+    "crease lines as line primitives with partial visibility (slower; default: drawn inside the "
+    "surfaces)");
   app->add_option("--feature-angle", options->FeatureAngle, "crease angle in degrees (default 30)")
     ->type_name("DEG");
   app->add_flag("--json", options->Json, "a JSON report on stdout");
