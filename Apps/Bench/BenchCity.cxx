@@ -8,6 +8,7 @@
 #include "../../Testing/Tools/MakeCity.h"
 
 #include "vtkActor.h"
+#include "vtkBuildingLevelOfDetail.h"
 #include "vtkBuildingStyleGeometry.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -150,6 +151,13 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
     const std::string focusA = "BLDG_0003000e002837ee#12", focusB = "BLDG_0003000f001c079c#6";
     view->GetWeights()->AddFocusBuilding(focusA);
     view->GetCreaseLines()->Update();
+    // The same city with importance-driven LoD (blocks: the district has LoD2 only).
+    vtkNew<vtkCityView> lodView;
+    lodView->SetInputConnection(source->GetOutputPort());
+    lodView->SetImportanceLOD(true);
+    lodView->GetWeights()->AddFocusBuilding(focusA);
+    lodView->GetCreaseLines()->Update();
+    const long long lodTriangles = lodView->GetLevelOfDetail()->GetOutput()->GetNumberOfPolys();
 
     // The plain render: stock mapper, Phong, the same colours and lights.
     view->GetStyleGeometry()->Update();
@@ -166,10 +174,13 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
     vtkNew<vtkRenderWindow> window;
     window->SetOffScreenRendering(true);
     window->SetMultiSamples(0);
-    vtkNew<vtkRenderer> styled, plain;
+    vtkNew<vtkRenderer> styled, plain, lodStyled;
     styled->SetBackground(1, 1, 1);
     plain->SetBackground(1, 1, 1);
+    lodStyled->SetBackground(1, 1, 1);
     view->Install(styled);
+    lodView->Install(lodStyled);
+    lodStyled->SetActiveCamera(styled->GetActiveCamera());
     plain->AddActor(plainActor);
     vtkNew<vtkLightKit> lights;
     lights->SetKeyLightIntensity(0.85);
@@ -194,7 +205,7 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
       row.Width = size.first;
       row.Height = size.second;
       window->SetSize(size.first, size.second);
-      std::vector<double> ours, stock, change;
+      std::vector<double> ours, stock, change, lodOurs, lodChange;
       window->AddRenderer(styled);
       row.FirstFrame = rows.empty() ? Frame(window) : -1; // shaders, upload: once per process
       Frame(window);
@@ -202,6 +213,9 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
       window->AddRenderer(plain);
       Frame(window);
       window->RemoveRenderer(plain);
+      window->AddRenderer(lodStyled);
+      Frame(window);
+      window->RemoveRenderer(lodStyled);
       for (int k = 0; k < repeat; ++k)
       {
         window->AddRenderer(styled);
@@ -214,10 +228,20 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
         window->AddRenderer(plain);
         stock.push_back(Frame(window));
         window->RemoveRenderer(plain);
+        // The LoD view: the same foci in the same order.
+        window->AddRenderer(lodStyled);
+        lodOurs.push_back(Frame(window));
+        lodView->GetWeights()->RemoveAllFocusBuildings();
+        lodView->GetWeights()->AddFocusBuilding(k % 2 ? focusA : focusB);
+        lodChange.push_back(Frame(window));
+        window->RemoveRenderer(lodStyled);
       }
       row.MultiStyle = urbanlens::Median(ours);
       row.PlainVtk = urbanlens::Median(stock);
       row.FocusChange = urbanlens::Median(change);
+      row.LodTriangles = lodTriangles;
+      row.LodMultiStyle = urbanlens::Median(lodOurs);
+      row.LodFocusChange = urbanlens::Median(lodChange);
       // One more frame with fenced stages: where the time goes.
       window->AddRenderer(styled);
       view->GetPass()->FenceStagesOn();

@@ -88,9 +88,12 @@ Json::Value ToJson(const CityBenchRow& r)
     : std::vector<std::pair<const char*, double>>{ { "multistyle_ms", r.MultiStyle },
         { "plain_vtk_ms", r.PlainVtk }, { "focus_change_ms", r.FocusChange },
         { "first_frame_ms", r.FirstFrame }, { "gpu_geometry_ms", r.GpuGeometry },
-        { "gpu_lines_ms", r.GpuLines }, { "gpu_copy_ms", r.GpuCopy } };
+        { "gpu_lines_ms", r.GpuLines }, { "gpu_copy_ms", r.GpuCopy },
+        { "lod_multistyle_ms", r.LodMultiStyle }, { "lod_focus_change_ms", r.LodFocusChange } };
   for (const auto& f : figures)
     row[f.first] = Number(f.second);
+  if (!r.IsScale())
+    row["lod_triangles"] = Count(r.LodTriangles);
   return row;
 }
 

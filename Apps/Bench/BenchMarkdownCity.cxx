@@ -43,12 +43,16 @@ void CityMarkdown(std::ostream& md, const Results& run)
         "compiled, "
         "geometry uploaded). Wall-clock per frame, `WaitForCompletion`-fenced; stage times from "
         "one more frame with "
-        "glFinish fences between the stages (llvmpipe's timer queries say little).\n\n"
+        "glFinish fences between the stages (llvmpipe's timer queries say little). *LoD* = the "
+        "same view with importance-driven level of detail (`vtkCityView::SetImportanceLOD`: "
+        "buildings wholly in the line zone drawn as blocks from their footprints): triangles "
+        "drawn, its frame, and its focus change (the drawn city rebuilt, its crease lines found "
+        "and the geometry uploaded again).\n\n"
      << "| model | buildings | triangles | crease lines | size | multi-style ms | fps | plain VTK "
         "ms | "
         "multi-style / plain | focus change ms | first frame ms | stages: geometry / lines / copy "
-        "ms |\n"
-        "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
+        "ms | LoD triangles | LoD multi-style ms | LoD focus change ms |\n"
+        "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|\n";
   urbanlens::Goal ratioGoal, changeGoal;
   for (const CityBenchRow& r : rows)
   {
@@ -58,7 +62,8 @@ void CityMarkdown(std::ostream& md, const Results& run)
        << " | " << r.Width << "x" << r.Height << " | " << F(r.MultiStyle) << " | "
        << F(1000.0 / r.MultiStyle) << " | " << F(r.PlainVtk) << " | "
        << F(r.MultiStyle / r.PlainVtk, 2) << " | " << F(r.FocusChange) << " | " << F(r.FirstFrame)
-       << " | " << F(r.GpuGeometry) << " / " << F(r.GpuLines) << " / " << F(r.GpuCopy) << " |\n";
+       << " | " << F(r.GpuGeometry) << " / " << F(r.GpuLines) << " / " << F(r.GpuCopy) << " | "
+       << r.LodTriangles << " | " << F(r.LodMultiStyle) << " | " << F(r.LodFocusChange) << " |\n";
     ratioGoal.Add(r.MultiStyle <= 1.5 * r.PlainVtk);
     changeGoal.Add(r.FocusChange - r.MultiStyle <= r.MultiStyle);
   }

@@ -78,6 +78,11 @@ struct CityBenchRow
   int Width = 0, Height = 0;
   double MultiStyle = 0, PlainVtk = 0, FocusChange = 0, FirstFrame = 0;
   double GpuGeometry = -1, GpuLines = -1, GpuCopy = -1;
+  // The same city under vtkCityView's ImportanceLOD, same run: triangles
+  // drawn, the frame, and a focus change (geometry re-uploaded); < 0 where
+  // not measured.
+  long long LodTriangles = -1;
+  double LodMultiStyle = -1, LodFocusChange = -1;
   // The city-scale row only (a generated file, `urbanlens city` in a fresh
   // process); < 0 elsewhere.
   double FileMb = -1, ReadMs = -1, WeightsMs = -1, LinesMs = -1, RenderMs = -1, TotalMs = -1,

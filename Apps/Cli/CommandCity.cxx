@@ -10,6 +10,7 @@
 #include "TempFiles.h"
 
 #include "UrbanLensJson.h"
+#include "vtkBuildingLevelOfDetail.h"
 #include "vtkBuildingQuery.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -30,6 +31,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkStringArray.h"
+#include "vtkTrivialProducer.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtksys/SystemTools.hxx"
 
@@ -53,6 +55,7 @@ const char* Usage =
   "N0,N1,N2] "
   "[--composition point|building] [--multi-focus nearest|inverse|paper] [--size WxH] "
   "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--legend] [--no-lines] [--feature-angle DEG] "
+  "[--importance-lod|--no-importance-lod] "
   "[--lod N] "
   "[--crs EPSG:N] -o OUT.png [--json] [--keep-going]";
 
@@ -89,6 +92,8 @@ struct CityOptions
     View, FeatureAngle, Setup, SaveSetup;
   std::vector<std::string> Focus, FocusPoints, FocusWhere, Landmarks;
   bool Json = false, KeepGoing = false, ZoneView = false, NoLines = false, Legend = false;
+  // --importance-lod counts up, --no-importance-lod down: 0 keeps the setup's value.
+  int ImportanceLod = 0;
   ReaderOptions Reader;
 };
 
@@ -122,9 +127,16 @@ int RunCity(CityOptions& options)
   double featureAngle = 30.0;
   const bool json = options.Json, keepGoing = options.KeepGoing, zoneView = options.ZoneView;
   const bool lines = !options.NoLines;
+  const bool importanceLod =
+    options.ImportanceLod != 0 ? options.ImportanceLod > 0 : given.ImportanceLOD;
   if (!CheckReaderOptions(options.Reader))
     return ExitUsage;
-  const ReaderOptions readerOptions = options.Reader;
+  ReaderOptions readerOptions = options.Reader;
+  // The coarse forms come from the same read as the detail: every LoD is
+  // read once and split below; a focus change never reads again.
+  const int detailLod = readerOptions.Lod;
+  if (importanceLod)
+    readerOptions.Lod = vtkCityModelReader::AllLODs;
   for (const std::string& v : options.FocusPoints)
   {
     std::vector<double> numbers;
@@ -255,6 +267,20 @@ int RunCity(CityOptions& options)
   }
   triangles->Update();
   vtkPolyData* city = triangles->GetOutput();
+  vtkAlgorithmOutput* cityPort = triangles->GetOutputPort();
+  vtkNew<vtkPolyData> detailed, coarse;
+  vtkNew<vtkTrivialProducer> detailSource, coarseSource;
+  if (importanceLod)
+  {
+    const int missing = vtkBuildingLevelOfDetail::SplitLevels(city, detailLod, 1, detailed, coarse);
+    if (missing)
+      messages.Warnings.push_back(file + ": " + std::to_string(missing) + " buildings have no LoD" +
+        std::to_string(detailLod) + " geometry and are left out");
+    detailSource->SetOutput(detailed);
+    coarseSource->SetOutput(coarse);
+    city = detailed;
+    cityPort = detailSource->GetOutputPort();
+  }
   const bool fatal = city->GetNumberOfCells() == 0;
   if (fatal || (!keepGoing && !messages.Errors.empty()))
   {
@@ -328,7 +354,12 @@ int RunCity(CityOptions& options)
   }
 
   vtkNew<vtkCityView> cityView;
-  cityView->SetInputConnection(triangles->GetOutputPort());
+  cityView->SetInputConnection(cityPort);
+  if (importanceLod)
+  {
+    cityView->SetCoarseInputConnection(coarseSource->GetOutputPort());
+    cityView->SetImportanceLOD(true);
+  }
   cityView->GetCreaseLines()->SetFeatureAngle(featureAngle);
   cityView->SetLinesVisible(lines);
   auto configure = [&](vtkFocusStyleWeights* w) {
@@ -350,7 +381,7 @@ int RunCity(CityOptions& options)
   // The weights on the CPU (the report's zone counts), timed as the paper's first stage.
   vtkNew<vtkFocusStyleWeights> weights;
   messages.Watch(weights);
-  weights->SetInputConnection(triangles->GetOutputPort());
+  weights->SetInputConnection(cityPort);
   configure(weights);
   const std::size_t readErrors = messages.Errors.size();
   const auto weightsStart = Clock::now();
@@ -436,6 +467,7 @@ int RunCity(CityOptions& options)
     used.Metric = metric;
     used.Composition = composition;
     used.MultiFocus = multiFocus;
+    used.ImportanceLOD = importanceLod;
     for (int k = 0; k < 3; ++k)
     {
       used.Zones[k] = zones[k];
@@ -484,6 +516,16 @@ int RunCity(CityOptions& options)
     root["composition"] = composition == vtkFocusStyleWeights::PerPoint ? "point" : "building";
     root["multi_focus"] = vtkFocusStyleWeights::GetMultiFocusName(multiFocus);
     root["zones"] = urbanlens::json::Numbers(weights->GetEffectiveZones(), 3);
+    if (importanceLod)
+    {
+      // What was drawn: the buildings in the line zone from their coarse form.
+      vtkBuildingLevelOfDetail* lod = cityView->GetLevelOfDetail();
+      Json::Value& l = root["importance_lod"];
+      l["coarse_buildings"] = lod->GetNumberOfCoarseBuildings();
+      l["lod1_buildings"] = lod->GetNumberOfFileCoarseBuildings();
+      l["block_buildings"] = lod->GetNumberOfBlockBuildings();
+      l["triangles_drawn"] = static_cast<Json::Int64>(lod->GetOutput()->GetNumberOfPolys());
+    }
     Json::Value& f = root["focus"];
     f["ids"] = texts(focus);
     f["where"] = Json::Value(Json::arrayValue);
@@ -585,6 +627,9 @@ Command AddCityCommand(CLI::App& cli)
   app->add_flag("--no-lines", options->NoLines, "no crease lines");
   app->add_option("--feature-angle", options->FeatureAngle, "crease angle in degrees (default 30)")
     ->type_name("DEG");
+  app->add_flag("--importance-lod,!--no-importance-lod", options->ImportanceLod,
+    "draw buildings wholly in the line zone from their LoD1, else a block from the footprint "
+    "(default off; --no-importance-lod overrides a setup's)");
   app->add_flag("--json", options->Json, "a JSON report on stdout");
   app->add_flag("--keep-going", options->KeepGoing, "render the valid rest of a file with errors");
   AddReaderOptions(*app, options->Reader);

@@ -3,6 +3,7 @@
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkActor.h"
+#include "vtkBuildingLevelOfDetail.h"
 #include "vtkBuildingQuery.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -28,6 +29,7 @@
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkStringArray.h"
+#include "vtkTrivialProducer.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -128,7 +130,10 @@ CityWindow::CityWindow(QWidget* parent)
   this->Widget->installEventFilter(new ClickFilter(this));
   this->setCentralWidget(this->Widget);
 
-  this->View->SetInputConnection(this->Triangles->GetOutputPort());
+  this->DetailSource->SetOutput(this->Detailed);
+  this->CoarseSource->SetOutput(this->Coarse);
+  this->View->SetInputConnection(this->DetailSource->GetOutputPort());
+  this->View->SetCoarseInputConnection(this->CoarseSource->GetOutputPort());
   this->Legend->SetWeights(this->View->GetWeights());
   this->Legend->SetPass(this->View->GetPass());
   this->Picker->PickFromListOn();
@@ -149,6 +154,8 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   vtkNew<vtkCitySession> session;
   session->SetFileName(file.toLocal8Bit().constData());
   session->KeepGoingOn(); // what could be read is shown; only an empty file fails
+  // Every LoD: the importance LoD's coarse forms switch on without reading again.
+  session->SetLOD(vtkCitySessionReader::AllLODs);
   // The reader's and the triangulation's errors and warnings go to the
   // window (message box, status bar, View > Reading messages), not the
   // terminal: an observer takes them from the output window.
@@ -190,6 +197,8 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
     this->Triangles->AddObserver(vtkCommand::WarningEvent, collect);
   this->Triangles->Update();
   this->Triangles->RemoveObserver(triangleWarnings);
+  vtkBuildingLevelOfDetail::SplitLevels(
+    this->Triangles->GetOutput(), -1, 1, this->Detailed, this->Coarse);
   this->Messages = messages;
   // Installed with the first file (nothing to draw before it), again for
   // every file: its photographs get their actors.

@@ -32,6 +32,8 @@ class vtkCityView;
 class vtkCityViewLegend;
 class vtkCommand;
 class vtkGenericOpenGLRenderWindow;
+class vtkPolyData;
+class vtkTrivialProducer;
 class vtkRenderer;
 
 class CityWindow : public QMainWindow
@@ -102,6 +104,12 @@ private:
   vtkSmartPointer<vtkCitySession> Session; // the open file; Reader is its
   vtkSmartPointer<vtkCitySessionReader> Reader;
   vtkNew<vtkCityGMLTriangulator> Triangles;
+  // Every LoD is read once; the view draws the detail and, under importance
+  // LoD, the LoD1 forms beside it (vtkBuildingLevelOfDetail::SplitLevels).
+  vtkNew<vtkPolyData> Detailed;
+  vtkNew<vtkPolyData> Coarse;
+  vtkNew<vtkTrivialProducer> DetailSource;
+  vtkNew<vtkTrivialProducer> CoarseSource;
   vtkNew<vtkCityView> View;
   vtkNew<vtkCityViewLegend> Legend;
   vtkSmartPointer<vtkCommand> WheelCommand;
@@ -119,6 +127,7 @@ private:
   QCheckBox* ZoneView;
   QCheckBox* Lines;
   QCheckBox* ShowLegend;
+  QCheckBox* ImportanceLod;
   QListWidget* Landmarks;
   QLabel* FocusLabel;
   QLineEdit* Where;

@@ -104,6 +104,10 @@ void CityWindow::BuildPanel()
   this->ShowLegend = new QCheckBox("zone legend", panel);
   this->ShowLegend->setChecked(true);
   form->addRow(this->ShowLegend);
+  this->ImportanceLod = new QCheckBox("coarse buildings in the line zone (importance LoD)", panel);
+  this->ImportanceLod->setToolTip("Buildings wholly in the line zone drawn from their LoD1, or a "
+                                  "block from the footprint where the file has none");
+  form->addRow(this->ImportanceLod);
   this->Landmarks = new QListWidget(panel);
   this->Landmarks->setMaximumHeight(90);
   form->addRow("Landmarks", this->Landmarks);
@@ -141,6 +145,7 @@ void CityWindow::BuildPanel()
   connect(this->ZoneView, &QCheckBox::toggled, this, apply);
   connect(this->Lines, &QCheckBox::toggled, this, apply);
   connect(this->ShowLegend, &QCheckBox::toggled, this, apply);
+  connect(this->ImportanceLod, &QCheckBox::toggled, this, apply);
   connect(addLandmark, &QPushButton::clicked, this, [this]() {
     if (!this->Selected.empty() &&
       this->Landmarks->findItems(QString::fromStdString(this->Selected), Qt::MatchExactly)
@@ -225,6 +230,7 @@ void CityWindow::ApplySettings()
   this->View->GetPass()->SetZoneView(this->ZoneView->isChecked());
   this->View->SetGroundVisible(this->ZoneView->isChecked());
   this->View->SetLinesVisible(this->Lines->isChecked());
+  this->View->SetImportanceLOD(this->ImportanceLod->isChecked());
   if (this->ShowLegend->isChecked())
     this->Legend->Install(this->RenderWindow); // rebuilt from the settings just made
   else

@@ -116,6 +116,7 @@ bool CityWindow::SaveSetup(const QString& path, QString* error)
   s.Metric = this->Metric->currentIndex();
   s.Composition = this->Composition->currentIndex();
   s.MultiFocus = this->MultiFocus->currentIndex();
+  s.ImportanceLOD = this->ImportanceLod->isChecked();
   for (int k = 0; k < 3; ++k)
   {
     s.Zones[k] = this->Zone[k]->value();
@@ -199,6 +200,7 @@ bool CityWindow::OpenSetup(const QString& path, QString* error)
   this->Metric->setCurrentIndex(s.Metric);
   this->Composition->setCurrentIndex(s.Composition);
   this->MultiFocus->setCurrentIndex(s.MultiFocus);
+  this->ImportanceLod->setChecked(s.ImportanceLOD);
   // From d2 down: each value is below those set before, so the sliders' pushes
   // (d0 < d1 < d2) reach only sliders set afterwards.
   for (int k = 2; k >= 0; --k)

@@ -12,6 +12,6 @@ endforeach ()
 
 vtk_module_add_module(UrbanLens::CityView
   CLASSES vtkFocusStyleWeights vtkCreaseLines vtkBuildingStyleGeometry vtkMultiStylePass vtkCityView
-          vtkBuildingQuery vtkCityViewSetup vtkCityViewLegend
+          vtkBuildingQuery vtkCityViewSetup vtkCityViewLegend vtkBuildingLevelOfDetail
   SOURCES FocusZones.cxx CityViewJson.cxx ${_cityview_shaders}
   PRIVATE_HEADERS FocusZones.h CityViewJson.h ${_cityview_shader_headers})

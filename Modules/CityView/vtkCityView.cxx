@@ -3,6 +3,7 @@
 
 #include "FocusZones.h"
 
+#include "vtkBuildingLevelOfDetail.h"
 #include "vtkBuildingStyleGeometry.h"
 #include "vtkCreaseLines.h"
 #include "vtkFocusStyleWeights.h"
@@ -143,6 +144,19 @@ vtkStandardNewMacro(WithoutPhotoCells);
 struct vtkCityView::Internals
 {
   vtkNew<vtkBuildingStyleGeometry> Geometry;
+  vtkNew<vtkBuildingLevelOfDetail> Detail;
+  vtkSmartPointer<vtkAlgorithmOutput> Triangles;
+  bool ImportanceLOD = false;
+  // Off, the drawn and lined city is the input itself: nothing in the
+  // pipeline depends on the focus, so a focus change uploads no geometry.
+  void Connect()
+  {
+    vtkAlgorithmOutput* drawn = this->ImportanceLOD && this->Triangles
+      ? this->Detail->GetOutputPort()
+      : this->Triangles.Get();
+    this->Geometry->SetInputConnection(drawn);
+    this->Lines->SetInputConnection(drawn);
+  }
   vtkNew<SurfaceColors> Colors;
   vtkNew<WithoutPhotoCells> Untextured;
   vtkNew<vtkCreaseLines> Lines;
@@ -274,10 +288,39 @@ vtkCityView::~vtkCityView()
 void vtkCityView::SetInputConnection(vtkAlgorithmOutput* triangles)
 {
   Internals& in = *this->Internal;
-  in.Geometry->SetInputConnection(triangles);
-  in.Lines->SetInputConnection(triangles);
+  in.Triangles = triangles;
+  // The zones always come from the detailed city, never from what is drawn (no loop).
   in.Weights->SetInputConnection(triangles);
+  in.Detail->SetInputConnection(0, triangles);
+  in.Detail->SetZonesConnection(in.Weights->GetOutputPort());
+  in.Connect();
   this->Modified();
+}
+
+void vtkCityView::SetCoarseInputConnection(vtkAlgorithmOutput* coarse)
+{
+  this->Internal->Detail->SetCoarseConnection(coarse);
+  this->Modified();
+}
+
+void vtkCityView::SetImportanceLOD(bool on)
+{
+  Internals& in = *this->Internal;
+  if (in.ImportanceLOD == on)
+    return;
+  in.ImportanceLOD = on;
+  in.Connect();
+  this->Modified();
+}
+
+bool vtkCityView::GetImportanceLOD() const
+{
+  return this->Internal->ImportanceLOD;
+}
+
+vtkBuildingLevelOfDetail* vtkCityView::GetLevelOfDetail()
+{
+  return this->Internal->Detail;
 }
 
 vtkFocusStyleWeights* vtkCityView::GetWeights()
@@ -632,4 +675,7 @@ void vtkCityView::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Pass:\n";
   in.Pass->PrintSelf(os, indent.GetNextIndent());
   os << indent << "LinesVisible: " << in.LineActor->GetVisibility() << "\n";
+  os << indent << "ImportanceLOD: " << (in.ImportanceLOD ? "on" : "off") << "\n";
+  os << indent << "LevelOfDetail:\n";
+  in.Detail->PrintSelf(os, indent.GetNextIndent());
 }

@@ -28,6 +28,7 @@
 
 class vtkActor;
 class vtkAlgorithmOutput;
+class vtkBuildingLevelOfDetail;
 class vtkBuildingStyleGeometry;
 class vtkCamera;
 class vtkCreaseLines;
@@ -45,6 +46,26 @@ public:
 
   /** The triangulated city (vtkCityGMLTriangulator's output port). */
   void SetInputConnection(vtkAlgorithmOutput* triangles);
+
+  /**
+   * The coarse forms the file has (its LoD1 triangles, the same building
+   * numbering; vtkBuildingLevelOfDetail::SplitLevels), drawn under
+   * ImportanceLOD; without them, buildings in the line zone become blocks.
+   */
+  void SetCoarseInputConnection(vtkAlgorithmOutput* coarse);
+
+  ///@{
+  /**
+   * Importance-driven level of detail (default off): buildings wholly in
+   * the line zone are drawn, and their crease lines found, from a coarser
+   * form (vtkBuildingLevelOfDetail). A focus change then re-uploads the
+   * geometry and re-runs the crease lines of the drawn city; off, it uploads
+   * nothing.
+   */
+  void SetImportanceLOD(bool on);
+  bool GetImportanceLOD() const;
+  vtkBuildingLevelOfDetail* GetLevelOfDetail();
+  ///@}
 
   vtkFocusStyleWeights* GetWeights();
   vtkCreaseLines* GetCreaseLines();

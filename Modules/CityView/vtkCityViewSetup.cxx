@@ -166,7 +166,7 @@ void FromJson(const Json::Value& root, vtkCityViewSetup::Settings& s)
     throw Bad{ "(top)", "needs a JSON object" };
   Keys(root, "",
     { VersionKey, "focus", "landmarks", "metric", "zones", "rank_zones", "composition",
-      "multi_focus", "camera" });
+      "multi_focus", "importance_lod", "camera" });
   if (root.isMember(VersionKey) &&
     !(root[VersionKey].isIntegral() && root[VersionKey].asLargestInt() == 1))
     throw Bad{ VersionKey, "is 1 (the only version)" };
@@ -216,6 +216,12 @@ void FromJson(const Json::Value& root, vtkCityViewSetup::Settings& s)
   if (root.isMember("multi_focus"))
     s.MultiFocus =
       Name(root["multi_focus"], "multi_focus", 3, &vtkFocusStyleWeights::GetMultiFocusName);
+  if (root.isMember("importance_lod"))
+  {
+    if (!root["importance_lod"].isBool())
+      throw Bad{ "importance_lod", "needs true or false" };
+    s.ImportanceLOD = root["importance_lod"].asBool();
+  }
   if (root.isMember("camera"))
   {
     const Json::Value& c = root["camera"];
@@ -307,6 +313,7 @@ bool vtkCityViewSetup::Write(const std::string& path, std::string& error) const
     root["rank_zones"].append(n);
   root["composition"] = CompositionNames[s.Composition == 1 ? 1 : 0];
   root["multi_focus"] = vtkFocusStyleWeights::GetMultiFocusName(s.MultiFocus);
+  root["importance_lod"] = s.ImportanceLOD;
   if (s.View.Valid)
   {
     Json::Value& c = root["camera"];
@@ -368,6 +375,7 @@ void vtkCityViewSetup::PrintSelf(ostream& os, vtkIndent indent)
      << s.RankZones[2] << "\n";
   os << indent << "Composition: " << CompositionNames[s.Composition == 1 ? 1 : 0] << "\n";
   os << indent << "MultiFocus: " << vtkFocusStyleWeights::GetMultiFocusName(s.MultiFocus) << "\n";
+  os << indent << "ImportanceLOD: " << (s.ImportanceLOD ? "on" : "off") << "\n";
   os << indent << "Camera: " << (s.View.Valid ? "" : "(none: the view chooses) ") << "position "
      << s.View.Position[0] << ", " << s.View.Position[1] << ", " << s.View.Position[2]
      << "; focal point " << s.View.FocalPoint[0] << ", " << s.View.FocalPoint[1] << ", "

@@ -15,6 +15,7 @@
  *   "rank_zones": [3, 10, 30],     // whole numbers of buildings, 1 to 1000000
  *   "composition": "point",        // point | building
  *   "multi_focus": "nearest",      // nearest | inverse | paper
+ *   "importance_lod": false,       // buildings wholly in the line zone drawn coarse
  *   "camera": { "position": [x, y, z], "focal_point": [x, y, z], "view_up": [x, y, z],
  *               "view_angle": 30 }
  * }
@@ -59,8 +60,9 @@ public:
     int Metric = 1; ///< vtkFocusStyleWeights::Metrics
     double Zones[3] = { 30.0, 90.0, 200.0 };
     int RankZones[3] = { 3, 10, 30 };
-    int Composition = 0; ///< vtkFocusStyleWeights::Compositions
-    int MultiFocus = 0;  ///< vtkFocusStyleWeights::MultiFocusModes
+    int Composition = 0;        ///< vtkFocusStyleWeights::Compositions
+    int MultiFocus = 0;         ///< vtkFocusStyleWeights::MultiFocusModes
+    bool ImportanceLOD = false; ///< vtkCityView::SetImportanceLOD
     Camera View;
   };
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "UrbanLensCitySelection.h"
 
+#include "vtkCityModelReader.h"
 #include "vtkNew.h"
 #include "vtkUrbanLensCRS.h"
 
@@ -113,6 +114,13 @@ std::size_t SelectLevelOfDetail(
   ParsedCity& city, int lod, const std::string& file, std::vector<std::string>& warnings)
 {
   std::vector<Polygon>& polys = city.Polygons;
+  if (lod == vtkCityModelReader::AllLODs)
+  {
+    std::set<std::pair<int, std::string>> units;
+    for (const Polygon& p : polys)
+      units.insert({ p.Building, p.PartId });
+    return units.size();
+  }
   std::map<std::pair<int, std::string>, int> unitLod;
   std::map<std::pair<int, std::string>, std::set<int>> lodsOf;
   for (const Polygon& p : polys)

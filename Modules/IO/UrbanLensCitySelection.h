@@ -50,8 +50,9 @@ bool SelectBuildings(ParsedCity& city, const std::vector<std::string>& asked, do
   const std::string& srsName, const std::string& file, std::string& error);
 
 /**
- * Keeps, per building or building part, the polygons of LoD `lod` (< 0: the
- * highest it has); those without it are left out with one warning. Returns
+ * Keeps, per building or building part, the polygons of LoD `lod` (-1: the
+ * highest it has; vtkCityModelReader::AllLODs: all of them); those without
+ * it are left out with one warning. Returns
  * how many buildings or parts had any polygon.
  */
 std::size_t SelectLevelOfDetail(

@@ -291,8 +291,10 @@ void vtkCityModelReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent
-     << "LOD: " << (this->LOD < 0 ? std::string("highest per building") : std::to_string(this->LOD))
+  os << indent << "LOD: "
+     << (this->LOD == AllLODs ? std::string("all")
+            : this->LOD < 0   ? std::string("highest per building")
+                              : std::to_string(this->LOD))
      << "\n";
   os << indent << "BuildingIds:";
   for (const std::string& id : this->BuildingIds)

@@ -126,7 +126,8 @@ public:
 
   enum LODModes
   {
-    HighestLOD = -1 ///< per building, the highest LoD it has
+    HighestLOD = -1, ///< per building, the highest LoD it has
+    AllLODs = -2     ///< every LoD each building has, each polygon with its `LOD`
   };
 
   enum OriginModes
@@ -145,9 +146,12 @@ public:
   /**
    * Level of detail whose geometry is read: 0 to 4, or HighestLOD (the
    * default), the highest each building (or building part) has. Buildings
-   * without the requested LoD are left out, with one warning.
+   * without the requested LoD are left out, with one warning. AllLODs keeps
+   * the polygons of every LoD (one read for a view that switches between
+   * them, see vtkBuildingLevelOfDetail); the cell array `LOD` tells them
+   * apart and `BuildingLOD` holds each building's highest.
    */
-  vtkSetClampMacro(LOD, int, HighestLOD, 4);
+  vtkSetClampMacro(LOD, int, AllLODs, 4);
   vtkGetMacro(LOD, int);
   ///@}
 

@@ -65,9 +65,9 @@ public:
   ///@{
   /**
    * Level of detail read: 0 to 4, or vtkCityGMLBuildingReader::HighestLOD
-   * (-1, the default), each building's highest.
+   * (-1, the default), each building's highest, or AllLODs (-2), every LoD.
    */
-  vtkSetClampMacro(LOD, int, vtkCitySessionReader::HighestLOD, 4);
+  vtkSetClampMacro(LOD, int, vtkCitySessionReader::AllLODs, 4);
   vtkGetMacro(LOD, int);
   ///@}
 

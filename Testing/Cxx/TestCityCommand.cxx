@@ -480,3 +480,56 @@ TEST(CityCommand, TheLegendIsDrawnInTheCornerOnly)
   for (const std::string& f : { plain, with, other })
     std::remove(f.c_str());
 }
+
+// --importance-lod: the report's coarse buildings and triangles drawn against
+// separate runs of the file at one LoD; the option and the setup key round trip.
+TEST(CityCommand, ImportanceLodDrawsTheCoarseFormsAndRoundTripsInSetups)
+{
+  const std::string png = Temp("lod.png"), setup = Temp("lod_setup.json");
+  const std::string multi = "multi_lod.json", focus = " --focus 6751773 --zones 20,60,100";
+  auto run = [&](const std::string& file, const std::string& args) {
+    const Result r =
+      Urbanlens("city " + Data(file) + args + " --size 320x240 -o '" + png + "' --json");
+    EXPECT_EQ(r.Code, 0) << args << "\n" << r.Err;
+    return Parse(r.Out);
+  };
+  // Off by default: no such report, the detailed triangles.
+  const Json::Value off = run(multi, focus);
+  EXPECT_FALSE(off.isMember("importance_lod"));
+  // Everything far (a focus point 5 km away): every building from its LoD1,
+  // as many triangles as the file read at LoD 1 alone.
+  const Json::Value lod1 = run(multi, " --lod 1" + focus);
+  const Json::Value allFar = run(multi, " --focus-point 148000,410000 --importance-lod");
+  const Json::Value& l = allFar["importance_lod"];
+  EXPECT_EQ(l["coarse_buildings"].asInt(), 10);
+  EXPECT_EQ(l["lod1_buildings"].asInt(), 10);
+  EXPECT_EQ(l["block_buildings"].asInt(), 0);
+  EXPECT_EQ(l["triangles_drawn"].asInt64(), lod1["triangles"].asInt64());
+  EXPECT_EQ(allFar["triangles"], off["triangles"]) << "the detailed city is the same";
+  EXPECT_LT(lod1["triangles"].asInt64(), off["triangles"].asInt64());
+  // A LoD2-only file: blocks, 2(n - 2) + 2n triangles a building at least 10 (a triangle).
+  const Json::Value berlin = run(Berlin, " --focus-point 380000,5810000 --importance-lod");
+  EXPECT_EQ(berlin["importance_lod"]["block_buildings"].asInt(), berlin["buildings"].asInt());
+  EXPECT_EQ(berlin["importance_lod"]["lod1_buildings"].asInt(), 0);
+  EXPECT_GE(
+    berlin["importance_lod"]["triangles_drawn"].asInt64(), 8 * berlin["buildings"].asInt64());
+
+  // Near the focus some stay detailed; the setup keeps the switch.
+  const Result on = Urbanlens("city " + Data(multi) + focus +
+    " --importance-lod --size 320x240 -o '" + png + "' --json --save-setup '" + setup + "'");
+  ASSERT_EQ(on.Code, 0) << on.Err;
+  const Json::Value r1 = Parse(on.Out);
+  const int coarse = r1["importance_lod"]["coarse_buildings"].asInt();
+  EXPECT_GT(coarse, 0);
+  EXPECT_LT(coarse, 10);
+  EXPECT_GT(r1["importance_lod"]["triangles_drawn"].asInt64(), lod1["triangles"].asInt64());
+  EXPECT_LT(r1["importance_lod"]["triangles_drawn"].asInt64(), off["triangles"].asInt64());
+  EXPECT_TRUE(Parse(Slurp(setup))["importance_lod"].asBool());
+  const Json::Value r2 = run(multi, " --setup '" + setup + "'");
+  EXPECT_EQ(r2["importance_lod"], r1["importance_lod"]);
+  // The option beside the setup wins.
+  EXPECT_FALSE(
+    run(multi, " --setup '" + setup + "' --no-importance-lod").isMember("importance_lod"));
+  std::remove(png.c_str());
+  std::remove(setup.c_str());
+}

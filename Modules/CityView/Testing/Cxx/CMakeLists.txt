@@ -12,3 +12,7 @@ urbanlens_add_test(TestMultiStylePass RENDERING BASELINE "${CMAKE_CURRENT_SOURCE
 
 # Semantic foci against the files' text; the setup document.
 urbanlens_add_test(TestCityViewSetup LIBRARIES UrbanLens::CityView UrbanLens::IO)
+
+# Importance-driven level of detail: the forms drawn against separate reads, a hand-built block.
+urbanlens_add_test(TestBuildingLevelOfDetail
+  LIBRARIES UrbanLens::CityView UrbanLens::Facades UrbanLens::IO)

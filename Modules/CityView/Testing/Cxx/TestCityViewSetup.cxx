@@ -161,6 +161,7 @@ TEST(CityViewSetup, RoundTripsEveryKey)
   s.RankZones[2] = 1000000;
   s.Composition = vtkFocusStyleWeights::PerBuilding;
   s.MultiFocus = vtkFocusStyleWeights::PaperWeights;
+  s.ImportanceLOD = true; // not the default, so a key lost on the way shows
   s.View.Valid = true;
   const double position[3] = { 392123.0 + 1.0 / 7.0, 5819432.0 + 1e-7, 250.25 };
   std::copy(position, position + 3, s.View.Position);
@@ -182,6 +183,7 @@ TEST(CityViewSetup, RoundTripsEveryKey)
   EXPECT_EQ(r.Metric, s.Metric);
   EXPECT_EQ(r.Composition, s.Composition);
   EXPECT_EQ(r.MultiFocus, s.MultiFocus);
+  EXPECT_EQ(r.ImportanceLOD, s.ImportanceLOD);
   for (int k = 0; k < 3; ++k)
   {
     EXPECT_EQ(r.Zones[k], s.Zones[k]);
@@ -201,6 +203,7 @@ TEST(CityViewSetup, RoundTripsEveryKey)
   EXPECT_EQ(partial->GetSettings().Zones[2], 3.0);
   EXPECT_EQ(partial->GetSettings().Metric, vtkFocusStyleWeights::Ground2D);
   EXPECT_FALSE(partial->GetSettings().View.Valid);
+  EXPECT_FALSE(partial->GetSettings().ImportanceLOD);
   std::remove(path.c_str());
 }
 
@@ -225,6 +228,8 @@ TEST(CityViewSetup, BadDocumentsNameTheFileAndTheKey)
     { R"({"metric": 3})", "key 'metric'" },
     { R"({"composition": "pixel"})", "key 'composition'" },
     { R"({"multi_focus": "far"})", "key 'multi_focus'" },
+    { R"({"importance_lod": "yes"})", "key 'importance_lod'" },
+    { R"({"importance_lod": 1})", "key 'importance_lod'" },
     { R"({"focus": {"ids": "A"}})", "key 'focus.ids'" },
     { R"({"focus": {"points": [[1]]}})", "key 'focus.points[0]'" },
     { R"({"focus": {"where": ["roofType"]}})", "key 'focus.where[0]'" },
