@@ -105,6 +105,7 @@ void CityWindow::BuildPanel()
   this->ShowLegend->setChecked(true);
   form->addRow(this->ShowLegend);
   this->ImportanceLod = new QCheckBox("coarse buildings in the line zone (importance LoD)", panel);
+  this->ImportanceLod->setObjectName("ImportanceLod");
   this->ImportanceLod->setToolTip("Buildings wholly in the line zone drawn from their LoD1, or a "
                                   "block from the footprint where the file has none");
   form->addRow(this->ImportanceLod);

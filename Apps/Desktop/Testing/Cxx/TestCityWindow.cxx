@@ -6,10 +6,12 @@
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkActor.h"
+#include "vtkBuildingLevelOfDetail.h"
 #include "vtkCamera.h"
 #include "vtkCellPicker.h"
 #include "vtkCityView.h"
 #include "vtkCityViewLegend.h"
+#include "vtkCityViewSetup.h"
 #include "vtkFocusStyleWeights.h"
 #include "vtkMapper.h"
 #include "vtkMath.h"
@@ -479,6 +481,53 @@ TEST(CityWindow, FocusSetupsRoundTrip)
   EXPECT_FALSE(Window->OpenSetup(QString::fromStdString(path), &error));
   EXPECT_TRUE(error.contains("key 'zones'")) << error.toStdString();
   EXPECT_EQ(metric[0]->currentIndex(), vtkFocusStyleWeights::CityBlock2D);
+  std::remove(path.c_str());
+}
+
+// The City panel's importance-LoD box: the far buildings of a multi-LoD file
+// drawn from their LoD1 (read when the file opened); a setup keeps the box.
+TEST(CityWindow, TheImportanceLodBoxDrawsFarBuildingsFromTheirLoD1)
+{
+  ASSERT_TRUE(Window->OpenFile(URBANLENS_DATA_DIR "/multi_lod.json", true));
+  auto* box = Window->findChild<QCheckBox*>("ImportanceLod");
+  ASSERT_NE(box, nullptr);
+  EXPECT_FALSE(box->isChecked()) << "off by default";
+  EXPECT_FALSE(Window->GetView()->GetImportanceLOD());
+  ASSERT_TRUE(Window->FocusOn("6751773", false));
+  vtkBuildingLevelOfDetail* lod = Window->GetView()->GetLevelOfDetail();
+  box->setChecked(true);
+  Picture();
+  EXPECT_TRUE(Window->GetView()->GetImportanceLOD());
+  const int coarse = lod->GetNumberOfFileCoarseBuildings();
+  EXPECT_GT(coarse, 0);
+  EXPECT_LT(coarse, 10);
+  EXPECT_EQ(lod->GetNumberOfBlockBuildings(), 0) << "every building of the file has its LoD1";
+  const std::vector<int> forms = lod->GetBuildingForms();
+  // Another focus, other far buildings, from the same read.
+  ASSERT_TRUE(Window->FocusOn("3194274", false));
+  Picture();
+  EXPECT_GT(lod->GetNumberOfFileCoarseBuildings(), 0);
+  EXPECT_NE(lod->GetBuildingForms(), forms);
+
+  const std::string path = std::string(URBANLENS_TEMP_DIR) + "/citywindow_lod_setup.json";
+  QString error;
+  ASSERT_TRUE(Window->SaveSetup(QString::fromStdString(path), &error)) << error.toStdString();
+  {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    // The document's own reader: the key as saved.
+    vtkNew<vtkCityViewSetup> saved;
+    std::string why;
+    ASSERT_TRUE(saved->Read(path, why)) << why;
+    EXPECT_TRUE(saved->GetSettings().ImportanceLOD) << text.str();
+  }
+  box->setChecked(false);
+  EXPECT_FALSE(Window->GetView()->GetImportanceLOD());
+  ASSERT_TRUE(Window->OpenSetup(QString::fromStdString(path), &error)) << error.toStdString();
+  EXPECT_TRUE(box->isChecked());
+  EXPECT_TRUE(Window->GetView()->GetImportanceLOD());
+  box->setChecked(false);
   std::remove(path.c_str());
 }
 
