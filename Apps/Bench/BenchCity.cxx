@@ -8,6 +8,7 @@
 #include "../../Testing/Tools/MakeCity.h"
 
 #include "vtkActor.h"
+#include "vtkBuildingLevelOfDetail.h"
 #include "vtkBuildingStyleGeometry.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -157,6 +158,13 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
     primitives->SetInputConnection(source->GetOutputPort());
     primitives->GetWeights()->AddFocusBuilding(focusA);
     primitives->GetCreaseLines()->Update();
+    // The same city with importance-driven LoD (blocks: the district has LoD2 only).
+    vtkNew<vtkCityView> lodView;
+    lodView->SetInputConnection(source->GetOutputPort());
+    lodView->SetImportanceLOD(true);
+    lodView->GetWeights()->AddFocusBuilding(focusA);
+    lodView->GetCreaseLines()->Update();
+    const long long lodTriangles = lodView->GetLevelOfDetail()->GetOutput()->GetNumberOfPolys();
 
     // The plain render: stock mapper, Phong, the same colours and lights, of
     // the triangles as they are (the lines-in-surfaces view gives each
@@ -175,13 +183,14 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
     vtkNew<vtkRenderWindow> window;
     window->SetOffScreenRendering(true);
     window->SetMultiSamples(0);
-    vtkNew<vtkRenderer> styled, plain, old;
-    styled->SetBackground(1, 1, 1);
-    plain->SetBackground(1, 1, 1);
-    old->SetBackground(1, 1, 1);
+    vtkNew<vtkRenderer> styled, plain, old, lodStyled;
+    for (vtkRenderer* ren : { styled.Get(), plain.Get(), old.Get(), lodStyled.Get() })
+      ren->SetBackground(1, 1, 1);
     view->Install(styled);
     primitives->Install(old);
+    lodView->Install(lodStyled);
     old->SetActiveCamera(styled->GetActiveCamera());
+    lodStyled->SetActiveCamera(styled->GetActiveCamera());
     plain->AddActor(plainActor);
     vtkNew<vtkLightKit> lights;
     lights->SetKeyLightIntensity(0.85);
@@ -206,12 +215,12 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
       row.Width = size.first;
       row.Height = size.second;
       window->SetSize(size.first, size.second);
-      std::vector<double> ours, stock, change, lines;
+      std::vector<double> ours, stock, change, lines, lodOurs, lodChange;
       window->AddRenderer(styled);
       row.FirstFrame = rows.empty() ? Frame(window) : -1; // shaders, upload: once per process
       Frame(window);
       window->RemoveRenderer(styled);
-      for (vtkRenderer* warm : { plain.Get(), old.Get() })
+      for (vtkRenderer* warm : { plain.Get(), old.Get(), lodStyled.Get() })
       {
         window->AddRenderer(warm);
         Frame(window);
@@ -236,6 +245,13 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
         Frame(window); // its table for the new focus
         lines.push_back(Frame(window));
         window->RemoveRenderer(old);
+        // The LoD view: the same foci in the same order.
+        window->AddRenderer(lodStyled);
+        lodOurs.push_back(Frame(window));
+        lodView->GetWeights()->RemoveAllFocusBuildings();
+        lodView->GetWeights()->AddFocusBuilding(k % 2 ? focusA : focusB);
+        lodChange.push_back(Frame(window));
+        window->RemoveRenderer(lodStyled);
       }
       row.MultiStyle = urbanlens::Median(ours);
       row.PlainVtk = urbanlens::Median(stock);
@@ -258,6 +274,9 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
       row.GpuLines = t[1];
       row.GpuCopy = t[2];
       stages(old, primitives, row.LinePrimitiveStages);
+      row.LodTriangles = lodTriangles;
+      row.LodMultiStyle = urbanlens::Median(lodOurs);
+      row.LodFocusChange = urbanlens::Median(lodChange);
       rows.push_back(row);
     }
   }

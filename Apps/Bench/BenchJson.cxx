@@ -92,9 +92,12 @@ Json::Value ToJson(const CityBenchRow& r)
         { "line_primitives_ms", r.LinePrimitives },
         { "line_primitives_geometry_ms", r.LinePrimitiveStages[0] },
         { "line_primitives_lines_ms", r.LinePrimitiveStages[1] },
-        { "line_primitives_copy_ms", r.LinePrimitiveStages[2] } };
+        { "line_primitives_copy_ms", r.LinePrimitiveStages[2] },
+        { "lod_multistyle_ms", r.LodMultiStyle }, { "lod_focus_change_ms", r.LodFocusChange } };
   for (const auto& f : figures)
     row[f.first] = Number(f.second);
+  if (!r.IsScale())
+    row["lod_triangles"] = Count(r.LodTriangles);
   return row;
 }
 

@@ -81,6 +81,11 @@ struct CityBenchRow
   // The same frame with the crease lines as line primitives (the old path)
   // and its geometry / lines / copy stages; < 0 where not measured.
   double LinePrimitives = -1, LinePrimitiveStages[3] = { -1, -1, -1 };
+  // The same city under vtkCityView's ImportanceLOD, same run: triangles
+  // drawn, the frame, and a focus change (geometry re-uploaded); < 0 where
+  // not measured.
+  long long LodTriangles = -1;
+  double LodMultiStyle = -1, LodFocusChange = -1;
   // The city-scale row only (a generated file, `urbanlens city` in a fresh
   // process); < 0 elsewhere.
   double FileMb = -1, ReadMs = -1, WeightsMs = -1, LinesMs = -1, RenderMs = -1, TotalMs = -1,

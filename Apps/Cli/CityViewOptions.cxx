@@ -144,6 +144,7 @@ int ParseCityViewOptions(const CityViewOptions& options, CityViewFocus& f)
   f.Zones.assign(given.Zones, given.Zones + 3);
   f.RankZones.assign(given.RankZones, given.RankZones + 3);
   f.Camera = given.View;
+  f.ImportanceLOD = given.ImportanceLOD;
   for (const std::string& v : options.FocusPoints)
   {
     std::vector<double> numbers;

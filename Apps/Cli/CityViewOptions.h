@@ -48,6 +48,7 @@ struct CityViewFocus
   int Metric = 1, Composition = 0, MultiFocus = 0;
   std::vector<double> Zones, RankZones;
   vtkCityViewSetup::Camera Camera; // the setup file's, where it has one
+  bool ImportanceLOD = false;      // the setup file's
 
   /** Sets the focus, landmarks, metric, zones, composition and multi-focus rule. */
   void Configure(vtkFocusStyleWeights* weights) const;

@@ -11,6 +11,7 @@
 #include "TempFiles.h"
 
 #include "UrbanLensJson.h"
+#include "vtkBuildingLevelOfDetail.h"
 #include "vtkBuildingQuery.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -31,6 +32,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkStringArray.h"
+#include "vtkTrivialProducer.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtksys/SystemTools.hxx"
 
@@ -54,7 +56,7 @@ const char* Usage =
   "N0,N1,N2] "
   "[--composition point|building] [--multi-focus nearest|inverse|paper] [--size WxH] "
   "[--view AZIMUTH,ELEVATION,DISTANCE] [--zone-view] [--legend] [--no-lines] [--line-primitives] "
-  "[--feature-angle DEG] "
+  "[--feature-angle DEG] [--importance-lod|--no-importance-lod] "
   "[--lod N] "
   "[--crs EPSG:N] -o OUT.png [--json] [--keep-going]";
 
@@ -91,6 +93,8 @@ struct CityOptions
   CityViewOptions Focus;
   bool Json = false, KeepGoing = false, ZoneView = false, NoLines = false, Legend = false,
        LinePrimitives = false;
+  // --importance-lod counts up, --no-importance-lod down: 0 keeps the setup's value.
+  int ImportanceLod = 0;
   ReaderOptions Reader;
 };
 
@@ -105,9 +109,16 @@ int RunCity(CityOptions& options)
   double featureAngle = 30.0;
   const bool json = options.Json, keepGoing = options.KeepGoing, zoneView = options.ZoneView;
   const bool lines = !options.NoLines;
+  const bool importanceLod =
+    options.ImportanceLod != 0 ? options.ImportanceLod > 0 : focusSetup.ImportanceLOD;
   if (!CheckReaderOptions(options.Reader))
     return ExitUsage;
-  const ReaderOptions readerOptions = options.Reader;
+  ReaderOptions readerOptions = options.Reader;
+  // The coarse forms come from the same read as the detail: every LoD is
+  // read once and split below; a focus change never reads again.
+  const int detailLod = readerOptions.Lod;
+  if (importanceLod)
+    readerOptions.Lod = vtkCityModelReader::AllLODs;
   if (const std::string& v = options.Size; !v.empty())
   {
     int w = 0, h = 0;
@@ -174,6 +185,20 @@ int RunCity(CityOptions& options)
   }
   triangles->Update();
   vtkPolyData* city = triangles->GetOutput();
+  vtkAlgorithmOutput* cityPort = triangles->GetOutputPort();
+  vtkNew<vtkPolyData> detailed, coarse;
+  vtkNew<vtkTrivialProducer> detailSource, coarseSource;
+  if (importanceLod)
+  {
+    const int missing = vtkBuildingLevelOfDetail::SplitLevels(city, detailLod, 1, detailed, coarse);
+    if (missing)
+      messages.Warnings.push_back(file + ": " + std::to_string(missing) + " buildings have no LoD" +
+        std::to_string(detailLod) + " geometry and are left out");
+    detailSource->SetOutput(detailed);
+    coarseSource->SetOutput(coarse);
+    city = detailed;
+    cityPort = detailSource->GetOutputPort();
+  }
   const bool fatal = city->GetNumberOfCells() == 0;
   if (fatal || (!keepGoing && !messages.Errors.empty()))
   {
@@ -191,7 +216,12 @@ int RunCity(CityOptions& options)
   const std::vector<std::string>& focus = focusSetup.Focus;
 
   vtkNew<vtkCityView> cityView;
-  cityView->SetInputConnection(triangles->GetOutputPort());
+  cityView->SetInputConnection(cityPort);
+  if (importanceLod)
+  {
+    cityView->SetCoarseInputConnection(coarseSource->GetOutputPort());
+    cityView->SetImportanceLOD(true);
+  }
   cityView->GetCreaseLines()->SetFeatureAngle(featureAngle);
   cityView->SetLinesVisible(lines);
   if (options.LinePrimitives)
@@ -202,7 +232,7 @@ int RunCity(CityOptions& options)
   // The weights on the CPU (the report's zone counts), timed as the paper's first stage.
   vtkNew<vtkFocusStyleWeights> weights;
   messages.Watch(weights);
-  weights->SetInputConnection(triangles->GetOutputPort());
+  weights->SetInputConnection(cityPort);
   configure(weights);
   const std::size_t readErrors = messages.Errors.size();
   const auto weightsStart = Clock::now();
@@ -262,6 +292,7 @@ int RunCity(CityOptions& options)
     used.Metric = focusSetup.Metric;
     used.Composition = focusSetup.Composition;
     used.MultiFocus = focusSetup.MultiFocus;
+    used.ImportanceLOD = importanceLod;
     for (int k = 0; k < 3; ++k)
     {
       used.Zones[k] = focusSetup.Zones[k];
@@ -311,6 +342,16 @@ int RunCity(CityOptions& options)
       focusSetup.Composition == vtkFocusStyleWeights::PerPoint ? "point" : "building";
     root["multi_focus"] = vtkFocusStyleWeights::GetMultiFocusName(focusSetup.MultiFocus);
     root["zones"] = urbanlens::json::Numbers(weights->GetEffectiveZones(), 3);
+    if (importanceLod)
+    {
+      // What was drawn: the buildings in the line zone from their coarse form.
+      vtkBuildingLevelOfDetail* lod = cityView->GetLevelOfDetail();
+      Json::Value& l = root["importance_lod"];
+      l["coarse_buildings"] = lod->GetNumberOfCoarseBuildings();
+      l["lod1_buildings"] = lod->GetNumberOfFileCoarseBuildings();
+      l["block_buildings"] = lod->GetNumberOfBlockBuildings();
+      l["triangles_drawn"] = static_cast<Json::Int64>(lod->GetOutput()->GetNumberOfPolys());
+    }
     Json::Value& f = root["focus"];
     f["ids"] = texts(focus);
     f["where"] = Json::Value(Json::arrayValue);
@@ -373,6 +414,9 @@ Command AddCityCommand(CLI::App& cli)
     "surfaces)");
   app->add_option("--feature-angle", options->FeatureAngle, "crease angle in degrees (default 30)")
     ->type_name("DEG");
+  app->add_flag("--importance-lod,!--no-importance-lod", options->ImportanceLod,
+    "draw buildings wholly in the line zone from their LoD1, else a block from the footprint "
+    "(default off; --no-importance-lod overrides a setup's)");
   app->add_flag("--json", options->Json, "a JSON report on stdout");
   app->add_flag("--keep-going", options->KeepGoing, "render the valid rest of a file with errors");
   AddReaderOptions(*app, options->Reader);

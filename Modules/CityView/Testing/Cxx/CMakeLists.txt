@@ -18,3 +18,7 @@ urbanlens_add_test(TestCityViewCreaseLines RENDERING BASELINE "${CMAKE_CURRENT_S
   LIBRARIES UrbanLens::CityView UrbanLens::Facades UrbanLens::IO VTK::TestingRendering VTK::RenderingOpenGL2
     VTK::FiltersCore VTK::IOImage
   INCLUDES "${CMAKE_CURRENT_SOURCE_DIR}/../..")
+
+# Importance-driven level of detail: the forms drawn against separate reads, a hand-built block.
+urbanlens_add_test(TestBuildingLevelOfDetail
+  LIBRARIES UrbanLens::CityView UrbanLens::Facades UrbanLens::IO)
