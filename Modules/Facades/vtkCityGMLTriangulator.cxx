@@ -21,6 +21,7 @@
 #include "vtkPolygon.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -47,8 +48,22 @@ int vtkCityGMLTriangulator::RequestData(
   vtkIdType simplifiedFrom = 0, simplifiedTo = 0;
   std::vector<std::vector<vtkIdType>> rings;
   std::vector<std::array<vtkIdType, 3>> big;
+  // Progress about every 1 % of the cells; a cancel (AbortExecute) stops
+  // there and leaves the output empty.
+  const vtkIdType step = std::max<vtkIdType>(1, numCells / 100);
+  vtkIdType nextReport = step;
   for (vtkIdType c = 0; c < numCells;)
   {
+    if (c >= nextReport)
+    {
+      nextReport = c + step;
+      this->UpdateProgress(static_cast<double>(c) / numCells);
+      if (this->GetAbortExecute())
+      {
+        output->Initialize();
+        return 1;
+      }
+    }
     // This polygon's cells: the exterior ring and the interior rings after it.
     vtkIdType end = c + 1;
     while (ring && polygonIndex && end < numCells && ring->GetValue(end) > 0 &&

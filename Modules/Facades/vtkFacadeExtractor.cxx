@@ -779,6 +779,8 @@ int vtkFacadeExtractor::RequestData(
   for (int b = 0; b < numBuildings; ++b)
   {
     this->UpdateProgress(static_cast<double>(b) / numBuildings);
+    if (this->GetAbortExecute())
+      return 1; // cancelled: the outputs stay empty
     const std::string bid = buildingIds->GetValue(b);
     const BuildingCells bc = GatherBuilding(input, cellsOf[b], types, surfaceIds, ringIndex);
     std::vector<Piece> pieces;

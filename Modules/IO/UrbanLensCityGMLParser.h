@@ -43,6 +43,7 @@ public:
   std::string FileName;
   bool ReadTextures;
   std::function<void(double)> Progress;   // the fraction of the file's bytes parsed
+  std::function<bool()> Cancelled;        // asked after each block: true stops (no error)
   std::unordered_set<std::string> Wanted; // building/part ids whose geometry is kept; empty: all
   std::size_t MaximumTagLength = 1 << 20;
   std::size_t MaximumIdLength = 4096;

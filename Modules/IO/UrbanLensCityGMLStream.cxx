@@ -200,6 +200,11 @@ bool CityGMLParser::Parse()
     if (this->Progress && fileSize > 0)
       this->Progress(
         std::min(1.0, static_cast<double>(gzoffset(in)) / fileSize)); // compressed bytes for .gz
+    if (this->Cancelled && this->Cancelled())
+    {
+      ok = false; // the reader knows it was cancelled and reports no error
+      break;
+    }
     if (last)
     {
       break;

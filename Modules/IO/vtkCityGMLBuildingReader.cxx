@@ -21,6 +21,7 @@ bool vtkCityGMLBuildingReader::ReadFile(ParsedCity& city)
   auto configured = [this, &asked](CityGMLParser& parser, double from, double span) {
     parser.Progress = [this, from, span](
                         double fraction) { this->UpdateProgress(from + span * fraction); };
+    parser.Cancelled = [this]() { return this->GetAbortExecute() != 0; };
     parser.Wanted.insert(asked.begin(), asked.end());
     parser.MaximumTagLength = static_cast<std::size_t>(this->GetMaximumTagLength());
     parser.MaximumIdLength = static_cast<std::size_t>(this->GetMaximumIdLength());

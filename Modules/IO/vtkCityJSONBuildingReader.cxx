@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -84,6 +85,8 @@ public:
 
   std::size_t MaximumIdLength = 4096;
   bool ReadTextures = true;
+  // Called with the share of the objects converted; false stops (cancelled).
+  std::function<bool(double)> Step;
 
 private:
   void AddObject(const std::string& id, const Json::Value& object, int building,
@@ -516,8 +519,12 @@ bool Converter::Convert(const Json::Value& root)
       ": a CityJSON document needs \"CityObjects\" (an object) and \"vertices\" (an array)";
     return false;
   }
-  for (const std::string& id : this->Objects->getMemberNames())
+  const std::vector<std::string> ids = this->Objects->getMemberNames();
+  for (std::size_t i = 0; i < ids.size(); ++i)
   {
+    const std::string& id = ids[i];
+    if (this->Step && i % 64 == 0 && !this->Step(static_cast<double>(i) / ids.size()))
+      return false;
     if (id.size() > this->MaximumIdLength)
     {
       this->City.Fatal = this->File + ": a CityObject id of " + std::to_string(id.size()) +
@@ -552,6 +559,11 @@ bool vtkCityJSONBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
     city.Fatal = file + ": file is empty";
     return false;
   }
+  // jsoncpp parses the whole text in one call: the progress says when the
+  // text is read (a tenth) and parsed (half), then per object converted.
+  this->UpdateProgress(0.1);
+  if (this->GetAbortExecute())
+    return false;
   Json::CharReaderBuilder builder;
   std::unique_ptr<Json::CharReader> reader(builder.newCharReader());
   Json::Value root;
@@ -565,7 +577,14 @@ bool vtkCityJSONBuildingReader::ReadFile(urbanlens_io::ParsedCity& city)
   }
   text.clear();
   text.shrink_to_fit();
+  this->UpdateProgress(0.5);
+  if (this->GetAbortExecute())
+    return false;
   Converter converter(file, city);
+  converter.Step = [this](double fraction) {
+    this->UpdateProgress(0.5 + 0.3 * fraction);
+    return !this->GetAbortExecute();
+  };
   converter.MaximumIdLength = static_cast<std::size_t>(this->GetMaximumIdLength());
   converter.ReadTextures = this->GetReadTextures();
   return converter.Convert(root);

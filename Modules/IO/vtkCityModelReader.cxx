@@ -127,6 +127,8 @@ bool vtkCityModelReader::Parse(ParsedCity& city, std::string& srsName)
   {
     city.Fatal = std::string(this->FileName) + ": " + e.what();
   }
+  if (this->GetAbortExecute())
+    return false; // cancelled (AbortExecute): nothing read, and no error
   for (const std::string& e : city.Errors)
   {
     this->ReportError(e);
@@ -215,8 +217,19 @@ int vtkCityModelReader::RequestData(
   std::string error;
   std::vector<std::string> warnings;
   std::string srsName; // SrsNameOverride or the file's
+  // The stages after parsing report their share of the last fifth and stop
+  // when cancelled (AbortExecute, checked at each stage and by the parsers
+  // per block or building); a cancelled read leaves an empty output and no error.
+  auto going = [this, output](double fraction) {
+    this->UpdateProgress(fraction);
+    if (this->GetAbortExecute())
+      output->Initialize();
+    return !this->GetAbortExecute();
+  };
   if (!this->Parse(city, srsName))
-    return 0;
+    return this->GetAbortExecute() ? 1 : 0;
+  if (!going(0.8))
+    return 1;
   if (!urbanlens_io::SelectBuildings(
         city, this->BuildingIds, this->NeighbourhoodRadius, srsName, this->FileName, error))
   {
@@ -228,6 +241,8 @@ int vtkCityModelReader::RequestData(
   const std::size_t units =
     urbanlens_io::SelectLevelOfDetail(city, this->LOD, this->FileName, warnings);
   this->ReportWarnings(warnings);
+  if (!going(0.83))
+    return 1;
 
   // Plausibility of the coordinates for the declared CRS: axis order, degrees
   // that are not degrees, absurd values. What cannot be placed is reported
@@ -250,6 +265,8 @@ int vtkCityModelReader::RequestData(
                            ? std::string(": no building polygons found (in any LoD)")
                            : ": no LOD" + std::to_string(this->LOD) + " building polygons found"));
 
+  if (!going(0.86))
+    return 1;
   urbanlens_io::OutputFrame frame;
   this->ToLocalFrame(city, geographic, frame.Unit, frame.OriginLatLonHeight);
   urbanlens_io::DropImplausibleLocal(city.Polygons, city.BuildingIds, warnings, this->FileName);
@@ -264,6 +281,8 @@ int vtkCityModelReader::RequestData(
       std::string(this->FileName) + ": no building with usable coordinates remains");
     return 0;
   }
+  if (!going(0.9))
+    return 1;
   urbanlens_io::ClassifyUnthematicPolygons(city.Polygons);
   this->DuplicateSurfaceIds = urbanlens_io::AssignSurfaceIds(city);
   if (this->DuplicateSurfaceIds > 0)
@@ -273,6 +292,8 @@ int vtkCityModelReader::RequestData(
          "kept as its own surface (SurfaceId gets a '~N' suffix, SurfaceGmlId keeps the id "
          "as written)");
 
+  if (!going(0.93))
+    return 1;
   frame.FileName = this->FileName;
   frame.Version = this->Version;
   frame.SrsName = srsName;

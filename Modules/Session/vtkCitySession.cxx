@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkCitySession.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCityJSONBuildingReader.h"
 #include "vtkCommand.h"
@@ -19,6 +20,7 @@
 #include "vtkUrbanLensImageReader.h"
 #include "vtkUrbanLensMessages.h"
 
+#include <atomic>
 #include <map>
 #include <unordered_map>
 
@@ -40,6 +42,10 @@ struct vtkCitySession::Internals
   std::map<vtkIdType, vtkSmartPointer<vtkMCOPCameraRig>> Rigs;
   std::unordered_map<std::string, vtkIdType> FirstIndexOf;
   bool Indexed = false;
+  // Cancel() may come from another thread; the part's AbortExecute is set
+  // on the thread running it, at its next progress report.
+  std::atomic<bool> CancelRequested{ false };
+  bool Cancelled = false;
 
   void Drop()
   {
@@ -118,11 +124,16 @@ void vtkCitySession::Report(unsigned long event, const char* text)
   }
 }
 
-void vtkCitySession::Relay(vtkObject*, unsigned long event, void* clientData, void* callData)
+void vtkCitySession::Relay(vtkObject* part, unsigned long event, void* clientData, void* callData)
 {
   auto* self = static_cast<vtkCitySession*>(clientData);
   if (event == vtkCommand::ProgressEvent)
-    self->InvokeEvent(vtkCommand::ProgressEvent, callData);
+  {
+    self->InvokeEvent(vtkCommand::ProgressEvent, callData); // an observer may Cancel() here
+    if (self->Internal->CancelRequested)
+      if (auto* algorithm = vtkAlgorithm::SafeDownCast(part))
+        algorithm->AbortExecuteOn();
+  }
   else
     self->Report(event, static_cast<const char*>(callData));
 }
@@ -134,10 +145,34 @@ void vtkCitySession::Watch(vtkObject* part)
     part->AddObserver(event, this->Internal->Relay);
 }
 
+void vtkCitySession::Cancel()
+{
+  this->Internal->CancelRequested = true;
+}
+
+bool vtkCitySession::GetCancelled() const
+{
+  return this->Internal->Cancelled;
+}
+
+// Clears a cancel request before a part runs, and says after it whether it was cancelled.
+void vtkCitySession::Begin()
+{
+  this->Internal->CancelRequested = false;
+  this->Internal->Cancelled = false;
+}
+
+bool vtkCitySession::Aborted(vtkAlgorithm* part)
+{
+  this->Internal->Cancelled = part->GetAbortExecute() != 0;
+  return this->Internal->Cancelled;
+}
+
 bool vtkCitySession::Open()
 {
   Internals& in = *this->Internal;
   in.Drop();
+  this->Begin();
   this->Errors.clear();
   this->Warnings.clear();
   this->Modified();
@@ -165,6 +200,8 @@ bool vtkCitySession::Open()
   }
   this->SetProgressText("read");
   in.Reader->Update();
+  if (this->Aborted(in.Reader))
+    return false;
   // A fatal error leaves no output; any error fails unless KeepGoing.
   const bool fatal = in.Reader->GetOutput()->GetNumberOfCells() == 0 && !this->Errors.empty();
   in.Read = !fatal && (this->KeepGoing || this->Errors.empty());
@@ -208,12 +245,19 @@ vtkFacadeExtractor* vtkCitySession::GetFacades()
   if (!in.FacadesTried)
   {
     in.FacadesTried = true;
+    this->Begin();
     const std::size_t errorsBefore = this->Errors.size();
     vtkNew<vtkFacadeExtractor> extractor;
     this->Watch(extractor);
     extractor->SetInputConnection(in.Reader->GetOutputPort());
     this->SetProgressText("facades");
     extractor->Update();
+    if (this->Aborted(extractor))
+    {
+      extractor->RemoveObserver(in.Relay);
+      in.FacadesTried = false; // made again when asked again
+      return nullptr;
+    }
     if (this->KeepGoing || this->Errors.size() == errorsBefore)
       in.Facades = extractor;
     else
@@ -279,7 +323,13 @@ vtkMCOPCameraRig* vtkCitySession::GetCameraRig(vtkIdType index)
   rig->SetNearDistance(s->GetNearDistance());
   rig->SetFarDistance(s->GetFarDistance());
   this->SetProgressText("rig");
+  this->Begin();
   rig->Update();
+  if (this->Aborted(rig))
+  {
+    rig->Modified(); // runs again when asked again
+    return nullptr;
+  }
   return rig;
 }
 
@@ -307,4 +357,5 @@ void vtkCitySession::PrintSelf(ostream& os, vtkIndent indent)
      << " rigs\n";
   os << indent << "Messages: " << this->Errors.size() << " errors, " << this->Warnings.size()
      << " warnings\n";
+  os << indent << "Cancelled: " << (in.Cancelled ? "yes" : "no") << "\n";
 }

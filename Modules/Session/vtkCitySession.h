@@ -42,6 +42,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkFacadeExtractor;
 class vtkMCOPCameraRig;
 class vtkTable;
@@ -141,6 +142,22 @@ public:
 
   ///@{
   /**
+   * Cancel() asks the Open(), GetFacades() or GetCameraRig() running now to
+   * stop: the part at work aborts at its next progress report
+   * (vtkAlgorithm::AbortExecute; the CityGML reader reports every 256 KiB
+   * parsed). Safe from another thread or from an observer of this object's
+   * ProgressEvent. Each of those calls starts with the request cleared, so
+   * a caller cancelling from another thread asks again at each ProgressEvent.
+   * A cancelled Open() returns false with no error message and
+   * GetCancelled() true; a cancelled GetFacades() returns null (and runs
+   * again on the next call), a cancelled GetCameraRig() null.
+   */
+  void Cancel();
+  bool GetCancelled() const;
+  ///@}
+
+  ///@{
+  /**
    * The buildings read, in the reader's order (file order for CityGML; id
    * order for CityJSON, whose parser sorts the objects); FindBuilding gives
    * the index of the first building with that gml:id, -1 where there is
@@ -178,6 +195,9 @@ private:
 
   // Observes a part: its messages and progress become the session's.
   void Watch(vtkObject* part);
+  // Cancel(): the request cleared before a part runs, and whether it aborted after.
+  void Begin();
+  bool Aborted(vtkAlgorithm* part);
   void Report(unsigned long event, const char* text);
   static void Relay(vtkObject* part, unsigned long event, void* self, void* callData);
 

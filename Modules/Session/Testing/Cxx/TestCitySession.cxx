@@ -413,6 +413,111 @@ TEST(CitySession, ProgressNamesItsStage)
   EXPECT_EQ(stages.Seen, (std::vector<std::string>{ "read", "facades" }));
 }
 
+namespace
+{
+// The progress of one stage ("read", "facades"), and a Cancel() at the
+// `cancelAt`-th report of it with a value above 0 (0: never).
+struct ProgressLog
+{
+  vtkCitySession* Session;
+  std::string Stage;
+  int CancelAt;
+  std::vector<double> Values;
+  vtkNew<vtkCallbackCommand> Command;
+  ProgressLog(vtkCitySession* session, const std::string& stage, int cancelAt)
+    : Session(session)
+    , Stage(stage)
+    , CancelAt(cancelAt)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* call) {
+      auto* log = static_cast<ProgressLog*>(self);
+      const char* stage = log->Session->GetProgressText();
+      if (!stage || log->Stage != stage)
+        return;
+      const double value = *static_cast<double*>(call);
+      log->Values.push_back(value);
+      const auto above =
+        std::count_if(log->Values.begin(), log->Values.end(), [](double v) { return v > 0.0; });
+      if (log->CancelAt > 0 && value > 0.0 && above == log->CancelAt)
+        log->Session->Cancel();
+    });
+    session->AddObserver(vtkCommand::ProgressEvent, this->Command);
+  }
+  // Values strictly between the stage's start and the end of its parsing.
+  std::size_t During(double end) const
+  {
+    std::set<double> inside;
+    for (double v : this->Values)
+      if (v > 0.0 && v < end)
+        inside.insert(v);
+    return inside.size();
+  }
+};
+}
+
+// The readers report while they parse, not only at the end: CityGML per
+// 256 KiB block (Potsdam: 1.4 MB), CityJSON when the text is read,
+// parsed and per 64 objects converted (Delft: 1.4 MB), and the stages after.
+TEST(CitySession, TheReadReportsProgressWhileParsing)
+{
+  for (const char* name : { "Potsdam_LoD1.gml", "delft.json" })
+  {
+    vtkNew<vtkCitySession> session;
+    ProgressLog log(session, "read", 0);
+    session->SetFileName(DataFile(name).c_str());
+    session->KeepGoingOn();
+    ASSERT_TRUE(session->Open()) << name;
+    EXPECT_GE(log.During(0.8), 3u) << name << ": values while parsing";
+    EXPECT_GE(log.During(1.0) - log.During(0.8), 3u) << name << ": values after parsing";
+    ASSERT_FALSE(log.Values.empty());
+    EXPECT_EQ(log.Values.back(), 1.0) << name;
+    EXPECT_TRUE(std::is_sorted(log.Values.begin(), log.Values.end())) << name;
+  }
+}
+
+// Cancel() from a ProgressEvent observer stops the read at the reader's
+// next check: Open() fails with no error message, the progress stops where
+// it was, and the next Open() reads the whole file again. A cancelled
+// façade extraction gives null and runs again when asked again.
+TEST(CitySession, CancelStopsTheReadAndTheFacadesWithoutAnError)
+{
+  for (const char* name : { "berlin_open_data_sample_data.citygml", "delft.json" })
+  {
+    vtkNew<vtkCitySession> session;
+    session->SetFileName(DataFile(name).c_str());
+    session->KeepGoingOn();
+    Counter quiet(session, vtkCommand::WarningEvent); // Delft's footprint warnings
+    {
+      ProgressLog log(session, "read", 1);
+      EXPECT_FALSE(session->Open()) << name;
+      EXPECT_TRUE(session->GetCancelled()) << name;
+      EXPECT_TRUE(session->GetErrorMessages().empty())
+        << name << ": " << session->GetErrorMessages().front();
+      ASSERT_FALSE(log.Values.empty());
+      EXPECT_LT(*std::max_element(log.Values.begin(), log.Values.end()), 0.6)
+        << name << ": the read went on after the cancel";
+      EXPECT_EQ(session->GetNumberOfBuildings(), 0) << name;
+      EXPECT_EQ(session->GetFacades(), nullptr) << name;
+      session->RemoveObserver(log.Command);
+    }
+    ASSERT_TRUE(session->Open()) << name;
+    EXPECT_FALSE(session->GetCancelled()) << name;
+    EXPECT_GT(session->GetNumberOfBuildings(), 10) << name;
+    {
+      ProgressLog log(session, "facades", 1);
+      EXPECT_EQ(session->GetFacades(), nullptr) << name;
+      EXPECT_TRUE(session->GetCancelled()) << name;
+      session->RemoveObserver(log.Command);
+    }
+    ASSERT_NE(session->GetFacades(), nullptr) << name;
+    EXPECT_FALSE(session->GetCancelled()) << name;
+    EXPECT_EQ(
+      session->GetFacades()->GetBuildingTable()->GetNumberOfRows(), session->GetNumberOfBuildings())
+      << name;
+  }
+}
+
 TEST(CitySession, PrintSelfShowsEverySetting)
 {
   vtkNew<vtkCitySession> session;
