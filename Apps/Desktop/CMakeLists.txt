@@ -7,7 +7,7 @@ add_library(UrbanLensApp STATIC MainWindow.cxx MainWindowViews.cxx MainWindowPan
   MeasurementController.cxx ThematicController.cxx SolarJob.cxx ObjectController.cxx
   FlightController.cxx MenuController.cxx AppCells.cxx
   OverviewStyle.cxx DetailStyle.cxx CityWindow.cxx CityWindowPanel.cxx CityWindowSetups.cxx
-  AppOptions.cxx ErrorReporter.cxx Readout.cxx IdentifyPanel.cxx)
+  AppOptions.cxx ErrorReporter.cxx Readout.cxx IdentifyPanel.cxx OpenJob.cxx ReadingLog.cxx)
 target_include_directories(UrbanLensApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(UrbanLensApp PRIVATE URBANLENS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(UrbanLensApp PUBLIC
@@ -24,9 +24,10 @@ urbanlens_add_launcher(UrbanLens UrbanLens_program)
 
 if (URBANLENS_BUILD_TESTING)
   # Testing/Cxx: the project's bad-input corpus (HostileCorpus.h).
-  urbanlens_add_test(TestUrbanLensApp SOURCES Testing/Cxx/TestUrbanLensApp.cxx Testing/Cxx/TestAppControllers.cxx NO_MAIN
+  urbanlens_add_test(TestUrbanLensApp SOURCES Testing/Cxx/TestUrbanLensApp.cxx Testing/Cxx/TestAppControllers.cxx
+    Testing/Cxx/TestAppOpening.cxx NO_MAIN
     RENDERING WINDOWS TIMEOUT 120 BASELINE "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Baseline"
-    LIBRARIES UrbanLensApp Qt5::Test ZLIB::ZLIB INCLUDES "${CMAKE_SOURCE_DIR}/Testing/Cxx")
+    LIBRARIES UrbanLensApp Qt5::Test ZLIB::ZLIB INCLUDES "${CMAKE_SOURCE_DIR}/Testing/Cxx" "${CMAKE_SOURCE_DIR}/Testing/Tools")
 
   # The command line is parsed before any display is opened: --help and an
   # unknown argument must work with DISPLAY unset.

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CityWindow.h"
 
+#include "OpenJob.h"
 #include "QVTKOpenGLNativeWidget.h"
+#include "ReadingLog.h"
 #include "vtkActor.h"
 #include "vtkBuildingQuery.h"
 #include "vtkCallbackCommand.h"
@@ -128,6 +130,7 @@ CityWindow::CityWindow(QWidget* parent)
   this->Widget->installEventFilter(new ClickFilter(this));
   this->setCentralWidget(this->Widget);
 
+  this->Triangles = vtkSmartPointer<vtkCityGMLTriangulator>::New();
   this->View->SetInputConnection(this->Triangles->GetOutputPort());
   this->Legend->SetWeights(this->View->GetWeights());
   this->Legend->SetPass(this->View->GetPass());
@@ -143,37 +146,35 @@ CityWindow::CityWindow(QWidget* parent)
 
 CityWindow::~CityWindow() = default;
 
+QStringList CityWindow::ReadingMessages() const
+{
+  return this->Reading->GetMessages();
+}
+
 bool CityWindow::OpenFile(const QString& file, bool quiet)
 {
-  // CityGML or CityJSON, by the file's extension or content (the session's choice).
+  if (OpenJob::IsRunningOver(this))
+    return false;                    // one open at a time
+  this->statusBar()->clearMessage(); // the last open's message is not this one's
+  // CityGML or CityJSON, by the file's extension or content (the session's
+  // choice), read and triangulated off the GUI thread with a progress
+  // dialog. The reader's and the triangulation's errors and warnings go to
+  // the window (message box, status bar, View > Reading messages), not the
+  // terminal. Nothing shown is touched until the file has been read.
   vtkNew<vtkCitySession> session;
   session->SetFileName(file.toLocal8Bit().constData());
   session->KeepGoingOn(); // what could be read is shown; only an empty file fails
-  // The reader's and the triangulation's errors and warnings go to the
-  // window (message box, status bar, View > Reading messages), not the
-  // terminal: an observer takes them from the output window.
-  QStringList messages;
-  vtkNew<vtkCallbackCommand> collect;
-  collect->SetClientData(&messages);
-  collect->SetCallback([](vtkObject*, unsigned long, void* list, void* text) {
-    if (!text)
-      return;
-    // VTK's text names the source file and the object first: keep the message.
-    QString m = QString::fromUtf8(static_cast<const char*>(text)).trimmed();
-    const int object = m.lastIndexOf("): ");
-    static_cast<QStringList*>(list)->append(object >= 0 ? m.mid(object + 3).trimmed() : m);
-  });
-  // The session passes on its reader's messages.
-  session->AddObserver(vtkCommand::ErrorEvent, collect);
-  session->AddObserver(vtkCommand::WarningEvent, collect);
-  // The pipeline's "returned failure" repeats the reader's error (a
-  // process-wide switch, restored right after).
-  const int display = vtkObject::GetGlobalWarningDisplay();
-  vtkObject::GlobalWarningDisplayOff();
-  const bool read = session->Open();
-  vtkObject::SetGlobalWarningDisplay(display);
-  session->RemoveAllObservers();
-  if (!read || session->GetReader()->GetOutput()->GetNumberOfCells() == 0)
+  OpenJob job(session, false);
+  job.Run(this, "Opening " + QFileInfo(file).fileName());
+  if (job.Cancelled())
+  {
+    this->statusBar()->showMessage("opening " + QFileInfo(file).fileName() + " cancelled" +
+        (this->FileName.isEmpty() ? QString()
+                                  : ": " + QFileInfo(this->FileName).fileName() + " stays open"),
+      8000);
+    return false;
+  }
+  if (!job.Succeeded())
   {
     const std::string why =
       session->GetErrorMessages().empty() ? "no building surfaces" : session->GetErrorMessages()[0];
@@ -185,12 +186,8 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   }
   this->Session = session;
   this->Reader = session->GetReader();
-  this->Triangles->SetInputConnection(this->Reader->GetOutputPort());
-  const unsigned long triangleWarnings =
-    this->Triangles->AddObserver(vtkCommand::WarningEvent, collect);
-  this->Triangles->Update();
-  this->Triangles->RemoveObserver(triangleWarnings);
-  this->Messages = messages;
+  this->Triangles = job.GetTriangulator(); // triangulated already, off the GUI thread
+  this->View->SetInputConnection(this->Triangles->GetOutputPort());
   // Installed with the first file (nothing to draw before it), again for
   // every file: its photographs get their actors.
   this->View->Install(this->Renderer);
@@ -213,13 +210,7 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   this->ResetCamera();
   this->setWindowTitle("UrbanLens - city view - " + QFileInfo(file).fileName());
   // What was left out is said in the window, the details one click away.
-  if (!this->Messages.isEmpty())
-    this->statusBar()->showMessage(
-      QString("%1 warning(s) while reading (View > Reading messages): %2")
-        .arg(this->Messages.size())
-        .arg(this->Messages.front()));
-  else
-    this->statusBar()->clearMessage();
+  this->Reading->Set(file, job.GetMessages());
   this->ApplySettings();
   this->UpdateFocusLabel();
   return true;

@@ -24,6 +24,7 @@ class QListWidget;
 class QSlider;
 class QSpinBox;
 class QVTKOpenGLNativeWidget;
+class ReadingLog;
 class vtkCamera;
 class vtkCellPicker;
 class vtkCityModelReader;
@@ -78,7 +79,9 @@ public:
   vtkRenderer* GetRenderer() { return this->Renderer; }
   bool IsAnimating() const { return this->Animation.isActive(); }
   /** The warnings and errors of reading the file shown (reader and triangulation). */
-  QStringList ReadingMessages() const { return this->Messages; }
+  QStringList ReadingMessages() const;
+  /** The status bar's count and the list of those messages (shared with the panorama window). */
+  ReadingLog* GetReadingLog() { return this->Reading; }
   /** The whole city from the south-south-west, as on opening (View > Reset camera, R). */
   void ResetCamera();
   /** A wheel step at display point (x, y) (VTK's, origin lower left): zoom towards what is there.
@@ -101,13 +104,14 @@ private:
   vtkNew<vtkRenderer> Renderer;
   vtkSmartPointer<vtkCitySession> Session; // the open file; Reader is its
   vtkSmartPointer<vtkCitySessionReader> Reader;
-  vtkNew<vtkCityGMLTriangulator> Triangles;
+  // The open file's triangles: the opening's own triangulator, taken over.
+  vtkSmartPointer<vtkCityGMLTriangulator> Triangles;
   vtkNew<vtkCityView> View;
   vtkNew<vtkCityViewLegend> Legend;
   vtkSmartPointer<vtkCommand> WheelCommand;
   vtkNew<vtkCellPicker> Picker;
   QString FileName;
-  QStringList Messages;
+  ReadingLog* Reading;
   std::string Selected;
 
   QComboBox* Metric;

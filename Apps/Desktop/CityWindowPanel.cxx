@@ -2,6 +2,7 @@
 // The city window's panel: its widgets, and the settings they make.
 #include "CityWindow.h"
 #include "QVTKOpenGLNativeWidget.h"
+#include "ReadingLog.h"
 #include "vtkActor.h"
 #include "vtkBuildingQuery.h"
 #include "vtkCallbackCommand.h"
@@ -185,11 +186,9 @@ void CityWindow::BuildPanel()
   QMenu* view = this->menuBar()->addMenu("&View");
   view->addAction(
     "&Reset camera", this, [this]() { this->ResetCamera(); }, QKeySequence("R"));
-  view->addAction("Reading &messages", this, [this]() {
-    QMessageBox::information(this, "Reading messages",
-      this->Messages.isEmpty() ? QString("No warnings while reading ") + this->FileName
-                               : this->Messages.join("\n"));
-  });
+  // What reading left out, as the panorama window shows it (one piece of code).
+  this->Reading = new ReadingLog(this);
+  view->addAction(this->Reading->GetAction());
   view->addAction(
     "&Panorama of the selected building", this,
     [this]() {

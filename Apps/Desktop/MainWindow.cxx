@@ -5,7 +5,9 @@
 #include "CityWindow.h"
 #include "ErrorReporter.h"
 #include "IdentifyPanel.h"
+#include "OpenJob.h"
 #include "OverviewStyle.h"
+#include "ReadingLog.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "UrbanLensMCOPCameraTable.h"
@@ -185,22 +187,32 @@ bool MainWindow::Fail(const QString& message)
 
 bool MainWindow::OpenFile(const QString& file, const QString& building)
 {
-  // Everything is read into a new session first; the open file's session
-  // and triangulator are replaced only once the new file has a building to
-  // show, so that a failed open leaves a working window.
+  if (OpenJob::IsRunningOver(this))
+    return false; // File > Open from a nested event loop: one open at a time
+  // The last open's message (an error stays until the next one) is not this one's.
+  this->statusBar()->clearMessage();
+  // Everything is read into a new session first, off the GUI thread with a
+  // progress dialog; the open file's session and triangulator are replaced
+  // only once the new file has a building to show, so that a failed or
+  // cancelled open leaves a working window.
   vtkNew<vtkCitySession> session;
   session->SetFileName(file.toLocal8Bit().constData());
   session->SetLOD(this->Lod);
   session->SetSrsNameOverride(this->Crs.toUtf8().constData());
   session->KeepGoingOn(); // what could be read is shown; only an empty file fails
-  // The reader's errors go to the message box, not the terminal (a
-  // process-wide switch, restored on every path).
-  const int display = vtkObject::GetGlobalWarningDisplay();
-  vtkObject::GlobalWarningDisplayOff();
-  const bool read = session->Open();
-  vtkObject::SetGlobalWarningDisplay(display);
+  OpenJob job(session, true);
+  job.Run(this, "Opening " + QFileInfo(file).fileName());
+  job.ShowTriangulationMessages(); // on the console, as before the job
+  if (job.Cancelled())
+  {
+    this->statusBar()->showMessage("opening " + QFileInfo(file).fileName() + " cancelled" +
+        (this->FileName.isEmpty() ? QString()
+                                  : ": " + QFileInfo(this->FileName).fileName() + " stays open"),
+      8000);
+    return false;
+  }
   vtkCitySessionReader* reader = session->GetReader();
-  if (!read || reader->GetOutput()->GetNumberOfCells() == 0)
+  if (!job.Succeeded() || !reader || reader->GetOutput()->GetNumberOfCells() == 0)
   {
     const auto& errors = session->GetErrorMessages();
     const QString reason =
@@ -224,9 +236,7 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   if (chosen < 0)
     return this->Fail(building.isEmpty() ? file + ": no building has walls to show in a panorama"
                                          : file + ": no building with gml:id '" + building + "'");
-  vtkNew<vtkCityGMLTriangulator> triangulator;
-  triangulator->SetInputConnection(reader->GetOutputPort());
-  triangulator->Update();
+  vtkCityGMLTriangulator* triangulator = job.GetTriangulator();
 
   this->Session = session;
   this->Reader = reader;
@@ -272,7 +282,9 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   if (QFileInfo::exists(this->BookmarkFile()))
     this->LoadBookmarks(this->BookmarkFile());
   this->Building = -1;
-  return this->SelectBuilding(chosen);
+  const bool shown = this->SelectBuilding(chosen);
+  this->Reading->Set(file, job.GetMessages());
+  return shown;
 }
 
 bool MainWindow::SelectBuilding(int index)

@@ -42,6 +42,7 @@ class QSpinBox;
 class QDoubleSpinBox;
 class QVTKOpenGLNativeWidget;
 class ErrorReporter;
+class ReadingLog;
 class IdentifyPanel;
 class CityWindow;
 class OverviewStyle;
@@ -78,6 +79,8 @@ public:
   void SetReaderOptions(int lod, const QString& crs);
   const QString& GetFileName() const { return this->FileName; }
   ErrorReporter* GetErrorReporter() { return this->Errors; }
+  /** What reading the open file left out: the status bar's count, View > Reading messages. */
+  ReadingLog* GetReadingLog() { return this->Reading; }
   /** The File > Open Recent entries, newest first. */
   QStringList GetRecentFiles() const;
   ///@{
@@ -360,6 +363,7 @@ private:
   QLabel* Status;
   IdentifyPanel* Identification;
   ErrorReporter* Errors;
+  ReadingLog* Reading = nullptr;
   QProgressBar* Progress;
   QSpinBox* SizeBox;
   QDoubleSpinBox* NearBox;

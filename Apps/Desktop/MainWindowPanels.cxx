@@ -5,6 +5,7 @@
 
 #include "ErrorReporter.h"
 #include "IdentifyPanel.h"
+#include "ReadingLog.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkActor2D.h"
@@ -12,6 +13,7 @@
 #include "vtkProperty2D.h"
 #include "vtkThematicColorMap.h"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
@@ -22,6 +24,8 @@
 #include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
+#include <QMenu>
+#include <QMenuBar>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSizePolicy>
@@ -326,4 +330,9 @@ void MainWindow::BuildMenus()
   connect(m, &M::BookmarkRequested, this,
     [this](const QString& name) { this->GoToBookmark(name.toStdString()); });
   connect(m, &M::AboutRequested, this, &MainWindow::ShowAbout);
+  // What reading left out, as the city window shows it (one piece of code).
+  this->Reading = new ReadingLog(this);
+  for (QAction* menu : this->menuBar()->actions())
+    if (menu->menu() && menu->text() == "&View")
+      menu->menu()->addAction(this->Reading->GetAction());
 }
