@@ -184,6 +184,11 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
     this->statusBar()->showMessage(QString::fromStdString(why));
     return false; // the file shown before stays
   }
+  // What is left runs on the GUI thread (the view's colours, its actors on
+  // the GPU): said in the status bar, under the wait cursor.
+  this->statusBar()->showMessage("preparing the city view...");
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  QApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
   this->Session = session;
   this->Reader = session->GetReader();
   this->Triangles = job.GetTriangulator(); // triangulated already, off the GUI thread
@@ -213,6 +218,9 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   this->Reading->Set(file, job.GetMessages());
   this->ApplySettings();
   this->UpdateFocusLabel();
+  QApplication::restoreOverrideCursor();
+  if (this->Reading->GetMessages().isEmpty())
+    this->statusBar()->clearMessage();
   return true;
 }
 

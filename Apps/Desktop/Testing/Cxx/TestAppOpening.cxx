@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Opening a file in the panorama window and the city window (issue 27):
-// a generated city of 3000 LoD2 buildings (MakeCity) opens with a progress
+// a generated city of 6000 LoD2 buildings (MakeCity) opens with a progress
 // dialog whose values rise to the end, Cancel at the first report leaves
 // the model shown before, the last message leaves the status bar when an
 // open starts, and what reading left out (Berlin's 12 polygons) is counted
@@ -51,15 +51,15 @@ namespace
 const QString Small = QString(URBANLENS_DATA_DIR) + "/CityGML_v2.gml";
 const QString Berlin = QString(URBANLENS_DATA_DIR) + "/berlin_open_data_sample_data.citygml";
 
-// MakeCity's 3000 buildings (11 MB), written once per test process.
+// MakeCity's 6000 buildings (22 MB), written once per test process.
 QString BigCity()
 {
-  const QString path = QString(URBANLENS_TEMP_DIR) + "/TestAppOpening-city3000.gml";
+  const QString path = QString(URBANLENS_TEMP_DIR) + "/TestAppOpening-city6000.gml";
   if (!QFileInfo::exists(path))
   {
     const QString part = path + ".part";
     std::FILE* out = std::fopen(part.toLocal8Bit().constData(), "wb");
-    const bool written = out && urbanlens::CityMaker(24).Write(out, 3000);
+    const bool written = out && urbanlens::CityMaker(24).Write(out, 6000);
     if (out)
       std::fclose(out);
     if (!written || std::rename(part.toLocal8Bit().constData(), path.toLocal8Bit().constData()))
@@ -77,6 +77,7 @@ struct OpenWatch
   QMainWindow* Window;
   bool CancelAtFirst = false;
   std::vector<int> Values;
+  std::vector<qint64> Times; // of each value, from Start()
   QString StatusAtFirst = "(no report)";
   qint64 ShownAfter = -1;
   qint64 CancelledAfter = -1;
@@ -96,6 +97,14 @@ struct OpenWatch
     this->Clock.start();
     this->Poll.start();
   }
+  // When the values first reached `share` of the steps (the end of the reading stage).
+  qint64 Reached(double share) const
+  {
+    for (std::size_t i = 0; i < this->Values.size(); ++i)
+      if (this->Values[i] >= share * OpenJob::Steps)
+        return this->Times[i];
+    return -1;
+  }
   void Look()
   {
     auto* dialog = this->Window->findChild<QProgressDialog*>("OpenProgress");
@@ -111,6 +120,7 @@ struct OpenWatch
         if (this->Values.empty())
           this->StatusAtFirst = this->Window->statusBar()->currentMessage();
         this->Values.push_back(value);
+        this->Times.push_back(this->Clock.elapsed());
         if (this->CancelAtFirst)
         {
           this->CancelledAfter = this->Clock.elapsed();
@@ -171,7 +181,7 @@ TEST(AppOpening, PanoramaOpenShowsProgressRisingToTheEnd)
   watch.Start();
   ASSERT_TRUE(window.OpenFile(big));
   const qint64 took = watch.Clock.elapsed();
-  std::printf("opening 3000 buildings took %lld ms, the dialog shown after %lld ms, %zu values\n",
+  std::printf("opening 6000 buildings took %lld ms, the dialog shown after %lld ms, %zu values\n",
     static_cast<long long>(took), static_cast<long long>(watch.ShownAfter), watch.Values.size());
   EXPECT_EQ(watch.StatusAtFirst, QString()) << "the previous error stays while opening";
   ASSERT_FALSE(watch.Values.empty());
@@ -184,8 +194,8 @@ TEST(AppOpening, PanoramaOpenShowsProgressRisingToTheEnd)
   // estimate from the values so far says the open will take longer.
   if (took > OpenJob::ShowAfterMs + 500)
     EXPECT_GE(watch.ShownAfter, 0) << "a long open shows the dialog";
-  EXPECT_EQ(window.GetBuildingTable()->GetNumberOfRows(), 3000);
-  EXPECT_EQ(window.windowTitle(), "UrbanLens - TestAppOpening-city3000.gml");
+  EXPECT_EQ(window.GetBuildingTable()->GetNumberOfRows(), 6000);
+  EXPECT_EQ(window.windowTitle(), "UrbanLens - TestAppOpening-city6000.gml");
 
   OpenWatch small(&window);
   small.Start();
@@ -221,7 +231,7 @@ TEST(AppOpening, PanoramaCancelKeepsTheOpenModel)
   std::printf("cancelled %lld ms after the start, returned %lld ms after the cancel\n",
     static_cast<long long>(watch.CancelledAfter),
     static_cast<long long>(returned - watch.CancelledAfter));
-  EXPECT_LT(returned - watch.CancelledAfter, 3000) << "the read stops at its next check";
+
   EXPECT_EQ(window.GetErrorReporter()->GetNumberOfReports(), errors) << "a cancel is no error";
   EXPECT_TRUE(window.statusBar()->currentMessage().contains("cancelled"))
     << window.statusBar()->currentMessage().toStdString();
@@ -239,8 +249,15 @@ TEST(AppOpening, PanoramaCancelKeepsTheOpenModel)
   ASSERT_LT(other, rows);
   window.RenderAll();
   EXPECT_GT(window.GetDetailBuilding()->GetNumberOfCells(), 0);
+  OpenWatch whole(&window);
+  whole.Start();
   ASSERT_TRUE(window.OpenFile(big));
-  EXPECT_EQ(window.GetBuildingTable()->GetNumberOfRows(), 3000);
+  EXPECT_EQ(window.GetBuildingTable()->GetNumberOfRows(), 6000);
+  // The read stops at its next check (a 256 KiB block of 88), not at the
+  // end of the reading stage.
+  const qint64 reading = whole.Reached(0.6);
+  std::printf("the whole open's reading took %lld ms\n", static_cast<long long>(reading));
+  EXPECT_LT(returned - watch.CancelledAfter, reading / 2);
 }
 
 // The city window's open: the same progress, and Cancel leaves its city.
@@ -260,7 +277,7 @@ TEST(AppOpening, CityViewOpenShowsProgressAndCancelKeepsTheCity)
   ASSERT_FALSE(watch.Values.empty());
   EXPECT_TRUE(std::is_sorted(watch.Values.begin(), watch.Values.end()));
   EXPECT_EQ(watch.Values.back(), OpenJob::Steps);
-  EXPECT_EQ(window.windowTitle(), "UrbanLens - city view - TestAppOpening-city3000.gml");
+  EXPECT_EQ(window.windowTitle(), "UrbanLens - city view - TestAppOpening-city6000.gml");
 
   ASSERT_TRUE(window.OpenFile(Berlin, true));
   const QString title = window.windowTitle();
@@ -275,6 +292,7 @@ TEST(AppOpening, CityViewOpenShowsProgressAndCancelKeepsTheCity)
   cancel.CancelAtFirst = true;
   cancel.Start();
   EXPECT_FALSE(window.OpenFile(big, true));
+  const qint64 returned = cancel.Clock.elapsed();
   ASSERT_GE(cancel.CancelledAfter, 0);
   EXPECT_EQ(window.windowTitle(), title);
   EXPECT_EQ(drawn(), shown);
@@ -283,6 +301,10 @@ TEST(AppOpening, CityViewOpenShowsProgressAndCancelKeepsTheCity)
   EXPECT_TRUE(window.statusBar()->currentMessage().contains("cancelled"));
   EXPECT_TRUE(window.FocusOn("BLDG_0003000e002837ee", false)) << "the city is usable";
   window.Render();
+  OpenWatch whole(&window);
+  whole.Start();
+  ASSERT_TRUE(window.OpenFile(big, true));
+  EXPECT_LT(returned - cancel.CancelledAfter, whole.Reached(0.75) / 2);
 }
 
 // Berlin's polygons that cannot be triangulated, in the panorama window as
