@@ -165,15 +165,9 @@ bool CityWindow::OpenFile(const QString& file, bool quiet)
   session->SetFileName(file.toLocal8Bit().constData());
   session->KeepGoingOn(); // what could be read is shown; only an empty file fails
   OpenJob job(session, false);
-  job.Run(this, "Opening " + QFileInfo(file).fileName());
+  job.Run(this, file, this->FileName); // a cancel is said in the status bar
   if (job.Cancelled())
-  {
-    this->statusBar()->showMessage("opening " + QFileInfo(file).fileName() + " cancelled" +
-        (this->FileName.isEmpty() ? QString()
-                                  : ": " + QFileInfo(this->FileName).fileName() + " stays open"),
-      8000);
     return false;
-  }
   if (!job.Succeeded())
   {
     const std::string why =

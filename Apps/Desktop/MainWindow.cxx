@@ -201,16 +201,10 @@ bool MainWindow::OpenFile(const QString& file, const QString& building)
   session->SetSrsNameOverride(this->Crs.toUtf8().constData());
   session->KeepGoingOn(); // what could be read is shown; only an empty file fails
   OpenJob job(session, true);
-  job.Run(this, "Opening " + QFileInfo(file).fileName());
-  job.ShowTriangulationMessages(); // on the console, as before the job
+  job.Run(this, file, this->FileName); // a cancel is said in the status bar
+  job.ShowTriangulationMessages();     // on the console, as before the job
   if (job.Cancelled())
-  {
-    this->statusBar()->showMessage("opening " + QFileInfo(file).fileName() + " cancelled" +
-        (this->FileName.isEmpty() ? QString()
-                                  : ": " + QFileInfo(this->FileName).fileName() + " stays open"),
-      8000);
     return false;
-  }
   vtkCitySessionReader* reader = session->GetReader();
   if (!job.Succeeded() || !reader || reader->GetOutput()->GetNumberOfCells() == 0)
   {

@@ -12,7 +12,10 @@
 
 #include <QApplication>
 #include <QEventLoop>
+#include <QFileInfo>
+#include <QMainWindow>
 #include <QProgressDialog>
+#include <QStatusBar>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
@@ -119,9 +122,10 @@ bool OpenJob::IsRunningOver(QWidget* parent)
   return parent->findChild<QProgressDialog*>("OpenProgress", Qt::FindDirectChildrenOnly) != nullptr;
 }
 
-void OpenJob::Run(QWidget* parent, const QString& label)
+void OpenJob::Run(QMainWindow* window, const QString& file, const QString& shown)
 {
-  QProgressDialog progress(label, "Cancel", 0, Steps, parent);
+  const QString label = "Opening " + QFileInfo(file).fileName();
+  QProgressDialog progress(label, "Cancel", 0, Steps, window);
   progress.setObjectName("OpenProgress");
   progress.setWindowTitle("UrbanLens");
   progress.setWindowModality(Qt::WindowModal);
@@ -148,6 +152,10 @@ void OpenJob::Run(QWidget* parent, const QString& label)
   QApplication::restoreOverrideCursor();
   disconnect(cancel); // closing the dialog says "canceled" too
   progress.close();
+  if (this->CancelRequested)
+    window->statusBar()->showMessage("opening " + QFileInfo(file).fileName() + " cancelled" +
+        (shown.isEmpty() ? QString() : ": " + QFileInfo(shown).fileName() + " stays open"),
+      8000);
 }
 
 void OpenJob::ShowTriangulationMessages() const

@@ -27,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+class QMainWindow;
 class QWidget;
 class vtkCallbackCommand;
 
@@ -43,12 +44,14 @@ public:
   ~OpenJob() override;
 
   /**
-   * Runs the open on the thread pool and waits in an event loop, with a
-   * window-modal progress dialog over `parent` (object name "OpenProgress",
-   * Steps steps) shown once the open has taken ShowAfterMs, so that small
-   * files do not flash it. Returns when the open is over.
+   * Runs the open of `file` on the thread pool and waits in an event loop,
+   * with a window-modal progress dialog over `window` (object name
+   * "OpenProgress", Steps steps) shown once the open has taken ShowAfterMs,
+   * so that small files do not flash it. Returns when the open is over; a
+   * cancel is said in the window's status bar, with `shown` (the file
+   * shown now, if any) staying open.
    */
-  void Run(QWidget* parent, const QString& label);
+  void Run(QMainWindow* window, const QString& file, const QString& shown);
   /** Whether `parent` is in Run() now (a second open waits for the first). */
   static bool IsRunningOver(QWidget* parent);
   static constexpr int ShowAfterMs = 400;
