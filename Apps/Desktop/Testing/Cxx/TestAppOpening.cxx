@@ -271,6 +271,7 @@ TEST(AppOpening, CityViewOpenShowsProgressAndCancelKeepsTheCity)
   EXPECT_FALSE(window.OpenFile(QString(URBANLENS_TEMP_DIR) + "/no-such-city.gml", true));
   ASSERT_FALSE(window.statusBar()->currentMessage().isEmpty());
   OpenWatch watch(&window);
+  watch.ScreenshotPath = QString(URBANLENS_TEMP_DIR) + "/TestAppOpening-city-progress.png";
   watch.Start();
   ASSERT_TRUE(window.OpenFile(big, true));
   EXPECT_EQ(watch.StatusAtFirst, QString()) << "the previous error stays while opening";
