@@ -24,6 +24,7 @@ class QListWidget;
 class QSlider;
 class QSpinBox;
 class QVTKOpenGLNativeWidget;
+class ReadingLog;
 class vtkCamera;
 class vtkCellPicker;
 class vtkCityModelReader;
@@ -80,7 +81,9 @@ public:
   vtkRenderer* GetRenderer() { return this->Renderer; }
   bool IsAnimating() const { return this->Animation.isActive(); }
   /** The warnings and errors of reading the file shown (reader and triangulation). */
-  QStringList ReadingMessages() const { return this->Messages; }
+  QStringList ReadingMessages() const;
+  /** The status bar's count and the list of those messages (shared with the panorama window). */
+  ReadingLog* GetReadingLog() { return this->Reading; }
   /** The whole city from the south-south-west, as on opening (View > Reset camera, R). */
   void ResetCamera();
   /** A wheel step at display point (x, y) (VTK's, origin lower left): zoom towards what is there.
@@ -103,7 +106,8 @@ private:
   vtkNew<vtkRenderer> Renderer;
   vtkSmartPointer<vtkCitySession> Session; // the open file; Reader is its
   vtkSmartPointer<vtkCitySessionReader> Reader;
-  vtkNew<vtkCityGMLTriangulator> Triangles;
+  // The open file's triangles: the opening's own triangulator, taken over.
+  vtkSmartPointer<vtkCityGMLTriangulator> Triangles;
   // Every LoD is read once; the view draws the detail and, under importance
   // LoD, the LoD1 forms beside it (vtkBuildingLevelOfDetail::SplitLevels).
   vtkNew<vtkPolyData> Detailed;
@@ -115,7 +119,7 @@ private:
   vtkSmartPointer<vtkCommand> WheelCommand;
   vtkNew<vtkCellPicker> Picker;
   QString FileName;
-  QStringList Messages;
+  ReadingLog* Reading;
   std::string Selected;
 
   QComboBox* Metric;
