@@ -27,7 +27,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-36}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(FuzzCityGML FuzzCityJSON FuzzCommandLine FuzzRasters FuzzBookmarks)
+[ ${#targets[@]} -gt 0 ] || targets=(FuzzCityGML FuzzCityJSON FuzzCommandLine FuzzRasters FuzzBookmarks FuzzCitySetup)
 bin="$PWD/build-asan/bin"
 [ -x "$bin/FuzzCityGML" ] || bash scripts/sanitize.sh --build
 work="$PWD/build-asan/fuzz"
@@ -49,25 +49,46 @@ done
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="suppressions=$PWD/Testing/Sanitizers/ubsan.supp:print_stacktrace=1:halt_on_error=1"
 declare -A seedOf=([FuzzCityGML]=citygml [FuzzCityJSON]=cityjson [FuzzCommandLine]=cli
-  [FuzzRasters]=rasters [FuzzBookmarks]=bookmarks)
-status=0
-for t in "${targets[@]}"; do
+  [FuzzRasters]=rasters [FuzzBookmarks]=bookmarks [FuzzCitySetup]=citysetup)
+# One target's run; its log is $work/TARGET.log, its status the run's.
+run_target() {
+  local t=$1 log="$work/$1.log" kept=()
   mkdir -p "$corpus/$t"
-  log="$work/$t.log"
   # The kept corpus is read, never written (new inputs go to $corpus).
-  kept=()
   [ -d "$PWD/Testing/Fuzz/corpus/$t" ] && kept=("$PWD/Testing/Fuzz/corpus/$t")
   echo "fuzz: $t for ${seconds}s"
   # -rss_limit_mb / -timeout: an input needing > 2 GB or > 20 s is a finding.
   # -artifact_prefix: FuzzCommandLine works in its scratch folder.
-  if ! (cd "$work" && "$bin/$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
-        -artifact_prefix="$work/" \
+  if ! (cd "$work" && ${URBANLENS_FUZZ_NICE:+nice -n "$URBANLENS_FUZZ_NICE"} "$bin/$t" \
+        -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+        -artifact_prefix="$work/$t-" \
         -max_len=262144 -print_final_stats=1 ${URBANLENS_FUZZ_FORK:+-fork=$URBANLENS_FUZZ_FORK} \
         "$corpus/$t" "$seeds/${seedOf[$t]}" ${kept[@]+"${kept[@]}"} >"$log" 2>&1); then
-    status=1
     echo "fuzz: $t FAILED (see $log):"
     grep -m 5 -E "ERROR|SUMMARY|Test unit written" "$log" || tail -20 "$log"
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$log" | sed "s/^/fuzz: $t /" || true
+    return 1
   fi
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$log" | sed "s/^/fuzz: $t /" || true
+}
+# URBANLENS_FUZZ_JOBS=N: N targets at once (each its own process and log).
+jobs_at_once="${URBANLENS_FUZZ_JOBS:-1}"
+status=0
+running=0
+for t in "${targets[@]}"; do
+  if [ "$jobs_at_once" -le 1 ]; then
+    run_target "$t" || status=1
+    continue
+  fi
+  if [ "$running" -ge "$jobs_at_once" ]; then
+    wait -n || status=1
+    running=$((running - 1))
+  fi
+  run_target "$t" &
+  running=$((running + 1))
+done
+while [ "$running" -gt 0 ]; do
+  wait -n || status=1
+  running=$((running - 1))
 done
 exit $status

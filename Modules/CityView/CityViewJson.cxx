@@ -52,4 +52,30 @@ bool ReadCityViewJson(const std::string& path, const std::string& kind, bool str
   }
   return true;
 }
+
+std::string OneLine(const std::string& text)
+{
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text)
+  {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f)
+      out += c;
+    else if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else if (c == '\t')
+      out += "\\t";
+    else
+    {
+      static const char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    }
+  }
+  return out;
+}
 }

@@ -18,6 +18,13 @@ namespace urbanlens
  */
 bool ReadCityViewJson(const std::string& path, const std::string& kind, bool strict,
   Json::Value& root, std::string& error);
+
+/**
+ * `text` (a key or value of a document, a query) fit for a one-line error:
+ * line breaks, tabs and other control bytes written as \n, \r, \t, \xHH,
+ * so that a message stays one line and sends no terminal control codes.
+ */
+std::string OneLine(const std::string& text);
 }
 
 #endif

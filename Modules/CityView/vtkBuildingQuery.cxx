@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkBuildingQuery.h"
 
+#include "CityViewJson.h"
+
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
@@ -63,15 +65,15 @@ bool vtkBuildingQuery::SetQuery(const std::string& text, std::string& error)
   const std::string value = at == std::string::npos ? std::string() : Trim(text.substr(at + 1));
   if (name.empty() || value.empty())
   {
-    error = "needs NAME=VALUE, NAME>NUMBER or NAME<NUMBER, not '" + text + "'";
+    error = "needs NAME=VALUE, NAME>NUMBER or NAME<NUMBER, not '" + urbanlens::OneLine(text) + "'";
     return false;
   }
   const int op = text[at] == '=' ? Equal : text[at] == '>' ? Greater : Less;
   double number = 0;
   if (op != Equal && !Number(value, number))
   {
-    error =
-      std::string("'") + text[at] + "' compares numbers, not '" + value + "' (in '" + text + "')";
+    error = std::string("'") + text[at] + "' compares numbers, not '" + urbanlens::OneLine(value) +
+      "' (in '" + urbanlens::OneLine(text) + "')";
     return false;
   }
   this->AttributeName = name;
@@ -144,8 +146,9 @@ bool vtkBuildingQuery::Match(
   }
   if (!present)
   {
-    error = "no building has the attribute '" + this->AttributeName +
-      "' (attributes there are: " + Some(otherNames) + ")";
+    // The query's text and the file's names and values: any byte may be in them.
+    error = urbanlens::OneLine("no building has the attribute '" + this->AttributeName +
+      "' (attributes there are: " + Some(otherNames) + ")");
     return false;
   }
   for (int b = 0; b < numberOfBuildings; ++b)
@@ -153,8 +156,8 @@ bool vtkBuildingQuery::Match(
       buildings.push_back(b);
   if (buildings.empty())
   {
-    error = "no building matches '" + this->GetQuery() + "' (values of " + this->AttributeName +
-      " there are: " + Some(seenValues) + ")";
+    error = urbanlens::OneLine("no building matches '" + this->GetQuery() + "' (values of " +
+      this->AttributeName + " there are: " + Some(seenValues) + ")");
     return false;
   }
   return true;

@@ -256,7 +256,7 @@ bool vtkCityViewSetup::Check(const Settings& s, std::string& error)
   }
   catch (const Bad& bad)
   {
-    error = "key '" + bad.Key + "': " + bad.Why;
+    error = "key '" + urbanlens::OneLine(bad.Key) + "': " + urbanlens::OneLine(bad.Why);
     return false;
   }
   return true;
@@ -274,7 +274,8 @@ bool vtkCityViewSetup::Read(const std::string& path, std::string& error)
   }
   catch (const Bad& bad)
   {
-    error = path + ": key '" + bad.Key + "': " + bad.Why;
+    // Keys and values come from the file: any byte may be in them.
+    error = path + ": key '" + urbanlens::OneLine(bad.Key) + "': " + urbanlens::OneLine(bad.Why);
     return false;
   }
   this->Values = values;

@@ -2,7 +2,8 @@
 # libFuzzer targets (clang only: configure with URBANLENS_FUZZ=ON, as
 # scripts/sanitize.sh does, which also instruments the modules with
 # -fsanitize=fuzzer-no-link so that coverage reaches into them).
-foreach (target IN ITEMS FuzzCityGML FuzzRasters FuzzBookmarks FuzzCityJSON FuzzCommandLine)
+foreach (target IN ITEMS FuzzCityGML FuzzRasters FuzzBookmarks FuzzCityJSON FuzzCommandLine
+  FuzzCitySetup)
   add_executable(${target} ${target}.cxx)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
@@ -11,6 +12,10 @@ target_link_libraries(FuzzCityGML PRIVATE UrbanLens::IO UrbanLens::Facades)
 target_link_libraries(FuzzRasters PRIVATE UrbanLens::Core UrbanLens::IO UrbanLens::Facades UrbanLens::Thematic ZLIB::ZLIB)
 target_link_libraries(FuzzBookmarks PRIVATE UrbanLens::Interaction)
 target_link_libraries(FuzzCityJSON PRIVATE UrbanLens::IO UrbanLens::Facades)
+# Focus setups and queries against one real model of the project's samples.
+target_link_libraries(FuzzCitySetup PRIVATE UrbanLens::IO UrbanLens::Facades UrbanLens::CityView)
+target_compile_definitions(FuzzCitySetup PRIVATE
+  URBANLENS_FUZZ_CITY_MODEL="${CMAKE_SOURCE_DIR}/Data/zurich-lod2-citygml1.xml")
 # The command-line front end: the program's own command sources (all but
 # its main), built with its includes, definitions and libraries.
 find_package(CLI11 CONFIG REQUIRED)

@@ -257,3 +257,43 @@ TEST(CityViewSetup, BadDocumentsNameTheFileAndTheKey)
   EXPECT_FALSE(setup->Read(path, error));
   EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
 }
+
+// Found by FuzzCitySetup: a key or text holding a line break (a JSON "\n",
+// or a raw one, which jsoncpp accepts) was echoed as is, so the "one line"
+// error took several, and a terminal's control bytes reached the console.
+TEST(CityViewSetup, ErrorsStayOneLineWhateverTheDocumentHolds)
+{
+  struct Case
+  {
+    std::string Json, Says;
+  };
+  const Case cases[] = {
+    { R"({"zo\nom": 2})", R"(key 'zo\nom': unknown key)" },
+    { "{\"zo\nom\": 2}", R"(key 'zo\nom')" },
+    { R"({"camera": {"a\r\u001b[2J": 1}})", R"(key 'camera.a\r\x1b[2J')" },
+    { R"({"metric": "3d\n"})", R"(not '3d\n')" },
+    { R"({"focus": {"where": ["roof\nType"]}})", R"(not 'roof\nType')" },
+  };
+  const std::string path = Temp("lines.json");
+  for (const Case& c : cases)
+  {
+    {
+      std::ofstream(path, std::ios::binary) << c.Json;
+    }
+    vtkNew<vtkCityViewSetup> setup;
+    std::string error;
+    EXPECT_FALSE(setup->Read(path, error)) << c.Json;
+    EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
+    EXPECT_EQ(error.find_first_of("\n\r\x1b"), std::string::npos) << error;
+    EXPECT_NE(error.find(c.Says), std::string::npos) << c.Json << " -> " << error;
+  }
+  std::remove(path.c_str());
+  vtkNew<vtkBuildingQuery> q;
+  std::string error;
+  EXPECT_FALSE(q->SetQuery("roof\nType", error));
+  EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  EXPECT_NE(error.find(R"(not 'roof\nType')"), std::string::npos) << error;
+  EXPECT_FALSE(q->SetQuery("height>\t1\x7f", error));
+  EXPECT_EQ(error.find_first_of("\x7f"), std::string::npos) << error;
+  EXPECT_NE(error.find(R"(not '1\x7f')"), std::string::npos) << error;
+}
