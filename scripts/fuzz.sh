@@ -1,30 +1,49 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
 # Runs the libFuzzer targets (built by scripts/sanitize.sh --build, with
-# ASan + UBSan on) for SECONDS each (default 36: CI's short run, five
+# ASan + UBSan on) for SECONDS each (default 30: CI's short run, six
 # targets in the three minutes that three took at 60 s).
 #   bash scripts/fuzz.sh [SECONDS] [TARGET...]
+#   bash scripts/fuzz.sh --coverage [TARGET...]   # line coverage, see below
 # Targets: FuzzCityGML (reader + façades), FuzzCityJSON (reader, façades,
 # triangles), FuzzCommandLine (every command's options; info and export
-# run), FuzzRasters, FuzzBookmarks.
-# A long local run, e.g. ten minutes each, two processes at a time, keeping
-# the grown corpus between runs (about 1 M executions in all on 2 cores):
-#   URBANLENS_FUZZ_CORPUS=$HOME/urbanlens-corpus URBANLENS_FUZZ_FORK=2 \
-#     bash scripts/fuzz.sh 600
+# run), FuzzRasters, FuzzBookmarks, FuzzCitySetup (focus setups and
+# --focus-where queries applied to a real model).
+# Settings: URBANLENS_FUZZ_JOBS=N runs N targets at once (each its own
+# process and log); URBANLENS_FUZZ_FORK=N gives one target N processes
+# (libFuzzer's -fork; executions are then counted on its "#N" lines, and no
+# final stats); URBANLENS_FUZZ_NICE=N runs the targets under nice -n N;
+# URBANLENS_FUZZ_TIMEOUT=S (default 20) is the wall-clock time one input may
+# take; URBANLENS_FUZZ_CORPUS=DIR keeps the grown corpus there.
+# The long local run (Documentation/testing.md has its figures): ten minutes
+# each, two targets at a time, niced on a shared machine, the grown corpus
+# kept between runs:
+#   URBANLENS_FUZZ_CORPUS=$HOME/urbanlens-corpus URBANLENS_FUZZ_JOBS=2 \
+#     URBANLENS_FUZZ_NICE=5 URBANLENS_FUZZ_TIMEOUT=120 bash scripts/fuzz.sh 600
 # and to bring what it found into the kept corpus, minimised (libFuzzer
-# keeps the smallest inputs that cover the same edges):
-#   (with the UBSAN_OPTIONS set below)
-#   build-asan/bin/FuzzCityJSON -merge=1 Testing/Fuzz/corpus/FuzzCityJSON \
-#     $HOME/urbanlens-corpus/FuzzCityJSON
-# URBANLENS_FUZZ_FORK=N runs N fuzzing processes at once (libFuzzer's
-# -fork; executions are then counted on its "#N" lines).
+# keeps the smallest inputs that cover the same edges; with the
+# UBSAN_OPTIONS set below):
+#   mkdir new && build-asan/bin/FuzzCityJSON -merge=1 new \
+#     Testing/Fuzz/corpus/FuzzCityJSON $HOME/urbanlens-corpus/FuzzCityJSON
+#   (then new/ replaces Testing/Fuzz/corpus/FuzzCityJSON; record its
+#   provenance in Testing/Fuzz/corpus/README.md)
+# Coverage: --coverage runs scripts/fuzz-coverage.sh: a clang build of its
+# own (build-cov/, -fprofile-instr-generate -fcoverage-mapping, no
+# sanitizers), each target once over its corpora (-runs=0), and
+# llvm-cov-14's line coverage of Modules/IO and Modules/Facades per file.
+# Not part of CI.
 # Seeds: the kept, minimised corpus Testing/Fuzz/corpus/TARGET (provenance
 # in its README.md), generated ones (MakeFuzzSeeds) and the project's own
 # samples in Data/ and Testing/Data/ (licences in Data/SOURCES.md). A crash
-# leaves its input as build-asan/fuzz/crash-* and fails the script.
+# leaves its input as build-asan/fuzz/TARGET-crash-* (or -timeout-*,
+# -oom-*, -leak-*) and fails the script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${1:-36}"
+if [ "${1:-}" = "--coverage" ]; then
+  shift
+  exec bash scripts/fuzz-coverage.sh "$@"
+fi
+seconds="${1:-30}"
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(FuzzCityGML FuzzCityJSON FuzzCommandLine FuzzRasters FuzzBookmarks FuzzCitySetup)
@@ -57,10 +76,11 @@ run_target() {
   # The kept corpus is read, never written (new inputs go to $corpus).
   [ -d "$PWD/Testing/Fuzz/corpus/$t" ] && kept=("$PWD/Testing/Fuzz/corpus/$t")
   echo "fuzz: $t for ${seconds}s"
-  # -rss_limit_mb / -timeout: an input needing > 2 GB or > 20 s is a finding.
+  # -rss_limit_mb / -timeout: an input needing > 2 GB or > 20 s is a finding
+  # (the timeout is wall-clock: URBANLENS_FUZZ_TIMEOUT raises it on a busy machine).
   # -artifact_prefix: FuzzCommandLine works in its scratch folder.
   if ! (cd "$work" && ${URBANLENS_FUZZ_NICE:+nice -n "$URBANLENS_FUZZ_NICE"} "$bin/$t" \
-        -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+        -max_total_time="$seconds" -timeout="${URBANLENS_FUZZ_TIMEOUT:-20}" -rss_limit_mb=2048 \
         -artifact_prefix="$work/$t-" \
         -max_len=262144 -print_final_stats=1 ${URBANLENS_FUZZ_FORK:+-fork=$URBANLENS_FUZZ_FORK} \
         "$corpus/$t" "$seeds/${seedOf[$t]}" ${kept[@]+"${kept[@]}"} >"$log" 2>&1); then
