@@ -45,7 +45,8 @@ out="$PWD/build-cov/coverage"
 rm -rf "$out"
 mkdir -p "$out/profiles"
 seeds="$out/seeds"
-"$bin/MakeFuzzSeeds" "$seeds"
+# Instrumented too: its profile goes aside (not in the report).
+LLVM_PROFILE_FILE="$out/MakeFuzzSeeds.profraw" "$bin/MakeFuzzSeeds" "$seeds"
 # The samples scripts/fuzz.sh seeds with (the same selection).
 find Data Testing/Data -maxdepth 2 \( -name '*.gml' -o -name '*.citygml' -o -name '*.xml' \) -size -200k \
   -exec cp {} "$seeds/citygml/" \;
