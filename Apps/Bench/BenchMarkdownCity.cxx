@@ -69,8 +69,8 @@ void CityMarkdown(std::ostream& md, const Results& run)
        << F(r.LinePrimitives) << " | "
        << (r.LinePrimitives < 0 ? std::string("-") : F(r.LinePrimitives / r.PlainVtk, 2)) << " | "
        << F(r.LinePrimitiveStages[0]) << " / " << F(r.LinePrimitiveStages[1]) << " / "
-       << F(r.LinePrimitiveStages[2]) << " | "
-       << r.LodTriangles << " | " << F(r.LodMultiStyle) << " | " << F(r.LodFocusChange) << " |\n";
+       << F(r.LinePrimitiveStages[2]) << " | " << r.LodTriangles << " | " << F(r.LodMultiStyle)
+       << " | " << F(r.LodFocusChange) << " |\n";
     ratioGoal.Add(r.MultiStyle <= 1.5 * r.PlainVtk);
     changeGoal.Add(r.FocusChange - r.MultiStyle <= r.MultiStyle);
   }
