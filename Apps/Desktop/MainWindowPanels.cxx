@@ -282,11 +282,11 @@ void MainWindow::BuildPanels()
   this->Status = new ReadoutLabel(this);
   this->Status->setObjectName("Readout");
   // A status text that changes with every mouse move must not ask for a
-  // new layout (which would resize the render windows); its fixed width
-  // leaves the rest of the bar to the messages (errors, modes, prompts),
-  // which a stretching readout pushed out of sight.
-  this->Status->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
-  this->Status->setFixedWidth(620);
+  // new layout (which would resize the render windows): its size hint does
+  // not follow the text (ReadoutLabel), at most 620 px leaves the rest of
+  // the bar to the messages (errors, modes, prompts), and in a narrow window
+  // it gives way to the bar's other widgets, its text elided.
+  this->Status->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Fixed);
   this->Status->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   this->statusBar()->addPermanentWidget(this->Status, 0);
 }

@@ -27,6 +27,12 @@ public:
       this->text(), Qt::ElideMiddle, this->contentsRect().width());
   }
 
+  /** The same whatever the text: a new readout never asks for a new layout. */
+  QSize sizeHint() const override
+  {
+    return QSize(620, this->QLabel::minimumSizeHint().height());
+  }
+
   /** Any width: the text is elided to it, never widens the status bar. */
   QSize minimumSizeHint() const override
   {
