@@ -28,10 +28,7 @@ public:
   }
 
   /** The same whatever the text: a new readout never asks for a new layout. */
-  QSize sizeHint() const override
-  {
-    return QSize(620, this->QLabel::minimumSizeHint().height());
-  }
+  QSize sizeHint() const override { return QSize(620, this->QLabel::minimumSizeHint().height()); }
 
   /** Any width: the text is elided to it, never widens the status bar. */
   QSize minimumSizeHint() const override
