@@ -20,11 +20,8 @@
 #include <iostream>
 #include <sstream>
 
-namespace
-{
-// "a,b,c" into finite numbers; count 2 or 3 where `optionalThird`.
-bool ParseList(const std::string& text, std::vector<double>& values, std::size_t count,
-  bool optionalThird = false)
+bool ParseList(
+  const std::string& text, std::vector<double>& values, std::size_t count, bool optionalThird)
 {
   values.clear();
   std::stringstream in(text);
@@ -44,7 +41,6 @@ int Fail(const std::string& message, int code)
 {
   std::cerr << "urbanlens: error: " << message << "\n";
   return code;
-}
 }
 
 bool CityViewOptions::Given() const

@@ -19,6 +19,13 @@ class vtkFocusStyleWeights;
 class vtkPolyData;
 class vtkRenderer;
 
+/** "a,b,c" into finite numbers; count 2 or 3 where `optionalThird`. */
+bool ParseList(const std::string& text, std::vector<double>& values, std::size_t count,
+  bool optionalThird = false);
+
+/** An "urbanlens: error:" line on stderr; returns `code` (the exit code). */
+int Fail(const std::string& message, int code);
+
 /** The options as given on the command line. */
 struct CityViewOptions
 {

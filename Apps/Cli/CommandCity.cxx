@@ -63,30 +63,6 @@ const char* Usage =
 using Clock = urbanlens::BenchClock;
 using urbanlens::Ms;
 
-// "a,b,c" into finite numbers; count 2 or 3 where `optionalThird`.
-bool ParseList(const std::string& text, std::vector<double>& values, std::size_t count,
-  bool optionalThird = false)
-{
-  values.clear();
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-  {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || !end || *end != '\0' || !std::isfinite(v))
-      return false;
-    values.push_back(v);
-  }
-  return values.size() == count || (optionalThird && values.size() == count - 1);
-}
-
-int Fail(const std::string& message, int code)
-{
-  std::cerr << "urbanlens: error: " << message << "\n";
-  return code;
-}
-
 struct CityOptions
 {
   std::string File, Output, Size, View, FeatureAngle, SaveSetup;

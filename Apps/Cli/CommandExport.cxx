@@ -24,10 +24,7 @@
 #include "vtkFieldData.h"
 #include "vtkFocusStyleWeights.h"
 #include "vtkInformation.h"
-#include "vtkLight.h"
-#include "vtkLightCollection.h"
 #include "vtkMath.h"
-#include "vtkMatrix4x4.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiStylePass.h"
 #include "vtkNew.h"
@@ -82,39 +79,7 @@ void CityViewShading(vtkAlgorithmOutput* triangles, const ExportOptions& options
   PlaceCityViewCamera(view, renderer, options.Focus, weights->GetFocusPoints(), origin, {});
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->GetPosition(colours.Eye);
-  vtkLight* key = nullptr;
-  vtkLightCollection* lights = renderer->GetLights();
-  vtkCollectionSimpleIterator it;
-  lights->InitTraversal(it);
-  while (vtkLight* light = lights->GetNextLight(it))
-    if (light->GetSwitch() && light->GetIntensity() > 0.0 &&
-      (!key || light->GetIntensity() > key->GetIntensity()))
-      key = light;
-  double p[4] = { 0, 0, 0, 1 }, f[4] = { 0, 0, 0, 1 };
-  if (!key || key->LightTypeIsHeadlight())
-  {
-    camera->GetPosition(p);
-    camera->GetFocalPoint(f);
-  }
-  else
-  {
-    key->GetPosition(p);
-    key->GetFocalPoint(f);
-    if (key->LightTypeIsCameraLight())
-    {
-      // Camera lights sit in the camera's frame; into the world as VTK
-      // places them before drawing.
-      vtkMatrix4x4* toWorld = camera->GetCameraLightTransformMatrix();
-      toWorld->MultiplyPoint(p, p);
-      toWorld->MultiplyPoint(f, f);
-      for (int k = 0; k < 3; ++k)
-      {
-        p[k] /= p[3];
-        f[k] /= f[3];
-      }
-    }
-  }
-  vtkMath::Subtract(p, f, colours.Light);
+  vtkMultiStylePass::GetTowardsKeyLight(renderer, colours.Light);
   if (vtkMath::Normalize(colours.Light) <= 0.0)
   {
     colours.Light[0] = colours.Light[1] = 0.0; // a light at its focal point: from above

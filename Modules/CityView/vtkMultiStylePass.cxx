@@ -382,7 +382,7 @@ void vtkMultiStylePass::EndStage(int k)
     in.Timers[k].Stop();
 }
 
-void vtkMultiStylePass::UpdateGoochLight(vtkRenderer* r)
+vtkLight* vtkMultiStylePass::FindKeyLight(vtkRenderer* r)
 {
   // The brightest switched-on light is the key light of Phong's set (a
   // light kit's fill, head and back lights are fractions of it).
@@ -394,13 +394,21 @@ void vtkMultiStylePass::UpdateGoochLight(vtkRenderer* r)
     if (light->GetSwitch() && light->GetIntensity() > 0.0 &&
       (!key || light->GetIntensity() > key->GetIntensity()))
       key = light;
-  double towards[3] = { 0.0, 0.0, 1.0 }; // a headlight
-  if (key && !key->LightTypeIsHeadlight())
+  return key;
+}
+
+void vtkMultiStylePass::GetTowardsKeyLight(vtkRenderer* r, double towards[3])
+{
+  vtkLight* key = vtkMultiStylePass::FindKeyLight(r);
+  vtkCamera* camera = r->GetActiveCamera();
+  double p[4] = { 0, 0, 0, 1 }, f[4] = { 0, 0, 0, 1 };
+  if (!key || key->LightTypeIsHeadlight())
   {
-    // World direction towards the light, as VTK's lighting takes it (camera
-    // lights follow the camera through their transform), into view space.
-    vtkCamera* camera = r->GetActiveCamera();
-    double p[4] = { 0, 0, 0, 1 }, f[4] = { 0, 0, 0, 1 }, world[3];
+    camera->GetPosition(p);
+    camera->GetFocalPoint(f);
+  }
+  else
+  {
     key->GetPosition(p);
     key->GetFocalPoint(f);
     if (key->LightTypeIsCameraLight())
@@ -415,8 +423,21 @@ void vtkMultiStylePass::UpdateGoochLight(vtkRenderer* r)
         f[k] /= f[3];
       }
     }
-    vtkMath::Subtract(p, f, world);
-    vtkMatrix4x4* view = camera->GetViewTransformMatrix();
+  }
+  vtkMath::Subtract(p, f, towards);
+}
+
+void vtkMultiStylePass::UpdateGoochLight(vtkRenderer* r)
+{
+  double towards[3] = { 0.0, 0.0, 1.0 }; // a headlight
+  vtkLight* key = vtkMultiStylePass::FindKeyLight(r);
+  if (key && !key->LightTypeIsHeadlight())
+  {
+    // World direction towards the light, as VTK's lighting takes it (camera
+    // lights follow the camera through their transform), into view space.
+    double world[3];
+    vtkMultiStylePass::GetTowardsKeyLight(r, world);
+    vtkMatrix4x4* view = r->GetActiveCamera()->GetViewTransformMatrix();
     for (int i = 0; i < 3; ++i)
       towards[i] = view->GetElement(i, 0) * world[0] + view->GetElement(i, 1) * world[1] +
         view->GetElement(i, 2) * world[2];

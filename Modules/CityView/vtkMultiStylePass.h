@@ -51,6 +51,7 @@ class vtkFocusStyleWeights;
 class vtkOpenGLFramebufferObject;
 class vtkPolyDataMapper;
 class vtkProp;
+class vtkLight;
 class vtkRenderer;
 class vtkRenderPass;
 class vtkTextureObject;
@@ -251,6 +252,15 @@ public:
 
   /** How often the per-building table was uploaded (a new focus uploads it, never the geometry). */
   vtkGetMacro(TableUploads, int);
+
+  /**
+   * The light Phong and Gooch share: the renderer's brightest switched-on
+   * light, or null. GetTowardsKeyLight gives the world vector (not
+   * normalised) from the focal point towards it, camera lights placed as
+   * VTK places them, towards the camera for a headlight or none.
+   */
+  static vtkLight* FindKeyLight(vtkRenderer* renderer);
+  static void GetTowardsKeyLight(vtkRenderer* renderer, double towards[3]);
 
 protected:
   vtkMultiStylePass();
