@@ -24,6 +24,12 @@ out=Documentation/benchmarks.md
 xvfb-run -a -s "-screen 0 2400x1800x24 -noreset" ./build/bin/urbanlens bench --markdown "$out" "$@"
 xvfb-run -a -s "-screen 0 2400x1800x24 -noreset" ./build/bin/UrbanLens Data/berlin_open_data_sample_data.citygml \
   --building BLDG_0003000f001c079c --fps-benchmark --append-markdown "$out"
+# The city window at city scale: a generated 100 000-building LoD2 city
+# (Testing/Tools/MakeCity.h, 381 MB), opened, focused and orbited at 1920x1080.
+./build/bin/MakeCity 100000 build/bench-city100k.gml
+xvfb-run -a -s "-screen 0 2400x1800x24 -noreset" ./build/bin/UrbanLens build/bench-city100k.gml \
+  --city --focus BLDG_0050158 --fps-benchmark --append-markdown "$out"
+rm -f build/bench-city100k.gml
 # Solar exposure of the whole Berlin district (61 buildings, 1 m cells).
 solar=$(./build/bin/urbanlens solar Data/berlin_open_data_sample_data.citygml --resolution 1 -o build/solar_berlin --json)
 {

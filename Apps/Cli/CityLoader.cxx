@@ -87,6 +87,7 @@ bool ReadCity(
   session->SetSrsNameOverride(city.Options.Crs.c_str());
   session->SetBuildingId(buildingId.c_str());
   session->SetNeighbourhoodRadius(city.NeighbourhoodRadius);
+  session->SetCellIdArrays(city.CellIdArrays);
   session->SetKeepGoing(keepGoing);
   const bool read = session->Open();
   city.Reader = session->GetReader();

@@ -43,6 +43,8 @@ struct LoadedCity
   ReaderOptions Options;
   // With a building id: also read the buildings this near it (metres; < 0: none).
   double NeighbourhoodRadius = -1.0;
+  // The reader's per-cell id strings (vtkCityModelReader::CellIdArrays).
+  bool CellIdArrays = true;
   Progress* ProgressOutput = nullptr; // where set, reading and extraction report to it
   vtkSmartPointer<vtkCitySession> Session;
   vtkCitySessionReader* Reader = nullptr;  // the session's, once it read the file

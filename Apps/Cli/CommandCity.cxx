@@ -33,6 +33,7 @@
 #include "vtkRenderer.h"
 #include "vtkStringArray.h"
 #include "vtkTrivialProducer.h"
+#include "vtkUrbanLensHugePages.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtksys/SystemTools.hxx"
 
@@ -136,6 +137,10 @@ int RunCity(CityOptions& options)
   // Read going on after errors: whether the view can be drawn is judged on the triangles below.
   LoadedCity loaded;
   loaded.Options = readerOptions;
+  // The view needs no per-polygon strings (ids, by index and field data
+  // here); at 100 000 buildings they were 3.5 M strings at the reader's
+  // peak, and the triangulator would copy them to every triangle.
+  loaded.CellIdArrays = false;
   if (!ReadCity(file, "", true, loaded) && !loaded.Reader) // refused unread
   {
     PrintMessages(loaded.Messages);
@@ -146,22 +151,26 @@ int RunCity(CityOptions& options)
   vtkNew<vtkCityGMLTriangulator> triangles;
   messages.Watch(triangles);
   {
-    // The view needs no per-polygon strings (ids, by index and field data
-    // here), but the triangulator would copy all five to every triangle: at
-    // 100 000 buildings 8 M strings, a quarter of the peak memory. The
-    // triangulator gets the polygons without them, and the reader's output
-    // is released so that its own strings go before the triangles exist.
+    // The reader's output is released: the triangulator's input is the only
+    // holder of the polygons.
     vtkNew<vtkPolyData> polygons;
     polygons->ShallowCopy(reader->GetOutput());
-    for (const char* name :
-      { "SurfaceId", "SurfaceGmlId", "PolygonId", "BuildingId", "BuildingPartId" })
-      polygons->GetCellData()->RemoveArray(name);
     reader->GetOutput()->Initialize();
     triangles->SetInputData(polygons);
   }
   triangles->Update();
-  vtkPolyData* city = triangles->GetOutput();
-  vtkAlgorithmOutput* cityPort = triangles->GetOutputPort();
+  // The triangles go on from a producer of their own, so that the polygons
+  // (the triangulator's input, its only holder now) can go.
+  vtkNew<vtkPolyData> triangulated;
+  triangulated->ShallowCopy(triangles->GetOutput());
+  vtkNew<vtkTrivialProducer> triangleSource;
+  triangleSource->SetOutput(triangulated);
+  triangles->RemoveAllInputs();
+  // The parse's millions of small blocks are freed by now but still
+  // resident inside the heap; the stages below would reuse only part of it.
+  vtkUrbanLensHugePages::ReleaseFreeHeap();
+  vtkPolyData* city = triangulated;
+  vtkAlgorithmOutput* cityPort = triangleSource->GetOutputPort();
   vtkNew<vtkPolyData> detailed, coarse;
   vtkNew<vtkTrivialProducer> detailSource, coarseSource;
   if (importanceLod)
@@ -202,14 +211,12 @@ int RunCity(CityOptions& options)
   cityView->SetLinesVisible(lines);
   if (options.LinePrimitives)
     cityView->SetCreaseLineMode(vtkMultiStylePass::LinePrimitives);
-  auto configure = [&](vtkFocusStyleWeights* w) { focusSetup.Configure(w); };
-  configure(cityView->GetWeights());
-
-  // The weights on the CPU (the report's zone counts), timed as the paper's first stage.
-  vtkNew<vtkFocusStyleWeights> weights;
+  // The weights on the CPU (the report's zone counts), timed as the paper's
+  // first stage: the view's own filter, which the pass reads each frame (one
+  // geometry cache, no per-point weights: the GPU weighs every fragment).
+  vtkFocusStyleWeights* weights = cityView->GetWeights();
+  focusSetup.Configure(weights);
   messages.Watch(weights);
-  weights->SetInputConnection(cityPort);
-  configure(weights);
   const std::size_t readErrors = messages.Errors.size();
   const auto weightsStart = Clock::now();
   weights->Update();
@@ -312,7 +319,7 @@ int RunCity(CityOptions& options)
     root["buildings"] = static_cast<Json::Int64>(ids ? ids->GetNumberOfValues() : 0);
     root["triangles"] = static_cast<Json::Int64>(city->GetNumberOfPolys());
     root["crease_lines"] =
-      static_cast<Json::Int64>(cityView->GetCreaseLines()->GetOutput()->GetNumberOfLines());
+      static_cast<Json::Int64>(cityView->GetCreaseLines()->GetNumberOfCreaseLines());
     root["metric"] = vtkFocusStyleWeights::GetMetricName(focusSetup.Metric);
     root["composition"] =
       focusSetup.Composition == vtkFocusStyleWeights::PerPoint ? "point" : "building";

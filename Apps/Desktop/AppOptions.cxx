@@ -17,6 +17,7 @@ const char* const Usage =
   "usage: UrbanLens [FILE] [--building ID] [--lod 0-4] [--crs EPSG:N] [--screenshot OUT.png]\n"
   "                 [--bookmarks FILE] [--fps-benchmark [--append-markdown FILE]]\n"
   "       UrbanLens FILE --city [--focus ID ...] [--screenshot OUT.png]\n"
+  "                 [--fps-benchmark [--append-markdown FILE]]\n"
   "       UrbanLens --help\n"
   "FILE is CityGML (.gml, .xml, .citygml, each also gzip-compressed as .gz) or CityJSON (.json).\n";
 
@@ -36,7 +37,8 @@ struct Options
   QCommandLineOption Bookmarks{ "bookmarks",
     "Bookmarks read after opening (and written back after --screenshot).", "FILE" };
   QCommandLineOption Fps{ "fps-benchmark",
-    "Measures the frame rate of both views and prints a Markdown table, then quits." };
+    "Measures the frame rate of both views and prints a Markdown table, then quits (with --city: "
+    "the open, the first frame and the orbit of the city view at 1920x1080)." };
   QCommandLineOption Markdown{ "append-markdown",
     "With --fps-benchmark: the table is also appended to FILE.", "FILE" };
   QCommandLineOption City{ "city", "Opens FILE in the city view (every building) instead." };
@@ -177,6 +179,11 @@ bool ParseAppOptions(const std::vector<std::string>& args, AppOptions& out, std:
   if (!out.Focus.empty() && !out.City)
   {
     error = "--focus needs --city";
+    return false;
+  }
+  if (out.City && out.Fps && out.File.empty())
+  {
+    error = "--city --fps-benchmark needs a FILE";
     return false;
   }
   return true;

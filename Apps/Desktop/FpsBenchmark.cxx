@@ -3,6 +3,7 @@
 
 #include "BenchmarkStatistics.h"
 
+#include "CityWindow.h"
 #include "MainWindow.h"
 
 #include "QVTKOpenGLNativeWidget.h"
@@ -14,6 +15,7 @@
 #include "vtkTable.h"
 
 #include <QApplication>
+#include <QFileInfo>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 
@@ -92,5 +94,64 @@ QString RunFpsBenchmark(MainWindow& window, int width, int height, int frames)
   md += QString("\nOf a frame, the overview alone (display + frustum overlay + Qt's composition) "
                 "takes %1 ms.\n")
           .arg(mv, 0, 'f', 1);
+  return md;
+}
+
+QString RunCityFpsBenchmark(CityWindow& window, const QString& file, const QStringList& focus,
+  int width, int height, int frames)
+{
+  window.GetWidget()->setFixedSize(width, height);
+  window.adjustSize();
+  for (int i = 0; i < 10; ++i)
+    QApplication::processEvents();
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  const auto start = Clock::now();
+  if (!window.OpenFile(file, true))
+    return QString();
+  const auto opened = Clock::now();
+  for (const QString& id : focus)
+    if (!(focus.size() == 1 ? window.FocusOn(id.toStdString(), false)
+                            : window.ToggleFocus(id.toStdString())))
+      return QString();
+  vtkRenderWindow* rw = window.GetWidget()->renderWindow();
+  window.Render();
+  rw->WaitForCompletion();
+  const auto first = Clock::now();
+
+  std::vector<double> orbit;
+  vtkCamera* camera = window.GetRenderer()->GetActiveCamera();
+  for (int i = 0; i < frames; ++i)
+  {
+    camera->Azimuth(360.0 / frames);
+    window.GetRenderer()->ResetCameraClippingRange();
+    const auto t0 = Clock::now();
+    rw->Render();
+    rw->WaitForCompletion();
+    orbit.push_back(ms(t0, Clock::now()));
+  }
+  const double mo = Median(orbit);
+  QString md;
+  md += QString("## Desktop app: the city window at city scale\n\n"
+                "`UrbanLens %1 --city --focus %2 --fps-benchmark`, the view %3 x %4 pixels: "
+                "*open* = File > Open until the file is read, triangulated and the view set "
+                "up (the progress dialog's time), *first frame* = the focus and the first "
+                "render after it, *orbit* = median of %5 frames of a turn about the focus. "
+                "Produced by `scripts/bench.sh`.\n\n")
+          .arg(QFileInfo(file).fileName())
+          .arg(focus.join(" --focus "))
+          .arg(width)
+          .arg(height)
+          .arg(frames);
+  md += "| open ms | first frame ms | open to first frame ms | orbit ms / frame | orbit fps |\n"
+        "|---:|---:|---:|---:|---:|\n";
+  md += QString("| %1 | %2 | %3 | %4 | %5 |\n")
+          .arg(ms(start, opened), 0, 'f', 0)
+          .arg(ms(opened, first), 0, 'f', 0)
+          .arg(ms(start, first), 0, 'f', 0)
+          .arg(mo, 0, 'f', 1)
+          .arg(1000.0 / mo, 0, 'f', 1);
   return md;
 }

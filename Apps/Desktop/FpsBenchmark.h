@@ -7,9 +7,22 @@
 
 #include <QString>
 
+#include <QStringList>
+
+class CityWindow;
 class MainWindow;
 
 /** Runs both measurements and returns a Markdown section with the table. */
 QString RunFpsBenchmark(MainWindow& window, int width, int height, int frames);
+
+/**
+ * The city window at city scale: opens `file` in `window` (its view
+ * `width` x `height`), focuses on `focus`, and returns a Markdown section
+ * with what the user waits for: the open (read, triangulation, the view's
+ * set-up), the first frame, and the orbit's ms per frame (median of
+ * `frames`). Empty where the file does not open.
+ */
+QString RunCityFpsBenchmark(CityWindow& window, const QString& file, const QStringList& focus,
+  int width, int height, int frames);
 
 #endif

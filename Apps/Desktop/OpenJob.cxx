@@ -8,6 +8,7 @@
 #include "vtkExecutive.h"
 #include "vtkOutputWindow.h"
 #include "vtkPolyData.h"
+#include "vtkUrbanLensHugePages.h"
 #include "vtkUrbanLensMessages.h"
 
 #include <QApplication>
@@ -113,6 +114,9 @@ bool OpenJob::RunStages()
     return false;
   this->Triangulator->SetInputConnection(this->Session->GetReader()->GetOutputPort());
   this->Triangulator->Update();
+  // The parse's freed blocks back to the kernel: an analyst's session keeps
+  // the model open for hours, and these were hundreds of MB of a big city.
+  vtkUrbanLensHugePages::ReleaseFreeHeap();
   this->Done = !this->Triangulator->GetAbortExecute();
   return this->Done;
 }

@@ -70,6 +70,22 @@ int main(int argc, char* argv[])
         panorama->OpenFile(f, b);
       });
     cityWindow.show();
+    if (fps)
+    {
+      // The open itself is measured: it runs inside the benchmark.
+      QTimer::singleShot(300, &cityWindow, [&]() {
+        const QString md = RunCityFpsBenchmark(cityWindow, file, focus, 1920, 1080, 60);
+        std::cout << md.toStdString();
+        if (!fpsMarkdown.isEmpty() && !md.isEmpty())
+        {
+          QFile out(fpsMarkdown);
+          if (out.open(QIODevice::Append | QIODevice::Text))
+            out.write(("\n" + md).toUtf8());
+        }
+        app.exit(md.isEmpty() ? 3 : 0);
+      });
+      return app.exec();
+    }
     if (!file.isEmpty() && !cityWindow.OpenFile(file, !screenshot.isEmpty()))
     {
       std::cerr << "UrbanLens: error: cannot open " << file.toStdString() << "\n";

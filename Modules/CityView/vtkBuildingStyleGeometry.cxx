@@ -13,6 +13,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 #include <map>
 #include <utility>
@@ -34,37 +35,67 @@ int vtkBuildingStyleGeometry::RequestData(
   }
   const vtkIdType np = input->GetNumberOfPoints();
   std::vector<int> owner(np, -1);
-  std::map<std::pair<vtkIdType, int>, vtkIdType> copies;
-  vtkNew<vtkPoints> points;
-  if (input->GetPoints())
-    points->DeepCopy(input->GetPoints());
-  vtkNew<vtkCellArray> polys;
-  std::vector<vtkIdType> copyOf; // for each added point, its original
-  vtkNew<vtkIdList> cell;
   vtkCellArray* in = input->GetPolys();
-  vtkIdType cellId = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  for (in->InitTraversal(); in->GetNextCell(cell); ++cellId)
+  const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  // First pass: each point's building, and whether any point is shared
+  // between buildings. Where none is (the crease filter's per-corner
+  // triangles, or a file whose buildings share no corner) the points and
+  // polygons are passed on as they are instead of copied.
+  bool shared = false;
   {
-    const int b = building->GetValue(cellId);
-    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+    vtkNew<vtkIdList> cell;
+    vtkIdType cellId = firstPoly;
+    for (in->InitTraversal(); in->GetNextCell(cell); ++cellId)
     {
-      const vtkIdType p = cell->GetId(k);
-      if (owner[p] == -1)
-        owner[p] = b;
-      else if (owner[p] != b)
+      const int b = building->GetValue(cellId);
+      for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
       {
-        auto it = copies.find({ p, b });
-        if (it == copies.end())
-        {
-          const vtkIdType q = points->InsertNextPoint(points->GetPoint(p));
-          copyOf.push_back(p);
-          it = copies.emplace(std::make_pair(p, b), q).first;
-        }
-        cell->SetId(k, it->second);
+        int& o = owner[cell->GetId(k)];
+        if (o == -1)
+          o = b;
+        else if (o != b)
+          shared = true;
       }
     }
-    polys->InsertNextCell(cell);
   }
+  std::map<std::pair<vtkIdType, int>, vtkIdType> copies;
+  vtkSmartPointer<vtkPoints> points = input->GetPoints();
+  vtkSmartPointer<vtkCellArray> polys = in;
+  std::vector<vtkIdType> copyOf; // for each added point, its original
+  if (shared)
+  {
+    points = vtkSmartPointer<vtkPoints>::New();
+    if (input->GetPoints())
+      points->DeepCopy(input->GetPoints());
+    polys = vtkSmartPointer<vtkCellArray>::New();
+    std::fill(owner.begin(), owner.end(), -1);
+    vtkNew<vtkIdList> cell;
+    vtkIdType cellId = firstPoly;
+    for (in->InitTraversal(); in->GetNextCell(cell); ++cellId)
+    {
+      const int b = building->GetValue(cellId);
+      for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+      {
+        const vtkIdType p = cell->GetId(k);
+        if (owner[p] == -1)
+          owner[p] = b;
+        else if (owner[p] != b)
+        {
+          auto it = copies.find({ p, b });
+          if (it == copies.end())
+          {
+            const vtkIdType q = points->InsertNextPoint(points->GetPoint(p));
+            copyOf.push_back(p);
+            it = copies.emplace(std::make_pair(p, b), q).first;
+          }
+          cell->SetId(k, it->second);
+        }
+      }
+      polys->InsertNextCell(cell);
+    }
+  }
+  else if (!points)
+    points = vtkSmartPointer<vtkPoints>::New();
   this->DuplicatedPoints = static_cast<vtkIdType>(copyOf.size());
 
   vtkPointData* outPD = output->GetPointData();
@@ -80,7 +111,7 @@ int vtkBuildingStyleGeometry::RequestData(
   }
   vtkNew<vtkFloatArray> index;
   index->SetName("StyleBuildingIndex");
-  index->SetNumberOfTuples(points->GetNumberOfPoints());
+  index->SetNumberOfTuples(np + static_cast<vtkIdType>(copyOf.size()));
   for (vtkIdType p = 0; p < np; ++p)
     index->SetValue(p, static_cast<float>(owner[p]));
   for (const auto& c : copies)

@@ -159,6 +159,9 @@ struct vtkCityView::Internals
     // triangles with their own corners and edge marks.
     const bool surfaces = this->Pass->GetCreaseLineMode() == vtkMultiStylePass::LinesInSurfaces;
     this->Lines->SetGenerateSurfaceEdges(surfaces);
+    // The joined line cells are drawn only as line primitives; in the
+    // surfaces they would be a second copy of every crease (counted still).
+    this->Lines->SetGenerateLines(!surfaces);
     this->Geometry->SetInputConnection(surfaces ? this->Lines->GetOutputPort(1) : drawn);
   }
   vtkNew<SurfaceColors> Colors;

@@ -15,11 +15,15 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
+#include "vtkSMPTools.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unordered_map>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkCreaseLines);
@@ -31,26 +35,59 @@ vtkCreaseLines::vtkCreaseLines()
 
 namespace
 {
-struct GridKey
-{
-  long long X, Y, Z;
-  bool operator==(const GridKey& o) const { return X == o.X && Y == o.Y && Z == o.Z; }
-};
-struct GridHash
-{
-  std::size_t operator()(const GridKey& k) const
-  {
-    return std::hash<long long>()(k.X * 73856093LL ^ k.Y * 19349663LL ^ k.Z * 83492791LL);
-  }
-};
+// One use of an edge by a polygon: the edge from the polygon's corner K to
+// corner K + 1, keyed by its two merged vertices (lower first). Sorted by
+// key, the uses of one edge are one run, in the polygons' order: the first
+// use is the first polygon's. 16 bytes: at 100 000 buildings there are ~5 M
+// uses, where a hash map of edges held ~3x as much in small heap blocks.
 struct EdgeUse
 {
-  vtkIdType FirstCell = -1, SecondCell = -1;
-  vtkIdType FirstA = -1, FirstB = -1;               // original point ids of the first use
-  bool FirstForward = false, SecondForward = false; // traversed from the lower merged id
-  int Count = 0;
-  bool UnorientedCrease = false; // some later use's plane differs from the first's
-  bool Crease = false;
+  unsigned long long Key;
+  std::uint32_t Poly; // index among the polygons
+  std::uint32_t K;
+  bool operator<(const EdgeUse& o) const
+  {
+    return Key != o.Key ? Key < o.Key : (Poly != o.Poly ? Poly < o.Poly : K < o.K);
+  }
+};
+
+// A kept edge for the joined lines of port 0.
+struct Kept
+{
+  vtkIdType A, B;           // merged ids
+  vtkIdType PointA, PointB; // an original point at each
+  int Building;
+  bool Done = false;
+};
+
+// The polygons' connectivity as flat offsets and ids, without a copy where
+// the cell array already stores 64-bit ids.
+struct FlatPolygons
+{
+  const vtkIdType* Offsets = nullptr;
+  const vtkIdType* Ids = nullptr;
+  vtkIdType Count = 0;
+  std::vector<vtkIdType> OwnOffsets, OwnIds;
+  explicit FlatPolygons(vtkCellArray* polys)
+  {
+    static_assert(sizeof(vtkIdType) == sizeof(vtkTypeInt64), "64-bit ids");
+    this->Count = polys->GetNumberOfCells();
+    if (polys->IsStorage64Bit())
+    {
+      this->Offsets = reinterpret_cast<const vtkIdType*>(polys->GetOffsetsArray64()->GetPointer(0));
+      this->Ids =
+        reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
+      return;
+    }
+    auto* offsets = polys->GetOffsetsArray32();
+    auto* ids = polys->GetConnectivityArray32();
+    this->OwnOffsets.assign(offsets->GetPointer(0), offsets->GetPointer(0) + this->Count + 1);
+    this->OwnIds.assign(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfValues());
+    this->Offsets = this->OwnOffsets.data();
+    this->Ids = this->OwnIds.data();
+  }
+  vtkIdType Size(vtkIdType poly) const { return this->Offsets[poly + 1] - this->Offsets[poly]; }
+  const vtkIdType* Cell(vtkIdType poly) const { return this->Ids + this->Offsets[poly]; }
 };
 
 // Signed volume (x6) of a polygon's fan against the point c.
@@ -71,6 +108,176 @@ double FanVolume(vtkPoints* points, vtkIdType n, const vtkIdType* ids, const dou
   }
   return volume;
 }
+
+// Vertices merged on a grid of the given step: rings of neighbouring
+// polygons share corners. Ids are the ranks of the distinct grid cells.
+std::vector<vtkIdType> MergeOnGrid(vtkPoints* points, double step)
+{
+  const vtkIdType np = points->GetNumberOfPoints();
+  struct Cell
+  {
+    long long X, Y, Z;
+    vtkIdType Point;
+    bool operator<(const Cell& o) const
+    {
+      return X != o.X ? X < o.X : (Y != o.Y ? Y < o.Y : (Z != o.Z ? Z < o.Z : Point < o.Point));
+    }
+  };
+  std::vector<Cell> cells(static_cast<std::size_t>(np));
+  const double inv = 1.0 / step;
+  vtkSMPTools::For(0, np, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      double x[3];
+      points->GetPoint(p, x);
+      cells[p] = { std::llround(x[0] * inv), std::llround(x[1] * inv), std::llround(x[2] * inv),
+        p };
+    }
+  });
+  vtkSMPTools::Sort(cells.begin(), cells.end());
+  std::vector<vtkIdType> merged(static_cast<std::size_t>(np));
+  vtkIdType next = -1;
+  for (std::size_t i = 0; i < cells.size(); ++i)
+  {
+    if (i == 0 || cells[i].X != cells[i - 1].X || cells[i].Y != cells[i - 1].Y ||
+      cells[i].Z != cells[i - 1].Z)
+      ++next;
+    merged[cells[i].Point] = next;
+  }
+  return merged;
+}
+
+void WriteSurfaceEdges(vtkPolyData* input, const vtkIdType* offsets, const vtkIdType* ids,
+  vtkIdType numPolys, vtkIdType firstPoly, const std::vector<char>& valid,
+  const std::vector<char>& marked, vtkPolyData* surface)
+{
+  // Every triangle with its own corners, so that a corner can say 0 for one
+  // triangle's crease edge and 1 for its neighbour's diagonal.
+  // Each polygon's first triangle: the polygons are written in parallel.
+  std::vector<vtkIdType> firstTriangle(static_cast<std::size_t>(numPolys) + 1, 0);
+  bool allTriangles = firstPoly == 0;
+  for (vtkIdType c = 0; c < numPolys; ++c)
+  {
+    const vtkIdType n = offsets[c + 1] - offsets[c];
+    firstTriangle[c + 1] = firstTriangle[c] + std::max<vtkIdType>(n - 2, 0);
+    allTriangles = allTriangles && n == 3;
+  }
+  const vtkIdType triangles = firstTriangle[numPolys];
+  vtkPoints* points = input->GetPoints();
+  vtkNew<vtkPoints> surfacePoints;
+  surfacePoints->SetDataType(points->GetDataType());
+  surfacePoints->SetNumberOfPoints(3 * triangles);
+  // 32-bit ids where they fit: half the memory of the cell array.
+  const bool narrow = 3 * triangles < std::numeric_limits<vtkTypeInt32>::max();
+  vtkNew<vtkTypeInt32Array> connectivity32, offsets32;
+  vtkNew<vtkTypeInt64Array> connectivity64, offsets64;
+  if (narrow)
+  {
+    connectivity32->SetNumberOfValues(3 * triangles);
+    offsets32->SetNumberOfValues(triangles + 1);
+  }
+  else
+  {
+    connectivity64->SetNumberOfValues(3 * triangles);
+    offsets64->SetNumberOfValues(triangles + 1);
+  }
+  // One float a corner, its index in the triangle plus 4 x the triangle's
+  // mask of marked edges: the vertex shader expands it to the three edge
+  // distances. Three floats a corner were 58 MB at 100 000 buildings, and
+  // the array is held again in the vertex buffer and by the driver.
+  vtkNew<vtkFloatArray> edgeDistance;
+  edgeDistance->SetName("StyleCreaseEdge");
+  edgeDistance->SetNumberOfTuples(3 * triangles);
+  // The source of each corner and each triangle, for the point and cell
+  // data; copied array by array in blocks (vtkDataSetAttributes' id-list
+  // copy), not tuple by tuple through every array.
+  std::vector<vtkIdType> cornerSource(static_cast<std::size_t>(3 * triangles));
+  std::vector<vtkIdType> triangleSource(allTriangles ? 0 : static_cast<std::size_t>(triangles));
+  float* distance = edgeDistance->GetPointer(0);
+  vtkTypeInt32* conn32 = narrow ? connectivity32->GetPointer(0) : nullptr;
+  vtkTypeInt32* toff32 = narrow ? offsets32->GetPointer(0) : nullptr;
+  vtkTypeInt64* conn64 = narrow ? nullptr : connectivity64->GetPointer(0);
+  vtkTypeInt64* toff64 = narrow ? nullptr : offsets64->GetPointer(0);
+  auto setOffset = [&](vtkIdType i, vtkIdType v) {
+    if (narrow)
+      toff32[i] = static_cast<vtkTypeInt32>(v);
+    else
+      toff64[i] = v;
+  };
+  vtkSMPTools::For(0, numPolys, [&](vtkIdType beginPoly, vtkIdType endPoly) {
+    for (vtkIdType c = beginPoly; c < endPoly; ++c)
+    {
+      const vtkIdType n = offsets[c + 1] - offsets[c];
+      const vtkIdType* cell = ids + offsets[c];
+      const char* mark = marked.data() + offsets[c];
+      vtkIdType t = firstTriangle[c];
+      // A fan: only its outer edges (k, k + 1), the first and the last are
+      // the polygon's own; the others are diagonals inside the plane.
+      for (vtkIdType k = 1; k + 1 < n; ++k, ++t)
+      {
+        const vtkIdType corner[3] = { cell[0], cell[k], cell[k + 1] };
+        // The polygon's edge each triangle edge is: (0,k) is edge 0 for k = 1,
+        // (k,k+1) is edge k, (k+1,0) is edge n-1 for k + 2 = n.
+        const bool line[3] = { valid[c] && k == 1 && mark[0] != 0, valid[c] && mark[k] != 0,
+          valid[c] && k + 2 == n && mark[n - 1] != 0 };
+        setOffset(t, 3 * t);
+        for (int v = 0; v < 3; ++v)
+        {
+          const vtkIdType id = 3 * t + v;
+          if (narrow)
+            conn32[id] = static_cast<vtkTypeInt32>(id);
+          else
+            conn64[id] = id;
+          cornerSource[id] = corner[v];
+          double x[3];
+          points->GetPoint(corner[v], x); // (the one-argument form is not thread-safe)
+          surfacePoints->SetPoint(id, x);
+        }
+        const int mask = (line[0] ? 1 : 0) | (line[1] ? 2 : 0) | (line[2] ? 4 : 0);
+        for (int v = 0; v < 3; ++v)
+          distance[3 * t + v] = static_cast<float>(v + 4 * mask);
+        if (!allTriangles)
+          triangleSource[t] = firstPoly + c;
+      }
+    }
+  });
+  setOffset(triangles, 3 * triangles);
+  vtkNew<vtkCellArray> surfaceTriangles;
+  if (narrow)
+    surfaceTriangles->SetData(offsets32, connectivity32);
+  else
+    surfaceTriangles->SetData(offsets64, connectivity64);
+
+  auto copyBlocks = [](vtkDataSetAttributes* from, vtkDataSetAttributes* to,
+                      const std::vector<vtkIdType>& source, vtkIdType count) {
+    to->CopyAllocate(from, count);
+    if (from->GetNumberOfArrays() == 0)
+      return;
+    const vtkIdType block = 1 << 16;
+    vtkNew<vtkIdList> src, dst;
+    for (vtkIdType s = 0; s < count; s += block)
+    {
+      const vtkIdType m = std::min(block, count - s);
+      src->SetNumberOfIds(m);
+      dst->SetNumberOfIds(m);
+      for (vtkIdType i = 0; i < m; ++i)
+      {
+        src->SetId(i, source[s + i]);
+        dst->SetId(i, s + i);
+      }
+      to->CopyData(from, src, dst);
+    }
+  };
+  copyBlocks(input->GetPointData(), surface->GetPointData(), cornerSource, 3 * triangles);
+  if (allTriangles)
+    surface->GetCellData()->PassData(input->GetCellData()); // one triangle a cell, in order
+  else
+    copyBlocks(input->GetCellData(), surface->GetCellData(), triangleSource, triangles);
+  surface->SetPoints(surfacePoints);
+  surface->SetPolys(surfaceTriangles);
+  surface->GetPointData()->AddArray(edgeDistance);
+  surface->GetFieldData()->PassData(input->GetFieldData());
+}
 }
 
 int vtkCreaseLines::RequestData(
@@ -78,6 +285,8 @@ int vtkCreaseLines::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->MergedEdges = 0;
+  this->NumberOfCreaseLines = 0;
   auto* building = vtkIntArray::SafeDownCast(input->GetCellData()->GetArray("BuildingIndex"));
   if (!building || building->GetNumberOfTuples() < input->GetNumberOfCells())
   {
@@ -88,75 +297,76 @@ int vtkCreaseLines::RequestData(
   const vtkIdType np = input->GetNumberOfPoints();
   if (!points || np == 0)
     return 1;
-
-  // Vertices merged on a grid: rings of neighbouring polygons share corners.
-  std::vector<vtkIdType> merged(np);
+  const FlatPolygons polys(input->GetPolys());
+  const vtkIdType numPolys = polys.Count;
+  if (numPolys >= std::numeric_limits<std::uint32_t>::max())
   {
-    std::unordered_map<GridKey, vtkIdType, GridHash> grid;
-    grid.reserve(static_cast<std::size_t>(np));
-    const double inv = 1.0 / this->MergeTolerance;
-    for (vtkIdType p = 0; p < np; ++p)
-    {
-      double x[3];
-      points->GetPoint(p, x);
-      const GridKey key{ std::llround(x[0] * inv), std::llround(x[1] * inv),
-        std::llround(x[2] * inv) };
-      merged[p] = grid.emplace(key, static_cast<vtkIdType>(grid.size())).first->second;
-    }
+    vtkErrorMacro("more than 2^32 polygons");
+    return 0;
   }
+  // Cell ids of the input: polygons come after vertices and lines.
+  const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  auto buildingOf = [&](vtkIdType poly) { return building->GetValue(firstPoly + poly); };
+
+  std::vector<vtkIdType> merged = MergeOnGrid(points, this->MergeTolerance);
+  auto key = [&](vtkIdType a, vtkIdType b) {
+    vtkIdType ma = merged[a], mb = merged[b];
+    if (ma > mb)
+      std::swap(ma, mb);
+    return (static_cast<unsigned long long>(ma) << 32) | static_cast<unsigned long long>(mb);
+  };
 
   const double cosLimit = std::cos(vtkMath::RadiansFromDegrees(this->FeatureAngle));
-  const vtkIdType numCells = input->GetNumberOfCells();
-  std::unordered_map<unsigned long long, EdgeUse> edges;
-  std::vector<std::array<double, 3>> normals(numCells, { 0.0, 0.0, 0.0 });
-  std::vector<char> valid(numCells, 0);
-  vtkCellArray* polys = input->GetPolys();
-  const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  vtkNew<vtkIdList> cell;
-  vtkIdType cellId = firstPoly;
-  for (polys->InitTraversal(); polys->GetNextCell(cell); ++cellId)
+  std::vector<std::array<double, 3>> normals(numPolys, { 0.0, 0.0, 0.0 });
+  std::vector<char> valid(numPolys, 0);
+  vtkSMPTools::For(0, numPolys, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      const vtkIdType n = polys.Size(c);
+      if (n < 3)
+        continue;
+      double normal[3];
+      vtkPolygon::ComputeNormal(points, static_cast<int>(n), polys.Cell(c), normal);
+      if (vtkMath::Norm(normal) < 0.5) // degenerate face: its edges say nothing
+        continue;
+      normals[c] = { normal[0], normal[1], normal[2] };
+      valid[c] = 1;
+    }
+  });
+  std::vector<EdgeUse> uses;
   {
-    const vtkIdType n = cell->GetNumberOfIds();
-    if (n < 3)
+    std::size_t count = 0;
+    for (vtkIdType c = 0; c < numPolys; ++c)
+      if (valid[c])
+        count += static_cast<std::size_t>(polys.Size(c));
+    uses.reserve(count);
+  }
+  for (vtkIdType c = 0; c < numPolys; ++c)
+  {
+    if (!valid[c])
       continue;
-    double normal[3];
-    vtkPolygon::ComputeNormal(points, static_cast<int>(n), cell->GetPointer(0), normal);
-    if (vtkMath::Norm(normal) < 0.5) // degenerate face: its edges say nothing
-      continue;
-    normals[cellId] = { normal[0], normal[1], normal[2] };
-    valid[cellId] = 1;
+    const vtkIdType n = polys.Size(c);
+    const vtkIdType* cell = polys.Cell(c);
     for (vtkIdType k = 0; k < n; ++k)
     {
-      const vtkIdType a = cell->GetId(k), b = cell->GetId((k + 1) % n);
-      vtkIdType ma = merged[a], mb = merged[b];
-      if (ma == mb)
-        continue;
-      const bool forward = ma < mb;
-      if (ma > mb)
-        std::swap(ma, mb);
-      EdgeUse& use =
-        edges[(static_cast<unsigned long long>(ma) << 32) | static_cast<unsigned long long>(mb)];
-      if (use.Count == 0)
-      {
-        use.FirstCell = cellId;
-        use.FirstA = a;
-        use.FirstB = b;
-        use.FirstForward = forward;
-      }
-      else
-      {
-        if (use.Count == 1)
-        {
-          use.SecondCell = cellId;
-          use.SecondForward = forward;
-        }
-        const auto& m = normals[use.FirstCell];
-        if (std::abs(vtkMath::Dot(m.data(), normal)) < cosLimit)
-          use.UnorientedCrease = true;
-      }
-      ++use.Count;
+      const vtkIdType a = cell[k], b = cell[(k + 1) % n];
+      if (merged[a] != merged[b])
+        uses.push_back({ key(a, b), static_cast<std::uint32_t>(c), static_cast<std::uint32_t>(k) });
     }
   }
+  vtkSMPTools::Sort(uses.begin(), uses.end());
+  auto pointsOf = [&](const EdgeUse& u, vtkIdType& a, vtkIdType& b) {
+    const vtkIdType n = polys.Size(u.Poly);
+    const vtkIdType* cell = polys.Cell(u.Poly);
+    a = cell[u.K];
+    b = cell[(u.K + 1) % n];
+  };
+  // Traversed from the lower merged id.
+  auto forward = [&](const EdgeUse& u) {
+    vtkIdType a, b;
+    pointsOf(u, a, b);
+    return merged[a] < merged[b];
+  };
 
   // CityGML rings are not wound reliably, so the faces are oriented first,
   // as vtkPolyDataNormals' consistency and auto-orientation do: across each
@@ -166,29 +376,33 @@ int vtkCreaseLines::RequestData(
   // angle is then the angle between the oriented normals: up to 180°, so a
   // steep roof's ridge or an acute plan corner is one, and a feature angle
   // of 90° or more still finds the sharper edges.
-  std::vector<vtkIdType> adjacencyStart(numCells + 1, 0);
+  std::vector<vtkIdType> adjacencyStart(numPolys + 1, 0);
   std::vector<std::pair<vtkIdType, bool>> adjacency; // neighbour, flipped relative to me
   {
     std::vector<std::array<vtkIdType, 2>> pairs;
     std::vector<bool> pairFlip;
-    for (const auto& entry : edges)
+    for (std::size_t i = 0; i < uses.size();)
     {
-      const EdgeUse& use = entry.second;
-      if (use.Count != 2 || use.FirstCell == use.SecondCell ||
-        building->GetValue(use.FirstCell) != building->GetValue(use.SecondCell))
-        continue;
-      pairs.push_back({ use.FirstCell, use.SecondCell });
-      // Consistent neighbours traverse a shared edge in opposite directions.
-      pairFlip.push_back(use.FirstForward == use.SecondForward);
+      std::size_t j = i + 1;
+      while (j < uses.size() && uses[j].Key == uses[i].Key)
+        ++j;
+      if (j - i == 2 && uses[i].Poly != uses[i + 1].Poly &&
+        buildingOf(uses[i].Poly) == buildingOf(uses[i + 1].Poly))
+      {
+        pairs.push_back({ uses[i].Poly, uses[i + 1].Poly });
+        // Consistent neighbours traverse a shared edge in opposite directions.
+        pairFlip.push_back(forward(uses[i]) == forward(uses[i + 1]));
+      }
+      i = j;
     }
     for (const auto& pr : pairs)
     {
       ++adjacencyStart[pr[0] + 1];
       ++adjacencyStart[pr[1] + 1];
     }
-    for (vtkIdType c = 0; c < numCells; ++c)
+    for (vtkIdType c = 0; c < numPolys; ++c)
       adjacencyStart[c + 1] += adjacencyStart[c];
-    adjacency.resize(adjacencyStart[numCells]);
+    adjacency.resize(adjacencyStart[numPolys]);
     std::vector<vtkIdType> fill(adjacencyStart.begin(), adjacencyStart.end() - 1);
     for (std::size_t i = 0; i < pairs.size(); ++i)
     {
@@ -196,12 +410,12 @@ int vtkCreaseLines::RequestData(
       adjacency[fill[pairs[i][1]]++] = { pairs[i][0], pairFlip[i] };
     }
   }
-  std::vector<signed char> orientation(numCells, 0);
-  std::vector<int> piece(numCells, -1);
+  std::vector<signed char> orientation(numPolys, 0);
+  std::vector<int> piece(numPolys, -1);
   int pieces = 0;
   {
     std::vector<vtkIdType> queue;
-    for (vtkIdType c = 0; c < numCells; ++c)
+    for (vtkIdType c = 0; c < numPolys; ++c)
     {
       if (!valid[c] || piece[c] >= 0)
         continue;
@@ -225,181 +439,127 @@ int vtkCreaseLines::RequestData(
       ++pieces;
     }
   }
+  std::vector<vtkIdType>().swap(adjacencyStart);
+  std::vector<std::pair<vtkIdType, bool>>().swap(adjacency);
   {
     // Outward: the signed volume of each piece against its own centroid
     // (also meaningful for shells left open, e.g. without a ground surface).
     std::vector<std::array<double, 4>> centroid(pieces, { 0.0, 0.0, 0.0, 0.0 });
-    cellId = firstPoly;
-    for (polys->InitTraversal(); polys->GetNextCell(cell); ++cellId)
+    for (vtkIdType c = 0; c < numPolys; ++c)
     {
-      if (!valid[cellId])
+      if (!valid[c])
         continue;
-      auto& c = centroid[piece[cellId]];
-      for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+      auto& m = centroid[piece[c]];
+      const vtkIdType* cell = polys.Cell(c);
+      for (vtkIdType k = 0; k < polys.Size(c); ++k)
       {
         double x[3];
-        points->GetPoint(cell->GetId(k), x);
-        c = { c[0] + x[0], c[1] + x[1], c[2] + x[2], c[3] + 1.0 };
+        points->GetPoint(cell[k], x);
+        m = { m[0] + x[0], m[1] + x[1], m[2] + x[2], m[3] + 1.0 };
       }
     }
     std::vector<double> volume(pieces, 0.0);
-    cellId = firstPoly;
-    for (polys->InitTraversal(); polys->GetNextCell(cell); ++cellId)
+    for (vtkIdType c = 0; c < numPolys; ++c)
     {
-      if (!valid[cellId])
+      if (!valid[c])
         continue;
-      const auto& c = centroid[piece[cellId]];
-      const double centre[3] = { c[0] / c[3], c[1] / c[3], c[2] / c[3] };
-      volume[piece[cellId]] += orientation[cellId] *
-        FanVolume(points, cell->GetNumberOfIds(), cell->GetPointer(0), centre);
+      const auto& m = centroid[piece[c]];
+      const double centre[3] = { m[0] / m[3], m[1] / m[3], m[2] / m[3] };
+      volume[piece[c]] += orientation[c] * FanVolume(points, polys.Size(c), polys.Cell(c), centre);
     }
-    for (vtkIdType c = 0; c < numCells; ++c)
+    for (vtkIdType c = 0; c < numPolys; ++c)
       if (valid[c] && volume[piece[c]] < 0.0)
         orientation[c] = static_cast<signed char>(-orientation[c]);
   }
-  for (auto& entry : edges)
+
+  // Each edge judged once; a kept edge marks every use of it (for port 1)
+  // and is listed once, from its first use (for port 0).
+  std::vector<char> marked; // by connectivity position of the edge's first corner
+  if (this->GenerateSurfaceEdges)
+    marked.assign(static_cast<std::size_t>(polys.Offsets[numPolys]), 0);
+  std::vector<Kept> kept;
+  for (std::size_t i = 0; i < uses.size();)
   {
-    EdgeUse& use = entry.second;
-    if (use.Count == 2 && use.FirstCell != use.SecondCell)
+    std::size_t j = i + 1;
+    while (j < uses.size() && uses[j].Key == uses[i].Key)
+      ++j;
+    const EdgeUse& first = uses[i];
+    bool crease = false;
+    if (j - i == 1)
+      crease = this->BorderEdges;
+    else if (j - i == 2 && first.Poly != uses[i + 1].Poly)
     {
-      const auto& m = normals[use.FirstCell];
-      const auto& o = normals[use.SecondCell];
-      use.Crease = orientation[use.FirstCell] * orientation[use.SecondCell] *
-          vtkMath::Dot(m.data(), o.data()) <
+      const EdgeUse& second = uses[i + 1];
+      crease = orientation[first.Poly] * orientation[second.Poly] *
+          vtkMath::Dot(normals[first.Poly].data(), normals[second.Poly].data()) <
         cosLimit;
     }
-    else if (use.Count > 2)
-      // Three or more faces (e.g. a party wall's edge): which two form the
-      // surface is not known, so the unoriented test stays.
-      use.Crease = use.UnorientedCrease;
-  }
-
-  auto isKept = [&](const EdgeUse& use) {
-    return use.Crease || (use.Count == 1 && this->BorderEdges);
-  };
-  if (this->GenerateSurfaceEdges)
-  {
-    // Port 1: every triangle with its own corners, so that a corner can say
-    // 0 for one triangle's crease edge and 1 for its neighbour's diagonal.
-    vtkPolyData* surface = vtkPolyData::GetData(outputVector, 1);
-    vtkIdType triangles = 0;
-    for (polys->InitTraversal(); polys->GetNextCell(cell);)
-      triangles += std::max<vtkIdType>(cell->GetNumberOfIds() - 2, 0);
-    vtkNew<vtkPoints> surfacePoints;
-    surfacePoints->SetDataType(points->GetDataType());
-    surfacePoints->Allocate(3 * triangles);
-    vtkNew<vtkCellArray> surfaceTriangles;
-    surfaceTriangles->AllocateExact(triangles, 3 * triangles);
-    vtkPointData* outPD = surface->GetPointData();
-    vtkCellData* outCD = surface->GetCellData();
-    outPD->CopyAllocate(input->GetPointData(), 3 * triangles);
-    outCD->CopyAllocate(input->GetCellData(), triangles);
-    vtkNew<vtkFloatArray> edgeDistance;
-    edgeDistance->SetName("StyleCreaseEdge");
-    edgeDistance->SetNumberOfComponents(3);
-    edgeDistance->SetNumberOfTuples(3 * triangles);
-    auto marked = [&](vtkIdType a, vtkIdType b) {
-      vtkIdType ma = merged[a], mb = merged[b];
-      if (ma == mb)
-        return false;
-      if (ma > mb)
-        std::swap(ma, mb);
-      const auto it = edges.find(
-        (static_cast<unsigned long long>(ma) << 32) | static_cast<unsigned long long>(mb));
-      return it != edges.end() && isKept(it->second);
-    };
-    vtkIdType outCell = 0;
-    cellId = firstPoly;
-    for (polys->InitTraversal(); polys->GetNextCell(cell); ++cellId)
+    else if (j - i > 2)
     {
-      const vtkIdType n = cell->GetNumberOfIds();
-      // A fan: only its outer edges (k, k + 1), the first and the last are
-      // the polygon's own; the others are diagonals inside the plane.
-      for (vtkIdType k = 1; k + 1 < n; ++k)
-      {
-        const vtkIdType corner[3] = { cell->GetId(0), cell->GetId(k), cell->GetId(k + 1) };
-        const bool own[3] = { k == 1, true, k + 2 == n };
-        vtkIdType ids[3];
-        for (int c = 0; c < 3; ++c)
-        {
-          ids[c] = surfacePoints->InsertNextPoint(points->GetPoint(corner[c]));
-          outPD->CopyData(input->GetPointData(), corner[c], ids[c]);
-        }
-        for (int e = 0; e < 3; ++e)
-        {
-          const bool line = valid[cellId] && own[e] && marked(corner[e], corner[(e + 1) % 3]);
-          for (int c = 0; c < 3; ++c)
-            edgeDistance->SetTypedComponent(ids[c], e, !line || c == (e + 2) % 3 ? 1.f : 0.f);
-        }
-        surfaceTriangles->InsertNextCell(3, ids);
-        outCD->CopyData(input->GetCellData(), cellId, outCell++);
-      }
+      // Three or more faces (e.g. a party wall's edge): which two form the
+      // surface is not known, so each later face's plane is compared,
+      // unoriented, with the first's.
+      for (std::size_t u = i + 1; u < j && !crease; ++u)
+        crease = std::abs(vtkMath::Dot(normals[first.Poly].data(), normals[uses[u].Poly].data())) <
+          cosLimit;
     }
-    surface->SetPoints(surfacePoints);
-    surface->SetPolys(surfaceTriangles);
-    outPD->AddArray(edgeDistance);
-    surface->GetFieldData()->PassData(input->GetFieldData());
+    if (crease)
+    {
+      if (this->GenerateSurfaceEdges)
+        for (std::size_t u = i; u < j; ++u)
+          marked[static_cast<std::size_t>(polys.Offsets[uses[u].Poly] + uses[u].K)] = 1;
+      vtkIdType a, b;
+      pointsOf(first, a, b);
+      kept.push_back({ merged[a], merged[b], a, b, buildingOf(first.Poly) });
+    }
+    i = j;
   }
-  if (!this->GenerateLines)
-  {
-    output->GetFieldData()->PassData(input->GetFieldData());
-    this->MergedEdges = 0;
-    return 1;
-  }
+  std::vector<EdgeUse>().swap(uses);
+  std::vector<std::array<double, 3>>().swap(normals);
 
-  // The kept edges, by merged vertex.
-  struct Kept
-  {
-    vtkIdType A, B; // merged ids
-    int Building;
-    bool Done = false;
-  };
-  std::vector<Kept> kept;
-  std::vector<vtkIdType> corner(np, -1); // merged id -> an original point there
-  for (const auto& entry : edges)
-  {
-    const EdgeUse& use = entry.second;
-    if (!isKept(use))
-      continue;
-    const vtkIdType ma = merged[use.FirstA], mb = merged[use.FirstB];
-    corner[ma] = use.FirstA;
-    corner[mb] = use.FirstB;
-    kept.push_back({ ma, mb, building->GetValue(use.FirstCell) });
-  }
+  if (this->GenerateSurfaceEdges)
+    WriteSurfaceEdges(input, polys.Offsets, polys.Ids, numPolys, firstPoly, valid, marked,
+      vtkPolyData::GetData(outputVector, 1));
+  std::vector<char>().swap(marked);
+
   // Collinear runs: CityGML rings often split one straight edge at vertices
   // of neighbouring polygons. A vertex where exactly two edges of one
   // building meet in a straight line joins them, so a run is one line.
   // (vertex and building, edge) sorted: the edges at a vertex are one range,
-  // in increasing edge order. A hash map of vectors cost one heap block per
-  // vertex (1.5 M at 100 000 buildings) and a quarter of the stage's time.
-  auto key = [](vtkIdType v, int b) {
+  // in increasing edge order.
+  auto vertexKey = [](vtkIdType v, int b) {
     return (static_cast<unsigned long long>(v) << 24) ^
       static_cast<unsigned long long>(b & 0xffffff);
   };
   std::vector<std::pair<unsigned long long, std::size_t>> incident;
-  incident.reserve(2 * kept.size());
-  for (std::size_t e = 0; e < kept.size(); ++e)
+  if (this->MergeCollinear)
   {
-    incident.emplace_back(key(kept[e].A, kept[e].Building), e);
-    incident.emplace_back(key(kept[e].B, kept[e].Building), e);
+    incident.reserve(2 * kept.size());
+    for (std::size_t e = 0; e < kept.size(); ++e)
+    {
+      incident.emplace_back(vertexKey(kept[e].A, kept[e].Building), e);
+      incident.emplace_back(vertexKey(kept[e].B, kept[e].Building), e);
+    }
+    vtkSMPTools::Sort(incident.begin(), incident.end());
   }
-  std::sort(incident.begin(), incident.end());
-  auto point = [&](vtkIdType m, double x[3]) { points->GetPoint(corner[m], x); };
+  auto pointAt = [&](const Kept& e, vtkIdType m, double x[3]) {
+    points->GetPoint(e.A == m ? e.PointA : e.PointB, x);
+  };
   // The other edge through v when v joins two collinear edges, else -1.
   auto through = [&](vtkIdType v, std::size_t e) -> long long {
     if (!this->MergeCollinear)
       return -1;
-    const unsigned long long k = key(v, kept[e].Building);
-    const auto first =
+    const unsigned long long k = vertexKey(v, kept[e].Building);
+    const auto at =
       std::lower_bound(incident.begin(), incident.end(), std::make_pair(k, std::size_t(0)));
-    if (incident.end() - first < 2 || first[0].first != k || first[1].first != k ||
-      (incident.end() - first > 2 && first[2].first == k))
+    if (incident.end() - at < 2 || at[0].first != k || at[1].first != k ||
+      (incident.end() - at > 2 && at[2].first == k))
       return -1;
-    const std::size_t f = first[0].second == e ? first[1].second : first[0].second;
+    const std::size_t f = at[0].second == e ? at[1].second : at[0].second;
     double pv[3], pe[3], pf[3];
-    point(v, pv);
-    point(kept[e].A == v ? kept[e].B : kept[e].A, pe);
-    point(kept[f].A == v ? kept[f].B : kept[f].A, pf);
+    pointAt(kept[e], v, pv);
+    pointAt(kept[e], kept[e].A == v ? kept[e].B : kept[e].A, pe);
+    pointAt(kept[f], kept[f].A == v ? kept[f].B : kept[f].A, pf);
     double u[3], w[3];
     vtkMath::Subtract(pe, pv, u);
     vtkMath::Subtract(pf, pv, w);
@@ -410,6 +570,7 @@ int vtkCreaseLines::RequestData(
     return vtkMath::Dot(u, w) / (nu * nw) < -0.99996 ? static_cast<long long>(f) : -1;
   };
 
+  // Without GenerateLines the runs are still walked, for the count alone.
   vtkNew<vtkPoints> outPoints;
   outPoints->SetDataTypeToFloat();
   vtkNew<vtkCellArray> lines;
@@ -417,38 +578,50 @@ int vtkCreaseLines::RequestData(
   lineBuilding->SetName("BuildingIndex");
   vtkNew<vtkFloatArray> pointBuilding;
   pointBuilding->SetName("StyleBuildingIndex");
+  vtkIdType runs = 0;
   for (std::size_t e = 0; e < kept.size(); ++e)
   {
     if (kept[e].Done)
       continue;
     kept[e].Done = true;
-    // Walk to both ends of the run.
+    ++runs;
+    // Walk to both ends of the run, keeping an original point at each end.
     vtkIdType ends[2] = { kept[e].A, kept[e].B };
+    vtkIdType endPoints[2] = { kept[e].PointA, kept[e].PointB };
     for (int side = 0; side < 2; ++side)
     {
       std::size_t current = e;
       long long next;
       while ((next = through(ends[side], current)) >= 0 && !kept[next].Done)
       {
-        kept[next].Done = true;
-        ends[side] = kept[next].A == ends[side] ? kept[next].B : kept[next].A;
+        Kept& n = kept[next];
+        n.Done = true;
+        const bool fromA = n.A == ends[side];
+        ends[side] = fromA ? n.B : n.A;
+        endPoints[side] = fromA ? n.PointB : n.PointA;
         current = static_cast<std::size_t>(next);
       }
     }
+    if (!this->GenerateLines)
+      continue;
     const int b = kept[e].Building;
-    const vtkIdType ids[2] = { outPoints->InsertNextPoint(points->GetPoint(corner[ends[0]])),
-      outPoints->InsertNextPoint(points->GetPoint(corner[ends[1]])) };
+    const vtkIdType ids[2] = { outPoints->InsertNextPoint(points->GetPoint(endPoints[0])),
+      outPoints->InsertNextPoint(points->GetPoint(endPoints[1])) };
     lines->InsertNextCell(2, ids);
     lineBuilding->InsertNextValue(b);
     pointBuilding->InsertNextValue(static_cast<float>(b));
     pointBuilding->InsertNextValue(static_cast<float>(b));
   }
-  output->SetPoints(outPoints);
-  output->SetLines(lines);
-  output->GetCellData()->AddArray(lineBuilding);
-  output->GetPointData()->AddArray(pointBuilding);
+  this->NumberOfCreaseLines = runs;
+  this->MergedEdges = static_cast<vtkIdType>(kept.size()) - runs;
+  if (this->GenerateLines)
+  {
+    output->SetPoints(outPoints);
+    output->SetLines(lines);
+    output->GetCellData()->AddArray(lineBuilding);
+    output->GetPointData()->AddArray(pointBuilding);
+  }
   output->GetFieldData()->PassData(input->GetFieldData());
-  this->MergedEdges = static_cast<vtkIdType>(kept.size()) - lines->GetNumberOfCells();
   return 1;
 }
 
@@ -462,4 +635,5 @@ void vtkCreaseLines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GenerateSurfaceEdges: " << this->GenerateSurfaceEdges << "\n";
   os << indent << "GenerateLines: " << this->GenerateLines << "\n";
   os << indent << "MergedEdges (last update): " << this->MergedEdges << "\n";
+  os << indent << "NumberOfCreaseLines (last update): " << this->NumberOfCreaseLines << "\n";
 }

@@ -29,13 +29,14 @@
  * With GenerateSurfaceEdges, output port 1 holds the input's polygons as
  * triangles (polygons fanned from their first point), each with its own
  * three points, point and cell data copied, and the point array
- * `StyleCreaseEdge` (3 floats): component k belongs to the triangle's edge
- * from its corner k to corner k + 1. On an edge that is a crease or a kept
- * border it is 1 at the opposite corner and 0 at the edge's two, so that
- * interpolated it is the fragment's barycentric distance to that edge; on
- * any other edge (a triangulation's diagonal, a flat joint) it is 1 at all
- * three corners. vtkMultiStylePass draws the lines inside the surfaces from
- * it (no line primitives).
+ * `StyleCreaseEdge` (1 float): the corner's index c in its triangle (0, 1,
+ * 2) plus 4 m, where bit k of m says that the triangle's edge from corner k
+ * to corner k + 1 is a crease or a kept border (never a triangulation's
+ * diagonal or a flat joint). vtkMultiStylePass's vertex shader expands it
+ * to three edge values: for a marked edge k, 1 at the opposite corner and 0
+ * at the edge's two, so that interpolated it is the fragment's barycentric
+ * distance to that edge; 1 at all three corners for an unmarked one. The
+ * lines are then drawn inside the surfaces (no line primitives).
  */
 #ifndef vtkCreaseLines_h
 #define vtkCreaseLines_h
@@ -93,8 +94,7 @@ public:
   ///@{
   /**
    * Write the line cells of output port 0 (default on). Off, port 0 stays
-   * empty: what surface edges alone need is classified, the runs are not
-   * joined.
+   * empty; the joined runs are still counted (NumberOfCreaseLines).
    */
   vtkSetMacro(GenerateLines, bool);
   vtkGetMacro(GenerateLines, bool);
@@ -103,6 +103,12 @@ public:
 
   /** Edges the last update saved by joining collinear runs. */
   vtkGetMacro(MergedEdges, vtkIdType);
+
+  /**
+   * The line cells port 0 holds, or would hold with GenerateLines off (the
+   * runs are counted either way), after the last update.
+   */
+  vtkGetMacro(NumberOfCreaseLines, vtkIdType);
 
 protected:
   vtkCreaseLines();
@@ -120,6 +126,7 @@ private:
   bool GenerateSurfaceEdges = false;
   bool GenerateLines = true;
   vtkIdType MergedEdges = 0;
+  vtkIdType NumberOfCreaseLines = 0;
 };
 
 #endif

@@ -205,7 +205,7 @@ bool vtkMultiStylePass::PreReplaceShaderValues(std::string& vertexShader, std::s
   const std::string& defines = this->Internal->Defines;
   vtkShaderProgram::Substitute(vertexShader, "//VTK::CustomUniforms::Dec",
     "//VTK::CustomUniforms::Dec\n" + defines + vtkMultiStyleWeightsVS +
-      (creases ? "in vec3 styleCreaseEdge;\nout vec3 msCreaseEdgeVSOutput;\n" : ""));
+      (creases ? "in float styleCreaseEdge;\nout vec3 msCreaseEdgeVSOutput;\n" : ""));
   vtkShaderProgram::Substitute(vertexShader, "//VTK::CustomEnd::Impl",
     std::string("msPositionVSOutput = vertexMC.xyz;\n"
                 "msRowVSOutput = msBuildingRow(styleBuildingIndex);\n"
@@ -215,7 +215,18 @@ bool vtkMultiStylePass::PreReplaceShaderValues(std::string& vertexShader, std::s
                 "#else\n"
                 "msPrevRowVSOutput = vec4(0.0);\n"
                 "#endif\n") +
-      (creases ? "msCreaseEdgeVSOutput = styleCreaseEdge;\n" : "") + "//VTK::CustomEnd::Impl");
+      // vtkCreaseLines' code: corner + 4 x the triangle's marked edges.
+      (creases
+          ? "{\n"
+            "  int msCode = int(styleCreaseEdge + 0.5);\n"
+            "  int msCorner = msCode & 3;\n"
+            "  int msMarked = msCode >> 2;\n"
+            "  vec3 msBary = vec3(msCorner == 0, msCorner == 1, msCorner == 2);\n"
+            "  msCreaseEdgeVSOutput = vec3((msMarked & 1) != 0 ? msBary.z : 1.0,\n"
+            "    (msMarked & 2) != 0 ? msBary.x : 1.0, (msMarked & 4) != 0 ? msBary.y : 1.0);\n"
+            "}\n"
+          : "") +
+      "//VTK::CustomEnd::Impl");
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::CustomUniforms::Dec",
     "//VTK::CustomUniforms::Dec\n" + defines + vtkMultiStyleWeightsFS +
       (line ? vtkMultiStyleLineFS : vtkMultiStyleSurfaceFS) +

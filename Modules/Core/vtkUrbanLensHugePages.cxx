@@ -11,6 +11,10 @@
 #include <sstream>
 #if defined(__linux__)
 #include <sys/mman.h>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #endif
 
 vtkStandardNewMacro(vtkUrbanLensHugePages);
@@ -121,6 +125,15 @@ bool vtkUrbanLensHugePages::MallocGivesHugePages()
   const bool allowed = HugePagesAllowedAt(p + bytes / 2);
   std::free(p);
   return allowed;
+}
+
+bool vtkUrbanLensHugePages::ReleaseFreeHeap()
+{
+#if defined(__GLIBC__)
+  return malloc_trim(0) != 0;
+#else
+  return false;
+#endif
 }
 
 void vtkUrbanLensHugePages::PrintSelf(ostream& os, vtkIndent indent)

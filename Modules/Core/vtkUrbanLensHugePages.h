@@ -83,6 +83,16 @@ public:
    */
   static bool MallocGivesHugePages();
 
+  /**
+   * Hands the heap's free pages back to the kernel (glibc's malloc_trim;
+   * elsewhere nothing). A structure of millions of small blocks, such as a
+   * reader's parse of a whole city, leaves its freed memory inside the heap,
+   * where it counts in the resident set until the allocator reuses it; call
+   * this once such a structure is gone. Returns whether memory was handed
+   * back.
+   */
+  static bool ReleaseFreeHeap();
+
 protected:
   vtkUrbanLensHugePages() = default;
   ~vtkUrbanLensHugePages() override = default;

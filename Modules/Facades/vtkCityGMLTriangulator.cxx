@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkCityGMLTriangulator);
@@ -37,6 +38,11 @@ int vtkCityGMLTriangulator::RequestData(
   auto* polygonIndex = vtkIdTypeArray::SafeDownCast(input->GetCellData()->GetArray("PolygonIndex"));
 
   vtkNew<vtkCellArray> tris;
+  // 32-bit ids where every triangle's fit (at most n - 2 + 2 h triangles a
+  // ring of n points with h holes): half the cell array of a city.
+  if (3 * (input->GetNumberOfPoints() + 2 * input->GetNumberOfCells()) <
+    std::numeric_limits<vtkTypeInt32>::max())
+    tris->Use32BitStorage();
   output->GetCellData()->CopyAllocate(input->GetCellData(), input->GetNumberOfCells() * 2);
   vtkNew<vtkFloatArray> normals;
   normals->SetName("Normal");

@@ -19,6 +19,7 @@ vtk_module_add_module(UrbanLens::IO
   # parser, and the stages vtkCityModelReader runs after any parser.
   SOURCES GBufferEXRChannels.cxx UrbanLensPNGStream.cxx
     UrbanLensCityGMLParser.cxx UrbanLensCityGMLStream.cxx UrbanLensCitySelection.cxx
+    UrbanLensParsedCity.cxx
     UrbanLensCitySurfaces.cxx UrbanLensCoordinateChecks.cxx UrbanLensCityOutput.cxx
   PRIVATE_HEADERS GBufferEXRChannels.h UrbanLensPNGStream.h UrbanLensParsedCity.h
     UrbanLensCityGMLParser.h UrbanLensCitySelection.h UrbanLensCitySurfaces.h

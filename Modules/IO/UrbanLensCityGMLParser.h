@@ -21,6 +21,30 @@
 
 namespace urbanlens_io
 {
+class CityGMLParser;
+
+/** What ParseInTwo did. */
+enum class TwoHalves
+{
+  Parsed,    // both halves parsed; `first` holds the whole city
+  Cancelled, // the caller's Cancelled said so
+  Failed,    // a half failed: parse the file whole, for its own messages
+  NotSplit   // no place to split (gzip, a root tag or members it cannot see): parse it whole
+};
+
+/**
+ * Parses a plain CityGML file in two halves on two threads (this one and
+ * another), split before the first top-level cityObjectMember after the
+ * middle: each half is a document of its own (the second gets the root's
+ * start tag with its namespaces first, the first the root's end tag last),
+ * and the second half's city is appended to the first's with its indices
+ * shifted (ParsedCity's AppendCity), so the result is the one-pass parse's.
+ * `first` and `second` are set up alike (file, textures, Wanted, limits,
+ * callbacks); progress and cancelling go through `first`'s callbacks, on
+ * this thread only.
+ */
+TwoHalves ParseInTwo(CityGMLParser& first, CityGMLParser& second);
+
 /** "bldg:Building" -> "Building". */
 inline const char* LocalName(const char* name)
 {
@@ -51,6 +75,12 @@ public:
   // where their polygons' box meets it: the neighbours a panorama shows.
   bool HasRegion = false;
   double Region[4] = { 0, 0, 0, 0 }; // xmin, xmax, ymin, ymax
+  // A part of a plain file (ParseInTwo): expat is fed Prefix, the file's
+  // bytes [RangeBegin, RangeEnd), then Suffix. Lines and byte offsets in
+  // messages stay the file's.
+  std::string Prefix, Suffix;
+  std::size_t RangeBegin = 0;
+  std::size_t RangeEnd = std::string::npos;
 
 private:
   static void XMLCALL StartCallback(void* self, const XML_Char* name, const XML_Char** atts)
@@ -78,6 +108,10 @@ private:
   bool IdLengthWithinLimit(const char* name, const char** atts);
   void Error(const std::string& element, const std::string& what);
   void FinishRing();
+  // The file's line of expat's current place (a part's expat counts from its Prefix).
+  unsigned long SourceLine();
+  long LineShift = 0;
+  bool LineShiftKnown = false;
 
   XML_Parser X = nullptr;
   int Depth = 0;

@@ -10,6 +10,11 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <future>
 #include <sstream>
 
 namespace
@@ -27,11 +32,40 @@ std::string GzMessage(gzFile in)
 
 namespace urbanlens_io
 {
+unsigned long CityGMLParser::SourceLine()
+{
+  if (!this->LineShiftKnown)
+  {
+    this->LineShiftKnown = true;
+    if (this->RangeBegin > 0)
+    {
+      // Lines before the part in the file, less those of the prefix fed instead.
+      long before = 0;
+      if (FILE* f = std::fopen(this->FileName.c_str(), "rb"))
+      {
+        std::vector<char> block(1 << 18);
+        std::size_t left = this->RangeBegin;
+        while (left > 0)
+        {
+          const std::size_t got = std::fread(block.data(), 1, std::min(left, block.size()), f);
+          if (got == 0)
+            break;
+          before += std::count(block.data(), block.data() + got, '\n');
+          left -= got;
+        }
+        std::fclose(f);
+      }
+      this->LineShift = before - std::count(this->Prefix.begin(), this->Prefix.end(), '\n');
+    }
+  }
+  return static_cast<unsigned long>(
+    static_cast<long>(XML_GetCurrentLineNumber(this->X)) + this->LineShift);
+}
+
 void CityGMLParser::Error(const std::string& element, const std::string& what)
 {
   std::ostringstream s;
-  s << this->FileName << ":" << XML_GetCurrentLineNumber(this->X) << ": <" << element << "> "
-    << what;
+  s << this->FileName << ":" << this->SourceLine() << ": <" << element << "> " << what;
   this->Errors.push_back(s.str());
 }
 
@@ -115,9 +149,9 @@ bool CityGMLParser::IdLengthWithinLimit(const char* name, const char** atts)
       std::strlen(atts[i + 1]) > this->MaximumIdLength)
     {
       std::ostringstream s;
-      s << this->FileName << ":" << XML_GetCurrentLineNumber(this->X) << ": <" << name
-        << "> has a gml:id of " << std::strlen(atts[i + 1]) << " bytes (more than MaximumIdLength "
-        << this->MaximumIdLength << ")";
+      s << this->FileName << ":" << this->SourceLine() << ": <" << name << "> has a gml:id of "
+        << std::strlen(atts[i + 1]) << " bytes (more than MaximumIdLength " << this->MaximumIdLength
+        << ")";
       this->Fatal = s.str();
       XML_StopParser(this->X, XML_FALSE);
       return false;
@@ -147,10 +181,47 @@ bool CityGMLParser::Parse()
   struct stat st;
   const double fileSize =
     ::stat(this->FileName.c_str(), &st) == 0 ? static_cast<double>(st.st_size) : 0.0;
+  // A part: its prefix first, then its bytes from RangeBegin.
+  const std::size_t rangeEnd = this->RangeEnd;
+  const double partSize =
+    (rangeEnd == std::string::npos ? fileSize : static_cast<double>(rangeEnd)) -
+    static_cast<double>(this->RangeBegin);
+  auto xmlError = [this](std::size_t bytes) {
+    std::ostringstream s;
+    if (bytes == 0)
+    {
+      s << this->FileName << ": file is empty";
+    }
+    else
+    {
+      s << this->FileName << ":" << this->SourceLine() << ":" << XML_GetCurrentColumnNumber(this->X)
+        << ": XML error: " << XML_ErrorString(XML_GetErrorCode(this->X))
+        << (XML_GetErrorCode(this->X) == XML_ERROR_NO_ELEMENTS ? " (file truncated?)" : "");
+    }
+    this->Fatal = s.str();
+  };
+  if (!this->Prefix.empty() &&
+    XML_Parse(this->X, this->Prefix.data(), static_cast<int>(this->Prefix.size()), false) ==
+      XML_STATUS_ERROR)
+  {
+    xmlError(this->Prefix.size());
+    ok = false;
+  }
+  if (ok && this->RangeBegin > 0)
+  {
+    if (gzseek(in, static_cast<z_off_t>(this->RangeBegin), SEEK_SET) < 0)
+    {
+      this->Fatal = this->FileName + ": cannot seek to byte " + std::to_string(this->RangeBegin);
+      ok = false;
+    }
+    total = this->RangeBegin;
+  }
   while (ok)
   {
-    const int got = gzread(in, buffer.data(), static_cast<unsigned>(buffer.size()));
-    if (got < 0 || (got < static_cast<int>(buffer.size()) && !gzeof(in)))
+    const std::size_t want =
+      rangeEnd == std::string::npos ? buffer.size() : std::min(buffer.size(), rangeEnd - total);
+    const int got = want == 0 ? 0 : gzread(in, buffer.data(), static_cast<unsigned>(want));
+    if (got < 0 || (got < static_cast<int>(want) && !gzeof(in)))
     {
       this->Fatal = this->FileName + ": cannot read " + (gzdirect(in) ? "file" : "gzip data") +
         " after " + std::to_string(total) + " bytes: " + GzMessage(in);
@@ -158,7 +229,8 @@ bool CityGMLParser::Parse()
       break;
     }
     total += static_cast<std::size_t>(got);
-    const bool last = got < static_cast<int>(buffer.size());
+    const bool last =
+      got < static_cast<int>(want) || (rangeEnd != std::string::npos && total >= rangeEnd);
     if (last && !gzdirect(in))
     {
       // A gzip stream cut short reads as end of file with an error state.
@@ -177,29 +249,20 @@ bool CityGMLParser::Parse()
       ok = false;
       break;
     }
-    if (XML_Parse(this->X, buffer.data(), got, last) == XML_STATUS_ERROR)
+    const bool final = last && this->Suffix.empty();
+    if (XML_Parse(this->X, buffer.data(), got, final) == XML_STATUS_ERROR ||
+      (last && !final &&
+        XML_Parse(this->X, this->Suffix.data(), static_cast<int>(this->Suffix.size()), true) ==
+          XML_STATUS_ERROR))
     {
       if (this->Fatal.empty())
-      {
-        std::ostringstream s;
-        if (total == 0)
-        {
-          s << this->FileName << ": file is empty";
-        }
-        else
-        {
-          s << this->FileName << ":" << XML_GetCurrentLineNumber(this->X) << ":"
-            << XML_GetCurrentColumnNumber(this->X)
-            << ": XML error: " << XML_ErrorString(XML_GetErrorCode(this->X))
-            << (XML_GetErrorCode(this->X) == XML_ERROR_NO_ELEMENTS ? " (file truncated?)" : "");
-        }
-        this->Fatal = s.str();
-      }
+        xmlError(total);
       ok = false;
     }
-    if (this->Progress && fileSize > 0)
-      this->Progress(
-        std::min(1.0, static_cast<double>(gzoffset(in)) / fileSize)); // compressed bytes for .gz
+    if (this->Progress && partSize > 0)
+      this->Progress(std::min(1.0,
+        static_cast<double>(gzoffset(in) - static_cast<z_off_t>(this->RangeBegin)) /
+          partSize)); // compressed bytes for .gz
     if (this->Cancelled && this->Cancelled())
     {
       ok = false; // the reader knows it was cancelled and reports no error
@@ -214,5 +277,160 @@ bool CityGMLParser::Parse()
   XML_ParserFree(this->X);
   this->X = nullptr;
   return ok && this->Fatal.empty();
+}
+namespace
+{
+// The root element's start tag: where it ends (one past its '>') and its
+// name; false where it is not in the first `head` bytes or a DOCTYPE with
+// an internal subset comes first (its entities would be lost to a half).
+bool FindRootTag(const std::string& head, std::size_t& end, std::string& name)
+{
+  std::size_t p = 0;
+  while ((p = head.find('<', p)) != std::string::npos)
+  {
+    if (head.compare(p, 2, "<?") == 0)
+    {
+      p = head.find("?>", p);
+      if (p == std::string::npos)
+        return false;
+      continue;
+    }
+    if (head.compare(p, 4, "<!--") == 0)
+    {
+      p = head.find("-->", p);
+      if (p == std::string::npos)
+        return false;
+      continue;
+    }
+    if (head.compare(p, 2, "<!") == 0)
+    {
+      const std::size_t close = head.find('>', p);
+      if (close == std::string::npos || head.find('[', p) < close)
+        return false;
+      p = close;
+      continue;
+    }
+    std::size_t q = p + 1;
+    while (q < head.size() && !std::isspace(static_cast<unsigned char>(head[q])) &&
+      head[q] != '>' && head[q] != '/')
+      ++q;
+    name = head.substr(p + 1, q - p - 1);
+    char quote = 0;
+    for (; q < head.size(); ++q)
+    {
+      const char c = head[q];
+      if (quote)
+        quote = c == quote ? 0 : quote;
+      else if (c == '"' || c == '\'')
+        quote = c;
+      else if (c == '>')
+      {
+        end = q + 1;
+        return !name.empty() && head[q - 1] != '/';
+      }
+    }
+    return false;
+  }
+  return false;
+}
+
+// The first start tag of a cityObjectMember (any prefix) at or after `from`
+// in the file; npos where none is found within a few MiB. A member is only
+// ever a child of the root, so its start is between two buildings.
+std::size_t FindMemberStart(FILE* f, std::size_t from)
+{
+  static const std::string member = "cityObjectMember";
+  std::string window(1 << 20, '\0');
+  for (int k = 0; k < 8; ++k)
+  {
+    const std::size_t at = from + static_cast<std::size_t>(k) * (window.size() - 256);
+    if (std::fseek(f, static_cast<long>(at), SEEK_SET) != 0)
+      return std::string::npos;
+    const std::size_t got = std::fread(&window[0], 1, window.size(), f);
+    for (std::size_t p = window.find(member); p != std::string::npos && p + member.size() < got;
+         p = window.find(member, p + 1))
+    {
+      const char after = window[p + member.size()];
+      if (after != '>' && !std::isspace(static_cast<unsigned char>(after)))
+        continue;
+      std::size_t b = p;
+      while (b > 0 &&
+        (std::isalnum(static_cast<unsigned char>(window[b - 1])) || window[b - 1] == '_' ||
+          window[b - 1] == '-' || window[b - 1] == '.' || window[b - 1] == ':'))
+        --b;
+      if (b > 0 && window[b - 1] == '<' && (b == p || window[p - 1] == ':'))
+        return at + b - 1;
+    }
+    if (got < window.size())
+      return std::string::npos;
+  }
+  return std::string::npos;
+}
+}
+
+TwoHalves ParseInTwo(CityGMLParser& first, CityGMLParser& second)
+{
+  FILE* f = std::fopen(first.FileName.c_str(), "rb");
+  if (!f)
+    return TwoHalves::NotSplit;
+  std::string head(1 << 16, '\0');
+  head.resize(std::fread(&head[0], 1, head.size(), f));
+  std::size_t rootEnd = 0;
+  std::string root;
+  struct stat st;
+  const bool gzip = head.size() >= 2 && static_cast<unsigned char>(head[0]) == 0x1f &&
+    static_cast<unsigned char>(head[1]) == 0x8b;
+  std::size_t split = std::string::npos;
+  if (!gzip && ::stat(first.FileName.c_str(), &st) == 0 && FindRootTag(head, rootEnd, root))
+    split =
+      FindMemberStart(f, std::max<std::size_t>(rootEnd, static_cast<std::size_t>(st.st_size) / 2));
+  std::fclose(f);
+  if (split == std::string::npos)
+    return TwoHalves::NotSplit;
+  const double firstBytes = static_cast<double>(split);
+  const double secondBytes = static_cast<double>(st.st_size) - firstBytes;
+
+  first.RangeEnd = split;
+  first.Suffix = "</" + root + ">";
+  second.Prefix = head.substr(0, rootEnd);
+  second.RangeBegin = split;
+  // Progress and cancelling stay on this thread: the other half only
+  // publishes its share and looks at a flag.
+  std::atomic<double> firstShare(0.0), secondShare(0.0);
+  std::atomic<bool> cancel(false);
+  const std::function<void(double)> report = first.Progress;
+  const std::function<bool()> cancelled = first.Cancelled;
+  auto combined = [&]() {
+    if (report)
+      report((firstShare * firstBytes + secondShare * secondBytes) / (firstBytes + secondBytes));
+  };
+  second.Progress = [&](double share) { secondShare = share; };
+  second.Cancelled = [&]() { return cancel.load(); };
+  first.Progress = [&](double share) {
+    firstShare = share;
+    combined();
+  };
+  first.Cancelled = [&]() {
+    if (cancelled && cancelled())
+      cancel = true;
+    return cancel.load();
+  };
+  std::future<bool> other = std::async(std::launch::async, [&second]() { return second.Parse(); });
+  const bool firstOk = first.Parse();
+  while (other.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready)
+  {
+    combined();
+    if (cancelled && cancelled())
+      cancel = true;
+  }
+  const bool secondOk = other.get();
+  first.Progress = report;
+  first.Cancelled = cancelled;
+  if (cancel)
+    return TwoHalves::Cancelled;
+  if (!firstOk || !secondOk)
+    return TwoHalves::Failed;
+  AppendCity(first, std::move(second));
+  return TwoHalves::Parsed;
 }
 }

@@ -29,7 +29,7 @@ using urbanlens_io::TextureTarget;
 
 // One cell per ring with its cell arrays, points, texture coordinates.
 // buildingMap: output BuildingIndex of each file building (-1: not output).
-void WriteCells(const ParsedCity& city, const std::string& file, vtkPolyData* output,
+void WriteCells(const ParsedCity& city, const std::string& file, bool idArrays, vtkPolyData* output,
   std::vector<std::string>& errors, std::vector<int>& buildingMap, vtkStringArray* buildingIds)
 {
   const std::vector<Polygon>& polys = city.Polygons;
@@ -48,7 +48,9 @@ void WriteCells(const ParsedCity& city, const std::string& file, vtkPolyData* ou
   vtkNew<vtkCellArray> cells;
   cells->AllocateExact(numRings, numPoints);
 
-  auto makeString = [&](const char* name) {
+  auto makeString = [&](const char* name) -> vtkStringArray* {
+    if (!idArrays)
+      return nullptr;
     vtkNew<vtkStringArray> a;
     a->SetName(name);
     a->SetNumberOfValues(numRings);
@@ -125,7 +127,9 @@ void WriteCells(const ParsedCity& city, const std::string& file, vtkPolyData* ou
         ids[i] = pointId++;
       }
       int tex = -1;
-      auto texIt = r.Id.empty() ? city.RingTextures.end() : city.RingTextures.find(r.Id);
+      // (No look-up, no hash of the id, in a file without textures.)
+      auto texIt = r.Id.empty() || city.RingTextures.empty() ? city.RingTextures.end()
+                                                             : city.RingTextures.find(r.Id);
       if (texIt != city.RingTextures.end())
       {
         const TextureTarget& t = texIt->second;
@@ -153,12 +157,15 @@ void WriteCells(const ParsedCity& city, const std::string& file, vtkPolyData* ou
       }
       cells->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
       surfaceType->SetValue(cellId, static_cast<unsigned char>(p.SurfaceType));
-      surfaceId->SetValue(cellId, p.SurfaceId);
-      surfaceGmlId->SetValue(cellId, p.Surface >= 0 ? city.Surfaces[p.Surface].GmlId : p.Id);
+      if (idArrays)
+      {
+        surfaceId->SetValue(cellId, p.SurfaceId);
+        surfaceGmlId->SetValue(cellId, p.Surface >= 0 ? city.Surfaces[p.Surface].GmlId : p.Id);
+        polygonId->SetValue(cellId, p.Id);
+        buildingId->SetValue(cellId, city.BuildingIds[p.Building]);
+        partId->SetValue(cellId, p.PartId);
+      }
       derived->SetValue(cellId, p.Derived ? 1 : 0);
-      polygonId->SetValue(cellId, p.Id);
-      buildingId->SetValue(cellId, city.BuildingIds[p.Building]);
-      partId->SetValue(cellId, p.PartId);
       buildingIndex->SetValue(cellId, buildingMap[p.Building]);
       polygonIndex->SetValue(cellId, static_cast<vtkIdType>(pi));
       ringIndex->SetValue(cellId, static_cast<int>(ri));
@@ -169,6 +176,8 @@ void WriteCells(const ParsedCity& city, const std::string& file, vtkPolyData* ou
       const std::string& surfaceGml = p.Surface >= 0 ? city.Surfaces[p.Surface].GmlId : none;
       for (const std::string* key : { &p.Id, &surfaceGml, &p.Container })
       {
+        if (city.Materials.empty())
+          break;
         auto m = key->empty() ? city.Materials.end() : city.Materials.find(*key);
         if (m != city.Materials.end())
         {
@@ -296,7 +305,7 @@ void WriteOutput(const ParsedCity& city, const OutputFrame& frame, vtkPolyData* 
 {
   std::vector<int> buildingMap;
   vtkNew<vtkStringArray> buildingIds;
-  WriteCells(city, frame.FileName, output, errors, buildingMap, buildingIds);
+  WriteCells(city, frame.FileName, frame.CellIdArrays, output, errors, buildingMap, buildingIds);
   WriteFieldData(city, frame, buildingMap, buildingIds, output);
 }
 }

@@ -26,6 +26,7 @@ struct OutputFrame
   double Unit[3] = { 1, 1, 1 };
   double OriginLatLonHeight[3] = { 0, 0, 0 };
   bool Geographic = false;
+  bool CellIdArrays = true; // the five per-cell id strings (vtkCityModelReader::CellIdArrays)
 };
 
 /**

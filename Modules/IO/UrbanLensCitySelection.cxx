@@ -123,9 +123,16 @@ std::size_t SelectLevelOfDetail(
   }
   std::map<std::pair<int, std::string>, int> unitLod;
   std::map<std::pair<int, std::string>, std::set<int>> lodsOf;
+  // A unit's polygons come one after another: the last unit's entry serves
+  // the next polygon without a look-up (a city has millions).
+  const Polygon* last = nullptr;
+  std::set<int>* lastLods = nullptr;
   for (const Polygon& p : polys)
   {
-    lodsOf[{ p.Building, p.PartId }].insert(p.LOD);
+    if (!last || last->Building != p.Building || last->PartId != p.PartId)
+      lastLods = &lodsOf[{ p.Building, p.PartId }];
+    last = &p;
+    lastLods->insert(p.LOD);
   }
   int missing = 0;
   std::string example;
@@ -157,9 +164,17 @@ std::size_t SelectLevelOfDetail(
       std::to_string(lodsOf.size()) + " buildings have no LoD" + std::to_string(lod) +
       " geometry and are left out (e.g. " + example + ")");
   }
+  int lastBuilding = -2, lastUnitLod = -1;
+  std::string lastPart;
   polys.erase(std::remove_if(polys.begin(), polys.end(),
                 [&](const Polygon& p) {
-                  return unitLod[{ p.Building, p.PartId }] != p.LOD;
+                  if (p.Building != lastBuilding || p.PartId != lastPart)
+                  {
+                    lastBuilding = p.Building;
+                    lastPart = p.PartId;
+                    lastUnitLod = unitLod[{ p.Building, p.PartId }];
+                  }
+                  return lastUnitLod != p.LOD;
                 }),
     polys.end());
   return unitLod.size();

@@ -143,9 +143,12 @@ void DropRepeatedPolygons(std::vector<Polygon>& polys)
 int ClassifyUnthematicPolygons(std::vector<Polygon>& polys)
 {
   std::map<std::pair<int, std::string>, std::vector<Polygon*>> units;
+  std::vector<Polygon*>* unit = nullptr; // the previous polygon's: units come in runs
   for (Polygon& p : polys)
   {
-    units[{ p.Building, p.PartId }].push_back(&p);
+    if (!unit || unit->back()->Building != p.Building || unit->back()->PartId != p.PartId)
+      unit = &units[{ p.Building, p.PartId }];
+    unit->push_back(&p);
   }
   int classified = 0;
   for (auto& u : units)
@@ -218,6 +221,7 @@ int AssignSurfaceIds(ParsedCity& parser)
   std::vector<Polygon>& polys = parser.Polygons;
   int repeats = 0;
   std::unordered_map<std::string, int> uses;
+  uses.reserve(parser.Surfaces.size());
   std::map<std::pair<std::string, int>, int> ordinal;
   for (Surface& s : parser.Surfaces)
   {

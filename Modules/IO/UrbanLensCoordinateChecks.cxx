@@ -4,6 +4,9 @@
 #include "UrbanLensCitySurfaces.h"
 #include "vtkUrbanLensCRS.h"
 
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/ring.hpp>
@@ -266,74 +269,95 @@ int DropImplausibleLocal(std::vector<Polygon>& polys, const std::vector<std::str
     "not finite or over 1000 km from the other buildings in the local frame", warnings, file);
 }
 
+namespace
+{
+using FlatRing =
+  boost::geometry::model::ring<boost::geometry::model::d2::point_xy<double>, true, false>;
+
+// Whether a ring crosses itself, tested in its own plane: the 2-D projection
+// along the dominant axis of its Newell normal keeps every crossing.
+bool RingCrosses(const Ring& r, FlatRing& flat)
+{
+  const std::size_t n = r.Coords.size() / 3;
+  if (n < 4) // a triangle cannot cross itself
+    return false;
+  const std::array<double, 3> normal = NewellNormal(r.Coords);
+  // A ring that crosses itself can have a Newell normal near zero (a bow
+  // tie's two halves cancel): then the plane of its most spread points.
+  const double* p0 = &r.Coords[0];
+  auto sub = [&](std::size_t i, double d[3]) {
+    for (int k = 0; k < 3; ++k)
+      d[k] = r.Coords[3 * i + k] - p0[k];
+  };
+  std::size_t far = 0;
+  double farD = -1, d[3], f[3], c[3], spread[3] = { 0, 0, 0 }, spreadLen = 0;
+  for (std::size_t i = 1; i < n; ++i)
+  {
+    sub(i, d);
+    const double len = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (len > farD)
+      farD = len, far = i;
+  }
+  sub(far, f);
+  for (std::size_t i = 1; i < n; ++i)
+  {
+    sub(i, d);
+    c[0] = f[1] * d[2] - f[2] * d[1];
+    c[1] = f[2] * d[0] - f[0] * d[2];
+    c[2] = f[0] * d[1] - f[1] * d[0];
+    const double len = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    if (len > spreadLen)
+      spreadLen = len, std::copy(c, c + 3, spread);
+  }
+  const double newell =
+    std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+  const double* axis = newell > 1e-3 * spreadLen ? normal.data() : spread;
+  int drop = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::fabs(axis[k]) > std::fabs(axis[drop]))
+      drop = k;
+  const int u = (drop + 1) % 3, v = (drop + 2) % 3;
+  flat.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    flat.emplace_back(r.Coords[3 * i + u], r.Coords[3 * i + v]);
+  return boost::geometry::intersects(flat);
+}
+}
+
 // Accepted but broken rings, counted for the report (GDAL and PROJ accept
-// such data too; the user should know it is there). A self-intersecting ring
-// is tested in its own plane: the 2-D projection along the dominant axis of
-// its Newell normal keeps every crossing.
+// such data too; the user should know it is there). The rings are tested in
+// parallel (a city has millions), then counted in file order, so that the
+// example named is the first in the file.
 void CountRingDefects(const std::vector<Polygon>& polys, const std::vector<std::string>& ids,
   const std::string& file, std::vector<std::string>& warnings, int& unclosed, int& selfIntersecting)
 {
-  namespace bg = boost::geometry;
-  using Point2 = bg::model::d2::point_xy<double>;
-  using OpenRing = bg::model::ring<Point2, true, false>;
+  // Per polygon: its unclosed rings, and its crossing rings.
+  std::vector<std::array<int, 2>> defects(polys.size(), { 0, 0 });
+  vtkSMPThreadLocal<FlatRing> flats;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(polys.size()), [&](vtkIdType begin, vtkIdType end) {
+    FlatRing& flat = flats.Local();
+    for (vtkIdType pi = begin; pi < end; ++pi)
+      for (const Ring& r : polys[pi].Rings)
+        if (!r.Coords.empty())
+        {
+          defects[pi][0] += !r.Closed;
+          defects[pi][1] += RingCrosses(r, flat);
+        }
+  });
   unclosed = selfIntersecting = 0;
   std::string unclosedExample, crossingExample;
-  OpenRing flat;
-  for (const Polygon& p : polys)
+  auto where = [&](const Polygon& p) {
+    return (p.Id.empty() ? "a polygon" : "polygon '" + p.Id + "'") + " of building '" +
+      (p.Building >= 0 ? ids[p.Building] : std::string("?")) + "'";
+  };
+  for (std::size_t pi = 0; pi < polys.size(); ++pi)
   {
-    for (const Ring& r : p.Rings)
-    {
-      if (r.Coords.empty())
-        continue;
-      const std::string where = (p.Id.empty() ? "a polygon" : "polygon '" + p.Id + "'") +
-        " of building '" + (p.Building >= 0 ? ids[p.Building] : std::string("?")) + "'";
-      if (!r.Closed && unclosed++ == 0)
-        unclosedExample = where;
-      const std::size_t n = r.Coords.size() / 3;
-      if (n < 4) // a triangle cannot cross itself
-        continue;
-      const std::array<double, 3> normal = NewellNormal(r.Coords);
-      // A ring that crosses itself can have a Newell normal near zero (a bow
-      // tie's two halves cancel): then the plane of its most spread points.
-      const double* p0 = &r.Coords[0];
-      auto sub = [&](std::size_t i, double d[3]) {
-        for (int k = 0; k < 3; ++k)
-          d[k] = r.Coords[3 * i + k] - p0[k];
-      };
-      std::size_t far = 0;
-      double farD = -1, d[3], f[3], c[3], spread[3] = { 0, 0, 0 }, spreadLen = 0;
-      for (std::size_t i = 1; i < n; ++i)
-      {
-        sub(i, d);
-        const double len = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        if (len > farD)
-          farD = len, far = i;
-      }
-      sub(far, f);
-      for (std::size_t i = 1; i < n; ++i)
-      {
-        sub(i, d);
-        c[0] = f[1] * d[2] - f[2] * d[1];
-        c[1] = f[2] * d[0] - f[0] * d[2];
-        c[2] = f[0] * d[1] - f[1] * d[0];
-        const double len = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-        if (len > spreadLen)
-          spreadLen = len, std::copy(c, c + 3, spread);
-      }
-      const double newell =
-        std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
-      const double* axis = newell > 1e-3 * spreadLen ? normal.data() : spread;
-      int drop = 0;
-      for (int k = 1; k < 3; ++k)
-        if (std::fabs(axis[k]) > std::fabs(axis[drop]))
-          drop = k;
-      const int u = (drop + 1) % 3, v = (drop + 2) % 3;
-      flat.clear();
-      for (std::size_t i = 0; i < n; ++i)
-        flat.emplace_back(r.Coords[3 * i + u], r.Coords[3 * i + v]);
-      if (bg::intersects(flat) && selfIntersecting++ == 0)
-        crossingExample = where;
-    }
+    if (defects[pi][0] && unclosed == 0)
+      unclosedExample = where(polys[pi]);
+    if (defects[pi][1] && selfIntersecting == 0)
+      crossingExample = where(polys[pi]);
+    unclosed += defects[pi][0];
+    selfIntersecting += defects[pi][1];
   }
   if (unclosed)
     warnings.push_back(file + ": " + std::to_string(unclosed) +
@@ -347,9 +371,16 @@ void CountRingDefects(const std::vector<Polygon>& polys, const std::vector<std::
 
 std::size_t CountBuildings(const std::vector<Polygon>& polys)
 {
-  std::set<int> buildings;
+  std::vector<char> seen;
+  std::size_t count = 0;
   for (const Polygon& p : polys)
-    buildings.insert(p.Building);
-  return buildings.size();
+  {
+    const std::size_t b = static_cast<std::size_t>(p.Building + 1); // -1 counts as one too
+    if (b >= seen.size())
+      seen.resize(std::max(b + 1, 2 * seen.size()), 0);
+    count += !seen[b];
+    seen[b] = 1;
+  }
+  return count;
 }
 }

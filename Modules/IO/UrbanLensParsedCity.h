@@ -96,6 +96,15 @@ struct ParsedCity
   std::string Fatal;                 // set when nothing could be read
   int Skipped = 0;                   // polygons skipped
 };
+
+/**
+ * Appends `later`, the city parsed from a later part of the same file, to
+ * `city`: its buildings, polygons, surfaces, references and attributes
+ * after `city`'s with their indices shifted, its images merged by name,
+ * its ring textures and materials where `city` has none for that id (the
+ * first in the file wins, as in one pass), its messages after `city`'s.
+ */
+void AppendCity(ParsedCity& city, ParsedCity&& later);
 }
 
 #endif

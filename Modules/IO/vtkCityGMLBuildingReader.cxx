@@ -4,6 +4,7 @@
 #include "UrbanLensCityGMLParser.h"
 #include "UrbanLensCitySelection.h"
 #include "vtkObjectFactory.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
 
@@ -26,9 +27,32 @@ bool vtkCityGMLBuildingReader::ReadFile(ParsedCity& city)
     parser.MaximumTagLength = static_cast<std::size_t>(this->GetMaximumTagLength());
     parser.MaximumIdLength = static_cast<std::size_t>(this->GetMaximumIdLength());
   };
+  this->ParsedInHalves = false;
   const double radius = this->GetNeighbourhoodRadius();
-  CityGMLParser parser(this->GetFileName(), this->GetReadTextures());
   const bool twoPasses = radius >= 0 && !asked.empty();
+  if (!twoPasses && this->ParallelBytes > 0 &&
+    vtksys::SystemTools::FileLength(this->GetFileName()) >=
+      static_cast<unsigned long>(this->ParallelBytes))
+  {
+    // A big file in two halves, one a core: the parse is most of the read.
+    CityGMLParser first(this->GetFileName(), this->GetReadTextures());
+    CityGMLParser second(this->GetFileName(), this->GetReadTextures());
+    configured(first, 0.0, 0.8);
+    configured(second, 0.0, 0.8);
+    switch (urbanlens_io::ParseInTwo(first, second))
+    {
+      case urbanlens_io::TwoHalves::Parsed:
+        city = std::move(static_cast<ParsedCity&>(first));
+        this->ParsedInHalves = true;
+        return true;
+      case urbanlens_io::TwoHalves::Cancelled:
+        return false;
+      case urbanlens_io::TwoHalves::Failed:   // read again whole: its messages name the
+      case urbanlens_io::TwoHalves::NotSplit: // file's problem as one pass finds it
+        break;
+    }
+  }
+  CityGMLParser parser(this->GetFileName(), this->GetReadTextures());
   configured(parser, 0.0, twoPasses ? 0.4 : 0.8);
   bool ok = parser.Parse();
   if (ok && twoPasses && !parser.Polygons.empty())
@@ -58,4 +82,7 @@ void vtkCityGMLBuildingReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Format: CityGML 1.0/2.0/3.0, plain or gzip (settings as vtkCityModelReader)\n";
+  os << indent << "ParallelBytes: " << this->ParallelBytes
+     << (this->ParallelBytes > 0 ? "" : " (never)") << "\n";
+  os << indent << "ParsedInHalves (last read): " << this->ParsedInHalves << "\n";
 }

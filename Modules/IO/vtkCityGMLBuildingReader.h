@@ -49,6 +49,20 @@ public:
   vtkTypeMacro(vtkCityGMLBuildingReader, vtkCityModelReader);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  ///@{
+  /**
+   * A plain file of at least this many bytes (default 16 MiB; 0: never) is
+   * parsed in two halves on two threads, split between two top-level
+   * members; the output is the one-pass parse's. Not for gzip files, nor for
+   * a neighbourhood (its second pass depends on the first).
+   */
+  vtkSetClampMacro(ParallelBytes, vtkTypeInt64, 0, VTK_TYPE_INT64_MAX);
+  vtkGetMacro(ParallelBytes, vtkTypeInt64);
+  ///@}
+
+  /** Whether the last read was parsed in two halves (ParallelBytes). */
+  vtkGetMacro(ParsedInHalves, bool);
+
 protected:
   vtkCityGMLBuildingReader() = default;
   ~vtkCityGMLBuildingReader() override = default;
@@ -59,6 +73,9 @@ protected:
 private:
   vtkCityGMLBuildingReader(const vtkCityGMLBuildingReader&) = delete;
   void operator=(const vtkCityGMLBuildingReader&) = delete;
+
+  vtkTypeInt64 ParallelBytes = vtkTypeInt64(16) << 20;
+  bool ParsedInHalves = false;
 };
 
 #endif

@@ -9,6 +9,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkUrbanLensCRS.h"
 
 #include <GeographicLib/LocalCartesian.hpp>
@@ -185,27 +186,30 @@ void vtkCityModelReader::ToLocalFrame(
   }
   unit[0] = unit[1] = geographic ? 1.0 : this->CRS->GetUnitFactor();
   unit[2] = geographic ? 1.0 : this->CRS->GetVerticalUnitFactor();
-  for (Polygon& p : polys)
-  {
-    for (Ring& r : p.Rings)
+  // Every point on its own (LocalCartesian::Forward is const): in parallel.
+  vtkSMPTools::For(0, static_cast<vtkIdType>(polys.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType pi = begin; pi < end; ++pi)
     {
-      for (std::size_t i = 0; i < r.Coords.size(); i += 3)
+      for (Ring& r : polys[pi].Rings)
       {
-        double* c = &r.Coords[i];
-        if (geographic)
+        for (std::size_t i = 0; i < r.Coords.size(); i += 3)
         {
-          enu.Forward(c[0], c[1], c[2], c[0], c[1], c[2]);
-        }
-        else
-        {
-          for (int k = 0; k < 3; ++k)
+          double* c = &r.Coords[i];
+          if (geographic)
           {
-            c[k] = (c[k] - origin[k]) * unit[k];
+            enu.Forward(c[0], c[1], c[2], c[0], c[1], c[2]);
+          }
+          else
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              c[k] = (c[k] - origin[k]) * unit[k];
+            }
           }
         }
       }
     }
-  }
+  });
 }
 
 int vtkCityModelReader::RequestData(
@@ -300,6 +304,7 @@ int vtkCityModelReader::RequestData(
   frame.CRS = this->CRS;
   std::copy(this->LocalOrigin, this->LocalOrigin + 3, frame.Origin);
   frame.Geographic = geographic;
+  frame.CellIdArrays = this->CellIdArrays;
   std::vector<std::string> errors;
   urbanlens_io::WriteOutput(city, frame, output, errors);
   for (const std::string& e : errors)
@@ -329,6 +334,7 @@ void vtkCityModelReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
      << "\n";
   os << indent << "ReadTextures: " << (this->ReadTextures ? "On" : "Off") << "\n";
+  os << indent << "CellIdArrays: " << (this->CellIdArrays ? "On" : "Off") << "\n";
   os << indent << "NeighbourhoodRadius: " << this->NeighbourhoodRadius
      << (this->NeighbourhoodRadius < 0 ? " (asked buildings only)" : " m") << "\n";
   os << indent << "MaximumTagLength: " << this->MaximumTagLength << "\n";

@@ -31,7 +31,8 @@
  * `LOD`, `TextureIndex` (-1 where untextured), and `MaterialColor` (RGBA,
  * alpha 0 where none) where the file has X3DMaterial appearances (the first
  * material naming the polygon, its surface or its MultiSurface wins). Point
- * array `TCoords` where the file has texture coordinates.
+ * array `TCoords` where the file has texture coordinates. With CellIdArrays
+ * off the five id strings (SurfaceId to BuildingPartId) are left out.
  *
  * Field data: `FileName`, `CityGMLVersion`, `SrsName`, `CRSDescription`,
  * `CRSKind`, `EPSG`, `VerticalEPSG`, `Origin` (double, CRS units; latitude,
@@ -210,6 +211,19 @@ public:
 
   ///@{
   /**
+   * Write the five per-cell id strings, `SurfaceId`, `SurfaceGmlId`,
+   * `PolygonId`, `BuildingId` and `BuildingPartId` (default on). Off, for a
+   * consumer that needs only `BuildingIndex` and the field data (the city
+   * view): at 100 000 buildings they are 3.5 M strings, some 150 MB at the
+   * reader's peak.
+   */
+  vtkSetMacro(CellIdArrays, bool);
+  vtkGetMacro(CellIdArrays, bool);
+  vtkBooleanMacro(CellIdArrays, bool);
+  ///@}
+
+  ///@{
+  /**
    * Limits against crafted files (defaults no real file reaches): the
    * longest XML tag in bytes (default 1 MiB; expat's cost on one huge tag
    * grows with its square; CityJSON has no tags) and the longest id
@@ -272,6 +286,7 @@ private:
   int OriginMode = AutomaticOrigin;
   double Origin[3] = { 0.0, 0.0, 0.0 };
   bool ReadTextures = true;
+  bool CellIdArrays = true;
   vtkIdType MaximumTagLength = 1 << 20;
   vtkIdType MaximumIdLength = 4096;
   double NeighbourhoodRadius = -1.0;

@@ -192,6 +192,7 @@ bool vtkCitySession::Open()
   in.Reader->SetFileName(this->FileName);
   in.Reader->SetLOD(this->LOD);
   in.Reader->SetReadTextures(this->ReadTextures);
+  in.Reader->SetCellIdArrays(this->CellIdArrays);
   if (this->SrsNameOverride && *this->SrsNameOverride)
     in.Reader->SetSrsNameOverride(this->SrsNameOverride);
   if (this->BuildingId && *this->BuildingId)
@@ -345,6 +346,7 @@ void vtkCitySession::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NeighbourhoodRadius: " << this->NeighbourhoodRadius << "\n";
   os << indent << "KeepGoing: " << (this->KeepGoing ? "On" : "Off") << "\n";
   os << indent << "ReadTextures: " << (this->ReadTextures ? "On" : "Off") << "\n";
+  os << indent << "CellIdArrays: " << (this->CellIdArrays ? "On" : "Off") << "\n";
   vtkMCOPCameraRig* s = this->Internal->RigSettings;
   os << indent << "CameraRigSettings: MaximumSize " << s->GetMaximumSize() << ", Layout "
      << (s->GetLayout() == vtkMCOPCameraRig::Strip ? "Strip" : "Rows") << ", TargetAspect "

@@ -8,7 +8,7 @@
  * Open() refuses what is not a regular file (a FIFO would block the reader
  * forever), chooses the reader by the file's extension or content (CityJSON
  * or CityGML, NewReader()), hands it the settings (LOD, SrsNameOverride,
- * BuildingId with NeighbourhoodRadius, ReadTextures) and reads. It fails when nothing
+ * BuildingId with NeighbourhoodRadius, ReadTextures, CellIdArrays) and reads. It fails when nothing
  * could be read, or when the reader reported an error and KeepGoing is off.
  *
  * Messages: every error and warning of the reader, of the façade extractor
@@ -103,6 +103,13 @@ public:
   vtkSetMacro(ReadTextures, bool);
   vtkGetMacro(ReadTextures, bool);
   vtkBooleanMacro(ReadTextures, bool);
+  ///@}
+
+  ///@{
+  /** The reader's CellIdArrays (default on, as the reader's). */
+  vtkSetMacro(CellIdArrays, bool);
+  vtkGetMacro(CellIdArrays, bool);
+  vtkBooleanMacro(CellIdArrays, bool);
   ///@}
 
   ///@{
@@ -218,6 +225,7 @@ private:
   double NeighbourhoodRadius = -1.0;
   bool KeepGoing = false;
   bool ReadTextures = true;
+  bool CellIdArrays = true;
   std::vector<std::string> Errors, Warnings;
   char* ProgressText = nullptr;
   vtkSetStringMacro(ProgressText);

@@ -2,8 +2,8 @@
 // Crease lines drawn inside the surfaces (the single-pass wireframe of
 // Baerentzen et al. 2006, with barycentric distances): each triangle's
 // corners carry, per edge, 1 at the opposite corner and 0 on the edge where
-// the edge is a crease, and 1 everywhere where it is not (vtkCreaseLines'
-// port 1). Interpolated, a marked edge's value over its screen-space
+// the edge is a crease, and 1 everywhere where it is not (expanded by the
+// vertex shader from vtkCreaseLines' port 1). Interpolated, a marked edge's value over its screen-space
 // gradient is the fragment's distance in pixels to that edge; an unmarked
 // edge's value has no gradient and is never near. No line primitives: the
 // line is as visible as the surface it lies on, so the surface's own depth

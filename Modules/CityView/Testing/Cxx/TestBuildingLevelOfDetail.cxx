@@ -11,6 +11,7 @@
 #include "vtkCityView.h"
 #include "vtkCreaseLines.h"
 #include "vtkFocusStyleWeights.h"
+#include "vtkMultiStylePass.h"
 
 #include "vtkBuildingStyleGeometry.h"
 #include "vtkCallbackCommand.h"
@@ -373,6 +374,9 @@ TEST(BuildingLevelOfDetail, AFocusChangeSwitchesTheFormsWithoutASecondRead)
   vtkNew<vtkCityView> view;
   view->SetInputConnection(detailSource->GetOutputPort());
   view->SetCoarseInputConnection(coarseSource->GetOutputPort());
+  // Line cells are written for line primitives only (in the surfaces the
+  // creases are edge marks); they are what is compared with the oracle.
+  view->SetCreaseLineMode(vtkMultiStylePass::LinePrimitives);
   view->GetWeights()->SetZones(Zones[0], Zones[1], Zones[2]);
   view->GetWeights()->AddFocusBuilding(FocusId);
   // Off (the default), the view draws the detailed city whatever the focus.

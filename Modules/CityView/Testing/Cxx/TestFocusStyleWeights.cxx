@@ -25,6 +25,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <set>
@@ -813,10 +814,88 @@ TEST(StyleGeometry, PointsSharedByTwoBuildingsAreDuplicated)
     for (vtkIdType k = 0; k < 3; ++k)
       EXPECT_EQ(index->GetValue(cell->GetId(k)), c == 0 ? 4.0f : 9.0f);
   }
-  // The reader's rings never share points: nothing duplicated on real data.
-  geometry->SetInputData(ReadTriangles(Berlin));
+  // The reader's rings never share points: nothing duplicated on real data,
+  // and then nothing copied either (at 100 000 buildings the copy was
+  // ~150 MB): the output holds the input's own points and polygons.
+  vtkSmartPointer<vtkPolyData> berlin = ReadTriangles(Berlin);
+  geometry->SetInputData(berlin);
   geometry->Update();
   EXPECT_EQ(geometry->GetDuplicatedPoints(), 0);
+  out = geometry->GetOutput();
+  EXPECT_EQ(out->GetPoints(), berlin->GetPoints());
+  EXPECT_EQ(out->GetPolys(), berlin->GetPolys());
+  // Each point's building is its cells' (brute force over the cells).
+  index = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("StyleBuildingIndex"));
+  ASSERT_NE(index, nullptr);
+  auto* cellBuilding = vtkIntArray::SafeDownCast(berlin->GetCellData()->GetArray("BuildingIndex"));
+  int wrong = 0;
+  for (vtkIdType c = 0; c < berlin->GetNumberOfCells(); ++c)
+  {
+    berlin->GetCellPoints(c, cell);
+    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+      wrong += index->GetValue(cell->GetId(k)) != static_cast<float>(cellBuilding->GetValue(c));
+  }
+  EXPECT_EQ(wrong, 0);
+}
+
+// The triangles of port 1 carry one code a corner: its index in the
+// triangle plus 4 x the mask of the triangle's crease edges. Checked
+// against the crease edges of port 0 (the lines, by their end points) on a
+// gable house: a triangle edge is marked exactly where it lies on a line.
+TEST(CreaseLines, SurfaceEdgeCodesMarkTheCreaseEdgesOfEachTriangle)
+{
+  vtkSmartPointer<vtkPolyData> house = ReadTriangles(Berlin);
+  vtkNew<vtkCreaseLines> lines;
+  lines->SetInputData(house);
+  lines->SetGenerateSurfaceEdges(true);
+  lines->SetMergeCollinear(false); // each line one edge, so that edges can be matched
+  lines->Update();
+  vtkPolyData* edges = lines->GetOutput();
+  vtkPolyData* surface = lines->GetOutput(1);
+  ASSERT_GT(edges->GetNumberOfLines(), 0);
+  EXPECT_EQ(lines->GetNumberOfCreaseLines(), edges->GetNumberOfLines());
+  auto key = [](const double a[3], const double b[3]) {
+    auto q = [](const double* x) {
+      return std::array<long long, 3>{ std::llround(x[0] * 1000), std::llround(x[1] * 1000),
+        std::llround(x[2] * 1000) };
+    };
+    auto p = q(a), r = q(b);
+    return p < r ? std::make_pair(p, r) : std::make_pair(r, p);
+  };
+  std::set<std::pair<std::array<long long, 3>, std::array<long long, 3>>> creases;
+  for (vtkIdType l = 0; l < edges->GetNumberOfCells(); ++l)
+  {
+    double a[3], b[3];
+    edges->GetPoint(2 * l, a);
+    edges->GetPoint(2 * l + 1, b);
+    creases.insert(key(a, b));
+  }
+  auto* code = vtkFloatArray::SafeDownCast(surface->GetPointData()->GetArray("StyleCreaseEdge"));
+  ASSERT_NE(code, nullptr);
+  ASSERT_EQ(code->GetNumberOfComponents(), 1);
+  ASSERT_EQ(surface->GetNumberOfPoints(), 3 * surface->GetNumberOfCells());
+  int wrong = 0, marked = 0;
+  for (vtkIdType t = 0; t < surface->GetNumberOfCells(); ++t)
+  {
+    const int c0 = static_cast<int>(code->GetValue(3 * t));
+    for (int v = 0; v < 3; ++v)
+    {
+      const int c = static_cast<int>(code->GetValue(3 * t + v));
+      wrong += (c & 3) != v || (c >> 2) != (c0 >> 2); // its corner, the triangle's mask
+    }
+    for (int e = 0; e < 3; ++e)
+    {
+      double a[3], b[3];
+      surface->GetPoint(3 * t + e, a);
+      surface->GetPoint(3 * t + (e + 1) % 3, b);
+      const bool isCrease = creases.count(key(a, b)) > 0;
+      const bool isMarked = ((c0 >> 2) >> e) & 1;
+      marked += isMarked;
+      wrong += isCrease != isMarked;
+    }
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(marked, 0);
 }
 
 TEST(Weights, TheGeometryCacheFollowsTheInput)

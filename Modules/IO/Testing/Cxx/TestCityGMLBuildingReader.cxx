@@ -11,6 +11,7 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -18,6 +19,7 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVariant.h"
 
 #include <citygml/citygml.h>
 #include <citygml/citymodel.h>
@@ -35,9 +37,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 
 namespace
@@ -230,6 +234,159 @@ TEST_P(ShippedFile, CountsVersionAndCRS)
     EXPECT_NEAR(llh->GetComponent(0, 0), expected[0], 1e-7);
     EXPECT_NEAR(llh->GetComponent(0, 1), expected[1], 1e-7);
   }
+}
+
+// The messages without VTK's "In FILE, line N / CLASS (ADDRESS): " head.
+std::vector<std::string> WithoutSender(const std::vector<std::string>& messages)
+{
+  std::vector<std::string> bare;
+  for (const std::string& m : messages)
+  {
+    const std::size_t at = m.find("): ");
+    bare.push_back(at == std::string::npos ? m : m.substr(at + 3));
+  }
+  return bare;
+}
+
+// Every array of `a` equals `b`'s, value for value (strings too).
+void ExpectSameArrays(vtkFieldData* a, vtkFieldData* b, const std::string& what)
+{
+  ASSERT_EQ(a->GetNumberOfArrays(), b->GetNumberOfArrays()) << what;
+  for (int i = 0; i < a->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* x = a->GetAbstractArray(i);
+    vtkAbstractArray* y = b->GetAbstractArray(x->GetName());
+    ASSERT_NE(y, nullptr) << what << ": " << x->GetName();
+    ASSERT_EQ(x->GetNumberOfValues(), y->GetNumberOfValues()) << what << ": " << x->GetName();
+    ASSERT_EQ(x->GetDataType(), y->GetDataType()) << what << ": " << x->GetName();
+    int differ = 0;
+    for (vtkIdType v = 0; v < x->GetNumberOfValues(); ++v)
+    {
+      const vtkVariant p = x->GetVariantValue(v), q = y->GetVariantValue(v);
+      const bool bothNaN = p.IsNumeric() && q.IsNumeric() && std::isnan(p.ToDouble()) &&
+        std::isnan(q.ToDouble()); // unknown in both
+      differ += p != q && !bothNaN;
+    }
+    EXPECT_EQ(differ, 0) << what << ": " << x->GetName();
+  }
+}
+
+// The whole output of two reads: points, cells, point, cell and field data.
+void ExpectSameOutput(vtkPolyData* a, vtkPolyData* b)
+{
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  ASSERT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells());
+  int differ = 0;
+  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
+  {
+    double x[3], y[3];
+    a->GetPoint(p, x);
+    b->GetPoint(p, y);
+    differ += x[0] != y[0] || x[1] != y[1] || x[2] != y[2];
+  }
+  EXPECT_EQ(differ, 0) << "points";
+  vtkNew<vtkIdList> ca, cb;
+  differ = 0;
+  for (vtkIdType c = 0; c < a->GetNumberOfCells(); ++c)
+  {
+    a->GetCellPoints(c, ca);
+    b->GetCellPoints(c, cb);
+    bool same = ca->GetNumberOfIds() == cb->GetNumberOfIds();
+    for (vtkIdType k = 0; same && k < ca->GetNumberOfIds(); ++k)
+      same = ca->GetId(k) == cb->GetId(k);
+    differ += !same;
+  }
+  EXPECT_EQ(differ, 0) << "cells";
+  ExpectSameArrays(a->GetPointData(), b->GetPointData(), "point data");
+  ExpectSameArrays(a->GetCellData(), b->GetCellData(), "cell data");
+  ExpectSameArrays(a->GetFieldData(), b->GetFieldData(), "field data");
+}
+
+// A file of several buildings parsed in two halves on two threads (split
+// before a member after the middle) gives the one-pass output exactly:
+// buildings, surfaces, references, attributes, textures and materials of
+// the second half shifted and merged in file order.
+TEST_P(ShippedFile, TwoHalvesGiveTheOnePassOutput)
+{
+  const FileCase& c = GetParam();
+  vtkNew<vtkCityGMLBuildingReader> whole, halves;
+  whole->SetFileName(DataFile(c.File).c_str());
+  whole->SetParallelBytes(0);
+  halves->SetFileName(DataFile(c.File).c_str());
+  halves->SetParallelBytes(1);
+  ErrorCatcher wholeErrors(whole), halvesErrors(halves);
+  ErrorCatcher wholeWarnings(whole, vtkCommand::WarningEvent),
+    halvesWarnings(halves, vtkCommand::WarningEvent);
+  whole->Update();
+  halves->Update();
+  EXPECT_FALSE(whole->GetParsedInHalves());
+  // Where members are many, one starts after the middle (with few, the
+  // last may begin before it: then the file is read in one pass).
+  if (c.Expected.Buildings >= 50)
+    EXPECT_TRUE(halves->GetParsedInHalves()) << c.File;
+  ExpectSameOutput(whole->GetOutput(), halves->GetOutput());
+  EXPECT_EQ(WithoutSender(halvesErrors.Messages), WithoutSender(wholeErrors.Messages));
+  EXPECT_EQ(WithoutSender(halvesWarnings.Messages), WithoutSender(wholeWarnings.Messages));
+}
+
+// A bad polygon in the second half is reported at the file's own line (the
+// half's parser counts from the root tag it is given first), and a broken
+// second half is read again whole for the one-pass message.
+TEST(CityGMLBuildingReader, TwoHalvesReportTheFilesLines)
+{
+  std::ifstream in(DataFile("berlin_open_data_sample_data.citygml"), std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string original = text.str();
+  auto read = [](const std::string& path, vtkTypeInt64 parallel, std::vector<std::string>& messages,
+                bool& halves) {
+    vtkNew<vtkCityGMLBuildingReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->SetParallelBytes(parallel);
+    ErrorCatcher errors(reader);
+    reader->Update();
+    messages = errors.Messages;
+    halves = reader->GetParsedInHalves();
+    return reader->GetOutput()->GetNumberOfCells();
+  };
+  auto write = [](const std::string& name, const std::string& body) {
+    const std::string path = std::string(URBANLENS_TEMP_DIR) + "/" + name;
+    std::ofstream(path, std::ios::binary) << body;
+    return path;
+  };
+  // The last posList of the file gets a fourth value on its last point.
+  std::string bad = original;
+  const std::size_t last = bad.rfind("</gml:posList>");
+  ASSERT_NE(last, std::string::npos);
+  ASSERT_GT(last, bad.size() / 2);
+  bad.insert(last, " 7");
+  const std::string badPath = write("halves_bad_polygon.citygml", bad);
+  std::vector<std::string> whole, halves;
+  bool split = false;
+  const vtkIdType wholeCells = read(badPath, 0, whole, split);
+  EXPECT_FALSE(split);
+  EXPECT_EQ(read(badPath, 1, halves, split), wholeCells);
+  EXPECT_TRUE(split);
+  ASSERT_FALSE(whole.empty());
+  // Reported where its ring ends.
+  const std::size_t ringEnd = bad.find("</gml:LinearRing>", last);
+  const std::string line =
+    ":" + std::to_string(std::count(bad.begin(), bad.begin() + ringEnd, '\n') + 1) + ":";
+  EXPECT_NE(whole.front().find(line), std::string::npos) << whole.front();
+  EXPECT_EQ(WithoutSender(halves), WithoutSender(whole));
+
+  // Not well-formed after the middle: the second half fails, the file is read whole.
+  std::string broken = original;
+  const std::size_t end = broken.rfind("</bldg:Building>");
+  ASSERT_GT(end, broken.size() / 2);
+  broken.replace(end, 16, "</bldg:Buildin>");
+  const std::string brokenPath = write("halves_not_well_formed.citygml", broken);
+  read(brokenPath, 0, whole, split);
+  EXPECT_EQ(read(brokenPath, 1, halves, split), 0);
+  EXPECT_FALSE(split);
+  ASSERT_FALSE(whole.empty());
+  EXPECT_NE(whole.back().find("XML error"), std::string::npos) << whole.back();
+  EXPECT_EQ(WithoutSender(halves), WithoutSender(whole));
 }
 
 INSTANTIATE_TEST_SUITE_P(AllShippedFiles, ShippedFile, ::testing::ValuesIn(Cases),
