@@ -39,6 +39,7 @@
 #include <iostream>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace urbanlens
 {
@@ -69,8 +70,11 @@ double ReportNumber(const std::string& text, const std::string& key)
 // `urbanlens city` of a generated 100 000-building LoD2 city (Testing/Tools/
 // MakeCity.h) in a fresh process, as a user runs it: its own stage timings
 // and its peak RSS from the kernel (wait4), so nothing of the bench's own
-// memory is counted. The file lives in a scratch folder removed after.
-bool MeasureCityScale(CityBenchRow& row)
+// memory is counted; `repeat` runs, each stage's median and the highest
+// peak. The file is on disk before the first run (the kernel's write-back
+// of 381 MB would otherwise run beside it), in a scratch folder removed
+// after.
+bool MeasureCityScale(CityBenchRow& row, int repeat)
 {
   char scratch[] = "/tmp/urbanlens-bench-city-XXXXXX";
   if (!::mkdtemp(scratch))
@@ -85,6 +89,7 @@ bool MeasureCityScale(CityBenchRow& row)
   {
     urbanlens::CityMaker maker(24);
     ok = maker.Write(out, buildings);
+    ok = std::fflush(out) == 0 && ::fsync(::fileno(out)) == 0 && ok;
     ok = std::fclose(out) == 0 && ok;
   }
   struct stat st;
@@ -92,11 +97,26 @@ bool MeasureCityScale(CityBenchRow& row)
   {
     // The focus in the middle of the grid: a full d2 zone of neighbours.
     const std::string focus = urbanlens::CityMaker::BuildingId(buildings / 2 + 158);
-    std::cerr << "urbanlens bench: urbanlens city on " << st.st_size / 1e6 << " MB\n";
-    const ChildRun run = RunChild(
-      "/proc/self/exe", { "urbanlens", "city", file, "--focus", focus, "-o", picture, "--json" });
-    ok = run.Ok;
-    const std::string& json = run.Out;
+    std::cerr << "urbanlens bench: urbanlens city on " << st.st_size / 1e6 << " MB, " << repeat
+              << " run(s)\n";
+    std::vector<double> read, weights, lines, render, total;
+    double rss = 0;
+    std::string json;
+    for (int r = 0; r < repeat && (r == 0 || ok); ++r)
+    {
+      const ChildRun run = RunChild(
+        "/proc/self/exe", { "urbanlens", "city", file, "--focus", focus, "-o", picture, "--json" });
+      ok = run.Ok;
+      if (!ok)
+        break;
+      json = run.Out;
+      read.push_back(ReportNumber(json, "read"));
+      weights.push_back(ReportNumber(json, "weights"));
+      lines.push_back(ReportNumber(json, "lines"));
+      render.push_back(ReportNumber(json, "render"));
+      total.push_back(ReportNumber(json, "total"));
+      rss = std::max(rss, run.PeakRssMb);
+    }
     if (ok)
     {
       row.Model = "generated LoD2 city (Testing/Tools/MakeCity.h, seed 24)";
@@ -106,12 +126,12 @@ bool MeasureCityScale(CityBenchRow& row)
       row.Width = 1280;
       row.Height = 960;
       row.FileMb = st.st_size / 1e6;
-      row.ReadMs = ReportNumber(json, "read");
-      row.WeightsMs = ReportNumber(json, "weights");
-      row.LinesMs = ReportNumber(json, "lines");
-      row.RenderMs = ReportNumber(json, "render");
-      row.TotalMs = ReportNumber(json, "total");
-      row.RssMb = run.PeakRssMb;
+      row.ReadMs = urbanlens::Median(read);
+      row.WeightsMs = urbanlens::Median(weights);
+      row.LinesMs = urbanlens::Median(lines);
+      row.RenderMs = urbanlens::Median(render);
+      row.TotalMs = urbanlens::Median(total);
+      row.RssMb = rss;
       row.MultiStyle = row.PlainVtk = row.FocusChange = -1;
     }
     else
@@ -330,7 +350,7 @@ bool BenchCity(const std::string& dataDir, int repeat, bool quick,
   if (!quick && wanted(scaleModel))
   {
     CityBenchRow row;
-    if (MeasureCityScale(row))
+    if (MeasureCityScale(row, repeat))
       rows.push_back(row);
   }
   return true;

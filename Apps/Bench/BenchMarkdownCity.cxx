@@ -95,8 +95,9 @@ void CityMarkdown(std::ostream& md, const Results& run)
     md
       << "\n*city scale* = `urbanlens city FILE --focus ID -o OUT.png --json` in a fresh process "
          "on "
-         "a generated LoD2 city (Testing/Tools/MakeCity.h): the command's own stage timings "
-         "(*read* = parse and triangulate, *lines* = crease lines) and its peak RSS from the "
+         "a generated LoD2 city (Testing/Tools/MakeCity.h, on disk before the first run): the "
+         "command's own stage timings (*read* = parse and triangulate, *lines* = crease lines), "
+         "each the median of the runs (--repeat), and the highest peak RSS from the "
          "kernel.\n\n"
          "| model | buildings | triangles | crease lines | file MB | read ms | read MB/s | weights "
          "ms | lines ms | render ms | total ms | RSS MB | RSS / file |\n"

@@ -44,10 +44,12 @@ struct EdgeUse
 {
   unsigned long long Key;
   std::uint32_t Poly; // index among the polygons
-  std::uint32_t K;
+  std::uint32_t K;    // the corner, and in the top bit: traversed from the lower merged id
+  std::uint32_t Corner() const { return this->K & 0x7fffffffu; }
+  bool Forward() const { return (this->K >> 31) != 0; }
   bool operator<(const EdgeUse& o) const
   {
-    return Key != o.Key ? Key < o.Key : (Poly != o.Poly ? Poly < o.Poly : K < o.K);
+    return Key != o.Key ? Key < o.Key : (Poly != o.Poly ? Poly < o.Poly : Corner() < o.Corner());
   }
 };
 
@@ -299,9 +301,9 @@ int vtkCreaseLines::RequestData(
     return 1;
   const FlatPolygons polys(input->GetPolys());
   const vtkIdType numPolys = polys.Count;
-  if (numPolys >= std::numeric_limits<std::uint32_t>::max())
+  if (numPolys >= (vtkIdType(1) << 31) || polys.Offsets[numPolys] >= (vtkIdType(1) << 31))
   {
-    vtkErrorMacro("more than 2^32 polygons");
+    vtkErrorMacro("2^31 polygons or polygon corners or more");
     return 0;
   }
   // Cell ids of the input: polygons come after vertices and lines.
@@ -351,21 +353,16 @@ int vtkCreaseLines::RequestData(
     {
       const vtkIdType a = cell[k], b = cell[(k + 1) % n];
       if (merged[a] != merged[b])
-        uses.push_back({ key(a, b), static_cast<std::uint32_t>(c), static_cast<std::uint32_t>(k) });
+        uses.push_back({ key(a, b), static_cast<std::uint32_t>(c),
+          static_cast<std::uint32_t>(k) | (merged[a] < merged[b] ? 0x80000000u : 0u) });
     }
   }
   vtkSMPTools::Sort(uses.begin(), uses.end());
   auto pointsOf = [&](const EdgeUse& u, vtkIdType& a, vtkIdType& b) {
     const vtkIdType n = polys.Size(u.Poly);
     const vtkIdType* cell = polys.Cell(u.Poly);
-    a = cell[u.K];
-    b = cell[(u.K + 1) % n];
-  };
-  // Traversed from the lower merged id.
-  auto forward = [&](const EdgeUse& u) {
-    vtkIdType a, b;
-    pointsOf(u, a, b);
-    return merged[a] < merged[b];
+    a = cell[u.Corner()];
+    b = cell[(u.Corner() + 1) % n];
   };
 
   // CityGML rings are not wound reliably, so the faces are oriented first,
@@ -376,11 +373,13 @@ int vtkCreaseLines::RequestData(
   // angle is then the angle between the oriented normals: up to 180°, so a
   // steep roof's ridge or an acute plan corner is one, and a feature angle
   // of 90° or more still finds the sharper edges.
+  // Neighbours as one array (CSR), each entry the neighbour << 1 | whether
+  // it is flipped relative to me: 4 bytes an entry.
   std::vector<vtkIdType> adjacencyStart(numPolys + 1, 0);
-  std::vector<std::pair<vtkIdType, bool>> adjacency; // neighbour, flipped relative to me
+  std::vector<std::uint32_t> adjacency;
   {
-    std::vector<std::array<vtkIdType, 2>> pairs;
-    std::vector<bool> pairFlip;
+    // (polygon, polygon << 1 | flip) of each edge shared by two faces of one building.
+    std::vector<std::array<std::uint32_t, 2>> pairs;
     for (std::size_t i = 0; i < uses.size();)
     {
       std::size_t j = i + 1;
@@ -389,25 +388,26 @@ int vtkCreaseLines::RequestData(
       if (j - i == 2 && uses[i].Poly != uses[i + 1].Poly &&
         buildingOf(uses[i].Poly) == buildingOf(uses[i + 1].Poly))
       {
-        pairs.push_back({ uses[i].Poly, uses[i + 1].Poly });
         // Consistent neighbours traverse a shared edge in opposite directions.
-        pairFlip.push_back(forward(uses[i]) == forward(uses[i + 1]));
+        const std::uint32_t flip = uses[i].Forward() == uses[i + 1].Forward() ? 1u : 0u;
+        pairs.push_back({ uses[i].Poly, (uses[i + 1].Poly << 1) | flip });
       }
       i = j;
     }
     for (const auto& pr : pairs)
     {
       ++adjacencyStart[pr[0] + 1];
-      ++adjacencyStart[pr[1] + 1];
+      ++adjacencyStart[(pr[1] >> 1) + 1];
     }
     for (vtkIdType c = 0; c < numPolys; ++c)
       adjacencyStart[c + 1] += adjacencyStart[c];
-    adjacency.resize(adjacencyStart[numPolys]);
+    adjacency.resize(static_cast<std::size_t>(adjacencyStart[numPolys]));
     std::vector<vtkIdType> fill(adjacencyStart.begin(), adjacencyStart.end() - 1);
-    for (std::size_t i = 0; i < pairs.size(); ++i)
+    for (const auto& pr : pairs)
     {
-      adjacency[fill[pairs[i][0]]++] = { pairs[i][1], pairFlip[i] };
-      adjacency[fill[pairs[i][1]]++] = { pairs[i][0], pairFlip[i] };
+      const std::uint32_t other = pr[1] >> 1, flip = pr[1] & 1u;
+      adjacency[fill[pr[0]]++] = pr[1];
+      adjacency[fill[other]++] = (pr[0] << 1) | flip;
     }
   }
   std::vector<signed char> orientation(numPolys, 0);
@@ -427,11 +427,11 @@ int vtkCreaseLines::RequestData(
         const vtkIdType f = queue[q];
         for (vtkIdType k = adjacencyStart[f]; k < adjacencyStart[f + 1]; ++k)
         {
-          const vtkIdType g = adjacency[k].first;
+          const vtkIdType g = adjacency[k] >> 1;
           if (piece[g] >= 0)
             continue; // a conflict (non-orientable piece) keeps the first choice
           orientation[g] =
-            static_cast<signed char>(adjacency[k].second ? -orientation[f] : orientation[f]);
+            static_cast<signed char>((adjacency[k] & 1u) ? -orientation[f] : orientation[f]);
           piece[g] = pieces;
           queue.push_back(g);
         }
@@ -440,7 +440,7 @@ int vtkCreaseLines::RequestData(
     }
   }
   std::vector<vtkIdType>().swap(adjacencyStart);
-  std::vector<std::pair<vtkIdType, bool>>().swap(adjacency);
+  std::vector<std::uint32_t>().swap(adjacency);
   {
     // Outward: the signed volume of each piece against its own centroid
     // (also meaningful for shells left open, e.g. without a ground surface).
@@ -507,7 +507,7 @@ int vtkCreaseLines::RequestData(
     {
       if (this->GenerateSurfaceEdges)
         for (std::size_t u = i; u < j; ++u)
-          marked[static_cast<std::size_t>(polys.Offsets[uses[u].Poly] + uses[u].K)] = 1;
+          marked[static_cast<std::size_t>(polys.Offsets[uses[u].Poly] + uses[u].Corner())] = 1;
       vtkIdType a, b;
       pointsOf(first, a, b);
       kept.push_back({ merged[a], merged[b], a, b, buildingOf(first.Poly) });
@@ -545,6 +545,21 @@ int vtkCreaseLines::RequestData(
   auto pointAt = [&](const Kept& e, vtkIdType m, double x[3]) {
     points->GetPoint(e.A == m ? e.PointA : e.PointB, x);
   };
+  // Whether the edges e and f, which meet at v, go on in a straight line.
+  auto collinearAt = [&](vtkIdType v, std::size_t e, std::size_t f) {
+    double pv[3], pe[3], pf[3];
+    pointAt(kept[e], v, pv);
+    pointAt(kept[e], kept[e].A == v ? kept[e].B : kept[e].A, pe);
+    pointAt(kept[f], kept[f].A == v ? kept[f].B : kept[f].A, pf);
+    double u[3], w[3];
+    vtkMath::Subtract(pe, pv, u);
+    vtkMath::Subtract(pf, pv, w);
+    const double nu = vtkMath::Norm(u), nw = vtkMath::Norm(w);
+    if (nu <= 0.0 || nw <= 0.0)
+      return false;
+    // Opposite directions within about half a degree.
+    return vtkMath::Dot(u, w) / (nu * nw) < -0.99996;
+  };
   // The other edge through v when v joins two collinear edges, else -1.
   auto through = [&](vtkIdType v, std::size_t e) -> long long {
     if (!this->MergeCollinear)
@@ -556,21 +571,34 @@ int vtkCreaseLines::RequestData(
       (incident.end() - at > 2 && at[2].first == k))
       return -1;
     const std::size_t f = at[0].second == e ? at[1].second : at[0].second;
-    double pv[3], pe[3], pf[3];
-    pointAt(kept[e], v, pv);
-    pointAt(kept[e], kept[e].A == v ? kept[e].B : kept[e].A, pe);
-    pointAt(kept[f], kept[f].A == v ? kept[f].B : kept[f].A, pf);
-    double u[3], w[3];
-    vtkMath::Subtract(pe, pv, u);
-    vtkMath::Subtract(pf, pv, w);
-    const double nu = vtkMath::Norm(u), nw = vtkMath::Norm(w);
-    if (nu <= 0.0 || nw <= 0.0)
-      return -1;
-    // Opposite directions within about half a degree.
-    return vtkMath::Dot(u, w) / (nu * nw) < -0.99996 ? static_cast<long long>(f) : -1;
+    return collinearAt(v, e, f) ? static_cast<long long>(f) : -1;
   };
 
-  // Without GenerateLines the runs are still walked, for the count alone.
+  // Without GenerateLines the runs are only counted: each vertex that joins
+  // two collinear edges makes one line fewer (a run of collinear edges is
+  // never closed), so no walk is needed.
+  if (!this->GenerateLines)
+  {
+    vtkIdType joins = 0;
+    for (std::size_t i = 0; this->MergeCollinear && i < incident.size();)
+    {
+      std::size_t j = i + 1;
+      while (j < incident.size() && incident[j].first == incident[i].first)
+        ++j;
+      if (j - i == 2)
+      {
+        const std::size_t e = incident[i].second, f = incident[i + 1].second;
+        const vtkIdType v =
+          incident[i].first == vertexKey(kept[e].A, kept[e].Building) ? kept[e].A : kept[e].B;
+        joins += collinearAt(v, e, f);
+      }
+      i = j;
+    }
+    this->NumberOfCreaseLines = static_cast<vtkIdType>(kept.size()) - joins;
+    this->MergedEdges = joins;
+    output->GetFieldData()->PassData(input->GetFieldData());
+    return 1;
+  }
   vtkNew<vtkPoints> outPoints;
   outPoints->SetDataTypeToFloat();
   vtkNew<vtkCellArray> lines;

@@ -838,6 +838,25 @@ TEST(StyleGeometry, PointsSharedByTwoBuildingsAreDuplicated)
   EXPECT_EQ(wrong, 0);
 }
 
+// Without the line cells the joined runs are counted, not walked: the count
+// must be the number of lines the walk writes, on a real district (its
+// rings split straight edges, so many runs join several edges).
+TEST(CreaseLines, TheCountWithoutLinesIsTheNumberOfLinesWritten)
+{
+  vtkSmartPointer<vtkPolyData> district = ReadTriangles(Berlin);
+  vtkNew<vtkCreaseLines> written, counted;
+  written->SetInputData(district);
+  written->Update();
+  counted->SetInputData(district);
+  counted->SetGenerateLines(false);
+  counted->Update();
+  EXPECT_EQ(counted->GetOutput()->GetNumberOfLines(), 0);
+  EXPECT_GT(written->GetMergedEdges(), 100) << "the district's runs join edges";
+  EXPECT_EQ(counted->GetNumberOfCreaseLines(), written->GetOutput()->GetNumberOfLines());
+  EXPECT_EQ(counted->GetMergedEdges(), written->GetMergedEdges());
+  EXPECT_EQ(written->GetNumberOfCreaseLines(), written->GetOutput()->GetNumberOfLines());
+}
+
 // The triangles of port 1 carry one code a corner: its index in the
 // triangle plus 4 x the mask of the triangle's crease edges. Checked
 // against the crease edges of port 0 (the lines, by their end points) on a
