@@ -157,7 +157,8 @@ void WriteSurfaceEdges(vtkPolyData* input, const vtkIdType* offsets, const vtkId
   // triangle's crease edge and 1 for its neighbour's diagonal.
   // Each polygon's first triangle: the polygons are written in parallel.
   std::vector<vtkIdType> firstTriangle(static_cast<std::size_t>(numPolys) + 1, 0);
-  bool allTriangles = firstPoly == 0;
+  // Cell data passed on as it is where the cells are these triangles alone.
+  bool allTriangles = firstPoly == 0 && input->GetNumberOfStrips() == 0;
   for (vtkIdType c = 0; c < numPolys; ++c)
   {
     const vtkIdType n = offsets[c + 1] - offsets[c];

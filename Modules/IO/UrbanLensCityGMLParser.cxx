@@ -260,6 +260,7 @@ void CityGMLParser::Start(const char* name, const char** atts)
       this->BuildingFirstSurface = this->Surfaces.size();
       this->BuildingFirstReference = this->References.size();
       this->BuildingFirstAttribute = this->Attributes.size();
+      this->DefaultedBuildingIds += id ? 0 : 1;
       this->BuildingIds.push_back(
         id ? id : "building_" + std::to_string(this->BuildingIds.size() + 1));
       this->BuildingWanted = this->Wanted.empty() || this->Wanted.count(this->BuildingIds.back());

@@ -39,6 +39,9 @@ enum class TwoHalves
  * start tag with its namespaces first, the first the root's end tag last),
  * and the second half's city is appended to the first's with its indices
  * shifted (ParsedCity's AppendCity), so the result is the one-pass parse's.
+ * Where a half fails (the other then stops), or the second half meets a
+ * building without a gml:id (named by its place in the file), it returns
+ * Failed: the caller parses the file whole.
  * `first` and `second` are set up alike (file, textures, Wanted, limits,
  * callbacks); progress and cancelling go through `first`'s callbacks, on
  * this thread only.
@@ -81,6 +84,8 @@ public:
   std::string Prefix, Suffix;
   std::size_t RangeBegin = 0;
   std::size_t RangeEnd = std::string::npos;
+  // Buildings without a gml:id, named "building_N" by their place.
+  int DefaultedBuildingIds = 0;
 
 private:
   static void XMLCALL StartCallback(void* self, const XML_Char* name, const XML_Char** atts)

@@ -32,6 +32,22 @@ std::string GzMessage(gzFile in)
 
 namespace urbanlens_io
 {
+namespace
+{
+// Line breaks as expat counts them: LF, CR LF and a lone CR are one each.
+// `previous` carries the last byte across blocks.
+long LineBreaks(const char* begin, const char* end, char& previous)
+{
+  long n = 0;
+  for (const char* p = begin; p < end; ++p)
+  {
+    n += *p == '\n' ? (previous == '\r' ? 0 : 1) : (*p == '\r' ? 1 : 0);
+    previous = *p;
+  }
+  return n;
+}
+}
+
 unsigned long CityGMLParser::SourceLine()
 {
   if (!this->LineShiftKnown)
@@ -41,6 +57,7 @@ unsigned long CityGMLParser::SourceLine()
     {
       // Lines before the part in the file, less those of the prefix fed instead.
       long before = 0;
+      char previous = 0;
       if (FILE* f = std::fopen(this->FileName.c_str(), "rb"))
       {
         std::vector<char> block(1 << 18);
@@ -50,12 +67,14 @@ unsigned long CityGMLParser::SourceLine()
           const std::size_t got = std::fread(block.data(), 1, std::min(left, block.size()), f);
           if (got == 0)
             break;
-          before += std::count(block.data(), block.data() + got, '\n');
+          before += LineBreaks(block.data(), block.data() + got, previous);
           left -= got;
         }
         std::fclose(f);
       }
-      this->LineShift = before - std::count(this->Prefix.begin(), this->Prefix.end(), '\n');
+      previous = 0;
+      this->LineShift = before -
+        LineBreaks(this->Prefix.data(), this->Prefix.data() + this->Prefix.size(), previous);
     }
   }
   return static_cast<unsigned long>(
@@ -209,7 +228,10 @@ bool CityGMLParser::Parse()
   }
   if (ok && this->RangeBegin > 0)
   {
-    if (gzseek(in, static_cast<z_off_t>(this->RangeBegin), SEEK_SET) < 0)
+    // gzdirect first: on a stream not yet looked at, gzseek would read and
+    // drop every byte before the offset; once zlib knows the file is plain
+    // it seeks.
+    if (!gzdirect(in) || gzseek(in, static_cast<z_off_t>(this->RangeBegin), SEEK_SET) < 0)
     {
       this->Fatal = this->FileName + ": cannot seek to byte " + std::to_string(this->RangeBegin);
       ok = false;
@@ -397,7 +419,8 @@ TwoHalves ParseInTwo(CityGMLParser& first, CityGMLParser& second)
   // Progress and cancelling stay on this thread: the other half only
   // publishes its share and looks at a flag.
   std::atomic<double> firstShare(0.0), secondShare(0.0);
-  std::atomic<bool> cancel(false);
+  // `cancel`: the caller's; `stop`: a half failed, the other need not go on.
+  std::atomic<bool> cancel(false), stop(false);
   const std::function<void(double)> report = first.Progress;
   const std::function<bool()> cancelled = first.Cancelled;
   auto combined = [&]() {
@@ -405,7 +428,7 @@ TwoHalves ParseInTwo(CityGMLParser& first, CityGMLParser& second)
       report((firstShare * firstBytes + secondShare * secondBytes) / (firstBytes + secondBytes));
   };
   second.Progress = [&](double share) { secondShare = share; };
-  second.Cancelled = [&]() { return cancel.load(); };
+  second.Cancelled = [&]() { return cancel || stop; };
   first.Progress = [&](double share) {
     firstShare = share;
     combined();
@@ -413,10 +436,17 @@ TwoHalves ParseInTwo(CityGMLParser& first, CityGMLParser& second)
   first.Cancelled = [&]() {
     if (cancelled && cancelled())
       cancel = true;
-    return cancel.load();
+    return cancel || stop;
   };
-  std::future<bool> other = std::async(std::launch::async, [&second]() { return second.Parse(); });
+  std::future<bool> other = std::async(std::launch::async, [&]() {
+    const bool ok = second.Parse();
+    if (!ok)
+      stop = true;
+    return ok;
+  });
   const bool firstOk = first.Parse();
+  if (!firstOk)
+    stop = true;
   while (other.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready)
   {
     combined();
@@ -426,9 +456,13 @@ TwoHalves ParseInTwo(CityGMLParser& first, CityGMLParser& second)
   const bool secondOk = other.get();
   first.Progress = report;
   first.Cancelled = cancelled;
+  second.Progress = nullptr;
+  second.Cancelled = nullptr;
   if (cancel)
     return TwoHalves::Cancelled;
-  if (!firstOk || !secondOk)
+  // A building without a gml:id is named by its place in the file
+  // ("building_N"), which the second half does not know.
+  if (!firstOk || !secondOk || second.DefaultedBuildingIds > 0)
     return TwoHalves::Failed;
   AppendCity(first, std::move(second));
   return TwoHalves::Parsed;

@@ -375,6 +375,17 @@ TEST(CityGMLBuildingReader, TwoHalvesReportTheFilesLines)
   EXPECT_NE(whole.front().find(line), std::string::npos) << whole.front();
   EXPECT_EQ(WithoutSender(halves), WithoutSender(whole));
 
+  // The same with CR line endings (expat counts a lone CR as a line break).
+  std::string cr = bad;
+  std::replace(cr.begin(), cr.end(), '\n', '\r');
+  const std::string crPath = write("halves_bad_polygon_cr.citygml", cr);
+  read(crPath, 0, whole, split);
+  read(crPath, 1, halves, split);
+  EXPECT_TRUE(split);
+  ASSERT_FALSE(whole.empty());
+  EXPECT_NE(whole.front().find(line), std::string::npos) << whole.front();
+  EXPECT_EQ(WithoutSender(halves), WithoutSender(whole));
+
   // Not well-formed after the middle: the second half fails, the file is read whole.
   std::string broken = original;
   const std::size_t end = broken.rfind("</bldg:Building>");
@@ -387,6 +398,38 @@ TEST(CityGMLBuildingReader, TwoHalvesReportTheFilesLines)
   ASSERT_FALSE(whole.empty());
   EXPECT_NE(whole.back().find("XML error"), std::string::npos) << whole.back();
   EXPECT_EQ(WithoutSender(halves), WithoutSender(whole));
+}
+
+// A building without a gml:id is named by its place in the file
+// (building_N), which the second half cannot know: such a file is read in
+// one pass, and its names are the one-pass names.
+TEST(CityGMLBuildingReader, TwoHalvesGiveWayToBuildingsWithoutIds)
+{
+  std::ifstream in(DataFile("berlin_open_data_sample_data.citygml"), std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string body = text.str();
+  // The last building's gml:id removed (after the middle, in the second half).
+  const std::size_t at = body.rfind("<bldg:Building gml:id=\"");
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_GT(at, body.size() / 2);
+  const std::size_t quote = body.find('"', at + 23);
+  body.erase(at + 14, quote + 1 - (at + 14));
+  const std::string path = std::string(URBANLENS_TEMP_DIR) + "/halves_no_id.citygml";
+  std::ofstream(path, std::ios::binary) << body;
+  vtkNew<vtkCityGMLBuildingReader> whole, halves;
+  whole->SetFileName(path.c_str());
+  whole->SetParallelBytes(0);
+  halves->SetFileName(path.c_str());
+  halves->SetParallelBytes(1);
+  whole->Update();
+  halves->Update();
+  EXPECT_FALSE(halves->GetParsedInHalves());
+  auto* ids = vtkStringArray::SafeDownCast(
+    whole->GetOutput()->GetFieldData()->GetAbstractArray("BuildingIds"));
+  ASSERT_NE(ids, nullptr);
+  EXPECT_EQ(ids->GetValue(ids->GetNumberOfValues() - 1), "building_61");
+  ExpectSameOutput(whole->GetOutput(), halves->GetOutput());
 }
 
 INSTANTIATE_TEST_SUITE_P(AllShippedFiles, ShippedFile, ::testing::ValuesIn(Cases),
