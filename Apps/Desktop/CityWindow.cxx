@@ -371,6 +371,14 @@ bool CityWindow::FocusOn(const std::string& id, bool animate)
   return true;
 }
 
+std::string CityWindow::FocusOnAll(const std::vector<std::string>& ids)
+{
+  for (const std::string& id : ids)
+    if (!(ids.size() == 1 ? this->FocusOn(id, false) : this->ToggleFocus(id)))
+      return id;
+  return std::string();
+}
+
 bool CityWindow::ToggleFocus(const std::string& id)
 {
   vtkFocusStyleWeights* w = this->View->GetWeights();

@@ -69,6 +69,11 @@ public:
   ///@}
   /** Adds `id` to the foci or removes it. */
   bool ToggleFocus(const std::string& id);
+  /**
+   * The command line's foci: one is FocusOn (no flight), several are added
+   * in turn. Returns the first unknown id, empty when every one is known.
+   */
+  std::string FocusOnAll(const std::vector<std::string>& ids);
   /** The building under widget point p (Qt coordinates), empty if none. */
   std::string BuildingAt(const QPoint& p);
   /** A click at p: focus there (ctrl: add or remove the focus). */

@@ -97,8 +97,8 @@ QString RunFpsBenchmark(MainWindow& window, int width, int height, int frames)
   return md;
 }
 
-QString RunCityFpsBenchmark(CityWindow& window, const QString& file, const QStringList& focus,
-  int width, int height, int frames)
+QString RunCityFpsBenchmark(CityWindow& window, const QString& file,
+  const std::vector<std::string>& focus, int width, int height, int frames)
 {
   window.GetWidget()->setFixedSize(width, height);
   window.adjustSize();
@@ -112,10 +112,8 @@ QString RunCityFpsBenchmark(CityWindow& window, const QString& file, const QStri
   if (!window.OpenFile(file, true))
     return QString();
   const auto opened = Clock::now();
-  for (const QString& id : focus)
-    if (!(focus.size() == 1 ? window.FocusOn(id.toStdString(), false)
-                            : window.ToggleFocus(id.toStdString())))
-      return QString();
+  if (!window.FocusOnAll(focus).empty())
+    return QString();
   vtkRenderWindow* rw = window.GetWidget()->renderWindow();
   window.Render();
   rw->WaitForCompletion();
@@ -133,6 +131,9 @@ QString RunCityFpsBenchmark(CityWindow& window, const QString& file, const QStri
     orbit.push_back(ms(t0, Clock::now()));
   }
   const double mo = Median(orbit);
+  std::string ids;
+  for (const std::string& id : focus)
+    ids += (ids.empty() ? std::string() : std::string(" --focus ")) + id;
   QString md;
   md += QString("## Desktop app: the city window at city scale\n\n"
                 "`UrbanLens %1 --city --focus %2 --fps-benchmark`, the view %3 x %4 pixels: "
@@ -141,7 +142,7 @@ QString RunCityFpsBenchmark(CityWindow& window, const QString& file, const QStri
                 "render after it, *orbit* = median of %5 frames of a turn about the focus. "
                 "Produced by `scripts/bench.sh`.\n\n")
           .arg(QFileInfo(file).fileName())
-          .arg(focus.join(" --focus "))
+          .arg(QString::fromStdString(ids))
           .arg(width)
           .arg(height)
           .arg(frames);

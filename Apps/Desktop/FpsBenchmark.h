@@ -7,7 +7,8 @@
 
 #include <QString>
 
-#include <QStringList>
+#include <string>
+#include <vector>
 
 class CityWindow;
 class MainWindow;
@@ -22,7 +23,7 @@ QString RunFpsBenchmark(MainWindow& window, int width, int height, int frames);
  * set-up), the first frame, and the orbit's ms per frame (median of
  * `frames`). Empty where the file does not open.
  */
-QString RunCityFpsBenchmark(CityWindow& window, const QString& file, const QStringList& focus,
-  int width, int height, int frames);
+QString RunCityFpsBenchmark(CityWindow& window, const QString& file,
+  const std::vector<std::string>& focus, int width, int height, int frames);
 
 #endif

@@ -48,9 +48,15 @@ int main(int argc, char* argv[])
   const QString bookmarks = QString::fromLocal8Bit(options.Bookmarks.c_str());
   const QString fpsMarkdown = QString::fromLocal8Bit(options.FpsMarkdown.c_str());
   const bool fps = options.Fps, city = options.City;
-  QStringList focus;
-  for (const std::string& f : options.Focus)
-    focus << QString::fromStdString(f);
+  // A benchmark's table: printed, and appended to --append-markdown's file.
+  auto report = [&fpsMarkdown](const QString& md) {
+    std::cout << md.toStdString();
+    if (fpsMarkdown.isEmpty() || md.isEmpty())
+      return;
+    QFile out(fpsMarkdown);
+    if (out.open(QIODevice::Append | QIODevice::Text))
+      out.write(("\n" + md).toUtf8());
+  };
   if (city)
   {
     // The city mode; "panorama of the selected building" opens the
@@ -74,14 +80,8 @@ int main(int argc, char* argv[])
     {
       // The open itself is measured: it runs inside the benchmark.
       QTimer::singleShot(300, &cityWindow, [&]() {
-        const QString md = RunCityFpsBenchmark(cityWindow, file, focus, 1920, 1080, 60);
-        std::cout << md.toStdString();
-        if (!fpsMarkdown.isEmpty() && !md.isEmpty())
-        {
-          QFile out(fpsMarkdown);
-          if (out.open(QIODevice::Append | QIODevice::Text))
-            out.write(("\n" + md).toUtf8());
-        }
+        const QString md = RunCityFpsBenchmark(cityWindow, file, options.Focus, 1920, 1080, 60);
+        report(md);
         app.exit(md.isEmpty() ? 3 : 0);
       });
       return app.exec();
@@ -92,13 +92,12 @@ int main(int argc, char* argv[])
       if (!screenshot.isEmpty())
         return 3;
     }
-    for (const QString& id : focus)
-      if (!(focus.size() == 1 ? cityWindow.FocusOn(id.toStdString(), false)
-                              : cityWindow.ToggleFocus(id.toStdString())))
-      {
-        std::cerr << "UrbanLens: error: no building with gml:id '" << id.toStdString() << "'\n";
-        return 2;
-      }
+    const std::string unknown = cityWindow.FocusOnAll(options.Focus);
+    if (!unknown.empty())
+    {
+      std::cerr << "UrbanLens: error: no building with gml:id '" << unknown << "'\n";
+      return 2;
+    }
     if (!screenshot.isEmpty())
     {
       QTimer::singleShot(300, &cityWindow, [&]() {
@@ -129,14 +128,7 @@ int main(int argc, char* argv[])
   if (fps)
   {
     QTimer::singleShot(300, &window, [&]() {
-      const QString md = RunFpsBenchmark(window, 1280, 720, 120);
-      std::cout << md.toStdString();
-      if (!fpsMarkdown.isEmpty())
-      {
-        QFile out(fpsMarkdown);
-        if (out.open(QIODevice::Append | QIODevice::Text))
-          out.write(("\n" + md).toUtf8());
-      }
+      report(RunFpsBenchmark(window, 1280, 720, 120));
       app.exit(0);
     });
   }

@@ -68,7 +68,8 @@ int vtkBuildingStyleGeometry::RequestData(
     if (input->GetPoints())
       points->DeepCopy(input->GetPoints());
     polys = vtkSmartPointer<vtkCellArray>::New();
-    std::fill(owner.begin(), owner.end(), -1);
+    // Each point stays with its first building (the first pass's owner); a
+    // later building's use of it gets a copy.
     vtkNew<vtkIdList> cell;
     vtkIdType cellId = firstPoly;
     for (in->InitTraversal(); in->GetNextCell(cell); ++cellId)
@@ -77,9 +78,7 @@ int vtkBuildingStyleGeometry::RequestData(
       for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
       {
         const vtkIdType p = cell->GetId(k);
-        if (owner[p] == -1)
-          owner[p] = b;
-        else if (owner[p] != b)
+        if (owner[p] != b)
         {
           auto it = copies.find({ p, b });
           if (it == copies.end())
